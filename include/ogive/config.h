@@ -1,0 +1,91 @@
+/* ogive: every compile-time limit and the real type, in one place.
+ *
+ * Override any limit by defining it before this header is read, or by naming a header of your own
+ * with -DOG_CONFIG=board_config.h (it is included first). Each limit says what it bounds and what
+ * it costs, so that a firmware build can size its RAM.
+ */
+#ifndef OGIVE_CONFIG_H
+#define OGIVE_CONFIG_H
+
+#ifdef OG_CONFIG
+#define OG_STRINGIFY_(x) #x
+#define OG_STRINGIFY(x) OG_STRINGIFY_(x)
+#include OG_STRINGIFY(OG_CONFIG)
+#endif
+
+/* The floating-point type of the whole library: double unless OG_REAL_FLOAT is defined (Meson's
+ * -Dreal=float defines it). */
+#ifdef OG_REAL_FLOAT
+typedef float og_real;
+#define OG_REAL_IS_FLOAT 1
+#else
+typedef double og_real;
+#define OG_REAL_IS_FLOAT 0
+#endif
+
+/* Components in one design, the rocket root and its stages included. Each costs
+ * sizeof(og_component) bytes in og_rocket (about 0.5 KiB with the default OG_MAX_FIN_POINTS). */
+#ifndef OG_MAX_COMPONENTS
+#define OG_MAX_COMPONENTS 96
+#endif
+
+/* Points of one free-form fin outline. Each costs 2 * sizeof(og_real) in every component. */
+#ifndef OG_MAX_FIN_POINTS
+#define OG_MAX_FIN_POINTS 24
+#endif
+
+/* Stages of one rocket (boosters and sustainer). */
+#ifndef OG_MAX_STAGES
+#define OG_MAX_STAGES 4
+#endif
+
+/* Bytes of a component or motor name, the terminating NUL included. */
+#ifndef OG_MAX_NAME
+#define OG_MAX_NAME 48
+#endif
+
+/* Motor configurations of one design (OpenRocket's "flight configurations"). */
+#ifndef OG_MAX_CONFIGS
+#define OG_MAX_CONFIGS 8
+#endif
+
+/* Motor mounts of one design that can hold a motor (body tubes and inner tubes marked as mounts). */
+#ifndef OG_MAX_MOUNTS
+#define OG_MAX_MOUNTS 8
+#endif
+
+/* Points of one motor thrust curve; enough for every curve thrustcurve.org distributes that the
+ * reference set holds. Each costs 4 * sizeof(og_real) in og_motor. */
+#ifndef OG_MAX_CURVE_POINTS
+#define OG_MAX_CURVE_POINTS 128
+#endif
+
+/* Bytes of a message in og_error, the terminating NUL included. */
+#ifndef OG_MAX_MESSAGE
+#define OG_MAX_MESSAGE 160
+#endif
+
+/* ---- checks of the combination, in one place ---- */
+#if OG_MAX_COMPONENTS < 2 || OG_MAX_COMPONENTS > 65534
+#error "OG_MAX_COMPONENTS must be 2..65534: components are linked by uint16_t indices"
+#endif
+#if OG_MAX_FIN_POINTS < 3
+#error "OG_MAX_FIN_POINTS must be at least 3: a free-form fin needs a triangle"
+#endif
+#if OG_MAX_STAGES < 1
+#error "OG_MAX_STAGES must be at least 1"
+#endif
+#if OG_MAX_NAME < 8
+#error "OG_MAX_NAME must be at least 8 bytes"
+#endif
+#if OG_MAX_CONFIGS < 1 || OG_MAX_MOUNTS < 1
+#error "OG_MAX_CONFIGS and OG_MAX_MOUNTS must be at least 1"
+#endif
+#if OG_MAX_CURVE_POINTS < 2
+#error "OG_MAX_CURVE_POINTS must be at least 2"
+#endif
+#if OG_MAX_MESSAGE < 32
+#error "OG_MAX_MESSAGE must be at least 32 bytes"
+#endif
+
+#endif

@@ -1,0 +1,8 @@
+public_headers = files(
+  'config.h',
+  'types.h',
+  'component.h',
+  'ogive.h',
+  'io.h',
+)
+install_headers(public_headers, subdir: 'ogive')

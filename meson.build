@@ -1,0 +1,60 @@
+project('ogive', 'c',
+  version: '0.1.0',
+  license: 'MIT',
+  meson_version: '>= 1.0.0',
+  default_options: ['c_std=c99', 'warning_level=3', 'buildtype=debugoptimized'])
+
+cc = meson.get_compiler('c')
+is_cross = meson.is_cross_build()
+
+real_args = get_option('real') == 'float' ? ['-DOG_REAL_FLOAT'] : []
+add_project_arguments(real_args, language: 'c')
+
+# The core gets stricter warnings than the rest (as nanopb does).
+core_warnings = cc.get_supported_arguments([
+  '-Wconversion', '-Wcast-qual', '-Wundef', '-Wmissing-prototypes', '-Wshadow',
+  '-Wstrict-prototypes', '-Wdouble-promotion', '-Wno-sign-conversion'])
+if get_option('real') == 'double'
+  # -Wdouble-promotion only means something for the float build
+  core_warnings = cc.get_supported_arguments([
+    '-Wconversion', '-Wcast-qual', '-Wundef', '-Wmissing-prototypes', '-Wshadow',
+    '-Wstrict-prototypes', '-Wno-sign-conversion'])
+endif
+
+inc = include_directories('include')
+libm = cc.find_library('m', required: false)
+
+subdir('include/ogive')
+subdir('src/core')
+
+io_enabled = false
+if not is_cross
+  subdir('src/io')
+endif
+
+tools_enabled = false
+if not is_cross and get_option('tools').allowed()
+  subdir('tools')
+  tools_enabled = true
+endif
+
+# tui/ (ogive-tui, issue 8) joins the build when it has sources.
+tui_enabled = false
+
+tests_enabled = false
+if not is_cross
+  cmocka = dependency('cmocka', required: get_option('tests'))
+  if cmocka.found()
+    subdir('tests')
+    tests_enabled = true
+  endif
+endif
+
+summary({
+  'real': get_option('real'),
+  'cross build': is_cross,
+  'io (libogive)': io_enabled,
+  'tools': tools_enabled,
+  'tui': tui_enabled,
+  'tests': tests_enabled,
+}, section: 'ogive')

@@ -1,0 +1,18 @@
+core_sources = files(
+  'status.c',
+  'component.c',
+)
+
+libogive_core = static_library('ogive-core', core_sources,
+  include_directories: inc,
+  c_args: core_warnings + ['-DOG_BUILDING_LIBRARY'],
+  dependencies: libm,
+  gnu_symbol_visibility: 'hidden',
+  install: not is_cross)
+
+ogive_core_dep = declare_dependency(
+  link_with: libogive_core,
+  include_directories: inc,
+  compile_args: real_args,
+  dependencies: libm)
+meson.override_dependency('ogive-core', ogive_core_dep)

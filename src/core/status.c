@@ -1,0 +1,178 @@
+/* Status names and the error record. The core has no stdio, so messages are formatted here by a
+ * small formatter that knows %s, %d and %g. */
+#include <stdarg.h>
+#include <math.h>
+#include "ogive/types.h"
+
+const char *og_status_str(og_status status)
+{
+    switch (status) {
+    case OG_OK: return "ok";
+    case OG_ERR_INVALID: return "invalid";
+    case OG_ERR_RANGE: return "out of range";
+    case OG_ERR_FULL: return "full";
+    case OG_ERR_NOT_FOUND: return "not found";
+    case OG_ERR_PARSE: return "parse error";
+    case OG_ERR_IO: return "input/output error";
+    case OG_ERR_NOMEM: return "out of memory";
+    case OG_ERR_UNSUPPORTED: return "unsupported";
+    case OG_ERR_STATE: return "wrong state";
+    }
+    return "unknown status";
+}
+
+void og_error_clear(og_error *err)
+{
+    if (!err)
+        return;
+    err->status = OG_OK;
+    err->line = 0;
+    err->column = 0;
+    err->component = -1;
+    err->where[0] = '\0';
+    err->message[0] = '\0';
+}
+
+/* ---- a tiny formatter ---- */
+
+typedef struct sink {
+    char *buf;
+    unsigned size;
+    unsigned len;
+} sink;
+
+static void put_char(sink *s, char c)
+{
+    if (s->len + 1 < s->size)
+        s->buf[s->len++] = c;
+}
+
+static void put_str(sink *s, const char *str)
+{
+    if (!str)
+        str = "(null)";
+    while (*str)
+        put_char(s, *str++);
+}
+
+static void put_uint(sink *s, unsigned long v)
+{
+    char digits[24];
+    int n = 0;
+    do {
+        digits[n++] = (char)('0' + (int)(v % 10u));
+        v /= 10u;
+    } while (v && n < (int)sizeof digits);
+    while (n)
+        put_char(s, digits[--n]);
+}
+
+static void put_int(sink *s, long v)
+{
+    if (v < 0) {
+        put_char(s, '-');
+        put_uint(s, (unsigned long)(-(v + 1)) + 1u);
+    } else {
+        put_uint(s, (unsigned long)v);
+    }
+}
+
+/* %g with six significant digits, trailing zeros removed; exponent form outside 1e-4..1e6. */
+static void put_real(sink *s, double v)
+{
+    int exponent = 0;
+    int i;
+    double scaled;
+    unsigned long mantissa;
+    char digits[8];
+
+    if (v != v) {
+        put_str(s, "nan");
+        return;
+    }
+    if (v < 0.0) {
+        put_char(s, '-');
+        v = -v;
+    }
+    if (v > 1e300) {
+        put_str(s, "inf");
+        return;
+    }
+    if (v == 0.0) {
+        put_char(s, '0');
+        return;
+    }
+    exponent = (int)floor(log10(v));
+    scaled = v / pow(10.0, (double)(exponent - 5));
+    mantissa = (unsigned long)(scaled + 0.5);
+    if (mantissa >= 1000000ul) { /* rounding carried into a new digit */
+        mantissa /= 10u;
+        exponent++;
+    }
+    for (i = 5; i >= 0; i--) {
+        digits[i] = (char)('0' + (int)(mantissa % 10u));
+        mantissa /= 10u;
+    }
+    {
+        int last = 5;
+        while (last > 0 && digits[last] == '0')
+            last--;
+        if (exponent < -4 || exponent >= 6) {
+            put_char(s, digits[0]);
+            if (last > 0) {
+                put_char(s, '.');
+                for (i = 1; i <= last; i++)
+                    put_char(s, digits[i]);
+            }
+            put_char(s, 'e');
+            put_int(s, exponent);
+        } else if (exponent < 0) {
+            put_str(s, "0.");
+            for (i = 0; i < -exponent - 1; i++)
+                put_char(s, '0');
+            for (i = 0; i <= last; i++)
+                put_char(s, digits[i]);
+        } else {
+            for (i = 0; i <= exponent; i++)
+                put_char(s, digits[i]);
+            if (last > exponent) {
+                put_char(s, '.');
+                for (i = exponent + 1; i <= last; i++)
+                    put_char(s, digits[i]);
+            }
+        }
+    }
+}
+
+og_status og_error_set(og_error *err, og_status status, const char *fmt, ...)
+{
+    va_list ap;
+    sink s;
+
+    if (!err)
+        return status;
+    err->status = status;
+    s.buf = err->message;
+    s.size = (unsigned)sizeof err->message;
+    s.len = 0;
+    va_start(ap, fmt);
+    while (fmt && *fmt) {
+        char c = *fmt++;
+        if (c != '%') {
+            put_char(&s, c);
+            continue;
+        }
+        c = *fmt++;
+        switch (c) {
+        case 's': put_str(&s, va_arg(ap, const char *)); break;
+        case 'd': put_int(&s, (long)va_arg(ap, int)); break;
+        case 'g': put_real(&s, va_arg(ap, double)); break;
+        case '%': put_char(&s, '%'); break;
+        case '\0': fmt--; break;
+        default: put_char(&s, '%'); put_char(&s, c); break;
+        }
+    }
+    va_end(ap);
+    s.buf[s.len] = '\0';
+    return status;
+}

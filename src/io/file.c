@@ -1,0 +1,156 @@
+/* Whole-file reads with a size limit, and atomic writes. */
+#include <errno.h>
+#include <fcntl.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+#include "ogive/io.h"
+
+static void set_where(og_error *err, const char *path)
+{
+    if (err)
+        og_copy_str(err->where, sizeof err->where, path);
+}
+
+void og_copy_str(char *dst, size_t dst_size, const char *src)
+{
+    size_t n = 0;
+    if (!dst || dst_size == 0)
+        return;
+    if (src)
+        while (src[n] && n + 1 < dst_size) {
+            dst[n] = src[n];
+            n++;
+        }
+    dst[n] = '\0';
+}
+
+og_status og_file_read(const char *path, size_t max_bytes, char **data, size_t *size, og_error *err)
+{
+    FILE *f;
+    char *buf = NULL;
+    size_t cap = 0, len = 0;
+
+    og_error_clear(err);
+    if (!path || !data)
+        return og_error_set(err, OG_ERR_INVALID, "no file name given");
+    *data = NULL;
+    if (size)
+        *size = 0;
+    if (max_bytes == 0)
+        max_bytes = (size_t)256 << 20;
+    f = fopen(path, "rb");
+    if (!f) {
+        og_status st = errno == ENOENT ? OG_ERR_NOT_FOUND : OG_ERR_IO;
+        og_error_set(err, st, "%s: cannot open: %s", path, strerror(errno));
+        set_where(err, path);
+        return st;
+    }
+    for (;;) {
+        size_t got;
+        if (len + 4096 + 1 > cap) {
+            size_t ncap = cap ? cap * 2 : 65536;
+            char *nbuf;
+            if (ncap > max_bytes + 4096 + 1)
+                ncap = max_bytes + 4096 + 1;
+            nbuf = realloc(buf, ncap);
+            if (!nbuf) {
+                free(buf);
+                fclose(f);
+                og_error_set(err, OG_ERR_NOMEM, "%s: out of memory", path);
+                set_where(err, path);
+                return OG_ERR_NOMEM;
+            }
+            buf = nbuf;
+            cap = ncap;
+        }
+        got = fread(buf + len, 1, cap - len - 1, f);
+        len += got;
+        if (len > max_bytes) {
+            free(buf);
+            fclose(f);
+            og_error_set(err, OG_ERR_RANGE, "%s: larger than the limit of %d MiB", path,
+                         (int)(max_bytes >> 20) ? (int)(max_bytes >> 20) : 1);
+            set_where(err, path);
+            return OG_ERR_RANGE;
+        }
+        if (got == 0)
+            break;
+    }
+    if (ferror(f)) {
+        free(buf);
+        fclose(f);
+        og_error_set(err, OG_ERR_IO, "%s: read error", path);
+        set_where(err, path);
+        return OG_ERR_IO;
+    }
+    fclose(f);
+    buf[len] = '\0';
+    *data = buf;
+    if (size)
+        *size = len;
+    return OG_OK;
+}
+
+og_status og_file_write_atomic(const char *path, const void *data, size_t size, og_error *err)
+{
+    size_t plen;
+    char *tmp;
+    int fd;
+    const char *p = data;
+    size_t left = size;
+
+    og_error_clear(err);
+    if (!path || (!data && size))
+        return og_error_set(err, OG_ERR_INVALID, "no file name given");
+    plen = strlen(path);
+    tmp = malloc(plen + 16);
+    if (!tmp)
+        return og_error_set(err, OG_ERR_NOMEM, "%s: out of memory", path);
+    memcpy(tmp, path, plen);
+    memcpy(tmp + plen, ".tmp-XXXXXX", 12);
+    fd = mkstemp(tmp);
+    if (fd < 0) {
+        og_error_set(err, OG_ERR_IO, "%s: cannot create a temporary file beside it: %s", path, strerror(errno));
+        set_where(err, path);
+        free(tmp);
+        return OG_ERR_IO;
+    }
+    while (left) {
+        ssize_t w = write(fd, p, left);
+        if (w < 0) {
+            if (errno == EINTR)
+                continue;
+            og_error_set(err, OG_ERR_IO, "%s: write failed: %s (the old file is untouched)", path,
+                         strerror(errno));
+            goto fail;
+        }
+        p += w;
+        left -= (size_t)w;
+    }
+    if (fsync(fd) != 0) {
+        og_error_set(err, OG_ERR_IO, "%s: fsync failed: %s (the old file is untouched)", path, strerror(errno));
+        goto fail;
+    }
+    if (close(fd) != 0) {
+        fd = -1;
+        og_error_set(err, OG_ERR_IO, "%s: close failed: %s (the old file is untouched)", path, strerror(errno));
+        goto fail;
+    }
+    fd = -1;
+    if (rename(tmp, path) != 0) {
+        og_error_set(err, OG_ERR_IO, "%s: rename failed: %s (the old file is untouched)", path, strerror(errno));
+        goto fail;
+    }
+    free(tmp);
+    return OG_OK;
+fail:
+    if (fd >= 0)
+        close(fd);
+    unlink(tmp);
+    free(tmp);
+    set_where(err, path);
+    return err ? err->status : OG_ERR_IO;
+}

@@ -1,0 +1,36 @@
+# The host layer: files, parsers, the motor database. Needs libxml2 and zlib (and minizip for .ork
+# ZIP containers, from a later issue).
+libxml2 = dependency('libxml-2.0', required: get_option('io'))
+zlib = dependency('zlib', required: get_option('io'))
+
+if libxml2.found() and zlib.found()
+  io_enabled = true
+  io_sources = files(
+    'file.c',
+  )
+  io_deps = [libxml2, zlib]
+
+  libogive = library('ogive', io_sources,
+    include_directories: [inc, include_directories('.')],
+    c_args: ['-DOG_BUILDING_LIBRARY', '-D_POSIX_C_SOURCE=200809L'],
+    link_whole: libogive_core,
+    dependencies: io_deps + [libm],
+    gnu_symbol_visibility: 'hidden',
+    version: meson.project_version(),
+    install: true)
+
+  ogive_dep = declare_dependency(
+    link_with: libogive,
+    include_directories: inc,
+    compile_args: real_args,
+    dependencies: [libm])
+  meson.override_dependency('ogive', ogive_dep)
+
+  pkg = import('pkgconfig')
+  pkg.generate(libogive,
+    name: 'ogive',
+    filebase: 'ogive',
+    description: 'model-rocket design and flight simulation',
+    extra_cflags: real_args,
+    libraries_private: ['-lm'])
+endif

@@ -1,0 +1,16 @@
+# One cmocka executable per module: [name, sources, suite, needs io]
+test_table = [
+  ['component', files('test_component.c'), 'core', false],
+]
+foreach t : test_table
+  if t[3] and not io_enabled
+    continue
+  endif
+  exe = executable('test_' + t[0], t[1] + files('og_test.c'),
+    dependencies: [t[3] ? ogive_dep : ogive_core_dep, cmocka],
+    include_directories: include_directories('.'),
+    c_args: ['-D_POSIX_C_SOURCE=200809L',
+             '-DOG_SHARED_DIR="' + meson.project_source_root() / '..' / 'shared' + '"',
+             '-DOG_SOURCE_DIR="' + meson.project_source_root() + '"'])
+  test(t[0], exe, suite: t[2], timeout: 120)
+endforeach

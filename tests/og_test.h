@@ -1,0 +1,22 @@
+/* Helpers shared by the cmocka tests. */
+#ifndef OG_TEST_H
+#define OG_TEST_H
+
+#include <stdarg.h>
+#include <stddef.h>
+#include <setjmp.h>
+#include <stdint.h>
+#include <cmocka.h>
+
+/* Fails (printing both values and the tolerance) unless |actual - expected| <= abs_tol +
+ * rel_tol * |expected|. cmocka 1.1.5's assert_float_equal compares in single precision. */
+#define assert_near(actual, expected, rel_tol, abs_tol) \
+    og_assert_near((double)(actual), (double)(expected), (rel_tol), (abs_tol), #actual, __FILE__, __LINE__)
+
+void og_assert_near(double actual, double expected, double rel_tol, double abs_tol, const char *what,
+                    const char *file, int line);
+
+/* The shared reference folder (../shared beside the checkout), or NULL when it is absent. */
+const char *og_test_shared_dir(void);
+
+#endif
