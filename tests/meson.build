@@ -1,6 +1,8 @@
 # One cmocka executable per module: [name, sources, suite, needs io]
 test_table = [
   ['component', files('test_component.c'), 'core', false],
+  ['geometry', files('test_geometry.c'), 'core', false],
+  ['mass', files('test_mass.c'), 'core', false],
 ]
 foreach t : test_table
   if t[3] and not io_enabled

@@ -2,6 +2,8 @@ public_headers = files(
   'config.h',
   'types.h',
   'component.h',
+  'geometry.h',
+  'mass.h',
   'ogive.h',
   'io.h',
 )

@@ -1,6 +1,8 @@
 core_sources = files(
   'status.c',
   'component.c',
+  'geometry.c',
+  'mass.c',
 )
 
 libogive_core = static_library('ogive-core', core_sources,

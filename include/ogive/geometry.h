@@ -1,0 +1,122 @@
+/* ogive: geometry of the design. Body profiles r(x) of every nose cone and transition shape
+ * (Appendix A), their volumes, areas and moments; fin planform integrals (eqs. 3.30-3.32); and the
+ * layout of a whole design: where each component sits and what its `auto` radii resolve to. */
+#ifndef OGIVE_GEOMETRY_H
+#define OGIVE_GEOMETRY_H
+
+#include "ogive/component.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ---- axially symmetric profiles ---- */
+
+/* A nose cone or transition profile ready to evaluate: r(x) for x from the fore end (0) to the aft
+ * end (length). Built once by og_profile_init; evaluating it allocates nothing and solves nothing. */
+typedef struct og_profile {
+    og_shape shape;
+    og_real length;       /* m */
+    og_real fore_radius;  /* m */
+    og_real aft_radius;   /* m */
+    /* internal */
+    og_real k;            /* shape parameter */
+    int reversed;         /* profile runs from the aft end (fore radius > aft radius) */
+    og_real base;         /* m: radius where the normalised shape starts (non-clipped) */
+    og_real scale;        /* m: radius the normalised shape is scaled to */
+    og_real u0;           /* clipped: normalised position where the cropped nose reaches the small radius */
+    og_real rho, xc, yc;  /* ogive arc: radius of curvature, centre (normalised nose coordinates) */
+} og_profile;
+
+/* Prepares the profile of a transition of `length` between fore_radius and aft_radius (a nose cone
+ * has fore_radius 0; a flipped nose cone aft_radius 0). Returns OG_ERR_RANGE for a negative or
+ * non-finite dimension or a shape parameter outside its range. */
+OG_EXPORT OG_CHECK_RESULT og_status og_profile_init(og_profile *p, og_shape shape, og_real shape_parameter,
+                                                    int clipped, og_real length, og_real fore_radius,
+                                                    og_real aft_radius);
+
+/* Radius at x (m from the fore end; clamped to 0..length). */
+OG_EXPORT og_real og_profile_radius(const og_profile *p, og_real x);
+
+/* dr/dx at x. Infinite slopes (the tip of an ellipsoid) come back as a large finite number. */
+OG_EXPORT og_real og_profile_slope(const og_profile *p, og_real x);
+
+/* Integrals of a profile, solid or as a shell. All x are m from the profile's fore end. */
+typedef struct og_body_props {
+    og_real volume;          /* m^3 of material (solid: the whole body) */
+    og_real volume_cg;       /* m, x of the material's centroid */
+    og_real inertia_rot;     /* m^5: integral of (y^2 + z^2) dV, multiply by density for kg m^2 */
+    og_real inertia_long;    /* m^5: integral of (y^2 + x^2) dV about the fore end (x = 0) */
+    og_real wetted_area;     /* m^2, outer surface */
+    og_real planform_area;   /* m^2, side projection (integral of 2 r dx) */
+    og_real planform_cx;     /* m, x of the planform centroid */
+    og_real full_volume;     /* m^3 enclosed by the outer surface */
+    og_real full_volume_cx;  /* m, centroid of the enclosed volume */
+} og_body_props;
+
+/* Integrates the profile: a shell of `thickness` measured normal to the surface (the inner surface
+ * is r(x) - thickness * sqrt(1 + r'(x)^2), never below 0), or solid when `filled` is set. */
+OG_EXPORT void og_profile_integrate(const og_profile *p, og_real thickness, int filled, og_body_props *out);
+
+/* ---- fins ---- */
+
+/* The planform of one fin, with the integrals that eqs. 3.30-3.32 and the mass need. Coordinates:
+ * x aft from the root leading edge, y outward from the root. */
+typedef struct og_fin_geometry {
+    og_real area;            /* m^2, one side of one fin (the real area, for normal force and mass) */
+    og_real span;            /* m, s */
+    og_real root_chord;      /* m */
+    og_real length;          /* m, extent along the body axis of the outline */
+    og_real aspect_ratio;    /* 2 s^2 / A */
+    og_real mac_length;      /* m, eq. 3.30 */
+    og_real mac_span;        /* m, y_MAC, eq. 3.31 */
+    og_real mac_le;          /* m, x_MAC,LE, eq. 3.32 */
+    og_real midchord_sweep;  /* rad, Gamma_c: average of the midchord line's angle over the span */
+    og_real le_sweep;        /* rad, angle of the line from root leading edge to tip leading edge */
+    og_real cx, cy;          /* m, centroid of the real area */
+    og_real ixx, iyy;        /* m^4: integral of x^2 dA and of y^2 dA over the real area */
+    og_real jagged_area;     /* m^2, area including the gaps a jagged edge leaves (Fig. 3.3) */
+    int jagged;              /* the outline has a jagged trailing or leading edge */
+} og_fin_geometry;
+
+/* Fills *g for a trapezoidal, elliptical or free-form fin set (og_fins of that kind). Returns
+ * OG_ERR_RANGE for an outline the validator would refuse. */
+OG_EXPORT OG_CHECK_RESULT og_status og_fin_geometry_compute(og_kind kind, const og_fins *fins, og_fin_geometry *g);
+
+/* ---- the layout of a design ---- */
+
+/* Where each component is, with its auto radii resolved. Indexed like og_rocket.components. */
+typedef struct og_placement {
+    og_real x;              /* m from the nose tip to the component's fore end */
+    og_real length;         /* m, axial extent used for positioning */
+    og_real fore_radius;    /* m, body components: resolved outer radius at the fore end */
+    og_real aft_radius;     /* m, body components: resolved outer radius at the aft end */
+    og_real outer_radius;   /* m, tubes, rings, tube fins: resolved outer radius */
+    og_real inner_radius;   /* m, tubes, rings: resolved inner radius */
+    og_real body_radius;    /* m, fins, lugs, buttons: radius of the body they sit on */
+} og_placement;
+
+typedef struct og_layout {
+    og_real length;                          /* m, nose tip to the aft end of the last body component */
+    og_real max_radius;                      /* m, largest body radius */
+    og_placement at[OG_MAX_COMPONENTS];
+} og_layout;
+
+/* Resolves positions (relative to parents, top/middle/bottom/after/absolute) and auto radii (a body
+ * tube takes the radius of the body component before it, else after it; nose cone and transition ends
+ * take their neighbours'; rings take the inner radius of their parent and of the inner tubes they
+ * hold; tube fins touch each other and the body). The design should have passed og_rocket_validate. */
+OG_EXPORT OG_CHECK_RESULT og_status og_layout_compute(const og_rocket *rocket, og_layout *layout, og_error *err);
+
+/* The profile of a nose cone or transition with its radii as the layout resolved them. */
+OG_EXPORT OG_CHECK_RESULT og_status og_layout_profile(const og_rocket *rocket, const og_layout *layout,
+                                                      uint16_t index, og_profile *p);
+
+/* Outer radius of the rocket's body at x (m from the nose tip), 0 outside the body. */
+OG_EXPORT og_real og_layout_body_radius(const og_rocket *rocket, const og_layout *layout, og_real x);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif
