@@ -50,6 +50,13 @@ if not is_cross
   endif
 endif
 
+valgrind = find_program('valgrind', required: false)
+if valgrind.found()
+  add_test_setup('valgrind',
+    exe_wrapper: [valgrind, '--error-exitcode=1', '--leak-check=full', '--quiet'],
+    timeout_multiplier: 20)
+endif
+
 summary({
   'real': get_option('real'),
   'cross build': is_cross,

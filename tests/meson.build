@@ -16,3 +16,11 @@ foreach t : test_table
              '-DOG_SOURCE_DIR="' + meson.project_source_root() + '"'])
   test(t[0], exe, suite: t[2], timeout: 120)
 endforeach
+
+# Every public header alone, as C99 -pedantic -Werror and as C++.
+cxx_found = add_languages('cpp', required: false, native: false)
+header_args = [meson.project_source_root() / 'include', cc.get_id() == 'clang' ? 'clang' : 'gcc']
+if cxx_found
+  header_args += [meson.get_compiler('cpp').get_id() == 'clang' ? 'clang++' : 'g++']
+endif
+test('headers', find_program('check-headers.sh'), args: header_args, suite: 'build')

@@ -13,6 +13,13 @@
 #define assert_near(actual, expected, rel_tol, abs_tol) \
     og_assert_near((double)(actual), (double)(expected), (rel_tol), (abs_tol), #actual, __FILE__, __LINE__)
 
+/* Relative tolerance for values the library rounds to og_real: 1e-12 in double, 1e-6 in float. */
+#ifdef OG_REAL_FLOAT
+#define OG_REAL_EPS 1e-6
+#else
+#define OG_REAL_EPS 1e-12
+#endif
+
 void og_assert_near(double actual, double expected, double rel_tol, double abs_tol, const char *what,
                     const char *file, int line);
 

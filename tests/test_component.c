@@ -225,9 +225,9 @@ static void test_clusters(void **state)
     (void)state;
     assert_int_equal(og_cluster_count(OG_CLUSTER_7_RING), 7);
     assert_int_equal(og_cluster_position(OG_CLUSTER_3_RING, 0, &y, &z), OG_OK);
-    assert_near(y, 1.0 / sqrt(3.0), 1e-12, 0); /* touching: circumradius of a unit triangle */
+    assert_near(y, 1.0 / sqrt(3.0), OG_REAL_EPS, 0); /* touching: circumradius of a unit triangle */
     assert_int_equal(og_cluster_position(OG_CLUSTER_4_RING, 1, &y, &z), OG_OK);
-    assert_near(z, sqrt(0.5), 1e-12, 0);
+    assert_near(z, sqrt(0.5), OG_REAL_EPS, 0);
     assert_int_equal(og_cluster_position(OG_CLUSTER_DOUBLE, 2, &y, &z), OG_ERR_RANGE);
 }
 

@@ -1,20 +1,37 @@
-/* ogive: the command line. */
+/* ogive: the command line. One table of subcommands; each lives in its own file. */
 #include <stdio.h>
 #include <string.h>
-#include "ogive/ogive.h"
+#include "commands.h"
+
+typedef struct command {
+    const char *name;
+    int (*run)(int argc, char **argv);
+    const char *help;
+} command;
+
+static const command commands[] = {
+    { "info", og_cmd_info, "info [--example] [--json]   a design's length, diameter, mass, CG and inertias" },
+};
 
 static int usage(FILE *out)
 {
-    fprintf(out, "usage: ogive COMMAND [ARGS]\n");
+    size_t i;
+    fprintf(out, "usage: ogive COMMAND [ARGS]\n\ncommands:\n");
+    for (i = 0; i < sizeof commands / sizeof commands[0]; i++)
+        fprintf(out, "  %s\n", commands[i].help);
     return out == stderr ? 2 : 0;
 }
 
 int main(int argc, char **argv)
 {
+    size_t i;
     if (argc < 2)
         return usage(stderr);
-    if (!strcmp(argv[1], "--help") || !strcmp(argv[1], "help"))
+    if (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h") || !strcmp(argv[1], "help"))
         return usage(stdout);
+    for (i = 0; i < sizeof commands / sizeof commands[0]; i++)
+        if (!strcmp(argv[1], commands[i].name))
+            return commands[i].run(argc - 2, argv + 2);
     fprintf(stderr, "ogive: unknown command '%s'\n", argv[1]);
     return usage(stderr);
 }

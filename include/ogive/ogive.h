@@ -7,5 +7,6 @@
 #include "ogive/component.h"
 #include "ogive/geometry.h"
 #include "ogive/mass.h"
+#include "ogive/example.h"
 
 #endif

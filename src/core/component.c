@@ -15,7 +15,7 @@ static const char *const kind_names[OG_KIND_COUNT] = {
 
 const char *og_kind_name(og_kind kind)
 {
-    if ((int)kind < 0 || kind >= OG_KIND_COUNT)
+    if ((unsigned)kind >= (unsigned)OG_KIND_COUNT)
         return "";
     return kind_names[kind];
 }
@@ -37,7 +37,7 @@ og_real og_finish_roughness(og_finish finish)
 int og_cluster_count(og_cluster cluster)
 {
     static const int counts[OG_CLUSTER_COUNT] = { 1, 2, 3, 3, 4, 4, 5, 6, 6, 7, 8, 9 };
-    if ((int)cluster < 0 || cluster >= OG_CLUSTER_COUNT)
+    if ((unsigned)cluster >= (unsigned)OG_CLUSTER_COUNT)
         return 0;
     return counts[cluster];
 }
@@ -118,7 +118,7 @@ static const char *const default_names[OG_KIND_COUNT] = {
 
 og_status og_component_defaults(og_component *c, og_kind kind)
 {
-    if (!c || (int)kind <= 0 || kind >= OG_KIND_COUNT)
+    if (!c || (unsigned)kind - 1u >= (unsigned)OG_KIND_COUNT - 1u)
         return OG_ERR_INVALID;
     memset(c, 0, sizeof *c);
     c->kind = kind;
@@ -724,13 +724,13 @@ static og_status check_freeform(const og_component *c, og_error *err)
 og_status og_component_validate(const og_component *c, og_error *err)
 {
     og_error_clear(err);
-    if (!c || (int)c->kind <= 0 || c->kind >= OG_KIND_COUNT)
+    if (!c || (unsigned)c->kind - 1u >= (unsigned)OG_KIND_COUNT - 1u)
         return og_error_set(err, OG_ERR_INVALID, "not a component");
     CHECK(isfinite(c->position.offset), "axialoffset", "must be finite", c->position.offset);
-    CHECK((int)c->position.method >= 0 && c->position.method <= OG_AXIAL_ABSOLUTE, "axialoffset",
+    CHECK((unsigned)c->position.method <= (unsigned)OG_AXIAL_ABSOLUTE, "axialoffset",
           "has an unknown method", (int)c->position.method);
     CHECK(finite_nonneg(c->material.density), "material", "density must be 0 or more", c->material.density);
-    CHECK((int)c->finish >= 0 && c->finish < OG_FINISH_COUNT, "finish", "is unknown", (int)c->finish);
+    CHECK((unsigned)c->finish < (unsigned)OG_FINISH_COUNT, "finish", "is unknown", (int)c->finish);
     if (c->override.mass_enabled)
         CHECK(finite_nonneg(c->override.mass), "overridemass", "must be 0 kg or more", c->override.mass);
     if (c->override.cg_enabled)
@@ -748,7 +748,7 @@ og_status og_component_validate(const og_component *c, og_error *err)
         const og_transition *t = &c->u.transition;
         og_status st;
         og_real rmax = t->fore_radius > t->aft_radius ? t->fore_radius : t->aft_radius;
-        CHECK((int)t->shape >= 0 && t->shape < OG_SHAPE_COUNT, "shape", "is unknown", (int)t->shape);
+        CHECK((unsigned)t->shape < (unsigned)OG_SHAPE_COUNT, "shape", "is unknown", (int)t->shape);
         CHECK(t->length > 0 && isfinite(t->length), "length", "must be positive", t->length);
         CHECK(finite_nonneg(t->fore_radius), "foreradius", "must be 0 or more", t->fore_radius);
         CHECK(finite_nonneg(t->aft_radius), "aftradius", "must be 0 or more", t->aft_radius);
@@ -855,7 +855,7 @@ og_status og_component_validate(const og_component *c, og_error *err)
         CHECK(finite_nonneg(r->radial_position), "radialposition", "must be 0 or more", r->radial_position);
         CHECK(r->instances >= 1 && r->instances <= 64, "instancecount", "must be 1 to 64", r->instances);
         CHECK(finite_nonneg(r->separation), "instanceseparation", "must be 0 or more", r->separation);
-        CHECK((int)r->cluster >= 0 && r->cluster < OG_CLUSTER_COUNT, "clusterconfiguration", "is unknown",
+        CHECK((unsigned)r->cluster < (unsigned)OG_CLUSTER_COUNT, "clusterconfiguration", "is unknown",
               (int)r->cluster);
         CHECK(r->cluster_scale > 0 && isfinite(r->cluster_scale), "clusterscale", "must be positive",
               r->cluster_scale);

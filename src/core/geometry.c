@@ -78,7 +78,7 @@ og_status og_profile_init(og_profile *p, og_shape shape, og_real shape_parameter
         return OG_ERR_INVALID;
     memset(p, 0, sizeof *p);
     if (!(L > 0.0) || !isfinite(L) || !(fore_radius >= 0) || !(aft_radius >= 0) || !isfinite(fore_radius) ||
-        !isfinite(aft_radius) || (int)shape < 0 || shape >= OG_SHAPE_COUNT || !isfinite(k) || k < 0.0 ||
+        !isfinite(aft_radius) || (unsigned)shape >= (unsigned)OG_SHAPE_COUNT || !isfinite(k) || k < 0.0 ||
         k > (shape == OG_SHAPE_HAACK ? 1.0 / 3.0 + 1e-6 : 1.0))
         return OG_ERR_RANGE;
     p->shape = shape;

@@ -3,6 +3,7 @@ core_sources = files(
   'component.c',
   'geometry.c',
   'mass.c',
+  'example.c',
 )
 
 libogive_core = static_library('ogive-core', core_sources,

@@ -1,0 +1,17 @@
+#!/bin/sh
+# Installs the Debian 12 packages ogive needs to build, test and cross-build, if any is missing.
+# Uses sudo when not run as root.
+set -eu
+pkgs="meson ninja-build pkg-config gcc g++ libc6-dev libxml2-dev zlib1g-dev libminizip-dev libncurses-dev
+      libcmocka-dev clang libclang-rt-14-dev gcc-arm-none-eabi libnewlib-arm-none-eabi binutils-arm-none-eabi
+      valgrind python3 tmux"
+missing=""
+for p in $pkgs; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
+done
+[ -z "$missing" ] && exit 0
+echo "ogive: installing$missing"
+sudo=""
+[ "$(id -u)" -eq 0 ] || sudo="sudo"
+$sudo env DEBIAN_FRONTEND=noninteractive apt-get update -qq
+$sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $missing >/dev/null

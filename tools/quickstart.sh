@@ -1,0 +1,11 @@
+#!/bin/sh
+# Quick start: install what is missing, build, and show ogive on the design that ships with it.
+set -eu
+cd "$(dirname "$0")/.."
+tools/deps.sh
+[ -f build/build.ninja ] || meson setup build >/dev/null
+ninja -C build >/dev/null
+if [ -x build/tui/ogive-tui ]; then
+    exec build/tui/ogive-tui "$@"
+fi
+exec build/tools/ogive info --example "$@"

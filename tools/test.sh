@@ -1,0 +1,81 @@
+#!/bin/sh
+# The whole test suite: install what is missing, then build and test three ways (default, real=float,
+# AddressSanitizer + UndefinedBehaviorSanitizer under clang), and cross-build the core for a
+# Cortex-M4F checking that it links no heap or stdio symbol. Build directories: build-test-*.
+set -eu
+cd "$(dirname "$0")/.."
+tools/deps.sh
+root=$(pwd)
+passed=0
+failed=0
+skipped=0
+status=0
+
+count() { # adds the counts of one `meson test` log
+    log=$1
+    ok=$(sed -n 's/^Ok: *\([0-9]*\).*/\1/p' "$log" | tail -1)
+    fl=$(sed -n 's/^Fail: *\([0-9]*\).*/\1/p' "$log" | tail -1)
+    sk=$(sed -n 's/^Skipped: *\([0-9]*\).*/\1/p' "$log" | tail -1)
+    to=$(sed -n 's/^Timeout: *\([0-9]*\).*/\1/p' "$log" | tail -1)
+    passed=$((passed + ${ok:-0}))
+    failed=$((failed + ${fl:-0} + ${to:-0}))
+    skipped=$((skipped + ${sk:-0}))
+}
+
+run_build() { # name, meson options...
+    name=$1
+    shift
+    dir=build-test-$name
+    echo "== $name build"
+    if [ ! -f "$dir/build.ninja" ]; then
+        meson setup "$dir" -Dwerror=true "$@" >"$dir.setup.log" 2>&1 || { cat "$dir.setup.log"; status=1; return; }
+    fi
+    if ! ninja -C "$dir" >"$dir.build.log" 2>&1; then
+        cat "$dir.build.log"
+        status=1
+        failed=$((failed + 1))
+        return
+    fi
+    meson test -C "$dir" --print-errorlogs --num-processes 2 >"$dir.test.log" 2>&1 || status=1
+    grep -E '^ *[0-9]+/[0-9]+ ' "$dir.test.log" || true
+    [ $status -eq 0 ] || sed -n '/^=* *[0-9]*\/[0-9]* .*FAIL/,$p' "$dir.test.log" | head -200
+    count "$dir.test.log"
+}
+
+export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+export ASAN_OPTIONS=detect_leaks=1
+run_build default
+run_build float -Dreal=float
+CC=clang run_build sanitize -Db_sanitize=address,undefined -Db_lundef=false
+
+echo "== cortex-m4f cross build of the core"
+dir=build-test-arm
+if [ ! -f "$dir/build.ninja" ]; then
+    meson setup "$dir" --cross-file tools/cross/arm-none-eabi-cortex-m4f.txt -Dwerror=true \
+        -Dio=disabled -Dtui=disabled -Dtests=disabled -Dtools=disabled >"$dir.setup.log" 2>&1 ||
+        { cat "$dir.setup.log"; status=1; }
+fi
+if ninja -C "$dir" >"$dir.build.log" 2>&1 && tools/check-core-symbols.sh "$dir/src/core/libogive-core.a"; then
+    passed=$((passed + 1))
+else
+    cat "$dir.build.log" | tail -30
+    failed=$((failed + 1))
+    status=1
+fi
+for real in float; do
+    d=$dir-$real
+    [ -f "$d/build.ninja" ] || meson setup "$d" --cross-file tools/cross/arm-none-eabi-cortex-m4f.txt -Dwerror=true \
+        -Dreal=$real -Dio=disabled -Dtui=disabled -Dtests=disabled -Dtools=disabled >"$d.setup.log" 2>&1 || true
+    if ninja -C "$d" >"$d.build.log" 2>&1 && tools/check-core-symbols.sh "$d/src/core/libogive-core.a"; then
+        passed=$((passed + 1))
+    else
+        tail -30 "$d.build.log"
+        failed=$((failed + 1))
+        status=1
+    fi
+done
+
+echo
+echo "ogive: $passed passed, $failed failed, $skipped skipped"
+[ $failed -eq 0 ] || status=1
+exit $status
