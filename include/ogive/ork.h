@@ -1,0 +1,101 @@
+/* ogive host layer: OpenRocket .ork files. Reads every format version (1.0-1.10) in every container
+ * (plain XML, gzip, ZIP with rocket.ork inside) into a design, its motor configurations and its
+ * simulations, and writes it back keeping whatever ogive does not model. */
+#ifndef OGIVE_ORK_H
+#define OGIVE_ORK_H
+
+#include <stddef.h>
+#include "ogive/component.h"
+#include "ogive/launch.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef enum og_container {
+    OG_CONTAINER_PLAIN = 0,
+    OG_CONTAINER_GZIP,
+    OG_CONTAINER_ZIP
+} og_container;
+
+/* OpenRocket's stored results of a simulation (<flightdata> attributes); NaN where absent. */
+typedef struct og_flight_summary {
+    og_real max_altitude;       /* m */
+    og_real max_velocity;       /* m/s */
+    og_real max_acceleration;   /* m/s^2 */
+    og_real max_mach;
+    og_real time_to_apogee;     /* s */
+    og_real flight_time;        /* s */
+    og_real ground_hit_velocity; /* m/s */
+    og_real launch_rod_velocity; /* m/s */
+    og_real deployment_velocity; /* m/s */
+    og_real optimum_delay;      /* s */
+} og_flight_summary;
+
+typedef struct og_ork_sim {
+    char name[OG_MAX_NAME * 2];
+    char config_id[40];         /* the motor configuration's id */
+    int config;                 /* index into og_rocket.configs, -1 if the id is unknown */
+    char status[16];            /* "uptodate", "outdated", "loaded", "" */
+    og_launch launch;
+    int has_stored;             /* a <flightdata> element was present */
+    og_flight_summary stored;
+    int branch_count;           /* <databranch> elements (one per stage flown) */
+} og_ork_sim;
+
+/* A stored time series: `rows` datapoints of `columns` quantities, row-major. */
+typedef struct og_ork_series {
+    char branch[OG_MAX_NAME * 2];
+    int columns;
+    int rows;
+    char **names;               /* column names as the file has them ("Mach number") */
+    double *values;             /* rows * columns; NaN where the file says NaN */
+} og_ork_series;
+
+/* The loaded document. Opaque: it also keeps the file's XML tree and other ZIP entries so that a save
+ * changes only what the design changed. */
+typedef struct og_ork og_ork;
+
+/* Loads a .ork file; the container is detected from the content. Fills err with the file, the XML
+ * line or the element path (e.g. "rocket/stage[1]/bodytube[2]/length") and what is wrong. Warnings
+ * (newer format, unknown finish, pods ignored ...) are collected, see og_ork_warning. */
+OG_EXPORT OG_CHECK_RESULT og_status og_ork_load(const char *path, og_ork **ork, og_error *err);
+
+/* The same from bytes in memory; `name` is used in messages. */
+OG_EXPORT OG_CHECK_RESULT og_status og_ork_load_memory(const void *data, size_t size, const char *name,
+                                                       og_ork **ork, og_error *err);
+
+OG_EXPORT void og_ork_free(og_ork *ork);
+
+/* The design; it may be edited in place and saved. */
+OG_EXPORT og_rocket *og_ork_rocket(og_ork *ork);
+
+OG_EXPORT const char *og_ork_version(const og_ork *ork);   /* "1.10" */
+OG_EXPORT og_container og_ork_container(const og_ork *ork);
+
+OG_EXPORT int og_ork_sim_count(const og_ork *ork);
+OG_EXPORT og_ork_sim *og_ork_sim_get(og_ork *ork, int index);
+
+/* Warnings met while loading: count, and the text of each. */
+OG_EXPORT int og_ork_warning_count(const og_ork *ork);
+OG_EXPORT const char *og_ork_warning(const og_ork *ork, int index);
+
+/* Reads stored time series `branch` (0: the first, the sustainer) of simulation `sim`. The caller
+ * frees it with og_ork_series_free. OG_ERR_NOT_FOUND when the simulation stored no data. */
+OG_EXPORT OG_CHECK_RESULT og_status og_ork_series_load(const og_ork *ork, int sim, int branch,
+                                                       og_ork_series **series, og_error *err);
+OG_EXPORT void og_ork_series_free(og_ork_series *series);
+/* Index of the column called `name`, -1 if none. */
+OG_EXPORT int og_ork_series_column(const og_ork_series *series, const char *name);
+
+/* Saves to `path` atomically, in the container given (or as loaded with OG_CONTAINER_PLAIN ... see
+ * og_ork_save_as), keeping every element and ZIP entry ogive does not model. */
+OG_EXPORT OG_CHECK_RESULT og_status og_ork_save(og_ork *ork, const char *path, og_error *err);
+OG_EXPORT OG_CHECK_RESULT og_status og_ork_save_as(og_ork *ork, const char *path, og_container container,
+                                                   og_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif
