@@ -72,9 +72,11 @@ typedef struct og_fin_geometry {
     og_real mac_span;        /* m, y_MAC, eq. 3.31 */
     og_real mac_le;          /* m, x_MAC,LE, eq. 3.32 */
     og_real midchord_sweep;  /* rad, Gamma_c: average of the midchord line's angle over the span */
-    og_real le_sweep;        /* rad, angle of the line from root leading edge to tip leading edge */
+    og_real le_sweep;        /* rad, Gamma_L: average of the leading edge's angle over the span (for a
+                                trapezoid the line from root to tip leading edge), eq. 3.91 */
     og_real cx, cy;          /* m, centroid of the real area */
     og_real ixx, iyy;        /* m^4: integral of x^2 dA and of y^2 dA over the real area */
+    og_real iy3, iy4;        /* m^5, m^6: integral of y^3 dA and of y^4 dA (roll damping, eq. 3.69) */
     og_real jagged_area;     /* m^2, area including the gaps a jagged edge leaves (Fig. 3.3) */
     int jagged;              /* the outline has a jagged trailing or leading edge */
 } og_fin_geometry;

@@ -260,16 +260,20 @@ typedef struct pt {
 /* Polygon integrals of a closed outline (the root edge closes it). */
 static void polygon_moments(const pt *v, int n, og_fin_geometry *g)
 {
-    double a = 0, sx = 0, sy = 0, sxx = 0, syy = 0;
+    double a = 0, sx = 0, sy = 0, sxx = 0, syy = 0, sy3 = 0, sy4 = 0;
     int i;
     for (i = 0; i < n; i++) {
         const pt *p = &v[i], *q = &v[(i + 1) % n];
         double cr = p->x * q->y - q->x * p->y;
+        double y1 = p->y, y2 = q->y;
         a += cr;
         sx += (p->x + q->x) * cr;
-        sy += (p->y + q->y) * cr;
+        sy += (y1 + y2) * cr;
         sxx += (p->x * p->x + p->x * q->x + q->x * q->x) * cr;
-        syy += (p->y * p->y + p->y * q->y + q->y * q->y) * cr;
+        syy += (y1 * y1 + y1 * y2 + y2 * y2) * cr;
+        /* integral of y^n over a triangle with the origin: cr / ((n+1)(n+2)) * sum y1^k y2^(n-k) */
+        sy3 += (y1 * y1 * y1 + y1 * y1 * y2 + y1 * y2 * y2 + y2 * y2 * y2) * cr;
+        sy4 += (y1 * y1 * y1 * y1 + y1 * y1 * y1 * y2 + y1 * y1 * y2 * y2 + y1 * y2 * y2 * y2 + y2 * y2 * y2 * y2) * cr;
     }
     a *= 0.5;
     if (a < 0.0) { /* clockwise outline */
@@ -278,12 +282,16 @@ static void polygon_moments(const pt *v, int n, og_fin_geometry *g)
         sy = -sy;
         sxx = -sxx;
         syy = -syy;
+        sy3 = -sy3;
+        sy4 = -sy4;
     }
     g->area = (og_real)a;
     g->cx = (og_real)(a > 0.0 ? sx / (6.0 * a) : 0.0);
     g->cy = (og_real)(a > 0.0 ? sy / (6.0 * a) : 0.0);
     g->ixx = (og_real)(sxx / 12.0);
     g->iyy = (og_real)(syy / 12.0);
+    g->iy3 = (og_real)(sy3 / 20.0);
+    g->iy4 = (og_real)(sy4 / 30.0);
 }
 
 /* The spanwise integrals of eqs. 3.30-3.32 over an outline: between consecutive vertex heights the
@@ -294,7 +302,7 @@ static void chord_integrals(const pt *v, int n, og_fin_geometry *g)
 {
     double ys[OG_MAX_FIN_POINTS + 2];
     int ny = 0, i, j;
-    double c2 = 0, yc = 0, xc = 0, area = 0, sweep = 0, span = 0;
+    double c2 = 0, yc = 0, xc = 0, area = 0, sweep = 0, le_sweep = 0, span = 0;
 
     for (i = 0; i < n; i++) {
         double y = v[i].y;
@@ -363,6 +371,7 @@ static void chord_integrals(const pt *v, int n, og_fin_geometry *g)
         area += dy * cm;
         /* midchord line's angle on this strip, weighted by the strip's height */
         sweep += atan((0.5 * (lb + tb) - 0.5 * (la + ta)) / dy) * dy;
+        le_sweep += atan((lb - la) / dy) * dy;
     }
     g->span = (og_real)span;
     g->jagged_area = (og_real)area;
@@ -370,6 +379,7 @@ static void chord_integrals(const pt *v, int n, og_fin_geometry *g)
     g->mac_span = (og_real)(area > 0.0 ? yc / area : 0.0);
     g->mac_le = (og_real)(area > 0.0 ? xc / area : 0.0);
     g->midchord_sweep = (og_real)(span > 0.0 ? sweep / span : 0.0);
+    g->le_sweep = (og_real)(span > 0.0 ? le_sweep / span : 0.0);
 }
 
 og_status og_fin_geometry_compute(og_kind kind, const og_fins *f, og_fin_geometry *g)
@@ -392,12 +402,26 @@ og_status og_fin_geometry_compute(og_kind kind, const og_fins *f, og_fin_geometr
         g->mac_span = (og_real)(4.0 * s / (3.0 * PI));                /* (1/A) int y c = cr s^2 / 3A */
         g->mac_le = (og_real)(0.5 * cr - 0.5 * (double)g->mac_length); /* x_LE = (cr - c)/2 */
         g->midchord_sweep = 0;
-        g->le_sweep = (og_real)atan2(0.5 * cr, s);
+        {
+            /* average over the span of the leading edge's angle atan(x_LE'(y)), x_LE = cr/2 (1 -
+             * sqrt(1 - y^2/s^2)): with k = cr / 2s it integrates to pi/2 - F(k), F(k) =
+             * atan(sqrt(1-k^2)/k)/sqrt(1-k^2) (k < 1), 1 (k = 1), atanh(sqrt(k^2-1)/k)/sqrt(k^2-1) (k > 1) */
+            double k = 0.5 * cr / s, F;
+            if (fabs(k - 1.0) < 1e-9)
+                F = 1.0;
+            else if (k < 1.0)
+                F = atan(sqrt(1.0 - k * k) / k) / sqrt(1.0 - k * k);
+            else
+                F = atanh(sqrt(k * k - 1.0) / k) / sqrt(k * k - 1.0);
+            g->le_sweep = (og_real)(0.5 * PI - F);
+        }
         g->cx = (og_real)(0.5 * cr);
         g->cy = (og_real)(4.0 * s / (3.0 * PI));
         /* int x^2 dA = (cr/2)^2 A + (1/12) int c^3 dy, int c^3 dy = cr^3 s 3 pi / 16 */
         g->ixx = (og_real)(0.25 * cr * cr * a + cr * cr * cr * s * 3.0 * PI / 16.0 / 12.0);
         g->iyy = (og_real)(cr * s * s * s * PI / 16.0); /* int y^2 cr sqrt(1 - y^2/s^2) dy */
+        g->iy3 = (og_real)(cr * s * s * s * s * 2.0 / 15.0);
+        g->iy4 = (og_real)(cr * s * s * s * s * s * PI / 32.0);
         g->aspect_ratio = (og_real)(2.0 * s * s / a);
         return OG_OK;
     }
@@ -430,18 +454,15 @@ og_status og_fin_geometry_compute(og_kind kind, const og_fins *f, og_fin_geometr
     polygon_moments(v, n, g);
     chord_integrals(v, n, g);
     {
-        double xmin = 0, xmax = 0, tip_le = 1e300;
+        double xmin = 0, xmax = 0;
         for (i = 0; i < n; i++) {
             if (v[i].x < xmin)
                 xmin = v[i].x;
             if (v[i].x > xmax)
                 xmax = v[i].x;
-            if (v[i].y == (double)g->span && v[i].x < tip_le)
-                tip_le = v[i].x;
         }
         g->root_chord = (og_real)v[n - 1].x;
         g->length = (og_real)(xmax - xmin);
-        g->le_sweep = (og_real)(g->span > 0 ? atan2(tip_le, (double)g->span) : 0.0);
     }
     if (!(g->area > 0) || !(g->span > 0))
         return OG_ERR_RANGE;
