@@ -65,6 +65,18 @@ typedef double og_real;
 #define OG_MAX_MESSAGE 160
 #endif
 
+/* Parts of a compiled aerodynamic model (og_aero_model): body components, fin sets, tube-fin sets,
+ * launch lugs and rail buttons of the stages compiled. Each costs about 60 * sizeof(og_real) bytes. */
+#ifndef OG_MAX_AERO_PARTS
+#define OG_MAX_AERO_PARTS 32
+#endif
+
+/* Per-Mach pressure-drag tables of a compiled aerodynamic model: one for each nose cone and each
+ * shoulder (a transition that widens aftwards). Each costs OG_AERO_MACH_POINTS (81) * sizeof(og_real). */
+#ifndef OG_MAX_AERO_TABLES
+#define OG_MAX_AERO_TABLES 8
+#endif
+
 /* ---- checks of the combination, in one place ---- */
 #if OG_MAX_COMPONENTS < 2 || OG_MAX_COMPONENTS > 65534
 #error "OG_MAX_COMPONENTS must be 2..65534: components are linked by uint16_t indices"
@@ -83,6 +95,12 @@ typedef double og_real;
 #endif
 #if OG_MAX_CURVE_POINTS < 2
 #error "OG_MAX_CURVE_POINTS must be at least 2"
+#endif
+#if OG_MAX_AERO_PARTS < 2 || OG_MAX_AERO_PARTS > 65534
+#error "OG_MAX_AERO_PARTS must be 2..65534: a rocket needs at least a nose cone and a body"
+#endif
+#if OG_MAX_AERO_TABLES < 1 || OG_MAX_AERO_TABLES > 127
+#error "OG_MAX_AERO_TABLES must be 1..127: every nose cone needs a table"
 #endif
 #if OG_MAX_MESSAGE < 32
 #error "OG_MAX_MESSAGE must be at least 32 bytes"

@@ -4,6 +4,7 @@ public_headers = files(
   'component.h',
   'geometry.h',
   'mass.h',
+  'aero.h',
   'example.h',
   'ogive.h',
   'io.h',

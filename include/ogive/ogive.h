@@ -7,6 +7,7 @@
 #include "ogive/component.h"
 #include "ogive/geometry.h"
 #include "ogive/mass.h"
+#include "ogive/aero.h"
 #include "ogive/example.h"
 
 #endif

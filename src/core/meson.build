@@ -3,6 +3,9 @@ core_sources = files(
   'component.c',
   'geometry.c',
   'mass.c',
+  'aero.c',
+  'aero-drag.c',
+  'aero-forces.c',
   'example.c',
 )
 

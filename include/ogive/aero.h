@@ -1,0 +1,237 @@
+/* ogive: aerodynamics (chapter 3 and Appendix B of the technical documentation): normal force,
+ * pitching moment, centre of pressure, drag, roll and damping moments of the rocket and of each of
+ * its components, for given flight conditions.
+ *
+ * Two steps. og_aero_compile turns a design and its layout into an og_aero_model that holds every
+ * quantity that depends only on the geometry (areas, volumes, fin constants, the fin CP polynomial,
+ * the per-Mach pressure-drag tables of nose cones and shoulders, reference area and length).
+ * og_aero_compute then evaluates the forces at one flight condition; it allocates nothing, loops over
+ * no fine grid and calls few transcendental functions (one log, one sin, a few square roots), so the
+ * simulator can call it at every Runge-Kutta stage.
+ *
+ * Conventions. x is measured from the nose tip aftwards along the body axis. The angle of attack
+ * alpha (0..pi) is the angle between the body axis and the airflow; the normal force CN and the
+ * pitching moment Cm act in the plane of alpha. Cm is taken about the nose tip and is positive in the
+ * sense that turns the nose towards the airflow (it reduces alpha) when CN > 0 acts aft of the point of
+ * reference: the moment about a point x0 is Cm - CN x0 / d (eq. 3.3). The lateral direction theta is
+ * the direction, about the body axis and measured like a fin set's rotation, towards which the airflow
+ * crosses the rocket; Cside and Cyaw are the force and the moment about the nose tip in the plane at
+ * right angles to that of alpha (theta + 90 degrees). All coefficients use the model's reference area
+ * and length (eqs. 3.1, 3.2, 3.9, 3.10).
+ */
+#ifndef OGIVE_AERO_H
+#define OGIVE_AERO_H
+
+#include <stdint.h>
+#include "ogive/geometry.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* The fixed Mach grid of the pressure-drag tables: 0..0.5 by 0.1, 0.5..1.5 by 0.025, 1.5..5 by 0.1. */
+#define OG_AERO_MACH_POINTS 81
+#define OG_AERO_MACH_MAX 5.0 /* above it the tables hold their last value and a warning is raised */
+
+/* ---- warnings (section 5.1.4) ---- */
+
+/* One bit each; og_aero_warning_str gives the text. Geometry warnings are found by og_aero_compile
+ * (og_aero_model.warnings), the others by og_aero_compute; og_aero_forces.warnings holds both. */
+typedef enum og_aero_warning {
+    OG_AERO_WARN_LARGE_AOA = 1u << 0,          /* alpha above 17.5 degrees */
+    OG_AERO_WARN_DISCONTINUITY = 1u << 1,      /* body radius jumps, or a gap between body components */
+    OG_AERO_WARN_NOT_SMOOTH = 1u << 2,         /* body profile kinks by more than 30 degrees at a joint */
+    OG_AERO_WARN_TRANSITION_SPEED = 1u << 3,   /* shoulder above Mach 1 or boattail above Mach 0.8 (3.4.3) */
+    OG_AERO_WARN_SUPERSONIC_BODY = 1u << 4,    /* body CN and CP taken as subsonic above Mach 1.1 (3.2.1) */
+    OG_AERO_WARN_JAGGED_FIN = 1u << 5,         /* a free-form fin with a jagged edge (Fig. 3.3) */
+    OG_AERO_WARN_FINS_ON_TRANSITION = 1u << 6, /* fins on a nose cone or transition */
+    OG_AERO_WARN_THICK_FIN = 1u << 7,          /* fins thicker than a quarter of the body diameter */
+    OG_AERO_WARN_MANY_FINS = 1u << 8,          /* more than 8 parallel fins (eq. 3.54) */
+    OG_AERO_WARN_BLUNT_NOSE = 1u << 9,         /* nose cone shorter than half its diameter (3.4.3) */
+    OG_AERO_WARN_MACH_RANGE = 1u << 10,        /* Mach above OG_AERO_MACH_MAX */
+    OG_AERO_WARN_TUBE_FINS = 1u << 11          /* tube fins: an approximation beyond chapter 3 */
+} og_aero_warning;
+
+#define OG_AERO_WARN_COUNT 12
+
+/* The text of one warning bit ("large angle of attack ..."), "" for a value that is not one bit. */
+OG_EXPORT const char *og_aero_warning_str(uint32_t bit);
+
+/* ---- the compiled model ---- */
+
+typedef enum og_aero_part_type {
+    OG_AERO_PART_BODY = 0,   /* nose cone, transition, body tube */
+    OG_AERO_PART_FINS,       /* trapezoidal, elliptical, free-form fin set */
+    OG_AERO_PART_TUBE_FINS,
+    OG_AERO_PART_PROTRUSION  /* launch lug, rail button (eqs. 3.95-3.96) */
+} og_aero_part_type;
+
+/* Internal: what one component contributes. Drag terms are reference-area ratios that multiply the
+ * per-call Mach functions; normal-force terms are the geometric constants of chapter 3. */
+typedef struct og_aero_part {
+    uint8_t type;           /* og_aero_part_type */
+    uint8_t finish;         /* og_finish, for the roughness-limited skin friction */
+    int8_t table;           /* index into og_aero_model.drag_table, -1 if none */
+    uint8_t aft_end;        /* the rocket's base: the thrusting motors' area comes off its base drag */
+    uint8_t cd_overridden;  /* the design overrides this component's drag (og_override.cd) */
+    uint8_t shape;          /* body: 1 shoulder, 2 boattail (for the speed warning), else 0 */
+    uint16_t component;     /* index in og_rocket.components */
+    og_real x;              /* m, fore end from the nose tip */
+    og_real length;         /* m */
+    /* drag, each a ratio to the reference area */
+    og_real friction_area;  /* x Cf: wetted area with the body (3.85) or fin-thickness correction */
+    og_real table_area;     /* x table value (nose cone, shoulder: frontal area) */
+    og_real stag_area;      /* x stagnation CD (B.2): forward-facing steps, square leading edges */
+    og_real round_area;     /* x rounded leading-edge CD (3.89) */
+    og_real base_area;      /* x base CD (3.94) counted as pressure drag: boattails, fin trailing edges */
+    og_real base_drag_area; /* x base CD counted as base drag: aft-facing steps and the rocket's base */
+    og_real parasitic_area; /* x stagnation CD counted as parasitic drag (3.95) */
+    og_real cd_override;    /* drag coefficient replacing all of the above when cd_overridden */
+    /* normal force */
+    og_real cna0;           /* body: 2 (A_aft - A_fore) / A_ref, eq. 3.19 without sin(a)/a */
+    og_real cp0;            /* body: m, CP of eq. 3.28 from the nose tip */
+    og_real lift;           /* body: K A_plan / A_ref, eq. 3.26 */
+    og_real lift_x;         /* body: m, planform centroid from the nose tip, eq. 3.27 */
+    /* fins and tube fins */
+    int count;              /* fins (tubes) in the set */
+    og_real rotation;       /* rad, first fin about the body axis */
+    og_real cant;           /* rad */
+    og_real fin_area;       /* A_fin / A_ref, one fin (real area); tube fins: CNa of one tube */
+    og_real sub_k;          /* 2 pi s^2 / A_ref (eq. 3.40 numerator) */
+    og_real sub_q2;         /* (s^2 / (A_fin cos Gamma_c))^2 (eq. 3.40) */
+    og_real sub_v, sub_d;   /* eq. 3.40 and its Mach derivative at Mach 0.9 */
+    og_real body_factor;    /* K_T(B) = 1 + r_t / (s + r_t), eq. 3.56 */
+    og_real interference;   /* eq. 3.54 factor for the parallel fins */
+    og_real aspect_ratio;   /* 2 s^2 / A_fin */
+    og_real cp_f2, cp_f2d, cp_a4, cp_a5; /* CP polynomial (3.36) in (M - 2) */
+    og_real mac_x;          /* m, MAC leading edge from the nose tip */
+    og_real mac_length;     /* m */
+    og_real roll_arm;       /* N (y_MAC + r_t) / d, eq. 3.66 */
+    og_real roll_s2, roll_s3, roll_s4; /* N sum(c xi^n dxi) / (A_ref d), n = 2, 3, 4 (3.69-3.72) */
+    og_real tip_radius;     /* m, r_t + s: where the fin tip turns */
+    og_real damp;           /* 0.6 min(N, 4) A_fin / (A_ref d), eq. 3.60 */
+    og_real mid_x;          /* m, MAC midchord from the nose tip (the fin's pitch-damping arm) */
+} og_aero_part;
+
+/* Everything og_aero_compute needs, built once. Owned by the caller; it does not point into the
+ * design, which may change or go away afterwards (compile again to see the changes). */
+typedef struct og_aero_model {
+    og_real reference_area;   /* m^2, pi d^2 / 4 */
+    og_real reference_length; /* m, d: maximum body diameter, the nose cone's base or custom (.ork) */
+    og_real length;           /* m, nose tip to the aft end of the compiled body */
+    og_real body_radius;      /* m, average body radius (planform area / 2 length), for eq. 3.59 */
+    og_real base_radius;      /* m, radius of the aft end */
+    uint32_t warnings;        /* geometry warnings (og_aero_warning bits) */
+    int part_count;
+    int table_count;
+    /* internal */
+    og_real x0;                               /* m, fore end of the compiled body */
+    og_real rough[OG_FINISH_COUNT];           /* eq. 3.80 per finish, before compressibility */
+    og_real busemann15[6];                    /* K1, K2, K3 (3.42-3.44) and their Mach slopes at M 1.5 */
+    og_real friction_pow[OG_AERO_MACH_POINTS]; /* (1 + 0.15 M^2)^-0.58, eq. 3.83 */
+    og_real round_le[OG_AERO_MACH_POINTS];    /* eq. 3.89 */
+    og_real drag_table[OG_MAX_AERO_TABLES][OG_AERO_MACH_POINTS]; /* nose and shoulder pressure CD */
+    og_aero_part parts[OG_MAX_AERO_PARTS];
+} og_aero_model;
+
+/* Compiles the whole design: every stage. The layout must come from og_layout_compute on the same
+ * design. Fills err and returns OG_ERR_FULL when the design needs more than OG_MAX_AERO_PARTS parts
+ * or OG_MAX_AERO_TABLES tables, OG_ERR_RANGE when it has no body or a zero reference length. */
+OG_EXPORT OG_CHECK_RESULT og_status og_aero_compile(og_aero_model *model, const og_rocket *rocket,
+                                                    const og_layout *layout, og_error *err);
+
+/* The same for what flies while the stages from the top (0, the sustainer) down to stage index
+ * `lowest_stage` are attached (see og_rocket_stages): their components, their reference length and
+ * the base at the aft end of the lowest one. */
+OG_EXPORT OG_CHECK_RESULT og_status og_aero_compile_stages(og_aero_model *model, const og_rocket *rocket,
+                                                           const og_layout *layout, int lowest_stage,
+                                                           og_error *err);
+
+/* ---- one evaluation ---- */
+
+typedef struct og_aero_conditions {
+    og_real mach;                /* free-stream Mach number */
+    og_real velocity;            /* m/s, airspeed (Reynolds number, rate terms) */
+    og_real kinematic_viscosity; /* m^2/s */
+    og_real reynolds;            /* 0: v L / nu from the above; else used as given (eq. 3.12) */
+    og_real aoa;                 /* rad, angle of attack, 0..pi */
+    og_real theta;               /* rad, lateral direction of the airflow (matters for 1- and 2-fin sets) */
+    og_real roll_rate;           /* rad/s, positive in the sense of a positive Cl */
+    og_real pitch_rate;          /* rad/s, positive in the sense of a positive Cm */
+    og_real yaw_rate;            /* rad/s, positive in the sense of a positive Cyaw */
+    og_real cg;                  /* m from the nose tip: the pivot of the pitch and yaw damping */
+    og_real thrust_area;         /* m^2, nozzle area of the motors thrusting at the base (eq. 3.94);
+                                    0 when coasting */
+} og_aero_conditions;
+
+/* Zeroes *c and sets Mach, velocity (mach * speed_of_sound) and kinematic viscosity. */
+OG_EXPORT void og_aero_conditions_init(og_aero_conditions *c, og_real mach, og_real speed_of_sound,
+                                       og_real kinematic_viscosity);
+
+typedef struct og_aero_forces {
+    og_real cn;             /* normal force coefficient */
+    og_real cm;             /* pitching moment about the nose tip, pitch damping included */
+    og_real cn_alpha;       /* 1/rad, eq. 3.8 */
+    og_real cp;             /* m, centre of pressure from the nose tip (eq. 3.29); 0 if cn_alpha is 0 */
+    og_real cside;          /* side force coefficient (1- and 2-fin sets only) */
+    og_real cyaw;           /* yaw moment about the nose tip, yaw damping included */
+    og_real cd;             /* C_D0 = friction + pressure + base + parasitic (eq. 3.97) */
+    og_real cd_friction;    /* eq. 3.85 */
+    og_real cd_pressure;    /* nose, shoulder, boattail, fin and step pressure drag (3.86-3.93) */
+    og_real cd_base;        /* eq. 3.94 */
+    og_real cd_parasitic;   /* launch lugs and rail buttons (3.95-3.96) */
+    og_real ca;             /* axial drag coefficient at the angle of attack (3.4.7) */
+    og_real cl;             /* roll moment: forcing - damping */
+    og_real cl_forcing;     /* eq. 3.66 */
+    og_real cl_damping;     /* eqs. 3.69, 3.72, with the sign of the roll rate */
+    og_real pitch_damping;  /* eqs. 3.59-3.60, with the sign of the pitch rate (subtracted in cm) */
+    og_real yaw_damping;    /* the same about the yaw axis (subtracted in cyaw) */
+    og_real reynolds;       /* the Reynolds number used */
+    uint32_t warnings;      /* og_aero_warning bits: the model's and this condition's */
+} og_aero_forces;
+
+/* One component's share, for a component-analysis view. Drag parts use the rocket's reference area,
+ * so the rows add up to the totals. */
+typedef struct og_aero_component {
+    uint8_t used;           /* the component has an aerodynamic effect in this model */
+    og_real cn_alpha;       /* 1/rad */
+    og_real cp;             /* m from the nose tip (0 when cn_alpha is 0) */
+    og_real cn, cm;         /* cm about the nose tip, without damping */
+    og_real cside, cyaw;
+    og_real cd_friction, cd_pressure, cd_base, cd_parasitic;
+    og_real cl_forcing, cl_damping;
+} og_aero_component;
+
+typedef struct og_aero_breakdown {
+    og_aero_component at[OG_MAX_COMPONENTS]; /* indexed like og_rocket.components */
+} og_aero_breakdown;
+
+/* Evaluates the model at *c and fills *f; with `breakdown` not NULL also each component's share
+ * (slower: the whole array is cleared). Mach below 0 counts as 0, alpha is clamped to 0..pi, and
+ * velocities below 1 m/s count as 1 m/s in the rate terms. Allocates nothing. */
+OG_EXPORT void og_aero_compute(const og_aero_model *model, const og_aero_conditions *c, og_aero_forces *f,
+                               og_aero_breakdown *breakdown);
+
+/* The steady roll frequency (Hz) at which the canted fins' forcing equals the roll damping at the
+ * conditions *c (their roll rate is ignored): eq. 3.73 subsonic, solved numerically through the
+ * nonlinear strip terms (3.72) above. OG_ERR_RANGE when nothing forces a roll (no cant) or the
+ * velocity is 0. */
+OG_EXPORT OG_CHECK_RESULT og_status og_aero_equilibrium_roll(const og_aero_model *model,
+                                                             const og_aero_conditions *c, og_real *frequency);
+
+/* The axial drag multiplier of section 3.4.7 at angle of attack alpha (rad): 1 at 0, 1.3 at 17 deg,
+ * 0 at 90 deg, mirrored with the sign reversed beyond (figures-beyond-the-text.md). */
+OG_EXPORT og_real og_aero_axial_factor(og_real alpha);
+
+/* The Mach functions of the drag model, for tests and plots: stagnation pressure drag (B.1-B.2),
+ * base drag (3.94), and the turbulent skin friction coefficient at Reynolds number re and Mach m
+ * with roughness height rs (m) on a body of length (m), eqs. 3.78-3.84. */
+OG_EXPORT og_real og_aero_stagnation_cd(og_real mach);
+OG_EXPORT og_real og_aero_base_cd(og_real mach);
+OG_EXPORT og_real og_aero_skin_friction(og_real reynolds, og_real mach, og_real roughness, og_real length);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,281 @@
+/* Aerodynamics: pressure drag of nose cones and shoulders at all Mach numbers (eqs. 3.86-3.87 and
+ * Appendix B), tabulated on the fixed Mach grid when a model is compiled. */
+#include <math.h>
+#include <stddef.h>
+#include "aero-priv.h"
+
+/* ==== measured curves at fineness ratio 3 (Appendix B.3, nose-pressure-drag-fineness3.csv) ========= */
+
+typedef struct curve {
+    int n;
+    const double *mach;
+    const double *cd;
+} curve;
+
+/* Two parallel arrays each: Mach, then the pressure drag coefficient on the frontal area. */
+static const double ellipsoid_m[] = { 1.2, 1.25, 1.3, 1.4, 1.6, 2.0, 2.4 };
+static const double ellipsoid_c[] = { 0.110, 0.128, 0.140, 0.148, 0.152, 0.159, 0.162 };
+static const double power14_m[] = { 1.2, 1.3, 1.4, 1.6, 1.8, 2.2, 2.6, 3.0, 3.6 };
+static const double power14_c[] = { 0.140, 0.156, 0.169, 0.192, 0.206, 0.227, 0.241, 0.249, 0.252 };
+static const double power12_m[] = { 0.925, 0.95, 1.0, 1.05, 1.1, 1.2, 1.3, 1.7, 2.0 };
+static const double power12_c[] = { 0, 0.014, 0.050, 0.060, 0.059, 0.081, 0.084, 0.085, 0.078 };
+static const double power34_m[] = { 0.8, 0.9, 1.0, 1.06, 1.2, 1.4, 1.6, 2.0, 2.8, 3.4 };
+static const double power34_c[] = { 0, 0.015, 0.078, 0.121, 0.110, 0.098, 0.090, 0.084, 0.078, 0.074 };
+static const double haack0_m[] = { 0.9, 0.95, 1.0, 1.05, 1.1, 1.2, 1.4, 1.6, 2.0, 3.0 };
+static const double haack0_c[] = { 0, 0.010, 0.027, 0.055, 0.070, 0.081, 0.095, 0.097, 0.091, 0.083 };
+static const double haack13_m[] = { 0.9, 0.95, 1.0, 1.05, 1.1, 1.2, 1.4, 1.6, 2.0 };
+static const double haack13_c[] = { 0, 0.010, 0.024, 0.066, 0.084, 0.100, 0.114, 0.117, 0.113 };
+static const double para1_m[] = { 0.95, 0.975, 1.0, 1.05, 1.1, 1.2, 1.4, 1.7 };
+static const double para1_c[] = { 0, 0.016, 0.041, 0.092, 0.109, 0.119, 0.113, 0.108 };
+static const double para12_m[] = { 0.8, 0.9, 0.95, 1.0, 1.05, 1.1, 1.3, 1.5, 1.8 };
+static const double para12_c[] = { 0, 0.016, 0.042, 0.100, 0.126, 0.125, 0.100, 0.090, 0.088 };
+static const double para34_m[] = { 0.9, 0.95, 1.0, 1.05, 1.1, 1.2, 1.4, 1.7 };
+static const double para34_c[] = { 0, 0.023, 0.073, 0.098, 0.107, 0.106, 0.089, 0.082 };
+
+#define N_OF(a) ((int)(sizeof(a) / sizeof((a)[0])))
+static const curve ellipsoid = { N_OF(ellipsoid_m), ellipsoid_m, ellipsoid_c };
+static const curve power14 = { N_OF(power14_m), power14_m, power14_c };
+static const curve power12 = { N_OF(power12_m), power12_m, power12_c };
+static const curve power34 = { N_OF(power34_m), power34_m, power34_c };
+static const curve haack0 = { N_OF(haack0_m), haack0_m, haack0_c };
+static const curve haack13 = { N_OF(haack13_m), haack13_m, haack13_c };
+static const curve para1 = { N_OF(para1_m), para1_m, para1_c };
+static const curve para12 = { N_OF(para12_m), para12_m, para12_c };
+static const curve para34 = { N_OF(para34_m), para34_m, para34_c };
+
+/* Linear between the points; the first value below the first point, the last above the last. */
+static double curve_eval(const curve *c, double m)
+{
+    int i;
+    if (m <= c->mach[0])
+        return c->cd[0];
+    for (i = 1; i < c->n; i++)
+        if (m <= c->mach[i])
+            return c->cd[i - 1] + (c->cd[i] - c->cd[i - 1]) * (m - c->mach[i - 1]) / (c->mach[i] - c->mach[i - 1]);
+    return c->cd[c->n - 1];
+}
+
+/* ==== conical nose cone (B.2) ====================================================================== */
+
+/* Transonic and supersonic pressure drag of a cone of half-apex angle eps (M >= 1). */
+static double cone_transonic(double sin_eps, double m)
+{
+    if (m >= 1.3) /* eq. B.4 */
+        return 2.1 * sin_eps * sin_eps + 0.5 * sin_eps / sqrt(m * m - 1.0);
+    {
+        /* cubic between M 1 and 1.3 meeting B.6 and B.5 at M 1 and B.4 and its slope at M 1.3 */
+        double v0 = 1.0 * sin_eps;                                   /* eq. B.6 */
+        double d0 = 4.0 / (AERO_GAMMA + 1.0) * (1.0 - 0.5 * v0);    /* eq. B.5 */
+        double b13 = sqrt(1.3 * 1.3 - 1.0);
+        double v1 = 2.1 * sin_eps * sin_eps + 0.5 * sin_eps / b13;
+        double d1 = -0.5 * sin_eps * 1.3 / (b13 * b13 * b13);
+        double h = 0.3, t = (m > 1.0 ? m - 1.0 : 0.0) / h;
+        double t2 = t * t, t3 = t2 * t;
+        return (2.0 * t3 - 3.0 * t2 + 1.0) * v0 + (t3 - 2.0 * t2 + t) * h * d0 + (-2.0 * t3 + 3.0 * t2) * v1 +
+               (t3 - t2) * h * d1;
+    }
+}
+
+/* ==== one nose cone's drag model ==================================================================== */
+
+typedef enum src_kind { SRC_NONE = 0, SRC_DATA, SRC_CONE3, SRC_BLUNT } src_kind;
+
+typedef struct source {
+    src_kind kind;
+    const curve *data;
+} source;
+
+typedef struct nose_model {
+    int direct;        /* conical and ogive: the cone at the nose's own fineness, times `mul` */
+    double mul;        /* eq. B.8 shape factor */
+    double sin_eps;    /* the cone of the same length and diameter, eq. B.3 */
+    source s1, s2;     /* neighbouring fineness-3 curves, s2 weighted by p */
+    double p;
+    double exponent;   /* log4(f + 1), eq. B.9 */
+    double m0;         /* lower bound of the transonic method */
+    double cd0;        /* eq. 3.86 */
+    int fit;           /* 1: a M^b + cd0 below m0; 0: max(cd0, T) everywhere */
+    double a, b;       /* eq. 3.87 */
+} nose_model;
+
+static double cone3_full(double m);
+
+static double source_eval(const source *s, double m)
+{
+    switch (s->kind) {
+    case SRC_DATA: return curve_eval(s->data, m);
+    case SRC_CONE3: return cone3_full(m);
+    case SRC_BLUNT: return aero_stagnation_cd(m);
+    case SRC_NONE: break;
+    }
+    return 0.0;
+}
+
+static double source_start(const source *s)
+{
+    switch (s->kind) {
+    case SRC_DATA: return s->data->mach[0];
+    case SRC_CONE3: return 1.0;
+    case SRC_BLUNT: return 0.0;
+    case SRC_NONE: break;
+    }
+    return 1e30;
+}
+
+/* The transonic method above m0: the cone (scaled, B.8) or the fineness-3 data carried to the nose's
+ * fineness by eq. B.9. */
+static double transonic(const nose_model *n, double m)
+{
+    double c3, c0;
+    if (n->direct)
+        return n->mul * cone_transonic(n->sin_eps, m < 1.0 ? 1.0 : m);
+    c3 = n->s2.kind == SRC_NONE ? source_eval(&n->s1, m)
+                                : (1.0 - n->p) * source_eval(&n->s1, m) + n->p * source_eval(&n->s2, m);
+    c0 = aero_stagnation_cd(m);
+    if (!(c3 > 0.0))
+        return 0.0;
+    return c0 * pow(c3 / c0, n->exponent); /* eq. B.9 */
+}
+
+static double model_eval(const nose_model *n, double m)
+{
+    if (m < n->m0) {
+        if (n->fit)
+            return n->a * pow(m, n->b) + n->cd0; /* eq. 3.87 */
+        return n->cd0;
+    }
+    if (!n->fit) {
+        double t = transonic(n, m);
+        return t > n->cd0 ? t : n->cd0;
+    }
+    return transonic(n, m);
+}
+
+/* Fits eq. 3.87 to the value and slope of the transonic method at its lower bound. The text asks for a
+ * non-decreasing curve with zero slope at M 0: when the transonic method starts at or below the
+ * M = 0 value (the measured curves that start from 0) the larger of the two is used instead, and an
+ * exponent below 2 (which would not be flat at M 0) is raised to 2. */
+static void model_fit(nose_model *n)
+{
+    double v, d, h = 1e-4;
+    n->fit = 0;
+    if (n->m0 <= 0.0)
+        return;
+    v = transonic(n, n->m0);
+    d = (transonic(n, n->m0 + h) - v) / h;
+    if (!(v > n->cd0 + 1e-9))
+        return;
+    n->fit = 1;
+    n->b = d > 0.0 ? d * n->m0 / (v - n->cd0) : 2.0;
+    if (n->b < 2.0)
+        n->b = 2.0;
+    n->a = (v - n->cd0) / pow(n->m0, n->b);
+}
+
+static void model_init(nose_model *n, og_shape shape, double k, double fineness, double sin_phi)
+{
+    n->direct = 0;
+    n->mul = 1.0;
+    n->sin_eps = 1.0 / sqrt(1.0 + 4.0 * fineness * fineness); /* eq. B.3 */
+    n->s1.kind = n->s2.kind = SRC_NONE;
+    n->s1.data = n->s2.data = NULL;
+    n->p = 0.0;
+    n->exponent = log(fineness + 1.0) / log(4.0);
+    n->cd0 = 0.8 * sin_phi * sin_phi; /* eq. 3.86 */
+    switch (shape) {
+    case OG_SHAPE_CONICAL:
+        n->direct = 1;
+        break;
+    case OG_SHAPE_OGIVE:
+        n->direct = 1;
+        n->mul = 0.72 * (k - 0.5) * (k - 0.5) + 0.82; /* eq. B.8 */
+        break;
+    case OG_SHAPE_ELLIPSOID:
+        n->s1.kind = SRC_DATA;
+        n->s1.data = &ellipsoid;
+        break;
+    case OG_SHAPE_POWER:
+        /* figures-beyond-the-text.md: blunt (k 0), 1/4, 1/2, 3/4, conical (k 1) */
+        if (k <= 0.25) {
+            n->s1.kind = SRC_BLUNT;
+            n->s2.kind = SRC_DATA, n->s2.data = &power14, n->p = k * 4.0;
+        } else if (k <= 0.5) {
+            n->s1.kind = SRC_DATA, n->s1.data = &power14;
+            n->s2.kind = SRC_DATA, n->s2.data = &power12, n->p = (k - 0.25) * 4.0;
+        } else if (k <= 0.75) {
+            n->s1.kind = SRC_DATA, n->s1.data = &power12;
+            n->s2.kind = SRC_DATA, n->s2.data = &power34, n->p = (k - 0.5) * 4.0;
+        } else {
+            n->s1.kind = SRC_DATA, n->s1.data = &power34;
+            n->s2.kind = SRC_CONE3, n->p = (k - 0.75) * 4.0;
+        }
+        break;
+    case OG_SHAPE_PARABOLIC:
+        /* conical (K 0), 1/2, 3/4, 1 */
+        if (k <= 0.5) {
+            n->s1.kind = SRC_CONE3;
+            n->s2.kind = SRC_DATA, n->s2.data = &para12, n->p = k * 2.0;
+        } else if (k <= 0.75) {
+            n->s1.kind = SRC_DATA, n->s1.data = &para12;
+            n->s2.kind = SRC_DATA, n->s2.data = &para34, n->p = (k - 0.5) * 4.0;
+        } else {
+            n->s1.kind = SRC_DATA, n->s1.data = &para34;
+            n->s2.kind = SRC_DATA, n->s2.data = &para1, n->p = (k - 0.75) * 4.0;
+        }
+        break;
+    case OG_SHAPE_HAACK:
+    case OG_SHAPE_COUNT:
+        /* Von Karman (K 0) to LV-Haack (K 1/3) */
+        n->s1.kind = SRC_DATA, n->s1.data = &haack0;
+        n->s2.kind = SRC_DATA, n->s2.data = &haack13, n->p = k * 3.0;
+        break;
+    }
+    if (n->p < 0.0)
+        n->p = 0.0;
+    if (n->p > 1.0)
+        n->p = 1.0;
+    /* a neighbour of weight zero does not move the lower bound */
+    if (n->direct)
+        n->m0 = 1.0;
+    else {
+        double a = n->p < 1.0 ? source_start(&n->s1) : 1e30;
+        double b = n->s2.kind != SRC_NONE && n->p > 0.0 ? source_start(&n->s2) : 1e30;
+        n->m0 = a < b ? a : b;
+    }
+    model_fit(n);
+}
+
+/* The fineness-3 cone as a whole curve (used as a neighbour of the power and parabolic series):
+ * eq. 3.87 below M 1 with its own joint angle, the transonic method above. */
+static double cone3_full(double m)
+{
+    nose_model n;
+    double sin_eps = 1.0 / sqrt(37.0);
+    n.direct = 1;
+    n.mul = 1.0;
+    n.sin_eps = sin_eps;
+    n.s1.kind = n.s2.kind = SRC_NONE;
+    n.s1.data = n.s2.data = NULL;
+    n.p = 0.0;
+    n.exponent = 1.0;
+    n.cd0 = 0.8 * sin_eps * sin_eps;
+    n.m0 = 1.0;
+    model_fit(&n);
+    return model_eval(&n, m);
+}
+
+double og_aero_nose_cd(og_shape shape, double k, double fineness, double sin_phi, double m)
+{
+    nose_model n;
+    model_init(&n, shape, k, fineness, sin_phi);
+    return model_eval(&n, m < 0.0 ? 0.0 : m);
+}
+
+void og_aero_nose_table(og_real *table, og_shape shape, double k, double fineness, double sin_phi)
+{
+    nose_model n;
+    int i;
+    model_init(&n, shape, k, fineness, sin_phi);
+    for (i = 0; i < OG_AERO_MACH_POINTS; i++)
+        table[i] = (og_real)model_eval(&n, aero_grid_mach(i));
+}

@@ -1,0 +1,489 @@
+/* Aerodynamics, evaluation: the forces and moments of a compiled model at one flight condition.
+ * Everything here is in og_real and uses only what og_aero_compile prepared. */
+#include <math.h>
+#include <string.h>
+#include "aero-priv.h"
+
+/* ==== Mach and angle functions ====================================================================== */
+
+og_real og_aero_stagnation_cd(og_real mach)
+{
+    return (og_real)aero_stagnation_cd((double)mach);
+}
+
+og_real og_aero_base_cd(og_real mach)
+{
+    return (og_real)aero_base_cd((double)mach);
+}
+
+/* eqs. 3.78-3.84 with the linear blend over Mach 0.9-1.1 (figures-beyond-the-text.md). The turbulent
+ * and the roughness-limited values cross near R_crit of eq. 3.79; the larger of the two is taken, as
+ * the text after eq. 3.84 asks, which keeps Cf continuous where the switch of eq. 3.81 would jump. */
+og_real og_aero_skin_friction(og_real reynolds, og_real mach, og_real roughness, og_real length)
+{
+    double re = (double)reynolds, m = (double)mach, cf, c1, c2, r1, r2, cturb, crough, rough = 0.0;
+    if (m < 0.0)
+        m = 0.0;
+    cf = re < 1e4 ? 1.48e-2 : 1.0 / ((1.50 * log(re) - 5.6) * (1.50 * log(re) - 5.6)); /* eqs. 3.81, 3.78 */
+    c1 = 1.0 - 0.1 * m * m;                  /* eq. 3.82 */
+    c2 = pow(1.0 + 0.15 * m * m, -0.58);     /* eq. 3.83 */
+    r1 = c1;
+    r2 = 1.0 / (1.0 + 0.18 * m * m);         /* eq. 3.84 */
+    if (m < 0.9) {
+        cturb = c1;
+        crough = r1;
+    } else if (m > 1.1) {
+        cturb = c2;
+        crough = r2;
+    } else {
+        cturb = (c1 * (1.1 - m) + c2 * (m - 0.9)) / 0.2;
+        crough = (r1 * (1.1 - m) + r2 * (m - 0.9)) / 0.2;
+    }
+    if (roughness > 0 && length > 0)
+        rough = 0.032 * pow((double)roughness / (double)length, 0.2) * crough; /* eq. 3.80 */
+    cf *= cturb;
+    return (og_real)(cf > rough ? cf : rough);
+}
+
+/* figures-beyond-the-text.md: 1 + 0.3 (3 t^2 - 2 t^3), t = alpha / 17 deg, then 1.3 (4 u^3 - 3 u^4),
+ * u = (90 deg - alpha) / 73 deg: value 1.3 and slope 0 at 17 deg, value, slope and curvature 0 at 90. */
+og_real og_aero_axial_factor(og_real alpha)
+{
+    const og_real a17 = RC(17.0 * AERO_PI / 180.0), half = RC(0.5 * AERO_PI);
+    og_real a = alpha, sign = 1, v;
+    if (a < 0)
+        a = 0;
+    if (a > RC(AERO_PI))
+        a = RC(AERO_PI);
+    if (a > half) {
+        a = RC(AERO_PI) - a;
+        sign = -1;
+    }
+    if (a < a17) {
+        og_real t = a / a17;
+        v = 1 + RC(0.3) * t * t * (3 - 2 * t);
+    } else {
+        og_real u = (half - a) / (half - a17);
+        v = RC(1.3) * u * u * u * (4 - 3 * u);
+    }
+    return sign * v;
+}
+
+void og_aero_conditions_init(og_aero_conditions *c, og_real mach, og_real speed_of_sound, og_real kinematic_viscosity)
+{
+    memset(c, 0, sizeof *c);
+    c->mach = mach;
+    c->velocity = mach * speed_of_sound;
+    c->kinematic_viscosity = kinematic_viscosity;
+}
+
+/* ==== what every part shares at one condition ======================================================= */
+
+typedef struct shared {
+    og_real mach;
+    og_real aoa;          /* rad, 0..pi */
+    og_real alpha_fin;    /* min(alpha, pi - alpha, stall): the fin's inclination in eq. 3.49 */
+    og_real alpha_cn;     /* min(alpha, stall): fins give no more normal force past the stall */
+    int regime;           /* 0: M <= 0.9, 1: transonic, 2: M >= 1.5 */
+    og_real beta2;        /* 1 - M^2 (subsonic) */
+    og_real k1, k2, k3;   /* eqs. 3.42-3.44 at M (supersonic) */
+    og_real tr;           /* transonic: M - 0.9 */
+    og_real cp_rb;        /* M >= 2: sqrt(M^2 - 1) */
+    og_real cna0;         /* eq. 3.38, 2 pi / beta, for the subsonic roll damping */
+    const og_real *b15;   /* K1..K3 and slopes at M 1.5 */
+} shared;
+
+static void shared_init(shared *s, const og_aero_model *m, og_real mach, og_real aoa)
+{
+    og_real M = mach;
+    const og_real stall = RC(AERO_STALL);
+    s->mach = M;
+    s->aoa = aoa;
+    s->alpha_fin = aoa < RC(AERO_PI) - aoa ? aoa : RC(AERO_PI) - aoa;
+    if (s->alpha_fin > stall)
+        s->alpha_fin = stall;
+    s->alpha_cn = aoa < stall ? aoa : stall;
+    s->b15 = m->busemann15;
+    s->beta2 = 1 - M * M;
+    s->k1 = s->k2 = s->k3 = 0;
+    s->tr = 0;
+    s->cp_rb = 0;
+    if (M <= RC(AERO_CNA_SUBSONIC)) {
+        s->regime = 0;
+        s->cna0 = RC(2.0 * AERO_PI) / R_SQRT(s->beta2);
+    } else if (M < RC(AERO_CNA_SUPERSONIC)) {
+        s->regime = 1;
+        s->tr = M - RC(AERO_CNA_SUBSONIC);
+        s->cna0 = RC(2.0 * AERO_PI / 0.43588989435406736); /* at M 0.9 */
+    } else {
+        double k1, k2, k3;
+        aero_busemann((double)M, &k1, &k2, &k3);
+        s->regime = 2;
+        s->k1 = (og_real)k1;
+        s->k2 = (og_real)k2;
+        s->k3 = (og_real)k3;
+        s->cna0 = 0;
+    }
+    if (M >= 2)
+        s->cp_rb = R_SQRT(M * M - 1);
+}
+
+/* One fin's CNa (the angle of attack between airflow and fin): eq. 3.40 up to Mach 0.9, eq. 3.49 from
+ * Mach 1.5, and between them the quartic with the values and slopes of both at the ends and no
+ * curvature at Mach 0.9 (OpenRocket 1.0's transonic interpolation). */
+static og_real fin_cna1(const og_aero_part *p, const shared *s)
+{
+    if (s->regime == 0) /* eq. 3.40 */
+        return p->sub_k / (1 + R_SQRT(1 + s->beta2 * p->sub_q2));
+    if (s->regime == 2) /* eq. 3.49 */
+        return p->fin_area * (s->k1 + s->alpha_fin * (s->k2 + s->k3 * s->alpha_fin));
+    {
+        const og_real T = RC(AERO_CNA_SUPERSONIC - AERO_CNA_SUBSONIC);
+        const og_real *b = s->b15;
+        og_real a = s->alpha_fin, t = s->tr;
+        og_real v1 = p->fin_area * (b[0] + a * (b[1] + b[2] * a));
+        og_real d1 = p->fin_area * (b[3] + a * (b[4] + b[5] * a));
+        og_real r1 = v1 - p->sub_v - p->sub_d * T, r2 = d1 - p->sub_d;
+        og_real c4 = (r2 - 3 * r1 / T) / (T * T * T);
+        og_real c3 = 4 * r1 / (T * T * T) - r2 / (T * T);
+        return p->sub_v + p->sub_d * t + t * t * t * (c3 + c4 * t);
+    }
+}
+
+/* eqs. 3.35-3.36: the CP's position along the MAC as a fraction of its length */
+static og_real fin_cp_fraction(const og_aero_part *p, const shared *s)
+{
+    og_real M = s->mach;
+    if (M <= RC(0.5))
+        return RC(0.25);
+    if (M >= 2) {
+        og_real x = p->aspect_ratio * s->cp_rb;
+        if (x < 1)
+            x = 1; /* see cp_polynomial() in aero.c */
+        return (x - RC(0.67)) / (2 * x - 1);
+    }
+    {
+        og_real h = M - 2;
+        return p->cp_f2 + p->cp_f2d * h + h * h * h * h * (p->cp_a4 + p->cp_a5 * h);
+    }
+}
+
+/* Roll damping of one fin set at w = omega / v (1/m): eq. 3.69 subsonic, the strip sums of eq. 3.72
+ * with the Busemann pressure (3.41, the quadratic term taken odd in w) supersonic, linear between
+ * Mach 0.9 and 1.5. */
+static og_real fin_roll_damping(const og_aero_part *p, const shared *s, og_real w)
+{
+    og_real aw = R_FABS(w);
+    if (p->type == OG_AERO_PART_TUBE_FINS)
+        return p->roll_s2 * w;
+    if (s->regime == 0)
+        return s->cna0 * w * p->roll_s2;
+    if (s->regime == 2)
+        return w * (s->k1 * p->roll_s2 + aw * (s->k2 * p->roll_s3 + s->k3 * aw * p->roll_s4));
+    {
+        const og_real *b = s->b15;
+        og_real sub = s->cna0 * w * p->roll_s2;
+        og_real sup = w * (b[0] * p->roll_s2 + aw * (b[1] * p->roll_s3 + b[2] * aw * p->roll_s4));
+        og_real f = s->tr / RC(AERO_CNA_SUPERSONIC - AERO_CNA_SUBSONIC);
+        return sub + f * (sup - sub);
+    }
+}
+
+/* eq. 3.66, faded out over 10 degrees past the stall as OpenRocket 1.0 does */
+static og_real fin_roll_forcing(const og_aero_part *p, const shared *s, og_real cna1)
+{
+    og_real f = p->roll_arm * cna1 * p->cant;
+    const og_real stall = RC(AERO_STALL);
+    if (s->aoa > stall) {
+        og_real k = 1 - (s->aoa - stall) / (RC(0.5) * stall);
+        f *= k > 0 ? k : 0;
+    }
+    return f;
+}
+
+/* ==== evaluation ==================================================================================== */
+
+void og_aero_compute(const og_aero_model *m, const og_aero_conditions *c, og_aero_forces *f, og_aero_breakdown *bd)
+{
+    shared s;
+    og_real M = c->mach > 0 ? c->mach : 0;
+    og_real a = c->aoa > 0 ? c->aoa : 0;
+    og_real v = c->velocity > 0 ? c->velocity : -c->velocity;
+    og_real vr, sa, sinc, lift_k, t, stag, base, round_le, re, cf_t, comp, rcomp, cf[OG_FINISH_COUNT];
+    og_real d = m->reference_length, aref = m->reference_area;
+    og_real cna_sum = 0, cnax_sum = 0, cn = 0, cm = 0, cside = 0, cyaw = 0, clf = 0, cld = 0;
+    og_real dfr = 0, dpr = 0, dba = 0, dpa = 0, damp_fins = 0, wroll;
+    uint32_t warn = m->warnings;
+    int i, gi;
+
+    if (a > RC(AERO_PI))
+        a = RC(AERO_PI);
+    vr = v > 1 ? v : 1;
+    shared_init(&s, m, M, a);
+    sa = R_SIN(a);
+    sinc = a > RC(1e-4) ? sa / a : 1 - a * a / 6;
+    /* sin^2(a)/a of eq. 3.26; near zero airspeed at large angles the body lift fades as (M/0.05)^2,
+     * OpenRocket 1.0's remedy for the rocket swinging about at apogee */
+    lift_k = sa * sinc;
+    if (M < RC(0.05) && a > RC(0.25 * AERO_PI))
+        lift_k *= (M / RC(0.05)) * (M / RC(0.05));
+
+    /* Mach functions */
+    gi = aero_grid_index(M, &t);
+    {
+        og_real m2 = M * M;
+        stag = M <= 1 ? 1 + m2 / 4 + m2 * m2 / 40 /* eq. B.1 */
+                      : RC(1.84) - RC(0.76) / m2 + RC(0.166) / (m2 * m2) + RC(0.035) / (m2 * m2 * m2);
+        stag *= RC(0.85); /* eq. B.2 */
+        base = M <= 1 ? RC(0.12) + RC(0.13) * m2 : RC(0.25) / M; /* eq. 3.94 */
+        round_le = aero_lerp(m->round_le, gi, t);
+        comp = 1 - RC(0.1) * m2; /* eq. 3.82 */
+        rcomp = comp;
+        if (M > RC(0.9)) {
+            og_real c2 = aero_lerp(m->friction_pow, gi, t), r2 = 1 / (1 + RC(0.18) * m2); /* eqs. 3.83, 3.84 */
+            if (M >= RC(1.1)) {
+                comp = c2;
+                rcomp = r2;
+            } else {
+                og_real w = (M - RC(0.9)) / RC(0.2);
+                comp += w * (c2 - comp);
+                rcomp += w * (r2 - rcomp);
+            }
+        }
+    }
+    re = c->reynolds > 0 ? c->reynolds
+                         : (c->kinematic_viscosity > 0 ? v * m->length / c->kinematic_viscosity : 0);
+    if (re < RC(1e4))
+        cf_t = RC(1.48e-2); /* eq. 3.81 */
+    else {
+        og_real q = RC(1.50) * R_LOG(re) - RC(5.6);
+        cf_t = 1 / (q * q); /* eq. 3.78 */
+    }
+    cf_t *= comp;
+    for (i = 0; i < OG_FINISH_COUNT; i++) {
+        og_real r = m->rough[i] * rcomp;
+        cf[i] = cf_t > r ? cf_t : r;
+    }
+    wroll = c->roll_rate / vr;
+
+    if (bd)
+        memset(bd, 0, sizeof *bd);
+    for (i = 0; i < m->part_count; i++) {
+        const og_aero_part *p = &m->parts[i];
+        og_real cna = 0, cnax = 0, pcn, pcm, pside = 0, pclf = 0, pcld = 0;
+        og_real fr = 0, pr = 0, ba = 0, pa = 0;
+
+        switch (p->type) {
+        case OG_AERO_PART_BODY: {
+            og_real n0 = p->cna0 * sinc, nl = p->lift * lift_k; /* eqs. 3.19, 3.26 */
+            cna = n0 + nl;
+            cnax = n0 * p->cp0 + nl * p->lift_x;
+            pcn = cna * a;
+            pcm = cnax * a / d;
+            if (p->shape == 1 && M > 1)
+                warn |= OG_AERO_WARN_TRANSITION_SPEED;
+            if (p->shape == 2 && M > RC(0.8))
+                warn |= OG_AERO_WARN_TRANSITION_SPEED;
+            break;
+        }
+        case OG_AERO_PART_FINS: {
+            og_real cna1 = fin_cna1(p, &s), geo, side = 0, x, k;
+            if (p->count >= 3) {
+                geo = RC(0.5) * (og_real)p->count; /* eq. 3.53 */
+            } else {
+                og_real sl = R_SIN(c->theta - p->rotation), cl = R_COS(c->theta - p->rotation);
+                geo = (og_real)p->count * sl * sl; /* eq. 3.52: sin^2 of both fins of a pair are equal */
+                side = (og_real)p->count * sl * cl;
+            }
+            k = p->interference * p->body_factor; /* eqs. 3.54, 3.56 */
+            cna = cna1 * geo * k;
+            x = p->mac_x + fin_cp_fraction(p, &s) * p->mac_length;
+            cnax = cna * x;
+            pcn = cna * s.alpha_cn;
+            pcm = pcn * x / d;
+            pside = cna1 * side * k * s.alpha_cn;
+            pclf = fin_roll_forcing(p, &s, cna1);
+            {
+                og_real w = wroll, tipw = R_FABS(w) * p->tip_radius;
+                if (tipw > RC(AERO_STALL)) /* past the stall the tips give no more damping */
+                    w *= RC(AERO_STALL) / tipw;
+                pcld = fin_roll_damping(p, &s, w);
+            }
+            {
+                og_real arm = p->mid_x - c->cg;
+                arm = arm < 0 ? -arm : arm;
+                damp_fins += p->damp * arm * arm * arm; /* eq. 3.60 */
+            }
+            break;
+        }
+        case OG_AERO_PART_TUBE_FINS: {
+            og_real x, w = wroll, tipw;
+            cna = p->fin_area * (og_real)p->count;
+            x = p->mac_x + fin_cp_fraction(p, &s) * p->mac_length;
+            cnax = cna * x;
+            pcn = cna * s.alpha_cn;
+            pcm = pcn * x / d;
+            tipw = R_FABS(w) * p->tip_radius;
+            if (tipw > RC(AERO_STALL))
+                w *= RC(AERO_STALL) / tipw;
+            pcld = fin_roll_damping(p, &s, w);
+            {
+                og_real arm = p->mid_x - c->cg;
+                arm = arm < 0 ? -arm : arm;
+                damp_fins += p->damp * arm * arm * arm;
+            }
+            break;
+        }
+        default:
+            pcn = pcm = 0;
+            break;
+        }
+
+        /* drag at zero angle of attack, each on the rocket's reference area (eqs. 3.75, 3.97) */
+        if (p->cd_overridden) {
+            pr = p->cd_override;
+        } else {
+            fr = p->friction_area * cf[p->finish < OG_FINISH_COUNT ? p->finish : 0];
+            pr = p->stag_area * stag + p->round_area * round_le + p->base_area * base;
+            if (p->table >= 0)
+                pr += p->table_area * aero_lerp(m->drag_table[p->table], gi, t);
+            {
+                og_real ab = p->base_drag_area;
+                if (p->aft_end && c->thrust_area > 0) {
+                    ab -= c->thrust_area / aref; /* eq. 3.94: the motors' exhaust fills the base */
+                    if (ab < 0)
+                        ab = 0;
+                }
+                ba = ab * base;
+            }
+            pa = p->parasitic_area * stag;
+        }
+
+        cna_sum += cna;
+        cnax_sum += cnax;
+        cn += pcn;
+        cm += pcm;
+        cside += pside;
+        cyaw += pside * (cna != 0 ? cnax / cna : 0) / d;
+        clf += pclf;
+        cld += pcld;
+        dfr += fr;
+        dpr += pr;
+        dba += ba;
+        dpa += pa;
+        if (bd && p->component < OG_MAX_COMPONENTS) {
+            og_aero_component *e = &bd->at[p->component];
+            e->used = 1;
+            e->cn_alpha = cna;
+            e->cp = cna != 0 ? cnax / cna : 0;
+            e->cn = pcn;
+            e->cm = pcm;
+            e->cside = pside;
+            e->cyaw = pside * e->cp / d;
+            e->cd_friction = fr;
+            e->cd_pressure = pr;
+            e->cd_base = ba;
+            e->cd_parasitic = pa;
+            e->cl_forcing = pclf;
+            e->cl_damping = pcld;
+        }
+    }
+
+    /* eqs. 3.59-3.60: pitch and yaw damping about the CG, the body split there into two parts */
+    {
+        og_real lf = c->cg - m->x0, la = m->x0 + m->length - c->cg, mul, q;
+        lf = lf > 0 ? lf : 0;
+        la = la > 0 ? la : 0;
+        mul = RC(0.55) * m->body_radius * (lf * lf * lf * lf + la * la * la * la) / (aref * d) + damp_fins;
+        q = c->pitch_rate / vr;
+        f->pitch_damping = mul * q * R_FABS(q);
+        q = c->yaw_rate / vr;
+        f->yaw_damping = mul * q * R_FABS(q);
+    }
+
+    f->cn = cn;
+    f->cn_alpha = cna_sum;
+    f->cp = cna_sum != 0 ? cnax_sum / cna_sum : 0; /* eq. 3.29 */
+    f->cm = cm - f->pitch_damping;
+    f->cside = cside;
+    f->cyaw = cyaw - f->yaw_damping;
+    f->cd_friction = dfr;
+    f->cd_pressure = dpr;
+    f->cd_base = dba;
+    f->cd_parasitic = dpa;
+    f->cd = dfr + dpr + dba + dpa;
+    f->ca = og_aero_axial_factor(a) * f->cd;
+    f->cl_forcing = clf;
+    f->cl_damping = cld;
+    f->cl = clf - cld;
+    f->reynolds = re;
+    if (a > RC(17.5 * AERO_PI / 180.0))
+        warn |= OG_AERO_WARN_LARGE_AOA;
+    if (M > RC(1.1))
+        warn |= OG_AERO_WARN_SUPERSONIC_BODY;
+    if (M > RC(OG_AERO_MACH_MAX))
+        warn |= OG_AERO_WARN_MACH_RANGE;
+    f->warnings = warn;
+}
+
+/* ==== equilibrium roll (3.3.3) ====================================================================== */
+
+og_status og_aero_equilibrium_roll(const og_aero_model *m, const og_aero_conditions *c, og_real *frequency)
+{
+    shared s;
+    og_real M = c->mach > 0 ? c->mach : 0, a = c->aoa > 0 ? c->aoa : 0, v = R_FABS(c->velocity);
+    double forcing = 0, lo = 0, hi, flo, fhi;
+    int i, iter;
+
+    if (!frequency)
+        return OG_ERR_INVALID;
+    *frequency = 0;
+    if (a > RC(AERO_PI))
+        a = RC(AERO_PI);
+    if (!(v > 0))
+        return OG_ERR_RANGE;
+    shared_init(&s, m, M, a);
+    for (i = 0; i < m->part_count; i++)
+        if (m->parts[i].type == OG_AERO_PART_FINS)
+            forcing += (double)fin_roll_forcing(&m->parts[i], &s, fin_cna1(&m->parts[i], &s));
+    if (forcing == 0.0)
+        return OG_ERR_RANGE;
+
+    /* damping(w) - forcing, w = omega / v, rises monotonically with w (eqs. 3.69, 3.72 without the
+     * stall limit, as eqs. 3.73-3.74 have none): bracket its root, then bisect */
+#define DAMPING(w, out)                                                                                     \
+    do {                                                                                                    \
+        double sum_ = 0;                                                                                    \
+        int j_;                                                                                             \
+        for (j_ = 0; j_ < m->part_count; j_++)                                                              \
+            if (m->parts[j_].type == OG_AERO_PART_FINS || m->parts[j_].type == OG_AERO_PART_TUBE_FINS)       \
+                sum_ += (double)fin_roll_damping(&m->parts[j_], &s, (og_real)(w));                           \
+        (out) = sum_ - forcing;                                                                             \
+    } while (0)
+    hi = forcing > 0 ? 1e-3 : -1e-3;
+    flo = -forcing;
+    DAMPING(hi, fhi);
+    for (iter = 0; iter < 200 && (fhi > 0) == (flo > 0); iter++) {
+        lo = hi;
+        flo = fhi;
+        hi *= 2.0;
+        DAMPING(hi, fhi);
+    }
+    if ((fhi > 0) == (flo > 0))
+        return OG_ERR_RANGE;
+    for (iter = 0; iter < 200; iter++) {
+        double mid = 0.5 * (lo + hi), fm;
+        DAMPING(mid, fm);
+        if ((fm > 0) == (flo > 0)) {
+            lo = mid;
+            flo = fm;
+        } else {
+            hi = mid;
+        }
+        if (fabs(hi - lo) <= 1e-12 * fabs(hi))
+            break;
+    }
+#undef DAMPING
+    *frequency = (og_real)(0.5 * (lo + hi) * (double)v / (2.0 * AERO_PI));
+    return OG_OK;
+}

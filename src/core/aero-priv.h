@@ -1,0 +1,128 @@
+/* Aerodynamics, internal: the Mach grid of the tables, math in og_real for the per-call path, and the
+ * Mach functions shared by aero.c (compile), aero-drag.c (tables) and aero-forces.c (evaluation). */
+#ifndef OGIVE_AERO_PRIV_H
+#define OGIVE_AERO_PRIV_H
+
+#include <math.h>
+#include "ogive/aero.h"
+
+#define AERO_PI 3.14159265358979323846
+#define AERO_GAMMA 1.4           /* specific heat ratio of air */
+#define AERO_BODY_LIFT_K 1.1     /* eq. 3.26 */
+#define AERO_STALL (20.0 * AERO_PI / 180.0) /* fin stall angle (section 3.3: fins stall near 20 deg) */
+#define AERO_CNA_SUBSONIC 0.9    /* fin CNa: eq. 3.40 up to here ... */
+#define AERO_CNA_SUPERSONIC 1.5  /* ... eqs. 3.41-3.49 from here, a quartic in between */
+
+/* The per-call path computes in og_real so that a float build stays in single precision. */
+#if OG_REAL_IS_FLOAT
+#define R_SQRT sqrtf
+#define R_SIN sinf
+#define R_COS cosf
+#define R_LOG logf
+#define R_FABS fabsf
+#else
+#define R_SQRT sqrt
+#define R_SIN sin
+#define R_COS cos
+#define R_LOG log
+#define R_FABS fabs
+#endif
+#define RC(x) ((og_real)(x)) /* a constant in og_real */
+
+/* ---- the Mach grid: 0..0.5 by 0.1 (points 0-5), 0.5..1.5 by 0.025 (5-45), 1.5..5 by 0.1 (45-80) ---- */
+
+static inline double aero_grid_mach(int i)
+{
+    if (i <= 5)
+        return 0.1 * (double)i;
+    if (i <= 45)
+        return 0.5 + 0.025 * (double)(i - 5);
+    return 1.5 + 0.1 * (double)(i - 45);
+}
+
+/* Interval i (0..OG_AERO_MACH_POINTS-2) holding m and the fraction *t (0..1) across it. */
+static inline int aero_grid_index(og_real m, og_real *t)
+{
+    og_real u;
+    int i, base;
+    if (m < RC(0.5)) {
+        u = m * RC(10.0);
+        base = 0;
+    } else if (m < RC(1.5)) {
+        u = (m - RC(0.5)) * RC(40.0);
+        base = 5;
+    } else if (m < RC(OG_AERO_MACH_MAX)) {
+        u = (m - RC(1.5)) * RC(10.0);
+        base = 45;
+    } else {
+        *t = 1;
+        return OG_AERO_MACH_POINTS - 2;
+    }
+    if (!(u > 0))
+        u = 0;
+    i = (int)u;
+    *t = u - (og_real)i;
+    i += base;
+    if (i > OG_AERO_MACH_POINTS - 2) {
+        i = OG_AERO_MACH_POINTS - 2;
+        *t = 1;
+    }
+    return i;
+}
+
+static inline og_real aero_lerp(const og_real *table, int i, og_real t)
+{
+    return table[i] + t * (table[i + 1] - table[i]);
+}
+
+/* ---- Mach functions (double, for compile time and the exported helpers) ---- */
+
+/* eqs. B.1-B.2: pressure drag of a blunt cylinder, proportional to the stagnation pressure */
+static inline double aero_stagnation_cd(double m)
+{
+    double m2 = m * m, q;
+    if (m <= 1.0)
+        q = 1.0 + m2 / 4.0 + m2 * m2 / 40.0;
+    else
+        q = 1.84 - 0.76 / m2 + 0.166 / (m2 * m2) + 0.035 / (m2 * m2 * m2);
+    return 0.85 * q;
+}
+
+/* eq. 3.94: base drag */
+static inline double aero_base_cd(double m)
+{
+    return m <= 1.0 ? 0.12 + 0.13 * m * m : 0.25 / m;
+}
+
+/* eq. 3.89: pressure drag of a rounded leading edge, flow perpendicular to it */
+static inline double aero_round_le_cd(double m)
+{
+    if (m < 0.9)
+        return pow(1.0 - m * m, -0.417) - 1.0;
+    if (m < 1.0)
+        return 1.0 - 1.785 * (m - 0.9);
+    return 1.214 - 0.502 / (m * m) + 0.1095 / (m * m * m * m);
+}
+
+/* Busemann coefficients of eqs. 3.42-3.44 (M > 1) */
+static inline void aero_busemann(double m, double *k1, double *k2, double *k3)
+{
+    double m2 = m * m, b2 = m2 - 1.0, b = sqrt(b2), m4 = m2 * m2;
+    double g = AERO_GAMMA;
+    *k1 = 2.0 / b;
+    *k2 = ((g + 1.0) * m4 - 4.0 * b2) / (4.0 * b2 * b2);
+    *k3 = ((g + 1.0) * m4 * m4 + (2.0 * g * g - 7.0 * g - 5.0) * m4 * m2 + 10.0 * (g + 1.0) * m4 + 8.0) /
+          (6.0 * b2 * b2 * b2 * b);
+}
+
+/* ---- internal entry points between the files ---- */
+
+/* aero-drag.c: fills a table with the pressure drag coefficient (frontal area) of a nose cone or a
+ * shoulder of the given shape and parameter, fineness f = length / (2 |r_aft - r_fore|) and joint
+ * angle sin(phi) at its aft end (eqs. 3.86-3.87, Appendix B). */
+void og_aero_nose_table(og_real *table, og_shape shape, double k, double fineness, double sin_phi);
+
+/* aero-drag.c: the same at one Mach number, without the table. */
+double og_aero_nose_cd(og_shape shape, double k, double fineness, double sin_phi, double m);
+
+#endif
