@@ -271,7 +271,7 @@ static void test_subtree_override(void **state)
     (void)state;
     build();
     rocket.components[idx[TUBE]].override.mass_enabled = 1;
-    rocket.components[idx[TUBE]].override.subcomponents = 1;
+    rocket.components[idx[TUBE]].override.mass_subcomponents = 1;
     rocket.components[idx[TUBE]].override.mass = (og_real)0.3;
     compute();
     for (i = TUBE; i < NPARTS; i++)

@@ -85,13 +85,15 @@ typedef enum og_finish {
 /* Roughness height R_s of a finish, m. */
 OG_EXPORT og_real og_finish_roughness(og_finish finish);
 
-/* Measured values that replace computed ones (section 4.2.3). With `subcomponents` set the mass and
- * CG override stand for this component and everything below it. */
+/* Measured values that replace computed ones (section 4.2.3). With a `*_subcomponents` flag set the
+ * override stands for this component and everything below it (OpenRocket's overridesubcomponents). */
 typedef struct og_override {
     uint8_t mass_enabled;
     uint8_t cg_enabled;
     uint8_t cd_enabled;
-    uint8_t subcomponents;   /* the override covers the subtree (OpenRocket's overridesubcomponents) */
+    uint8_t mass_subcomponents;
+    uint8_t cg_subcomponents;
+    uint8_t cd_subcomponents;
     og_real mass;            /* kg */
     og_real cg;              /* m from the component's fore end */
     og_real cd;              /* drag coefficient, reference area of the rocket */
@@ -367,11 +369,21 @@ typedef struct og_motor_slot {
     og_real ignition_delay;          /* s */
 } og_motor_slot;
 
+/* A stage's separation or a recovery device's deployment, set differently in one configuration. */
+typedef struct og_config_event {
+    uint16_t component;              /* the stage or the recovery device */
+    og_event_kind event;
+    og_real altitude;                /* m, for OG_EVENT_ALTITUDE */
+    og_real delay;                   /* s */
+} og_config_event;
+
 typedef struct og_config {
     char id[40];                     /* OpenRocket's configid (a UUID), or "" */
     char name[OG_MAX_NAME];
     int slot_count;
     og_motor_slot slots[OG_MAX_MOUNTS];
+    int event_count;
+    og_config_event events[OG_MAX_CONFIG_EVENTS];
 } og_config;
 
 typedef enum og_reference_type {

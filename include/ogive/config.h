@@ -60,6 +60,17 @@ typedef double og_real;
 #define OG_MAX_CURVE_POINTS 128
 #endif
 
+/* Altitude levels of a multi-level wind profile. Each costs 4 * sizeof(og_real) in og_launch. */
+#ifndef OG_MAX_WIND_LEVELS
+#define OG_MAX_WIND_LEVELS 16
+#endif
+
+/* Per-configuration recovery deployment and stage separation settings of one motor configuration
+ * (OpenRocket's deploymentconfiguration / separationconfiguration). Each costs about 16 bytes. */
+#ifndef OG_MAX_CONFIG_EVENTS
+#define OG_MAX_CONFIG_EVENTS 8
+#endif
+
 /* Bytes of a message in og_error, the terminating NUL included. */
 #ifndef OG_MAX_MESSAGE
 #define OG_MAX_MESSAGE 160

@@ -3,14 +3,11 @@
 #ifndef OGIVE_LAUNCH_H
 #define OGIVE_LAUNCH_H
 
+#include <stdint.h>
 #include "ogive/types.h"
 
 #ifdef __cplusplus
 extern "C" {
-#endif
-
-#ifndef OG_MAX_WIND_LEVELS
-#define OG_MAX_WIND_LEVELS 16 /* altitude levels of a multi-level wind; each costs 4 og_real */
 #endif
 
 typedef struct og_wind_level {

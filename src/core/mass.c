@@ -316,12 +316,14 @@ static og_mass_props component_props(const og_rocket *r, const og_layout *lay, u
     return finish(&a);
 }
 
-/* Applies a component's mass and CG override to p. */
+/* Applies a component's mass and CG overrides to p: those for the component alone (own) or those that
+ * stand for its subtree (!own). */
 static og_mass_props apply_override(const og_rocket *r, const og_layout *lay, uint16_t k, og_mass_props p,
                                     int own)
 {
     const og_component *c = &r->components[k];
-    if (c->override.mass_enabled) {
+    int sub = !own;
+    if (c->override.mass_enabled && c->override.mass_subcomponents == sub) {
         if (p.mass <= 0 && own) {
             /* nothing computed: take the shape of the distribution from a unit-density copy */
             og_mass_props shape = component_props(r, lay, k, 1.0);
@@ -330,7 +332,7 @@ static og_mass_props apply_override(const og_rocket *r, const og_layout *lay, ui
         }
         p = og_mass_override_mass(p, c->override.mass);
     }
-    if (c->override.cg_enabled)
+    if (c->override.cg_enabled && c->override.cg_subcomponents == sub)
         p = og_mass_override_cg(p, lay->at[k].x + c->override.cg);
     return p;
 }
@@ -347,8 +349,7 @@ static og_mass_props subtree_props(const og_rocket *r, const og_layout *lay, og_
         return p;
     for (q = c->first_child; q != OG_NONE; q = r->components[q].next_sibling)
         p = og_mass_combine(p, subtree_props(r, lay, t, q, depth + 1));
-    if (c->override.subcomponents)
-        p = apply_override(r, lay, k, p, 0);
+    p = apply_override(r, lay, k, p, 0);
     t->subtree[k] = p;
     return p;
 }
@@ -361,11 +362,7 @@ og_status og_mass_compute(const og_rocket *rocket, const og_layout *layout, og_m
         return og_error_set(err, OG_ERR_INVALID, "no design, layout or table given");
     memset(table, 0, sizeof *table);
     for (k = OG_ROOT; k != OG_NONE; k = og_rocket_next(rocket, k, NULL)) {
-        const og_component *c = &rocket->components[k];
-        og_mass_props p = component_props(rocket, layout, k, 0.0);
-        if (!c->override.subcomponents)
-            p = apply_override(rocket, layout, k, p, 1);
-        table->own[k] = p;
+        table->own[k] = apply_override(rocket, layout, k, component_props(rocket, layout, k, 0.0), 1);
     }
     (void)subtree_props(rocket, layout, table, OG_ROOT, 0);
     return OG_OK;
