@@ -110,7 +110,9 @@ typedef enum og_event_kind {
     OG_EVENT_APOGEE,
     OG_EVENT_ALTITUDE,         /* descending past an altitude */
     OG_EVENT_AUTOMATIC,        /* motor ignition: launch for the lowest stage, else lower stage burnout */
-    OG_EVENT_TIMER             /* a time after launch */
+    OG_EVENT_TIMER,            /* a time after launch */
+    OG_EVENT_SEPARATION,       /* recovery: this stage separates */
+    OG_EVENT_LOWER_SEPARATION  /* recovery: the stage below separates */
 } og_event_kind;
 
 /* ---- per-kind parameters ---- */

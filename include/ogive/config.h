@@ -73,7 +73,7 @@ typedef double og_real;
 
 /* Bytes of a message in og_error, the terminating NUL included. */
 #ifndef OG_MAX_MESSAGE
-#define OG_MAX_MESSAGE 160
+#define OG_MAX_MESSAGE 320
 #endif
 
 /* ---- checks of the combination, in one place ---- */

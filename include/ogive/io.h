@@ -21,6 +21,13 @@ OG_EXPORT OG_CHECK_RESULT og_status og_file_read(const char *path, size_t max_by
 OG_EXPORT OG_CHECK_RESULT og_status og_file_write_atomic(const char *path, const void *data, size_t size,
                                                          og_error *err);
 
+/* Fills err (if not NULL) with status and a printf-formatted message (truncated to fit); returns
+ * status. The host layer's counterpart of og_error_set, with the whole of printf. */
+#if defined(__GNUC__)
+__attribute__((format(printf, 3, 4)))
+#endif
+OG_EXPORT og_status og_error_printf(og_error *err, og_status status, const char *fmt, ...);
+
 /* Copies a string into a fixed field, always NUL-terminated, truncating. */
 OG_EXPORT void og_copy_str(char *dst, size_t dst_size, const char *src);
 

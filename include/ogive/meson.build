@@ -5,7 +5,9 @@ public_headers = files(
   'geometry.h',
   'mass.h',
   'example.h',
+  'launch.h',
   'ogive.h',
   'io.h',
+  'ork.h',
 )
 install_headers(public_headers, subdir: 'ogive')

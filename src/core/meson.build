@@ -4,6 +4,7 @@ core_sources = files(
   'geometry.c',
   'mass.c',
   'example.c',
+  'launch.c',
 )
 
 libogive_core = static_library('ogive-core', core_sources,

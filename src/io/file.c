@@ -1,5 +1,6 @@
 /* Whole-file reads with a size limit, and atomic writes. */
 #include <errno.h>
+#include <stdarg.h>
 #include <fcntl.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -25,6 +26,18 @@ void og_copy_str(char *dst, size_t dst_size, const char *src)
             n++;
         }
     dst[n] = '\0';
+}
+
+og_status og_error_printf(og_error *err, og_status status, const char *fmt, ...)
+{
+    va_list ap;
+    if (!err)
+        return status;
+    err->status = status;
+    va_start(ap, fmt);
+    vsnprintf(err->message, sizeof err->message, fmt, ap);
+    va_end(ap);
+    return status;
 }
 
 og_status og_file_read(const char *path, size_t max_bytes, char **data, size_t *size, og_error *err)

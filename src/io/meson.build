@@ -2,13 +2,19 @@
 # ZIP containers, from a later issue).
 libxml2 = dependency('libxml-2.0', required: get_option('io'))
 zlib = dependency('zlib', required: get_option('io'))
+# minizip (Debian's libminizip-dev) reads and writes the ZIP container of .ork 22.02 and later: a
+# well-kept ZIP implementation on top of zlib, rather than one of our own.
+minizip = dependency('minizip', required: get_option('io'))
 
-if libxml2.found() and zlib.found()
+if libxml2.found() and zlib.found() and minizip.found()
   io_enabled = true
   io_sources = files(
     'file.c',
+    'ork-fields.c',
+    'ork-read.c',
+    'ork-write.c',
   )
-  io_deps = [libxml2, zlib]
+  io_deps = [libxml2, zlib, minizip]
 
   libogive = library('ogive', io_sources,
     include_directories: [inc, include_directories('.')],

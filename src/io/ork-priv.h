@@ -1,0 +1,89 @@
+/* Internals shared by the .ork reader and writer. */
+#ifndef OGIVE_ORK_PRIV_H
+#define OGIVE_ORK_PRIV_H
+
+#include <stddef.h>
+#include <libxml/tree.h>
+#include "ogive/ork.h"
+
+/* Largest uncompressed .ork (XML or one ZIP entry) accepted: a ZIP or gzip bomb stops here. */
+#define OG_ORK_MAX_BYTES ((size_t)256 << 20)
+/* Deepest nesting of components accepted. */
+#define OG_ORK_MAX_DEPTH 32
+
+typedef struct og_zip_entry {
+    char *name;
+    unsigned char *data;
+    size_t size;
+} og_zip_entry;
+
+struct og_ork {
+    char version[16];
+    og_container container;
+    xmlDocPtr doc;
+    xmlNodePtr rocket_node;
+    /* ZIP: every entry but the design, kept to be written back as it was */
+    og_zip_entry *entries;
+    int entry_count;
+    char *design_entry;           /* name of the design's entry ("rocket.ork") */
+    og_rocket rocket;             /* the design, as the caller edits it */
+    og_rocket loaded;             /* the design as read: saving writes only what differs from it */
+    xmlNodePtr nodes[OG_MAX_COMPONENTS];
+    xmlNodePtr config_nodes[OG_MAX_CONFIGS];
+    int sim_count;
+    og_ork_sim *sims;
+    xmlNodePtr *sim_nodes;
+    int warning_count;
+    char **warnings;
+};
+
+/* ---- field tables: one description per .ork element, used to read and to write ---- */
+
+typedef enum og_field_type {
+    OG_F_REAL,       /* og_real */
+    OG_F_DEG,        /* og_real in rad, degrees in the file */
+    OG_F_AUTO,       /* og_real with an "auto" flag (uint8_t at aux): "auto", "auto 0.0125" or a number */
+    OG_F_BOOL,       /* uint8_t, "true"/"false" */
+    OG_F_INT,        /* int */
+    OG_F_SHAPE,      /* og_shape */
+    OG_F_SECTION,    /* og_cross_section */
+    OG_F_CLUSTER,    /* og_cluster */
+    OG_F_EVENT,      /* og_event_kind (deploy, separation, ignition) */
+    OG_F_MASSTYPE,   /* og_mass_type */
+    OG_F_FINISH,     /* og_finish */
+    OG_F_CD,         /* og_real with an "auto" flag (uint8_t at aux): "auto" or a number */
+    OG_F_OPT         /* og_real whose presence sets a uint8_t flag at aux (overrides) */
+} og_field_type;
+
+typedef struct og_field {
+    const char *element;
+    og_field_type type;
+    size_t offset;    /* in og_component */
+    size_t aux;       /* in og_component: the auto/enabled flag */
+} og_field;
+
+/* The fields of a component kind (common ones first), terminated by an entry with element NULL. */
+const og_field *og_ork_fields(og_kind kind, int common);
+
+/* Formats a real the shortest way that reads back to the same double. */
+void og_ork_format_real(char *buf, size_t size, double v);
+
+/* Enum names as the file has them. */
+const char *og_ork_shape_name(og_shape s);
+const char *og_ork_event_name(og_event_kind e);
+const char *og_ork_section_name(og_cross_section s);
+const char *og_ork_cluster_name(og_cluster c);
+const char *og_ork_finish_name(og_finish f);
+const char *og_ork_masstype_name(og_mass_type t);
+const char *og_ork_axial_name(og_axial_method m);
+
+/* Adds a warning to the document (copied). */
+void og_ork_warn(og_ork *ork, const char *fmt, ...);
+
+/* Serialises the document in its container into a new buffer (free with free()). */
+og_status og_ork_serialise(og_ork *ork, og_container container, unsigned char **data, size_t *size, og_error *err);
+
+/* Writes the design back into the XML tree (only what differs from `loaded`). */
+og_status og_ork_update_tree(og_ork *ork, og_error *err);
+
+#endif

@@ -1,0 +1,1468 @@
+/* Reading OpenRocket .ork files: containers (plain, gzip, ZIP), the design, the motor configurations,
+ * the simulations and their stored results. */
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <libxml/parser.h>
+#include <libxml/tree.h>
+#include <zlib.h>
+#include <minizip/unzip.h>
+#include "ogive/io.h"
+#include "ork-priv.h"
+
+#define DEG (3.14159265358979323846 / 180.0)
+
+/* ==== warnings and errors =========================================================================== */
+
+void og_ork_warn(og_ork *ork, const char *fmt, ...)
+{
+    char buf[512];
+    char **w;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(buf, sizeof buf, fmt, ap);
+    va_end(ap);
+    w = realloc(ork->warnings, (size_t)(ork->warning_count + 1) * sizeof *w);
+    if (!w)
+        return;
+    ork->warnings = w;
+    w[ork->warning_count] = strdup(buf);
+    if (w[ork->warning_count])
+        ork->warning_count++;
+}
+
+/* The reader's state while walking the tree. */
+typedef struct reader {
+    og_ork *ork;
+    const char *file;
+    og_error *err;
+    char path[512];     /* element path of the node being read */
+    double version;     /* 1.0 .. 1.10 as 1.00 .. 1.10 */
+} reader;
+
+static og_status fail(reader *r, og_status st, xmlNodePtr node, const char *fmt, ...)
+{
+    char msg[400];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    if (r->err) {
+        r->err->status = st;
+        r->err->line = node ? (int)xmlGetLineNo(node) : 0;
+        if (r->err->line < 0)
+            r->err->line = 0;
+        og_error_printf(r->err, st, "%s: %s%s%s", r->file, r->path, r->path[0] ? ": " : "", msg);
+        og_copy_str(r->err->where, sizeof r->err->where, r->path);
+    }
+    return st;
+}
+
+/* ==== containers ==================================================================================== */
+
+static og_status gunzip(const unsigned char *in, size_t n, unsigned char **out, size_t *out_n, const char *file,
+                        og_error *err)
+{
+    z_stream z;
+    size_t cap = n * 4 + 4096, len = 0;
+    unsigned char *buf;
+    int rc;
+
+    memset(&z, 0, sizeof z);
+    if (inflateInit2(&z, 15 + 16) != Z_OK)
+        return og_error_set(err, OG_ERR_NOMEM, "%s: cannot start gzip decompression", file);
+    if (cap > OG_ORK_MAX_BYTES + 1)
+        cap = OG_ORK_MAX_BYTES + 1;
+    buf = malloc(cap + 1);
+    if (!buf) {
+        inflateEnd(&z);
+        return og_error_set(err, OG_ERR_NOMEM, "%s: out of memory", file);
+    }
+    z.next_in = (unsigned char *)(uintptr_t)in;
+    z.avail_in = (uInt)(n > 0xFFFFFFFFu ? 0xFFFFFFFFu : n);
+    do {
+        if (len == cap) {
+            unsigned char *nb;
+            if (cap > OG_ORK_MAX_BYTES) {
+                free(buf);
+                inflateEnd(&z);
+                return og_error_set(err, OG_ERR_RANGE,
+                                    "%s: decompresses to more than %d MiB: refused (a gzip bomb?)", file,
+                                    (int)(OG_ORK_MAX_BYTES >> 20));
+            }
+            cap = cap * 2 > OG_ORK_MAX_BYTES + 1 ? OG_ORK_MAX_BYTES + 1 : cap * 2;
+            nb = realloc(buf, cap + 1);
+            if (!nb) {
+                free(buf);
+                inflateEnd(&z);
+                return og_error_set(err, OG_ERR_NOMEM, "%s: out of memory", file);
+            }
+            buf = nb;
+        }
+        z.next_out = buf + len;
+        z.avail_out = (uInt)(cap - len);
+        rc = inflate(&z, Z_NO_FLUSH);
+        len = cap - z.avail_out;
+        if (rc == Z_STREAM_END)
+            break;
+        if (rc != Z_OK && rc != Z_BUF_ERROR) {
+            free(buf);
+            inflateEnd(&z);
+            return og_error_set(err, OG_ERR_PARSE, "%s: gzip data is corrupt (%s)", file, z.msg ? z.msg : "inflate error");
+        }
+        if (rc == Z_BUF_ERROR && z.avail_in == 0) {
+            free(buf);
+            inflateEnd(&z);
+            return og_error_set(err, OG_ERR_PARSE, "%s: gzip data ends early (truncated file)", file);
+        }
+    } while (1);
+    inflateEnd(&z);
+    buf[len] = 0;
+    *out = buf;
+    *out_n = len;
+    return OG_OK;
+}
+
+/* minizip reads the ZIP from memory through these. */
+typedef struct mem_stream {
+    const unsigned char *data;
+    size_t size;
+    size_t pos;
+} mem_stream;
+
+static voidpf mem_open(voidpf opaque, const void *filename, int mode)
+{
+    (void)filename;
+    (void)mode;
+    ((mem_stream *)opaque)->pos = 0;
+    return opaque;
+}
+
+static uLong mem_read(voidpf opaque, voidpf stream, void *buf, uLong size)
+{
+    mem_stream *m = stream;
+    size_t left = m->size - m->pos;
+    (void)opaque;
+    if (size > left)
+        size = (uLong)left;
+    memcpy(buf, m->data + m->pos, size);
+    m->pos += size;
+    return size;
+}
+
+static uLong mem_write(voidpf opaque, voidpf stream, const void *buf, uLong size)
+{
+    (void)opaque;
+    (void)stream;
+    (void)buf;
+    (void)size;
+    return 0;
+}
+
+static ZPOS64_T mem_tell(voidpf opaque, voidpf stream)
+{
+    (void)opaque;
+    return ((mem_stream *)stream)->pos;
+}
+
+static long mem_seek(voidpf opaque, voidpf stream, ZPOS64_T offset, int origin)
+{
+    mem_stream *m = stream;
+    size_t base;
+    (void)opaque;
+    switch (origin) {
+    case ZLIB_FILEFUNC_SEEK_CUR: base = m->pos; break;
+    case ZLIB_FILEFUNC_SEEK_END: base = m->size; break;
+    default: base = 0; break;
+    }
+    if (offset > m->size - base)
+        return -1;
+    m->pos = base + (size_t)offset;
+    return 0;
+}
+
+static int mem_close(voidpf opaque, voidpf stream)
+{
+    (void)opaque;
+    (void)stream;
+    return 0;
+}
+
+static int mem_error(voidpf opaque, voidpf stream)
+{
+    (void)opaque;
+    (void)stream;
+    return 0;
+}
+
+/* Reads every entry of the ZIP: the design (rocket.ork, or the only .ork entry) into *xml, the rest
+ * into ork->entries to be written back. */
+static og_status unzip_all(og_ork *ork, const unsigned char *in, size_t n, unsigned char **xml, size_t *xml_n,
+                           const char *file, og_error *err)
+{
+    mem_stream ms = { in, n, 0 };
+    zlib_filefunc64_def ff;
+    unzFile z;
+    int rc;
+    size_t total = 0;
+
+    memset(&ff, 0, sizeof ff);
+    ff.zopen64_file = mem_open;
+    ff.zread_file = mem_read;
+    ff.zwrite_file = mem_write;
+    ff.ztell64_file = mem_tell;
+    ff.zseek64_file = mem_seek;
+    ff.zclose_file = mem_close;
+    ff.zerror_file = mem_error;
+    ff.opaque = &ms;
+    z = unzOpen2_64("memory", &ff);
+    if (!z)
+        return og_error_set(err, OG_ERR_PARSE, "%s: not a readable ZIP archive (truncated or corrupt)", file);
+    *xml = NULL;
+    for (rc = unzGoToFirstFile(z); rc == UNZ_OK; rc = unzGoToNextFile(z)) {
+        unz_file_info64 info;
+        char name[512];
+        unsigned char *data;
+        size_t got = 0;
+        if (unzGetCurrentFileInfo64(z, &info, name, sizeof name, NULL, 0, NULL, 0) != UNZ_OK)
+            break;
+        if (info.uncompressed_size > OG_ORK_MAX_BYTES || total + info.uncompressed_size > 2 * OG_ORK_MAX_BYTES) {
+            unzClose(z);
+            return og_error_set(err, OG_ERR_RANGE,
+                                "%s: ZIP entry '%s' declares %g MiB uncompressed, over the limit of %d MiB: refused",
+                                file, name, (double)info.uncompressed_size / 1048576.0, (int)(OG_ORK_MAX_BYTES >> 20));
+        }
+        if (unzOpenCurrentFile(z) != UNZ_OK) {
+            unzClose(z);
+            return og_error_set(err, OG_ERR_PARSE, "%s: ZIP entry '%s' cannot be opened", file, name);
+        }
+        data = malloc((size_t)info.uncompressed_size + 1);
+        if (!data) {
+            unzCloseCurrentFile(z);
+            unzClose(z);
+            return og_error_set(err, OG_ERR_NOMEM, "%s: out of memory", file);
+        }
+        for (;;) {
+            unsigned char tmp[1];
+            int k = unzReadCurrentFile(z, data + got, (unsigned)((size_t)info.uncompressed_size - got));
+            if (k < 0) {
+                free(data);
+                unzCloseCurrentFile(z);
+                unzClose(z);
+                return og_error_set(err, OG_ERR_PARSE, "%s: ZIP entry '%s' is corrupt or truncated", file, name);
+            }
+            got += (size_t)k;
+            if (got == info.uncompressed_size) {
+                /* more data than declared is a lie: refuse */
+                if (unzReadCurrentFile(z, tmp, 1) > 0) {
+                    free(data);
+                    unzCloseCurrentFile(z);
+                    unzClose(z);
+                    return og_error_set(err, OG_ERR_RANGE, "%s: ZIP entry '%s' holds more than it declares", file,
+                                        name);
+                }
+                break;
+            }
+            if (k == 0)
+                break;
+        }
+        if (unzCloseCurrentFile(z) != UNZ_OK || got != info.uncompressed_size) {
+            free(data);
+            unzClose(z);
+            return og_error_set(err, OG_ERR_PARSE, "%s: ZIP entry '%s' fails its check (CRC or size)", file, name);
+        }
+        data[got] = 0;
+        total += got;
+        {
+            size_t len = strlen(name);
+            int is_design = !*xml && (!strcmp(name, "rocket.ork") || (len > 4 && !strcmp(name + len - 4, ".ork")));
+            if (is_design) {
+                *xml = data;
+                *xml_n = got;
+                ork->design_entry = strdup(name);
+            } else {
+                og_zip_entry *e = realloc(ork->entries, (size_t)(ork->entry_count + 1) * sizeof *e);
+                if (!e) {
+                    free(data);
+                    unzClose(z);
+                    return og_error_set(err, OG_ERR_NOMEM, "%s: out of memory", file);
+                }
+                ork->entries = e;
+                e[ork->entry_count].name = strdup(name);
+                e[ork->entry_count].data = data;
+                e[ork->entry_count].size = got;
+                ork->entry_count++;
+            }
+        }
+    }
+    unzClose(z);
+    if (rc != UNZ_END_OF_LIST_OF_FILE && rc != UNZ_OK) {
+        free(*xml);
+        *xml = NULL;
+        return og_error_set(err, OG_ERR_PARSE, "%s: ZIP directory is corrupt", file);
+    }
+    if (!*xml)
+        return og_error_set(err, OG_ERR_PARSE, "%s: the ZIP archive holds no rocket.ork", file);
+    return OG_OK;
+}
+
+/* ==== small XML helpers ============================================================================= */
+
+static int is_el(xmlNodePtr n, const char *name)
+{
+    return n && n->type == XML_ELEMENT_NODE && !strcmp((const char *)n->name, name);
+}
+
+static xmlNodePtr child(xmlNodePtr n, const char *name)
+{
+    xmlNodePtr c;
+    for (c = n ? n->children : NULL; c; c = c->next)
+        if (is_el(c, name))
+            return c;
+    return NULL;
+}
+
+/* Text of an element, trimmed, into buf. */
+static const char *text(xmlNodePtr n, char *buf, size_t size)
+{
+    xmlChar *t = xmlNodeGetContent(n);
+    const char *s = t ? (const char *)t : "";
+    size_t len;
+    while (*s == ' ' || *s == '\t' || *s == '\n' || *s == '\r')
+        s++;
+    og_copy_str(buf, size, s);
+    len = strlen(buf);
+    while (len && (buf[len - 1] == ' ' || buf[len - 1] == '\t' || buf[len - 1] == '\n' || buf[len - 1] == '\r'))
+        buf[--len] = 0;
+    xmlFree(t);
+    return buf;
+}
+
+static const char *attr(xmlNodePtr n, const char *name, char *buf, size_t size)
+{
+    xmlChar *a = xmlGetProp(n, (const xmlChar *)name);
+    if (!a)
+        return NULL;
+    og_copy_str(buf, size, (const char *)a);
+    xmlFree(a);
+    return buf;
+}
+
+/* Parses a whole string as a finite number. */
+static int parse_real(const char *s, double *v)
+{
+    char *end;
+    errno = 0;
+    if (!*s)
+        return 0;
+    if (!strcmp(s, "NaN")) {
+        *v = NAN;
+        return 1;
+    }
+    *v = strtod(s, &end);
+    while (*end == ' ')
+        end++;
+    return *end == 0 && errno != ERANGE && isfinite(*v);
+}
+
+/* Appends "/name[i]" to the path (i counted among same-named siblings), returns the old length. */
+static size_t push_path(reader *r, xmlNodePtr n)
+{
+    size_t old = strlen(r->path);
+    int i = 1;
+    xmlNodePtr s;
+    for (s = n->prev; s; s = s->prev)
+        if (s->type == XML_ELEMENT_NODE && !strcmp((const char *)s->name, (const char *)n->name))
+            i++;
+    snprintf(r->path + old, sizeof r->path - old, "%s%s[%d]", old ? "/" : "", (const char *)n->name, i);
+    return old;
+}
+
+static size_t push_field(reader *r, const char *name)
+{
+    size_t old = strlen(r->path);
+    snprintf(r->path + old, sizeof r->path - old, "/%s", name);
+    return old;
+}
+
+/* ==== enums ========================================================================================= */
+
+static int parse_enum(const char *s, const char *const *names, int count)
+{
+    int i;
+    for (i = 0; i < count; i++)
+        if (names[i] && !strcmp(s, names[i]))
+            return i;
+    return -1;
+}
+
+static int parse_event(const char *s, og_event_kind *e)
+{
+    static const struct { const char *name; og_event_kind e; } map[] = {
+        { "never", OG_EVENT_NEVER }, { "launch", OG_EVENT_LAUNCH }, { "ignition", OG_EVENT_IGNITION },
+        { "upper", OG_EVENT_UPPER_IGNITION }, { "burnout", OG_EVENT_BURNOUT }, { "ejection", OG_EVENT_EJECTION },
+        { "apogee", OG_EVENT_APOGEE }, { "altitude", OG_EVENT_ALTITUDE }, { "automatic", OG_EVENT_AUTOMATIC },
+        { "timer", OG_EVENT_TIMER }, { "upperignition", OG_EVENT_UPPER_IGNITION },
+        { "stageseparation", OG_EVENT_SEPARATION }, { "currentstageseparation", OG_EVENT_SEPARATION },
+        { "lowerstageseparation", OG_EVENT_LOWER_SEPARATION },
+    };
+    size_t i;
+    for (i = 0; i < sizeof map / sizeof map[0]; i++)
+        if (!strcmp(s, map[i].name)) {
+            *e = map[i].e;
+            return 1;
+        }
+    return 0;
+}
+
+/* ==== one field ===================================================================================== */
+
+static og_status read_field(reader *r, xmlNodePtr n, og_component *c, const og_field *f)
+{
+    char buf[128];
+    double v;
+    unsigned char *base = (unsigned char *)c;
+    og_real *real = (og_real *)(void *)(base + f->offset);
+    uint8_t *flag = (uint8_t *)(base + f->aux);
+    size_t old = push_field(r, f->element);
+    og_status st = OG_OK;
+
+    text(n, buf, sizeof buf);
+    /* OpenRocket 1.10 writes some sizes it works out itself as "auto VALUE" (packed radii): the value */
+    if ((f->type == OG_F_REAL || f->type == OG_F_DEG) && !strncmp(buf, "auto ", 5))
+        memmove(buf, buf + 5, strlen(buf + 5) + 1);
+    /* a nose cone or transition of thickness "filled" is solid */
+    if (f->type == OG_F_REAL && !strcmp(buf, "filled") && !strcmp(f->element, "thickness") &&
+        (c->kind == OG_KIND_NOSE_CONE || c->kind == OG_KIND_TRANSITION)) {
+        c->u.transition.filled = 1;
+        r->path[old] = 0;
+        return OG_OK;
+    }
+    switch (f->type) {
+    case OG_F_REAL:
+    case OG_F_DEG:
+    case OG_F_OPT:
+        if (!parse_real(buf, &v) || v != v) {
+            st = fail(r, OG_ERR_PARSE, n, "'%s' is not a number", buf);
+            break;
+        }
+        *real = (og_real)(f->type == OG_F_DEG ? v * DEG : v);
+        if (f->type == OG_F_OPT)
+            *flag = 1;
+        break;
+    case OG_F_AUTO:
+    case OG_F_CD:
+        if (!strncmp(buf, "auto", 4)) {
+            *flag = 1;
+            if (buf[4] == ' ' && parse_real(buf + 5, &v) && v == v)
+                *real = (og_real)v;
+        } else if (parse_real(buf, &v) && v == v) {
+            *flag = 0;
+            *real = (og_real)v;
+        } else {
+            st = fail(r, OG_ERR_PARSE, n, "'%s' is neither a number nor 'auto'", buf);
+        }
+        break;
+    case OG_F_BOOL:
+        if (!strcmp(buf, "true"))
+            *(uint8_t *)(base + f->offset) = 1;
+        else if (!strcmp(buf, "false"))
+            *(uint8_t *)(base + f->offset) = 0;
+        else
+            st = fail(r, OG_ERR_PARSE, n, "'%s' is not true or false", buf);
+        break;
+    case OG_F_INT: {
+        char *end;
+        long k = strtol(buf, &end, 10);
+        if (!*buf || *end || k < -1000000 || k > 1000000)
+            st = fail(r, OG_ERR_PARSE, n, "'%s' is not a whole number", buf);
+        else
+            *(int *)(void *)(base + f->offset) = (int)k;
+        break;
+    }
+    case OG_F_SHAPE: {
+        static const char *const names[] = { "conical", "ogive", "ellipsoid", "power", "parabolic", "haack" };
+        int k = parse_enum(buf, names, 6);
+        if (k < 0)
+            st = fail(r, OG_ERR_PARSE, n, "unknown shape '%s'", buf);
+        else
+            *(og_shape *)(void *)(base + f->offset) = (og_shape)k;
+        break;
+    }
+    case OG_F_SECTION: {
+        static const char *const names[] = { "square", "rounded", "airfoil" };
+        int k = parse_enum(buf, names, 3);
+        if (k < 0)
+            st = fail(r, OG_ERR_PARSE, n, "unknown cross section '%s'", buf);
+        else
+            *(og_cross_section *)(void *)(base + f->offset) = (og_cross_section)k;
+        break;
+    }
+    case OG_F_CLUSTER: {
+        static const char *const names[] = { "single", "double", "3-row", "3-ring", "4-row", "4-ring",
+                                             "5-ring", "6-row", "6-ring", "7-ring", "8-ring", "9-square" };
+        int k = parse_enum(buf, names, 12);
+        if (k < 0 && !strcmp(buf, "4-line"))
+            k = OG_CLUSTER_4_ROW;
+        if (k < 0 && !strcmp(buf, "3-line"))
+            k = OG_CLUSTER_3_ROW;
+        if (k < 0 && !strcmp(buf, "6-line"))
+            k = OG_CLUSTER_6_ROW;
+        if (k < 0)
+            st = fail(r, OG_ERR_PARSE, n, "unknown cluster configuration '%s'", buf);
+        else
+            *(og_cluster *)(void *)(base + f->offset) = (og_cluster)k;
+        break;
+    }
+    case OG_F_EVENT: {
+        og_event_kind e;
+        if (!parse_event(buf, &e))
+            st = fail(r, OG_ERR_PARSE, n, "unknown event '%s'", buf);
+        else
+            *(og_event_kind *)(void *)(base + f->offset) = e;
+        break;
+    }
+    case OG_F_MASSTYPE: {
+        static const char *const names[] = { "masscomponent", "altimeter", "flightcomputer", "deploymentcharge",
+                                             "tracker", "payload", "recoveryhardware", "battery" };
+        int k = parse_enum(buf, names, 8);
+        *(og_mass_type *)(void *)(base + f->offset) = k < 0 ? OG_MASS_GENERIC : (og_mass_type)k;
+        break;
+    }
+    case OG_F_FINISH: {
+        static const char *const names[] = { "normal", "rough", "unfinished", "smooth", "polished" };
+        int k = parse_enum(buf, names, 5);
+        if (k < 0) {
+            og_ork_warn(r->ork, "%s: unknown finish '%s', taken as regular paint", r->path, buf);
+            k = OG_FINISH_NORMAL;
+        }
+        *(og_finish *)(void *)(base + f->offset) = (og_finish)k;
+        break;
+    }
+    }
+    r->path[old] = 0;
+    return st;
+}
+
+/* ==== positions, materials, fin points, motor mounts ================================================ */
+
+static og_status read_position(reader *r, xmlNodePtr n, og_component *c)
+{
+    char buf[64], a[32];
+    double v;
+    const char *m = attr(n, "method", a, sizeof a);
+    size_t old = push_field(r, (const char *)n->name);
+    if (!m)
+        m = attr(n, "type", a, sizeof a);
+    if (!parse_real(text(n, buf, sizeof buf), &v) || v != v) {
+        og_status st = fail(r, OG_ERR_PARSE, n, "'%s' is not a number", buf);
+        r->path[old] = 0;
+        return st;
+    }
+    c->position.offset = (og_real)v;
+    if (m) {
+        static const char *const names[] = { "after", "top", "middle", "bottom", "absolute" };
+        int k = parse_enum(m, names, 5);
+        if (k < 0) {
+            og_status st = fail(r, OG_ERR_PARSE, n, "unknown position method '%s'", m);
+            r->path[old] = 0;
+            return st;
+        }
+        c->position.method = (og_axial_method)k;
+    }
+    r->path[old] = 0;
+    return OG_OK;
+}
+
+static og_status read_material(reader *r, xmlNodePtr n, og_material *m)
+{
+    char buf[64], name[OG_MAX_NAME];
+    double v;
+    size_t old = push_field(r, (const char *)n->name);
+    const char *type = attr(n, "type", buf, sizeof buf);
+    og_status st = OG_OK;
+    if (!type || !strcmp(type, "bulk"))
+        m->type = OG_MATERIAL_BULK;
+    else if (!strcmp(type, "surface"))
+        m->type = OG_MATERIAL_SURFACE;
+    else if (!strcmp(type, "line"))
+        m->type = OG_MATERIAL_LINE;
+    else
+        st = fail(r, OG_ERR_PARSE, n, "unknown material type '%s'", type);
+    if (!st) {
+        if (!attr(n, "density", buf, sizeof buf) || !parse_real(buf, &v) || v != v)
+            st = fail(r, OG_ERR_PARSE, n, "material density missing or not a number");
+        else
+            m->density = (og_real)v;
+    }
+    if (!st)
+        og_copy_str(m->name, sizeof m->name, text(n, name, sizeof name));
+    r->path[old] = 0;
+    return st;
+}
+
+static og_status read_finpoints(reader *r, xmlNodePtr n, og_component *c)
+{
+    xmlNodePtr p;
+    int count = 0;
+    size_t old = push_field(r, "finpoints");
+    for (p = n->children; p; p = p->next) {
+        char bx[64], by[64];
+        double x, y;
+        if (!is_el(p, "point"))
+            continue;
+        if (count >= OG_MAX_FIN_POINTS) {
+            og_status st = fail(r, OG_ERR_FULL, p, "more than %d fin points: raise OG_MAX_FIN_POINTS", OG_MAX_FIN_POINTS);
+            r->path[old] = 0;
+            return st;
+        }
+        if (!attr(p, "x", bx, sizeof bx) || !attr(p, "y", by, sizeof by) || !parse_real(bx, &x) ||
+            !parse_real(by, &y) || x != x || y != y) {
+            og_status st = fail(r, OG_ERR_PARSE, p, "point %d needs numeric x and y", count + 1);
+            r->path[old] = 0;
+            return st;
+        }
+        c->u.fins.points[count].x = (og_real)x;
+        c->u.fins.points[count].y = (og_real)y;
+        count++;
+    }
+    c->u.fins.point_count = count;
+    r->path[old] = 0;
+    return OG_OK;
+}
+
+static int config_index(const og_rocket *rk, const char *id)
+{
+    int i;
+    for (i = 0; i < rk->config_count; i++)
+        if (!strcmp(rk->configs[i].id, id))
+            return i;
+    return -1;
+}
+
+static og_status read_motormount(reader *r, xmlNodePtr n, og_component *c, uint16_t index)
+{
+    og_motor_mount *mm = c->kind == OG_KIND_BODY_TUBE ? &c->u.body_tube.mount : &c->u.ring.mount;
+    og_rocket *rk = &r->ork->rocket;
+    xmlNodePtr e;
+    char buf[128];
+    double v;
+    size_t old = push_field(r, "motormount");
+    mm->is_mount = 1;
+    for (e = n->children; e; e = e->next) {
+        if (e->type != XML_ELEMENT_NODE)
+            continue;
+        if (is_el(e, "ignitionevent")) {
+            if (!parse_event(text(e, buf, sizeof buf), &mm->ignition_event)) {
+                og_status st = fail(r, OG_ERR_PARSE, e, "unknown ignition event '%s'", buf);
+                r->path[old] = 0;
+                return st;
+            }
+        } else if (is_el(e, "ignitiondelay") || is_el(e, "overhang")) {
+            if (!parse_real(text(e, buf, sizeof buf), &v) || v != v) {
+                og_status st = fail(r, OG_ERR_PARSE, e, "%s '%s' is not a number", (const char *)e->name, buf);
+                r->path[old] = 0;
+                return st;
+            }
+            if (is_el(e, "overhang"))
+                mm->overhang = (og_real)v;
+            else
+                mm->ignition_delay = (og_real)v;
+        }
+    }
+    /* motors and ignition per configuration */
+    for (e = n->children; e; e = e->next) {
+        char id[64];
+        int ci;
+        og_motor_slot slot;
+        xmlNodePtr f;
+        int known = 0, s;
+        if (!is_el(e, "motor") && !is_el(e, "ignitionconfiguration"))
+            continue;
+        if (!attr(e, "configid", id, sizeof id))
+            continue;
+        ci = config_index(rk, id);
+        if (ci < 0) {
+            og_ork_warn(r->ork, "%s: motor for unknown configuration %s ignored", r->path, id);
+            continue;
+        }
+        memset(&slot, 0, sizeof slot);
+        slot.mount = index;
+        slot.ignition_event = OG_EVENT_AUTOMATIC;
+        for (s = 0; s < rk->configs[ci].slot_count; s++)
+            if (rk->configs[ci].slots[s].mount == index) {
+                slot = rk->configs[ci].slots[s];
+                known = 1;
+            }
+        if (is_el(e, "motor")) {
+            slot.delay = 0;
+            for (f = e->children; f; f = f->next) {
+                if (is_el(f, "manufacturer"))
+                    og_copy_str(slot.manufacturer, sizeof slot.manufacturer, text(f, buf, sizeof buf));
+                else if (is_el(f, "designation"))
+                    og_copy_str(slot.designation, sizeof slot.designation, text(f, buf, sizeof buf));
+                else if (is_el(f, "digest"))
+                    og_copy_str(slot.digest, sizeof slot.digest, text(f, buf, sizeof buf));
+                else if (is_el(f, "delay")) {
+                    text(f, buf, sizeof buf);
+                    if (!strcmp(buf, "none") || !strcmp(buf, "P"))
+                        slot.delay = -1;
+                    else if (!parse_real(buf, &v) || v != v) {
+                        og_status st = fail(r, OG_ERR_PARSE, f, "motor delay '%s' is not a number", buf);
+                        r->path[old] = 0;
+                        return st;
+                    } else
+                        slot.delay = (og_real)v;
+                }
+            }
+        } else {
+            for (f = e->children; f; f = f->next) {
+                if (is_el(f, "ignitionevent"))
+                    (void)parse_event(text(f, buf, sizeof buf), &slot.ignition_event);
+                else if (is_el(f, "ignitiondelay") && parse_real(text(f, buf, sizeof buf), &v) && v == v)
+                    slot.ignition_delay = (og_real)v;
+            }
+        }
+        if (!known && !is_el(e, "motor"))
+            continue; /* ignition settings of a configuration with no motor here */
+        if (og_rocket_set_motor(rk, ci, index, &slot) != OG_OK) {
+            og_status st = fail(r, OG_ERR_FULL, e, "too many motor mounts in one configuration: raise OG_MAX_MOUNTS (%d)",
+                                OG_MAX_MOUNTS);
+            r->path[old] = 0;
+            return st;
+        }
+    }
+    r->path[old] = 0;
+    return OG_OK;
+}
+
+/* deploymentconfiguration / separationconfiguration: per-configuration event settings */
+static og_status read_config_event(reader *r, xmlNodePtr n, uint16_t index, int separation)
+{
+    og_rocket *rk = &r->ork->rocket;
+    char id[64], buf[64];
+    int ci;
+    xmlNodePtr f;
+    og_config_event ev;
+    double v;
+    if (!attr(n, "configid", id, sizeof id) || (ci = config_index(rk, id)) < 0)
+        return OG_OK;
+    memset(&ev, 0, sizeof ev);
+    ev.component = index;
+    for (f = n->children; f; f = f->next) {
+        if (is_el(f, separation ? "separationevent" : "deployevent")) {
+            if (!parse_event(text(f, buf, sizeof buf), &ev.event))
+                return fail(r, OG_ERR_PARSE, f, "unknown event '%s'", buf);
+        } else if (is_el(f, separation ? "separationaltitude" : "deployaltitude") &&
+                   parse_real(text(f, buf, sizeof buf), &v) && v == v)
+            ev.altitude = (og_real)v;
+        else if (is_el(f, separation ? "separationdelay" : "deploydelay") &&
+                 parse_real(text(f, buf, sizeof buf), &v) && v == v)
+            ev.delay = (og_real)v;
+    }
+    if (rk->configs[ci].event_count >= OG_MAX_CONFIG_EVENTS)
+        return fail(r, OG_ERR_FULL, n, "too many per-configuration events: raise OG_MAX_CONFIG_EVENTS (%d)",
+                    OG_MAX_CONFIG_EVENTS);
+    rk->configs[ci].events[rk->configs[ci].event_count++] = ev;
+    return OG_OK;
+}
+
+/* ==== components ==================================================================================== */
+
+static og_kind kind_of(const char *name)
+{
+    int k;
+    for (k = OG_KIND_STAGE; k < OG_KIND_COUNT; k++)
+        if (!strcmp(name, og_kind_name((og_kind)k)))
+            return (og_kind)k;
+    return OG_KIND_NONE;
+}
+
+static og_status read_children(reader *r, xmlNodePtr subs, uint16_t parent, int depth);
+
+static og_status read_component(reader *r, xmlNodePtr n, og_kind kind, uint16_t parent, int depth)
+{
+    og_component c;
+    og_error aerr;
+    uint16_t index;
+    xmlNodePtr e;
+    og_status st;
+    const og_field *tables[2];
+    int t;
+    char buf[OG_MAX_NAME * 2];
+
+    if (depth > OG_ORK_MAX_DEPTH)
+        return fail(r, OG_ERR_RANGE, n, "components nested deeper than %d levels: refused", OG_ORK_MAX_DEPTH);
+    (void)og_component_defaults(&c, kind);
+    /* what the file does not say takes the .ork defaults, not ogive's defaults */
+    c.position.method = (kind == OG_KIND_STAGE || kind == OG_KIND_NOSE_CONE || kind == OG_KIND_TRANSITION ||
+                         kind == OG_KIND_BODY_TUBE) ? OG_AXIAL_AFTER : OG_AXIAL_TOP;
+    c.position.offset = 0;
+    tables[0] = og_ork_fields(kind, 1);
+    tables[1] = og_ork_fields(kind, 0);
+    if (kind == OG_KIND_NOSE_CONE || kind == OG_KIND_TRANSITION) {
+        c.u.transition.fore_radius_auto = 0;
+        c.u.transition.aft_radius_auto = 0;
+        c.u.transition.clipped = 1;
+    }
+    if (kind == OG_KIND_BODY_TUBE)
+        c.u.body_tube.radius_auto = 0;
+    if (kind == OG_KIND_TUBE_FINS)
+        c.u.tube_fins.radius_auto = 0;
+    if (kind == OG_KIND_INNER_TUBE || kind == OG_KIND_TUBE_COUPLER || kind == OG_KIND_CENTERING_RING ||
+        kind == OG_KIND_BULKHEAD || kind == OG_KIND_ENGINE_BLOCK) {
+        c.u.ring.outer_auto = 0;
+        c.u.ring.inner_auto = 0;
+    }
+    if (kind == OG_KIND_PARACHUTE || kind == OG_KIND_STREAMER) {
+        if (kind == OG_KIND_PARACHUTE)
+            c.u.parachute.cd_auto = 0;
+        else
+            c.u.streamer.cd_auto = 0;
+    }
+    for (e = n->children; e; e = e->next) {
+        const og_field *f;
+        int done = 0;
+        if (e->type != XML_ELEMENT_NODE)
+            continue;
+        if (is_el(e, "name")) {
+            og_copy_str(c.name, sizeof c.name, text(e, buf, sizeof buf));
+            continue;
+        }
+        if (is_el(e, "axialoffset") || (is_el(e, "position") && !child(n, "axialoffset"))) {
+            if ((st = read_position(r, e, &c)) != OG_OK)
+                return st;
+            continue;
+        }
+        if (is_el(e, "material")) {
+            if ((st = read_material(r, e, &c.material)) != OG_OK)
+                return st;
+            continue;
+        }
+        if (is_el(e, "linematerial") && kind == OG_KIND_PARACHUTE) {
+            if ((st = read_material(r, e, &c.u.parachute.line_material)) != OG_OK)
+                return st;
+            continue;
+        }
+        if (is_el(e, "filletmaterial") && (kind == OG_KIND_TRAPEZOID_FINS || kind == OG_KIND_ELLIPTICAL_FINS ||
+                                          kind == OG_KIND_FREEFORM_FINS)) {
+            og_material fm;
+            if ((st = read_material(r, e, &fm)) != OG_OK)
+                return st;
+            c.u.fins.fillet_density = fm.density;
+            continue;
+        }
+        if (is_el(e, "finpoints") && kind == OG_KIND_FREEFORM_FINS) {
+            if ((st = read_finpoints(r, e, &c)) != OG_OK)
+                return st;
+            continue;
+        }
+        if (is_el(e, "tabposition") && (kind == OG_KIND_TRAPEZOID_FINS || kind == OG_KIND_ELLIPTICAL_FINS ||
+                                       kind == OG_KIND_FREEFORM_FINS)) {
+            /* kept as read: relative to the root's front, centre or end (resolved below) */
+            double v;
+            if (parse_real(text(e, buf, sizeof buf), &v) && v == v)
+                c.u.fins.tab_position = (og_real)v;
+            continue;
+        }
+        if (is_el(e, "overridesubcomponents")) {
+            uint8_t on = !strcmp(text(e, buf, sizeof buf), "true");
+            c.override.mass_subcomponents = c.override.cg_subcomponents = c.override.cd_subcomponents = on;
+            continue;
+        }
+        if (is_el(e, "motormount") || is_el(e, "subcomponents") || is_el(e, "deploymentconfiguration") ||
+            is_el(e, "separationconfiguration"))
+            continue; /* after the component is in the tree */
+        for (t = 0; t < 2 && !done; t++)
+            for (f = tables[t]; f->element; f++)
+                if (is_el(e, f->element)) {
+                    if ((st = read_field(r, e, &c, f)) != OG_OK)
+                        return st;
+                    done = 1;
+                    break;
+                }
+    }
+    /* tab position relative to the front of the root chord */
+    if (kind == OG_KIND_TRAPEZOID_FINS || kind == OG_KIND_ELLIPTICAL_FINS || kind == OG_KIND_FREEFORM_FINS) {
+        xmlNodePtr tp = child(n, "tabposition");
+        char rel[32];
+        if (tp && attr(tp, "relativeto", rel, sizeof rel)) {
+            og_real root = kind == OG_KIND_FREEFORM_FINS && c.u.fins.point_count > 0
+                               ? c.u.fins.points[c.u.fins.point_count - 1].x
+                               : c.u.fins.root_chord;
+            if (!strcmp(rel, "center") || !strcmp(rel, "middle"))
+                c.u.fins.tab_position = root / 2 - c.u.fins.tab_length / 2 + c.u.fins.tab_position;
+            else if (!strcmp(rel, "end") || !strcmp(rel, "bottom"))
+                c.u.fins.tab_position = root - c.u.fins.tab_length + c.u.fins.tab_position;
+        }
+    }
+    if (kind == OG_KIND_INNER_TUBE || kind == OG_KIND_TUBE_COUPLER || kind == OG_KIND_ENGINE_BLOCK)
+        c.u.ring.uses_thickness = 1;
+    st = og_rocket_add(&r->ork->rocket, parent, OG_NONE, &c, &index, &aerr);
+    if (st == OG_ERR_FULL)
+        return fail(r, OG_ERR_FULL, n, "more than %d components: raise OG_MAX_COMPONENTS", OG_MAX_COMPONENTS);
+    if (st)
+        return fail(r, st, n, "%s", aerr.message);
+    r->ork->nodes[index] = n;
+    for (e = n->children; e; e = e->next) {
+        if (is_el(e, "motormount") && (kind == OG_KIND_BODY_TUBE || kind == OG_KIND_INNER_TUBE)) {
+            og_component *cc = &r->ork->rocket.components[index];
+            if ((st = read_motormount(r, e, cc, index)) != OG_OK)
+                return st;
+        } else if (is_el(e, "deploymentconfiguration") || is_el(e, "separationconfiguration")) {
+            if ((st = read_config_event(r, e, index, is_el(e, "separationconfiguration"))) != OG_OK)
+                return st;
+        }
+    }
+    {
+        xmlNodePtr subs = child(n, "subcomponents");
+        if (subs)
+            return read_children(r, subs, index, depth + 1);
+    }
+    return OG_OK;
+}
+
+static og_status read_children(reader *r, xmlNodePtr subs, uint16_t parent, int depth)
+{
+    xmlNodePtr e;
+    for (e = subs->children; e; e = e->next) {
+        og_kind kind;
+        size_t old;
+        og_status st;
+        if (e->type != XML_ELEMENT_NODE)
+            continue;
+        old = push_path(r, e);
+        kind = kind_of((const char *)e->name);
+        if (kind == OG_KIND_NONE) {
+            const char *nm = (const char *)e->name;
+            if (!strcmp(nm, "podset") || !strcmp(nm, "parallelstage") || !strcmp(nm, "boosterset"))
+                og_ork_warn(r->ork, "%s: %s is kept in the file but not simulated yet (ignored with its contents)",
+                            r->path, nm);
+            else
+                og_ork_warn(r->ork, "%s: unknown component <%s> kept in the file but ignored", r->path, nm);
+            r->path[old] = 0;
+            continue;
+        }
+        if (!og_kind_allowed(r->ork->rocket.components[parent].kind, kind)) {
+            og_status s2 = fail(r, OG_ERR_INVALID, e, "a %s cannot be placed in a %s", og_kind_name(kind),
+                                og_kind_name(r->ork->rocket.components[parent].kind));
+            r->path[old] = 0;
+            return s2;
+        }
+        st = read_component(r, e, kind, parent, depth);
+        r->path[old] = 0;
+        if (st)
+            return st;
+    }
+    return OG_OK;
+}
+
+/* ==== the rocket ==================================================================================== */
+
+static og_status read_rocket(reader *r, xmlNodePtr rocket)
+{
+    og_rocket *rk = &r->ork->rocket;
+    xmlNodePtr e, subs;
+    char buf[OG_MAX_NAME * 2];
+    size_t old;
+    og_status st;
+
+    og_rocket_init(rk, NULL);
+    old = push_path(r, rocket);
+    (void)old;
+    for (e = rocket->children; e; e = e->next) {
+        if (is_el(e, "name")) {
+            og_copy_str(rk->name, sizeof rk->name, text(e, buf, sizeof buf));
+            og_copy_str(rk->components[OG_ROOT].name, sizeof rk->components[OG_ROOT].name, rk->name);
+        } else if (is_el(e, "motorconfiguration")) {
+            char id[64], def[16];
+            int ci;
+            xmlNodePtr nm;
+            if (!attr(e, "configid", id, sizeof id))
+                continue;
+            if (og_rocket_add_config(rk, id, &ci) != OG_OK)
+                return fail(r, OG_ERR_FULL, e, "more than %d motor configurations: raise OG_MAX_CONFIGS", OG_MAX_CONFIGS);
+            r->ork->config_nodes[ci] = e;
+            if ((nm = child(e, "name")) != NULL)
+                og_copy_str(rk->configs[ci].name, sizeof rk->configs[ci].name, text(nm, buf, sizeof buf));
+            if (attr(e, "default", def, sizeof def) && !strcmp(def, "true"))
+                rk->default_config = ci;
+        } else if (is_el(e, "referencetype")) {
+            text(e, buf, sizeof buf);
+            rk->reference_type = !strcmp(buf, "nosecone") ? OG_REFERENCE_NOSECONE
+                                 : !strcmp(buf, "custom") ? OG_REFERENCE_CUSTOM
+                                                          : OG_REFERENCE_MAXIMUM;
+        } else if (is_el(e, "customreference")) {
+            double v;
+            if (parse_real(text(e, buf, sizeof buf), &v) && v == v)
+                rk->custom_reference_length = (og_real)v;
+        } else if (is_el(e, "overridemass") || is_el(e, "overridecg")) {
+            og_component *root = &rk->components[OG_ROOT];
+            double v;
+            if (parse_real(text(e, buf, sizeof buf), &v) && v == v) {
+                if (is_el(e, "overridemass")) {
+                    root->override.mass_enabled = 1;
+                    root->override.mass = (og_real)v;
+                } else {
+                    root->override.cg_enabled = 1;
+                    root->override.cg = (og_real)v;
+                }
+                root->override.mass_subcomponents = root->override.cg_subcomponents = 1;
+            }
+        }
+    }
+    r->ork->nodes[OG_ROOT] = rocket;
+    subs = child(rocket, "subcomponents");
+    if (!subs)
+        return fail(r, OG_ERR_PARSE, rocket, "the rocket has no <subcomponents> (no stages)");
+    st = read_children(r, subs, OG_ROOT, 1);
+    r->path[0] = 0;
+    return st;
+}
+
+/* ==== simulations =================================================================================== */
+
+static void read_conditions(reader *r, xmlNodePtr cond, og_ork_sim *s)
+{
+    og_launch *l = &s->launch;
+    xmlNodePtr e;
+    char buf[128];
+    double v;
+    int has_model = 0;
+    og_launch_defaults(l);
+    l->into_wind = 0;
+    for (e = cond->children; e; e = e->next) {
+        const char *nm;
+        if (e->type != XML_ELEMENT_NODE)
+            continue;
+        nm = (const char *)e->name;
+        text(e, buf, sizeof buf);
+        if (!strcmp(nm, "configid")) {
+            og_copy_str(s->config_id, sizeof s->config_id, buf);
+            s->config = config_index(&r->ork->rocket, buf);
+        } else if (!strcmp(nm, "launchintowind"))
+            l->into_wind = !strcmp(buf, "true");
+        else if (!strcmp(nm, "windmodeltype")) {
+            l->wind_model = !strcmp(buf, "MultiLevel") || !strcmp(buf, "multilevel") ? OG_WIND_MULTILEVEL
+                                                                                      : OG_WIND_AVERAGE;
+            has_model = 1;
+        } else if (!strcmp(nm, "atmosphere")) {
+            char model[32];
+            xmlNodePtr b;
+            l->isa = !attr(e, "model", model, sizeof model) || !strcmp(model, "isa");
+            if ((b = child(e, "basetemperature")) != NULL && parse_real(text(b, buf, sizeof buf), &v) && v == v)
+                l->base_temperature = (og_real)v;
+            if ((b = child(e, "basepressure")) != NULL && parse_real(text(b, buf, sizeof buf), &v) && v == v)
+                l->base_pressure = (og_real)v;
+        } else if (!strcmp(nm, "wind")) {
+            char model[32];
+            if (attr(e, "model", model, sizeof model) && !strcmp(model, "multilevel")) {
+                xmlNodePtr w;
+                l->wind_level_count = 0;
+                for (w = e->children; w; w = w->next) {
+                    og_wind_level lv;
+                    char a[64];
+                    double x;
+                    if (!is_el(w, "windlevel"))
+                        continue;
+                    if (l->wind_level_count >= OG_MAX_WIND_LEVELS) {
+                        og_ork_warn(r->ork, "simulation '%s': more than %d wind levels, the rest ignored "
+                                            "(raise OG_MAX_WIND_LEVELS)", s->name, OG_MAX_WIND_LEVELS);
+                        break;
+                    }
+                    memset(&lv, 0, sizeof lv);
+                    if (attr(w, "altitude", a, sizeof a) && parse_real(a, &x) && x == x) lv.altitude = (og_real)x;
+                    if (attr(w, "speed", a, sizeof a) && parse_real(a, &x) && x == x) lv.speed = (og_real)x;
+                    if (attr(w, "direction", a, sizeof a) && parse_real(a, &x) && x == x) lv.direction = (og_real)x;
+                    if (attr(w, "standarddeviation", a, sizeof a) && parse_real(a, &x) && x == x)
+                        lv.standard_deviation = (og_real)x;
+                    l->wind_levels[l->wind_level_count++] = lv;
+                }
+            }
+        } else if (parse_real(buf, &v) && v == v) {
+            if (!strcmp(nm, "launchrodlength")) l->rod_length = (og_real)v;
+            else if (!strcmp(nm, "launchrodangle")) l->rod_angle = (og_real)(v * DEG);
+            else if (!strcmp(nm, "launchroddirection")) l->rod_direction = (og_real)(v * DEG);
+            else if (!strcmp(nm, "windaverage")) l->wind_speed = (og_real)v;
+            else if (!strcmp(nm, "windturbulence")) l->wind_turbulence = (og_real)v;
+            else if (!strcmp(nm, "winddirection")) l->wind_direction = (og_real)v; /* radians in the file */
+            else if (!strcmp(nm, "launchaltitude")) l->altitude = (og_real)v;
+            else if (!strcmp(nm, "launchlatitude")) l->latitude = (og_real)(v * DEG);
+            else if (!strcmp(nm, "launchlongitude")) l->longitude = (og_real)(v * DEG);
+            else if (!strcmp(nm, "timestep")) l->time_step = (og_real)v;
+            else if (!strcmp(nm, "maxtime")) l->max_time = (og_real)v;
+            else if (!strcmp(nm, "maxanglestep") || !strcmp(nm, "maximumangle")) l->max_angle_step = (og_real)v;
+        }
+    }
+    if (!has_model)
+        l->wind_model = OG_WIND_AVERAGE;
+    /* format 1.0 had no wind direction and no launch-into-wind: the wind blew along the rod direction */
+    if (!child(cond, "winddirection"))
+        l->wind_direction = (og_real)(90.0 * DEG);
+}
+
+static og_real attr_real(xmlNodePtr n, const char *name)
+{
+    char buf[64];
+    double v;
+    if (attr(n, name, buf, sizeof buf) && parse_real(buf, &v))
+        return (og_real)v;
+    return (og_real)NAN;
+}
+
+static og_status read_simulations(reader *r, xmlNodePtr root)
+{
+    xmlNodePtr sims = child(root, "simulations"), e;
+    og_ork *ork = r->ork;
+    int n = 0;
+    char buf[OG_MAX_NAME * 2];
+    if (!sims)
+        return OG_OK;
+    for (e = sims->children; e; e = e->next)
+        if (is_el(e, "simulation"))
+            n++;
+    if (!n)
+        return OG_OK;
+    ork->sims = calloc((size_t)n, sizeof *ork->sims);
+    ork->sim_nodes = calloc((size_t)n, sizeof *ork->sim_nodes);
+    if (!ork->sims || !ork->sim_nodes)
+        return og_error_set(r->err, OG_ERR_NOMEM, "%s: out of memory", r->file);
+    for (e = sims->children; e; e = e->next) {
+        og_ork_sim *s;
+        xmlNodePtr c, fd;
+        if (!is_el(e, "simulation"))
+            continue;
+        s = &ork->sims[ork->sim_count];
+        ork->sim_nodes[ork->sim_count++] = e;
+        s->config = -1;
+        attr(e, "status", s->status, sizeof s->status);
+        if ((c = child(e, "name")) != NULL)
+            og_copy_str(s->name, sizeof s->name, text(c, buf, sizeof buf));
+        if ((c = child(e, "conditions")) != NULL)
+            read_conditions(r, c, s);
+        else
+            og_launch_defaults(&s->launch);
+        if (s->config < 0 && ork->rocket.default_config >= 0 && !s->config_id[0])
+            s->config = ork->rocket.default_config;
+        fd = child(e, "flightdata");
+        if (fd) {
+            xmlNodePtr b;
+            s->has_stored = 1;
+            s->stored.max_altitude = attr_real(fd, "maxaltitude");
+            s->stored.max_velocity = attr_real(fd, "maxvelocity");
+            s->stored.max_acceleration = attr_real(fd, "maxacceleration");
+            s->stored.max_mach = attr_real(fd, "maxmach");
+            s->stored.time_to_apogee = attr_real(fd, "timetoapogee");
+            s->stored.flight_time = attr_real(fd, "flighttime");
+            s->stored.ground_hit_velocity = attr_real(fd, "groundhitvelocity");
+            s->stored.launch_rod_velocity = attr_real(fd, "launchrodvelocity");
+            s->stored.deployment_velocity = attr_real(fd, "deploymentvelocity");
+            s->stored.optimum_delay = attr_real(fd, "optimumdelay");
+            for (b = fd->children; b; b = b->next)
+                if (is_el(b, "databranch"))
+                    s->branch_count++;
+        }
+    }
+    return OG_OK;
+}
+
+/* ==== loading ======================================================================================= */
+
+static og_status load(og_ork *ork, const unsigned char *data, size_t size, const char *file, og_error *err)
+{
+    unsigned char *xml = NULL;
+    size_t xml_n = 0;
+    og_status st;
+    xmlNodePtr root, rocket;
+    reader r;
+    char ver[32];
+    int own = 0;
+
+    if (size == 0)
+        return og_error_set(err, OG_ERR_PARSE, "%s: the file is empty", file);
+    if (size >= 2 && data[0] == 0x1f && data[1] == 0x8b) {
+        ork->container = OG_CONTAINER_GZIP;
+        if ((st = gunzip(data, size, &xml, &xml_n, file, err)) != OG_OK)
+            return st;
+        own = 1;
+    } else if (size >= 4 && data[0] == 'P' && data[1] == 'K' && data[2] == 3 && data[3] == 4) {
+        ork->container = OG_CONTAINER_ZIP;
+        if ((st = unzip_all(ork, data, size, &xml, &xml_n, file, err)) != OG_OK)
+            return st;
+        own = 1;
+    } else {
+        ork->container = OG_CONTAINER_PLAIN;
+        xml = (unsigned char *)(uintptr_t)data;
+        xml_n = size;
+    }
+    if (xml_n > OG_ORK_MAX_BYTES || xml_n > 0x7FFFFFFF) {
+        if (own)
+            free(xml);
+        return og_error_set(err, OG_ERR_RANGE, "%s: the design is larger than %d MiB: refused", file,
+                            (int)(OG_ORK_MAX_BYTES >> 20));
+    }
+    /* no network, no external entities or DTDs, entities left unexpanded */
+    ork->doc = xmlReadMemory((const char *)xml, (int)xml_n, file, NULL, XML_PARSE_NONET | XML_PARSE_NOERROR |
+                                                                          XML_PARSE_NOWARNING);
+    if (!ork->doc) {
+        const xmlError *xe = xmlGetLastError();
+        if (xe && err) {
+            og_error_printf(err, OG_ERR_PARSE, "%s: line %d: XML error: %s", file, xe->line,
+                            xe->message ? xe->message : "malformed");
+            {
+                size_t l = strlen(err->message);
+                while (l && err->message[l - 1] == '\n')
+                    err->message[--l] = 0;
+            }
+            err->line = xe->line;
+            err->column = xe->int2;
+        } else {
+            og_error_set(err, OG_ERR_PARSE, "%s: not an XML document", file);
+        }
+        if (own)
+            free(xml);
+        return OG_ERR_PARSE;
+    }
+    if (own)
+        free(xml);
+    root = xmlDocGetRootElement(ork->doc);
+    if (!root || !is_el(root, "openrocket"))
+        return og_error_set(err, OG_ERR_PARSE, "%s: not an OpenRocket file (the root element is <%s>)", file,
+                            root ? (const char *)root->name : "none");
+    if (!attr(root, "version", ver, sizeof ver))
+        return og_error_set(err, OG_ERR_PARSE, "%s: <openrocket> has no version", file);
+    og_copy_str(ork->version, sizeof ork->version, ver);
+    memset(&r, 0, sizeof r);
+    r.ork = ork;
+    r.file = file;
+    r.err = err;
+    {
+        int major = 0, minor = 0;
+        if (sscanf(ver, "%d.%d", &major, &minor) != 2 || major != 1)
+            return og_error_set(err, OG_ERR_UNSUPPORTED, "%s: file format version '%s' is not 1.x", file, ver);
+        r.version = major + minor / 100.0;
+        if (minor > 10)
+            og_ork_warn(ork, "file format %s is newer than 1.10: read as far as ogive understands it", ver);
+    }
+    rocket = child(root, "rocket");
+    if (!rocket)
+        return og_error_set(err, OG_ERR_PARSE, "%s: no <rocket> element", file);
+    ork->rocket_node = rocket;
+    if ((st = read_rocket(&r, rocket)) != OG_OK)
+        return st;
+    if ((st = read_simulations(&r, root)) != OG_OK)
+        return st;
+    {
+        og_error verr;
+        if (og_rocket_validate(&ork->rocket, &verr) != OG_OK) {
+            /* name the element of the component and field */
+            char path[512] = "";
+            if (verr.component >= 0 && verr.component < OG_MAX_COMPONENTS && ork->nodes[verr.component]) {
+                xmlChar *p = xmlGetNodePath(ork->nodes[verr.component]);
+                snprintf(path, sizeof path, "%s/%s", p ? (const char *)p : "", verr.where);
+                xmlFree(p);
+            }
+            if (err) {
+                *err = verr;
+                err->line = verr.component >= 0 && ork->nodes[verr.component]
+                                ? (int)xmlGetLineNo(ork->nodes[verr.component])
+                                : 0;
+                og_error_printf(err, verr.status, "%s: %s%s%s", file, path, path[0] ? ": " : "", verr.message);
+                og_copy_str(err->where, sizeof err->where, path);
+            }
+            return verr.status;
+        }
+    }
+    ork->loaded = ork->rocket;
+    return OG_OK;
+}
+
+og_status og_ork_load_memory(const void *data, size_t size, const char *name, og_ork **out, og_error *err)
+{
+    og_ork *ork;
+    og_status st;
+    og_error_clear(err);
+    if (!out || (!data && size))
+        return og_error_set(err, OG_ERR_INVALID, "no output or no data given");
+    *out = NULL;
+    if (!name)
+        name = "(memory)";
+    ork = calloc(1, sizeof *ork);
+    if (!ork)
+        return og_error_set(err, OG_ERR_NOMEM, "%s: out of memory", name);
+    st = load(ork, data, size, name, err);
+    if (st) {
+        og_ork_free(ork);
+        return st;
+    }
+    *out = ork;
+    return OG_OK;
+}
+
+og_status og_ork_load(const char *path, og_ork **out, og_error *err)
+{
+    char *data;
+    size_t size;
+    og_status st = og_file_read(path, OG_ORK_MAX_BYTES, &data, &size, err);
+    if (st)
+        return st;
+    st = og_ork_load_memory(data, size, path, out, err);
+    free(data);
+    return st;
+}
+
+void og_ork_free(og_ork *ork)
+{
+    int i;
+    if (!ork)
+        return;
+    if (ork->doc)
+        xmlFreeDoc(ork->doc);
+    for (i = 0; i < ork->entry_count; i++) {
+        free(ork->entries[i].name);
+        free(ork->entries[i].data);
+    }
+    free(ork->entries);
+    free(ork->design_entry);
+    for (i = 0; i < ork->warning_count; i++)
+        free(ork->warnings[i]);
+    free(ork->warnings);
+    free(ork->sims);
+    free(ork->sim_nodes);
+    free(ork);
+}
+
+og_rocket *og_ork_rocket(og_ork *ork) { return ork ? &ork->rocket : NULL; }
+const char *og_ork_version(const og_ork *ork) { return ork ? ork->version : ""; }
+og_container og_ork_container(const og_ork *ork) { return ork ? ork->container : OG_CONTAINER_PLAIN; }
+int og_ork_sim_count(const og_ork *ork) { return ork ? ork->sim_count : 0; }
+og_ork_sim *og_ork_sim_get(og_ork *ork, int i) { return ork && i >= 0 && i < ork->sim_count ? &ork->sims[i] : NULL; }
+int og_ork_warning_count(const og_ork *ork) { return ork ? ork->warning_count : 0; }
+const char *og_ork_warning(const og_ork *ork, int i)
+{
+    return ork && i >= 0 && i < ork->warning_count ? ork->warnings[i] : NULL;
+}
+
+/* ==== stored time series ============================================================================ */
+
+og_status og_ork_series_load(const og_ork *ork, int sim, int branch, og_ork_series **out, og_error *err)
+{
+    xmlNodePtr fd, b, dp;
+    og_ork_series *s;
+    int k = 0, cols = 1, rows = 0, cap = 0;
+    char *types;
+    const char *p;
+
+    og_error_clear(err);
+    if (!ork || !out || sim < 0 || sim >= ork->sim_count)
+        return og_error_set(err, OG_ERR_INVALID, "no such simulation");
+    *out = NULL;
+    fd = child(ork->sim_nodes[sim], "flightdata");
+    for (b = fd ? fd->children : NULL; b; b = b->next)
+        if (is_el(b, "databranch") && k++ == branch)
+            break;
+    if (!b)
+        return og_error_set(err, OG_ERR_NOT_FOUND, "simulation '%s' stores no data branch %d", ork->sims[sim].name,
+                            branch);
+    {
+        xmlChar *t = xmlGetProp(b, (const xmlChar *)"types");
+        if (!t)
+            return og_error_set(err, OG_ERR_PARSE, "simulation '%s': databranch without types", ork->sims[sim].name);
+        types = strdup((const char *)t);
+        xmlFree(t);
+    }
+    if (!types)
+        return og_error_set(err, OG_ERR_NOMEM, "out of memory");
+    for (p = types; *p; p++)
+        if (*p == ',')
+            cols++;
+    s = calloc(1, sizeof *s);
+    if (!s || !(s->names = calloc((size_t)cols, sizeof *s->names))) {
+        free(s);
+        free(types);
+        return og_error_set(err, OG_ERR_NOMEM, "out of memory");
+    }
+    {
+        xmlChar *nm = xmlGetProp(b, (const xmlChar *)"name");
+        og_copy_str(s->branch, sizeof s->branch, nm ? (const char *)nm : "");
+        xmlFree(nm);
+    }
+    s->columns = cols;
+    {
+        char *save = NULL, *tok;
+        int i = 0;
+        for (tok = strtok_r(types, ",", &save); tok && i < cols; tok = strtok_r(NULL, ",", &save))
+            s->names[i++] = strdup(tok);
+        for (; i < cols; i++)
+            s->names[i] = strdup("");
+    }
+    free(types);
+    for (dp = b->children; dp; dp = dp->next) {
+        xmlChar *t;
+        const char *q;
+        int c;
+        if (!is_el(dp, "datapoint"))
+            continue;
+        if (rows == cap) {
+            double *nv;
+            cap = cap ? cap * 2 : 256;
+            nv = realloc(s->values, (size_t)cap * (size_t)cols * sizeof *nv);
+            if (!nv) {
+                og_ork_series_free(s);
+                return og_error_set(err, OG_ERR_NOMEM, "out of memory");
+            }
+            s->values = nv;
+        }
+        t = xmlNodeGetContent(dp);
+        q = t ? (const char *)t : "";
+        for (c = 0; c < cols; c++) {
+            char *end;
+            double v;
+            while (*q == ' ')
+                q++;
+            if (!strncmp(q, "NaN", 3)) {
+                v = NAN;
+                end = (char *)(uintptr_t)(q + 3);
+            } else {
+                v = strtod(q, &end);
+                if (end == q)
+                    v = NAN;
+            }
+            s->values[(size_t)rows * (size_t)cols + (size_t)c] = v;
+            q = end;
+            while (*q && *q != ',')
+                q++;
+            if (*q == ',')
+                q++;
+        }
+        xmlFree(t);
+        rows++;
+    }
+    s->rows = rows;
+    *out = s;
+    return OG_OK;
+}
+
+void og_ork_series_free(og_ork_series *s)
+{
+    int i;
+    if (!s)
+        return;
+    for (i = 0; i < s->columns; i++)
+        free(s->names ? s->names[i] : NULL);
+    free(s->names);
+    free(s->values);
+    free(s);
+}
+
+int og_ork_series_column(const og_ork_series *s, const char *name)
+{
+    int i;
+    for (i = 0; s && i < s->columns; i++)
+        if (s->names[i] && !strcmp(s->names[i], name))
+            return i;
+    return -1;
+}

@@ -1,0 +1,666 @@
+/* Writing .ork files: the design's changes go into the XML tree that was read (so whatever ogive does
+ * not model stays as it was), then the tree is written in its container, atomically. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <libxml/tree.h>
+#include <zlib.h>
+#include <minizip/zip.h>
+#include "ogive/io.h"
+#include "ork-priv.h"
+
+#define DEG (3.14159265358979323846 / 180.0)
+
+/* ==== elements ====================================================================================== */
+
+static int is_el(xmlNodePtr n, const char *name)
+{
+    return n && n->type == XML_ELEMENT_NODE && !strcmp((const char *)n->name, name);
+}
+
+static xmlNodePtr child(xmlNodePtr n, const char *name)
+{
+    xmlNodePtr c;
+    for (c = n ? n->children : NULL; c; c = c->next)
+        if (is_el(c, name))
+            return c;
+    return NULL;
+}
+
+/* Indentation of the children of n as the file has it, for new elements to line up. */
+static void indent_of(xmlNodePtr n, char *buf, size_t size)
+{
+    xmlNodePtr c;
+    buf[0] = 0;
+    for (c = n->children; c; c = c->next)
+        if (c->type == XML_TEXT_NODE && c->next && c->next->type == XML_ELEMENT_NODE) {
+            const char *t = (const char *)c->content, *nl = strrchr(t, '\n');
+            og_copy_str(buf, size, nl ? nl : t);
+            return;
+        }
+    og_copy_str(buf, size, "\n  ");
+}
+
+/* Appends <name>value</name> to n, before its <subcomponents> if it has one. */
+static xmlNodePtr add_element(xmlNodePtr n, const char *name, const char *value)
+{
+    char ind[64];
+    xmlNodePtr e = xmlNewNode(NULL, (const xmlChar *)name), subs = child(n, "subcomponents");
+    xmlNodePtr ws;
+    indent_of(n, ind, sizeof ind);
+    if (value)
+        xmlNodeAddContent(e, (const xmlChar *)value);
+    ws = xmlNewText((const xmlChar *)ind);
+    if (subs) {
+        xmlAddPrevSibling(subs, e);
+        xmlAddNextSibling(e, ws);
+    } else {
+        xmlNodePtr last = n->last;
+        if (last && last->type == XML_TEXT_NODE) {
+            /* keep the closing tag's indentation after the new element */
+            xmlAddPrevSibling(last, ws);
+            xmlAddPrevSibling(last, e);
+        } else {
+            xmlAddChild(n, ws);
+            xmlAddChild(n, e);
+        }
+    }
+    return e;
+}
+
+static void set_text(xmlNodePtr e, const char *value)
+{
+    xmlNodeSetContent(e, NULL);
+    xmlNodeAddContent(e, (const xmlChar *)value);
+}
+
+/* Sets every element called `name` among n's children to value, adding one if there is none. */
+static void set_element(xmlNodePtr n, const char *name, const char *value)
+{
+    xmlNodePtr c;
+    int found = 0;
+    for (c = n->children; c; c = c->next)
+        if (is_el(c, name)) {
+            set_text(c, value);
+            found = 1;
+        }
+    if (!found)
+        add_element(n, name, value);
+}
+
+static void remove_elements(xmlNodePtr n, const char *name)
+{
+    xmlNodePtr c = n->children, next;
+    for (; c; c = next) {
+        next = c->next;
+        if (is_el(c, name)) {
+            if (c->prev && c->prev->type == XML_TEXT_NODE) {
+                xmlNodePtr ws = c->prev;
+                xmlUnlinkNode(ws);
+                xmlFreeNode(ws);
+            }
+            xmlUnlinkNode(c);
+            xmlFreeNode(c);
+        }
+    }
+}
+
+/* ==== values ======================================================================================== */
+
+static void format_field(const og_field *f, const og_component *c, char *buf, size_t size)
+{
+    const unsigned char *base = (const unsigned char *)c;
+    double v = (double)*(const og_real *)(const void *)(base + f->offset);
+    switch (f->type) {
+    case OG_F_REAL:
+    case OG_F_OPT:
+        og_ork_format_real(buf, size, v);
+        break;
+    case OG_F_DEG:
+        og_ork_format_real(buf, size, v / DEG);
+        break;
+    case OG_F_AUTO:
+        if (base[f->aux]) {
+            char num[40];
+            og_ork_format_real(num, sizeof num, v);
+            snprintf(buf, size, "auto %s", num);
+        } else
+            og_ork_format_real(buf, size, v);
+        break;
+    case OG_F_CD:
+        if (base[f->aux])
+            og_copy_str(buf, size, "auto");
+        else
+            og_ork_format_real(buf, size, v);
+        break;
+    case OG_F_BOOL:
+        og_copy_str(buf, size, base[f->offset] ? "true" : "false");
+        break;
+    case OG_F_INT:
+        snprintf(buf, size, "%d", *(const int *)(const void *)(base + f->offset));
+        break;
+    case OG_F_SHAPE:
+        og_copy_str(buf, size, og_ork_shape_name(*(const og_shape *)(const void *)(base + f->offset)));
+        break;
+    case OG_F_SECTION:
+        og_copy_str(buf, size, og_ork_section_name(*(const og_cross_section *)(const void *)(base + f->offset)));
+        break;
+    case OG_F_CLUSTER:
+        og_copy_str(buf, size, og_ork_cluster_name(*(const og_cluster *)(const void *)(base + f->offset)));
+        break;
+    case OG_F_EVENT:
+        og_copy_str(buf, size, og_ork_event_name(*(const og_event_kind *)(const void *)(base + f->offset)));
+        break;
+    case OG_F_MASSTYPE:
+        og_copy_str(buf, size, og_ork_masstype_name(*(const og_mass_type *)(const void *)(base + f->offset)));
+        break;
+    case OG_F_FINISH:
+        og_copy_str(buf, size, og_ork_finish_name(*(const og_finish *)(const void *)(base + f->offset)));
+        break;
+    }
+}
+
+/* Whether the field differs between two components. */
+static int field_differs(const og_field *f, const og_component *a, const og_component *b)
+{
+    const unsigned char *pa = (const unsigned char *)a, *pb = (const unsigned char *)b;
+    size_t width;
+    switch (f->type) {
+    case OG_F_REAL: case OG_F_DEG: width = sizeof(og_real); break;
+    case OG_F_AUTO: case OG_F_CD: case OG_F_OPT:
+        return memcmp(pa + f->offset, pb + f->offset, sizeof(og_real)) != 0 || pa[f->aux] != pb[f->aux];
+    case OG_F_BOOL: width = 1; break;
+    case OG_F_INT: width = sizeof(int); break;
+    default: width = sizeof(og_shape); break; /* every enum has the size of og_shape */
+    }
+    return memcmp(pa + f->offset, pb + f->offset, width) != 0;
+}
+
+static void write_material(xmlNodePtr n, const char *element, const og_material *m)
+{
+    xmlNodePtr e = child(n, element);
+    char buf[64];
+    if (!e)
+        e = add_element(n, element, NULL);
+    xmlSetProp(e, (const xmlChar *)"type",
+               (const xmlChar *)(m->type == OG_MATERIAL_SURFACE ? "surface" : m->type == OG_MATERIAL_LINE ? "line" : "bulk"));
+    og_ork_format_real(buf, sizeof buf, (double)m->density);
+    xmlSetProp(e, (const xmlChar *)"density", (const xmlChar *)buf);
+    set_text(e, m->name);
+}
+
+static void write_position(xmlNodePtr n, const og_component *c, int new_style)
+{
+    char buf[64];
+    const char *m = og_ork_axial_name(c->position.method);
+    xmlNodePtr e;
+    int any = 0;
+    og_ork_format_real(buf, sizeof buf, (double)c->position.offset);
+    for (e = n->children; e; e = e->next) {
+        if (is_el(e, "axialoffset")) {
+            xmlSetProp(e, (const xmlChar *)"method", (const xmlChar *)m);
+            set_text(e, buf);
+            any = 1;
+        } else if (is_el(e, "position")) {
+            xmlSetProp(e, (const xmlChar *)"type", (const xmlChar *)m);
+            set_text(e, buf);
+            any = 1;
+        }
+    }
+    if (!any) {
+        if (new_style) {
+            e = add_element(n, "axialoffset", buf);
+            xmlSetProp(e, (const xmlChar *)"method", (const xmlChar *)m);
+        }
+        e = add_element(n, "position", buf);
+        xmlSetProp(e, (const xmlChar *)"type", (const xmlChar *)m);
+    }
+}
+
+static void write_finpoints(xmlNodePtr n, const og_component *c)
+{
+    xmlNodePtr fp = child(n, "finpoints"), p;
+    int i;
+    char ind[64];
+    if (!fp)
+        fp = add_element(n, "finpoints", NULL);
+    while ((p = fp->children) != NULL) {
+        xmlUnlinkNode(p);
+        xmlFreeNode(p);
+    }
+    indent_of(n, ind, sizeof ind);
+    for (i = 0; i < c->u.fins.point_count; i++) {
+        char bx[40], by[40];
+        og_ork_format_real(bx, sizeof bx, (double)c->u.fins.points[i].x);
+        og_ork_format_real(by, sizeof by, (double)c->u.fins.points[i].y);
+        xmlAddChild(fp, xmlNewText((const xmlChar *)ind));
+        xmlAddChild(fp, xmlNewText((const xmlChar *)"  "));
+        p = xmlNewChild(fp, NULL, (const xmlChar *)"point", NULL);
+        xmlSetProp(p, (const xmlChar *)"x", (const xmlChar *)bx);
+        xmlSetProp(p, (const xmlChar *)"y", (const xmlChar *)by);
+    }
+    xmlAddChild(fp, xmlNewText((const xmlChar *)ind));
+}
+
+/* Writes the fields of c that differ from old (all of them when old is NULL). */
+static void write_component(xmlNodePtr n, const og_component *c, const og_component *old, int new_style)
+{
+    int t;
+    if (!old || strcmp(old->name, c->name))
+        set_element(n, "name", c->name);
+    if (c->kind != OG_KIND_ROCKET && c->kind != OG_KIND_STAGE &&
+        (!old || old->position.method != c->position.method || old->position.offset != c->position.offset))
+        write_position(n, c, new_style);
+    if (c->kind != OG_KIND_ROCKET && c->kind != OG_KIND_STAGE &&
+        (!old || memcmp(&old->material, &c->material, sizeof c->material)))
+        write_material(n, "material", &c->material);
+    if (c->kind == OG_KIND_PARACHUTE &&
+        (!old || memcmp(&old->u.parachute.line_material, &c->u.parachute.line_material, sizeof c->u.parachute.line_material)))
+        write_material(n, "linematerial", &c->u.parachute.line_material);
+    if (c->kind == OG_KIND_FREEFORM_FINS &&
+        (!old || old->u.fins.point_count != c->u.fins.point_count ||
+         memcmp(old->u.fins.points, c->u.fins.points, sizeof c->u.fins.points)))
+        write_finpoints(n, c);
+    for (t = 0; t < 2; t++) {
+        const og_field *f;
+        for (f = og_ork_fields(c->kind, t == 0); f->element; f++) {
+            char buf[64];
+            if (c->kind == OG_KIND_ROCKET || (old && !field_differs(f, c, old)))
+                continue;
+            if (f->type == OG_F_OPT && !((const unsigned char *)c)[f->aux]) {
+                remove_elements(n, f->element);
+                continue;
+            }
+            /* the second name of a field (instancecount beside fincount) is written only where the file has it */
+            if (!strcmp(f->element, "instancecount") && (c->kind == OG_KIND_TRAPEZOID_FINS ||
+                                                         c->kind == OG_KIND_ELLIPTICAL_FINS ||
+                                                         c->kind == OG_KIND_FREEFORM_FINS || c->kind == OG_KIND_TUBE_FINS) &&
+                !child(n, f->element))
+                continue;
+            if (!old && f->type == OG_F_OPT)
+                continue;
+            if (!old && (!strncmp(f->element, "overridesubcomponents", 21)) && !((const unsigned char *)c)[f->offset])
+                continue;
+            format_field(f, c, buf, sizeof buf);
+            set_element(n, f->element, buf);
+        }
+    }
+}
+
+static void write_motors(og_ork *ork, uint16_t k, xmlNodePtr n)
+{
+    const og_rocket *rk = &ork->rocket;
+    const og_component *c = &rk->components[k];
+    const og_motor_mount *mm = c->kind == OG_KIND_BODY_TUBE ? &c->u.body_tube.mount : &c->u.ring.mount;
+    xmlNodePtr m = child(n, "motormount");
+    int ci, changed = 0;
+    char buf[64];
+
+    /* did anything about this mount change? */
+    {
+        const og_component *o = ork->nodes[k] && ork->loaded.components[k].kind == c->kind ? &ork->loaded.components[k] : NULL;
+        const og_motor_mount *om = !o ? NULL : o->kind == OG_KIND_BODY_TUBE ? &o->u.body_tube.mount : &o->u.ring.mount;
+        if (!om || memcmp(om, mm, sizeof *mm) || rk->config_count != ork->loaded.config_count)
+            changed = 1;
+        for (ci = 0; !changed && ci < rk->config_count; ci++) {
+            const og_config *a = &rk->configs[ci], *b = &ork->loaded.configs[ci];
+            int s;
+            if (a->slot_count != b->slot_count || strcmp(a->id, b->id))
+                changed = 1;
+            for (s = 0; !changed && s < a->slot_count; s++)
+                if ((a->slots[s].mount == k || b->slots[s].mount == k) && memcmp(&a->slots[s], &b->slots[s], sizeof a->slots[s]))
+                    changed = 1;
+        }
+    }
+    if (!changed)
+        return;
+    if (!mm->is_mount) {
+        remove_elements(n, "motormount");
+        return;
+    }
+    if (!m)
+        m = add_element(n, "motormount", NULL);
+    set_element(m, "ignitionevent", og_ork_event_name(mm->ignition_event));
+    og_ork_format_real(buf, sizeof buf, (double)mm->ignition_delay);
+    set_element(m, "ignitiondelay", buf);
+    og_ork_format_real(buf, sizeof buf, (double)mm->overhang);
+    set_element(m, "overhang", buf);
+    remove_elements(m, "motor");
+    remove_elements(m, "ignitionconfiguration");
+    for (ci = 0; ci < rk->config_count; ci++) {
+        const og_config *cf = &rk->configs[ci];
+        int s;
+        for (s = 0; s < cf->slot_count; s++) {
+            const og_motor_slot *sl = &cf->slots[s];
+            xmlNodePtr e;
+            if (sl->mount != k)
+                continue;
+            e = add_element(m, "motor", NULL);
+            xmlSetProp(e, (const xmlChar *)"configid", (const xmlChar *)cf->id);
+            add_element(e, "type", "single");
+            add_element(e, "manufacturer", sl->manufacturer);
+            if (sl->digest[0])
+                add_element(e, "digest", sl->digest);
+            add_element(e, "designation", sl->designation);
+            if (sl->delay < 0)
+                og_copy_str(buf, sizeof buf, "none");
+            else
+                og_ork_format_real(buf, sizeof buf, (double)sl->delay);
+            add_element(e, "delay", buf);
+            if (sl->ignition_event != OG_EVENT_AUTOMATIC || sl->ignition_delay != 0) {
+                e = add_element(m, "ignitionconfiguration", NULL);
+                xmlSetProp(e, (const xmlChar *)"configid", (const xmlChar *)cf->id);
+                add_element(e, "ignitionevent", og_ork_event_name(sl->ignition_event));
+                og_ork_format_real(buf, sizeof buf, (double)sl->ignition_delay);
+                add_element(e, "ignitiondelay", buf);
+            }
+        }
+    }
+}
+
+/* The <subcomponents> of the parent's node, made if needed. */
+static xmlNodePtr subcomponents_of(og_ork *ork, uint16_t parent)
+{
+    xmlNodePtr pn = ork->nodes[parent], s;
+    if (!pn)
+        return NULL;
+    s = child(pn, "subcomponents");
+    if (!s) {
+        s = add_element(pn, "subcomponents", NULL);
+    }
+    return s;
+}
+
+og_status og_ork_update_tree(og_ork *ork, og_error *err)
+{
+    og_rocket *rk = &ork->rocket;
+    uint16_t k;
+    int new_style = strcmp(ork->version, "1.0") && strncmp(ork->version, "1.0.", 4);
+    int i;
+
+    /* components that are gone */
+    for (i = 1; i < OG_MAX_COMPONENTS; i++) {
+        xmlNodePtr n = ork->nodes[i];
+        if (!n)
+            continue;
+        if (rk->components[i].kind != ork->loaded.components[i].kind) {
+            if (n->prev && n->prev->type == XML_TEXT_NODE) {
+                xmlNodePtr ws = n->prev;
+                xmlUnlinkNode(ws);
+                xmlFreeNode(ws);
+            }
+            xmlUnlinkNode(n);
+            xmlFreeNode(n);
+            ork->nodes[i] = NULL;
+        }
+    }
+    /* the rocket's name */
+    if (strcmp(rk->name, ork->loaded.name))
+        set_element(ork->rocket_node, "name", rk->name);
+    /* new configurations */
+    for (i = ork->loaded.config_count; i < rk->config_count; i++) {
+        xmlNodePtr e = add_element(ork->rocket_node, "motorconfiguration", NULL);
+        xmlSetProp(e, (const xmlChar *)"configid", (const xmlChar *)rk->configs[i].id);
+        if (rk->configs[i].name[0])
+            add_element(e, "name", rk->configs[i].name);
+        ork->config_nodes[i] = e;
+    }
+    /* components in tree order: new ones made, moved ones relinked, changed fields written */
+    for (k = og_rocket_next(rk, OG_ROOT, NULL); k != OG_NONE; k = og_rocket_next(rk, k, NULL)) {
+        const og_component *c = &rk->components[k];
+        xmlNodePtr n = ork->nodes[k], subs = subcomponents_of(ork, c->parent);
+        int fresh = !n;
+        if (!subs)
+            return og_error_set(err, OG_ERR_STATE, "component '%s' has a parent with no element", c->name);
+        if (fresh) {
+            char ind[64];
+            indent_of(subs, ind, sizeof ind);
+            n = xmlNewNode(NULL, (const xmlChar *)og_kind_name(c->kind));
+            ork->nodes[k] = n;
+            if (subs->last && subs->last->type == XML_TEXT_NODE)
+                xmlAddPrevSibling(subs->last, n);
+            else
+                xmlAddChild(subs, n);
+            xmlAddPrevSibling(n, xmlNewText((const xmlChar *)(ind[0] ? ind : "\n")));
+            xmlAddChild(n, xmlNewText((const xmlChar *)"\n"));
+        } else if (n->parent != subs || c->parent != ork->loaded.components[k].parent) {
+            xmlUnlinkNode(n);
+            xmlAddChild(subs, n);
+        }
+        write_component(n, c, fresh ? NULL : &ork->loaded.components[k], new_style);
+        if (c->kind == OG_KIND_BODY_TUBE || c->kind == OG_KIND_INNER_TUBE)
+            write_motors(ork, k, n);
+    }
+    /* sibling order as in the tree */
+    for (k = OG_ROOT; k != OG_NONE; k = og_rocket_next(rk, k, NULL)) {
+        uint16_t q, prev = OG_NONE;
+        for (q = rk->components[k].first_child; q != OG_NONE; q = rk->components[q].next_sibling) {
+            xmlNodePtr n = ork->nodes[q];
+            if (prev != OG_NONE && n && ork->nodes[prev]) {
+                /* n must come after prev's element */
+                xmlNodePtr s;
+                int after = 0;
+                for (s = ork->nodes[prev]->next; s; s = s->next)
+                    if (s == n) {
+                        after = 1;
+                        break;
+                    }
+                if (!after) {
+                    xmlUnlinkNode(n);
+                    xmlAddNextSibling(ork->nodes[prev], n);
+                }
+            }
+            prev = q;
+        }
+    }
+    ork->loaded = ork->rocket;
+    return OG_OK;
+}
+
+/* ==== containers ==================================================================================== */
+
+typedef struct out_buf {
+    unsigned char *data;
+    size_t size, cap;
+    size_t pos;
+} out_buf;
+
+static int out_put(out_buf *o, const void *p, size_t n)
+{
+    if (o->pos + n > o->cap) {
+        size_t cap = o->cap ? o->cap : 65536;
+        unsigned char *d;
+        while (cap < o->pos + n)
+            cap *= 2;
+        d = realloc(o->data, cap);
+        if (!d)
+            return 0;
+        o->data = d;
+        o->cap = cap;
+    }
+    memcpy(o->data + o->pos, p, n);
+    o->pos += n;
+    if (o->pos > o->size)
+        o->size = o->pos;
+    return 1;
+}
+
+static voidpf zw_open(voidpf opaque, const void *filename, int mode)
+{
+    (void)filename;
+    (void)mode;
+    return opaque;
+}
+static uLong zw_read(voidpf opaque, voidpf stream, void *buf, uLong size)
+{
+    (void)opaque; (void)stream; (void)buf; (void)size;
+    return 0;
+}
+static uLong zw_write(voidpf opaque, voidpf stream, const void *buf, uLong size)
+{
+    (void)opaque;
+    return out_put(stream, buf, size) ? size : 0;
+}
+static ZPOS64_T zw_tell(voidpf opaque, voidpf stream)
+{
+    (void)opaque;
+    return ((out_buf *)stream)->pos;
+}
+static long zw_seek(voidpf opaque, voidpf stream, ZPOS64_T offset, int origin)
+{
+    out_buf *o = stream;
+    size_t base = origin == ZLIB_FILEFUNC_SEEK_CUR ? o->pos : origin == ZLIB_FILEFUNC_SEEK_END ? o->size : 0;
+    (void)opaque;
+    if (base + offset > o->size)
+        return -1;
+    o->pos = base + (size_t)offset;
+    return 0;
+}
+static int zw_close(voidpf opaque, voidpf stream)
+{
+    (void)opaque; (void)stream;
+    return 0;
+}
+static int zw_error(voidpf opaque, voidpf stream)
+{
+    (void)opaque; (void)stream;
+    return 0;
+}
+
+static int zip_add(zipFile z, const char *name, const unsigned char *data, size_t size)
+{
+    zip_fileinfo zi;
+    memset(&zi, 0, sizeof zi);
+    if (zipOpenNewFileInZip64(z, name, &zi, NULL, 0, NULL, 0, NULL, Z_DEFLATED, Z_DEFAULT_COMPRESSION,
+                              size > 0xFFFFFFFFu) != ZIP_OK)
+        return 0;
+    if (size && zipWriteInFileInZip(z, data, (unsigned)size) != ZIP_OK)
+        return 0;
+    return zipCloseFileInZip(z) == ZIP_OK;
+}
+
+og_status og_ork_serialise(og_ork *ork, og_container container, unsigned char **data, size_t *size, og_error *err)
+{
+    xmlChar *xml = NULL;
+    int xml_n = 0;
+    *data = NULL;
+    *size = 0;
+    xmlDocDumpFormatMemoryEnc(ork->doc, &xml, &xml_n, "UTF-8", 0);
+    if (!xml)
+        return og_error_set(err, OG_ERR_NOMEM, "cannot serialise the design");
+    if (container == OG_CONTAINER_PLAIN) {
+        *data = (unsigned char *)malloc((size_t)xml_n);
+        if (!*data) {
+            xmlFree(xml);
+            return og_error_set(err, OG_ERR_NOMEM, "out of memory");
+        }
+        memcpy(*data, xml, (size_t)xml_n);
+        *size = (size_t)xml_n;
+        xmlFree(xml);
+        return OG_OK;
+    }
+    if (container == OG_CONTAINER_GZIP) {
+        z_stream z;
+        uLong bound;
+        unsigned char *out;
+        memset(&z, 0, sizeof z);
+        if (deflateInit2(&z, Z_DEFAULT_COMPRESSION, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY) != Z_OK) {
+            xmlFree(xml);
+            return og_error_set(err, OG_ERR_NOMEM, "cannot start gzip compression");
+        }
+        bound = deflateBound(&z, (uLong)xml_n) + 32;
+        out = malloc(bound);
+        if (!out) {
+            deflateEnd(&z);
+            xmlFree(xml);
+            return og_error_set(err, OG_ERR_NOMEM, "out of memory");
+        }
+        z.next_in = xml;
+        z.avail_in = (uInt)xml_n;
+        z.next_out = out;
+        z.avail_out = (uInt)bound;
+        if (deflate(&z, Z_FINISH) != Z_STREAM_END) {
+            free(out);
+            deflateEnd(&z);
+            xmlFree(xml);
+            return og_error_set(err, OG_ERR_IO, "gzip compression failed");
+        }
+        *size = z.total_out;
+        *data = out;
+        deflateEnd(&z);
+        xmlFree(xml);
+        return OG_OK;
+    }
+    {
+        out_buf o = { NULL, 0, 0, 0 };
+        zlib_filefunc64_def ff;
+        zipFile z;
+        int i, ok;
+        memset(&ff, 0, sizeof ff);
+        ff.zopen64_file = zw_open;
+        ff.zread_file = zw_read;
+        ff.zwrite_file = zw_write;
+        ff.ztell64_file = zw_tell;
+        ff.zseek64_file = zw_seek;
+        ff.zclose_file = zw_close;
+        ff.zerror_file = zw_error;
+        ff.opaque = &o;
+        z = zipOpen2_64("memory", APPEND_STATUS_CREATE, NULL, &ff);
+        if (!z) {
+            xmlFree(xml);
+            return og_error_set(err, OG_ERR_NOMEM, "cannot start a ZIP archive");
+        }
+        ok = zip_add(z, ork->design_entry ? ork->design_entry : "rocket.ork", xml, (size_t)xml_n);
+        for (i = 0; ok && i < ork->entry_count; i++)
+            ok = zip_add(z, ork->entries[i].name, ork->entries[i].data, ork->entries[i].size);
+        if (zipClose(z, NULL) != ZIP_OK)
+            ok = 0;
+        xmlFree(xml);
+        if (!ok) {
+            free(o.data);
+            return og_error_set(err, OG_ERR_IO, "writing the ZIP archive failed");
+        }
+        *data = o.data;
+        *size = o.size;
+        return OG_OK;
+    }
+}
+
+og_status og_ork_save_as(og_ork *ork, const char *path, og_container container, og_error *err)
+{
+    unsigned char *data;
+    size_t size;
+    og_status st;
+    og_rocket before;
+    og_error_clear(err);
+    if (!ork || !path)
+        return og_error_set(err, OG_ERR_INVALID, "no document or no file name");
+    {
+        og_error verr;
+        if (og_rocket_validate(&ork->rocket, &verr) != OG_OK) {
+            if (err) {
+                *err = verr;
+                og_error_printf(err, verr.status, "%s: not saved: %s", path, verr.message);
+            }
+            return verr.status;
+        }
+    }
+    before = ork->loaded;
+    if ((st = og_ork_update_tree(ork, err)) != OG_OK)
+        return st;
+    if ((st = og_ork_serialise(ork, container, &data, &size, err)) != OG_OK) {
+        ork->loaded = before;
+        return st;
+    }
+    st = og_file_write_atomic(path, data, size, err);
+    free(data);
+    if (st == OG_OK)
+        ork->container = container;
+    return st;
+}
+
+og_status og_ork_save(og_ork *ork, const char *path, og_error *err)
+{
+    return og_ork_save_as(ork, path, ork ? ork->container : OG_CONTAINER_PLAIN, err);
+}
