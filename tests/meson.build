@@ -1,20 +1,27 @@
-# One cmocka executable per module: [name, sources, suite, needs io]
+# One cmocka executable per module: [name, sources, suite, needs io]. An executable whose suite is
+# 'io+reference' is run twice: with no argument (suite io) and with 'reference' (suite reference).
 test_table = [
   ['component', files('test_component.c'), 'core', false],
   ['geometry', files('test_geometry.c'), 'core', false],
   ['mass', files('test_mass.c'), 'core', false],
+  ['ork', files('test_ork.c'), 'io+reference', true],
 ]
 foreach t : test_table
   if t[3] and not io_enabled
     continue
   endif
   exe = executable('test_' + t[0], t[1] + files('og_test.c'),
-    dependencies: [t[3] ? ogive_dep : ogive_core_dep, cmocka],
+    dependencies: t[3] ? [ogive_dep, cmocka, io_deps] : [ogive_core_dep, cmocka],
     include_directories: include_directories('.'),
     c_args: ['-D_POSIX_C_SOURCE=200809L',
              '-DOG_SHARED_DIR="' + meson.project_source_root() / '..' / 'shared' + '"',
              '-DOG_SOURCE_DIR="' + meson.project_source_root() + '"'])
-  test(t[0], exe, suite: t[2], timeout: 120)
+  if t[2] == 'io+reference'
+    test(t[0], exe, suite: 'io', timeout: 120)
+    test(t[0] + '-reference', exe, args: ['reference'], suite: 'reference', timeout: 300)
+  else
+    test(t[0], exe, suite: t[2], timeout: 120)
+  endif
 endforeach
 
 # Every public header alone, as C99 -pedantic -Werror and as C++.

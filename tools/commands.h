@@ -4,5 +4,6 @@
 #define OGIVE_TOOLS_COMMANDS_H
 
 int og_cmd_info(int argc, char **argv);
+int og_cmd_convert(int argc, char **argv);
 
 #endif

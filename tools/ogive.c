@@ -10,7 +10,8 @@ typedef struct command {
 } command;
 
 static const command commands[] = {
-    { "info", og_cmd_info, "info [--example] [--json]   a design's length, diameter, mass, CG and inertias" },
+    { "info", og_cmd_info, "info FILE.ork|--example [--json]   the design tree, length, diameter, mass, CG, simulations" },
+    { "convert", og_cmd_convert, "convert IN.ork OUT.ork [--container plain|gzip|zip]   load and save (round trip)" },
 };
 
 static int usage(FILE *out)

@@ -15,6 +15,7 @@ typedef struct og_zip_entry {
     char *name;
     unsigned char *data;
     size_t size;
+    unsigned long dos_date;   /* the entry's date and time as the archive had them */
 } og_zip_entry;
 
 struct og_ork {
@@ -26,6 +27,7 @@ struct og_ork {
     og_zip_entry *entries;
     int entry_count;
     char *design_entry;           /* name of the design's entry ("rocket.ork") */
+    unsigned long design_dos_date;
     og_rocket rocket;             /* the design, as the caller edits it */
     og_rocket loaded;             /* the design as read: saving writes only what differs from it */
     xmlNodePtr nodes[OG_MAX_COMPONENTS];

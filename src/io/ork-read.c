@@ -283,6 +283,7 @@ static og_status unzip_all(og_ork *ork, const unsigned char *in, size_t n, unsig
                 *xml = data;
                 *xml_n = got;
                 ork->design_entry = strdup(name);
+                ork->design_dos_date = info.dosDate;
             } else {
                 og_zip_entry *e = realloc(ork->entries, (size_t)(ork->entry_count + 1) * sizeof *e);
                 if (!e) {
@@ -294,6 +295,7 @@ static og_status unzip_all(og_ork *ork, const unsigned char *in, size_t n, unsig
                 e[ork->entry_count].name = strdup(name);
                 e[ork->entry_count].data = data;
                 e[ork->entry_count].size = got;
+                e[ork->entry_count].dos_date = info.dosDate;
                 ork->entry_count++;
             }
         }

@@ -111,7 +111,11 @@ static void remove_elements(xmlNodePtr n, const char *name)
 static void format_field(const og_field *f, const og_component *c, char *buf, size_t size)
 {
     const unsigned char *base = (const unsigned char *)c;
-    double v = (double)*(const og_real *)(const void *)(base + f->offset);
+    og_real rv = 0;
+    double v;
+    if (f->type == OG_F_REAL || f->type == OG_F_OPT || f->type == OG_F_DEG || f->type == OG_F_AUTO || f->type == OG_F_CD)
+        memcpy(&rv, base + f->offset, sizeof rv);
+    v = (double)rv;
     switch (f->type) {
     case OG_F_REAL:
     case OG_F_OPT:
@@ -528,10 +532,11 @@ static int zw_error(voidpf opaque, voidpf stream)
     return 0;
 }
 
-static int zip_add(zipFile z, const char *name, const unsigned char *data, size_t size)
+static int zip_add(zipFile z, const char *name, const unsigned char *data, size_t size, unsigned long dos_date)
 {
     zip_fileinfo zi;
     memset(&zi, 0, sizeof zi);
+    zi.dosDate = dos_date ? dos_date : 0x5B8D0000ul; /* 2025-12-13 for new archives */
     if (zipOpenNewFileInZip64(z, name, &zi, NULL, 0, NULL, 0, NULL, Z_DEFLATED, Z_DEFAULT_COMPRESSION,
                               size > 0xFFFFFFFFu) != ZIP_OK)
         return 0;
@@ -611,9 +616,9 @@ og_status og_ork_serialise(og_ork *ork, og_container container, unsigned char **
             xmlFree(xml);
             return og_error_set(err, OG_ERR_NOMEM, "cannot start a ZIP archive");
         }
-        ok = zip_add(z, ork->design_entry ? ork->design_entry : "rocket.ork", xml, (size_t)xml_n);
+        ok = zip_add(z, ork->design_entry ? ork->design_entry : "rocket.ork", xml, (size_t)xml_n, ork->design_dos_date);
         for (i = 0; ok && i < ork->entry_count; i++)
-            ok = zip_add(z, ork->entries[i].name, ork->entries[i].data, ork->entries[i].size);
+            ok = zip_add(z, ork->entries[i].name, ork->entries[i].data, ork->entries[i].size, ork->entries[i].dos_date);
         if (zipClose(z, NULL) != ZIP_OK)
             ok = 0;
         xmlFree(xml);

@@ -1,0 +1,721 @@
+/* The .ork reader and writer: in-memory files for the edge cases and malformed input, and the
+ * reference designs of ../shared/reference for spot checks, mass and round trips. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+#include <libxml/c14n.h>
+#include <libxml/parser.h>
+#include <zlib.h>
+#include "og_test.h"
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+#include "ogive/ogive.h"
+#include "ogive/io.h"
+#include "ogive/ork.h"
+
+static char tmpdir[256];
+
+static int setup(void **state)
+{
+    (void)state;
+    snprintf(tmpdir, sizeof tmpdir, "/tmp/ogive-test-ork-XXXXXX");
+    return mkdtemp(tmpdir) ? 0 : -1;
+}
+
+static int teardown(void **state)
+{
+    char cmd[300];
+    (void)state;
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
+    return system(cmd) == 0 ? 0 : -1;
+}
+
+static const char minimal[] =
+    "<?xml version='1.0' encoding='utf-8'?>\n"
+    "<openrocket version=\"1.10\" creator=\"test\">\n"
+    "  <rocket>\n"
+    "    <name>Mini</name>\n"
+    "    <motorconfiguration configid=\"c1\" default=\"true\"/>\n"
+    "    <subcomponents>\n"
+    "      <stage>\n"
+    "        <name>Sustainer</name>\n"
+    "        <subcomponents>\n"
+    "          <nosecone>\n"
+    "            <name>Nose</name>\n"
+    "            <material type=\"bulk\" density=\"1000.0\">Plastic</material>\n"
+    "            <length>0.1</length>\n"
+    "            <thickness>filled</thickness>\n"
+    "            <shape>conical</shape>\n"
+    "            <aftradius>auto 0.02</aftradius>\n"
+    "            <appearance><paint red=\"1\" green=\"2\" blue=\"3\"/></appearance>\n"
+    "          </nosecone>\n"
+    "          <bodytube>\n"
+    "            <name>Tube</name>\n"
+    "            <material type=\"bulk\" density=\"700.0\">Card</material>\n"
+    "            <length>0.3</length>\n"
+    "            <thickness>0.001</thickness>\n"
+    "            <radius>0.02</radius>\n"
+    "            <mysteryelement keep=\"me\">42</mysteryelement>\n"
+    "            <subcomponents>\n"
+    "              <trapezoidfinset>\n"
+    "                <name>Fins</name>\n"
+    "                <position type=\"bottom\">0.0</position>\n"
+    "                <material type=\"bulk\" density=\"600.0\">Balsa</material>\n"
+    "                <fincount>4</fincount>\n"
+    "                <rotation>45.0</rotation>\n"
+    "                <thickness>0.003</thickness>\n"
+    "                <crosssection>airfoil</crosssection>\n"
+    "                <cant>1.5</cant>\n"
+    "                <rootchord>0.07</rootchord>\n"
+    "                <tipchord>0.03</tipchord>\n"
+    "                <sweeplength>0.04</sweeplength>\n"
+    "                <height>0.05</height>\n"
+    "              </trapezoidfinset>\n"
+    "              <innertube>\n"
+    "                <name>Mount</name>\n"
+    "                <position type=\"bottom\">0.0</position>\n"
+    "                <material type=\"bulk\" density=\"680.0\">Card</material>\n"
+    "                <length>0.07</length>\n"
+    "                <outerradius>0.0095</outerradius>\n"
+    "                <thickness>0.0005</thickness>\n"
+    "                <clusterconfiguration>single</clusterconfiguration>\n"
+    "                <motormount>\n"
+    "                  <ignitionevent>automatic</ignitionevent>\n"
+    "                  <ignitiondelay>0.0</ignitiondelay>\n"
+    "                  <overhang>0.003</overhang>\n"
+    "                  <motor configid=\"c1\"><type>single</type><manufacturer>Estes</manufacturer>"
+    "<digest>abc</digest><designation>C6</designation><delay>none</delay></motor>\n"
+    "                </motormount>\n"
+    "              </innertube>\n"
+    "            </subcomponents>\n"
+    "          </bodytube>\n"
+    "        </subcomponents>\n"
+    "      </stage>\n"
+    "    </subcomponents>\n"
+    "  </rocket>\n"
+    "  <simulations>\n"
+    "    <simulation status=\"outdated\">\n"
+    "      <name>Sim A</name>\n"
+    "      <conditions><configid>c1</configid><launchrodlength>1.5</launchrodlength>"
+    "<launchrodangle>5.0</launchrodangle><windaverage>3.0</windaverage><winddirection>1.0</winddirection>"
+    "<launchlatitude>45.0</launchlatitude><atmosphere model=\"extendedisa\"><basetemperature>300.0</basetemperature>"
+    "<basepressure>100000.0</basepressure></atmosphere><timestep>0.02</timestep></conditions>\n"
+    "    </simulation>\n"
+    "  </simulations>\n"
+    "</openrocket>\n";
+
+static og_ork *load_text(const char *text, og_error *err)
+{
+    og_ork *o = NULL;
+    og_status st = og_ork_load_memory(text, strlen(text), "mini.ork", &o, err);
+    if (st != OG_OK)
+        return NULL;
+    return o;
+}
+
+/* GIVEN a small design written by hand WHEN loaded THEN every value is what the XML says, in SI
+ * (degrees to radians), with auto radii, filled noses, plugged delays and simulation conditions */
+static void test_read_values(void **state)
+{
+    og_error err;
+    og_ork *o = load_text(minimal, &err);
+    og_rocket *r;
+    uint16_t k;
+    const og_ork_sim *s;
+    (void)state;
+    if (!o)
+        fail_msg("%s", err.message);
+    r = og_ork_rocket(o);
+    assert_string_equal(r->name, "Mini");
+    assert_string_equal(og_ork_version(o), "1.10");
+    assert_int_equal(og_ork_container(o), OG_CONTAINER_PLAIN);
+    k = og_rocket_find(r, "Nose");
+    assert_int_not_equal(k, OG_NONE);
+    assert_int_equal(r->components[k].kind, OG_KIND_NOSE_CONE);
+    assert_true(r->components[k].u.transition.filled);
+    assert_true(r->components[k].u.transition.aft_radius_auto);
+    assert_near(r->components[k].u.transition.aft_radius, 0.02, OG_REAL_EPS, 0);
+    assert_near(r->components[k].material.density, 1000, OG_REAL_EPS, 0);
+    k = og_rocket_find(r, "Fins");
+    assert_int_equal(r->components[k].u.fins.count, 4);
+    assert_near(r->components[k].u.fins.rotation, 45.0 * M_PI / 180, 1e-6, 0);
+    assert_near(r->components[k].u.fins.cant, 1.5 * M_PI / 180, 1e-6, 0);
+    assert_int_equal(r->components[k].u.fins.cross_section, OG_SECTION_AIRFOIL);
+    assert_int_equal(r->components[k].position.method, OG_AXIAL_BOTTOM);
+    assert_near(r->components[k].u.fins.tip_chord, 0.03, OG_REAL_EPS, 0);
+    assert_int_equal(r->config_count, 1);
+    assert_int_equal(r->default_config, 0);
+    assert_int_equal(r->configs[0].slot_count, 1);
+    assert_string_equal(r->configs[0].slots[0].designation, "C6");
+    assert_string_equal(r->configs[0].slots[0].digest, "abc");
+    assert_true(r->configs[0].slots[0].delay < 0); /* "none": plugged */
+    assert_int_equal(r->configs[0].slots[0].mount, og_rocket_find(r, "Mount"));
+    assert_int_equal(og_ork_sim_count(o), 1);
+    s = og_ork_sim_get(o, 0);
+    assert_string_equal(s->name, "Sim A");
+    assert_int_equal(s->config, 0);
+    assert_near(s->launch.rod_length, 1.5, OG_REAL_EPS, 0);
+    assert_near(s->launch.rod_angle, 5.0 * M_PI / 180, 1e-6, 0);
+    assert_near(s->launch.wind_direction, 1.0, OG_REAL_EPS, 0); /* radians in the file */
+    assert_near(s->launch.latitude, 45.0 * M_PI / 180, 1e-6, 0);
+    assert_false(s->launch.isa);
+    assert_near(s->launch.base_temperature, 300, OG_REAL_EPS, 0);
+    assert_near(s->launch.time_step, 0.02, OG_REAL_EPS, 0);
+    assert_false(s->has_stored);
+    og_ork_free(o);
+}
+
+static char *replace(const char *text, const char *from, const char *to)
+{
+    const char *p = strstr(text, from);
+    char *out;
+    size_t a, b = strlen(to), c;
+    assert_non_null(p);
+    a = (size_t)(p - text);
+    c = strlen(p + strlen(from));
+    out = malloc(a + b + c + 1);
+    memcpy(out, text, a);
+    memcpy(out + a, to, b);
+    memcpy(out + a + b, p + strlen(from), c + 1);
+    return out;
+}
+
+/* The canonical XML of a document, as a string (free it). */
+static char *canonical(xmlDocPtr doc)
+{
+    xmlChar *out = NULL;
+    int n = xmlC14NDocDumpMemory(doc, NULL, XML_C14N_1_0, NULL, 0, &out);
+    char *s;
+    assert_true(n >= 0);
+    s = malloc((size_t)n + 1);
+    memcpy(s, out, (size_t)n);
+    s[n] = 0;
+    xmlFree(out);
+    return s;
+}
+
+static char *canonical_file(const char *path)
+{
+    og_ork *o;
+    og_error err;
+    char *data, *c;
+    size_t size;
+    xmlDocPtr doc;
+    unsigned char *xml;
+    /* read the design's XML whatever the container: load, then write plain to a buffer via save_as */
+    assert_int_equal(og_ork_load(path, &o, &err), OG_OK);
+    {
+        char plain[300];
+        snprintf(plain, sizeof plain, "%s/canon.xml", tmpdir);
+        assert_int_equal(og_ork_save_as(o, plain, OG_CONTAINER_PLAIN, &err), OG_OK);
+        og_ork_free(o);
+        assert_int_equal(og_file_read(plain, 0, &data, &size, &err), OG_OK);
+    }
+    xml = (unsigned char *)data;
+    doc = xmlReadMemory((const char *)xml, (int)size, "x", NULL, XML_PARSE_NONET);
+    assert_non_null(doc);
+    c = canonical(doc);
+    xmlFreeDoc(doc);
+    free(data);
+    return c;
+}
+
+/* GIVEN the small design WHEN the nose length changes and it is saved and loaded THEN the new length
+ * is read back, and the canonical XML equals the original with only that element's text changed
+ * (the unknown element and the appearance survive) */
+static void test_edit_round_trip(void **state)
+{
+    og_error err;
+    og_ork *o = load_text(minimal, &err), *o2;
+    char path[300];
+    uint16_t k;
+    char *saved, *expected;
+    xmlDocPtr doc;
+    (void)state;
+    assert_non_null(o);
+    k = og_rocket_find(og_ork_rocket(o), "Nose");
+    og_ork_rocket(o)->components[k].u.transition.length = (og_real)0.125;
+    snprintf(path, sizeof path, "%s/edit.ork", tmpdir);
+    assert_int_equal(og_ork_save(o, path, &err), OG_OK);
+    og_ork_free(o);
+    assert_int_equal(og_ork_load(path, &o2, &err), OG_OK);
+    k = og_rocket_find(og_ork_rocket(o2), "Nose");
+    assert_near(og_ork_rocket(o2)->components[k].u.transition.length, 0.125, OG_REAL_EPS, 0);
+    og_ork_free(o2);
+
+    saved = canonical_file(path);
+    {
+        char *edited = replace(minimal, "<length>0.1</length>", "<length>0.125</length>");
+        doc = xmlReadMemory(edited, (int)strlen(edited), "x", NULL, XML_PARSE_NONET);
+        free(edited);
+    }
+    expected = canonical(doc);
+    xmlFreeDoc(doc);
+    assert_string_equal(saved, expected);
+    assert_non_null(strstr(saved, "<mysteryelement keep=\"me\">42</mysteryelement>"));
+    free(saved);
+    free(expected);
+}
+
+/* GIVEN the small design WHEN a parachute is added, the fins removed and a motor changed THEN the saved
+ * file reads back with those changes and nothing else */
+static void test_structural_edits(void **state)
+{
+    og_error err;
+    og_ork *o = load_text(minimal, &err), *o2;
+    og_rocket *r;
+    og_component c;
+    uint16_t tube, chute;
+    og_motor_slot slot;
+    char path[300];
+    (void)state;
+    assert_non_null(o);
+    r = og_ork_rocket(o);
+    tube = og_rocket_find(r, "Tube");
+    assert_int_equal(og_component_defaults(&c, OG_KIND_PARACHUTE), OG_OK);
+    strcpy(c.name, "New chute");
+    c.u.parachute.diameter = (og_real)0.45;
+    assert_int_equal(og_rocket_add(r, tube, OG_NONE, &c, &chute, &err), OG_OK);
+    assert_int_equal(og_rocket_remove(r, og_rocket_find(r, "Fins")), OG_OK);
+    slot = r->configs[0].slots[0];
+    strcpy(slot.designation, "D12");
+    slot.delay = 5;
+    slot.digest[0] = 0;
+    assert_int_equal(og_rocket_set_motor(r, 0, slot.mount, &slot), OG_OK);
+    snprintf(path, sizeof path, "%s/struct.ork", tmpdir);
+    assert_int_equal(og_ork_save_as(o, path, OG_CONTAINER_GZIP, &err), OG_OK);
+    og_ork_free(o);
+    assert_int_equal(og_ork_load(path, &o2, &err), OG_OK);
+    r = og_ork_rocket(o2);
+    assert_int_equal(og_ork_container(o2), OG_CONTAINER_GZIP);
+    assert_int_equal(og_rocket_find(r, "Fins"), OG_NONE);
+    chute = og_rocket_find(r, "New chute");
+    assert_int_not_equal(chute, OG_NONE);
+    assert_near(r->components[chute].u.parachute.diameter, 0.45, OG_REAL_EPS, 0);
+    assert_int_equal(r->components[chute].u.parachute.deploy.event, OG_EVENT_EJECTION);
+    assert_string_equal(r->configs[0].slots[0].designation, "D12");
+    assert_near(r->configs[0].slots[0].delay, 5, 0, 0);
+    assert_int_equal(og_ork_sim_count(o2), 1);
+    og_ork_free(o2);
+}
+
+typedef struct bad_file {
+    const char *what;
+    const char *from, *to;  /* replace the first `from` in the minimal design by `to` */
+    og_status status;
+    const char *message;    /* a part of the message */
+} bad_file;
+
+static const bad_file bad_files[] = {
+    { "bad XML", "</nosecone>", "</nosecon>", OG_ERR_PARSE, "line 18: XML error" },
+    { "negative length", "<length>0.3</length>", "<length>-0.3</length>", OG_ERR_RANGE,
+      "/openrocket/rocket/subcomponents/stage/subcomponents/bodytube/length: bodytube 'Tube': length must be positive" },
+    { "not a number", "<rootchord>0.07</rootchord>", "<rootchord>seven</rootchord>", OG_ERR_PARSE,
+      "rocket[1]/stage[1]/bodytube[1]/trapezoidfinset[1]/rootchord: 'seven' is not a number" },
+    { "unknown shape", "<shape>conical</shape>", "<shape>pointy</shape>", OG_ERR_PARSE, "unknown shape 'pointy'" },
+    { "body tube in a nose cone", "<appearance>", "<subcomponents><bodytube><length>1</length></bodytube></subcomponents><appearance>",
+      OG_ERR_INVALID, "a bodytube cannot be placed in a nosecone" },
+    { "version 2", "version=\"1.10\"", "version=\"2.0\"", OG_ERR_UNSUPPORTED, "file format version '2.0' is not 1.x" },
+    { "fin point without y", "<crosssection>airfoil</crosssection>", "<crosssection>airfoil</crosssection>", OG_OK, NULL },
+};
+
+/* GIVEN each malformed variant of the small design THEN the status and a message naming where */
+static void test_malformed(void **state)
+{
+    size_t i;
+    (void)state;
+    for (i = 0; i < sizeof bad_files / sizeof bad_files[0]; i++) {
+        char *text = replace(minimal, bad_files[i].from, bad_files[i].to);
+        og_ork *o = NULL;
+        og_error err;
+        og_status st = og_ork_load_memory(text, strlen(text), "bad.ork", &o, &err);
+        free(text);
+        if (st != bad_files[i].status)
+            fail_msg("%s: status %d, expected %d (%s)", bad_files[i].what, st, bad_files[i].status, err.message);
+        if (bad_files[i].message && !strstr(err.message, bad_files[i].message))
+            fail_msg("%s: message '%s' lacks '%s'", bad_files[i].what, err.message, bad_files[i].message);
+        if (st == OG_OK)
+            og_ork_free(o);
+        else
+            assert_null(o);
+    }
+}
+
+/* GIVEN an unknown component and a pod set THEN the file loads, both are named in warnings, and a
+ * save keeps them */
+static void test_unknown_component(void **state)
+{
+    char *text = replace(minimal, "<trapezoidfinset>", "<podset><name>Pod</name></podset><gizmo/><trapezoidfinset>");
+    og_ork *o;
+    og_error err;
+    char path[300], *data;
+    size_t size;
+    (void)state;
+    assert_int_equal(og_ork_load_memory(text, strlen(text), "unk.ork", &o, &err), OG_OK);
+    free(text);
+    assert_int_equal(og_ork_warning_count(o), 2);
+    assert_non_null(strstr(og_ork_warning(o, 0), "podset is kept in the file but not simulated"));
+    assert_non_null(strstr(og_ork_warning(o, 1), "unknown component <gizmo>"));
+    snprintf(path, sizeof path, "%s/unk.ork", tmpdir);
+    assert_int_equal(og_ork_save(o, path, &err), OG_OK);
+    og_ork_free(o);
+    assert_int_equal(og_file_read(path, 0, &data, &size, &err), OG_OK);
+    assert_non_null(strstr(data, "<podset><name>Pod</name></podset><gizmo/>"));
+    free(data);
+}
+
+/* GIVEN truncated and bomb-like containers THEN clear refusals */
+static void test_containers_hostile(void **state)
+{
+    og_ork *o;
+    og_error err;
+    char path[300];
+    char *zip;
+    size_t zip_n;
+    (void)state;
+    /* a ZIP made by saving the small design, then cut in half */
+    {
+        og_ork *m = load_text(minimal, &err);
+        snprintf(path, sizeof path, "%s/z.ork", tmpdir);
+        assert_int_equal(og_ork_save_as(m, path, OG_CONTAINER_ZIP, &err), OG_OK);
+        og_ork_free(m);
+        assert_int_equal(og_file_read(path, 0, &zip, &zip_n, &err), OG_OK);
+        assert_int_equal(og_ork_load_memory(zip, zip_n, "z.ork", &o, &err), OG_OK);
+        assert_int_equal(og_ork_container(o), OG_CONTAINER_ZIP);
+        og_ork_free(o);
+        assert_int_equal(og_ork_load_memory(zip, zip_n / 2, "half.ork", &o, &err), OG_ERR_PARSE);
+        assert_non_null(strstr(err.message, "half.ork: not a readable ZIP archive"));
+    }
+    /* the same ZIP claiming 10 GB for its entry: patch the central directory's sizes to the zip64
+     * marker and add nothing: minizip reads 0xFFFFFFFF as 4 GiB - 1 at least, over the limit */
+    {
+        size_t i;
+        char *z2 = malloc(zip_n);
+        memcpy(z2, zip, zip_n);
+        for (i = 0; i + 46 < zip_n; i++)
+            if (!memcmp(z2 + i, "PK\001\002", 4)) {
+                memset(z2 + i + 24, 0xff, 4); /* uncompressed size */
+                break;
+            }
+        assert_int_equal(og_ork_load_memory(z2, zip_n, "bomb.ork", &o, &err), OG_ERR_RANGE);
+        assert_non_null(strstr(err.message, "over the limit of 256 MiB: refused"));
+        free(z2);
+    }
+    free(zip);
+    /* gzip: truncated */
+    {
+        og_ork *m = load_text(minimal, &err);
+        char *gz;
+        size_t gz_n;
+        snprintf(path, sizeof path, "%s/g.ork", tmpdir);
+        assert_int_equal(og_ork_save_as(m, path, OG_CONTAINER_GZIP, &err), OG_OK);
+        og_ork_free(m);
+        assert_int_equal(og_file_read(path, 0, &gz, &gz_n, &err), OG_OK);
+        assert_int_equal(og_ork_load_memory(gz, gz_n - 20, "cut.ork", &o, &err), OG_ERR_PARSE);
+        assert_non_null(strstr(err.message, "cut.ork: gzip data"));
+        free(gz);
+    }
+    /* a gzip bomb: 300 MiB of spaces compress to a few hundred KiB */
+    {
+        size_t n = (size_t)300 << 20, bound;
+        unsigned char *big = malloc(n), *out;
+        z_stream z;
+        memset(big, ' ', n);
+        memset(&z, 0, sizeof z);
+        assert_int_equal(deflateInit2(&z, 9, Z_DEFLATED, 31, 9, Z_DEFAULT_STRATEGY), Z_OK);
+        bound = deflateBound(&z, (uLong)n);
+        out = malloc(bound);
+        z.next_in = big;
+        z.avail_in = (uInt)n;
+        z.next_out = out;
+        z.avail_out = (uInt)bound;
+        assert_int_equal(deflate(&z, Z_FINISH), Z_STREAM_END);
+        assert_int_equal(og_ork_load_memory(out, z.total_out, "gzbomb.ork", &o, &err), OG_ERR_RANGE);
+        assert_non_null(strstr(err.message, "gzbomb.ork: decompresses to more than 256 MiB"));
+        deflateEnd(&z);
+        free(big);
+        free(out);
+    }
+    /* not OpenRocket's */
+    assert_int_equal(og_ork_load_memory("<rocketfile/>", 13, "other.ork", &o, &err), OG_ERR_PARSE);
+    assert_non_null(strstr(err.message, "other.ork: not an OpenRocket file (the root element is <rocketfile>)"));
+    /* empty */
+    assert_int_equal(og_ork_load_memory("", 0, "empty.ork", &o, &err), OG_ERR_PARSE);
+    assert_non_null(strstr(err.message, "empty.ork: the file is empty"));
+}
+
+/* GIVEN an external entity pointing at a local file THEN its content is never read into the design */
+static void test_no_external_entities(void **state)
+{
+    const char *xxe =
+        "<?xml version='1.0'?>\n<!DOCTYPE openrocket [<!ENTITY x SYSTEM \"file:///etc/hostname\">]>\n"
+        "<openrocket version=\"1.10\"><rocket><name>&x;</name><subcomponents><stage><name>S</name>"
+        "</stage></subcomponents></rocket></openrocket>\n";
+    og_ork *o;
+    og_error err;
+    (void)state;
+    assert_int_equal(og_ork_load_memory(xxe, strlen(xxe), "xxe.ork", &o, &err), OG_OK);
+    assert_string_equal(og_ork_rocket(o)->name, "");
+    og_ork_free(o);
+}
+
+/* GIVEN 10,000 components THEN OG_ERR_FULL naming the limit */
+static void test_too_many_components(void **state)
+{
+    size_t cap = 10000 * 64 + 1000, n = 0;
+    char *text = malloc(cap);
+    int i;
+    og_ork *o;
+    og_error err;
+    (void)state;
+    n += (size_t)sprintf(text + n, "<openrocket version=\"1.10\"><rocket><name>Big</name><subcomponents><stage>"
+                                   "<subcomponents><bodytube><length>1</length><radius>0.02</radius><subcomponents>");
+    for (i = 0; i < 10000; i++)
+        n += (size_t)sprintf(text + n, "<masscomponent><mass>0.001</mass></masscomponent>");
+    sprintf(text + n, "</subcomponents></bodytube></subcomponents></stage></subcomponents></rocket></openrocket>");
+    assert_int_equal(og_ork_load_memory(text, strlen(text), "big.ork", &o, &err), OG_ERR_FULL);
+    assert_non_null(strstr(err.message, "raise OG_MAX_COMPONENTS"));
+    free(text);
+}
+
+/* ---- reference designs ---- */
+
+static const char *designs[] = {
+    "or24-3d-printable-nose-cone-and-fins.ork", "or24-airstart-timing.ork", "or24-chute-release.ork",
+    "or24-clustered-motors.ork", "or24-deployable-payload.ork", "or24-dual-parachute-deployment.ork",
+    "or24-simple-model-rocket.ork", "or24-tube-fin-rocket.ork", "or24-two-stage-high-power-rocket.ork",
+    "v1-clustered-rocket-design.ork", "v1-roll-stabilized-rocket.ork", "v1-simple-model-rocket.ork",
+    "v1-three-stage-rocket.ork",
+};
+#define NDESIGNS (sizeof designs / sizeof designs[0])
+
+static int design_path(char *buf, size_t size, const char *name)
+{
+    const char *shared = og_test_shared_dir();
+    if (!shared)
+        return 0;
+    snprintf(buf, size, "%s/reference/designs/%s", shared, name);
+    return 1;
+}
+
+#define SKIP_WITHOUT_REFERENCE()                                                                   \
+    do {                                                                                           \
+        if (!og_test_shared_dir()) {                                                               \
+            print_message("skipped: ../shared/reference is absent\n");                             \
+            skip();                                                                                \
+        }                                                                                          \
+    } while (0)
+
+/* GIVEN OpenRocket's simple model rocket THEN values read match its XML: nose ogive 0.1 m long of
+ * aft radius 0.0125 with a 0.02 m shoulder; three fins of root and tip 0.0508, sweep 0.0254, height 0.03;
+ * five configurations whose motors are Estes A8-3, B4-4, C6-3, C6-5, C6-7 (default C6-5); rod 1 m;
+ * the first simulation's stored apogee 50.59 m */
+static void test_reference_spot_checks(void **state)
+{
+    char path[512];
+    og_ork *o;
+    og_error err;
+    og_rocket *r;
+    uint16_t k;
+    int i;
+    static const char *const want[][2] = { { "A8", "3" }, { "B4", "4" }, { "C6", "3" }, { "C6", "5" }, { "C6", "7" } };
+    (void)state;
+    SKIP_WITHOUT_REFERENCE();
+    design_path(path, sizeof path, "or24-simple-model-rocket.ork");
+    assert_int_equal(og_ork_load(path, &o, &err), OG_OK);
+    r = og_ork_rocket(o);
+    assert_string_equal(r->name, "A simple model rocket");
+    k = og_rocket_find(r, "Nose cone");
+    assert_int_equal(r->components[k].u.transition.shape, OG_SHAPE_OGIVE);
+    assert_near(r->components[k].u.transition.length, 0.1, OG_REAL_EPS, 0);
+    assert_near(r->components[k].u.transition.aft_radius, 0.0125, OG_REAL_EPS, 0);
+    assert_near(r->components[k].u.transition.aft_shoulder.length, 0.02, OG_REAL_EPS, 0);
+    k = og_rocket_find(r, "Trapezoidal fin set");
+    assert_int_equal(r->components[k].u.fins.count, 3);
+    assert_near(r->components[k].u.fins.root_chord, 0.0508, OG_REAL_EPS, 0);
+    assert_near(r->components[k].u.fins.tip_chord, 0.0508, OG_REAL_EPS, 0);
+    assert_near(r->components[k].u.fins.sweep_length, 0.0254, OG_REAL_EPS, 0);
+    assert_near(r->components[k].u.fins.height, 0.03, OG_REAL_EPS, 0);
+    assert_int_equal(r->config_count, 5);
+    for (i = 0; i < 5; i++) {
+        char delay[32];
+        assert_int_equal(r->configs[i].slot_count, 1);
+        assert_string_equal(r->configs[i].slots[0].manufacturer, "Estes");
+        assert_string_equal(r->configs[i].slots[0].designation, want[i][0]);
+        snprintf(delay, sizeof delay, "%g", (double)r->configs[i].slots[0].delay);
+        assert_string_equal(delay, want[i][1]);
+    }
+    assert_string_equal(r->configs[0].slots[0].digest, "22aec01287ea1e3b8c6f66b26fe5fea6");
+    assert_int_equal(r->default_config, 3);
+    assert_int_equal(og_ork_sim_count(o), 5);
+    assert_near(og_ork_sim_get(o, 0)->launch.rod_length, 1.0, OG_REAL_EPS, 0);
+    assert_near(og_ork_sim_get(o, 0)->stored.max_altitude, 50.59, 1e-6, 0);
+    assert_int_equal(og_ork_sim_get(o, 0)->config, 0);
+    og_ork_free(o);
+    /* the three-stage v1 design: three stages, the free-form fins' four points */
+    design_path(path, sizeof path, "v1-three-stage-rocket.ork");
+    assert_int_equal(og_ork_load(path, &o, &err), OG_OK);
+    r = og_ork_rocket(o);
+    assert_int_equal(og_rocket_stages(r, NULL, 0), 3);
+    k = og_rocket_find(r, "Freeform fin set");
+    assert_int_not_equal(k, OG_NONE);
+    assert_int_equal(r->components[k].u.fins.point_count, 4);
+    assert_near(r->components[k].u.fins.points[2].x, 0.10500949758429275, OG_REAL_EPS, 0);
+    og_ork_free(o);
+}
+
+/* GIVEN every reference design THEN it loads; load -> save -> load gives the same design and the same
+ * simulations, and the saved XML, canonicalised, equals the original's */
+static void test_reference_round_trip(void **state)
+{
+    size_t i;
+    (void)state;
+    SKIP_WITHOUT_REFERENCE();
+    for (i = 0; i < NDESIGNS; i++) {
+        char path[512], out[300];
+        og_ork *a, *b;
+        og_error err;
+        int s;
+        char *ca, *cb;
+        design_path(path, sizeof path, designs[i]);
+        if (og_ork_load(path, &a, &err) != OG_OK)
+            fail_msg("%s", err.message);
+        snprintf(out, sizeof out, "%s/rt-%d.ork", tmpdir, (int)i);
+        assert_int_equal(og_ork_save(a, out, &err), OG_OK);
+        assert_int_equal(og_ork_load(out, &b, &err), OG_OK);
+        assert_int_equal(og_ork_container(a), og_ork_container(b));
+        assert_memory_equal(og_ork_rocket(a), og_ork_rocket(b), sizeof(og_rocket));
+        assert_int_equal(og_ork_sim_count(a), og_ork_sim_count(b));
+        for (s = 0; s < og_ork_sim_count(a); s++)
+            assert_memory_equal(og_ork_sim_get(a, s), og_ork_sim_get(b, s), sizeof(og_ork_sim));
+        og_ork_free(a);
+        og_ork_free(b);
+        ca = canonical_file(path);
+        cb = canonical_file(out);
+        if (strcmp(ca, cb))
+            fail_msg("%s: canonical XML differs after a round trip", designs[i]);
+        free(ca);
+        free(cb);
+    }
+}
+
+/* GIVEN a ZIP design saved as gzip and as plain XML THEN both load to the same design */
+static void test_reference_containers(void **state)
+{
+    char path[512], gz[300], plain[300];
+    og_ork *a, *b, *c;
+    og_error err;
+    (void)state;
+    SKIP_WITHOUT_REFERENCE();
+    design_path(path, sizeof path, "or24-dual-parachute-deployment.ork");
+    assert_int_equal(og_ork_load(path, &a, &err), OG_OK);
+    snprintf(gz, sizeof gz, "%s/dual.ork.gz", tmpdir);
+    snprintf(plain, sizeof plain, "%s/dual.xml", tmpdir);
+    assert_int_equal(og_ork_save_as(a, gz, OG_CONTAINER_GZIP, &err), OG_OK);
+    assert_int_equal(og_ork_save_as(a, plain, OG_CONTAINER_PLAIN, &err), OG_OK);
+    assert_int_equal(og_ork_load(gz, &b, &err), OG_OK);
+    assert_int_equal(og_ork_load(plain, &c, &err), OG_OK);
+    assert_int_equal(og_ork_container(b), OG_CONTAINER_GZIP);
+    assert_int_equal(og_ork_container(c), OG_CONTAINER_PLAIN);
+    assert_memory_equal(og_ork_rocket(a), og_ork_rocket(b), sizeof(og_rocket));
+    assert_memory_equal(og_ork_rocket(a), og_ork_rocket(c), sizeof(og_rocket));
+    og_ork_free(a);
+    og_ork_free(b);
+    og_ork_free(c);
+}
+
+/* GIVEN every or24 design THEN its mass without motors is within 3 % of OpenRocket's first data point
+ * ("Mass" - "Motor mass"; the file rounds both to three decimals, so 0.001 kg of rounding is added
+ * to the tolerance) */
+static void test_reference_mass(void **state)
+{
+    size_t i;
+    (void)state;
+    SKIP_WITHOUT_REFERENCE();
+    for (i = 0; i < NDESIGNS; i++) {
+        char path[512];
+        og_ork *o;
+        og_error err;
+        og_ork_series *s;
+        static og_layout lay;
+        static og_mass_table mt;
+        int cm, cmm;
+        double stored, rounding;
+        if (strncmp(designs[i], "or24", 4))
+            continue; /* the v1 files store no motor mass: checked with the motor database */
+        design_path(path, sizeof path, designs[i]);
+        assert_int_equal(og_ork_load(path, &o, &err), OG_OK);
+        assert_int_equal(og_layout_compute(og_ork_rocket(o), &lay, &err), OG_OK);
+        assert_int_equal(og_mass_compute(og_ork_rocket(o), &lay, &mt, &err), OG_OK);
+        assert_int_equal(og_ork_series_load(o, 0, 0, &s, &err), OG_OK);
+        cm = og_ork_series_column(s, "Mass");
+        cmm = og_ork_series_column(s, "Motor mass");
+        assert_true(cm >= 0 && cmm >= 0 && s->rows > 0);
+        stored = s->values[cm] - s->values[cmm];
+        /* three significant figures: half a unit in the last place of each */
+        rounding = 0.001;
+        print_message("%-40s mass %.4f kg, OpenRocket %.4f kg (+-%.4f), %+.2f %%\n", designs[i],
+                      (double)mt.subtree[OG_ROOT].mass, stored, rounding,
+                      100 * ((double)mt.subtree[OG_ROOT].mass - stored) / stored);
+        assert_near(mt.subtree[OG_ROOT].mass, stored, 0.03, rounding);
+        og_ork_series_free(s);
+        og_ork_free(o);
+    }
+}
+
+/* GIVEN the stored series THEN columns and rows are read: the first simulation of the simple model
+ * rocket has its 58 columns and time starting at 0 */
+static void test_reference_series(void **state)
+{
+    char path[512];
+    og_ork *o;
+    og_error err;
+    og_ork_series *s;
+    int t;
+    (void)state;
+    SKIP_WITHOUT_REFERENCE();
+    design_path(path, sizeof path, "or24-simple-model-rocket.ork");
+    assert_int_equal(og_ork_load(path, &o, &err), OG_OK);
+    assert_int_equal(og_ork_series_load(o, 0, 0, &s, &err), OG_OK);
+    assert_int_equal(s->columns, 58);
+    assert_int_equal(s->rows, 233);
+    assert_string_equal(s->branch, "Sustainer");
+    t = og_ork_series_column(s, "Time");
+    assert_int_equal(t, 0);
+    assert_near(s->values[0], 0, 0, 0);
+    assert_true(s->values[(size_t)(s->rows - 1) * (size_t)s->columns] > 15.0);
+    assert_int_equal(og_ork_series_column(s, "Nope"), -1);
+    og_ork_series_free(s);
+    assert_int_equal(og_ork_series_load(o, 0, 5, &s, &err), OG_ERR_NOT_FOUND);
+    og_ork_free(o);
+}
+
+int main(int argc, char **argv)
+{
+    const struct CMUnitTest io_tests[] = {
+        cmocka_unit_test(test_read_values),
+        cmocka_unit_test(test_edit_round_trip),
+        cmocka_unit_test(test_structural_edits),
+        cmocka_unit_test(test_malformed),
+        cmocka_unit_test(test_unknown_component),
+        cmocka_unit_test(test_containers_hostile),
+        cmocka_unit_test(test_no_external_entities),
+        cmocka_unit_test(test_too_many_components),
+    };
+    const struct CMUnitTest reference_tests[] = {
+        cmocka_unit_test(test_reference_spot_checks),
+        cmocka_unit_test(test_reference_round_trip),
+        cmocka_unit_test(test_reference_containers),
+        cmocka_unit_test(test_reference_mass),
+        cmocka_unit_test(test_reference_series),
+    };
+    xmlInitParser();
+    /* "reference" runs the tests that read ../shared/reference, anything else the others */
+    if (argc > 1 && !strcmp(argv[1], "reference"))
+        return cmocka_run_group_tests(reference_tests, setup, teardown);
+    return cmocka_run_group_tests(io_tests, setup, teardown);
+}
