@@ -4,6 +4,7 @@ test_table = [
   ['component', files('test_component.c'), 'core', false],
   ['geometry', files('test_geometry.c'), 'core', false],
   ['mass', files('test_mass.c'), 'core', false],
+  ['atmosphere', files('test_atmosphere.c'), 'core', false],
   ['ork', files('test_ork.c'), 'io+reference', true],
 ]
 foreach t : test_table

@@ -20,6 +20,13 @@
 #define OG_REAL_EPS 1e-12
 #endif
 
+/* A tolerance chosen for double, widened to what single precision can hold in the float build. */
+#ifdef OG_REAL_FLOAT
+#define OG_TOL(x) ((x) > 3e-6 ? (x) : 3e-6)
+#else
+#define OG_TOL(x) (x)
+#endif
+
 void og_assert_near(double actual, double expected, double rel_tol, double abs_tol, const char *what,
                     const char *file, int line);
 

@@ -6,6 +6,8 @@ public_headers = files(
   'mass.h',
   'example.h',
   'launch.h',
+  'atmosphere.h',
+  'wind.h',
   'ogive.h',
   'io.h',
   'ork.h',

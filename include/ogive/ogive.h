@@ -9,5 +9,7 @@
 #include "ogive/mass.h"
 #include "ogive/example.h"
 #include "ogive/launch.h"
+#include "ogive/atmosphere.h"
+#include "ogive/wind.h"
 
 #endif

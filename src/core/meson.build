@@ -5,6 +5,8 @@ core_sources = files(
   'mass.c',
   'example.c',
   'launch.c',
+  'atmosphere.c',
+  'wind.c',
 )
 
 libogive_core = static_library('ogive-core', core_sources,

@@ -1,0 +1,50 @@
+/* ogive: the atmosphere (section 4.1.1, Table 4.1) and gravity. Core (no heap). */
+#ifndef OGIVE_ATMOSPHERE_H
+#define OGIVE_ATMOSPHERE_H
+
+#include "ogive/launch.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define OG_ATMOSPHERE_LAYERS 8
+
+/* The layers of the International Standard Atmosphere, possibly with the first layer's base moved to
+ * the launch site and given its measured temperature and pressure. */
+typedef struct og_atmosphere {
+    int layers;
+    og_real base_altitude[OG_ATMOSPHERE_LAYERS];     /* m above sea level (geopotential) */
+    og_real base_temperature[OG_ATMOSPHERE_LAYERS];  /* K */
+    og_real base_pressure[OG_ATMOSPHERE_LAYERS];     /* Pa */
+    og_real lapse_rate[OG_ATMOSPHERE_LAYERS];        /* K/m */
+} og_atmosphere;
+
+/* Air at one altitude. */
+typedef struct og_air {
+    og_real temperature;          /* K */
+    og_real pressure;             /* Pa */
+    og_real density;              /* kg/m^3, eq. 4.1 */
+    og_real speed_of_sound;       /* m/s */
+    og_real dynamic_viscosity;    /* Pa s, Sutherland's law */
+    og_real kinematic_viscosity;  /* m^2/s */
+} og_air;
+
+/* ISA when launch->isa is set (or launch is NULL); otherwise the ISA layers with the first one starting
+ * at the launch altitude with launch->base_temperature and base_pressure, the layers above keeping
+ * their lapse rates and pressures following from eq. 4.2. */
+OG_EXPORT void og_atmosphere_init(og_atmosphere *atm, const og_launch *launch);
+
+/* Conditions at `altitude` m above sea level (clamped to the model's range, -2 km .. 86 km). */
+OG_EXPORT void og_atmosphere_at(const og_atmosphere *atm, og_real altitude, og_air *air);
+
+/* Gravitational acceleration, m/s^2, at a geodetic latitude (rad) and altitude above sea level (m):
+ * the WGS84 normal gravity (Somigliana's formula) reduced with the inverse square of the distance
+ * from the Earth's centre. */
+OG_EXPORT og_real og_gravity(og_real latitude, og_real altitude);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

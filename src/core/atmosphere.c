@@ -1,0 +1,95 @@
+/* International Standard Atmosphere (Table 4.1), extended to base conditions at the launch site. */
+#include <math.h>
+#include "ogive/atmosphere.h"
+
+#define G0 9.80665          /* m/s^2, the standard gravity of the ISA's geopotential heights */
+#define M_AIR 0.0289644     /* kg/mol */
+#define R_GAS 8.31447       /* J/(mol K) */
+#define GAMMA 1.4
+
+/* Table 4.1: base altitude m, base temperature C, lapse rate C/km */
+static const double isa[OG_ATMOSPHERE_LAYERS][3] = {
+    { 0, 15.0, -6.5 },      { 11000, -56.5, 0.0 },   { 20000, -56.5, 1.0 }, { 32000, -44.5, 2.8 },
+    { 47000, -2.5, 0.0 },   { 51000, -2.5, -2.8 },   { 71000, -58.5, -2.0 }, { 84852, -86.2, 0.0 },
+};
+
+/* Pressure at dz above a layer base of temperature t and pressure p, lapse rate l (eq. 4.2 solved) */
+static double layer_pressure(double p, double t, double l, double dz)
+{
+    if (fabs(l) < 1e-12)
+        return p * exp(-G0 * M_AIR * dz / (R_GAS * t));
+    return p * pow((t + l * dz) / t, -G0 * M_AIR / (R_GAS * l));
+}
+
+void og_atmosphere_init(og_atmosphere *a, const og_launch *launch)
+{
+    int i;
+    double t0 = 288.15, p0 = 101325.0, h0 = 0.0;
+    int custom = launch && !launch->isa;
+    if (custom) {
+        h0 = (double)launch->altitude;
+        t0 = (double)launch->base_temperature;
+        p0 = (double)launch->base_pressure;
+    }
+    a->layers = OG_ATMOSPHERE_LAYERS;
+    for (i = 0; i < OG_ATMOSPHERE_LAYERS; i++) {
+        a->base_altitude[i] = (og_real)isa[i][0];
+        a->base_temperature[i] = (og_real)(isa[i][1] + 273.15);
+        a->lapse_rate[i] = (og_real)(isa[i][2] / 1000.0);
+    }
+    if (custom) {
+        /* the first layer starts at the site with the measured values; the ones above keep their lapse
+         * rates, their temperatures shifted by the site's departure from the standard */
+        double dt = t0 - (288.15 + isa[0][2] / 1000.0 * h0);
+        if (h0 > isa[1][0] - 1.0)
+            h0 = isa[1][0] - 1.0; /* a site above 11 km is not a launch site: keep the layers ordered */
+        a->base_altitude[0] = (og_real)h0;
+        a->base_temperature[0] = (og_real)t0;
+        for (i = 1; i < OG_ATMOSPHERE_LAYERS; i++)
+            a->base_temperature[i] = (og_real)((double)a->base_temperature[i] + dt);
+    }
+    a->base_pressure[0] = (og_real)p0;
+    for (i = 1; i < OG_ATMOSPHERE_LAYERS; i++) {
+        double dz = (double)a->base_altitude[i] - (double)a->base_altitude[i - 1];
+        a->base_pressure[i] = (og_real)layer_pressure((double)a->base_pressure[i - 1],
+                                                      (double)a->base_temperature[i - 1],
+                                                      (double)a->lapse_rate[i - 1], dz);
+        if (custom) /* temperatures continuous at each layer boundary */
+            a->base_temperature[i] = (og_real)((double)a->base_temperature[i - 1] + (double)a->lapse_rate[i - 1] * dz);
+    }
+}
+
+void og_atmosphere_at(const og_atmosphere *a, og_real altitude, og_air *air)
+{
+    double h = (double)altitude, t, p, rho, mu;
+    int i = 0;
+    if (h < -2000.0)
+        h = -2000.0;
+    if (h > 86000.0)
+        h = 86000.0;
+    while (i + 1 < a->layers && h >= (double)a->base_altitude[i + 1])
+        i++;
+    {
+        double dz = h - (double)a->base_altitude[i];
+        double tb = (double)a->base_temperature[i], l = (double)a->lapse_rate[i];
+        t = tb + l * dz;
+        p = layer_pressure((double)a->base_pressure[i], tb, l, dz);
+    }
+    rho = p * M_AIR / (R_GAS * t);                 /* eq. 4.1 */
+    mu = 1.458e-6 * t * sqrt(t) / (t + 110.4);      /* Sutherland's law */
+    air->temperature = (og_real)t;
+    air->pressure = (og_real)p;
+    air->density = (og_real)rho;
+    air->speed_of_sound = (og_real)sqrt(GAMMA * R_GAS * t / M_AIR);
+    air->dynamic_viscosity = (og_real)mu;
+    air->kinematic_viscosity = (og_real)(mu / rho);
+}
+
+og_real og_gravity(og_real latitude, og_real altitude)
+{
+    /* WGS84: ge = 9.7803253359, k = 0.00193185265241, e^2 = 0.00669437999013, mean radius 6371008.8 m */
+    double s = sin((double)latitude), s2 = s * s;
+    double g = 9.7803253359 * (1.0 + 0.00193185265241 * s2) / sqrt(1.0 - 0.00669437999013 * s2);
+    double r = 6371008.8, q = r / (r + (double)altitude);
+    return (og_real)(g * q * q);
+}

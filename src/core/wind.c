@@ -1,0 +1,162 @@
+/* Wind: average or multi-level, with pink-noise turbulence (section 4.1.2). */
+#include <math.h>
+#include "ogive/wind.h"
+
+#define PI 3.14159265358979323846
+
+/* ==== random numbers ================================================================================ */
+
+static uint32_t rotl(uint32_t x, int k)
+{
+    return (x << k) | (x >> (32 - k));
+}
+
+/* splitmix32 spreads the seed over the state */
+static uint32_t splitmix(uint32_t *z)
+{
+    uint32_t r = (*z += 0x9E3779B9u);
+    r = (r ^ (r >> 16)) * 0x85EBCA6Bu;
+    r = (r ^ (r >> 13)) * 0xC2B2AE35u;
+    return r ^ (r >> 16);
+}
+
+void og_rng_seed(og_rng *g, uint32_t seed)
+{
+    uint32_t z = seed;
+    int i;
+    for (i = 0; i < 4; i++)
+        g->s[i] = splitmix(&z);
+    if (!(g->s[0] | g->s[1] | g->s[2] | g->s[3]))
+        g->s[0] = 1;
+}
+
+uint32_t og_rng_next(og_rng *g)
+{
+    uint32_t *s = g->s;
+    uint32_t result = rotl(s[1] * 5u, 7) * 9u;
+    uint32_t t = s[1] << 9;
+    s[2] ^= s[0];
+    s[3] ^= s[1];
+    s[1] ^= s[2];
+    s[0] ^= s[3];
+    s[2] ^= t;
+    s[3] = rotl(s[3], 11);
+    return result;
+}
+
+og_real og_rng_uniform(og_rng *g)
+{
+    return (og_real)((double)(og_rng_next(g) >> 8) * (1.0 / 16777216.0));
+}
+
+og_real og_rng_gaussian(og_rng *g)
+{
+    double u1 = ((double)(og_rng_next(g) >> 8) + 0.5) * (1.0 / 16777216.0);
+    double u2 = (double)(og_rng_next(g) >> 8) * (1.0 / 16777216.0);
+    return (og_real)(sqrt(-2.0 * log(u1)) * cos(2.0 * PI * u2));
+}
+
+/* ==== turbulence ==================================================================================== */
+
+/* eq. 4.6 with alpha = 5/3: a1 = -5/6, a2 = (1 - 5/6) a1 / 2 = -5/72 */
+#define A1 (-5.0 / 6.0)
+#define A2 (-5.0 / 72.0)
+
+/* Next normalised pink-noise sample (eq. 4.5, two poles, divided by its standard deviation). */
+static og_real next_sample(og_wind *w)
+{
+    double x = (double)og_rng_gaussian(&w->rng) - A1 * (double)w->x1 - A2 * (double)w->x2;
+    w->x2 = w->x1;
+    w->x1 = (og_real)x;
+    return (og_real)(x / OG_WIND_NOISE_STD);
+}
+
+void og_wind_init(og_wind *w, const og_launch *launch, uint32_t seed)
+{
+    int i;
+    w->launch = launch;
+    og_rng_seed(&w->rng, seed);
+    w->x1 = w->x2 = 0;
+    /* run the filter in so that the first samples have the stationary spread */
+    for (i = 0; i < 50; i++)
+        (void)next_sample(w);
+    w->index = 0;
+    w->sample_a = next_sample(w);
+    w->sample_b = next_sample(w);
+    w->ground_altitude = launch ? launch->altitude : 0;
+}
+
+void og_wind_profile(const og_launch *l, og_real altitude, og_real *speed, og_real *direction, og_real *std_dev)
+{
+    if (l->wind_model == OG_WIND_MULTILEVEL && l->wind_level_count > 0) {
+        int i = 0, n = l->wind_level_count;
+        const og_wind_level *a, *b;
+        double f;
+        if (altitude <= l->wind_levels[0].altitude || n == 1) {
+            a = &l->wind_levels[0];
+            *speed = a->speed;
+            *direction = a->direction;
+            *std_dev = a->standard_deviation;
+            return;
+        }
+        if (altitude >= l->wind_levels[n - 1].altitude) {
+            a = &l->wind_levels[n - 1];
+            *speed = a->speed;
+            *direction = a->direction;
+            *std_dev = a->standard_deviation;
+            return;
+        }
+        while (i + 2 < n && altitude > l->wind_levels[i + 1].altitude)
+            i++;
+        a = &l->wind_levels[i];
+        b = &l->wind_levels[i + 1];
+        f = ((double)altitude - (double)a->altitude) / ((double)b->altitude - (double)a->altitude);
+        *speed = (og_real)((double)a->speed + f * ((double)b->speed - (double)a->speed));
+        {
+            /* direction along the shorter way round */
+            double d = (double)b->direction - (double)a->direction;
+            while (d > PI)
+                d -= 2 * PI;
+            while (d < -PI)
+                d += 2 * PI;
+            *direction = (og_real)((double)a->direction + f * d);
+        }
+        *std_dev = (og_real)((double)a->standard_deviation +
+                             f * ((double)b->standard_deviation - (double)a->standard_deviation));
+        return;
+    }
+    *speed = l->wind_speed;
+    *direction = l->wind_direction;
+    *std_dev = (og_real)((double)l->wind_speed * (double)l->wind_turbulence); /* eq. 4.7 */
+}
+
+void og_wind_at(og_wind *w, og_real t, og_real altitude, og_real *east, og_real *north)
+{
+    og_real speed, dir, sd;
+    double pos, frac, turb, u;
+    long n;
+    if (!w->launch) {
+        *east = *north = 0;
+        return;
+    }
+    og_wind_profile(w->launch, altitude, &speed, &dir, &sd);
+    pos = (double)t * OG_WIND_RATE;
+    if (pos < 0.0)
+        pos = 0.0;
+    n = (long)floor(pos);
+    while (w->index < n) {
+        w->sample_a = w->sample_b;
+        w->sample_b = next_sample(w);
+        w->index++;
+    }
+    frac = pos - (double)w->index;
+    if (frac > 1.0)
+        frac = 1.0; /* a call back in time within the window is clamped, never re-generated */
+    if (frac < 0.0)
+        frac = 0.0;
+    turb = (double)w->sample_a + frac * ((double)w->sample_b - (double)w->sample_a);
+    u = (double)speed + (double)sd * turb;
+    /* blowing from `dir`: towards dir + 180 deg */
+    *east = (og_real)(-u * sin((double)dir));
+    *north = (og_real)(-u * cos((double)dir));
+}

@@ -1,0 +1,145 @@
+/* Atmosphere (Table 4.1), gravity and wind (section 4.1.2). */
+#include <math.h>
+#include <string.h>
+#include "og_test.h"
+#include "ogive/atmosphere.h"
+#include "ogive/wind.h"
+
+#define PI 3.14159265358979323846
+
+/* GIVEN the ISA THEN the layer bases carry Table 4.1's temperatures and pressures (22632 Pa at 11 km,
+ * 5474.9 Pa at 20 km, 868.02 Pa at 32 km), and sea level has the standard density 1.2250 kg/m^3,
+ * speed of sound 340.29 m/s and viscosity 1.7894e-5 Pa s (standard ISA tables) */
+static void test_isa(void **state)
+{
+    og_atmosphere a;
+    og_air air;
+    (void)state;
+    og_atmosphere_init(&a, NULL);
+    og_atmosphere_at(&a, 0, &air);
+    assert_near(air.temperature, 288.15, OG_TOL(1e-9), 0);
+    assert_near(air.pressure, 101325, OG_TOL(1e-9), 0);
+    assert_near(air.density, 1.2250, OG_TOL(2e-4), 0);
+    assert_near(air.speed_of_sound, 340.294, OG_TOL(1e-4), 0);
+    assert_near(air.dynamic_viscosity, 1.7894e-5, OG_TOL(1e-3), 0);
+    assert_near(air.kinematic_viscosity, 1.4607e-5, OG_TOL(1e-3), 0);
+    og_atmosphere_at(&a, 11000, &air);
+    assert_near(air.temperature, 216.65, OG_TOL(1e-9), 0);
+    assert_near(air.pressure, 22632, OG_TOL(2e-4), 0);
+    og_atmosphere_at(&a, 20000, &air);
+    assert_near(air.pressure, 5474.9, OG_TOL(5e-4), 0);
+    og_atmosphere_at(&a, 32000, &air);
+    assert_near(air.pressure, 868.02, OG_TOL(1e-3), 0);
+    assert_near(air.temperature, 228.65, OG_TOL(1e-6), 0);
+    og_atmosphere_at(&a, 5000, &air);
+    assert_near(air.temperature, 255.65, OG_TOL(1e-9), 0);
+    assert_near(air.density, 0.73612, OG_TOL(5e-4), 0); /* ISA table at 5 km */
+}
+
+/* GIVEN a site at 1000 m measured at 300 K and 90000 Pa THEN those hold there, the lapse rate of the
+ * first layer applies above, and pressure falls as eq. 4.2 says: p(h) = p0 (T/T0)^(-g M/(R L)) */
+static void test_custom_base(void **state)
+{
+    og_launch l;
+    og_atmosphere a;
+    og_air air;
+    (void)state;
+    og_launch_defaults(&l);
+    l.isa = 0;
+    l.altitude = 1000;
+    l.base_temperature = 300;
+    l.base_pressure = 90000;
+    og_atmosphere_init(&a, &l);
+    og_atmosphere_at(&a, 1000, &air);
+    assert_near(air.temperature, 300, OG_TOL(1e-9), 0);
+    assert_near(air.pressure, 90000, OG_TOL(1e-9), 0);
+    og_atmosphere_at(&a, 2000, &air);
+    assert_near(air.temperature, 293.5, OG_TOL(1e-9), 0);
+    assert_near(air.pressure, 90000 * pow(293.5 / 300.0, -9.80665 * 0.0289644 / (8.31447 * -0.0065)), OG_TOL(1e-9), 0);
+}
+
+/* GIVEN WGS84 normal gravity THEN 9.7803253 at the equator, 9.8321849 at the poles, and 1 km up the
+ * inverse square law lowers it by 2 h / R to first order */
+static void test_gravity(void **state)
+{
+    (void)state;
+    assert_near(og_gravity(0, 0), 9.7803253359, OG_TOL(1e-9), 0);
+    assert_near(og_gravity((og_real)(PI / 2), 0), 9.8321849378, OG_TOL(1e-8), 0);
+    assert_near(og_gravity((og_real)(PI / 4), 1000), og_gravity((og_real)(PI / 4), 0) * pow(6371008.8 / 6372008.8, 2), OG_TOL(1e-9), 0);
+}
+
+/* GIVEN 2 m/s wind from the east (90 deg) with 10 % turbulence WHEN sampled for 20000 s THEN the mean
+ * is 2 m/s westward within 2 % and the standard deviation 0.2 m/s within 10 % (the normalisation by
+ * 2.252); the same seed gives the same samples bit for bit, another seed others */
+static void test_wind_statistics(void **state)
+{
+    og_launch l;
+    og_wind w, w2, w3;
+    double sum = 0, sum2 = 0;
+    int i, n = 400000, differ = 0;
+    (void)state;
+    og_launch_defaults(&l);
+    l.wind_speed = 2;
+    l.wind_turbulence = (og_real)0.1;
+    l.wind_direction = (og_real)(PI / 2);
+    og_wind_init(&w, &l, 42);
+    og_wind_init(&w2, &l, 42);
+    og_wind_init(&w3, &l, 43);
+    for (i = 0; i < n; i++) {
+        og_real e, no, e2, n2, e3, n3;
+        og_real t = (og_real)(i * 0.05);
+        og_wind_at(&w, t, 100, &e, &no);
+        og_wind_at(&w2, t, 100, &e2, &n2);
+        og_wind_at(&w3, t, 100, &e3, &n3);
+        assert_true(e == e2 && no == n2);
+        if (e != e3)
+            differ++;
+        assert_near(no, 0, OG_TOL(0), 1e-5);
+        sum += -(double)e;
+        sum2 += (double)e * (double)e;
+    }
+    {
+        double mean = sum / n, sd = sqrt(sum2 / n - mean * mean);
+        print_message("wind mean %.4f m/s, standard deviation %.4f m/s\n", mean, sd);
+        assert_near(mean, 2.0, OG_TOL(0.02), 0);
+        assert_near(sd, 0.2, OG_TOL(0.10), 0);
+    }
+    assert_true(differ > n / 2);
+}
+
+/* GIVEN a two-level profile, 2 m/s from north at 0 m and 6 m/s from east at 1000 m, no turbulence
+ * THEN at 500 m the wind is 4 m/s from the north-east */
+static void test_multilevel(void **state)
+{
+    og_launch l;
+    og_wind w;
+    og_real e, n;
+    (void)state;
+    og_launch_defaults(&l);
+    l.wind_model = OG_WIND_MULTILEVEL;
+    l.wind_level_count = 2;
+    l.wind_levels[0].altitude = 0;
+    l.wind_levels[0].speed = 2;
+    l.wind_levels[0].direction = 0;
+    l.wind_levels[1].altitude = 1000;
+    l.wind_levels[1].speed = 6;
+    l.wind_levels[1].direction = (og_real)(PI / 2);
+    og_wind_init(&w, &l, 1);
+    og_wind_at(&w, 1, 500, &e, &n);
+    assert_near(e, -4 * sin(PI / 4), OG_TOL(1e-6), 1e-9);
+    assert_near(n, -4 * cos(PI / 4), OG_TOL(1e-6), 1e-9);
+    og_wind_at(&w, 2, 5000, &e, &n);
+    assert_near(e, -6, OG_TOL(1e-6), 0);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_isa),
+        cmocka_unit_test(test_custom_base),
+        cmocka_unit_test(test_gravity),
+        cmocka_unit_test(test_wind_statistics),
+        cmocka_unit_test(test_multilevel),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
