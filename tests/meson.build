@@ -3,6 +3,7 @@ test_table = [
   ['component', files('test_component.c'), 'core', false],
   ['geometry', files('test_geometry.c'), 'core', false],
   ['mass', files('test_mass.c'), 'core', false],
+  ['motor', files('test_motor.c'), 'core', false],
 ]
 foreach t : test_table
   if t[3] and not io_enabled

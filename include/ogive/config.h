@@ -60,6 +60,12 @@ typedef double og_real;
 #define OG_MAX_CURVE_POINTS 128
 #endif
 
+/* Standard ejection delays listed for one motor ("5-7-9-11-14" is five). Each costs sizeof(og_real)
+ * in og_motor. The longest lists in thrustcurve.org's files have 11. */
+#ifndef OG_MAX_MOTOR_DELAYS
+#define OG_MAX_MOTOR_DELAYS 16
+#endif
+
 /* Bytes of a message in og_error, the terminating NUL included. */
 #ifndef OG_MAX_MESSAGE
 #define OG_MAX_MESSAGE 160
@@ -83,6 +89,9 @@ typedef double og_real;
 #endif
 #if OG_MAX_CURVE_POINTS < 2
 #error "OG_MAX_CURVE_POINTS must be at least 2"
+#endif
+#if OG_MAX_MOTOR_DELAYS < 1
+#error "OG_MAX_MOTOR_DELAYS must be at least 1"
 #endif
 #if OG_MAX_MESSAGE < 32
 #error "OG_MAX_MESSAGE must be at least 32 bytes"

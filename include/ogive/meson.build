@@ -5,6 +5,7 @@ public_headers = files(
   'geometry.h',
   'mass.h',
   'example.h',
+  'motor.h',
   'ogive.h',
   'io.h',
 )

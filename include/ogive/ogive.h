@@ -8,5 +8,6 @@
 #include "ogive/geometry.h"
 #include "ogive/mass.h"
 #include "ogive/example.h"
+#include "ogive/motor.h"
 
 #endif

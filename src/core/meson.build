@@ -4,6 +4,8 @@ core_sources = files(
   'geometry.c',
   'mass.c',
   'example.c',
+  'motor.c',
+  'md5.c',
 )
 
 libogive_core = static_library('ogive-core', core_sources,

@@ -1,0 +1,503 @@
+/* Motors: building and checking a thrust curve, its figures, the motor's state at a time, and the
+ * digest that names a curve in .ork files. No heap, no stdio: the motor lives where the caller puts it. */
+#include <math.h>
+#include <string.h>
+#include "ogive/motor.h"
+
+/* ------------------------------------------------------------------------------------------------ */
+/* building                                                                                         */
+/* ------------------------------------------------------------------------------------------------ */
+
+void og_motor_init(og_motor *m)
+{
+    memset(m, 0, sizeof *m);
+    m->type = OG_MOTOR_TYPE_UNKNOWN;
+}
+
+static int is_finite(og_real v)
+{
+    return v == v && v - v == v - v; /* false for NaN and for +-inf (inf - inf is NaN) */
+}
+
+static og_status copy_name(char *dst, const char *src, const char *what, og_error *err)
+{
+    size_t n = strlen(src);
+    if (n + 1 > OG_MAX_NAME)
+        return og_error_set(err, OG_ERR_FULL, "%s '%s' is longer than OG_MAX_NAME (%d bytes with the NUL)", what,
+                            src, OG_MAX_NAME);
+    memcpy(dst, src, n + 1);
+    return OG_OK;
+}
+
+og_status og_motor_set_names(og_motor *m, const char *manufacturer, const char *designation, og_error *err)
+{
+    og_status st;
+    if (manufacturer && (st = copy_name(m->manufacturer, manufacturer, "manufacturer", err)) != OG_OK)
+        return st;
+    if (designation && (st = copy_name(m->designation, designation, "designation", err)) != OG_OK)
+        return st;
+    return OG_OK;
+}
+
+/* The mass rules, shared by og_motor_set_masses and og_motor_finish. */
+static og_status check_masses(og_real propellant, og_real total, og_error *err)
+{
+    if (!is_finite(propellant) || propellant < 0)
+        return og_error_set(err, OG_ERR_RANGE, "propellant mass %g kg is not a mass", (double)propellant);
+    if (!is_finite(total) || total < 0)
+        return og_error_set(err, OG_ERR_RANGE, "total mass %g kg is not a mass", (double)total);
+    if (propellant > total)
+        return og_error_set(err, OG_ERR_RANGE, "propellant (%g kg) heavier than the motor (%g kg)", (double)propellant,
+                            (double)total);
+    return OG_OK;
+}
+
+og_status og_motor_set_masses(og_motor *m, og_real propellant_mass, og_real total_mass, og_error *err)
+{
+    og_status st = check_masses(propellant_mass, total_mass, err);
+    if (st != OG_OK)
+        return st;
+    m->propellant_mass = propellant_mass;
+    m->total_mass = total_mass;
+    return OG_OK;
+}
+
+og_status og_motor_add_delay(og_motor *m, og_real delay, og_error *err)
+{
+    if (!is_finite(delay) || (delay < 0 && delay != OG_MOTOR_PLUGGED))
+        return og_error_set(err, OG_ERR_RANGE, "delay %g s is not a delay", (double)delay);
+    if (m->delay_count >= OG_MAX_MOTOR_DELAYS)
+        return og_error_set(err, OG_ERR_FULL, "more than OG_MAX_MOTOR_DELAYS (%d) delays", OG_MAX_MOTOR_DELAYS);
+    m->delays[m->delay_count++] = delay;
+    return OG_OK;
+}
+
+/* The point rules, shared by og_motor_add_point and og_motor_finish (fields may be written directly). */
+static og_status check_point(og_real time, og_real thrust, int has_previous, og_real previous_time,
+                             og_error *err)
+{
+    if (!is_finite(time))
+        return og_error_set(err, OG_ERR_RANGE, "time %g is not a number", (double)time);
+    if (!is_finite(thrust))
+        return og_error_set(err, OG_ERR_RANGE, "thrust %g is not a number", (double)thrust);
+    if (time < 0)
+        return og_error_set(err, OG_ERR_RANGE, "negative time (%g s)", (double)time);
+    if (thrust < 0)
+        return og_error_set(err, OG_ERR_RANGE, "negative thrust (%g N)", (double)thrust);
+    if (has_previous && time < previous_time)
+        return og_error_set(err, OG_ERR_RANGE, "times must increase (%g after %g)", (double)time,
+                            (double)previous_time);
+    return OG_OK;
+}
+
+og_status og_motor_add_point(og_motor *m, og_real time, og_real thrust, og_error *err)
+{
+    int n = m->point_count;
+    og_status st = check_point(time, thrust, n > 0, n > 0 ? m->time[n - 1] : 0, err);
+    if (st != OG_OK)
+        return st;
+    if (n >= OG_MAX_CURVE_POINTS)
+        return og_error_set(err, OG_ERR_FULL, "more than OG_MAX_CURVE_POINTS (%d) points in the thrust curve",
+                            OG_MAX_CURVE_POINTS);
+    m->time[n] = time;
+    m->thrust[n] = thrust;
+    m->mass[n] = 0;
+    m->cg[n] = 0;
+    m->point_count = n + 1;
+    m->finished = 0;
+    return OG_OK;
+}
+
+/* Removes point i, moving the later ones (and their mass and CG) down. */
+static void remove_point(og_motor *m, int i)
+{
+    size_t count = (size_t)(m->point_count - i - 1);
+    memmove(&m->time[i], &m->time[i + 1], count * sizeof m->time[0]);
+    memmove(&m->thrust[i], &m->thrust[i + 1], count * sizeof m->thrust[0]);
+    memmove(&m->mass[i], &m->mass[i + 1], count * sizeof m->mass[0]);
+    memmove(&m->cg[i], &m->cg[i + 1], count * sizeof m->cg[0]);
+    m->point_count--;
+}
+
+/* Inserts (0, 0) in front; mass and CG repeat the first point's (as OpenRocket does). */
+static void insert_zero_point(og_motor *m)
+{
+    size_t count = (size_t)m->point_count;
+    memmove(&m->time[1], &m->time[0], count * sizeof m->time[0]);
+    memmove(&m->thrust[1], &m->thrust[0], count * sizeof m->thrust[0]);
+    memmove(&m->mass[1], &m->mass[0], count * sizeof m->mass[0]);
+    memmove(&m->cg[1], &m->cg[0], count * sizeof m->cg[0]);
+    m->time[0] = 0;
+    m->thrust[0] = 0;
+    m->point_count++;
+}
+
+og_status og_motor_finish(og_motor *m, og_error *err)
+{
+    int i, n;
+    og_status st;
+    og_real impulse = 0, peak = 0;
+
+    m->finished = 0;
+    if (m->point_count < 1)
+        return og_error_set(err, OG_ERR_INVALID, "no thrust curve points");
+    if (m->point_count > OG_MAX_CURVE_POINTS)
+        return og_error_set(err, OG_ERR_FULL, "more than OG_MAX_CURVE_POINTS (%d) points in the thrust curve",
+                            OG_MAX_CURVE_POINTS);
+    for (i = 0; i < m->point_count; i++) {
+        st = check_point(m->time[i], m->thrust[i], i > 0, i > 0 ? m->time[i - 1] : 0, err);
+        if (st != OG_OK)
+            return st;
+        if (m->has_mass_curve && (!is_finite(m->mass[i]) || m->mass[i] < 0))
+            return og_error_set(err, OG_ERR_RANGE, "mass curve: %g kg at %g s is not a mass", (double)m->mass[i],
+                                (double)m->time[i]);
+        if (m->has_cg_curve && !is_finite(m->cg[i]))
+            return og_error_set(err, OG_ERR_RANGE, "CG curve: %g m at %g s is not a position", (double)m->cg[i],
+                                (double)m->time[i]);
+    }
+    if ((st = check_masses(m->propellant_mass, m->total_mass, err)) != OG_OK)
+        return st;
+    if (!is_finite(m->diameter) || m->diameter < 0 || !is_finite(m->length) || m->length < 0)
+        return og_error_set(err, OG_ERR_RANGE, "diameter %g m or length %g m is not a size", (double)m->diameter,
+                            (double)m->length);
+    if (m->delay_count < 0 || m->delay_count > OG_MAX_MOTOR_DELAYS)
+        return og_error_set(err, OG_ERR_RANGE, "delay count %d outside 0..OG_MAX_MOTOR_DELAYS (%d)", m->delay_count,
+                            OG_MAX_MOTOR_DELAYS);
+
+    /* the clean-up of figures-beyond-the-text.md, in its order */
+    if (m->time[0] != 0) {
+        if (m->point_count >= OG_MAX_CURVE_POINTS)
+            return og_error_set(err, OG_ERR_FULL,
+                                "with the (0, 0) point added the curve has %d points, more than "
+                                "OG_MAX_CURVE_POINTS (%d)",
+                                m->point_count + 1, OG_MAX_CURVE_POINTS);
+        insert_zero_point(m);
+    }
+    if (m->point_count >= 2 && m->time[1] == 0)
+        remove_point(m, 0);
+    for (i = 0; i + 1 < m->point_count;) {
+        if (m->time[i] == m->time[i + 1] && m->thrust[i] == m->thrust[i + 1])
+            remove_point(m, i);
+        else
+            i++;
+    }
+    n = m->point_count;
+    if (n < 2)
+        return og_error_set(err, OG_ERR_INVALID, "a thrust curve needs at least two points, this one has %d", n);
+
+    /* figures */
+    for (i = 0; i < n; i++)
+        if (m->thrust[i] > peak)
+            peak = m->thrust[i];
+    if (!m->has_mass_curve)
+        m->mass[0] = m->propellant_mass;
+    for (i = 1; i < n; i++) {
+        impulse += (m->time[i] - m->time[i - 1]) * (m->thrust[i] + m->thrust[i - 1]) / 2;
+        if (!m->has_mass_curve)
+            m->mass[i] = impulse; /* cumulative impulse for now, turned into mass below */
+    }
+    if (!m->has_mass_curve) {
+        for (i = 1; i < n; i++)
+            m->mass[i] = impulse > 0 ? m->propellant_mass * (1 - m->mass[i] / impulse) : m->propellant_mass;
+        if (impulse > 0)
+            m->mass[n - 1] = 0;
+        for (i = 1; i < n; i++)
+            if (m->mass[i] < 0) /* rounding */
+                m->mass[i] = 0;
+    }
+    m->total_impulse = impulse;
+    m->peak_thrust = peak;
+    og_motor_digest(m, m->digest);
+    m->finished = 1;
+    return OG_OK;
+}
+
+/* ------------------------------------------------------------------------------------------------ */
+/* figures                                                                                          */
+/* ------------------------------------------------------------------------------------------------ */
+
+og_real og_motor_total_impulse(const og_motor *m)
+{
+    return m->total_impulse;
+}
+
+og_real og_motor_burn_time(const og_motor *m)
+{
+    return m->point_count > 0 ? m->time[m->point_count - 1] : 0;
+}
+
+og_real og_motor_average_thrust(const og_motor *m)
+{
+    og_real burn = og_motor_burn_time(m);
+    return burn > 0 ? m->total_impulse / burn : 0;
+}
+
+og_real og_motor_peak_thrust(const og_motor *m)
+{
+    return m->peak_thrust;
+}
+
+const char *og_motor_class_for_impulse(og_real total_impulse)
+{
+    static const char *const names[] = {"1/4A", "1/2A", "A", "B", "C", "D", "E", "F", "G", "H",
+                                        "I",    "J",    "K", "L", "M", "N", "O", "P", "Q", "R",
+                                        "S",    "T",    "U", "V", "W", "X", "Y", "Z"};
+    const int count = (int)(sizeof names / sizeof names[0]);
+    og_real limit = (og_real)0.625; /* Table 2.1: 1/4A ends at 0.625 N s, each class doubles */
+    int k;
+    for (k = 0; k < count - 1; k++) {
+        if (!(total_impulse > limit))
+            return names[k];
+        limit *= 2;
+    }
+    return names[count - 1];
+}
+
+const char *og_motor_class(const og_motor *m)
+{
+    return og_motor_class_for_impulse(m->total_impulse);
+}
+
+/* ---- the common name ---- */
+
+typedef struct text_out {
+    char *buf;
+    size_t size;
+    size_t len;
+} text_out;
+
+static void out_char(text_out *o, char c)
+{
+    if (o->len + 1 < o->size)
+        o->buf[o->len++] = c;
+}
+
+static void out_uint(text_out *o, unsigned long v)
+{
+    char digits[24];
+    int n = 0;
+    do {
+        digits[n++] = (char)('0' + (int)(v % 10u));
+        v /= 10u;
+    } while (v && n < (int)sizeof digits);
+    while (n)
+        out_char(o, digits[--n]);
+}
+
+static int is_digit(char c)
+{
+    return c >= '0' && c <= '9';
+}
+
+char *og_motor_common_name(const og_motor *m, og_real delay, char *buf, size_t size)
+{
+    text_out o;
+    const char *d = m->designation;
+    const char *p = d;
+
+    if (!buf || size == 0)
+        return buf;
+    o.buf = buf;
+    o.size = size;
+    o.len = 0;
+    /* OpenRocket's simplification: ^[0-9]*[ -]*([A-Z][0-9]+).* keeps the letter and the number */
+    while (is_digit(*p))
+        p++;
+    while (*p == ' ' || *p == '-')
+        p++;
+    if (*p >= 'A' && *p <= 'Z' && is_digit(p[1])) {
+        out_char(&o, *p++);
+        while (is_digit(*p))
+            out_char(&o, *p++);
+    } else {
+        for (p = d; *p; p++)
+            if (*p != ' ' && *p != '\t')
+                out_char(&o, *p);
+    }
+    if (delay == OG_MOTOR_PLUGGED) {
+        out_char(&o, '-');
+        out_char(&o, 'P');
+    } else if (delay >= 0 && is_finite(delay)) {
+        unsigned long tenths = (unsigned long)floor((double)delay * 10.0 + 0.5);
+        out_char(&o, '-');
+        out_uint(&o, tenths / 10u);
+        if (tenths % 10u) {
+            out_char(&o, '.');
+            out_char(&o, (char)('0' + (int)(tenths % 10u)));
+        }
+    }
+    buf[o.len] = '\0';
+    return buf;
+}
+
+/* ------------------------------------------------------------------------------------------------ */
+/* the motor at time t                                                                              */
+/* ------------------------------------------------------------------------------------------------ */
+
+/* The segment holding t: time[*lower] <= t <= time[*lower + 1], and the fraction of the way along it.
+ * Only for 0 <= t <= the last time; a zero-length segment (a step) gives fraction 1. */
+static void find_segment(const og_motor *m, og_real t, int *lower, og_real *fraction)
+{
+    int lo = 0, hi = m->point_count - 1;
+    og_real span;
+    while (hi - lo > 1) {
+        int mid = lo + (hi - lo) / 2;
+        if (m->time[mid] <= t)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    span = m->time[lo + 1] - m->time[lo];
+    *lower = lo;
+    if (span > 0) {
+        og_real f = (t - m->time[lo]) / span;
+        *fraction = f < 0 ? 0 : f > 1 ? 1 : f;
+    } else {
+        *fraction = 1;
+    }
+}
+
+static og_real lerp(og_real a, og_real b, og_real f)
+{
+    return a + (b - a) * f;
+}
+
+og_real og_motor_thrust(const og_motor *m, og_real t)
+{
+    int i;
+    og_real f;
+    if (m->point_count < 2 || !(t >= 0) || t > m->time[m->point_count - 1])
+        return 0;
+    find_segment(m, t, &i, &f);
+    return lerp(m->thrust[i], m->thrust[i + 1], f);
+}
+
+/* Propellant left inside segment i at fraction f: it falls in proportion to the impulse delivered
+ * within the segment (the thrust is linear there, so the impulse is a quadratic in f). */
+static og_real segment_propellant(const og_motor *m, int i, og_real f)
+{
+    og_real f0 = m->thrust[i], f1 = m->thrust[i + 1];
+    og_real whole = f0 + f1; /* segment impulse / (span / 2) */
+    og_real burnt = f;
+    if (whole > 0)
+        burnt = f * (2 * f0 + (f1 - f0) * f) / whole; /* impulse to f / impulse of the segment */
+    return lerp(m->mass[i], m->mass[i + 1], burnt);
+}
+
+og_real og_motor_propellant_mass(const og_motor *m, og_real t)
+{
+    int i;
+    og_real f;
+    if (m->point_count < 2)
+        return m->propellant_mass;
+    if (!(t > 0))
+        return m->mass[0];
+    if (t >= m->time[m->point_count - 1])
+        return m->mass[m->point_count - 1];
+    find_segment(m, t, &i, &f);
+    return segment_propellant(m, i, f);
+}
+
+void og_motor_state_at(const og_motor *m, og_real t, og_motor_state *state)
+{
+    og_real radius = m->diameter / 2;
+    og_real casing = m->total_mass - m->propellant_mass;
+    og_real cg = m->length / 2;
+    int n = m->point_count;
+
+    state->thrust = 0;
+    if (n < 2) {
+        state->propellant_mass = m->propellant_mass;
+    } else if (!(t > 0)) {
+        state->propellant_mass = m->mass[0];
+        if (t == 0)
+            state->thrust = m->thrust[0];
+        if (m->has_cg_curve)
+            cg = m->cg[0];
+    } else if (t >= m->time[n - 1]) {
+        state->propellant_mass = m->mass[n - 1];
+        if (t == m->time[n - 1])
+            state->thrust = m->thrust[n - 1];
+        if (m->has_cg_curve)
+            cg = m->cg[n - 1];
+    } else {
+        int i;
+        og_real f;
+        find_segment(m, t, &i, &f);
+        state->thrust = lerp(m->thrust[i], m->thrust[i + 1], f);
+        state->propellant_mass = segment_propellant(m, i, f);
+        if (m->has_cg_curve)
+            cg = lerp(m->cg[i], m->cg[i + 1], f);
+    }
+    state->mass = casing + state->propellant_mass;
+    state->cg = cg;
+    /* a solid cylinder of the whole mass: casing and propellant both spread over it */
+    state->inertia_axial = state->mass * radius * radius / 2;
+    state->inertia_transverse = state->mass * (3 * radius * radius + m->length * m->length) / 12;
+}
+
+/* ------------------------------------------------------------------------------------------------ */
+/* the digest                                                                                       */
+/* ------------------------------------------------------------------------------------------------ */
+
+enum {
+    DIGEST_TIME = 0,          /* ms */
+    DIGEST_MASS_SPECIFIC = 1, /* 0.1 g */
+    DIGEST_MASS_CURVE = 2,    /* 0.1 g */
+    DIGEST_CG_CURVE = 4,      /* mm */
+    DIGEST_THRUST = 5         /* mN */
+};
+
+static void md5_int32(og_motor_md5 *ctx, int32_t v)
+{
+    uint32_t u = (uint32_t)v;
+    unsigned char b[4];
+    b[0] = (unsigned char)(u >> 24); /* big-endian */
+    b[1] = (unsigned char)(u >> 16);
+    b[2] = (unsigned char)(u >> 8);
+    b[3] = (unsigned char)u;
+    og_motor_md5_update(ctx, b, 4);
+}
+
+/* round((v + sign(v) 1e-11) * multiplier + sign(v) 1e-11), half up, as an int32 */
+static int32_t digest_scale(double v, double multiplier)
+{
+    double sign = v > 0 ? 1.0 : v < 0 ? -1.0 : 0.0;
+    double x = floor((v + sign * 1e-11) * multiplier + sign * 1e-11 + 0.5);
+    if (x > 2147483647.0)
+        return INT32_MAX;
+    if (x < -2147483648.0)
+        return INT32_MIN;
+    return (int32_t)x;
+}
+
+static void digest_record(og_motor_md5 *ctx, int32_t type, const og_real *values, int count, double multiplier)
+{
+    int i;
+    md5_int32(ctx, type);
+    md5_int32(ctx, (int32_t)count);
+    for (i = 0; i < count; i++)
+        md5_int32(ctx, digest_scale((double)values[i], multiplier));
+}
+
+void og_motor_digest(const og_motor *m, char out[OG_MOTOR_DIGEST_SIZE])
+{
+    og_motor_md5 ctx;
+    unsigned char sum[16];
+    og_real masses[2];
+
+    og_motor_md5_init(&ctx);
+    digest_record(&ctx, DIGEST_TIME, m->time, m->point_count, 1000.0);
+    if (m->has_mass_curve) {
+        digest_record(&ctx, DIGEST_MASS_CURVE, m->mass, m->point_count, 10000.0);
+    } else {
+        masses[0] = m->total_mass;
+        masses[1] = m->total_mass - m->propellant_mass;
+        digest_record(&ctx, DIGEST_MASS_SPECIFIC, masses, 2, 10000.0);
+    }
+    if (m->has_cg_curve)
+        digest_record(&ctx, DIGEST_CG_CURVE, m->cg, m->point_count, 1000.0);
+    digest_record(&ctx, DIGEST_THRUST, m->thrust, m->point_count, 1000.0);
+    og_motor_md5_final(&ctx, sum);
+    og_motor_md5_to_hex(sum, out);
+}
