@@ -4,6 +4,7 @@ test_table = [
   ['geometry', files('test_geometry.c'), 'core', false],
   ['mass', files('test_mass.c'), 'core', false],
   ['motor', files('test_motor.c'), 'core', false],
+  ['motorfile', files('test_motorfile.c'), 'io', true],
 ]
 foreach t : test_table
   if t[3] and not io_enabled

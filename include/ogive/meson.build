@@ -8,5 +8,7 @@ public_headers = files(
   'motor.h',
   'ogive.h',
   'io.h',
+  'motorfile.h',
+  'motordb.h',
 )
 install_headers(public_headers, subdir: 'ogive')

@@ -7,6 +7,10 @@ if libxml2.found() and zlib.found()
   io_enabled = true
   io_sources = files(
     'file.c',
+    'motorfile.c',
+    'eng.c',
+    'rse.c',
+    'motordb.c',
   )
   io_deps = [libxml2, zlib]
 

@@ -1,0 +1,602 @@
+/* Motor files and the motor database: the bad-file table (one case per malformed input, each with
+ * its message and line), good .eng and .rse files, robustness against truncated and corrupted
+ * input, manufacturer aliases, the database's directories and lookups, and the shipped motors/. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+#include "og_test.h"
+#include "ogive/motorfile.h"
+#include "ogive/motordb.h"
+
+#define MAX_READ 8
+
+typedef struct collected {
+    og_motor motors[MAX_READ];
+    int lines[MAX_READ];
+    int count;
+} collected;
+
+static collected got;
+
+static og_status collect(void *user, const og_motor *motor, int line, og_error *err)
+{
+    collected *c = user;
+    (void)err;
+    if (c->count < MAX_READ) {
+        c->motors[c->count] = *motor;
+        c->lines[c->count] = line;
+    }
+    c->count++;
+    return OG_OK;
+}
+
+/* Parses text from an exact-size heap copy (no NUL after it), so a read past the end is caught by
+ * the sanitizers. */
+static og_status parse_copy(const char *text, size_t size, const char *name, og_error *err)
+{
+    char *copy = malloc(size ? size : 1);
+    og_status st;
+    assert_non_null(copy);
+    if (size)
+        memcpy(copy, text, size);
+    got.count = 0;
+    st = og_motor_parse(copy, size, name, collect, &got, err);
+    free(copy);
+    return st;
+}
+
+/* ------------------------------------------------------------------------------------------------ */
+/* the bad-file table                                                                               */
+/* ------------------------------------------------------------------------------------------------ */
+
+#define ENG_HEAD "; a comment\nC6-5 18 70 3-5-7 0.0125 0.0245 Estes\n"
+#define RSE_HEAD "<engine-database>\n<engine-list>\n"
+#define RSE_TAIL "</engine-list>\n</engine-database>\n"
+#define RSE_ENGINE "<engine mfg=\"Estes\" code=\"C6-5\" Type=\"single-use\" dia=\"18\" len=\"70\" initWt=\"24.5\" " \
+                   "propWt=\"12.5\" delays=\"3,5,7\">\n"
+
+typedef struct bad_case {
+    const char *what;
+    const char *text;
+    og_status status;
+    int line;
+    const char *message; /* the whole message, or its start when it ends in '*' */
+} bad_case;
+
+static const bad_case bad_files[] = {
+    {"a line with one number", ENG_HEAD "0.1 5\n0.2\n0.3 0\n", OG_ERR_PARSE, 4,
+     "line 4: a data point needs a time and a thrust, found one number"},
+    {"three numbers", ENG_HEAD "0.1 5 7\n0.3 0\n", OG_ERR_PARSE, 3,
+     "line 3: a data point needs a time and a thrust, found 3 fields"},
+    {"a negative time", ENG_HEAD "-0.1 5\n0.3 0\n", OG_ERR_PARSE, 3, "line 3: negative time (-0.1 s)"},
+    {"a negative thrust", ENG_HEAD "0.1 -5\n0.3 0\n", OG_ERR_PARSE, 3, "line 3: negative thrust (-5 N)"},
+    {"times out of order", ENG_HEAD "0.1 5\n0.6 5\n0.5 4\n0.7 0\n", OG_ERR_PARSE, 5,
+     "line 5: times must increase (0.5 after 0.6)"},
+    {"propellant heavier than the motor", "C6-5 18 70 5 0.0300 0.0245 Estes\n0.1 5\n0.2 0\n", OG_ERR_PARSE, 1,
+     "line 1: propellant (0.03 kg) heavier than the motor (0.0245 kg)"},
+    {"a header with six fields", "; six\n\nC6-5 18 70 5 0.0125 0.0245\n0.1 5\n0.2 0\n", OG_ERR_PARSE, 3,
+     "line 3: a motor header needs 7 fields (name diameter_mm length_mm delays propellant_kg total_kg "
+     "manufacturer), found 6"},
+    {"a header with eight fields", "C6-5 18 70 5 0.0125 0.0245 Estes Inc\n0.1 5\n0.2 0\n", OG_ERR_PARSE, 1,
+     "line 1: a motor header needs 7 fields (name diameter_mm length_mm delays propellant_kg total_kg "
+     "manufacturer), found 8"},
+    {"a thrust that is not a number", ENG_HEAD "0.1 five\n0.2 0\n", OG_ERR_PARSE, 3,
+     "line 3: thrust 'five' is not a number"},
+    {"a time that is not a number", ENG_HEAD "0.1 5\n0.2x 3\n0.3 0\n", OG_ERR_PARSE, 4,
+     "line 4: time '0.2x' is not a number"},
+    {"a diameter that is not a number", "C6-5 18mm 70 5 0.0125 0.0245 Estes\n0.1 5\n0.2 0\n", OG_ERR_PARSE, 1,
+     "line 1: diameter '18mm' is not a number"},
+    {"a mass that is not a number", "C6-5 18 70 5 0.0125 heavy Estes\n0.1 5\n0.2 0\n", OG_ERR_PARSE, 1,
+     "line 1: total mass 'heavy' is not a number"},
+    {"an empty file", "", OG_ERR_PARSE, 0, "empty file"},
+    {"only comments", "; nothing here\n\n   \n; at all\n", OG_ERR_PARSE, 0,
+     "no motor in the file (only comments and blank lines)"},
+    {"a last point with thrust", ENG_HEAD "0.1 5\n0.2 3\n", OG_ERR_PARSE, 4,
+     "line 4: the last point must have zero thrust (burnout), not 3 N"},
+    {"data before any header", "; points first\n0.1 5\n0.2 0\n", OG_ERR_PARSE, 2,
+     "line 2: a data point before any motor header"},
+    {"a header without points", ENG_HEAD "D12-5 24 70 5 0.021 0.042 Estes\n0.1 5\n0.2 0\n", OG_ERR_PARSE, 2,
+     "line 2: motor C6 has no data points"},
+    {"an error in the second motor", ENG_HEAD "0.1 5\n0.2 0\nD12-5 24 70 5 0.021 0.042 Estes\n0.1 5\n0.05 0\n",
+     OG_ERR_PARSE, 7, "line 7: times must increase (0.05 after 0.1)"},
+    {"a point at time 0 only", ENG_HEAD "0 0\n", OG_ERR_PARSE, 2,
+     "line 2: a thrust curve needs at least two points, this one has 1"},
+    /* RockSim */
+    {"rse: not well-formed XML", RSE_HEAD RSE_ENGINE "<data>\n", OG_ERR_PARSE, 5,
+     "line 5: not well-formed XML: *"}, /* then libxml2's words */
+    {"rse: an attribute missing",
+     RSE_HEAD "<engine mfg=\"Estes\" code=\"C6-5\" len=\"70\" initWt=\"24.5\" propWt=\"12.5\">\n"
+              "<data><eng-data t=\"0.1\" f=\"5\"/><eng-data t=\"0.2\" f=\"0\"/></data></engine>\n" RSE_TAIL,
+     OG_ERR_PARSE, 3, "line 3: <engine> has no dia attribute"},
+    {"rse: an attribute that is not a number",
+     RSE_HEAD "<engine mfg=\"Estes\" code=\"C6-5\" dia=\"abc\" len=\"70\" initWt=\"24.5\" propWt=\"12.5\">\n"
+              "<data><eng-data t=\"0.1\" f=\"5\"/><eng-data t=\"0.2\" f=\"0\"/></data></engine>\n" RSE_TAIL,
+     OG_ERR_PARSE, 3, "line 3: <engine> dia 'abc' is not a number"},
+    {"rse: propellant heavier than the motor",
+     RSE_HEAD "<engine mfg=\"Estes\" code=\"C6-5\" dia=\"18\" len=\"70\" initWt=\"24.5\" propWt=\"30\">\n"
+              "<data><eng-data t=\"0.1\" f=\"5\"/><eng-data t=\"0.2\" f=\"0\"/></data></engine>\n" RSE_TAIL,
+     OG_ERR_PARSE, 3, "line 3: propellant (0.03 kg) heavier than the motor (0.0245 kg)"},
+    {"rse: a negative time",
+     RSE_HEAD RSE_ENGINE "<data>\n<eng-data t=\"0.1\" f=\"5\"/>\n<eng-data t=\"-0.2\" f=\"0\"/>\n</data></engine>\n" RSE_TAIL,
+     OG_ERR_PARSE, 6, "line 6: negative time (-0.2 s)"},
+    {"rse: a point without thrust",
+     RSE_HEAD RSE_ENGINE "<data>\n<eng-data t=\"0.1\"/>\n</data></engine>\n" RSE_TAIL, OG_ERR_PARSE, 5,
+     "line 5: <eng-data> has no f attribute"},
+    {"rse: no data", RSE_HEAD RSE_ENGINE "</engine>\n" RSE_TAIL, OG_ERR_PARSE, 3, "line 3: <engine> C6 has no <data>"},
+    {"rse: no engine", "<engine-database><engine-list/></engine-database>", OG_ERR_PARSE, 0,
+     "no <engine> in <engine-database><engine-list>"},
+    {"rse: another root", "<?xml version=\"1.0\"?>\n<rocket/>\n", OG_ERR_PARSE, 2,
+     "line 2: the root element is <rocket>, not <engine-database>"},
+    {"rse: a DTD with entities",
+     "<?xml version=\"1.0\"?>\n<!DOCTYPE x [<!ENTITY a \"aaaaaaaaaa\"><!ENTITY b \"&a;&a;&a;&a;\">]>\n"
+     "<engine-database/>\n",
+     OG_ERR_UNSUPPORTED, 2, "line 2: a DTD or entity declaration: not accepted in motor files"},
+};
+
+/* GIVEN each malformed file of the table WHEN parsed from memory THEN the status, the line, the file
+ * name and the whole message are the expected ones, and no motor was handed over */
+static void test_bad_files(void **state)
+{
+    size_t i;
+    (void)state;
+    for (i = 0; i < sizeof bad_files / sizeof bad_files[0]; i++) {
+        const bad_case *c = &bad_files[i];
+        const char *name = strncmp(c->what, "rse:", 4) == 0 ? "bad.rse" : "bad.eng";
+        og_error err;
+        og_status st = parse_copy(c->text, strlen(c->text), name, &err);
+        size_t n = strlen(c->message);
+        int message_ok = c->message[n - 1] == '*' ? strncmp(err.message, c->message, n - 1) == 0
+                                                  : strcmp(err.message, c->message) == 0;
+        if (st != c->status || err.status != c->status || err.line != c->line || !message_ok ||
+            strcmp(err.where, name) != 0)
+            fail_msg("%s: status %d (%s) line %d where '%s' message '%s'; expected status %d line %d message '%s'",
+                     c->what, (int)st, og_status_str(st), err.line, err.where, err.message, (int)c->status, c->line,
+                     c->message);
+        if (strncmp(c->what, "an error in the second", 22) != 0)
+            assert_int_equal(got.count, 0);
+    }
+}
+
+/* GIVEN a curve of OG_MAX_CURVE_POINTS + 1 points (.eng and .rse) WHEN parsed THEN OG_ERR_FULL naming
+ * the limit, on the line of the point that does not fit; exactly OG_MAX_CURVE_POINTS points load */
+static void test_too_many_points(void **state)
+{
+    char *text = malloc(64 * (OG_MAX_CURVE_POINTS + 8) + 1024);
+    char expected[160];
+    og_error err;
+    int i, len, extra;
+    (void)state;
+    assert_non_null(text);
+    for (extra = 0; extra <= 1; extra++) {
+        /* .eng: header on line 1, point k on line k + 1; the first point is at 0 so nothing is inserted */
+        len = sprintf(text, "G80T-7 29 124 4-7-10 0.0625 0.108 AT\n");
+        for (i = 0; i < OG_MAX_CURVE_POINTS + extra; i++)
+            len += sprintf(text + len, "%d.%03d %d\n", i / 1000, i % 1000,
+                           i + 1 < OG_MAX_CURVE_POINTS + extra ? 50 : 0);
+        if (!extra) {
+            assert_int_equal(parse_copy(text, (size_t)len, "full.eng", &err), OG_OK);
+            assert_int_equal(got.motors[0].point_count, OG_MAX_CURVE_POINTS);
+            continue;
+        }
+        assert_int_equal(parse_copy(text, (size_t)len, "full.eng", &err), OG_ERR_FULL);
+        snprintf(expected, sizeof expected, "line %d: more than OG_MAX_CURVE_POINTS (%d) points in the thrust curve",
+                 OG_MAX_CURVE_POINTS + 2, OG_MAX_CURVE_POINTS);
+        assert_string_equal(err.message, expected);
+        assert_int_equal(err.line, OG_MAX_CURVE_POINTS + 2);
+    }
+    /* .rse: <engine> on line 3, <data> on 4, point k on line k + 5 */
+    len = sprintf(text, RSE_HEAD RSE_ENGINE "<data>\n");
+    for (i = 0; i < OG_MAX_CURVE_POINTS + 1; i++)
+        len += sprintf(text + len, "<eng-data t=\"%d.%03d\" f=\"%d\"/>\n", i / 1000, i % 1000, i < OG_MAX_CURVE_POINTS ? 50 : 0);
+    len += sprintf(text + len, "</data></engine>\n" RSE_TAIL);
+    assert_int_equal(parse_copy(text, (size_t)len, "full.rse", &err), OG_ERR_FULL);
+    snprintf(expected, sizeof expected, "line %d: more than OG_MAX_CURVE_POINTS (%d) points in the thrust curve",
+             OG_MAX_CURVE_POINTS + 5, OG_MAX_CURVE_POINTS);
+    assert_string_equal(err.message, expected);
+    free(text);
+}
+
+/* ------------------------------------------------------------------------------------------------ */
+/* good files                                                                                       */
+/* ------------------------------------------------------------------------------------------------ */
+
+/* GIVEN an .eng with two motors, a type comment, CRLF line ends and decimals in the sizes WHEN parsed
+ * THEN both motors, SI units, the (0, 0) point added, delays in order, types from the comment and from
+ * the manufacturer */
+static void test_eng_two_motors(void **state)
+{
+    static const char text[] = "; two motors\r\n"
+                               "; type: reload\r\n"
+                               "H128W-14 29 194.5 6-10-14-P 0.0937 0.2059 AT\r\n"
+                               "   0.05 150\r\n"
+                               "   1.0 140\r\n"
+                               "   1.7 0\r\n"
+                               ";\r\n"
+                               "C6-0 18 70 P 0.0125 0.0245 Estes\r\n"
+                               "0 0\r\n"
+                               "0.1 14\r\n"
+                               "1.8 0";
+    og_error err;
+    const og_motor *h, *c;
+    (void)state;
+    assert_int_equal(parse_copy(text, sizeof text - 1, "two.eng", &err), OG_OK);
+    assert_int_equal(got.count, 2);
+    h = &got.motors[0];
+    c = &got.motors[1];
+    assert_int_equal(got.lines[0], 3);
+    assert_int_equal(got.lines[1], 8);
+    assert_string_equal(h->designation, "H128W");
+    assert_string_equal(h->manufacturer, "AT");
+    assert_int_equal(h->type, OG_MOTOR_TYPE_RELOAD);
+    assert_near(h->diameter, 0.029, OG_REAL_EPS, 0);
+    assert_near(h->length, 0.1945, OG_REAL_EPS, 0);
+    assert_near(h->propellant_mass, 0.0937, OG_REAL_EPS, 0);
+    assert_near(h->total_mass, 0.2059, OG_REAL_EPS, 0);
+    assert_int_equal(h->delay_count, 4);
+    assert_near(h->delays[0], 6, 0, 0);
+    assert_near(h->delays[2], 14, 0, 0);
+    assert_true(h->delays[3] == OG_MOTOR_PLUGGED);
+    assert_int_equal(h->point_count, 4);
+    assert_near(h->time[0], 0, 0, 0);
+    assert_near(h->thrust[0], 0, 0, 0);
+    /* 0.05 * 150 / 2 + 0.95 * 290 / 2 + 0.7 * 140 / 2 = 3.75 + 137.75 + 49 */
+    assert_near(og_motor_total_impulse(h), 190.5, 1e-6, 0);
+    assert_string_equal(og_motor_class(h), "H");
+    assert_string_equal(c->designation, "C6");
+    assert_int_equal(c->type, OG_MOTOR_TYPE_SINGLE_USE);
+    assert_int_equal(c->delay_count, 1);
+    assert_true(c->delays[0] == OG_MOTOR_PLUGGED);
+    assert_int_equal(c->point_count, 3);
+}
+
+/* GIVEN delay fields of every form thrustcurve.org uses WHEN parsed THEN the delays */
+static void test_eng_delays(void **state)
+{
+    static const struct {
+        const char *field;
+        int count;
+        double delays[4]; /* -1: plugged */
+    } cases[] = {
+        {"3-5-7", 3, {3, 5, 7}},   {"0", 1, {0}},          {"P", 1, {-1}},         {"plugged", 1, {-1}},
+        {"None", 0, {0}},          {"100", 1, {-1}},       {"4,7,10", 3, {4, 7, 10}}, {"NE-1", 1, {1}},
+        {"P-", 1, {-1}},           {"0.76", 1, {0.76}},    {"6-10-14-P", 4, {6, 10, 14, -1}},
+        {"20,1000", 2, {20, -1}},
+    };
+    size_t i;
+    (void)state;
+    for (i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        char text[160];
+        og_error err;
+        int k;
+        snprintf(text, sizeof text, "X1 18 70 %s 0.01 0.02 Estes\n0.1 1\n0.2 0\n", cases[i].field);
+        assert_int_equal(parse_copy(text, strlen(text), "delays.eng", &err), OG_OK);
+        if (got.motors[0].delay_count != cases[i].count)
+            fail_msg("delays '%s': %d delays, expected %d", cases[i].field, got.motors[0].delay_count, cases[i].count);
+        for (k = 0; k < cases[i].count; k++)
+            assert_near(got.motors[0].delays[k], cases[i].delays[k], 1e-6, 0);
+    }
+}
+
+/* GIVEN a RockSim file with two engines (one with mass and CG curves, points out of order) WHEN parsed
+ * THEN g and mm become kg and m, the points are sorted, the curves are kept when auto-calc is 0 */
+static void test_rse_two_engines(void **state)
+{
+    static const char text[] =
+        "<engine-database>\n"
+        " <engine-list>\n"
+        "  <engine mfg=\"Aerotech \" code=\"G80T-7\" Type=\"single-use\" dia=\"29.\" len=\"124.\" initWt=\"108.\"\n"
+        "   propWt=\"62.5\" delays=\"4,7,10\" auto-calc-mass=\"1\" auto-calc-cg=\"1\" Itot=\"137\">\n"
+        "   <comments>a comment</comments>\n"
+        "   <data>\n"
+        "    <eng-data t=\"0.\" f=\"0.\" m=\"62.5\" cg=\"62.\"/>\n"
+        "    <eng-data t=\"0.5\" f=\"90.\" m=\"40\" cg=\"62.\"/>\n"
+        "    <eng-data t=\"0.2\" f=\"100.\" m=\"55\" cg=\"62.\"/>\n"
+        "    <eng-data t=\"1.7\" f=\"0.\" m=\"0.\" cg=\"62.\"/>\n"
+        "   </data>\n"
+        "  </engine>\n"
+        "  <engine mfg=\"HT\" code=\"J250\" Type=\"hybrid\" dia=\"54\" len=\"600\" initWt=\"2000\" propWt=\"400\"\n"
+        "   delays=\"1000\" auto-calc-mass=\"0\" auto-calc-cg=\"0\">\n"
+        "   <data>\n"
+        "    <eng-data t=\"0.1\" f=\"300\" m=\"390\" cg=\"320\"/>\n"
+        "    <eng-data t=\"3.0\" f=\"0\" m=\"0\" cg=\"300\"/>\n"
+        "   </data>\n"
+        "  </engine>\n"
+        " </engine-list>\n"
+        "</engine-database>\n";
+    og_error err;
+    const og_motor *g, *j;
+    og_motor_state s;
+    (void)state;
+    assert_int_equal(parse_copy(text, sizeof text - 1, "two.rse", &err), OG_OK);
+    assert_int_equal(got.count, 2);
+    g = &got.motors[0];
+    j = &got.motors[1];
+    assert_int_equal(got.lines[0], 4); /* libxml2 gives the line where a start tag ends */
+    assert_string_equal(g->manufacturer, "Aerotech");
+    assert_string_equal(g->designation, "G80T");
+    assert_int_equal(g->type, OG_MOTOR_TYPE_SINGLE_USE);
+    assert_near(g->diameter, 0.029, OG_REAL_EPS, 0);
+    assert_near(g->length, 0.124, OG_REAL_EPS, 0);
+    assert_near(g->total_mass, 0.108, OG_REAL_EPS, 0);
+    assert_near(g->propellant_mass, 0.0625, OG_REAL_EPS, 0);
+    assert_int_equal(g->delay_count, 3);
+    assert_int_equal(g->point_count, 4);
+    assert_near(g->time[1], 0.2, OG_REAL_EPS, 0);
+    assert_near(g->time[2], 0.5, OG_REAL_EPS, 0);
+    assert_false(g->has_mass_curve);
+    assert_false(g->has_cg_curve);
+    /* 0.2*100/2 + 0.3*190/2 + 1.2*90/2 = 10 + 28.5 + 54 */
+    assert_near(og_motor_total_impulse(g), 92.5, 1e-6, 0);
+
+    assert_string_equal(j->designation, "J250");
+    assert_int_equal(j->type, OG_MOTOR_TYPE_HYBRID);
+    assert_int_equal(j->delay_count, 1);
+    assert_true(j->delays[0] == OG_MOTOR_PLUGGED);
+    assert_true(j->has_mass_curve);
+    assert_true(j->has_cg_curve);
+    assert_int_equal(j->point_count, 3); /* (0, 0) added, mass and CG of the first point repeated */
+    assert_near(j->mass[0], 0.390, OG_REAL_EPS, 0);
+    assert_near(j->cg[0], 0.320, OG_REAL_EPS, 0);
+    og_motor_state_at(j, 3.0f, &s);
+    assert_near(s.cg, 0.300, OG_REAL_EPS, 0);
+    assert_near(s.mass, 1.6, 1e-6, 0); /* casing 1.6 kg + the curve's 0 kg */
+}
+
+/* GIVEN the first bytes WHEN parsed with og_motor_parse THEN XML goes to the .rse reader */
+static void test_detect_format(void **state)
+{
+    static const char rse[] = "\xEF\xBB\xBF\n  <engine-database><engine-list><engine mfg=\"E\" code=\"A8\" dia=\"18\" "
+                              "len=\"70\" initWt=\"16\" propWt=\"3\"><data><eng-data t=\"0.5\" f=\"1\"/>"
+                              "</data></engine></engine-list></engine-database>";
+    og_error err;
+    (void)state;
+    assert_int_equal(parse_copy(rse, sizeof rse - 1, "a8.rse", &err), OG_OK);
+    assert_int_equal(got.count, 1);
+    assert_string_equal(got.motors[0].designation, "A8");
+}
+
+/* ------------------------------------------------------------------------------------------------ */
+/* robustness                                                                                       */
+/* ------------------------------------------------------------------------------------------------ */
+
+static const char good_eng[] = "; Estes C6\n"
+                               "C6-3 18 70 3-5-7 0.0125 0.0245 Estes\n"
+                               " 0.031 0.946\n 0.092 4.826\n 0.139 9.936\n 0.192 14.090\n 0.209 11.446\n"
+                               " 0.350 4.921\n 1.010 4.448\n 1.810 4.448\n 1.850 0.000\n"
+                               "B6-4 18 70 4 0.00624 0.0191 E\n 0.1 12\n 0.8 0\n";
+static const char good_rse[] = "<engine-database><engine-list>\n"
+                               "<engine mfg=\"Estes\" code=\"C6\" dia=\"18.\" len=\"70.\" initWt=\"24.5\" propWt=\"12.5\" "
+                               "delays=\"3,5,7\" auto-calc-mass=\"0\" auto-calc-cg=\"0\">\n<data>\n"
+                               "<eng-data t=\"0.1\" f=\"5.\" m=\"12\" cg=\"35\"/>\n"
+                               "<eng-data t=\"0.2\" f=\"14.\" m=\"11\" cg=\"35\"/>\n"
+                               "<eng-data t=\"1.8\" f=\"0.\" m=\"0\" cg=\"35\"/>\n"
+                               "</data></engine></engine-list></engine-database>\n";
+
+static void check_outcome(og_status st, const og_error *err)
+{
+    if (st != OG_OK) {
+        assert_int_equal(err->status, st);
+        assert_true(err->message[0] != '\0');
+    }
+}
+
+/* GIVEN a good .eng and a good .rse WHEN every prefix of them is parsed THEN each gives motors or an
+ * error with a message, and (under the sanitizers) nothing reads out of bounds */
+static void test_truncations(void **state)
+{
+    const char *texts[2];
+    size_t sizes[2], t, n;
+    (void)state;
+    texts[0] = good_eng;
+    sizes[0] = sizeof good_eng - 1;
+    texts[1] = good_rse;
+    sizes[1] = sizeof good_rse - 1;
+    for (t = 0; t < 2; t++) {
+        og_error err;
+        assert_int_equal(parse_copy(texts[t], sizes[t], "good", &err), OG_OK);
+        for (n = 0; n < sizes[t]; n++)
+            check_outcome(parse_copy(texts[t], n, "cut", &err), &err);
+    }
+}
+
+/* GIVEN the good files WHEN bytes are overwritten at random (a fixed seed, 3000 variants each) THEN
+ * each parse ends with motors or an error with a message */
+static void test_corruptions(void **state)
+{
+    static const char alphabet[] = "0123456789.-+eE \t\n\r;<>/=\"'&!?abcPx\x01\xff";
+    const char *texts[2];
+    size_t sizes[2], t;
+    uint32_t seed = 12345u;
+    (void)state;
+    texts[0] = good_eng;
+    sizes[0] = sizeof good_eng - 1;
+    texts[1] = good_rse;
+    sizes[1] = sizeof good_rse - 1;
+    for (t = 0; t < 2; t++) {
+        char *copy = malloc(sizes[t]);
+        int k;
+        assert_non_null(copy);
+        for (k = 0; k < 3000; k++) {
+            int flips = 1 + k % 4, f;
+            og_error err;
+            memcpy(copy, texts[t], sizes[t]);
+            for (f = 0; f < flips; f++) {
+                seed = seed * 1664525u + 1013904223u;
+                copy[(seed >> 8) % sizes[t]] = alphabet[(seed >> 20) % (sizeof alphabet - 1)];
+            }
+            check_outcome(parse_copy(copy, sizes[t], "corrupt", &err), &err);
+        }
+        free(copy);
+    }
+}
+
+/* ------------------------------------------------------------------------------------------------ */
+/* manufacturers and the database                                                                   */
+/* ------------------------------------------------------------------------------------------------ */
+
+/* GIVEN the names files use WHEN looked up THEN the manufacturer's usual name and type */
+static void test_manufacturers(void **state)
+{
+    static const char *const cases[][2] = {
+        {"Estes", "Estes"},       {"ES", "Estes"},        {"E", "Estes"},          {"AeroTech", "AeroTech"},
+        {"AT", "AeroTech"},       {"Aerotech", "AeroTech"}, {"Aerotech ", "AeroTech"}, {"AT-RMS", "AeroTech"},
+        {"RCS/Aerotech", "AeroTech"}, {"CTI", "Cesaroni"}, {"Cesaroni_Technology_Inc.", "Cesaroni"},
+        {"HT", "Hypertek"},       {"Kosdon-by-AeroTech", "Kosdon by AeroTech"}, {"Nobody", "Nobody"},
+    };
+    og_motor_type type;
+    size_t i;
+    (void)state;
+    for (i = 0; i < sizeof cases / sizeof cases[0]; i++)
+        assert_string_equal(og_motor_manufacturer(cases[i][0], NULL), cases[i][1]);
+    og_motor_manufacturer("es", &type);
+    assert_int_equal(type, OG_MOTOR_TYPE_SINGLE_USE);
+    og_motor_manufacturer("Hypertek", &type);
+    assert_int_equal(type, OG_MOTOR_TYPE_HYBRID);
+    og_motor_manufacturer("AT", &type);
+    assert_int_equal(type, OG_MOTOR_TYPE_UNKNOWN);
+    assert_string_equal(og_motor_type_name(OG_MOTOR_TYPE_RELOAD), "reload");
+}
+
+static void write_file(const char *path, const char *text)
+{
+    FILE *f = fopen(path, "w");
+    assert_non_null(f);
+    fputs(text, f);
+    fclose(f);
+}
+
+static char tmp_root[64];
+
+static void make_dir(const char *path)
+{
+    assert_int_equal(mkdir(path, 0755), 0);
+}
+
+static void remove_tree(const char *root)
+{
+    char cmd[600];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", root);
+    assert_int_equal(system(cmd), 0);
+}
+
+/* GIVEN an installed dir, two OGIVE_MOTORS dirs (one missing) and a HOME with ~/.local/share/ogive/motors,
+ * each with a C6 of its own, and a bad file WHEN the defaults load THEN the order is installed, OGIVE_MOTORS
+ * in order, the user's; a lookup prefers the last; aliases and delay suffixes match; the bad file and the
+ * missing directory are errors that did not stop the load */
+static void test_database_dirs(void **state)
+{
+    char installed[100], env1[100], env2[100], home[100], user[160], path[240], env[220];
+    og_motordb *db;
+    og_error err;
+    size_t i;
+    char saved_home[300];
+    (void)state;
+
+    snprintf(saved_home, sizeof saved_home, "%s", getenv("HOME") ? getenv("HOME") : "");
+    snprintf(tmp_root, sizeof tmp_root, "/tmp/ogive-test-motordb-%ld", (long)getpid());
+    remove_tree(tmp_root);
+    make_dir(tmp_root);
+    snprintf(installed, sizeof installed, "%s/installed", tmp_root);
+    snprintf(env1, sizeof env1, "%s/env1", tmp_root);
+    snprintf(env2, sizeof env2, "%s/env-missing", tmp_root);
+    snprintf(home, sizeof home, "%s/home", tmp_root);
+    make_dir(installed);
+    make_dir(env1);
+    make_dir(home);
+    snprintf(path, sizeof path, "%s/.local", home);
+    make_dir(path);
+    snprintf(path, sizeof path, "%s/.local/share", home);
+    make_dir(path);
+    snprintf(path, sizeof path, "%s/.local/share/ogive", home);
+    make_dir(path);
+    snprintf(user, sizeof user, "%s/.local/share/ogive/motors", home);
+    make_dir(user);
+
+    snprintf(path, sizeof path, "%s/Estes_C6.eng", installed);
+    write_file(path, "C6-5 18 70 3-5-7 0.0125 0.0245 Estes\n0.1 10\n1.8 0\n");
+    snprintf(path, sizeof path, "%s/Estes_A8.ENG", installed);
+    write_file(path, "A8-3 18 70 3-5 0.0031 0.0162 ES\n0.1 9\n0.7 0\n");
+    snprintf(path, sizeof path, "%s/readme.txt", installed);
+    write_file(path, "not a motor\n");
+    snprintf(path, sizeof path, "%s/C6.rse", env1);
+    write_file(path, "<engine-database><engine-list><engine mfg=\"Estes\" code=\"C6\" dia=\"18\" len=\"70\" "
+                     "initWt=\"24\" propWt=\"12\"><data><eng-data t=\"0.2\" f=\"12\"/><eng-data t=\"1.9\" f=\"0\"/>"
+                     "</data></engine></engine-list></engine-database>");
+    snprintf(path, sizeof path, "%s/broken.eng", env1);
+    write_file(path, "C6-5 18 70 5 0.0125 0.0245 Estes\n0.5 3\n0.4 0\n");
+    snprintf(path, sizeof path, "%s/my_C6.eng", user);
+    write_file(path, "C6-7 18 70 7 0.0125 0.0245 ES\n0.2 11\n1.85 0\n");
+
+    snprintf(env, sizeof env, "%s:%s", env1, env2);
+    setenv("OGIVE_MOTORS", env, 1);
+    setenv("HOME", home, 1);
+
+    db = og_motordb_new();
+    assert_non_null(db);
+    assert_int_equal(og_motordb_add_defaults(db, installed, &err), OG_OK);
+    assert_int_equal(og_motordb_count(db), 4);
+    assert_string_equal(og_motordb_dir(db, 0), installed);
+    assert_string_equal(og_motordb_dir(db, 1), env1);
+    assert_string_equal(og_motordb_dir(db, 2), user);
+    assert_null(og_motordb_dir(db, 3));
+    /* in name order inside a directory: Estes_A8.ENG before Estes_C6.eng */
+    assert_string_equal(og_motordb_get(db, 0)->designation, "A8");
+    assert_string_equal(og_motordb_get(db, 1)->designation, "C6");
+    /* two errors: the broken file (line 3) and the missing OGIVE_MOTORS directory */
+    assert_int_equal(og_motordb_error_count(db), 2);
+    assert_non_null(strstr(og_motordb_error(db, 0)->where, "broken.eng"));
+    assert_int_equal(og_motordb_error(db, 0)->line, 3);
+    assert_non_null(strstr(og_motordb_error(db, 1)->message, "OGIVE_MOTORS"));
+
+    /* the user's C6 wins, whatever the spelling */
+    i = og_motordb_find(db, "Estes", "C6-5");
+    assert_int_equal(i, 3);
+    assert_non_null(strstr(og_motordb_source(db, i), "my_C6.eng"));
+    assert_int_equal(og_motordb_find(db, "ES", "c6"), 3);
+    assert_int_equal(og_motordb_find(db, NULL, "C6-P"), 3);
+    assert_int_equal(og_motordb_find(db, "Estes", "A8-3"), 0);
+    assert_int_equal(og_motordb_find(db, "AeroTech", "A8"), OG_MOTORDB_NONE);
+    assert_int_equal(og_motordb_find(db, "Estes", "D12"), OG_MOTORDB_NONE);
+    /* by digest, any letter case */
+    {
+        char upper[OG_MOTOR_DIGEST_SIZE];
+        const og_motor *m = og_motordb_get(db, 2);
+        for (i = 0; i < OG_MOTOR_DIGEST_SIZE; i++)
+            upper[i] = (char)(m->digest[i] >= 'a' && m->digest[i] <= 'f' ? m->digest[i] - 32 : m->digest[i]);
+        assert_int_equal(og_motordb_find_digest(db, m->digest), 2);
+        assert_int_equal(og_motordb_find_digest(db, upper), 2);
+        assert_int_equal(og_motordb_find_digest(db, "00000000000000000000000000000000"), OG_MOTORDB_NONE);
+        assert_int_equal(og_motordb_find_digest(db, "abc"), OG_MOTORDB_NONE);
+    }
+    og_motordb_free(db);
+
+    /* a directory that does not exist */
+    db = og_motordb_new();
+    assert_int_equal(og_motordb_add_dir(db, env2, NULL, &err), OG_ERR_NOT_FOUND);
+    assert_non_null(strstr(err.message, "env-missing"));
+    og_motordb_free(db);
+
+    if (saved_home[0])
+        setenv("HOME", saved_home, 1);
+    unsetenv("OGIVE_MOTORS");
+    remove_tree(tmp_root);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_bad_files),
+        cmocka_unit_test(test_too_many_points),
+        cmocka_unit_test(test_eng_two_motors),
+        cmocka_unit_test(test_eng_delays),
+        cmocka_unit_test(test_rse_two_engines),
+        cmocka_unit_test(test_detect_format),
+        cmocka_unit_test(test_truncations),
+        cmocka_unit_test(test_corruptions),
+        cmocka_unit_test(test_manufacturers),
+        cmocka_unit_test(test_database_dirs),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
