@@ -163,9 +163,10 @@ OG_EXPORT void og_motor_state_at(const og_motor *m, og_real t, og_motor_state *s
  * cleaned-up curve and masses: the lowercase hex MD5 of the records time points (type 0, ms), specific
  * masses (type 1, 0.1 g; when there is no mass curve) or the mass curve (type 2), the CG curve
  * (type 4, mm; when given) and thrust (type 5, mN). og_motor_finish stores it in m->digest; this
- * recomputes it. out gets OG_MOTOR_DIGEST_SIZE bytes. With og_real = float the values are rounded
- * from single precision: curves with thrusts above about 16 kN may then digest differently from
- * OpenRocket's double-precision figures. */
+ * recomputes it. out gets OG_MOTOR_DIGEST_SIZE bytes. With og_real = float each value is first taken
+ * back to the shortest decimal that gives the same float (the file's figure, for figures of up to
+ * 7 significant digits), so digests agree with OpenRocket's double-precision ones; a figure with more
+ * digits that ends on a rounding half could still differ. */
 OG_EXPORT void og_motor_digest(const og_motor *m, char out[OG_MOTOR_DIGEST_SIZE]);
 
 /* MD5 (RFC 1321), written for the digest and usable on its own. */

@@ -471,29 +471,58 @@ static int32_t digest_scale(double v, double multiplier)
     return (int32_t)x;
 }
 
+/* The value as the file wrote it. In double, the value itself (OpenRocket parses into doubles too). In
+ * float, the shortest decimal that rounds to the same float: the file's own figure for any value of up
+ * to 7 significant digits, so that a mass such as 0.01635 kg (163.5 in 0.1 g, a half to round up)
+ * digests as in OpenRocket and not from 0.0163499996. */
+static double as_written(og_real v)
+{
+#if OG_REAL_IS_FLOAT
+    double d = (double)v, a = fabs(d);
+    int digits, exponent;
+    if (!(a > 1e-30) || a > 1e30)
+        return d;
+    exponent = (int)floor(log10(a));
+    for (digits = 1; digits <= 9; digits++) {
+        double scale = pow(10.0, (double)(digits - 1 - exponent));
+        double r = floor(a * scale + 0.5) / scale;
+        if ((og_real)r == (og_real)a)
+            return d < 0 ? -r : r;
+    }
+    return d;
+#else
+    return (double)v;
+#endif
+}
+
 static void digest_record(og_motor_md5 *ctx, int32_t type, const og_real *values, int count, double multiplier)
 {
     int i;
     md5_int32(ctx, type);
     md5_int32(ctx, (int32_t)count);
     for (i = 0; i < count; i++)
-        md5_int32(ctx, digest_scale((double)values[i], multiplier));
+        md5_int32(ctx, digest_scale(as_written(values[i]), multiplier));
 }
 
 void og_motor_digest(const og_motor *m, char out[OG_MOTOR_DIGEST_SIZE])
 {
     og_motor_md5 ctx;
     unsigned char sum[16];
-    og_real masses[2];
+    double masses[2];
+    int i;
 
     og_motor_md5_init(&ctx);
     digest_record(&ctx, DIGEST_TIME, m->time, m->point_count, 1000.0);
     if (m->has_mass_curve) {
         digest_record(&ctx, DIGEST_MASS_CURVE, m->mass, m->point_count, 10000.0);
     } else {
-        masses[0] = m->total_mass;
-        masses[1] = m->total_mass - m->propellant_mass;
-        digest_record(&ctx, DIGEST_MASS_SPECIFIC, masses, 2, 10000.0);
+        /* total and total - propellant, the difference taken in double as OpenRocket does */
+        masses[0] = as_written(m->total_mass);
+        masses[1] = masses[0] - as_written(m->propellant_mass);
+        md5_int32(&ctx, DIGEST_MASS_SPECIFIC);
+        md5_int32(&ctx, 2);
+        for (i = 0; i < 2; i++)
+            md5_int32(&ctx, digest_scale(masses[i], 10000.0));
     }
     if (m->has_cg_curve)
         digest_record(&ctx, DIGEST_CG_CURVE, m->cg, m->point_count, 1000.0);
