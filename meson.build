@@ -30,6 +30,8 @@ subdir('src/core')
 io_enabled = false
 if not is_cross
   subdir('src/io')
+  # motors/ (built by tools/make-motors.py) goes to <datadir>/ogive/motors
+  install_subdir('motors', install_dir: get_option('datadir') / 'ogive')
 endif
 
 tools_enabled = false

@@ -584,6 +584,46 @@ static void test_database_dirs(void **state)
     remove_tree(tmp_root);
 }
 
+/* GIVEN the motors/ shipped with ogive WHEN loaded THEN at least the 13 of the issue, none failing, each
+ * of the class its designation says, each labelled an approximation */
+static void test_shipped_motors(void **state)
+{
+    static const char *const wanted[][2] = {
+        {"Estes", "A8"},      {"Estes", "B4"},      {"Estes", "B6"},     {"Estes", "C6"},     {"Estes", "C11"},
+        {"Estes", "D12"},     {"Estes", "E12"},     {"AeroTech", "F50T"}, {"AeroTech", "G40W"}, {"AeroTech", "G80T"},
+        {"AeroTech", "H128W"}, {"AeroTech", "I211W"}, {"AeroTech", "J350W"},
+    };
+    og_motordb *db = og_motordb_new();
+    og_error err;
+    size_t i;
+    int files = 0, hybrids = 0;
+    (void)state;
+    assert_int_equal(og_motordb_add_dir(db, OG_SOURCE_DIR "/motors", &files, &err), OG_OK);
+    assert_int_equal(og_motordb_error_count(db), 0);
+    assert_true(og_motordb_count(db) >= 13);
+    for (i = 0; i < sizeof wanted / sizeof wanted[0]; i++)
+        if (og_motordb_find(db, wanted[i][0], wanted[i][1]) == OG_MOTORDB_NONE)
+            fail_msg("motors/ has no %s %s", wanted[i][0], wanted[i][1]);
+    for (i = 0; i < og_motordb_count(db); i++) {
+        const og_motor *m = og_motordb_get(db, i);
+        char letter[2] = {m->designation[0], '\0'};
+        FILE *f;
+        char head[4096];
+        size_t n;
+        assert_string_equal(og_motor_class(m), letter);
+        hybrids += m->type == OG_MOTOR_TYPE_HYBRID;
+        f = fopen(og_motordb_source(db, i), "r");
+        assert_non_null(f);
+        n = fread(head, 1, sizeof head - 1, f);
+        head[n] = '\0';
+        fclose(f);
+        assert_non_null(strstr(head, "approximation"));
+        assert_non_null(strstr(head, "not a measured curve"));
+    }
+    assert_true(hybrids >= 1);
+    og_motordb_free(db);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -597,6 +637,7 @@ int main(void)
         cmocka_unit_test(test_corruptions),
         cmocka_unit_test(test_manufacturers),
         cmocka_unit_test(test_database_dirs),
+        cmocka_unit_test(test_shipped_motors),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
