@@ -6,6 +6,8 @@ test_table = [
   ['mass', files('test_mass.c'), 'core', false],
   ['atmosphere', files('test_atmosphere.c'), 'core', false],
   ['ork', files('test_ork.c'), 'io+reference', true],
+  ['motor', files('test_motor.c'), 'core', false],
+  ['motorfile', files('test_motorfile.c'), 'io', true],
 ]
 foreach t : test_table
   if t[3] and not io_enabled

@@ -11,5 +11,8 @@ public_headers = files(
   'ogive.h',
   'io.h',
   'ork.h',
+  'motor.h',
+  'motorfile.h',
+  'motordb.h',
 )
 install_headers(public_headers, subdir: 'ogive')

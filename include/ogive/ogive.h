@@ -11,5 +11,6 @@
 #include "ogive/launch.h"
 #include "ogive/atmosphere.h"
 #include "ogive/wind.h"
+#include "ogive/motor.h"
 
 #endif

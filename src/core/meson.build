@@ -7,6 +7,8 @@ core_sources = files(
   'launch.c',
   'atmosphere.c',
   'wind.c',
+  'motor.c',
+  'md5.c',
 )
 
 libogive_core = static_library('ogive-core', core_sources,

@@ -13,6 +13,10 @@ if libxml2.found() and zlib.found() and minizip.found()
     'ork-fields.c',
     'ork-read.c',
     'ork-write.c',
+    'motorfile.c',
+    'eng.c',
+    'rse.c',
+    'motordb.c',
   )
   io_deps = [libxml2, zlib, minizip]
 
