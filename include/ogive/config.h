@@ -60,9 +60,26 @@ typedef double og_real;
 #define OG_MAX_CURVE_POINTS 128
 #endif
 
+/* Altitude levels of a multi-level wind profile. Each costs 4 * sizeof(og_real) in og_launch. */
+#ifndef OG_MAX_WIND_LEVELS
+#define OG_MAX_WIND_LEVELS 16
+#endif
+
+/* Per-configuration recovery deployment and stage separation settings of one motor configuration
+ * (OpenRocket's deploymentconfiguration / separationconfiguration). Each costs about 16 bytes. */
+#ifndef OG_MAX_CONFIG_EVENTS
+#define OG_MAX_CONFIG_EVENTS 8
+#endif
+
+/* Standard ejection delays listed for one motor ("5-7-9-11-14" is five). Each costs sizeof(og_real)
+ * in og_motor. The longest lists in thrustcurve.org's files have 11. */
+#ifndef OG_MAX_MOTOR_DELAYS
+#define OG_MAX_MOTOR_DELAYS 16
+#endif
+
 /* Bytes of a message in og_error, the terminating NUL included. */
 #ifndef OG_MAX_MESSAGE
-#define OG_MAX_MESSAGE 160
+#define OG_MAX_MESSAGE 320
 #endif
 
 /* Parts of a compiled aerodynamic model (og_aero_model): body components, fin sets, tube-fin sets,
@@ -95,6 +112,9 @@ typedef double og_real;
 #endif
 #if OG_MAX_CURVE_POINTS < 2
 #error "OG_MAX_CURVE_POINTS must be at least 2"
+#endif
+#if OG_MAX_MOTOR_DELAYS < 1
+#error "OG_MAX_MOTOR_DELAYS must be at least 1"
 #endif
 #if OG_MAX_AERO_PARTS < 2 || OG_MAX_AERO_PARTS > 65534
 #error "OG_MAX_AERO_PARTS must be 2..65534: a rocket needs at least a nose cone and a body"

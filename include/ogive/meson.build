@@ -6,7 +6,14 @@ public_headers = files(
   'mass.h',
   'aero.h',
   'example.h',
+  'launch.h',
+  'atmosphere.h',
+  'wind.h',
   'ogive.h',
   'io.h',
+  'ork.h',
+  'motor.h',
+  'motorfile.h',
+  'motordb.h',
 )
 install_headers(public_headers, subdir: 'ogive')

@@ -9,5 +9,9 @@
 #include "ogive/mass.h"
 #include "ogive/aero.h"
 #include "ogive/example.h"
+#include "ogive/launch.h"
+#include "ogive/atmosphere.h"
+#include "ogive/wind.h"
+#include "ogive/motor.h"
 
 #endif

@@ -7,6 +7,11 @@ core_sources = files(
   'aero-drag.c',
   'aero-forces.c',
   'example.c',
+  'launch.c',
+  'atmosphere.c',
+  'wind.c',
+  'motor.c',
+  'md5.c',
 )
 
 libogive_core = static_library('ogive-core', core_sources,
