@@ -445,7 +445,7 @@ static int in_subtree(const og_rocket *r, uint16_t k, uint16_t root)
     return root == OG_ROOT;
 }
 
-/* A component's drag override replaces what its part (and with `subcomponents`, its subtree's parts)
+/* A component's drag override replaces what its part (and with `cd_subcomponents`, its subtree's parts)
  * would compute; the value is carried by its own part, or by the first part below it. */
 static void apply_overrides(og_aero_model *m, const og_rocket *r)
 {
@@ -459,7 +459,7 @@ static void apply_overrides(og_aero_model *m, const og_rocket *r)
         for (i = 0; i < m->part_count; i++) {
             og_aero_part *p = &m->parts[i];
             int mine = p->component == k;
-            if (mine || (o->subcomponents && in_subtree(r, p->component, k))) {
+            if (mine || (o->cd_subcomponents && in_subtree(r, p->component, k))) {
                 p->cd_overridden = 1;
                 if (mine || !carrier)
                     carrier = p;
