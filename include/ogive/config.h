@@ -77,6 +77,21 @@ typedef double og_real;
 #define OG_MAX_MOTOR_DELAYS 16
 #endif
 
+/* Recovery devices (parachutes, streamers) of one design. Each costs about 40 bytes in og_model. */
+#ifndef OG_MAX_RECOVERY
+#define OG_MAX_RECOVERY 8
+#endif
+
+/* Events kept in a flight's summary (the flight goes on past it; later events are not kept). */
+#ifndef OG_MAX_SIM_EVENTS
+#define OG_MAX_SIM_EVENTS 48
+#endif
+
+/* Scheduled actions (delayed ignitions, ejections, separations, deployments) at one time. */
+#ifndef OG_MAX_PENDING
+#define OG_MAX_PENDING 32
+#endif
+
 /* Bytes of a message in og_error, the terminating NUL included. */
 #ifndef OG_MAX_MESSAGE
 #define OG_MAX_MESSAGE 320

@@ -9,6 +9,7 @@ public_headers = files(
   'launch.h',
   'atmosphere.h',
   'wind.h',
+  'sim.h',
   'ogive.h',
   'io.h',
   'ork.h',

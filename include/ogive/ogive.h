@@ -13,5 +13,6 @@
 #include "ogive/atmosphere.h"
 #include "ogive/wind.h"
 #include "ogive/motor.h"
+#include "ogive/sim.h"
 
 #endif

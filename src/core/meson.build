@@ -10,6 +10,8 @@ core_sources = files(
   'launch.c',
   'atmosphere.c',
   'wind.c',
+  'model.c',
+  'sim.c',
   'motor.c',
   'md5.c',
 )

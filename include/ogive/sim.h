@@ -1,0 +1,251 @@
+/* ogive: flight simulation (chapter 4). A design and a motor configuration are compiled once into an
+ * og_model; an og_sim flies it one RK4 step at a time (og_sim_step) or to the end (og_sim_run), with
+ * no heap. A listener sees every step, event and force evaluation and may act on the flight as a
+ * flight computer would: deploy recovery, ignite a motor, change a fin cant, stop.
+ *
+ * Frames. World: x east, y north, z up, origin at the launch point on the ground. Body: x forward
+ * along the rocket's axis (towards the nose), y and z across it. The orientation quaternion turns body
+ * vectors into world vectors. Positions along the rocket (CG, CP) are m from the nose tip, aftwards.
+ *
+ * Lifetimes: the design and the motors must outlive the model; the model and the launch conditions
+ * must outlive the sim. */
+#ifndef OGIVE_SIM_H
+#define OGIVE_SIM_H
+
+#include <stdint.h>
+#include "ogive/aero.h"
+#include "ogive/atmosphere.h"
+#include "ogive/launch.h"
+#include "ogive/mass.h"
+#include "ogive/motor.h"
+#include "ogive/wind.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ==== the compiled model ============================================================================ */
+
+typedef struct og_model_motor {
+    const og_motor *motor;     /* not owned */
+    uint16_t mount;            /* component index */
+    int stage;                 /* stage index from the top */
+    int copies;                /* tubes of the mount's cluster */
+    og_real x;                 /* m, the motor's fore end from the nose tip */
+    og_real radial2;           /* m^2, sum over the copies of the squared distance from the axis */
+    og_event_kind ignition;    /* LAUNCH, BURNOUT, EJECTION, TIMER (AUTOMATIC resolved) */
+    og_real ignition_delay;    /* s */
+    og_real ejection_delay;    /* s after burnout; negative: plugged */
+    og_real nozzle_area;       /* m^2, all copies: the motor's cross-section (base drag, eq. 3.94) */
+} og_model_motor;
+
+typedef struct og_model_recovery {
+    uint16_t component;
+    int stage;
+    og_real drag_area;         /* m^2: CD * reference area (parachute: 0.8 pi d^2/4 by default; streamer:
+                                  eq. C.6 times l w) */
+    og_deployment deploy;      /* with the configuration's override applied */
+} og_model_recovery;
+
+typedef struct og_model {
+    const og_rocket *rocket;   /* not owned */
+    int config;                /* index into rocket->configs, -1 for none */
+    int stage_count;
+    uint16_t stages[OG_MAX_STAGES];
+    og_layout layout;
+    og_mass_table mass;
+    og_mass_props stage_mass[OG_MAX_STAGES];  /* each stage without motors */
+    og_real stage_top[OG_MAX_STAGES];          /* m, fore end of each stage from the nose tip */
+    og_real stage_length[OG_MAX_STAGES];
+    og_event_kind separation_event[OG_MAX_STAGES]; /* what separates stage k from the one above */
+    og_real separation_delay[OG_MAX_STAGES];
+    og_aero_model aero[OG_MAX_STAGES];         /* aero[k]: stages 0..k attached */
+    og_real tumble_drag_area[OG_MAX_STAGES];   /* m^2, CD A of stage k alone tumbling */
+    int motor_count;
+    og_model_motor motors[OG_MAX_MOUNTS];
+    int recovery_count;
+    og_model_recovery recovery[OG_MAX_RECOVERY];
+} og_model;
+
+/* Compiles `rocket` with configuration `config` (-1: none). motors[i] is the motor for
+ * rocket->configs[config].slots[i] (NULL: none in that mount). Everything geometric is computed here:
+ * layout, masses, the aerodynamic model of each stack of stages, motor positions, recovery drag areas. */
+OG_EXPORT OG_CHECK_RESULT og_status og_model_compile(og_model *model, const og_rocket *rocket, int config,
+                                                     const og_motor *const *motors, og_error *err);
+
+/* ==== events ======================================================================================== */
+
+typedef enum og_sim_event_type {
+    OG_SIM_LAUNCH = 0,
+    OG_SIM_IGNITION,
+    OG_SIM_LIFTOFF,
+    OG_SIM_ROD_CLEARED,
+    OG_SIM_BURNOUT,
+    OG_SIM_EJECTION,
+    OG_SIM_SEPARATION,
+    OG_SIM_APOGEE,
+    OG_SIM_DEPLOYMENT,
+    OG_SIM_GROUND_HIT,
+    OG_SIM_TUMBLE,
+    OG_SIM_UNSTABLE,     /* the flight went wild (angle of attack over 90 degrees under thrust) */
+    OG_SIM_END,
+    OG_SIM_EVENT_COUNT
+} og_sim_event_type;
+
+OG_EXPORT const char *og_sim_event_name(og_sim_event_type type);
+
+typedef struct og_sim_event {
+    og_sim_event_type type;
+    og_real time;        /* s */
+    int branch;          /* 0: the main flight (the top stage); k: stage k after it separated */
+    int index;           /* motor index, recovery index or stage index; -1 if none */
+    og_real altitude;    /* m above the launch site */
+} og_sim_event;
+
+/* ==== results ======================================================================================= */
+
+typedef struct og_sim_summary {
+    og_real apogee;              /* m above the launch site */
+    og_real apogee_time;         /* s */
+    og_real max_velocity;        /* m/s */
+    og_real max_acceleration;    /* m/s^2 */
+    og_real max_mach;
+    og_real rod_velocity;        /* m/s at rod clearance */
+    og_real deployment_velocity; /* m/s at the first deployment */
+    og_real ground_hit_velocity; /* m/s */
+    og_real flight_time;         /* s to ground hit (or the end) */
+    og_real landing_east;        /* m */
+    og_real landing_north;       /* m */
+    og_real optimum_delay;       /* s from the last burnout of the top stage to apogee */
+    int steps;
+    int event_count;
+    og_sim_event events[OG_MAX_SIM_EVENTS]; /* the first OG_MAX_SIM_EVENTS events */
+} og_sim_summary;
+
+/* One sample of the flight: the quantities OpenRocket records, for traces and recorders. */
+typedef struct og_flight_data {
+    og_real time, altitude, vertical_velocity, total_velocity, vertical_acceleration, total_acceleration;
+    og_real east, north, lateral_distance;
+    og_real aoa, roll_rate, pitch_rate, yaw_rate;
+    og_real mass, motor_mass, cg, cp, stability;  /* stability in calibers; NaN when undefined */
+    og_real inertia_long, inertia_rot;
+    og_real thrust, drag, cd, cd_friction, cd_pressure, cd_base, cn;
+    og_real mach, reynolds, air_density, air_pressure, air_temperature, speed_of_sound;
+    og_real wind_speed, time_step, gravity;
+} og_flight_data;
+
+/* A caller-provided trace buffer, filled every `interval` s (0: every step) up to `capacity`. */
+typedef struct og_trace {
+    og_flight_data *samples;
+    int capacity;
+    int count;
+    og_real interval;
+    /* internal */
+    og_real next;
+} og_trace;
+
+/* What a flight computer's sensors see. */
+typedef struct og_sensors {
+    og_real time;
+    og_real pressure;        /* Pa, static, at the rocket */
+    og_real temperature;     /* K */
+    og_real accel[3];        /* m/s^2, specific force along the body axes (an accelerometer) */
+    og_real gyro[3];         /* rad/s, body rates */
+} og_sensors;
+
+/* ==== the flight ==================================================================================== */
+
+struct og_sim;
+
+/* Callbacks; any may be NULL. Returning non-zero from step or event stops the flight. */
+typedef struct og_listener {
+    void *user;
+    int (*step)(void *user, struct og_sim *sim);
+    int (*event)(void *user, struct og_sim *sim, const og_sim_event *event);
+    void (*forces)(void *user, const struct og_sim *sim, const og_aero_forces *forces);
+} og_listener;
+
+typedef struct og_sim_config {
+    uint32_t seed;               /* wind turbulence and sensor noise; 0: the launch conditions' seed */
+    og_real max_time;            /* s; 0: the launch conditions' max_time, else 1200 s */
+    int max_steps;               /* 0: 200000 */
+    og_real pressure_noise;      /* Pa, standard deviation of the simulated barometer */
+    og_real accel_noise;         /* m/s^2 */
+    og_real gyro_noise;          /* rad/s */
+    int fixed_step;              /* 1: always launch->time_step (for convergence tests) */
+    int no_recovery_3dof;        /* keep 6-DOF after deployment (tests) */
+    int vacuum;                  /* no aerodynamic forces at all (analytic tests) */
+    og_trace *trace;             /* may be NULL */
+    og_listener listener;
+} og_sim_config;
+
+typedef struct og_branch {
+    int active;                  /* still flying */
+    int first_stage, last_stage; /* the stages flying together */
+    og_real pos[3], vel[3];      /* world */
+    og_real quat[4];             /* w, x, y, z: body to world */
+    og_real omega[3];            /* rad/s, body frame */
+    int on_rod, lifted, six_dof, tumbling, descending;
+    og_real drag_area;           /* m^2, deployed recovery (3-DOF) */
+} og_branch;
+
+typedef struct og_pending {
+    og_real time;
+    int action;                  /* internal action code */
+    int index;
+} og_pending;
+
+typedef struct og_sim {
+    const og_model *model;
+    const og_launch *launch;
+    og_sim_config config;
+    og_atmosphere atmosphere;
+    og_wind wind;
+    og_rng noise;
+    og_real time;
+    og_real dt;                  /* s, the last step */
+    int done;
+    og_status status;            /* OG_OK, or why the flight failed */
+    og_branch branch[OG_MAX_STAGES];
+    int attached_lowest;         /* lowest stage still on the main branch */
+    uint8_t motor_ignited[OG_MAX_MOUNTS];
+    uint8_t motor_burnt[OG_MAX_MOUNTS];
+    og_real motor_ignition_time[OG_MAX_MOUNTS];
+    uint8_t deployed[OG_MAX_RECOVERY];
+    int pending_count;
+    og_pending pending[OG_MAX_PENDING];
+    og_real rod_dir[3];
+    og_real last_burnout;        /* s, of a top-stage motor */
+    og_real max_altitude_seen;
+    og_flight_data data;         /* the last completed step */
+    og_sim_summary summary;
+    og_real specific_force[3];   /* body frame, the last step */
+} og_sim;
+
+/* Readies a flight of `model` under `launch`; cfg may be NULL for defaults. */
+OG_EXPORT OG_CHECK_RESULT og_status og_sim_init(og_sim *sim, const og_model *model, const og_launch *launch,
+                                                const og_sim_config *cfg, og_error *err);
+
+/* Advances one step. Returns the number of events the step raised (written to events, up to max,
+ * may be NULL), or a negative og_status when the flight failed; 0 also when the flight is over
+ * (see sim->done). */
+OG_EXPORT int og_sim_step(og_sim *sim, og_sim_event *events, int max);
+
+/* Flies to the end (ground hit of the main branch and every separated stage, max time or a stop). */
+OG_EXPORT OG_CHECK_RESULT og_status og_sim_run(og_sim *sim);
+
+/* Actions for listeners and flight computers. */
+OG_EXPORT OG_CHECK_RESULT og_status og_sim_deploy(og_sim *sim, int recovery_index);
+OG_EXPORT OG_CHECK_RESULT og_status og_sim_ignite(og_sim *sim, int motor_index);
+OG_EXPORT void og_sim_stop(og_sim *sim);
+/* Changes the cant of fin set `component` in every stack of the model (so the model is written). */
+OG_EXPORT OG_CHECK_RESULT og_status og_sim_set_cant(og_model *model, uint16_t component, og_real cant);
+
+/* The sensors at the end of the last step, with the configured noise. */
+OG_EXPORT void og_sim_sensors(og_sim *sim, og_sensors *out);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,192 @@
+/* The compiled flight model: everything about a design and a motor configuration that does not
+ * change during a flight. */
+#include <math.h>
+#include <string.h>
+#include "ogive/sim.h"
+
+#define PI 3.14159265358979323846
+
+/* The index of a component's stage among the stages from the top, -1 if none. */
+static int stage_index(const og_model *m, uint16_t k)
+{
+    uint16_t s = og_rocket_stage_of(m->rocket, k);
+    int i;
+    for (i = 0; i < m->stage_count; i++)
+        if (m->stages[i] == s)
+            return i;
+    return -1;
+}
+
+static const og_config_event *config_event(const og_rocket *r, int config, uint16_t component)
+{
+    int i;
+    if (config < 0 || config >= r->config_count)
+        return NULL;
+    for (i = 0; i < r->configs[config].event_count; i++)
+        if (r->configs[config].events[i].component == component)
+            return &r->configs[config].events[i];
+    return NULL;
+}
+
+/* Drag area of a streamer by eq. C.6: CD = 0.034 ((rho_m + 25 g/m^2) / 105 g/m^2) ((l + 1 m) / l),
+ * reference area l w. */
+static double streamer_drag_area(const og_component *c)
+{
+    double l = (double)c->u.streamer.strip_length, w = (double)c->u.streamer.strip_width;
+    double rho = (double)c->material.density; /* kg/m^2 */
+    double cd;
+    if (!(l > 0.0) || !(w > 0.0))
+        return 0.0;
+    cd = c->u.streamer.cd_auto ? 0.034 * ((rho * 1000.0 + 25.0) / 105.0) * ((l + 1.0) / l) : (double)c->u.streamer.cd;
+    return cd * l * w;
+}
+
+/* Drag area of a stage tumbling on its own: its body side-on (a cylinder across the flow, CD 1.1 on
+ * its planform, section 3.2.3) and its fins as flat plates across the flow (CD 1.28 for a plate),
+ * averaged over the tumble (a factor 1/2 for the fins' varying exposure). OpenRocket's documentation
+ * gives no figure for tumbling: this is our estimate, used only for spent stages with no recovery. */
+static double tumble_area(const og_model *m, int stage)
+{
+    const og_rocket *r = m->rocket;
+    uint16_t k;
+    double a = 0.0;
+    for (k = og_rocket_next(r, OG_ROOT, NULL); k != OG_NONE; k = og_rocket_next(r, k, NULL)) {
+        const og_component *c = &r->components[k];
+        if (stage_index(m, k) != stage)
+            continue;
+        if (c->kind == OG_KIND_BODY_TUBE || c->kind == OG_KIND_NOSE_CONE || c->kind == OG_KIND_TRANSITION) {
+            const og_placement *p = &m->layout.at[k];
+            a += 1.1 * (double)(p->fore_radius + p->aft_radius) * (double)p->length;
+        } else if (c->kind == OG_KIND_TRAPEZOID_FINS || c->kind == OG_KIND_ELLIPTICAL_FINS ||
+                   c->kind == OG_KIND_FREEFORM_FINS) {
+            og_fin_geometry g;
+            if (og_fin_geometry_compute(c->kind, &c->u.fins, &g) == OG_OK)
+                a += 0.5 * 1.28 * (double)g.area * (double)c->u.fins.count;
+        }
+    }
+    return a;
+}
+
+og_status og_model_compile(og_model *m, const og_rocket *rocket, int config, const og_motor *const *motors,
+                           og_error *err)
+{
+    og_status st;
+    int i;
+    uint16_t k;
+
+    og_error_clear(err);
+    if (!m || !rocket)
+        return og_error_set(err, OG_ERR_INVALID, "no model or no design given");
+    memset(m, 0, sizeof *m);
+    m->rocket = rocket;
+    m->config = config;
+    if ((st = og_rocket_validate(rocket, err)) != OG_OK)
+        return st;
+    if (config >= rocket->config_count)
+        return og_error_set(err, OG_ERR_RANGE, "configuration %d does not exist (the design has %d)", config,
+                            rocket->config_count);
+    m->stage_count = og_rocket_stages(rocket, m->stages, OG_MAX_STAGES);
+    if ((st = og_layout_compute(rocket, &m->layout, err)) != OG_OK)
+        return st;
+    if ((st = og_mass_compute(rocket, &m->layout, &m->mass, err)) != OG_OK)
+        return st;
+    for (i = 0; i < m->stage_count; i++) {
+        const og_component *s = &rocket->components[m->stages[i]];
+        const og_config_event *ev = config_event(rocket, config, m->stages[i]);
+        m->stage_mass[i] = m->mass.subtree[m->stages[i]];
+        m->stage_top[i] = m->layout.at[m->stages[i]].x;
+        m->stage_length[i] = m->layout.at[m->stages[i]].length;
+        m->separation_event[i] = ev ? ev->event : s->u.stage.separation_event;
+        m->separation_delay[i] = ev ? ev->delay : s->u.stage.separation_delay;
+        if ((st = og_aero_compile_stages(&m->aero[i], rocket, &m->layout, i, err)) != OG_OK)
+            return st;
+        m->tumble_drag_area[i] = (og_real)tumble_area(m, i);
+    }
+
+    /* motors of the configuration */
+    if (config >= 0) {
+        const og_config *cf = &rocket->configs[config];
+        for (i = 0; i < cf->slot_count; i++) {
+            const og_motor_slot *sl = &cf->slots[i];
+            const og_component *mount = og_rocket_cget(rocket, sl->mount);
+            const og_motor_mount *mm;
+            og_model_motor *mo;
+            const og_motor *motor = motors ? motors[i] : NULL;
+            if (!mount || !motor)
+                continue;
+            if (!motor->finished)
+                return og_error_set(err, OG_ERR_INVALID, "the motor for '%s' is not finished (og_motor_finish)",
+                                    mount->name);
+            mm = mount->kind == OG_KIND_BODY_TUBE ? &mount->u.body_tube.mount : &mount->u.ring.mount;
+            mo = &m->motors[m->motor_count++];
+            mo->motor = motor;
+            mo->mount = sl->mount;
+            mo->stage = stage_index(m, sl->mount);
+            mo->copies = mount->kind == OG_KIND_INNER_TUBE ? og_cluster_count(mount->u.ring.cluster) : 1;
+            if (mo->copies < 1)
+                mo->copies = 1;
+            /* the motor's aft end is the mount's aft end plus the overhang */
+            mo->x = m->layout.at[sl->mount].x + m->layout.at[sl->mount].length + mm->overhang - motor->length;
+            {
+                double r2 = 0.0, pitch = 0.0;
+                int c;
+                if (mount->kind == OG_KIND_INNER_TUBE)
+                    pitch = 2.0 * (double)m->layout.at[sl->mount].outer_radius * (double)mount->u.ring.cluster_scale;
+                for (c = 0; c < mo->copies; c++) {
+                    og_real y = 0, z = 0;
+                    double py, pz;
+                    if (mount->kind == OG_KIND_INNER_TUBE)
+                        (void)og_cluster_position(mount->u.ring.cluster, c, &y, &z);
+                    py = pitch * (double)y + (mount->kind == OG_KIND_INNER_TUBE ? (double)mount->u.ring.radial_position : 0.0);
+                    pz = pitch * (double)z;
+                    r2 += py * py + pz * pz;
+                }
+                mo->radial2 = (og_real)r2;
+            }
+            mo->ignition = sl->ignition_event != OG_EVENT_AUTOMATIC ? sl->ignition_event : mm->ignition_event;
+            mo->ignition_delay = sl->ignition_event != OG_EVENT_AUTOMATIC ? sl->ignition_delay : mm->ignition_delay;
+            if (mo->ignition == OG_EVENT_AUTOMATIC)
+                /* the lowest stage at launch; upper stages at the ejection charge of the stage below */
+                mo->ignition = mo->stage == m->stage_count - 1 ? OG_EVENT_LAUNCH : OG_EVENT_EJECTION;
+            mo->ejection_delay = sl->delay;
+            mo->nozzle_area = (og_real)((double)mo->copies * PI * 0.25 * (double)motor->diameter * (double)motor->diameter);
+            if (m->motor_count >= OG_MAX_MOUNTS)
+                break;
+        }
+    }
+
+    /* recovery devices */
+    for (k = og_rocket_next(rocket, OG_ROOT, NULL); k != OG_NONE; k = og_rocket_next(rocket, k, NULL)) {
+        const og_component *c = &rocket->components[k];
+        og_model_recovery *rv;
+        const og_config_event *ev;
+        if (c->kind != OG_KIND_PARACHUTE && c->kind != OG_KIND_STREAMER)
+            continue;
+        if (m->recovery_count >= OG_MAX_RECOVERY)
+            return og_error_set(err, OG_ERR_FULL, "more than %d recovery devices: raise OG_MAX_RECOVERY",
+                                (int)OG_MAX_RECOVERY);
+        rv = &m->recovery[m->recovery_count++];
+        rv->component = k;
+        rv->stage = stage_index(m, k);
+        if (c->kind == OG_KIND_PARACHUTE) {
+            double d = (double)c->u.parachute.diameter, h = (double)c->u.parachute.spill_hole_diameter;
+            double cd = c->u.parachute.cd_auto ? 0.8 : (double)c->u.parachute.cd;
+            rv->drag_area = (og_real)(cd * PI * 0.25 * (d * d - h * h));
+            rv->deploy = c->u.parachute.deploy;
+        } else {
+            rv->drag_area = (og_real)streamer_drag_area(c);
+            rv->deploy = c->u.streamer.deploy;
+        }
+        if (c->override.cd_enabled && c->kind == OG_KIND_PARACHUTE) {
+            double d = (double)c->u.parachute.diameter;
+            rv->drag_area = (og_real)((double)c->override.cd * PI * 0.25 * d * d);
+        }
+        ev = config_event(rocket, config, k);
+        if (ev) {
+            rv->deploy.event = ev->event;
+            rv->deploy.altitude = ev->altitude;
+            rv->deploy.delay = ev->delay;
+        }
+    }
+    return OG_OK;
+}

@@ -1,0 +1,952 @@
+/* Flight simulation (chapter 4): 6-DOF RK4 with the quaternion update of eq. 4.24, the launch guide,
+ * events (Table 4.2), staging, recovery in 3 DOF (4.2.5), the adaptive step, sensors, summary. */
+#include <math.h>
+#include <string.h>
+#include "ogive/sim.h"
+
+#define PI 3.14159265358979323846
+#define DEG (PI / 180.0)
+
+/* ==== small vector algebra (double inside) ========================================================== */
+
+typedef struct vec {
+    double x, y, z;
+} vec;
+
+static vec v3(double x, double y, double z)
+{
+    vec r;
+    r.x = x;
+    r.y = y;
+    r.z = z;
+    return r;
+}
+static vec vadd(vec a, vec b) { return v3(a.x + b.x, a.y + b.y, a.z + b.z); }
+static vec vsub(vec a, vec b) { return v3(a.x - b.x, a.y - b.y, a.z - b.z); }
+static vec vmul(vec a, double k) { return v3(a.x * k, a.y * k, a.z * k); }
+static double vdot(vec a, vec b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+static vec vcross(vec a, vec b) { return v3(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x); }
+static double vlen(vec a) { return sqrt(vdot(a, a)); }
+
+typedef struct quat {
+    double w, x, y, z;
+} quat;
+
+static quat qmul(quat a, quat b)
+{
+    quat r;
+    r.w = a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z;
+    r.x = a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y;
+    r.y = a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x;
+    r.z = a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w;
+    return r;
+}
+
+static quat qnorm(quat q)
+{
+    double n = sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+    if (n > 0.0) {
+        q.w /= n;
+        q.x /= n;
+        q.y /= n;
+        q.z /= n;
+    } else {
+        q.w = 1.0;
+        q.x = q.y = q.z = 0.0;
+    }
+    return q;
+}
+
+/* The unit quaternion of a rotation by the vector r (angle |r| about r), eq. 4.13. */
+static quat qrot(vec r)
+{
+    double a = vlen(r);
+    quat q;
+    if (a < 1e-12) {
+        q.w = 1.0;
+        q.x = 0.5 * r.x;
+        q.y = 0.5 * r.y;
+        q.z = 0.5 * r.z;
+        return qnorm(q);
+    }
+    q.w = cos(0.5 * a);
+    q.x = sin(0.5 * a) * r.x / a;
+    q.y = sin(0.5 * a) * r.y / a;
+    q.z = sin(0.5 * a) * r.z / a;
+    return q;
+}
+
+/* body -> world */
+static vec qapply(quat q, vec v)
+{
+    vec u = v3(q.x, q.y, q.z);
+    vec t = vmul(vcross(u, v), 2.0);
+    return vadd(vadd(v, vmul(t, q.w)), vcross(u, t));
+}
+
+/* world -> body */
+static vec qinv_apply(quat q, vec v)
+{
+    quat c = q;
+    c.x = -c.x;
+    c.y = -c.y;
+    c.z = -c.z;
+    return qapply(c, v);
+}
+
+/* ==== state ========================================================================================= */
+
+typedef struct state {
+    vec p, v, w; /* position, velocity (world), angular velocity (body) */
+    quat q;
+} state;
+
+typedef struct deriv {
+    vec v, a, w, dw;
+} deriv;
+
+static state load_state(const og_branch *b)
+{
+    state s;
+    s.p = v3((double)b->pos[0], (double)b->pos[1], (double)b->pos[2]);
+    s.v = v3((double)b->vel[0], (double)b->vel[1], (double)b->vel[2]);
+    s.w = v3((double)b->omega[0], (double)b->omega[1], (double)b->omega[2]);
+    s.q.w = (double)b->quat[0];
+    s.q.x = (double)b->quat[1];
+    s.q.y = (double)b->quat[2];
+    s.q.z = (double)b->quat[3];
+    return s;
+}
+
+static void store_state(og_branch *b, const state *s)
+{
+    b->pos[0] = (og_real)s->p.x;
+    b->pos[1] = (og_real)s->p.y;
+    b->pos[2] = (og_real)s->p.z;
+    b->vel[0] = (og_real)s->v.x;
+    b->vel[1] = (og_real)s->v.y;
+    b->vel[2] = (og_real)s->v.z;
+    b->omega[0] = (og_real)s->w.x;
+    b->omega[1] = (og_real)s->w.y;
+    b->omega[2] = (og_real)s->w.z;
+    b->quat[0] = (og_real)s->q.w;
+    b->quat[1] = (og_real)s->q.x;
+    b->quat[2] = (og_real)s->q.y;
+    b->quat[3] = (og_real)s->q.z;
+}
+
+/* ==== names ========================================================================================= */
+
+const char *og_sim_event_name(og_sim_event_type t)
+{
+    static const char *const n[OG_SIM_EVENT_COUNT] = {
+        "launch", "ignition", "liftoff", "launch_rod_cleared", "burnout", "ejection", "stage_separation",
+        "apogee", "recovery_deployment", "ground_hit", "tumble", "unstable", "end",
+    };
+    return (unsigned)t < OG_SIM_EVENT_COUNT ? n[t] : "unknown";
+}
+
+/* ==== pending actions =============================================================================== */
+
+enum { ACT_IGNITE = 1, ACT_EJECT, ACT_SEPARATE, ACT_DEPLOY };
+
+static void schedule(og_sim *s, double time, int action, int index)
+{
+    if (s->pending_count < OG_MAX_PENDING) {
+        s->pending[s->pending_count].time = (og_real)time;
+        s->pending[s->pending_count].action = action;
+        s->pending[s->pending_count].index = index;
+        s->pending_count++;
+    }
+}
+
+/* ==== mass, thrust and forces ======================================================================= */
+
+typedef struct inertia {
+    double m, cg, il, ir, thrust, nozzle, motor_mass;
+} inertia;
+
+/* The branch's stages without motors, plus its motors at time t. */
+static inertia branch_inertia(const og_sim *s, const og_branch *b, double t)
+{
+    const og_model *m = s->model;
+    double mm = 0, mx = 0, j = 0, rot = 0, thrust = 0, nozzle = 0, motor_mass = 0;
+    int i;
+    inertia r;
+    for (i = b->first_stage; i <= b->last_stage; i++) {
+        const og_mass_props *p = &m->stage_mass[i];
+        double pm = (double)p->mass, pc = (double)p->cg;
+        mm += pm;
+        mx += pm * pc;
+        j += (double)p->inertia_long + pm * pc * pc;
+        rot += (double)p->inertia_rot;
+    }
+    for (i = 0; i < m->motor_count; i++) {
+        const og_model_motor *mo = &m->motors[i];
+        og_motor_state ms;
+        double tr, n = (double)mo->copies, mass, cg;
+        if (mo->stage < b->first_stage || mo->stage > b->last_stage)
+            continue;
+        tr = s->motor_ignited[i] ? t - (double)s->motor_ignition_time[i] : -1.0;
+        og_motor_state_at(mo->motor, (og_real)tr, &ms);
+        mass = (double)ms.mass * n;
+        cg = (double)mo->x + (double)ms.cg;
+        mm += mass;
+        mx += mass * cg;
+        j += n * (double)ms.inertia_transverse + mass * cg * cg + 0.5 * (double)ms.mass * (double)mo->radial2;
+        rot += n * (double)ms.inertia_axial + (double)ms.mass * (double)mo->radial2;
+        motor_mass += mass;
+        if (s->motor_ignited[i] && tr >= 0.0 && ms.thrust > 0) {
+            thrust += (double)ms.thrust * n;
+            nozzle += (double)mo->nozzle_area;
+        }
+    }
+    r.m = mm;
+    r.cg = mm > 0 ? mx / mm : 0;
+    r.il = mm > 0 ? j - mm * r.cg * r.cg : 0;
+    if (r.il < 1e-9)
+        r.il = 1e-9;
+    r.ir = rot > 1e-10 ? rot : 1e-10;
+    r.thrust = thrust;
+    r.nozzle = nozzle;
+    r.motor_mass = motor_mass;
+    return r;
+}
+
+/* Evaluates the derivatives of a branch's state at time t; fills *data when not NULL. */
+static void evaluate(og_sim *s, int bi, double t, const state *st, deriv *d, og_flight_data *data)
+{
+    const og_model *m = s->model;
+    og_branch *b = &s->branch[bi];
+    inertia in = branch_inertia(s, b, t);
+    og_air air;
+    double alt = st->p.z, g, speed, mach = 0, q;
+    og_real we = 0, wn = 0;
+    vec wind, vair, a_body, x_b = v3(1, 0, 0), f_body = v3(0, 0, 0), tau = v3(0, 0, 0), gvec;
+    og_aero_forces af;
+    const og_aero_model *am = &m->aero[b->last_stage];
+    int aero_done = 0;
+
+    og_atmosphere_at(&s->atmosphere, (og_real)(alt + (double)s->launch->altitude), &air);
+    g = (double)og_gravity(s->launch->latitude, (og_real)(alt + (double)s->launch->altitude));
+    gvec = v3(0, 0, -g);
+    og_wind_at(&s->wind, (og_real)t, (og_real)(alt > 0 ? alt : 0), &we, &wn);
+    wind = v3((double)we, (double)wn, 0);
+    vair = vsub(st->v, wind);
+    speed = vlen(vair);
+    mach = speed / (double)air.speed_of_sound;
+    q = 0.5 * (double)air.density * speed * speed;
+    memset(&af, 0, sizeof af);
+
+    d->v = st->v;
+    d->w = st->w;
+    d->dw = v3(0, 0, 0);
+
+    if (s->config.vacuum)
+        q = 0.0;
+    if (!b->six_dof) {
+        /* 3 DOF: gravity and the drag of what is deployed (or of a tumbling stage) */
+        vec drag = speed > 1e-9 ? vmul(vair, -q * (double)b->drag_area / (speed * in.m)) : v3(0, 0, 0);
+        d->a = vadd(gvec, drag);
+        d->w = v3(0, 0, 0);
+    } else {
+        double aref = (double)am->reference_area, dref = (double)am->reference_length;
+        a_body = qinv_apply(st->q, vair);
+        if (speed > 1e-6 && !s->config.vacuum) {
+            og_aero_conditions c;
+            double lat = sqrt(a_body.y * a_body.y + a_body.z * a_body.z);
+            vec alat = lat > 1e-12 ? v3(0, a_body.y / lat, a_body.z / lat) : v3(0, 1, 0);
+            vec ep = vcross(x_b, alat), ey = vmul(alat, -1.0);
+            og_aero_conditions_init(&c, (og_real)mach, air.speed_of_sound, air.kinematic_viscosity);
+            c.aoa = (og_real)atan2(lat, a_body.x);
+            c.theta = (og_real)atan2(-alat.z, -alat.y);
+            c.roll_rate = (og_real)st->w.x;
+            c.pitch_rate = (og_real)vdot(st->w, ep);
+            c.yaw_rate = (og_real)vdot(st->w, ey);
+            c.cg = (og_real)in.cg;
+            c.thrust_area = (og_real)in.nozzle;
+            og_aero_compute(am, &c, &af, NULL);
+            aero_done = 1;
+            /* eq. 3.1-3.3: forces and moments about the CG */
+            f_body = vadd(f_body, vmul(x_b, -q * aref * (double)af.ca));
+            f_body = vadd(f_body, vmul(alat, -q * aref * (double)af.cn));
+            f_body = vadd(f_body, vmul(ep, -q * aref * (double)af.cside));
+            tau = vadd(tau, vmul(ep, q * aref * dref * ((double)af.cm - (double)af.cn * in.cg / dref)));
+            tau = vadd(tau, vmul(ey, q * aref * dref * ((double)af.cyaw - (double)af.cside * in.cg / dref)));
+            tau = vadd(tau, vmul(x_b, q * aref * dref * (double)af.cl));
+            if (s->config.listener.forces)
+                s->config.listener.forces(s->config.listener.user, s, &af);
+        }
+        f_body = vadd(f_body, vmul(x_b, in.thrust));
+        {
+            vec f_world = qapply(st->q, f_body);
+            vec acc = vadd(vmul(f_world, 1.0 / in.m), gvec);
+            if (b->on_rod) {
+                /* along the rod only, never backwards into the pad; no rotation */
+                vec rod = v3((double)s->rod_dir[0], (double)s->rod_dir[1], (double)s->rod_dir[2]);
+                double along = vdot(acc, rod), vel = vdot(st->v, rod);
+                if (!b->lifted && along <= 0.0 && vel <= 0.0)
+                    along = 0.0;
+                d->a = vmul(rod, along);
+                d->v = vmul(rod, vel);
+                d->w = v3(0, 0, 0);
+            } else {
+                /* Euler's equations with I = diag(I_rot, I_long, I_long) */
+                vec iw = v3(in.ir * st->w.x, in.il * st->w.y, in.il * st->w.z);
+                vec gyro = vcross(st->w, iw);
+                d->a = acc;
+                d->dw = v3((tau.x - gyro.x) / in.ir, (tau.y - gyro.y) / in.il, (tau.z - gyro.z) / in.il);
+            }
+        }
+    }
+    if (data) {
+        vec acc = d->a;
+        data->altitude = (og_real)alt;
+        data->vertical_velocity = (og_real)st->v.z;
+        data->total_velocity = (og_real)vlen(st->v);
+        data->vertical_acceleration = (og_real)acc.z;
+        data->total_acceleration = (og_real)vlen(acc);
+        data->east = (og_real)st->p.x;
+        data->north = (og_real)st->p.y;
+        data->lateral_distance = (og_real)sqrt(st->p.x * st->p.x + st->p.y * st->p.y);
+        data->roll_rate = (og_real)st->w.x;
+        data->pitch_rate = (og_real)st->w.y;
+        data->yaw_rate = (og_real)st->w.z;
+        data->mass = (og_real)in.m;
+        data->motor_mass = (og_real)in.motor_mass;
+        data->cg = (og_real)in.cg;
+        data->inertia_long = (og_real)in.il;
+        data->inertia_rot = (og_real)in.ir;
+        data->thrust = (og_real)in.thrust;
+        data->mach = (og_real)mach;
+        data->air_density = air.density;
+        data->air_pressure = air.pressure;
+        data->air_temperature = air.temperature;
+        data->speed_of_sound = air.speed_of_sound;
+        data->wind_speed = (og_real)sqrt((double)we * (double)we + (double)wn * (double)wn);
+        data->gravity = (og_real)g;
+        if (aero_done) {
+            data->aoa = (og_real)atan2(sqrt(qinv_apply(st->q, vair).y * qinv_apply(st->q, vair).y +
+                                            qinv_apply(st->q, vair).z * qinv_apply(st->q, vair).z),
+                                       qinv_apply(st->q, vair).x);
+            data->cp = af.cp;
+            data->cn = af.cn;
+            data->cd = af.cd;
+            data->cd_friction = af.cd_friction;
+            data->cd_pressure = af.cd_pressure;
+            data->cd_base = af.cd_base;
+            data->drag = (og_real)(q * (double)am->reference_area * (double)af.cd);
+            data->reynolds = af.reynolds;
+            data->stability = af.cn_alpha > 0 ? (og_real)(((double)af.cp - in.cg) / (double)am->reference_length)
+                                              : (og_real)NAN;
+        } else {
+            data->aoa = 0;
+            data->cp = (og_real)NAN;
+            data->cn = 0;
+            data->cd = 0;
+            data->cd_friction = data->cd_pressure = data->cd_base = 0;
+            data->drag = (og_real)(q * (double)b->drag_area);
+            data->reynolds = 0;
+            data->stability = (og_real)NAN;
+        }
+        {
+            /* the accelerometer: (total acceleration - gravity) in the body frame */
+            vec sf = qinv_apply(st->q, vsub(d->a, gvec));
+            s->specific_force[0] = (og_real)sf.x;
+            s->specific_force[1] = (og_real)sf.y;
+            s->specific_force[2] = (og_real)sf.z;
+        }
+    }
+}
+
+/* ==== events ======================================================================================== */
+
+static void raise(og_sim *s, og_sim_event_type type, int branch, int index, og_sim_event *out, int max, int *n)
+{
+    og_sim_event e;
+    e.type = type;
+    e.time = s->time;
+    e.branch = branch;
+    e.index = index;
+    e.altitude = s->branch[branch].pos[2];
+    if (s->summary.event_count < OG_MAX_SIM_EVENTS)
+        s->summary.events[s->summary.event_count++] = e;
+    if (out && *n < max)
+        out[*n] = e;
+    (*n)++;
+    if (s->config.listener.event && s->config.listener.event(s->config.listener.user, s, &e))
+        s->done = 1;
+}
+
+static int branch_of_stage(const og_sim *s, int stage)
+{
+    int i;
+    for (i = 0; i < OG_MAX_STAGES; i++)
+        if (s->branch[i].active && stage >= s->branch[i].first_stage && stage <= s->branch[i].last_stage)
+            return i;
+    return -1;
+}
+
+static void deploy(og_sim *s, int r, og_sim_event *out, int max, int *n)
+{
+    const og_model_recovery *rv = &s->model->recovery[r];
+    int bi = branch_of_stage(s, rv->stage);
+    og_branch *b;
+    if (s->deployed[r] || bi < 0)
+        return;
+    b = &s->branch[bi];
+    s->deployed[r] = 1;
+    if (bi == 0 && s->summary.deployment_velocity != s->summary.deployment_velocity)
+        s->summary.deployment_velocity = (og_real)sqrt((double)b->vel[0] * (double)b->vel[0] +
+                                                       (double)b->vel[1] * (double)b->vel[1] +
+                                                       (double)b->vel[2] * (double)b->vel[2]);
+    if (b->tumbling) {
+        b->tumbling = 0;
+        b->drag_area = 0;
+    }
+    b->drag_area = (og_real)((double)b->drag_area + (double)rv->drag_area);
+    if (!s->config.no_recovery_3dof)
+        b->six_dof = 0;
+    raise(s, OG_SIM_DEPLOYMENT, bi, r, out, max, n);
+}
+
+/* Recovery devices of the stages in branch bi triggered by `event`. */
+static void deploy_on(og_sim *s, og_event_kind event, int stage, og_sim_event *out, int max, int *n)
+{
+    int r;
+    for (r = 0; r < s->model->recovery_count; r++) {
+        const og_model_recovery *rv = &s->model->recovery[r];
+        if (s->deployed[r] || rv->deploy.event != event)
+            continue;
+        if (stage >= 0 && rv->stage != stage)
+            continue;
+        if (rv->deploy.delay > 0)
+            schedule(s, (double)s->time + (double)rv->deploy.delay, ACT_DEPLOY, r);
+        else
+            deploy(s, r, out, max, n);
+    }
+}
+
+static void ignite(og_sim *s, int i, og_sim_event *out, int max, int *n);
+
+/* Motors ignited by `event` of stage `stage` (the stage below them). */
+static void ignite_on(og_sim *s, og_event_kind event, int stage, og_sim_event *out, int max, int *n)
+{
+    int i;
+    for (i = 0; i < s->model->motor_count; i++) {
+        const og_model_motor *mo = &s->model->motors[i];
+        if (s->motor_ignited[i] || mo->ignition != event)
+            continue;
+        if (event != OG_EVENT_LAUNCH && event != OG_EVENT_TIMER && mo->stage != stage - 1)
+            continue;
+        if (mo->ignition_delay > 0)
+            schedule(s, (double)s->time + (double)mo->ignition_delay, ACT_IGNITE, i);
+        else
+            ignite(s, i, out, max, n);
+    }
+}
+
+static void separate(og_sim *s, int stage, og_sim_event *out, int max, int *n);
+
+static void separate_on(og_sim *s, og_event_kind event, int stage, og_sim_event *out, int max, int *n)
+{
+    const og_model *m = s->model;
+    if (stage < 1 || stage >= m->stage_count || m->separation_event[stage] != event)
+        return;
+    if (stage != s->attached_lowest)
+        return;
+    if (m->separation_delay[stage] > 0)
+        schedule(s, (double)s->time + (double)m->separation_delay[stage], ACT_SEPARATE, stage);
+    else
+        separate(s, stage, out, max, n);
+}
+
+static void ignite(og_sim *s, int i, og_sim_event *out, int max, int *n)
+{
+    const og_model_motor *mo = &s->model->motors[i];
+    if (s->motor_ignited[i] || branch_of_stage(s, mo->stage) < 0)
+        return;
+    s->motor_ignited[i] = 1;
+    s->motor_ignition_time[i] = s->time;
+    raise(s, OG_SIM_IGNITION, branch_of_stage(s, mo->stage), i, out, max, n);
+    separate_on(s, OG_EVENT_IGNITION, mo->stage, out, max, n);
+    separate_on(s, OG_EVENT_UPPER_IGNITION, mo->stage + 1, out, max, n);
+}
+
+static void eject(og_sim *s, int i, og_sim_event *out, int max, int *n)
+{
+    const og_model_motor *mo = &s->model->motors[i];
+    int bi = branch_of_stage(s, mo->stage);
+    if (bi < 0)
+        return;
+    raise(s, OG_SIM_EJECTION, bi, i, out, max, n);
+    deploy_on(s, OG_EVENT_EJECTION, mo->stage, out, max, n);
+    ignite_on(s, OG_EVENT_EJECTION, mo->stage, out, max, n);
+    separate_on(s, OG_EVENT_EJECTION, mo->stage, out, max, n);
+}
+
+static void separate(og_sim *s, int stage, og_sim_event *out, int max, int *n)
+{
+    og_branch *main = &s->branch[0], *nb = &s->branch[stage];
+    int r;
+    if (stage != s->attached_lowest || stage < 1)
+        return;
+    *nb = *main;
+    nb->first_stage = stage;
+    nb->last_stage = main->last_stage;
+    nb->six_dof = 0;
+    nb->tumbling = 1;
+    nb->drag_area = 0;
+    {
+        int k;
+        for (k = nb->first_stage; k <= nb->last_stage; k++)
+            nb->drag_area = (og_real)((double)nb->drag_area + (double)s->model->tumble_drag_area[k]);
+    }
+    main->last_stage = stage - 1;
+    s->attached_lowest = stage - 1;
+    raise(s, OG_SIM_SEPARATION, 0, stage, out, max, n);
+    for (r = 0; r < s->model->recovery_count; r++) {
+        const og_model_recovery *rv = &s->model->recovery[r];
+        if (rv->deploy.event == OG_EVENT_SEPARATION && rv->stage == stage && !s->deployed[r])
+            deploy(s, r, out, max, n);
+        if (rv->deploy.event == OG_EVENT_LOWER_SEPARATION && rv->stage == stage - 1 && !s->deployed[r])
+            deploy(s, r, out, max, n);
+    }
+}
+
+/* ==== init ========================================================================================== */
+
+og_status og_sim_init(og_sim *s, const og_model *model, const og_launch *launch, const og_sim_config *cfg,
+                      og_error *err)
+{
+    og_branch *b;
+    double dir, ang;
+    og_status st;
+    og_error_clear(err);
+    if (!s || !model || !launch)
+        return og_error_set(err, OG_ERR_INVALID, "no sim, model or launch conditions given");
+    if ((st = og_launch_validate(launch, err)) != OG_OK)
+        return st;
+    if (model->stage_count < 1)
+        return og_error_set(err, OG_ERR_INVALID, "the model has no stage");
+    memset(s, 0, sizeof *s);
+    s->model = model;
+    s->launch = launch;
+    if (cfg)
+        s->config = *cfg;
+    if (!s->config.seed)
+        s->config.seed = launch->seed ? launch->seed : 1;
+    if (!(s->config.max_time > 0))
+        s->config.max_time = launch->max_time > 0 ? launch->max_time : (og_real)1200.0;
+    if (s->config.max_steps <= 0)
+        s->config.max_steps = 200000;
+    if (s->config.trace) {
+        s->config.trace->count = 0;
+        s->config.trace->next = 0;
+    }
+    og_atmosphere_init(&s->atmosphere, launch);
+    og_wind_init(&s->wind, launch, s->config.seed);
+    og_rng_seed(&s->noise, s->config.seed ^ 0x5EED5EEDu);
+    s->summary.deployment_velocity = (og_real)NAN;
+    s->summary.optimum_delay = (og_real)NAN;
+    s->summary.rod_velocity = (og_real)NAN;
+    s->attached_lowest = model->stage_count - 1;
+    s->last_burnout = (og_real)-1;
+
+    /* the launch rod: leaning rod_angle from vertical towards rod_direction (clockwise from north), or
+     * into the wind, that is towards where it comes from */
+    dir = (double)(launch->into_wind ? launch->wind_direction : launch->rod_direction);
+    ang = (double)launch->rod_angle;
+    s->rod_dir[0] = (og_real)(sin(ang) * sin(dir));
+    s->rod_dir[1] = (og_real)(sin(ang) * cos(dir));
+    s->rod_dir[2] = (og_real)cos(ang);
+    b = &s->branch[0];
+    b->active = 1;
+    b->first_stage = 0;
+    b->last_stage = model->stage_count - 1;
+    b->on_rod = 1; /* a rod of zero length still holds the rocket on the pad until it lifts off */
+    b->six_dof = 1;
+    {
+        /* body x along the rod: the rotation taking (1,0,0) onto rod_dir */
+        vec from = v3(1, 0, 0), to = v3((double)s->rod_dir[0], (double)s->rod_dir[1], (double)s->rod_dir[2]);
+        vec axis = vcross(from, to);
+        double c = vdot(from, to), sn = vlen(axis);
+        quat q = qrot(sn > 1e-12 ? vmul(axis, atan2(sn, c) / sn) : v3(0, 0, 0));
+        b->quat[0] = (og_real)q.w;
+        b->quat[1] = (og_real)q.x;
+        b->quat[2] = (og_real)q.y;
+        b->quat[3] = (og_real)q.z;
+    }
+    s->dt = launch->time_step;
+    return OG_OK;
+}
+
+/* ==== stepping ====================================================================================== */
+
+static double next_scheduled(const og_sim *s)
+{
+    double t = 1e300;
+    int i;
+    for (i = 0; i < s->pending_count; i++)
+        if ((double)s->pending[i].time < t)
+            t = (double)s->pending[i].time;
+    for (i = 0; i < s->model->motor_count; i++)
+        if (s->motor_ignited[i] && !s->motor_burnt[i]) {
+            const og_motor *mo = s->model->motors[i].motor;
+            double tb = (double)s->motor_ignition_time[i] + (double)mo->time[mo->point_count - 1];
+            if (tb < t)
+                t = tb;
+        }
+    return t;
+}
+
+/* The step of figures-beyond-the-text.md, section 4.2.4. */
+static double choose_step(og_sim *s, const state *st, const deriv *d)
+{
+    double user = (double)s->launch->time_step, dt = user;
+    const og_branch *b = &s->branch[0];
+    if (s->config.fixed_step)
+        return user;
+    if (b->six_dof && !b->on_rod) {
+        double lat = sqrt(st->w.y * st->w.y + st->w.z * st->w.z);
+        double roll = fabs(st->w.x), lat_acc = sqrt(d->dw.y * d->dw.y + d->dw.z * d->dw.z), roll_acc = fabs(d->dw.x);
+        if (lat > 1e-9 && (double)s->launch->max_angle_step / lat < dt)
+            dt = (double)s->launch->max_angle_step / lat;
+        if (roll > 1e-9 && 2.0 * 28.32 * DEG / roll < dt)
+            dt = 2.0 * 28.32 * DEG / roll;
+        if (roll_acc > 1e-9 && sqrt(2.0 * DEG / roll_acc) < dt)
+            dt = sqrt(2.0 * DEG / roll_acc);
+        if (lat_acc > 1e-9 && sqrt(4.0 * DEG / lat_acc) < dt)
+            dt = sqrt(4.0 * DEG / lat_acc);
+    }
+    if (b->on_rod && dt > user / 5.0)
+        dt = user / 5.0;
+    if (dt > 1.5 * (double)s->dt && s->summary.steps > 0)
+        dt = 1.5 * (double)s->dt;
+    if (dt < user / 10.0)
+        dt = user / 10.0;
+    return dt;
+}
+
+static state advance(const state *s0, const deriv *k, double h)
+{
+    state r;
+    r.p = vadd(s0->p, vmul(k->v, h));
+    r.v = vadd(s0->v, vmul(k->a, h));
+    r.w = vadd(s0->w, vmul(k->dw, h));
+    r.q = qnorm(qmul(s0->q, qrot(vmul(k->w, h))));
+    return r;
+}
+
+/* One RK4 step of branch bi over dt (eqs. 4.20-4.24). */
+static state rk4(og_sim *s, int bi, double t, const state *s0, const deriv *k1, double dt)
+{
+    deriv k2, k3, k4;
+    state y, out;
+    y = advance(s0, k1, dt / 2);
+    evaluate(s, bi, t + dt / 2, &y, &k2, NULL);
+    y = advance(s0, &k2, dt / 2);
+    evaluate(s, bi, t + dt / 2, &y, &k3, NULL);
+    y = advance(s0, &k3, dt);
+    evaluate(s, bi, t + dt, &y, &k4, NULL);
+    out.p = vadd(s0->p, vmul(vadd(vadd(k1->v, vmul(vadd(k2.v, k3.v), 2.0)), k4.v), dt / 6));
+    out.v = vadd(s0->v, vmul(vadd(vadd(k1->a, vmul(vadd(k2.a, k3.a), 2.0)), k4.a), dt / 6));
+    out.w = vadd(s0->w, vmul(vadd(vadd(k1->dw, vmul(vadd(k2.dw, k3.dw), 2.0)), k4.dw), dt / 6));
+    /* eq. 4.24: the orientation turned by the weighted angular velocity, then normalised */
+    out.q = qnorm(qmul(s0->q, qrot(vmul(vadd(vadd(k1->w, vmul(vadd(k2.w, k3.w), 2.0)), k4.w), dt / 6))));
+    return out;
+}
+
+static int finite_state(const state *st)
+{
+    return isfinite(st->p.x) && isfinite(st->p.y) && isfinite(st->p.z) && isfinite(st->v.x) && isfinite(st->v.y) &&
+           isfinite(st->v.z) && isfinite(st->w.x) && isfinite(st->w.y) && isfinite(st->w.z) && isfinite(st->q.w);
+}
+
+static void record(og_sim *s)
+{
+    og_trace *tr = s->config.trace;
+    if (!tr || !tr->samples || tr->count >= tr->capacity)
+        return;
+    if (tr->interval > 0 && s->time + (og_real)1e-9 < tr->next)
+        return;
+    tr->samples[tr->count++] = s->data;
+    if (tr->interval > 0)
+        tr->next = (og_real)((double)tr->next + (double)tr->interval);
+}
+
+int og_sim_step(og_sim *s, og_sim_event *out, int max)
+{
+    int n = 0, bi, i;
+    double t, dt, tnext;
+    og_branch *b0;
+    state st0;
+    deriv k1;
+    const og_model *m;
+
+    if (!s || s->done)
+        return 0;
+    m = s->model;
+    t = (double)s->time;
+    if (s->summary.steps == 0) {
+        raise(s, OG_SIM_LAUNCH, 0, -1, out, max, &n);
+        ignite_on(s, OG_EVENT_LAUNCH, 0, out, max, &n);
+        deploy_on(s, OG_EVENT_LAUNCH, -1, out, max, &n);
+        separate_on(s, OG_EVENT_LAUNCH, s->attached_lowest, out, max, &n);
+        st0 = load_state(&s->branch[0]);
+        evaluate(s, 0, t, &st0, &k1, &s->data);
+        s->data.time = s->time;
+        record(s);
+    }
+    b0 = &s->branch[0];
+    st0 = load_state(b0);
+    evaluate(s, 0, t, &st0, &k1, NULL);
+    dt = choose_step(s, &st0, &k1);
+    tnext = next_scheduled(s);
+    if (tnext > t + 1e-9 && tnext < t + dt)
+        dt = tnext - t;
+    if (t + dt > (double)s->config.max_time)
+        dt = (double)s->config.max_time - t;
+    if (dt < 1e-6)
+        dt = 1e-6;
+
+    /* every active branch over the same step */
+    for (bi = 0; bi < OG_MAX_STAGES; bi++) {
+        og_branch *b = &s->branch[bi];
+        state s0, s1;
+        deriv kb;
+        if (!b->active)
+            continue;
+        s0 = load_state(b);
+        if (bi == 0)
+            kb = k1;
+        else
+            evaluate(s, bi, t, &s0, &kb, NULL);
+        s1 = rk4(s, bi, t, &s0, &kb, dt);
+        if (!finite_state(&s1)) {
+            s->status = OG_ERR_STATE;
+            s->done = 1;
+            raise(s, OG_SIM_END, bi, -1, out, max, &n);
+            return OG_ERR_STATE;
+        }
+        if (b->on_rod) {
+            vec rod = v3((double)s->rod_dir[0], (double)s->rod_dir[1], (double)s->rod_dir[2]);
+            if (vdot(s1.v, rod) > 0.0 && !b->lifted) {
+                b->lifted = 1;
+                raise(s, OG_SIM_LIFTOFF, bi, -1, out, max, &n);
+            }
+            if (vdot(s1.p, rod) >= (double)s->launch->rod_length) {
+                b->on_rod = 0;
+                s->summary.rod_velocity = (og_real)vlen(s1.v);
+                raise(s, OG_SIM_ROD_CLEARED, bi, -1, out, max, &n);
+            }
+        } else if (bi == 0 && !b->lifted && s1.v.z > 0) {
+            b->lifted = 1;
+            raise(s, OG_SIM_LIFTOFF, bi, -1, out, max, &n);
+        }
+        /* apogee of the main flight, by the parabola through the last two velocities */
+        if (bi == 0 && b->lifted && !b->descending && s1.v.z <= 0.0 && s0.v.z > 0.0) {
+            double f = s0.v.z / (s0.v.z - s1.v.z);
+            double t_ap = t + f * dt;
+            /* with the velocity linear over the step, the height gained to the crossing is v0 f dt / 2 */
+            double z_ap = s0.p.z + 0.5 * s0.v.z * f * dt;
+            if (z_ap < s1.p.z)
+                z_ap = s1.p.z;
+            b->descending = 1;
+            s->summary.apogee = (og_real)(z_ap > (double)s->max_altitude_seen ? z_ap : (double)s->max_altitude_seen);
+            s->summary.apogee_time = (og_real)t_ap;
+            store_state(b, &s1);
+            s->time = (og_real)(t + dt);
+            raise(s, OG_SIM_APOGEE, 0, -1, out, max, &n);
+            if (s->last_burnout >= 0)
+                s->summary.optimum_delay = (og_real)(t_ap - (double)s->last_burnout);
+            deploy_on(s, OG_EVENT_APOGEE, -1, out, max, &n);
+            s1 = load_state(b);
+        }
+        if (bi == 0 && s1.p.z > (double)s->max_altitude_seen)
+            s->max_altitude_seen = (og_real)s1.p.z;
+        /* deployment at an altitude on the way down */
+        if (b->descending || (bi > 0 && s1.v.z < 0)) {
+            int r;
+            for (r = 0; r < m->recovery_count; r++) {
+                const og_model_recovery *rv = &m->recovery[r];
+                if (s->deployed[r] || rv->deploy.event != OG_EVENT_ALTITUDE || branch_of_stage(s, rv->stage) != bi)
+                    continue;
+                if (s1.p.z <= (double)rv->deploy.altitude && s0.p.z > (double)rv->deploy.altitude) {
+                    store_state(b, &s1);
+                    if (rv->deploy.delay > 0)
+                        schedule(s, t + dt + (double)rv->deploy.delay, ACT_DEPLOY, r);
+                    else {
+                        s->time = (og_real)(t + dt);
+                        deploy(s, r, out, max, &n);
+                    }
+                }
+            }
+        }
+        /* ground hit */
+        if (b->lifted && s1.p.z <= 0.0 && s1.v.z < 0.0) {
+            /* back to the moment of contact, linearly */
+            double f = s0.p.z / (s0.p.z - s1.p.z);
+            double th = t + f * dt;
+            vec vh = vadd(s0.v, vmul(vsub(s1.v, s0.v), f));
+            s1.p = vadd(s0.p, vmul(vsub(s1.p, s0.p), f));
+            s1.v = vh;
+            b->active = 0;
+            store_state(b, &s1);
+            if (bi == 0) {
+                s->summary.ground_hit_velocity = (og_real)vlen(vh);
+                s->summary.flight_time = (og_real)th;
+                s->summary.landing_east = (og_real)s1.p.x;
+                s->summary.landing_north = (og_real)s1.p.y;
+            }
+            s->time = (og_real)th;
+            raise(s, OG_SIM_GROUND_HIT, bi, -1, out, max, &n);
+            s->time = (og_real)t;
+            continue;
+        }
+        store_state(b, &s1);
+    }
+    s->time = (og_real)(t + dt);
+    s->dt = (og_real)dt;
+    s->summary.steps++;
+
+    /* motors burning out, scheduled actions */
+    for (i = 0; i < m->motor_count; i++) {
+        const og_motor *mo = m->motors[i].motor;
+        if (s->motor_ignited[i] && !s->motor_burnt[i] &&
+            (double)s->time >= (double)s->motor_ignition_time[i] + (double)mo->time[mo->point_count - 1] - 1e-9) {
+            int stage = m->motors[i].stage;
+            s->motor_burnt[i] = 1;
+            raise(s, OG_SIM_BURNOUT, branch_of_stage(s, stage) < 0 ? 0 : branch_of_stage(s, stage), i, out, max, &n);
+            if (stage == 0)
+                s->last_burnout = s->time;
+            if (m->motors[i].ejection_delay >= 0)
+                schedule(s, (double)s->time + (double)m->motors[i].ejection_delay, ACT_EJECT, i);
+            ignite_on(s, OG_EVENT_BURNOUT, stage, out, max, &n);
+            separate_on(s, OG_EVENT_BURNOUT, stage, out, max, &n);
+        }
+    }
+    for (i = 0; i < s->pending_count;) {
+        og_pending p = s->pending[i];
+        if ((double)p.time > (double)s->time + 1e-9) {
+            i++;
+            continue;
+        }
+        s->pending[i] = s->pending[--s->pending_count];
+        switch (p.action) {
+        case ACT_IGNITE: ignite(s, p.index, out, max, &n); break;
+        case ACT_EJECT: eject(s, p.index, out, max, &n); break;
+        case ACT_SEPARATE: separate(s, p.index, out, max, &n); break;
+        case ACT_DEPLOY: deploy(s, p.index, out, max, &n); break;
+        default: break;
+        }
+    }
+
+    /* the record of the new state */
+    if (s->branch[0].active) {
+        state sn = load_state(&s->branch[0]);
+        deriv kn;
+        evaluate(s, 0, (double)s->time, &sn, &kn, &s->data);
+        s->data.time = s->time;
+        s->data.time_step = (og_real)dt;
+        if (s->data.total_velocity > s->summary.max_velocity)
+            s->summary.max_velocity = s->data.total_velocity;
+        if (s->data.total_acceleration > s->summary.max_acceleration && s->branch[0].lifted)
+            s->summary.max_acceleration = s->data.total_acceleration;
+        if (s->data.mach > s->summary.max_mach)
+            s->summary.max_mach = s->data.mach;
+        record(s);
+    }
+    if (s->config.listener.step && s->config.listener.step(s->config.listener.user, s))
+        s->done = 1;
+
+    /* the end */
+    {
+        int any = 0;
+        for (bi = 0; bi < OG_MAX_STAGES; bi++)
+            any |= s->branch[bi].active;
+        if (!any || (double)s->time >= (double)s->config.max_time - 1e-9 || s->summary.steps >= s->config.max_steps ||
+            s->done) {
+            if (!s->branch[0].active || s->done) {
+                /* flight over */
+            } else if (s->summary.flight_time == 0) {
+                s->summary.flight_time = s->time;
+            }
+            s->done = 1;
+            raise(s, OG_SIM_END, 0, -1, out, max, &n);
+        }
+    }
+    return n;
+}
+
+og_status og_sim_run(og_sim *s)
+{
+    if (!s)
+        return OG_ERR_INVALID;
+    while (!s->done) {
+        int r = og_sim_step(s, NULL, 0);
+        if (r < 0)
+            return (og_status)r;
+    }
+    return s->status;
+}
+
+/* ==== actions ======================================================================================= */
+
+og_status og_sim_deploy(og_sim *s, int r)
+{
+    int n = 0;
+    if (!s || r < 0 || r >= s->model->recovery_count)
+        return OG_ERR_RANGE;
+    if (s->deployed[r])
+        return OG_ERR_STATE;
+    deploy(s, r, NULL, 0, &n);
+    return OG_OK;
+}
+
+og_status og_sim_ignite(og_sim *s, int i)
+{
+    int n = 0;
+    if (!s || i < 0 || i >= s->model->motor_count)
+        return OG_ERR_RANGE;
+    if (s->motor_ignited[i])
+        return OG_ERR_STATE;
+    ignite(s, i, NULL, 0, &n);
+    return OG_OK;
+}
+
+void og_sim_stop(og_sim *s)
+{
+    if (s)
+        s->done = 1;
+}
+
+og_status og_sim_set_cant(og_model *m, uint16_t component, og_real cant)
+{
+    int k, p, found = 0;
+    if (!m || !(fabs((double)cant) <= 15.0 * DEG + 1e-9))
+        return OG_ERR_RANGE;
+    for (k = 0; k < m->stage_count; k++)
+        for (p = 0; p < m->aero[k].part_count; p++)
+            if (m->aero[k].parts[p].component == component && m->aero[k].parts[p].type == OG_AERO_PART_FINS) {
+                m->aero[k].parts[p].cant = cant;
+                found = 1;
+            }
+    return found ? OG_OK : OG_ERR_NOT_FOUND;
+}
+
+void og_sim_sensors(og_sim *s, og_sensors *o)
+{
+    const og_branch *b = &s->branch[0];
+    og_air air;
+    og_atmosphere_at(&s->atmosphere, (og_real)((double)b->pos[2] + (double)s->launch->altitude), &air);
+    o->time = s->time;
+    o->pressure = (og_real)((double)air.pressure + (double)s->config.pressure_noise * (double)og_rng_gaussian(&s->noise));
+    o->temperature = air.temperature;
+    o->accel[0] = (og_real)((double)s->specific_force[0] + (double)s->config.accel_noise * (double)og_rng_gaussian(&s->noise));
+    o->accel[1] = (og_real)((double)s->specific_force[1] + (double)s->config.accel_noise * (double)og_rng_gaussian(&s->noise));
+    o->accel[2] = (og_real)((double)s->specific_force[2] + (double)s->config.accel_noise * (double)og_rng_gaussian(&s->noise));
+    o->gyro[0] = (og_real)((double)b->omega[0] + (double)s->config.gyro_noise * (double)og_rng_gaussian(&s->noise));
+    o->gyro[1] = (og_real)((double)b->omega[1] + (double)s->config.gyro_noise * (double)og_rng_gaussian(&s->noise));
+    o->gyro[2] = (og_real)((double)b->omega[2] + (double)s->config.gyro_noise * (double)og_rng_gaussian(&s->noise));
+}

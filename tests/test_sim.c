@@ -1,0 +1,322 @@
+/* Flight simulation against analytic oracles: powered vertical flight in vacuum (the rocket equation
+ * with linear mass loss), the RK4 error falling 16-fold per halved step, torque-free tumbling
+ * (unit quaternion, conserved angular momentum), terminal velocity under a parachute, bit-identical
+ * repeats with the same seed, and the order of events. */
+#include <math.h>
+#include <string.h>
+#include "og_test.h"
+#include "ogive/ogive.h"
+
+static og_rocket rocket;
+static og_model model;
+static og_sim sim;
+static og_motor motor;
+static og_launch launch;
+
+/* A motor of constant thrust F for T seconds, propellant mp, total mass mt. */
+static void make_motor(double F, double T, double mp, double mt)
+{
+    og_error err;
+    og_motor_init(&motor);
+    assert_int_equal(og_motor_set_names(&motor, "Test", "K1", &err), OG_OK);
+    motor.diameter = (og_real)0.018;
+    motor.length = (og_real)0.07;
+    assert_int_equal(og_motor_set_masses(&motor, (og_real)mp, (og_real)mt, &err), OG_OK);
+    assert_int_equal(og_motor_add_point(&motor, 0, (og_real)F, &err), OG_OK);
+    assert_int_equal(og_motor_add_point(&motor, (og_real)T, (og_real)F, &err), OG_OK);
+    if (og_motor_finish(&motor, &err) != OG_OK)
+        fail_msg("%s", err.message);
+}
+
+/* The example rocket with the test motor in its mount, ejection `delay` s after burnout. */
+static void compile(double delay)
+{
+    og_error err;
+    const og_motor *motors[1] = { &motor };
+    og_motor_slot slot;
+    int config;
+    assert_int_equal(og_example_simple(&rocket), OG_OK);
+    assert_int_equal(og_rocket_add_config(&rocket, "test", &config), OG_OK);
+    memset(&slot, 0, sizeof slot);
+    strcpy(slot.manufacturer, "Test");
+    strcpy(slot.designation, "K1");
+    slot.delay = (og_real)delay;
+    slot.ignition_event = OG_EVENT_AUTOMATIC;
+    assert_int_equal(og_rocket_set_motor(&rocket, config, og_rocket_find(&rocket, "Motor mount"), &slot), OG_OK);
+    if (og_model_compile(&model, &rocket, config, motors, &err) != OG_OK)
+        fail_msg("%s", err.message);
+}
+
+static void calm(void)
+{
+    og_launch_defaults(&launch);
+    launch.wind_speed = 0;
+    launch.wind_turbulence = 0;
+    launch.rod_length = 0;
+    launch.latitude = 0;
+}
+
+/* ---- a listener that records the state at chosen times ---- */
+
+typedef struct probe {
+    double at;          /* s */
+    double altitude, velocity;
+    int seen;
+} probe;
+
+static int probe_step(void *user, og_sim *s)
+{
+    probe *p = user;
+    if (!p->seen && fabs((double)s->time - p->at) < 1e-9) {
+        p->altitude = (double)s->branch[0].pos[2];
+        p->velocity = (double)s->branch[0].vel[2];
+        p->seen = 1;
+    }
+    return 0;
+}
+
+/* Flies in vacuum with a fixed step and returns altitude and velocity at t = 2 s (burnout). */
+static void vacuum_at_burnout(double dt, double *h, double *v)
+{
+    og_sim_config cfg;
+    og_error err;
+    probe p;
+    memset(&cfg, 0, sizeof cfg);
+    memset(&p, 0, sizeof p);
+    p.at = 2.0;
+    cfg.vacuum = 1;
+    cfg.fixed_step = 1;
+    cfg.listener.user = &p;
+    cfg.listener.step = probe_step;
+    calm();
+    launch.time_step = (og_real)dt;
+    assert_int_equal(og_sim_init(&sim, &model, &launch, &cfg, &err), OG_OK);
+    assert_int_equal(og_sim_run(&sim), OG_OK);
+    assert_true(p.seen);
+    *h = p.altitude;
+    *v = p.velocity;
+}
+
+/* GIVEN the example rocket in vacuum on a 1 N motor burning 2 s, its 0.01 kg of propellant lost
+ * linearly THEN at burnout v = (F/k) ln(m0/m1) - g t and h = (F/k)[t ln m0 - (m0 ln m0 - m0 - m1 ln m1
+ * + m1)/k] - g t^2 / 2 (the rocket equation, k = mp / T; g at the equator, 9.7803 m/s^2, changes by
+ * 3e-6 over the 10 m climbed); the apogee is h + v^2 / 2g to 1e-4 */
+static void test_vacuum_rocket_equation(void **state)
+{
+    double F = 1.0, T = 2.0, mp = 0.01, h, v, m0, m1, k, g = 9.7803253359;
+    (void)state;
+    make_motor(F, T, mp, 0.02);
+    compile(-1); /* plugged: nothing deploys */
+    m0 = (double)model.stage_mass[0].mass + 0.02;
+    k = mp / T;
+    m1 = m0 - mp;
+    vacuum_at_burnout(0.01, &h, &v);
+    assert_near(v, F / k * log(m0 / m1) - g * T, OG_TOL(2e-5), 0);
+    assert_near(h, F / k * (T * log(m0) - (m0 * log(m0) - m0 - m1 * log(m1) + m1) / k) - g * T * T / 2, OG_TOL(2e-5), 0);
+    {
+        double vb = F / k * log(m0 / m1) - g * T;
+        double hb = F / k * (T * log(m0) - (m0 * log(m0) - m0 - m1 * log(m1) + m1) / k) - g * T * T / 2;
+        assert_near(sim.summary.apogee, hb + vb * vb / (2 * g), OG_TOL(1e-4), 0);
+        assert_near(sim.summary.apogee_time, T + vb / g, OG_TOL(1e-4), 0);
+    }
+}
+
+/* GIVEN the same flight at fixed steps of 0.1, 0.05 and 0.025 s THEN the altitude's change between
+ * successive halvings falls about 16-fold (fourth order): the ratio lies in 12..20 */
+static void test_rk4_convergence(void **state)
+{
+    double h1, h2, h3, v;
+    double ratio;
+    (void)state;
+    make_motor(1.0, 2.0, 0.01, 0.02);
+    compile(-1);
+    vacuum_at_burnout(0.4, &h1, &v);
+    vacuum_at_burnout(0.2, &h2, &v);
+    vacuum_at_burnout(0.1, &h3, &v);
+    ratio = fabs(h1 - h2) / fabs(h2 - h3);
+    print_message("RK4 differences %.3g, %.3g: ratio %.2f\n", fabs(h1 - h2), fabs(h2 - h3), ratio);
+    if (!OG_REAL_IS_FLOAT) {
+        assert_true(ratio > 12.0);
+        assert_true(ratio < 20.0);
+    }
+}
+
+/* ---- tumbling ---- */
+
+typedef struct spin {
+    int set;
+    double L0[3];
+    double worst_norm, worst_L;
+} spin;
+
+static void world_momentum(const og_sim *s, double L[3])
+{
+    const og_branch *b = &s->branch[0];
+    double w = b->quat[0], x = b->quat[1], y = b->quat[2], z = b->quat[3];
+    double il = (double)s->data.inertia_long, ir = (double)s->data.inertia_rot;
+    double lb[3] = { ir * (double)b->omega[0], il * (double)b->omega[1], il * (double)b->omega[2] };
+    /* rotation matrix of the quaternion times the body momentum */
+    double R[3][3] = { { 1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y) },
+                       { 2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x) },
+                       { 2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y) } };
+    int i;
+    for (i = 0; i < 3; i++)
+        L[i] = R[i][0] * lb[0] + R[i][1] * lb[1] + R[i][2] * lb[2];
+}
+
+static int spin_step(void *user, og_sim *s)
+{
+    spin *p = user;
+    og_branch *b = &s->branch[0];
+    if (!p->set && s->time > 3.0) {
+        b->omega[0] = 3;
+        b->omega[1] = 5;
+        b->omega[2] = -2;
+        p->set = 1;
+        world_momentum(s, p->L0);
+        return 0;
+    }
+    if (p->set) {
+        double n = sqrt((double)b->quat[0] * b->quat[0] + (double)b->quat[1] * b->quat[1] +
+                        (double)b->quat[2] * b->quat[2] + (double)b->quat[3] * b->quat[3]);
+        double L[3], d, l0 = sqrt(p->L0[0] * p->L0[0] + p->L0[1] * p->L0[1] + p->L0[2] * p->L0[2]);
+        world_momentum(s, L);
+        d = sqrt((L[0] - p->L0[0]) * (L[0] - p->L0[0]) + (L[1] - p->L0[1]) * (L[1] - p->L0[1]) +
+                 (L[2] - p->L0[2]) * (L[2] - p->L0[2])) / l0;
+        if (fabs(n - 1) > p->worst_norm)
+            p->worst_norm = fabs(n - 1);
+        if (d > p->worst_L)
+            p->worst_L = d;
+    }
+    return 0;
+}
+
+/* GIVEN the rocket coasting in vacuum after burnout WHEN it is set spinning at (3, 5, -2) rad/s THEN
+ * over the rest of the flight (tens of seconds, thousands of steps) the quaternion stays unit length
+ * to 1e-12 and the angular momentum in the world frame is conserved to 1e-6 (no torque acts) */
+static void test_tumbling(void **state)
+{
+    og_sim_config cfg;
+    og_error err;
+    spin p;
+    (void)state;
+    make_motor(3.0, 2.0, 0.01, 0.02);
+    compile(-1);
+    memset(&cfg, 0, sizeof cfg);
+    memset(&p, 0, sizeof p);
+    cfg.vacuum = 1;
+    cfg.listener.user = &p;
+    cfg.listener.step = spin_step;
+    calm();
+    assert_int_equal(og_sim_init(&sim, &model, &launch, &cfg, &err), OG_OK);
+    assert_int_equal(og_sim_run(&sim), OG_OK);
+    assert_true(p.set);
+    print_message("tumbling: %d steps, worst |q| - 1 = %.3g, worst momentum drift %.3g\n", sim.summary.steps,
+                  p.worst_norm, p.worst_L);
+    assert_true(sim.summary.steps > 1000);
+    assert_true(p.worst_norm < (OG_REAL_IS_FLOAT ? 1e-6 : 1e-12));
+    assert_true(p.worst_L < (OG_REAL_IS_FLOAT ? 1e-3 : 1e-6));
+}
+
+/* GIVEN the example rocket with its 0.3 m parachute (CD 0.8) deployed at ejection, no wind THEN it
+ * lands at the terminal velocity sqrt(2 m g / (rho CD A)) of its mass after burnout, rho the ISA
+ * sea-level 1.2250 kg/m^3, within 0.5 % */
+static void test_terminal_velocity(void **state)
+{
+    og_sim_config cfg;
+    og_error err;
+    double m, vt;
+    (void)state;
+    make_motor(6.0, 1.5, 0.012, 0.024);
+    compile(3.0);
+    memset(&cfg, 0, sizeof cfg);
+    calm();
+    launch.rod_length = 1;
+    assert_int_equal(og_sim_init(&sim, &model, &launch, &cfg, &err), OG_OK);
+    assert_int_equal(og_sim_run(&sim), OG_OK);
+    m = (double)model.stage_mass[0].mass + 0.024 - 0.012;
+    vt = sqrt(2 * m * 9.7803253359 / (1.2250 * 0.8 * M_PI * 0.15 * 0.15));
+    print_message("landing %.4f m/s, terminal %.4f m/s; apogee %.1f m at %.2f s\n",
+                  (double)sim.summary.ground_hit_velocity, vt, (double)sim.summary.apogee,
+                  (double)sim.summary.apogee_time);
+    assert_near(sim.summary.ground_hit_velocity, vt, 0.005, 0);
+    assert_true(sim.summary.deployment_velocity > 0);
+}
+
+/* GIVEN a turbulent 4 m/s wind THEN two flights with the same seed are bit-identical and one with
+ * another seed lands elsewhere */
+static void test_repeatable(void **state)
+{
+    og_sim_config cfg;
+    og_error err;
+    static og_sim_summary a, b;
+    (void)state;
+    make_motor(6.0, 1.5, 0.012, 0.024);
+    compile(3.0);
+    memset(&cfg, 0, sizeof cfg);
+    og_launch_defaults(&launch);
+    launch.wind_speed = 4;
+    launch.wind_turbulence = (og_real)0.2;
+    cfg.seed = 7;
+    assert_int_equal(og_sim_init(&sim, &model, &launch, &cfg, &err), OG_OK);
+    assert_int_equal(og_sim_run(&sim), OG_OK);
+    a = sim.summary;
+    assert_int_equal(og_sim_init(&sim, &model, &launch, &cfg, &err), OG_OK);
+    assert_int_equal(og_sim_run(&sim), OG_OK);
+    b = sim.summary;
+    assert_memory_equal(&a, &b, sizeof a);
+    cfg.seed = 8;
+    assert_int_equal(og_sim_init(&sim, &model, &launch, &cfg, &err), OG_OK);
+    assert_int_equal(og_sim_run(&sim), OG_OK);
+    assert_true(sim.summary.landing_east != a.landing_east);
+    assert_true(fabs((double)a.landing_east) > 1.0); /* the wind carried it */
+}
+
+/* GIVEN a normal flight THEN the events come in order: launch, ignition, liftoff, rod cleared,
+ * burnout, apogee, ejection 3 s after burnout, deployment, ground hit, end */
+static void test_event_order(void **state)
+{
+    og_sim_config cfg;
+    og_error err;
+    static const og_sim_event_type want[] = { OG_SIM_LAUNCH, OG_SIM_IGNITION, OG_SIM_LIFTOFF, OG_SIM_ROD_CLEARED,
+                                              OG_SIM_BURNOUT, OG_SIM_EJECTION, OG_SIM_DEPLOYMENT, OG_SIM_APOGEE,
+                                              OG_SIM_GROUND_HIT, OG_SIM_END };
+    int i, j = 0;
+    double burnout = -1, ejection = -1;
+    (void)state;
+    make_motor(6.0, 1.5, 0.012, 0.024);
+    compile(3.0);
+    memset(&cfg, 0, sizeof cfg);
+    calm();
+    launch.rod_length = 1;
+    assert_int_equal(og_sim_init(&sim, &model, &launch, &cfg, &err), OG_OK);
+    assert_int_equal(og_sim_run(&sim), OG_OK);
+    for (i = 0; i < sim.summary.event_count; i++) {
+        const og_sim_event *e = &sim.summary.events[i];
+        if (e->type == OG_SIM_BURNOUT)
+            burnout = (double)e->time;
+        if (e->type == OG_SIM_EJECTION)
+            ejection = (double)e->time;
+        if (j < (int)(sizeof want / sizeof want[0]) && e->type == want[j])
+            j++;
+    }
+    for (i = 0; i < sim.summary.event_count; i++)
+        print_message("  %-20s %8.3f s\n", og_sim_event_name(sim.summary.events[i].type), (double)sim.summary.events[i].time);
+    /* the 6 N motor puts apogee after the 3 s delay: the chute opens on the way up */
+    assert_int_equal(j, (int)(sizeof want / sizeof want[0]));
+    assert_near(burnout, 1.5, 1e-6, 0);
+    assert_near(ejection, 4.5, 1e-6, 0);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_vacuum_rocket_equation),
+        cmocka_unit_test(test_rk4_convergence),
+        cmocka_unit_test(test_tumbling),
+        cmocka_unit_test(test_terminal_velocity),
+        cmocka_unit_test(test_repeatable),
+        cmocka_unit_test(test_event_order),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
