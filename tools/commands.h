@@ -4,5 +4,7 @@
 #define OGIVE_TOOLS_COMMANDS_H
 
 int og_cmd_info(int argc, char **argv);
+int og_cmd_motors(int argc, char **argv);
+int og_cmd_motor(int argc, char **argv);
 
 #endif

@@ -2,14 +2,26 @@
 ogive_cli_sources = files(
   'ogive.c',
   'cmd_info.c',
+  'cmd_motors.c',
 )
+# Where the shipped motors are (installed by the root meson.build), and the source tree's copy that
+# `ogive motors` reads when it runs from this build directory.
+motors_args = [
+  '-DOG_MOTORS_DIR="' + (get_option('prefix') / get_option('datadir') / 'ogive' / 'motors') + '"',
+  '-DOG_SOURCE_MOTORS_DIR="' + (meson.project_source_root() / 'motors') + '"',
+  '-DOG_BUILD_ROOT="' + meson.project_build_root() + '"',
+]
 if io_enabled
   ogive_cli = executable('ogive', ogive_cli_sources,
     dependencies: [ogive_dep],
-    c_args: ['-D_POSIX_C_SOURCE=200809L'],
+    c_args: ['-D_POSIX_C_SOURCE=200809L'] + motors_args,
     install: true)
 endif
 
 if io_enabled
   test('ogive-info', ogive_cli, args: ['info', '--example'], suite: 'tools')
+  test('ogive-motors', ogive_cli, args: ['motors', '--json'], suite: 'tools')
+  test('ogive-motor', ogive_cli, args: ['motor', meson.project_source_root() / 'motors' / 'Estes_C6.eng'],
+       suite: 'tools')
 endif
+

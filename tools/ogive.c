@@ -11,6 +11,8 @@ typedef struct command {
 
 static const command commands[] = {
     { "info", og_cmd_info, "info [--example] [--json]   a design's length, diameter, mass, CG and inertias" },
+    { "motors", og_cmd_motors, "motors [--class C] [--manufacturer M] [--diameter MM] [--json]   the motor database" },
+    { "motor", og_cmd_motor, "motor [--json] FILE|NAME   a motor's figures and thrust curve" },
 };
 
 static int usage(FILE *out)
