@@ -25,3 +25,10 @@ if io_enabled
        suite: 'tools')
 endif
 
+# Motor database load time: ogive-bench-motors DIR... (not a test; see docs/motors.md for figures).
+if io_enabled
+  executable('ogive-bench-motors', files('bench-motors.c'),
+    dependencies: [ogive_dep],
+    c_args: ['-D_POSIX_C_SOURCE=200809L'],
+    install: false)
+endif
