@@ -5,6 +5,7 @@ test_table = [
   ['mass', files('test_mass.c'), 'core', false],
   ['motor', files('test_motor.c'), 'core', false],
   ['motorfile', files('test_motorfile.c'), 'io', true],
+  ['motorref', files('test_motorref.c'), 'reference', true],
 ]
 foreach t : test_table
   if t[3] and not io_enabled
