@@ -60,6 +60,17 @@ typedef double og_real;
 #define OG_MAX_CURVE_POINTS 128
 #endif
 
+/* Altitude levels of a multi-level wind profile. Each costs 4 * sizeof(og_real) in og_launch. */
+#ifndef OG_MAX_WIND_LEVELS
+#define OG_MAX_WIND_LEVELS 16
+#endif
+
+/* Per-configuration recovery deployment and stage separation settings of one motor configuration
+ * (OpenRocket's deploymentconfiguration / separationconfiguration). Each costs about 16 bytes. */
+#ifndef OG_MAX_CONFIG_EVENTS
+#define OG_MAX_CONFIG_EVENTS 8
+#endif
+
 /* Standard ejection delays listed for one motor ("5-7-9-11-14" is five). Each costs sizeof(og_real)
  * in og_motor. The longest lists in thrustcurve.org's files have 11. */
 #ifndef OG_MAX_MOTOR_DELAYS
@@ -68,7 +79,7 @@ typedef double og_real;
 
 /* Bytes of a message in og_error, the terminating NUL included. */
 #ifndef OG_MAX_MESSAGE
-#define OG_MAX_MESSAGE 160
+#define OG_MAX_MESSAGE 320
 #endif
 
 /* ---- checks of the combination, in one place ---- */

@@ -8,6 +8,9 @@
 #include "ogive/geometry.h"
 #include "ogive/mass.h"
 #include "ogive/example.h"
+#include "ogive/launch.h"
+#include "ogive/atmosphere.h"
+#include "ogive/wind.h"
 #include "ogive/motor.h"
 
 #endif

@@ -4,6 +4,9 @@ core_sources = files(
   'geometry.c',
   'mass.c',
   'example.c',
+  'launch.c',
+  'atmosphere.c',
+  'wind.c',
   'motor.c',
   'md5.c',
 )
