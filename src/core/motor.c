@@ -386,16 +386,9 @@ static og_real segment_propellant(const og_motor *m, int i, og_real f)
 
 og_real og_motor_propellant_mass(const og_motor *m, og_real t)
 {
-    int i;
-    og_real f;
-    if (m->point_count < 2)
-        return m->propellant_mass;
-    if (!(t > 0))
-        return m->mass[0];
-    if (t >= m->time[m->point_count - 1])
-        return m->mass[m->point_count - 1];
-    find_segment(m, t, &i, &f);
-    return segment_propellant(m, i, f);
+    og_motor_state state;
+    og_motor_state_at(m, t, &state);
+    return state.propellant_mass;
 }
 
 void og_motor_state_at(const og_motor *m, og_real t, og_motor_state *state)
