@@ -35,3 +35,14 @@ if cxx_found
   header_args += [meson.get_compiler('cpp').get_id() == 'clang' ? 'clang++' : 'g++']
 endif
 test('headers', find_program('check-headers.sh'), args: header_args, suite: 'build')
+
+# libFuzzer targets (clang, -Dfuzz=enabled): build/tests/fuzz-motorfile [CORPUS_DIR]
+if get_option('fuzz').enabled() and io_enabled
+  if cc.get_id() != 'clang'
+    error('-Dfuzz=enabled needs clang (CC=clang)')
+  endif
+  executable('fuzz-motorfile', files('fuzz/fuzz_motorfile.c'),
+    dependencies: [ogive_dep],
+    c_args: ['-fsanitize=fuzzer,address,undefined'],
+    link_args: ['-fsanitize=fuzzer,address,undefined'])
+endif
