@@ -10,8 +10,12 @@ For real work, download measured curves from thrustcurve.org into ~/.local/share
 The figures are the manufacturers' and certification bodies' figures as commonly published (rounded,
 recalled for this table; the certified measured impulses, not the catalogue's class maxima such as
 "10.0 N s" for a C6, which sit on a class boundary); check them against the manufacturer's data
-sheet before relying on them. The published average thrust is listed for comparison only: the curve's average
-thrust is total impulse / burn time, by construction.
+sheet before relying on them. Checked against the measured curves of thrustcurve.org (2015 set, the
+project's reference data, which is not copied here): the Estes impulses agree within 6 %; AeroTech
+F50T, I211W, J350W and the Hypertek J250 within 1 % of one of their measured curves; but the G40W
+(120 against 99 N s), G80T (137 against 100) and H128W (219 against 156-178) figures are doubtful
+and should be checked first. The published average thrust is listed for comparison only: the
+curve's average thrust is total impulse / burn time, by construction.
 
 Shape model, on u = t / burn time, with four shape parameters per motor:
   rise     0 <= u <= u_peak        cosine rise from 0 to the peak thrust P
