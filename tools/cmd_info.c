@@ -12,22 +12,6 @@
 static og_layout layout;
 static og_mass_table table;
 
-/* JSON string with the characters JSON needs escaped. */
-static void json_str(const char *s)
-{
-    putchar('"');
-    for (; *s; s++) {
-        unsigned char c = (unsigned char)*s;
-        if (c == '"' || c == '\\')
-            printf("\\%c", c);
-        else if (c < 0x20)
-            printf("\\u%04x", c);
-        else
-            putchar(c);
-    }
-    putchar('"');
-}
-
 static void json_real(double v)
 {
     if (isfinite(v))
@@ -170,10 +154,10 @@ static void print_json(og_rocket *r, og_ork *ork)
     int depth = 0, i, first = 1;
     char buf[160];
     printf("{\"name\": ");
-    json_str(r->name);
+    og_tool_json_str(r->name);
     if (ork) {
         printf(", \"format\": ");
-        json_str(og_ork_version(ork));
+        og_tool_json_str(og_ork_version(ork));
     }
     printf(", \"length_m\": ");
     json_real((double)layout.length);
@@ -192,7 +176,7 @@ static void print_json(og_rocket *r, og_ork *ork)
         const og_mass_props *m = r->components[k].kind == OG_KIND_STAGE ? &table.subtree[k] : &table.own[k];
         printf("%s{\"name\": ", first ? "" : ", ");
         first = 0;
-        json_str(r->components[k].name);
+        og_tool_json_str(r->components[k].name);
         printf(", \"kind\": \"%s\", \"depth\": %d, \"x_m\": ", og_kind_name(r->components[k].kind), depth);
         json_real((double)layout.at[k].x);
         printf(", \"length_m\": ");
@@ -206,9 +190,9 @@ static void print_json(og_rocket *r, og_ork *ork)
     printf("], \"configurations\": [");
     for (i = 0; i < r->config_count; i++) {
         printf("%s{\"id\": ", i ? ", " : "");
-        json_str(r->configs[i].id);
+        og_tool_json_str(r->configs[i].id);
         printf(", \"motors\": ");
-        json_str(config_label(r, i, buf, sizeof buf));
+        og_tool_json_str(config_label(r, i, buf, sizeof buf));
         printf(", \"default\": %s}", i == r->default_config ? "true" : "false");
     }
     printf("], \"simulations\": [");
@@ -216,7 +200,7 @@ static void print_json(og_rocket *r, og_ork *ork)
         const og_ork_sim *s = og_ork_sim_get(ork, i);
         const og_launch *l = &s->launch;
         printf("%s{\"name\": ", i ? ", " : "");
-        json_str(s->name);
+        og_tool_json_str(s->name);
         printf(", \"configuration\": %d, \"rod_length_m\": ", s->config);
         json_real((double)l->rod_length);
         printf(", \"rod_angle_deg\": ");
@@ -251,7 +235,7 @@ static void print_json(og_rocket *r, og_ork *ork)
     printf("], \"warnings\": [");
     for (i = 0; ork && i < og_ork_warning_count(ork); i++) {
         printf("%s", i ? ", " : "");
-        json_str(og_ork_warning(ork, i));
+        og_tool_json_str(og_ork_warning(ork, i));
     }
     printf("]}\n");
 }

@@ -14,73 +14,7 @@
 
 /* ---- where the shipped motors are ---- */
 
-static int is_directory(const char *path)
-{
-    struct stat st;
-    return stat(path, &st) == 0 && S_ISDIR(st.st_mode);
-}
-
-/* The installed motors/, or the source tree's when this program runs from its build directory (or
- * was never installed). */
-static const char *shipped_motors_dir(void)
-{
-#if defined(OG_BUILD_ROOT) && defined(OG_SOURCE_MOTORS_DIR)
-    char exe[4096];
-    ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
-    size_t root = strlen(OG_BUILD_ROOT);
-    if (n > 0) {
-        exe[n] = '\0';
-        if (strncmp(exe, OG_BUILD_ROOT, root) == 0 && exe[root] == '/' && is_directory(OG_SOURCE_MOTORS_DIR))
-            return OG_SOURCE_MOTORS_DIR;
-    }
-#endif
-#ifdef OG_MOTORS_DIR
-    if (is_directory(OG_MOTORS_DIR))
-        return OG_MOTORS_DIR;
-#endif
-#ifdef OG_SOURCE_MOTORS_DIR
-    if (is_directory(OG_SOURCE_MOTORS_DIR))
-        return OG_SOURCE_MOTORS_DIR;
-#endif
-    return NULL;
-}
-
-static og_motordb *load_database(void)
-{
-    og_error err;
-    og_motordb *db = og_motordb_new();
-    size_t i, bad;
-    if (!db || og_motordb_add_defaults(db, shipped_motors_dir(), &err) != OG_OK) {
-        fprintf(stderr, "ogive: %s\n", db ? err.message : "out of memory");
-        og_motordb_free(db);
-        return NULL;
-    }
-    bad = og_motordb_error_count(db);
-    for (i = 0; i < bad && i < 5; i++) {
-        const og_error *e = og_motordb_error(db, i);
-        fprintf(stderr, "ogive: skipped %s: %s\n", e->where, e->message);
-    }
-    if (bad > 5)
-        fprintf(stderr, "ogive: skipped %zu more files that did not load\n", bad - 5);
-    return db;
-}
-
 /* ---- output helpers ---- */
-
-static void json_string(const char *s)
-{
-    putchar('"');
-    for (; *s; s++) {
-        unsigned char c = (unsigned char)*s;
-        if (c == '"' || c == '\\')
-            printf("\\%c", c);
-        else if (c < 0x20 || c >= 0x7f)
-            printf("\\u%04x", c);
-        else
-            putchar(c);
-    }
-    putchar('"');
-}
 
 static int has_plugged(const og_motor *m)
 {
@@ -113,13 +47,13 @@ static void print_json_motor(const og_motor *m, const char *source, int with_cur
     char name[OG_MAX_NAME + 8];
     int i, first = 1;
     printf("    {\"manufacturer\": ");
-    json_string(og_motor_manufacturer(m->manufacturer, NULL));
+    og_tool_json_str(og_motor_manufacturer(m->manufacturer, NULL));
     printf(", \"manufacturer_in_file\": ");
-    json_string(m->manufacturer);
+    og_tool_json_str(m->manufacturer);
     printf(", \"designation\": ");
-    json_string(m->designation);
+    og_tool_json_str(m->designation);
     printf(", \"common_name\": ");
-    json_string(og_motor_common_name(m, OG_MOTOR_NO_DELAY, name, sizeof name));
+    og_tool_json_str(og_motor_common_name(m, OG_MOTOR_NO_DELAY, name, sizeof name));
     printf(", \"type\": \"%s\", \"class\": \"%s\", \"diameter_m\": %.6g, \"length_m\": %.6g, "
            "\"total_impulse_ns\": %.6g, \"average_thrust_n\": %.6g, \"peak_thrust_n\": %.6g, \"burn_time_s\": %.6g, "
            "\"propellant_mass_kg\": %.6g, \"total_mass_kg\": %.6g, \"delays_s\": [",
@@ -133,7 +67,7 @@ static void print_json_motor(const og_motor *m, const char *source, int with_cur
         }
     printf("], \"plugged\": %s, \"points\": %d, \"digest\": \"%s\", \"source\": ", has_plugged(m) ? "true" : "false",
            m->point_count, m->digest);
-    json_string(source ? source : "");
+    og_tool_json_str(source ? source : "");
     if (with_curve) {
         printf(", \"thrust_curve\": [");
         for (i = 0; i < m->point_count; i++)
@@ -199,7 +133,7 @@ int og_cmd_motors(int argc, char **argv)
         else
             return motors_usage(stderr);
     }
-    db = load_database();
+    db = og_tool_motordb(NULL, 0);
     if (!db)
         return 1;
     n = og_motordb_count(db);
@@ -380,7 +314,7 @@ int og_cmd_motor(int argc, char **argv)
             show(&motors[k], args[0], json, &shown);
         free(motors);
     } else {
-        og_motordb *db = load_database();
+        og_motordb *db = og_tool_motordb(NULL, 0);
         char maker[OG_MAX_NAME * 2] = "", designation[OG_MAX_NAME * 2] = "";
         size_t k;
         if (!db)

@@ -3,9 +3,20 @@
 #ifndef OGIVE_TOOLS_COMMANDS_H
 #define OGIVE_TOOLS_COMMANDS_H
 
+#include "ogive/motordb.h"
+
 int og_cmd_info(int argc, char **argv);
 int og_cmd_convert(int argc, char **argv);
 int og_cmd_motors(int argc, char **argv);
 int og_cmd_motor(int argc, char **argv);
+
+int og_cmd_sim(int argc, char **argv);
+
+/* The motor database: the shipped motors, OGIVE_MOTORS, ~/.local/share/ogive/motors, then extra_dirs.
+ * Prints files that did not load to stderr. NULL (after printing why) when it cannot be built. */
+og_motordb *og_tool_motordb(char **extra_dirs, int extra_count);
+
+/* A JSON string literal on stdout. */
+void og_tool_json_str(const char *s);
 
 #endif

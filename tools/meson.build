@@ -3,6 +3,8 @@ ogive_cli_sources = files(
   'ogive.c',
   'cmd_info.c',
   'cmd_motors.c',
+  'cmd_sim.c',
+  'common.c',
 )
 # Where the shipped motors are (installed by the root meson.build), and the source tree's copy that
 # `ogive motors` reads when it runs from this build directory.

@@ -14,6 +14,7 @@ static const command commands[] = {
     { "convert", og_cmd_convert, "convert IN.ork OUT.ork [--container plain|gzip|zip]   load and save (round trip)" },
     { "motors", og_cmd_motors, "motors [--class C] [--manufacturer M] [--diameter MM] [--json]   the motor database" },
     { "motor", og_cmd_motor, "motor [--json] FILE|NAME   a motor's figures and thrust curve" },
+    { "sim", og_cmd_sim, "sim FILE.ork [--sim N|--all] [--csv OUT] [--seed S] [--json] [--motors DIR]   fly it" },
 };
 
 static int usage(FILE *out)

@@ -16,5 +16,6 @@ public_headers = files(
   'motor.h',
   'motorfile.h',
   'motordb.h',
+  'flight.h',
 )
 install_headers(public_headers, subdir: 'ogive')

@@ -196,7 +196,8 @@ static inertia branch_inertia(const og_sim *s, const og_branch *b, double t)
         j += n * (double)ms.inertia_transverse + mass * cg * cg + 0.5 * (double)ms.mass * (double)mo->radial2;
         rot += n * (double)ms.inertia_axial + (double)ms.mass * (double)mo->radial2;
         motor_mass += mass;
-        if (s->motor_ignited[i] && tr >= 0.0 && ms.thrust > 0) {
+        /* after the burnout event the motor gives nothing, even at the curve's last point */
+        if (s->motor_ignited[i] && !s->motor_burnt[i] && tr >= 0.0 && ms.thrust > 0) {
             thrust += (double)ms.thrust * n;
             nozzle += (double)mo->nozzle_area;
         }
@@ -364,6 +365,7 @@ static void evaluate(og_sim *s, int bi, double t, const state *st, deriv *d, og_
 static void raise(og_sim *s, og_sim_event_type type, int branch, int index, og_sim_event *out, int max, int *n)
 {
     og_sim_event e;
+    memset(&e, 0, sizeof e);
     e.type = type;
     e.time = s->time;
     e.branch = branch;

@@ -1,0 +1,42 @@
+/* ogive host layer: what a flight needs around the core: finding a configuration's motors in the
+ * motor database, recording the full time series, and writing it as CSV. */
+#ifndef OGIVE_FLIGHT_H
+#define OGIVE_FLIGHT_H
+
+#include <stddef.h>
+#include "ogive/motordb.h"
+#include "ogive/sim.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Finds the motor of every slot of configuration `config`: by digest when the design stores one and
+ * the database has it, else by manufacturer and designation (noted in `note`, which may be NULL).
+ * motors[i] is for rocket->configs[config].slots[i]. OG_ERR_NOT_FOUND names a motor that is not in
+ * the database. */
+OG_EXPORT OG_CHECK_RESULT og_status og_motordb_resolve(const og_motordb *db, const og_rocket *rocket, int config,
+                                                       const og_motor *motors[OG_MAX_MOUNTS], char *note,
+                                                       size_t note_size, og_error *err);
+
+/* A growable record of every step of a flight. */
+typedef struct og_recorder {
+    og_flight_data *rows;
+    size_t count;
+    size_t capacity;
+    int failed;    /* memory ran out: rows stop there */
+} og_recorder;
+
+/* A listener step callback that appends sim->data to the og_recorder given as user. */
+OG_EXPORT int og_recorder_step(void *user, og_sim *sim);
+OG_EXPORT void og_recorder_free(og_recorder *rec);
+
+/* Writes the rows as CSV with a header of quantity names and units (OpenRocket's names where they
+ * exist: "Time (s)", "Altitude (m)", ...), atomically. */
+OG_EXPORT OG_CHECK_RESULT og_status og_recorder_write_csv(const og_recorder *rec, const char *path, og_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,142 @@
+/* Motors of a configuration, the flight recorder and CSV export. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "ogive/flight.h"
+#include "ogive/io.h"
+
+og_status og_motordb_resolve(const og_motordb *db, const og_rocket *r, int config, const og_motor *motors[OG_MAX_MOUNTS],
+                             char *note, size_t note_size, og_error *err)
+{
+    int i;
+    size_t used = 0;
+    og_error_clear(err);
+    if (note && note_size)
+        note[0] = 0;
+    for (i = 0; i < OG_MAX_MOUNTS; i++)
+        motors[i] = NULL;
+    if (!db || !r || config < 0 || config >= r->config_count)
+        return og_error_printf(err, OG_ERR_INVALID, "no such motor configuration (%d)", config);
+    for (i = 0; i < r->configs[config].slot_count && i < OG_MAX_MOUNTS; i++) {
+        const og_motor_slot *s = &r->configs[config].slots[i];
+        size_t k = (size_t)-1;
+        if (s->mount == OG_NONE)
+            continue;
+        if (s->digest[0])
+            k = og_motordb_find_digest(db, s->digest);
+        if (k == (size_t)-1) {
+            k = og_motordb_find(db, s->manufacturer, s->designation);
+            if (k != (size_t)-1 && note && used < note_size)
+                used += (size_t)snprintf(note + used, note_size - used, "%s%s %s matched by name%s", used ? "; " : "",
+                                         s->manufacturer, s->designation,
+                                         s->digest[0] ? " (its digest is not in the database)" : "");
+        }
+        if (k == (size_t)-1)
+            return og_error_printf(err, OG_ERR_NOT_FOUND, "motor %s %s%s%s is not in the motor database", s->manufacturer,
+                                   s->designation, s->digest[0] ? ", digest " : "", s->digest);
+        motors[i] = og_motordb_get(db, k);
+    }
+    return OG_OK;
+}
+
+int og_recorder_step(void *user, og_sim *sim)
+{
+    og_recorder *rec = user;
+    if (rec->failed)
+        return 0;
+    if (rec->count == rec->capacity) {
+        size_t cap = rec->capacity ? rec->capacity * 2 : 1024;
+        og_flight_data *rows = realloc(rec->rows, cap * sizeof *rows);
+        if (!rows) {
+            rec->failed = 1;
+            return 0;
+        }
+        rec->rows = rows;
+        rec->capacity = cap;
+    }
+    rec->rows[rec->count++] = sim->data;
+    return 0;
+}
+
+void og_recorder_free(og_recorder *rec)
+{
+    if (!rec)
+        return;
+    free(rec->rows);
+    rec->rows = NULL;
+    rec->count = rec->capacity = 0;
+}
+
+#define COL(name, field) { name, offsetof(og_flight_data, field), 1.0 }
+#define COLK(name, field, k) { name, offsetof(og_flight_data, field), k }
+static const struct column {
+    const char *name;
+    size_t offset;
+    double scale;
+} columns[] = {
+    COL("Time (s)", time),
+    COL("Altitude (m)", altitude),
+    COL("Vertical velocity (m/s)", vertical_velocity),
+    COL("Vertical acceleration (m/s²)", vertical_acceleration),
+    COL("Total velocity (m/s)", total_velocity),
+    COL("Total acceleration (m/s²)", total_acceleration),
+    COL("Position East of launch (m)", east),
+    COL("Position North of launch (m)", north),
+    COL("Lateral distance (m)", lateral_distance),
+    COLK("Angle of attack (°)", aoa, 180.0 / 3.14159265358979323846),
+    COLK("Roll rate (°/s)", roll_rate, 180.0 / 3.14159265358979323846),
+    COLK("Pitch rate (°/s)", pitch_rate, 180.0 / 3.14159265358979323846),
+    COLK("Yaw rate (°/s)", yaw_rate, 180.0 / 3.14159265358979323846),
+    COL("Mass (kg)", mass),
+    COL("Motor mass (kg)", motor_mass),
+    COL("Longitudinal moment of inertia (kg·m²)", inertia_long),
+    COL("Rotational moment of inertia (kg·m²)", inertia_rot),
+    COL("CP location (m)", cp),
+    COL("CG location (m)", cg),
+    COL("Stability margin calibers", stability),
+    COL("Thrust (N)", thrust),
+    COL("Drag force (N)", drag),
+    COL("Drag coefficient", cd),
+    COL("Friction drag coefficient", cd_friction),
+    COL("Pressure drag coefficient", cd_pressure),
+    COL("Base drag coefficient", cd_base),
+    COL("Normal force coefficient", cn),
+    COL("Mach number", mach),
+    COL("Reynolds number", reynolds),
+    COL("Wind velocity (m/s)", wind_speed),
+    COL("Air temperature (K)", air_temperature),
+    COL("Air pressure (Pa)", air_pressure),
+    COL("Air density (kg/m³)", air_density),
+    COL("Speed of sound (m/s)", speed_of_sound),
+    COL("Gravitational acceleration (m/s²)", gravity),
+    COL("Simulation time step (s)", time_step),
+};
+
+og_status og_recorder_write_csv(const og_recorder *rec, const char *path, og_error *err)
+{
+    size_t ncol = sizeof columns / sizeof columns[0], i, j, cap = 4096 + rec->count * ncol * 16, len = 0;
+    char *buf = malloc(cap);
+    og_status st;
+    if (!buf)
+        return og_error_printf(err, OG_ERR_NOMEM, "%s: out of memory", path);
+    for (j = 0; j < ncol; j++)
+        len += (size_t)snprintf(buf + len, cap - len, "%s%s", j ? "," : "", columns[j].name);
+    len += (size_t)snprintf(buf + len, cap - len, "\n");
+    for (i = 0; i < rec->count; i++) {
+        for (j = 0; j < ncol; j++) {
+            og_real v;
+            memcpy(&v, (const char *)&rec->rows[i] + columns[j].offset, sizeof v);
+            if (len + 32 > cap)
+                break;
+            if (isfinite((double)v))
+                len += (size_t)snprintf(buf + len, cap - len, "%s%.6g", j ? "," : "", (double)v * columns[j].scale);
+            else
+                len += (size_t)snprintf(buf + len, cap - len, "%s", j ? "," : "");
+        }
+        len += (size_t)snprintf(buf + len, cap - len, "\n");
+    }
+    st = og_file_write_atomic(path, buf, len, err);
+    free(buf);
+    return st;
+}
