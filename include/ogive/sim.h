@@ -175,6 +175,8 @@ typedef struct og_sim_config {
     int fixed_step;              /* 1: always launch->time_step (for convergence tests) */
     int no_recovery_3dof;        /* keep 6-DOF after deployment (tests) */
     int vacuum;                  /* no aerodynamic forces at all (analytic tests) */
+    int base_drag_exhaust;       /* take the thrusting motors' area off the base drag (eq. 3.94);
+                                    off by default, as in OpenRocket */
     og_trace *trace;             /* may be NULL */
     og_listener listener;
 } og_sim_config;
@@ -187,6 +189,7 @@ typedef struct og_branch {
     og_real omega[3];            /* rad/s, body frame */
     int on_rod, lifted, six_dof, tumbling, descending;
     og_real drag_area;           /* m^2, deployed recovery (3-DOF) */
+    og_real stiffness;           /* 1/s, how fast drag relaxes the airspeed (3-DOF) */
 } og_branch;
 
 typedef struct og_pending {
@@ -220,6 +223,8 @@ typedef struct og_sim {
     og_flight_data data;         /* the last completed step */
     og_sim_summary summary;
     og_real specific_force[3];   /* body frame, the last step */
+    og_real pitch_omega2;        /* (rad/s)^2, the pitch oscillation's natural frequency squared */
+    og_real roll_lambda;         /* 1/s, the roll damping's decay rate */
 } og_sim;
 
 /* Readies a flight of `model` under `launch`; cfg may be NULL for defaults. */

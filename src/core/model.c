@@ -144,7 +144,9 @@ og_status og_model_compile(og_model *m, const og_rocket *rocket, int config, con
                 mo->radial2 = (og_real)r2;
             }
             mo->ignition = sl->ignition_event != OG_EVENT_AUTOMATIC ? sl->ignition_event : mm->ignition_event;
-            mo->ignition_delay = sl->ignition_event != OG_EVENT_AUTOMATIC ? sl->ignition_delay : mm->ignition_delay;
+            /* a configuration's own delay counts even with the automatic event (an air start) */
+            mo->ignition_delay = sl->ignition_event != OG_EVENT_AUTOMATIC || sl->ignition_delay > 0 ? sl->ignition_delay
+                                                                                                  : mm->ignition_delay;
             if (mo->ignition == OG_EVENT_AUTOMATIC)
                 /* the lowest stage at launch; upper stages at the ejection charge of the stage below */
                 mo->ignition = mo->stage == m->stage_count - 1 ? OG_EVENT_LAUNCH : OG_EVENT_EJECTION;

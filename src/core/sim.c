@@ -248,6 +248,8 @@ static void evaluate(og_sim *s, int bi, double t, const state *st, deriv *d, og_
     if (!b->six_dof) {
         /* 3 DOF: gravity and the drag of what is deployed (or of a tumbling stage) */
         vec drag = speed > 1e-9 ? vmul(vair, -q * (double)b->drag_area / (speed * in.m)) : v3(0, 0, 0);
+        /* the rate at which drag relaxes the airspeed, d|a|/d|v|: bounds the step */
+        b->stiffness = (og_real)((double)air.density * (double)b->drag_area * speed / in.m);
         d->a = vadd(gvec, drag);
         d->w = v3(0, 0, 0);
     } else {
@@ -265,9 +267,18 @@ static void evaluate(og_sim *s, int bi, double t, const state *st, deriv *d, og_
             c.pitch_rate = (og_real)vdot(st->w, ep);
             c.yaw_rate = (og_real)vdot(st->w, ey);
             c.cg = (og_real)in.cg;
-            c.thrust_area = (og_real)in.nozzle;
+            /* eq. 3.94 takes the thrusting motors' area off the base; OpenRocket, whose results ogive
+             * must match, never does (its stored data show the full 0.12 + 0.13 M^2 under thrust, in
+             * 0.9.7 and 24.12 alike), so that is the default and the spec's reduction is an option */
+            c.thrust_area = s->config.base_drag_exhaust ? (og_real)in.nozzle : 0;
             og_aero_compute(am, &c, &af, NULL);
             aero_done = 1;
+            /* the square of the pitch oscillation's natural frequency, for the step limit */
+            s->pitch_omega2 = (og_real)(q * aref * fabs((double)af.cn_alpha * ((double)af.cp - in.cg)) / in.il);
+            /* and how fast roll damping alone would stop the roll (1/s), from its ratio to the rate */
+            s->roll_lambda = fabs(st->w.x) > 1e-6
+                                 ? (og_real)(q * aref * dref * fabs((double)af.cl_damping / st->w.x) / in.ir)
+                                 : 0;
             /* eq. 3.1-3.3: forces and moments about the CG */
             f_body = vadd(f_body, vmul(x_b, -q * aref * (double)af.ca));
             f_body = vadd(f_body, vmul(alat, -q * aref * (double)af.cn));
@@ -616,10 +627,24 @@ static double choose_step(og_sim *s, const state *st, const deriv *d)
             dt = (double)s->launch->max_angle_step / lat;
         if (roll > 1e-9 && 2.0 * 28.32 * DEG / roll < dt)
             dt = 2.0 * 28.32 * DEG / roll;
-        if (roll_acc > 1e-9 && sqrt(2.0 * DEG / roll_acc) < dt)
-            dt = sqrt(2.0 * DEG / roll_acc);
-        if (lat_acc > 1e-9 && sqrt(4.0 * DEG / lat_acc) < dt)
-            dt = sqrt(4.0 * DEG / lat_acc);
+        /* the rates may change by at most 2 deg/s (roll) and 4 deg/s (pitch, yaw) in one step */
+        if (roll_acc > 1e-9 && 2.0 * DEG / roll_acc < dt)
+            dt = 2.0 * DEG / roll_acc;
+        if (lat_acc > 1e-9 && 4.0 * DEG / lat_acc < dt)
+            dt = 4.0 * DEG / lat_acc;
+    }
+    /* under a parachute or tumbling (3 DOF) nothing turns: five user steps at a time, but never
+     * longer than the time drag takes to relax the airspeed (1 / stiffness), for RK4 to stay accurate
+     * and stable on that stiff decay; the same for every separated stage flying alongside */
+    if (!b->six_dof)
+        dt = 5.0 * user;
+    {
+        int k;
+        for (k = 0; k < OG_MAX_STAGES; k++) {
+            const og_branch *bk = &s->branch[k];
+            if (bk->active && !bk->six_dof && bk->stiffness > 0 && 1.0 / (double)bk->stiffness < dt)
+                dt = 1.0 / (double)bk->stiffness;
+        }
     }
     if (b->on_rod && dt > user / 5.0)
         dt = user / 5.0;
@@ -627,6 +652,16 @@ static double choose_step(og_sim *s, const state *st, const deriv *d)
         dt = 1.5 * (double)s->dt;
     if (dt < user / 10.0)
         dt = user / 10.0;
+    /* beyond the figures, and above their floor: no step longer than 2 / omega_n of the pitch
+     * oscillation nor 2 / lambda of the roll damping, inside RK4's stability limit (2.8). Without
+     * them a light upper stage flown with OpenRocket's 0.2 s steps (or24-two-stage) oscillates, or
+     * spins, itself to pieces. */
+    if (b->six_dof && !b->on_rod) {
+        if (s->pitch_omega2 > 0 && 2.0 / sqrt((double)s->pitch_omega2) < dt)
+            dt = 2.0 / sqrt((double)s->pitch_omega2);
+        if (s->roll_lambda > 0 && 2.0 / (double)s->roll_lambda < dt)
+            dt = 2.0 / (double)s->roll_lambda;
+    }
     return dt;
 }
 
@@ -796,7 +831,11 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
             b->active = 0;
             store_state(b, &s1);
             if (bi == 0) {
-                s->summary.ground_hit_velocity = (og_real)vlen(vh);
+                /* the speed through the air at impact, as OpenRocket reports it (under a parachute,
+                 * drifting with the wind, that is the descent rate) */
+                og_real we = 0, wn = 0;
+                og_wind_at(&s->wind, (og_real)th, 0, &we, &wn);
+                s->summary.ground_hit_velocity = (og_real)vlen(vsub(vh, v3((double)we, (double)wn, 0)));
                 s->summary.flight_time = (og_real)th;
                 s->summary.landing_east = (og_real)s1.p.x;
                 s->summary.landing_north = (og_real)s1.p.y;
@@ -853,7 +892,8 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
         s->data.time_step = (og_real)dt;
         if (s->data.total_velocity > s->summary.max_velocity)
             s->summary.max_velocity = s->data.total_velocity;
-        if (s->data.total_acceleration > s->summary.max_acceleration && s->branch[0].lifted)
+        /* OpenRocket's maximum is that of the free flight: the opening shock of a deployment is not in it */
+        if (s->data.total_acceleration > s->summary.max_acceleration && s->branch[0].lifted && s->branch[0].six_dof)
             s->summary.max_acceleration = s->data.total_acceleration;
         if (s->data.mach > s->summary.max_mach)
             s->summary.max_mach = s->data.mach;
