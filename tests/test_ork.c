@@ -16,6 +16,7 @@
 #include "ogive/ogive.h"
 #include "ogive/io.h"
 #include "ogive/ork.h"
+#include "ogive/flight.h"
 
 static char tmpdir[256];
 
@@ -390,20 +391,38 @@ static void test_containers_hostile(void **state)
         assert_int_equal(og_ork_load_memory(zip, zip_n / 2, "half.ork", &o, &err), OG_ERR_PARSE);
         assert_non_null(strstr(err.message, "half.ork: not a readable ZIP archive"));
     }
-    /* the same ZIP claiming 10 GB for its entry: patch the central directory's sizes to the zip64
-     * marker and add nothing: minizip reads 0xFFFFFFFF as 4 GiB - 1 at least, over the limit */
+    /* a ZIP written by hand whose one entry declares 10 GB (a zip64 size in the central directory) */
     {
-        size_t i;
-        char *z2 = malloc(zip_n);
-        memcpy(z2, zip, zip_n);
-        for (i = 0; i + 46 < zip_n; i++)
-            if (!memcmp(z2 + i, "PK\001\002", 4)) {
-                memset(z2 + i + 24, 0xff, 4); /* uncompressed size */
-                break;
-            }
-        assert_int_equal(og_ork_load_memory(z2, zip_n, "bomb.ork", &o, &err), OG_ERR_RANGE);
-        assert_non_null(strstr(err.message, "over the limit of 256 MiB: refused"));
-        free(z2);
+        unsigned char z[4096];
+        size_t n = 0, cd, data_n = strlen(minimal);
+        uLong crc = crc32(0L, (const Bytef *)minimal, (uInt)data_n);
+        unsigned long long big = 10000000000ull;
+#define PUT16(v) do { z[n++] = (unsigned char)((v) & 0xff); z[n++] = (unsigned char)(((v) >> 8) & 0xff); } while (0)
+#define PUT32(v) do { PUT16((v) & 0xffff); PUT16(((v) >> 16) & 0xffff); } while (0)
+        assert_true(data_n + 200 < sizeof z);
+        PUT32(0x04034b50u); PUT16(45); PUT16(0); PUT16(0); PUT16(0); PUT16(0);
+        PUT32(crc); PUT32((unsigned)data_n); PUT32((unsigned)data_n); PUT16(10); PUT16(0);
+        memcpy(z + n, "rocket.ork", 10); n += 10;
+        memcpy(z + n, minimal, data_n); n += data_n;
+        cd = n;
+        PUT32(0x02014b50u); PUT16(45); PUT16(45); PUT16(0); PUT16(0); PUT16(0); PUT16(0);
+        PUT32(crc); PUT32(0xffffffffu); PUT32(0xffffffffu); PUT16(10); PUT16(20); PUT16(0); PUT16(0); PUT16(0);
+        PUT32(0); PUT32(0);
+        memcpy(z + n, "rocket.ork", 10); n += 10;
+        PUT16(1); PUT16(16);
+        PUT32((unsigned)(big & 0xffffffffu)); PUT32((unsigned)(big >> 32));
+        PUT32((unsigned)data_n); PUT32(0);
+        {
+            size_t cd_size = n - cd;
+            PUT32(0x06054b50u); PUT16(0); PUT16(0); PUT16(1); PUT16(1); PUT32((unsigned)cd_size); PUT32((unsigned)cd); PUT16(0);
+        }
+#undef PUT16
+#undef PUT32
+        if (og_ork_load_memory(z, n, "bomb.ork", &o, &err) != OG_ERR_RANGE) fail_msg("%s", err.message);
+        /* Debian's minizip reads the 32-bit marker (4096 MiB) rather than the zip64 size: refused either way */
+        if (!strstr(err.message, "bomb.ork: ZIP entry 'rocket.ork' declares ") ||
+            !strstr(err.message, " MiB uncompressed, over the limit of 256 MiB: refused"))
+            fail_msg("message: %s", err.message);
     }
     free(zip);
     /* gzip: truncated */
@@ -628,42 +647,75 @@ static void test_reference_containers(void **state)
     og_ork_free(c);
 }
 
-/* GIVEN every or24 design THEN its mass without motors is within 3 % of OpenRocket's first data point
- * ("Mass" - "Motor mass"; the file rounds both to three decimals, so 0.001 kg of rounding is added
- * to the tolerance) */
+/* GIVEN every reference design's first simulation, its motors found in the reference motor files
+ * (thrustcurve-2010 for the v1 files, -2015 for or24) THEN the mass at t = 0 and the CG at the first
+ * stored data point where OpenRocket gives one agree with OpenRocket's: 1 % for v1 (stored to five
+ * figures), 3 % for or24 (stored to three decimals: 0.0005 added for the rounding). v1-clustered is
+ * reported, not asserted: OpenRocket 0.9.7 stored 20.5 g more for it than OpenRocket 24.12 stores for
+ * the identical design (or24-clustered-motors), which ogive matches. */
 static void test_reference_mass(void **state)
 {
     size_t i;
+    static og_model model;
+    static og_sim sim;
     (void)state;
     SKIP_WITHOUT_REFERENCE();
     for (i = 0; i < NDESIGNS; i++) {
-        char path[512];
+        char path[512], motors_dir[512];
         og_ork *o;
         og_error err;
         og_ork_series *s;
-        static og_layout lay;
-        static og_mass_table mt;
-        int cm, cmm;
-        double stored, rounding;
-        if (strncmp(designs[i], "or24", 4))
-            continue; /* the v1 files store no motor mass: checked with the motor database */
+        og_motordb *db = og_motordb_new();
+        const og_motor *motors[OG_MAX_MOUNTS];
+        int cm, cg, files, row, v1 = !strncmp(designs[i], "v1", 2);
+        double m0, t_cg, cg_or, mass0 = 0, cg_us = 0, tol = v1 ? 0.01 : 0.03, abs_tol = v1 ? 0 : 0.0005;
+        og_sim_config cfg;
+        const og_ork_sim *os;
         design_path(path, sizeof path, designs[i]);
+        snprintf(motors_dir, sizeof motors_dir, "%s/reference/motors/thrustcurve-%s", og_test_shared_dir(),
+                 v1 ? "2010" : "2015");
+        assert_int_equal(og_motordb_add_dir(db, motors_dir, &files, &err), OG_OK);
         assert_int_equal(og_ork_load(path, &o, &err), OG_OK);
-        assert_int_equal(og_layout_compute(og_ork_rocket(o), &lay, &err), OG_OK);
-        assert_int_equal(og_mass_compute(og_ork_rocket(o), &lay, &mt, &err), OG_OK);
+        os = og_ork_sim_get(o, 0);
+        if (og_motordb_resolve(db, og_ork_rocket(o), os->config, motors, NULL, 0, &err) != OG_OK)
+            fail_msg("%s: %s", designs[i], err.message);
+        if (og_model_compile(&model, og_ork_rocket(o), os->config, motors, &err) != OG_OK)
+            fail_msg("%s: %s", designs[i], err.message);
         assert_int_equal(og_ork_series_load(o, 0, 0, &s, &err), OG_OK);
         cm = og_ork_series_column(s, "Mass");
-        cmm = og_ork_series_column(s, "Motor mass");
-        assert_true(cm >= 0 && cmm >= 0 && s->rows > 0);
-        stored = s->values[cm] - s->values[cmm];
-        /* three significant figures: half a unit in the last place of each */
-        rounding = 0.001;
-        print_message("%-40s mass %.4f kg, OpenRocket %.4f kg (+-%.4f), %+.2f %%\n", designs[i],
-                      (double)mt.subtree[OG_ROOT].mass, stored, rounding,
-                      100 * ((double)mt.subtree[OG_ROOT].mass - stored) / stored);
-        assert_near(mt.subtree[OG_ROOT].mass, stored, 0.03, rounding);
+        cg = og_ork_series_column(s, "CG location");
+        assert_true(cm >= 0 && cg >= 0 && s->rows > 0);
+        m0 = s->values[cm];
+        for (row = 0; row < s->rows && isnan(s->values[(size_t)row * (size_t)s->columns + (size_t)cg]); row++)
+            ;
+        assert_true(row < s->rows);
+        t_cg = s->values[(size_t)row * (size_t)s->columns];
+        cg_or = s->values[(size_t)row * (size_t)s->columns + (size_t)cg];
+        memset(&cfg, 0, sizeof cfg);
+        assert_int_equal(og_sim_init(&sim, &model, &os->launch, &cfg, &err), OG_OK);
+        while (!sim.done && (double)sim.time < t_cg - 1e-9)
+            assert_true(og_sim_step(&sim, NULL, 0) >= 0);
+        {
+            /* mass at t = 0: the model's dry stages and the motors at ignition */
+            int k;
+            mass0 = 0;
+            for (k = 0; k < model.stage_count; k++)
+                mass0 += (double)model.stage_mass[k].mass;
+            for (k = 0; k < model.motor_count; k++)
+                mass0 += (double)model.motors[k].motor->total_mass * model.motors[k].copies;
+        }
+        cg_us = (double)sim.data.cg;
+        print_message("%-40s mass %.5f kg (OpenRocket %.5f, %+.2f %%), CG at %.2f s %.4f m (%.4f, %+.2f %%)\n",
+                      designs[i], mass0, m0, 100 * (mass0 - m0) / m0, t_cg, cg_us, cg_or, 100 * (cg_us - cg_or) / cg_or);
+        if (!strcmp(designs[i], "v1-clustered-rocket-design.ork")) {
+            print_message("  (v1-clustered not asserted: OpenRocket 0.9.7's stored mass disagrees with 24.12's)\n");
+        } else {
+            assert_near(mass0, m0, tol, abs_tol);
+            assert_near(cg_us, cg_or, tol, abs_tol);
+        }
         og_ork_series_free(s);
         og_ork_free(o);
+        og_motordb_free(db);
     }
 }
 

@@ -246,6 +246,10 @@ OG_EXPORT void og_sim_stop(og_sim *sim);
 /* Changes the cant of fin set `component` in every stack of the model (so the model is written). */
 OG_EXPORT OG_CHECK_RESULT og_status og_sim_set_cant(og_model *model, uint16_t component, og_real cant);
 
+/* Recomputes sim->data (and what the sensors read) for the present state; og_sim_init and every
+ * step do it already, call it after changing the state by hand. */
+OG_EXPORT void og_sim_refresh(og_sim *sim);
+
 /* The sensors at the end of the last step, with the configured noise. */
 OG_EXPORT void og_sim_sensors(og_sim *sim, og_sensors *out);
 

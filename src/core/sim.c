@@ -591,7 +591,19 @@ og_status og_sim_init(og_sim *s, const og_model *model, const og_launch *launch,
         b->quat[3] = (og_real)q.z;
     }
     s->dt = launch->time_step;
+    og_sim_refresh(s);
     return OG_OK;
+}
+
+void og_sim_refresh(og_sim *s)
+{
+    state st;
+    deriv d;
+    if (!s || !s->branch[0].active)
+        return;
+    st = load_state(&s->branch[0]);
+    evaluate(s, 0, (double)s->time, &st, &d, &s->data);
+    s->data.time = s->time;
 }
 
 /* ==== stepping ====================================================================================== */

@@ -1,4 +1,5 @@
 /* The .ork elements of each component kind: one table serves the reader and the writer. */
+#include <locale.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -334,4 +335,18 @@ const char *og_ork_axial_name(og_axial_method m)
     case OG_AXIAL_AFTER: break;
     }
     return "after";
+}
+
+void *og_ork_c_locale_begin(void)
+{
+    static locale_t c_locale;
+    if (!c_locale)
+        c_locale = newlocale(LC_ALL_MASK, "C", (locale_t)0);
+    return c_locale ? (void *)uselocale(c_locale) : NULL;
+}
+
+void og_ork_c_locale_end(void *previous)
+{
+    if (previous)
+        uselocale((locale_t)previous);
 }

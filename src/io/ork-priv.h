@@ -79,6 +79,11 @@ const char *og_ork_finish_name(og_finish f);
 const char *og_ork_masstype_name(og_mass_type t);
 const char *og_ork_axial_name(og_axial_method m);
 
+/* Numbers in .ork files are written with a '.', whatever the process's locale: the reader and the
+ * writer switch this thread to the C locale for their duration (POSIX uselocale). */
+void *og_ork_c_locale_begin(void);
+void og_ork_c_locale_end(void *previous);
+
 /* Adds a warning to the document (copied). */
 void og_ork_warn(og_ork *ork, const char *fmt, ...);
 

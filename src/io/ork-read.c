@@ -1295,7 +1295,11 @@ og_status og_ork_load_memory(const void *data, size_t size, const char *name, og
     ork = calloc(1, sizeof *ork);
     if (!ork)
         return og_error_set(err, OG_ERR_NOMEM, "%s: out of memory", name);
-    st = load(ork, data, size, name, err);
+    {
+        void *loc = og_ork_c_locale_begin();
+        st = load(ork, data, size, name, err);
+        og_ork_c_locale_end(loc);
+    }
     if (st) {
         og_ork_free(ork);
         return st;

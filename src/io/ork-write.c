@@ -652,7 +652,12 @@ og_status og_ork_save_as(og_ork *ork, const char *path, og_container container, 
         }
     }
     before = ork->loaded;
-    if ((st = og_ork_update_tree(ork, err)) != OG_OK)
+    {
+        void *loc = og_ork_c_locale_begin();
+        st = og_ork_update_tree(ork, err);
+        og_ork_c_locale_end(loc);
+    }
+    if (st != OG_OK)
         return st;
     if ((st = og_ork_serialise(ork, container, &data, &size, err)) != OG_OK) {
         ork->loaded = before;
