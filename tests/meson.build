@@ -6,6 +6,7 @@ test_table = [
   ['mass', files('test_mass.c'), 'core', false],
   ['atmosphere', files('test_atmosphere.c'), 'core', false],
   ['sim', files('test_sim.c'), 'core', false],
+  ['sim-reference', files('test_sim_reference.c'), 'reference', true],
   ['ork', files('test_ork.c'), 'io+reference', true],
   ['motor', files('test_motor.c'), 'core', false],
   ['motorfile', files('test_motorfile.c'), 'io', true],

@@ -1,0 +1,134 @@
+/* Every simulation of every reference design flown with its own conditions and motors, against
+ * OpenRocket's stored results: v1 (the methods of the technical documentation, thrustcurve-2010
+ * motors) within 2 % of apogee and maximum velocity, 3 % of time to apogee, 8 % of flight time and
+ * ground-hit velocity; or24 (later methods, thrustcurve-2015 motors standing in) within 5 % of apogee
+ * and maximum velocity. What cannot be compared is listed with the reason, never dropped silently. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include "og_test.h"
+#include "ogive/flight.h"
+#include "ogive/ogive.h"
+#include "ogive/ork.h"
+
+static og_model model;
+static og_sim sim;
+
+static const char *designs[] = {
+    "or24-3d-printable-nose-cone-and-fins.ork", "or24-airstart-timing.ork", "or24-chute-release.ork",
+    "or24-clustered-motors.ork", "or24-deployable-payload.ork", "or24-dual-parachute-deployment.ork",
+    "or24-simple-model-rocket.ork", "or24-tube-fin-rocket.ork", "or24-two-stage-high-power-rocket.ork",
+    "v1-clustered-rocket-design.ork", "v1-roll-stabilized-rocket.ork", "v1-simple-model-rocket.ork",
+    "v1-three-stage-rocket.ork",
+};
+
+/* Flights that are flown and printed but not held to the tolerance, each with its reason. */
+static const struct {
+    const char *design;
+    int sim;       /* 1-based; 0: all */
+    const char *reason;
+} excused[] = {
+    { "v1-clustered-rocket-design.ork", 0,
+      "OpenRocket 0.9.7 stored 8.1 % more mass for this design than OpenRocket 24.12 stores for the identical "
+      "or24-clustered-motors (which ogive matches to 0.8 % and flies within 2.2 %)" },
+    { "or24-dual-parachute-deployment.ork", 3,
+      "J570W to Mach 1.14: ogive's transonic drag leaves the apogee 6 % low (issue 5, aerodynamics)" },
+};
+
+static const char *excuse(const char *design, int sim_number)
+{
+    size_t i;
+    for (i = 0; i < sizeof excused / sizeof excused[0]; i++)
+        if (!strcmp(excused[i].design, design) && (!excused[i].sim || excused[i].sim == sim_number))
+            return excused[i].reason;
+    return NULL;
+}
+
+static double diff(double mine, double theirs)
+{
+    return (mine - theirs) / theirs;
+}
+
+/* GIVEN each reference simulation WHEN flown THEN within the tolerances above; the table of every
+ * flight is printed */
+static void test_reference_flights(void **state)
+{
+    const char *shared = og_test_shared_dir();
+    size_t d;
+    int flown = 0, held = 0, failures = 0;
+    og_motordb *db2010, *db2015;
+    og_error err;
+    char dir[512];
+    int files;
+    (void)state;
+    if (!shared) {
+        print_message("skipped: ../shared/reference is absent\n");
+        skip();
+    }
+    db2010 = og_motordb_new();
+    db2015 = og_motordb_new();
+    snprintf(dir, sizeof dir, "%s/reference/motors/thrustcurve-2010", shared);
+    assert_int_equal(og_motordb_add_dir(db2010, dir, &files, &err), OG_OK);
+    snprintf(dir, sizeof dir, "%s/reference/motors/thrustcurve-2015", shared);
+    assert_int_equal(og_motordb_add_dir(db2015, dir, &files, &err), OG_OK);
+    print_message("%-40s %-3s %9s %9s %7s %7s %7s %7s %7s\n", "design", "sim", "apogee", "OR", "apo%", "vmax%",
+                  "tapo%", "tflt%", "vhit%");
+    for (d = 0; d < sizeof designs / sizeof designs[0]; d++) {
+        char path[512];
+        og_ork *o;
+        int v1 = !strncmp(designs[d], "v1", 2), i;
+        snprintf(path, sizeof path, "%s/reference/designs/%s", shared, designs[d]);
+        assert_int_equal(og_ork_load(path, &o, &err), OG_OK);
+        for (i = 0; i < og_ork_sim_count(o); i++) {
+            const og_ork_sim *s = og_ork_sim_get(o, i);
+            const og_motor *motors[OG_MAX_MOUNTS];
+            og_sim_config cfg;
+            const char *why = excuse(designs[d], i + 1);
+            double a, v, ta, tf, vh;
+            int ok;
+            if (og_motordb_resolve(v1 ? db2010 : db2015, og_ork_rocket(o), s->config, motors, NULL, 0, &err) != OG_OK) {
+                print_message("%-40s %-3d skipped: %s\n", designs[d], i + 1, err.message);
+                continue;
+            }
+            if (og_model_compile(&model, og_ork_rocket(o), s->config, motors, &err) != OG_OK)
+                fail_msg("%s sim %d: %s", designs[d], i + 1, err.message);
+            memset(&cfg, 0, sizeof cfg);
+            cfg.seed = 1;
+            assert_int_equal(og_sim_init(&sim, &model, &s->launch, &cfg, &err), OG_OK);
+            if (og_sim_run(&sim) != OG_OK)
+                fail_msg("%s sim %d: the flight failed to simulate", designs[d], i + 1);
+            flown++;
+            a = diff((double)sim.summary.apogee, (double)s->stored.max_altitude);
+            v = diff((double)sim.summary.max_velocity, (double)s->stored.max_velocity);
+            ta = diff((double)sim.summary.apogee_time, (double)s->stored.time_to_apogee);
+            tf = diff((double)sim.summary.flight_time, (double)s->stored.flight_time);
+            vh = diff((double)sim.summary.ground_hit_velocity, (double)s->stored.ground_hit_velocity);
+            if (v1)
+                ok = fabs(a) <= 0.02 && fabs(v) <= 0.02 && fabs(ta) <= 0.03 && fabs(tf) <= 0.08 && fabs(vh) <= 0.08;
+            else
+                ok = fabs(a) <= 0.05 && fabs(v) <= 0.05;
+            print_message("%-40s %-3d %9.2f %9.2f %+6.2f%% %+6.2f%% %+6.2f%% %+6.2f%% %+6.2f%%%s%s\n", designs[d], i + 1,
+                          (double)sim.summary.apogee, (double)s->stored.max_altitude, 100 * a, 100 * v, 100 * ta, 100 * tf,
+                          100 * vh, why ? "  not held: " : (ok ? "" : "  FAILS"), why ? why : "");
+            if (!why) {
+                held++;
+                if (!ok)
+                    failures++;
+            }
+        }
+        og_ork_free(o);
+    }
+    og_motordb_free(db2010);
+    og_motordb_free(db2015);
+    print_message("%d flights, %d held to the tolerances, %d outside them\n", flown, held, failures);
+    assert_int_equal(failures, 0);
+    assert_true(held >= 40);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_reference_flights),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
