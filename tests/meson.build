@@ -7,6 +7,7 @@ test_table = [
   ['atmosphere', files('test_atmosphere.c'), 'core', false],
   ['sim', files('test_sim.c'), 'core', false],
   ['sim-reference', files('test_sim_reference.c'), 'reference', true],
+  ['golden', files('test_golden.c'), 'io', true],
   ['ork', files('test_ork.c'), 'io+reference', true],
   ['motor', files('test_motor.c'), 'core', false],
   ['motorfile', files('test_motorfile.c'), 'io', true],
