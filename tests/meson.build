@@ -8,6 +8,7 @@ test_table = [
   ['ork', files('test_ork.c'), 'io+reference', true],
   ['motor', files('test_motor.c'), 'core', false],
   ['motorfile', files('test_motorfile.c'), 'io', true],
+  ['aero-reference', files('test_aero_reference.c'), 'reference', true],
 ]
 foreach t : test_table
   if t[3] and not io_enabled

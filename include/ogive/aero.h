@@ -87,6 +87,10 @@ typedef struct og_aero_part {
     og_real base_drag_area; /* x base CD counted as base drag: aft-facing steps and the rocket's base */
     og_real parasitic_area; /* x stagnation CD counted as parasitic drag (3.95) */
     og_real cd_override;    /* drag coefficient replacing all of the above when cd_overridden */
+    og_real bore_area;      /* tube fins: N pi r_i^2 / A_ref, the bores' pressure drop (Darcy) */
+    og_real bore_ld;        /* tube fins: length / bore diameter */
+    og_real bore_log_re;    /* tube fins: ln(D / L): the bore's Reynolds number from the rocket's */
+    og_real bore_rough;     /* tube fins: R_s / (3.7 D) of the Swamee-Jain friction factor */
     /* normal force */
     og_real cna0;           /* body: 2 (A_aft - A_fore) / A_ref, eq. 3.19 without sin(a)/a */
     og_real cp0;            /* body: m, CP of eq. 3.28 from the nose tip */
@@ -140,11 +144,12 @@ typedef struct og_aero_model {
 OG_EXPORT OG_CHECK_RESULT og_status og_aero_compile(og_aero_model *model, const og_rocket *rocket,
                                                     const og_layout *layout, og_error *err);
 
-/* The same for what flies while the stages from the top (0, the sustainer) down to stage index
- * `lowest_stage` are attached (see og_rocket_stages): their components, their reference length and
- * the base at the aft end of the lowest one. */
+/* The same for the stages first..last (indices from the top, 0 the sustainer, as og_rocket_stages
+ * lists them): what flies while the stages 0..last are attached (first = 0), or a booster on its own
+ * after separation (first = last). Only their components count, the reference length is theirs, the
+ * base is the aft end of `last`; x stays measured from the whole rocket's nose tip. */
 OG_EXPORT OG_CHECK_RESULT og_status og_aero_compile_stages(og_aero_model *model, const og_rocket *rocket,
-                                                           const og_layout *layout, int lowest_stage,
+                                                           const og_layout *layout, int first, int last,
                                                            og_error *err);
 
 /* ---- one evaluation ---- */

@@ -209,7 +209,7 @@ void og_aero_compute(const og_aero_model *m, const og_aero_conditions *c, og_aer
     og_real M = c->mach > 0 ? c->mach : 0;
     og_real a = c->aoa > 0 ? c->aoa : 0;
     og_real v = c->velocity > 0 ? c->velocity : -c->velocity;
-    og_real vr, sa, sinc, lift_k, t, stag, base, round_le, re, cf_t, comp, rcomp, cf[OG_FINISH_COUNT];
+    og_real vr, sa, sinc, lift_k, t, stag, base, round_le, re, lnre, cf_t, comp, rcomp, cf[OG_FINISH_COUNT];
     og_real d = m->reference_length, aref = m->reference_area;
     og_real cna_sum = 0, cnax_sum = 0, cn = 0, cm = 0, cside = 0, cyaw = 0, clf = 0, cld = 0;
     og_real dfr = 0, dpr = 0, dba = 0, dpa = 0, damp_fins = 0, wroll;
@@ -253,10 +253,11 @@ void og_aero_compute(const og_aero_model *m, const og_aero_conditions *c, og_aer
     }
     re = c->reynolds > 0 ? c->reynolds
                          : (c->kinematic_viscosity > 0 ? v * m->length / c->kinematic_viscosity : 0);
+    lnre = re > 1 ? R_LOG(re) : 0;
     if (re < RC(1e4))
         cf_t = RC(1.48e-2); /* eq. 3.81 */
     else {
-        og_real q = RC(1.50) * R_LOG(re) - RC(5.6);
+        og_real q = RC(1.50) * lnre - RC(5.6);
         cf_t = 1 / (q * q); /* eq. 3.78 */
     }
     cf_t *= comp;
@@ -357,6 +358,13 @@ void og_aero_compute(const og_aero_model *m, const og_aero_conditions *c, og_aer
                 ba = ab * base;
             }
             pa = p->parasitic_area * stag;
+            if (p->bore_area > 0 && re > 1) {
+                /* tube fins: Darcy-Weisbach pressure drop through the bores, friction factor of
+                 * Swamee and Jain at the bore's Reynolds number (see add_tube_fins in aero.c) */
+                og_real re_d = R_EXP(RC(0.9) * (lnre + p->bore_log_re)); /* Re_D^0.9 */
+                og_real lg = R_LOG(p->bore_rough + RC(5.74) / re_d) * RC(0.43429448190325176);
+                pr += RC(0.25) / (lg * lg) * p->bore_ld * p->bore_area;
+            }
         }
 
         cna_sum += cna;

@@ -19,12 +19,14 @@
 #define R_SIN sinf
 #define R_COS cosf
 #define R_LOG logf
+#define R_EXP expf
 #define R_FABS fabsf
 #else
 #define R_SQRT sqrt
 #define R_SIN sin
 #define R_COS cos
 #define R_LOG log
+#define R_EXP exp
 #define R_FABS fabs
 #endif
 #define RC(x) ((og_real)(x)) /* a constant in og_real */

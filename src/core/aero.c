@@ -336,14 +336,15 @@ static og_status add_fins(og_aero_model *m, const og_rocket *r, const og_layout 
     return OG_OK;
 }
 
-/* Tube fins. Chapter 3 has no method for them; each tube is taken as a ring wing (Ribner, "The ring
- * airfoil in nonaxial flow", 1947): CNa = 2 pi^2 r c AR'/(1 + AR') / A_ref with AR = 2 r / c, AR' =
- * 2 AR / pi, r the tube's mean radius and c its length, at the quarter chord with the Mach shift of
- * eq. 3.35 for that aspect ratio; no fin-body interference. Drag: skin friction on the outer surface
- * not hidden between tube and body and on the bore (the Darcy pressure drop of a pipe is skin
- * friction on its wall), stagnation and base drag on 0.7 of the wall's frontal annulus and on the
- * interstices between each tube and the body. Roll damping: the ring's lift at the tube centre's
- * radius. (The same modelling as OpenRocket 23+, with the moment arm made dimensionally whole.) */
+/* Tube fins. Chapter 3 has no method for them; this is OpenRocket 23+'s approximation, the only one
+ * the reference designs hold. Each tube is a ring wing (Ribner, "The ring airfoil in nonaxial
+ * flow", 1947): CNa = 2 pi^2 r c AR'/(1 + AR') / A_ref with AR = 2 r / c, AR' = 2 AR / pi, r the
+ * tube's mean radius and c its length, at the quarter chord with the Mach shift of eq. 3.35 for that
+ * aspect ratio; no fin-body interference. Drag: skin friction on the outer surface not hidden between
+ * tube and body; pressure drag of the flow through the bore (Darcy-Weisbach with the Swamee-Jain
+ * friction factor at the bore's Reynolds number), stagnation and base drag on 0.7 of the wall's
+ * frontal annulus and on the interstices between each tube and the body. Roll damping: the ring's
+ * lift at the radius of the tube's centre (with the moment arm OpenRocket leaves out). */
 static og_status add_tube_fins(og_aero_model *m, const og_rocket *r, const og_layout *lay, uint16_t k,
                                double aref, double dref, og_error *err)
 {
@@ -386,7 +387,14 @@ static og_status add_tube_fins(og_aero_model *m, const og_rocket *r, const og_la
         inter = 0.0;
     outer = len * 2.0 * (AERO_PI - th1) * ro;
     masked = len * 2.0 * th2 * rb;
-    p->friction_area = (og_real)(N * (outer - masked + 2.0 * AERO_PI * ri * len) / aref);
+    p->friction_area = (og_real)(N * (outer - masked) / aref);
+    if (ri > 0.0) {
+        double lref = (double)m->length;
+        p->bore_area = (og_real)(N * AERO_PI * ri * ri / aref);
+        p->bore_ld = (og_real)(len / (2.0 * ri));
+        p->bore_log_re = (og_real)log(2.0 * ri / lref);
+        p->bore_rough = (og_real)((double)og_finish_roughness(c->finish) / (3.7 * 2.0 * ri));
+    }
     annulus = AERO_PI * (ro * ro - ri * ri);
     p->stag_area = (og_real)(N * (0.7 * annulus + inter) / aref);
     p->base_area = p->stag_area;
@@ -490,7 +498,7 @@ static void mach_tables(og_aero_model *m)
     }
 }
 
-og_status og_aero_compile_stages(og_aero_model *m, const og_rocket *r, const og_layout *lay, int lowest_stage,
+og_status og_aero_compile_stages(og_aero_model *m, const og_rocket *r, const og_layout *lay, int first, int last,
                                  og_error *err)
 {
     uint16_t stages[OG_MAX_STAGES], k;
@@ -507,11 +515,11 @@ og_status og_aero_compile_stages(og_aero_model *m, const og_rocket *r, const og_
     nstages = og_rocket_stages(r, stages, OG_MAX_STAGES);
     if (nstages < 1)
         return og_error_set(err, OG_ERR_RANGE, "the design has no stage");
-    if (lowest_stage < 0 || lowest_stage >= nstages)
-        return og_error_set(err, OG_ERR_RANGE, "stage %d does not exist (the design has %d)", lowest_stage, nstages);
+    if (first < 0 || last >= nstages || first > last)
+        return og_error_set(err, OG_ERR_RANGE, "stages %d..%d do not exist (the design has %d)", first, last, nstages);
 
     /* body components nose to tail */
-    for (i = 0; i <= lowest_stage; i++)
+    for (i = first; i <= last; i++)
         for (k = r->components[stages[i]].first_child; k != OG_NONE; k = r->components[k].next_sibling)
             if (is_body(r->components[k].kind) && nb < OG_MAX_COMPONENTS) {
                 const og_placement *pl = &lay->at[k];
@@ -609,7 +617,7 @@ og_status og_aero_compile_stages(og_aero_model *m, const og_rocket *r, const og_
         if (!is_body(r->components[c->parent].kind))
             continue;
         st_of = og_rocket_stage_of(r, k);
-        for (j = 0; j <= lowest_stage; j++)
+        for (j = first; j <= last; j++)
             if (stages[j] == st_of)
                 in = 1;
         if (!in)
@@ -636,5 +644,5 @@ og_status og_aero_compile(og_aero_model *m, const og_rocket *r, const og_layout 
     if (!r)
         return og_error_set(err, OG_ERR_INVALID, "no design given");
     n = og_rocket_stages(r, stages, OG_MAX_STAGES);
-    return og_aero_compile_stages(m, r, lay, n > 0 ? n - 1 : 0, err);
+    return og_aero_compile_stages(m, r, lay, 0, n > 0 ? n - 1 : 0, err);
 }
