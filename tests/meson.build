@@ -5,6 +5,7 @@ test_table = [
   ['geometry', files('test_geometry.c'), 'core', false],
   ['mass', files('test_mass.c'), 'core', false],
   ['atmosphere', files('test_atmosphere.c'), 'core', false],
+  ['aero', files('test_aero.c'), 'core', false],
   ['ork', files('test_ork.c'), 'io+reference', true],
   ['motor', files('test_motor.c'), 'core', false],
   ['motorfile', files('test_motorfile.c'), 'io', true],

@@ -162,7 +162,7 @@ static void model_fit(nose_model *n)
     if (n->m0 <= 0.0)
         return;
     v = transonic(n, n->m0);
-    d = (transonic(n, n->m0 + h) - v) / h;
+    d = (4.0 * transonic(n, n->m0 + h) - transonic(n, n->m0 + 2.0 * h) - 3.0 * v) / (2.0 * h); /* one-sided, O(h^2) */
     if (!(v > n->cd0 + 1e-9))
         return;
     n->fit = 1;
