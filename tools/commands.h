@@ -5,5 +5,6 @@
 
 int og_cmd_info(int argc, char **argv);
 int og_cmd_convert(int argc, char **argv);
+int og_cmd_aero(int argc, char **argv);
 
 #endif

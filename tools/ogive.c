@@ -12,6 +12,8 @@ typedef struct command {
 static const command commands[] = {
     { "info", og_cmd_info, "info FILE.ork|--example [--json]   the design tree, length, diameter, mass, CG, simulations" },
     { "convert", og_cmd_convert, "convert IN.ork OUT.ork [--container plain|gzip|zip]   load and save (round trip)" },
+    { "aero", og_cmd_aero, "aero FILE.ork|--example [--mach M] [--aoa DEG] [--cg M] [--sweep mach A:B:STEP] [--json]\n"
+                           "      CP, CG, stability, CNa and drag parts of the rocket and each component" },
 };
 
 static int usage(FILE *out)
