@@ -860,6 +860,88 @@ static void test_breakdown_sums(void **state)
     }
 }
 
+/* Both paths of og_aero_compute give every total alike. */
+static void check_paths(double mach, double aoa)
+{
+    og_aero_conditions c = cond(mach, aoa);
+    og_aero_forces a, b;
+    c.theta = (og_real)0.4;
+    c.roll_rate = 7;
+    c.pitch_rate = (og_real)0.5;
+    c.yaw_rate = (og_real)-0.2;
+    c.cg = (og_real)0.25;
+    c.thrust_area = (og_real)1e-4;
+    og_aero_compute(&am, &c, &a, NULL);
+    og_aero_compute(&am, &c, &b, &bd);
+    assert_near(a.cn, b.cn, 10 * TOL, 1e-15);
+    assert_near(a.cm, b.cm, 10 * TOL, 1e-15);
+    assert_near(a.cn_alpha, b.cn_alpha, 10 * TOL, 1e-15);
+    assert_near(a.cp, b.cp, 10 * TOL, 1e-15);
+    assert_near(a.cside, b.cside, 10 * TOL, 1e-15);
+    assert_near(a.cyaw, b.cyaw, 10 * TOL, 1e-15);
+    assert_near(a.cd_friction, b.cd_friction, 10 * TOL, 1e-15);
+    assert_near(a.cd_pressure, b.cd_pressure, 10 * TOL, 1e-15);
+    assert_near(a.cd_base, b.cd_base, 10 * TOL, 1e-15);
+    assert_near(a.cd_parasitic, b.cd_parasitic, 10 * TOL, 1e-15);
+    assert_near(a.cl, b.cl, 10 * TOL, 1e-15);
+    assert_near(a.pitch_damping, b.pitch_damping, 10 * TOL, 1e-15);
+    assert_int_equal(a.warnings, b.warnings);
+}
+
+/* GIVEN designs with every kind of part (nose, shoulder, boattail, fins of 2 and 3, tube fins, lug,
+ * button, a drag override) THEN the fast path (sums compiled into the model, no breakdown) and the
+ * per-component path agree, subsonic, transonic and supersonic. */
+static void test_fast_path_equals_breakdown(void **state)
+{
+    og_component c;
+    uint16_t fins;
+    double ms[5] = { 0.04, 0.5, 0.95, 1.3, 2.2 };
+    int i;
+    (void)state;
+    assert_int_equal(og_example_simple(&rk), OG_OK);
+    compile();
+    for (i = 0; i < 5; i++)
+        check_paths(ms[i], 3 * DEG);
+
+    build_body(OG_SHAPE_HAACK, 0, 0.1, 0.0125, 0.2, OG_FINISH_SMOOTH);
+    add_trapezoid(2, 0.05, 0.03, 0.04, 0.02, 0.003, OG_SECTION_AIRFOIL);
+    assert_int_equal(og_component_defaults(&c, OG_KIND_RAIL_BUTTON), OG_OK);
+    add(tube_ix, &c);
+    assert_int_equal(og_component_defaults(&c, OG_KIND_TRANSITION), OG_OK); /* shoulder */
+    c.u.transition.fore_radius_auto = 0;
+    c.u.transition.aft_radius_auto = 0;
+    c.u.transition.fore_radius = (og_real)0.0125;
+    c.u.transition.aft_radius = (og_real)0.02;
+    add(stage_ix, &c);
+    assert_int_equal(og_component_defaults(&c, OG_KIND_BODY_TUBE), OG_OK);
+    c.u.body_tube.radius_auto = 0;
+    c.u.body_tube.outer_radius = (og_real)0.02;
+    c.finish = OG_FINISH_ROUGH;
+    tube_ix = add(stage_ix, &c);
+    fins = add_trapezoid(3, 0.06, 0.03, 0.04, 0.03, 0.003, OG_SECTION_SQUARE);
+    rk.components[fins].override.cd_enabled = 1;
+    rk.components[fins].override.cd = (og_real)0.05;
+    assert_int_equal(og_component_defaults(&c, OG_KIND_TUBE_FINS), OG_OK);
+    add(tube_ix, &c);
+    assert_int_equal(og_component_defaults(&c, OG_KIND_TRANSITION), OG_OK); /* boattail */
+    c.u.transition.fore_radius_auto = 0;
+    c.u.transition.aft_radius_auto = 0;
+    c.u.transition.fore_radius = (og_real)0.02;
+    c.u.transition.aft_radius = (og_real)0.015;
+    c.u.transition.length = (og_real)0.03;
+    add(stage_ix, &c);
+    compile();
+    for (i = 0; i < 5; i++)
+        check_paths(ms[i], 5 * DEG);
+    /* the override replaces the fin set's drag */
+    {
+        og_aero_conditions cc = cond(0.5, 0);
+        eval(&cc);
+        assert_near(bd.at[fins].cd_pressure, 0.05, TOL, 0);
+        assert_near(bd.at[fins].cd_friction, 0, 0, 1e-15);
+    }
+}
+
 /* A design for the transonic tests: conical nose, tube, square fins, lug; everything that changes form
  * across Mach 0.8-1.5 is in it (fin CNa and CP, nose wave drag, stagnation, base, friction blend). */
 static void build_transonic(void)
@@ -1119,6 +1201,7 @@ int main(void)
         cmocka_unit_test(test_parasitic),
         cmocka_unit_test(test_axial_drag),
         cmocka_unit_test(test_breakdown_sums),
+        cmocka_unit_test(test_fast_path_equals_breakdown),
         cmocka_unit_test(test_transonic_continuity),
         cmocka_unit_test(test_mach_sweep_smooth),
         cmocka_unit_test(test_warnings),

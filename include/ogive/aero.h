@@ -136,6 +136,18 @@ typedef struct og_aero_model {
     og_real round_le[OG_AERO_MACH_POINTS];    /* eq. 3.89 */
     og_real drag_table[OG_MAX_AERO_TABLES][OG_AERO_MACH_POINTS]; /* nose and shoulder pressure CD */
     og_aero_part parts[OG_MAX_AERO_PARTS];
+    /* sums over the parts for og_aero_compute without a breakdown (drag of overridden parts left out) */
+    og_real sum_cna0, sum_cna0_x;             /* bodies: sum cna0, sum cna0 cp0 */
+    og_real sum_lift, sum_lift_x;             /* bodies: sum lift, sum lift lift_x */
+    og_real sum_friction[OG_FINISH_COUNT];    /* friction areas by finish */
+    og_real sum_stag, sum_round, sum_base, sum_base_drag, sum_parasitic, sum_override;
+    og_real aft_base;                         /* base-drag area of the rocket's base (thrust comes off it) */
+    og_real table_area[OG_MAX_AERO_TABLES];   /* frontal area ratio of each table's component */
+    uint16_t fin_parts[OG_MAX_AERO_PARTS];    /* parts with fins or tube fins */
+    int fin_count;
+    uint8_t finishes[OG_FINISH_COUNT];        /* the finishes with friction area */
+    int finish_count;
+    uint8_t has_bores, has_shoulder, has_boattail;
 } og_aero_model;
 
 /* Compiles the whole design: every stage. The layout must come from og_layout_compute on the same

@@ -93,7 +93,7 @@ typedef struct shared {
     const og_real *b15;   /* K1..K3 and slopes at M 1.5 */
 } shared;
 
-static void shared_init(shared *s, const og_aero_model *m, og_real mach, og_real aoa)
+static void shared_init(shared *s, const og_aero_model *m, og_real mach, og_real aoa, int rolling)
 {
     og_real M = mach;
     const og_real stall = RC(AERO_STALL);
@@ -110,7 +110,7 @@ static void shared_init(shared *s, const og_aero_model *m, og_real mach, og_real
     s->cp_rb = 0;
     if (M <= RC(AERO_CNA_SUBSONIC)) {
         s->regime = 0;
-        s->cna0 = RC(2.0 * AERO_PI) / R_SQRT(s->beta2);
+        s->cna0 = rolling ? RC(2.0 * AERO_PI) / R_SQRT(s->beta2) : 0; /* only the roll damping needs it */
     } else if (M < RC(AERO_CNA_SUPERSONIC)) {
         s->regime = 1;
         s->tr = M - RC(AERO_CNA_SUBSONIC);
@@ -174,6 +174,8 @@ static og_real fin_cp_fraction(const og_aero_part *p, const shared *s)
 static og_real fin_roll_damping(const og_aero_part *p, const shared *s, og_real w)
 {
     og_real aw = R_FABS(w);
+    if (w == 0)
+        return 0;
     if (p->type == OG_AERO_PART_TUBE_FINS)
         return p->roll_s2 * w;
     if (s->regime == 0)
@@ -203,233 +205,297 @@ static og_real fin_roll_forcing(const og_aero_part *p, const shared *s, og_real 
 
 /* ==== evaluation ==================================================================================== */
 
+/* What one condition gives every part: the angle functions and the Mach functions of the drag. */
+typedef struct percall {
+    og_real mach, aoa, vr;  /* vr: airspeed, at least 1 m/s (the rate terms) */
+    og_real sinc;           /* sin(a)/a of eq. 3.19 */
+    og_real lift_k;         /* sin^2(a)/a of eq. 3.26 */
+    og_real stag, base, round_le; /* eqs. B.2, 3.94, 3.89 */
+    og_real cf_t, rcomp;    /* turbulent Cf with compressibility; roughness-limit correction */
+    og_real re, lnre;       /* the rocket's Reynolds number and its logarithm (0 if below 1) */
+    og_real wroll;          /* roll rate / airspeed */
+    og_real theta, cg, d;
+    og_real t;              /* fraction across Mach-grid interval gi */
+    int gi;
+} percall;
+
+/* One part's share of every output. */
+typedef struct part_out {
+    og_real cna, cnax, cn, cm, side, clf, cld, damp;
+    og_real fr, pr, ba, pa;
+} part_out;
+
+static void percall_init(percall *q, const og_aero_model *m, const og_aero_conditions *c)
+{
+    og_real M = c->mach > 0 ? c->mach : 0, a = c->aoa > 0 ? c->aoa : 0, v = R_FABS(c->velocity), m2, sa, re, comp;
+    if (a > RC(AERO_PI))
+        a = RC(AERO_PI);
+    q->mach = M;
+    q->aoa = a;
+    q->vr = v > 1 ? v : 1;
+    if (a < RC(0.5)) { /* the usual case in flight: sin by its series (error below a^11/11! = 1e-11) */
+        og_real a2 = a * a;
+        sa = a * (1 - a2 * RC(1.0 / 6) * (1 - a2 * RC(1.0 / 20) * (1 - a2 * RC(1.0 / 42) * (1 - a2 * RC(1.0 / 72)))));
+    } else
+        sa = R_SIN(a);
+    q->sinc = a > RC(1e-4) ? sa / a : 1 - a * a / 6;
+    /* near zero airspeed at large angles the body lift fades as (M/0.05)^2: OpenRocket 1.0's remedy for
+     * the rocket swinging about at apogee */
+    q->lift_k = sa * q->sinc;
+    if (M < RC(0.05) && a > RC(0.25 * AERO_PI))
+        q->lift_k *= (M / RC(0.05)) * (M / RC(0.05));
+    q->gi = aero_grid_index(M, &q->t);
+    m2 = M * M;
+    q->stag = RC(0.85) * (M <= 1 ? 1 + m2 * RC(0.25) + m2 * m2 * RC(0.025) /* eqs. B.1, B.2 */
+                                 : RC(1.84) - RC(0.76) / m2 + RC(0.166) / (m2 * m2) + RC(0.035) / (m2 * m2 * m2));
+    q->base = M <= 1 ? RC(0.12) + RC(0.13) * m2 : RC(0.25) / M; /* eq. 3.94 */
+    q->round_le = aero_lerp(m->round_le, q->gi, q->t);
+    comp = 1 - RC(0.1) * m2; /* eq. 3.82 */
+    q->rcomp = comp;
+    if (M > RC(0.9)) {
+        og_real c2 = aero_lerp(m->friction_pow, q->gi, q->t), r2 = 1 / (1 + RC(0.18) * m2); /* eqs. 3.83, 3.84 */
+        if (M >= RC(1.1)) {
+            comp = c2;
+            q->rcomp = r2;
+        } else {
+            og_real w = (M - RC(0.9)) / RC(0.2);
+            comp += w * (c2 - comp);
+            q->rcomp += w * (r2 - q->rcomp);
+        }
+    }
+    re = c->reynolds > 0 ? c->reynolds : (c->kinematic_viscosity > 0 ? v * m->length / c->kinematic_viscosity : 0);
+    q->re = re;
+    q->lnre = re > 1 ? R_LOG(re) : 0;
+    if (re < RC(1e4))
+        q->cf_t = RC(1.48e-2); /* eq. 3.81 */
+    else {
+        og_real k = RC(1.50) * q->lnre - RC(5.6);
+        q->cf_t = 1 / (k * k); /* eq. 3.78 */
+    }
+    q->cf_t *= comp;
+    q->wroll = c->roll_rate / q->vr;
+    q->theta = c->theta;
+    q->cg = c->cg;
+    q->d = m->reference_length;
+}
+
+/* Skin friction coefficient of a finish: the larger of turbulent and roughness-limited (see
+ * og_aero_skin_friction). */
+static og_real finish_cf(const og_aero_model *m, const percall *q, int finish)
+{
+    og_real r = m->rough[finish] * q->rcomp;
+    return q->cf_t > r ? q->cf_t : r;
+}
+
+/* eqs. 3.19, 3.25-3.27 */
+static void body_normal(const og_aero_part *p, const percall *q, part_out *o)
+{
+    og_real n0 = p->cna0 * q->sinc, nl = p->lift * q->lift_k;
+    o->cna = n0 + nl;
+    o->cnax = n0 * p->cp0 + nl * p->lift_x;
+    o->cn = o->cna * q->aoa;
+    o->cm = o->cnax * q->aoa / q->d;
+}
+
+/* Fins (eqs. 3.40-3.56, 3.66-3.72) and tube fins (the ring wing of add_tube_fins in aero.c). */
+static void fin_normal(const og_aero_part *p, const shared *s, const percall *q, part_out *o)
+{
+    og_real x, w = q->wroll, tipw, arm;
+    if (p->type == OG_AERO_PART_FINS) {
+        og_real cna1 = fin_cna1(p, s), geo, side = 0, k = p->interference * p->body_factor; /* eqs. 3.54, 3.56 */
+        if (p->count >= 3) {
+            geo = RC(0.5) * (og_real)p->count; /* eq. 3.53 */
+        } else {
+            og_real sl = R_SIN(q->theta - p->rotation), cl = R_COS(q->theta - p->rotation);
+            geo = (og_real)p->count * sl * sl; /* eq. 3.52: both fins of a pair have the same sin^2 */
+            side = (og_real)p->count * sl * cl;
+        }
+        o->cna = cna1 * geo * k;
+        o->side = cna1 * side * k * s->alpha_cn;
+        o->clf = fin_roll_forcing(p, s, cna1);
+    } else {
+        o->cna = p->fin_area * (og_real)p->count;
+        o->side = 0;
+        o->clf = 0;
+    }
+    x = p->mac_x + fin_cp_fraction(p, s) * p->mac_length;
+    o->cnax = o->cna * x;
+    o->cn = o->cna * s->alpha_cn;
+    o->cm = o->cn * x / q->d;
+    tipw = R_FABS(w) * p->tip_radius;
+    if (tipw > RC(AERO_STALL)) /* past the stall the tips give no more damping */
+        w *= RC(AERO_STALL) / tipw;
+    o->cld = fin_roll_damping(p, s, w);
+    arm = R_FABS(p->mid_x - q->cg);
+    o->damp = p->damp * arm * arm * arm; /* eq. 3.60 */
+}
+
+/* Tube fins: Darcy-Weisbach pressure drop through the bores with the Swamee-Jain friction factor at
+ * the bore's Reynolds number (see add_tube_fins in aero.c). */
+static og_real bore_drag(const og_aero_part *p, const percall *q)
+{
+    og_real re_d, lg;
+    if (!(p->bore_area > 0) || !(q->lnre > 0))
+        return 0;
+    re_d = R_EXP(RC(0.9) * (q->lnre + p->bore_log_re)); /* Re_D^0.9 */
+    lg = R_LOG(p->bore_rough + RC(5.74) / re_d) * RC(0.43429448190325176);
+    return RC(0.25) / (lg * lg) * p->bore_ld * p->bore_area;
+}
+
+/* Zero-angle drag of one part on the rocket's reference area (eqs. 3.75, 3.85-3.97). */
+static void part_drag(const og_aero_model *m, const og_aero_part *p, const percall *q, og_real thrust, part_out *o)
+{
+    og_real ab;
+    if (p->cd_overridden) {
+        o->pr = p->cd_override;
+        return;
+    }
+    o->fr = p->friction_area * finish_cf(m, q, p->finish < OG_FINISH_COUNT ? p->finish : 0);
+    o->pr = p->stag_area * q->stag + p->round_area * q->round_le + p->base_area * q->base + bore_drag(p, q);
+    if (p->table >= 0)
+        o->pr += p->table_area * aero_lerp(m->drag_table[p->table], q->gi, q->t);
+    ab = p->base_drag_area;
+    if (p->aft_end) {
+        ab -= thrust; /* eq. 3.94: the motors' exhaust fills the base */
+        ab = ab > 0 ? ab : 0;
+    }
+    o->ba = ab * q->base;
+    o->pa = p->parasitic_area * q->stag;
+}
+
 void og_aero_compute(const og_aero_model *m, const og_aero_conditions *c, og_aero_forces *f, og_aero_breakdown *bd)
 {
     shared s;
-    og_real M = c->mach > 0 ? c->mach : 0;
-    og_real a = c->aoa > 0 ? c->aoa : 0;
-    og_real v = c->velocity > 0 ? c->velocity : -c->velocity;
-    og_real vr, sa, sinc, lift_k, t, stag, base, round_le, re, lnre, cf_t, comp, rcomp, cf[OG_FINISH_COUNT];
-    og_real d = m->reference_length, aref = m->reference_area;
-    og_real cna_sum = 0, cnax_sum = 0, cn = 0, cm = 0, cside = 0, cyaw = 0, clf = 0, cld = 0;
-    og_real dfr = 0, dpr = 0, dba = 0, dpa = 0, damp_fins = 0, wroll;
+    percall q;
+    part_out sum;
+    og_real thrust = c->thrust_area > 0 ? c->thrust_area / m->reference_area : 0, d = m->reference_length;
     uint32_t warn = m->warnings;
-    int i, gi;
+    int i;
 
-    if (a > RC(AERO_PI))
-        a = RC(AERO_PI);
-    vr = v > 1 ? v : 1;
-    shared_init(&s, m, M, a);
-    sa = R_SIN(a);
-    sinc = a > RC(1e-4) ? sa / a : 1 - a * a / 6;
-    /* sin^2(a)/a of eq. 3.26; near zero airspeed at large angles the body lift fades as (M/0.05)^2,
-     * OpenRocket 1.0's remedy for the rocket swinging about at apogee */
-    lift_k = sa * sinc;
-    if (M < RC(0.05) && a > RC(0.25 * AERO_PI))
-        lift_k *= (M / RC(0.05)) * (M / RC(0.05));
+    percall_init(&q, m, c);
+    shared_init(&s, m, q.mach, q.aoa, c->roll_rate != 0);
+    memset(&sum, 0, sizeof sum);
+    f->cyaw = 0;
 
-    /* Mach functions */
-    gi = aero_grid_index(M, &t);
-    {
-        og_real m2 = M * M;
-        stag = M <= 1 ? 1 + m2 / 4 + m2 * m2 / 40 /* eq. B.1 */
-                      : RC(1.84) - RC(0.76) / m2 + RC(0.166) / (m2 * m2) + RC(0.035) / (m2 * m2 * m2);
-        stag *= RC(0.85); /* eq. B.2 */
-        base = M <= 1 ? RC(0.12) + RC(0.13) * m2 : RC(0.25) / M; /* eq. 3.94 */
-        round_le = aero_lerp(m->round_le, gi, t);
-        comp = 1 - RC(0.1) * m2; /* eq. 3.82 */
-        rcomp = comp;
-        if (M > RC(0.9)) {
-            og_real c2 = aero_lerp(m->friction_pow, gi, t), r2 = 1 / (1 + RC(0.18) * m2); /* eqs. 3.83, 3.84 */
-            if (M >= RC(1.1)) {
-                comp = c2;
-                rcomp = r2;
-            } else {
-                og_real w = (M - RC(0.9)) / RC(0.2);
-                comp += w * (c2 - comp);
-                rcomp += w * (r2 - rcomp);
-            }
-        }
-    }
-    re = c->reynolds > 0 ? c->reynolds
-                         : (c->kinematic_viscosity > 0 ? v * m->length / c->kinematic_viscosity : 0);
-    lnre = re > 1 ? R_LOG(re) : 0;
-    if (re < RC(1e4))
-        cf_t = RC(1.48e-2); /* eq. 3.81 */
-    else {
-        og_real q = RC(1.50) * lnre - RC(5.6);
-        cf_t = 1 / (q * q); /* eq. 3.78 */
-    }
-    cf_t *= comp;
-    for (i = 0; i < OG_FINISH_COUNT; i++) {
-        og_real r = m->rough[i] * rcomp;
-        cf[i] = cf_t > r ? cf_t : r;
-    }
-    wroll = c->roll_rate / vr;
-
-    if (bd)
+    if (bd) {
+        /* every part on its own, for the component-analysis view */
         memset(bd, 0, sizeof *bd);
-    for (i = 0; i < m->part_count; i++) {
-        const og_aero_part *p = &m->parts[i];
-        og_real cna = 0, cnax = 0, pcn, pcm, pside = 0, pclf = 0, pcld = 0;
-        og_real fr = 0, pr = 0, ba = 0, pa = 0;
-
-        switch (p->type) {
-        case OG_AERO_PART_BODY: {
-            og_real n0 = p->cna0 * sinc, nl = p->lift * lift_k; /* eqs. 3.19, 3.26 */
-            cna = n0 + nl;
-            cnax = n0 * p->cp0 + nl * p->lift_x;
-            pcn = cna * a;
-            pcm = cnax * a / d;
-            if (p->shape == 1 && M > 1)
-                warn |= OG_AERO_WARN_TRANSITION_SPEED;
-            if (p->shape == 2 && M > RC(0.8))
-                warn |= OG_AERO_WARN_TRANSITION_SPEED;
-            break;
+        for (i = 0; i < m->part_count; i++) {
+            const og_aero_part *p = &m->parts[i];
+            part_out o;
+            memset(&o, 0, sizeof o);
+            if (p->type == OG_AERO_PART_BODY)
+                body_normal(p, &q, &o);
+            else if (p->type != OG_AERO_PART_PROTRUSION)
+                fin_normal(p, &s, &q, &o);
+            part_drag(m, p, &q, thrust, &o);
+            sum.cna += o.cna;
+            sum.cnax += o.cnax;
+            sum.cn += o.cn;
+            sum.cm += o.cm;
+            sum.side += o.side;
+            sum.clf += o.clf;
+            sum.cld += o.cld;
+            sum.damp += o.damp;
+            sum.fr += o.fr;
+            sum.pr += o.pr;
+            sum.ba += o.ba;
+            sum.pa += o.pa;
+            if (p->component < OG_MAX_COMPONENTS) {
+                og_aero_component *e = &bd->at[p->component];
+                e->used = 1;
+                e->cn_alpha = o.cna;
+                e->cp = o.cna != 0 ? o.cnax / o.cna : 0;
+                e->cn = o.cn;
+                e->cm = o.cm;
+                e->cside = o.side;
+                e->cyaw = o.side * e->cp / d;
+                e->cd_friction = o.fr;
+                e->cd_pressure = o.pr;
+                e->cd_base = o.ba;
+                e->cd_parasitic = o.pa;
+                e->cl_forcing = o.clf;
+                e->cl_damping = o.cld;
+            }
+            if (o.side != 0) /* side force only from 1- and 2-fin sets, at their CP */
+                f->cyaw += o.side * o.cnax / o.cna / d;
         }
-        case OG_AERO_PART_FINS: {
-            og_real cna1 = fin_cna1(p, &s), geo, side = 0, x, k;
-            if (p->count >= 3) {
-                geo = RC(0.5) * (og_real)p->count; /* eq. 3.53 */
-            } else {
-                og_real sl = R_SIN(c->theta - p->rotation), cl = R_COS(c->theta - p->rotation);
-                geo = (og_real)p->count * sl * sl; /* eq. 3.52: sin^2 of both fins of a pair are equal */
-                side = (og_real)p->count * sl * cl;
-            }
-            k = p->interference * p->body_factor; /* eqs. 3.54, 3.56 */
-            cna = cna1 * geo * k;
-            x = p->mac_x + fin_cp_fraction(p, &s) * p->mac_length;
-            cnax = cna * x;
-            pcn = cna * s.alpha_cn;
-            pcm = pcn * x / d;
-            pside = cna1 * side * k * s.alpha_cn;
-            pclf = fin_roll_forcing(p, &s, cna1);
-            {
-                og_real w = wroll, tipw = R_FABS(w) * p->tip_radius;
-                if (tipw > RC(AERO_STALL)) /* past the stall the tips give no more damping */
-                    w *= RC(AERO_STALL) / tipw;
-                pcld = fin_roll_damping(p, &s, w);
-            }
-            {
-                og_real arm = p->mid_x - c->cg;
-                arm = arm < 0 ? -arm : arm;
-                damp_fins += p->damp * arm * arm * arm; /* eq. 3.60 */
-            }
-            break;
-        }
-        case OG_AERO_PART_TUBE_FINS: {
-            og_real x, w = wroll, tipw;
-            cna = p->fin_area * (og_real)p->count;
-            x = p->mac_x + fin_cp_fraction(p, &s) * p->mac_length;
-            cnax = cna * x;
-            pcn = cna * s.alpha_cn;
-            pcm = pcn * x / d;
-            tipw = R_FABS(w) * p->tip_radius;
-            if (tipw > RC(AERO_STALL))
-                w *= RC(AERO_STALL) / tipw;
-            pcld = fin_roll_damping(p, &s, w);
-            {
-                og_real arm = p->mid_x - c->cg;
-                arm = arm < 0 ? -arm : arm;
-                damp_fins += p->damp * arm * arm * arm;
-            }
-            break;
-        }
-        default:
-            pcn = pcm = 0;
-            break;
-        }
-
-        /* drag at zero angle of attack, each on the rocket's reference area (eqs. 3.75, 3.97) */
-        if (p->cd_overridden) {
-            pr = p->cd_override;
-        } else {
-            fr = p->friction_area * cf[p->finish < OG_FINISH_COUNT ? p->finish : 0];
-            pr = p->stag_area * stag + p->round_area * round_le + p->base_area * base;
-            if (p->table >= 0)
-                pr += p->table_area * aero_lerp(m->drag_table[p->table], gi, t);
-            {
-                og_real ab = p->base_drag_area;
-                if (p->aft_end && c->thrust_area > 0) {
-                    ab -= c->thrust_area / aref; /* eq. 3.94: the motors' exhaust fills the base */
-                    if (ab < 0)
-                        ab = 0;
-                }
-                ba = ab * base;
-            }
-            pa = p->parasitic_area * stag;
-            if (p->bore_area > 0 && re > 1) {
-                /* tube fins: Darcy-Weisbach pressure drop through the bores, friction factor of
-                 * Swamee and Jain at the bore's Reynolds number (see add_tube_fins in aero.c) */
-                og_real re_d = R_EXP(RC(0.9) * (lnre + p->bore_log_re)); /* Re_D^0.9 */
-                og_real lg = R_LOG(p->bore_rough + RC(5.74) / re_d) * RC(0.43429448190325176);
-                pr += RC(0.25) / (lg * lg) * p->bore_ld * p->bore_area;
+    } else {
+        /* the sums compiled into the model: bodies in four numbers, fins one by one, drag by kind */
+        og_real n0 = q.sinc, nl = q.lift_k, ab, cyaw = 0;
+        sum.cna = n0 * m->sum_cna0 + nl * m->sum_lift;
+        sum.cnax = n0 * m->sum_cna0_x + nl * m->sum_lift_x;
+        sum.cn = sum.cna * q.aoa;
+        sum.cm = sum.cnax * q.aoa / d;
+        for (i = 0; i < m->fin_count; i++) {
+            part_out o;
+            fin_normal(&m->parts[m->fin_parts[i]], &s, &q, &o);
+            sum.cna += o.cna;
+            sum.cnax += o.cnax;
+            sum.cn += o.cn;
+            sum.cm += o.cm;
+            sum.clf += o.clf;
+            sum.cld += o.cld;
+            sum.damp += o.damp;
+            if (o.side != 0) {
+                sum.side += o.side;
+                cyaw += o.side * o.cnax / o.cna / d;
             }
         }
-
-        cna_sum += cna;
-        cnax_sum += cnax;
-        cn += pcn;
-        cm += pcm;
-        cside += pside;
-        cyaw += pside * (cna != 0 ? cnax / cna : 0) / d;
-        clf += pclf;
-        cld += pcld;
-        dfr += fr;
-        dpr += pr;
-        dba += ba;
-        dpa += pa;
-        if (bd && p->component < OG_MAX_COMPONENTS) {
-            og_aero_component *e = &bd->at[p->component];
-            e->used = 1;
-            e->cn_alpha = cna;
-            e->cp = cna != 0 ? cnax / cna : 0;
-            e->cn = pcn;
-            e->cm = pcm;
-            e->cside = pside;
-            e->cyaw = pside * e->cp / d;
-            e->cd_friction = fr;
-            e->cd_pressure = pr;
-            e->cd_base = ba;
-            e->cd_parasitic = pa;
-            e->cl_forcing = pclf;
-            e->cl_damping = pcld;
-        }
+        f->cyaw = cyaw;
+        for (i = 0; i < m->finish_count; i++)
+            sum.fr += m->sum_friction[m->finishes[i]] * finish_cf(m, &q, m->finishes[i]);
+        sum.pr = m->sum_stag * q.stag + m->sum_round * q.round_le + m->sum_base * q.base + m->sum_override;
+        for (i = 0; i < m->table_count; i++)
+            sum.pr += m->table_area[i] * aero_lerp(m->drag_table[i], q.gi, q.t);
+        if (m->has_bores)
+            for (i = 0; i < m->fin_count; i++) {
+                const og_aero_part *p = &m->parts[m->fin_parts[i]];
+                if (!p->cd_overridden)
+                    sum.pr += bore_drag(p, &q);
+            }
+        ab = m->aft_base - thrust;
+        sum.ba = (m->sum_base_drag + (ab > 0 ? ab : 0)) * q.base;
+        sum.pa = m->sum_parasitic * q.stag;
     }
+    if (m->has_shoulder && q.mach > 1)
+        warn |= OG_AERO_WARN_TRANSITION_SPEED;
+    if (m->has_boattail && q.mach > RC(0.8))
+        warn |= OG_AERO_WARN_TRANSITION_SPEED;
 
     /* eqs. 3.59-3.60: pitch and yaw damping about the CG, the body split there into two parts */
     {
-        og_real lf = c->cg - m->x0, la = m->x0 + m->length - c->cg, mul, q;
+        og_real lf = c->cg - m->x0, la = m->x0 + m->length - c->cg, mul, r;
         lf = lf > 0 ? lf : 0;
         la = la > 0 ? la : 0;
-        mul = RC(0.55) * m->body_radius * (lf * lf * lf * lf + la * la * la * la) / (aref * d) + damp_fins;
-        q = c->pitch_rate / vr;
-        f->pitch_damping = mul * q * R_FABS(q);
-        q = c->yaw_rate / vr;
-        f->yaw_damping = mul * q * R_FABS(q);
+        mul = RC(0.55) * m->body_radius * (lf * lf * lf * lf + la * la * la * la) / (m->reference_area * d) + sum.damp;
+        r = c->pitch_rate / q.vr;
+        f->pitch_damping = mul * r * R_FABS(r);
+        r = c->yaw_rate / q.vr;
+        f->yaw_damping = mul * r * R_FABS(r);
     }
 
-    f->cn = cn;
-    f->cn_alpha = cna_sum;
-    f->cp = cna_sum != 0 ? cnax_sum / cna_sum : 0; /* eq. 3.29 */
-    f->cm = cm - f->pitch_damping;
-    f->cside = cside;
-    f->cyaw = cyaw - f->yaw_damping;
-    f->cd_friction = dfr;
-    f->cd_pressure = dpr;
-    f->cd_base = dba;
-    f->cd_parasitic = dpa;
-    f->cd = dfr + dpr + dba + dpa;
-    f->ca = og_aero_axial_factor(a) * f->cd;
-    f->cl_forcing = clf;
-    f->cl_damping = cld;
-    f->cl = clf - cld;
-    f->reynolds = re;
-    if (a > RC(17.5 * AERO_PI / 180.0))
+    f->cn = sum.cn;
+    f->cn_alpha = sum.cna;
+    f->cp = sum.cna != 0 ? sum.cnax / sum.cna : 0; /* eq. 3.29 */
+    f->cm = sum.cm - f->pitch_damping;
+    f->cside = sum.side;
+    f->cyaw -= f->yaw_damping;
+    f->cd_friction = sum.fr;
+    f->cd_pressure = sum.pr;
+    f->cd_base = sum.ba;
+    f->cd_parasitic = sum.pa;
+    f->cd = sum.fr + sum.pr + sum.ba + sum.pa;
+    f->ca = og_aero_axial_factor(q.aoa) * f->cd;
+    f->cl_forcing = sum.clf;
+    f->cl_damping = sum.cld;
+    f->cl = sum.clf - sum.cld;
+    f->reynolds = q.re;
+    if (q.aoa > RC(17.5 * AERO_PI / 180.0))
         warn |= OG_AERO_WARN_LARGE_AOA;
-    if (M > RC(1.1))
+    if (q.mach > RC(1.1))
         warn |= OG_AERO_WARN_SUPERSONIC_BODY;
-    if (M > RC(OG_AERO_MACH_MAX))
+    if (q.mach > RC(OG_AERO_MACH_MAX))
         warn |= OG_AERO_WARN_MACH_RANGE;
     f->warnings = warn;
 }
@@ -450,7 +516,7 @@ og_status og_aero_equilibrium_roll(const og_aero_model *m, const og_aero_conditi
         a = RC(AERO_PI);
     if (!(v > 0))
         return OG_ERR_RANGE;
-    shared_init(&s, m, M, a);
+    shared_init(&s, m, M, a, 1);
     for (i = 0; i < m->part_count; i++)
         if (m->parts[i].type == OG_AERO_PART_FINS)
             forcing += (double)fin_roll_forcing(&m->parts[i], &s, fin_cna1(&m->parts[i], &s));

@@ -480,6 +480,66 @@ static void apply_overrides(og_aero_model *m, const og_rocket *r)
 
 /* ==== the model ===================================================================================== */
 
+/* The sums og_aero_compute uses when it is not asked for a breakdown. */
+static void aggregate(og_aero_model *m)
+{
+    double cna0 = 0, cna0x = 0, lift = 0, liftx = 0, fr[OG_FINISH_COUNT] = { 0 };
+    double stag = 0, round = 0, base = 0, based = 0, par = 0, ovr = 0, aft = 0, tab[OG_MAX_AERO_TABLES] = { 0 };
+    int i;
+    m->fin_count = 0;
+    for (i = 0; i < m->part_count; i++) {
+        const og_aero_part *p = &m->parts[i];
+        if (p->type == OG_AERO_PART_BODY) {
+            cna0 += (double)p->cna0;
+            cna0x += (double)p->cna0 * (double)p->cp0;
+            lift += (double)p->lift;
+            liftx += (double)p->lift * (double)p->lift_x;
+            if (p->shape == 1)
+                m->has_shoulder = 1;
+            if (p->shape == 2)
+                m->has_boattail = 1;
+        } else if (p->type == OG_AERO_PART_FINS || p->type == OG_AERO_PART_TUBE_FINS) {
+            m->fin_parts[m->fin_count++] = (uint16_t)i;
+        }
+        if (p->cd_overridden) {
+            ovr += (double)p->cd_override;
+            continue;
+        }
+        fr[p->finish < OG_FINISH_COUNT ? p->finish : 0] += (double)p->friction_area;
+        stag += (double)p->stag_area;
+        round += (double)p->round_area;
+        base += (double)p->base_area;
+        if (p->aft_end)
+            aft += (double)p->base_drag_area;
+        else
+            based += (double)p->base_drag_area;
+        par += (double)p->parasitic_area;
+        if (p->table >= 0)
+            tab[p->table] += (double)p->table_area;
+        if (p->bore_area > 0)
+            m->has_bores = 1;
+    }
+    m->sum_cna0 = (og_real)cna0;
+    m->sum_cna0_x = (og_real)cna0x;
+    m->sum_lift = (og_real)lift;
+    m->sum_lift_x = (og_real)liftx;
+    m->finish_count = 0;
+    for (i = 0; i < OG_FINISH_COUNT; i++) {
+        m->sum_friction[i] = (og_real)fr[i];
+        if (fr[i] > 0)
+            m->finishes[m->finish_count++] = (uint8_t)i;
+    }
+    m->sum_stag = (og_real)stag;
+    m->sum_round = (og_real)round;
+    m->sum_base = (og_real)base;
+    m->sum_base_drag = (og_real)based;
+    m->sum_parasitic = (og_real)par;
+    m->sum_override = (og_real)ovr;
+    m->aft_base = (og_real)aft;
+    for (i = 0; i < OG_MAX_AERO_TABLES; i++)
+        m->table_area[i] = (og_real)tab[i];
+}
+
 static void mach_tables(og_aero_model *m)
 {
     double k[3], lo[3], hi[3], h = 1e-5;
@@ -634,6 +694,7 @@ og_status og_aero_compile_stages(og_aero_model *m, const og_rocket *r, const og_
             return st;
     }
     apply_overrides(m, r);
+    aggregate(m);
     return OG_OK;
 }
 
