@@ -12,6 +12,8 @@ test_table = [
   ['motor', files('test_motor.c'), 'core', false],
   ['motorfile', files('test_motorfile.c'), 'io', true],
   ['motorref', files('test_motorref.c'), 'reference', true],
+  ['aero', files('test_aero.c'), 'core', false],
+  ['aero-reference', files('test_aero_reference.c'), 'reference', true],
 ]
 foreach t : test_table
   if t[3] and not io_enabled

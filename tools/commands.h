@@ -7,6 +7,7 @@
 
 int og_cmd_info(int argc, char **argv);
 int og_cmd_convert(int argc, char **argv);
+int og_cmd_aero(int argc, char **argv);
 int og_cmd_motors(int argc, char **argv);
 int og_cmd_motor(int argc, char **argv);
 

@@ -5,6 +5,7 @@ ogive_cli_sources = files(
   'cmd_motors.c',
   'cmd_sim.c',
   'common.c',
+  'cmd_aero.c',
 )
 # Where the shipped motors are (installed by the root meson.build), and the source tree's copy that
 # `ogive motors` reads when it runs from this build directory.
@@ -25,6 +26,12 @@ if io_enabled
   test('ogive-motors', ogive_cli, args: ['motors', '--json'], suite: 'tools')
   test('ogive-motor', ogive_cli, args: ['motor', meson.project_source_root() / 'motors' / 'Estes_C6.eng'],
        suite: 'tools')
+  test('ogive-aero', ogive_cli, args: ['aero', '--example', '--mach', '0.5', '--aoa', '2'], suite: 'tools')
+  test('ogive-aero-json', ogive_cli, args: ['aero', '--example', '--json'], suite: 'tools')
+  test('ogive-aero-sweep', ogive_cli, args: ['aero', '--example', '--sweep', 'mach', '0:2:0.1', '--json'],
+       suite: 'tools')
+  test('ogive-aero-bad-option', ogive_cli, args: ['aero', '--example', '--mach', 'fast'], suite: 'tools',
+       should_fail: true)
 endif
 
 # Motor database load time: ogive-bench-motors DIR... (not a test; see docs/motors.md for figures).

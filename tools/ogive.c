@@ -15,6 +15,8 @@ static const command commands[] = {
     { "motors", og_cmd_motors, "motors [--class C] [--manufacturer M] [--diameter MM] [--json]   the motor database" },
     { "motor", og_cmd_motor, "motor [--json] FILE|NAME   a motor's figures and thrust curve" },
     { "sim", og_cmd_sim, "sim FILE.ork [--sim N|--all] [--csv OUT] [--seed S] [--json] [--motors DIR]   fly it" },
+    { "aero", og_cmd_aero, "aero FILE.ork|--example [--mach M] [--aoa DEG] [--cg M] [--sweep mach A:B:STEP] [--json]\n"
+                           "      CP, CG, stability, CNa and drag parts of the rocket and each component" },
 };
 
 static int usage(FILE *out)

@@ -98,7 +98,7 @@ og_status og_model_compile(og_model *m, const og_rocket *rocket, int config, con
         m->stage_length[i] = m->layout.at[m->stages[i]].length;
         m->separation_event[i] = ev ? ev->event : s->u.stage.separation_event;
         m->separation_delay[i] = ev ? ev->delay : s->u.stage.separation_delay;
-        if ((st = og_aero_compile_stages(&m->aero[i], rocket, &m->layout, i, err)) != OG_OK)
+        if ((st = og_aero_compile_stages(&m->aero[i], rocket, &m->layout, 0, i, err)) != OG_OK)
             return st;
         m->tumble_drag_area[i] = (og_real)tumble_area(m, i);
     }
