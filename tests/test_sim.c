@@ -310,6 +310,63 @@ static void test_event_order(void **state)
     assert_near(ejection, 4.5, 1e-6, 0);
 }
 
+/* GIVEN the example rocket without its fins (CP ahead of the CG: unstable) THEN the flight ends with
+ * the unstable event raised, an end event, bounded steps and no NaN in the summary */
+static void test_unstable(void **state)
+{
+    og_sim_config cfg;
+    og_error err;
+    const og_motor *motors[1] = { &motor };
+    og_motor_slot slot;
+    int config, i, unstable = 0, end = 0;
+    (void)state;
+    make_motor(6.0, 1.5, 0.012, 0.024);
+    assert_int_equal(og_example_simple(&rocket), OG_OK);
+    assert_int_equal(og_rocket_remove(&rocket, og_rocket_find(&rocket, "Trapezoidal fin set")), OG_OK);
+    assert_int_equal(og_rocket_add_config(&rocket, "test", &config), OG_OK);
+    memset(&slot, 0, sizeof slot);
+    slot.delay = 3;
+    slot.ignition_event = OG_EVENT_AUTOMATIC;
+    assert_int_equal(og_rocket_set_motor(&rocket, config, og_rocket_find(&rocket, "Motor mount"), &slot), OG_OK);
+    assert_int_equal(og_model_compile(&model, &rocket, config, motors, &err), OG_OK);
+    memset(&cfg, 0, sizeof cfg);
+    og_launch_defaults(&launch);
+    assert_int_equal(og_sim_init(&sim, &model, &launch, &cfg, &err), OG_OK);
+    {
+        og_status st = og_sim_run(&sim);
+        assert_true(st == OG_OK || st == OG_ERR_STATE);
+    }
+    for (i = 0; i < sim.summary.event_count; i++) {
+        unstable |= sim.summary.events[i].type == OG_SIM_UNSTABLE;
+        end |= sim.summary.events[i].type == OG_SIM_END;
+    }
+    print_message("unstable flight: %d steps, apogee %.1f m, flight %.1f s\n", sim.summary.steps,
+                  (double)sim.summary.apogee, (double)sim.summary.flight_time);
+    assert_true(unstable);
+    assert_true(end);
+    assert_true(sim.done);
+    assert_true(sim.summary.steps < 200000);
+    assert_true(isfinite((double)sim.summary.apogee) && isfinite((double)sim.summary.max_velocity) &&
+                isfinite((double)sim.summary.flight_time));
+}
+
+/* GIVEN a motor that is never ignited THEN the flight ends at once on the pad, not after 1200 s */
+static void test_no_ignition(void **state)
+{
+    og_sim_config cfg;
+    og_error err;
+    (void)state;
+    make_motor(6.0, 1.5, 0.012, 0.024);
+    compile(3.0);
+    model.motors[0].ignition = OG_EVENT_NEVER;
+    memset(&cfg, 0, sizeof cfg);
+    calm();
+    assert_int_equal(og_sim_init(&sim, &model, &launch, &cfg, &err), OG_OK);
+    assert_int_equal(og_sim_run(&sim), OG_OK);
+    assert_true(sim.summary.steps < 5);
+    assert_near(sim.summary.apogee, 0, 0, 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -319,6 +376,8 @@ int main(void)
         cmocka_unit_test(test_terminal_velocity),
         cmocka_unit_test(test_repeatable),
         cmocka_unit_test(test_event_order),
+        cmocka_unit_test(test_unstable),
+        cmocka_unit_test(test_no_ignition),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

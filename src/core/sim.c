@@ -518,6 +518,7 @@ static void separate(og_sim *s, int stage, og_sim_event *out, int max, int *n)
     main->last_stage = stage - 1;
     s->attached_lowest = stage - 1;
     raise(s, OG_SIM_SEPARATION, 0, stage, out, max, n);
+    raise(s, OG_SIM_TUMBLE, stage, stage, out, max, n);
     for (r = 0; r < s->model->recovery_count; r++) {
         const og_model_recovery *rv = &s->model->recovery[r];
         if (rv->deploy.event == OG_EVENT_SEPARATION && rv->stage == stage && !s->deployed[r])
@@ -911,12 +912,26 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
             s->summary.max_mach = s->data.mach;
         record(s);
     }
+    /* a rocket flying backwards under thrust, off the rod: say so once (the flight goes on) */
+    if (!s->unstable && s->branch[0].active && s->branch[0].six_dof && !s->branch[0].on_rod &&
+        s->data.thrust > 0 && s->data.aoa > (og_real)(PI / 2)) {
+        s->unstable = 1;
+        raise(s, OG_SIM_UNSTABLE, 0, -1, out, max, &n);
+    }
     if (s->config.listener.step && s->config.listener.step(s->config.listener.user, s))
         s->done = 1;
 
     /* the end */
     {
         int any = 0;
+        /* still on the pad with nothing burning and nothing to come: nothing will ever happen */
+        if (!s->branch[0].lifted && !s->pending_count) {
+            int burning = 0;
+            for (i = 0; i < m->motor_count; i++)
+                burning |= s->motor_ignited[i] && !s->motor_burnt[i];
+            if (!burning)
+                s->done = 1;
+        }
         for (bi = 0; bi < OG_MAX_STAGES; bi++)
             any |= s->branch[bi].active;
         if (!any || (double)s->time >= (double)s->config.max_time - 1e-9 || s->summary.steps >= s->config.max_steps ||
