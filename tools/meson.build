@@ -26,6 +26,11 @@ if io_enabled
   test('ogive-motors', ogive_cli, args: ['motors', '--json'], suite: 'tools')
   test('ogive-motor', ogive_cli, args: ['motor', meson.project_source_root() / 'motors' / 'Estes_C6.eng'],
        suite: 'tools')
+  mini = meson.project_source_root() / 'tests' / 'data' / 'mini.ork'
+  test('ogive-info-ork', ogive_cli, args: ['info', mini, '--json'], suite: 'tools')
+  test('ogive-sim', ogive_cli, args: ['sim', mini, '--json'], suite: 'tools')
+  test('ogive-sim-csv', ogive_cli, args: ['sim', mini, '--csv', meson.current_build_dir() / 'mini.csv'], suite: 'tools')
+  test('ogive-sim-missing', ogive_cli, args: ['sim', mini + '.nope'], suite: 'tools', should_fail: true)
   test('ogive-aero', ogive_cli, args: ['aero', '--example', '--mach', '0.5', '--aoa', '2'], suite: 'tools')
   test('ogive-aero-json', ogive_cli, args: ['aero', '--example', '--json'], suite: 'tools')
   test('ogive-aero-sweep', ogive_cli, args: ['aero', '--example', '--sweep', 'mach', '0:2:0.1', '--json'],
