@@ -324,6 +324,37 @@ static const bad_file bad_files[] = {
     { "fin point without y", "<crosssection>airfoil</crosssection>", "<crosssection>airfoil</crosssection>", OG_OK, NULL },
 };
 
+/* GIVEN the bundled example design with a configuration WHEN a new document is made for it, saved and
+ * loaded THEN it is a ZIP of format 1.10 and the design comes back byte for byte */
+static void test_new_design(void **state)
+{
+    static og_rocket r;
+    og_ork *o, *o2;
+    og_error err;
+    og_motor_slot slot;
+    int config;
+    char path[300];
+    (void)state;
+    assert_int_equal(og_example_simple(&r), OG_OK);
+    assert_int_equal(og_rocket_add_config(&r, "cfg-1", &config), OG_OK);
+    memset(&slot, 0, sizeof slot);
+    strcpy(slot.manufacturer, "Estes");
+    strcpy(slot.designation, "C6");
+    slot.delay = 5;
+    slot.ignition_event = OG_EVENT_AUTOMATIC;
+    assert_int_equal(og_rocket_set_motor(&r, config, og_rocket_find(&r, "Motor mount"), &slot), OG_OK);
+    assert_int_equal(og_ork_create(&r, &o, &err), OG_OK);
+    snprintf(path, sizeof path, "%s/new.ork", tmpdir);
+    assert_int_equal(og_ork_save(o, path, &err), OG_OK);
+    og_ork_free(o);
+    if (og_ork_load(path, &o2, &err) != OG_OK)
+        fail_msg("%s", err.message);
+    assert_int_equal(og_ork_container(o2), OG_CONTAINER_ZIP);
+    assert_string_equal(og_ork_version(o2), "1.10");
+    assert_memory_equal(&r, og_ork_rocket(o2), sizeof r);
+    og_ork_free(o2);
+}
+
 /* GIVEN each malformed variant of the small design THEN the status and a message naming where */
 static void test_malformed(void **state)
 {
@@ -752,6 +783,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_read_values),
         cmocka_unit_test(test_edit_round_trip),
         cmocka_unit_test(test_structural_edits),
+        cmocka_unit_test(test_new_design),
         cmocka_unit_test(test_malformed),
         cmocka_unit_test(test_unknown_component),
         cmocka_unit_test(test_containers_hostile),

@@ -6,11 +6,49 @@
 #include "commands.h"
 #include "ogive/ogive.h"
 #include "ogive/ork.h"
+#include "ogive/flight.h"
 
 #define DEG (3.14159265358979323846 / 180.0)
 
 static og_layout layout;
 static og_mass_table table;
+static og_model model;
+static og_sim sim;
+
+/* Mass and CG at ignition with the default configuration's motors: 0 when there are none or a motor
+ * is not in the database (*why says which). */
+static int with_motors(og_rocket *r, char **dirs, int ndirs, double *mass, double *cg, char *why, size_t size)
+{
+    og_motordb *db;
+    const og_motor *motors[OG_MAX_MOUNTS];
+    og_error err;
+    og_launch launch;
+    int ok = 0;
+    why[0] = 0;
+    if (r->default_config < 0 || r->configs[r->default_config].slot_count == 0) {
+        snprintf(why, size, "no motor configuration");
+        return 0;
+    }
+    db = og_tool_motordb(dirs, ndirs);
+    if (!db)
+        return 0;
+    og_launch_defaults(&launch);
+    if (og_motordb_resolve(db, r, r->default_config, motors, NULL, 0, &err) != OG_OK)
+        snprintf(why, size, "%s", err.message);
+    else if (og_model_compile(&model, r, r->default_config, motors, &err) != OG_OK ||
+             og_sim_init(&sim, &model, &launch, NULL, &err) != OG_OK)
+        snprintf(why, size, "%s", err.message);
+    else {
+        *mass = (double)sim.data.mass;
+        *cg = (double)sim.data.cg;
+        ok = 1;
+    }
+    og_motordb_free(db);
+    return ok;
+}
+
+static double motor_mass = NAN, motor_cg = NAN;
+static char motor_why[400];
 
 static void json_real(double v)
 {
@@ -109,8 +147,13 @@ static void print_text(og_rocket *r, og_ork *ork)
     printf("  diameter    %8.1f mm\n", 2000.0 * (double)layout.max_radius);
     printf("  mass        %8.2f g (without motors)\n", 1000.0 * (double)t->mass);
     printf("  CG          %8.1f mm from the nose tip (without motors)\n", 1000.0 * (double)t->cg);
-    printf("  inertia     %8.3g kg m^2 longitudinal, %.3g kg m^2 rotational\n\n", (double)t->inertia_long,
+    printf("  inertia     %8.3g kg m^2 longitudinal, %.3g kg m^2 rotational\n", (double)t->inertia_long,
            (double)t->inertia_rot);
+    if (isfinite(motor_mass))
+        printf("  with motors %8.2f g, CG %.1f mm (default configuration, at ignition)\n\n", 1000.0 * motor_mass,
+               1000.0 * motor_cg);
+    else
+        printf("  with motors (unknown: %s)\n\n", motor_why);
     printf("  %-36s %8s %9s %8s  %s\n", "component", "x mm", "mass g", "CG mm", "");
     for (k = og_rocket_next(r, OG_ROOT, &depth); k != OG_NONE; k = og_rocket_next(r, k, &depth)) {
         char label[96];
@@ -171,6 +214,10 @@ static void print_json(og_rocket *r, og_ork *ork)
     json_real((double)t->inertia_long);
     printf(", \"inertia_rot_kgm2\": ");
     json_real((double)t->inertia_rot);
+    printf(", \"mass_with_motors_kg\": ");
+    json_real(motor_mass);
+    printf(", \"cg_with_motors_m\": ");
+    json_real(motor_cg);
     printf(", \"components\": [");
     for (k = og_rocket_next(r, OG_ROOT, &depth); k != OG_NONE; k = og_rocket_next(r, k, &depth)) {
         const og_mass_props *m = r->components[k].kind == OG_KIND_STAGE ? &table.subtree[k] : &table.own[k];
@@ -242,7 +289,8 @@ static void print_json(og_rocket *r, og_ork *ork)
 
 int og_cmd_info(int argc, char **argv)
 {
-    int json = 0, i, example = 0;
+    int json = 0, i, example = 0, ndirs = 0;
+    char *dirs[16];
     const char *file = NULL;
     og_error err;
     og_ork *ork = NULL;
@@ -253,8 +301,10 @@ int og_cmd_info(int argc, char **argv)
             json = 1;
         else if (!strcmp(argv[i], "--example"))
             example = 1;
+        else if (!strcmp(argv[i], "--motors") && i + 1 < argc && ndirs < 16)
+            dirs[ndirs++] = argv[++i];
         else if (argv[i][0] == '-') {
-            fprintf(stderr, "ogive info: unknown option '%s'\nusage: ogive info FILE.ork|--example [--json]\n", argv[i]);
+            fprintf(stderr, "ogive info: unknown option '%s'\nusage: ogive info FILE.ork|--example [--json] [--motors DIR]\n", argv[i]);
             return 2;
         } else
             file = argv[i];
@@ -280,6 +330,10 @@ int og_cmd_info(int argc, char **argv)
         fprintf(stderr, "ogive info: %s\n", err.message);
         og_ork_free(ork);
         return 1;
+    }
+    if (!with_motors(r, dirs, ndirs, &motor_mass, &motor_cg, motor_why, sizeof motor_why)) {
+        motor_mass = NAN;
+        motor_cg = NAN;
     }
     if (json)
         print_json(r, ork);

@@ -65,6 +65,10 @@ OG_EXPORT OG_CHECK_RESULT og_status og_ork_load(const char *path, og_ork **ork, 
 OG_EXPORT OG_CHECK_RESULT og_status og_ork_load_memory(const void *data, size_t size, const char *name,
                                                        og_ork **ork, og_error *err);
 
+/* A new document for a design made in ogive (copied): format 1.10 in a ZIP container, no simulations.
+ * Saving it writes every component. */
+OG_EXPORT OG_CHECK_RESULT og_status og_ork_create(const og_rocket *rocket, og_ork **ork, og_error *err);
+
 OG_EXPORT void og_ork_free(og_ork *ork);
 
 /* The design; it may be edited in place and saved. */

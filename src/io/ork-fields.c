@@ -265,6 +265,19 @@ void og_ork_format_real(char *buf, size_t size, double v)
         snprintf(buf, size, "%s", v != v ? "NaN" : v > 0 ? "Infinity" : "-Infinity");
         return;
     }
+    /* the fewest decimals that read back as the same double, in plain notation where that is short */
+    if (v != 0 && fabs(v) >= 1e-4 && fabs(v) < 1e15) {
+        for (prec = 0; prec <= 20; prec++) {
+            snprintf(buf, size, "%.*f", prec, v);
+            if (strtod(buf, NULL) == v)
+                break;
+        }
+        if (prec <= 20 && strlen(buf) <= 24) {
+            if (!strchr(buf, '.') && strlen(buf) + 2 < size)
+                strcat(buf, ".0");
+            return;
+        }
+    }
     for (prec = 1; prec <= 17; prec++) {
         snprintf(buf, size, "%.*g", prec, v);
         if (strtod(buf, NULL) == v)

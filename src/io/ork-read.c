@@ -1320,6 +1320,47 @@ og_status og_ork_load(const char *path, og_ork **out, og_error *err)
     return st;
 }
 
+og_status og_ork_create(const og_rocket *rocket, og_ork **out, og_error *err)
+{
+    static const char skeleton[] = "<?xml version='1.0' encoding='utf-8'?>\n"
+                                   "<openrocket version=\"1.10\" creator=\"ogive\">\n"
+                                   "  <rocket>\n"
+                                   "    <name></name>\n"
+                                   "    <subcomponents>\n"
+                                   "    </subcomponents>\n"
+                                   "  </rocket>\n"
+                                   "</openrocket>\n";
+    og_ork *ork;
+    og_error verr;
+    og_error_clear(err);
+    if (!rocket || !out)
+        return og_error_set(err, OG_ERR_INVALID, "no design or no output given");
+    *out = NULL;
+    if (og_rocket_validate(rocket, &verr) != OG_OK) {
+        if (err)
+            *err = verr;
+        return verr.status;
+    }
+    ork = calloc(1, sizeof *ork);
+    if (!ork)
+        return og_error_set(err, OG_ERR_NOMEM, "out of memory");
+    ork->doc = xmlReadMemory(skeleton, (int)sizeof skeleton - 1, "new.ork", NULL, XML_PARSE_NONET);
+    if (!ork->doc) {
+        og_ork_free(ork);
+        return og_error_set(err, OG_ERR_NOMEM, "cannot make a new document");
+    }
+    og_copy_str(ork->version, sizeof ork->version, "1.10");
+    ork->container = OG_CONTAINER_ZIP;
+    ork->rocket_node = child(xmlDocGetRootElement(ork->doc), "rocket");
+    ork->nodes[OG_ROOT] = ork->rocket_node;
+    ork->rocket = *rocket;
+    og_rocket_init(&ork->loaded, "");
+    ork->loaded.components[OG_ROOT].name[0] = 0;
+    ork->loaded.count = 0; /* nothing of the design is in the tree yet */
+    *out = ork;
+    return OG_OK;
+}
+
 void og_ork_free(og_ork *ork)
 {
     int i;

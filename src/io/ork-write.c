@@ -28,6 +28,21 @@ static xmlNodePtr child(xmlNodePtr n, const char *name)
     return NULL;
 }
 
+/* A newline and two spaces per level of n's depth in the document. */
+static void depth_indent(xmlNodePtr n, int extra, char *buf, size_t size)
+{
+    int depth = extra;
+    size_t i = 0;
+    for (; n && n->type == XML_ELEMENT_NODE; n = n->parent)
+        depth++;
+    buf[i++] = '\n';
+    while (depth-- > 0 && i + 3 < size) {
+        buf[i++] = ' ';
+        buf[i++] = ' ';
+    }
+    buf[i] = 0;
+}
+
 /* Indentation of the children of n as the file has it, for new elements to line up. */
 static void indent_of(xmlNodePtr n, char *buf, size_t size)
 {
@@ -39,7 +54,7 @@ static void indent_of(xmlNodePtr n, char *buf, size_t size)
             og_copy_str(buf, size, nl ? nl : t);
             return;
         }
-    og_copy_str(buf, size, "\n  ");
+    depth_indent(n, 0, buf, size);
 }
 
 /* Appends <name>value</name> to n, before its <subcomponents> if it has one. */
@@ -52,6 +67,8 @@ static xmlNodePtr add_element(xmlNodePtr n, const char *name, const char *value)
     if (value)
         xmlNodeAddContent(e, (const xmlChar *)value);
     ws = xmlNewText((const xmlChar *)ind);
+    /* the element goes in first and its indentation before it, so that libxml2 never merges two text
+     * nodes into one */
     if (subs) {
         xmlAddPrevSibling(subs, e);
         xmlAddNextSibling(e, ws);
@@ -59,11 +76,14 @@ static xmlNodePtr add_element(xmlNodePtr n, const char *name, const char *value)
         xmlNodePtr last = n->last;
         if (last && last->type == XML_TEXT_NODE) {
             /* keep the closing tag's indentation after the new element */
-            xmlAddPrevSibling(last, ws);
             xmlAddPrevSibling(last, e);
+            xmlAddPrevSibling(e, ws);
         } else {
-            xmlAddChild(n, ws);
+            char close[64];
+            depth_indent(n, -1, close, sizeof close);
             xmlAddChild(n, e);
+            xmlAddPrevSibling(e, ws);
+            xmlAddChild(n, xmlNewText((const xmlChar *)close));
         }
     }
     return e;
@@ -262,6 +282,25 @@ static void write_component(xmlNodePtr n, const og_component *c, const og_compon
     if (c->kind == OG_KIND_PARACHUTE &&
         (!old || memcmp(&old->u.parachute.line_material, &c->u.parachute.line_material, sizeof c->u.parachute.line_material)))
         write_material(n, "linematerial", &c->u.parachute.line_material);
+    if ((c->kind == OG_KIND_TRAPEZOID_FINS || c->kind == OG_KIND_ELLIPTICAL_FINS || c->kind == OG_KIND_FREEFORM_FINS)) {
+        char buf[40];
+        if (!old || old->u.fins.fillet_density != c->u.fins.fillet_density) {
+            og_material fm;
+            memset(&fm, 0, sizeof fm);
+            fm.type = OG_MATERIAL_BULK;
+            fm.density = c->u.fins.fillet_density;
+            og_copy_str(fm.name, sizeof fm.name, "Fillet");
+            write_material(n, "filletmaterial", &fm);
+        }
+        if (!old || old->u.fins.tab_position != c->u.fins.tab_position) {
+            xmlNodePtr e;
+            og_ork_format_real(buf, sizeof buf, (double)c->u.fins.tab_position);
+            set_element(n, "tabposition", buf);
+            e = child(n, "tabposition");
+            if (e)
+                xmlSetProp(e, (const xmlChar *)"relativeto", (const xmlChar *)"front");
+        }
+    }
     if (c->kind == OG_KIND_FREEFORM_FINS &&
         (!old || old->u.fins.point_count != c->u.fins.point_count ||
          memcmp(old->u.fins.points, c->u.fins.points, sizeof c->u.fins.points)))
@@ -399,9 +438,18 @@ og_status og_ork_update_tree(og_ork *ork, og_error *err)
             ork->nodes[i] = NULL;
         }
     }
-    /* the rocket's name */
+    /* the rocket's own fields */
     if (strcmp(rk->name, ork->loaded.name))
         set_element(ork->rocket_node, "name", rk->name);
+    if (rk->reference_type != ork->loaded.reference_type || ork->loaded.count == 0)
+        set_element(ork->rocket_node, "referencetype",
+                    rk->reference_type == OG_REFERENCE_NOSECONE ? "nosecone"
+                    : rk->reference_type == OG_REFERENCE_CUSTOM ? "custom" : "maximum");
+    if (rk->custom_reference_length != ork->loaded.custom_reference_length) {
+        char buf[40];
+        og_ork_format_real(buf, sizeof buf, (double)rk->custom_reference_length);
+        set_element(ork->rocket_node, "customreference", buf);
+    }
     /* new configurations */
     for (i = ork->loaded.config_count; i < rk->config_count; i++) {
         xmlNodePtr e = add_element(ork->rocket_node, "motorconfiguration", NULL);
@@ -410,6 +458,15 @@ og_status og_ork_update_tree(og_ork *ork, og_error *err)
             add_element(e, "name", rk->configs[i].name);
         ork->config_nodes[i] = e;
     }
+    /* the default configuration */
+    if (rk->default_config != ork->loaded.default_config || rk->config_count != ork->loaded.config_count)
+        for (i = 0; i < rk->config_count; i++)
+            if (ork->config_nodes[i]) {
+                if (i == rk->default_config)
+                    xmlSetProp(ork->config_nodes[i], (const xmlChar *)"default", (const xmlChar *)"true");
+                else
+                    xmlUnsetProp(ork->config_nodes[i], (const xmlChar *)"default");
+            }
     /* components in tree order: new ones made, moved ones relinked, changed fields written */
     for (k = og_rocket_next(rk, OG_ROOT, NULL); k != OG_NONE; k = og_rocket_next(rk, k, NULL)) {
         const og_component *c = &rk->components[k];
@@ -424,10 +481,13 @@ og_status og_ork_update_tree(og_ork *ork, og_error *err)
             ork->nodes[k] = n;
             if (subs->last && subs->last->type == XML_TEXT_NODE)
                 xmlAddPrevSibling(subs->last, n);
-            else
+            else {
+                char close[64];
                 xmlAddChild(subs, n);
+                depth_indent(subs, -1, close, sizeof close);
+                xmlAddNextSibling(n, xmlNewText((const xmlChar *)close));
+            }
             xmlAddPrevSibling(n, xmlNewText((const xmlChar *)(ind[0] ? ind : "\n")));
-            xmlAddChild(n, xmlNewText((const xmlChar *)"\n"));
         } else if (n->parent != subs || c->parent != ork->loaded.components[k].parent) {
             xmlUnlinkNode(n);
             xmlAddChild(subs, n);
