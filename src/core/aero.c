@@ -203,7 +203,7 @@ static og_status add_body(og_aero_model *m, const og_rocket *r, const og_layout 
         f = gamma <= 1.0 ? 1.0 : gamma >= 3.0 ? 0.0 : (3.0 - gamma) / 2.0;
         p->base_area = (og_real)(f * (a0 - a1) / aref);
         p->shape = 2;
-    } else if (profiled && L < SHORT_LEN) {
+    } else if (c->kind != OG_KIND_BODY_TUBE && L < SHORT_LEN) {
         /* a transition too short to have a shape: a step (as OpenRocket 1.0 treats it) */
         if (r1 > r0)
             p->stag_area = (og_real)((a1 - a0) / aref);
