@@ -5,10 +5,14 @@ test_table = [
   ['geometry', files('test_geometry.c'), 'core', false],
   ['mass', files('test_mass.c'), 'core', false],
   ['atmosphere', files('test_atmosphere.c'), 'core', false],
-  ['aero', files('test_aero.c'), 'core', false],
+  ['sim', files('test_sim.c'), 'core', false],
+  ['sim-reference', files('test_sim_reference.c'), 'reference', true],
+  ['golden', files('test_golden.c'), 'io', true],
   ['ork', files('test_ork.c'), 'io+reference', true],
   ['motor', files('test_motor.c'), 'core', false],
   ['motorfile', files('test_motorfile.c'), 'io', true],
+  ['motorref', files('test_motorref.c'), 'reference', true],
+  ['aero', files('test_aero.c'), 'core', false],
   ['aero-reference', files('test_aero_reference.c'), 'reference', true],
 ]
 foreach t : test_table
@@ -36,3 +40,14 @@ if cxx_found
   header_args += [meson.get_compiler('cpp').get_id() == 'clang' ? 'clang++' : 'g++']
 endif
 test('headers', find_program('check-headers.sh'), args: header_args, suite: 'build')
+
+# libFuzzer targets (clang, -Dfuzz=enabled): build/tests/fuzz-motorfile [CORPUS_DIR]
+if get_option('fuzz').enabled() and io_enabled
+  if cc.get_id() != 'clang'
+    error('-Dfuzz=enabled needs clang (CC=clang)')
+  endif
+  executable('fuzz-motorfile', files('fuzz/fuzz_motorfile.c'),
+    dependencies: [ogive_dep],
+    c_args: ['-fsanitize=fuzzer,address,undefined'],
+    link_args: ['-fsanitize=fuzzer,address,undefined'])
+endif

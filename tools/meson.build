@@ -2,21 +2,47 @@
 ogive_cli_sources = files(
   'ogive.c',
   'cmd_info.c',
+  'cmd_motors.c',
+  'cmd_sim.c',
+  'common.c',
   'cmd_aero.c',
 )
+# Where the shipped motors are (installed by the root meson.build), and the source tree's copy that
+# `ogive motors` reads when it runs from this build directory.
+motors_args = [
+  '-DOG_MOTORS_DIR="' + (get_option('prefix') / get_option('datadir') / 'ogive' / 'motors') + '"',
+  '-DOG_SOURCE_MOTORS_DIR="' + (meson.project_source_root() / 'motors') + '"',
+  '-DOG_BUILD_ROOT="' + meson.project_build_root() + '"',
+]
 if io_enabled
   ogive_cli = executable('ogive', ogive_cli_sources,
     dependencies: [ogive_dep],
-    c_args: ['-D_POSIX_C_SOURCE=200809L'],
+    c_args: ['-D_POSIX_C_SOURCE=200809L'] + motors_args,
     install: true)
 endif
 
 if io_enabled
   test('ogive-info', ogive_cli, args: ['info', '--example'], suite: 'tools')
+  test('ogive-motors', ogive_cli, args: ['motors', '--json'], suite: 'tools')
+  test('ogive-motor', ogive_cli, args: ['motor', meson.project_source_root() / 'motors' / 'Estes_C6.eng'],
+       suite: 'tools')
+  mini = meson.project_source_root() / 'tests' / 'data' / 'mini.ork'
+  test('ogive-info-ork', ogive_cli, args: ['info', mini, '--json'], suite: 'tools')
+  test('ogive-sim', ogive_cli, args: ['sim', mini, '--json'], suite: 'tools')
+  test('ogive-sim-csv', ogive_cli, args: ['sim', mini, '--csv', meson.current_build_dir() / 'mini.csv'], suite: 'tools')
+  test('ogive-sim-missing', ogive_cli, args: ['sim', mini + '.nope'], suite: 'tools', should_fail: true)
   test('ogive-aero', ogive_cli, args: ['aero', '--example', '--mach', '0.5', '--aoa', '2'], suite: 'tools')
   test('ogive-aero-json', ogive_cli, args: ['aero', '--example', '--json'], suite: 'tools')
   test('ogive-aero-sweep', ogive_cli, args: ['aero', '--example', '--sweep', 'mach', '0:2:0.1', '--json'],
        suite: 'tools')
   test('ogive-aero-bad-option', ogive_cli, args: ['aero', '--example', '--mach', 'fast'], suite: 'tools',
        should_fail: true)
+endif
+
+# Motor database load time: ogive-bench-motors DIR... (not a test; see docs/motors.md for figures).
+if io_enabled
+  executable('ogive-bench-motors', files('bench-motors.c'),
+    dependencies: [ogive_dep],
+    c_args: ['-D_POSIX_C_SOURCE=200809L'],
+    install: false)
 endif

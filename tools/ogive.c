@@ -12,6 +12,9 @@ typedef struct command {
 static const command commands[] = {
     { "info", og_cmd_info, "info FILE.ork|--example [--json]   the design tree, length, diameter, mass, CG, simulations" },
     { "convert", og_cmd_convert, "convert IN.ork OUT.ork [--container plain|gzip|zip]   load and save (round trip)" },
+    { "motors", og_cmd_motors, "motors [--class C] [--manufacturer M] [--diameter MM] [--json]   the motor database" },
+    { "motor", og_cmd_motor, "motor [--json] FILE|NAME   a motor's figures and thrust curve" },
+    { "sim", og_cmd_sim, "sim FILE.ork [--sim N|--all] [--csv OUT] [--seed S] [--json] [--motors DIR]   fly it" },
     { "aero", og_cmd_aero, "aero FILE.ork|--example [--mach M] [--aoa DEG] [--cg M] [--sweep mach A:B:STEP] [--json]\n"
                            "      CP, CG, stability, CNa and drag parts of the rocket and each component" },
 };

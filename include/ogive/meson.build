@@ -9,11 +9,13 @@ public_headers = files(
   'launch.h',
   'atmosphere.h',
   'wind.h',
+  'sim.h',
   'ogive.h',
   'io.h',
   'ork.h',
   'motor.h',
   'motorfile.h',
   'motordb.h',
+  'flight.h',
 )
 install_headers(public_headers, subdir: 'ogive')
