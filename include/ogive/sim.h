@@ -61,6 +61,8 @@ typedef struct og_model {
     og_real separation_delay[OG_MAX_STAGES];
     og_aero_model aero[OG_MAX_STAGES];         /* aero[k]: stages 0..k attached */
     og_real tumble_drag_area[OG_MAX_STAGES];   /* m^2, CD A of stage k alone tumbling */
+    uint8_t needs_theta[OG_MAX_STAGES];        /* the stack has a 1- or 2-fin set: the flow's lateral
+                                                  direction matters */
     int motor_count;
     og_model_motor motors[OG_MAX_MOUNTS];
     int recovery_count;
@@ -226,6 +228,15 @@ typedef struct og_sim {
     og_real pitch_omega2;        /* (rad/s)^2, the pitch oscillation's natural frequency squared */
     og_real roll_lambda;         /* 1/s, the roll damping's decay rate */
     int unstable;                /* OG_SIM_UNSTABLE was raised */
+    og_real gravity_surface;     /* m/s^2 at sea level at the launch latitude */
+    og_air air0;                 /* the air at air_altitude, and its slopes per metre: the RK4 stages */
+    og_air air_slope;            /*   of one step use it to first order (the error is ~1e-7) */
+    og_real air_altitude;        /* m above sea level; NaN: none */
+    int k1_valid;                /* k1 of the next step is the last record's derivative */
+    int inertia_valid;           /* inertia_cache holds the main branch's masses at inertia_time */
+    og_real inertia_time;
+    og_real inertia_cache[7];
+    og_real k1_cache[12];
 } og_sim;
 
 /* Readies a flight of `model` under `launch`; cfg may be NULL for defaults. */

@@ -35,6 +35,7 @@ typedef struct og_wind {
     og_real sample_a, sample_b; /* normalised samples at the start and end of the current 1/20 s */
     long index;                /* index of sample_a */
     og_real ground_altitude;   /* m above sea level of the launch site */
+    og_real dir_sin, dir_cos;  /* of the average wind's direction */
 } og_wind;
 
 /* Starts the wind of `launch` (which must outlive it) with the generator seeded by `seed`. */

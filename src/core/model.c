@@ -101,6 +101,14 @@ og_status og_model_compile(og_model *m, const og_rocket *rocket, int config, con
         if ((st = og_aero_compile_stages(&m->aero[i], rocket, &m->layout, 0, i, err)) != OG_OK)
             return st;
         m->tumble_drag_area[i] = (og_real)tumble_area(m, i);
+        {
+            int q;
+            for (q = 0; q < m->aero[i].part_count; q++) {
+                const og_aero_part *pt = &m->aero[i].parts[q];
+                if ((pt->type == OG_AERO_PART_FINS || pt->type == OG_AERO_PART_TUBE_FINS) && pt->count <= 2)
+                    m->needs_theta[i] = 1;
+            }
+        }
     }
 
     /* motors of the configuration */

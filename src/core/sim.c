@@ -60,15 +60,18 @@ static quat qnorm(quat q)
 /* The unit quaternion of a rotation by the vector r (angle |r| about r), eq. 4.13. */
 static quat qrot(vec r)
 {
-    double a = vlen(r);
+    double a2 = vdot(r, r), a;
     quat q;
-    if (a < 1e-12) {
-        q.w = 1.0;
-        q.x = 0.5 * r.x;
-        q.y = 0.5 * r.y;
-        q.z = 0.5 * r.z;
-        return qnorm(q);
+    if (a2 < 1e-6) {
+        /* |r| < 1e-3: the series of cos(a/2) and sin(a/2)/a, exact to 1e-19 */
+        double k = 0.5 - a2 / 48.0;
+        q.w = 1.0 - a2 / 8.0 + a2 * a2 / 384.0;
+        q.x = k * r.x;
+        q.y = k * r.y;
+        q.z = k * r.z;
+        return q;
     }
+    a = sqrt(a2);
     q.w = cos(0.5 * a);
     q.x = sin(0.5 * a) * r.x / a;
     q.y = sin(0.5 * a) * r.y / a;
@@ -219,7 +222,30 @@ static void evaluate(og_sim *s, int bi, double t, const state *st, deriv *d, og_
 {
     const og_model *m = s->model;
     og_branch *b = &s->branch[bi];
-    inertia in = branch_inertia(s, b, t);
+    inertia in;
+    /* k2 and k3 are at the same time: the masses too */
+    if (bi == 0 && s->inertia_valid && (double)s->inertia_time == t) {
+        in.m = (double)s->inertia_cache[0];
+        in.cg = (double)s->inertia_cache[1];
+        in.il = (double)s->inertia_cache[2];
+        in.ir = (double)s->inertia_cache[3];
+        in.thrust = (double)s->inertia_cache[4];
+        in.nozzle = (double)s->inertia_cache[5];
+        in.motor_mass = (double)s->inertia_cache[6];
+    } else {
+        in = branch_inertia(s, b, t);
+        if (bi == 0) {
+            s->inertia_cache[0] = (og_real)in.m;
+            s->inertia_cache[1] = (og_real)in.cg;
+            s->inertia_cache[2] = (og_real)in.il;
+            s->inertia_cache[3] = (og_real)in.ir;
+            s->inertia_cache[4] = (og_real)in.thrust;
+            s->inertia_cache[5] = (og_real)in.nozzle;
+            s->inertia_cache[6] = (og_real)in.motor_mass;
+            s->inertia_time = (og_real)t;
+            s->inertia_valid = 1;
+        }
+    }
     og_air air;
     double alt = st->p.z, g, speed, mach = 0, q;
     og_real we = 0, wn = 0;
@@ -227,9 +253,25 @@ static void evaluate(og_sim *s, int bi, double t, const state *st, deriv *d, og_
     og_aero_forces af;
     const og_aero_model *am = &m->aero[b->last_stage];
     int aero_done = 0;
+    double aoa = 0;
 
-    og_atmosphere_at(&s->atmosphere, (og_real)(alt + (double)s->launch->altitude), &air);
-    g = (double)og_gravity(s->launch->latitude, (og_real)(alt + (double)s->launch->altitude));
+    {
+        double h = alt + (double)s->launch->altitude, dh = h - (double)s->air_altitude, q2;
+        if (fabs(dh) < 200.0) {
+            air.temperature = (og_real)((double)s->air0.temperature + dh * (double)s->air_slope.temperature);
+            air.pressure = (og_real)((double)s->air0.pressure + dh * (double)s->air_slope.pressure);
+            air.density = (og_real)((double)s->air0.density + dh * (double)s->air_slope.density);
+            air.speed_of_sound = (og_real)((double)s->air0.speed_of_sound + dh * (double)s->air_slope.speed_of_sound);
+            air.dynamic_viscosity = s->air0.dynamic_viscosity;
+            air.kinematic_viscosity =
+                (og_real)((double)s->air0.kinematic_viscosity + dh * (double)s->air_slope.kinematic_viscosity);
+        } else {
+            og_atmosphere_at(&s->atmosphere, (og_real)h, &air);
+        }
+        /* the inverse square of the distance from the Earth's centre (og_gravity) */
+        q2 = 6371008.8 / (6371008.8 + h);
+        g = (double)s->gravity_surface * q2 * q2;
+    }
     gvec = v3(0, 0, -g);
     og_wind_at(&s->wind, (og_real)t, (og_real)(alt > 0 ? alt : 0), &we, &wn);
     wind = v3((double)we, (double)wn, 0);
@@ -262,7 +304,8 @@ static void evaluate(og_sim *s, int bi, double t, const state *st, deriv *d, og_
             vec ep = vcross(x_b, alat), ey = vmul(alat, -1.0);
             og_aero_conditions_init(&c, (og_real)mach, air.speed_of_sound, air.kinematic_viscosity);
             c.aoa = (og_real)atan2(lat, a_body.x);
-            c.theta = (og_real)atan2(-alat.z, -alat.y);
+            aoa = (double)c.aoa;
+            c.theta = m->needs_theta[b->last_stage] ? (og_real)atan2(-alat.z, -alat.y) : 0;
             c.roll_rate = (og_real)st->w.x;
             c.pitch_rate = (og_real)vdot(st->w, ep);
             c.yaw_rate = (og_real)vdot(st->w, ey);
@@ -338,9 +381,7 @@ static void evaluate(og_sim *s, int bi, double t, const state *st, deriv *d, og_
         data->wind_speed = (og_real)sqrt((double)we * (double)we + (double)wn * (double)wn);
         data->gravity = (og_real)g;
         if (aero_done) {
-            data->aoa = (og_real)atan2(sqrt(qinv_apply(st->q, vair).y * qinv_apply(st->q, vair).y +
-                                            qinv_apply(st->q, vair).z * qinv_apply(st->q, vair).z),
-                                       qinv_apply(st->q, vair).x);
+            data->aoa = (og_real)aoa;
             data->cp = af.cp;
             data->cn = af.cn;
             data->cd = af.cd;
@@ -371,11 +412,55 @@ static void evaluate(og_sim *s, int bi, double t, const state *st, deriv *d, og_
     }
 }
 
+/* The air at h (m above sea level) and its slopes per metre, for the RK4 stages around it. */
+static void air_prepare(og_sim *s, double h)
+{
+    /* the slopes from the layer's lapse rate L and hydrostatics (eq. 4.2): dp/dh = -rho g0,
+     * dT/dh = L, drho/dh = rho (-g0 M / (R T) - L / T), dc/dh = c L / 2T; the viscosity's own change
+     * with T is left out (2e-6 per metre) */
+    const og_atmosphere *a = &s->atmosphere;
+    double t, rho, lapse;
+    int i = 0;
+    og_atmosphere_at(a, (og_real)h, &s->air0);
+    while (i + 1 < a->layers && h >= (double)a->base_altitude[i + 1])
+        i++;
+    lapse = h < -2000.0 || h > 86000.0 ? 0.0 : (double)a->lapse_rate[i];
+    t = (double)s->air0.temperature;
+    rho = (double)s->air0.density;
+    s->air_slope.temperature = (og_real)lapse;
+    s->air_slope.pressure = (og_real)(-rho * 9.80665);
+    s->air_slope.density = (og_real)(rho * (-9.80665 * 0.0289644 / (8.31447 * t) - lapse / t));
+    s->air_slope.speed_of_sound = (og_real)((double)s->air0.speed_of_sound * lapse / (2.0 * t));
+    s->air_slope.dynamic_viscosity = 0;
+    s->air_slope.kinematic_viscosity = (og_real)(-(double)s->air0.kinematic_viscosity * (double)s->air_slope.density / rho);
+    s->air_altitude = (og_real)h;
+}
+
+static void store_deriv(og_sim *s, const deriv *d)
+{
+    const vec *v[4] = { &d->v, &d->a, &d->w, &d->dw };
+    int i;
+    for (i = 0; i < 4; i++) {
+        s->k1_cache[3 * i] = (og_real)v[i]->x;
+        s->k1_cache[3 * i + 1] = (og_real)v[i]->y;
+        s->k1_cache[3 * i + 2] = (og_real)v[i]->z;
+    }
+}
+
+static void load_deriv(const og_sim *s, deriv *d)
+{
+    vec *v[4] = { &d->v, &d->a, &d->w, &d->dw };
+    int i;
+    for (i = 0; i < 4; i++)
+        *v[i] = v3((double)s->k1_cache[3 * i], (double)s->k1_cache[3 * i + 1], (double)s->k1_cache[3 * i + 2]);
+}
+
 /* ==== events ======================================================================================== */
 
 static void raise(og_sim *s, og_sim_event_type type, int branch, int index, og_sim_event *out, int max, int *n)
 {
     og_sim_event e;
+    s->inertia_valid = 0; /* an event may change what burns or what is attached */
     memset(&e, 0, sizeof e);
     e.type = type;
     e.time = s->time;
@@ -592,6 +677,8 @@ og_status og_sim_init(og_sim *s, const og_model *model, const og_launch *launch,
         b->quat[3] = (og_real)q.z;
     }
     s->dt = launch->time_step;
+    s->gravity_surface = og_gravity(launch->latitude, 0);
+    air_prepare(s, (double)launch->altitude);
     og_sim_refresh(s);
     return OG_OK;
 }
@@ -602,6 +689,7 @@ void og_sim_refresh(og_sim *s)
     deriv d;
     if (!s || !s->branch[0].active)
         return;
+    s->k1_valid = 0;
     st = load_state(&s->branch[0]);
     evaluate(s, 0, (double)s->time, &st, &d, &s->data);
     s->data.time = s->time;
@@ -750,7 +838,12 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
     }
     b0 = &s->branch[0];
     st0 = load_state(b0);
-    evaluate(s, 0, t, &st0, &k1, NULL);
+    air_prepare(s, st0.p.z + (double)s->launch->altitude);
+    if (s->k1_valid && s->summary.steps > 0)
+        load_deriv(s, &k1);
+    else
+        evaluate(s, 0, t, &st0, &k1, NULL);
+    s->k1_valid = 0;
     dt = choose_step(s, &st0, &k1);
     tnext = next_scheduled(s);
     if (tnext > t + 1e-9 && tnext < t + dt)
@@ -903,6 +996,9 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
         evaluate(s, 0, (double)s->time, &sn, &kn, &s->data);
         s->data.time = s->time;
         s->data.time_step = (og_real)dt;
+        /* nothing changes the state before the next step starts (but a listener might): its k1 */
+        store_deriv(s, &kn);
+        s->k1_valid = 1;
         if (s->data.total_velocity > s->summary.max_velocity)
             s->summary.max_velocity = s->data.total_velocity;
         /* OpenRocket's maximum is that of the free flight: the opening shock of a deployment is not in it */
@@ -918,8 +1014,11 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
         s->unstable = 1;
         raise(s, OG_SIM_UNSTABLE, 0, -1, out, max, &n);
     }
-    if (s->config.listener.step && s->config.listener.step(s->config.listener.user, s))
-        s->done = 1;
+    if (s->config.listener.step) {
+        s->k1_valid = 0; /* the listener may change the state */
+        if (s->config.listener.step(s->config.listener.user, s))
+            s->done = 1;
+    }
 
     /* the end */
     {
@@ -969,6 +1068,7 @@ og_status og_sim_deploy(og_sim *s, int r)
         return OG_ERR_RANGE;
     if (s->deployed[r])
         return OG_ERR_STATE;
+    s->k1_valid = 0;
     deploy(s, r, NULL, 0, &n);
     return OG_OK;
 }
@@ -980,6 +1080,7 @@ og_status og_sim_ignite(og_sim *s, int i)
         return OG_ERR_RANGE;
     if (s->motor_ignited[i])
         return OG_ERR_STATE;
+    s->k1_valid = 0;
     ignite(s, i, NULL, 0, &n);
     return OG_OK;
 }

@@ -84,6 +84,8 @@ void og_wind_init(og_wind *w, const og_launch *launch, uint32_t seed)
     w->sample_a = next_sample(w);
     w->sample_b = next_sample(w);
     w->ground_altitude = launch ? launch->altitude : 0;
+    w->dir_sin = launch ? (og_real)sin((double)launch->wind_direction) : 0;
+    w->dir_cos = launch ? (og_real)cos((double)launch->wind_direction) : 1;
 }
 
 void og_wind_profile(const og_launch *l, og_real altitude, og_real *speed, og_real *direction, og_real *std_dev)
@@ -157,6 +159,11 @@ void og_wind_at(og_wind *w, og_real t, og_real altitude, og_real *east, og_real 
     turb = (double)w->sample_a + frac * ((double)w->sample_b - (double)w->sample_a);
     u = (double)speed + (double)sd * turb;
     /* blowing from `dir`: towards dir + 180 deg */
-    *east = (og_real)(-u * sin((double)dir));
-    *north = (og_real)(-u * cos((double)dir));
+    if (w->launch->wind_model == OG_WIND_AVERAGE || w->launch->wind_level_count == 0) {
+        *east = (og_real)(-u * (double)w->dir_sin);
+        *north = (og_real)(-u * (double)w->dir_cos);
+    } else {
+        *east = (og_real)(-u * sin((double)dir));
+        *north = (og_real)(-u * cos((double)dir));
+    }
 }
