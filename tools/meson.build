@@ -34,3 +34,23 @@ if io_enabled
     c_args: ['-D_POSIX_C_SOURCE=200809L'],
     install: false)
 endif
+
+# Firmware in the loop (docs/firmware-in-the-loop.md): the flight computer of flight-computer/ (plain
+# C99, no ogive) deploying the recovery of a .ork design. Also run on the reference design when
+# ../shared/reference is there; tests/test_fc.c checks the figures.
+if io_enabled
+  ogive_fc_demo = executable('ogive-fc-demo',
+    files('fc-demo.c', 'fc-loop.c', 'common.c', 'flight-computer/fc.c'),
+    dependencies: [ogive_dep],
+    c_args: ['-D_POSIX_C_SOURCE=200809L'] + motors_args,
+    install: false)
+  fc_reference = meson.project_source_root() / '..' / 'shared' / 'reference'
+  if import('fs').is_dir(fc_reference)
+    foreach noise : [[], ['--noise']]
+      test(noise.length() > 0 ? 'fc-demo-noise' : 'fc-demo', ogive_fc_demo,
+        args: [fc_reference / 'designs' / 'v1-simple-model-rocket.ork', '--sim', '4',
+               '--motors', fc_reference / 'motors' / 'thrustcurve-2010'] + noise,
+        suite: 'reference')
+    endforeach
+  endif
+endif

@@ -75,6 +75,24 @@ for real in float; do
     fi
 done
 
+echo "== cortex-m4f build of the flight computer example (tools/flight-computer)"
+# Firmware as written for a small MCU: single-precision float only (-Wdouble-promotion), and it may
+# call nothing but powf and memset.
+fcobj=build-test-arm-fc.o
+if arm-none-eabi-gcc -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -std=c99 -Os -pedantic -Werror \
+    -Wall -Wextra -Wconversion -Wdouble-promotion -Wshadow -Wcast-qual -Wundef -Wmissing-prototypes \
+    -Wstrict-prototypes -c tools/flight-computer/fc.c -o "$fcobj" &&
+    fcbad=$(arm-none-eabi-nm -u "$fcobj" | awk '{print $NF}' | grep -vxE 'powf|memset' || true) &&
+    [ -z "$fcbad" ]; then
+    arm-none-eabi-size "$fcobj" | tail -1 | awk '{printf "flight computer: .text %d bytes, .data %d, .bss %d\n", $1, $2, $3}'
+    passed=$((passed + 1))
+else
+    echo "FAIL: the flight computer does not build for the Cortex-M4F, or calls: ${fcbad:-}"
+    failed=$((failed + 1))
+    status=1
+fi
+rm -f "$fcobj"
+
 echo
 echo "ogive: $passed passed, $failed failed, $skipped skipped"
 [ $failed -eq 0 ] || status=1
