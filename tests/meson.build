@@ -10,6 +10,8 @@ test_table = [
   ['motor', files('test_motor.c'), 'core', false],
   ['motorfile', files('test_motorfile.c'), 'io', true],
   ['motorref', files('test_motorref.c'), 'reference', true],
+  # the flight computer example of tools/ in the loop (docs/firmware-in-the-loop.md)
+  ['fc', files('test_fc.c', '../tools/flight-computer/fc.c', '../tools/fc-loop.c'), 'reference', true],
 ]
 foreach t : test_table
   if t[3] and not io_enabled
