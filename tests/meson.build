@@ -14,6 +14,8 @@ test_table = [
   ['motorref', files('test_motorref.c'), 'reference', true],
   ['aero', files('test_aero.c'), 'core', false],
   ['aero-reference', files('test_aero_reference.c'), 'reference', true],
+  # the flight computer example of tools/ in the loop (docs/firmware-in-the-loop.md)
+  ['fc', files('test_fc.c', '../tools/flight-computer/fc.c', '../tools/fc-loop.c'), 'reference', true],
 ]
 foreach t : test_table
   if t[3] and not io_enabled
