@@ -367,6 +367,41 @@ static void test_no_ignition(void **state)
     assert_near(sim.summary.apogee, 0, 0, 0);
 }
 
+static double first_event(og_sim_event_type type)
+{
+    int i;
+    for (i = 0; i < sim.summary.event_count; i++)
+        if (sim.summary.events[i].type == type)
+            return (double)sim.summary.events[i].time;
+    return -1;
+}
+
+/* GIVEN a motor lit by a timer 1 s after launch THEN it ignites at 1 s; GIVEN a 2 s pad time THEN a
+ * launch ignition waits 2 s; GIVEN a parachute deployed already THEN deploying it again is refused */
+static void test_timers_and_pad(void **state)
+{
+    og_sim_config cfg;
+    og_error err;
+    (void)state;
+    make_motor(6.0, 1.5, 0.012, 0.024);
+    compile(3.0);
+    model.motors[0].ignition = OG_EVENT_TIMER;
+    model.motors[0].ignition_delay = 1;
+    memset(&cfg, 0, sizeof cfg);
+    calm();
+    assert_int_equal(og_sim_init(&sim, &model, &launch, &cfg, &err), OG_OK);
+    assert_int_equal(og_sim_run(&sim), OG_OK);
+    assert_near(first_event(OG_SIM_IGNITION), 1.0, 1e-9, 1e-9);
+    assert_near(first_event(OG_SIM_BURNOUT), 2.5, 1e-6, 1e-6);
+    assert_int_equal(og_sim_deploy(&sim, 0), OG_ERR_STATE);
+    compile(3.0);
+    cfg.pad_time = 2;
+    assert_int_equal(og_sim_init(&sim, &model, &launch, &cfg, &err), OG_OK);
+    assert_int_equal(og_sim_run(&sim), OG_OK);
+    assert_near(first_event(OG_SIM_IGNITION), 2.0, 1e-9, 1e-9);
+    assert_true(first_event(OG_SIM_LIFTOFF) >= 2.0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -378,6 +413,7 @@ int main(void)
         cmocka_unit_test(test_event_order),
         cmocka_unit_test(test_unstable),
         cmocka_unit_test(test_no_ignition),
+        cmocka_unit_test(test_timers_and_pad),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -126,7 +126,7 @@ og_status fc_loop_fly(fc_loop_flight *f, const og_rocket *rocket, uint16_t drogu
     og_sim_config cfg;
     fc_config fcc;
     og_status st;
-    int r, i;
+    int r;
 
     memset(f, 0, sizeof *f);
     f->options = *options;
@@ -152,16 +152,6 @@ og_status fc_loop_fly(fc_loop_flight *f, const og_rocket *rocket, uint16_t drogu
     if (f->drogue_index < 0)
         return og_error_set(err, OG_ERR_NOT_FOUND, "the drogue (component %u) is not in the compiled model",
                             (unsigned)drogue);
-    /* The simulator lights the motor at t = 0, and a flight computer wants to sit on the pad first
-     * to learn the ground pressure; delaying the ignition holds the rocket on the pad, sensors
-     * running (the model is the caller's to change, as og_sim_set_cant does). Timer ignitions count
-     * from launch too, so they move with it. */
-    for (i = 0; i < f->model.motor_count; i++) {
-        og_model_motor *mo = &f->model.motors[i];
-        if (mo->ignition == OG_EVENT_LAUNCH || mo->ignition == OG_EVENT_TIMER)
-            mo->ignition_delay = (og_real)((double)mo->ignition_delay + options->pad_time);
-    }
-
     memset(&fcc, 0, sizeof fcc);
     fcc.sample_rate_hz = (float)options->rate_hz;
     fcc.main_altitude_m = (float)options->main_altitude;
@@ -177,9 +167,11 @@ og_status fc_loop_fly(fc_loop_flight *f, const og_rocket *rocket, uint16_t drogu
     cfg.listener.user = f;
     cfg.listener.step = on_step;
     cfg.listener.event = on_event;
+    /* a flight computer wants to sit on the pad first to learn the ground pressure: the launch
+     * ignitions (and timers) wait pad_time, sensors running */
+    cfg.pad_time = (og_real)options->pad_time;
+    cfg.max_step = (og_real)options->max_step;
     f->launch = *launch;
-    if (options->max_step > 0 && (double)f->launch.time_step > options->max_step)
-        f->launch.time_step = (og_real)options->max_step;
     if ((st = og_sim_init(&f->sim, &f->model, &f->launch, &cfg, err)) != OG_OK)
         return st;
     if ((st = og_sim_run(&f->sim)) != OG_OK)

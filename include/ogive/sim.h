@@ -179,6 +179,10 @@ typedef struct og_sim_config {
     int vacuum;                  /* no aerodynamic forces at all (analytic tests) */
     int base_drag_exhaust;       /* take the thrusting motors' area off the base drag (eq. 3.94);
                                     off by default, as in OpenRocket */
+    og_real pad_time;            /* s the rocket sits on the pad before the launch ignitions (a flight
+                                    computer calibrating); events keep their times from t = 0 */
+    og_real max_step;            /* s, an upper bound on every step (0: none beyond the usual ones) */
+    uint32_t noise_seed;         /* sensor noise; 0: derived from seed */
     og_trace *trace;             /* may be NULL */
     og_listener listener;
 } og_sim_config;

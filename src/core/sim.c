@@ -503,8 +503,11 @@ static void deploy(og_sim *s, int r, og_sim_event *out, int max, int *n)
         b->drag_area = 0;
     }
     b->drag_area = (og_real)((double)b->drag_area + (double)rv->drag_area);
-    if (!s->config.no_recovery_3dof)
+    if (!s->config.no_recovery_3dof) {
+        /* hanging under the canopy the orientation is no longer followed: nor are the rates */
         b->six_dof = 0;
+        b->omega[0] = b->omega[1] = b->omega[2] = 0;
+    }
     raise(s, OG_SIM_DEPLOYMENT, bi, r, out, max, n);
 }
 
@@ -533,12 +536,17 @@ static void ignite_on(og_sim *s, og_event_kind event, int stage, og_sim_event *o
     int i;
     for (i = 0; i < s->model->motor_count; i++) {
         const og_model_motor *mo = &s->model->motors[i];
-        if (s->motor_ignited[i] || mo->ignition != event)
+        /* a timer counts from the launch, like a launch ignition with its delay */
+        int at_launch = event == OG_EVENT_LAUNCH && (mo->ignition == OG_EVENT_LAUNCH || mo->ignition == OG_EVENT_TIMER);
+        double delay = (double)mo->ignition_delay;
+        if (s->motor_ignited[i] || (mo->ignition != event && !at_launch))
             continue;
-        if (event != OG_EVENT_LAUNCH && event != OG_EVENT_TIMER && mo->stage != stage - 1)
+        if (!at_launch && mo->stage != stage - 1)
             continue;
-        if (mo->ignition_delay > 0)
-            schedule(s, (double)s->time + (double)mo->ignition_delay, ACT_IGNITE, i);
+        if (at_launch)
+            delay += (double)s->config.pad_time;
+        if (delay > 0)
+            schedule(s, (double)s->time + delay, ACT_IGNITE, i);
         else
             ignite(s, i, out, max, n);
     }
@@ -645,7 +653,7 @@ og_status og_sim_init(og_sim *s, const og_model *model, const og_launch *launch,
     }
     og_atmosphere_init(&s->atmosphere, launch);
     og_wind_init(&s->wind, launch, s->config.seed);
-    og_rng_seed(&s->noise, s->config.seed ^ 0x5EED5EEDu);
+    og_rng_seed(&s->noise, s->config.noise_seed ? s->config.noise_seed : s->config.seed ^ 0x5EED5EEDu);
     s->summary.deployment_velocity = (og_real)NAN;
     s->summary.optimum_delay = (og_real)NAN;
     s->summary.rod_velocity = (og_real)NAN;
@@ -753,6 +761,8 @@ static double choose_step(og_sim *s, const state *st, const deriv *d)
         dt = 1.5 * (double)s->dt;
     if (dt < user / 10.0)
         dt = user / 10.0;
+    if (s->config.max_step > 0 && dt > (double)s->config.max_step)
+        dt = (double)s->config.max_step;
     /* beyond the figures, and above their floor: no step longer than 2 / omega_n of the pitch
      * oscillation nor 2 / lambda of the roll damping, inside RK4's stability limit (2.8). Without
      * them a light upper stage flown with OpenRocket's 0.2 s steps (or24-two-stage) oscillates, or
@@ -830,6 +840,7 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
         raise(s, OG_SIM_LAUNCH, 0, -1, out, max, &n);
         ignite_on(s, OG_EVENT_LAUNCH, 0, out, max, &n);
         deploy_on(s, OG_EVENT_LAUNCH, -1, out, max, &n);
+        deploy_on(s, OG_EVENT_TIMER, -1, out, max, &n); /* a timer counts from the launch */
         separate_on(s, OG_EVENT_LAUNCH, s->attached_lowest, out, max, &n);
         st0 = load_state(&s->branch[0]);
         evaluate(s, 0, t, &st0, &k1, &s->data);
@@ -1066,8 +1077,8 @@ og_status og_sim_deploy(og_sim *s, int r)
     int n = 0;
     if (!s || r < 0 || r >= s->model->recovery_count)
         return OG_ERR_RANGE;
-    if (s->deployed[r])
-        return OG_ERR_STATE;
+    if (s->deployed[r] || branch_of_stage(s, s->model->recovery[r].stage) < 0)
+        return OG_ERR_STATE; /* deployed already, or its stage no longer flies */
     s->k1_valid = 0;
     deploy(s, r, NULL, 0, &n);
     return OG_OK;
