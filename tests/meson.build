@@ -53,3 +53,16 @@ if get_option('fuzz').enabled() and io_enabled
     c_args: ['-fsanitize=fuzzer,address,undefined'],
     link_args: ['-fsanitize=fuzzer,address,undefined'])
 endif
+
+# No heap during a flight: the allocator is wrapped at link time and counted.
+if cc.get_id() == 'gcc' or cc.get_id() == 'clang'
+  if not get_option('b_sanitize').contains('address')
+    noheap = executable('test_noheap', files('test_noheap.c', 'og_test.c'),
+      dependencies: [ogive_core_dep, cmocka],
+      include_directories: include_directories('.'),
+      c_args: ['-D_POSIX_C_SOURCE=200809L', '-DOG_SHARED_DIR="' + meson.project_source_root() / '..' / 'shared' + '"',
+               '-DOG_SOURCE_DIR="' + meson.project_source_root() + '"'],
+      link_args: ['-Wl,--wrap=malloc', '-Wl,--wrap=calloc', '-Wl,--wrap=realloc', '-Wl,--wrap=free'])
+    test('noheap', noheap, suite: 'core')
+  endif
+endif

@@ -4,6 +4,7 @@ ogive_cli_sources = files(
   'cmd_info.c',
   'cmd_motors.c',
   'cmd_sim.c',
+  'cmd_bench.c',
   'common.c',
   'cmd_aero.c',
 )
@@ -30,6 +31,7 @@ if io_enabled
   test('ogive-info-ork', ogive_cli, args: ['info', mini, '--json'], suite: 'tools')
   test('ogive-sim', ogive_cli, args: ['sim', mini, '--json'], suite: 'tools')
   test('ogive-sim-csv', ogive_cli, args: ['sim', mini, '--csv', meson.current_build_dir() / 'mini.csv'], suite: 'tools')
+  test('ogive-bench', ogive_cli, args: ['bench', mini, '-n', '3', '--json'], suite: 'tools')
   test('ogive-sim-missing', ogive_cli, args: ['sim', mini + '.nope'], suite: 'tools', should_fail: true)
   test('ogive-aero', ogive_cli, args: ['aero', '--example', '--mach', '0.5', '--aoa', '2'], suite: 'tools')
   test('ogive-aero-json', ogive_cli, args: ['aero', '--example', '--json'], suite: 'tools')
