@@ -93,6 +93,14 @@ else
 fi
 rm -f "$fcobj"
 
+echo "== bare-metal Cortex-M4F image (tools/mcu)"
+if tools/build-mcu.sh build-test-mcu; then
+    passed=$((passed + 1))
+else
+    failed=$((failed + 1))
+    status=1
+fi
+
 echo
 echo "ogive: $passed passed, $failed failed, $skipped skipped"
 [ $failed -eq 0 ] || status=1

@@ -1,0 +1,17 @@
+/* A small configuration for a flight computer: 24 components, 32 curve points, two stages. */
+#define OG_MAX_COMPONENTS 24
+#define OG_MAX_CURVE_POINTS 32
+#define OG_MAX_FIN_POINTS 8
+#define OG_MAX_STAGES 2
+#define OG_MAX_CONFIGS 2
+#define OG_MAX_MOUNTS 2
+#define OG_MAX_NAME 16
+#define OG_MAX_RECOVERY 3
+#define OG_MAX_SIM_EVENTS 16
+#define OG_MAX_PENDING 8
+#define OG_MAX_WIND_LEVELS 4
+#define OG_MAX_CONFIG_EVENTS 2
+#define OG_MAX_MOTOR_DELAYS 4
+#define OG_MAX_AERO_PARTS 12
+#define OG_MAX_AERO_TABLES 3
+#define OG_MAX_MESSAGE 96
