@@ -5,6 +5,7 @@
  * and maximum velocity. What cannot be compared is listed with the reason, never dropped silently. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include "og_test.h"
 #include "ogive/flight.h"
@@ -13,6 +14,49 @@
 
 static og_model model;
 static og_sim sim;
+
+/* The double build's apogee of every reference flight, kept in tests/golden/reference-apogees.csv
+ * (regenerated on purpose with OGIVE_REGENERATE_GOLDEN=1): the float build must land within 0.5 %. */
+#define APOGEES OG_SOURCE_DIR "/tests/golden/reference-apogees.csv"
+static FILE *apogee_out;
+static struct {
+    char key[96];
+    double apogee;
+} golden[128];
+static int golden_count;
+
+static void load_apogees(void)
+{
+    FILE *f = fopen(APOGEES, "r");
+    char line[256];
+    if (!f)
+        return;
+    while (fgets(line, sizeof line, f) && golden_count < 128) {
+        char *comma = strrchr(line, ',');
+        if (line[0] == '#' || !comma)
+            continue;
+        *comma = 0;
+        {
+            size_t n = strlen(line);
+            if (n >= sizeof golden[golden_count].key)
+                n = sizeof golden[golden_count].key - 1;
+            memcpy(golden[golden_count].key, line, n);
+            golden[golden_count].key[n] = 0;
+        }
+        golden[golden_count].apogee = atof(comma + 1);
+        golden_count++;
+    }
+    fclose(f);
+}
+
+static double golden_apogee(const char *key)
+{
+    int i;
+    for (i = 0; i < golden_count; i++)
+        if (!strcmp(golden[i].key, key))
+            return golden[i].apogee;
+    return NAN;
+}
 
 static const char *designs[] = {
     "or24-3d-printable-nose-cone-and-fins.ork", "or24-airstart-timing.ork", "or24-chute-release.ork",
@@ -56,6 +100,7 @@ static void test_reference_flights(void **state)
     const char *shared = og_test_shared_dir();
     size_t d;
     int flown = 0, held = 0, failures = 0;
+    double worst_float = 0;
     og_motordb *db2010, *db2015;
     og_error err;
     char dir[512];
@@ -73,6 +118,12 @@ static void test_reference_flights(void **state)
     assert_int_equal(og_motordb_add_dir(db2015, dir, &files, &err), OG_OK);
     print_message("%-40s %-3s %9s %9s %7s %7s %7s %7s %7s\n", "design", "sim", "apogee", "OR", "apo%", "vmax%",
                   "tapo%", "tflt%", "vhit%");
+    if (getenv("OGIVE_REGENERATE_GOLDEN") && !OG_REAL_IS_FLOAT) {
+        apogee_out = fopen(APOGEES, "w");
+        assert_non_null(apogee_out);
+        fprintf(apogee_out, "# the double build's apogee (m) of every reference flight, for the float build's check\n");
+    }
+    load_apogees();
     for (d = 0; d < sizeof designs / sizeof designs[0]; d++) {
         char path[512];
         og_ork *o;
@@ -115,11 +166,32 @@ static void test_reference_flights(void **state)
                 if (!ok)
                     failures++;
             }
+            {
+                char key[96];
+                double g;
+                snprintf(key, sizeof key, "%s sim %d", designs[d], i + 1);
+                if (apogee_out)
+                    fprintf(apogee_out, "%s,%.6f\n", key, (double)sim.summary.apogee);
+                g = golden_apogee(key);
+                if (OG_REAL_IS_FLOAT) {
+                    if (fabs((double)sim.summary.apogee - g) / g > worst_float)
+                        worst_float = fabs((double)sim.summary.apogee - g) / g;
+                    if (isnan(g))
+                        fail_msg("%s: no double-build apogee in %s", key, APOGEES);
+                    if (fabs((double)sim.summary.apogee - g) > 0.005 * g)
+                        fail_msg("%s: float apogee %.3f m, double %.3f m: more than 0.5 %% apart", key,
+                                 (double)sim.summary.apogee, g);
+                }
+            }
         }
         og_ork_free(o);
     }
     og_motordb_free(db2010);
     og_motordb_free(db2015);
+    if (apogee_out)
+        fclose(apogee_out);
+    if (OG_REAL_IS_FLOAT)
+        print_message("float build: worst apogee difference from the double build %.3f %%\n", 100 * worst_float);
     print_message("%d flights, %d held to the tolerances, %d outside them\n", flown, held, failures);
     assert_int_equal(failures, 0);
     assert_true(held >= 40);
