@@ -363,3 +363,17 @@ void og_ork_c_locale_end(void *previous)
     if (previous)
         uselocale((locale_t)previous);
 }
+
+int og_ork_is_el(xmlNodePtr n, const char *name)
+{
+    return n && n->type == XML_ELEMENT_NODE && !strcmp((const char *)n->name, name);
+}
+
+xmlNodePtr og_ork_child(xmlNodePtr n, const char *name)
+{
+    xmlNodePtr c;
+    for (c = n ? n->children : NULL; c; c = c->next)
+        if (og_ork_is_el(c, name))
+            return c;
+    return NULL;
+}

@@ -84,6 +84,10 @@ const char *og_ork_axial_name(og_axial_method m);
 void *og_ork_c_locale_begin(void);
 void og_ork_c_locale_end(void *previous);
 
+/* Whether n is an element called name; the first child element of n called name (or NULL). */
+int og_ork_is_el(xmlNodePtr n, const char *name);
+xmlNodePtr og_ork_child(xmlNodePtr n, const char *name);
+
 /* Adds a warning to the document (copied). */
 void og_ork_warn(og_ork *ork, const char *fmt, ...);
 

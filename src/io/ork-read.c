@@ -313,19 +313,8 @@ static og_status unzip_all(og_ork *ork, const unsigned char *in, size_t n, unsig
 
 /* ==== small XML helpers ============================================================================= */
 
-static int is_el(xmlNodePtr n, const char *name)
-{
-    return n && n->type == XML_ELEMENT_NODE && !strcmp((const char *)n->name, name);
-}
-
-static xmlNodePtr child(xmlNodePtr n, const char *name)
-{
-    xmlNodePtr c;
-    for (c = n ? n->children : NULL; c; c = c->next)
-        if (is_el(c, name))
-            return c;
-    return NULL;
-}
+#define is_el og_ork_is_el
+#define child og_ork_child
 
 /* Text of an element, trimmed, into buf. */
 static const char *text(xmlNodePtr n, char *buf, size_t size)

@@ -14,19 +14,8 @@
 
 /* ==== elements ====================================================================================== */
 
-static int is_el(xmlNodePtr n, const char *name)
-{
-    return n && n->type == XML_ELEMENT_NODE && !strcmp((const char *)n->name, name);
-}
-
-static xmlNodePtr child(xmlNodePtr n, const char *name)
-{
-    xmlNodePtr c;
-    for (c = n ? n->children : NULL; c; c = c->next)
-        if (is_el(c, name))
-            return c;
-    return NULL;
-}
+#define is_el og_ork_is_el
+#define child og_ork_child
 
 /* A newline and two spaces per level of n's depth in the document. */
 static void depth_indent(xmlNodePtr n, int extra, char *buf, size_t size)
