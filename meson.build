@@ -34,6 +34,16 @@ if not is_cross
   install_subdir('motors', install_dir: get_option('datadir') / 'ogive')
 endif
 
+# Where the shipped motors/ and designs/ are (installed under <datadir>/ogive), and the source tree's
+# copies that the programs read when they run from this build directory: tools/datadir.c, shared by
+# tools/ and tui/.
+datadir_src = files('tools/datadir.c')
+datadir_args = [
+  '-DOG_DATA_DIR="' + (get_option('prefix') / get_option('datadir') / 'ogive') + '"',
+  '-DOG_SOURCE_ROOT="' + meson.project_source_root() + '"',
+  '-DOG_BUILD_ROOT="' + meson.project_build_root() + '"',
+]
+
 tools_enabled = false
 if not is_cross and get_option('tools').allowed()
   subdir('tools')

@@ -2,47 +2,17 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <unistd.h>
 #include "commands.h"
-
-static int is_directory(const char *path)
-{
-    struct stat st;
-    return stat(path, &st) == 0 && S_ISDIR(st.st_mode);
-}
-
-/* The installed motors/, or the source tree's when this program runs from its build directory (or
- * was never installed). */
-static const char *shipped_motors_dir(void)
-{
-#if defined(OG_BUILD_ROOT) && defined(OG_SOURCE_MOTORS_DIR)
-    char exe[4096];
-    ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
-    size_t root = strlen(OG_BUILD_ROOT);
-    if (n > 0) {
-        exe[n] = '\0';
-        if (strncmp(exe, OG_BUILD_ROOT, root) == 0 && exe[root] == '/' && is_directory(OG_SOURCE_MOTORS_DIR))
-            return OG_SOURCE_MOTORS_DIR;
-    }
-#endif
-#ifdef OG_MOTORS_DIR
-    if (is_directory(OG_MOTORS_DIR))
-        return OG_MOTORS_DIR;
-#endif
-#ifdef OG_SOURCE_MOTORS_DIR
-    if (is_directory(OG_SOURCE_MOTORS_DIR))
-        return OG_SOURCE_MOTORS_DIR;
-#endif
-    return NULL;
-}
+#include "datadir.h"
 
 og_motordb *og_tool_motordb(char **extra_dirs, int extra_count)
 {
     og_error err;
     og_motordb *db = og_motordb_new();
     size_t i, bad;
-    if (!db || og_motordb_add_defaults(db, shipped_motors_dir(), &err) != OG_OK) {
+    char shipped[4096];
+    int have_shipped = og_shipped_dir("motors", shipped, sizeof shipped);
+    if (!db || og_motordb_add_defaults(db, have_shipped ? shipped : NULL, &err) != OG_OK) {
         fprintf(stderr, "ogive: %s\n", db ? err.message : "out of memory");
         og_motordb_free(db);
         return NULL;

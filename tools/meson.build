@@ -6,18 +6,11 @@ ogive_cli_sources = files(
   'cmd_sim.c',
   'common.c',
   'cmd_aero.c',
-)
-# Where the shipped motors are (installed by the root meson.build), and the source tree's copy that
-# `ogive motors` reads when it runs from this build directory.
-motors_args = [
-  '-DOG_MOTORS_DIR="' + (get_option('prefix') / get_option('datadir') / 'ogive' / 'motors') + '"',
-  '-DOG_SOURCE_MOTORS_DIR="' + (meson.project_source_root() / 'motors') + '"',
-  '-DOG_BUILD_ROOT="' + meson.project_build_root() + '"',
-]
+) + datadir_src
 if io_enabled
   ogive_cli = executable('ogive', ogive_cli_sources,
     dependencies: [ogive_dep],
-    c_args: ['-D_POSIX_C_SOURCE=200809L'] + motors_args,
+    c_args: ['-D_POSIX_C_SOURCE=200809L'] + datadir_args,
     install: true)
 endif
 
