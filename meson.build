@@ -32,6 +32,8 @@ if not is_cross
   subdir('src/io')
   # motors/ (built by tools/make-motors.py) goes to <datadir>/ogive/motors
   install_subdir('motors', install_dir: get_option('datadir') / 'ogive')
+  # the design ogive-tui opens when it is given none (the README's quick start)
+  install_data('designs/simple.ork', install_dir: get_option('datadir') / 'ogive' / 'designs')
 endif
 
 # Where the shipped motors/ and designs/ are (installed under <datadir>/ogive), and the source tree's
@@ -50,8 +52,11 @@ if not is_cross and get_option('tools').allowed()
   tools_enabled = true
 endif
 
-# tui/ (ogive-tui, issue 8) joins the build when it has sources.
+# tui/ (ogive-tui, issue 8): the terminal UI, when the tui feature allows it and ncursesw is found.
 tui_enabled = false
+if not is_cross and get_option('tui').allowed()
+  subdir('tui')
+endif
 
 tests_enabled = false
 if not is_cross

@@ -1,0 +1,731 @@
+/* The parameter tables of the editor (see fields.h). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include "fields.h"
+#include "ogive/launch.h"
+
+#define PI 3.14159265358979323846
+
+#define COFF(m) offsetof(og_component, m)
+#define CSZ(m) sizeof(((og_component *)0)->m)
+
+/* A field of og_component: label, kind, unit, member, flag member (or the member again), scale, range,
+ * enum names, values and their count, presets and their count. */
+#define FIELD(label, kind, unit, m, flag, scale, lo, hi, names, values, nn, presets, np)                           \
+    { label, kind, unit, COFF(m), COFF(flag), CSZ(m), scale, lo, hi, names, values, nn, presets, np }
+
+#define N(a) ((int)(sizeof a / sizeof a[0]))
+#define REAL(label, unit, m) FIELD(label, OG_FK_REAL, unit, m, m, 1.0, NAN, NAN, NULL, NULL, 0, NULL, 0)
+#define REALP(label, unit, m, p) FIELD(label, OG_FK_REAL, unit, m, m, 1.0, NAN, NAN, NULL, NULL, 0, p, N(p))
+#define RANGE(label, unit, m, lo, hi) FIELD(label, OG_FK_REAL, unit, m, m, 1.0, lo, hi, NULL, NULL, 0, NULL, 0)
+#define DIAM(label, m) FIELD(label, OG_FK_REAL, OG_U_LENGTH, m, m, 2.0, NAN, NAN, NULL, NULL, 0, NULL, 0)
+#define DIAMP(label, m, p) FIELD(label, OG_FK_REAL, OG_U_LENGTH, m, m, 2.0, NAN, NAN, NULL, NULL, 0, p, N(p))
+#define AUTODIAM(label, m, flag) FIELD(label, OG_FK_AUTO, OG_U_LENGTH, m, flag, 2.0, NAN, NAN, NULL, NULL, 0, NULL, 0)
+#define AUTODIAMP(label, m, flag, p) FIELD(label, OG_FK_AUTO, OG_U_LENGTH, m, flag, 2.0, NAN, NAN, NULL, NULL, 0, p, N(p))
+#define AUTOREAL(label, unit, m, flag) FIELD(label, OG_FK_AUTO, unit, m, flag, 1.0, NAN, NAN, NULL, NULL, 0, NULL, 0)
+#define OPT(label, unit, m, flag) FIELD(label, OG_FK_OPT, unit, m, flag, 1.0, NAN, NAN, NULL, NULL, 0, NULL, 0)
+#define INT(label, m, lo, hi) FIELD(label, OG_FK_INT, OG_U_NONE, m, m, 1.0, lo, hi, NULL, NULL, 0, NULL, 0)
+#define INTP(label, m, lo, hi, p) FIELD(label, OG_FK_INT, OG_U_NONE, m, m, 1.0, lo, hi, NULL, NULL, 0, p, N(p))
+#define BOOL(label, m) FIELD(label, OG_FK_BOOL, OG_U_NONE, m, m, 1.0, NAN, NAN, NULL, NULL, 0, NULL, 0)
+#define ENUM(label, m, names, values) FIELD(label, OG_FK_ENUM, OG_U_NONE, m, m, 1.0, NAN, NAN, names, values, N(names), NULL, 0)
+#define TEXT(label, m) FIELD(label, OG_FK_TEXT, OG_U_NONE, m, m, 1.0, NAN, NAN, NULL, NULL, 0, NULL, 0)
+#define MATERIAL(label, m) FIELD(label, OG_FK_MATERIAL, OG_U_NONE, m, m, 1.0, NAN, NAN, NULL, NULL, 0, NULL, 0)
+
+/* ==== choices ========================================================================================= */
+
+static const char *const shape_names[] = { "conical", "ogive", "ellipsoid", "power series", "parabolic", "Haack" };
+static const int shape_values[] = { OG_SHAPE_CONICAL, OG_SHAPE_OGIVE, OG_SHAPE_ELLIPSOID, OG_SHAPE_POWER,
+                                    OG_SHAPE_PARABOLIC, OG_SHAPE_HAACK };
+static const char *const section_names[] = { "square", "rounded", "airfoil" };
+static const int section_values[] = { OG_SECTION_SQUARE, OG_SECTION_ROUNDED, OG_SECTION_AIRFOIL };
+static const char *const finish_names[] = { "regular paint (60 um)", "rough (500 um)", "unfinished (150 um)",
+                                            "smooth paint (20 um)", "polished (2 um)" };
+static const int finish_values[] = { OG_FINISH_NORMAL, OG_FINISH_ROUGH, OG_FINISH_UNFINISHED, OG_FINISH_SMOOTH,
+                                     OG_FINISH_POLISHED };
+static const char *const axial_names[] = { "top of the parent", "middle of the parent", "bottom of the parent",
+                                           "from the nose tip", "after the previous" };
+static const int axial_values[] = { OG_AXIAL_TOP, OG_AXIAL_MIDDLE, OG_AXIAL_BOTTOM, OG_AXIAL_ABSOLUTE,
+                                    OG_AXIAL_AFTER };
+static const char *const deploy_names[] = { "ejection charge", "apogee", "altitude on descent", "timer",
+                                            "stage separation", "lower stage separation", "never" };
+static const int deploy_values[] = { OG_EVENT_EJECTION, OG_EVENT_APOGEE, OG_EVENT_ALTITUDE, OG_EVENT_TIMER,
+                                     OG_EVENT_SEPARATION, OG_EVENT_LOWER_SEPARATION, OG_EVENT_NEVER };
+static const char *const ignition_names[] = { "automatic", "launch", "lower stage burnout", "ejection charge",
+                                              "timer" };
+static const int ignition_values[] = { OG_EVENT_AUTOMATIC, OG_EVENT_LAUNCH, OG_EVENT_BURNOUT, OG_EVENT_EJECTION,
+                                       OG_EVENT_TIMER };
+static const char *const separation_names[] = { "upper stage ignition", "this stage's ignition", "burnout",
+                                                "ejection charge", "launch", "never" };
+static const int separation_values[] = { OG_EVENT_UPPER_IGNITION, OG_EVENT_IGNITION, OG_EVENT_BURNOUT,
+                                         OG_EVENT_EJECTION, OG_EVENT_LAUNCH, OG_EVENT_NEVER };
+static const char *const cluster_names[] = { "single", "double", "3 in a row", "3 in a ring", "4 in a row",
+                                             "4 in a ring", "5 in a ring", "6 in rows", "6 in a ring",
+                                             "7 (ring and centre)", "8 in a ring", "9 in a square" };
+static const int cluster_values[] = { OG_CLUSTER_SINGLE, OG_CLUSTER_DOUBLE, OG_CLUSTER_3_ROW, OG_CLUSTER_3_RING,
+                                      OG_CLUSTER_4_ROW, OG_CLUSTER_4_RING, OG_CLUSTER_5_RING, OG_CLUSTER_6_ROW,
+                                      OG_CLUSTER_6_RING, OG_CLUSTER_7_RING, OG_CLUSTER_8_RING, OG_CLUSTER_9_SQUARE };
+static const char *const masstype_names[] = { "generic", "altimeter", "flight computer", "deployment charge",
+                                              "tracker", "payload", "recovery hardware", "battery" };
+static const int masstype_values[] = { OG_MASS_GENERIC, OG_MASS_ALTIMETER, OG_MASS_FLIGHT_COMPUTER,
+                                       OG_MASS_DEPLOYMENT_CHARGE, OG_MASS_TRACKER, OG_MASS_PAYLOAD,
+                                       OG_MASS_RECOVERY_HARDWARE, OG_MASS_BATTERY };
+
+/* ==== presets ========================================================================================= */
+
+static const og_field_preset tube_presets[] = {
+    { 0.0138, "BT-5" }, { 0.0187, "BT-20" }, { 0.0248, "BT-50" }, { 0.0337, "BT-55" },
+    { 0.0416, "BT-60" }, { 0.0563, "BT-70" }, { 0.0660, "BT-80" }, { 0.1016, "4 in" },
+};
+static const og_field_preset mount_presets[] = {
+    { 0.0138, "13 mm motors (BT-5)" }, { 0.0187, "18 mm motors (BT-20)" }, { 0.0251, "24 mm motors" },
+    { 0.0300, "29 mm motors" }, { 0.0394, "38 mm motors" }, { 0.0556, "54 mm motors" },
+};
+static const og_field_preset fin_count_presets[] = { { 3, "3 fins" }, { 4, "4 fins" }, { 6, "6 fins" } };
+static const og_field_preset chute_presets[] = {
+    { 0.3048, "12 in" }, { 0.4572, "18 in" }, { 0.6096, "24 in" }, { 0.762, "30 in" }, { 0.9144, "36 in" },
+    { 1.2192, "48 in" },
+};
+static const og_field_preset thickness_presets[] = {
+    { 0.0016, "1/16 in sheet" }, { 0.0024, "3/32 in sheet" }, { 0.0032, "1/8 in sheet" }, { 0.0048, "3/16 in sheet" },
+};
+static const og_field_preset shape_param_presets[] = { { 0.0, "0" }, { 0.5, "1/2" }, { 1.0, "1" } };
+
+/* ==== component tables ================================================================================= */
+
+#define POSITION                                                                                                 \
+    ENUM("Position relative to", position.method, axial_names, axial_values),                                 \
+    REAL("Position offset", OG_U_LENGTH, position.offset)
+
+#define COMMON_END                                                                                               \
+    MATERIAL("Material", material),                                                                            \
+    OPT("Mass override", OG_U_MASS, override.mass, override.mass_enabled),                                     \
+    BOOL("  ...includes children", override.mass_subcomponents),                                              \
+    OPT("CG override (from fore end)", OG_U_LENGTH, override.cg, override.cg_enabled),                         \
+    BOOL("  ...includes children", override.cg_subcomponents)
+
+#define DRAG_END                                                                                                 \
+    ENUM("Surface finish", finish, finish_names, finish_values),                                               \
+    OPT("CD override", OG_U_NONE, override.cd, override.cd_enabled),                                           \
+    BOOL("  ...includes children", override.cd_subcomponents)
+
+static const og_tui_field stage_fields[] = {
+    TEXT("Name", name),
+    ENUM("Separates at", u.stage.separation_event, separation_names, separation_values),
+    RANGE("Separation delay", OG_U_TIME, u.stage.separation_delay, 0, 1e4),
+    OPT("Mass override", OG_U_MASS, override.mass, override.mass_enabled),
+    OPT("CG override (from fore end)", OG_U_LENGTH, override.cg, override.cg_enabled),
+};
+
+static const og_tui_field nose_fields[] = {
+    TEXT("Name", name),
+    ENUM("Shape", u.transition.shape, shape_names, shape_values),
+    REALP("Shape parameter", OG_U_NONE, u.transition.shape_parameter, shape_param_presets),
+    REAL("Length", OG_U_LENGTH, u.transition.length),
+    AUTODIAMP("Base diameter", u.transition.aft_radius, u.transition.aft_radius_auto, tube_presets),
+    REAL("Wall thickness", OG_U_LENGTH, u.transition.thickness),
+    BOOL("Filled (solid)", u.transition.filled),
+    DIAM("Shoulder diameter", u.transition.aft_shoulder.radius),
+    REAL("Shoulder length", OG_U_LENGTH, u.transition.aft_shoulder.length),
+    REAL("Shoulder thickness", OG_U_LENGTH, u.transition.aft_shoulder.thickness),
+    BOOL("Shoulder capped", u.transition.aft_shoulder.capped),
+    BOOL("Flipped (tail cone)", u.transition.flipped),
+    DRAG_END,
+    COMMON_END,
+};
+
+static const og_tui_field transition_fields[] = {
+    TEXT("Name", name),
+    ENUM("Shape", u.transition.shape, shape_names, shape_values),
+    REALP("Shape parameter", OG_U_NONE, u.transition.shape_parameter, shape_param_presets),
+    BOOL("Clipped", u.transition.clipped),
+    REAL("Length", OG_U_LENGTH, u.transition.length),
+    AUTODIAMP("Fore diameter", u.transition.fore_radius, u.transition.fore_radius_auto, tube_presets),
+    AUTODIAMP("Aft diameter", u.transition.aft_radius, u.transition.aft_radius_auto, tube_presets),
+    REAL("Wall thickness", OG_U_LENGTH, u.transition.thickness),
+    BOOL("Filled (solid)", u.transition.filled),
+    DIAM("Fore shoulder diameter", u.transition.fore_shoulder.radius),
+    REAL("Fore shoulder length", OG_U_LENGTH, u.transition.fore_shoulder.length),
+    DIAM("Aft shoulder diameter", u.transition.aft_shoulder.radius),
+    REAL("Aft shoulder length", OG_U_LENGTH, u.transition.aft_shoulder.length),
+    DRAG_END,
+    COMMON_END,
+};
+
+static const og_tui_field tube_fields[] = {
+    TEXT("Name", name),
+    REAL("Length", OG_U_LENGTH, u.body_tube.length),
+    AUTODIAMP("Outer diameter", u.body_tube.outer_radius, u.body_tube.radius_auto, tube_presets),
+    REAL("Wall thickness", OG_U_LENGTH, u.body_tube.thickness),
+    BOOL("Filled (solid)", u.body_tube.filled),
+    BOOL("Motor mount", u.body_tube.mount.is_mount),
+    ENUM("Ignition", u.body_tube.mount.ignition_event, ignition_names, ignition_values),
+    RANGE("Ignition delay", OG_U_TIME, u.body_tube.mount.ignition_delay, 0, 1e4),
+    REAL("Motor overhang", OG_U_LENGTH, u.body_tube.mount.overhang),
+    DRAG_END,
+    COMMON_END,
+};
+
+#define FIN_SET_COMMON                                                                                           \
+    REALP("Thickness", OG_U_LENGTH, u.fins.thickness, thickness_presets),                                      \
+    ENUM("Cross section", u.fins.cross_section, section_names, section_values),                               \
+    REAL("Cant", OG_U_ANGLE, u.fins.cant),                                                                     \
+    REAL("Rotation", OG_U_ANGLE, u.fins.rotation),                                                             \
+    REAL("Fillet radius", OG_U_LENGTH, u.fins.fillet_radius),                                                  \
+    REAL("Tab height", OG_U_LENGTH, u.fins.tab_height),                                                        \
+    REAL("Tab length", OG_U_LENGTH, u.fins.tab_length),                                                        \
+    REAL("Tab position", OG_U_LENGTH, u.fins.tab_position)
+
+static const og_tui_field trapezoid_fields[] = {
+    TEXT("Name", name),
+    INTP("Number of fins", u.fins.count, 1, 8, fin_count_presets),
+    REAL("Root chord", OG_U_LENGTH, u.fins.root_chord),
+    REAL("Tip chord", OG_U_LENGTH, u.fins.tip_chord),
+    REAL("Height", OG_U_LENGTH, u.fins.height),
+    REAL("Sweep length", OG_U_LENGTH, u.fins.sweep_length),
+    FIN_SET_COMMON,
+    POSITION,
+    DRAG_END,
+    COMMON_END,
+};
+
+static const og_tui_field elliptical_fields[] = {
+    TEXT("Name", name),
+    INTP("Number of fins", u.fins.count, 1, 8, fin_count_presets),
+    REAL("Root chord", OG_U_LENGTH, u.fins.root_chord),
+    REAL("Height", OG_U_LENGTH, u.fins.height),
+    FIN_SET_COMMON,
+    POSITION,
+    DRAG_END,
+    COMMON_END,
+};
+
+/* The outline of a free-form fin set is not editable here (its points keep what the file says). */
+static const og_tui_field freeform_fields[] = {
+    TEXT("Name", name),
+    INTP("Number of fins", u.fins.count, 1, 8, fin_count_presets),
+    FIN_SET_COMMON,
+    POSITION,
+    DRAG_END,
+    COMMON_END,
+};
+
+static const og_tui_field tubefin_fields[] = {
+    TEXT("Name", name),
+    INT("Number of tubes", u.tube_fins.count, 1, 32),
+    REAL("Length", OG_U_LENGTH, u.tube_fins.length),
+    AUTODIAM("Outer diameter", u.tube_fins.outer_radius, u.tube_fins.radius_auto),
+    REAL("Wall thickness", OG_U_LENGTH, u.tube_fins.thickness),
+    REAL("Rotation", OG_U_ANGLE, u.tube_fins.rotation),
+    POSITION,
+    DRAG_END,
+    COMMON_END,
+};
+
+static const og_tui_field lug_fields[] = {
+    TEXT("Name", name),
+    DIAM("Outer diameter", u.launch_lug.outer_radius),
+    REAL("Wall thickness", OG_U_LENGTH, u.launch_lug.thickness),
+    REAL("Length", OG_U_LENGTH, u.launch_lug.length),
+    INT("Instances", u.launch_lug.instances, 1, 64),
+    REAL("Instance separation", OG_U_LENGTH, u.launch_lug.separation),
+    REAL("Angle about the body", OG_U_ANGLE, u.launch_lug.angle),
+    POSITION,
+    DRAG_END,
+    COMMON_END,
+};
+
+static const og_tui_field button_fields[] = {
+    TEXT("Name", name),
+    REAL("Outer diameter", OG_U_LENGTH, u.rail_button.outer_diameter),
+    REAL("Neck diameter", OG_U_LENGTH, u.rail_button.inner_diameter),
+    REAL("Height", OG_U_LENGTH, u.rail_button.height),
+    REAL("Base height", OG_U_LENGTH, u.rail_button.base_height),
+    REAL("Flange height", OG_U_LENGTH, u.rail_button.flange_height),
+    REAL("Screw height", OG_U_LENGTH, u.rail_button.screw_height),
+    INT("Instances", u.rail_button.instances, 1, 64),
+    REAL("Instance separation", OG_U_LENGTH, u.rail_button.separation),
+    REAL("Angle about the body", OG_U_ANGLE, u.rail_button.angle),
+    POSITION,
+    DRAG_END,
+    COMMON_END,
+};
+
+static const og_tui_field innertube_fields[] = {
+    TEXT("Name", name),
+    REAL("Length", OG_U_LENGTH, u.ring.length),
+    DIAMP("Outer diameter", u.ring.outer_radius, mount_presets),
+    REAL("Wall thickness", OG_U_LENGTH, u.ring.thickness),
+    BOOL("Motor mount", u.ring.mount.is_mount),
+    ENUM("Ignition", u.ring.mount.ignition_event, ignition_names, ignition_values),
+    RANGE("Ignition delay", OG_U_TIME, u.ring.mount.ignition_delay, 0, 1e4),
+    REAL("Motor overhang", OG_U_LENGTH, u.ring.mount.overhang),
+    ENUM("Cluster", u.ring.cluster, cluster_names, cluster_values),
+    RANGE("Cluster scale", OG_U_NONE, u.ring.cluster_scale, 0.01, 100),
+    REAL("Cluster rotation", OG_U_ANGLE, u.ring.cluster_rotation),
+    REAL("Radial position", OG_U_LENGTH, u.ring.radial_position),
+    POSITION,
+    COMMON_END,
+};
+
+static const og_tui_field coupler_fields[] = {
+    TEXT("Name", name),
+    REAL("Length", OG_U_LENGTH, u.ring.length),
+    AUTODIAM("Outer diameter", u.ring.outer_radius, u.ring.outer_auto),
+    REAL("Wall thickness", OG_U_LENGTH, u.ring.thickness),
+    POSITION,
+    COMMON_END,
+};
+
+static const og_tui_field ring_fields[] = {
+    TEXT("Name", name),
+    REAL("Thickness (length)", OG_U_LENGTH, u.ring.length),
+    AUTODIAM("Outer diameter", u.ring.outer_radius, u.ring.outer_auto),
+    AUTODIAM("Inner diameter", u.ring.inner_radius, u.ring.inner_auto),
+    INT("Instances", u.ring.instances, 1, 64),
+    REAL("Instance separation", OG_U_LENGTH, u.ring.separation),
+    POSITION,
+    COMMON_END,
+};
+
+static const og_tui_field bulkhead_fields[] = {
+    TEXT("Name", name),
+    REAL("Thickness (length)", OG_U_LENGTH, u.ring.length),
+    AUTODIAM("Outer diameter", u.ring.outer_radius, u.ring.outer_auto),
+    INT("Instances", u.ring.instances, 1, 64),
+    REAL("Instance separation", OG_U_LENGTH, u.ring.separation),
+    POSITION,
+    COMMON_END,
+};
+
+static const og_tui_field block_fields[] = {
+    TEXT("Name", name),
+    REAL("Length", OG_U_LENGTH, u.ring.length),
+    AUTODIAM("Outer diameter", u.ring.outer_radius, u.ring.outer_auto),
+    REAL("Wall thickness", OG_U_LENGTH, u.ring.thickness),
+    POSITION,
+    COMMON_END,
+};
+
+static const og_tui_field mass_fields[] = {
+    TEXT("Name", name),
+    RANGE("Mass", OG_U_MASS, u.mass.mass, 0, 1e4),
+    ENUM("Type", u.mass.type, masstype_names, masstype_values),
+    REAL("Packed length", OG_U_LENGTH, u.mass.packed.length),
+    DIAM("Packed diameter", u.mass.packed.radius),
+    REAL("Radial position", OG_U_LENGTH, u.mass.packed.radial_position),
+    POSITION,
+    OPT("CG override (from fore end)", OG_U_LENGTH, override.cg, override.cg_enabled),
+};
+
+static const og_tui_field cord_fields[] = {
+    TEXT("Name", name),
+    REAL("Cord length", OG_U_DISTANCE, u.shock_cord.cord_length),
+    REAL("Packed length", OG_U_LENGTH, u.shock_cord.packed.length),
+    DIAM("Packed diameter", u.shock_cord.packed.radius),
+    POSITION,
+    COMMON_END,
+};
+
+static const og_tui_field chute_fields[] = {
+    TEXT("Name", name),
+    REALP("Canopy diameter", OG_U_LENGTH, u.parachute.diameter, chute_presets),
+    AUTOREAL("Drag coefficient", OG_U_NONE, u.parachute.cd, u.parachute.cd_auto),
+    REAL("Spill hole diameter", OG_U_LENGTH, u.parachute.spill_hole_diameter),
+    INT("Shroud lines", u.parachute.line_count, 0, 64),
+    REAL("Line length", OG_U_LENGTH, u.parachute.line_length),
+    ENUM("Deploys at", u.parachute.deploy.event, deploy_names, deploy_values),
+    REAL("Deploy altitude", OG_U_DISTANCE, u.parachute.deploy.altitude),
+    RANGE("Deploy delay", OG_U_TIME, u.parachute.deploy.delay, 0, 1e4),
+    REAL("Packed length", OG_U_LENGTH, u.parachute.packed.length),
+    DIAM("Packed diameter", u.parachute.packed.radius),
+    POSITION,
+    COMMON_END,
+};
+
+static const og_tui_field streamer_fields[] = {
+    TEXT("Name", name),
+    REAL("Strip length", OG_U_LENGTH, u.streamer.strip_length),
+    REAL("Strip width", OG_U_LENGTH, u.streamer.strip_width),
+    AUTOREAL("Drag coefficient", OG_U_NONE, u.streamer.cd, u.streamer.cd_auto),
+    ENUM("Deploys at", u.streamer.deploy.event, deploy_names, deploy_values),
+    REAL("Deploy altitude", OG_U_DISTANCE, u.streamer.deploy.altitude),
+    RANGE("Deploy delay", OG_U_TIME, u.streamer.deploy.delay, 0, 1e4),
+    REAL("Packed length", OG_U_LENGTH, u.streamer.packed.length),
+    DIAM("Packed diameter", u.streamer.packed.radius),
+    POSITION,
+    COMMON_END,
+};
+
+/* The rocket itself: fields of og_rocket. */
+#define ROFF(m) offsetof(og_rocket, m)
+#define RSZ(m) sizeof(((og_rocket *)0)->m)
+static const char *const reference_names[] = { "maximum body diameter", "nose cone base", "custom" };
+static const int reference_values[] = { OG_REFERENCE_MAXIMUM, OG_REFERENCE_NOSECONE, OG_REFERENCE_CUSTOM };
+static const og_tui_field rocket_fields[] = {
+    { "Name", OG_FK_TEXT, OG_U_NONE, ROFF(name), ROFF(name), RSZ(name), 1.0, NAN, NAN, NULL, NULL, 0, NULL, 0 },
+    { "Reference length", OG_FK_ENUM, OG_U_NONE, ROFF(reference_type), ROFF(reference_type), RSZ(reference_type),
+      1.0, NAN, NAN, reference_names, reference_values, 3, NULL, 0 },
+    { "Custom reference length", OG_FK_REAL, OG_U_LENGTH, ROFF(custom_reference_length),
+      ROFF(custom_reference_length), RSZ(custom_reference_length), 1.0, 0, 100, NULL, NULL, 0, NULL, 0 },
+};
+
+#define TABLE(t) (*count = (int)(sizeof t / sizeof t[0]), t)
+
+const og_tui_field *og_tui_component_fields(og_kind kind, int *count)
+{
+    switch (kind) {
+    case OG_KIND_ROCKET: return TABLE(rocket_fields);
+    case OG_KIND_STAGE: return TABLE(stage_fields);
+    case OG_KIND_NOSE_CONE: return TABLE(nose_fields);
+    case OG_KIND_TRANSITION: return TABLE(transition_fields);
+    case OG_KIND_BODY_TUBE: return TABLE(tube_fields);
+    case OG_KIND_TRAPEZOID_FINS: return TABLE(trapezoid_fields);
+    case OG_KIND_ELLIPTICAL_FINS: return TABLE(elliptical_fields);
+    case OG_KIND_FREEFORM_FINS: return TABLE(freeform_fields);
+    case OG_KIND_TUBE_FINS: return TABLE(tubefin_fields);
+    case OG_KIND_LAUNCH_LUG: return TABLE(lug_fields);
+    case OG_KIND_RAIL_BUTTON: return TABLE(button_fields);
+    case OG_KIND_INNER_TUBE: return TABLE(innertube_fields);
+    case OG_KIND_TUBE_COUPLER: return TABLE(coupler_fields);
+    case OG_KIND_CENTERING_RING: return TABLE(ring_fields);
+    case OG_KIND_BULKHEAD: return TABLE(bulkhead_fields);
+    case OG_KIND_ENGINE_BLOCK: return TABLE(block_fields);
+    case OG_KIND_MASS: return TABLE(mass_fields);
+    case OG_KIND_SHOCK_CORD: return TABLE(cord_fields);
+    case OG_KIND_PARACHUTE: return TABLE(chute_fields);
+    case OG_KIND_STREAMER: return TABLE(streamer_fields);
+    case OG_KIND_NONE:
+    case OG_KIND_COUNT:
+        break;
+    }
+    *count = 0;
+    return NULL;
+}
+
+/* ==== launch conditions ================================================================================ */
+
+#define LOFF(m) offsetof(og_launch, m)
+#define LSZ(m) sizeof(((og_launch *)0)->m)
+#define LREAL(label, unit, m, lo, hi) { label, OG_FK_REAL, unit, LOFF(m), LOFF(m), LSZ(m), 1.0, lo, hi, NULL, NULL, 0, NULL, 0 }
+#define LBOOL(label, m) { label, OG_FK_BOOL, OG_U_NONE, LOFF(m), LOFF(m), LSZ(m), 1.0, NAN, NAN, NULL, NULL, 0, NULL, 0 }
+
+static const og_field_preset rod_presets[] = { { 0.9144, "3 ft rod" }, { 1.0, "1 m rod" }, { 1.8288, "6 ft rod" },
+                                               { 3.048, "10 ft rail" }, { 4.572, "15 ft rail" } };
+
+static const og_tui_field launch_fields[] = {
+    { "Launch rod length", OG_FK_REAL, OG_U_DISTANCE, LOFF(rod_length), LOFF(rod_length), LSZ(rod_length), 1.0, 0,
+      100, NULL, NULL, 0, rod_presets, (int)(sizeof rod_presets / sizeof rod_presets[0]) },
+    LREAL("Rod angle from vertical", OG_U_ANGLE, rod_angle, 0, PI / 2),
+    LREAL("Rod direction", OG_U_ANGLE, rod_direction, -2 * PI, 2 * PI),
+    LBOOL("Rod into the wind", into_wind),
+    LREAL("Wind speed", OG_U_WIND, wind_speed, 0, 100),
+    LREAL("Wind from", OG_U_ANGLE, wind_direction, -2 * PI, 2 * PI),
+    LREAL("Wind turbulence", OG_U_PERCENT, wind_turbulence, 0, 1),
+    LREAL("Site altitude", OG_U_DISTANCE, altitude, -500, 10000),
+    LREAL("Latitude", OG_U_ANGLE, latitude, -PI / 2, PI / 2),
+    LREAL("Longitude", OG_U_ANGLE, longitude, -PI, PI),
+    LBOOL("Standard atmosphere", isa),
+    LREAL("Temperature at the site", OG_U_TEMPERATURE, base_temperature, 150, 350),
+    LREAL("Pressure at the site", OG_U_PRESSURE, base_pressure, 10000, 120000),
+    LREAL("Time step", OG_U_TIME, time_step, 0.0005, 1),
+    LREAL("Maximum flight time", OG_U_TIME, max_time, 0, 100000),
+};
+
+const og_tui_field *og_tui_launch_fields(int *count)
+{
+    return TABLE(launch_fields);
+}
+
+/* ==== materials ======================================================================================== */
+
+static const og_material_preset materials[] = {
+    { "Cardboard", OG_MATERIAL_BULK, 680 },
+    { "Paper (office)", OG_MATERIAL_BULK, 820 },
+    { "Balsa", OG_MATERIAL_BULK, 170 },
+    { "Basswood", OG_MATERIAL_BULK, 500 },
+    { "Birch", OG_MATERIAL_BULK, 670 },
+    { "Plywood (birch)", OG_MATERIAL_BULK, 630 },
+    { "Polystyrene", OG_MATERIAL_BULK, 1050 },
+    { "PLA (3D printed)", OG_MATERIAL_BULK, 1250 },
+    { "ABS", OG_MATERIAL_BULK, 1050 },
+    { "Fiberglass", OG_MATERIAL_BULK, 1850 },
+    { "Carbon fiber", OG_MATERIAL_BULK, 1780 },
+    { "Blue tube", OG_MATERIAL_BULK, 1300 },
+    { "Aluminum", OG_MATERIAL_BULK, 2700 },
+    { "Ripstop nylon", OG_MATERIAL_SURFACE, 0.067 },
+    { "Mylar", OG_MATERIAL_SURFACE, 0.021 },
+    { "Polyethylene (thin)", OG_MATERIAL_SURFACE, 0.015 },
+    { "Silk", OG_MATERIAL_SURFACE, 0.06 },
+    { "Paper (office, sheet)", OG_MATERIAL_SURFACE, 0.08 },
+    { "Elastic cord (round 2 mm, 1/16 in)", OG_MATERIAL_LINE, 0.0018 },
+    { "Kevlar thread", OG_MATERIAL_LINE, 0.0003 },
+    { "Tubular nylon (11 mm, 7/16 in)", OG_MATERIAL_LINE, 0.013 },
+    { "Braided nylon (2 mm, 1/16 in)", OG_MATERIAL_LINE, 0.001 },
+};
+
+const og_material_preset *og_tui_materials(int *count)
+{
+    return TABLE(materials);
+}
+
+/* ==== reading and writing a field ======================================================================== */
+
+static double get_real(const void *base, size_t off)
+{
+    og_real v;
+    memcpy(&v, (const char *)base + off, sizeof v);
+    return (double)v;
+}
+
+static void put_real(void *base, size_t off, double v)
+{
+    og_real r = (og_real)v;
+    memcpy((char *)base + off, &r, sizeof r);
+}
+
+static long get_int(const void *base, size_t off, size_t size)
+{
+    if (size == sizeof(uint8_t)) {
+        uint8_t v;
+        memcpy(&v, (const char *)base + off, 1);
+        return v;
+    } else {
+        int v;
+        memcpy(&v, (const char *)base + off, sizeof v);
+        return v;
+    }
+}
+
+static void put_int(void *base, size_t off, size_t size, long v)
+{
+    if (size == sizeof(uint8_t)) {
+        uint8_t b = (uint8_t)v;
+        memcpy((char *)base + off, &b, 1);
+    } else {
+        int i = (int)v;
+        memcpy((char *)base + off, &i, sizeof i);
+    }
+}
+
+static og_unit material_unit(og_material_type type)
+{
+    return type == OG_MATERIAL_SURFACE ? OG_U_SURFACE : type == OG_MATERIAL_LINE ? OG_U_LINE : OG_U_DENSITY;
+}
+
+int og_field_enum_index(const og_tui_field *f, const void *base)
+{
+    long v = get_int(base, f->offset, f->size);
+    int i;
+    for (i = 0; i < f->name_count; i++)
+        if (f->values[i] == v)
+            return i;
+    return -1;
+}
+
+void og_field_enum_set(const og_tui_field *f, void *base, int index)
+{
+    if (index >= 0 && index < f->name_count)
+        put_int(base, f->offset, f->size, f->values[index]);
+}
+
+void og_field_format(const og_units *u, const og_tui_field *f, const void *base, double resolved, char *buf,
+                     size_t size)
+{
+    char num[64];
+    switch (f->kind) {
+    case OG_FK_REAL:
+        og_unit_format(u, f->unit, get_real(base, f->offset) * f->scale, 1, buf, size);
+        break;
+    case OG_FK_AUTO:
+        if (get_int(base, f->aux, 1)) {
+            if (isfinite(resolved))
+                snprintf(buf, size, "auto (%s)", og_unit_format(u, f->unit, resolved * f->scale, 1, num, sizeof num));
+            else
+                snprintf(buf, size, "auto");
+        } else
+            og_unit_format(u, f->unit, get_real(base, f->offset) * f->scale, 1, buf, size);
+        break;
+    case OG_FK_OPT:
+        if (get_int(base, f->aux, 1))
+            og_unit_format(u, f->unit, get_real(base, f->offset) * f->scale, 1, buf, size);
+        else
+            snprintf(buf, size, "off");
+        break;
+    case OG_FK_INT:
+        snprintf(buf, size, "%ld", get_int(base, f->offset, f->size));
+        break;
+    case OG_FK_BOOL:
+        snprintf(buf, size, "%s", get_int(base, f->offset, 1) ? "yes" : "no");
+        break;
+    case OG_FK_ENUM: {
+        int i = og_field_enum_index(f, base);
+        snprintf(buf, size, "%s", i >= 0 ? f->names[i] : "?");
+        break;
+    }
+    case OG_FK_TEXT:
+        snprintf(buf, size, "%.*s", (int)f->size, (const char *)base + f->offset);
+        break;
+    case OG_FK_MATERIAL: {
+        const og_material *m = (const og_material *)(const void *)((const char *)base + f->offset);
+        snprintf(buf, size, "%s, %s", m->name[0] ? m->name : "(unnamed)",
+                 og_unit_format(u, material_unit(m->type), (double)m->density, 1, num, sizeof num));
+        break;
+    }
+    }
+}
+
+void og_field_edit_text(const og_units *u, const og_tui_field *f, const void *base, char *buf, size_t size)
+{
+    switch (f->kind) {
+    case OG_FK_AUTO:
+        if (get_int(base, f->aux, 1)) {
+            snprintf(buf, size, "auto");
+            break;
+        }
+        /* fall through */
+    case OG_FK_REAL:
+        snprintf(buf, size, "%.6g", og_unit_from_si(u, f->unit, get_real(base, f->offset) * f->scale));
+        break;
+    case OG_FK_OPT:
+        if (get_int(base, f->aux, 1))
+            snprintf(buf, size, "%.6g", og_unit_from_si(u, f->unit, get_real(base, f->offset) * f->scale));
+        else
+            snprintf(buf, size, "off");
+        break;
+    case OG_FK_MATERIAL: {
+        const og_material *m = (const og_material *)(const void *)((const char *)base + f->offset);
+        snprintf(buf, size, "%.6g", og_unit_from_si(u, material_unit(m->type), (double)m->density));
+        break;
+    }
+    default:
+        og_field_format(u, f, base, NAN, buf, size);
+        break;
+    }
+}
+
+static int range_ok(const og_tui_field *f, double v, char *msg, size_t size, const og_units *u)
+{
+    char a[48], b[48];
+    if ((isfinite(f->min) && v < f->min) || (isfinite(f->max) && v > f->max)) {
+        if (f->kind == OG_FK_INT)
+            snprintf(msg, size, "%s must be %g to %g", f->label, f->min, f->max);
+        else
+            snprintf(msg, size, "%s must be between %s and %s", f->label,
+                     og_unit_format(u, f->unit, f->min * f->scale, 1, a, sizeof a),
+                     og_unit_format(u, f->unit, f->max * f->scale, 1, b, sizeof b));
+        return 0;
+    }
+    return 1;
+}
+
+static int is_word(const char *text, const char *word)
+{
+    while (*text == ' ')
+        text++;
+    return strncasecmp(text, word, strlen(word)) == 0 && (text[strlen(word)] == 0 || text[strlen(word)] == ' ');
+}
+
+int og_field_set(const og_units *u, const og_tui_field *f, void *base, const char *text, char *msg, size_t size)
+{
+    double v;
+    switch (f->kind) {
+    case OG_FK_AUTO:
+        if (is_word(text, "auto")) {
+            put_int(base, f->aux, 1, 1);
+            return 0;
+        }
+        /* fall through */
+    case OG_FK_REAL:
+    case OG_FK_OPT:
+        if (f->kind == OG_FK_OPT && (is_word(text, "off") || is_word(text, "none") || is_word(text, "no"))) {
+            put_int(base, f->aux, 1, 0);
+            return 0;
+        }
+        if (og_unit_parse(u, f->unit, text, &v, msg, size) != 0)
+            return -1;
+        v /= f->scale;
+        if (!range_ok(f, v, msg, size, u))
+            return -1;
+        put_real(base, f->offset, v);
+        if (f->kind != OG_FK_REAL)
+            put_int(base, f->aux, 1, f->kind == OG_FK_OPT ? 1 : 0);
+        return 0;
+    case OG_FK_INT: {
+        char *end;
+        long n = strtol(text, &end, 10);
+        while (*end == ' ')
+            end++;
+        if (end == text || *end) {
+            snprintf(msg, size, "'%s' is not a whole number", text);
+            return -1;
+        }
+        if (!range_ok(f, (double)n, msg, size, u))
+            return -1;
+        put_int(base, f->offset, f->size, n);
+        return 0;
+    }
+    case OG_FK_BOOL:
+        if (is_word(text, "yes") || is_word(text, "y") || is_word(text, "1") || is_word(text, "true") ||
+            is_word(text, "on"))
+            put_int(base, f->offset, 1, 1);
+        else if (is_word(text, "no") || is_word(text, "n") || is_word(text, "0") || is_word(text, "false") ||
+                 is_word(text, "off"))
+            put_int(base, f->offset, 1, 0);
+        else {
+            snprintf(msg, size, "answer yes or no");
+            return -1;
+        }
+        return 0;
+    case OG_FK_ENUM: {
+        int i;
+        for (i = 0; i < f->name_count; i++)
+            if (!strncasecmp(text, f->names[i], strlen(text)) && text[0]) {
+                put_int(base, f->offset, f->size, f->values[i]);
+                return 0;
+            }
+        snprintf(msg, size, "'%s' is not one of the choices", text);
+        return -1;
+    }
+    case OG_FK_TEXT: {
+        size_t n = strlen(text);
+        if (n == 0) {
+            snprintf(msg, size, "%s cannot be empty", f->label);
+            return -1;
+        }
+        if (n >= f->size) {
+            snprintf(msg, size, "%s is too long: at most %d bytes (OG_MAX_NAME)", f->label, (int)f->size - 1);
+            return -1;
+        }
+        memcpy((char *)base + f->offset, text, n + 1);
+        return 0;
+    }
+    case OG_FK_MATERIAL: {
+        og_material *m = (og_material *)(void *)((char *)base + f->offset);
+        if (og_unit_parse(u, material_unit(m->type), text, &v, msg, size) != 0)
+            return -1;
+        if (!(v >= 0)) {
+            snprintf(msg, size, "a density must be 0 or more");
+            return -1;
+        }
+        m->density = (og_real)v;
+        snprintf(m->name, sizeof m->name, "Custom");
+        return 0;
+    }
+    }
+    return -1;
+}
+
+void og_field_step(const og_tui_field *f, void *base, int dir)
+{
+    if (f->kind == OG_FK_BOOL || f->kind == OG_FK_AUTO || f->kind == OG_FK_OPT) {
+        size_t off = f->kind == OG_FK_BOOL ? f->offset : f->aux;
+        put_int(base, off, 1, !get_int(base, off, 1));
+    } else if (f->kind == OG_FK_ENUM && f->name_count > 0) {
+        int i = og_field_enum_index(f, base);
+        i = i < 0 ? 0 : (i + dir + f->name_count) % f->name_count;
+        put_int(base, f->offset, f->size, f->values[i]);
+    }
+}

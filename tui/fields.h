@@ -1,0 +1,71 @@
+/* ogive-tui: the parameters a person edits, one table per component kind (and one for the launch
+ * conditions of a simulation): label, unit, where the value sits in the struct, and how it is typed.
+ * No curses here. */
+#ifndef OGIVE_TUI_FIELDS_H
+#define OGIVE_TUI_FIELDS_H
+
+#include <stddef.h>
+#include "ogive/component.h"
+#include "units.h"
+
+typedef enum og_field_kind {
+    OG_FK_REAL = 0,   /* og_real; shown value = value * scale */
+    OG_FK_AUTO,       /* og_real with a uint8_t "auto" flag at aux: "auto" or a number */
+    OG_FK_OPT,        /* og_real with a uint8_t "enabled" flag at aux: "off" or a number (overrides) */
+    OG_FK_INT,        /* int */
+    OG_FK_BOOL,       /* uint8_t, toggled */
+    OG_FK_ENUM,       /* an enum (int sized), chosen from names[] (values[] gives the enum value of each) */
+    OG_FK_TEXT,       /* char[size] */
+    OG_FK_MATERIAL    /* og_material: chosen from a list of materials or a custom density */
+} og_field_kind;
+
+typedef struct og_field_preset {
+    double value;     /* SI */
+    const char *label;
+} og_field_preset;
+
+typedef struct og_tui_field {
+    const char *label;
+    og_field_kind kind;
+    og_unit unit;
+    size_t offset;            /* in the struct edited */
+    size_t aux;               /* the flag of OG_FK_AUTO and OG_FK_OPT */
+    size_t size;              /* bytes of the member (ints, enums, text) */
+    double scale;             /* shown = stored * scale (radius shown as a diameter: 2) */
+    double min, max;          /* accepted range of the stored value (NaN: the library's checks only) */
+    const char *const *names; /* OG_FK_ENUM */
+    const int *values;
+    int name_count;
+    const og_field_preset *presets;
+    int preset_count;
+} og_tui_field;
+
+/* The fields of a component kind (OG_KIND_ROCKET: of the og_rocket itself), in the editor's order. */
+const og_tui_field *og_tui_component_fields(og_kind kind, int *count);
+/* The fields of a simulation's launch conditions (og_launch). */
+const og_tui_field *og_tui_launch_fields(int *count);
+
+/* The value as shown ("25.0 mm", "auto (24.8 mm)" needs the resolved value: pass it as resolved, NaN
+ * if none). */
+void og_field_format(const og_units *u, const og_tui_field *f, const void *base, double resolved, char *buf,
+                     size_t size);
+/* The text the editor starts from: the value in the shown unit, to full precision, without the unit. */
+void og_field_edit_text(const og_units *u, const og_tui_field *f, const void *base, char *buf, size_t size);
+/* Sets the field from typed text. Returns 0, or -1 with a message (not a number, wrong unit, out of
+ * the field's range). Checks only the field itself: the caller validates the whole component. */
+int og_field_set(const og_units *u, const og_tui_field *f, void *base, const char *text, char *msg, size_t size);
+/* Booleans flip; enums step to the next (dir 1) or previous (dir -1) choice. */
+void og_field_step(const og_tui_field *f, void *base, int dir);
+/* The present choice of an enum field (index into names), -1 if none matches. */
+int og_field_enum_index(const og_tui_field *f, const void *base);
+void og_field_enum_set(const og_tui_field *f, void *base, int index);
+
+/* Materials offered for a material type: name and density. */
+typedef struct og_material_preset {
+    const char *name;
+    og_material_type type;
+    double density;
+} og_material_preset;
+const og_material_preset *og_tui_materials(int *count);
+
+#endif

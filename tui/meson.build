@@ -1,0 +1,50 @@
+# ogive-tui (issue 8): the terminal UI. Needs the host layer (libogive), ncursesw (wide characters:
+# braille and box drawing) and threads (the quick flight and the simulations run on worker threads).
+ncursesw = dependency('ncursesw', required: get_option('tui'))
+threads = dependency('threads', required: get_option('tui'))
+
+if io_enabled and ncursesw.found() and threads.found()
+  tui_enabled = true
+  tui_sources = files(
+    'main.c',
+    'dispatch.c',
+    'terminal.c',
+    'draw.c',
+    'widgets.c',
+    'doc.c',
+    'simdata.c',
+    'units.c',
+    'fields.c',
+    'quantities.c',
+    'quick.c',
+    'runner.c',
+    'sideview.c',
+    'design.c',
+    'motors.c',
+    'sims.c',
+    'plot.c',
+    'analysis.c',
+    'files.c',
+    'help.c',
+  ) + datadir_src
+  ogive_tui = executable('ogive-tui', tui_sources,
+    dependencies: [ogive_dep, ncursesw, threads, libm],
+    c_args: ['-D_POSIX_C_SOURCE=200809L'] + datadir_args,
+    install: true)
+
+  # The TUI as a person uses it: tests/tui_test.py drives ogive-tui in a detached tmux session
+  # (send-keys, capture-pane). The reference run skips (77) when ../shared/reference is absent.
+  python3 = find_program('python3', required: false)
+  tmux = find_program('tmux', required: false)
+  if python3.found() and tmux.found()
+    tui_test = meson.project_source_root() / 'tests' / 'tui_test.py'
+    test('tui-bundled', python3,
+      args: [tui_test, ogive_tui.full_path(), meson.project_source_root() / 'designs' / 'simple.ork'],
+      depends: ogive_tui, suite: 'tui', timeout: 300)
+    test('tui-reference', python3,
+      args: [tui_test, ogive_tui.full_path(),
+             meson.project_source_root() / '..' / 'shared' / 'reference' / 'designs' / 'or24-simple-model-rocket.ork',
+             '--reference'],
+      depends: ogive_tui, suite: 'tui', timeout: 300)
+  endif
+endif

@@ -1,0 +1,673 @@
+/* The Motors screen: the design's motor configurations and its motor mounts on the left; the motor
+ * database on the right, filtered by impulse class, manufacturer, a text and what fits the mount; the
+ * highlighted motor's figures and thrust curve below it. */
+#include <ctype.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include "draw.h"
+#include "ogive/motorfile.h"
+
+static const char *const classes[] = { "1/4A", "1/2A", "A", "B", "C", "D", "E", "F", "G", "H", "I", "J", "K",
+                                       "L", "M", "N", "O" };
+#define CLASS_COUNT ((int)(sizeof classes / sizeof classes[0]))
+
+/* ==== the mounts of the design =============================================================================== */
+
+static int is_mount(const og_component *c)
+{
+    return (c->kind == OG_KIND_BODY_TUBE && c->u.body_tube.mount.is_mount) ||
+           (c->kind == OG_KIND_INNER_TUBE && c->u.ring.mount.is_mount);
+}
+
+static int mounts(const og_rocket *r, uint16_t *out, int max)
+{
+    uint16_t k;
+    int n = 0;
+    for (k = OG_ROOT; k != OG_NONE; k = og_rocket_next(r, k, NULL))
+        if (is_mount(&r->components[k]) && n < max)
+            out[n++] = k;
+    return n;
+}
+
+static uint16_t current_mount(og_tui *t)
+{
+    uint16_t m[OG_MAX_MOUNTS * 4];
+    int n = mounts(og_doc_rocket(t), m, OG_MAX_MOUNTS * 4);
+    if (n == 0)
+        return OG_NONE;
+    if (t->motors.mount_row >= n)
+        t->motors.mount_row = n - 1;
+    if (t->motors.mount_row < 0)
+        t->motors.mount_row = 0;
+    return m[t->motors.mount_row];
+}
+
+/* The slot of the mount in the configuration, or NULL. */
+static og_motor_slot *slot_of(og_rocket *r, int config, uint16_t mount)
+{
+    int s;
+    if (config < 0 || config >= r->config_count || mount == OG_NONE)
+        return NULL;
+    for (s = 0; s < r->configs[config].slot_count; s++)
+        if (r->configs[config].slots[s].mount == mount)
+            return &r->configs[config].slots[s];
+    return NULL;
+}
+
+/* Inner diameter of a mount, m (NaN if not known). */
+static double mount_diameter(og_tui *t, uint16_t mount)
+{
+    if (!t->fig.ok || !t->fig.layout || mount == OG_NONE)
+        return NAN;
+    return 2.0 * (double)t->fig.layout->at[mount].inner_radius;
+}
+
+/* ==== the filtered list ======================================================================================= */
+
+static int fits(double motor_d, double mount_d)
+{
+    return !isfinite(mount_d) || (motor_d <= mount_d + 0.0005 && motor_d >= mount_d - 0.002);
+}
+
+static int matches(og_tui *t, const og_motor *m)
+{
+    og_motors_state *s = &t->motors;
+    if (s->class_filter >= 0 && strcmp(og_motor_class(m), classes[s->class_filter]))
+        return 0;
+    if (s->maker_filter >= 0 && strcmp(og_motor_manufacturer(m->manufacturer, NULL), s->makers[s->maker_filter]))
+        return 0;
+    if (s->fit_filter && !fits((double)m->diameter, mount_diameter(t, current_mount(t))))
+        return 0;
+    if (s->search[0]) {
+        char both[OG_MAX_NAME * 2 + 2];
+        size_t n = strlen(s->search), i;
+        int found = 0;
+        snprintf(both, sizeof both, "%s %s", og_motor_manufacturer(m->manufacturer, NULL), m->designation);
+        for (i = 0; both[i] && !found; i++)
+            found = !strncasecmp(both + i, s->search, n);
+        if (!found)
+            return 0;
+    }
+    return 1;
+}
+
+static void rebuild(og_tui *t)
+{
+    og_motors_state *s = &t->motors;
+    size_t n = og_motordb_count(t->db), i;
+    if (s->list_cap < n) {
+        size_t *l = realloc(s->list, (n ? n : 1) * sizeof *l);
+        if (!l)
+            return;
+        s->list = l;
+        s->list_cap = n;
+    }
+    s->list_count = 0;
+    for (i = 0; i < n; i++)
+        if (matches(t, og_motordb_get(t->db, i)))
+            s->list[s->list_count++] = i;
+    if (s->motor_row >= (int)s->list_count)
+        s->motor_row = s->list_count ? (int)s->list_count - 1 : 0;
+}
+
+static void collect_makers(og_tui *t)
+{
+    og_motors_state *s = &t->motors;
+    size_t n = og_motordb_count(t->db), i;
+    int k;
+    s->maker_count = 0;
+    for (i = 0; i < n; i++) {
+        const char *name = og_motor_manufacturer(og_motordb_get(t->db, i)->manufacturer, NULL);
+        for (k = 0; k < s->maker_count; k++)
+            if (!strcmp(s->makers[k], name))
+                break;
+        if (k == s->maker_count && s->maker_count < 32)
+            snprintf(s->makers[s->maker_count++], sizeof s->makers[0], "%s", name);
+    }
+}
+
+static const og_motor *highlighted(og_tui *t)
+{
+    og_motors_state *s = &t->motors;
+    if (s->focus == 2 && s->motor_row >= 0 && (size_t)s->motor_row < s->list_count)
+        return og_motordb_get(t->db, s->list[s->motor_row]);
+    /* else the motor in the selected mount */
+    {
+        og_motor_slot *sl = slot_of(og_doc_rocket(t), t->config, current_mount(t));
+        size_t k;
+        if (!sl || !sl->designation[0])
+            return NULL;
+        k = sl->digest[0] ? og_motordb_find_digest(t->db, sl->digest) : OG_MOTORDB_NONE;
+        if (k == OG_MOTORDB_NONE)
+            k = og_motordb_find(t->db, sl->manufacturer, sl->designation);
+        return k == OG_MOTORDB_NONE ? NULL : og_motordb_get(t->db, k);
+    }
+}
+
+/* ==== configurations ============================================================================================ */
+
+static void config_changed(og_tui *t)
+{
+    clock_gettime(CLOCK_MONOTONIC, &t->edit_time);
+    og_tui_refresh_figures(t);
+    og_tui_start_quick(t);
+    rebuild(t);
+}
+
+static int new_config(og_tui *t)
+{
+    og_rocket *r = og_doc_rocket(t), *e = malloc(sizeof *e);
+    char id[40];
+    int index;
+    if (!e)
+        return OG_TUI_REDRAW;
+    memcpy(e, r, sizeof *e);
+    og_tui_new_id(id, sizeof id);
+    if (og_rocket_add_config(e, id, &index) != OG_OK) {
+        og_tui_message(t, 1, "the design has %d configurations already: raise OG_MAX_CONFIGS", OG_MAX_CONFIGS);
+        free(e);
+        return OG_TUI_REDRAW;
+    }
+    og_doc_begin_edit(t, "new motor configuration");
+    memcpy(r, e, sizeof *e);
+    t->config = index;
+    og_doc_end_edit(t);
+    free(e);
+    t->motors.focus = 2;
+    rebuild(t);
+    og_tui_message(t, 0, "new configuration %d: choose a motor for each mount (Enter)", index + 1);
+    return OG_TUI_REDRAW;
+}
+
+static int make_default(og_tui *t)
+{
+    og_rocket *r = og_doc_rocket(t);
+    if (t->config < 0)
+        return OG_TUI_REDRAW;
+    og_doc_begin_edit(t, "default configuration");
+    r->default_config = t->config;
+    og_doc_end_edit(t);
+    og_tui_message(t, 0, "configuration %d is the default", t->config + 1);
+    return OG_TUI_REDRAW;
+}
+
+static int delete_config(og_tui *t)
+{
+    og_rocket *r = og_doc_rocket(t);
+    int c = t->config, i;
+    if (c < 0)
+        return OG_TUI_REDRAW;
+    if (c < t->doc.saved_configs) {
+        og_tui_message(t, 1, "configurations stored in the file cannot be deleted here (only new ones)");
+        return OG_TUI_REDRAW;
+    }
+    for (i = 0; i < t->sim_count; i++)
+        if (t->sims[i].config == c) {
+            og_tui_message(t, 1, "simulation '%s' uses this configuration", t->sims[i].name);
+            return OG_TUI_REDRAW;
+        }
+    og_doc_begin_edit(t, "delete motor configuration");
+    memmove(&r->configs[c], &r->configs[c + 1], (size_t)(r->config_count - c - 1) * sizeof r->configs[0]);
+    r->config_count--;
+    if (r->default_config == c)
+        r->default_config = r->config_count ? 0 : -1;
+    else if (r->default_config > c)
+        r->default_config--;
+    for (i = 0; i < t->sim_count; i++)
+        if (t->sims[i].config > c)
+            t->sims[i].config--;
+    t->config = c < r->config_count ? c : r->config_count - 1;
+    og_doc_end_edit(t);
+    og_tui_message(t, 0, "configuration deleted");
+    return OG_TUI_REDRAW;
+}
+
+/* ==== choosing motors ============================================================================================ */
+
+static int assign(og_tui *t)
+{
+    og_motors_state *s = &t->motors;
+    og_rocket *r = og_doc_rocket(t), *e;
+    uint16_t mount = current_mount(t);
+    const og_motor *m;
+    og_motor_slot slot, *old;
+    char name[64], label[96];
+    int i;
+    if (s->motor_row < 0 || (size_t)s->motor_row >= s->list_count)
+        return OG_TUI_REDRAW;
+    if (mount == OG_NONE) {
+        og_tui_message(t, 1, "the design has no motor mount (Design: set Motor mount on a tube)");
+        return OG_TUI_REDRAW;
+    }
+    if (t->config < 0) {
+        og_tui_message(t, 1, "no configuration: n makes one");
+        return OG_TUI_REDRAW;
+    }
+    m = og_motordb_get(t->db, s->list[s->motor_row]);
+    memset(&slot, 0, sizeof slot);
+    snprintf(slot.manufacturer, sizeof slot.manufacturer, "%s", m->manufacturer);
+    snprintf(slot.designation, sizeof slot.designation, "%s", m->designation);
+    snprintf(slot.digest, sizeof slot.digest, "%s", m->digest);
+    slot.ignition_event = OG_EVENT_AUTOMATIC;
+    /* keep the delay when the motor offers it, else its first (non-plugged) delay */
+    old = slot_of(r, t->config, mount);
+    {
+        /* the middle one of the motor's positive delays (a C6 offers 0-3-5-7: 5) */
+        og_real positive[OG_MAX_MOTOR_DELAYS];
+        int np = 0;
+        for (i = 0; i < m->delay_count; i++)
+            if (m->delays[i] > 0)
+                positive[np++] = m->delays[i];
+        slot.delay = np ? positive[np / 2] : m->delay_count ? m->delays[0] : OG_MOTOR_PLUGGED;
+    }
+    if (old) {
+        for (i = 0; i < m->delay_count; i++)
+            if (m->delays[i] == old->delay)
+                slot.delay = old->delay;
+        slot.ignition_event = old->ignition_event;
+        slot.ignition_delay = old->ignition_delay;
+    }
+    e = malloc(sizeof *e);
+    if (!e)
+        return OG_TUI_REDRAW;
+    memcpy(e, r, sizeof *e);
+    if (og_rocket_set_motor(e, t->config, mount, &slot) != OG_OK) {
+        og_tui_message(t, 1, "cannot put the motor in %s", r->components[mount].name);
+        free(e);
+        return OG_TUI_REDRAW;
+    }
+    og_motor_common_name(m, slot.delay, name, sizeof name);
+    snprintf(label, sizeof label, "motor %s in %s", name, r->components[mount].name);
+    og_doc_begin_edit(t, label);
+    memcpy(r, e, sizeof *e);
+    og_doc_end_edit(t);
+    free(e);
+    rebuild(t);
+    og_tui_message(t, 0, "%s %s in %s (configuration %d)", og_motor_manufacturer(m->manufacturer, NULL), name,
+                   r->components[mount].name, t->config + 1);
+    return OG_TUI_REDRAW;
+}
+
+static int remove_motor(og_tui *t)
+{
+    og_rocket *r = og_doc_rocket(t);
+    og_motor_slot *sl = slot_of(r, t->config, current_mount(t));
+    if (!sl) {
+        og_tui_message(t, 0, "no motor in that mount");
+        return OG_TUI_REDRAW;
+    }
+    og_doc_begin_edit(t, "remove motor");
+    sl->mount = OG_NONE;
+    sl->designation[0] = 0;
+    og_doc_end_edit(t);
+    rebuild(t);
+    return OG_TUI_REDRAW;
+}
+
+static int accept_delay(og_tui *t, const char *text)
+{
+    og_rocket *r = og_doc_rocket(t);
+    og_motor_slot *sl = slot_of(r, t->config, current_mount(t));
+    double d;
+    char *end;
+    if (!sl)
+        return 0;
+    if (!strcasecmp(text, "p") || !strcasecmp(text, "plugged") || !strcasecmp(text, "none"))
+        d = -1;
+    else {
+        d = strtod(text, &end);
+        while (*end == ' ' || *end == 's')
+            end++;
+        if (end == text || *end || !(d >= 0 && d < 1000)) {
+            og_prompt_error(t, "a delay is 0 s or more, or P for plugged");
+            return 1;
+        }
+    }
+    og_doc_begin_edit(t, "ejection delay");
+    sl = slot_of(og_doc_rocket(t), t->config, current_mount(t));
+    sl->delay = (og_real)d;
+    og_doc_end_edit(t);
+    og_tui_message(t, 0, d < 0 ? "plugged: no ejection charge" : "delay %.1f s", d);
+    return 0;
+}
+
+static int set_delay(og_tui *t)
+{
+    og_rocket *r = og_doc_rocket(t);
+    og_motor_slot *sl = slot_of(r, t->config, current_mount(t));
+    const og_motor *m;
+    char now[32];
+    int i;
+    if (!sl) {
+        og_tui_message(t, 1, "put a motor in the mount first");
+        return OG_TUI_REDRAW;
+    }
+    if (sl->delay < 0)
+        snprintf(now, sizeof now, "P");
+    else
+        snprintf(now, sizeof now, "%g", (double)sl->delay);
+    og_prompt_open(t, "Ejection delay [s] (P: plugged)", now, accept_delay);
+    {
+        size_t k = og_motordb_find(t->db, sl->manufacturer, sl->designation);
+        m = k == OG_MOTORDB_NONE ? NULL : og_motordb_get(t->db, k);
+    }
+    for (i = 0; m && i < m->delay_count; i++) {
+        char text[16];
+        if (m->delays[i] < 0)
+            snprintf(text, sizeof text, "P");
+        else
+            snprintf(text, sizeof text, "%g", (double)m->delays[i]);
+        og_prompt_add_preset(t, text, "a standard delay of this motor");
+    }
+    og_prompt_add_preset(t, "P", "plugged: no ejection charge");
+    return OG_TUI_REDRAW;
+}
+
+/* ==== filters ====================================================================================================== */
+
+static int cycle_class(og_tui *t)
+{
+    t->motors.class_filter = t->motors.class_filter + 1 >= CLASS_COUNT ? -1 : t->motors.class_filter + 1;
+    rebuild(t);
+    return OG_TUI_REDRAW;
+}
+
+static int cycle_class_back(og_tui *t)
+{
+    t->motors.class_filter = t->motors.class_filter < 0 ? CLASS_COUNT - 1 : t->motors.class_filter - 1;
+    rebuild(t);
+    return OG_TUI_REDRAW;
+}
+
+static int cycle_maker(og_tui *t)
+{
+    t->motors.maker_filter = t->motors.maker_filter + 1 >= t->motors.maker_count ? -1 : t->motors.maker_filter + 1;
+    rebuild(t);
+    return OG_TUI_REDRAW;
+}
+
+static int toggle_fit(og_tui *t)
+{
+    t->motors.fit_filter = !t->motors.fit_filter;
+    rebuild(t);
+    return OG_TUI_REDRAW;
+}
+
+static int accept_search(og_tui *t, const char *text)
+{
+    snprintf(t->motors.search, sizeof t->motors.search, "%s", text);
+    t->motors.focus = 2;
+    t->motors.motor_row = 0;
+    rebuild(t);
+    if (t->motors.list_count == 0)
+        og_tui_message(t, 1, "no motor matches '%s' with these filters (C clears them)", text);
+    return 0;
+}
+
+static int search(og_tui *t)
+{
+    og_prompt_open(t, "Search motors (designation or maker)", t->motors.search, accept_search);
+    return OG_TUI_REDRAW;
+}
+
+static int clear_filters(og_tui *t)
+{
+    t->motors.class_filter = t->motors.maker_filter = -1;
+    t->motors.fit_filter = 0;
+    t->motors.search[0] = 0;
+    rebuild(t);
+    return OG_TUI_REDRAW;
+}
+
+/* ==== moving around ================================================================================================ */
+
+static int move_row(og_tui *t, int d)
+{
+    og_motors_state *s = &t->motors;
+    og_rocket *r = og_doc_rocket(t);
+    if (s->focus == 0) {
+        int c = t->config + d;
+        if (c < 0)
+            c = 0;
+        if (c >= r->config_count)
+            c = r->config_count - 1;
+        if (c != t->config) {
+            t->config = c;
+            config_changed(t);
+        }
+    } else if (s->focus == 1) {
+        s->mount_row += d;
+        (void)current_mount(t);
+        rebuild(t);
+    } else {
+        s->motor_row += d;
+        if (s->motor_row >= (int)s->list_count)
+            s->motor_row = (int)s->list_count - 1;
+        if (s->motor_row < 0)
+            s->motor_row = 0;
+    }
+    return OG_TUI_REDRAW;
+}
+
+static int up(og_tui *t) { return move_row(t, -1); }
+static int down(og_tui *t) { return move_row(t, 1); }
+static int page_up(og_tui *t) { return move_row(t, -8); }
+static int page_down(og_tui *t) { return move_row(t, 8); }
+
+static int next_pane(og_tui *t)
+{
+    t->motors.focus = (t->motors.focus + 1) % 3;
+    return OG_TUI_REDRAW;
+}
+
+static int prev_pane(og_tui *t)
+{
+    t->motors.focus = (t->motors.focus + 2) % 3;
+    return OG_TUI_REDRAW;
+}
+
+static int enter(og_tui *t)
+{
+    if (t->motors.focus == 2)
+        return assign(t);
+    t->motors.focus++;
+    return OG_TUI_REDRAW;
+}
+
+const og_tui_key motors_keys[] = {
+    { '\t', "Tab", "next pane: configurations, mounts, motors", next_pane },
+    { OG_KFN(KEY_BTAB), "S-Tab", "previous pane", prev_pane },
+    { OG_KFN(KEY_UP), "Up", "previous row (configurations: shows and flies that one)", up },
+    { 'k', "k", NULL, up },
+    { OG_KFN(KEY_DOWN), "Down", "next row", down },
+    { 'j', "j", NULL, down },
+    { OG_KFN(KEY_PPAGE), "PgUp", "up a page", page_up },
+    { OG_KFN(KEY_NPAGE), "PgDn", "down a page", page_down },
+    { '\r', "Enter", "motor list: put the motor in the selected mount; else next pane", enter },
+    { OG_KFN(KEY_ENTER), "Enter", NULL, enter },
+    { 'n', "n", "new motor configuration", new_config },
+    { '*', "*", "make the configuration the default", make_default },
+    { 'X', "X", "delete the configuration (new ones only)", delete_config },
+    { 'x', "x", "take the motor out of the selected mount", remove_motor },
+    { 'd', "d", "ejection delay of the mount's motor", set_delay },
+    { 'c', "c", "filter: next impulse class", cycle_class },
+    { 'v', "v", "filter: previous impulse class", cycle_class_back },
+    { 'm', "m", "filter: next manufacturer", cycle_maker },
+    { 'f', "f", "filter: only motors that fit the mount", toggle_fit },
+    { '/', "/", "filter: search designation or maker", search },
+    { 'C', "C", "clear the filters", clear_filters },
+    { 0, NULL, NULL, NULL },
+};
+
+void motors_init(og_tui *t)
+{
+    if (!t->motors.maker_count) {
+        t->motors.class_filter = t->motors.maker_filter = -1;
+        t->motors.fit_filter = 1;
+        collect_makers(t);
+    }
+    rebuild(t);
+}
+
+int motors_key(og_tui *t, int key)
+{
+    return og_tui_keytable_run(t, motors_keys, key);
+}
+
+/* ==== drawing ======================================================================================================= */
+
+static void draw_thrust(og_tui *t, const og_motor *m, og_area a)
+{
+    og_canvas *c;
+    double tmax = (double)og_motor_burn_time(m), fmax = (double)og_motor_peak_thrust(m);
+    int i, label_w = 7;
+    char buf[32];
+    if (a.rows < 3 || a.cols < 20 || !(tmax > 0) || !(fmax > 0))
+        return;
+    c = og_canvas_new(a.cols - label_w, a.rows - 1);
+    if (!c)
+        return;
+    og_canvas_line(c, 0, c->height - 1, c->width - 1, c->height - 1, R_DIM, 0);
+    og_canvas_line(c, 0, 0, 0, c->height - 1, R_DIM, 0);
+    for (i = 0; i + 1 < m->point_count; i++) {
+        double x0 = (double)m->time[i] / tmax * (c->width - 1), x1 = (double)m->time[i + 1] / tmax * (c->width - 1);
+        double y0 = (c->height - 1) * (1 - (double)m->thrust[i] / fmax);
+        double y1 = (c->height - 1) * (1 - (double)m->thrust[i + 1] / fmax);
+        og_canvas_line(c, x0, y0, x1, y1, R_SERIES1, 0);
+    }
+    og_canvas_render(t, c, a.top, a.left + label_w);
+    og_put(t, a.top, a.left, label_w, R_DIM, 0, og_unit_format(&t->units, OG_U_FORCE, fmax, 1, buf, sizeof buf));
+    og_put(t, a.top + a.rows - 2, a.left, label_w, R_DIM, 0, "0");
+    og_putf(t, a.top + a.rows - 1, a.left + label_w, a.cols - label_w, R_DIM, 0, "0 s%*s%.2f s", c->cols - 10, "",
+            tmax);
+    og_canvas_free(c);
+}
+
+static void draw_details(og_tui *t, og_area a)
+{
+    const og_motor *m = highlighted(t);
+    char name[64], i1[32], f1[32], f2[32], m1[32], m2[32], d[32], l[32], delays[96];
+    size_t used = 0;
+    int i;
+    if (!m) {
+        og_put(t, a.top, a.left, a.cols, R_DIM, 1, " (no motor highlighted)");
+        return;
+    }
+    og_motor_common_name(m, OG_MOTOR_NO_DELAY, name, sizeof name);
+    delays[0] = 0;
+    for (i = 0; i < m->delay_count && used < sizeof delays; i++) {
+        if (m->delays[i] < 0)
+            snprintf(d, sizeof d, "P");
+        else
+            snprintf(d, sizeof d, "%g", (double)m->delays[i]);
+        used += (size_t)snprintf(delays + used, sizeof delays - used, "%s%s", i ? "-" : "", d);
+    }
+    og_putf(t, a.top, a.left, a.cols, R_HEADER, 1, " %s %s (%s, class %s) %s x %s", og_motor_manufacturer(m->manufacturer, NULL),
+            m->designation, og_motor_type_name(m->type), og_motor_class(m),
+            og_unit_format(&t->units, OG_U_LENGTH, (double)m->diameter, 1, d, sizeof d),
+            og_unit_format(&t->units, OG_U_LENGTH, (double)m->length, 1, l, sizeof l));
+    og_putf(t, a.top + 1, a.left, a.cols, R_NORMAL, 1, " impulse %s  average %s  peak %s  burn %.2f s",
+            og_unit_format(&t->units, OG_U_IMPULSE, (double)og_motor_total_impulse(m), 1, i1, sizeof i1),
+            og_unit_format(&t->units, OG_U_FORCE, (double)og_motor_average_thrust(m), 1, f1, sizeof f1),
+            og_unit_format(&t->units, OG_U_FORCE, (double)og_motor_peak_thrust(m), 1, f2, sizeof f2),
+            (double)og_motor_burn_time(m));
+    og_putf(t, a.top + 2, a.left, a.cols, R_NORMAL, 1, " mass %s, propellant %s  delays %s",
+            og_unit_format(&t->units, OG_U_MASS, (double)m->total_mass, 1, m1, sizeof m1),
+            og_unit_format(&t->units, OG_U_MASS, (double)m->propellant_mass, 1, m2, sizeof m2), delays[0] ? delays : "-");
+    a.top += 3;
+    a.rows -= 3;
+    draw_thrust(t, m, a);
+}
+
+void motors_draw(og_tui *t, og_area a)
+{
+    og_motors_state *s = &t->motors;
+    og_rocket *r = og_doc_rocket(t);
+    og_area left = a, right = a;
+    uint16_t m[OG_MAX_MOUNTS * 4];
+    int nm = mounts(r, m, OG_MAX_MOUNTS * 4), i, y, list_rows;
+    char buf[200], a1[32];
+
+    left.cols = a.cols * 2 / 5;
+    right.left = left.cols + 1;
+    right.cols = a.cols - left.cols - 1;
+    og_vline(t, a.top, left.cols, a.rows, R_DIM);
+
+    /* configurations */
+    y = a.top;
+    og_put(t, y++, left.left, left.cols, s->focus == 0 ? R_TAB_ACTIVE : R_HEADER, 1, " Configurations (* default)");
+    for (i = 0; i < r->config_count && y < a.top + a.rows / 2; i++, y++) {
+        char label[160];
+        og_tui_config_label(r, i, label, sizeof label);
+        snprintf(buf, sizeof buf, "%s%c %d %s", i == t->config ? ">" : " ", i == r->default_config ? '*' : ' ', i + 1, label);
+        og_put(t, y, left.left, left.cols, i == t->config ? (s->focus == 0 ? R_SELECT : R_SELECT_DIM) : R_NORMAL, 1, buf);
+    }
+    if (r->config_count == 0)
+        og_put(t, y++, left.left, left.cols, R_DIM, 1, "  none: n makes one");
+    y++;
+    /* mounts */
+    og_put(t, y++, left.left, left.cols, s->focus == 1 ? R_TAB_ACTIVE : R_HEADER, 1, " Motor mounts");
+    if (nm == 0)
+        og_put(t, y++, left.left, left.cols, R_DIM, 1, "  none (Design: Motor mount = yes)");
+    for (i = 0; i < nm && y < a.top + a.rows; i++, y++) {
+        og_motor_slot *sl = slot_of(r, t->config, m[i]);
+        char motor[80];
+        if (sl && sl->designation[0]) {
+            if (sl->delay < 0)
+                snprintf(motor, sizeof motor, "%s %s-P", og_motor_manufacturer(sl->manufacturer, NULL), sl->designation);
+            else
+                snprintf(motor, sizeof motor, "%s %s-%g", og_motor_manufacturer(sl->manufacturer, NULL), sl->designation,
+                         (double)sl->delay);
+        } else
+            snprintf(motor, sizeof motor, "(empty)");
+        snprintf(buf, sizeof buf, "%s%s %s: %s", i == s->mount_row ? ">" : " ", r->components[m[i]].name,
+                 og_unit_format(&t->units, OG_U_LENGTH, mount_diameter(t, m[i]), 1, a1, sizeof a1), motor);
+        og_put(t, y, left.left, left.cols, i == s->mount_row ? (s->focus == 1 ? R_SELECT : R_SELECT_DIM) : R_NORMAL, 1,
+               buf);
+    }
+
+    /* the database */
+    y = a.top;
+    snprintf(buf, sizeof buf, " Motors %zu/%zu  class %s  maker %s  %s%s%s%s", s->list_count, og_motordb_count(t->db),
+             s->class_filter < 0 ? "any" : classes[s->class_filter],
+             s->maker_filter < 0 ? "any" : s->makers[s->maker_filter], s->fit_filter ? "fits mount" : "any size",
+             s->search[0] ? "  \"" : "", s->search, s->search[0] ? "\"" : "");
+    og_put(t, y++, right.left, right.cols, s->focus == 2 ? R_TAB_ACTIVE : R_HEADER, 1, buf);
+    snprintf(buf, sizeof buf, " %-10s %-8s %4s %-8s %-8s %6s %7s", "maker", "motor", "cls", "diam", "length", "impls",
+             "burn");
+    og_put(t, y++, right.left, right.cols, R_DIM, 1, buf);
+    list_rows = (a.rows - 2) / 2;
+    if (list_rows < 3)
+        list_rows = 3;
+    if (s->motor_row < s->motor_top)
+        s->motor_top = s->motor_row;
+    if (s->motor_row >= s->motor_top + list_rows)
+        s->motor_top = s->motor_row - list_rows + 1;
+    for (i = 0; i < list_rows; i++) {
+        size_t k = (size_t)(s->motor_top + i);
+        const og_motor *mo;
+        char d[32], l[32], imp[32];
+        if (k >= s->list_count)
+            break;
+        mo = og_motordb_get(t->db, s->list[k]);
+        snprintf(buf, sizeof buf, "%s%-10.10s %-8.8s %4s %-8s %-8s %6s %5.2f s", (int)k == s->motor_row ? ">" : " ",
+                 og_motor_manufacturer(mo->manufacturer, NULL), mo->designation, og_motor_class(mo),
+                 og_unit_format(&t->units, OG_U_LENGTH, (double)mo->diameter, 1, d, sizeof d),
+                 og_unit_format(&t->units, OG_U_LENGTH, (double)mo->length, 1, l, sizeof l),
+                 og_unit_format(&t->units, OG_U_IMPULSE, (double)og_motor_total_impulse(mo), 0, imp, sizeof imp),
+                 (double)og_motor_burn_time(mo));
+        og_put(t, y + i, right.left, right.cols,
+               (int)k == s->motor_row ? (s->focus == 2 ? R_SELECT : R_SELECT_DIM) : R_NORMAL, 1, buf);
+    }
+    if (s->list_count == 0)
+        og_put(t, y, right.left, right.cols, R_DIM, 1, "  no motor passes the filters (C clears them)");
+    right.top = a.top + 2 + list_rows;
+    right.rows = a.rows - 2 - list_rows;
+    og_hline(t, right.top, right.left, right.cols, R_DIM);
+    right.top++;
+    right.rows--;
+    draw_details(t, right);
+}

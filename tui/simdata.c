@@ -1,0 +1,174 @@
+/* The design's simulations: the list (the file's, then those made here), their states, running them
+ * on the runner's threads and collecting the results. No curses here. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "runner.h"
+#include "tui.h"
+
+const char *og_sim_state_name(og_sim_state s)
+{
+    switch (s) {
+    case OG_SIMST_NOT_RUN: return "not run";
+    case OG_SIMST_LOADED: return "loaded";
+    case OG_SIMST_UPTODATE: return "up to date";
+    case OG_SIMST_OUTDATED: return "outdated";
+    }
+    return "?";
+}
+
+static void sim_free(og_tui_sim *s)
+{
+    og_recorder_free(&s->rec);
+    og_ork_series_free(s->series);
+    s->series = NULL;
+}
+
+void og_tui_sims_clear(og_tui *t)
+{
+    int i;
+    if (t->runner)
+        og_runner_cancel(t->runner, -1);
+    for (i = 0; i < t->sim_count; i++)
+        sim_free(&t->sims[i]);
+    t->sim_count = 0;
+}
+
+void og_tui_sims_reload(og_tui *t)
+{
+    int i, n = og_ork_sim_count(t->doc.ork);
+    og_tui_sims_clear(t);
+    for (i = 0; i < n && t->sim_count < OG_TUI_MAX_SIMS; i++) {
+        const og_ork_sim *o = og_ork_sim_get(t->doc.ork, i);
+        og_tui_sim *s = &t->sims[t->sim_count++];
+        memset(s, 0, sizeof *s);
+        snprintf(s->name, sizeof s->name, "%s", o->name[0] ? o->name : "Simulation");
+        s->config = o->config;
+        s->launch = o->launch;
+        s->file_index = i;
+        s->has_stored = o->has_stored;
+        s->stored = o->stored;
+        if (o->has_stored && !strcmp(o->status, "outdated"))
+            s->state = OG_SIMST_OUTDATED;
+        else if (o->has_stored)
+            s->state = OG_SIMST_LOADED;
+        else
+            s->state = OG_SIMST_NOT_RUN;
+    }
+    t->simsv.row = t->simsv.top = 0;
+}
+
+void og_tui_sims_outdate(og_tui *t)
+{
+    int i;
+    for (i = 0; i < t->sim_count; i++)
+        if (t->sims[i].state == OG_SIMST_UPTODATE || t->sims[i].state == OG_SIMST_LOADED)
+            t->sims[i].state = OG_SIMST_OUTDATED;
+}
+
+int og_tui_sims_running(const og_tui *t)
+{
+    int i, n = 0;
+    for (i = 0; i < t->sim_count; i++)
+        n += t->sims[i].running;
+    return n;
+}
+
+void og_tui_sim_run(og_tui *t, int index)
+{
+    og_tui_sim *s;
+    og_rocket *r = og_doc_rocket(t);
+    const og_motor *motors[OG_MAX_MOUNTS];
+    og_error err;
+    char label[160];
+    if (index < 0 || index >= t->sim_count || !t->runner)
+        return;
+    s = &t->sims[index];
+    s->error[0] = 0;
+    if (s->config < 0 || s->config >= r->config_count) {
+        snprintf(s->error, sizeof s->error, "the simulation names no motor configuration of the design");
+        og_tui_message(t, 1, "%s: %s", s->name, s->error);
+        return;
+    }
+    if (og_rocket_validate(r, &err) != OG_OK) {
+        snprintf(s->error, sizeof s->error, "%s", err.message);
+        og_tui_message(t, 1, "%s: %s", s->name, s->error);
+        return;
+    }
+    if (og_motordb_resolve(t->db, r, s->config, motors, NULL, 0, &err) != OG_OK) {
+        snprintf(s->error, sizeof s->error, "%s", err.message);
+        og_tui_message(t, 1, "%s: %s", s->name, s->error);
+        return;
+    }
+    og_tui_config_label(r, s->config, label, sizeof label);
+    if (og_runner_submit(t->runner, index, t->doc.generation, r, s->config, motors, &s->launch) != 0) {
+        og_tui_message(t, 1, "out of memory");
+        return;
+    }
+    s->running = 1;
+    s->progress = 0;
+}
+
+double og_tui_sim_expected_time(const og_tui_sim *s)
+{
+    if (s->have_result && s->summary.flight_time > 0)
+        return (double)s->summary.flight_time;
+    if (s->has_stored && isfinite((double)s->stored.flight_time))
+        return (double)s->stored.flight_time;
+    return NAN;
+}
+
+void og_tui_sims_collect(og_tui *t)
+{
+    og_runner_result res;
+    int i;
+    if (!t->runner)
+        return;
+    while (og_runner_take(t->runner, &res)) {
+        og_tui_sim *s;
+        if (res.id < 0 || res.id >= t->sim_count) {
+            og_recorder_free(&res.rec);
+            continue;
+        }
+        s = &t->sims[res.id];
+        s->running = 0;
+        og_recorder_free(&s->rec);
+        s->rec = res.rec;
+        s->result_status = res.status;
+        if (res.status == OG_OK) {
+            s->have_result = 1;
+            s->summary = res.summary;
+            s->run_generation = res.generation;
+            s->state = res.generation == t->doc.generation ? OG_SIMST_UPTODATE : OG_SIMST_OUTDATED;
+            s->error[0] = 0;
+            if (t->plot.sim == res.id)
+                t->plot.cursor = 0;
+        } else {
+            snprintf(s->error, sizeof s->error, "%s", res.message);
+            og_tui_message(t, 1, "%s: %s", s->name, res.message);
+        }
+        t->redraw = 1;
+    }
+    for (i = 0; i < t->sim_count; i++)
+        if (t->sims[i].running) {
+            double time = 0;
+            if (og_runner_progress(t->runner, i, &time))
+                t->sims[i].progress = time;
+        }
+}
+
+og_ork_series *og_tui_sim_series(og_tui *t, int index)
+{
+    og_tui_sim *s;
+    og_error err;
+    if (index < 0 || index >= t->sim_count)
+        return NULL;
+    s = &t->sims[index];
+    if (!s->series_tried && s->file_index >= 0) {
+        s->series_tried = 1;
+        if (og_ork_series_load(t->doc.ork, s->file_index, 0, &s->series, &err) != OG_OK)
+            s->series = NULL;
+    }
+    return s->series;
+}

@@ -1,0 +1,392 @@
+/* The Simulations screen: the design's simulations with their status (OpenRocket's four: not run, up
+ * to date, outdated, loaded from the file), ogive's results (or OpenRocket's stored ones), and the
+ * selected simulation's launch conditions, editable. Flights run on the runner's threads. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "draw.h"
+#include "fields.h"
+#include "runner.h"
+
+static og_tui_sim *selected(og_tui *t)
+{
+    if (t->simsv.row < 0 || t->simsv.row >= t->sim_count)
+        return NULL;
+    return &t->sims[t->simsv.row];
+}
+
+static og_role state_role(og_sim_state s)
+{
+    switch (s) {
+    case OG_SIMST_NOT_RUN: return R_NOTRUN;
+    case OG_SIMST_LOADED: return R_LOADED;
+    case OG_SIMST_UPTODATE: return R_GOOD;
+    case OG_SIMST_OUTDATED: return R_OUTDATED;
+    }
+    return R_NORMAL;
+}
+
+/* ==== actions =================================================================================================== */
+
+static int run_one(og_tui *t)
+{
+    og_tui_sim *s = selected(t);
+    if (!s)
+        return OG_TUI_REDRAW;
+    og_tui_sim_run(t, t->simsv.row);
+    if (s->running)
+        og_tui_message(t, 0, "flying %s", s->name);
+    return OG_TUI_REDRAW;
+}
+
+static int run_all(og_tui *t)
+{
+    int i, n = 0;
+    for (i = 0; i < t->sim_count; i++) {
+        og_tui_sim_run(t, i);
+        n += t->sims[i].running;
+    }
+    og_tui_message(t, 0, "flying %d simulation%s on %d thread%s", n, n == 1 ? "" : "s", og_runner_threads(t->runner),
+                   og_runner_threads(t->runner) == 1 ? "" : "s");
+    return OG_TUI_REDRAW;
+}
+
+static int new_sim(og_tui *t)
+{
+    og_tui_sim *s, *from = selected(t);
+    og_rocket *r = og_doc_rocket(t);
+    char label[120];
+    if (t->sim_count >= OG_TUI_MAX_SIMS) {
+        og_tui_message(t, 1, "at most %d simulations", OG_TUI_MAX_SIMS);
+        return OG_TUI_REDRAW;
+    }
+    if (t->config < 0) {
+        og_tui_message(t, 1, "the design has no motor configuration (Motors: n)");
+        return OG_TUI_REDRAW;
+    }
+    s = &t->sims[t->sim_count];
+    memset(s, 0, sizeof *s);
+    s->config = t->config;
+    s->launch = from ? from->launch : t->default_launch;
+    s->file_index = -1;
+    og_tui_config_label(r, t->config, label, sizeof label);
+    snprintf(s->name, sizeof s->name, "Simulation %d (%.60s)", t->sim_count + 1, label);
+    s->state = OG_SIMST_NOT_RUN;
+    t->simsv.row = t->sim_count++;
+    og_tui_message(t, 0, "new simulation of configuration %d; r runs it", t->config + 1);
+    return OG_TUI_REDRAW;
+}
+
+static int delete_sim(og_tui *t)
+{
+    og_tui_sim *s = selected(t);
+    int i = t->simsv.row;
+    if (!s)
+        return OG_TUI_REDRAW;
+    if (s->file_index >= 0) {
+        og_tui_message(t, 1, "simulations stored in the file cannot be deleted here");
+        return OG_TUI_REDRAW;
+    }
+    if (og_tui_sims_running(t)) {
+        og_tui_message(t, 1, "wait for the flights to end");
+        return OG_TUI_REDRAW;
+    }
+    og_recorder_free(&s->rec);
+    og_ork_series_free(s->series);
+    memmove(&t->sims[i], &t->sims[i + 1], (size_t)(t->sim_count - i - 1) * sizeof t->sims[0]);
+    t->sim_count--;
+    if (t->plot.sim == i)
+        t->plot.sim = -1;
+    else if (t->plot.sim > i)
+        t->plot.sim--;
+    if (t->simsv.row >= t->sim_count)
+        t->simsv.row = t->sim_count - 1;
+    return OG_TUI_REDRAW;
+}
+
+static void on_config_choice(og_tui *t, int index)
+{
+    og_tui_sim *s = selected(t);
+    if (!s)
+        return;
+    s->config = t->menu.values[index];
+    if (s->have_result || s->has_stored)
+        s->state = OG_SIMST_OUTDATED;
+}
+
+static int choose_config(og_tui *t)
+{
+    og_rocket *r = og_doc_rocket(t);
+    og_tui_sim *s = selected(t);
+    int i;
+    if (!s)
+        return OG_TUI_REDRAW;
+    og_menu_open(t, "Motor configuration of the simulation", on_config_choice);
+    for (i = 0; i < r->config_count; i++) {
+        char label[120], item[140];
+        og_tui_config_label(r, i, label, sizeof label);
+        snprintf(item, sizeof item, "%d %s", i + 1, label);
+        og_menu_add(t, item, 0, i);
+    }
+    if (s->config >= 0)
+        t->menu.selected = s->config;
+    return OG_TUI_REDRAW;
+}
+
+static int plot(og_tui *t)
+{
+    og_tui_sim *s = selected(t);
+    if (!s)
+        return OG_TUI_REDRAW;
+    if (!s->have_result && !og_tui_sim_series(t, t->simsv.row)) {
+        og_tui_message(t, 1, "%s has no flight to plot yet: r runs it", s->name);
+        return OG_TUI_REDRAW;
+    }
+    t->plot.sim = t->simsv.row;
+    t->plot.cursor = 0;
+    og_tui_show(t, OG_SCREEN_PLOT);
+    return OG_TUI_REDRAW;
+}
+
+/* ---- launch conditions ---- */
+
+static int accept_condition(og_tui *t, const char *text)
+{
+    int n;
+    const og_tui_field *f = og_tui_launch_fields(&n);
+    og_tui_sim *s = selected(t);
+    og_launch l;
+    og_error err;
+    char msg[300];
+    if (!s || t->simsv.field < 0 || t->simsv.field >= n)
+        return 0;
+    l = s->launch;
+    if (og_field_set(&t->units, &f[t->simsv.field], &l, text, msg, sizeof msg) != 0) {
+        og_prompt_error(t, "%s", msg);
+        return 1;
+    }
+    if (og_launch_validate(&l, &err) != OG_OK) {
+        og_prompt_error(t, "refused: %s", err.message);
+        return 1;
+    }
+    s->launch = l;
+    if (s->file_index >= 0)
+        og_ork_sim_get(t->doc.ork, s->file_index)->launch = l;
+    if (s->have_result || s->has_stored)
+        s->state = OG_SIMST_OUTDATED;
+    if (s->config == t->config)
+        og_tui_start_quick(t); /* the quick flight flies these conditions */
+    return 0;
+}
+
+static int edit_condition(og_tui *t)
+{
+    int n;
+    const og_tui_field *f = og_tui_launch_fields(&n);
+    og_tui_sim *s = selected(t);
+    char start[64], label[120];
+    int i;
+    if (!s || t->simsv.field < 0 || t->simsv.field >= n)
+        return OG_TUI_REDRAW;
+    f += t->simsv.field;
+    if (f->kind == OG_FK_BOOL) {
+        og_launch l = s->launch;
+        og_error err;
+        og_field_step(f, &l, 1);
+        if (og_launch_validate(&l, &err) != OG_OK)
+            og_tui_message(t, 1, "%s", err.message);
+        else {
+            s->launch = l;
+            if (s->file_index >= 0)
+                og_ork_sim_get(t->doc.ork, s->file_index)->launch = l;
+            if (s->have_result || s->has_stored)
+                s->state = OG_SIMST_OUTDATED;
+        }
+        return OG_TUI_REDRAW;
+    }
+    og_field_edit_text(&t->units, f, &s->launch, start, sizeof start);
+    snprintf(label, sizeof label, "%s [%s]", f->label, og_unit_name(&t->units, f->unit));
+    og_prompt_open(t, label, start, accept_condition);
+    for (i = 0; i < f->preset_count; i++) {
+        char text[48];
+        snprintf(text, sizeof text, "%.6g", og_unit_from_si(&t->units, f->unit, f->presets[i].value));
+        og_prompt_add_preset(t, text, f->presets[i].label);
+    }
+    return OG_TUI_REDRAW;
+}
+
+/* ---- moving around ---- */
+
+static int move_row(og_tui *t, int d)
+{
+    if (t->simsv.focus == 0) {
+        t->simsv.row += d;
+        if (t->simsv.row >= t->sim_count)
+            t->simsv.row = t->sim_count - 1;
+        if (t->simsv.row < 0)
+            t->simsv.row = 0;
+    } else {
+        int n;
+        og_tui_launch_fields(&n);
+        t->simsv.field += d;
+        if (t->simsv.field >= n)
+            t->simsv.field = n - 1;
+        if (t->simsv.field < 0)
+            t->simsv.field = 0;
+    }
+    return OG_TUI_REDRAW;
+}
+
+static int up(og_tui *t) { return move_row(t, -1); }
+static int down(og_tui *t) { return move_row(t, 1); }
+
+static int switch_pane(og_tui *t)
+{
+    t->simsv.focus = !t->simsv.focus;
+    return OG_TUI_REDRAW;
+}
+
+static int enter(og_tui *t)
+{
+    return t->simsv.focus == 0 ? plot(t) : edit_condition(t);
+}
+
+const og_tui_key sims_keys[] = {
+    { '\t', "Tab", "switch between the list and the launch conditions", switch_pane },
+    { OG_KFN(KEY_UP), "Up", "previous simulation or condition", up },
+    { 'k', "k", NULL, up },
+    { OG_KFN(KEY_DOWN), "Down", "next simulation or condition", down },
+    { 'j', "j", NULL, down },
+    { '\r', "Enter", "list: plot the flight; conditions: edit the value", enter },
+    { OG_KFN(KEY_ENTER), "Enter", NULL, enter },
+    { 'r', "r", "run the selected simulation", run_one },
+    { 'R', "R", "run all simulations (on several threads)", run_all },
+    { 'p', "p", "plot the selected simulation", plot },
+    { 'n', "n", "new simulation of the current configuration", new_sim },
+    { 'c', "c", "motor configuration of the simulation", choose_config },
+    { 'x', "x", "delete the simulation (those made here)", delete_sim },
+    { 0, NULL, NULL, NULL },
+};
+
+void sims_init(og_tui *t)
+{
+    if (t->simsv.row >= t->sim_count)
+        t->simsv.row = t->sim_count - 1;
+    if (t->simsv.row < 0)
+        t->simsv.row = 0;
+}
+
+int sims_key(og_tui *t, int key)
+{
+    return og_tui_keytable_run(t, sims_keys, key);
+}
+
+/* ==== drawing ====================================================================================================== */
+
+void sims_draw(og_tui *t, og_area a)
+{
+    og_rocket *r = og_doc_rocket(t);
+    int list_rows = a.rows / 2 - 1, i, y = a.top, n;
+    const og_tui_field *f = og_tui_launch_fields(&n);
+    og_tui_sim *sel = selected(t);
+    char buf[300], u1[24], u2[24], u3[24], u4[24];
+
+    /* columns: status ball, name (what is left), motors, status, apogee, v max, t apogee, flight */
+    {
+        int name_w = a.cols - 63 > 12 ? a.cols - 63 : 12, motors_w = 15;
+        int x_status = a.left + 3 + name_w + 1 + motors_w + 1, x_fig = x_status + 12;
+        char h1[24], h2[24];
+        snprintf(h1, sizeof h1, "apo %s", og_unit_name(&t->units, OG_U_DISTANCE));
+        snprintf(h2, sizeof h2, "v %s", og_unit_name(&t->units, OG_U_VELOCITY));
+        snprintf(buf, sizeof buf, "   %-*s %-*s %-11s %7s %7s %6s %6s", name_w, "Simulation", motors_w, "Motors",
+                 "Status", h1, h2, "t apo", "flight");
+        og_put(t, y++, a.left, a.cols, t->simsv.focus == 0 ? R_TAB_ACTIVE : R_HEADER, 1, buf);
+        if (list_rows < 3)
+            list_rows = 3;
+        if (t->simsv.row < t->simsv.top)
+            t->simsv.top = t->simsv.row;
+        if (t->simsv.row >= t->simsv.top + list_rows)
+            t->simsv.top = t->simsv.row - list_rows + 1;
+        if (t->sim_count == 0)
+            og_put(t, y, a.left, a.cols, R_DIM, 1, "   no simulations: n makes one for the current configuration");
+        for (i = 0; i < list_rows && t->simsv.top + i < t->sim_count; i++) {
+            int k = t->simsv.top + i;
+            og_tui_sim *s = &t->sims[k];
+            char label[120], status[32];
+            double apogee, vmax, tapo, flight;
+            og_role role = k == t->simsv.row ? (t->simsv.focus == 0 ? R_SELECT : R_SELECT_DIM) : R_NORMAL;
+            og_tui_config_label(r, s->config, label, sizeof label);
+            if (s->have_result) {
+                apogee = (double)s->summary.apogee;
+                vmax = (double)s->summary.max_velocity;
+                tapo = (double)s->summary.apogee_time;
+                flight = (double)s->summary.flight_time;
+            } else if (s->has_stored) {
+                apogee = (double)s->stored.max_altitude;
+                vmax = (double)s->stored.max_velocity;
+                tapo = (double)s->stored.time_to_apogee;
+                flight = (double)s->stored.flight_time;
+            } else
+                apogee = vmax = tapo = flight = NAN;
+            if (s->running) {
+                double expect = og_tui_sim_expected_time(s);
+                if (isfinite(expect) && expect > 0)
+                    snprintf(status, sizeof status, "running %2.0f%%",
+                             100.0 * (s->progress < expect ? s->progress / expect : 0.99));
+                else
+                    snprintf(status, sizeof status, "run %.1f s", s->progress);
+            } else if (s->error[0])
+                snprintf(status, sizeof status, "failed");
+            else
+                snprintf(status, sizeof status, "%s", og_sim_state_name(s->state));
+            og_put(t, y + i, a.left, a.cols, role, 1, "");
+            og_put(t, y + i, a.left, 3, s->running ? R_WARN : state_role(s->state), 0, t->utf8 ? " ● " : " o ");
+            og_putf(t, y + i, a.left + 2, a.cols - 2, role, 0, "%s%-*.*s %-*.*s", k == t->simsv.row ? ">" : " ", name_w,
+                    name_w, s->name, motors_w, motors_w, label);
+            og_put(t, y + i, x_status, 11, s->running ? R_WARN : s->error[0] ? R_OUTDATED : state_role(s->state), 0,
+                   status);
+            if (isfinite(apogee))
+                snprintf(u1, sizeof u1, "%.1f", og_unit_from_si(&t->units, OG_U_DISTANCE, apogee));
+            else
+                snprintf(u1, sizeof u1, "-");
+            if (isfinite(vmax))
+                snprintf(u2, sizeof u2, "%.1f", og_unit_from_si(&t->units, OG_U_VELOCITY, vmax));
+            else
+                snprintf(u2, sizeof u2, "-");
+            snprintf(u3, sizeof u3, isfinite(tapo) ? "%.2f" : "-", tapo);
+            snprintf(u4, sizeof u4, isfinite(flight) ? "%.1f" : "-", flight);
+            og_putf(t, y + i, x_fig, a.cols - x_fig, role, 0, "%7s %7s %6s %6s", u1, u2, u3, u4);
+        }
+    }
+    y = a.top + 1 + list_rows;
+    if (sel) {
+        int rows = a.rows - (y - a.top) - 2, half = (n + 1) / 2, w = a.cols / 2;
+        char head[200];
+        if (sel->error[0])
+            snprintf(head, sizeof head, " %.60s: %.120s", sel->name, sel->error);
+        else if (sel->has_stored && sel->have_result)
+            snprintf(head, sizeof head, " %s: OpenRocket stored apogee %.1f m, v max %.1f m/s; ogive %.1f m, %.1f m/s",
+                     sel->name, (double)sel->stored.max_altitude, (double)sel->stored.max_velocity,
+                     (double)sel->summary.apogee, (double)sel->summary.max_velocity);
+        else if (sel->has_stored)
+            snprintf(head, sizeof head, " %s: figures above are OpenRocket's stored results (r runs ogive)", sel->name);
+        else
+            snprintf(head, sizeof head, " %s", sel->name);
+        og_put(t, y++, a.left, a.cols, sel->error[0] ? R_WARN : R_DIM, 1, head);
+        og_put(t, y++, a.left, a.cols, t->simsv.focus == 1 ? R_TAB_ACTIVE : R_HEADER, 1,
+               " Launch conditions (kept for this session: the .ork writer does not store them yet)");
+        if (rows > half)
+            rows = half;
+        for (i = 0; i < n; i++) {
+            char value[64], line[160];
+            int row = i < half ? i : i - half, x = i < half ? a.left : a.left + w;
+            og_role role = i == t->simsv.field ? (t->simsv.focus == 1 ? R_SELECT : R_SELECT_DIM) : R_NORMAL;
+            if (row >= rows)
+                continue;
+            og_field_format(&t->units, &f[i], &sel->launch, NAN, value, sizeof value);
+            snprintf(line, sizeof line, "%s%-24.24s %s", i == t->simsv.field ? ">" : " ", f[i].label, value);
+            og_put(t, y + row, x, w - 1, role, 1, line);
+        }
+    }
+}
