@@ -1,0 +1,336 @@
+#!/usr/bin/env python3
+"""ogive-tui as a person uses it, driven in a detached tmux session (send-keys, capture-pane).
+
+usage: tui_test.py OGIVE_TUI DESIGN.ork [--reference]
+
+Opens the design, finds the fin set and makes its fins taller (the stability figure must grow),
+makes a new motor configuration with an Estes B6 from the motor database, adds a simulation of it,
+runs it and opens its plot (with OpenRocket's stored flight overlaid for a reference design), asks to
+quit with unsaved changes and cancels, saves to a new file in a temporary directory, opens that file
+and checks the fin height, the stability and the configuration survived, then quits. The captured
+screens are checked at every step; waits poll capture-pane until the text shows (with a timeout), so
+a slow machine or a sanitizer build only makes it slower. Exit 0 passed, 1 failed, 77 skipped (meson's
+code): a reference design that is absent (../shared/reference beside the checkout) is skipped.
+The program's exit status and its stderr (where AddressSanitizer would report) are checked too.
+"""
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+TIMEOUT = float(os.environ.get("OGIVE_TUI_TEST_TIMEOUT", "30"))
+
+
+class Failure(Exception):
+    pass
+
+
+class Session:
+    def __init__(self, tmp, command, width=100, height=32):
+        self.socket = os.path.join(tmp, "tmux.sock")
+        self.name = "ogive"
+        self.tmux("new-session", "-d", "-s", self.name, "-x", str(width), "-y", str(height), command)
+
+    def tmux(self, *args, check=True):
+        r = subprocess.run(["tmux", "-u", "-S", self.socket] + list(args), stdout=subprocess.PIPE,
+                           stderr=subprocess.PIPE)
+        if check and r.returncode != 0:
+            raise Failure("tmux %s: %s" % (" ".join(args), r.stderr.decode(errors="replace")))
+        return r.stdout.decode("utf-8", errors="replace")
+
+    def screen(self):
+        return self.tmux("capture-pane", "-p", "-t", self.name, check=False)
+
+    def keys(self, *keys):
+        self.tmux("send-keys", "-t", self.name, *keys)
+
+    def text(self, text):
+        self.tmux("send-keys", "-t", self.name, "-l", text)
+
+    def wait(self, pattern, what, timeout=TIMEOUT):
+        """Polls the screen until the regex matches; returns the match."""
+        end = time.time() + timeout
+        rx = re.compile(pattern, re.M)
+        while True:
+            s = self.screen()
+            m = rx.search(s)
+            if m:
+                return m
+            if time.time() > end:
+                raise Failure("timed out waiting for %s (/%s/); the screen was:\n%s" % (what, pattern, s))
+            time.sleep(0.05)
+
+    def wait_not(self, pattern, what, timeout=TIMEOUT):
+        end = time.time() + timeout
+        rx = re.compile(pattern, re.M)
+        while True:
+            s = self.screen()
+            if not rx.search(s):
+                return s
+            if time.time() > end:
+                raise Failure("timed out waiting for %s to go; the screen was:\n%s" % (what, s))
+            time.sleep(0.05)
+
+    def kill(self):
+        self.tmux("kill-server", check=False)
+
+
+def stability(s):
+    m = re.search(r"stability (-?\d+\.\d+) cal", s)
+    return float(m.group(1)) if m else None
+
+
+def until_row(sess, pattern, key, what, presses=60):
+    """Presses key until a row matches (the selected row starts with '>')."""
+    rx = re.compile(pattern, re.M)
+    for _ in range(presses):
+        if rx.search(sess.screen()):
+            return
+        sess.keys(key)
+        time.sleep(0.05)
+    return sess.wait(pattern, what, timeout=3)
+
+
+def command(exe, args, tmp, tag):
+    """The shell command run in the pane: the program, then its exit status into a file."""
+    env = "env -u OGIVE_MOTORS HOME=%s LC_ALL=C.UTF-8 LANG=C.UTF-8" % tmp
+    return "%s %s %s 2>%s/%s.stderr; echo $? >%s/%s.rc" % (
+        env, exe, " ".join("'%s'" % a for a in args), tmp, tag, tmp, tag)
+
+
+def finish(sess, tmp, tag):
+    """Waits for the program to end and checks it ended well."""
+    rc_file = os.path.join(tmp, tag + ".rc")
+    end = time.time() + TIMEOUT
+    while not os.path.exists(rc_file) or not open(rc_file).read().strip():
+        if time.time() > end:
+            raise Failure("ogive-tui did not exit; the screen was:\n" + sess.screen())
+        time.sleep(0.05)
+    rc = int(open(rc_file).read().strip())
+    err = open(os.path.join(tmp, tag + ".stderr"), errors="replace").read()
+    if rc != 0 or "Sanitizer" in err or "runtime error" in err:
+        raise Failure("ogive-tui exited with %d; stderr:\n%s" % (rc, err))
+
+
+def fin_height(sess):
+    """Selects the fin set's Height parameter; returns its value in mm."""
+    sess.keys("/")
+    sess.wait(r"Find component", "the find prompt")
+    sess.text("fin")
+    sess.keys("Enter")
+    sess.wait(r"^>\s+[^│]*[Ff]in[^│]*│", "the fin set selected in the tree")
+    sess.keys("Tab")
+    until_row(sess, r"│>Height\s", "j", "the Height parameter")
+    m = sess.wait(r"│>Height\s+(\d+\.\d+) mm", "the fin height")
+    return float(m.group(1))
+
+
+def flow(exe, design, tmp, reference):
+    out = os.path.join(tmp, "saved.ork")
+    sess = Session(tmp, command(exe, [design], tmp, "main"))
+    try:
+        # ---- the design view, the stability and the quick flight
+        s = sess.wait(r"stability \d+\.\d+ cal", "the status line").string
+        sess.wait(r"Quick .*apogee \d+\.\d+ m .*optimum delay", "the quick flight")
+        if "⊕" not in s or "●" not in s:
+            raise Failure("no CG and CP marks in the side view:\n" + s)
+        if not re.search("[\u2801-\u28ff]", s):
+            raise Failure("no braille drawing in the side view:\n" + s)
+        before = stability(s)
+        print("opened %s: stability %.2f cal" % (design, before))
+
+        # ---- a taller fin: more stable
+        height = fin_height(sess)
+        new_height = round(height * 1.5, 1)
+        sess.keys("Enter")
+        sess.wait(r"Height \[mm\]: ", "the value prompt")
+        sess.keys("C-u")
+        sess.text("%g" % new_height)
+        sess.keys("Enter")
+        sess.wait(r"│>Height\s+%s mm" % re.escape("%.2f" % new_height), "the new fin height")
+        end = time.time() + TIMEOUT
+        while True:
+            s = sess.screen()
+            after = stability(s)
+            if after is not None and abs(after - before) > 0.005:
+                break
+            if time.time() > end:
+                raise Failure("the stability did not change after the edit:\n" + s)
+            time.sleep(0.05)
+        if not after > before:
+            raise Failure("taller fins made the rocket less stable: %.2f -> %.2f" % (before, after))
+        q = sess.wait(r"Quick (.*): apogee (\d+\.\d+) m .*\((\d+) ms\)", "the quick flight after the edit")
+        print("fin height %.1f -> %.1f mm: stability %.2f -> %.2f cal; quick flight %s m in %s ms" %
+              (height, new_height, before, after, q.group(2), q.group(3)))
+        # a bad value is refused with a message, and the design is left as it was
+        sess.keys("Enter")
+        sess.wait(r"Height \[mm\]: ", "the value prompt")
+        sess.keys("C-u")
+        sess.text("12 kg")
+        sess.keys("Enter")
+        sess.wait(r"not a unit of a length", "the message about a wrong unit")
+        sess.keys("Escape")
+        sess.wait(r"│>Height\s+%s mm" % re.escape("%.2f" % new_height), "the fin height unchanged")
+
+        # ---- a motor: a new configuration with an Estes B6
+        sess.keys("2")
+        sess.wait(r"Configurations", "the Motors screen")
+        sess.keys("n")
+        sess.wait(r"^>  \d+ \(no motors\)", "the new configuration")
+        sess.keys("/")
+        sess.wait(r"Search motors", "the motor search prompt")
+        sess.text("B6")
+        sess.keys("Enter")
+        sess.wait(r"│>Estes\s+B6\s", "the Estes B6 in the list")
+        sess.keys("Enter")
+        sess.wait(r"^>[^│]*: Estes B6-\d", "the B6 in the mount")
+        sess.wait(r"Quick Estes B6-\d+: apogee \d+\.\d+ m", "the quick flight on the B6")
+        s = sess.screen()
+        if "impulse" not in s or not re.search("[\u2801-\u28ff]", s):
+            raise Failure("no motor figures or thrust curve:\n" + s)
+
+        # ---- a simulation of it, run, and its plot
+        sess.keys("3")
+        sess.wait(r"Simulation\s+Motors\s+Status", "the Simulations screen")
+        sess.keys("n")
+        sess.wait(r"^ \S>Simulation \d+ \(Estes B6", "the new simulation")
+        sess.keys("r")
+        m = sess.wait(r"^ \S>Simulation \d+ \(Estes B6.*up to date\s+(\d+\.\d+)", "the simulation's result")
+        apogee = float(m.group(1))
+        sess.keys("Enter")
+        s = sess.wait(r"Altitude \(m\) and Vertical velocity \(m/s\) vs Time \(s\)", "the plot").string
+        if not re.search("[\u2801-\u28ff]", s) or "B burnout" not in s or "A apogee" not in s:
+            raise Failure("the plot has no curves or no event markers:\n" + s)
+        sess.keys("a")
+        m = sess.wait(r"^ t (\d+\.\d+) s  Time .*Altitude (\d+\.\d+) m", "the cursor at apogee")
+        if abs(float(m.group(2)) - apogee) > 0.02 * apogee + 0.5:
+            raise Failure("the cursor reads %s m at apogee, the list says %.1f m" % (m.group(2), apogee))
+        print("B6 simulation: apogee %.1f m, the cursor reads %s m at t = %s s" % (apogee, m.group(2), m.group(1)))
+        sess.keys("e")
+        sess.wait(r"Export CSV to: ", "the export prompt")
+        sess.keys("C-u")
+        sess.text(os.path.join(tmp, "flight.csv"))
+        sess.keys("Enter")
+        sess.wait(r"wrote \d+ rows", "the export message")
+        with open(os.path.join(tmp, "flight.csv")) as f:
+            header = f.readline()
+        if not header.startswith("Time (s),Altitude (m)"):
+            raise Failure("the CSV header is " + header)
+
+        if reference:
+            # ---- OpenRocket's stored flight overlaid on ogive's
+            sess.keys("3")
+            sess.wait(r"Simulation\s+Motors\s+Status", "the Simulations screen")
+            sess.keys("g")
+            until_row(sess, r"^ \S>Simulation 4 ", "k", "Simulation 4")
+            sess.keys("r")
+            sess.wait(r"^ \S>Simulation 4 .*up to date", "Simulation 4 flown")
+            sess.keys("Enter")
+            s = sess.wait(r"━ OpenRocket", "OpenRocket's flight in the legend").string
+            sess.wait(r"\| OpenRocket \d+\.\d+ m", "the cursor reading OpenRocket's altitude")
+            print("reference: Simulation 4 plotted with OpenRocket's stored flight overlaid")
+
+        # ---- unsaved changes: asked, cancelled
+        sess.keys("q")
+        sess.wait(r"Unsaved changes in", "the unsaved-changes question")
+        sess.keys("c")
+        sess.wait_not(r"Unsaved changes in", "the question")
+
+        # ---- save as a new file, open it again
+        sess.keys("6")
+        sess.wait(r"Actions", "the Files screen")
+        sess.keys("a")
+        sess.wait(r"Save as: ", "the save-as prompt")
+        sess.keys("C-u")
+        sess.text(out)
+        sess.keys("Enter")
+        sess.wait(r"saved %s" % re.escape(out), "the saved message")
+        if not os.path.exists(out):
+            raise Failure("no file at " + out)
+        sess.keys("o")
+        sess.wait(r"Open \.ork file", "the open prompt")
+        sess.keys("C-u")
+        sess.text(out)
+        sess.keys("Enter")
+        sess.wait(r"opened %s" % re.escape(out), "the saved design opened")
+        sess.wait(r"Components", "the Design screen of the saved design")
+        s = sess.wait(r"stability \d+\.\d+ cal", "the status line of the saved design").string
+        if abs(stability(s) - after) > 0.005:
+            raise Failure("the saved design's stability is %.2f, it was %.2f:\n%s" % (stability(s), after, s))
+        h = fin_height(sess)
+        if abs(h - new_height) > 0.01:
+            raise Failure("the saved fin height is %.2f mm, it was %.2f" % (h, new_height))
+        sess.keys("2")
+        sess.wait(r"^[ >][ *] +\d+ Estes B6-\d", "the B6 configuration in the saved design")
+        print("saved to %s and opened again: fin height %.1f mm, stability %.2f cal, the B6 configuration" %
+              (out, h, stability(s)))
+        sess.keys("q")
+        finish(sess, tmp, "main")
+    finally:
+        sess.kill()
+
+
+def small_terminal(exe, design, tmp):
+    """80x24, ASCII and no colours; then the terminal grows."""
+    sess = Session(tmp, command(exe, ["--ascii", "--mono", design], tmp, "small"), width=80, height=24)
+    try:
+        s = sess.wait(r"stability \d+\.\d+ cal", "the status line at 80x24").string
+        if re.search("[\u2500-\u28ff]", s):
+            raise Failure("--ascii drew box or braille characters:\n" + s)
+        if "G" not in s or "P" not in s:
+            raise Failure("no CG and CP marks at 80x24:\n" + s)
+        sess.keys("F1")
+        sess.wait(r"Everywhere", "the help screen")
+        s = sess.wait(r"undo the last edit", "the help listing the keys").string
+        sess.keys("Escape")
+        sess.wait(r"Components", "back on the Design screen")
+        sess.tmux("resize-window", "-t", sess.name, "-x", "120", "-y", "40")
+        s = sess.wait(r"stability \d+\.\d+ cal", "the status line after the resize").string
+        lines = s.split("\n")
+        if len(lines) < 39 or "? help" not in lines[0] or len(lines[0].rstrip()) < 110:
+            raise Failure("the screen did not grow to 120x40:\n" + s)
+        sess.keys("q")
+        finish(sess, tmp, "small")
+        print("80x24 in ASCII without colours, help, resize to 120x40: fine")
+    finally:
+        sess.kill()
+
+
+def main():
+    if len(sys.argv) < 3:
+        print(__doc__)
+        return 2
+    exe, design = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
+    reference = "--reference" in sys.argv[3:]
+    if not os.path.exists(design):
+        if reference:
+            print("skipped: %s is absent (the reference data lives in ../shared/reference)" % design)
+            return 77
+        print("missing design %s" % design)
+        return 1
+    if not shutil.which("tmux"):
+        print("skipped: tmux is not installed")
+        return 77
+    tmp = tempfile.mkdtemp(prefix="ogive-tui-test-")
+    try:
+        flow(exe, design, tmp, reference)
+        if not reference:
+            small_terminal(exe, design, tmp)
+    except Failure as e:
+        print("FAILED: %s" % e)
+        for tag in ("main", "small"):
+            p = os.path.join(tmp, tag + ".stderr")
+            if os.path.exists(p) and os.path.getsize(p):
+                print("%s stderr:\n%s" % (tag, open(p, errors="replace").read()))
+        return 1
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    print("passed")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
