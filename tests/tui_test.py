@@ -134,7 +134,7 @@ def flow(exe, design, tmp, reference):
     try:
         # ---- the design view, the stability and the quick flight
         s = sess.wait(r"stability \d+\.\d+ cal", "the status line").string
-        sess.wait(r"Quick .*apogee \d+\.\d+ m .*optimum delay", "the quick flight")
+        sess.wait(r"Quick .*apogee \d+\.\d+ m .*opt\. delay", "the quick flight")
         if "⊕" not in s or "●" not in s:
             raise Failure("no CG and CP marks in the side view:\n" + s)
         if not re.search("[\u2801-\u28ff]", s):
@@ -187,9 +187,9 @@ def flow(exe, design, tmp, reference):
         sess.wait(r"│>Estes\s+B6\s", "the Estes B6 in the list")
         sess.keys("Enter")
         sess.wait(r"^>[^│]*: Estes B6-\d", "the B6 in the mount")
-        sess.wait(r"Quick Estes B6-\d+: apogee \d+\.\d+ m", "the quick flight on the B6")
+        sess.wait(r"Quick B6-\d+: apogee \d+\.\d+ m", "the quick flight on the B6")
         s = sess.screen()
-        if "impulse" not in s or not re.search("[\u2801-\u28ff]", s):
+        if "peak" not in s or "N·s" not in s or not re.search("[\u2801-\u28ff]", s):
             raise Failure("no motor figures or thrust curve:\n" + s)
 
         # ---- a simulation of it, run, and its plot

@@ -1,5 +1,7 @@
 #!/bin/sh
-# Quick start: install what is missing, build, and show ogive on the design that ships with it.
+# Quick start: install what is missing, build, and open the terminal UI on the design that ships with
+# ogive (designs/simple.ork; arguments go to ogive-tui). Without the TUI (no ncursesw), print the
+# built-in example design instead.
 set -eu
 cd "$(dirname "$0")/.."
 tools/deps.sh

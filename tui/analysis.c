@@ -163,7 +163,7 @@ void analysis_draw(og_tui *t, og_area a)
              t->analysis.aoa / DEG, (double)w->forces.reynolds,
              og_unit_format(&t->units, OG_U_LENGTH, (double)am->reference_length, 1, a1, sizeof a1));
     og_put(t, a.top, a.left, a.cols, R_HEADER, 1, buf);
-    snprintf(buf, sizeof buf, " %-24s %8s %9s %8s %8s %8s %8s %8s", "Component", "CNa", "CP", "Cd fric", "Cd pres",
+    snprintf(buf, sizeof buf, " %-18s %7s %9s %7s %7s %7s %7s %7s", "Component", "CNa", "CP", "Cd fric", "Cd pres",
              "Cd base", "Cd para", "Cd");
     og_put(t, a.top + 1, a.left, a.cols, R_TAB_ACTIVE, 1, buf);
     y = a.top + 2;
@@ -180,7 +180,7 @@ void analysis_draw(og_tui *t, og_area a)
             continue;
         cd = (double)(e->cd_friction + e->cd_pressure + e->cd_base + e->cd_parasitic);
         snprintf(name, sizeof name, "%*s%s", (depth - 2) * 2 > 0 ? (depth - 2) * 2 : 0, "", r->components[k].name);
-        snprintf(buf, sizeof buf, " %-24.24s %8.3f %9s %8.4f %8.4f %8.4f %8.4f %8.4f", name, (double)e->cn_alpha,
+        snprintf(buf, sizeof buf, " %-18.18s %7.3f %9s %7.4f %7.4f %7.4f %7.4f %7.4f", name, (double)e->cn_alpha,
                  e->cn_alpha != 0 ? og_unit_format(&t->units, OG_U_LENGTH, (double)e->cp, 1, a1, sizeof a1) : "-",
                  (double)e->cd_friction, (double)e->cd_pressure, (double)e->cd_base, (double)e->cd_parasitic, cd);
         og_put(t, y++, a.left, a.cols, R_NORMAL, 1, buf);
@@ -188,7 +188,7 @@ void analysis_draw(og_tui *t, og_area a)
     if (t->analysis.top > 0 && t->analysis.top >= row)
         t->analysis.top = row > 0 ? row - 1 : 0;
     og_hline(t, a.top + 2 + rows, a.left, a.cols, R_DIM);
-    snprintf(buf, sizeof buf, " %-24s %8.3f %9s %8.4f %8.4f %8.4f %8.4f %8.4f", "Rocket", (double)w->forces.cn_alpha,
+    snprintf(buf, sizeof buf, " %-18s %7.3f %9s %7.4f %7.4f %7.4f %7.4f %7.4f", "Rocket", (double)w->forces.cn_alpha,
              og_unit_format(&t->units, OG_U_LENGTH, (double)w->forces.cp, 1, a1, sizeof a1),
              (double)w->forces.cd_friction, (double)w->forces.cd_pressure, (double)w->forces.cd_base,
              (double)w->forces.cd_parasitic, (double)w->forces.cd);

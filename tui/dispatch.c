@@ -242,25 +242,29 @@ const og_tui_key global_keys[] = {
 
 static void draw_title(og_tui *t)
 {
-    char name[64];
+    char name[160], tabs[OG_SCREEN_COUNT][32];
     const char *base = strrchr(t->doc.path, '/');
-    int x, i;
+    int x, i, tabs_width = 0, name_width;
     base = base ? base + 1 : t->doc.path;
-    snprintf(name, sizeof name, " ogive  %.40s%s ", base[0] ? base : "(new design)", og_doc_dirty(t) ? "*" : "");
-    og_put(t, 0, 0, t->cols, R_TITLE, 1, "");
-    x = og_put(t, 0, 0, t->cols / 3, R_TITLE, 0, name);
     for (i = 0; i < OG_SCREEN_COUNT - 1; i++) {
-        char tab[32];
-        int width;
-        snprintf(tab, sizeof tab, " %c %s ", screens[i].hotkey, i == OG_SCREEN_SIMS ? "Sims" : screens[i].name);
-        width = og_text_width(tab);
-        if (x + width >= t->cols)
+        snprintf(tabs[i], sizeof tabs[i], " %c %s ", screens[i].hotkey, i == OG_SCREEN_SIMS ? "Sims" : screens[i].name);
+        tabs_width += og_text_width(tabs[i]);
+    }
+    /* the name gets what the tabs and " ? help " leave */
+    name_width = t->cols - tabs_width - 8;
+    snprintf(name, sizeof name, " %s%.100s%s ", name_width >= 30 ? "ogive  " : "", base[0] ? base : "(new design)",
+             og_doc_dirty(t) ? "*" : "");
+    og_put(t, 0, 0, t->cols, R_TITLE, 1, "");
+    x = og_put(t, 0, 0, name_width > 8 ? name_width : 8, R_TITLE, 0, name);
+    for (i = 0; i < OG_SCREEN_COUNT - 1; i++) {
+        int width = og_text_width(tabs[i]);
+        if (x + width > t->cols)
             break;
-        og_put(t, 0, x, width, (int)t->screen == i ? R_TAB_ACTIVE : R_TAB, 0, tab);
+        og_put(t, 0, x, width, (int)t->screen == i ? R_TAB_ACTIVE : R_TAB, 0, tabs[i]);
         x += width;
     }
-    if (x + 9 <= t->cols)
-        og_put(t, 0, t->cols - 9, 9, R_TITLE, 0, " ? help ");
+    if (x + 8 <= t->cols)
+        og_put(t, 0, t->cols - 8, 8, t->screen == OG_SCREEN_HELP ? R_TAB_ACTIVE : R_TITLE, 0, " ? help ");
 }
 
 static void draw_figures(og_tui *t, int y)
@@ -303,6 +307,8 @@ static void draw_quick(og_tui *t, int y)
     og_put(t, y, 0, t->cols, R_NORMAL, 1, "");
     og_put(t, y, 0, 7, R_HEADER, 0, " Quick ");
     og_put(t, y, 7, t->cols - 7, t->quick_status != OG_OK ? R_WARN : R_NORMAL, 0, t->quick_text);
+    if (t->quick_running && t->cols > 10)
+        og_put(t, y, t->cols - 10, 10, R_DIM, 1, t->utf8 ? " flying…" : " flying...");
 }
 
 static void draw_message(og_tui *t, int y)
@@ -376,8 +382,8 @@ static void collect_quick(og_tui *t)
                  og_unit_format(&t->units, OG_U_VELOCITY, r.max_velocity, 1, a, sizeof a));
     } else {
         char label[96];
-        og_tui_config_label(og_doc_rocket(t), t->config, label, sizeof label);
-        snprintf(line, sizeof line, "%s: apogee %s  v max %s  Mach %.2f  optimum delay %.1f s  (%.0f ms)", label,
+        og_tui_config_label_short(og_doc_rocket(t), t->config, label, sizeof label);
+        snprintf(line, sizeof line, "%s: apogee %s  v max %s  Mach %.2f  opt. delay %.1f s  (%.0f ms)", label,
                  og_unit_format_fixed(&t->units, OG_U_DISTANCE, r.apogee, 1, a, sizeof a),
                  og_unit_format_fixed(&t->units, OG_U_VELOCITY, r.max_velocity, 1, b, sizeof b), r.max_mach,
                  isfinite(r.optimum_delay) ? r.optimum_delay : 0.0, t->quick_latency_ms);

@@ -291,7 +291,19 @@ og_status og_doc_new(og_tui *t, int index, og_error *err)
 
 /* ==== configurations =================================================================================== */
 
+static void label(const og_rocket *r, int config, int with_maker, char *buf, size_t size);
+
 void og_tui_config_label(const og_rocket *r, int config, char *buf, size_t size)
+{
+    label(r, config, 1, buf, size);
+}
+
+void og_tui_config_label_short(const og_rocket *r, int config, char *buf, size_t size)
+{
+    label(r, config, 0, buf, size);
+}
+
+static void label(const og_rocket *r, int config, int with_maker, char *buf, size_t size)
 {
     const og_config *c;
     size_t used = 0;
@@ -313,8 +325,8 @@ void og_tui_config_label(const og_rocket *r, int config, char *buf, size_t size)
             snprintf(delay, sizeof delay, "-%d", (int)m->delay);
         else
             snprintf(delay, sizeof delay, "-%.1f", (double)m->delay);
-        used += (size_t)snprintf(buf + used, size - used, "%s%s %s%s", used ? " + " : "", m->manufacturer,
-                                 m->designation, delay);
+        used += (size_t)snprintf(buf + used, size - used, "%s%s%s%s%s", used ? " + " : "",
+                                 with_maker ? m->manufacturer : "", with_maker ? " " : "", m->designation, delay);
     }
     if (!used)
         snprintf(buf, size, "%s", c->name[0] ? c->name : "(no motors)");

@@ -153,8 +153,9 @@ void files_draw(og_tui *t, og_area a)
     y++;
     og_put(t, y++, a.left, a.cols, R_HEADER, 1, " Saving");
     og_put(t, y++, a.left, a.cols, R_DIM, 1,
-           "  atomic (a temporary file, then rename) and lossless: what ogive does not model is written back as read;");
-    og_put(t, y++, a.left, a.cols, R_DIM, 1, "  launch conditions edited here are not written (the .ork writer keeps the file's)");
+           "  atomic (temporary file, then rename); lossless: what ogive does not model");
+    og_put(t, y++, a.left, a.cols, R_DIM, 1, "  is written back as read. Not written: launch conditions edited here and");
+    og_put(t, y++, a.left, a.cols, R_DIM, 1, "  simulations added here (the .ork writer keeps the file's simulations)");
     y++;
     n = og_ork_warning_count(ork);
     og_putf(t, y++, a.left, a.cols, R_HEADER, 1, " Warnings met reading the file: %d", n);

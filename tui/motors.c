@@ -565,16 +565,16 @@ static void draw_details(og_tui *t, og_area a)
             snprintf(d, sizeof d, "%g", (double)m->delays[i]);
         used += (size_t)snprintf(delays + used, sizeof delays - used, "%s%s", i ? "-" : "", d);
     }
-    og_putf(t, a.top, a.left, a.cols, R_HEADER, 1, " %s %s (%s, class %s) %s x %s", og_motor_manufacturer(m->manufacturer, NULL),
-            m->designation, og_motor_type_name(m->type), og_motor_class(m),
-            og_unit_format(&t->units, OG_U_LENGTH, (double)m->diameter, 1, d, sizeof d),
-            og_unit_format(&t->units, OG_U_LENGTH, (double)m->length, 1, l, sizeof l));
-    og_putf(t, a.top + 1, a.left, a.cols, R_NORMAL, 1, " impulse %s  average %s  peak %s  burn %.2f s",
-            og_unit_format(&t->units, OG_U_IMPULSE, (double)og_motor_total_impulse(m), 1, i1, sizeof i1),
-            og_unit_format(&t->units, OG_U_FORCE, (double)og_motor_average_thrust(m), 1, f1, sizeof f1),
-            og_unit_format(&t->units, OG_U_FORCE, (double)og_motor_peak_thrust(m), 1, f2, sizeof f2),
+    snprintf(d, sizeof d, "%.1f", og_unit_from_si(&t->units, OG_U_LENGTH, (double)m->diameter));
+    og_putf(t, a.top, a.left, a.cols, R_HEADER, 1, " %s %s (%s), %s x %s, %s", og_motor_manufacturer(m->manufacturer, NULL),
+            m->designation, og_motor_class(m), d, og_unit_format_fixed(&t->units, OG_U_LENGTH, (double)m->length, 1, l, sizeof l),
+            og_motor_type_name(m->type));
+    og_putf(t, a.top + 1, a.left, a.cols, R_NORMAL, 1, " %s  avg %s  peak %s  burn %.2f s",
+            og_unit_format_fixed(&t->units, OG_U_IMPULSE, (double)og_motor_total_impulse(m), 2, i1, sizeof i1),
+            og_unit_format_fixed(&t->units, OG_U_FORCE, (double)og_motor_average_thrust(m), 2, f1, sizeof f1),
+            og_unit_format_fixed(&t->units, OG_U_FORCE, (double)og_motor_peak_thrust(m), 1, f2, sizeof f2),
             (double)og_motor_burn_time(m));
-    og_putf(t, a.top + 2, a.left, a.cols, R_NORMAL, 1, " mass %s, propellant %s  delays %s",
+    og_putf(t, a.top + 2, a.left, a.cols, R_NORMAL, 1, " mass %s, propellant %s, delays %s",
             og_unit_format(&t->units, OG_U_MASS, (double)m->total_mass, 1, m1, sizeof m1),
             og_unit_format(&t->units, OG_U_MASS, (double)m->propellant_mass, 1, m2, sizeof m2), delays[0] ? delays : "-");
     a.top += 3;
@@ -636,8 +636,13 @@ void motors_draw(og_tui *t, og_area a)
              s->maker_filter < 0 ? "any" : s->makers[s->maker_filter], s->fit_filter ? "fits mount" : "any size",
              s->search[0] ? "  \"" : "", s->search, s->search[0] ? "\"" : "");
     og_put(t, y++, right.left, right.cols, s->focus == 2 ? R_TAB_ACTIVE : R_HEADER, 1, buf);
-    snprintf(buf, sizeof buf, " %-10s %-8s %4s %-8s %-8s %6s %7s", "maker", "motor", "cls", "diam", "length", "impls",
-             "burn");
+    {
+        char hd[16], hl[16], hi[16];
+        snprintf(hd, sizeof hd, "d %s", og_unit_name(&t->units, OG_U_LENGTH));
+        snprintf(hl, sizeof hl, "l %s", og_unit_name(&t->units, OG_U_LENGTH));
+        snprintf(hi, sizeof hi, "%s", og_unit_name(&t->units, OG_U_IMPULSE));
+        snprintf(buf, sizeof buf, " %-8s %-7s %4s %5s %5s %6s %5s", "maker", "motor", "class", hd, hl, hi, "burn");
+    }
     og_put(t, y++, right.left, right.cols, R_DIM, 1, buf);
     list_rows = (a.rows - 2) / 2;
     if (list_rows < 3)
@@ -653,11 +658,11 @@ void motors_draw(og_tui *t, og_area a)
         if (k >= s->list_count)
             break;
         mo = og_motordb_get(t->db, s->list[k]);
-        snprintf(buf, sizeof buf, "%s%-10.10s %-8.8s %4s %-8s %-8s %6s %5.2f s", (int)k == s->motor_row ? ">" : " ",
-                 og_motor_manufacturer(mo->manufacturer, NULL), mo->designation, og_motor_class(mo),
-                 og_unit_format(&t->units, OG_U_LENGTH, (double)mo->diameter, 1, d, sizeof d),
-                 og_unit_format(&t->units, OG_U_LENGTH, (double)mo->length, 1, l, sizeof l),
-                 og_unit_format(&t->units, OG_U_IMPULSE, (double)og_motor_total_impulse(mo), 0, imp, sizeof imp),
+        snprintf(d, sizeof d, "%.1f", og_unit_from_si(&t->units, OG_U_LENGTH, (double)mo->diameter));
+        snprintf(l, sizeof l, "%.1f", og_unit_from_si(&t->units, OG_U_LENGTH, (double)mo->length));
+        snprintf(imp, sizeof imp, "%.3g", og_unit_from_si(&t->units, OG_U_IMPULSE, (double)og_motor_total_impulse(mo)));
+        snprintf(buf, sizeof buf, "%s%-8.8s %-7.7s %4s %5s %5s %6s %5.2f", (int)k == s->motor_row ? ">" : " ",
+                 og_motor_manufacturer(mo->manufacturer, NULL), mo->designation, og_motor_class(mo), d, l, imp,
                  (double)og_motor_burn_time(mo));
         og_put(t, y + i, right.left, right.cols,
                (int)k == s->motor_row ? (s->focus == 2 ? R_SELECT : R_SELECT_DIM) : R_NORMAL, 1, buf);

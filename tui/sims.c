@@ -375,7 +375,7 @@ void sims_draw(og_tui *t, og_area a)
             snprintf(head, sizeof head, " %s", sel->name);
         og_put(t, y++, a.left, a.cols, sel->error[0] ? R_WARN : R_DIM, 1, head);
         og_put(t, y++, a.left, a.cols, t->simsv.focus == 1 ? R_TAB_ACTIVE : R_HEADER, 1,
-               " Launch conditions (kept for this session: the .ork writer does not store them yet)");
+               " Launch conditions (for this session: the .ork writer does not save them)");
         if (rows > half)
             rows = half;
         for (i = 0; i < n; i++) {

@@ -373,6 +373,8 @@ int og_doc_template_count(void);
 const char *og_doc_template_name(int index);
 /* A label for a configuration: its motors ("Estes C6-5"), or its name, or "(no motors)". */
 void og_tui_config_label(const og_rocket *r, int config, char *buf, size_t size);
+/* The same with the designations only ("C6-5"). */
+void og_tui_config_label_short(const og_rocket *r, int config, char *buf, size_t size);
 /* Makes a random configuration id (a UUID). */
 void og_tui_new_id(char *buf, size_t size);
 
