@@ -6,14 +6,26 @@
 typedef struct line {
     const char *section;
     const og_tui_key *key;
+    const og_tui_key *table;
 } line;
+
+/* The key's name with those of the other keys bound to the same action without help of their own
+ * ("Up, k"). */
+static void key_names(const line *l, char *buf, size_t size)
+{
+    const og_tui_key *k;
+    size_t used = (size_t)snprintf(buf, size, "%s", l->key->name);
+    for (k = l->table; k && k->key && used < size; k++)
+        if (k != l->key && !k->help && k->action == l->key->action && strcmp(k->name, l->key->name))
+            used += (size_t)snprintf(buf + used, size - used, ", %s", k->name);
+}
 
 /* Lists the help lines: a section title (key NULL), then its keys; returns how many. */
 static int lines(line *out, int max)
 {
     int n = 0, s;
     const og_tui_key *k;
-    struct { const char *title; const og_tui_key *keys; } sections[OG_SCREEN_COUNT + 1];
+    struct { const char *title; const og_tui_key *keys; } sections[OG_SCREEN_COUNT + 3];
     int count = 0;
     sections[count].title = "Everywhere";
     sections[count++].keys = global_keys;
@@ -22,6 +34,10 @@ static int lines(line *out, int max)
         sections[count].title = sc->name;
         sections[count++].keys = sc->keys;
     }
+    sections[count].title = "Typing a value";
+    sections[count++].keys = prompt_keys;
+    sections[count].title = "Menus";
+    sections[count++].keys = menu_keys;
     for (s = 0; s < count; s++) {
         if (n < max) {
             out[n].section = sections[s].title;
@@ -30,6 +46,7 @@ static int lines(line *out, int max)
         for (k = sections[s].keys; k && k->key; k++)
             if (k->help && n < max) {
                 out[n].section = NULL;
+                out[n].table = sections[s].keys;
                 out[n++].key = k;
             }
     }
@@ -107,8 +124,11 @@ void help_draw(og_tui *t, og_area a)
         for (i = c * per + t->help.top; i < (c + 1) * per && i < n && y < a.top + a.rows; i++, y++) {
             if (l[i].section)
                 og_putf(t, y, x, w, R_TAB_ACTIVE, 1, " %s", l[i].section);
-            else
-                og_putf(t, y, x, w, R_NORMAL, 1, "   %-8s %s", l[i].key->name, l[i].key->help);
+            else {
+                char names[64];
+                key_names(&l[i], names, sizeof names);
+                og_putf(t, y, x, w, R_NORMAL, 1, "   %-14s %s", names, l[i].key->help);
+            }
         }
     }
 }

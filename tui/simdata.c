@@ -81,7 +81,6 @@ void og_tui_sim_run(og_tui *t, int index)
     og_rocket *r = og_doc_rocket(t);
     const og_motor *motors[OG_MAX_MOUNTS];
     og_error err;
-    char label[160];
     if (index < 0 || index >= t->sim_count || !t->runner)
         return;
     s = &t->sims[index];
@@ -101,7 +100,6 @@ void og_tui_sim_run(og_tui *t, int index)
         og_tui_message(t, 1, "%s: %s", s->name, s->error);
         return;
     }
-    og_tui_config_label(r, s->config, label, sizeof label);
     if (og_runner_submit(t->runner, index, t->doc.generation, r, s->config, motors, &s->launch) != 0) {
         og_tui_message(t, 1, "out of memory");
         return;

@@ -106,6 +106,9 @@ void help_draw(struct og_tui *t, og_area a);
 int help_key(struct og_tui *t, int key);
 extern const og_tui_key help_keys[];
 extern const og_tui_key global_keys[];
+/* The keys of the prompt and of menus, for the help screen (the widgets read keys themselves). */
+extern const og_tui_key prompt_keys[];
+extern const og_tui_key menu_keys[];
 
 /* ==== the document: the design, its file, undo and redo (doc.c) ===================================== */
 

@@ -10,6 +10,26 @@
 
 /* ==== prompt ============================================================================================= */
 
+const og_tui_key prompt_keys[] = {
+    { '\r', "Enter", "accept the value (a wrong one is refused with the reason)", NULL },
+    { OG_KEY_ESC, "Esc, Ctrl-G", "cancel", NULL },
+    { OG_KFN(KEY_UP), "Up, Down", "cycle through the presets of the parameter", NULL },
+    { '\t', "Tab", "complete a file name", NULL },
+    { OG_KFN(KEY_LEFT), "Left, Right", "move in the text (also Ctrl-B, Ctrl-F)", NULL },
+    { OG_KFN(KEY_HOME), "Home, End", "start and end of the text (also Ctrl-A, Ctrl-E)", NULL },
+    { OG_CTRL('u'), "Ctrl-U", "clear the text before the cursor", NULL },
+    { OG_CTRL('k'), "Ctrl-K", "clear the text after the cursor", NULL },
+    { OG_KFN(KEY_BACKSPACE), "Backspace, Del", "delete a character", NULL },
+    { 0, NULL, NULL, NULL },
+};
+
+const og_tui_key menu_keys[] = {
+    { OG_KFN(KEY_UP), "Up, Down, j, k", "choose", NULL },
+    { '\r', "Enter, Space", "take the choice (or its letter)", NULL },
+    { OG_KEY_ESC, "Esc, q", "close the menu", NULL },
+    { 0, NULL, NULL, NULL },
+};
+
 static void set_text(og_prompt *p, const char *s)
 {
     mbstate_t st;
