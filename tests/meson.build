@@ -51,3 +51,13 @@ if get_option('fuzz').enabled() and io_enabled
     c_args: ['-fsanitize=fuzzer,address,undefined'],
     link_args: ['-fsanitize=fuzzer,address,undefined'])
 endif
+
+# The TUI's units and parameter tables (tui/units.c and tui/fields.c need no curses).
+if tui_enabled
+  test('tui-units', executable('test_tui_units',
+      files('test_tui_units.c', 'og_test.c', '../tui/units.c', '../tui/fields.c'),
+      dependencies: [ogive_core_dep, cmocka, libm],
+      include_directories: [include_directories('.'), include_directories('../tui')],
+      c_args: ['-D_POSIX_C_SOURCE=200809L', '-DOG_SHARED_DIR="' + meson.project_source_root() / '..' / 'shared' + '"']),
+    suite: 'tui')
+endif

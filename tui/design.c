@@ -133,6 +133,10 @@ static int accept_field(og_tui *t, const char *text)
     uint16_t k = t->design.selected;
     if (!f)
         return 0;
+    if (!strcmp(text, t->prompt.initial)) {
+        og_tui_message(t, 0, "%s unchanged", f->label);
+        return 0; /* the shown value, rounded to 6 digits, would move the stored one */
+    }
     e = copy_design(t);
     if (!e)
         return 0;

@@ -577,6 +577,22 @@ void og_field_format(const og_units *u, const og_tui_field *f, const void *base,
     }
 }
 
+/* The shown value (si is already scaled) as editable text: the fewest significant digits, from 6, that
+ * read back to a value shown the same. */
+static void edit_number(const og_units *u, og_unit unit, double si, char *buf, size_t size)
+{
+    double shown = og_unit_from_si(u, unit, si);
+    char want[64], got[64];
+    int p;
+    og_unit_format(u, unit, si, 1, want, sizeof want);
+    for (p = 6; p <= 17; p++) {
+        snprintf(buf, size, "%.*g", p, shown);
+        og_unit_format(u, unit, og_unit_to_si(u, unit, strtod(buf, NULL)), 1, got, sizeof got);
+        if (!strcmp(want, got))
+            return;
+    }
+}
+
 void og_field_edit_text(const og_units *u, const og_tui_field *f, const void *base, char *buf, size_t size)
 {
     switch (f->kind) {
@@ -587,17 +603,17 @@ void og_field_edit_text(const og_units *u, const og_tui_field *f, const void *ba
         }
         /* fall through */
     case OG_FK_REAL:
-        snprintf(buf, size, "%.6g", og_unit_from_si(u, f->unit, get_real(base, f->offset) * f->scale));
+        edit_number(u, f->unit, get_real(base, f->offset) * f->scale, buf, size);
         break;
     case OG_FK_OPT:
         if (get_int(base, f->aux, 1))
-            snprintf(buf, size, "%.6g", og_unit_from_si(u, f->unit, get_real(base, f->offset) * f->scale));
+            edit_number(u, f->unit, get_real(base, f->offset) * f->scale, buf, size);
         else
             snprintf(buf, size, "off");
         break;
     case OG_FK_MATERIAL: {
         const og_material *m = (const og_material *)(const void *)((const char *)base + f->offset);
-        snprintf(buf, size, "%.6g", og_unit_from_si(u, material_unit(m->type), (double)m->density));
+        edit_number(u, material_unit(m->type), (double)m->density, buf, size);
         break;
     }
     default:

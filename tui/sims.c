@@ -159,7 +159,7 @@ static int accept_condition(og_tui *t, const char *text)
     og_launch l;
     og_error err;
     char msg[300];
-    if (!s || t->simsv.field < 0 || t->simsv.field >= n)
+    if (!s || t->simsv.field < 0 || t->simsv.field >= n || !strcmp(text, t->prompt.initial))
         return 0;
     l = s->launch;
     if (og_field_set(&t->units, &f[t->simsv.field], &l, text, msg, sizeof msg) != 0) {

@@ -198,6 +198,7 @@ typedef int (*og_prompt_accept)(struct og_tui *t, const char *text);
 typedef struct og_prompt {
     int active;
     char label[160];
+    char initial[OG_PROMPT_MAX * 4]; /* the text it opened with: accepting it unchanged changes nothing */
     wchar_t text[OG_PROMPT_MAX];
     int len, cursor;
     og_prompt_accept accept;      /* returns 0 to close, else keeps the prompt open (error set) */

@@ -68,6 +68,7 @@ void og_prompt_open(og_tui *t, const char *label, const char *initial, og_prompt
     memset(p, 0, sizeof *p);
     p->active = 1;
     snprintf(p->label, sizeof p->label, "%s", label);
+    snprintf(p->initial, sizeof p->initial, "%s", initial ? initial : "");
     set_text(p, initial ? initial : "");
     p->accept = accept;
     p->preset_pos = -1;
