@@ -32,7 +32,19 @@ if not is_cross
   subdir('src/io')
   # motors/ (built by tools/make-motors.py) goes to <datadir>/ogive/motors
   install_subdir('motors', install_dir: get_option('datadir') / 'ogive')
+  # the design ogive-tui opens when it is given none (the README's quick start)
+  install_data('designs/simple.ork', install_dir: get_option('datadir') / 'ogive' / 'designs')
 endif
+
+# Where the shipped motors/ and designs/ are (installed under <datadir>/ogive), and the source tree's
+# copies that the programs read when they run from this build directory: tools/datadir.c, shared by
+# tools/ and tui/.
+datadir_src = files('tools/datadir.c')
+datadir_args = [
+  '-DOG_DATA_DIR="' + (get_option('prefix') / get_option('datadir') / 'ogive') + '"',
+  '-DOG_SOURCE_ROOT="' + meson.project_source_root() + '"',
+  '-DOG_BUILD_ROOT="' + meson.project_build_root() + '"',
+]
 
 tools_enabled = false
 if not is_cross and get_option('tools').allowed()
@@ -40,8 +52,11 @@ if not is_cross and get_option('tools').allowed()
   tools_enabled = true
 endif
 
-# tui/ (ogive-tui, issue 8) joins the build when it has sources.
+# tui/ (ogive-tui, issue 8): the terminal UI, when the tui feature allows it and ncursesw is found.
 tui_enabled = false
+if not is_cross and get_option('tui').allowed()
+  subdir('tui')
+endif
 
 tests_enabled = false
 if not is_cross

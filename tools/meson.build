@@ -7,18 +7,11 @@ ogive_cli_sources = files(
   'cmd_bench.c',
   'common.c',
   'cmd_aero.c',
-)
-# Where the shipped motors are (installed by the root meson.build), and the source tree's copy that
-# `ogive motors` reads when it runs from this build directory.
-motors_args = [
-  '-DOG_MOTORS_DIR="' + (get_option('prefix') / get_option('datadir') / 'ogive' / 'motors') + '"',
-  '-DOG_SOURCE_MOTORS_DIR="' + (meson.project_source_root() / 'motors') + '"',
-  '-DOG_BUILD_ROOT="' + meson.project_build_root() + '"',
-]
+) + datadir_src
 if io_enabled
   ogive_cli = executable('ogive', ogive_cli_sources,
     dependencies: [ogive_dep],
-    c_args: ['-D_POSIX_C_SOURCE=200809L'] + motors_args,
+    c_args: ['-D_POSIX_C_SOURCE=200809L'] + datadir_args,
     install: true)
 endif
 
@@ -54,9 +47,9 @@ endif
 # ../shared/reference is there; tests/test_fc.c checks the figures.
 if io_enabled
   ogive_fc_demo = executable('ogive-fc-demo',
-    files('fc-demo.c', 'fc-loop.c', 'common.c', 'flight-computer/fc.c'),
+    files('fc-demo.c', 'fc-loop.c', 'common.c', 'flight-computer/fc.c') + datadir_src,
     dependencies: [ogive_dep],
-    c_args: ['-D_POSIX_C_SOURCE=200809L'] + motors_args,
+    c_args: ['-D_POSIX_C_SOURCE=200809L'] + datadir_args,
     install: false)
   fc_reference = meson.project_source_root() / '..' / 'shared' / 'reference'
   if import('fs').is_dir(fc_reference)
