@@ -33,10 +33,10 @@ if io_enabled and ncursesw.found() and threads.found()
     install: true)
 
   # The TUI as a person uses it: tests/tui_test.py drives ogive-tui in a detached tmux session
-  # (send-keys, capture-pane). The reference run skips (77) when ../shared/reference is absent.
+  # (send-keys, capture-pane). It skips (77) when tmux is missing, and the reference run also when
+  # ../shared/reference is absent.
   python3 = find_program('python3', required: false)
-  tmux = find_program('tmux', required: false)
-  if python3.found() and tmux.found()
+  if python3.found() and get_option('tests').allowed()
     tui_test = meson.project_source_root() / 'tests' / 'tui_test.py'
     test('tui-bundled', python3,
       args: [tui_test, ogive_tui.full_path(), meson.project_source_root() / 'designs' / 'simple.ork'],
