@@ -1,5 +1,6 @@
 /* The modal widgets: a one-line prompt at the bottom of the screen (with presets and file-name
  * completion) and a menu in a box. While one is open it takes every key. */
+#include <ctype.h>
 #include <dirent.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -27,6 +28,7 @@ const og_tui_key menu_keys[] = {
     { OG_KFN(KEY_UP), "Up, Down, j, k", "choose", NULL },
     { '\r', "Enter, Space", "take the choice (or its letter)", NULL },
     { OG_KEY_ESC, "Esc, q", "close the menu", NULL },
+    { 'A', "A-Z", "to the next item starting with that letter", NULL },
     { 0, NULL, NULL, NULL },
 };
 
@@ -324,6 +326,15 @@ int og_menu_key(og_tui *t, int key)
         m->selected = m->selected + 10 < m->count ? m->selected + 10 : m->count - 1;
     } else if (key == '\r' || key == '\n' || key == OG_KFN(KEY_ENTER) || key == ' ') {
         return menu_pick(t, m->selected);
+    } else if ((key >= 'A' && key <= 'Z') || (key >= '0' && key <= '9')) {
+        /* to the next item starting with that letter (lower-case letters move and quit) */
+        for (i = 1; i <= m->count; i++) {
+            int k = (m->selected + i) % m->count;
+            if (toupper((unsigned char)m->items[k][0]) == key) {
+                m->selected = k;
+                break;
+            }
+        }
     }
     return OG_TUI_REDRAW;
 }
