@@ -50,6 +50,7 @@ static void free_all(og_tui *t)
     og_motordb_free(t->db);
     free(t->design.clipboard);
     free(t->motors.list);
+    free(t->motors.order);
     free(t->fig.layout);
     if (t->wake_fd[0] >= 0)
         close(t->wake_fd[0]);

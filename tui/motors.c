@@ -94,10 +94,56 @@ static int matches(og_tui *t, const og_motor *m)
     return 1;
 }
 
-static void rebuild(og_tui *t)
+typedef struct ranked {
+    double impulse;
+    const og_motor *motor;
+    size_t index;
+} ranked;
+
+static int by_impulse(const void *a, const void *b)
+{
+    const ranked *x = a, *y = b;
+    int c;
+    if (x->impulse != y->impulse)
+        return x->impulse < y->impulse ? -1 : 1;
+    c = strcmp(og_motor_manufacturer(x->motor->manufacturer, NULL), og_motor_manufacturer(y->motor->manufacturer, NULL));
+    if (c)
+        return c;
+    c = strcmp(x->motor->designation, y->motor->designation);
+    return c ? c : x->index < y->index ? -1 : x->index > y->index;
+}
+
+/* The database in the order the list shows it: by total impulse, then manufacturer and designation. */
+static void sort_catalog(og_tui *t)
 {
     og_motors_state *s = &t->motors;
     size_t n = og_motordb_count(t->db), i;
+    ranked *r = malloc((n ? n : 1) * sizeof *r);
+    free(s->order);
+    s->order = malloc((n ? n : 1) * sizeof *s->order);
+    s->order_count = 0;
+    if (!r || !s->order) {
+        free(r);
+        free(s->order);
+        s->order = NULL;
+        return;
+    }
+    for (i = 0; i < n; i++) {
+        r[i].motor = og_motordb_get(t->db, i);
+        r[i].impulse = (double)og_motor_total_impulse(r[i].motor);
+        r[i].index = i;
+    }
+    qsort(r, n, sizeof *r, by_impulse);
+    for (i = 0; i < n; i++)
+        s->order[i] = r[i].index;
+    s->order_count = n;
+    free(r);
+}
+
+static void rebuild(og_tui *t)
+{
+    og_motors_state *s = &t->motors;
+    size_t n = s->order_count, i;
     if (s->list_cap < n) {
         size_t *l = realloc(s->list, (n ? n : 1) * sizeof *l);
         if (!l)
@@ -107,8 +153,8 @@ static void rebuild(og_tui *t)
     }
     s->list_count = 0;
     for (i = 0; i < n; i++)
-        if (matches(t, og_motordb_get(t->db, i)))
-            s->list[s->list_count++] = i;
+        if (matches(t, og_motordb_get(t->db, s->order[i])))
+            s->list[s->list_count++] = s->order[i];
     if (s->motor_row >= (int)s->list_count)
         s->motor_row = s->list_count ? (int)s->list_count - 1 : 0;
 }
@@ -124,7 +170,7 @@ static void collect_makers(og_tui *t)
         for (k = 0; k < s->maker_count; k++)
             if (!strcmp(s->makers[k], name))
                 break;
-        if (k == s->maker_count && s->maker_count < 32)
+        if (k == s->maker_count && s->maker_count < (int)(sizeof s->makers / sizeof s->makers[0]))
             snprintf(s->makers[s->maker_count++], sizeof s->makers[0], "%s", name);
     }
 }
@@ -508,6 +554,7 @@ void motors_init(og_tui *t)
         t->motors.class_filter = t->motors.maker_filter = -1;
         t->motors.fit_filter = 1;
         collect_makers(t);
+        sort_catalog(t);
     }
     rebuild(t);
 }

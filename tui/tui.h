@@ -262,7 +262,9 @@ typedef struct og_motors_state {
     char search[64];
     size_t *list;             /* motor indices passing the filters (heap) */
     size_t list_count, list_cap;
-    char makers[32][OG_MAX_NAME];
+    size_t *order;            /* every motor index, by total impulse then name (heap) */
+    size_t order_count;
+    char makers[64][OG_MAX_NAME];
     int maker_count;
 } og_motors_state;
 
