@@ -2,6 +2,9 @@
 # braille and box drawing) and threads (the quick flight and the simulations run on worker threads).
 ncursesw = dependency('ncursesw', required: get_option('tui'))
 threads = dependency('threads', required: get_option('tui'))
+if get_option('tui').enabled() and not io_enabled
+  error('-Dtui=enabled needs the host layer (-Dio): ogive-tui reads .ork and motor files')
+endif
 
 if io_enabled and ncursesw.found() and threads.found()
   tui_enabled = true
