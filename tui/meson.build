@@ -2,6 +2,9 @@
 # braille and box drawing) and threads (the quick flight and the simulations run on worker threads).
 ncursesw = dependency('ncursesw', required: get_option('tui'))
 threads = dependency('threads', required: get_option('tui'))
+if get_option('tui').enabled() and not io_enabled
+  error('-Dtui=enabled needs the host layer (-Dio): ogive-tui reads .ork and motor files')
+endif
 
 if io_enabled and ncursesw.found() and threads.found()
   tui_enabled = true
@@ -33,10 +36,10 @@ if io_enabled and ncursesw.found() and threads.found()
     install: true)
 
   # The TUI as a person uses it: tests/tui_test.py drives ogive-tui in a detached tmux session
-  # (send-keys, capture-pane). The reference run skips (77) when ../shared/reference is absent.
+  # (send-keys, capture-pane). It skips (77) when tmux is missing, and the reference run also when
+  # ../shared/reference is absent.
   python3 = find_program('python3', required: false)
-  tmux = find_program('tmux', required: false)
-  if python3.found() and tmux.found()
+  if python3.found() and get_option('tests').allowed()
     tui_test = meson.project_source_root() / 'tests' / 'tui_test.py'
     test('tui-bundled', python3,
       args: [tui_test, ogive_tui.full_path(), meson.project_source_root() / 'designs' / 'simple.ork'],
