@@ -324,6 +324,50 @@ static const bad_file bad_files[] = {
     { "fin point without y", "<crosssection>airfoil</crosssection>", "<crosssection>airfoil</crosssection>", OG_OK, NULL },
 };
 
+/* GIVEN the small design WHEN its simulation's rod, wind and atmosphere change, a simulation is added
+ * and the fins grow THEN the saved file reads back with those conditions, the new simulation, and
+ * every simulation marked outdated */
+static void test_simulation_edits(void **state)
+{
+    og_error err;
+    og_ork *o = load_text(minimal, &err), *o2;
+    og_ork_sim *s;
+    og_launch l;
+    int index;
+    char path[300];
+    (void)state;
+    assert_non_null(o);
+    s = og_ork_sim_get(o, 0);
+    s->launch.rod_length = (og_real)2.5;
+    s->launch.wind_speed = (og_real)6;
+    s->launch.isa = 1;
+    og_launch_defaults(&l);
+    l.rod_angle = (og_real)(10.0 * M_PI / 180);
+    l.time_step = (og_real)0.01;
+    assert_int_equal(og_ork_sim_add(o, "Added here", 0, &l, &index, &err), OG_OK);
+    assert_int_equal(index, 1);
+    og_ork_rocket(o)->components[og_rocket_find(og_ork_rocket(o), "Fins")].u.fins.height = (og_real)0.06;
+    snprintf(path, sizeof path, "%s/sims.ork", tmpdir);
+    assert_int_equal(og_ork_save(o, path, &err), OG_OK);
+    og_ork_free(o);
+    assert_int_equal(og_ork_load(path, &o2, &err), OG_OK);
+    assert_int_equal(og_ork_sim_count(o2), 2);
+    s = og_ork_sim_get(o2, 0);
+    assert_near(s->launch.rod_length, 2.5, OG_REAL_EPS, 0);
+    assert_near(s->launch.wind_speed, 6, OG_REAL_EPS, 0);
+    assert_true(s->launch.isa);
+    assert_near(s->launch.rod_angle, 5.0 * M_PI / 180, 1e-6, 0); /* unchanged */
+    assert_string_equal(s->status, "outdated");
+    s = og_ork_sim_get(o2, 1);
+    assert_string_equal(s->name, "Added here");
+    assert_int_equal(s->config, 0);
+    assert_near(s->launch.rod_angle, 10.0 * M_PI / 180, 1e-6, 0);
+    assert_near(s->launch.time_step, 0.01, OG_REAL_EPS, 0);
+    assert_string_equal(s->status, "outdated");
+    assert_int_equal(og_ork_sim_add(o2, "bad", 7, &l, NULL, &err), OG_ERR_RANGE);
+    og_ork_free(o2);
+}
+
 /* GIVEN the bundled example design with a configuration WHEN a new document is made for it, saved and
  * loaded THEN it is a ZIP of format 1.10 and the design comes back byte for byte */
 static void test_new_design(void **state)
@@ -784,6 +828,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_edit_round_trip),
         cmocka_unit_test(test_structural_edits),
         cmocka_unit_test(test_new_design),
+        cmocka_unit_test(test_simulation_edits),
         cmocka_unit_test(test_malformed),
         cmocka_unit_test(test_unknown_component),
         cmocka_unit_test(test_containers_hostile),

@@ -61,7 +61,7 @@ og_rocket *og_doc_rocket(og_tui *t)
 
 int og_doc_dirty(const og_tui *t)
 {
-    return t->doc.state != t->doc.saved_state;
+    return t->doc.state != t->doc.saved_state || t->doc.sims_dirty;
 }
 
 void og_doc_begin_edit(og_tui *t, const char *label)
@@ -152,6 +152,7 @@ static void adopt(og_tui *t, og_ork *ork, const char *path)
     t->doc.ork = ork;
     snprintf(t->doc.path, sizeof t->doc.path, "%s", path ? path : "");
     t->doc.state = t->doc.saved_state = ++t->doc.next_state;
+    t->doc.sims_dirty = 0;
     r = og_doc_rocket(t);
     t->doc.saved_configs = r->config_count;
     t->config = r->default_config >= 0 ? r->default_config : r->config_count > 0 ? 0 : -1;
@@ -188,14 +189,34 @@ void og_doc_close(og_tui *t)
 og_status og_doc_save(og_tui *t, const char *path, og_error *err)
 {
     og_status st;
+    int i;
     if (!path || !path[0])
         return og_error_set(err, OG_ERR_INVALID, "no file name");
+    /* the simulations as edited here go into the document: names, configurations, conditions, and
+     * those made here */
+    for (i = 0; i < t->sim_count; i++) {
+        og_tui_sim *s = &t->sims[i];
+        if (s->file_index < 0) {
+            int index;
+            if ((st = og_ork_sim_add(t->doc.ork, s->name, s->config, &s->launch, &index, err)) != OG_OK)
+                return st;
+            s->file_index = index;
+        } else {
+            og_ork_sim *o = og_ork_sim_get(t->doc.ork, s->file_index);
+            if (o) {
+                snprintf(o->name, sizeof o->name, "%s", s->name);
+                o->config = s->config;
+                o->launch = s->launch;
+            }
+        }
+    }
     st = og_ork_save(t->doc.ork, path, err);
     if (st != OG_OK)
         return st;
     if (path != t->doc.path)
         snprintf(t->doc.path, sizeof t->doc.path, "%s", path);
     t->doc.saved_state = t->doc.state;
+    t->doc.sims_dirty = 0;
     t->doc.saved_configs = og_doc_rocket(t)->config_count;
     return OG_OK;
 }

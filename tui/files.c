@@ -154,8 +154,8 @@ void files_draw(og_tui *t, og_area a)
     og_put(t, y++, a.left, a.cols, R_HEADER, 1, " Saving");
     og_put(t, y++, a.left, a.cols, R_DIM, 1,
            "  atomic (temporary file, then rename); lossless: what ogive does not model");
-    og_put(t, y++, a.left, a.cols, R_DIM, 1, "  is written back as read. Not written: launch conditions edited here and");
-    og_put(t, y++, a.left, a.cols, R_DIM, 1, "  simulations added here (the .ork writer keeps the file's simulations)");
+    og_put(t, y++, a.left, a.cols, R_DIM, 1, "  is written back as read; simulations, their launch conditions and those");
+    og_put(t, y++, a.left, a.cols, R_DIM, 1, "  added here are saved too (marked outdated when the design changed)");
     y++;
     n = og_ork_warning_count(ork);
     og_putf(t, y++, a.left, a.cols, R_HEADER, 1, " Warnings met reading the file: %d", n);

@@ -70,6 +70,7 @@ static int new_sim(og_tui *t)
     s->config = t->config;
     s->launch = from ? from->launch : t->default_launch;
     s->file_index = -1;
+    t->doc.sims_dirty = 1;
     og_tui_config_label(r, t->config, label, sizeof label);
     snprintf(s->name, sizeof s->name, "Simulation %d (%.60s)", t->sim_count + 1, label);
     s->state = OG_SIMST_NOT_RUN;
@@ -111,6 +112,7 @@ static void on_config_choice(og_tui *t, int index)
     if (!s)
         return;
     s->config = t->menu.values[index];
+    t->doc.sims_dirty = 1;
     if (s->have_result || s->has_stored)
         s->state = OG_SIMST_OUTDATED;
 }
@@ -171,6 +173,7 @@ static int accept_condition(og_tui *t, const char *text)
         return 1;
     }
     s->launch = l;
+    t->doc.sims_dirty = 1;
     if (s->file_index >= 0)
         og_ork_sim_get(t->doc.ork, s->file_index)->launch = l;
     if (s->have_result || s->has_stored)
@@ -198,6 +201,7 @@ static int edit_condition(og_tui *t)
             og_tui_message(t, 1, "%s", err.message);
         else {
             s->launch = l;
+            t->doc.sims_dirty = 1;
             if (s->file_index >= 0)
                 og_ork_sim_get(t->doc.ork, s->file_index)->launch = l;
             if (s->have_result || s->has_stored)
@@ -375,7 +379,7 @@ void sims_draw(og_tui *t, og_area a)
             snprintf(head, sizeof head, " %s", sel->name);
         og_put(t, y++, a.left, a.cols, sel->error[0] ? R_WARN : R_DIM, 1, head);
         og_put(t, y++, a.left, a.cols, t->simsv.focus == 1 ? R_TAB_ACTIVE : R_HEADER, 1,
-               " Launch conditions (for this session: the .ork writer does not save them)");
+               " Launch conditions (saved with the design)");
         if (rows > half)
             rows = half;
         for (i = 0; i < n; i++) {

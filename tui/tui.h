@@ -126,6 +126,7 @@ typedef struct og_doc {
     char path[4096];        /* "" for a new design never saved */
     unsigned state;         /* id of the present state; every edit, undo and redo changes it */
     unsigned saved_state;   /* id of the state last loaded or saved */
+    int sims_dirty;         /* simulations added or their conditions edited since the last save */
     unsigned next_state;
     unsigned generation;    /* counts every change of the design (results older than it are outdated) */
     int saved_configs;      /* configurations the file holds (those may not be deleted: the .ork writer

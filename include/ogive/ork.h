@@ -80,6 +80,12 @@ OG_EXPORT og_container og_ork_container(const og_ork *ork);
 OG_EXPORT int og_ork_sim_count(const og_ork *ork);
 OG_EXPORT og_ork_sim *og_ork_sim_get(og_ork *ork, int index);
 
+/* Adds a simulation (saved with the design, status "outdated", no stored results) of configuration
+ * `config` under `launch`; its index in *index (may be NULL). The simulations' names, configurations
+ * and launch conditions may also be edited in place through og_ork_sim_get: a save writes them. */
+OG_EXPORT OG_CHECK_RESULT og_status og_ork_sim_add(og_ork *ork, const char *name, int config, const og_launch *launch,
+                                                   int *index, og_error *err);
+
 /* Warnings met while loading: count, and the text of each. */
 OG_EXPORT int og_ork_warning_count(const og_ork *ork);
 OG_EXPORT const char *og_ork_warning(const og_ork *ork, int index);

@@ -34,7 +34,9 @@ struct og_ork {
     xmlNodePtr config_nodes[OG_MAX_CONFIGS];
     int sim_count;
     og_ork_sim *sims;
-    xmlNodePtr *sim_nodes;
+    og_ork_sim *loaded_sims;      /* the simulations as read: saving writes what differs */
+    xmlNodePtr *sim_nodes;        /* NULL for a simulation added with og_ork_sim_add */
+    int sim_capacity;
     int warning_count;
     char **warnings;
 };

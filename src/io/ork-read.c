@@ -1268,6 +1268,51 @@ static og_status load(og_ork *ork, const unsigned char *data, size_t size, const
         }
     }
     ork->loaded = ork->rocket;
+    if (ork->sim_count) {
+        ork->loaded_sims = malloc((size_t)ork->sim_count * sizeof *ork->loaded_sims);
+        if (!ork->loaded_sims)
+            return og_error_set(err, OG_ERR_NOMEM, "%s: out of memory", file);
+        memcpy(ork->loaded_sims, ork->sims, (size_t)ork->sim_count * sizeof *ork->loaded_sims);
+    }
+    ork->sim_capacity = ork->sim_count;
+    return OG_OK;
+}
+
+og_status og_ork_sim_add(og_ork *ork, const char *name, int config, const og_launch *launch, int *index, og_error *err)
+{
+    og_ork_sim *s;
+    og_error_clear(err);
+    if (!ork || !launch)
+        return og_error_set(err, OG_ERR_INVALID, "no document or no launch conditions");
+    if (config < -1 || config >= ork->rocket.config_count)
+        return og_error_set(err, OG_ERR_RANGE, "configuration %d does not exist", config);
+    if (og_launch_validate(launch, err) != OG_OK)
+        return err ? err->status : OG_ERR_RANGE;
+    if (ork->sim_count == ork->sim_capacity) {
+        int cap = ork->sim_capacity ? 2 * ork->sim_capacity : 4;
+        og_ork_sim *ns = realloc(ork->sims, (size_t)cap * sizeof *ns);
+        xmlNodePtr *nn;
+        if (!ns)
+            return og_error_set(err, OG_ERR_NOMEM, "out of memory");
+        ork->sims = ns;
+        nn = realloc(ork->sim_nodes, (size_t)cap * sizeof *nn);
+        if (!nn)
+            return og_error_set(err, OG_ERR_NOMEM, "out of memory");
+        ork->sim_nodes = nn;
+        ork->sim_capacity = cap;
+    }
+    s = &ork->sims[ork->sim_count];
+    memset(s, 0, sizeof *s);
+    og_copy_str(s->name, sizeof s->name, name && name[0] ? name : "Simulation");
+    s->config = config;
+    if (config >= 0)
+        og_copy_str(s->config_id, sizeof s->config_id, ork->rocket.configs[config].id);
+    og_copy_str(s->status, sizeof s->status, "outdated");
+    s->launch = *launch;
+    ork->sim_nodes[ork->sim_count] = NULL;
+    if (index)
+        *index = ork->sim_count;
+    ork->sim_count++;
     return OG_OK;
 }
 
@@ -1367,6 +1412,7 @@ void og_ork_free(og_ork *ork)
         free(ork->warnings[i]);
     free(ork->warnings);
     free(ork->sims);
+    free(ork->loaded_sims);
     free(ork->sim_nodes);
     free(ork);
 }

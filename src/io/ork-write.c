@@ -404,8 +404,153 @@ static xmlNodePtr subcomponents_of(og_ork *ork, uint16_t parent)
     return s;
 }
 
+/* ==== simulations =================================================================================== */
+
+static void set_real(xmlNodePtr n, const char *name, double v)
+{
+    char buf[40];
+    og_ork_format_real(buf, sizeof buf, v);
+    set_element(n, name, buf);
+}
+
+/* Writes the launch conditions of s into its <conditions> (all of them when old is NULL). */
+static void write_conditions(xmlNodePtr cond, const og_ork_sim *s, const og_ork_sim *old)
+{
+    const og_launch *l = &s->launch, *o = old ? &old->launch : NULL;
+#define CHANGED(f) (!o || o->f != l->f)
+    if (!old || strcmp(old->config_id, s->config_id))
+        set_element(cond, "configid", s->config_id);
+    if (CHANGED(rod_length))
+        set_real(cond, "launchrodlength", (double)l->rod_length);
+    if (CHANGED(into_wind))
+        set_element(cond, "launchintowind", l->into_wind ? "true" : "false");
+    if (CHANGED(rod_angle))
+        set_real(cond, "launchrodangle", (double)l->rod_angle / DEG);
+    if (CHANGED(rod_direction))
+        set_real(cond, "launchroddirection", (double)l->rod_direction / DEG);
+    if (CHANGED(wind_speed))
+        set_real(cond, "windaverage", (double)l->wind_speed);
+    if (CHANGED(wind_turbulence))
+        set_real(cond, "windturbulence", (double)l->wind_turbulence);
+    if (CHANGED(wind_direction))
+        set_real(cond, "winddirection", (double)l->wind_direction); /* radians in the file */
+    if (CHANGED(wind_model))
+        set_element(cond, "windmodeltype", l->wind_model == OG_WIND_MULTILEVEL ? "MultiLevel" : "Average");
+    if (!o || o->wind_level_count != l->wind_level_count ||
+        memcmp(o->wind_levels, l->wind_levels, sizeof l->wind_levels)) {
+        xmlNodePtr w, c;
+        int i;
+        for (w = cond->children; w; w = w->next) {
+            xmlChar *m = is_el(w, "wind") ? xmlGetProp(w, (const xmlChar *)"model") : NULL;
+            int multi = m && !strcmp((const char *)m, "multilevel");
+            xmlFree(m);
+            if (multi)
+                break;
+        }
+        if (!w && l->wind_level_count > 0) {
+            w = add_element(cond, "wind", NULL);
+            xmlSetProp(w, (const xmlChar *)"model", (const xmlChar *)"multilevel");
+            xmlSetProp(w, (const xmlChar *)"altituderef", (const xmlChar *)"ground");
+        }
+        if (w) {
+            while ((c = w->children) != NULL) {
+                xmlUnlinkNode(c);
+                xmlFreeNode(c);
+            }
+            for (i = 0; i < l->wind_level_count; i++) {
+                char buf[40];
+                xmlNodePtr e = add_element(w, "windlevel", NULL);
+                og_ork_format_real(buf, sizeof buf, (double)l->wind_levels[i].altitude);
+                xmlSetProp(e, (const xmlChar *)"altitude", (const xmlChar *)buf);
+                og_ork_format_real(buf, sizeof buf, (double)l->wind_levels[i].speed);
+                xmlSetProp(e, (const xmlChar *)"speed", (const xmlChar *)buf);
+                og_ork_format_real(buf, sizeof buf, (double)l->wind_levels[i].direction);
+                xmlSetProp(e, (const xmlChar *)"direction", (const xmlChar *)buf);
+                og_ork_format_real(buf, sizeof buf, (double)l->wind_levels[i].standard_deviation);
+                xmlSetProp(e, (const xmlChar *)"standarddeviation", (const xmlChar *)buf);
+            }
+        }
+    }
+    if (CHANGED(altitude))
+        set_real(cond, "launchaltitude", (double)l->altitude);
+    if (CHANGED(latitude))
+        set_real(cond, "launchlatitude", (double)l->latitude / DEG);
+    if (CHANGED(longitude))
+        set_real(cond, "launchlongitude", (double)l->longitude / DEG);
+    if (CHANGED(isa) || CHANGED(base_temperature) || CHANGED(base_pressure)) {
+        xmlNodePtr a = child(cond, "atmosphere");
+        if (!a)
+            a = add_element(cond, "atmosphere", NULL);
+        xmlSetProp(a, (const xmlChar *)"model", (const xmlChar *)(l->isa ? "isa" : "extendedisa"));
+        remove_elements(a, "basetemperature");
+        remove_elements(a, "basepressure");
+        if (!l->isa) {
+            set_real(a, "basetemperature", (double)l->base_temperature);
+            set_real(a, "basepressure", (double)l->base_pressure);
+        }
+    }
+    if (CHANGED(time_step))
+        set_real(cond, "timestep", (double)l->time_step);
+    if (CHANGED(max_time))
+        set_real(cond, "maxtime", (double)l->max_time);
+#undef CHANGED
+}
+
+static void write_simulations(og_ork *ork, int design_changed)
+{
+    xmlNodePtr root = xmlDocGetRootElement(ork->doc), sims = child(root, "simulations");
+    int i;
+    for (i = 0; i < ork->sim_count; i++) {
+        og_ork_sim *s = &ork->sims[i];
+        xmlNodePtr n = ork->sim_nodes[i];
+        const og_ork_sim *old = n && ork->loaded_sims ? &ork->loaded_sims[i] : NULL;
+        if (s->config >= 0 && s->config < ork->rocket.config_count)
+            og_copy_str(s->config_id, sizeof s->config_id, ork->rocket.configs[s->config].id);
+        if (!n) {
+            xmlNodePtr cond;
+            if (!sims)
+                sims = add_element(root, "simulations", NULL);
+            n = add_element(sims, "simulation", NULL);
+            xmlSetProp(n, (const xmlChar *)"status", (const xmlChar *)"outdated");
+            add_element(n, "name", s->name);
+            add_element(n, "simulator", "RK4Simulator");
+            add_element(n, "calculator", "BarrowmanCalculator");
+            cond = add_element(n, "conditions", NULL);
+            write_conditions(cond, s, NULL);
+            ork->sim_nodes[i] = n;
+            continue;
+        }
+        if (old && strcmp(old->name, s->name))
+            set_element(n, "name", s->name);
+        if (old && (memcmp(&old->launch, &s->launch, sizeof s->launch) || strcmp(old->config_id, s->config_id))) {
+            xmlNodePtr cond = child(n, "conditions");
+            if (!cond)
+                cond = add_element(n, "conditions", NULL);
+            write_conditions(cond, s, old);
+            og_copy_str(s->status, sizeof s->status, "outdated");
+        }
+        /* stored results of a changed design or changed conditions are out of date */
+        if (design_changed || !strcmp(s->status, "outdated")) {
+            xmlChar *st = xmlGetProp(n, (const xmlChar *)"status");
+            if (st && !strcmp((const char *)st, "uptodate"))
+                xmlSetProp(n, (const xmlChar *)"status", (const xmlChar *)"outdated");
+            xmlFree(st);
+            if (design_changed)
+                og_copy_str(s->status, sizeof s->status, "outdated");
+        }
+    }
+    free(ork->loaded_sims);
+    ork->loaded_sims = NULL;
+    if (ork->sim_count) {
+        ork->loaded_sims = malloc((size_t)ork->sim_count * sizeof *ork->loaded_sims);
+        if (ork->loaded_sims)
+            memcpy(ork->loaded_sims, ork->sims, (size_t)ork->sim_count * sizeof *ork->loaded_sims);
+    }
+}
+
 og_status og_ork_update_tree(og_ork *ork, og_error *err)
 {
+    int design_changed = memcmp(&ork->rocket, &ork->loaded, sizeof ork->rocket) != 0;
     og_rocket *rk = &ork->rocket;
     uint16_t k;
     int new_style = strcmp(ork->version, "1.0") && strncmp(ork->version, "1.0.", 4);
@@ -507,6 +652,7 @@ og_status og_ork_update_tree(og_ork *ork, og_error *err)
             prev = q;
         }
     }
+    write_simulations(ork, design_changed);
     ork->loaded = ork->rocket;
     return OG_OK;
 }
