@@ -498,6 +498,24 @@ static void test_containers_hostile(void **state)
     assert_non_null(strstr(err.message, "empty.ork: the file is empty"));
 }
 
+/* GIVEN a ZIP whose design entry reads well but whose next entry is corrupt (found by fuzz-ork, kept
+ * in tests/regress/ork/) THEN the load is refused naming the entry, and the design already read is
+ * freed (the sanitizer build and the valgrind setup saw it leak) */
+static void test_zip_bad_later_entry(void **state)
+{
+    char *data;
+    size_t size;
+    og_ork *o = NULL;
+    og_error err;
+    (void)state;
+    assert_int_equal(og_file_read(OG_SOURCE_DIR "/tests/regress/ork/zip-second-entry-leak.ork", 0, &data, &size, &err),
+                     OG_OK);
+    assert_int_equal(og_ork_load_memory(data, size, "later.ork", &o, &err), OG_ERR_PARSE);
+    assert_null(o);
+    assert_string_equal(err.message, "later.ork: ZIP entry 'decals/stripe.png' cannot be opened");
+    free(data);
+}
+
 /* GIVEN an external entity pointing at a local file THEN its content is never read into the design */
 static void test_no_external_entities(void **state)
 {
@@ -787,6 +805,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_malformed),
         cmocka_unit_test(test_unknown_component),
         cmocka_unit_test(test_containers_hostile),
+        cmocka_unit_test(test_zip_bad_later_entry),
         cmocka_unit_test(test_no_external_entities),
         cmocka_unit_test(test_too_many_components),
     };

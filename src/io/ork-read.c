@@ -199,9 +199,10 @@ static int mem_error(voidpf opaque, voidpf stream)
 }
 
 /* Reads every entry of the ZIP: the design (rocket.ork, or the only .ork entry) into *xml, the rest
- * into ork->entries to be written back. */
-static og_status unzip_all(og_ork *ork, const unsigned char *in, size_t n, unsigned char **xml, size_t *xml_n,
-                           const char *file, og_error *err)
+ * into ork->entries to be written back (og_ork_free frees those). On failure *xml may hold the design
+ * read before the failing entry: unzip_all frees it. */
+static og_status unzip_entries(og_ork *ork, const unsigned char *in, size_t n, unsigned char **xml, size_t *xml_n,
+                               const char *file, og_error *err)
 {
     mem_stream ms = { in, n, 0 };
     zlib_filefunc64_def ff;
@@ -309,6 +310,17 @@ static og_status unzip_all(og_ork *ork, const unsigned char *in, size_t n, unsig
     if (!*xml)
         return og_error_set(err, OG_ERR_PARSE, "%s: the ZIP archive holds no rocket.ork", file);
     return OG_OK;
+}
+
+static og_status unzip_all(og_ork *ork, const unsigned char *in, size_t n, unsigned char **xml, size_t *xml_n,
+                           const char *file, og_error *err)
+{
+    og_status st = unzip_entries(ork, in, n, xml, xml_n, file, err);
+    if (st != OG_OK) {
+        free(*xml);
+        *xml = NULL;
+    }
+    return st;
 }
 
 /* ==== small XML helpers ============================================================================= */
