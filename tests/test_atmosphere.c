@@ -132,6 +132,37 @@ static void test_multilevel(void **state)
     assert_near(e, -6, OG_TOL(1e-6), 0);
 }
 
+/* GIVEN a two-level profile whose directions differ by more than a turn, up to 1e30 rad (valid: any
+ * finite direction is) WHEN the wind between the levels is asked for THEN it comes back, finite, and
+ * a difference of 2 pi + 0.5 rad turns the shorter way, 0.5 rad. Found by fuzz-design: the direction
+ * was brought into -pi..pi by steps of 2 pi, which never ends once 2 pi is below the value's precision. */
+static void test_multilevel_huge_direction(void **state)
+{
+    static const double huge[] = { 1e30, -1e30, 1e300, 4.0 * PI + 0.5 };
+    og_launch l;
+    og_wind w;
+    og_real e, n;
+    size_t i;
+    (void)state;
+    for (i = 0; i < sizeof huge / sizeof huge[0]; i++) {
+        og_launch_defaults(&l);
+        l.wind_model = OG_WIND_MULTILEVEL;
+        l.wind_level_count = 2;
+        l.wind_levels[0].altitude = 0;
+        l.wind_levels[0].speed = 2;
+        l.wind_levels[1].altitude = 1000;
+        l.wind_levels[1].speed = 2;
+        l.wind_levels[1].direction = (og_real)huge[i];
+        assert_int_equal(og_launch_validate(&l, NULL), OG_OK);
+        og_wind_init(&w, &l, 1);
+        og_wind_at(&w, 1, 500, &e, &n);
+        assert_true(isfinite((double)e) && isfinite((double)n));
+        assert_near(sqrt((double)e * e + (double)n * n), 2, OG_TOL(1e-9), 1e-9);
+    }
+    /* 4 pi + 0.5 is 0.5 rad round: halfway, 0.25 rad from north */
+    assert_near(atan2(-(double)e, -(double)n), 0.25, OG_TOL(1e-9), 1e-9);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -140,6 +171,7 @@ int main(void)
         cmocka_unit_test(test_gravity),
         cmocka_unit_test(test_wind_statistics),
         cmocka_unit_test(test_multilevel),
+        cmocka_unit_test(test_multilevel_huge_direction),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

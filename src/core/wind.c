@@ -113,11 +113,12 @@ void og_wind_profile(const og_launch *l, og_real altitude, og_real *speed, og_re
         f = ((double)altitude - (double)a->altitude) / ((double)b->altitude - (double)a->altitude);
         *speed = (og_real)((double)a->speed + f * ((double)b->speed - (double)a->speed));
         {
-            /* direction along the shorter way round */
-            double d = (double)b->direction - (double)a->direction;
-            while (d > PI)
+            /* direction along the shorter way round; fmod, not a loop of 2 pi steps, which would never
+             * end for a direction so large that subtracting 2 pi leaves it as it was */
+            double d = fmod((double)b->direction - (double)a->direction, 2 * PI);
+            if (d > PI)
                 d -= 2 * PI;
-            while (d < -PI)
+            else if (d < -PI)
                 d += 2 * PI;
             *direction = (og_real)((double)a->direction + f * d);
         }
