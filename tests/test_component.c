@@ -218,6 +218,24 @@ static void test_error_format(void **state)
     assert_string_equal(og_status_str(OG_ERR_FULL), "full");
 }
 
+/* GIVEN the ends of the double range (found by fuzz-design: a validation message about a denormal
+ * length converted an infinite quotient to unsigned long, undefined behaviour) WHEN formatted with %g
+ * THEN six digits and the exponent, as printf gives them: the smallest denormal, the largest double,
+ * 1e301 (once printed "inf"), NaN and the infinities */
+static void test_error_format_extremes(void **state)
+{
+    og_error err;
+    (void)state;
+    og_error_set(&err, OG_ERR_RANGE, "%g %g %g %g", 4.9406564584124654e-324, -2.2250738585072014e-308, 1e-300,
+                 1.0000001e-290);
+    assert_string_equal(err.message, "4.94066e-324 -2.22507e-308 1e-300 1e-290");
+    og_error_set(&err, OG_ERR_RANGE, "%g %g %g %g %g", 1.7976931348623157e308, 1e301, (double)NAN,
+                 (double)INFINITY, -(double)INFINITY);
+    assert_string_equal(err.message, "1.79769e308 1e301 nan inf -inf");
+    og_error_set(&err, OG_ERR_RANGE, "%g %g %g %g", 999999.7, 1000.0, 0.001, 99999.95);
+    assert_string_equal(err.message, "1e6 1000 0.001 99999.9");
+}
+
 /* GIVEN cluster configurations THEN tube counts and ring radii follow touching tubes */
 static void test_clusters(void **state)
 {
@@ -238,6 +256,7 @@ int main(void)
         cmocka_unit_test(test_full_pool),      cmocka_unit_test(test_move),
         cmocka_unit_test(test_validation),     cmocka_unit_test(test_validate_design),
         cmocka_unit_test(test_error_format),   cmocka_unit_test(test_clusters),
+        cmocka_unit_test(test_error_format_extremes),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

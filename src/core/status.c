@@ -1,6 +1,7 @@
 /* Status names and the error record. The core has no stdio, so messages are formatted here by a
  * small formatter that knows %s, %d and %g. */
 #include <stdarg.h>
+#include <float.h>
 #include <math.h>
 #include "ogive/types.h"
 
@@ -94,7 +95,7 @@ static void put_real(sink *s, double v)
         put_char(s, '-');
         v = -v;
     }
-    if (v > 1e300) {
+    if (v > DBL_MAX) {
         put_str(s, "inf");
         return;
     }
@@ -103,7 +104,20 @@ static void put_real(sink *s, double v)
         return;
     }
     exponent = (int)floor(log10(v));
-    scaled = v / pow(10.0, (double)(exponent - 5));
+    /* the six digits: v / 10^(exponent - 5), with the power split in two near the ends of the range,
+     * where 10^(exponent - 5) alone would underflow to 0 (denormals) and the quotient be infinite */
+    if (exponent < -290)
+        scaled = (v * 1e100) / pow(10.0, (double)(exponent - 5 + 100));
+    else
+        scaled = v / pow(10.0, (double)(exponent - 5));
+    /* log10 may land one off near a power of ten */
+    if (scaled >= 999999.5) {
+        scaled /= 10.0;
+        exponent++;
+    } else if (scaled < 99999.5) {
+        scaled *= 10.0;
+        exponent--;
+    }
     mantissa = (unsigned long)(scaled + 0.5);
     if (mantissa >= 1000000ul) { /* rounding carried into a new digit */
         mantissa /= 10u;
