@@ -367,6 +367,164 @@ static void test_no_ignition(void **state)
     assert_near(sim.summary.apogee, 0, 0, 0);
 }
 
+/* ---- robustness: hostile designs and conditions end with a clear status, bounded, no NaN ---- */
+
+/* Flies to the end with at most `cap` steps and checks what every hostile flight must give: done, a
+ * status (OG_OK, or OG_ERR_STATE when the state blew up), an end event, fewer steps than the cap and
+ * no NaN or infinity in the figures of the summary (rod, deployment velocity and optimum delay are NaN
+ * by definition while their event has not come). Returns the status. */
+static og_status fly_bounded(int cap)
+{
+    og_status st = OG_OK;
+    int i, end = 0, rod = 0;
+    for (i = 0; i < cap && !sim.done; i++) {
+        int r = og_sim_step(&sim, NULL, 0);
+        if (r < 0) {
+            st = (og_status)r;
+            break;
+        }
+    }
+    assert_true(sim.done);
+    assert_true(st == OG_OK || st == OG_ERR_STATE);
+    assert_int_equal(sim.status, st);
+    assert_true(sim.summary.steps < cap);
+    for (i = 0; i < sim.summary.event_count; i++) {
+        end |= sim.summary.events[i].type == OG_SIM_END;
+        rod |= sim.summary.events[i].type == OG_SIM_ROD_CLEARED;
+        assert_true(isfinite((double)sim.summary.events[i].time) && isfinite((double)sim.summary.events[i].altitude));
+    }
+    assert_true(end);
+    assert_true(isfinite((double)sim.summary.apogee) && isfinite((double)sim.summary.apogee_time));
+    assert_true(isfinite((double)sim.summary.max_velocity) && isfinite((double)sim.summary.max_acceleration));
+    assert_true(isfinite((double)sim.summary.max_mach) && isfinite((double)sim.summary.flight_time));
+    assert_true(isfinite((double)sim.summary.ground_hit_velocity));
+    assert_true(isfinite((double)sim.summary.landing_east) && isfinite((double)sim.summary.landing_north));
+    if (rod)
+        assert_true(isfinite((double)sim.summary.rod_velocity));
+    return st;
+}
+
+static int has_event(og_sim_event_type type)
+{
+    int i;
+    for (i = 0; i < sim.summary.event_count; i++)
+        if (sim.summary.events[i].type == type)
+            return 1;
+    return 0;
+}
+
+/* GIVEN the finless (unstable) example of test_unstable WHEN flown off a tilted rod into a strong gusty
+ * wind, and in vacuum THEN each flight ends bounded with a status, and no NaN reaches the summary */
+static void test_unstable_conditions(void **state)
+{
+    og_error err;
+    const og_motor *motors[1] = { &motor };
+    og_motor_slot slot;
+    int config, k;
+    (void)state;
+    make_motor(6.0, 1.5, 0.012, 0.024);
+    assert_int_equal(og_example_simple(&rocket), OG_OK);
+    assert_int_equal(og_rocket_remove(&rocket, og_rocket_find(&rocket, "Trapezoidal fin set")), OG_OK);
+    assert_int_equal(og_rocket_add_config(&rocket, "test", &config), OG_OK);
+    memset(&slot, 0, sizeof slot);
+    slot.delay = 3;
+    slot.ignition_event = OG_EVENT_AUTOMATIC;
+    assert_int_equal(og_rocket_set_motor(&rocket, config, og_rocket_find(&rocket, "Motor mount"), &slot), OG_OK);
+    assert_int_equal(og_model_compile(&model, &rocket, config, motors, &err), OG_OK);
+    for (k = 0; k < 3; k++) {
+        og_sim_config cfg;
+        memset(&cfg, 0, sizeof cfg);
+        og_launch_defaults(&launch);
+        if (k == 0) {
+            launch.rod_angle = (og_real)(20 * M_PI / 180);
+            launch.wind_speed = 12;
+            launch.wind_turbulence = (og_real)0.4;
+        } else if (k == 1) {
+            launch.rod_length = 0;
+            launch.into_wind = 0;
+            launch.wind_speed = 25;
+        } else {
+            cfg.vacuum = 1;
+        }
+        assert_int_equal(og_sim_init(&sim, &model, &launch, &cfg, &err), OG_OK);
+        (void)fly_bounded(200000);
+        print_message("unstable, conditions %d: %d steps, apogee %.1f m, %s\n", k, sim.summary.steps,
+                      (double)sim.summary.apogee, has_event(OG_SIM_UNSTABLE) ? "unstable event" : "no unstable event");
+    }
+}
+
+/* GIVEN the example rocket (about 65 g with the motor) on a motor of 0.2 N, a third of its weight
+ * THEN it never leaves the pad: no liftoff, no rod clearance, the flight ends at burnout with status
+ * OK, apogee 0, within a few dozen steps */
+static void test_motor_too_weak(void **state)
+{
+    og_sim_config cfg;
+    og_error err;
+    (void)state;
+    make_motor(0.2, 1.0, 0.012, 0.024);
+    compile(3.0);
+    memset(&cfg, 0, sizeof cfg);
+    og_launch_defaults(&launch);
+    assert_int_equal(og_sim_init(&sim, &model, &launch, &cfg, &err), OG_OK);
+    assert_int_equal(fly_bounded(1000), OG_OK);
+    assert_false(has_event(OG_SIM_LIFTOFF));
+    assert_false(has_event(OG_SIM_ROD_CLEARED));
+    assert_true(has_event(OG_SIM_BURNOUT));
+    assert_near(sim.summary.apogee, 0, 0, 1e-9);
+    assert_true(isnan((double)sim.summary.rod_velocity));
+}
+
+/* GIVEN a motor just strong enough to lift the example off (0.8 N against about 0.64 N of weight) for
+ * 0.3 s on a 2 m rod THEN it rises a little, slides back down the rod and the flight ends with the
+ * ground hit, never having cleared the rod, bounded, no NaN */
+static void test_motor_falls_back_on_rod(void **state)
+{
+    og_sim_config cfg;
+    og_error err;
+    (void)state;
+    make_motor(0.8, 0.3, 0.012, 0.024);
+    compile(-1);
+    memset(&cfg, 0, sizeof cfg);
+    og_launch_defaults(&launch);
+    launch.rod_length = 2;
+    assert_int_equal(og_sim_init(&sim, &model, &launch, &cfg, &err), OG_OK);
+    assert_int_equal(fly_bounded(5000), OG_OK);
+    print_message("falls back: apogee %.4f m, %d steps, flight %.2f s\n", (double)sim.summary.apogee,
+                  sim.summary.steps, (double)sim.summary.flight_time);
+    assert_true(has_event(OG_SIM_LIFTOFF));
+    assert_false(has_event(OG_SIM_ROD_CLEARED));
+    assert_true(has_event(OG_SIM_GROUND_HIT));
+    assert_true(sim.summary.apogee > 0 && sim.summary.apogee < 2);
+}
+
+/* GIVEN the example rocket in winds of 50, 200 and 1000 m/s (average, and turbulent) THEN each flight
+ * ends with a status or the ground hit, bounded (an enormous wind must not make the step controller
+ * take millions of steps), and no NaN reaches the summary */
+static void test_enormous_wind(void **state)
+{
+    static const double winds[] = { 50, 200, 1000 };
+    og_sim_config cfg;
+    og_error err;
+    size_t i;
+    int turbulent;
+    (void)state;
+    make_motor(6.0, 1.5, 0.012, 0.024);
+    compile(3.0);
+    for (i = 0; i < sizeof winds / sizeof winds[0]; i++)
+        for (turbulent = 0; turbulent < 2; turbulent++) {
+            og_status st;
+            memset(&cfg, 0, sizeof cfg);
+            og_launch_defaults(&launch);
+            launch.wind_speed = (og_real)winds[i];
+            launch.wind_turbulence = (og_real)(turbulent ? 0.3 : 0);
+            assert_int_equal(og_sim_init(&sim, &model, &launch, &cfg, &err), OG_OK);
+            st = fly_bounded(200000);
+            print_message("wind %4.0f m/s%s: status %d, %d steps, apogee %.1f m, landed %.0f m east, %s\n", winds[i],
+                          turbulent ? " turbulent" : "", (int)st, sim.summary.steps, (double)sim.summary.apogee,
+                          (double)sim.summary.landing_east, has_event(OG_SIM_GROUND_HIT) ? "ground hit" : "no ground hit");
+        }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -378,6 +536,10 @@ int main(void)
         cmocka_unit_test(test_event_order),
         cmocka_unit_test(test_unstable),
         cmocka_unit_test(test_no_ignition),
+        cmocka_unit_test(test_unstable_conditions),
+        cmocka_unit_test(test_motor_too_weak),
+        cmocka_unit_test(test_motor_falls_back_on_rod),
+        cmocka_unit_test(test_enormous_wind),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
