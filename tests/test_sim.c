@@ -525,6 +525,35 @@ static void test_enormous_wind(void **state)
         }
 }
 
+/* GIVEN a nose cone 1e-300 m long, which the validator accepts (it is positive), and nothing else but
+ * the wind (found by fuzz-design: the degenerate nose's drag pushed the rocket to 1e256 m/s in one
+ * step, a finite state whose speed was infinite, and the summary's maximum velocity became inf)
+ * THEN the flight ends at once with OG_ERR_STATE and a finite summary */
+static void test_degenerate_nose(void **state)
+{
+    og_sim_config cfg;
+    og_error err;
+    og_component c;
+    uint16_t stage;
+    (void)state;
+    og_rocket_init(&rocket, NULL);
+    assert_int_equal(og_component_defaults(&c, OG_KIND_STAGE), OG_OK);
+    assert_int_equal(og_rocket_add(&rocket, OG_ROOT, OG_NONE, &c, &stage, &err), OG_OK);
+    assert_int_equal(og_component_defaults(&c, OG_KIND_NOSE_CONE), OG_OK);
+    c.u.transition.shape = OG_SHAPE_ELLIPSOID;
+    c.u.transition.length = (og_real)1e-300;
+    if (c.u.transition.length > 0) {
+        assert_int_equal(og_rocket_add(&rocket, stage, OG_NONE, &c, NULL, &err), OG_OK);
+        assert_int_equal(og_rocket_validate(&rocket, &err), OG_OK);
+        assert_int_equal(og_model_compile(&model, &rocket, -1, NULL, &err), OG_OK);
+        memset(&cfg, 0, sizeof cfg);
+        og_launch_defaults(&launch);
+        assert_int_equal(og_sim_init(&sim, &model, &launch, &cfg, &err), OG_OK);
+        assert_int_equal(fly_bounded(100), OG_ERR_STATE);
+        assert_near(sim.summary.max_velocity, 0, 0, 1e-9);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -540,6 +569,7 @@ int main(void)
         cmocka_unit_test(test_motor_too_weak),
         cmocka_unit_test(test_motor_falls_back_on_rod),
         cmocka_unit_test(test_enormous_wind),
+        cmocka_unit_test(test_degenerate_nose),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

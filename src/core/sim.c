@@ -707,10 +707,28 @@ static state rk4(og_sim *s, int bi, double t, const state *s0, const deriv *k1, 
     return out;
 }
 
+/* A state the flight can go on from: finite, and small enough that its squares (speeds, distances)
+ * are finite too. 1e150 is far beyond any flight; a state past it has blown up (a degenerate design,
+ * such as a nose cone of 1e-300 m, can push a rocket there in one step) and would put infinities in
+ * the summary. */
+static int sane(double v)
+{
+    return fabs(v) < 1e150; /* false for NaN */
+}
+
 static int finite_state(const state *st)
 {
-    return isfinite(st->p.x) && isfinite(st->p.y) && isfinite(st->p.z) && isfinite(st->v.x) && isfinite(st->v.y) &&
-           isfinite(st->v.z) && isfinite(st->w.x) && isfinite(st->w.y) && isfinite(st->w.z) && isfinite(st->q.w);
+    return sane(st->p.x) && sane(st->p.y) && sane(st->p.z) && sane(st->v.x) && sane(st->v.y) && sane(st->v.z) &&
+           sane(st->w.x) && sane(st->w.y) && sane(st->w.z) && isfinite(st->q.w) && isfinite(st->q.x) &&
+           isfinite(st->q.y) && isfinite(st->q.z);
+}
+
+/* The figures of a step that go into the summary, finite in og_real (a float overflows long before a
+ * double does). */
+static int finite_data(const og_flight_data *d)
+{
+    return isfinite(d->altitude) && isfinite(d->total_velocity) && isfinite(d->total_acceleration) &&
+           isfinite(d->mach) && isfinite(d->east) && isfinite(d->north) && isfinite(d->mass);
 }
 
 static void record(og_sim *s)
@@ -903,6 +921,12 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
         evaluate(s, 0, (double)s->time, &sn, &kn, &s->data);
         s->data.time = s->time;
         s->data.time_step = (og_real)dt;
+        if (!finite_data(&s->data)) {
+            s->status = OG_ERR_STATE;
+            s->done = 1;
+            raise(s, OG_SIM_END, 0, -1, out, max, &n);
+            return OG_ERR_STATE;
+        }
         if (s->data.total_velocity > s->summary.max_velocity)
             s->summary.max_velocity = s->data.total_velocity;
         /* OpenRocket's maximum is that of the free flight: the opening shock of a deployment is not in it */
