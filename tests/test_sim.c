@@ -497,6 +497,61 @@ static void test_motor_falls_back_on_rod(void **state)
     assert_true(sim.summary.apogee > 0 && sim.summary.apogee < 2);
 }
 
+/* Every component of the design massless (densities 0, the wadding's mass 0) */
+static void weightless(og_rocket *r)
+{
+    uint16_t k;
+    for (k = OG_ROOT; k != OG_NONE; k = og_rocket_next(r, k, NULL)) {
+        og_component *c = &r->components[k];
+        c->material.density = 0;
+        if (c->kind == OG_KIND_MASS)
+            c->u.mass.mass = 0;
+        if (c->kind == OG_KIND_PARACHUTE)
+            c->u.parachute.line_material.density = 0;
+        if (c->kind == OG_KIND_TRAPEZOID_FINS)
+            c->u.fins.fillet_density = 0;
+    }
+}
+
+/* The weightless example with a motor of the given masses in its mount (delay 3 s), compiled. */
+static og_status compile_weightless(double propellant, double total, int with_motor, og_error *err)
+{
+    const og_motor *motors[1] = { &motor };
+    og_motor_slot slot;
+    int config;
+    make_motor(6.0, 1.5, propellant, total);
+    assert_int_equal(og_example_simple(&rocket), OG_OK);
+    weightless(&rocket);
+    assert_int_equal(og_rocket_validate(&rocket, err), OG_OK);
+    assert_int_equal(og_rocket_add_config(&rocket, "test", &config), OG_OK);
+    memset(&slot, 0, sizeof slot);
+    slot.delay = 3;
+    slot.ignition_event = OG_EVENT_AUTOMATIC;
+    assert_int_equal(og_rocket_set_motor(&rocket, config, og_rocket_find(&rocket, "Motor mount"), &slot), OG_OK);
+    return og_model_compile(&model, &rocket, with_motor ? config : -1, motors, err);
+}
+
+/* GIVEN the weightless example with an ordinary motor (24 g, 12 g of casing), the only mass: the CG at
+ * the tail behind the CP, and so little inertia (1e-5 kg m^2) that it tumbles at a hundred rad/s
+ * THEN it flies to the ground, unstable event raised, status OK, no NaN. The pitch and yaw damping,
+ * quadratic in the rate, is stiff at such rates: without a step limit from it the rate went from 54 to
+ * 1e60 rad/s in two steps of 5 ms and the flight ended OG_ERR_STATE */
+static void test_massless_airframe(void **state)
+{
+    og_sim_config cfg;
+    og_error err;
+    (void)state;
+    if (compile_weightless(0.012, 0.024, 1, &err) != OG_OK)
+        fail_msg("%s", err.message);
+    memset(&cfg, 0, sizeof cfg);
+    og_launch_defaults(&launch);
+    assert_int_equal(og_sim_init(&sim, &model, &launch, &cfg, &err), OG_OK);
+    assert_int_equal(fly_bounded(200000), OG_OK);
+    print_message("massless airframe: %d steps, apogee %.1f m\n", sim.summary.steps, (double)sim.summary.apogee);
+    assert_true(has_event(OG_SIM_UNSTABLE));
+    assert_true(has_event(OG_SIM_GROUND_HIT));
+}
+
 /* GIVEN the example rocket in winds of 50, 200 and 1000 m/s (average, and turbulent) THEN each flight
  * ends with a status or the ground hit, bounded (an enormous wind must not make the step controller
  * take millions of steps), and no NaN reaches the summary */
@@ -568,6 +623,7 @@ int main(void)
         cmocka_unit_test(test_unstable_conditions),
         cmocka_unit_test(test_motor_too_weak),
         cmocka_unit_test(test_motor_falls_back_on_rod),
+        cmocka_unit_test(test_massless_airframe),
         cmocka_unit_test(test_enormous_wind),
         cmocka_unit_test(test_degenerate_nose),
     };

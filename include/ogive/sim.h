@@ -225,6 +225,7 @@ typedef struct og_sim {
     og_real specific_force[3];   /* body frame, the last step */
     og_real pitch_omega2;        /* (rad/s)^2, the pitch oscillation's natural frequency squared */
     og_real roll_lambda;         /* 1/s, the roll damping's decay rate */
+    og_real pitch_lambda;        /* 1/s, the pitch and yaw damping's decay rate */
     int unstable;                /* OG_SIM_UNSTABLE was raised */
 } og_sim;
 

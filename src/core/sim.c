@@ -279,6 +279,15 @@ static void evaluate(og_sim *s, int bi, double t, const state *st, deriv *d, og_
             s->roll_lambda = fabs(st->w.x) > 1e-6
                                  ? (og_real)(q * aref * dref * fabs((double)af.cl_damping / st->w.x) / in.ir)
                                  : 0;
+            /* and the pitch and yaw damping's (eqs. 3.59-3.60, quadratic in the rate: its derivative
+             * is twice the ratio) */
+            {
+                double wl = sqrt((double)c.pitch_rate * (double)c.pitch_rate + (double)c.yaw_rate * (double)c.yaw_rate);
+                s->pitch_lambda = wl > 1e-6 ? (og_real)(2.0 * q * aref * dref *
+                                                        (fabs((double)af.pitch_damping) + fabs((double)af.yaw_damping)) /
+                                                        (wl * in.il))
+                                            : 0;
+            }
             /* eq. 3.1-3.3: forces and moments about the CG */
             f_body = vadd(f_body, vmul(x_b, -q * aref * (double)af.ca));
             f_body = vadd(f_body, vmul(alat, -q * aref * (double)af.cn));
@@ -666,14 +675,18 @@ static double choose_step(og_sim *s, const state *st, const deriv *d)
     if (dt < user / 10.0)
         dt = user / 10.0;
     /* beyond the figures, and above their floor: no step longer than 2 / omega_n of the pitch
-     * oscillation nor 2 / lambda of the roll damping, inside RK4's stability limit (2.8). Without
-     * them a light upper stage flown with OpenRocket's 0.2 s steps (or24-two-stage) oscillates, or
-     * spins, itself to pieces. */
+     * oscillation nor 2 / lambda of the roll damping or of the pitch and yaw damping, inside RK4's
+     * stability limit (2.8). Without them a light upper stage flown with OpenRocket's 0.2 s steps
+     * (or24-two-stage) oscillates, or spins, itself to pieces, and a rocket of very little inertia
+     * tumbling (an unstable design whose only mass is its motor) has its pitch rate explode in one
+     * step. */
     if (b->six_dof && !b->on_rod) {
         if (s->pitch_omega2 > 0 && 2.0 / sqrt((double)s->pitch_omega2) < dt)
             dt = 2.0 / sqrt((double)s->pitch_omega2);
         if (s->roll_lambda > 0 && 2.0 / (double)s->roll_lambda < dt)
             dt = 2.0 / (double)s->roll_lambda;
+        if (s->pitch_lambda > 0 && 2.0 / (double)s->pitch_lambda < dt)
+            dt = 2.0 / (double)s->pitch_lambda;
     }
     return dt;
 }
