@@ -531,6 +531,23 @@ static og_status compile_weightless(double propellant, double total, int with_mo
     return og_model_compile(&model, &rocket, with_motor ? config : -1, motors, err);
 }
 
+/* GIVEN the example design with every density and mass 0 WHEN it is compiled without a motor, with a
+ * massless motor, and with a motor that is all propellant THEN the compiler refuses it, OG_ERR_RANGE
+ * naming the stage that has no mass once its motors burn out (it once compiled, and the first step's
+ * 0/0 ended the flight with a bare OG_ERR_STATE) */
+static void test_zero_mass(void **state)
+{
+    static const double masses[3][3] = { { 0, 0, 0 }, { 0, 0, 1 }, { 0.024, 0.024, 1 } };
+    og_error err;
+    int k;
+    (void)state;
+    for (k = 0; k < 3; k++) {
+        assert_int_equal(compile_weightless(masses[k][0], masses[k][1], (int)masses[k][2], &err), OG_ERR_RANGE);
+        assert_int_equal(err.component, og_rocket_find(&rocket, "Sustainer"));
+        assert_non_null(strstr(err.message, "stage 'Sustainer' has no mass once its motors burn out"));
+    }
+}
+
 /* GIVEN the weightless example with an ordinary motor (24 g, 12 g of casing), the only mass: the CG at
  * the tail behind the CP, and so little inertia (1e-5 kg m^2) that it tumbles at a hundred rad/s
  * THEN it flies to the ground, unstable event raised, status OK, no NaN. The pitch and yaw damping,
@@ -623,6 +640,7 @@ int main(void)
         cmocka_unit_test(test_unstable_conditions),
         cmocka_unit_test(test_motor_too_weak),
         cmocka_unit_test(test_motor_falls_back_on_rod),
+        cmocka_unit_test(test_zero_mass),
         cmocka_unit_test(test_massless_airframe),
         cmocka_unit_test(test_enormous_wind),
         cmocka_unit_test(test_degenerate_nose),

@@ -190,5 +190,26 @@ og_status og_model_compile(og_model *m, const og_rocket *rocket, int config, con
             rv->deploy.delay = ev->delay;
         }
     }
+
+    /* every stage must weigh something at its lightest, its motors burnt out: a stage with no mass
+     * (every material of density 0, no mass component, a mass override of 0 ...) would be accelerated
+     * infinitely by the first force on it, alone after separation or with the others */
+    for (i = 0; i < m->stage_count; i++) {
+        double mass = (double)m->stage_mass[i].mass;
+        int j;
+        for (j = 0; j < m->motor_count; j++)
+            if (m->motors[j].stage == i)
+                mass += (double)m->motors[j].copies *
+                        ((double)m->motors[j].motor->total_mass - (double)m->motors[j].motor->propellant_mass);
+        if (!(mass > 0)) {
+            og_error_set(err, OG_ERR_RANGE,
+                         "stage '%s' has no mass once its motors burn out (%g kg): give its components a "
+                         "material, a mass or a mass override",
+                         rocket->components[m->stages[i]].name, mass);
+            if (err)
+                err->component = m->stages[i];
+            return OG_ERR_RANGE;
+        }
+    }
     return OG_OK;
 }
