@@ -569,6 +569,67 @@ static void test_massless_airframe(void **state)
     assert_true(has_event(OG_SIM_GROUND_HIT));
 }
 
+/* GIVEN fins of zero span THEN validation refuses a trapezoidal or elliptical set naming "height", and
+ * a free-form outline lying flat on the root (every point at y = 0) naming "finpoints" (the validator
+ * once accepted it and og_model_compile then refused it, "its outline is not valid"); fins of a tiny
+ * span, 1 um, are valid and fly safely: bounded, no NaN */
+static void test_zero_span_fins(void **state)
+{
+    og_error err;
+    uint16_t fins;
+    og_component c;
+    og_sim_config cfg;
+    const og_motor *motors[1] = { &motor };
+    og_motor_slot slot;
+    int config;
+    (void)state;
+    assert_int_equal(og_example_simple(&rocket), OG_OK);
+    fins = og_rocket_find(&rocket, "Trapezoidal fin set");
+    rocket.components[fins].u.fins.height = 0;
+    assert_int_equal(og_rocket_validate(&rocket, &err), OG_ERR_RANGE);
+    assert_int_equal(err.component, fins);
+    assert_string_equal(err.where, "height");
+    rocket.components[fins].kind = OG_KIND_ELLIPTICAL_FINS;
+    assert_int_equal(og_rocket_validate(&rocket, &err), OG_ERR_RANGE);
+    assert_string_equal(err.where, "height");
+
+    /* the free-form outline on the root line */
+    assert_int_equal(og_example_simple(&rocket), OG_OK);
+    assert_int_equal(og_rocket_remove(&rocket, og_rocket_find(&rocket, "Trapezoidal fin set")), OG_OK);
+    assert_int_equal(og_component_defaults(&c, OG_KIND_FREEFORM_FINS), OG_OK);
+    c.position.method = OG_AXIAL_BOTTOM;
+    c.u.fins.count = 3;
+    c.u.fins.point_count = 3;
+    c.u.fins.points[0].x = 0;
+    c.u.fins.points[0].y = 0;
+    c.u.fins.points[1].x = (og_real)0.025;
+    c.u.fins.points[1].y = 0;
+    c.u.fins.points[2].x = (og_real)0.05;
+    c.u.fins.points[2].y = 0;
+    assert_int_equal(og_rocket_add(&rocket, og_rocket_find(&rocket, "Body tube"), OG_NONE, &c, &fins, &err), OG_OK);
+    assert_int_equal(og_rocket_validate(&rocket, &err), OG_ERR_RANGE);
+    assert_int_equal(err.component, fins);
+    assert_string_equal(err.where, "finpoints");
+    print_message("flat free-form fins: %s\n", err.message);
+
+    /* a span of 1 um: valid, and flown */
+    rocket.components[fins].u.fins.points[1].y = (og_real)1e-6;
+    assert_int_equal(og_rocket_validate(&rocket, &err), OG_OK);
+    make_motor(6.0, 1.5, 0.012, 0.024);
+    assert_int_equal(og_rocket_add_config(&rocket, "test", &config), OG_OK);
+    memset(&slot, 0, sizeof slot);
+    slot.delay = 3;
+    slot.ignition_event = OG_EVENT_AUTOMATIC;
+    assert_int_equal(og_rocket_set_motor(&rocket, config, og_rocket_find(&rocket, "Motor mount"), &slot), OG_OK);
+    if (og_model_compile(&model, &rocket, config, motors, &err) != OG_OK)
+        fail_msg("%s", err.message);
+    memset(&cfg, 0, sizeof cfg);
+    og_launch_defaults(&launch);
+    assert_int_equal(og_sim_init(&sim, &model, &launch, &cfg, &err), OG_OK);
+    (void)fly_bounded(200000);
+    print_message("1 um free-form fins: %d steps, apogee %.1f m\n", sim.summary.steps, (double)sim.summary.apogee);
+}
+
 /* GIVEN the example rocket in winds of 50, 200 and 1000 m/s (average, and turbulent) THEN each flight
  * ends with a status or the ground hit, bounded (an enormous wind must not make the step controller
  * take millions of steps), and no NaN reaches the summary */
@@ -642,6 +703,7 @@ int main(void)
         cmocka_unit_test(test_motor_falls_back_on_rod),
         cmocka_unit_test(test_zero_mass),
         cmocka_unit_test(test_massless_airframe),
+        cmocka_unit_test(test_zero_span_fins),
         cmocka_unit_test(test_enormous_wind),
         cmocka_unit_test(test_degenerate_nose),
     };

@@ -2,6 +2,7 @@
 #include <math.h>
 #include <string.h>
 #include "ogive/component.h"
+#include "ogive/geometry.h"
 
 #define PI 3.14159265358979323846
 
@@ -789,8 +790,17 @@ og_status og_component_validate(const og_component *c, og_error *err)
         CHECK(finite_nonneg(f->fillet_radius), "filletradius", "must be 0 or more", f->fillet_radius);
         CHECK(finite_nonneg(f->tab_height) && finite_nonneg(f->tab_length), "tabheight",
               "and tablength must be 0 or more", f->tab_height);
-        if (c->kind == OG_KIND_FREEFORM_FINS)
-            return check_freeform(c, err);
+        if (c->kind == OG_KIND_FREEFORM_FINS) {
+            og_fin_geometry g;
+            og_status st = check_freeform(c, err);
+            if (st)
+                return st;
+            /* an outline can pass every rule above and still hold no fin, all of it on the root
+             * line: the aerodynamics need an area and a span (og_model_compile would refuse it) */
+            CHECK(og_fin_geometry_compute(c->kind, f, &g) == OG_OK, "finpoints",
+                  "must enclose an area, a point off the root line (span 0); points", f->point_count);
+            return OG_OK;
+        }
         CHECK(f->root_chord > 0 && isfinite(f->root_chord), "rootchord", "must be positive", f->root_chord);
         CHECK(f->height > 0 && isfinite(f->height), "height", "must be positive", f->height);
         if (c->kind == OG_KIND_TRAPEZOID_FINS) {
