@@ -271,6 +271,46 @@ static void test_point_rules(void **state)
     }
 }
 
+/* GIVEN a curve with a step to 1e308 N at 0.02 s, down to 0 at 1.05 s (found by fuzz-motorfile in an
+ * .eng file: the impulse, 5e307 N s, is finite, but the propellant left inside the segment came out
+ * NaN, 2 f0 overflowing) THEN the motor's state at every quarter of the burn is finite, the propellant
+ * between 0 and its initial mass. GIVEN the largest thrust over a very long burn, whose impulse is
+ * infinite THEN og_motor_finish refuses it, OG_ERR_RANGE, saying why. GIVEN a delay too long to print
+ * in tenths (1e300 s, as a .ork may store) THEN the common name says plugged, with no undefined
+ * behaviour */
+static void test_huge_figures(void **state)
+{
+    og_error err;
+    char buf[32];
+    int q;
+    (void)state;
+    og_motor_init(&motor);
+    assert_int_equal(og_motor_set_masses(&motor, 0.046f, 0.13f, &err), OG_OK);
+    assert_int_equal(og_motor_add_point(&motor, 0.02f, 63.97f, &err), OG_OK);
+    assert_int_equal(og_motor_add_point(&motor, 0.02f, (og_real)(OG_REAL_IS_FLOAT ? 3e38 : 1e308), &err), OG_OK);
+    assert_int_equal(og_motor_add_point(&motor, 1.05f, 0, &err), OG_OK);
+    if (og_motor_finish(&motor, &err) != OG_OK)
+        fail_msg("%s", err.message);
+    for (q = 0; q <= 4; q++) {
+        og_motor_state st;
+        og_motor_state_at(&motor, og_motor_burn_time(&motor) * (og_real)q / 4, &st);
+        assert_true(isfinite((double)st.propellant_mass) && isfinite((double)st.mass));
+        assert_true(st.propellant_mass >= 0 && st.propellant_mass <= motor.propellant_mass);
+    }
+    og_motor_init(&motor);
+    assert_int_equal(og_motor_add_point(&motor, 0, (og_real)(OG_REAL_IS_FLOAT ? 3e38 : 1.7e308), &err), OG_OK);
+    assert_int_equal(og_motor_add_point(&motor, (og_real)(OG_REAL_IS_FLOAT ? 1e30 : 1e300), 0, &err), OG_OK);
+    assert_int_equal(og_motor_finish(&motor, &err), OG_ERR_RANGE);
+    assert_non_null(strstr(err.message, "the total impulse is not finite"));
+    assert_false(motor.finished);
+    og_motor_init(&motor);
+    strcpy(motor.designation, "C6");
+    og_motor_common_name(&motor, (og_real)(OG_REAL_IS_FLOAT ? 1e30 : 1e300), buf, sizeof buf);
+    assert_string_equal(buf, "C6-P");
+    og_motor_common_name(&motor, (og_real)99999999.0, buf, sizeof buf);
+    assert_string_equal(buf, "C6-99999999");
+}
+
 /* GIVEN the test vectors of RFC 1321 appendix A.5 WHEN hashed THEN the RFC's sums */
 static void test_md5_rfc1321(void **state)
 {
@@ -360,6 +400,7 @@ int main(void)
         cmocka_unit_test(test_cg_curve),
         cmocka_unit_test(test_too_many_points),
         cmocka_unit_test(test_point_rules),
+        cmocka_unit_test(test_huge_figures),
         cmocka_unit_test(test_md5_rfc1321),
         cmocka_unit_test(test_digest),
     };

@@ -196,6 +196,10 @@ og_status og_motor_finish(og_motor *m, og_error *err)
         if (!m->has_mass_curve)
             m->mass[i] = impulse; /* cumulative impulse for now, turned into mass below */
     }
+    /* each point finite, the sum not: thrust or times near the top of the range (1e308 N in a file) */
+    if (!is_finite(impulse))
+        return og_error_set(err, OG_ERR_RANGE, "the total impulse is not finite (%g N s): a thrust or a time too large",
+                            (double)impulse);
     if (!m->has_mass_curve) {
         for (i = 1; i < n; i++)
             m->mass[i] = impulse > 0 ? m->propellant_mass * (1 - m->mass[i] / impulse) : m->propellant_mass;
@@ -317,6 +321,11 @@ char *og_motor_common_name(const og_motor *m, og_real delay, char *buf, size_t s
     if (delay == OG_MOTOR_PLUGGED) {
         out_char(&o, '-');
         out_char(&o, 'P');
+    } else if (delay >= (og_real)1e8) {
+        /* a charge that would fire three years after burnout is none; and the tenths of such a delay
+         * would not fit an unsigned long (32 bits on a Cortex-M) */
+        out_char(&o, '-');
+        out_char(&o, 'P');
     } else if (delay >= 0 && is_finite(delay)) {
         unsigned long tenths = (unsigned long)floor((double)delay * 10.0 + 0.5);
         out_char(&o, '-');
@@ -379,8 +388,16 @@ static og_real segment_propellant(const og_motor *m, int i, og_real f)
     og_real f0 = m->thrust[i], f1 = m->thrust[i + 1];
     og_real whole = f0 + f1; /* segment impulse / (span / 2) */
     og_real burnt = f;
-    if (whole > 0)
+    if (whole > 0) {
         burnt = f * (2 * f0 + (f1 - f0) * f) / whole; /* impulse to f / impulse of the segment */
+        if (!is_finite(burnt)) {
+            /* 2 f0 overflows for a thrust near the top of the range (the propellant left came out
+             * NaN): the same with the thrusts as fractions of their sum. Only then, so that ordinary
+             * curves keep their last bit (the golden trace) */
+            og_real a = f0 / whole, b = f1 / whole;
+            burnt = f * (2 * a + (b - a) * f);
+        }
+    }
     return lerp(m->mass[i], m->mass[i + 1], burnt);
 }
 
