@@ -9,6 +9,7 @@ test_table = [
   ['sim-reference', files('test_sim_reference.c'), 'reference', true],
   ['golden', files('test_golden.c'), 'io', true],
   ['ork', files('test_ork.c'), 'io+reference', true],
+  ['ork-hostile', files('test_ork_hostile.c', '../src/io/ork-fields.c'), 'io', true],
   ['motor', files('test_motor.c'), 'core', false],
   ['motorfile', files('test_motorfile.c'), 'io', true],
   ['motorref', files('test_motorref.c'), 'reference', true],
@@ -21,7 +22,7 @@ foreach t : test_table
   endif
   exe = executable('test_' + t[0], t[1] + files('og_test.c'),
     dependencies: t[3] ? [ogive_dep, cmocka, io_deps] : [ogive_core_dep, cmocka],
-    include_directories: include_directories('.'),
+    include_directories: include_directories('.', '../src/io'),
     c_args: ['-D_POSIX_C_SOURCE=200809L',
              '-DOG_SHARED_DIR="' + meson.project_source_root() / '..' / 'shared' + '"',
              '-DOG_SOURCE_DIR="' + meson.project_source_root() + '"'])

@@ -61,6 +61,18 @@ og_status og_file_read(const char *path, size_t max_bytes, char **data, size_t *
         set_where(err, path);
         return st;
     }
+    {
+        /* a regular file over the limit is refused before a byte is read (a pipe or a device is
+         * read up to the limit, below) */
+        struct stat sb;
+        if (fstat(fileno(f), &sb) == 0 && S_ISREG(sb.st_mode) && (unsigned long long)sb.st_size > max_bytes) {
+            fclose(f);
+            og_error_set(err, OG_ERR_RANGE, "%s: larger than the limit of %d MiB", path,
+                         (int)(max_bytes >> 20) ? (int)(max_bytes >> 20) : 1);
+            set_where(err, path);
+            return OG_ERR_RANGE;
+        }
+    }
     for (;;) {
         size_t got;
         if (len + 4096 + 1 > cap) {

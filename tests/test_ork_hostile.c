@@ -1,0 +1,580 @@
+/* Hostile .ork files: each must give a clear error or a clean load, never a crash, a hang, a fetch
+ * from the network or a memory bomb. External entities and DTDs (never loaded, never fetched), a
+ * 100 MB file, NaN / infinite / huge / negative numbers in every numeric field of every component
+ * kind (table-driven from the reader's own field table, src/io/ork-fields.c). ZIP and gzip bombs and
+ * 10,000 components are in test_ork.c. */
+#include <errno.h>
+#include <fcntl.h>
+#include <math.h>
+#include <poll.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <sys/stat.h>
+#include <libxml/parser.h>
+#include <libxml/parserInternals.h>
+#include "og_test.h"
+#include "ogive/ogive.h"
+#include "ogive/io.h"
+#include "ogive/ork.h"
+#include "ork-priv.h"
+
+static char tmpdir[256];
+
+static int setup(void **state)
+{
+    (void)state;
+    snprintf(tmpdir, sizeof tmpdir, "/tmp/ogive-test-hostile-XXXXXX");
+    return mkdtemp(tmpdir) ? 0 : -1;
+}
+
+static int teardown(void **state)
+{
+    char cmd[300];
+    (void)state;
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
+    return system(cmd) == 0 ? 0 : -1;
+}
+
+/* ---- helpers ---- */
+
+/* A growing string. */
+typedef struct text {
+    char *s;
+    size_t n, cap;
+} text;
+
+static void put(text *t, const char *fmt, ...)
+{
+    va_list ap;
+    int k;
+    for (;;) {
+        size_t room = t->cap - t->n;
+        va_start(ap, fmt);
+        k = vsnprintf(t->s ? t->s + t->n : NULL, t->s ? room : 0, fmt, ap);
+        va_end(ap);
+        assert_true(k >= 0);
+        if (t->s && (size_t)k < room)
+            break;
+        t->cap = t->cap * 2 + (size_t)k + 1024;
+        t->s = realloc(t->s, t->cap);
+        assert_non_null(t->s);
+    }
+    t->n += (size_t)k;
+}
+
+static og_status load_text(const char *xml, og_ork **o, og_error *err)
+{
+    *o = NULL;
+    return og_ork_load_memory(xml, strlen(xml), "hostile.ork", o, err);
+}
+
+/* The design of every test: a stage with a nose cone and a body tube, `inside` in the tube. */
+static char *design(const char *doctype, const char *rocket_extra, const char *stage_extra, const char *inside)
+{
+    text t = { NULL, 0, 0 };
+    put(&t, "<?xml version='1.0' encoding='utf-8'?>\n%s<openrocket version=\"1.10\" creator=\"test\"><rocket>"
+            "<name>Hostile</name>%s<subcomponents><stage><name>Stage</name><subcomponents>"
+            "<nosecone><name>Nose</name><length>0.1</length><thickness>0.002</thickness><aftradius>0.0125</aftradius>"
+            "</nosecone>%s<bodytube><name>Tube</name><length>0.3</length><thickness>0.001</thickness>"
+            "<radius>0.0125</radius><subcomponents>%s</subcomponents></bodytube></subcomponents></stage>"
+            "</subcomponents></rocket></openrocket>\n",
+        doctype ? doctype : "", rocket_extra ? rocket_extra : "", stage_extra ? stage_extra : "",
+        inside ? inside : "");
+    return t.s;
+}
+
+/* Whether the bytes of needle appear anywhere in the n bytes at hay. */
+static int contains(const void *hay, size_t n, const char *needle)
+{
+    const char *h = hay;
+    size_t k = strlen(needle), i;
+    for (i = 0; i + k <= n; i++)
+        if (!memcmp(h + i, needle, k))
+            return 1;
+    return 0;
+}
+
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* ---- entities ---- */
+
+static int loader_calls;
+static xmlExternalEntityLoader default_loader;
+
+static xmlParserInputPtr recording_loader(const char *url, const char *id, xmlParserCtxtPtr ctxt)
+{
+    (void)url;
+    (void)id;
+    (void)ctxt;
+    loader_calls++;
+    return NULL; /* never load anything, even if asked */
+}
+
+/* GIVEN documents that ask for external resources: a general entity and a parameter entity of
+ * SYSTEM http://127.0.0.1:PORT/ (a socket the test listens on), an external DTD there, an external
+ * entity and DTD naming a local file that holds a secret, an XInclude, each in a plain file and
+ * again, saved and reloaded, in gzip and ZIP THEN libxml2's entity loader is never called (nothing
+ * is fetched or opened, whatever XML_PARSE_NONET would allow), nobody connects to the socket, the
+ * secret appears nowhere in the design, and each file loads, the reference left unexpanded (an empty
+ * name). A reference to the external entity in an attribute is refused by libxml2, with a message. */
+static void test_external_entities_not_fetched(void **state)
+{
+    int fd, port, i;
+    struct sockaddr_in addr;
+    socklen_t alen = sizeof addr;
+    char secret_path[300], dtd_path[300];
+    FILE *f;
+    (void)state;
+    fd = socket(AF_INET, SOCK_STREAM, 0);
+    assert_true(fd >= 0);
+    memset(&addr, 0, sizeof addr);
+    addr.sin_family = AF_INET;
+    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    assert_int_equal(bind(fd, (struct sockaddr *)&addr, sizeof addr), 0);
+    assert_int_equal(listen(fd, 8), 0);
+    assert_int_equal(getsockname(fd, (struct sockaddr *)&addr, &alen), 0);
+    port = ntohs(addr.sin_port);
+    snprintf(secret_path, sizeof secret_path, "%s/secret.txt", tmpdir);
+    f = fopen(secret_path, "w");
+    fputs("SECRET-8d1f", f);
+    fclose(f);
+    snprintf(dtd_path, sizeof dtd_path, "%s/evil.dtd", tmpdir);
+    f = fopen(dtd_path, "w");
+    fprintf(f, "<!ENTITY leak SYSTEM \"file://%s\">\n", secret_path);
+    fclose(f);
+    default_loader = xmlGetExternalEntityLoader();
+    xmlSetExternalEntityLoader(recording_loader);
+    loader_calls = 0;
+    for (i = 0; i < 7; i++) {
+        char doctype[1024], name[128];
+        char *xml;
+        og_ork *o;
+        og_error err;
+        og_status st;
+        int c;
+        switch (i) {
+        case 0:
+            snprintf(doctype, sizeof doctype, "<!DOCTYPE openrocket [<!ENTITY net SYSTEM \"http://127.0.0.1:%d/e\">]>\n", port);
+            strcpy(name, "&net;");
+            break;
+        case 1:
+            snprintf(doctype, sizeof doctype, "<!DOCTYPE openrocket SYSTEM \"http://127.0.0.1:%d/d.dtd\">\n", port);
+            strcpy(name, "plain");
+            break;
+        case 2:
+            snprintf(doctype, sizeof doctype,
+                     "<!DOCTYPE openrocket [<!ENTITY %% p SYSTEM \"http://127.0.0.1:%d/p.dtd\"> %%p;]>\n", port);
+            strcpy(name, "plain");
+            break;
+        case 3:
+            snprintf(doctype, sizeof doctype, "<!DOCTYPE openrocket [<!ENTITY local SYSTEM \"file://%s\">]>\n",
+                     secret_path);
+            strcpy(name, "&local;");
+            break;
+        case 4:
+            snprintf(doctype, sizeof doctype, "<!DOCTYPE openrocket SYSTEM \"file://%s\">\n", dtd_path);
+            strcpy(name, "&leak;");
+            break;
+        case 6:
+            /* in an attribute: libxml2 refuses the reference outright */
+            snprintf(doctype, sizeof doctype, "<!DOCTYPE openrocket [<!ENTITY net SYSTEM \"http://127.0.0.1:%d/e\">]>\n", port);
+            strcpy(name, "plain");
+            break;
+        default:
+            doctype[0] = 0;
+            snprintf(name, sizeof name, "<xi:include xmlns:xi=\"http://www.w3.org/2001/XInclude\" "
+                                        "href=\"http://127.0.0.1:%d/x\" parse=\"text\"/>", port);
+            break;
+        }
+        {
+            char rocket_extra[300];
+            snprintf(rocket_extra, sizeof rocket_extra, "<motorconfiguration configid=\"%s\"/>",
+                     i == 6 ? "&net;" : "c1");
+            xml = design(doctype, rocket_extra, NULL, NULL);
+        }
+        {
+            /* the name goes into the rocket's <name> */
+            char *p = strstr(xml, "<name>Hostile</name>");
+            text t = { NULL, 0, 0 };
+            assert_non_null(p);
+            put(&t, "%.*s<name>%s</name>%s", (int)(p - xml), xml, name, p + strlen("<name>Hostile</name>"));
+            free(xml);
+            xml = t.s;
+        }
+        for (c = 0; c < 3; c++) {
+            og_ork *again = NULL;
+            st = load_text(xml, &o, &err);
+            if (st != OG_OK) {
+                print_message("external %d: refused: %s\n", i, err.message);
+                assert_int_equal(st, OG_ERR_PARSE);
+                assert_true(i == 6);
+                break;
+            }
+            assert_null(strstr(og_ork_rocket(o)->name, "SECRET"));
+            assert_false(contains(og_ork_rocket(o), sizeof(og_rocket), "SECRET"));
+            if (i == 0 || i == 3 || i == 4)
+                assert_string_equal(og_ork_rocket(o)->name, ""); /* the reference, unexpanded */
+            if (c > 0) {
+                /* written in another container and read back */
+                char path[400];
+                snprintf(path, sizeof path, "%s/ext-%d.ork", tmpdir, i);
+                assert_int_equal(og_ork_save_as(o, path, c == 1 ? OG_CONTAINER_GZIP : OG_CONTAINER_ZIP, &err), OG_OK);
+                assert_int_equal(og_ork_load(path, &again, &err), OG_OK);
+                assert_int_equal(og_ork_container(again), c == 1 ? OG_CONTAINER_GZIP : OG_CONTAINER_ZIP);
+                assert_false(contains(og_ork_rocket(again), sizeof(og_rocket), "SECRET"));
+                og_ork_free(again);
+                unlink(path);
+            }
+            og_ork_free(o);
+        }
+        free(xml);
+    }
+    xmlSetExternalEntityLoader(default_loader);
+    assert_int_equal(loader_calls, 0);
+    {
+        /* a connection would wait in the listen queue: none must be there */
+        struct pollfd p = { fd, POLLIN, 0 };
+        assert_int_equal(poll(&p, 1, 100), 0);
+    }
+    close(fd);
+}
+
+/* ---- nesting and size ---- */
+
+/* Writes the file `path` of about `mb` MB: the design with a simulation whose stored series has as
+ * many 58-column datapoints as it takes (a big OpenRocket file looks like this), or with one text
+ * node that size in an element ogive does not know. Returns the datapoints written. */
+static int write_big(const char *path, int mb, int one_text)
+{
+    FILE *f = fopen(path, "w");
+    char *xml = design(NULL, NULL, NULL, NULL), *end = strstr(xml, "</openrocket>");
+    long target = (long)mb << 20, n = 0;
+    int rows = 0, c;
+    assert_non_null(f);
+    fwrite(xml, 1, (size_t)(end - xml), f);
+    if (one_text) {
+        fputs("<mystery>", f);
+        for (n = 0; n < target; n += 64)
+            fputs("xxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxx", f);
+        fputs("</mystery>", f);
+    } else {
+        fputs("<simulations><simulation><name>Big</name><flightdata><databranch name=\"Sustainer\" types=\"Time", f);
+        for (c = 1; c < 58; c++)
+            fprintf(f, ",q%d", c);
+        fputs("\">\n", f);
+        while (n < target) {
+            int k = fprintf(f, "<datapoint>%d.05", rows);
+            for (c = 1; c < 58; c++)
+                k += fprintf(f, ",%d.%03d", c, rows % 1000);
+            k += fprintf(f, "</datapoint>\n");
+            n += k;
+            rows++;
+        }
+        fputs("</databranch></flightdata></simulation></simulations>", f);
+    }
+    fputs("</openrocket>\n", f);
+    assert_int_equal(fclose(f), 0);
+    free(xml);
+    return rows;
+}
+
+/* GIVEN a 100 MB .ork of 58-column stored series (250,000 datapoints, a very long OpenRocket
+ * simulation), generated in a temporary directory THEN it is handled: it loads, under the 256 MiB
+ * limit, and its series reads back every row. GIVEN 100 MB in one text node of an unknown element
+ * THEN handled too (Debian's libxml2 takes it; one that limits text nodes to 10 MB refuses it with
+ * an XML error). GIVEN a 300 MB file (sparse, so no disk is
+ * used) THEN refused at once by the size limit, OG_ERR_RANGE, without reading it. Each file is deleted
+ * afterwards. */
+static void test_100mb_file(void **state)
+{
+    char path[300];
+    og_ork *o;
+    og_ork_series *s;
+    og_error err;
+    int rows;
+    double t0;
+    (void)state;
+    snprintf(path, sizeof path, "%s/big.ork", tmpdir);
+    rows = write_big(path, 100, 0);
+    t0 = now();
+    if (og_ork_load(path, &o, &err) != OG_OK)
+        fail_msg("%s", err.message);
+    assert_int_equal(og_ork_series_load(o, 0, 0, &s, &err), OG_OK);
+    assert_int_equal(s->rows, rows);
+    assert_int_equal(s->columns, 58);
+    assert_near(s->values[(size_t)(rows - 1) * 58], rows - 1 + 0.05, 1e-12, 0);
+    print_message("100 MB file: %d datapoints, loaded and read in %.2f s\n", rows, now() - t0);
+    og_ork_series_free(s);
+    og_ork_free(o);
+    assert_int_equal(unlink(path), 0);
+
+    write_big(path, 100, 1);
+    {
+        og_status st = og_ork_load(path, &o, &err);
+        if (st == OG_OK) {
+            /* handled: the element ogive does not know is kept as it is, for the next save */
+            print_message("100 MB text node: loaded (%.2f s)\n", now() - t0);
+            og_ork_free(o);
+        } else {
+            /* or refused by a libxml2 that limits text nodes to 10 MB (XML_MAX_TEXT_LENGTH) */
+            print_message("100 MB text node: %s\n", err.message);
+            assert_int_equal(st, OG_ERR_PARSE);
+            assert_non_null(strstr(err.message, "XML error"));
+        }
+    }
+    assert_int_equal(unlink(path), 0);
+
+    {
+        int fd = open(path, O_CREAT | O_WRONLY | O_TRUNC, 0600);
+        assert_true(fd >= 0);
+        assert_int_equal(ftruncate(fd, (off_t)300 << 20), 0);
+        close(fd);
+        t0 = now();
+        assert_int_equal(og_ork_load(path, &o, &err), OG_ERR_RANGE);
+        print_message("300 MB file: %s (%.3f s)\n", err.message, now() - t0);
+        assert_non_null(strstr(err.message, "larger than the limit of 256 MiB"));
+        assert_int_equal(unlink(path), 0);
+    }
+}
+
+/* ---- numbers ---- */
+
+/* Where a component of each kind goes in the test design: the stage (stage fields), beside the body
+ * tube, or inside it; and a placement-neutral minimal body for kinds that need one. */
+static char *design_with(og_kind kind, const char *element, const char *value)
+{
+    const char *name = og_kind_name(kind);
+    char comp[512];
+    snprintf(comp, sizeof comp, "<%s><name>Victim</name><%s>%s</%s></%s>", name, element, value, element, name);
+    if (kind == OG_KIND_STAGE) {
+        char stage_field[256];
+        char *xml = design(NULL, NULL, NULL, NULL), *p = strstr(xml, "<name>Stage</name>");
+        text t = { NULL, 0, 0 };
+        snprintf(stage_field, sizeof stage_field, "<name>Victim</name><%s>%s</%s>", element, value, element);
+        put(&t, "%.*s%s%s", (int)(p - xml), xml, stage_field, p + strlen("<name>Stage</name>"));
+        free(xml);
+        return t.s;
+    }
+    if (kind == OG_KIND_NOSE_CONE || kind == OG_KIND_TRANSITION || kind == OG_KIND_BODY_TUBE)
+        return design(NULL, NULL, comp, NULL);
+    return design(NULL, NULL, NULL, comp);
+}
+
+typedef struct outcome {
+    int parse, range, loaded, other;
+} outcome;
+
+/* Loads the design with the value in the element and checks the outcome: a parse error naming the
+ * element (its path ends in kind[n]/element), a validation error naming the component and the field,
+ * or a clean load (the value is one the format allows and the design validates) */
+static void try_value(og_kind kind, const char *element, const char *value, outcome *out)
+{
+    char *xml = design_with(kind, element, value);
+    og_ork *o;
+    og_error err;
+    og_status st = load_text(xml, &o, &err);
+    char want[128];
+    snprintf(want, sizeof want, "%s[", og_kind_name(kind));
+    if (st == OG_ERR_PARSE) {
+        char tail[96];
+        snprintf(tail, sizeof tail, "/%s: '", element);
+        if (!strstr(err.message, want) || !strstr(err.message, tail))
+            fail_msg("%s/%s = '%s': parse error not naming the element: %s", og_kind_name(kind), element, value,
+                     err.message);
+        out->parse++;
+    } else if (st == OG_ERR_RANGE) {
+        if (!strstr(err.message, "'Victim'") || !err.where[0])
+            fail_msg("%s/%s = '%s': validation error not naming the component: %s", og_kind_name(kind), element,
+                     value, err.message);
+        out->range++;
+    } else if (st == OG_OK) {
+        og_error verr;
+        const og_rocket *r = og_ork_rocket(o);
+        uint16_t k = og_rocket_find(r, "Victim");
+        int t;
+        assert_int_equal(og_rocket_validate(r, &verr), OG_OK);
+        assert_int_not_equal(k, OG_NONE);
+        /* what was read is a number: no NaN or infinity kept in any real field of the component */
+        for (t = 0; t < 2; t++) {
+            const og_field *f;
+            for (f = og_ork_fields(kind, t); f->element; f++)
+                if (f->type == OG_F_REAL || f->type == OG_F_DEG || f->type == OG_F_AUTO || f->type == OG_F_CD ||
+                    f->type == OG_F_OPT) {
+                    og_real v;
+                    memcpy(&v, (const unsigned char *)&r->components[k] + f->offset, sizeof v);
+                    if (!isfinite((double)v))
+                        fail_msg("%s/%s = '%s': loaded as %g", og_kind_name(kind), f->element, value, (double)v);
+                }
+        }
+        og_ork_free(o);
+        out->loaded++;
+    } else {
+        fail_msg("%s/%s = '%s': status %d: %s", og_kind_name(kind), element, value, st, err.message);
+    }
+    free(xml);
+}
+
+/* GIVEN every component kind and every numeric element of its .ork field table (and the common ones:
+ * overrides), each set in turn to NaN, Infinity, -Infinity, 1e999 (out of range), -1e999, 1e300,
+ * -1e300, -1, 4.9e-324 (the smallest denormal), an empty text and a word; whole-number elements to
+ * NaN, 1e300, -1, 2147483648, 1.5 and a word THEN each file is refused with a parse error naming the
+ * element (kind[n]/element: 'value' ...), refused by validation naming the component and the field,
+ * or, where the format allows the value, loads and validates. No crash, no other status. */
+static void test_bad_numbers_every_field(void **state)
+{
+    static const char *const reals[] = { "NaN", "Infinity", "-Infinity", "1e999", "-1e999", "1e300", "-1e300",
+                                         "-1", "4.9e-324", "", "seven" };
+    static const char *const ints[] = { "NaN", "1e300", "-1", "2147483648", "1.5", "seven" };
+    outcome out = { 0, 0, 0, 0 };
+    int kind, t, fields = 0;
+    (void)state;
+    for (kind = OG_KIND_STAGE; kind < OG_KIND_COUNT; kind++)
+        for (t = 0; t < 2; t++) {
+            const og_field *f;
+            for (f = og_ork_fields((og_kind)kind, t); f->element; f++) {
+                size_t i;
+                switch (f->type) {
+                case OG_F_REAL:
+                case OG_F_DEG:
+                case OG_F_AUTO:
+                case OG_F_CD:
+                case OG_F_OPT:
+                    for (i = 0; i < sizeof reals / sizeof reals[0]; i++)
+                        try_value((og_kind)kind, f->element, reals[i], &out);
+                    fields++;
+                    break;
+                case OG_F_INT:
+                    for (i = 0; i < sizeof ints / sizeof ints[0]; i++)
+                        try_value((og_kind)kind, f->element, ints[i], &out);
+                    fields++;
+                    break;
+                default:
+                    break;
+                }
+            }
+        }
+    print_message("%d numeric fields: %d parse errors, %d validation errors, %d clean loads\n", fields, out.parse,
+                  out.range, out.loaded);
+    assert_true(fields > 150);
+    assert_true(out.parse > 0 && out.range > 0 && out.loaded > 0);
+}
+
+/* GIVEN the numbers the field table does not hold: the position offset, a material's density (an
+ * attribute), free-form fin points, the motor mount's ignition delay and overhang, a motor's delay,
+ * the tab position, the custom reference length, each set to NaN, Infinity, 1e999, 1e300, -1e300 and
+ * -1 THEN refused with a message, or a clean load that validates */
+static void test_bad_numbers_other_places(void **state)
+{
+    static const char *const values[] = { "NaN", "Infinity", "1e999", "1e300", "-1e300", "-1" };
+    size_t v;
+    int loaded = 0, refused = 0;
+    (void)state;
+    for (v = 0; v < sizeof values / sizeof values[0]; v++) {
+        const char *x = values[v];
+        char parts[8][512];
+        int k;
+        snprintf(parts[0], 512, "<masscomponent><name>Victim</name><axialoffset method=\"top\">%s</axialoffset>"
+                                "<mass>0.01</mass></masscomponent>", x);
+        snprintf(parts[1], 512, "<masscomponent><name>Victim</name><material type=\"bulk\" density=\"%s\">M</material>"
+                                "<mass>0.01</mass></masscomponent>", x);
+        snprintf(parts[2], 512, "<freeformfinset><name>Victim</name><fincount>3</fincount><finpoints>"
+                                "<point x=\"0\" y=\"0\"/><point x=\"%s\" y=\"0.03\"/><point x=\"0.05\" y=\"%s\"/>"
+                                "<point x=\"0.06\" y=\"0\"/></finpoints></freeformfinset>", x, x);
+        snprintf(parts[3], 512, "<innertube><name>Victim</name><length>0.07</length><outerradius>0.009</outerradius>"
+                                "<thickness>0.0005</thickness><motormount><ignitionevent>automatic</ignitionevent>"
+                                "<ignitiondelay>%s</ignitiondelay><overhang>%s</overhang></motormount></innertube>", x, x);
+        snprintf(parts[4], 512, "<innertube><name>Victim</name><length>0.07</length><outerradius>0.009</outerradius>"
+                                "<thickness>0.0005</thickness><motormount><motor configid=\"c1\"><manufacturer>Estes"
+                                "</manufacturer><designation>C6</designation><delay>%s</delay></motor></motormount>"
+                                "</innertube>", x);
+        snprintf(parts[5], 512, "<trapezoidfinset><name>Victim</name><rootchord>0.05</rootchord><height>0.03</height>"
+                                "<tabheight>0.005</tabheight><tablength>0.02</tablength>"
+                                "<tabposition relativeto=\"center\">%s</tabposition></trapezoidfinset>", x);
+        for (k = 0; k < 7; k++) {
+            char *xml;
+            og_ork *o;
+            og_error err;
+            og_status st;
+            if (k < 6)
+                xml = design(NULL, "<motorconfiguration configid=\"c1\" default=\"true\"/>", NULL, parts[k]);
+            else {
+                char extra[200];
+                snprintf(extra, sizeof extra, "<referencetype>custom</referencetype><customreference>%s</customreference>", x);
+                xml = design(NULL, extra, NULL, NULL);
+            }
+            st = load_text(xml, &o, &err);
+            if (st == OG_OK) {
+                og_error verr;
+                assert_int_equal(og_rocket_validate(og_ork_rocket(o), &verr), OG_OK);
+                og_ork_free(o);
+                loaded++;
+            } else {
+                if (!err.message[0] || (st != OG_ERR_PARSE && st != OG_ERR_RANGE))
+                    fail_msg("place %d, '%s': status %d, '%s'", k, x, st, err.message);
+                refused++;
+            }
+            free(xml);
+        }
+    }
+    print_message("other numbers: %d refused with a message, %d clean loads\n", refused, loaded);
+    assert_true(refused > 0);
+}
+
+/* GIVEN the launch conditions of a simulation with NaN, infinite, huge and negative numbers THEN the
+ * file loads (OpenRocket's own reader skips what it cannot read, so does ogive's: the default stays)
+ * and og_launch_validate then accepts the conditions or refuses them naming the element */
+static void test_bad_conditions(void **state)
+{
+    static const char *const elements[] = { "launchrodlength", "launchrodangle", "launchroddirection", "windaverage",
+                                            "windturbulence", "winddirection", "launchaltitude", "launchlatitude",
+                                            "launchlongitude", "timestep", "maxtime", "maxanglestep" };
+    static const char *const values[] = { "NaN", "Infinity", "1e999", "1e300", "-1e300", "-1" };
+    size_t e, v;
+    int refused = 0;
+    (void)state;
+    for (e = 0; e < sizeof elements / sizeof elements[0]; e++)
+        for (v = 0; v < sizeof values / sizeof values[0]; v++) {
+            char *xml = design(NULL, NULL, NULL, NULL), *end = strstr(xml, "</openrocket>");
+            text t = { NULL, 0, 0 };
+            og_ork *o;
+            og_error err;
+            put(&t, "%.*s<simulations><simulation><name>S</name><conditions><%s>%s</%s></conditions></simulation>"
+                    "</simulations></openrocket>\n", (int)(end - xml), xml, elements[e], values[v], elements[e]);
+            if (load_text(t.s, &o, &err) != OG_OK)
+                fail_msg("%s = %s: %s", elements[e], values[v], err.message);
+            if (og_launch_validate(&og_ork_sim_get(o, 0)->launch, &err) != OG_OK) {
+                assert_true(err.where[0] != 0);
+                refused++;
+            }
+            og_ork_free(o);
+            free(t.s);
+            free(xml);
+        }
+    print_message("bad conditions: %d refused by og_launch_validate naming the field\n", refused);
+    assert_true(refused > 0);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_external_entities_not_fetched),
+        cmocka_unit_test(test_100mb_file),
+        cmocka_unit_test(test_bad_numbers_every_field),
+        cmocka_unit_test(test_bad_numbers_other_places),
+        cmocka_unit_test(test_bad_conditions),
+    };
+    xmlInitParser();
+    return cmocka_run_group_tests(tests, setup, teardown);
+}
