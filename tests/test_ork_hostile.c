@@ -1,8 +1,8 @@
 /* Hostile .ork files: each must give a clear error or a clean load, never a crash, a hang, a fetch
- * from the network or a memory bomb. External entities and DTDs (never loaded, never fetched), a
- * 100 MB file, NaN / infinite / huge / negative numbers in every numeric field of every component
- * kind (table-driven from the reader's own field table, src/io/ork-fields.c). ZIP and gzip bombs and
- * 10,000 components are in test_ork.c. */
+ * from the network or a memory bomb. External entities and DTDs (never loaded, never fetched), deep
+ * nesting, a 100 MB file, NaN / infinite / huge / negative numbers in every numeric field of every
+ * component kind (table-driven from the reader's own field table, src/io/ork-fields.c). ZIP and gzip
+ * bombs and 10,000 components are in test_ork.c. */
 #include <errno.h>
 #include <fcntl.h>
 #include <math.h>
@@ -252,6 +252,54 @@ static void test_external_entities_not_fetched(void **state)
 }
 
 /* ---- nesting and size ---- */
+
+/* GIVEN inner tubes nested in one another 40 deep (the kinds allow it), and 100,000 nested unknown
+ * elements THEN the first is refused by the reader's limit, OG_ERR_RANGE naming it and the element,
+ * the second by libxml2's depth limit (256) as an XML error, both at once and without recursing
+ * that deep */
+static void test_deep_nesting(void **state)
+{
+    text t = { NULL, 0, 0 };
+    og_ork *o;
+    og_error err;
+    int i;
+    char *xml;
+    double t0;
+    (void)state;
+    for (i = 0; i < 40; i++)
+        put(&t, "<innertube><length>0.01</length><outerradius>%g</outerradius><thickness>0.0001</thickness>"
+                "<subcomponents>", 0.01 - 0.0002 * i);
+    for (i = 0; i < 40; i++)
+        put(&t, "</subcomponents></innertube>");
+    xml = design(NULL, NULL, NULL, t.s);
+    assert_int_equal(load_text(xml, &o, &err), OG_ERR_RANGE);
+    print_message("deep components: %s\n", err.message);
+    assert_non_null(strstr(err.message, "innertube[1]: components nested deeper than 32 levels: refused"));
+    assert_non_null(strstr(err.message, "hostile.ork: ...")); /* the path's head elided to make room */
+    free(xml);
+    free(t.s);
+
+    t.s = NULL;
+    t.n = t.cap = 0;
+    for (i = 0; i < 100000; i++)
+        put(&t, "<a>");
+    for (i = 0; i < 100000; i++)
+        put(&t, "</a>");
+    xml = design(NULL, NULL, NULL, NULL);
+    {
+        char *p = strstr(xml, "</nosecone>");
+        text d = { NULL, 0, 0 };
+        put(&d, "%.*s%s%s", (int)(p - xml), xml, t.s, p);
+        t0 = now();
+        assert_int_equal(load_text(d.s, &o, &err), OG_ERR_PARSE);
+        print_message("deep XML: %s (%.2f s)\n", err.message, now() - t0);
+        assert_non_null(strstr(err.message, "XML error"));
+        assert_non_null(strstr(err.message, "depth"));
+        free(d.s);
+    }
+    free(xml);
+    free(t.s);
+}
 
 /* Writes the file `path` of about `mb` MB: the design with a simulation whose stored series has as
  * many 58-column datapoints as it takes (a big OpenRocket file looks like this), or with one text
@@ -570,6 +618,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_external_entities_not_fetched),
+        cmocka_unit_test(test_deep_nesting),
         cmocka_unit_test(test_100mb_file),
         cmocka_unit_test(test_bad_numbers_every_field),
         cmocka_unit_test(test_bad_numbers_other_places),

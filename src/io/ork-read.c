@@ -43,20 +43,41 @@ typedef struct reader {
     double version;     /* 1.0 .. 1.10 as 1.00 .. 1.10 */
 } reader;
 
+/* An element path that fits in `room` bytes: the whole path, or ".../" and its last elements, cut at
+ * a '/', so that the message about a deeply nested element still has room to say what is wrong. */
+static const char *path_tail(const char *path, size_t room, char *buf, size_t size)
+{
+    size_t n = strlen(path);
+    const char *p;
+    if (n < room)
+        return path;
+    if (room < 24)
+        room = 24;
+    p = path + n - (room - 5);
+    while (*p && *p != '/')
+        p++;
+    snprintf(buf, size, "...%s", *p ? p : path + n - (room - 5));
+    return buf;
+}
+
 static og_status fail(reader *r, og_status st, xmlNodePtr node, const char *fmt, ...)
 {
-    char msg[400];
+    char msg[400], tail[sizeof r->path];
     va_list ap;
     va_start(ap, fmt);
     vsnprintf(msg, sizeof msg, fmt, ap);
     va_end(ap);
     if (r->err) {
+        size_t used = strlen(r->file) + strlen(msg) + 5;
         r->err->status = st;
         r->err->line = node ? (int)xmlGetLineNo(node) : 0;
         if (r->err->line < 0)
             r->err->line = 0;
-        og_error_printf(r->err, st, "%s: %s%s%s", r->file, r->path, r->path[0] ? ": " : "", msg);
-        og_copy_str(r->err->where, sizeof r->err->where, r->path);
+        og_error_printf(r->err, st, "%s: %s%s%s", r->file,
+                        path_tail(r->path, used < sizeof r->err->message ? sizeof r->err->message - used : 0, tail,
+                                  sizeof tail),
+                        r->path[0] ? ": " : "", msg);
+        og_copy_str(r->err->where, sizeof r->err->where, path_tail(r->path, sizeof r->err->where, tail, sizeof tail));
     }
     return st;
 }
@@ -1284,8 +1305,13 @@ static og_status load(og_ork *ork, const unsigned char *data, size_t size, const
                 err->line = verr.component >= 0 && ork->nodes[verr.component]
                                 ? (int)xmlGetLineNo(ork->nodes[verr.component])
                                 : 0;
-                og_error_printf(err, verr.status, "%s: %s%s%s", file, path, path[0] ? ": " : "", verr.message);
-                og_copy_str(err->where, sizeof err->where, path);
+                char tail[sizeof path];
+                size_t used = strlen(file) + strlen(verr.message) + 5;
+                og_error_printf(err, verr.status, "%s: %s%s%s", file,
+                                path_tail(path, used < sizeof err->message ? sizeof err->message - used : 0, tail,
+                                          sizeof tail),
+                                path[0] ? ": " : "", verr.message);
+                og_copy_str(err->where, sizeof err->where, path_tail(path, sizeof err->where, tail, sizeof tail));
             }
             return verr.status;
         }
