@@ -1,8 +1,9 @@
 /* Hostile .ork files: each must give a clear error or a clean load, never a crash, a hang, a fetch
- * from the network or a memory bomb. External entities and DTDs (never loaded, never fetched), deep
- * nesting, a 100 MB file, NaN / infinite / huge / negative numbers in every numeric field of every
- * component kind (table-driven from the reader's own field table, src/io/ork-fields.c). ZIP and gzip
- * bombs and 10,000 components are in test_ork.c. */
+ * from the network or a memory bomb. External entities and DTDs (never loaded, never fetched),
+ * entity expansion (the billion laughs, the quadratic blow-up), wide stored series, deep nesting, a
+ * 100 MB file, NaN / infinite / huge / negative numbers in every numeric field of every component
+ * kind (table-driven from the reader's own field table, src/io/ork-fields.c). ZIP and gzip bombs and
+ * 10,000 components are in test_ork.c. */
 #include <errno.h>
 #include <fcntl.h>
 #include <math.h>
@@ -15,10 +16,12 @@
 #include <unistd.h>
 #include <arpa/inet.h>
 #include <netinet/in.h>
+#include <sys/resource.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
 #include <libxml/parser.h>
 #include <libxml/parserInternals.h>
+#include <zlib.h>
 #include "og_test.h"
 #include "ogive/ogive.h"
 #include "ogive/io.h"
@@ -90,6 +93,26 @@ static char *design(const char *doctype, const char *rocket_extra, const char *s
     return t.s;
 }
 
+/* gzip of n bytes (free it). */
+static unsigned char *gzip_of(const void *data, size_t n, size_t *out_n)
+{
+    z_stream z;
+    uLong bound;
+    unsigned char *out;
+    memset(&z, 0, sizeof z);
+    assert_int_equal(deflateInit2(&z, 9, Z_DEFLATED, 31, 9, Z_DEFAULT_STRATEGY), Z_OK);
+    bound = deflateBound(&z, (uLong)n);
+    out = malloc(bound);
+    z.next_in = (Bytef *)(uintptr_t)data;
+    z.avail_in = (uInt)n;
+    z.next_out = out;
+    z.avail_out = (uInt)bound;
+    assert_int_equal(deflate(&z, Z_FINISH), Z_STREAM_END);
+    *out_n = z.total_out;
+    deflateEnd(&z);
+    return out;
+}
+
 /* Whether the bytes of needle appear anywhere in the n bytes at hay. */
 static int contains(const void *hay, size_t n, const char *needle)
 {
@@ -106,6 +129,13 @@ static double now(void)
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static long max_rss_kib(void)
+{
+    struct rusage ru;
+    getrusage(RUSAGE_SELF, &ru);
+    return ru.ru_maxrss;
 }
 
 /* ---- entities ---- */
@@ -249,6 +279,110 @@ static void test_external_entities_not_fetched(void **state)
         assert_int_equal(poll(&p, 1, 100), 0);
     }
     close(fd);
+}
+
+/* GIVEN the billion laughs (ten entities of ten references each, 10^9 "lol"), and the quadratic
+ * blow-up: one 100 KB entity referenced 5000 times (a 500 MB expansion in a 125 KB file) in an
+ * element's text, in an attribute, and gzipped THEN the first is refused with libxml2's message, the
+ * others load with the references unexpanded (an empty name, an empty configuration id), each within
+ * a second or so and without growing the process by 100 MB. Before, the reader's xmlNodeGetContent
+ * built the 500 MB string, and xmlGetProp took three minutes over the attribute. */
+static void test_entity_expansion(void **state)
+{
+    text t = { NULL, 0, 0 };
+    og_ork *o;
+    og_error err;
+    int i, k;
+    char *big;
+    (void)state;
+    put(&t, "<?xml version='1.0'?>\n<!DOCTYPE openrocket [\n<!ENTITY lol0 \"lol\">\n");
+    for (i = 1; i < 10; i++) {
+        put(&t, "<!ENTITY lol%d \"", i);
+        for (k = 0; k < 10; k++)
+            put(&t, "&lol%d;", i - 1);
+        put(&t, "\">\n");
+    }
+    put(&t, "]>\n<openrocket version=\"1.10\"><rocket><name>&lol9;</name><subcomponents><stage><name>S</name>"
+            "</stage></subcomponents></rocket></openrocket>\n");
+    assert_int_equal(load_text(t.s, &o, &err), OG_ERR_PARSE);
+    print_message("billion laughs: %s\n", err.message);
+    assert_non_null(strstr(err.message, "entity"));
+    free(t.s);
+
+    big = malloc(100001);
+    memset(big, 'x', 100000);
+    big[100000] = 0;
+    for (k = 0; k < 3; k++) {
+        double t0 = now();
+        long rss0 = max_rss_kib();
+        og_status st;
+        text d = { NULL, 0, 0 };
+        put(&d, "<?xml version='1.0'?>\n<!DOCTYPE openrocket [<!ENTITY big \"%s\">]>\n<openrocket version=\"1.10\">"
+                "<rocket><name>", big);
+        for (i = 0; i < 5000; i++)
+            put(&d, "%s", k == 1 ? "" : "&big;");
+        put(&d, "</name><motorconfiguration configid=\"");
+        for (i = 0; i < 5000; i++)
+            put(&d, "%s", k == 1 ? "&big;" : "");
+        put(&d, "\"/><subcomponents><stage><name>S</name><subcomponents><nosecone><length>0.1</length>"
+                "<aftradius>0.01</aftradius></nosecone></subcomponents></stage></subcomponents></rocket></openrocket>\n");
+        if (k == 2) {
+            size_t gz_n;
+            unsigned char *gz = gzip_of(d.s, d.n, &gz_n);
+            st = og_ork_load_memory(gz, gz_n, "quadratic.ork", &o, &err);
+            free(gz);
+        } else {
+            st = og_ork_load_memory(d.s, d.n, "quadratic.ork", &o, &err);
+        }
+        if (st != OG_OK)
+            fail_msg("%s", err.message);
+        assert_string_equal(og_ork_rocket(o)->name, "");
+        if (k == 1) {
+            assert_int_equal(og_ork_rocket(o)->config_count, 1);
+            assert_string_equal(og_ork_rocket(o)->configs[0].id, "");
+        }
+        og_ork_free(o);
+        print_message("quadratic blow-up %d (%zu bytes): %.2f s, %ld KiB more at the peak\n", k, d.n, now() - t0,
+                      max_rss_kib() - rss0);
+        assert_true(max_rss_kib() - rss0 < 100 * 1024);
+        assert_true(now() - t0 < 20.0); /* under valgrind too; a second or less otherwise */
+        free(d.s);
+    }
+    free(big);
+}
+
+/* GIVEN stored series made to cost memory out of proportion to the file: 5000 columns, and 3000
+ * columns over 60,000 empty datapoints (1.4 GB of doubles from a 1 MB file) THEN og_ork_series_load
+ * refuses each, OG_ERR_RANGE, saying how much; the file itself loads */
+static void test_series_bombs(void **state)
+{
+    int k, i;
+    (void)state;
+    for (k = 0; k < 2; k++) {
+        text t = { NULL, 0, 0 };
+        og_ork *o;
+        og_ork_series *s = NULL;
+        og_error err;
+        int cols = k == 0 ? 5000 : 3000;
+        char *xml = design(NULL, NULL, NULL, NULL), *end = strstr(xml, "</openrocket>");
+        put(&t, "%.*s<simulations><simulation><name>Bomb</name><flightdata><databranch name=\"B\" types=\"",
+            (int)(end - xml), xml);
+        for (i = 0; i < cols; i++)
+            put(&t, i ? ",c" : "c");
+        put(&t, "\">");
+        for (i = 0; i < (k == 0 ? 2 : 60000); i++)
+            put(&t, "<datapoint/>");
+        put(&t, "</databranch></flightdata></simulation></simulations></openrocket>\n");
+        free(xml);
+        assert_int_equal(load_text(t.s, &o, &err), OG_OK);
+        assert_int_equal(og_ork_series_load(o, 0, 0, &s, &err), OG_ERR_RANGE);
+        assert_null(s);
+        print_message("series bomb %d: %s\n", k, err.message);
+        assert_non_null(strstr(err.message, k == 0 ? "databranch of 5000 columns, more than 4096: refused"
+                                                    : "would take more than 256 MiB: refused"));
+        og_ork_free(o);
+        free(t.s);
+    }
 }
 
 /* ---- nesting and size ---- */
@@ -618,6 +752,8 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_external_entities_not_fetched),
+        cmocka_unit_test(test_entity_expansion),
+        cmocka_unit_test(test_series_bombs),
         cmocka_unit_test(test_deep_nesting),
         cmocka_unit_test(test_100mb_file),
         cmocka_unit_test(test_bad_numbers_every_field),

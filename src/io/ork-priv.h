@@ -8,6 +8,8 @@
 
 /* Largest uncompressed .ork (XML or one ZIP entry) accepted: a ZIP or gzip bomb stops here. */
 #define OG_ORK_MAX_BYTES ((size_t)256 << 20)
+/* Widest stored time series accepted (OpenRocket stores 58 quantities). */
+#define OG_ORK_MAX_COLUMNS 4096
 /* Deepest nesting of components accepted. */
 #define OG_ORK_MAX_DEPTH 32
 

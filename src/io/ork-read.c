@@ -360,29 +360,100 @@ static xmlNodePtr child(xmlNodePtr n, const char *name)
     return NULL;
 }
 
-/* Text of an element, trimmed, into buf. */
+/* Text and attribute values are read from their own text and CDATA nodes only, never through an
+ * entity: a reference to an entity the document declares is left unexpanded and unread. A few bytes
+ * ("&big;") may stand for megabytes, and xmlNodeGetContent or xmlGetProp build the whole expansion:
+ * a 125 KB file of 5000 references to a 100 KB entity made the reader allocate 500 MB, and the same
+ * in one attribute took minutes (the "quadratic blow-up"; libxml2 refuses the nested "billion laughs"
+ * itself). OpenRocket writes no entities; predefined ones and character references are text already
+ * when libxml2 hands the tree over. The DTD's default attribute values are not read either. */
+
+/* Appends the text of the text and CDATA nodes from `first` on (siblings) to buf (size bytes, NUL
+ * kept), from byte *len on; with buf NULL only counts. */
+static void own_text(xmlNodePtr first, char *buf, size_t size, size_t *len)
+{
+    xmlNodePtr c;
+    for (c = first; c; c = c->next) {
+        const char *t;
+        size_t n;
+        if ((c->type != XML_TEXT_NODE && c->type != XML_CDATA_SECTION_NODE) || !c->content)
+            continue;
+        t = (const char *)c->content;
+        n = strlen(t);
+        if (buf) {
+            size_t room = *len + 1 < size ? size - 1 - *len : 0;
+            memcpy(buf + *len, t, n < room ? n : room);
+            *len += n < room ? n : room;
+            buf[*len] = 0;
+        } else {
+            *len += n;
+        }
+    }
+}
+
+/* The attribute `name` of n (whatever its namespace), or NULL. */
+static xmlAttrPtr find_attr(xmlNodePtr n, const char *name)
+{
+    xmlAttrPtr a;
+    for (a = n && n->type == XML_ELEMENT_NODE ? n->properties : NULL; a; a = a->next)
+        if (a->name && !strcmp((const char *)a->name, name))
+            return a;
+    return NULL;
+}
+
+/* A node list's text as a new string (free it), or NULL when out of memory. */
+static char *own_text_dup(xmlNodePtr first)
+{
+    size_t n = 0;
+    char *s;
+    own_text(first, NULL, 0, &n);
+    s = malloc(n + 1);
+    if (s) {
+        size_t len = 0;
+        s[0] = 0;
+        own_text(first, s, n + 1, &len);
+    }
+    return s;
+}
+
+static int is_space(char c)
+{
+    return c == ' ' || c == '\t' || c == '\n' || c == '\r';
+}
+
+/* Text of an element, trimmed, into buf (size > 0). */
 static const char *text(xmlNodePtr n, char *buf, size_t size)
 {
-    xmlChar *t = xmlNodeGetContent(n);
-    const char *s = t ? (const char *)t : "";
-    size_t len;
-    while (*s == ' ' || *s == '\t' || *s == '\n' || *s == '\r')
-        s++;
-    og_copy_str(buf, size, s);
-    len = strlen(buf);
-    while (len && (buf[len - 1] == ' ' || buf[len - 1] == '\t' || buf[len - 1] == '\n' || buf[len - 1] == '\r'))
+    xmlNodePtr c;
+    size_t len = 0;
+    buf[0] = 0;
+    for (c = n ? n->children : NULL; c; c = c->next) {
+        const char *t;
+        size_t k;
+        if ((c->type != XML_TEXT_NODE && c->type != XML_CDATA_SECTION_NODE) || !c->content)
+            continue;
+        t = (const char *)c->content;
+        if (len == 0)
+            while (is_space(*t))
+                t++;
+        for (k = 0; t[k] && len + 1 < size; k++)
+            buf[len++] = t[k];
+        buf[len] = 0;
+    }
+    while (len && is_space(buf[len - 1]))
         buf[--len] = 0;
-    xmlFree(t);
     return buf;
 }
 
 static const char *attr(xmlNodePtr n, const char *name, char *buf, size_t size)
 {
-    xmlChar *a = xmlGetProp(n, (const xmlChar *)name);
+    xmlAttrPtr a = find_attr(n, name);
+    size_t len = 0;
     if (!a)
         return NULL;
-    og_copy_str(buf, size, (const char *)a);
-    xmlFree(a);
+    if (size)
+        buf[0] = 0;
+    own_text(a->children, buf, size, &len);
     return buf;
 }
 
@@ -1453,28 +1524,29 @@ og_status og_ork_series_load(const og_ork *ork, int sim, int branch, og_ork_seri
         return og_error_set(err, OG_ERR_NOT_FOUND, "simulation '%s' stores no data branch %d", ork->sims[sim].name,
                             branch);
     {
-        xmlChar *t = xmlGetProp(b, (const xmlChar *)"types");
+        xmlAttrPtr t = find_attr(b, "types");
         if (!t)
             return og_error_set(err, OG_ERR_PARSE, "simulation '%s': databranch without types", ork->sims[sim].name);
-        types = strdup((const char *)t);
-        xmlFree(t);
+        types = own_text_dup(t->children);
     }
     if (!types)
         return og_error_set(err, OG_ERR_NOMEM, "out of memory");
     for (p = types; *p; p++)
         if (*p == ',')
             cols++;
+    if (cols > OG_ORK_MAX_COLUMNS) {
+        free(types);
+        return og_error_set(err, OG_ERR_RANGE, "simulation '%s': databranch of %d columns, more than %d: refused",
+                            ork->sims[sim].name, cols, OG_ORK_MAX_COLUMNS);
+    }
     s = calloc(1, sizeof *s);
     if (!s || !(s->names = calloc((size_t)cols, sizeof *s->names))) {
         free(s);
         free(types);
         return og_error_set(err, OG_ERR_NOMEM, "out of memory");
     }
-    {
-        xmlChar *nm = xmlGetProp(b, (const xmlChar *)"name");
-        og_copy_str(s->branch, sizeof s->branch, nm ? (const char *)nm : "");
-        xmlFree(nm);
-    }
+    if (!attr(b, "name", s->branch, sizeof s->branch))
+        s->branch[0] = 0;
     s->columns = cols;
     {
         char *save = NULL, *tok;
@@ -1486,7 +1558,7 @@ og_status og_ork_series_load(const og_ork *ork, int sim, int branch, og_ork_seri
     }
     free(types);
     for (dp = b->children; dp; dp = dp->next) {
-        xmlChar *t;
+        char *t;
         const char *q;
         int c;
         if (!is_el(dp, "datapoint"))
@@ -1494,6 +1566,14 @@ og_status og_ork_series_load(const og_ork *ork, int sim, int branch, og_ork_seri
         if (rows == cap) {
             double *nv;
             cap = cap ? cap * 2 : 256;
+            /* every row costs columns doubles, whatever the datapoint holds: an empty <datapoint/>
+             * under a wide databranch is a small file's way to a big allocation */
+            if ((size_t)cap * (size_t)cols * sizeof *nv > OG_ORK_MAX_BYTES) {
+                og_ork_series_free(s);
+                return og_error_set(err, OG_ERR_RANGE,
+                                    "simulation '%s': the stored series would take more than %d MiB: refused",
+                                    ork->sims[sim].name, (int)(OG_ORK_MAX_BYTES >> 20));
+            }
             nv = realloc(s->values, (size_t)cap * (size_t)cols * sizeof *nv);
             if (!nv) {
                 og_ork_series_free(s);
@@ -1501,8 +1581,12 @@ og_status og_ork_series_load(const og_ork *ork, int sim, int branch, og_ork_seri
             }
             s->values = nv;
         }
-        t = xmlNodeGetContent(dp);
-        q = t ? (const char *)t : "";
+        t = own_text_dup(dp->children);
+        if (!t) {
+            og_ork_series_free(s);
+            return og_error_set(err, OG_ERR_NOMEM, "out of memory");
+        }
+        q = t;
         for (c = 0; c < cols; c++) {
             char *end;
             double v;
@@ -1523,7 +1607,7 @@ og_status og_ork_series_load(const og_ork *ork, int sim, int branch, og_ork_seri
             if (*q == ',')
                 q++;
         }
-        xmlFree(t);
+        free(t);
         rows++;
     }
     s->rows = rows;
