@@ -2,8 +2,8 @@
  * from the network or a memory bomb. External entities and DTDs (never loaded, never fetched),
  * entity expansion (the billion laughs, the quadratic blow-up), wide stored series, deep nesting, a
  * 100 MB file, NaN / infinite / huge / negative numbers in every numeric field of every component
- * kind (table-driven from the reader's own field table, src/io/ork-fields.c). ZIP and gzip bombs and
- * 10,000 components are in test_ork.c. */
+ * kind (table-driven from the reader's own field table, src/io/ork-fields.c), names that are not
+ * UTF-8. ZIP and gzip bombs and 10,000 components are in test_ork.c. */
 #include <errno.h>
 #include <fcntl.h>
 #include <math.h>
@@ -748,6 +748,86 @@ static void test_bad_conditions(void **state)
     assert_true(refused > 0);
 }
 
+/* ---- names ---- */
+
+/* GIVEN names that are not UTF-8: Latin-1 bytes in a file that declares no encoding THEN refused,
+ * an XML error with its line; the same file declaring ISO-8859-1 THEN it loads and the names are
+ * UTF-8 ("Fusée"). GIVEN a UTF-8 name longer than a name field with a two-byte character across the
+ * field's end THEN the name is cut before that character, never inside it (it was, leaving invalid
+ * UTF-8 in the design). GIVEN names set through the API with Latin-1 bytes and control characters
+ * THEN saving in each container writes a file that loads again (it wrote the bytes as they were:
+ * 'Input is not proper UTF-8' on the next load), the offending bytes as U+FFFD */
+static void test_non_utf8_names(void **state)
+{
+    static const char latin1_doc[] =
+        "<?xml version='1.0'%s?>\n<openrocket version=\"1.5\"><rocket><name>Fus\xe9" "e</name><subcomponents><stage>"
+        "<name>\xc9tage</name><subcomponents><nosecone><length>0.1</length><aftradius>0.01</aftradius></nosecone>"
+        "</subcomponents></stage></subcomponents></rocket></openrocket>\n";
+    char xml[1024];
+    og_ork *o;
+    og_error err;
+    og_rocket *r;
+    int c;
+    (void)state;
+    snprintf(xml, sizeof xml, latin1_doc, "");
+    assert_int_equal(load_text(xml, &o, &err), OG_ERR_PARSE);
+    print_message("undeclared Latin-1: %s\n", err.message);
+    assert_non_null(strstr(err.message, "line 2: XML error"));
+    snprintf(xml, sizeof xml, latin1_doc, " encoding='iso-8859-1'");
+    assert_int_equal(load_text(xml, &o, &err), OG_OK);
+    assert_string_equal(og_ork_rocket(o)->name, "Fus\xc3\xa9" "e");
+    assert_int_not_equal(og_rocket_find(og_ork_rocket(o), "\xc3\x89tage"), OG_NONE);
+    og_ork_free(o);
+
+    {
+        /* 46 ASCII bytes, then é (2 bytes): 48 bytes do not fit the 47 of a name */
+        char name[128], *doc;
+        memset(name, 'n', 46);
+        strcpy(name + 46, "\xc3\xa9tail");
+        doc = design(NULL, NULL, NULL, NULL);
+        {
+            char *p = strstr(doc, "<name>Nose</name>");
+            text t = { NULL, 0, 0 };
+            put(&t, "%.*s<name>%s</name>%s", (int)(p - doc), doc, name, p + strlen("<name>Nose</name>"));
+            assert_int_equal(load_text(t.s, &o, &err), OG_OK);
+            free(t.s);
+        }
+        r = og_ork_rocket(o);
+        {
+            uint16_t k;
+            for (k = OG_ROOT; k != OG_NONE && r->components[k].kind != OG_KIND_NOSE_CONE; k = og_rocket_next(r, k, NULL))
+                ;
+            assert_int_not_equal(k, OG_NONE);
+            assert_int_equal(strlen(r->components[k].name), 46);
+        }
+        og_ork_free(o);
+        free(doc);
+    }
+
+    for (c = 0; c < 3; c++) {
+        static og_rocket design_;
+        og_ork *again;
+        char path[300];
+        uint16_t k;
+        assert_int_equal(og_example_simple(&design_), OG_OK);
+        k = og_rocket_find(&design_, "Nose cone");
+        strcpy(design_.components[k].name, "Fus\xe9" "e \x01\x1b[31m \xff\xfe \xed\xa0\x80 end");
+        strcpy(design_.name, "Ok \xc3\xa9");
+        assert_int_equal(og_ork_create(&design_, &o, &err), OG_OK);
+        snprintf(path, sizeof path, "%s/names-%d.ork", tmpdir, c);
+        assert_int_equal(og_ork_save_as(o, path, (og_container)c, &err), OG_OK);
+        og_ork_free(o);
+        if (og_ork_load(path, &again, &err) != OG_OK)
+            fail_msg("container %d: %s", c, err.message);
+        r = og_ork_rocket(again);
+        assert_string_equal(r->name, "Ok \xc3\xa9");
+        assert_int_not_equal(og_rocket_find(r, "Fus\xef\xbf\xbd" "e \xef\xbf\xbd\xef\xbf\xbd[31m \xef\xbf\xbd\xef\xbf\xbd "
+                                               "\xef\xbf\xbd\xef\xbf\xbd\xef\xbf\xbd end"),
+                             OG_NONE);
+        og_ork_free(again);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -759,6 +839,7 @@ int main(void)
         cmocka_unit_test(test_bad_numbers_every_field),
         cmocka_unit_test(test_bad_numbers_other_places),
         cmocka_unit_test(test_bad_conditions),
+        cmocka_unit_test(test_non_utf8_names),
     };
     xmlInitParser();
     return cmocka_run_group_tests(tests, setup, teardown);

@@ -363,3 +363,89 @@ void og_ork_c_locale_end(void *previous)
     if (previous)
         uselocale((locale_t)previous);
 }
+
+/* ==== text: UTF-8 and the characters XML allows ==================================================== */
+
+/* Bytes of the XML character (UTF-8: no overlong form, no surrogate, nothing past U+10FFFF; XML 1.0:
+ * no C0 control but tab, line feed and return, no U+FFFE or U+FFFF) at s, or 0 if there is none. */
+static size_t xml_char(const unsigned char *s)
+{
+    unsigned long cp;
+    size_t n, i;
+    if (s[0] < 0x80)
+        return s[0] >= 0x20 || s[0] == '\t' || s[0] == '\n' || s[0] == '\r' ? 1 : 0;
+    if (s[0] >= 0xC2 && s[0] <= 0xDF) {
+        n = 2;
+        cp = s[0] & 0x1Fu;
+    } else if (s[0] >= 0xE0 && s[0] <= 0xEF) {
+        n = 3;
+        cp = s[0] & 0x0Fu;
+    } else if (s[0] >= 0xF0 && s[0] <= 0xF4) {
+        n = 4;
+        cp = s[0] & 0x07u;
+    } else {
+        return 0;
+    }
+    for (i = 1; i < n; i++) {
+        if ((s[i] & 0xC0) != 0x80) /* also stops at the NUL */
+            return 0;
+        cp = cp << 6 | (s[i] & 0x3Fu);
+    }
+    if ((n == 3 && cp < 0x800) || (n == 4 && (cp < 0x10000 || cp > 0x10FFFF)) || (cp >= 0xD800 && cp <= 0xDFFF) ||
+        cp == 0xFFFE || cp == 0xFFFF)
+        return 0;
+    return n;
+}
+
+const char *og_ork_xml_text(const char *in, char *buf, size_t size)
+{
+    const unsigned char *p = (const unsigned char *)in;
+    size_t len = 0;
+    while (*p) {
+        size_t n = xml_char(p);
+        if (!n)
+            break;
+        p += n;
+    }
+    if (!*p)
+        return in; /* the usual case: nothing to change */
+    for (p = (const unsigned char *)in; *p;) {
+        size_t n = xml_char(p);
+        const unsigned char *from = p;
+        static const unsigned char replacement[3] = { 0xEF, 0xBF, 0xBD }; /* U+FFFD */
+        if (!n) {
+            from = replacement;
+            n = 3;
+            p++;
+        } else {
+            p += n;
+        }
+        if (len + n + 1 > size)
+            break;
+        memcpy(buf + len, from, n);
+        len += n;
+    }
+    buf[len] = 0;
+    return buf;
+}
+
+void og_ork_copy_text(char *dst, size_t size, const char *src)
+{
+    const unsigned char *p = (const unsigned char *)src;
+    size_t len = 0;
+    if (!size)
+        return;
+    while (p && *p) {
+        size_t n = xml_char(p);
+        if (!n) {
+            p++; /* the tail of a character cut short, or a byte that is none: dropped */
+            continue;
+        }
+        if (len + n + 1 > size)
+            break; /* never half a character */
+        memcpy(dst + len, p, n);
+        len += n;
+        p += n;
+    }
+    dst[len] = 0;
+}

@@ -81,6 +81,16 @@ const char *og_ork_finish_name(og_finish f);
 const char *og_ork_masstype_name(og_mass_type t);
 const char *og_ork_axial_name(og_axial_method m);
 
+/* Text for the XML tree: `in` itself when it is UTF-8 made of characters XML allows, else a copy in
+ * buf (size bytes) with each offending byte replaced by U+FFFD. A name set through the API in another
+ * encoding, or holding a control character, would otherwise make a file that neither ogive nor
+ * OpenRocket can open again. */
+const char *og_ork_xml_text(const char *in, char *buf, size_t size);
+
+/* Copies text read from a file into a fixed field: whole characters only (a name longer than the
+ * field is cut before the character that does not fit, never inside it), always NUL-terminated. */
+void og_ork_copy_text(char *dst, size_t size, const char *src);
+
 /* Numbers in .ork files are written with a '.', whatever the process's locale: the reader and the
  * writer switch this thread to the C locale for their duration (POSIX uselocale). */
 void *og_ork_c_locale_begin(void);

@@ -705,7 +705,7 @@ static og_status read_material(reader *r, xmlNodePtr n, og_material *m)
             m->density = (og_real)v;
     }
     if (!st)
-        og_copy_str(m->name, sizeof m->name, text(n, name, sizeof name));
+        og_ork_copy_text(m->name, sizeof m->name, text(n, name, sizeof name));
     r->path[old] = 0;
     return st;
 }
@@ -807,11 +807,11 @@ static og_status read_motormount(reader *r, xmlNodePtr n, og_component *c, uint1
             slot.delay = 0;
             for (f = e->children; f; f = f->next) {
                 if (is_el(f, "manufacturer"))
-                    og_copy_str(slot.manufacturer, sizeof slot.manufacturer, text(f, buf, sizeof buf));
+                    og_ork_copy_text(slot.manufacturer, sizeof slot.manufacturer, text(f, buf, sizeof buf));
                 else if (is_el(f, "designation"))
-                    og_copy_str(slot.designation, sizeof slot.designation, text(f, buf, sizeof buf));
+                    og_ork_copy_text(slot.designation, sizeof slot.designation, text(f, buf, sizeof buf));
                 else if (is_el(f, "digest"))
-                    og_copy_str(slot.digest, sizeof slot.digest, text(f, buf, sizeof buf));
+                    og_ork_copy_text(slot.digest, sizeof slot.digest, text(f, buf, sizeof buf));
                 else if (is_el(f, "delay")) {
                     text(f, buf, sizeof buf);
                     if (!strcmp(buf, "none") || !strcmp(buf, "P"))
@@ -935,7 +935,7 @@ static og_status read_component(reader *r, xmlNodePtr n, og_kind kind, uint16_t 
         if (e->type != XML_ELEMENT_NODE)
             continue;
         if (is_el(e, "name")) {
-            og_copy_str(c.name, sizeof c.name, text(e, buf, sizeof buf));
+            og_ork_copy_text(c.name, sizeof c.name, text(e, buf, sizeof buf));
             continue;
         }
         if (is_el(e, "axialoffset") || (is_el(e, "position") && !child(n, "axialoffset"))) {
@@ -1081,7 +1081,7 @@ static og_status read_rocket(reader *r, xmlNodePtr rocket)
     (void)old;
     for (e = rocket->children; e; e = e->next) {
         if (is_el(e, "name")) {
-            og_copy_str(rk->name, sizeof rk->name, text(e, buf, sizeof buf));
+            og_ork_copy_text(rk->name, sizeof rk->name, text(e, buf, sizeof buf));
             og_copy_str(rk->components[OG_ROOT].name, sizeof rk->components[OG_ROOT].name, rk->name);
         } else if (is_el(e, "motorconfiguration")) {
             char id[64], def[16];
@@ -1093,7 +1093,7 @@ static og_status read_rocket(reader *r, xmlNodePtr rocket)
                 return fail(r, OG_ERR_FULL, e, "more than %d motor configurations: raise OG_MAX_CONFIGS", OG_MAX_CONFIGS);
             r->ork->config_nodes[ci] = e;
             if ((nm = child(e, "name")) != NULL)
-                og_copy_str(rk->configs[ci].name, sizeof rk->configs[ci].name, text(nm, buf, sizeof buf));
+                og_ork_copy_text(rk->configs[ci].name, sizeof rk->configs[ci].name, text(nm, buf, sizeof buf));
             if (attr(e, "default", def, sizeof def) && !strcmp(def, "true"))
                 rk->default_config = ci;
         } else if (is_el(e, "referencetype")) {
@@ -1147,7 +1147,7 @@ static void read_conditions(reader *r, xmlNodePtr cond, og_ork_sim *s)
         nm = (const char *)e->name;
         text(e, buf, sizeof buf);
         if (!strcmp(nm, "configid")) {
-            og_copy_str(s->config_id, sizeof s->config_id, buf);
+            og_ork_copy_text(s->config_id, sizeof s->config_id, buf);
             s->config = config_index(&r->ork->rocket, buf);
         } else if (!strcmp(nm, "launchintowind"))
             l->into_wind = !strcmp(buf, "true");
@@ -1246,7 +1246,7 @@ static og_status read_simulations(reader *r, xmlNodePtr root)
         s->config = -1;
         attr(e, "status", s->status, sizeof s->status);
         if ((c = child(e, "name")) != NULL)
-            og_copy_str(s->name, sizeof s->name, text(c, buf, sizeof buf));
+            og_ork_copy_text(s->name, sizeof s->name, text(c, buf, sizeof buf));
         if ((c = child(e, "conditions")) != NULL)
             read_conditions(r, c, s);
         else

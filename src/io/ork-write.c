@@ -64,8 +64,10 @@ static xmlNodePtr add_element(xmlNodePtr n, const char *name, const char *value)
     xmlNodePtr e = xmlNewNode(NULL, (const xmlChar *)name), subs = child(n, "subcomponents");
     xmlNodePtr ws;
     indent_of(n, ind, sizeof ind);
-    if (value)
-        xmlNodeAddContent(e, (const xmlChar *)value);
+    if (value) {
+        char clean[OG_MAX_NAME * 8];
+        xmlNodeAddContent(e, (const xmlChar *)og_ork_xml_text(value, clean, sizeof clean));
+    }
     ws = xmlNewText((const xmlChar *)ind);
     /* the element goes in first and its indentation before it, so that libxml2 never merges two text
      * nodes into one */
@@ -91,8 +93,16 @@ static xmlNodePtr add_element(xmlNodePtr n, const char *name, const char *value)
 
 static void set_text(xmlNodePtr e, const char *value)
 {
+    char clean[OG_MAX_NAME * 8];
     xmlNodeSetContent(e, NULL);
-    xmlNodeAddContent(e, (const xmlChar *)value);
+    xmlNodeAddContent(e, (const xmlChar *)og_ork_xml_text(value, clean, sizeof clean));
+}
+
+/* An attribute from the design's own text (a configuration id): XML-clean, as set_text */
+static void set_text_attr(xmlNodePtr e, const char *name, const char *value)
+{
+    char clean[OG_MAX_NAME * 8];
+    xmlSetProp(e, (const xmlChar *)name, (const xmlChar *)og_ork_xml_text(value, clean, sizeof clean));
 }
 
 /* Sets every element called `name` among n's children to value, adding one if there is none. */
@@ -380,7 +390,7 @@ static void write_motors(og_ork *ork, uint16_t k, xmlNodePtr n)
             if (sl->mount != k)
                 continue;
             e = add_element(m, "motor", NULL);
-            xmlSetProp(e, (const xmlChar *)"configid", (const xmlChar *)cf->id);
+            set_text_attr(e, "configid", cf->id);
             add_element(e, "type", "single");
             add_element(e, "manufacturer", sl->manufacturer);
             if (sl->digest[0])
@@ -393,7 +403,7 @@ static void write_motors(og_ork *ork, uint16_t k, xmlNodePtr n)
             add_element(e, "delay", buf);
             if (sl->ignition_event != OG_EVENT_AUTOMATIC || sl->ignition_delay != 0) {
                 e = add_element(m, "ignitionconfiguration", NULL);
-                xmlSetProp(e, (const xmlChar *)"configid", (const xmlChar *)cf->id);
+                set_text_attr(e, "configid", cf->id);
                 add_element(e, "ignitionevent", og_ork_event_name(sl->ignition_event));
                 og_ork_format_real(buf, sizeof buf, (double)sl->ignition_delay);
                 add_element(e, "ignitiondelay", buf);
@@ -453,7 +463,7 @@ og_status og_ork_update_tree(og_ork *ork, og_error *err)
     /* new configurations */
     for (i = ork->loaded.config_count; i < rk->config_count; i++) {
         xmlNodePtr e = add_element(ork->rocket_node, "motorconfiguration", NULL);
-        xmlSetProp(e, (const xmlChar *)"configid", (const xmlChar *)rk->configs[i].id);
+        set_text_attr(e, "configid", rk->configs[i].id);
         if (rk->configs[i].name[0])
             add_element(e, "name", rk->configs[i].name);
         ork->config_nodes[i] = e;
