@@ -16,6 +16,19 @@ test_table = [
   ['aero', files('test_aero.c'), 'core', false],
   ['aero-reference', files('test_aero_reference.c'), 'reference', true],
 ]
+
+if io_enabled
+  # Data safety: saves that fail. The io layer is linked in here too, with write, fsync and rename
+  # wrapped (-Wl,--wrap) so that the test can make them fail (tests run as root: chmod stops nothing).
+  save_exe = executable('test_save', files('test_save.c', 'og_test.c') + io_sources,
+    include_directories: [inc, include_directories('.', '../src/io')],
+    link_with: libogive_core,
+    dependencies: [cmocka, libm] + io_deps,
+    c_args: ['-D_POSIX_C_SOURCE=200809L',
+             '-DOG_SHARED_DIR="' + meson.project_source_root() / '..' / 'shared' + '"'],
+    link_args: ['-Wl,--wrap=write', '-Wl,--wrap=fsync', '-Wl,--wrap=rename'])
+  test('save', save_exe, suite: 'io', timeout: 120)
+endif
 foreach t : test_table
   if t[3] and not io_enabled
     continue

@@ -1,4 +1,7 @@
 /* Whole-file reads with a size limit, and atomic writes. */
+#ifndef _XOPEN_SOURCE
+#define _XOPEN_SOURCE 700 /* realpath (X/Open, with POSIX 2008) */
+#endif
 #include <errno.h>
 #include <stdarg.h>
 #include <fcntl.h>
@@ -119,37 +122,89 @@ og_status og_file_read(const char *path, size_t max_bytes, char **data, size_t *
     return OG_OK;
 }
 
+/* Creates a new temporary file beside `dest` (its name in *tmp, to free): "<dest>.tmp-<pid>-<n>",
+ * created exclusively, so two saves at once never share one. Mode 0666 less the umask, as any new
+ * file; the caller gives it the old file's mode. Returns the descriptor, or -1 with errno. */
+static int create_temporary(const char *dest, char **tmp)
+{
+    static unsigned counter; /* a race between threads only costs a retry: O_EXCL decides */
+    size_t len = strlen(dest) + 48;
+    int attempt;
+    *tmp = malloc(len);
+    if (!*tmp) {
+        errno = ENOMEM;
+        return -1;
+    }
+    for (attempt = 0; attempt < 100; attempt++) {
+        int fd;
+        snprintf(*tmp, len, "%s.tmp-%ld-%u", dest, (long)getpid(), counter++);
+        fd = open(*tmp, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+        if (fd >= 0 || errno != EEXIST)
+            return fd;
+    }
+    return -1;
+}
+
+/* The directory part of a path ("." for none), in a new string. */
+static char *directory_of(const char *path)
+{
+    const char *slash = strrchr(path, '/');
+    size_t n = slash ? (size_t)(slash - path) : 1;
+    char *d = malloc(n + 2);
+    if (!d)
+        return NULL;
+    if (!slash)
+        strcpy(d, ".");
+    else if (slash == path)
+        strcpy(d, "/");
+    else {
+        memcpy(d, path, n);
+        d[n] = 0;
+    }
+    return d;
+}
+
 og_status og_file_write_atomic(const char *path, const void *data, size_t size, og_error *err)
 {
-    size_t plen;
-    char *tmp;
-    int fd;
+    char *tmp = NULL, *target = NULL;
+    const char *dest = path;
+    struct stat old;
+    int fd, have_old;
     const char *p = data;
     size_t left = size;
 
     og_error_clear(err);
     if (!path || (!data && size))
         return og_error_set(err, OG_ERR_INVALID, "no file name given");
-    plen = strlen(path);
-    tmp = malloc(plen + 16);
-    if (!tmp)
-        return og_error_set(err, OG_ERR_NOMEM, "%s: out of memory", path);
-    memcpy(tmp, path, plen);
-    memcpy(tmp + plen, ".tmp-XXXXXX", 12);
-    fd = mkstemp(tmp);
+    /* through a symbolic link the file it points to is replaced, and the link stays a link */
+    if (lstat(path, &old) == 0 && S_ISLNK(old.st_mode) && (target = realpath(path, NULL)) != NULL)
+        dest = target;
+    have_old = stat(dest, &old) == 0;
+    fd = create_temporary(dest, &tmp);
     if (fd < 0) {
-        og_error_set(err, OG_ERR_IO, "%s: cannot create a temporary file beside it: %s", path, strerror(errno));
+        og_error_set(err, errno == ENOMEM ? OG_ERR_NOMEM : OG_ERR_IO,
+                     "%s: cannot create a temporary file beside it: %s (the old file is untouched)", path,
+                     strerror(errno));
         set_where(err, path);
         free(tmp);
-        return OG_ERR_IO;
+        free(target);
+        return err ? err->status : OG_ERR_IO;
+    }
+    if (have_old && S_ISREG(old.st_mode)) {
+        /* the new file keeps the old one's owner (when we may) and permissions */
+        if (fchown(fd, old.st_uid, old.st_gid) != 0) {
+            /* not the owner: the file becomes ours, as with any editor */
+        }
+        (void)fchmod(fd, old.st_mode & 07777);
     }
     while (left) {
         ssize_t w = write(fd, p, left);
-        if (w < 0) {
-            if (errno == EINTR)
-                continue;
+        if (w < 0 && errno == EINTR)
+            continue;
+        if (w <= 0) {
+            /* 0 for a nonzero count is no progress: without this the loop would never end */
             og_error_set(err, OG_ERR_IO, "%s: write failed: %s (the old file is untouched)", path,
-                         strerror(errno));
+                         w < 0 ? strerror(errno) : "nothing written");
             goto fail;
         }
         p += w;
@@ -165,17 +220,30 @@ og_status og_file_write_atomic(const char *path, const void *data, size_t size, 
         goto fail;
     }
     fd = -1;
-    if (rename(tmp, path) != 0) {
+    if (rename(tmp, dest) != 0) {
         og_error_set(err, OG_ERR_IO, "%s: rename failed: %s (the old file is untouched)", path, strerror(errno));
         goto fail;
     }
+    {
+        /* the rename itself lasts once the directory is on disk; a file system that cannot sync a
+         * directory has done what it can */
+        char *dir = directory_of(dest);
+        int dfd = dir ? open(dir, O_RDONLY) : -1;
+        if (dfd >= 0) {
+            (void)fsync(dfd);
+            close(dfd);
+        }
+        free(dir);
+    }
     free(tmp);
+    free(target);
     return OG_OK;
 fail:
     if (fd >= 0)
         close(fd);
     unlink(tmp);
     free(tmp);
+    free(target);
     set_where(err, path);
     return err ? err->status : OG_ERR_IO;
 }

@@ -1,0 +1,407 @@
+/* Data safety: saving over a file is atomic, and a save that fails leaves the old file as it was and
+ * says why. Tests run as root, where a read-only directory does not stop a write, so failures come
+ * from paths that cannot work (under a regular file: ENOTDIR; in a directory that does not exist;
+ * over a directory) and from system calls made to fail: this executable links the io layer itself
+ * with write, fsync and rename wrapped (-Wl,--wrap), so that a test can make the disk full
+ * after some bytes, fsync fail, or rename fail, and count what the save did. */
+#include <errno.h>
+#include <fcntl.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <dirent.h>
+#include <unistd.h>
+#include <sys/stat.h>
+#include <sys/types.h>
+#include "og_test.h"
+#include "ogive/ogive.h"
+#include "ogive/io.h"
+#include "ogive/ork.h"
+
+/* ---- the wrapped system calls ---- */
+
+ssize_t __real_write(int fd, const void *buf, size_t n);
+ssize_t __wrap_write(int fd, const void *buf, size_t n);
+int __real_fsync(int fd);
+int __wrap_fsync(int fd);
+int __real_rename(const char *from, const char *to);
+int __wrap_rename(const char *from, const char *to);
+
+static struct {
+    int active;
+    long write_budget;    /* bytes that still fit before ENOSPC; -1: no limit */
+    int write_errno;      /* errno of the failing write (ENOSPC, EIO ...) */
+    int write_zero;       /* write returns 0 (no progress) instead of failing */
+    int short_writes;     /* write at most 7 bytes at a time */
+    int eintr_first;      /* the first write is interrupted (EINTR) */
+    int fsync_errno;      /* fsync fails with this errno (0: no) */
+    int rename_errno;     /* rename fails with this errno (0: no) */
+    int writes, fsyncs, renames;
+} fault;
+
+static void no_faults(void)
+{
+    memset(&fault, 0, sizeof fault);
+    fault.write_budget = -1;
+}
+
+ssize_t __wrap_write(int fd, const void *buf, size_t n)
+{
+    if (!fault.active)
+        return __real_write(fd, buf, n);
+    fault.writes++;
+    if (fault.eintr_first) {
+        fault.eintr_first = 0;
+        errno = EINTR;
+        return -1;
+    }
+    if (fault.write_zero)
+        return 0;
+    if (fault.short_writes && n > 7)
+        n = 7;
+    if (fault.write_budget >= 0) {
+        if (fault.write_budget == 0) {
+            errno = fault.write_errno ? fault.write_errno : ENOSPC;
+            return -1;
+        }
+        if ((long)n > fault.write_budget)
+            n = (size_t)fault.write_budget; /* a short write, then the error */
+        fault.write_budget -= (long)n;
+    }
+    return __real_write(fd, buf, n);
+}
+
+int __wrap_fsync(int fd)
+{
+    if (!fault.active)
+        return __real_fsync(fd);
+    fault.fsyncs++;
+    if (fault.fsync_errno) {
+        errno = fault.fsync_errno;
+        return -1;
+    }
+    return __real_fsync(fd);
+}
+
+int __wrap_rename(const char *from, const char *to)
+{
+    if (!fault.active)
+        return __real_rename(from, to);
+    fault.renames++;
+    if (fault.rename_errno) {
+        errno = fault.rename_errno;
+        return -1;
+    }
+    return __real_rename(from, to);
+}
+
+/* ---- helpers ---- */
+
+static char tmpdir[256];
+
+static int setup(void **state)
+{
+    (void)state;
+    snprintf(tmpdir, sizeof tmpdir, "/tmp/ogive-test-save-XXXXXX");
+    no_faults();
+    return mkdtemp(tmpdir) ? 0 : -1;
+}
+
+static int teardown(void **state)
+{
+    char cmd[300];
+    (void)state;
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
+    return system(cmd) == 0 ? 0 : -1;
+}
+
+static void path_in(char *buf, size_t size, const char *name)
+{
+    snprintf(buf, size, "%s/%s", tmpdir, name);
+}
+
+static void write_file(const char *path, const char *text)
+{
+    FILE *f = fopen(path, "w");
+    assert_non_null(f);
+    fputs(text, f);
+    assert_int_equal(fclose(f), 0);
+}
+
+/* The file's content (free it). */
+static char *content(const char *path)
+{
+    char *data;
+    size_t size;
+    og_error err;
+    if (og_file_read(path, 0, &data, &size, &err) != OG_OK)
+        fail_msg("%s", err.message);
+    return data;
+}
+
+/* Temporary files left in the test directory (their names have ".tmp-" in them). */
+static int temporaries(void)
+{
+    DIR *d = opendir(tmpdir);
+    struct dirent *e;
+    int n = 0;
+    assert_non_null(d);
+    while ((e = readdir(d)) != NULL)
+        if (strstr(e->d_name, ".tmp-"))
+            n++;
+    closedir(d);
+    return n;
+}
+
+static const char old_text[] = "the old file, which must survive\n";
+
+/* ---- atomic replacement ---- */
+
+/* GIVEN an existing file of mode 0640, open for reading WHEN og_file_write_atomic saves over it THEN the
+ * path holds the new content, the reader that had the old file open still reads the whole old
+ * content (the file was replaced, never truncated in place), the mode is still 0640 (the temporary
+ * file is made 0600 or after the umask: it was left 0600), no temporary file is left, and the file
+ * and its directory were synced */
+static void test_atomic_replace(void **state)
+{
+    char path[300], buf[128];
+    og_error err;
+    struct stat st;
+    int fd;
+    ssize_t n;
+    char *now;
+    (void)state;
+    path_in(path, sizeof path, "design.ork");
+    write_file(path, old_text);
+    assert_int_equal(chmod(path, 0640), 0);
+    fd = open(path, O_RDONLY);
+    assert_true(fd >= 0);
+    fault.active = 1;
+    assert_int_equal(og_file_write_atomic(path, "new content\n", 12, &err), OG_OK);
+    assert_int_equal(fault.fsyncs, 2); /* the file, then the directory */
+    assert_int_equal(fault.renames, 1);
+    no_faults();
+    n = read(fd, buf, sizeof buf - 1);
+    assert_true(n >= 0);
+    buf[n] = 0;
+    assert_string_equal(buf, old_text);
+    close(fd);
+    now = content(path);
+    assert_string_equal(now, "new content\n");
+    free(now);
+    assert_int_equal(stat(path, &st), 0);
+    assert_int_equal(st.st_mode & 07777, 0640);
+    assert_int_equal(temporaries(), 0);
+}
+
+/* GIVEN a new file WHEN saved THEN its mode is 0666 less the umask, like any new file */
+static void test_new_file_mode(void **state)
+{
+    char path[300];
+    og_error err;
+    struct stat st;
+    mode_t mask = umask(022);
+    (void)state;
+    path_in(path, sizeof path, "new.ork");
+    assert_int_equal(og_file_write_atomic(path, "x", 1, &err), OG_OK);
+    assert_int_equal(stat(path, &st), 0);
+    assert_int_equal(st.st_mode & 07777, 0644);
+    umask(mask);
+    assert_int_equal(unlink(path), 0);
+}
+
+/* GIVEN a symbolic link to a design WHEN saved through the link THEN the file it points to gets the
+ * new content and the link is still a link (it was replaced by a regular file, the target left
+ * behind with the old content) */
+static void test_save_through_symlink(void **state)
+{
+    char real[300], link[300];
+    og_error err;
+    struct stat st;
+    char *c;
+    (void)state;
+    path_in(real, sizeof real, "real.ork");
+    path_in(link, sizeof link, "link.ork");
+    write_file(real, old_text);
+    assert_int_equal(symlink(real, link), 0);
+    assert_int_equal(og_file_write_atomic(link, "through the link\n", 17, &err), OG_OK);
+    assert_int_equal(lstat(link, &st), 0);
+    assert_true(S_ISLNK(st.st_mode));
+    c = content(real);
+    assert_string_equal(c, "through the link\n");
+    free(c);
+    unlink(link);
+    unlink(real);
+}
+
+/* ---- failures ---- */
+
+/* Saves over an existing file with the faults set and checks: the status, a message naming the file
+ * and containing `why`, the old content intact, no temporary file left. */
+static void failing_save(const char *why)
+{
+    char path[300];
+    og_error err;
+    og_status st;
+    char *c;
+    static char big[100000];
+    path_in(path, sizeof path, "keep.ork");
+    write_file(path, old_text);
+    memset(big, 'n', sizeof big);
+    fault.active = 1;
+    st = og_file_write_atomic(path, big, sizeof big, &err);
+    fault.active = 0;
+    assert_int_equal(st, OG_ERR_IO);
+    print_message("%s\n", err.message);
+    assert_non_null(strstr(err.message, path));
+    assert_non_null(strstr(err.message, why));
+    assert_non_null(strstr(err.message, "the old file is untouched"));
+    assert_string_equal(err.where, path);
+    c = content(path);
+    assert_string_equal(c, old_text);
+    free(c);
+    assert_int_equal(temporaries(), 0);
+    unlink(path);
+    no_faults();
+}
+
+/* GIVEN the disk full after 4096 bytes, an I/O error at once, fsync failing and rename failing WHEN a
+ * 100 KB save goes over an existing file THEN each save returns OG_ERR_IO with the reason, the old file
+ * is intact and the temporary file is gone */
+static void test_injected_failures(void **state)
+{
+    (void)state;
+    no_faults();
+    fault.write_budget = 4096;
+    fault.write_errno = ENOSPC;
+    failing_save("write failed: No space left on device");
+    fault.write_budget = 0;
+    fault.write_errno = EIO;
+    failing_save("write failed: Input/output error");
+    fault.fsync_errno = EIO;
+    failing_save("fsync failed: Input/output error");
+    fault.rename_errno = EXDEV;
+    failing_save("rename failed: Invalid cross-device link");
+    /* a write that makes no progress ends the save instead of looping for ever */
+    fault.write_zero = 1;
+    failing_save("write failed: nothing written");
+}
+
+/* GIVEN writes that are interrupted once (EINTR) and then come 7 bytes at a time THEN the save still
+ * writes everything */
+static void test_interrupted_and_short_writes(void **state)
+{
+    char path[300];
+    og_error err;
+    char *c;
+    static char text[5000];
+    (void)state;
+    memset(text, 'a', sizeof text - 1);
+    path_in(path, sizeof path, "short.ork");
+    no_faults();
+    fault.active = 1;
+    fault.eintr_first = 1;
+    fault.short_writes = 1;
+    assert_int_equal(og_file_write_atomic(path, text, strlen(text), &err), OG_OK);
+    assert_true(fault.writes > 700);
+    no_faults();
+    c = content(path);
+    assert_string_equal(c, text);
+    free(c);
+    unlink(path);
+}
+
+/* GIVEN paths that cannot be written: under a regular file (ENOTDIR), in a directory that does not
+ * exist, over a directory THEN OG_ERR_IO naming the path and the reason, and what was there is as it
+ * was (the regular file, the directory and what it holds) */
+static void test_impossible_paths(void **state)
+{
+    char file[300], under[320], missing[320], dir[300], inside[320];
+    og_error err;
+    char *c;
+    struct stat st;
+    (void)state;
+    path_in(file, sizeof file, "plain-file");
+    write_file(file, old_text);
+    snprintf(under, sizeof under, "%s/design.ork", file);
+    assert_int_equal(og_file_write_atomic(under, "x", 1, &err), OG_ERR_IO);
+    print_message("%s\n", err.message);
+    assert_non_null(strstr(err.message, "Not a directory"));
+    c = content(file);
+    assert_string_equal(c, old_text);
+    free(c);
+
+    snprintf(missing, sizeof missing, "%s/no-such-dir/design.ork", tmpdir);
+    assert_int_equal(og_file_write_atomic(missing, "x", 1, &err), OG_ERR_IO);
+    print_message("%s\n", err.message);
+    assert_non_null(strstr(err.message, "No such file or directory"));
+
+    path_in(dir, sizeof dir, "a-directory");
+    assert_int_equal(mkdir(dir, 0755), 0);
+    snprintf(inside, sizeof inside, "%s/keep", dir);
+    write_file(inside, old_text);
+    assert_int_equal(og_file_write_atomic(dir, "x", 1, &err), OG_ERR_IO);
+    print_message("%s\n", err.message);
+    assert_non_null(strstr(err.message, "rename failed"));
+    assert_int_equal(stat(dir, &st), 0);
+    assert_true(S_ISDIR(st.st_mode));
+    c = content(inside);
+    assert_string_equal(c, old_text);
+    free(c);
+    assert_int_equal(temporaries(), 0);
+}
+
+/* ---- whole designs ---- */
+
+/* GIVEN a design saved to a file, then edited WHEN a save of it fails (the disk full half-way) THEN
+ * og_ork_save says why, the file on disk still loads and holds the design as it was; and the edit is
+ * not lost: the next save, to the same path, writes it */
+static void test_ork_save_fails_then_succeeds(void **state)
+{
+    static og_rocket r;
+    og_ork *o, *back;
+    og_error err;
+    char path[300];
+    uint16_t nose;
+    (void)state;
+    assert_int_equal(og_example_simple(&r), OG_OK);
+    assert_int_equal(og_ork_create(&r, &o, &err), OG_OK);
+    path_in(path, sizeof path, "rocket.ork");
+    assert_int_equal(og_ork_save(o, path, &err), OG_OK);
+    nose = og_rocket_find(og_ork_rocket(o), "Nose cone");
+    og_ork_rocket(o)->components[nose].u.transition.length = (og_real)0.25;
+    no_faults();
+    fault.active = 1;
+    fault.write_budget = 200;
+    assert_int_equal(og_ork_save(o, path, &err), OG_ERR_IO);
+    no_faults();
+    print_message("%s\n", err.message);
+    assert_non_null(strstr(err.message, "No space left on device"));
+    assert_int_equal(og_ork_load(path, &back, &err), OG_OK);
+    assert_near(og_ork_rocket(back)->components[og_rocket_find(og_ork_rocket(back), "Nose cone")].u.transition.length,
+                0.1, OG_REAL_EPS, 0);
+    og_ork_free(back);
+    assert_int_equal(temporaries(), 0);
+    assert_int_equal(og_ork_save(o, path, &err), OG_OK);
+    og_ork_free(o);
+    assert_int_equal(og_ork_load(path, &back, &err), OG_OK);
+    assert_near(og_ork_rocket(back)->components[og_rocket_find(og_ork_rocket(back), "Nose cone")].u.transition.length,
+                0.25, OG_REAL_EPS, 0);
+    og_ork_free(back);
+    unlink(path);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_atomic_replace),
+        cmocka_unit_test(test_new_file_mode),
+        cmocka_unit_test(test_save_through_symlink),
+        cmocka_unit_test(test_injected_failures),
+        cmocka_unit_test(test_interrupted_and_short_writes),
+        cmocka_unit_test(test_impossible_paths),
+        cmocka_unit_test(test_ork_save_fails_then_succeeds),
+    };
+    return cmocka_run_group_tests(tests, setup, teardown);
+}
