@@ -275,7 +275,8 @@ static void test_point_rules(void **state)
  * .eng file: the impulse, 5e307 N s, is finite, but the propellant left inside the segment came out
  * NaN, 2 f0 overflowing) THEN the motor's state at every quarter of the burn is finite, the propellant
  * between 0 and its initial mass. GIVEN the largest thrust over a very long burn, whose impulse is
- * infinite THEN og_motor_finish refuses it, OG_ERR_RANGE, saying why. GIVEN a delay too long to print
+ * infinite, and a motor too long for its inertia to be finite THEN og_motor_finish refuses them,
+ * OG_ERR_RANGE, saying why. GIVEN a delay too long to print
  * in tenths (1e300 s, as a .ork may store) THEN the common name says plugged, with no undefined
  * behaviour */
 static void test_huge_figures(void **state)
@@ -303,6 +304,15 @@ static void test_huge_figures(void **state)
     assert_int_equal(og_motor_finish(&motor, &err), OG_ERR_RANGE);
     assert_non_null(strstr(err.message, "the total impulse is not finite"));
     assert_false(motor.finished);
+    /* a motor 6.9e272 m long, as an .eng header may say (found by fuzz-motorfile): a finite size whose
+     * inertia is not; and in float the largest mass over a long motor */
+    og_motor_init(&motor);
+    motor.length = (og_real)(OG_REAL_IS_FLOAT ? 1e30 : 6.888e272);
+    assert_int_equal(og_motor_set_masses(&motor, 1, 2, &err), OG_OK);
+    assert_int_equal(og_motor_add_point(&motor, 0, 0, &err), OG_OK);
+    assert_int_equal(og_motor_add_point(&motor, 274, 0, &err), OG_OK);
+    assert_int_equal(og_motor_finish(&motor, &err), OG_ERR_RANGE);
+    assert_non_null(strstr(err.message, "has no finite inertia or CG"));
     og_motor_init(&motor);
     strcpy(motor.designation, "C6");
     og_motor_common_name(&motor, (og_real)(OG_REAL_IS_FLOAT ? 1e30 : 1e300), buf, sizeof buf);

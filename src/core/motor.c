@@ -209,6 +209,18 @@ og_status og_motor_finish(og_motor *m, og_error *err)
             if (m->mass[i] < 0) /* rounding */
                 m->mass[i] = 0;
     }
+    /* what a flight reads must be finite too: the state at every point of the curve (between them it
+     * is interpolated). A motor 6.9e272 m long (6888E272 mm in an .eng header) has a finite size and
+     * mass but an infinite inertia, m (3 r^2 + L^2) / 12 */
+    for (i = 0; i < n; i++) {
+        og_motor_state at;
+        og_motor_state_at(m, m->time[i], &at);
+        if (!is_finite(at.mass) || !is_finite(at.cg) || !is_finite(at.inertia_axial) ||
+            !is_finite(at.inertia_transverse))
+            return og_error_set(err, OG_ERR_RANGE,
+                                "a motor of %g m by %g m weighing %g kg has no finite inertia or CG at %g s",
+                                (double)m->length, (double)m->diameter, (double)at.mass, (double)m->time[i]);
+    }
     m->total_impulse = impulse;
     m->peak_thrust = peak;
     og_motor_digest(m, m->digest);
