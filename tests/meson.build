@@ -17,7 +17,20 @@ test_table = [
   ['aero-reference', files('test_aero_reference.c'), 'reference', true],
 ]
 
+# Replays every input the fuzz targets found that failed (tests/regress/<target>/) through the targets'
+# own bodies, with the ordinary compiler and no libFuzzer: it links the io layer's objects itself
+# because the targets use internals (the .ork field table, the serialiser) that libogive hides.
 if io_enabled
+  regress_exe = executable('test_regress',
+    files('test_regress.c', 'fuzz/fuzz_ork.c', 'fuzz/fuzz_motorfile.c', 'fuzz/fuzz_design.c',
+          'fuzz/fuzz-common.c') + io_sources,
+    include_directories: [inc, include_directories('.', '../src/io')],
+    link_with: libogive_core,
+    dependencies: [cmocka, libm] + io_deps,
+    c_args: ['-DOG_FUZZ_NO_MAIN', '-D_POSIX_C_SOURCE=200809L',
+             '-DOG_SOURCE_DIR="' + meson.project_source_root() + '"'])
+  test('regress', regress_exe, suite: 'io', timeout: 120)
+
   # Data safety: saves that fail. The io layer is linked in here too, with write, fsync and rename
   # wrapped (-Wl,--wrap) so that the test can make them fail (tests run as root: chmod stops nothing).
   save_exe = executable('test_save', files('test_save.c', 'og_test.c') + io_sources,
@@ -55,13 +68,35 @@ if cxx_found
 endif
 test('headers', find_program('check-headers.sh'), args: header_args, suite: 'build')
 
-# libFuzzer targets (clang, -Dfuzz=enabled): build/tests/fuzz-motorfile [CORPUS_DIR]
+# libFuzzer targets (clang, -Dfuzz=enabled): build/tests/fuzz-<name> [CORPUS_DIR ...]. The library is
+# compiled once more, instrumented (coverage for libFuzzer, ASan, UBSan) into a static archive that only
+# the targets link, so the rest of the build is as without fuzzing. `meson test --suite fuzz` runs each
+# target for a bounded time (tests/fuzz/run.sh; OG_FUZZ_SECONDS overrides the time).
 if get_option('fuzz').enabled() and io_enabled
   if cc.get_id() != 'clang'
     error('-Dfuzz=enabled needs clang (CC=clang)')
   endif
-  executable('fuzz-motorfile', files('fuzz/fuzz_motorfile.c'),
-    dependencies: [ogive_dep],
-    c_args: ['-fsanitize=fuzzer,address,undefined'],
-    link_args: ['-fsanitize=fuzzer,address,undefined'])
+  fuzz_sanitize = ['-fsanitize=address,undefined', '-fno-sanitize-recover=undefined']
+  libogive_fuzz = static_library('ogive-fuzz', core_sources + io_sources,
+    include_directories: [inc, include_directories('../src/io')],
+    c_args: fuzz_sanitize + ['-fsanitize=fuzzer-no-link', '-DOG_BUILDING_LIBRARY', '-D_POSIX_C_SOURCE=200809L'],
+    dependencies: io_deps + [libm])
+  fuzz_runner = find_program('fuzz/run.sh')
+  # [name, source, seconds in `meson test`]: the .ork and design targets do the most per input
+  fuzz_table = [
+    ['ork', files('fuzz/fuzz_ork.c'), 60],
+    ['design', files('fuzz/fuzz_design.c'), 60],
+    ['motorfile', files('fuzz/fuzz_motorfile.c'), 30],
+  ]
+  foreach f : fuzz_table
+    exe = executable('fuzz-' + f[0], f[1] + files('fuzz/fuzz-common.c'),
+      include_directories: [inc, include_directories('../src/io')],
+      link_with: libogive_fuzz,
+      dependencies: io_deps + [libm],
+      c_args: fuzz_sanitize + ['-fsanitize=fuzzer', '-D_POSIX_C_SOURCE=200809L'],
+      link_args: fuzz_sanitize + ['-fsanitize=fuzzer'])
+    test('fuzz-' + f[0], fuzz_runner,
+      args: [exe, f[0], f[2].to_string(), meson.project_source_root(), meson.current_build_dir()],
+      suite: 'fuzz', timeout: f[2] + 240)
+  endforeach
 endif

@@ -1,0 +1,113 @@
+/* libFuzzer target: any bytes through the .ork reader. The input is taken as a file's content, so the
+ * container detection sees it first: plain XML, gzip and ZIP inputs all reach their decoder, then the
+ * XML reader, the design reader and the validator. A file that loads is then put through what a user
+ * does next: every stored time series is read, and the document is written back in its container and
+ * read again, which must give the same design (the writer's oracle).
+ *
+ * Build with -Dfuzz=enabled under clang; run build/tests/fuzz-ork [CORPUS ...]. The inputs it found
+ * that failed are replayed by tests/test_regress.c from tests/regress/ork/. */
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <libxml/parser.h>
+#include "ogive/io.h"
+#include "ogive/ork.h"
+#include "ork-priv.h"
+#include "fuzz.h"
+
+static void oracle(const char *what, const og_error *err)
+{
+    og_fuzz_finding("fuzz-ork: %s%s%s", what, err ? ": " : "", err ? err->message : "");
+}
+
+/* Every failure must say something, in a terminated message that names the input. */
+static void check_error(og_status st, const og_error *err)
+{
+    if (st == OG_OK)
+        return;
+    if (err->status != st)
+        oracle("the error record's status differs from the one returned", err);
+    if (!memchr(err->message, 0, sizeof err->message) || !err->message[0])
+        oracle("an empty or unterminated error message", NULL);
+    if (!memchr(err->where, 0, sizeof err->where))
+        oracle("an unterminated error location", NULL);
+}
+
+void og_fuzz_ork(const uint8_t *data, size_t size)
+{
+    og_ork *ork = NULL, *again = NULL;
+    og_error err;
+    og_status st;
+    unsigned char *out = NULL;
+    size_t out_n = 0;
+    int i;
+
+    st = og_ork_load_memory(data, size, "fuzz.ork", &ork, &err);
+    check_error(st, &err);
+    if (st != OG_OK) {
+        if (ork)
+            oracle("a failed load returned a document", &err);
+        return;
+    }
+    for (i = 0; i < og_ork_sim_count(ork); i++) {
+        og_ork_series *series = NULL;
+        int b;
+        for (b = 0; b < 2; b++) {
+            st = og_ork_series_load(ork, i, b, &series, &err);
+            check_error(st, &err);
+            if (st == OG_OK) {
+                int c;
+                for (c = 0; c < series->columns; c++)
+                    if (!series->names[c] || og_ork_series_column(series, series->names[c]) < 0)
+                        oracle("a series column that cannot be found by its own name", NULL);
+                og_ork_series_free(series);
+            }
+        }
+    }
+    for (i = 0; i < og_ork_warning_count(ork); i++)
+        if (!og_ork_warning(ork, i))
+            oracle("a missing warning text", NULL);
+
+    /* written back as og_ork_save does, without the file */
+    {
+        void *loc = og_ork_c_locale_begin();
+        st = og_ork_update_tree(ork, &err);
+        og_ork_c_locale_end(loc);
+    }
+    if (st != OG_OK)
+        oracle("a loaded design cannot be written back", &err);
+    st = og_ork_serialise(ork, og_ork_container(ork), &out, &out_n, &err);
+    if (st != OG_OK)
+        oracle("a loaded document cannot be serialised", &err);
+    st = og_ork_load_memory(out, out_n, "fuzz-again.ork", &again, &err);
+    if (st != OG_OK)
+        oracle("what the writer wrote does not load", &err);
+    if (og_ork_container(again) != og_ork_container(ork))
+        oracle("the container changed in a round trip", NULL);
+    if (memcmp(og_ork_rocket(again), og_ork_rocket(ork), sizeof(og_rocket)) != 0)
+        oracle("the design changed in a round trip", NULL);
+    og_ork_free(again);
+    free(out);
+    og_ork_free(ork);
+}
+
+#ifndef OG_FUZZ_NO_MAIN
+int LLVMFuzzerInitialize(int *argc, char ***argv);
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+
+int LLVMFuzzerInitialize(int *argc, char ***argv)
+{
+    (void)argc;
+    (void)argv;
+    xmlInitParser();
+    return 0;
+}
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+    og_fuzz_ork(data, size);
+    return 0;
+}
+#endif

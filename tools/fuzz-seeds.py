@@ -1,0 +1,109 @@
+#!/usr/bin/env python3
+"""Builds extra fuzz seeds from ../shared/reference at run time, into a directory of the build.
+
+    tools/fuzz-seeds.py TARGET OUT_DIR [SHARED_DIR]
+
+TARGET is ork or motorfile (the design target's inputs are programs, not files: it has none). The
+reference files are never copied into the source tree and nothing here is committed. The .ork seeds
+are the reference designs cut down to what the reader reads (the stored time series and the decal
+images dropped, one simulation kept per design, so each seed is a few KiB and libFuzzer's mutations
+stay fast), each written in the three containers. The motor seeds are a spread of small .eng and .rse
+files. Prints how many seeds it wrote; writes nothing and says so when the reference folder is absent.
+"""
+import gzip
+import io
+import os
+import re
+import sys
+import zipfile
+
+ZIP_DATE = (2025, 1, 1, 0, 0, 0)
+
+
+def strip_design(xml):
+    """The design with its simulations' stored data removed and only the first simulation kept."""
+    xml = re.sub(rb"<databranch\b.*?</databranch>", b"", xml, flags=re.S)
+    first = xml.find(b"</simulation>")
+    end = xml.find(b"</simulations>")
+    if first >= 0 and end > first:
+        xml = xml[:first + len(b"</simulation>")] + xml[end:]
+    return xml
+
+
+def gz(data):
+    buf = io.BytesIO()
+    with gzip.GzipFile(fileobj=buf, mode="wb", mtime=0, filename="") as f:
+        f.write(data)
+    return buf.getvalue()
+
+
+def zipped(data):
+    buf = io.BytesIO()
+    with zipfile.ZipFile(buf, "w", zipfile.ZIP_DEFLATED) as z:
+        z.writestr(zipfile.ZipInfo("rocket.ork", ZIP_DATE), data, zipfile.ZIP_DEFLATED)
+    return buf.getvalue()
+
+
+def read_design(path):
+    with open(path, "rb") as f:
+        data = f.read()
+    if data[:4] == b"PK\x03\x04":
+        with zipfile.ZipFile(io.BytesIO(data)) as z:
+            names = [n for n in z.namelist() if n.endswith(".ork")]
+            return z.read("rocket.ork" if "rocket.ork" in names else names[0])
+    if data[:2] == b"\x1f\x8b":
+        return gzip.decompress(data)
+    return data
+
+
+def ork(shared, out):
+    designs = os.path.join(shared, "reference", "designs")
+    n = 0
+    for name in sorted(os.listdir(designs)):
+        if not name.endswith(".ork"):
+            continue
+        xml = strip_design(read_design(os.path.join(designs, name)))
+        base = name[:-4]
+        for suffix, data in ((".ork", xml), (".gz.ork", gz(xml)), (".zip.ork", zipped(xml))):
+            with open(os.path.join(out, base + suffix), "wb") as f:
+                f.write(data)
+            n += 1
+    return n
+
+
+def motorfile(shared, out, every=25, max_bytes=12000):
+    n = 0
+    for sub in ("thrustcurve-2010", "thrustcurve-2015"):
+        d = os.path.join(shared, "reference", "motors", sub)
+        files = sorted(f for f in os.listdir(d) if f.endswith((".eng", ".rse")))
+        for i, name in enumerate(files):
+            path = os.path.join(d, name)
+            if i % every or os.path.getsize(path) > max_bytes:
+                continue
+            with open(path, "rb") as f, open(os.path.join(out, sub + "-" + name), "wb") as g:
+                g.write(f.read())
+            n += 1
+    return n
+
+
+def main():
+    if len(sys.argv) < 3:
+        sys.exit(__doc__)
+    target, out = sys.argv[1], sys.argv[2]
+    shared = sys.argv[3] if len(sys.argv) > 3 else os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                                               "..", "..", "shared")
+    if not os.path.isdir(os.path.join(shared, "reference")):
+        print("fuzz-seeds: %s/reference is absent: no extra seeds" % shared)
+        return
+    os.makedirs(out, exist_ok=True)
+    if target == "ork":
+        n = ork(shared, out)
+    elif target == "motorfile":
+        n = motorfile(shared, out)
+    else:
+        n = 0
+    print("fuzz-seeds: %d %s seeds from %s/reference in %s" % (n, target, shared, out))
+
+
+if __name__ == "__main__":
+    main()
