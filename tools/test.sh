@@ -1,7 +1,9 @@
 #!/bin/sh
 # The whole test suite: install what is missing, then build and test three ways (default, real=float,
-# AddressSanitizer + UndefinedBehaviorSanitizer under clang), and cross-build the core for a
-# Cortex-M4F checking that it links no heap or stdio symbol. Build directories: build-test-*.
+# AddressSanitizer + UndefinedBehaviorSanitizer under clang), run the libFuzzer targets for a bounded
+# time (a clang -Dfuzz=enabled build, `meson test --suite fuzz`: about two minutes), and cross-build
+# the core for a Cortex-M4F checking that it links no heap or stdio symbol. Build directories:
+# build-test-*. OG_FUZZ_SECONDS=N runs each fuzz target N seconds instead.
 set -eu
 cd "$(dirname "$0")/.."
 tools/deps.sh
@@ -22,7 +24,7 @@ count() { # adds the counts of one `meson test` log
     skipped=$((skipped + ${sk:-0}))
 }
 
-run_build() { # name, meson options...
+run_build() { # name, meson options...; TEST_ARGS: more `meson test` arguments
     name=$1
     shift
     dir=build-test-$name
@@ -36,7 +38,8 @@ run_build() { # name, meson options...
         failed=$((failed + 1))
         return
     fi
-    meson test -C "$dir" --print-errorlogs --num-processes 2 >"$dir.test.log" 2>&1 || status=1
+    # shellcheck disable=SC2086
+    meson test -C "$dir" --print-errorlogs --num-processes 2 ${TEST_ARGS:-} >"$dir.test.log" 2>&1 || status=1
     grep -E '^ *[0-9]+/[0-9]+ ' "$dir.test.log" || true
     [ $status -eq 0 ] || sed -n '/^=* *[0-9]*\/[0-9]* .*FAIL/,$p' "$dir.test.log" | head -200
     count "$dir.test.log"
@@ -47,6 +50,9 @@ export ASAN_OPTIONS=detect_leaks=1
 run_build default
 run_build float -Dreal=float
 CC=clang run_build sanitize -Db_sanitize=address,undefined -Db_lundef=false
+# the fuzz targets (their regression inputs are replayed in every build above, by test_regress)
+TEST_ARGS="--suite fuzz" CC=clang run_build fuzz -Dfuzz=enabled
+grep -h "executions in" build-test-fuzz/meson-logs/testlog.txt 2>/dev/null | sort -u || true
 
 echo "== cortex-m4f cross build of the core"
 dir=build-test-arm
