@@ -132,13 +132,14 @@ static void test_multilevel(void **state)
     assert_near(e, -6, OG_TOL(1e-6), 0);
 }
 
-/* GIVEN a two-level profile whose directions differ by more than a turn, up to 1e30 rad (valid: any
- * finite direction is) WHEN the wind between the levels is asked for THEN it comes back, finite, and
- * a difference of 2 pi + 0.5 rad turns the shorter way, 0.5 rad. Found by fuzz-design: the direction
- * was brought into -pi..pi by steps of 2 pi, which never ends once 2 pi is below the value's precision. */
+/* GIVEN a two-level profile whose directions differ by more than a turn, up to 1e300 rad (3e38 in the
+ * float build; valid: any finite direction is) WHEN the wind between the levels is asked for THEN it
+ * comes back, finite, and a difference of 2 pi + 0.5 rad turns the shorter way, 0.5 rad. Found by
+ * fuzz-design: the direction was brought into -pi..pi by steps of 2 pi, which never ends once 2 pi is
+ * below the value's precision. */
 static void test_multilevel_huge_direction(void **state)
 {
-    static const double huge[] = { 1e30, -1e30, 1e300, 4.0 * PI + 0.5 };
+    static const double huge[] = { 1e30, -1e30, OG_REAL_IS_FLOAT ? 3e38 : 1e300, 4.0 * PI + 0.5 };
     og_launch l;
     og_wind w;
     og_real e, n;

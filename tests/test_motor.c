@@ -317,8 +317,8 @@ static void test_huge_figures(void **state)
     strcpy(motor.designation, "C6");
     og_motor_common_name(&motor, (og_real)(OG_REAL_IS_FLOAT ? 1e30 : 1e300), buf, sizeof buf);
     assert_string_equal(buf, "C6-P");
-    og_motor_common_name(&motor, (og_real)99999999.0, buf, sizeof buf);
-    assert_string_equal(buf, "C6-99999999");
+    og_motor_common_name(&motor, (og_real)9999999.0, buf, sizeof buf); /* exact in float too */
+    assert_string_equal(buf, "C6-9999999");
 }
 
 /* GIVEN the test vectors of RFC 1321 appendix A.5 WHEN hashed THEN the RFC's sums */
