@@ -1,6 +1,7 @@
 /* Reading OpenRocket .ork files: containers (plain, gzip, ZIP), the design, the motor configurations,
  * the simulations and their stored results. */
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -457,7 +458,10 @@ static const char *attr(xmlNodePtr n, const char *name, char *buf, size_t size)
     return buf;
 }
 
-/* Parses a whole string as a finite number. */
+/* The largest magnitude an og_real holds: a float build cannot keep 1e300 (it would become inf). */
+#define REAL_LIMIT (OG_REAL_IS_FLOAT ? (double)FLT_MAX : DBL_MAX)
+
+/* Parses a whole string as a finite number that og_real can hold. */
 static int parse_real(const char *s, double *v)
 {
     char *end;
@@ -471,7 +475,17 @@ static int parse_real(const char *s, double *v)
     *v = strtod(s, &end);
     while (*end == ' ')
         end++;
-    return *end == 0 && errno != ERANGE && isfinite(*v);
+    return *end == 0 && errno != ERANGE && isfinite(*v) && fabs(*v) <= REAL_LIMIT;
+}
+
+/* Whether the string is a finite double too large for og_real (for a precise message). */
+static int too_large_for_real(const char *s)
+{
+    char *end;
+    double v;
+    errno = 0;
+    v = strtod(s, &end);
+    return *s && *end == 0 && errno != ERANGE && isfinite(v) && fabs(v) > REAL_LIMIT;
 }
 
 /* Appends "/name[i]" to the path (i counted among same-named siblings), returns the old length. */
@@ -552,7 +566,11 @@ static og_status read_field(reader *r, xmlNodePtr n, og_component *c, const og_f
     case OG_F_DEG:
     case OG_F_OPT:
         if (!parse_real(buf, &v) || v != v) {
-            st = fail(r, OG_ERR_PARSE, n, "'%s' is not a number", buf);
+            if (too_large_for_real(buf))
+                st = fail(r, OG_ERR_PARSE, n, "'%s' is too large for this build (single precision: at most %g)", buf,
+                          REAL_LIMIT);
+            else
+                st = fail(r, OG_ERR_PARSE, n, "'%s' is not a number", buf);
             break;
         }
         *real = (og_real)(f->type == OG_F_DEG ? v * DEG : v);
