@@ -16,8 +16,11 @@ extern "C" {
 OG_EXPORT OG_CHECK_RESULT og_status og_file_read(const char *path, size_t max_bytes, char **data, size_t *size,
                                                  og_error *err);
 
-/* Writes `size` bytes to `path` atomically: a temporary file in the same directory, fsync, rename.
- * On failure the old file is untouched and err says why. */
+/* Writes `size` bytes to `path` atomically: a temporary file in the same directory, fsync, rename,
+ * fsync of the directory. The new file keeps the old one's permissions (and owner, where the process
+ * may set it); a new file gets 0666 less the umask. Through a symbolic link the file it points to is
+ * replaced and the link stays. On failure the old file is untouched, no temporary file is left and
+ * err says why (OG_ERR_IO with the system's reason). */
 OG_EXPORT OG_CHECK_RESULT og_status og_file_write_atomic(const char *path, const void *data, size_t size,
                                                          og_error *err);
 

@@ -110,7 +110,9 @@ OG_EXPORT OG_CHECK_RESULT og_status og_motor_add_point(og_motor *m, og_real time
  * to the next is dropped. Then the propellant mass curve is filled (unless given), and total impulse,
  * peak thrust and the digest are computed. Needs at least two points after the clean-up
  * (OG_ERR_INVALID), a non-negative diameter and length, and valid masses (OG_ERR_RANGE); the inserted
- * point may need one more than OG_MAX_CURVE_POINTS (OG_ERR_FULL). */
+ * point may need one more than OG_MAX_CURVE_POINTS (OG_ERR_FULL). A curve whose total impulse, or whose
+ * mass, CG or inertia at one of its points, is not finite (sizes or thrusts near the top of og_real's
+ * range) is OG_ERR_RANGE. */
 OG_EXPORT OG_CHECK_RESULT og_status og_motor_finish(og_motor *m, og_error *err);
 
 /* ---- figures (after og_motor_finish) ---- */

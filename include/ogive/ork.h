@@ -57,8 +57,14 @@ typedef struct og_ork_series {
 typedef struct og_ork og_ork;
 
 /* Loads a .ork file; the container is detected from the content. Fills err with the file, the XML
- * line or the element path (e.g. "rocket/stage[1]/bodytube[2]/length") and what is wrong. Warnings
- * (newer format, unknown finish, pods ignored ...) are collected, see og_ork_warning. */
+ * line or the element path (e.g. "rocket/stage[1]/bodytube[2]/length"; its head elided, ".../", when
+ * it is too long to leave room for the reason) and what is wrong. Warnings (newer format, unknown
+ * finish, pods ignored ...) are collected, see og_ork_warning.
+ * Hostile files: nothing outside the file is ever read (no DTD, no external entity, no network);
+ * references to entities the file declares are left unexpanded (libxml2 refuses nested expansions);
+ * a file, a gzip stream or a ZIP entry over 256 MiB is refused (OG_ERR_RANGE), as are components
+ * nested deeper than 32 levels and more than OG_MAX_COMPONENTS of them; a component's number must be
+ * finite and fit og_real (a launch condition that is not is skipped, its default kept). */
 OG_EXPORT OG_CHECK_RESULT og_status og_ork_load(const char *path, og_ork **ork, og_error *err);
 
 /* The same from bytes in memory; `name` is used in messages. */
@@ -85,15 +91,19 @@ OG_EXPORT int og_ork_warning_count(const og_ork *ork);
 OG_EXPORT const char *og_ork_warning(const og_ork *ork, int index);
 
 /* Reads stored time series `branch` (0: the first, the sustainer) of simulation `sim`. The caller
- * frees it with og_ork_series_free. OG_ERR_NOT_FOUND when the simulation stored no data. */
+ * frees it with og_ork_series_free. OG_ERR_NOT_FOUND when the simulation stored no data; OG_ERR_RANGE
+ * for more than 4096 columns or a series that would take more than 256 MiB. */
 OG_EXPORT OG_CHECK_RESULT og_status og_ork_series_load(const og_ork *ork, int sim, int branch,
                                                        og_ork_series **series, og_error *err);
 OG_EXPORT void og_ork_series_free(og_ork_series *series);
 /* Index of the column called `name`, -1 if none. */
 OG_EXPORT int og_ork_series_column(const og_ork_series *series, const char *name);
 
-/* Saves to `path` atomically, in the container given (or as loaded with OG_CONTAINER_PLAIN ... see
- * og_ork_save_as), keeping every element and ZIP entry ogive does not model. */
+/* Saves to `path` atomically (og_file_write_atomic), in the container given (or as loaded with
+ * OG_CONTAINER_PLAIN ... see og_ork_save_as), keeping every element and ZIP entry ogive does not model.
+ * Text that is not UTF-8, or holds characters XML forbids, is written with U+FFFD in their place, so
+ * that the file always loads again. A failed save leaves the file on disk as it was; the document
+ * keeps the edits, and the next save writes them. */
 OG_EXPORT OG_CHECK_RESULT og_status og_ork_save(og_ork *ork, const char *path, og_error *err);
 OG_EXPORT OG_CHECK_RESULT og_status og_ork_save_as(og_ork *ork, const char *path, og_container container,
                                                    og_error *err);

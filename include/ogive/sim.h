@@ -69,7 +69,9 @@ typedef struct og_model {
 
 /* Compiles `rocket` with configuration `config` (-1: none). motors[i] is the motor for
  * rocket->configs[config].slots[i] (NULL: none in that mount). Everything geometric is computed here:
- * layout, masses, the aerodynamic model of each stack of stages, motor positions, recovery drag areas. */
+ * layout, masses, the aerodynamic model of each stack of stages, motor positions, recovery drag areas.
+ * A design og_rocket_validate refuses is refused with its error; so is a stage with no mass once its
+ * motors burn out (OG_ERR_RANGE, err.component the stage). */
 OG_EXPORT OG_CHECK_RESULT og_status og_model_compile(og_model *model, const og_rocket *rocket, int config,
                                                      const og_motor *const *motors, og_error *err);
 
@@ -235,7 +237,8 @@ OG_EXPORT OG_CHECK_RESULT og_status og_sim_init(og_sim *sim, const og_model *mod
 
 /* Advances one step. Returns the number of events the step raised (written to events, up to max,
  * may be NULL), or a negative og_status when the flight failed; 0 also when the flight is over
- * (see sim->done). */
+ * (see sim->done). OG_ERR_STATE (also in sim->status, with an end event) when the state stops being
+ * finite, which only a degenerate design does; the summary keeps the figures of the last good step. */
 OG_EXPORT int og_sim_step(og_sim *sim, og_sim_event *events, int max);
 
 /* Flies to the end (ground hit of the main branch and every separated stage, max time or a stop). */
