@@ -1,9 +1,10 @@
 /* Hostile .ork files: each must give a clear error or a clean load, never a crash, a hang, a fetch
  * from the network or a memory bomb. External entities and DTDs (never loaded, never fetched),
  * entity expansion (the billion laughs, the quadratic blow-up), wide stored series, deep nesting, a
- * 100 MB file, NaN / infinite / huge / negative numbers in every numeric field of every component
- * kind (table-driven from the reader's own field table, src/io/ork-fields.c), names that are not
- * UTF-8. ZIP and gzip bombs and 10,000 components are in test_ork.c. */
+ * 100 MB file, ZIP entries that lie about their size, NaN / infinite / huge / negative numbers in
+ * every numeric field of every component kind (table-driven from the reader's own field table,
+ * src/io/ork-fields.c), names that are not UTF-8. The other ZIP and gzip bombs and 10,000
+ * components are in test_ork.c. */
 #include <errno.h>
 #include <fcntl.h>
 #include <math.h>
@@ -383,6 +384,74 @@ static void test_series_bombs(void **state)
         og_ork_free(o);
         free(t.s);
     }
+}
+
+/* A ZIP of one entry, rocket.ork, written by hand: `data` (n bytes, deflated unless stored) declared
+ * as `declared` bytes uncompressed in both headers. */
+static unsigned char *zip_one(const unsigned char *data, size_t n, int deflated, unsigned declared, size_t *out_n)
+{
+    size_t k = 0, cd;
+    unsigned char *z = malloc(n + 256);
+#define PUT16(v) do { z[k++] = (unsigned char)((v) & 0xff); z[k++] = (unsigned char)(((v) >> 8) & 0xff); } while (0)
+#define PUT32(v) do { PUT16((v) & 0xffff); PUT16(((unsigned)(v) >> 16) & 0xffff); } while (0)
+    PUT32(0x04034b50u); PUT16(20); PUT16(0); PUT16(deflated ? 8 : 0); PUT16(0); PUT16(0);
+    PUT32(0); PUT32((unsigned)n); PUT32(declared); PUT16(10); PUT16(0);
+    memcpy(z + k, "rocket.ork", 10); k += 10;
+    memcpy(z + k, data, n); k += n;
+    cd = k;
+    PUT32(0x02014b50u); PUT16(20); PUT16(20); PUT16(0); PUT16(deflated ? 8 : 0); PUT16(0); PUT16(0);
+    PUT32(0); PUT32((unsigned)n); PUT32(declared); PUT16(10); PUT16(0); PUT16(0); PUT16(0); PUT16(0);
+    PUT32(0); PUT32(0);
+    memcpy(z + k, "rocket.ork", 10); k += 10;
+    {
+        unsigned cd_size = (unsigned)(k - cd), cd_at = (unsigned)cd;
+        PUT32(0x06054b50u); PUT16(0); PUT16(0); PUT16(1); PUT16(1); PUT32(cd_size); PUT32(cd_at); PUT16(0);
+    }
+#undef PUT16
+#undef PUT32
+    *out_n = k;
+    return z;
+}
+
+/* GIVEN ZIP entries that lie about their size: 300 MiB of zeros deflated to 300 KB under a header
+ * declaring 1 KiB (a bomb the declared-size check alone would let through), and a stored entry
+ * declaring more than it holds THEN both are refused as corrupt, the first once its 1 KiB is read
+ * (minizip inflates no further than the declared size, the CRC then fails), at once (test_ork has
+ * the entry that declares 10 GB, the truncated archive and the gzip bomb) */
+static void test_zip_entry_lies(void **state)
+{
+    size_t n = (size_t)300 << 20, zn, raw_n;
+    unsigned char *zeros = calloc(1, n), *raw, *zip;
+    z_stream z;
+    og_ork *o;
+    og_error err;
+    double t0;
+    (void)state;
+    memset(&z, 0, sizeof z);
+    assert_int_equal(deflateInit2(&z, 9, Z_DEFLATED, -15, 9, Z_DEFAULT_STRATEGY), Z_OK);
+    raw = malloc(deflateBound(&z, (uLong)n));
+    z.next_in = zeros;
+    z.avail_in = (uInt)n;
+    z.next_out = raw;
+    z.avail_out = (uInt)deflateBound(&z, (uLong)n);
+    assert_int_equal(deflate(&z, Z_FINISH), Z_STREAM_END);
+    raw_n = z.total_out;
+    deflateEnd(&z);
+    free(zeros);
+    zip = zip_one(raw, raw_n, 1, 1024, &zn);
+    free(raw);
+    t0 = now();
+    assert_int_equal(og_ork_load_memory(zip, zn, "lies.ork", &o, &err), OG_ERR_PARSE);
+    print_message("ZIP bomb declaring 1 KiB (%zu bytes): %s (%.3f s)\n", zn, err.message, now() - t0);
+    assert_non_null(strstr(err.message, "lies.ork: ZIP entry 'rocket.ork' fails its check (CRC or size)"));
+    assert_true(now() - t0 < 5.0);
+    free(zip);
+
+    zip = zip_one((const unsigned char *)"<openrocket/>", 13, 0, 4096, &zn);
+    assert_int_equal(og_ork_load_memory(zip, zn, "short.ork", &o, &err), OG_ERR_PARSE);
+    print_message("ZIP entry declaring more than it holds: %s\n", err.message);
+    assert_non_null(strstr(err.message, "short.ork: ZIP entry 'rocket.ork'"));
+    free(zip);
 }
 
 /* ---- nesting and size ---- */
@@ -834,6 +903,7 @@ int main(void)
         cmocka_unit_test(test_external_entities_not_fetched),
         cmocka_unit_test(test_entity_expansion),
         cmocka_unit_test(test_series_bombs),
+        cmocka_unit_test(test_zip_entry_lies),
         cmocka_unit_test(test_deep_nesting),
         cmocka_unit_test(test_100mb_file),
         cmocka_unit_test(test_bad_numbers_every_field),
