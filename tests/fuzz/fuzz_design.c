@@ -337,8 +337,9 @@ static void check_summary(const og_sim *sim)
         finite_or_die((double)s->events[i].altitude, "an event's altitude");
         if ((unsigned)s->events[i].type >= OG_SIM_EVENT_COUNT)
             finding("an event of unknown type", NULL);
-        rod |= s->events[i].type == OG_SIM_ROD_CLEARED;
-        deployed |= s->events[i].type == OG_SIM_DEPLOYMENT;
+        rod |= s->events[i].type == OG_SIM_ROD_CLEARED && s->events[i].branch == 0;
+        /* the summary's deployment velocity is the main flight's, as OpenRocket's */
+        deployed |= s->events[i].type == OG_SIM_DEPLOYMENT && s->events[i].branch == 0;
     }
     if (rod)
         finite_or_die((double)s->rod_velocity, "summary.rod_velocity after the rod was cleared");
