@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 #include "ogive/io.h"
 
@@ -127,17 +128,21 @@ og_status og_file_read(const char *path, size_t max_bytes, char **data, size_t *
  * file; the caller gives it the old file's mode. Returns the descriptor, or -1 with errno. */
 static int create_temporary(const char *dest, char **tmp)
 {
-    static unsigned counter; /* a race between threads only costs a retry: O_EXCL decides */
     size_t len = strlen(dest) + 48;
-    int attempt;
+    unsigned attempt, stamp;
+    struct timespec now;
     *tmp = malloc(len);
     if (!*tmp) {
         errno = ENOMEM;
         return -1;
     }
+    /* no counter kept between calls (the io layer is used from several threads): the clock's
+     * nanoseconds tell two saves apart, and O_EXCL decides when they do not */
+    clock_gettime(CLOCK_REALTIME, &now);
+    stamp = (unsigned)now.tv_nsec;
     for (attempt = 0; attempt < 100; attempt++) {
         int fd;
-        snprintf(*tmp, len, "%s.tmp-%ld-%u", dest, (long)getpid(), counter++);
+        snprintf(*tmp, len, "%s.tmp-%ld-%u", dest, (long)getpid(), stamp + attempt * 7919u);
         fd = open(*tmp, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
         if (fd >= 0 || errno != EEXIST)
             return fd;
