@@ -50,10 +50,10 @@ static const char *path_tail(const char *path, size_t room, char *buf, size_t si
 {
     size_t n = strlen(path);
     const char *p;
+    if (room < 24)
+        room = 24; /* a long reason keeps some of the path anyway */
     if (n < room)
         return path;
-    if (room < 24)
-        room = 24;
     p = path + n - (room - 5);
     while (*p && *p != '/')
         p++;
