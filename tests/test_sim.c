@@ -367,6 +367,326 @@ static void test_no_ignition(void **state)
     assert_near(sim.summary.apogee, 0, 0, 0);
 }
 
+/* ---- robustness: hostile designs and conditions end with a clear status, bounded, no NaN ---- */
+
+/* Flies to the end with at most `cap` steps and checks what every hostile flight must give: done, a
+ * status (OG_OK, or OG_ERR_STATE when the state blew up), an end event, fewer steps than the cap and
+ * no NaN or infinity in the figures of the summary (rod, deployment velocity and optimum delay are NaN
+ * by definition while their event has not come). Returns the status. */
+static og_status fly_bounded(int cap)
+{
+    og_status st = OG_OK;
+    int i, end = 0, rod = 0;
+    for (i = 0; i < cap && !sim.done; i++) {
+        int r = og_sim_step(&sim, NULL, 0);
+        if (r < 0) {
+            st = (og_status)r;
+            break;
+        }
+    }
+    assert_true(sim.done);
+    assert_true(st == OG_OK || st == OG_ERR_STATE);
+    assert_int_equal(sim.status, st);
+    assert_true(sim.summary.steps < cap);
+    for (i = 0; i < sim.summary.event_count; i++) {
+        end |= sim.summary.events[i].type == OG_SIM_END;
+        rod |= sim.summary.events[i].type == OG_SIM_ROD_CLEARED;
+        assert_true(isfinite((double)sim.summary.events[i].time) && isfinite((double)sim.summary.events[i].altitude));
+    }
+    assert_true(end);
+    assert_true(isfinite((double)sim.summary.apogee) && isfinite((double)sim.summary.apogee_time));
+    assert_true(isfinite((double)sim.summary.max_velocity) && isfinite((double)sim.summary.max_acceleration));
+    assert_true(isfinite((double)sim.summary.max_mach) && isfinite((double)sim.summary.flight_time));
+    assert_true(isfinite((double)sim.summary.ground_hit_velocity));
+    assert_true(isfinite((double)sim.summary.landing_east) && isfinite((double)sim.summary.landing_north));
+    if (rod)
+        assert_true(isfinite((double)sim.summary.rod_velocity));
+    return st;
+}
+
+static int has_event(og_sim_event_type type)
+{
+    int i;
+    for (i = 0; i < sim.summary.event_count; i++)
+        if (sim.summary.events[i].type == type)
+            return 1;
+    return 0;
+}
+
+/* GIVEN the finless (unstable) example of test_unstable WHEN flown off a tilted rod into a strong gusty
+ * wind, and in vacuum THEN each flight ends bounded with a status, and no NaN reaches the summary */
+static void test_unstable_conditions(void **state)
+{
+    og_error err;
+    const og_motor *motors[1] = { &motor };
+    og_motor_slot slot;
+    int config, k;
+    (void)state;
+    make_motor(6.0, 1.5, 0.012, 0.024);
+    assert_int_equal(og_example_simple(&rocket), OG_OK);
+    assert_int_equal(og_rocket_remove(&rocket, og_rocket_find(&rocket, "Trapezoidal fin set")), OG_OK);
+    assert_int_equal(og_rocket_add_config(&rocket, "test", &config), OG_OK);
+    memset(&slot, 0, sizeof slot);
+    slot.delay = 3;
+    slot.ignition_event = OG_EVENT_AUTOMATIC;
+    assert_int_equal(og_rocket_set_motor(&rocket, config, og_rocket_find(&rocket, "Motor mount"), &slot), OG_OK);
+    assert_int_equal(og_model_compile(&model, &rocket, config, motors, &err), OG_OK);
+    for (k = 0; k < 3; k++) {
+        og_sim_config cfg;
+        memset(&cfg, 0, sizeof cfg);
+        og_launch_defaults(&launch);
+        if (k == 0) {
+            launch.rod_angle = (og_real)(20 * M_PI / 180);
+            launch.wind_speed = 12;
+            launch.wind_turbulence = (og_real)0.4;
+        } else if (k == 1) {
+            launch.rod_length = 0;
+            launch.into_wind = 0;
+            launch.wind_speed = 25;
+        } else {
+            cfg.vacuum = 1;
+        }
+        assert_int_equal(og_sim_init(&sim, &model, &launch, &cfg, &err), OG_OK);
+        (void)fly_bounded(200000);
+        print_message("unstable, conditions %d: %d steps, apogee %.1f m, %s\n", k, sim.summary.steps,
+                      (double)sim.summary.apogee, has_event(OG_SIM_UNSTABLE) ? "unstable event" : "no unstable event");
+    }
+}
+
+/* GIVEN the example rocket (about 65 g with the motor) on a motor of 0.2 N, a third of its weight
+ * THEN it never leaves the pad: no liftoff, no rod clearance, the flight ends at burnout with status
+ * OK, apogee 0, within a few dozen steps */
+static void test_motor_too_weak(void **state)
+{
+    og_sim_config cfg;
+    og_error err;
+    (void)state;
+    make_motor(0.2, 1.0, 0.012, 0.024);
+    compile(3.0);
+    memset(&cfg, 0, sizeof cfg);
+    og_launch_defaults(&launch);
+    assert_int_equal(og_sim_init(&sim, &model, &launch, &cfg, &err), OG_OK);
+    assert_int_equal(fly_bounded(1000), OG_OK);
+    assert_false(has_event(OG_SIM_LIFTOFF));
+    assert_false(has_event(OG_SIM_ROD_CLEARED));
+    assert_true(has_event(OG_SIM_BURNOUT));
+    assert_near(sim.summary.apogee, 0, 0, 1e-9);
+    assert_true(isnan((double)sim.summary.rod_velocity));
+}
+
+/* GIVEN a motor just strong enough to lift the example off (0.8 N against about 0.64 N of weight) for
+ * 0.3 s on a 2 m rod THEN it rises a little, slides back down the rod and the flight ends with the
+ * ground hit, never having cleared the rod, bounded, no NaN */
+static void test_motor_falls_back_on_rod(void **state)
+{
+    og_sim_config cfg;
+    og_error err;
+    (void)state;
+    make_motor(0.8, 0.3, 0.012, 0.024);
+    compile(-1);
+    memset(&cfg, 0, sizeof cfg);
+    og_launch_defaults(&launch);
+    launch.rod_length = 2;
+    assert_int_equal(og_sim_init(&sim, &model, &launch, &cfg, &err), OG_OK);
+    assert_int_equal(fly_bounded(5000), OG_OK);
+    print_message("falls back: apogee %.4f m, %d steps, flight %.2f s\n", (double)sim.summary.apogee,
+                  sim.summary.steps, (double)sim.summary.flight_time);
+    assert_true(has_event(OG_SIM_LIFTOFF));
+    assert_false(has_event(OG_SIM_ROD_CLEARED));
+    assert_true(has_event(OG_SIM_GROUND_HIT));
+    assert_true(sim.summary.apogee > 0 && sim.summary.apogee < 2);
+}
+
+/* Every component of the design massless (densities 0, the wadding's mass 0) */
+static void weightless(og_rocket *r)
+{
+    uint16_t k;
+    for (k = OG_ROOT; k != OG_NONE; k = og_rocket_next(r, k, NULL)) {
+        og_component *c = &r->components[k];
+        c->material.density = 0;
+        if (c->kind == OG_KIND_MASS)
+            c->u.mass.mass = 0;
+        if (c->kind == OG_KIND_PARACHUTE)
+            c->u.parachute.line_material.density = 0;
+        if (c->kind == OG_KIND_TRAPEZOID_FINS)
+            c->u.fins.fillet_density = 0;
+    }
+}
+
+/* The weightless example with a motor of the given masses in its mount (delay 3 s), compiled. */
+static og_status compile_weightless(double propellant, double total, int with_motor, og_error *err)
+{
+    const og_motor *motors[1] = { &motor };
+    og_motor_slot slot;
+    int config;
+    make_motor(6.0, 1.5, propellant, total);
+    assert_int_equal(og_example_simple(&rocket), OG_OK);
+    weightless(&rocket);
+    assert_int_equal(og_rocket_validate(&rocket, err), OG_OK);
+    assert_int_equal(og_rocket_add_config(&rocket, "test", &config), OG_OK);
+    memset(&slot, 0, sizeof slot);
+    slot.delay = 3;
+    slot.ignition_event = OG_EVENT_AUTOMATIC;
+    assert_int_equal(og_rocket_set_motor(&rocket, config, og_rocket_find(&rocket, "Motor mount"), &slot), OG_OK);
+    return og_model_compile(&model, &rocket, with_motor ? config : -1, motors, err);
+}
+
+/* GIVEN the example design with every density and mass 0 WHEN it is compiled without a motor, with a
+ * massless motor, and with a motor that is all propellant THEN the compiler refuses it, OG_ERR_RANGE
+ * naming the stage that has no mass once its motors burn out (it once compiled, and the first step's
+ * 0/0 ended the flight with a bare OG_ERR_STATE) */
+static void test_zero_mass(void **state)
+{
+    static const double masses[3][3] = { { 0, 0, 0 }, { 0, 0, 1 }, { 0.024, 0.024, 1 } };
+    og_error err;
+    int k;
+    (void)state;
+    for (k = 0; k < 3; k++) {
+        assert_int_equal(compile_weightless(masses[k][0], masses[k][1], (int)masses[k][2], &err), OG_ERR_RANGE);
+        assert_int_equal(err.component, og_rocket_find(&rocket, "Sustainer"));
+        assert_non_null(strstr(err.message, "stage 'Sustainer' has no mass once its motors burn out"));
+    }
+}
+
+/* GIVEN the weightless example with an ordinary motor (24 g, 12 g of casing), the only mass: the CG at
+ * the tail behind the CP, and so little inertia (1e-5 kg m^2) that it tumbles at a hundred rad/s
+ * THEN it flies to the ground, unstable event raised, status OK, no NaN. The pitch and yaw damping,
+ * quadratic in the rate, is stiff at such rates: without a step limit from it the rate went from 54 to
+ * 1e60 rad/s in two steps of 5 ms and the flight ended OG_ERR_STATE */
+static void test_massless_airframe(void **state)
+{
+    og_sim_config cfg;
+    og_error err;
+    (void)state;
+    if (compile_weightless(0.012, 0.024, 1, &err) != OG_OK)
+        fail_msg("%s", err.message);
+    memset(&cfg, 0, sizeof cfg);
+    og_launch_defaults(&launch);
+    assert_int_equal(og_sim_init(&sim, &model, &launch, &cfg, &err), OG_OK);
+    assert_int_equal(fly_bounded(200000), OG_OK);
+    print_message("massless airframe: %d steps, apogee %.1f m\n", sim.summary.steps, (double)sim.summary.apogee);
+    assert_true(has_event(OG_SIM_UNSTABLE));
+    assert_true(has_event(OG_SIM_GROUND_HIT));
+}
+
+/* GIVEN fins of zero span THEN validation refuses a trapezoidal or elliptical set naming "height", and
+ * a free-form outline lying flat on the root (every point at y = 0) naming "finpoints" (the validator
+ * once accepted it and og_model_compile then refused it, "its outline is not valid"); fins of a tiny
+ * span, 1 um, are valid and fly safely: bounded, no NaN */
+static void test_zero_span_fins(void **state)
+{
+    og_error err;
+    uint16_t fins;
+    og_component c;
+    og_sim_config cfg;
+    const og_motor *motors[1] = { &motor };
+    og_motor_slot slot;
+    int config;
+    (void)state;
+    assert_int_equal(og_example_simple(&rocket), OG_OK);
+    fins = og_rocket_find(&rocket, "Trapezoidal fin set");
+    rocket.components[fins].u.fins.height = 0;
+    assert_int_equal(og_rocket_validate(&rocket, &err), OG_ERR_RANGE);
+    assert_int_equal(err.component, fins);
+    assert_string_equal(err.where, "height");
+    rocket.components[fins].kind = OG_KIND_ELLIPTICAL_FINS;
+    assert_int_equal(og_rocket_validate(&rocket, &err), OG_ERR_RANGE);
+    assert_string_equal(err.where, "height");
+
+    /* the free-form outline on the root line */
+    assert_int_equal(og_example_simple(&rocket), OG_OK);
+    assert_int_equal(og_rocket_remove(&rocket, og_rocket_find(&rocket, "Trapezoidal fin set")), OG_OK);
+    assert_int_equal(og_component_defaults(&c, OG_KIND_FREEFORM_FINS), OG_OK);
+    c.position.method = OG_AXIAL_BOTTOM;
+    c.u.fins.count = 3;
+    c.u.fins.point_count = 3;
+    c.u.fins.points[0].x = 0;
+    c.u.fins.points[0].y = 0;
+    c.u.fins.points[1].x = (og_real)0.025;
+    c.u.fins.points[1].y = 0;
+    c.u.fins.points[2].x = (og_real)0.05;
+    c.u.fins.points[2].y = 0;
+    assert_int_equal(og_rocket_add(&rocket, og_rocket_find(&rocket, "Body tube"), OG_NONE, &c, &fins, &err), OG_OK);
+    assert_int_equal(og_rocket_validate(&rocket, &err), OG_ERR_RANGE);
+    assert_int_equal(err.component, fins);
+    assert_string_equal(err.where, "finpoints");
+    print_message("flat free-form fins: %s\n", err.message);
+
+    /* a span of 1 um: valid, and flown */
+    rocket.components[fins].u.fins.points[1].y = (og_real)1e-6;
+    assert_int_equal(og_rocket_validate(&rocket, &err), OG_OK);
+    make_motor(6.0, 1.5, 0.012, 0.024);
+    assert_int_equal(og_rocket_add_config(&rocket, "test", &config), OG_OK);
+    memset(&slot, 0, sizeof slot);
+    slot.delay = 3;
+    slot.ignition_event = OG_EVENT_AUTOMATIC;
+    assert_int_equal(og_rocket_set_motor(&rocket, config, og_rocket_find(&rocket, "Motor mount"), &slot), OG_OK);
+    if (og_model_compile(&model, &rocket, config, motors, &err) != OG_OK)
+        fail_msg("%s", err.message);
+    memset(&cfg, 0, sizeof cfg);
+    og_launch_defaults(&launch);
+    assert_int_equal(og_sim_init(&sim, &model, &launch, &cfg, &err), OG_OK);
+    (void)fly_bounded(200000);
+    print_message("1 um free-form fins: %d steps, apogee %.1f m\n", sim.summary.steps, (double)sim.summary.apogee);
+}
+
+/* GIVEN the example rocket in winds of 50, 200 and 1000 m/s (average, and turbulent) THEN each flight
+ * ends with a status or the ground hit, bounded (an enormous wind must not make the step controller
+ * take millions of steps), and no NaN reaches the summary */
+static void test_enormous_wind(void **state)
+{
+    static const double winds[] = { 50, 200, 1000 };
+    og_sim_config cfg;
+    og_error err;
+    size_t i;
+    int turbulent;
+    (void)state;
+    make_motor(6.0, 1.5, 0.012, 0.024);
+    compile(3.0);
+    for (i = 0; i < sizeof winds / sizeof winds[0]; i++)
+        for (turbulent = 0; turbulent < 2; turbulent++) {
+            og_status st;
+            memset(&cfg, 0, sizeof cfg);
+            og_launch_defaults(&launch);
+            launch.wind_speed = (og_real)winds[i];
+            launch.wind_turbulence = (og_real)(turbulent ? 0.3 : 0);
+            assert_int_equal(og_sim_init(&sim, &model, &launch, &cfg, &err), OG_OK);
+            st = fly_bounded(200000);
+            print_message("wind %4.0f m/s%s: status %d, %d steps, apogee %.1f m, landed %.0f m east, %s\n", winds[i],
+                          turbulent ? " turbulent" : "", (int)st, sim.summary.steps, (double)sim.summary.apogee,
+                          (double)sim.summary.landing_east, has_event(OG_SIM_GROUND_HIT) ? "ground hit" : "no ground hit");
+        }
+}
+
+/* GIVEN a nose cone 1e-300 m long, which the validator accepts (it is positive), and nothing else but
+ * the wind (found by fuzz-design: the degenerate nose's drag pushed the rocket to 1e256 m/s in one
+ * step, a finite state whose speed was infinite, and the summary's maximum velocity became inf)
+ * THEN the flight ends at once with OG_ERR_STATE and a finite summary */
+static void test_degenerate_nose(void **state)
+{
+    og_sim_config cfg;
+    og_error err;
+    og_component c;
+    uint16_t stage;
+    (void)state;
+    og_rocket_init(&rocket, NULL);
+    assert_int_equal(og_component_defaults(&c, OG_KIND_STAGE), OG_OK);
+    assert_int_equal(og_rocket_add(&rocket, OG_ROOT, OG_NONE, &c, &stage, &err), OG_OK);
+    assert_int_equal(og_component_defaults(&c, OG_KIND_NOSE_CONE), OG_OK);
+    c.u.transition.shape = OG_SHAPE_ELLIPSOID;
+    c.u.transition.length = (og_real)1e-300;
+    if (c.u.transition.length > 0) {
+        assert_int_equal(og_rocket_add(&rocket, stage, OG_NONE, &c, NULL, &err), OG_OK);
+        assert_int_equal(og_rocket_validate(&rocket, &err), OG_OK);
+        assert_int_equal(og_model_compile(&model, &rocket, -1, NULL, &err), OG_OK);
+        memset(&cfg, 0, sizeof cfg);
+        og_launch_defaults(&launch);
+        assert_int_equal(og_sim_init(&sim, &model, &launch, &cfg, &err), OG_OK);
+        assert_int_equal(fly_bounded(100), OG_ERR_STATE);
+        assert_near(sim.summary.max_velocity, 0, 0, 1e-9);
+    }
+}
+
 static double first_event(og_sim_event_type type)
 {
     int i;
@@ -414,6 +734,14 @@ int main(void)
         cmocka_unit_test(test_unstable),
         cmocka_unit_test(test_no_ignition),
         cmocka_unit_test(test_timers_and_pad),
+        cmocka_unit_test(test_unstable_conditions),
+        cmocka_unit_test(test_motor_too_weak),
+        cmocka_unit_test(test_motor_falls_back_on_rod),
+        cmocka_unit_test(test_zero_mass),
+        cmocka_unit_test(test_massless_airframe),
+        cmocka_unit_test(test_zero_span_fins),
+        cmocka_unit_test(test_enormous_wind),
+        cmocka_unit_test(test_degenerate_nose),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -322,6 +322,15 @@ static void evaluate(og_sim *s, int bi, double t, const state *st, deriv *d, og_
             s->roll_lambda = fabs(st->w.x) > 1e-6
                                  ? (og_real)(q * aref * dref * fabs((double)af.cl_damping / st->w.x) / in.ir)
                                  : 0;
+            /* and the pitch and yaw damping's (eqs. 3.59-3.60, quadratic in the rate: its derivative
+             * is twice the ratio) */
+            {
+                double wl = sqrt((double)c.pitch_rate * (double)c.pitch_rate + (double)c.yaw_rate * (double)c.yaw_rate);
+                s->pitch_lambda = wl > 1e-6 ? (og_real)(2.0 * q * aref * dref *
+                                                        (fabs((double)af.pitch_damping) + fabs((double)af.yaw_damping)) /
+                                                        (wl * in.il))
+                                            : 0;
+            }
             /* eq. 3.1-3.3: forces and moments about the CG */
             f_body = vadd(f_body, vmul(x_b, -q * aref * (double)af.ca));
             f_body = vadd(f_body, vmul(alat, -q * aref * (double)af.cn));
@@ -764,14 +773,18 @@ static double choose_step(og_sim *s, const state *st, const deriv *d)
     if (s->config.max_step > 0 && dt > (double)s->config.max_step)
         dt = (double)s->config.max_step;
     /* beyond the figures, and above their floor: no step longer than 2 / omega_n of the pitch
-     * oscillation nor 2 / lambda of the roll damping, inside RK4's stability limit (2.8). Without
-     * them a light upper stage flown with OpenRocket's 0.2 s steps (or24-two-stage) oscillates, or
-     * spins, itself to pieces. */
+     * oscillation nor 2 / lambda of the roll damping or of the pitch and yaw damping, inside RK4's
+     * stability limit (2.8). Without them a light upper stage flown with OpenRocket's 0.2 s steps
+     * (or24-two-stage) oscillates, or spins, itself to pieces, and a rocket of very little inertia
+     * tumbling (an unstable design whose only mass is its motor) has its pitch rate explode in one
+     * step. */
     if (b->six_dof && !b->on_rod) {
         if (s->pitch_omega2 > 0 && 2.0 / sqrt((double)s->pitch_omega2) < dt)
             dt = 2.0 / sqrt((double)s->pitch_omega2);
         if (s->roll_lambda > 0 && 2.0 / (double)s->roll_lambda < dt)
             dt = 2.0 / (double)s->roll_lambda;
+        if (s->pitch_lambda > 0 && 2.0 / (double)s->pitch_lambda < dt)
+            dt = 2.0 / (double)s->pitch_lambda;
     }
     return dt;
 }
@@ -805,10 +818,28 @@ static state rk4(og_sim *s, int bi, double t, const state *s0, const deriv *k1, 
     return out;
 }
 
+/* A state the flight can go on from: finite, and small enough that its squares (speeds, distances)
+ * are finite too. 1e150 is far beyond any flight; a state past it has blown up (a degenerate design,
+ * such as a nose cone of 1e-300 m, can push a rocket there in one step) and would put infinities in
+ * the summary. */
+static int sane(double v)
+{
+    return fabs(v) < 1e150; /* false for NaN */
+}
+
 static int finite_state(const state *st)
 {
-    return isfinite(st->p.x) && isfinite(st->p.y) && isfinite(st->p.z) && isfinite(st->v.x) && isfinite(st->v.y) &&
-           isfinite(st->v.z) && isfinite(st->w.x) && isfinite(st->w.y) && isfinite(st->w.z) && isfinite(st->q.w);
+    return sane(st->p.x) && sane(st->p.y) && sane(st->p.z) && sane(st->v.x) && sane(st->v.y) && sane(st->v.z) &&
+           sane(st->w.x) && sane(st->w.y) && sane(st->w.z) && isfinite(st->q.w) && isfinite(st->q.x) &&
+           isfinite(st->q.y) && isfinite(st->q.z);
+}
+
+/* The figures of a step that go into the summary, finite in og_real (a float overflows long before a
+ * double does). */
+static int finite_data(const og_flight_data *d)
+{
+    return isfinite(d->altitude) && isfinite(d->total_velocity) && isfinite(d->total_acceleration) &&
+           isfinite(d->mach) && isfinite(d->east) && isfinite(d->north) && isfinite(d->mass);
 }
 
 static void record(og_sim *s)
@@ -1007,6 +1038,12 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
         evaluate(s, 0, (double)s->time, &sn, &kn, &s->data);
         s->data.time = s->time;
         s->data.time_step = (og_real)dt;
+        if (!finite_data(&s->data)) {
+            s->status = OG_ERR_STATE;
+            s->done = 1;
+            raise(s, OG_SIM_END, 0, -1, out, max, &n);
+            return OG_ERR_STATE;
+        }
         /* nothing changes the state before the next step starts (but a listener might): its k1 */
         store_deriv(s, &kn);
         s->k1_valid = 1;

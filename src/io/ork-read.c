@@ -1,6 +1,7 @@
 /* Reading OpenRocket .ork files: containers (plain, gzip, ZIP), the design, the motor configurations,
  * the simulations and their stored results. */
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -43,20 +44,41 @@ typedef struct reader {
     double version;     /* 1.0 .. 1.10 as 1.00 .. 1.10 */
 } reader;
 
+/* An element path that fits in `room` bytes: the whole path, or ".../" and its last elements, cut at
+ * a '/', so that the message about a deeply nested element still has room to say what is wrong. */
+static const char *path_tail(const char *path, size_t room, char *buf, size_t size)
+{
+    size_t n = strlen(path);
+    const char *p;
+    if (room < 24)
+        room = 24; /* a long reason keeps some of the path anyway */
+    if (n < room)
+        return path;
+    p = path + n - (room - 5);
+    while (*p && *p != '/')
+        p++;
+    snprintf(buf, size, "...%s", *p ? p : path + n - (room - 5));
+    return buf;
+}
+
 static og_status fail(reader *r, og_status st, xmlNodePtr node, const char *fmt, ...)
 {
-    char msg[400];
+    char msg[400], tail[sizeof r->path];
     va_list ap;
     va_start(ap, fmt);
     vsnprintf(msg, sizeof msg, fmt, ap);
     va_end(ap);
     if (r->err) {
+        size_t used = strlen(r->file) + strlen(msg) + 5;
         r->err->status = st;
         r->err->line = node ? (int)xmlGetLineNo(node) : 0;
         if (r->err->line < 0)
             r->err->line = 0;
-        og_error_printf(r->err, st, "%s: %s%s%s", r->file, r->path, r->path[0] ? ": " : "", msg);
-        og_copy_str(r->err->where, sizeof r->err->where, r->path);
+        og_error_printf(r->err, st, "%s: %s%s%s", r->file,
+                        path_tail(r->path, used < sizeof r->err->message ? sizeof r->err->message - used : 0, tail,
+                                  sizeof tail),
+                        r->path[0] ? ": " : "", msg);
+        og_copy_str(r->err->where, sizeof r->err->where, path_tail(r->path, sizeof r->err->where, tail, sizeof tail));
     }
     return st;
 }
@@ -199,9 +221,10 @@ static int mem_error(voidpf opaque, voidpf stream)
 }
 
 /* Reads every entry of the ZIP: the design (rocket.ork, or the only .ork entry) into *xml, the rest
- * into ork->entries to be written back. */
-static og_status unzip_all(og_ork *ork, const unsigned char *in, size_t n, unsigned char **xml, size_t *xml_n,
-                           const char *file, og_error *err)
+ * into ork->entries to be written back (og_ork_free frees those). On failure *xml may hold the design
+ * read before the failing entry: unzip_all frees it. */
+static og_status unzip_entries(og_ork *ork, const unsigned char *in, size_t n, unsigned char **xml, size_t *xml_n,
+                               const char *file, og_error *err)
 {
     mem_stream ms = { in, n, 0 };
     zlib_filefunc64_def ff;
@@ -311,38 +334,123 @@ static og_status unzip_all(og_ork *ork, const unsigned char *in, size_t n, unsig
     return OG_OK;
 }
 
+static og_status unzip_all(og_ork *ork, const unsigned char *in, size_t n, unsigned char **xml, size_t *xml_n,
+                           const char *file, og_error *err)
+{
+    og_status st = unzip_entries(ork, in, n, xml, xml_n, file, err);
+    if (st != OG_OK) {
+        free(*xml);
+        *xml = NULL;
+    }
+    return st;
+}
+
 /* ==== small XML helpers ============================================================================= */
 
 #define is_el og_ork_is_el
 #define child og_ork_child
 
-/* Text of an element, trimmed, into buf. */
+/* Text and attribute values are read from their own text and CDATA nodes only, never through an
+ * entity: a reference to an entity the document declares is left unexpanded and unread. A few bytes
+ * ("&big;") may stand for megabytes, and xmlNodeGetContent or xmlGetProp build the whole expansion:
+ * a 125 KB file of 5000 references to a 100 KB entity made the reader allocate 500 MB, and the same
+ * in one attribute took minutes (the "quadratic blow-up"; libxml2 refuses the nested "billion laughs"
+ * itself). OpenRocket writes no entities; predefined ones and character references are text already
+ * when libxml2 hands the tree over. The DTD's default attribute values are not read either. */
+
+/* Appends the text of the text and CDATA nodes from `first` on (siblings) to buf (size bytes, NUL
+ * kept), from byte *len on; with buf NULL only counts. */
+static void own_text(xmlNodePtr first, char *buf, size_t size, size_t *len)
+{
+    xmlNodePtr c;
+    for (c = first; c; c = c->next) {
+        const char *t;
+        size_t n;
+        if ((c->type != XML_TEXT_NODE && c->type != XML_CDATA_SECTION_NODE) || !c->content)
+            continue;
+        t = (const char *)c->content;
+        n = strlen(t);
+        if (buf) {
+            size_t room = *len + 1 < size ? size - 1 - *len : 0;
+            memcpy(buf + *len, t, n < room ? n : room);
+            *len += n < room ? n : room;
+            buf[*len] = 0;
+        } else {
+            *len += n;
+        }
+    }
+}
+
+/* The attribute `name` of n (whatever its namespace), or NULL. */
+static xmlAttrPtr find_attr(xmlNodePtr n, const char *name)
+{
+    xmlAttrPtr a;
+    for (a = n && n->type == XML_ELEMENT_NODE ? n->properties : NULL; a; a = a->next)
+        if (a->name && !strcmp((const char *)a->name, name))
+            return a;
+    return NULL;
+}
+
+/* A node list's text as a new string (free it), or NULL when out of memory. */
+static char *own_text_dup(xmlNodePtr first)
+{
+    size_t n = 0;
+    char *s;
+    own_text(first, NULL, 0, &n);
+    s = malloc(n + 1);
+    if (s) {
+        size_t len = 0;
+        s[0] = 0;
+        own_text(first, s, n + 1, &len);
+    }
+    return s;
+}
+
+static int is_space(char c)
+{
+    return c == ' ' || c == '\t' || c == '\n' || c == '\r';
+}
+
+/* Text of an element, trimmed, into buf (size > 0). */
 static const char *text(xmlNodePtr n, char *buf, size_t size)
 {
-    xmlChar *t = xmlNodeGetContent(n);
-    const char *s = t ? (const char *)t : "";
-    size_t len;
-    while (*s == ' ' || *s == '\t' || *s == '\n' || *s == '\r')
-        s++;
-    og_copy_str(buf, size, s);
-    len = strlen(buf);
-    while (len && (buf[len - 1] == ' ' || buf[len - 1] == '\t' || buf[len - 1] == '\n' || buf[len - 1] == '\r'))
+    xmlNodePtr c;
+    size_t len = 0;
+    buf[0] = 0;
+    for (c = n ? n->children : NULL; c; c = c->next) {
+        const char *t;
+        size_t k;
+        if ((c->type != XML_TEXT_NODE && c->type != XML_CDATA_SECTION_NODE) || !c->content)
+            continue;
+        t = (const char *)c->content;
+        if (len == 0)
+            while (is_space(*t))
+                t++;
+        for (k = 0; t[k] && len + 1 < size; k++)
+            buf[len++] = t[k];
+        buf[len] = 0;
+    }
+    while (len && is_space(buf[len - 1]))
         buf[--len] = 0;
-    xmlFree(t);
     return buf;
 }
 
 static const char *attr(xmlNodePtr n, const char *name, char *buf, size_t size)
 {
-    xmlChar *a = xmlGetProp(n, (const xmlChar *)name);
+    xmlAttrPtr a = find_attr(n, name);
+    size_t len = 0;
     if (!a)
         return NULL;
-    og_copy_str(buf, size, (const char *)a);
-    xmlFree(a);
+    if (size)
+        buf[0] = 0;
+    own_text(a->children, buf, size, &len);
     return buf;
 }
 
-/* Parses a whole string as a finite number. */
+/* The largest magnitude an og_real holds: a float build cannot keep 1e300 (it would become inf). */
+#define REAL_LIMIT (OG_REAL_IS_FLOAT ? (double)FLT_MAX : DBL_MAX)
+
+/* Parses a whole string as a finite number that og_real can hold. */
 static int parse_real(const char *s, double *v)
 {
     char *end;
@@ -356,7 +464,17 @@ static int parse_real(const char *s, double *v)
     *v = strtod(s, &end);
     while (*end == ' ')
         end++;
-    return *end == 0 && errno != ERANGE && isfinite(*v);
+    return *end == 0 && errno != ERANGE && isfinite(*v) && fabs(*v) <= REAL_LIMIT;
+}
+
+/* Whether the string is a finite double too large for og_real (for a precise message). */
+static int too_large_for_real(const char *s)
+{
+    char *end;
+    double v;
+    errno = 0;
+    v = strtod(s, &end);
+    return *s && *end == 0 && errno != ERANGE && isfinite(v) && fabs(v) > REAL_LIMIT;
 }
 
 /* Appends "/name[i]" to the path (i counted among same-named siblings), returns the old length. */
@@ -437,7 +555,11 @@ static og_status read_field(reader *r, xmlNodePtr n, og_component *c, const og_f
     case OG_F_DEG:
     case OG_F_OPT:
         if (!parse_real(buf, &v) || v != v) {
-            st = fail(r, OG_ERR_PARSE, n, "'%s' is not a number", buf);
+            if (too_large_for_real(buf))
+                st = fail(r, OG_ERR_PARSE, n, "'%s' is too large for this build (single precision: at most %g)", buf,
+                          REAL_LIMIT);
+            else
+                st = fail(r, OG_ERR_PARSE, n, "'%s' is not a number", buf);
             break;
         }
         *real = (og_real)(f->type == OG_F_DEG ? v * DEG : v);
@@ -590,7 +712,7 @@ static og_status read_material(reader *r, xmlNodePtr n, og_material *m)
             m->density = (og_real)v;
     }
     if (!st)
-        og_copy_str(m->name, sizeof m->name, text(n, name, sizeof name));
+        og_ork_copy_text(m->name, sizeof m->name, text(n, name, sizeof name));
     r->path[old] = 0;
     return st;
 }
@@ -692,11 +814,11 @@ static og_status read_motormount(reader *r, xmlNodePtr n, og_component *c, uint1
             slot.delay = 0;
             for (f = e->children; f; f = f->next) {
                 if (is_el(f, "manufacturer"))
-                    og_copy_str(slot.manufacturer, sizeof slot.manufacturer, text(f, buf, sizeof buf));
+                    og_ork_copy_text(slot.manufacturer, sizeof slot.manufacturer, text(f, buf, sizeof buf));
                 else if (is_el(f, "designation"))
-                    og_copy_str(slot.designation, sizeof slot.designation, text(f, buf, sizeof buf));
+                    og_ork_copy_text(slot.designation, sizeof slot.designation, text(f, buf, sizeof buf));
                 else if (is_el(f, "digest"))
-                    og_copy_str(slot.digest, sizeof slot.digest, text(f, buf, sizeof buf));
+                    og_ork_copy_text(slot.digest, sizeof slot.digest, text(f, buf, sizeof buf));
                 else if (is_el(f, "delay")) {
                     text(f, buf, sizeof buf);
                     if (!strcmp(buf, "none") || !strcmp(buf, "P"))
@@ -820,7 +942,7 @@ static og_status read_component(reader *r, xmlNodePtr n, og_kind kind, uint16_t 
         if (e->type != XML_ELEMENT_NODE)
             continue;
         if (is_el(e, "name")) {
-            og_copy_str(c.name, sizeof c.name, text(e, buf, sizeof buf));
+            og_ork_copy_text(c.name, sizeof c.name, text(e, buf, sizeof buf));
             continue;
         }
         if (is_el(e, "axialoffset") || (is_el(e, "position") && !child(n, "axialoffset"))) {
@@ -966,7 +1088,7 @@ static og_status read_rocket(reader *r, xmlNodePtr rocket)
     (void)old;
     for (e = rocket->children; e; e = e->next) {
         if (is_el(e, "name")) {
-            og_copy_str(rk->name, sizeof rk->name, text(e, buf, sizeof buf));
+            og_ork_copy_text(rk->name, sizeof rk->name, text(e, buf, sizeof buf));
             og_copy_str(rk->components[OG_ROOT].name, sizeof rk->components[OG_ROOT].name, rk->name);
         } else if (is_el(e, "motorconfiguration")) {
             char id[64], def[16];
@@ -978,7 +1100,7 @@ static og_status read_rocket(reader *r, xmlNodePtr rocket)
                 return fail(r, OG_ERR_FULL, e, "more than %d motor configurations: raise OG_MAX_CONFIGS", OG_MAX_CONFIGS);
             r->ork->config_nodes[ci] = e;
             if ((nm = child(e, "name")) != NULL)
-                og_copy_str(rk->configs[ci].name, sizeof rk->configs[ci].name, text(nm, buf, sizeof buf));
+                og_ork_copy_text(rk->configs[ci].name, sizeof rk->configs[ci].name, text(nm, buf, sizeof buf));
             if (attr(e, "default", def, sizeof def) && !strcmp(def, "true"))
                 rk->default_config = ci;
         } else if (is_el(e, "referencetype")) {
@@ -1032,7 +1154,7 @@ static void read_conditions(reader *r, xmlNodePtr cond, og_ork_sim *s)
         nm = (const char *)e->name;
         text(e, buf, sizeof buf);
         if (!strcmp(nm, "configid")) {
-            og_copy_str(s->config_id, sizeof s->config_id, buf);
+            og_ork_copy_text(s->config_id, sizeof s->config_id, buf);
             s->config = config_index(&r->ork->rocket, buf);
         } else if (!strcmp(nm, "launchintowind"))
             l->into_wind = !strcmp(buf, "true");
@@ -1131,7 +1253,7 @@ static og_status read_simulations(reader *r, xmlNodePtr root)
         s->config = -1;
         attr(e, "status", s->status, sizeof s->status);
         if ((c = child(e, "name")) != NULL)
-            og_copy_str(s->name, sizeof s->name, text(c, buf, sizeof buf));
+            og_ork_copy_text(s->name, sizeof s->name, text(c, buf, sizeof buf));
         if ((c = child(e, "conditions")) != NULL)
             read_conditions(r, c, s);
         else
@@ -1261,8 +1383,13 @@ static og_status load(og_ork *ork, const unsigned char *data, size_t size, const
                 err->line = verr.component >= 0 && ork->nodes[verr.component]
                                 ? (int)xmlGetLineNo(ork->nodes[verr.component])
                                 : 0;
-                og_error_printf(err, verr.status, "%s: %s%s%s", file, path, path[0] ? ": " : "", verr.message);
-                og_copy_str(err->where, sizeof err->where, path);
+                char tail[sizeof path];
+                size_t used = strlen(file) + strlen(verr.message) + 5;
+                og_error_printf(err, verr.status, "%s: %s%s%s", file,
+                                path_tail(path, used < sizeof err->message ? sizeof err->message - used : 0, tail,
+                                          sizeof tail),
+                                path[0] ? ": " : "", verr.message);
+                og_copy_str(err->where, sizeof err->where, path_tail(path, sizeof err->where, tail, sizeof tail));
             }
             return verr.status;
         }
@@ -1450,28 +1577,29 @@ og_status og_ork_series_load(const og_ork *ork, int sim, int branch, og_ork_seri
         return og_error_set(err, OG_ERR_NOT_FOUND, "simulation '%s' stores no data branch %d", ork->sims[sim].name,
                             branch);
     {
-        xmlChar *t = xmlGetProp(b, (const xmlChar *)"types");
+        xmlAttrPtr t = find_attr(b, "types");
         if (!t)
             return og_error_set(err, OG_ERR_PARSE, "simulation '%s': databranch without types", ork->sims[sim].name);
-        types = strdup((const char *)t);
-        xmlFree(t);
+        types = own_text_dup(t->children);
     }
     if (!types)
         return og_error_set(err, OG_ERR_NOMEM, "out of memory");
     for (p = types; *p; p++)
         if (*p == ',')
             cols++;
+    if (cols > OG_ORK_MAX_COLUMNS) {
+        free(types);
+        return og_error_set(err, OG_ERR_RANGE, "simulation '%s': databranch of %d columns, more than %d: refused",
+                            ork->sims[sim].name, cols, OG_ORK_MAX_COLUMNS);
+    }
     s = calloc(1, sizeof *s);
     if (!s || !(s->names = calloc((size_t)cols, sizeof *s->names))) {
         free(s);
         free(types);
         return og_error_set(err, OG_ERR_NOMEM, "out of memory");
     }
-    {
-        xmlChar *nm = xmlGetProp(b, (const xmlChar *)"name");
-        og_copy_str(s->branch, sizeof s->branch, nm ? (const char *)nm : "");
-        xmlFree(nm);
-    }
+    if (!attr(b, "name", s->branch, sizeof s->branch))
+        s->branch[0] = 0;
     s->columns = cols;
     {
         char *save = NULL, *tok;
@@ -1483,7 +1611,7 @@ og_status og_ork_series_load(const og_ork *ork, int sim, int branch, og_ork_seri
     }
     free(types);
     for (dp = b->children; dp; dp = dp->next) {
-        xmlChar *t;
+        char *t;
         const char *q;
         int c;
         if (!is_el(dp, "datapoint"))
@@ -1491,6 +1619,14 @@ og_status og_ork_series_load(const og_ork *ork, int sim, int branch, og_ork_seri
         if (rows == cap) {
             double *nv;
             cap = cap ? cap * 2 : 256;
+            /* every row costs columns doubles, whatever the datapoint holds: an empty <datapoint/>
+             * under a wide databranch is a small file's way to a big allocation */
+            if ((size_t)cap * (size_t)cols * sizeof *nv > OG_ORK_MAX_BYTES) {
+                og_ork_series_free(s);
+                return og_error_set(err, OG_ERR_RANGE,
+                                    "simulation '%s': the stored series would take more than %d MiB: refused",
+                                    ork->sims[sim].name, (int)(OG_ORK_MAX_BYTES >> 20));
+            }
             nv = realloc(s->values, (size_t)cap * (size_t)cols * sizeof *nv);
             if (!nv) {
                 og_ork_series_free(s);
@@ -1498,8 +1634,12 @@ og_status og_ork_series_load(const og_ork *ork, int sim, int branch, og_ork_seri
             }
             s->values = nv;
         }
-        t = xmlNodeGetContent(dp);
-        q = t ? (const char *)t : "";
+        t = own_text_dup(dp->children);
+        if (!t) {
+            og_ork_series_free(s);
+            return og_error_set(err, OG_ERR_NOMEM, "out of memory");
+        }
+        q = t;
         for (c = 0; c < cols; c++) {
             char *end;
             double v;
@@ -1520,7 +1660,7 @@ og_status og_ork_series_load(const og_ork *ork, int sim, int branch, og_ork_seri
             if (*q == ',')
                 q++;
         }
-        xmlFree(t);
+        free(t);
         rows++;
     }
     s->rows = rows;
