@@ -205,9 +205,15 @@ def flow(exe, design, tmp, reference):
         if not re.search("[\u2801-\u28ff]", s) or "B burnout" not in s or "A apogee" not in s:
             raise Failure("the plot has no curves or no event markers:\n" + s)
         sess.keys("a")
-        m = sess.wait(r"^ t (\d+\.\d+) s  Time .*Altitude (\d+\.\d+) m", "the cursor at apogee")
-        if abs(float(m.group(2)) - apogee) > 0.02 * apogee + 0.5:
-            raise Failure("the cursor reads %s m at apogee, the list says %.1f m" % (m.group(2), apogee))
+        # the screen may still show the cursor where it was before the key arrives: poll until it moves
+        end = time.time() + TIMEOUT
+        while True:
+            m = sess.wait(r"^ t (\d+\.\d+) s  Time .*Altitude (\d+\.\d+) m", "the cursor at apogee")
+            if abs(float(m.group(2)) - apogee) <= 0.02 * apogee + 0.5:
+                break
+            if time.time() > end:
+                raise Failure("the cursor reads %s m at apogee, the list says %.1f m" % (m.group(2), apogee))
+            time.sleep(0.05)
         print("B6 simulation: apogee %.1f m, the cursor reads %s m at t = %s s" % (apogee, m.group(2), m.group(1)))
         sess.keys("e")
         sess.wait(r"Export CSV to: ", "the export prompt")
@@ -288,10 +294,16 @@ def small_terminal(exe, design, tmp):
         sess.keys("Escape")
         sess.wait(r"Components", "back on the Design screen")
         sess.tmux("resize-window", "-t", sess.name, "-x", "120", "-y", "40")
-        s = sess.wait(r"stability \d+\.\d+ cal", "the status line after the resize").string
-        lines = s.split("\n")
-        if len(lines) < 39 or "? help" not in lines[0] or len(lines[0].rstrip()) < 110:
-            raise Failure("the screen did not grow to 120x40:\n" + s)
+        # the program redraws when the resize reaches it: poll until it has
+        end = time.time() + TIMEOUT
+        while True:
+            s = sess.wait(r"stability \d+\.\d+ cal", "the status line after the resize").string
+            lines = s.split("\n")
+            if len(lines) >= 39 and "? help" in lines[0] and len(lines[0].rstrip()) >= 110:
+                break
+            if time.time() > end:
+                raise Failure("the screen did not grow to 120x40:\n" + s)
+            time.sleep(0.05)
         sess.keys("q")
         finish(sess, tmp, "small")
         print("80x24 in ASCII without colours, help, resize to 120x40: fine")
