@@ -687,6 +687,72 @@ static void test_degenerate_nose(void **state)
     }
 }
 
+/* GIVEN the example design with values that are finite (so valid) but whose consequences are not: a
+ * centering ring of density 1.8e308 kg/m^3 (found by fuzz-design in strict mode: an infinite mass,
+ * a NaN CG, and `ogive info` printed "inf g"), a nose cone and a body tube each 1e308 m long (their
+ * sum is infinite), a body tube of radius 1e200 m (its area is) THEN og_model_compile refuses each,
+ * OG_ERR_RANGE with a message saying what is not finite (the component named where there is one), and
+ * og_aero_compile alone refuses the wide tube;
+ * in the float build, where some of them stay finite, it compiles and the flight ends bounded with
+ * no NaN in the summary */
+static void test_huge_finite_values(void **state)
+{
+    int k;
+    (void)state;
+    make_motor(6.0, 1.5, 0.012, 0.024);
+    for (k = 0; k < 3; k++) {
+        og_error err;
+        og_status st;
+        uint16_t c;
+        compile(3.0);
+        if (k == 0) {
+            c = og_rocket_find(&rocket, "Centering ring");
+            rocket.components[c].material.density = (og_real)(OG_REAL_IS_FLOAT ? 3.4e38 : 1.7976931348623157e308);
+        } else if (k == 1) {
+            c = og_rocket_find(&rocket, "Nose cone");
+            rocket.components[c].u.transition.length = (og_real)(OG_REAL_IS_FLOAT ? 3e38 : 1e308);
+            c = og_rocket_find(&rocket, "Body tube");
+            rocket.components[c].u.body_tube.length = (og_real)(OG_REAL_IS_FLOAT ? 3e38 : 1e308);
+        } else {
+            static og_layout layout;
+            static og_aero_model aero;
+            c = og_rocket_find(&rocket, "Body tube");
+            rocket.components[c].u.body_tube.outer_radius = (og_real)(OG_REAL_IS_FLOAT ? 1e20 : 1e200);
+            rocket.components[c].u.body_tube.radius_auto = 0;
+            /* the aerodynamics alone (the mass refuses it first in og_model_compile) */
+            assert_int_equal(og_layout_compute(&rocket, &layout, &err), OG_OK);
+            assert_int_equal(og_aero_compile(&aero, &rocket, &layout, &err), OG_ERR_RANGE);
+            assert_non_null(strstr(err.message, "the aerodynamic model is not finite"));
+        }
+        {
+            const og_motor *motors[1] = { &motor };
+            if (og_rocket_validate(&rocket, &err) != OG_OK) {
+                print_message("huge values %d: refused by validation: %s\n", k, err.message);
+                continue;
+            }
+            st = og_model_compile(&model, &rocket, 0, motors, &err);
+        }
+        if (st != OG_OK) {
+            print_message("huge values %d: %s\n", k, err.message);
+            assert_int_equal(st, OG_ERR_RANGE);
+            assert_non_null(strstr(err.message, "not finite"));
+            if (k == 0) {
+                assert_int_equal(err.component, og_rocket_find(&rocket, "Centering ring"));
+                assert_non_null(strstr(err.message, "centeringring 'Centering ring': its mass"));
+            }
+            continue;
+        }
+        assert_true(OG_REAL_IS_FLOAT);
+        {
+            og_sim_config cfg;
+            memset(&cfg, 0, sizeof cfg);
+            og_launch_defaults(&launch);
+            assert_int_equal(og_sim_init(&sim, &model, &launch, &cfg, &err), OG_OK);
+            (void)fly_bounded(200000);
+        }
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -706,6 +772,7 @@ int main(void)
         cmocka_unit_test(test_zero_span_fins),
         cmocka_unit_test(test_enormous_wind),
         cmocka_unit_test(test_degenerate_nose),
+        cmocka_unit_test(test_huge_finite_values),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -695,6 +695,19 @@ og_status og_aero_compile_stages(og_aero_model *m, const og_rocket *r, const og_
     }
     apply_overrides(m, r);
     aggregate(m);
+    {
+        /* finite sizes can still give infinite areas and moments (a radius of 1e200 m squared) */
+        int f, ok = isfinite(m->reference_area) && isfinite(m->reference_length) && isfinite(m->length) &&
+                    isfinite(m->body_radius) && isfinite(m->sum_cna0) && isfinite(m->sum_cna0_x) &&
+                    isfinite(m->sum_lift) && isfinite(m->sum_lift_x) && isfinite(m->sum_stag) &&
+                    isfinite(m->sum_round) && isfinite(m->sum_base) && isfinite(m->sum_base_drag) &&
+                    isfinite(m->sum_parasitic) && isfinite(m->sum_override) && isfinite(m->aft_base);
+        for (f = 0; f < OG_FINISH_COUNT; f++)
+            ok = ok && isfinite(m->sum_friction[f]);
+        if (!ok)
+            return og_error_set(err, OG_ERR_RANGE, "stages %d to %d: the aerodynamic model is not finite (sizes "
+                                                   "too large for og_real)", first + 1, last + 1);
+    }
     return OG_OK;
 }
 

@@ -803,5 +803,21 @@ og_status og_layout_compute(const og_rocket *rocket, og_layout *layout, og_error
             break;
         }
     }
+    /* every figure finite: finite lengths and offsets can still add up past the largest og_real
+     * (two of 1e308 m), and what comes after would divide by infinities */
+    if (!isfinite(layout->length) || !isfinite(layout->max_radius))
+        return og_error_set(err, OG_ERR_RANGE, "the rocket's length or radius is not finite: its sizes add up "
+                                               "past what og_real holds");
+    for (k = og_rocket_next(rocket, OG_ROOT, NULL); k != OG_NONE; k = og_rocket_next(rocket, k, NULL)) {
+        const og_placement *pl = &layout->at[k];
+        if (!isfinite(pl->x) || !isfinite(pl->length) || !isfinite(pl->fore_radius) || !isfinite(pl->aft_radius) ||
+            !isfinite(pl->outer_radius) || !isfinite(pl->inner_radius) || !isfinite(pl->body_radius)) {
+            og_error_set(err, OG_ERR_RANGE, "%s '%s': its position or size is not finite (is %g m from the nose)",
+                         og_kind_name(rocket->components[k].kind), rocket->components[k].name, (double)pl->x);
+            if (err)
+                err->component = k;
+            return OG_ERR_RANGE;
+        }
+    }
     return OG_OK;
 }

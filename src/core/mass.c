@@ -365,6 +365,25 @@ og_status og_mass_compute(const og_rocket *rocket, const og_layout *layout, og_m
         table->own[k] = apply_override(rocket, layout, k, component_props(rocket, layout, k, 0.0), 1);
     }
     (void)subtree_props(rocket, layout, table, OG_ROOT, 0);
+    /* finite sizes and densities can still make an infinite mass (a density of 1.8e308 kg/m^3), and
+     * its CG 0/0: name the component whose own mass is not finite, else the subtree whose sum is not */
+    {
+        int pass;
+        for (pass = 0; pass < 2; pass++)
+            for (k = OG_ROOT; k != OG_NONE; k = og_rocket_next(rocket, k, NULL)) {
+                const og_mass_props *o = pass == 0 ? &table->own[k] : &table->subtree[k];
+                if (!isfinite(o->mass) || !isfinite(o->cg) || !isfinite(o->inertia_long) || !isfinite(o->inertia_rot)) {
+                    og_error_set(err, OG_ERR_RANGE,
+                                 "%s '%s': %s mass, CG or inertia is not finite (mass %g kg): a density, mass or "
+                                 "size too large",
+                                 og_kind_name(rocket->components[k].kind), rocket->components[k].name,
+                                 pass == 0 ? "its" : "the total", (double)o->mass);
+                    if (err)
+                        err->component = k;
+                    return OG_ERR_RANGE;
+                }
+            }
+    }
     return OG_OK;
 }
 
