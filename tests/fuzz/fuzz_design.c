@@ -17,8 +17,9 @@
  * conditions to stderr) before it is flown: run one input with it to look at a finding.
  *
  * OG_FUZZ_STRICT=1 in the environment also treats a valid design whose flight fails with a non-finite
- * state (OG_ERR_STATE) as a finding, to look for numerical weak spots; off by default because such a
- * flight ends with a clear status, which is what the library promises.
+ * state (OG_ERR_STATE) under plausible conditions (winds and gusts up to 1000 m/s) as a finding, to look for
+ * numerical weak spots; off by default because such a flight ends with a clear status, which is what
+ * the library promises.
  *
  * Build with -Dfuzz=enabled under clang; run build/tests/fuzz-design [CORPUS ...]. The inputs it found
  * that failed are replayed by tests/test_regress.c from tests/regress/design/. */
@@ -349,6 +350,21 @@ static void check_summary(const og_sim *sim)
         finite_or_die((double)s->optimum_delay, "summary.optimum_delay");
 }
 
+/* Conditions a flight can be asked to survive with finite numbers (OG_FUZZ_STRICT looks only at
+ * these): og_launch_validate takes any finite wind and turbulence, and a wind of 1e302 m/s, or gusts
+ * of 1e300 times the average, end the flight at once with OG_ERR_STATE, which is a clear end but no
+ * numerical weakness. */
+static int plausible(const og_launch *l)
+{
+    int i;
+    if (!(l->wind_speed <= 1000) || !(l->wind_speed * l->wind_turbulence <= 1000) || !(l->time_step >= 1e-4))
+        return 0;
+    for (i = 0; l->wind_model == OG_WIND_MULTILEVEL && i < l->wind_level_count; i++)
+        if (!(l->wind_levels[i].speed <= 1000) || !(l->wind_levels[i].standard_deviation <= 1000))
+            return 0;
+    return 1;
+}
+
 /* A small motor, the same for every run but for its thrust and burn time. */
 static int make_motor(og_motor *m, input *in)
 {
@@ -432,7 +448,7 @@ static void fly(og_rocket *r, og_launch *l, input *in, int strict)
         if (n < 0) {
             if (!sim.done || sim.status != (og_status)n)
                 finding("a failed step that does not end the flight with its status", NULL);
-            if (strict && n == OG_ERR_STATE)
+            if (strict && n == OG_ERR_STATE && plausible(l))
                 finding("a valid design's flight went non-finite (OG_FUZZ_STRICT)", NULL);
             break;
         }
