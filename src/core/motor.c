@@ -3,6 +3,7 @@
 #include <math.h>
 #include <string.h>
 #include "ogive/motor.h"
+#include "text-priv.h"
 
 /* ------------------------------------------------------------------------------------------------ */
 /* building                                                                                         */
@@ -276,30 +277,6 @@ const char *og_motor_class(const og_motor *m)
 
 /* ---- the common name ---- */
 
-typedef struct text_out {
-    char *buf;
-    size_t size;
-    size_t len;
-} text_out;
-
-static void out_char(text_out *o, char c)
-{
-    if (o->len + 1 < o->size)
-        o->buf[o->len++] = c;
-}
-
-static void out_uint(text_out *o, unsigned long v)
-{
-    char digits[24];
-    int n = 0;
-    do {
-        digits[n++] = (char)('0' + (int)(v % 10u));
-        v /= 10u;
-    } while (v && n < (int)sizeof digits);
-    while (n)
-        out_char(o, digits[--n]);
-}
-
 static int is_digit(char c)
 {
     return c >= '0' && c <= '9';
@@ -307,7 +284,7 @@ static int is_digit(char c)
 
 char *og_motor_common_name(const og_motor *m, og_real delay, char *buf, size_t size)
 {
-    text_out o;
+    og_text o;
     const char *d = m->designation;
     const char *p = d;
 
@@ -322,29 +299,29 @@ char *og_motor_common_name(const og_motor *m, og_real delay, char *buf, size_t s
     while (*p == ' ' || *p == '-')
         p++;
     if (*p >= 'A' && *p <= 'Z' && is_digit(p[1])) {
-        out_char(&o, *p++);
+        og_text_char(&o, *p++);
         while (is_digit(*p))
-            out_char(&o, *p++);
+            og_text_char(&o, *p++);
     } else {
         for (p = d; *p; p++)
             if (*p != ' ' && *p != '\t')
-                out_char(&o, *p);
+                og_text_char(&o, *p);
     }
     if (delay == OG_MOTOR_PLUGGED) {
-        out_char(&o, '-');
-        out_char(&o, 'P');
+        og_text_char(&o, '-');
+        og_text_char(&o, 'P');
     } else if (delay >= (og_real)1e8) {
         /* a charge that would fire three years after burnout is none; and the tenths of such a delay
          * would not fit an unsigned long (32 bits on a Cortex-M) */
-        out_char(&o, '-');
-        out_char(&o, 'P');
+        og_text_char(&o, '-');
+        og_text_char(&o, 'P');
     } else if (delay >= 0 && is_finite(delay)) {
         unsigned long tenths = (unsigned long)floor((double)delay * 10.0 + 0.5);
-        out_char(&o, '-');
-        out_uint(&o, tenths / 10u);
+        og_text_char(&o, '-');
+        og_text_uint(&o, tenths / 10u);
         if (tenths % 10u) {
-            out_char(&o, '.');
-            out_char(&o, (char)('0' + (int)(tenths % 10u)));
+            og_text_char(&o, '.');
+            og_text_char(&o, (char)('0' + (int)(tenths % 10u)));
         }
     }
     buf[o.len] = '\0';

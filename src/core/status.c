@@ -4,6 +4,7 @@
 #include <float.h>
 #include <math.h>
 #include "ogive/types.h"
+#include "text-priv.h"
 
 const char *og_status_str(og_status status)
 {
@@ -34,15 +35,11 @@ void og_error_clear(og_error *err)
     err->message[0] = '\0';
 }
 
-/* ---- a tiny formatter ---- */
+/* ---- a tiny formatter (text-priv.h) ---- */
 
-typedef struct sink {
-    char *buf;
-    unsigned size;
-    unsigned len;
-} sink;
+typedef og_text sink;
 
-static void put_char(sink *s, char c)
+void og_text_char(og_text *s, char c)
 {
     if (s->len + 1 < s->size)
         s->buf[s->len++] = c;
@@ -53,10 +50,10 @@ static void put_str(sink *s, const char *str)
     if (!str)
         str = "(null)";
     while (*str)
-        put_char(s, *str++);
+        og_text_char(s, *str++);
 }
 
-static void put_uint(sink *s, unsigned long v)
+void og_text_uint(og_text *s, unsigned long v)
 {
     char digits[24];
     int n = 0;
@@ -65,16 +62,16 @@ static void put_uint(sink *s, unsigned long v)
         v /= 10u;
     } while (v && n < (int)sizeof digits);
     while (n)
-        put_char(s, digits[--n]);
+        og_text_char(s, digits[--n]);
 }
 
 static void put_int(sink *s, long v)
 {
     if (v < 0) {
-        put_char(s, '-');
-        put_uint(s, (unsigned long)(-(v + 1)) + 1u);
+        og_text_char(s, '-');
+        og_text_uint(s, (unsigned long)(-(v + 1)) + 1u);
     } else {
-        put_uint(s, (unsigned long)v);
+        og_text_uint(s, (unsigned long)v);
     }
 }
 
@@ -92,7 +89,7 @@ static void put_real(sink *s, double v)
         return;
     }
     if (v < 0.0) {
-        put_char(s, '-');
+        og_text_char(s, '-');
         v = -v;
     }
     if (v > DBL_MAX) {
@@ -100,7 +97,7 @@ static void put_real(sink *s, double v)
         return;
     }
     if (v == 0.0) {
-        put_char(s, '0');
+        og_text_char(s, '0');
         return;
     }
     exponent = (int)floor(log10(v));
@@ -132,27 +129,27 @@ static void put_real(sink *s, double v)
         while (last > 0 && digits[last] == '0')
             last--;
         if (exponent < -4 || exponent >= 6) {
-            put_char(s, digits[0]);
+            og_text_char(s, digits[0]);
             if (last > 0) {
-                put_char(s, '.');
+                og_text_char(s, '.');
                 for (i = 1; i <= last; i++)
-                    put_char(s, digits[i]);
+                    og_text_char(s, digits[i]);
             }
-            put_char(s, 'e');
+            og_text_char(s, 'e');
             put_int(s, exponent);
         } else if (exponent < 0) {
             put_str(s, "0.");
             for (i = 0; i < -exponent - 1; i++)
-                put_char(s, '0');
+                og_text_char(s, '0');
             for (i = 0; i <= last; i++)
-                put_char(s, digits[i]);
+                og_text_char(s, digits[i]);
         } else {
             for (i = 0; i <= exponent; i++)
-                put_char(s, digits[i]);
+                og_text_char(s, digits[i]);
             if (last > exponent) {
-                put_char(s, '.');
+                og_text_char(s, '.');
                 for (i = exponent + 1; i <= last; i++)
-                    put_char(s, digits[i]);
+                    og_text_char(s, digits[i]);
             }
         }
     }
@@ -167,13 +164,13 @@ og_status og_error_set(og_error *err, og_status status, const char *fmt, ...)
         return status;
     err->status = status;
     s.buf = err->message;
-    s.size = (unsigned)sizeof err->message;
+    s.size = sizeof err->message;
     s.len = 0;
     va_start(ap, fmt);
     while (fmt && *fmt) {
         char c = *fmt++;
         if (c != '%') {
-            put_char(&s, c);
+            og_text_char(&s, c);
             continue;
         }
         c = *fmt++;
@@ -181,9 +178,9 @@ og_status og_error_set(og_error *err, og_status status, const char *fmt, ...)
         case 's': put_str(&s, va_arg(ap, const char *)); break;
         case 'd': put_int(&s, (long)va_arg(ap, int)); break;
         case 'g': put_real(&s, va_arg(ap, double)); break;
-        case '%': put_char(&s, '%'); break;
+        case '%': og_text_char(&s, '%'); break;
         case '\0': fmt--; break;
-        default: put_char(&s, '%'); put_char(&s, c); break;
+        default: og_text_char(&s, '%'); og_text_char(&s, c); break;
         }
     }
     va_end(ap);
