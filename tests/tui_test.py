@@ -63,6 +63,17 @@ class Session:
                 raise Failure("timed out waiting for %s (/%s/); the screen was:\n%s" % (what, pattern, s))
             time.sleep(0.05)
 
+    def until(self, check, what, timeout=TIMEOUT):
+        """Polls the screen until check(screen) is true (a capture may catch a redraw half done)."""
+        end = time.time() + timeout
+        while True:
+            s = self.screen()
+            if check(s):
+                return s
+            if time.time() > end:
+                raise Failure("timed out waiting for %s; the screen was:\n%s" % (what, s))
+            time.sleep(0.05)
+
     def wait_not(self, pattern, what, timeout=TIMEOUT):
         end = time.time() + timeout
         rx = re.compile(pattern, re.M)
@@ -133,12 +144,10 @@ def flow(exe, design, tmp, reference):
     sess = Session(tmp, command(exe, [design], tmp, "main"))
     try:
         # ---- the design view, the stability and the quick flight
-        s = sess.wait(r"stability \d+\.\d+ cal", "the status line").string
+        sess.wait(r"stability \d+\.\d+ cal", "the status line")
         sess.wait(r"Quick .*apogee \d+\.\d+ m .*opt\. delay", "the quick flight")
-        if "⊕" not in s or "●" not in s:
-            raise Failure("no CG and CP marks in the side view:\n" + s)
-        if not re.search("[\u2801-\u28ff]", s):
-            raise Failure("no braille drawing in the side view:\n" + s)
+        s = sess.until(lambda s: "⊕" in s and "●" in s and re.search("[\u2801-\u28ff]", s)
+                       and re.search(r"stability \d+\.\d+ cal", s), "the side view with CG, CP and braille")
         before = stability(s)
         print("opened %s: stability %.2f cal" % (design, before))
 
@@ -188,9 +197,8 @@ def flow(exe, design, tmp, reference):
         sess.keys("Enter")
         sess.wait(r"^>[^│]*: Estes B6-\d", "the B6 in the mount")
         sess.wait(r"Quick B6-\d+: apogee \d+\.\d+ m", "the quick flight on the B6")
-        s = sess.screen()
-        if "peak" not in s or "N·s" not in s or not re.search("[\u2801-\u28ff]", s):
-            raise Failure("no motor figures or thrust curve:\n" + s)
+        sess.until(lambda s: "peak" in s and "N·s" in s and re.search("[\u2801-\u28ff]", s),
+                   "the motor figures and thrust curve")
 
         # ---- a simulation of it, run, and its plot
         sess.keys("3")
@@ -201,9 +209,15 @@ def flow(exe, design, tmp, reference):
         m = sess.wait(r"^ \S>Simulation \d+ \(Estes B6.*up to date\s+(\d+\.\d+)", "the simulation's result")
         apogee = float(m.group(1))
         sess.keys("Enter")
-        s = sess.wait(r"Altitude \(m\) and Vertical velocity \(m/s\) vs Time \(s\)", "the plot").string
-        if not re.search("[\u2801-\u28ff]", s) or "B burnout" not in s or "A apogee" not in s:
-            raise Failure("the plot has no curves or no event markers:\n" + s)
+        # poll until the whole plot is drawn (a capture can come in the middle of a redraw)
+        end = time.time() + TIMEOUT
+        while True:
+            s = sess.wait(r"Altitude \(m\) and Vertical velocity \(m/s\) vs Time \(s\)", "the plot").string
+            if re.search("[\u2801-\u28ff]", s) and "B burnout" in s and "A apogee" in s:
+                break
+            if time.time() > end:
+                raise Failure("the plot has no curves or no event markers:\n" + s)
+            time.sleep(0.05)
         sess.keys("a")
         # the screen may still show the cursor where it was before the key arrives: poll until it moves
         end = time.time() + TIMEOUT
@@ -283,11 +297,10 @@ def small_terminal(exe, design, tmp):
     """80x24, ASCII and no colours; then the terminal grows."""
     sess = Session(tmp, command(exe, ["--ascii", "--mono", design], tmp, "small"), width=80, height=24)
     try:
-        s = sess.wait(r"stability \d+\.\d+ cal", "the status line at 80x24").string
+        s = sess.until(lambda s: re.search(r"stability \d+\.\d+ cal", s) and "G" in s and "P" in s,
+                       "the status line and the CG and CP marks at 80x24")
         if re.search("[\u2500-\u28ff]", s):
             raise Failure("--ascii drew box or braille characters:\n" + s)
-        if "G" not in s or "P" not in s:
-            raise Failure("no CG and CP marks at 80x24:\n" + s)
         sess.keys("F1")
         sess.wait(r"Everywhere", "the help screen")
         s = sess.wait(r"undo the last edit", "the help listing the keys").string
