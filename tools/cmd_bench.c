@@ -64,13 +64,11 @@ int og_cmd_bench(int argc, char **argv)
                "flights", "us/flight", "steps", "ns/step");
     for (i = 0; i < og_ork_sim_count(ork); i++) {
         const og_ork_sim *s = og_ork_sim_get(ork, i);
-        const og_motor *motors[OG_MAX_MOUNTS];
         og_sim_config cfg;
         double t0, t1;
         long steps = 0;
         int n = 0;
-        if (s->config < 0 || og_motordb_resolve(db, og_ork_rocket(ork), s->config, motors, NULL, 0, &err) != OG_OK ||
-            og_model_compile(&model, og_ork_rocket(ork), s->config, motors, &err) != OG_OK) {
+        if (og_ork_sim_model(ork, i, db, &model, NULL, 0, &err) != OG_OK) {
             if (!json)
                 printf("  %-32.32s skipped: %s\n", s->name, err.message);
             continue;

@@ -112,7 +112,7 @@ int og_cmd_sim(int argc, char **argv)
     }
     for (i = 0; i < og_ork_sim_count(ork); i++) {
         const og_ork_sim *s = og_ork_sim_get(ork, i);
-        const og_motor *motors[OG_MAX_MOUNTS];
+        og_status mst;
         char note[512] = "", reason[512] = "";
         const char *status = "ok";
         figures mine, theirs;
@@ -129,14 +129,8 @@ int og_cmd_sim(int argc, char **argv)
         theirs.flight_time = (double)s->stored.flight_time;
         theirs.ground_hit_velocity = (double)s->stored.ground_hit_velocity;
         theirs.rod_velocity = (double)s->stored.launch_rod_velocity;
-        if (s->config < 0) {
-            status = "skipped";
-            snprintf(reason, sizeof reason, "the simulation names no known motor configuration");
-        } else if (og_motordb_resolve(db, og_ork_rocket(ork), s->config, motors, note, sizeof note, &err) != OG_OK) {
-            status = "skipped";
-            snprintf(reason, sizeof reason, "%s", err.message);
-        } else if (og_model_compile(&model, og_ork_rocket(ork), s->config, motors, &err) != OG_OK) {
-            status = "failed";
+        if ((mst = og_ork_sim_model(ork, i, db, &model, note, sizeof note, &err)) != OG_OK) {
+            status = mst == OG_ERR_NOT_FOUND ? "skipped" : "failed";
             snprintf(reason, sizeof reason, "%s", err.message);
         } else {
             memset(&cfg, 0, sizeof cfg);

@@ -6,6 +6,7 @@
 #include <stddef.h>
 #include "ogive/motordb.h"
 #include "ogive/sim.h"
+#include "ogive/ork.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -18,6 +19,13 @@ extern "C" {
 OG_EXPORT OG_CHECK_RESULT og_status og_motordb_resolve(const og_motordb *db, const og_rocket *rocket, int config,
                                                        const og_motor *motors[OG_MAX_MOUNTS], char *note,
                                                        size_t note_size, og_error *err);
+
+/* The compiled model of simulation `sim` of a loaded .ork: its configuration's motors found in db
+ * (og_motordb_resolve; `note` as there), then og_model_compile. OG_ERR_NOT_FOUND when the simulation
+ * names no known configuration or a motor is missing (the flight can be skipped); any other status is
+ * the compiler's. The database must outlive the model (the model points at its motors). */
+OG_EXPORT OG_CHECK_RESULT og_status og_ork_sim_model(og_ork *ork, int sim, const og_motordb *db, og_model *model,
+                                                     char *note, size_t note_size, og_error *err);
 
 /* A growable record of every step of a flight. */
 typedef struct og_recorder {

@@ -60,6 +60,9 @@ typedef struct og_model {
     og_event_kind separation_event[OG_MAX_STAGES]; /* what separates stage k from the one above */
     og_real separation_delay[OG_MAX_STAGES];
     og_aero_model aero[OG_MAX_STAGES];         /* aero[k]: stages 0..k attached */
+    /* the stages first..last together without motors, summed once: mass (kg), first moment (kg m),
+     * transverse second moment about the nose tip (kg m^2), roll inertia (kg m^2) */
+    struct { og_real mass, moment, j, rot; } stack[OG_MAX_STAGES][OG_MAX_STAGES];
     og_real tumble_drag_area[OG_MAX_STAGES];   /* m^2, CD A of stage k alone tumbling */
     uint8_t needs_theta[OG_MAX_STAGES];        /* the stack has a 1- or 2-fin set: the flow's lateral
                                                   direction matters */

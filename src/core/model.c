@@ -111,6 +111,26 @@ og_status og_model_compile(og_model *m, const og_rocket *rocket, int config, con
         }
     }
 
+    /* every range of stages that can fly together, without motors (the simulator adds the motors) */
+    for (i = 0; i < m->stage_count; i++) {
+        int last, q;
+        for (last = i; last < m->stage_count; last++) {
+            double mm = 0, mx = 0, j = 0, rot = 0;
+            for (q = i; q <= last; q++) {
+                const og_mass_props *p = &m->stage_mass[q];
+                double pm = (double)p->mass, pc = (double)p->cg;
+                mm += pm;
+                mx += pm * pc;
+                j += (double)p->inertia_long + pm * pc * pc;
+                rot += (double)p->inertia_rot;
+            }
+            m->stack[i][last].mass = (og_real)mm;
+            m->stack[i][last].moment = (og_real)mx;
+            m->stack[i][last].j = (og_real)j;
+            m->stack[i][last].rot = (og_real)rot;
+        }
+    }
+
     /* motors of the configuration */
     if (config >= 0) {
         const og_config *cf = &rocket->configs[config];

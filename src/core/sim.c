@@ -173,17 +173,13 @@ typedef struct inertia {
 static inertia branch_inertia(const og_sim *s, const og_branch *b, double t)
 {
     const og_model *m = s->model;
-    double mm = 0, mx = 0, j = 0, rot = 0, thrust = 0, nozzle = 0, motor_mass = 0;
+    double mm = (double)m->stack[b->first_stage][b->last_stage].mass;
+    double mx = (double)m->stack[b->first_stage][b->last_stage].moment;
+    double j = (double)m->stack[b->first_stage][b->last_stage].j;
+    double rot = (double)m->stack[b->first_stage][b->last_stage].rot;
+    double thrust = 0, nozzle = 0, motor_mass = 0;
     int i;
     inertia r;
-    for (i = b->first_stage; i <= b->last_stage; i++) {
-        const og_mass_props *p = &m->stage_mass[i];
-        double pm = (double)p->mass, pc = (double)p->cg;
-        mm += pm;
-        mx += pm * pc;
-        j += (double)p->inertia_long + pm * pc * pc;
-        rot += (double)p->inertia_rot;
-    }
     for (i = 0; i < m->motor_count; i++) {
         const og_model_motor *mo = &m->motors[i];
         og_motor_state ms;

@@ -40,6 +40,24 @@ og_status og_motordb_resolve(const og_motordb *db, const og_rocket *r, int confi
     return OG_OK;
 }
 
+og_status og_ork_sim_model(og_ork *ork, int sim, const og_motordb *db, og_model *model, char *note, size_t note_size,
+                           og_error *err)
+{
+    const og_ork_sim *s = og_ork_sim_get(ork, sim);
+    const og_motor *motors[OG_MAX_MOUNTS];
+    og_status st;
+    og_error_clear(err);
+    if (note && note_size)
+        note[0] = 0;
+    if (!s)
+        return og_error_printf(err, OG_ERR_NOT_FOUND, "no simulation %d", sim + 1);
+    if (s->config < 0)
+        return og_error_printf(err, OG_ERR_NOT_FOUND, "the simulation names no known motor configuration");
+    if ((st = og_motordb_resolve(db, og_ork_rocket(ork), s->config, motors, note, note_size, err)) != OG_OK)
+        return st == OG_ERR_INVALID ? st : OG_ERR_NOT_FOUND;
+    return og_model_compile(model, og_ork_rocket(ork), s->config, motors, err);
+}
+
 int og_recorder_step(void *user, og_sim *sim)
 {
     og_recorder *rec = user;
