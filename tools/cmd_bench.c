@@ -1,6 +1,6 @@
 /* ogive bench: how fast the file's simulations fly. Wall-clock figures on a shared machine are noisy:
  * for repeatable figures run it under `valgrind --tool=callgrind --toggle-collect=og_sim_run`
- * (tools/bench.sh --callgrind does). */
+ * (tools/bench.sh --callgrind does). --sim K flies only the file's K-th simulation (from 1). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -10,6 +10,8 @@
 #include "ogive/flight.h"
 #include "ogive/ogive.h"
 #include "ogive/ork.h"
+
+#define USAGE "usage: ogive bench FILE.ork [-n FLIGHTS | --seconds S] [--sim K] [--json] [--motors DIR]...\n"
 
 static og_model model;
 static og_sim sim;
@@ -25,7 +27,7 @@ int og_cmd_bench(int argc, char **argv)
 {
     const char *file = NULL;
     char *dirs[16];
-    int ndirs = 0, json = 0, flights = 0, i, first = 1;
+    int ndirs = 0, json = 0, flights = 0, only = 0, i, first = 1;
     double seconds = 0.5;
     og_ork *ork;
     og_error err;
@@ -35,18 +37,20 @@ int og_cmd_bench(int argc, char **argv)
             json = 1;
         else if (!strcmp(argv[i], "-n") && i + 1 < argc)
             flights = atoi(argv[++i]);
+        else if (!strcmp(argv[i], "--sim") && i + 1 < argc)
+            only = atoi(argv[++i]);
         else if (!strcmp(argv[i], "--seconds") && i + 1 < argc)
             seconds = atof(argv[++i]);
         else if (!strcmp(argv[i], "--motors") && i + 1 < argc && ndirs < 16)
             dirs[ndirs++] = argv[++i];
         else if (argv[i][0] == '-') {
-            fprintf(stderr, "usage: ogive bench FILE.ork [-n FLIGHTS | --seconds S] [--json] [--motors DIR]...\n");
+            fputs(USAGE, stderr);
             return 2;
         } else
             file = argv[i];
     }
     if (!file) {
-        fprintf(stderr, "usage: ogive bench FILE.ork [-n FLIGHTS | --seconds S] [--json] [--motors DIR]...\n");
+        fputs(USAGE, stderr);
         return 2;
     }
     if (og_ork_load(file, &ork, &err) != OG_OK) {
@@ -68,6 +72,8 @@ int og_cmd_bench(int argc, char **argv)
         double t0, t1;
         long steps = 0;
         int n = 0;
+        if (only > 0 && i + 1 != only)
+            continue;
         if (og_ork_sim_model(ork, i, db, &model, NULL, 0, &err) != OG_OK) {
             if (!json)
                 printf("  %-32.32s skipped: %s\n", s->name, err.message);

@@ -14,7 +14,7 @@ static const command commands[] = {
     { "convert", og_cmd_convert, "convert IN.ork OUT.ork [--container plain|gzip|zip]   load and save (round trip)" },
     { "motors", og_cmd_motors, "motors [--class C] [--manufacturer M] [--diameter MM] [--json]   the motor database" },
     { "motor", og_cmd_motor, "motor [--json] FILE|NAME   a motor's figures and thrust curve" },
-    { "bench", og_cmd_bench, "bench FILE.ork [-n N | --seconds S] [--json] [--motors DIR]   flights per second" },
+    { "bench", og_cmd_bench, "bench FILE.ork [-n N | --seconds S] [--sim K] [--json] [--motors DIR]   flights per second" },
     { "sim", og_cmd_sim, "sim FILE.ork [--sim N|--all] [--csv OUT] [--seed S] [--json] [--motors DIR]   fly it" },
     { "aero", og_cmd_aero, "aero FILE.ork|--example [--mach M] [--aoa DEG] [--cg M] [--sweep mach A:B:STEP] [--json]\n"
                            "      CP, CG, stability, CNa and drag parts of the rocket and each component" },
