@@ -243,7 +243,8 @@ typedef struct og_sim {
     og_air air_slope;            /*   of one step use it to first order (the error is ~1e-7) */
     og_real air_altitude;        /* m above sea level; NaN: none */
     int k1_valid;                /* k1 of the next step is the last record's derivative */
-    int inertia_valid;           /* inertia_cache holds the main branch's masses at inertia_time */
+    int inertia_valid;           /* inertia_cache holds the main branch's masses at inertia_time (1),
+                                    or from then on until an event (2: the motors have settled) */
     og_real inertia_time;
     og_real inertia_cache[7];
     og_real k1_cache[12];

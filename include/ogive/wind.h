@@ -36,6 +36,8 @@ typedef struct og_wind {
     long index;                /* index of sample_a */
     og_real ground_altitude;   /* m above sea level of the launch site */
     og_real dir_sin, dir_cos;  /* of the average wind's direction */
+    int last_valid;            /* the last answer (RK4's k2 and k3, k4 and the record share a time) */
+    og_real last_time, last_altitude, last_east, last_north;
 } og_wind;
 
 /* Starts the wind of `launch` (which must outlive it) with the generator seeded by `seed`. */
@@ -43,7 +45,9 @@ OG_EXPORT void og_wind_init(og_wind *wind, const og_launch *launch, uint32_t see
 
 /* The wind velocity at time t (s, never decreasing between calls except to re-evaluate within the
  * current 1/20 s) and altitude above the launch site (m): east and north components, m/s, of the
- * air's motion (the wind blows from launch->wind_direction, clockwise from north). */
+ * air's motion (the wind blows from launch->wind_direction, clockwise from north). A call at the time
+ * of the one before (and, for a multi-level wind, at its altitude) gives that call's answer: after
+ * changing the launch conditions' wind, set last_valid to 0 (og_wind_init and og_sim_refresh do). */
 OG_EXPORT void og_wind_at(og_wind *wind, og_real t, og_real altitude, og_real *east, og_real *north);
 
 /* Average speed, direction and standard deviation at an altitude above the launch site. */

@@ -169,8 +169,10 @@ typedef struct inertia {
     double m, cg, il, ir, thrust, nozzle, motor_mass;
 } inertia;
 
-/* The branch's stages without motors, plus its motors at time t. */
-static inertia branch_inertia(const og_sim *s, const og_branch *b, double t)
+/* The branch's stages without motors, plus its motors at time t. *settled: 1 when no motor's state
+ * changes after t (every motor unlit, or past its curve's end: og_motor_state_at's constant branches)
+ * until an event. */
+static inertia branch_inertia(const og_sim *s, const og_branch *b, double t, int *settled)
 {
     const og_model *m = s->model;
     double mm = (double)m->stack[b->first_stage][b->last_stage].mass;
@@ -188,6 +190,9 @@ static inertia branch_inertia(const og_sim *s, const og_branch *b, double t)
             continue;
         tr = s->motor_ignited[i] ? t - (double)s->motor_ignition_time[i] : -1.0;
         og_motor_state_at(mo->motor, (og_real)tr, &ms);
+        if (s->motor_ignited[i] && mo->motor->point_count >= 2 &&
+            !((og_real)tr > mo->motor->time[mo->motor->point_count - 1]))
+            *settled = 0;
         mass = (double)ms.mass * n;
         cg = (double)mo->x + (double)ms.cg;
         mm += mass;
@@ -219,8 +224,10 @@ static void evaluate(og_sim *s, int bi, double t, const state *st, deriv *d, og_
     const og_model *m = s->model;
     og_branch *b = &s->branch[bi];
     inertia in;
-    /* k2 and k3 are at the same time: the masses too */
-    if (bi == 0 && s->inertia_valid && (double)s->inertia_time == t) {
+    /* k2 and k3 are at the same time: the masses too; and once the motors have settled (unlit or burnt
+     * out: most of a flight) the masses stay as they are until an event */
+    if (bi == 0 && s->inertia_valid &&
+        ((double)s->inertia_time == t || (s->inertia_valid == 2 && t >= (double)s->inertia_time))) {
         in.m = (double)s->inertia_cache[0];
         in.cg = (double)s->inertia_cache[1];
         in.il = (double)s->inertia_cache[2];
@@ -229,7 +236,8 @@ static void evaluate(og_sim *s, int bi, double t, const state *st, deriv *d, og_
         in.nozzle = (double)s->inertia_cache[5];
         in.motor_mass = (double)s->inertia_cache[6];
     } else {
-        in = branch_inertia(s, b, t);
+        int settled = 1;
+        in = branch_inertia(s, b, t, &settled);
         if (bi == 0) {
             s->inertia_cache[0] = (og_real)in.m;
             s->inertia_cache[1] = (og_real)in.cg;
@@ -239,7 +247,7 @@ static void evaluate(og_sim *s, int bi, double t, const state *st, deriv *d, og_
             s->inertia_cache[5] = (og_real)in.nozzle;
             s->inertia_cache[6] = (og_real)in.motor_mass;
             s->inertia_time = (og_real)t;
-            s->inertia_valid = 1;
+            s->inertia_valid = settled ? 2 : 1;
         }
     }
     og_air air;
@@ -703,6 +711,8 @@ void og_sim_refresh(og_sim *s)
     if (!s || !s->branch[0].active)
         return;
     s->k1_valid = 0;
+    s->inertia_valid = 0; /* the state, the time or the wind may have been changed by hand */
+    s->wind.last_valid = 0;
     st = load_state(&s->branch[0]);
     evaluate(s, 0, (double)s->time, &st, &d, &s->data);
     s->data.time = s->time;

@@ -86,6 +86,8 @@ void og_wind_init(og_wind *w, const og_launch *launch, uint32_t seed)
     w->ground_altitude = launch ? launch->altitude : 0;
     w->dir_sin = launch ? (og_real)sin((double)launch->wind_direction) : 0;
     w->dir_cos = launch ? (og_real)cos((double)launch->wind_direction) : 1;
+    w->last_valid = 0;
+    w->last_time = w->last_altitude = w->last_east = w->last_north = 0;
 }
 
 void og_wind_profile(const og_launch *l, og_real altitude, og_real *speed, og_real *direction, og_real *std_dev)
@@ -135,18 +137,34 @@ void og_wind_profile(const og_launch *l, og_real altitude, og_real *speed, og_re
 
 void og_wind_at(og_wind *w, og_real t, og_real altitude, og_real *east, og_real *north)
 {
+    const og_launch *l = w->launch;
     og_real speed, dir, sd;
     double pos, frac, turb, u;
     long n;
-    if (!w->launch) {
+    int multilevel;
+    if (!l) {
         *east = *north = 0;
         return;
     }
-    og_wind_profile(w->launch, altitude, &speed, &dir, &sd);
+    multilevel = l->wind_model == OG_WIND_MULTILEVEL && l->wind_level_count > 0;
+    /* the same call again: nothing has moved (the samples only move with t), so the same answer */
+    if (w->last_valid && t == w->last_time && (!multilevel || altitude == w->last_altitude)) {
+        *east = w->last_east;
+        *north = w->last_north;
+        return;
+    }
+    if (multilevel) {
+        og_wind_profile(l, altitude, &speed, &dir, &sd);
+    } else {
+        /* og_wind_profile's average wind, without the call (four times a step) */
+        speed = l->wind_speed;
+        dir = l->wind_direction;
+        sd = (og_real)((double)l->wind_speed * (double)l->wind_turbulence); /* eq. 4.7 */
+    }
     pos = (double)t * OG_WIND_RATE;
     if (pos < 0.0)
         pos = 0.0;
-    n = (long)floor(pos);
+    n = (long)pos; /* pos >= 0: its floor */
     while (w->index < n) {
         w->sample_a = w->sample_b;
         w->sample_b = next_sample(w);
@@ -160,11 +178,16 @@ void og_wind_at(og_wind *w, og_real t, og_real altitude, og_real *east, og_real 
     turb = (double)w->sample_a + frac * ((double)w->sample_b - (double)w->sample_a);
     u = (double)speed + (double)sd * turb;
     /* blowing from `dir`: towards dir + 180 deg */
-    if (w->launch->wind_model == OG_WIND_AVERAGE || w->launch->wind_level_count == 0) {
+    if (l->wind_model == OG_WIND_AVERAGE || l->wind_level_count == 0) {
         *east = (og_real)(-u * (double)w->dir_sin);
         *north = (og_real)(-u * (double)w->dir_cos);
     } else {
         *east = (og_real)(-u * sin((double)dir));
         *north = (og_real)(-u * cos((double)dir));
     }
+    w->last_valid = 1;
+    w->last_time = t;
+    w->last_altitude = altitude;
+    w->last_east = *east;
+    w->last_north = *north;
 }
