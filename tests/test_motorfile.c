@@ -584,6 +584,127 @@ static void test_database_dirs(void **state)
     remove_tree(tmp_root);
 }
 
+/* The file a lookup found, by its name (after the last slash), or "none". */
+static const char *found(const og_motordb *db, size_t i)
+{
+    const char *src = i == OG_MOTORDB_NONE ? NULL : og_motordb_source(db, i), *slash;
+    if (!src)
+        return "none";
+    slash = strrchr(src, '/');
+    return slash ? slash + 1 : src;
+}
+
+static og_motordb *wanted_db(const char *dir, const og_motordb_want *w, size_t n, const char *index, int *files)
+{
+    og_motordb *db = og_motordb_new();
+    og_error err;
+    assert_non_null(db);
+    assert_int_equal(og_motordb_set_wanted(db, w, n, index, &err), OG_OK);
+    assert_int_equal(og_motordb_add_dir(db, dir, files, &err), OG_OK);
+    return db;
+}
+
+/* GIVEN a directory with two C6 (an .eng and, later in name order, an .rse), an A8, a D12 whose curve is
+ * the .eng C6's under another name, and a broken file WHEN only the files for "Estes C6-5" and for the
+ * digest of that curve are wanted THEN the lookups find what they find with every file read (the C6 of
+ * the .rse by name, the last file with the digest, D12.eng, by digest), from those three files only, with
+ * the broken file's error kept; WHEN the index is used again, a file changed, another removed, or the
+ * index is of another format THEN still the same as reading every file */
+static void test_database_wanted(void **state)
+{
+    char dir[100], index[120], path[200], digest[OG_MOTOR_DIGEST_SIZE];
+    og_motordb *all, *db;
+    og_motordb_want w[2];
+    og_error err;
+    int files = 0, pass;
+    FILE *f;
+    (void)state;
+    snprintf(tmp_root, sizeof tmp_root, "/tmp/ogive-test-wanted-%ld", (long)getpid());
+    remove_tree(tmp_root);
+    make_dir(tmp_root);
+    snprintf(dir, sizeof dir, "%s/motors", tmp_root);
+    snprintf(index, sizeof index, "%s/index", tmp_root);
+    make_dir(dir);
+    snprintf(path, sizeof path, "%s/A_C6.eng", dir);
+    write_file(path, "C6-5 18 70 3-5-7 0.0125 0.0245 Estes\n0.1 10\n1.8 0\n");
+    snprintf(path, sizeof path, "%s/B_A8.eng", dir);
+    write_file(path, "A8-3 18 70 3-5 0.0031 0.0162 ES\n0.1 9\n0.7 0\n");
+    snprintf(path, sizeof path, "%s/C_C6.rse", dir);
+    write_file(path, "<engine-database><engine-list><engine mfg=\"Estes\" code=\"C6\" dia=\"18\" len=\"70\" "
+                     "initWt=\"24\" propWt=\"12\"><data><eng-data t=\"0.2\" f=\"12\"/><eng-data t=\"1.9\" f=\"0\"/>"
+                     "</data></engine></engine-list></engine-database>");
+    snprintf(path, sizeof path, "%s/D12.eng", dir);
+    write_file(path, "D12-5 18 70 3-5-7 0.0125 0.0245 Quest\n0.1 10\n1.8 0\n");
+    snprintf(path, sizeof path, "%s/E_broken.eng", dir);
+    write_file(path, "C6-5 18 70 5 0.0125 0.0245 Estes\n0.5 3\n0.4 0\n");
+
+    all = og_motordb_new();
+    assert_int_equal(og_motordb_add_dir(all, dir, NULL, &err), OG_OK);
+    assert_int_equal(og_motordb_count(all), 4);
+    /* the .eng C6 and the D12 have one curve, hence one digest */
+    snprintf(digest, sizeof digest, "%s", og_motordb_get(all, 0)->digest);
+    assert_string_equal(og_motordb_get(all, 3)->digest, digest);
+    assert_string_equal(found(all, og_motordb_find(all, "Estes", "C6-5")), "C_C6.rse");
+    assert_string_equal(found(all, og_motordb_find_digest(all, digest)), "D12.eng");
+
+    w[0].manufacturer = "Estes";
+    w[0].designation = "C6-5";
+    w[0].digest = "";
+    w[1].manufacturer = "Estes";
+    w[1].designation = "C6";
+    w[1].digest = digest;
+    for (pass = 0; pass < 2; pass++) { /* the index made, then read */
+        db = wanted_db(dir, w, 2, index, &files);
+        assert_int_equal(files, 5);
+        assert_int_equal(og_motordb_file_count(db), 3);
+        assert_string_equal(found(db, og_motordb_find(db, "Estes", "C6-5")), "C_C6.rse");
+        assert_string_equal(found(db, og_motordb_find_digest(db, digest)), "D12.eng");
+        assert_string_equal(found(db, og_motordb_find(db, "ES", "A8")), "none");
+        assert_int_equal(og_motordb_error_count(db), 1);
+        assert_non_null(strstr(og_motordb_error(db, 0)->where, "E_broken.eng"));
+        assert_int_equal(og_motordb_error(db, 0)->line, 3);
+        og_motordb_free(db);
+    }
+    f = fopen(index, "r");
+    assert_non_null(f);
+    fclose(f);
+
+    /* the A8 becomes a C6 (a longer file), the D12 goes: the A8's file is read again and now wanted */
+    snprintf(path, sizeof path, "%s/B_A8.eng", dir);
+    write_file(path, "C6-3 18 70 3-5 0.0125 0.0245 Estes\n0.1 9\n0.7 0\n1.0 0\n");
+    snprintf(path, sizeof path, "%s/D12.eng", dir);
+    assert_int_equal(remove(path), 0);
+    db = wanted_db(dir, w, 2, index, &files);
+    assert_int_equal(files, 4);
+    assert_int_equal(og_motordb_file_count(db), 3);
+    assert_string_equal(found(db, og_motordb_find_digest(db, digest)), "A_C6.eng");
+    og_motordb_free(db);
+    /* the same with every file read: the same answers */
+    og_motordb_free(all);
+    all = og_motordb_new();
+    assert_int_equal(og_motordb_add_dir(all, dir, NULL, &err), OG_OK);
+    assert_string_equal(found(all, og_motordb_find_digest(all, digest)), "A_C6.eng");
+    assert_string_equal(found(all, og_motordb_find(all, "Estes", "C6-5")), "C_C6.rse");
+    og_motordb_free(all);
+
+    /* an index of another format (or of the other og_real) is not used; without an index, every file is
+     * parsed and still only the wanted ones kept */
+    write_file(index, "ogive motor index 0\nF 1 2 3 1 1 /nowhere\n");
+    db = wanted_db(dir, w, 2, index, &files);
+    assert_string_equal(found(db, og_motordb_find(db, "Estes", "C6-5")), "C_C6.rse");
+    og_motordb_free(db);
+    f = fopen(index, "r");
+    assert_non_null(f);
+    assert_non_null(fgets(path, sizeof path, f));
+    assert_null(strstr(path, "index 0"));
+    fclose(f);
+    db = wanted_db(dir, w, 2, NULL, &files);
+    assert_int_equal(og_motordb_file_count(db), 3);
+    assert_string_equal(found(db, og_motordb_find(db, "Estes", "C6-5")), "C_C6.rse");
+    og_motordb_free(db);
+    remove_tree(tmp_root);
+}
+
 /* GIVEN the motors/ shipped with ogive WHEN loaded THEN at least the 13 of the issue, none failing, each
  * of the class its designation says, each labelled an approximation */
 static void test_shipped_motors(void **state)
@@ -637,6 +758,7 @@ int main(void)
         cmocka_unit_test(test_corruptions),
         cmocka_unit_test(test_manufacturers),
         cmocka_unit_test(test_database_dirs),
+        cmocka_unit_test(test_database_wanted),
         cmocka_unit_test(test_shipped_motors),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

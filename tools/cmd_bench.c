@@ -57,7 +57,7 @@ int og_cmd_bench(int argc, char **argv)
         fprintf(stderr, "ogive bench: %s\n", err.message);
         return 1;
     }
-    if (!(db = og_tool_motordb(dirs, ndirs))) {
+    if (!(db = og_tool_motordb_for(dirs, ndirs, og_ork_rocket(ork)))) {
         og_ork_free(ork);
         return 1;
     }

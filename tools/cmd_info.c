@@ -29,7 +29,7 @@ static int with_motors(og_rocket *r, char **dirs, int ndirs, double *mass, doubl
         snprintf(why, size, "no motor configuration");
         return 0;
     }
-    db = og_tool_motordb(dirs, ndirs);
+    db = og_tool_motordb_for(dirs, ndirs, r);
     if (!db)
         return 0;
     og_launch_defaults(&launch);

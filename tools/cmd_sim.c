@@ -91,7 +91,7 @@ int og_cmd_sim(int argc, char **argv)
         fprintf(stderr, "ogive sim: %s\n", err.message);
         return 1;
     }
-    db = og_tool_motordb(dirs, ndirs);
+    db = og_tool_motordb_for(dirs, ndirs, og_ork_rocket(ork));
     if (!db) {
         og_ork_free(ork);
         return 1;

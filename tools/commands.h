@@ -4,6 +4,7 @@
 #define OGIVE_TOOLS_COMMANDS_H
 
 #include "ogive/motordb.h"
+#include "ogive/component.h"
 
 int og_cmd_info(int argc, char **argv);
 int og_cmd_convert(int argc, char **argv);
@@ -17,6 +18,12 @@ int og_cmd_bench(int argc, char **argv);
 /* The motor database: the shipped motors, OGIVE_MOTORS, ~/.local/share/ogive/motors, then extra_dirs.
  * Prints files that did not load to stderr. NULL (after printing why) when it cannot be built. */
 og_motordb *og_tool_motordb(char **extra_dirs, int extra_count);
+
+/* The same for a design's flights: only the files holding a motor that one of the rocket's
+ * configurations asks for (og_motordb_set_wanted), known from the index OGIVE_MOTOR_INDEX (default
+ * $XDG_CACHE_HOME/ogive/motor-index-REAL, or ~/.cache/ogive/...; "": no index, every file read). Its
+ * lookups for those configurations find what og_tool_motordb's would. rocket NULL: og_tool_motordb. */
+og_motordb *og_tool_motordb_for(char **extra_dirs, int extra_count, const og_rocket *rocket);
 
 /* A JSON string literal on stdout. */
 void og_tool_json_str(const char *s);

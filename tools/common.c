@@ -2,16 +2,67 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include "commands.h"
 #include "datadir.h"
 
-og_motordb *og_tool_motordb(char **extra_dirs, int extra_count)
+/* The index of og_motordb_set_wanted: OGIVE_MOTOR_INDEX, else $XDG_CACHE_HOME/ogive or ~/.cache/ogive
+ * (made if missing), one file per og_real. 0 when there is none to use (OGIVE_MOTOR_INDEX="", no home). */
+static int index_path(char *out, size_t size)
+{
+    const char *env = getenv("OGIVE_MOTOR_INDEX"), *cache = getenv("XDG_CACHE_HOME"), *home = getenv("HOME");
+    char dir[4096];
+    int n;
+    if (env)
+        return *env && (size_t)snprintf(out, size, "%s", env) < size;
+    if (cache && *cache)
+        n = snprintf(dir, sizeof dir, "%s", cache);
+    else if (home && *home)
+        n = snprintf(dir, sizeof dir, "%s/.cache", home);
+    else
+        return 0;
+    if (n < 0 || (size_t)n + 8 > sizeof dir)
+        return 0;
+    (void)mkdir(dir, 0777);
+    strcat(dir, "/ogive");
+    (void)mkdir(dir, 0777);
+    n = snprintf(out, size, "%s/motor-index-%s", dir, OG_REAL_IS_FLOAT ? "float" : "double");
+    return n > 0 && (size_t)n < size;
+}
+
+og_motordb *og_tool_motordb_for(char **extra_dirs, int extra_count, const og_rocket *rocket)
 {
     og_error err;
     og_motordb *db = og_motordb_new();
     size_t i, bad;
-    char shipped[4096];
+    char shipped[4096], index[4096];
     int have_shipped = og_shipped_dir("motors", shipped, sizeof shipped);
+    if (db && rocket && index_path(index, sizeof index)) {
+        og_motordb_want wants[OG_MAX_CONFIGS * OG_MAX_MOUNTS];
+        size_t n = 0;
+        int c, k;
+        for (c = 0; c < rocket->config_count && c < OG_MAX_CONFIGS; c++)
+            for (k = 0; k < rocket->configs[c].slot_count && k < OG_MAX_MOUNTS; k++) {
+                const og_motor_slot *sl = &rocket->configs[c].slots[k];
+                if (sl->mount == OG_NONE)
+                    continue;
+                wants[n].manufacturer = sl->manufacturer;
+                wants[n].designation = sl->designation;
+                wants[n].digest = sl->digest;
+                n++;
+            }
+        /* a design without motors needs none: one want that matches nothing keeps the reading short */
+        if (!n) {
+            wants[0].manufacturer = wants[0].designation = "\001";
+            wants[0].digest = "";
+            n = 1;
+        }
+        if (og_motordb_set_wanted(db, wants, n, index, &err) != OG_OK) {
+            fprintf(stderr, "ogive: %s\n", err.message);
+            og_motordb_free(db);
+            return NULL;
+        }
+    }
     if (!db || og_motordb_add_defaults(db, have_shipped ? shipped : NULL, &err) != OG_OK) {
         fprintf(stderr, "ogive: %s\n", db ? err.message : "out of memory");
         og_motordb_free(db);
@@ -36,6 +87,11 @@ og_motordb *og_tool_motordb(char **extra_dirs, int extra_count)
     if (bad > 5)
         fprintf(stderr, "ogive: skipped %zu more files that did not load\n", bad - 5);
     return db;
+}
+
+og_motordb *og_tool_motordb(char **extra_dirs, int extra_count)
+{
+    return og_tool_motordb_for(extra_dirs, extra_count, NULL);
 }
 
 void og_tool_json_str(const char *s)

@@ -116,7 +116,7 @@ int main(int argc, char **argv)
         og_ork_free(ork);
         return 2;
     }
-    db = og_tool_motordb(dirs, ndirs);
+    db = og_tool_motordb_for(dirs, ndirs, og_ork_rocket(ork));
     if (!db) {
         og_ork_free(ork);
         return 1;

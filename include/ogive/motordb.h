@@ -73,6 +73,30 @@ OG_EXPORT size_t og_motordb_find_digest(const og_motordb *db, const char *digest
 
 #define OG_MOTORDB_NONE ((size_t)-1)
 
+/* ---- reading only the files a design needs ---- */
+
+/* A motor a design asks for, as og_motordb_resolve looks it up: by digest ("" or NULL: none), then by
+ * manufacturer and designation. */
+typedef struct og_motordb_want {
+    const char *manufacturer;
+    const char *designation;
+    const char *digest;
+} og_motordb_want;
+
+/* Limits the og_motordb_add_dir and og_motordb_add_defaults calls that follow (not og_motordb_add_file)
+ * to the files holding a motor that one of `wants` finds by digest or by name: og_motordb_resolve then
+ * finds, for those wants, the very motors it would find with every file loaded (the same files, in the
+ * same order), reading far fewer. What each file holds (its motors' digests and names, or that it does
+ * not load) is learnt by parsing it once and kept in the index file index_path (NULL: no index, every
+ * file is parsed), with the file's size and time of last change: a file whose size or time differ is
+ * parsed again, and the index is rewritten (og_file_write_atomic; a failure to write it is ignored: it
+ * is a cache) when anything changed. The index also records this build's og_real and limits, and an
+ * index of another build is not used. Files that do not load keep their errors as without the limit;
+ * `files` still counts every motor file of the directory; og_motordb_count, og_motordb_file_count and
+ * the indexed lookups see only the files kept. wants are copied; count 0 removes the limit. */
+OG_EXPORT OG_CHECK_RESULT og_status og_motordb_set_wanted(og_motordb *db, const og_motordb_want *wants, size_t count,
+                                                          const char *index_path, og_error *err);
+
 #ifdef __cplusplus
 }
 #endif

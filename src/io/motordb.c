@@ -1,6 +1,10 @@
 /* The motor database: motors of the files of a list of directories, in one growable array. */
+#ifndef _XOPEN_SOURCE
+#define _XOPEN_SOURCE 700 /* realpath (X/Open, with POSIX 2008) */
+#endif
 #include <dirent.h>
 #include <errno.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -22,7 +26,35 @@ struct og_motordb {
     size_t error_count, error_capacity;
     char **dirs;
     size_t dir_count, dir_capacity;
+    /* og_motordb_set_wanted: the wants, and the index of what each file holds */
+    struct want *wants;
+    size_t want_count;
+    char *index_path;
+    struct index_file *files; /* [0, sorted) by path, then the ones added since (by path while tail_sorted) */
+    size_t file_count, file_capacity, sorted;
+    int tail_sorted;
+    struct index_motor *motors;
+    size_t motor_count, motor_capacity;
+    int index_dirty;
 };
+
+typedef struct want {
+    char manufacturer[OG_MAX_NAME], designation[OG_MAX_NAME], digest[OG_MOTOR_DIGEST_SIZE];
+} want;
+
+typedef struct index_motor {
+    char digest[OG_MOTOR_DIGEST_SIZE], manufacturer[OG_MAX_NAME], designation[OG_MAX_NAME];
+} index_motor;
+
+typedef struct index_file {
+    char *path;
+    long long size, sec;
+    long nsec;
+    int loads;           /* 0: the file does not load */
+    size_t first, count; /* its motors in db->motors */
+    int seen;            /* met by this process's scans */
+    int dropped;         /* not (or no longer) known: left out of the index */
+} index_file;
 
 /* Grows an array of item bytes to hold one more; returns 0 when out of memory. */
 static int grow(void **array, size_t *capacity, size_t count, size_t item)
@@ -63,10 +95,16 @@ void og_motordb_free(og_motordb *db)
         free(db->sources[i]);
     for (i = 0; i < db->dir_count; i++)
         free(db->dirs[i]);
+    for (i = 0; i < db->file_count; i++)
+        free(db->files[i].path);
     free(db->sources);
     free(db->dirs);
     free(db->entries);
     free(db->errors);
+    free(db->wants);
+    free(db->index_path);
+    free(db->files);
+    free(db->motors);
     free(db);
 }
 
@@ -114,6 +152,9 @@ og_status og_motordb_add_file(og_motordb *db, const char *path, og_error *err)
     return st;
 }
 
+static og_status add_wanted_file(og_motordb *db, const char *path, const char *key);
+static void write_index(og_motordb *db, const char *dir);
+
 static int has_motor_extension(const char *name)
 {
     size_t n = strlen(name);
@@ -133,8 +174,9 @@ og_status og_motordb_add_dir(og_motordb *db, const char *dir, int *files, og_err
     struct dirent *de;
     char **names = NULL;
     size_t count = 0, capacity = 0, i;
-    size_t dlen = strlen(dir);
+    size_t dlen = strlen(dir), rlen;
     og_status st = OG_OK;
+    char *real = NULL;
 
     if (!err)
         err = &local;
@@ -169,26 +211,40 @@ og_status og_motordb_add_dir(og_motordb *db, const char *dir, int *files, og_err
     }
     if (count)
         qsort(names, count, sizeof *names, compare_names);
+    /* the index knows a file by its absolute path: the directory's, once */
+    if (st == OG_OK && db->want_count && !(real = realpath(dir, NULL)) && errno == ENOMEM)
+        st = og_error_set(err, OG_ERR_NOMEM, "out of memory");
+    rlen = real ? strlen(real) : 0;
     for (i = 0; i < count && st == OG_OK; i++) {
         size_t nlen = strlen(names[i]);
-        char *path = malloc(dlen + nlen + 2);
+        char *path = malloc(dlen + nlen + 2), *key = real ? malloc(rlen + nlen + 2) : NULL;
         og_error file_err;
-        if (!path) {
+        if (!path || (real && !key)) {
+            free(path);
             st = og_error_set(err, OG_ERR_NOMEM, "out of memory");
             break;
         }
         memcpy(path, dir, dlen);
         path[dlen] = '/';
         memcpy(path + dlen + 1, names[i], nlen + 1);
-        if (og_motordb_add_file(db, path, &file_err) == OG_ERR_NOMEM)
+        if (key) {
+            memcpy(key, real, rlen);
+            key[rlen] = '/';
+            memcpy(key + rlen + 1, names[i], nlen + 1);
+        }
+        if ((key ? add_wanted_file(db, path, key) : og_motordb_add_file(db, path, &file_err)) == OG_ERR_NOMEM)
             st = og_error_set(err, OG_ERR_NOMEM, "out of memory");
         else if (files)
             (*files)++;
         free(path);
+        free(key);
     }
     for (i = 0; i < count; i++)
         free(names[i]);
     free(names);
+    if (st == OG_OK && real)
+        write_index(db, real);
+    free(real);
     return st;
 }
 
@@ -310,19 +366,26 @@ static int same_letters(const char *a, const char *b)
     }
 }
 
-int og_motordb_matches(const og_motor *motor, const char *manufacturer, const char *designation)
+/* og_motordb_matches on the motor's names */
+static int names_match(const char *motor_manufacturer, const char *motor_designation, const char *manufacturer,
+                       const char *designation)
 {
     char wanted[OG_MAX_NAME];
-    if (manufacturer && *manufacturer &&
-        !same_letters(og_motor_manufacturer(manufacturer, NULL), og_motor_manufacturer(motor->manufacturer, NULL)))
-        return 0;
-    if (!designation || !*designation)
-        return 1;
-    og_copy_str(wanted, sizeof wanted, designation);
-    if (og_io_word_is(motor->designation, strlen(motor->designation), wanted))
-        return 1;
-    og_io_strip_delay(wanted);
-    return og_io_word_is(motor->designation, strlen(motor->designation), wanted);
+    if (designation && *designation) { /* the designation first: it tells most motors apart, and fast */
+        og_copy_str(wanted, sizeof wanted, designation);
+        if (!og_io_word_is(motor_designation, strlen(motor_designation), wanted)) {
+            og_io_strip_delay(wanted);
+            if (!og_io_word_is(motor_designation, strlen(motor_designation), wanted))
+                return 0;
+        }
+    }
+    return !manufacturer || !*manufacturer ||
+           same_letters(og_motor_manufacturer(manufacturer, NULL), og_motor_manufacturer(motor_manufacturer, NULL));
+}
+
+int og_motordb_matches(const og_motor *motor, const char *manufacturer, const char *designation)
+{
+    return names_match(motor->manufacturer, motor->designation, manufacturer, designation);
 }
 
 size_t og_motordb_find(const og_motordb *db, const char *manufacturer, const char *designation)
@@ -343,4 +406,287 @@ size_t og_motordb_find_digest(const og_motordb *db, const char *digest)
         if (og_io_word_is(db->entries[i].motor.digest, OG_MOTOR_DIGEST_SIZE - 1, digest))
             return i;
     return OG_MOTORDB_NONE;
+}
+
+/* ---- reading only the files wanted ---- */
+
+/* The first line of an index: its format, and what the parse depends on in this build (a file too
+ * long for OG_MAX_CURVE_POINTS or a name too long for OG_MAX_NAME does not load; the float build's
+ * digests are of float figures). Bump the format when eng.c, rse.c or motorfile.c change what they
+ * read of a file. */
+#define INDEX_FORMAT 1
+
+static void index_header(char *out, size_t size)
+{
+    snprintf(out, size, "ogive motor index %d, %s, names %d, points %d, delays %d", INDEX_FORMAT,
+             OG_REAL_IS_FLOAT ? "float" : "double", OG_MAX_NAME, OG_MAX_CURVE_POINTS, OG_MAX_MOTOR_DELAYS);
+}
+
+static int compare_files(const void *a, const void *b)
+{
+    return strcmp(((const index_file *)a)->path, ((const index_file *)b)->path);
+}
+
+static index_file *find_file(og_motordb *db, const char *path)
+{
+    index_file key, *f;
+    size_t i, tail = db->file_count - db->sorted;
+    key.path = (char *)path;
+    f = db->sorted ? bsearch(&key, db->files, db->sorted, sizeof *db->files, compare_files) : NULL;
+    if (f || !tail)
+        return f;
+    if (db->tail_sorted)
+        return bsearch(&key, db->files + db->sorted, tail, sizeof *db->files, compare_files);
+    for (i = db->sorted; i < db->file_count; i++)
+        if (!strcmp(db->files[i].path, path))
+            return &db->files[i];
+    return NULL;
+}
+
+static index_file *new_file(og_motordb *db, const char *path)
+{
+    index_file *f;
+    if (!grow((void **)&db->files, &db->file_capacity, db->file_count, sizeof *db->files))
+        return NULL;
+    f = &db->files[db->file_count];
+    memset(f, 0, sizeof *f);
+    if (!(f->path = copy_string(path)))
+        return NULL;
+    if (db->file_count == db->sorted)
+        db->tail_sorted = 1;
+    else if (strcmp(db->files[db->file_count - 1].path, path) >= 0)
+        db->tail_sorted = 0; /* a directory's files come in name order: only a second directory breaks it */
+    db->file_count++;
+    return f;
+}
+
+static int add_index_motor(og_motordb *db, const char *digest, const char *manufacturer, const char *designation)
+{
+    index_motor *m;
+    if (!grow((void **)&db->motors, &db->motor_capacity, db->motor_count, sizeof *db->motors))
+        return 0;
+    m = &db->motors[db->motor_count++];
+    og_copy_str(m->digest, sizeof m->digest, digest);
+    og_copy_str(m->manufacturer, sizeof m->manufacturer, manufacturer);
+    og_copy_str(m->designation, sizeof m->designation, designation);
+    return 1;
+}
+
+/* Reads the index; anything unexpected ends it there (what came before is kept). */
+static void read_index(og_motordb *db)
+{
+    char *data = NULL, *line, *next, header[160];
+    size_t size = 0;
+    og_error e;
+    index_file *f = NULL;
+    size_t left = 0;
+    if (!db->index_path || og_file_read(db->index_path, 0, &data, &size, &e) != OG_OK)
+        return;
+    index_header(header, sizeof header);
+    for (line = data; line && *line; line = next) {
+        char *eol = strchr(line, '\n');
+        if (!eol)
+            break;
+        *eol = '\0';
+        next = eol + 1;
+        if (line == data) {
+            if (strcmp(line, header))
+                break;
+        } else if (line[0] == 'F' && line[1] == ' ' && !left) {
+            long long v[5];
+            char *p = line + 2, *end;
+            int k;
+            for (k = 0; k < 5; k++) {
+                v[k] = strtoll(p, &end, 10);
+                if (end == p || *end != ' ' || v[k] < 0)
+                    break;
+                p = end + 1;
+            }
+            if (k < 5 || !*p || find_file(db, p) || !(f = new_file(db, p)))
+                break;
+            f->size = v[0];
+            f->sec = v[1];
+            f->nsec = (long)v[2];
+            f->loads = v[3] != 0;
+            f->first = db->motor_count;
+            f->count = left = (size_t)v[4];
+        } else if (line[0] == 'M' && line[1] == ' ' && left) {
+            char *tab1 = strchr(line + 2, '\t'), *tab2 = tab1 ? strchr(tab1 + 1, '\t') : NULL;
+            if (!tab2 || tab1 - (line + 2) != OG_MOTOR_DIGEST_SIZE - 1)
+                break;
+            *tab1 = *tab2 = '\0';
+            if (!add_index_motor(db, line + 2, tab1 + 1, tab2 + 1))
+                break;
+            left--;
+        } else {
+            break;
+        }
+    }
+    if (left && f) /* a file whose motors were cut short: not known */
+        f->dropped = 1;
+    free(data);
+    if (!db->tail_sorted) /* written in order: sorted already, unless edited */
+        qsort(db->files, db->file_count, sizeof *db->files, compare_files);
+    db->sorted = db->file_count;
+    db->tail_sorted = 1;
+}
+
+og_status og_motordb_set_wanted(og_motordb *db, const og_motordb_want *wants, size_t count, const char *index_path,
+                                og_error *err)
+{
+    size_t i;
+    og_error_clear(err);
+    free(db->wants);
+    db->wants = NULL;
+    db->want_count = 0;
+    free(db->index_path);
+    db->index_path = NULL;
+    for (i = 0; i < db->file_count; i++)
+        free(db->files[i].path);
+    db->file_count = db->sorted = db->motor_count = 0;
+    db->tail_sorted = 1;
+    db->index_dirty = 0;
+    if (!count)
+        return OG_OK;
+    if (!(db->wants = calloc(count, sizeof *db->wants)) || (index_path && !(db->index_path = copy_string(index_path))))
+        return og_error_set(err, OG_ERR_NOMEM, "out of memory");
+    for (i = 0; i < count; i++) {
+        og_copy_str(db->wants[i].manufacturer, sizeof db->wants[i].manufacturer,
+                    wants[i].manufacturer ? wants[i].manufacturer : "");
+        og_copy_str(db->wants[i].designation, sizeof db->wants[i].designation,
+                    wants[i].designation ? wants[i].designation : "");
+        og_copy_str(db->wants[i].digest, sizeof db->wants[i].digest, wants[i].digest ? wants[i].digest : "");
+    }
+    db->want_count = count;
+    read_index(db);
+    return OG_OK;
+}
+
+/* Would og_motordb_resolve, for one of the wants, find this motor? (by digest, or by name: a file with
+ * either is kept, so that both lookups see every motor they would see among all the files) */
+static int wanted(const og_motordb *db, const char *digest, const char *manufacturer, const char *designation)
+{
+    size_t i;
+    for (i = 0; i < db->want_count; i++) {
+        const want *w = &db->wants[i];
+        if (strlen(w->digest) == OG_MOTOR_DIGEST_SIZE - 1 && og_io_word_is(digest, strlen(digest), w->digest))
+            return 1;
+        if (names_match(manufacturer, designation, w->manufacturer, w->designation))
+            return 1;
+    }
+    return 0;
+}
+
+/* A name the index can hold on its line */
+static int plain(const char *s)
+{
+    return !strchr(s, '\t') && !strchr(s, '\n') && !strchr(s, '\r');
+}
+
+/* Adds the file at path (known to the index as key) if it holds a motor wanted. */
+static og_status add_wanted_file(og_motordb *db, const char *path, const char *key)
+{
+    struct stat st;
+    index_file *f;
+    og_error e;
+    size_t i, before = db->count;
+    og_status r;
+    int keep = 0;
+    if (stat(path, &st) != 0 || !plain(key))
+        return og_motordb_add_file(db, path, &e); /* its error, as without the index */
+    f = find_file(db, key);
+    if (f && !f->dropped && f->size == (long long)st.st_size && f->sec == (long long)st.st_mtim.tv_sec &&
+        f->nsec == (long)st.st_mtim.tv_nsec) {
+        f->seen = 1;
+        if (!f->loads)
+            return og_motordb_add_file(db, path, &e); /* parsed again for its error */
+        for (i = f->first; i < f->first + f->count && !keep; i++)
+            keep = wanted(db, db->motors[i].digest, db->motors[i].manufacturer, db->motors[i].designation);
+        return keep ? og_motordb_add_file(db, path, &e) : OG_OK;
+    }
+    /* new or changed: parse it, note what it holds, keep its motors only if wanted */
+    r = og_motordb_add_file(db, path, &e);
+    if (r == OG_ERR_NOMEM)
+        return r;
+    if (!f && !(f = new_file(db, key)))
+        return OG_ERR_NOMEM;
+    f->size = (long long)st.st_size;
+    f->sec = (long long)st.st_mtim.tv_sec;
+    f->nsec = (long)st.st_mtim.tv_nsec;
+    f->loads = r == OG_OK;
+    f->first = db->motor_count;
+    f->count = 0;
+    f->seen = 1;
+    f->dropped = 0;
+    db->index_dirty = 1;
+    for (i = before; i < db->count; i++) {
+        const og_motor *m = &db->entries[i].motor;
+        if (!plain(m->manufacturer) || !plain(m->designation)) {
+            f->dropped = 1; /* not indexed: parsed every time */
+            keep = 1;
+            break;
+        }
+        if (!add_index_motor(db, m->digest, m->manufacturer, m->designation))
+            return OG_ERR_NOMEM;
+        f->count++;
+        keep |= wanted(db, m->digest, m->manufacturer, m->designation);
+    }
+    if (r == OG_OK && !keep) {
+        db->count = before; /* not wanted: as if never added */
+        free(db->sources[--db->source_count]);
+    }
+    return OG_OK;
+}
+
+/* Rewrites the index when it changed, leaving out the files of dir that are gone. */
+static void write_index(og_motordb *db, const char *dir)
+{
+    size_t i, j, len = 0, cap = 4096, dlen = strlen(dir);
+    char *buf, header[160];
+    og_error e;
+    for (i = 0; i < db->file_count; i++) {
+        const char *p = db->files[i].path;
+        if (!db->files[i].dropped && !db->files[i].seen && !strncmp(p, dir, dlen) && p[dlen] == '/' &&
+            !strchr(p + dlen + 1, '/')) {
+            db->files[i].dropped = 1; /* gone */
+            db->index_dirty = 1;
+        }
+    }
+    if (!db->index_dirty || !db->index_path)
+        return;
+    qsort(db->files, db->file_count, sizeof *db->files, compare_files);
+    db->sorted = db->file_count;
+    db->tail_sorted = 1;
+    if (!(buf = malloc(cap)))
+        return;
+    index_header(header, sizeof header);
+    len = (size_t)snprintf(buf, cap, "%s\n", header);
+    for (i = 0; i < db->file_count; i++) {
+        const index_file *f = &db->files[i];
+        if (f->dropped)
+            continue;
+        for (j = f->first; j <= f->first + f->count; j++) {
+            size_t need = strlen(f->path) + 3 * OG_MAX_NAME + 128;
+            int n;
+            if (len + need > cap) {
+                char *bigger = realloc(buf, cap * 2 + need);
+                if (!bigger) {
+                    free(buf);
+                    return;
+                }
+                buf = bigger;
+                cap = cap * 2 + need;
+            }
+            if (j == f->first)
+                n = snprintf(buf + len, cap - len, "F %lld %lld %ld %d %lu %s\n", f->size, f->sec, f->nsec, f->loads,
+                             (unsigned long)f->count, f->path);
+            else
+                n = snprintf(buf + len, cap - len, "M %s\t%s\t%s\n", db->motors[j - 1].digest,
+                             db->motors[j - 1].manufacturer, db->motors[j - 1].designation);
+            len += (size_t)n;
+        }
+    }
+    if (og_file_write_atomic(db->index_path, buf, len, &e) == OG_OK)
+        db->index_dirty = 0;
+    free(buf);
 }
