@@ -283,7 +283,7 @@ static void evaluate(og_sim *s, int bi, double t, const state *st, deriv *d, og_
     speed = vlen(vair);
     mach = speed / (double)air.speed_of_sound;
     q = 0.5 * (double)air.density * speed * speed;
-    memset(&af, 0, sizeof af);
+    /* af is read only where og_aero_compute filled it (aero_done) */
 
     d->v = st->v;
     d->w = st->w;
