@@ -486,6 +486,7 @@ static void test_freeform_equals_trapezoid(void **state)
     og_aero_conditions c = cond(0.7, 3 * DEG);
     og_aero_component a, b;
     og_component fc;
+    og_fin_point p[4];
     uint16_t fins;
     (void)state;
     build_body(OG_SHAPE_CONICAL, 0, 0.1, 0.0125, 0.3, OG_FINISH_NORMAL);
@@ -498,16 +499,16 @@ static void test_freeform_equals_trapezoid(void **state)
     fc.u.fins.count = 3;
     fc.u.fins.thickness = (og_real)0.003;
     fc.u.fins.cross_section = OG_SECTION_ROUNDED;
-    fc.u.fins.point_count = 4;
-    fc.u.fins.points[0].x = 0;
-    fc.u.fins.points[0].y = 0;
-    fc.u.fins.points[1].x = (og_real)xt;
-    fc.u.fins.points[1].y = (og_real)s;
-    fc.u.fins.points[2].x = (og_real)(xt + ct);
-    fc.u.fins.points[2].y = (og_real)s;
-    fc.u.fins.points[3].x = (og_real)cr;
-    fc.u.fins.points[3].y = 0;
+    p[0].x = 0;
+    p[0].y = 0;
+    p[1].x = (og_real)xt;
+    p[1].y = (og_real)s;
+    p[2].x = (og_real)(xt + ct);
+    p[2].y = (og_real)s;
+    p[3].x = (og_real)cr;
+    p[3].y = 0;
     fins = add(tube_ix, &fc);
+    assert_int_equal(og_rocket_set_fin_points(&rk, fins, p, 4, NULL), OG_OK);
     compile();
     eval(&c);
     b = bd.at[fins];
@@ -1063,16 +1064,14 @@ static void test_warnings(void **state)
 
     build_body(OG_SHAPE_OGIVE, 1, 0.1, 0.0125, 0.3, OG_FINISH_NORMAL);
     assert_int_equal(og_component_defaults(&c, OG_KIND_FREEFORM_FINS), OG_OK);
-    /* a notch in the trailing edge: two tips */
-    c.u.fins.point_count = 7;
-    c.u.fins.points[0].x = 0, c.u.fins.points[0].y = 0;
-    c.u.fins.points[1].x = (og_real)0.02, c.u.fins.points[1].y = (og_real)0.04;
-    c.u.fins.points[2].x = (og_real)0.03, c.u.fins.points[2].y = (og_real)0.04;
-    c.u.fins.points[3].x = (og_real)0.03, c.u.fins.points[3].y = (og_real)0.01;
-    c.u.fins.points[4].x = (og_real)0.05, c.u.fins.points[4].y = (og_real)0.03;
-    c.u.fins.points[5].x = (og_real)0.06, c.u.fins.points[5].y = (og_real)0.03;
-    c.u.fins.points[6].x = (og_real)0.06, c.u.fins.points[6].y = 0;
-    add(tube_ix, &c);
+    {
+        /* a notch in the trailing edge: two tips */
+        static const og_fin_point notch[7] = { { 0, 0 }, { (og_real)0.02, (og_real)0.04 },
+                                               { (og_real)0.03, (og_real)0.04 }, { (og_real)0.03, (og_real)0.01 },
+                                               { (og_real)0.05, (og_real)0.03 }, { (og_real)0.06, (og_real)0.03 },
+                                               { (og_real)0.06, 0 } };
+        assert_int_equal(og_rocket_set_fin_points(&rk, add(tube_ix, &c), notch, 7, NULL), OG_OK);
+    }
     compile();
     assert_true(am.warnings & OG_AERO_WARN_JAGGED_FIN);
 }

@@ -12,9 +12,9 @@ static uint16_t add(uint16_t parent, og_kind kind, const char *name)
     uint16_t index = OG_NONE;
     og_error err;
     assert_int_equal(og_component_defaults(&c, kind), OG_OK);
-    if (name)
-        strcpy(c.name, name);
     assert_int_equal(og_rocket_add(&rocket, parent, OG_NONE, &c, &index, &err), OG_OK);
+    if (name)
+        assert_int_equal(og_rocket_set_name(&rocket, index, name, &err), OG_OK);
     return index;
 }
 
@@ -118,7 +118,9 @@ static void test_move(void **state)
 typedef struct bad_case {
     og_kind kind;
     const char *field;
-    void (*spoil)(og_component *c);
+    void (*spoil)(og_component *c);   /* or: */
+    const og_fin_point *outline;      /* the free-form outline to set */
+    int points;
 } bad_case;
 
 static void neg_nose_length(og_component *c) { c->u.transition.length = -0.1; }
@@ -129,63 +131,69 @@ static void tube_nan(og_component *c) { c->u.body_tube.length = (og_real)NAN; }
 static void fin_count0(og_component *c) { c->u.fins.count = 0; }
 static void fin_count9(og_component *c) { c->u.fins.count = 9; }
 static void fin_height0(og_component *c) { c->u.fins.height = 0; }
-static void fin_behind_root(og_component *c) { c->u.fins.points[1].y = -0.01; }
-static void fin_not_closed(og_component *c) { c->u.fins.points[3].y = 0.01; }
-static void fin_crossing(og_component *c)
-{
-    /* a bow tie: (0,0) (0.05,0.05) (0.05,0) ... edges cross */
-    c->u.fins.point_count = 5;
-    c->u.fins.points[0].x = 0; c->u.fins.points[0].y = 0;
-    c->u.fins.points[1].x = 0.06; c->u.fins.points[1].y = 0.05;
-    c->u.fins.points[2].x = 0.0; c->u.fins.points[2].y = 0.05;
-    c->u.fins.points[3].x = 0.06; c->u.fins.points[3].y = 0.01;
-    c->u.fins.points[4].x = 0.05; c->u.fins.points[4].y = 0;
-}
 static void ring_inner(og_component *c) { c->u.ring.outer_auto = 0; c->u.ring.inner_auto = 0; c->u.ring.inner_radius = 0.02; c->u.ring.outer_radius = 0.01; }
 static void neg_mass(og_component *c) { c->u.mass.mass = -1; }
-static void chute_lines(og_component *c) { c->u.parachute.line_count = -1; }
+static void chute_lines(og_component *c) { c->u.parachute.line_count = 65; }
 static void bad_density(og_component *c) { c->material.density = -5; }
 static void button_heights(og_component *c) { c->u.rail_button.base_height = c->u.rail_button.height; }
 
+/* Free-form outlines, spoiled in the design's pool of points. */
+static const og_fin_point behind_root[4] = { { 0, 0 }, { 0.025, -0.01 }, { 0.075, 0.05 }, { 0.05, 0 } };
+static const og_fin_point not_closed[4] = { { 0, 0 }, { 0.025, 0.05 }, { 0.075, 0.05 }, { 0.05, 0.01 } };
+/* a bow tie: (0,0) (0.06,0.05) (0,0.05) ... edges cross */
+static const og_fin_point crossing[5] = { { 0, 0 }, { 0.06, 0.05 }, { 0.0, 0.05 }, { 0.06, 0.01 }, { 0.05, 0 } };
+
 static const bad_case bad_cases[] = {
-    { OG_KIND_NOSE_CONE, "length", neg_nose_length },
-    { OG_KIND_NOSE_CONE, "thickness", thick_nose },
-    { OG_KIND_NOSE_CONE, "shapeparameter", haack_param },
-    { OG_KIND_BODY_TUBE, "thickness", tube_thickness },
-    { OG_KIND_BODY_TUBE, "length", tube_nan },
-    { OG_KIND_TRAPEZOID_FINS, "fincount", fin_count0 },
-    { OG_KIND_TRAPEZOID_FINS, "fincount", fin_count9 },
-    { OG_KIND_ELLIPTICAL_FINS, "height", fin_height0 },
-    { OG_KIND_FREEFORM_FINS, "finpoints", fin_behind_root },
-    { OG_KIND_FREEFORM_FINS, "finpoints", fin_not_closed },
-    { OG_KIND_FREEFORM_FINS, "finpoints", fin_crossing },
-    { OG_KIND_CENTERING_RING, "innerradius", ring_inner },
-    { OG_KIND_MASS, "mass", neg_mass },
-    { OG_KIND_PARACHUTE, "linecount", chute_lines },
-    { OG_KIND_SHOCK_CORD, "material", bad_density },
-    { OG_KIND_RAIL_BUTTON, "baseheight", button_heights },
+    { OG_KIND_NOSE_CONE, "length", neg_nose_length, NULL, 0 },
+    { OG_KIND_NOSE_CONE, "thickness", thick_nose, NULL, 0 },
+    { OG_KIND_NOSE_CONE, "shapeparameter", haack_param, NULL, 0 },
+    { OG_KIND_BODY_TUBE, "thickness", tube_thickness, NULL, 0 },
+    { OG_KIND_BODY_TUBE, "length", tube_nan, NULL, 0 },
+    { OG_KIND_TRAPEZOID_FINS, "fincount", fin_count0, NULL, 0 },
+    { OG_KIND_TRAPEZOID_FINS, "fincount", fin_count9, NULL, 0 },
+    { OG_KIND_ELLIPTICAL_FINS, "height", fin_height0, NULL, 0 },
+    { OG_KIND_FREEFORM_FINS, "finpoints", NULL, behind_root, 4 },
+    { OG_KIND_FREEFORM_FINS, "finpoints", NULL, not_closed, 4 },
+    { OG_KIND_FREEFORM_FINS, "finpoints", NULL, crossing, 5 },
+    { OG_KIND_CENTERING_RING, "innerradius", ring_inner, NULL, 0 },
+    { OG_KIND_MASS, "mass", neg_mass, NULL, 0 },
+    { OG_KIND_PARACHUTE, "linecount", chute_lines, NULL, 0 },
+    { OG_KIND_SHOCK_CORD, "material", bad_density, NULL, 0 },
+    { OG_KIND_RAIL_BUTTON, "baseheight", button_heights, NULL, 0 },
 };
 
-/* GIVEN each kind's defaults THEN valid; WHEN one field is spoiled THEN OG_ERR_RANGE naming the
- * component and the field */
+/* GIVEN each kind's defaults THEN valid, on their own and in a design; WHEN one field is spoiled THEN
+ * OG_ERR_RANGE naming the component and the field */
 static void test_validation(void **state)
 {
     size_t i;
     int k;
     og_component c;
     og_error err;
+    uint16_t stage, tube;
     (void)state;
     for (k = OG_KIND_STAGE; k < OG_KIND_COUNT; k++) {
         assert_int_equal(og_component_defaults(&c, (og_kind)k), OG_OK);
-        if (og_component_validate(&c, &err) != OG_OK)
+        if (og_component_validate(NULL, &c, &err) != OG_OK)
             fail_msg("defaults of %s invalid: %s", og_kind_name((og_kind)k), err.message);
     }
     for (i = 0; i < sizeof bad_cases / sizeof bad_cases[0]; i++) {
-        assert_int_equal(og_component_defaults(&c, bad_cases[i].kind), OG_OK);
-        bad_cases[i].spoil(&c);
-        assert_int_equal(og_component_validate(&c, &err), OG_ERR_RANGE);
+        uint16_t at;
+        const og_component *in;
+        og_rocket_init(&rocket, NULL);
+        stage = add(OG_ROOT, OG_KIND_STAGE, NULL);
+        tube = add(stage, OG_KIND_BODY_TUBE, NULL);
+        at = add(og_kind_allowed(OG_KIND_STAGE, bad_cases[i].kind) ? stage : tube, bad_cases[i].kind, "Spoiled one");
+        in = og_rocket_cget(&rocket, at);
+        assert_int_equal(og_component_validate(&rocket, in, &err), OG_OK);
+        if (bad_cases[i].spoil)
+            bad_cases[i].spoil(og_rocket_get(&rocket, at));
+        else
+            assert_int_equal(og_rocket_set_fin_points(&rocket, at, bad_cases[i].outline, bad_cases[i].points, &err),
+                             OG_OK);
+        assert_int_equal(og_component_validate(&rocket, in, &err), OG_ERR_RANGE);
         assert_string_equal(err.where, bad_cases[i].field);
-        assert_non_null(strstr(err.message, c.name));
+        assert_non_null(strstr(err.message, "Spoiled one"));
     }
 }
 
@@ -202,7 +210,7 @@ static void test_validate_design(void **state)
     tube = add(stage, OG_KIND_BODY_TUBE, NULL);
     fins = add(tube, OG_KIND_FREEFORM_FINS, "Odd fins");
     assert_int_equal(og_rocket_validate(&rocket, &err), OG_OK);
-    rocket.components[fins].u.fins.points[2].y = -0.02;
+    rocket.fin_points[rocket.components[fins].u.fins.point_first + 2].y = (og_real)-0.02;
     assert_int_equal(og_rocket_validate(&rocket, &err), OG_ERR_RANGE);
     assert_int_equal(err.component, fins);
     assert_non_null(strstr(err.message, "Odd fins"));

@@ -233,7 +233,7 @@ static void test_trapezoid_barrowman(void **state)
         og_fin_geometry g;
         double ymac = s / 3.0 * (cr + 2 * ct) / (cr + ct);
         double xf = xt / 3.0 * (cr + 2 * ct) / (cr + ct) + (cr * cr + ct * ct + cr * ct) / (6.0 * (cr + ct));
-        assert_int_equal(og_fin_geometry_compute(OG_KIND_TRAPEZOID_FINS, &f, &g), OG_OK);
+        assert_int_equal(og_fin_geometry_compute(OG_KIND_TRAPEZOID_FINS, &f, NULL, &g), OG_OK);
         assert_near(g.area, (cr + ct) * s / 2, TIGHT, 0);
         assert_near(g.mac_span, ymac, TIGHT, 0);
         assert_near(g.mac_le + 0.25 * g.mac_length, xf, TIGHT, 0);
@@ -252,14 +252,15 @@ static void test_freeform_equals_trapezoid(void **state)
 {
     og_fins t = trapezoid(0.07, 0.03, 0.05, 0.04), f = t;
     og_fin_geometry a, b;
+    og_fin_point p[4];
     (void)state;
     f.point_count = 4;
-    f.points[0].x = 0; f.points[0].y = 0;
-    f.points[1].x = (og_real)0.04; f.points[1].y = (og_real)0.05;
-    f.points[2].x = (og_real)0.07; f.points[2].y = (og_real)0.05;
-    f.points[3].x = (og_real)0.07; f.points[3].y = 0;
-    assert_int_equal(og_fin_geometry_compute(OG_KIND_TRAPEZOID_FINS, &t, &a), OG_OK);
-    assert_int_equal(og_fin_geometry_compute(OG_KIND_FREEFORM_FINS, &f, &b), OG_OK);
+    p[0].x = 0; p[0].y = 0;
+    p[1].x = (og_real)0.04; p[1].y = (og_real)0.05;
+    p[2].x = (og_real)0.07; p[2].y = (og_real)0.05;
+    p[3].x = (og_real)0.07; p[3].y = 0;
+    assert_int_equal(og_fin_geometry_compute(OG_KIND_TRAPEZOID_FINS, &t, NULL, &a), OG_OK);
+    assert_int_equal(og_fin_geometry_compute(OG_KIND_FREEFORM_FINS, &f, p, &b), OG_OK);
     assert_near(b.area, a.area, TIGHT, 0);
     assert_near(b.mac_length, a.mac_length, TIGHT, 0);
     assert_near(b.mac_le, a.mac_le, TIGHT, 0);
@@ -270,18 +271,18 @@ static void test_freeform_equals_trapezoid(void **state)
 
 /* Brute force for a polygon fin: slice the span into n strips, find the leading and trailing edge of
  * each by intersecting every edge, and sum c^2, y c, x_LE c, c. */
-static void slice_fin(const og_fins *f, int n, double *area, double *mac, double *ymac, double *xle)
+static void slice_fin(const og_fin_point *p, int m, int n, double *area, double *mac, double *ymac, double *xle)
 {
     double s = 0, c2 = 0, yc = 0, xc = 0, a = 0;
-    int i, j, m = f->point_count;
+    int i, j;
     for (j = 0; j < m; j++)
-        if (f->points[j].y > s)
-            s = f->points[j].y;
+        if (p[j].y > s)
+            s = p[j].y;
     for (i = 0; i < n; i++) {
         double y = s * (i + 0.5) / n, lo = 1e9, hi = -1e9;
         for (j = 0; j < m; j++) {
-            double x1 = f->points[j].x, y1 = f->points[j].y;
-            double x2 = f->points[(j + 1) % m].x, y2 = f->points[(j + 1) % m].y;
+            double x1 = p[j].x, y1 = p[j].y;
+            double x2 = p[(j + 1) % m].x, y2 = p[(j + 1) % m].y;
             if ((y1 <= y && y2 > y) || (y2 <= y && y1 > y)) {
                 double x = x1 + (x2 - x1) * (y - y1) / (y2 - y1);
                 if (x < lo) lo = x;
@@ -309,6 +310,7 @@ static void test_freeform_jagged(void **state)
 {
     og_fins f;
     og_fin_geometry g;
+    og_fin_point p[7];
     double a, mac, ymac, xle;
     static const double pts[][2] = { { 0, 0 }, { 0.02, 0.06 }, { 0.04, 0.06 }, { 0.05, 0.02 }, { 0.06, 0.06 },
                                      { 0.08, 0.06 }, { 0.09, 0 } };
@@ -318,11 +320,11 @@ static void test_freeform_jagged(void **state)
     f.count = 4;
     f.point_count = 7;
     for (i = 0; i < 7; i++) {
-        f.points[i].x = (og_real)pts[i][0];
-        f.points[i].y = (og_real)pts[i][1];
+        p[i].x = (og_real)pts[i][0];
+        p[i].y = (og_real)pts[i][1];
     }
-    assert_int_equal(og_fin_geometry_compute(OG_KIND_FREEFORM_FINS, &f, &g), OG_OK);
-    slice_fin(&f, 200000, &a, &mac, &ymac, &xle);
+    assert_int_equal(og_fin_geometry_compute(OG_KIND_FREEFORM_FINS, &f, p, &g), OG_OK);
+    slice_fin(p, 7, 200000, &a, &mac, &ymac, &xle);
     assert_near(g.jagged_area, a, OG_REAL_IS_FLOAT ? 1e-5 : 1e-6, 0);
     assert_near(g.mac_length, mac, OG_REAL_IS_FLOAT ? 1e-5 : 1e-6, 0);
     assert_near(g.mac_span, ymac, OG_REAL_IS_FLOAT ? 1e-5 : 1e-6, 0);
@@ -340,7 +342,7 @@ static void test_elliptical(void **state)
     double s = 0.05, cr = 0.06, a = 0, c2 = 0, yc = 0, xc = 0;
     int i, n = 400000;
     (void)state;
-    assert_int_equal(og_fin_geometry_compute(OG_KIND_ELLIPTICAL_FINS, &f, &g), OG_OK);
+    assert_int_equal(og_fin_geometry_compute(OG_KIND_ELLIPTICAL_FINS, &f, NULL, &g), OG_OK);
     for (i = 0; i < n; i++) {
         double y = s * (i + 0.5) / n, c = cr * sqrt(1 - (y / s) * (y / s)), dy = s / n;
         a += c * dy;

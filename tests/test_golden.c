@@ -48,13 +48,13 @@ static void fly(og_trace *trace)
     if (og_motor_read_file(OG_SOURCE_DIR "/motors/Estes_C6.eng", &motors, &count, &err) != OG_OK)
         fail_msg("%s", err.message);
     assert_int_equal(og_example_simple(&rocket), OG_OK);
-    assert_int_equal(og_rocket_add_config(&rocket, "c6-5", &config), OG_OK);
+    assert_int_equal(og_rocket_add_config(&rocket, "c6-5", &config, NULL), OG_OK);
     memset(&slot, 0, sizeof slot);
-    strcpy(slot.manufacturer, "Estes");
-    strcpy(slot.designation, "C6");
     slot.delay = 5;
     slot.ignition_event = OG_EVENT_AUTOMATIC;
     assert_int_equal(og_rocket_set_motor(&rocket, config, og_rocket_find(&rocket, "Motor mount"), &slot), OG_OK);
+    assert_int_equal(og_rocket_set_motor_names(&rocket, config, og_rocket_find(&rocket, "Motor mount"), "Estes", "C6",
+                                               NULL, NULL), OG_OK);
     list[0] = &motors[0];
     assert_int_equal(og_model_compile(&model, &rocket, config, list, &err), OG_OK);
     og_launch_defaults(&launch);

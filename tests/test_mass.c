@@ -96,8 +96,8 @@ static void build(void)
     c.u.fins.sweep_length = (og_real)0.03;
     c.u.fins.thickness = (og_real)0.003;
     c.material.density = 600;
-    c.position.method = OG_AXIAL_BOTTOM;
-    c.position.offset = 0;
+    c.axial_method = OG_AXIAL_BOTTOM;
+    c.axial_offset = 0;
     idx[FINS] = add(idx[TUBE], &c);
 
     c = make(OG_KIND_CENTERING_RING);
@@ -105,16 +105,16 @@ static void build(void)
     c.u.ring.inner_radius = (og_real)0.01;
     c.u.ring.length = (og_real)0.005;
     c.material.density = 800;
-    c.position.method = OG_AXIAL_TOP;
-    c.position.offset = (og_real)0.1;
+    c.axial_method = OG_AXIAL_TOP;
+    c.axial_offset = (og_real)0.1;
     idx[RING] = add(idx[TUBE], &c);
 
     c = make(OG_KIND_MASS);
     c.u.mass.mass = (og_real)0.05;
     c.u.mass.packed.length = (og_real)0.04;
     c.u.mass.packed.radius = (og_real)0.015;
-    c.position.method = OG_AXIAL_TOP;
-    c.position.offset = (og_real)0.02;
+    c.axial_method = OG_AXIAL_TOP;
+    c.axial_offset = (og_real)0.02;
     idx[PAYLOAD] = add(idx[TUBE], &c);
 
     c = make(OG_KIND_PARACHUTE);
@@ -125,8 +125,8 @@ static void build(void)
     c.u.parachute.line_material.density = (og_real)0.002;
     c.u.parachute.packed.length = (og_real)0.05;
     c.u.parachute.packed.radius = (og_real)0.01;
-    c.position.method = OG_AXIAL_TOP;
-    c.position.offset = (og_real)0.2;
+    c.axial_method = OG_AXIAL_TOP;
+    c.axial_offset = (og_real)0.2;
     idx[CHUTE] = add(idx[TUBE], &c);
 
     /* by hand */
@@ -306,7 +306,7 @@ static void test_cluster(void **state)
     c.u.ring.length = (og_real)L;
     c.u.ring.cluster = OG_CLUSTER_3_RING;
     c.material.density = 700;
-    c.position.method = OG_AXIAL_BOTTOM;
+    c.axial_method = OG_AXIAL_BOTTOM;
     it = add(idx[TUBE], &c);
     compute();
     m = 700 * PI * (R * R - r * r) * L;
@@ -327,13 +327,13 @@ static void test_positions(void **state)
     build();
     c = make(OG_KIND_LAUNCH_LUG);
     c.u.launch_lug.length = (og_real)0.04;
-    c.position.method = OG_AXIAL_MIDDLE;
-    c.position.offset = (og_real)0.01;
+    c.axial_method = OG_AXIAL_MIDDLE;
+    c.axial_offset = (og_real)0.01;
     lug = add(idx[TUBE], &c);
     compute();
     assert_near(layout.at[lug].x, 0.12 + (0.4 - 0.04) / 2 + 0.01, REL, 0);
-    rocket.components[lug].position.method = OG_AXIAL_ABSOLUTE;
-    rocket.components[lug].position.offset = (og_real)0.3;
+    rocket.components[lug].axial_method = OG_AXIAL_ABSOLUTE;
+    rocket.components[lug].axial_offset = (og_real)0.3;
     compute();
     assert_near(layout.at[lug].x, 0.3, REL, 0);
     {

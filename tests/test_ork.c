@@ -131,7 +131,7 @@ static void test_read_values(void **state)
     if (!o)
         fail_msg("%s", err.message);
     r = og_ork_rocket(o);
-    assert_string_equal(r->name, "Mini");
+    assert_string_equal(og_rocket_text(r, r->name), "Mini");
     assert_string_equal(og_ork_version(o), "1.10");
     assert_int_equal(og_ork_container(o), OG_CONTAINER_PLAIN);
     k = og_rocket_find(r, "Nose");
@@ -146,13 +146,13 @@ static void test_read_values(void **state)
     assert_near(r->components[k].u.fins.rotation, 45.0 * M_PI / 180, 1e-6, 0);
     assert_near(r->components[k].u.fins.cant, 1.5 * M_PI / 180, 1e-6, 0);
     assert_int_equal(r->components[k].u.fins.cross_section, OG_SECTION_AIRFOIL);
-    assert_int_equal(r->components[k].position.method, OG_AXIAL_BOTTOM);
+    assert_int_equal(r->components[k].axial_method, OG_AXIAL_BOTTOM);
     assert_near(r->components[k].u.fins.tip_chord, 0.03, OG_REAL_EPS, 0);
     assert_int_equal(r->config_count, 1);
     assert_int_equal(r->default_config, 0);
     assert_int_equal(r->configs[0].slot_count, 1);
-    assert_string_equal(r->configs[0].slots[0].designation, "C6");
-    assert_string_equal(r->configs[0].slots[0].digest, "abc");
+    assert_string_equal(og_rocket_text(r, r->configs[0].slots[0].designation), "C6");
+    assert_string_equal(og_rocket_text(r, r->configs[0].slots[0].digest), "abc");
     assert_true(r->configs[0].slots[0].delay < 0); /* "none": plugged */
     assert_int_equal(r->configs[0].slots[0].mount, og_rocket_find(r, "Mount"));
     assert_int_equal(og_ork_sim_count(o), 1);
@@ -278,15 +278,14 @@ static void test_structural_edits(void **state)
     r = og_ork_rocket(o);
     tube = og_rocket_find(r, "Tube");
     assert_int_equal(og_component_defaults(&c, OG_KIND_PARACHUTE), OG_OK);
-    strcpy(c.name, "New chute");
     c.u.parachute.diameter = (og_real)0.45;
     assert_int_equal(og_rocket_add(r, tube, OG_NONE, &c, &chute, &err), OG_OK);
+    assert_int_equal(og_rocket_set_name(r, chute, "New chute", &err), OG_OK);
     assert_int_equal(og_rocket_remove(r, og_rocket_find(r, "Fins")), OG_OK);
     slot = r->configs[0].slots[0];
-    strcpy(slot.designation, "D12");
     slot.delay = 5;
-    slot.digest[0] = 0;
     assert_int_equal(og_rocket_set_motor(r, 0, slot.mount, &slot), OG_OK);
+    assert_int_equal(og_rocket_set_motor_names(r, 0, slot.mount, NULL, "D12", NULL, NULL), OG_OK);
     snprintf(path, sizeof path, "%s/struct.ork", tmpdir);
     assert_int_equal(og_ork_save_as(o, path, OG_CONTAINER_GZIP, &err), OG_OK);
     og_ork_free(o);
@@ -298,7 +297,7 @@ static void test_structural_edits(void **state)
     assert_int_not_equal(chute, OG_NONE);
     assert_near(r->components[chute].u.parachute.diameter, 0.45, OG_REAL_EPS, 0);
     assert_int_equal(r->components[chute].u.parachute.deploy.event, OG_EVENT_EJECTION);
-    assert_string_equal(r->configs[0].slots[0].designation, "D12");
+    assert_string_equal(og_rocket_text(r, r->configs[0].slots[0].designation), "D12");
     assert_near(r->configs[0].slots[0].delay, 5, 0, 0);
     assert_int_equal(og_ork_sim_count(o2), 1);
     og_ork_free(o2);
@@ -380,13 +379,13 @@ static void test_new_design(void **state)
     char path[300];
     (void)state;
     assert_int_equal(og_example_simple(&r), OG_OK);
-    assert_int_equal(og_rocket_add_config(&r, "cfg-1", &config), OG_OK);
+    assert_int_equal(og_rocket_add_config(&r, "cfg-1", &config, NULL), OG_OK);
     memset(&slot, 0, sizeof slot);
-    strcpy(slot.manufacturer, "Estes");
-    strcpy(slot.designation, "C6");
     slot.delay = 5;
     slot.ignition_event = OG_EVENT_AUTOMATIC;
     assert_int_equal(og_rocket_set_motor(&r, config, og_rocket_find(&r, "Motor mount"), &slot), OG_OK);
+    assert_int_equal(og_rocket_set_motor_names(&r, config, og_rocket_find(&r, "Motor mount"), "Estes", "C6",
+                                               NULL, NULL), OG_OK);
     assert_int_equal(og_ork_create(&r, &o, &err), OG_OK);
     snprintf(path, sizeof path, "%s/new.ork", tmpdir);
     assert_int_equal(og_ork_save(o, path, &err), OG_OK);
@@ -395,7 +394,7 @@ static void test_new_design(void **state)
         fail_msg("%s", err.message);
     assert_int_equal(og_ork_container(o2), OG_CONTAINER_ZIP);
     assert_string_equal(og_ork_version(o2), "1.10");
-    assert_memory_equal(&r, og_ork_rocket(o2), sizeof r);
+    assert_true(og_rocket_equal(&r, og_ork_rocket(o2)));
     og_ork_free(o2);
 }
 
@@ -571,7 +570,7 @@ static void test_no_external_entities(void **state)
     og_error err;
     (void)state;
     assert_int_equal(og_ork_load_memory(xxe, strlen(xxe), "xxe.ork", &o, &err), OG_OK);
-    assert_string_equal(og_ork_rocket(o)->name, "");
+    assert_string_equal(og_rocket_text(og_ork_rocket(o), og_ork_rocket(o)->name), "");
     og_ork_free(o);
 }
 
@@ -640,7 +639,7 @@ static void test_reference_spot_checks(void **state)
     design_path(path, sizeof path, "or24-simple-model-rocket.ork");
     assert_int_equal(og_ork_load(path, &o, &err), OG_OK);
     r = og_ork_rocket(o);
-    assert_string_equal(r->name, "A simple model rocket");
+    assert_string_equal(og_rocket_text(r, r->name), "A simple model rocket");
     k = og_rocket_find(r, "Nose cone");
     assert_int_equal(r->components[k].u.transition.shape, OG_SHAPE_OGIVE);
     assert_near(r->components[k].u.transition.length, 0.1, OG_REAL_EPS, 0);
@@ -656,12 +655,12 @@ static void test_reference_spot_checks(void **state)
     for (i = 0; i < 5; i++) {
         char delay[32];
         assert_int_equal(r->configs[i].slot_count, 1);
-        assert_string_equal(r->configs[i].slots[0].manufacturer, "Estes");
-        assert_string_equal(r->configs[i].slots[0].designation, want[i][0]);
+        assert_string_equal(og_rocket_text(r, r->configs[i].slots[0].manufacturer), "Estes");
+        assert_string_equal(og_rocket_text(r, r->configs[i].slots[0].designation), want[i][0]);
         snprintf(delay, sizeof delay, "%g", (double)r->configs[i].slots[0].delay);
         assert_string_equal(delay, want[i][1]);
     }
-    assert_string_equal(r->configs[0].slots[0].digest, "22aec01287ea1e3b8c6f66b26fe5fea6");
+    assert_string_equal(og_rocket_text(r, r->configs[0].slots[0].digest), "22aec01287ea1e3b8c6f66b26fe5fea6");
     assert_int_equal(r->default_config, 3);
     assert_int_equal(og_ork_sim_count(o), 5);
     assert_near(og_ork_sim_get(o, 0)->launch.rod_length, 1.0, OG_REAL_EPS, 0);
@@ -676,7 +675,7 @@ static void test_reference_spot_checks(void **state)
     k = og_rocket_find(r, "Freeform fin set");
     assert_int_not_equal(k, OG_NONE);
     assert_int_equal(r->components[k].u.fins.point_count, 4);
-    assert_near(r->components[k].u.fins.points[2].x, 0.10500949758429275, OG_REAL_EPS, 0);
+    assert_near(og_rocket_fin_points(r, k, NULL)[2].x, 0.10500949758429275, OG_REAL_EPS, 0);
     og_ork_free(o);
 }
 
@@ -700,6 +699,8 @@ static void test_reference_round_trip(void **state)
         assert_int_equal(og_ork_save(a, out, &err), OG_OK);
         assert_int_equal(og_ork_load(out, &b, &err), OG_OK);
         assert_int_equal(og_ork_container(a), og_ork_container(b));
+        /* the same design, and (the pools filled in the same order) the same bytes */
+        assert_true(og_rocket_equal(og_ork_rocket(a), og_ork_rocket(b)));
         assert_memory_equal(og_ork_rocket(a), og_ork_rocket(b), sizeof(og_rocket));
         assert_int_equal(og_ork_sim_count(a), og_ork_sim_count(b));
         for (s = 0; s < og_ork_sim_count(a); s++)

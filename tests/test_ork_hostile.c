@@ -253,10 +253,10 @@ static void test_external_entities_not_fetched(void **state)
                 assert_true(i == 6);
                 break;
             }
-            assert_null(strstr(og_ork_rocket(o)->name, "SECRET"));
+            assert_null(strstr(og_rocket_text(og_ork_rocket(o), og_ork_rocket(o)->name), "SECRET"));
             assert_false(contains(og_ork_rocket(o), sizeof(og_rocket), "SECRET"));
             if (i == 0 || i == 3 || i == 4)
-                assert_string_equal(og_ork_rocket(o)->name, ""); /* the reference, unexpanded */
+                assert_string_equal(og_rocket_text(og_ork_rocket(o), og_ork_rocket(o)->name), ""); /* unexpanded */
             if (c > 0) {
                 /* written in another container and read back */
                 char path[400];
@@ -337,10 +337,10 @@ static void test_entity_expansion(void **state)
         }
         if (st != OG_OK)
             fail_msg("%s", err.message);
-        assert_string_equal(og_ork_rocket(o)->name, "");
+        assert_string_equal(og_rocket_text(og_ork_rocket(o), og_ork_rocket(o)->name), "");
         if (k == 1) {
             assert_int_equal(og_ork_rocket(o)->config_count, 1);
-            assert_string_equal(og_ork_rocket(o)->configs[0].id, "");
+            assert_string_equal(og_rocket_text(og_ork_rocket(o), og_ork_rocket(o)->configs[0].id), "");
         }
         og_ork_free(o);
         print_message("quadratic blow-up %d (%zu bytes): %.2f s, %ld KiB more at the peak\n", k, d.n, now() - t0,
@@ -844,12 +844,13 @@ static void test_non_utf8_names(void **state)
     assert_non_null(strstr(err.message, "line 2: XML error"));
     snprintf(xml, sizeof xml, latin1_doc, " encoding='iso-8859-1'");
     assert_int_equal(load_text(xml, &o, &err), OG_OK);
-    assert_string_equal(og_ork_rocket(o)->name, "Fus\xc3\xa9" "e");
+    assert_string_equal(og_rocket_text(og_ork_rocket(o), og_ork_rocket(o)->name), "Fus\xc3\xa9" "e");
     assert_int_not_equal(og_rocket_find(og_ork_rocket(o), "\xc3\x89tage"), OG_NONE);
     og_ork_free(o);
 
     {
-        /* 46 ASCII bytes, then é (2 bytes): 48 bytes do not fit the 47 of a name */
+        /* 46 ASCII bytes, then é (2 bytes) and more: past the 47 bytes a name had before the design's
+         * text pool, it is kept whole, every character of it */
         char name[128], *doc;
         memset(name, 'n', 46);
         strcpy(name + 46, "\xc3\xa9tail");
@@ -867,7 +868,7 @@ static void test_non_utf8_names(void **state)
             for (k = OG_ROOT; k != OG_NONE && r->components[k].kind != OG_KIND_NOSE_CONE; k = og_rocket_next(r, k, NULL))
                 ;
             assert_int_not_equal(k, OG_NONE);
-            assert_int_equal(strlen(r->components[k].name), 46);
+            assert_string_equal(og_rocket_text(r, r->components[k].name), name);
         }
         og_ork_free(o);
         free(doc);
@@ -880,8 +881,8 @@ static void test_non_utf8_names(void **state)
         uint16_t k;
         assert_int_equal(og_example_simple(&design_), OG_OK);
         k = og_rocket_find(&design_, "Nose cone");
-        strcpy(design_.components[k].name, "Fus\xe9" "e \x01\x1b[31m \xff\xfe \xed\xa0\x80 end");
-        strcpy(design_.name, "Ok \xc3\xa9");
+        assert_int_equal(og_rocket_set_name(&design_, k, "Fus\xe9" "e \x01\x1b[31m \xff\xfe \xed\xa0\x80 end", &err), OG_OK);
+        assert_int_equal(og_rocket_set_name(&design_, OG_ROOT, "Ok \xc3\xa9", &err), OG_OK);
         assert_int_equal(og_ork_create(&design_, &o, &err), OG_OK);
         snprintf(path, sizeof path, "%s/names-%d.ork", tmpdir, c);
         assert_int_equal(og_ork_save_as(o, path, (og_container)c, &err), OG_OK);
@@ -889,7 +890,7 @@ static void test_non_utf8_names(void **state)
         if (og_ork_load(path, &again, &err) != OG_OK)
             fail_msg("container %d: %s", c, err.message);
         r = og_ork_rocket(again);
-        assert_string_equal(r->name, "Ok \xc3\xa9");
+        assert_string_equal(og_rocket_text(r, r->name), "Ok \xc3\xa9");
         assert_int_not_equal(og_rocket_find(r, "Fus\xef\xbf\xbd" "e \xef\xbf\xbd\xef\xbf\xbd[31m \xef\xbf\xbd\xef\xbf\xbd "
                                                "\xef\xbf\xbd\xef\xbf\xbd\xef\xbf\xbd end"),
                              OG_NONE);

@@ -36,13 +36,13 @@ static void compile(double delay)
     og_motor_slot slot;
     int config;
     assert_int_equal(og_example_simple(&rocket), OG_OK);
-    assert_int_equal(og_rocket_add_config(&rocket, "test", &config), OG_OK);
+    assert_int_equal(og_rocket_add_config(&rocket, "test", &config, NULL), OG_OK);
     memset(&slot, 0, sizeof slot);
-    strcpy(slot.manufacturer, "Test");
-    strcpy(slot.designation, "K1");
     slot.delay = (og_real)delay;
     slot.ignition_event = OG_EVENT_AUTOMATIC;
     assert_int_equal(og_rocket_set_motor(&rocket, config, og_rocket_find(&rocket, "Motor mount"), &slot), OG_OK);
+    assert_int_equal(og_rocket_set_motor_names(&rocket, config, og_rocket_find(&rocket, "Motor mount"), "Test", "K1",
+                                               NULL, NULL), OG_OK);
     if (og_model_compile(&model, &rocket, config, motors, &err) != OG_OK)
         fail_msg("%s", err.message);
 }
@@ -323,7 +323,7 @@ static void test_unstable(void **state)
     make_motor(6.0, 1.5, 0.012, 0.024);
     assert_int_equal(og_example_simple(&rocket), OG_OK);
     assert_int_equal(og_rocket_remove(&rocket, og_rocket_find(&rocket, "Trapezoidal fin set")), OG_OK);
-    assert_int_equal(og_rocket_add_config(&rocket, "test", &config), OG_OK);
+    assert_int_equal(og_rocket_add_config(&rocket, "test", &config, NULL), OG_OK);
     memset(&slot, 0, sizeof slot);
     slot.delay = 3;
     slot.ignition_event = OG_EVENT_AUTOMATIC;
@@ -425,7 +425,7 @@ static void test_unstable_conditions(void **state)
     make_motor(6.0, 1.5, 0.012, 0.024);
     assert_int_equal(og_example_simple(&rocket), OG_OK);
     assert_int_equal(og_rocket_remove(&rocket, og_rocket_find(&rocket, "Trapezoidal fin set")), OG_OK);
-    assert_int_equal(og_rocket_add_config(&rocket, "test", &config), OG_OK);
+    assert_int_equal(og_rocket_add_config(&rocket, "test", &config, NULL), OG_OK);
     memset(&slot, 0, sizeof slot);
     slot.delay = 3;
     slot.ignition_event = OG_EVENT_AUTOMATIC;
@@ -523,7 +523,7 @@ static og_status compile_weightless(double propellant, double total, int with_mo
     assert_int_equal(og_example_simple(&rocket), OG_OK);
     weightless(&rocket);
     assert_int_equal(og_rocket_validate(&rocket, err), OG_OK);
-    assert_int_equal(og_rocket_add_config(&rocket, "test", &config), OG_OK);
+    assert_int_equal(og_rocket_add_config(&rocket, "test", &config, NULL), OG_OK);
     memset(&slot, 0, sizeof slot);
     slot.delay = 3;
     slot.ignition_event = OG_EVENT_AUTOMATIC;
@@ -597,26 +597,23 @@ static void test_zero_span_fins(void **state)
     assert_int_equal(og_example_simple(&rocket), OG_OK);
     assert_int_equal(og_rocket_remove(&rocket, og_rocket_find(&rocket, "Trapezoidal fin set")), OG_OK);
     assert_int_equal(og_component_defaults(&c, OG_KIND_FREEFORM_FINS), OG_OK);
-    c.position.method = OG_AXIAL_BOTTOM;
+    c.axial_method = OG_AXIAL_BOTTOM;
     c.u.fins.count = 3;
-    c.u.fins.point_count = 3;
-    c.u.fins.points[0].x = 0;
-    c.u.fins.points[0].y = 0;
-    c.u.fins.points[1].x = (og_real)0.025;
-    c.u.fins.points[1].y = 0;
-    c.u.fins.points[2].x = (og_real)0.05;
-    c.u.fins.points[2].y = 0;
     assert_int_equal(og_rocket_add(&rocket, og_rocket_find(&rocket, "Body tube"), OG_NONE, &c, &fins, &err), OG_OK);
+    {
+        static const og_fin_point flat[3] = { { 0, 0 }, { (og_real)0.025, 0 }, { (og_real)0.05, 0 } };
+        assert_int_equal(og_rocket_set_fin_points(&rocket, fins, flat, 3, &err), OG_OK);
+    }
     assert_int_equal(og_rocket_validate(&rocket, &err), OG_ERR_RANGE);
     assert_int_equal(err.component, fins);
     assert_string_equal(err.where, "finpoints");
     print_message("flat free-form fins: %s\n", err.message);
 
     /* a span of 1 um: valid, and flown */
-    rocket.components[fins].u.fins.points[1].y = (og_real)1e-6;
+    rocket.fin_points[rocket.components[fins].u.fins.point_first + 1].y = (og_real)1e-6;
     assert_int_equal(og_rocket_validate(&rocket, &err), OG_OK);
     make_motor(6.0, 1.5, 0.012, 0.024);
-    assert_int_equal(og_rocket_add_config(&rocket, "test", &config), OG_OK);
+    assert_int_equal(og_rocket_add_config(&rocket, "test", &config, NULL), OG_OK);
     memset(&slot, 0, sizeof slot);
     slot.delay = 3;
     slot.ignition_event = OG_EVENT_AUTOMATIC;

@@ -6,6 +6,7 @@
 #include <string.h>
 #include "og_test.h"
 #include "fields.h"
+#include "ogive/example.h"
 #include "ogive/launch.h"
 #include "units.h"
 
@@ -86,16 +87,16 @@ static void test_fields_body_tube(void **state)
     char msg[200], buf[64];
     (void)state;
     assert_int_equal(og_component_defaults(&c, OG_KIND_BODY_TUBE), OG_OK);
-    assert_int_equal(og_field_set(&si, f, &c, "1 in", msg, sizeof msg), 0);
+    assert_int_equal(og_field_set(&si, f, NULL, &c, "1 in", msg, sizeof msg), 0);
     assert_near(c.u.body_tube.outer_radius, 0.0127, OG_REAL_EPS, 0);
     assert_int_equal(c.u.body_tube.radius_auto, 0);
-    og_field_format(&si, f, &c, NAN, buf, sizeof buf);
+    og_field_format(&si, f, NULL, &c, NAN, buf, sizeof buf);
     assert_string_equal(buf, "25.40 mm");
-    assert_int_equal(og_field_set(&si, f, &c, "auto", msg, sizeof msg), 0);
+    assert_int_equal(og_field_set(&si, f, NULL, &c, "auto", msg, sizeof msg), 0);
     assert_int_equal(c.u.body_tube.radius_auto, 1);
-    og_field_format(&si, f, &c, 0.0124, buf, sizeof buf);
+    og_field_format(&si, f, NULL, &c, 0.0124, buf, sizeof buf);
     assert_string_equal(buf, "auto (24.80 mm)");
-    assert_int_equal(og_field_set(&si, f, &c, "3 kg", msg, sizeof msg), -1);
+    assert_int_equal(og_field_set(&si, f, NULL, &c, "3 kg", msg, sizeof msg), -1);
     assert_int_equal(c.u.body_tube.radius_auto, 1);
 }
 
@@ -106,14 +107,17 @@ static void test_fields_fins(void **state)
     const og_tui_field *count = field(OG_KIND_TRAPEZOID_FINS, "Number of fins");
     const og_tui_field *section = field(OG_KIND_TRAPEZOID_FINS, "Cross section");
     const og_tui_field *name = field(OG_KIND_TRAPEZOID_FINS, "Name");
-    char msg[200], buf[64], longname[OG_MAX_NAME + 8];
+    char msg[200], buf[64], longname[OG_MAX_TEXT + 8];
+    static og_rocket r;
+    og_component *in;
+    uint16_t k;
     (void)state;
     assert_int_equal(og_component_defaults(&c, OG_KIND_TRAPEZOID_FINS), OG_OK);
-    assert_int_equal(og_field_set(&si, count, &c, "4", msg, sizeof msg), 0);
+    assert_int_equal(og_field_set(&si, count, NULL, &c, "4", msg, sizeof msg), 0);
     assert_int_equal(c.u.fins.count, 4);
-    assert_int_equal(og_field_set(&si, count, &c, "9", msg, sizeof msg), -1);  /* the limit + 1 */
-    assert_int_equal(og_field_set(&si, count, &c, "0", msg, sizeof msg), -1);
-    assert_int_equal(og_field_set(&si, count, &c, "3.5", msg, sizeof msg), -1);
+    assert_int_equal(og_field_set(&si, count, NULL, &c, "9", msg, sizeof msg), -1);  /* the limit + 1 */
+    assert_int_equal(og_field_set(&si, count, NULL, &c, "0", msg, sizeof msg), -1);
+    assert_int_equal(og_field_set(&si, count, NULL, &c, "3.5", msg, sizeof msg), -1);
     assert_int_equal(c.u.fins.count, 4);
     c.u.fins.cross_section = OG_SECTION_SQUARE;
     og_field_step(section, &c, 1);
@@ -121,14 +125,24 @@ static void test_fields_fins(void **state)
     og_field_step(section, &c, -1);
     og_field_step(section, &c, -1);
     assert_int_equal(c.u.fins.cross_section, OG_SECTION_AIRFOIL); /* wraps */
-    og_field_format(&si, section, &c, NAN, buf, sizeof buf);
+    og_field_format(&si, section, NULL, &c, NAN, buf, sizeof buf);
     assert_string_equal(buf, "airfoil");
+    /* names live in the design's text: a fin set of a design */
+    assert_int_equal(og_example_simple(&r), OG_OK);
+    k = og_rocket_find(&r, "Trapezoidal fin set");
+    in = og_rocket_get(&r, k);
     memset(longname, 'x', sizeof longname - 1);
     longname[sizeof longname - 1] = 0;
-    assert_int_equal(og_field_set(&si, name, &c, longname, msg, sizeof msg), -1);
-    assert_int_equal(og_field_set(&si, name, &c, "", msg, sizeof msg), -1);
-    assert_int_equal(og_field_set(&si, name, &c, "Big fins", msg, sizeof msg), 0);
-    assert_string_equal(c.name, "Big fins");
+    assert_int_equal(og_field_set(&si, name, &r, in, longname, msg, sizeof msg), -1); /* more than OG_MAX_TEXT */
+    assert_non_null(strstr(msg, "OG_MAX_TEXT"));
+    longname[OG_MAX_NAME + 7] = 0; /* longer than a name could be before the pool */
+    assert_int_equal(og_field_set(&si, name, &r, in, longname, msg, sizeof msg), 0);
+    assert_string_equal(og_rocket_text(&r, in->name), longname);
+    assert_int_equal(og_field_set(&si, name, &r, in, "", msg, sizeof msg), -1);
+    assert_int_equal(og_field_set(&si, name, &r, in, "Big fins", msg, sizeof msg), 0);
+    assert_string_equal(og_rocket_text(&r, in->name), "Big fins");
+    og_field_format(&si, name, &r, in, NAN, buf, sizeof buf);
+    assert_string_equal(buf, "Big fins");
 }
 
 /* GIVEN every kind's table WHEN each field is read back from its own edit text THEN it shows the same
@@ -146,15 +160,16 @@ static void test_fields_round_trip(void **state)
         for (i = 0; i < n; i++) {
             char text[128], msg[200], a[96], b[96];
             int u;
-            if (f[i].kind == OG_FK_BOOL || f[i].kind == OG_FK_ENUM || f[i].kind == OG_FK_MATERIAL)
+            if (f[i].kind == OG_FK_BOOL || f[i].kind == OG_FK_ENUM || f[i].kind == OG_FK_MATERIAL ||
+                f[i].kind == OG_FK_TEXT) /* text: test_fields_fins, in a design */
                 continue;
             for (u = 0; u < 2; u++) {
                 const og_units *units = u ? &imperial : &si;
                 d = c;
-                og_field_edit_text(units, &f[i], &c, text, sizeof text);
-                assert_int_equal(og_field_set(units, &f[i], &d, text, msg, sizeof msg), 0);
-                og_field_format(units, &f[i], &c, NAN, a, sizeof a);
-                og_field_format(units, &f[i], &d, NAN, b, sizeof b);
+                og_field_edit_text(units, &f[i], NULL, &c, text, sizeof text);
+                assert_int_equal(og_field_set(units, &f[i], NULL, &d, text, msg, sizeof msg), 0);
+                og_field_format(units, &f[i], NULL, &c, NAN, a, sizeof a);
+                og_field_format(units, &f[i], NULL, &d, NAN, b, sizeof b);
                 assert_string_equal(a, b);
             }
         }
@@ -173,9 +188,9 @@ static void test_launch_fields(void **state)
     for (i = 0; i < n && strcmp(f[i].label, "Wind speed"); i++)
         ;
     assert_true(i < n);
-    assert_int_equal(og_field_set(&imperial, &f[i], &l, "10 mph", msg, sizeof msg), 0);
+    assert_int_equal(og_field_set(&imperial, &f[i], NULL, &l, "10 mph", msg, sizeof msg), 0);
     assert_near(l.wind_speed, 4.4704, OG_REAL_EPS, 0);
-    assert_int_equal(og_field_set(&si, &f[i], &l, "-1", msg, sizeof msg), -1);
+    assert_int_equal(og_field_set(&si, &f[i], NULL, &l, "-1", msg, sizeof msg), -1);
     assert_near(l.wind_speed, 4.4704, OG_REAL_EPS, 0);
 }
 

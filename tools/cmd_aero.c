@@ -116,9 +116,9 @@ static void json_point(const og_rocket *r, double mach, double aoa_deg, const og
         if (!e->used)
             continue;
         printf("%s{\"name\": ", first ? "" : ", ");
-        json_str(r->components[k].name);
+        json_str(og_rocket_text(r, r->components[k].name));
         printf(", \"kind\": ");
-        json_str(og_kind_name(r->components[k].kind));
+        json_str(og_kind_name((og_kind)r->components[k].kind));
         printf(", \"cn_alpha\": ");
         json_real((double)e->cn_alpha);
         printf(", \"cp_m\": ");
@@ -147,7 +147,7 @@ static void print_text(const og_rocket *r, const options *o, const og_air *air, 
     uint16_t k;
     int depth = 0;
     uint32_t bit;
-    printf("%s: aerodynamics at Mach %.3f, angle of attack %.2f deg\n", r->name, o->mach, o->aoa);
+    printf("%s: aerodynamics at Mach %.3f, angle of attack %.2f deg\n", og_rocket_text(r, r->name), o->mach, o->aoa);
     printf("  air           ISA at %.0f m: speed of sound %.1f m/s, kinematic viscosity %.3g m^2/s, Re %.3g\n",
            o->altitude, (double)air->speed_of_sound, (double)air->kinematic_viscosity, (double)f->reynolds);
     printf("  reference     %.1f mm diameter, %.3g m^2\n", 1000.0 * (double)model.reference_length,
@@ -169,7 +169,8 @@ static void print_text(const og_rocket *r, const options *o, const og_air *air, 
         char label[80], cp[16];
         if (!e->used)
             continue;
-        snprintf(label, sizeof label, "%*s%s", 2 * (depth - 2 > 0 ? depth - 2 : 0), "", r->components[k].name);
+        snprintf(label, sizeof label, "%*s%s", 2 * (depth - 2 > 0 ? depth - 2 : 0), "",
+                 og_rocket_text(r, r->components[k].name));
         if (e->cn_alpha != 0)
             snprintf(cp, sizeof cp, "%9.1f", 1000.0 * (double)e->cp);
         else
@@ -278,7 +279,7 @@ int og_cmd_aero(int argc, char **argv)
         og_aero_forces f = evaluate(o.mach, &o, &air, cg);
         if (o.json) {
             printf("{\"name\": ");
-            json_str(r->name);
+            json_str(og_rocket_text(r, r->name));
             printf(", \"reference_length_m\": ");
             json_real((double)model.reference_length);
             printf(", \"reference_area_m2\": ");
@@ -292,14 +293,15 @@ int og_cmd_aero(int argc, char **argv)
         long n = (long)floor((o.to - o.from) / o.step + 1e-9), j;
         if (o.json) {
             printf("{\"name\": ");
-            json_str(r->name);
+            json_str(og_rocket_text(r, r->name));
             printf(", \"sweep\": \"mach\", \"aoa_deg\": ");
             json_real(o.aoa);
             printf(", \"cg_m\": ");
             json_real(cg);
             printf(", \"cg_includes_motors\": %s, \"points\": [", o.have_cg ? "null" : "false");
         } else {
-            printf("%s: CD and CP against Mach, angle of attack %.2f deg, ISA at %.0f m, CG %.1f mm %s\n", r->name, o.aoa,
+            printf("%s: CD and CP against Mach, angle of attack %.2f deg, ISA at %.0f m, CG %.1f mm %s\n",
+                   og_rocket_text(r, r->name), o.aoa,
                    o.altitude, 1000.0 * cg, o.have_cg ? "(given)" : "(without motors)");
             printf("%7s %8s %8s %8s %8s %8s %8s %9s %8s %7s\n", "Mach", "CD", "friction", "pressure", "base",
                    "parasit.", "CNa", "CP mm", "stab cal", "warn");

@@ -81,7 +81,7 @@ static void describe(const og_rocket *r, uint16_t k, char *buf, size_t size)
     case OG_KIND_ELLIPTICAL_FINS:
     case OG_KIND_FREEFORM_FINS: {
         og_fin_geometry g;
-        if (og_fin_geometry_compute(c->kind, &c->u.fins, &g) == OG_OK)
+        if (og_fin_geometry_compute((og_kind)c->kind, &c->u.fins, og_rocket_fin_points(r, k, NULL), &g) == OG_OK)
             snprintf(buf, size, "%d fins, root %.1f mm, span %.1f mm, area %.1f cm^2", c->u.fins.count,
                      1000.0 * (double)g.root_chord, 1000.0 * (double)g.span, 1e4 * (double)g.area);
         break;
@@ -123,13 +123,15 @@ static const char *config_label(const og_rocket *r, int ci, char *buf, size_t si
         if (m->mount == OG_NONE)
             continue;
         if (m->delay < 0)
-            n += (size_t)snprintf(buf + n, n < size ? size - n : 0, "%s%s %s-P", n ? " + " : "", m->manufacturer, m->designation);
+            n += (size_t)snprintf(buf + n, n < size ? size - n : 0, "%s%s %s-P", n ? " + " : "",
+                                  og_rocket_text(r, m->manufacturer), og_rocket_text(r, m->designation));
         else
-            n += (size_t)snprintf(buf + n, n < size ? size - n : 0, "%s%s %s-%g", n ? " + " : "", m->manufacturer,
-                                  m->designation, (double)m->delay);
+            n += (size_t)snprintf(buf + n, n < size ? size - n : 0, "%s%s %s-%g", n ? " + " : "",
+                                  og_rocket_text(r, m->manufacturer), og_rocket_text(r, m->designation),
+                                  (double)m->delay);
     }
     if (!n)
-        snprintf(buf, size, "%s", c->name[0] ? c->name : "(no motors)");
+        snprintf(buf, size, "%s", c->name != OG_TEXT_EMPTY ? og_rocket_text(r, c->name) : "(no motors)");
     return buf;
 }
 
@@ -139,7 +141,7 @@ static void print_text(og_rocket *r, og_ork *ork)
     uint16_t k;
     int depth = 0, i;
     char buf[160];
-    printf("%s\n", r->name);
+    printf("%s\n", og_rocket_text(r, r->name));
     if (ork)
         printf("  file format %s, %s\n", og_ork_version(ork),
                og_ork_container(ork) == OG_CONTAINER_ZIP ? "ZIP" : og_ork_container(ork) == OG_CONTAINER_GZIP ? "gzip" : "plain XML");
@@ -158,7 +160,7 @@ static void print_text(og_rocket *r, og_ork *ork)
     for (k = og_rocket_next(r, OG_ROOT, &depth); k != OG_NONE; k = og_rocket_next(r, k, &depth)) {
         char label[96];
         const og_mass_props *m = r->components[k].kind == OG_KIND_STAGE ? &table.subtree[k] : &table.own[k];
-        snprintf(label, sizeof label, "%*s%s", 2 * (depth - 1), "", r->components[k].name);
+        snprintf(label, sizeof label, "%*s%s", 2 * (depth - 1), "", og_rocket_text(r, r->components[k].name));
         describe(r, k, buf, sizeof buf);
         printf("  %-36.36s %8.1f %9.2f %8.1f  %s\n", label, 1000.0 * (double)layout.at[k].x, 1000.0 * (double)m->mass,
                1000.0 * (double)m->cg, buf);
@@ -197,7 +199,7 @@ static void print_json(og_rocket *r, og_ork *ork)
     int depth = 0, i, first = 1;
     char buf[160];
     printf("{\"name\": ");
-    og_tool_json_str(r->name);
+    og_tool_json_str(og_rocket_text(r, r->name));
     if (ork) {
         printf(", \"format\": ");
         og_tool_json_str(og_ork_version(ork));
@@ -223,8 +225,8 @@ static void print_json(og_rocket *r, og_ork *ork)
         const og_mass_props *m = r->components[k].kind == OG_KIND_STAGE ? &table.subtree[k] : &table.own[k];
         printf("%s{\"name\": ", first ? "" : ", ");
         first = 0;
-        og_tool_json_str(r->components[k].name);
-        printf(", \"kind\": \"%s\", \"depth\": %d, \"x_m\": ", og_kind_name(r->components[k].kind), depth);
+        og_tool_json_str(og_rocket_text(r, r->components[k].name));
+        printf(", \"kind\": \"%s\", \"depth\": %d, \"x_m\": ", og_kind_name((og_kind)r->components[k].kind), depth);
         json_real((double)layout.at[k].x);
         printf(", \"length_m\": ");
         json_real((double)layout.at[k].length);
@@ -237,7 +239,7 @@ static void print_json(og_rocket *r, og_ork *ork)
     printf("], \"configurations\": [");
     for (i = 0; i < r->config_count; i++) {
         printf("%s{\"id\": ", i ? ", " : "");
-        og_tool_json_str(r->configs[i].id);
+        og_tool_json_str(og_rocket_text(r, r->configs[i].id));
         printf(", \"motors\": ");
         og_tool_json_str(config_label(r, i, buf, sizeof buf));
         printf(", \"default\": %s}", i == r->default_config ? "true" : "false");

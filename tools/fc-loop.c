@@ -31,9 +31,9 @@ og_status fc_loop_prepare(og_rocket *rocket, double drogue_diameter, uint16_t *d
         return og_error_set(err, OG_ERR_NOT_FOUND, "the design has no body tube to hold a drogue");
     if ((st = og_component_defaults(&chute, OG_KIND_PARACHUTE)) != OG_OK)
         return og_error_set(err, st, "no parachute defaults");
-    snprintf(chute.name, sizeof chute.name, "Drogue (flight computer)");
     chute.u.parachute.diameter = (og_real)drogue_diameter;
-    if ((st = og_rocket_add(rocket, tube, OG_NONE, &chute, drogue, err)) != OG_OK)
+    if ((st = og_rocket_add(rocket, tube, OG_NONE, &chute, drogue, err)) != OG_OK ||
+        (st = og_rocket_set_name(rocket, *drogue, "Drogue (flight computer)", err)) != OG_OK)
         return st;
 
     /* nothing deploys by itself: not at the ejection charge, not at apogee, not at an altitude */

@@ -179,7 +179,8 @@ void analysis_draw(og_tui *t, og_area a)
         if (y >= a.top + 2 + rows)
             continue;
         cd = (double)(e->cd_friction + e->cd_pressure + e->cd_base + e->cd_parasitic);
-        snprintf(name, sizeof name, "%*s%s", (depth - 2) * 2 > 0 ? (depth - 2) * 2 : 0, "", r->components[k].name);
+        snprintf(name, sizeof name, "%*s%s", (depth - 2) * 2 > 0 ? (depth - 2) * 2 : 0, "",
+                 og_rocket_text(r, r->components[k].name));
         snprintf(buf, sizeof buf, " %-18.18s %7.3f %9s %7.4f %7.4f %7.4f %7.4f %7.4f", name, (double)e->cn_alpha,
                  e->cn_alpha != 0 ? og_unit_format(&t->units, OG_U_LENGTH, (double)e->cp, 1, a1, sizeof a1) : "-",
                  (double)e->cd_friction, (double)e->cd_pressure, (double)e->cd_base, (double)e->cd_parasitic, cd);

@@ -90,14 +90,14 @@ static void clean_message(const char *in, char *out, size_t size)
 static int commit(og_tui *t, og_rocket *edited, uint16_t k, const char *label, char *msg, size_t size)
 {
     og_error err;
-    if (k != OG_ROOT && og_component_validate(&edited->components[k], &err) != OG_OK) {
+    if (k != OG_ROOT && og_component_validate(edited, &edited->components[k], &err) != OG_OK) {
         char m[OG_MAX_MESSAGE];
         clean_message(err.message, m, sizeof m);
         snprintf(msg, size, "%s: %s", label, m);
         return -1;
     }
     if (k == OG_ROOT)
-        snprintf(edited->components[OG_ROOT].name, sizeof edited->components[OG_ROOT].name, "%s", edited->name);
+        edited->components[OG_ROOT].name = edited->name; /* one string of the design's text */
     og_doc_begin_edit(t, label);
     memcpy(rocket(t), edited, sizeof *edited);
     og_doc_end_edit(t);
@@ -140,12 +140,12 @@ static int accept_field(og_tui *t, const char *text)
     e = copy_design(t);
     if (!e)
         return 0;
-    if (og_field_set(&t->units, f, field_base(e, k), text, msg, sizeof msg) != 0) {
+    if (og_field_set(&t->units, f, e, field_base(e, k), text, msg, sizeof msg) != 0) {
         og_prompt_error(t, "%s", msg);
         free(e);
         return 1;
     }
-    snprintf(label, sizeof label, "%s of %s", f->label, rocket(t)->components[k].name);
+    snprintf(label, sizeof label, "%s of %s", f->label, og_rocket_text(rocket(t), rocket(t)->components[k].name));
     if (commit(t, e, k, label, msg, sizeof msg) != 0) {
         og_prompt_error(t, "refused: %s", msg);
         free(e);
@@ -154,7 +154,7 @@ static int accept_field(og_tui *t, const char *text)
     free(e);
     {
         char shown[96];
-        og_field_format(&t->units, f, field_base(rocket(t), k), resolved(t, k, f), shown, sizeof shown);
+        og_field_format(&t->units, f, rocket(t), field_base(rocket(t), k), resolved(t, k, f), shown, sizeof shown);
         og_tui_message(t, 0, "%s = %s", f->label, shown);
     }
     return 0;
@@ -172,7 +172,7 @@ static void step_field(og_tui *t, int dir)
     if (!e)
         return;
     og_field_step(f, field_base(e, k), dir);
-    snprintf(label, sizeof label, "%s of %s", f->label, rocket(t)->components[k].name);
+    snprintf(label, sizeof label, "%s of %s", f->label, og_rocket_text(rocket(t), rocket(t)->components[k].name));
     if (commit(t, e, k, label, msg, sizeof msg) != 0)
         og_tui_message(t, 1, "refused: %s", msg);
     free(e);
@@ -190,7 +190,7 @@ static void on_enum_choice(og_tui *t, int index)
     if (!e)
         return;
     og_field_enum_set(f, field_base(e, k), t->menu.values[index]);
-    snprintf(label, sizeof label, "%s of %s", f->label, rocket(t)->components[k].name);
+    snprintf(label, sizeof label, "%s of %s", f->label, og_rocket_text(rocket(t), rocket(t)->components[k].name));
     if (commit(t, e, k, label, msg, sizeof msg) != 0)
         og_tui_message(t, 1, "refused: %s", msg);
     free(e);
@@ -210,12 +210,13 @@ static void on_material_choice(og_tui *t, int index)
     char msg[400], label[96], start[64];
     uint16_t k = t->design.selected;
     og_material *mat;
+    og_error err;
     if (!f)
         return;
     if (v < 0) {
         char lbl[96];
-        og_field_edit_text(&t->units, f, field_base(rocket(t), k), start, sizeof start);
-        snprintf(lbl, sizeof lbl, "Density of %s", rocket(t)->components[k].name);
+        og_field_edit_text(&t->units, f, rocket(t), field_base(rocket(t), k), start, sizeof start);
+        snprintf(lbl, sizeof lbl, "Density of %s", og_rocket_text(rocket(t), rocket(t)->components[k].name));
         og_prompt_open(t, lbl, start, accept_density);
         return;
     }
@@ -223,10 +224,14 @@ static void on_material_choice(og_tui *t, int index)
     if (!e)
         return;
     mat = &e->components[k].material;
-    snprintf(mat->name, sizeof mat->name, "%s", m[v].name);
+    if (og_rocket_set_text(e, &mat->name, m[v].name, &err) != OG_OK) {
+        og_tui_message(t, 1, "refused: %s", err.message);
+        free(e);
+        return;
+    }
     mat->density = (og_real)m[v].density;
-    mat->type = m[v].type;
-    snprintf(label, sizeof label, "material of %s", rocket(t)->components[k].name);
+    mat->type = (uint8_t)m[v].type;
+    snprintf(label, sizeof label, "material of %s", og_rocket_text(rocket(t), rocket(t)->components[k].name));
     if (commit(t, e, k, label, msg, sizeof msg) != 0)
         og_tui_message(t, 1, "refused: %s", msg);
     free(e);
@@ -266,7 +271,7 @@ static int edit_field(og_tui *t)
                                                               : OG_U_DENSITY;
                 snprintf(item, sizeof item, "%s (%s)", m[i].name, og_unit_format(&t->units, og, m[i].density, 1, d, sizeof d));
                 og_menu_add(t, item, 0, i);
-                if (!strcmp(m[i].name, c->material.name))
+                if (!strcmp(m[i].name, og_rocket_text(rocket(t), c->material.name)))
                     t->menu.selected = t->menu.count - 1;
             }
         og_menu_add(t, "Custom density...", 0, -1);
@@ -275,7 +280,7 @@ static int edit_field(og_tui *t)
     default:
         break;
     }
-    og_field_edit_text(&t->units, f, field_base(rocket(t), k), start, sizeof start);
+    og_field_edit_text(&t->units, f, rocket(t), field_base(rocket(t), k), start, sizeof start);
     if (f->unit != OG_U_NONE)
         snprintf(label, sizeof label, "%s [%s]", f->label, og_unit_name(&t->units, f->unit));
     else
@@ -314,29 +319,31 @@ static void on_add_choice(og_tui *t, int index)
     og_component c;
     og_rocket *e = copy_design(t);
     og_error err;
-    char label[96];
+    char label[96], name[32] = "";
     if (!e)
         return;
     (void)og_component_defaults(&c, kind);
     if (kind == OG_KIND_STAGE) {
         int n = og_rocket_stages(e, NULL, 0);
         if (n)
-            snprintf(c.name, sizeof c.name, "Booster %d", n);
+            snprintf(name, sizeof name, "Booster %d", n);
         else
-            snprintf(c.name, sizeof c.name, "Sustainer");
+            snprintf(name, sizeof name, "Sustainer");
     }
-    if (og_rocket_add(e, parent, before, &c, &added, &err) != OG_OK) {
+    if (og_rocket_add(e, parent, before, &c, &added, &err) != OG_OK ||
+        (name[0] && og_rocket_set_name(e, added, name, &err) != OG_OK)) {
         og_tui_message(t, 1, "cannot add: %s", err.message);
         free(e);
         return;
     }
-    snprintf(label, sizeof label, "add %s", c.name);
+    snprintf(label, sizeof label, "add %s", og_rocket_text(e, e->components[added].name));
     og_doc_begin_edit(t, label);
     memcpy(rocket(t), e, sizeof *e);
     select_component(t, added);
     og_doc_end_edit(t);
     free(e);
-    og_tui_message(t, 0, "added %s under %s", c.name, rocket(t)->components[parent].name);
+    og_tui_message(t, 0, "added %s under %s", og_rocket_text(rocket(t), rocket(t)->components[added].name),
+                   og_rocket_text(rocket(t), rocket(t)->components[parent].name));
 }
 
 static int add_component(og_tui *t)
@@ -354,7 +361,7 @@ static int add_component(og_tui *t)
             (void)og_component_defaults(&d, (og_kind)kind);
             t->design.add_parent[slot] = sel;
             t->design.add_before[slot] = OG_NONE;
-            snprintf(item, sizeof item, "%s in %s", d.name, s->name);
+            snprintf(item, sizeof item, "%s in %s", og_rocket_text(NULL, d.name), og_rocket_text(r, s->name));
             og_menu_add(t, item, 0, kind | (slot << 8));
             slot++;
         }
@@ -368,7 +375,7 @@ static int add_component(og_tui *t)
                 (void)og_component_defaults(&d, (og_kind)kind);
                 t->design.add_parent[slot] = s->parent;
                 t->design.add_before[slot] = s->next_sibling;
-                snprintf(item, sizeof item, "%s after %s", d.name, s->name);
+                snprintf(item, sizeof item, "%s after %s", og_rocket_text(NULL, d.name), og_rocket_text(r, s->name));
                 og_menu_add(t, item, 0, kind | (slot << 8));
                 slot++;
             }
@@ -393,9 +400,9 @@ static int delete_component(og_tui *t)
     if (!e)
         return OG_TUI_REDRAW;
     parent = e->components[k].parent;
-    snprintf(label, sizeof label, "delete %s", e->components[k].name);
+    snprintf(label, sizeof label, "delete %s", og_rocket_text(e, e->components[k].name));
     if (og_rocket_remove(e, k) != OG_OK) {
-        og_tui_message(t, 1, "cannot delete %s", e->components[k].name);
+        og_tui_message(t, 1, "cannot delete %s", og_rocket_text(e, e->components[k].name));
         free(e);
         return OG_TUI_REDRAW;
     }
@@ -436,11 +443,11 @@ static int move_component(og_tui *t, int dir)
     if (!e)
         return OG_TUI_REDRAW;
     if (og_rocket_move(e, k, parent, before) != OG_OK) {
-        og_tui_message(t, 1, "cannot move %s", r->components[k].name);
+        og_tui_message(t, 1, "cannot move %s", og_rocket_text(r, r->components[k].name));
         free(e);
         return OG_TUI_REDRAW;
     }
-    snprintf(label, sizeof label, "move %s %s", r->components[k].name, dir < 0 ? "up" : "down");
+    snprintf(label, sizeof label, "move %s %s", og_rocket_text(r, r->components[k].name), dir < 0 ? "up" : "down");
     og_doc_begin_edit(t, label);
     memcpy(r, e, sizeof *e);
     og_doc_end_edit(t);
@@ -466,7 +473,7 @@ static int copy_component(og_tui *t)
     }
     memcpy(t->design.clipboard, rocket(t), sizeof *t->design.clipboard);
     t->design.clip_root = k;
-    og_tui_message(t, 0, "copied %s (p pastes)", rocket(t)->components[k].name);
+    og_tui_message(t, 0, "copied %s (p pastes)", og_rocket_text(rocket(t), rocket(t)->components[k].name));
     return OG_TUI_REDRAW;
 }
 
@@ -475,7 +482,7 @@ static og_status paste_tree(og_rocket *e, const og_rocket *clip, uint16_t src, u
                             uint16_t *added, og_error *err)
 {
     uint16_t k, child;
-    og_status st = og_rocket_add(e, parent, before, &clip->components[src], &k, err);
+    og_status st = og_rocket_add_from(e, parent, before, clip, src, &k, err);
     if (st != OG_OK)
         return st;
     if (added)
@@ -506,7 +513,7 @@ static int paste_component(og_tui *t)
         parent = r->components[sel].parent;
         before = r->components[sel].next_sibling;
     } else {
-        og_tui_message(t, 1, "a %s cannot go in or after %s", og_kind_name(kind), r->components[sel].name);
+        og_tui_message(t, 1, "a %s cannot go in or after %s", og_kind_name(kind), og_rocket_text(r, r->components[sel].name));
         return OG_TUI_REDRAW;
     }
     e = copy_design(t);
@@ -517,13 +524,13 @@ static int paste_component(og_tui *t)
         free(e);
         return OG_TUI_REDRAW;
     }
-    snprintf(label, sizeof label, "paste %s", clip->components[t->design.clip_root].name);
+    snprintf(label, sizeof label, "paste %s", og_rocket_text(clip, clip->components[t->design.clip_root].name));
     og_doc_begin_edit(t, label);
     memcpy(r, e, sizeof *e);
     select_component(t, added);
     og_doc_end_edit(t);
     free(e);
-    og_tui_message(t, 0, "pasted %s in %s", clip->components[t->design.clip_root].name, r->components[parent].name);
+    og_tui_message(t, 0, "pasted %s in %s", og_rocket_text(clip, clip->components[t->design.clip_root].name), og_rocket_text(r, r->components[parent].name));
     return OG_TUI_REDRAW;
 }
 
@@ -532,22 +539,20 @@ static int accept_rename(og_tui *t, const char *text)
     og_rocket *e;
     uint16_t k = t->design.selected;
     char msg[400], label[96];
-    char *name;
-    size_t n = strlen(text);
-    if (n == 0) {
+    og_error err;
+    if (!text[0]) {
         og_prompt_error(t, "a name cannot be empty");
-        return 1;
-    }
-    if (n >= OG_MAX_NAME) {
-        og_prompt_error(t, "a name has at most %d bytes (OG_MAX_NAME)", OG_MAX_NAME - 1);
         return 1;
     }
     e = copy_design(t);
     if (!e)
         return 0;
-    name = k == OG_ROOT ? e->name : e->components[k].name;
-    snprintf(label, sizeof label, "rename %s", name);
-    memcpy(name, text, n + 1);
+    snprintf(label, sizeof label, "rename %s", og_rocket_text(e, k == OG_ROOT ? e->name : e->components[k].name));
+    if (og_rocket_set_name(e, k, text, &err) != OG_OK) {
+        og_prompt_error(t, "%s", err.message);
+        free(e);
+        return 1;
+    }
     if (commit(t, e, k, label, msg, sizeof msg) != 0) {
         og_prompt_error(t, "%s", msg);
         free(e);
@@ -561,7 +566,8 @@ static int accept_rename(og_tui *t, const char *text)
 static int rename_component(og_tui *t)
 {
     uint16_t k = t->design.selected;
-    og_prompt_open(t, "New name", k == OG_ROOT ? rocket(t)->name : rocket(t)->components[k].name, accept_rename);
+    og_prompt_open(t, "New name", og_rocket_text(rocket(t), k == OG_ROOT ? rocket(t)->name : rocket(t)->components[k].name),
+                   accept_rename);
     return OG_TUI_REDRAW;
 }
 
@@ -584,10 +590,10 @@ static int accept_find(og_tui *t, const char *text)
     start = tree_index(r, t->design.selected);
     for (i = 1; i <= n; i++) {
         uint16_t k = rows[(start + i) % n];
-        if (contains(r->components[k].name, text) || contains(og_kind_name(r->components[k].kind), text)) {
+        if (contains(og_rocket_text(r, r->components[k].name), text) || contains(og_kind_name(r->components[k].kind), text)) {
             select_component(t, k);
             t->design.focus = 0;
-            og_tui_message(t, 0, "found %s", r->components[k].name);
+            og_tui_message(t, 0, "found %s", og_rocket_text(r, r->components[k].name));
             return 0;
         }
     }
@@ -769,7 +775,7 @@ static void draw_tree(og_tui *t, og_area a)
                        (c->kind == OG_KIND_INNER_TUBE && c->u.ring.mount.is_mount);
         og_role role = k == t->design.selected ? (t->design.focus == 0 ? R_SELECT : R_SELECT_DIM) : R_NORMAL;
         snprintf(line, sizeof line, "%s%*s%s%s", k == t->design.selected ? ">" : " ", depths[row] * 2, "",
-                 k == OG_ROOT ? r->name : c->name, is_mount ? " [M]" : "");
+                 og_rocket_text(r, k == OG_ROOT ? r->name : c->name), is_mount ? " [M]" : "");
         og_put(t, a.top + 1 + i, a.left, a.cols, role, 1, line);
     }
     if (t->design.tree_top > 0)
@@ -786,7 +792,7 @@ static void draw_params(og_tui *t, og_area a)
     int n, i, list = a.rows - 1, label_w = a.cols > 60 ? 28 : 24;
     const og_tui_field *f = fields_of(t, k, &n);
     char head[160];
-    snprintf(head, sizeof head, " %s (%s)", k == OG_ROOT ? r->name : c->name,
+    snprintf(head, sizeof head, " %s (%s)", og_rocket_text(r, k == OG_ROOT ? r->name : c->name),
              k == OG_ROOT ? "rocket" : og_kind_name(c->kind));
     og_put(t, a.top, a.left, a.cols, t->design.focus == 1 ? R_TAB_ACTIVE : R_HEADER, 1, head);
     if (t->design.field >= n)
@@ -800,14 +806,24 @@ static void draw_params(og_tui *t, og_area a)
         const og_tui_field *fi = &f[row];
         char value[160], line[256];
         og_role role = row == t->design.field ? (t->design.focus == 1 ? R_SELECT : R_SELECT_DIM) : R_NORMAL;
-        og_field_format(&t->units, fi, field_base(r, k), resolved(t, k, fi), value, sizeof value);
+        og_field_format(&t->units, fi, r, field_base(r, k), resolved(t, k, fi), value, sizeof value);
         snprintf(line, sizeof line, "%s%-*.*s %s", row == t->design.field ? ">" : " ", label_w - 1, label_w - 1,
                  fi->label, value);
         og_put(t, a.top + 1 + i, a.left, a.cols, role, 1, line);
     }
-    if (c->kind == OG_KIND_FREEFORM_FINS && i < list)
-        og_putf(t, a.top + 1 + i, a.left, a.cols, R_DIM, 1, "  outline: %d points (kept as read; not editable here)",
-                c->u.fins.point_count);
+    if (c->kind == OG_KIND_FREEFORM_FINS && i < list) {
+        /* the outline, from the design's pool of points */
+        int count, p;
+        const og_fin_point *pts = og_rocket_fin_points(r, k, &count);
+        og_putf(t, a.top + 1 + i++, a.left, a.cols, R_DIM, 1, "  outline: %d points (kept as read; not editable here)",
+                count);
+        for (p = 0; p < count && i < list; p++, i++) {
+            char x[32], y[32];
+            og_putf(t, a.top + 1 + i, a.left, a.cols, R_DIM, 1, "   %2d  x %s  y %s", p + 1,
+                    og_unit_format(&t->units, OG_U_LENGTH, (double)pts[p].x, 1, x, sizeof x),
+                    og_unit_format(&t->units, OG_U_LENGTH, (double)pts[p].y, 1, y, sizeof y));
+        }
+    }
     if (t->design.field_top > 0)
         og_put(t, a.top + 1, a.left + a.cols - 1, 1, R_DIM, 0, "^");
     if (t->design.field_top + list < n)

@@ -243,10 +243,11 @@ static og_status minimal_rocket(og_rocket *r)
     og_component c;
     uint16_t stage, tube;
     og_status st;
-    og_rocket_init(r, "New rocket");
+    if ((st = og_rocket_init(r, "New rocket")) != OG_OK)
+        return st;
     (void)og_component_defaults(&c, OG_KIND_STAGE);
-    snprintf(c.name, sizeof c.name, "Sustainer");
-    if ((st = og_rocket_add(r, OG_ROOT, OG_NONE, &c, &stage, NULL)) != OG_OK)
+    if ((st = og_rocket_add(r, OG_ROOT, OG_NONE, &c, &stage, NULL)) != OG_OK ||
+        (st = og_rocket_set_name(r, stage, "Sustainer", NULL)) != OG_OK)
         return st;
     (void)og_component_defaults(&c, OG_KIND_NOSE_CONE);
     if ((st = og_rocket_add(r, stage, OG_NONE, &c, NULL, NULL)) != OG_OK)
@@ -276,19 +277,17 @@ og_status og_doc_new(og_tui *t, int index, og_error *err)
             for (k = OG_ROOT; k != OG_NONE; k = og_rocket_next(r, k, NULL))
                 if (r->components[k].kind == OG_KIND_INNER_TUBE && r->components[k].u.ring.mount.is_mount)
                     mount = k;
-            snprintf(r->name, sizeof r->name, "Simple model rocket");
-            snprintf(r->components[OG_ROOT].name, sizeof r->components[OG_ROOT].name, "%s", r->name);
-            if (mount != OG_NONE) {
+            st = og_rocket_set_name(r, OG_ROOT, "Simple model rocket", err);
+            if (st == OG_OK && mount != OG_NONE) {
                 char id[40];
                 og_tui_new_id(id, sizeof id);
-                if (og_rocket_add_config(r, id, &config) == OG_OK) {
+                if (og_rocket_add_config(r, id, &config, NULL) == OG_OK) {
                     og_motor_slot s;
                     memset(&s, 0, sizeof s);
-                    snprintf(s.manufacturer, sizeof s.manufacturer, "Estes");
-                    snprintf(s.designation, sizeof s.designation, "C6");
                     s.delay = 5;
                     s.ignition_event = OG_EVENT_AUTOMATIC;
-                    if (og_rocket_set_motor(r, config, mount, &s) != OG_OK)
+                    if (og_rocket_set_motor(r, config, mount, &s) != OG_OK ||
+                        og_rocket_set_motor_names(r, config, mount, "Estes", "C6", NULL, NULL) != OG_OK)
                         og_tui_message(t, 1, "could not put a motor in the template's mount");
                 }
             }
@@ -338,7 +337,7 @@ static void label(const og_rocket *r, int config, int with_maker, char *buf, siz
     for (s = 0; s < c->slot_count && used < size; s++) {
         const og_motor_slot *m = &c->slots[s];
         char delay[16];
-        if (m->mount == OG_NONE || !m->designation[0])
+        if (m->mount == OG_NONE || m->designation == OG_TEXT_EMPTY)
             continue;
         if (m->delay < 0)
             snprintf(delay, sizeof delay, "-P");
@@ -347,10 +346,11 @@ static void label(const og_rocket *r, int config, int with_maker, char *buf, siz
         else
             snprintf(delay, sizeof delay, "-%.1f", (double)m->delay);
         used += (size_t)snprintf(buf + used, size - used, "%s%s%s%s%s", used ? " + " : "",
-                                 with_maker ? m->manufacturer : "", with_maker ? " " : "", m->designation, delay);
+                                 with_maker ? og_rocket_text(r, m->manufacturer) : "", with_maker ? " " : "",
+                                 og_rocket_text(r, m->designation), delay);
     }
     if (!used)
-        snprintf(buf, size, "%s", c->name[0] ? c->name : "(no motors)");
+        snprintf(buf, size, "%s", c->name != OG_TEXT_EMPTY ? og_rocket_text(r, c->name) : "(no motors)");
 }
 
 void og_tui_new_id(char *buf, size_t size)

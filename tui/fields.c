@@ -96,8 +96,8 @@ static const og_field_preset shape_param_presets[] = { { 0.0, "0" }, { 0.5, "1/2
 /* ==== component tables ================================================================================= */
 
 #define POSITION                                                                                                 \
-    ENUM("Position relative to", position.method, axial_names, axial_values),                                 \
-    REAL("Position offset", OG_U_LENGTH, position.offset)
+    ENUM("Position relative to", axial_method, axial_names, axial_values),                                 \
+    REAL("Position offset", OG_U_LENGTH, axial_offset)
 
 #define COMMON_END                                                                                               \
     MATERIAL("Material", material),                                                                            \
@@ -130,7 +130,7 @@ static const og_tui_field nose_fields[] = {
     DIAM("Shoulder diameter", u.transition.aft_shoulder.radius),
     REAL("Shoulder length", OG_U_LENGTH, u.transition.aft_shoulder.length),
     REAL("Shoulder thickness", OG_U_LENGTH, u.transition.aft_shoulder.thickness),
-    BOOL("Shoulder capped", u.transition.aft_shoulder.capped),
+    BOOL("Shoulder capped", u.transition.aft_shoulder_capped),
     BOOL("Flipped (tail cone)", u.transition.flipped),
     DRAG_END,
     COMMON_END,
@@ -531,8 +531,16 @@ void og_field_enum_set(const og_tui_field *f, void *base, int index)
         put_int(base, f->offset, f->size, f->values[index]);
 }
 
-void og_field_format(const og_units *u, const og_tui_field *f, const void *base, double resolved, char *buf,
-                     size_t size)
+/* The text field of a field of kind OG_FK_TEXT. */
+static og_text_ref text_ref(const void *base, const og_tui_field *f)
+{
+    og_text_ref t;
+    memcpy(&t, (const char *)base + f->offset, sizeof t);
+    return t;
+}
+
+void og_field_format(const og_units *u, const og_tui_field *f, const og_rocket *design, const void *base,
+                     double resolved, char *buf, size_t size)
 {
     char num[64];
     switch (f->kind) {
@@ -566,12 +574,13 @@ void og_field_format(const og_units *u, const og_tui_field *f, const void *base,
         break;
     }
     case OG_FK_TEXT:
-        snprintf(buf, size, "%.*s", (int)f->size, (const char *)base + f->offset);
+        snprintf(buf, size, "%s", og_rocket_text(design, text_ref(base, f)));
         break;
     case OG_FK_MATERIAL: {
         const og_material *m = (const og_material *)(const void *)((const char *)base + f->offset);
-        snprintf(buf, size, "%s, %s", m->name[0] ? m->name : "(unnamed)",
-                 og_unit_format(u, material_unit(m->type), (double)m->density, 1, num, sizeof num));
+        const char *name = og_rocket_text(design, m->name);
+        snprintf(buf, size, "%s, %s", name[0] ? name : "(unnamed)",
+                 og_unit_format(u, material_unit((og_material_type)m->type), (double)m->density, 1, num, sizeof num));
         break;
     }
     }
@@ -593,7 +602,8 @@ static void edit_number(const og_units *u, og_unit unit, double si, char *buf, s
     }
 }
 
-void og_field_edit_text(const og_units *u, const og_tui_field *f, const void *base, char *buf, size_t size)
+void og_field_edit_text(const og_units *u, const og_tui_field *f, const og_rocket *design, const void *base,
+                        char *buf, size_t size)
 {
     switch (f->kind) {
     case OG_FK_AUTO:
@@ -613,11 +623,11 @@ void og_field_edit_text(const og_units *u, const og_tui_field *f, const void *ba
         break;
     case OG_FK_MATERIAL: {
         const og_material *m = (const og_material *)(const void *)((const char *)base + f->offset);
-        edit_number(u, material_unit(m->type), (double)m->density, buf, size);
+        edit_number(u, material_unit((og_material_type)m->type), (double)m->density, buf, size);
         break;
     }
     default:
-        og_field_format(u, f, base, NAN, buf, size);
+        og_field_format(u, f, design, base, NAN, buf, size);
         break;
     }
 }
@@ -644,7 +654,8 @@ static int is_word(const char *text, const char *word)
     return strncasecmp(text, word, strlen(word)) == 0 && (text[strlen(word)] == 0 || text[strlen(word)] == ' ');
 }
 
-int og_field_set(const og_units *u, const og_tui_field *f, void *base, const char *text, char *msg, size_t size)
+int og_field_set(const og_units *u, const og_tui_field *f, og_rocket *design, void *base, const char *text,
+                 char *msg, size_t size)
 {
     double v;
     switch (f->kind) {
@@ -706,28 +717,31 @@ int og_field_set(const og_units *u, const og_tui_field *f, void *base, const cha
         return -1;
     }
     case OG_FK_TEXT: {
-        size_t n = strlen(text);
-        if (n == 0) {
+        og_error err;
+        if (!text[0]) {
             snprintf(msg, size, "%s cannot be empty", f->label);
             return -1;
         }
-        if (n >= f->size) {
-            snprintf(msg, size, "%s is too long: at most %d bytes (OG_MAX_NAME)", f->label, (int)f->size - 1);
+        if (og_rocket_set_text(design, (og_text_ref *)(void *)((char *)base + f->offset), text, &err) != OG_OK) {
+            snprintf(msg, size, "%s: %s", f->label, err.message);
             return -1;
         }
-        memcpy((char *)base + f->offset, text, n + 1);
         return 0;
     }
     case OG_FK_MATERIAL: {
         og_material *m = (og_material *)(void *)((char *)base + f->offset);
-        if (og_unit_parse(u, material_unit(m->type), text, &v, msg, size) != 0)
+        og_error err;
+        if (og_unit_parse(u, material_unit((og_material_type)m->type), text, &v, msg, size) != 0)
             return -1;
         if (!(v >= 0)) {
             snprintf(msg, size, "a density must be 0 or more");
             return -1;
         }
+        if (og_rocket_set_text(design, &m->name, "Custom", &err) != OG_OK) {
+            snprintf(msg, size, "%s", err.message);
+            return -1;
+        }
         m->density = (og_real)v;
-        snprintf(m->name, sizeof m->name, "Custom");
         return 0;
     }
     }

@@ -15,7 +15,7 @@ typedef enum og_field_kind {
     OG_FK_INT,        /* int */
     OG_FK_BOOL,       /* uint8_t, toggled */
     OG_FK_ENUM,       /* an enum (int sized), chosen from names[] (values[] gives the enum value of each) */
-    OG_FK_TEXT,       /* char[size] */
+    OG_FK_TEXT,       /* og_text_ref: a string of the design (og_rocket_text) */
     OG_FK_MATERIAL    /* og_material: chosen from a list of materials or a custom density */
 } og_field_kind;
 
@@ -46,14 +46,18 @@ const og_tui_field *og_tui_component_fields(og_kind kind, int *count);
 const og_tui_field *og_tui_launch_fields(int *count);
 
 /* The value as shown ("25.0 mm", "auto (24.8 mm)" needs the resolved value: pass it as resolved, NaN
- * if none). */
-void og_field_format(const og_units *u, const og_tui_field *f, const void *base, double resolved, char *buf,
-                     size_t size);
+ * if none). `design` is the design base lies in (its text: names, materials); NULL for fields of
+ * something else (the launch conditions). */
+void og_field_format(const og_units *u, const og_tui_field *f, const og_rocket *design, const void *base,
+                     double resolved, char *buf, size_t size);
 /* The text the editor starts from: the value in the shown unit, to full precision, without the unit. */
-void og_field_edit_text(const og_units *u, const og_tui_field *f, const void *base, char *buf, size_t size);
+void og_field_edit_text(const og_units *u, const og_tui_field *f, const og_rocket *design, const void *base,
+                        char *buf, size_t size);
 /* Sets the field from typed text. Returns 0, or -1 with a message (not a number, wrong unit, out of
- * the field's range). Checks only the field itself: the caller validates the whole component. */
-int og_field_set(const og_units *u, const og_tui_field *f, void *base, const char *text, char *msg, size_t size);
+ * the field's range, a name that does not fit in the design's text). Checks only the field itself:
+ * the caller validates the whole component. */
+int og_field_set(const og_units *u, const og_tui_field *f, og_rocket *design, void *base, const char *text,
+                 char *msg, size_t size);
 /* Booleans flip; enums step to the next (dir 1) or previous (dir -1) choice. */
 void og_field_step(const og_tui_field *f, void *base, int dir);
 /* The present choice of an enum field (index into names), -1 if none matches. */

@@ -48,13 +48,7 @@ static uint16_t current_mount(og_tui *t)
 /* The slot of the mount in the configuration, or NULL. */
 static og_motor_slot *slot_of(og_rocket *r, int config, uint16_t mount)
 {
-    int s;
-    if (config < 0 || config >= r->config_count || mount == OG_NONE)
-        return NULL;
-    for (s = 0; s < r->configs[config].slot_count; s++)
-        if (r->configs[config].slots[s].mount == mount)
-            return &r->configs[config].slots[s];
-    return NULL;
+    return og_rocket_motor_slot(r, config, mount);
 }
 
 /* Inner diameter of a mount, m (NaN if not known). */
@@ -182,13 +176,14 @@ static const og_motor *highlighted(og_tui *t)
         return og_motordb_get(t->db, s->list[s->motor_row]);
     /* else the motor in the selected mount */
     {
-        og_motor_slot *sl = slot_of(og_doc_rocket(t), t->config, current_mount(t));
+        og_rocket *r = og_doc_rocket(t);
+        og_motor_slot *sl = slot_of(r, t->config, current_mount(t));
         size_t k;
-        if (!sl || !sl->designation[0])
+        if (!sl || sl->designation == OG_TEXT_EMPTY)
             return NULL;
-        k = sl->digest[0] ? og_motordb_find_digest(t->db, sl->digest) : OG_MOTORDB_NONE;
+        k = sl->digest != OG_TEXT_EMPTY ? og_motordb_find_digest(t->db, og_rocket_text(r, sl->digest)) : OG_MOTORDB_NONE;
         if (k == OG_MOTORDB_NONE)
-            k = og_motordb_find(t->db, sl->manufacturer, sl->designation);
+            k = og_motordb_find(t->db, og_rocket_text(r, sl->manufacturer), og_rocket_text(r, sl->designation));
         return k == OG_MOTORDB_NONE ? NULL : og_motordb_get(t->db, k);
     }
 }
@@ -208,12 +203,13 @@ static int new_config(og_tui *t)
     og_rocket *r = og_doc_rocket(t), *e = malloc(sizeof *e);
     char id[40];
     int index;
+    og_error err;
     if (!e)
         return OG_TUI_REDRAW;
     memcpy(e, r, sizeof *e);
     og_tui_new_id(id, sizeof id);
-    if (og_rocket_add_config(e, id, &index) != OG_OK) {
-        og_tui_message(t, 1, "the design has %d configurations already: raise OG_MAX_CONFIGS", OG_MAX_CONFIGS);
+    if (og_rocket_add_config(e, id, &index, &err) != OG_OK) {
+        og_tui_message(t, 1, "%s", err.message);
         free(e);
         return OG_TUI_REDRAW;
     }
@@ -256,12 +252,8 @@ static int delete_config(og_tui *t)
             return OG_TUI_REDRAW;
         }
     og_doc_begin_edit(t, "delete motor configuration");
-    memmove(&r->configs[c], &r->configs[c + 1], (size_t)(r->config_count - c - 1) * sizeof r->configs[0]);
-    r->config_count--;
-    if (r->default_config == c)
-        r->default_config = r->config_count ? 0 : -1;
-    else if (r->default_config > c)
-        r->default_config--;
+    if (og_rocket_remove_config(r, c) != OG_OK)
+        og_tui_message(t, 1, "configuration %d cannot be removed", c + 1);
     for (i = 0; i < t->sim_count; i++)
         if (t->sims[i].config > c)
             t->sims[i].config--;
@@ -294,9 +286,6 @@ static int assign(og_tui *t)
     }
     m = og_motordb_get(t->db, s->list[s->motor_row]);
     memset(&slot, 0, sizeof slot);
-    snprintf(slot.manufacturer, sizeof slot.manufacturer, "%s", m->manufacturer);
-    snprintf(slot.designation, sizeof slot.designation, "%s", m->designation);
-    snprintf(slot.digest, sizeof slot.digest, "%s", m->digest);
     slot.ignition_event = OG_EVENT_AUTOMATIC;
     /* keep the delay when the motor offers it, else its first (non-plugged) delay */
     old = slot_of(r, t->config, mount);
@@ -320,20 +309,21 @@ static int assign(og_tui *t)
     if (!e)
         return OG_TUI_REDRAW;
     memcpy(e, r, sizeof *e);
-    if (og_rocket_set_motor(e, t->config, mount, &slot) != OG_OK) {
-        og_tui_message(t, 1, "cannot put the motor in %s", r->components[mount].name);
+    if (og_rocket_set_motor(e, t->config, mount, &slot) != OG_OK ||
+        og_rocket_set_motor_names(e, t->config, mount, m->manufacturer, m->designation, m->digest, NULL) != OG_OK) {
+        og_tui_message(t, 1, "cannot put the motor in %s", og_rocket_text(r, r->components[mount].name));
         free(e);
         return OG_TUI_REDRAW;
     }
     og_motor_common_name(m, slot.delay, name, sizeof name);
-    snprintf(label, sizeof label, "motor %s in %s", name, r->components[mount].name);
+    snprintf(label, sizeof label, "motor %s in %s", name, og_rocket_text(r, r->components[mount].name));
     og_doc_begin_edit(t, label);
     memcpy(r, e, sizeof *e);
     og_doc_end_edit(t);
     free(e);
     rebuild(t);
     og_tui_message(t, 0, "%s %s in %s (configuration %d)", og_motor_manufacturer(m->manufacturer, NULL), name,
-                   r->components[mount].name, t->config + 1);
+                   og_rocket_text(r, r->components[mount].name), t->config + 1);
     return OG_TUI_REDRAW;
 }
 
@@ -347,7 +337,7 @@ static int remove_motor(og_tui *t)
     }
     og_doc_begin_edit(t, "remove motor");
     sl->mount = OG_NONE;
-    sl->designation[0] = 0;
+    sl->manufacturer = sl->designation = sl->digest = OG_TEXT_EMPTY;
     og_doc_end_edit(t);
     rebuild(t);
     return OG_TUI_REDRAW;
@@ -397,7 +387,7 @@ static int set_delay(og_tui *t)
         snprintf(now, sizeof now, "%g", (double)sl->delay);
     og_prompt_open(t, "Ejection delay [s] (P: plugged)", now, accept_delay);
     {
-        size_t k = og_motordb_find(t->db, sl->manufacturer, sl->designation);
+        size_t k = og_motordb_find(t->db, og_rocket_text(r, sl->manufacturer), og_rocket_text(r, sl->designation));
         m = k == OG_MOTORDB_NONE ? NULL : og_motordb_get(t->db, k);
     }
     for (i = 0; m && i < m->delay_count; i++) {
@@ -662,15 +652,15 @@ void motors_draw(og_tui *t, og_area a)
     for (i = 0; i < nm && y < a.top + a.rows; i++, y++) {
         og_motor_slot *sl = slot_of(r, t->config, m[i]);
         char motor[80];
-        if (sl && sl->designation[0]) {
+        if (sl && sl->designation != OG_TEXT_EMPTY) {
+            const char *maker = og_motor_manufacturer(og_rocket_text(r, sl->manufacturer), NULL);
             if (sl->delay < 0)
-                snprintf(motor, sizeof motor, "%s %s-P", og_motor_manufacturer(sl->manufacturer, NULL), sl->designation);
+                snprintf(motor, sizeof motor, "%s %s-P", maker, og_rocket_text(r, sl->designation));
             else
-                snprintf(motor, sizeof motor, "%s %s-%g", og_motor_manufacturer(sl->manufacturer, NULL), sl->designation,
-                         (double)sl->delay);
+                snprintf(motor, sizeof motor, "%s %s-%g", maker, og_rocket_text(r, sl->designation), (double)sl->delay);
         } else
             snprintf(motor, sizeof motor, "(empty)");
-        snprintf(buf, sizeof buf, "%s%s %s: %s", i == s->mount_row ? ">" : " ", r->components[m[i]].name,
+        snprintf(buf, sizeof buf, "%s%s %s: %s", i == s->mount_row ? ">" : " ", og_rocket_text(r, r->components[m[i]].name),
                  og_unit_format(&t->units, OG_U_LENGTH, mount_diameter(t, m[i]), 1, a1, sizeof a1), motor);
         og_put(t, y, left.left, left.cols, i == s->mount_row ? (s->focus == 1 ? R_SELECT : R_SELECT_DIM) : R_NORMAL, 1,
                buf);

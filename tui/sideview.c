@@ -32,8 +32,9 @@ static void rect(view *v, double x, double y_lo, double y_hi, double length, og_
 }
 
 /* The outline of one fin of a set, in fin coordinates (x aft of the root leading edge, y outward). */
-static int fin_outline(const og_component *c, double *xs, double *ys, int max)
+static int fin_outline(const og_rocket *r, uint16_t k, double *xs, double *ys, int max)
 {
+    const og_component *c = &r->components[k];
     const og_fins *f = &c->u.fins;
     int n = 0, i;
     switch (c->kind) {
@@ -51,13 +52,16 @@ static int fin_outline(const og_component *c, double *xs, double *ys, int max)
             n++;
         }
         return n;
-    case OG_KIND_FREEFORM_FINS:
-        for (i = 0; i < f->point_count && i < max; i++) {
-            xs[i] = (double)f->points[i].x;
-            ys[i] = (double)f->points[i].y;
+    case OG_KIND_FREEFORM_FINS: {
+        int count;
+        const og_fin_point *pts = og_rocket_fin_points(r, k, &count);
+        for (i = 0; i < count && i < max; i++) {
+            xs[i] = (double)pts[i].x;
+            ys[i] = (double)pts[i].y;
             n++;
         }
         return n;
+    }
     default:
         return 0;
     }
@@ -78,7 +82,7 @@ static double reach(const og_rocket *r, const og_layout *l, uint16_t k)
     case OG_KIND_ELLIPTICAL_FINS:
     case OG_KIND_FREEFORM_FINS: {
         double xs[32], ys[32], m = 0;
-        int n = fin_outline(c, xs, ys, 32), i;
+        int n = fin_outline(r, k, xs, ys, 32), i;
         for (i = 0; i < n; i++)
             if (ys[i] > m)
                 m = ys[i];
@@ -139,7 +143,7 @@ static void draw_fins(view *v, const og_rocket *r, const og_layout *l, uint16_t 
     const og_component *c = &r->components[k];
     const og_placement *p = &l->at[k];
     double xs[32], ys[32];
-    int n = fin_outline(c, xs, ys, 32), count = c->u.fins.count, i, j;
+    int n = fin_outline(r, k, xs, ys, 32), count = c->u.fins.count, i, j;
     for (i = 0; i < count; i++) {
         double a = (double)c->u.fins.rotation + 2.0 * PI * i / count, cs = cos(a);
         if (fabs(cs) < 0.02)
@@ -319,7 +323,8 @@ void og_sideview_draw(og_tui *t, og_area a)
         if (col >= 0 && col < a.cols)
             og_symbol(t, a.top + 1 + mid_row, a.left + col, R_CP, "●", "P");
     }
-    snprintf(title, sizeof title, " %s  %s CG %s   %s CP %s   scale: 1 column = %s", r->name, t->utf8 ? "⊕" : "G",
+    snprintf(title, sizeof title, " %s  %s CG %s   %s CP %s   scale: 1 column = %s", og_rocket_text(r, r->name),
+             t->utf8 ? "⊕" : "G",
              og_unit_format(&t->units, OG_U_LENGTH, t->fig.cg, 1, a1, sizeof a1), t->utf8 ? "●" : "P",
              og_unit_format(&t->units, OG_U_LENGTH, t->fig.cp, 1, a2, sizeof a2),
              og_unit_format(&t->units, OG_U_LENGTH, 2.0 / v.scale, 1, a3, sizeof a3));

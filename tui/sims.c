@@ -164,7 +164,7 @@ static int accept_condition(og_tui *t, const char *text)
     if (!s || t->simsv.field < 0 || t->simsv.field >= n || !strcmp(text, t->prompt.initial))
         return 0;
     l = s->launch;
-    if (og_field_set(&t->units, &f[t->simsv.field], &l, text, msg, sizeof msg) != 0) {
+    if (og_field_set(&t->units, &f[t->simsv.field], NULL, &l, text, msg, sizeof msg) != 0) {
         og_prompt_error(t, "%s", msg);
         return 1;
     }
@@ -209,7 +209,7 @@ static int edit_condition(og_tui *t)
         }
         return OG_TUI_REDRAW;
     }
-    og_field_edit_text(&t->units, f, &s->launch, start, sizeof start);
+    og_field_edit_text(&t->units, f, NULL, &s->launch, start, sizeof start);
     snprintf(label, sizeof label, "%s [%s]", f->label, og_unit_name(&t->units, f->unit));
     og_prompt_open(t, label, start, accept_condition);
     for (i = 0; i < f->preset_count; i++) {
@@ -388,7 +388,7 @@ void sims_draw(og_tui *t, og_area a)
             og_role role = i == t->simsv.field ? (t->simsv.focus == 1 ? R_SELECT : R_SELECT_DIM) : R_NORMAL;
             if (row >= rows)
                 continue;
-            og_field_format(&t->units, &f[i], &sel->launch, NAN, value, sizeof value);
+            og_field_format(&t->units, &f[i], NULL, &sel->launch, NAN, value, sizeof value);
             snprintf(line, sizeof line, "%s%-24.24s %s", i == t->simsv.field ? ">" : " ", f[i].label, value);
             og_put(t, y + row, x, w - 1, role, 1, line);
         }

@@ -5,6 +5,13 @@
  * children are stages, and the stages hold the body components in order from the nose down.
  * Parameters follow OpenRocket's .ork elements (named after them where sensible) and are SI:
  * lengths in m, angles in rad, masses in kg, densities in kg/m^3 (bulk), kg/m^2 (surface) or kg/m (line).
+ *
+ * Text (names of components, materials, configurations, motors) and the outlines of free-form fins are
+ * not inside the components: they live in two pools of the og_rocket (OG_MAX_TEXT bytes of text,
+ * OG_MAX_FIN_POINTS_TOTAL points), and a component refers to them by small offsets (og_text_ref, and
+ * the (first, count) of og_fins). Read them with og_rocket_text and og_rocket_fin_points, set them with
+ * og_rocket_set_text (and the setters built on it) and og_rocket_set_fin_points. Enumerations stored in
+ * the structs are uint8_t (their values are those of the enum named in the comment).
  */
 #ifndef OGIVE_COMPONENT_H
 #define OGIVE_COMPONENT_H
@@ -18,6 +25,15 @@ extern "C" {
 
 #define OG_NONE ((uint16_t)0xFFFF) /* "no component" in a link field */
 #define OG_ROOT ((uint16_t)0)      /* the rocket itself */
+
+/* A string of the design: an offset into og_rocket.text, or (high bit set) an entry of the library's
+ * built-in table of names ("Nose cone", "Cardboard" ...), which takes no pool space. 0 is "". A
+ * component prepared on its own (og_component_defaults) refers only to built-in names; once in a
+ * design, its references are into that design's pool: copying a component between designs goes
+ * through og_rocket_add_from. Read with og_rocket_text, set with og_rocket_set_text. */
+typedef uint16_t og_text_ref;
+#define OG_TEXT_EMPTY ((og_text_ref)0)
+#define OG_TEXT_BUILTIN ((og_text_ref)0x8000) /* flag of a built-in string */
 
 typedef enum og_kind {
     OG_KIND_NONE = 0,     /* an unused slot */
@@ -46,7 +62,8 @@ typedef enum og_kind {
 
 /* ---- shared parameter types ---- */
 
-/* Where a component sits along its parent, as OpenRocket's <axialoffset method="..."> says. */
+/* Where a component sits along its parent, as OpenRocket's <axialoffset method="..."> says
+ * (og_component.axial_method and axial_offset). */
 typedef enum og_axial_method {
     OG_AXIAL_AFTER = 0,  /* body components: after the previous sibling (offset added) */
     OG_AXIAL_TOP,        /* fore ends aligned, plus offset (positive aftwards) */
@@ -55,11 +72,6 @@ typedef enum og_axial_method {
     OG_AXIAL_ABSOLUTE    /* fore end at offset from the rocket's nose tip */
 } og_axial_method;
 
-typedef struct og_position {
-    og_axial_method method;
-    og_real offset;      /* m, positive aftwards */
-} og_position;
-
 typedef enum og_material_type {
     OG_MATERIAL_BULK = 0,    /* density in kg/m^3 */
     OG_MATERIAL_SURFACE,     /* density in kg/m^2 (parachute and streamer fabric) */
@@ -67,9 +79,9 @@ typedef enum og_material_type {
 } og_material_type;
 
 typedef struct og_material {
-    og_material_type type;
+    uint8_t type;                /* og_material_type */
+    og_text_ref name;            /* "Cardboard"; informative only */
     og_real density;             /* kg/m^3, kg/m^2 or kg/m as type says */
-    char name[OG_MAX_NAME];      /* "Cardboard"; informative only */
 } og_material;
 
 /* Surface finish (figures-beyond-the-text.md gives the roughness of each). */
@@ -131,19 +143,20 @@ typedef struct og_shoulder {
     og_real radius;      /* m, outer radius of the shoulder */
     og_real length;      /* m; 0 means no shoulder */
     og_real thickness;   /* m */
-    uint8_t capped;      /* closed by a disc of the shoulder's thickness at its end */
 } og_shoulder;
 
 /* Nose cones and transitions share one description: a nose cone is a transition whose fore radius
  * is zero (or whose aft radius is zero when flipped). */
 typedef struct og_transition {
-    og_shape shape;
-    og_real shape_parameter;
+    uint8_t shape;           /* og_shape */
     uint8_t clipped;         /* transitions: a cropped nose cone (1) or a scaled one (0), A.7 */
     uint8_t filled;          /* solid; thickness ignored */
     uint8_t fore_radius_auto;  /* take the radius of the body before */
     uint8_t aft_radius_auto;   /* take the radius of the body after */
     uint8_t flipped;           /* nose cones only: pointing aft (a tail cone) */
+    uint8_t fore_shoulder_capped; /* closed by a disc of the shoulder's thickness at its end */
+    uint8_t aft_shoulder_capped;
+    og_real shape_parameter;
     og_real length;            /* m */
     og_real fore_radius;       /* m; nose cones: 0 */
     og_real aft_radius;        /* m */
@@ -156,7 +169,7 @@ typedef struct og_transition {
  * configuration in og_rocket. */
 typedef struct og_motor_mount {
     uint8_t is_mount;
-    og_event_kind ignition_event;  /* OG_EVENT_AUTOMATIC, LAUNCH, BURNOUT, EJECTION, TIMER ... */
+    uint8_t ignition_event;        /* og_event_kind: OG_EVENT_AUTOMATIC, LAUNCH, BURNOUT, EJECTION, TIMER ... */
     og_real ignition_delay;        /* s */
     og_real overhang;              /* m the motor extends past the mount's aft end */
 } og_motor_mount;
@@ -164,9 +177,9 @@ typedef struct og_motor_mount {
 typedef struct og_body_tube {
     og_real length;        /* m */
     og_real outer_radius;  /* m */
+    og_real thickness;     /* m */
     uint8_t radius_auto;   /* follow the neighbouring body components */
     uint8_t filled;
-    og_real thickness;     /* m */
     og_motor_mount mount;
 } og_body_tube;
 
@@ -181,15 +194,20 @@ typedef struct og_fin_point {
     og_real y;   /* m out from the root (span direction) */
 } og_fin_point;
 
-/* Trapezoidal, elliptical and free-form fin sets. Shape fields that a kind does not use are ignored. */
+/* Trapezoidal, elliptical and free-form fin sets. Shape fields that a kind does not use are ignored.
+ * A free-form outline lives in the design's pool of points (og_rocket_fin_points): from (0,0) along
+ * the leading edge, round the tip, back to (root chord, 0). */
 typedef struct og_fins {
-    int count;                    /* fins in the set, 1..8 */
+    uint8_t count;                /* fins in the set, 1..8 */
+    uint8_t cross_section;        /* og_cross_section */
+    uint16_t point_count;         /* free-form: points of the outline (og_rocket_fin_points) */
+    uint16_t point_first;         /* free-form, internal: where the outline starts in og_rocket.fin_points;
+                                     OG_FIN_POINTS_DEFAULT: og_component_defaults' outline */
     og_real root_chord;           /* m (trapezoid, elliptical) */
     og_real tip_chord;            /* m (trapezoid) */
     og_real height;               /* m, span (trapezoid, elliptical) */
     og_real sweep_length;         /* m, root leading edge to tip leading edge (trapezoid) */
     og_real thickness;            /* m */
-    og_cross_section cross_section;
     og_real cant;                 /* rad */
     og_real rotation;             /* rad, angle of the first fin about the body axis */
     og_real fillet_radius;        /* m */
@@ -197,18 +215,18 @@ typedef struct og_fins {
     og_real tab_height;           /* m, tab into the body (mass only) */
     og_real tab_length;           /* m */
     og_real tab_position;         /* m, tab's fore end aft of the root leading edge */
-    int point_count;              /* free-form: points of the outline */
-    og_fin_point points[OG_MAX_FIN_POINTS]; /* free-form: from (0,0) along the leading edge, round
-                                               the tip, back to (root chord, 0) */
 } og_fins;
+
+/* og_fins.point_first of a free-form fin set not yet in a design: the default outline. */
+#define OG_FIN_POINTS_DEFAULT ((uint16_t)0xFFFF)
 
 typedef struct og_tube_fins {
     int count;             /* tubes around the body */
     og_real length;        /* m */
     og_real outer_radius;  /* m */
-    uint8_t radius_auto;   /* touch their neighbours and the body */
     og_real thickness;     /* m */
     og_real rotation;      /* rad */
+    uint8_t radius_auto;   /* touch their neighbours and the body */
 } og_tube_fins;
 
 typedef struct og_launch_lug {
@@ -264,12 +282,12 @@ typedef struct og_ring {
     uint8_t outer_auto;       /* the parent's inner radius */
     uint8_t inner_auto;       /* the outer radius of the inner tube inside (or 0) */
     uint8_t uses_thickness;   /* inner = outer - thickness */
+    uint8_t cluster;          /* inner tubes: og_cluster */
+    int instances;            /* rings in a row (centering rings, bulkheads) */
     og_real radial_position;  /* m off the axis */
     og_real radial_direction; /* rad */
-    int instances;            /* rings in a row (centering rings, bulkheads) */
     og_real separation;       /* m between instances */
     /* inner tubes */
-    og_cluster cluster;
     og_real cluster_scale;
     og_real cluster_rotation; /* rad */
     og_motor_mount mount;
@@ -291,7 +309,7 @@ typedef struct og_packed {
 typedef struct og_mass_part {
     og_packed packed;
     og_real mass;             /* kg */
-    og_mass_type type;
+    uint8_t type;             /* og_mass_type */
 } og_mass_part;
 
 typedef struct og_shock_cord {
@@ -300,7 +318,7 @@ typedef struct og_shock_cord {
 } og_shock_cord;
 
 typedef struct og_deployment {
-    og_event_kind event;      /* EJECTION, APOGEE, ALTITUDE, TIMER, NEVER, ... */
+    uint8_t event;            /* og_event_kind: EJECTION, APOGEE, ALTITUDE, TIMER, NEVER, ... */
     og_real altitude;         /* m, for OG_EVENT_ALTITUDE */
     og_real delay;            /* s after the event */
 } og_deployment;
@@ -309,12 +327,12 @@ typedef struct og_parachute {
     og_packed packed;
     og_real diameter;         /* m, canopy */
     og_real cd;               /* drag coefficient; used when cd_auto is 0 */
-    uint8_t cd_auto;          /* 0.8 (figures-beyond-the-text.md) */
-    int line_count;
     og_real line_length;      /* m */
     og_material line_material; /* line density, kg/m */
     og_real spill_hole_diameter; /* m */
     og_deployment deploy;
+    uint8_t cd_auto;          /* 0.8 (figures-beyond-the-text.md) */
+    uint8_t line_count;       /* shroud lines, 0..64 */
 } og_parachute;
 
 typedef struct og_streamer {
@@ -327,19 +345,20 @@ typedef struct og_streamer {
 } og_streamer;
 
 typedef struct og_stage {
-    og_event_kind separation_event;   /* UPPER_IGNITION (default), IGNITION, BURNOUT, EJECTION,
-                                         LAUNCH, NEVER */
+    uint8_t separation_event;         /* og_event_kind: UPPER_IGNITION (default), IGNITION, BURNOUT,
+                                         EJECTION, LAUNCH, NEVER */
     og_real separation_delay;         /* s */
 } og_stage;
 
 /* One node of the tree. */
 typedef struct og_component {
-    og_kind kind;
-    char name[OG_MAX_NAME];
+    uint8_t kind;                    /* og_kind */
+    uint8_t finish;                  /* og_finish */
+    uint8_t axial_method;            /* og_axial_method: how axial_offset places it along its parent */
+    og_text_ref name;
     uint16_t parent, first_child, next_sibling;
-    og_position position;
+    og_real axial_offset;            /* m, positive aftwards */
     og_material material;
-    og_finish finish;
     og_override override;
     union {
         og_stage stage;
@@ -363,25 +382,25 @@ typedef struct og_component {
  * (or given by the firmware) from manufacturer, designation and digest. */
 typedef struct og_motor_slot {
     uint16_t mount;                  /* component index of the mount, OG_NONE if unused */
-    char manufacturer[OG_MAX_NAME];
-    char designation[OG_MAX_NAME];
-    char digest[33];                 /* lowercase hex MD5, "" if unknown */
+    og_text_ref manufacturer;        /* set with og_rocket_set_motor_names */
+    og_text_ref designation;
+    og_text_ref digest;              /* lowercase hex MD5, "" if unknown */
+    uint8_t ignition_event;          /* og_event_kind, per configuration; OG_EVENT_AUTOMATIC: the mount's */
     og_real delay;                   /* s, ejection delay; negative: plugged */
-    og_event_kind ignition_event;    /* per configuration; OG_EVENT_AUTOMATIC: the mount's */
     og_real ignition_delay;          /* s */
 } og_motor_slot;
 
 /* A stage's separation or a recovery device's deployment, set differently in one configuration. */
 typedef struct og_config_event {
     uint16_t component;              /* the stage or the recovery device */
-    og_event_kind event;
+    uint8_t event;                   /* og_event_kind */
     og_real altitude;                /* m, for OG_EVENT_ALTITUDE */
     og_real delay;                   /* s */
 } og_config_event;
 
 typedef struct og_config {
-    char id[40];                     /* OpenRocket's configid (a UUID), or "" */
-    char name[OG_MAX_NAME];
+    og_text_ref id;                  /* OpenRocket's configid (a UUID), or "" */
+    og_text_ref name;
     int slot_count;
     og_motor_slot slots[OG_MAX_MOUNTS];
     int event_count;
@@ -394,26 +413,34 @@ typedef enum og_reference_type {
     OG_REFERENCE_CUSTOM
 } og_reference_type;
 
-/* The design: owned by the caller. A zeroed og_rocket is not valid: call og_rocket_init. */
+/* The design: owned by the caller. A zeroed og_rocket is not valid: call og_rocket_init. It holds
+ * no pointer: copied with `=` or memcpy, the copy is a whole design. */
 typedef struct og_rocket {
-    char name[OG_MAX_NAME];
-    og_reference_type reference_type;
+    og_text_ref name;                  /* the design's name (also the root component's) */
+    uint8_t reference_type;            /* og_reference_type */
     og_real custom_reference_length;   /* m, used with OG_REFERENCE_CUSTOM */
     int config_count;
     int default_config;                /* index into configs, -1 if none */
     og_config configs[OG_MAX_CONFIGS];
     /* internal */
     uint16_t count;                    /* slots in use */
+    uint16_t fin_point_count;          /* points of fin_points in use, packed from 0 */
+    uint16_t text_used;                /* bytes of text in use (text[0] is the NUL of "") */
     og_component components[OG_MAX_COMPONENTS];
+    og_fin_point fin_points[OG_MAX_FIN_POINTS_TOTAL]; /* free-form outlines, each fin set's together */
+    char text[OG_MAX_TEXT];            /* NUL-terminated strings, each once (interned) */
 } og_rocket;
 
 /* ---- the tree ---- */
 
-/* Makes an empty design: the rocket root (index 0) named `name` (NULL for "Rocket"), no stages. */
-OG_EXPORT void og_rocket_init(og_rocket *rocket, const char *name);
+/* Makes an empty design: the rocket root (index 0) named `name` (NULL for "Rocket"), no stages, empty
+ * pools. Returns OG_ERR_FULL (the design named "Rocket") when the name does not fit in OG_MAX_TEXT. */
+OG_EXPORT og_status og_rocket_init(og_rocket *rocket, const char *name);
 
 /* Fills *component with the defaults of its kind (OpenRocket's defaults: a 10 cm ogive nose cone of
- * 12.5 mm radius, a 30 cm body tube, three fins, cardboard ...), named after the kind. */
+ * 12.5 mm radius, a 30 cm body tube, three fins, cardboard ...), named after the kind. Its names are
+ * built-in strings and a free-form fin set has the default outline (OG_FIN_POINTS_DEFAULT), so the
+ * component needs no design until it is added to one. */
 OG_EXPORT og_status og_component_defaults(og_component *component, og_kind kind);
 
 /* Whether a component of kind `child` may sit under one of kind `parent`. */
@@ -423,15 +450,25 @@ OG_EXPORT int og_kind_allowed(og_kind parent, og_kind child);
 OG_EXPORT const char *og_kind_name(og_kind kind);
 
 /* Copies *component into the design as the last child of `parent` (or, with `before` not OG_NONE,
- * just before that child). The link fields of *component are ignored. Writes the new index to *index
- * (may be NULL). Returns OG_ERR_FULL when OG_MAX_COMPONENTS slots are used, OG_ERR_INVALID when the
- * parent cannot hold that kind, OG_ERR_NOT_FOUND when parent or before is not in the tree. */
+ * just before that child). The link fields of *component are ignored. Its text references must be
+ * built-in ones or this design's own (a component read out of this design); a free-form outline is
+ * the default one or one of this design's, and the new component gets its own copy of it. Writes the
+ * new index to *index (may be NULL). Returns OG_ERR_FULL when OG_MAX_COMPONENTS slots are used or the
+ * outline does not fit in OG_MAX_FIN_POINTS_TOTAL, OG_ERR_INVALID when the parent cannot hold that
+ * kind or a reference is not this design's, OG_ERR_NOT_FOUND when parent or before is not in the tree. */
 OG_EXPORT OG_CHECK_RESULT og_status og_rocket_add(og_rocket *rocket, uint16_t parent, uint16_t before,
                                                   const og_component *component, uint16_t *index,
                                                   og_error *err);
 
+/* The same with component `from_index` of another design `from` (or of this one): its names and its
+ * outline are copied into this design's pools. Only that component, not what is under it. */
+OG_EXPORT OG_CHECK_RESULT og_status og_rocket_add_from(og_rocket *rocket, uint16_t parent, uint16_t before,
+                                                       const og_rocket *from, uint16_t from_index,
+                                                       uint16_t *index, og_error *err);
+
 /* Removes a component and everything under it. The root cannot be removed. Indices of other
- * components stay as they were. */
+ * components stay as they were. The outlines of removed free-form fin sets leave the pool (the other
+ * outlines move down); their names stay in the text pool until it is compacted. */
 OG_EXPORT OG_CHECK_RESULT og_status og_rocket_remove(og_rocket *rocket, uint16_t index);
 
 /* Moves a component (with its subtree) under `parent`, before `before` (OG_NONE: last). Refuses to
@@ -456,21 +493,89 @@ OG_EXPORT uint16_t og_rocket_stage_of(const og_rocket *rocket, uint16_t index);
 OG_EXPORT int og_rocket_stages(const og_rocket *rocket, uint16_t *stages, int max);
 
 /* Checks every parameter of every component: ranges (no negative length, thickness within the
- * radius, fins with no point behind their own root, at least one stage ...), and the tree's links.
- * On the first problem fills err with the component's index, its name and the field in `where`
- * and returns OG_ERR_RANGE or OG_ERR_INVALID. */
+ * radius, fins with no point behind their own root, at least one stage ...), the tree's links and
+ * the references into the pools. On the first problem fills err with the component's index, its name
+ * and the field in `where` and returns OG_ERR_RANGE or OG_ERR_INVALID. */
 OG_EXPORT OG_CHECK_RESULT og_status og_rocket_validate(const og_rocket *rocket, og_error *err);
 
-/* Checks one component's own parameters (no tree context). */
-OG_EXPORT OG_CHECK_RESULT og_status og_component_validate(const og_component *component, og_error *err);
+/* Checks one component's own parameters (no tree context). `rocket` is the design whose pools the
+ * component refers to (its name, a free-form outline); NULL for a component on its own (built-in
+ * names and the default outline only). */
+OG_EXPORT OG_CHECK_RESULT og_status og_component_validate(const og_rocket *rocket, const og_component *component,
+                                                          og_error *err);
 
-/* Adds a motor configuration and returns its index in *config (may be NULL); OG_ERR_FULL past
- * OG_MAX_CONFIGS. */
-OG_EXPORT OG_CHECK_RESULT og_status og_rocket_add_config(og_rocket *rocket, const char *id, int *config);
+/* ---- text ---- */
 
-/* Puts a motor into `mount` in configuration `config` (replacing what was there). */
+/* The string a reference stands for, never NULL: "" for OG_TEXT_EMPTY and for a reference that is not
+ * valid in this design. `rocket` may be NULL for built-in strings. The pointer is valid until the
+ * design's text next changes. */
+OG_EXPORT const char *og_rocket_text(const og_rocket *rocket, og_text_ref text);
+
+/* Sets one text field of the design to a copy of s (NULL: ""): `field` must be one of the design's
+ * own text fields (a component's name, material.name, a parachute's line_material.name, the design's
+ * name, a configuration's id or name, a motor slot's texts). Equal strings are stored once; a built-in
+ * string takes no pool space. When the pool is full it is compacted (strings nothing refers to are
+ * dropped) before giving up with OG_ERR_FULL and a message naming OG_MAX_TEXT; the field is then
+ * unchanged. OG_ERR_INVALID when field is not one of the design's text fields. */
+OG_EXPORT OG_CHECK_RESULT og_status og_rocket_set_text(og_rocket *rocket, og_text_ref *field, const char *s,
+                                                       og_error *err);
+
+/* A component's name (the root's is also the design's); OG_ERR_NOT_FOUND for no such component. */
+OG_EXPORT OG_CHECK_RESULT og_status og_rocket_set_name(og_rocket *rocket, uint16_t index, const char *name,
+                                                       og_error *err);
+/* The name of a component's material. */
+OG_EXPORT OG_CHECK_RESULT og_status og_rocket_set_material_name(og_rocket *rocket, uint16_t index, const char *name,
+                                                                og_error *err);
+
+/* Whether two designs are the same: every parameter of every component and configuration, every
+ * string and every outline equal, wherever each design's pools hold them. */
+OG_EXPORT int og_rocket_equal(const og_rocket *a, const og_rocket *b);
+
+/* ---- free-form fin outlines ---- */
+
+/* The outline of free-form fin set `index`: its points (*count of them, count may be NULL), or NULL
+ * and 0 for any other component. The pointer is valid until an outline of the design next changes. */
+OG_EXPORT const og_fin_point *og_rocket_fin_points(const og_rocket *rocket, uint16_t index, int *count);
+
+/* Replaces the outline of free-form fin set `index` by count points (copied; 0..OG_MAX_FIN_POINTS).
+ * The shape is checked by og_rocket_validate, not here. OG_ERR_INVALID for a component of another
+ * kind, OG_ERR_FULL (the outline unchanged, the message naming the limit) for more than
+ * OG_MAX_FIN_POINTS points or when the pool of OG_MAX_FIN_POINTS_TOTAL has no room for them. */
+OG_EXPORT OG_CHECK_RESULT og_status og_rocket_set_fin_points(og_rocket *rocket, uint16_t index,
+                                                             const og_fin_point *points, int count, og_error *err);
+
+/* ---- motor configurations ---- */
+
+/* Adds a motor configuration with id `id` (may be NULL or "") and returns its index in *config (may
+ * be NULL); OG_ERR_FULL past OG_MAX_CONFIGS, or when the id does not fit in the text pool (err says
+ * which; err may be NULL). */
+OG_EXPORT OG_CHECK_RESULT og_status og_rocket_add_config(og_rocket *rocket, const char *id, int *config,
+                                                         og_error *err);
+
+/* Removes configuration `config`: those after it move down one, the default follows (-1 when none
+ * is left, the first when the default was removed). */
+OG_EXPORT OG_CHECK_RESULT og_status og_rocket_remove_config(og_rocket *rocket, int config);
+
+/* A configuration's id and name. */
+OG_EXPORT OG_CHECK_RESULT og_status og_rocket_set_config_id(og_rocket *rocket, int config, const char *id,
+                                                            og_error *err);
+OG_EXPORT OG_CHECK_RESULT og_status og_rocket_set_config_name(og_rocket *rocket, int config, const char *name,
+                                                              og_error *err);
+
+/* Puts a motor into `mount` in configuration `config` (replacing what was there). The slot's text
+ * references must be this design's (or empty: set them with og_rocket_set_motor_names). */
 OG_EXPORT OG_CHECK_RESULT og_status og_rocket_set_motor(og_rocket *rocket, int config, uint16_t mount,
                                                         const og_motor_slot *slot);
+
+/* The motor of `mount` in configuration `config` (the slot og_rocket_set_motor made): its
+ * manufacturer, designation and digest (each NULL for ""). All three are set or none (OG_ERR_FULL
+ * from the text pool); OG_ERR_NOT_FOUND when the configuration holds no motor for that mount. */
+OG_EXPORT OG_CHECK_RESULT og_status og_rocket_set_motor_names(og_rocket *rocket, int config, uint16_t mount,
+                                                              const char *manufacturer, const char *designation,
+                                                              const char *digest, og_error *err);
+
+/* The slot of `mount` in configuration `config`, or NULL. */
+OG_EXPORT og_motor_slot *og_rocket_motor_slot(og_rocket *rocket, int config, uint16_t mount);
 
 #ifdef __cplusplus
 }

@@ -24,14 +24,32 @@ typedef double og_real;
 #endif
 
 /* Components in one design, the rocket root and its stages included. Each costs
- * sizeof(og_component) bytes in og_rocket (about 0.5 KiB with the default OG_MAX_FIN_POINTS). */
+ * sizeof(og_component) bytes in og_rocket: 104 with float, 184 with double (names and fin outlines
+ * are not in it: see OG_MAX_TEXT and OG_MAX_FIN_POINTS_TOTAL), and in og_layout and the TUI's tables. */
 #ifndef OG_MAX_COMPONENTS
 #define OG_MAX_COMPONENTS 96
 #endif
 
-/* Points of one free-form fin outline. Each costs 2 * sizeof(og_real) in every component. */
+/* Points of one free-form fin outline. Costs only stack: 3 * sizeof(double) each while the planform
+ * is computed (the points themselves are in the pool of OG_MAX_FIN_POINTS_TOTAL). */
 #ifndef OG_MAX_FIN_POINTS
 #define OG_MAX_FIN_POINTS 24
+#endif
+
+/* Points of all the free-form fin outlines of one design together (og_rocket.fin_points). Each costs
+ * 2 * sizeof(og_real) bytes in og_rocket. At least OG_MAX_FIN_POINTS, so that one fin set can always
+ * have the longest outline. */
+#ifndef OG_MAX_FIN_POINTS_TOTAL
+#define OG_MAX_FIN_POINTS_TOTAL 96
+#endif
+
+/* Bytes of all the text of one design together (og_rocket.text): the names of the components, of
+ * their materials and of the design, the configurations' ids (a UUID takes 37 bytes) and names, the
+ * motors' manufacturers, designations and digests (33 bytes). Each string is stored once, with its
+ * NUL; the library's built-in names ("Body tube", "Cardboard" ...) take none. Costs its value in
+ * og_rocket. OpenRocket's example designs use 400 to 1000 bytes. At most 32767 (og_text_ref). */
+#ifndef OG_MAX_TEXT
+#define OG_MAX_TEXT 2400
 #endif
 
 /* Stages of one rocket (boosters and sustainer). */
@@ -39,7 +57,9 @@ typedef double og_real;
 #define OG_MAX_STAGES 4
 #endif
 
-/* Bytes of a component or motor name, the terminating NUL included. */
+/* Bytes of a motor's manufacturer or designation in og_motor, the terminating NUL included (names in a
+ * design are bounded by OG_MAX_TEXT only), and the size of a few message buffers (og_error.where is
+ * twice this). */
 #ifndef OG_MAX_NAME
 #define OG_MAX_NAME 48
 #endif
@@ -113,8 +133,14 @@ typedef double og_real;
 #if OG_MAX_COMPONENTS < 2 || OG_MAX_COMPONENTS > 65534
 #error "OG_MAX_COMPONENTS must be 2..65534: components are linked by uint16_t indices"
 #endif
-#if OG_MAX_FIN_POINTS < 3
-#error "OG_MAX_FIN_POINTS must be at least 3: a free-form fin needs a triangle"
+#if OG_MAX_FIN_POINTS < 3 || OG_MAX_FIN_POINTS > 1024
+#error "OG_MAX_FIN_POINTS must be 3..1024: a free-form fin needs a triangle"
+#endif
+#if OG_MAX_FIN_POINTS_TOTAL < OG_MAX_FIN_POINTS || OG_MAX_FIN_POINTS_TOTAL > 65534
+#error "OG_MAX_FIN_POINTS_TOTAL must be OG_MAX_FIN_POINTS..65534: one fin set must fit, indices are uint16_t"
+#endif
+#if OG_MAX_TEXT < 64 || OG_MAX_TEXT > 32767
+#error "OG_MAX_TEXT must be 64..32767: text references are 15-bit offsets"
 #endif
 #if OG_MAX_STAGES < 1
 #error "OG_MAX_STAGES must be at least 1"

@@ -81,9 +81,11 @@ typedef struct og_fin_geometry {
     int jagged;              /* the outline has a jagged trailing or leading edge */
 } og_fin_geometry;
 
-/* Fills *g for a trapezoidal, elliptical or free-form fin set (og_fins of that kind). Returns
- * OG_ERR_RANGE for an outline the validator would refuse. */
-OG_EXPORT OG_CHECK_RESULT og_status og_fin_geometry_compute(og_kind kind, const og_fins *fins, og_fin_geometry *g);
+/* Fills *g for a trapezoidal, elliptical or free-form fin set (og_fins of that kind). A free-form
+ * set's outline is `points` (fins->point_count of them: og_rocket_fin_points of the design); the
+ * other kinds ignore it (may be NULL). Returns OG_ERR_RANGE for an outline the validator would refuse. */
+OG_EXPORT OG_CHECK_RESULT og_status og_fin_geometry_compute(og_kind kind, const og_fins *fins,
+                                                            const og_fin_point *points, og_fin_geometry *g);
 
 /* ---- the layout of a design ---- */
 

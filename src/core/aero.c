@@ -139,7 +139,7 @@ static og_status add_body(og_aero_model *m, const og_rocket *r, const og_layout 
         og_body_props bp;
         og_status st = og_layout_profile(r, lay, b->index, &prof);
         if (st != OG_OK) {
-            og_error_set(err, st, "component '%s': its profile cannot be built", c->name);
+            og_error_set(err, st, "component '%s': its profile cannot be built", og_rocket_text(r, c->name));
             if (err)
                 err->component = b->index;
             return st;
@@ -248,10 +248,10 @@ static og_status add_fins(og_aero_model *m, const og_rocket *r, const og_layout 
     og_aero_part *p;
     double s, A, rt, N, cosg, q2, sub_k, gsub, t, front, cosl2, M0, M1, M2, M3, M4, S2, S3, S4;
     int ntot;
-    og_status st = og_fin_geometry_compute(c->kind, f, &g);
+    og_status st = og_fin_geometry_compute((og_kind)c->kind, f, og_rocket_fin_points(r, k, NULL), &g);
 
     if (st != OG_OK) {
-        og_error_set(err, st, "fin set '%s': its outline is not valid", c->name);
+        og_error_set(err, st, "fin set '%s': its outline is not valid", og_rocket_text(r, c->name));
         if (err)
             err->component = k;
         return st;

@@ -3,6 +3,7 @@
 #include <string.h>
 #include "ogive/component.h"
 #include "ogive/geometry.h"
+#include "pool-priv.h"
 
 #define PI 3.14159265358979323846
 
@@ -92,68 +93,50 @@ og_status og_cluster_position(og_cluster cluster, int i, og_real *y, og_real *z)
 
 /* ==== defaults ====================================================================================== */
 
-static void copy_name(char *dst, const char *src)
+static void set_material(og_material *m, og_material_type type, double density, og_text_ref name)
 {
-    size_t n = 0;
-    if (src)
-        while (src[n] && n + 1 < OG_MAX_NAME) {
-            dst[n] = src[n];
-            n++;
-        }
-    dst[n] = '\0';
-}
-
-static void set_material(og_material *m, og_material_type type, double density, const char *name)
-{
-    m->type = type;
+    m->type = (uint8_t)type;
     m->density = (og_real)density;
-    copy_name(m->name, name);
+    m->name = name;
 }
-
-static const char *const default_names[OG_KIND_COUNT] = {
-    "", "Rocket", "Stage", "Nose cone", "Transition", "Body tube", "Trapezoidal fin set",
-    "Elliptical fin set", "Freeform fin set", "Tube fin set", "Launch lug", "Rail button", "Inner tube",
-    "Tube coupler", "Centering ring", "Bulkhead", "Engine block", "Mass component", "Shock cord",
-    "Parachute", "Streamer",
-};
 
 og_status og_component_defaults(og_component *c, og_kind kind)
 {
     if (!c || (unsigned)kind - 1u >= (unsigned)OG_KIND_COUNT - 1u)
         return OG_ERR_INVALID;
     memset(c, 0, sizeof *c);
-    c->kind = kind;
+    c->kind = (uint8_t)kind;
     c->parent = c->first_child = c->next_sibling = OG_NONE;
-    copy_name(c->name, default_names[kind]);
-    c->position.method = OG_AXIAL_TOP;
+    c->name = OG_BUILTIN_KIND(kind);
+    c->axial_method = OG_AXIAL_TOP;
     c->finish = OG_FINISH_NORMAL;
-    set_material(&c->material, OG_MATERIAL_BULK, 680.0, "Cardboard");
+    set_material(&c->material, OG_MATERIAL_BULK, 680.0, OG_BUILTIN_CARDBOARD);
 
     switch (kind) {
     case OG_KIND_ROCKET:
         break;
     case OG_KIND_STAGE:
-        c->position.method = OG_AXIAL_AFTER;
+        c->axial_method = OG_AXIAL_AFTER;
         c->u.stage.separation_event = OG_EVENT_UPPER_IGNITION;
         break;
     case OG_KIND_NOSE_CONE:
     case OG_KIND_TRANSITION: {
         og_transition *t = &c->u.transition;
-        c->position.method = OG_AXIAL_AFTER;
-        set_material(&c->material, OG_MATERIAL_BULK, 1050.0, "Polystyrene");
-        t->shape = kind == OG_KIND_NOSE_CONE ? OG_SHAPE_OGIVE : OG_SHAPE_CONICAL;
+        c->axial_method = OG_AXIAL_AFTER;
+        set_material(&c->material, OG_MATERIAL_BULK, 1050.0, OG_BUILTIN_POLYSTYRENE);
+        t->shape = (uint8_t)(kind == OG_KIND_NOSE_CONE ? OG_SHAPE_OGIVE : OG_SHAPE_CONICAL);
         t->shape_parameter = (og_real)(kind == OG_KIND_NOSE_CONE ? 1.0 : 0.0);
         t->clipped = 1;
         t->length = (og_real)(kind == OG_KIND_NOSE_CONE ? 0.1 : 0.05);
         t->fore_radius = (og_real)(kind == OG_KIND_NOSE_CONE ? 0.0 : 0.0125);
-        t->fore_radius_auto = kind == OG_KIND_TRANSITION;
+        t->fore_radius_auto = (uint8_t)(kind == OG_KIND_TRANSITION);
         t->aft_radius = (og_real)(kind == OG_KIND_NOSE_CONE ? 0.0125 : 0.025);
-        t->aft_radius_auto = kind == OG_KIND_NOSE_CONE;
+        t->aft_radius_auto = (uint8_t)(kind == OG_KIND_NOSE_CONE);
         t->thickness = (og_real)0.002;
         break;
     }
     case OG_KIND_BODY_TUBE:
-        c->position.method = OG_AXIAL_AFTER;
+        c->axial_method = OG_AXIAL_AFTER;
         c->u.body_tube.length = (og_real)0.3;
         c->u.body_tube.outer_radius = (og_real)0.0125;
         c->u.body_tube.radius_auto = 1;
@@ -164,7 +147,7 @@ og_status og_component_defaults(og_component *c, og_kind kind)
     case OG_KIND_ELLIPTICAL_FINS:
     case OG_KIND_FREEFORM_FINS: {
         og_fins *f = &c->u.fins;
-        c->position.method = OG_AXIAL_BOTTOM;
+        c->axial_method = OG_AXIAL_BOTTOM;
         f->count = 3;
         f->root_chord = (og_real)0.05;
         f->tip_chord = (og_real)0.05;
@@ -173,17 +156,13 @@ og_status og_component_defaults(og_component *c, og_kind kind)
         f->thickness = (og_real)0.003;
         f->fillet_density = (og_real)680.0;
         if (kind == OG_KIND_FREEFORM_FINS) {
-            f->point_count = 4;
-            f->points[1].x = (og_real)0.025;
-            f->points[1].y = (og_real)0.05;
-            f->points[2].x = (og_real)0.075;
-            f->points[2].y = (og_real)0.05;
-            f->points[3].x = (og_real)0.05;
+            f->point_count = 4; /* (0,0) (25,50) (75,50) (50,0) mm, pool.c */
+            f->point_first = OG_FIN_POINTS_DEFAULT;
         }
         break;
     }
     case OG_KIND_TUBE_FINS:
-        c->position.method = OG_AXIAL_BOTTOM;
+        c->axial_method = OG_AXIAL_BOTTOM;
         c->u.tube_fins.count = 6;
         c->u.tube_fins.length = (og_real)0.08;
         c->u.tube_fins.outer_radius = (og_real)0.0125;
@@ -191,7 +170,7 @@ og_status og_component_defaults(og_component *c, og_kind kind)
         c->u.tube_fins.thickness = (og_real)0.0003;
         break;
     case OG_KIND_LAUNCH_LUG:
-        c->position.method = OG_AXIAL_MIDDLE;
+        c->axial_method = OG_AXIAL_MIDDLE;
         c->u.launch_lug.outer_radius = (og_real)0.0035;
         c->u.launch_lug.thickness = (og_real)0.001;
         c->u.launch_lug.length = (og_real)0.035;
@@ -199,8 +178,8 @@ og_status og_component_defaults(og_component *c, og_kind kind)
         break;
     case OG_KIND_RAIL_BUTTON: {
         og_rail_button *b = &c->u.rail_button;
-        c->position.method = OG_AXIAL_MIDDLE;
-        set_material(&c->material, OG_MATERIAL_BULK, 1420.0, "Delrin");
+        c->axial_method = OG_AXIAL_MIDDLE;
+        set_material(&c->material, OG_MATERIAL_BULK, 1420.0, OG_BUILTIN_DELRIN);
         b->outer_diameter = (og_real)0.0097;
         b->inner_diameter = (og_real)0.008;
         b->height = (og_real)0.0097;
@@ -219,12 +198,12 @@ og_status og_component_defaults(og_component *c, og_kind kind)
         r->cluster = OG_CLUSTER_SINGLE;
         r->cluster_scale = (og_real)1.0;
         r->mount.ignition_event = OG_EVENT_AUTOMATIC;
-        r->outer_auto = kind != OG_KIND_INNER_TUBE;
-        r->uses_thickness = kind == OG_KIND_INNER_TUBE || kind == OG_KIND_TUBE_COUPLER ||
-                            kind == OG_KIND_ENGINE_BLOCK;
+        r->outer_auto = (uint8_t)(kind != OG_KIND_INNER_TUBE);
+        r->uses_thickness = (uint8_t)(kind == OG_KIND_INNER_TUBE || kind == OG_KIND_TUBE_COUPLER ||
+                                      kind == OG_KIND_ENGINE_BLOCK);
         switch (kind) {
         case OG_KIND_INNER_TUBE:
-            c->position.method = OG_AXIAL_BOTTOM;
+            c->axial_method = OG_AXIAL_BOTTOM;
             r->length = (og_real)0.07;
             r->outer_radius = (og_real)0.0095;
             r->thickness = (og_real)0.0005;
@@ -258,14 +237,14 @@ og_status og_component_defaults(og_component *c, og_kind kind)
         c->u.mass.mass = (og_real)0.05;
         break;
     case OG_KIND_SHOCK_CORD:
-        set_material(&c->material, OG_MATERIAL_LINE, 0.0018, "Elastic cord (round 2 mm, 1/16 in)");
+        set_material(&c->material, OG_MATERIAL_LINE, 0.0018, OG_BUILTIN_ELASTIC);
         c->u.shock_cord.packed.length = (og_real)0.05;
         c->u.shock_cord.packed.radius = (og_real)0.006;
         c->u.shock_cord.cord_length = (og_real)0.4;
         break;
     case OG_KIND_PARACHUTE: {
         og_parachute *p = &c->u.parachute;
-        set_material(&c->material, OG_MATERIAL_SURFACE, 0.067, "Ripstop nylon");
+        set_material(&c->material, OG_MATERIAL_SURFACE, 0.067, OG_BUILTIN_RIPSTOP);
         p->packed.length = (og_real)0.042;
         p->packed.radius = (og_real)0.009;
         p->diameter = (og_real)0.3;
@@ -273,14 +252,14 @@ og_status og_component_defaults(og_component *c, og_kind kind)
         p->cd_auto = 1;
         p->line_count = 6;
         p->line_length = (og_real)0.3;
-        set_material(&p->line_material, OG_MATERIAL_LINE, 0.0018, "Elastic cord (round 2 mm, 1/16 in)");
+        set_material(&p->line_material, OG_MATERIAL_LINE, 0.0018, OG_BUILTIN_ELASTIC);
         p->deploy.event = OG_EVENT_EJECTION;
         p->deploy.altitude = (og_real)200.0;
         break;
     }
     case OG_KIND_STREAMER: {
         og_streamer *s = &c->u.streamer;
-        set_material(&c->material, OG_MATERIAL_SURFACE, 0.025, "Polyethylene (thin)");
+        set_material(&c->material, OG_MATERIAL_SURFACE, 0.025, OG_BUILTIN_POLYETHYLENE);
         s->packed.length = (og_real)0.025;
         s->packed.radius = (og_real)0.0125;
         s->strip_length = (og_real)0.5;
@@ -347,19 +326,20 @@ int og_kind_allowed(og_kind parent, og_kind child)
 
 /* ==== the tree ====================================================================================== */
 
-void og_rocket_init(og_rocket *rocket, const char *name)
+og_status og_rocket_init(og_rocket *rocket, const char *name)
 {
     og_component *root;
 
     memset(rocket, 0, sizeof *rocket);
-    copy_name(rocket->name, name ? name : "Rocket");
+    rocket->text_used = 1; /* text[0]: the NUL of "" */
     rocket->reference_type = OG_REFERENCE_MAXIMUM;
     rocket->default_config = -1;
     root = &rocket->components[0];
     (void)og_component_defaults(root, OG_KIND_ROCKET);
-    copy_name(root->name, rocket->name);
-    root->position.method = OG_AXIAL_ABSOLUTE;
+    root->axial_method = OG_AXIAL_ABSOLUTE;
+    rocket->name = root->name; /* "Rocket" */
     rocket->count = 1;
+    return name ? og_rocket_set_name(rocket, OG_ROOT, name, NULL) : OG_OK;
 }
 
 og_component *og_rocket_get(og_rocket *rocket, uint16_t index)
@@ -420,11 +400,19 @@ static int is_child_of(const og_rocket *r, uint16_t child, uint16_t parent)
            r->components[child].parent == parent;
 }
 
+/* Whether the text references of a component are built-in ones or valid in the design. */
+static int texts_valid(const og_rocket *r, const og_component *c)
+{
+    return og_pool_text_valid(r, c->name) && og_pool_text_valid(r, c->material.name) &&
+           (c->kind != OG_KIND_PARACHUTE || og_pool_text_valid(r, c->u.parachute.line_material.name));
+}
+
 og_status og_rocket_add(og_rocket *rocket, uint16_t parent, uint16_t before, const og_component *component,
                         uint16_t *index, og_error *err)
 {
-    uint16_t slot;
+    uint16_t slot, first = 0;
     const og_component *p;
+    const og_fin_point *outline = NULL;
 
     og_error_clear(err);
     if (!rocket || !component)
@@ -434,10 +422,21 @@ og_status og_rocket_add(og_rocket *rocket, uint16_t parent, uint16_t before, con
         return og_error_set(err, OG_ERR_NOT_FOUND, "parent %d is not in the design", (int)parent);
     if (before != OG_NONE && !is_child_of(rocket, before, parent))
         return og_error_set(err, OG_ERR_NOT_FOUND, "component %d is not a child of '%s'", (int)before,
-                            p->name);
-    if (!og_kind_allowed(p->kind, component->kind))
+                            og_rocket_text(rocket, p->name));
+    if (!og_kind_allowed((og_kind)p->kind, (og_kind)component->kind))
         return og_error_set(err, OG_ERR_INVALID, "a %s cannot be placed in a %s",
-                            og_kind_name(component->kind), og_kind_name(p->kind));
+                            og_kind_name((og_kind)component->kind), og_kind_name((og_kind)p->kind));
+    if (!texts_valid(rocket, component))
+        return og_error_set(err, OG_ERR_INVALID,
+                            "the %s refers to text that is not this design's (copy it with og_rocket_add_from)",
+                            og_kind_name((og_kind)component->kind));
+    if (component->kind == OG_KIND_FREEFORM_FINS) {
+        outline = og_pool_outline(rocket, &component->u.fins);
+        if (!outline)
+            return og_error_set(err, OG_ERR_INVALID,
+                                "the free-form fin set's outline is not this design's (copy it with "
+                                "og_rocket_add_from)");
+    }
     for (slot = 1; slot < OG_MAX_COMPONENTS; slot++)
         if (rocket->components[slot].kind == OG_KIND_NONE)
             break;
@@ -445,13 +444,74 @@ og_status og_rocket_add(og_rocket *rocket, uint16_t parent, uint16_t before, con
         return og_error_set(err, OG_ERR_FULL,
                             "the design holds %d components already: raise OG_MAX_COMPONENTS",
                             (int)OG_MAX_COMPONENTS);
+    if (outline && component->u.fins.point_count > 0) {
+        /* the new fin set's own copy of the outline */
+        og_status st = og_pool_append_points(rocket, outline, component->u.fins.point_count, &first, err);
+        if (st != OG_OK)
+            return st;
+    }
     rocket->components[slot] = *component;
-    rocket->components[slot].name[OG_MAX_NAME - 1] = '\0';
+    if (outline)
+        rocket->components[slot].u.fins.point_first = first;
     rocket->components[slot].first_child = OG_NONE;
     link_child(rocket, slot, parent, before);
     rocket->count++;
     if (index)
         *index = slot;
+    return OG_OK;
+}
+
+og_status og_rocket_add_from(og_rocket *rocket, uint16_t parent, uint16_t before, const og_rocket *from,
+                             uint16_t from_index, uint16_t *index, og_error *err)
+{
+    const og_component *src = og_rocket_cget(from, from_index);
+    og_component c;
+    og_status st;
+    uint16_t k;
+
+    og_error_clear(err);
+    if (!rocket || !src)
+        return og_error_set(err, OG_ERR_NOT_FOUND, "no component %d to copy", (int)from_index);
+    c = *src;
+    if (from == rocket)
+        return og_rocket_add(rocket, parent, before, &c, index, err);
+    /* into another design: the component first, without its names and outline, then those */
+    c.name = c.material.name = OG_TEXT_EMPTY;
+    if (c.kind == OG_KIND_PARACHUTE)
+        c.u.parachute.line_material.name = OG_TEXT_EMPTY;
+    if (c.kind == OG_KIND_FREEFORM_FINS)
+        c.u.fins.point_first = c.u.fins.point_count = 0;
+    if ((st = og_rocket_add(rocket, parent, before, &c, &k, err)) != OG_OK)
+        return st;
+    {
+        og_component *n = &rocket->components[k];
+        og_text_ref *fields[3];
+        const char *values[3];
+        int nf = 2;
+        fields[0] = &n->name;
+        values[0] = og_rocket_text(from, src->name);
+        fields[1] = &n->material.name;
+        values[1] = og_rocket_text(from, src->material.name);
+        if (n->kind == OG_KIND_PARACHUTE) {
+            fields[2] = &n->u.parachute.line_material.name;
+            values[2] = og_rocket_text(from, src->u.parachute.line_material.name);
+            nf = 3;
+        }
+        st = og_pool_set_texts(rocket, fields, values, nf, err);
+        if (st == OG_OK && n->kind == OG_KIND_FREEFORM_FINS) {
+            int count;
+            const og_fin_point *pts = og_rocket_fin_points(from, from_index, &count);
+            st = pts ? og_rocket_set_fin_points(rocket, k, pts, count, err)
+                     : og_error_set(err, OG_ERR_INVALID, "the outline of component %d is not valid", (int)from_index);
+        }
+    }
+    if (st != OG_OK) {
+        if (og_rocket_remove(rocket, k) != OG_OK)
+            return OG_ERR_STATE; /* cannot happen: k was just added */
+        return st;
+    }
+    if (index)
+        *index = k;
     return OG_OK;
 }
 
@@ -463,6 +523,8 @@ static void free_subtree(og_rocket *r, uint16_t index)
         free_subtree(r, k);
         k = next;
     }
+    if (r->components[index].kind == OG_KIND_FREEFORM_FINS)
+        og_pool_release_points(r, index);
     memset(&r->components[index], 0, sizeof r->components[index]);
     r->count--;
 }
@@ -479,8 +541,12 @@ og_status og_rocket_remove(og_rocket *rocket, uint16_t index)
     /* motors in mounts that no longer exist are dropped */
     for (c = 0; c < rocket->config_count; c++)
         for (s = 0; s < rocket->configs[c].slot_count; s++)
-            if (!og_rocket_cget(rocket, rocket->configs[c].slots[s].mount))
-                rocket->configs[c].slots[s].mount = OG_NONE;
+            if (rocket->configs[c].slots[s].mount != OG_NONE &&
+                !og_rocket_cget(rocket, rocket->configs[c].slots[s].mount)) {
+                og_motor_slot *sl = &rocket->configs[c].slots[s];
+                sl->mount = OG_NONE;
+                sl->manufacturer = sl->designation = sl->digest = OG_TEXT_EMPTY;
+            }
     return OG_OK;
 }
 
@@ -499,7 +565,7 @@ og_status og_rocket_move(og_rocket *rocket, uint16_t index, uint16_t parent, uin
     for (k = parent; k != OG_NONE; k = rocket->components[k].parent)
         if (k == index)
             return OG_ERR_INVALID; /* into its own subtree */
-    if (!og_kind_allowed(p->kind, c->kind))
+    if (!og_kind_allowed((og_kind)p->kind, (og_kind)c->kind))
         return OG_ERR_INVALID;
     unlink_child(rocket, index);
     link_child(rocket, index, parent, before);
@@ -533,7 +599,7 @@ uint16_t og_rocket_find(const og_rocket *rocket, const char *name)
     if (!rocket || !name)
         return OG_NONE;
     for (k = OG_ROOT; k != OG_NONE; k = og_rocket_next(rocket, k, NULL))
-        if (strcmp(rocket->components[k].name, name) == 0)
+        if (strcmp(og_rocket_text(rocket, rocket->components[k].name), name) == 0)
             return k;
     return OG_NONE;
 }
@@ -564,30 +630,86 @@ int og_rocket_stages(const og_rocket *rocket, uint16_t *stages, int max)
     return n;
 }
 
+/* ==== names ======================================================================================== */
+
+og_status og_rocket_set_name(og_rocket *rocket, uint16_t index, const char *name, og_error *err)
+{
+    og_component *c = og_rocket_get(rocket, index);
+    og_error_clear(err);
+    if (!c)
+        return og_error_set(err, OG_ERR_NOT_FOUND, "component %d is not in the design", (int)index);
+    if (index == OG_ROOT) {
+        og_text_ref *const f[2] = { &c->name, &rocket->name };
+        const char *const v[2] = { name, name };
+        return og_pool_set_texts(rocket, f, v, 2, err);
+    }
+    return og_rocket_set_text(rocket, &c->name, name, err);
+}
+
+og_status og_rocket_set_material_name(og_rocket *rocket, uint16_t index, const char *name, og_error *err)
+{
+    og_component *c = og_rocket_get(rocket, index);
+    og_error_clear(err);
+    if (!c)
+        return og_error_set(err, OG_ERR_NOT_FOUND, "component %d is not in the design", (int)index);
+    return og_rocket_set_text(rocket, &c->material.name, name, err);
+}
+
 /* ==== configurations ================================================================================ */
 
-og_status og_rocket_add_config(og_rocket *rocket, const char *id, int *config)
+og_status og_rocket_add_config(og_rocket *rocket, const char *id, int *config, og_error *err)
 {
     og_config *c;
-    size_t n = 0;
+    og_status st;
+    og_error_clear(err);
     if (!rocket)
-        return OG_ERR_INVALID;
+        return og_error_set(err, OG_ERR_INVALID, "no design given");
     if (rocket->config_count >= OG_MAX_CONFIGS)
-        return OG_ERR_FULL;
+        return og_error_set(err, OG_ERR_FULL, "the design has %d motor configurations: raise OG_MAX_CONFIGS",
+                            (int)OG_MAX_CONFIGS);
     c = &rocket->configs[rocket->config_count];
     memset(c, 0, sizeof *c);
-    if (id)
-        while (id[n] && n + 1 < sizeof c->id) {
-            c->id[n] = id[n];
-            n++;
-        }
-    c->id[n] = '\0';
-    if (config)
-        *config = rocket->config_count;
-    if (rocket->default_config < 0)
-        rocket->default_config = rocket->config_count;
     rocket->config_count++;
+    if ((st = og_rocket_set_text(rocket, &c->id, id, err)) != OG_OK) {
+        rocket->config_count--;
+        return st;
+    }
+    if (config)
+        *config = rocket->config_count - 1;
+    if (rocket->default_config < 0)
+        rocket->default_config = rocket->config_count - 1;
     return OG_OK;
+}
+
+og_status og_rocket_remove_config(og_rocket *rocket, int config)
+{
+    if (!rocket || config < 0 || config >= rocket->config_count)
+        return OG_ERR_NOT_FOUND;
+    memmove(&rocket->configs[config], &rocket->configs[config + 1],
+            (size_t)(rocket->config_count - config - 1) * sizeof rocket->configs[0]);
+    rocket->config_count--;
+    memset(&rocket->configs[rocket->config_count], 0, sizeof rocket->configs[0]);
+    if (rocket->default_config == config)
+        rocket->default_config = rocket->config_count ? 0 : -1;
+    else if (rocket->default_config > config)
+        rocket->default_config--;
+    return OG_OK;
+}
+
+og_status og_rocket_set_config_id(og_rocket *rocket, int config, const char *id, og_error *err)
+{
+    og_error_clear(err);
+    if (!rocket || config < 0 || config >= rocket->config_count)
+        return og_error_set(err, OG_ERR_NOT_FOUND, "configuration %d does not exist", config);
+    return og_rocket_set_text(rocket, &rocket->configs[config].id, id, err);
+}
+
+og_status og_rocket_set_config_name(og_rocket *rocket, int config, const char *name, og_error *err)
+{
+    og_error_clear(err);
+    if (!rocket || config < 0 || config >= rocket->config_count)
+        return og_error_set(err, OG_ERR_NOT_FOUND, "configuration %d does not exist", config);
+    return og_rocket_set_text(rocket, &rocket->configs[config].name, name, err);
 }
 
 static int is_mount(const og_component *c)
@@ -611,6 +733,9 @@ og_status og_rocket_set_motor(og_rocket *rocket, int config, uint16_t mount, con
         return OG_ERR_NOT_FOUND;
     if (!is_mount(m))
         return OG_ERR_INVALID;
+    if (!og_pool_text_valid(rocket, slot->manufacturer) || !og_pool_text_valid(rocket, slot->designation) ||
+        !og_pool_text_valid(rocket, slot->digest))
+        return OG_ERR_INVALID;
     c = &rocket->configs[config];
     for (s = 0; s < c->slot_count; s++)
         if (c->slots[s].mount == mount || c->slots[s].mount == OG_NONE)
@@ -622,22 +747,46 @@ og_status og_rocket_set_motor(og_rocket *rocket, int config, uint16_t mount, con
     }
     c->slots[s] = *slot;
     c->slots[s].mount = mount;
-    c->slots[s].manufacturer[OG_MAX_NAME - 1] = '\0';
-    c->slots[s].designation[OG_MAX_NAME - 1] = '\0';
-    c->slots[s].digest[sizeof c->slots[s].digest - 1] = '\0';
     return OG_OK;
+}
+
+og_motor_slot *og_rocket_motor_slot(og_rocket *rocket, int config, uint16_t mount)
+{
+    int s;
+    if (!rocket || config < 0 || config >= rocket->config_count || mount == OG_NONE)
+        return NULL;
+    for (s = 0; s < rocket->configs[config].slot_count; s++)
+        if (rocket->configs[config].slots[s].mount == mount)
+            return &rocket->configs[config].slots[s];
+    return NULL;
+}
+
+og_status og_rocket_set_motor_names(og_rocket *rocket, int config, uint16_t mount, const char *manufacturer,
+                                    const char *designation, const char *digest, og_error *err)
+{
+    og_motor_slot *sl = og_rocket_motor_slot(rocket, config, mount);
+    og_error_clear(err);
+    if (!sl)
+        return og_error_set(err, OG_ERR_NOT_FOUND, "configuration %d holds no motor for component %d", config,
+                            (int)mount);
+    {
+        og_text_ref *const f[3] = { &sl->manufacturer, &sl->designation, &sl->digest };
+        const char *const v[3] = { manufacturer, designation, digest };
+        return og_pool_set_texts(rocket, f, v, 3, err);
+    }
 }
 
 /* ==== validation ==================================================================================== */
 
 /* Each check names the field as the .ork element that holds it. */
-static og_status bad(og_error *err, og_status status, const og_component *c, const char *field,
-                     const char *what, double value)
+static og_status bad(og_error *err, og_status status, const og_rocket *design, const og_component *c,
+                     const char *field, const char *what, double value)
 {
     if (err) {
         size_t n = 0;
         const char *f = field;
-        og_error_set(err, status, "%s '%s': %s %s (is %g)", og_kind_name(c->kind), c->name, field, what, value);
+        og_error_set(err, status, "%s '%s': %s %s (is %g)", og_kind_name((og_kind)c->kind),
+                     og_rocket_text(design, c->name), field, what, value);
         while (*f && n + 1 < sizeof err->where)
             err->where[n++] = *f++;
         err->where[n] = '\0';
@@ -648,7 +797,7 @@ static og_status bad(og_error *err, og_status status, const og_component *c, con
 #define CHECK(cond, field, what, value)                                                        \
     do {                                                                                       \
         if (!(cond))                                                                           \
-            return bad(err, OG_ERR_RANGE, c, field, what, (double)(value));                    \
+            return bad(err, OG_ERR_RANGE, design, c, field, what, (double)(value));            \
     } while (0)
 
 static int finite_nonneg(og_real v)
@@ -656,8 +805,8 @@ static int finite_nonneg(og_real v)
     return isfinite(v) && v >= 0;
 }
 
-static og_status check_shoulder(const og_component *c, const og_shoulder *s, const char *which,
-                                og_error *err)
+static og_status check_shoulder(const og_rocket *design, const og_component *c, const og_shoulder *s,
+                                const char *which, og_error *err)
 {
     (void)which;
     CHECK(finite_nonneg(s->length), "shoulderlength", "must be a length of 0 or more", s->length);
@@ -669,7 +818,7 @@ static og_status check_shoulder(const og_component *c, const og_shoulder *s, con
     return OG_OK;
 }
 
-static og_status check_packed(const og_component *c, const og_packed *p, og_error *err)
+static og_status check_packed(const og_rocket *design, const og_component *c, const og_packed *p, og_error *err)
 {
     CHECK(finite_nonneg(p->length), "packedlength", "must be 0 or more", p->length);
     CHECK(finite_nonneg(p->radius), "packedradius", "must be 0 or more", p->radius);
@@ -678,7 +827,8 @@ static og_status check_packed(const og_component *c, const og_packed *p, og_erro
     return OG_OK;
 }
 
-static og_status check_deploy(const og_component *c, const og_deployment *d, og_error *err)
+static og_status check_deploy(const og_rocket *design, const og_component *c, const og_deployment *d,
+                              og_error *err)
 {
     CHECK(finite_nonneg(d->delay), "deploydelay", "must be 0 s or more", d->delay);
     CHECK(isfinite(d->altitude), "deployaltitude", "must be finite", d->altitude);
@@ -687,7 +837,8 @@ static og_status check_deploy(const og_component *c, const og_deployment *d, og_
 
 /* Free-form outline: starts at (0,0), ends on the root line, no point below the root, no point
  * ahead of the root's leading edge or behind its trailing edge at the root line, no crossing edges. */
-static og_status check_freeform(const og_component *c, og_error *err)
+static og_status check_freeform(const og_rocket *design, const og_component *c, const og_fin_point *pt,
+                                og_error *err)
 {
     const og_fins *f = &c->u.fins;
     int n = f->point_count, i, j;
@@ -695,23 +846,22 @@ static og_status check_freeform(const og_component *c, og_error *err)
 
     CHECK(n >= 3 && n <= OG_MAX_FIN_POINTS, "finpoints", "must have 3 to OG_MAX_FIN_POINTS points", n);
     for (i = 0; i < n; i++) {
-        CHECK(isfinite(f->points[i].x) && isfinite(f->points[i].y), "finpoints", "must be finite", i);
-        CHECK(f->points[i].y >= 0, "finpoints", "must not go below the root (point index)", i);
+        CHECK(isfinite(pt[i].x) && isfinite(pt[i].y), "finpoints", "must be finite", i);
+        CHECK(pt[i].y >= 0, "finpoints", "must not go below the root (point index)", i);
     }
-    CHECK(f->points[0].x == 0 && f->points[0].y == 0, "finpoints", "must start at (0,0); first x",
-          f->points[0].x);
-    CHECK(f->points[n - 1].y == 0, "finpoints", "must end on the root line; last y", f->points[n - 1].y);
-    root_end = f->points[n - 1].x;
+    CHECK(pt[0].x == 0 && pt[0].y == 0, "finpoints", "must start at (0,0); first x", pt[0].x);
+    CHECK(pt[n - 1].y == 0, "finpoints", "must end on the root line; last y", pt[n - 1].y);
+    root_end = pt[n - 1].x;
     CHECK(root_end > 0, "finpoints", "root chord must be positive", root_end);
     for (i = 1; i < n - 1; i++)
-        if (f->points[i].y == 0)
-            CHECK(f->points[i].x > 0 && f->points[i].x < root_end, "finpoints",
+        if (pt[i].y == 0)
+            CHECK(pt[i].x > 0 && pt[i].x < root_end, "finpoints",
                   "has a point on the root outside the root chord (point index)", i);
     /* segments must not cross (adjacent ones share an end point) */
     for (i = 0; i < n - 1; i++)
         for (j = i + 2; j < n - 1; j++) {
-            double ax = f->points[i].x, ay = f->points[i].y, bx = f->points[i + 1].x, by = f->points[i + 1].y;
-            double cx = f->points[j].x, cy = f->points[j].y, dx = f->points[j + 1].x, dy = f->points[j + 1].y;
+            double ax = pt[i].x, ay = pt[i].y, bx = pt[i + 1].x, by = pt[i + 1].y;
+            double cx = pt[j].x, cy = pt[j].y, dx = pt[j + 1].x, dy = pt[j + 1].y;
             double d1 = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
             double d2 = (bx - ax) * (dy - ay) - (by - ay) * (dx - ax);
             double d3 = (dx - cx) * (ay - cy) - (dy - cy) * (ax - cx);
@@ -722,14 +872,17 @@ static og_status check_freeform(const og_component *c, og_error *err)
     return OG_OK;
 }
 
-og_status og_component_validate(const og_component *c, og_error *err)
+og_status og_component_validate(const og_rocket *design, const og_component *c, og_error *err)
 {
     og_error_clear(err);
     if (!c || (unsigned)c->kind - 1u >= (unsigned)OG_KIND_COUNT - 1u)
         return og_error_set(err, OG_ERR_INVALID, "not a component");
-    CHECK(isfinite(c->position.offset), "axialoffset", "must be finite", c->position.offset);
-    CHECK((unsigned)c->position.method <= (unsigned)OG_AXIAL_ABSOLUTE, "axialoffset",
-          "has an unknown method", (int)c->position.method);
+    if (!texts_valid(design, c))
+        return og_error_set(err, OG_ERR_INVALID, "%s: a name refers to text that is not in the design",
+                            og_kind_name((og_kind)c->kind));
+    CHECK(isfinite(c->axial_offset), "axialoffset", "must be finite", c->axial_offset);
+    CHECK((unsigned)c->axial_method <= (unsigned)OG_AXIAL_ABSOLUTE, "axialoffset",
+          "has an unknown method", (int)c->axial_method);
     CHECK(finite_nonneg(c->material.density), "material", "density must be 0 or more", c->material.density);
     CHECK((unsigned)c->finish < (unsigned)OG_FINISH_COUNT, "finish", "is unknown", (int)c->finish);
     if (c->override.mass_enabled)
@@ -759,10 +912,10 @@ og_status og_component_validate(const og_component *c, og_error *err)
         if (!t->filled)
             CHECK(finite_nonneg(t->thickness) && t->thickness <= rmax, "thickness",
                   "must be between 0 and the largest radius", t->thickness);
-        st = check_shoulder(c, &t->fore_shoulder, "fore", err);
+        st = check_shoulder(design, c, &t->fore_shoulder, "fore", err);
         if (st)
             return st;
-        st = check_shoulder(c, &t->aft_shoulder, "aft", err);
+        st = check_shoulder(design, c, &t->aft_shoulder, "aft", err);
         if (st)
             return st;
         break;
@@ -792,12 +945,17 @@ og_status og_component_validate(const og_component *c, og_error *err)
               "and tablength must be 0 or more", f->tab_height);
         if (c->kind == OG_KIND_FREEFORM_FINS) {
             og_fin_geometry g;
-            og_status st = check_freeform(c, err);
+            const og_fin_point *pt = og_pool_outline(design, f);
+            og_status st;
+            if (!pt)
+                return bad(err, OG_ERR_INVALID, design, c, "finpoints", "refer to points not in the design; points",
+                           f->point_count);
+            st = check_freeform(design, c, pt, err);
             if (st)
                 return st;
             /* an outline can pass every rule above and still hold no fin, all of it on the root
              * line: the aerodynamics need an area and a span (og_model_compile would refuse it) */
-            CHECK(og_fin_geometry_compute(c->kind, f, &g) == OG_OK, "finpoints",
+            CHECK(og_fin_geometry_compute((og_kind)c->kind, f, pt, &g) == OG_OK, "finpoints",
                   "must enclose an area, a point off the root line (span 0); points", f->point_count);
             return OG_OK;
         }
@@ -875,14 +1033,14 @@ og_status og_component_validate(const og_component *c, og_error *err)
         break;
     }
     case OG_KIND_MASS: {
-        og_status st = check_packed(c, &c->u.mass.packed, err);
+        og_status st = check_packed(design, c, &c->u.mass.packed, err);
         if (st)
             return st;
         CHECK(finite_nonneg(c->u.mass.mass), "mass", "must be 0 kg or more", c->u.mass.mass);
         break;
     }
     case OG_KIND_SHOCK_CORD: {
-        og_status st = check_packed(c, &c->u.shock_cord.packed, err);
+        og_status st = check_packed(design, c, &c->u.shock_cord.packed, err);
         if (st)
             return st;
         CHECK(finite_nonneg(c->u.shock_cord.cord_length), "cordlength", "must be 0 or more",
@@ -891,7 +1049,7 @@ og_status og_component_validate(const og_component *c, og_error *err)
     }
     case OG_KIND_PARACHUTE: {
         const og_parachute *p = &c->u.parachute;
-        og_status st = check_packed(c, &p->packed, err);
+        og_status st = check_packed(design, c, &p->packed, err);
         if (st)
             return st;
         CHECK(finite_nonneg(p->diameter), "diameter", "must be 0 or more", p->diameter);
@@ -903,18 +1061,18 @@ og_status og_component_validate(const og_component *c, og_error *err)
               p->line_material.density);
         CHECK(finite_nonneg(p->spill_hole_diameter) && p->spill_hole_diameter <= p->diameter,
               "spillholediameter", "must be between 0 and the canopy diameter", p->spill_hole_diameter);
-        return check_deploy(c, &p->deploy, err);
+        return check_deploy(design, c, &p->deploy, err);
     }
     case OG_KIND_STREAMER: {
         const og_streamer *s = &c->u.streamer;
-        og_status st = check_packed(c, &s->packed, err);
+        og_status st = check_packed(design, c, &s->packed, err);
         if (st)
             return st;
         CHECK(finite_nonneg(s->strip_length), "striplength", "must be 0 or more", s->strip_length);
         CHECK(finite_nonneg(s->strip_width), "stripwidth", "must be 0 or more", s->strip_width);
         if (!s->cd_auto)
             CHECK(finite_nonneg(s->cd), "cd", "must be 0 or more", s->cd);
-        return check_deploy(c, &s->deploy, err);
+        return check_deploy(design, c, &s->deploy, err);
     }
     case OG_KIND_ROCKET:
     case OG_KIND_NONE:
@@ -937,20 +1095,22 @@ og_status og_rocket_validate(const og_rocket *rocket, og_error *err)
     if (stages > OG_MAX_STAGES)
         return og_error_set(err, OG_ERR_FULL, "the design has %d stages: raise OG_MAX_STAGES (%d)", stages,
                             (int)OG_MAX_STAGES);
+    if (og_pool_check(rocket, err) != OG_OK)
+        return OG_ERR_INVALID;
     for (k = OG_ROOT; k != OG_NONE && visited <= OG_MAX_COMPONENTS; k = og_rocket_next(rocket, k, NULL)) {
         const og_component *c = &rocket->components[k];
         og_status st;
         visited++;
         if (k != OG_ROOT) {
             const og_component *p = og_rocket_cget(rocket, c->parent);
-            if (!p || !og_kind_allowed(p->kind, c->kind)) {
+            if (!p || !og_kind_allowed((og_kind)p->kind, (og_kind)c->kind)) {
                 og_error_set(err, OG_ERR_INVALID, "%s '%s' cannot be placed where it is",
-                             og_kind_name(c->kind), c->name);
+                             og_kind_name((og_kind)c->kind), og_rocket_text(rocket, c->name));
                 if (err)
                     err->component = k;
                 return OG_ERR_INVALID;
             }
-            st = og_component_validate(c, err);
+            st = og_component_validate(rocket, c, err);
             if (st) {
                 if (err)
                     err->component = k;

@@ -2,19 +2,16 @@
 #include <string.h>
 #include "ogive/example.h"
 
-static og_status add(og_rocket *r, uint16_t parent, const og_component *c, uint16_t *index)
+/* Adds c under parent; named `name` unless that is NULL (the kind's default name). */
+static og_status add(og_rocket *r, uint16_t parent, const og_component *c, const char *name, uint16_t *index)
 {
-    return og_rocket_add(r, parent, OG_NONE, c, index, NULL);
-}
-
-static void name(og_component *c, const char *n)
-{
-    size_t i = 0;
-    while (n[i] && i + 1 < sizeof c->name) {
-        c->name[i] = n[i];
-        i++;
-    }
-    c->name[i] = '\0';
+    uint16_t k;
+    og_status st = og_rocket_add(r, parent, OG_NONE, c, &k, NULL);
+    if (st == OG_OK && name)
+        st = og_rocket_set_name(r, k, name, NULL);
+    if (st == OG_OK && index)
+        *index = k;
+    return st;
 }
 
 og_status og_example_simple(og_rocket *r)
@@ -23,11 +20,11 @@ og_status og_example_simple(og_rocket *r)
     uint16_t stage, tube, mount;
     og_status st;
 
-    og_rocket_init(r, "A simple model rocket");
+    if ((st = og_rocket_init(r, "A simple model rocket")) != OG_OK)
+        return st;
     if ((st = og_component_defaults(&c, OG_KIND_STAGE)) != OG_OK)
         return st;
-    name(&c, "Sustainer");
-    if ((st = add(r, OG_ROOT, &c, &stage)) != OG_OK)
+    if ((st = add(r, OG_ROOT, &c, "Sustainer", &stage)) != OG_OK)
         return st;
 
     (void)og_component_defaults(&c, OG_KIND_NOSE_CONE);
@@ -40,8 +37,8 @@ og_status og_example_simple(og_rocket *r)
     c.u.transition.aft_shoulder.radius = (og_real)0.0115;
     c.u.transition.aft_shoulder.length = (og_real)0.02;
     c.u.transition.aft_shoulder.thickness = (og_real)0.002;
-    c.u.transition.aft_shoulder.capped = 1;
-    if ((st = add(r, stage, &c, NULL)) != OG_OK)
+    c.u.transition.aft_shoulder_capped = 1;
+    if ((st = add(r, stage, &c, NULL, NULL)) != OG_OK)
         return st;
 
     (void)og_component_defaults(&c, OG_KIND_BODY_TUBE);
@@ -49,50 +46,49 @@ og_status og_example_simple(og_rocket *r)
     c.u.body_tube.outer_radius = (og_real)0.0125;
     c.u.body_tube.radius_auto = 1;
     c.u.body_tube.thickness = (og_real)0.001;
-    if ((st = add(r, stage, &c, &tube)) != OG_OK)
+    if ((st = add(r, stage, &c, NULL, &tube)) != OG_OK)
         return st;
 
     (void)og_component_defaults(&c, OG_KIND_PARACHUTE);
-    c.position.method = OG_AXIAL_TOP;
-    c.position.offset = (og_real)0.032;
+    c.axial_method = OG_AXIAL_TOP;
+    c.axial_offset = (og_real)0.032;
     c.u.parachute.packed.length = (og_real)0.042;
     c.u.parachute.packed.radius = (og_real)0.009;
     c.u.parachute.diameter = (og_real)0.3;
     c.u.parachute.line_count = 6;
     c.u.parachute.line_length = (og_real)0.3;
-    if ((st = add(r, tube, &c, NULL)) != OG_OK)
+    if ((st = add(r, tube, &c, NULL, NULL)) != OG_OK)
         return st;
 
     (void)og_component_defaults(&c, OG_KIND_SHOCK_CORD);
-    c.position.method = OG_AXIAL_TOP;
-    c.position.offset = (og_real)0.02;
+    c.axial_method = OG_AXIAL_TOP;
+    c.axial_offset = (og_real)0.02;
     c.u.shock_cord.packed.length = (og_real)0.052;
     c.u.shock_cord.packed.radius = (og_real)0.006;
     c.u.shock_cord.cord_length = (og_real)0.4;
-    if ((st = add(r, tube, &c, NULL)) != OG_OK)
+    if ((st = add(r, tube, &c, NULL, NULL)) != OG_OK)
         return st;
 
     (void)og_component_defaults(&c, OG_KIND_MASS);
-    name(&c, "Wadding");
-    c.position.method = OG_AXIAL_TOP;
-    c.position.offset = (og_real)0.08;
+    c.axial_method = OG_AXIAL_TOP;
+    c.axial_offset = (og_real)0.08;
     c.u.mass.packed.length = (og_real)0.03;
     c.u.mass.packed.radius = (og_real)0.0115;
     c.u.mass.mass = (og_real)0.002;
-    if ((st = add(r, tube, &c, NULL)) != OG_OK)
+    if ((st = add(r, tube, &c, "Wadding", NULL)) != OG_OK)
         return st;
 
     (void)og_component_defaults(&c, OG_KIND_LAUNCH_LUG);
-    c.position.method = OG_AXIAL_MIDDLE;
+    c.axial_method = OG_AXIAL_MIDDLE;
     c.u.launch_lug.outer_radius = (og_real)0.0035;
     c.u.launch_lug.length = (og_real)0.035;
     c.u.launch_lug.thickness = (og_real)0.001;
     c.u.launch_lug.angle = (og_real)(19.0 * 3.14159265358979323846 / 180.0);
-    if ((st = add(r, tube, &c, NULL)) != OG_OK)
+    if ((st = add(r, tube, &c, NULL, NULL)) != OG_OK)
         return st;
 
     (void)og_component_defaults(&c, OG_KIND_TRAPEZOID_FINS);
-    c.position.method = OG_AXIAL_BOTTOM;
+    c.axial_method = OG_AXIAL_BOTTOM;
     c.u.fins.count = 3;
     c.u.fins.thickness = (og_real)0.002;
     c.u.fins.cross_section = OG_SECTION_ROUNDED;
@@ -100,25 +96,24 @@ og_status og_example_simple(og_rocket *r)
     c.u.fins.tip_chord = (og_real)0.0508;
     c.u.fins.sweep_length = (og_real)0.0254;
     c.u.fins.height = (og_real)0.03;
-    if ((st = add(r, tube, &c, NULL)) != OG_OK)
+    if ((st = add(r, tube, &c, NULL, NULL)) != OG_OK)
         return st;
 
     (void)og_component_defaults(&c, OG_KIND_CENTERING_RING);
-    c.position.method = OG_AXIAL_BOTTOM;
-    c.position.offset = (og_real)-0.045;
+    c.axial_method = OG_AXIAL_BOTTOM;
+    c.axial_offset = (og_real)-0.045;
     c.u.ring.length = (og_real)0.002;
     c.u.ring.outer_auto = 1;
     c.u.ring.inner_auto = 1;
-    if ((st = add(r, tube, &c, NULL)) != OG_OK)
+    if ((st = add(r, tube, &c, NULL, NULL)) != OG_OK)
         return st;
-    c.position.offset = 0;
-    if ((st = add(r, tube, &c, NULL)) != OG_OK)
+    c.axial_offset = 0;
+    if ((st = add(r, tube, &c, NULL, NULL)) != OG_OK)
         return st;
 
     (void)og_component_defaults(&c, OG_KIND_INNER_TUBE);
-    name(&c, "Motor mount");
-    c.position.method = OG_AXIAL_BOTTOM;
-    c.position.offset = (og_real)0.005;
+    c.axial_method = OG_AXIAL_BOTTOM;
+    c.axial_offset = (og_real)0.005;
     c.u.ring.length = (og_real)0.075;
     c.u.ring.outer_radius = (og_real)0.0095;
     c.u.ring.outer_auto = 0;
@@ -126,7 +121,7 @@ og_status og_example_simple(og_rocket *r)
     c.u.ring.mount.is_mount = 1;
     c.u.ring.mount.overhang = (og_real)0.003;
     c.u.ring.mount.ignition_event = OG_EVENT_AUTOMATIC;
-    if ((st = add(r, tube, &c, &mount)) != OG_OK)
+    if ((st = add(r, tube, &c, "Motor mount", &mount)) != OG_OK)
         return st;
     return og_rocket_validate(r, NULL);
 }

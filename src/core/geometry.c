@@ -382,7 +382,7 @@ static void chord_integrals(const pt *v, int n, og_fin_geometry *g)
     g->le_sweep = (og_real)(span > 0.0 ? le_sweep / span : 0.0);
 }
 
-og_status og_fin_geometry_compute(og_kind kind, const og_fins *f, og_fin_geometry *g)
+og_status og_fin_geometry_compute(og_kind kind, const og_fins *f, const og_fin_point *points, og_fin_geometry *g)
 {
     pt v[OG_MAX_FIN_POINTS + 1];
     int n = 0, i;
@@ -438,11 +438,11 @@ og_status og_fin_geometry_compute(og_kind kind, const og_fins *f, og_fin_geometr
         }
         v[n].x = cr; v[n++].y = 0;
     } else if (kind == OG_KIND_FREEFORM_FINS) {
-        if (f->point_count < 3 || f->point_count > OG_MAX_FIN_POINTS)
+        if (f->point_count < 3 || f->point_count > OG_MAX_FIN_POINTS || !points)
             return OG_ERR_RANGE;
         for (i = 0; i < f->point_count; i++) {
-            v[n].x = (double)f->points[i].x;
-            v[n++].y = (double)f->points[i].y;
+            v[n].x = (double)points[i].x;
+            v[n++].y = (double)points[i].y;
             if (!(v[n - 1].y >= 0.0) || !isfinite(v[n - 1].x))
                 return OG_ERR_RANGE;
         }
@@ -478,7 +478,7 @@ static int is_body_kind(og_kind k)
 }
 
 /* Length used to place a component along its parent. */
-static og_real own_length(const og_component *c)
+static og_real own_length(const og_rocket *r, const og_component *c)
 {
     switch (c->kind) {
     case OG_KIND_NOSE_CONE:
@@ -486,8 +486,12 @@ static og_real own_length(const og_component *c)
     case OG_KIND_BODY_TUBE: return c->u.body_tube.length;
     case OG_KIND_TRAPEZOID_FINS:
     case OG_KIND_ELLIPTICAL_FINS: return c->u.fins.root_chord;
-    case OG_KIND_FREEFORM_FINS:
-        return c->u.fins.point_count > 0 ? c->u.fins.points[c->u.fins.point_count - 1].x : 0;
+    case OG_KIND_FREEFORM_FINS: {
+        /* the root chord: the outline's last point */
+        int n;
+        const og_fin_point *p = og_rocket_fin_points(r, (uint16_t)(c - r->components), &n);
+        return n > 0 ? p[n - 1].x : 0;
+    }
     case OG_KIND_TUBE_FINS: return c->u.tube_fins.length;
     case OG_KIND_LAUNCH_LUG: return c->u.launch_lug.length;
     case OG_KIND_RAIL_BUTTON: return c->u.rail_button.outer_diameter;
@@ -684,19 +688,19 @@ og_status og_layout_compute(const og_rocket *rocket, og_layout *layout, og_error
     /* stages and their body components, nose to tail */
     for (s = rocket->components[OG_ROOT].first_child; s != OG_NONE; s = rocket->components[s].next_sibling) {
         const og_component *st = &rocket->components[s];
-        og_real stage_x = st->position.method == OG_AXIAL_ABSOLUTE ? st->position.offset : cursor;
+        og_real stage_x = st->axial_method == OG_AXIAL_ABSOLUTE ? st->axial_offset : cursor;
         og_real end = stage_x;
         og_real len = 0;
         for (k = st->first_child; k != OG_NONE; k = rocket->components[k].next_sibling)
             if (is_body_kind(rocket->components[k].kind))
-                len += own_length(&rocket->components[k]);
+                len += own_length(rocket, &rocket->components[k]);
         for (k = st->first_child; k != OG_NONE; k = rocket->components[k].next_sibling) {
             const og_component *c = &rocket->components[k];
             og_placement *pl = &layout->at[k];
             if (!is_body_kind(c->kind))
                 continue;
-            pl->length = own_length(c);
-            pl->x = place(c->position.method, c->position.offset, stage_x, len, pl->length, end);
+            pl->length = own_length(rocket, c);
+            pl->x = place(c->axial_method, c->axial_offset, stage_x, len, pl->length, end);
             if (pl->x + pl->length > end)
                 end = pl->x + pl->length;
         }
@@ -726,8 +730,8 @@ og_status og_layout_compute(const og_rocket *rocket, og_layout *layout, og_error
         for (q = rocket->components[c->parent].first_child; q != k && q != OG_NONE; q = rocket->components[q].next_sibling)
             prev = q;
         after = prev != OG_NONE ? layout->at[prev].x + layout->at[prev].length : pp->x;
-        pl->length = own_length(c);
-        pl->x = place(c->position.method, c->position.offset, pp->x, pp->length, pl->length, after);
+        pl->length = own_length(rocket, c);
+        pl->x = place(c->axial_method, c->axial_offset, pp->x, pp->length, pl->length, after);
 
         switch (c->kind) {
         case OG_KIND_TRAPEZOID_FINS:
@@ -778,8 +782,8 @@ og_status og_layout_compute(const og_rocket *rocket, og_layout *layout, og_error
                     og_real tx, tl, tr;
                     if (t->kind != OG_KIND_INNER_TUBE || q == k)
                         continue;
-                    tl = own_length(t);
-                    tx = place(t->position.method, t->position.offset, pp->x, pp->length, tl, pp->x);
+                    tl = own_length(rocket, t);
+                    tx = place(t->axial_method, t->axial_offset, pp->x, pp->length, tl, pp->x);
                     if (tx > pl->x + span || tx + tl < pl->x)
                         continue;
                     tr = t->u.ring.outer_radius;
@@ -813,7 +817,8 @@ og_status og_layout_compute(const og_rocket *rocket, og_layout *layout, og_error
         if (!isfinite(pl->x) || !isfinite(pl->length) || !isfinite(pl->fore_radius) || !isfinite(pl->aft_radius) ||
             !isfinite(pl->outer_radius) || !isfinite(pl->inner_radius) || !isfinite(pl->body_radius)) {
             og_error_set(err, OG_ERR_RANGE, "%s '%s': its position or size is not finite (is %g m from the nose)",
-                         og_kind_name(rocket->components[k].kind), rocket->components[k].name, (double)pl->x);
+                         og_kind_name((og_kind)rocket->components[k].kind), og_rocket_text(rocket, rocket->components[k].name),
+                         (double)pl->x);
             if (err)
                 err->component = k;
             return OG_ERR_RANGE;

@@ -133,7 +133,7 @@ static int copies(const og_rocket *r, const og_layout *lay, uint16_t k, double *
     return 1;
 }
 
-static void add_shoulder(acc *a, double density, const og_shoulder *s, double x_joint, int forward)
+static void add_shoulder(acc *a, double density, const og_shoulder *s, int capped, double x_joint, int forward)
 {
     double x0, inner;
     if (!(s->length > 0) || !(s->radius > 0))
@@ -143,7 +143,7 @@ static void add_shoulder(acc *a, double density, const og_shoulder *s, double x_
         inner = 0.0;
     x0 = forward ? x_joint - (double)s->length : x_joint;
     add_tube(a, density, (double)s->radius, inner, (double)s->length, x0, 0.0);
-    if (s->capped && inner > 0.0) {
+    if (capped && inner > 0.0) {
         double t = (double)s->thickness;
         double xc = forward ? x0 : x0 + (double)s->length - t;
         add_tube(a, density, inner, 0.0, t, xc, 0.0);
@@ -191,10 +191,11 @@ static og_mass_props component_props(const og_rocket *r, const og_layout *lay, u
         }
         if (c->kind == OG_KIND_NOSE_CONE) {
             /* a nose cone's shoulder is at its base: aft, or fore when flipped */
-            add_shoulder(&a, rho, &t->aft_shoulder, t->flipped ? x : x + (double)t->length, t->flipped);
+            add_shoulder(&a, rho, &t->aft_shoulder, t->aft_shoulder_capped, t->flipped ? x : x + (double)t->length,
+                         t->flipped);
         } else {
-            add_shoulder(&a, rho, &t->fore_shoulder, x, 1);
-            add_shoulder(&a, rho, &t->aft_shoulder, x + (double)t->length, 0);
+            add_shoulder(&a, rho, &t->fore_shoulder, t->fore_shoulder_capped, x, 1);
+            add_shoulder(&a, rho, &t->aft_shoulder, t->aft_shoulder_capped, x + (double)t->length, 0);
         }
         break;
     }
@@ -207,7 +208,7 @@ static og_mass_props component_props(const og_rocket *r, const og_layout *lay, u
         const og_fins *f = &c->u.fins;
         og_fin_geometry g;
         double rb = (double)pl->body_radius, t = (double)f->thickness, nf = (double)f->count;
-        if (og_fin_geometry_compute(c->kind, f, &g) != OG_OK)
+        if (og_fin_geometry_compute((og_kind)c->kind, f, og_rocket_fin_points(r, k, NULL), &g) != OG_OK)
             break;
         {
             double A = (double)g.area, m = rho * t * A * nf;
@@ -376,7 +377,8 @@ og_status og_mass_compute(const og_rocket *rocket, const og_layout *layout, og_m
                     og_error_set(err, OG_ERR_RANGE,
                                  "%s '%s': %s mass, CG or inertia is not finite (mass %g kg): a density, mass or "
                                  "size too large",
-                                 og_kind_name(rocket->components[k].kind), rocket->components[k].name,
+                                 og_kind_name((og_kind)rocket->components[k].kind),
+                                 og_rocket_text(rocket, rocket->components[k].name),
                                  pass == 0 ? "its" : "the total", (double)o->mass);
                     if (err)
                         err->component = k;

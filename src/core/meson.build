@@ -1,6 +1,7 @@
 core_sources = files(
   'status.c',
   'component.c',
+  'pool.c',
   'geometry.c',
   'mass.c',
   'aero.c',

@@ -60,7 +60,7 @@ static double tumble_area(const og_model *m, int stage)
         } else if (c->kind == OG_KIND_TRAPEZOID_FINS || c->kind == OG_KIND_ELLIPTICAL_FINS ||
                    c->kind == OG_KIND_FREEFORM_FINS) {
             og_fin_geometry g;
-            if (og_fin_geometry_compute(c->kind, &c->u.fins, &g) == OG_OK)
+            if (og_fin_geometry_compute((og_kind)c->kind, &c->u.fins, og_rocket_fin_points(r, k, NULL), &g) == OG_OK)
                 a += 0.5 * 1.28 * (double)g.area * (double)c->u.fins.count;
         }
     }
@@ -144,7 +144,7 @@ og_status og_model_compile(og_model *m, const og_rocket *rocket, int config, con
                 continue;
             if (!motor->finished)
                 return og_error_set(err, OG_ERR_INVALID, "the motor for '%s' is not finished (og_motor_finish)",
-                                    mount->name);
+                                    og_rocket_text(rocket, mount->name));
             mm = mount->kind == OG_KIND_BODY_TUBE ? &mount->u.body_tube.mount : &mount->u.ring.mount;
             mo = &m->motors[m->motor_count++];
             mo->motor = motor;
@@ -233,7 +233,7 @@ og_status og_model_compile(og_model *m, const og_rocket *rocket, int config, con
             og_error_set(err, OG_ERR_RANGE,
                          "stage '%s' has no mass once its motors burn out (%g kg): give its components a "
                          "material, a mass or a mass override",
-                         rocket->components[m->stages[i]].name, mass);
+                         og_rocket_text(rocket, rocket->components[m->stages[i]].name), mass);
             if (err)
                 err->component = m->stages[i];
             return OG_ERR_RANGE;

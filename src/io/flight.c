@@ -20,21 +20,22 @@ og_status og_motordb_resolve(const og_motordb *db, const og_rocket *r, int confi
         return og_error_printf(err, OG_ERR_INVALID, "no such motor configuration (%d)", config);
     for (i = 0; i < r->configs[config].slot_count && i < OG_MAX_MOUNTS; i++) {
         const og_motor_slot *s = &r->configs[config].slots[i];
+        const char *maker = og_rocket_text(r, s->manufacturer), *designation = og_rocket_text(r, s->designation);
+        const char *digest = og_rocket_text(r, s->digest);
         size_t k = (size_t)-1;
         if (s->mount == OG_NONE)
             continue;
-        if (s->digest[0])
-            k = og_motordb_find_digest(db, s->digest);
+        if (digest[0])
+            k = og_motordb_find_digest(db, digest);
         if (k == (size_t)-1) {
-            k = og_motordb_find(db, s->manufacturer, s->designation);
+            k = og_motordb_find(db, maker, designation);
             if (k != (size_t)-1 && note && used < note_size)
                 used += (size_t)snprintf(note + used, note_size - used, "%s%s %s matched by name%s", used ? "; " : "",
-                                         s->manufacturer, s->designation,
-                                         s->digest[0] ? " (its digest is not in the database)" : "");
+                                         maker, designation, digest[0] ? " (its digest is not in the database)" : "");
         }
         if (k == (size_t)-1)
-            return og_error_printf(err, OG_ERR_NOT_FOUND, "motor %s %s%s%s is not in the motor database", s->manufacturer,
-                                   s->designation, s->digest[0] ? ", digest " : "", s->digest);
+            return og_error_printf(err, OG_ERR_NOT_FOUND, "motor %s %s%s%s is not in the motor database", maker,
+                                   designation, digest[0] ? ", digest " : "", digest);
         motors[i] = og_motordb_get(db, k);
     }
     return OG_OK;

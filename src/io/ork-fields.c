@@ -32,7 +32,7 @@ static const og_field stage_fields[] = {
     F(which "shoulderradius", OG_F_REAL, u.transition.member.radius),                   \
     F(which "shoulderlength", OG_F_REAL, u.transition.member.length),                   \
     F(which "shoulderthickness", OG_F_REAL, u.transition.member.thickness),             \
-    F(which "shouldercapped", OG_F_BOOL, u.transition.member.capped)
+    F(which "shouldercapped", OG_F_BOOL, u.transition.member##_capped)
 
 static const og_field nose_fields[] = {
     F("length", OG_F_REAL, u.transition.length),
@@ -70,8 +70,8 @@ static const og_field tube_fields[] = {
 };
 
 #define FIN_COMMON                                                                       \
-    F("fincount", OG_F_INT, u.fins.count),                                              \
-    F("instancecount", OG_F_INT, u.fins.count),                                         \
+    F("fincount", OG_F_U8, u.fins.count),                                               \
+    F("instancecount", OG_F_U8, u.fins.count),                                          \
     F("rotation", OG_F_DEG, u.fins.rotation),                                           \
     F("thickness", OG_F_REAL, u.fins.thickness),                                        \
     F("crosssection", OG_F_SECTION, u.fins.cross_section),                              \
@@ -212,7 +212,7 @@ static const og_field chute_fields[] = {
     F("deploydelay", OG_F_REAL, u.parachute.deploy.delay),
     F("diameter", OG_F_REAL, u.parachute.diameter),
     F("spillholediameter", OG_F_REAL, u.parachute.spill_hole_diameter),
-    F("linecount", OG_F_INT, u.parachute.line_count),
+    F("linecount", OG_F_U8, u.parachute.line_count),
     F("linelength", OG_F_REAL, u.parachute.line_length),
     END,
 };
@@ -441,6 +441,15 @@ const char *og_ork_xml_text(const char *in, char *buf, size_t size)
     }
     buf[len] = 0;
     return buf;
+}
+
+char *og_ork_clean_text(const char *src)
+{
+    size_t n = src ? strlen(src) + 1 : 1;
+    char *s = malloc(n);
+    if (s)
+        og_ork_copy_text(s, n, src);
+    return s;
 }
 
 void og_ork_copy_text(char *dst, size_t size, const char *src)

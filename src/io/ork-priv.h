@@ -51,7 +51,8 @@ typedef enum og_field_type {
     OG_F_AUTO,       /* og_real with an "auto" flag (uint8_t at aux): "auto", "auto 0.0125" or a number */
     OG_F_BOOL,       /* uint8_t, "true"/"false" */
     OG_F_INT,        /* int */
-    OG_F_SHAPE,      /* og_shape */
+    OG_F_U8,         /* uint8_t, a whole number 0..255 */
+    OG_F_SHAPE,      /* og_shape, in a uint8_t (so are the enums below) */
     OG_F_SECTION,    /* og_cross_section */
     OG_F_CLUSTER,    /* og_cluster */
     OG_F_EVENT,      /* og_event_kind (deploy, separation, ignition) */
@@ -92,6 +93,10 @@ const char *og_ork_xml_text(const char *in, char *buf, size_t size);
 /* Copies text read from a file into a fixed field: whole characters only (a name longer than the
  * field is cut before the character that does not fit, never inside it), always NUL-terminated. */
 void og_ork_copy_text(char *dst, size_t size, const char *src);
+
+/* Text as the design keeps it, in a new string (free it; NULL when out of memory): src without the
+ * bytes that are no XML character (og_ork_copy_text's rule), whole, however long. */
+char *og_ork_clean_text(const char *src);
 
 /* Numbers in .ork files are written with a '.', whatever the process's locale: the reader and the
  * writer switch this thread to the C locale for their duration (POSIX uselocale). */

@@ -447,6 +447,30 @@ static const char *attr(xmlNodePtr n, const char *name, char *buf, size_t size)
     return buf;
 }
 
+/* Text of an element, trimmed, whole, in a new string (free it); NULL when out of memory. */
+static char *text_dup(xmlNodePtr n)
+{
+    char *s = own_text_dup(n ? n->children : NULL), *p;
+    size_t len;
+    if (!s)
+        return NULL;
+    for (p = s; is_space(*p); p++)
+        ;
+    len = strlen(p);
+    while (len && is_space(p[len - 1]))
+        len--;
+    memmove(s, p, len);
+    s[len] = 0;
+    return s;
+}
+
+/* An attribute's value, whole, in a new string (free it); NULL when absent or out of memory. */
+static char *attr_dup(xmlNodePtr n, const char *name)
+{
+    xmlAttrPtr a = find_attr(n, name);
+    return a ? own_text_dup(a->children) : NULL;
+}
+
 /* The largest magnitude an og_real holds: a float build cannot keep 1e300 (it would become inf). */
 #define REAL_LIMIT (OG_REAL_IS_FLOAT ? (double)FLT_MAX : DBL_MAX)
 
@@ -527,6 +551,25 @@ static int parse_event(const char *s, og_event_kind *e)
     return 0;
 }
 
+static int parse_event_u8(const char *s, uint8_t *e)
+{
+    og_event_kind k;
+    if (!parse_event(s, &k))
+        return 0;
+    *e = (uint8_t)k;
+    return 1;
+}
+
+/* The cleaned whole text of an element in a new string, into *out (replacing what was there). */
+static og_status read_text(reader *r, xmlNodePtr n, char **out)
+{
+    char *raw = text_dup(n);
+    free(*out);
+    *out = raw ? og_ork_clean_text(raw) : NULL;
+    free(raw);
+    return *out ? OG_OK : fail(r, OG_ERR_NOMEM, n, "out of memory");
+}
+
 /* ==== one field ===================================================================================== */
 
 static og_status read_field(reader *r, xmlNodePtr n, og_component *c, const og_field *f)
@@ -596,13 +639,24 @@ static og_status read_field(reader *r, xmlNodePtr n, og_component *c, const og_f
             *(int *)(void *)(base + f->offset) = (int)k;
         break;
     }
+    case OG_F_U8: {
+        char *end;
+        long k = strtol(buf, &end, 10);
+        if (!*buf || *end)
+            st = fail(r, OG_ERR_PARSE, n, "'%s' is not a whole number", buf);
+        else if (k < 0 || k > 255)
+            st = fail(r, OG_ERR_RANGE, n, "%s must be 0 to 255 (is %s)", f->element, buf);
+        else
+            base[f->offset] = (uint8_t)k;
+        break;
+    }
     case OG_F_SHAPE: {
         static const char *const names[] = { "conical", "ogive", "ellipsoid", "power", "parabolic", "haack" };
         int k = parse_enum(buf, names, 6);
         if (k < 0)
             st = fail(r, OG_ERR_PARSE, n, "unknown shape '%s'", buf);
         else
-            *(og_shape *)(void *)(base + f->offset) = (og_shape)k;
+            base[f->offset] = (uint8_t)k;
         break;
     }
     case OG_F_SECTION: {
@@ -611,7 +665,7 @@ static og_status read_field(reader *r, xmlNodePtr n, og_component *c, const og_f
         if (k < 0)
             st = fail(r, OG_ERR_PARSE, n, "unknown cross section '%s'", buf);
         else
-            *(og_cross_section *)(void *)(base + f->offset) = (og_cross_section)k;
+            base[f->offset] = (uint8_t)k;
         break;
     }
     case OG_F_CLUSTER: {
@@ -627,7 +681,7 @@ static og_status read_field(reader *r, xmlNodePtr n, og_component *c, const og_f
         if (k < 0)
             st = fail(r, OG_ERR_PARSE, n, "unknown cluster configuration '%s'", buf);
         else
-            *(og_cluster *)(void *)(base + f->offset) = (og_cluster)k;
+            base[f->offset] = (uint8_t)k;
         break;
     }
     case OG_F_EVENT: {
@@ -635,14 +689,14 @@ static og_status read_field(reader *r, xmlNodePtr n, og_component *c, const og_f
         if (!parse_event(buf, &e))
             st = fail(r, OG_ERR_PARSE, n, "unknown event '%s'", buf);
         else
-            *(og_event_kind *)(void *)(base + f->offset) = e;
+            base[f->offset] = (uint8_t)e;
         break;
     }
     case OG_F_MASSTYPE: {
         static const char *const names[] = { "masscomponent", "altimeter", "flightcomputer", "deploymentcharge",
                                              "tracker", "payload", "recoveryhardware", "battery" };
         int k = parse_enum(buf, names, 8);
-        *(og_mass_type *)(void *)(base + f->offset) = k < 0 ? OG_MASS_GENERIC : (og_mass_type)k;
+        base[f->offset] = (uint8_t)(k < 0 ? OG_MASS_GENERIC : k);
         break;
     }
     case OG_F_FINISH: {
@@ -652,7 +706,7 @@ static og_status read_field(reader *r, xmlNodePtr n, og_component *c, const og_f
             og_ork_warn(r->ork, "%s: unknown finish '%s', taken as regular paint", r->path, buf);
             k = OG_FINISH_NORMAL;
         }
-        *(og_finish *)(void *)(base + f->offset) = (og_finish)k;
+        base[f->offset] = (uint8_t)k;
         break;
     }
     }
@@ -675,7 +729,7 @@ static og_status read_position(reader *r, xmlNodePtr n, og_component *c)
         r->path[old] = 0;
         return st;
     }
-    c->position.offset = (og_real)v;
+    c->axial_offset = (og_real)v;
     if (m) {
         static const char *const names[] = { "after", "top", "middle", "bottom", "absolute" };
         int k = parse_enum(m, names, 5);
@@ -684,25 +738,26 @@ static og_status read_position(reader *r, xmlNodePtr n, og_component *c)
             r->path[old] = 0;
             return st;
         }
-        c->position.method = (og_axial_method)k;
+        c->axial_method = (uint8_t)k;
     }
     r->path[old] = 0;
     return OG_OK;
 }
 
-static og_status read_material(reader *r, xmlNodePtr n, og_material *m)
+/* A material: type and density into *m, its name into a new string *name (free it). */
+static og_status read_material(reader *r, xmlNodePtr n, og_material *m, char **name)
 {
-    char buf[64], name[OG_MAX_NAME];
+    char buf[64];
     double v;
     size_t old = push_field(r, (const char *)n->name);
     const char *type = attr(n, "type", buf, sizeof buf);
     og_status st = OG_OK;
     if (!type || !strcmp(type, "bulk"))
-        m->type = OG_MATERIAL_BULK;
+        m->type = (uint8_t)OG_MATERIAL_BULK;
     else if (!strcmp(type, "surface"))
-        m->type = OG_MATERIAL_SURFACE;
+        m->type = (uint8_t)OG_MATERIAL_SURFACE;
     else if (!strcmp(type, "line"))
-        m->type = OG_MATERIAL_LINE;
+        m->type = (uint8_t)OG_MATERIAL_LINE;
     else
         st = fail(r, OG_ERR_PARSE, n, "unknown material type '%s'", type);
     if (!st) {
@@ -711,13 +766,20 @@ static og_status read_material(reader *r, xmlNodePtr n, og_material *m)
         else
             m->density = (og_real)v;
     }
-    if (!st)
-        og_ork_copy_text(m->name, sizeof m->name, text(n, name, sizeof name));
+    if (!st) {
+        char *raw = text_dup(n);
+        free(*name);
+        *name = raw ? og_ork_clean_text(raw) : NULL;
+        free(raw);
+        if (!*name)
+            st = fail(r, OG_ERR_NOMEM, n, "out of memory");
+    }
     r->path[old] = 0;
     return st;
 }
 
-static og_status read_finpoints(reader *r, xmlNodePtr n, og_component *c)
+/* The points of <finpoints> into pts (OG_MAX_FIN_POINTS of room), their number into *n. */
+static og_status read_finpoints(reader *r, xmlNodePtr n, og_fin_point *pts, int *n_points)
 {
     xmlNodePtr p;
     int count = 0;
@@ -738,11 +800,11 @@ static og_status read_finpoints(reader *r, xmlNodePtr n, og_component *c)
             r->path[old] = 0;
             return st;
         }
-        c->u.fins.points[count].x = (og_real)x;
-        c->u.fins.points[count].y = (og_real)y;
+        pts[count].x = (og_real)x;
+        pts[count].y = (og_real)y;
         count++;
     }
-    c->u.fins.point_count = count;
+    *n_points = count;
     r->path[old] = 0;
     return OG_OK;
 }
@@ -751,7 +813,7 @@ static int config_index(const og_rocket *rk, const char *id)
 {
     int i;
     for (i = 0; i < rk->config_count; i++)
-        if (!strcmp(rk->configs[i].id, id))
+        if (!strcmp(og_rocket_text(rk, rk->configs[i].id), id))
             return i;
     return -1;
 }
@@ -769,7 +831,7 @@ static og_status read_motormount(reader *r, xmlNodePtr n, og_component *c, uint1
         if (e->type != XML_ELEMENT_NODE)
             continue;
         if (is_el(e, "ignitionevent")) {
-            if (!parse_event(text(e, buf, sizeof buf), &mm->ignition_event)) {
+            if (!parse_event_u8(text(e, buf, sizeof buf), &mm->ignition_event)) {
                 og_status st = fail(r, OG_ERR_PARSE, e, "unknown ignition event '%s'", buf);
                 r->path[old] = 0;
                 return st;
@@ -788,20 +850,24 @@ static og_status read_motormount(reader *r, xmlNodePtr n, og_component *c, uint1
     }
     /* motors and ignition per configuration */
     for (e = n->children; e; e = e->next) {
-        char id[64];
-        int ci;
+        char *id, *names[3] = { NULL, NULL, NULL }; /* manufacturer, designation, digest as read */
+        int ci, i;
         og_motor_slot slot;
         xmlNodePtr f;
         int known = 0, s;
+        og_status st = OG_OK;
+        og_error serr;
         if (!is_el(e, "motor") && !is_el(e, "ignitionconfiguration"))
             continue;
-        if (!attr(e, "configid", id, sizeof id))
+        if (!(id = attr_dup(e, "configid")))
             continue;
         ci = config_index(rk, id);
         if (ci < 0) {
             og_ork_warn(r->ork, "%s: motor for unknown configuration %s ignored", r->path, id);
+            free(id);
             continue;
         }
+        free(id);
         memset(&slot, 0, sizeof slot);
         slot.mount = index;
         slot.ignition_event = OG_EVENT_AUTOMATIC;
@@ -812,38 +878,47 @@ static og_status read_motormount(reader *r, xmlNodePtr n, og_component *c, uint1
             }
         if (is_el(e, "motor")) {
             slot.delay = 0;
-            for (f = e->children; f; f = f->next) {
+            for (f = e->children; f && st == OG_OK; f = f->next) {
                 if (is_el(f, "manufacturer"))
-                    og_ork_copy_text(slot.manufacturer, sizeof slot.manufacturer, text(f, buf, sizeof buf));
+                    st = read_text(r, f, &names[0]);
                 else if (is_el(f, "designation"))
-                    og_ork_copy_text(slot.designation, sizeof slot.designation, text(f, buf, sizeof buf));
+                    st = read_text(r, f, &names[1]);
                 else if (is_el(f, "digest"))
-                    og_ork_copy_text(slot.digest, sizeof slot.digest, text(f, buf, sizeof buf));
+                    st = read_text(r, f, &names[2]);
                 else if (is_el(f, "delay")) {
                     text(f, buf, sizeof buf);
                     if (!strcmp(buf, "none") || !strcmp(buf, "P"))
                         slot.delay = -1;
-                    else if (!parse_real(buf, &v) || v != v) {
-                        og_status st = fail(r, OG_ERR_PARSE, f, "motor delay '%s' is not a number", buf);
-                        r->path[old] = 0;
-                        return st;
-                    } else
+                    else if (!parse_real(buf, &v) || v != v)
+                        st = fail(r, OG_ERR_PARSE, f, "motor delay '%s' is not a number", buf);
+                    else
                         slot.delay = (og_real)v;
                 }
             }
         } else {
             for (f = e->children; f; f = f->next) {
                 if (is_el(f, "ignitionevent"))
-                    (void)parse_event(text(f, buf, sizeof buf), &slot.ignition_event);
+                    (void)parse_event_u8(text(f, buf, sizeof buf), &slot.ignition_event);
                 else if (is_el(f, "ignitiondelay") && parse_real(text(f, buf, sizeof buf), &v) && v == v)
                     slot.ignition_delay = (og_real)v;
             }
         }
-        if (!known && !is_el(e, "motor"))
+        if (st == OG_OK && !known && !is_el(e, "motor")) {
             continue; /* ignition settings of a configuration with no motor here */
-        if (og_rocket_set_motor(rk, ci, index, &slot) != OG_OK) {
-            og_status st = fail(r, OG_ERR_FULL, e, "too many motor mounts in one configuration: raise OG_MAX_MOUNTS (%d)",
-                                OG_MAX_MOUNTS);
+        }
+        if (st == OG_OK && og_rocket_set_motor(rk, ci, index, &slot) != OG_OK)
+            st = fail(r, OG_ERR_FULL, e, "too many motor mounts in one configuration: raise OG_MAX_MOUNTS (%d)",
+                      OG_MAX_MOUNTS);
+        if (st == OG_OK && is_el(e, "motor")) {
+            const og_motor_slot *sl = og_rocket_motor_slot(rk, ci, index);
+            if (og_rocket_set_motor_names(rk, ci, index, names[0] ? names[0] : og_rocket_text(rk, sl->manufacturer),
+                                          names[1] ? names[1] : og_rocket_text(rk, sl->designation),
+                                          names[2] ? names[2] : og_rocket_text(rk, sl->digest), &serr) != OG_OK)
+                st = fail(r, serr.status, e, "%s", serr.message);
+        }
+        for (i = 0; i < 3; i++)
+            free(names[i]);
+        if (st != OG_OK) {
             r->path[old] = 0;
             return st;
         }
@@ -856,18 +931,22 @@ static og_status read_motormount(reader *r, xmlNodePtr n, og_component *c, uint1
 static og_status read_config_event(reader *r, xmlNodePtr n, uint16_t index, int separation)
 {
     og_rocket *rk = &r->ork->rocket;
-    char id[64], buf[64];
+    char *id, buf[64];
     int ci;
     xmlNodePtr f;
     og_config_event ev;
     double v;
-    if (!attr(n, "configid", id, sizeof id) || (ci = config_index(rk, id)) < 0)
+    if (!(id = attr_dup(n, "configid")))
+        return OG_OK;
+    ci = config_index(rk, id);
+    free(id);
+    if (ci < 0)
         return OG_OK;
     memset(&ev, 0, sizeof ev);
     ev.component = index;
     for (f = n->children; f; f = f->next) {
         if (is_el(f, separation ? "separationevent" : "deployevent")) {
-            if (!parse_event(text(f, buf, sizeof buf), &ev.event))
+            if (!parse_event_u8(text(f, buf, sizeof buf), &ev.event))
                 return fail(r, OG_ERR_PARSE, f, "unknown event '%s'", buf);
         } else if (is_el(f, separation ? "separationaltitude" : "deployaltitude") &&
                    parse_real(text(f, buf, sizeof buf), &v) && v == v)
@@ -894,28 +973,156 @@ static og_kind kind_of(const char *name)
     return OG_KIND_NONE;
 }
 
+/* What a component's text and outline are, as read (the design holds them once the component is in). */
+typedef struct read_extra {
+    char *texts[3];                        /* name, material, line material; NULL: not in the file */
+    og_fin_point points[OG_MAX_FIN_POINTS];
+    int n_points;                          /* -1: no <finpoints> */
+} read_extra;
+
+/* The elements of component element n into c and x. */
+static og_status read_fields(reader *r, xmlNodePtr n, og_component *c, read_extra *x)
+{
+    og_kind kind = (og_kind)c->kind;
+    const og_field *tables[2];
+    xmlNodePtr e;
+    og_status st;
+    int t;
+    char buf[128];
+
+    tables[0] = og_ork_fields(kind, 1);
+    tables[1] = og_ork_fields(kind, 0);
+    for (e = n->children; e; e = e->next) {
+        const og_field *f;
+        int done = 0;
+        if (e->type != XML_ELEMENT_NODE)
+            continue;
+        if (is_el(e, "name")) {
+            if ((st = read_text(r, e, &x->texts[0])) != OG_OK)
+                return st;
+            continue;
+        }
+        if (is_el(e, "axialoffset") || (is_el(e, "position") && !child(n, "axialoffset"))) {
+            if ((st = read_position(r, e, c)) != OG_OK)
+                return st;
+            continue;
+        }
+        if (is_el(e, "material")) {
+            if ((st = read_material(r, e, &c->material, &x->texts[1])) != OG_OK)
+                return st;
+            continue;
+        }
+        if (is_el(e, "linematerial") && kind == OG_KIND_PARACHUTE) {
+            if ((st = read_material(r, e, &c->u.parachute.line_material, &x->texts[2])) != OG_OK)
+                return st;
+            continue;
+        }
+        if (is_el(e, "filletmaterial") && (kind == OG_KIND_TRAPEZOID_FINS || kind == OG_KIND_ELLIPTICAL_FINS ||
+                                          kind == OG_KIND_FREEFORM_FINS)) {
+            og_material fm;
+            char *ignored = NULL;
+            st = read_material(r, e, &fm, &ignored);
+            free(ignored);
+            if (st != OG_OK)
+                return st;
+            c->u.fins.fillet_density = fm.density;
+            continue;
+        }
+        if (is_el(e, "finpoints") && kind == OG_KIND_FREEFORM_FINS) {
+            if ((st = read_finpoints(r, e, x->points, &x->n_points)) != OG_OK)
+                return st;
+            continue;
+        }
+        if (is_el(e, "tabposition") && (kind == OG_KIND_TRAPEZOID_FINS || kind == OG_KIND_ELLIPTICAL_FINS ||
+                                       kind == OG_KIND_FREEFORM_FINS)) {
+            /* kept as read: relative to the root's front, centre or end (resolved below) */
+            double v;
+            if (parse_real(text(e, buf, sizeof buf), &v) && v == v)
+                c->u.fins.tab_position = (og_real)v;
+            continue;
+        }
+        if (is_el(e, "overridesubcomponents")) {
+            uint8_t on = !strcmp(text(e, buf, sizeof buf), "true");
+            c->override.mass_subcomponents = c->override.cg_subcomponents = c->override.cd_subcomponents = on;
+            continue;
+        }
+        if (is_el(e, "motormount") || is_el(e, "subcomponents") || is_el(e, "deploymentconfiguration") ||
+            is_el(e, "separationconfiguration"))
+            continue; /* after the component is in the tree */
+        for (t = 0; t < 2 && !done; t++)
+            for (f = tables[t]; f->element; f++)
+                if (is_el(e, f->element)) {
+                    if ((st = read_field(r, e, c, f)) != OG_OK)
+                        return st;
+                    done = 1;
+                    break;
+                }
+    }
+    if (kind == OG_KIND_INNER_TUBE || kind == OG_KIND_TUBE_COUPLER || kind == OG_KIND_ENGINE_BLOCK)
+        c->u.ring.uses_thickness = 1;
+    return OG_OK;
+}
+
+/* Puts c into the design under parent, with the names and outline read. */
+static og_status add_component(reader *r, xmlNodePtr n, const og_component *c, uint16_t parent, const read_extra *x,
+                               uint16_t *index)
+{
+    og_rocket *rk = &r->ork->rocket;
+    og_error aerr;
+    og_status st = og_rocket_add(rk, parent, OG_NONE, c, index, &aerr);
+    og_component *added;
+    if (st == OG_ERR_FULL && rk->count >= OG_MAX_COMPONENTS)
+        return fail(r, OG_ERR_FULL, n, "more than %d components: raise OG_MAX_COMPONENTS", OG_MAX_COMPONENTS);
+    if (st)
+        return fail(r, st, n, "%s", aerr.message);
+    added = &rk->components[*index];
+    if (x->texts[0] && (st = og_rocket_set_name(rk, *index, x->texts[0], &aerr)) != OG_OK)
+        return fail(r, st, child(n, "name"), "%s", aerr.message);
+    if (x->texts[1] && (st = og_rocket_set_text(rk, &added->material.name, x->texts[1], &aerr)) != OG_OK)
+        return fail(r, st, child(n, "material"), "%s", aerr.message);
+    if (x->texts[2] && added->kind == OG_KIND_PARACHUTE &&
+        (st = og_rocket_set_text(rk, &added->u.parachute.line_material.name, x->texts[2], &aerr)) != OG_OK)
+        return fail(r, st, child(n, "linematerial"), "%s", aerr.message);
+    if (x->n_points >= 0 && (st = og_rocket_set_fin_points(rk, *index, x->points, x->n_points, &aerr)) != OG_OK)
+        return fail(r, st, child(n, "finpoints"), "%s", aerr.message);
+    /* tab position relative to the front of the root chord */
+    if (added->kind == OG_KIND_TRAPEZOID_FINS || added->kind == OG_KIND_ELLIPTICAL_FINS ||
+        added->kind == OG_KIND_FREEFORM_FINS) {
+        xmlNodePtr tp = child(n, "tabposition");
+        char rel[32];
+        og_fins *f = &added->u.fins;
+        if (tp && attr(tp, "relativeto", rel, sizeof rel)) {
+            int count = 0;
+            const og_fin_point *pts = og_rocket_fin_points(rk, *index, &count);
+            og_real root = count > 0 ? pts[count - 1].x : f->root_chord;
+            if (!strcmp(rel, "center") || !strcmp(rel, "middle"))
+                f->tab_position = root / 2 - f->tab_length / 2 + f->tab_position;
+            else if (!strcmp(rel, "end") || !strcmp(rel, "bottom"))
+                f->tab_position = root - f->tab_length + f->tab_position;
+        }
+    }
+    return OG_OK;
+}
+
 static og_status read_children(reader *r, xmlNodePtr subs, uint16_t parent, int depth);
 
 static og_status read_component(reader *r, xmlNodePtr n, og_kind kind, uint16_t parent, int depth)
 {
     og_component c;
-    og_error aerr;
     uint16_t index;
     xmlNodePtr e;
     og_status st;
-    const og_field *tables[2];
-    int t;
-    char buf[OG_MAX_NAME * 2];
+    read_extra x;
 
     if (depth > OG_ORK_MAX_DEPTH)
         return fail(r, OG_ERR_RANGE, n, "components nested deeper than %d levels: refused", OG_ORK_MAX_DEPTH);
     (void)og_component_defaults(&c, kind);
     /* what the file does not say takes the .ork defaults, not ogive's defaults */
-    c.position.method = (kind == OG_KIND_STAGE || kind == OG_KIND_NOSE_CONE || kind == OG_KIND_TRANSITION ||
-                         kind == OG_KIND_BODY_TUBE) ? OG_AXIAL_AFTER : OG_AXIAL_TOP;
-    c.position.offset = 0;
-    tables[0] = og_ork_fields(kind, 1);
-    tables[1] = og_ork_fields(kind, 0);
+    c.axial_method = (uint8_t)(kind == OG_KIND_STAGE || kind == OG_KIND_NOSE_CONE || kind == OG_KIND_TRANSITION ||
+                                       kind == OG_KIND_BODY_TUBE
+                                   ? OG_AXIAL_AFTER
+                                   : OG_AXIAL_TOP);
+    c.axial_offset = 0;
     if (kind == OG_KIND_NOSE_CONE || kind == OG_KIND_TRANSITION) {
         c.u.transition.fore_radius_auto = 0;
         c.u.transition.aft_radius_auto = 0;
@@ -936,89 +1143,16 @@ static og_status read_component(reader *r, xmlNodePtr n, og_kind kind, uint16_t 
         else
             c.u.streamer.cd_auto = 0;
     }
-    for (e = n->children; e; e = e->next) {
-        const og_field *f;
-        int done = 0;
-        if (e->type != XML_ELEMENT_NODE)
-            continue;
-        if (is_el(e, "name")) {
-            og_ork_copy_text(c.name, sizeof c.name, text(e, buf, sizeof buf));
-            continue;
-        }
-        if (is_el(e, "axialoffset") || (is_el(e, "position") && !child(n, "axialoffset"))) {
-            if ((st = read_position(r, e, &c)) != OG_OK)
-                return st;
-            continue;
-        }
-        if (is_el(e, "material")) {
-            if ((st = read_material(r, e, &c.material)) != OG_OK)
-                return st;
-            continue;
-        }
-        if (is_el(e, "linematerial") && kind == OG_KIND_PARACHUTE) {
-            if ((st = read_material(r, e, &c.u.parachute.line_material)) != OG_OK)
-                return st;
-            continue;
-        }
-        if (is_el(e, "filletmaterial") && (kind == OG_KIND_TRAPEZOID_FINS || kind == OG_KIND_ELLIPTICAL_FINS ||
-                                          kind == OG_KIND_FREEFORM_FINS)) {
-            og_material fm;
-            if ((st = read_material(r, e, &fm)) != OG_OK)
-                return st;
-            c.u.fins.fillet_density = fm.density;
-            continue;
-        }
-        if (is_el(e, "finpoints") && kind == OG_KIND_FREEFORM_FINS) {
-            if ((st = read_finpoints(r, e, &c)) != OG_OK)
-                return st;
-            continue;
-        }
-        if (is_el(e, "tabposition") && (kind == OG_KIND_TRAPEZOID_FINS || kind == OG_KIND_ELLIPTICAL_FINS ||
-                                       kind == OG_KIND_FREEFORM_FINS)) {
-            /* kept as read: relative to the root's front, centre or end (resolved below) */
-            double v;
-            if (parse_real(text(e, buf, sizeof buf), &v) && v == v)
-                c.u.fins.tab_position = (og_real)v;
-            continue;
-        }
-        if (is_el(e, "overridesubcomponents")) {
-            uint8_t on = !strcmp(text(e, buf, sizeof buf), "true");
-            c.override.mass_subcomponents = c.override.cg_subcomponents = c.override.cd_subcomponents = on;
-            continue;
-        }
-        if (is_el(e, "motormount") || is_el(e, "subcomponents") || is_el(e, "deploymentconfiguration") ||
-            is_el(e, "separationconfiguration"))
-            continue; /* after the component is in the tree */
-        for (t = 0; t < 2 && !done; t++)
-            for (f = tables[t]; f->element; f++)
-                if (is_el(e, f->element)) {
-                    if ((st = read_field(r, e, &c, f)) != OG_OK)
-                        return st;
-                    done = 1;
-                    break;
-                }
-    }
-    /* tab position relative to the front of the root chord */
-    if (kind == OG_KIND_TRAPEZOID_FINS || kind == OG_KIND_ELLIPTICAL_FINS || kind == OG_KIND_FREEFORM_FINS) {
-        xmlNodePtr tp = child(n, "tabposition");
-        char rel[32];
-        if (tp && attr(tp, "relativeto", rel, sizeof rel)) {
-            og_real root = kind == OG_KIND_FREEFORM_FINS && c.u.fins.point_count > 0
-                               ? c.u.fins.points[c.u.fins.point_count - 1].x
-                               : c.u.fins.root_chord;
-            if (!strcmp(rel, "center") || !strcmp(rel, "middle"))
-                c.u.fins.tab_position = root / 2 - c.u.fins.tab_length / 2 + c.u.fins.tab_position;
-            else if (!strcmp(rel, "end") || !strcmp(rel, "bottom"))
-                c.u.fins.tab_position = root - c.u.fins.tab_length + c.u.fins.tab_position;
-        }
-    }
-    if (kind == OG_KIND_INNER_TUBE || kind == OG_KIND_TUBE_COUPLER || kind == OG_KIND_ENGINE_BLOCK)
-        c.u.ring.uses_thickness = 1;
-    st = og_rocket_add(&r->ork->rocket, parent, OG_NONE, &c, &index, &aerr);
-    if (st == OG_ERR_FULL)
-        return fail(r, OG_ERR_FULL, n, "more than %d components: raise OG_MAX_COMPONENTS", OG_MAX_COMPONENTS);
-    if (st)
-        return fail(r, st, n, "%s", aerr.message);
+    memset(&x, 0, sizeof x);
+    x.n_points = -1;
+    st = read_fields(r, n, &c, &x);
+    if (st == OG_OK)
+        st = add_component(r, n, &c, parent, &x, &index);
+    free(x.texts[0]);
+    free(x.texts[1]);
+    free(x.texts[2]);
+    if (st != OG_OK)
+        return st;
     r->ork->nodes[index] = n;
     for (e = n->children; e; e = e->next) {
         if (is_el(e, "motormount") && (kind == OG_KIND_BODY_TUBE || kind == OG_KIND_INNER_TUBE)) {
@@ -1079,35 +1213,50 @@ static og_status read_rocket(reader *r, xmlNodePtr rocket)
 {
     og_rocket *rk = &r->ork->rocket;
     xmlNodePtr e, subs;
-    char buf[OG_MAX_NAME * 2];
+    char buf[128];
     size_t old;
     og_status st;
+    og_error terr;
 
-    og_rocket_init(rk, NULL);
+    (void)og_rocket_init(rk, NULL);
     old = push_path(r, rocket);
     (void)old;
     for (e = rocket->children; e; e = e->next) {
         if (is_el(e, "name")) {
-            og_ork_copy_text(rk->name, sizeof rk->name, text(e, buf, sizeof buf));
-            og_copy_str(rk->components[OG_ROOT].name, sizeof rk->components[OG_ROOT].name, rk->name);
+            char *name = NULL;
+            if ((st = read_text(r, e, &name)) == OG_OK && og_rocket_set_name(rk, OG_ROOT, name, &terr) != OG_OK)
+                st = fail(r, terr.status, e, "%s", terr.message);
+            free(name);
+            if (st != OG_OK)
+                return st;
         } else if (is_el(e, "motorconfiguration")) {
-            char id[64], def[16];
+            char def[16], *id, *name = NULL;
             int ci;
             xmlNodePtr nm;
-            if (!attr(e, "configid", id, sizeof id))
+            if (!(id = attr_dup(e, "configid")))
                 continue;
-            if (og_rocket_add_config(rk, id, &ci) != OG_OK)
+            st = og_rocket_add_config(rk, id, &ci, &terr);
+            free(id);
+            if (st != OG_OK && rk->config_count >= OG_MAX_CONFIGS)
                 return fail(r, OG_ERR_FULL, e, "more than %d motor configurations: raise OG_MAX_CONFIGS", OG_MAX_CONFIGS);
+            if (st != OG_OK)
+                return fail(r, st, e, "%s", terr.message);
             r->ork->config_nodes[ci] = e;
-            if ((nm = child(e, "name")) != NULL)
-                og_ork_copy_text(rk->configs[ci].name, sizeof rk->configs[ci].name, text(nm, buf, sizeof buf));
+            if ((nm = child(e, "name")) != NULL) {
+                if ((st = read_text(r, nm, &name)) == OG_OK &&
+                    og_rocket_set_config_name(rk, ci, name, &terr) != OG_OK)
+                    st = fail(r, terr.status, nm, "%s", terr.message);
+                free(name);
+                if (st != OG_OK)
+                    return st;
+            }
             if (attr(e, "default", def, sizeof def) && !strcmp(def, "true"))
                 rk->default_config = ci;
         } else if (is_el(e, "referencetype")) {
             text(e, buf, sizeof buf);
-            rk->reference_type = !strcmp(buf, "nosecone") ? OG_REFERENCE_NOSECONE
-                                 : !strcmp(buf, "custom") ? OG_REFERENCE_CUSTOM
-                                                          : OG_REFERENCE_MAXIMUM;
+            rk->reference_type = (uint8_t)(!strcmp(buf, "nosecone") ? OG_REFERENCE_NOSECONE
+                                           : !strcmp(buf, "custom") ? OG_REFERENCE_CUSTOM
+                                                                    : OG_REFERENCE_MAXIMUM);
         } else if (is_el(e, "customreference")) {
             double v;
             if (parse_real(text(e, buf, sizeof buf), &v) && v == v)
@@ -1433,7 +1582,7 @@ og_status og_ork_sim_add(og_ork *ork, const char *name, int config, const og_lau
     og_copy_str(s->name, sizeof s->name, name && name[0] ? name : "Simulation");
     s->config = config;
     if (config >= 0)
-        og_copy_str(s->config_id, sizeof s->config_id, ork->rocket.configs[config].id);
+        og_copy_str(s->config_id, sizeof s->config_id, og_rocket_text(&ork->rocket, ork->rocket.configs[config].id));
     og_copy_str(s->status, sizeof s->status, "outdated");
     s->launch = *launch;
     ork->sim_nodes[ork->sim_count] = NULL;
@@ -1515,8 +1664,7 @@ og_status og_ork_create(const og_rocket *rocket, og_ork **out, og_error *err)
     ork->rocket_node = child(xmlDocGetRootElement(ork->doc), "rocket");
     ork->nodes[OG_ROOT] = ork->rocket_node;
     ork->rocket = *rocket;
-    og_rocket_init(&ork->loaded, "");
-    ork->loaded.components[OG_ROOT].name[0] = 0;
+    (void)og_rocket_init(&ork->loaded, "");
     ork->loaded.count = 0; /* nothing of the design is in the tree yet */
     *out = ork;
     return OG_OK;

@@ -46,6 +46,18 @@ static void indent_of(xmlNodePtr n, char *buf, size_t size)
     depth_indent(n, 0, buf, size);
 }
 
+/* Text for the tree, XML-clean (og_ork_xml_text): value itself, or a cleaned copy (in buf, or in
+ * *owned when it is longer: free that). A design's name may be as long as its text pool. */
+static const char *xml_clean(const char *value, char *buf, size_t size, char **owned)
+{
+    const char *t = og_ork_xml_text(value, buf, size);
+    size_t need = strlen(value) * 3 + 1;
+    *owned = NULL;
+    if (t != value && need > size && (*owned = malloc(need)) != NULL)
+        t = og_ork_xml_text(value, *owned, need);
+    return t;
+}
+
 /* Appends <name>value</name> to n, before its <subcomponents> if it has one. */
 static xmlNodePtr add_element(xmlNodePtr n, const char *name, const char *value)
 {
@@ -54,8 +66,9 @@ static xmlNodePtr add_element(xmlNodePtr n, const char *name, const char *value)
     xmlNodePtr ws;
     indent_of(n, ind, sizeof ind);
     if (value) {
-        char clean[OG_MAX_NAME * 8];
-        xmlNodeAddContent(e, (const xmlChar *)og_ork_xml_text(value, clean, sizeof clean));
+        char clean[256], *owned;
+        xmlNodeAddContent(e, (const xmlChar *)xml_clean(value, clean, sizeof clean, &owned));
+        free(owned);
     }
     ws = xmlNewText((const xmlChar *)ind);
     /* the element goes in first and its indentation before it, so that libxml2 never merges two text
@@ -82,16 +95,18 @@ static xmlNodePtr add_element(xmlNodePtr n, const char *name, const char *value)
 
 static void set_text(xmlNodePtr e, const char *value)
 {
-    char clean[OG_MAX_NAME * 8];
+    char clean[256], *owned;
     xmlNodeSetContent(e, NULL);
-    xmlNodeAddContent(e, (const xmlChar *)og_ork_xml_text(value, clean, sizeof clean));
+    xmlNodeAddContent(e, (const xmlChar *)xml_clean(value, clean, sizeof clean, &owned));
+    free(owned);
 }
 
 /* An attribute from the design's own text (a configuration id): XML-clean, as set_text */
 static void set_text_attr(xmlNodePtr e, const char *name, const char *value)
 {
-    char clean[OG_MAX_NAME * 8];
-    xmlSetProp(e, (const xmlChar *)name, (const xmlChar *)og_ork_xml_text(value, clean, sizeof clean));
+    char clean[256], *owned;
+    xmlSetProp(e, (const xmlChar *)name, (const xmlChar *)xml_clean(value, clean, sizeof clean, &owned));
+    free(owned);
 }
 
 /* Sets every element called `name` among n's children to value, adding one if there is none. */
@@ -163,23 +178,26 @@ static void format_field(const og_field *f, const og_component *c, char *buf, si
     case OG_F_INT:
         snprintf(buf, size, "%d", *(const int *)(const void *)(base + f->offset));
         break;
+    case OG_F_U8:
+        snprintf(buf, size, "%d", (int)base[f->offset]);
+        break;
     case OG_F_SHAPE:
-        og_copy_str(buf, size, og_ork_shape_name(*(const og_shape *)(const void *)(base + f->offset)));
+        og_copy_str(buf, size, og_ork_shape_name((og_shape)base[f->offset]));
         break;
     case OG_F_SECTION:
-        og_copy_str(buf, size, og_ork_section_name(*(const og_cross_section *)(const void *)(base + f->offset)));
+        og_copy_str(buf, size, og_ork_section_name((og_cross_section)base[f->offset]));
         break;
     case OG_F_CLUSTER:
-        og_copy_str(buf, size, og_ork_cluster_name(*(const og_cluster *)(const void *)(base + f->offset)));
+        og_copy_str(buf, size, og_ork_cluster_name((og_cluster)base[f->offset]));
         break;
     case OG_F_EVENT:
-        og_copy_str(buf, size, og_ork_event_name(*(const og_event_kind *)(const void *)(base + f->offset)));
+        og_copy_str(buf, size, og_ork_event_name((og_event_kind)base[f->offset]));
         break;
     case OG_F_MASSTYPE:
-        og_copy_str(buf, size, og_ork_masstype_name(*(const og_mass_type *)(const void *)(base + f->offset)));
+        og_copy_str(buf, size, og_ork_masstype_name((og_mass_type)base[f->offset]));
         break;
     case OG_F_FINISH:
-        og_copy_str(buf, size, og_ork_finish_name(*(const og_finish *)(const void *)(base + f->offset)));
+        og_copy_str(buf, size, og_ork_finish_name((og_finish)base[f->offset]));
         break;
     }
 }
@@ -193,14 +211,13 @@ static int field_differs(const og_field *f, const og_component *a, const og_comp
     case OG_F_REAL: case OG_F_DEG: width = sizeof(og_real); break;
     case OG_F_AUTO: case OG_F_CD: case OG_F_OPT:
         return memcmp(pa + f->offset, pb + f->offset, sizeof(og_real)) != 0 || pa[f->aux] != pb[f->aux];
-    case OG_F_BOOL: width = 1; break;
     case OG_F_INT: width = sizeof(int); break;
-    default: width = sizeof(og_shape); break; /* every enum has the size of og_shape */
+    default: width = 1; break; /* booleans, small numbers and enums are uint8_t */
     }
     return memcmp(pa + f->offset, pb + f->offset, width) != 0;
 }
 
-static void write_material(xmlNodePtr n, const char *element, const og_material *m)
+static void write_material(xmlNodePtr n, const char *element, const og_material *m, const char *name)
 {
     xmlNodePtr e = child(n, element);
     char buf[64];
@@ -210,16 +227,23 @@ static void write_material(xmlNodePtr n, const char *element, const og_material 
                (const xmlChar *)(m->type == OG_MATERIAL_SURFACE ? "surface" : m->type == OG_MATERIAL_LINE ? "line" : "bulk"));
     og_ork_format_real(buf, sizeof buf, (double)m->density);
     xmlSetProp(e, (const xmlChar *)"density", (const xmlChar *)buf);
-    set_text(e, m->name);
+    set_text(e, name);
+}
+
+/* Whether two materials differ, each with its design's text. */
+static int material_differs(const og_rocket *ra, const og_material *a, const og_rocket *rb, const og_material *b)
+{
+    return a->type != b->type || memcmp(&a->density, &b->density, sizeof a->density) != 0 ||
+           strcmp(og_rocket_text(ra, a->name), og_rocket_text(rb, b->name)) != 0;
 }
 
 static void write_position(xmlNodePtr n, const og_component *c, int new_style)
 {
     char buf[64];
-    const char *m = og_ork_axial_name(c->position.method);
+    const char *m = og_ork_axial_name((og_axial_method)c->axial_method);
     xmlNodePtr e;
     int any = 0;
-    og_ork_format_real(buf, sizeof buf, (double)c->position.offset);
+    og_ork_format_real(buf, sizeof buf, (double)c->axial_offset);
     for (e = n->children; e; e = e->next) {
         if (is_el(e, "axialoffset")) {
             xmlSetProp(e, (const xmlChar *)"method", (const xmlChar *)m);
@@ -241,10 +265,11 @@ static void write_position(xmlNodePtr n, const og_component *c, int new_style)
     }
 }
 
-static void write_finpoints(xmlNodePtr n, const og_component *c)
+static void write_finpoints(xmlNodePtr n, const og_rocket *rk, uint16_t k)
 {
     xmlNodePtr fp = child(n, "finpoints"), p;
-    int i;
+    int i, count;
+    const og_fin_point *pts = og_rocket_fin_points(rk, k, &count);
     char ind[64];
     if (!fp)
         fp = add_element(n, "finpoints", NULL);
@@ -253,10 +278,10 @@ static void write_finpoints(xmlNodePtr n, const og_component *c)
         xmlFreeNode(p);
     }
     indent_of(n, ind, sizeof ind);
-    for (i = 0; i < c->u.fins.point_count; i++) {
+    for (i = 0; i < count; i++) {
         char bx[40], by[40];
-        og_ork_format_real(bx, sizeof bx, (double)c->u.fins.points[i].x);
-        og_ork_format_real(by, sizeof by, (double)c->u.fins.points[i].y);
+        og_ork_format_real(bx, sizeof bx, (double)pts[i].x);
+        og_ork_format_real(by, sizeof by, (double)pts[i].y);
         xmlAddChild(fp, xmlNewText((const xmlChar *)ind));
         xmlAddChild(fp, xmlNewText((const xmlChar *)"  "));
         p = xmlNewChild(fp, NULL, (const xmlChar *)"point", NULL);
@@ -266,21 +291,33 @@ static void write_finpoints(xmlNodePtr n, const og_component *c)
     xmlAddChild(fp, xmlNewText((const xmlChar *)ind));
 }
 
-/* Writes the fields of c that differ from old (all of them when old is NULL). */
-static void write_component(xmlNodePtr n, const og_component *c, const og_component *old, int new_style)
+/* Whether the outlines of component k differ between two designs. */
+static int outline_differs(const og_rocket *ra, const og_rocket *rb, uint16_t k)
 {
+    int na, nb;
+    const og_fin_point *a = og_rocket_fin_points(ra, k, &na), *b = og_rocket_fin_points(rb, k, &nb);
+    return na != nb || (na > 0 && memcmp(a, b, (size_t)na * sizeof *a) != 0);
+}
+
+/* Writes the fields of component k that differ from old (a component of the design as loaded, lk:
+ * all of them when old is NULL). */
+static void write_component(xmlNodePtr n, const og_rocket *rk, uint16_t k, const og_rocket *lk,
+                            const og_component *old, int new_style)
+{
+    const og_component *c = &rk->components[k];
     int t;
-    if (!old || strcmp(old->name, c->name))
-        set_element(n, "name", c->name);
+    if (!old || strcmp(og_rocket_text(lk, old->name), og_rocket_text(rk, c->name)))
+        set_element(n, "name", og_rocket_text(rk, c->name));
     if (c->kind != OG_KIND_ROCKET && c->kind != OG_KIND_STAGE &&
-        (!old || old->position.method != c->position.method || old->position.offset != c->position.offset))
+        (!old || old->axial_method != c->axial_method || old->axial_offset != c->axial_offset))
         write_position(n, c, new_style);
     if (c->kind != OG_KIND_ROCKET && c->kind != OG_KIND_STAGE &&
-        (!old || memcmp(&old->material, &c->material, sizeof c->material)))
-        write_material(n, "material", &c->material);
+        (!old || material_differs(lk, &old->material, rk, &c->material)))
+        write_material(n, "material", &c->material, og_rocket_text(rk, c->material.name));
     if (c->kind == OG_KIND_PARACHUTE &&
-        (!old || memcmp(&old->u.parachute.line_material, &c->u.parachute.line_material, sizeof c->u.parachute.line_material)))
-        write_material(n, "linematerial", &c->u.parachute.line_material);
+        (!old || material_differs(lk, &old->u.parachute.line_material, rk, &c->u.parachute.line_material)))
+        write_material(n, "linematerial", &c->u.parachute.line_material,
+                       og_rocket_text(rk, c->u.parachute.line_material.name));
     if ((c->kind == OG_KIND_TRAPEZOID_FINS || c->kind == OG_KIND_ELLIPTICAL_FINS || c->kind == OG_KIND_FREEFORM_FINS)) {
         char buf[40];
         if (!old || old->u.fins.fillet_density != c->u.fins.fillet_density) {
@@ -288,8 +325,7 @@ static void write_component(xmlNodePtr n, const og_component *c, const og_compon
             memset(&fm, 0, sizeof fm);
             fm.type = OG_MATERIAL_BULK;
             fm.density = c->u.fins.fillet_density;
-            og_copy_str(fm.name, sizeof fm.name, "Fillet");
-            write_material(n, "filletmaterial", &fm);
+            write_material(n, "filletmaterial", &fm, "Fillet");
         }
         if (!old || old->u.fins.tab_position != c->u.fins.tab_position) {
             xmlNodePtr e;
@@ -300,10 +336,8 @@ static void write_component(xmlNodePtr n, const og_component *c, const og_compon
                 xmlSetProp(e, (const xmlChar *)"relativeto", (const xmlChar *)"front");
         }
     }
-    if (c->kind == OG_KIND_FREEFORM_FINS &&
-        (!old || old->u.fins.point_count != c->u.fins.point_count ||
-         memcmp(old->u.fins.points, c->u.fins.points, sizeof c->u.fins.points)))
-        write_finpoints(n, c);
+    if (c->kind == OG_KIND_FREEFORM_FINS && (!old || outline_differs(rk, lk, k)))
+        write_finpoints(n, rk, k);
     for (t = 0; t < 2; t++) {
         const og_field *f;
         for (f = og_ork_fields(c->kind, t == 0); f->element; f++) {
@@ -330,6 +364,17 @@ static void write_component(xmlNodePtr n, const og_component *c, const og_compon
     }
 }
 
+/* Whether two motor slots differ, each with its design's text. */
+static int slot_differs(const og_rocket *ra, const og_motor_slot *a, const og_rocket *rb, const og_motor_slot *b)
+{
+    return a->mount != b->mount || a->ignition_event != b->ignition_event ||
+           memcmp(&a->delay, &b->delay, sizeof a->delay) != 0 ||
+           memcmp(&a->ignition_delay, &b->ignition_delay, sizeof a->ignition_delay) != 0 ||
+           strcmp(og_rocket_text(ra, a->manufacturer), og_rocket_text(rb, b->manufacturer)) != 0 ||
+           strcmp(og_rocket_text(ra, a->designation), og_rocket_text(rb, b->designation)) != 0 ||
+           strcmp(og_rocket_text(ra, a->digest), og_rocket_text(rb, b->digest)) != 0;
+}
+
 static void write_motors(og_ork *ork, uint16_t k, xmlNodePtr n)
 {
     const og_rocket *rk = &ork->rocket;
@@ -348,10 +393,12 @@ static void write_motors(og_ork *ork, uint16_t k, xmlNodePtr n)
         for (ci = 0; !changed && ci < rk->config_count; ci++) {
             const og_config *a = &rk->configs[ci], *b = &ork->loaded.configs[ci];
             int s;
-            if (a->slot_count != b->slot_count || strcmp(a->id, b->id))
+            if (a->slot_count != b->slot_count ||
+                strcmp(og_rocket_text(rk, a->id), og_rocket_text(&ork->loaded, b->id)))
                 changed = 1;
             for (s = 0; !changed && s < a->slot_count; s++)
-                if ((a->slots[s].mount == k || b->slots[s].mount == k) && memcmp(&a->slots[s], &b->slots[s], sizeof a->slots[s]))
+                if ((a->slots[s].mount == k || b->slots[s].mount == k) &&
+                    slot_differs(rk, &a->slots[s], &ork->loaded, &b->slots[s]))
                     changed = 1;
         }
     }
@@ -363,7 +410,7 @@ static void write_motors(og_ork *ork, uint16_t k, xmlNodePtr n)
     }
     if (!m)
         m = add_element(n, "motormount", NULL);
-    set_element(m, "ignitionevent", og_ork_event_name(mm->ignition_event));
+    set_element(m, "ignitionevent", og_ork_event_name((og_event_kind)mm->ignition_event));
     og_ork_format_real(buf, sizeof buf, (double)mm->ignition_delay);
     set_element(m, "ignitiondelay", buf);
     og_ork_format_real(buf, sizeof buf, (double)mm->overhang);
@@ -379,12 +426,12 @@ static void write_motors(og_ork *ork, uint16_t k, xmlNodePtr n)
             if (sl->mount != k)
                 continue;
             e = add_element(m, "motor", NULL);
-            set_text_attr(e, "configid", cf->id);
+            set_text_attr(e, "configid", og_rocket_text(rk, cf->id));
             add_element(e, "type", "single");
-            add_element(e, "manufacturer", sl->manufacturer);
-            if (sl->digest[0])
-                add_element(e, "digest", sl->digest);
-            add_element(e, "designation", sl->designation);
+            add_element(e, "manufacturer", og_rocket_text(rk, sl->manufacturer));
+            if (sl->digest != OG_TEXT_EMPTY)
+                add_element(e, "digest", og_rocket_text(rk, sl->digest));
+            add_element(e, "designation", og_rocket_text(rk, sl->designation));
             if (sl->delay < 0)
                 og_copy_str(buf, sizeof buf, "none");
             else
@@ -392,8 +439,8 @@ static void write_motors(og_ork *ork, uint16_t k, xmlNodePtr n)
             add_element(e, "delay", buf);
             if (sl->ignition_event != OG_EVENT_AUTOMATIC || sl->ignition_delay != 0) {
                 e = add_element(m, "ignitionconfiguration", NULL);
-                set_text_attr(e, "configid", cf->id);
-                add_element(e, "ignitionevent", og_ork_event_name(sl->ignition_event));
+                set_text_attr(e, "configid", og_rocket_text(rk, cf->id));
+                add_element(e, "ignitionevent", og_ork_event_name((og_event_kind)sl->ignition_event));
                 og_ork_format_real(buf, sizeof buf, (double)sl->ignition_delay);
                 add_element(e, "ignitiondelay", buf);
             }
@@ -515,7 +562,7 @@ static void write_simulations(og_ork *ork, int design_changed)
         xmlNodePtr n = ork->sim_nodes[i];
         const og_ork_sim *old = n && ork->loaded_sims ? &ork->loaded_sims[i] : NULL;
         if (s->config >= 0 && s->config < ork->rocket.config_count)
-            og_copy_str(s->config_id, sizeof s->config_id, ork->rocket.configs[s->config].id);
+            og_copy_str(s->config_id, sizeof s->config_id, og_rocket_text(&ork->rocket, ork->rocket.configs[s->config].id));
         if (!n) {
             xmlNodePtr cond;
             if (!sims)
@@ -560,7 +607,7 @@ static void write_simulations(og_ork *ork, int design_changed)
 
 og_status og_ork_update_tree(og_ork *ork, og_error *err)
 {
-    int design_changed = memcmp(&ork->rocket, &ork->loaded, sizeof ork->rocket) != 0;
+    int design_changed = !og_rocket_equal(&ork->rocket, &ork->loaded);
     og_rocket *rk = &ork->rocket;
     uint16_t k;
     int new_style = strcmp(ork->version, "1.0") && strncmp(ork->version, "1.0.", 4);
@@ -583,8 +630,8 @@ og_status og_ork_update_tree(og_ork *ork, og_error *err)
         }
     }
     /* the rocket's own fields */
-    if (strcmp(rk->name, ork->loaded.name))
-        set_element(ork->rocket_node, "name", rk->name);
+    if (strcmp(og_rocket_text(rk, rk->name), og_rocket_text(&ork->loaded, ork->loaded.name)))
+        set_element(ork->rocket_node, "name", og_rocket_text(rk, rk->name));
     if (rk->reference_type != ork->loaded.reference_type || ork->loaded.count == 0)
         set_element(ork->rocket_node, "referencetype",
                     rk->reference_type == OG_REFERENCE_NOSECONE ? "nosecone"
@@ -597,9 +644,9 @@ og_status og_ork_update_tree(og_ork *ork, og_error *err)
     /* new configurations */
     for (i = ork->loaded.config_count; i < rk->config_count; i++) {
         xmlNodePtr e = add_element(ork->rocket_node, "motorconfiguration", NULL);
-        set_text_attr(e, "configid", rk->configs[i].id);
-        if (rk->configs[i].name[0])
-            add_element(e, "name", rk->configs[i].name);
+        set_text_attr(e, "configid", og_rocket_text(rk, rk->configs[i].id));
+        if (rk->configs[i].name != OG_TEXT_EMPTY)
+            add_element(e, "name", og_rocket_text(rk, rk->configs[i].name));
         ork->config_nodes[i] = e;
     }
     /* the default configuration */
@@ -617,11 +664,12 @@ og_status og_ork_update_tree(og_ork *ork, og_error *err)
         xmlNodePtr n = ork->nodes[k], subs = subcomponents_of(ork, c->parent);
         int fresh = !n;
         if (!subs)
-            return og_error_set(err, OG_ERR_STATE, "component '%s' has a parent with no element", c->name);
+            return og_error_set(err, OG_ERR_STATE, "component '%s' has a parent with no element",
+                                og_rocket_text(rk, c->name));
         if (fresh) {
             char ind[64];
             indent_of(subs, ind, sizeof ind);
-            n = xmlNewNode(NULL, (const xmlChar *)og_kind_name(c->kind));
+            n = xmlNewNode(NULL, (const xmlChar *)og_kind_name((og_kind)c->kind));
             ork->nodes[k] = n;
             if (subs->last && subs->last->type == XML_TEXT_NODE)
                 xmlAddPrevSibling(subs->last, n);
@@ -636,7 +684,7 @@ og_status og_ork_update_tree(og_ork *ork, og_error *err)
             xmlUnlinkNode(n);
             xmlAddChild(subs, n);
         }
-        write_component(n, c, fresh ? NULL : &ork->loaded.components[k], new_style);
+        write_component(n, rk, k, &ork->loaded, fresh ? NULL : &ork->loaded.components[k], new_style);
         if (c->kind == OG_KIND_BODY_TUBE || c->kind == OG_KIND_INNER_TUBE)
             write_motors(ork, k, n);
     }

@@ -166,17 +166,20 @@ static void op_table_field(og_rocket *r, input *in)
     case OG_F_BOOL:
         base[f->offset] = (uint8_t)byte(in);
         break;
-    case OG_F_INT:
+    case OG_F_INT: {
+        int v = int_value(in);
+        memcpy(base + f->offset, &v, sizeof v);
+        break;
+    }
+    case OG_F_U8:
     case OG_F_SHAPE:
     case OG_F_SECTION:
     case OG_F_CLUSTER:
     case OG_F_EVENT:
     case OG_F_MASSTYPE:
-    case OG_F_FINISH: {
-        int v = int_value(in);
-        memcpy(base + f->offset, &v, sizeof v); /* enums are int-sized here */
+    case OG_F_FINISH:
+        base[f->offset] = (uint8_t)int_value(in); /* small numbers and enums are uint8_t */
         break;
-    }
     }
 }
 
@@ -185,10 +188,10 @@ static void op_other_field(og_rocket *r, input *in)
     og_component *c = &r->components[pick(r, byte(in))];
     unsigned which = byte(in);
     switch (which % 12) {
-    case 0: set_real(&c->position.offset, real_value(in)); break;
-    case 1: c->position.method = (og_axial_method)int_value(in); break;
+    case 0: set_real(&c->axial_offset, real_value(in)); break;
+    case 1: c->axial_method = (uint8_t)int_value(in); break;
     case 2: set_real(&c->material.density, real_value(in)); break;
-    case 3: c->material.type = (og_material_type)int_value(in); break;
+    case 3: c->material.type = (uint8_t)int_value(in); break;
     case 4:
         c->override.mass_enabled = (uint8_t)(byte(in) & 1);
         c->override.mass_subcomponents = (uint8_t)(byte(in) & 1);
@@ -205,22 +208,35 @@ static void op_other_field(og_rocket *r, input *in)
         set_real(&c->override.cd, real_value(in));
         break;
     case 7:
-        if (c->kind == OG_KIND_FREEFORM_FINS || c->kind == OG_KIND_TRAPEZOID_FINS) {
-            unsigned i = byte(in) % OG_MAX_FIN_POINTS;
-            set_real(&c->u.fins.points[i].x, real_value(in));
-            set_real(&c->u.fins.points[i].y, real_value(in));
+        if (c->kind == OG_KIND_FREEFORM_FINS && r->fin_point_count > 0) {
+            /* a point of the design's pool, of this outline or another */
+            unsigned i = (c->u.fins.point_first + byte(in) % OG_MAX_FIN_POINTS) % r->fin_point_count;
+            set_real(&r->fin_points[i].x, real_value(in));
+            set_real(&r->fin_points[i].y, real_value(in));
         }
         break;
     case 8:
-        if (c->kind == OG_KIND_FREEFORM_FINS)
-            c->u.fins.point_count = int_value(in);
+        if (c->kind == OG_KIND_FREEFORM_FINS) {
+            /* a new outline through the API, or a count the pool may not back */
+            if (byte(in) & 1) {
+                og_fin_point p[OG_MAX_FIN_POINTS];
+                unsigned n = byte(in) % (OG_MAX_FIN_POINTS + 1), i;
+                for (i = 0; i < n; i++) {
+                    set_real(&p[i].x, real_value(in));
+                    set_real(&p[i].y, real_value(in));
+                }
+                if (og_rocket_set_fin_points(r, (uint16_t)(c - r->components), p, (int)n, NULL) != OG_OK)
+                    return; /* more than the pool holds: the outline stays */
+            } else
+                c->u.fins.point_count = (uint16_t)int_value(in);
+        }
         break;
     case 9: {
         og_motor_mount *m = c->kind == OG_KIND_BODY_TUBE ? &c->u.body_tube.mount
                             : c->kind == OG_KIND_INNER_TUBE ? &c->u.ring.mount : NULL;
         if (m) {
             m->is_mount = (uint8_t)(byte(in) & 1);
-            m->ignition_event = (og_event_kind)int_value(in);
+            m->ignition_event = (uint8_t)int_value(in);
             set_real(&m->ignition_delay, real_value(in));
             set_real(&m->overhang, real_value(in));
         }
@@ -258,17 +274,20 @@ static void op_raw(og_rocket *r, input *in)
 
 static void op_name(og_rocket *r, input *in)
 {
-    og_component *c = &r->components[pick(r, byte(in))];
-    unsigned n = byte(in) % OG_MAX_NAME, i;
+    uint16_t k = pick(r, byte(in));
+    char name[OG_MAX_NAME * 2];
+    unsigned n = byte(in) % sizeof name, i;
     for (i = 0; i < n; i++)
-        c->name[i] = (char)(1 + byte(in) % 255); /* any byte but NUL: not necessarily UTF-8 */
-    c->name[n] = 0;
+        name[i] = (char)(1 + byte(in) % 255); /* any byte but NUL: not necessarily UTF-8 */
+    name[n] = 0;
+    if (og_rocket_set_name(r, k, name, NULL) != OG_OK)
+        return; /* the text pool is full: the name stays */
 }
 
 static void op_rocket(og_rocket *r, og_launch *l, input *in)
 {
     switch (byte(in) % 10) {
-    case 0: r->reference_type = (og_reference_type)int_value(in); break;
+    case 0: r->reference_type = (uint8_t)int_value(in); break;
     case 1: set_real(&r->custom_reference_length, real_value(in)); break;
     case 2: set_real(&l->wind_speed, real_value(in) * 100); break; /* up to gales of 200 m/s and more */
     case 3: set_real(&l->wind_turbulence, real_value(in)); break;
@@ -406,13 +425,12 @@ static void fly(og_rocket *r, og_launch *l, input *in, int strict)
             (c->kind == OG_KIND_BODY_TUBE && c->u.body_tube.mount.is_mount))
             break;
     }
-    if (k != OG_NONE && og_rocket_add_config(r, "fuzz", &config) == OG_OK) {
+    if (k != OG_NONE && og_rocket_add_config(r, "fuzz", &config, NULL) == OG_OK) {
         memset(&slot, 0, sizeof slot);
-        strcpy(slot.manufacturer, "Fuzz");
-        strcpy(slot.designation, "F1");
         slot.delay = (og_real)(byte(in) & 1 ? 3 : -1);
         slot.ignition_event = OG_EVENT_AUTOMATIC;
-        if (og_rocket_set_motor(r, config, k, &slot) != OG_OK)
+        if (og_rocket_set_motor(r, config, k, &slot) != OG_OK ||
+            og_rocket_set_motor_names(r, config, k, "Fuzz", "F1", NULL, NULL) != OG_OK)
             config = -1;
         else
             for (i = 0; i < r->configs[config].slot_count; i++)

@@ -50,12 +50,13 @@ int main(void)
     for (i = 0; i < sizeof curve / sizeof curve[0]; i++)
         if (og_motor_add_point(&motor, (og_real)curve[i][0], (og_real)curve[i][1], &err))
             return 1;
-    if (og_motor_finish(&motor, &err) || og_example_simple(&rocket) || og_rocket_add_config(&rocket, "c6-5", &config))
+    if (og_motor_finish(&motor, &err) || og_example_simple(&rocket) || og_rocket_add_config(&rocket, "c6-5", &config, &err))
         return 1;
     memset(&slot, 0, sizeof slot);
     slot.delay = 5;
     slot.ignition_event = OG_EVENT_AUTOMATIC;
     if (og_rocket_set_motor(&rocket, config, og_rocket_find(&rocket, "Motor mount"), &slot) ||
+        og_rocket_set_motor_names(&rocket, config, og_rocket_find(&rocket, "Motor mount"), "Estes", "C6", NULL, &err) ||
         og_model_compile(&model, &rocket, config, motors, &err))
         return 1;
     og_launch_defaults(&launch);

@@ -1,7 +1,11 @@
-/* A small configuration for a flight computer: 24 components, 32 curve points, two stages. */
+/* A small configuration for a flight computer: 24 components, 32 curve points, two stages. The
+ * design's pools are sized for what a flight computer flies (og_example_simple and designs of that
+ * size: its text takes about 70 bytes, one free-form fin set of 8 points fits twice). */
 #define OG_MAX_COMPONENTS 24
 #define OG_MAX_CURVE_POINTS 32
 #define OG_MAX_FIN_POINTS 8
+#define OG_MAX_FIN_POINTS_TOTAL 16
+#define OG_MAX_TEXT 256
 #define OG_MAX_STAGES 2
 #define OG_MAX_CONFIGS 2
 #define OG_MAX_MOUNTS 2
