@@ -2,6 +2,7 @@
 # 'io+reference' is run twice: with no argument (suite io) and with 'reference' (suite reference).
 test_table = [
   ['component', files('test_component.c'), 'core', false],
+  ['pool', files('test_pool.c'), 'core', false],
   ['geometry', files('test_geometry.c'), 'core', false],
   ['mass', files('test_mass.c'), 'core', false],
   ['atmosphere', files('test_atmosphere.c'), 'core', false],

@@ -593,6 +593,87 @@ static void test_too_many_components(void **state)
     free(text);
 }
 
+/* The name of component i of the big design: `len` characters, unique by i. */
+static void big_name(char *buf, int i, size_t len)
+{
+    size_t k;
+    snprintf(buf, len + 1, "Component %03d ", i);
+    for (k = strlen(buf); k < len; k++)
+        buf[k] = (char)('a' + (int)(k % 26));
+    buf[len] = 0;
+}
+
+/* A design of OG_MAX_COMPONENTS components: the rocket, a stage, a nose cone, a body tube and mass
+ * components in the tube, each named big_name(i, long_len) for i < n_long, else big_name(i, len). */
+static char *big_design(size_t len, int n_long, size_t long_len)
+{
+    size_t cap = (size_t)OG_MAX_COMPONENTS * (200 + long_len + len) + 1000, n = 0;
+    char *text = malloc(cap), name[256];
+    int i;
+    assert_non_null(text);
+    big_name(name, 0, n_long > 0 ? long_len : len);
+    n += (size_t)sprintf(text + n, "<openrocket version=\"1.10\"><rocket><name>%s</name><subcomponents>", name);
+    for (i = 1; i < OG_MAX_COMPONENTS; i++) {
+        big_name(name, i, i < n_long ? long_len : len);
+        if (i == 1)
+            n += (size_t)sprintf(text + n, "<stage><name>%s</name><subcomponents>", name);
+        else if (i == 2)
+            n += (size_t)sprintf(text + n, "<nosecone><name>%s</name><length>0.1</length><aftradius>0.02</aftradius>"
+                                           "<thickness>0.002</thickness><shape>ogive</shape></nosecone>", name);
+        else if (i == 3)
+            n += (size_t)sprintf(text + n, "<bodytube><name>%s</name><length>1</length><radius>0.02</radius>"
+                                           "<thickness>0.001</thickness><subcomponents>", name);
+        else
+            n += (size_t)sprintf(text + n, "<masscomponent><name>%s</name><mass>0.001</mass></masscomponent>", name);
+    }
+    sprintf(text + n, "</subcomponents></bodytube></subcomponents></stage></subcomponents></rocket></openrocket>");
+    return text;
+}
+
+/* GIVEN a design of OG_MAX_COMPONENTS (96) components, each with a name of its own, five of them 60
+ * characters long (past the 47 bytes a name had before the text pool) and the others 20 THEN it loads
+ * within the default limits, every name whole, and saves and loads again the same. WHEN the names
+ * are 40 characters each (96 x 41 bytes, more than OG_MAX_TEXT) THEN OG_ERR_FULL naming OG_MAX_TEXT and
+ * the element that did not fit */
+static void test_many_long_names(void **state)
+{
+    char *text = big_design(20, 5, 60), name[256], path[300];
+    og_ork *o, *again;
+    og_error err;
+    og_rocket *r;
+    uint16_t k;
+    int i = 0;
+    (void)state;
+    assert_true(96 * 21 + 5 * 40 < OG_MAX_TEXT); /* what the test needs of the limits */
+    if (og_ork_load_memory(text, strlen(text), "names.ork", &o, &err) != OG_OK)
+        fail_msg("%s", err.message);
+    free(text);
+    r = og_ork_rocket(o);
+    assert_int_equal(r->count, OG_MAX_COMPONENTS);
+    for (k = OG_ROOT; k != OG_NONE; k = og_rocket_next(r, k, NULL), i++) {
+        big_name(name, i, i < 5 ? 60 : 20);
+        assert_string_equal(og_rocket_text(r, r->components[k].name), name);
+    }
+    assert_int_equal(i, OG_MAX_COMPONENTS);
+    assert_int_equal(r->text_used, 1 + 5 * 61 + (OG_MAX_COMPONENTS - 5) * 21);
+    snprintf(path, sizeof path, "%s/names.ork", tmpdir);
+    assert_int_equal(og_ork_save(o, path, &err), OG_OK);
+    assert_int_equal(og_ork_load(path, &again, &err), OG_OK);
+    assert_true(og_rocket_equal(og_ork_rocket(o), og_ork_rocket(again)));
+    assert_memory_equal(og_ork_rocket(o), og_ork_rocket(again), sizeof(og_rocket));
+    og_ork_free(again);
+    og_ork_free(o);
+
+    assert_true(OG_MAX_COMPONENTS * 41 > OG_MAX_TEXT);
+    text = big_design(40, 0, 40);
+    assert_int_equal(og_ork_load_memory(text, strlen(text), "names.ork", &o, &err), OG_ERR_FULL);
+    print_message("%s\n", err.message);
+    assert_non_null(strstr(err.message, "OG_MAX_TEXT"));
+    assert_non_null(strstr(err.message, "masscomponent["));
+    assert_non_null(strstr(err.where, "/name"));
+    free(text);
+}
+
 /* ---- reference designs ---- */
 
 static const char *designs[] = {
@@ -854,6 +935,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_zip_bad_later_entry),
         cmocka_unit_test(test_no_external_entities),
         cmocka_unit_test(test_too_many_components),
+        cmocka_unit_test(test_many_long_names),
     };
     const struct CMUnitTest reference_tests[] = {
         cmocka_unit_test(test_reference_spot_checks),

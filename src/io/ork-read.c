@@ -1063,6 +1063,16 @@ static og_status read_fields(reader *r, xmlNodePtr n, og_component *c, read_extr
     return OG_OK;
 }
 
+/* Fails naming child element `field` of n (its path and line) with the reason given. */
+static og_status fail_at(reader *r, og_status st, xmlNodePtr n, const char *field, const char *why)
+{
+    size_t old = push_field(r, field);
+    xmlNodePtr e = child(n, field);
+    st = fail(r, st, e ? e : n, "%s", why);
+    r->path[old] = 0;
+    return st;
+}
+
 /* Puts c into the design under parent, with the names and outline read. */
 static og_status add_component(reader *r, xmlNodePtr n, const og_component *c, uint16_t parent, const read_extra *x,
                                uint16_t *index)
@@ -1077,14 +1087,14 @@ static og_status add_component(reader *r, xmlNodePtr n, const og_component *c, u
         return fail(r, st, n, "%s", aerr.message);
     added = &rk->components[*index];
     if (x->texts[0] && (st = og_rocket_set_name(rk, *index, x->texts[0], &aerr)) != OG_OK)
-        return fail(r, st, child(n, "name"), "%s", aerr.message);
+        return fail_at(r, st, n, "name", aerr.message);
     if (x->texts[1] && (st = og_rocket_set_text(rk, &added->material.name, x->texts[1], &aerr)) != OG_OK)
-        return fail(r, st, child(n, "material"), "%s", aerr.message);
+        return fail_at(r, st, n, "material", aerr.message);
     if (x->texts[2] && added->kind == OG_KIND_PARACHUTE &&
         (st = og_rocket_set_text(rk, &added->u.parachute.line_material.name, x->texts[2], &aerr)) != OG_OK)
-        return fail(r, st, child(n, "linematerial"), "%s", aerr.message);
+        return fail_at(r, st, n, "linematerial", aerr.message);
     if (x->n_points >= 0 && (st = og_rocket_set_fin_points(rk, *index, x->points, x->n_points, &aerr)) != OG_OK)
-        return fail(r, st, child(n, "finpoints"), "%s", aerr.message);
+        return fail_at(r, st, n, "finpoints", aerr.message);
     /* tab position relative to the front of the root chord */
     if (added->kind == OG_KIND_TRAPEZOID_FINS || added->kind == OG_KIND_ELLIPTICAL_FINS ||
         added->kind == OG_KIND_FREEFORM_FINS) {
