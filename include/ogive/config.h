@@ -24,8 +24,8 @@ typedef double og_real;
 #endif
 
 /* Components in one design, the rocket root and its stages included. Each costs
- * sizeof(og_component) bytes in og_rocket: 104 with float, 184 with double (names and fin outlines
- * are not in it: see OG_MAX_TEXT and OG_MAX_FIN_POINTS_TOTAL), and in og_layout and the TUI's tables. */
+ * sizeof(og_component) bytes in og_rocket: 100 with float, 184 with double (names and fin outlines
+ * are not in it: see OG_MAX_TEXT and OG_MAX_FIN_POINTS_TOTAL), and a placement in og_layout. */
 #ifndef OG_MAX_COMPONENTS
 #define OG_MAX_COMPONENTS 96
 #endif
@@ -46,8 +46,10 @@ typedef double og_real;
 /* Bytes of all the text of one design together (og_rocket.text): the names of the components, of
  * their materials and of the design, the configurations' ids (a UUID takes 37 bytes) and names, the
  * motors' manufacturers, designations and digests (33 bytes). Each string is stored once, with its
- * NUL; the library's built-in names ("Body tube", "Cardboard" ...) take none. Costs its value in
- * og_rocket. OpenRocket's example designs use 400 to 1000 bytes. At most 32767 (og_text_ref). */
+ * NUL; the library's built-in names ("Body tube", "Cardboard", "Estes" ...) take none. Costs its
+ * value in og_rocket. OpenRocket's example designs use 400 to 1000 bytes; the default leaves 96
+ * components an average of 24 bytes each. At most 32767 (og_text_ref). With the defaults and float,
+ * og_rocket is 14936 bytes: 96 components of 100, 8 configurations of 268, 96 fin points of 8, this. */
 #ifndef OG_MAX_TEXT
 #define OG_MAX_TEXT 2400
 #endif
@@ -64,12 +66,15 @@ typedef double og_real;
 #define OG_MAX_NAME 48
 #endif
 
-/* Motor configurations of one design (OpenRocket's "flight configurations"). */
+/* Motor configurations of one design (OpenRocket's "flight configurations"). Each costs
+ * sizeof(og_config) bytes in og_rocket: 12 + 20 per mount slot + 12 per event with float (268 with
+ * the default limits), 464 with double. */
 #ifndef OG_MAX_CONFIGS
 #define OG_MAX_CONFIGS 8
 #endif
 
-/* Motor mounts of one design that can hold a motor (body tubes and inner tubes marked as mounts). */
+/* Motor mounts of one design that can hold a motor (body tubes and inner tubes marked as mounts). Each
+ * costs a motor slot (20 bytes with float, 32 with double) in every configuration. */
 #ifndef OG_MAX_MOUNTS
 #define OG_MAX_MOUNTS 8
 #endif
@@ -86,7 +91,8 @@ typedef double og_real;
 #endif
 
 /* Per-configuration recovery deployment and stage separation settings of one motor configuration
- * (OpenRocket's deploymentconfiguration / separationconfiguration). Each costs about 16 bytes. */
+ * (OpenRocket's deploymentconfiguration / separationconfiguration). Each costs 12 bytes with float,
+ * 24 with double, in every configuration. */
 #ifndef OG_MAX_CONFIG_EVENTS
 #define OG_MAX_CONFIG_EVENTS 8
 #endif

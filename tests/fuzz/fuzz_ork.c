@@ -86,8 +86,12 @@ void og_fuzz_ork(const uint8_t *data, size_t size)
         oracle("what the writer wrote does not load", &err);
     if (og_ork_container(again) != og_ork_container(ork))
         oracle("the container changed in a round trip", NULL);
-    if (memcmp(og_ork_rocket(again), og_ork_rocket(ork), sizeof(og_rocket)) != 0)
+    /* the same design: every parameter, name and outline (og_rocket_equal); the pools fill in the
+     * order of the elements, which the writer keeps, so the bytes are the same too */
+    if (!og_rocket_equal(og_ork_rocket(again), og_ork_rocket(ork)))
         oracle("the design changed in a round trip", NULL);
+    if (memcmp(og_ork_rocket(again), og_ork_rocket(ork), sizeof(og_rocket)) != 0)
+        oracle("the design's pools are laid out differently after a round trip", NULL);
     og_ork_free(again);
     free(out);
     og_ork_free(ork);
