@@ -881,7 +881,8 @@ static void test_non_utf8_names(void **state)
         uint16_t k;
         assert_int_equal(og_example_simple(&design_), OG_OK);
         k = og_rocket_find(&design_, "Nose cone");
-        assert_int_equal(og_rocket_set_name(&design_, k, "Fus\xe9" "e \x01\x1b[31m \xff\xfe \xed\xa0\x80 end", &err), OG_OK);
+        assert_int_equal(og_rocket_set_name(&design_, k, "Fus\xe9" "e \x01\x1b[31m \xff\xfe \xed\xa0\x80 end", &err),
+                         OG_OK);
         assert_int_equal(og_rocket_set_name(&design_, OG_ROOT, "Ok \xc3\xa9", &err), OG_OK);
         assert_int_equal(og_ork_create(&design_, &o, &err), OG_OK);
         snprintf(path, sizeof path, "%s/names-%d.ork", tmpdir, c);

@@ -513,7 +513,8 @@ static int paste_component(og_tui *t)
         parent = r->components[sel].parent;
         before = r->components[sel].next_sibling;
     } else {
-        og_tui_message(t, 1, "a %s cannot go in or after %s", og_kind_name(kind), og_rocket_text(r, r->components[sel].name));
+        og_tui_message(t, 1, "a %s cannot go in or after %s", og_kind_name(kind),
+                       og_rocket_text(r, r->components[sel].name));
         return OG_TUI_REDRAW;
     }
     e = copy_design(t);
@@ -530,7 +531,8 @@ static int paste_component(og_tui *t)
     select_component(t, added);
     og_doc_end_edit(t);
     free(e);
-    og_tui_message(t, 0, "pasted %s in %s", og_rocket_text(clip, clip->components[t->design.clip_root].name), og_rocket_text(r, r->components[parent].name));
+    og_tui_message(t, 0, "pasted %s in %s", og_rocket_text(clip, clip->components[t->design.clip_root].name),
+                   og_rocket_text(r, r->components[parent].name));
     return OG_TUI_REDRAW;
 }
 
@@ -566,7 +568,8 @@ static int accept_rename(og_tui *t, const char *text)
 static int rename_component(og_tui *t)
 {
     uint16_t k = t->design.selected;
-    og_prompt_open(t, "New name", og_rocket_text(rocket(t), k == OG_ROOT ? rocket(t)->name : rocket(t)->components[k].name),
+    og_prompt_open(t, "New name",
+                   og_rocket_text(rocket(t), k == OG_ROOT ? rocket(t)->name : rocket(t)->components[k].name),
                    accept_rename);
     return OG_TUI_REDRAW;
 }
@@ -590,7 +593,8 @@ static int accept_find(og_tui *t, const char *text)
     start = tree_index(r, t->design.selected);
     for (i = 1; i <= n; i++) {
         uint16_t k = rows[(start + i) % n];
-        if (contains(og_rocket_text(r, r->components[k].name), text) || contains(og_kind_name(r->components[k].kind), text)) {
+        if (contains(og_rocket_text(r, r->components[k].name), text) ||
+            contains(og_kind_name((og_kind)r->components[k].kind), text)) {
             select_component(t, k);
             t->design.focus = 0;
             og_tui_message(t, 0, "found %s", og_rocket_text(r, r->components[k].name));

@@ -181,7 +181,8 @@ static const og_motor *highlighted(og_tui *t)
         size_t k;
         if (!sl || sl->designation == OG_TEXT_EMPTY)
             return NULL;
-        k = sl->digest != OG_TEXT_EMPTY ? og_motordb_find_digest(t->db, og_rocket_text(r, sl->digest)) : OG_MOTORDB_NONE;
+        k = sl->digest != OG_TEXT_EMPTY ? og_motordb_find_digest(t->db, og_rocket_text(r, sl->digest))
+                                        : OG_MOTORDB_NONE;
         if (k == OG_MOTORDB_NONE)
             k = og_motordb_find(t->db, og_rocket_text(r, sl->manufacturer), og_rocket_text(r, sl->designation));
         return k == OG_MOTORDB_NONE ? NULL : og_motordb_get(t->db, k);
@@ -660,7 +661,8 @@ void motors_draw(og_tui *t, og_area a)
                 snprintf(motor, sizeof motor, "%s %s-%g", maker, og_rocket_text(r, sl->designation), (double)sl->delay);
         } else
             snprintf(motor, sizeof motor, "(empty)");
-        snprintf(buf, sizeof buf, "%s%s %s: %s", i == s->mount_row ? ">" : " ", og_rocket_text(r, r->components[m[i]].name),
+        snprintf(buf, sizeof buf, "%s%s %s: %s", i == s->mount_row ? ">" : " ",
+                 og_rocket_text(r, r->components[m[i]].name),
                  og_unit_format(&t->units, OG_U_LENGTH, mount_diameter(t, m[i]), 1, a1, sizeof a1), motor);
         og_put(t, y, left.left, left.cols, i == s->mount_row ? (s->focus == 1 ? R_SELECT : R_SELECT_DIM) : R_NORMAL, 1,
                buf);

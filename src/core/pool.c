@@ -136,9 +136,9 @@ og_status og_pool_check(const og_rocket *r, og_error *err)
         /* name the component whose text it is */
         for (k = 0; k < OG_MAX_COMPONENTS; k++) {
             const og_component *c = &r->components[k];
-            if (c->kind != OG_KIND_NONE && (!og_pool_text_valid(r, c->name) || !og_pool_text_valid(r, c->material.name) ||
-                                            (c->kind == OG_KIND_PARACHUTE &&
-                                             !og_pool_text_valid(r, c->u.parachute.line_material.name)))) {
+            if (c->kind != OG_KIND_NONE &&
+                (!og_pool_text_valid(r, c->name) || !og_pool_text_valid(r, c->material.name) ||
+                 (c->kind == OG_KIND_PARACHUTE && !og_pool_text_valid(r, c->u.parachute.line_material.name)))) {
                 og_error_set(err, OG_ERR_INVALID, "component %d refers to text that is not in the design", k);
                 if (err)
                     err->component = k;
@@ -294,7 +294,7 @@ static size_t live_bytes(const og_rocket *r, const roots *rt)
 }
 
 /* Drops the strings nothing refers to; the others move down, keeping their order, and every
- * reference follows (the skipped fields are left as they are: the caller overwrites them). */
+ * reference follows. The fields being set (rt->skip) were emptied by the caller. */
 static void compact(og_rocket *r, roots *rt)
 {
     size_t p = 1, w = 1;
@@ -595,7 +595,8 @@ int og_rocket_equal(const og_rocket *a, const og_rocket *b)
             return 0;
         if (ca->kind == OG_KIND_FREEFORM_FINS) {
             int na, nb;
-            const og_fin_point *pa = og_rocket_fin_points(a, (uint16_t)k, &na), *pb = og_rocket_fin_points(b, (uint16_t)k, &nb);
+            const og_fin_point *pa = og_rocket_fin_points(a, (uint16_t)k, &na);
+            const og_fin_point *pb = og_rocket_fin_points(b, (uint16_t)k, &nb);
             if (na != nb || (!pa) != (!pb) || (na > 0 && memcmp(pa, pb, (size_t)na * sizeof *pa) != 0))
                 return 0;
         }

@@ -562,7 +562,8 @@ static void write_simulations(og_ork *ork, int design_changed)
         xmlNodePtr n = ork->sim_nodes[i];
         const og_ork_sim *old = n && ork->loaded_sims ? &ork->loaded_sims[i] : NULL;
         if (s->config >= 0 && s->config < ork->rocket.config_count)
-            og_copy_str(s->config_id, sizeof s->config_id, og_rocket_text(&ork->rocket, ork->rocket.configs[s->config].id));
+            og_copy_str(s->config_id, sizeof s->config_id,
+                        og_rocket_text(&ork->rocket, ork->rocket.configs[s->config].id));
         if (!n) {
             xmlNodePtr cond;
             if (!sims)

@@ -50,7 +50,8 @@ int main(void)
     for (i = 0; i < sizeof curve / sizeof curve[0]; i++)
         if (og_motor_add_point(&motor, (og_real)curve[i][0], (og_real)curve[i][1], &err))
             return 1;
-    if (og_motor_finish(&motor, &err) || og_example_simple(&rocket) || og_rocket_add_config(&rocket, "c6-5", &config, &err))
+    if (og_motor_finish(&motor, &err) || og_example_simple(&rocket) ||
+        og_rocket_add_config(&rocket, "c6-5", &config, &err))
         return 1;
     memset(&slot, 0, sizeof slot);
     slot.delay = 5;
