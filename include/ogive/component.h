@@ -200,7 +200,7 @@ typedef struct og_fin_point {
 typedef struct og_fins {
     uint8_t count;                /* fins in the set, 1..8 */
     uint8_t cross_section;        /* og_cross_section */
-    uint16_t point_count;         /* free-form: points of the outline (og_rocket_fin_points) */
+    uint16_t point_count;         /* free-form: points of the outline; read-only (og_rocket_set_fin_points) */
     uint16_t point_first;         /* free-form, internal: where the outline starts in og_rocket.fin_points;
                                      OG_FIN_POINTS_DEFAULT: og_component_defaults' outline */
     og_real root_chord;           /* m (trapezoid, elliptical) */
