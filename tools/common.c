@@ -46,9 +46,9 @@ og_motordb *og_tool_motordb_for(char **extra_dirs, int extra_count, const og_roc
                 const og_motor_slot *sl = &rocket->configs[c].slots[k];
                 if (sl->mount == OG_NONE)
                     continue;
-                wants[n].manufacturer = sl->manufacturer;
-                wants[n].designation = sl->designation;
-                wants[n].digest = sl->digest;
+                wants[n].manufacturer = og_rocket_text(rocket, sl->manufacturer);
+                wants[n].designation = og_rocket_text(rocket, sl->designation);
+                wants[n].digest = og_rocket_text(rocket, sl->digest);
                 n++;
             }
         /* a design without motors needs none: one want that matches nothing keeps the reading short */
