@@ -121,8 +121,8 @@ static void test_conical_nose_cna(void **state)
     build_body(OG_SHAPE_CONICAL, 0, 0.1, 0.0125, 0.3, OG_FINISH_NORMAL);
     compile();
     f = eval(&c);
-    assert_near(am.reference_length, 0.025, TOL, 0);
-    assert_near(am.reference_area, PI * 0.0125 * 0.0125, TOL, 0);
+    assert_near(am.stack.reference_length, 0.025, TOL, 0);
+    assert_near(am.stack.reference_area, PI * 0.0125 * 0.0125, TOL, 0);
     assert_near(bd.at[nose_ix].cn_alpha, 2.0, TOL, 0);
     assert_near(bd.at[nose_ix].cp, 2.0 * 0.1 / 3.0, TOL, 0);
     assert_near(bd.at[tube_ix].cn_alpha, 0.0, 0, 1e-12);
@@ -258,7 +258,7 @@ static double cp_fd(double ar, double m)
  * edge plus 0.25, p(1.2) and f(2.5) MAC lengths. */
 static void test_fin_cp_polynomial(void **state)
 {
-    const og_aero_part *p = NULL;
+    const og_aero_fin *p = NULL;
     double ar = 1.2, h, pv, pd, pdd, pddd, mach[3] = { 0.4, 1.2, 2.5 };
     uint16_t fins;
     int i;
@@ -266,9 +266,9 @@ static void test_fin_cp_polynomial(void **state)
     build_body(OG_SHAPE_CONICAL, 0, 0.1, 0.0125, 0.3, OG_FINISH_NORMAL);
     fins = add_trapezoid(3, 0.05, 0.05, 0.03, 0.02, 0.003, OG_SECTION_SQUARE);
     compile();
-    for (i = 0; i < am.part_count; i++)
-        if (am.parts[i].component == fins)
-            p = &am.parts[i];
+    for (i = 0; i < am.parts.fin_count; i++)
+        if (am.parts.fins[i].component == fins)
+            p = &am.parts.fins[i];
     assert_non_null(p);
     assert_near(p->aspect_ratio, ar, TOL, 0);
     /* p(M) = f2 + f2' h + a4 h^4 + a5 h^5, h = M - 2 */
@@ -364,7 +364,7 @@ static void test_fin_count_and_roll(void **state)
         c.theta = (og_real)0.7;
         eval(&c);
         assert_near(bd.at[fins].cn_alpha, expect, TOL, 0);
-        assert_true(((am.warnings & OG_AERO_WARN_MANY_FINS) != 0) == (n > 8));
+        assert_true(((am.stack.warnings & OG_AERO_WARN_MANY_FINS) != 0) == (n > 8));
     }
 }
 
@@ -537,7 +537,7 @@ static void test_tube_fins(void **state)
     eval(&cc);
     assert_near(bd.at[tf].cn_alpha, 6 * cna, TOL, 0);
     assert_near(bd.at[tf].cp, 0.4 - c0 + 0.25 * c0, TOL, 0);
-    assert_true(am.warnings & OG_AERO_WARN_TUBE_FINS);
+    assert_true(am.stack.warnings & OG_AERO_WARN_TUBE_FINS);
     assert_true(bd.at[tf].cd_friction > 0 && bd.at[tf].cd_pressure > 0);
 }
 
@@ -1032,7 +1032,7 @@ static void test_warnings(void **state)
 
     build_body(OG_SHAPE_OGIVE, 1, 0.1, 0.0125, 0.3, OG_FINISH_NORMAL);
     compile();
-    assert_int_equal(am.warnings, 0);
+    assert_int_equal(am.stack.warnings, 0);
     cc.aoa = (og_real)(20 * DEG);
     assert_true(eval(&cc).warnings & OG_AERO_WARN_LARGE_AOA);
     cc = cond(6.0, 0);
@@ -1042,24 +1042,24 @@ static void test_warnings(void **state)
 
     build_body(OG_SHAPE_OGIVE, 1, 0.01, 0.0125, 0.3, OG_FINISH_NORMAL); /* 10 mm long, 25 mm across */
     compile();
-    assert_true(am.warnings & OG_AERO_WARN_BLUNT_NOSE);
+    assert_true(am.stack.warnings & OG_AERO_WARN_BLUNT_NOSE);
 
     build_body(OG_SHAPE_OGIVE, 1, 0.1, 0.0125, 0.3, OG_FINISH_NORMAL);
     rk.components[tube_ix].u.body_tube.outer_radius = (og_real)0.015; /* a step at the joint */
     compile();
-    assert_true(am.warnings & OG_AERO_WARN_DISCONTINUITY);
+    assert_true(am.stack.warnings & OG_AERO_WARN_DISCONTINUITY);
 
     build_body(OG_SHAPE_CONICAL, 0, 0.02, 0.0125, 0.3, OG_FINISH_NORMAL); /* a 32 deg cone */
     compile();
-    assert_true(am.warnings & OG_AERO_WARN_NOT_SMOOTH);
+    assert_true(am.stack.warnings & OG_AERO_WARN_NOT_SMOOTH);
 
     build_body(OG_SHAPE_OGIVE, 1, 0.1, 0.0125, 0.3, OG_FINISH_NORMAL);
     assert_int_equal(og_component_defaults(&c, OG_KIND_TRAPEZOID_FINS), OG_OK);
     c.u.fins.thickness = (og_real)0.008; /* more than a quarter of the 25 mm body */
     add(nose_ix, &c);
     compile();
-    assert_true(am.warnings & OG_AERO_WARN_FINS_ON_TRANSITION);
-    assert_true(am.warnings & OG_AERO_WARN_THICK_FIN);
+    assert_true(am.stack.warnings & OG_AERO_WARN_FINS_ON_TRANSITION);
+    assert_true(am.stack.warnings & OG_AERO_WARN_THICK_FIN);
 
     build_body(OG_SHAPE_OGIVE, 1, 0.1, 0.0125, 0.3, OG_FINISH_NORMAL);
     assert_int_equal(og_component_defaults(&c, OG_KIND_FREEFORM_FINS), OG_OK);
@@ -1074,7 +1074,7 @@ static void test_warnings(void **state)
     c.u.fins.points[6].x = (og_real)0.06, c.u.fins.points[6].y = 0;
     add(tube_ix, &c);
     compile();
-    assert_true(am.warnings & OG_AERO_WARN_JAGGED_FIN);
+    assert_true(am.stack.warnings & OG_AERO_WARN_JAGGED_FIN);
 }
 
 /* GIVEN reference types THEN the reference length is the maximum body diameter, the nose cone's base or
@@ -1091,16 +1091,16 @@ static void test_reference(void **state)
     c.u.transition.aft_radius_auto = 0;
     add(stage_ix, &c);
     compile();
-    assert_near(am.reference_length, 0.04, TOL, 0);
-    assert_near(am.reference_area, PI * 0.02 * 0.02, TOL, 0);
+    assert_near(am.stack.reference_length, 0.04, TOL, 0);
+    assert_near(am.stack.reference_area, PI * 0.02 * 0.02, TOL, 0);
     rk.reference_type = OG_REFERENCE_NOSECONE;
     compile();
-    assert_near(am.reference_length, 0.025, TOL, 0);
+    assert_near(am.stack.reference_length, 0.025, TOL, 0);
     rk.reference_type = OG_REFERENCE_CUSTOM;
     rk.custom_reference_length = (og_real)0.1;
     compile();
-    assert_near(am.reference_length, 0.1, TOL, 0);
-    assert_near(am.length, 0.45, TOL, 0);
+    assert_near(am.stack.reference_length, 0.1, TOL, 0);
+    assert_near(am.stack.length, 0.45, TOL, 0);
 }
 
 /* GIVEN a two-stage design THEN the sustainer alone (stages 0..0) has its base at its own aft end and
@@ -1133,9 +1133,9 @@ static void test_stages(void **state)
     assert_int_equal(og_aero_compile_stages(&boost, &rk, &lay, 1, 1, &err), OG_OK);
     assert_int_equal(og_aero_compile_stages(&boost, &rk, &lay, 1, 2, &err), OG_ERR_RANGE);
     assert_int_equal(og_aero_compile_stages(&boost, &rk, &lay, 1, 1, &err), OG_OK);
-    assert_near(sus.length, 0.4, TOL, 0);
-    assert_near(stack.length, 0.6, TOL, 0);
-    assert_near(boost.length, 0.2, TOL, 0);
+    assert_near(sus.stack.length, 0.4, TOL, 0);
+    assert_near(stack.stack.length, 0.6, TOL, 0);
+    assert_near(boost.stack.length, 0.2, TOL, 0);
     og_aero_compute(&sus, &cc, &fs, NULL);
     og_aero_compute(&stack, &cc, &ft, NULL);
     og_aero_compute(&boost, &cc, &fb, NULL);
@@ -1146,7 +1146,7 @@ static void test_stages(void **state)
     assert_true(fb.cp > 0.4);
 }
 
-/* GIVEN more launch lugs than OG_MAX_AERO_PARTS allows THEN compiling fails with OG_ERR_FULL naming the
+/* GIVEN more launch lugs than OG_MAX_AERO_PROTRUSIONS allows THEN compiling fails with OG_ERR_FULL naming the
  * limit (never a silent truncation). */
 static void test_full(void **state)
 {
@@ -1156,11 +1156,11 @@ static void test_full(void **state)
     (void)state;
     build_body(OG_SHAPE_OGIVE, 1, 0.1, 0.0125, 0.3, OG_FINISH_NORMAL);
     assert_int_equal(og_component_defaults(&c, OG_KIND_LAUNCH_LUG), OG_OK);
-    for (i = 0; i < OG_MAX_AERO_PARTS - 1 && rk.count < OG_MAX_COMPONENTS; i++)
+    for (i = 0; i < OG_MAX_AERO_PROTRUSIONS + 1 && rk.count < OG_MAX_COMPONENTS; i++)
         add(tube_ix, &c);
     assert_int_equal(og_layout_compute(&rk, &lay, &err), OG_OK);
     assert_int_equal(og_aero_compile(&am, &rk, &lay, &err), OG_ERR_FULL);
-    assert_non_null(strstr(err.message, "OG_MAX_AERO_PARTS"));
+    assert_non_null(strstr(err.message, "OG_MAX_AERO_PROTRUSIONS"));
 }
 
 /* The check of a failure really fails: a wrong expectation must trip assert_near. */

@@ -161,7 +161,7 @@ static void check_design(const char *file, tolerance tol, exemption ex)
              * same burning and coasting), so neither does this comparison */
             c.thrust_area = 0;
             og_aero_compute(m, &c, &f, NULL);
-            len = (double)m->length;
+            len = (double)m->stack.length;
             note(&wcp, fabs((double)f.cp - v[col.cp]) / len, sim, v[col.time], v[col.mach], v[col.aoa]);
             {
                 /* OpenRocket counts launch guides in its pressure drag */
@@ -173,8 +173,8 @@ static void check_design(const char *file, tolerance tol, exemption ex)
             }
             note(&wfr, rel((double)f.cd_friction, v[col.fr]), sim, v[col.time], v[col.mach], v[col.aoa]);
             note(&wba, rel((double)f.cd_base, v[col.ba]), sim, v[col.time], v[col.mach], v[col.aoa]);
-            if (col.reflen >= 0 && !isnan(v[col.reflen]) && fabs((double)m->reference_length - v[col.reflen]) > refdiff)
-                refdiff = fabs((double)m->reference_length - v[col.reflen]);
+            if (col.reflen >= 0 && !isnan(v[col.reflen]) && fabs((double)m->stack.reference_length - v[col.reflen]) > refdiff)
+                refdiff = fabs((double)m->stack.reference_length - v[col.reflen]);
             points++;
         }
         og_ork_series_free(s);

@@ -60,7 +60,7 @@ static og_aero_forces evaluate(double mach, const options *o, const og_air *air,
 
 static double stability(const og_aero_forces *f, double cg)
 {
-    return ((double)f->cp - cg) / (double)model.reference_length;
+    return ((double)f->cp - cg) / (double)model.stack.reference_length;
 }
 
 static void json_warnings(uint32_t w)
@@ -150,8 +150,8 @@ static void print_text(const og_rocket *r, const options *o, const og_air *air, 
     printf("%s: aerodynamics at Mach %.3f, angle of attack %.2f deg\n", r->name, o->mach, o->aoa);
     printf("  air           ISA at %.0f m: speed of sound %.1f m/s, kinematic viscosity %.3g m^2/s, Re %.3g\n",
            o->altitude, (double)air->speed_of_sound, (double)air->kinematic_viscosity, (double)f->reynolds);
-    printf("  reference     %.1f mm diameter, %.3g m^2\n", 1000.0 * (double)model.reference_length,
-           (double)model.reference_area);
+    printf("  reference     %.1f mm diameter, %.3g m^2\n", 1000.0 * (double)model.stack.reference_length,
+           (double)model.stack.reference_area);
     printf("  CP            %8.1f mm from the nose tip\n", 1000.0 * (double)f->cp);
     printf("  CG            %8.1f mm %s\n", 1000.0 * cg, o->have_cg ? "(given)" : "(without motors; --cg to give one)");
     printf("  stability     %8.2f cal\n", stability(f, cg));
@@ -280,9 +280,9 @@ int og_cmd_aero(int argc, char **argv)
             printf("{\"name\": ");
             json_str(r->name);
             printf(", \"reference_length_m\": ");
-            json_real((double)model.reference_length);
+            json_real((double)model.stack.reference_length);
             printf(", \"reference_area_m2\": ");
-            json_real((double)model.reference_area);
+            json_real((double)model.stack.reference_area);
             printf(", \"cg_includes_motors\": %s, ", o.have_cg ? "null" : "false");
             json_point(r, o.mach, o.aoa, &f, cg);
             printf("}\n");

@@ -134,7 +134,7 @@ void analysis_draw(og_tui *t, og_area a)
     og_atmosphere atm;
     og_air air;
     og_aero_conditions c;
-    const og_aero_model *am;
+    const og_aero_stack *am;
     uint16_t k;
     int depth = 0, row = 0, y, rows;
     char buf[300], a1[32], a2[32];
@@ -157,7 +157,7 @@ void analysis_draw(og_tui *t, og_area a)
     og_aero_conditions_init(&c, (og_real)t->analysis.mach, air.speed_of_sound, air.kinematic_viscosity);
     c.aoa = (og_real)t->analysis.aoa;
     c.cg = (og_real)t->fig.cg;
-    og_aero_compute(am, &c, &w->forces, &w->breakdown);
+    og_aero_compute_stack(am, &w->model.aero_parts, &c, &w->forces, &w->breakdown);
 
     snprintf(buf, sizeof buf, " Mach %.2f, angle of attack %.1f deg, ISA sea level (Re %.3g); reference %s", t->analysis.mach,
              t->analysis.aoa / DEG, (double)w->forces.reynolds,

@@ -383,6 +383,7 @@ void og_tui_new_id(char *buf, size_t size)
 typedef struct figure_work {
     og_model model;
     og_sim sim;
+    og_mass_table mass;
 } figure_work;
 
 void og_tui_refresh_figures(og_tui *t)
@@ -392,7 +393,7 @@ void og_tui_refresh_figures(og_tui *t)
     figure_work *w = malloc(sizeof *w);
     og_error err;
     int config = t->config;
-    const og_aero_model *aero;
+    const og_aero_stack *aero;
     og_aero_conditions c;
     og_aero_forces forces;
     og_air air;
@@ -452,15 +453,18 @@ void og_tui_refresh_figures(og_tui *t)
         f->cg = (double)w->sim.data.cg;
         f->with_motors = config >= 0 && w->model.motor_count > 0;
     } else {
-        f->mass = (double)w->model.mass.subtree[OG_ROOT].mass;
-        f->cg = (double)w->model.mass.subtree[OG_ROOT].cg;
+        /* the model keeps only its stages' masses: the whole rocket's, its overrides applied */
+        if (og_mass_compute(r, &w->model.layout, &w->mass, &err) == OG_OK) {
+            f->mass = (double)w->mass.subtree[OG_ROOT].mass;
+            f->cg = (double)w->mass.subtree[OG_ROOT].cg;
+        }
     }
     /* CP and stability as OpenRocket's design view gives them: Mach 0.3, no angle of attack */
     og_atmosphere_init(&atm, NULL);
     og_atmosphere_at(&atm, 0, &air);
     og_aero_conditions_init(&c, (og_real)0.3, air.speed_of_sound, air.kinematic_viscosity);
     c.cg = (og_real)f->cg;
-    og_aero_compute(aero, &c, &forces, NULL);
+    og_aero_compute_stack(aero, &w->model.aero_parts, &c, &forces, NULL);
     f->cp = (double)forces.cp;
     f->cn_alpha = (double)forces.cn_alpha;
     f->stability = forces.cn_alpha > 0 ? (f->cp - f->cg) / f->reference_length : NAN;

@@ -4,10 +4,12 @@
  *
  * Two steps. og_aero_compile turns a design and its layout into an og_aero_model that holds every
  * quantity that depends only on the geometry (areas, volumes, fin constants, the fin CP polynomial,
- * the per-Mach pressure-drag tables of nose cones and shoulders, reference area and length).
- * og_aero_compute then evaluates the forces at one flight condition; it allocates nothing, loops over
- * no fine grid and calls few transcendental functions (one log, one sin, a few square roots), so the
- * simulator can call it at every Runge-Kutta stage.
+ * the summed per-Mach pressure-drag table of the nose cones and shoulders, reference area and
+ * length). og_aero_compute then evaluates the forces at one flight condition; it allocates nothing,
+ * loops over no fine grid and calls few transcendental functions (one log, one sin, a few square
+ * roots), so the simulator can call it at every Runge-Kutta stage. The Mach functions that are the
+ * same for every design (eqs. 3.83, 3.89, the Busemann coefficients at Mach 1.5) are constant tables
+ * in the library (src/core/aero-tables.c), not in the model.
  *
  * Conventions. x is measured from the nose tip aftwards along the body axis. The angle of attack
  * alpha (0..pi) is the angle between the body axis and the airflow; the normal force CN and the
@@ -36,7 +38,7 @@ extern "C" {
 /* ---- warnings (section 5.1.4) ---- */
 
 /* One bit each; og_aero_warning_str gives the text. Geometry warnings are found by og_aero_compile
- * (og_aero_model.warnings), the others by og_aero_compute; og_aero_forces.warnings holds both. */
+ * (og_aero_stack.warnings), the others by og_aero_compute; og_aero_forces.warnings holds both. */
 typedef enum og_aero_warning {
     OG_AERO_WARN_LARGE_AOA = 1u << 0,          /* alpha above 17.5 degrees */
     OG_AERO_WARN_DISCONTINUITY = 1u << 1,      /* body radius jumps, or a gap between body components */
@@ -59,6 +61,15 @@ OG_EXPORT const char *og_aero_warning_str(uint32_t bit);
 
 /* ---- the compiled model ---- */
 
+/* A compiled model is in two pieces: the parts (og_aero_parts: what each component contributes, in
+ * lists by kind) and a stack (og_aero_stack: what one set of stages flying together adds up to:
+ * reference area and length, the aft end, the sums the evaluation uses). og_aero_model holds one of
+ * each. og_model holds the parts of the whole rocket once and one stack per set of stages 0..k: the
+ * parts of stages 0..k are the first entries of each list (bodies nose to tail, fin sets, tube fins
+ * and protrusions in the design's depth-first order), so a stack names only how many of each are
+ * its own. Part values that depend on the reference are ratios to og_aero_parts' reference (that of
+ * the stack the parts were compiled for); a stack with another reference scales them. */
+
 typedef enum og_aero_part_type {
     OG_AERO_PART_BODY = 0,   /* nose cone, transition, body tube */
     OG_AERO_PART_FINS,       /* trapezoidal, elliptical, free-form fin set */
@@ -66,46 +77,45 @@ typedef enum og_aero_part_type {
     OG_AERO_PART_PROTRUSION  /* launch lug, rail button (eqs. 3.95-3.96) */
 } og_aero_part_type;
 
-/* Internal: what one component contributes. Drag terms are reference-area ratios that multiply the
- * per-call Mach functions; normal-force terms are the geometric constants of chapter 3. */
-typedef struct og_aero_part {
-    uint8_t type;           /* og_aero_part_type */
-    uint8_t finish;         /* og_finish, for the roughness-limited skin friction */
-    int8_t table;           /* index into og_aero_model.drag_table, -1 if none */
-    uint8_t aft_end;        /* the rocket's base: the thrusting motors' area comes off its base drag */
-    uint8_t cd_overridden;  /* the design overrides this component's drag (og_override.cd) */
-    uint8_t shape;          /* body: 1 shoulder, 2 boattail (for the speed warning), else 0 */
+/* Internal: a body component. Areas are ratios to the parts' reference area: drag terms multiply the
+ * per-call Mach functions, normal-force terms are the geometric constants of chapter 3. */
+typedef struct og_aero_body {
     uint16_t component;     /* index in og_rocket.components */
-    og_real x;              /* m, fore end from the nose tip */
-    og_real length;         /* m */
-    /* drag, each a ratio to the reference area */
-    og_real friction_area;  /* x Cf: wetted area with the body (3.85) or fin-thickness correction */
-    og_real table_area;     /* x table value (nose cone, shoulder: frontal area) */
-    og_real stag_area;      /* x stagnation CD (B.2): forward-facing steps, square leading edges */
-    og_real round_area;     /* x rounded leading-edge CD (3.89) */
-    og_real base_area;      /* x base CD (3.94) counted as pressure drag: boattails, fin trailing edges */
-    og_real base_drag_area; /* x base CD counted as base drag: aft-facing steps and the rocket's base */
-    og_real parasitic_area; /* x stagnation CD counted as parasitic drag (3.95) */
+    uint16_t warnings;      /* geometry warnings of the body and of its joint with the body before it */
+    uint8_t finish;         /* og_finish, for the roughness-limited skin friction */
+    int8_t table;           /* index into og_aero_parts.tables (nose cone, shoulder), -1 if none */
+    uint8_t shape;          /* 1 shoulder, 2 boattail (for the speed warning), else 0 */
+    uint8_t cd_overridden;  /* the design overrides this component's drag (og_override.cd) */
+    og_real friction_area;  /* x Cf: wetted area with the body correction of eq. 3.85 */
+    og_real table_area;     /* x table value: frontal area of a nose cone or shoulder */
+    og_real stag_area;      /* x stagnation CD (B.2): forward-facing step onto this body, short shoulder */
+    og_real base_area;      /* x base CD (3.94) counted as pressure drag: a boattail */
+    og_real base_drag_area; /* x base CD counted as base drag: a transition too short to have a shape */
+    og_real step_area;      /* the same for the aft-facing step down to the next body (counted when
+                               that body flies too; at a stack's aft end its whole base counts instead) */
     og_real cd_override;    /* drag coefficient replacing all of the above when cd_overridden */
-    og_real bore_area;      /* tube fins: N pi r_i^2 / A_ref, the bores' pressure drop (Darcy) */
-    og_real bore_ld;        /* tube fins: length / bore diameter */
-    og_real bore_log_re;    /* tube fins: ln(D / L): the bore's Reynolds number from the rocket's */
-    og_real bore_rough;     /* tube fins: R_s / (3.7 D) of the Swamee-Jain friction factor */
-    /* normal force */
-    og_real cna0;           /* body: 2 (A_aft - A_fore) / A_ref, eq. 3.19 without sin(a)/a */
-    og_real cp0;            /* body: m, CP of eq. 3.28 from the nose tip */
-    og_real lift;           /* body: K A_plan / A_ref, eq. 3.26 */
-    og_real lift_x;         /* body: m, planform centroid from the nose tip, eq. 3.27 */
-    /* fins and tube fins */
-    int count;              /* fins (tubes) in the set */
+    og_real cna0;           /* 2 (A_aft - A_fore) / A_ref, eq. 3.19 without sin(a)/a */
+    og_real cp0;            /* m, CP of eq. 3.28 from the nose tip */
+    og_real lift;           /* K A_plan / A_ref, eq. 3.26 */
+    og_real lift_x;         /* m, planform centroid from the nose tip, eq. 3.27 */
+} og_aero_body;
+
+/* Internal: a fin set or a tube-fin set (the ring wing of aero.c: fin_area is one tube's CNa, no
+ * sub_*, roll_s3/s4 or interference terms; the bore_* terms are the tubes' only). */
+typedef struct og_aero_fin {
+    uint16_t component;
+    uint16_t warnings;
+    uint8_t type;           /* OG_AERO_PART_FINS or OG_AERO_PART_TUBE_FINS */
+    uint8_t finish;
+    uint8_t count;          /* fins (tubes) in the set, 1..32 */
+    uint8_t cd_overridden;
     og_real rotation;       /* rad, first fin about the body axis */
-    og_real cant;           /* rad */
+    og_real cant;           /* rad (og_sim_set_cant changes it) */
     og_real fin_area;       /* A_fin / A_ref, one fin (real area); tube fins: CNa of one tube */
     og_real sub_k;          /* 2 pi s^2 / A_ref (eq. 3.40 numerator) */
     og_real sub_q2;         /* (s^2 / (A_fin cos Gamma_c))^2 (eq. 3.40) */
     og_real sub_v, sub_d;   /* eq. 3.40 and its Mach derivative at Mach 0.9 */
-    og_real body_factor;    /* K_T(B) = 1 + r_t / (s + r_t), eq. 3.56 */
-    og_real interference;   /* eq. 3.54 factor for the parallel fins */
+    og_real interference;   /* eq. 3.54 factor for the parallel fins times K_T(B) of eq. 3.56 */
     og_real aspect_ratio;   /* 2 s^2 / A_fin */
     og_real cp_f2, cp_f2d, cp_a4, cp_a5; /* CP polynomial (3.36) in (M - 2) */
     og_real mac_x;          /* m, MAC leading edge from the nose tip */
@@ -115,44 +125,93 @@ typedef struct og_aero_part {
     og_real tip_radius;     /* m, r_t + s: where the fin tip turns */
     og_real damp;           /* 0.6 min(N, 4) A_fin / (A_ref d), eq. 3.60 */
     og_real mid_x;          /* m, MAC midchord from the nose tip (the fin's pitch-damping arm) */
-} og_aero_part;
+    og_real friction_area;  /* x Cf: both sides with the fin-thickness correction (3.85) */
+    og_real stag_area;      /* x stagnation CD: square leading edges, tube walls */
+    og_real round_area;     /* x rounded leading-edge CD (3.89) */
+    og_real base_area;      /* x base CD counted as pressure drag: trailing edges */
+    og_real cd_override;
+    og_real bore_area;      /* tube fins: N pi r_i^2 / A_ref, the bores' pressure drop (Darcy) */
+    og_real bore_ld;        /* tube fins: length / bore diameter */
+    og_real bore_log_re;    /* tube fins: ln(D / L): the bore's Reynolds number from the rocket's */
+    og_real bore_rough;     /* tube fins: R_s / (3.7 D) of the Swamee-Jain friction factor */
+} og_aero_fin;
 
-/* Everything og_aero_compute needs, built once. Owned by the caller; it does not point into the
- * design, which may change or go away afterwards (compile again to see the changes). */
-typedef struct og_aero_model {
+/* Internal: a launch lug or rail button: parasitic drag only (eqs. 3.95-3.96). */
+typedef struct og_aero_protrusion {
+    uint16_t component;
+    uint8_t cd_overridden;
+    og_real parasitic_area; /* x stagnation CD */
+    og_real cd_override;
+} og_aero_protrusion;
+
+/* Internal: what a nose cone's or shoulder's pressure-drag curve is computed from (og_aero_body.table).
+ * Kept in double in the float build too, so that a breakdown recomputes the very values the stacks'
+ * summed tables were made of. */
+typedef struct og_aero_table {
+    double fineness;        /* length / (2 |r_aft - r_fore|) */
+    double sin_phi;         /* joint angle at the aft end */
+    og_real parameter;      /* the shape parameter */
+    uint8_t shape;          /* og_shape */
+} og_aero_table;
+
+/* The parts of a compiled model. Owned by the caller; it does not point into the design, which may
+ * change or go away afterwards (compile again to see the changes). */
+typedef struct og_aero_parts {
+    og_real reference_area;   /* m^2, the reference the part values are ratios to */
+    og_real reference_length; /* m */
+    og_real length;           /* m, of the body they were compiled for (the bores' Reynolds number) */
+    og_real body_correction;  /* 1 + 1 / (2 f_B) of eq. 3.85 in the bodies' friction areas */
+    int body_count, fin_count, protrusion_count, table_count;
+    og_aero_body bodies[OG_MAX_AERO_BODIES];             /* nose to tail */
+    og_aero_fin fins[OG_MAX_AERO_FINS];                  /* fin and tube-fin sets, depth-first */
+    og_aero_protrusion protrusions[OG_MAX_AERO_PROTRUSIONS]; /* depth-first */
+    og_aero_table tables[OG_MAX_AERO_TABLES];
+} og_aero_parts;
+
+/* One set of stages flying together: the first body_count bodies, fin_count fins and
+ * protrusion_count protrusions of its og_aero_parts, with its own reference and aft end. */
+typedef struct og_aero_stack {
     og_real reference_area;   /* m^2, pi d^2 / 4 */
     og_real reference_length; /* m, d: maximum body diameter, the nose cone's base or custom (.ork) */
     og_real length;           /* m, nose tip to the aft end of the compiled body */
     og_real body_radius;      /* m, average body radius (planform area / 2 length), for eq. 3.59 */
     og_real base_radius;      /* m, radius of the aft end */
     uint32_t warnings;        /* geometry warnings (og_aero_warning bits) */
-    int part_count;
-    int table_count;
+    uint16_t body_count, fin_count, protrusion_count, table_count;
     /* internal */
+    uint8_t finish_count;
+    uint8_t finishes[OG_FINISH_COUNT];        /* the finishes with friction area */
+    uint8_t has_bores, has_shoulder, has_boattail;
     og_real x0;                               /* m, fore end of the compiled body */
+    og_real scale_area;                       /* the parts' reference area / this one */
+    og_real scale_moment;                     /* the same for area times length */
+    og_real scale_friction;                   /* bodies' friction: scale_area times the ratio of the
+                                                 body corrections of eq. 3.85 (this length / the parts') */
+    og_real bore_log_shift;                   /* ln(parts' length / this length), for the bores */
     og_real rough[OG_FINISH_COUNT];           /* eq. 3.80 per finish, before compressibility */
-    og_real busemann15[6];                    /* K1, K2, K3 (3.42-3.44) and their Mach slopes at M 1.5 */
-    og_real friction_pow[OG_AERO_MACH_POINTS]; /* (1 + 0.15 M^2)^-0.58, eq. 3.83 */
-    og_real round_le[OG_AERO_MACH_POINTS];    /* eq. 3.89 */
-    og_real drag_table[OG_MAX_AERO_TABLES][OG_AERO_MACH_POINTS]; /* nose and shoulder pressure CD */
-    og_aero_part parts[OG_MAX_AERO_PARTS];
-    /* sums over the parts for og_aero_compute without a breakdown (drag of overridden parts left out) */
+    /* sums over the parts for og_aero_compute without a breakdown, on this reference area (drag of
+     * overridden parts left out) */
     og_real sum_cna0, sum_cna0_x;             /* bodies: sum cna0, sum cna0 cp0 */
     og_real sum_lift, sum_lift_x;             /* bodies: sum lift, sum lift lift_x */
     og_real sum_friction[OG_FINISH_COUNT];    /* friction areas by finish */
     og_real sum_stag, sum_round, sum_base, sum_base_drag, sum_parasitic, sum_override;
-    og_real aft_base;                         /* base-drag area of the rocket's base (thrust comes off it) */
-    og_real table_area[OG_MAX_AERO_TABLES];   /* frontal area ratio of each table's component */
-    uint16_t fin_parts[OG_MAX_AERO_PARTS];    /* parts with fins or tube fins */
-    int fin_count;
-    uint8_t finishes[OG_FINISH_COUNT];        /* the finishes with friction area */
-    int finish_count;
-    uint8_t has_bores, has_shoulder, has_boattail;
+    og_real aft_base;                         /* base-drag area of the aft end (thrust comes off it) */
+    og_real aft_area;                         /* pi r^2 / A_ref of the aft end (the breakdown's share) */
+    og_real drag_table[OG_AERO_MACH_POINTS];  /* sum of table_area x pressure CD of the nose cones and
+                                                 shoulders, per Mach */
+} og_aero_stack;
+
+/* Everything og_aero_compute needs for one set of stages, built once. */
+typedef struct og_aero_model {
+    og_aero_stack stack;
+    og_aero_parts parts;
 } og_aero_model;
 
 /* Compiles the whole design: every stage. The layout must come from og_layout_compute on the same
- * design. Fills err and returns OG_ERR_FULL when the design needs more than OG_MAX_AERO_PARTS parts
- * or OG_MAX_AERO_TABLES tables, OG_ERR_RANGE when it has no body or a zero reference length. */
+ * design. Fills err and returns OG_ERR_FULL when the design needs more than OG_MAX_AERO_BODIES body
+ * components, OG_MAX_AERO_FINS fin and tube-fin sets, OG_MAX_AERO_PROTRUSIONS lugs and buttons or
+ * OG_MAX_AERO_TABLES nose cones and shoulders, OG_ERR_RANGE when it has no body or a zero reference
+ * length. */
 OG_EXPORT OG_CHECK_RESULT og_status og_aero_compile(og_aero_model *model, const og_rocket *rocket,
                                                     const og_layout *layout, og_error *err);
 
@@ -162,6 +221,13 @@ OG_EXPORT OG_CHECK_RESULT og_status og_aero_compile(og_aero_model *model, const 
  * base is the aft end of `last`; x stays measured from the whole rocket's nose tip. */
 OG_EXPORT OG_CHECK_RESULT og_status og_aero_compile_stages(og_aero_model *model, const og_rocket *rocket,
                                                            const og_layout *layout, int first, int last,
+                                                           og_error *err);
+
+/* Every set of stages 0..k at once (what og_model holds): the parts of the whole design once, and
+ * stacks[k] for the stages 0..k, k = 0 .. og_rocket_stages - 1 (stacks has room for OG_MAX_STAGES).
+ * stacks[k] evaluates exactly as og_aero_compile_stages(0, k) would, to rounding. */
+OG_EXPORT OG_CHECK_RESULT og_status og_aero_compile_stacks(og_aero_stack *stacks, og_aero_parts *parts,
+                                                           const og_rocket *rocket, const og_layout *layout,
                                                            og_error *err);
 
 /* ---- one evaluation ---- */
@@ -224,10 +290,15 @@ typedef struct og_aero_breakdown {
 } og_aero_breakdown;
 
 /* Evaluates the model at *c and fills *f; with `breakdown` not NULL also each component's share
- * (slower: the whole array is cleared). Mach below 0 counts as 0, alpha is clamped to 0..pi, and
+ * (slower: the whole array is cleared, and the nose cones' and shoulders' pressure drag is computed
+ * from their drag models rather than read from the summed table). Mach below 0 counts as 0, alpha is clamped to 0..pi, and
  * velocities below 1 m/s count as 1 m/s in the rate terms. Allocates nothing. */
 OG_EXPORT void og_aero_compute(const og_aero_model *model, const og_aero_conditions *c, og_aero_forces *f,
                                og_aero_breakdown *breakdown);
+
+/* The same for a stack and the parts it was compiled with (og_aero_compile_stacks, og_model.aero). */
+OG_EXPORT void og_aero_compute_stack(const og_aero_stack *stack, const og_aero_parts *parts,
+                                     const og_aero_conditions *c, og_aero_forces *f, og_aero_breakdown *breakdown);
 
 /* The steady roll frequency (Hz) at which the canted fins' forcing equals the roll damping at the
  * conditions *c (their roll rate is ignored): eq. 3.73 subsonic, solved numerically through the
@@ -235,6 +306,9 @@ OG_EXPORT void og_aero_compute(const og_aero_model *model, const og_aero_conditi
  * velocity is 0. */
 OG_EXPORT OG_CHECK_RESULT og_status og_aero_equilibrium_roll(const og_aero_model *model,
                                                              const og_aero_conditions *c, og_real *frequency);
+OG_EXPORT OG_CHECK_RESULT og_status og_aero_equilibrium_roll_stack(const og_aero_stack *stack,
+                                                                   const og_aero_parts *parts,
+                                                                   const og_aero_conditions *c, og_real *frequency);
 
 /* The axial drag multiplier of section 3.4.7 at angle of attack alpha (rad): 1 at 0, 1.3 at 17 deg,
  * 0 at 90 deg, mirrored with the sign reversed beyond (figures-beyond-the-text.md). */

@@ -97,16 +97,34 @@ typedef double og_real;
 #define OG_MAX_MESSAGE 320
 #endif
 
-/* Parts of a compiled aerodynamic model (og_aero_model): body components, fin sets, tube-fin sets,
- * launch lugs and rail buttons of the stages compiled. Each costs about 60 * sizeof(og_real) bytes. */
-#ifndef OG_MAX_AERO_PARTS
-#define OG_MAX_AERO_PARTS 32
+/* Parts of a compiled aerodynamic model (og_aero_parts, held once in og_model for all its stacks of
+ * stages, and in every og_aero_model), by kind. Body components (nose cones, transitions, body tubes)
+ * of the whole design: each costs 11 * sizeof(og_real) + 8 bytes (52 in the float build). */
+#ifndef OG_MAX_AERO_BODIES
+#define OG_MAX_AERO_BODIES 16
 #endif
 
-/* Per-Mach pressure-drag tables of a compiled aerodynamic model: one for each nose cone and each
- * shoulder (a transition that widens aftwards). Each costs OG_AERO_MACH_POINTS (81) * sizeof(og_real). */
+/* Fin sets and tube-fin sets of the whole design: each costs 31 * sizeof(og_real) + 8 bytes (132). */
+#ifndef OG_MAX_AERO_FINS
+#define OG_MAX_AERO_FINS 8
+#endif
+
+/* Launch lugs and rail buttons of the whole design: each costs 2 * sizeof(og_real) + 4 bytes (12). */
+#ifndef OG_MAX_AERO_PROTRUSIONS
+#define OG_MAX_AERO_PROTRUSIONS 8
+#endif
+
+/* Nose cones and shoulders (transitions that widen aftwards) of the whole design: the parameters of
+ * their pressure-drag curves, 24 bytes each. Their drag is tabulated on the Mach grid once per stack
+ * of stages, summed: OG_AERO_MACH_POINTS (81) * sizeof(og_real) in each og_aero_stack, whatever this
+ * limit. A stack (og_aero_stack: one per stage in og_model) costs about
+ * (113 + 2 OG_FINISH_COUNT... ) reals: 476 bytes in the float build. */
 #ifndef OG_MAX_AERO_TABLES
 #define OG_MAX_AERO_TABLES 8
+#endif
+
+#ifdef OG_MAX_AERO_PARTS
+#error "OG_MAX_AERO_PARTS is gone: set OG_MAX_AERO_BODIES, OG_MAX_AERO_FINS and OG_MAX_AERO_PROTRUSIONS"
 #endif
 
 /* ---- checks of the combination, in one place ---- */
@@ -131,8 +149,11 @@ typedef double og_real;
 #if OG_MAX_MOTOR_DELAYS < 1
 #error "OG_MAX_MOTOR_DELAYS must be at least 1"
 #endif
-#if OG_MAX_AERO_PARTS < 2 || OG_MAX_AERO_PARTS > 65534
-#error "OG_MAX_AERO_PARTS must be 2..65534: a rocket needs at least a nose cone and a body"
+#if OG_MAX_AERO_BODIES < 1 || OG_MAX_AERO_BODIES > 65534
+#error "OG_MAX_AERO_BODIES must be 1..65534: a rocket needs a body"
+#endif
+#if OG_MAX_AERO_FINS < 1 || OG_MAX_AERO_FINS > 65534 || OG_MAX_AERO_PROTRUSIONS < 1 || OG_MAX_AERO_PROTRUSIONS > 65534
+#error "OG_MAX_AERO_FINS and OG_MAX_AERO_PROTRUSIONS must be 1..65534"
 #endif
 #if OG_MAX_AERO_TABLES < 1 || OG_MAX_AERO_TABLES > 127
 #error "OG_MAX_AERO_TABLES must be 1..127: every nose cone needs a table"

@@ -52,14 +52,15 @@ typedef struct og_model {
     int config;                /* index into rocket->configs, -1 for none */
     int stage_count;
     uint16_t stages[OG_MAX_STAGES];
-    og_layout layout;
-    og_mass_table mass;
-    og_mass_props stage_mass[OG_MAX_STAGES];  /* each stage without motors */
+    og_layout layout;          /* the design's (the model compiles from it; the flight does not read it) */
+    og_mass_props stage_mass[OG_MAX_STAGES];  /* each stage without motors (og_mass_subtrees) */
     og_real stage_top[OG_MAX_STAGES];          /* m, fore end of each stage from the nose tip */
     og_real stage_length[OG_MAX_STAGES];
     og_event_kind separation_event[OG_MAX_STAGES]; /* what separates stage k from the one above */
     og_real separation_delay[OG_MAX_STAGES];
-    og_aero_model aero[OG_MAX_STAGES];         /* aero[k]: stages 0..k attached */
+    og_aero_parts aero_parts;                  /* every stage's aerodynamic parts, once */
+    og_aero_stack aero[OG_MAX_STAGES];         /* aero[k]: stages 0..k attached, its parts the first of
+                                                  aero_parts' (og_aero_compute_stack) */
     /* the stages first..last together without motors, summed once: mass (kg), first moment (kg m),
      * transverse second moment about the nose tip (kg m^2), roll inertia (kg m^2) */
     struct { og_real mass, moment, j, rot; } stack[OG_MAX_STAGES][OG_MAX_STAGES];
@@ -74,7 +75,8 @@ typedef struct og_model {
 
 /* Compiles `rocket` with configuration `config` (-1: none). motors[i] is the motor for
  * rocket->configs[config].slots[i] (NULL: none in that mount). Everything geometric is computed here:
- * layout, masses, the aerodynamic model of each stack of stages, motor positions, recovery drag areas.
+ * layout, stage masses, the aerodynamic model of each stack of stages, motor positions, recovery drag
+ * areas. The component mass table is not kept (og_mass_compute on `layout` gives it).
  * A design og_rocket_validate refuses is refused with its error; so is a stage with no mass once its
  * motors burn out (OG_ERR_RANGE, err.component the stage). */
 OG_EXPORT OG_CHECK_RESULT og_status og_model_compile(og_model *model, const og_rocket *rocket, int config,

@@ -271,11 +271,11 @@ double og_aero_nose_cd(og_shape shape, double k, double fineness, double sin_phi
     return model_eval(&n, m < 0.0 ? 0.0 : m);
 }
 
-void og_aero_nose_table(og_real *table, og_shape shape, double k, double fineness, double sin_phi)
+void og_aero_nose_table_add(og_real *table, double weight, og_shape shape, double k, double fineness, double sin_phi)
 {
     nose_model n;
     int i;
     model_init(&n, shape, k, fineness, sin_phi);
     for (i = 0; i < OG_AERO_MACH_POINTS; i++)
-        table[i] = (og_real)model_eval(&n, aero_grid_mach(i));
+        table[i] = (og_real)((double)table[i] + weight * (double)(og_real)model_eval(&n, aero_grid_mach(i)));
 }

@@ -1,5 +1,7 @@
-/* Aerodynamics, evaluation: the forces and moments of a compiled model at one flight condition.
- * Everything here is in og_real and uses only what og_aero_compile prepared. */
+/* Aerodynamics, evaluation: the forces and moments of a compiled stack of stages at one flight
+ * condition. Everything here is in og_real and uses only what og_aero_compile prepared (and the constant
+ * Mach tables of aero-tables.c). Part values are ratios to the parts' reference; the stack's scale
+ * factors (exactly 1 for the stack the parts were compiled for) carry them to its own. */
 #include <math.h>
 #include <string.h>
 #include "aero-priv.h"
@@ -93,7 +95,7 @@ typedef struct shared {
     const og_real *b15;   /* K1..K3 and slopes at M 1.5 */
 } shared;
 
-static void shared_init(shared *s, const og_aero_model *m, og_real mach, og_real aoa, int rolling)
+static void shared_init(shared *s, og_real mach, og_real aoa, int rolling)
 {
     og_real M = mach;
     const og_real stall = RC(AERO_STALL);
@@ -103,7 +105,7 @@ static void shared_init(shared *s, const og_aero_model *m, og_real mach, og_real
     if (s->alpha_fin > stall)
         s->alpha_fin = stall;
     s->alpha_cn = aoa < stall ? aoa : stall;
-    s->b15 = m->busemann15;
+    s->b15 = og_aero_busemann15;
     s->beta2 = 1 - M * M;
     s->k1 = s->k2 = s->k3 = 0;
     s->tr = 0;
@@ -131,7 +133,7 @@ static void shared_init(shared *s, const og_aero_model *m, og_real mach, og_real
 /* One fin's CNa (the angle of attack between airflow and fin): eq. 3.40 up to Mach 0.9, eq. 3.49 from
  * Mach 1.5, and between them the quartic with the values and slopes of both at the ends and no
  * curvature at Mach 0.9 (OpenRocket 1.0's transonic interpolation). */
-static og_real fin_cna1(const og_aero_part *p, const shared *s)
+static og_real fin_cna1(const og_aero_fin *p, const shared *s)
 {
     if (s->regime == 0) /* eq. 3.40 */
         return p->sub_k / (1 + R_SQRT(1 + s->beta2 * p->sub_q2));
@@ -151,7 +153,7 @@ static og_real fin_cna1(const og_aero_part *p, const shared *s)
 }
 
 /* eqs. 3.35-3.36: the CP's position along the MAC as a fraction of its length */
-static og_real fin_cp_fraction(const og_aero_part *p, const shared *s)
+static og_real fin_cp_fraction(const og_aero_fin *p, const shared *s)
 {
     og_real M = s->mach;
     if (M <= RC(0.5))
@@ -171,7 +173,7 @@ static og_real fin_cp_fraction(const og_aero_part *p, const shared *s)
 /* Roll damping of one fin set at w = omega / v (1/m): eq. 3.69 subsonic, the strip sums of eq. 3.72
  * with the Busemann pressure (3.41, the quadratic term taken odd in w) supersonic, linear between
  * Mach 0.9 and 1.5. */
-static og_real fin_roll_damping(const og_aero_part *p, const shared *s, og_real w)
+static og_real fin_roll_damping(const og_aero_fin *p, const shared *s, og_real w)
 {
     og_real aw = R_FABS(w);
     if (w == 0)
@@ -192,7 +194,7 @@ static og_real fin_roll_damping(const og_aero_part *p, const shared *s, og_real 
 }
 
 /* eq. 3.66, faded out over 10 degrees past the stall as OpenRocket 1.0 does */
-static og_real fin_roll_forcing(const og_aero_part *p, const shared *s, og_real cna1)
+static og_real fin_roll_forcing(const og_aero_fin *p, const shared *s, og_real cna1)
 {
     og_real f = p->roll_arm * cna1 * p->cant;
     const og_real stall = RC(AERO_STALL);
@@ -217,6 +219,7 @@ typedef struct percall {
     og_real theta, cg, d;
     og_real t;              /* fraction across Mach-grid interval gi */
     int gi;
+    og_real sa, sad, sf;    /* the stack's scale factors: area, area x length, body friction */
 } percall;
 
 /* One part's share of every output. */
@@ -225,7 +228,7 @@ typedef struct part_out {
     og_real fr, pr, ba, pa;
 } part_out;
 
-static void percall_init(percall *q, const og_aero_model *m, const og_aero_conditions *c)
+static void percall_init(percall *q, const og_aero_stack *m, const og_aero_conditions *c)
 {
     og_real M = c->mach > 0 ? c->mach : 0, a = c->aoa > 0 ? c->aoa : 0, v = R_FABS(c->velocity), m2, sa, re, comp;
     if (a > RC(AERO_PI))
@@ -249,11 +252,11 @@ static void percall_init(percall *q, const og_aero_model *m, const og_aero_condi
     q->stag = RC(0.85) * (M <= 1 ? 1 + m2 * RC(0.25) + m2 * m2 * RC(0.025) /* eqs. B.1, B.2 */
                                  : RC(1.84) - RC(0.76) / m2 + RC(0.166) / (m2 * m2) + RC(0.035) / (m2 * m2 * m2));
     q->base = M <= 1 ? RC(0.12) + RC(0.13) * m2 : RC(0.25) / M; /* eq. 3.94 */
-    q->round_le = aero_lerp(m->round_le, q->gi, q->t);
+    q->round_le = aero_lerp(og_aero_round_le, q->gi, q->t);
     comp = 1 - RC(0.1) * m2; /* eq. 3.82 */
     q->rcomp = comp;
     if (M > RC(0.9)) {
-        og_real c2 = aero_lerp(m->friction_pow, q->gi, q->t), r2 = 1 / (1 + RC(0.18) * m2); /* eqs. 3.83, 3.84 */
+        og_real c2 = aero_lerp(og_aero_friction_pow, q->gi, q->t), r2 = 1 / (1 + RC(0.18) * m2); /* eqs. 3.83, 3.84 */
         if (M >= RC(1.1)) {
             comp = c2;
             q->rcomp = r2;
@@ -277,20 +280,23 @@ static void percall_init(percall *q, const og_aero_model *m, const og_aero_condi
     q->theta = c->theta;
     q->cg = c->cg;
     q->d = m->reference_length;
+    q->sa = m->scale_area;
+    q->sad = m->scale_moment;
+    q->sf = m->scale_friction;
 }
 
 /* Skin friction coefficient of a finish: the larger of turbulent and roughness-limited (see
  * og_aero_skin_friction). */
-static og_real finish_cf(const og_aero_model *m, const percall *q, int finish)
+static og_real finish_cf(const og_aero_stack *m, const percall *q, int finish)
 {
     og_real r = m->rough[finish] * q->rcomp;
     return q->cf_t > r ? q->cf_t : r;
 }
 
 /* eqs. 3.19, 3.25-3.27 */
-static void body_normal(const og_aero_part *p, const percall *q, part_out *o)
+static void body_normal(const og_aero_body *p, const percall *q, part_out *o)
 {
-    og_real n0 = p->cna0 * q->sinc, nl = p->lift * q->lift_k;
+    og_real n0 = p->cna0 * q->sa * q->sinc, nl = p->lift * q->sa * q->lift_k;
     o->cna = n0 + nl;
     o->cnax = n0 * p->cp0 + nl * p->lift_x;
     o->cn = o->cna * q->aoa;
@@ -298,11 +304,11 @@ static void body_normal(const og_aero_part *p, const percall *q, part_out *o)
 }
 
 /* Fins (eqs. 3.40-3.56, 3.66-3.72) and tube fins (the ring wing of add_tube_fins in aero.c). */
-static void fin_normal(const og_aero_part *p, const shared *s, const percall *q, part_out *o)
+static void fin_normal(const og_aero_fin *p, const shared *s, const percall *q, part_out *o)
 {
     og_real x, w = q->wroll, tipw, arm;
     if (p->type == OG_AERO_PART_FINS) {
-        og_real cna1 = fin_cna1(p, s), geo, side = 0, k = p->interference * p->body_factor; /* eqs. 3.54, 3.56 */
+        og_real cna1 = fin_cna1(p, s), geo, side = 0, k = p->interference; /* eqs. 3.54, 3.56 */
         if (p->count >= 3) {
             geo = RC(0.5) * (og_real)p->count; /* eq. 3.53 */
         } else {
@@ -310,11 +316,11 @@ static void fin_normal(const og_aero_part *p, const shared *s, const percall *q,
             geo = (og_real)p->count * sl * sl; /* eq. 3.52: both fins of a pair have the same sin^2 */
             side = (og_real)p->count * sl * cl;
         }
-        o->cna = cna1 * geo * k;
-        o->side = cna1 * side * k * s->alpha_cn;
-        o->clf = fin_roll_forcing(p, s, cna1);
+        o->cna = cna1 * geo * k * q->sa;
+        o->side = cna1 * side * k * s->alpha_cn * q->sa;
+        o->clf = fin_roll_forcing(p, s, cna1) * q->sad;
     } else {
-        o->cna = p->fin_area * (og_real)p->count;
+        o->cna = p->fin_area * (og_real)p->count * q->sa;
         o->side = 0;
         o->clf = 0;
     }
@@ -325,45 +331,111 @@ static void fin_normal(const og_aero_part *p, const shared *s, const percall *q,
     tipw = R_FABS(w) * p->tip_radius;
     if (tipw > RC(AERO_STALL)) /* past the stall the tips give no more damping */
         w *= RC(AERO_STALL) / tipw;
-    o->cld = fin_roll_damping(p, s, w);
+    o->cld = fin_roll_damping(p, s, w) * q->sad;
     arm = R_FABS(p->mid_x - q->cg);
-    o->damp = p->damp * arm * arm * arm; /* eq. 3.60 */
+    o->damp = p->damp * arm * arm * arm * q->sad; /* eq. 3.60 */
 }
 
 /* Tube fins: Darcy-Weisbach pressure drop through the bores with the Swamee-Jain friction factor at
  * the bore's Reynolds number (see add_tube_fins in aero.c). */
-static og_real bore_drag(const og_aero_part *p, const percall *q)
+static og_real bore_drag(const og_aero_fin *p, const percall *q, og_real shift)
 {
     og_real re_d, lg;
     if (!(p->bore_area > 0) || !(q->lnre > 0))
         return 0;
-    re_d = R_EXP(RC(0.9) * (q->lnre + p->bore_log_re)); /* Re_D^0.9 */
+    re_d = R_EXP(RC(0.9) * (q->lnre + p->bore_log_re + shift)); /* Re_D^0.9 */
     lg = R_LOG(p->bore_rough + RC(5.74) / re_d) * RC(0.43429448190325176);
     return RC(0.25) / (lg * lg) * p->bore_ld * p->bore_area;
 }
 
-/* Zero-angle drag of one part on the rocket's reference area (eqs. 3.75, 3.85-3.97). */
-static void part_drag(const og_aero_model *m, const og_aero_part *p, const percall *q, og_real thrust, part_out *o)
+/* Zero-angle drag of one part on the stack's reference area (eqs. 3.75, 3.85-3.97): a body (`aft`: the
+ * stack's last, whose base is the rocket's), a fin set. */
+static void body_drag(const og_aero_stack *m, const og_aero_parts *P, const og_aero_body *p, const percall *q,
+                      og_real thrust, int aft, part_out *o)
 {
     og_real ab;
     if (p->cd_overridden) {
         o->pr = p->cd_override;
         return;
     }
-    o->fr = p->friction_area * finish_cf(m, q, p->finish < OG_FINISH_COUNT ? p->finish : 0);
-    o->pr = p->stag_area * q->stag + p->round_area * q->round_le + p->base_area * q->base + bore_drag(p, q);
-    if (p->table >= 0)
-        o->pr += p->table_area * aero_lerp(m->drag_table[p->table], q->gi, q->t);
-    ab = p->base_drag_area;
-    if (p->aft_end) {
+    o->fr = p->friction_area * finish_cf(m, q, p->finish < OG_FINISH_COUNT ? p->finish : 0) * q->sf;
+    o->pr = (p->stag_area * q->stag + p->base_area * q->base) * q->sa;
+    if (p->table >= 0) {
+        /* the nose cone's or shoulder's own curve at the grid points around M, the values the stack's
+         * summed table was made of */
+        const og_aero_table *t = &P->tables[p->table];
+        og_real v[2];
+        int j;
+        for (j = 0; j < 2; j++)
+            v[j] = (og_real)og_aero_nose_cd((og_shape)t->shape, (double)t->parameter, t->fineness, t->sin_phi,
+                                            aero_grid_mach(q->gi + j));
+        o->pr += p->table_area * aero_lerp(v, 0, q->t) * q->sa;
+    }
+    if (aft) {
+        ab = p->base_drag_area * q->sa + m->aft_area;
         ab -= thrust; /* eq. 3.94: the motors' exhaust fills the base */
         ab = ab > 0 ? ab : 0;
-    }
+    } else
+        ab = (p->base_drag_area + p->step_area) * q->sa;
     o->ba = ab * q->base;
-    o->pa = p->parasitic_area * q->stag;
+}
+
+static void fin_drag(const og_aero_stack *m, const og_aero_fin *p, const percall *q, part_out *o)
+{
+    if (p->cd_overridden) {
+        o->pr = p->cd_override;
+        return;
+    }
+    o->fr = p->friction_area * finish_cf(m, q, p->finish < OG_FINISH_COUNT ? p->finish : 0) * q->sa;
+    o->pr = (p->stag_area * q->stag + p->round_area * q->round_le + p->base_area * q->base +
+             bore_drag(p, q, m->bore_log_shift)) * q->sa;
+}
+
+static void add_out(part_out *sum, const part_out *o)
+{
+    sum->cna += o->cna;
+    sum->cnax += o->cnax;
+    sum->cn += o->cn;
+    sum->cm += o->cm;
+    sum->side += o->side;
+    sum->clf += o->clf;
+    sum->cld += o->cld;
+    sum->damp += o->damp;
+    sum->fr += o->fr;
+    sum->pr += o->pr;
+    sum->ba += o->ba;
+    sum->pa += o->pa;
+}
+
+/* One component's row of the breakdown. */
+static void put_row(og_aero_breakdown *bd, uint16_t component, const part_out *o, og_real d)
+{
+    og_aero_component *e;
+    if (component >= OG_MAX_COMPONENTS)
+        return;
+    e = &bd->at[component];
+    e->used = 1;
+    e->cn_alpha = o->cna;
+    e->cp = o->cna != 0 ? o->cnax / o->cna : 0;
+    e->cn = o->cn;
+    e->cm = o->cm;
+    e->cside = o->side;
+    e->cyaw = o->side * e->cp / d;
+    e->cd_friction = o->fr;
+    e->cd_pressure = o->pr;
+    e->cd_base = o->ba;
+    e->cd_parasitic = o->pa;
+    e->cl_forcing = o->clf;
+    e->cl_damping = o->cld;
 }
 
 void og_aero_compute(const og_aero_model *m, const og_aero_conditions *c, og_aero_forces *f, og_aero_breakdown *bd)
+{
+    og_aero_compute_stack(&m->stack, &m->parts, c, f, bd);
+}
+
+void og_aero_compute_stack(const og_aero_stack *m, const og_aero_parts *P, const og_aero_conditions *c,
+                           og_aero_forces *f, og_aero_breakdown *bd)
 {
     shared s;
     percall q;
@@ -373,55 +445,46 @@ void og_aero_compute(const og_aero_model *m, const og_aero_conditions *c, og_aer
     int i;
 
     percall_init(&q, m, c);
-    shared_init(&s, m, q.mach, q.aoa, c->roll_rate != 0);
+    shared_init(&s, q.mach, q.aoa, c->roll_rate != 0);
     memset(&sum, 0, sizeof sum);
     f->cyaw = 0;
 
     if (bd) {
         /* every part on its own, for the component-analysis view */
         memset(bd, 0, sizeof *bd);
-        for (i = 0; i < m->part_count; i++) {
-            const og_aero_part *p = &m->parts[i];
+        for (i = 0; i < m->body_count; i++) {
+            const og_aero_body *p = &P->bodies[i];
             part_out o;
             memset(&o, 0, sizeof o);
-            if (p->type == OG_AERO_PART_BODY)
-                body_normal(p, &q, &o);
-            else if (p->type != OG_AERO_PART_PROTRUSION)
-                fin_normal(p, &s, &q, &o);
-            part_drag(m, p, &q, thrust, &o);
-            sum.cna += o.cna;
-            sum.cnax += o.cnax;
-            sum.cn += o.cn;
-            sum.cm += o.cm;
-            sum.side += o.side;
-            sum.clf += o.clf;
-            sum.cld += o.cld;
-            sum.damp += o.damp;
-            sum.fr += o.fr;
-            sum.pr += o.pr;
-            sum.ba += o.ba;
-            sum.pa += o.pa;
-            if (p->component < OG_MAX_COMPONENTS) {
-                og_aero_component *e = &bd->at[p->component];
-                e->used = 1;
-                e->cn_alpha = o.cna;
-                e->cp = o.cna != 0 ? o.cnax / o.cna : 0;
-                e->cn = o.cn;
-                e->cm = o.cm;
-                e->cside = o.side;
-                e->cyaw = o.side * e->cp / d;
-                e->cd_friction = o.fr;
-                e->cd_pressure = o.pr;
-                e->cd_base = o.ba;
-                e->cd_parasitic = o.pa;
-                e->cl_forcing = o.clf;
-                e->cl_damping = o.cld;
-            }
+            body_normal(p, &q, &o);
+            body_drag(m, P, p, &q, thrust, i == m->body_count - 1, &o);
+            add_out(&sum, &o);
+            put_row(bd, p->component, &o, d);
+        }
+        for (i = 0; i < m->fin_count; i++) {
+            const og_aero_fin *p = &P->fins[i];
+            part_out o;
+            memset(&o, 0, sizeof o);
+            fin_normal(p, &s, &q, &o);
+            fin_drag(m, p, &q, &o);
+            add_out(&sum, &o);
+            put_row(bd, p->component, &o, d);
             if (o.side != 0) /* side force only from 1- and 2-fin sets, at their CP */
                 f->cyaw += o.side * o.cnax / o.cna / d;
         }
+        for (i = 0; i < m->protrusion_count; i++) {
+            const og_aero_protrusion *p = &P->protrusions[i];
+            part_out o;
+            memset(&o, 0, sizeof o);
+            if (p->cd_overridden)
+                o.pr = p->cd_override;
+            else
+                o.pa = p->parasitic_area * q.stag * q.sa;
+            add_out(&sum, &o);
+            put_row(bd, p->component, &o, d);
+        }
     } else {
-        /* the sums compiled into the model: bodies in four numbers, fins one by one, drag by kind */
+        /* the sums compiled into the stack: bodies in four numbers, fins one by one, drag by kind */
         og_real n0 = q.sinc, nl = q.lift_k, ab, cyaw = 0;
         sum.cna = n0 * m->sum_cna0 + nl * m->sum_lift;
         sum.cnax = n0 * m->sum_cna0_x + nl * m->sum_lift_x;
@@ -429,7 +492,7 @@ void og_aero_compute(const og_aero_model *m, const og_aero_conditions *c, og_aer
         sum.cm = sum.cnax * q.aoa / d;
         for (i = 0; i < m->fin_count; i++) {
             part_out o;
-            fin_normal(&m->parts[m->fin_parts[i]], &s, &q, &o);
+            fin_normal(&P->fins[i], &s, &q, &o);
             sum.cna += o.cna;
             sum.cnax += o.cnax;
             sum.cn += o.cn;
@@ -446,13 +509,12 @@ void og_aero_compute(const og_aero_model *m, const og_aero_conditions *c, og_aer
         for (i = 0; i < m->finish_count; i++)
             sum.fr += m->sum_friction[m->finishes[i]] * finish_cf(m, &q, m->finishes[i]);
         sum.pr = m->sum_stag * q.stag + m->sum_round * q.round_le + m->sum_base * q.base + m->sum_override;
-        for (i = 0; i < m->table_count; i++)
-            sum.pr += m->table_area[i] * aero_lerp(m->drag_table[i], q.gi, q.t);
+        sum.pr += aero_lerp(m->drag_table, q.gi, q.t);
         if (m->has_bores)
             for (i = 0; i < m->fin_count; i++) {
-                const og_aero_part *p = &m->parts[m->fin_parts[i]];
+                const og_aero_fin *p = &P->fins[i];
                 if (!p->cd_overridden)
-                    sum.pr += bore_drag(p, &q);
+                    sum.pr += bore_drag(p, &q, m->bore_log_shift) * q.sa;
             }
         ab = m->aft_base - thrust;
         sum.ba = (m->sum_base_drag + (ab > 0 ? ab : 0)) * q.base;
@@ -504,6 +566,12 @@ void og_aero_compute(const og_aero_model *m, const og_aero_conditions *c, og_aer
 
 og_status og_aero_equilibrium_roll(const og_aero_model *m, const og_aero_conditions *c, og_real *frequency)
 {
+    return og_aero_equilibrium_roll_stack(&m->stack, &m->parts, c, frequency);
+}
+
+og_status og_aero_equilibrium_roll_stack(const og_aero_stack *m, const og_aero_parts *P, const og_aero_conditions *c,
+                                         og_real *frequency)
+{
     shared s;
     og_real M = c->mach > 0 ? c->mach : 0, a = c->aoa > 0 ? c->aoa : 0, v = R_FABS(c->velocity);
     double forcing = 0, lo = 0, hi, flo, fhi;
@@ -516,10 +584,10 @@ og_status og_aero_equilibrium_roll(const og_aero_model *m, const og_aero_conditi
         a = RC(AERO_PI);
     if (!(v > 0))
         return OG_ERR_RANGE;
-    shared_init(&s, m, M, a, 1);
-    for (i = 0; i < m->part_count; i++)
-        if (m->parts[i].type == OG_AERO_PART_FINS)
-            forcing += (double)fin_roll_forcing(&m->parts[i], &s, fin_cna1(&m->parts[i], &s));
+    shared_init(&s, M, a, 1);
+    for (i = 0; i < m->fin_count; i++)
+        if (P->fins[i].type == OG_AERO_PART_FINS)
+            forcing += (double)(fin_roll_forcing(&P->fins[i], &s, fin_cna1(&P->fins[i], &s)) * m->scale_moment);
     if (forcing == 0.0)
         return OG_ERR_RANGE;
 
@@ -529,9 +597,8 @@ og_status og_aero_equilibrium_roll(const og_aero_model *m, const og_aero_conditi
     do {                                                                                                    \
         double sum_ = 0;                                                                                    \
         int j_;                                                                                             \
-        for (j_ = 0; j_ < m->part_count; j_++)                                                              \
-            if (m->parts[j_].type == OG_AERO_PART_FINS || m->parts[j_].type == OG_AERO_PART_TUBE_FINS)       \
-                sum_ += (double)fin_roll_damping(&m->parts[j_], &s, (og_real)(w));                           \
+        for (j_ = 0; j_ < m->fin_count; j_++)                                                               \
+            sum_ += (double)(fin_roll_damping(&P->fins[j_], &s, (og_real)(w)) * m->scale_moment);            \
         (out) = sum_ - forcing;                                                                             \
     } while (0)
     hi = forcing > 0 ? 1e-3 : -1e-3;

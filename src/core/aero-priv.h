@@ -117,12 +117,19 @@ static inline void aero_busemann(double m, double *k1, double *k2, double *k3)
           (6.0 * b2 * b2 * b2 * b);
 }
 
+/* ---- constant tables (aero-tables.c, written by tools/gen-aero-tables.c) ---- */
+
+extern const og_real og_aero_friction_pow[OG_AERO_MACH_POINTS]; /* (1 + 0.15 M^2)^-0.58, eq. 3.83 */
+extern const og_real og_aero_round_le[OG_AERO_MACH_POINTS];     /* eq. 3.89 */
+extern const og_real og_aero_busemann15[6]; /* K1, K2, K3 (3.42-3.44) and their Mach slopes at M 1.5 */
+
 /* ---- internal entry points between the files ---- */
 
-/* aero-drag.c: fills a table with the pressure drag coefficient (frontal area) of a nose cone or a
+/* aero-drag.c: adds `weight` times the pressure drag coefficient (frontal area) of a nose cone or a
  * shoulder of the given shape and parameter, fineness f = length / (2 |r_aft - r_fore|) and joint
- * angle sin(phi) at its aft end (eqs. 3.86-3.87, Appendix B). */
-void og_aero_nose_table(og_real *table, og_shape shape, double k, double fineness, double sin_phi);
+ * angle sin(phi) at its aft end (eqs. 3.86-3.87, Appendix B) to each point of a table on the grid;
+ * each value is rounded to og_real before it is weighted, as og_aero_nose_cd's are in a breakdown. */
+void og_aero_nose_table_add(og_real *table, double weight, og_shape shape, double k, double fineness, double sin_phi);
 
 /* aero-drag.c: the same at one Mach number, without the table. */
 double og_aero_nose_cd(og_shape shape, double k, double fineness, double sin_phi, double m);

@@ -1,5 +1,6 @@
 /* Aerodynamics, compile step: everything that depends only on the geometry (chapter 3), computed once
- * into an og_aero_model. The evaluation is in aero-forces.c, the nose-cone drag tables in aero-drag.c. */
+ * into the parts (og_aero_parts) and one or more stacks of stages (og_aero_stack). The evaluation is in
+ * aero-forces.c, the nose-cone drag models in aero-drag.c. */
 #include <math.h>
 #include <string.h>
 #include "aero-priv.h"
@@ -46,21 +47,39 @@ static int is_planar_fins(og_kind k)
     return k == OG_KIND_TRAPEZOID_FINS || k == OG_KIND_ELLIPTICAL_FINS || k == OG_KIND_FREEFORM_FINS;
 }
 
-static og_aero_part *new_part(og_aero_model *m, og_aero_part_type type, uint16_t component, og_error *err)
+static og_status full(og_error *err, const char *what, const char *limit, int n, uint16_t component)
 {
-    og_aero_part *p;
-    if (m->part_count >= OG_MAX_AERO_PARTS) {
-        og_error_set(err, OG_ERR_FULL, "the design needs more aerodynamic parts than OG_MAX_AERO_PARTS (%d)",
-                     OG_MAX_AERO_PARTS);
-        if (err)
-            err->component = component;
+    og_error_set(err, OG_ERR_FULL, "the design has more %s than %s (%d)", what, limit, n);
+    if (err)
+        err->component = component;
+    return OG_ERR_FULL;
+}
+
+static og_aero_body *new_body(og_aero_parts *P, uint16_t component, og_error *err)
+{
+    og_aero_body *p;
+    if (P->body_count >= OG_MAX_AERO_BODIES) {
+        (void)full(err, "body components", "OG_MAX_AERO_BODIES", OG_MAX_AERO_BODIES, component);
         return NULL;
     }
-    p = &m->parts[m->part_count++];
+    p = &P->bodies[P->body_count++];
+    memset(p, 0, sizeof *p);
+    p->component = component;
+    p->table = -1;
+    return p;
+}
+
+static og_aero_fin *new_fin(og_aero_parts *P, og_aero_part_type type, uint16_t component, og_error *err)
+{
+    og_aero_fin *p;
+    if (P->fin_count >= OG_MAX_AERO_FINS) {
+        (void)full(err, "fin and tube-fin sets", "OG_MAX_AERO_FINS", OG_MAX_AERO_FINS, component);
+        return NULL;
+    }
+    p = &P->fins[P->fin_count++];
     memset(p, 0, sizeof *p);
     p->type = (uint8_t)type;
     p->component = component;
-    p->table = -1;
     return p;
 }
 
@@ -82,7 +101,7 @@ static double interference_factor(int n)
  * conditions leave p = f(2) + f'(2) h + a4 h^4 + a5 h^5, and the two at h = -1.5 fix a4 and a5.
  * Eq. 3.35 has a pole at R beta = 1/2 and falls below the quarter chord for R beta < 0.67; it is an
  * empirical fit for ordinary aspect ratios, so R beta is not taken below 1 (f = 0.33 there). */
-static void cp_polynomial(og_aero_part *p, double ar)
+static void cp_polynomial(og_aero_fin *p, double ar)
 {
     double beta = sqrt(3.0), x = ar * beta, f2, f2d, h = -1.5, e1, e2, a4, a5;
     if (x > 1.0) {
@@ -109,32 +128,29 @@ typedef struct body_info {
     uint16_t index;
     double x, len, r0, r1;     /* fore end, length, fore and aft radius */
     double slope0, slope1;     /* dr/dx at the fore and aft ends */
-    og_aero_part *part;
 } body_info;
 
-static og_status add_body(og_aero_model *m, const og_rocket *r, const og_layout *lay, body_info *b, double aref,
-                          double *wet, double *plan, og_error *err)
+/* A body component's shape: volume, planform area and centroid (from its fore end) and wetted area, and
+ * whether it has a profile (nose cone, transition of some length). Fills b's position and slopes. */
+typedef struct body_shape {
+    double vol, plan_area, plan_cx, wet_area;
+    int profiled;
+} body_shape;
+
+static og_status body_geometry(const og_rocket *r, const og_layout *lay, body_info *b, body_shape *sh, og_error *err)
 {
     const og_component *c = &r->components[b->index];
     const og_placement *pl = &lay->at[b->index];
-    og_aero_part *p = new_part(m, OG_AERO_PART_BODY, b->index, err);
     double L = (double)pl->length, r0 = (double)pl->fore_radius, r1 = (double)pl->aft_radius;
-    double a0 = AERO_PI * r0 * r0, a1 = AERO_PI * r1 * r1, vol, plan_area, plan_cx, wet_area;
+    double a1 = AERO_PI * r1 * r1;
     og_profile prof;
-    int profiled = 0;
 
-    if (!p)
-        return OG_ERR_FULL;
-    b->part = p;
     b->x = (double)pl->x;
     b->len = L;
     b->r0 = r0;
     b->r1 = r1;
     b->slope0 = b->slope1 = 0.0;
-    p->x = pl->x;
-    p->length = pl->length;
-    p->finish = (uint8_t)c->finish;
-
+    sh->profiled = 0;
     if (c->kind != OG_KIND_BODY_TUBE && L > 0.0) {
         og_body_props bp;
         og_status st = og_layout_profile(r, lay, b->index, &prof);
@@ -144,59 +160,78 @@ static og_status add_body(og_aero_model *m, const og_rocket *r, const og_layout 
                 err->component = b->index;
             return st;
         }
-        profiled = 1;
+        sh->profiled = 1;
         og_profile_integrate(&prof, 0, 1, &bp);
-        vol = (double)bp.full_volume;
-        plan_area = (double)bp.planform_area;
-        plan_cx = (double)bp.planform_cx;
-        wet_area = (double)bp.wetted_area;
+        sh->vol = (double)bp.full_volume;
+        sh->plan_area = (double)bp.planform_area;
+        sh->plan_cx = (double)bp.planform_cx;
+        sh->wet_area = (double)bp.wetted_area;
         b->slope0 = (double)og_profile_slope(&prof, 0);
         b->slope1 = (double)og_profile_slope(&prof, pl->length);
     } else {
-        vol = a1 * L;
-        plan_area = 2.0 * r1 * L;
-        plan_cx = 0.5 * L;
-        wet_area = 2.0 * AERO_PI * r1 * L;
+        sh->vol = a1 * L;
+        sh->plan_area = 2.0 * r1 * L;
+        sh->plan_cx = 0.5 * L;
+        sh->wet_area = 2.0 * AERO_PI * r1 * L;
     }
-    *wet = wet_area;
-    *plan = plan_area;
+    return OG_OK;
+}
+
+static og_status add_body(og_aero_parts *P, const og_rocket *r, const og_layout *lay, body_info *b, double aref,
+                          double *wet, og_error *err)
+{
+    const og_component *c = &r->components[b->index];
+    og_aero_body *p = new_body(P, b->index, err);
+    double L, r0, r1, a0, a1;
+    body_shape sh;
+    og_status st;
+
+    if (!p)
+        return OG_ERR_FULL;
+    if ((st = body_geometry(r, lay, b, &sh, err)) != OG_OK)
+        return st;
+    L = b->len;
+    r0 = b->r0;
+    r1 = b->r1;
+    a0 = AERO_PI * r0 * r0;
+    a1 = AERO_PI * r1 * r1;
+    p->finish = (uint8_t)c->finish;
+    *wet = sh.wet_area;
 
     /* eqs. 3.19, 3.25, 3.28: CNa = 2 (A(l) - A(0)) / A_ref sin(a)/a at X = (l A(l) - V) / (A(l) - A(0)) */
     if (fabs(a1 - a0) > 1e-12 * (a0 + a1)) {
         p->cna0 = (og_real)(2.0 * (a1 - a0) / aref);
-        p->cp0 = (og_real)(b->x + (L * a1 - vol) / (a1 - a0));
+        p->cp0 = (og_real)(b->x + (L * a1 - sh.vol) / (a1 - a0));
     } else {
         p->cna0 = 0;
         p->cp0 = (og_real)(b->x + 0.5 * L);
     }
     /* eqs. 3.26-3.27: body lift K A_plan / A_ref sin^2(a), at the planform centroid */
-    p->lift = (og_real)(AERO_BODY_LIFT_K * plan_area / aref);
-    p->lift_x = (og_real)(b->x + plan_cx);
+    p->lift = (og_real)(AERO_BODY_LIFT_K * sh.plan_area / aref);
+    p->lift_x = (og_real)(b->x + sh.plan_cx);
 
     /* pressure drag of the component's own shape (3.4.3); steps between components come later */
-    if (profiled && L >= SHORT_LEN && r1 > r0 + STEP_EPS) {
-        /* nose cone or shoulder: eqs. 3.86-3.87 and Appendix B on the frontal area, a table per Mach */
+    if (sh.profiled && L >= SHORT_LEN && r1 > r0 + STEP_EPS) {
+        /* nose cone or shoulder: eqs. 3.86-3.87 and Appendix B on the frontal area, a curve per Mach
+         * (tabulated, summed, in each stack) */
         double fineness = L / (2.0 * (r1 - r0));
         double sin_phi = b->slope1 / sqrt(1.0 + b->slope1 * b->slope1); /* joint angle at the aft end */
-        int t = m->table_count;
+        og_aero_table *t;
         if (sin_phi < 0.0)
             sin_phi = 0.0;
-        if (t >= OG_MAX_AERO_TABLES) {
-            og_error_set(err, OG_ERR_FULL, "the design has more nose cones and shoulders than OG_MAX_AERO_TABLES (%d)",
-                         OG_MAX_AERO_TABLES);
-            if (err)
-                err->component = b->index;
-            return OG_ERR_FULL;
-        }
-        og_aero_nose_table(m->drag_table[t], c->u.transition.shape, (double)c->u.transition.shape_parameter,
-                           fineness, sin_phi);
-        m->table_count++;
-        p->table = (int8_t)t;
+        if (P->table_count >= OG_MAX_AERO_TABLES)
+            return full(err, "nose cones and shoulders", "OG_MAX_AERO_TABLES", OG_MAX_AERO_TABLES, b->index);
+        t = &P->tables[P->table_count];
+        t->fineness = fineness;
+        t->sin_phi = sin_phi;
+        t->parameter = c->u.transition.shape_parameter;
+        t->shape = (uint8_t)c->u.transition.shape;
+        p->table = (int8_t)P->table_count++;
         p->table_area = (og_real)((a1 - a0) / aref);
         p->shape = c->kind == OG_KIND_TRANSITION ? 1 : 0;
         if (c->kind == OG_KIND_NOSE_CONE && L < r1)
-            m->warnings |= OG_AERO_WARN_BLUNT_NOSE;
-    } else if (profiled && L >= SHORT_LEN && r0 > r1 + STEP_EPS) {
+            p->warnings |= OG_AERO_WARN_BLUNT_NOSE;
+    } else if (sh.profiled && L >= SHORT_LEN && r0 > r1 + STEP_EPS) {
         /* boattail, eq. 3.88: base drag of the annulus it replaces, fading out as l / (d1 - d2) goes
          * from 1 to 3 */
         double gamma = L / (2.0 * (r0 - r1)), f;
@@ -238,14 +273,15 @@ static int parallel_fins(const og_rocket *r, const og_layout *lay, uint16_t k)
     return n < c->u.fins.count ? c->u.fins.count : n;
 }
 
-static og_status add_fins(og_aero_model *m, const og_rocket *r, const og_layout *lay, uint16_t k, double aref,
+static og_status add_fins(og_aero_parts *P, const og_rocket *r, const og_layout *lay, uint16_t k, double aref,
                           double dref, og_error *err)
 {
     const og_component *c = &r->components[k];
     const og_fins *f = &c->u.fins;
     const og_placement *pl = &lay->at[k];
     og_fin_geometry g;
-    og_aero_part *p;
+    og_aero_fin *p;
+    og_real interference, body_factor;
     double s, A, rt, N, cosg, q2, sub_k, gsub, t, front, cosl2, M0, M1, M2, M3, M4, S2, S3, S4;
     int ntot;
     og_status st = og_fin_geometry_compute(c->kind, f, &g);
@@ -256,7 +292,7 @@ static og_status add_fins(og_aero_model *m, const og_rocket *r, const og_layout 
             err->component = k;
         return st;
     }
-    p = new_part(m, OG_AERO_PART_FINS, k, err);
+    p = new_fin(P, OG_AERO_PART_FINS, k, err);
     if (!p)
         return OG_ERR_FULL;
     s = (double)g.span;
@@ -264,10 +300,8 @@ static og_status add_fins(og_aero_model *m, const og_rocket *r, const og_layout 
     rt = (double)pl->body_radius;
     N = (double)f->count;
     t = (double)f->thickness;
-    p->x = pl->x;
-    p->length = pl->length;
     p->finish = (uint8_t)c->finish;
-    p->count = f->count;
+    p->count = (uint8_t)f->count;
     p->rotation = f->rotation;
     p->cant = f->cant;
     p->fin_area = (og_real)(A / aref);
@@ -283,11 +317,12 @@ static og_status add_fins(og_aero_model *m, const og_rocket *r, const og_layout 
     p->sub_v = (og_real)(sub_k / (1.0 + gsub));
     p->sub_d = (og_real)(sub_k * AERO_CNA_SUBSONIC * q2 / (gsub * (1.0 + gsub) * (1.0 + gsub)));
 
-    p->body_factor = (og_real)(1.0 + rt / (s + rt)); /* eq. 3.56 */
+    body_factor = (og_real)(1.0 + rt / (s + rt)); /* eq. 3.56 */
     ntot = parallel_fins(r, lay, k);
-    p->interference = (og_real)interference_factor(ntot);
+    interference = (og_real)interference_factor(ntot);
+    p->interference = interference * body_factor; /* in og_real, as the evaluation used to multiply them */
     if (ntot > 8)
-        m->warnings |= OG_AERO_WARN_MANY_FINS;
+        p->warnings |= OG_AERO_WARN_MANY_FINS;
     cp_polynomial(p, (double)g.aspect_ratio);
     p->mac_x = (og_real)((double)pl->x + (double)g.mac_le);
     p->mac_length = g.mac_length;
@@ -328,11 +363,11 @@ static og_status add_fins(og_aero_model *m, const og_rocket *r, const og_layout 
     }
 
     if (g.jagged)
-        m->warnings |= OG_AERO_WARN_JAGGED_FIN;
+        p->warnings |= OG_AERO_WARN_JAGGED_FIN;
     if (r->components[c->parent].kind != OG_KIND_BODY_TUBE)
-        m->warnings |= OG_AERO_WARN_FINS_ON_TRANSITION;
+        p->warnings |= OG_AERO_WARN_FINS_ON_TRANSITION;
     if (t > 0.5 * rt)
-        m->warnings |= OG_AERO_WARN_THICK_FIN;
+        p->warnings |= OG_AERO_WARN_THICK_FIN;
     return OG_OK;
 }
 
@@ -345,24 +380,22 @@ static og_status add_fins(og_aero_model *m, const og_rocket *r, const og_layout 
  * friction factor at the bore's Reynolds number), stagnation and base drag on 0.7 of the wall's
  * frontal annulus and on the interstices between each tube and the body. Roll damping: the ring's
  * lift at the radius of the tube's centre (with the moment arm OpenRocket leaves out). */
-static og_status add_tube_fins(og_aero_model *m, const og_rocket *r, const og_layout *lay, uint16_t k,
-                               double aref, double dref, og_error *err)
+static og_status add_tube_fins(og_aero_parts *P, const og_rocket *r, const og_layout *lay, uint16_t k,
+                               double aref, double dref, double lref, og_error *err)
 {
     const og_component *c = &r->components[k];
     const og_placement *pl = &lay->at[k];
-    og_aero_part *p = new_part(m, OG_AERO_PART_TUBE_FINS, k, err);
+    og_aero_fin *p = new_fin(P, OG_AERO_PART_TUBE_FINS, k, err);
     double N = (double)c->u.tube_fins.count, len = (double)pl->length, ro = (double)pl->outer_radius;
     double ri = (double)pl->inner_radius, rb = (double)pl->body_radius, rm = 0.5 * (ro + ri);
     double ar, arp, cna, th1, th2, dd, inter, outer, masked, annulus, arm;
 
     if (!p)
         return OG_ERR_FULL;
-    p->x = pl->x;
-    p->length = pl->length;
     p->finish = (uint8_t)c->finish;
-    p->count = c->u.tube_fins.count;
+    p->count = (uint8_t)c->u.tube_fins.count;
     p->rotation = c->u.tube_fins.rotation;
-    m->warnings |= OG_AERO_WARN_TUBE_FINS;
+    p->warnings |= OG_AERO_WARN_TUBE_FINS;
     if (!(len > 0.0) || !(ro > 0.0))
         return OG_OK;
     ar = 2.0 * rm / len;
@@ -389,7 +422,6 @@ static og_status add_tube_fins(og_aero_model *m, const og_rocket *r, const og_la
     masked = len * 2.0 * th2 * rb;
     p->friction_area = (og_real)(N * (outer - masked) / aref);
     if (ri > 0.0) {
-        double lref = (double)m->length;
         p->bore_area = (og_real)(N * AERO_PI * ri * ri / aref);
         p->bore_ld = (og_real)(len / (2.0 * ri));
         p->bore_log_re = (og_real)log(2.0 * ri / lref);
@@ -412,17 +444,16 @@ static double lug_drag_area(double r_ext, double r_int, double len)
     return (mul > 1.0 ? mul : 1.0) * area;
 }
 
-static og_status add_protrusion(og_aero_model *m, const og_rocket *r, const og_layout *lay, uint16_t k,
-                                double aref, og_error *err)
+static og_status add_protrusion(og_aero_parts *P, const og_rocket *r, uint16_t k, double aref, og_error *err)
 {
     const og_component *c = &r->components[k];
-    og_aero_part *p = new_part(m, OG_AERO_PART_PROTRUSION, k, err);
+    og_aero_protrusion *p;
     double a;
-    if (!p)
-        return OG_ERR_FULL;
-    p->x = lay->at[k].x;
-    p->length = lay->at[k].length;
-    p->finish = (uint8_t)c->finish;
+    if (P->protrusion_count >= OG_MAX_AERO_PROTRUSIONS)
+        return full(err, "launch lugs and rail buttons", "OG_MAX_AERO_PROTRUSIONS", OG_MAX_AERO_PROTRUSIONS, k);
+    p = &P->protrusions[P->protrusion_count++];
+    memset(p, 0, sizeof *p);
+    p->component = k;
     if (c->kind == OG_KIND_LAUNCH_LUG) {
         const og_launch_lug *l = &c->u.launch_lug;
         double ri = (double)l->outer_radius - (double)l->thickness;
@@ -454,261 +485,412 @@ static int in_subtree(const og_rocket *r, uint16_t k, uint16_t root)
 }
 
 /* A component's drag override replaces what its part (and with `cd_subcomponents`, its subtree's parts)
- * would compute; the value is carried by its own part, or by the first part below it. */
-static void apply_overrides(og_aero_model *m, const og_rocket *r)
+ * would compute; the value is carried by its own part, or by the first part below it: the first in the
+ * order bodies nose to tail, then fins, tube fins and protrusions depth-first (the parts' order before
+ * they were kept in lists by kind). */
+typedef struct part_ref {
+    uint16_t component;
+    uint8_t *overridden;
+    og_real *cd_override;
+} part_ref;
+
+static int part_order(og_aero_parts *P, const og_rocket *r, part_ref *out)
 {
+    uint16_t q;
+    int n = 0, i;
+    for (i = 0; i < P->body_count; i++, n++) {
+        out[n].component = P->bodies[i].component;
+        out[n].overridden = &P->bodies[i].cd_overridden;
+        out[n].cd_override = &P->bodies[i].cd_override;
+    }
+    for (q = og_rocket_next(r, OG_ROOT, NULL); q != OG_NONE; q = og_rocket_next(r, q, NULL)) {
+        for (i = 0; i < P->fin_count; i++)
+            if (P->fins[i].component == q) {
+                out[n].component = q;
+                out[n].overridden = &P->fins[i].cd_overridden;
+                out[n++].cd_override = &P->fins[i].cd_override;
+            }
+        for (i = 0; i < P->protrusion_count; i++)
+            if (P->protrusions[i].component == q) {
+                out[n].component = q;
+                out[n].overridden = &P->protrusions[i].cd_overridden;
+                out[n++].cd_override = &P->protrusions[i].cd_override;
+            }
+    }
+    return n;
+}
+
+static void apply_overrides(og_aero_parts *P, const og_rocket *r)
+{
+    part_ref parts[OG_MAX_AERO_BODIES + OG_MAX_AERO_FINS + OG_MAX_AERO_PROTRUSIONS];
     uint16_t k;
-    int depth = 0, i;
+    int depth = 0, i, n = -1;
     for (k = og_rocket_next(r, OG_ROOT, &depth); k != OG_NONE; k = og_rocket_next(r, k, &depth)) {
         const og_override *o = &r->components[k].override;
-        og_aero_part *carrier = NULL;
+        part_ref *carrier = NULL;
         if (!o->cd_enabled)
             continue;
-        for (i = 0; i < m->part_count; i++) {
-            og_aero_part *p = &m->parts[i];
+        if (n < 0)
+            n = part_order(P, r, parts);
+        for (i = 0; i < n; i++) {
+            part_ref *p = &parts[i];
             int mine = p->component == k;
             if (mine || (o->cd_subcomponents && in_subtree(r, p->component, k))) {
-                p->cd_overridden = 1;
+                *p->overridden = 1;
                 if (mine || !carrier)
                     carrier = p;
             }
         }
         if (carrier)
-            carrier->cd_override = (og_real)((double)carrier->cd_override + (double)o->cd);
+            *carrier->cd_override = (og_real)((double)*carrier->cd_override + (double)o->cd);
     }
 }
 
-/* ==== the model ===================================================================================== */
+/* ==== the stages' bodies and reference ============================================================== */
 
-/* The sums og_aero_compute uses when it is not asked for a breakdown. */
-static void aggregate(og_aero_model *m)
-{
-    double cna0 = 0, cna0x = 0, lift = 0, liftx = 0, fr[OG_FINISH_COUNT] = { 0 };
-    double stag = 0, round = 0, base = 0, based = 0, par = 0, ovr = 0, aft = 0, tab[OG_MAX_AERO_TABLES] = { 0 };
-    int i;
-    m->fin_count = 0;
-    for (i = 0; i < m->part_count; i++) {
-        const og_aero_part *p = &m->parts[i];
-        if (p->type == OG_AERO_PART_BODY) {
-            cna0 += (double)p->cna0;
-            cna0x += (double)p->cna0 * (double)p->cp0;
-            lift += (double)p->lift;
-            liftx += (double)p->lift * (double)p->lift_x;
-            if (p->shape == 1)
-                m->has_shoulder = 1;
-            if (p->shape == 2)
-                m->has_boattail = 1;
-        } else if (p->type == OG_AERO_PART_FINS || p->type == OG_AERO_PART_TUBE_FINS) {
-            m->fin_parts[m->fin_count++] = (uint16_t)i;
-        }
-        if (p->cd_overridden) {
-            ovr += (double)p->cd_override;
-            continue;
-        }
-        fr[p->finish < OG_FINISH_COUNT ? p->finish : 0] += (double)p->friction_area;
-        stag += (double)p->stag_area;
-        round += (double)p->round_area;
-        base += (double)p->base_area;
-        if (p->aft_end)
-            aft += (double)p->base_drag_area;
-        else
-            based += (double)p->base_drag_area;
-        par += (double)p->parasitic_area;
-        if (p->table >= 0)
-            tab[p->table] += (double)p->table_area;
-        if (p->bore_area > 0)
-            m->has_bores = 1;
-    }
-    m->sum_cna0 = (og_real)cna0;
-    m->sum_cna0_x = (og_real)cna0x;
-    m->sum_lift = (og_real)lift;
-    m->sum_lift_x = (og_real)liftx;
-    m->finish_count = 0;
-    for (i = 0; i < OG_FINISH_COUNT; i++) {
-        m->sum_friction[i] = (og_real)fr[i];
-        if (fr[i] > 0)
-            m->finishes[m->finish_count++] = (uint8_t)i;
-    }
-    m->sum_stag = (og_real)stag;
-    m->sum_round = (og_real)round;
-    m->sum_base = (og_real)base;
-    m->sum_base_drag = (og_real)based;
-    m->sum_parasitic = (og_real)par;
-    m->sum_override = (og_real)ovr;
-    m->aft_base = (og_real)aft;
-    for (i = 0; i < OG_MAX_AERO_TABLES; i++)
-        m->table_area[i] = (og_real)tab[i];
-}
+/* The body components of the stages first..last nose to tail (the first OG_MAX_AERO_BODIES of them in
+ * `bodies`, all of them counted in *count), the body's extent and the reference length. */
+typedef struct stack_geometry {
+    int count;                 /* body components, also those beyond OG_MAX_AERO_BODIES */
+    double x0, x1, rmax, dref, aref;
+} stack_geometry;
 
-static void mach_tables(og_aero_model *m)
-{
-    double k[3], lo[3], hi[3], h = 1e-5;
-    int i;
-    aero_busemann(AERO_CNA_SUPERSONIC, &k[0], &k[1], &k[2]);
-    aero_busemann(AERO_CNA_SUPERSONIC - h, &lo[0], &lo[1], &lo[2]);
-    aero_busemann(AERO_CNA_SUPERSONIC + h, &hi[0], &hi[1], &hi[2]);
-    for (i = 0; i < 3; i++) {
-        m->busemann15[i] = (og_real)k[i];
-        m->busemann15[3 + i] = (og_real)((hi[i] - lo[i]) / (2.0 * h));
-    }
-    for (i = 0; i < OG_AERO_MACH_POINTS; i++) {
-        double M = aero_grid_mach(i);
-        m->friction_pow[i] = (og_real)pow(1.0 + 0.15 * M * M, -0.58); /* eq. 3.83 */
-        m->round_le[i] = (og_real)aero_round_le_cd(M);                 /* eq. 3.89 */
-    }
-}
-
-og_status og_aero_compile_stages(og_aero_model *m, const og_rocket *r, const og_layout *lay, int first, int last,
-                                 og_error *err)
+static og_status stack_bodies(const og_rocket *r, const og_layout *lay, int first, int last, body_info *bodies,
+                              stack_geometry *g, og_error *err)
 {
     uint16_t stages[OG_MAX_STAGES], k;
-    body_info bodies[OG_MAX_COMPONENTS];
-    double wet[OG_MAX_COMPONENTS];
-    int nstages, nb = 0, i, depth = 0;
-    double rmax = 0, dref, aref, x0, x1, plan_total = 0, fb, corr, prev_r, prev_end, prev_slope;
-    og_status st;
+    int nstages, i, nb = 0;
+    double rmax = 0, dref, x0 = 0, x1 = 0;
 
-    og_error_clear(err);
-    if (!m || !r || !lay)
-        return og_error_set(err, OG_ERR_INVALID, "no model, design or layout given");
-    memset(m, 0, sizeof *m);
     nstages = og_rocket_stages(r, stages, OG_MAX_STAGES);
     if (nstages < 1)
         return og_error_set(err, OG_ERR_RANGE, "the design has no stage");
     if (first < 0 || last >= nstages || first > last)
         return og_error_set(err, OG_ERR_RANGE, "stages %d..%d do not exist (the design has %d)", first, last, nstages);
-
-    /* body components nose to tail */
     for (i = first; i <= last; i++)
         for (k = r->components[stages[i]].first_child; k != OG_NONE; k = r->components[k].next_sibling)
             if (is_body(r->components[k].kind) && nb < OG_MAX_COMPONENTS) {
                 const og_placement *pl = &lay->at[k];
-                bodies[nb].index = k;
-                bodies[nb].part = NULL;
+                double e = (double)pl->x + (double)pl->length;
+                if (nb < OG_MAX_AERO_BODIES)
+                    bodies[nb].index = k;
+                if (nb == 0) {
+                    x0 = (double)pl->x;
+                    x1 = x0;
+                }
                 nb++;
                 if ((double)pl->fore_radius > rmax)
                     rmax = (double)pl->fore_radius;
                 if ((double)pl->aft_radius > rmax)
                     rmax = (double)pl->aft_radius;
+                if (e > x1)
+                    x1 = e;
             }
     if (nb == 0)
         return og_error_set(err, OG_ERR_RANGE, "the design has no body component");
-    x0 = (double)lay->at[bodies[0].index].x;
-    x1 = x0;
-    for (i = 0; i < nb; i++) {
-        double e = (double)lay->at[bodies[i].index].x + (double)lay->at[bodies[i].index].length;
-        if (e > x1)
-            x1 = e;
-    }
 
     /* reference length (og_rocket.reference_type) */
     dref = 2.0 * rmax;
     if (r->reference_type == OG_REFERENCE_CUSTOM && r->custom_reference_length > 0)
         dref = (double)r->custom_reference_length;
     else if (r->reference_type == OG_REFERENCE_NOSECONE) {
-        for (i = 0; i < nb; i++)
-            if (r->components[bodies[i].index].kind == OG_KIND_NOSE_CONE) {
-                const og_placement *pl = &lay->at[bodies[i].index];
-                double rr = (double)(pl->aft_radius > pl->fore_radius ? pl->aft_radius : pl->fore_radius);
-                if (rr > 0.0)
-                    dref = 2.0 * rr;
-                break;
-            }
+        int n = 0;
+        for (i = first; i <= last && n >= 0; i++)
+            for (k = r->components[stages[i]].first_child; k != OG_NONE; k = r->components[k].next_sibling)
+                if (is_body(r->components[k].kind) && n++ < OG_MAX_COMPONENTS &&
+                    r->components[k].kind == OG_KIND_NOSE_CONE) {
+                    const og_placement *pl = &lay->at[k];
+                    double rr = (double)(pl->aft_radius > pl->fore_radius ? pl->aft_radius : pl->fore_radius);
+                    if (rr > 0.0)
+                        dref = 2.0 * rr;
+                    n = -1;
+                    break;
+                }
     }
     if (!(dref > 0.0) || !(x1 > x0))
         return og_error_set(err, OG_ERR_RANGE, "the body has no length or no diameter");
-    aref = 0.25 * AERO_PI * dref * dref;
-    m->reference_length = (og_real)dref;
-    m->reference_area = (og_real)aref;
-    m->x0 = (og_real)x0;
-    m->length = (og_real)(x1 - x0);
-    mach_tables(m);
-    for (i = 0; i < OG_FINISH_COUNT; i++) /* eq. 3.80 with the rocket's length */
-        m->rough[i] = (og_real)(0.032 * pow((double)og_finish_roughness((og_finish)i) / (x1 - x0), 0.2));
+    g->count = nb;
+    g->x0 = x0;
+    g->x1 = x1;
+    g->rmax = rmax;
+    g->dref = dref;
+    g->aref = 0.25 * AERO_PI * dref * dref;
+    return OG_OK;
+}
+
+static int stage_in(const og_rocket *r, uint16_t k, int first, int last)
+{
+    uint16_t stages[OG_MAX_STAGES], s = og_rocket_stage_of(r, k);
+    int n = og_rocket_stages(r, stages, OG_MAX_STAGES), j;
+    for (j = first; j <= last && j < n; j++)
+        if (stages[j] == s)
+            return 1;
+    return 0;
+}
+
+/* ==== the parts ===================================================================================== */
+
+/* Every part of the stages first..last, their values ratios to these stages' reference. */
+static og_status compile_parts(og_aero_parts *P, const og_rocket *r, const og_layout *lay, int first, int last,
+                               og_error *err)
+{
+    body_info bodies[OG_MAX_AERO_BODIES];
+    double wet[OG_MAX_AERO_BODIES];
+    stack_geometry g;
+    double dref, aref, fb, corr, prev_r, prev_end, prev_slope;
+    uint16_t k;
+    int nb, i, depth = 0;
+    og_status st;
+
+    memset(P, 0, sizeof *P);
+    if ((st = stack_bodies(r, lay, first, last, bodies, &g, err)) != OG_OK)
+        return st;
+    dref = g.dref;
+    aref = g.aref;
+    P->reference_length = (og_real)dref;
+    P->reference_area = (og_real)aref;
+    P->length = (og_real)(g.x1 - g.x0);
 
     /* body components, then the steps and kinks between them */
-    for (i = 0; i < nb; i++) {
-        double plan;
-        if ((st = add_body(m, r, lay, &bodies[i], aref, &wet[i], &plan, err)) != OG_OK)
+    nb = g.count < OG_MAX_AERO_BODIES ? g.count : OG_MAX_AERO_BODIES;
+    for (i = 0; i < nb; i++)
+        if ((st = add_body(P, r, lay, &bodies[i], aref, &wet[i], err)) != OG_OK)
             return st;
-        plan_total += plan;
+    if (g.count > OG_MAX_AERO_BODIES) {
+        /* name the first body that does not fit, as adding it would */
+        uint16_t stages[OG_MAX_STAGES], over = OG_NONE;
+        int n = 0;
+        (void)og_rocket_stages(r, stages, OG_MAX_STAGES);
+        for (i = first; i <= last && over == OG_NONE; i++)
+            for (k = r->components[stages[i]].first_child; k != OG_NONE; k = r->components[k].next_sibling)
+                if (is_body(r->components[k].kind) && n++ == OG_MAX_AERO_BODIES) {
+                    over = k;
+                    break;
+                }
+        return full(err, "body components", "OG_MAX_AERO_BODIES", OG_MAX_AERO_BODIES, over);
     }
     prev_r = 0.0;
-    prev_end = x0;
+    prev_end = g.x0;
     prev_slope = 0.0;
     for (i = 0; i < nb; i++) {
         body_info *b = &bodies[i];
+        og_aero_body *p = &P->bodies[i];
         if (i > 0 && b->x > prev_end + GAP_EPS && prev_r > STEP_EPS)
-            m->warnings |= OG_AERO_WARN_DISCONTINUITY;
+            p->warnings |= OG_AERO_WARN_DISCONTINUITY;
         if (b->r0 > prev_r + STEP_EPS) { /* forward-facing step: stagnation pressure on the annulus */
-            b->part->stag_area = (og_real)((double)b->part->stag_area + AERO_PI * (b->r0 * b->r0 - prev_r * prev_r) / aref);
+            p->stag_area = (og_real)((double)p->stag_area + AERO_PI * (b->r0 * b->r0 - prev_r * prev_r) / aref);
             if (i > 0)
-                m->warnings |= OG_AERO_WARN_DISCONTINUITY;
+                p->warnings |= OG_AERO_WARN_DISCONTINUITY;
         } else if (b->r0 < prev_r - STEP_EPS) { /* aft-facing step: base drag (3.4.5) */
-            og_aero_part *pp = bodies[i - 1].part;
-            pp->base_drag_area = (og_real)((double)pp->base_drag_area + AERO_PI * (prev_r * prev_r - b->r0 * b->r0) / aref);
-            m->warnings |= OG_AERO_WARN_DISCONTINUITY;
+            og_aero_body *pp = &P->bodies[i - 1];
+            pp->step_area = (og_real)(AERO_PI * (prev_r * prev_r - b->r0 * b->r0) / aref);
+            p->warnings |= OG_AERO_WARN_DISCONTINUITY;
         }
         if (i > 0 && fabs(atan(b->slope0) - atan(prev_slope)) > KINK)
-            m->warnings |= OG_AERO_WARN_NOT_SMOOTH;
+            p->warnings |= OG_AERO_WARN_NOT_SMOOTH;
         prev_r = b->r1;
         prev_end = b->x + b->len;
         prev_slope = b->slope1;
     }
-    bodies[nb - 1].part->base_drag_area =
-        (og_real)((double)bodies[nb - 1].part->base_drag_area + AERO_PI * prev_r * prev_r / aref);
-    bodies[nb - 1].part->aft_end = 1;
-    m->base_radius = (og_real)prev_r;
-    m->body_radius = (og_real)(plan_total / (2.0 * (x1 - x0)));
 
     /* eq. 3.85: body wetted area corrected by 1 + 1/(2 f_B), f_B = L / d_max */
-    fb = (x1 - x0) / (2.0 * rmax);
+    fb = (g.x1 - g.x0) / (2.0 * g.rmax);
     corr = 1.0 + 1.0 / (2.0 * fb);
+    P->body_correction = (og_real)corr;
     for (i = 0; i < nb; i++)
-        bodies[i].part->friction_area = (og_real)(corr * wet[i] / aref);
+        P->bodies[i].friction_area = (og_real)(corr * wet[i] / aref);
 
     /* fins and protrusions on the included body components */
     for (k = og_rocket_next(r, OG_ROOT, &depth); k != OG_NONE; k = og_rocket_next(r, k, &depth)) {
         const og_component *c = &r->components[k];
-        uint16_t st_of;
-        int j, in = 0;
         if (is_body(c->kind) || c->kind == OG_KIND_STAGE || c->kind == OG_KIND_ROCKET)
             continue;
         if (!is_body(r->components[c->parent].kind))
             continue;
-        st_of = og_rocket_stage_of(r, k);
-        for (j = first; j <= last; j++)
-            if (stages[j] == st_of)
-                in = 1;
-        if (!in)
+        if (!stage_in(r, k, first, last))
             continue;
         if (is_planar_fins(c->kind))
-            st = add_fins(m, r, lay, k, aref, dref, err);
+            st = add_fins(P, r, lay, k, aref, dref, err);
         else if (c->kind == OG_KIND_TUBE_FINS)
-            st = add_tube_fins(m, r, lay, k, aref, dref, err);
+            st = add_tube_fins(P, r, lay, k, aref, dref, g.x1 - g.x0, err);
         else if (c->kind == OG_KIND_LAUNCH_LUG || c->kind == OG_KIND_RAIL_BUTTON)
-            st = add_protrusion(m, r, lay, k, aref, err);
+            st = add_protrusion(P, r, k, aref, err);
         else
             st = OG_OK;
         if (st != OG_OK)
             return st;
     }
-    apply_overrides(m, r);
-    aggregate(m);
+    apply_overrides(P, r);
+    return OG_OK;
+}
+
+/* ==== a stack ======================================================================================= */
+
+/* The stack of the stages first..last from parts compiled for the stages first..L, L >= last: its
+ * reference and aft end, its share of the parts and the sums og_aero_compute uses without a breakdown. */
+static og_status compile_stack(og_aero_stack *S, const og_aero_parts *P, const og_rocket *r, const og_layout *lay,
+                               int first, int last, og_error *err)
+{
+    body_info bodies[OG_MAX_AERO_BODIES];
+    stack_geometry g;
+    double aref, dref, x0, x1, plan_total = 0, corr, sa, sf;
+    double cna0 = 0, cna0x = 0, lift = 0, liftx = 0, fr[OG_FINISH_COUNT] = { 0 };
+    double stag = 0, round = 0, base = 0, based = 0, par = 0, ovr = 0, aft = 0, prev_r;
+    uint32_t warn = 0;
+    int nb, i;
+    og_status st;
+
+    memset(S, 0, sizeof *S);
+    if ((st = stack_bodies(r, lay, first, last, bodies, &g, err)) != OG_OK)
+        return st;
+    nb = g.count;
+    if (nb > P->body_count)
+        return og_error_set(err, OG_ERR_INVALID, "stages %d to %d: the parts were compiled for other stages",
+                            first + 1, last + 1);
+    for (i = 0; i < nb; i++)
+        if (P->bodies[i].component != bodies[i].index)
+            return og_error_set(err, OG_ERR_INVALID, "stages %d to %d: the parts were compiled for other stages",
+                                first + 1, last + 1);
+    dref = g.dref;
+    aref = g.aref;
+    x0 = g.x0;
+    x1 = g.x1;
+    S->reference_length = (og_real)dref;
+    S->reference_area = (og_real)aref;
+    S->x0 = (og_real)x0;
+    S->length = (og_real)(x1 - x0);
+    for (i = 0; i < OG_FINISH_COUNT; i++) /* eq. 3.80 with the rocket's length */
+        S->rough[i] = (og_real)(0.032 * pow((double)og_finish_roughness((og_finish)i) / (x1 - x0), 0.2));
+
+    /* this stack's parts: the bodies above, and the fin sets and protrusions of its stages (which come
+     * first in their lists) */
+    S->body_count = (uint16_t)nb;
+    while (S->fin_count < P->fin_count && stage_in(r, P->fins[S->fin_count].component, first, last))
+        S->fin_count++;
+    while (S->protrusion_count < P->protrusion_count &&
+           stage_in(r, P->protrusions[S->protrusion_count].component, first, last))
+        S->protrusion_count++;
+
+    /* the parts' values are ratios to their own reference: scale them to this one */
+    sa = (double)P->reference_area / (double)S->reference_area;
+    S->scale_area = (og_real)sa;
+    S->scale_moment = (og_real)((double)P->reference_area * (double)P->reference_length /
+                                ((double)S->reference_area * (double)S->reference_length));
+    corr = 1.0 + 1.0 / (2.0 * ((x1 - x0) / (2.0 * g.rmax))); /* eq. 3.85, as compile_parts has it */
+    S->scale_friction = (og_real)(sa * (double)(og_real)corr / (double)P->body_correction);
+    sf = (double)S->scale_friction;
+    S->bore_log_shift = (og_real)log((double)P->length / (double)S->length);
+
+    /* the bodies: normal force, drag, the summed pressure-drag table, the aft end */
+    prev_r = 0.0;
+    for (i = 0; i < nb; i++) {
+        const og_aero_body *p = &P->bodies[i];
+        body_shape sh;
+        if ((st = body_geometry(r, lay, &bodies[i], &sh, err)) != OG_OK)
+            return st;
+        plan_total += sh.plan_area;
+        prev_r = bodies[i].r1;
+        warn |= p->warnings;
+        cna0 += (double)p->cna0 * sa;
+        cna0x += (double)p->cna0 * sa * (double)p->cp0;
+        lift += (double)p->lift * sa;
+        liftx += (double)p->lift * sa * (double)p->lift_x;
+        if (p->shape == 1)
+            S->has_shoulder = 1;
+        if (p->shape == 2)
+            S->has_boattail = 1;
+        if (p->table >= 0)
+            S->table_count++;
+        if (p->cd_overridden) {
+            ovr += (double)p->cd_override;
+            continue;
+        }
+        fr[p->finish < OG_FINISH_COUNT ? p->finish : 0] += (double)p->friction_area * sf;
+        stag += (double)p->stag_area * sa;
+        base += (double)p->base_area * sa;
+        if (i == nb - 1)
+            aft += (double)p->base_drag_area * sa + AERO_PI * prev_r * prev_r / aref;
+        else
+            based += ((double)p->base_drag_area + (double)p->step_area) * sa;
+        if (p->table >= 0) {
+            const og_aero_table *t = &P->tables[p->table];
+            og_aero_nose_table_add(S->drag_table, (double)p->table_area * sa, (og_shape)t->shape,
+                                   (double)t->parameter, t->fineness, t->sin_phi);
+        }
+    }
+    S->aft_area = (og_real)(AERO_PI * prev_r * prev_r / aref);
+    S->base_radius = (og_real)prev_r;
+    S->body_radius = (og_real)(plan_total / (2.0 * (x1 - x0)));
+
+    /* fins and tube fins: normal force and damping are evaluated per set at each call */
+    for (i = 0; i < S->fin_count; i++) {
+        const og_aero_fin *p = &P->fins[i];
+        warn |= p->warnings;
+        if (p->cd_overridden) {
+            ovr += (double)p->cd_override;
+            continue;
+        }
+        fr[p->finish < OG_FINISH_COUNT ? p->finish : 0] += (double)p->friction_area * sa;
+        stag += (double)p->stag_area * sa;
+        round += (double)p->round_area * sa;
+        base += (double)p->base_area * sa;
+        if (p->bore_area > 0)
+            S->has_bores = 1;
+    }
+    for (i = 0; i < S->protrusion_count; i++) {
+        const og_aero_protrusion *p = &P->protrusions[i];
+        if (p->cd_overridden)
+            ovr += (double)p->cd_override;
+        else
+            par += (double)p->parasitic_area * sa;
+    }
+    S->warnings = warn;
+    S->sum_cna0 = (og_real)cna0;
+    S->sum_cna0_x = (og_real)cna0x;
+    S->sum_lift = (og_real)lift;
+    S->sum_lift_x = (og_real)liftx;
+    for (i = 0; i < OG_FINISH_COUNT; i++) {
+        S->sum_friction[i] = (og_real)fr[i];
+        if (fr[i] > 0)
+            S->finishes[S->finish_count++] = (uint8_t)i;
+    }
+    S->sum_stag = (og_real)stag;
+    S->sum_round = (og_real)round;
+    S->sum_base = (og_real)base;
+    S->sum_base_drag = (og_real)based;
+    S->sum_parasitic = (og_real)par;
+    S->sum_override = (og_real)ovr;
+    S->aft_base = (og_real)aft;
+
+    /* finite sizes can still give infinite areas and moments (a radius of 1e200 m squared) */
     {
-        /* finite sizes can still give infinite areas and moments (a radius of 1e200 m squared) */
-        int f, ok = isfinite(m->reference_area) && isfinite(m->reference_length) && isfinite(m->length) &&
-                    isfinite(m->body_radius) && isfinite(m->sum_cna0) && isfinite(m->sum_cna0_x) &&
-                    isfinite(m->sum_lift) && isfinite(m->sum_lift_x) && isfinite(m->sum_stag) &&
-                    isfinite(m->sum_round) && isfinite(m->sum_base) && isfinite(m->sum_base_drag) &&
-                    isfinite(m->sum_parasitic) && isfinite(m->sum_override) && isfinite(m->aft_base);
+        int f, ok = isfinite(S->reference_area) && isfinite(S->reference_length) && isfinite(S->length) &&
+                    isfinite(S->body_radius) && isfinite(S->sum_cna0) && isfinite(S->sum_cna0_x) &&
+                    isfinite(S->sum_lift) && isfinite(S->sum_lift_x) && isfinite(S->sum_stag) &&
+                    isfinite(S->sum_round) && isfinite(S->sum_base) && isfinite(S->sum_base_drag) &&
+                    isfinite(S->sum_parasitic) && isfinite(S->sum_override) && isfinite(S->aft_base);
         for (f = 0; f < OG_FINISH_COUNT; f++)
-            ok = ok && isfinite(m->sum_friction[f]);
+            ok = ok && isfinite(S->sum_friction[f]);
         if (!ok)
             return og_error_set(err, OG_ERR_RANGE, "stages %d to %d: the aerodynamic model is not finite (sizes "
                                                    "too large for og_real)", first + 1, last + 1);
     }
     return OG_OK;
+}
+
+/* ==== entry points ================================================================================== */
+
+og_status og_aero_compile_stages(og_aero_model *m, const og_rocket *r, const og_layout *lay, int first, int last,
+                                 og_error *err)
+{
+    og_status st;
+    og_error_clear(err);
+    if (!m || !r || !lay)
+        return og_error_set(err, OG_ERR_INVALID, "no model, design or layout given");
+    memset(m, 0, sizeof *m);
+    if ((st = compile_parts(&m->parts, r, lay, first, last, err)) != OG_OK)
+        return st;
+    return compile_stack(&m->stack, &m->parts, r, lay, first, last, err);
 }
 
 og_status og_aero_compile(og_aero_model *m, const og_rocket *r, const og_layout *lay, og_error *err)
@@ -719,4 +901,24 @@ og_status og_aero_compile(og_aero_model *m, const og_rocket *r, const og_layout 
         return og_error_set(err, OG_ERR_INVALID, "no design given");
     n = og_rocket_stages(r, stages, OG_MAX_STAGES);
     return og_aero_compile_stages(m, r, lay, 0, n > 0 ? n - 1 : 0, err);
+}
+
+og_status og_aero_compile_stacks(og_aero_stack *stacks, og_aero_parts *parts, const og_rocket *r,
+                                 const og_layout *lay, og_error *err)
+{
+    uint16_t stages[OG_MAX_STAGES];
+    int n, k;
+    og_status st;
+    og_error_clear(err);
+    if (!stacks || !parts || !r || !lay)
+        return og_error_set(err, OG_ERR_INVALID, "no model, design or layout given");
+    n = og_rocket_stages(r, stages, OG_MAX_STAGES);
+    if (n < 1)
+        return og_error_set(err, OG_ERR_RANGE, "the design has no stage");
+    if ((st = compile_parts(parts, r, lay, 0, n - 1, err)) != OG_OK)
+        return st;
+    for (k = 0; k < n; k++)
+        if ((st = compile_stack(&stacks[k], parts, r, lay, 0, k, err)) != OG_OK)
+            return st;
+    return OG_OK;
 }

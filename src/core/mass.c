@@ -387,6 +387,83 @@ og_status og_mass_compute(const og_rocket *rocket, const og_layout *layout, og_m
     return OG_OK;
 }
 
+/* subtree_props without a table: each component's own properties computed on the way. Notes the first
+ * component in depth-first order whose own properties are not finite, and returns in *bad the first
+ * in the subtree whose subtree's are not (a component comes before everything under it), for the
+ * messages og_mass_compute gives. */
+typedef struct subtree_walk {
+    const uint16_t *want;      /* the components whose subtree properties are asked for */
+    og_mass_props *out;
+    int n;
+    uint16_t bad_own;
+} subtree_walk;
+
+static int props_finite(const og_mass_props *o)
+{
+    return isfinite(o->mass) && isfinite(o->cg) && isfinite(o->inertia_long) && isfinite(o->inertia_rot);
+}
+
+static og_mass_props subtree_walk_props(const og_rocket *r, const og_layout *lay, subtree_walk *w, uint16_t k,
+                                        int depth, uint16_t *bad)
+{
+    const og_component *c = &r->components[k];
+    og_mass_props p = apply_override(r, lay, k, component_props(r, lay, k, 0.0), 1);
+    uint16_t q, b;
+    int i;
+    *bad = OG_NONE;
+    if (w->bad_own == OG_NONE && !props_finite(&p))
+        w->bad_own = k;
+    if (depth > OG_MAX_COMPONENTS)
+        return p;
+    for (q = c->first_child; q != OG_NONE; q = r->components[q].next_sibling) {
+        p = og_mass_combine(p, subtree_walk_props(r, lay, w, q, depth + 1, &b));
+        if (*bad == OG_NONE)
+            *bad = b;
+    }
+    p = apply_override(r, lay, k, p, 0);
+    if (!props_finite(&p))
+        *bad = k;
+    for (i = 0; i < w->n; i++)
+        if (w->want[i] == k)
+            w->out[i] = p;
+    return p;
+}
+
+og_status og_mass_subtrees(const og_rocket *rocket, const og_layout *layout, const uint16_t *components, int n,
+                           og_mass_props *out, og_error *err)
+{
+    subtree_walk w;
+    uint16_t bad;
+    int i;
+    og_error_clear(err);
+    if (!rocket || !layout || (n > 0 && (!components || !out)))
+        return og_error_set(err, OG_ERR_INVALID, "no design, layout or output given");
+    w.want = components;
+    w.out = out;
+    w.n = n;
+    w.bad_own = OG_NONE;
+    for (i = 0; i < n; i++)
+        memset(&out[i], 0, sizeof out[i]);
+    (void)subtree_walk_props(rocket, layout, &w, OG_ROOT, 0, &bad);
+    if (w.bad_own != OG_NONE || bad != OG_NONE) {
+        /* the same message as og_mass_compute's */
+        int own = w.bad_own != OG_NONE;
+        uint16_t k = own ? w.bad_own : bad, dummy;
+        og_mass_props o;
+        w.n = 0;
+        o = own ? apply_override(rocket, layout, k, component_props(rocket, layout, k, 0.0), 1)
+                : subtree_walk_props(rocket, layout, &w, k, 0, &dummy);
+        og_error_set(err, OG_ERR_RANGE,
+                     "%s '%s': %s mass, CG or inertia is not finite (mass %g kg): a density, mass or size too large",
+                     og_kind_name(rocket->components[k].kind), rocket->components[k].name, own ? "its" : "the total",
+                     (double)o.mass);
+        if (err)
+            err->component = k;
+        return OG_ERR_RANGE;
+    }
+    return OG_OK;
+}
+
 og_status og_mass_stages(const og_rocket *rocket, const og_mass_table *table, int lowest_stage, og_mass_props *out)
 {
     uint16_t stages[OG_MAX_STAGES];

@@ -6,6 +6,7 @@ core_sources = files(
   'aero.c',
   'aero-drag.c',
   'aero-forces.c',
+  'aero-tables.c',
   'example.c',
   'launch.c',
   'atmosphere.c',

@@ -88,27 +88,22 @@ og_status og_model_compile(og_model *m, const og_rocket *rocket, int config, con
     m->stage_count = og_rocket_stages(rocket, m->stages, OG_MAX_STAGES);
     if ((st = og_layout_compute(rocket, &m->layout, err)) != OG_OK)
         return st;
-    if ((st = og_mass_compute(rocket, &m->layout, &m->mass, err)) != OG_OK)
+    if ((st = og_mass_subtrees(rocket, &m->layout, m->stages, m->stage_count, m->stage_mass, err)) != OG_OK)
+        return st;
+    if ((st = og_aero_compile_stacks(m->aero, &m->aero_parts, rocket, &m->layout, err)) != OG_OK)
         return st;
     for (i = 0; i < m->stage_count; i++) {
         const og_component *s = &rocket->components[m->stages[i]];
         const og_config_event *ev = config_event(rocket, config, m->stages[i]);
-        m->stage_mass[i] = m->mass.subtree[m->stages[i]];
+        int q;
         m->stage_top[i] = m->layout.at[m->stages[i]].x;
         m->stage_length[i] = m->layout.at[m->stages[i]].length;
         m->separation_event[i] = ev ? ev->event : s->u.stage.separation_event;
         m->separation_delay[i] = ev ? ev->delay : s->u.stage.separation_delay;
-        if ((st = og_aero_compile_stages(&m->aero[i], rocket, &m->layout, 0, i, err)) != OG_OK)
-            return st;
         m->tumble_drag_area[i] = (og_real)tumble_area(m, i);
-        {
-            int q;
-            for (q = 0; q < m->aero[i].part_count; q++) {
-                const og_aero_part *pt = &m->aero[i].parts[q];
-                if ((pt->type == OG_AERO_PART_FINS || pt->type == OG_AERO_PART_TUBE_FINS) && pt->count <= 2)
-                    m->needs_theta[i] = 1;
-            }
-        }
+        for (q = 0; q < m->aero[i].fin_count; q++)
+            if (m->aero_parts.fins[q].count <= 2)
+                m->needs_theta[i] = 1;
     }
 
     /* every range of stages that can fly together, without motors (the simulator adds the motors) */

@@ -247,7 +247,7 @@ static void evaluate(og_sim *s, int bi, double t, const state *st, deriv *d, og_
     og_real we = 0, wn = 0;
     vec wind, vair, a_body, x_b = v3(1, 0, 0), f_body = v3(0, 0, 0), tau = v3(0, 0, 0), gvec;
     og_aero_forces af;
-    const og_aero_model *am = &m->aero[b->last_stage];
+    const og_aero_stack *am = &m->aero[b->last_stage];
     int aero_done = 0;
     double aoa = 0;
 
@@ -310,7 +310,7 @@ static void evaluate(og_sim *s, int bi, double t, const state *st, deriv *d, og_
              * must match, never does (its stored data show the full 0.12 + 0.13 M^2 under thrust, in
              * 0.9.7 and 24.12 alike), so that is the default and the spec's reduction is an option */
             c.thrust_area = s->config.base_drag_exhaust ? (og_real)in.nozzle : 0;
-            og_aero_compute(am, &c, &af, NULL);
+            og_aero_compute_stack(am, &m->aero_parts, &c, &af, NULL);
             aero_done = 1;
             /* the square of the pitch oscillation's natural frequency, for the step limit */
             s->pitch_omega2 = (og_real)(q * aref * fabs((double)af.cn_alpha * ((double)af.cp - in.cg)) / in.il);
@@ -1137,15 +1137,15 @@ void og_sim_stop(og_sim *s)
 
 og_status og_sim_set_cant(og_model *m, uint16_t component, og_real cant)
 {
-    int k, p, found = 0;
+    int p, found = 0;
     if (!m || !(fabs((double)cant) <= 15.0 * DEG + 1e-9))
         return OG_ERR_RANGE;
-    for (k = 0; k < m->stage_count; k++)
-        for (p = 0; p < m->aero[k].part_count; p++)
-            if (m->aero[k].parts[p].component == component && m->aero[k].parts[p].type == OG_AERO_PART_FINS) {
-                m->aero[k].parts[p].cant = cant;
-                found = 1;
-            }
+    /* the parts are kept once, for every stack of stages */
+    for (p = 0; p < m->aero_parts.fin_count; p++)
+        if (m->aero_parts.fins[p].component == component && m->aero_parts.fins[p].type == OG_AERO_PART_FINS) {
+            m->aero_parts.fins[p].cant = cant;
+            found = 1;
+        }
     return found ? OG_OK : OG_ERR_NOT_FOUND;
 }
 

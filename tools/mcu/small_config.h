@@ -12,6 +12,10 @@
 #define OG_MAX_WIND_LEVELS 4
 #define OG_MAX_CONFIG_EVENTS 2
 #define OG_MAX_MOTOR_DELAYS 4
-#define OG_MAX_AERO_PARTS 12
+/* the 12 aerodynamic parts of before, by kind: a nose cone, tubes, a shoulder and a boattail; two fin
+ * sets a stage; a lug and two buttons */
+#define OG_MAX_AERO_BODIES 6
+#define OG_MAX_AERO_FINS 3
+#define OG_MAX_AERO_PROTRUSIONS 3
 #define OG_MAX_AERO_TABLES 3
 #define OG_MAX_MESSAGE 96
