@@ -182,6 +182,7 @@ typedef struct og_aero_stack {
     uint8_t finish_count;
     uint8_t finishes[OG_FINISH_COUNT];        /* the finishes with friction area */
     uint8_t has_bores, has_shoulder, has_boattail;
+    uint8_t scaled;                           /* the scale factors below are not all 1 */
     og_real x0;                               /* m, fore end of the compiled body */
     og_real scale_area;                       /* the parts' reference area / this one */
     og_real scale_moment;                     /* the same for area times length */

@@ -219,7 +219,6 @@ typedef struct percall {
     og_real theta, cg, d;
     og_real t;              /* fraction across Mach-grid interval gi */
     int gi;
-    og_real sa, sad, sf;    /* the stack's scale factors: area, area x length, body friction */
 } percall;
 
 /* One part's share of every output. */
@@ -280,9 +279,6 @@ static void percall_init(percall *q, const og_aero_stack *m, const og_aero_condi
     q->theta = c->theta;
     q->cg = c->cg;
     q->d = m->reference_length;
-    q->sa = m->scale_area;
-    q->sad = m->scale_moment;
-    q->sf = m->scale_friction;
 }
 
 /* Skin friction coefficient of a finish: the larger of turbulent and roughness-limited (see
@@ -294,9 +290,9 @@ static og_real finish_cf(const og_aero_stack *m, const percall *q, int finish)
 }
 
 /* eqs. 3.19, 3.25-3.27 */
-static void body_normal(const og_aero_body *p, const percall *q, part_out *o)
+static void body_normal(const og_aero_stack *m, const og_aero_body *p, const percall *q, part_out *o)
 {
-    og_real n0 = p->cna0 * q->sa * q->sinc, nl = p->lift * q->sa * q->lift_k;
+    og_real n0 = p->cna0 * m->scale_area * q->sinc, nl = p->lift * m->scale_area * q->lift_k;
     o->cna = n0 + nl;
     o->cnax = n0 * p->cp0 + nl * p->lift_x;
     o->cn = o->cna * q->aoa;
@@ -304,7 +300,7 @@ static void body_normal(const og_aero_body *p, const percall *q, part_out *o)
 }
 
 /* Fins (eqs. 3.40-3.56, 3.66-3.72) and tube fins (the ring wing of add_tube_fins in aero.c). */
-static void fin_normal(const og_aero_fin *p, const shared *s, const percall *q, part_out *o)
+static void fin_normal(const og_aero_stack *m, const og_aero_fin *p, const shared *s, const percall *q, part_out *o)
 {
     og_real x, w = q->wroll, tipw, arm;
     if (p->type == OG_AERO_PART_FINS) {
@@ -316,11 +312,11 @@ static void fin_normal(const og_aero_fin *p, const shared *s, const percall *q, 
             geo = (og_real)p->count * sl * sl; /* eq. 3.52: both fins of a pair have the same sin^2 */
             side = (og_real)p->count * sl * cl;
         }
-        o->cna = cna1 * geo * k * q->sa;
-        o->side = cna1 * side * k * s->alpha_cn * q->sa;
-        o->clf = fin_roll_forcing(p, s, cna1) * q->sad;
+        o->cna = cna1 * geo * k;
+        o->side = cna1 * side * k * s->alpha_cn;
+        o->clf = fin_roll_forcing(p, s, cna1);
     } else {
-        o->cna = p->fin_area * (og_real)p->count * q->sa;
+        o->cna = p->fin_area * (og_real)p->count;
         o->side = 0;
         o->clf = 0;
     }
@@ -331,13 +327,26 @@ static void fin_normal(const og_aero_fin *p, const shared *s, const percall *q, 
     tipw = R_FABS(w) * p->tip_radius;
     if (tipw > RC(AERO_STALL)) /* past the stall the tips give no more damping */
         w *= RC(AERO_STALL) / tipw;
-    o->cld = fin_roll_damping(p, s, w) * q->sad;
+    o->cld = fin_roll_damping(p, s, w);
     arm = R_FABS(p->mid_x - q->cg);
-    o->damp = p->damp * arm * arm * arm * q->sad; /* eq. 3.60 */
+    o->damp = p->damp * arm * arm * arm; /* eq. 3.60 */
+    if (m->scaled) { /* a stack of fewer stages than its parts were compiled for */
+        og_real sa = m->scale_area, sad = m->scale_moment;
+        o->cna *= sa;
+        o->cnax *= sa;
+        o->cn *= sa;
+        o->cm *= sa;
+        o->side *= sa;
+        o->clf *= sad;
+        o->cld *= sad;
+        o->damp *= sad;
+    }
 }
 
 /* Tube fins: Darcy-Weisbach pressure drop through the bores with the Swamee-Jain friction factor at
  * the bore's Reynolds number (see add_tube_fins in aero.c). */
+/* shift: the stack's bore_log_shift (ln of the parts' length over the stack's, 0 for the stack the
+ * parts were compiled for). */
 static og_real bore_drag(const og_aero_fin *p, const percall *q, og_real shift)
 {
     og_real re_d, lg;
@@ -358,8 +367,8 @@ static void body_drag(const og_aero_stack *m, const og_aero_parts *P, const og_a
         o->pr = p->cd_override;
         return;
     }
-    o->fr = p->friction_area * finish_cf(m, q, p->finish < OG_FINISH_COUNT ? p->finish : 0) * q->sf;
-    o->pr = (p->stag_area * q->stag + p->base_area * q->base) * q->sa;
+    o->fr = p->friction_area * finish_cf(m, q, p->finish < OG_FINISH_COUNT ? p->finish : 0) * m->scale_friction;
+    o->pr = (p->stag_area * q->stag + p->base_area * q->base) * m->scale_area;
     if (p->table >= 0) {
         /* the nose cone's or shoulder's own curve at the grid points around M, the values the stack's
          * summed table was made of */
@@ -369,14 +378,14 @@ static void body_drag(const og_aero_stack *m, const og_aero_parts *P, const og_a
         for (j = 0; j < 2; j++)
             v[j] = (og_real)og_aero_nose_cd((og_shape)t->shape, (double)t->parameter, t->fineness, t->sin_phi,
                                             aero_grid_mach(q->gi + j));
-        o->pr += p->table_area * aero_lerp(v, 0, q->t) * q->sa;
+        o->pr += p->table_area * aero_lerp(v, 0, q->t) * m->scale_area;
     }
     if (aft) {
-        ab = p->base_drag_area * q->sa + m->aft_area;
+        ab = p->base_drag_area * m->scale_area + m->aft_area;
         ab -= thrust; /* eq. 3.94: the motors' exhaust fills the base */
         ab = ab > 0 ? ab : 0;
     } else
-        ab = (p->base_drag_area + p->step_area) * q->sa;
+        ab = (p->base_drag_area + p->step_area) * m->scale_area;
     o->ba = ab * q->base;
 }
 
@@ -386,9 +395,9 @@ static void fin_drag(const og_aero_stack *m, const og_aero_fin *p, const percall
         o->pr = p->cd_override;
         return;
     }
-    o->fr = p->friction_area * finish_cf(m, q, p->finish < OG_FINISH_COUNT ? p->finish : 0) * q->sa;
+    o->fr = p->friction_area * finish_cf(m, q, p->finish < OG_FINISH_COUNT ? p->finish : 0) * m->scale_area;
     o->pr = (p->stag_area * q->stag + p->round_area * q->round_le + p->base_area * q->base +
-             bore_drag(p, q, m->bore_log_shift)) * q->sa;
+             bore_drag(p, q, m->bore_log_shift)) * m->scale_area;
 }
 
 static void add_out(part_out *sum, const part_out *o)
@@ -456,7 +465,7 @@ void og_aero_compute_stack(const og_aero_stack *m, const og_aero_parts *P, const
             const og_aero_body *p = &P->bodies[i];
             part_out o;
             memset(&o, 0, sizeof o);
-            body_normal(p, &q, &o);
+            body_normal(m, p, &q, &o);
             body_drag(m, P, p, &q, thrust, i == m->body_count - 1, &o);
             add_out(&sum, &o);
             put_row(bd, p->component, &o, d);
@@ -465,7 +474,7 @@ void og_aero_compute_stack(const og_aero_stack *m, const og_aero_parts *P, const
             const og_aero_fin *p = &P->fins[i];
             part_out o;
             memset(&o, 0, sizeof o);
-            fin_normal(p, &s, &q, &o);
+            fin_normal(m, p, &s, &q, &o);
             fin_drag(m, p, &q, &o);
             add_out(&sum, &o);
             put_row(bd, p->component, &o, d);
@@ -479,7 +488,7 @@ void og_aero_compute_stack(const og_aero_stack *m, const og_aero_parts *P, const
             if (p->cd_overridden)
                 o.pr = p->cd_override;
             else
-                o.pa = p->parasitic_area * q.stag * q.sa;
+                o.pa = p->parasitic_area * q.stag * m->scale_area;
             add_out(&sum, &o);
             put_row(bd, p->component, &o, d);
         }
@@ -492,7 +501,7 @@ void og_aero_compute_stack(const og_aero_stack *m, const og_aero_parts *P, const
         sum.cm = sum.cnax * q.aoa / d;
         for (i = 0; i < m->fin_count; i++) {
             part_out o;
-            fin_normal(&P->fins[i], &s, &q, &o);
+            fin_normal(m, &P->fins[i], &s, &q, &o);
             sum.cna += o.cna;
             sum.cnax += o.cnax;
             sum.cn += o.cn;
@@ -510,12 +519,17 @@ void og_aero_compute_stack(const og_aero_stack *m, const og_aero_parts *P, const
             sum.fr += m->sum_friction[m->finishes[i]] * finish_cf(m, &q, m->finishes[i]);
         sum.pr = m->sum_stag * q.stag + m->sum_round * q.round_le + m->sum_base * q.base + m->sum_override;
         sum.pr += aero_lerp(m->drag_table, q.gi, q.t);
-        if (m->has_bores)
+        if (m->has_bores) {
+            og_real bores = 0;
             for (i = 0; i < m->fin_count; i++) {
                 const og_aero_fin *p = &P->fins[i];
                 if (!p->cd_overridden)
-                    sum.pr += bore_drag(p, &q, m->bore_log_shift) * q.sa;
+                    bores += bore_drag(p, &q, m->bore_log_shift);
             }
+            if (m->scaled)
+                bores *= m->scale_area;
+            sum.pr += bores;
+        }
         ab = m->aft_base - thrust;
         sum.ba = (m->sum_base_drag + (ab > 0 ? ab : 0)) * q.base;
         sum.pa = m->sum_parasitic * q.stag;

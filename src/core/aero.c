@@ -780,6 +780,7 @@ static og_status compile_stack(og_aero_stack *S, const og_aero_parts *P, const o
     S->scale_friction = (og_real)(sa * (double)(og_real)corr / (double)P->body_correction);
     sf = (double)S->scale_friction;
     S->bore_log_shift = (og_real)log((double)P->length / (double)S->length);
+    S->scaled = S->scale_area != 1 || S->scale_moment != 1;
 
     /* the bodies: normal force, drag, the summed pressure-drag table, the aft end */
     prev_r = 0.0;
