@@ -1146,6 +1146,188 @@ static void test_stages(void **state)
     assert_true(fb.cp > 0.4);
 }
 
+/* A transition of length l from radius r0 to r1 on stage `parent`. */
+static uint16_t add_transition(uint16_t parent, double l, double r0, double r1)
+{
+    og_component c;
+    assert_int_equal(og_component_defaults(&c, OG_KIND_TRANSITION), OG_OK);
+    c.u.transition.shape = OG_SHAPE_CONICAL;
+    c.u.transition.length = (og_real)l;
+    c.u.transition.fore_radius = (og_real)r0;
+    c.u.transition.aft_radius = (og_real)r1;
+    c.u.transition.fore_radius_auto = 0;
+    c.u.transition.aft_radius_auto = 0;
+    return add(parent, &c);
+}
+
+static uint16_t add_tube(uint16_t parent, double l, double r)
+{
+    og_component c;
+    assert_int_equal(og_component_defaults(&c, OG_KIND_BODY_TUBE), OG_OK);
+    c.u.body_tube.length = (og_real)l;
+    c.u.body_tube.outer_radius = (og_real)r;
+    c.u.body_tube.radius_auto = 0;
+    return add(parent, &c);
+}
+
+#define near_rel(a, b, tol) assert_near(a, b, tol, (tol) * 1e-6)
+
+/* GIVEN a three-stage design whose stacks differ in reference diameter (the sustainer 25 mm, the
+ * boosters 40 mm), with tube fins with bores, fins of 3, 4 and 2, a shoulder, a boattail, a lug and a
+ * drag override WHEN it is compiled once (og_aero_compile_stacks: the parts once, a stack per set of
+ * stages 0..k) THEN each stack gives what og_aero_compile_stages(0, k) gives on its own, every total
+ * and every component's share, subsonic, transonic and supersonic (to rounding: the shared parts are
+ * ratios to the whole rocket's reference and the lower stacks scale them). */
+static void test_stacks_as_stages(void **state)
+{
+    static og_aero_stack stacks[OG_MAX_STAGES];
+    static og_aero_parts parts;
+    static og_aero_model alone;
+    static og_aero_breakdown ba, bb;
+    og_component c;
+    og_error err;
+    uint16_t s2, s3, k;
+    double ms[4] = { 0.3, 0.95, 1.3, 2.2 };
+    int st, i;
+    (void)state;
+#if OG_MAX_STAGES < 3 || OG_MAX_AERO_FINS < 4 || OG_MAX_AERO_BODIES < 6
+    skip();
+#endif
+    build_body(OG_SHAPE_OGIVE, 1, 0.1, 0.0125, 0.3, OG_FINISH_NORMAL);
+    add_trapezoid(3, 0.05, 0.03, 0.03, 0.02, 0.002, OG_SECTION_SQUARE);
+    assert_int_equal(og_component_defaults(&c, OG_KIND_TUBE_FINS), OG_OK);
+    c.u.tube_fins.count = 4;
+    c.u.tube_fins.length = (og_real)0.06;
+    c.u.tube_fins.outer_radius = (og_real)0.006;
+    c.u.tube_fins.radius_auto = 0;
+    c.u.tube_fins.thickness = (og_real)0.0005;
+    add(tube_ix, &c);
+    assert_int_equal(og_component_defaults(&c, OG_KIND_LAUNCH_LUG), OG_OK);
+    add(tube_ix, &c);
+    assert_int_equal(og_component_defaults(&c, OG_KIND_STAGE), OG_OK);
+    s2 = add(OG_ROOT, &c);
+    add_transition(s2, 0.05, 0.0125, 0.02); /* a shoulder */
+    tube_ix = add_tube(s2, 0.25, 0.02);
+    add_trapezoid(4, 0.06, 0.03, 0.04, 0.03, 0.002, OG_SECTION_ROUNDED);
+    rk.components[tube_ix].override.cd_enabled = 1;
+    rk.components[tube_ix].override.cd = (og_real)0.05;
+    assert_int_equal(og_component_defaults(&c, OG_KIND_STAGE), OG_OK);
+    s3 = add(OG_ROOT, &c);
+    tube_ix = add_tube(s3, 0.2, 0.02);
+    add_trapezoid(2, 0.07, 0.03, 0.05, 0.03, 0.003, OG_SECTION_AIRFOIL);
+    add_transition(s3, 0.04, 0.02, 0.015); /* a boattail */
+    assert_int_equal(og_layout_compute(&rk, &lay, &err), OG_OK);
+    assert_int_equal(og_aero_compile_stacks(stacks, &parts, &rk, &lay, &err), OG_OK);
+    /* the sustainer's stack has another reference; the two lower ones the whole rocket's, the middle
+     * one another length (its bodies' friction correction) */
+    assert_true(stacks[0].scaled && !stacks[1].scaled && !stacks[2].scaled);
+    assert_true(stacks[1].scale_friction != 1 && stacks[2].scale_friction == 1);
+    for (st = 0; st < 3; st++) {
+        assert_int_equal(og_aero_compile_stages(&alone, &rk, &lay, 0, st, &err), OG_OK);
+        assert_near(stacks[st].reference_length, alone.stack.reference_length, TOL, 0);
+        assert_near(stacks[st].length, alone.stack.length, TOL, 0);
+        assert_near(stacks[st].body_radius, alone.stack.body_radius, TOL, 0);
+        assert_int_equal(stacks[st].warnings, alone.stack.warnings);
+        for (i = 0; i < 4; i++) {
+            og_aero_conditions cc = cond(ms[i], 0.1);
+            og_aero_forces fa, fb, fc;
+            cc.theta = (og_real)0.4;
+            cc.roll_rate = 7;
+            cc.pitch_rate = (og_real)0.5;
+            cc.yaw_rate = (og_real)-0.2;
+            cc.cg = (og_real)0.35;
+            cc.thrust_area = (og_real)1e-4;
+            og_aero_compute_stack(&stacks[st], &parts, &cc, &fa, NULL);
+            og_aero_compute_stack(&stacks[st], &parts, &cc, &fb, &ba);
+            og_aero_compute(&alone, &cc, &fc, &bb);
+            near_rel(fa.cn, fc.cn, TOL);
+            near_rel(fa.cm, fc.cm, TOL);
+            near_rel(fa.cp, fc.cp, TOL);
+            near_rel(fa.cside, fc.cside, TOL);
+            near_rel(fa.cyaw, fc.cyaw, TOL);
+            near_rel(fa.cd_friction, fc.cd_friction, TOL);
+            near_rel(fa.cd_pressure, fc.cd_pressure, TOL);
+            near_rel(fa.cd_base, fc.cd_base, TOL);
+            near_rel(fa.cd_parasitic, fc.cd_parasitic, TOL);
+            near_rel(fa.cl_forcing, fc.cl_forcing, TOL);
+            near_rel(fa.cl_damping, fc.cl_damping, TOL);
+            near_rel(fa.pitch_damping, fc.pitch_damping, TOL);
+            near_rel(fb.cd, fc.cd, TOL);
+            assert_int_equal(fa.warnings, fc.warnings);
+            for (k = 0; k < rk.count; k++) {
+                assert_int_equal(ba.at[k].used, bb.at[k].used);
+                near_rel(ba.at[k].cn_alpha, bb.at[k].cn_alpha, TOL);
+                near_rel(ba.at[k].cm, bb.at[k].cm, TOL);
+                near_rel(ba.at[k].cd_friction, bb.at[k].cd_friction, TOL);
+                near_rel(ba.at[k].cd_pressure, bb.at[k].cd_pressure, TOL);
+                near_rel(ba.at[k].cd_base, bb.at[k].cd_base, TOL);
+                near_rel(ba.at[k].cd_parasitic, bb.at[k].cd_parasitic, TOL);
+                near_rel(ba.at[k].cl_damping, bb.at[k].cl_damping, TOL);
+            }
+        }
+        {
+            og_aero_conditions cc = cond(0.5, 0.02);
+            og_real fa = 0, fc = 0;
+            og_status sa = og_aero_equilibrium_roll_stack(&stacks[st], &parts, &cc, &fa);
+            assert_int_equal(sa, og_aero_equilibrium_roll(&alone, &cc, &fc));
+            near_rel(fa, fc, TOL);
+        }
+    }
+}
+
+/* The Mach grid of the tables: 0..0.5 by 0.1, 0.5..1.5 by 0.025, 1.5..5 by 0.1 (aero.h). */
+static double grid_mach(int i)
+{
+    return i <= 5 ? 0.1 * i : i <= 45 ? 0.5 + 0.025 * (i - 5) : 1.5 + 0.1 * (i - 45);
+}
+
+/* K1, K2, K3 of eqs. 3.42-3.44 */
+static void busemann(double m, double *k)
+{
+    double g = 1.4, b2 = m * m - 1, b = sqrt(b2), m4 = m * m * m * m;
+    k[0] = 2 / b;
+    k[1] = ((g + 1) * m4 - 4 * b2) / (4 * b2 * b2);
+    k[2] = ((g + 1) * m4 * m4 + (2 * g * g - 7 * g - 5) * m4 * m * m + 10 * (g + 1) * m4 + 8) / (6 * b2 * b2 * b2 * b);
+}
+
+/* the constant tables of the library (src/core/aero-tables.c, internal) */
+extern const og_real og_aero_friction_pow[OG_AERO_MACH_POINTS];
+extern const og_real og_aero_round_le[OG_AERO_MACH_POINTS];
+extern const og_real og_aero_busemann15[6];
+
+/* GIVEN the Mach tables built into the library THEN each point is its equation at the grid's Mach:
+ * (1 + 0.15 M^2)^-0.58 (eq. 3.83), the rounded leading edge's CD (eq. 3.89: (1 - M^2)^-0.417 - 1
+ * below 0.9, 1 - 1.785 (M - 0.9) to 1, 1.214 - 0.502/M^2 + 0.1095/M^4 above), and the Busemann
+ * coefficients at Mach 1.5 with their Mach slopes (here a five-point difference, 1e-3 apart). */
+static void test_mach_tables(void **state)
+{
+#if OG_REAL_IS_FLOAT
+    const double tol = 1.2e-7; /* the table's rounding to float */
+#else
+    const double tol = 1e-15;
+#endif
+    double k[3], kp1[3], kp2[3], km1[3], km2[3], h = 1e-3;
+    int i;
+    (void)state;
+    assert_near(grid_mach(OG_AERO_MACH_POINTS - 1), OG_AERO_MACH_MAX, 0, 1e-12);
+    for (i = 0; i < OG_AERO_MACH_POINTS; i++) {
+        double m = grid_mach(i), le;
+        assert_near(og_aero_friction_pow[i], pow(1 + 0.15 * m * m, -0.58), tol, 0);
+        le = m < 0.9 ? pow(1 - m * m, -0.417) - 1 : m < 1 ? 1 - 1.785 * (m - 0.9) : 1.214 - 0.502 / (m * m) + 0.1095 / (m * m * m * m);
+        assert_near(og_aero_round_le[i], le, tol, 1e-300);
+    }
+    busemann(1.5, k);
+    busemann(1.5 + h, kp1);
+    busemann(1.5 + 2 * h, kp2);
+    busemann(1.5 - h, km1);
+    busemann(1.5 - 2 * h, km2);
+    for (i = 0; i < 3; i++) {
+        double d = (km2[i] - 8 * km1[i] + 8 * kp1[i] - kp2[i]) / (12 * h);
+        assert_near(og_aero_busemann15[i], k[i], tol, 0);
+        assert_near(og_aero_busemann15[3 + i], d, tol + 1e-8, 0); /* the table's central difference, step 1e-5 */
+    }
+}
+
 /* GIVEN more launch lugs than OG_MAX_AERO_PROTRUSIONS allows THEN compiling fails with OG_ERR_FULL naming the
  * limit (never a silent truncation). */
 static void test_full(void **state)
@@ -1207,6 +1389,8 @@ int main(void)
         cmocka_unit_test(test_warnings),
         cmocka_unit_test(test_reference),
         cmocka_unit_test(test_stages),
+        cmocka_unit_test(test_stacks_as_stages),
+        cmocka_unit_test(test_mach_tables),
         cmocka_unit_test(test_full),
     };
     const struct CMUnitTest failing[] = {

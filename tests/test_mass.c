@@ -291,6 +291,56 @@ static void test_subtree_override(void **state)
     check(&table.subtree[OG_ROOT], &t);
 }
 
+/* GIVEN the test rocket with a subtree mass override WHEN og_mass_subtrees is asked for every
+ * component THEN it gives the table's subtree properties exactly (the same sums without the table);
+ * and GIVEN mass overrides too large for og_real to add up THEN it refuses the design as
+ * og_mass_compute does, with the same message and component. */
+static void test_subtrees_without_table(void **state)
+{
+    static uint16_t all[OG_MAX_COMPONENTS];
+    static og_mass_props got[OG_MAX_COMPONENTS];
+    og_error e1, e2;
+    og_real big = OG_REAL_IS_FLOAT ? (og_real)3e38 : (og_real)1.7e308;
+    uint16_t k;
+    (void)state;
+    build();
+    rocket.components[idx[TUBE]].override.mass_enabled = 1;
+    rocket.components[idx[TUBE]].override.mass_subcomponents = 1;
+    rocket.components[idx[TUBE]].override.mass = (og_real)0.3;
+    rocket.components[idx[NOSE]].override.cg_enabled = 1;
+    rocket.components[idx[NOSE]].override.cg = (og_real)0.05;
+    compute();
+    for (k = 0; k < rocket.count; k++)
+        all[k] = k;
+    assert_int_equal(og_mass_subtrees(&rocket, &layout, all, rocket.count, got, &e1), OG_OK);
+    for (k = 0; k < rocket.count; k++)
+        assert_memory_equal(&got[k], &table.subtree[k], sizeof got[k]);
+
+    rocket.components[idx[TUBE]].override.mass_subcomponents = 0;
+    rocket.components[idx[TUBE]].override.mass = big;
+    rocket.components[idx[NOSE]].override.mass_enabled = 1;
+    rocket.components[idx[NOSE]].override.mass = big;
+    assert_int_equal(og_layout_compute(&rocket, &layout, &e1), OG_OK);
+    assert_int_equal(og_mass_compute(&rocket, &layout, &table, &e1), OG_ERR_RANGE);
+    assert_int_equal(og_mass_subtrees(&rocket, &layout, all, rocket.count, got, &e2), OG_ERR_RANGE);
+    assert_string_equal(e1.message, e2.message);
+    assert_int_equal(e1.component, e2.component);
+
+    /* each mass finite, their sum not: the first subtree in depth-first order that is not (the root) */
+    build();
+    rocket.components[idx[PAYLOAD]].u.mass.mass = (og_real)(0.75 * (double)big);
+    {
+        og_component c = rocket.components[idx[PAYLOAD]];
+        add(idx[TUBE], &c);
+    }
+    assert_int_equal(og_layout_compute(&rocket, &layout, &e1), OG_OK);
+    assert_int_equal(og_mass_compute(&rocket, &layout, &table, &e1), OG_ERR_RANGE);
+    assert_int_equal(og_mass_subtrees(&rocket, &layout, all, rocket.count, got, &e2), OG_ERR_RANGE);
+    assert_string_equal(e1.message, e2.message);
+    assert_int_equal(e1.component, e2.component);
+    assert_non_null(strstr(e2.message, "the total"));
+}
+
 /* GIVEN a 3-ring cluster of inner tubes (R 0.009, wall 0.0005, L 0.07) THEN three tubes at 1/sqrt(3)
  * tube diameters off the axis: roll inertia 3 (m (R^2+r^2)/2 + m d^2), transverse with m d^2/2 each */
 static void test_cluster(void **state)
@@ -351,6 +401,7 @@ int main(void)
         cmocka_unit_test(test_components_and_total),
         cmocka_unit_test(test_overrides),
         cmocka_unit_test(test_subtree_override),
+        cmocka_unit_test(test_subtrees_without_table),
         cmocka_unit_test(test_cluster),
         cmocka_unit_test(test_positions),
     };
