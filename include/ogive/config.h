@@ -24,7 +24,8 @@ typedef double og_real;
 #endif
 
 /* Components in one design, the rocket root and its stages included. Each costs
- * sizeof(og_component) bytes in og_rocket (about 0.5 KiB with the default OG_MAX_FIN_POINTS). */
+ * sizeof(og_component) bytes in og_rocket (about 0.5 KiB with the default OG_MAX_FIN_POINTS), and
+ * 7 * sizeof(og_real) in og_model (its layout). */
 #ifndef OG_MAX_COMPONENTS
 #define OG_MAX_COMPONENTS 96
 #endif
@@ -34,7 +35,8 @@ typedef double og_real;
 #define OG_MAX_FIN_POINTS 24
 #endif
 
-/* Stages of one rocket (boosters and sustainer). */
+/* Stages of one rocket (boosters and sustainer). Each costs an og_aero_stack in og_model (476 bytes
+ * in the float build, see OG_MAX_AERO_TABLES) and its masses. */
 #ifndef OG_MAX_STAGES
 #define OG_MAX_STAGES 4
 #endif
@@ -97,28 +99,29 @@ typedef double og_real;
 #define OG_MAX_MESSAGE 320
 #endif
 
-/* Parts of a compiled aerodynamic model (og_aero_parts, held once in og_model for all its stacks of
- * stages, and in every og_aero_model), by kind. Body components (nose cones, transitions, body tubes)
- * of the whole design: each costs 11 * sizeof(og_real) + 8 bytes (52 in the float build). */
+/* Parts of a compiled aerodynamic model, by kind (og_aero_parts: held once in og_model for all its
+ * stacks of stages, and in every og_aero_model). The limits count the whole design's components.
+ * Body components (nose cones, transitions, body tubes): 11 * sizeof(og_real) + 8 bytes each (52 in
+ * the float build, 96 in the double). */
 #ifndef OG_MAX_AERO_BODIES
 #define OG_MAX_AERO_BODIES 16
 #endif
 
-/* Fin sets and tube-fin sets of the whole design: each costs 31 * sizeof(og_real) + 8 bytes (132). */
+/* Fin sets and tube-fin sets: 31 * sizeof(og_real) + 8 bytes each (132 float, 256 double). */
 #ifndef OG_MAX_AERO_FINS
 #define OG_MAX_AERO_FINS 8
 #endif
 
-/* Launch lugs and rail buttons of the whole design: each costs 2 * sizeof(og_real) + 4 bytes (12). */
+/* Launch lugs and rail buttons: 2 * sizeof(og_real) + 4 bytes each (12 float, 24 double). */
 #ifndef OG_MAX_AERO_PROTRUSIONS
 #define OG_MAX_AERO_PROTRUSIONS 8
 #endif
 
-/* Nose cones and shoulders (transitions that widen aftwards) of the whole design: the parameters of
- * their pressure-drag curves, 24 bytes each. Their drag is tabulated on the Mach grid once per stack
- * of stages, summed: OG_AERO_MACH_POINTS (81) * sizeof(og_real) in each og_aero_stack, whatever this
- * limit. A stack (og_aero_stack: one per stage in og_model) costs about
- * (113 + 2 OG_FINISH_COUNT... ) reals: 476 bytes in the float build. */
+/* Nose cones and shoulders (transitions that widen aftwards): the parameters of their pressure-drag
+ * curves, 24 bytes each (32 double). Their drag is tabulated on the Mach grid once per stack of
+ * stages, summed, whatever this limit: a stack (og_aero_stack, one per stage in og_model, one in
+ * og_aero_model) costs 113 * sizeof(og_real) + 24 bytes (476 float, 928 double), of which the table
+ * is 81 reals. */
 #ifndef OG_MAX_AERO_TABLES
 #define OG_MAX_AERO_TABLES 8
 #endif

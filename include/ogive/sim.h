@@ -268,7 +268,8 @@ OG_EXPORT OG_CHECK_RESULT og_status og_sim_run(og_sim *sim);
 OG_EXPORT OG_CHECK_RESULT og_status og_sim_deploy(og_sim *sim, int recovery_index);
 OG_EXPORT OG_CHECK_RESULT og_status og_sim_ignite(og_sim *sim, int motor_index);
 OG_EXPORT void og_sim_stop(og_sim *sim);
-/* Changes the cant of fin set `component` in every stack of the model (so the model is written). */
+/* Changes the cant of fin set `component` in the model's aerodynamic parts, which every stack of
+ * stages shares (so the model is written). */
 OG_EXPORT OG_CHECK_RESULT og_status og_sim_set_cant(og_model *model, uint16_t component, og_real cant);
 
 /* Recomputes sim->data (and what the sensors read) for the present state; og_sim_init and every
