@@ -300,7 +300,7 @@ static void body_normal(const og_aero_stack *m, const og_aero_body *p, const per
 }
 
 /* Fins (eqs. 3.40-3.56, 3.66-3.72) and tube fins (the ring wing of add_tube_fins in aero.c). */
-static void fin_normal(const og_aero_stack *m, const og_aero_fin *p, const shared *s, const percall *q, part_out *o)
+static void fin_normal(const og_aero_fin *p, const shared *s, const percall *q, part_out *o)
 {
     og_real x, w = q->wroll, tipw, arm;
     if (p->type == OG_AERO_PART_FINS) {
@@ -330,17 +330,20 @@ static void fin_normal(const og_aero_stack *m, const og_aero_fin *p, const share
     o->cld = fin_roll_damping(p, s, w);
     arm = R_FABS(p->mid_x - q->cg);
     o->damp = p->damp * arm * arm * arm; /* eq. 3.60 */
-    if (m->scaled) { /* a stack of fewer stages than its parts were compiled for */
-        og_real sa = m->scale_area, sad = m->scale_moment;
-        o->cna *= sa;
-        o->cnax *= sa;
-        o->cn *= sa;
-        o->cm *= sa;
-        o->side *= sa;
-        o->clf *= sad;
-        o->cld *= sad;
-        o->damp *= sad;
-    }
+}
+
+/* fin_normal's outputs on the reference of a stack that is not its parts' (m->scaled) */
+static void fin_scale(const og_aero_stack *m, part_out *o)
+{
+    og_real sa = m->scale_area, sad = m->scale_moment;
+    o->cna *= sa;
+    o->cnax *= sa;
+    o->cn *= sa;
+    o->cm *= sa;
+    o->side *= sa;
+    o->clf *= sad;
+    o->cld *= sad;
+    o->damp *= sad;
 }
 
 /* Tube fins: Darcy-Weisbach pressure drop through the bores with the Swamee-Jain friction factor at
@@ -474,7 +477,9 @@ void og_aero_compute_stack(const og_aero_stack *m, const og_aero_parts *P, const
             const og_aero_fin *p = &P->fins[i];
             part_out o;
             memset(&o, 0, sizeof o);
-            fin_normal(m, p, &s, &q, &o);
+            fin_normal(p, &s, &q, &o);
+            if (m->scaled)
+                fin_scale(m, &o);
             fin_drag(m, p, &q, &o);
             add_out(&sum, &o);
             put_row(bd, p->component, &o, d);
@@ -501,7 +506,9 @@ void og_aero_compute_stack(const og_aero_stack *m, const og_aero_parts *P, const
         sum.cm = sum.cnax * q.aoa / d;
         for (i = 0; i < m->fin_count; i++) {
             part_out o;
-            fin_normal(m, &P->fins[i], &s, &q, &o);
+            fin_normal(&P->fins[i], &s, &q, &o);
+            if (m->scaled) /* a stack of fewer stages than its parts were compiled for */
+                fin_scale(m, &o);
             sum.cna += o.cna;
             sum.cnax += o.cnax;
             sum.cn += o.cn;
