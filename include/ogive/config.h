@@ -25,7 +25,8 @@ typedef double og_real;
 
 /* Components in one design, the rocket root and its stages included. Each costs
  * sizeof(og_component) bytes in og_rocket: 100 with float, 184 with double (names and fin outlines
- * are not in it: see OG_MAX_TEXT and OG_MAX_FIN_POINTS_TOTAL), and a placement in og_layout. */
+ * are not in it: see OG_MAX_TEXT and OG_MAX_FIN_POINTS_TOTAL), and 7 * sizeof(og_real) in og_model
+ * (its layout). */
 #ifndef OG_MAX_COMPONENTS
 #define OG_MAX_COMPONENTS 96
 #endif
@@ -54,7 +55,8 @@ typedef double og_real;
 #define OG_MAX_TEXT 2400
 #endif
 
-/* Stages of one rocket (boosters and sustainer). */
+/* Stages of one rocket (boosters and sustainer). Each costs an og_aero_stack in og_model (476 bytes
+ * in the float build, see OG_MAX_AERO_TABLES) and its masses. */
 #ifndef OG_MAX_STAGES
 #define OG_MAX_STAGES 4
 #endif
@@ -123,16 +125,35 @@ typedef double og_real;
 #define OG_MAX_MESSAGE 320
 #endif
 
-/* Parts of a compiled aerodynamic model (og_aero_model): body components, fin sets, tube-fin sets,
- * launch lugs and rail buttons of the stages compiled. Each costs about 60 * sizeof(og_real) bytes. */
-#ifndef OG_MAX_AERO_PARTS
-#define OG_MAX_AERO_PARTS 32
+/* Parts of a compiled aerodynamic model, by kind (og_aero_parts: held once in og_model for all its
+ * stacks of stages, and in every og_aero_model). The limits count the whole design's components.
+ * Body components (nose cones, transitions, body tubes): 11 * sizeof(og_real) + 8 bytes each (52 in
+ * the float build, 96 in the double). */
+#ifndef OG_MAX_AERO_BODIES
+#define OG_MAX_AERO_BODIES 16
 #endif
 
-/* Per-Mach pressure-drag tables of a compiled aerodynamic model: one for each nose cone and each
- * shoulder (a transition that widens aftwards). Each costs OG_AERO_MACH_POINTS (81) * sizeof(og_real). */
+/* Fin sets and tube-fin sets: 31 * sizeof(og_real) + 8 bytes each (132 float, 256 double). */
+#ifndef OG_MAX_AERO_FINS
+#define OG_MAX_AERO_FINS 8
+#endif
+
+/* Launch lugs and rail buttons: 2 * sizeof(og_real) + 4 bytes each (12 float, 24 double). */
+#ifndef OG_MAX_AERO_PROTRUSIONS
+#define OG_MAX_AERO_PROTRUSIONS 8
+#endif
+
+/* Nose cones and shoulders (transitions that widen aftwards): the parameters of their pressure-drag
+ * curves, 24 bytes each (32 double). Their drag is tabulated on the Mach grid once per stack of
+ * stages, summed, whatever this limit: a stack (og_aero_stack, one per stage in og_model, one in
+ * og_aero_model) costs 113 * sizeof(og_real) + 24 bytes (476 float, 928 double), of which the table
+ * is 81 reals. */
 #ifndef OG_MAX_AERO_TABLES
 #define OG_MAX_AERO_TABLES 8
+#endif
+
+#ifdef OG_MAX_AERO_PARTS
+#error "OG_MAX_AERO_PARTS is gone: set OG_MAX_AERO_BODIES, OG_MAX_AERO_FINS and OG_MAX_AERO_PROTRUSIONS"
 #endif
 
 /* ---- checks of the combination, in one place ---- */
@@ -163,8 +184,11 @@ typedef double og_real;
 #if OG_MAX_MOTOR_DELAYS < 1
 #error "OG_MAX_MOTOR_DELAYS must be at least 1"
 #endif
-#if OG_MAX_AERO_PARTS < 2 || OG_MAX_AERO_PARTS > 65534
-#error "OG_MAX_AERO_PARTS must be 2..65534: a rocket needs at least a nose cone and a body"
+#if OG_MAX_AERO_BODIES < 1 || OG_MAX_AERO_BODIES > 65534
+#error "OG_MAX_AERO_BODIES must be 1..65534: a rocket needs a body"
+#endif
+#if OG_MAX_AERO_FINS < 1 || OG_MAX_AERO_FINS > 65534 || OG_MAX_AERO_PROTRUSIONS < 1 || OG_MAX_AERO_PROTRUSIONS > 65534
+#error "OG_MAX_AERO_FINS and OG_MAX_AERO_PROTRUSIONS must be 1..65534"
 #endif
 #if OG_MAX_AERO_TABLES < 1 || OG_MAX_AERO_TABLES > 127
 #error "OG_MAX_AERO_TABLES must be 1..127: every nose cone needs a table"

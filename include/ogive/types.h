@@ -16,8 +16,11 @@ extern "C" {
 
 #if defined(__GNUC__)
 #define OG_CHECK_RESULT __attribute__((warn_unused_result))
+/* printf-style checking of the arguments of a format (og_error_set's %s, %d and %g are printf's) */
+#define OG_FORMAT(fmt, args) __attribute__((format(printf, fmt, args)))
 #else
 #define OG_CHECK_RESULT
+#define OG_FORMAT(fmt, args)
 #endif
 
 /* Every call that can fail returns one of these; OG_OK is zero. */
@@ -54,7 +57,7 @@ OG_EXPORT void og_error_clear(og_error *err);
 /* Fills err (if not NULL) with status and a message made from fmt, which understands only %s, %d
  * and %g (enough for messages, no stdio in the core). Returns status so that a caller can write
  * `return og_error_set(err, OG_ERR_RANGE, "...")`. */
-OG_EXPORT og_status og_error_set(og_error *err, og_status status, const char *fmt, ...);
+OG_EXPORT og_status og_error_set(og_error *err, og_status status, const char *fmt, ...) OG_FORMAT(3, 4);
 
 #ifdef __cplusplus
 }
