@@ -14,8 +14,15 @@ add_project_arguments(real_args, language: 'c')
 core_warnings = cc.get_supported_arguments([
   '-Wconversion', '-Wcast-qual', '-Wundef', '-Wmissing-prototypes', '-Wshadow',
   '-Wstrict-prototypes', '-Wdouble-promotion', '-Wno-sign-conversion'])
-if get_option('real') == 'double'
-  # -Wdouble-promotion only means something for the float build
+# The float build computes in single precision throughout (src/core/num-priv.h): gcc's
+# -fsingle-precision-constant makes a literal such as 0.5 a float there, and -Wdouble-promotion catches
+# any double that is left. A compiler without that flag (clang) still builds it, promoting such
+# expressions to double, so it does not get the warning.
+core_float_args = []
+if get_option('real') == 'float'
+  core_float_args = cc.get_supported_arguments(['-fsingle-precision-constant'])
+endif
+if get_option('real') == 'double' or core_float_args.length() == 0
   core_warnings = cc.get_supported_arguments([
     '-Wconversion', '-Wcast-qual', '-Wundef', '-Wmissing-prototypes', '-Wshadow',
     '-Wstrict-prototypes', '-Wno-sign-conversion'])

@@ -675,7 +675,10 @@ static void test_nose_pressure_drag(void **state)
      * rise of eq. 3.87 towards the cone's sin eps (shape factor 1 at parameter 1): a M^b with a = sin eps,
      * b = (B.5 slope) / a, about 2e-6 at M 0.3 */
     assert_near(nose_cd(OG_SHAPE_OGIVE, 1.0, 0.12, R, 0.0), 0.0, 0, 1e-12);
-    assert_near(nose_cd(OG_SHAPE_OGIVE, 1.0, 0.12, R, 0.3), se * pow(0.3, 4.0 / 2.4 * (1 - 0.5 * se) / se), 1e-4, 0);
+    /* (float: the slope comes from a difference in single precision, about 1e-4 off, and M^b with b near
+     * 9 multiplies that by b |ln M| = 11; 2e-3 of 2e-6 is 4e-9 in CD) */
+    assert_near(nose_cd(OG_SHAPE_OGIVE, 1.0, 0.12, R, 0.3), se * pow(0.3, 4.0 / 2.4 * (1 - 0.5 * se) / se),
+                OG_REAL_IS_FLOAT ? 2e-3 : 1e-4, 0);
 }
 
 /* GIVEN a shoulder (a conical transition from R 0.0125 to 0.02 over 0.03) THEN its pressure drag is that

@@ -226,6 +226,16 @@ static void test_error_format_extremes(void **state)
 {
     og_error err;
     (void)state;
+#if OG_REAL_IS_FLOAT
+    /* a float build formats in float: its own extremes, and doubles beyond its range as 0 or inf */
+    og_error_set(&err, OG_ERR_RANGE, "%g %g %g %g", 1.4012984643e-45, -1.17549435e-38, 3.40282347e38, 1e-300);
+    assert_string_equal(err.message, "1.4013e-45 -1.17549e-38 3.40282e38 0");
+    og_error_set(&err, OG_ERR_RANGE, "%g %g %g %g", 1e301, (double)NAN, -(double)INFINITY, 999999.7);
+    assert_string_equal(err.message, "inf nan -inf 1e6");
+    og_error_set(&err, OG_ERR_RANGE, "%g %g %g", 1000.0, 0.001, 99999.94);
+    assert_string_equal(err.message, "1000 0.001 99999.9");
+    return;
+#endif
     og_error_set(&err, OG_ERR_RANGE, "%g %g %g %g", 4.9406564584124654e-324, -2.2250738585072014e-308, 1e-300,
                  1.0000001e-290);
     assert_string_equal(err.message, "4.94066e-324 -2.22507e-308 1e-300 1e-290");

@@ -9,7 +9,9 @@
 #define PI 3.14159265358979323846
 
 #if OG_REAL_IS_FLOAT
-#define REL 5e-6
+/* single precision throughout: a nose cone's inertia about its CG is its moment about the tip less
+ * m cg^2, a 16-fold cancellation of sums that each carry a few float roundings (6e-8) */
+#define REL 2e-5
 #else
 #define REL 1e-9
 #endif

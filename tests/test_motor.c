@@ -369,9 +369,9 @@ static void test_digest(void **state)
     og_error err;
     (void)state;
     build(points, 4, 0.0125, 0.0245, 0.018, 0.07);
-    assert_string_equal(motor.digest, "ce028e8fcc5f1e4fba26eb326b3ea5ee");
+    assert_string_equal(motor.digest, ""); /* finishing leaves it to og_motor_digest */
     og_motor_digest(&motor, hex);
-    assert_string_equal(hex, motor.digest);
+    assert_string_equal(hex, "ce028e8fcc5f1e4fba26eb326b3ea5ee");
 
     /* with mass and CG curves: records 0, 2, 4, 5 */
     og_motor_init(&motor);
@@ -391,7 +391,8 @@ static void test_digest(void **state)
     motor.has_mass_curve = 1;
     motor.has_cg_curve = 1;
     assert_int_equal(og_motor_finish(&motor, &err), OG_OK);
-    assert_string_equal(motor.digest, "932974367083ba63216179beb4808fb5");
+    og_motor_digest(&motor, hex);
+    assert_string_equal(hex, "932974367083ba63216179beb4808fb5");
     /* the given mass curve is kept, and read between points in proportion to impulse */
     assert_near(og_motor_propellant_mass(&motor, 1.0f), 0.004, REL, 0);
 }

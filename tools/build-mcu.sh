@@ -12,7 +12,7 @@ mkdir -p "$out"
 status=0
 for real in float double; do
     extra="-DOG_CONFIG=$(pwd)/tools/mcu/small_config.h"
-    [ $real = float ] && extra="$extra -DOG_REAL_FLOAT"
+    [ $real = float ] && extra="$extra -DOG_REAL_FLOAT -fsingle-precision-constant -Wdouble-promotion"
     elf=$out/ogive-mcu-$real.elf
     ( cd "$out" && arm-none-eabi-gcc -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -Os -std=c99 \
         -ffunction-sections -fdata-sections -fstack-usage -Wall -Wextra -Werror -I"$OLDPWD/include" $extra \

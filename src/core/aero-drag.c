@@ -1,5 +1,6 @@
 /* Aerodynamics: pressure drag of nose cones and shoulders at all Mach numbers (eqs. 3.86-3.87 and
  * Appendix B), tabulated on the fixed Mach grid when a model is compiled. */
+#include "num-priv.h"
 #include <math.h>
 #include <stddef.h>
 #include "aero-priv.h"
@@ -8,29 +9,29 @@
 
 typedef struct curve {
     int n;
-    const double *mach;
-    const double *cd;
+    const og_num *mach;
+    const og_num *cd;
 } curve;
 
 /* Two parallel arrays each: Mach, then the pressure drag coefficient on the frontal area. */
-static const double ellipsoid_m[] = { 1.2, 1.25, 1.3, 1.4, 1.6, 2.0, 2.4 };
-static const double ellipsoid_c[] = { 0.110, 0.128, 0.140, 0.148, 0.152, 0.159, 0.162 };
-static const double power14_m[] = { 1.2, 1.3, 1.4, 1.6, 1.8, 2.2, 2.6, 3.0, 3.6 };
-static const double power14_c[] = { 0.140, 0.156, 0.169, 0.192, 0.206, 0.227, 0.241, 0.249, 0.252 };
-static const double power12_m[] = { 0.925, 0.95, 1.0, 1.05, 1.1, 1.2, 1.3, 1.7, 2.0 };
-static const double power12_c[] = { 0, 0.014, 0.050, 0.060, 0.059, 0.081, 0.084, 0.085, 0.078 };
-static const double power34_m[] = { 0.8, 0.9, 1.0, 1.06, 1.2, 1.4, 1.6, 2.0, 2.8, 3.4 };
-static const double power34_c[] = { 0, 0.015, 0.078, 0.121, 0.110, 0.098, 0.090, 0.084, 0.078, 0.074 };
-static const double haack0_m[] = { 0.9, 0.95, 1.0, 1.05, 1.1, 1.2, 1.4, 1.6, 2.0, 3.0 };
-static const double haack0_c[] = { 0, 0.010, 0.027, 0.055, 0.070, 0.081, 0.095, 0.097, 0.091, 0.083 };
-static const double haack13_m[] = { 0.9, 0.95, 1.0, 1.05, 1.1, 1.2, 1.4, 1.6, 2.0 };
-static const double haack13_c[] = { 0, 0.010, 0.024, 0.066, 0.084, 0.100, 0.114, 0.117, 0.113 };
-static const double para1_m[] = { 0.95, 0.975, 1.0, 1.05, 1.1, 1.2, 1.4, 1.7 };
-static const double para1_c[] = { 0, 0.016, 0.041, 0.092, 0.109, 0.119, 0.113, 0.108 };
-static const double para12_m[] = { 0.8, 0.9, 0.95, 1.0, 1.05, 1.1, 1.3, 1.5, 1.8 };
-static const double para12_c[] = { 0, 0.016, 0.042, 0.100, 0.126, 0.125, 0.100, 0.090, 0.088 };
-static const double para34_m[] = { 0.9, 0.95, 1.0, 1.05, 1.1, 1.2, 1.4, 1.7 };
-static const double para34_c[] = { 0, 0.023, 0.073, 0.098, 0.107, 0.106, 0.089, 0.082 };
+static const og_num ellipsoid_m[] = { 1.2, 1.25, 1.3, 1.4, 1.6, 2.0, 2.4 };
+static const og_num ellipsoid_c[] = { 0.110, 0.128, 0.140, 0.148, 0.152, 0.159, 0.162 };
+static const og_num power14_m[] = { 1.2, 1.3, 1.4, 1.6, 1.8, 2.2, 2.6, 3.0, 3.6 };
+static const og_num power14_c[] = { 0.140, 0.156, 0.169, 0.192, 0.206, 0.227, 0.241, 0.249, 0.252 };
+static const og_num power12_m[] = { 0.925, 0.95, 1.0, 1.05, 1.1, 1.2, 1.3, 1.7, 2.0 };
+static const og_num power12_c[] = { 0, 0.014, 0.050, 0.060, 0.059, 0.081, 0.084, 0.085, 0.078 };
+static const og_num power34_m[] = { 0.8, 0.9, 1.0, 1.06, 1.2, 1.4, 1.6, 2.0, 2.8, 3.4 };
+static const og_num power34_c[] = { 0, 0.015, 0.078, 0.121, 0.110, 0.098, 0.090, 0.084, 0.078, 0.074 };
+static const og_num haack0_m[] = { 0.9, 0.95, 1.0, 1.05, 1.1, 1.2, 1.4, 1.6, 2.0, 3.0 };
+static const og_num haack0_c[] = { 0, 0.010, 0.027, 0.055, 0.070, 0.081, 0.095, 0.097, 0.091, 0.083 };
+static const og_num haack13_m[] = { 0.9, 0.95, 1.0, 1.05, 1.1, 1.2, 1.4, 1.6, 2.0 };
+static const og_num haack13_c[] = { 0, 0.010, 0.024, 0.066, 0.084, 0.100, 0.114, 0.117, 0.113 };
+static const og_num para1_m[] = { 0.95, 0.975, 1.0, 1.05, 1.1, 1.2, 1.4, 1.7 };
+static const og_num para1_c[] = { 0, 0.016, 0.041, 0.092, 0.109, 0.119, 0.113, 0.108 };
+static const og_num para12_m[] = { 0.8, 0.9, 0.95, 1.0, 1.05, 1.1, 1.3, 1.5, 1.8 };
+static const og_num para12_c[] = { 0, 0.016, 0.042, 0.100, 0.126, 0.125, 0.100, 0.090, 0.088 };
+static const og_num para34_m[] = { 0.9, 0.95, 1.0, 1.05, 1.1, 1.2, 1.4, 1.7 };
+static const og_num para34_c[] = { 0, 0.023, 0.073, 0.098, 0.107, 0.106, 0.089, 0.082 };
 
 #define N_OF(a) ((int)(sizeof(a) / sizeof((a)[0])))
 static const curve ellipsoid = { N_OF(ellipsoid_m), ellipsoid_m, ellipsoid_c };
@@ -44,7 +45,7 @@ static const curve para12 = { N_OF(para12_m), para12_m, para12_c };
 static const curve para34 = { N_OF(para34_m), para34_m, para34_c };
 
 /* Linear between the points; the first value below the first point, the last above the last. */
-static double curve_eval(const curve *c, double m)
+static og_num curve_eval(const curve *c, og_num m)
 {
     int i;
     if (m <= c->mach[0])
@@ -58,19 +59,19 @@ static double curve_eval(const curve *c, double m)
 /* ==== conical nose cone (B.2) ====================================================================== */
 
 /* Transonic and supersonic pressure drag of a cone of half-apex angle eps (M >= 1). */
-static double cone_transonic(double sin_eps, double m)
+static og_num cone_transonic(og_num sin_eps, og_num m)
 {
     if (m >= 1.3) /* eq. B.4 */
-        return 2.1 * sin_eps * sin_eps + 0.5 * sin_eps / sqrt(m * m - 1.0);
+        return 2.1 * sin_eps * sin_eps + 0.5 * sin_eps / og_sqrt(m * m - 1.0);
     {
         /* cubic between M 1 and 1.3 meeting B.6 and B.5 at M 1 and B.4 and its slope at M 1.3 */
-        double v0 = 1.0 * sin_eps;                                   /* eq. B.6 */
-        double d0 = 4.0 / (AERO_GAMMA + 1.0) * (1.0 - 0.5 * v0);    /* eq. B.5 */
-        double b13 = sqrt(1.3 * 1.3 - 1.0);
-        double v1 = 2.1 * sin_eps * sin_eps + 0.5 * sin_eps / b13;
-        double d1 = -0.5 * sin_eps * 1.3 / (b13 * b13 * b13);
-        double h = 0.3, t = (m > 1.0 ? m - 1.0 : 0.0) / h;
-        double t2 = t * t, t3 = t2 * t;
+        og_num v0 = 1.0 * sin_eps;                                   /* eq. B.6 */
+        og_num d0 = 4.0 / (AERO_GAMMA + 1.0) * (1.0 - 0.5 * v0);    /* eq. B.5 */
+        og_num b13 = og_sqrt(1.3 * 1.3 - 1.0);
+        og_num v1 = 2.1 * sin_eps * sin_eps + 0.5 * sin_eps / b13;
+        og_num d1 = -0.5 * sin_eps * 1.3 / (b13 * b13 * b13);
+        og_num h = 0.3, t = (m > 1.0 ? m - 1.0 : 0.0) / h;
+        og_num t2 = t * t, t3 = t2 * t;
         return (2.0 * t3 - 3.0 * t2 + 1.0) * v0 + (t3 - 2.0 * t2 + t) * h * d0 + (-2.0 * t3 + 3.0 * t2) * v1 +
                (t3 - t2) * h * d1;
     }
@@ -87,20 +88,20 @@ typedef struct source {
 
 typedef struct nose_model {
     int direct;        /* conical and ogive: the cone at the nose's own fineness, times `mul` */
-    double mul;        /* eq. B.8 shape factor */
-    double sin_eps;    /* the cone of the same length and diameter, eq. B.3 */
+    og_num mul;        /* eq. B.8 shape factor */
+    og_num sin_eps;    /* the cone of the same length and diameter, eq. B.3 */
     source s1, s2;     /* neighbouring fineness-3 curves, s2 weighted by p */
-    double p;
-    double exponent;   /* log4(f + 1), eq. B.9 */
-    double m0;         /* lower bound of the transonic method */
-    double cd0;        /* eq. 3.86 */
+    og_num p;
+    og_num exponent;   /* log4(f + 1), eq. B.9 */
+    og_num m0;         /* lower bound of the transonic method */
+    og_num cd0;        /* eq. 3.86 */
     int fit;           /* 1: a M^b + cd0 below m0; 0: max(cd0, T) everywhere */
-    double a, b;       /* eq. 3.87 */
+    og_num a, b;       /* eq. 3.87 */
 } nose_model;
 
-static double cone3_full(double m);
+static og_num cone3_full(og_num m);
 
-static double source_eval(const source *s, double m)
+static og_num source_eval(const source *s, og_num m)
 {
     switch (s->kind) {
     case SRC_DATA: return curve_eval(s->data, m);
@@ -111,7 +112,7 @@ static double source_eval(const source *s, double m)
     return 0.0;
 }
 
-static double source_start(const source *s)
+static og_num source_start(const source *s)
 {
     switch (s->kind) {
     case SRC_DATA: return s->data->mach[0];
@@ -124,9 +125,9 @@ static double source_start(const source *s)
 
 /* The transonic method above m0: the cone (scaled, B.8) or the fineness-3 data carried to the nose's
  * fineness by eq. B.9. */
-static double transonic(const nose_model *n, double m)
+static og_num transonic(const nose_model *n, og_num m)
 {
-    double c3, c0;
+    og_num c3, c0;
     if (n->direct)
         return n->mul * cone_transonic(n->sin_eps, m < 1.0 ? 1.0 : m);
     c3 = n->s2.kind == SRC_NONE ? source_eval(&n->s1, m)
@@ -134,18 +135,18 @@ static double transonic(const nose_model *n, double m)
     c0 = aero_stagnation_cd(m);
     if (!(c3 > 0.0))
         return 0.0;
-    return c0 * pow(c3 / c0, n->exponent); /* eq. B.9 */
+    return c0 * og_pow(c3 / c0, n->exponent); /* eq. B.9 */
 }
 
-static double model_eval(const nose_model *n, double m)
+static og_num model_eval(const nose_model *n, og_num m)
 {
     if (m < n->m0) {
         if (n->fit)
-            return n->a * pow(m, n->b) + n->cd0; /* eq. 3.87 */
+            return n->a * og_pow(m, n->b) + n->cd0; /* eq. 3.87 */
         return n->cd0;
     }
     if (!n->fit) {
-        double t = transonic(n, m);
+        og_num t = transonic(n, m);
         return t > n->cd0 ? t : n->cd0;
     }
     return transonic(n, m);
@@ -157,7 +158,9 @@ static double model_eval(const nose_model *n, double m)
  * exponent below 2 (which would not be flat at M 0) is raised to 2. */
 static void model_fit(nose_model *n)
 {
-    double v, d, h = 1e-4;
+    /* the difference step: in float, 1e-4 would leave the slope to rounding (3e-4 off); 1e-3 balances
+     * that against the O(h^2) error */
+    og_num v, d, h = OG_REAL_IS_FLOAT ? 1e-3 : 1e-4;
     n->fit = 0;
     if (n->m0 <= 0.0)
         return;
@@ -169,18 +172,18 @@ static void model_fit(nose_model *n)
     n->b = d > 0.0 ? d * n->m0 / (v - n->cd0) : 2.0;
     if (n->b < 2.0)
         n->b = 2.0;
-    n->a = (v - n->cd0) / pow(n->m0, n->b);
+    n->a = (v - n->cd0) / og_pow(n->m0, n->b);
 }
 
-static void model_init(nose_model *n, og_shape shape, double k, double fineness, double sin_phi)
+static void model_init(nose_model *n, og_shape shape, og_num k, og_num fineness, og_num sin_phi)
 {
     n->direct = 0;
     n->mul = 1.0;
-    n->sin_eps = 1.0 / sqrt(1.0 + 4.0 * fineness * fineness); /* eq. B.3 */
+    n->sin_eps = 1.0 / og_sqrt(1.0 + 4.0 * fineness * fineness); /* eq. B.3 */
     n->s1.kind = n->s2.kind = SRC_NONE;
     n->s1.data = n->s2.data = NULL;
     n->p = 0.0;
-    n->exponent = log(fineness + 1.0) / log(4.0);
+    n->exponent = og_log(fineness + 1.0) / og_log(4.0);
     n->cd0 = 0.8 * sin_phi * sin_phi; /* eq. 3.86 */
     switch (shape) {
     case OG_SHAPE_CONICAL:
@@ -238,8 +241,8 @@ static void model_init(nose_model *n, og_shape shape, double k, double fineness,
     if (n->direct)
         n->m0 = 1.0;
     else {
-        double a = n->p < 1.0 ? source_start(&n->s1) : 1e30;
-        double b = n->s2.kind != SRC_NONE && n->p > 0.0 ? source_start(&n->s2) : 1e30;
+        og_num a = n->p < 1.0 ? source_start(&n->s1) : 1e30;
+        og_num b = n->s2.kind != SRC_NONE && n->p > 0.0 ? source_start(&n->s2) : 1e30;
         n->m0 = a < b ? a : b;
     }
     model_fit(n);
@@ -247,10 +250,10 @@ static void model_init(nose_model *n, og_shape shape, double k, double fineness,
 
 /* The fineness-3 cone as a whole curve (used as a neighbour of the power and parabolic series):
  * eq. 3.87 below M 1 with its own joint angle, the transonic method above. */
-static double cone3_full(double m)
+static og_num cone3_full(og_num m)
 {
     nose_model n;
-    double sin_eps = 1.0 / sqrt(37.0);
+    og_num sin_eps = 1.0 / og_sqrt(37.0);
     n.direct = 1;
     n.mul = 1.0;
     n.sin_eps = sin_eps;
@@ -264,14 +267,14 @@ static double cone3_full(double m)
     return model_eval(&n, m);
 }
 
-double og_aero_nose_cd(og_shape shape, double k, double fineness, double sin_phi, double m)
+og_num og_aero_nose_cd(og_shape shape, og_num k, og_num fineness, og_num sin_phi, og_num m)
 {
     nose_model n;
     model_init(&n, shape, k, fineness, sin_phi);
     return model_eval(&n, m < 0.0 ? 0.0 : m);
 }
 
-void og_aero_nose_table(og_real *table, og_shape shape, double k, double fineness, double sin_phi)
+void og_aero_nose_table(og_real *table, og_shape shape, og_num k, og_num fineness, og_num sin_phi)
 {
     nose_model n;
     int i;

@@ -1,5 +1,6 @@
 /* Aerodynamics, evaluation: the forces and moments of a compiled model at one flight condition.
  * Everything here is in og_real and uses only what og_aero_compile prepared. */
+#include "num-priv.h"
 #include <math.h>
 #include <string.h>
 #include "aero-priv.h"
@@ -8,12 +9,12 @@
 
 og_real og_aero_stagnation_cd(og_real mach)
 {
-    return (og_real)aero_stagnation_cd((double)mach);
+    return (og_real)aero_stagnation_cd((og_num)mach);
 }
 
 og_real og_aero_base_cd(og_real mach)
 {
-    return (og_real)aero_base_cd((double)mach);
+    return (og_real)aero_base_cd((og_num)mach);
 }
 
 /* eqs. 3.78-3.84 with the linear blend over Mach 0.9-1.1 (figures-beyond-the-text.md). The turbulent
@@ -21,12 +22,12 @@ og_real og_aero_base_cd(og_real mach)
  * the text after eq. 3.84 asks, which keeps Cf continuous where the switch of eq. 3.81 would jump. */
 og_real og_aero_skin_friction(og_real reynolds, og_real mach, og_real roughness, og_real length)
 {
-    double re = (double)reynolds, m = (double)mach, cf, c1, c2, r1, r2, cturb, crough, rough = 0.0;
+    og_num re = (og_num)reynolds, m = (og_num)mach, cf, c1, c2, r1, r2, cturb, crough, rough = 0.0;
     if (m < 0.0)
         m = 0.0;
-    cf = re < 1e4 ? 1.48e-2 : 1.0 / ((1.50 * log(re) - 5.6) * (1.50 * log(re) - 5.6)); /* eqs. 3.81, 3.78 */
+    cf = re < 1e4 ? 1.48e-2 : 1.0 / ((1.50 * og_log(re) - 5.6) * (1.50 * og_log(re) - 5.6)); /* eqs. 3.81, 3.78 */
     c1 = 1.0 - 0.1 * m * m;                  /* eq. 3.82 */
-    c2 = pow(1.0 + 0.15 * m * m, -0.58);     /* eq. 3.83 */
+    c2 = og_pow(1.0 + 0.15 * m * m, -0.58);     /* eq. 3.83 */
     r1 = c1;
     r2 = 1.0 / (1.0 + 0.18 * m * m);         /* eq. 3.84 */
     if (m < 0.9) {
@@ -40,7 +41,7 @@ og_real og_aero_skin_friction(og_real reynolds, og_real mach, og_real roughness,
         crough = (r1 * (1.1 - m) + r2 * (m - 0.9)) / 0.2;
     }
     if (roughness > 0 && length > 0)
-        rough = 0.032 * pow((double)roughness / (double)length, 0.2) * crough; /* eq. 3.80 */
+        rough = 0.032 * og_pow((og_num)roughness / (og_num)length, 0.2) * crough; /* eq. 3.80 */
     cf *= cturb;
     return (og_real)(cf > rough ? cf : rough);
 }
@@ -88,7 +89,7 @@ typedef struct shared {
     og_real beta2;        /* 1 - M^2 (subsonic) */
     og_real k1, k2, k3;   /* eqs. 3.42-3.44 at M (supersonic) */
     og_real tr;           /* transonic: M - 0.9 */
-    og_real cp_rb;        /* M >= 2: sqrt(M^2 - 1) */
+    og_real cp_rb;        /* M >= 2: og_sqrt(M^2 - 1) */
     og_real cna0;         /* eq. 3.38, 2 pi / beta, for the subsonic roll damping */
     const og_real *b15;   /* K1..K3 and slopes at M 1.5 */
 } shared;
@@ -116,8 +117,8 @@ static void shared_init(shared *s, const og_aero_model *m, og_real mach, og_real
         s->tr = M - RC(AERO_CNA_SUBSONIC);
         s->cna0 = RC(2.0 * AERO_PI / 0.43588989435406736); /* at M 0.9 */
     } else {
-        double k1, k2, k3;
-        aero_busemann((double)M, &k1, &k2, &k3);
+        og_num k1, k2, k3;
+        aero_busemann((og_num)M, &k1, &k2, &k3);
         s->regime = 2;
         s->k1 = (og_real)k1;
         s->k2 = (og_real)k2;
@@ -208,7 +209,7 @@ static og_real fin_roll_forcing(const og_aero_part *p, const shared *s, og_real 
 /* What one condition gives every part: the angle functions and the Mach functions of the drag. */
 typedef struct percall {
     og_real mach, aoa, vr;  /* vr: airspeed, at least 1 m/s (the rate terms) */
-    og_real sinc;           /* sin(a)/a of eq. 3.19 */
+    og_real sinc;           /* og_sin(a)/a of eq. 3.19 */
     og_real lift_k;         /* sin^2(a)/a of eq. 3.26 */
     og_real stag, base, round_le; /* eqs. B.2, 3.94, 3.89 */
     og_real cf_t, rcomp;    /* turbulent Cf with compressibility; roughness-limit correction */
@@ -506,7 +507,7 @@ og_status og_aero_equilibrium_roll(const og_aero_model *m, const og_aero_conditi
 {
     shared s;
     og_real M = c->mach > 0 ? c->mach : 0, a = c->aoa > 0 ? c->aoa : 0, v = R_FABS(c->velocity);
-    double forcing = 0, lo = 0, hi, flo, fhi;
+    og_num forcing = 0, lo = 0, hi, flo, fhi;
     int i, iter;
 
     if (!frequency)
@@ -519,7 +520,7 @@ og_status og_aero_equilibrium_roll(const og_aero_model *m, const og_aero_conditi
     shared_init(&s, m, M, a, 1);
     for (i = 0; i < m->part_count; i++)
         if (m->parts[i].type == OG_AERO_PART_FINS)
-            forcing += (double)fin_roll_forcing(&m->parts[i], &s, fin_cna1(&m->parts[i], &s));
+            forcing += (og_num)fin_roll_forcing(&m->parts[i], &s, fin_cna1(&m->parts[i], &s));
     if (forcing == 0.0)
         return OG_ERR_RANGE;
 
@@ -527,11 +528,11 @@ og_status og_aero_equilibrium_roll(const og_aero_model *m, const og_aero_conditi
      * stall limit, as eqs. 3.73-3.74 have none): bracket its root, then bisect */
 #define DAMPING(w, out)                                                                                     \
     do {                                                                                                    \
-        double sum_ = 0;                                                                                    \
+        og_num sum_ = 0;                                                                                    \
         int j_;                                                                                             \
         for (j_ = 0; j_ < m->part_count; j_++)                                                              \
             if (m->parts[j_].type == OG_AERO_PART_FINS || m->parts[j_].type == OG_AERO_PART_TUBE_FINS)       \
-                sum_ += (double)fin_roll_damping(&m->parts[j_], &s, (og_real)(w));                           \
+                sum_ += (og_num)fin_roll_damping(&m->parts[j_], &s, (og_real)(w));                           \
         (out) = sum_ - forcing;                                                                             \
     } while (0)
     hi = forcing > 0 ? 1e-3 : -1e-3;
@@ -546,7 +547,7 @@ og_status og_aero_equilibrium_roll(const og_aero_model *m, const og_aero_conditi
     if ((fhi > 0) == (flo > 0))
         return OG_ERR_RANGE;
     for (iter = 0; iter < 200; iter++) {
-        double mid = 0.5 * (lo + hi), fm;
+        og_num mid = 0.5 * (lo + hi), fm;
         DAMPING(mid, fm);
         if ((fm > 0) == (flo > 0)) {
             lo = mid;
@@ -554,10 +555,10 @@ og_status og_aero_equilibrium_roll(const og_aero_model *m, const og_aero_conditi
         } else {
             hi = mid;
         }
-        if (fabs(hi - lo) <= 1e-12 * fabs(hi))
+        if (og_fabs(hi - lo) <= 1e-12 * og_fabs(hi))
             break;
     }
 #undef DAMPING
-    *frequency = (og_real)(0.5 * (lo + hi) * (double)v / (2.0 * AERO_PI));
+    *frequency = (og_real)(0.5 * (lo + hi) * (og_num)v / (2.0 * AERO_PI));
     return OG_OK;
 }

@@ -3,6 +3,7 @@
 #ifndef OGIVE_AERO_PRIV_H
 #define OGIVE_AERO_PRIV_H
 
+#include "num-priv.h"
 #include <math.h>
 #include "ogive/aero.h"
 
@@ -33,13 +34,13 @@
 
 /* ---- the Mach grid: 0..0.5 by 0.1 (points 0-5), 0.5..1.5 by 0.025 (5-45), 1.5..5 by 0.1 (45-80) ---- */
 
-static inline double aero_grid_mach(int i)
+static inline og_num aero_grid_mach(int i)
 {
     if (i <= 5)
-        return 0.1 * (double)i;
+        return 0.1 * (og_num)i;
     if (i <= 45)
-        return 0.5 + 0.025 * (double)(i - 5);
-    return 1.5 + 0.1 * (double)(i - 45);
+        return 0.5 + 0.025 * (og_num)(i - 5);
+    return 1.5 + 0.1 * (og_num)(i - 45);
 }
 
 /* Interval i (0..OG_AERO_MACH_POINTS-2) holding m and the fraction *t (0..1) across it. */
@@ -77,12 +78,12 @@ static inline og_real aero_lerp(const og_real *table, int i, og_real t)
     return table[i] + t * (table[i + 1] - table[i]);
 }
 
-/* ---- Mach functions (double, for compile time and the exported helpers) ---- */
+/* ---- Mach functions (og_num, for compile time and the exported helpers) ---- */
 
 /* eqs. B.1-B.2: pressure drag of a blunt cylinder, proportional to the stagnation pressure */
-static inline double aero_stagnation_cd(double m)
+static inline og_num aero_stagnation_cd(og_num m)
 {
-    double m2 = m * m, q;
+    og_num m2 = m * m, q;
     if (m <= 1.0)
         q = 1.0 + m2 / 4.0 + m2 * m2 / 40.0;
     else
@@ -91,26 +92,26 @@ static inline double aero_stagnation_cd(double m)
 }
 
 /* eq. 3.94: base drag */
-static inline double aero_base_cd(double m)
+static inline og_num aero_base_cd(og_num m)
 {
     return m <= 1.0 ? 0.12 + 0.13 * m * m : 0.25 / m;
 }
 
 /* eq. 3.89: pressure drag of a rounded leading edge, flow perpendicular to it */
-static inline double aero_round_le_cd(double m)
+static inline og_num aero_round_le_cd(og_num m)
 {
     if (m < 0.9)
-        return pow(1.0 - m * m, -0.417) - 1.0;
+        return og_pow(1.0 - m * m, -0.417) - 1.0;
     if (m < 1.0)
         return 1.0 - 1.785 * (m - 0.9);
     return 1.214 - 0.502 / (m * m) + 0.1095 / (m * m * m * m);
 }
 
 /* Busemann coefficients of eqs. 3.42-3.44 (M > 1) */
-static inline void aero_busemann(double m, double *k1, double *k2, double *k3)
+static inline void aero_busemann(og_num m, og_num *k1, og_num *k2, og_num *k3)
 {
-    double m2 = m * m, b2 = m2 - 1.0, b = sqrt(b2), m4 = m2 * m2;
-    double g = AERO_GAMMA;
+    og_num m2 = m * m, b2 = m2 - 1.0, b = og_sqrt(b2), m4 = m2 * m2;
+    og_num g = AERO_GAMMA;
     *k1 = 2.0 / b;
     *k2 = ((g + 1.0) * m4 - 4.0 * b2) / (4.0 * b2 * b2);
     *k3 = ((g + 1.0) * m4 * m4 + (2.0 * g * g - 7.0 * g - 5.0) * m4 * m2 + 10.0 * (g + 1.0) * m4 + 8.0) /
@@ -121,10 +122,10 @@ static inline void aero_busemann(double m, double *k1, double *k2, double *k3)
 
 /* aero-drag.c: fills a table with the pressure drag coefficient (frontal area) of a nose cone or a
  * shoulder of the given shape and parameter, fineness f = length / (2 |r_aft - r_fore|) and joint
- * angle sin(phi) at its aft end (eqs. 3.86-3.87, Appendix B). */
-void og_aero_nose_table(og_real *table, og_shape shape, double k, double fineness, double sin_phi);
+ * angle og_sin(phi) at its aft end (eqs. 3.86-3.87, Appendix B). */
+void og_aero_nose_table(og_real *table, og_shape shape, og_num k, og_num fineness, og_num sin_phi);
 
 /* aero-drag.c: the same at one Mach number, without the table. */
-double og_aero_nose_cd(og_shape shape, double k, double fineness, double sin_phi, double m);
+og_num og_aero_nose_cd(og_shape shape, og_num k, og_num fineness, og_num sin_phi, og_num m);
 
 #endif

@@ -1,5 +1,6 @@
 /* Aerodynamics, compile step: everything that depends only on the geometry (chapter 3), computed once
  * into an og_aero_model. The evaluation is in aero-forces.c, the nose-cone drag tables in aero-drag.c. */
+#include "num-priv.h"
 #include <math.h>
 #include <string.h>
 #include "aero-priv.h"
@@ -65,7 +66,7 @@ static og_aero_part *new_part(og_aero_model *m, og_aero_part_type type, uint16_t
 }
 
 /* eq. 3.54: fin-fin interference of N_tot parallel fins */
-static double interference_factor(int n)
+static og_num interference_factor(int n)
 {
     switch (n) {
     case 5: return 0.948;
@@ -82,9 +83,9 @@ static double interference_factor(int n)
  * conditions leave p = f(2) + f'(2) h + a4 h^4 + a5 h^5, and the two at h = -1.5 fix a4 and a5.
  * Eq. 3.35 has a pole at R beta = 1/2 and falls below the quarter chord for R beta < 0.67; it is an
  * empirical fit for ordinary aspect ratios, so R beta is not taken below 1 (f = 0.33 there). */
-static void cp_polynomial(og_aero_part *p, double ar)
+static void cp_polynomial(og_aero_part *p, og_num ar)
 {
-    double beta = sqrt(3.0), x = ar * beta, f2, f2d, h = -1.5, e1, e2, a4, a5;
+    og_num beta = og_sqrt(3.0), x = ar * beta, f2, f2d, h = -1.5, e1, e2, a4, a5;
     if (x > 1.0) {
         f2 = (x - 0.67) / (2.0 * x - 1.0);
         f2d = 0.34 / ((2.0 * x - 1.0) * (2.0 * x - 1.0)) * ar * 2.0 / beta; /* df/dx dx/dM, dbeta/dM = M/beta */
@@ -107,26 +108,26 @@ static void cp_polynomial(og_aero_part *p, double ar)
 
 typedef struct body_info {
     uint16_t index;
-    double x, len, r0, r1;     /* fore end, length, fore and aft radius */
-    double slope0, slope1;     /* dr/dx at the fore and aft ends */
+    og_num x, len, r0, r1;     /* fore end, length, fore and aft radius */
+    og_num slope0, slope1;     /* dr/dx at the fore and aft ends */
     og_aero_part *part;
 } body_info;
 
-static og_status add_body(og_aero_model *m, const og_rocket *r, const og_layout *lay, body_info *b, double aref,
-                          double *wet, double *plan, og_error *err)
+static og_status add_body(og_aero_model *m, const og_rocket *r, const og_layout *lay, body_info *b, og_num aref,
+                          og_num *wet, og_num *plan, og_error *err)
 {
     const og_component *c = &r->components[b->index];
     const og_placement *pl = &lay->at[b->index];
     og_aero_part *p = new_part(m, OG_AERO_PART_BODY, b->index, err);
-    double L = (double)pl->length, r0 = (double)pl->fore_radius, r1 = (double)pl->aft_radius;
-    double a0 = AERO_PI * r0 * r0, a1 = AERO_PI * r1 * r1, vol, plan_area, plan_cx, wet_area;
+    og_num L = (og_num)pl->length, r0 = (og_num)pl->fore_radius, r1 = (og_num)pl->aft_radius;
+    og_num a0 = AERO_PI * r0 * r0, a1 = AERO_PI * r1 * r1, vol, plan_area, plan_cx, wet_area;
     og_profile prof;
     int profiled = 0;
 
     if (!p)
         return OG_ERR_FULL;
     b->part = p;
-    b->x = (double)pl->x;
+    b->x = (og_num)pl->x;
     b->len = L;
     b->r0 = r0;
     b->r1 = r1;
@@ -146,12 +147,12 @@ static og_status add_body(og_aero_model *m, const og_rocket *r, const og_layout 
         }
         profiled = 1;
         og_profile_integrate(&prof, 0, 1, &bp);
-        vol = (double)bp.full_volume;
-        plan_area = (double)bp.planform_area;
-        plan_cx = (double)bp.planform_cx;
-        wet_area = (double)bp.wetted_area;
-        b->slope0 = (double)og_profile_slope(&prof, 0);
-        b->slope1 = (double)og_profile_slope(&prof, pl->length);
+        vol = (og_num)bp.full_volume;
+        plan_area = (og_num)bp.planform_area;
+        plan_cx = (og_num)bp.planform_cx;
+        wet_area = (og_num)bp.wetted_area;
+        b->slope0 = (og_num)og_profile_slope(&prof, 0);
+        b->slope1 = (og_num)og_profile_slope(&prof, pl->length);
     } else {
         vol = a1 * L;
         plan_area = 2.0 * r1 * L;
@@ -161,8 +162,8 @@ static og_status add_body(og_aero_model *m, const og_rocket *r, const og_layout 
     *wet = wet_area;
     *plan = plan_area;
 
-    /* eqs. 3.19, 3.25, 3.28: CNa = 2 (A(l) - A(0)) / A_ref sin(a)/a at X = (l A(l) - V) / (A(l) - A(0)) */
-    if (fabs(a1 - a0) > 1e-12 * (a0 + a1)) {
+    /* eqs. 3.19, 3.25, 3.28: CNa = 2 (A(l) - A(0)) / A_ref og_sin(a)/a at X = (l A(l) - V) / (A(l) - A(0)) */
+    if (og_fabs(a1 - a0) > 1e-12 * (a0 + a1)) {
         p->cna0 = (og_real)(2.0 * (a1 - a0) / aref);
         p->cp0 = (og_real)(b->x + (L * a1 - vol) / (a1 - a0));
     } else {
@@ -176,8 +177,8 @@ static og_status add_body(og_aero_model *m, const og_rocket *r, const og_layout 
     /* pressure drag of the component's own shape (3.4.3); steps between components come later */
     if (profiled && L >= SHORT_LEN && r1 > r0 + STEP_EPS) {
         /* nose cone or shoulder: eqs. 3.86-3.87 and Appendix B on the frontal area, a table per Mach */
-        double fineness = L / (2.0 * (r1 - r0));
-        double sin_phi = b->slope1 / sqrt(1.0 + b->slope1 * b->slope1); /* joint angle at the aft end */
+        og_num fineness = L / (2.0 * (r1 - r0));
+        og_num sin_phi = b->slope1 / og_sqrt(1.0 + b->slope1 * b->slope1); /* joint angle at the aft end */
         int t = m->table_count;
         if (sin_phi < 0.0)
             sin_phi = 0.0;
@@ -188,7 +189,7 @@ static og_status add_body(og_aero_model *m, const og_rocket *r, const og_layout 
                 err->component = b->index;
             return OG_ERR_FULL;
         }
-        og_aero_nose_table(m->drag_table[t], c->u.transition.shape, (double)c->u.transition.shape_parameter,
+        og_aero_nose_table(m->drag_table[t], c->u.transition.shape, (og_num)c->u.transition.shape_parameter,
                            fineness, sin_phi);
         m->table_count++;
         p->table = (int8_t)t;
@@ -199,7 +200,7 @@ static og_status add_body(og_aero_model *m, const og_rocket *r, const og_layout 
     } else if (profiled && L >= SHORT_LEN && r0 > r1 + STEP_EPS) {
         /* boattail, eq. 3.88: base drag of the annulus it replaces, fading out as l / (d1 - d2) goes
          * from 1 to 3 */
-        double gamma = L / (2.0 * (r0 - r1)), f;
+        og_num gamma = L / (2.0 * (r0 - r1)), f;
         f = gamma <= 1.0 ? 1.0 : gamma >= 3.0 ? 0.0 : (3.0 - gamma) / 2.0;
         p->base_area = (og_real)(f * (a0 - a1) / aref);
         p->shape = 2;
@@ -220,33 +221,33 @@ static og_status add_body(og_aero_model *m, const og_rocket *r, const og_layout 
 static int parallel_fins(const og_rocket *r, const og_layout *lay, uint16_t k)
 {
     const og_component *c = &r->components[k];
-    double lead = (double)lay->at[k].x, trail = lead + (double)lay->at[k].length;
+    og_num lead = (og_num)lay->at[k].x, trail = lead + (og_num)lay->at[k].length;
     uint16_t q;
     int n = 0;
     if (trail - lead < 0.007)
         return c->u.fins.count;
     for (q = r->components[c->parent].first_child; q != OG_NONE; q = r->components[q].next_sibling) {
         const og_component *o = &r->components[q];
-        double a, b;
+        og_num a, b;
         if (!is_planar_fins(o->kind))
             continue;
-        a = (double)lay->at[q].x;
-        b = a + (double)lay->at[q].length;
+        a = (og_num)lay->at[q].x;
+        b = a + (og_num)lay->at[q].length;
         if (a < trail - 0.005 && b > lead + 0.005)
             n += o->u.fins.count;
     }
     return n < c->u.fins.count ? c->u.fins.count : n;
 }
 
-static og_status add_fins(og_aero_model *m, const og_rocket *r, const og_layout *lay, uint16_t k, double aref,
-                          double dref, og_error *err)
+static og_status add_fins(og_aero_model *m, const og_rocket *r, const og_layout *lay, uint16_t k, og_num aref,
+                          og_num dref, og_error *err)
 {
     const og_component *c = &r->components[k];
     const og_fins *f = &c->u.fins;
     const og_placement *pl = &lay->at[k];
     og_fin_geometry g;
     og_aero_part *p;
-    double s, A, rt, N, cosg, q2, sub_k, gsub, t, front, cosl2, M0, M1, M2, M3, M4, S2, S3, S4;
+    og_num s, A, rt, N, cosg, q2, sub_k, gsub, t, front, cosl2, M0, M1, M2, M3, M4, S2, S3, S4;
     int ntot;
     og_status st = og_fin_geometry_compute(c->kind, f, &g);
 
@@ -259,11 +260,11 @@ static og_status add_fins(og_aero_model *m, const og_rocket *r, const og_layout 
     p = new_part(m, OG_AERO_PART_FINS, k, err);
     if (!p)
         return OG_ERR_FULL;
-    s = (double)g.span;
-    A = (double)g.area;
-    rt = (double)pl->body_radius;
-    N = (double)f->count;
-    t = (double)f->thickness;
+    s = (og_num)g.span;
+    A = (og_num)g.area;
+    rt = (og_num)pl->body_radius;
+    N = (og_num)f->count;
+    t = (og_num)f->thickness;
     p->x = pl->x;
     p->length = pl->length;
     p->finish = (uint8_t)c->finish;
@@ -274,10 +275,10 @@ static og_status add_fins(og_aero_model *m, const og_rocket *r, const og_layout 
 
     /* eq. 3.40 with the averaged midchord sweep; its value and Mach slope at Mach 0.9 start the
      * transonic quartic */
-    cosg = cos((double)g.midchord_sweep);
+    cosg = og_cos((og_num)g.midchord_sweep);
     q2 = (s * s / (A * cosg)) * (s * s / (A * cosg));
     sub_k = 2.0 * AERO_PI * s * s / aref;
-    gsub = sqrt(1.0 + (1.0 - AERO_CNA_SUBSONIC * AERO_CNA_SUBSONIC) * q2);
+    gsub = og_sqrt(1.0 + (1.0 - AERO_CNA_SUBSONIC * AERO_CNA_SUBSONIC) * q2);
     p->sub_k = (og_real)sub_k;
     p->sub_q2 = (og_real)q2;
     p->sub_v = (og_real)(sub_k / (1.0 + gsub));
@@ -288,19 +289,19 @@ static og_status add_fins(og_aero_model *m, const og_rocket *r, const og_layout 
     p->interference = (og_real)interference_factor(ntot);
     if (ntot > 8)
         m->warnings |= OG_AERO_WARN_MANY_FINS;
-    cp_polynomial(p, (double)g.aspect_ratio);
-    p->mac_x = (og_real)((double)pl->x + (double)g.mac_le);
+    cp_polynomial(p, (og_num)g.aspect_ratio);
+    p->mac_x = (og_real)((og_num)pl->x + (og_num)g.mac_le);
     p->mac_length = g.mac_length;
-    p->mid_x = (og_real)((double)p->mac_x + 0.5 * (double)g.mac_length);
+    p->mid_x = (og_real)((og_num)p->mac_x + 0.5 * (og_num)g.mac_length);
 
     /* roll: eq. 3.66 arm, and the strip sums of eqs. 3.69-3.72, sum c(xi) xi^n dxi with xi = r_t + y,
      * expanded into the planform's spanwise moments (real area, gaps excluded) */
-    p->roll_arm = (og_real)(N * ((double)g.mac_span + rt) / dref);
+    p->roll_arm = (og_real)(N * ((og_num)g.mac_span + rt) / dref);
     M0 = A;
-    M1 = (double)g.cy * A;
-    M2 = (double)g.iyy;
-    M3 = (double)g.iy3;
-    M4 = (double)g.iy4;
+    M1 = (og_num)g.cy * A;
+    M2 = (og_num)g.iyy;
+    M3 = (og_num)g.iy3;
+    M4 = (og_num)g.iy4;
     S2 = rt * rt * M0 + 2.0 * rt * M1 + M2;
     S3 = rt * rt * rt * M0 + 3.0 * rt * rt * M1 + 3.0 * rt * M2 + M3;
     S4 = rt * rt * rt * rt * M0 + 4.0 * rt * rt * rt * M1 + 6.0 * rt * rt * M2 + 4.0 * rt * M3 + M4;
@@ -314,9 +315,9 @@ static og_status add_fins(og_aero_model *m, const og_rocket *r, const og_layout 
 
     /* drag: friction on both sides with the thickness correction (3.85); leading edge (3.89-3.91)
      * and trailing edge (3.92) on the frontal area N t s (3.93) */
-    p->friction_area = (og_real)((1.0 + 2.0 * t / (double)g.mac_length) * 2.0 * N * A / aref);
+    p->friction_area = (og_real)((1.0 + 2.0 * t / (og_num)g.mac_length) * 2.0 * N * A / aref);
     front = N * t * s / aref;
-    cosl2 = cos((double)g.le_sweep) * cos((double)g.le_sweep);
+    cosl2 = og_cos((og_num)g.le_sweep) * og_cos((og_num)g.le_sweep);
     if (f->cross_section == OG_SECTION_SQUARE) {
         p->stag_area = (og_real)(front * cosl2);
         p->base_area = (og_real)front;
@@ -346,14 +347,14 @@ static og_status add_fins(og_aero_model *m, const og_rocket *r, const og_layout 
  * frontal annulus and on the interstices between each tube and the body. Roll damping: the ring's
  * lift at the radius of the tube's centre (with the moment arm OpenRocket leaves out). */
 static og_status add_tube_fins(og_aero_model *m, const og_rocket *r, const og_layout *lay, uint16_t k,
-                               double aref, double dref, og_error *err)
+                               og_num aref, og_num dref, og_error *err)
 {
     const og_component *c = &r->components[k];
     const og_placement *pl = &lay->at[k];
     og_aero_part *p = new_part(m, OG_AERO_PART_TUBE_FINS, k, err);
-    double N = (double)c->u.tube_fins.count, len = (double)pl->length, ro = (double)pl->outer_radius;
-    double ri = (double)pl->inner_radius, rb = (double)pl->body_radius, rm = 0.5 * (ro + ri);
-    double ar, arp, cna, th1, th2, dd, inter, outer, masked, annulus, arm;
+    og_num N = (og_num)c->u.tube_fins.count, len = (og_num)pl->length, ro = (og_num)pl->outer_radius;
+    og_num ri = (og_num)pl->inner_radius, rb = (og_num)pl->body_radius, rm = 0.5 * (ro + ri);
+    og_num ar, arp, cna, th1, th2, dd, inter, outer, masked, annulus, arm;
 
     if (!p)
         return OG_ERR_FULL;
@@ -372,15 +373,15 @@ static og_status add_tube_fins(og_aero_model *m, const og_rocket *r, const og_la
     cp_polynomial(p, ar);
     p->mac_x = pl->x;
     p->mac_length = pl->length;
-    p->mid_x = (og_real)((double)pl->x + 0.5 * len);
+    p->mid_x = (og_real)((og_num)pl->x + 0.5 * len);
     arm = rb + ro;
     p->roll_s2 = (og_real)(N * cna * arm * arm / dref); /* x (omega / v) */
     p->tip_radius = (og_real)(rb + 2.0 * ro);
     p->damp = (og_real)(0.6 * (N < 4.0 ? N : 4.0) * 2.0 * ro * len / (aref * dref));
 
     /* the tube, the body and the two tangent lines between them enclose the interstice */
-    dd = sqrt((rb + ro) * (rb + ro) - ro * ro);
-    th1 = acos(ro / (ro + rb));
+    dd = og_sqrt((rb + ro) * (rb + ro) - ro * ro);
+    th1 = og_acos(ro / (ro + rb));
     th2 = 0.5 * AERO_PI - th1;
     inter = dd * ro - ro * ro * th1 - rb * rb * th2;
     if (inter < 0.0)
@@ -389,11 +390,11 @@ static og_status add_tube_fins(og_aero_model *m, const og_rocket *r, const og_la
     masked = len * 2.0 * th2 * rb;
     p->friction_area = (og_real)(N * (outer - masked) / aref);
     if (ri > 0.0) {
-        double lref = (double)m->length;
+        og_num lref = (og_num)m->length;
         p->bore_area = (og_real)(N * AERO_PI * ri * ri / aref);
         p->bore_ld = (og_real)(len / (2.0 * ri));
-        p->bore_log_re = (og_real)log(2.0 * ri / lref);
-        p->bore_rough = (og_real)((double)og_finish_roughness(c->finish) / (3.7 * 2.0 * ri));
+        p->bore_log_re = (og_real)og_log(2.0 * ri / lref);
+        p->bore_rough = (og_real)((og_num)og_finish_roughness(c->finish) / (3.7 * 2.0 * ri));
     }
     annulus = AERO_PI * (ro * ro - ri * ri);
     p->stag_area = (og_real)(N * (0.7 * annulus + inter) / aref);
@@ -404,20 +405,20 @@ static og_status add_tube_fins(og_aero_model *m, const og_rocket *r, const og_la
 /* ==== launch guides ================================================================================= */
 
 /* eqs. 3.95-3.96: a tube beside the body, l/d long; a wire loop at l = 0 */
-static double lug_drag_area(double r_ext, double r_int, double len)
+static og_num lug_drag_area(og_num r_ext, og_num r_int, og_num len)
 {
-    double ld = r_ext > 0.0 ? len / (2.0 * r_ext) : 0.0;
-    double mul = 1.3 - 0.3 * ld;
-    double area = AERO_PI * r_ext * r_ext - AERO_PI * r_int * r_int * (1.0 - ld > 0.0 ? 1.0 - ld : 0.0);
+    og_num ld = r_ext > 0.0 ? len / (2.0 * r_ext) : 0.0;
+    og_num mul = 1.3 - 0.3 * ld;
+    og_num area = AERO_PI * r_ext * r_ext - AERO_PI * r_int * r_int * (1.0 - ld > 0.0 ? 1.0 - ld : 0.0);
     return (mul > 1.0 ? mul : 1.0) * area;
 }
 
 static og_status add_protrusion(og_aero_model *m, const og_rocket *r, const og_layout *lay, uint16_t k,
-                                double aref, og_error *err)
+                                og_num aref, og_error *err)
 {
     const og_component *c = &r->components[k];
     og_aero_part *p = new_part(m, OG_AERO_PART_PROTRUSION, k, err);
-    double a;
+    og_num a;
     if (!p)
         return OG_ERR_FULL;
     p->x = lay->at[k].x;
@@ -425,17 +426,17 @@ static og_status add_protrusion(og_aero_model *m, const og_rocket *r, const og_l
     p->finish = (uint8_t)c->finish;
     if (c->kind == OG_KIND_LAUNCH_LUG) {
         const og_launch_lug *l = &c->u.launch_lug;
-        double ri = (double)l->outer_radius - (double)l->thickness;
-        a = lug_drag_area((double)l->outer_radius, ri > 0.0 ? ri : 0.0, (double)l->length) *
-            (double)(l->instances > 0 ? l->instances : 1);
+        og_num ri = (og_num)l->outer_radius - (og_num)l->thickness;
+        a = lug_drag_area((og_num)l->outer_radius, ri > 0.0 ? ri : 0.0, (og_num)l->length) *
+            (og_num)(l->instances > 0 ? l->instances : 1);
     } else {
         /* a rail button as a lug of its frontal area and a length equal to its diameter (3.4.6):
          * base and flange at the outer diameter, the neck between them at the inner one */
         const og_rail_button *b = &c->u.rail_button;
-        double neck = (double)b->height - (double)b->base_height - (double)b->flange_height;
-        double front = (double)b->outer_diameter * ((double)b->base_height + (double)b->flange_height) +
-                       (double)b->inner_diameter * (neck > 0.0 ? neck : 0.0);
-        a = front * (double)(b->instances > 0 ? b->instances : 1); /* l/d = 1: multiplier 1, no bore */
+        og_num neck = (og_num)b->height - (og_num)b->base_height - (og_num)b->flange_height;
+        og_num front = (og_num)b->outer_diameter * ((og_num)b->base_height + (og_num)b->flange_height) +
+                       (og_num)b->inner_diameter * (neck > 0.0 ? neck : 0.0);
+        a = front * (og_num)(b->instances > 0 ? b->instances : 1); /* l/d = 1: multiplier 1, no bore */
     }
     p->parasitic_area = (og_real)(a / aref);
     return OG_OK;
@@ -474,7 +475,7 @@ static void apply_overrides(og_aero_model *m, const og_rocket *r)
             }
         }
         if (carrier)
-            carrier->cd_override = (og_real)((double)carrier->cd_override + (double)o->cd);
+            carrier->cd_override = (og_real)((og_num)carrier->cd_override + (og_num)o->cd);
     }
 }
 
@@ -483,17 +484,17 @@ static void apply_overrides(og_aero_model *m, const og_rocket *r)
 /* The sums og_aero_compute uses when it is not asked for a breakdown. */
 static void aggregate(og_aero_model *m)
 {
-    double cna0 = 0, cna0x = 0, lift = 0, liftx = 0, fr[OG_FINISH_COUNT] = { 0 };
-    double stag = 0, round = 0, base = 0, based = 0, par = 0, ovr = 0, aft = 0, tab[OG_MAX_AERO_TABLES] = { 0 };
+    og_num cna0 = 0, cna0x = 0, lift = 0, liftx = 0, fr[OG_FINISH_COUNT] = { 0 };
+    og_num stag = 0, round = 0, base = 0, based = 0, par = 0, ovr = 0, aft = 0, tab[OG_MAX_AERO_TABLES] = { 0 };
     int i;
     m->fin_count = 0;
     for (i = 0; i < m->part_count; i++) {
         const og_aero_part *p = &m->parts[i];
         if (p->type == OG_AERO_PART_BODY) {
-            cna0 += (double)p->cna0;
-            cna0x += (double)p->cna0 * (double)p->cp0;
-            lift += (double)p->lift;
-            liftx += (double)p->lift * (double)p->lift_x;
+            cna0 += (og_num)p->cna0;
+            cna0x += (og_num)p->cna0 * (og_num)p->cp0;
+            lift += (og_num)p->lift;
+            liftx += (og_num)p->lift * (og_num)p->lift_x;
             if (p->shape == 1)
                 m->has_shoulder = 1;
             if (p->shape == 2)
@@ -502,20 +503,20 @@ static void aggregate(og_aero_model *m)
             m->fin_parts[m->fin_count++] = (uint16_t)i;
         }
         if (p->cd_overridden) {
-            ovr += (double)p->cd_override;
+            ovr += (og_num)p->cd_override;
             continue;
         }
-        fr[p->finish < OG_FINISH_COUNT ? p->finish : 0] += (double)p->friction_area;
-        stag += (double)p->stag_area;
-        round += (double)p->round_area;
-        base += (double)p->base_area;
+        fr[p->finish < OG_FINISH_COUNT ? p->finish : 0] += (og_num)p->friction_area;
+        stag += (og_num)p->stag_area;
+        round += (og_num)p->round_area;
+        base += (og_num)p->base_area;
         if (p->aft_end)
-            aft += (double)p->base_drag_area;
+            aft += (og_num)p->base_drag_area;
         else
-            based += (double)p->base_drag_area;
-        par += (double)p->parasitic_area;
+            based += (og_num)p->base_drag_area;
+        par += (og_num)p->parasitic_area;
         if (p->table >= 0)
-            tab[p->table] += (double)p->table_area;
+            tab[p->table] += (og_num)p->table_area;
         if (p->bore_area > 0)
             m->has_bores = 1;
     }
@@ -542,7 +543,7 @@ static void aggregate(og_aero_model *m)
 
 static void mach_tables(og_aero_model *m)
 {
-    double k[3], lo[3], hi[3], h = 1e-5;
+    og_num k[3], lo[3], hi[3], h = 1e-5;
     int i;
     aero_busemann(AERO_CNA_SUPERSONIC, &k[0], &k[1], &k[2]);
     aero_busemann(AERO_CNA_SUPERSONIC - h, &lo[0], &lo[1], &lo[2]);
@@ -552,8 +553,8 @@ static void mach_tables(og_aero_model *m)
         m->busemann15[3 + i] = (og_real)((hi[i] - lo[i]) / (2.0 * h));
     }
     for (i = 0; i < OG_AERO_MACH_POINTS; i++) {
-        double M = aero_grid_mach(i);
-        m->friction_pow[i] = (og_real)pow(1.0 + 0.15 * M * M, -0.58); /* eq. 3.83 */
+        og_num M = aero_grid_mach(i);
+        m->friction_pow[i] = (og_real)og_pow(1.0 + 0.15 * M * M, -0.58); /* eq. 3.83 */
         m->round_le[i] = (og_real)aero_round_le_cd(M);                 /* eq. 3.89 */
     }
 }
@@ -563,9 +564,9 @@ og_status og_aero_compile_stages(og_aero_model *m, const og_rocket *r, const og_
 {
     uint16_t stages[OG_MAX_STAGES], k;
     body_info bodies[OG_MAX_COMPONENTS];
-    double wet[OG_MAX_COMPONENTS];
+    og_num wet[OG_MAX_COMPONENTS];
     int nstages, nb = 0, i, depth = 0;
-    double rmax = 0, dref, aref, x0, x1, plan_total = 0, fb, corr, prev_r, prev_end, prev_slope;
+    og_num rmax = 0, dref, aref, x0, x1, plan_total = 0, fb, corr, prev_r, prev_end, prev_slope;
     og_status st;
 
     og_error_clear(err);
@@ -586,17 +587,17 @@ og_status og_aero_compile_stages(og_aero_model *m, const og_rocket *r, const og_
                 bodies[nb].index = k;
                 bodies[nb].part = NULL;
                 nb++;
-                if ((double)pl->fore_radius > rmax)
-                    rmax = (double)pl->fore_radius;
-                if ((double)pl->aft_radius > rmax)
-                    rmax = (double)pl->aft_radius;
+                if ((og_num)pl->fore_radius > rmax)
+                    rmax = (og_num)pl->fore_radius;
+                if ((og_num)pl->aft_radius > rmax)
+                    rmax = (og_num)pl->aft_radius;
             }
     if (nb == 0)
         return og_error_set(err, OG_ERR_RANGE, "the design has no body component");
-    x0 = (double)lay->at[bodies[0].index].x;
+    x0 = (og_num)lay->at[bodies[0].index].x;
     x1 = x0;
     for (i = 0; i < nb; i++) {
-        double e = (double)lay->at[bodies[i].index].x + (double)lay->at[bodies[i].index].length;
+        og_num e = (og_num)lay->at[bodies[i].index].x + (og_num)lay->at[bodies[i].index].length;
         if (e > x1)
             x1 = e;
     }
@@ -604,12 +605,12 @@ og_status og_aero_compile_stages(og_aero_model *m, const og_rocket *r, const og_
     /* reference length (og_rocket.reference_type) */
     dref = 2.0 * rmax;
     if (r->reference_type == OG_REFERENCE_CUSTOM && r->custom_reference_length > 0)
-        dref = (double)r->custom_reference_length;
+        dref = (og_num)r->custom_reference_length;
     else if (r->reference_type == OG_REFERENCE_NOSECONE) {
         for (i = 0; i < nb; i++)
             if (r->components[bodies[i].index].kind == OG_KIND_NOSE_CONE) {
                 const og_placement *pl = &lay->at[bodies[i].index];
-                double rr = (double)(pl->aft_radius > pl->fore_radius ? pl->aft_radius : pl->fore_radius);
+                og_num rr = (og_num)(pl->aft_radius > pl->fore_radius ? pl->aft_radius : pl->fore_radius);
                 if (rr > 0.0)
                     dref = 2.0 * rr;
                 break;
@@ -624,11 +625,11 @@ og_status og_aero_compile_stages(og_aero_model *m, const og_rocket *r, const og_
     m->length = (og_real)(x1 - x0);
     mach_tables(m);
     for (i = 0; i < OG_FINISH_COUNT; i++) /* eq. 3.80 with the rocket's length */
-        m->rough[i] = (og_real)(0.032 * pow((double)og_finish_roughness((og_finish)i) / (x1 - x0), 0.2));
+        m->rough[i] = (og_real)(0.032 * og_pow((og_num)og_finish_roughness((og_finish)i) / (x1 - x0), 0.2));
 
     /* body components, then the steps and kinks between them */
     for (i = 0; i < nb; i++) {
-        double plan;
+        og_num plan;
         if ((st = add_body(m, r, lay, &bodies[i], aref, &wet[i], &plan, err)) != OG_OK)
             return st;
         plan_total += plan;
@@ -641,22 +642,22 @@ og_status og_aero_compile_stages(og_aero_model *m, const og_rocket *r, const og_
         if (i > 0 && b->x > prev_end + GAP_EPS && prev_r > STEP_EPS)
             m->warnings |= OG_AERO_WARN_DISCONTINUITY;
         if (b->r0 > prev_r + STEP_EPS) { /* forward-facing step: stagnation pressure on the annulus */
-            b->part->stag_area = (og_real)((double)b->part->stag_area + AERO_PI * (b->r0 * b->r0 - prev_r * prev_r) / aref);
+            b->part->stag_area = (og_real)((og_num)b->part->stag_area + AERO_PI * (b->r0 * b->r0 - prev_r * prev_r) / aref);
             if (i > 0)
                 m->warnings |= OG_AERO_WARN_DISCONTINUITY;
         } else if (b->r0 < prev_r - STEP_EPS) { /* aft-facing step: base drag (3.4.5) */
             og_aero_part *pp = bodies[i - 1].part;
-            pp->base_drag_area = (og_real)((double)pp->base_drag_area + AERO_PI * (prev_r * prev_r - b->r0 * b->r0) / aref);
+            pp->base_drag_area = (og_real)((og_num)pp->base_drag_area + AERO_PI * (prev_r * prev_r - b->r0 * b->r0) / aref);
             m->warnings |= OG_AERO_WARN_DISCONTINUITY;
         }
-        if (i > 0 && fabs(atan(b->slope0) - atan(prev_slope)) > KINK)
+        if (i > 0 && og_fabs(og_atan(b->slope0) - og_atan(prev_slope)) > KINK)
             m->warnings |= OG_AERO_WARN_NOT_SMOOTH;
         prev_r = b->r1;
         prev_end = b->x + b->len;
         prev_slope = b->slope1;
     }
     bodies[nb - 1].part->base_drag_area =
-        (og_real)((double)bodies[nb - 1].part->base_drag_area + AERO_PI * prev_r * prev_r / aref);
+        (og_real)((og_num)bodies[nb - 1].part->base_drag_area + AERO_PI * prev_r * prev_r / aref);
     bodies[nb - 1].part->aft_end = 1;
     m->base_radius = (og_real)prev_r;
     m->body_radius = (og_real)(plan_total / (2.0 * (x1 - x0)));

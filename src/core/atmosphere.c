@@ -1,4 +1,5 @@
 /* International Standard Atmosphere (Table 4.1), extended to base conditions at the launch site. */
+#include "num-priv.h"
 #include <math.h>
 #include "ogive/atmosphere.h"
 
@@ -8,28 +9,28 @@
 #define GAMMA 1.4
 
 /* Table 4.1: base altitude m, base temperature C, lapse rate C/km */
-static const double isa[OG_ATMOSPHERE_LAYERS][3] = {
+static const og_num isa[OG_ATMOSPHERE_LAYERS][3] = {
     { 0, 15.0, -6.5 },      { 11000, -56.5, 0.0 },   { 20000, -56.5, 1.0 }, { 32000, -44.5, 2.8 },
     { 47000, -2.5, 0.0 },   { 51000, -2.5, -2.8 },   { 71000, -58.5, -2.0 }, { 84852, -86.2, 0.0 },
 };
 
 /* Pressure at dz above a layer base of temperature t and pressure p, lapse rate l (eq. 4.2 solved) */
-static double layer_pressure(double p, double t, double l, double dz)
+static og_num layer_pressure(og_num p, og_num t, og_num l, og_num dz)
 {
-    if (fabs(l) < 1e-12)
-        return p * exp(-G0 * M_AIR * dz / (R_GAS * t));
-    return p * pow((t + l * dz) / t, -G0 * M_AIR / (R_GAS * l));
+    if (og_fabs(l) < 1e-12)
+        return p * og_exp(-G0 * M_AIR * dz / (R_GAS * t));
+    return p * og_pow((t + l * dz) / t, -G0 * M_AIR / (R_GAS * l));
 }
 
 void og_atmosphere_init(og_atmosphere *a, const og_launch *launch)
 {
     int i;
-    double t0 = 288.15, p0 = 101325.0, h0 = 0.0;
+    og_num t0 = 288.15, p0 = 101325.0, h0 = 0.0;
     int custom = launch && !launch->isa;
     if (custom) {
-        h0 = (double)launch->altitude;
-        t0 = (double)launch->base_temperature;
-        p0 = (double)launch->base_pressure;
+        h0 = (og_num)launch->altitude;
+        t0 = (og_num)launch->base_temperature;
+        p0 = (og_num)launch->base_pressure;
     }
     a->layers = OG_ATMOSPHERE_LAYERS;
     for (i = 0; i < OG_ATMOSPHERE_LAYERS; i++) {
@@ -40,47 +41,47 @@ void og_atmosphere_init(og_atmosphere *a, const og_launch *launch)
     if (custom) {
         /* the first layer starts at the site with the measured values; the ones above keep their lapse
          * rates, their temperatures shifted by the site's departure from the standard */
-        double dt = t0 - (288.15 + isa[0][2] / 1000.0 * h0);
+        og_num dt = t0 - (288.15 + isa[0][2] / 1000.0 * h0);
         if (h0 > isa[1][0] - 1.0)
             h0 = isa[1][0] - 1.0; /* a site above 11 km is not a launch site: keep the layers ordered */
         a->base_altitude[0] = (og_real)h0;
         a->base_temperature[0] = (og_real)t0;
         for (i = 1; i < OG_ATMOSPHERE_LAYERS; i++)
-            a->base_temperature[i] = (og_real)((double)a->base_temperature[i] + dt);
+            a->base_temperature[i] = (og_real)((og_num)a->base_temperature[i] + dt);
     }
     a->base_pressure[0] = (og_real)p0;
     for (i = 1; i < OG_ATMOSPHERE_LAYERS; i++) {
-        double dz = (double)a->base_altitude[i] - (double)a->base_altitude[i - 1];
-        a->base_pressure[i] = (og_real)layer_pressure((double)a->base_pressure[i - 1],
-                                                      (double)a->base_temperature[i - 1],
-                                                      (double)a->lapse_rate[i - 1], dz);
+        og_num dz = (og_num)a->base_altitude[i] - (og_num)a->base_altitude[i - 1];
+        a->base_pressure[i] = (og_real)layer_pressure((og_num)a->base_pressure[i - 1],
+                                                      (og_num)a->base_temperature[i - 1],
+                                                      (og_num)a->lapse_rate[i - 1], dz);
         if (custom) /* temperatures continuous at each layer boundary */
-            a->base_temperature[i] = (og_real)((double)a->base_temperature[i - 1] + (double)a->lapse_rate[i - 1] * dz);
+            a->base_temperature[i] = (og_real)((og_num)a->base_temperature[i - 1] + (og_num)a->lapse_rate[i - 1] * dz);
     }
 }
 
 void og_atmosphere_at(const og_atmosphere *a, og_real altitude, og_air *air)
 {
-    double h = (double)altitude, t, p, rho, mu;
+    og_num h = (og_num)altitude, t, p, rho, mu;
     int i = 0;
     if (h < -2000.0)
         h = -2000.0;
     if (h > 86000.0)
         h = 86000.0;
-    while (i + 1 < a->layers && h >= (double)a->base_altitude[i + 1])
+    while (i + 1 < a->layers && h >= (og_num)a->base_altitude[i + 1])
         i++;
     {
-        double dz = h - (double)a->base_altitude[i];
-        double tb = (double)a->base_temperature[i], l = (double)a->lapse_rate[i];
+        og_num dz = h - (og_num)a->base_altitude[i];
+        og_num tb = (og_num)a->base_temperature[i], l = (og_num)a->lapse_rate[i];
         t = tb + l * dz;
-        p = layer_pressure((double)a->base_pressure[i], tb, l, dz);
+        p = layer_pressure((og_num)a->base_pressure[i], tb, l, dz);
     }
     rho = p * M_AIR / (R_GAS * t);                 /* eq. 4.1 */
-    mu = 1.458e-6 * t * sqrt(t) / (t + 110.4);      /* Sutherland's law */
+    mu = 1.458e-6 * t * og_sqrt(t) / (t + 110.4);      /* Sutherland's law */
     air->temperature = (og_real)t;
     air->pressure = (og_real)p;
     air->density = (og_real)rho;
-    air->speed_of_sound = (og_real)sqrt(GAMMA * R_GAS * t / M_AIR);
+    air->speed_of_sound = (og_real)og_sqrt(GAMMA * R_GAS * t / M_AIR);
     air->dynamic_viscosity = (og_real)mu;
     air->kinematic_viscosity = (og_real)(mu / rho);
 }
@@ -88,8 +89,8 @@ void og_atmosphere_at(const og_atmosphere *a, og_real altitude, og_air *air)
 og_real og_gravity(og_real latitude, og_real altitude)
 {
     /* WGS84: ge = 9.7803253359, k = 0.00193185265241, e^2 = 0.00669437999013, mean radius 6371008.8 m */
-    double s = sin((double)latitude), s2 = s * s;
-    double g = 9.7803253359 * (1.0 + 0.00193185265241 * s2) / sqrt(1.0 - 0.00669437999013 * s2);
-    double r = 6371008.8, q = r / (r + (double)altitude);
+    og_num s = og_sin((og_num)latitude), s2 = s * s;
+    og_num g = 9.7803253359 * (1.0 + 0.00193185265241 * s2) / og_sqrt(1.0 - 0.00669437999013 * s2);
+    og_num r = 6371008.8, q = r / (r + (og_num)altitude);
     return (og_real)(g * q * q);
 }

@@ -1,4 +1,5 @@
 /* The design model: the component tree, defaults of each kind, and validation of parameters. */
+#include "num-priv.h"
 #include <math.h>
 #include <string.h>
 #include "ogive/component.h"
@@ -44,10 +45,10 @@ int og_cluster_count(og_cluster cluster)
 }
 
 /* Tubes of a cluster touch their neighbours: positions are in tube diameters. Rings of n tubes sit on
- * a circle of radius 1 / (2 sin(pi/n)); rows are spaced one diameter apart. */
+ * a circle of radius 1 / (2 og_sin(pi/n)); rows are spaced one diameter apart. */
 og_status og_cluster_position(og_cluster cluster, int i, og_real *y, og_real *z)
 {
-    double py = 0.0, pz = 0.0;
+    og_num py = 0.0, pz = 0.0;
     int n = og_cluster_count(cluster);
 
     if (n == 0 || i < 0 || i >= n)
@@ -58,28 +59,28 @@ og_status og_cluster_position(og_cluster cluster, int i, og_real *y, og_real *z)
     case OG_CLUSTER_DOUBLE:
     case OG_CLUSTER_3_ROW:
     case OG_CLUSTER_4_ROW:
-        py = (double)i - 0.5 * (double)(n - 1);
+        py = (og_num)i - 0.5 * (og_num)(n - 1);
         break;
     case OG_CLUSTER_6_ROW: /* two rows of three */
-        py = (double)(i % 3) - 1.0;
+        py = (og_num)(i % 3) - 1.0;
         pz = (i < 3) ? -0.5 : 0.5;
         break;
     case OG_CLUSTER_9_SQUARE:
-        py = (double)(i % 3) - 1.0;
-        pz = (double)(i / 3) - 1.0;
+        py = (og_num)(i % 3) - 1.0;
+        pz = (og_num)(i / 3) - 1.0;
         break;
     case OG_CLUSTER_7_RING:
         if (i > 0) {
-            double a = 2.0 * PI * (double)(i - 1) / 6.0;
-            py = cos(a);
-            pz = sin(a);
+            og_num a = 2.0 * PI * (og_num)(i - 1) / 6.0;
+            py = og_cos(a);
+            pz = og_sin(a);
         }
         break;
     default: {
-        double r = 0.5 / sin(PI / (double)n);
-        double a = 2.0 * PI * (double)i / (double)n;
-        py = r * cos(a);
-        pz = r * sin(a);
+        og_num r = 0.5 / og_sin(PI / (og_num)n);
+        og_num a = 2.0 * PI * (og_num)i / (og_num)n;
+        py = r * og_cos(a);
+        pz = r * og_sin(a);
         break;
     }
     }
@@ -103,7 +104,7 @@ static void copy_name(char *dst, const char *src)
     dst[n] = '\0';
 }
 
-static void set_material(og_material *m, og_material_type type, double density, const char *name)
+static void set_material(og_material *m, og_material_type type, og_num density, const char *name)
 {
     m->type = type;
     m->density = (og_real)density;
@@ -632,12 +633,12 @@ og_status og_rocket_set_motor(og_rocket *rocket, int config, uint16_t mount, con
 
 /* Each check names the field as the .ork element that holds it. */
 static og_status bad(og_error *err, og_status status, const og_component *c, const char *field,
-                     const char *what, double value)
+                     const char *what, og_num value)
 {
     if (err) {
         size_t n = 0;
         const char *f = field;
-        og_error_set(err, status, "%s '%s': %s %s (is %g)", og_kind_name(c->kind), c->name, field, what, value);
+        og_error_set(err, status, "%s '%s': %s %s (is %g)", og_kind_name(c->kind), c->name, field, what, (double)value);
         while (*f && n + 1 < sizeof err->where)
             err->where[n++] = *f++;
         err->where[n] = '\0';
@@ -648,7 +649,7 @@ static og_status bad(og_error *err, og_status status, const og_component *c, con
 #define CHECK(cond, field, what, value)                                                        \
     do {                                                                                       \
         if (!(cond))                                                                           \
-            return bad(err, OG_ERR_RANGE, c, field, what, (double)(value));                    \
+            return bad(err, OG_ERR_RANGE, c, field, what, (og_num)(value));                    \
     } while (0)
 
 static int finite_nonneg(og_real v)
@@ -710,12 +711,12 @@ static og_status check_freeform(const og_component *c, og_error *err)
     /* segments must not cross (adjacent ones share an end point) */
     for (i = 0; i < n - 1; i++)
         for (j = i + 2; j < n - 1; j++) {
-            double ax = f->points[i].x, ay = f->points[i].y, bx = f->points[i + 1].x, by = f->points[i + 1].y;
-            double cx = f->points[j].x, cy = f->points[j].y, dx = f->points[j + 1].x, dy = f->points[j + 1].y;
-            double d1 = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
-            double d2 = (bx - ax) * (dy - ay) - (by - ay) * (dx - ax);
-            double d3 = (dx - cx) * (ay - cy) - (dy - cy) * (ax - cx);
-            double d4 = (dx - cx) * (by - cy) - (dy - cy) * (bx - cx);
+            og_num ax = f->points[i].x, ay = f->points[i].y, bx = f->points[i + 1].x, by = f->points[i + 1].y;
+            og_num cx = f->points[j].x, cy = f->points[j].y, dx = f->points[j + 1].x, dy = f->points[j + 1].y;
+            og_num d1 = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
+            og_num d2 = (bx - ax) * (dy - ay) - (by - ay) * (dx - ax);
+            og_num d3 = (dx - cx) * (ay - cy) - (dy - cy) * (ax - cx);
+            og_num d4 = (dx - cx) * (by - cy) - (dy - cy) * (bx - cx);
             CHECK(!(((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))),
                   "finpoints", "has edges that cross (segment index)", i);
         }
@@ -784,7 +785,7 @@ og_status og_component_validate(const og_component *c, og_error *err)
         const og_fins *f = &c->u.fins;
         CHECK(f->count >= 1 && f->count <= 8, "fincount", "must be 1 to 8", f->count);
         CHECK(finite_nonneg(f->thickness), "thickness", "must be 0 or more", f->thickness);
-        CHECK(isfinite(f->cant) && fabs(f->cant) <= PI / 12.0 + 1e-9, "cant", "must be within +-15 deg (rad)",
+        CHECK(isfinite(f->cant) && og_fabs(f->cant) <= PI / 12.0 + 1e-9, "cant", "must be within +-15 deg (rad)",
               f->cant);
         CHECK(isfinite(f->rotation), "rotation", "must be finite", f->rotation);
         CHECK(finite_nonneg(f->fillet_radius), "filletradius", "must be 0 or more", f->fillet_radius);

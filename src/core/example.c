@@ -1,4 +1,5 @@
 /* Designs built through the API. */
+#include "num-priv.h"
 #include <string.h>
 #include "ogive/example.h"
 

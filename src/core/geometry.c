@@ -1,5 +1,6 @@
 /* Geometry: body profiles (Appendix A), their integrals, fin planforms (eqs. 3.30-3.32) and the
  * layout of a design. */
+#include "num-priv.h"
 #include <math.h>
 #include <string.h>
 #include "ogive/geometry.h"
@@ -11,7 +12,7 @@
  * f(u) is r / R of a nose cone of unit length at u = x / L, for the shapes whose form does not depend
  * on the aspect ratio (all but the ogive). df(u) is its derivative. */
 
-static double shape_f(og_shape shape, double k, double u)
+static og_num shape_f(og_shape shape, og_num k, og_num u)
 {
     if (u <= 0.0)
         return shape == OG_SHAPE_POWER && k == 0.0 ? 1.0 : 0.0;
@@ -19,15 +20,15 @@ static double shape_f(og_shape shape, double k, double u)
         return 1.0;
     switch (shape) {
     case OG_SHAPE_ELLIPSOID: /* eq. A.6 */
-        return sqrt(1.0 - (1.0 - u) * (1.0 - u));
+        return og_sqrt(1.0 - (1.0 - u) * (1.0 - u));
     case OG_SHAPE_POWER: /* eq. A.8 */
-        return k == 0.0 ? 1.0 : pow(u, k);
+        return k == 0.0 ? 1.0 : og_pow(u, k);
     case OG_SHAPE_PARABOLIC: /* eq. A.7 */
         return u * (2.0 - k * u) / (2.0 - k);
     case OG_SHAPE_HAACK: { /* eqs. A.9, A.10 */
-        double th = acos(1.0 - 2.0 * u);
-        double g = th - 0.5 * sin(2.0 * th) + k * pow(sin(th), 3.0);
-        return sqrt(g > 0.0 ? g / PI : 0.0);
+        og_num th = og_acos(1.0 - 2.0 * u);
+        og_num g = th - 0.5 * og_sin(2.0 * th) + k * og_pow(og_sin(th), 3.0);
+        return og_sqrt(g > 0.0 ? g / PI : 0.0);
     }
     case OG_SHAPE_CONICAL:
     case OG_SHAPE_OGIVE:
@@ -37,27 +38,27 @@ static double shape_f(og_shape shape, double k, double u)
     return u; /* eq. A.1 */
 }
 
-static double shape_df(og_shape shape, double k, double u)
+static og_num shape_df(og_shape shape, og_num k, og_num u)
 {
     if (u <= 0.0)
-        u = 1e-300;
+        u = OG_NUM_TINY;
     if (u > 1.0)
         u = 1.0;
     switch (shape) {
     case OG_SHAPE_ELLIPSOID: {
-        double f = shape_f(shape, k, u);
+        og_num f = shape_f(shape, k, u);
         return f > 0.0 ? (1.0 - u) / f : SLOPE_MAX;
     }
     case OG_SHAPE_POWER:
-        return k == 0.0 ? 0.0 : k * pow(u, k - 1.0);
+        return k == 0.0 ? 0.0 : k * og_pow(u, k - 1.0);
     case OG_SHAPE_PARABOLIC:
         return (2.0 - 2.0 * k * u) / (2.0 - k);
     case OG_SHAPE_HAACK: {
-        double th = acos(1.0 - 2.0 * u);
-        double g = th - 0.5 * sin(2.0 * th) + k * pow(sin(th), 3.0);
-        /* dg/du = 2 sin(th) (2 + 3 k cos(th)) */
-        double dg = 2.0 * sin(th) * (2.0 + 3.0 * k * cos(th));
-        return g > 0.0 ? dg / (2.0 * sqrt(PI * g)) : SLOPE_MAX;
+        og_num th = og_acos(1.0 - 2.0 * u);
+        og_num g = th - 0.5 * og_sin(2.0 * th) + k * og_pow(og_sin(th), 3.0);
+        /* dg/du = 2 og_sin(th) (2 + 3 k og_cos(th)) */
+        og_num dg = 2.0 * og_sin(th) * (2.0 + 3.0 * k * og_cos(th));
+        return g > 0.0 ? dg / (2.0 * og_sqrt(PI * g)) : SLOPE_MAX;
     }
     case OG_SHAPE_CONICAL:
     case OG_SHAPE_OGIVE:
@@ -72,7 +73,7 @@ static double shape_df(og_shape shape, double k, double u)
 og_status og_profile_init(og_profile *p, og_shape shape, og_real shape_parameter, int clipped, og_real length,
                           og_real fore_radius, og_real aft_radius)
 {
-    double small, big, k = (double)shape_parameter, L = (double)length;
+    og_num small, big, k = (og_num)shape_parameter, L = (og_num)length;
 
     if (!p)
         return OG_ERR_INVALID;
@@ -87,8 +88,8 @@ og_status og_profile_init(og_profile *p, og_shape shape, og_real shape_parameter
     p->aft_radius = aft_radius;
     p->k = shape_parameter;
     p->reversed = fore_radius > aft_radius;
-    small = p->reversed ? (double)aft_radius : (double)fore_radius;
-    big = p->reversed ? (double)fore_radius : (double)aft_radius;
+    small = p->reversed ? (og_num)aft_radius : (og_num)fore_radius;
+    big = p->reversed ? (og_num)fore_radius : (og_num)aft_radius;
 
     /* A tangent-to-cone ogive with no curvature is a cone. */
     if (shape == OG_SHAPE_OGIVE && k < 1e-6)
@@ -96,24 +97,24 @@ og_status og_profile_init(og_profile *p, og_shape shape, og_real shape_parameter
 
     if (shape == OG_SHAPE_OGIVE) {
         /* eqs. A.4, A.5 with R = big - small: the arc's centre is at (L/k, -yc) in nose coordinates */
-        double R = big - small;
+        og_num R = big - small;
         if (R > 0.0) {
-            double rho2 = (L * L + R * R) * (((2.0 - k) * L) * ((2.0 - k) * L) + (k * R) * (k * R)) /
+            og_num rho2 = (L * L + R * R) * (((2.0 - k) * L) * ((2.0 - k) * L) + (k * R) * (k * R)) /
                           (4.0 * (k * R) * (k * R));
-            double xc = L / k;
-            p->rho = (og_real)sqrt(rho2);
+            og_num xc = L / k;
+            p->rho = (og_real)og_sqrt(rho2);
             p->xc = (og_real)xc;
-            p->yc = (og_real)sqrt(rho2 - xc * xc > 0.0 ? rho2 - xc * xc : 0.0);
+            p->yc = (og_real)og_sqrt(rho2 - xc * xc > 0.0 ? rho2 - xc * xc : 0.0);
         }
         p->base = (og_real)small;
         p->scale = (og_real)R;
     } else if (clipped && small > 0.0 && shape != OG_SHAPE_CONICAL && big > 0.0) {
         /* A nose cone of radius `big` cropped where its radius is `small` (A.7): find u0, f(u0) = small/big
          * by bisection (f rises monotonically). */
-        double lo = 0.0, hi = 1.0, target = small / big;
+        og_num lo = 0.0, hi = 1.0, target = small / big;
         int i;
         for (i = 0; i < 200 && hi - lo > 1e-16; i++) {
-            double mid = 0.5 * (lo + hi);
+            og_num mid = 0.5 * (lo + hi);
             if (shape_f(shape, k, mid) < target)
                 lo = mid;
             else
@@ -131,60 +132,60 @@ og_status og_profile_init(og_profile *p, og_shape shape, og_real shape_parameter
 }
 
 /* Radius and slope in nose coordinates: xi from the small end. */
-static double radius_xi(const og_profile *p, double xi)
+static og_num radius_xi(const og_profile *p, og_num xi)
 {
-    double L = (double)p->length;
+    og_num L = (og_num)p->length;
     if (xi < 0.0)
         xi = 0.0;
     if (xi > L)
         xi = L;
     if (p->shape == OG_SHAPE_OGIVE) {
-        double d = (double)p->xc - xi, rho = (double)p->rho;
-        double r;
+        og_num d = (og_num)p->xc - xi, rho = (og_num)p->rho;
+        og_num r;
         if (p->scale <= 0)
-            return (double)p->base;
-        r = sqrt(rho * rho - d * d > 0.0 ? rho * rho - d * d : 0.0) - (double)p->yc;
-        return (double)p->base + (r > 0.0 ? r : 0.0);
+            return (og_num)p->base;
+        r = og_sqrt(rho * rho - d * d > 0.0 ? rho * rho - d * d : 0.0) - (og_num)p->yc;
+        return (og_num)p->base + (r > 0.0 ? r : 0.0);
     }
     {
-        double u0 = (double)p->u0;
-        double u = u0 + (1.0 - u0) * xi / L;
-        return (double)p->base + (double)p->scale * shape_f(p->shape, (double)p->k, u);
+        og_num u0 = (og_num)p->u0;
+        og_num u = u0 + (1.0 - u0) * xi / L;
+        return (og_num)p->base + (og_num)p->scale * shape_f(p->shape, (og_num)p->k, u);
     }
 }
 
-static double slope_xi(const og_profile *p, double xi)
+static og_num slope_xi(const og_profile *p, og_num xi)
 {
-    double L = (double)p->length;
+    og_num L = (og_num)p->length;
     if (xi < 0.0)
         xi = 0.0;
     if (xi > L)
         xi = L;
     if (p->shape == OG_SHAPE_OGIVE) {
-        double d = (double)p->xc - xi, rho = (double)p->rho;
-        double q = rho * rho - d * d;
+        og_num d = (og_num)p->xc - xi, rho = (og_num)p->rho;
+        og_num q = rho * rho - d * d;
         if (p->scale <= 0)
             return 0.0;
-        return q > 0.0 ? d / sqrt(q) : SLOPE_MAX;
+        return q > 0.0 ? d / og_sqrt(q) : SLOPE_MAX;
     }
     {
-        double u0 = (double)p->u0;
-        double u = u0 + (1.0 - u0) * xi / L;
-        double s = (double)p->scale * shape_df(p->shape, (double)p->k, u) * (1.0 - u0) / L;
+        og_num u0 = (og_num)p->u0;
+        og_num u = u0 + (1.0 - u0) * xi / L;
+        og_num s = (og_num)p->scale * shape_df(p->shape, (og_num)p->k, u) * (1.0 - u0) / L;
         return s > SLOPE_MAX ? SLOPE_MAX : s;
     }
 }
 
 og_real og_profile_radius(const og_profile *p, og_real x)
 {
-    double xi = p->reversed ? (double)p->length - (double)x : (double)x;
+    og_num xi = p->reversed ? (og_num)p->length - (og_num)x : (og_num)x;
     return (og_real)radius_xi(p, xi);
 }
 
 og_real og_profile_slope(const og_profile *p, og_real x)
 {
-    double xi = p->reversed ? (double)p->length - (double)x : (double)x;
-    double s = slope_xi(p, xi);
+    og_num xi = p->reversed ? (og_num)p->length - (og_num)x : (og_num)x;
+    og_num s = slope_xi(p, xi);
     return (og_real)(p->reversed ? -s : s);
 }
 
@@ -194,29 +195,29 @@ og_real og_profile_slope(const og_profile *p, og_real x)
 
 #define PANELS 256
 
-static const double gl_x[5] = { -0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
+static const og_num gl_x[5] = { -0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
                                 0.9061798459386640 };
-static const double gl_w[5] = { 0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
+static const og_num gl_w[5] = { 0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
                                 0.4786286704993665, 0.2369268850561891 };
 
 void og_profile_integrate(const og_profile *p, og_real thickness, int filled, og_body_props *out)
 {
-    double L = (double)p->length, t = (double)thickness;
-    double vol = 0, vol_x = 0, irot = 0, ilong = 0, wet = 0, plan = 0, plan_x = 0, full = 0, full_x = 0;
+    og_num L = (og_num)p->length, t = (og_num)thickness;
+    og_num vol = 0, vol_x = 0, irot = 0, ilong = 0, wet = 0, plan = 0, plan_x = 0, full = 0, full_x = 0;
     int i, j;
 
     for (i = 0; i < PANELS; i++) {
-        double a = (double)i / PANELS, b = (double)(i + 1) / PANELS;
-        double half = 0.5 * (b - a), mid = 0.5 * (a + b);
+        og_num a = (og_num)i / PANELS, b = (og_num)(i + 1) / PANELS;
+        og_num half = 0.5 * (b - a), mid = 0.5 * (a + b);
         for (j = 0; j < 5; j++) {
-            double s = mid + half * gl_x[j];
-            double w = gl_w[j] * half;
-            double xi = L * s * s, dxi = 2.0 * L * s; /* dxi/ds */
-            double x = p->reversed ? L - xi : xi;
-            double r = radius_xi(p, xi);
-            double sl = slope_xi(p, xi);
-            double ri = filled ? 0.0 : r - t * sqrt(1.0 + sl * sl);
-            double r2, ri2, dv;
+            og_num s = mid + half * gl_x[j];
+            og_num w = gl_w[j] * half;
+            og_num xi = L * s * s, dxi = 2.0 * L * s; /* dxi/ds */
+            og_num x = p->reversed ? L - xi : xi;
+            og_num r = radius_xi(p, xi);
+            og_num sl = slope_xi(p, xi);
+            og_num ri = filled ? 0.0 : r - t * og_sqrt(1.0 + sl * sl);
+            og_num r2, ri2, dv;
             if (ri < 0.0)
                 ri = 0.0;
             r2 = r * r;
@@ -226,8 +227,8 @@ void og_profile_integrate(const og_profile *p, og_real thickness, int filled, og
             vol_x += dv * x;
             irot += 0.5 * PI * (r2 * r2 - ri2 * ri2) * dxi * w;
             ilong += (0.25 * PI * (r2 * r2 - ri2 * ri2) + PI * (r2 - ri2) * x * x) * dxi * w;
-            /* ds along the surface: sqrt(dxi^2 + dr^2) = dxi sqrt(1 + slope^2) */
-            wet += 2.0 * PI * r * sqrt(1.0 + sl * sl) * dxi * w;
+            /* ds along the surface: og_sqrt(dxi^2 + dr^2) = dxi og_sqrt(1 + slope^2) */
+            wet += 2.0 * PI * r * og_sqrt(1.0 + sl * sl) * dxi * w;
             plan += 2.0 * r * dxi * w;
             plan_x += 2.0 * r * x * dxi * w;
             full += PI * r2 * dxi * w;
@@ -236,8 +237,8 @@ void og_profile_integrate(const og_profile *p, og_real thickness, int filled, og
     }
     if (p->shape == OG_SHAPE_POWER && p->k == 0) {
         /* the blunt cylinder's flat face */
-        double small = (double)(p->reversed ? p->aft_radius : p->fore_radius);
-        double big = (double)(p->reversed ? p->fore_radius : p->aft_radius);
+        og_num small = (og_num)(p->reversed ? p->aft_radius : p->fore_radius);
+        og_num big = (og_num)(p->reversed ? p->fore_radius : p->aft_radius);
         wet += PI * (big * big - small * small);
     }
     out->volume = (og_real)vol;
@@ -254,18 +255,18 @@ void og_profile_integrate(const og_profile *p, og_real thickness, int filled, og
 /* ==== fins ========================================================================================== */
 
 typedef struct pt {
-    double x, y;
+    og_num x, y;
 } pt;
 
 /* Polygon integrals of a closed outline (the root edge closes it). */
 static void polygon_moments(const pt *v, int n, og_fin_geometry *g)
 {
-    double a = 0, sx = 0, sy = 0, sxx = 0, syy = 0, sy3 = 0, sy4 = 0;
+    og_num a = 0, sx = 0, sy = 0, sxx = 0, syy = 0, sy3 = 0, sy4 = 0;
     int i;
     for (i = 0; i < n; i++) {
         const pt *p = &v[i], *q = &v[(i + 1) % n];
-        double cr = p->x * q->y - q->x * p->y;
-        double y1 = p->y, y2 = q->y;
+        og_num cr = p->x * q->y - q->x * p->y;
+        og_num y1 = p->y, y2 = q->y;
         a += cr;
         sx += (p->x + q->x) * cr;
         sy += (y1 + y2) * cr;
@@ -300,12 +301,12 @@ static void polygon_moments(const pt *v, int n, og_fin_geometry *g)
  * gaps included (the jagged-edge rule of Fig. 3.3). */
 static void chord_integrals(const pt *v, int n, og_fin_geometry *g)
 {
-    double ys[OG_MAX_FIN_POINTS + 2];
+    og_num ys[OG_MAX_FIN_POINTS + 2];
     int ny = 0, i, j;
-    double c2 = 0, yc = 0, xc = 0, area = 0, sweep = 0, le_sweep = 0, span = 0;
+    og_num c2 = 0, yc = 0, xc = 0, area = 0, sweep = 0, le_sweep = 0, span = 0;
 
     for (i = 0; i < n; i++) {
-        double y = v[i].y;
+        og_num y = v[i].y;
         int dup = 0;
         for (j = 0; j < ny; j++)
             if (ys[j] == y)
@@ -317,7 +318,7 @@ static void chord_integrals(const pt *v, int n, og_fin_geometry *g)
     }
     /* sort the heights */
     for (i = 1; i < ny; i++) {
-        double key = ys[i];
+        og_num key = ys[i];
         j = i - 1;
         while (j >= 0 && ys[j] > key) {
             ys[j + 1] = ys[j];
@@ -327,13 +328,13 @@ static void chord_integrals(const pt *v, int n, og_fin_geometry *g)
     }
     g->jagged = 0;
     for (i = 0; i + 1 < ny; i++) {
-        double ya = ys[i], yb = ys[i + 1], ym = 0.5 * (ya + yb), dy = yb - ya;
+        og_num ya = ys[i], yb = ys[i + 1], ym = 0.5 * (ya + yb), dy = yb - ya;
         int le = -1, te = -1, crossings = 0;
-        double le_x = 0, te_x = 0;
-        double la, lb, ta, tb, ca, cb, cm, lm;
+        og_num le_x = 0, te_x = 0;
+        og_num la, lb, ta, tb, ca, cb, cm, lm;
         for (j = 0; j < n; j++) {
             const pt *p = &v[j], *q = &v[(j + 1) % n];
-            double lo = p->y < q->y ? p->y : q->y, hi = p->y < q->y ? q->y : p->y, x;
+            og_num lo = p->y < q->y ? p->y : q->y, hi = p->y < q->y ? q->y : p->y, x;
             if (!(lo <= ya && hi >= yb) || hi == lo)
                 continue;
             x = p->x + (q->x - p->x) * (ym - p->y) / (q->y - p->y);
@@ -370,8 +371,8 @@ static void chord_integrals(const pt *v, int n, og_fin_geometry *g)
         xc += dy / 6.0 * (la * ca + 4.0 * lm * cm + lb * cb);
         area += dy * cm;
         /* midchord line's angle on this strip, weighted by the strip's height */
-        sweep += atan((0.5 * (lb + tb) - 0.5 * (la + ta)) / dy) * dy;
-        le_sweep += atan((lb - la) / dy) * dy;
+        sweep += og_atan((0.5 * (lb + tb) - 0.5 * (la + ta)) / dy) * dy;
+        le_sweep += og_atan((lb - la) / dy) * dy;
     }
     g->span = (og_real)span;
     g->jagged_area = (og_real)area;
@@ -391,8 +392,8 @@ og_status og_fin_geometry_compute(og_kind kind, const og_fins *f, og_fin_geometr
         return OG_ERR_INVALID;
     memset(g, 0, sizeof *g);
     if (kind == OG_KIND_ELLIPTICAL_FINS) {
-        double cr = (double)f->root_chord, s = (double)f->height;
-        double a = PI * cr * s / 4.0;
+        og_num cr = (og_num)f->root_chord, s = (og_num)f->height;
+        og_num a = PI * cr * s / 4.0;
         if (!(cr > 0.0) || !(s > 0.0))
             return OG_ERR_RANGE;
         g->area = g->jagged_area = (og_real)a;
@@ -400,34 +401,34 @@ og_status og_fin_geometry_compute(og_kind kind, const og_fins *f, og_fin_geometr
         g->root_chord = g->length = (og_real)cr;
         g->mac_length = (og_real)(8.0 * cr / (3.0 * PI));             /* (1/A) int c^2 = (2/3) cr^2 s / A */
         g->mac_span = (og_real)(4.0 * s / (3.0 * PI));                /* (1/A) int y c = cr s^2 / 3A */
-        g->mac_le = (og_real)(0.5 * cr - 0.5 * (double)g->mac_length); /* x_LE = (cr - c)/2 */
+        g->mac_le = (og_real)(0.5 * cr - 0.5 * (og_num)g->mac_length); /* x_LE = (cr - c)/2 */
         g->midchord_sweep = 0;
         {
-            /* average over the span of the leading edge's angle atan(x_LE'(y)), x_LE = cr/2 (1 -
-             * sqrt(1 - y^2/s^2)): with k = cr / 2s it integrates to pi/2 - F(k), F(k) =
-             * atan(sqrt(1-k^2)/k)/sqrt(1-k^2) (k < 1), 1 (k = 1), atanh(sqrt(k^2-1)/k)/sqrt(k^2-1) (k > 1) */
-            double k = 0.5 * cr / s, F;
-            if (fabs(k - 1.0) < 1e-9)
+            /* average over the span of the leading edge's angle og_atan(x_LE'(y)), x_LE = cr/2 (1 -
+             * og_sqrt(1 - y^2/s^2)): with k = cr / 2s it integrates to pi/2 - F(k), F(k) =
+             * og_atan(og_sqrt(1-k^2)/k)/og_sqrt(1-k^2) (k < 1), 1 (k = 1), og_atanh(og_sqrt(k^2-1)/k)/og_sqrt(k^2-1) (k > 1) */
+            og_num k = 0.5 * cr / s, F;
+            if (og_fabs(k - 1.0) < 1e-9)
                 F = 1.0;
             else if (k < 1.0)
-                F = atan(sqrt(1.0 - k * k) / k) / sqrt(1.0 - k * k);
+                F = og_atan(og_sqrt(1.0 - k * k) / k) / og_sqrt(1.0 - k * k);
             else
-                F = atanh(sqrt(k * k - 1.0) / k) / sqrt(k * k - 1.0);
+                F = og_atanh(og_sqrt(k * k - 1.0) / k) / og_sqrt(k * k - 1.0);
             g->le_sweep = (og_real)(0.5 * PI - F);
         }
         g->cx = (og_real)(0.5 * cr);
         g->cy = (og_real)(4.0 * s / (3.0 * PI));
         /* int x^2 dA = (cr/2)^2 A + (1/12) int c^3 dy, int c^3 dy = cr^3 s 3 pi / 16 */
         g->ixx = (og_real)(0.25 * cr * cr * a + cr * cr * cr * s * 3.0 * PI / 16.0 / 12.0);
-        g->iyy = (og_real)(cr * s * s * s * PI / 16.0); /* int y^2 cr sqrt(1 - y^2/s^2) dy */
+        g->iyy = (og_real)(cr * s * s * s * PI / 16.0); /* int y^2 cr og_sqrt(1 - y^2/s^2) dy */
         g->iy3 = (og_real)(cr * s * s * s * s * 2.0 / 15.0);
         g->iy4 = (og_real)(cr * s * s * s * s * s * PI / 32.0);
         g->aspect_ratio = (og_real)(2.0 * s * s / a);
         return OG_OK;
     }
     if (kind == OG_KIND_TRAPEZOID_FINS) {
-        double cr = (double)f->root_chord, ct = (double)f->tip_chord, s = (double)f->height;
-        double sw = (double)f->sweep_length;
+        og_num cr = (og_num)f->root_chord, ct = (og_num)f->tip_chord, s = (og_num)f->height;
+        og_num sw = (og_num)f->sweep_length;
         if (!(cr > 0.0) || !(s > 0.0) || !(ct >= 0.0) || !isfinite(sw))
             return OG_ERR_RANGE;
         v[n].x = 0; v[n++].y = 0;
@@ -441,8 +442,8 @@ og_status og_fin_geometry_compute(og_kind kind, const og_fins *f, og_fin_geometr
         if (f->point_count < 3 || f->point_count > OG_MAX_FIN_POINTS)
             return OG_ERR_RANGE;
         for (i = 0; i < f->point_count; i++) {
-            v[n].x = (double)f->points[i].x;
-            v[n++].y = (double)f->points[i].y;
+            v[n].x = (og_num)f->points[i].x;
+            v[n++].y = (og_num)f->points[i].y;
             if (!(v[n - 1].y >= 0.0) || !isfinite(v[n - 1].x))
                 return OG_ERR_RANGE;
         }
@@ -454,7 +455,7 @@ og_status og_fin_geometry_compute(og_kind kind, const og_fins *f, og_fin_geometr
     polygon_moments(v, n, g);
     chord_integrals(v, n, g);
     {
-        double xmin = 0, xmax = 0;
+        og_num xmin = 0, xmax = 0;
         for (i = 0; i < n; i++) {
             if (v[i].x < xmin)
                 xmin = v[i].x;
@@ -466,7 +467,7 @@ og_status og_fin_geometry_compute(og_kind kind, const og_fins *f, og_fin_geometr
     }
     if (!(g->area > 0) || !(g->span > 0))
         return OG_ERR_RANGE;
-    g->aspect_ratio = (og_real)(2.0 * (double)g->span * (double)g->span / (double)g->area);
+    g->aspect_ratio = (og_real)(2.0 * (og_num)g->span * (og_num)g->span / (og_num)g->area);
     return OG_OK;
 }
 
@@ -741,10 +742,10 @@ og_status og_layout_compute(const og_rocket *rocket, og_layout *layout, og_error
             og_real rb = body_radius_at(rocket, layout, c->parent, pl->x + pl->length / 2);
             pl->body_radius = rb;
             if (c->u.tube_fins.radius_auto) {
-                /* neighbours touch: (R + r) sin(pi/N) = r */
+                /* neighbours touch: (R + r) og_sin(pi/N) = r */
                 if (c->u.tube_fins.count > 2) {
-                    double sn = sin(PI / (double)c->u.tube_fins.count);
-                    pl->outer_radius = (og_real)((double)rb * sn / (1.0 - sn));
+                    og_num sn = og_sin(PI / (og_num)c->u.tube_fins.count);
+                    pl->outer_radius = (og_real)((og_num)rb * sn / (1.0 - sn));
                 } else {
                     pl->outer_radius = rb;
                 }
@@ -771,7 +772,7 @@ og_status og_layout_compute(const og_rocket *rocket, og_layout *layout, og_error
                 pl->inner_radius = 0;
             else if (rg->inner_auto) {
                 /* the inner tubes beside the ring that overlap it; a cluster leaves holes of the same
-                 * total area as a centred hole of radius sqrt(n) r */
+                 * total area as a centred hole of radius og_sqrt(n) r */
                 og_real ir = 0;
                 for (q = rocket->components[c->parent].first_child; q != OG_NONE; q = rocket->components[q].next_sibling) {
                     const og_component *t = &rocket->components[q];
@@ -784,7 +785,7 @@ og_status og_layout_compute(const og_rocket *rocket, og_layout *layout, og_error
                         continue;
                     tr = t->u.ring.outer_radius;
                     if (og_cluster_count(t->u.ring.cluster) > 1)
-                        tr *= (og_real)sqrt((double)og_cluster_count(t->u.ring.cluster));
+                        tr *= (og_real)og_sqrt((og_num)og_cluster_count(t->u.ring.cluster));
                     else
                         tr += t->u.ring.radial_position;
                     if (tr > ir)

@@ -1,4 +1,5 @@
 /* Mass properties of components, stages and the rocket (section 4.2.3). */
+#include "num-priv.h"
 #include <math.h>
 #include <string.h>
 #include "ogive/mass.h"
@@ -6,18 +7,18 @@
 #define PI 3.14159265358979323846
 
 /* ==== accumulating parts ============================================================================
- * Parts are summed in double as mass, first moment and second moments about the nose tip; the
+ * Parts are summed in og_num as mass, first moment and second moments about the nose tip; the
  * transverse second moment j is the integral of (x^2 + rho^2 / 2) dm, rho the distance from the axis,
  * which is the pitch/yaw moment averaged round the axis (only two moments are kept). */
 
 typedef struct acc {
-    double m, mx, j, rot;
+    og_num m, mx, j, rot;
 } acc;
 
 /* A part with its own CG at x, own transverse inertia i_long about that CG (about a transverse axis
  * through the part's own axis), own rotational inertia i_rot about its own axis, whose axis is d off
  * the rocket's axis. */
-static void add_part(acc *a, double m, double x, double i_long, double i_rot, double d)
+static void add_part(acc *a, og_num m, og_num x, og_num i_long, og_num i_rot, og_num d)
 {
     a->m += m;
     a->mx += m * x;
@@ -28,8 +29,8 @@ static void add_part(acc *a, double m, double x, double i_long, double i_rot, do
 static og_mass_props finish(const acc *a)
 {
     og_mass_props p;
-    double cg = a->m > 0.0 ? a->mx / a->m : 0.0;
-    double il = a->j - a->m * cg * cg;
+    og_num cg = a->m > 0.0 ? a->mx / a->m : 0.0;
+    og_num il = a->j - a->m * cg * cg;
     p.mass = (og_real)a->m;
     p.cg = (og_real)cg;
     p.inertia_long = (og_real)(il > 0.0 ? il : 0.0);
@@ -38,10 +39,10 @@ static og_mass_props finish(const acc *a)
 }
 
 /* Cylindrical shell (solid with inner = 0) of given radii and length, fore end at x, axis d off. */
-static void add_tube(acc *a, double density, double outer, double inner, double length, double x, double d)
+static void add_tube(acc *a, og_num density, og_num outer, og_num inner, og_num length, og_num x, og_num d)
 {
-    double m = density * PI * (outer * outer - inner * inner) * length;
-    double rr = outer * outer + inner * inner;
+    og_num m = density * PI * (outer * outer - inner * inner) * length;
+    og_num rr = outer * outer + inner * inner;
     if (m <= 0.0)
         return;
     add_part(a, m, x + 0.5 * length, m * (3.0 * rr + length * length) / 12.0, 0.5 * m * rr, d);
@@ -52,23 +53,27 @@ static void add_tube(acc *a, double density, double outer, double inner, double 
 og_mass_props og_mass_combine(og_mass_props a, og_mass_props b)
 {
     acc s = { 0, 0, 0, 0 };
-    add_part(&s, (double)a.mass, (double)a.cg, (double)a.inertia_long, (double)a.inertia_rot, 0.0);
-    add_part(&s, (double)b.mass, (double)b.cg, (double)b.inertia_long, (double)b.inertia_rot, 0.0);
+    og_mass_props p;
+    /* about a's CG, then moved: see component_props */
+    add_part(&s, (og_num)a.mass, 0.0, (og_num)a.inertia_long, (og_num)a.inertia_rot, 0.0);
+    add_part(&s, (og_num)b.mass, (og_num)b.cg - (og_num)a.cg, (og_num)b.inertia_long, (og_num)b.inertia_rot, 0.0);
     if (s.m <= 0.0) {
         og_mass_props z;
         memset(&z, 0, sizeof z);
         z.cg = a.cg;
         return z;
     }
-    return finish(&s);
+    p = finish(&s);
+    p.cg = (og_real)((og_num)a.cg + (og_num)p.cg);
+    return p;
 }
 
 og_mass_props og_mass_override_mass(og_mass_props p, og_real mass)
 {
     if (p.mass > 0) {
-        double k = (double)mass / (double)p.mass;
-        p.inertia_long = (og_real)((double)p.inertia_long * k);
-        p.inertia_rot = (og_real)((double)p.inertia_rot * k);
+        og_num k = (og_num)mass / (og_num)p.mass;
+        p.inertia_long = (og_real)((og_num)p.inertia_long * k);
+        p.inertia_rot = (og_real)((og_num)p.inertia_rot * k);
     } else {
         p.inertia_long = 0;
         p.inertia_rot = 0;
@@ -79,8 +84,8 @@ og_mass_props og_mass_override_mass(og_mass_props p, og_real mass)
 
 og_mass_props og_mass_override_cg(og_mass_props p, og_real cg)
 {
-    double d = (double)cg - (double)p.cg;
-    p.inertia_long = (og_real)((double)p.inertia_long + (double)p.mass * d * d);
+    og_num d = (og_num)cg - (og_num)p.cg;
+    p.inertia_long = (og_real)((og_num)p.inertia_long + (og_num)p.mass * d * d);
     p.cg = cg;
     return p;
 }
@@ -90,42 +95,42 @@ og_mass_props og_mass_override_cg(og_mass_props p, og_real cg)
 /* Radial offsets of the copies of a component: a clustered inner tube (or anything inside one) is
  * repeated at each tube of the cluster; other components sit at their radial position. Writes the
  * offsets' distances from the axis and returns how many copies. */
-static int copies(const og_rocket *r, const og_layout *lay, uint16_t k, double *dist)
+static int copies(const og_rocket *r, const og_layout *lay, uint16_t k, og_num *dist)
 {
     uint16_t q;
     for (q = k; q != OG_NONE && q != OG_ROOT; q = r->components[q].parent) {
         const og_component *t = &r->components[q];
         if (t->kind == OG_KIND_INNER_TUBE) {
             int n = og_cluster_count(t->u.ring.cluster), i;
-            double pitch = 2.0 * (double)lay->at[q].outer_radius * (double)t->u.ring.cluster_scale;
-            double ry = (double)t->u.ring.radial_position * cos((double)t->u.ring.radial_direction);
-            double rz = (double)t->u.ring.radial_position * sin((double)t->u.ring.radial_direction);
-            double cr = cos((double)t->u.ring.cluster_rotation), sr = sin((double)t->u.ring.cluster_rotation);
+            og_num pitch = 2.0 * (og_num)lay->at[q].outer_radius * (og_num)t->u.ring.cluster_scale;
+            og_num ry = (og_num)t->u.ring.radial_position * og_cos((og_num)t->u.ring.radial_direction);
+            og_num rz = (og_num)t->u.ring.radial_position * og_sin((og_num)t->u.ring.radial_direction);
+            og_num cr = og_cos((og_num)t->u.ring.cluster_rotation), sr = og_sin((og_num)t->u.ring.cluster_rotation);
             if (n <= 1 && q != k)
                 break; /* inside a single tube: the component's own radial position counts */
             for (i = 0; i < n && i < 16; i++) {
                 og_real y = 0, z = 0;
-                double py, pz;
+                og_num py, pz;
                 (void)og_cluster_position(t->u.ring.cluster, i, &y, &z);
-                py = ry + pitch * ((double)y * cr - (double)z * sr);
-                pz = rz + pitch * ((double)y * sr + (double)z * cr);
-                dist[i] = sqrt(py * py + pz * pz);
+                py = ry + pitch * ((og_num)y * cr - (og_num)z * sr);
+                pz = rz + pitch * ((og_num)y * sr + (og_num)z * cr);
+                dist[i] = og_sqrt(py * py + pz * pz);
             }
             return n < 16 ? n : 16;
         }
     }
     {
         const og_component *c = &r->components[k];
-        double d = 0.0;
+        og_num d = 0.0;
         switch (c->kind) {
         case OG_KIND_TUBE_COUPLER: case OG_KIND_CENTERING_RING: case OG_KIND_BULKHEAD:
         case OG_KIND_ENGINE_BLOCK:
-            d = (double)c->u.ring.radial_position;
+            d = (og_num)c->u.ring.radial_position;
             break;
-        case OG_KIND_MASS: d = (double)c->u.mass.packed.radial_position; break;
-        case OG_KIND_SHOCK_CORD: d = (double)c->u.shock_cord.packed.radial_position; break;
-        case OG_KIND_PARACHUTE: d = (double)c->u.parachute.packed.radial_position; break;
-        case OG_KIND_STREAMER: d = (double)c->u.streamer.packed.radial_position; break;
+        case OG_KIND_MASS: d = (og_num)c->u.mass.packed.radial_position; break;
+        case OG_KIND_SHOCK_CORD: d = (og_num)c->u.shock_cord.packed.radial_position; break;
+        case OG_KIND_PARACHUTE: d = (og_num)c->u.parachute.packed.radial_position; break;
+        case OG_KIND_STREAMER: d = (og_num)c->u.streamer.packed.radial_position; break;
         default: break;
         }
         dist[0] = d;
@@ -133,27 +138,27 @@ static int copies(const og_rocket *r, const og_layout *lay, uint16_t k, double *
     return 1;
 }
 
-static void add_shoulder(acc *a, double density, const og_shoulder *s, double x_joint, int forward)
+static void add_shoulder(acc *a, og_num density, const og_shoulder *s, og_num x_joint, int forward)
 {
-    double x0, inner;
+    og_num x0, inner;
     if (!(s->length > 0) || !(s->radius > 0))
         return;
-    inner = (double)(s->radius - s->thickness);
+    inner = (og_num)(s->radius - s->thickness);
     if (inner < 0.0)
         inner = 0.0;
-    x0 = forward ? x_joint - (double)s->length : x_joint;
-    add_tube(a, density, (double)s->radius, inner, (double)s->length, x0, 0.0);
+    x0 = forward ? x_joint - (og_num)s->length : x_joint;
+    add_tube(a, density, (og_num)s->radius, inner, (og_num)s->length, x0, 0.0);
     if (s->capped && inner > 0.0) {
-        double t = (double)s->thickness;
-        double xc = forward ? x0 : x0 + (double)s->length - t;
+        og_num t = (og_num)s->thickness;
+        og_num xc = forward ? x0 : x0 + (og_num)s->length - t;
         add_tube(a, density, inner, 0.0, t, xc, 0.0);
     }
 }
 
-static void add_packed(acc *a, double m, const og_packed *p, double x, const double *dist, int n)
+static void add_packed(acc *a, og_num m, const og_packed *p, og_num x, const og_num *dist, int n)
 {
     int i;
-    double rr = (double)p->radius, len = (double)p->length;
+    og_num rr = (og_num)p->radius, len = (og_num)p->length;
     for (i = 0; i < n; i++)
         add_part(a, m, x + 0.5 * len, m * (3.0 * rr * rr + len * len) / 12.0, 0.5 * m * rr * rr, dist[i]);
 }
@@ -161,13 +166,16 @@ static void add_packed(acc *a, double m, const og_packed *p, double x, const dou
 /* Mass properties of component k alone, with material density scaled by `scale` (1 normally; a
  * component of zero computed mass given a mass override is computed at unit density to find the shape
  * of its mass distribution). */
-static og_mass_props component_props(const og_rocket *r, const og_layout *lay, uint16_t k, double unit)
+static og_mass_props component_props(const og_rocket *r, const og_layout *lay, uint16_t k, og_num unit)
 {
     const og_component *c = &r->components[k];
     const og_placement *pl = &lay->at[k];
-    double rho = unit > 0.0 ? unit : (double)c->material.density;
-    double x = (double)pl->x;
-    double dist[16];
+    og_num rho = unit > 0.0 ? unit : (og_num)c->material.density;
+    /* x: the component's fore end in a frame of its own, so that the inertia about the CG is not the
+     * small difference of two large moments about the nose tip (in a float build that lost 4 digits for
+     * a part far aft); the CG moves to the rocket's frame at the end */
+    og_num x0 = (og_num)pl->x, x = 0.0;
+    og_num dist[16];
     int n = copies(r, lay, k, dist), i, j;
     acc a = { 0, 0, 0, 0 };
 
@@ -180,50 +188,50 @@ static og_mass_props component_props(const og_rocket *r, const og_layout *lay, u
         if (og_layout_profile(r, lay, k, &p) == OG_OK) {
             og_profile_integrate(&p, t->thickness, t->filled, &b);
             if (b.volume > 0) {
-                double v = (double)b.volume, cl = (double)b.volume_cg;
-                double m = rho * v;
+                og_num v = (og_num)b.volume, cl = (og_num)b.volume_cg;
+                og_num m = rho * v;
                 /* j about the nose tip from the profile's moment about its own fore end */
                 a.m += m;
                 a.mx += m * (x + cl);
-                a.j += rho * ((double)b.inertia_long + 2.0 * x * v * cl + x * x * v);
-                a.rot += rho * (double)b.inertia_rot;
+                a.j += rho * ((og_num)b.inertia_long + 2.0 * x * v * cl + x * x * v);
+                a.rot += rho * (og_num)b.inertia_rot;
             }
         }
         if (c->kind == OG_KIND_NOSE_CONE) {
             /* a nose cone's shoulder is at its base: aft, or fore when flipped */
-            add_shoulder(&a, rho, &t->aft_shoulder, t->flipped ? x : x + (double)t->length, t->flipped);
+            add_shoulder(&a, rho, &t->aft_shoulder, t->flipped ? x : x + (og_num)t->length, t->flipped);
         } else {
             add_shoulder(&a, rho, &t->fore_shoulder, x, 1);
-            add_shoulder(&a, rho, &t->aft_shoulder, x + (double)t->length, 0);
+            add_shoulder(&a, rho, &t->aft_shoulder, x + (og_num)t->length, 0);
         }
         break;
     }
     case OG_KIND_BODY_TUBE:
-        add_tube(&a, rho, (double)pl->outer_radius, (double)pl->inner_radius, (double)pl->length, x, 0.0);
+        add_tube(&a, rho, (og_num)pl->outer_radius, (og_num)pl->inner_radius, (og_num)pl->length, x, 0.0);
         break;
     case OG_KIND_TRAPEZOID_FINS:
     case OG_KIND_ELLIPTICAL_FINS:
     case OG_KIND_FREEFORM_FINS: {
         const og_fins *f = &c->u.fins;
         og_fin_geometry g;
-        double rb = (double)pl->body_radius, t = (double)f->thickness, nf = (double)f->count;
+        og_num rb = (og_num)pl->body_radius, t = (og_num)f->thickness, nf = (og_num)f->count;
         if (og_fin_geometry_compute(c->kind, f, &g) != OG_OK)
             break;
         {
-            double A = (double)g.area, m = rho * t * A * nf;
-            double sx = A * (double)g.cx, sy = A * (double)g.cy;
+            og_num A = (og_num)g.area, m = rho * t * A * nf;
+            og_num sx = A * (og_num)g.cx, sy = A * (og_num)g.cy;
             /* integral of (x0 + x)^2 and of (rb + y)^2 over the planform */
-            double ix = x * x * A + 2.0 * x * sx + (double)g.ixx;
-            double ir = rb * rb * A + 2.0 * rb * sy + (double)g.iyy;
+            og_num ix = x * x * A + 2.0 * x * sx + (og_num)g.ixx;
+            og_num ir = rb * rb * A + 2.0 * rb * sy + (og_num)g.iyy;
             a.m += m;
             a.mx += rho * t * nf * (x * A + sx);
             a.j += rho * t * nf * (ix + 0.5 * ir);
             a.rot += rho * t * nf * ir;
         }
         if (f->tab_height > 0 && f->tab_length > 0) {
-            double th = (double)f->tab_height, tl = (double)f->tab_length;
-            double m = rho * t * th * tl * nf, xc = x + (double)f->tab_position + 0.5 * tl;
-            double yc = rb - 0.5 * th;
+            og_num th = (og_num)f->tab_height, tl = (og_num)f->tab_length;
+            og_num m = rho * t * th * tl * nf, xc = x + (og_num)f->tab_position + 0.5 * tl;
+            og_num yc = rb - 0.5 * th;
             a.m += m;
             a.mx += m * xc;
             a.j += m * (xc * xc + tl * tl / 12.0) + 0.5 * m * (yc * yc + th * th / 12.0);
@@ -231,8 +239,8 @@ static og_mass_props component_props(const og_rocket *r, const og_layout *lay, u
         }
         if (f->fillet_radius > 0) {
             /* two fillets along each root, cross-section r^2 (1 - pi/4) each */
-            double fr = (double)f->fillet_radius, cr = (double)g.root_chord;
-            double m = (double)f->fillet_density * 2.0 * fr * fr * (1.0 - PI / 4.0) * cr * nf;
+            og_num fr = (og_num)f->fillet_radius, cr = (og_num)g.root_chord;
+            og_num m = (og_num)f->fillet_density * 2.0 * fr * fr * (1.0 - PI / 4.0) * cr * nf;
             if (unit > 0.0)
                 m = unit * 2.0 * fr * fr * (1.0 - PI / 4.0) * cr * nf;
             add_part(&a, m, x + 0.5 * cr, m * cr * cr / 12.0, 0.0, rb);
@@ -240,31 +248,31 @@ static og_mass_props component_props(const og_rocket *r, const og_layout *lay, u
         break;
     }
     case OG_KIND_TUBE_FINS: {
-        double ro = (double)pl->outer_radius, ri = (double)pl->inner_radius;
-        double d = (double)pl->body_radius + ro;
+        og_num ro = (og_num)pl->outer_radius, ri = (og_num)pl->inner_radius;
+        og_num d = (og_num)pl->body_radius + ro;
         for (i = 0; i < c->u.tube_fins.count; i++)
-            add_tube(&a, rho, ro, ri, (double)pl->length, x, d);
+            add_tube(&a, rho, ro, ri, (og_num)pl->length, x, d);
         break;
     }
     case OG_KIND_LAUNCH_LUG: {
         const og_launch_lug *l = &c->u.launch_lug;
-        double ro = (double)l->outer_radius, ri = (double)(l->outer_radius - l->thickness);
+        og_num ro = (og_num)l->outer_radius, ri = (og_num)(l->outer_radius - l->thickness);
         for (i = 0; i < l->instances; i++)
-            add_tube(&a, rho, ro, ri, (double)l->length, x + (double)i * (double)l->separation,
-                     (double)pl->body_radius + ro);
+            add_tube(&a, rho, ro, ri, (og_num)l->length, x + (og_num)i * (og_num)l->separation,
+                     (og_num)pl->body_radius + ro);
         break;
     }
     case OG_KIND_RAIL_BUTTON: {
         /* base and flange discs of the outer diameter, the neck between them of the inner diameter,
          * stacked outward from the body surface; treated as point masses on the button's centreline */
         const og_rail_button *b = &c->u.rail_button;
-        double ro = 0.5 * (double)b->outer_diameter, rn = 0.5 * (double)b->inner_diameter;
-        double hb = (double)b->base_height, hf = (double)b->flange_height;
-        double hn = (double)(b->height - b->base_height - b->flange_height);
-        double rb = (double)pl->body_radius;
+        og_num ro = 0.5 * (og_num)b->outer_diameter, rn = 0.5 * (og_num)b->inner_diameter;
+        og_num hb = (og_num)b->base_height, hf = (og_num)b->flange_height;
+        og_num hn = (og_num)(b->height - b->base_height - b->flange_height);
+        og_num rb = (og_num)pl->body_radius;
         for (i = 0; i < b->instances; i++) {
-            double xc = x + (double)i * (double)b->separation + ro;
-            double mb = rho * PI * ro * ro * hb, mn = rho * PI * rn * rn * hn, mf = rho * PI * ro * ro * hf;
+            og_num xc = x + (og_num)i * (og_num)b->separation + ro;
+            og_num mb = rho * PI * ro * ro * hb, mn = rho * PI * rn * rn * hn, mf = rho * PI * ro * ro * hf;
             add_part(&a, mb, xc, mb * (ro * ro / 4.0 + hb * hb / 12.0), mb * ro * ro / 4.0, rb + 0.5 * hb);
             add_part(&a, mn, xc, mn * (rn * rn / 4.0 + hn * hn / 12.0), mn * rn * rn / 4.0, rb + hb + 0.5 * hn);
             add_part(&a, mf, xc, mf * (ro * ro / 4.0 + hf * hf / 12.0), mf * ro * ro / 4.0,
@@ -280,28 +288,28 @@ static og_mass_props component_props(const og_rocket *r, const og_layout *lay, u
         const og_ring *rg = &c->u.ring;
         for (j = 0; j < n; j++)
             for (i = 0; i < rg->instances; i++)
-                add_tube(&a, rho, (double)pl->outer_radius, (double)pl->inner_radius, (double)rg->length,
-                         x + (double)i * (double)rg->separation, dist[j]);
+                add_tube(&a, rho, (og_num)pl->outer_radius, (og_num)pl->inner_radius, (og_num)rg->length,
+                         x + (og_num)i * (og_num)rg->separation, dist[j]);
         break;
     }
     case OG_KIND_MASS:
-        add_packed(&a, unit > 0.0 ? unit : (double)c->u.mass.mass, &c->u.mass.packed, x, dist, n);
+        add_packed(&a, unit > 0.0 ? unit : (og_num)c->u.mass.mass, &c->u.mass.packed, x, dist, n);
         break;
     case OG_KIND_SHOCK_CORD:
-        add_packed(&a, rho * (double)c->u.shock_cord.cord_length, &c->u.shock_cord.packed, x, dist, n);
+        add_packed(&a, rho * (og_num)c->u.shock_cord.cord_length, &c->u.shock_cord.packed, x, dist, n);
         break;
     case OG_KIND_PARACHUTE: {
         const og_parachute *p = &c->u.parachute;
-        double d = (double)p->diameter, h = (double)p->spill_hole_diameter;
-        double m = rho * PI * 0.25 * (d * d - h * h);
-        m += (unit > 0.0 ? unit : (double)p->line_material.density) * (double)p->line_count *
-             (double)p->line_length;
+        og_num d = (og_num)p->diameter, h = (og_num)p->spill_hole_diameter;
+        og_num m = rho * PI * 0.25 * (d * d - h * h);
+        m += (unit > 0.0 ? unit : (og_num)p->line_material.density) * (og_num)p->line_count *
+             (og_num)p->line_length;
         add_packed(&a, m, &p->packed, x, dist, n);
         break;
     }
     case OG_KIND_STREAMER: {
         const og_streamer *s = &c->u.streamer;
-        add_packed(&a, rho * (double)s->strip_length * (double)s->strip_width, &s->packed, x, dist, n);
+        add_packed(&a, rho * (og_num)s->strip_length * (og_num)s->strip_width, &s->packed, x, dist, n);
         break;
     }
     default:
@@ -310,10 +318,14 @@ static og_mass_props component_props(const og_rocket *r, const og_layout *lay, u
     if (a.m <= 0.0) {
         og_mass_props z;
         memset(&z, 0, sizeof z);
-        z.cg = (og_real)(x + 0.5 * (double)pl->length);
+        z.cg = (og_real)(x0 + 0.5 * (og_num)pl->length);
         return z;
     }
-    return finish(&a);
+    {
+        og_mass_props p = finish(&a);
+        p.cg = (og_real)(x0 + (og_num)p.cg);
+        return p;
+    }
 }
 
 /* Applies a component's mass and CG overrides to p: those for the component alone (own) or those that

@@ -18,7 +18,7 @@ core_sources = files(
 
 libogive_core = static_library('ogive-core', core_sources,
   include_directories: inc,
-  c_args: core_warnings + ['-DOG_BUILDING_LIBRARY'],
+  c_args: core_warnings + core_float_args + ['-DOG_BUILDING_LIBRARY'],
   dependencies: libm,
   gnu_symbol_visibility: 'hidden',
   install: not is_cross)

@@ -1,5 +1,6 @@
 /* The compiled flight model: everything about a design and a motor configuration that does not
  * change during a flight. */
+#include "num-priv.h"
 #include <math.h>
 #include <string.h>
 #include "ogive/sim.h"
@@ -30,14 +31,14 @@ static const og_config_event *config_event(const og_rocket *r, int config, uint1
 
 /* Drag area of a streamer by eq. C.6: CD = 0.034 ((rho_m + 25 g/m^2) / 105 g/m^2) ((l + 1 m) / l),
  * reference area l w. */
-static double streamer_drag_area(const og_component *c)
+static og_num streamer_drag_area(const og_component *c)
 {
-    double l = (double)c->u.streamer.strip_length, w = (double)c->u.streamer.strip_width;
-    double rho = (double)c->material.density; /* kg/m^2 */
-    double cd;
+    og_num l = (og_num)c->u.streamer.strip_length, w = (og_num)c->u.streamer.strip_width;
+    og_num rho = (og_num)c->material.density; /* kg/m^2 */
+    og_num cd;
     if (!(l > 0.0) || !(w > 0.0))
         return 0.0;
-    cd = c->u.streamer.cd_auto ? 0.034 * ((rho * 1000.0 + 25.0) / 105.0) * ((l + 1.0) / l) : (double)c->u.streamer.cd;
+    cd = c->u.streamer.cd_auto ? 0.034 * ((rho * 1000.0 + 25.0) / 105.0) * ((l + 1.0) / l) : (og_num)c->u.streamer.cd;
     return cd * l * w;
 }
 
@@ -45,23 +46,23 @@ static double streamer_drag_area(const og_component *c)
  * its planform, section 3.2.3) and its fins as flat plates across the flow (CD 1.28 for a plate),
  * averaged over the tumble (a factor 1/2 for the fins' varying exposure). OpenRocket's documentation
  * gives no figure for tumbling: this is our estimate, used only for spent stages with no recovery. */
-static double tumble_area(const og_model *m, int stage)
+static og_num tumble_area(const og_model *m, int stage)
 {
     const og_rocket *r = m->rocket;
     uint16_t k;
-    double a = 0.0;
+    og_num a = 0.0;
     for (k = og_rocket_next(r, OG_ROOT, NULL); k != OG_NONE; k = og_rocket_next(r, k, NULL)) {
         const og_component *c = &r->components[k];
         if (stage_index(m, k) != stage)
             continue;
         if (c->kind == OG_KIND_BODY_TUBE || c->kind == OG_KIND_NOSE_CONE || c->kind == OG_KIND_TRANSITION) {
             const og_placement *p = &m->layout.at[k];
-            a += 1.1 * (double)(p->fore_radius + p->aft_radius) * (double)p->length;
+            a += 1.1 * (og_num)(p->fore_radius + p->aft_radius) * (og_num)p->length;
         } else if (c->kind == OG_KIND_TRAPEZOID_FINS || c->kind == OG_KIND_ELLIPTICAL_FINS ||
                    c->kind == OG_KIND_FREEFORM_FINS) {
             og_fin_geometry g;
             if (og_fin_geometry_compute(c->kind, &c->u.fins, &g) == OG_OK)
-                a += 0.5 * 1.28 * (double)g.area * (double)c->u.fins.count;
+                a += 0.5 * 1.28 * (og_num)g.area * (og_num)c->u.fins.count;
         }
     }
     return a;
@@ -115,14 +116,14 @@ og_status og_model_compile(og_model *m, const og_rocket *rocket, int config, con
     for (i = 0; i < m->stage_count; i++) {
         int last, q;
         for (last = i; last < m->stage_count; last++) {
-            double mm = 0, mx = 0, j = 0, rot = 0;
+            og_num mm = 0, mx = 0, j = 0, rot = 0;
             for (q = i; q <= last; q++) {
                 const og_mass_props *p = &m->stage_mass[q];
-                double pm = (double)p->mass, pc = (double)p->cg;
+                og_num pm = (og_num)p->mass, pc = (og_num)p->cg;
                 mm += pm;
                 mx += pm * pc;
-                j += (double)p->inertia_long + pm * pc * pc;
-                rot += (double)p->inertia_rot;
+                j += (og_num)p->inertia_long + pm * pc * pc;
+                rot += (og_num)p->inertia_rot;
             }
             m->stack[i][last].mass = (og_real)mm;
             m->stack[i][last].moment = (og_real)mx;
@@ -156,17 +157,17 @@ og_status og_model_compile(og_model *m, const og_rocket *rocket, int config, con
             /* the motor's aft end is the mount's aft end plus the overhang */
             mo->x = m->layout.at[sl->mount].x + m->layout.at[sl->mount].length + mm->overhang - motor->length;
             {
-                double r2 = 0.0, pitch = 0.0;
+                og_num r2 = 0.0, pitch = 0.0;
                 int c;
                 if (mount->kind == OG_KIND_INNER_TUBE)
-                    pitch = 2.0 * (double)m->layout.at[sl->mount].outer_radius * (double)mount->u.ring.cluster_scale;
+                    pitch = 2.0 * (og_num)m->layout.at[sl->mount].outer_radius * (og_num)mount->u.ring.cluster_scale;
                 for (c = 0; c < mo->copies; c++) {
                     og_real y = 0, z = 0;
-                    double py, pz;
+                    og_num py, pz;
                     if (mount->kind == OG_KIND_INNER_TUBE)
                         (void)og_cluster_position(mount->u.ring.cluster, c, &y, &z);
-                    py = pitch * (double)y + (mount->kind == OG_KIND_INNER_TUBE ? (double)mount->u.ring.radial_position : 0.0);
-                    pz = pitch * (double)z;
+                    py = pitch * (og_num)y + (mount->kind == OG_KIND_INNER_TUBE ? (og_num)mount->u.ring.radial_position : 0.0);
+                    pz = pitch * (og_num)z;
                     r2 += py * py + pz * pz;
                 }
                 mo->radial2 = (og_real)r2;
@@ -179,7 +180,7 @@ og_status og_model_compile(og_model *m, const og_rocket *rocket, int config, con
                 /* the lowest stage at launch; upper stages at the ejection charge of the stage below */
                 mo->ignition = mo->stage == m->stage_count - 1 ? OG_EVENT_LAUNCH : OG_EVENT_EJECTION;
             mo->ejection_delay = sl->delay;
-            mo->nozzle_area = (og_real)((double)mo->copies * PI * 0.25 * (double)motor->diameter * (double)motor->diameter);
+            mo->nozzle_area = (og_real)((og_num)mo->copies * PI * 0.25 * (og_num)motor->diameter * (og_num)motor->diameter);
             if (m->motor_count >= OG_MAX_MOUNTS)
                 break;
         }
@@ -199,8 +200,8 @@ og_status og_model_compile(og_model *m, const og_rocket *rocket, int config, con
         rv->component = k;
         rv->stage = stage_index(m, k);
         if (c->kind == OG_KIND_PARACHUTE) {
-            double d = (double)c->u.parachute.diameter, h = (double)c->u.parachute.spill_hole_diameter;
-            double cd = c->u.parachute.cd_auto ? 0.8 : (double)c->u.parachute.cd;
+            og_num d = (og_num)c->u.parachute.diameter, h = (og_num)c->u.parachute.spill_hole_diameter;
+            og_num cd = c->u.parachute.cd_auto ? 0.8 : (og_num)c->u.parachute.cd;
             rv->drag_area = (og_real)(cd * PI * 0.25 * (d * d - h * h));
             rv->deploy = c->u.parachute.deploy;
         } else {
@@ -208,8 +209,8 @@ og_status og_model_compile(og_model *m, const og_rocket *rocket, int config, con
             rv->deploy = c->u.streamer.deploy;
         }
         if (c->override.cd_enabled && c->kind == OG_KIND_PARACHUTE) {
-            double d = (double)c->u.parachute.diameter;
-            rv->drag_area = (og_real)((double)c->override.cd * PI * 0.25 * d * d);
+            og_num d = (og_num)c->u.parachute.diameter;
+            rv->drag_area = (og_real)((og_num)c->override.cd * PI * 0.25 * d * d);
         }
         ev = config_event(rocket, config, k);
         if (ev) {
@@ -223,17 +224,17 @@ og_status og_model_compile(og_model *m, const og_rocket *rocket, int config, con
      * (every material of density 0, no mass component, a mass override of 0 ...) would be accelerated
      * infinitely by the first force on it, alone after separation or with the others */
     for (i = 0; i < m->stage_count; i++) {
-        double mass = (double)m->stage_mass[i].mass;
+        og_num mass = (og_num)m->stage_mass[i].mass;
         int j;
         for (j = 0; j < m->motor_count; j++)
             if (m->motors[j].stage == i)
-                mass += (double)m->motors[j].copies *
-                        ((double)m->motors[j].motor->total_mass - (double)m->motors[j].motor->propellant_mass);
+                mass += (og_num)m->motors[j].copies *
+                        ((og_num)m->motors[j].motor->total_mass - (og_num)m->motors[j].motor->propellant_mass);
         if (!(mass > 0)) {
             og_error_set(err, OG_ERR_RANGE,
                          "stage '%s' has no mass once its motors burn out (%g kg): give its components a "
                          "material, a mass or a mass override",
-                         rocket->components[m->stages[i]].name, mass);
+                         rocket->components[m->stages[i]].name, (double)mass);
             if (err)
                 err->component = m->stages[i];
             return OG_ERR_RANGE;

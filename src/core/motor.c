@@ -1,5 +1,6 @@
 /* Motors: building and checking a thrust curve, its figures, the motor's state at a time, and the
  * digest that names a curve in .ork files. No heap, no stdio: the motor lives where the caller puts it. */
+#include "num-priv.h"
 #include <math.h>
 #include <string.h>
 #include "ogive/motor.h"
@@ -224,7 +225,7 @@ og_status og_motor_finish(og_motor *m, og_error *err)
     }
     m->total_impulse = impulse;
     m->peak_thrust = peak;
-    og_motor_digest(m, m->digest);
+    m->digest[0] = '\0'; /* og_motor_digest, on demand */
     m->finished = 1;
     return OG_OK;
 }
@@ -316,12 +317,19 @@ char *og_motor_common_name(const og_motor *m, og_real delay, char *buf, size_t s
         og_text_char(&o, '-');
         og_text_char(&o, 'P');
     } else if (delay >= 0 && is_finite(delay)) {
-        unsigned long tenths = (unsigned long)floor((double)delay * 10.0 + 0.5);
+        /* whole seconds and tenths apart: delay * 10 would not be exact in a float past 2^24 / 10 */
+        og_num whole = og_floor((og_num)delay);
+        unsigned long seconds = (unsigned long)whole;
+        int tenths = (int)og_floor(((og_num)delay - whole) * 10.0 + 0.5);
+        if (tenths >= 10) {
+            seconds++;
+            tenths = 0;
+        }
         og_text_char(&o, '-');
-        og_text_uint(&o, tenths / 10u);
-        if (tenths % 10u) {
+        og_text_uint(&o, seconds);
+        if (tenths) {
             og_text_char(&o, '.');
-            og_text_char(&o, (char)('0' + (int)(tenths % 10u)));
+            og_text_char(&o, (char)('0' + tenths));
         }
     }
     buf[o.len] = '\0';
@@ -458,33 +466,35 @@ static void md5_int32(og_motor_md5 *ctx, int32_t v)
     og_motor_md5_update(ctx, b, 4);
 }
 
-/* round((v + sign(v) 1e-11) * multiplier + sign(v) 1e-11), half up, as an int32 */
+/* round((v + sign(v) 1e-11) * multiplier + sign(v) 1e-11), half up, as an int32. The digest is
+ * OpenRocket's, computed in double in every build; OG_D keeps its constants double where the float
+ * build compiles with -fsingle-precision-constant. */
 static int32_t digest_scale(double v, double multiplier)
 {
     double sign = v > 0 ? 1.0 : v < 0 ? -1.0 : 0.0;
-    double x = floor((v + sign * 1e-11) * multiplier + sign * 1e-11 + 0.5);
-    if (x > 2147483647.0)
+    double x = floor((v + sign * OG_D(1e-11)) * multiplier + sign * OG_D(1e-11) + OG_D(0.5));
+    if (x > OG_D(2147483647.0))
         return INT32_MAX;
-    if (x < -2147483648.0)
+    if (x < -OG_D(2147483648.0))
         return INT32_MIN;
     return (int32_t)x;
 }
 
 /* The value as the file wrote it. In double, the value itself (OpenRocket parses into doubles too). In
  * float, the shortest decimal that rounds to the same float: the file's own figure for any value of up
- * to 7 significant digits, so that a mass such as 0.01635 kg (163.5 in 0.1 g, a half to round up)
+ * to 7 significant digits, so that a mass such as OG_D(0.01635) kg (OG_D(163.5) in OG_D(0.1) g, a half to round up)
  * digests as in OpenRocket and not from 0.0163499996. */
 static double as_written(og_real v)
 {
 #if OG_REAL_IS_FLOAT
     double d = (double)v, a = fabs(d);
     int digits, exponent;
-    if (!(a > 1e-30) || a > 1e30)
+    if (!(a > OG_D(1e-30)) || a > OG_D(1e30))
         return d;
     exponent = (int)floor(log10(a));
     for (digits = 1; digits <= 9; digits++) {
         double scale = pow(10.0, (double)(digits - 1 - exponent));
-        double r = floor(a * scale + 0.5) / scale;
+        double r = floor(a * scale + OG_D(0.5)) / scale;
         if ((og_real)r == (og_real)a)
             return d < 0 ? -r : r;
     }

@@ -1,5 +1,6 @@
 /* Flight simulation (chapter 4): 6-DOF RK4 with the quaternion update of eq. 4.24, the launch guide,
  * events (Table 4.2), staging, recovery in 3 DOF (4.2.5), the adaptive step, sensors, summary. */
+#include "num-priv.h"
 #include <math.h>
 #include <string.h>
 #include "ogive/sim.h"
@@ -7,13 +8,13 @@
 #define PI 3.14159265358979323846
 #define DEG (PI / 180.0)
 
-/* ==== small vector algebra (double inside) ========================================================== */
+/* ==== small vector algebra (og_num inside) ========================================================== */
 
 typedef struct vec {
-    double x, y, z;
+    og_num x, y, z;
 } vec;
 
-static vec v3(double x, double y, double z)
+static vec v3(og_num x, og_num y, og_num z)
 {
     vec r;
     r.x = x;
@@ -23,13 +24,13 @@ static vec v3(double x, double y, double z)
 }
 static vec vadd(vec a, vec b) { return v3(a.x + b.x, a.y + b.y, a.z + b.z); }
 static vec vsub(vec a, vec b) { return v3(a.x - b.x, a.y - b.y, a.z - b.z); }
-static vec vmul(vec a, double k) { return v3(a.x * k, a.y * k, a.z * k); }
-static double vdot(vec a, vec b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+static vec vmul(vec a, og_num k) { return v3(a.x * k, a.y * k, a.z * k); }
+static og_num vdot(vec a, vec b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 static vec vcross(vec a, vec b) { return v3(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x); }
-static double vlen(vec a) { return sqrt(vdot(a, a)); }
+static og_num vlen(vec a) { return og_sqrt(vdot(a, a)); }
 
 typedef struct quat {
-    double w, x, y, z;
+    og_num w, x, y, z;
 } quat;
 
 static quat qmul(quat a, quat b)
@@ -44,7 +45,7 @@ static quat qmul(quat a, quat b)
 
 static quat qnorm(quat q)
 {
-    double n = sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+    og_num n = og_sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
     if (n > 0.0) {
         q.w /= n;
         q.x /= n;
@@ -60,22 +61,22 @@ static quat qnorm(quat q)
 /* The unit quaternion of a rotation by the vector r (angle |r| about r), eq. 4.13. */
 static quat qrot(vec r)
 {
-    double a2 = vdot(r, r), a;
+    og_num a2 = vdot(r, r), a;
     quat q;
     if (a2 < 1e-6) {
-        /* |r| < 1e-3: the series of cos(a/2) and sin(a/2)/a, exact to 1e-19 */
-        double k = 0.5 - a2 / 48.0;
+        /* |r| < 1e-3: the series of og_cos(a/2) and og_sin(a/2)/a, exact to 1e-19 */
+        og_num k = 0.5 - a2 / 48.0;
         q.w = 1.0 - a2 / 8.0 + a2 * a2 / 384.0;
         q.x = k * r.x;
         q.y = k * r.y;
         q.z = k * r.z;
         return q;
     }
-    a = sqrt(a2);
-    q.w = cos(0.5 * a);
-    q.x = sin(0.5 * a) * r.x / a;
-    q.y = sin(0.5 * a) * r.y / a;
-    q.z = sin(0.5 * a) * r.z / a;
+    a = og_sqrt(a2);
+    q.w = og_cos(0.5 * a);
+    q.x = og_sin(0.5 * a) * r.x / a;
+    q.y = og_sin(0.5 * a) * r.y / a;
+    q.z = og_sin(0.5 * a) * r.z / a;
     return q;
 }
 
@@ -111,13 +112,13 @@ typedef struct deriv {
 static state load_state(const og_branch *b)
 {
     state s;
-    s.p = v3((double)b->pos[0], (double)b->pos[1], (double)b->pos[2]);
-    s.v = v3((double)b->vel[0], (double)b->vel[1], (double)b->vel[2]);
-    s.w = v3((double)b->omega[0], (double)b->omega[1], (double)b->omega[2]);
-    s.q.w = (double)b->quat[0];
-    s.q.x = (double)b->quat[1];
-    s.q.y = (double)b->quat[2];
-    s.q.z = (double)b->quat[3];
+    s.p = v3((og_num)b->pos[0], (og_num)b->pos[1], (og_num)b->pos[2]);
+    s.v = v3((og_num)b->vel[0], (og_num)b->vel[1], (og_num)b->vel[2]);
+    s.w = v3((og_num)b->omega[0], (og_num)b->omega[1], (og_num)b->omega[2]);
+    s.q.w = (og_num)b->quat[0];
+    s.q.x = (og_num)b->quat[1];
+    s.q.y = (og_num)b->quat[2];
+    s.q.z = (og_num)b->quat[3];
     return s;
 }
 
@@ -153,7 +154,7 @@ const char *og_sim_event_name(og_sim_event_type t)
 
 enum { ACT_IGNITE = 1, ACT_EJECT, ACT_SEPARATE, ACT_DEPLOY };
 
-static void schedule(og_sim *s, double time, int action, int index)
+static void schedule(og_sim *s, og_num time, int action, int index)
 {
     if (s->pending_count < OG_MAX_PENDING) {
         s->pending[s->pending_count].time = (og_real)time;
@@ -166,39 +167,39 @@ static void schedule(og_sim *s, double time, int action, int index)
 /* ==== mass, thrust and forces ======================================================================= */
 
 typedef struct inertia {
-    double m, cg, il, ir, thrust, nozzle, motor_mass;
+    og_num m, cg, il, ir, thrust, nozzle, motor_mass;
 } inertia;
 
 /* The branch's stages without motors, plus its motors at time t. */
-static inertia branch_inertia(const og_sim *s, const og_branch *b, double t)
+static inertia branch_inertia(const og_sim *s, const og_branch *b, og_num t)
 {
     const og_model *m = s->model;
-    double mm = (double)m->stack[b->first_stage][b->last_stage].mass;
-    double mx = (double)m->stack[b->first_stage][b->last_stage].moment;
-    double j = (double)m->stack[b->first_stage][b->last_stage].j;
-    double rot = (double)m->stack[b->first_stage][b->last_stage].rot;
-    double thrust = 0, nozzle = 0, motor_mass = 0;
+    og_num mm = (og_num)m->stack[b->first_stage][b->last_stage].mass;
+    og_num mx = (og_num)m->stack[b->first_stage][b->last_stage].moment;
+    og_num j = (og_num)m->stack[b->first_stage][b->last_stage].j;
+    og_num rot = (og_num)m->stack[b->first_stage][b->last_stage].rot;
+    og_num thrust = 0, nozzle = 0, motor_mass = 0;
     int i;
     inertia r;
     for (i = 0; i < m->motor_count; i++) {
         const og_model_motor *mo = &m->motors[i];
         og_motor_state ms;
-        double tr, n = (double)mo->copies, mass, cg;
+        og_num tr, n = (og_num)mo->copies, mass, cg;
         if (mo->stage < b->first_stage || mo->stage > b->last_stage)
             continue;
-        tr = s->motor_ignited[i] ? t - (double)s->motor_ignition_time[i] : -1.0;
+        tr = s->motor_ignited[i] ? t - (og_num)s->motor_ignition_time[i] : -1.0;
         og_motor_state_at(mo->motor, (og_real)tr, &ms);
-        mass = (double)ms.mass * n;
-        cg = (double)mo->x + (double)ms.cg;
+        mass = (og_num)ms.mass * n;
+        cg = (og_num)mo->x + (og_num)ms.cg;
         mm += mass;
         mx += mass * cg;
-        j += n * (double)ms.inertia_transverse + mass * cg * cg + 0.5 * (double)ms.mass * (double)mo->radial2;
-        rot += n * (double)ms.inertia_axial + (double)ms.mass * (double)mo->radial2;
+        j += n * (og_num)ms.inertia_transverse + mass * cg * cg + 0.5 * (og_num)ms.mass * (og_num)mo->radial2;
+        rot += n * (og_num)ms.inertia_axial + (og_num)ms.mass * (og_num)mo->radial2;
         motor_mass += mass;
         /* after the burnout event the motor gives nothing, even at the curve's last point */
         if (s->motor_ignited[i] && !s->motor_burnt[i] && tr >= 0.0 && ms.thrust > 0) {
-            thrust += (double)ms.thrust * n;
-            nozzle += (double)mo->nozzle_area;
+            thrust += (og_num)ms.thrust * n;
+            nozzle += (og_num)mo->nozzle_area;
         }
     }
     r.m = mm;
@@ -214,20 +215,20 @@ static inertia branch_inertia(const og_sim *s, const og_branch *b, double t)
 }
 
 /* Evaluates the derivatives of a branch's state at time t; fills *data when not NULL. */
-static void evaluate(og_sim *s, int bi, double t, const state *st, deriv *d, og_flight_data *data)
+static void evaluate(og_sim *s, int bi, og_num t, const state *st, deriv *d, og_flight_data *data)
 {
     const og_model *m = s->model;
     og_branch *b = &s->branch[bi];
     inertia in;
     /* k2 and k3 are at the same time: the masses too */
-    if (bi == 0 && s->inertia_valid && (double)s->inertia_time == t) {
-        in.m = (double)s->inertia_cache[0];
-        in.cg = (double)s->inertia_cache[1];
-        in.il = (double)s->inertia_cache[2];
-        in.ir = (double)s->inertia_cache[3];
-        in.thrust = (double)s->inertia_cache[4];
-        in.nozzle = (double)s->inertia_cache[5];
-        in.motor_mass = (double)s->inertia_cache[6];
+    if (bi == 0 && s->inertia_valid && (og_num)s->inertia_time == t) {
+        in.m = (og_num)s->inertia_cache[0];
+        in.cg = (og_num)s->inertia_cache[1];
+        in.il = (og_num)s->inertia_cache[2];
+        in.ir = (og_num)s->inertia_cache[3];
+        in.thrust = (og_num)s->inertia_cache[4];
+        in.nozzle = (og_num)s->inertia_cache[5];
+        in.motor_mass = (og_num)s->inertia_cache[6];
     } else {
         in = branch_inertia(s, b, t);
         if (bi == 0) {
@@ -243,38 +244,38 @@ static void evaluate(og_sim *s, int bi, double t, const state *st, deriv *d, og_
         }
     }
     og_air air;
-    double alt = st->p.z, g, speed, mach = 0, q;
+    og_num alt = st->p.z, g, speed, mach = 0, q;
     og_real we = 0, wn = 0;
     vec wind, vair, a_body, x_b = v3(1, 0, 0), f_body = v3(0, 0, 0), tau = v3(0, 0, 0), gvec;
     og_aero_forces af;
     const og_aero_model *am = &m->aero[b->last_stage];
     int aero_done = 0;
-    double aoa = 0;
+    og_num aoa = 0;
 
     {
-        double h = alt + (double)s->launch->altitude, dh = h - (double)s->air_altitude, q2;
-        if (fabs(dh) < 200.0) {
-            air.temperature = (og_real)((double)s->air0.temperature + dh * (double)s->air_slope.temperature);
-            air.pressure = (og_real)((double)s->air0.pressure + dh * (double)s->air_slope.pressure);
-            air.density = (og_real)((double)s->air0.density + dh * (double)s->air_slope.density);
-            air.speed_of_sound = (og_real)((double)s->air0.speed_of_sound + dh * (double)s->air_slope.speed_of_sound);
+        og_num h = alt + (og_num)s->launch->altitude, dh = h - (og_num)s->air_altitude, q2;
+        if (og_fabs(dh) < 200.0) {
+            air.temperature = (og_real)((og_num)s->air0.temperature + dh * (og_num)s->air_slope.temperature);
+            air.pressure = (og_real)((og_num)s->air0.pressure + dh * (og_num)s->air_slope.pressure);
+            air.density = (og_real)((og_num)s->air0.density + dh * (og_num)s->air_slope.density);
+            air.speed_of_sound = (og_real)((og_num)s->air0.speed_of_sound + dh * (og_num)s->air_slope.speed_of_sound);
             air.dynamic_viscosity = s->air0.dynamic_viscosity;
             air.kinematic_viscosity =
-                (og_real)((double)s->air0.kinematic_viscosity + dh * (double)s->air_slope.kinematic_viscosity);
+                (og_real)((og_num)s->air0.kinematic_viscosity + dh * (og_num)s->air_slope.kinematic_viscosity);
         } else {
             og_atmosphere_at(&s->atmosphere, (og_real)h, &air);
         }
         /* the inverse square of the distance from the Earth's centre (og_gravity) */
         q2 = 6371008.8 / (6371008.8 + h);
-        g = (double)s->gravity_surface * q2 * q2;
+        g = (og_num)s->gravity_surface * q2 * q2;
     }
     gvec = v3(0, 0, -g);
     og_wind_at(&s->wind, (og_real)t, (og_real)(alt > 0 ? alt : 0), &we, &wn);
-    wind = v3((double)we, (double)wn, 0);
+    wind = v3((og_num)we, (og_num)wn, 0);
     vair = vsub(st->v, wind);
     speed = vlen(vair);
-    mach = speed / (double)air.speed_of_sound;
-    q = 0.5 * (double)air.density * speed * speed;
+    mach = speed / (og_num)air.speed_of_sound;
+    q = 0.5 * (og_num)air.density * speed * speed;
     memset(&af, 0, sizeof af);
 
     d->v = st->v;
@@ -285,23 +286,23 @@ static void evaluate(og_sim *s, int bi, double t, const state *st, deriv *d, og_
         q = 0.0;
     if (!b->six_dof) {
         /* 3 DOF: gravity and the drag of what is deployed (or of a tumbling stage) */
-        vec drag = speed > 1e-9 ? vmul(vair, -q * (double)b->drag_area / (speed * in.m)) : v3(0, 0, 0);
+        vec drag = speed > 1e-9 ? vmul(vair, -q * (og_num)b->drag_area / (speed * in.m)) : v3(0, 0, 0);
         /* the rate at which drag relaxes the airspeed, d|a|/d|v|: bounds the step */
-        b->stiffness = (og_real)((double)air.density * (double)b->drag_area * speed / in.m);
+        b->stiffness = (og_real)((og_num)air.density * (og_num)b->drag_area * speed / in.m);
         d->a = vadd(gvec, drag);
         d->w = v3(0, 0, 0);
     } else {
-        double aref = (double)am->reference_area, dref = (double)am->reference_length;
+        og_num aref = (og_num)am->reference_area, dref = (og_num)am->reference_length;
         a_body = qinv_apply(st->q, vair);
         if (speed > 1e-6 && !s->config.vacuum) {
             og_aero_conditions c;
-            double lat = sqrt(a_body.y * a_body.y + a_body.z * a_body.z);
+            og_num lat = og_sqrt(a_body.y * a_body.y + a_body.z * a_body.z);
             vec alat = lat > 1e-12 ? v3(0, a_body.y / lat, a_body.z / lat) : v3(0, 1, 0);
             vec ep = vcross(x_b, alat), ey = vmul(alat, -1.0);
             og_aero_conditions_init(&c, (og_real)mach, air.speed_of_sound, air.kinematic_viscosity);
-            c.aoa = (og_real)atan2(lat, a_body.x);
-            aoa = (double)c.aoa;
-            c.theta = m->needs_theta[b->last_stage] ? (og_real)atan2(-alat.z, -alat.y) : 0;
+            c.aoa = (og_real)og_atan2(lat, a_body.x);
+            aoa = (og_num)c.aoa;
+            c.theta = m->needs_theta[b->last_stage] ? (og_real)og_atan2(-alat.z, -alat.y) : 0;
             c.roll_rate = (og_real)st->w.x;
             c.pitch_rate = (og_real)vdot(st->w, ep);
             c.yaw_rate = (og_real)vdot(st->w, ey);
@@ -313,27 +314,27 @@ static void evaluate(og_sim *s, int bi, double t, const state *st, deriv *d, og_
             og_aero_compute(am, &c, &af, NULL);
             aero_done = 1;
             /* the square of the pitch oscillation's natural frequency, for the step limit */
-            s->pitch_omega2 = (og_real)(q * aref * fabs((double)af.cn_alpha * ((double)af.cp - in.cg)) / in.il);
+            s->pitch_omega2 = (og_real)(q * aref * og_fabs((og_num)af.cn_alpha * ((og_num)af.cp - in.cg)) / in.il);
             /* and how fast roll damping alone would stop the roll (1/s), from its ratio to the rate */
-            s->roll_lambda = fabs(st->w.x) > 1e-6
-                                 ? (og_real)(q * aref * dref * fabs((double)af.cl_damping / st->w.x) / in.ir)
+            s->roll_lambda = og_fabs(st->w.x) > 1e-6
+                                 ? (og_real)(q * aref * dref * og_fabs((og_num)af.cl_damping / st->w.x) / in.ir)
                                  : 0;
             /* and the pitch and yaw damping's (eqs. 3.59-3.60, quadratic in the rate: its derivative
              * is twice the ratio) */
             {
-                double wl = sqrt((double)c.pitch_rate * (double)c.pitch_rate + (double)c.yaw_rate * (double)c.yaw_rate);
+                og_num wl = og_sqrt((og_num)c.pitch_rate * (og_num)c.pitch_rate + (og_num)c.yaw_rate * (og_num)c.yaw_rate);
                 s->pitch_lambda = wl > 1e-6 ? (og_real)(2.0 * q * aref * dref *
-                                                        (fabs((double)af.pitch_damping) + fabs((double)af.yaw_damping)) /
+                                                        (og_fabs((og_num)af.pitch_damping) + og_fabs((og_num)af.yaw_damping)) /
                                                         (wl * in.il))
                                             : 0;
             }
             /* eq. 3.1-3.3: forces and moments about the CG */
-            f_body = vadd(f_body, vmul(x_b, -q * aref * (double)af.ca));
-            f_body = vadd(f_body, vmul(alat, -q * aref * (double)af.cn));
-            f_body = vadd(f_body, vmul(ep, -q * aref * (double)af.cside));
-            tau = vadd(tau, vmul(ep, q * aref * dref * ((double)af.cm - (double)af.cn * in.cg / dref)));
-            tau = vadd(tau, vmul(ey, q * aref * dref * ((double)af.cyaw - (double)af.cside * in.cg / dref)));
-            tau = vadd(tau, vmul(x_b, q * aref * dref * (double)af.cl));
+            f_body = vadd(f_body, vmul(x_b, -q * aref * (og_num)af.ca));
+            f_body = vadd(f_body, vmul(alat, -q * aref * (og_num)af.cn));
+            f_body = vadd(f_body, vmul(ep, -q * aref * (og_num)af.cside));
+            tau = vadd(tau, vmul(ep, q * aref * dref * ((og_num)af.cm - (og_num)af.cn * in.cg / dref)));
+            tau = vadd(tau, vmul(ey, q * aref * dref * ((og_num)af.cyaw - (og_num)af.cside * in.cg / dref)));
+            tau = vadd(tau, vmul(x_b, q * aref * dref * (og_num)af.cl));
             if (s->config.listener.forces)
                 s->config.listener.forces(s->config.listener.user, s, &af);
         }
@@ -343,8 +344,8 @@ static void evaluate(og_sim *s, int bi, double t, const state *st, deriv *d, og_
             vec acc = vadd(vmul(f_world, 1.0 / in.m), gvec);
             if (b->on_rod) {
                 /* along the rod only, never backwards into the pad; no rotation */
-                vec rod = v3((double)s->rod_dir[0], (double)s->rod_dir[1], (double)s->rod_dir[2]);
-                double along = vdot(acc, rod), vel = vdot(st->v, rod);
+                vec rod = v3((og_num)s->rod_dir[0], (og_num)s->rod_dir[1], (og_num)s->rod_dir[2]);
+                og_num along = vdot(acc, rod), vel = vdot(st->v, rod);
                 if (!b->lifted && along <= 0.0 && vel <= 0.0)
                     along = 0.0;
                 d->a = vmul(rod, along);
@@ -368,7 +369,7 @@ static void evaluate(og_sim *s, int bi, double t, const state *st, deriv *d, og_
         data->total_acceleration = (og_real)vlen(acc);
         data->east = (og_real)st->p.x;
         data->north = (og_real)st->p.y;
-        data->lateral_distance = (og_real)sqrt(st->p.x * st->p.x + st->p.y * st->p.y);
+        data->lateral_distance = (og_real)og_sqrt(st->p.x * st->p.x + st->p.y * st->p.y);
         data->roll_rate = (og_real)st->w.x;
         data->pitch_rate = (og_real)st->w.y;
         data->yaw_rate = (og_real)st->w.z;
@@ -383,7 +384,7 @@ static void evaluate(og_sim *s, int bi, double t, const state *st, deriv *d, og_
         data->air_pressure = air.pressure;
         data->air_temperature = air.temperature;
         data->speed_of_sound = air.speed_of_sound;
-        data->wind_speed = (og_real)sqrt((double)we * (double)we + (double)wn * (double)wn);
+        data->wind_speed = (og_real)og_sqrt((og_num)we * (og_num)we + (og_num)wn * (og_num)wn);
         data->gravity = (og_real)g;
         if (aero_done) {
             data->aoa = (og_real)aoa;
@@ -393,9 +394,9 @@ static void evaluate(og_sim *s, int bi, double t, const state *st, deriv *d, og_
             data->cd_friction = af.cd_friction;
             data->cd_pressure = af.cd_pressure;
             data->cd_base = af.cd_base;
-            data->drag = (og_real)(q * (double)am->reference_area * (double)af.cd);
+            data->drag = (og_real)(q * (og_num)am->reference_area * (og_num)af.cd);
             data->reynolds = af.reynolds;
-            data->stability = af.cn_alpha > 0 ? (og_real)(((double)af.cp - in.cg) / (double)am->reference_length)
+            data->stability = af.cn_alpha > 0 ? (og_real)(((og_num)af.cp - in.cg) / (og_num)am->reference_length)
                                               : (og_real)NAN;
         } else {
             data->aoa = 0;
@@ -403,7 +404,7 @@ static void evaluate(og_sim *s, int bi, double t, const state *st, deriv *d, og_
             data->cn = 0;
             data->cd = 0;
             data->cd_friction = data->cd_pressure = data->cd_base = 0;
-            data->drag = (og_real)(q * (double)b->drag_area);
+            data->drag = (og_real)(q * (og_num)b->drag_area);
             data->reynolds = 0;
             data->stability = (og_real)NAN;
         }
@@ -418,26 +419,26 @@ static void evaluate(og_sim *s, int bi, double t, const state *st, deriv *d, og_
 }
 
 /* The air at h (m above sea level) and its slopes per metre, for the RK4 stages around it. */
-static void air_prepare(og_sim *s, double h)
+static void air_prepare(og_sim *s, og_num h)
 {
     /* the slopes from the layer's lapse rate L and hydrostatics (eq. 4.2): dp/dh = -rho g0,
      * dT/dh = L, drho/dh = rho (-g0 M / (R T) - L / T), dc/dh = c L / 2T; the viscosity's own change
      * with T is left out (2e-6 per metre) */
     const og_atmosphere *a = &s->atmosphere;
-    double t, rho, lapse;
+    og_num t, rho, lapse;
     int i = 0;
     og_atmosphere_at(a, (og_real)h, &s->air0);
-    while (i + 1 < a->layers && h >= (double)a->base_altitude[i + 1])
+    while (i + 1 < a->layers && h >= (og_num)a->base_altitude[i + 1])
         i++;
-    lapse = h < -2000.0 || h > 86000.0 ? 0.0 : (double)a->lapse_rate[i];
-    t = (double)s->air0.temperature;
-    rho = (double)s->air0.density;
+    lapse = h < -2000.0 || h > 86000.0 ? 0.0 : (og_num)a->lapse_rate[i];
+    t = (og_num)s->air0.temperature;
+    rho = (og_num)s->air0.density;
     s->air_slope.temperature = (og_real)lapse;
     s->air_slope.pressure = (og_real)(-rho * 9.80665);
     s->air_slope.density = (og_real)(rho * (-9.80665 * 0.0289644 / (8.31447 * t) - lapse / t));
-    s->air_slope.speed_of_sound = (og_real)((double)s->air0.speed_of_sound * lapse / (2.0 * t));
+    s->air_slope.speed_of_sound = (og_real)((og_num)s->air0.speed_of_sound * lapse / (2.0 * t));
     s->air_slope.dynamic_viscosity = 0;
-    s->air_slope.kinematic_viscosity = (og_real)(-(double)s->air0.kinematic_viscosity * (double)s->air_slope.density / rho);
+    s->air_slope.kinematic_viscosity = (og_real)(-(og_num)s->air0.kinematic_viscosity * (og_num)s->air_slope.density / rho);
     s->air_altitude = (og_real)h;
 }
 
@@ -457,7 +458,7 @@ static void load_deriv(const og_sim *s, deriv *d)
     vec *v[4] = { &d->v, &d->a, &d->w, &d->dw };
     int i;
     for (i = 0; i < 4; i++)
-        *v[i] = v3((double)s->k1_cache[3 * i], (double)s->k1_cache[3 * i + 1], (double)s->k1_cache[3 * i + 2]);
+        *v[i] = v3((og_num)s->k1_cache[3 * i], (og_num)s->k1_cache[3 * i + 1], (og_num)s->k1_cache[3 * i + 2]);
 }
 
 /* ==== events ======================================================================================== */
@@ -500,14 +501,14 @@ static void deploy(og_sim *s, int r, og_sim_event *out, int max, int *n)
     b = &s->branch[bi];
     s->deployed[r] = 1;
     if (bi == 0 && s->summary.deployment_velocity != s->summary.deployment_velocity)
-        s->summary.deployment_velocity = (og_real)sqrt((double)b->vel[0] * (double)b->vel[0] +
-                                                       (double)b->vel[1] * (double)b->vel[1] +
-                                                       (double)b->vel[2] * (double)b->vel[2]);
+        s->summary.deployment_velocity = (og_real)og_sqrt((og_num)b->vel[0] * (og_num)b->vel[0] +
+                                                       (og_num)b->vel[1] * (og_num)b->vel[1] +
+                                                       (og_num)b->vel[2] * (og_num)b->vel[2]);
     if (b->tumbling) {
         b->tumbling = 0;
         b->drag_area = 0;
     }
-    b->drag_area = (og_real)((double)b->drag_area + (double)rv->drag_area);
+    b->drag_area = (og_real)((og_num)b->drag_area + (og_num)rv->drag_area);
     if (!s->config.no_recovery_3dof) {
         /* hanging under the canopy the orientation is no longer followed: nor are the rates */
         b->six_dof = 0;
@@ -527,7 +528,7 @@ static void deploy_on(og_sim *s, og_event_kind event, int stage, og_sim_event *o
         if (stage >= 0 && rv->stage != stage)
             continue;
         if (rv->deploy.delay > 0)
-            schedule(s, (double)s->time + (double)rv->deploy.delay, ACT_DEPLOY, r);
+            schedule(s, (og_num)s->time + (og_num)rv->deploy.delay, ACT_DEPLOY, r);
         else
             deploy(s, r, out, max, n);
     }
@@ -543,15 +544,15 @@ static void ignite_on(og_sim *s, og_event_kind event, int stage, og_sim_event *o
         const og_model_motor *mo = &s->model->motors[i];
         /* a timer counts from the launch, like a launch ignition with its delay */
         int at_launch = event == OG_EVENT_LAUNCH && (mo->ignition == OG_EVENT_LAUNCH || mo->ignition == OG_EVENT_TIMER);
-        double delay = (double)mo->ignition_delay;
+        og_num delay = (og_num)mo->ignition_delay;
         if (s->motor_ignited[i] || (mo->ignition != event && !at_launch))
             continue;
         if (!at_launch && mo->stage != stage - 1)
             continue;
         if (at_launch)
-            delay += (double)s->config.pad_time;
+            delay += (og_num)s->config.pad_time;
         if (delay > 0)
-            schedule(s, (double)s->time + delay, ACT_IGNITE, i);
+            schedule(s, (og_num)s->time + delay, ACT_IGNITE, i);
         else
             ignite(s, i, out, max, n);
     }
@@ -567,7 +568,7 @@ static void separate_on(og_sim *s, og_event_kind event, int stage, og_sim_event 
     if (stage != s->attached_lowest)
         return;
     if (m->separation_delay[stage] > 0)
-        schedule(s, (double)s->time + (double)m->separation_delay[stage], ACT_SEPARATE, stage);
+        schedule(s, (og_num)s->time + (og_num)m->separation_delay[stage], ACT_SEPARATE, stage);
     else
         separate(s, stage, out, max, n);
 }
@@ -611,7 +612,7 @@ static void separate(og_sim *s, int stage, og_sim_event *out, int max, int *n)
     {
         int k;
         for (k = nb->first_stage; k <= nb->last_stage; k++)
-            nb->drag_area = (og_real)((double)nb->drag_area + (double)s->model->tumble_drag_area[k]);
+            nb->drag_area = (og_real)((og_num)nb->drag_area + (og_num)s->model->tumble_drag_area[k]);
     }
     main->last_stage = stage - 1;
     s->attached_lowest = stage - 1;
@@ -632,7 +633,7 @@ og_status og_sim_init(og_sim *s, const og_model *model, const og_launch *launch,
                       og_error *err)
 {
     og_branch *b;
-    double dir, ang;
+    og_num dir, ang;
     og_status st;
     og_error_clear(err);
     if (!s || !model || !launch)
@@ -667,11 +668,11 @@ og_status og_sim_init(og_sim *s, const og_model *model, const og_launch *launch,
 
     /* the launch rod: leaning rod_angle from vertical towards rod_direction (clockwise from north), or
      * into the wind, that is towards where it comes from */
-    dir = (double)(launch->into_wind ? launch->wind_direction : launch->rod_direction);
-    ang = (double)launch->rod_angle;
-    s->rod_dir[0] = (og_real)(sin(ang) * sin(dir));
-    s->rod_dir[1] = (og_real)(sin(ang) * cos(dir));
-    s->rod_dir[2] = (og_real)cos(ang);
+    dir = (og_num)(launch->into_wind ? launch->wind_direction : launch->rod_direction);
+    ang = (og_num)launch->rod_angle;
+    s->rod_dir[0] = (og_real)(og_sin(ang) * og_sin(dir));
+    s->rod_dir[1] = (og_real)(og_sin(ang) * og_cos(dir));
+    s->rod_dir[2] = (og_real)og_cos(ang);
     b = &s->branch[0];
     b->active = 1;
     b->first_stage = 0;
@@ -680,10 +681,10 @@ og_status og_sim_init(og_sim *s, const og_model *model, const og_launch *launch,
     b->six_dof = 1;
     {
         /* body x along the rod: the rotation taking (1,0,0) onto rod_dir */
-        vec from = v3(1, 0, 0), to = v3((double)s->rod_dir[0], (double)s->rod_dir[1], (double)s->rod_dir[2]);
+        vec from = v3(1, 0, 0), to = v3((og_num)s->rod_dir[0], (og_num)s->rod_dir[1], (og_num)s->rod_dir[2]);
         vec axis = vcross(from, to);
-        double c = vdot(from, to), sn = vlen(axis);
-        quat q = qrot(sn > 1e-12 ? vmul(axis, atan2(sn, c) / sn) : v3(0, 0, 0));
+        og_num c = vdot(from, to), sn = vlen(axis);
+        quat q = qrot(sn > 1e-12 ? vmul(axis, og_atan2(sn, c) / sn) : v3(0, 0, 0));
         b->quat[0] = (og_real)q.w;
         b->quat[1] = (og_real)q.x;
         b->quat[2] = (og_real)q.y;
@@ -691,7 +692,7 @@ og_status og_sim_init(og_sim *s, const og_model *model, const og_launch *launch,
     }
     s->dt = launch->time_step;
     s->gravity_surface = og_gravity(launch->latitude, 0);
-    air_prepare(s, (double)launch->altitude);
+    air_prepare(s, (og_num)launch->altitude);
     og_sim_refresh(s);
     return OG_OK;
 }
@@ -704,23 +705,23 @@ void og_sim_refresh(og_sim *s)
         return;
     s->k1_valid = 0;
     st = load_state(&s->branch[0]);
-    evaluate(s, 0, (double)s->time, &st, &d, &s->data);
+    evaluate(s, 0, (og_num)s->time, &st, &d, &s->data);
     s->data.time = s->time;
 }
 
 /* ==== stepping ====================================================================================== */
 
-static double next_scheduled(const og_sim *s)
+static og_num next_scheduled(const og_sim *s)
 {
-    double t = 1e300;
+    og_num t = OG_NUM_HUGE;
     int i;
     for (i = 0; i < s->pending_count; i++)
-        if ((double)s->pending[i].time < t)
-            t = (double)s->pending[i].time;
+        if ((og_num)s->pending[i].time < t)
+            t = (og_num)s->pending[i].time;
     for (i = 0; i < s->model->motor_count; i++)
         if (s->motor_ignited[i] && !s->motor_burnt[i]) {
             const og_motor *mo = s->model->motors[i].motor;
-            double tb = (double)s->motor_ignition_time[i] + (double)mo->time[mo->point_count - 1];
+            og_num tb = (og_num)s->motor_ignition_time[i] + (og_num)mo->time[mo->point_count - 1];
             if (tb < t)
                 t = tb;
         }
@@ -728,17 +729,17 @@ static double next_scheduled(const og_sim *s)
 }
 
 /* The step of figures-beyond-the-text.md, section 4.2.4. */
-static double choose_step(og_sim *s, const state *st, const deriv *d)
+static og_num choose_step(og_sim *s, const state *st, const deriv *d)
 {
-    double user = (double)s->launch->time_step, dt = user;
+    og_num user = (og_num)s->launch->time_step, dt = user;
     const og_branch *b = &s->branch[0];
     if (s->config.fixed_step)
         return user;
     if (b->six_dof && !b->on_rod) {
-        double lat = sqrt(st->w.y * st->w.y + st->w.z * st->w.z);
-        double roll = fabs(st->w.x), lat_acc = sqrt(d->dw.y * d->dw.y + d->dw.z * d->dw.z), roll_acc = fabs(d->dw.x);
-        if (lat > 1e-9 && (double)s->launch->max_angle_step / lat < dt)
-            dt = (double)s->launch->max_angle_step / lat;
+        og_num lat = og_sqrt(st->w.y * st->w.y + st->w.z * st->w.z);
+        og_num roll = og_fabs(st->w.x), lat_acc = og_sqrt(d->dw.y * d->dw.y + d->dw.z * d->dw.z), roll_acc = og_fabs(d->dw.x);
+        if (lat > 1e-9 && (og_num)s->launch->max_angle_step / lat < dt)
+            dt = (og_num)s->launch->max_angle_step / lat;
         if (roll > 1e-9 && 2.0 * 28.32 * DEG / roll < dt)
             dt = 2.0 * 28.32 * DEG / roll;
         /* the rates may change by at most 2 deg/s (roll) and 4 deg/s (pitch, yaw) in one step */
@@ -756,18 +757,18 @@ static double choose_step(og_sim *s, const state *st, const deriv *d)
         int k;
         for (k = 0; k < OG_MAX_STAGES; k++) {
             const og_branch *bk = &s->branch[k];
-            if (bk->active && !bk->six_dof && bk->stiffness > 0 && 1.0 / (double)bk->stiffness < dt)
-                dt = 1.0 / (double)bk->stiffness;
+            if (bk->active && !bk->six_dof && bk->stiffness > 0 && 1.0 / (og_num)bk->stiffness < dt)
+                dt = 1.0 / (og_num)bk->stiffness;
         }
     }
     if (b->on_rod && dt > user / 5.0)
         dt = user / 5.0;
-    if (dt > 1.5 * (double)s->dt && s->summary.steps > 0)
-        dt = 1.5 * (double)s->dt;
+    if (dt > 1.5 * (og_num)s->dt && s->summary.steps > 0)
+        dt = 1.5 * (og_num)s->dt;
     if (dt < user / 10.0)
         dt = user / 10.0;
-    if (s->config.max_step > 0 && dt > (double)s->config.max_step)
-        dt = (double)s->config.max_step;
+    if (s->config.max_step > 0 && dt > (og_num)s->config.max_step)
+        dt = (og_num)s->config.max_step;
     /* beyond the figures, and above their floor: no step longer than 2 / omega_n of the pitch
      * oscillation nor 2 / lambda of the roll damping or of the pitch and yaw damping, inside RK4's
      * stability limit (2.8). Without them a light upper stage flown with OpenRocket's 0.2 s steps
@@ -775,17 +776,17 @@ static double choose_step(og_sim *s, const state *st, const deriv *d)
      * tumbling (an unstable design whose only mass is its motor) has its pitch rate explode in one
      * step. */
     if (b->six_dof && !b->on_rod) {
-        if (s->pitch_omega2 > 0 && 2.0 / sqrt((double)s->pitch_omega2) < dt)
-            dt = 2.0 / sqrt((double)s->pitch_omega2);
-        if (s->roll_lambda > 0 && 2.0 / (double)s->roll_lambda < dt)
-            dt = 2.0 / (double)s->roll_lambda;
-        if (s->pitch_lambda > 0 && 2.0 / (double)s->pitch_lambda < dt)
-            dt = 2.0 / (double)s->pitch_lambda;
+        if (s->pitch_omega2 > 0 && 2.0 / og_sqrt((og_num)s->pitch_omega2) < dt)
+            dt = 2.0 / og_sqrt((og_num)s->pitch_omega2);
+        if (s->roll_lambda > 0 && 2.0 / (og_num)s->roll_lambda < dt)
+            dt = 2.0 / (og_num)s->roll_lambda;
+        if (s->pitch_lambda > 0 && 2.0 / (og_num)s->pitch_lambda < dt)
+            dt = 2.0 / (og_num)s->pitch_lambda;
     }
     return dt;
 }
 
-static state advance(const state *s0, const deriv *k, double h)
+static state advance(const state *s0, const deriv *k, og_num h)
 {
     state r;
     r.p = vadd(s0->p, vmul(k->v, h));
@@ -796,7 +797,7 @@ static state advance(const state *s0, const deriv *k, double h)
 }
 
 /* One RK4 step of branch bi over dt (eqs. 4.20-4.24). */
-static state rk4(og_sim *s, int bi, double t, const state *s0, const deriv *k1, double dt)
+static state rk4(og_sim *s, int bi, og_num t, const state *s0, const deriv *k1, og_num dt)
 {
     deriv k2, k3, k4;
     state y, out;
@@ -815,12 +816,12 @@ static state rk4(og_sim *s, int bi, double t, const state *s0, const deriv *k1, 
 }
 
 /* A state the flight can go on from: finite, and small enough that its squares (speeds, distances)
- * are finite too. 1e150 is far beyond any flight; a state past it has blown up (a degenerate design,
+ * are finite too. 1e30 is far beyond any flight; a state past it has blown up (a degenerate design,
  * such as a nose cone of 1e-300 m, can push a rocket there in one step) and would put infinities in
  * the summary. */
-static int sane(double v)
+static int sane(og_num v)
 {
-    return fabs(v) < 1e150; /* false for NaN */
+    return og_fabs(v) < OG_NUM_HUGE; /* false for NaN */
 }
 
 static int finite_state(const state *st)
@@ -831,7 +832,7 @@ static int finite_state(const state *st)
 }
 
 /* The figures of a step that go into the summary, finite in og_real (a float overflows long before a
- * double does). */
+ * og_num does). */
 static int finite_data(const og_flight_data *d)
 {
     return isfinite(d->altitude) && isfinite(d->total_velocity) && isfinite(d->total_acceleration) &&
@@ -847,13 +848,13 @@ static void record(og_sim *s)
         return;
     tr->samples[tr->count++] = s->data;
     if (tr->interval > 0)
-        tr->next = (og_real)((double)tr->next + (double)tr->interval);
+        tr->next = (og_real)((og_num)tr->next + (og_num)tr->interval);
 }
 
 int og_sim_step(og_sim *s, og_sim_event *out, int max)
 {
     int n = 0, bi, i;
-    double t, dt, tnext;
+    og_num t, dt, tnext;
     og_branch *b0;
     state st0;
     deriv k1;
@@ -862,7 +863,7 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
     if (!s || s->done)
         return 0;
     m = s->model;
-    t = (double)s->time;
+    t = (og_num)s->time;
     if (s->summary.steps == 0) {
         raise(s, OG_SIM_LAUNCH, 0, -1, out, max, &n);
         ignite_on(s, OG_EVENT_LAUNCH, 0, out, max, &n);
@@ -876,7 +877,7 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
     }
     b0 = &s->branch[0];
     st0 = load_state(b0);
-    air_prepare(s, st0.p.z + (double)s->launch->altitude);
+    air_prepare(s, st0.p.z + (og_num)s->launch->altitude);
     if (s->k1_valid && s->summary.steps > 0)
         load_deriv(s, &k1);
     else
@@ -886,8 +887,8 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
     tnext = next_scheduled(s);
     if (tnext > t + 1e-9 && tnext < t + dt)
         dt = tnext - t;
-    if (t + dt > (double)s->config.max_time)
-        dt = (double)s->config.max_time - t;
+    if (t + dt > (og_num)s->config.max_time)
+        dt = (og_num)s->config.max_time - t;
     if (dt < 1e-6)
         dt = 1e-6;
 
@@ -911,12 +912,12 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
             return OG_ERR_STATE;
         }
         if (b->on_rod) {
-            vec rod = v3((double)s->rod_dir[0], (double)s->rod_dir[1], (double)s->rod_dir[2]);
+            vec rod = v3((og_num)s->rod_dir[0], (og_num)s->rod_dir[1], (og_num)s->rod_dir[2]);
             if (vdot(s1.v, rod) > 0.0 && !b->lifted) {
                 b->lifted = 1;
                 raise(s, OG_SIM_LIFTOFF, bi, -1, out, max, &n);
             }
-            if (vdot(s1.p, rod) >= (double)s->launch->rod_length) {
+            if (vdot(s1.p, rod) >= (og_num)s->launch->rod_length) {
                 b->on_rod = 0;
                 s->summary.rod_velocity = (og_real)vlen(s1.v);
                 raise(s, OG_SIM_ROD_CLEARED, bi, -1, out, max, &n);
@@ -927,24 +928,24 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
         }
         /* apogee of the main flight, by the parabola through the last two velocities */
         if (bi == 0 && b->lifted && !b->descending && s1.v.z <= 0.0 && s0.v.z > 0.0) {
-            double f = s0.v.z / (s0.v.z - s1.v.z);
-            double t_ap = t + f * dt;
+            og_num f = s0.v.z / (s0.v.z - s1.v.z);
+            og_num t_ap = t + f * dt;
             /* with the velocity linear over the step, the height gained to the crossing is v0 f dt / 2 */
-            double z_ap = s0.p.z + 0.5 * s0.v.z * f * dt;
+            og_num z_ap = s0.p.z + 0.5 * s0.v.z * f * dt;
             if (z_ap < s1.p.z)
                 z_ap = s1.p.z;
             b->descending = 1;
-            s->summary.apogee = (og_real)(z_ap > (double)s->max_altitude_seen ? z_ap : (double)s->max_altitude_seen);
+            s->summary.apogee = (og_real)(z_ap > (og_num)s->max_altitude_seen ? z_ap : (og_num)s->max_altitude_seen);
             s->summary.apogee_time = (og_real)t_ap;
             store_state(b, &s1);
             s->time = (og_real)(t + dt);
             raise(s, OG_SIM_APOGEE, 0, -1, out, max, &n);
             if (s->last_burnout >= 0)
-                s->summary.optimum_delay = (og_real)(t_ap - (double)s->last_burnout);
+                s->summary.optimum_delay = (og_real)(t_ap - (og_num)s->last_burnout);
             deploy_on(s, OG_EVENT_APOGEE, -1, out, max, &n);
             s1 = load_state(b);
         }
-        if (bi == 0 && s1.p.z > (double)s->max_altitude_seen)
+        if (bi == 0 && s1.p.z > (og_num)s->max_altitude_seen)
             s->max_altitude_seen = (og_real)s1.p.z;
         /* deployment at an altitude on the way down */
         if (b->descending || (bi > 0 && s1.v.z < 0)) {
@@ -953,10 +954,10 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
                 const og_model_recovery *rv = &m->recovery[r];
                 if (s->deployed[r] || rv->deploy.event != OG_EVENT_ALTITUDE || branch_of_stage(s, rv->stage) != bi)
                     continue;
-                if (s1.p.z <= (double)rv->deploy.altitude && s0.p.z > (double)rv->deploy.altitude) {
+                if (s1.p.z <= (og_num)rv->deploy.altitude && s0.p.z > (og_num)rv->deploy.altitude) {
                     store_state(b, &s1);
                     if (rv->deploy.delay > 0)
-                        schedule(s, t + dt + (double)rv->deploy.delay, ACT_DEPLOY, r);
+                        schedule(s, t + dt + (og_num)rv->deploy.delay, ACT_DEPLOY, r);
                     else {
                         s->time = (og_real)(t + dt);
                         deploy(s, r, out, max, &n);
@@ -967,8 +968,8 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
         /* ground hit */
         if (b->lifted && s1.p.z <= 0.0 && s1.v.z < 0.0) {
             /* back to the moment of contact, linearly */
-            double f = s0.p.z / (s0.p.z - s1.p.z);
-            double th = t + f * dt;
+            og_num f = s0.p.z / (s0.p.z - s1.p.z);
+            og_num th = t + f * dt;
             vec vh = vadd(s0.v, vmul(vsub(s1.v, s0.v), f));
             s1.p = vadd(s0.p, vmul(vsub(s1.p, s0.p), f));
             s1.v = vh;
@@ -979,7 +980,7 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
                  * drifting with the wind, that is the descent rate) */
                 og_real we = 0, wn = 0;
                 og_wind_at(&s->wind, (og_real)th, 0, &we, &wn);
-                s->summary.ground_hit_velocity = (og_real)vlen(vsub(vh, v3((double)we, (double)wn, 0)));
+                s->summary.ground_hit_velocity = (og_real)vlen(vsub(vh, v3((og_num)we, (og_num)wn, 0)));
                 s->summary.flight_time = (og_real)th;
                 s->summary.landing_east = (og_real)s1.p.x;
                 s->summary.landing_north = (og_real)s1.p.y;
@@ -999,21 +1000,21 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
     for (i = 0; i < m->motor_count; i++) {
         const og_motor *mo = m->motors[i].motor;
         if (s->motor_ignited[i] && !s->motor_burnt[i] &&
-            (double)s->time >= (double)s->motor_ignition_time[i] + (double)mo->time[mo->point_count - 1] - 1e-9) {
+            (og_num)s->time >= (og_num)s->motor_ignition_time[i] + (og_num)mo->time[mo->point_count - 1] - 1e-9) {
             int stage = m->motors[i].stage;
             s->motor_burnt[i] = 1;
             raise(s, OG_SIM_BURNOUT, branch_of_stage(s, stage) < 0 ? 0 : branch_of_stage(s, stage), i, out, max, &n);
             if (stage == 0)
                 s->last_burnout = s->time;
             if (m->motors[i].ejection_delay >= 0)
-                schedule(s, (double)s->time + (double)m->motors[i].ejection_delay, ACT_EJECT, i);
+                schedule(s, (og_num)s->time + (og_num)m->motors[i].ejection_delay, ACT_EJECT, i);
             ignite_on(s, OG_EVENT_BURNOUT, stage, out, max, &n);
             separate_on(s, OG_EVENT_BURNOUT, stage, out, max, &n);
         }
     }
     for (i = 0; i < s->pending_count;) {
         og_pending p = s->pending[i];
-        if ((double)p.time > (double)s->time + 1e-9) {
+        if ((og_num)p.time > (og_num)s->time + 1e-9) {
             i++;
             continue;
         }
@@ -1031,7 +1032,7 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
     if (s->branch[0].active) {
         state sn = load_state(&s->branch[0]);
         deriv kn;
-        evaluate(s, 0, (double)s->time, &sn, &kn, &s->data);
+        evaluate(s, 0, (og_num)s->time, &sn, &kn, &s->data);
         s->data.time = s->time;
         s->data.time_step = (og_real)dt;
         if (!finite_data(&s->data)) {
@@ -1077,7 +1078,7 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
         }
         for (bi = 0; bi < OG_MAX_STAGES; bi++)
             any |= s->branch[bi].active;
-        if (!any || (double)s->time >= (double)s->config.max_time - 1e-9 || s->summary.steps >= s->config.max_steps ||
+        if (!any || (og_num)s->time >= (og_num)s->config.max_time - 1e-9 || s->summary.steps >= s->config.max_steps ||
             s->done) {
             if (!s->branch[0].active || s->done) {
                 /* flight over */
@@ -1138,7 +1139,7 @@ void og_sim_stop(og_sim *s)
 og_status og_sim_set_cant(og_model *m, uint16_t component, og_real cant)
 {
     int k, p, found = 0;
-    if (!m || !(fabs((double)cant) <= 15.0 * DEG + 1e-9))
+    if (!m || !(og_fabs((og_num)cant) <= 15.0 * DEG + 1e-9))
         return OG_ERR_RANGE;
     for (k = 0; k < m->stage_count; k++)
         for (p = 0; p < m->aero[k].part_count; p++)
@@ -1153,14 +1154,14 @@ void og_sim_sensors(og_sim *s, og_sensors *o)
 {
     const og_branch *b = &s->branch[0];
     og_air air;
-    og_atmosphere_at(&s->atmosphere, (og_real)((double)b->pos[2] + (double)s->launch->altitude), &air);
+    og_atmosphere_at(&s->atmosphere, (og_real)((og_num)b->pos[2] + (og_num)s->launch->altitude), &air);
     o->time = s->time;
-    o->pressure = (og_real)((double)air.pressure + (double)s->config.pressure_noise * (double)og_rng_gaussian(&s->noise));
+    o->pressure = (og_real)((og_num)air.pressure + (og_num)s->config.pressure_noise * (og_num)og_rng_gaussian(&s->noise));
     o->temperature = air.temperature;
-    o->accel[0] = (og_real)((double)s->specific_force[0] + (double)s->config.accel_noise * (double)og_rng_gaussian(&s->noise));
-    o->accel[1] = (og_real)((double)s->specific_force[1] + (double)s->config.accel_noise * (double)og_rng_gaussian(&s->noise));
-    o->accel[2] = (og_real)((double)s->specific_force[2] + (double)s->config.accel_noise * (double)og_rng_gaussian(&s->noise));
-    o->gyro[0] = (og_real)((double)b->omega[0] + (double)s->config.gyro_noise * (double)og_rng_gaussian(&s->noise));
-    o->gyro[1] = (og_real)((double)b->omega[1] + (double)s->config.gyro_noise * (double)og_rng_gaussian(&s->noise));
-    o->gyro[2] = (og_real)((double)b->omega[2] + (double)s->config.gyro_noise * (double)og_rng_gaussian(&s->noise));
+    o->accel[0] = (og_real)((og_num)s->specific_force[0] + (og_num)s->config.accel_noise * (og_num)og_rng_gaussian(&s->noise));
+    o->accel[1] = (og_real)((og_num)s->specific_force[1] + (og_num)s->config.accel_noise * (og_num)og_rng_gaussian(&s->noise));
+    o->accel[2] = (og_real)((og_num)s->specific_force[2] + (og_num)s->config.accel_noise * (og_num)og_rng_gaussian(&s->noise));
+    o->gyro[0] = (og_real)((og_num)b->omega[0] + (og_num)s->config.gyro_noise * (og_num)og_rng_gaussian(&s->noise));
+    o->gyro[1] = (og_real)((og_num)b->omega[1] + (og_num)s->config.gyro_noise * (og_num)og_rng_gaussian(&s->noise));
+    o->gyro[2] = (og_real)((og_num)b->omega[2] + (og_num)s->config.gyro_noise * (og_num)og_rng_gaussian(&s->noise));
 }

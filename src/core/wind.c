@@ -1,4 +1,5 @@
 /* Wind: average or multi-level, with pink-noise turbulence (section 4.1.2). */
+#include "num-priv.h"
 #include <math.h>
 #include "ogive/wind.h"
 
@@ -46,14 +47,14 @@ uint32_t og_rng_next(og_rng *g)
 
 og_real og_rng_uniform(og_rng *g)
 {
-    return (og_real)((double)(og_rng_next(g) >> 8) * (1.0 / 16777216.0));
+    return (og_real)((og_num)(og_rng_next(g) >> 8) * (1.0 / 16777216.0));
 }
 
 og_real og_rng_gaussian(og_rng *g)
 {
-    double u1 = ((double)(og_rng_next(g) >> 8) + 0.5) * (1.0 / 16777216.0);
-    double u2 = (double)(og_rng_next(g) >> 8) * (1.0 / 16777216.0);
-    return (og_real)(sqrt(-2.0 * log(u1)) * cos(2.0 * PI * u2));
+    og_num u1 = ((og_num)(og_rng_next(g) >> 8) + 0.5) * (1.0 / 16777216.0);
+    og_num u2 = (og_num)(og_rng_next(g) >> 8) * (1.0 / 16777216.0);
+    return (og_real)(og_sqrt(-2.0 * og_log(u1)) * og_cos(2.0 * PI * u2));
 }
 
 /* ==== turbulence ==================================================================================== */
@@ -65,7 +66,7 @@ og_real og_rng_gaussian(og_rng *g)
 /* Next normalised pink-noise sample (eq. 4.5, two poles, divided by its standard deviation). */
 static og_real next_sample(og_wind *w)
 {
-    double x = (double)og_rng_gaussian(&w->rng) - A1 * (double)w->x1 - A2 * (double)w->x2;
+    og_num x = (og_num)og_rng_gaussian(&w->rng) - A1 * (og_num)w->x1 - A2 * (og_num)w->x2;
     w->x2 = w->x1;
     w->x1 = (og_real)x;
     return (og_real)(x / OG_WIND_NOISE_STD);
@@ -84,8 +85,8 @@ void og_wind_init(og_wind *w, const og_launch *launch, uint32_t seed)
     w->sample_a = next_sample(w);
     w->sample_b = next_sample(w);
     w->ground_altitude = launch ? launch->altitude : 0;
-    w->dir_sin = launch ? (og_real)sin((double)launch->wind_direction) : 0;
-    w->dir_cos = launch ? (og_real)cos((double)launch->wind_direction) : 1;
+    w->dir_sin = launch ? (og_real)og_sin((og_num)launch->wind_direction) : 0;
+    w->dir_cos = launch ? (og_real)og_cos((og_num)launch->wind_direction) : 1;
 }
 
 void og_wind_profile(const og_launch *l, og_real altitude, og_real *speed, og_real *direction, og_real *std_dev)
@@ -93,7 +94,7 @@ void og_wind_profile(const og_launch *l, og_real altitude, og_real *speed, og_re
     if (l->wind_model == OG_WIND_MULTILEVEL && l->wind_level_count > 0) {
         int i = 0, n = l->wind_level_count;
         const og_wind_level *a, *b;
-        double f;
+        og_num f;
         if (altitude <= l->wind_levels[0].altitude || n == 1) {
             a = &l->wind_levels[0];
             *speed = a->speed;
@@ -112,59 +113,59 @@ void og_wind_profile(const og_launch *l, og_real altitude, og_real *speed, og_re
             i++;
         a = &l->wind_levels[i];
         b = &l->wind_levels[i + 1];
-        f = ((double)altitude - (double)a->altitude) / ((double)b->altitude - (double)a->altitude);
-        *speed = (og_real)((double)a->speed + f * ((double)b->speed - (double)a->speed));
+        f = ((og_num)altitude - (og_num)a->altitude) / ((og_num)b->altitude - (og_num)a->altitude);
+        *speed = (og_real)((og_num)a->speed + f * ((og_num)b->speed - (og_num)a->speed));
         {
             /* direction along the shorter way round; fmod, not a loop of 2 pi steps, which would never
              * end for a direction so large that subtracting 2 pi leaves it as it was */
-            double d = fmod((double)b->direction - (double)a->direction, 2 * PI);
+            og_num d = og_fmod((og_num)b->direction - (og_num)a->direction, 2 * PI);
             if (d > PI)
                 d -= 2 * PI;
             else if (d < -PI)
                 d += 2 * PI;
-            *direction = (og_real)((double)a->direction + f * d);
+            *direction = (og_real)((og_num)a->direction + f * d);
         }
-        *std_dev = (og_real)((double)a->standard_deviation +
-                             f * ((double)b->standard_deviation - (double)a->standard_deviation));
+        *std_dev = (og_real)((og_num)a->standard_deviation +
+                             f * ((og_num)b->standard_deviation - (og_num)a->standard_deviation));
         return;
     }
     *speed = l->wind_speed;
     *direction = l->wind_direction;
-    *std_dev = (og_real)((double)l->wind_speed * (double)l->wind_turbulence); /* eq. 4.7 */
+    *std_dev = (og_real)((og_num)l->wind_speed * (og_num)l->wind_turbulence); /* eq. 4.7 */
 }
 
 void og_wind_at(og_wind *w, og_real t, og_real altitude, og_real *east, og_real *north)
 {
     og_real speed, dir, sd;
-    double pos, frac, turb, u;
+    og_num pos, frac, turb, u;
     long n;
     if (!w->launch) {
         *east = *north = 0;
         return;
     }
     og_wind_profile(w->launch, altitude, &speed, &dir, &sd);
-    pos = (double)t * OG_WIND_RATE;
+    pos = (og_num)t * OG_WIND_RATE;
     if (pos < 0.0)
         pos = 0.0;
-    n = (long)floor(pos);
+    n = (long)og_floor(pos);
     while (w->index < n) {
         w->sample_a = w->sample_b;
         w->sample_b = next_sample(w);
         w->index++;
     }
-    frac = pos - (double)w->index;
+    frac = pos - (og_num)w->index;
     if (frac > 1.0)
         frac = 1.0; /* a call back in time within the window is clamped, never re-generated */
     if (frac < 0.0)
         frac = 0.0;
-    turb = (double)w->sample_a + frac * ((double)w->sample_b - (double)w->sample_a);
-    u = (double)speed + (double)sd * turb;
+    turb = (og_num)w->sample_a + frac * ((og_num)w->sample_b - (og_num)w->sample_a);
+    u = (og_num)speed + (og_num)sd * turb;
     /* blowing from `dir`: towards dir + 180 deg */
     if (w->launch->wind_model == OG_WIND_AVERAGE || w->launch->wind_level_count == 0) {
-        *east = (og_real)(-u * (double)w->dir_sin);
-        *north = (og_real)(-u * (double)w->dir_cos);
+        *east = (og_real)(-u * (og_num)w->dir_sin);
+        *north = (og_real)(-u * (og_num)w->dir_cos);
     } else {
-        *east = (og_real)(-u * sin((double)dir));
-        *north = (og_real)(-u * cos((double)dir));
+        *east = (og_real)(-u * og_sin((og_num)dir));
+        *north = (og_real)(-u * og_cos((og_num)dir));
     }
 }

@@ -97,6 +97,7 @@ static og_status end_motor(eng_parser *ps)
     }
     if (og_motor_finish(m, ps->err) != OG_OK)
         return fail(ps, ps->header_line);
+    og_motor_digest(m, m->digest);
     st = ps->sink ? ps->sink(ps->user, m, ps->header_line, ps->err) : OG_OK;
     if (st != OG_OK)
         return st;

@@ -240,6 +240,7 @@ static og_status read_engine(rse_parser *ps, const xmlNode *engine)
     }
     if (og_motor_finish(m, ps->err) != OG_OK)
         return fail(ps, line);
+    og_motor_digest(m, m->digest);
     if (ps->sink && (st = ps->sink(ps->user, m, line, ps->err)) != OG_OK)
         return st;
     ps->motors++;
