@@ -351,19 +351,33 @@ static og_mass_props apply_override(const og_rocket *r, const og_layout *lay, ui
 
 /* ==== the whole design ============================================================================== */
 
-static og_mass_props subtree_props(const og_rocket *r, const og_layout *lay, og_mass_table *t, uint16_t k,
-                                   int depth)
+/* Every subtree's sum, its overrides applied, in post-order without recursion (the stack stays
+ * bounded whatever the tree's depth): each component starts from its own props and takes in its
+ * children's sums in order, as soon as each is complete. */
+static void subtree_props(const og_rocket *r, const og_layout *lay, og_mass_table *t)
 {
-    const og_component *c = &r->components[k];
-    og_mass_props p = t->own[k];
-    uint16_t q;
-    if (depth > OG_MAX_COMPONENTS)
-        return p;
-    for (q = c->first_child; q != OG_NONE; q = r->components[q].next_sibling)
-        p = og_mass_combine(p, subtree_props(r, lay, t, q, depth + 1));
-    p = apply_override(r, lay, k, p, 0);
-    t->subtree[k] = p;
-    return p;
+    uint16_t k = OG_ROOT, q;
+    long steps = 0;
+    t->subtree[k] = t->own[k];
+    for (;;) {
+        while ((q = r->components[k].first_child) != OG_NONE && steps++ < 2L * OG_MAX_COMPONENTS) {
+            k = q;
+            t->subtree[k] = t->own[k];
+        }
+        for (;;) {
+            uint16_t up = r->components[k].parent;
+            t->subtree[k] = apply_override(r, lay, k, t->subtree[k], 0);
+            if (k == OG_ROOT || up == OG_NONE || steps++ > 2L * OG_MAX_COMPONENTS)
+                return;
+            t->subtree[up] = og_mass_combine(t->subtree[up], t->subtree[k]);
+            if ((q = r->components[k].next_sibling) != OG_NONE) {
+                k = q;
+                t->subtree[k] = t->own[k];
+                break;
+            }
+            k = up;
+        }
+    }
 }
 
 og_status og_mass_compute(const og_rocket *rocket, const og_layout *layout, og_mass_table *table, og_error *err)
@@ -376,7 +390,7 @@ og_status og_mass_compute(const og_rocket *rocket, const og_layout *layout, og_m
     for (k = OG_ROOT; k != OG_NONE; k = og_rocket_next(rocket, k, NULL)) {
         table->own[k] = apply_override(rocket, layout, k, component_props(rocket, layout, k, 0.0), 1);
     }
-    (void)subtree_props(rocket, layout, table, OG_ROOT, 0);
+    subtree_props(rocket, layout, table);
     /* finite sizes and densities can still make an infinite mass (a density of 1.8e308 kg/m^3), and
      * its CG 0/0: name the component whose own mass is not finite, else the subtree whose sum is not */
     {
