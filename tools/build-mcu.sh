@@ -1,31 +1,82 @@
 #!/bin/sh
-# Links the core into a bare-metal Cortex-M4F image (tools/mcu: 256 KB flash, 64 KB RAM, no OS, newlib's
-# libm) that builds the bundled design and flies it, in the double and the float build, with the small
-# configuration of tools/mcu/small_config.h (the default limits do not fit 64 KB of RAM yet). Fails if
-# the image links a heap or stdio symbol; prints .text, .data, .bss, the largest stack frame and the
-# sizes of the design, model and flight state.
+# The core on a Cortex-M4F (arm-none-eabi-gcc -mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard -Os),
+# and the footprint targets, enforced:
+#   - the float core (every object of src/core, default limits) under 64 KiB of .text;
+#   - sizeof(og_rocket) + sizeof(og_model) + sizeof(og_sim) of the float build under 32 KiB with the
+#     default limits and under 8 KiB with tools/mcu/small_config.h (24 components, 32 curve points);
+#   - a bare-metal image (tools/mcu: 256 KB flash, 64 KB RAM, newlib's libm, no OS) that builds the
+#     bundled design and flies it, linking no heap or stdio symbol, with a worst stack depth over its
+#     whole call graph (tools/stack-depth.py) under 4 KiB in the float build.
+# The double build's figures are printed beside them, not held to the targets.
 #   usage: tools/build-mcu.sh OUTDIR
 set -eu
 cd "$(dirname "$0")/.."
 out=${1:-build-mcu}
 mkdir -p "$out"
+root=$(pwd)
 status=0
+cflags="-mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -Os -std=c99 -ffunction-sections -fdata-sections
+        -Wall -Wextra -Werror -I$root/include"
+fail() { echo "FAIL: $*"; status=1; }
+real_flags() { # float|double
+    if [ "$1" = float ]; then echo "-DOG_REAL_FLOAT -fsingle-precision-constant -Wdouble-promotion"; fi
+}
+config_flags() { # small|default
+    if [ "$1" = small ]; then echo "-DOG_CONFIG=$root/tools/mcu/small_config.h"; fi
+}
+
 for real in float double; do
-    extra="-DOG_CONFIG=$(pwd)/tools/mcu/small_config.h"
-    [ $real = float ] && extra="$extra -DOG_REAL_FLOAT -fsingle-precision-constant -Wdouble-promotion"
-    elf=$out/ogive-mcu-$real.elf
-    ( cd "$out" && arm-none-eabi-gcc -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -Os -std=c99 \
-        -ffunction-sections -fdata-sections -fstack-usage -Wall -Wextra -Werror -I"$OLDPWD/include" $extra \
-        "$OLDPWD"/src/core/*.c "$OLDPWD"/tools/mcu/main.c -o "ogive-mcu-$real.elf" -T "$OLDPWD/tools/mcu/cortex-m4f.ld" \
-        -nostartfiles -Wl,--gc-sections --specs=nano.specs -lm -Wl,-Map="ogive-mcu-$real.map" ) || { status=1; continue; }
-    bad=$(arm-none-eabi-nm "$elf" | awk '{print $NF}' | grep -xE 'malloc|_malloc_r|calloc|realloc|free|_free_r|printf|_printf_r|puts|fopen|_sbrk|_write|_read' || true)
-    if [ -n "$bad" ]; then
-        echo "FAIL: the $real image links heap or stdio symbols: $bad"
-        status=1
-    fi
-    stack=$(cat "$out"/*.su 2>/dev/null | sort -t'	' -k2 -n | tail -1 | awk -F'\t' '{print $2 " bytes in " $1}')
-    arm-none-eabi-size "$elf" | tail -1 | awk -v r=$real -v s="$stack" \
-        '{printf "mcu image (%s, small config): .text %d, .data %d, .bss %d bytes; largest stack frame %s\n", r, $1, $2, $3, s}'
-    rm -f "$out"/*.su
+    # the core's flash: every object, default limits
+    rm -rf "$out/core-$real" && mkdir -p "$out/core-$real"
+    for f in src/core/*.c; do
+        # shellcheck disable=SC2046
+        arm-none-eabi-gcc $cflags $(real_flags $real) -c "$f" -o "$out/core-$real/$(basename "$f" .c).o" || status=1
+    done
+    text=$(arm-none-eabi-size -t "$out"/core-$real/*.o | tail -1 | awk '{print $1}')
+    echo "core ($real, -Os, every object): .text $text bytes"
+    [ $real = double ] || [ "$text" -le 65536 ] || fail "the float core's .text is $text bytes, more than 64 KiB"
+
+    for cfg in default small; do
+        # sizeof as the target lays the structs out
+        # shellcheck disable=SC2046
+        arm-none-eabi-gcc $cflags $(real_flags $real) $(config_flags $cfg) -fno-common -c tools/mcu/sizes.c \
+            -o "$out/sizes-$real-$cfg.o" || { status=1; continue; }
+        sz() { printf '%d' "0x$(arm-none-eabi-nm -S "$out/sizes-$real-$cfg.o" | awk -v n="og_sizeof_$1" '$4 == n {print $2}')"; }
+        r=$(sz rocket); m=$(sz model); s=$(sz sim)
+        total=$((r + m + s))
+        echo "sizeof ($real, $cfg limits): og_rocket $r + og_model $m + og_sim $s = $total bytes" \
+             "(og_motor $(sz motor), og_launch $(sz launch))"
+        if [ $real = float ]; then
+            limit=32768
+            [ $cfg = small ] && limit=8192
+            [ $total -lt $limit ] || fail "design + model + flight state ($real, $cfg limits) is $total bytes, not under $limit"
+        fi
+
+        # the bare-metal image; double with the default limits does not fit 64 KB of RAM, so it is left out
+        [ $real = double ] && [ $cfg = default ] && [ $total -gt 40000 ] && continue
+        elf=$out/ogive-mcu-$real-$cfg.elf
+        rm -f "$out"/*.su
+        # shellcheck disable=SC2046
+        ( cd "$out" && arm-none-eabi-gcc $cflags $(real_flags $real) $(config_flags $cfg) -fstack-usage \
+            "$root"/src/core/*.c "$root"/tools/mcu/main.c -o "$(basename "$elf")" -T "$root/tools/mcu/cortex-m4f.ld" \
+            -nostartfiles -Wl,--gc-sections --specs=nano.specs -lm -Wl,-Map="$(basename "$elf" .elf).map" ) ||
+            { fail "the $real image ($cfg limits) does not link"; continue; }
+        bad=$(arm-none-eabi-nm "$elf" | awk '{print $NF}' |
+              grep -xE 'malloc|_malloc_r|calloc|realloc|free|_free_r|printf|_printf_r|puts|fopen|_sbrk|_write|_read' || true)
+        [ -z "$bad" ] || fail "the $real image ($cfg limits) links heap or stdio symbols: $bad"
+        arm-none-eabi-size "$elf" | tail -1 | awk -v r=$real -v c=$cfg \
+            '{printf "image (%s, %s limits): .text %d, .data %d, .bss %d bytes\n", r, c, $1, $2, $3}'
+        # the nose-drag models recurse once by construction (the fineness-3 cone they blend with is a
+        # direct model, which does not recurse): a bound of 2
+        if ! depth=$(python3 tools/stack-depth.py "$elf" --recursion 2 | sed -n '1,2p'); then
+            echo "$depth"
+            fail "the $real image ($cfg limits): stack depth not computed"
+            continue
+        fi
+        echo "  $depth" | sed '2s/^/  /'
+        bytes=$(echo "$depth" | sed -n 's/^worst stack depth from [a-z_]*: \([0-9]*\) bytes.*/\1/p')
+        [ $real = double ] || [ "$bytes" -lt 4096 ] || fail "the $real image ($cfg limits) needs $bytes bytes of stack"
+    done
 done
+rm -f "$out"/*.su
 exit $status
