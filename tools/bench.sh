@@ -38,3 +38,8 @@ for real in double float; do
         fi
     done
 done
+# loading: every reference design, and every reference motor (both thrustcurve sets)
+ninja -C build-bench-double tools/ogive-bench-load >/dev/null
+echo "load (double, release):"
+build-bench-double/tools/ogive-bench-load "$shared"/designs/*.ork "$shared"/motors/thrustcurve-2010 \
+    "$shared"/motors/thrustcurve-2015 | sed 's/^/  /'

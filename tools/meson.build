@@ -34,9 +34,10 @@ if io_enabled
        should_fail: true)
 endif
 
-# Motor database load time: ogive-bench-motors DIR... (not a test; see docs/motors.md for figures).
+# Load time of designs and motor directories: ogive-bench-load PATH... (not a test; tools/bench.sh runs
+# it on the reference set, docs/motors.md gives figures).
 if io_enabled
-  executable('ogive-bench-motors', files('bench-motors.c'),
+  executable('ogive-bench-load', files('bench-load.c'),
     dependencies: [ogive_dep],
     c_args: ['-D_POSIX_C_SOURCE=200809L'],
     install: false)
