@@ -17,12 +17,17 @@ core_warnings = cc.get_supported_arguments([
 # The float build computes in single precision throughout (src/core/num-priv.h): gcc's
 # -fsingle-precision-constant makes a literal such as 0.5 a float there, and -Wdouble-promotion catches
 # any double that is left. A compiler without that flag (clang) still builds it, promoting such
-# expressions to double, so it does not get the warning.
+# expressions to double and back (so it gets neither -Wdouble-promotion nor clang's
+# -Wimplicit-float-conversion, which would flag every such literal).
 core_float_args = []
 if get_option('real') == 'float'
   core_float_args = cc.get_supported_arguments(['-fsingle-precision-constant'])
+  if core_float_args.length() == 0
+    core_float_args = cc.get_supported_arguments(['-Wno-implicit-float-conversion'])
+    core_warnings = []
+  endif
 endif
-if get_option('real') == 'double' or core_float_args.length() == 0
+if get_option('real') == 'double' or core_warnings.length() == 0
   core_warnings = cc.get_supported_arguments([
     '-Wconversion', '-Wcast-qual', '-Wundef', '-Wmissing-prototypes', '-Wshadow',
     '-Wstrict-prototypes', '-Wno-sign-conversion'])

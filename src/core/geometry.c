@@ -408,7 +408,7 @@ og_status og_fin_geometry_compute(og_kind kind, const og_fins *f, og_fin_geometr
              * og_sqrt(1 - y^2/s^2)): with k = cr / 2s it integrates to pi/2 - F(k), F(k) =
              * og_atan(og_sqrt(1-k^2)/k)/og_sqrt(1-k^2) (k < 1), 1 (k = 1), og_atanh(og_sqrt(k^2-1)/k)/og_sqrt(k^2-1) (k > 1) */
             og_num k = 0.5 * cr / s, F;
-            if (og_fabs(k - 1.0) < 1e-9)
+            if (og_fabs(k - (og_num)1) < (og_num)1e-9)
                 F = 1.0;
             else if (k < 1.0)
                 F = og_atan(og_sqrt(1.0 - k * k) / k) / og_sqrt(1.0 - k * k);
