@@ -148,8 +148,8 @@ typedef struct og_aero_protrusion {
  * Kept in double in the float build too, so that a breakdown recomputes the very values the stacks'
  * summed tables were made of. */
 typedef struct og_aero_table {
-    double fineness;        /* length / (2 |r_aft - r_fore|) */
-    double sin_phi;         /* joint angle at the aft end */
+    og_real fineness;       /* length / (2 |r_aft - r_fore|) */
+    og_real sin_phi;        /* joint angle at the aft end */
     og_real parameter;      /* the shape parameter */
     uint8_t shape;          /* og_shape */
 } og_aero_table;

@@ -2,6 +2,7 @@
  * condition. Everything here is in og_real and uses only what og_aero_compile prepared (and the constant
  * Mach tables of aero-tables.c). Part values are ratios to the parts' reference; the stack's scale
  * factors (exactly 1 for the stack the parts were compiled for) carry them to its own. */
+#include "num-priv.h"
 #include <math.h>
 #include <string.h>
 #include "aero-priv.h"
@@ -10,12 +11,12 @@
 
 og_real og_aero_stagnation_cd(og_real mach)
 {
-    return (og_real)aero_stagnation_cd((double)mach);
+    return (og_real)aero_stagnation_cd((og_num)mach);
 }
 
 og_real og_aero_base_cd(og_real mach)
 {
-    return (og_real)aero_base_cd((double)mach);
+    return (og_real)aero_base_cd((og_num)mach);
 }
 
 /* eqs. 3.78-3.84 with the linear blend over Mach 0.9-1.1 (figures-beyond-the-text.md). The turbulent
@@ -23,12 +24,12 @@ og_real og_aero_base_cd(og_real mach)
  * the text after eq. 3.84 asks, which keeps Cf continuous where the switch of eq. 3.81 would jump. */
 og_real og_aero_skin_friction(og_real reynolds, og_real mach, og_real roughness, og_real length)
 {
-    double re = (double)reynolds, m = (double)mach, cf, c1, c2, r1, r2, cturb, crough, rough = 0.0;
+    og_num re = (og_num)reynolds, m = (og_num)mach, cf, c1, c2, r1, r2, cturb, crough, rough = 0.0;
     if (m < 0.0)
         m = 0.0;
-    cf = re < 1e4 ? 1.48e-2 : 1.0 / ((1.50 * log(re) - 5.6) * (1.50 * log(re) - 5.6)); /* eqs. 3.81, 3.78 */
+    cf = re < 1e4 ? 1.48e-2 : 1.0 / ((1.50 * og_log(re) - 5.6) * (1.50 * og_log(re) - 5.6)); /* eqs. 3.81, 3.78 */
     c1 = 1.0 - 0.1 * m * m;                  /* eq. 3.82 */
-    c2 = pow(1.0 + 0.15 * m * m, -0.58);     /* eq. 3.83 */
+    c2 = og_pow(1.0 + 0.15 * m * m, -0.58);     /* eq. 3.83 */
     r1 = c1;
     r2 = 1.0 / (1.0 + 0.18 * m * m);         /* eq. 3.84 */
     if (m < 0.9) {
@@ -42,7 +43,7 @@ og_real og_aero_skin_friction(og_real reynolds, og_real mach, og_real roughness,
         crough = (r1 * (1.1 - m) + r2 * (m - 0.9)) / 0.2;
     }
     if (roughness > 0 && length > 0)
-        rough = 0.032 * pow((double)roughness / (double)length, 0.2) * crough; /* eq. 3.80 */
+        rough = 0.032 * og_pow((og_num)roughness / (og_num)length, 0.2) * crough; /* eq. 3.80 */
     cf *= cturb;
     return (og_real)(cf > rough ? cf : rough);
 }
@@ -90,7 +91,7 @@ typedef struct shared {
     og_real beta2;        /* 1 - M^2 (subsonic) */
     og_real k1, k2, k3;   /* eqs. 3.42-3.44 at M (supersonic) */
     og_real tr;           /* transonic: M - 0.9 */
-    og_real cp_rb;        /* M >= 2: sqrt(M^2 - 1) */
+    og_real cp_rb;        /* M >= 2: og_sqrt(M^2 - 1) */
     og_real cna0;         /* eq. 3.38, 2 pi / beta, for the subsonic roll damping */
     const og_real *b15;   /* K1..K3 and slopes at M 1.5 */
 } shared;
@@ -118,8 +119,8 @@ static void shared_init(shared *s, og_real mach, og_real aoa, int rolling)
         s->tr = M - RC(AERO_CNA_SUBSONIC);
         s->cna0 = RC(2.0 * AERO_PI / 0.43588989435406736); /* at M 0.9 */
     } else {
-        double k1, k2, k3;
-        aero_busemann((double)M, &k1, &k2, &k3);
+        og_num k1, k2, k3;
+        aero_busemann((og_num)M, &k1, &k2, &k3);
         s->regime = 2;
         s->k1 = (og_real)k1;
         s->k2 = (og_real)k2;
@@ -210,7 +211,7 @@ static og_real fin_roll_forcing(const og_aero_fin *p, const shared *s, og_real c
 /* What one condition gives every part: the angle functions and the Mach functions of the drag. */
 typedef struct percall {
     og_real mach, aoa, vr;  /* vr: airspeed, at least 1 m/s (the rate terms) */
-    og_real sinc;           /* sin(a)/a of eq. 3.19 */
+    og_real sinc;           /* og_sin(a)/a of eq. 3.19 */
     og_real lift_k;         /* sin^2(a)/a of eq. 3.26 */
     og_real stag, base, round_le; /* eqs. B.2, 3.94, 3.89 */
     og_real cf_t, rcomp;    /* turbulent Cf with compressibility; roughness-limit correction */
@@ -379,7 +380,7 @@ static void body_drag(const og_aero_stack *m, const og_aero_parts *P, const og_a
         og_real v[2];
         int j;
         for (j = 0; j < 2; j++)
-            v[j] = (og_real)og_aero_nose_cd((og_shape)t->shape, (double)t->parameter, t->fineness, t->sin_phi,
+            v[j] = (og_real)og_aero_nose_cd((og_shape)t->shape, (og_num)t->parameter, t->fineness, t->sin_phi,
                                             aero_grid_mach(q->gi + j));
         o->pr += p->table_area * aero_lerp(v, 0, q->t) * m->scale_area;
     }
@@ -595,7 +596,7 @@ og_status og_aero_equilibrium_roll_stack(const og_aero_stack *m, const og_aero_p
 {
     shared s;
     og_real M = c->mach > 0 ? c->mach : 0, a = c->aoa > 0 ? c->aoa : 0, v = R_FABS(c->velocity);
-    double forcing = 0, lo = 0, hi, flo, fhi;
+    og_num forcing = 0, lo = 0, hi, flo, fhi;
     int i, iter;
 
     if (!frequency)
@@ -608,7 +609,7 @@ og_status og_aero_equilibrium_roll_stack(const og_aero_stack *m, const og_aero_p
     shared_init(&s, M, a, 1);
     for (i = 0; i < m->fin_count; i++)
         if (P->fins[i].type == OG_AERO_PART_FINS)
-            forcing += (double)(fin_roll_forcing(&P->fins[i], &s, fin_cna1(&P->fins[i], &s)) * m->scale_moment);
+            forcing += (og_num)(fin_roll_forcing(&P->fins[i], &s, fin_cna1(&P->fins[i], &s)) * m->scale_moment);
     if (forcing == 0.0)
         return OG_ERR_RANGE;
 
@@ -616,10 +617,10 @@ og_status og_aero_equilibrium_roll_stack(const og_aero_stack *m, const og_aero_p
      * stall limit, as eqs. 3.73-3.74 have none): bracket its root, then bisect */
 #define DAMPING(w, out)                                                                                     \
     do {                                                                                                    \
-        double sum_ = 0;                                                                                    \
+        og_num sum_ = 0;                                                                                    \
         int j_;                                                                                             \
         for (j_ = 0; j_ < m->fin_count; j_++)                                                               \
-            sum_ += (double)(fin_roll_damping(&P->fins[j_], &s, (og_real)(w)) * m->scale_moment);            \
+            sum_ += (og_num)(fin_roll_damping(&P->fins[j_], &s, (og_real)(w)) * m->scale_moment);            \
         (out) = sum_ - forcing;                                                                             \
     } while (0)
     hi = forcing > 0 ? 1e-3 : -1e-3;
@@ -634,7 +635,7 @@ og_status og_aero_equilibrium_roll_stack(const og_aero_stack *m, const og_aero_p
     if ((fhi > 0) == (flo > 0))
         return OG_ERR_RANGE;
     for (iter = 0; iter < 200; iter++) {
-        double mid = 0.5 * (lo + hi), fm;
+        og_num mid = 0.5 * (lo + hi), fm;
         DAMPING(mid, fm);
         if ((fm > 0) == (flo > 0)) {
             lo = mid;
@@ -642,10 +643,10 @@ og_status og_aero_equilibrium_roll_stack(const og_aero_stack *m, const og_aero_p
         } else {
             hi = mid;
         }
-        if (fabs(hi - lo) <= 1e-12 * fabs(hi))
+        if (og_fabs(hi - lo) <= 1e-12 * og_fabs(hi))
             break;
     }
 #undef DAMPING
-    *frequency = (og_real)(0.5 * (lo + hi) * (double)v / (2.0 * AERO_PI));
+    *frequency = (og_real)(0.5 * (lo + hi) * (og_num)v / (2.0 * AERO_PI));
     return OG_OK;
 }
