@@ -15,13 +15,16 @@ extern "C" {
  * Cortex-M). */
 typedef struct og_rng {
     uint32_t s[4];
+    og_real spare;       /* the second normal of the last pair */
+    int has_spare;
 } og_rng;
 
 OG_EXPORT void og_rng_seed(og_rng *rng, uint32_t seed);
 OG_EXPORT uint32_t og_rng_next(og_rng *rng);
 /* Uniform in [0, 1). */
 OG_EXPORT og_real og_rng_uniform(og_rng *rng);
-/* Standard normal (Box-Muller). */
+/* Standard normal (Marsaglia's polar method: a pair from each accepted point of the unit disc, no
+ * trigonometry; the second of the pair is returned by the next call). */
 OG_EXPORT og_real og_rng_gaussian(og_rng *rng);
 
 #define OG_WIND_RATE 20 /* Hz: turbulence samples per second (section 4.1.2) */

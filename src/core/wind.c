@@ -29,6 +29,8 @@ void og_rng_seed(og_rng *g, uint32_t seed)
         g->s[i] = splitmix(&z);
     if (!(g->s[0] | g->s[1] | g->s[2] | g->s[3]))
         g->s[0] = 1;
+    g->spare = 0;
+    g->has_spare = 0;
 }
 
 uint32_t og_rng_next(og_rng *g)
@@ -52,9 +54,20 @@ og_real og_rng_uniform(og_rng *g)
 
 og_real og_rng_gaussian(og_rng *g)
 {
-    og_num u1 = ((og_num)(og_rng_next(g) >> 8) + 0.5) * (1.0 / 16777216.0);
-    og_num u2 = (og_num)(og_rng_next(g) >> 8) * (1.0 / 16777216.0);
-    return (og_real)(og_sqrt(-2.0 * og_log(u1)) * og_cos(2.0 * PI * u2));
+    og_num u, v, r2, k;
+    if (g->has_spare) {
+        g->has_spare = 0;
+        return g->spare;
+    }
+    do { /* a point uniform in the unit disc, centre excluded: 4 in pi of the square's are */
+        u = ((og_num)(og_rng_next(g) >> 8) + 0.5) * (2.0 / 16777216.0) - 1.0;
+        v = ((og_num)(og_rng_next(g) >> 8) + 0.5) * (2.0 / 16777216.0) - 1.0;
+        r2 = u * u + v * v;
+    } while (r2 >= 1.0);
+    k = og_sqrt(-2.0 * og_log(r2) / r2);
+    g->spare = (og_real)(v * k);
+    g->has_spare = 1;
+    return (og_real)(u * k);
 }
 
 /* ==== turbulence ==================================================================================== */
