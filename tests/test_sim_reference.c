@@ -18,6 +18,8 @@ static og_sim sim;
 /* The double build's apogee of every reference flight, kept in tests/golden/reference-apogees.csv
  * (regenerated on purpose with OGIVE_REGENERATE_GOLDEN=1): the float build must land within 0.5 %. */
 #define APOGEES OG_SOURCE_DIR "/tests/golden/reference-apogees.csv"
+#define SEEDS 8        /* flights per reference simulation, seeds 1..SEEDS */
+#define SD_WIDTH 2.0   /* tolerance widening for the turbulence of OpenRocket's single flight, in SD */
 static FILE *apogee_out;
 static struct {
     char key[96];
@@ -116,8 +118,10 @@ static void test_reference_flights(void **state)
     assert_int_equal(og_motordb_add_dir(db2010, dir, &files, &err), OG_OK);
     snprintf(dir, sizeof dir, "%s/reference/motors/thrustcurve-2015", shared);
     assert_int_equal(og_motordb_add_dir(db2015, dir, &files, &err), OG_OK);
-    print_message("%-40s %-3s %9s %9s %7s %7s %7s %7s %7s\n", "design", "sim", "apogee", "OR", "apo%", "vmax%",
-                  "tapo%", "tflt%", "vhit%");
+    print_message("mean of %d flights (seeds 1..%d) against OpenRocket's one; +-: the apogee tolerance's widening "
+                  "for turbulence (%g standard deviations)\n", SEEDS, SEEDS, SD_WIDTH);
+    print_message("%-40s %-3s %9s %9s %7s %7s %7s %7s %7s %6s\n", "design", "sim", "apogee", "OR", "apo%", "vmax%",
+                  "tapo%", "tflt%", "vhit%", "+-");
     if (getenv("OGIVE_REGENERATE_GOLDEN") && !OG_REAL_IS_FLOAT) {
         apogee_out = fopen(APOGEES, "w");
         assert_non_null(apogee_out);
@@ -135,7 +139,7 @@ static void test_reference_flights(void **state)
             const og_motor *motors[OG_MAX_MOUNTS];
             og_sim_config cfg;
             const char *why = excuse(designs[d], i + 1);
-            double a, v, ta, tf, vh;
+            double a, v, ta, tf, vh, mean_f[5], widen[5], apogee1 = 0;
             int ok;
             if (og_motordb_resolve(v1 ? db2010 : db2015, og_ork_rocket(o), s->config, motors, NULL, 0, &err) != OG_OK) {
                 print_message("%-40s %-3d skipped: %s\n", designs[d], i + 1, err.message);
@@ -143,24 +147,51 @@ static void test_reference_flights(void **state)
             }
             if (og_model_compile(&model, og_ork_rocket(o), s->config, motors, &err) != OG_OK)
                 fail_msg("%s sim %d: %s", designs[d], i + 1, err.message);
-            memset(&cfg, 0, sizeof cfg);
-            cfg.seed = 1;
-            assert_int_equal(og_sim_init(&sim, &model, &s->launch, &cfg, &err), OG_OK);
-            if (og_sim_run(&sim) != OG_OK)
-                fail_msg("%s sim %d: the flight failed to simulate", designs[d], i + 1);
+            /* OpenRocket's figures are one flight in turbulence, ogive's the mean of SEEDS (the spread of
+             * one flight from the mean is as large for OpenRocket's as for ogive's: it widens each
+             * tolerance by twice ogive's standard deviation of that figure, SD_WIDTH) */
+            {
+                double sum[5] = { 0 }, sq[5] = { 0 };
+                int k, j;
+                for (k = 0; k < SEEDS; k++) {
+                    double f[5];
+                    memset(&cfg, 0, sizeof cfg);
+                    cfg.seed = (uint32_t)(k + 1);
+                    assert_int_equal(og_sim_init(&sim, &model, &s->launch, &cfg, &err), OG_OK);
+                    if (og_sim_run(&sim) != OG_OK)
+                        fail_msg("%s sim %d: the flight failed to simulate", designs[d], i + 1);
+                    if (k == 0)
+                        apogee1 = (double)sim.summary.apogee;
+                    f[0] = (double)sim.summary.apogee;
+                    f[1] = (double)sim.summary.max_velocity;
+                    f[2] = (double)sim.summary.apogee_time;
+                    f[3] = (double)sim.summary.flight_time;
+                    f[4] = (double)sim.summary.ground_hit_velocity;
+                    for (j = 0; j < 5; j++) {
+                        sum[j] += f[j];
+                        sq[j] += f[j] * f[j];
+                    }
+                }
+                for (j = 0; j < 5; j++) {
+                    double mean = sum[j] / SEEDS, var = sq[j] / SEEDS - mean * mean;
+                    mean_f[j] = mean;
+                    widen[j] = mean != 0 ? SD_WIDTH * sqrt(var > 0 ? var : 0) / fabs(mean) : 0;
+                }
+            }
             flown++;
-            a = diff((double)sim.summary.apogee, (double)s->stored.max_altitude);
-            v = diff((double)sim.summary.max_velocity, (double)s->stored.max_velocity);
-            ta = diff((double)sim.summary.apogee_time, (double)s->stored.time_to_apogee);
-            tf = diff((double)sim.summary.flight_time, (double)s->stored.flight_time);
-            vh = diff((double)sim.summary.ground_hit_velocity, (double)s->stored.ground_hit_velocity);
+            a = diff(mean_f[0], (double)s->stored.max_altitude);
+            v = diff(mean_f[1], (double)s->stored.max_velocity);
+            ta = diff(mean_f[2], (double)s->stored.time_to_apogee);
+            tf = diff(mean_f[3], (double)s->stored.flight_time);
+            vh = diff(mean_f[4], (double)s->stored.ground_hit_velocity);
             if (v1)
-                ok = fabs(a) <= 0.02 && fabs(v) <= 0.02 && fabs(ta) <= 0.03 && fabs(tf) <= 0.08 && fabs(vh) <= 0.08;
+                ok = fabs(a) <= 0.02 + widen[0] && fabs(v) <= 0.02 + widen[1] && fabs(ta) <= 0.03 + widen[2] &&
+                     fabs(tf) <= 0.08 + widen[3] && fabs(vh) <= 0.08 + widen[4];
             else
-                ok = fabs(a) <= 0.05 && fabs(v) <= 0.05;
-            print_message("%-40s %-3d %9.2f %9.2f %+6.2f%% %+6.2f%% %+6.2f%% %+6.2f%% %+6.2f%%%s%s\n", designs[d], i + 1,
-                          (double)sim.summary.apogee, (double)s->stored.max_altitude, 100 * a, 100 * v, 100 * ta, 100 * tf,
-                          100 * vh, why ? "  not held: " : (ok ? "" : "  FAILS"), why ? why : "");
+                ok = fabs(a) <= 0.05 + widen[0] && fabs(v) <= 0.05 + widen[1];
+            print_message("%-40s %-3d %9.2f %9.2f %+6.2f%% %+6.2f%% %+6.2f%% %+6.2f%% %+6.2f%% %5.2f%%%s%s\n", designs[d],
+                          i + 1, mean_f[0], (double)s->stored.max_altitude, 100 * a, 100 * v, 100 * ta, 100 * tf, 100 * vh,
+                          100 * widen[0], why ? "  not held: " : (ok ? "" : "  FAILS"), why ? why : "");
             if (!why) {
                 held++;
                 if (!ok)
@@ -171,16 +202,16 @@ static void test_reference_flights(void **state)
                 double g;
                 snprintf(key, sizeof key, "%s sim %d", designs[d], i + 1);
                 if (apogee_out)
-                    fprintf(apogee_out, "%s,%.6f\n", key, (double)sim.summary.apogee);
+                    fprintf(apogee_out, "%s,%.6f\n", key, apogee1);
                 g = golden_apogee(key);
                 if (OG_REAL_IS_FLOAT) {
-                    if (fabs((double)sim.summary.apogee - g) / g > worst_float)
-                        worst_float = fabs((double)sim.summary.apogee - g) / g;
+                    if (fabs(apogee1 - g) / g > worst_float)
+                        worst_float = fabs(apogee1 - g) / g;
                     if (isnan(g))
                         fail_msg("%s: no double-build apogee in %s", key, APOGEES);
-                    if (fabs((double)sim.summary.apogee - g) > 0.005 * g)
+                    if (fabs(apogee1 - g) > 0.005 * g)
                         fail_msg("%s: float apogee %.3f m, double %.3f m: more than 0.5 %% apart", key,
-                                 (double)sim.summary.apogee, g);
+                                 apogee1, g);
                 }
             }
         }
