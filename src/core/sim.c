@@ -64,9 +64,19 @@ static quat qrot(vec r)
     og_num a2 = vdot(r, r), a;
     quat q;
     if (a2 < 1e-6) {
-        /* |r| < 1e-3: the series of og_cos(a/2) and og_sin(a/2)/a, exact to 1e-19 */
+        /* |r| < 1e-3 (most steps): the series of cos(a/2) and sin(a/2)/a, exact to 1e-19 */
         og_num k = 0.5 - a2 / 48.0;
         q.w = 1.0 - a2 / 8.0 + a2 * a2 / 384.0;
+        q.x = k * r.x;
+        q.y = k * r.y;
+        q.z = k * r.z;
+        return q;
+    }
+    if (a2 < 0.04) {
+        /* |r| < 0.2: the same series in x = a^2/4 to x^5, the first terms left out below 2e-21 */
+        og_num x = 0.25 * a2;
+        og_num k = 0.5 + x * (-1.0 / 12 + x * (1.0 / 240 + x * (-1.0 / 10080 + x * (1.0 / 725760 + x * (-1.0 / 79833600)))));
+        q.w = 1.0 + x * (-0.5 + x * (1.0 / 24 + x * (-1.0 / 720 + x * (1.0 / 40320 + x * (-1.0 / 3628800)))));
         q.x = k * r.x;
         q.y = k * r.y;
         q.z = k * r.z;
