@@ -365,12 +365,14 @@ static void evaluate(og_sim *s, int bi, og_num t, const state *st, deriv *d, og_
                                             : 0;
             }
             /* eq. 3.1-3.3: forces and moments about the CG */
-            f_body = vadd(f_body, vmul(x_b, -q * aref * (og_num)af.ca));
-            f_body = vadd(f_body, vmul(alat, -q * aref * (og_num)af.cn));
-            f_body = vadd(f_body, vmul(ep, -q * aref * (og_num)af.cside));
-            tau = vadd(tau, vmul(ep, q * aref * dref * ((og_num)af.cm - (og_num)af.cn * in.cg / dref)));
-            tau = vadd(tau, vmul(ey, q * aref * dref * ((og_num)af.cyaw - (og_num)af.cside * in.cg / dref)));
-            tau = vadd(tau, vmul(x_b, q * aref * dref * (og_num)af.cl));
+            /* (written out: x_b = (1, 0, 0), alat = (0, y, z), ep = x_b x alat = (0, -z, y), ey = -alat) */
+            {
+                og_num fa = -q * aref * (og_num)af.ca, fn = -q * aref * (og_num)af.cn, fs = -q * aref * (og_num)af.cside;
+                og_num tp = q * aref * dref * ((og_num)af.cm - (og_num)af.cn * in.cg / dref);
+                og_num ty = q * aref * dref * ((og_num)af.cyaw - (og_num)af.cside * in.cg / dref);
+                f_body = v3(fa, alat.y * fn + ep.y * fs, alat.z * fn + ep.z * fs);
+                tau = v3(q * aref * dref * (og_num)af.cl, ep.y * tp + ey.y * ty, ep.z * tp + ey.z * ty);
+            }
             if (s->config.listener.forces)
                 s->config.listener.forces(s->config.listener.user, s, &af);
         }
