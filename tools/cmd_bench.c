@@ -64,8 +64,8 @@ int og_cmd_bench(int argc, char **argv)
     if (json)
         printf("{\"file\": \"%s\", \"real\": \"%s\", \"simulations\": [", file, OG_REAL_IS_FLOAT ? "float" : "double");
     else
-        printf("%s (%s)\n  %-32s %8s %12s %10s %10s\n", file, OG_REAL_IS_FLOAT ? "float" : "double", "simulation",
-               "flights", "us/flight", "steps", "ns/step");
+        printf("%s (%s)\n  %-32s %8s %10s %12s %10s %10s\n", file, OG_REAL_IS_FLOAT ? "float" : "double",
+               "simulation", "flights", "flights/s", "us/flight", "steps", "ns/step");
     for (i = 0; i < og_ork_sim_count(ork); i++) {
         const og_ork_sim *s = og_ork_sim_get(ork, i);
         og_sim_config cfg;
@@ -95,11 +95,12 @@ int og_cmd_bench(int argc, char **argv)
         if (json) {
             printf("%s{\"name\": ", first ? "" : ", ");
             og_tool_json_str(s->name);
-            printf(", \"flights\": %d, \"us_per_flight\": %.3f, \"steps_per_flight\": %.1f, \"ns_per_step\": %.1f}", n,
-                   1e6 * (t1 - t0) / n, (double)steps / n, 1e9 * (t1 - t0) / (double)steps);
+            printf(", \"flights\": %d, \"flights_per_second\": %.1f, \"us_per_flight\": %.3f, \"steps_per_flight\": %.1f, "
+                   "\"ns_per_step\": %.1f}",
+                   n, n / (t1 - t0), 1e6 * (t1 - t0) / n, (double)steps / n, 1e9 * (t1 - t0) / (double)steps);
         } else {
-            printf("  %-32.32s %8d %12.1f %10.1f %10.1f\n", s->name, n, 1e6 * (t1 - t0) / n, (double)steps / n,
-                   1e9 * (t1 - t0) / (double)steps);
+            printf("  %-32.32s %8d %10.0f %12.1f %10.1f %10.1f\n", s->name, n, n / (t1 - t0), 1e6 * (t1 - t0) / n,
+                   (double)steps / n, 1e9 * (t1 - t0) / (double)steps);
         }
         first = 0;
     }
