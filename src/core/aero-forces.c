@@ -50,7 +50,7 @@ og_real og_aero_skin_friction(og_real reynolds, og_real mach, og_real roughness,
 
 /* figures-beyond-the-text.md: 1 + 0.3 (3 t^2 - 2 t^3), t = alpha / 17 deg, then 1.3 (4 u^3 - 3 u^4),
  * u = (90 deg - alpha) / 73 deg: value 1.3 and slope 0 at 17 deg, value, slope and curvature 0 at 90. */
-og_real og_aero_axial_factor(og_real alpha)
+static inline og_real axial_factor(og_real alpha)
 {
     const og_real a17 = RC(17.0 * AERO_PI / 180.0), half = RC(0.5 * AERO_PI);
     og_real a = alpha, sign = 1, v;
@@ -70,6 +70,11 @@ og_real og_aero_axial_factor(og_real alpha)
         v = RC(1.3) * u * u * u * (4 - 3 * u);
     }
     return sign * v;
+}
+
+og_real og_aero_axial_factor(og_real alpha)
+{
+    return axial_factor(alpha);
 }
 
 void og_aero_conditions_init(og_aero_conditions *c, og_real mach, og_real speed_of_sound, og_real kinematic_viscosity)
@@ -96,7 +101,7 @@ typedef struct shared {
     const og_real *b15;   /* K1..K3 and slopes at M 1.5 */
 } shared;
 
-static void shared_init(shared *s, og_real mach, og_real aoa, int rolling)
+static inline void shared_init(shared *s, og_real mach, og_real aoa, int rolling)
 {
     og_real M = mach;
     const og_real stall = RC(AERO_STALL);
@@ -134,7 +139,7 @@ static void shared_init(shared *s, og_real mach, og_real aoa, int rolling)
 /* One fin's CNa (the angle of attack between airflow and fin): eq. 3.40 up to Mach 0.9, eq. 3.49 from
  * Mach 1.5, and between them the quartic with the values and slopes of both at the ends and no
  * curvature at Mach 0.9 (OpenRocket 1.0's transonic interpolation). */
-static og_real fin_cna1(const og_aero_fin *p, const shared *s)
+static inline og_real fin_cna1(const og_aero_fin *p, const shared *s)
 {
     if (s->regime == 0) /* eq. 3.40 */
         return p->sub_k / (1 + R_SQRT(1 + s->beta2 * p->sub_q2));
@@ -154,7 +159,7 @@ static og_real fin_cna1(const og_aero_fin *p, const shared *s)
 }
 
 /* eqs. 3.35-3.36: the CP's position along the MAC as a fraction of its length */
-static og_real fin_cp_fraction(const og_aero_fin *p, const shared *s)
+static inline og_real fin_cp_fraction(const og_aero_fin *p, const shared *s)
 {
     og_real M = s->mach;
     if (M <= RC(0.5))
@@ -174,7 +179,7 @@ static og_real fin_cp_fraction(const og_aero_fin *p, const shared *s)
 /* Roll damping of one fin set at w = omega / v (1/m): eq. 3.69 subsonic, the strip sums of eq. 3.72
  * with the Busemann pressure (3.41, the quadratic term taken odd in w) supersonic, linear between
  * Mach 0.9 and 1.5. */
-static og_real fin_roll_damping(const og_aero_fin *p, const shared *s, og_real w)
+static inline og_real fin_roll_damping(const og_aero_fin *p, const shared *s, og_real w)
 {
     og_real aw = R_FABS(w);
     if (w == 0)
@@ -195,7 +200,7 @@ static og_real fin_roll_damping(const og_aero_fin *p, const shared *s, og_real w
 }
 
 /* eq. 3.66, faded out over 10 degrees past the stall as OpenRocket 1.0 does */
-static og_real fin_roll_forcing(const og_aero_fin *p, const shared *s, og_real cna1)
+static inline og_real fin_roll_forcing(const og_aero_fin *p, const shared *s, og_real cna1)
 {
     og_real f = p->roll_arm * cna1 * p->cant;
     const og_real stall = RC(AERO_STALL);
@@ -228,7 +233,7 @@ typedef struct part_out {
     og_real fr, pr, ba, pa;
 } part_out;
 
-static void percall_init(percall *q, const og_aero_stack *m, const og_aero_conditions *c)
+static inline void percall_init(percall *q, const og_aero_stack *m, const og_aero_conditions *c)
 {
     og_real M = c->mach > 0 ? c->mach : 0, a = c->aoa > 0 ? c->aoa : 0, v = R_FABS(c->velocity), m2, sa, re, comp;
     if (a > RC(AERO_PI))
@@ -236,12 +241,15 @@ static void percall_init(percall *q, const og_aero_stack *m, const og_aero_condi
     q->mach = M;
     q->aoa = a;
     q->vr = v > 1 ? v : 1;
-    if (a < RC(0.5)) { /* the usual case in flight: sin by its series (error below a^11/11! = 1e-11) */
+    if (a < RC(0.5)) {
+        /* the usual case in flight: og_sin(a)/a by its series (relative error below a^10/11! = 2.5e-11) */
         og_real a2 = a * a;
-        sa = a * (1 - a2 * RC(1.0 / 6) * (1 - a2 * RC(1.0 / 20) * (1 - a2 * RC(1.0 / 42) * (1 - a2 * RC(1.0 / 72)))));
-    } else
+        q->sinc = 1 + a2 * (RC(-1.0 / 6) + a2 * (RC(1.0 / 120) + a2 * (RC(-1.0 / 5040) + a2 * RC(1.0 / 362880))));
+        sa = a * q->sinc;
+    } else {
         sa = R_SIN(a);
-    q->sinc = a > RC(1e-4) ? sa / a : 1 - a * a / 6;
+        q->sinc = sa / a;
+    }
     /* near zero airspeed at large angles the body lift fades as (M/0.05)^2: OpenRocket 1.0's remedy for
      * the rocket swinging about at apogee */
     q->lift_k = sa * q->sinc;
@@ -249,8 +257,12 @@ static void percall_init(percall *q, const og_aero_stack *m, const og_aero_condi
         q->lift_k *= (M / RC(0.05)) * (M / RC(0.05));
     q->gi = aero_grid_index(M, &q->t);
     m2 = M * M;
-    q->stag = RC(0.85) * (M <= 1 ? 1 + m2 * RC(0.25) + m2 * m2 * RC(0.025) /* eqs. B.1, B.2 */
-                                 : RC(1.84) - RC(0.76) / m2 + RC(0.166) / (m2 * m2) + RC(0.035) / (m2 * m2 * m2));
+    if (M <= 1) /* eqs. B.1, B.2 */
+        q->stag = RC(0.85) + m2 * (RC(0.85 * 0.25) + m2 * RC(0.85 * 0.025));
+    else {
+        og_real i2 = 1 / m2;
+        q->stag = RC(0.85 * 1.84) - i2 * (RC(0.85 * 0.76) - i2 * (RC(0.85 * 0.166) + i2 * RC(0.85 * 0.035)));
+    }
     q->base = M <= 1 ? RC(0.12) + RC(0.13) * m2 : RC(0.25) / M; /* eq. 3.94 */
     q->round_le = aero_lerp(og_aero_round_le, q->gi, q->t);
     comp = 1 - RC(0.1) * m2; /* eq. 3.82 */
@@ -284,7 +296,7 @@ static void percall_init(percall *q, const og_aero_stack *m, const og_aero_condi
 
 /* Skin friction coefficient of a finish: the larger of turbulent and roughness-limited (see
  * og_aero_skin_friction). */
-static og_real finish_cf(const og_aero_stack *m, const percall *q, int finish)
+static inline og_real finish_cf(const og_aero_stack *m, const percall *q, int finish)
 {
     og_real r = m->rough[finish] * q->rcomp;
     return q->cf_t > r ? q->cf_t : r;
@@ -301,7 +313,7 @@ static void body_normal(const og_aero_stack *m, const og_aero_body *p, const per
 }
 
 /* Fins (eqs. 3.40-3.56, 3.66-3.72) and tube fins (the ring wing of add_tube_fins in aero.c). */
-static void fin_normal(const og_aero_fin *p, const shared *s, const percall *q, part_out *o)
+static inline void fin_normal(const og_aero_fin *p, const shared *s, const percall *q, part_out *o)
 {
     og_real x, w = q->wroll, tipw, arm;
     if (p->type == OG_AERO_PART_FINS) {
@@ -351,7 +363,7 @@ static void fin_scale(const og_aero_stack *m, part_out *o)
  * the bore's Reynolds number (see add_tube_fins in aero.c). */
 /* shift: the stack's bore_log_shift (ln of the parts' length over the stack's, 0 for the stack the
  * parts were compiled for). */
-static og_real bore_drag(const og_aero_fin *p, const percall *q, og_real shift)
+static inline og_real bore_drag(const og_aero_fin *p, const percall *q, og_real shift)
 {
     og_real re_d, lg;
     if (!(p->bore_area > 0) || !(q->lnre > 0))
@@ -447,104 +459,16 @@ void og_aero_compute(const og_aero_model *m, const og_aero_conditions *c, og_aer
     og_aero_compute_stack(&m->stack, &m->parts, c, f, bd);
 }
 
-void og_aero_compute_stack(const og_aero_stack *m, const og_aero_parts *P, const og_aero_conditions *c,
-                           og_aero_forces *f, og_aero_breakdown *bd)
+/* The forces from the sums over the parts (*sum, cyaw: the fins' side forces' yaw moment) and the
+ * pitch and yaw damping about the CG; what both paths of og_aero_compute_stack end with. */
+static inline void forces_put(const og_aero_stack *m, const og_aero_conditions *c, const percall *q,
+                              const part_out *sum, og_real cyaw, og_aero_forces *f)
 {
-    shared s;
-    percall q;
-    part_out sum;
-    og_real thrust = c->thrust_area > 0 ? c->thrust_area / m->reference_area : 0, d = m->reference_length;
+    og_real d = m->reference_length;
     uint32_t warn = m->warnings;
-    int i;
-
-    percall_init(&q, m, c);
-    shared_init(&s, q.mach, q.aoa, c->roll_rate != 0);
-    memset(&sum, 0, sizeof sum);
-    f->cyaw = 0;
-
-    if (bd) {
-        /* every part on its own, for the component-analysis view */
-        memset(bd, 0, sizeof *bd);
-        for (i = 0; i < m->body_count; i++) {
-            const og_aero_body *p = &P->bodies[i];
-            part_out o;
-            memset(&o, 0, sizeof o);
-            body_normal(m, p, &q, &o);
-            body_drag(m, P, p, &q, thrust, i == m->body_count - 1, &o);
-            add_out(&sum, &o);
-            put_row(bd, p->component, &o, d);
-        }
-        for (i = 0; i < m->fin_count; i++) {
-            const og_aero_fin *p = &P->fins[i];
-            part_out o;
-            memset(&o, 0, sizeof o);
-            fin_normal(p, &s, &q, &o);
-            if (m->scaled)
-                fin_scale(m, &o);
-            fin_drag(m, p, &q, &o);
-            add_out(&sum, &o);
-            put_row(bd, p->component, &o, d);
-            if (o.side != 0) /* side force only from 1- and 2-fin sets, at their CP */
-                f->cyaw += o.side * o.cnax / o.cna / d;
-        }
-        for (i = 0; i < m->protrusion_count; i++) {
-            const og_aero_protrusion *p = &P->protrusions[i];
-            part_out o;
-            memset(&o, 0, sizeof o);
-            if (p->cd_overridden)
-                o.pr = p->cd_override;
-            else
-                o.pa = p->parasitic_area * q.stag * m->scale_area;
-            add_out(&sum, &o);
-            put_row(bd, p->component, &o, d);
-        }
-    } else {
-        /* the sums compiled into the stack: bodies in four numbers, fins one by one, drag by kind */
-        og_real n0 = q.sinc, nl = q.lift_k, ab, cyaw = 0;
-        sum.cna = n0 * m->sum_cna0 + nl * m->sum_lift;
-        sum.cnax = n0 * m->sum_cna0_x + nl * m->sum_lift_x;
-        sum.cn = sum.cna * q.aoa;
-        sum.cm = sum.cnax * q.aoa / d;
-        for (i = 0; i < m->fin_count; i++) {
-            part_out o;
-            fin_normal(&P->fins[i], &s, &q, &o);
-            if (m->scaled) /* a stack of fewer stages than its parts were compiled for */
-                fin_scale(m, &o);
-            sum.cna += o.cna;
-            sum.cnax += o.cnax;
-            sum.cn += o.cn;
-            sum.cm += o.cm;
-            sum.clf += o.clf;
-            sum.cld += o.cld;
-            sum.damp += o.damp;
-            if (o.side != 0) {
-                sum.side += o.side;
-                cyaw += o.side * o.cnax / o.cna / d;
-            }
-        }
-        f->cyaw = cyaw;
-        for (i = 0; i < m->finish_count; i++)
-            sum.fr += m->sum_friction[m->finishes[i]] * finish_cf(m, &q, m->finishes[i]);
-        sum.pr = m->sum_stag * q.stag + m->sum_round * q.round_le + m->sum_base * q.base + m->sum_override;
-        sum.pr += aero_lerp(m->drag_table, q.gi, q.t);
-        if (m->has_bores) {
-            og_real bores = 0;
-            for (i = 0; i < m->fin_count; i++) {
-                const og_aero_fin *p = &P->fins[i];
-                if (!p->cd_overridden)
-                    bores += bore_drag(p, &q, m->bore_log_shift);
-            }
-            if (m->scaled)
-                bores *= m->scale_area;
-            sum.pr += bores;
-        }
-        ab = m->aft_base - thrust;
-        sum.ba = (m->sum_base_drag + (ab > 0 ? ab : 0)) * q.base;
-        sum.pa = m->sum_parasitic * q.stag;
-    }
-    if (m->has_shoulder && q.mach > 1)
+    if (m->has_shoulder && q->mach > 1)
         warn |= OG_AERO_WARN_TRANSITION_SPEED;
-    if (m->has_boattail && q.mach > RC(0.8))
+    if (m->has_boattail && q->mach > RC(0.8))
         warn |= OG_AERO_WARN_TRANSITION_SPEED;
 
     /* eqs. 3.59-3.60: pitch and yaw damping about the CG, the body split there into two parts */
@@ -552,36 +476,160 @@ void og_aero_compute_stack(const og_aero_stack *m, const og_aero_parts *P, const
         og_real lf = c->cg - m->x0, la = m->x0 + m->length - c->cg, mul, r;
         lf = lf > 0 ? lf : 0;
         la = la > 0 ? la : 0;
-        mul = RC(0.55) * m->body_radius * (lf * lf * lf * lf + la * la * la * la) / (m->reference_area * d) + sum.damp;
-        r = c->pitch_rate / q.vr;
+        lf *= lf;
+        la *= la;
+        mul = RC(0.55) * m->body_radius * (lf * lf + la * la) / (m->reference_area * d) + sum->damp;
+        r = c->pitch_rate / q->vr;
         f->pitch_damping = mul * r * R_FABS(r);
-        r = c->yaw_rate / q.vr;
+        r = c->yaw_rate / q->vr;
         f->yaw_damping = mul * r * R_FABS(r);
     }
 
-    f->cn = sum.cn;
-    f->cn_alpha = sum.cna;
-    f->cp = sum.cna != 0 ? sum.cnax / sum.cna : 0; /* eq. 3.29 */
-    f->cm = sum.cm - f->pitch_damping;
-    f->cside = sum.side;
-    f->cyaw -= f->yaw_damping;
-    f->cd_friction = sum.fr;
-    f->cd_pressure = sum.pr;
-    f->cd_base = sum.ba;
-    f->cd_parasitic = sum.pa;
-    f->cd = sum.fr + sum.pr + sum.ba + sum.pa;
-    f->ca = og_aero_axial_factor(q.aoa) * f->cd;
-    f->cl_forcing = sum.clf;
-    f->cl_damping = sum.cld;
-    f->cl = sum.clf - sum.cld;
-    f->reynolds = q.re;
-    if (q.aoa > RC(17.5 * AERO_PI / 180.0))
+    f->cn = sum->cn;
+    f->cn_alpha = sum->cna;
+    f->cp = sum->cna != 0 ? sum->cnax / sum->cna : 0; /* eq. 3.29 */
+    f->cm = sum->cm - f->pitch_damping;
+    f->cside = sum->side;
+    f->cyaw = cyaw - f->yaw_damping;
+    f->cd_friction = sum->fr;
+    f->cd_pressure = sum->pr;
+    f->cd_base = sum->ba;
+    f->cd_parasitic = sum->pa;
+    f->cd = sum->fr + sum->pr + sum->ba + sum->pa;
+    f->ca = axial_factor(q->aoa) * f->cd;
+    f->cl_forcing = sum->clf;
+    f->cl_damping = sum->cld;
+    f->cl = sum->clf - sum->cld;
+    f->reynolds = q->re;
+    if (q->aoa > RC(17.5 * AERO_PI / 180.0))
         warn |= OG_AERO_WARN_LARGE_AOA;
-    if (q.mach > RC(1.1))
+    if (q->mach > RC(1.1))
         warn |= OG_AERO_WARN_SUPERSONIC_BODY;
-    if (q.mach > RC(OG_AERO_MACH_MAX))
+    if (q->mach > RC(OG_AERO_MACH_MAX))
         warn |= OG_AERO_WARN_MACH_RANGE;
     f->warnings = warn;
+}
+
+/* Every part on its own, for the component-analysis view. */
+static void compute_breakdown(const og_aero_stack *m, const og_aero_parts *P, const og_aero_conditions *c,
+                              og_aero_forces *f, og_aero_breakdown *bd)
+{
+    shared s;
+    percall q;
+    part_out sum;
+    og_real thrust = c->thrust_area > 0 ? c->thrust_area / m->reference_area : 0, d = m->reference_length;
+    og_real cyaw = 0;
+    int i;
+
+    percall_init(&q, m, c);
+    shared_init(&s, q.mach, q.aoa, c->roll_rate != 0);
+    memset(&sum, 0, sizeof sum);
+    memset(bd, 0, sizeof *bd);
+    for (i = 0; i < m->body_count; i++) {
+        const og_aero_body *p = &P->bodies[i];
+        part_out o;
+        memset(&o, 0, sizeof o);
+        body_normal(m, p, &q, &o);
+        body_drag(m, P, p, &q, thrust, i == m->body_count - 1, &o);
+        add_out(&sum, &o);
+        put_row(bd, p->component, &o, d);
+    }
+    for (i = 0; i < m->fin_count; i++) {
+        const og_aero_fin *p = &P->fins[i];
+        part_out o;
+        memset(&o, 0, sizeof o);
+        fin_normal(p, &s, &q, &o);
+        if (m->scaled)
+            fin_scale(m, &o);
+        fin_drag(m, p, &q, &o);
+        add_out(&sum, &o);
+        put_row(bd, p->component, &o, d);
+        if (o.side != 0) /* side force only from 1- and 2-fin sets, at their CP */
+            cyaw += o.side * o.cnax / o.cna / d;
+    }
+    for (i = 0; i < m->protrusion_count; i++) {
+        const og_aero_protrusion *p = &P->protrusions[i];
+        part_out o;
+        memset(&o, 0, sizeof o);
+        if (p->cd_overridden)
+            o.pr = p->cd_override;
+        else
+            o.pa = p->parasitic_area * q.stag * m->scale_area;
+        add_out(&sum, &o);
+        put_row(bd, p->component, &o, d);
+    }
+    forces_put(m, c, &q, &sum, cyaw, f);
+}
+
+void og_aero_compute_stack(const og_aero_stack *m, const og_aero_parts *P, const og_aero_conditions *c,
+                           og_aero_forces *f, og_aero_breakdown *bd)
+{
+    shared s;
+    percall q;
+    part_out sum;
+    og_real d = m->reference_length, ab, cyaw = 0, fcna = 0, fcnax = 0;
+    int i;
+
+    if (bd) {
+        compute_breakdown(m, P, c, f, bd);
+        return;
+    }
+    /* the sums compiled into the stack: bodies in four numbers, fins one by one, drag by kind */
+    percall_init(&q, m, c);
+    shared_init(&s, q.mach, q.aoa, c->roll_rate != 0);
+    sum.side = sum.clf = sum.cld = sum.damp = 0;
+    for (i = 0; i < m->fin_count; i++) {
+        part_out o;
+        fin_normal(&P->fins[i], &s, &q, &o);
+        fcna += o.cna;
+        fcnax += o.cnax;
+        sum.clf += o.clf;
+        sum.cld += o.cld;
+        sum.damp += o.damp;
+        if (o.side != 0) { /* side force only from 1- and 2-fin sets, at their CP */
+            sum.side += o.side;
+            cyaw += o.side * o.cnax / o.cna;
+        }
+    }
+    if (m->scaled) { /* a stack of fewer stages than its parts were compiled for: fin_scale on the sums */
+        og_real sa = m->scale_area, sad = m->scale_moment;
+        fcna *= sa;
+        fcnax *= sa;
+        sum.side *= sa;
+        cyaw *= sa;
+        sum.clf *= sad;
+        sum.cld *= sad;
+        sum.damp *= sad;
+    }
+    /* the fins' cn and cm (fin_normal's per fin) from their sums */
+    {
+        og_real bcna = q.sinc * m->sum_cna0 + q.lift_k * m->sum_lift;
+        og_real bcnax = q.sinc * m->sum_cna0_x + q.lift_k * m->sum_lift_x;
+        sum.cna = bcna + fcna;
+        sum.cnax = bcnax + fcnax;
+        sum.cn = bcna * q.aoa + fcna * s.alpha_cn;
+        sum.cm = (bcnax * q.aoa + fcnax * s.alpha_cn) / d;
+    }
+    sum.fr = 0;
+    for (i = 0; i < m->finish_count; i++)
+        sum.fr += m->sum_friction[m->finishes[i]] * finish_cf(m, &q, m->finishes[i]);
+    sum.pr = m->sum_stag * q.stag + m->sum_round * q.round_le + m->sum_base * q.base + m->sum_override;
+    sum.pr += aero_lerp(m->drag_table, q.gi, q.t);
+    if (m->has_bores) {
+        og_real bores = 0;
+        for (i = 0; i < m->fin_count; i++) {
+            const og_aero_fin *p = &P->fins[i];
+            if (!p->cd_overridden)
+                bores += bore_drag(p, &q, m->bore_log_shift);
+        }
+        if (m->scaled)
+            bores *= m->scale_area;
+        sum.pr += bores;
+    }
+    ab = m->aft_base - (c->thrust_area > 0 ? c->thrust_area / m->reference_area : 0);
+    sum.ba = (m->sum_base_drag + (ab > 0 ? ab : 0)) * q.base;
+    sum.pa = m->sum_parasitic * q.stag;
+    forces_put(m, c, &q, &sum, cyaw / d, f);
 }
 
 /* ==== equilibrium roll (3.3.3) ====================================================================== */
