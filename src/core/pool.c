@@ -512,7 +512,7 @@ og_status og_rocket_set_fin_points(og_rocket *rocket, uint16_t index, const og_f
     og_fins *f;
     og_fin_point copy[OG_MAX_FIN_POINTS];
     og_status st;
-    uint16_t first;
+    uint16_t first = 0;
 
     og_error_clear(err);
     if (!c || c->kind != OG_KIND_FREEFORM_FINS)
