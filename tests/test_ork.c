@@ -921,6 +921,91 @@ static void test_reference_series(void **state)
     og_ork_free(o);
 }
 
+/* GIVEN every reference design WHEN loaded without its series THEN the design, the simulations and
+ * their stored summaries are those og_ork_load gives, and the document refuses a save and the series */
+static void test_reference_summary_load(void **state)
+{
+    size_t d;
+    (void)state;
+    SKIP_WITHOUT_REFERENCE();
+    for (d = 0; d < NDESIGNS; d++) {
+        char path[512], out[600];
+        og_ork *full, *sum;
+        og_ork_series *series;
+        og_error err;
+        int i;
+        design_path(path, sizeof path, designs[d]);
+        assert_int_equal(og_ork_load(path, &full, &err), OG_OK);
+        assert_int_equal(og_ork_load_summary(path, &sum, &err), OG_OK);
+        assert_true(og_rocket_equal(og_ork_rocket(full), og_ork_rocket(sum)));
+        assert_int_equal(og_ork_sim_count(full), og_ork_sim_count(sum));
+        assert_int_equal(og_ork_warning_count(full), og_ork_warning_count(sum));
+        for (i = 0; i < og_ork_sim_count(full); i++) {
+            const og_ork_sim *a = og_ork_sim_get(full, i), *b = og_ork_sim_get(sum, i);
+            assert_string_equal(a->name, b->name);
+            assert_int_equal(a->config, b->config);
+            assert_int_equal(a->has_stored, b->has_stored);
+            assert_int_equal(a->branch_count, b->branch_count);
+            assert_memory_equal(&a->launch, &b->launch, sizeof a->launch);
+            assert_memory_equal(&a->stored, &b->stored, sizeof a->stored);
+        }
+        if (og_ork_sim_count(sum) > 0 && og_ork_sim_get(sum, 0)->branch_count > 0)
+            assert_int_equal(og_ork_series_load(sum, 0, 0, &series, &err), OG_ERR_STATE);
+        snprintf(out, sizeof out, "%s/summary-%zu.ork", tmpdir, d);
+        assert_int_equal(og_ork_save(sum, out, &err), OG_ERR_STATE);
+        assert_true(strstr(err.message, "not saved") != NULL);
+        assert_int_equal(access(out, F_OK), -1); /* nothing written */
+        og_ork_free(full);
+        og_ork_free(sum);
+    }
+}
+
+/* GIVEN XML whose series are not in the plain shape (a '<databranch' in a comment, a '>' inside an
+ * attribute value, an unterminated branch) WHEN loaded without series THEN the result is og_ork_load's
+ * (the whole file is parsed, or the same error given) */
+static void test_summary_load_odd_shapes(void **state)
+{
+    static const char *const docs[] = {
+        "<openrocket version=\"1.10\"><!-- <databranch> --><rocket><name>R</name><subcomponents><stage>"
+        "<name>S</name><subcomponents/></stage></subcomponents></rocket></openrocket>",
+        "<openrocket version=\"1.10\"><rocket><name>R</name><subcomponents><stage><name>S</name><subcomponents/>"
+        "</stage></subcomponents></rocket><simulations><simulation status=\"uptodate\"><name>a</name>"
+        "<flightdata maxaltitude=\"12.5\"><databranch name=\"x>y\" types=\"Time\"><datapoint>0</datapoint>"
+        "</databranch></flightdata></simulation></simulations></openrocket>",
+        "<openrocket version=\"1.10\"><rocket><name>R</name><subcomponents><stage><name>S</name><subcomponents/>"
+        "</stage></subcomponents></rocket><simulations><simulation><name>a</name><flightdata>"
+        "<databranch name=\"b\"><datapoint>0</datapoint></flightdata></simulation></simulations></openrocket>",
+    };
+    size_t i;
+    (void)state;
+    for (i = 0; i < sizeof docs / sizeof docs[0]; i++) {
+        char path[512];
+        og_ork *a = NULL, *b = NULL;
+        og_error ea, eb;
+        og_status sa, sb;
+        FILE *f;
+        snprintf(path, sizeof path, "%s/odd-%zu.ork", tmpdir, i);
+        f = fopen(path, "w");
+        assert_non_null(f);
+        fputs(docs[i], f);
+        fclose(f);
+        sa = og_ork_load(path, &a, &ea);
+        sb = og_ork_load_summary(path, &b, &eb);
+        assert_int_equal(sa, sb);
+        if (sa == OG_OK) {
+            assert_true(og_rocket_equal(og_ork_rocket(a), og_ork_rocket(b)));
+            assert_int_equal(og_ork_sim_count(a), og_ork_sim_count(b));
+            if (og_ork_sim_count(a))
+                assert_memory_equal(&og_ork_sim_get(a, 0)->stored, &og_ork_sim_get(b, 0)->stored,
+                                    sizeof og_ork_sim_get(a, 0)->stored);
+        } else {
+            assert_string_equal(ea.message, eb.message);
+        }
+        og_ork_free(a);
+        og_ork_free(b);
+    }
+}
+
 int main(int argc, char **argv)
 {
     const struct CMUnitTest io_tests[] = {
@@ -943,6 +1028,8 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_reference_containers),
         cmocka_unit_test(test_reference_mass),
         cmocka_unit_test(test_reference_series),
+        cmocka_unit_test(test_reference_summary_load),
+        cmocka_unit_test(test_summary_load_odd_shapes),
     };
     xmlInitParser();
     /* "reference" runs the tests that read ../shared/reference, anything else the others */

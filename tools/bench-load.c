@@ -1,7 +1,8 @@
 /* ogive-bench-load: how long designs and motor directories take to load.
  * usage: ogive-bench-load [--repeat N] PATH...
  * A directory is loaded into one motor database (every motor file under it); a file is loaded as an
- * OpenRocket design (og_ork_load: container, XML, the component tree, simulations and stored series).
+ * OpenRocket design, twice: with og_ork_load (container, XML, the component tree, simulations and stored
+ * series) and with og_ork_load_summary (the same without the stored series, as ogive sim reads it).
  * Prints, for the designs together and for the motor directories together, what was loaded and the
  * time of the fastest of N loads (default 5). Exits 1 if anything fails to load. */
 #include <stdio.h>
@@ -25,8 +26,9 @@ static int is_dir(const char *path)
     return stat(path, &st) == 0 && S_ISDIR(st.st_mode);
 }
 
-/* loads every design once; returns the time in ms, or -1 after printing why one failed */
-static double load_designs(char **paths, int n, int *count)
+/* loads every design once (with og_ork_load, or without the stored series); returns the time in ms, or
+ * -1 after printing why one failed */
+static double load_designs(char **paths, int n, int summary, int *count)
 {
     double start = now_ms();
     int i;
@@ -36,7 +38,7 @@ static double load_designs(char **paths, int n, int *count)
         og_error err;
         if (is_dir(paths[i]))
             continue;
-        if (og_ork_load(paths[i], &ork, &err) != OG_OK) {
+        if ((summary ? og_ork_load_summary(paths[i], &ork, &err) : og_ork_load(paths[i], &ork, &err)) != OG_OK) {
             fprintf(stderr, "ogive-bench-load: %s\n", err.message);
             return -1;
         }
@@ -79,7 +81,7 @@ static double load_motors(char **paths, int n, size_t *files, size_t *motors, si
 int main(int argc, char **argv)
 {
     int repeat = 5, first = 1, r, i, designs = 0, dirs = 0;
-    double best_designs = -1, best_motors = -1;
+    double best_designs = -1, best_summary = -1, best_motors = -1;
     size_t motors = 0, files = 0, errors = 0;
 
     if (argc > 2 && !strcmp(argv[1], "--repeat")) {
@@ -93,11 +95,16 @@ int main(int argc, char **argv)
     for (i = first; i < argc; i++)
         dirs += is_dir(argv[i]);
     for (r = 0; r < repeat; r++) {
-        double ms = load_designs(argv + first, argc - first, &designs);
+        double ms = load_designs(argv + first, argc - first, 0, &designs);
         if (ms < 0)
             return 1;
         if (designs && (best_designs < 0 || ms < best_designs))
             best_designs = ms;
+        ms = load_designs(argv + first, argc - first, 1, &designs);
+        if (ms < 0)
+            return 1;
+        if (designs && (best_summary < 0 || ms < best_summary))
+            best_summary = ms;
         if (dirs) {
             ms = load_motors(argv + first, argc - first, &files, &motors, &errors, r == 0);
             if (ms < 0)
@@ -106,9 +113,12 @@ int main(int argc, char **argv)
                 best_motors = ms;
         }
     }
-    if (designs)
+    if (designs) {
         printf("designs: %d loaded in %.1f ms (%.2f ms each; fastest of %d)\n", designs, best_designs,
                best_designs / designs, repeat);
+        printf("designs without their stored series: %d loaded in %.1f ms (%.2f ms each; fastest of %d)\n", designs,
+               best_summary, best_summary / designs, repeat);
+    }
     if (dirs)
         printf("motors: %d directories, %zu files, %zu motors, %zu failed files, loaded in %.1f ms (fastest of %d)\n",
                dirs, files, motors, errors, best_motors, repeat);

@@ -253,7 +253,7 @@ int og_cmd_aero(int argc, char **argv)
         return 2;
     }
     if (file) {
-        if (og_ork_load(file, &ork, &err) != OG_OK) {
+        if (og_ork_load_summary(file, &ork, &err) != OG_OK) {
             fprintf(stderr, "ogive aero: %s\n", err.message);
             return 1;
         }

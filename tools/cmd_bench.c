@@ -53,7 +53,7 @@ int og_cmd_bench(int argc, char **argv)
         fputs(USAGE, stderr);
         return 2;
     }
-    if (og_ork_load(file, &ork, &err) != OG_OK) {
+    if (og_ork_load_summary(file, &ork, &err) != OG_OK) {
         fprintf(stderr, "ogive bench: %s\n", err.message);
         return 1;
     }

@@ -316,7 +316,7 @@ int og_cmd_info(int argc, char **argv)
         return 2;
     }
     if (file) {
-        if (og_ork_load(file, &ork, &err) != OG_OK) {
+        if (og_ork_load_summary(file, &ork, &err) != OG_OK) {
             fprintf(stderr, "ogive info: %s\n", err.message);
             return 1;
         }

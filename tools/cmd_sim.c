@@ -87,7 +87,7 @@ int og_cmd_sim(int argc, char **argv)
     }
     if (!file)
         return usage(stderr);
-    if (og_ork_load(file, &ork, &err) != OG_OK) {
+    if (og_ork_load_summary(file, &ork, &err) != OG_OK) {
         fprintf(stderr, "ogive sim: %s\n", err.message);
         return 1;
     }

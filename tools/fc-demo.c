@@ -107,7 +107,7 @@ int main(int argc, char **argv)
         opt.accel_noise = 0.2;
     }
 
-    if (og_ork_load(file, &ork, &err) != OG_OK) {
+    if (og_ork_load_summary(file, &ork, &err) != OG_OK) {
         fprintf(stderr, "ogive-fc-demo: %s\n", err.message);
         return 1;
     }

@@ -67,6 +67,12 @@ typedef struct og_ork og_ork;
  * finite and fit og_real (a launch condition that is not is skipped, its default kept). */
 OG_EXPORT OG_CHECK_RESULT og_status og_ork_load(const char *path, og_ork **ork, og_error *err);
 
+/* The same without OpenRocket's stored time series (nearly all of a design's XML): the design, the
+ * simulations and their <flightdata> summaries as og_ork_load gives them, several times faster. Such a
+ * document cannot be saved (OG_ERR_STATE: the file would lose its series) and og_ork_series_load
+ * refuses (OG_ERR_STATE). A file it cannot read gives og_ork_load's error. */
+OG_EXPORT OG_CHECK_RESULT og_status og_ork_load_summary(const char *path, og_ork **ork, og_error *err);
+
 /* The same from bytes in memory; `name` is used in messages. */
 OG_EXPORT OG_CHECK_RESULT og_status og_ork_load_memory(const void *data, size_t size, const char *name,
                                                        og_ork **ork, og_error *err);

@@ -41,6 +41,7 @@ struct og_ork {
     int sim_capacity;
     int warning_count;
     char **warnings;
+    int without_series;           /* loaded by og_ork_load_summary: no stored series, and never saved */
 };
 
 /* ---- field tables: one description per .ork element, used to read and to write ---- */

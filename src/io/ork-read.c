@@ -1443,6 +1443,84 @@ static og_status read_simulations(reader *r, xmlNodePtr root)
 
 /* ==== loading ======================================================================================= */
 
+/* The XML with every <databranch> emptied (its start tag kept, self-closed): the stored series are
+ * nearly all of a design's XML (98 % of or24-simple-model-rocket's 1 MB) and most callers need only
+ * the design and the summaries. Returns a new buffer and its length, or NULL when the text is not the
+ * plain shape this expects (a '<databranch' whose start or end tag is not found, or one inside a
+ * comment or CDATA section before it): the caller then parses the whole file. */
+static unsigned char *strip_series(const unsigned char *xml, size_t n, size_t *out_n)
+{
+    static const char open_tag[] = "<databranch", close_tag[] = "</databranch>";
+    const char *p = (const char *)xml, *end = p + n;
+    unsigned char *out = malloc(n + 1);
+    size_t o = 0;
+    if (!out)
+        return NULL;
+    for (;;) {
+        const char *a = NULL, *q, *c;
+        char quote = 0;
+        for (q = p; q + sizeof open_tag - 1 <= end; q++) {
+            if (*q != '<' && !(q = memchr(q, '<', (size_t)(end - q))))
+                break;
+            if (q + sizeof open_tag - 1 > end)
+                break;
+            if ((size_t)(end - q) >= 4 && !memcmp(q, "<!--", 4))
+                goto whole; /* a comment: leave the file to the parser */
+            if ((size_t)(end - q) >= 9 && !memcmp(q, "<![CDATA[", 9))
+                goto whole;
+            if ((size_t)(end - q) >= sizeof open_tag && !memcmp(q, open_tag, sizeof open_tag - 1) &&
+                (q[sizeof open_tag - 1] == ' ' || q[sizeof open_tag - 1] == '>' || q[sizeof open_tag - 1] == '\t' ||
+                 q[sizeof open_tag - 1] == '\n' || q[sizeof open_tag - 1] == '\r' || q[sizeof open_tag - 1] == '/')) {
+                a = q;
+                break;
+            }
+        }
+        if (!a) {
+            memcpy(out + o, p, (size_t)(end - p));
+            o += (size_t)(end - p);
+            break;
+        }
+        /* the end of the start tag, outside quoted attribute values */
+        for (q = a + sizeof open_tag - 1; q < end; q++) {
+            if (quote) {
+                if (*q == quote)
+                    quote = 0;
+            } else if (*q == '"' || *q == '\'') {
+                quote = *q;
+            } else if (*q == '>') {
+                break;
+            }
+        }
+        if (q >= end)
+            goto whole;
+        if (q[-1] == '/') { /* already empty */
+            memcpy(out + o, p, (size_t)(q + 1 - p));
+            o += (size_t)(q + 1 - p);
+            p = q + 1;
+            continue;
+        }
+        for (c = q + 1; c + sizeof close_tag - 1 <= end; c++) {
+            if (*c != '<' && !(c = memchr(c, '<', (size_t)(end - c))))
+                goto whole;
+            if (c + sizeof close_tag - 1 <= end && !memcmp(c, close_tag, sizeof close_tag - 1))
+                break;
+        }
+        if (c + sizeof close_tag - 1 > end)
+            goto whole;
+        memcpy(out + o, p, (size_t)(q - p));
+        o += (size_t)(q - p);
+        memcpy(out + o, "/>", 2);
+        o += 2;
+        p = c + sizeof close_tag - 1;
+    }
+    out[o] = 0;
+    *out_n = o;
+    return out;
+whole:
+    free(out);
+    return NULL;
+}
+
 static og_status load(og_ork *ork, const unsigned char *data, size_t size, const char *file, og_error *err)
 {
     unsigned char *xml = NULL;
@@ -1475,6 +1553,17 @@ static og_status load(og_ork *ork, const unsigned char *data, size_t size, const
             free(xml);
         return og_error_set(err, OG_ERR_RANGE, "%s: the design is larger than %d MiB: refused", file,
                             (int)(OG_ORK_MAX_BYTES >> 20));
+    }
+    if (ork->without_series) {
+        size_t n2;
+        unsigned char *stripped = strip_series(xml, xml_n, &n2);
+        if (stripped) {
+            if (own)
+                free(xml);
+            xml = stripped;
+            xml_n = n2;
+            own = 1;
+        }
     }
     /* no network, no external entities or DTDs, entities left unexpanded */
     ork->doc = xmlReadMemory((const char *)xml, (int)xml_n, file, NULL, XML_PARSE_NONET | XML_PARSE_NOERROR |
@@ -1602,7 +1691,8 @@ og_status og_ork_sim_add(og_ork *ork, const char *name, int config, const og_lau
     return OG_OK;
 }
 
-og_status og_ork_load_memory(const void *data, size_t size, const char *name, og_ork **out, og_error *err)
+static og_status load_memory(const void *data, size_t size, const char *name, int without_series, og_ork **out,
+                             og_error *err)
 {
     og_ork *ork;
     og_status st;
@@ -1615,6 +1705,7 @@ og_status og_ork_load_memory(const void *data, size_t size, const char *name, og
     ork = calloc(1, sizeof *ork);
     if (!ork)
         return og_error_set(err, OG_ERR_NOMEM, "%s: out of memory", name);
+    ork->without_series = without_series;
     {
         void *loc = og_ork_c_locale_begin();
         st = load(ork, data, size, name, err);
@@ -1622,22 +1713,38 @@ og_status og_ork_load_memory(const void *data, size_t size, const char *name, og
     }
     if (st) {
         og_ork_free(ork);
-        return st;
+        /* what is wrong, with the line numbers of the file as it is */
+        return without_series ? load_memory(data, size, name, 0, out, err) : st;
     }
     *out = ork;
     return OG_OK;
 }
 
-og_status og_ork_load(const char *path, og_ork **out, og_error *err)
+og_status og_ork_load_memory(const void *data, size_t size, const char *name, og_ork **out, og_error *err)
+{
+    return load_memory(data, size, name, 0, out, err);
+}
+
+static og_status load_file(const char *path, int without_series, og_ork **out, og_error *err)
 {
     char *data;
     size_t size;
     og_status st = og_file_read(path, OG_ORK_MAX_BYTES, &data, &size, err);
     if (st)
         return st;
-    st = og_ork_load_memory(data, size, path, out, err);
+    st = load_memory(data, size, path, without_series, out, err);
     free(data);
     return st;
+}
+
+og_status og_ork_load(const char *path, og_ork **out, og_error *err)
+{
+    return load_file(path, 0, out, err);
+}
+
+og_status og_ork_load_summary(const char *path, og_ork **out, og_error *err)
+{
+    return load_file(path, 1, out, err);
 }
 
 og_status og_ork_create(const og_rocket *rocket, og_ork **out, og_error *err)
@@ -1727,6 +1834,8 @@ og_status og_ork_series_load(const og_ork *ork, int sim, int branch, og_ork_seri
     if (!ork || !out || sim < 0 || sim >= ork->sim_count)
         return og_error_set(err, OG_ERR_INVALID, "no such simulation");
     *out = NULL;
+    if (ork->without_series)
+        return og_error_set(err, OG_ERR_STATE, "the design was loaded without its stored series (og_ork_load_summary)");
     fd = child(ork->sim_nodes[sim], "flightdata");
     for (b = fd ? fd->children : NULL; b; b = b->next)
         if (is_el(b, "databranch") && k++ == branch)

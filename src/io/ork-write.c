@@ -895,6 +895,9 @@ og_status og_ork_save_as(og_ork *ork, const char *path, og_container container, 
     og_error_clear(err);
     if (!ork || !path)
         return og_error_set(err, OG_ERR_INVALID, "no document or no file name");
+    if (ork->without_series) /* it would write the file back without OpenRocket's stored data */
+        return og_error_set(err, OG_ERR_STATE, "%s: not saved: the design was loaded without its stored series "
+                            "(og_ork_load_summary); load it with og_ork_load to save it", path);
     {
         og_error verr;
         if (og_rocket_validate(&ork->rocket, &verr) != OG_OK) {
