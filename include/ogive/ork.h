@@ -72,6 +72,8 @@ OG_EXPORT OG_CHECK_RESULT og_status og_ork_load(const char *path, og_ork **ork, 
  * document cannot be saved (OG_ERR_STATE: the file would lose its series) and og_ork_series_load
  * refuses (OG_ERR_STATE). A file it cannot read gives og_ork_load's error. */
 OG_EXPORT OG_CHECK_RESULT og_status og_ork_load_summary(const char *path, og_ork **ork, og_error *err);
+OG_EXPORT OG_CHECK_RESULT og_status og_ork_load_summary_memory(const void *data, size_t size, const char *name,
+                                                               og_ork **ork, og_error *err);
 
 /* The same from bytes in memory; `name` is used in messages. */
 OG_EXPORT OG_CHECK_RESULT og_status og_ork_load_memory(const void *data, size_t size, const char *name,

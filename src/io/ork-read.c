@@ -1747,6 +1747,11 @@ og_status og_ork_load_summary(const char *path, og_ork **out, og_error *err)
     return load_file(path, 1, out, err);
 }
 
+og_status og_ork_load_summary_memory(const void *data, size_t size, const char *name, og_ork **out, og_error *err)
+{
+    return load_memory(data, size, name, 1, out, err);
+}
+
 og_status og_ork_create(const og_rocket *rocket, og_ork **out, og_error *err)
 {
     static const char skeleton[] = "<?xml version='1.0' encoding='utf-8'?>\n"

@@ -2,7 +2,9 @@
  * container detection sees it first: plain XML, gzip and ZIP inputs all reach their decoder, then the
  * XML reader, the design reader and the validator. A file that loads is then put through what a user
  * does next: every stored time series is read, and the document is written back in its container and
- * read again, which must give the same design (the writer's oracle).
+ * read again, which must give the same design (the writer's oracle). The same bytes loaded without
+ * their series (og_ork_load_summary_memory) must give the same status and, when they load, the same
+ * design and simulation summaries.
  *
  * Build with -Dfuzz=enabled under clang; run build/tests/fuzz-ork [CORPUS ...]. The inputs it found
  * that failed are replayed by tests/test_regress.c from tests/regress/ork/. */
@@ -46,6 +48,27 @@ void og_fuzz_ork(const uint8_t *data, size_t size)
 
     st = og_ork_load_memory(data, size, "fuzz.ork", &ork, &err);
     check_error(st, &err);
+    {
+        og_ork *sum = NULL;
+        og_error serr;
+        og_status sst = og_ork_load_summary_memory(data, size, "fuzz.ork", &sum, &serr);
+        check_error(sst, &serr);
+        if (sst != st)
+            oracle("loading without the series gives another status", &serr);
+        else if (st == OG_OK) {
+            if (!og_rocket_equal(og_ork_rocket(sum), og_ork_rocket(ork)))
+                oracle("loading without the series gives another design", NULL);
+            if (og_ork_sim_count(sum) != og_ork_sim_count(ork))
+                oracle("loading without the series gives other simulations", NULL);
+            for (i = 0; i < og_ork_sim_count(ork) && i < og_ork_sim_count(sum); i++)
+                if (memcmp(&og_ork_sim_get(sum, i)->stored, &og_ork_sim_get(ork, i)->stored,
+                           sizeof og_ork_sim_get(ork, i)->stored) != 0)
+                    oracle("loading without the series gives other stored summaries", NULL);
+        } else if (strcmp(serr.message, err.message) != 0) {
+            oracle("loading without the series gives another error", &serr);
+        }
+        og_ork_free(sum);
+    }
     if (st != OG_OK) {
         if (ork)
             oracle("a failed load returned a document", &err);
