@@ -334,7 +334,7 @@ static void evaluate(og_sim *s, int bi, og_num t, const state *st, deriv *d, og_
             og_aero_conditions c;
             og_num lat = og_sqrt(a_body.y * a_body.y + a_body.z * a_body.z);
             vec alat = lat > 1e-12 ? v3(0, a_body.y / lat, a_body.z / lat) : v3(0, 1, 0);
-            vec ep = vcross(x_b, alat), ey = vmul(alat, -1.0);
+            vec ep = v3(0, -alat.z, alat.y), ey = v3(0, -alat.y, -alat.z); /* x_b x alat and -alat, written out */
             og_aero_conditions_init(&c, (og_real)mach, air.speed_of_sound, air.kinematic_viscosity);
             c.aoa = (og_real)atan2_upper(lat, a_body.x);
             aoa = (og_num)c.aoa;
