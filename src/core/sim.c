@@ -883,7 +883,8 @@ static state advance(const state *s0, const deriv *k, og_num h)
     r.p = vadd(s0->p, vmul(k->v, h));
     r.v = vadd(s0->v, vmul(k->a, h));
     r.w = vadd(s0->w, vmul(k->dw, h));
-    r.q = qnorm(qmul(s0->q, qrot(vmul(k->w, h))));
+    /* not turning (3 DOF: under a parachute, tumbling): the orientation as it is */
+    r.q = k->w.x == 0 && k->w.y == 0 && k->w.z == 0 ? s0->q : qnorm(qmul(s0->q, qrot(vmul(k->w, h))));
     return r;
 }
 
@@ -902,7 +903,10 @@ static state rk4(og_sim *s, int bi, og_num t, const state *s0, const deriv *k1, 
     out.v = vadd(s0->v, vmul(vadd(vadd(k1->a, vmul(vadd(k2.a, k3.a), 2.0)), k4.a), dt / 6));
     out.w = vadd(s0->w, vmul(vadd(vadd(k1->dw, vmul(vadd(k2.dw, k3.dw), 2.0)), k4.dw), dt / 6));
     /* eq. 4.24: the orientation turned by the weighted angular velocity, then normalised */
-    out.q = qnorm(qmul(s0->q, qrot(vmul(vadd(vadd(k1->w, vmul(vadd(k2.w, k3.w), 2.0)), k4.w), dt / 6))));
+    {
+        vec turn = vmul(vadd(vadd(k1->w, vmul(vadd(k2.w, k3.w), 2.0)), k4.w), dt / 6);
+        out.q = turn.x == 0 && turn.y == 0 && turn.z == 0 ? s0->q : qnorm(qmul(s0->q, qrot(turn)));
+    }
     return out;
 }
 
