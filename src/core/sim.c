@@ -258,7 +258,9 @@ static og_num atan2_upper(og_num y, og_num x)
     return x < 0.0 ? 3.14159265358979323846 - r : r;
 }
 
-static void evaluate(og_sim *s, int bi, og_num t, const state *st, deriv *d, og_flight_data *data)
+/* limits: also the step limits of choose_step (pitch_omega2, roll_lambda, pitch_lambda), which it reads
+ * from the evaluation that gives the next step's k1: the one at the start of a step or the record */
+static void evaluate(og_sim *s, int bi, og_num t, const state *st, deriv *d, og_flight_data *data, int limits)
 {
     const og_model *m = s->model;
     og_branch *b = &s->branch[bi];
@@ -349,23 +351,24 @@ static void evaluate(og_sim *s, int bi, og_num t, const state *st, deriv *d, og_
             c.thrust_area = s->config.base_drag_exhaust ? (og_real)in.nozzle : 0;
             og_aero_compute_stack(am, &m->aero_parts, &c, &af, NULL);
             aero_done = 1;
-            /* the square of the pitch oscillation's natural frequency, for the step limit */
-            s->pitch_omega2 = (og_real)(q * aref * og_fabs((og_num)af.cn_alpha * ((og_num)af.cp - in.cg)) / in.il);
-            /* and how fast roll damping alone would stop the roll (1/s), from its ratio to the rate */
-            s->roll_lambda = og_fabs(st->w.x) > 1e-6
-                                 ? (og_real)(q * aref * dref * og_fabs((og_num)af.cl_damping / st->w.x) / in.ir)
-                                 : 0;
-            /* and the pitch and yaw damping's (eqs. 3.59-3.60, quadratic in the rate: its derivative
-             * is twice the ratio) */
-            {
-                og_num wl = og_sqrt((og_num)c.pitch_rate * (og_num)c.pitch_rate + (og_num)c.yaw_rate * (og_num)c.yaw_rate);
-                s->pitch_lambda = wl > 1e-6 ? (og_real)(2.0 * q * aref * dref *
-                                                        (og_fabs((og_num)af.pitch_damping) + og_fabs((og_num)af.yaw_damping)) /
-                                                        (wl * in.il))
-                                            : 0;
+            if (limits) {
+                /* the square of the pitch oscillation's natural frequency, for the step limit */
+                s->pitch_omega2 = (og_real)(q * aref * og_fabs((og_num)af.cn_alpha * ((og_num)af.cp - in.cg)) / in.il);
+                /* and how fast roll damping alone would stop the roll (1/s), from its ratio to the rate */
+                s->roll_lambda = og_fabs(st->w.x) > 1e-6
+                                     ? (og_real)(q * aref * dref * og_fabs((og_num)af.cl_damping / st->w.x) / in.ir)
+                                     : 0;
+                /* and the pitch and yaw damping's (eqs. 3.59-3.60, quadratic in the rate: its derivative
+                 * is twice the ratio) */
+                {
+                    og_num wl = og_sqrt((og_num)c.pitch_rate * (og_num)c.pitch_rate +
+                                        (og_num)c.yaw_rate * (og_num)c.yaw_rate);
+                    og_num damp = og_fabs((og_num)af.pitch_damping) + og_fabs((og_num)af.yaw_damping);
+                    s->pitch_lambda = wl > 1e-6 ? (og_real)(2.0 * q * aref * dref * damp / (wl * in.il)) : 0;
+                }
             }
-            /* eq. 3.1-3.3: forces and moments about the CG */
-            /* (written out: x_b = (1, 0, 0), alat = (0, y, z), ep = x_b x alat = (0, -z, y), ey = -alat) */
+            /* eq. 3.1-3.3: forces and moments about the CG (written out: x_b = (1, 0, 0), alat = (0, y, z),
+             * ep = x_b x alat = (0, -z, y), ey = -alat) */
             {
                 og_num fa = -q * aref * (og_num)af.ca, fn = -q * aref * (og_num)af.cn, fs = -q * aref * (og_num)af.cside;
                 og_num tp = q * aref * dref * ((og_num)af.cm - (og_num)af.cn * in.cg / dref);
@@ -796,7 +799,7 @@ void og_sim_refresh(og_sim *s)
     s->wind.last_valid = 0;
     st = load_state(&s->branch[0]);
     air_prepare(s, st.p.z + (og_num)s->launch->altitude); /* the atmosphere may have been changed too */
-    evaluate(s, 0, (og_num)s->time, &st, &d, &s->data);
+    evaluate(s, 0, (og_num)s->time, &st, &d, &s->data, 1);
     s->data.time = s->time;
 }
 
@@ -894,11 +897,11 @@ static state rk4(og_sim *s, int bi, og_num t, const state *s0, const deriv *k1, 
     deriv k2, k3, k4;
     state y, out;
     y = advance(s0, k1, dt / 2);
-    evaluate(s, bi, t + dt / 2, &y, &k2, NULL);
+    evaluate(s, bi, t + dt / 2, &y, &k2, NULL, 0);
     y = advance(s0, &k2, dt / 2);
-    evaluate(s, bi, t + dt / 2, &y, &k3, NULL);
+    evaluate(s, bi, t + dt / 2, &y, &k3, NULL, 0);
     y = advance(s0, &k3, dt);
-    evaluate(s, bi, t + dt, &y, &k4, NULL);
+    evaluate(s, bi, t + dt, &y, &k4, NULL, 0);
     out.p = vadd(s0->p, vmul(vadd(vadd(k1->v, vmul(vadd(k2.v, k3.v), 2.0)), k4.v), dt / 6));
     out.v = vadd(s0->v, vmul(vadd(vadd(k1->a, vmul(vadd(k2.a, k3.a), 2.0)), k4.a), dt / 6));
     out.w = vadd(s0->w, vmul(vadd(vadd(k1->dw, vmul(vadd(k2.dw, k3.dw), 2.0)), k4.dw), dt / 6));
@@ -966,7 +969,7 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
         deploy_on(s, OG_EVENT_TIMER, -1, out, max, &n); /* a timer counts from the launch */
         separate_on(s, OG_EVENT_LAUNCH, s->attached_lowest, out, max, &n);
         st0 = load_state(&s->branch[0]);
-        evaluate(s, 0, t, &st0, &k1, &s->data);
+        evaluate(s, 0, t, &st0, &k1, &s->data, 1);
         s->data.time = s->time;
         record(s);
     }
@@ -980,7 +983,7 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
     if (s->k1_valid && s->summary.steps > 0)
         load_deriv(s, &k1);
     else
-        evaluate(s, 0, t, &st0, &k1, NULL);
+        evaluate(s, 0, t, &st0, &k1, NULL, 1);
     s->k1_valid = 0;
     dt = choose_step(s, &st0, &k1);
     tnext = next_scheduled(s);
@@ -1002,7 +1005,7 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
         if (bi == 0)
             kb = k1;
         else
-            evaluate(s, bi, t, &s0, &kb, NULL);
+            evaluate(s, bi, t, &s0, &kb, NULL, 0);
         s1 = rk4(s, bi, t, &s0, &kb, dt);
         if (!finite_state(&s1)) {
             s->status = OG_ERR_STATE;
@@ -1131,7 +1134,7 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
     if (s->branch[0].active) {
         state sn = load_state(&s->branch[0]);
         deriv kn;
-        evaluate(s, 0, (og_num)s->time, &sn, &kn, &s->data);
+        evaluate(s, 0, (og_num)s->time, &sn, &kn, &s->data, 1);
         s->data.time = s->time;
         s->data.time_step = (og_real)dt;
         if (!finite_data(&s->data)) {
