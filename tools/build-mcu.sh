@@ -87,14 +87,17 @@ PY
         core=$(echo "$share" | tr ' ' '\n' | sed -n 's/^core=//p')
         [ $real = double ] || [ "${core:-0}" -le 65536 ] ||
             fail "the float core takes ${core:-?} bytes of the image's flash, more than 64 KiB"
-        # the nose-drag models recurse once by construction (the fineness-3 cone they blend with is a
-        # direct model, which does not recurse): a bound of 2
-        if ! depth=$(python3 tools/stack-depth.py "$elf" --recursion 2 | sed -n '1,2p'); then
+        # Two recursions, bounded here: the nose-drag models recurse once by construction (the
+        # fineness-3 cone they blend with is a direct model, which does not recurse): 2; the mass
+        # walk of og_mass_subtrees recurses as deep as the component tree: counted 8 levels deep
+        # (rocket, stage, body and five nested inner components), each level more costs its frame
+        if ! depth=$(python3 tools/stack-depth.py "$elf" --recursion model_eval,transonic,source_eval,model_fit=2 \
+                     --recursion subtree_walk_props=8 | grep -v '^  indirect'); then
             echo "$depth"
             fail "the $real image ($cfg limits): stack depth not computed"
             continue
         fi
-        echo "  $depth" | sed '2s/^/  /'
+        echo "$depth" | sed 's/^/  /'
         bytes=$(echo "$depth" | sed -n 's/^worst stack depth from [a-z_]*: \([0-9]*\) bytes.*/\1/p')
         [ $real = double ] || [ "$bytes" -lt 4096 ] || fail "the $real image ($cfg limits) needs $bytes bytes of stack"
     done

@@ -2,13 +2,14 @@
 """Worst-case stack depth of a bare-metal ARM image, over its whole call graph.
 
     tools/stack-depth.py IMAGE.elf [ENTRY] [--objdump arm-none-eabi-objdump] [--max BYTES]
-                         [--recursion N]
+                         [--recursion NAME[,NAME...]=N ...]
 
 Reads the image's disassembly (so newlib's libm and libgcc, which are not built with -fstack-usage,
 are counted too): each function's frame is what its prologue reserves (push, vpush, sub sp), and
 its depth is the frame plus the deepest function it calls (bl) or tail-calls (b to another
-function). Recursion is an error unless a bound is given: --recursion N lets a function appear N times
-on one chain (the caller of the script says why the bound holds); the cycles found are listed. Indirect calls (blx rN: the simulation listener
+function). Recursion is an error unless a bound is given for every function of the cycle:
+--recursion NAME,...=N lets each NAME appear N times on one chain (the caller of the script says why
+the bound holds). The cycles found are listed with their bounds. Indirect calls (blx rN: the simulation listener
 callbacks and the text sink, which the caller supplies) are listed; their targets are not followed.
 For the core's own functions the frames are those gcc's -fstack-usage reports (the .su files)."""
 import re
@@ -68,13 +69,14 @@ def count_regs(text):
     return n
 
 
-def depth(funcs, name, memo, path, bound, cycles):
+def depth(funcs, name, memo, path, bounds, cycles):
     seen = path.count(name)
     if seen:
-        cycles.add(" -> ".join(path[path.index(name):] + [name]))
-        if bound is None:
-            raise SystemExit("stack-depth: recursion: " + " -> ".join(path + [name]))
-        if seen >= bound:
+        cycle = path[path.index(name):] + [name]
+        if any(n not in bounds for n in cycle):
+            raise SystemExit("stack-depth: recursion without a bound: " + " -> ".join(path + [name]))
+        cycles.add(" -> ".join(cycle))
+        if seen >= bounds[name]:
             return (0, [])  # the bound says this call does not happen
     cyc = tuple(sorted(set(n for n in path if path.count(n) > 1)))
     key = (name, seen, cyc)
@@ -86,7 +88,7 @@ def depth(funcs, name, memo, path, bound, cycles):
         return memo[key]
     best, chain = 0, []
     for c in sorted(f["calls"]):
-        d, ch = depth(funcs, c, memo, path + [name], bound, cycles)
+        d, ch = depth(funcs, c, memo, path + [name], bounds, cycles)
         if d > best:
             best, chain = d, ch
     memo[key] = (f["frame"] + best, ["%s (%d)" % (name, f["frame"])] + chain)
@@ -95,13 +97,15 @@ def depth(funcs, name, memo, path, bound, cycles):
 
 def main():
     args = sys.argv[1:]
-    objdump, limit, image, entry, bound = "arm-none-eabi-objdump", None, None, "reset_handler", None
+    objdump, limit, image, entry, bounds = "arm-none-eabi-objdump", None, None, "reset_handler", {}
     while args:
         a = args.pop(0)
         if a == "--objdump":
             objdump = args.pop(0)
         elif a == "--recursion":
-            bound = int(args.pop(0))
+            names, n = args.pop(0).split("=")
+            for name in names.split(","):
+                bounds[name] = int(n)
         elif a == "--max":
             limit = int(args.pop(0))
         elif image is None:
@@ -115,7 +119,7 @@ def main():
         raise SystemExit("stack-depth: no function %s in %s" % (entry, image))
     memo = {}
     cycles = set()
-    total, chain = depth(funcs, entry, memo, [], bound, cycles)
+    total, chain = depth(funcs, entry, memo, [], bounds, cycles)
     reach = set()
     todo = [entry]
     while todo:
@@ -128,8 +132,13 @@ def main():
     ind = sorted("%s (%d)" % (n, funcs[n]["indirect"]) for n in reach if funcs[n]["indirect"])
     print("worst stack depth from %s: %d bytes over %d functions reached" % (entry, total, len(reach)))
     print("  deepest chain: " + " > ".join(chain))
-    for c in sorted(cycles):
-        print("  recursion, counted %d deep: %s" % (bound, c))
+    looped = sorted(set(n for c in cycles for n in c.split(" -> ")))
+    if looped:
+        groups = {}
+        for n in looped:
+            groups.setdefault(bounds[n], []).append(n)
+        print("  recursion, each function counted at most N times on a chain: " +
+              "; ".join("%s (%d)" % (", ".join(v), k) for k, v in sorted(groups.items())))
     if ind:
         print("  indirect calls not followed (caller-supplied callbacks): " + ", ".join(ind))
     if dyn:

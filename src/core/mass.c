@@ -352,74 +352,15 @@ static og_mass_props apply_override(const og_rocket *r, const og_layout *lay, ui
 
 /* ==== the whole design ============================================================================== */
 
-/* Every subtree's sum, its overrides applied, in post-order without recursion (the stack stays
- * bounded whatever the tree's depth): each component starts from its own props and takes in its
- * children's sums in order, as soon as each is complete. */
-static void subtree_props(const og_rocket *r, const og_layout *lay, og_mass_table *t)
-{
-    uint16_t k = OG_ROOT, q;
-    long steps = 0;
-    t->subtree[k] = t->own[k];
-    for (;;) {
-        while ((q = r->components[k].first_child) != OG_NONE && steps++ < 2L * OG_MAX_COMPONENTS) {
-            k = q;
-            t->subtree[k] = t->own[k];
-        }
-        for (;;) {
-            uint16_t up = r->components[k].parent;
-            t->subtree[k] = apply_override(r, lay, k, t->subtree[k], 0);
-            if (k == OG_ROOT || up == OG_NONE || steps++ > 2L * OG_MAX_COMPONENTS)
-                return;
-            t->subtree[up] = og_mass_combine(t->subtree[up], t->subtree[k]);
-            if ((q = r->components[k].next_sibling) != OG_NONE) {
-                k = q;
-                t->subtree[k] = t->own[k];
-                break;
-            }
-            k = up;
-        }
-    }
-}
-
-og_status og_mass_compute(const og_rocket *rocket, const og_layout *layout, og_mass_table *table, og_error *err)
-{
-    uint16_t k;
-    og_error_clear(err);
-    if (!rocket || !layout || !table)
-        return og_error_set(err, OG_ERR_INVALID, "no design, layout or table given");
-    memset(table, 0, sizeof *table);
-    for (k = OG_ROOT; k != OG_NONE; k = og_rocket_next(rocket, k, NULL)) {
-        table->own[k] = apply_override(rocket, layout, k, component_props(rocket, layout, k, 0.0), 1);
-    }
-    subtree_props(rocket, layout, table);
-    /* finite sizes and densities can still make an infinite mass (a density of 1.8e308 kg/m^3), and
-     * its CG 0/0: name the component whose own mass is not finite, else the subtree whose sum is not */
-    {
-        int pass;
-        for (pass = 0; pass < 2; pass++)
-            for (k = OG_ROOT; k != OG_NONE; k = og_rocket_next(rocket, k, NULL)) {
-                const og_mass_props *o = pass == 0 ? &table->own[k] : &table->subtree[k];
-                if (!isfinite(o->mass) || !isfinite(o->cg) || !isfinite(o->inertia_long) || !isfinite(o->inertia_rot)) {
-                    og_error_set(err, OG_ERR_RANGE,
-                                 "%s '%s': %s mass, CG or inertia is not finite (mass %g kg): a density, mass or "
-                                 "size too large",
-                                 og_kind_name((og_kind)rocket->components[k].kind),
-                                 og_rocket_text(rocket, rocket->components[k].name),
-                                 pass == 0 ? "its" : "the total", (double)o->mass);
-                    if (err)
-                        err->component = k;
-                    return OG_ERR_RANGE;
-                }
-            }
-    }
-    return OG_OK;
-}
-
-/* subtree_props without a table: each component's own properties computed on the way. Notes the first
+/* The subtree walk of og_mass_compute and og_mass_subtrees: each component's own properties (its own
+ * overrides applied), then its children's sums taken in in order, then its subtree overrides. It
+ * recurses as deep as the tree: the running sums of the components above need a place, and a
+ * microcontroller's compile (og_mass_subtrees) has no table to keep them in. With a table it fills
+ * every own and subtree entry; with `want` it copies those components' sums to `out`. Notes the first
  * component in depth-first order whose own properties are not finite, and returns in *bad the first
- * in the subtree whose subtree's are not (a component comes before everything under it), for the
- * messages og_mass_compute gives. */
+ * in the subtree whose subtree's are not (a component comes before everything under it). */
 typedef struct subtree_walk {
+    og_mass_table *table;      /* may be NULL */
     const uint16_t *want;      /* the components whose subtree properties are asked for */
     og_mass_props *out;
     int n;
@@ -439,6 +380,8 @@ static og_mass_props subtree_walk_props(const og_rocket *r, const og_layout *lay
     uint16_t q, b;
     int i;
     *bad = OG_NONE;
+    if (w->table)
+        w->table->own[k] = p;
     if (w->bad_own == OG_NONE && !props_finite(&p))
         w->bad_own = k;
     if (depth > OG_MAX_COMPONENTS)
@@ -451,17 +394,54 @@ static og_mass_props subtree_walk_props(const og_rocket *r, const og_layout *lay
     p = apply_override(r, lay, k, p, 0);
     if (!props_finite(&p))
         *bad = k;
+    if (w->table)
+        w->table->subtree[k] = p;
     for (i = 0; i < w->n; i++)
         if (w->want[i] == k)
             w->out[i] = p;
     return p;
 }
 
+/* Walks the whole design; on a component whose own or subtree properties are not finite (finite sizes
+ * and densities can still make an infinite mass, a density of 1.8e308 kg/m^3, and its CG 0/0) names it,
+ * its own first. */
+static og_status walk_design(const og_rocket *rocket, const og_layout *layout, subtree_walk *w, og_error *err)
+{
+    uint16_t bad;
+    w->bad_own = OG_NONE;
+    (void)subtree_walk_props(rocket, layout, w, OG_ROOT, 0, &bad);
+    if (w->bad_own != OG_NONE || bad != OG_NONE) {
+        int own = w->bad_own != OG_NONE;
+        uint16_t k = own ? w->bad_own : bad, dummy;
+        subtree_walk again = { NULL, NULL, NULL, 0, OG_NONE };
+        og_mass_props o = own ? apply_override(rocket, layout, k, component_props(rocket, layout, k, 0.0), 1)
+                              : subtree_walk_props(rocket, layout, &again, k, 0, &dummy);
+        og_error_set(err, OG_ERR_RANGE,
+                     "%s '%s': %s mass, CG or inertia is not finite (mass %g kg): a density, mass or size too large",
+                     og_kind_name((og_kind)rocket->components[k].kind),
+                     og_rocket_text(rocket, rocket->components[k].name), own ? "its" : "the total", (double)o.mass);
+        if (err)
+            err->component = k;
+        return OG_ERR_RANGE;
+    }
+    return OG_OK;
+}
+
+og_status og_mass_compute(const og_rocket *rocket, const og_layout *layout, og_mass_table *table, og_error *err)
+{
+    subtree_walk w = { NULL, NULL, NULL, 0, OG_NONE };
+    og_error_clear(err);
+    if (!rocket || !layout || !table)
+        return og_error_set(err, OG_ERR_INVALID, "no design, layout or table given");
+    memset(table, 0, sizeof *table);
+    w.table = table;
+    return walk_design(rocket, layout, &w, err);
+}
+
 og_status og_mass_subtrees(const og_rocket *rocket, const og_layout *layout, const uint16_t *components, int n,
                            og_mass_props *out, og_error *err)
 {
-    subtree_walk w;
-    uint16_t bad;
+    subtree_walk w = { NULL, NULL, NULL, 0, OG_NONE };
     int i;
     og_error_clear(err);
     if (!rocket || !layout || (n > 0 && (!components || !out)))
@@ -469,27 +449,9 @@ og_status og_mass_subtrees(const og_rocket *rocket, const og_layout *layout, con
     w.want = components;
     w.out = out;
     w.n = n;
-    w.bad_own = OG_NONE;
     for (i = 0; i < n; i++)
         memset(&out[i], 0, sizeof out[i]);
-    (void)subtree_walk_props(rocket, layout, &w, OG_ROOT, 0, &bad);
-    if (w.bad_own != OG_NONE || bad != OG_NONE) {
-        /* the same message as og_mass_compute's */
-        int own = w.bad_own != OG_NONE;
-        uint16_t k = own ? w.bad_own : bad, dummy;
-        og_mass_props o;
-        w.n = 0;
-        o = own ? apply_override(rocket, layout, k, component_props(rocket, layout, k, 0.0), 1)
-                : subtree_walk_props(rocket, layout, &w, k, 0, &dummy);
-        og_error_set(err, OG_ERR_RANGE,
-                     "%s '%s': %s mass, CG or inertia is not finite (mass %g kg): a density, mass or size too large",
-                     og_kind_name(rocket->components[k].kind), og_rocket_text(rocket, rocket->components[k].name),
-                     own ? "its" : "the total", (double)o.mass);
-        if (err)
-            err->component = k;
-        return OG_ERR_RANGE;
-    }
-    return OG_OK;
+    return walk_design(rocket, layout, &w, err);
 }
 
 og_status og_mass_stages(const og_rocket *rocket, const og_mass_table *table, int lowest_stage, og_mass_props *out)
