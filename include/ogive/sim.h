@@ -241,11 +241,7 @@ typedef struct og_sim {
     og_real pitch_lambda;        /* 1/s, the pitch and yaw damping's decay rate */
     int unstable;                /* OG_SIM_UNSTABLE was raised */
     og_real gravity_surface;     /* m/s^2 at sea level at the launch latitude */
-    og_air air0;                 /* the air at air_altitude, its slopes per metre and second */
-    og_air air_slope;            /*   derivatives: evaluations between air_lo and air_hi (40 m about */
-    og_air air_curv;             /*   it, within its layer) use them (the error is below 4e-9) */
-    og_real air_altitude;        /* m above sea level; NaN: none */
-    og_real air_lo, air_hi;      /* m, the reach of the expansion */
+    og_air_local air;            /* the air to second order about the last step start that needed it */
     int k1_valid;                /* k1 of the next step is the last record's derivative */
     int inertia_valid;           /* inertia_cache holds the main branch's masses at inertia_time (1),
                                     or from then on until an event (2: the motors have settled) */

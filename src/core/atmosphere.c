@@ -7,6 +7,8 @@
 #define M_AIR 0.0289644     /* kg/mol */
 #define R_GAS 8.31447       /* J/(mol K) */
 #define GAMMA 1.4
+#define SUTHERLAND_S 110.4  /* K */
+#define EARTH_RADIUS 6371008.8 /* m, WGS84's mean */
 
 /* Table 4.1: base altitude m, base temperature C, lapse rate C/km */
 static const og_num isa[OG_ATMOSPHERE_LAYERS][3] = {
@@ -60,6 +62,15 @@ void og_atmosphere_init(og_atmosphere *a, const og_launch *launch)
     }
 }
 
+/* the layer holding h: the last whose base is at or below it (the first below the first base) */
+static int layer_of(const og_atmosphere *a, og_num h)
+{
+    int i = 0;
+    while (i + 1 < a->layers && h >= (og_num)a->base_altitude[i + 1])
+        i++;
+    return i;
+}
+
 void og_atmosphere_at(const og_atmosphere *a, og_real altitude, og_air *air)
 {
     og_num h = (og_num)altitude, t, p, rho, mu;
@@ -68,8 +79,7 @@ void og_atmosphere_at(const og_atmosphere *a, og_real altitude, og_air *air)
         h = -2000.0;
     if (h > 86000.0)
         h = 86000.0;
-    while (i + 1 < a->layers && h >= (og_num)a->base_altitude[i + 1])
-        i++;
+    i = layer_of(a, h);
     {
         og_num dz = h - (og_num)a->base_altitude[i];
         og_num tb = (og_num)a->base_temperature[i], l = (og_num)a->lapse_rate[i];
@@ -77,7 +87,7 @@ void og_atmosphere_at(const og_atmosphere *a, og_real altitude, og_air *air)
         p = layer_pressure((og_num)a->base_pressure[i], tb, l, dz);
     }
     rho = p * M_AIR / (R_GAS * t);                 /* eq. 4.1 */
-    mu = 1.458e-6 * t * og_sqrt(t) / (t + 110.4);      /* Sutherland's law */
+    mu = 1.458e-6 * t * og_sqrt(t) / (t + SUTHERLAND_S); /* Sutherland's law */
     air->temperature = (og_real)t;
     air->pressure = (og_real)p;
     air->density = (og_real)rho;
@@ -86,11 +96,81 @@ void og_atmosphere_at(const og_atmosphere *a, og_real altitude, og_air *air)
     air->kinematic_viscosity = (og_real)(mu / rho);
 }
 
+/* In a layer T = T_b + L dz is exact; with C = g0 M / R + L the ISA gives
+ *   dp/dh = -g0 rho,            d2p/dh2 = -g0 drho/dh
+ *   drho/dh = -rho C / T,       d2rho/dh2 = rho C (C + L) / T^2
+ *   dc/dh = c L / 2T,           d2c/dh2 = -c L^2 / 4T^2
+ *   dmu/dh = mu L m, m = 1.5 / T - 1 / (T + S) (Sutherland), and nu = mu / rho from both. */
+void og_atmosphere_local(const og_atmosphere *a, og_real altitude, og_real reach, og_air_local *local)
+{
+    og_num h = (og_num)altitude, t, rho, lapse, c, k, kp, mu_rel, mu_rel_p, nu_rel, lo, hi;
+    og_air *at = &local->at, *d1 = &local->slope, *d2 = &local->curvature;
+    int i = layer_of(a, h);
+    og_atmosphere_at(a, altitude, at);
+    lapse = h < -2000.0 || h > 86000.0 ? 0.0 : (og_num)a->lapse_rate[i];
+    t = (og_num)at->temperature;
+    rho = (og_num)at->density;
+    c = G0 * M_AIR / R_GAS + lapse;
+    k = -c / t;                /* drho/dh / rho */
+    kp = c * lapse / (t * t);  /* its derivative */
+    mu_rel = lapse * (1.5 / t - 1.0 / (t + SUTHERLAND_S));                                           /* dmu/dh / mu */
+    mu_rel_p = lapse * lapse * (-1.5 / (t * t) + 1.0 / ((t + SUTHERLAND_S) * (t + SUTHERLAND_S))); /* its derivative */
+    nu_rel = mu_rel - k;
+    d1->temperature = (og_real)lapse;
+    d1->pressure = (og_real)(-rho * G0);
+    d1->density = (og_real)(rho * k);
+    d1->speed_of_sound = (og_real)((og_num)at->speed_of_sound * lapse / (2.0 * t));
+    d1->dynamic_viscosity = (og_real)((og_num)at->dynamic_viscosity * mu_rel);
+    d1->kinematic_viscosity = (og_real)((og_num)at->kinematic_viscosity * nu_rel);
+    d2->temperature = 0;
+    d2->pressure = (og_real)(-G0 * rho * k);
+    d2->density = (og_real)(rho * (k * k + kp));
+    d2->speed_of_sound = (og_real)(-(og_num)at->speed_of_sound * lapse * lapse / (4.0 * t * t));
+    d2->dynamic_viscosity = (og_real)((og_num)at->dynamic_viscosity * (mu_rel * mu_rel + mu_rel_p));
+    d2->kinematic_viscosity = (og_real)((og_num)at->kinematic_viscosity * (nu_rel * nu_rel + mu_rel_p - kp));
+    lo = h - (og_num)reach;
+    hi = h + (og_num)reach;
+    if (h >= -2000.0 && h <= 86000.0) { /* within the layer (outside the model's range the air is constant) */
+        if (lo < (og_num)a->base_altitude[i])
+            lo = (og_num)a->base_altitude[i];
+        if (i + 1 < a->layers && hi > (og_num)a->base_altitude[i + 1])
+            hi = (og_num)a->base_altitude[i + 1];
+    } else {
+        lo = hi = h;
+    }
+    local->altitude = altitude;
+    local->lo = (og_real)lo;
+    local->hi = (og_real)hi;
+}
+
+void og_atmosphere_local_at(const og_atmosphere *a, const og_air_local *l, og_real altitude, og_air *air)
+{
+    og_num h = (og_num)altitude, dh = h - (og_num)l->altitude;
+    if (h >= (og_num)l->lo && h <= (og_num)l->hi) {
+        og_num half = 0.5 * dh;
+#define TERM(f) (og_real)((og_num)l->at.f + dh * ((og_num)l->slope.f + half * (og_num)l->curvature.f))
+        air->temperature = (og_real)((og_num)l->at.temperature + dh * (og_num)l->slope.temperature);
+        air->pressure = TERM(pressure);
+        air->density = TERM(density);
+        air->speed_of_sound = TERM(speed_of_sound);
+        air->dynamic_viscosity = TERM(dynamic_viscosity);
+        air->kinematic_viscosity = TERM(kinematic_viscosity);
+#undef TERM
+    } else {
+        og_atmosphere_at(a, altitude, air);
+    }
+}
+
+og_real og_gravity_reduce(og_real surface, og_real altitude)
+{
+    og_num q = EARTH_RADIUS / (EARTH_RADIUS + (og_num)altitude);
+    return (og_real)((og_num)surface * q * q);
+}
+
 og_real og_gravity(og_real latitude, og_real altitude)
 {
-    /* WGS84: ge = 9.7803253359, k = 0.00193185265241, e^2 = 0.00669437999013, mean radius 6371008.8 m */
+    /* WGS84: ge = 9.7803253359, k = 0.00193185265241, e^2 = 0.00669437999013 */
     og_num s = og_sin((og_num)latitude), s2 = s * s;
     og_num g = 9.7803253359 * (1.0 + 0.00193185265241 * s2) / og_sqrt(1.0 - 0.00669437999013 * s2);
-    og_num r = 6371008.8, q = r / (r + (og_num)altitude);
-    return (og_real)(g * q * q);
+    return og_gravity_reduce((og_real)g, altitude);
 }

@@ -230,8 +230,6 @@ static inertia branch_inertia(const og_sim *s, const og_branch *b, og_num t, int
 }
 
 /* Evaluates the derivatives of a branch's state at time t; fills *data when not NULL. */
-static void air_at(const og_sim *s, og_num h, og_air *air);
-
 /* atan2(y, x) for y >= 0 (an angle of attack, 0 .. pi), to within a few units in the last place, at a
  * third of libm's cost: folded to atan(t) with 0 <= t <= 1, halved with atan(t) = 2 atan(t / (1 +
  * sqrt(1 + t^2))) until t <= 0.2, then the odd series to t^25 (its first term left out is below 1e-18). */
@@ -301,11 +299,9 @@ static void evaluate(og_sim *s, int bi, og_num t, const state *st, deriv *d, og_
     og_num aoa = 0;
 
     {
-        og_num h = alt + (og_num)s->launch->altitude, q2;
-        air_at(s, h, &air);
-        /* the inverse square of the distance from the Earth's centre (og_gravity) */
-        q2 = 6371008.8 / (6371008.8 + h);
-        g = (og_num)s->gravity_surface * q2 * q2;
+        og_num h = alt + (og_num)s->launch->altitude;
+        og_atmosphere_local_at(&s->atmosphere, &s->air, (og_real)h, &air);
+        g = (og_num)og_gravity_reduce(s->gravity_surface, (og_real)h);
     }
     gvec = v3(0, 0, -g);
     og_wind_at(&s->wind, (og_real)t, (og_real)(alt > 0 ? alt : 0), &we, &wn);
@@ -460,77 +456,14 @@ static void evaluate(og_sim *s, int bi, og_num t, const state *st, deriv *d, og_
 }
 
 /* The air at h (m above sea level) and its slopes per metre, for the RK4 stages around it. */
-/* The air near altitude h to second order, for every evaluation within AIR_REACH of it in the same
- * layer (og_atmosphere_at, with its pow, is then needed about once per AIR_REUSE of climb instead of at
- * every step). In a layer T = T_b + L dz is exact; with C = g0 M / R + L the ISA gives
- *   dp/dh = -g0 rho,            d2p/dh2 = -g0 drho/dh
- *   drho/dh = -rho C / T,       d2rho/dh2 = rho C (C + L) / T^2
- *   dc/dh = c L / 2T,           d2c/dh2 = -c L^2 / 4T^2
- *   dmu/dh = mu L m, m = 1.5 / T - 1 / (T + S) (Sutherland), and nu = mu / rho from both.
- * The third-order terms left out are below 4e-9 of each quantity at AIR_REACH (40 m). */
+/* The air is taken to second order from og_atmosphere_local, within AIR_REACH of where it was last
+ * computed (its third-order terms stay below 4e-9 there); a step starting more than AIR_REUSE away
+ * computes it again (og_atmosphere_at, with its pow, about once per 15 m of climb). */
 #define AIR_REACH 40.0
 #define AIR_REUSE 15.0
 static void air_prepare(og_sim *s, og_num h)
 {
-    const og_atmosphere *a = &s->atmosphere;
-    og_num t, rho, lapse, c, k, kp, mu_rel, mu_rel_p, nu_rel, lo, hi;
-    int i = 0;
-    og_atmosphere_at(a, (og_real)h, &s->air0);
-    while (i + 1 < a->layers && h >= (og_num)a->base_altitude[i + 1])
-        i++;
-    lapse = h < -2000.0 || h > 86000.0 ? 0.0 : (og_num)a->lapse_rate[i];
-    t = (og_num)s->air0.temperature;
-    rho = (og_num)s->air0.density;
-    c = 9.80665 * 0.0289644 / 8.31447 + lapse;
-    k = -c / t;                /* drho/dh / rho */
-    kp = c * lapse / (t * t);  /* its derivative */
-    mu_rel = lapse * (1.5 / t - 1.0 / (t + 110.4));                                  /* dmu/dh / mu */
-    mu_rel_p = lapse * lapse * (-1.5 / (t * t) + 1.0 / ((t + 110.4) * (t + 110.4))); /* its derivative */
-    nu_rel = mu_rel - k;
-    s->air_slope.temperature = (og_real)lapse;
-    s->air_slope.pressure = (og_real)(-rho * 9.80665);
-    s->air_slope.density = (og_real)(rho * k);
-    s->air_slope.speed_of_sound = (og_real)((og_num)s->air0.speed_of_sound * lapse / (2.0 * t));
-    s->air_slope.dynamic_viscosity = (og_real)((og_num)s->air0.dynamic_viscosity * mu_rel);
-    s->air_slope.kinematic_viscosity = (og_real)((og_num)s->air0.kinematic_viscosity * nu_rel);
-    s->air_curv.temperature = 0;
-    s->air_curv.pressure = (og_real)(-9.80665 * rho * k);
-    s->air_curv.density = (og_real)(rho * (k * k + kp));
-    s->air_curv.speed_of_sound = (og_real)(-(og_num)s->air0.speed_of_sound * lapse * lapse / (4.0 * t * t));
-    s->air_curv.dynamic_viscosity = (og_real)((og_num)s->air0.dynamic_viscosity * (mu_rel * mu_rel + mu_rel_p));
-    s->air_curv.kinematic_viscosity = (og_real)((og_num)s->air0.kinematic_viscosity * (nu_rel * nu_rel + mu_rel_p - kp));
-    lo = h - AIR_REACH;
-    hi = h + AIR_REACH;
-    if (h >= -2000.0 && h <= 86000.0) { /* within the layer (outside the model's range the air is constant) */
-        if (lo < (og_num)a->base_altitude[i])
-            lo = (og_num)a->base_altitude[i];
-        if (i + 1 < a->layers && hi > (og_num)a->base_altitude[i + 1])
-            hi = (og_num)a->base_altitude[i + 1];
-    } else {
-        lo = hi = h;
-    }
-    s->air_altitude = (og_real)h;
-    s->air_lo = (og_real)lo;
-    s->air_hi = (og_real)hi;
-}
-
-/* The air at h from the expansion of air_prepare, or exactly outside its reach. */
-static void air_at(const og_sim *s, og_num h, og_air *air)
-{
-    og_num dh = h - (og_num)s->air_altitude;
-    if (h >= (og_num)s->air_lo && h <= (og_num)s->air_hi) {
-        og_num half = 0.5 * dh;
-#define AIR_TERM(f) (og_real)((og_num)s->air0.f + dh * ((og_num)s->air_slope.f + half * (og_num)s->air_curv.f))
-        air->temperature = (og_real)((og_num)s->air0.temperature + dh * (og_num)s->air_slope.temperature);
-        air->pressure = AIR_TERM(pressure);
-        air->density = AIR_TERM(density);
-        air->speed_of_sound = AIR_TERM(speed_of_sound);
-        air->dynamic_viscosity = AIR_TERM(dynamic_viscosity);
-        air->kinematic_viscosity = AIR_TERM(kinematic_viscosity);
-#undef AIR_TERM
-    } else {
-        og_atmosphere_at(&s->atmosphere, (og_real)h, air);
-    }
+    og_atmosphere_local(&s->atmosphere, (og_real)h, (og_real)AIR_REACH, &s->air);
 }
 
 static void store_deriv(og_sim *s, const deriv *d)
@@ -977,7 +910,7 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
     st0 = load_state(b0);
     {
         og_num h = st0.p.z + (og_num)s->launch->altitude;
-        if (!(og_fabs(h - (og_num)s->air_altitude) <= AIR_REUSE && h >= (og_num)s->air_lo && h <= (og_num)s->air_hi))
+        if (!(og_fabs(h - (og_num)s->air.altitude) <= AIR_REUSE && h >= (og_num)s->air.lo && h <= (og_num)s->air.hi))
             air_prepare(s, h);
     }
     if (s->k1_valid && s->summary.steps > 0)
