@@ -118,7 +118,7 @@ static inline void shared_init(shared *s, og_real mach, og_real aoa, int rolling
     s->cp_rb = 0;
     if (M <= RC(AERO_CNA_SUBSONIC)) {
         s->regime = 0;
-        s->cna0 = rolling ? RC(2.0 * AERO_PI) / R_SQRT(s->beta2) : 0; /* only the roll damping needs it */
+        s->cna0 = rolling ? RC(2.0 * AERO_PI) / og_sqrt(s->beta2) : 0; /* only the roll damping needs it */
     } else if (M < RC(AERO_CNA_SUPERSONIC)) {
         s->regime = 1;
         s->tr = M - RC(AERO_CNA_SUBSONIC);
@@ -133,7 +133,7 @@ static inline void shared_init(shared *s, og_real mach, og_real aoa, int rolling
         s->cna0 = 0;
     }
     if (M >= 2)
-        s->cp_rb = R_SQRT(M * M - 1);
+        s->cp_rb = og_sqrt(M * M - 1);
 }
 
 /* One fin's CNa (the angle of attack between airflow and fin): eq. 3.40 up to Mach 0.9, eq. 3.49 from
@@ -142,7 +142,7 @@ static inline void shared_init(shared *s, og_real mach, og_real aoa, int rolling
 static inline og_real fin_cna1(const og_aero_fin *p, const shared *s)
 {
     if (s->regime == 0) /* eq. 3.40 */
-        return p->sub_k / (1 + R_SQRT(1 + s->beta2 * p->sub_q2));
+        return p->sub_k / (1 + og_sqrt(1 + s->beta2 * p->sub_q2));
     if (s->regime == 2) /* eq. 3.49 */
         return p->fin_area * (s->k1 + s->alpha_fin * (s->k2 + s->k3 * s->alpha_fin));
     {
@@ -181,7 +181,7 @@ static inline og_real fin_cp_fraction(const og_aero_fin *p, const shared *s)
  * Mach 0.9 and 1.5. */
 static inline og_real fin_roll_damping(const og_aero_fin *p, const shared *s, og_real w)
 {
-    og_real aw = R_FABS(w);
+    og_real aw = og_fabs(w);
     if (w == 0)
         return 0;
     if (p->type == OG_AERO_PART_TUBE_FINS)
@@ -235,7 +235,7 @@ typedef struct part_out {
 
 static inline void percall_init(percall *q, const og_aero_stack *m, const og_aero_conditions *c)
 {
-    og_real M = c->mach > 0 ? c->mach : 0, a = c->aoa > 0 ? c->aoa : 0, v = R_FABS(c->velocity), m2, sa, re, comp;
+    og_real M = c->mach > 0 ? c->mach : 0, a = c->aoa > 0 ? c->aoa : 0, v = og_fabs(c->velocity), m2, sa, re, comp;
     if (a > RC(AERO_PI))
         a = RC(AERO_PI);
     q->mach = M;
@@ -247,7 +247,7 @@ static inline void percall_init(percall *q, const og_aero_stack *m, const og_aer
         q->sinc = 1 + a2 * (RC(-1.0 / 6) + a2 * (RC(1.0 / 120) + a2 * (RC(-1.0 / 5040) + a2 * RC(1.0 / 362880))));
         sa = a * q->sinc;
     } else {
-        sa = R_SIN(a);
+        sa = og_sin(a);
         q->sinc = sa / a;
     }
     /* near zero airspeed at large angles the body lift fades as (M/0.05)^2: OpenRocket 1.0's remedy for
@@ -321,7 +321,7 @@ static inline void fin_normal(const og_aero_fin *p, const shared *s, const perca
         if (p->count >= 3) {
             geo = RC(0.5) * (og_real)p->count; /* eq. 3.53 */
         } else {
-            og_real sl = R_SIN(q->theta - p->rotation), cl = R_COS(q->theta - p->rotation);
+            og_real sl = og_sin(q->theta - p->rotation), cl = og_cos(q->theta - p->rotation);
             geo = (og_real)p->count * sl * sl; /* eq. 3.52: both fins of a pair have the same sin^2 */
             side = (og_real)p->count * sl * cl;
         }
@@ -337,11 +337,11 @@ static inline void fin_normal(const og_aero_fin *p, const shared *s, const perca
     o->cnax = o->cna * x;
     o->cn = o->cna * s->alpha_cn;
     o->cm = o->cn * x / q->d;
-    tipw = R_FABS(w) * p->tip_radius;
+    tipw = og_fabs(w) * p->tip_radius;
     if (tipw > RC(AERO_STALL)) /* past the stall the tips give no more damping */
         w *= RC(AERO_STALL) / tipw;
     o->cld = fin_roll_damping(p, s, w);
-    arm = R_FABS(p->mid_x - q->cg);
+    arm = og_fabs(p->mid_x - q->cg);
     o->damp = p->damp * arm * arm * arm; /* eq. 3.60 */
 }
 
@@ -368,8 +368,8 @@ static inline og_real bore_drag(const og_aero_fin *p, const percall *q, og_real 
     og_real re_d, lg;
     if (!(p->bore_area > 0) || !(q->lnre > 0))
         return 0;
-    re_d = R_EXP(RC(0.9) * (q->lnre + p->bore_log_re + shift)); /* Re_D^0.9 */
-    lg = R_LOG(p->bore_rough + RC(5.74) / re_d) * RC(0.43429448190325176);
+    re_d = og_exp(RC(0.9) * (q->lnre + p->bore_log_re + shift)); /* Re_D^0.9 */
+    lg = og_log(p->bore_rough + RC(5.74) / re_d) * RC(0.43429448190325176);
     return RC(0.25) / (lg * lg) * p->bore_ld * p->bore_area;
 }
 
@@ -480,9 +480,9 @@ static inline void forces_put(const og_aero_stack *m, const og_aero_conditions *
         la *= la;
         mul = RC(0.55) * m->body_radius * (lf * lf + la * la) / (m->reference_area * d) + sum->damp;
         r = c->pitch_rate / q->vr;
-        f->pitch_damping = mul * r * R_FABS(r);
+        f->pitch_damping = mul * r * og_fabs(r);
         r = c->yaw_rate / q->vr;
-        f->yaw_damping = mul * r * R_FABS(r);
+        f->yaw_damping = mul * r * og_fabs(r);
     }
 
     f->cn = sum->cn;
@@ -643,7 +643,7 @@ og_status og_aero_equilibrium_roll_stack(const og_aero_stack *m, const og_aero_p
                                          og_real *frequency)
 {
     shared s;
-    og_real M = c->mach > 0 ? c->mach : 0, a = c->aoa > 0 ? c->aoa : 0, v = R_FABS(c->velocity);
+    og_real M = c->mach > 0 ? c->mach : 0, a = c->aoa > 0 ? c->aoa : 0, v = og_fabs(c->velocity);
     og_num forcing = 0, lo = 0, hi, flo, fhi;
     int i, iter;
 

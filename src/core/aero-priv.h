@@ -16,22 +16,8 @@
 #define AERO_CNA_SUBSONIC 0.9    /* fin CNa: eq. 3.40 up to here ... */
 #define AERO_CNA_SUPERSONIC 1.5  /* ... eqs. 3.41-3.49 from here, a quartic in between */
 
-/* The per-call path computes in og_real so that a float build stays in single precision. */
-#if OG_REAL_IS_FLOAT
-#define R_SQRT sqrtf
-#define R_SIN sinf
-#define R_COS cosf
-#define R_LOG logf
-#define R_EXP expf
-#define R_FABS fabsf
-#else
-#define R_SQRT sqrt
-#define R_SIN sin
-#define R_COS cos
-#define R_LOG log
-#define R_EXP exp
-#define R_FABS fabs
-#endif
+/* The per-call path computes in og_real (og_num, num-priv.h) so that a float build stays in single
+ * precision. */
 #define RC(x) ((og_real)(x)) /* a constant in og_real */
 
 /* ln x for a positive normal x (or +inf), inline (the per-call Reynolds number): x = 2^e m with

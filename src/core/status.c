@@ -80,28 +80,18 @@ static void put_int(sink *s, long v)
  * build formats in float (its numbers are floats, and a Cortex-M4F has no double FPU): a double beyond
  * float's range shows as inf or 0 there. */
 #if OG_REAL_IS_FLOAT
-typedef float fmt_num;
 #define FMT_MAX FLT_MAX
 #define FMT_SPLIT (-30) /* below it 10^(exponent - 5) is not a normal float */
-#define FMT_C(x) x##f
-#define FMT_LOG10 log10f
-#define FMT_POW powf
-#define FMT_FLOOR floorf
 #else
-typedef double fmt_num;
 #define FMT_MAX DBL_MAX
 #define FMT_SPLIT (-290)
-#define FMT_C(x) OG_D(x)
-#define FMT_LOG10 log10
-#define FMT_POW pow
-#define FMT_FLOOR floor
 #endif
 
 static void put_real(sink *s, double value)
 {
     int exponent = 0;
     int i;
-    fmt_num v = (fmt_num)value, scaled;
+    og_num v = (og_num)value, scaled;
     unsigned long mantissa;
     char digits[8];
 
@@ -109,7 +99,7 @@ static void put_real(sink *s, double value)
         put_str(s, "nan");
         return;
     }
-    if (v < FMT_C(0.0)) {
+    if (v < 0.0) {
         og_text_char(s, '-');
         v = -v;
     }
@@ -117,26 +107,26 @@ static void put_real(sink *s, double value)
         put_str(s, "inf");
         return;
     }
-    if (v == FMT_C(0.0)) {
+    if (v == 0.0) {
         og_text_char(s, '0');
         return;
     }
-    exponent = (int)FMT_FLOOR(FMT_LOG10(v));
+    exponent = (int)og_floor(og_log10(v));
     /* the six digits: v / 10^(exponent - 5), with the power split in two near the ends of the range,
      * where 10^(exponent - 5) alone would underflow to 0 (denormals) and the quotient be infinite */
     if (exponent < FMT_SPLIT)
-        scaled = (v * FMT_C(1e20)) / FMT_POW(FMT_C(10.0), (fmt_num)(exponent - 5 + 20));
+        scaled = (v * 1e20) / og_pow(10.0, (og_num)(exponent - 5 + 20));
     else
-        scaled = v / FMT_POW(FMT_C(10.0), (fmt_num)(exponent - 5));
+        scaled = v / og_pow(10.0, (og_num)(exponent - 5));
     /* log10 may land one off near a power of ten */
-    if (scaled >= FMT_C(999999.5)) {
-        scaled /= FMT_C(10.0);
+    if (scaled >= 999999.5) {
+        scaled /= 10.0;
         exponent++;
-    } else if (scaled < FMT_C(99999.5)) {
-        scaled *= FMT_C(10.0);
+    } else if (scaled < 99999.5) {
+        scaled *= 10.0;
         exponent--;
     }
-    mantissa = (unsigned long)(scaled + FMT_C(0.5));
+    mantissa = (unsigned long)(scaled + 0.5);
     if (mantissa >= 1000000ul) { /* rounding carried into a new digit */
         mantissa /= 10u;
         exponent++;
