@@ -459,6 +459,16 @@ static void test_manufacturers(void **state)
     assert_string_equal(og_motor_type_name(OG_MOTOR_TYPE_RELOAD), "reload");
 }
 
+/* motor files of the directory tests: an Estes C6-5 and A8-3 (.eng), a C6 (.rse), and an .eng whose
+ * times go backwards */
+#define DIR_C6_ENG "C6-5 18 70 3-5-7 0.0125 0.0245 Estes\n0.1 10\n1.8 0\n"
+#define DIR_A8_ENG "A8-3 18 70 3-5 0.0031 0.0162 ES\n0.1 9\n0.7 0\n"
+#define DIR_C6_RSE                                                                                           \
+    "<engine-database><engine-list><engine mfg=\"Estes\" code=\"C6\" dia=\"18\" len=\"70\" initWt=\"24\" "  \
+    "propWt=\"12\"><data><eng-data t=\"0.2\" f=\"12\"/><eng-data t=\"1.9\" f=\"0\"/></data></engine>"        \
+    "</engine-list></engine-database>"
+#define DIR_BROKEN_ENG "C6-5 18 70 5 0.0125 0.0245 Estes\n0.5 3\n0.4 0\n"
+
 static void write_file(const char *path, const char *text)
 {
     FILE *f = fopen(path, "w");
@@ -515,17 +525,15 @@ static void test_database_dirs(void **state)
     make_dir(user);
 
     snprintf(path, sizeof path, "%s/Estes_C6.eng", installed);
-    write_file(path, "C6-5 18 70 3-5-7 0.0125 0.0245 Estes\n0.1 10\n1.8 0\n");
+    write_file(path, DIR_C6_ENG);
     snprintf(path, sizeof path, "%s/Estes_A8.ENG", installed);
-    write_file(path, "A8-3 18 70 3-5 0.0031 0.0162 ES\n0.1 9\n0.7 0\n");
+    write_file(path, DIR_A8_ENG);
     snprintf(path, sizeof path, "%s/readme.txt", installed);
     write_file(path, "not a motor\n");
     snprintf(path, sizeof path, "%s/C6.rse", env1);
-    write_file(path, "<engine-database><engine-list><engine mfg=\"Estes\" code=\"C6\" dia=\"18\" len=\"70\" "
-                     "initWt=\"24\" propWt=\"12\"><data><eng-data t=\"0.2\" f=\"12\"/><eng-data t=\"1.9\" f=\"0\"/>"
-                     "</data></engine></engine-list></engine-database>");
+    write_file(path, DIR_C6_RSE);
     snprintf(path, sizeof path, "%s/broken.eng", env1);
-    write_file(path, "C6-5 18 70 5 0.0125 0.0245 Estes\n0.5 3\n0.4 0\n");
+    write_file(path, DIR_BROKEN_ENG);
     snprintf(path, sizeof path, "%s/my_C6.eng", user);
     write_file(path, "C6-7 18 70 7 0.0125 0.0245 ES\n0.2 11\n1.85 0\n");
 
@@ -626,17 +634,15 @@ static void test_database_wanted(void **state)
     snprintf(index, sizeof index, "%s/index", tmp_root);
     make_dir(dir);
     snprintf(path, sizeof path, "%s/A_C6.eng", dir);
-    write_file(path, "C6-5 18 70 3-5-7 0.0125 0.0245 Estes\n0.1 10\n1.8 0\n");
+    write_file(path, DIR_C6_ENG);
     snprintf(path, sizeof path, "%s/B_A8.eng", dir);
-    write_file(path, "A8-3 18 70 3-5 0.0031 0.0162 ES\n0.1 9\n0.7 0\n");
+    write_file(path, DIR_A8_ENG);
     snprintf(path, sizeof path, "%s/C_C6.rse", dir);
-    write_file(path, "<engine-database><engine-list><engine mfg=\"Estes\" code=\"C6\" dia=\"18\" len=\"70\" "
-                     "initWt=\"24\" propWt=\"12\"><data><eng-data t=\"0.2\" f=\"12\"/><eng-data t=\"1.9\" f=\"0\"/>"
-                     "</data></engine></engine-list></engine-database>");
+    write_file(path, DIR_C6_RSE);
     snprintf(path, sizeof path, "%s/D12.eng", dir);
     write_file(path, "D12-5 18 70 3-5-7 0.0125 0.0245 Quest\n0.1 10\n1.8 0\n");
     snprintf(path, sizeof path, "%s/E_broken.eng", dir);
-    write_file(path, "C6-5 18 70 5 0.0125 0.0245 Estes\n0.5 3\n0.4 0\n");
+    write_file(path, DIR_BROKEN_ENG);
 
     all = og_motordb_new();
     assert_int_equal(og_motordb_add_dir(all, dir, NULL, &err), OG_OK);

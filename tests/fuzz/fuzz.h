@@ -13,6 +13,25 @@ typedef void (*og_fuzz_hook)(const char *message);
 void og_fuzz_set_hook(og_fuzz_hook hook);
 #if defined(__GNUC__)
 __attribute__((format(printf, 1, 2)))
+/* The libFuzzer entry points of a target whose body reads bytes that may be XML (the parser is set up
+ * once, as libxml2 asks for threads): OG_FUZZ_XML_MAIN(og_fuzz_ork). The file expanding it includes
+ * <libxml/parser.h>. */
+#define OG_FUZZ_XML_MAIN(body)                                                                         \
+    int LLVMFuzzerInitialize(int *argc, char ***argv);                                                 \
+    int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);                                      \
+    int LLVMFuzzerInitialize(int *argc, char ***argv)                                                  \
+    {                                                                                                  \
+        (void)argc;                                                                                    \
+        (void)argv;                                                                                    \
+        xmlInitParser();                                                                               \
+        return 0;                                                                                      \
+    }                                                                                                  \
+    int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)                                       \
+    {                                                                                                  \
+        body(data, size);                                                                              \
+        return 0;                                                                                      \
+    }
+
 #endif
 void og_fuzz_finding(const char *fmt, ...);
 
@@ -23,5 +42,24 @@ void og_fuzz_motorfile(const uint8_t *data, size_t size);
 /* Bytes as a program that builds a design through the API, then validates, compiles and flies it
  * (tests/fuzz/fuzz_design.c). strict: a valid design whose flight goes non-finite is a finding too. */
 void og_fuzz_design(const uint8_t *data, size_t size, int strict);
+
+/* The libFuzzer entry points of a target whose body reads bytes that may be XML (the parser is set up
+ * once, as libxml2 asks for threads): OG_FUZZ_XML_MAIN(og_fuzz_ork). The file expanding it includes
+ * <libxml/parser.h>. */
+#define OG_FUZZ_XML_MAIN(body)                                                                         \
+    int LLVMFuzzerInitialize(int *argc, char ***argv);                                                 \
+    int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);                                      \
+    int LLVMFuzzerInitialize(int *argc, char ***argv)                                                  \
+    {                                                                                                  \
+        (void)argc;                                                                                    \
+        (void)argv;                                                                                    \
+        xmlInitParser();                                                                               \
+        return 0;                                                                                      \
+    }                                                                                                  \
+    int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)                                       \
+    {                                                                                                  \
+        body(data, size);                                                                              \
+        return 0;                                                                                      \
+    }
 
 #endif

@@ -121,20 +121,5 @@ void og_fuzz_ork(const uint8_t *data, size_t size)
 }
 
 #ifndef OG_FUZZ_NO_MAIN
-int LLVMFuzzerInitialize(int *argc, char ***argv);
-int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
-
-int LLVMFuzzerInitialize(int *argc, char ***argv)
-{
-    (void)argc;
-    (void)argv;
-    xmlInitParser();
-    return 0;
-}
-
-int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
-{
-    og_fuzz_ork(data, size);
-    return 0;
-}
+OG_FUZZ_XML_MAIN(og_fuzz_ork)
 #endif
