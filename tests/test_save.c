@@ -1,3 +1,4 @@
+#define _DEFAULT_SOURCE /* mknod, makedev */
 /* Data safety: saving over a file is atomic, and a save that fails leaves the old file as it was and
  * says why. Tests run as root, where a read-only directory does not stop a write, so failures come
  * from paths that cannot work (under a regular file: ENOTDIR; in a directory that does not exist;
@@ -14,6 +15,8 @@
 #include <unistd.h>
 #include <sys/stat.h>
 #include <sys/types.h>
+#include <sys/sysmacros.h>
+#include <sys/wait.h>
 #include "og_test.h"
 #include "ogive/ogive.h"
 #include "ogive/io.h"
@@ -140,7 +143,7 @@ static char *content(const char *path)
     return data;
 }
 
-/* Temporary files left in the test directory (their names have ".tmp-" in them). */
+/* Temporary files left in the test directory (their names have ".ogive-save-" in them). */
 static int temporaries(void)
 {
     DIR *d = opendir(tmpdir);
@@ -148,10 +151,25 @@ static int temporaries(void)
     int n = 0;
     assert_non_null(d);
     while ((e = readdir(d)) != NULL)
-        if (strstr(e->d_name, ".tmp-"))
+        if (strstr(e->d_name, ".ogive-save-"))
             n++;
     closedir(d);
     return n;
+}
+
+/* Removes the temporary files left in the test directory. */
+static void remove_temporaries(void)
+{
+    DIR *d = opendir(tmpdir);
+    struct dirent *e;
+    assert_non_null(d);
+    while ((e = readdir(d)) != NULL)
+        if (strstr(e->d_name, ".ogive-save-")) {
+            char path[600];
+            snprintf(path, sizeof path, "%s/%s", tmpdir, e->d_name);
+            assert_int_equal(unlink(path), 0);
+        }
+    closedir(d);
 }
 
 static const char old_text[] = "the old file, which must survive\n";
@@ -343,13 +361,232 @@ static void test_impossible_paths(void **state)
     write_file(inside, old_text);
     assert_int_equal(og_file_write_atomic(dir, "x", 1, &err), OG_ERR_IO);
     print_message("%s\n", err.message);
-    assert_non_null(strstr(err.message, "rename failed"));
+    assert_non_null(strstr(err.message, "not saved: it is a directory"));
     assert_int_equal(stat(dir, &st), 0);
     assert_true(S_ISDIR(st.st_mode));
     c = content(inside);
     assert_string_equal(c, old_text);
     free(c);
     assert_int_equal(temporaries(), 0);
+}
+
+
+/* ---- what is not a plain file ---- */
+
+/* GIVEN a dangling symbolic link (to a file that does not exist yet), and a chain of two links WHEN
+ * saved through the link THEN the file the chain ends at is created or replaced and every link is
+ * still a link */
+static void test_save_through_dangling_symlink(void **state)
+{
+    char real[300], link[300], link2[300];
+    og_error err;
+    struct stat st;
+    char *c;
+    (void)state;
+    path_in(real, sizeof real, "not-yet.ork");
+    path_in(link, sizeof link, "dangling.ork");
+    path_in(link2, sizeof link2, "link-to-link.ork");
+    assert_int_equal(symlink("not-yet.ork", link), 0); /* relative, as ln -s makes them */
+    assert_int_equal(symlink("dangling.ork", link2), 0);
+    assert_int_equal(og_file_write_atomic(link2, "new\n", 4, &err), OG_OK);
+    assert_int_equal(lstat(link, &st), 0);
+    assert_true(S_ISLNK(st.st_mode));
+    assert_int_equal(lstat(link2, &st), 0);
+    assert_true(S_ISLNK(st.st_mode));
+    assert_int_equal(lstat(real, &st), 0);
+    assert_true(S_ISREG(st.st_mode));
+    c = content(real);
+    assert_string_equal(c, "new\n");
+    free(c);
+    assert_int_equal(temporaries(), 0);
+    unlink(link2);
+    unlink(link);
+    unlink(real);
+}
+
+/* GIVEN a named pipe with a reader, and (as root) a character device node like /dev/null WHEN saved
+ * to THEN the data goes through them and they are still a pipe and a device, not regular files */
+static void test_write_through_fifo_and_device(void **state)
+{
+    char fifo[300], dev[300], buf[64];
+    og_error err;
+    struct stat st;
+    int rd;
+    ssize_t n;
+    (void)state;
+    path_in(fifo, sizeof fifo, "pipe");
+    assert_int_equal(mkfifo(fifo, 0644), 0);
+    rd = open(fifo, O_RDONLY | O_NONBLOCK); /* a reader, so that the writer's open does not block */
+    assert_true(rd >= 0);
+    assert_int_equal(og_file_write_atomic(fifo, "through the pipe", 16, &err), OG_OK);
+    n = read(rd, buf, sizeof buf);
+    assert_int_equal(n, 16);
+    assert_memory_equal(buf, "through the pipe", 16);
+    close(rd);
+    assert_int_equal(lstat(fifo, &st), 0);
+    assert_true(S_ISFIFO(st.st_mode));
+    unlink(fifo);
+
+    path_in(dev, sizeof dev, "null");
+    if (mknod(dev, S_IFCHR | 0666, makedev(1, 3)) != 0) {
+        print_message("not root: the character device case is left out (%s)\n", strerror(errno));
+    } else {
+        assert_int_equal(og_file_write_atomic(dev, "gone", 4, &err), OG_OK);
+        assert_int_equal(lstat(dev, &st), 0);
+        assert_true(S_ISCHR(st.st_mode));
+        unlink(dev);
+    }
+    assert_int_equal(temporaries(), 0);
+}
+
+/* GIVEN a write-protected file (mode 0444) in a writable directory WHEN saved over THEN the save is
+ * refused, naming --force, and the file is as it was; WITH OG_WRITE_FORCE it is replaced and stays 0444 */
+static void test_write_protected_file(void **state)
+{
+    char path[300];
+    og_error err;
+    struct stat st;
+    char *c;
+    (void)state;
+    path_in(path, sizeof path, "readonly.ork");
+    write_file(path, old_text);
+    assert_int_equal(chmod(path, 0444), 0);
+    assert_int_equal(og_file_write_atomic(path, "new\n", 4, &err), OG_ERR_IO);
+    print_message("%s\n", err.message);
+    assert_non_null(strstr(err.message, "write-protected"));
+    assert_non_null(strstr(err.message, "--force"));
+    c = content(path);
+    assert_string_equal(c, old_text);
+    free(c);
+    assert_int_equal(og_file_write(path, "new\n", 4, OG_WRITE_FORCE, &err), OG_OK);
+    c = content(path);
+    assert_string_equal(c, "new\n");
+    free(c);
+    assert_int_equal(stat(path, &st), 0);
+    assert_int_equal(st.st_mode & 07777, 0444);
+    assert_int_equal(temporaries(), 0);
+    unlink(path);
+}
+
+/* GIVEN a file with two hard links WHEN saved through one name THEN both names show the new content,
+ * it is still one file with two links, and no temporary is left; WHEN the in-place write fails (the
+ * disk full) THEN the save says where the new content is kept */
+static void test_hard_links_kept(void **state)
+{
+    char a[300], b[300];
+    og_error err;
+    struct stat sa, sb;
+    ino_t ino;
+    char *c;
+    (void)state;
+    path_in(a, sizeof a, "one.ork");
+    path_in(b, sizeof b, "two.ork");
+    write_file(a, old_text);
+    assert_int_equal(link(a, b), 0);
+    assert_int_equal(stat(a, &sa), 0);
+    ino = sa.st_ino;
+    assert_int_equal(og_file_write_atomic(a, "both names\n", 11, &err), OG_OK);
+    assert_int_equal(stat(a, &sa), 0);
+    assert_int_equal(stat(b, &sb), 0);
+    assert_int_equal(sa.st_ino, ino);
+    assert_int_equal(sb.st_ino, ino);
+    assert_int_equal(sa.st_nlink, 2);
+    c = content(b);
+    assert_string_equal(c, "both names\n");
+    free(c);
+    assert_int_equal(temporaries(), 0);
+    /* the temporary takes the whole text; the disk fills up while the file itself is rewritten */
+    no_faults();
+    fault.active = 1;
+    fault.write_budget = 11 + 5;
+    fault.write_errno = ENOSPC;
+    assert_int_equal(og_file_write_atomic(a, "both names\n", 11, &err), OG_ERR_IO);
+    no_faults();
+    print_message("%s\n", err.message);
+    assert_non_null(strstr(err.message, "the new content is kept beside it in"));
+    assert_int_equal(temporaries(), 1);
+    unlink(a);
+    unlink(b);
+    remove_temporaries();
+}
+
+/* GIVEN temporaries of earlier saves of a file, one of a process that has ended (a save killed
+ * midway) and one of a process that runs (pid 1), and one of another file WHEN the file is saved THEN
+ * only the dead process's temporary of that file is removed */
+static void test_stale_temporaries_removed(void **state)
+{
+    char path[300], dead[400], live[400], other[400];
+    og_error err;
+    pid_t child;
+    int status;
+    (void)state;
+    child = fork();
+    assert_true(child >= 0);
+    if (child == 0)
+        _exit(0);
+    assert_int_equal(waitpid(child, &status, 0), child); /* its pid is now no process's */
+    path_in(path, sizeof path, "design.ork");
+    write_file(path, old_text);
+    snprintf(dead, sizeof dead, "%s.ogive-save-%ld-123.tmp", path, (long)child);
+    snprintf(live, sizeof live, "%s.ogive-save-1-456.tmp", path);
+    snprintf(other, sizeof other, "%s/other.ork.ogive-save-%ld-7.tmp", tmpdir, (long)child);
+    write_file(dead, "half a design");
+    write_file(live, "a save under way");
+    write_file(other, "another file's");
+    assert_int_equal(og_file_write_atomic(path, "new\n", 4, &err), OG_OK);
+    assert_int_equal(access(dead, F_OK), -1);
+    assert_int_equal(access(live, F_OK), 0);
+    assert_int_equal(access(other, F_OK), 0);
+    unlink(live);
+    unlink(other);
+    unlink(path);
+}
+
+/* GIVEN a design read from a ZIP that also holds a decal image WHEN saved as plain XML or gzip THEN
+ * the save is refused, naming the image and --drop-decals, and nothing is written; saved as ZIP the
+ * image is kept; WITH OG_SAVE_DROP_ENTRIES the plain save goes through without it */
+static void test_decals_not_dropped(void **state)
+{
+    static og_rocket r;
+    og_ork *o, *back;
+    og_error err;
+    char zip[300], plain[300];
+    (void)state;
+    assert_int_equal(og_example_simple(&r), OG_OK);
+    assert_int_equal(og_ork_create(&r, &o, &err), OG_OK);
+    path_in(zip, sizeof zip, "decal.ork");
+    path_in(plain, sizeof plain, "decal-plain.ork");
+    assert_int_equal(og_ork_save_as(o, zip, OG_CONTAINER_ZIP, &err), OG_OK);
+    og_ork_free(o);
+    {
+        /* a second entry, as OpenRocket writes decals: decals/<name>.png beside rocket.ork */
+        char cmd[800];
+        snprintf(cmd, sizeof cmd, "cd '%s' && mkdir -p decals && printf 'PNG' > decals/logo.png && "
+                 "python3 -c \"import zipfile; z=zipfile.ZipFile('decal.ork','a'); z.write('decals/logo.png'); z.close()\"",
+                 tmpdir);
+        if (system(cmd) != 0) {
+            print_message("skipped: python3 cannot add the decal entry\n");
+            skip();
+        }
+    }
+    assert_int_equal(og_ork_load(zip, &o, &err), OG_OK);
+    assert_int_equal(og_ork_entry_count(o), 1);
+    assert_string_equal(og_ork_entry_name(o, 0), "decals/logo.png");
+    assert_int_equal(og_ork_save_as(o, plain, OG_CONTAINER_PLAIN, &err), OG_ERR_STATE);
+    print_message("%s\n", err.message);
+    assert_non_null(strstr(err.message, "decals/logo.png"));
+    assert_non_null(strstr(err.message, "--drop-decals"));
+    assert_int_equal(access(plain, F_OK), -1);
+    assert_int_equal(og_ork_save_as(o, plain, OG_CONTAINER_GZIP, &err), OG_ERR_STATE);
+    assert_int_equal(og_ork_save_as(o, zip, OG_CONTAINER_ZIP, &err), OG_OK);
+    assert_int_equal(og_ork_save_with(o, plain, OG_CONTAINER_PLAIN, OG_SAVE_DROP_ENTRIES, &err), OG_OK);
+    og_ork_free(o);
+    assert_int_equal(og_ork_load(zip, &back, &err), OG_OK);
+    assert_int_equal(og_ork_entry_count(back), 1);
+    og_ork_free(back);
+    assert_int_equal(og_ork_load(plain, &back, &err), OG_OK);
+    assert_int_equal(og_ork_entry_count(back), 0);
+    og_ork_free(back);
 }
 
 /* ---- whole designs ---- */
@@ -398,6 +635,12 @@ int main(void)
         cmocka_unit_test(test_atomic_replace),
         cmocka_unit_test(test_new_file_mode),
         cmocka_unit_test(test_save_through_symlink),
+        cmocka_unit_test(test_save_through_dangling_symlink),
+        cmocka_unit_test(test_write_through_fifo_and_device),
+        cmocka_unit_test(test_write_protected_file),
+        cmocka_unit_test(test_hard_links_kept),
+        cmocka_unit_test(test_stale_temporaries_removed),
+        cmocka_unit_test(test_decals_not_dropped),
         cmocka_unit_test(test_injected_failures),
         cmocka_unit_test(test_interrupted_and_short_writes),
         cmocka_unit_test(test_impossible_paths),

@@ -355,6 +355,9 @@ typedef struct og_component {
     uint8_t kind;                    /* og_kind */
     uint8_t finish;                  /* og_finish */
     uint8_t axial_method;            /* og_axial_method: how axial_offset places it along its parent */
+    uint8_t generation;              /* read-only: counts the components a slot has held (mod 256), so that
+                                      * a host layer can tell a new component in a reused slot from an
+                                      * edited one; og_rocket_add sets it, og_rocket_equal ignores it */
     og_text_ref name;
     uint16_t parent, first_child, next_sibling;
     og_real axial_offset;            /* m, positive aftwards */

@@ -122,6 +122,20 @@ OG_EXPORT OG_CHECK_RESULT og_status og_ork_save(og_ork *ork, const char *path, o
 OG_EXPORT OG_CHECK_RESULT og_status og_ork_save_as(og_ork *ork, const char *path, og_container container,
                                                    og_error *err);
 
+/* Flags of og_ork_save_with. */
+#define OG_SAVE_FORCE 1u       /* write over a write-protected file (og_file_write's OG_WRITE_FORCE) */
+#define OG_SAVE_DROP_ENTRIES 2u /* save as plain XML or gzip although the ZIP held other entries (decal
+                                * images) that such a file cannot hold: they are left out */
+
+/* og_ork_save_as with flags. Without OG_SAVE_DROP_ENTRIES, a document read from a ZIP that holds
+ * entries besides the design (decals/...png) is not saved as plain XML or gzip: OG_ERR_STATE, with a
+ * message naming the entries, since its XML still refers to them. */
+OG_EXPORT OG_CHECK_RESULT og_status og_ork_save_with(og_ork *ork, const char *path, og_container container,
+                                                     unsigned flags, og_error *err);
+/* How many entries besides the design a document read from a ZIP holds, and the name of entry i. */
+OG_EXPORT int og_ork_entry_count(const og_ork *ork);
+OG_EXPORT const char *og_ork_entry_name(const og_ork *ork, int index);
+
 #ifdef __cplusplus
 }
 #endif

@@ -451,7 +451,12 @@ og_status og_rocket_add(og_rocket *rocket, uint16_t parent, uint16_t before, con
         if (st != OG_OK)
             return st;
     }
-    rocket->components[slot] = *component;
+    {
+        /* the slot keeps counting the components it has held (the padding byte after axial_method) */
+        uint8_t generation = (uint8_t)(rocket->components[slot].generation + 1u);
+        rocket->components[slot] = *component;
+        rocket->components[slot].generation = generation;
+    }
     if (outline)
         rocket->components[slot].u.fins.point_first = first;
     rocket->components[slot].first_child = OG_NONE;
@@ -526,7 +531,11 @@ static void free_subtree(og_rocket *r, uint16_t index)
     }
     if (r->components[index].kind == OG_KIND_FREEFORM_FINS)
         og_pool_release_points(r, index);
-    memset(&r->components[index], 0, sizeof r->components[index]);
+    {
+        uint8_t generation = r->components[index].generation; /* outlives the component */
+        memset(&r->components[index], 0, sizeof r->components[index]);
+        r->components[index].generation = generation;
+    }
     r->count--;
 }
 

@@ -560,6 +560,7 @@ static int same_text(const og_rocket *a, og_text_ref ta, const og_rocket *b, og_
 /* A component without its references into the pools, for comparing the rest byte by byte. */
 static void strip_component(og_component *c)
 {
+    c->generation = 0;
     c->name = c->material.name = OG_TEXT_EMPTY;
     if (c->kind == OG_KIND_PARACHUTE)
         c->u.parachute.line_material.name = OG_TEXT_EMPTY;

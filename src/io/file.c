@@ -2,7 +2,9 @@
 #ifndef _XOPEN_SOURCE
 #define _XOPEN_SOURCE 700 /* realpath (X/Open, with POSIX 2008) */
 #endif
+#include <dirent.h>
 #include <errno.h>
+#include <signal.h>
 #include <stdarg.h>
 #include <fcntl.h>
 #include <stdio.h>
@@ -123,12 +125,18 @@ og_status og_file_read(const char *path, size_t max_bytes, char **data, size_t *
     return OG_OK;
 }
 
-/* Creates a new temporary file beside `dest` (its name in *tmp, to free): "<dest>.tmp-<pid>-<n>",
- * created exclusively, so two saves at once never share one. Mode 0666 less the umask, as any new
- * file; the caller gives it the old file's mode. Returns the descriptor, or -1 with errno. */
+/* ==== writing ====================================================================================== */
+
+/* Temporary files are named "<dest>.ogive-save-<pid>-<n>.tmp": a user can tell what left one, and the
+ * next save of the same file removes those whose process is gone (a save killed midway). */
+#define TMP_TAG ".ogive-save-"
+
+/* Creates a new temporary file beside `dest` (its name in *tmp, to free), created exclusively, so two
+ * saves at once never share one. Mode 0666 less the umask, as any new file; the caller gives it the
+ * old file's mode. Returns the descriptor, or -1 with errno. */
 static int create_temporary(const char *dest, char **tmp)
 {
-    size_t len = strlen(dest) + 48;
+    size_t len = strlen(dest) + 64;
     unsigned attempt, stamp;
     struct timespec now;
     *tmp = malloc(len);
@@ -142,7 +150,7 @@ static int create_temporary(const char *dest, char **tmp)
     stamp = (unsigned)now.tv_nsec;
     for (attempt = 0; attempt < 100; attempt++) {
         int fd;
-        snprintf(*tmp, len, "%s.tmp-%ld-%u", dest, (long)getpid(), stamp + attempt * 7919u);
+        snprintf(*tmp, len, "%s" TMP_TAG "%ld-%u.tmp", dest, (long)getpid(), stamp + attempt * 7919u);
         fd = open(*tmp, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
         if (fd >= 0 || errno != EEXIST)
             return fd;
@@ -169,22 +177,190 @@ static char *directory_of(const char *path)
     return d;
 }
 
+/* Removes the temporaries of earlier saves of `dest` whose process no longer runs. A process that
+ * still runs (or a reused pid) keeps its file: only ours, and only the dead, are removed. */
+static void remove_stale_temporaries(const char *dest)
+{
+    char *dir = directory_of(dest);
+    const char *base = strrchr(dest, '/');
+    size_t blen;
+    DIR *d;
+    struct dirent *e;
+    base = base ? base + 1 : dest;
+    blen = strlen(base);
+    if (!dir)
+        return;
+    d = opendir(dir);
+    if (!d) {
+        free(dir);
+        return;
+    }
+    while ((e = readdir(d)) != NULL) {
+        const char *tail = e->d_name + blen;
+        char *end;
+        long pid;
+        size_t n = strlen(e->d_name);
+        if (n <= blen + strlen(TMP_TAG) + 4 || strncmp(e->d_name, base, blen) ||
+            strncmp(tail, TMP_TAG, strlen(TMP_TAG)) || strcmp(e->d_name + n - 4, ".tmp"))
+            continue;
+        pid = strtol(tail + strlen(TMP_TAG), &end, 10);
+        if (pid <= 0 || *end != '-' || pid == (long)getpid())
+            continue;
+        if (kill((pid_t)pid, 0) != 0 && errno == ESRCH) {
+            size_t plen = strlen(dir) + n + 2;
+            char *path = malloc(plen);
+            if (path) {
+                snprintf(path, plen, "%s/%s", dir, e->d_name);
+                (void)unlink(path);
+                free(path);
+            }
+        }
+    }
+    closedir(d);
+    free(dir);
+}
+
+/* Follows the chain of symbolic links from `path` to the path it ends at, which need not exist (a
+ * dangling link is followed to the file it names). Returns a new string, or NULL with errno (ELOOP
+ * past 40 links). */
+static char *follow_links(const char *path)
+{
+    char *cur = strdup(path);
+    int hops;
+    for (hops = 0; cur && hops < 40; hops++) {
+        struct stat sb;
+        char target[4096];
+        ssize_t n;
+        if (lstat(cur, &sb) != 0 || !S_ISLNK(sb.st_mode))
+            return cur;
+        n = readlink(cur, target, sizeof target - 1);
+        if (n < 0) {
+            free(cur);
+            return NULL;
+        }
+        target[n] = 0;
+        if (target[0] == '/') {
+            free(cur);
+            cur = strdup(target);
+        } else {
+            char *dir = directory_of(cur);
+            size_t len = (dir ? strlen(dir) : 0) + (size_t)n + 2;
+            char *next = dir ? malloc(len) : NULL;
+            if (next)
+                snprintf(next, len, "%s/%s", dir, target);
+            free(dir);
+            free(cur);
+            cur = next;
+        }
+        if (!cur)
+            errno = ENOMEM;
+    }
+    if (cur) {
+        free(cur);
+        errno = ELOOP;
+    }
+    return NULL;
+}
+
+/* Writes all of data to fd; returns 0, -1 with errno, or -2 for a write that made no progress. */
+static int write_all(int fd, const char *p, size_t left)
+{
+    while (left) {
+        ssize_t w = write(fd, p, left);
+        if (w < 0 && errno == EINTR)
+            continue;
+        if (w <= 0) {
+            /* 0 for a nonzero count is no progress: without this the loop would never end */
+            return w == 0 ? -2 : -1;
+        }
+        p += w;
+        left -= (size_t)w;
+    }
+    return 0;
+}
+
+/* A character device or a FIFO (/dev/null, /dev/stdout through its links, a named pipe) is written
+ * through, as a shell redirection would: it cannot be replaced and holds nothing to lose. */
+static og_status write_through(const char *path, const char *dest, const void *data, size_t size, og_error *err)
+{
+    int fd = open(dest, O_WRONLY | O_NOCTTY | O_CLOEXEC), wr;
+    if (fd < 0) {
+        og_error_set(err, OG_ERR_IO, "%s: cannot open for writing: %s", path, strerror(errno));
+        set_where(err, path);
+        return OG_ERR_IO;
+    }
+    if ((wr = write_all(fd, data, size)) != 0) {
+        og_error_set(err, OG_ERR_IO, "%s: write failed: %s", path, wr == -2 ? "nothing written" : strerror(errno));
+        close(fd);
+        set_where(err, path);
+        return OG_ERR_IO;
+    }
+    if (close(fd) != 0) {
+        og_error_set(err, OG_ERR_IO, "%s: close failed: %s", path, strerror(errno));
+        set_where(err, path);
+        return OG_ERR_IO;
+    }
+    return OG_OK;
+}
+
+/* Whether the process may write to an existing regular file by its permissions (root may write to
+ * anything: for root a file with no write bit at all counts as write-protected, as rm -i asks). */
+static int write_protected(const char *dest, const struct stat *sb)
+{
+    if (geteuid() == 0)
+        return (sb->st_mode & 0222) == 0;
+    return access(dest, W_OK) != 0 && errno == EACCES;
+}
+
 og_status og_file_write_atomic(const char *path, const void *data, size_t size, og_error *err)
 {
-    char *tmp = NULL, *target = NULL;
-    const char *dest = path;
+    return og_file_write(path, data, size, 0, err);
+}
+
+og_status og_file_write(const char *path, const void *data, size_t size, unsigned flags, og_error *err)
+{
+    char *tmp = NULL, *dest = NULL;
     struct stat old;
-    int fd, have_old;
-    const char *p = data;
-    size_t left = size;
+    int fd, have_old, in_place, wr;
+    const char *why = "the old file is untouched";
 
     og_error_clear(err);
-    if (!path || (!data && size))
+    if (!path || !*path || (!data && size))
         return og_error_set(err, OG_ERR_INVALID, "no file name given");
-    /* through a symbolic link the file it points to is replaced, and the link stays a link */
-    if (lstat(path, &old) == 0 && S_ISLNK(old.st_mode) && (target = realpath(path, NULL)) != NULL)
-        dest = target;
+    /* through symbolic links (dangling ones too) the file they end at is written, and each link
+     * stays a link */
+    dest = follow_links(path);
+    if (!dest) {
+        og_error_set(err, OG_ERR_IO, "%s: cannot follow the symbolic link: %s", path, strerror(errno));
+        set_where(err, path);
+        return OG_ERR_IO;
+    }
     have_old = stat(dest, &old) == 0;
+    if (have_old && (S_ISCHR(old.st_mode) || S_ISFIFO(old.st_mode))) {
+        og_status st = write_through(path, dest, data, size, err);
+        free(dest);
+        return st;
+    }
+    if (have_old && !S_ISREG(old.st_mode)) {
+        og_error_set(err, OG_ERR_IO, "%s: not saved: it is %s, not a file", path,
+                     S_ISDIR(old.st_mode) ? "a directory" : S_ISBLK(old.st_mode) ? "a block device"
+                     : S_ISSOCK(old.st_mode) ? "a socket" : "not a regular file");
+        set_where(err, path);
+        free(dest);
+        return OG_ERR_IO;
+    }
+    if (have_old && !(flags & OG_WRITE_FORCE) && write_protected(dest, &old)) {
+        og_error_printf(err, OG_ERR_IO, "%s: not saved: the file is write-protected (mode %04o); "
+                        "make it writable, or force the save (--force)", path, (unsigned)(old.st_mode & 07777));
+        set_where(err, path);
+        free(dest);
+        return OG_ERR_IO;
+    }
+    /* A file with several hard links is written in place, so that every name still shows it; the new
+     * content goes to a temporary file first (synced), so that a failure or a kill while the file
+     * is rewritten leaves the whole new content beside it. */
+    in_place = have_old && old.st_nlink > 1;
+    remove_stale_temporaries(dest);
     fd = create_temporary(dest, &tmp);
     if (fd < 0) {
         og_error_set(err, errno == ENOMEM ? OG_ERR_NOMEM : OG_ERR_IO,
@@ -192,28 +368,20 @@ og_status og_file_write_atomic(const char *path, const void *data, size_t size, 
                      strerror(errno));
         set_where(err, path);
         free(tmp);
-        free(target);
+        free(dest);
         return err ? err->status : OG_ERR_IO;
     }
-    if (have_old && S_ISREG(old.st_mode)) {
+    if (have_old) {
         /* the new file keeps the old one's owner (when we may) and permissions */
         if (fchown(fd, old.st_uid, old.st_gid) != 0) {
             /* not the owner: the file becomes ours, as with any editor */
         }
         (void)fchmod(fd, old.st_mode & 07777);
     }
-    while (left) {
-        ssize_t w = write(fd, p, left);
-        if (w < 0 && errno == EINTR)
-            continue;
-        if (w <= 0) {
-            /* 0 for a nonzero count is no progress: without this the loop would never end */
-            og_error_set(err, OG_ERR_IO, "%s: write failed: %s (the old file is untouched)", path,
-                         w < 0 ? strerror(errno) : "nothing written");
-            goto fail;
-        }
-        p += w;
-        left -= (size_t)w;
+    if ((wr = write_all(fd, data, size)) != 0) {
+        og_error_set(err, OG_ERR_IO, "%s: write failed: %s (the old file is untouched)", path,
+                     wr == -2 ? "nothing written" : strerror(errno));
+        goto fail;
     }
     if (fsync(fd) != 0) {
         og_error_set(err, OG_ERR_IO, "%s: fsync failed: %s (the old file is untouched)", path, strerror(errno));
@@ -225,7 +393,26 @@ og_status og_file_write_atomic(const char *path, const void *data, size_t size, 
         goto fail;
     }
     fd = -1;
-    if (rename(tmp, dest) != 0) {
+    if (in_place) {
+        int out = open(dest, O_WRONLY | O_CLOEXEC);
+        why = "the new content is kept beside it";
+        if (out < 0) {
+            og_error_set(err, OG_ERR_IO, "%s: cannot open for writing: %s (the old file is untouched)", path,
+                         strerror(errno));
+            goto fail;
+        }
+        if ((wr = write_all(out, data, size)) != 0 || ftruncate(out, (off_t)size) != 0 || fsync(out) != 0) {
+            og_error_printf(err, OG_ERR_IO, "%s: writing in place failed: %s (%s in %s)", path,
+                            wr == -2 ? "nothing written" : strerror(errno), why, tmp);
+            close(out);
+            set_where(err, path);
+            free(tmp);
+            free(dest);
+            return OG_ERR_IO;
+        }
+        close(out);
+        unlink(tmp);
+    } else if (rename(tmp, dest) != 0) {
         og_error_set(err, OG_ERR_IO, "%s: rename failed: %s (the old file is untouched)", path, strerror(errno));
         goto fail;
     }
@@ -241,14 +428,14 @@ og_status og_file_write_atomic(const char *path, const void *data, size_t size, 
         free(dir);
     }
     free(tmp);
-    free(target);
+    free(dest);
     return OG_OK;
 fail:
     if (fd >= 0)
         close(fd);
     unlink(tmp);
     free(tmp);
-    free(target);
+    free(dest);
     set_where(err, path);
     return err ? err->status : OG_ERR_IO;
 }

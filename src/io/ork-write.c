@@ -354,8 +354,6 @@ static void write_component(xmlNodePtr n, const og_rocket *rk, uint16_t k, const
                                                          c->kind == OG_KIND_FREEFORM_FINS || c->kind == OG_KIND_TUBE_FINS) &&
                 !child(n, f->element))
                 continue;
-            if (!old && f->type == OG_F_OPT)
-                continue;
             if (!old && (!strncmp(f->element, "overridesubcomponents", 21)) && !((const unsigned char *)c)[f->offset])
                 continue;
             format_field(f, c, buf, sizeof buf);
@@ -375,7 +373,9 @@ static int slot_differs(const og_rocket *ra, const og_motor_slot *a, const og_ro
            strcmp(og_rocket_text(ra, a->digest), og_rocket_text(rb, b->digest)) != 0;
 }
 
-static void write_motors(og_ork *ork, uint16_t k, xmlNodePtr n)
+/* The motor mount of component k and its motors in every configuration, into element n; `fresh`:
+ * n is a new element (nothing of the loaded design's slot k is in it). */
+static void write_motors(og_ork *ork, uint16_t k, xmlNodePtr n, int fresh)
 {
     const og_rocket *rk = &ork->rocket;
     const og_component *c = &rk->components[k];
@@ -386,7 +386,7 @@ static void write_motors(og_ork *ork, uint16_t k, xmlNodePtr n)
 
     /* did anything about this mount change? */
     {
-        const og_component *o = ork->nodes[k] && ork->loaded.components[k].kind == c->kind ? &ork->loaded.components[k] : NULL;
+        const og_component *o = !fresh && ork->loaded.components[k].kind == c->kind ? &ork->loaded.components[k] : NULL;
         const og_motor_mount *om = !o ? NULL : o->kind == OG_KIND_BODY_TUBE ? &o->u.body_tube.mount : &o->u.ring.mount;
         if (!om || memcmp(om, mm, sizeof *mm) || rk->config_count != ork->loaded.config_count)
             changed = 1;
@@ -606,27 +606,45 @@ static void write_simulations(og_ork *ork, int design_changed)
     }
 }
 
+/* Frees the unlinked elements of components that are gone (disjoint subtrees) and the list. */
+static void bury(xmlNodePtr *graveyard, int dead)
+{
+    int i;
+    for (i = 0; i < dead; i++)
+        xmlFreeNode(graveyard[i]);
+    free(graveyard);
+}
+
 og_status og_ork_update_tree(og_ork *ork, og_error *err)
 {
     int design_changed = !og_rocket_equal(&ork->rocket, &ork->loaded);
     og_rocket *rk = &ork->rocket;
     uint16_t k;
     int new_style = strcmp(ork->version, "1.0") && strncmp(ork->version, "1.0.", 4);
-    int i;
+    int i, dead = 0;
+    xmlNodePtr *graveyard;
 
-    /* components that are gone */
+    /* Components that are gone: deleted, or their slot now holds another component (a different kind
+     * or generation). Their elements are unlinked here but freed only at the end: an element that is
+     * gone may still hold, in its subtree, the element of a live component that was moved out of it
+     * (the tree-order pass below relinks those), and the elements of gone descendants, which are
+     * unlinked from it on their own so that no element is freed twice. */
+    graveyard = calloc(OG_MAX_COMPONENTS, sizeof *graveyard);
+    if (!graveyard)
+        return og_error_set(err, OG_ERR_NOMEM, "out of memory");
     for (i = 1; i < OG_MAX_COMPONENTS; i++) {
         xmlNodePtr n = ork->nodes[i];
         if (!n)
             continue;
-        if (rk->components[i].kind != ork->loaded.components[i].kind) {
+        if (rk->components[i].kind != ork->loaded.components[i].kind ||
+            rk->components[i].generation != ork->loaded.components[i].generation) {
             if (n->prev && n->prev->type == XML_TEXT_NODE) {
                 xmlNodePtr ws = n->prev;
                 xmlUnlinkNode(ws);
                 xmlFreeNode(ws);
             }
             xmlUnlinkNode(n);
-            xmlFreeNode(n);
+            graveyard[dead++] = n;
             ork->nodes[i] = NULL;
         }
     }
@@ -664,9 +682,11 @@ og_status og_ork_update_tree(og_ork *ork, og_error *err)
         const og_component *c = &rk->components[k];
         xmlNodePtr n = ork->nodes[k], subs = subcomponents_of(ork, c->parent);
         int fresh = !n;
-        if (!subs)
+        if (!subs) {
+            bury(graveyard, dead);
             return og_error_set(err, OG_ERR_STATE, "component '%s' has a parent with no element",
                                 og_rocket_text(rk, c->name));
+        }
         if (fresh) {
             char ind[64];
             indent_of(subs, ind, sizeof ind);
@@ -687,7 +707,7 @@ og_status og_ork_update_tree(og_ork *ork, og_error *err)
         }
         write_component(n, rk, k, &ork->loaded, fresh ? NULL : &ork->loaded.components[k], new_style);
         if (c->kind == OG_KIND_BODY_TUBE || c->kind == OG_KIND_INNER_TUBE)
-            write_motors(ork, k, n);
+            write_motors(ork, k, n, fresh);
     }
     /* sibling order as in the tree */
     for (k = OG_ROOT; k != OG_NONE; k = og_rocket_next(rk, k, NULL)) {
@@ -711,6 +731,8 @@ og_status og_ork_update_tree(og_ork *ork, og_error *err)
             prev = q;
         }
     }
+    /* every live element is where it belongs now: what is left in the graveyard is gone */
+    bury(graveyard, dead);
     write_simulations(ork, design_changed);
     ork->loaded = ork->rocket;
     return OG_OK;
@@ -886,7 +908,22 @@ og_status og_ork_serialise(og_ork *ork, og_container container, unsigned char **
     }
 }
 
+int og_ork_entry_count(const og_ork *ork)
+{
+    return ork ? ork->entry_count : 0;
+}
+
+const char *og_ork_entry_name(const og_ork *ork, int index)
+{
+    return ork && index >= 0 && index < ork->entry_count ? ork->entries[index].name : NULL;
+}
+
 og_status og_ork_save_as(og_ork *ork, const char *path, og_container container, og_error *err)
+{
+    return og_ork_save_with(ork, path, container, 0, err);
+}
+
+og_status og_ork_save_with(og_ork *ork, const char *path, og_container container, unsigned flags, og_error *err)
 {
     unsigned char *data;
     size_t size;
@@ -898,6 +935,12 @@ og_status og_ork_save_as(og_ork *ork, const char *path, og_container container, 
     if (ork->without_series) /* it would write the file back without OpenRocket's stored data */
         return og_error_set(err, OG_ERR_STATE, "%s: not saved: the design was loaded without its stored series "
                             "(og_ork_load_summary); load it with og_ork_load to save it", path);
+    if (container != OG_CONTAINER_ZIP && ork->entry_count > 0 && !(flags & OG_SAVE_DROP_ENTRIES))
+        return og_error_set(err, OG_ERR_STATE,
+                            "%s: not saved: the design's ZIP holds %d other file%s (%s%s) that a %s file cannot "
+                            "hold, and its XML refers to them: save it as ZIP, or leave them out (--drop-decals)",
+                            path, ork->entry_count, ork->entry_count == 1 ? "" : "s", ork->entries[0].name,
+                            ork->entry_count > 1 ? " ..." : "", container == OG_CONTAINER_GZIP ? "gzip" : "plain XML");
     {
         og_error verr;
         if (og_rocket_validate(&ork->rocket, &verr) != OG_OK) {
@@ -920,7 +963,7 @@ og_status og_ork_save_as(og_ork *ork, const char *path, og_container container, 
         ork->loaded = before;
         return st;
     }
-    st = og_file_write_atomic(path, data, size, err);
+    st = og_file_write(path, data, size, (flags & OG_SAVE_FORCE) ? OG_WRITE_FORCE : 0u, err);
     free(data);
     if (st == OG_OK)
         ork->container = container;
