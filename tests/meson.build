@@ -44,7 +44,7 @@ if io_enabled
     dependencies: [cmocka, libm] + io_deps,
     c_args: ['-D_POSIX_C_SOURCE=200809L',
              '-DOG_SHARED_DIR="' + meson.project_source_root() / '..' / 'shared' + '"'],
-    link_args: ['-Wl,--wrap=write', '-Wl,--wrap=fsync', '-Wl,--wrap=rename'])
+    link_args: ['-Wl,--wrap=write', '-Wl,--wrap=fsync', '-Wl,--wrap=rename', '-Wl,--wrap=inflateInit2_'])
   test('save', save_exe, suite: 'io', timeout: 120)
 endif
 foreach t : test_table

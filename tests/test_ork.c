@@ -212,7 +212,7 @@ static char *canonical_file(const char *path)
     {
         char plain[300];
         snprintf(plain, sizeof plain, "%s/canon.xml", tmpdir);
-        assert_int_equal(og_ork_save_as(o, plain, OG_CONTAINER_PLAIN, &err), OG_OK);
+        assert_int_equal(og_ork_save_with(o, plain, OG_CONTAINER_PLAIN, OG_SAVE_DROP_ENTRIES, &err), OG_OK);
         og_ork_free(o);
         assert_int_equal(og_file_read(plain, 0, &data, &size, &err), OG_OK);
     }
@@ -963,6 +963,13 @@ static void test_reference_summary_load(void **state)
 /* GIVEN XML whose series are not in the plain shape (a '<databranch' in a comment, a '>' inside an
  * attribute value, an unterminated branch) WHEN loaded without series THEN the result is og_ork_load's
  * (the whole file is parsed, or the same error given) */
+/* A design with one simulation whose stored series holds `series` */
+#define SERIES_DOC(series)                                                                                    \
+    "<openrocket version=\"1.10\"><rocket><name>R</name><subcomponents><stage><name>S</name><subcomponents/>" \
+    "</stage></subcomponents></rocket><simulations><simulation status=\"uptodate\"><name>a</name>"            \
+    "<flightdata maxaltitude=\"12.5\"><databranch name=\"b\" types=\"Time\">" series                          \
+    "</databranch></flightdata></simulation></simulations></openrocket>"
+
 static void test_summary_load_odd_shapes(void **state)
 {
     static const char *const docs[] = {
@@ -975,6 +982,17 @@ static void test_summary_load_odd_shapes(void **state)
         "<openrocket version=\"1.10\"><rocket><name>R</name><subcomponents><stage><name>S</name><subcomponents/>"
         "</stage></subcomponents></rocket><simulations><simulation><name>a</name><flightdata>"
         "<databranch name=\"b\"><datapoint>0</datapoint></flightdata></simulation></simulations></openrocket>",
+        /* malformed series: every load refuses them with the same message (the summary load used to
+         * skip them and accept the file, while convert and the TUI refused it) */
+        SERIES_DOC("<datapoint>0</datapoint></flightdata><datapoint>1</datapoint>"),
+        SERIES_DOC("<datapoint>0&bogus;</datapoint>"),
+        SERIES_DOC("<datapoint>0\xff\xfe</datapoint>"),
+        SERIES_DOC("<datapoint>0</datapoint><datapoint>1"),
+        SERIES_DOC("<event time=\"0\" type=\"launch\"><datapoint>1</datapoint>"),
+        SERIES_DOC("<datapoint>0</datapoint>\x01"),
+        /* and well-formed ones that are not OpenRocket's shape are parsed whole, and accepted alike */
+        SERIES_DOC("<datapoint>0</datapoint><unknown a=\"1\"/><event time=\"1\" type=\"launch\"></event>"),
+        SERIES_DOC("<datapoint>0 &amp; 1</datapoint>"),
     };
     size_t i;
     (void)state;
@@ -999,8 +1017,10 @@ static void test_summary_load_odd_shapes(void **state)
                 assert_memory_equal(&og_ork_sim_get(a, 0)->stored, &og_ork_sim_get(b, 0)->stored,
                                     sizeof og_ork_sim_get(a, 0)->stored);
         } else {
+            print_message("odd shape %zu: %s\n", i, ea.message);
             assert_string_equal(ea.message, eb.message);
         }
+        assert_int_equal(sa, i >= 2 && i < 9 ? OG_ERR_PARSE : OG_OK);
         og_ork_free(a);
         og_ork_free(b);
     }

@@ -160,7 +160,8 @@ static int save_and_compare(og_ork *o, const char *design, const char *edit, cou
 {
     og_ork *b;
     og_error err;
-    og_status st = og_ork_save_as(o, out_path, OG_CONTAINER_PLAIN, &err); /* no deflate: faster, same XML */
+    /* plain XML: no deflate, faster, the same XML (the decal images are not compared) */
+    og_status st = og_ork_save_with(o, out_path, OG_CONTAINER_PLAIN, OG_SAVE_DROP_ENTRIES, &err);
     if (st != OG_OK) {
         if (strstr(err.message, "not saved") == NULL)
             fail_msg("%s, %s: save failed: %s", design, edit, err.message);

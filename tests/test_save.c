@@ -30,6 +30,16 @@ int __real_fsync(int fd);
 int __wrap_fsync(int fd);
 int __real_rename(const char *from, const char *to);
 int __wrap_rename(const char *from, const char *to);
+int __real_inflateInit2_(void *strm, int window_bits, const char *version, int stream_size);
+int __wrap_inflateInit2_(void *strm, int window_bits, const char *version, int stream_size);
+
+static int inflate_starts; /* gzip decompressions begun by the io layer */
+
+int __wrap_inflateInit2_(void *strm, int window_bits, const char *version, int stream_size)
+{
+    inflate_starts++;
+    return __real_inflateInit2_(strm, window_bits, version, stream_size);
+}
 
 static struct {
     int active;
@@ -589,6 +599,43 @@ static void test_decals_not_dropped(void **state)
     og_ork_free(back);
 }
 
+/* GIVEN a gzip file whose stream is cut short (as a bomb refused while decompressing is refused)
+ * WHEN read by og_ork_load_summary THEN it is refused after one decompression, with the message of
+ * og_ork_load: the summary load reads a file again whole only when it left the series out of the parse */
+static void test_summary_load_decompresses_once(void **state)
+{
+    static og_rocket r;
+    og_ork *o;
+    og_error ea, eb;
+    char path[300], cut[300];
+    char *data;
+    size_t size;
+    FILE *f;
+    (void)state;
+    assert_int_equal(og_example_simple(&r), OG_OK);
+    assert_int_equal(og_ork_create(&r, &o, &ea), OG_OK);
+    path_in(path, sizeof path, "whole.ork.gz");
+    path_in(cut, sizeof cut, "cut.ork.gz");
+    assert_int_equal(og_ork_save_as(o, path, OG_CONTAINER_GZIP, &ea), OG_OK);
+    og_ork_free(o);
+    assert_int_equal(og_file_read(path, 0, &data, &size, &ea), OG_OK);
+    f = fopen(cut, "wb");
+    assert_non_null(f);
+    assert_int_equal(fwrite(data, 1, size / 2, f), size / 2);
+    assert_int_equal(fclose(f), 0);
+    free(data);
+    inflate_starts = 0;
+    assert_int_not_equal(og_ork_load(cut, &o, &ea), OG_OK);
+    assert_int_equal(inflate_starts, 1);
+    inflate_starts = 0;
+    assert_int_not_equal(og_ork_load_summary(cut, &o, &eb), OG_OK);
+    print_message("%s\n", eb.message);
+    assert_int_equal(inflate_starts, 1);
+    assert_string_equal(ea.message, eb.message);
+    unlink(cut);
+    unlink(path);
+}
+
 /* ---- whole designs ---- */
 
 /* GIVEN a design saved to a file, then edited WHEN a save of it fails (the disk full half-way) THEN
@@ -641,6 +688,7 @@ int main(void)
         cmocka_unit_test(test_hard_links_kept),
         cmocka_unit_test(test_stale_temporaries_removed),
         cmocka_unit_test(test_decals_not_dropped),
+        cmocka_unit_test(test_summary_load_decompresses_once),
         cmocka_unit_test(test_injected_failures),
         cmocka_unit_test(test_interrupted_and_short_writes),
         cmocka_unit_test(test_impossible_paths),

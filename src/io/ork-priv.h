@@ -42,6 +42,7 @@ struct og_ork {
     int warning_count;
     char **warnings;
     int without_series;           /* loaded by og_ork_load_summary: no stored series, and never saved */
+    int stripped;                 /* the series were cut out of the text before the parse (strip_series) */
 };
 
 /* ---- field tables: one description per .ork element, used to read and to write ---- */

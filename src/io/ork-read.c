@@ -1443,11 +1443,59 @@ static og_status read_simulations(reader *r, xmlNodePtr root)
 
 /* ==== loading ======================================================================================= */
 
+/* Whether the text between a <databranch> start tag and its end tag is what OpenRocket writes there
+ * and nothing else: white space, <datapoint>numbers</datapoint> and <event .../> elements, in
+ * printable ASCII with no entity or character reference. The series is then well-formed XML whatever
+ * it holds, and leaving it out of the parse cannot hide an error that the whole parse would report;
+ * anything else sends the file to the whole parse, so that every command refuses a malformed series
+ * with the same message. */
+static int plain_series(const char *p, const char *end)
+{
+    static const char dp_open[] = "<datapoint>", dp_close[] = "</datapoint>", ev[] = "<event";
+    while (p < end) {
+        unsigned char ch = (unsigned char)*p;
+        if (ch == ' ' || ch == '\n' || ch == '\r' || ch == '\t') {
+            p++;
+        } else if ((size_t)(end - p) >= sizeof dp_open - 1 && !memcmp(p, dp_open, sizeof dp_open - 1)) {
+            for (p += sizeof dp_open - 1; p < end && *p != '<'; p++)
+                if ((unsigned char)*p < 0x20 ? (*p != '\t' && *p != '\n' && *p != '\r')
+                                             : ((unsigned char)*p >= 0x7f || *p == '&' || *p == '>'))
+                    return 0;
+            if ((size_t)(end - p) < sizeof dp_close - 1 || memcmp(p, dp_close, sizeof dp_close - 1))
+                return 0;
+            p += sizeof dp_close - 1;
+        } else if ((size_t)(end - p) > sizeof ev - 1 && !memcmp(p, ev, sizeof ev - 1) &&
+                   (p[sizeof ev - 1] == ' ' || p[sizeof ev - 1] == '/')) {
+            char quote = 0;
+            for (p += sizeof ev - 1; p < end; p++) {
+                unsigned char e = (unsigned char)*p;
+                if (e < 0x20 ? (e != '\t' && e != '\n' && e != '\r') : (e >= 0x7f || e == '&' || e == '<'))
+                    return 0;
+                if (quote) {
+                    if (e == (unsigned char)quote)
+                        quote = 0;
+                } else if (e == '"' || e == '\'') {
+                    quote = (char)e;
+                } else if (e == '>') {
+                    break;
+                }
+            }
+            if (p >= end || p[-1] != '/') /* only the self-closed form */
+                return 0;
+            p++;
+        } else {
+            return 0;
+        }
+    }
+    return 1;
+}
+
 /* The XML with every <databranch> emptied (its start tag kept, self-closed): the stored series are
  * nearly all of a design's XML (98 % of or24-simple-model-rocket's 1 MB) and most callers need only
  * the design and the summaries. Returns a new buffer and its length, or NULL when the text is not the
- * plain shape this expects (a '<databranch' whose start or end tag is not found, or one inside a
- * comment or CDATA section before it): the caller then parses the whole file. */
+ * plain shape this expects (a '<databranch' whose start or end tag is not found, one inside a
+ * comment or CDATA section before it, or a series that is not plain_series): the caller then parses
+ * the whole file. */
 static unsigned char *strip_series(const unsigned char *xml, size_t n, size_t *out_n)
 {
     static const char open_tag[] = "<databranch", close_tag[] = "</databranch>";
@@ -1505,7 +1553,7 @@ static unsigned char *strip_series(const unsigned char *xml, size_t n, size_t *o
             if (c + sizeof close_tag - 1 <= end && !memcmp(c, close_tag, sizeof close_tag - 1))
                 break;
         }
-        if (c + sizeof close_tag - 1 > end)
+        if (c + sizeof close_tag - 1 > end || !plain_series(q + 1, c))
             goto whole;
         memcpy(out + o, p, (size_t)(q - p));
         o += (size_t)(q - p);
@@ -1563,6 +1611,7 @@ static og_status load(og_ork *ork, const unsigned char *data, size_t size, const
             xml = stripped;
             xml_n = n2;
             own = 1;
+            ork->stripped = 1;
         }
     }
     /* no network, no external entities or DTDs, entities left unexpanded */
@@ -1712,9 +1761,12 @@ static og_status load_memory(const void *data, size_t size, const char *name, in
         og_ork_c_locale_end(loc);
     }
     if (st) {
+        /* What is wrong, with the line numbers of the file as it is: read again whole, but only when
+         * the series were left out of the parse (an error before that point, such as a ZIP or gzip
+         * bomb refused while decompressing, is the same either way and is not paid for twice). */
+        int again = ork->stripped;
         og_ork_free(ork);
-        /* what is wrong, with the line numbers of the file as it is */
-        return without_series ? load_memory(data, size, name, 0, out, err) : st;
+        return again ? load_memory(data, size, name, 0, out, err) : st;
     }
     *out = ork;
     return OG_OK;
