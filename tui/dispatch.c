@@ -60,6 +60,16 @@ void og_tui_show(og_tui *t, og_screen_id id)
     t->redraw = 1;
 }
 
+/* The document posts no message: what it has to say to the person waits in a note, shown here once
+ * the operation is over (after the message of the operation itself, which it then replaces). */
+static void post_doc_note(og_tui *t)
+{
+    char buf[sizeof t->doc.note];
+    const char *note = og_doc_take_note(t, buf, sizeof buf);
+    if (note)
+        og_tui_message(t, 1, "%s", note);
+}
+
 /* ==== unsaved changes ====================================================================================== */
 
 void og_tui_do_pending(og_tui *t)
@@ -86,6 +96,7 @@ void og_tui_do_pending(og_tui *t)
             og_tui_show(t, OG_SCREEN_DESIGN);
         }
     }
+    post_doc_note(t);
 }
 
 static void cancel_pending(og_tui *t)
@@ -435,6 +446,7 @@ static int handle_key(og_tui *t, int key)
 
 int og_tui_run(og_tui *t)
 {
+    post_doc_note(t); /* from the document opened or made before the loop */
     t->redraw = 1;
     while (!t->quit) {
         struct pollfd fds[2];
@@ -459,6 +471,7 @@ int og_tui_run(og_tui *t)
             t->redraw = 1;
         while (read_key(&key)) {
             int r = handle_key(t, key);
+            post_doc_note(t);
             if (r & OG_TUI_REDRAW)
                 t->redraw = 1;
             if (r & OG_TUI_QUIT)

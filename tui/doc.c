@@ -64,11 +64,28 @@ int og_doc_dirty(const og_tui *t)
     return t->doc.state != t->doc.saved_state || t->doc.sims_dirty;
 }
 
-void og_doc_begin_edit(og_tui *t, const char *label)
+/* A warning for the person: the dispatcher shows it once the operation is over. */
+static void note(og_tui *t, const char *text)
 {
-    if (stack_push(t, t->doc.undo, &t->doc.undo_count, label) != 0)
-        og_tui_message(t, 1, "out of memory: this edit cannot be undone");
+    snprintf(t->doc.note, sizeof t->doc.note, "%s", text);
+}
+
+const char *og_doc_take_note(og_tui *t, char *buf, size_t size)
+{
+    if (!t->doc.note[0])
+        return NULL;
+    snprintf(buf, size, "%s", t->doc.note);
+    t->doc.note[0] = 0;
+    return buf;
+}
+
+int og_doc_begin_edit(og_tui *t, const char *label)
+{
+    int st = stack_push(t, t->doc.undo, &t->doc.undo_count, label);
+    if (st != 0)
+        note(t, "out of memory: this edit cannot be undone");
     stack_clear(t->doc.redo, &t->doc.redo_count);
+    return st != 0 ? -1 : 0;
 }
 
 void og_doc_cancel_edit(og_tui *t)
@@ -288,7 +305,7 @@ og_status og_doc_new(og_tui *t, int index, og_error *err)
                     s.ignition_event = OG_EVENT_AUTOMATIC;
                     if (og_rocket_set_motor(r, config, mount, &s) != OG_OK ||
                         og_rocket_set_motor_names(r, config, mount, "Estes", "C6", NULL, NULL) != OG_OK)
-                        og_tui_message(t, 1, "could not put a motor in the template's mount");
+                        note(t, "could not put a motor in the template's mount");
                 }
             }
         }

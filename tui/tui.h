@@ -132,6 +132,8 @@ typedef struct og_doc {
     int saved_configs;      /* configurations the file holds (those may not be deleted: the .ork writer
                                keeps their elements by position) */
     int undo_count, redo_count;
+    char note[128];         /* a warning for the person from the last operation, "" if none: the
+                               dispatcher posts it (og_doc_take_note), the document posts nothing */
     og_snapshot undo[OG_UNDO_MAX];
     og_snapshot redo[OG_UNDO_MAX];
 } og_doc;
@@ -359,7 +361,10 @@ void og_doc_close(og_tui *t);
 int og_doc_dirty(const og_tui *t);
 og_rocket *og_doc_rocket(og_tui *t);
 /* Call before changing the design: keeps a snapshot for undo. */
-void og_doc_begin_edit(og_tui *t, const char *label);
+/* Returns 0, or -1 when the edit cannot be undone (out of memory; a note says so). */
+int og_doc_begin_edit(og_tui *t, const char *label);
+/* The document's pending warning (then cleared), NULL if none. */
+const char *og_doc_take_note(og_tui *t, char *buf, size_t size);
 /* Call after the change: counts it, recomputes the figures, restarts the quick flight and marks
  * simulations outdated. */
 void og_doc_end_edit(og_tui *t);
