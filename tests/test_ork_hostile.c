@@ -654,20 +654,19 @@ static void try_value(og_kind kind, const char *element, const char *value, outc
         og_error verr;
         const og_rocket *r = og_ork_rocket(o);
         uint16_t k = og_rocket_find(r, "Victim");
-        int t;
+        int i;
         assert_int_equal(og_rocket_validate(r, &verr), OG_OK);
         assert_int_not_equal(k, OG_NONE);
         /* what was read is a number: no NaN or infinity kept in any real field of the component */
-        for (t = 0; t < 2; t++) {
-            const og_field *f;
-            for (f = og_ork_fields(kind, t); f->element; f++)
-                if (f->type == OG_F_REAL || f->type == OG_F_DEG || f->type == OG_F_AUTO || f->type == OG_F_CD ||
-                    f->type == OG_F_OPT) {
-                    og_real v;
-                    memcpy(&v, (const unsigned char *)&r->components[k] + f->offset, sizeof v);
-                    if (!isfinite((double)v))
-                        fail_msg("%s/%s = '%s': loaded as %g", og_kind_name(kind), f->element, value, (double)v);
-                }
+        for (i = 0; i < og_schema_count(kind); i++) {
+            const og_field *f = og_schema_field(kind, i);
+            if (!(f->flags & OG_FIELD_NO_ORK) && (f->type == OG_FIELD_REAL || f->type == OG_FIELD_AUTO ||
+                                                  f->type == OG_FIELD_CD || f->type == OG_FIELD_OPT)) {
+                og_real v;
+                memcpy(&v, (const unsigned char *)&r->components[k] + f->offset, sizeof v);
+                if (!isfinite((double)v))
+                    fail_msg("%s/%s = '%s': loaded as %g", og_kind_name(kind), f->element, value, (double)v);
+            }
         }
         og_ork_free(o);
         out->loaded++;
@@ -692,21 +691,20 @@ static void test_bad_numbers_every_field(void **state)
     int kind, t, fields = 0;
     (void)state;
     for (kind = OG_KIND_STAGE; kind < OG_KIND_COUNT; kind++)
-        for (t = 0; t < 2; t++) {
-            const og_field *f;
-            for (f = og_ork_fields((og_kind)kind, t); f->element; f++) {
+        for (t = 0; t < og_schema_count((og_kind)kind); t++) {
+            const og_field *f = og_schema_field((og_kind)kind, t);
+            if (!(f->flags & OG_FIELD_NO_ORK)) {
                 size_t i;
                 switch (f->type) {
-                case OG_F_REAL:
-                case OG_F_DEG:
-                case OG_F_AUTO:
-                case OG_F_CD:
-                case OG_F_OPT:
+                case OG_FIELD_REAL:
+                case OG_FIELD_AUTO:
+                case OG_FIELD_CD:
+                case OG_FIELD_OPT:
                     for (i = 0; i < sizeof reals / sizeof reals[0]; i++)
                         try_value((og_kind)kind, f->element, reals[i], &out);
                     fields++;
                     break;
-                case OG_F_INT:
+                case OG_FIELD_INT:
                     for (i = 0; i < sizeof ints / sizeof ints[0]; i++)
                         try_value((og_kind)kind, f->element, ints[i], &out);
                     fields++;

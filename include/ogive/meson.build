@@ -2,6 +2,7 @@ public_headers = files(
   'config.h',
   'types.h',
   'component.h',
+  'schema.h',
   'geometry.h',
   'mass.h',
   'aero.h',

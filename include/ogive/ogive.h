@@ -5,6 +5,7 @@
 #include "ogive/config.h"
 #include "ogive/types.h"
 #include "ogive/component.h"
+#include "ogive/schema.h"
 #include "ogive/geometry.h"
 #include "ogive/mass.h"
 #include "ogive/aero.h"

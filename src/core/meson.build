@@ -1,8 +1,11 @@
 core_sources = files(
   'status.c',
-  'component.c',
   'pool.c',
+  'schema.c',
+  'schema-labels.c',
+  'component.c',
   'geometry.c',
+  'validate.c',
   'mass.c',
   'aero.c',
   'aero-drag.c',

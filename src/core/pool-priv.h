@@ -1,5 +1,5 @@
-/* ogive core, private: the design's two pools (text and free-form fin points), shared by component.c
- * and pool.c. */
+/* ogive core, private: the design's two pools (text and free-form fin points), shared by component.c,
+ * validate.c and pool.c. pool.c depends on nothing of theirs. */
 #ifndef OGIVE_POOL_PRIV_H
 #define OGIVE_POOL_PRIV_H
 
@@ -17,6 +17,10 @@
 
 /* Whether a text reference stands for a string of this design (built-in ones always do). */
 int og_pool_text_valid(const og_rocket *rocket, og_text_ref text);
+
+/* Whether the text references of a component (name, material, a parachute's line material) are
+ * built-in ones or valid in the design (rocket NULL: built-in ones only). */
+int og_pool_component_texts_valid(const og_rocket *rocket, const og_component *c);
 
 /* Whether the text pool itself is well formed (its first byte and its last used byte are NULs). */
 int og_pool_text_sound(const og_rocket *rocket);

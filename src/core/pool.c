@@ -35,6 +35,22 @@ static const char *const builtin[] = {
 
 #define BUILTIN_COUNT ((int)(sizeof builtin / sizeof builtin[0]))
 
+/* The component at index, or NULL (og_rocket_cget's rule: pool.c sits below component.c and calls
+ * nothing of it). */
+static og_component *slot_of(og_rocket *rocket, uint16_t index)
+{
+    if (!rocket || index >= OG_MAX_COMPONENTS || rocket->components[index].kind == OG_KIND_NONE)
+        return NULL;
+    return &rocket->components[index];
+}
+
+static const og_component *cslot_of(const og_rocket *rocket, uint16_t index)
+{
+    if (!rocket || index >= OG_MAX_COMPONENTS || rocket->components[index].kind == OG_KIND_NONE)
+        return NULL;
+    return &rocket->components[index];
+}
+
 static int builtin_index(const char *s)
 {
     int i;
@@ -188,6 +204,12 @@ int og_pool_text_valid(const og_rocket *r, og_text_ref t)
     if (t & OG_TEXT_BUILTIN)
         return (int)(t & ~OG_TEXT_BUILTIN) < BUILTIN_COUNT;
     return r && og_pool_text_sound(r) && t < r->text_used && r->text[t - 1] == '\0';
+}
+
+int og_pool_component_texts_valid(const og_rocket *r, const og_component *c)
+{
+    return og_pool_text_valid(r, c->name) && og_pool_text_valid(r, c->material.name) &&
+           (c->kind != OG_KIND_PARACHUTE || og_pool_text_valid(r, c->u.parachute.line_material.name));
 }
 
 const char *og_rocket_text(const og_rocket *rocket, og_text_ref t)
@@ -461,7 +483,7 @@ const og_fin_point *og_pool_outline(const og_rocket *r, const og_fins *f)
 
 const og_fin_point *og_rocket_fin_points(const og_rocket *rocket, uint16_t index, int *count)
 {
-    const og_component *c = og_rocket_cget(rocket, index);
+    const og_component *c = cslot_of(rocket, index);
     const og_fin_point *p = NULL;
     if (c && c->kind == OG_KIND_FREEFORM_FINS)
         p = og_pool_outline(rocket, &c->u.fins);
@@ -508,7 +530,7 @@ void og_pool_release_points(og_rocket *r, uint16_t index)
 og_status og_rocket_set_fin_points(og_rocket *rocket, uint16_t index, const og_fin_point *points, int count,
                                    og_error *err)
 {
-    og_component *c = og_rocket_get(rocket, index);
+    og_component *c = slot_of(rocket, index);
     og_fins *f;
     og_fin_point copy[OG_MAX_FIN_POINTS];
     og_status st;

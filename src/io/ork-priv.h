@@ -5,6 +5,7 @@
 #include <stddef.h>
 #include <libxml/tree.h>
 #include "ogive/ork.h"
+#include "ogive/schema.h"
 
 /* Largest uncompressed .ork (XML or one ZIP entry) accepted: a ZIP or gzip bomb stops here. */
 #define OG_ORK_MAX_BYTES ((size_t)256 << 20)
@@ -44,34 +45,10 @@ struct og_ork {
     int without_series;           /* loaded by og_ork_load_summary: no stored series, and never saved */
 };
 
-/* ---- field tables: one description per .ork element, used to read and to write ---- */
+/* ---- fields: the schema's rows (ogive/schema.h) say which elements a component kind has ---- */
 
-typedef enum og_field_type {
-    OG_F_REAL,       /* og_real */
-    OG_F_DEG,        /* og_real in rad, degrees in the file */
-    OG_F_AUTO,       /* og_real with an "auto" flag (uint8_t at aux): "auto", "auto 0.0125" or a number */
-    OG_F_BOOL,       /* uint8_t, "true"/"false" */
-    OG_F_INT,        /* int */
-    OG_F_U8,         /* uint8_t, a whole number 0..255 */
-    OG_F_SHAPE,      /* og_shape, in a uint8_t (so are the enums below) */
-    OG_F_SECTION,    /* og_cross_section */
-    OG_F_CLUSTER,    /* og_cluster */
-    OG_F_EVENT,      /* og_event_kind (deploy, separation, ignition) */
-    OG_F_MASSTYPE,   /* og_mass_type */
-    OG_F_FINISH,     /* og_finish */
-    OG_F_CD,         /* og_real with an "auto" flag (uint8_t at aux): "auto" or a number */
-    OG_F_OPT         /* og_real whose presence sets a uint8_t flag at aux (overrides) */
-} og_field_type;
-
-typedef struct og_field {
-    const char *element;
-    og_field_type type;
-    size_t offset;    /* in og_component */
-    size_t aux;       /* in og_component: the auto/enabled flag */
-} og_field;
-
-/* The fields of a component kind (common ones first), terminated by an entry with element NULL. */
-const og_field *og_ork_fields(og_kind kind, int common);
+/* The .ork name of value v of a choice set ("ogive", "ejection"). */
+const char *og_ork_choice_name(og_choices choices, int v);
 
 /* Formats a real the shortest way that reads back to the same double. */
 void og_ork_format_real(char *buf, size_t size, double v);

@@ -572,6 +572,67 @@ static og_status read_text(reader *r, xmlNodePtr n, char **out)
 
 /* ==== one field ===================================================================================== */
 
+/* A value of choice set `choices` by its .ork name into *v; 0 (with the message's noun in *what) when
+ * the name is not one. Mass types and finishes the file may spell otherwise are taken as the first. */
+static int parse_choice(reader *r, og_choices choices, const char *buf, int *v, const char **what)
+{
+    static const char *const shapes[] = { "conical", "ogive", "ellipsoid", "power", "parabolic", "haack" };
+    static const char *const sections[] = { "square", "rounded", "airfoil" };
+    static const char *const clusters[] = { "single", "double", "3-row", "3-ring", "4-row", "4-ring",
+                                            "5-ring", "6-row", "6-ring", "7-ring", "8-ring", "9-square" };
+    static const char *const masstypes[] = { "masscomponent", "altimeter", "flightcomputer", "deploymentcharge",
+                                             "tracker", "payload", "recoveryhardware", "battery" };
+    static const char *const finishes[] = { "normal", "rough", "unfinished", "smooth", "polished" };
+    int k = -1;
+    og_event_kind e;
+    switch (choices) {
+    case OG_CHOICES_SHAPE:
+        *what = "shape";
+        k = parse_enum(buf, shapes, 6);
+        break;
+    case OG_CHOICES_SECTION:
+        *what = "cross section";
+        k = parse_enum(buf, sections, 3);
+        break;
+    case OG_CHOICES_CLUSTER:
+        *what = "cluster configuration";
+        k = parse_enum(buf, clusters, 12);
+        if (k < 0 && !strcmp(buf, "4-line"))
+            k = OG_CLUSTER_4_ROW;
+        if (k < 0 && !strcmp(buf, "3-line"))
+            k = OG_CLUSTER_3_ROW;
+        if (k < 0 && !strcmp(buf, "6-line"))
+            k = OG_CLUSTER_6_ROW;
+        break;
+    case OG_CHOICES_SEPARATION:
+    case OG_CHOICES_IGNITION:
+    case OG_CHOICES_DEPLOY:
+        *what = "event";
+        if (parse_event(buf, &e))
+            k = (int)e;
+        break;
+    case OG_CHOICES_MASS_TYPE:
+        k = parse_enum(buf, masstypes, 8);
+        if (k < 0)
+            k = OG_MASS_GENERIC;
+        break;
+    case OG_CHOICES_FINISH:
+        k = parse_enum(buf, finishes, 5);
+        if (k < 0) {
+            og_ork_warn(r->ork, "%s: unknown finish '%s', taken as regular paint", r->path, buf);
+            k = OG_FINISH_NORMAL;
+        }
+        break;
+    case OG_CHOICES_AXIAL:
+    case OG_CHOICES_NONE:
+    case OG_CHOICES_COUNT:
+        *what = "value";
+        break;
+    }
+    *v = k;
+    return k >= 0;
+}
+
 static og_status read_field(reader *r, xmlNodePtr n, og_component *c, const og_field *f)
 {
     char buf[128];
@@ -584,19 +645,18 @@ static og_status read_field(reader *r, xmlNodePtr n, og_component *c, const og_f
 
     text(n, buf, sizeof buf);
     /* OpenRocket 1.10 writes some sizes it works out itself as "auto VALUE" (packed radii): the value */
-    if ((f->type == OG_F_REAL || f->type == OG_F_DEG) && !strncmp(buf, "auto ", 5))
+    if (f->type == OG_FIELD_REAL && !strncmp(buf, "auto ", 5))
         memmove(buf, buf + 5, strlen(buf + 5) + 1);
     /* a nose cone or transition of thickness "filled" is solid */
-    if (f->type == OG_F_REAL && !strcmp(buf, "filled") && !strcmp(f->element, "thickness") &&
+    if (f->type == OG_FIELD_REAL && !strcmp(buf, "filled") && !strcmp(f->element, "thickness") &&
         (c->kind == OG_KIND_NOSE_CONE || c->kind == OG_KIND_TRANSITION)) {
         c->u.transition.filled = 1;
         r->path[old] = 0;
         return OG_OK;
     }
-    switch (f->type) {
-    case OG_F_REAL:
-    case OG_F_DEG:
-    case OG_F_OPT:
+    switch ((og_field_type)f->type) {
+    case OG_FIELD_REAL:
+    case OG_FIELD_OPT:
         if (!parse_real(buf, &v) || v != v) {
             if (too_large_for_real(buf))
                 st = fail(r, OG_ERR_PARSE, n, "'%s' is too large for this build (single precision: at most %g)", buf,
@@ -605,12 +665,12 @@ static og_status read_field(reader *r, xmlNodePtr n, og_component *c, const og_f
                 st = fail(r, OG_ERR_PARSE, n, "'%s' is not a number", buf);
             break;
         }
-        *real = (og_real)(f->type == OG_F_DEG ? v * DEG : v);
-        if (f->type == OG_F_OPT)
+        *real = (og_real)(f->dimension == OG_DIM_ANGLE ? v * DEG : v); /* angles: degrees in the file */
+        if (f->type == OG_FIELD_OPT)
             *flag = 1;
         break;
-    case OG_F_AUTO:
-    case OG_F_CD:
+    case OG_FIELD_AUTO:
+    case OG_FIELD_CD:
         if (!strncmp(buf, "auto", 4)) {
             *flag = 1;
             if (buf[4] == ' ' && parse_real(buf + 5, &v) && v == v)
@@ -622,15 +682,15 @@ static og_status read_field(reader *r, xmlNodePtr n, og_component *c, const og_f
             st = fail(r, OG_ERR_PARSE, n, "'%s' is neither a number nor 'auto'", buf);
         }
         break;
-    case OG_F_BOOL:
+    case OG_FIELD_BOOL:
         if (!strcmp(buf, "true"))
-            *(uint8_t *)(base + f->offset) = 1;
+            base[f->offset] = 1;
         else if (!strcmp(buf, "false"))
-            *(uint8_t *)(base + f->offset) = 0;
+            base[f->offset] = 0;
         else
             st = fail(r, OG_ERR_PARSE, n, "'%s' is not true or false", buf);
         break;
-    case OG_F_INT: {
+    case OG_FIELD_INT: {
         char *end;
         long k = strtol(buf, &end, 10);
         if (!*buf || *end || k < -1000000 || k > 1000000)
@@ -639,7 +699,7 @@ static og_status read_field(reader *r, xmlNodePtr n, og_component *c, const og_f
             *(int *)(void *)(base + f->offset) = (int)k;
         break;
     }
-    case OG_F_U8: {
+    case OG_FIELD_U8: {
         char *end;
         long k = strtol(buf, &end, 10);
         if (!*buf || *end)
@@ -650,65 +710,18 @@ static og_status read_field(reader *r, xmlNodePtr n, og_component *c, const og_f
             base[f->offset] = (uint8_t)k;
         break;
     }
-    case OG_F_SHAPE: {
-        static const char *const names[] = { "conical", "ogive", "ellipsoid", "power", "parabolic", "haack" };
-        int k = parse_enum(buf, names, 6);
-        if (k < 0)
-            st = fail(r, OG_ERR_PARSE, n, "unknown shape '%s'", buf);
+    case OG_FIELD_ENUM: {
+        int k;
+        const char *what = "value";
+        if (!parse_choice(r, (og_choices)f->choices, buf, &k, &what))
+            st = fail(r, OG_ERR_PARSE, n, "unknown %s '%s'", what, buf);
         else
             base[f->offset] = (uint8_t)k;
         break;
     }
-    case OG_F_SECTION: {
-        static const char *const names[] = { "square", "rounded", "airfoil" };
-        int k = parse_enum(buf, names, 3);
-        if (k < 0)
-            st = fail(r, OG_ERR_PARSE, n, "unknown cross section '%s'", buf);
-        else
-            base[f->offset] = (uint8_t)k;
-        break;
-    }
-    case OG_F_CLUSTER: {
-        static const char *const names[] = { "single", "double", "3-row", "3-ring", "4-row", "4-ring",
-                                             "5-ring", "6-row", "6-ring", "7-ring", "8-ring", "9-square" };
-        int k = parse_enum(buf, names, 12);
-        if (k < 0 && !strcmp(buf, "4-line"))
-            k = OG_CLUSTER_4_ROW;
-        if (k < 0 && !strcmp(buf, "3-line"))
-            k = OG_CLUSTER_3_ROW;
-        if (k < 0 && !strcmp(buf, "6-line"))
-            k = OG_CLUSTER_6_ROW;
-        if (k < 0)
-            st = fail(r, OG_ERR_PARSE, n, "unknown cluster configuration '%s'", buf);
-        else
-            base[f->offset] = (uint8_t)k;
-        break;
-    }
-    case OG_F_EVENT: {
-        og_event_kind e;
-        if (!parse_event(buf, &e))
-            st = fail(r, OG_ERR_PARSE, n, "unknown event '%s'", buf);
-        else
-            base[f->offset] = (uint8_t)e;
-        break;
-    }
-    case OG_F_MASSTYPE: {
-        static const char *const names[] = { "masscomponent", "altimeter", "flightcomputer", "deploymentcharge",
-                                             "tracker", "payload", "recoveryhardware", "battery" };
-        int k = parse_enum(buf, names, 8);
-        base[f->offset] = (uint8_t)(k < 0 ? OG_MASS_GENERIC : k);
-        break;
-    }
-    case OG_F_FINISH: {
-        static const char *const names[] = { "normal", "rough", "unfinished", "smooth", "polished" };
-        int k = parse_enum(buf, names, 5);
-        if (k < 0) {
-            og_ork_warn(r->ork, "%s: unknown finish '%s', taken as regular paint", r->path, buf);
-            k = OG_FINISH_NORMAL;
-        }
-        base[f->offset] = (uint8_t)k;
-        break;
-    }
+    case OG_FIELD_TEXT:
+    case OG_FIELD_MATERIAL:
+        break; /* rows of no plain element (OG_FIELD_NO_ORK) */
     }
     r->path[old] = 0;
     return st;
@@ -984,17 +997,13 @@ typedef struct read_extra {
 static og_status read_fields(reader *r, xmlNodePtr n, og_component *c, read_extra *x)
 {
     og_kind kind = (og_kind)c->kind;
-    const og_field *tables[2];
+    int rows = og_schema_count(kind);
     xmlNodePtr e;
     og_status st;
-    int t;
+    int i;
     char buf[128];
 
-    tables[0] = og_ork_fields(kind, 1);
-    tables[1] = og_ork_fields(kind, 0);
     for (e = n->children; e; e = e->next) {
-        const og_field *f;
-        int done = 0;
         if (e->type != XML_ELEMENT_NODE)
             continue;
         if (is_el(e, "name")) {
@@ -1049,14 +1058,14 @@ static og_status read_fields(reader *r, xmlNodePtr n, og_component *c, read_extr
         if (is_el(e, "motormount") || is_el(e, "subcomponents") || is_el(e, "deploymentconfiguration") ||
             is_el(e, "separationconfiguration"))
             continue; /* after the component is in the tree */
-        for (t = 0; t < 2 && !done; t++)
-            for (f = tables[t]; f->element; f++)
-                if (is_el(e, f->element)) {
-                    if ((st = read_field(r, e, c, f)) != OG_OK)
-                        return st;
-                    done = 1;
-                    break;
-                }
+        for (i = 0; i < rows; i++) {
+            const og_field *f = og_schema_field(kind, i);
+            if (!(f->flags & OG_FIELD_NO_ORK) && is_el(e, f->element)) {
+                if ((st = read_field(r, e, c, f)) != OG_OK)
+                    return st;
+                break;
+            }
+        }
     }
     if (kind == OG_KIND_INNER_TUBE || kind == OG_KIND_TUBE_COUPLER || kind == OG_KIND_ENGINE_BLOCK)
         c->u.ring.uses_thickness = 1;

@@ -145,20 +145,15 @@ static void remove_elements(xmlNodePtr n, const char *name)
 static void format_field(const og_field *f, const og_component *c, char *buf, size_t size)
 {
     const unsigned char *base = (const unsigned char *)c;
-    og_real rv = 0;
-    double v;
-    if (f->type == OG_F_REAL || f->type == OG_F_OPT || f->type == OG_F_DEG || f->type == OG_F_AUTO || f->type == OG_F_CD)
-        memcpy(&rv, base + f->offset, sizeof rv);
-    v = (double)rv;
-    switch (f->type) {
-    case OG_F_REAL:
-    case OG_F_OPT:
-        og_ork_format_real(buf, size, v);
+    double v = 0;
+    if (f->type == OG_FIELD_REAL || f->type == OG_FIELD_OPT || f->type == OG_FIELD_AUTO || f->type == OG_FIELD_CD)
+        v = (double)og_field_real(f, c);
+    switch ((og_field_type)f->type) {
+    case OG_FIELD_REAL:
+    case OG_FIELD_OPT:
+        og_ork_format_real(buf, size, f->dimension == OG_DIM_ANGLE ? v / DEG : v); /* angles: degrees */
         break;
-    case OG_F_DEG:
-        og_ork_format_real(buf, size, v / DEG);
-        break;
-    case OG_F_AUTO:
+    case OG_FIELD_AUTO:
         if (base[f->aux]) {
             char num[40];
             og_ork_format_real(num, sizeof num, v);
@@ -166,38 +161,25 @@ static void format_field(const og_field *f, const og_component *c, char *buf, si
         } else
             og_ork_format_real(buf, size, v);
         break;
-    case OG_F_CD:
+    case OG_FIELD_CD:
         if (base[f->aux])
             og_copy_str(buf, size, "auto");
         else
             og_ork_format_real(buf, size, v);
         break;
-    case OG_F_BOOL:
+    case OG_FIELD_BOOL:
         og_copy_str(buf, size, base[f->offset] ? "true" : "false");
         break;
-    case OG_F_INT:
-        snprintf(buf, size, "%d", *(const int *)(const void *)(base + f->offset));
+    case OG_FIELD_INT:
+    case OG_FIELD_U8:
+        snprintf(buf, size, "%ld", og_field_int(f, c));
         break;
-    case OG_F_U8:
-        snprintf(buf, size, "%d", (int)base[f->offset]);
+    case OG_FIELD_ENUM:
+        og_copy_str(buf, size, og_ork_choice_name((og_choices)f->choices, (int)base[f->offset]));
         break;
-    case OG_F_SHAPE:
-        og_copy_str(buf, size, og_ork_shape_name((og_shape)base[f->offset]));
-        break;
-    case OG_F_SECTION:
-        og_copy_str(buf, size, og_ork_section_name((og_cross_section)base[f->offset]));
-        break;
-    case OG_F_CLUSTER:
-        og_copy_str(buf, size, og_ork_cluster_name((og_cluster)base[f->offset]));
-        break;
-    case OG_F_EVENT:
-        og_copy_str(buf, size, og_ork_event_name((og_event_kind)base[f->offset]));
-        break;
-    case OG_F_MASSTYPE:
-        og_copy_str(buf, size, og_ork_masstype_name((og_mass_type)base[f->offset]));
-        break;
-    case OG_F_FINISH:
-        og_copy_str(buf, size, og_ork_finish_name((og_finish)base[f->offset]));
+    case OG_FIELD_TEXT:
+    case OG_FIELD_MATERIAL:
+        og_copy_str(buf, size, ""); /* rows of no plain element (OG_FIELD_NO_ORK) */
         break;
     }
 }
@@ -207,11 +189,11 @@ static int field_differs(const og_field *f, const og_component *a, const og_comp
 {
     const unsigned char *pa = (const unsigned char *)a, *pb = (const unsigned char *)b;
     size_t width;
-    switch (f->type) {
-    case OG_F_REAL: case OG_F_DEG: width = sizeof(og_real); break;
-    case OG_F_AUTO: case OG_F_CD: case OG_F_OPT:
+    switch ((og_field_type)f->type) {
+    case OG_FIELD_REAL: width = sizeof(og_real); break;
+    case OG_FIELD_AUTO: case OG_FIELD_CD: case OG_FIELD_OPT:
         return memcmp(pa + f->offset, pb + f->offset, sizeof(og_real)) != 0 || pa[f->aux] != pb[f->aux];
-    case OG_F_INT: width = sizeof(int); break;
+    case OG_FIELD_INT: width = sizeof(int); break;
     default: width = 1; break; /* booleans, small numbers and enums are uint8_t */
     }
     return memcmp(pa + f->offset, pb + f->offset, width) != 0;
@@ -305,7 +287,7 @@ static void write_component(xmlNodePtr n, const og_rocket *rk, uint16_t k, const
                             const og_component *old, int new_style)
 {
     const og_component *c = &rk->components[k];
-    int t;
+    int i;
     if (!old || strcmp(og_rocket_text(lk, old->name), og_rocket_text(rk, c->name)))
         set_element(n, "name", og_rocket_text(rk, c->name));
     if (c->kind != OG_KIND_ROCKET && c->kind != OG_KIND_STAGE &&
@@ -338,29 +320,24 @@ static void write_component(xmlNodePtr n, const og_rocket *rk, uint16_t k, const
     }
     if (c->kind == OG_KIND_FREEFORM_FINS && (!old || outline_differs(rk, lk, k)))
         write_finpoints(n, rk, k);
-    for (t = 0; t < 2; t++) {
-        const og_field *f;
-        for (f = og_ork_fields(c->kind, t == 0); f->element; f++) {
-            char buf[64];
-            if (c->kind == OG_KIND_ROCKET || (old && !field_differs(f, c, old)))
-                continue;
-            if (f->type == OG_F_OPT && !((const unsigned char *)c)[f->aux]) {
-                remove_elements(n, f->element);
-                continue;
-            }
-            /* the second name of a field (instancecount beside fincount) is written only where the file has it */
-            if (!strcmp(f->element, "instancecount") && (c->kind == OG_KIND_TRAPEZOID_FINS ||
-                                                         c->kind == OG_KIND_ELLIPTICAL_FINS ||
-                                                         c->kind == OG_KIND_FREEFORM_FINS || c->kind == OG_KIND_TUBE_FINS) &&
-                !child(n, f->element))
-                continue;
-            if (!old && f->type == OG_F_OPT)
-                continue;
-            if (!old && (!strncmp(f->element, "overridesubcomponents", 21)) && !((const unsigned char *)c)[f->offset])
-                continue;
-            format_field(f, c, buf, sizeof buf);
-            set_element(n, f->element, buf);
+    for (i = 0; c->kind != OG_KIND_ROCKET && i < og_schema_count((og_kind)c->kind); i++) {
+        const og_field *f = og_schema_field((og_kind)c->kind, i);
+        char buf[64];
+        if ((f->flags & OG_FIELD_NO_ORK) || (old && !field_differs(f, c, old)))
+            continue;
+        if (f->type == OG_FIELD_OPT && !((const unsigned char *)c)[f->aux]) {
+            remove_elements(n, f->element);
+            continue;
         }
+        /* the second name of a field (instancecount beside fincount) is written only where the file has it */
+        if ((f->flags & OG_FIELD_ALIAS) && !child(n, f->element))
+            continue;
+        if (!old && f->type == OG_FIELD_OPT)
+            continue;
+        if (!old && (!strncmp(f->element, "overridesubcomponents", 21)) && !((const unsigned char *)c)[f->offset])
+            continue;
+        format_field(f, c, buf, sizeof buf);
+        set_element(n, f->element, buf);
     }
 }
 

@@ -2,9 +2,9 @@
  *
  * The input is a little program. Its first byte chooses the start (the bundled example design, or an
  * empty rocket); then each operation adds a component of some kind under some parent, removes or
- * moves one, sets a field named in the .ork field table of its kind (so every numeric field of every
- * kind is reached, with NaN, infinities, huge, tiny, negative and ordinary values), sets a field the
- * table does not name (position, material, overrides, fin points, motor mount), writes raw bytes into
+ * moves one, sets a field named in its kind's schema (ogive/schema.h: so every parameter of every kind
+ * is reached, with NaN, infinities, huge, tiny, negative and ordinary values), sets a field no row
+ * names or in ways a row does not (fin points, flags, the material's type), writes raw bytes into
  * a component's parameters (the struct is the caller's: any bit pattern may be there), renames one with
  * bytes that need not be UTF-8, or changes the rocket's reference or the launch conditions.
  *
@@ -143,43 +143,40 @@ static void op_add(og_rocket *r, input *in)
 static void op_table_field(og_rocket *r, input *in)
 {
     og_component *c = &r->components[pick(r, byte(in))];
-    const og_field *fields = og_ork_fields(c->kind, (int)(byte(in) & 1));
-    int n = 0;
+    int n = og_schema_count((og_kind)c->kind);
     const og_field *f;
     unsigned char *base = (unsigned char *)c;
-    while (fields[n].element)
-        n++;
     if (!n)
         return;
-    f = &fields[byte(in) % (unsigned)n];
-    switch (f->type) {
-    case OG_F_REAL:
-    case OG_F_DEG:
+    f = og_schema_field((og_kind)c->kind, (int)(byte(in) % (unsigned)n));
+    switch ((og_field_type)f->type) {
+    case OG_FIELD_REAL:
         set_real((og_real *)(void *)(base + f->offset), real_value(in));
         break;
-    case OG_F_AUTO:
-    case OG_F_CD:
-    case OG_F_OPT:
+    case OG_FIELD_AUTO:
+    case OG_FIELD_CD:
+    case OG_FIELD_OPT:
         set_real((og_real *)(void *)(base + f->offset), real_value(in));
         base[f->aux] = (uint8_t)(byte(in) & 1);
         break;
-    case OG_F_BOOL:
+    case OG_FIELD_MATERIAL:
+        set_real(&((og_material *)(void *)(base + f->offset))->density, real_value(in));
+        ((og_material *)(void *)(base + f->offset))->type = (uint8_t)int_value(in);
+        break;
+    case OG_FIELD_BOOL:
         base[f->offset] = (uint8_t)byte(in);
         break;
-    case OG_F_INT: {
+    case OG_FIELD_INT: {
         int v = int_value(in);
         memcpy(base + f->offset, &v, sizeof v);
         break;
     }
-    case OG_F_U8:
-    case OG_F_SHAPE:
-    case OG_F_SECTION:
-    case OG_F_CLUSTER:
-    case OG_F_EVENT:
-    case OG_F_MASSTYPE:
-    case OG_F_FINISH:
+    case OG_FIELD_U8:
+    case OG_FIELD_ENUM:
         base[f->offset] = (uint8_t)int_value(in); /* small numbers and enums are uint8_t */
         break;
+    case OG_FIELD_TEXT:
+        break; /* op_name */
     }
 }
 

@@ -1,0 +1,16 @@
+/* What the schema tells the rest of the core beyond ogive/schema.h: each kind's defaults that are not
+ * one row's (where it sits, what it is made of). */
+#ifndef OGIVE_SCHEMA_PRIV_H
+#define OGIVE_SCHEMA_PRIV_H
+
+#include "ogive/schema.h"
+
+/* Fills *c (zeroed by the caller, kind set) with the defaults of its kind: every row's default, the
+ * kind's position method and material. */
+void og_schema_defaults(og_component *c, og_kind kind);
+
+/* Rows of a kind's own (row 1 .. own of og_schema_field) and of every component (the tail after them). */
+int og_schema_own_count(og_kind kind);
+int og_schema_tail_count(void);
+
+#endif

@@ -1,0 +1,260 @@
+/* Validation of the design: each row's range from the schema (schema.c), the rules between fields
+ * that no row can say (a wall within its radius, a free-form outline), and the tree. Sits above
+ * geometry.c, which the outline's check needs. */
+#include "num-priv.h"
+#include <math.h>
+#include <string.h>
+#include "ogive/component.h"
+#include "ogive/geometry.h"
+#include "ogive/schema.h"
+#include "pool-priv.h"
+#include "schema-priv.h"
+
+/* ==== validation ==================================================================================== */
+
+/* Each check names the field as the .ork element that holds it. */
+static og_status bad(og_error *err, og_status status, const og_rocket *design, const og_component *c,
+                     const char *field, const char *what, og_num value)
+{
+    if (err) {
+        size_t n = 0;
+        const char *f = field;
+        og_error_set(err, status, "%s '%s': %s %s (is %g)", og_kind_name((og_kind)c->kind),
+                     og_rocket_text(design, c->name), field, what, (double)value);
+        while (*f && n + 1 < sizeof err->where)
+            err->where[n++] = *f++;
+        err->where[n] = '\0';
+    }
+    return status;
+}
+
+#define CHECK(cond, field, what, value)                                                        \
+    do {                                                                                       \
+        if (!(cond))                                                                           \
+            return bad(err, OG_ERR_RANGE, design, c, field, what, (og_num)(value));            \
+    } while (0)
+
+static int finite_nonneg(og_real v)
+{
+    return isfinite(v) && v >= 0;
+}
+
+/* Free-form outline: starts at (0,0), ends on the root line, no point below the root, no point
+ * ahead of the root's leading edge or behind its trailing edge at the root line, no crossing edges. */
+static og_status check_freeform(const og_rocket *design, const og_component *c, const og_fin_point *pt,
+                                og_error *err)
+{
+    const og_fins *f = &c->u.fins;
+    int n = f->point_count, i, j;
+    og_real root_end;
+
+    CHECK(n >= 3 && n <= OG_MAX_FIN_POINTS, "finpoints", "must have 3 to OG_MAX_FIN_POINTS points", n);
+    for (i = 0; i < n; i++) {
+        CHECK(isfinite(pt[i].x) && isfinite(pt[i].y), "finpoints", "must be finite", i);
+        CHECK(pt[i].y >= 0, "finpoints", "must not go below the root (point index)", i);
+    }
+    CHECK(pt[0].x == 0 && pt[0].y == 0, "finpoints", "must start at (0,0); first x", pt[0].x);
+    CHECK(pt[n - 1].y == 0, "finpoints", "must end on the root line; last y", pt[n - 1].y);
+    root_end = pt[n - 1].x;
+    CHECK(root_end > 0, "finpoints", "root chord must be positive", root_end);
+    for (i = 1; i < n - 1; i++)
+        if (pt[i].y == 0)
+            CHECK(pt[i].x > 0 && pt[i].x < root_end, "finpoints",
+                  "has a point on the root outside the root chord (point index)", i);
+    /* segments must not cross (adjacent ones share an end point) */
+    for (i = 0; i < n - 1; i++)
+        for (j = i + 2; j < n - 1; j++) {
+            og_num ax = pt[i].x, ay = pt[i].y, bx = pt[i + 1].x, by = pt[i + 1].y;
+            og_num cx = pt[j].x, cy = pt[j].y, dx = pt[j + 1].x, dy = pt[j + 1].y;
+            og_num d1 = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
+            og_num d2 = (bx - ax) * (dy - ay) - (by - ay) * (dx - ax);
+            og_num d3 = (dx - cx) * (ay - cy) - (dy - cy) * (ax - cx);
+            og_num d4 = (dx - cx) * (by - cy) - (dy - cy) * (bx - cx);
+            CHECK(!(((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))),
+                  "finpoints", "has edges that cross (segment index)", i);
+        }
+    return OG_OK;
+}
+
+/* ==== rules between fields ========================================================================== */
+
+/* A shoulder of some length: its radius and its wall (the length itself is a row of the table). */
+static og_status check_shoulder(const og_rocket *design, const og_component *c, const og_shoulder *s,
+                                const char *radius_element, const char *thickness_element, og_error *err)
+{
+    if (s->length > 0) {
+        CHECK(finite_nonneg(s->radius), radius_element, "must be 0 or more", s->radius);
+        CHECK(finite_nonneg(s->thickness) && s->thickness <= s->radius, thickness_element,
+              "must be between 0 and the shoulder radius", s->thickness);
+    }
+    return OG_OK;
+}
+
+/* A wall within the radius it is cut from. */
+#define CHECK_WALL(thickness, radius, element, what)                                           \
+    CHECK(finite_nonneg(thickness) && (thickness) <= (radius), element, what, thickness)
+
+/* What a kind's rows cannot say on their own: the rules between its fields. */
+static og_status check_rules(const og_rocket *design, const og_component *c, og_error *err)
+{
+    og_status st;
+    switch (c->kind) {
+    case OG_KIND_NOSE_CONE:
+    case OG_KIND_TRANSITION: {
+        const og_transition *t = &c->u.transition;
+        og_real rmax = t->fore_radius > t->aft_radius ? t->fore_radius : t->aft_radius;
+        CHECK(isfinite(t->shape_parameter) && t->shape_parameter >= 0 &&
+                  t->shape_parameter <= (t->shape == OG_SHAPE_HAACK ? (og_real)(1.0 / 3.0) + (og_real)1e-6 : 1),
+              "shapeparameter", "must be within the shape's range (0..1, Haack 0..1/3)", t->shape_parameter);
+        if (!t->filled)
+            CHECK_WALL(t->thickness, rmax, "thickness", "must be between 0 and the largest radius");
+        if ((st = check_shoulder(design, c, &t->fore_shoulder, "foreshoulderradius", "foreshoulderthickness",
+                                 err)) != OG_OK)
+            return st;
+        return check_shoulder(design, c, &t->aft_shoulder, "aftshoulderradius", "aftshoulderthickness", err);
+    }
+    case OG_KIND_BODY_TUBE: {
+        const og_body_tube *b = &c->u.body_tube;
+        if (!b->filled)
+            CHECK_WALL(b->thickness, b->outer_radius, "thickness", "must be between 0 and the radius");
+        CHECK(finite_nonneg(b->mount.overhang) || b->mount.overhang < 0, "overhang", "must be finite",
+              b->mount.overhang);
+        break;
+    }
+    case OG_KIND_FREEFORM_FINS: {
+        const og_fins *f = &c->u.fins;
+        og_fin_geometry g;
+        const og_fin_point *pt = og_pool_outline(design, f);
+        if (!pt)
+            return bad(err, OG_ERR_INVALID, design, c, "finpoints", "refer to points not in the design; points",
+                       f->point_count);
+        if ((st = check_freeform(design, c, pt, err)) != OG_OK)
+            return st;
+        /* an outline can pass every rule above and still hold no fin, all of it on the root line: the
+         * aerodynamics need an area and a span (og_model_compile would refuse it) */
+        CHECK(og_fin_geometry_compute((og_kind)c->kind, f, pt, &g) == OG_OK, "finpoints",
+              "must enclose an area, a point off the root line (span 0); points", f->point_count);
+        break;
+    }
+    case OG_KIND_TUBE_FINS:
+        CHECK_WALL(c->u.tube_fins.thickness, c->u.tube_fins.outer_radius, "thickness",
+                   "must be between 0 and the radius");
+        break;
+    case OG_KIND_LAUNCH_LUG:
+        CHECK_WALL(c->u.launch_lug.thickness, c->u.launch_lug.outer_radius, "thickness",
+                   "must be between 0 and the radius");
+        break;
+    case OG_KIND_RAIL_BUTTON: {
+        const og_rail_button *b = &c->u.rail_button;
+        CHECK(finite_nonneg(b->inner_diameter) && b->inner_diameter <= b->outer_diameter, "innerdiameter",
+              "must be between 0 and the outer diameter", b->inner_diameter);
+        CHECK(finite_nonneg(b->base_height) && finite_nonneg(b->flange_height) &&
+                  b->base_height + b->flange_height <= b->height,
+              "baseheight", "and flangeheight must fit within the height; base", b->base_height);
+        break;
+    }
+    case OG_KIND_INNER_TUBE:
+    case OG_KIND_TUBE_COUPLER:
+    case OG_KIND_CENTERING_RING:
+    case OG_KIND_BULKHEAD:
+    case OG_KIND_ENGINE_BLOCK: {
+        const og_ring *r = &c->u.ring;
+        if (r->uses_thickness && !r->outer_auto)
+            CHECK_WALL(r->thickness, r->outer_radius, "thickness", "must be between 0 and the outer radius");
+        else if (r->uses_thickness)
+            CHECK(finite_nonneg(r->thickness), "thickness", "must be 0 or more", r->thickness);
+        if (!r->uses_thickness && !r->inner_auto && !r->outer_auto)
+            CHECK(finite_nonneg(r->inner_radius) && r->inner_radius <= r->outer_radius, "innerradius",
+                  "must be between 0 and the outer radius", r->inner_radius);
+        else if (!r->uses_thickness)
+            CHECK(finite_nonneg(r->inner_radius), "innerradius", "must be 0 or more", r->inner_radius);
+        break;
+    }
+    case OG_KIND_PARACHUTE: {
+        const og_parachute *p = &c->u.parachute;
+        CHECK(finite_nonneg(p->spill_hole_diameter) && p->spill_hole_diameter <= p->diameter,
+              "spillholediameter", "must be between 0 and the canopy diameter", p->spill_hole_diameter);
+        break;
+    }
+    default:
+        break;
+    }
+    return OG_OK;
+}
+
+/* ==== a component, a design ========================================================================= */
+
+/* A row out of its range: the error names the row's element. */
+static og_status out_of_range(const og_rocket *design, const og_component *c, const og_field *f, og_error *err)
+{
+    const og_range_def *r = og_range_get((og_range)f->range);
+    og_num v = f->type == OG_FIELD_INT || f->type == OG_FIELD_U8 || f->type == OG_FIELD_BOOL ||
+                       f->type == OG_FIELD_ENUM
+                   ? (og_num)og_field_int(f, c)
+                   : (og_num)og_field_real(f, c);
+    return bad(err, OG_ERR_RANGE, design, c, f->element, r ? r->what : "is out of range", v);
+}
+
+og_status og_component_validate(const og_rocket *design, const og_component *c, og_error *err)
+{
+    int i, n, own;
+    og_error_clear(err);
+    if (!c || (unsigned)c->kind - 1u >= (unsigned)OG_KIND_COUNT - 1u)
+        return og_error_set(err, OG_ERR_INVALID, "not a component");
+    if (!og_pool_component_texts_valid(design, c))
+        return og_error_set(err, OG_ERR_INVALID, "%s: a name refers to text that is not in the design",
+                            og_kind_name((og_kind)c->kind));
+    /* the ranges of the table: the rows every component has (position, material, overrides), then the
+     * kind's own, then the rules between fields */
+    n = og_schema_count((og_kind)c->kind);
+    own = og_schema_own_count((og_kind)c->kind);
+    for (i = 0; i < n; i++) {
+        int row = i < n - 1 - own ? 1 + own + i : i - (n - 1 - own) + 1;
+        const og_field *f = og_schema_field((og_kind)c->kind, row);
+        if (f && !og_field_in_range(f, c))
+            return out_of_range(design, c, f, err);
+    }
+    return check_rules(design, c, err);
+}
+
+og_status og_rocket_validate(const og_rocket *rocket, og_error *err)
+{
+    uint16_t k;
+    int visited = 0, stages;
+    og_error_clear(err);
+    if (!rocket || rocket->components[OG_ROOT].kind != OG_KIND_ROCKET)
+        return og_error_set(err, OG_ERR_INVALID, "not an initialised design (call og_rocket_init)");
+    stages = og_rocket_stages(rocket, NULL, 0);
+    if (stages < 1)
+        return og_error_set(err, OG_ERR_INVALID, "the design has no stage");
+    if (stages > OG_MAX_STAGES)
+        return og_error_set(err, OG_ERR_FULL, "the design has %d stages: raise OG_MAX_STAGES (%d)", stages,
+                            (int)OG_MAX_STAGES);
+    if (og_pool_check(rocket, err) != OG_OK)
+        return OG_ERR_INVALID;
+    for (k = OG_ROOT; k != OG_NONE && visited <= OG_MAX_COMPONENTS; k = og_rocket_next(rocket, k, NULL)) {
+        const og_component *c = &rocket->components[k];
+        og_status st;
+        visited++;
+        if (k != OG_ROOT) {
+            const og_component *p = og_rocket_cget(rocket, c->parent);
+            if (!p || !og_kind_allowed((og_kind)p->kind, (og_kind)c->kind)) {
+                og_error_set(err, OG_ERR_INVALID, "%s '%s' cannot be placed where it is",
+                             og_kind_name((og_kind)c->kind), og_rocket_text(rocket, c->name));
+                if (err)
+                    err->component = k;
+                return OG_ERR_INVALID;
+            }
+            st = og_component_validate(rocket, c, err);
+            if (st) {
+                if (err)
+                    err->component = k;
+                return st;
+            }
+        }
+    }
+    if (visited != rocket->count)
+        return og_error_set(err, OG_ERR_INVALID, "the tree's links are broken (%d reachable of %d)", visited,
+                            (int)rocket->count);
+    return OG_OK;
+}
