@@ -160,8 +160,8 @@ static void test_fields_round_trip(void **state)
         for (i = 0; i < n; i++) {
             char text[128], msg[200], a[96], b[96];
             int u;
-            if (f[i].kind == OG_FK_BOOL || f[i].kind == OG_FK_ENUM || f[i].kind == OG_FK_MATERIAL ||
-                f[i].kind == OG_FK_TEXT) /* text: test_fields_fins, in a design */
+            if (f[i].kind == OG_FIELD_BOOL || f[i].kind == OG_FIELD_ENUM || f[i].kind == OG_FIELD_MATERIAL ||
+                f[i].kind == OG_FIELD_TEXT) /* text: test_fields_fins, in a design */
                 continue;
             for (u = 0; u < 2; u++) {
                 const og_units *units = u ? &imperial : &si;

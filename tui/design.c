@@ -60,7 +60,7 @@ static int tree_index(const og_rocket *r, uint16_t sel)
 static double resolved(og_tui *t, uint16_t k, const og_tui_field *f)
 {
     const og_placement *p;
-    if (!t->fig.ok || !t->fig.layout || k == OG_ROOT || f->kind != OG_FK_AUTO)
+    if (!t->fig.ok || !t->fig.layout || k == OG_ROOT || f->kind != OG_FIELD_AUTO)
         return NAN;
     p = &t->fig.layout->at[k];
     if (f->offset == offsetof(og_component, u.transition.aft_radius))
@@ -166,7 +166,7 @@ static void step_field(og_tui *t, int dir)
     og_rocket *e;
     char msg[400], label[96];
     uint16_t k = t->design.selected;
-    if (!f || (f->kind != OG_FK_BOOL && f->kind != OG_FK_ENUM))
+    if (!f || (f->kind != OG_FIELD_BOOL && f->kind != OG_FIELD_ENUM))
         return;
     e = copy_design(t);
     if (!e)
@@ -247,10 +247,10 @@ static int edit_field(og_tui *t)
     if (!f)
         return OG_TUI_REDRAW;
     switch (f->kind) {
-    case OG_FK_BOOL:
+    case OG_FIELD_BOOL:
         step_field(t, 1);
         return OG_TUI_REDRAW;
-    case OG_FK_ENUM: {
+    case OG_FIELD_ENUM: {
         int now = og_field_enum_index(f, field_base(rocket(t), k));
         og_menu_open(t, f->label, on_enum_choice);
         for (i = 0; i < f->name_count; i++)
@@ -259,7 +259,7 @@ static int edit_field(og_tui *t)
             t->menu.selected = now;
         return OG_TUI_REDRAW;
     }
-    case OG_FK_MATERIAL: {
+    case OG_FIELD_MATERIAL: {
         int n;
         const og_material_preset *m = og_tui_materials(&n);
         og_menu_open(t, "Material", on_material_choice);
@@ -286,13 +286,13 @@ static int edit_field(og_tui *t)
     else
         snprintf(label, sizeof label, "%s", f->label);
     og_prompt_open(t, label, start, accept_field);
-    if (f->kind == OG_FK_AUTO)
+    if (f->kind == OG_FIELD_AUTO)
         og_prompt_add_preset(t, "auto", "follow the neighbouring components");
-    if (f->kind == OG_FK_OPT)
+    if (f->kind == OG_FIELD_OPT)
         og_prompt_add_preset(t, "off", "no override");
     for (i = 0; i < f->preset_count; i++) {
         char text[48];
-        if (f->kind == OG_FK_INT)
+        if (f->kind == OG_FIELD_INT)
             snprintf(text, sizeof text, "%d", (int)f->presets[i].value);
         else
             snprintf(text, sizeof text, "%.6g", og_unit_from_si(&t->units, f->unit, f->presets[i].value));

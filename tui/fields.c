@@ -9,30 +9,7 @@
 
 #define PI 3.14159265358979323846
 
-#define COFF(m) offsetof(og_component, m)
-#define CSZ(m) sizeof(((og_component *)0)->m)
-
-/* A field of og_component: label, kind, unit, member, flag member (or the member again), scale, range,
- * enum names, values and their count, presets and their count. */
-#define FIELD(label, kind, unit, m, flag, scale, lo, hi, names, values, nn, presets, np)                           \
-    { label, kind, unit, COFF(m), COFF(flag), CSZ(m), scale, lo, hi, names, values, nn, presets, np }
-
 #define N(a) ((int)(sizeof a / sizeof a[0]))
-#define REAL(label, unit, m) FIELD(label, OG_FK_REAL, unit, m, m, 1.0, NAN, NAN, NULL, NULL, 0, NULL, 0)
-#define REALP(label, unit, m, p) FIELD(label, OG_FK_REAL, unit, m, m, 1.0, NAN, NAN, NULL, NULL, 0, p, N(p))
-#define RANGE(label, unit, m, lo, hi) FIELD(label, OG_FK_REAL, unit, m, m, 1.0, lo, hi, NULL, NULL, 0, NULL, 0)
-#define DIAM(label, m) FIELD(label, OG_FK_REAL, OG_U_LENGTH, m, m, 2.0, NAN, NAN, NULL, NULL, 0, NULL, 0)
-#define DIAMP(label, m, p) FIELD(label, OG_FK_REAL, OG_U_LENGTH, m, m, 2.0, NAN, NAN, NULL, NULL, 0, p, N(p))
-#define AUTODIAM(label, m, flag) FIELD(label, OG_FK_AUTO, OG_U_LENGTH, m, flag, 2.0, NAN, NAN, NULL, NULL, 0, NULL, 0)
-#define AUTODIAMP(label, m, flag, p) FIELD(label, OG_FK_AUTO, OG_U_LENGTH, m, flag, 2.0, NAN, NAN, NULL, NULL, 0, p, N(p))
-#define AUTOREAL(label, unit, m, flag) FIELD(label, OG_FK_AUTO, unit, m, flag, 1.0, NAN, NAN, NULL, NULL, 0, NULL, 0)
-#define OPT(label, unit, m, flag) FIELD(label, OG_FK_OPT, unit, m, flag, 1.0, NAN, NAN, NULL, NULL, 0, NULL, 0)
-#define INT(label, m, lo, hi) FIELD(label, OG_FK_INT, OG_U_NONE, m, m, 1.0, lo, hi, NULL, NULL, 0, NULL, 0)
-#define INTP(label, m, lo, hi, p) FIELD(label, OG_FK_INT, OG_U_NONE, m, m, 1.0, lo, hi, NULL, NULL, 0, p, N(p))
-#define BOOL(label, m) FIELD(label, OG_FK_BOOL, OG_U_NONE, m, m, 1.0, NAN, NAN, NULL, NULL, 0, NULL, 0)
-#define ENUM(label, m, names, values) FIELD(label, OG_FK_ENUM, OG_U_NONE, m, m, 1.0, NAN, NAN, names, values, N(names), NULL, 0)
-#define TEXT(label, m) FIELD(label, OG_FK_TEXT, OG_U_NONE, m, m, 1.0, NAN, NAN, NULL, NULL, 0, NULL, 0)
-#define MATERIAL(label, m) FIELD(label, OG_FK_MATERIAL, OG_U_NONE, m, m, 1.0, NAN, NAN, NULL, NULL, 0, NULL, 0)
 
 /* ==== choices ========================================================================================= */
 
@@ -93,330 +70,205 @@ static const og_field_preset thickness_presets[] = {
 };
 static const og_field_preset shape_param_presets[] = { { 0.0, "0" }, { 0.5, "1/2" }, { 1.0, "1" } };
 
-/* ==== component tables ================================================================================= */
-
-#define POSITION                                                                                                 \
-    ENUM("Position relative to", axial_method, axial_names, axial_values),                                 \
-    REAL("Position offset", OG_U_LENGTH, axial_offset)
-
-#define COMMON_END                                                                                               \
-    MATERIAL("Material", material),                                                                            \
-    OPT("Mass override", OG_U_MASS, override.mass, override.mass_enabled),                                     \
-    BOOL("  ...includes children", override.mass_subcomponents),                                              \
-    OPT("CG override (from fore end)", OG_U_LENGTH, override.cg, override.cg_enabled),                         \
-    BOOL("  ...includes children", override.cg_subcomponents)
-
-#define DRAG_END                                                                                                 \
-    ENUM("Surface finish", finish, finish_names, finish_values),                                               \
-    OPT("CD override", OG_U_NONE, override.cd, override.cd_enabled),                                           \
-    BOOL("  ...includes children", override.cd_subcomponents)
-
-static const og_tui_field stage_fields[] = {
-    TEXT("Name", name),
-    ENUM("Separates at", u.stage.separation_event, separation_names, separation_values),
-    RANGE("Separation delay", OG_U_TIME, u.stage.separation_delay, 0, 1e4),
-    OPT("Mass override", OG_U_MASS, override.mass, override.mass_enabled),
-    OPT("CG override (from fore end)", OG_U_LENGTH, override.cg, override.cg_enabled),
-};
-
-static const og_tui_field nose_fields[] = {
-    TEXT("Name", name),
-    ENUM("Shape", u.transition.shape, shape_names, shape_values),
-    REALP("Shape parameter", OG_U_NONE, u.transition.shape_parameter, shape_param_presets),
-    REAL("Length", OG_U_LENGTH, u.transition.length),
-    AUTODIAMP("Base diameter", u.transition.aft_radius, u.transition.aft_radius_auto, tube_presets),
-    REAL("Wall thickness", OG_U_LENGTH, u.transition.thickness),
-    BOOL("Filled (solid)", u.transition.filled),
-    DIAM("Shoulder diameter", u.transition.aft_shoulder.radius),
-    REAL("Shoulder length", OG_U_LENGTH, u.transition.aft_shoulder.length),
-    REAL("Shoulder thickness", OG_U_LENGTH, u.transition.aft_shoulder.thickness),
-    BOOL("Shoulder capped", u.transition.aft_shoulder_capped),
-    BOOL("Flipped (tail cone)", u.transition.flipped),
-    DRAG_END,
-    COMMON_END,
-};
-
-static const og_tui_field transition_fields[] = {
-    TEXT("Name", name),
-    ENUM("Shape", u.transition.shape, shape_names, shape_values),
-    REALP("Shape parameter", OG_U_NONE, u.transition.shape_parameter, shape_param_presets),
-    BOOL("Clipped", u.transition.clipped),
-    REAL("Length", OG_U_LENGTH, u.transition.length),
-    AUTODIAMP("Fore diameter", u.transition.fore_radius, u.transition.fore_radius_auto, tube_presets),
-    AUTODIAMP("Aft diameter", u.transition.aft_radius, u.transition.aft_radius_auto, tube_presets),
-    REAL("Wall thickness", OG_U_LENGTH, u.transition.thickness),
-    BOOL("Filled (solid)", u.transition.filled),
-    DIAM("Fore shoulder diameter", u.transition.fore_shoulder.radius),
-    REAL("Fore shoulder length", OG_U_LENGTH, u.transition.fore_shoulder.length),
-    DIAM("Aft shoulder diameter", u.transition.aft_shoulder.radius),
-    REAL("Aft shoulder length", OG_U_LENGTH, u.transition.aft_shoulder.length),
-    DRAG_END,
-    COMMON_END,
-};
-
-static const og_tui_field tube_fields[] = {
-    TEXT("Name", name),
-    REAL("Length", OG_U_LENGTH, u.body_tube.length),
-    AUTODIAMP("Outer diameter", u.body_tube.outer_radius, u.body_tube.radius_auto, tube_presets),
-    REAL("Wall thickness", OG_U_LENGTH, u.body_tube.thickness),
-    BOOL("Filled (solid)", u.body_tube.filled),
-    BOOL("Motor mount", u.body_tube.mount.is_mount),
-    ENUM("Ignition", u.body_tube.mount.ignition_event, ignition_names, ignition_values),
-    RANGE("Ignition delay", OG_U_TIME, u.body_tube.mount.ignition_delay, 0, 1e4),
-    REAL("Motor overhang", OG_U_LENGTH, u.body_tube.mount.overhang),
-    DRAG_END,
-    COMMON_END,
-};
-
-#define FIN_SET_COMMON                                                                                           \
-    REALP("Thickness", OG_U_LENGTH, u.fins.thickness, thickness_presets),                                      \
-    ENUM("Cross section", u.fins.cross_section, section_names, section_values),                               \
-    REAL("Cant", OG_U_ANGLE, u.fins.cant),                                                                     \
-    REAL("Rotation", OG_U_ANGLE, u.fins.rotation),                                                             \
-    REAL("Fillet radius", OG_U_LENGTH, u.fins.fillet_radius),                                                  \
-    REAL("Tab height", OG_U_LENGTH, u.fins.tab_height),                                                        \
-    REAL("Tab length", OG_U_LENGTH, u.fins.tab_length),                                                        \
-    REAL("Tab position", OG_U_LENGTH, u.fins.tab_position)
-
-static const og_tui_field trapezoid_fields[] = {
-    TEXT("Name", name),
-    INTP("Number of fins", u.fins.count, 1, 8, fin_count_presets),
-    REAL("Root chord", OG_U_LENGTH, u.fins.root_chord),
-    REAL("Tip chord", OG_U_LENGTH, u.fins.tip_chord),
-    REAL("Height", OG_U_LENGTH, u.fins.height),
-    REAL("Sweep length", OG_U_LENGTH, u.fins.sweep_length),
-    FIN_SET_COMMON,
-    POSITION,
-    DRAG_END,
-    COMMON_END,
-};
-
-static const og_tui_field elliptical_fields[] = {
-    TEXT("Name", name),
-    INTP("Number of fins", u.fins.count, 1, 8, fin_count_presets),
-    REAL("Root chord", OG_U_LENGTH, u.fins.root_chord),
-    REAL("Height", OG_U_LENGTH, u.fins.height),
-    FIN_SET_COMMON,
-    POSITION,
-    DRAG_END,
-    COMMON_END,
-};
-
-/* The outline of a free-form fin set is not editable here (its points keep what the file says). */
-static const og_tui_field freeform_fields[] = {
-    TEXT("Name", name),
-    INTP("Number of fins", u.fins.count, 1, 8, fin_count_presets),
-    FIN_SET_COMMON,
-    POSITION,
-    DRAG_END,
-    COMMON_END,
-};
-
-static const og_tui_field tubefin_fields[] = {
-    TEXT("Name", name),
-    INT("Number of tubes", u.tube_fins.count, 1, 32),
-    REAL("Length", OG_U_LENGTH, u.tube_fins.length),
-    AUTODIAM("Outer diameter", u.tube_fins.outer_radius, u.tube_fins.radius_auto),
-    REAL("Wall thickness", OG_U_LENGTH, u.tube_fins.thickness),
-    REAL("Rotation", OG_U_ANGLE, u.tube_fins.rotation),
-    POSITION,
-    DRAG_END,
-    COMMON_END,
-};
-
-static const og_tui_field lug_fields[] = {
-    TEXT("Name", name),
-    DIAM("Outer diameter", u.launch_lug.outer_radius),
-    REAL("Wall thickness", OG_U_LENGTH, u.launch_lug.thickness),
-    REAL("Length", OG_U_LENGTH, u.launch_lug.length),
-    INT("Instances", u.launch_lug.instances, 1, 64),
-    REAL("Instance separation", OG_U_LENGTH, u.launch_lug.separation),
-    REAL("Angle about the body", OG_U_ANGLE, u.launch_lug.angle),
-    POSITION,
-    DRAG_END,
-    COMMON_END,
-};
-
-static const og_tui_field button_fields[] = {
-    TEXT("Name", name),
-    REAL("Outer diameter", OG_U_LENGTH, u.rail_button.outer_diameter),
-    REAL("Neck diameter", OG_U_LENGTH, u.rail_button.inner_diameter),
-    REAL("Height", OG_U_LENGTH, u.rail_button.height),
-    REAL("Base height", OG_U_LENGTH, u.rail_button.base_height),
-    REAL("Flange height", OG_U_LENGTH, u.rail_button.flange_height),
-    REAL("Screw height", OG_U_LENGTH, u.rail_button.screw_height),
-    INT("Instances", u.rail_button.instances, 1, 64),
-    REAL("Instance separation", OG_U_LENGTH, u.rail_button.separation),
-    REAL("Angle about the body", OG_U_ANGLE, u.rail_button.angle),
-    POSITION,
-    DRAG_END,
-    COMMON_END,
-};
-
-static const og_tui_field innertube_fields[] = {
-    TEXT("Name", name),
-    REAL("Length", OG_U_LENGTH, u.ring.length),
-    DIAMP("Outer diameter", u.ring.outer_radius, mount_presets),
-    REAL("Wall thickness", OG_U_LENGTH, u.ring.thickness),
-    BOOL("Motor mount", u.ring.mount.is_mount),
-    ENUM("Ignition", u.ring.mount.ignition_event, ignition_names, ignition_values),
-    RANGE("Ignition delay", OG_U_TIME, u.ring.mount.ignition_delay, 0, 1e4),
-    REAL("Motor overhang", OG_U_LENGTH, u.ring.mount.overhang),
-    ENUM("Cluster", u.ring.cluster, cluster_names, cluster_values),
-    RANGE("Cluster scale", OG_U_NONE, u.ring.cluster_scale, 0.01, 100),
-    REAL("Cluster rotation", OG_U_ANGLE, u.ring.cluster_rotation),
-    REAL("Radial position", OG_U_LENGTH, u.ring.radial_position),
-    POSITION,
-    COMMON_END,
-};
-
-static const og_tui_field coupler_fields[] = {
-    TEXT("Name", name),
-    REAL("Length", OG_U_LENGTH, u.ring.length),
-    AUTODIAM("Outer diameter", u.ring.outer_radius, u.ring.outer_auto),
-    REAL("Wall thickness", OG_U_LENGTH, u.ring.thickness),
-    POSITION,
-    COMMON_END,
-};
-
-static const og_tui_field ring_fields[] = {
-    TEXT("Name", name),
-    REAL("Thickness (length)", OG_U_LENGTH, u.ring.length),
-    AUTODIAM("Outer diameter", u.ring.outer_radius, u.ring.outer_auto),
-    AUTODIAM("Inner diameter", u.ring.inner_radius, u.ring.inner_auto),
-    INT("Instances", u.ring.instances, 1, 64),
-    REAL("Instance separation", OG_U_LENGTH, u.ring.separation),
-    POSITION,
-    COMMON_END,
-};
-
-static const og_tui_field bulkhead_fields[] = {
-    TEXT("Name", name),
-    REAL("Thickness (length)", OG_U_LENGTH, u.ring.length),
-    AUTODIAM("Outer diameter", u.ring.outer_radius, u.ring.outer_auto),
-    INT("Instances", u.ring.instances, 1, 64),
-    REAL("Instance separation", OG_U_LENGTH, u.ring.separation),
-    POSITION,
-    COMMON_END,
-};
-
-static const og_tui_field block_fields[] = {
-    TEXT("Name", name),
-    REAL("Length", OG_U_LENGTH, u.ring.length),
-    AUTODIAM("Outer diameter", u.ring.outer_radius, u.ring.outer_auto),
-    REAL("Wall thickness", OG_U_LENGTH, u.ring.thickness),
-    POSITION,
-    COMMON_END,
-};
-
-static const og_tui_field mass_fields[] = {
-    TEXT("Name", name),
-    RANGE("Mass", OG_U_MASS, u.mass.mass, 0, 1e4),
-    ENUM("Type", u.mass.type, masstype_names, masstype_values),
-    REAL("Packed length", OG_U_LENGTH, u.mass.packed.length),
-    DIAM("Packed diameter", u.mass.packed.radius),
-    REAL("Radial position", OG_U_LENGTH, u.mass.packed.radial_position),
-    POSITION,
-    OPT("CG override (from fore end)", OG_U_LENGTH, override.cg, override.cg_enabled),
-};
-
-static const og_tui_field cord_fields[] = {
-    TEXT("Name", name),
-    REAL("Cord length", OG_U_DISTANCE, u.shock_cord.cord_length),
-    REAL("Packed length", OG_U_LENGTH, u.shock_cord.packed.length),
-    DIAM("Packed diameter", u.shock_cord.packed.radius),
-    POSITION,
-    COMMON_END,
-};
-
-static const og_tui_field chute_fields[] = {
-    TEXT("Name", name),
-    REALP("Canopy diameter", OG_U_LENGTH, u.parachute.diameter, chute_presets),
-    AUTOREAL("Drag coefficient", OG_U_NONE, u.parachute.cd, u.parachute.cd_auto),
-    REAL("Spill hole diameter", OG_U_LENGTH, u.parachute.spill_hole_diameter),
-    INT("Shroud lines", u.parachute.line_count, 0, 64),
-    REAL("Line length", OG_U_LENGTH, u.parachute.line_length),
-    ENUM("Deploys at", u.parachute.deploy.event, deploy_names, deploy_values),
-    REAL("Deploy altitude", OG_U_DISTANCE, u.parachute.deploy.altitude),
-    RANGE("Deploy delay", OG_U_TIME, u.parachute.deploy.delay, 0, 1e4),
-    REAL("Packed length", OG_U_LENGTH, u.parachute.packed.length),
-    DIAM("Packed diameter", u.parachute.packed.radius),
-    POSITION,
-    COMMON_END,
-};
-
-static const og_tui_field streamer_fields[] = {
-    TEXT("Name", name),
-    REAL("Strip length", OG_U_LENGTH, u.streamer.strip_length),
-    REAL("Strip width", OG_U_LENGTH, u.streamer.strip_width),
-    AUTOREAL("Drag coefficient", OG_U_NONE, u.streamer.cd, u.streamer.cd_auto),
-    ENUM("Deploys at", u.streamer.deploy.event, deploy_names, deploy_values),
-    REAL("Deploy altitude", OG_U_DISTANCE, u.streamer.deploy.altitude),
-    RANGE("Deploy delay", OG_U_TIME, u.streamer.deploy.delay, 0, 1e4),
-    REAL("Packed length", OG_U_LENGTH, u.streamer.packed.length),
-    DIAM("Packed diameter", u.streamer.packed.radius),
-    POSITION,
-    COMMON_END,
-};
-
 /* The rocket itself: fields of og_rocket. */
 #define ROFF(m) offsetof(og_rocket, m)
 #define RSZ(m) sizeof(((og_rocket *)0)->m)
 static const char *const reference_names[] = { "maximum body diameter", "nose cone base", "custom" };
 static const int reference_values[] = { OG_REFERENCE_MAXIMUM, OG_REFERENCE_NOSECONE, OG_REFERENCE_CUSTOM };
 static const og_tui_field rocket_fields[] = {
-    { "Name", OG_FK_TEXT, OG_U_NONE, ROFF(name), ROFF(name), RSZ(name), 1.0, NAN, NAN, NULL, NULL, 0, NULL, 0 },
-    { "Reference length", OG_FK_ENUM, OG_U_NONE, ROFF(reference_type), ROFF(reference_type), RSZ(reference_type),
+    { "Name", OG_FIELD_TEXT, OG_U_NONE, ROFF(name), ROFF(name), RSZ(name), 1.0, NAN, NAN, NULL, NULL, 0, NULL, 0 },
+    { "Reference length", OG_FIELD_ENUM, OG_U_NONE, ROFF(reference_type), ROFF(reference_type), RSZ(reference_type),
       1.0, NAN, NAN, reference_names, reference_values, 3, NULL, 0 },
-    { "Custom reference length", OG_FK_REAL, OG_U_LENGTH, ROFF(custom_reference_length),
+    { "Custom reference length", OG_FIELD_REAL, OG_U_LENGTH, ROFF(custom_reference_length),
       ROFF(custom_reference_length), RSZ(custom_reference_length), 1.0, 0, 100, NULL, NULL, 0, NULL, 0 },
 };
 
 #define TABLE(t) (*count = (int)(sizeof t / sizeof t[0]), t)
 
-const og_tui_field *og_tui_component_fields(og_kind kind, int *count)
+/* ==== component kinds: the schema's rows and the editor's hints ========================================== */
+
+/* The choices of each set as the editor words them, in the order it offers them. */
+typedef struct choice_words {
+    const char *const *names;
+    const int *values;
+    int count;
+} choice_words;
+
+static choice_words words_of(og_choices choices)
 {
-    switch (kind) {
-    case OG_KIND_ROCKET: return TABLE(rocket_fields);
-    case OG_KIND_STAGE: return TABLE(stage_fields);
-    case OG_KIND_NOSE_CONE: return TABLE(nose_fields);
-    case OG_KIND_TRANSITION: return TABLE(transition_fields);
-    case OG_KIND_BODY_TUBE: return TABLE(tube_fields);
-    case OG_KIND_TRAPEZOID_FINS: return TABLE(trapezoid_fields);
-    case OG_KIND_ELLIPTICAL_FINS: return TABLE(elliptical_fields);
-    case OG_KIND_FREEFORM_FINS: return TABLE(freeform_fields);
-    case OG_KIND_TUBE_FINS: return TABLE(tubefin_fields);
-    case OG_KIND_LAUNCH_LUG: return TABLE(lug_fields);
-    case OG_KIND_RAIL_BUTTON: return TABLE(button_fields);
-    case OG_KIND_INNER_TUBE: return TABLE(innertube_fields);
-    case OG_KIND_TUBE_COUPLER: return TABLE(coupler_fields);
-    case OG_KIND_CENTERING_RING: return TABLE(ring_fields);
-    case OG_KIND_BULKHEAD: return TABLE(bulkhead_fields);
-    case OG_KIND_ENGINE_BLOCK: return TABLE(block_fields);
-    case OG_KIND_MASS: return TABLE(mass_fields);
-    case OG_KIND_SHOCK_CORD: return TABLE(cord_fields);
-    case OG_KIND_PARACHUTE: return TABLE(chute_fields);
-    case OG_KIND_STREAMER: return TABLE(streamer_fields);
-    case OG_KIND_NONE:
-    case OG_KIND_COUNT:
+    choice_words w = { NULL, NULL, 0 };
+#define WORDS(n, v) (w.names = n, w.values = v, w.count = N(n))
+    switch (choices) {
+    case OG_CHOICES_SHAPE: WORDS(shape_names, shape_values); break;
+    case OG_CHOICES_SECTION: WORDS(section_names, section_values); break;
+    case OG_CHOICES_CLUSTER: WORDS(cluster_names, cluster_values); break;
+    case OG_CHOICES_FINISH: WORDS(finish_names, finish_values); break;
+    case OG_CHOICES_MASS_TYPE: WORDS(masstype_names, masstype_values); break;
+    case OG_CHOICES_AXIAL: WORDS(axial_names, axial_values); break;
+    case OG_CHOICES_SEPARATION: WORDS(separation_names, separation_values); break;
+    case OG_CHOICES_IGNITION: WORDS(ignition_names, ignition_values); break;
+    case OG_CHOICES_DEPLOY: WORDS(deploy_names, deploy_values); break;
+    case OG_CHOICES_NONE:
+    case OG_CHOICES_COUNT: break;
+    }
+#undef WORDS
+    return w;
+}
+
+/* What the editor offers for a row beyond the schema: presets to choose from, and limits tighter than
+ * the library's for a value typed in (NaN: the library's checks only). kind OG_KIND_NONE: every kind. */
+typedef struct field_hint {
+    og_kind kind;
+    const char *element;
+    const og_field_preset *presets;
+    int preset_count;
+    double min, max;
+} field_hint;
+
+#define PRESETS(kind, element, p) { kind, element, p, N(p), NAN, NAN }
+#define LIMITS(kind, element, lo, hi) { kind, element, NULL, 0, lo, hi }
+
+static const field_hint hints[] = {
+    PRESETS(OG_KIND_NOSE_CONE, "aftradius", tube_presets),
+    PRESETS(OG_KIND_TRANSITION, "foreradius", tube_presets),
+    PRESETS(OG_KIND_TRANSITION, "aftradius", tube_presets),
+    PRESETS(OG_KIND_BODY_TUBE, "radius", tube_presets),
+    PRESETS(OG_KIND_INNER_TUBE, "outerradius", mount_presets),
+    PRESETS(OG_KIND_NOSE_CONE, "shapeparameter", shape_param_presets),
+    PRESETS(OG_KIND_TRANSITION, "shapeparameter", shape_param_presets),
+    PRESETS(OG_KIND_TRAPEZOID_FINS, "fincount", fin_count_presets),
+    PRESETS(OG_KIND_ELLIPTICAL_FINS, "fincount", fin_count_presets),
+    PRESETS(OG_KIND_FREEFORM_FINS, "fincount", fin_count_presets),
+    PRESETS(OG_KIND_TRAPEZOID_FINS, "thickness", thickness_presets),
+    PRESETS(OG_KIND_ELLIPTICAL_FINS, "thickness", thickness_presets),
+    PRESETS(OG_KIND_FREEFORM_FINS, "thickness", thickness_presets),
+    PRESETS(OG_KIND_PARACHUTE, "diameter", chute_presets),
+    LIMITS(OG_KIND_NONE, "separationdelay", 0, 1e4),
+    LIMITS(OG_KIND_NONE, "ignitiondelay", 0, 1e4),
+    LIMITS(OG_KIND_NONE, "deploydelay", 0, 1e4),
+    LIMITS(OG_KIND_INNER_TUBE, "clusterscale", 0.01, 100),
+    LIMITS(OG_KIND_MASS, "mass", 0, 1e4),
+};
+
+static og_unit unit_of(og_dimension d)
+{
+    switch (d) {
+    case OG_DIM_LENGTH: return OG_U_LENGTH;
+    case OG_DIM_DISTANCE: return OG_U_DISTANCE;
+    case OG_DIM_ANGLE: return OG_U_ANGLE;
+    case OG_DIM_MASS: return OG_U_MASS;
+    case OG_DIM_TIME: return OG_U_TIME;
+    case OG_DIM_NONE:
+    case OG_DIM_DENSITY: break;
+    }
+    return OG_U_NONE;
+}
+
+/* Row i of a kind as the editor types it. */
+static og_tui_field from_row(og_kind kind, int i)
+{
+    const og_field *r = og_schema_field(kind, i);
+    og_tui_field f;
+    size_t h;
+    memset(&f, 0, sizeof f);
+    f.label = og_schema_label(kind, i);
+    f.kind = (og_field_type)r->type;
+    f.unit = unit_of((og_dimension)r->dimension);
+    f.offset = r->offset;
+    f.aux = r->aux;
+    f.scale = r->flags & OG_FIELD_DIAMETER ? 2.0 : 1.0;
+    f.min = f.max = NAN;
+    switch ((og_field_type)r->type) {
+    case OG_FIELD_CD:
+        f.kind = OG_FIELD_AUTO; /* "auto" or a number, as an auto size */
+        /* fall through */
+    case OG_FIELD_REAL:
+    case OG_FIELD_AUTO:
+    case OG_FIELD_OPT:
+        f.size = sizeof(og_real);
+        break;
+    case OG_FIELD_U8:
+    case OG_FIELD_INT: {
+        const og_range_def *range = og_range_get((og_range)r->range);
+        f.kind = OG_FIELD_INT;
+        f.size = r->type == OG_FIELD_INT ? sizeof(int) : sizeof(uint8_t);
+        if (range) {
+            f.min = (double)range->min;
+            f.max = (double)range->max;
+        }
         break;
     }
-    *count = 0;
-    return NULL;
+    case OG_FIELD_ENUM: {
+        choice_words w = words_of((og_choices)r->choices);
+        f.size = sizeof(uint8_t);
+        f.names = w.names;
+        f.values = w.values;
+        f.name_count = w.count;
+        break;
+    }
+    case OG_FIELD_BOOL:
+        f.size = sizeof(uint8_t);
+        break;
+    case OG_FIELD_TEXT:
+        f.size = sizeof(og_text_ref);
+        break;
+    case OG_FIELD_MATERIAL:
+        f.size = sizeof(og_material);
+        break;
+    }
+    for (h = 0; h < sizeof hints / sizeof hints[0]; h++)
+        if ((hints[h].kind == OG_KIND_NONE || hints[h].kind == kind) && !strcmp(hints[h].element, r->element) &&
+            !(r->flags & OG_FIELD_NO_EDIT)) {
+            if (hints[h].presets) {
+                f.presets = hints[h].presets;
+                f.preset_count = hints[h].preset_count;
+            } else {
+                f.min = hints[h].min;
+                f.max = hints[h].max;
+            }
+        }
+    return f;
+}
+
+/* Most rows a kind has (the editor shows some of them). */
+#define MAX_ROWS 64
+
+const og_tui_field *og_tui_component_fields(og_kind kind, int *count)
+{
+    static og_tui_field tables[OG_KIND_COUNT][MAX_ROWS];
+    static int counts[OG_KIND_COUNT];
+    static int built;
+    if (kind == OG_KIND_ROCKET)
+        return TABLE(rocket_fields);
+    if ((unsigned)kind - 1u >= (unsigned)OG_KIND_COUNT - 1u) {
+        *count = 0;
+        return NULL;
+    }
+    if (!built) {
+        /* once: the tables are the same for every design */
+        int k, i;
+        for (k = OG_KIND_STAGE; k < OG_KIND_COUNT; k++)
+            for (i = 0; i < og_schema_count((og_kind)k) && counts[k] < MAX_ROWS; i++)
+                if (og_schema_editable((og_kind)k, i))
+                    tables[k][counts[k]++] = from_row((og_kind)k, i);
+        built = 1;
+    }
+    *count = counts[kind];
+    return tables[kind];
 }
 
 /* ==== launch conditions ================================================================================ */
 
 #define LOFF(m) offsetof(og_launch, m)
 #define LSZ(m) sizeof(((og_launch *)0)->m)
-#define LREAL(label, unit, m, lo, hi) { label, OG_FK_REAL, unit, LOFF(m), LOFF(m), LSZ(m), 1.0, lo, hi, NULL, NULL, 0, NULL, 0 }
-#define LBOOL(label, m) { label, OG_FK_BOOL, OG_U_NONE, LOFF(m), LOFF(m), LSZ(m), 1.0, NAN, NAN, NULL, NULL, 0, NULL, 0 }
+#define LREAL(label, unit, m, lo, hi) { label, OG_FIELD_REAL, unit, LOFF(m), LOFF(m), LSZ(m), 1.0, lo, hi, NULL, NULL, 0, NULL, 0 }
+#define LBOOL(label, m) { label, OG_FIELD_BOOL, OG_U_NONE, LOFF(m), LOFF(m), LSZ(m), 1.0, NAN, NAN, NULL, NULL, 0, NULL, 0 }
 
 static const og_field_preset rod_presets[] = { { 0.9144, "3 ft rod" }, { 1.0, "1 m rod" }, { 1.8288, "6 ft rod" },
                                                { 3.048, "10 ft rail" }, { 4.572, "15 ft rail" } };
 
 static const og_tui_field launch_fields[] = {
-    { "Launch rod length", OG_FK_REAL, OG_U_DISTANCE, LOFF(rod_length), LOFF(rod_length), LSZ(rod_length), 1.0, 0,
+    { "Launch rod length", OG_FIELD_REAL, OG_U_DISTANCE, LOFF(rod_length), LOFF(rod_length), LSZ(rod_length), 1.0, 0,
       100, NULL, NULL, 0, rod_presets, (int)(sizeof rod_presets / sizeof rod_presets[0]) },
     LREAL("Rod angle from vertical", OG_U_ANGLE, rod_angle, 0, PI / 2),
     LREAL("Rod direction", OG_U_ANGLE, rod_direction, -2 * PI, 2 * PI),
@@ -531,7 +383,7 @@ void og_field_enum_set(const og_tui_field *f, void *base, int index)
         put_int(base, f->offset, f->size, f->values[index]);
 }
 
-/* The text field of a field of kind OG_FK_TEXT. */
+/* The text field of a field of kind OG_FIELD_TEXT. */
 static og_text_ref text_ref(const void *base, const og_tui_field *f)
 {
     og_text_ref t;
@@ -544,10 +396,11 @@ void og_field_format(const og_units *u, const og_tui_field *f, const og_rocket *
 {
     char num[64];
     switch (f->kind) {
-    case OG_FK_REAL:
+    case OG_FIELD_REAL:
         og_unit_format(u, f->unit, get_real(base, f->offset) * f->scale, 1, buf, size);
         break;
-    case OG_FK_AUTO:
+    case OG_FIELD_AUTO:
+    case OG_FIELD_CD:
         if (get_int(base, f->aux, 1)) {
             if (isfinite(resolved))
                 snprintf(buf, size, "auto (%s)", og_unit_format(u, f->unit, resolved * f->scale, 1, num, sizeof num));
@@ -556,27 +409,28 @@ void og_field_format(const og_units *u, const og_tui_field *f, const og_rocket *
         } else
             og_unit_format(u, f->unit, get_real(base, f->offset) * f->scale, 1, buf, size);
         break;
-    case OG_FK_OPT:
+    case OG_FIELD_OPT:
         if (get_int(base, f->aux, 1))
             og_unit_format(u, f->unit, get_real(base, f->offset) * f->scale, 1, buf, size);
         else
             snprintf(buf, size, "off");
         break;
-    case OG_FK_INT:
+    case OG_FIELD_INT:
+    case OG_FIELD_U8:
         snprintf(buf, size, "%ld", get_int(base, f->offset, f->size));
         break;
-    case OG_FK_BOOL:
+    case OG_FIELD_BOOL:
         snprintf(buf, size, "%s", get_int(base, f->offset, 1) ? "yes" : "no");
         break;
-    case OG_FK_ENUM: {
+    case OG_FIELD_ENUM: {
         int i = og_field_enum_index(f, base);
         snprintf(buf, size, "%s", i >= 0 ? f->names[i] : "?");
         break;
     }
-    case OG_FK_TEXT:
+    case OG_FIELD_TEXT:
         snprintf(buf, size, "%s", og_rocket_text(design, text_ref(base, f)));
         break;
-    case OG_FK_MATERIAL: {
+    case OG_FIELD_MATERIAL: {
         const og_material *m = (const og_material *)(const void *)((const char *)base + f->offset);
         const char *name = og_rocket_text(design, m->name);
         snprintf(buf, size, "%s, %s", name[0] ? name : "(unnamed)",
@@ -606,22 +460,22 @@ void og_field_edit_text(const og_units *u, const og_tui_field *f, const og_rocke
                         char *buf, size_t size)
 {
     switch (f->kind) {
-    case OG_FK_AUTO:
+    case OG_FIELD_AUTO:
         if (get_int(base, f->aux, 1)) {
             snprintf(buf, size, "auto");
             break;
         }
         /* fall through */
-    case OG_FK_REAL:
+    case OG_FIELD_REAL:
         edit_number(u, f->unit, get_real(base, f->offset) * f->scale, buf, size);
         break;
-    case OG_FK_OPT:
+    case OG_FIELD_OPT:
         if (get_int(base, f->aux, 1))
             edit_number(u, f->unit, get_real(base, f->offset) * f->scale, buf, size);
         else
             snprintf(buf, size, "off");
         break;
-    case OG_FK_MATERIAL: {
+    case OG_FIELD_MATERIAL: {
         const og_material *m = (const og_material *)(const void *)((const char *)base + f->offset);
         edit_number(u, material_unit((og_material_type)m->type), (double)m->density, buf, size);
         break;
@@ -636,7 +490,7 @@ static int range_ok(const og_tui_field *f, double v, char *msg, size_t size, con
 {
     char a[48], b[48];
     if ((isfinite(f->min) && v < f->min) || (isfinite(f->max) && v > f->max)) {
-        if (f->kind == OG_FK_INT)
+        if (f->kind == OG_FIELD_INT)
             snprintf(msg, size, "%s must be %g to %g", f->label, f->min, f->max);
         else
             snprintf(msg, size, "%s must be between %s and %s", f->label,
@@ -659,15 +513,16 @@ int og_field_set(const og_units *u, const og_tui_field *f, og_rocket *design, vo
 {
     double v;
     switch (f->kind) {
-    case OG_FK_AUTO:
+    case OG_FIELD_AUTO:
+    case OG_FIELD_CD:
         if (is_word(text, "auto")) {
             put_int(base, f->aux, 1, 1);
             return 0;
         }
         /* fall through */
-    case OG_FK_REAL:
-    case OG_FK_OPT:
-        if (f->kind == OG_FK_OPT && (is_word(text, "off") || is_word(text, "none") || is_word(text, "no"))) {
+    case OG_FIELD_REAL:
+    case OG_FIELD_OPT:
+        if (f->kind == OG_FIELD_OPT && (is_word(text, "off") || is_word(text, "none") || is_word(text, "no"))) {
             put_int(base, f->aux, 1, 0);
             return 0;
         }
@@ -677,10 +532,11 @@ int og_field_set(const og_units *u, const og_tui_field *f, og_rocket *design, vo
         if (!range_ok(f, v, msg, size, u))
             return -1;
         put_real(base, f->offset, v);
-        if (f->kind != OG_FK_REAL)
-            put_int(base, f->aux, 1, f->kind == OG_FK_OPT ? 1 : 0);
+        if (f->kind != OG_FIELD_REAL)
+            put_int(base, f->aux, 1, f->kind == OG_FIELD_OPT ? 1 : 0);
         return 0;
-    case OG_FK_INT: {
+    case OG_FIELD_INT:
+    case OG_FIELD_U8: {
         char *end;
         long n = strtol(text, &end, 10);
         while (*end == ' ')
@@ -694,7 +550,7 @@ int og_field_set(const og_units *u, const og_tui_field *f, og_rocket *design, vo
         put_int(base, f->offset, f->size, n);
         return 0;
     }
-    case OG_FK_BOOL:
+    case OG_FIELD_BOOL:
         if (is_word(text, "yes") || is_word(text, "y") || is_word(text, "1") || is_word(text, "true") ||
             is_word(text, "on"))
             put_int(base, f->offset, 1, 1);
@@ -706,7 +562,7 @@ int og_field_set(const og_units *u, const og_tui_field *f, og_rocket *design, vo
             return -1;
         }
         return 0;
-    case OG_FK_ENUM: {
+    case OG_FIELD_ENUM: {
         int i;
         for (i = 0; i < f->name_count; i++)
             if (!strncasecmp(text, f->names[i], strlen(text)) && text[0]) {
@@ -716,7 +572,7 @@ int og_field_set(const og_units *u, const og_tui_field *f, og_rocket *design, vo
         snprintf(msg, size, "'%s' is not one of the choices", text);
         return -1;
     }
-    case OG_FK_TEXT: {
+    case OG_FIELD_TEXT: {
         og_error err;
         if (!text[0]) {
             snprintf(msg, size, "%s cannot be empty", f->label);
@@ -728,7 +584,7 @@ int og_field_set(const og_units *u, const og_tui_field *f, og_rocket *design, vo
         }
         return 0;
     }
-    case OG_FK_MATERIAL: {
+    case OG_FIELD_MATERIAL: {
         og_material *m = (og_material *)(void *)((char *)base + f->offset);
         og_error err;
         if (og_unit_parse(u, material_unit((og_material_type)m->type), text, &v, msg, size) != 0)
@@ -750,10 +606,10 @@ int og_field_set(const og_units *u, const og_tui_field *f, og_rocket *design, vo
 
 void og_field_step(const og_tui_field *f, void *base, int dir)
 {
-    if (f->kind == OG_FK_BOOL || f->kind == OG_FK_AUTO || f->kind == OG_FK_OPT) {
-        size_t off = f->kind == OG_FK_BOOL ? f->offset : f->aux;
+    if (f->kind == OG_FIELD_BOOL || f->kind == OG_FIELD_AUTO || f->kind == OG_FIELD_OPT) {
+        size_t off = f->kind == OG_FIELD_BOOL ? f->offset : f->aux;
         put_int(base, off, 1, !get_int(base, off, 1));
-    } else if (f->kind == OG_FK_ENUM && f->name_count > 0) {
+    } else if (f->kind == OG_FIELD_ENUM && f->name_count > 0) {
         int i = og_field_enum_index(f, base);
         i = i < 0 ? 0 : (i + dir + f->name_count) % f->name_count;
         put_int(base, f->offset, f->size, f->values[i]);

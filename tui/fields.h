@@ -1,46 +1,42 @@
-/* ogive-tui: the parameters a person edits, one table per component kind (and one for the launch
- * conditions of a simulation): label, unit, where the value sits in the struct, and how it is typed.
- * No curses here. */
+/* ogive-tui: the parameters a person edits. A component kind's are the rows of the library's schema
+ * (ogive/schema.h) the editor shows, with what only the editor needs beside them (presets, the choices'
+ * wording, tighter limits for typed values); the design's own and the launch conditions of a
+ * simulation are tables here. No curses here. */
 #ifndef OGIVE_TUI_FIELDS_H
 #define OGIVE_TUI_FIELDS_H
 
 #include <stddef.h>
 #include "ogive/component.h"
+#include "ogive/schema.h"
 #include "units.h"
-
-typedef enum og_field_kind {
-    OG_FK_REAL = 0,   /* og_real; shown value = value * scale */
-    OG_FK_AUTO,       /* og_real with a uint8_t "auto" flag at aux: "auto" or a number */
-    OG_FK_OPT,        /* og_real with a uint8_t "enabled" flag at aux: "off" or a number (overrides) */
-    OG_FK_INT,        /* int */
-    OG_FK_BOOL,       /* uint8_t, toggled */
-    OG_FK_ENUM,       /* an enum (int sized), chosen from names[] (values[] gives the enum value of each) */
-    OG_FK_TEXT,       /* og_text_ref: a string of the design (og_rocket_text) */
-    OG_FK_MATERIAL    /* og_material: chosen from a list of materials or a custom density */
-} og_field_kind;
 
 typedef struct og_field_preset {
     double value;     /* SI */
     const char *label;
 } og_field_preset;
 
+/* A field as the editor types it: kind is OG_FIELD_REAL (shown value = value * scale), AUTO ("auto" or
+ * a number; a drag coefficient's CD row too), OPT ("off" or a number), INT (int or, size 1, uint8_t),
+ * BOOL (toggled), ENUM (chosen from names[], values[] gives the enum value of each), TEXT (a string
+ * of the design) or MATERIAL (a list of materials or a custom density). */
 typedef struct og_tui_field {
     const char *label;
-    og_field_kind kind;
+    og_field_type kind;
     og_unit unit;
     size_t offset;            /* in the struct edited */
-    size_t aux;               /* the flag of OG_FK_AUTO and OG_FK_OPT */
+    size_t aux;               /* the flag of OG_FIELD_AUTO and OG_FIELD_OPT */
     size_t size;              /* bytes of the member (ints, enums, text) */
     double scale;             /* shown = stored * scale (radius shown as a diameter: 2) */
     double min, max;          /* accepted range of the stored value (NaN: the library's checks only) */
-    const char *const *names; /* OG_FK_ENUM */
+    const char *const *names; /* OG_FIELD_ENUM */
     const int *values;
     int name_count;
     const og_field_preset *presets;
     int preset_count;
 } og_tui_field;
 
-/* The fields of a component kind (OG_KIND_ROCKET: of the og_rocket itself), in the editor's order. */
+/* The fields of a component kind (OG_KIND_ROCKET: of the og_rocket itself), in the editor's order: the
+ * schema's rows of the kind that the editor shows. */
 const og_tui_field *og_tui_component_fields(og_kind kind, int *count);
 /* The fields of a simulation's launch conditions (og_launch). */
 const og_tui_field *og_tui_launch_fields(int *count);

@@ -193,7 +193,7 @@ static int edit_condition(og_tui *t)
     if (!s || t->simsv.field < 0 || t->simsv.field >= n)
         return OG_TUI_REDRAW;
     f += t->simsv.field;
-    if (f->kind == OG_FK_BOOL) {
+    if (f->kind == OG_FIELD_BOOL) {
         og_launch l = s->launch;
         og_error err;
         og_field_step(f, &l, 1);
