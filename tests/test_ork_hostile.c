@@ -660,8 +660,8 @@ static void try_value(og_kind kind, const char *element, const char *value, outc
         /* what was read is a number: no NaN or infinity kept in any real field of the component */
         for (i = 0; i < og_schema_count(kind); i++) {
             const og_field *f = og_schema_field(kind, i);
-            if (!(f->flags & OG_FIELD_NO_ORK) && (f->type == OG_FIELD_REAL || f->type == OG_FIELD_AUTO ||
-                                                  f->type == OG_FIELD_CD || f->type == OG_FIELD_OPT)) {
+            if (!(f->info & OG_FIELD_NO_ORK) && (OG_FIELD_TYPE(f) == OG_FIELD_REAL || OG_FIELD_TYPE(f) == OG_FIELD_AUTO ||
+                                                  OG_FIELD_TYPE(f) == OG_FIELD_CD || OG_FIELD_TYPE(f) == OG_FIELD_OPT)) {
                 og_real v;
                 memcpy(&v, (const unsigned char *)&r->components[k] + f->offset, sizeof v);
                 if (!isfinite((double)v))
@@ -693,9 +693,9 @@ static void test_bad_numbers_every_field(void **state)
     for (kind = OG_KIND_STAGE; kind < OG_KIND_COUNT; kind++)
         for (t = 0; t < og_schema_count((og_kind)kind); t++) {
             const og_field *f = og_schema_field((og_kind)kind, t);
-            if (!(f->flags & OG_FIELD_NO_ORK)) {
+            if (!(f->info & OG_FIELD_NO_ORK)) {
                 size_t i;
-                switch (f->type) {
+                switch (OG_FIELD_TYPE(f)) {
                 case OG_FIELD_REAL:
                 case OG_FIELD_AUTO:
                 case OG_FIELD_CD:

@@ -172,13 +172,15 @@ static og_tui_field from_row(og_kind kind, int i)
     size_t h;
     memset(&f, 0, sizeof f);
     f.label = og_schema_label(kind, i);
-    f.kind = (og_field_type)r->type;
-    f.unit = unit_of((og_dimension)r->dimension);
+    f.kind = OG_FIELD_TYPE(r);
+    f.unit = unit_of(OG_FIELD_DIMENSION(r));
     f.offset = r->offset;
-    f.aux = r->aux;
-    f.scale = r->flags & OG_FIELD_DIAMETER ? 2.0 : 1.0;
+    f.aux = OG_FIELD_TYPE(r) == OG_FIELD_AUTO || OG_FIELD_TYPE(r) == OG_FIELD_CD || OG_FIELD_TYPE(r) == OG_FIELD_OPT
+                ? r->aux
+                : r->offset;
+    f.scale = r->info & OG_FIELD_DIAMETER ? 2.0 : 1.0;
     f.min = f.max = NAN;
-    switch ((og_field_type)r->type) {
+    switch (OG_FIELD_TYPE(r)) {
     case OG_FIELD_CD:
         f.kind = OG_FIELD_AUTO; /* "auto" or a number, as an auto size */
         /* fall through */
@@ -189,9 +191,9 @@ static og_tui_field from_row(og_kind kind, int i)
         break;
     case OG_FIELD_U8:
     case OG_FIELD_INT: {
-        const og_range_def *range = og_range_get((og_range)r->range);
+        const og_range_def *range = og_range_get(OG_FIELD_RANGE(r));
         f.kind = OG_FIELD_INT;
-        f.size = r->type == OG_FIELD_INT ? sizeof(int) : sizeof(uint8_t);
+        f.size = OG_FIELD_TYPE(r) == OG_FIELD_INT ? sizeof(int) : sizeof(uint8_t);
         if (range) {
             f.min = (double)range->min;
             f.max = (double)range->max;
@@ -199,7 +201,7 @@ static og_tui_field from_row(og_kind kind, int i)
         break;
     }
     case OG_FIELD_ENUM: {
-        choice_words w = words_of((og_choices)r->choices);
+        choice_words w = words_of(OG_FIELD_CHOICES(r));
         f.size = sizeof(uint8_t);
         f.names = w.names;
         f.values = w.values;
@@ -218,7 +220,7 @@ static og_tui_field from_row(og_kind kind, int i)
     }
     for (h = 0; h < sizeof hints / sizeof hints[0]; h++)
         if ((hints[h].kind == OG_KIND_NONE || hints[h].kind == kind) && !strcmp(hints[h].element, r->element) &&
-            !(r->flags & OG_FIELD_NO_EDIT)) {
+            !(r->info & OG_FIELD_NO_EDIT)) {
             if (hints[h].presets) {
                 f.presets = hints[h].presets;
                 f.preset_count = hints[h].preset_count;

@@ -5,11 +5,13 @@
  * TUI's editor and the design fuzzer are all driven by these tables; rules between fields (a wall
  * within its radius, a free-form outline) stay as code in the validation module.
  *
- * The tables are const data (no heap, no stdio). The labels are in a table of their own
- * (og_schema_label) that a firmware image which never calls it does not link.
+ * The tables are const data (no heap, no stdio): 12 bytes a row (float build), about 230 rows. The
+ * labels are in a table of their own (og_schema_label) that a firmware image which never calls it
+ * does not link.
  *
  * A kind's rows, numbered 0 .. og_schema_count(kind) - 1: row 0 is the name, then the kind's own
- * parameters in the editor's order, then the rows every component has (position, finish, material,
+ * parameters in the editor's order (some of them, such as every fin set's, from a table the kinds
+ * share), then the rows every component has (position, finish, material,
  * overrides). Relaxing a rule of validation is an edit of one row's range.
  */
 #ifndef OGIVE_SCHEMA_H
@@ -89,26 +91,31 @@ typedef struct og_range_def {
 /* The bounds of a range (NULL for OG_RANGE_NONE and out of range). */
 OG_EXPORT const og_range_def *og_range_get(og_range range);
 
-/* Row flags. */
-#define OG_FIELD_NO_ORK   0x01u /* not a plain element of the .ork (read and written by code, or not at all) */
-#define OG_FIELD_NO_EDIT  0x02u /* not shown in the editor */
-#define OG_FIELD_DIAMETER 0x04u /* a radius the editor shows as a diameter */
-#define OG_FIELD_AUTO_ON  0x08u /* AUTO and CD: the default is "auto" */
-#define OG_FIELD_ALIAS    0x10u /* a second .ork name of the row before: read always, written only where
+/* Row flags (in og_field.info, beside the dimension). */
+#define OG_FIELD_NO_ORK   0x08u /* not a plain element of the .ork (read and written by code, or not at all) */
+#define OG_FIELD_NO_EDIT  0x10u /* not shown in the editor */
+#define OG_FIELD_DIAMETER 0x20u /* a radius the editor shows as a diameter */
+#define OG_FIELD_AUTO_ON  0x40u /* AUTO and CD: the default is "auto" */
+#define OG_FIELD_ALIAS    0x80u /* a second .ork name of the row before: read always, written only where
                                    the file already has it */
 
-/* One parameter of a kind. */
+/* One parameter of a kind: 12 bytes in a float build (there are some 230 rows, and the core of a
+ * firmware image holds them all), hence the small fields packed two to a byte; read them with the
+ * macros below. */
 typedef struct og_field {
-    const char *element;   /* the .ork element, and the name validation's errors give (og_error.where) */
     og_real def;           /* the kind's default (enums, booleans, counts: the value) */
-    uint16_t offset;       /* of the value in og_component */
-    uint16_t aux;          /* of the uint8_t flag of AUTO, CD and OPT in og_component (else = offset) */
-    uint8_t type;          /* og_field_type */
-    uint8_t dimension;     /* og_dimension */
-    uint8_t choices;       /* og_choices of an OG_FIELD_ENUM */
-    uint8_t range;         /* og_range */
-    uint8_t flags;         /* OG_FIELD_* */
+    const char *element;   /* the .ork element, and the name validation's errors give (og_error.where) */
+    uint8_t offset;        /* of the value in og_component (which is under 256 bytes: schema.c checks) */
+    uint8_t aux;           /* AUTO, CD and OPT: offset of the uint8_t flag in og_component; ENUM: the
+                              og_choices; else the offset again */
+    uint8_t kind;          /* og_field_type in the low 4 bits, og_range in the high 4 */
+    uint8_t info;          /* og_dimension in the low 3 bits, OG_FIELD_* flags above */
 } og_field;
+
+#define OG_FIELD_TYPE(f) ((og_field_type)((f)->kind & 0x0Fu))
+#define OG_FIELD_RANGE(f) ((og_range)((f)->kind >> 4))
+#define OG_FIELD_DIMENSION(f) ((og_dimension)((f)->info & 0x07u))
+#define OG_FIELD_CHOICES(f) ((og_choices)(OG_FIELD_TYPE(f) == OG_FIELD_ENUM ? (f)->aux : 0))
 
 /* Rows of a kind (0 for OG_KIND_NONE, OG_KIND_ROCKET and out of range) and row i of them (NULL
  * outside 0..count-1). */

@@ -60,6 +60,7 @@
     OG_R("ignitiondelay", "Ignition delay", TIME, u.m.mount.ignition_delay, delay_range, S_NO_ORK | (flags), 0), \
     OG_R("overhang", "Motor overhang", LENGTH, u.m.mount.overhang, overhang_range, S_NO_ORK | (flags), 0)
 
+/* Every fin set's (a table shared by the three kinds, after their own rows). */
 #define OG_ROWS_FIN_SET                                                                                 \
     OG_R("thickness", "Thickness", LENGTH, u.fins.thickness, NONNEG, 0, 0.003),                        \
     OG_E("crosssection", "Cross section", SECTION, u.fins.cross_section, NONE, 0, OG_SECTION_SQUARE),  \
@@ -75,11 +76,14 @@
     OG_U("fincount", "Number of fins", u.fins.count, 1_8, 0, 3),                                       \
     OG_U("instancecount", "Number of fins", u.fins.count, NONE, S_ALIAS, 3)
 
-/* What a ring other than an inner tube has of an inner tube's, kept at an inner tube's defaults. */
-#define OG_ROWS_RING_HIDDEN(uses_def)                                                             \
+/* What a ring other than an inner tube has of an inner tube's, kept at an inner tube's defaults (a
+ * table shared by those kinds, after their own rows). */
+#define OG_ROWS_RING_HIDDEN                                                                             \
     OG_E("clusterconfiguration", "Cluster", CLUSTER, u.ring.cluster, CHOICE, S_HIDDEN, OG_CLUSTER_SINGLE), \
     OG_R("clusterscale", "Cluster scale", NONE, u.ring.cluster_scale, POSITIVE, S_HIDDEN, 1.0),        \
-    OG_ROWS_MOUNT(ring, NONNEG, FINITE, S_NO_EDIT),                                                    \
+    OG_ROWS_MOUNT(ring, NONNEG, FINITE, S_NO_EDIT)
+
+#define OG_ROWS_USES_THICKNESS(uses_def)                                                                \
     OG_B("usesthickness", "Wall thickness given", u.ring.uses_thickness, S_HIDDEN, uses_def)
 
 #define OG_ROWS_RING_INSTANCES(flags)                                                                   \
@@ -163,14 +167,12 @@
     OG_R("rootchord", "Root chord", LENGTH, u.fins.root_chord, POSITIVE, 0, 0.05),                     \
     OG_R("tipchord", "Tip chord", LENGTH, u.fins.tip_chord, NONNEG, 0, 0.05),                          \
     OG_R("height", "Height", LENGTH, u.fins.height, POSITIVE, 0, 0.03),                                \
-    OG_R("sweeplength", "Sweep length", LENGTH, u.fins.sweep_length, FINITE, 0, 0.025),                \
-    OG_ROWS_FIN_SET
+    OG_R("sweeplength", "Sweep length", LENGTH, u.fins.sweep_length, FINITE, 0, 0.025)
 
 #define OG_ROWS_ELLIPTICAL_FINS                                                                         \
     OG_ROWS_FIN_COUNT,                                                                                  \
     OG_R("rootchord", "Root chord", LENGTH, u.fins.root_chord, POSITIVE, 0, 0.05),                     \
     OG_R("height", "Height", LENGTH, u.fins.height, POSITIVE, 0, 0.03),                                \
-    OG_ROWS_FIN_SET,                                                                                    \
     OG_R("tipchord", "Tip chord", LENGTH, u.fins.tip_chord, NONE, S_HIDDEN, 0.05),                     \
     OG_R("sweeplength", "Sweep length", LENGTH, u.fins.sweep_length, NONE, S_HIDDEN, 0.025)
 
@@ -178,7 +180,6 @@
  * the chords are kept at the other fin sets' defaults. */
 #define OG_ROWS_FREEFORM_FINS                                                                           \
     OG_ROWS_FIN_COUNT,                                                                                  \
-    OG_ROWS_FIN_SET,                                                                                    \
     OG_R("rootchord", "Root chord", LENGTH, u.fins.root_chord, NONE, S_HIDDEN, 0.05),                  \
     OG_R("tipchord", "Tip chord", LENGTH, u.fins.tip_chord, NONE, S_HIDDEN, 0.05),                     \
     OG_R("height", "Height", LENGTH, u.fins.height, NONE, S_HIDDEN, 0.03),                             \
@@ -232,7 +233,7 @@
     OG_R("thickness", "Wall thickness", LENGTH, u.ring.thickness, NONE, 0, 0.001),                     \
     OG_ROWS_RING_PLACE,                                                                                 \
     OG_ROWS_RING_INSTANCES(S_HIDDEN),                                                                   \
-    OG_ROWS_RING_HIDDEN(1)
+    OG_ROWS_USES_THICKNESS(1)
 
 #define OG_ROWS_CENTERING_RING                                                                          \
     OG_R("length", "Thickness (length)", LENGTH, u.ring.length, NONNEG, 0, 0.002),                     \
@@ -242,7 +243,7 @@
          S_DIAM | S_AUTO, 0.0095),                                                                      \
     OG_ROWS_RING_INSTANCES(0),                                                                          \
     OG_ROWS_RING_PLACE,                                                                                 \
-    OG_ROWS_RING_HIDDEN(0)
+    OG_ROWS_USES_THICKNESS(0)
 
 #define OG_ROWS_BULKHEAD                                                                                \
     OG_R("length", "Thickness (length)", LENGTH, u.ring.length, NONNEG, 0, 0.005),                     \
@@ -250,7 +251,7 @@
          S_DIAM | S_AUTO, 0.0115),                                                                      \
     OG_ROWS_RING_INSTANCES(0),                                                                          \
     OG_ROWS_RING_PLACE,                                                                                 \
-    OG_ROWS_RING_HIDDEN(0)
+    OG_ROWS_USES_THICKNESS(0)
 
 #define OG_ROWS_ENGINE_BLOCK                                                                            \
     OG_R("length", "Length", LENGTH, u.ring.length, NONNEG, 0, 0.005),                                 \
@@ -259,7 +260,7 @@
     OG_R("thickness", "Wall thickness", LENGTH, u.ring.thickness, NONE, 0, 0.003),                     \
     OG_ROWS_RING_PLACE,                                                                                 \
     OG_ROWS_RING_INSTANCES(S_HIDDEN),                                                                   \
-    OG_ROWS_RING_HIDDEN(1)
+    OG_ROWS_USES_THICKNESS(1)
 
 #define OG_ROWS_MASS                                                                                    \
     OG_R("mass", "Mass", MASS, u.mass.mass, NONNEG, 0, 0.05),                                          \
@@ -287,10 +288,16 @@
     OG_ROWS_DEPLOY(streamer),                                                                           \
     OG_ROWS_PACKED(streamer, 0.025, 0.0125, S_NO_EDIT)
 
-/* Every kind with rows of its own, in og_kind order from OG_KIND_STAGE: K(kind suffix, rows). */
+/* Every kind with rows, in og_kind order from OG_KIND_STAGE: K(kind, the shared table after its own
+ * rows: FIN_SET, RING_HIDDEN or NONE). */
 #define OG_SCHEMA_KINDS(K)                                                                              \
-    K(STAGE) K(NOSE_CONE) K(TRANSITION) K(BODY_TUBE) K(TRAPEZOID_FINS) K(ELLIPTICAL_FINS)               \
-    K(FREEFORM_FINS) K(TUBE_FINS) K(LAUNCH_LUG) K(RAIL_BUTTON) K(INNER_TUBE) K(TUBE_COUPLER)            \
-    K(CENTERING_RING) K(BULKHEAD) K(ENGINE_BLOCK) K(MASS) K(SHOCK_CORD) K(PARACHUTE) K(STREAMER)
+    K(STAGE, NONE) K(NOSE_CONE, NONE) K(TRANSITION, NONE) K(BODY_TUBE, NONE)                            \
+    K(TRAPEZOID_FINS, FIN_SET) K(ELLIPTICAL_FINS, FIN_SET) K(FREEFORM_FINS, FIN_SET)                    \
+    K(TUBE_FINS, NONE) K(LAUNCH_LUG, NONE) K(RAIL_BUTTON, NONE) K(INNER_TUBE, NONE)                     \
+    K(TUBE_COUPLER, RING_HIDDEN) K(CENTERING_RING, RING_HIDDEN) K(BULKHEAD, RING_HIDDEN)                \
+    K(ENGINE_BLOCK, RING_HIDDEN) K(MASS, NONE) K(SHOCK_CORD, NONE) K(PARACHUTE, NONE) K(STREAMER, NONE)
+
+/* The shared tables. */
+#define OG_SCHEMA_SHARED(S) S(FIN_SET) S(RING_HIDDEN)
 
 #endif

@@ -19,12 +19,20 @@
 static const char *const head_labels[] = { OG_ROWS_HEAD };
 static const char *const tail_labels[] = { OG_ROWS_TAIL };
 
-#define TABLE(kind) static const char *const labels_##kind[] = { OG_ROWS_##kind };
+#define TABLE(kind, shared) static const char *const labels_##kind[] = { OG_ROWS_##kind };
 OG_SCHEMA_KINDS(TABLE)
 #undef TABLE
+#define SHARED(name) static const char *const shared_##name[] = { OG_ROWS_##name };
+OG_SCHEMA_SHARED(SHARED)
+#undef SHARED
+static const char *const shared_NONE[] = { "" };
 
-#define ENTRY(kind) labels_##kind,
-static const char *const *const kind_labels[OG_KIND_COUNT] = { NULL, NULL, OG_SCHEMA_KINDS(ENTRY) };
+typedef struct kind_labels {
+    const char *const *own, *const *shared;
+    int count;
+} kind_labels;
+#define ENTRY(kind, shared) { labels_##kind, shared_##shared, (int)(sizeof labels_##kind / sizeof labels_##kind[0]) },
+static const kind_labels labels[OG_KIND_COUNT] = { { NULL, NULL, 0 }, { NULL, NULL, 0 }, OG_SCHEMA_KINDS(ENTRY) };
 #undef ENTRY
 
 const char *og_schema_label(og_kind kind, int i)
@@ -34,7 +42,9 @@ const char *og_schema_label(og_kind kind, int i)
         return "";
     if (i == 0)
         return head_labels[0];
+    if (i <= labels[kind].count)
+        return labels[kind].own[i - 1];
     if (i <= own)
-        return kind_labels[kind][i - 1];
+        return labels[kind].shared[i - 1 - labels[kind].count];
     return tail_labels[i - 1 - own];
 }

@@ -45,68 +45,102 @@ int og_choices_count(og_choices choices)
 
 /* ==== the tables ===================================================================================== */
 
-#define OFF(m) ((uint16_t)offsetof(og_component, m))
-#define ROW(el, type, q, choices, m, aux, range, flags, def)                                            \
-    { el, (og_real)(def), OFF(m), OFF(aux), (uint8_t)(type), (uint8_t)OG_DIM_##q, (uint8_t)OG_CHOICES_##choices, \
-      (uint8_t)OG_RANGE_##range, (uint8_t)(flags) }
-#define OG_R(el, label, q, m, range, flags, def) ROW(el, OG_FIELD_REAL, q, NONE, m, m, range, flags, def)
-#define OG_A(el, label, q, m, flag, range, flags, def) ROW(el, OG_FIELD_AUTO, q, NONE, m, flag, range, flags, def)
-#define OG_CD(el, label, m, flag, range, flags, def) ROW(el, OG_FIELD_CD, NONE, NONE, m, flag, range, flags, def)
-#define OG_O(el, label, q, m, flag, range, flags) ROW(el, OG_FIELD_OPT, q, NONE, m, flag, range, flags, 0)
-#define OG_B(el, label, m, flags, def) ROW(el, OG_FIELD_BOOL, NONE, NONE, m, m, NONE, flags, def)
-#define OG_I(el, label, m, range, flags, def) ROW(el, OG_FIELD_INT, NONE, NONE, m, m, range, flags, def)
-#define OG_U(el, label, m, range, flags, def) ROW(el, OG_FIELD_U8, NONE, NONE, m, m, range, flags, def)
-#define OG_E(el, label, choices, m, range, flags, def) ROW(el, OG_FIELD_ENUM, NONE, choices, m, m, range, flags, def)
-#define OG_T(el, label, m, flags) ROW(el, OG_FIELD_TEXT, NONE, NONE, m, m, NONE, flags, 0)
-#define OG_M(el, label, m, range, flags) ROW(el, OG_FIELD_MATERIAL, DENSITY, NONE, m, m, range, flags, 0)
+#define OFF(m) ((uint8_t)offsetof(og_component, m))
+#define ROW(el, type, q, m, aux, range, flags, def)                                                      \
+    { (og_real)(def), el, OFF(m), aux, (uint8_t)((type) | OG_RANGE_##range << 4), (uint8_t)(OG_DIM_##q | (flags)) }
+#define OG_R(el, label, q, m, range, flags, def) ROW(el, OG_FIELD_REAL, q, m, OFF(m), range, flags, def)
+#define OG_A(el, label, q, m, flag, range, flags, def) ROW(el, OG_FIELD_AUTO, q, m, OFF(flag), range, flags, def)
+#define OG_CD(el, label, m, flag, range, flags, def) ROW(el, OG_FIELD_CD, NONE, m, OFF(flag), range, flags, def)
+#define OG_O(el, label, q, m, flag, range, flags) ROW(el, OG_FIELD_OPT, q, m, OFF(flag), range, flags, 0)
+#define OG_B(el, label, m, flags, def) ROW(el, OG_FIELD_BOOL, NONE, m, OFF(m), NONE, flags, def)
+#define OG_I(el, label, m, range, flags, def) ROW(el, OG_FIELD_INT, NONE, m, OFF(m), range, flags, def)
+#define OG_U(el, label, m, range, flags, def) ROW(el, OG_FIELD_U8, NONE, m, OFF(m), range, flags, def)
+#define OG_E(el, label, choices, m, range, flags, def)                                                    \
+    ROW(el, OG_FIELD_ENUM, NONE, m, (uint8_t)OG_CHOICES_##choices, range, flags, def)
+#define OG_T(el, label, m, flags) ROW(el, OG_FIELD_TEXT, NONE, m, OFF(m), NONE, flags, 0)
+#define OG_M(el, label, m, range, flags) ROW(el, OG_FIELD_MATERIAL, DENSITY, m, OFF(m), range, flags, 0)
+
+#define N(a) ((uint8_t)(sizeof a / sizeof a[0]))
 
 static const og_field head_rows[] = { OG_ROWS_HEAD };
 static const og_field tail_rows[] = { OG_ROWS_TAIL };
 
-#define TABLE(kind) static const og_field rows_##kind[] = { OG_ROWS_##kind };
+/* og_field packs its small members: the component under 256 bytes (offsets are bytes), types and ranges
+ * in 4 bits, dimensions in 3 (C99 static asserts) */
+typedef char og_component_fits_a_byte_offset[sizeof(og_component) <= 255 ? 1 : -1];
+typedef char og_field_types_fit_4_bits[OG_FIELD_MATERIAL < 16 && OG_RANGE_COUNT <= 16 ? 1 : -1];
+typedef char og_dimensions_fit_3_bits[OG_DIM_DENSITY < 8 && OG_CHOICES_COUNT <= 256 ? 1 : -1];
+
+#define TABLE(kind, shared) static const og_field rows_##kind[] = { OG_ROWS_##kind };
 OG_SCHEMA_KINDS(TABLE)
 #undef TABLE
+#define SHARED(name) static const og_field shared_##name[] = { OG_ROWS_##name };
+OG_SCHEMA_SHARED(SHARED)
+#undef SHARED
 
-/* A kind: its own rows, which rows of the tail the editor shows, where it sits and what it is made of. */
+/* What components are made of by default. */
+typedef struct material_default {
+    og_real density;         /* kg/m^3, kg/m^2 or kg/m as type says */
+    og_text_ref name;
+    uint8_t type;            /* og_material_type */
+} material_default;
+
+enum { CARDBOARD, POLYSTYRENE, DELRIN, ELASTIC, RIPSTOP, POLYETHYLENE };
+static const material_default materials[] = {
+    { (og_real)680.0, OG_BUILTIN_CARDBOARD, OG_MATERIAL_BULK },
+    { (og_real)1050.0, OG_BUILTIN_POLYSTYRENE, OG_MATERIAL_BULK },
+    { (og_real)1420.0, OG_BUILTIN_DELRIN, OG_MATERIAL_BULK },
+    { (og_real)0.0018, OG_BUILTIN_ELASTIC, OG_MATERIAL_LINE },
+    { (og_real)0.067, OG_BUILTIN_RIPSTOP, OG_MATERIAL_SURFACE },
+    { (og_real)0.025, OG_BUILTIN_POLYETHYLENE, OG_MATERIAL_SURFACE },
+};
+
+/* The tables some kinds share after their own rows. */
+enum { NONE, FIN_SET, RING_HIDDEN };
+static const struct {
+    const og_field *rows;
+    uint8_t count;
+} shared[] = { { NULL, 0 }, { shared_FIN_SET, N(shared_FIN_SET) }, { shared_RING_HIDDEN, N(shared_RING_HIDDEN) } };
+
+/* A kind: its own rows, the table it shares, which rows of the tail the editor shows, where it sits
+ * and what it is made of. */
 typedef struct kind_schema {
     const og_field *rows;
     uint8_t count;
+    uint8_t shared;          /* index into shared[] */
     uint8_t axial_method;    /* og_axial_method */
-    uint8_t material_type;   /* og_material_type */
+    uint8_t material;        /* index into materials[] */
     uint16_t editor_tail;    /* bit i: the editor shows tail row i */
-    og_text_ref material_name;
-    og_real density;         /* kg/m^3, kg/m^2 or kg/m as material_type says */
 } kind_schema;
 
-#define N(a) ((uint8_t)(sizeof a / sizeof a[0]))
-#define KIND(kind, method, editor, type, name, density)                                                  \
-    { rows_##kind, N(rows_##kind), OG_AXIAL_##method, OG_MATERIAL_##type, editor, OG_BUILTIN_##name, (og_real)(density) }
+#define KIND(kind, shares, method, editor, material)                                                     \
+    { rows_##kind, N(rows_##kind), shares, OG_AXIAL_##method, material, editor }
 #define BODY (OG_TAIL_DRAG | OG_TAIL_COMMON)
 #define OUTSIDE (OG_TAIL_POSITION | OG_TAIL_DRAG | OG_TAIL_COMMON)
 #define INSIDE (OG_TAIL_POSITION | OG_TAIL_COMMON)
 
 static const kind_schema kinds[OG_KIND_COUNT] = {
-    { NULL, 0, 0, 0, 0, 0, 0 },                                           /* none */
-    { NULL, 0, OG_AXIAL_TOP, OG_MATERIAL_BULK, 0, OG_BUILTIN_CARDBOARD, (og_real)680.0 }, /* rocket */
-    KIND(STAGE, AFTER, OG_TAIL_MASS | OG_TAIL_CG, BULK, CARDBOARD, 680.0),
-    KIND(NOSE_CONE, AFTER, BODY, BULK, POLYSTYRENE, 1050.0),
-    KIND(TRANSITION, AFTER, BODY, BULK, POLYSTYRENE, 1050.0),
-    KIND(BODY_TUBE, AFTER, BODY, BULK, CARDBOARD, 680.0),
-    KIND(TRAPEZOID_FINS, BOTTOM, OUTSIDE, BULK, CARDBOARD, 680.0),
-    KIND(ELLIPTICAL_FINS, BOTTOM, OUTSIDE, BULK, CARDBOARD, 680.0),
-    KIND(FREEFORM_FINS, BOTTOM, OUTSIDE, BULK, CARDBOARD, 680.0),
-    KIND(TUBE_FINS, BOTTOM, OUTSIDE, BULK, CARDBOARD, 680.0),
-    KIND(LAUNCH_LUG, MIDDLE, OUTSIDE, BULK, CARDBOARD, 680.0),
-    KIND(RAIL_BUTTON, MIDDLE, OUTSIDE, BULK, DELRIN, 1420.0),
-    KIND(INNER_TUBE, BOTTOM, INSIDE, BULK, CARDBOARD, 680.0),
-    KIND(TUBE_COUPLER, TOP, INSIDE, BULK, CARDBOARD, 680.0),
-    KIND(CENTERING_RING, TOP, INSIDE, BULK, CARDBOARD, 680.0),
-    KIND(BULKHEAD, TOP, INSIDE, BULK, CARDBOARD, 680.0),
-    KIND(ENGINE_BLOCK, TOP, INSIDE, BULK, CARDBOARD, 680.0),
-    KIND(MASS, TOP, OG_TAIL_POSITION | OG_TAIL_CG, BULK, CARDBOARD, 680.0),
-    KIND(SHOCK_CORD, TOP, INSIDE, LINE, ELASTIC, 0.0018),
-    KIND(PARACHUTE, TOP, INSIDE, SURFACE, RIPSTOP, 0.067),
-    KIND(STREAMER, TOP, INSIDE, SURFACE, POLYETHYLENE, 0.025),
+    { NULL, 0, NONE, 0, CARDBOARD, 0 },            /* none */
+    { NULL, 0, NONE, OG_AXIAL_TOP, CARDBOARD, 0 }, /* rocket */
+    KIND(STAGE, NONE, AFTER, OG_TAIL_MASS | OG_TAIL_CG, CARDBOARD),
+    KIND(NOSE_CONE, NONE, AFTER, BODY, POLYSTYRENE),
+    KIND(TRANSITION, NONE, AFTER, BODY, POLYSTYRENE),
+    KIND(BODY_TUBE, NONE, AFTER, BODY, CARDBOARD),
+    KIND(TRAPEZOID_FINS, FIN_SET, BOTTOM, OUTSIDE, CARDBOARD),
+    KIND(ELLIPTICAL_FINS, FIN_SET, BOTTOM, OUTSIDE, CARDBOARD),
+    KIND(FREEFORM_FINS, FIN_SET, BOTTOM, OUTSIDE, CARDBOARD),
+    KIND(TUBE_FINS, NONE, BOTTOM, OUTSIDE, CARDBOARD),
+    KIND(LAUNCH_LUG, NONE, MIDDLE, OUTSIDE, CARDBOARD),
+    KIND(RAIL_BUTTON, NONE, MIDDLE, OUTSIDE, DELRIN),
+    KIND(INNER_TUBE, NONE, BOTTOM, INSIDE, CARDBOARD),
+    KIND(TUBE_COUPLER, RING_HIDDEN, TOP, INSIDE, CARDBOARD),
+    KIND(CENTERING_RING, RING_HIDDEN, TOP, INSIDE, CARDBOARD),
+    KIND(BULKHEAD, RING_HIDDEN, TOP, INSIDE, CARDBOARD),
+    KIND(ENGINE_BLOCK, RING_HIDDEN, TOP, INSIDE, CARDBOARD),
+    KIND(MASS, NONE, TOP, OG_TAIL_POSITION | OG_TAIL_CG, CARDBOARD),
+    KIND(SHOCK_CORD, NONE, TOP, INSIDE, ELASTIC),
+    KIND(PARACHUTE, NONE, TOP, INSIDE, RIPSTOP),
+    KIND(STREAMER, NONE, TOP, INSIDE, POLYETHYLENE),
 };
 
 static const kind_schema *kind_of(og_kind kind)
@@ -119,7 +153,7 @@ static const kind_schema *kind_of(og_kind kind)
 int og_schema_own_count(og_kind kind)
 {
     const kind_schema *k = kind_of(kind);
-    return k ? k->count : 0;
+    return k ? k->count + shared[k->shared].count : 0;
 }
 
 int og_schema_tail_count(void)
@@ -130,7 +164,7 @@ int og_schema_tail_count(void)
 int og_schema_count(og_kind kind)
 {
     const kind_schema *k = kind_of(kind);
-    return k && k->rows ? 1 + k->count + (int)N(tail_rows) : 0;
+    return k && k->rows ? 1 + k->count + shared[k->shared].count + (int)N(tail_rows) : 0;
 }
 
 const og_field *og_schema_field(og_kind kind, int i)
@@ -143,6 +177,9 @@ const og_field *og_schema_field(og_kind kind, int i)
     if (i <= k->count)
         return &k->rows[i - 1];
     i -= 1 + k->count;
+    if (i < shared[k->shared].count)
+        return &shared[k->shared].rows[i];
+    i -= shared[k->shared].count;
     return i < (int)N(tail_rows) ? &tail_rows[i] : NULL;
 }
 
@@ -161,11 +198,11 @@ int og_schema_editable(og_kind kind, int i)
 {
     const kind_schema *k = kind_of(kind);
     const og_field *f = og_schema_field(kind, i);
-    if (!f || (f->flags & OG_FIELD_NO_EDIT))
+    if (!f || (f->info & OG_FIELD_NO_EDIT))
         return 0;
-    if (i <= k->count)
+    if (i <= k->count + shared[k->shared].count)
         return 1;
-    return (k->editor_tail >> (i - 1 - k->count)) & 1u;
+    return (k->editor_tail >> (i - 1 - k->count - shared[k->shared].count)) & 1u;
 }
 
 /* ==== values ========================================================================================= */
@@ -174,7 +211,7 @@ og_real og_field_real(const og_field *f, const og_component *c)
 {
     og_real v;
     size_t at = f->offset;
-    if (f->type == OG_FIELD_MATERIAL)
+    if (OG_FIELD_TYPE(f) == OG_FIELD_MATERIAL)
         at += offsetof(og_material, density);
     memcpy(&v, (const unsigned char *)c + at, sizeof v);
     return v;
@@ -183,7 +220,7 @@ og_real og_field_real(const og_field *f, const og_component *c)
 long og_field_int(const og_field *f, const og_component *c)
 {
     const unsigned char *p = (const unsigned char *)c + f->offset;
-    if (f->type == OG_FIELD_INT) {
+    if (OG_FIELD_TYPE(f) == OG_FIELD_INT) {
         int v;
         memcpy(&v, p, sizeof v);
         return v;
@@ -193,20 +230,20 @@ long og_field_int(const og_field *f, const og_component *c)
 
 int og_field_flag(const og_field *f, const og_component *c)
 {
-    if (f->type != OG_FIELD_AUTO && f->type != OG_FIELD_CD && f->type != OG_FIELD_OPT)
+    if (OG_FIELD_TYPE(f) != OG_FIELD_AUTO && OG_FIELD_TYPE(f) != OG_FIELD_CD && OG_FIELD_TYPE(f) != OG_FIELD_OPT)
         return 0;
     return ((const unsigned char *)c)[f->aux] != 0;
 }
 
 int og_field_in_range(const og_field *f, const og_component *c)
 {
-    const og_range_def *r = og_range_get((og_range)f->range);
+    const og_range_def *r = og_range_get(OG_FIELD_RANGE(f));
     if (!r)
         return 1;
-    switch ((og_field_type)f->type) {
+    switch (OG_FIELD_TYPE(f)) {
     case OG_FIELD_CD:
     case OG_FIELD_OPT:
-        if ((f->type == OG_FIELD_CD) == og_field_flag(f, c))
+        if ((OG_FIELD_TYPE(f) == OG_FIELD_CD) == og_field_flag(f, c))
             return 1; /* on auto, or not enabled: the value is not used */
         /* fall through */
     case OG_FIELD_REAL:
@@ -222,7 +259,7 @@ int og_field_in_range(const og_field *f, const og_component *c)
         return (og_num)v >= (og_num)r->min && (og_num)v <= (og_num)r->max;
     }
     case OG_FIELD_ENUM:
-        return og_field_int(f, c) < (long)og_choices_count((og_choices)f->choices);
+        return og_field_int(f, c) < (long)og_choices_count(OG_FIELD_CHOICES(f));
     case OG_FIELD_TEXT:
         break;
     }
@@ -234,10 +271,10 @@ int og_field_in_range(const og_field *f, const og_component *c)
 static void put_default(const og_field *f, og_component *c)
 {
     unsigned char *base = (unsigned char *)c;
-    switch ((og_field_type)f->type) {
+    switch (OG_FIELD_TYPE(f)) {
     case OG_FIELD_AUTO:
     case OG_FIELD_CD:
-        base[f->aux] = (uint8_t)((f->flags & OG_FIELD_AUTO_ON) != 0);
+        base[f->aux] = (uint8_t)((f->info & OG_FIELD_AUTO_ON) != 0);
         /* fall through */
     case OG_FIELD_REAL:
     case OG_FIELD_OPT:
@@ -269,7 +306,7 @@ void og_schema_defaults(og_component *c, og_kind kind)
         put_default(og_schema_field(kind, i), c);
     c->name = OG_BUILTIN_KIND(kind);
     c->axial_method = k->axial_method;
-    c->material.type = k->material_type;
-    c->material.density = k->density;
-    c->material.name = k->material_name;
+    c->material.type = materials[k->material].type;
+    c->material.density = materials[k->material].density;
+    c->material.name = materials[k->material].name;
 }

@@ -187,9 +187,9 @@ static og_status check_rules(const og_rocket *design, const og_component *c, og_
 /* A row out of its range: the error names the row's element. */
 static og_status out_of_range(const og_rocket *design, const og_component *c, const og_field *f, og_error *err)
 {
-    const og_range_def *r = og_range_get((og_range)f->range);
-    og_num v = f->type == OG_FIELD_INT || f->type == OG_FIELD_U8 || f->type == OG_FIELD_BOOL ||
-                       f->type == OG_FIELD_ENUM
+    const og_range_def *r = og_range_get(OG_FIELD_RANGE(f));
+    og_num v = OG_FIELD_TYPE(f) == OG_FIELD_INT || OG_FIELD_TYPE(f) == OG_FIELD_U8 || OG_FIELD_TYPE(f) == OG_FIELD_BOOL ||
+                       OG_FIELD_TYPE(f) == OG_FIELD_ENUM
                    ? (og_num)og_field_int(f, c)
                    : (og_num)og_field_real(f, c);
     return bad(err, OG_ERR_RANGE, design, c, f->element, r ? r->what : "is out of range", v);
@@ -208,8 +208,8 @@ og_status og_component_validate(const og_rocket *design, const og_component *c, 
      * kind's own, then the rules between fields */
     n = og_schema_count((og_kind)c->kind);
     own = og_schema_own_count((og_kind)c->kind);
-    for (i = 0; i < n; i++) {
-        int row = i < n - 1 - own ? 1 + own + i : i - (n - 1 - own) + 1;
+    for (i = 1; i < n; i++) {
+        int row = i + own < n ? i + own : i + own - n + 1; /* 1 + own .. n - 1, then 1 .. own */
         const og_field *f = og_schema_field((og_kind)c->kind, row);
         if (f && !og_field_in_range(f, c))
             return out_of_range(design, c, f, err);

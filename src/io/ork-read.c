@@ -645,16 +645,16 @@ static og_status read_field(reader *r, xmlNodePtr n, og_component *c, const og_f
 
     text(n, buf, sizeof buf);
     /* OpenRocket 1.10 writes some sizes it works out itself as "auto VALUE" (packed radii): the value */
-    if (f->type == OG_FIELD_REAL && !strncmp(buf, "auto ", 5))
+    if (OG_FIELD_TYPE(f) == OG_FIELD_REAL && !strncmp(buf, "auto ", 5))
         memmove(buf, buf + 5, strlen(buf + 5) + 1);
     /* a nose cone or transition of thickness "filled" is solid */
-    if (f->type == OG_FIELD_REAL && !strcmp(buf, "filled") && !strcmp(f->element, "thickness") &&
+    if (OG_FIELD_TYPE(f) == OG_FIELD_REAL && !strcmp(buf, "filled") && !strcmp(f->element, "thickness") &&
         (c->kind == OG_KIND_NOSE_CONE || c->kind == OG_KIND_TRANSITION)) {
         c->u.transition.filled = 1;
         r->path[old] = 0;
         return OG_OK;
     }
-    switch ((og_field_type)f->type) {
+    switch (OG_FIELD_TYPE(f)) {
     case OG_FIELD_REAL:
     case OG_FIELD_OPT:
         if (!parse_real(buf, &v) || v != v) {
@@ -665,8 +665,8 @@ static og_status read_field(reader *r, xmlNodePtr n, og_component *c, const og_f
                 st = fail(r, OG_ERR_PARSE, n, "'%s' is not a number", buf);
             break;
         }
-        *real = (og_real)(f->dimension == OG_DIM_ANGLE ? v * DEG : v); /* angles: degrees in the file */
-        if (f->type == OG_FIELD_OPT)
+        *real = (og_real)(OG_FIELD_DIMENSION(f) == OG_DIM_ANGLE ? v * DEG : v); /* angles: degrees in the file */
+        if (OG_FIELD_TYPE(f) == OG_FIELD_OPT)
             *flag = 1;
         break;
     case OG_FIELD_AUTO:
@@ -713,7 +713,7 @@ static og_status read_field(reader *r, xmlNodePtr n, og_component *c, const og_f
     case OG_FIELD_ENUM: {
         int k;
         const char *what = "value";
-        if (!parse_choice(r, (og_choices)f->choices, buf, &k, &what))
+        if (!parse_choice(r, OG_FIELD_CHOICES(f), buf, &k, &what))
             st = fail(r, OG_ERR_PARSE, n, "unknown %s '%s'", what, buf);
         else
             base[f->offset] = (uint8_t)k;
@@ -1060,7 +1060,7 @@ static og_status read_fields(reader *r, xmlNodePtr n, og_component *c, read_extr
             continue; /* after the component is in the tree */
         for (i = 0; i < rows; i++) {
             const og_field *f = og_schema_field(kind, i);
-            if (!(f->flags & OG_FIELD_NO_ORK) && is_el(e, f->element)) {
+            if (!(f->info & OG_FIELD_NO_ORK) && is_el(e, f->element)) {
                 if ((st = read_field(r, e, c, f)) != OG_OK)
                     return st;
                 break;

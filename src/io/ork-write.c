@@ -146,12 +146,12 @@ static void format_field(const og_field *f, const og_component *c, char *buf, si
 {
     const unsigned char *base = (const unsigned char *)c;
     double v = 0;
-    if (f->type == OG_FIELD_REAL || f->type == OG_FIELD_OPT || f->type == OG_FIELD_AUTO || f->type == OG_FIELD_CD)
+    if (OG_FIELD_TYPE(f) == OG_FIELD_REAL || OG_FIELD_TYPE(f) == OG_FIELD_OPT || OG_FIELD_TYPE(f) == OG_FIELD_AUTO || OG_FIELD_TYPE(f) == OG_FIELD_CD)
         v = (double)og_field_real(f, c);
-    switch ((og_field_type)f->type) {
+    switch (OG_FIELD_TYPE(f)) {
     case OG_FIELD_REAL:
     case OG_FIELD_OPT:
-        og_ork_format_real(buf, size, f->dimension == OG_DIM_ANGLE ? v / DEG : v); /* angles: degrees */
+        og_ork_format_real(buf, size, OG_FIELD_DIMENSION(f) == OG_DIM_ANGLE ? v / DEG : v); /* angles: degrees */
         break;
     case OG_FIELD_AUTO:
         if (base[f->aux]) {
@@ -175,7 +175,7 @@ static void format_field(const og_field *f, const og_component *c, char *buf, si
         snprintf(buf, size, "%ld", og_field_int(f, c));
         break;
     case OG_FIELD_ENUM:
-        og_copy_str(buf, size, og_ork_choice_name((og_choices)f->choices, (int)base[f->offset]));
+        og_copy_str(buf, size, og_ork_choice_name(OG_FIELD_CHOICES(f), (int)base[f->offset]));
         break;
     case OG_FIELD_TEXT:
     case OG_FIELD_MATERIAL:
@@ -189,7 +189,7 @@ static int field_differs(const og_field *f, const og_component *a, const og_comp
 {
     const unsigned char *pa = (const unsigned char *)a, *pb = (const unsigned char *)b;
     size_t width;
-    switch ((og_field_type)f->type) {
+    switch (OG_FIELD_TYPE(f)) {
     case OG_FIELD_REAL: width = sizeof(og_real); break;
     case OG_FIELD_AUTO: case OG_FIELD_CD: case OG_FIELD_OPT:
         return memcmp(pa + f->offset, pb + f->offset, sizeof(og_real)) != 0 || pa[f->aux] != pb[f->aux];
@@ -323,16 +323,16 @@ static void write_component(xmlNodePtr n, const og_rocket *rk, uint16_t k, const
     for (i = 0; c->kind != OG_KIND_ROCKET && i < og_schema_count((og_kind)c->kind); i++) {
         const og_field *f = og_schema_field((og_kind)c->kind, i);
         char buf[64];
-        if ((f->flags & OG_FIELD_NO_ORK) || (old && !field_differs(f, c, old)))
+        if ((f->info & OG_FIELD_NO_ORK) || (old && !field_differs(f, c, old)))
             continue;
-        if (f->type == OG_FIELD_OPT && !((const unsigned char *)c)[f->aux]) {
+        if (OG_FIELD_TYPE(f) == OG_FIELD_OPT && !((const unsigned char *)c)[f->aux]) {
             remove_elements(n, f->element);
             continue;
         }
         /* the second name of a field (instancecount beside fincount) is written only where the file has it */
-        if ((f->flags & OG_FIELD_ALIAS) && !child(n, f->element))
+        if ((f->info & OG_FIELD_ALIAS) && !child(n, f->element))
             continue;
-        if (!old && f->type == OG_FIELD_OPT)
+        if (!old && OG_FIELD_TYPE(f) == OG_FIELD_OPT)
             continue;
         if (!old && (!strncmp(f->element, "overridesubcomponents", 21)) && !((const unsigned char *)c)[f->offset])
             continue;

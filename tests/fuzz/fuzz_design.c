@@ -149,7 +149,7 @@ static void op_table_field(og_rocket *r, input *in)
     if (!n)
         return;
     f = og_schema_field((og_kind)c->kind, (int)(byte(in) % (unsigned)n));
-    switch ((og_field_type)f->type) {
+    switch (OG_FIELD_TYPE(f)) {
     case OG_FIELD_REAL:
         set_real((og_real *)(void *)(base + f->offset), real_value(in));
         break;
