@@ -2,6 +2,7 @@
 # 'io+reference' is run twice: with no argument (suite io) and with 'reference' (suite reference).
 test_table = [
   ['component', files('test_component.c'), 'core', false],
+  ['schema', files('test_schema.c'), 'core', false],
   ['pool', files('test_pool.c'), 'core', false],
   ['geometry', files('test_geometry.c'), 'core', false],
   ['mass', files('test_mass.c'), 'core', false],
@@ -70,6 +71,9 @@ if cxx_found
   header_args += [meson.get_compiler('cpp').get_id() == 'clang' ? 'clang++' : 'g++']
 endif
 test('headers', find_program('check-headers.sh'), args: header_args, suite: 'build')
+
+# The core's modules in layers (no two using each other, directly or round a loop), from its objects.
+test('core-layers', find_program('check-core-layers.py'), args: [libogive_core], suite: 'build')
 
 # libFuzzer targets (clang, -Dfuzz=enabled): build/tests/fuzz-<name> [CORPUS_DIR ...]. The library is
 # compiled once more, instrumented (coverage for libFuzzer, ASan, UBSan) into a static archive that only
