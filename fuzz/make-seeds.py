@@ -125,7 +125,7 @@ SMALL = """<?xml version='1.0' encoding='utf-8'?>
 </openrocket>
 """
 
-# Every component kind once, with the elements of each kind's table (src/io/ork-fields.c).
+# Every component kind once, with the elements of each kind's table (the schema: src/core/schema-def.h).
 ALL_KINDS = """<?xml version='1.0' encoding='utf-8'?>
 <openrocket version="1.10" creator="ogive fuzz seed">
   <rocket>

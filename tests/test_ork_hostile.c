@@ -2,8 +2,8 @@
  * from the network or a memory bomb. External entities and DTDs (never loaded, never fetched),
  * entity expansion (the billion laughs, the quadratic blow-up), wide stored series, deep nesting, a
  * 100 MB file, ZIP entries that lie about their size, NaN / infinite / huge / negative numbers in
- * every numeric field of every component kind (table-driven from the reader's own field table,
- * src/io/ork-fields.c), names that are not UTF-8. The other ZIP and gzip bombs and 10,000
+ * every numeric field of every component kind (table-driven from the rows the reader itself walks,
+ * the schema's: ogive/schema.h), names that are not UTF-8. The other ZIP and gzip bombs and 10,000
  * components are in test_ork.c. */
 #include <errno.h>
 #include <fcntl.h>
@@ -676,7 +676,7 @@ static void try_value(og_kind kind, const char *element, const char *value, outc
     free(xml);
 }
 
-/* GIVEN every component kind and every numeric element of its .ork field table (and the common ones:
+/* GIVEN every component kind and every numeric element of its schema's .ork rows (and the common ones:
  * overrides), each set in turn to NaN, Infinity, -Infinity, 1e999 (out of range), -1e999, 1e300,
  * -1e300, -1, 4.9e-324 (the smallest denormal), an empty text and a word; whole-number elements to
  * NaN, 1e300, -1, 2147483648, 1.5 and a word THEN each file is refused with a parse error naming the
@@ -720,7 +720,7 @@ static void test_bad_numbers_every_field(void **state)
     assert_true(out.parse > 0 && out.range > 0 && out.loaded > 0);
 }
 
-/* GIVEN the numbers the field table does not hold: the position offset, a material's density (an
+/* GIVEN the numbers no plain .ork row of the schema holds: the position offset, a material's density (an
  * attribute), free-form fin points, the motor mount's ignition delay and overhang, a motor's delay,
  * the tab position, the custom reference length, each set to NaN, Infinity, 1e999, 1e300, -1e300 and
  * -1 THEN refused with a message, or a clean load that validates */

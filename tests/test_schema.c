@@ -330,6 +330,58 @@ static void test_flagged_rows(void **state)
     assert_non_null(strstr(err.message, "stage 'Stage': overridemass must be 0 or more (is -1)"));
 }
 
+/* GIVEN sizes that must lie within others (walls, shoulders, holes) WHEN past them THEN refused naming
+ * the size, except where the rule does not hold: a solid tube, a shoulder of no length */
+static void test_within(void **state)
+{
+    og_component c;
+    og_error err;
+    (void)state;
+    assert_int_equal(og_component_defaults(&c, OG_KIND_NOSE_CONE), OG_OK);
+    c.u.transition.aft_shoulder.radius = (og_real)0.01;
+    c.u.transition.aft_shoulder.thickness = (og_real)0.011;
+    assert_int_equal(og_component_validate(NULL, &c, &err), OG_OK); /* no length: no shoulder */
+    c.u.transition.aft_shoulder.length = (og_real)0.02;
+    assert_int_equal(og_component_validate(NULL, &c, &err), OG_ERR_RANGE);
+    assert_string_equal(err.where, "aftshoulderthickness");
+    c.u.transition.aft_shoulder.thickness = (og_real)0.01;
+    assert_int_equal(og_component_validate(NULL, &c, &err), OG_OK); /* the edge */
+    c.u.transition.aft_shoulder.radius = (og_real)-0.01;
+    assert_int_equal(og_component_validate(NULL, &c, &err), OG_ERR_RANGE);
+    assert_string_equal(err.where, "aftshoulderradius");
+
+    assert_int_equal(og_component_defaults(&c, OG_KIND_TRANSITION), OG_OK);
+    c.u.transition.thickness = (og_real)0.0251; /* the larger radius is the aft one, 25 mm */
+    assert_int_equal(og_component_validate(NULL, &c, &err), OG_ERR_RANGE);
+    assert_string_equal(err.where, "thickness");
+    c.u.transition.filled = 1;
+    assert_int_equal(og_component_validate(NULL, &c, &err), OG_OK);
+
+    assert_int_equal(og_component_defaults(&c, OG_KIND_BODY_TUBE), OG_OK);
+    c.u.body_tube.thickness = (og_real)0.0126;
+    assert_int_equal(og_component_validate(NULL, &c, &err), OG_ERR_RANGE);
+    assert_string_equal(err.where, "thickness");
+    c.u.body_tube.filled = 1;
+    assert_int_equal(og_component_validate(NULL, &c, &err), OG_OK);
+
+    assert_int_equal(og_component_defaults(&c, OG_KIND_LAUNCH_LUG), OG_OK);
+    c.u.launch_lug.thickness = (og_real)0.0036;
+    assert_int_equal(og_component_validate(NULL, &c, &err), OG_ERR_RANGE);
+    assert_string_equal(err.where, "thickness");
+
+    assert_int_equal(og_component_defaults(&c, OG_KIND_RAIL_BUTTON), OG_OK);
+    c.u.rail_button.inner_diameter = (og_real)0.0098;
+    assert_int_equal(og_component_validate(NULL, &c, &err), OG_ERR_RANGE);
+    assert_string_equal(err.where, "innerdiameter");
+
+    assert_int_equal(og_component_defaults(&c, OG_KIND_PARACHUTE), OG_OK);
+    c.u.parachute.spill_hole_diameter = (og_real)0.3;
+    assert_int_equal(og_component_validate(NULL, &c, &err), OG_OK);
+    c.u.parachute.spill_hole_diameter = (og_real)0.31;
+    assert_int_equal(og_component_validate(NULL, &c, &err), OG_ERR_RANGE);
+    assert_string_equal(err.where, "spillholediameter");
+}
+
 /* ==== the tables ===================================================================================== */
 
 static size_t width(const og_field *f)
@@ -439,6 +491,7 @@ int main(void)
         cmocka_unit_test(test_defaults),
         cmocka_unit_test(test_rules),
         cmocka_unit_test(test_flagged_rows),
+        cmocka_unit_test(test_within),
         cmocka_unit_test(test_tables),
         cmocka_unit_test(test_edges),
     };

@@ -438,7 +438,7 @@ typedef struct og_rocket {
 OG_EXPORT og_status og_rocket_init(og_rocket *rocket, const char *name);
 
 /* Fills *component with the defaults of its kind (OpenRocket's defaults: a 10 cm ogive nose cone of
- * 12.5 mm radius, a 30 cm body tube, three fins, cardboard ...), named after the kind. Its names are
+ * 12.5 mm radius, a 30 cm body tube, three fins, cardboard ...: its schema's rows), named after the kind. Its names are
  * built-in strings and a free-form fin set has the default outline (OG_FIN_POINTS_DEFAULT), so the
  * component needs no design until it is added to one. */
 OG_EXPORT og_status og_component_defaults(og_component *component, og_kind kind);
@@ -498,7 +498,8 @@ OG_EXPORT int og_rocket_stages(const og_rocket *rocket, uint16_t *stages, int ma
  * and the field in `where` and returns OG_ERR_RANGE or OG_ERR_INVALID. */
 OG_EXPORT OG_CHECK_RESULT og_status og_rocket_validate(const og_rocket *rocket, og_error *err);
 
-/* Checks one component's own parameters (no tree context). `rocket` is the design whose pools the
+/* Checks one component's own parameters (no tree context): each row of its kind's schema within its
+ * range (ogive/schema.h), then the rules between fields. `rocket` is the design whose pools the
  * component refers to (its name, a free-form outline); NULL for a component on its own (built-in
  * names and the default outline only). */
 OG_EXPORT OG_CHECK_RESULT og_status og_component_validate(const og_rocket *rocket, const og_component *component,

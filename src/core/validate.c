@@ -3,6 +3,7 @@
  * geometry.c, which the outline's check needs. */
 #include "num-priv.h"
 #include <math.h>
+#include <stddef.h>
 #include <string.h>
 #include "ogive/component.h"
 #include "ogive/geometry.h"
@@ -76,23 +77,67 @@ static og_status check_freeform(const og_rocket *design, const og_component *c, 
     return OG_OK;
 }
 
-/* ==== rules between fields ========================================================================== */
+/* ==== sizes within sizes ============================================================================ */
 
-/* A shoulder of some length: its radius and its wall (the length itself is a row of the table). */
-static og_status check_shoulder(const og_rocket *design, const og_component *c, const og_shoulder *s,
-                                const char *radius_element, const char *thickness_element, og_error *err)
+/* A size that must lie between 0 and another size of the same component: a wall within its radius,
+ * a hole within its canopy. Not when the flag at `unless` is set (a solid part has no wall), and only
+ * when the length at `when` is positive (a shoulder of no length is none). Relaxing one (OpenRocket
+ * takes a shoulder thicker than its radius) is taking its line out. */
+typedef struct within_rule {
+    const char *element;     /* the value's .ork element */
+    const char *what;
+    uint8_t kind;            /* og_kind */
+    uint8_t value, limit;    /* offsets of og_real members in og_component */
+    uint8_t unless;          /* offset of a uint8_t flag that lifts the rule, or NONE */
+    uint8_t when;            /* offset of an og_real length the rule needs positive, or NONE */
+} within_rule;
+
+#define AT(m) ((uint8_t)offsetof(og_component, m))
+#define NONE 0 /* no flag, no length (offset 0 is og_component.kind) */
+#define WALL "must be between 0 and the radius"
+#define SHOULDER_WALL "must be between 0 and the shoulder radius"
+#define SHOULDERS(kind)                                                                                  \
+    { "foreshoulderthickness", SHOULDER_WALL, kind, AT(u.transition.fore_shoulder.thickness),           \
+      AT(u.transition.fore_shoulder.radius), NONE, AT(u.transition.fore_shoulder.length) },             \
+    { "aftshoulderthickness", SHOULDER_WALL, kind, AT(u.transition.aft_shoulder.thickness),             \
+      AT(u.transition.aft_shoulder.radius), NONE, AT(u.transition.aft_shoulder.length) }
+
+static const within_rule within_rules[] = {
+    SHOULDERS(OG_KIND_NOSE_CONE),
+    SHOULDERS(OG_KIND_TRANSITION),
+    { "thickness", WALL, OG_KIND_BODY_TUBE, AT(u.body_tube.thickness), AT(u.body_tube.outer_radius),
+      AT(u.body_tube.filled), NONE },
+    { "thickness", WALL, OG_KIND_TUBE_FINS, AT(u.tube_fins.thickness), AT(u.tube_fins.outer_radius), NONE, NONE },
+    { "thickness", WALL, OG_KIND_LAUNCH_LUG, AT(u.launch_lug.thickness), AT(u.launch_lug.outer_radius), NONE, NONE },
+    { "innerdiameter", "must be between 0 and the outer diameter", OG_KIND_RAIL_BUTTON,
+      AT(u.rail_button.inner_diameter), AT(u.rail_button.outer_diameter), NONE, NONE },
+    { "spillholediameter", "must be between 0 and the canopy diameter", OG_KIND_PARACHUTE,
+      AT(u.parachute.spill_hole_diameter), AT(u.parachute.diameter), NONE, NONE },
+};
+
+static og_real real_at(const og_component *c, uint8_t offset)
 {
-    if (s->length > 0) {
-        CHECK(finite_nonneg(s->radius), radius_element, "must be 0 or more", s->radius);
-        CHECK(finite_nonneg(s->thickness) && s->thickness <= s->radius, thickness_element,
-              "must be between 0 and the shoulder radius", s->thickness);
+    og_real v;
+    memcpy(&v, (const unsigned char *)c + offset, sizeof v);
+    return v;
+}
+
+static og_status check_within(const og_rocket *design, const og_component *c, og_error *err)
+{
+    size_t i;
+    for (i = 0; i < sizeof within_rules / sizeof within_rules[0]; i++) {
+        const within_rule *w = &within_rules[i];
+        og_real v;
+        if (w->kind != c->kind || (w->unless != NONE && ((const unsigned char *)c)[w->unless]) ||
+            (w->when != NONE && !(real_at(c, w->when) > 0)))
+            continue;
+        v = real_at(c, w->value);
+        CHECK(finite_nonneg(v) && v <= real_at(c, w->limit), w->element, w->what, v);
     }
     return OG_OK;
 }
 
-/* A wall within the radius it is cut from. */
-#define CHECK_WALL(thickness, radius, element, what)                                           \
-    CHECK(finite_nonneg(thickness) && (thickness) <= (radius), element, what, thickness)
+/* ==== rules between fields ========================================================================== */
 
 /* What a kind's rows cannot say on their own: the rules between its fields. */
 static og_status check_rules(const og_rocket *design, const og_component *c, og_error *err)
@@ -107,16 +152,19 @@ static og_status check_rules(const og_rocket *design, const og_component *c, og_
                   t->shape_parameter <= (t->shape == OG_SHAPE_HAACK ? (og_real)(1.0 / 3.0) + (og_real)1e-6 : 1),
               "shapeparameter", "must be within the shape's range (0..1, Haack 0..1/3)", t->shape_parameter);
         if (!t->filled)
-            CHECK_WALL(t->thickness, rmax, "thickness", "must be between 0 and the largest radius");
-        if ((st = check_shoulder(design, c, &t->fore_shoulder, "foreshoulderradius", "foreshoulderthickness",
-                                 err)) != OG_OK)
-            return st;
-        return check_shoulder(design, c, &t->aft_shoulder, "aftshoulderradius", "aftshoulderthickness", err);
+            CHECK(finite_nonneg(t->thickness) && t->thickness <= rmax, "thickness",
+                  "must be between 0 and the largest radius", t->thickness);
+        /* a shoulder's radius counts once it has a length (its wall: within_rules) */
+        if (t->fore_shoulder.length > 0)
+            CHECK(finite_nonneg(t->fore_shoulder.radius), "foreshoulderradius", "must be 0 or more",
+                  t->fore_shoulder.radius);
+        if (t->aft_shoulder.length > 0)
+            CHECK(finite_nonneg(t->aft_shoulder.radius), "aftshoulderradius", "must be 0 or more",
+                  t->aft_shoulder.radius);
+        break;
     }
     case OG_KIND_BODY_TUBE: {
         const og_body_tube *b = &c->u.body_tube;
-        if (!b->filled)
-            CHECK_WALL(b->thickness, b->outer_radius, "thickness", "must be between 0 and the radius");
         CHECK(finite_nonneg(b->mount.overhang) || b->mount.overhang < 0, "overhang", "must be finite",
               b->mount.overhang);
         break;
@@ -136,18 +184,8 @@ static og_status check_rules(const og_rocket *design, const og_component *c, og_
               "must enclose an area, a point off the root line (span 0); points", f->point_count);
         break;
     }
-    case OG_KIND_TUBE_FINS:
-        CHECK_WALL(c->u.tube_fins.thickness, c->u.tube_fins.outer_radius, "thickness",
-                   "must be between 0 and the radius");
-        break;
-    case OG_KIND_LAUNCH_LUG:
-        CHECK_WALL(c->u.launch_lug.thickness, c->u.launch_lug.outer_radius, "thickness",
-                   "must be between 0 and the radius");
-        break;
     case OG_KIND_RAIL_BUTTON: {
         const og_rail_button *b = &c->u.rail_button;
-        CHECK(finite_nonneg(b->inner_diameter) && b->inner_diameter <= b->outer_diameter, "innerdiameter",
-              "must be between 0 and the outer diameter", b->inner_diameter);
         CHECK(finite_nonneg(b->base_height) && finite_nonneg(b->flange_height) &&
                   b->base_height + b->flange_height <= b->height,
               "baseheight", "and flangeheight must fit within the height; base", b->base_height);
@@ -160,7 +198,8 @@ static og_status check_rules(const og_rocket *design, const og_component *c, og_
     case OG_KIND_ENGINE_BLOCK: {
         const og_ring *r = &c->u.ring;
         if (r->uses_thickness && !r->outer_auto)
-            CHECK_WALL(r->thickness, r->outer_radius, "thickness", "must be between 0 and the outer radius");
+            CHECK(finite_nonneg(r->thickness) && r->thickness <= r->outer_radius, "thickness",
+                  "must be between 0 and the outer radius", r->thickness);
         else if (r->uses_thickness)
             CHECK(finite_nonneg(r->thickness), "thickness", "must be 0 or more", r->thickness);
         if (!r->uses_thickness && !r->inner_auto && !r->outer_auto)
@@ -168,12 +207,6 @@ static og_status check_rules(const og_rocket *design, const og_component *c, og_
                   "must be between 0 and the outer radius", r->inner_radius);
         else if (!r->uses_thickness)
             CHECK(finite_nonneg(r->inner_radius), "innerradius", "must be 0 or more", r->inner_radius);
-        break;
-    }
-    case OG_KIND_PARACHUTE: {
-        const og_parachute *p = &c->u.parachute;
-        CHECK(finite_nonneg(p->spill_hole_diameter) && p->spill_hole_diameter <= p->diameter,
-              "spillholediameter", "must be between 0 and the canopy diameter", p->spill_hole_diameter);
         break;
     }
     default:
@@ -198,6 +231,7 @@ static og_status out_of_range(const og_rocket *design, const og_component *c, co
 og_status og_component_validate(const og_rocket *design, const og_component *c, og_error *err)
 {
     int i, n, own;
+    og_status st;
     og_error_clear(err);
     if (!c || (unsigned)c->kind - 1u >= (unsigned)OG_KIND_COUNT - 1u)
         return og_error_set(err, OG_ERR_INVALID, "not a component");
@@ -214,7 +248,9 @@ og_status og_component_validate(const og_rocket *design, const og_component *c, 
         if (f && !og_field_in_range(f, c))
             return out_of_range(design, c, f, err);
     }
-    return check_rules(design, c, err);
+    if ((st = check_rules(design, c, err)) != OG_OK)
+        return st;
+    return check_within(design, c, err);
 }
 
 og_status og_rocket_validate(const og_rocket *rocket, og_error *err)
