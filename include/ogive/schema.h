@@ -117,8 +117,8 @@ typedef struct og_field {
 #define OG_FIELD_DIMENSION(f) ((og_dimension)((f)->info & 0x07u))
 #define OG_FIELD_CHOICES(f) ((og_choices)(OG_FIELD_TYPE(f) == OG_FIELD_ENUM ? (f)->aux : 0))
 
-/* Rows of a kind (0 for OG_KIND_NONE, OG_KIND_ROCKET and out of range) and row i of them (NULL
- * outside 0..count-1). */
+/* Rows of a kind (0 for OG_KIND_NONE and out of range; the rocket has only the name and the rows every
+ * component has) and row i of them (NULL outside 0..count-1). */
 OG_EXPORT int og_schema_count(og_kind kind);
 OG_EXPORT const og_field *og_schema_field(og_kind kind, int i);
 /* The first row of a kind for an element, or NULL. */

@@ -164,13 +164,13 @@ int og_schema_tail_count(void)
 int og_schema_count(og_kind kind)
 {
     const kind_schema *k = kind_of(kind);
-    return k && k->rows ? 1 + k->count + shared[k->shared].count + (int)N(tail_rows) : 0;
+    return k ? 1 + k->count + shared[k->shared].count + (int)N(tail_rows) : 0;
 }
 
 const og_field *og_schema_field(og_kind kind, int i)
 {
     const kind_schema *k = kind_of(kind);
-    if (!k || !k->rows || i < 0)
+    if (!k || i < 0)
         return NULL;
     if (i == 0)
         return &head_rows[0];
