@@ -5,7 +5,7 @@
  * TUI's editor and the design fuzzer are all driven by these tables; rules between fields (a wall
  * within its radius, a free-form outline) stay as code in the validation module.
  *
- * The tables are const data (no heap, no stdio): 12 bytes a row (float build), about 230 rows. The
+ * The tables are const data (no heap, no stdio): 12 bytes a row (float build), 185 rows. The
  * labels are in a table of their own (og_schema_label) that a firmware image which never calls it
  * does not link.
  *
@@ -99,7 +99,7 @@ OG_EXPORT const og_range_def *og_range_get(og_range range);
 #define OG_FIELD_ALIAS    0x80u /* a second .ork name of the row before: read always, written only where
                                    the file already has it */
 
-/* One parameter of a kind: 12 bytes in a float build (there are some 230 rows, and the core of a
+/* One parameter of a kind: 12 bytes in a float build (there are 185 rows, and the core of a
  * firmware image holds them all), hence the small fields packed two to a byte; read them with the
  * macros below. */
 typedef struct og_field {
