@@ -2,8 +2,8 @@
  * from the network or a memory bomb. External entities and DTDs (never loaded, never fetched),
  * entity expansion (the billion laughs, the quadratic blow-up), wide stored series, deep nesting, a
  * 100 MB file, ZIP entries that lie about their size, NaN / infinite / huge / negative numbers in
- * every numeric field of every component kind (table-driven from the reader's own field table,
- * src/io/ork-fields.c), names that are not UTF-8. The other ZIP and gzip bombs and 10,000
+ * every numeric field of every component kind (table-driven from the rows the reader itself walks,
+ * the schema's: ogive/schema.h), names that are not UTF-8. The other ZIP and gzip bombs and 10,000
  * components are in test_ork.c. */
 #include <errno.h>
 #include <fcntl.h>
@@ -654,20 +654,19 @@ static void try_value(og_kind kind, const char *element, const char *value, outc
         og_error verr;
         const og_rocket *r = og_ork_rocket(o);
         uint16_t k = og_rocket_find(r, "Victim");
-        int t;
+        int i;
         assert_int_equal(og_rocket_validate(r, &verr), OG_OK);
         assert_int_not_equal(k, OG_NONE);
         /* what was read is a number: no NaN or infinity kept in any real field of the component */
-        for (t = 0; t < 2; t++) {
-            const og_field *f;
-            for (f = og_ork_fields(kind, t); f->element; f++)
-                if (f->type == OG_F_REAL || f->type == OG_F_DEG || f->type == OG_F_AUTO || f->type == OG_F_CD ||
-                    f->type == OG_F_OPT) {
-                    og_real v;
-                    memcpy(&v, (const unsigned char *)&r->components[k] + f->offset, sizeof v);
-                    if (!isfinite((double)v))
-                        fail_msg("%s/%s = '%s': loaded as %g", og_kind_name(kind), f->element, value, (double)v);
-                }
+        for (i = 0; i < og_schema_count(kind); i++) {
+            const og_field *f = og_schema_field(kind, i);
+            if (!(f->info & OG_FIELD_NO_ORK) && (OG_FIELD_TYPE(f) == OG_FIELD_REAL || OG_FIELD_TYPE(f) == OG_FIELD_AUTO ||
+                                                  OG_FIELD_TYPE(f) == OG_FIELD_CD || OG_FIELD_TYPE(f) == OG_FIELD_OPT)) {
+                og_real v;
+                memcpy(&v, (const unsigned char *)&r->components[k] + f->offset, sizeof v);
+                if (!isfinite((double)v))
+                    fail_msg("%s/%s = '%s': loaded as %g", og_kind_name(kind), f->element, value, (double)v);
+            }
         }
         og_ork_free(o);
         out->loaded++;
@@ -677,7 +676,7 @@ static void try_value(og_kind kind, const char *element, const char *value, outc
     free(xml);
 }
 
-/* GIVEN every component kind and every numeric element of its .ork field table (and the common ones:
+/* GIVEN every component kind and every numeric element of its schema's .ork rows (and the common ones:
  * overrides), each set in turn to NaN, Infinity, -Infinity, 1e999 (out of range), -1e999, 1e300,
  * -1e300, -1, 4.9e-324 (the smallest denormal), an empty text and a word; whole-number elements to
  * NaN, 1e300, -1, 2147483648, 1.5 and a word THEN each file is refused with a parse error naming the
@@ -692,21 +691,20 @@ static void test_bad_numbers_every_field(void **state)
     int kind, t, fields = 0;
     (void)state;
     for (kind = OG_KIND_STAGE; kind < OG_KIND_COUNT; kind++)
-        for (t = 0; t < 2; t++) {
-            const og_field *f;
-            for (f = og_ork_fields((og_kind)kind, t); f->element; f++) {
+        for (t = 0; t < og_schema_count((og_kind)kind); t++) {
+            const og_field *f = og_schema_field((og_kind)kind, t);
+            if (!(f->info & OG_FIELD_NO_ORK)) {
                 size_t i;
-                switch (f->type) {
-                case OG_F_REAL:
-                case OG_F_DEG:
-                case OG_F_AUTO:
-                case OG_F_CD:
-                case OG_F_OPT:
+                switch (OG_FIELD_TYPE(f)) {
+                case OG_FIELD_REAL:
+                case OG_FIELD_AUTO:
+                case OG_FIELD_CD:
+                case OG_FIELD_OPT:
                     for (i = 0; i < sizeof reals / sizeof reals[0]; i++)
                         try_value((og_kind)kind, f->element, reals[i], &out);
                     fields++;
                     break;
-                case OG_F_INT:
+                case OG_FIELD_INT:
                     for (i = 0; i < sizeof ints / sizeof ints[0]; i++)
                         try_value((og_kind)kind, f->element, ints[i], &out);
                     fields++;
@@ -722,7 +720,7 @@ static void test_bad_numbers_every_field(void **state)
     assert_true(out.parse > 0 && out.range > 0 && out.loaded > 0);
 }
 
-/* GIVEN the numbers the field table does not hold: the position offset, a material's density (an
+/* GIVEN the numbers no plain .ork row of the schema holds: the position offset, a material's density (an
  * attribute), free-form fin points, the motor mount's ignition delay and overhang, a motor's delay,
  * the tab position, the custom reference length, each set to NaN, Infinity, 1e999, 1e300, -1e300 and
  * -1 THEN refused with a message, or a clean load that validates */
