@@ -64,7 +64,7 @@ typedef struct probe {
     int seen;
 } probe;
 
-static int probe_step(void *user, og_sim *s)
+static int probe_step(void *user, const og_sim *s)
 {
     probe *p = user;
     if (!p->seen && fabs((double)s->time - p->at) < 1e-9) {
@@ -164,10 +164,10 @@ static void world_momentum(const og_sim *s, double L[3])
         L[i] = R[i][0] * lb[0] + R[i][1] * lb[1] + R[i][2] * lb[2];
 }
 
-static int spin_step(void *user, og_sim *s)
+static int spin_step(void *user, const og_sim *s)
 {
     spin *p = user;
-    og_branch *b = &s->branch[0];
+    og_branch *b = &sim.branch[0]; /* the flight this test allocated: it sets the rates by hand */
     if (!p->set && s->time > 3.0) {
         b->omega[0] = 3;
         b->omega[1] = 5;

@@ -79,11 +79,13 @@ static void fire(fc_loop_flight *f, og_sim *sim, fc_loop_firing *firing, int is_
 }
 
 /* The listener's step callback: the sample clock. */
-static int on_step(void *user, og_sim *sim)
+static int on_step(void *user, const og_sim *view)
 {
     fc_loop_flight *f = user;
+    og_sim *sim = &f->sim; /* the listener acts on the flight it allocated (view is the same one) */
     double period = 1.0 / f->options.rate_hz, now = (double)sim->time;
     int taken = 0;
+    (void)view;
     /* sample n is due at n / rate (computed from n, so that no rounding accumulates); a tolerance of
      * a microsecond keeps a step ending exactly on a boundary (in float time too) from missing it */
     while ((double)(f->samples + 1) * period <= now + 1e-6) {
@@ -110,7 +112,7 @@ static int on_step(void *user, og_sim *sim)
     return 0;
 }
 
-static int on_event(void *user, og_sim *sim, const og_sim_event *event)
+static int on_event(void *user, const og_sim *sim, const og_sim_event *event)
 {
     fc_loop_flight *f = user;
     (void)sim;

@@ -65,7 +65,7 @@ static void job_free(job *j)
 }
 
 /* Every step: record it, note the progress, stop when cancelled. */
-static int on_step(void *user, og_sim *sim)
+static int on_step(void *user, const og_sim *sim)
 {
     worker *w = user;
     job *j = w->job;

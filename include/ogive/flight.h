@@ -36,7 +36,7 @@ typedef struct og_recorder {
 } og_recorder;
 
 /* A listener step callback that appends sim->data to the og_recorder given as user. */
-OG_EXPORT int og_recorder_step(void *user, og_sim *sim);
+OG_EXPORT int og_recorder_step(void *user, const og_sim *sim);
 OG_EXPORT void og_recorder_free(og_recorder *rec);
 
 /* Writes the rows as CSV with a header of quantity names and units (OpenRocket's names where they

@@ -166,11 +166,16 @@ typedef struct og_sensors {
 
 struct og_sim;
 
-/* Callbacks; any may be NULL. Returning non-zero from step or event stops the flight. */
+/* Callbacks; any may be NULL. Each sees the flight read-only (a const view: time, branch, data,
+ * summary, ...); to act on it (og_sim_deploy, og_sim_ignite, og_sim_stop ...) a listener calls the
+ * actions on the og_sim it allocated, reached through `user`. Returning non-zero from step or event
+ * stops the flight. step runs after each step is complete; a listener that holds the og_sim may also
+ * change a branch's state by hand there (og_sim_refresh is then not needed: the next step starts from
+ * what it finds). */
 typedef struct og_listener {
     void *user;
-    int (*step)(void *user, struct og_sim *sim);
-    int (*event)(void *user, struct og_sim *sim, const og_sim_event *event);
+    int (*step)(void *user, const struct og_sim *sim);
+    int (*event)(void *user, const struct og_sim *sim, const og_sim_event *event);
     void (*forces)(void *user, const struct og_sim *sim, const og_aero_forces *forces);
 } og_listener;
 
@@ -205,20 +210,15 @@ typedef struct og_branch {
     og_real stiffness;           /* 1/s, how fast drag relaxes the airspeed (3-DOF) */
 } og_branch;
 
-typedef struct og_pending {
-    og_real time;
-    int action;                  /* internal action code */
-    int index;
-} og_pending;
-
+/* The flight state. The caller allocates it (static, stack, inside its own struct) and og_sim_init
+ * fills it. The fields before `internal` are what a caller reads: the flight's time, its branches,
+ * the motors' and recovery devices' state, the last step's data and the summary. They change only
+ * through og_sim_step and the actions below (and a branch's state by hand, see og_listener). */
 typedef struct og_sim {
     const og_model *model;
     const og_launch *launch;
-    og_sim_config config;
-    og_atmosphere atmosphere;
-    og_wind wind;
-    og_rng noise;
-    og_real time;
+    og_sim_config config;        /* as given to og_sim_init, its zeros replaced by the defaults */
+    og_real time;                /* s since the launch */
     og_real dt;                  /* s, the last step */
     int done;
     og_status status;            /* OG_OK, or why the flight failed */
@@ -226,28 +226,39 @@ typedef struct og_sim {
     int attached_lowest;         /* lowest stage still on the main branch */
     uint8_t motor_ignited[OG_MAX_MOUNTS];
     uint8_t motor_burnt[OG_MAX_MOUNTS];
-    og_real motor_ignition_time[OG_MAX_MOUNTS];
+    og_real motor_ignition_time[OG_MAX_MOUNTS]; /* s */
     uint8_t deployed[OG_MAX_RECOVERY];
-    int pending_count;
-    og_pending pending[OG_MAX_PENDING];
-    og_real rod_dir[3];
-    og_real last_burnout;        /* s, of a top-stage motor */
-    og_real max_altitude_seen;
     og_flight_data data;         /* the last completed step */
     og_sim_summary summary;
-    og_real specific_force[3];   /* body frame, the last step */
-    og_real pitch_omega2;        /* (rad/s)^2, the pitch oscillation's natural frequency squared */
-    og_real roll_lambda;         /* 1/s, the roll damping's decay rate */
-    og_real pitch_lambda;        /* 1/s, the pitch and yaw damping's decay rate */
-    int unstable;                /* OG_SIM_UNSTABLE was raised */
-    og_real gravity_surface;     /* m/s^2 at sea level at the launch latitude */
-    og_air_local air;            /* the air to second order about the last step start that needed it */
-    int k1_valid;                /* k1 of the next step is the last record's derivative */
-    int inertia_valid;           /* inertia_cache holds the main branch's masses at inertia_time (1),
-                                    or from then on until an event (2: the motors have settled) */
-    og_real inertia_time;
-    og_real inertia_cache[7];
-    og_real k1_cache[12];
+
+    /* internal: the simulator's own state and caches; no caller reads or writes them */
+    struct og_sim_internal {
+        og_atmosphere atmosphere;
+        og_wind wind;
+        og_rng noise;                /* the sensors' */
+        int pending_count;
+        struct og_sim_pending {
+            og_real time;            /* s */
+            int action;              /* sim.c's action code */
+            int index;               /* motor, recovery or stage index */
+        } pending[OG_MAX_PENDING];   /* actions scheduled after a delay */
+        og_real rod_dir[3];          /* world, unit */
+        og_real last_burnout;        /* s, of a top-stage motor; negative: none yet */
+        og_real max_altitude_seen;   /* m above the launch site */
+        og_real specific_force[3];   /* m/s^2, body frame, the last step */
+        og_real pitch_omega2;        /* (rad/s)^2, the pitch oscillation's natural frequency squared */
+        og_real roll_lambda;         /* 1/s, the roll damping's decay rate */
+        og_real pitch_lambda;        /* 1/s, the pitch and yaw damping's decay rate */
+        int unstable;                /* OG_SIM_UNSTABLE was raised */
+        og_real gravity_surface;     /* m/s^2 at sea level at the launch latitude */
+        og_air_local air;            /* the air to second order about the last step start that needed it */
+        int k1_valid;                /* k1 of the next step is the last record's derivative */
+        int inertia_valid;           /* inertia_cache holds the main branch's masses at inertia_time (1),
+                                        or from then on until an event (2: the motors have settled) */
+        og_real inertia_time;        /* s */
+        og_real inertia_cache[7];    /* mass, cg, inertias, thrust, nozzle area, motor mass (sim.c) */
+        og_real k1_cache[12];        /* velocity, acceleration, rate, angular acceleration */
+    } internal;
 } og_sim;
 
 /* Readies a flight of `model` under `launch`; cfg may be NULL for defaults. */

@@ -166,11 +166,11 @@ enum { ACT_IGNITE = 1, ACT_EJECT, ACT_SEPARATE, ACT_DEPLOY };
 
 static void schedule(og_sim *s, og_num time, int action, int index)
 {
-    if (s->pending_count < OG_MAX_PENDING) {
-        s->pending[s->pending_count].time = (og_real)time;
-        s->pending[s->pending_count].action = action;
-        s->pending[s->pending_count].index = index;
-        s->pending_count++;
+    if (s->internal.pending_count < OG_MAX_PENDING) {
+        s->internal.pending[s->internal.pending_count].time = (og_real)time;
+        s->internal.pending[s->internal.pending_count].action = action;
+        s->internal.pending[s->internal.pending_count].index = index;
+        s->internal.pending_count++;
     }
 }
 
@@ -265,28 +265,28 @@ static void evaluate(og_sim *s, int bi, og_num t, const state *st, deriv *d, og_
     inertia in;
     /* k2 and k3 are at the same time: the masses too; and once the motors have settled (unlit or burnt
      * out: most of a flight) the masses stay as they are until an event */
-    if (bi == 0 && s->inertia_valid &&
-        ((og_num)s->inertia_time == t || (s->inertia_valid == 2 && t >= (og_num)s->inertia_time))) {
-        in.m = (og_num)s->inertia_cache[0];
-        in.cg = (og_num)s->inertia_cache[1];
-        in.il = (og_num)s->inertia_cache[2];
-        in.ir = (og_num)s->inertia_cache[3];
-        in.thrust = (og_num)s->inertia_cache[4];
-        in.nozzle = (og_num)s->inertia_cache[5];
-        in.motor_mass = (og_num)s->inertia_cache[6];
+    if (bi == 0 && s->internal.inertia_valid &&
+        ((og_num)s->internal.inertia_time == t || (s->internal.inertia_valid == 2 && t >= (og_num)s->internal.inertia_time))) {
+        in.m = (og_num)s->internal.inertia_cache[0];
+        in.cg = (og_num)s->internal.inertia_cache[1];
+        in.il = (og_num)s->internal.inertia_cache[2];
+        in.ir = (og_num)s->internal.inertia_cache[3];
+        in.thrust = (og_num)s->internal.inertia_cache[4];
+        in.nozzle = (og_num)s->internal.inertia_cache[5];
+        in.motor_mass = (og_num)s->internal.inertia_cache[6];
     } else {
         int settled = 1;
         in = branch_inertia(s, b, t, &settled);
         if (bi == 0) {
-            s->inertia_cache[0] = (og_real)in.m;
-            s->inertia_cache[1] = (og_real)in.cg;
-            s->inertia_cache[2] = (og_real)in.il;
-            s->inertia_cache[3] = (og_real)in.ir;
-            s->inertia_cache[4] = (og_real)in.thrust;
-            s->inertia_cache[5] = (og_real)in.nozzle;
-            s->inertia_cache[6] = (og_real)in.motor_mass;
-            s->inertia_time = (og_real)t;
-            s->inertia_valid = settled ? 2 : 1;
+            s->internal.inertia_cache[0] = (og_real)in.m;
+            s->internal.inertia_cache[1] = (og_real)in.cg;
+            s->internal.inertia_cache[2] = (og_real)in.il;
+            s->internal.inertia_cache[3] = (og_real)in.ir;
+            s->internal.inertia_cache[4] = (og_real)in.thrust;
+            s->internal.inertia_cache[5] = (og_real)in.nozzle;
+            s->internal.inertia_cache[6] = (og_real)in.motor_mass;
+            s->internal.inertia_time = (og_real)t;
+            s->internal.inertia_valid = settled ? 2 : 1;
         }
     }
     og_air air;
@@ -300,11 +300,11 @@ static void evaluate(og_sim *s, int bi, og_num t, const state *st, deriv *d, og_
 
     {
         og_num h = alt + (og_num)s->launch->altitude;
-        og_atmosphere_local_at(&s->atmosphere, &s->air, (og_real)h, &air);
-        g = (og_num)og_gravity_reduce(s->gravity_surface, (og_real)h);
+        og_atmosphere_local_at(&s->internal.atmosphere, &s->internal.air, (og_real)h, &air);
+        g = (og_num)og_gravity_reduce(s->internal.gravity_surface, (og_real)h);
     }
     gvec = v3(0, 0, -g);
-    og_wind_at(&s->wind, (og_real)t, (og_real)(alt > 0 ? alt : 0), &we, &wn);
+    og_wind_at(&s->internal.wind, (og_real)t, (og_real)(alt > 0 ? alt : 0), &we, &wn);
     wind = v3((og_num)we, (og_num)wn, 0);
     vair = vsub(st->v, wind);
     speed = vlen(vair);
@@ -349,9 +349,9 @@ static void evaluate(og_sim *s, int bi, og_num t, const state *st, deriv *d, og_
             aero_done = 1;
             if (limits) {
                 /* the square of the pitch oscillation's natural frequency, for the step limit */
-                s->pitch_omega2 = (og_real)(q * aref * og_fabs((og_num)af.cn_alpha * ((og_num)af.cp - in.cg)) / in.il);
+                s->internal.pitch_omega2 = (og_real)(q * aref * og_fabs((og_num)af.cn_alpha * ((og_num)af.cp - in.cg)) / in.il);
                 /* and how fast roll damping alone would stop the roll (1/s), from its ratio to the rate */
-                s->roll_lambda = og_fabs(st->w.x) > 1e-6
+                s->internal.roll_lambda = og_fabs(st->w.x) > 1e-6
                                      ? (og_real)(q * aref * dref * og_fabs((og_num)af.cl_damping / st->w.x) / in.ir)
                                      : 0;
                 /* and the pitch and yaw damping's (eqs. 3.59-3.60, quadratic in the rate: its derivative
@@ -360,7 +360,7 @@ static void evaluate(og_sim *s, int bi, og_num t, const state *st, deriv *d, og_
                     og_num wl = og_sqrt((og_num)c.pitch_rate * (og_num)c.pitch_rate +
                                         (og_num)c.yaw_rate * (og_num)c.yaw_rate);
                     og_num damp = og_fabs((og_num)af.pitch_damping) + og_fabs((og_num)af.yaw_damping);
-                    s->pitch_lambda = wl > 1e-6 ? (og_real)(2.0 * q * aref * dref * damp / (wl * in.il)) : 0;
+                    s->internal.pitch_lambda = wl > 1e-6 ? (og_real)(2.0 * q * aref * dref * damp / (wl * in.il)) : 0;
                 }
             }
             /* eq. 3.1-3.3: forces and moments about the CG (written out: x_b = (1, 0, 0), alat = (0, y, z),
@@ -381,7 +381,7 @@ static void evaluate(og_sim *s, int bi, og_num t, const state *st, deriv *d, og_
             vec acc = vadd(vmul(f_world, 1.0 / in.m), gvec);
             if (b->on_rod) {
                 /* along the rod only, never backwards into the pad; no rotation */
-                vec rod = v3((og_num)s->rod_dir[0], (og_num)s->rod_dir[1], (og_num)s->rod_dir[2]);
+                vec rod = v3((og_num)s->internal.rod_dir[0], (og_num)s->internal.rod_dir[1], (og_num)s->internal.rod_dir[2]);
                 og_num along = vdot(acc, rod), vel = vdot(st->v, rod);
                 if (!b->lifted && along <= 0.0 && vel <= 0.0)
                     along = 0.0;
@@ -448,9 +448,9 @@ static void evaluate(og_sim *s, int bi, og_num t, const state *st, deriv *d, og_
         {
             /* the accelerometer: (total acceleration - gravity) in the body frame */
             vec sf = qinv_apply(st->q, vsub(d->a, gvec));
-            s->specific_force[0] = (og_real)sf.x;
-            s->specific_force[1] = (og_real)sf.y;
-            s->specific_force[2] = (og_real)sf.z;
+            s->internal.specific_force[0] = (og_real)sf.x;
+            s->internal.specific_force[1] = (og_real)sf.y;
+            s->internal.specific_force[2] = (og_real)sf.z;
         }
     }
 }
@@ -463,7 +463,7 @@ static void evaluate(og_sim *s, int bi, og_num t, const state *st, deriv *d, og_
 #define AIR_REUSE 15.0
 static void air_prepare(og_sim *s, og_num h)
 {
-    og_atmosphere_local(&s->atmosphere, (og_real)h, (og_real)AIR_REACH, &s->air);
+    og_atmosphere_local(&s->internal.atmosphere, (og_real)h, (og_real)AIR_REACH, &s->internal.air);
 }
 
 static void store_deriv(og_sim *s, const deriv *d)
@@ -471,9 +471,9 @@ static void store_deriv(og_sim *s, const deriv *d)
     const vec *v[4] = { &d->v, &d->a, &d->w, &d->dw };
     int i;
     for (i = 0; i < 4; i++) {
-        s->k1_cache[3 * i] = (og_real)v[i]->x;
-        s->k1_cache[3 * i + 1] = (og_real)v[i]->y;
-        s->k1_cache[3 * i + 2] = (og_real)v[i]->z;
+        s->internal.k1_cache[3 * i] = (og_real)v[i]->x;
+        s->internal.k1_cache[3 * i + 1] = (og_real)v[i]->y;
+        s->internal.k1_cache[3 * i + 2] = (og_real)v[i]->z;
     }
 }
 
@@ -482,7 +482,7 @@ static void load_deriv(const og_sim *s, deriv *d)
     vec *v[4] = { &d->v, &d->a, &d->w, &d->dw };
     int i;
     for (i = 0; i < 4; i++)
-        *v[i] = v3((og_num)s->k1_cache[3 * i], (og_num)s->k1_cache[3 * i + 1], (og_num)s->k1_cache[3 * i + 2]);
+        *v[i] = v3((og_num)s->internal.k1_cache[3 * i], (og_num)s->internal.k1_cache[3 * i + 1], (og_num)s->internal.k1_cache[3 * i + 2]);
 }
 
 /* ==== events ======================================================================================== */
@@ -490,7 +490,7 @@ static void load_deriv(const og_sim *s, deriv *d)
 static void raise(og_sim *s, og_sim_event_type type, int branch, int index, og_sim_event *out, int max, int *n)
 {
     og_sim_event e;
-    s->inertia_valid = 0; /* an event may change what burns or what is attached */
+    s->internal.inertia_valid = 0; /* an event may change what burns or what is attached */
     memset(&e, 0, sizeof e);
     e.type = type;
     e.time = s->time;
@@ -681,22 +681,22 @@ og_status og_sim_init(og_sim *s, const og_model *model, const og_launch *launch,
         s->config.trace->count = 0;
         s->config.trace->next = 0;
     }
-    og_atmosphere_init(&s->atmosphere, launch);
-    og_wind_init(&s->wind, launch, s->config.seed);
-    og_rng_seed(&s->noise, s->config.noise_seed ? s->config.noise_seed : s->config.seed ^ 0x5EED5EEDu);
+    og_atmosphere_init(&s->internal.atmosphere, launch);
+    og_wind_init(&s->internal.wind, launch, s->config.seed);
+    og_rng_seed(&s->internal.noise, s->config.noise_seed ? s->config.noise_seed : s->config.seed ^ 0x5EED5EEDu);
     s->summary.deployment_velocity = (og_real)NAN;
     s->summary.optimum_delay = (og_real)NAN;
     s->summary.rod_velocity = (og_real)NAN;
     s->attached_lowest = model->stage_count - 1;
-    s->last_burnout = (og_real)-1;
+    s->internal.last_burnout = (og_real)-1;
 
     /* the launch rod: leaning rod_angle from vertical towards rod_direction (clockwise from north), or
      * into the wind, that is towards where it comes from */
     dir = (og_num)(launch->into_wind ? launch->wind_direction : launch->rod_direction);
     ang = (og_num)launch->rod_angle;
-    s->rod_dir[0] = (og_real)(og_sin(ang) * og_sin(dir));
-    s->rod_dir[1] = (og_real)(og_sin(ang) * og_cos(dir));
-    s->rod_dir[2] = (og_real)og_cos(ang);
+    s->internal.rod_dir[0] = (og_real)(og_sin(ang) * og_sin(dir));
+    s->internal.rod_dir[1] = (og_real)(og_sin(ang) * og_cos(dir));
+    s->internal.rod_dir[2] = (og_real)og_cos(ang);
     b = &s->branch[0];
     b->active = 1;
     b->first_stage = 0;
@@ -705,7 +705,7 @@ og_status og_sim_init(og_sim *s, const og_model *model, const og_launch *launch,
     b->six_dof = 1;
     {
         /* body x along the rod: the rotation taking (1,0,0) onto rod_dir */
-        vec from = v3(1, 0, 0), to = v3((og_num)s->rod_dir[0], (og_num)s->rod_dir[1], (og_num)s->rod_dir[2]);
+        vec from = v3(1, 0, 0), to = v3((og_num)s->internal.rod_dir[0], (og_num)s->internal.rod_dir[1], (og_num)s->internal.rod_dir[2]);
         vec axis = vcross(from, to);
         og_num c = vdot(from, to), sn = vlen(axis);
         quat q = qrot(sn > 1e-12 ? vmul(axis, og_atan2(sn, c) / sn) : v3(0, 0, 0));
@@ -715,7 +715,7 @@ og_status og_sim_init(og_sim *s, const og_model *model, const og_launch *launch,
         b->quat[3] = (og_real)q.z;
     }
     s->dt = launch->time_step;
-    s->gravity_surface = og_gravity(launch->latitude, 0);
+    s->internal.gravity_surface = og_gravity(launch->latitude, 0);
     air_prepare(s, (og_num)launch->altitude);
     og_sim_refresh(s);
     return OG_OK;
@@ -727,9 +727,9 @@ void og_sim_refresh(og_sim *s)
     deriv d;
     if (!s || !s->branch[0].active)
         return;
-    s->k1_valid = 0;
-    s->inertia_valid = 0; /* the state, the time or the wind may have been changed by hand */
-    s->wind.last_valid = 0;
+    s->internal.k1_valid = 0;
+    s->internal.inertia_valid = 0; /* the state, the time or the wind may have been changed by hand */
+    s->internal.wind.last_valid = 0;
     st = load_state(&s->branch[0]);
     air_prepare(s, st.p.z + (og_num)s->launch->altitude); /* the atmosphere may have been changed too */
     evaluate(s, 0, (og_num)s->time, &st, &d, &s->data, 1);
@@ -742,9 +742,9 @@ static og_num next_scheduled(const og_sim *s)
 {
     og_num t = OG_NUM_HUGE;
     int i;
-    for (i = 0; i < s->pending_count; i++)
-        if ((og_num)s->pending[i].time < t)
-            t = (og_num)s->pending[i].time;
+    for (i = 0; i < s->internal.pending_count; i++)
+        if ((og_num)s->internal.pending[i].time < t)
+            t = (og_num)s->internal.pending[i].time;
     for (i = 0; i < s->model->motor_count; i++)
         if (s->motor_ignited[i] && !s->motor_burnt[i]) {
             const og_motor *mo = s->model->motors[i].motor;
@@ -803,12 +803,12 @@ static og_num choose_step(og_sim *s, const state *st, const deriv *d)
      * tumbling (an unstable design whose only mass is its motor) has its pitch rate explode in one
      * step. */
     if (b->six_dof && !b->on_rod) {
-        if (s->pitch_omega2 > 0 && 2.0 / og_sqrt((og_num)s->pitch_omega2) < dt)
-            dt = 2.0 / og_sqrt((og_num)s->pitch_omega2);
-        if (s->roll_lambda > 0 && 2.0 / (og_num)s->roll_lambda < dt)
-            dt = 2.0 / (og_num)s->roll_lambda;
-        if (s->pitch_lambda > 0 && 2.0 / (og_num)s->pitch_lambda < dt)
-            dt = 2.0 / (og_num)s->pitch_lambda;
+        if (s->internal.pitch_omega2 > 0 && 2.0 / og_sqrt((og_num)s->internal.pitch_omega2) < dt)
+            dt = 2.0 / og_sqrt((og_num)s->internal.pitch_omega2);
+        if (s->internal.roll_lambda > 0 && 2.0 / (og_num)s->internal.roll_lambda < dt)
+            dt = 2.0 / (og_num)s->internal.roll_lambda;
+        if (s->internal.pitch_lambda > 0 && 2.0 / (og_num)s->internal.pitch_lambda < dt)
+            dt = 2.0 / (og_num)s->internal.pitch_lambda;
     }
     return dt;
 }
@@ -910,14 +910,14 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
     st0 = load_state(b0);
     {
         og_num h = st0.p.z + (og_num)s->launch->altitude;
-        if (!(og_fabs(h - (og_num)s->air.altitude) <= AIR_REUSE && h >= (og_num)s->air.lo && h <= (og_num)s->air.hi))
+        if (!(og_fabs(h - (og_num)s->internal.air.altitude) <= AIR_REUSE && h >= (og_num)s->internal.air.lo && h <= (og_num)s->internal.air.hi))
             air_prepare(s, h);
     }
-    if (s->k1_valid && s->summary.steps > 0)
+    if (s->internal.k1_valid && s->summary.steps > 0)
         load_deriv(s, &k1);
     else
         evaluate(s, 0, t, &st0, &k1, NULL, 1);
-    s->k1_valid = 0;
+    s->internal.k1_valid = 0;
     dt = choose_step(s, &st0, &k1);
     tnext = next_scheduled(s);
     if (tnext > t + 1e-9 && tnext < t + dt)
@@ -947,7 +947,7 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
             return OG_ERR_STATE;
         }
         if (b->on_rod) {
-            vec rod = v3((og_num)s->rod_dir[0], (og_num)s->rod_dir[1], (og_num)s->rod_dir[2]);
+            vec rod = v3((og_num)s->internal.rod_dir[0], (og_num)s->internal.rod_dir[1], (og_num)s->internal.rod_dir[2]);
             if (vdot(s1.v, rod) > 0.0 && !b->lifted) {
                 b->lifted = 1;
                 raise(s, OG_SIM_LIFTOFF, bi, -1, out, max, &n);
@@ -970,18 +970,18 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
             if (z_ap < s1.p.z)
                 z_ap = s1.p.z;
             b->descending = 1;
-            s->summary.apogee = (og_real)(z_ap > (og_num)s->max_altitude_seen ? z_ap : (og_num)s->max_altitude_seen);
+            s->summary.apogee = (og_real)(z_ap > (og_num)s->internal.max_altitude_seen ? z_ap : (og_num)s->internal.max_altitude_seen);
             s->summary.apogee_time = (og_real)t_ap;
             store_state(b, &s1);
             s->time = (og_real)(t + dt);
             raise(s, OG_SIM_APOGEE, 0, -1, out, max, &n);
-            if (s->last_burnout >= 0)
-                s->summary.optimum_delay = (og_real)(t_ap - (og_num)s->last_burnout);
+            if (s->internal.last_burnout >= 0)
+                s->summary.optimum_delay = (og_real)(t_ap - (og_num)s->internal.last_burnout);
             deploy_on(s, OG_EVENT_APOGEE, -1, out, max, &n);
             s1 = load_state(b);
         }
-        if (bi == 0 && s1.p.z > (og_num)s->max_altitude_seen)
-            s->max_altitude_seen = (og_real)s1.p.z;
+        if (bi == 0 && s1.p.z > (og_num)s->internal.max_altitude_seen)
+            s->internal.max_altitude_seen = (og_real)s1.p.z;
         /* deployment at an altitude on the way down */
         if (b->descending || (bi > 0 && s1.v.z < 0)) {
             int r;
@@ -1014,7 +1014,7 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
                 /* the speed through the air at impact, as OpenRocket reports it (under a parachute,
                  * drifting with the wind, that is the descent rate) */
                 og_real we = 0, wn = 0;
-                og_wind_at(&s->wind, (og_real)th, 0, &we, &wn);
+                og_wind_at(&s->internal.wind, (og_real)th, 0, &we, &wn);
                 s->summary.ground_hit_velocity = (og_real)vlen(vsub(vh, v3((og_num)we, (og_num)wn, 0)));
                 s->summary.flight_time = (og_real)th;
                 s->summary.landing_east = (og_real)s1.p.x;
@@ -1040,20 +1040,20 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
             s->motor_burnt[i] = 1;
             raise(s, OG_SIM_BURNOUT, branch_of_stage(s, stage) < 0 ? 0 : branch_of_stage(s, stage), i, out, max, &n);
             if (stage == 0)
-                s->last_burnout = s->time;
+                s->internal.last_burnout = s->time;
             if (m->motors[i].ejection_delay >= 0)
                 schedule(s, (og_num)s->time + (og_num)m->motors[i].ejection_delay, ACT_EJECT, i);
             ignite_on(s, OG_EVENT_BURNOUT, stage, out, max, &n);
             separate_on(s, OG_EVENT_BURNOUT, stage, out, max, &n);
         }
     }
-    for (i = 0; i < s->pending_count;) {
-        og_pending p = s->pending[i];
+    for (i = 0; i < s->internal.pending_count;) {
+        struct og_sim_pending p = s->internal.pending[i];
         if ((og_num)p.time > (og_num)s->time + 1e-9) {
             i++;
             continue;
         }
-        s->pending[i] = s->pending[--s->pending_count];
+        s->internal.pending[i] = s->internal.pending[--s->internal.pending_count];
         switch (p.action) {
         case ACT_IGNITE: ignite(s, p.index, out, max, &n); break;
         case ACT_EJECT: eject(s, p.index, out, max, &n); break;
@@ -1078,7 +1078,7 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
         }
         /* nothing changes the state before the next step starts (but a listener might): its k1 */
         store_deriv(s, &kn);
-        s->k1_valid = 1;
+        s->internal.k1_valid = 1;
         if (s->data.total_velocity > s->summary.max_velocity)
             s->summary.max_velocity = s->data.total_velocity;
         /* OpenRocket's maximum is that of the free flight: the opening shock of a deployment is not in it */
@@ -1089,13 +1089,13 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
         record(s);
     }
     /* a rocket flying backwards under thrust, off the rod: say so once (the flight goes on) */
-    if (!s->unstable && s->branch[0].active && s->branch[0].six_dof && !s->branch[0].on_rod &&
+    if (!s->internal.unstable && s->branch[0].active && s->branch[0].six_dof && !s->branch[0].on_rod &&
         s->data.thrust > 0 && s->data.aoa > (og_real)(PI / 2)) {
-        s->unstable = 1;
+        s->internal.unstable = 1;
         raise(s, OG_SIM_UNSTABLE, 0, -1, out, max, &n);
     }
     if (s->config.listener.step) {
-        s->k1_valid = 0; /* the listener may change the state */
+        s->internal.k1_valid = 0; /* the listener may change the state */
         if (s->config.listener.step(s->config.listener.user, s))
             s->done = 1;
     }
@@ -1104,7 +1104,7 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
     {
         int any = 0;
         /* still on the pad with nothing burning and nothing to come: nothing will ever happen */
-        if (!s->branch[0].lifted && !s->pending_count) {
+        if (!s->branch[0].lifted && !s->internal.pending_count) {
             int burning = 0;
             for (i = 0; i < m->motor_count; i++)
                 burning |= s->motor_ignited[i] && !s->motor_burnt[i];
@@ -1148,7 +1148,7 @@ og_status og_sim_deploy(og_sim *s, int r)
         return OG_ERR_RANGE;
     if (s->deployed[r] || branch_of_stage(s, s->model->recovery[r].stage) < 0)
         return OG_ERR_STATE; /* deployed already, or its stage no longer flies */
-    s->k1_valid = 0;
+    s->internal.k1_valid = 0;
     deploy(s, r, NULL, 0, &n);
     return OG_OK;
 }
@@ -1160,7 +1160,7 @@ og_status og_sim_ignite(og_sim *s, int i)
         return OG_ERR_RANGE;
     if (s->motor_ignited[i])
         return OG_ERR_STATE;
-    s->k1_valid = 0;
+    s->internal.k1_valid = 0;
     ignite(s, i, NULL, 0, &n);
     return OG_OK;
 }
@@ -1189,14 +1189,14 @@ void og_sim_sensors(og_sim *s, og_sensors *o)
 {
     const og_branch *b = &s->branch[0];
     og_air air;
-    og_atmosphere_at(&s->atmosphere, (og_real)((og_num)b->pos[2] + (og_num)s->launch->altitude), &air);
+    og_atmosphere_at(&s->internal.atmosphere, (og_real)((og_num)b->pos[2] + (og_num)s->launch->altitude), &air);
     o->time = s->time;
-    o->pressure = (og_real)((og_num)air.pressure + (og_num)s->config.pressure_noise * (og_num)og_rng_gaussian(&s->noise));
+    o->pressure = (og_real)((og_num)air.pressure + (og_num)s->config.pressure_noise * (og_num)og_rng_gaussian(&s->internal.noise));
     o->temperature = air.temperature;
-    o->accel[0] = (og_real)((og_num)s->specific_force[0] + (og_num)s->config.accel_noise * (og_num)og_rng_gaussian(&s->noise));
-    o->accel[1] = (og_real)((og_num)s->specific_force[1] + (og_num)s->config.accel_noise * (og_num)og_rng_gaussian(&s->noise));
-    o->accel[2] = (og_real)((og_num)s->specific_force[2] + (og_num)s->config.accel_noise * (og_num)og_rng_gaussian(&s->noise));
-    o->gyro[0] = (og_real)((og_num)b->omega[0] + (og_num)s->config.gyro_noise * (og_num)og_rng_gaussian(&s->noise));
-    o->gyro[1] = (og_real)((og_num)b->omega[1] + (og_num)s->config.gyro_noise * (og_num)og_rng_gaussian(&s->noise));
-    o->gyro[2] = (og_real)((og_num)b->omega[2] + (og_num)s->config.gyro_noise * (og_num)og_rng_gaussian(&s->noise));
+    o->accel[0] = (og_real)((og_num)s->internal.specific_force[0] + (og_num)s->config.accel_noise * (og_num)og_rng_gaussian(&s->internal.noise));
+    o->accel[1] = (og_real)((og_num)s->internal.specific_force[1] + (og_num)s->config.accel_noise * (og_num)og_rng_gaussian(&s->internal.noise));
+    o->accel[2] = (og_real)((og_num)s->internal.specific_force[2] + (og_num)s->config.accel_noise * (og_num)og_rng_gaussian(&s->internal.noise));
+    o->gyro[0] = (og_real)((og_num)b->omega[0] + (og_num)s->config.gyro_noise * (og_num)og_rng_gaussian(&s->internal.noise));
+    o->gyro[1] = (og_real)((og_num)b->omega[1] + (og_num)s->config.gyro_noise * (og_num)og_rng_gaussian(&s->internal.noise));
+    o->gyro[2] = (og_real)((og_num)b->omega[2] + (og_num)s->config.gyro_noise * (og_num)og_rng_gaussian(&s->internal.noise));
 }

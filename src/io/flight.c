@@ -59,7 +59,7 @@ og_status og_ork_sim_model(og_ork *ork, int sim, const og_motordb *db, og_model 
     return og_model_compile(model, og_ork_rocket(ork), s->config, motors, err);
 }
 
-int og_recorder_step(void *user, og_sim *sim)
+int og_recorder_step(void *user, const og_sim *sim)
 {
     og_recorder *rec = user;
     if (rec->failed)
