@@ -38,28 +38,33 @@ OG_EXPORT void og_atmosphere_init(og_atmosphere *atm, const og_launch *launch);
 /* Conditions at `altitude` m above sea level (clamped to the model's range, -2 km .. 86 km). */
 OG_EXPORT void og_atmosphere_at(const og_atmosphere *atm, og_real altitude, og_air *air);
 
-/* The air near one altitude to second order, for many evaluations close together (a flight's steps):
- * og_atmosphere_local fills it at `altitude`, reaching `reach` m up and down within the layer;
- * og_atmosphere_local_at gives the air at an altitude from it within that reach (the third-order terms
- * left out are below 4e-9 of each quantity at 40 m), and og_atmosphere_at's outside it. */
+/* Internal: the air near one altitude to second order, for og_sim's cache (its functions are the
+ * core's own, in src/core/atmosphere-priv.h). Declared here only because og_sim holds one. */
 typedef struct og_air_local {
-    og_air at;                    /* at `altitude` */
-    og_air slope;                 /* first derivatives, per m */
-    og_air curvature;             /* second derivatives, per m^2 */
-    og_real altitude;             /* m above sea level */
-    og_real lo, hi;               /* m, the reach */
+    og_air at;                          /* at `altitude` */
+    struct {
+        og_real temperature;            /* K/m */
+        og_real pressure;               /* Pa/m */
+        og_real density;                /* kg/m^4 */
+        og_real speed_of_sound;         /* 1/s (m/s per m) */
+        og_real dynamic_viscosity;      /* Pa s/m */
+        og_real kinematic_viscosity;    /* m/s (m^2/s per m) */
+    } slope;                            /* first derivatives in altitude */
+    struct {
+        og_real pressure;               /* Pa/m^2 */
+        og_real density;                /* kg/m^5 */
+        og_real speed_of_sound;         /* 1/(m s) */
+        og_real dynamic_viscosity;      /* Pa s/m^2 */
+        og_real kinematic_viscosity;    /* 1/s */
+    } curvature;                        /* second derivatives (the temperature's is 0 in a layer) */
+    og_real altitude;                   /* m above sea level */
+    og_real lo, hi;                     /* m above sea level, the reach */
 } og_air_local;
-
-OG_EXPORT void og_atmosphere_local(const og_atmosphere *atm, og_real altitude, og_real reach, og_air_local *local);
-OG_EXPORT void og_atmosphere_local_at(const og_atmosphere *atm, const og_air_local *local, og_real altitude,
-                                      og_air *air);
 
 /* Gravitational acceleration, m/s^2, at a geodetic latitude (rad) and altitude above sea level (m):
  * the WGS84 normal gravity (Somigliana's formula) reduced with the inverse square of the distance
  * from the Earth's centre. */
 OG_EXPORT og_real og_gravity(og_real latitude, og_real altitude);
-/* The same from the value at sea level: surface * (R / (R + altitude))^2. */
-OG_EXPORT og_real og_gravity_reduce(og_real surface, og_real altitude);
 
 #ifdef __cplusplus
 }

@@ -1,7 +1,7 @@
 /* International Standard Atmosphere (Table 4.1), extended to base conditions at the launch site. */
 #include "num-priv.h"
 #include <math.h>
-#include "ogive/atmosphere.h"
+#include "atmosphere-priv.h"
 
 #define G0 9.80665          /* m/s^2, the standard gravity of the ISA's geopotential heights */
 #define M_AIR 0.0289644     /* kg/mol */
@@ -104,7 +104,7 @@ void og_atmosphere_at(const og_atmosphere *a, og_real altitude, og_air *air)
 void og_atmosphere_local(const og_atmosphere *a, og_real altitude, og_real reach, og_air_local *local)
 {
     og_num h = (og_num)altitude, t, rho, lapse, c, k, kp, mu_rel, mu_rel_p, nu_rel, lo, hi;
-    og_air *at = &local->at, *d1 = &local->slope, *d2 = &local->curvature;
+    og_air *at = &local->at;
     int i = layer_of(a, h);
     og_atmosphere_at(a, altitude, at);
     lapse = h < -2000.0 || h > 86000.0 ? 0.0 : (og_num)a->lapse_rate[i];
@@ -116,18 +116,17 @@ void og_atmosphere_local(const og_atmosphere *a, og_real altitude, og_real reach
     mu_rel = lapse * (1.5 / t - 1.0 / (t + SUTHERLAND_S));                                           /* dmu/dh / mu */
     mu_rel_p = lapse * lapse * (-1.5 / (t * t) + 1.0 / ((t + SUTHERLAND_S) * (t + SUTHERLAND_S))); /* its derivative */
     nu_rel = mu_rel - k;
-    d1->temperature = (og_real)lapse;
-    d1->pressure = (og_real)(-rho * G0);
-    d1->density = (og_real)(rho * k);
-    d1->speed_of_sound = (og_real)((og_num)at->speed_of_sound * lapse / (2.0 * t));
-    d1->dynamic_viscosity = (og_real)((og_num)at->dynamic_viscosity * mu_rel);
-    d1->kinematic_viscosity = (og_real)((og_num)at->kinematic_viscosity * nu_rel);
-    d2->temperature = 0;
-    d2->pressure = (og_real)(-G0 * rho * k);
-    d2->density = (og_real)(rho * (k * k + kp));
-    d2->speed_of_sound = (og_real)(-(og_num)at->speed_of_sound * lapse * lapse / (4.0 * t * t));
-    d2->dynamic_viscosity = (og_real)((og_num)at->dynamic_viscosity * (mu_rel * mu_rel + mu_rel_p));
-    d2->kinematic_viscosity = (og_real)((og_num)at->kinematic_viscosity * (nu_rel * nu_rel + mu_rel_p - kp));
+    local->slope.temperature = (og_real)lapse;
+    local->slope.pressure = (og_real)(-rho * G0);
+    local->slope.density = (og_real)(rho * k);
+    local->slope.speed_of_sound = (og_real)((og_num)at->speed_of_sound * lapse / (2.0 * t));
+    local->slope.dynamic_viscosity = (og_real)((og_num)at->dynamic_viscosity * mu_rel);
+    local->slope.kinematic_viscosity = (og_real)((og_num)at->kinematic_viscosity * nu_rel);
+    local->curvature.pressure = (og_real)(-G0 * rho * k);
+    local->curvature.density = (og_real)(rho * (k * k + kp));
+    local->curvature.speed_of_sound = (og_real)(-(og_num)at->speed_of_sound * lapse * lapse / (4.0 * t * t));
+    local->curvature.dynamic_viscosity = (og_real)((og_num)at->dynamic_viscosity * (mu_rel * mu_rel + mu_rel_p));
+    local->curvature.kinematic_viscosity = (og_real)((og_num)at->kinematic_viscosity * (nu_rel * nu_rel + mu_rel_p - kp));
     lo = h - (og_num)reach;
     hi = h + (og_num)reach;
     if (h >= -2000.0 && h <= 86000.0) { /* within the layer (outside the model's range the air is constant) */

@@ -4,6 +4,7 @@
 #include <math.h>
 #include <string.h>
 #include "ogive/sim.h"
+#include "atmosphere-priv.h"
 
 #define PI 3.14159265358979323846
 #define DEG (PI / 180.0)
