@@ -274,6 +274,23 @@ static void test_repeatable(void **state)
     assert_true(fabs((double)a.landing_east) > 1.0); /* the wind carried it */
 }
 
+/* GIVEN the example design WHEN it compiles from the caller's layout (og_model_compile_with_layout)
+ * THEN the model is byte for byte the one og_model_compile makes with its own; no layout is refused */
+static void test_compile_with_layout(void **state)
+{
+    static og_layout layout;
+    static og_model other;
+    og_error err;
+    const og_motor *motors[1] = { &motor };
+    (void)state;
+    make_motor(6.0, 1.5, 0.012, 0.024);
+    compile(3.0);
+    assert_int_equal(og_layout_compute(&rocket, &layout, &err), OG_OK);
+    assert_int_equal(og_model_compile_with_layout(&other, &rocket, &layout, model.config, motors, &err), OG_OK);
+    assert_memory_equal(&model, &other, sizeof model);
+    assert_int_equal(og_model_compile_with_layout(&other, &rocket, NULL, model.config, motors, &err), OG_ERR_INVALID);
+}
+
 /* GIVEN a normal flight THEN the events come in order: launch, ignition, liftoff, rod cleared,
  * burnout, apogee, ejection 3 s after burnout, deployment, ground hit, end */
 static void test_event_order(void **state)
@@ -793,6 +810,7 @@ int main(void)
         cmocka_unit_test(test_tumbling),
         cmocka_unit_test(test_terminal_velocity),
         cmocka_unit_test(test_repeatable),
+        cmocka_unit_test(test_compile_with_layout),
         cmocka_unit_test(test_event_order),
         cmocka_unit_test(test_unstable),
         cmocka_unit_test(test_no_ignition),

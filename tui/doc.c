@@ -381,6 +381,7 @@ void og_tui_new_id(char *buf, size_t size)
 
 /* Scratch space of the figures: heap, the structs are large. */
 typedef struct figure_work {
+    og_layout layout;
     og_model model;
     og_sim sim;
     og_mass_table mass;
@@ -425,14 +426,15 @@ void og_tui_refresh_figures(og_tui *t)
         }
     } else
         config = -1;
-    if (og_model_compile(&w->model, r, config, f->motors, &err) != OG_OK) {
+    if (og_layout_compute(r, &w->layout, &err) != OG_OK ||
+        og_model_compile_with_layout(&w->model, r, &w->layout, config, f->motors, &err) != OG_OK) {
         snprintf(f->error, sizeof f->error, "%s", err.message);
         free(w);
         return;
     }
     aero = &w->model.aero[w->model.stage_count - 1];
     if (f->layout)
-        *f->layout = w->model.layout;
+        *f->layout = w->layout;
     {
         int i;
         for (i = 0; i < w->model.motor_count && i < OG_MAX_MOUNTS; i++) {
@@ -444,8 +446,8 @@ void og_tui_refresh_figures(og_tui *t)
         }
         f->motor_count = i;
     }
-    f->length = (double)w->model.layout.length;
-    f->diameter = 2.0 * (double)w->model.layout.max_radius;
+    f->length = (double)w->layout.length;
+    f->diameter = 2.0 * (double)w->layout.max_radius;
     f->reference_length = (double)aero->reference_length;
     og_launch_defaults(&launch);
     if (og_sim_init(&w->sim, &w->model, &launch, NULL, &err) == OG_OK) {
@@ -454,7 +456,7 @@ void og_tui_refresh_figures(og_tui *t)
         f->with_motors = config >= 0 && w->model.motor_count > 0;
     } else {
         /* the model keeps only its stages' masses: the whole rocket's, its overrides applied */
-        if (og_mass_compute(r, &w->model.layout, &w->mass, &err) == OG_OK) {
+        if (og_mass_compute(r, &w->layout, &w->mass, &err) == OG_OK) {
             f->mass = (double)w->mass.subtree[OG_ROOT].mass;
             f->cg = (double)w->mass.subtree[OG_ROOT].cg;
         }

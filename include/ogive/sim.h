@@ -52,7 +52,6 @@ typedef struct og_model {
     int config;                /* index into rocket->configs, -1 for none */
     int stage_count;
     uint16_t stages[OG_MAX_STAGES];
-    og_layout layout;          /* the design's (the model compiles from it; the flight does not read it) */
     og_mass_props stage_mass[OG_MAX_STAGES];  /* each stage without motors (og_mass_subtrees) */
     og_real stage_top[OG_MAX_STAGES];          /* m, fore end of each stage from the nose tip */
     og_real stage_length[OG_MAX_STAGES];
@@ -75,12 +74,21 @@ typedef struct og_model {
 
 /* Compiles `rocket` with configuration `config` (-1: none). motors[i] is the motor for
  * rocket->configs[config].slots[i] (NULL: none in that mount). Everything geometric is computed here:
- * layout, stage masses, the aerodynamic model of each stack of stages, motor positions, recovery drag
- * areas. The component mass table is not kept (og_mass_compute on `layout` gives it).
+ * stage masses, the aerodynamic model of each stack of stages, motor positions, recovery drag areas.
+ * The design's layout is computed on the stack (sizeof(og_layout): 2.7 KB in the float build with the
+ * default limits) and not kept; neither is the component mass table (og_layout_compute, then
+ * og_mass_compute, give both to a caller that wants them).
  * A design og_rocket_validate refuses is refused with its error; so is a stage with no mass once its
  * motors burn out (OG_ERR_RANGE, err.component the stage). */
 OG_EXPORT OG_CHECK_RESULT og_status og_model_compile(og_model *model, const og_rocket *rocket, int config,
                                                      const og_motor *const *motors, og_error *err);
+
+/* The same from the caller's `layout` (og_layout_compute on the same design), for a caller that has
+ * one already or keeps its stack small (a flight computer: the layout's memory is free again once
+ * this returns). */
+OG_EXPORT OG_CHECK_RESULT og_status og_model_compile_with_layout(og_model *model, const og_rocket *rocket,
+                                                                 const og_layout *layout, int config,
+                                                                 const og_motor *const *motors, og_error *err);
 
 /* ==== events ======================================================================================== */
 

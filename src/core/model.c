@@ -46,7 +46,7 @@ static og_num streamer_drag_area(const og_component *c)
  * its planform, section 3.2.3) and its fins as flat plates across the flow (CD 1.28 for a plate),
  * averaged over the tumble (a factor 1/2 for the fins' varying exposure). OpenRocket's documentation
  * gives no figure for tumbling: this is our estimate, used only for spent stages with no recovery. */
-static og_num tumble_area(const og_model *m, int stage)
+static og_num tumble_area(const og_model *m, const og_layout *layout, int stage)
 {
     const og_rocket *r = m->rocket;
     uint16_t k;
@@ -56,7 +56,7 @@ static og_num tumble_area(const og_model *m, int stage)
         if (stage_index(m, k) != stage)
             continue;
         if (c->kind == OG_KIND_BODY_TUBE || c->kind == OG_KIND_NOSE_CONE || c->kind == OG_KIND_TRANSITION) {
-            const og_placement *p = &m->layout.at[k];
+            const og_placement *p = &layout->at[k];
             a += 1.1 * (og_num)(p->fore_radius + p->aft_radius) * (og_num)p->length;
         } else if (c->kind == OG_KIND_TRAPEZOID_FINS || c->kind == OG_KIND_ELLIPTICAL_FINS ||
                    c->kind == OG_KIND_FREEFORM_FINS) {
@@ -68,16 +68,16 @@ static og_num tumble_area(const og_model *m, int stage)
     return a;
 }
 
-og_status og_model_compile(og_model *m, const og_rocket *rocket, int config, const og_motor *const *motors,
-                           og_error *err)
+og_status og_model_compile_with_layout(og_model *m, const og_rocket *rocket, const og_layout *layout, int config,
+                                       const og_motor *const *motors, og_error *err)
 {
     og_status st;
     int i;
     uint16_t k;
 
     og_error_clear(err);
-    if (!m || !rocket)
-        return og_error_set(err, OG_ERR_INVALID, "no model or no design given");
+    if (!m || !rocket || !layout)
+        return og_error_set(err, OG_ERR_INVALID, "no model, design or layout given");
     memset(m, 0, sizeof *m);
     m->rocket = rocket;
     m->config = config;
@@ -87,21 +87,19 @@ og_status og_model_compile(og_model *m, const og_rocket *rocket, int config, con
         return og_error_set(err, OG_ERR_RANGE, "configuration %d does not exist (the design has %d)", config,
                             rocket->config_count);
     m->stage_count = og_rocket_stages(rocket, m->stages, OG_MAX_STAGES);
-    if ((st = og_layout_compute(rocket, &m->layout, err)) != OG_OK)
+    if ((st = og_mass_subtrees(rocket, layout, m->stages, m->stage_count, m->stage_mass, err)) != OG_OK)
         return st;
-    if ((st = og_mass_subtrees(rocket, &m->layout, m->stages, m->stage_count, m->stage_mass, err)) != OG_OK)
-        return st;
-    if ((st = og_aero_compile_stacks(m->aero, &m->aero_parts, rocket, &m->layout, err)) != OG_OK)
+    if ((st = og_aero_compile_stacks(m->aero, &m->aero_parts, rocket, layout, err)) != OG_OK)
         return st;
     for (i = 0; i < m->stage_count; i++) {
         const og_component *s = &rocket->components[m->stages[i]];
         const og_config_event *ev = config_event(rocket, config, m->stages[i]);
         int q;
-        m->stage_top[i] = m->layout.at[m->stages[i]].x;
-        m->stage_length[i] = m->layout.at[m->stages[i]].length;
+        m->stage_top[i] = layout->at[m->stages[i]].x;
+        m->stage_length[i] = layout->at[m->stages[i]].length;
         m->separation_event[i] = ev ? ev->event : s->u.stage.separation_event;
         m->separation_delay[i] = ev ? ev->delay : s->u.stage.separation_delay;
-        m->tumble_drag_area[i] = (og_real)tumble_area(m, i);
+        m->tumble_drag_area[i] = (og_real)tumble_area(m, layout, i);
         for (q = 0; q < m->aero[i].fin_count; q++)
             if (m->aero_parts.fins[q].count <= 2)
                 m->needs_theta[i] = 1;
@@ -150,12 +148,12 @@ og_status og_model_compile(og_model *m, const og_rocket *rocket, int config, con
             if (mo->copies < 1)
                 mo->copies = 1;
             /* the motor's aft end is the mount's aft end plus the overhang */
-            mo->x = m->layout.at[sl->mount].x + m->layout.at[sl->mount].length + mm->overhang - motor->length;
+            mo->x = layout->at[sl->mount].x + layout->at[sl->mount].length + mm->overhang - motor->length;
             {
                 og_num r2 = 0.0, pitch = 0.0;
                 int c;
                 if (mount->kind == OG_KIND_INNER_TUBE)
-                    pitch = 2.0 * (og_num)m->layout.at[sl->mount].outer_radius * (og_num)mount->u.ring.cluster_scale;
+                    pitch = 2.0 * (og_num)layout->at[sl->mount].outer_radius * (og_num)mount->u.ring.cluster_scale;
                 for (c = 0; c < mo->copies; c++) {
                     og_real y = 0, z = 0;
                     og_num py, pz;
@@ -236,4 +234,21 @@ og_status og_model_compile(og_model *m, const og_rocket *rocket, int config, con
         }
     }
     return OG_OK;
+}
+
+og_status og_model_compile(og_model *m, const og_rocket *rocket, int config, const og_motor *const *motors,
+                           og_error *err)
+{
+    og_layout layout;
+    og_status st;
+    og_error_clear(err);
+    if (!m || !rocket)
+        return og_error_set(err, OG_ERR_INVALID, "no model or no design given");
+    memset(m, 0, sizeof *m);
+    /* validated first, as og_model_compile_with_layout does: the layout of a bad design is not */
+    if ((st = og_rocket_validate(rocket, err)) != OG_OK)
+        return st;
+    if ((st = og_layout_compute(rocket, &layout, err)) != OG_OK)
+        return st;
+    return og_model_compile_with_layout(m, rocket, &layout, config, motors, err);
 }

@@ -7,7 +7,12 @@
 
 static og_rocket rocket;
 static og_model model;
-static og_sim sim;
+/* The layout is needed only while the model compiles, the flight state only after: they share their
+ * memory (og_model_compile would put the layout on the stack) */
+static union {
+    og_layout layout;
+    og_sim sim;
+} work;
 static og_motor motor;
 volatile float og_mcu_apogee;       /* m, read by the harness */
 volatile int og_mcu_status = 1;     /* 0 when the flight finished */
@@ -58,12 +63,13 @@ int main(void)
     slot.ignition_event = OG_EVENT_AUTOMATIC;
     if (og_rocket_set_motor(&rocket, config, og_rocket_find(&rocket, "Motor mount"), &slot) ||
         og_rocket_set_motor_names(&rocket, config, og_rocket_find(&rocket, "Motor mount"), "Estes", "C6", NULL, &err) ||
-        og_model_compile(&model, &rocket, config, motors, &err))
+        og_layout_compute(&rocket, &work.layout, &err) ||
+        og_model_compile_with_layout(&model, &rocket, &work.layout, config, motors, &err))
         return 1;
     og_launch_defaults(&launch);
-    if (og_sim_init(&sim, &model, &launch, NULL, &err) || og_sim_run(&sim))
+    if (og_sim_init(&work.sim, &model, &launch, NULL, &err) || og_sim_run(&work.sim))
         return 1;
-    og_mcu_apogee = (float)sim.summary.apogee;
+    og_mcu_apogee = (float)work.sim.summary.apogee;
     og_mcu_status = 0;
     return 0;
 }
