@@ -230,7 +230,6 @@ static inertia branch_inertia(const og_sim *s, const og_branch *b, og_num t, int
     return r;
 }
 
-/* Evaluates the derivatives of a branch's state at time t; fills *data when not NULL. */
 /* atan2(y, x) for y >= 0 (an angle of attack, 0 .. pi), to within a few units in the last place, at a
  * third of libm's cost: folded to atan(t) with 0 <= t <= 1, halved with atan(t) = 2 atan(t / (1 +
  * sqrt(1 + t^2))) until t <= 0.2, then the odd series to t^25 (its first term left out is below 1e-18). */
@@ -257,203 +256,250 @@ static og_num atan2_upper(og_num y, og_num x)
     return x < 0.0 ? 3.14159265358979323846 - r : r;
 }
 
-/* limits: also the step limits of choose_step (pitch_omega2, roll_lambda, pitch_lambda), which it reads
- * from the evaluation that gives the next step's k1: the one at the start of a step or the record */
-static void evaluate(og_sim *s, int bi, og_num t, const state *st, deriv *d, og_flight_data *data, int limits)
+/* ==== one evaluation of the derivatives ============================================================= */
+
+/* What one evaluation finds on its way, phase by phase. */
+typedef struct flow {
+    inertia in;              /* the branch's masses and thrust at t */
+    og_air air;              /* at the state's altitude */
+    og_num g;                /* m/s^2 */
+    og_real we, wn;          /* m/s, the wind towards east and north */
+    vec gvec;                /* m/s^2, world */
+    vec vair;                /* m/s, world: the velocity through the air */
+    og_num speed, mach, q;   /* m/s; -; Pa, the dynamic pressure (0 in vacuum) */
+    int aero_done;           /* af and aoa were computed */
+    og_num aoa;              /* rad */
+    og_aero_forces af;
+} flow;
+
+/* Phase 1, the masses: k2 and k3 are at the same time, so are their masses; and once the motors have
+ * settled (unlit or burnt out: most of a flight) the main branch's masses stay as they are until an
+ * event. */
+static inertia eval_inertia(og_sim *s, int bi, og_num t)
+{
+    struct og_sim_internal *c = &s->internal;
+    inertia in;
+    int settled = 1;
+    if (bi == 0 && c->inertia_valid &&
+        ((og_num)c->inertia_time == t || (c->inertia_valid == 2 && t >= (og_num)c->inertia_time))) {
+        in.m = (og_num)c->inertia_cache[0];
+        in.cg = (og_num)c->inertia_cache[1];
+        in.il = (og_num)c->inertia_cache[2];
+        in.ir = (og_num)c->inertia_cache[3];
+        in.thrust = (og_num)c->inertia_cache[4];
+        in.nozzle = (og_num)c->inertia_cache[5];
+        in.motor_mass = (og_num)c->inertia_cache[6];
+        return in;
+    }
+    in = branch_inertia(s, &s->branch[bi], t, &settled);
+    if (bi == 0) {
+        c->inertia_cache[0] = (og_real)in.m;
+        c->inertia_cache[1] = (og_real)in.cg;
+        c->inertia_cache[2] = (og_real)in.il;
+        c->inertia_cache[3] = (og_real)in.ir;
+        c->inertia_cache[4] = (og_real)in.thrust;
+        c->inertia_cache[5] = (og_real)in.nozzle;
+        c->inertia_cache[6] = (og_real)in.motor_mass;
+        c->inertia_time = (og_real)t;
+        c->inertia_valid = settled ? 2 : 1;
+    }
+    return in;
+}
+
+/* Phase 2, the surroundings: air, gravity and wind at the state, the flow they make. */
+static void eval_air(og_sim *s, og_num t, const state *st, flow *f)
+{
+    og_num alt = st->p.z, h = alt + (og_num)s->launch->altitude;
+    og_atmosphere_local_at(&s->internal.atmosphere, &s->internal.air, (og_real)h, &f->air);
+    f->g = (og_num)og_gravity_reduce(s->internal.gravity_surface, (og_real)h);
+    f->gvec = v3(0, 0, -f->g);
+    f->we = f->wn = 0;
+    og_wind_at(&s->internal.wind, (og_real)t, (og_real)(alt > 0 ? alt : 0), &f->we, &f->wn);
+    f->vair = vsub(st->v, v3((og_num)f->we, (og_num)f->wn, 0));
+    f->speed = vlen(f->vair);
+    f->mach = f->speed / (og_num)f->air.speed_of_sound;
+    f->q = s->config.vacuum ? 0.0 : 0.5 * (og_num)f->air.density * f->speed * f->speed;
+    f->aero_done = 0;
+    f->aoa = 0;
+}
+
+/* Phase 3 in 3 DOF (under a parachute, tumbling): gravity and the drag of what is deployed. */
+static void eval_3dof(og_branch *b, const flow *f, deriv *d)
+{
+    vec drag = f->speed > 1e-9 ? vmul(f->vair, -f->q * (og_num)b->drag_area / (f->speed * f->in.m)) : v3(0, 0, 0);
+    /* the rate at which drag relaxes the airspeed, d|a|/d|v|: bounds the step */
+    b->stiffness = (og_real)((og_num)f->air.density * (og_num)b->drag_area * f->speed / f->in.m);
+    d->a = vadd(f->gvec, drag);
+    d->w = v3(0, 0, 0);
+}
+
+/* Phase 3 in 6 DOF, the aerodynamics: the forces and moments about the CG (body axes) into *force
+ * and *torque; with `limits`, also the step limits of choose_step (pitch_omega2, roll_lambda,
+ * pitch_lambda), which it reads from the evaluation that gives the next step's k1: the one at the
+ * start of a step or the record. */
+static void eval_aero(og_sim *s, const og_branch *b, const state *st, flow *f, int limits, vec *force, vec *torque)
 {
     const og_model *m = s->model;
-    og_branch *b = &s->branch[bi];
-    inertia in;
-    /* k2 and k3 are at the same time: the masses too; and once the motors have settled (unlit or burnt
-     * out: most of a flight) the masses stay as they are until an event */
-    if (bi == 0 && s->internal.inertia_valid &&
-        ((og_num)s->internal.inertia_time == t || (s->internal.inertia_valid == 2 && t >= (og_num)s->internal.inertia_time))) {
-        in.m = (og_num)s->internal.inertia_cache[0];
-        in.cg = (og_num)s->internal.inertia_cache[1];
-        in.il = (og_num)s->internal.inertia_cache[2];
-        in.ir = (og_num)s->internal.inertia_cache[3];
-        in.thrust = (og_num)s->internal.inertia_cache[4];
-        in.nozzle = (og_num)s->internal.inertia_cache[5];
-        in.motor_mass = (og_num)s->internal.inertia_cache[6];
-    } else {
-        int settled = 1;
-        in = branch_inertia(s, b, t, &settled);
-        if (bi == 0) {
-            s->internal.inertia_cache[0] = (og_real)in.m;
-            s->internal.inertia_cache[1] = (og_real)in.cg;
-            s->internal.inertia_cache[2] = (og_real)in.il;
-            s->internal.inertia_cache[3] = (og_real)in.ir;
-            s->internal.inertia_cache[4] = (og_real)in.thrust;
-            s->internal.inertia_cache[5] = (og_real)in.nozzle;
-            s->internal.inertia_cache[6] = (og_real)in.motor_mass;
-            s->internal.inertia_time = (og_real)t;
-            s->internal.inertia_valid = settled ? 2 : 1;
-        }
-    }
-    og_air air;
-    og_num alt = st->p.z, g, speed, mach = 0, q;
-    og_real we = 0, wn = 0;
-    vec wind, vair, a_body, x_b = v3(1, 0, 0), f_body = v3(0, 0, 0), tau = v3(0, 0, 0), gvec;
-    og_aero_forces af;
     const og_aero_stack *am = &m->aero[b->last_stage];
-    int aero_done = 0;
-    og_num aoa = 0;
-
-    {
-        og_num h = alt + (og_num)s->launch->altitude;
-        og_atmosphere_local_at(&s->internal.atmosphere, &s->internal.air, (og_real)h, &air);
-        g = (og_num)og_gravity_reduce(s->internal.gravity_surface, (og_real)h);
+    og_num aref = (og_num)am->reference_area, dref = (og_num)am->reference_length, q = f->q;
+    const inertia *in = &f->in;
+    og_aero_forces *af = &f->af;
+    vec a_body = qinv_apply(st->q, f->vair);
+    og_aero_conditions c;
+    og_num lat = og_sqrt(a_body.y * a_body.y + a_body.z * a_body.z);
+    vec alat = lat > 1e-12 ? v3(0, a_body.y / lat, a_body.z / lat) : v3(0, 1, 0);
+    vec ep = v3(0, -alat.z, alat.y), ey = v3(0, -alat.y, -alat.z); /* x_b x alat and -alat, written out */
+    og_aero_conditions_init(&c, (og_real)f->mach, f->air.speed_of_sound, f->air.kinematic_viscosity);
+    c.aoa = (og_real)atan2_upper(lat, a_body.x);
+    f->aoa = (og_num)c.aoa;
+    c.theta = m->needs_theta[b->last_stage] ? (og_real)og_atan2(-alat.z, -alat.y) : 0;
+    c.roll_rate = (og_real)st->w.x;
+    c.pitch_rate = (og_real)vdot(st->w, ep);
+    c.yaw_rate = (og_real)vdot(st->w, ey);
+    c.cg = (og_real)in->cg;
+    /* eq. 3.94 takes the thrusting motors' area off the base; OpenRocket, whose results ogive must
+     * match, never does (its stored data show the full 0.12 + 0.13 M^2 under thrust, in 0.9.7 and
+     * 24.12 alike), so that is the default and the spec's reduction is an option */
+    c.thrust_area = s->config.base_drag_exhaust ? (og_real)in->nozzle : 0;
+    og_aero_compute_stack(am, &m->aero_parts, &c, af, NULL);
+    f->aero_done = 1;
+    if (limits) {
+        og_num wl, damp;
+        /* the square of the pitch oscillation's natural frequency, for the step limit */
+        s->internal.pitch_omega2 = (og_real)(q * aref * og_fabs((og_num)af->cn_alpha * ((og_num)af->cp - in->cg)) / in->il);
+        /* and how fast roll damping alone would stop the roll (1/s), from its ratio to the rate */
+        s->internal.roll_lambda = og_fabs(st->w.x) > 1e-6
+                                      ? (og_real)(q * aref * dref * og_fabs((og_num)af->cl_damping / st->w.x) / in->ir)
+                                      : 0;
+        /* and the pitch and yaw damping's (eqs. 3.59-3.60, quadratic in the rate: its derivative is
+         * twice the ratio) */
+        wl = og_sqrt((og_num)c.pitch_rate * (og_num)c.pitch_rate + (og_num)c.yaw_rate * (og_num)c.yaw_rate);
+        damp = og_fabs((og_num)af->pitch_damping) + og_fabs((og_num)af->yaw_damping);
+        s->internal.pitch_lambda = wl > 1e-6 ? (og_real)(2.0 * q * aref * dref * damp / (wl * in->il)) : 0;
     }
-    gvec = v3(0, 0, -g);
-    og_wind_at(&s->internal.wind, (og_real)t, (og_real)(alt > 0 ? alt : 0), &we, &wn);
-    wind = v3((og_num)we, (og_num)wn, 0);
-    vair = vsub(st->v, wind);
-    speed = vlen(vair);
-    mach = speed / (og_num)air.speed_of_sound;
-    q = 0.5 * (og_num)air.density * speed * speed;
-    /* af is read only where og_aero_compute filled it (aero_done) */
+    /* eq. 3.1-3.3: forces and moments about the CG (written out: x_b = (1, 0, 0), alat = (0, y, z),
+     * ep = x_b x alat = (0, -z, y), ey = -alat) */
+    {
+        og_num fa = -q * aref * (og_num)af->ca, fn = -q * aref * (og_num)af->cn, fs = -q * aref * (og_num)af->cside;
+        og_num tp = q * aref * dref * ((og_num)af->cm - (og_num)af->cn * in->cg / dref);
+        og_num ty = q * aref * dref * ((og_num)af->cyaw - (og_num)af->cside * in->cg / dref);
+        *force = v3(fa, alat.y * fn + ep.y * fs, alat.z * fn + ep.z * fs);
+        *torque = v3(q * aref * dref * (og_num)af->cl, ep.y * tp + ey.y * ty, ep.z * tp + ey.z * ty);
+    }
+    if (s->config.listener.forces)
+        s->config.listener.forces(s->config.listener.user, s, af);
+}
 
+/* Phase 4 in 6 DOF, the motion: thrust added, along the rod while on it, else Newton's and Euler's
+ * equations. */
+static void eval_6dof(const og_sim *s, const og_branch *b, const state *st, const flow *f, vec force, vec torque,
+                      deriv *d)
+{
+    const inertia *in = &f->in;
+    vec f_world = qapply(st->q, vadd(force, vmul(v3(1, 0, 0), in->thrust)));
+    vec acc = vadd(vmul(f_world, 1.0 / in->m), f->gvec);
+    if (b->on_rod) {
+        /* along the rod only, never backwards into the pad; no rotation */
+        vec rod = v3((og_num)s->internal.rod_dir[0], (og_num)s->internal.rod_dir[1], (og_num)s->internal.rod_dir[2]);
+        og_num along = vdot(acc, rod), vel = vdot(st->v, rod);
+        if (!b->lifted && along <= 0.0 && vel <= 0.0)
+            along = 0.0;
+        d->a = vmul(rod, along);
+        d->v = vmul(rod, vel);
+        d->w = v3(0, 0, 0);
+    } else {
+        /* Euler's equations with I = diag(I_rot, I_long, I_long) */
+        vec iw = v3(in->ir * st->w.x, in->il * st->w.y, in->il * st->w.z);
+        vec gyro = vcross(st->w, iw);
+        d->a = acc;
+        d->dw = v3((torque.x - gyro.x) / in->ir, (torque.y - gyro.y) / in->il, (torque.z - gyro.z) / in->il);
+    }
+}
+
+/* Phase 5, the record: what a step's data and the sensors show. */
+static void eval_record(og_sim *s, const og_branch *b, const state *st, const flow *f, const deriv *d,
+                        og_flight_data *data)
+{
+    const og_aero_stack *am = &s->model->aero[b->last_stage];
+    const inertia *in = &f->in;
+    vec acc = d->a;
+    data->altitude = (og_real)st->p.z;
+    data->vertical_velocity = (og_real)st->v.z;
+    data->total_velocity = (og_real)vlen(st->v);
+    data->vertical_acceleration = (og_real)acc.z;
+    data->total_acceleration = (og_real)vlen(acc);
+    data->east = (og_real)st->p.x;
+    data->north = (og_real)st->p.y;
+    data->lateral_distance = (og_real)og_sqrt(st->p.x * st->p.x + st->p.y * st->p.y);
+    data->roll_rate = (og_real)st->w.x;
+    data->pitch_rate = (og_real)st->w.y;
+    data->yaw_rate = (og_real)st->w.z;
+    data->mass = (og_real)in->m;
+    data->motor_mass = (og_real)in->motor_mass;
+    data->cg = (og_real)in->cg;
+    data->inertia_long = (og_real)in->il;
+    data->inertia_rot = (og_real)in->ir;
+    data->thrust = (og_real)in->thrust;
+    data->mach = (og_real)f->mach;
+    data->air_density = f->air.density;
+    data->air_pressure = f->air.pressure;
+    data->air_temperature = f->air.temperature;
+    data->speed_of_sound = f->air.speed_of_sound;
+    data->wind_speed = (og_real)og_sqrt((og_num)f->we * (og_num)f->we + (og_num)f->wn * (og_num)f->wn);
+    data->gravity = (og_real)f->g;
+    if (f->aero_done) {
+        const og_aero_forces *af = &f->af;
+        data->aoa = (og_real)f->aoa;
+        data->cp = af->cp;
+        data->cn = af->cn;
+        data->cd = af->cd;
+        data->cd_friction = af->cd_friction;
+        data->cd_pressure = af->cd_pressure;
+        data->cd_base = af->cd_base;
+        data->drag = (og_real)(f->q * (og_num)am->reference_area * (og_num)af->cd);
+        data->reynolds = af->reynolds;
+        data->stability = af->cn_alpha > 0 ? (og_real)(((og_num)af->cp - in->cg) / (og_num)am->reference_length)
+                                           : (og_real)NAN;
+    } else {
+        data->aoa = 0;
+        data->cp = (og_real)NAN;
+        data->cn = 0;
+        data->cd = 0;
+        data->cd_friction = data->cd_pressure = data->cd_base = 0;
+        data->drag = (og_real)(f->q * (og_num)b->drag_area);
+        data->reynolds = 0;
+        data->stability = (og_real)NAN;
+    }
+    {
+        /* the accelerometer: (total acceleration - gravity) in the body frame */
+        vec sf = qinv_apply(st->q, vsub(d->a, f->gvec));
+        s->internal.specific_force[0] = (og_real)sf.x;
+        s->internal.specific_force[1] = (og_real)sf.y;
+        s->internal.specific_force[2] = (og_real)sf.z;
+    }
+}
+
+/* The derivatives of branch bi's state st at time t into *d; the record into *data when not NULL;
+ * with `limits` the step limits too (eval_aero). */
+static void evaluate(og_sim *s, int bi, og_num t, const state *st, deriv *d, og_flight_data *data, int limits)
+{
+    og_branch *b = &s->branch[bi];
+    flow f;
+    f.in = eval_inertia(s, bi, t);
+    eval_air(s, t, st, &f);
     d->v = st->v;
     d->w = st->w;
     d->dw = v3(0, 0, 0);
-
-    if (s->config.vacuum)
-        q = 0.0;
     if (!b->six_dof) {
-        /* 3 DOF: gravity and the drag of what is deployed (or of a tumbling stage) */
-        vec drag = speed > 1e-9 ? vmul(vair, -q * (og_num)b->drag_area / (speed * in.m)) : v3(0, 0, 0);
-        /* the rate at which drag relaxes the airspeed, d|a|/d|v|: bounds the step */
-        b->stiffness = (og_real)((og_num)air.density * (og_num)b->drag_area * speed / in.m);
-        d->a = vadd(gvec, drag);
-        d->w = v3(0, 0, 0);
+        eval_3dof(b, &f, d);
     } else {
-        og_num aref = (og_num)am->reference_area, dref = (og_num)am->reference_length;
-        a_body = qinv_apply(st->q, vair);
-        if (speed > 1e-6 && !s->config.vacuum) {
-            og_aero_conditions c;
-            og_num lat = og_sqrt(a_body.y * a_body.y + a_body.z * a_body.z);
-            vec alat = lat > 1e-12 ? v3(0, a_body.y / lat, a_body.z / lat) : v3(0, 1, 0);
-            vec ep = v3(0, -alat.z, alat.y), ey = v3(0, -alat.y, -alat.z); /* x_b x alat and -alat, written out */
-            og_aero_conditions_init(&c, (og_real)mach, air.speed_of_sound, air.kinematic_viscosity);
-            c.aoa = (og_real)atan2_upper(lat, a_body.x);
-            aoa = (og_num)c.aoa;
-            c.theta = m->needs_theta[b->last_stage] ? (og_real)og_atan2(-alat.z, -alat.y) : 0;
-            c.roll_rate = (og_real)st->w.x;
-            c.pitch_rate = (og_real)vdot(st->w, ep);
-            c.yaw_rate = (og_real)vdot(st->w, ey);
-            c.cg = (og_real)in.cg;
-            /* eq. 3.94 takes the thrusting motors' area off the base; OpenRocket, whose results ogive
-             * must match, never does (its stored data show the full 0.12 + 0.13 M^2 under thrust, in
-             * 0.9.7 and 24.12 alike), so that is the default and the spec's reduction is an option */
-            c.thrust_area = s->config.base_drag_exhaust ? (og_real)in.nozzle : 0;
-            og_aero_compute_stack(am, &m->aero_parts, &c, &af, NULL);
-            aero_done = 1;
-            if (limits) {
-                /* the square of the pitch oscillation's natural frequency, for the step limit */
-                s->internal.pitch_omega2 = (og_real)(q * aref * og_fabs((og_num)af.cn_alpha * ((og_num)af.cp - in.cg)) / in.il);
-                /* and how fast roll damping alone would stop the roll (1/s), from its ratio to the rate */
-                s->internal.roll_lambda = og_fabs(st->w.x) > 1e-6
-                                     ? (og_real)(q * aref * dref * og_fabs((og_num)af.cl_damping / st->w.x) / in.ir)
-                                     : 0;
-                /* and the pitch and yaw damping's (eqs. 3.59-3.60, quadratic in the rate: its derivative
-                 * is twice the ratio) */
-                {
-                    og_num wl = og_sqrt((og_num)c.pitch_rate * (og_num)c.pitch_rate +
-                                        (og_num)c.yaw_rate * (og_num)c.yaw_rate);
-                    og_num damp = og_fabs((og_num)af.pitch_damping) + og_fabs((og_num)af.yaw_damping);
-                    s->internal.pitch_lambda = wl > 1e-6 ? (og_real)(2.0 * q * aref * dref * damp / (wl * in.il)) : 0;
-                }
-            }
-            /* eq. 3.1-3.3: forces and moments about the CG (written out: x_b = (1, 0, 0), alat = (0, y, z),
-             * ep = x_b x alat = (0, -z, y), ey = -alat) */
-            {
-                og_num fa = -q * aref * (og_num)af.ca, fn = -q * aref * (og_num)af.cn, fs = -q * aref * (og_num)af.cside;
-                og_num tp = q * aref * dref * ((og_num)af.cm - (og_num)af.cn * in.cg / dref);
-                og_num ty = q * aref * dref * ((og_num)af.cyaw - (og_num)af.cside * in.cg / dref);
-                f_body = v3(fa, alat.y * fn + ep.y * fs, alat.z * fn + ep.z * fs);
-                tau = v3(q * aref * dref * (og_num)af.cl, ep.y * tp + ey.y * ty, ep.z * tp + ey.z * ty);
-            }
-            if (s->config.listener.forces)
-                s->config.listener.forces(s->config.listener.user, s, &af);
-        }
-        f_body = vadd(f_body, vmul(x_b, in.thrust));
-        {
-            vec f_world = qapply(st->q, f_body);
-            vec acc = vadd(vmul(f_world, 1.0 / in.m), gvec);
-            if (b->on_rod) {
-                /* along the rod only, never backwards into the pad; no rotation */
-                vec rod = v3((og_num)s->internal.rod_dir[0], (og_num)s->internal.rod_dir[1], (og_num)s->internal.rod_dir[2]);
-                og_num along = vdot(acc, rod), vel = vdot(st->v, rod);
-                if (!b->lifted && along <= 0.0 && vel <= 0.0)
-                    along = 0.0;
-                d->a = vmul(rod, along);
-                d->v = vmul(rod, vel);
-                d->w = v3(0, 0, 0);
-            } else {
-                /* Euler's equations with I = diag(I_rot, I_long, I_long) */
-                vec iw = v3(in.ir * st->w.x, in.il * st->w.y, in.il * st->w.z);
-                vec gyro = vcross(st->w, iw);
-                d->a = acc;
-                d->dw = v3((tau.x - gyro.x) / in.ir, (tau.y - gyro.y) / in.il, (tau.z - gyro.z) / in.il);
-            }
-        }
+        vec force = v3(0, 0, 0), torque = v3(0, 0, 0);
+        if (f.speed > 1e-6 && !s->config.vacuum)
+            eval_aero(s, b, st, &f, limits, &force, &torque);
+        eval_6dof(s, b, st, &f, force, torque, d);
     }
-    if (data) {
-        vec acc = d->a;
-        data->altitude = (og_real)alt;
-        data->vertical_velocity = (og_real)st->v.z;
-        data->total_velocity = (og_real)vlen(st->v);
-        data->vertical_acceleration = (og_real)acc.z;
-        data->total_acceleration = (og_real)vlen(acc);
-        data->east = (og_real)st->p.x;
-        data->north = (og_real)st->p.y;
-        data->lateral_distance = (og_real)og_sqrt(st->p.x * st->p.x + st->p.y * st->p.y);
-        data->roll_rate = (og_real)st->w.x;
-        data->pitch_rate = (og_real)st->w.y;
-        data->yaw_rate = (og_real)st->w.z;
-        data->mass = (og_real)in.m;
-        data->motor_mass = (og_real)in.motor_mass;
-        data->cg = (og_real)in.cg;
-        data->inertia_long = (og_real)in.il;
-        data->inertia_rot = (og_real)in.ir;
-        data->thrust = (og_real)in.thrust;
-        data->mach = (og_real)mach;
-        data->air_density = air.density;
-        data->air_pressure = air.pressure;
-        data->air_temperature = air.temperature;
-        data->speed_of_sound = air.speed_of_sound;
-        data->wind_speed = (og_real)og_sqrt((og_num)we * (og_num)we + (og_num)wn * (og_num)wn);
-        data->gravity = (og_real)g;
-        if (aero_done) {
-            data->aoa = (og_real)aoa;
-            data->cp = af.cp;
-            data->cn = af.cn;
-            data->cd = af.cd;
-            data->cd_friction = af.cd_friction;
-            data->cd_pressure = af.cd_pressure;
-            data->cd_base = af.cd_base;
-            data->drag = (og_real)(q * (og_num)am->reference_area * (og_num)af.cd);
-            data->reynolds = af.reynolds;
-            data->stability = af.cn_alpha > 0 ? (og_real)(((og_num)af.cp - in.cg) / (og_num)am->reference_length)
-                                              : (og_real)NAN;
-        } else {
-            data->aoa = 0;
-            data->cp = (og_real)NAN;
-            data->cn = 0;
-            data->cd = 0;
-            data->cd_friction = data->cd_pressure = data->cd_base = 0;
-            data->drag = (og_real)(q * (og_num)b->drag_area);
-            data->reynolds = 0;
-            data->stability = (og_real)NAN;
-        }
-        {
-            /* the accelerometer: (total acceleration - gravity) in the body frame */
-            vec sf = qinv_apply(st->q, vsub(d->a, gvec));
-            s->internal.specific_force[0] = (og_real)sf.x;
-            s->internal.specific_force[1] = (og_real)sf.y;
-            s->internal.specific_force[2] = (og_real)sf.z;
-        }
-    }
+    if (data)
+        eval_record(s, b, st, &f, d, data);
 }
 
 /* The air at h (m above sea level) and its slopes per metre, for the RK4 stages around it. */
@@ -883,43 +929,41 @@ static void record(og_sim *s)
         tr->next = (og_real)((og_num)tr->next + (og_num)tr->interval);
 }
 
-int og_sim_step(og_sim *s, og_sim_event *out, int max)
+/* ---- the phases of a step ---- */
+
+/* Phase 0, before the first step: the launch, what it ignites, deploys and separates, and the
+ * record of the state on the pad. */
+static void launch_events(og_sim *s, og_sim_event *out, int max, int *n)
 {
-    int n = 0, bi, i;
-    og_num t, dt, tnext;
-    og_branch *b0;
     state st0;
     deriv k1;
-    const og_model *m;
+    raise(s, OG_SIM_LAUNCH, 0, -1, out, max, n);
+    ignite_on(s, OG_EVENT_LAUNCH, 0, out, max, n);
+    deploy_on(s, OG_EVENT_LAUNCH, -1, out, max, n);
+    deploy_on(s, OG_EVENT_TIMER, -1, out, max, n); /* a timer counts from the launch */
+    separate_on(s, OG_EVENT_LAUNCH, s->attached_lowest, out, max, n);
+    st0 = load_state(&s->branch[0]);
+    evaluate(s, 0, (og_num)s->time, &st0, &k1, &s->data, 1);
+    s->data.time = s->time;
+    record(s);
+}
 
-    if (!s || s->done)
-        return 0;
-    m = s->model;
-    t = (og_num)s->time;
-    if (s->summary.steps == 0) {
-        raise(s, OG_SIM_LAUNCH, 0, -1, out, max, &n);
-        ignite_on(s, OG_EVENT_LAUNCH, 0, out, max, &n);
-        deploy_on(s, OG_EVENT_LAUNCH, -1, out, max, &n);
-        deploy_on(s, OG_EVENT_TIMER, -1, out, max, &n); /* a timer counts from the launch */
-        separate_on(s, OG_EVENT_LAUNCH, s->attached_lowest, out, max, &n);
-        st0 = load_state(&s->branch[0]);
-        evaluate(s, 0, t, &st0, &k1, &s->data, 1);
-        s->data.time = s->time;
-        record(s);
-    }
-    b0 = &s->branch[0];
-    st0 = load_state(b0);
-    {
-        og_num h = st0.p.z + (og_num)s->launch->altitude;
-        if (!(og_fabs(h - (og_num)s->internal.air.altitude) <= AIR_REUSE && h >= (og_num)s->internal.air.lo && h <= (og_num)s->internal.air.hi))
-            air_prepare(s, h);
-    }
+/* Phase 1, the step's length: the main branch's k1 (the last record's when nothing changed since),
+ * choose_step, then no step past the next scheduled action or burnout, nor past the end. */
+static og_num begin_step(og_sim *s, deriv *k1)
+{
+    og_num t = (og_num)s->time, dt, tnext;
+    state st0 = load_state(&s->branch[0]);
+    og_num h = st0.p.z + (og_num)s->launch->altitude;
+    const og_air_local *air = &s->internal.air;
+    if (!(og_fabs(h - (og_num)air->altitude) <= AIR_REUSE && h >= (og_num)air->lo && h <= (og_num)air->hi))
+        air_prepare(s, h);
     if (s->internal.k1_valid && s->summary.steps > 0)
-        load_deriv(s, &k1);
+        load_deriv(s, k1);
     else
-        evaluate(s, 0, t, &st0, &k1, NULL, 1);
+        evaluate(s, 0, t, &st0, k1, NULL, 1);
     s->internal.k1_valid = 0;
-    dt = choose_step(s, &st0, &k1);
+    dt = choose_step(s, &st0, k1);
     tnext = next_scheduled(s);
     if (tnext > t + 1e-9 && tnext < t + dt)
         dt = tnext - t;
@@ -927,168 +971,253 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
         dt = (og_num)s->config.max_time - t;
     if (dt < 1e-6)
         dt = 1e-6;
+    return dt;
+}
 
-    /* every active branch over the same step */
-    for (bi = 0; bi < OG_MAX_STAGES; bi++) {
-        og_branch *b = &s->branch[bi];
-        state s0, s1;
-        deriv kb;
-        if (!b->active)
-            continue;
-        s0 = load_state(b);
-        if (bi == 0)
-            kb = k1;
-        else
-            evaluate(s, bi, t, &s0, &kb, NULL, 0);
-        s1 = rk4(s, bi, t, &s0, &kb, dt);
-        if (!finite_state(&s1)) {
-            s->status = OG_ERR_STATE;
-            s->done = 1;
-            raise(s, OG_SIM_END, bi, -1, out, max, &n);
-            return OG_ERR_STATE;
-        }
-        if (b->on_rod) {
-            vec rod = v3((og_num)s->internal.rod_dir[0], (og_num)s->internal.rod_dir[1], (og_num)s->internal.rod_dir[2]);
-            if (vdot(s1.v, rod) > 0.0 && !b->lifted) {
-                b->lifted = 1;
-                raise(s, OG_SIM_LIFTOFF, bi, -1, out, max, &n);
-            }
-            if (vdot(s1.p, rod) >= (og_num)s->launch->rod_length) {
-                b->on_rod = 0;
-                s->summary.rod_velocity = (og_real)vlen(s1.v);
-                raise(s, OG_SIM_ROD_CLEARED, bi, -1, out, max, &n);
-            }
-        } else if (bi == 0 && !b->lifted && s1.v.z > 0) {
+/* Phase 2a: leaving the launch guide (liftoff, rod cleared), or lifting off without one. */
+static void guide_events(og_sim *s, int bi, const state *s1, og_sim_event *out, int max, int *n)
+{
+    og_branch *b = &s->branch[bi];
+    if (b->on_rod) {
+        vec rod = v3((og_num)s->internal.rod_dir[0], (og_num)s->internal.rod_dir[1], (og_num)s->internal.rod_dir[2]);
+        if (vdot(s1->v, rod) > 0.0 && !b->lifted) {
             b->lifted = 1;
-            raise(s, OG_SIM_LIFTOFF, bi, -1, out, max, &n);
+            raise(s, OG_SIM_LIFTOFF, bi, -1, out, max, n);
         }
-        /* apogee of the main flight, by the parabola through the last two velocities */
-        if (bi == 0 && b->lifted && !b->descending && s1.v.z <= 0.0 && s0.v.z > 0.0) {
-            og_num f = s0.v.z / (s0.v.z - s1.v.z);
-            og_num t_ap = t + f * dt;
-            /* with the velocity linear over the step, the height gained to the crossing is v0 f dt / 2 */
-            og_num z_ap = s0.p.z + 0.5 * s0.v.z * f * dt;
-            if (z_ap < s1.p.z)
-                z_ap = s1.p.z;
-            b->descending = 1;
-            s->summary.apogee = (og_real)(z_ap > (og_num)s->internal.max_altitude_seen ? z_ap : (og_num)s->internal.max_altitude_seen);
-            s->summary.apogee_time = (og_real)t_ap;
-            store_state(b, &s1);
-            s->time = (og_real)(t + dt);
-            raise(s, OG_SIM_APOGEE, 0, -1, out, max, &n);
-            if (s->internal.last_burnout >= 0)
-                s->summary.optimum_delay = (og_real)(t_ap - (og_num)s->internal.last_burnout);
-            deploy_on(s, OG_EVENT_APOGEE, -1, out, max, &n);
-            s1 = load_state(b);
+        if (vdot(s1->p, rod) >= (og_num)s->launch->rod_length) {
+            b->on_rod = 0;
+            s->summary.rod_velocity = (og_real)vlen(s1->v);
+            raise(s, OG_SIM_ROD_CLEARED, bi, -1, out, max, n);
         }
-        if (bi == 0 && s1.p.z > (og_num)s->internal.max_altitude_seen)
-            s->internal.max_altitude_seen = (og_real)s1.p.z;
-        /* deployment at an altitude on the way down */
-        if (b->descending || (bi > 0 && s1.v.z < 0)) {
-            int r;
-            for (r = 0; r < m->recovery_count; r++) {
-                const og_model_recovery *rv = &m->recovery[r];
-                if (s->deployed[r] || rv->deploy.event != OG_EVENT_ALTITUDE || branch_of_stage(s, rv->stage) != bi)
-                    continue;
-                if (s1.p.z <= (og_num)rv->deploy.altitude && s0.p.z > (og_num)rv->deploy.altitude) {
-                    store_state(b, &s1);
-                    if (rv->deploy.delay > 0)
-                        schedule(s, t + dt + (og_num)rv->deploy.delay, ACT_DEPLOY, r);
-                    else {
-                        s->time = (og_real)(t + dt);
-                        deploy(s, r, out, max, &n);
-                    }
-                }
-            }
-        }
-        /* ground hit */
-        if (b->lifted && s1.p.z <= 0.0 && s1.v.z < 0.0) {
-            /* back to the moment of contact, linearly */
-            og_num f = s0.p.z / (s0.p.z - s1.p.z);
-            og_num th = t + f * dt;
-            vec vh = vadd(s0.v, vmul(vsub(s1.v, s0.v), f));
-            s1.p = vadd(s0.p, vmul(vsub(s1.p, s0.p), f));
-            s1.v = vh;
-            b->active = 0;
-            store_state(b, &s1);
-            if (bi == 0) {
-                /* the speed through the air at impact, as OpenRocket reports it (under a parachute,
-                 * drifting with the wind, that is the descent rate) */
-                og_real we = 0, wn = 0;
-                og_wind_at(&s->internal.wind, (og_real)th, 0, &we, &wn);
-                s->summary.ground_hit_velocity = (og_real)vlen(vsub(vh, v3((og_num)we, (og_num)wn, 0)));
-                s->summary.flight_time = (og_real)th;
-                s->summary.landing_east = (og_real)s1.p.x;
-                s->summary.landing_north = (og_real)s1.p.y;
-            }
-            s->time = (og_real)th;
-            raise(s, OG_SIM_GROUND_HIT, bi, -1, out, max, &n);
-            s->time = (og_real)t;
-            continue;
-        }
-        store_state(b, &s1);
+    } else if (bi == 0 && !b->lifted && s1->v.z > 0) {
+        b->lifted = 1;
+        raise(s, OG_SIM_LIFTOFF, bi, -1, out, max, n);
     }
-    s->time = (og_real)(t + dt);
-    s->dt = (og_real)dt;
-    s->summary.steps++;
+}
 
-    /* motors burning out, scheduled actions */
+/* Phase 2b: the main flight's apogee, by the parabola through the last two velocities; what deploys
+ * at apogee. *s1 is the branch's state again afterwards (a deployment changes it). */
+static void apogee_event(og_sim *s, og_num t, og_num dt, const state *s0, state *s1, og_sim_event *out, int max,
+                         int *n)
+{
+    og_branch *b = &s->branch[0];
+    og_num f = s0->v.z / (s0->v.z - s1->v.z);
+    og_num t_ap = t + f * dt;
+    /* with the velocity linear over the step, the height gained to the crossing is v0 f dt / 2 */
+    og_num z_ap = s0->p.z + 0.5 * s0->v.z * f * dt;
+    if (z_ap < s1->p.z)
+        z_ap = s1->p.z;
+    b->descending = 1;
+    s->summary.apogee = (og_real)(z_ap > (og_num)s->internal.max_altitude_seen ? z_ap
+                                                                                : (og_num)s->internal.max_altitude_seen);
+    s->summary.apogee_time = (og_real)t_ap;
+    store_state(b, s1);
+    s->time = (og_real)(t + dt);
+    raise(s, OG_SIM_APOGEE, 0, -1, out, max, n);
+    if (s->internal.last_burnout >= 0)
+        s->summary.optimum_delay = (og_real)(t_ap - (og_num)s->internal.last_burnout);
+    deploy_on(s, OG_EVENT_APOGEE, -1, out, max, n);
+    *s1 = load_state(b);
+}
+
+/* Phase 2c: recovery deploying at an altitude on the way down. */
+static void altitude_deployments(og_sim *s, int bi, og_num t, og_num dt, const state *s0, const state *s1,
+                                 og_sim_event *out, int max, int *n)
+{
+    const og_model *m = s->model;
+    og_branch *b = &s->branch[bi];
+    int r;
+    for (r = 0; r < m->recovery_count; r++) {
+        const og_model_recovery *rv = &m->recovery[r];
+        if (s->deployed[r] || rv->deploy.event != OG_EVENT_ALTITUDE || branch_of_stage(s, rv->stage) != bi)
+            continue;
+        if (s1->p.z <= (og_num)rv->deploy.altitude && s0->p.z > (og_num)rv->deploy.altitude) {
+            store_state(b, s1);
+            if (rv->deploy.delay > 0)
+                schedule(s, t + dt + (og_num)rv->deploy.delay, ACT_DEPLOY, r);
+            else {
+                s->time = (og_real)(t + dt);
+                deploy(s, r, out, max, n);
+            }
+        }
+    }
+}
+
+/* Phase 2d: the ground hit, the state taken back to the moment of contact, linearly; the branch
+ * stops flying. */
+static void ground_hit(og_sim *s, int bi, og_num t, og_num dt, const state *s0, state *s1, og_sim_event *out,
+                       int max, int *n)
+{
+    og_branch *b = &s->branch[bi];
+    og_num f = s0->p.z / (s0->p.z - s1->p.z);
+    og_num th = t + f * dt;
+    vec vh = vadd(s0->v, vmul(vsub(s1->v, s0->v), f));
+    s1->p = vadd(s0->p, vmul(vsub(s1->p, s0->p), f));
+    s1->v = vh;
+    b->active = 0;
+    store_state(b, s1);
+    if (bi == 0) {
+        /* the speed through the air at impact, as OpenRocket reports it (under a parachute, drifting
+         * with the wind, that is the descent rate) */
+        og_real we = 0, wn = 0;
+        og_wind_at(&s->internal.wind, (og_real)th, 0, &we, &wn);
+        s->summary.ground_hit_velocity = (og_real)vlen(vsub(vh, v3((og_num)we, (og_num)wn, 0)));
+        s->summary.flight_time = (og_real)th;
+        s->summary.landing_east = (og_real)s1->p.x;
+        s->summary.landing_north = (og_real)s1->p.y;
+    }
+    s->time = (og_real)th;
+    raise(s, OG_SIM_GROUND_HIT, bi, -1, out, max, n);
+    s->time = (og_real)t;
+}
+
+/* Phase 2: one branch over the step (k1 given for the main branch, NULL for the others) and the
+ * events of its flight. OG_ERR_STATE when its state stops being finite. */
+static og_status fly_branch(og_sim *s, int bi, og_num t, og_num dt, const deriv *k1, og_sim_event *out, int max,
+                            int *n)
+{
+    og_branch *b = &s->branch[bi];
+    state s0 = load_state(b), s1;
+    deriv kb;
+    if (k1)
+        kb = *k1;
+    else
+        evaluate(s, bi, t, &s0, &kb, NULL, 0);
+    s1 = rk4(s, bi, t, &s0, &kb, dt);
+    if (!finite_state(&s1)) {
+        s->status = OG_ERR_STATE;
+        s->done = 1;
+        raise(s, OG_SIM_END, bi, -1, out, max, n);
+        return OG_ERR_STATE;
+    }
+    guide_events(s, bi, &s1, out, max, n);
+    if (bi == 0 && b->lifted && !b->descending && s1.v.z <= 0.0 && s0.v.z > 0.0)
+        apogee_event(s, t, dt, &s0, &s1, out, max, n);
+    if (bi == 0 && s1.p.z > (og_num)s->internal.max_altitude_seen)
+        s->internal.max_altitude_seen = (og_real)s1.p.z;
+    if (b->descending || (bi > 0 && s1.v.z < 0))
+        altitude_deployments(s, bi, t, dt, &s0, &s1, out, max, n);
+    if (b->lifted && s1.p.z <= 0.0 && s1.v.z < 0.0)
+        ground_hit(s, bi, t, dt, &s0, &s1, out, max, n);
+    else
+        store_state(b, &s1);
+    return OG_OK;
+}
+
+/* Phase 3: motors burning out (and what their burnout starts), then the scheduled actions now due. */
+static void timed_events(og_sim *s, og_sim_event *out, int max, int *n)
+{
+    const og_model *m = s->model;
+    struct og_sim_internal *c = &s->internal;
+    int i;
     for (i = 0; i < m->motor_count; i++) {
         const og_motor *mo = m->motors[i].motor;
         if (s->motor_ignited[i] && !s->motor_burnt[i] &&
             (og_num)s->time >= (og_num)s->motor_ignition_time[i] + (og_num)mo->time[mo->point_count - 1] - 1e-9) {
             int stage = m->motors[i].stage;
             s->motor_burnt[i] = 1;
-            raise(s, OG_SIM_BURNOUT, branch_of_stage(s, stage) < 0 ? 0 : branch_of_stage(s, stage), i, out, max, &n);
+            raise(s, OG_SIM_BURNOUT, branch_of_stage(s, stage) < 0 ? 0 : branch_of_stage(s, stage), i, out, max, n);
             if (stage == 0)
-                s->internal.last_burnout = s->time;
+                c->last_burnout = s->time;
             if (m->motors[i].ejection_delay >= 0)
                 schedule(s, (og_num)s->time + (og_num)m->motors[i].ejection_delay, ACT_EJECT, i);
-            ignite_on(s, OG_EVENT_BURNOUT, stage, out, max, &n);
-            separate_on(s, OG_EVENT_BURNOUT, stage, out, max, &n);
+            ignite_on(s, OG_EVENT_BURNOUT, stage, out, max, n);
+            separate_on(s, OG_EVENT_BURNOUT, stage, out, max, n);
         }
     }
-    for (i = 0; i < s->internal.pending_count;) {
-        struct og_sim_pending p = s->internal.pending[i];
+    for (i = 0; i < c->pending_count;) {
+        struct og_sim_pending p = c->pending[i];
         if ((og_num)p.time > (og_num)s->time + 1e-9) {
             i++;
             continue;
         }
-        s->internal.pending[i] = s->internal.pending[--s->internal.pending_count];
+        c->pending[i] = c->pending[--c->pending_count];
         switch (p.action) {
-        case ACT_IGNITE: ignite(s, p.index, out, max, &n); break;
-        case ACT_EJECT: eject(s, p.index, out, max, &n); break;
-        case ACT_SEPARATE: separate(s, p.index, out, max, &n); break;
-        case ACT_DEPLOY: deploy(s, p.index, out, max, &n); break;
+        case ACT_IGNITE: ignite(s, p.index, out, max, n); break;
+        case ACT_EJECT: eject(s, p.index, out, max, n); break;
+        case ACT_SEPARATE: separate(s, p.index, out, max, n); break;
+        case ACT_DEPLOY: deploy(s, p.index, out, max, n); break;
         default: break;
         }
     }
+}
 
-    /* the record of the new state */
-    if (s->branch[0].active) {
-        state sn = load_state(&s->branch[0]);
-        deriv kn;
-        evaluate(s, 0, (og_num)s->time, &sn, &kn, &s->data, 1);
-        s->data.time = s->time;
-        s->data.time_step = (og_real)dt;
-        if (!finite_data(&s->data)) {
-            s->status = OG_ERR_STATE;
-            s->done = 1;
-            raise(s, OG_SIM_END, 0, -1, out, max, &n);
-            return OG_ERR_STATE;
-        }
-        /* nothing changes the state before the next step starts (but a listener might): its k1 */
-        store_deriv(s, &kn);
-        s->internal.k1_valid = 1;
-        if (s->data.total_velocity > s->summary.max_velocity)
-            s->summary.max_velocity = s->data.total_velocity;
-        /* OpenRocket's maximum is that of the free flight: the opening shock of a deployment is not in it */
-        if (s->data.total_acceleration > s->summary.max_acceleration && s->branch[0].lifted && s->branch[0].six_dof)
-            s->summary.max_acceleration = s->data.total_acceleration;
-        if (s->data.mach > s->summary.max_mach)
-            s->summary.max_mach = s->data.mach;
-        record(s);
+/* Phase 4: the record of the main branch's new state (its derivative kept as the next step's k1),
+ * the summary's maxima, the trace. OG_ERR_STATE when the record is not finite. */
+static og_status record_step(og_sim *s, og_num dt, og_sim_event *out, int max, int *n)
+{
+    state sn = load_state(&s->branch[0]);
+    deriv kn;
+    evaluate(s, 0, (og_num)s->time, &sn, &kn, &s->data, 1);
+    s->data.time = s->time;
+    s->data.time_step = (og_real)dt;
+    if (!finite_data(&s->data)) {
+        s->status = OG_ERR_STATE;
+        s->done = 1;
+        raise(s, OG_SIM_END, 0, -1, out, max, n);
+        return OG_ERR_STATE;
     }
+    /* nothing changes the state before the next step starts (but a listener might): its k1 */
+    store_deriv(s, &kn);
+    s->internal.k1_valid = 1;
+    if (s->data.total_velocity > s->summary.max_velocity)
+        s->summary.max_velocity = s->data.total_velocity;
+    /* OpenRocket's maximum is that of the free flight: the opening shock of a deployment is not in it */
+    if (s->data.total_acceleration > s->summary.max_acceleration && s->branch[0].lifted && s->branch[0].six_dof)
+        s->summary.max_acceleration = s->data.total_acceleration;
+    if (s->data.mach > s->summary.max_mach)
+        s->summary.max_mach = s->data.mach;
+    record(s);
+    return OG_OK;
+}
+
+/* Phase 5: the end of the flight (every branch down, the time or step limit, a stop, or on the pad
+ * with nothing left to happen), and its event. */
+static void end_check(og_sim *s, og_sim_event *out, int max, int *n)
+{
+    const og_model *m = s->model;
+    int any = 0, bi, i;
+    /* still on the pad with nothing burning and nothing to come: nothing will ever happen */
+    if (!s->branch[0].lifted && !s->internal.pending_count) {
+        int burning = 0;
+        for (i = 0; i < m->motor_count; i++)
+            burning |= s->motor_ignited[i] && !s->motor_burnt[i];
+        if (!burning)
+            s->done = 1;
+    }
+    for (bi = 0; bi < OG_MAX_STAGES; bi++)
+        any |= s->branch[bi].active;
+    if (!any || (og_num)s->time >= (og_num)s->config.max_time - 1e-9 || s->summary.steps >= s->config.max_steps ||
+        s->done) {
+        if (s->branch[0].active && !s->done && s->summary.flight_time == 0)
+            s->summary.flight_time = s->time;
+        s->done = 1;
+        raise(s, OG_SIM_END, 0, -1, out, max, n);
+    }
+}
+
+int og_sim_step(og_sim *s, og_sim_event *out, int max)
+{
+    int n = 0, bi;
+    og_num t, dt;
+    deriv k1;
+
+    if (!s || s->done)
+        return 0;
+    t = (og_num)s->time;
+    if (s->summary.steps == 0)
+        launch_events(s, out, max, &n);
+    dt = begin_step(s, &k1);
+    /* every active branch over the same step */
+    for (bi = 0; bi < OG_MAX_STAGES; bi++)
+        if (s->branch[bi].active && fly_branch(s, bi, t, dt, bi == 0 ? &k1 : NULL, out, max, &n) != OG_OK)
+            return OG_ERR_STATE;
+    s->time = (og_real)(t + dt);
+    s->dt = (og_real)dt;
+    s->summary.steps++;
+    timed_events(s, out, max, &n);
+    if (s->branch[0].active && record_step(s, dt, out, max, &n) != OG_OK)
+        return OG_ERR_STATE;
     /* a rocket flying backwards under thrust, off the rod: say so once (the flight goes on) */
     if (!s->internal.unstable && s->branch[0].active && s->branch[0].six_dof && !s->branch[0].on_rod &&
         s->data.thrust > 0 && s->data.aoa > (og_real)(PI / 2)) {
@@ -1100,31 +1229,7 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
         if (s->config.listener.step(s->config.listener.user, s))
             s->done = 1;
     }
-
-    /* the end */
-    {
-        int any = 0;
-        /* still on the pad with nothing burning and nothing to come: nothing will ever happen */
-        if (!s->branch[0].lifted && !s->internal.pending_count) {
-            int burning = 0;
-            for (i = 0; i < m->motor_count; i++)
-                burning |= s->motor_ignited[i] && !s->motor_burnt[i];
-            if (!burning)
-                s->done = 1;
-        }
-        for (bi = 0; bi < OG_MAX_STAGES; bi++)
-            any |= s->branch[bi].active;
-        if (!any || (og_num)s->time >= (og_num)s->config.max_time - 1e-9 || s->summary.steps >= s->config.max_steps ||
-            s->done) {
-            if (!s->branch[0].active || s->done) {
-                /* flight over */
-            } else if (s->summary.flight_time == 0) {
-                s->summary.flight_time = s->time;
-            }
-            s->done = 1;
-            raise(s, OG_SIM_END, 0, -1, out, max, &n);
-        }
-    }
+    end_check(s, out, max, &n);
     return n;
 }
 
