@@ -280,7 +280,7 @@ static inline void percall_init(percall *q, const og_aero_stack *m, const og_aer
     }
     re = c->reynolds > 0 ? c->reynolds : (c->kinematic_viscosity > 0 ? v * m->length / c->kinematic_viscosity : 0);
     q->re = re;
-    q->lnre = re > 1 ? aero_log(re) : 0;
+    q->lnre = re > 1 ? og_log(re) : 0;
     if (re < RC(1e4))
         q->cf_t = RC(1.48e-2); /* eq. 3.81 */
     else {

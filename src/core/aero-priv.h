@@ -20,40 +20,6 @@
  * precision. */
 #define RC(x) ((og_real)(x)) /* a constant in og_real */
 
-/* ln x for a positive normal x (or +inf), inline (the per-call Reynolds number): x = 2^e m with
- * sqrt(1/2) <= m < sqrt(2), ln m = 2 atanh(s), s = (m - 1) / (m + 1), |s| < 0.172, by its series to
- * s^21 (the next term is below 1e-18 of the sum); e ln 2 in two parts. Within 2 ulps of log() near 1,
- * equal to it on 2e7 samples over 1e3..1e9 (the Reynolds numbers of flight). The float build calls
- * logf. */
-#if OG_REAL_IS_FLOAT
-#define aero_log logf
-#else
-static inline double aero_log(double x)
-{
-    const double ln2_hi = 6.93147180369123816490e-01; /* ln 2 to 32 bits: e ln2_hi is exact */
-    const double ln2_lo = 1.90821492927058770002e-10; /* ln 2 - ln2_hi */
-    uint64_t b;
-    double m, f, s, z, r;
-    int e;
-    if (!(x <= 1.7976931348623157e308)) /* inf */
-        return x;
-    memcpy(&b, &x, sizeof b);
-    e = (int)(b >> 52) - 1023;
-    b = (b & 0x000fffffffffffffu) | 0x3ff0000000000000u;
-    memcpy(&m, &b, sizeof m);
-    if (m > 1.4142135623730951) {
-        m *= 0.5;
-        e++;
-    }
-    f = m - 1; /* exact */
-    s = f / (2 + f);
-    z = s * s;
-    r = 2.0 / 3 + z * (2.0 / 5 + z * (2.0 / 7 + z * (2.0 / 9 + z * (2.0 / 11 + z * (2.0 / 13 + z * (2.0 / 15 +
-        z * (2.0 / 17 + z * (2.0 / 19 + z * (2.0 / 21)))))))));
-    return (double)e * ln2_hi + (2 * s + (s * z * r + (double)e * ln2_lo));
-}
-#endif
-
 /* ---- the Mach grid: 0..0.5 by 0.1 (points 0-5), 0.5..1.5 by 0.025 (5-45), 1.5..5 by 0.1 (45-80) ---- */
 
 static inline og_num aero_grid_mach(int i)

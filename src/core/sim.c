@@ -230,32 +230,6 @@ static inertia branch_inertia(const og_sim *s, const og_branch *b, og_num t, int
     return r;
 }
 
-/* atan2(y, x) for y >= 0 (an angle of attack, 0 .. pi), to within a few units in the last place, at a
- * third of libm's cost: folded to atan(t) with 0 <= t <= 1, halved with atan(t) = 2 atan(t / (1 +
- * sqrt(1 + t^2))) until t <= 0.2, then the odd series to t^25 (its first term left out is below 1e-18). */
-static og_num atan2_upper(og_num y, og_num x)
-{
-    static const og_num c[12] = { -1.0 / 3, 1.0 / 5, -1.0 / 7, 1.0 / 9, -1.0 / 11, 1.0 / 13,
-                                  -1.0 / 15, 1.0 / 17, -1.0 / 19, 1.0 / 21, -1.0 / 23, 1.0 / 25 };
-    og_num ax = og_fabs(x), t, t2, p, r, scale = 1.0;
-    int swap = y > ax, i;
-    if (!(y > 0.0))
-        return x < 0.0 ? 3.14159265358979323846 : 0.0;
-    t = swap ? ax / y : y / ax;
-    while (t > 0.2) {
-        t = t / (1.0 + og_sqrt(1.0 + t * t));
-        scale *= 2.0;
-    }
-    t2 = t * t;
-    p = c[11];
-    for (i = 10; i >= 0; i--)
-        p = c[i] + t2 * p;
-    r = scale * (t + t * t2 * p);
-    if (swap)
-        r = 1.57079632679489661923 - r;
-    return x < 0.0 ? 3.14159265358979323846 - r : r;
-}
-
 /* ==== one evaluation of the derivatives ============================================================= */
 
 /* What one evaluation finds on its way, phase by phase. */
@@ -350,7 +324,7 @@ static void eval_aero(og_sim *s, const og_branch *b, const state *st, flow *f, i
     vec alat = lat > 1e-12 ? v3(0, a_body.y / lat, a_body.z / lat) : v3(0, 1, 0);
     vec ep = v3(0, -alat.z, alat.y), ey = v3(0, -alat.y, -alat.z); /* x_b x alat and -alat, written out */
     og_aero_conditions_init(&c, (og_real)f->mach, f->air.speed_of_sound, f->air.kinematic_viscosity);
-    c.aoa = (og_real)atan2_upper(lat, a_body.x);
+    c.aoa = (og_real)og_atan2(lat, a_body.x);
     f->aoa = (og_num)c.aoa;
     c.theta = m->needs_theta[b->last_stage] ? (og_real)og_atan2(-alat.z, -alat.y) : 0;
     c.roll_rate = (og_real)st->w.x;
