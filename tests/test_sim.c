@@ -121,7 +121,7 @@ static void test_vacuum_rocket_equation(void **state)
     }
 }
 
-/* GIVEN the same flight at fixed steps of 0.1, 0.05 and 0.025 s THEN the altitude's change between
+/* GIVEN the same flight at fixed steps of 0.4, 0.2 and 0.1 s THEN the altitude's change between
  * successive halvings falls about 16-fold (fourth order): the ratio lies in 12..20 */
 static void test_rk4_convergence(void **state)
 {

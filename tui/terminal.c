@@ -1,4 +1,4 @@
-/* The terminal and its signals (see term.h).
+/* The terminal and its signals (see terminal.h).
  *
  * The only file-scope state of the program lives here: a signal handler can reach nothing else. It is
  * the flag the handlers set, the terminal modes to restore, and the escape sequences that take the

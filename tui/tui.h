@@ -5,7 +5,7 @@
  * table. Each screen is a module tui/<screen>.c exporting <screen>_init, <screen>_draw and <screen>_key,
  * with its bindings in a key table that the help screen lists. Key handlers return OG_TUI_HANDLED,
  * OG_TUI_REDRAW and OG_TUI_QUIT flags. State travels in struct og_tui; nothing lives in globals but
- * what a signal handler must reach (term.c).
+ * what a signal handler must reach (terminal.c).
  *
  * Only the files of tui/ include <curses.h>; the ones that do not need it (doc.c, units.c, fields.c,
  * quick.c, runner.c, quantities.c) do not include it either. */

@@ -482,7 +482,7 @@ static int32_t digest_scale(double v, double multiplier)
 
 /* The value as the file wrote it. In double, the value itself (OpenRocket parses into doubles too). In
  * float, the shortest decimal that rounds to the same float: the file's own figure for any value of up
- * to 7 significant digits, so that a mass such as OG_D(0.01635) kg (OG_D(163.5) in OG_D(0.1) g, a half to round up)
+ * to 7 significant digits, so that a mass such as 0.01635 kg (163.5 in units of 0.1 g, a half to round up)
  * digests as in OpenRocket and not from 0.0163499996. */
 static double as_written(og_real v)
 {

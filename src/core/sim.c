@@ -476,8 +476,7 @@ static void evaluate(og_sim *s, int bi, og_num t, const state *st, deriv *d, og_
         eval_record(s, b, st, &f, d, data);
 }
 
-/* The air at h (m above sea level) and its slopes per metre, for the RK4 stages around it. */
-/* The air is taken to second order from og_atmosphere_local, within AIR_REACH of where it was last
+/* The air at h (m above sea level) and its slopes per metre, for the RK4 stages around it: taken to second order from og_atmosphere_local, within AIR_REACH of where it was last
  * computed (its third-order terms stay below 4e-9 there); a step starting more than AIR_REUSE away
  * computes it again (og_atmosphere_at, with its pow, about once per 15 m of climb). */
 #define AIR_REACH 40.0
@@ -487,6 +486,7 @@ static void air_prepare(og_sim *s, og_num h)
     og_atmosphere_local(&s->internal.atmosphere, (og_real)h, (og_real)AIR_REACH, &s->internal.air);
 }
 
+/* k1 kept from the record to the next step's start */
 static void store_deriv(og_sim *s, const deriv *d)
 {
     const vec *v[4] = { &d->v, &d->a, &d->w, &d->dw };
@@ -749,10 +749,10 @@ void og_sim_refresh(og_sim *s)
     if (!s || !s->branch[0].active)
         return;
     s->internal.k1_valid = 0;
-    s->internal.inertia_valid = 0; /* the state, the time or the wind may have been changed by hand */
+    s->internal.inertia_valid = 0; /* the state or the time may have been changed by hand: no cache holds */
     s->internal.wind.last_valid = 0;
     st = load_state(&s->branch[0]);
-    air_prepare(s, st.p.z + (og_num)s->launch->altitude); /* the atmosphere may have been changed too */
+    air_prepare(s, st.p.z + (og_num)s->launch->altitude); /* the air about the new altitude */
     evaluate(s, 0, (og_num)s->time, &st, &d, &s->data, 1);
     s->data.time = s->time;
 }
