@@ -4,6 +4,7 @@
 #include "og_test.h"
 #include "ogive/atmosphere.h"
 #include "ogive/wind.h"
+#include "../src/core/atmosphere-priv.h" /* the simulator's own helpers (the core links statically) */
 
 #define PI 3.14159265358979323846
 
@@ -66,6 +67,57 @@ static void test_gravity(void **state)
     assert_near(og_gravity(0, 0), 9.7803253359, OG_TOL(1e-9), 0);
     assert_near(og_gravity((og_real)(PI / 2), 0), 9.8321849378, OG_TOL(1e-8), 0);
     assert_near(og_gravity((og_real)(PI / 4), 1000), og_gravity((og_real)(PI / 4), 0) * pow(6371008.8 / 6372008.8, 2), OG_TOL(1e-9), 0);
+}
+
+/* GIVEN the ISA and the second-order air (the simulator's cache) reaching 40 m about an altitude
+ * THEN in the isothermal layer (15 km, 216.65 K) pressure and density are exponentials of scale
+ * height H = R T / (g0 M) = 6341.6 m, so a second-order expansion is off by at most x^3/6 (1 + x),
+ * x = |dh| / H (4.2e-8 at 40 m), temperature and everything that follows from it exact; about 1000 m
+ * (the troposphere) every quantity within 1.5e-8 (1.1e-8 observed, for nu, at 40 m); outside the
+ * reach og_atmosphere_at's values exactly; under a layer boundary (10990 m) the reach stops at 11000 m;
+ * og_gravity_reduce is the inverse square law (a quarter at one Earth radius up). Float: 3e-6 (a
+ * few roundings). */
+static void test_air_local(void **state)
+{
+    og_atmosphere a;
+    og_air_local local;
+    og_air exact, near;
+    const double scale_height = 8.31447 * 216.65 / (9.80665 * 0.0289644);
+    int i;
+    (void)state;
+    og_atmosphere_init(&a, NULL);
+    og_atmosphere_local(&a, 15000, 40, &local);
+    assert_near(local.lo, 14960, OG_TOL(1e-12), 0);
+    assert_near(local.hi, 15040, OG_TOL(1e-12), 0);
+    for (i = -40; i <= 40; i += 5) {
+        double x = fabs((double)i) / scale_height, bound = OG_TOL(x * x * x / 6 * (1 + x) + 1e-15);
+        og_atmosphere_at(&a, (og_real)(15000 + i), &exact);
+        og_atmosphere_local_at(&a, &local, (og_real)(15000 + i), &near);
+        assert_near(near.pressure, exact.pressure, bound, 0);
+        assert_near(near.density, exact.density, bound, 0);
+        assert_near(near.kinematic_viscosity, exact.kinematic_viscosity, bound, 0);
+        assert_near(near.temperature, exact.temperature, OG_TOL(1e-15), 0);
+        assert_near(near.speed_of_sound, exact.speed_of_sound, OG_TOL(1e-15), 0);
+        assert_near(near.dynamic_viscosity, exact.dynamic_viscosity, OG_TOL(1e-15), 0);
+    }
+    og_atmosphere_local(&a, 1000, 40, &local);
+    for (i = -40; i <= 40; i += 5) {
+        og_atmosphere_at(&a, (og_real)(1000 + i), &exact);
+        og_atmosphere_local_at(&a, &local, (og_real)(1000 + i), &near);
+        assert_near(near.temperature, exact.temperature, OG_TOL(1.5e-8), 0);
+        assert_near(near.pressure, exact.pressure, OG_TOL(1.5e-8), 0);
+        assert_near(near.density, exact.density, OG_TOL(1.5e-8), 0);
+        assert_near(near.speed_of_sound, exact.speed_of_sound, OG_TOL(1.5e-8), 0);
+        assert_near(near.dynamic_viscosity, exact.dynamic_viscosity, OG_TOL(1.5e-8), 0);
+        assert_near(near.kinematic_viscosity, exact.kinematic_viscosity, OG_TOL(1.5e-8), 0);
+    }
+    og_atmosphere_at(&a, 1041, &exact);
+    og_atmosphere_local_at(&a, &local, 1041, &near);
+    assert_memory_equal(&near, &exact, sizeof near);
+    og_atmosphere_local(&a, 10990, 40, &local);
+    assert_near(local.lo, 10950, OG_TOL(1e-12), 0);
+    assert_near(local.hi, 11000, OG_TOL(1e-12), 0);
+    assert_near(og_gravity_reduce((og_real)9.8, (og_real)6371008.8), (double)(og_real)9.8 / 4, OG_TOL(1e-12), 0);
 }
 
 /* GIVEN 2 m/s wind from the east (90 deg) with 10 % turbulence WHEN sampled for 20000 s THEN the mean
@@ -170,6 +222,7 @@ int main(void)
         cmocka_unit_test(test_isa),
         cmocka_unit_test(test_custom_base),
         cmocka_unit_test(test_gravity),
+        cmocka_unit_test(test_air_local),
         cmocka_unit_test(test_wind_statistics),
         cmocka_unit_test(test_multilevel),
         cmocka_unit_test(test_multilevel_huge_direction),

@@ -7,8 +7,9 @@
 /* Fills `local` at `altitude` m above sea level, reaching `reach` m up and down within the layer. */
 void og_atmosphere_local(const og_atmosphere *atm, og_real altitude, og_real reach, og_air_local *local);
 
-/* The air at `altitude` from `local` within its reach (the third-order terms left out are below 4e-9
- * of each quantity at 40 m), og_atmosphere_at's outside it. */
+/* The air at `altitude` from `local` within its reach, og_atmosphere_at's outside it. The third-order
+ * terms left out are about (dh / H)^3 / 6 of each quantity, H the scale height: at 40 m below 1.5e-8
+ * in the troposphere, 5e-8 above it (test_air_local). */
 void og_atmosphere_local_at(const og_atmosphere *atm, const og_air_local *local, og_real altitude, og_air *air);
 
 /* Gravity, m/s^2, at `altitude` m above sea level from its value there: surface (R / (R + altitude))^2. */

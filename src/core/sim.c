@@ -476,9 +476,10 @@ static void evaluate(og_sim *s, int bi, og_num t, const state *st, deriv *d, og_
         eval_record(s, b, st, &f, d, data);
 }
 
-/* The air at h (m above sea level) and its slopes per metre, for the RK4 stages around it: taken to second order from og_atmosphere_local, within AIR_REACH of where it was last
- * computed (its third-order terms stay below 4e-9 there); a step starting more than AIR_REUSE away
- * computes it again (og_atmosphere_at, with its pow, about once per 15 m of climb). */
+/* The air for the RK4 stages of a step, to second order (og_atmosphere_local) within AIR_REACH of
+ * where it was last computed: its third-order terms stay below 5e-8 there (about (40 m / H)^3 / 6, H
+ * the scale height; 1e-8 in the troposphere). A step starting more than AIR_REUSE away computes it
+ * again (og_atmosphere_at, with its pow, about once per 15 m of climb). */
 #define AIR_REACH 40.0
 #define AIR_REUSE 15.0
 static void air_prepare(og_sim *s, og_num h)
