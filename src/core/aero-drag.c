@@ -280,5 +280,5 @@ void og_aero_nose_table_add(og_real *table, og_num weight, og_shape shape, og_nu
     int i;
     model_init(&n, shape, k, fineness, sin_phi);
     for (i = 0; i < OG_AERO_MACH_POINTS; i++)
-        table[i] = (og_real)((og_num)table[i] + weight * (og_num)(og_real)model_eval(&n, aero_grid_mach(i)));
+        table[i] = (og_real)(table[i] + weight * (og_real)model_eval(&n, aero_grid_mach(i)));
 }

@@ -11,12 +11,12 @@
 
 og_real og_aero_stagnation_cd(og_real mach)
 {
-    return (og_real)aero_stagnation_cd((og_num)mach);
+    return (og_real)aero_stagnation_cd(mach);
 }
 
 og_real og_aero_base_cd(og_real mach)
 {
-    return (og_real)aero_base_cd((og_num)mach);
+    return (og_real)aero_base_cd(mach);
 }
 
 /* eqs. 3.78-3.84 with the linear blend over Mach 0.9-1.1 (figures-beyond-the-text.md). The turbulent
@@ -24,7 +24,7 @@ og_real og_aero_base_cd(og_real mach)
  * the text after eq. 3.84 asks, which keeps Cf continuous where the switch of eq. 3.81 would jump. */
 og_real og_aero_skin_friction(og_real reynolds, og_real mach, og_real roughness, og_real length)
 {
-    og_num re = (og_num)reynolds, m = (og_num)mach, cf, c1, c2, r1, r2, cturb, crough, rough = 0.0;
+    og_num re = reynolds, m = mach, cf, c1, c2, r1, r2, cturb, crough, rough = 0.0;
     if (m < 0.0)
         m = 0.0;
     cf = re < 1e4 ? 1.48e-2 : 1.0 / ((1.50 * og_log(re) - 5.6) * (1.50 * og_log(re) - 5.6)); /* eqs. 3.81, 3.78 */
@@ -43,7 +43,7 @@ og_real og_aero_skin_friction(og_real reynolds, og_real mach, og_real roughness,
         crough = (r1 * (1.1 - m) + r2 * (m - 0.9)) / 0.2;
     }
     if (roughness > 0 && length > 0)
-        rough = 0.032 * og_pow((og_num)roughness / (og_num)length, 0.2) * crough; /* eq. 3.80 */
+        rough = 0.032 * og_pow(roughness / length, 0.2) * crough; /* eq. 3.80 */
     cf *= cturb;
     return (og_real)(cf > rough ? cf : rough);
 }
@@ -125,7 +125,7 @@ static inline void shared_init(shared *s, og_real mach, og_real aoa, int rolling
         s->cna0 = RC(2.0 * AERO_PI / 0.43588989435406736); /* at M 0.9 */
     } else {
         og_num k1, k2, k3;
-        aero_busemann((og_num)M, &k1, &k2, &k3);
+        aero_busemann(M, &k1, &k2, &k3);
         s->regime = 2;
         s->k1 = (og_real)k1;
         s->k2 = (og_real)k2;
@@ -392,7 +392,7 @@ static void body_drag(const og_aero_stack *m, const og_aero_parts *P, const og_a
         og_real v[2];
         int j;
         for (j = 0; j < 2; j++)
-            v[j] = (og_real)og_aero_nose_cd((og_shape)t->shape, (og_num)t->parameter, t->fineness, t->sin_phi,
+            v[j] = (og_real)og_aero_nose_cd((og_shape)t->shape, t->parameter, t->fineness, t->sin_phi,
                                             aero_grid_mach(q->gi + j));
         o->pr += p->table_area * aero_lerp(v, 0, q->t) * m->scale_area;
     }
@@ -657,7 +657,7 @@ og_status og_aero_equilibrium_roll_stack(const og_aero_stack *m, const og_aero_p
     shared_init(&s, M, a, 1);
     for (i = 0; i < m->fin_count; i++)
         if (P->fins[i].type == OG_AERO_PART_FINS)
-            forcing += (og_num)(fin_roll_forcing(&P->fins[i], &s, fin_cna1(&P->fins[i], &s)) * m->scale_moment);
+            forcing += (fin_roll_forcing(&P->fins[i], &s, fin_cna1(&P->fins[i], &s)) * m->scale_moment);
     if (forcing == 0.0)
         return OG_ERR_RANGE;
 
@@ -695,6 +695,6 @@ og_status og_aero_equilibrium_roll_stack(const og_aero_stack *m, const og_aero_p
             break;
     }
 #undef DAMPING
-    *frequency = (og_real)(0.5 * (lo + hi) * (og_num)v / (2.0 * AERO_PI));
+    *frequency = (og_real)(0.5 * (lo + hi) * v / (2.0 * AERO_PI));
     return OG_OK;
 }

@@ -142,11 +142,11 @@ static og_status body_geometry(const og_rocket *r, const og_layout *lay, body_in
 {
     const og_component *c = &r->components[b->index];
     const og_placement *pl = &lay->at[b->index];
-    og_num L = (og_num)pl->length, r0 = (og_num)pl->fore_radius, r1 = (og_num)pl->aft_radius;
+    og_num L = pl->length, r0 = pl->fore_radius, r1 = pl->aft_radius;
     og_num a1 = AERO_PI * r1 * r1;
     og_profile prof;
 
-    b->x = (og_num)pl->x;
+    b->x = pl->x;
     b->len = L;
     b->r0 = r0;
     b->r1 = r1;
@@ -163,12 +163,12 @@ static og_status body_geometry(const og_rocket *r, const og_layout *lay, body_in
         }
         sh->profiled = 1;
         og_profile_integrate(&prof, 0, 1, &bp);
-        sh->vol = (og_num)bp.full_volume;
-        sh->plan_area = (og_num)bp.planform_area;
-        sh->plan_cx = (og_num)bp.planform_cx;
-        sh->wet_area = (og_num)bp.wetted_area;
-        b->slope0 = (og_num)og_profile_slope(&prof, 0);
-        b->slope1 = (og_num)og_profile_slope(&prof, pl->length);
+        sh->vol = bp.full_volume;
+        sh->plan_area = bp.planform_area;
+        sh->plan_cx = bp.planform_cx;
+        sh->wet_area = bp.wetted_area;
+        b->slope0 = og_profile_slope(&prof, 0);
+        b->slope1 = og_profile_slope(&prof, pl->length);
     } else {
         sh->vol = a1 * L;
         sh->plan_area = 2.0 * r1 * L;
@@ -256,7 +256,7 @@ static og_status add_body(og_aero_parts *P, const og_rocket *r, const og_layout 
 static int parallel_fins(const og_rocket *r, const og_layout *lay, uint16_t k)
 {
     const og_component *c = &r->components[k];
-    og_num lead = (og_num)lay->at[k].x, trail = lead + (og_num)lay->at[k].length;
+    og_num lead = lay->at[k].x, trail = lead + lay->at[k].length;
     uint16_t q;
     int n = 0;
     if (trail - lead < 0.007)
@@ -266,8 +266,8 @@ static int parallel_fins(const og_rocket *r, const og_layout *lay, uint16_t k)
         og_num a, b;
         if (!is_planar_fins(o->kind))
             continue;
-        a = (og_num)lay->at[q].x;
-        b = a + (og_num)lay->at[q].length;
+        a = lay->at[q].x;
+        b = a + lay->at[q].length;
         if (a < trail - 0.005 && b > lead + 0.005)
             n += o->u.fins.count;
     }
@@ -296,11 +296,11 @@ static og_status add_fins(og_aero_parts *P, const og_rocket *r, const og_layout 
     p = new_fin(P, OG_AERO_PART_FINS, k, err);
     if (!p)
         return OG_ERR_FULL;
-    s = (og_num)g.span;
-    A = (og_num)g.area;
-    rt = (og_num)pl->body_radius;
+    s = g.span;
+    A = g.area;
+    rt = pl->body_radius;
     N = (og_num)f->count;
-    t = (og_num)f->thickness;
+    t = f->thickness;
     p->finish = (uint8_t)c->finish;
     p->count = (uint8_t)f->count;
     p->rotation = f->rotation;
@@ -309,7 +309,7 @@ static og_status add_fins(og_aero_parts *P, const og_rocket *r, const og_layout 
 
     /* eq. 3.40 with the averaged midchord sweep; its value and Mach slope at Mach 0.9 start the
      * transonic quartic */
-    cosg = og_cos((og_num)g.midchord_sweep);
+    cosg = og_cos(g.midchord_sweep);
     q2 = (s * s / (A * cosg)) * (s * s / (A * cosg));
     sub_k = 2.0 * AERO_PI * s * s / aref;
     gsub = og_sqrt(1.0 + (1.0 - AERO_CNA_SUBSONIC * AERO_CNA_SUBSONIC) * q2);
@@ -324,19 +324,19 @@ static og_status add_fins(og_aero_parts *P, const og_rocket *r, const og_layout 
     p->interference = interference * body_factor; /* in og_real, as the evaluation used to multiply them */
     if (ntot > 8)
         p->warnings |= OG_AERO_WARN_MANY_FINS;
-    cp_polynomial(p, (og_num)g.aspect_ratio);
-    p->mac_x = (og_real)((og_num)pl->x + (og_num)g.mac_le);
+    cp_polynomial(p, g.aspect_ratio);
+    p->mac_x = (og_real)(pl->x + g.mac_le);
     p->mac_length = g.mac_length;
-    p->mid_x = (og_real)((og_num)p->mac_x + 0.5 * (og_num)g.mac_length);
+    p->mid_x = (og_real)(p->mac_x + 0.5 * g.mac_length);
 
     /* roll: eq. 3.66 arm, and the strip sums of eqs. 3.69-3.72, sum c(xi) xi^n dxi with xi = r_t + y,
      * expanded into the planform's spanwise moments (real area, gaps excluded) */
-    p->roll_arm = (og_real)(N * ((og_num)g.mac_span + rt) / dref);
+    p->roll_arm = (og_real)(N * (g.mac_span + rt) / dref);
     M0 = A;
-    M1 = (og_num)g.cy * A;
-    M2 = (og_num)g.iyy;
-    M3 = (og_num)g.iy3;
-    M4 = (og_num)g.iy4;
+    M1 = g.cy * A;
+    M2 = g.iyy;
+    M3 = g.iy3;
+    M4 = g.iy4;
     S2 = rt * rt * M0 + 2.0 * rt * M1 + M2;
     S3 = rt * rt * rt * M0 + 3.0 * rt * rt * M1 + 3.0 * rt * M2 + M3;
     S4 = rt * rt * rt * rt * M0 + 4.0 * rt * rt * rt * M1 + 6.0 * rt * rt * M2 + 4.0 * rt * M3 + M4;
@@ -350,9 +350,9 @@ static og_status add_fins(og_aero_parts *P, const og_rocket *r, const og_layout 
 
     /* drag: friction on both sides with the thickness correction (3.85); leading edge (3.89-3.91)
      * and trailing edge (3.92) on the frontal area N t s (3.93) */
-    p->friction_area = (og_real)((1.0 + 2.0 * t / (og_num)g.mac_length) * 2.0 * N * A / aref);
+    p->friction_area = (og_real)((1.0 + 2.0 * t / g.mac_length) * 2.0 * N * A / aref);
     front = N * t * s / aref;
-    cosl2 = og_cos((og_num)g.le_sweep) * og_cos((og_num)g.le_sweep);
+    cosl2 = og_cos(g.le_sweep) * og_cos(g.le_sweep);
     if (f->cross_section == OG_SECTION_SQUARE) {
         p->stag_area = (og_real)(front * cosl2);
         p->base_area = (og_real)front;
@@ -387,8 +387,8 @@ static og_status add_tube_fins(og_aero_parts *P, const og_rocket *r, const og_la
     const og_component *c = &r->components[k];
     const og_placement *pl = &lay->at[k];
     og_aero_fin *p = new_fin(P, OG_AERO_PART_TUBE_FINS, k, err);
-    og_num N = (og_num)c->u.tube_fins.count, len = (og_num)pl->length, ro = (og_num)pl->outer_radius;
-    og_num ri = (og_num)pl->inner_radius, rb = (og_num)pl->body_radius, rm = 0.5 * (ro + ri);
+    og_num N = (og_num)c->u.tube_fins.count, len = pl->length, ro = pl->outer_radius;
+    og_num ri = pl->inner_radius, rb = pl->body_radius, rm = 0.5 * (ro + ri);
     og_num ar, arp, cna, th1, th2, dd, inter, outer, masked, annulus, arm;
 
     if (!p)
@@ -406,7 +406,7 @@ static og_status add_tube_fins(og_aero_parts *P, const og_rocket *r, const og_la
     cp_polynomial(p, ar);
     p->mac_x = pl->x;
     p->mac_length = pl->length;
-    p->mid_x = (og_real)((og_num)pl->x + 0.5 * len);
+    p->mid_x = (og_real)(pl->x + 0.5 * len);
     arm = rb + ro;
     p->roll_s2 = (og_real)(N * cna * arm * arm / dref); /* x (omega / v) */
     p->tip_radius = (og_real)(rb + 2.0 * ro);
@@ -426,7 +426,7 @@ static og_status add_tube_fins(og_aero_parts *P, const og_rocket *r, const og_la
         p->bore_area = (og_real)(N * AERO_PI * ri * ri / aref);
         p->bore_ld = (og_real)(len / (2.0 * ri));
         p->bore_log_re = (og_real)og_log(2.0 * ri / lref);
-        p->bore_rough = (og_real)((og_num)og_finish_roughness(c->finish) / (3.7 * 2.0 * ri));
+        p->bore_rough = (og_real)(og_finish_roughness(c->finish) / (3.7 * 2.0 * ri));
     }
     annulus = AERO_PI * (ro * ro - ri * ri);
     p->stag_area = (og_real)(N * (0.7 * annulus + inter) / aref);
@@ -457,16 +457,16 @@ static og_status add_protrusion(og_aero_parts *P, const og_rocket *r, uint16_t k
     p->component = k;
     if (c->kind == OG_KIND_LAUNCH_LUG) {
         const og_launch_lug *l = &c->u.launch_lug;
-        og_num ri = (og_num)l->outer_radius - (og_num)l->thickness;
-        a = lug_drag_area((og_num)l->outer_radius, ri > 0.0 ? ri : 0.0, (og_num)l->length) *
+        og_num ri = l->outer_radius - l->thickness;
+        a = lug_drag_area(l->outer_radius, ri > 0.0 ? ri : 0.0, l->length) *
             (og_num)(l->instances > 0 ? l->instances : 1);
     } else {
         /* a rail button as a lug of its frontal area and a length equal to its diameter (3.4.6):
          * base and flange at the outer diameter, the neck between them at the inner one */
         const og_rail_button *b = &c->u.rail_button;
-        og_num neck = (og_num)b->height - (og_num)b->base_height - (og_num)b->flange_height;
-        og_num front = (og_num)b->outer_diameter * ((og_num)b->base_height + (og_num)b->flange_height) +
-                       (og_num)b->inner_diameter * (neck > 0.0 ? neck : 0.0);
+        og_num neck = b->height - b->base_height - b->flange_height;
+        og_num front = b->outer_diameter * (b->base_height + b->flange_height) +
+                       b->inner_diameter * (neck > 0.0 ? neck : 0.0);
         a = front * (og_num)(b->instances > 0 ? b->instances : 1); /* l/d = 1: multiplier 1, no bore */
     }
     p->parasitic_area = (og_real)(a / aref);
@@ -543,7 +543,7 @@ static void apply_overrides(og_aero_parts *P, const og_rocket *r)
             }
         }
         if (carrier)
-            *carrier->cd_override = (og_real)((og_num)*carrier->cd_override + (og_num)o->cd);
+            *carrier->cd_override = (og_real)(*carrier->cd_override + o->cd);
     }
 }
 
@@ -572,18 +572,18 @@ static og_status stack_bodies(const og_rocket *r, const og_layout *lay, int firs
         for (k = r->components[stages[i]].first_child; k != OG_NONE; k = r->components[k].next_sibling)
             if (is_body(r->components[k].kind) && nb < OG_MAX_COMPONENTS) {
                 const og_placement *pl = &lay->at[k];
-                og_num e = (og_num)pl->x + (og_num)pl->length;
+                og_num e = pl->x + pl->length;
                 if (nb < OG_MAX_AERO_BODIES)
                     bodies[nb].index = k;
                 if (nb == 0) {
-                    x0 = (og_num)pl->x;
+                    x0 = pl->x;
                     x1 = x0;
                 }
                 nb++;
-                if ((og_num)pl->fore_radius > rmax)
-                    rmax = (og_num)pl->fore_radius;
-                if ((og_num)pl->aft_radius > rmax)
-                    rmax = (og_num)pl->aft_radius;
+                if (pl->fore_radius > rmax)
+                    rmax = pl->fore_radius;
+                if (pl->aft_radius > rmax)
+                    rmax = pl->aft_radius;
                 if (e > x1)
                     x1 = e;
             }
@@ -593,7 +593,7 @@ static og_status stack_bodies(const og_rocket *r, const og_layout *lay, int firs
     /* reference length (og_rocket.reference_type) */
     dref = 2.0 * rmax;
     if (r->reference_type == OG_REFERENCE_CUSTOM && r->custom_reference_length > 0)
-        dref = (og_num)r->custom_reference_length;
+        dref = r->custom_reference_length;
     else if (r->reference_type == OG_REFERENCE_NOSECONE) {
         int n = 0;
         for (i = first; i <= last && n >= 0; i++)
@@ -601,7 +601,7 @@ static og_status stack_bodies(const og_rocket *r, const og_layout *lay, int firs
                 if (is_body(r->components[k].kind) && n++ < OG_MAX_COMPONENTS &&
                     r->components[k].kind == OG_KIND_NOSE_CONE) {
                     const og_placement *pl = &lay->at[k];
-                    og_num rr = (og_num)(pl->aft_radius > pl->fore_radius ? pl->aft_radius : pl->fore_radius);
+                    og_num rr = (pl->aft_radius > pl->fore_radius ? pl->aft_radius : pl->fore_radius);
                     if (rr > 0.0)
                         dref = 2.0 * rr;
                     n = -1;
@@ -679,7 +679,7 @@ static og_status compile_parts(og_aero_parts *P, const og_rocket *r, const og_la
         if (i > 0 && b->x > prev_end + GAP_EPS && prev_r > STEP_EPS)
             p->warnings |= OG_AERO_WARN_DISCONTINUITY;
         if (b->r0 > prev_r + STEP_EPS) { /* forward-facing step: stagnation pressure on the annulus */
-            p->stag_area = (og_real)((og_num)p->stag_area + AERO_PI * (b->r0 * b->r0 - prev_r * prev_r) / aref);
+            p->stag_area = (og_real)(p->stag_area + AERO_PI * (b->r0 * b->r0 - prev_r * prev_r) / aref);
             if (i > 0)
                 p->warnings |= OG_AERO_WARN_DISCONTINUITY;
         } else if (b->r0 < prev_r - STEP_EPS) { /* aft-facing step: base drag (3.4.5) */
@@ -761,7 +761,7 @@ static og_status compile_stack(og_aero_stack *S, const og_aero_parts *P, const o
     S->x0 = (og_real)x0;
     S->length = (og_real)(x1 - x0);
     for (i = 0; i < OG_FINISH_COUNT; i++) /* eq. 3.80 with the rocket's length */
-        S->rough[i] = (og_real)(0.032 * og_pow((og_num)og_finish_roughness((og_finish)i) / (x1 - x0), 0.2));
+        S->rough[i] = (og_real)(0.032 * og_pow(og_finish_roughness((og_finish)i) / (x1 - x0), 0.2));
 
     /* this stack's parts: the bodies above, and the fin sets and protrusions of its stages (which come
      * first in their lists) */
@@ -773,14 +773,14 @@ static og_status compile_stack(og_aero_stack *S, const og_aero_parts *P, const o
         S->protrusion_count++;
 
     /* the parts' values are ratios to their own reference: scale them to this one */
-    sa = (og_num)P->reference_area / (og_num)S->reference_area;
+    sa = P->reference_area / S->reference_area;
     S->scale_area = (og_real)sa;
-    S->scale_moment = (og_real)((og_num)P->reference_area * (og_num)P->reference_length /
-                                ((og_num)S->reference_area * (og_num)S->reference_length));
+    S->scale_moment = (og_real)(P->reference_area * P->reference_length /
+                                (S->reference_area * S->reference_length));
     corr = 1.0 + 1.0 / (2.0 * ((x1 - x0) / (2.0 * g.rmax))); /* eq. 3.85, as compile_parts has it */
-    S->scale_friction = (og_real)(sa * (og_num)(og_real)corr / (og_num)P->body_correction);
-    sf = (og_num)S->scale_friction;
-    S->bore_log_shift = (og_real)og_log((og_num)P->length / (og_num)S->length);
+    S->scale_friction = (og_real)(sa * (og_real)corr / P->body_correction);
+    sf = S->scale_friction;
+    S->bore_log_shift = (og_real)og_log(P->length / S->length);
     S->scaled = S->scale_area != 1 || S->scale_moment != 1;
 
     /* the bodies: normal force, drag, the summed pressure-drag table, the aft end */
@@ -793,10 +793,10 @@ static og_status compile_stack(og_aero_stack *S, const og_aero_parts *P, const o
         plan_total += sh.plan_area;
         prev_r = bodies[i].r1;
         warn |= p->warnings;
-        cna0 += (og_num)p->cna0 * sa;
-        cna0x += (og_num)p->cna0 * sa * (og_num)p->cp0;
-        lift += (og_num)p->lift * sa;
-        liftx += (og_num)p->lift * sa * (og_num)p->lift_x;
+        cna0 += p->cna0 * sa;
+        cna0x += p->cna0 * sa * p->cp0;
+        lift += p->lift * sa;
+        liftx += p->lift * sa * p->lift_x;
         if (p->shape == 1)
             S->has_shoulder = 1;
         if (p->shape == 2)
@@ -804,20 +804,20 @@ static og_status compile_stack(og_aero_stack *S, const og_aero_parts *P, const o
         if (p->table >= 0)
             S->table_count++;
         if (p->cd_overridden) {
-            ovr += (og_num)p->cd_override;
+            ovr += p->cd_override;
             continue;
         }
-        fr[p->finish < OG_FINISH_COUNT ? p->finish : 0] += (og_num)p->friction_area * sf;
-        stag += (og_num)p->stag_area * sa;
-        base += (og_num)p->base_area * sa;
+        fr[p->finish < OG_FINISH_COUNT ? p->finish : 0] += p->friction_area * sf;
+        stag += p->stag_area * sa;
+        base += p->base_area * sa;
         if (i == nb - 1)
-            aft += (og_num)p->base_drag_area * sa + AERO_PI * prev_r * prev_r / aref;
+            aft += p->base_drag_area * sa + AERO_PI * prev_r * prev_r / aref;
         else
-            based += ((og_num)p->base_drag_area + (og_num)p->step_area) * sa;
+            based += (p->base_drag_area + p->step_area) * sa;
         if (p->table >= 0) {
             const og_aero_table *t = &P->tables[p->table];
-            og_aero_nose_table_add(S->drag_table, (og_num)p->table_area * sa, (og_shape)t->shape,
-                                   (og_num)t->parameter, t->fineness, t->sin_phi);
+            og_aero_nose_table_add(S->drag_table, p->table_area * sa, (og_shape)t->shape,
+                                   t->parameter, t->fineness, t->sin_phi);
         }
     }
     S->aft_area = (og_real)(AERO_PI * prev_r * prev_r / aref);
@@ -829,22 +829,22 @@ static og_status compile_stack(og_aero_stack *S, const og_aero_parts *P, const o
         const og_aero_fin *p = &P->fins[i];
         warn |= p->warnings;
         if (p->cd_overridden) {
-            ovr += (og_num)p->cd_override;
+            ovr += p->cd_override;
             continue;
         }
-        fr[p->finish < OG_FINISH_COUNT ? p->finish : 0] += (og_num)p->friction_area * sa;
-        stag += (og_num)p->stag_area * sa;
-        round += (og_num)p->round_area * sa;
-        base += (og_num)p->base_area * sa;
+        fr[p->finish < OG_FINISH_COUNT ? p->finish : 0] += p->friction_area * sa;
+        stag += p->stag_area * sa;
+        round += p->round_area * sa;
+        base += p->base_area * sa;
         if (p->bore_area > 0)
             S->has_bores = 1;
     }
     for (i = 0; i < S->protrusion_count; i++) {
         const og_aero_protrusion *p = &P->protrusions[i];
         if (p->cd_overridden)
-            ovr += (og_num)p->cd_override;
+            ovr += p->cd_override;
         else
-            par += (og_num)p->parasitic_area * sa;
+            par += p->parasitic_area * sa;
     }
     S->warnings = warn;
     S->sum_cna0 = (og_real)cna0;

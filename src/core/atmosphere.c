@@ -30,9 +30,9 @@ void og_atmosphere_init(og_atmosphere *a, const og_launch *launch)
     og_num t0 = 288.15, p0 = 101325.0, h0 = 0.0;
     int custom = launch && !launch->isa;
     if (custom) {
-        h0 = (og_num)launch->altitude;
-        t0 = (og_num)launch->base_temperature;
-        p0 = (og_num)launch->base_pressure;
+        h0 = launch->altitude;
+        t0 = launch->base_temperature;
+        p0 = launch->base_pressure;
     }
     a->layers = OG_ATMOSPHERE_LAYERS;
     for (i = 0; i < OG_ATMOSPHERE_LAYERS; i++) {
@@ -49,16 +49,16 @@ void og_atmosphere_init(og_atmosphere *a, const og_launch *launch)
         a->base_altitude[0] = (og_real)h0;
         a->base_temperature[0] = (og_real)t0;
         for (i = 1; i < OG_ATMOSPHERE_LAYERS; i++)
-            a->base_temperature[i] = (og_real)((og_num)a->base_temperature[i] + dt);
+            a->base_temperature[i] = (og_real)(a->base_temperature[i] + dt);
     }
     a->base_pressure[0] = (og_real)p0;
     for (i = 1; i < OG_ATMOSPHERE_LAYERS; i++) {
-        og_num dz = (og_num)a->base_altitude[i] - (og_num)a->base_altitude[i - 1];
-        a->base_pressure[i] = (og_real)layer_pressure((og_num)a->base_pressure[i - 1],
-                                                      (og_num)a->base_temperature[i - 1],
-                                                      (og_num)a->lapse_rate[i - 1], dz);
+        og_num dz = a->base_altitude[i] - a->base_altitude[i - 1];
+        a->base_pressure[i] = (og_real)layer_pressure(a->base_pressure[i - 1],
+                                                      a->base_temperature[i - 1],
+                                                      a->lapse_rate[i - 1], dz);
         if (custom) /* temperatures continuous at each layer boundary */
-            a->base_temperature[i] = (og_real)((og_num)a->base_temperature[i - 1] + (og_num)a->lapse_rate[i - 1] * dz);
+            a->base_temperature[i] = (og_real)(a->base_temperature[i - 1] + a->lapse_rate[i - 1] * dz);
     }
 }
 
@@ -66,14 +66,14 @@ void og_atmosphere_init(og_atmosphere *a, const og_launch *launch)
 static int layer_of(const og_atmosphere *a, og_num h)
 {
     int i = 0;
-    while (i + 1 < a->layers && h >= (og_num)a->base_altitude[i + 1])
+    while (i + 1 < a->layers && h >= a->base_altitude[i + 1])
         i++;
     return i;
 }
 
 void og_atmosphere_at(const og_atmosphere *a, og_real altitude, og_air *air)
 {
-    og_num h = (og_num)altitude, t, p, rho, mu;
+    og_num h = altitude, t, p, rho, mu;
     int i = 0;
     if (h < -2000.0)
         h = -2000.0;
@@ -81,10 +81,10 @@ void og_atmosphere_at(const og_atmosphere *a, og_real altitude, og_air *air)
         h = 86000.0;
     i = layer_of(a, h);
     {
-        og_num dz = h - (og_num)a->base_altitude[i];
-        og_num tb = (og_num)a->base_temperature[i], l = (og_num)a->lapse_rate[i];
+        og_num dz = h - a->base_altitude[i];
+        og_num tb = a->base_temperature[i], l = a->lapse_rate[i];
         t = tb + l * dz;
-        p = layer_pressure((og_num)a->base_pressure[i], tb, l, dz);
+        p = layer_pressure(a->base_pressure[i], tb, l, dz);
     }
     rho = p * M_AIR / (R_GAS * t);                 /* eq. 4.1 */
     mu = 1.458e-6 * t * og_sqrt(t) / (t + SUTHERLAND_S); /* Sutherland's law */
@@ -103,13 +103,13 @@ void og_atmosphere_at(const og_atmosphere *a, og_real altitude, og_air *air)
  *   dmu/dh = mu L m, m = 1.5 / T - 1 / (T + S) (Sutherland), and nu = mu / rho from both. */
 void og_atmosphere_local(const og_atmosphere *a, og_real altitude, og_real reach, og_air_local *local)
 {
-    og_num h = (og_num)altitude, t, rho, lapse, c, k, kp, mu_rel, mu_rel_p, nu_rel, lo, hi;
+    og_num h = altitude, t, rho, lapse, c, k, kp, mu_rel, mu_rel_p, nu_rel, lo, hi;
     og_air *at = &local->at;
     int i = layer_of(a, h);
     og_atmosphere_at(a, altitude, at);
-    lapse = h < -2000.0 || h > 86000.0 ? 0.0 : (og_num)a->lapse_rate[i];
-    t = (og_num)at->temperature;
-    rho = (og_num)at->density;
+    lapse = h < -2000.0 || h > 86000.0 ? 0.0 : a->lapse_rate[i];
+    t = at->temperature;
+    rho = at->density;
     c = G0 * M_AIR / R_GAS + lapse;
     k = -c / t;                /* drho/dh / rho */
     kp = c * lapse / (t * t);  /* its derivative */
@@ -119,21 +119,21 @@ void og_atmosphere_local(const og_atmosphere *a, og_real altitude, og_real reach
     local->slope.temperature = (og_real)lapse;
     local->slope.pressure = (og_real)(-rho * G0);
     local->slope.density = (og_real)(rho * k);
-    local->slope.speed_of_sound = (og_real)((og_num)at->speed_of_sound * lapse / (2.0 * t));
-    local->slope.dynamic_viscosity = (og_real)((og_num)at->dynamic_viscosity * mu_rel);
-    local->slope.kinematic_viscosity = (og_real)((og_num)at->kinematic_viscosity * nu_rel);
+    local->slope.speed_of_sound = (og_real)(at->speed_of_sound * lapse / (2.0 * t));
+    local->slope.dynamic_viscosity = (og_real)(at->dynamic_viscosity * mu_rel);
+    local->slope.kinematic_viscosity = (og_real)(at->kinematic_viscosity * nu_rel);
     local->curvature.pressure = (og_real)(-G0 * rho * k);
     local->curvature.density = (og_real)(rho * (k * k + kp));
-    local->curvature.speed_of_sound = (og_real)(-(og_num)at->speed_of_sound * lapse * lapse / (4.0 * t * t));
-    local->curvature.dynamic_viscosity = (og_real)((og_num)at->dynamic_viscosity * (mu_rel * mu_rel + mu_rel_p));
-    local->curvature.kinematic_viscosity = (og_real)((og_num)at->kinematic_viscosity * (nu_rel * nu_rel + mu_rel_p - kp));
-    lo = h - (og_num)reach;
-    hi = h + (og_num)reach;
+    local->curvature.speed_of_sound = (og_real)(-at->speed_of_sound * lapse * lapse / (4.0 * t * t));
+    local->curvature.dynamic_viscosity = (og_real)(at->dynamic_viscosity * (mu_rel * mu_rel + mu_rel_p));
+    local->curvature.kinematic_viscosity = (og_real)(at->kinematic_viscosity * (nu_rel * nu_rel + mu_rel_p - kp));
+    lo = h - reach;
+    hi = h + reach;
     if (h >= -2000.0 && h <= 86000.0) { /* within the layer (outside the model's range the air is constant) */
-        if (lo < (og_num)a->base_altitude[i])
-            lo = (og_num)a->base_altitude[i];
-        if (i + 1 < a->layers && hi > (og_num)a->base_altitude[i + 1])
-            hi = (og_num)a->base_altitude[i + 1];
+        if (lo < a->base_altitude[i])
+            lo = a->base_altitude[i];
+        if (i + 1 < a->layers && hi > a->base_altitude[i + 1])
+            hi = a->base_altitude[i + 1];
     } else {
         lo = hi = h;
     }
@@ -144,11 +144,11 @@ void og_atmosphere_local(const og_atmosphere *a, og_real altitude, og_real reach
 
 void og_atmosphere_local_at(const og_atmosphere *a, const og_air_local *l, og_real altitude, og_air *air)
 {
-    og_num h = (og_num)altitude, dh = h - (og_num)l->altitude;
-    if (h >= (og_num)l->lo && h <= (og_num)l->hi) {
+    og_num h = altitude, dh = h - l->altitude;
+    if (h >= l->lo && h <= l->hi) {
         og_num half = 0.5 * dh;
 #define TERM(f) (og_real)((og_num)l->at.f + dh * ((og_num)l->slope.f + half * (og_num)l->curvature.f))
-        air->temperature = (og_real)((og_num)l->at.temperature + dh * (og_num)l->slope.temperature);
+        air->temperature = (og_real)(l->at.temperature + dh * l->slope.temperature);
         air->pressure = TERM(pressure);
         air->density = TERM(density);
         air->speed_of_sound = TERM(speed_of_sound);
@@ -162,14 +162,14 @@ void og_atmosphere_local_at(const og_atmosphere *a, const og_air_local *l, og_re
 
 og_real og_gravity_reduce(og_real surface, og_real altitude)
 {
-    og_num q = EARTH_RADIUS / (EARTH_RADIUS + (og_num)altitude);
-    return (og_real)((og_num)surface * q * q);
+    og_num q = EARTH_RADIUS / (EARTH_RADIUS + altitude);
+    return (og_real)(surface * q * q);
 }
 
 og_real og_gravity(og_real latitude, og_real altitude)
 {
     /* WGS84: ge = 9.7803253359, k = 0.00193185265241, e^2 = 0.00669437999013 */
-    og_num s = og_sin((og_num)latitude), s2 = s * s;
+    og_num s = og_sin(latitude), s2 = s * s;
     og_num g = 9.7803253359 * (1.0 + 0.00193185265241 * s2) / og_sqrt(1.0 - 0.00669437999013 * s2);
     return og_gravity_reduce((og_real)g, altitude);
 }

@@ -73,7 +73,7 @@ static og_num shape_df(og_shape shape, og_num k, og_num u)
 og_status og_profile_init(og_profile *p, og_shape shape, og_real shape_parameter, int clipped, og_real length,
                           og_real fore_radius, og_real aft_radius)
 {
-    og_num small, big, k = (og_num)shape_parameter, L = (og_num)length;
+    og_num small, big, k = shape_parameter, L = length;
 
     if (!p)
         return OG_ERR_INVALID;
@@ -88,8 +88,8 @@ og_status og_profile_init(og_profile *p, og_shape shape, og_real shape_parameter
     p->aft_radius = aft_radius;
     p->k = shape_parameter;
     p->reversed = fore_radius > aft_radius;
-    small = p->reversed ? (og_num)aft_radius : (og_num)fore_radius;
-    big = p->reversed ? (og_num)fore_radius : (og_num)aft_radius;
+    small = p->reversed ? aft_radius : fore_radius;
+    big = p->reversed ? fore_radius : aft_radius;
 
     /* A tangent-to-cone ogive with no curvature is a cone. */
     if (shape == OG_SHAPE_OGIVE && k < 1e-6)
@@ -134,57 +134,57 @@ og_status og_profile_init(og_profile *p, og_shape shape, og_real shape_parameter
 /* Radius and slope in nose coordinates: xi from the small end. */
 static og_num radius_xi(const og_profile *p, og_num xi)
 {
-    og_num L = (og_num)p->length;
+    og_num L = p->length;
     if (xi < 0.0)
         xi = 0.0;
     if (xi > L)
         xi = L;
     if (p->shape == OG_SHAPE_OGIVE) {
-        og_num d = (og_num)p->xc - xi, rho = (og_num)p->rho;
+        og_num d = p->xc - xi, rho = p->rho;
         og_num r;
         if (p->scale <= 0)
-            return (og_num)p->base;
-        r = og_sqrt(rho * rho - d * d > 0.0 ? rho * rho - d * d : 0.0) - (og_num)p->yc;
-        return (og_num)p->base + (r > 0.0 ? r : 0.0);
+            return p->base;
+        r = og_sqrt(rho * rho - d * d > 0.0 ? rho * rho - d * d : 0.0) - p->yc;
+        return p->base + (r > 0.0 ? r : 0.0);
     }
     {
-        og_num u0 = (og_num)p->u0;
+        og_num u0 = p->u0;
         og_num u = u0 + (1.0 - u0) * xi / L;
-        return (og_num)p->base + (og_num)p->scale * shape_f(p->shape, (og_num)p->k, u);
+        return p->base + p->scale * shape_f(p->shape, p->k, u);
     }
 }
 
 static og_num slope_xi(const og_profile *p, og_num xi)
 {
-    og_num L = (og_num)p->length;
+    og_num L = p->length;
     if (xi < 0.0)
         xi = 0.0;
     if (xi > L)
         xi = L;
     if (p->shape == OG_SHAPE_OGIVE) {
-        og_num d = (og_num)p->xc - xi, rho = (og_num)p->rho;
+        og_num d = p->xc - xi, rho = p->rho;
         og_num q = rho * rho - d * d;
         if (p->scale <= 0)
             return 0.0;
         return q > 0.0 ? d / og_sqrt(q) : SLOPE_MAX;
     }
     {
-        og_num u0 = (og_num)p->u0;
+        og_num u0 = p->u0;
         og_num u = u0 + (1.0 - u0) * xi / L;
-        og_num s = (og_num)p->scale * shape_df(p->shape, (og_num)p->k, u) * (1.0 - u0) / L;
+        og_num s = p->scale * shape_df(p->shape, p->k, u) * (1.0 - u0) / L;
         return s > SLOPE_MAX ? SLOPE_MAX : s;
     }
 }
 
 og_real og_profile_radius(const og_profile *p, og_real x)
 {
-    og_num xi = p->reversed ? (og_num)p->length - (og_num)x : (og_num)x;
+    og_num xi = p->reversed ? p->length - x : x;
     return (og_real)radius_xi(p, xi);
 }
 
 og_real og_profile_slope(const og_profile *p, og_real x)
 {
-    og_num xi = p->reversed ? (og_num)p->length - (og_num)x : (og_num)x;
+    og_num xi = p->reversed ? p->length - x : x;
     og_num s = slope_xi(p, xi);
     return (og_real)(p->reversed ? -s : s);
 }
@@ -202,7 +202,7 @@ static const og_num gl_w[5] = { 0.2369268850561891, 0.4786286704993665, 0.568888
 
 void og_profile_integrate(const og_profile *p, og_real thickness, int filled, og_body_props *out)
 {
-    og_num L = (og_num)p->length, t = (og_num)thickness;
+    og_num L = p->length, t = thickness;
     og_num vol = 0, vol_x = 0, irot = 0, ilong = 0, wet = 0, plan = 0, plan_x = 0, full = 0, full_x = 0;
     int i, j;
 
@@ -237,8 +237,8 @@ void og_profile_integrate(const og_profile *p, og_real thickness, int filled, og
     }
     if (p->shape == OG_SHAPE_POWER && p->k == 0) {
         /* the blunt cylinder's flat face */
-        og_num small = (og_num)(p->reversed ? p->aft_radius : p->fore_radius);
-        og_num big = (og_num)(p->reversed ? p->fore_radius : p->aft_radius);
+        og_num small = (p->reversed ? p->aft_radius : p->fore_radius);
+        og_num big = (p->reversed ? p->fore_radius : p->aft_radius);
         wet += PI * (big * big - small * small);
     }
     out->volume = (og_real)vol;
@@ -392,7 +392,7 @@ og_status og_fin_geometry_compute(og_kind kind, const og_fins *f, const og_fin_p
         return OG_ERR_INVALID;
     memset(g, 0, sizeof *g);
     if (kind == OG_KIND_ELLIPTICAL_FINS) {
-        og_num cr = (og_num)f->root_chord, s = (og_num)f->height;
+        og_num cr = f->root_chord, s = f->height;
         og_num a = PI * cr * s / 4.0;
         if (!(cr > 0.0) || !(s > 0.0))
             return OG_ERR_RANGE;
@@ -401,7 +401,7 @@ og_status og_fin_geometry_compute(og_kind kind, const og_fins *f, const og_fin_p
         g->root_chord = g->length = (og_real)cr;
         g->mac_length = (og_real)(8.0 * cr / (3.0 * PI));             /* (1/A) int c^2 = (2/3) cr^2 s / A */
         g->mac_span = (og_real)(4.0 * s / (3.0 * PI));                /* (1/A) int y c = cr s^2 / 3A */
-        g->mac_le = (og_real)(0.5 * cr - 0.5 * (og_num)g->mac_length); /* x_LE = (cr - c)/2 */
+        g->mac_le = (og_real)(0.5 * cr - 0.5 * g->mac_length); /* x_LE = (cr - c)/2 */
         g->midchord_sweep = 0;
         {
             /* average over the span of the leading edge's angle og_atan(x_LE'(y)), x_LE = cr/2 (1 -
@@ -427,8 +427,8 @@ og_status og_fin_geometry_compute(og_kind kind, const og_fins *f, const og_fin_p
         return OG_OK;
     }
     if (kind == OG_KIND_TRAPEZOID_FINS) {
-        og_num cr = (og_num)f->root_chord, ct = (og_num)f->tip_chord, s = (og_num)f->height;
-        og_num sw = (og_num)f->sweep_length;
+        og_num cr = f->root_chord, ct = f->tip_chord, s = f->height;
+        og_num sw = f->sweep_length;
         if (!(cr > 0.0) || !(s > 0.0) || !(ct >= 0.0) || !isfinite(sw))
             return OG_ERR_RANGE;
         v[n].x = 0; v[n++].y = 0;
@@ -442,8 +442,8 @@ og_status og_fin_geometry_compute(og_kind kind, const og_fins *f, const og_fin_p
         if (f->point_count < 3 || f->point_count > OG_MAX_FIN_POINTS || !points)
             return OG_ERR_RANGE;
         for (i = 0; i < f->point_count; i++) {
-            v[n].x = (og_num)points[i].x;
-            v[n++].y = (og_num)points[i].y;
+            v[n].x = points[i].x;
+            v[n++].y = points[i].y;
             if (!(v[n - 1].y >= 0.0) || !isfinite(v[n - 1].x))
                 return OG_ERR_RANGE;
         }
@@ -467,7 +467,7 @@ og_status og_fin_geometry_compute(og_kind kind, const og_fins *f, const og_fin_p
     }
     if (!(g->area > 0) || !(g->span > 0))
         return OG_ERR_RANGE;
-    g->aspect_ratio = (og_real)(2.0 * (og_num)g->span * (og_num)g->span / (og_num)g->area);
+    g->aspect_ratio = (og_real)(2.0 * g->span * g->span / g->area);
     return OG_OK;
 }
 
@@ -749,7 +749,7 @@ og_status og_layout_compute(const og_rocket *rocket, og_layout *layout, og_error
                 /* neighbours touch: (R + r) og_sin(pi/N) = r */
                 if (c->u.tube_fins.count > 2) {
                     og_num sn = og_sin(PI / (og_num)c->u.tube_fins.count);
-                    pl->outer_radius = (og_real)((og_num)rb * sn / (1.0 - sn));
+                    pl->outer_radius = (og_real)(rb * sn / (1.0 - sn));
                 } else {
                     pl->outer_radius = rb;
                 }

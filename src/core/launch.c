@@ -45,17 +45,17 @@ og_status og_launch_validate(const og_launch *l, og_error *err)
     if (!l)
         return og_error_set(err, OG_ERR_INVALID, "no launch conditions given");
     if (!(l->rod_length >= 0) || !isfinite(l->rod_length))
-        return bad(err, "launchrodlength", "must be 0 m or more", (og_num)l->rod_length);
+        return bad(err, "launchrodlength", "must be 0 m or more", l->rod_length);
     if (!(l->rod_angle >= 0) || !(l->rod_angle <= (og_real)(90.0 * DEG)))
-        return bad(err, "launchrodangle", "must be 0 to 90 deg (rad)", (og_num)l->rod_angle);
+        return bad(err, "launchrodangle", "must be 0 to 90 deg (rad)", l->rod_angle);
     if (!isfinite(l->rod_direction))
-        return bad(err, "launchroddirection", "must be finite", (og_num)l->rod_direction);
+        return bad(err, "launchroddirection", "must be finite", l->rod_direction);
     if (!(l->wind_speed >= 0) || !isfinite(l->wind_speed))
-        return bad(err, "windaverage", "must be 0 m/s or more", (og_num)l->wind_speed);
+        return bad(err, "windaverage", "must be 0 m/s or more", l->wind_speed);
     if (!(l->wind_turbulence >= 0) || !isfinite(l->wind_turbulence))
-        return bad(err, "windturbulence", "must be 0 or more", (og_num)l->wind_turbulence);
+        return bad(err, "windturbulence", "must be 0 or more", l->wind_turbulence);
     if (!isfinite(l->wind_direction))
-        return bad(err, "winddirection", "must be finite", (og_num)l->wind_direction);
+        return bad(err, "winddirection", "must be finite", l->wind_direction);
     if (l->wind_level_count < 0 || l->wind_level_count > OG_MAX_WIND_LEVELS)
         return bad(err, "windlevel", "count must be 0 to OG_MAX_WIND_LEVELS", (og_num)l->wind_level_count);
     for (i = 0; i < l->wind_level_count; i++) {
@@ -68,22 +68,22 @@ og_status og_launch_validate(const og_launch *l, og_error *err)
     if (l->wind_model == OG_WIND_MULTILEVEL && l->wind_level_count < 1)
         return bad(err, "windlevel", "a multi-level wind needs at least one level; count", 0.0);
     if (!isfinite(l->altitude) || l->altitude < -500 || l->altitude > 80000)
-        return bad(err, "launchaltitude", "must be -500 to 80000 m", (og_num)l->altitude);
-    if (!(og_fabs((og_num)l->latitude) <= 90.0 * DEG + 1e-9))
-        return bad(err, "launchlatitude", "must be -90 to 90 deg (rad)", (og_num)l->latitude);
-    if (!(og_fabs((og_num)l->longitude) <= 180.0 * DEG + 1e-9))
-        return bad(err, "launchlongitude", "must be -180 to 180 deg (rad)", (og_num)l->longitude);
+        return bad(err, "launchaltitude", "must be -500 to 80000 m", l->altitude);
+    if (!(og_fabs(l->latitude) <= 90.0 * DEG + 1e-9))
+        return bad(err, "launchlatitude", "must be -90 to 90 deg (rad)", l->latitude);
+    if (!(og_fabs(l->longitude) <= 180.0 * DEG + 1e-9))
+        return bad(err, "launchlongitude", "must be -180 to 180 deg (rad)", l->longitude);
     if (!l->isa) {
         if (!(l->base_temperature > 0) || !isfinite(l->base_temperature))
-            return bad(err, "basetemperature", "must be above 0 K", (og_num)l->base_temperature);
+            return bad(err, "basetemperature", "must be above 0 K", l->base_temperature);
         if (!(l->base_pressure > 0) || !isfinite(l->base_pressure))
-            return bad(err, "basepressure", "must be above 0 Pa", (og_num)l->base_pressure);
+            return bad(err, "basepressure", "must be above 0 Pa", l->base_pressure);
     }
     if (!(l->time_step > 0) || !isfinite(l->time_step) || l->time_step > 10)
-        return bad(err, "timestep", "must be above 0 and at most 10 s", (og_num)l->time_step);
+        return bad(err, "timestep", "must be above 0 and at most 10 s", l->time_step);
     if (!(l->max_angle_step > 0) || !isfinite(l->max_angle_step))
-        return bad(err, "maxanglestep", "must be above 0", (og_num)l->max_angle_step);
+        return bad(err, "maxanglestep", "must be above 0", l->max_angle_step);
     if (!(l->max_time >= 0) || !isfinite(l->max_time))
-        return bad(err, "maxtime", "must be 0 s or more", (og_num)l->max_time);
+        return bad(err, "maxtime", "must be 0 s or more", l->max_time);
     return OG_OK;
 }

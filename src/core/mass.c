@@ -55,8 +55,8 @@ og_mass_props og_mass_combine(og_mass_props a, og_mass_props b)
     acc s = { 0, 0, 0, 0 };
     og_mass_props p;
     /* about a's CG, then moved: see component_props */
-    add_part(&s, (og_num)a.mass, 0.0, (og_num)a.inertia_long, (og_num)a.inertia_rot, 0.0);
-    add_part(&s, (og_num)b.mass, (og_num)b.cg - (og_num)a.cg, (og_num)b.inertia_long, (og_num)b.inertia_rot, 0.0);
+    add_part(&s, a.mass, 0.0, a.inertia_long, a.inertia_rot, 0.0);
+    add_part(&s, b.mass, b.cg - a.cg, b.inertia_long, b.inertia_rot, 0.0);
     if (s.m <= 0.0) {
         og_mass_props z;
         memset(&z, 0, sizeof z);
@@ -64,16 +64,16 @@ og_mass_props og_mass_combine(og_mass_props a, og_mass_props b)
         return z;
     }
     p = finish(&s);
-    p.cg = (og_real)((og_num)a.cg + (og_num)p.cg);
+    p.cg = (og_real)(a.cg + p.cg);
     return p;
 }
 
 og_mass_props og_mass_override_mass(og_mass_props p, og_real mass)
 {
     if (p.mass > 0) {
-        og_num k = (og_num)mass / (og_num)p.mass;
-        p.inertia_long = (og_real)((og_num)p.inertia_long * k);
-        p.inertia_rot = (og_real)((og_num)p.inertia_rot * k);
+        og_num k = mass / p.mass;
+        p.inertia_long = (og_real)(p.inertia_long * k);
+        p.inertia_rot = (og_real)(p.inertia_rot * k);
     } else {
         p.inertia_long = 0;
         p.inertia_rot = 0;
@@ -84,8 +84,8 @@ og_mass_props og_mass_override_mass(og_mass_props p, og_real mass)
 
 og_mass_props og_mass_override_cg(og_mass_props p, og_real cg)
 {
-    og_num d = (og_num)cg - (og_num)p.cg;
-    p.inertia_long = (og_real)((og_num)p.inertia_long + (og_num)p.mass * d * d);
+    og_num d = cg - p.cg;
+    p.inertia_long = (og_real)(p.inertia_long + p.mass * d * d);
     p.cg = cg;
     return p;
 }
@@ -102,18 +102,18 @@ static int copies(const og_rocket *r, const og_layout *lay, uint16_t k, og_num *
         const og_component *t = &r->components[q];
         if (t->kind == OG_KIND_INNER_TUBE) {
             int n = og_cluster_count(t->u.ring.cluster), i;
-            og_num pitch = 2.0 * (og_num)lay->at[q].outer_radius * (og_num)t->u.ring.cluster_scale;
-            og_num ry = (og_num)t->u.ring.radial_position * og_cos((og_num)t->u.ring.radial_direction);
-            og_num rz = (og_num)t->u.ring.radial_position * og_sin((og_num)t->u.ring.radial_direction);
-            og_num cr = og_cos((og_num)t->u.ring.cluster_rotation), sr = og_sin((og_num)t->u.ring.cluster_rotation);
+            og_num pitch = 2.0 * lay->at[q].outer_radius * t->u.ring.cluster_scale;
+            og_num ry = t->u.ring.radial_position * og_cos(t->u.ring.radial_direction);
+            og_num rz = t->u.ring.radial_position * og_sin(t->u.ring.radial_direction);
+            og_num cr = og_cos(t->u.ring.cluster_rotation), sr = og_sin(t->u.ring.cluster_rotation);
             if (n <= 1 && q != k)
                 break; /* inside a single tube: the component's own radial position counts */
             for (i = 0; i < n && i < 16; i++) {
                 og_real y = 0, z = 0;
                 og_num py, pz;
                 (void)og_cluster_position(t->u.ring.cluster, i, &y, &z);
-                py = ry + pitch * ((og_num)y * cr - (og_num)z * sr);
-                pz = rz + pitch * ((og_num)y * sr + (og_num)z * cr);
+                py = ry + pitch * (y * cr - z * sr);
+                pz = rz + pitch * (y * sr + z * cr);
                 dist[i] = og_sqrt(py * py + pz * pz);
             }
             return n < 16 ? n : 16;
@@ -125,12 +125,12 @@ static int copies(const og_rocket *r, const og_layout *lay, uint16_t k, og_num *
         switch (c->kind) {
         case OG_KIND_TUBE_COUPLER: case OG_KIND_CENTERING_RING: case OG_KIND_BULKHEAD:
         case OG_KIND_ENGINE_BLOCK:
-            d = (og_num)c->u.ring.radial_position;
+            d = c->u.ring.radial_position;
             break;
-        case OG_KIND_MASS: d = (og_num)c->u.mass.packed.radial_position; break;
-        case OG_KIND_SHOCK_CORD: d = (og_num)c->u.shock_cord.packed.radial_position; break;
-        case OG_KIND_PARACHUTE: d = (og_num)c->u.parachute.packed.radial_position; break;
-        case OG_KIND_STREAMER: d = (og_num)c->u.streamer.packed.radial_position; break;
+        case OG_KIND_MASS: d = c->u.mass.packed.radial_position; break;
+        case OG_KIND_SHOCK_CORD: d = c->u.shock_cord.packed.radial_position; break;
+        case OG_KIND_PARACHUTE: d = c->u.parachute.packed.radial_position; break;
+        case OG_KIND_STREAMER: d = c->u.streamer.packed.radial_position; break;
         default: break;
         }
         dist[0] = d;
@@ -143,14 +143,14 @@ static void add_shoulder(acc *a, og_num density, const og_shoulder *s, int cappe
     og_num x0, inner;
     if (!(s->length > 0) || !(s->radius > 0))
         return;
-    inner = (og_num)(s->radius - s->thickness);
+    inner = (s->radius - s->thickness);
     if (inner < 0.0)
         inner = 0.0;
-    x0 = forward ? x_joint - (og_num)s->length : x_joint;
-    add_tube(a, density, (og_num)s->radius, inner, (og_num)s->length, x0, 0.0);
+    x0 = forward ? x_joint - s->length : x_joint;
+    add_tube(a, density, s->radius, inner, s->length, x0, 0.0);
     if (capped && inner > 0.0) {
-        og_num t = (og_num)s->thickness;
-        og_num xc = forward ? x0 : x0 + (og_num)s->length - t;
+        og_num t = s->thickness;
+        og_num xc = forward ? x0 : x0 + s->length - t;
         add_tube(a, density, inner, 0.0, t, xc, 0.0);
     }
 }
@@ -158,7 +158,7 @@ static void add_shoulder(acc *a, og_num density, const og_shoulder *s, int cappe
 static void add_packed(acc *a, og_num m, const og_packed *p, og_num x, const og_num *dist, int n)
 {
     int i;
-    og_num rr = (og_num)p->radius, len = (og_num)p->length;
+    og_num rr = p->radius, len = p->length;
     for (i = 0; i < n; i++)
         add_part(a, m, x + 0.5 * len, m * (3.0 * rr * rr + len * len) / 12.0, 0.5 * m * rr * rr, dist[i]);
 }
@@ -170,11 +170,11 @@ static og_mass_props component_props(const og_rocket *r, const og_layout *lay, u
 {
     const og_component *c = &r->components[k];
     const og_placement *pl = &lay->at[k];
-    og_num rho = unit > 0.0 ? unit : (og_num)c->material.density;
+    og_num rho = unit > 0.0 ? unit : c->material.density;
     /* x: the component's fore end in a frame of its own, so that the inertia about the CG is not the
      * small difference of two large moments about the nose tip (in a float build that lost 4 digits for
      * a part far aft); the CG moves to the rocket's frame at the end */
-    og_num x0 = (og_num)pl->x, x = 0.0;
+    og_num x0 = pl->x, x = 0.0;
     og_num dist[16];
     int n = copies(r, lay, k, dist), i, j;
     acc a = { 0, 0, 0, 0 };
@@ -188,50 +188,50 @@ static og_mass_props component_props(const og_rocket *r, const og_layout *lay, u
         if (og_layout_profile(r, lay, k, &p) == OG_OK) {
             og_profile_integrate(&p, t->thickness, t->filled, &b);
             if (b.volume > 0) {
-                og_num v = (og_num)b.volume, cl = (og_num)b.volume_cg;
+                og_num v = b.volume, cl = b.volume_cg;
                 og_num m = rho * v;
                 /* j about the nose tip from the profile's moment about its own fore end */
                 a.m += m;
                 a.mx += m * (x + cl);
-                a.j += rho * ((og_num)b.inertia_long + 2.0 * x * v * cl + x * x * v);
-                a.rot += rho * (og_num)b.inertia_rot;
+                a.j += rho * (b.inertia_long + 2.0 * x * v * cl + x * x * v);
+                a.rot += rho * b.inertia_rot;
             }
         }
         if (c->kind == OG_KIND_NOSE_CONE) {
             /* a nose cone's shoulder is at its base: aft, or fore when flipped */
-            add_shoulder(&a, rho, &t->aft_shoulder, t->aft_shoulder_capped, t->flipped ? x : x + (og_num)t->length,
+            add_shoulder(&a, rho, &t->aft_shoulder, t->aft_shoulder_capped, t->flipped ? x : x + t->length,
                          t->flipped);
         } else {
             add_shoulder(&a, rho, &t->fore_shoulder, t->fore_shoulder_capped, x, 1);
-            add_shoulder(&a, rho, &t->aft_shoulder, t->aft_shoulder_capped, x + (og_num)t->length, 0);
+            add_shoulder(&a, rho, &t->aft_shoulder, t->aft_shoulder_capped, x + t->length, 0);
         }
         break;
     }
     case OG_KIND_BODY_TUBE:
-        add_tube(&a, rho, (og_num)pl->outer_radius, (og_num)pl->inner_radius, (og_num)pl->length, x, 0.0);
+        add_tube(&a, rho, pl->outer_radius, pl->inner_radius, pl->length, x, 0.0);
         break;
     case OG_KIND_TRAPEZOID_FINS:
     case OG_KIND_ELLIPTICAL_FINS:
     case OG_KIND_FREEFORM_FINS: {
         const og_fins *f = &c->u.fins;
         og_fin_geometry g;
-        og_num rb = (og_num)pl->body_radius, t = (og_num)f->thickness, nf = (og_num)f->count;
+        og_num rb = pl->body_radius, t = f->thickness, nf = (og_num)f->count;
         if (og_fin_geometry_compute((og_kind)c->kind, f, og_rocket_fin_points(r, k, NULL), &g) != OG_OK)
             break;
         {
-            og_num A = (og_num)g.area, m = rho * t * A * nf;
-            og_num sx = A * (og_num)g.cx, sy = A * (og_num)g.cy;
+            og_num A = g.area, m = rho * t * A * nf;
+            og_num sx = A * g.cx, sy = A * g.cy;
             /* integral of (x0 + x)^2 and of (rb + y)^2 over the planform */
-            og_num ix = x * x * A + 2.0 * x * sx + (og_num)g.ixx;
-            og_num ir = rb * rb * A + 2.0 * rb * sy + (og_num)g.iyy;
+            og_num ix = x * x * A + 2.0 * x * sx + g.ixx;
+            og_num ir = rb * rb * A + 2.0 * rb * sy + g.iyy;
             a.m += m;
             a.mx += rho * t * nf * (x * A + sx);
             a.j += rho * t * nf * (ix + 0.5 * ir);
             a.rot += rho * t * nf * ir;
         }
         if (f->tab_height > 0 && f->tab_length > 0) {
-            og_num th = (og_num)f->tab_height, tl = (og_num)f->tab_length;
-            og_num m = rho * t * th * tl * nf, xc = x + (og_num)f->tab_position + 0.5 * tl;
+            og_num th = f->tab_height, tl = f->tab_length;
+            og_num m = rho * t * th * tl * nf, xc = x + f->tab_position + 0.5 * tl;
             og_num yc = rb - 0.5 * th;
             a.m += m;
             a.mx += m * xc;
@@ -240,8 +240,8 @@ static og_mass_props component_props(const og_rocket *r, const og_layout *lay, u
         }
         if (f->fillet_radius > 0) {
             /* two fillets along each root, cross-section r^2 (1 - pi/4) each */
-            og_num fr = (og_num)f->fillet_radius, cr = (og_num)g.root_chord;
-            og_num m = (og_num)f->fillet_density * 2.0 * fr * fr * (1.0 - PI / 4.0) * cr * nf;
+            og_num fr = f->fillet_radius, cr = g.root_chord;
+            og_num m = f->fillet_density * 2.0 * fr * fr * (1.0 - PI / 4.0) * cr * nf;
             if (unit > 0.0)
                 m = unit * 2.0 * fr * fr * (1.0 - PI / 4.0) * cr * nf;
             add_part(&a, m, x + 0.5 * cr, m * cr * cr / 12.0, 0.0, rb);
@@ -249,30 +249,30 @@ static og_mass_props component_props(const og_rocket *r, const og_layout *lay, u
         break;
     }
     case OG_KIND_TUBE_FINS: {
-        og_num ro = (og_num)pl->outer_radius, ri = (og_num)pl->inner_radius;
-        og_num d = (og_num)pl->body_radius + ro;
+        og_num ro = pl->outer_radius, ri = pl->inner_radius;
+        og_num d = pl->body_radius + ro;
         for (i = 0; i < c->u.tube_fins.count; i++)
-            add_tube(&a, rho, ro, ri, (og_num)pl->length, x, d);
+            add_tube(&a, rho, ro, ri, pl->length, x, d);
         break;
     }
     case OG_KIND_LAUNCH_LUG: {
         const og_launch_lug *l = &c->u.launch_lug;
-        og_num ro = (og_num)l->outer_radius, ri = (og_num)(l->outer_radius - l->thickness);
+        og_num ro = l->outer_radius, ri = (l->outer_radius - l->thickness);
         for (i = 0; i < l->instances; i++)
-            add_tube(&a, rho, ro, ri, (og_num)l->length, x + (og_num)i * (og_num)l->separation,
-                     (og_num)pl->body_radius + ro);
+            add_tube(&a, rho, ro, ri, l->length, x + (og_num)i * l->separation,
+                     pl->body_radius + ro);
         break;
     }
     case OG_KIND_RAIL_BUTTON: {
         /* base and flange discs of the outer diameter, the neck between them of the inner diameter,
          * stacked outward from the body surface; treated as point masses on the button's centreline */
         const og_rail_button *b = &c->u.rail_button;
-        og_num ro = 0.5 * (og_num)b->outer_diameter, rn = 0.5 * (og_num)b->inner_diameter;
-        og_num hb = (og_num)b->base_height, hf = (og_num)b->flange_height;
-        og_num hn = (og_num)(b->height - b->base_height - b->flange_height);
-        og_num rb = (og_num)pl->body_radius;
+        og_num ro = 0.5 * b->outer_diameter, rn = 0.5 * b->inner_diameter;
+        og_num hb = b->base_height, hf = b->flange_height;
+        og_num hn = (b->height - b->base_height - b->flange_height);
+        og_num rb = pl->body_radius;
         for (i = 0; i < b->instances; i++) {
-            og_num xc = x + (og_num)i * (og_num)b->separation + ro;
+            og_num xc = x + (og_num)i * b->separation + ro;
             og_num mb = rho * PI * ro * ro * hb, mn = rho * PI * rn * rn * hn, mf = rho * PI * ro * ro * hf;
             add_part(&a, mb, xc, mb * (ro * ro / 4.0 + hb * hb / 12.0), mb * ro * ro / 4.0, rb + 0.5 * hb);
             add_part(&a, mn, xc, mn * (rn * rn / 4.0 + hn * hn / 12.0), mn * rn * rn / 4.0, rb + hb + 0.5 * hn);
@@ -289,28 +289,28 @@ static og_mass_props component_props(const og_rocket *r, const og_layout *lay, u
         const og_ring *rg = &c->u.ring;
         for (j = 0; j < n; j++)
             for (i = 0; i < rg->instances; i++)
-                add_tube(&a, rho, (og_num)pl->outer_radius, (og_num)pl->inner_radius, (og_num)rg->length,
-                         x + (og_num)i * (og_num)rg->separation, dist[j]);
+                add_tube(&a, rho, pl->outer_radius, pl->inner_radius, rg->length,
+                         x + (og_num)i * rg->separation, dist[j]);
         break;
     }
     case OG_KIND_MASS:
-        add_packed(&a, unit > 0.0 ? unit : (og_num)c->u.mass.mass, &c->u.mass.packed, x, dist, n);
+        add_packed(&a, unit > 0.0 ? unit : c->u.mass.mass, &c->u.mass.packed, x, dist, n);
         break;
     case OG_KIND_SHOCK_CORD:
-        add_packed(&a, rho * (og_num)c->u.shock_cord.cord_length, &c->u.shock_cord.packed, x, dist, n);
+        add_packed(&a, rho * c->u.shock_cord.cord_length, &c->u.shock_cord.packed, x, dist, n);
         break;
     case OG_KIND_PARACHUTE: {
         const og_parachute *p = &c->u.parachute;
-        og_num d = (og_num)p->diameter, h = (og_num)p->spill_hole_diameter;
+        og_num d = p->diameter, h = p->spill_hole_diameter;
         og_num m = rho * PI * 0.25 * (d * d - h * h);
-        m += (unit > 0.0 ? unit : (og_num)p->line_material.density) * (og_num)p->line_count *
-             (og_num)p->line_length;
+        m += (unit > 0.0 ? unit : p->line_material.density) * (og_num)p->line_count *
+             p->line_length;
         add_packed(&a, m, &p->packed, x, dist, n);
         break;
     }
     case OG_KIND_STREAMER: {
         const og_streamer *s = &c->u.streamer;
-        add_packed(&a, rho * (og_num)s->strip_length * (og_num)s->strip_width, &s->packed, x, dist, n);
+        add_packed(&a, rho * s->strip_length * s->strip_width, &s->packed, x, dist, n);
         break;
     }
     default:
@@ -319,12 +319,12 @@ static og_mass_props component_props(const og_rocket *r, const og_layout *lay, u
     if (a.m <= 0.0) {
         og_mass_props z;
         memset(&z, 0, sizeof z);
-        z.cg = (og_real)(x0 + 0.5 * (og_num)pl->length);
+        z.cg = (og_real)(x0 + 0.5 * pl->length);
         return z;
     }
     {
         og_mass_props p = finish(&a);
-        p.cg = (og_real)(x0 + (og_num)p.cg);
+        p.cg = (og_real)(x0 + p.cg);
         return p;
     }
 }

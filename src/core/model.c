@@ -33,12 +33,12 @@ static const og_config_event *config_event(const og_rocket *r, int config, uint1
  * reference area l w. */
 static og_num streamer_drag_area(const og_component *c)
 {
-    og_num l = (og_num)c->u.streamer.strip_length, w = (og_num)c->u.streamer.strip_width;
-    og_num rho = (og_num)c->material.density; /* kg/m^2 */
+    og_num l = c->u.streamer.strip_length, w = c->u.streamer.strip_width;
+    og_num rho = c->material.density; /* kg/m^2 */
     og_num cd;
     if (!(l > 0.0) || !(w > 0.0))
         return 0.0;
-    cd = c->u.streamer.cd_auto ? 0.034 * ((rho * 1000.0 + 25.0) / 105.0) * ((l + 1.0) / l) : (og_num)c->u.streamer.cd;
+    cd = c->u.streamer.cd_auto ? 0.034 * ((rho * 1000.0 + 25.0) / 105.0) * ((l + 1.0) / l) : c->u.streamer.cd;
     return cd * l * w;
 }
 
@@ -57,12 +57,12 @@ static og_num tumble_area(const og_model *m, const og_layout *layout, int stage)
             continue;
         if (c->kind == OG_KIND_BODY_TUBE || c->kind == OG_KIND_NOSE_CONE || c->kind == OG_KIND_TRANSITION) {
             const og_placement *p = &layout->at[k];
-            a += 1.1 * (og_num)(p->fore_radius + p->aft_radius) * (og_num)p->length;
+            a += 1.1 * (p->fore_radius + p->aft_radius) * p->length;
         } else if (c->kind == OG_KIND_TRAPEZOID_FINS || c->kind == OG_KIND_ELLIPTICAL_FINS ||
                    c->kind == OG_KIND_FREEFORM_FINS) {
             og_fin_geometry g;
             if (og_fin_geometry_compute((og_kind)c->kind, &c->u.fins, og_rocket_fin_points(r, k, NULL), &g) == OG_OK)
-                a += 0.5 * 1.28 * (og_num)g.area * (og_num)c->u.fins.count;
+                a += 0.5 * 1.28 * g.area * (og_num)c->u.fins.count;
         }
     }
     return a;
@@ -112,11 +112,11 @@ og_status og_model_compile_with_layout(og_model *m, const og_rocket *rocket, con
             og_num mm = 0, mx = 0, j = 0, rot = 0;
             for (q = i; q <= last; q++) {
                 const og_mass_props *p = &m->stage_mass[q];
-                og_num pm = (og_num)p->mass, pc = (og_num)p->cg;
+                og_num pm = p->mass, pc = p->cg;
                 mm += pm;
                 mx += pm * pc;
-                j += (og_num)p->inertia_long + pm * pc * pc;
-                rot += (og_num)p->inertia_rot;
+                j += p->inertia_long + pm * pc * pc;
+                rot += p->inertia_rot;
             }
             m->stack[i][last].mass = (og_real)mm;
             m->stack[i][last].moment = (og_real)mx;
@@ -153,14 +153,14 @@ og_status og_model_compile_with_layout(og_model *m, const og_rocket *rocket, con
                 og_num r2 = 0.0, pitch = 0.0;
                 int c;
                 if (mount->kind == OG_KIND_INNER_TUBE)
-                    pitch = 2.0 * (og_num)layout->at[sl->mount].outer_radius * (og_num)mount->u.ring.cluster_scale;
+                    pitch = 2.0 * layout->at[sl->mount].outer_radius * mount->u.ring.cluster_scale;
                 for (c = 0; c < mo->copies; c++) {
                     og_real y = 0, z = 0;
                     og_num py, pz;
                     if (mount->kind == OG_KIND_INNER_TUBE)
                         (void)og_cluster_position(mount->u.ring.cluster, c, &y, &z);
-                    py = pitch * (og_num)y + (mount->kind == OG_KIND_INNER_TUBE ? (og_num)mount->u.ring.radial_position : 0.0);
-                    pz = pitch * (og_num)z;
+                    py = pitch * y + (mount->kind == OG_KIND_INNER_TUBE ? mount->u.ring.radial_position : 0.0);
+                    pz = pitch * z;
                     r2 += py * py + pz * pz;
                 }
                 mo->radial2 = (og_real)r2;
@@ -173,7 +173,7 @@ og_status og_model_compile_with_layout(og_model *m, const og_rocket *rocket, con
                 /* the lowest stage at launch; upper stages at the ejection charge of the stage below */
                 mo->ignition = mo->stage == m->stage_count - 1 ? OG_EVENT_LAUNCH : OG_EVENT_EJECTION;
             mo->ejection_delay = sl->delay;
-            mo->nozzle_area = (og_real)((og_num)mo->copies * PI * 0.25 * (og_num)motor->diameter * (og_num)motor->diameter);
+            mo->nozzle_area = (og_real)((og_num)mo->copies * PI * 0.25 * motor->diameter * motor->diameter);
             if (m->motor_count >= OG_MAX_MOUNTS)
                 break;
         }
@@ -193,8 +193,8 @@ og_status og_model_compile_with_layout(og_model *m, const og_rocket *rocket, con
         rv->component = k;
         rv->stage = stage_index(m, k);
         if (c->kind == OG_KIND_PARACHUTE) {
-            og_num d = (og_num)c->u.parachute.diameter, h = (og_num)c->u.parachute.spill_hole_diameter;
-            og_num cd = c->u.parachute.cd_auto ? 0.8 : (og_num)c->u.parachute.cd;
+            og_num d = c->u.parachute.diameter, h = c->u.parachute.spill_hole_diameter;
+            og_num cd = c->u.parachute.cd_auto ? 0.8 : c->u.parachute.cd;
             rv->drag_area = (og_real)(cd * PI * 0.25 * (d * d - h * h));
             rv->deploy = c->u.parachute.deploy;
         } else {
@@ -202,8 +202,8 @@ og_status og_model_compile_with_layout(og_model *m, const og_rocket *rocket, con
             rv->deploy = c->u.streamer.deploy;
         }
         if (c->override.cd_enabled && c->kind == OG_KIND_PARACHUTE) {
-            og_num d = (og_num)c->u.parachute.diameter;
-            rv->drag_area = (og_real)((og_num)c->override.cd * PI * 0.25 * d * d);
+            og_num d = c->u.parachute.diameter;
+            rv->drag_area = (og_real)(c->override.cd * PI * 0.25 * d * d);
         }
         ev = config_event(rocket, config, k);
         if (ev) {
@@ -217,12 +217,12 @@ og_status og_model_compile_with_layout(og_model *m, const og_rocket *rocket, con
      * (every material of density 0, no mass component, a mass override of 0 ...) would be accelerated
      * infinitely by the first force on it, alone after separation or with the others */
     for (i = 0; i < m->stage_count; i++) {
-        og_num mass = (og_num)m->stage_mass[i].mass;
+        og_num mass = m->stage_mass[i].mass;
         int j;
         for (j = 0; j < m->motor_count; j++)
             if (m->motors[j].stage == i)
                 mass += (og_num)m->motors[j].copies *
-                        ((og_num)m->motors[j].motor->total_mass - (og_num)m->motors[j].motor->propellant_mass);
+                        (m->motors[j].motor->total_mass - m->motors[j].motor->propellant_mass);
         if (!(mass > 0)) {
             og_error_set(err, OG_ERR_RANGE,
                          "stage '%s' has no mass once its motors burn out (%g kg): give its components a "

@@ -318,9 +318,9 @@ char *og_motor_common_name(const og_motor *m, og_real delay, char *buf, size_t s
         og_text_char(&o, 'P');
     } else if (delay >= 0 && is_finite(delay)) {
         /* whole seconds and tenths apart: delay * 10 would not be exact in a float past 2^24 / 10 */
-        og_num whole = og_floor((og_num)delay);
+        og_num whole = og_floor(delay);
         unsigned long seconds = (unsigned long)whole;
-        int tenths = (int)og_floor(((og_num)delay - whole) * 10.0 + 0.5);
+        int tenths = (int)og_floor((delay - whole) * 10.0 + 0.5);
         if (tenths >= 10) {
             seconds++;
             tenths = 0;

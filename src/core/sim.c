@@ -123,13 +123,13 @@ typedef struct deriv {
 static state load_state(const og_branch *b)
 {
     state s;
-    s.p = v3((og_num)b->pos[0], (og_num)b->pos[1], (og_num)b->pos[2]);
-    s.v = v3((og_num)b->vel[0], (og_num)b->vel[1], (og_num)b->vel[2]);
-    s.w = v3((og_num)b->omega[0], (og_num)b->omega[1], (og_num)b->omega[2]);
-    s.q.w = (og_num)b->quat[0];
-    s.q.x = (og_num)b->quat[1];
-    s.q.y = (og_num)b->quat[2];
-    s.q.z = (og_num)b->quat[3];
+    s.p = v3(b->pos[0], b->pos[1], b->pos[2]);
+    s.v = v3(b->vel[0], b->vel[1], b->vel[2]);
+    s.w = v3(b->omega[0], b->omega[1], b->omega[2]);
+    s.q.w = b->quat[0];
+    s.q.x = b->quat[1];
+    s.q.y = b->quat[2];
+    s.q.z = b->quat[3];
     return s;
 }
 
@@ -187,10 +187,10 @@ typedef struct inertia {
 static inertia branch_inertia(const og_sim *s, const og_branch *b, og_num t, int *settled)
 {
     const og_model *m = s->model;
-    og_num mm = (og_num)m->stack[b->first_stage][b->last_stage].mass;
-    og_num mx = (og_num)m->stack[b->first_stage][b->last_stage].moment;
-    og_num j = (og_num)m->stack[b->first_stage][b->last_stage].j;
-    og_num rot = (og_num)m->stack[b->first_stage][b->last_stage].rot;
+    og_num mm = m->stack[b->first_stage][b->last_stage].mass;
+    og_num mx = m->stack[b->first_stage][b->last_stage].moment;
+    og_num j = m->stack[b->first_stage][b->last_stage].j;
+    og_num rot = m->stack[b->first_stage][b->last_stage].rot;
     og_num thrust = 0, nozzle = 0, motor_mass = 0;
     int i;
     inertia r;
@@ -200,22 +200,22 @@ static inertia branch_inertia(const og_sim *s, const og_branch *b, og_num t, int
         og_num tr, n = (og_num)mo->copies, mass, cg;
         if (mo->stage < b->first_stage || mo->stage > b->last_stage)
             continue;
-        tr = s->motor_ignited[i] ? t - (og_num)s->motor_ignition_time[i] : -1.0;
+        tr = s->motor_ignited[i] ? t - s->motor_ignition_time[i] : -1.0;
         og_motor_state_at(mo->motor, (og_real)tr, &ms);
         if (s->motor_ignited[i] && mo->motor->point_count >= 2 &&
             !((og_real)tr > mo->motor->time[mo->motor->point_count - 1]))
             *settled = 0;
-        mass = (og_num)ms.mass * n;
-        cg = (og_num)mo->x + (og_num)ms.cg;
+        mass = ms.mass * n;
+        cg = mo->x + ms.cg;
         mm += mass;
         mx += mass * cg;
-        j += n * (og_num)ms.inertia_transverse + mass * cg * cg + 0.5 * (og_num)ms.mass * (og_num)mo->radial2;
-        rot += n * (og_num)ms.inertia_axial + (og_num)ms.mass * (og_num)mo->radial2;
+        j += n * ms.inertia_transverse + mass * cg * cg + 0.5 * ms.mass * mo->radial2;
+        rot += n * ms.inertia_axial + ms.mass * mo->radial2;
         motor_mass += mass;
         /* after the burnout event the motor gives nothing, even at the curve's last point */
         if (s->motor_ignited[i] && !s->motor_burnt[i] && tr >= 0.0 && ms.thrust > 0) {
-            thrust += (og_num)ms.thrust * n;
-            nozzle += (og_num)mo->nozzle_area;
+            thrust += ms.thrust * n;
+            nozzle += mo->nozzle_area;
         }
     }
     r.m = mm;
@@ -255,14 +255,14 @@ static inertia eval_inertia(og_sim *s, int bi, og_num t)
     inertia in;
     int settled = 1;
     if (bi == 0 && c->inertia_valid &&
-        ((og_num)c->inertia_time == t || (c->inertia_valid == 2 && t >= (og_num)c->inertia_time))) {
-        in.m = (og_num)c->inertia_cache[0];
-        in.cg = (og_num)c->inertia_cache[1];
-        in.il = (og_num)c->inertia_cache[2];
-        in.ir = (og_num)c->inertia_cache[3];
-        in.thrust = (og_num)c->inertia_cache[4];
-        in.nozzle = (og_num)c->inertia_cache[5];
-        in.motor_mass = (og_num)c->inertia_cache[6];
+        (c->inertia_time == t || (c->inertia_valid == 2 && t >= c->inertia_time))) {
+        in.m = c->inertia_cache[0];
+        in.cg = c->inertia_cache[1];
+        in.il = c->inertia_cache[2];
+        in.ir = c->inertia_cache[3];
+        in.thrust = c->inertia_cache[4];
+        in.nozzle = c->inertia_cache[5];
+        in.motor_mass = c->inertia_cache[6];
         return in;
     }
     in = branch_inertia(s, &s->branch[bi], t, &settled);
@@ -283,16 +283,16 @@ static inertia eval_inertia(og_sim *s, int bi, og_num t)
 /* Phase 2, the surroundings: air, gravity and wind at the state, the flow they make. */
 static void eval_air(og_sim *s, og_num t, const state *st, flow *f)
 {
-    og_num alt = st->p.z, h = alt + (og_num)s->launch->altitude;
+    og_num alt = st->p.z, h = alt + s->launch->altitude;
     og_atmosphere_local_at(&s->internal.atmosphere, &s->internal.air, (og_real)h, &f->air);
-    f->g = (og_num)og_gravity_reduce(s->internal.gravity_surface, (og_real)h);
+    f->g = og_gravity_reduce(s->internal.gravity_surface, (og_real)h);
     f->gvec = v3(0, 0, -f->g);
     f->we = f->wn = 0;
     og_wind_at(&s->internal.wind, (og_real)t, (og_real)(alt > 0 ? alt : 0), &f->we, &f->wn);
-    f->vair = vsub(st->v, v3((og_num)f->we, (og_num)f->wn, 0));
+    f->vair = vsub(st->v, v3(f->we, f->wn, 0));
     f->speed = vlen(f->vair);
-    f->mach = f->speed / (og_num)f->air.speed_of_sound;
-    f->q = s->config.vacuum ? 0.0 : 0.5 * (og_num)f->air.density * f->speed * f->speed;
+    f->mach = f->speed / f->air.speed_of_sound;
+    f->q = s->config.vacuum ? 0.0 : 0.5 * f->air.density * f->speed * f->speed;
     f->aero_done = 0;
     f->aoa = 0;
 }
@@ -300,9 +300,9 @@ static void eval_air(og_sim *s, og_num t, const state *st, flow *f)
 /* Phase 3 in 3 DOF (under a parachute, tumbling): gravity and the drag of what is deployed. */
 static void eval_3dof(og_branch *b, const flow *f, deriv *d)
 {
-    vec drag = f->speed > 1e-9 ? vmul(f->vair, -f->q * (og_num)b->drag_area / (f->speed * f->in.m)) : v3(0, 0, 0);
+    vec drag = f->speed > 1e-9 ? vmul(f->vair, -f->q * b->drag_area / (f->speed * f->in.m)) : v3(0, 0, 0);
     /* the rate at which drag relaxes the airspeed, d|a|/d|v|: bounds the step */
-    b->stiffness = (og_real)((og_num)f->air.density * (og_num)b->drag_area * f->speed / f->in.m);
+    b->stiffness = (og_real)(f->air.density * b->drag_area * f->speed / f->in.m);
     d->a = vadd(f->gvec, drag);
     d->w = v3(0, 0, 0);
 }
@@ -315,7 +315,7 @@ static void eval_aero(og_sim *s, const og_branch *b, const state *st, flow *f, i
 {
     const og_model *m = s->model;
     const og_aero_stack *am = &m->aero[b->last_stage];
-    og_num aref = (og_num)am->reference_area, dref = (og_num)am->reference_length, q = f->q;
+    og_num aref = am->reference_area, dref = am->reference_length, q = f->q;
     const inertia *in = &f->in;
     og_aero_forces *af = &f->af;
     vec a_body = qinv_apply(st->q, f->vair);
@@ -325,7 +325,7 @@ static void eval_aero(og_sim *s, const og_branch *b, const state *st, flow *f, i
     vec ep = v3(0, -alat.z, alat.y), ey = v3(0, -alat.y, -alat.z); /* x_b x alat and -alat, written out */
     og_aero_conditions_init(&c, (og_real)f->mach, f->air.speed_of_sound, f->air.kinematic_viscosity);
     c.aoa = (og_real)og_atan2(lat, a_body.x);
-    f->aoa = (og_num)c.aoa;
+    f->aoa = c.aoa;
     c.theta = m->needs_theta[b->last_stage] ? (og_real)og_atan2(-alat.z, -alat.y) : 0;
     c.roll_rate = (og_real)st->w.x;
     c.pitch_rate = (og_real)vdot(st->w, ep);
@@ -340,25 +340,25 @@ static void eval_aero(og_sim *s, const og_branch *b, const state *st, flow *f, i
     if (limits) {
         og_num wl, damp;
         /* the square of the pitch oscillation's natural frequency, for the step limit */
-        s->internal.pitch_omega2 = (og_real)(q * aref * og_fabs((og_num)af->cn_alpha * ((og_num)af->cp - in->cg)) / in->il);
+        s->internal.pitch_omega2 = (og_real)(q * aref * og_fabs(af->cn_alpha * (af->cp - in->cg)) / in->il);
         /* and how fast roll damping alone would stop the roll (1/s), from its ratio to the rate */
         s->internal.roll_lambda = og_fabs(st->w.x) > 1e-6
-                                      ? (og_real)(q * aref * dref * og_fabs((og_num)af->cl_damping / st->w.x) / in->ir)
+                                      ? (og_real)(q * aref * dref * og_fabs(af->cl_damping / st->w.x) / in->ir)
                                       : 0;
         /* and the pitch and yaw damping's (eqs. 3.59-3.60, quadratic in the rate: its derivative is
          * twice the ratio) */
-        wl = og_sqrt((og_num)c.pitch_rate * (og_num)c.pitch_rate + (og_num)c.yaw_rate * (og_num)c.yaw_rate);
-        damp = og_fabs((og_num)af->pitch_damping) + og_fabs((og_num)af->yaw_damping);
+        wl = og_sqrt(c.pitch_rate * c.pitch_rate + c.yaw_rate * c.yaw_rate);
+        damp = og_fabs(af->pitch_damping) + og_fabs(af->yaw_damping);
         s->internal.pitch_lambda = wl > 1e-6 ? (og_real)(2.0 * q * aref * dref * damp / (wl * in->il)) : 0;
     }
     /* eq. 3.1-3.3: forces and moments about the CG (written out: x_b = (1, 0, 0), alat = (0, y, z),
      * ep = x_b x alat = (0, -z, y), ey = -alat) */
     {
-        og_num fa = -q * aref * (og_num)af->ca, fn = -q * aref * (og_num)af->cn, fs = -q * aref * (og_num)af->cside;
-        og_num tp = q * aref * dref * ((og_num)af->cm - (og_num)af->cn * in->cg / dref);
-        og_num ty = q * aref * dref * ((og_num)af->cyaw - (og_num)af->cside * in->cg / dref);
+        og_num fa = -q * aref * af->ca, fn = -q * aref * af->cn, fs = -q * aref * af->cside;
+        og_num tp = q * aref * dref * (af->cm - af->cn * in->cg / dref);
+        og_num ty = q * aref * dref * (af->cyaw - af->cside * in->cg / dref);
         *force = v3(fa, alat.y * fn + ep.y * fs, alat.z * fn + ep.z * fs);
-        *torque = v3(q * aref * dref * (og_num)af->cl, ep.y * tp + ey.y * ty, ep.z * tp + ey.z * ty);
+        *torque = v3(q * aref * dref * af->cl, ep.y * tp + ey.y * ty, ep.z * tp + ey.z * ty);
     }
     if (s->config.listener.forces)
         s->config.listener.forces(s->config.listener.user, s, af);
@@ -374,7 +374,7 @@ static void eval_6dof(const og_sim *s, const og_branch *b, const state *st, cons
     vec acc = vadd(vmul(f_world, 1.0 / in->m), f->gvec);
     if (b->on_rod) {
         /* along the rod only, never backwards into the pad; no rotation */
-        vec rod = v3((og_num)s->internal.rod_dir[0], (og_num)s->internal.rod_dir[1], (og_num)s->internal.rod_dir[2]);
+        vec rod = v3(s->internal.rod_dir[0], s->internal.rod_dir[1], s->internal.rod_dir[2]);
         og_num along = vdot(acc, rod), vel = vdot(st->v, rod);
         if (!b->lifted && along <= 0.0 && vel <= 0.0)
             along = 0.0;
@@ -419,7 +419,7 @@ static void eval_record(og_sim *s, const og_branch *b, const state *st, const fl
     data->air_pressure = f->air.pressure;
     data->air_temperature = f->air.temperature;
     data->speed_of_sound = f->air.speed_of_sound;
-    data->wind_speed = (og_real)og_sqrt((og_num)f->we * (og_num)f->we + (og_num)f->wn * (og_num)f->wn);
+    data->wind_speed = (og_real)og_sqrt(f->we * f->we + f->wn * f->wn);
     data->gravity = (og_real)f->g;
     if (f->aero_done) {
         const og_aero_forces *af = &f->af;
@@ -430,9 +430,9 @@ static void eval_record(og_sim *s, const og_branch *b, const state *st, const fl
         data->cd_friction = af->cd_friction;
         data->cd_pressure = af->cd_pressure;
         data->cd_base = af->cd_base;
-        data->drag = (og_real)(f->q * (og_num)am->reference_area * (og_num)af->cd);
+        data->drag = (og_real)(f->q * am->reference_area * af->cd);
         data->reynolds = af->reynolds;
-        data->stability = af->cn_alpha > 0 ? (og_real)(((og_num)af->cp - in->cg) / (og_num)am->reference_length)
+        data->stability = af->cn_alpha > 0 ? (og_real)((af->cp - in->cg) / am->reference_length)
                                            : (og_real)NAN;
     } else {
         data->aoa = 0;
@@ -440,7 +440,7 @@ static void eval_record(og_sim *s, const og_branch *b, const state *st, const fl
         data->cn = 0;
         data->cd = 0;
         data->cd_friction = data->cd_pressure = data->cd_base = 0;
-        data->drag = (og_real)(f->q * (og_num)b->drag_area);
+        data->drag = (og_real)(f->q * b->drag_area);
         data->reynolds = 0;
         data->stability = (og_real)NAN;
     }
@@ -504,7 +504,7 @@ static void load_deriv(const og_sim *s, deriv *d)
     vec *v[4] = { &d->v, &d->a, &d->w, &d->dw };
     int i;
     for (i = 0; i < 4; i++)
-        *v[i] = v3((og_num)s->internal.k1_cache[3 * i], (og_num)s->internal.k1_cache[3 * i + 1], (og_num)s->internal.k1_cache[3 * i + 2]);
+        *v[i] = v3(s->internal.k1_cache[3 * i], s->internal.k1_cache[3 * i + 1], s->internal.k1_cache[3 * i + 2]);
 }
 
 /* ==== events ======================================================================================== */
@@ -547,14 +547,14 @@ static void deploy(og_sim *s, int r, og_sim_event *out, int max, int *n)
     b = &s->branch[bi];
     s->deployed[r] = 1;
     if (bi == 0 && s->summary.deployment_velocity != s->summary.deployment_velocity)
-        s->summary.deployment_velocity = (og_real)og_sqrt((og_num)b->vel[0] * (og_num)b->vel[0] +
-                                                       (og_num)b->vel[1] * (og_num)b->vel[1] +
-                                                       (og_num)b->vel[2] * (og_num)b->vel[2]);
+        s->summary.deployment_velocity = (og_real)og_sqrt(b->vel[0] * b->vel[0] +
+                                                       b->vel[1] * b->vel[1] +
+                                                       b->vel[2] * b->vel[2]);
     if (b->tumbling) {
         b->tumbling = 0;
         b->drag_area = 0;
     }
-    b->drag_area = (og_real)((og_num)b->drag_area + (og_num)rv->drag_area);
+    b->drag_area = (og_real)(b->drag_area + rv->drag_area);
     if (!s->config.no_recovery_3dof) {
         /* hanging under the canopy the orientation is no longer followed: nor are the rates */
         b->six_dof = 0;
@@ -574,7 +574,7 @@ static void deploy_on(og_sim *s, og_event_kind event, int stage, og_sim_event *o
         if (stage >= 0 && rv->stage != stage)
             continue;
         if (rv->deploy.delay > 0)
-            schedule(s, (og_num)s->time + (og_num)rv->deploy.delay, ACT_DEPLOY, r);
+            schedule(s, s->time + rv->deploy.delay, ACT_DEPLOY, r);
         else
             deploy(s, r, out, max, n);
     }
@@ -590,15 +590,15 @@ static void ignite_on(og_sim *s, og_event_kind event, int stage, og_sim_event *o
         const og_model_motor *mo = &s->model->motors[i];
         /* a timer counts from the launch, like a launch ignition with its delay */
         int at_launch = event == OG_EVENT_LAUNCH && (mo->ignition == OG_EVENT_LAUNCH || mo->ignition == OG_EVENT_TIMER);
-        og_num delay = (og_num)mo->ignition_delay;
+        og_num delay = mo->ignition_delay;
         if (s->motor_ignited[i] || (mo->ignition != event && !at_launch))
             continue;
         if (!at_launch && mo->stage != stage - 1)
             continue;
         if (at_launch)
-            delay += (og_num)s->config.pad_time;
+            delay += s->config.pad_time;
         if (delay > 0)
-            schedule(s, (og_num)s->time + delay, ACT_IGNITE, i);
+            schedule(s, s->time + delay, ACT_IGNITE, i);
         else
             ignite(s, i, out, max, n);
     }
@@ -614,7 +614,7 @@ static void separate_on(og_sim *s, og_event_kind event, int stage, og_sim_event 
     if (stage != s->attached_lowest)
         return;
     if (m->separation_delay[stage] > 0)
-        schedule(s, (og_num)s->time + (og_num)m->separation_delay[stage], ACT_SEPARATE, stage);
+        schedule(s, s->time + m->separation_delay[stage], ACT_SEPARATE, stage);
     else
         separate(s, stage, out, max, n);
 }
@@ -658,7 +658,7 @@ static void separate(og_sim *s, int stage, og_sim_event *out, int max, int *n)
     {
         int k;
         for (k = nb->first_stage; k <= nb->last_stage; k++)
-            nb->drag_area = (og_real)((og_num)nb->drag_area + (og_num)s->model->tumble_drag_area[k]);
+            nb->drag_area = (og_real)(nb->drag_area + s->model->tumble_drag_area[k]);
     }
     main->last_stage = stage - 1;
     s->attached_lowest = stage - 1;
@@ -714,8 +714,8 @@ og_status og_sim_init(og_sim *s, const og_model *model, const og_launch *launch,
 
     /* the launch rod: leaning rod_angle from vertical towards rod_direction (clockwise from north), or
      * into the wind, that is towards where it comes from */
-    dir = (og_num)(launch->into_wind ? launch->wind_direction : launch->rod_direction);
-    ang = (og_num)launch->rod_angle;
+    dir = (launch->into_wind ? launch->wind_direction : launch->rod_direction);
+    ang = launch->rod_angle;
     s->internal.rod_dir[0] = (og_real)(og_sin(ang) * og_sin(dir));
     s->internal.rod_dir[1] = (og_real)(og_sin(ang) * og_cos(dir));
     s->internal.rod_dir[2] = (og_real)og_cos(ang);
@@ -727,7 +727,7 @@ og_status og_sim_init(og_sim *s, const og_model *model, const og_launch *launch,
     b->six_dof = 1;
     {
         /* body x along the rod: the rotation taking (1,0,0) onto rod_dir */
-        vec from = v3(1, 0, 0), to = v3((og_num)s->internal.rod_dir[0], (og_num)s->internal.rod_dir[1], (og_num)s->internal.rod_dir[2]);
+        vec from = v3(1, 0, 0), to = v3(s->internal.rod_dir[0], s->internal.rod_dir[1], s->internal.rod_dir[2]);
         vec axis = vcross(from, to);
         og_num c = vdot(from, to), sn = vlen(axis);
         quat q = qrot(sn > 1e-12 ? vmul(axis, og_atan2(sn, c) / sn) : v3(0, 0, 0));
@@ -738,7 +738,7 @@ og_status og_sim_init(og_sim *s, const og_model *model, const og_launch *launch,
     }
     s->dt = launch->time_step;
     s->internal.gravity_surface = og_gravity(launch->latitude, 0);
-    air_prepare(s, (og_num)launch->altitude);
+    air_prepare(s, launch->altitude);
     og_sim_refresh(s);
     return OG_OK;
 }
@@ -753,8 +753,8 @@ void og_sim_refresh(og_sim *s)
     s->internal.inertia_valid = 0; /* the state or the time may have been changed by hand: no cache holds */
     s->internal.wind.last_valid = 0;
     st = load_state(&s->branch[0]);
-    air_prepare(s, st.p.z + (og_num)s->launch->altitude); /* the air about the new altitude */
-    evaluate(s, 0, (og_num)s->time, &st, &d, &s->data, 1);
+    air_prepare(s, st.p.z + s->launch->altitude); /* the air about the new altitude */
+    evaluate(s, 0, s->time, &st, &d, &s->data, 1);
     s->data.time = s->time;
 }
 
@@ -765,12 +765,12 @@ static og_num next_scheduled(const og_sim *s)
     og_num t = OG_NUM_HUGE;
     int i;
     for (i = 0; i < s->internal.pending_count; i++)
-        if ((og_num)s->internal.pending[i].time < t)
-            t = (og_num)s->internal.pending[i].time;
+        if (s->internal.pending[i].time < t)
+            t = s->internal.pending[i].time;
     for (i = 0; i < s->model->motor_count; i++)
         if (s->motor_ignited[i] && !s->motor_burnt[i]) {
             const og_motor *mo = s->model->motors[i].motor;
-            og_num tb = (og_num)s->motor_ignition_time[i] + (og_num)mo->time[mo->point_count - 1];
+            og_num tb = s->motor_ignition_time[i] + mo->time[mo->point_count - 1];
             if (tb < t)
                 t = tb;
         }
@@ -780,15 +780,15 @@ static og_num next_scheduled(const og_sim *s)
 /* The step of figures-beyond-the-text.md, section 4.2.4. */
 static og_num choose_step(og_sim *s, const state *st, const deriv *d)
 {
-    og_num user = (og_num)s->launch->time_step, dt = user;
+    og_num user = s->launch->time_step, dt = user;
     const og_branch *b = &s->branch[0];
     if (s->config.fixed_step)
         return user;
     if (b->six_dof && !b->on_rod) {
         og_num lat = og_sqrt(st->w.y * st->w.y + st->w.z * st->w.z);
         og_num roll = og_fabs(st->w.x), lat_acc = og_sqrt(d->dw.y * d->dw.y + d->dw.z * d->dw.z), roll_acc = og_fabs(d->dw.x);
-        if (lat > 1e-9 && (og_num)s->launch->max_angle_step / lat < dt)
-            dt = (og_num)s->launch->max_angle_step / lat;
+        if (lat > 1e-9 && s->launch->max_angle_step / lat < dt)
+            dt = s->launch->max_angle_step / lat;
         if (roll > 1e-9 && 2.0 * 28.32 * DEG / roll < dt)
             dt = 2.0 * 28.32 * DEG / roll;
         /* the rates may change by at most 2 deg/s (roll) and 4 deg/s (pitch, yaw) in one step */
@@ -806,18 +806,18 @@ static og_num choose_step(og_sim *s, const state *st, const deriv *d)
         int k;
         for (k = 0; k < OG_MAX_STAGES; k++) {
             const og_branch *bk = &s->branch[k];
-            if (bk->active && !bk->six_dof && bk->stiffness > 0 && 1.0 / (og_num)bk->stiffness < dt)
-                dt = 1.0 / (og_num)bk->stiffness;
+            if (bk->active && !bk->six_dof && bk->stiffness > 0 && 1.0 / bk->stiffness < dt)
+                dt = 1.0 / bk->stiffness;
         }
     }
     if (b->on_rod && dt > user / 5.0)
         dt = user / 5.0;
-    if (dt > 1.5 * (og_num)s->dt && s->summary.steps > 0)
-        dt = 1.5 * (og_num)s->dt;
+    if (dt > 1.5 * s->dt && s->summary.steps > 0)
+        dt = 1.5 * s->dt;
     if (dt < user / 10.0)
         dt = user / 10.0;
-    if (s->config.max_step > 0 && dt > (og_num)s->config.max_step)
-        dt = (og_num)s->config.max_step;
+    if (s->config.max_step > 0 && dt > s->config.max_step)
+        dt = s->config.max_step;
     /* beyond the figures, and above their floor: no step longer than 2 / omega_n of the pitch
      * oscillation nor 2 / lambda of the roll damping or of the pitch and yaw damping, inside RK4's
      * stability limit (2.8). Without them a light upper stage flown with OpenRocket's 0.2 s steps
@@ -825,12 +825,12 @@ static og_num choose_step(og_sim *s, const state *st, const deriv *d)
      * tumbling (an unstable design whose only mass is its motor) has its pitch rate explode in one
      * step. */
     if (b->six_dof && !b->on_rod) {
-        if (s->internal.pitch_omega2 > 0 && 2.0 / og_sqrt((og_num)s->internal.pitch_omega2) < dt)
-            dt = 2.0 / og_sqrt((og_num)s->internal.pitch_omega2);
-        if (s->internal.roll_lambda > 0 && 2.0 / (og_num)s->internal.roll_lambda < dt)
-            dt = 2.0 / (og_num)s->internal.roll_lambda;
-        if (s->internal.pitch_lambda > 0 && 2.0 / (og_num)s->internal.pitch_lambda < dt)
-            dt = 2.0 / (og_num)s->internal.pitch_lambda;
+        if (s->internal.pitch_omega2 > 0 && 2.0 / og_sqrt(s->internal.pitch_omega2) < dt)
+            dt = 2.0 / og_sqrt(s->internal.pitch_omega2);
+        if (s->internal.roll_lambda > 0 && 2.0 / s->internal.roll_lambda < dt)
+            dt = 2.0 / s->internal.roll_lambda;
+        if (s->internal.pitch_lambda > 0 && 2.0 / s->internal.pitch_lambda < dt)
+            dt = 2.0 / s->internal.pitch_lambda;
     }
     return dt;
 }
@@ -901,7 +901,7 @@ static void record(og_sim *s)
         return;
     tr->samples[tr->count++] = s->data;
     if (tr->interval > 0)
-        tr->next = (og_real)((og_num)tr->next + (og_num)tr->interval);
+        tr->next = (og_real)(tr->next + tr->interval);
 }
 
 /* ---- the phases of a step ---- */
@@ -918,7 +918,7 @@ static void launch_events(og_sim *s, og_sim_event *out, int max, int *n)
     deploy_on(s, OG_EVENT_TIMER, -1, out, max, n); /* a timer counts from the launch */
     separate_on(s, OG_EVENT_LAUNCH, s->attached_lowest, out, max, n);
     st0 = load_state(&s->branch[0]);
-    evaluate(s, 0, (og_num)s->time, &st0, &k1, &s->data, 1);
+    evaluate(s, 0, s->time, &st0, &k1, &s->data, 1);
     s->data.time = s->time;
     record(s);
 }
@@ -927,11 +927,11 @@ static void launch_events(og_sim *s, og_sim_event *out, int max, int *n)
  * choose_step, then no step past the next scheduled action or burnout, nor past the end. */
 static og_num begin_step(og_sim *s, deriv *k1)
 {
-    og_num t = (og_num)s->time, dt, tnext;
+    og_num t = s->time, dt, tnext;
     state st0 = load_state(&s->branch[0]);
-    og_num h = st0.p.z + (og_num)s->launch->altitude;
+    og_num h = st0.p.z + s->launch->altitude;
     const og_air_local *air = &s->internal.air;
-    if (!(og_fabs(h - (og_num)air->altitude) <= AIR_REUSE && h >= (og_num)air->lo && h <= (og_num)air->hi))
+    if (!(og_fabs(h - air->altitude) <= AIR_REUSE && h >= air->lo && h <= air->hi))
         air_prepare(s, h);
     if (s->internal.k1_valid && s->summary.steps > 0)
         load_deriv(s, k1);
@@ -942,8 +942,8 @@ static og_num begin_step(og_sim *s, deriv *k1)
     tnext = next_scheduled(s);
     if (tnext > t + 1e-9 && tnext < t + dt)
         dt = tnext - t;
-    if (t + dt > (og_num)s->config.max_time)
-        dt = (og_num)s->config.max_time - t;
+    if (t + dt > s->config.max_time)
+        dt = s->config.max_time - t;
     if (dt < 1e-6)
         dt = 1e-6;
     return dt;
@@ -954,12 +954,12 @@ static void guide_events(og_sim *s, int bi, const state *s1, og_sim_event *out, 
 {
     og_branch *b = &s->branch[bi];
     if (b->on_rod) {
-        vec rod = v3((og_num)s->internal.rod_dir[0], (og_num)s->internal.rod_dir[1], (og_num)s->internal.rod_dir[2]);
+        vec rod = v3(s->internal.rod_dir[0], s->internal.rod_dir[1], s->internal.rod_dir[2]);
         if (vdot(s1->v, rod) > 0.0 && !b->lifted) {
             b->lifted = 1;
             raise(s, OG_SIM_LIFTOFF, bi, -1, out, max, n);
         }
-        if (vdot(s1->p, rod) >= (og_num)s->launch->rod_length) {
+        if (vdot(s1->p, rod) >= s->launch->rod_length) {
             b->on_rod = 0;
             s->summary.rod_velocity = (og_real)vlen(s1->v);
             raise(s, OG_SIM_ROD_CLEARED, bi, -1, out, max, n);
@@ -983,14 +983,14 @@ static void apogee_event(og_sim *s, og_num t, og_num dt, const state *s0, state 
     if (z_ap < s1->p.z)
         z_ap = s1->p.z;
     b->descending = 1;
-    s->summary.apogee = (og_real)(z_ap > (og_num)s->internal.max_altitude_seen ? z_ap
-                                                                                : (og_num)s->internal.max_altitude_seen);
+    s->summary.apogee = (og_real)(z_ap > s->internal.max_altitude_seen ? z_ap
+                                                                                : s->internal.max_altitude_seen);
     s->summary.apogee_time = (og_real)t_ap;
     store_state(b, s1);
     s->time = (og_real)(t + dt);
     raise(s, OG_SIM_APOGEE, 0, -1, out, max, n);
     if (s->internal.last_burnout >= 0)
-        s->summary.optimum_delay = (og_real)(t_ap - (og_num)s->internal.last_burnout);
+        s->summary.optimum_delay = (og_real)(t_ap - s->internal.last_burnout);
     deploy_on(s, OG_EVENT_APOGEE, -1, out, max, n);
     *s1 = load_state(b);
 }
@@ -1006,10 +1006,10 @@ static void altitude_deployments(og_sim *s, int bi, og_num t, og_num dt, const s
         const og_model_recovery *rv = &m->recovery[r];
         if (s->deployed[r] || rv->deploy.event != OG_EVENT_ALTITUDE || branch_of_stage(s, rv->stage) != bi)
             continue;
-        if (s1->p.z <= (og_num)rv->deploy.altitude && s0->p.z > (og_num)rv->deploy.altitude) {
+        if (s1->p.z <= rv->deploy.altitude && s0->p.z > rv->deploy.altitude) {
             store_state(b, s1);
             if (rv->deploy.delay > 0)
-                schedule(s, t + dt + (og_num)rv->deploy.delay, ACT_DEPLOY, r);
+                schedule(s, t + dt + rv->deploy.delay, ACT_DEPLOY, r);
             else {
                 s->time = (og_real)(t + dt);
                 deploy(s, r, out, max, n);
@@ -1036,7 +1036,7 @@ static void ground_hit(og_sim *s, int bi, og_num t, og_num dt, const state *s0, 
          * with the wind, that is the descent rate) */
         og_real we = 0, wn = 0;
         og_wind_at(&s->internal.wind, (og_real)th, 0, &we, &wn);
-        s->summary.ground_hit_velocity = (og_real)vlen(vsub(vh, v3((og_num)we, (og_num)wn, 0)));
+        s->summary.ground_hit_velocity = (og_real)vlen(vsub(vh, v3(we, wn, 0)));
         s->summary.flight_time = (og_real)th;
         s->summary.landing_east = (og_real)s1->p.x;
         s->summary.landing_north = (og_real)s1->p.y;
@@ -1068,7 +1068,7 @@ static og_status fly_branch(og_sim *s, int bi, og_num t, og_num dt, const deriv 
     guide_events(s, bi, &s1, out, max, n);
     if (bi == 0 && b->lifted && !b->descending && s1.v.z <= 0.0 && s0.v.z > 0.0)
         apogee_event(s, t, dt, &s0, &s1, out, max, n);
-    if (bi == 0 && s1.p.z > (og_num)s->internal.max_altitude_seen)
+    if (bi == 0 && s1.p.z > s->internal.max_altitude_seen)
         s->internal.max_altitude_seen = (og_real)s1.p.z;
     if (b->descending || (bi > 0 && s1.v.z < 0))
         altitude_deployments(s, bi, t, dt, &s0, &s1, out, max, n);
@@ -1088,21 +1088,21 @@ static void timed_events(og_sim *s, og_sim_event *out, int max, int *n)
     for (i = 0; i < m->motor_count; i++) {
         const og_motor *mo = m->motors[i].motor;
         if (s->motor_ignited[i] && !s->motor_burnt[i] &&
-            (og_num)s->time >= (og_num)s->motor_ignition_time[i] + (og_num)mo->time[mo->point_count - 1] - 1e-9) {
+            s->time >= s->motor_ignition_time[i] + mo->time[mo->point_count - 1] - 1e-9) {
             int stage = m->motors[i].stage;
             s->motor_burnt[i] = 1;
             raise(s, OG_SIM_BURNOUT, branch_of_stage(s, stage) < 0 ? 0 : branch_of_stage(s, stage), i, out, max, n);
             if (stage == 0)
                 c->last_burnout = s->time;
             if (m->motors[i].ejection_delay >= 0)
-                schedule(s, (og_num)s->time + (og_num)m->motors[i].ejection_delay, ACT_EJECT, i);
+                schedule(s, s->time + m->motors[i].ejection_delay, ACT_EJECT, i);
             ignite_on(s, OG_EVENT_BURNOUT, stage, out, max, n);
             separate_on(s, OG_EVENT_BURNOUT, stage, out, max, n);
         }
     }
     for (i = 0; i < c->pending_count;) {
         struct og_sim_pending p = c->pending[i];
-        if ((og_num)p.time > (og_num)s->time + 1e-9) {
+        if (p.time > s->time + 1e-9) {
             i++;
             continue;
         }
@@ -1123,7 +1123,7 @@ static og_status record_step(og_sim *s, og_num dt, og_sim_event *out, int max, i
 {
     state sn = load_state(&s->branch[0]);
     deriv kn;
-    evaluate(s, 0, (og_num)s->time, &sn, &kn, &s->data, 1);
+    evaluate(s, 0, s->time, &sn, &kn, &s->data, 1);
     s->data.time = s->time;
     s->data.time_step = (og_real)dt;
     if (!finite_data(&s->data)) {
@@ -1162,7 +1162,7 @@ static void end_check(og_sim *s, og_sim_event *out, int max, int *n)
     }
     for (bi = 0; bi < OG_MAX_STAGES; bi++)
         any |= s->branch[bi].active;
-    if (!any || (og_num)s->time >= (og_num)s->config.max_time - 1e-9 || s->summary.steps >= s->config.max_steps ||
+    if (!any || s->time >= s->config.max_time - 1e-9 || s->summary.steps >= s->config.max_steps ||
         s->done) {
         if (s->branch[0].active && !s->done && s->summary.flight_time == 0)
             s->summary.flight_time = s->time;
@@ -1179,7 +1179,7 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
 
     if (!s || s->done)
         return 0;
-    t = (og_num)s->time;
+    t = s->time;
     if (s->summary.steps == 0)
         launch_events(s, out, max, &n);
     dt = begin_step(s, &k1);
@@ -1255,7 +1255,7 @@ void og_sim_stop(og_sim *s)
 og_status og_sim_set_cant(og_model *m, uint16_t component, og_real cant)
 {
     int p, found = 0;
-    if (!m || !(og_fabs((og_num)cant) <= 15.0 * DEG + 1e-9))
+    if (!m || !(og_fabs(cant) <= 15.0 * DEG + 1e-9))
         return OG_ERR_RANGE;
     /* the parts are kept once, for every stack of stages */
     for (p = 0; p < m->aero_parts.fin_count; p++)
@@ -1270,14 +1270,14 @@ void og_sim_sensors(og_sim *s, og_sensors *o)
 {
     const og_branch *b = &s->branch[0];
     og_air air;
-    og_atmosphere_at(&s->internal.atmosphere, (og_real)((og_num)b->pos[2] + (og_num)s->launch->altitude), &air);
+    og_atmosphere_at(&s->internal.atmosphere, (og_real)(b->pos[2] + s->launch->altitude), &air);
     o->time = s->time;
-    o->pressure = (og_real)((og_num)air.pressure + (og_num)s->config.pressure_noise * (og_num)og_rng_gaussian(&s->internal.noise));
+    o->pressure = (og_real)(air.pressure + s->config.pressure_noise * og_rng_gaussian(&s->internal.noise));
     o->temperature = air.temperature;
-    o->accel[0] = (og_real)((og_num)s->internal.specific_force[0] + (og_num)s->config.accel_noise * (og_num)og_rng_gaussian(&s->internal.noise));
-    o->accel[1] = (og_real)((og_num)s->internal.specific_force[1] + (og_num)s->config.accel_noise * (og_num)og_rng_gaussian(&s->internal.noise));
-    o->accel[2] = (og_real)((og_num)s->internal.specific_force[2] + (og_num)s->config.accel_noise * (og_num)og_rng_gaussian(&s->internal.noise));
-    o->gyro[0] = (og_real)((og_num)b->omega[0] + (og_num)s->config.gyro_noise * (og_num)og_rng_gaussian(&s->internal.noise));
-    o->gyro[1] = (og_real)((og_num)b->omega[1] + (og_num)s->config.gyro_noise * (og_num)og_rng_gaussian(&s->internal.noise));
-    o->gyro[2] = (og_real)((og_num)b->omega[2] + (og_num)s->config.gyro_noise * (og_num)og_rng_gaussian(&s->internal.noise));
+    o->accel[0] = (og_real)(s->internal.specific_force[0] + s->config.accel_noise * og_rng_gaussian(&s->internal.noise));
+    o->accel[1] = (og_real)(s->internal.specific_force[1] + s->config.accel_noise * og_rng_gaussian(&s->internal.noise));
+    o->accel[2] = (og_real)(s->internal.specific_force[2] + s->config.accel_noise * og_rng_gaussian(&s->internal.noise));
+    o->gyro[0] = (og_real)(b->omega[0] + s->config.gyro_noise * og_rng_gaussian(&s->internal.noise));
+    o->gyro[1] = (og_real)(b->omega[1] + s->config.gyro_noise * og_rng_gaussian(&s->internal.noise));
+    o->gyro[2] = (og_real)(b->omega[2] + s->config.gyro_noise * og_rng_gaussian(&s->internal.noise));
 }

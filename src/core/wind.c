@@ -79,7 +79,7 @@ og_real og_rng_gaussian(og_rng *g)
 /* Next normalised pink-noise sample (eq. 4.5, two poles, divided by its standard deviation). */
 static og_real next_sample(og_wind *w)
 {
-    og_num x = (og_num)og_rng_gaussian(&w->rng) - A1 * (og_num)w->x1 - A2 * (og_num)w->x2;
+    og_num x = og_rng_gaussian(&w->rng) - A1 * w->x1 - A2 * w->x2;
     w->x2 = w->x1;
     w->x1 = (og_real)x;
     return (og_real)(x / OG_WIND_NOISE_STD);
@@ -98,8 +98,8 @@ void og_wind_init(og_wind *w, const og_launch *launch, uint32_t seed)
     w->sample_a = next_sample(w);
     w->sample_b = next_sample(w);
     w->ground_altitude = launch ? launch->altitude : 0;
-    w->dir_sin = launch ? (og_real)og_sin((og_num)launch->wind_direction) : 0;
-    w->dir_cos = launch ? (og_real)og_cos((og_num)launch->wind_direction) : 1;
+    w->dir_sin = launch ? (og_real)og_sin(launch->wind_direction) : 0;
+    w->dir_cos = launch ? (og_real)og_cos(launch->wind_direction) : 1;
     w->last_valid = 0;
     w->last_time = w->last_altitude = w->last_east = w->last_north = 0;
 }
@@ -128,25 +128,25 @@ void og_wind_profile(const og_launch *l, og_real altitude, og_real *speed, og_re
             i++;
         a = &l->wind_levels[i];
         b = &l->wind_levels[i + 1];
-        f = ((og_num)altitude - (og_num)a->altitude) / ((og_num)b->altitude - (og_num)a->altitude);
-        *speed = (og_real)((og_num)a->speed + f * ((og_num)b->speed - (og_num)a->speed));
+        f = (altitude - a->altitude) / (b->altitude - a->altitude);
+        *speed = (og_real)(a->speed + f * (b->speed - a->speed));
         {
             /* direction along the shorter way round; fmod, not a loop of 2 pi steps, which would never
              * end for a direction so large that subtracting 2 pi leaves it as it was */
-            og_num d = og_fmod((og_num)b->direction - (og_num)a->direction, 2 * PI);
+            og_num d = og_fmod(b->direction - a->direction, 2 * PI);
             if (d > PI)
                 d -= 2 * PI;
             else if (d < -PI)
                 d += 2 * PI;
-            *direction = (og_real)((og_num)a->direction + f * d);
+            *direction = (og_real)(a->direction + f * d);
         }
-        *std_dev = (og_real)((og_num)a->standard_deviation +
-                             f * ((og_num)b->standard_deviation - (og_num)a->standard_deviation));
+        *std_dev = (og_real)(a->standard_deviation +
+                             f * (b->standard_deviation - a->standard_deviation));
         return;
     }
     *speed = l->wind_speed;
     *direction = l->wind_direction;
-    *std_dev = (og_real)((og_num)l->wind_speed * (og_num)l->wind_turbulence); /* eq. 4.7 */
+    *std_dev = (og_real)(l->wind_speed * l->wind_turbulence); /* eq. 4.7 */
 }
 
 void og_wind_at(og_wind *w, og_real t, og_real altitude, og_real *east, og_real *north)
@@ -173,9 +173,9 @@ void og_wind_at(og_wind *w, og_real t, og_real altitude, og_real *east, og_real 
         /* og_wind_profile's average wind, without the call (four times a step) */
         speed = l->wind_speed;
         dir = l->wind_direction;
-        sd = (og_real)((og_num)l->wind_speed * (og_num)l->wind_turbulence); /* eq. 4.7 */
+        sd = (og_real)(l->wind_speed * l->wind_turbulence); /* eq. 4.7 */
     }
-    pos = (og_num)t * OG_WIND_RATE;
+    pos = t * OG_WIND_RATE;
     if (pos < 0.0)
         pos = 0.0;
     n = (long)pos; /* pos >= 0: its floor */
@@ -189,15 +189,15 @@ void og_wind_at(og_wind *w, og_real t, og_real altitude, og_real *east, og_real 
         frac = 1.0; /* a call back in time within the window is clamped, never re-generated */
     if (frac < 0.0)
         frac = 0.0;
-    turb = (og_num)w->sample_a + frac * ((og_num)w->sample_b - (og_num)w->sample_a);
-    u = (og_num)speed + (og_num)sd * turb;
+    turb = w->sample_a + frac * (w->sample_b - w->sample_a);
+    u = speed + sd * turb;
     /* blowing from `dir`: towards dir + 180 deg */
     if (l->wind_model == OG_WIND_AVERAGE || l->wind_level_count == 0) {
-        *east = (og_real)(-u * (og_num)w->dir_sin);
-        *north = (og_real)(-u * (og_num)w->dir_cos);
+        *east = (og_real)(-u * w->dir_sin);
+        *north = (og_real)(-u * w->dir_cos);
     } else {
-        *east = (og_real)(-u * og_sin((og_num)dir));
-        *north = (og_real)(-u * og_cos((og_num)dir));
+        *east = (og_real)(-u * og_sin(dir));
+        *north = (og_real)(-u * og_cos(dir));
     }
     w->last_valid = 1;
     w->last_time = t;
