@@ -320,7 +320,7 @@ static void test_event_order(void **state)
             j++;
     }
     for (i = 0; i < sim.summary.event_count; i++)
-        print_message("  %-20s %8.3f s\n", og_sim_event_name(sim.summary.events[i].type), (double)sim.summary.events[i].time);
+        print_message("  %-20s %8.3f s\n", og_sim_event_str(sim.summary.events[i].type), (double)sim.summary.events[i].time);
     /* the 6 N motor puts apogee after the 3 s delay: the chute opens on the way up */
     assert_int_equal(j, (int)(sizeof want / sizeof want[0]));
     assert_near(burnout, 1.5, 1e-6, 0);

@@ -191,7 +191,7 @@ int og_cmd_sim(int argc, char **argv)
             printf(", \"events\": [");
             for (k = 0; !strcmp(status, "ok") && k < sim.summary.event_count; k++) {
                 printf("%s{\"type\": \"%s\", \"time_s\": %.6g, \"branch\": %d}", k ? ", " : "",
-                       og_sim_event_name(sim.summary.events[k].type), (double)sim.summary.events[k].time,
+                       og_sim_event_str(sim.summary.events[k].type), (double)sim.summary.events[k].time,
                        sim.summary.events[k].branch);
             }
             printf("]}");

@@ -109,7 +109,7 @@ typedef enum og_sim_event_type {
     OG_SIM_EVENT_COUNT
 } og_sim_event_type;
 
-OG_EXPORT const char *og_sim_event_name(og_sim_event_type type);
+OG_EXPORT const char *og_sim_event_str(og_sim_event_type type);
 
 typedef struct og_sim_event {
     og_sim_event_type type;

@@ -152,7 +152,7 @@ static void store_state(og_branch *b, const state *s)
 
 /* ==== names ========================================================================================= */
 
-const char *og_sim_event_name(og_sim_event_type t)
+const char *og_sim_event_str(og_sim_event_type t)
 {
     static const char *const n[OG_SIM_EVENT_COUNT] = {
         "launch", "ignition", "liftoff", "launch_rod_cleared", "burnout", "ejection", "stage_separation",
