@@ -456,7 +456,7 @@ static void test_manufacturers(void **state)
     assert_int_equal(type, OG_MOTOR_TYPE_HYBRID);
     og_motor_manufacturer("AT", &type);
     assert_int_equal(type, OG_MOTOR_TYPE_UNKNOWN);
-    assert_string_equal(og_motor_type_name(OG_MOTOR_TYPE_RELOAD), "reload");
+    assert_string_equal(og_motor_type_str(OG_MOTOR_TYPE_RELOAD), "reload");
 }
 
 /* motor files of the directory tests: an Estes C6-5 and A8-3 (.eng), a C6 (.rse), and an .eng whose

@@ -57,7 +57,7 @@ static void print_json_motor(const og_motor *m, const char *source, int with_cur
     printf(", \"type\": \"%s\", \"class\": \"%s\", \"diameter_m\": %.6g, \"length_m\": %.6g, "
            "\"total_impulse_ns\": %.6g, \"average_thrust_n\": %.6g, \"peak_thrust_n\": %.6g, \"burn_time_s\": %.6g, "
            "\"propellant_mass_kg\": %.6g, \"total_mass_kg\": %.6g, \"delays_s\": [",
-           og_motor_type_name(m->type), og_motor_class(m), (double)m->diameter, (double)m->length,
+           og_motor_type_str(m->type), og_motor_class(m), (double)m->diameter, (double)m->length,
            (double)og_motor_total_impulse(m), (double)og_motor_average_thrust(m), (double)og_motor_peak_thrust(m),
            (double)og_motor_burn_time(m), (double)m->propellant_mass, (double)m->total_mass);
     for (i = 0; i < m->delay_count; i++)
@@ -237,7 +237,7 @@ static void print_text_motor(const og_motor *m, const char *source)
     char name[OG_MAX_NAME + 8], delays[96];
     printf("%s %s (%s, class %s, %s)\n", og_motor_manufacturer(m->manufacturer, NULL), m->designation,
            og_motor_common_name(m, OG_MOTOR_NO_DELAY, name, sizeof name), og_motor_class(m),
-           og_motor_type_name(m->type));
+           og_motor_type_str(m->type));
     printf("  diameter         %8.1f mm\n", 1000.0 * (double)m->diameter);
     printf("  length           %8.1f mm\n", 1000.0 * (double)m->length);
     printf("  total impulse    %8.2f N s\n", (double)og_motor_total_impulse(m));

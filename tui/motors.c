@@ -606,7 +606,7 @@ static void draw_details(og_tui *t, og_area a)
     snprintf(d, sizeof d, "%.1f", og_unit_from_si(&t->units, OG_U_LENGTH, (double)m->diameter));
     og_putf(t, a.top, a.left, a.cols, R_HEADER, 1, " %s %s (%s), %s x %s, %s", og_motor_manufacturer(m->manufacturer, NULL),
             m->designation, og_motor_class(m), d, og_unit_format_fixed(&t->units, OG_U_LENGTH, (double)m->length, 1, l, sizeof l),
-            og_motor_type_name(m->type));
+            og_motor_type_str(m->type));
     og_putf(t, a.top + 1, a.left, a.cols, R_NORMAL, 1, " %s  avg %s  peak %s  burn %.2f s",
             og_unit_format_fixed(&t->units, OG_U_IMPULSE, (double)og_motor_total_impulse(m), 2, i1, sizeof i1),
             og_unit_format_fixed(&t->units, OG_U_FORCE, (double)og_motor_average_thrust(m), 2, f1, sizeof f1),

@@ -66,7 +66,7 @@ OG_EXPORT OG_CHECK_RESULT og_status og_motor_read_file(const char *path, og_moto
 OG_EXPORT const char *og_motor_manufacturer(const char *name, og_motor_type *type);
 
 /* "single-use", "reload", "hybrid" or "unknown". */
-OG_EXPORT const char *og_motor_type_name(og_motor_type type);
+OG_EXPORT const char *og_motor_type_str(og_motor_type type);
 
 #ifdef __cplusplus
 }

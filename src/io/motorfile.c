@@ -256,7 +256,7 @@ const char *og_motor_manufacturer(const char *name, og_motor_type *type)
     return name;
 }
 
-const char *og_motor_type_name(og_motor_type type)
+const char *og_motor_type_str(og_motor_type type)
 {
     switch (type) {
     case OG_MOTOR_TYPE_SINGLE_USE: return "single-use";
