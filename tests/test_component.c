@@ -175,7 +175,7 @@ static void test_validation(void **state)
     for (k = OG_KIND_STAGE; k < OG_KIND_COUNT; k++) {
         assert_int_equal(og_component_defaults(&c, (og_kind)k), OG_OK);
         if (og_component_validate(NULL, &c, &err) != OG_OK)
-            fail_msg("defaults of %s invalid: %s", og_kind_name((og_kind)k), err.message);
+            fail_msg("defaults of %s invalid: %s", og_kind_str((og_kind)k), err.message);
     }
     for (i = 0; i < sizeof bad_cases / sizeof bad_cases[0]; i++) {
         uint16_t at;

@@ -606,7 +606,7 @@ static void test_100mb_file(void **state)
  * tube, or inside it; and a placement-neutral minimal body for kinds that need one. */
 static char *design_with(og_kind kind, const char *element, const char *value)
 {
-    const char *name = og_kind_name(kind);
+    const char *name = og_kind_str(kind);
     char comp[512];
     snprintf(comp, sizeof comp, "<%s><name>Victim</name><%s>%s</%s></%s>", name, element, value, element, name);
     if (kind == OG_KIND_STAGE) {
@@ -637,17 +637,17 @@ static void try_value(og_kind kind, const char *element, const char *value, outc
     og_error err;
     og_status st = load_text(xml, &o, &err);
     char want[128];
-    snprintf(want, sizeof want, "%s[", og_kind_name(kind));
+    snprintf(want, sizeof want, "%s[", og_kind_str(kind));
     if (st == OG_ERR_PARSE) {
         char tail[96];
         snprintf(tail, sizeof tail, "/%s: '", element);
         if (!strstr(err.message, want) || !strstr(err.message, tail))
-            fail_msg("%s/%s = '%s': parse error not naming the element: %s", og_kind_name(kind), element, value,
+            fail_msg("%s/%s = '%s': parse error not naming the element: %s", og_kind_str(kind), element, value,
                      err.message);
         out->parse++;
     } else if (st == OG_ERR_RANGE) {
         if (!strstr(err.message, "'Victim'") || !err.where[0])
-            fail_msg("%s/%s = '%s': validation error not naming the component: %s", og_kind_name(kind), element,
+            fail_msg("%s/%s = '%s': validation error not naming the component: %s", og_kind_str(kind), element,
                      value, err.message);
         out->range++;
     } else if (st == OG_OK) {
@@ -666,13 +666,13 @@ static void try_value(og_kind kind, const char *element, const char *value, outc
                     og_real v;
                     memcpy(&v, (const unsigned char *)&r->components[k] + f->offset, sizeof v);
                     if (!isfinite((double)v))
-                        fail_msg("%s/%s = '%s': loaded as %g", og_kind_name(kind), f->element, value, (double)v);
+                        fail_msg("%s/%s = '%s': loaded as %g", og_kind_str(kind), f->element, value, (double)v);
                 }
         }
         og_ork_free(o);
         out->loaded++;
     } else {
-        fail_msg("%s/%s = '%s': status %d: %s", og_kind_name(kind), element, value, st, err.message);
+        fail_msg("%s/%s = '%s': status %d: %s", og_kind_str(kind), element, value, st, err.message);
     }
     free(xml);
 }

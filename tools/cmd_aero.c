@@ -118,7 +118,7 @@ static void json_point(const og_rocket *r, double mach, double aoa_deg, const og
         printf("%s{\"name\": ", first ? "" : ", ");
         json_str(og_rocket_text(r, r->components[k].name));
         printf(", \"kind\": ");
-        json_str(og_kind_name((og_kind)r->components[k].kind));
+        json_str(og_kind_str((og_kind)r->components[k].kind));
         printf(", \"cn_alpha\": ");
         json_real((double)e->cn_alpha);
         printf(", \"cp_m\": ");

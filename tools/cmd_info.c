@@ -226,7 +226,7 @@ static void print_json(og_rocket *r, og_ork *ork)
         printf("%s{\"name\": ", first ? "" : ", ");
         first = 0;
         og_tool_json_str(og_rocket_text(r, r->components[k].name));
-        printf(", \"kind\": \"%s\", \"depth\": %d, \"x_m\": ", og_kind_name((og_kind)r->components[k].kind), depth);
+        printf(", \"kind\": \"%s\", \"depth\": %d, \"x_m\": ", og_kind_str((og_kind)r->components[k].kind), depth);
         json_real((double)layout.at[k].x);
         printf(", \"length_m\": ");
         json_real((double)layout.at[k].length);

@@ -513,7 +513,7 @@ static int paste_component(og_tui *t)
         parent = r->components[sel].parent;
         before = r->components[sel].next_sibling;
     } else {
-        og_tui_message(t, 1, "a %s cannot go in or after %s", og_kind_name(kind),
+        og_tui_message(t, 1, "a %s cannot go in or after %s", og_kind_str(kind),
                        og_rocket_text(r, r->components[sel].name));
         return OG_TUI_REDRAW;
     }
@@ -594,7 +594,7 @@ static int accept_find(og_tui *t, const char *text)
     for (i = 1; i <= n; i++) {
         uint16_t k = rows[(start + i) % n];
         if (contains(og_rocket_text(r, r->components[k].name), text) ||
-            contains(og_kind_name((og_kind)r->components[k].kind), text)) {
+            contains(og_kind_str((og_kind)r->components[k].kind), text)) {
             select_component(t, k);
             t->design.focus = 0;
             og_tui_message(t, 0, "found %s", og_rocket_text(r, r->components[k].name));
@@ -797,7 +797,7 @@ static void draw_params(og_tui *t, og_area a)
     const og_tui_field *f = fields_of(t, k, &n);
     char head[160];
     snprintf(head, sizeof head, " %s (%s)", og_rocket_text(r, k == OG_ROOT ? r->name : c->name),
-             k == OG_ROOT ? "rocket" : og_kind_name(c->kind));
+             k == OG_ROOT ? "rocket" : og_kind_str(c->kind));
     og_put(t, a.top, a.left, a.cols, t->design.focus == 1 ? R_TAB_ACTIVE : R_HEADER, 1, head);
     if (t->design.field >= n)
         t->design.field = n ? n - 1 : 0;

@@ -447,7 +447,7 @@ OG_EXPORT og_status og_component_defaults(og_component *component, og_kind kind)
 OG_EXPORT int og_kind_allowed(og_kind parent, og_kind child);
 
 /* The .ork element name of a kind ("nosecone"), or "" for OG_KIND_NONE. */
-OG_EXPORT const char *og_kind_name(og_kind kind);
+OG_EXPORT const char *og_kind_str(og_kind kind);
 
 /* Copies *component into the design as the last child of `parent` (or, with `before` not OG_NONE,
  * just before that child). The link fields of *component are ignored. Its text references must be

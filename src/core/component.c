@@ -16,7 +16,7 @@ static const char *const kind_names[OG_KIND_COUNT] = {
     "centeringring", "bulkhead", "engineblock", "masscomponent", "shockcord", "parachute", "streamer",
 };
 
-const char *og_kind_name(og_kind kind)
+const char *og_kind_str(og_kind kind)
 {
     if ((unsigned)kind >= (unsigned)OG_KIND_COUNT)
         return "";
@@ -426,11 +426,11 @@ og_status og_rocket_add(og_rocket *rocket, uint16_t parent, uint16_t before, con
                             og_rocket_text(rocket, p->name));
     if (!og_kind_allowed((og_kind)p->kind, (og_kind)component->kind))
         return og_error_set(err, OG_ERR_INVALID, "a %s cannot be placed in a %s",
-                            og_kind_name((og_kind)component->kind), og_kind_name((og_kind)p->kind));
+                            og_kind_str((og_kind)component->kind), og_kind_str((og_kind)p->kind));
     if (!texts_valid(rocket, component))
         return og_error_set(err, OG_ERR_INVALID,
                             "the %s refers to text that is not this design's (copy it with og_rocket_add_from)",
-                            og_kind_name((og_kind)component->kind));
+                            og_kind_str((og_kind)component->kind));
     if (component->kind == OG_KIND_FREEFORM_FINS) {
         outline = og_pool_outline(rocket, &component->u.fins);
         if (!outline)
@@ -786,7 +786,7 @@ static og_status bad(og_error *err, og_status status, const og_rocket *design, c
     if (err) {
         size_t n = 0;
         const char *f = field;
-        og_error_set(err, status, "%s '%s': %s %s (is %g)", og_kind_name((og_kind)c->kind),
+        og_error_set(err, status, "%s '%s': %s %s (is %g)", og_kind_str((og_kind)c->kind),
                      og_rocket_text(design, c->name), field, what, (double)value);
         while (*f && n + 1 < sizeof err->where)
             err->where[n++] = *f++;
@@ -880,7 +880,7 @@ og_status og_component_validate(const og_rocket *design, const og_component *c, 
         return og_error_set(err, OG_ERR_INVALID, "not a component");
     if (!texts_valid(design, c))
         return og_error_set(err, OG_ERR_INVALID, "%s: a name refers to text that is not in the design",
-                            og_kind_name((og_kind)c->kind));
+                            og_kind_str((og_kind)c->kind));
     CHECK(isfinite(c->axial_offset), "axialoffset", "must be finite", c->axial_offset);
     CHECK((unsigned)c->axial_method <= (unsigned)OG_AXIAL_ABSOLUTE, "axialoffset",
           "has an unknown method", (int)c->axial_method);
@@ -1106,7 +1106,7 @@ og_status og_rocket_validate(const og_rocket *rocket, og_error *err)
             const og_component *p = og_rocket_cget(rocket, c->parent);
             if (!p || !og_kind_allowed((og_kind)p->kind, (og_kind)c->kind)) {
                 og_error_set(err, OG_ERR_INVALID, "%s '%s' cannot be placed where it is",
-                             og_kind_name((og_kind)c->kind), og_rocket_text(rocket, c->name));
+                             og_kind_str((og_kind)c->kind), og_rocket_text(rocket, c->name));
                 if (err)
                     err->component = k;
                 return OG_ERR_INVALID;

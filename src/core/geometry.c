@@ -818,7 +818,7 @@ og_status og_layout_compute(const og_rocket *rocket, og_layout *layout, og_error
         if (!isfinite(pl->x) || !isfinite(pl->length) || !isfinite(pl->fore_radius) || !isfinite(pl->aft_radius) ||
             !isfinite(pl->outer_radius) || !isfinite(pl->inner_radius) || !isfinite(pl->body_radius)) {
             og_error_set(err, OG_ERR_RANGE, "%s '%s': its position or size is not finite (is %g m from the nose)",
-                         og_kind_name((og_kind)rocket->components[k].kind),
+                         og_kind_str((og_kind)rocket->components[k].kind),
                          og_rocket_text(rocket, rocket->components[k].name), (double)pl->x);
             if (err)
                 err->component = k;

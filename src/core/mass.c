@@ -418,7 +418,7 @@ static og_status walk_design(const og_rocket *rocket, const og_layout *layout, s
                               : subtree_walk_props(rocket, layout, &again, k, 0, &dummy);
         og_error_set(err, OG_ERR_RANGE,
                      "%s '%s': %s mass, CG or inertia is not finite (mass %g kg): a density, mass or size too large",
-                     og_kind_name((og_kind)rocket->components[k].kind),
+                     og_kind_str((og_kind)rocket->components[k].kind),
                      og_rocket_text(rocket, rocket->components[k].name), own ? "its" : "the total", (double)o.mass);
         if (err)
             err->component = k;

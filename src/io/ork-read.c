@@ -968,7 +968,7 @@ static og_kind kind_of(const char *name)
 {
     int k;
     for (k = OG_KIND_STAGE; k < OG_KIND_COUNT; k++)
-        if (!strcmp(name, og_kind_name((og_kind)k)))
+        if (!strcmp(name, og_kind_str((og_kind)k)))
             return (og_kind)k;
     return OG_KIND_NONE;
 }
@@ -1204,8 +1204,8 @@ static og_status read_children(reader *r, xmlNodePtr subs, uint16_t parent, int 
             continue;
         }
         if (!og_kind_allowed(r->ork->rocket.components[parent].kind, kind)) {
-            og_status s2 = fail(r, OG_ERR_INVALID, e, "a %s cannot be placed in a %s", og_kind_name(kind),
-                                og_kind_name(r->ork->rocket.components[parent].kind));
+            og_status s2 = fail(r, OG_ERR_INVALID, e, "a %s cannot be placed in a %s", og_kind_str(kind),
+                                og_kind_str(r->ork->rocket.components[parent].kind));
             r->path[old] = 0;
             return s2;
         }

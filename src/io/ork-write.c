@@ -670,7 +670,7 @@ og_status og_ork_update_tree(og_ork *ork, og_error *err)
         if (fresh) {
             char ind[64];
             indent_of(subs, ind, sizeof ind);
-            n = xmlNewNode(NULL, (const xmlChar *)og_kind_name((og_kind)c->kind));
+            n = xmlNewNode(NULL, (const xmlChar *)og_kind_str((og_kind)c->kind));
             ork->nodes[k] = n;
             if (subs->last && subs->last->type == XML_TEXT_NODE)
                 xmlAddPrevSibling(subs->last, n);
