@@ -184,7 +184,7 @@ static void test_validation(void **state)
         stage = add(OG_ROOT, OG_KIND_STAGE, NULL);
         tube = add(stage, OG_KIND_BODY_TUBE, NULL);
         at = add(og_kind_allowed(OG_KIND_STAGE, bad_cases[i].kind) ? stage : tube, bad_cases[i].kind, "Spoiled one");
-        in = og_rocket_cget(&rocket, at);
+        in = og_rocket_get_const(&rocket, at);
         assert_int_equal(og_component_validate(&rocket, in, &err), OG_OK);
         if (bad_cases[i].spoil)
             bad_cases[i].spoil(og_rocket_get(&rocket, at));

@@ -18,11 +18,11 @@ og_status fc_loop_prepare(og_rocket *rocket, double drogue_diameter, uint16_t *d
 
     /* where the design keeps its parachute is where the drogue goes too */
     for (k = og_rocket_next(rocket, OG_ROOT, NULL); k != OG_NONE; k = og_rocket_next(rocket, k, NULL)) {
-        const og_component *comp = og_rocket_cget(rocket, k);
+        const og_component *comp = og_rocket_get_const(rocket, k);
         if (comp->kind == OG_KIND_BODY_TUBE && first_tube == OG_NONE)
             first_tube = k;
         if (is_recovery(comp->kind) && tube == OG_NONE && comp->parent != OG_NONE &&
-            og_rocket_cget(rocket, comp->parent)->kind == OG_KIND_BODY_TUBE)
+            og_rocket_get_const(rocket, comp->parent)->kind == OG_KIND_BODY_TUBE)
             tube = comp->parent;
     }
     if (tube == OG_NONE)
@@ -47,7 +47,7 @@ og_status fc_loop_prepare(og_rocket *rocket, double drogue_diameter, uint16_t *d
     for (c = 0; c < rocket->config_count; c++)
         for (e = 0; e < rocket->configs[c].event_count; e++) {
             og_config_event *ev = &rocket->configs[c].events[e];
-            const og_component *comp = og_rocket_cget(rocket, ev->component);
+            const og_component *comp = og_rocket_get_const(rocket, ev->component);
             if (comp && is_recovery(comp->kind))
                 ev->event = OG_EVENT_NEVER;
         }

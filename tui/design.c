@@ -19,7 +19,7 @@ static og_rocket *rocket(og_tui *t)
 
 static const og_tui_field *fields_of(og_tui *t, uint16_t k, int *count)
 {
-    const og_component *c = og_rocket_cget(rocket(t), k);
+    const og_component *c = og_rocket_get_const(rocket(t), k);
     if (!c) {
         *count = 0;
         return NULL;
@@ -748,7 +748,7 @@ const og_tui_key design_keys[] = {
 
 void design_init(og_tui *t)
 {
-    if (!og_rocket_cget(rocket(t), t->design.selected))
+    if (!og_rocket_get_const(rocket(t), t->design.selected))
         select_component(t, OG_ROOT);
 }
 

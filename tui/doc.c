@@ -81,7 +81,7 @@ void og_doc_cancel_edit(og_tui *t)
 static void refresh(og_tui *t)
 {
     og_rocket *r = og_doc_rocket(t);
-    if (!og_rocket_cget(r, t->design.selected))
+    if (!og_rocket_get_const(r, t->design.selected))
         t->design.selected = OG_ROOT;
     if (t->config >= r->config_count)
         t->config = r->config_count - 1;

@@ -478,7 +478,7 @@ OG_EXPORT OG_CHECK_RESULT og_status og_rocket_move(og_rocket *rocket, uint16_t i
 
 /* The component at index, or NULL when the index is out of range or the slot is unused. */
 OG_EXPORT og_component *og_rocket_get(og_rocket *rocket, uint16_t index);
-OG_EXPORT const og_component *og_rocket_cget(const og_rocket *rocket, uint16_t index);
+OG_EXPORT const og_component *og_rocket_get_const(const og_rocket *rocket, uint16_t index);
 
 /* The first component (depth-first order) whose name is `name`; OG_NONE if none. */
 OG_EXPORT uint16_t og_rocket_find(const og_rocket *rocket, const char *name);

@@ -350,7 +350,7 @@ og_component *og_rocket_get(og_rocket *rocket, uint16_t index)
     return &rocket->components[index];
 }
 
-const og_component *og_rocket_cget(const og_rocket *rocket, uint16_t index)
+const og_component *og_rocket_get_const(const og_rocket *rocket, uint16_t index)
 {
     if (!rocket || index >= OG_MAX_COMPONENTS || rocket->components[index].kind == OG_KIND_NONE)
         return NULL;
@@ -418,7 +418,7 @@ og_status og_rocket_add(og_rocket *rocket, uint16_t parent, uint16_t before, con
     og_error_clear(err);
     if (!rocket || !component)
         return og_error_set(err, OG_ERR_INVALID, "no rocket or no component given");
-    p = og_rocket_cget(rocket, parent);
+    p = og_rocket_get_const(rocket, parent);
     if (!p)
         return og_error_set(err, OG_ERR_NOT_FOUND, "parent %d is not in the design", (int)parent);
     if (before != OG_NONE && !is_child_of(rocket, before, parent))
@@ -465,7 +465,7 @@ og_status og_rocket_add(og_rocket *rocket, uint16_t parent, uint16_t before, con
 og_status og_rocket_add_from(og_rocket *rocket, uint16_t parent, uint16_t before, const og_rocket *from,
                              uint16_t from_index, uint16_t *index, og_error *err)
 {
-    const og_component *src = og_rocket_cget(from, from_index);
+    const og_component *src = og_rocket_get_const(from, from_index);
     og_component c;
     og_status st;
     uint16_t k;
@@ -533,7 +533,7 @@ static void free_subtree(og_rocket *r, uint16_t index)
 og_status og_rocket_remove(og_rocket *rocket, uint16_t index)
 {
     int c, s;
-    if (!og_rocket_cget(rocket, index))
+    if (!og_rocket_get_const(rocket, index))
         return OG_ERR_NOT_FOUND;
     if (index == OG_ROOT)
         return OG_ERR_INVALID;
@@ -543,7 +543,7 @@ og_status og_rocket_remove(og_rocket *rocket, uint16_t index)
     for (c = 0; c < rocket->config_count; c++)
         for (s = 0; s < rocket->configs[c].slot_count; s++)
             if (rocket->configs[c].slots[s].mount != OG_NONE &&
-                !og_rocket_cget(rocket, rocket->configs[c].slots[s].mount)) {
+                !og_rocket_get_const(rocket, rocket->configs[c].slots[s].mount)) {
                 og_motor_slot *sl = &rocket->configs[c].slots[s];
                 sl->mount = OG_NONE;
                 sl->manufacturer = sl->designation = sl->digest = OG_TEXT_EMPTY;
@@ -554,8 +554,8 @@ og_status og_rocket_remove(og_rocket *rocket, uint16_t index)
 og_status og_rocket_move(og_rocket *rocket, uint16_t index, uint16_t parent, uint16_t before)
 {
     uint16_t k;
-    const og_component *c = og_rocket_cget(rocket, index);
-    const og_component *p = og_rocket_cget(rocket, parent);
+    const og_component *c = og_rocket_get_const(rocket, index);
+    const og_component *p = og_rocket_get_const(rocket, parent);
 
     if (!c || !p)
         return OG_ERR_NOT_FOUND;
@@ -575,7 +575,7 @@ og_status og_rocket_move(og_rocket *rocket, uint16_t index, uint16_t parent, uin
 
 uint16_t og_rocket_next(const og_rocket *rocket, uint16_t index, int *depth)
 {
-    const og_component *c = og_rocket_cget(rocket, index);
+    const og_component *c = og_rocket_get_const(rocket, index);
     if (!c)
         return OG_NONE;
     if (c->first_child != OG_NONE) {
@@ -607,7 +607,7 @@ uint16_t og_rocket_find(const og_rocket *rocket, const char *name)
 
 uint16_t og_rocket_stage_of(const og_rocket *rocket, uint16_t index)
 {
-    while (og_rocket_cget(rocket, index)) {
+    while (og_rocket_get_const(rocket, index)) {
         if (rocket->components[index].kind == OG_KIND_STAGE)
             return index;
         index = rocket->components[index].parent;
@@ -729,7 +729,7 @@ og_status og_rocket_set_motor(og_rocket *rocket, int config, uint16_t mount, con
     int s;
     if (!rocket || !slot || config < 0 || config >= rocket->config_count)
         return OG_ERR_INVALID;
-    m = og_rocket_cget(rocket, mount);
+    m = og_rocket_get_const(rocket, mount);
     if (!m)
         return OG_ERR_NOT_FOUND;
     if (!is_mount(m))
@@ -1103,7 +1103,7 @@ og_status og_rocket_validate(const og_rocket *rocket, og_error *err)
         og_status st;
         visited++;
         if (k != OG_ROOT) {
-            const og_component *p = og_rocket_cget(rocket, c->parent);
+            const og_component *p = og_rocket_get_const(rocket, c->parent);
             if (!p || !og_kind_allowed((og_kind)p->kind, (og_kind)c->kind)) {
                 og_error_set(err, OG_ERR_INVALID, "%s '%s' cannot be placed where it is",
                              og_kind_str((og_kind)c->kind), og_rocket_text(rocket, c->name));

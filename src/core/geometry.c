@@ -625,7 +625,7 @@ static void resolve_body_radii(const og_rocket *r, og_layout *lay, const uint16_
 
 og_status og_layout_profile(const og_rocket *rocket, const og_layout *layout, uint16_t index, og_profile *p)
 {
-    const og_component *c = og_rocket_cget(rocket, index);
+    const og_component *c = og_rocket_get_const(rocket, index);
     const og_placement *pl;
     if (!c || !layout || (c->kind != OG_KIND_NOSE_CONE && c->kind != OG_KIND_TRANSITION))
         return OG_ERR_INVALID;

@@ -130,7 +130,7 @@ og_status og_model_compile_with_layout(og_model *m, const og_rocket *rocket, con
         const og_config *cf = &rocket->configs[config];
         for (i = 0; i < cf->slot_count; i++) {
             const og_motor_slot *sl = &cf->slots[i];
-            const og_component *mount = og_rocket_cget(rocket, sl->mount);
+            const og_component *mount = og_rocket_get_const(rocket, sl->mount);
             const og_motor_mount *mm;
             og_model_motor *mo;
             const og_motor *motor = motors ? motors[i] : NULL;

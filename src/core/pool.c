@@ -461,7 +461,7 @@ const og_fin_point *og_pool_outline(const og_rocket *r, const og_fins *f)
 
 const og_fin_point *og_rocket_fin_points(const og_rocket *rocket, uint16_t index, int *count)
 {
-    const og_component *c = og_rocket_cget(rocket, index);
+    const og_component *c = og_rocket_get_const(rocket, index);
     const og_fin_point *p = NULL;
     if (c && c->kind == OG_KIND_FREEFORM_FINS)
         p = og_pool_outline(rocket, &c->u.fins);
