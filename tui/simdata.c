@@ -7,13 +7,13 @@
 #include "runner.h"
 #include "tui.h"
 
-const char *og_sim_state_name(og_sim_state s)
+const char *og_tui_sim_state_str(og_tui_sim_state s)
 {
     switch (s) {
-    case OG_SIMST_NOT_RUN: return "not run";
-    case OG_SIMST_LOADED: return "loaded";
-    case OG_SIMST_UPTODATE: return "up to date";
-    case OG_SIMST_OUTDATED: return "outdated";
+    case OG_TUI_SIM_NOT_RUN: return "not run";
+    case OG_TUI_SIM_LOADED: return "loaded";
+    case OG_TUI_SIM_UPTODATE: return "up to date";
+    case OG_TUI_SIM_OUTDATED: return "outdated";
     }
     return "?";
 }
@@ -50,11 +50,11 @@ void og_tui_sims_reload(og_tui *t)
         s->has_stored = o->has_stored;
         s->stored = o->stored;
         if (o->has_stored && !strcmp(o->status, "outdated"))
-            s->state = OG_SIMST_OUTDATED;
+            s->state = OG_TUI_SIM_OUTDATED;
         else if (o->has_stored)
-            s->state = OG_SIMST_LOADED;
+            s->state = OG_TUI_SIM_LOADED;
         else
-            s->state = OG_SIMST_NOT_RUN;
+            s->state = OG_TUI_SIM_NOT_RUN;
     }
     t->simsv.row = t->simsv.top = 0;
 }
@@ -63,8 +63,8 @@ void og_tui_sims_outdate(og_tui *t)
 {
     int i;
     for (i = 0; i < t->sim_count; i++)
-        if (t->sims[i].state == OG_SIMST_UPTODATE || t->sims[i].state == OG_SIMST_LOADED)
-            t->sims[i].state = OG_SIMST_OUTDATED;
+        if (t->sims[i].state == OG_TUI_SIM_UPTODATE || t->sims[i].state == OG_TUI_SIM_LOADED)
+            t->sims[i].state = OG_TUI_SIM_OUTDATED;
 }
 
 int og_tui_sims_running(const og_tui *t)
@@ -138,7 +138,7 @@ void og_tui_sims_collect(og_tui *t)
             s->have_result = 1;
             s->summary = res.summary;
             s->run_generation = res.generation;
-            s->state = res.generation == t->doc.generation ? OG_SIMST_UPTODATE : OG_SIMST_OUTDATED;
+            s->state = res.generation == t->doc.generation ? OG_TUI_SIM_UPTODATE : OG_TUI_SIM_OUTDATED;
             s->error[0] = 0;
             if (t->plot.sim == res.id)
                 t->plot.cursor = 0;

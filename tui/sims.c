@@ -16,13 +16,13 @@ static og_tui_sim *selected(og_tui *t)
     return &t->sims[t->simsv.row];
 }
 
-static og_role state_role(og_sim_state s)
+static og_role state_role(og_tui_sim_state s)
 {
     switch (s) {
-    case OG_SIMST_NOT_RUN: return R_NOTRUN;
-    case OG_SIMST_LOADED: return R_LOADED;
-    case OG_SIMST_UPTODATE: return R_GOOD;
-    case OG_SIMST_OUTDATED: return R_OUTDATED;
+    case OG_TUI_SIM_NOT_RUN: return R_NOTRUN;
+    case OG_TUI_SIM_LOADED: return R_LOADED;
+    case OG_TUI_SIM_UPTODATE: return R_GOOD;
+    case OG_TUI_SIM_OUTDATED: return R_OUTDATED;
     }
     return R_NORMAL;
 }
@@ -73,7 +73,7 @@ static int new_sim(og_tui *t)
     t->doc.sims_dirty = 1;
     og_tui_config_label(r, t->config, label, sizeof label);
     snprintf(s->name, sizeof s->name, "Simulation %d (%.60s)", t->sim_count + 1, label);
-    s->state = OG_SIMST_NOT_RUN;
+    s->state = OG_TUI_SIM_NOT_RUN;
     t->simsv.row = t->sim_count++;
     og_tui_message(t, 0, "new simulation of configuration %d; r runs it", t->config + 1);
     return OG_TUI_REDRAW;
@@ -114,7 +114,7 @@ static void on_config_choice(og_tui *t, int index)
     s->config = t->menu.values[index];
     t->doc.sims_dirty = 1;
     if (s->have_result || s->has_stored)
-        s->state = OG_SIMST_OUTDATED;
+        s->state = OG_TUI_SIM_OUTDATED;
 }
 
 static int choose_config(og_tui *t)
@@ -177,7 +177,7 @@ static int accept_condition(og_tui *t, const char *text)
     if (s->file_index >= 0)
         og_ork_sim_get(t->doc.ork, s->file_index)->launch = l;
     if (s->have_result || s->has_stored)
-        s->state = OG_SIMST_OUTDATED;
+        s->state = OG_TUI_SIM_OUTDATED;
     if (s->config == t->config)
         og_tui_start_quick(t); /* the quick flight flies these conditions */
     return 0;
@@ -205,7 +205,7 @@ static int edit_condition(og_tui *t)
             if (s->file_index >= 0)
                 og_ork_sim_get(t->doc.ork, s->file_index)->launch = l;
             if (s->have_result || s->has_stored)
-                s->state = OG_SIMST_OUTDATED;
+                s->state = OG_TUI_SIM_OUTDATED;
         }
         return OG_TUI_REDRAW;
     }
@@ -343,7 +343,7 @@ void sims_draw(og_tui *t, og_area a)
             } else if (s->error[0])
                 snprintf(status, sizeof status, "failed");
             else
-                snprintf(status, sizeof status, "%s", og_sim_state_name(s->state));
+                snprintf(status, sizeof status, "%s", og_tui_sim_state_str(s->state));
             og_put(t, y + i, a.left, a.cols, role, 1, "");
             og_put(t, y + i, a.left, 3, s->running ? R_WARN : state_role(s->state), 0, t->utf8 ? " ● " : " o ");
             og_putf(t, y + i, a.left + 2, a.cols - 2, role, 0, "%s%-*.*s %-*.*s", k == t->simsv.row ? ">" : " ", name_w,

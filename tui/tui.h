@@ -158,12 +158,12 @@ typedef struct og_figures {
 
 /* ==== simulations (sims.c, runner.c) ================================================================== */
 
-typedef enum og_sim_state {
-    OG_SIMST_NOT_RUN = 0,   /* grey: never run, nothing stored */
-    OG_SIMST_LOADED,        /* yellow: results loaded from the file, which says they are up to date */
-    OG_SIMST_UPTODATE,      /* green: run by ogive since the last change of the design */
-    OG_SIMST_OUTDATED       /* red: the design changed after the results were made */
-} og_sim_state;
+typedef enum og_tui_sim_state {
+    OG_TUI_SIM_NOT_RUN = 0,   /* grey: never run, nothing stored */
+    OG_TUI_SIM_LOADED,        /* yellow: results loaded from the file, which says they are up to date */
+    OG_TUI_SIM_UPTODATE,      /* green: run by ogive since the last change of the design */
+    OG_TUI_SIM_OUTDATED       /* red: the design changed after the results were made */
+} og_tui_sim_state;
 
 typedef struct og_tui_sim {
     char name[OG_MAX_NAME * 2];
@@ -172,7 +172,7 @@ typedef struct og_tui_sim {
     int file_index;           /* index of the simulation in the .ork, -1 if made here */
     int has_stored;
     og_flight_summary stored; /* OpenRocket's stored figures (file simulations) */
-    og_sim_state state;
+    og_tui_sim_state state;
     unsigned run_generation;  /* doc generation when the results were made */
     int running;
     double progress;          /* s of flight simulated so far */
@@ -401,7 +401,7 @@ void og_tui_sims_collect(og_tui *t);
 void og_tui_sim_run(og_tui *t, int index);
 int og_tui_sims_running(const og_tui *t);
 og_ork_series *og_tui_sim_series(og_tui *t, int index);
-const char *og_sim_state_name(og_sim_state s);
+const char *og_tui_sim_state_str(og_tui_sim_state s);
 /* The flight time a run is expected to reach (the last run's, else OpenRocket's stored one), NaN. */
 double og_tui_sim_expected_time(const og_tui_sim *s);
 
