@@ -100,8 +100,8 @@ static void assert_same_design(const og_rocket *a, const og_rocket *b, const cha
                 byte++;
             print_message("first difference at byte %d of og_component\n", (int)byte);
             fail_msg("%s, %s: component %d ('%s', %s) differs when read back ('%s', %s)", design, edit, i,
-                     og_rocket_text(a, ca->name), og_kind_name((og_kind)ca->kind), og_rocket_text(b, cb->name),
-                     og_kind_name((og_kind)cb->kind));
+                     og_rocket_text(a, ca->name), og_kind_str((og_kind)ca->kind), og_rocket_text(b, cb->name),
+                     og_kind_str((og_kind)cb->kind));
         }
         if (ca->kind == OG_KIND_FREEFORM_FINS) {
             int pa, pb;
@@ -244,7 +244,7 @@ static void edits_move(const char *design, counts *n)
         for (j = 0; j < count; j++) {
             uint16_t p = order[j];
             int at;
-            if (!og_rocket_cget(r, k) || !og_rocket_cget(r, p) || in_subtree(r, p, k) ||
+            if (!og_rocket_get_const(r, k) || !og_rocket_get_const(r, p) || in_subtree(r, p, k) ||
                 !og_kind_allowed((og_kind)r->components[p].kind, (og_kind)r->components[k].kind))
                 continue;
             for (at = 0; at < 2; at++) {
@@ -270,7 +270,7 @@ static void edits_move(const char *design, counts *n)
     for (i = 1; i < count; i++) {
         uint16_t k = order[i], parent, grand;
         char edit[200];
-        if (!og_rocket_cget(r, k))
+        if (!og_rocket_get_const(r, k))
             continue;
         parent = r->components[k].parent;
         if (parent == OG_ROOT || r->components[parent].kind == OG_KIND_STAGE)

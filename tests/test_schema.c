@@ -200,7 +200,7 @@ static void test_defaults(void **state)
             size_t i;
             for (i = 0; i < sizeof got && ((unsigned char *)&got)[i] == ((unsigned char *)&want)[i]; i++)
                 ;
-            fail_msg("defaults of %s differ at byte %u of og_component", og_kind_name((og_kind)k), (unsigned)i);
+            fail_msg("defaults of %s differ at byte %u of og_component", og_kind_str((og_kind)k), (unsigned)i);
         }
     }
 }
@@ -300,10 +300,10 @@ static void test_rules(void **state)
         assert_int_equal(og_component_defaults(&c, r->kind), OG_OK);
         put(&c, r, r->good);
         if (og_component_validate(NULL, &c, &err) != OG_OK)
-            fail_msg("%s %s = %g refused: %s", og_kind_name(r->kind), r->element, r->good, err.message);
+            fail_msg("%s %s = %g refused: %s", og_kind_str(r->kind), r->element, r->good, err.message);
         put(&c, r, r->bad);
         if (og_component_validate(NULL, &c, &err) != OG_ERR_RANGE || strcmp(err.where, r->element) != 0)
-            fail_msg("%s %s = %g: status %d where '%s' (%s)", og_kind_name(r->kind), r->element, r->bad,
+            fail_msg("%s %s = %g: status %d where '%s' (%s)", og_kind_str(r->kind), r->element, r->bad,
                      (int)og_component_validate(NULL, &c, &err), err.where, err.message);
     }
 }
@@ -434,7 +434,7 @@ static void test_tables(void **state)
             for (j = 0; j < i; j++) {
                 const og_field *g = og_schema_field((og_kind)k, j);
                 if (!(g->info & OG_FIELD_NO_ORK) && !strcmp(f->element, g->element))
-                    fail_msg("%s: two rows read <%s>", og_kind_name((og_kind)k), f->element);
+                    fail_msg("%s: two rows read <%s>", og_kind_str((og_kind)k), f->element);
             }
         }
         assert_ptr_equal(og_schema_find((og_kind)k, "name"), og_schema_field((og_kind)k, 0));
@@ -479,7 +479,7 @@ static void test_edges(void **state)
             assert_false(og_field_in_range(f, &c));
             assert_int_equal(og_component_validate(NULL, &c, &err), OG_ERR_RANGE);
             if (strcmp(err.where, f->element) != 0)
-                fail_msg("%s row %d (%s): the error names '%s'", og_kind_name((og_kind)k), i, f->element, err.where);
+                fail_msg("%s row %d (%s): the error names '%s'", og_kind_str((og_kind)k), i, f->element, err.where);
             checked++;
         }
     print_message("%d rows with a range, each refused past its end\n", checked);

@@ -64,7 +64,7 @@ typedef struct probe {
     int seen;
 } probe;
 
-static int probe_step(void *user, og_sim *s)
+static int probe_step(void *user, const og_sim *s)
 {
     probe *p = user;
     if (!p->seen && fabs((double)s->time - p->at) < 1e-9) {
@@ -121,7 +121,7 @@ static void test_vacuum_rocket_equation(void **state)
     }
 }
 
-/* GIVEN the same flight at fixed steps of 0.1, 0.05 and 0.025 s THEN the altitude's change between
+/* GIVEN the same flight at fixed steps of 0.4, 0.2 and 0.1 s THEN the altitude's change between
  * successive halvings falls about 16-fold (fourth order): the ratio lies in 12..20 */
 static void test_rk4_convergence(void **state)
 {
@@ -164,10 +164,10 @@ static void world_momentum(const og_sim *s, double L[3])
         L[i] = R[i][0] * lb[0] + R[i][1] * lb[1] + R[i][2] * lb[2];
 }
 
-static int spin_step(void *user, og_sim *s)
+static int spin_step(void *user, const og_sim *s)
 {
     spin *p = user;
-    og_branch *b = &s->branch[0];
+    og_branch *b = &sim.branch[0]; /* the flight this test allocated: it sets the rates by hand */
     if (!p->set && s->time > 3.0) {
         b->omega[0] = 3;
         b->omega[1] = 5;
@@ -274,6 +274,23 @@ static void test_repeatable(void **state)
     assert_true(fabs((double)a.landing_east) > 1.0); /* the wind carried it */
 }
 
+/* GIVEN the example design WHEN it compiles from the caller's layout (og_model_compile_with_layout)
+ * THEN the model is byte for byte the one og_model_compile makes with its own; no layout is refused */
+static void test_compile_with_layout(void **state)
+{
+    static og_layout layout;
+    static og_model other;
+    og_error err;
+    const og_motor *motors[1] = { &motor };
+    (void)state;
+    make_motor(6.0, 1.5, 0.012, 0.024);
+    compile(3.0);
+    assert_int_equal(og_layout_compute(&rocket, &layout, &err), OG_OK);
+    assert_int_equal(og_model_compile_with_layout(&other, &rocket, &layout, model.config, motors, &err), OG_OK);
+    assert_memory_equal(&model, &other, sizeof model);
+    assert_int_equal(og_model_compile_with_layout(&other, &rocket, NULL, model.config, motors, &err), OG_ERR_INVALID);
+}
+
 /* GIVEN a normal flight THEN the events come in order: launch, ignition, liftoff, rod cleared,
  * burnout, apogee, ejection 3 s after burnout, deployment, ground hit, end */
 static void test_event_order(void **state)
@@ -303,7 +320,7 @@ static void test_event_order(void **state)
             j++;
     }
     for (i = 0; i < sim.summary.event_count; i++)
-        print_message("  %-20s %8.3f s\n", og_sim_event_name(sim.summary.events[i].type), (double)sim.summary.events[i].time);
+        print_message("  %-20s %8.3f s\n", og_sim_event_str(sim.summary.events[i].type), (double)sim.summary.events[i].time);
     /* the 6 N motor puts apogee after the 3 s delay: the chute opens on the way up */
     assert_int_equal(j, (int)(sizeof want / sizeof want[0]));
     assert_near(burnout, 1.5, 1e-6, 0);
@@ -793,6 +810,7 @@ int main(void)
         cmocka_unit_test(test_tumbling),
         cmocka_unit_test(test_terminal_velocity),
         cmocka_unit_test(test_repeatable),
+        cmocka_unit_test(test_compile_with_layout),
         cmocka_unit_test(test_event_order),
         cmocka_unit_test(test_unstable),
         cmocka_unit_test(test_no_ignition),

@@ -450,7 +450,7 @@ OG_EXPORT og_status og_component_defaults(og_component *component, og_kind kind)
 OG_EXPORT int og_kind_allowed(og_kind parent, og_kind child);
 
 /* The .ork element name of a kind ("nosecone"), or "" for OG_KIND_NONE. */
-OG_EXPORT const char *og_kind_name(og_kind kind);
+OG_EXPORT const char *og_kind_str(og_kind kind);
 
 /* Copies *component into the design as the last child of `parent` (or, with `before` not OG_NONE,
  * just before that child). The link fields of *component are ignored. Its text references must be
@@ -481,7 +481,7 @@ OG_EXPORT OG_CHECK_RESULT og_status og_rocket_move(og_rocket *rocket, uint16_t i
 
 /* The component at index, or NULL when the index is out of range or the slot is unused. */
 OG_EXPORT og_component *og_rocket_get(og_rocket *rocket, uint16_t index);
-OG_EXPORT const og_component *og_rocket_cget(const og_rocket *rocket, uint16_t index);
+OG_EXPORT const og_component *og_rocket_get_const(const og_rocket *rocket, uint16_t index);
 
 /* The first component (depth-first order) whose name is `name`; OG_NONE if none. */
 OG_EXPORT uint16_t og_rocket_find(const og_rocket *rocket, const char *name);

@@ -17,7 +17,7 @@ static const char *const kind_names[OG_KIND_COUNT] = {
     "centeringring", "bulkhead", "engineblock", "masscomponent", "shockcord", "parachute", "streamer",
 };
 
-const char *og_kind_name(og_kind kind)
+const char *og_kind_str(og_kind kind)
 {
     if ((unsigned)kind >= (unsigned)OG_KIND_COUNT)
         return "";
@@ -188,7 +188,7 @@ og_component *og_rocket_get(og_rocket *rocket, uint16_t index)
     return &rocket->components[index];
 }
 
-const og_component *og_rocket_cget(const og_rocket *rocket, uint16_t index)
+const og_component *og_rocket_get_const(const og_rocket *rocket, uint16_t index)
 {
     if (!rocket || index >= OG_MAX_COMPONENTS || rocket->components[index].kind == OG_KIND_NONE)
         return NULL;
@@ -249,7 +249,7 @@ og_status og_rocket_add(og_rocket *rocket, uint16_t parent, uint16_t before, con
     og_error_clear(err);
     if (!rocket || !component)
         return og_error_set(err, OG_ERR_INVALID, "no rocket or no component given");
-    p = og_rocket_cget(rocket, parent);
+    p = og_rocket_get_const(rocket, parent);
     if (!p)
         return og_error_set(err, OG_ERR_NOT_FOUND, "parent %d is not in the design", (int)parent);
     if (before != OG_NONE && !is_child_of(rocket, before, parent))
@@ -257,11 +257,11 @@ og_status og_rocket_add(og_rocket *rocket, uint16_t parent, uint16_t before, con
                             og_rocket_text(rocket, p->name));
     if (!og_kind_allowed((og_kind)p->kind, (og_kind)component->kind))
         return og_error_set(err, OG_ERR_INVALID, "a %s cannot be placed in a %s",
-                            og_kind_name((og_kind)component->kind), og_kind_name((og_kind)p->kind));
+                            og_kind_str((og_kind)component->kind), og_kind_str((og_kind)p->kind));
     if (!og_pool_component_texts_valid(rocket, component))
         return og_error_set(err, OG_ERR_INVALID,
                             "the %s refers to text that is not this design's (copy it with og_rocket_add_from)",
-                            og_kind_name((og_kind)component->kind));
+                            og_kind_str((og_kind)component->kind));
     if (component->kind == OG_KIND_FREEFORM_FINS) {
         outline = og_pool_outline(rocket, &component->u.fins);
         if (!outline)
@@ -301,7 +301,7 @@ og_status og_rocket_add(og_rocket *rocket, uint16_t parent, uint16_t before, con
 og_status og_rocket_add_from(og_rocket *rocket, uint16_t parent, uint16_t before, const og_rocket *from,
                              uint16_t from_index, uint16_t *index, og_error *err)
 {
-    const og_component *src = og_rocket_cget(from, from_index);
+    const og_component *src = og_rocket_get_const(from, from_index);
     og_component c;
     og_status st;
     uint16_t k;
@@ -373,7 +373,7 @@ static void free_subtree(og_rocket *r, uint16_t index)
 og_status og_rocket_remove(og_rocket *rocket, uint16_t index)
 {
     int c, s;
-    if (!og_rocket_cget(rocket, index))
+    if (!og_rocket_get_const(rocket, index))
         return OG_ERR_NOT_FOUND;
     if (index == OG_ROOT)
         return OG_ERR_INVALID;
@@ -383,7 +383,7 @@ og_status og_rocket_remove(og_rocket *rocket, uint16_t index)
     for (c = 0; c < rocket->config_count; c++)
         for (s = 0; s < rocket->configs[c].slot_count; s++)
             if (rocket->configs[c].slots[s].mount != OG_NONE &&
-                !og_rocket_cget(rocket, rocket->configs[c].slots[s].mount)) {
+                !og_rocket_get_const(rocket, rocket->configs[c].slots[s].mount)) {
                 og_motor_slot *sl = &rocket->configs[c].slots[s];
                 sl->mount = OG_NONE;
                 sl->manufacturer = sl->designation = sl->digest = OG_TEXT_EMPTY;
@@ -394,8 +394,8 @@ og_status og_rocket_remove(og_rocket *rocket, uint16_t index)
 og_status og_rocket_move(og_rocket *rocket, uint16_t index, uint16_t parent, uint16_t before)
 {
     uint16_t k;
-    const og_component *c = og_rocket_cget(rocket, index);
-    const og_component *p = og_rocket_cget(rocket, parent);
+    const og_component *c = og_rocket_get_const(rocket, index);
+    const og_component *p = og_rocket_get_const(rocket, parent);
 
     if (!c || !p)
         return OG_ERR_NOT_FOUND;
@@ -415,7 +415,7 @@ og_status og_rocket_move(og_rocket *rocket, uint16_t index, uint16_t parent, uin
 
 uint16_t og_rocket_next(const og_rocket *rocket, uint16_t index, int *depth)
 {
-    const og_component *c = og_rocket_cget(rocket, index);
+    const og_component *c = og_rocket_get_const(rocket, index);
     if (!c)
         return OG_NONE;
     if (c->first_child != OG_NONE) {
@@ -447,7 +447,7 @@ uint16_t og_rocket_find(const og_rocket *rocket, const char *name)
 
 uint16_t og_rocket_stage_of(const og_rocket *rocket, uint16_t index)
 {
-    while (og_rocket_cget(rocket, index)) {
+    while (og_rocket_get_const(rocket, index)) {
         if (rocket->components[index].kind == OG_KIND_STAGE)
             return index;
         index = rocket->components[index].parent;
@@ -569,7 +569,7 @@ og_status og_rocket_set_motor(og_rocket *rocket, int config, uint16_t mount, con
     int s;
     if (!rocket || !slot || config < 0 || config >= rocket->config_count)
         return OG_ERR_INVALID;
-    m = og_rocket_cget(rocket, mount);
+    m = og_rocket_get_const(rocket, mount);
     if (!m)
         return OG_ERR_NOT_FOUND;
     if (!is_mount(m))

@@ -33,12 +33,12 @@ static const og_config_event *config_event(const og_rocket *r, int config, uint1
  * reference area l w. */
 static og_num streamer_drag_area(const og_component *c)
 {
-    og_num l = (og_num)c->u.streamer.strip_length, w = (og_num)c->u.streamer.strip_width;
-    og_num rho = (og_num)c->material.density; /* kg/m^2 */
+    og_num l = c->u.streamer.strip_length, w = c->u.streamer.strip_width;
+    og_num rho = c->material.density; /* kg/m^2 */
     og_num cd;
     if (!(l > 0.0) || !(w > 0.0))
         return 0.0;
-    cd = c->u.streamer.cd_auto ? 0.034 * ((rho * 1000.0 + 25.0) / 105.0) * ((l + 1.0) / l) : (og_num)c->u.streamer.cd;
+    cd = c->u.streamer.cd_auto ? 0.034 * ((rho * 1000.0 + 25.0) / 105.0) * ((l + 1.0) / l) : c->u.streamer.cd;
     return cd * l * w;
 }
 
@@ -46,7 +46,7 @@ static og_num streamer_drag_area(const og_component *c)
  * its planform, section 3.2.3) and its fins as flat plates across the flow (CD 1.28 for a plate),
  * averaged over the tumble (a factor 1/2 for the fins' varying exposure). OpenRocket's documentation
  * gives no figure for tumbling: this is our estimate, used only for spent stages with no recovery. */
-static og_num tumble_area(const og_model *m, int stage)
+static og_num tumble_area(const og_model *m, const og_layout *layout, int stage)
 {
     const og_rocket *r = m->rocket;
     uint16_t k;
@@ -56,28 +56,28 @@ static og_num tumble_area(const og_model *m, int stage)
         if (stage_index(m, k) != stage)
             continue;
         if (c->kind == OG_KIND_BODY_TUBE || c->kind == OG_KIND_NOSE_CONE || c->kind == OG_KIND_TRANSITION) {
-            const og_placement *p = &m->layout.at[k];
-            a += 1.1 * (og_num)(p->fore_radius + p->aft_radius) * (og_num)p->length;
+            const og_placement *p = &layout->at[k];
+            a += 1.1 * (p->fore_radius + p->aft_radius) * p->length;
         } else if (c->kind == OG_KIND_TRAPEZOID_FINS || c->kind == OG_KIND_ELLIPTICAL_FINS ||
                    c->kind == OG_KIND_FREEFORM_FINS) {
             og_fin_geometry g;
             if (og_fin_geometry_compute((og_kind)c->kind, &c->u.fins, og_rocket_fin_points(r, k, NULL), &g) == OG_OK)
-                a += 0.5 * 1.28 * (og_num)g.area * (og_num)c->u.fins.count;
+                a += 0.5 * 1.28 * g.area * (og_num)c->u.fins.count;
         }
     }
     return a;
 }
 
-og_status og_model_compile(og_model *m, const og_rocket *rocket, int config, const og_motor *const *motors,
-                           og_error *err)
+og_status og_model_compile_with_layout(og_model *m, const og_rocket *rocket, const og_layout *layout, int config,
+                                       const og_motor *const *motors, og_error *err)
 {
     og_status st;
     int i;
     uint16_t k;
 
     og_error_clear(err);
-    if (!m || !rocket)
-        return og_error_set(err, OG_ERR_INVALID, "no model or no design given");
+    if (!m || !rocket || !layout)
+        return og_error_set(err, OG_ERR_INVALID, "no model, design or layout given");
     memset(m, 0, sizeof *m);
     m->rocket = rocket;
     m->config = config;
@@ -87,21 +87,19 @@ og_status og_model_compile(og_model *m, const og_rocket *rocket, int config, con
         return og_error_set(err, OG_ERR_RANGE, "configuration %d does not exist (the design has %d)", config,
                             rocket->config_count);
     m->stage_count = og_rocket_stages(rocket, m->stages, OG_MAX_STAGES);
-    if ((st = og_layout_compute(rocket, &m->layout, err)) != OG_OK)
+    if ((st = og_mass_subtrees(rocket, layout, m->stages, m->stage_count, m->stage_mass, err)) != OG_OK)
         return st;
-    if ((st = og_mass_subtrees(rocket, &m->layout, m->stages, m->stage_count, m->stage_mass, err)) != OG_OK)
-        return st;
-    if ((st = og_aero_compile_stacks(m->aero, &m->aero_parts, rocket, &m->layout, err)) != OG_OK)
+    if ((st = og_aero_compile_stacks(m->aero, &m->aero_parts, rocket, layout, err)) != OG_OK)
         return st;
     for (i = 0; i < m->stage_count; i++) {
         const og_component *s = &rocket->components[m->stages[i]];
         const og_config_event *ev = config_event(rocket, config, m->stages[i]);
         int q;
-        m->stage_top[i] = m->layout.at[m->stages[i]].x;
-        m->stage_length[i] = m->layout.at[m->stages[i]].length;
+        m->stage_top[i] = layout->at[m->stages[i]].x;
+        m->stage_length[i] = layout->at[m->stages[i]].length;
         m->separation_event[i] = ev ? ev->event : s->u.stage.separation_event;
         m->separation_delay[i] = ev ? ev->delay : s->u.stage.separation_delay;
-        m->tumble_drag_area[i] = (og_real)tumble_area(m, i);
+        m->tumble_drag_area[i] = (og_real)tumble_area(m, layout, i);
         for (q = 0; q < m->aero[i].fin_count; q++)
             if (m->aero_parts.fins[q].count <= 2)
                 m->needs_theta[i] = 1;
@@ -114,11 +112,11 @@ og_status og_model_compile(og_model *m, const og_rocket *rocket, int config, con
             og_num mm = 0, mx = 0, j = 0, rot = 0;
             for (q = i; q <= last; q++) {
                 const og_mass_props *p = &m->stage_mass[q];
-                og_num pm = (og_num)p->mass, pc = (og_num)p->cg;
+                og_num pm = p->mass, pc = p->cg;
                 mm += pm;
                 mx += pm * pc;
-                j += (og_num)p->inertia_long + pm * pc * pc;
-                rot += (og_num)p->inertia_rot;
+                j += p->inertia_long + pm * pc * pc;
+                rot += p->inertia_rot;
             }
             m->stack[i][last].mass = (og_real)mm;
             m->stack[i][last].moment = (og_real)mx;
@@ -132,7 +130,7 @@ og_status og_model_compile(og_model *m, const og_rocket *rocket, int config, con
         const og_config *cf = &rocket->configs[config];
         for (i = 0; i < cf->slot_count; i++) {
             const og_motor_slot *sl = &cf->slots[i];
-            const og_component *mount = og_rocket_cget(rocket, sl->mount);
+            const og_component *mount = og_rocket_get_const(rocket, sl->mount);
             const og_motor_mount *mm;
             og_model_motor *mo;
             const og_motor *motor = motors ? motors[i] : NULL;
@@ -150,19 +148,19 @@ og_status og_model_compile(og_model *m, const og_rocket *rocket, int config, con
             if (mo->copies < 1)
                 mo->copies = 1;
             /* the motor's aft end is the mount's aft end plus the overhang */
-            mo->x = m->layout.at[sl->mount].x + m->layout.at[sl->mount].length + mm->overhang - motor->length;
+            mo->x = layout->at[sl->mount].x + layout->at[sl->mount].length + mm->overhang - motor->length;
             {
                 og_num r2 = 0.0, pitch = 0.0;
                 int c;
                 if (mount->kind == OG_KIND_INNER_TUBE)
-                    pitch = 2.0 * (og_num)m->layout.at[sl->mount].outer_radius * (og_num)mount->u.ring.cluster_scale;
+                    pitch = 2.0 * layout->at[sl->mount].outer_radius * mount->u.ring.cluster_scale;
                 for (c = 0; c < mo->copies; c++) {
                     og_real y = 0, z = 0;
                     og_num py, pz;
                     if (mount->kind == OG_KIND_INNER_TUBE)
                         (void)og_cluster_position(mount->u.ring.cluster, c, &y, &z);
-                    py = pitch * (og_num)y + (mount->kind == OG_KIND_INNER_TUBE ? (og_num)mount->u.ring.radial_position : 0.0);
-                    pz = pitch * (og_num)z;
+                    py = pitch * y + (mount->kind == OG_KIND_INNER_TUBE ? mount->u.ring.radial_position : 0.0);
+                    pz = pitch * z;
                     r2 += py * py + pz * pz;
                 }
                 mo->radial2 = (og_real)r2;
@@ -175,7 +173,7 @@ og_status og_model_compile(og_model *m, const og_rocket *rocket, int config, con
                 /* the lowest stage at launch; upper stages at the ejection charge of the stage below */
                 mo->ignition = mo->stage == m->stage_count - 1 ? OG_EVENT_LAUNCH : OG_EVENT_EJECTION;
             mo->ejection_delay = sl->delay;
-            mo->nozzle_area = (og_real)((og_num)mo->copies * PI * 0.25 * (og_num)motor->diameter * (og_num)motor->diameter);
+            mo->nozzle_area = (og_real)((og_num)mo->copies * PI * 0.25 * motor->diameter * motor->diameter);
             if (m->motor_count >= OG_MAX_MOUNTS)
                 break;
         }
@@ -195,8 +193,8 @@ og_status og_model_compile(og_model *m, const og_rocket *rocket, int config, con
         rv->component = k;
         rv->stage = stage_index(m, k);
         if (c->kind == OG_KIND_PARACHUTE) {
-            og_num d = (og_num)c->u.parachute.diameter, h = (og_num)c->u.parachute.spill_hole_diameter;
-            og_num cd = c->u.parachute.cd_auto ? 0.8 : (og_num)c->u.parachute.cd;
+            og_num d = c->u.parachute.diameter, h = c->u.parachute.spill_hole_diameter;
+            og_num cd = c->u.parachute.cd_auto ? 0.8 : c->u.parachute.cd;
             rv->drag_area = (og_real)(cd * PI * 0.25 * (d * d - h * h));
             rv->deploy = c->u.parachute.deploy;
         } else {
@@ -204,8 +202,8 @@ og_status og_model_compile(og_model *m, const og_rocket *rocket, int config, con
             rv->deploy = c->u.streamer.deploy;
         }
         if (c->override.cd_enabled && c->kind == OG_KIND_PARACHUTE) {
-            og_num d = (og_num)c->u.parachute.diameter;
-            rv->drag_area = (og_real)((og_num)c->override.cd * PI * 0.25 * d * d);
+            og_num d = c->u.parachute.diameter;
+            rv->drag_area = (og_real)(c->override.cd * PI * 0.25 * d * d);
         }
         ev = config_event(rocket, config, k);
         if (ev) {
@@ -219,12 +217,12 @@ og_status og_model_compile(og_model *m, const og_rocket *rocket, int config, con
      * (every material of density 0, no mass component, a mass override of 0 ...) would be accelerated
      * infinitely by the first force on it, alone after separation or with the others */
     for (i = 0; i < m->stage_count; i++) {
-        og_num mass = (og_num)m->stage_mass[i].mass;
+        og_num mass = m->stage_mass[i].mass;
         int j;
         for (j = 0; j < m->motor_count; j++)
             if (m->motors[j].stage == i)
                 mass += (og_num)m->motors[j].copies *
-                        ((og_num)m->motors[j].motor->total_mass - (og_num)m->motors[j].motor->propellant_mass);
+                        (m->motors[j].motor->total_mass - m->motors[j].motor->propellant_mass);
         if (!(mass > 0)) {
             og_error_set(err, OG_ERR_RANGE,
                          "stage '%s' has no mass once its motors burn out (%g kg): give its components a "
@@ -236,4 +234,21 @@ og_status og_model_compile(og_model *m, const og_rocket *rocket, int config, con
         }
     }
     return OG_OK;
+}
+
+og_status og_model_compile(og_model *m, const og_rocket *rocket, int config, const og_motor *const *motors,
+                           og_error *err)
+{
+    og_layout layout;
+    og_status st;
+    og_error_clear(err);
+    if (!m || !rocket)
+        return og_error_set(err, OG_ERR_INVALID, "no model or no design given");
+    memset(m, 0, sizeof *m);
+    /* validated first, as og_model_compile_with_layout does: the layout of a bad design is not */
+    if ((st = og_rocket_validate(rocket, err)) != OG_OK)
+        return st;
+    if ((st = og_layout_compute(rocket, &layout, err)) != OG_OK)
+        return st;
+    return og_model_compile_with_layout(m, rocket, &layout, config, motors, err);
 }

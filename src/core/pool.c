@@ -35,7 +35,7 @@ static const char *const builtin[] = {
 
 #define BUILTIN_COUNT ((int)(sizeof builtin / sizeof builtin[0]))
 
-/* The component at index, or NULL (og_rocket_cget's rule: pool.c sits below component.c and calls
+/* The component at index, or NULL (og_rocket_get_const's rule: pool.c sits below component.c and calls
  * nothing of it). */
 static og_component *slot_of(og_rocket *rocket, uint16_t index)
 {

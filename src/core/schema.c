@@ -256,7 +256,7 @@ int og_field_in_range(const og_field *f, const og_component *c)
     case OG_FIELD_U8:
     case OG_FIELD_BOOL: {
         long v = og_field_int(f, c);
-        return (og_num)v >= (og_num)r->min && (og_num)v <= (og_num)r->max;
+        return (og_num)v >= r->min && (og_num)v <= r->max;
     }
     case OG_FIELD_ENUM:
         return og_field_int(f, c) < (long)og_choices_count(OG_FIELD_CHOICES(f));

@@ -20,7 +20,7 @@ static og_status bad(og_error *err, og_status status, const og_rocket *design, c
     if (err) {
         size_t n = 0;
         const char *f = field;
-        og_error_set(err, status, "%s '%s': %s %s (is %g)", og_kind_name((og_kind)c->kind),
+        og_error_set(err, status, "%s '%s': %s %s (is %g)", og_kind_str((og_kind)c->kind),
                      og_rocket_text(design, c->name), field, what, (double)value);
         while (*f && n + 1 < sizeof err->where)
             err->where[n++] = *f++;
@@ -224,7 +224,7 @@ static og_status out_of_range(const og_rocket *design, const og_component *c, co
     og_num v = OG_FIELD_TYPE(f) == OG_FIELD_INT || OG_FIELD_TYPE(f) == OG_FIELD_U8 || OG_FIELD_TYPE(f) == OG_FIELD_BOOL ||
                        OG_FIELD_TYPE(f) == OG_FIELD_ENUM
                    ? (og_num)og_field_int(f, c)
-                   : (og_num)og_field_real(f, c);
+                   : og_field_real(f, c);
     return bad(err, OG_ERR_RANGE, design, c, f->element, r ? r->what : "is out of range", v);
 }
 
@@ -237,7 +237,7 @@ og_status og_component_validate(const og_rocket *design, const og_component *c, 
         return og_error_set(err, OG_ERR_INVALID, "not a component");
     if (!og_pool_component_texts_valid(design, c))
         return og_error_set(err, OG_ERR_INVALID, "%s: a name refers to text that is not in the design",
-                            og_kind_name((og_kind)c->kind));
+                            og_kind_str((og_kind)c->kind));
     /* the ranges of the table: the rows every component has (position, material, overrides), then the
      * kind's own, then the rules between fields */
     n = og_schema_count((og_kind)c->kind);
@@ -273,10 +273,10 @@ og_status og_rocket_validate(const og_rocket *rocket, og_error *err)
         og_status st;
         visited++;
         if (k != OG_ROOT) {
-            const og_component *p = og_rocket_cget(rocket, c->parent);
+            const og_component *p = og_rocket_get_const(rocket, c->parent);
             if (!p || !og_kind_allowed((og_kind)p->kind, (og_kind)c->kind)) {
                 og_error_set(err, OG_ERR_INVALID, "%s '%s' cannot be placed where it is",
-                             og_kind_name((og_kind)c->kind), og_rocket_text(rocket, c->name));
+                             og_kind_str((og_kind)c->kind), og_rocket_text(rocket, c->name));
                 if (err)
                     err->component = k;
                 return OG_ERR_INVALID;
