@@ -8,10 +8,6 @@
 #include <stdint.h>
 #include <cmocka.h>
 
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
-
 /* Fails (printing both values and the tolerance) unless |actual - expected| <= abs_tol +
  * rel_tol * |expected|. cmocka 1.1.5's assert_float_equal compares in single precision. */
 #define assert_near(actual, expected, rel_tol, abs_tol) \

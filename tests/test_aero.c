@@ -7,8 +7,7 @@
 #include "ogive/aero.h"
 #include "ogive/example.h"
 
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
+#define DEG (OG_PI / 180.0)
 
 /* Relative tolerance for values the library computes exactly (closed forms, exact quadratures): its
  * arithmetic rounding, in float a few ulps of a chain of a dozen operations. */
@@ -96,7 +95,7 @@ static og_aero_forces eval(const og_aero_conditions *c)
 static double cna1_sub(double s, double area, double gamma_c, double m, double aref)
 {
     double q = 1.0 - m * m, x = s * s / (area * cos(gamma_c));
-    return 2.0 * PI * s * s / aref / (1.0 + sqrt(1.0 + q * x * x));
+    return 2.0 * OG_PI * s * s / aref / (1.0 + sqrt(1.0 + q * x * x));
 }
 
 /* integral over 0..s of (a + b y) (r + y)^n dy, with u = r + y */
@@ -122,7 +121,7 @@ static void test_conical_nose_cna(void **state)
     compile();
     f = eval(&c);
     assert_near(am.stack.reference_length, 0.025, TOL, 0);
-    assert_near(am.stack.reference_area, PI * 0.0125 * 0.0125, TOL, 0);
+    assert_near(am.stack.reference_area, OG_PI * 0.0125 * 0.0125, TOL, 0);
     assert_near(bd.at[nose_ix].cn_alpha, 2.0, TOL, 0);
     assert_near(bd.at[nose_ix].cp, 2.0 * 0.1 / 3.0, TOL, 0);
     assert_near(bd.at[tube_ix].cn_alpha, 0.0, 0, 1e-12);
@@ -137,7 +136,7 @@ static void test_conical_nose_cna(void **state)
  * CP by eq. 3.29. */
 static void test_body_lift(void **state)
 {
-    double a = 10.0 * DEG, R = 0.0125, ln = 0.1, lt = 0.3, aref = PI * R * R, d = 2 * R;
+    double a = 10.0 * DEG, R = 0.0125, ln = 0.1, lt = 0.3, aref = OG_PI * R * R, d = 2 * R;
     double s2a = sin(a) * sin(a) / a;
     double nose = 2.0 * sin(a) / a + 1.1 * R * ln / aref * s2a, nose_x = 2.0 * ln / 3.0;
     double tube = 1.1 * 2.0 * R * lt / aref * s2a, tube_x = ln + lt / 2.0;
@@ -168,8 +167,8 @@ static void test_boattail(void **state)
     int i;
     (void)state;
     for (i = 0; i < 3; i++) {
-        double l = lens[i], aref = PI * R1 * R1, A1 = PI * R1 * R1, A2 = PI * R2 * R2;
-        double V = PI * l * (R1 * R1 + R1 * R2 + R2 * R2) / 3.0, x0 = 0.1 + 0.3;
+        double l = lens[i], aref = OG_PI * R1 * R1, A1 = OG_PI * R1 * R1, A2 = OG_PI * R2 * R2;
+        double V = OG_PI * l * (R1 * R1 + R1 * R2 + R2 * R2) / 3.0, x0 = 0.1 + 0.3;
         og_component c;
         og_aero_conditions cc = cond(0.5, 0.0);
         uint16_t bt;
@@ -227,7 +226,7 @@ static void test_fins_barrowman(void **state)
  * with the polynomial of eq. 3.36. */
 static void test_fins_subsonic_mach(void **state)
 {
-    double cr = 0.05, ct = 0.03, s = 0.04, xt = 0.02, R = 0.0125, aref = PI * R * R;
+    double cr = 0.05, ct = 0.03, s = 0.04, xt = 0.02, R = 0.0125, aref = OG_PI * R * R;
     double area = (cr + ct) / 2 * s, gc = atan((xt + ct / 2 - cr / 2) / s);
     og_aero_conditions c = cond(0.6, 0.0);
     uint16_t fins;
@@ -300,7 +299,7 @@ static void test_fin_cp_polynomial(void **state)
  * A_fin/A_ref (K1 + K2 a + K3 a^2) (3.49) with K1..K3 of eqs. 3.42-3.44, times N/2 and K_T(B). */
 static void test_fins_supersonic(void **state)
 {
-    double cr = 0.05, ct = 0.03, s = 0.04, xt = 0.02, R = 0.0125, aref = PI * R * R, m = 2.0, a = 3.0 * DEG;
+    double cr = 0.05, ct = 0.03, s = 0.04, xt = 0.02, R = 0.0125, aref = OG_PI * R * R, m = 2.0, a = 3.0 * DEG;
     double g = 1.4, b = sqrt(m * m - 1.0), area = (cr + ct) / 2 * s;
     double k1 = 2.0 / b, k2 = ((g + 1) * pow(m, 4) - 4 * b * b) / (4 * pow(b, 4));
     double k3 = ((g + 1) * pow(m, 8) + (2 * g * g - 7 * g - 5) * pow(m, 6) + 10 * (g + 1) * pow(m, 4) + 8) / (6 * pow(b, 7));
@@ -322,7 +321,7 @@ static void test_fins_supersonic(void **state)
  * fins do not depend on theta (3.53); 5..9 parallel fins scale by 0.948, 0.913, 0.854, 0.810, 0.75 (3.54). */
 static void test_fin_count_and_roll(void **state)
 {
-    double cr = 0.05, ct = 0.03, s = 0.04, xt = 0.02, R = 0.0125, aref = PI * R * R, K = 1.0 + R / (s + R);
+    double cr = 0.05, ct = 0.03, s = 0.04, xt = 0.02, R = 0.0125, aref = OG_PI * R * R, K = 1.0 + R / (s + R);
     double area = (cr + ct) / 2 * s, gc = atan((xt + ct / 2 - cr / 2) / s);
     double one = K * cna1_sub(s, area, gc, 0.3, aref), a = 2.0 * DEG;
     double factors[5] = { 0.948, 0.913, 0.854, 0.810, 0.75 };
@@ -373,9 +372,9 @@ static void test_fin_count_and_roll(void **state)
  * damping sum of eq. 3.71, Cr (pi/4 r^2 s + 2/3 r s^2 + pi/16 s^3). */
 static void test_elliptical_fins(void **state)
 {
-    double cr = 0.06, s = 0.05, R = 0.0125, aref = PI * R * R, d = 2 * R, area = PI * cr * s / 4;
-    double mac = 8.0 * cr / (3.0 * PI), le = (cr - mac) / 2.0, xf = 0.4 - cr;
-    double sum = cr * (PI / 4 * R * R * s + 2.0 / 3.0 * R * s * s + PI / 16 * s * s * s);
+    double cr = 0.06, s = 0.05, R = 0.0125, aref = OG_PI * R * R, d = 2 * R, area = OG_PI * cr * s / 4;
+    double mac = 8.0 * cr / (3.0 * OG_PI), le = (cr - mac) / 2.0, xf = 0.4 - cr;
+    double sum = cr * (OG_PI / 4 * R * R * s + 2.0 / 3.0 * R * s * s + OG_PI / 16 * s * s * s);
     double w = 20.0, m = 0.3, v = m * 340.0, beta = sqrt(1 - m * m);
     og_component c;
     og_aero_conditions cc = cond(m, 0.0);
@@ -393,7 +392,7 @@ static void test_elliptical_fins(void **state)
     assert_near(bd.at[fins].cn_alpha, 1.5 * (1.0 + R / (s + R)) * cna1_sub(s, area, 0.0, m, aref), TOL, 0);
     assert_near(bd.at[fins].cp, xf + le + 0.25 * mac, TOL, 0);
     /* eq. 3.69: N CNa0 omega / (A_ref d v) sum, CNa0 = 2 pi / beta */
-    assert_near(bd.at[fins].cl_damping, 3.0 * 2.0 * PI / beta * w / (aref * d * v) * sum, TOL, 0);
+    assert_near(bd.at[fins].cl_damping, 3.0 * 2.0 * OG_PI / beta * w / (aref * d * v) * sum, TOL, 0);
 }
 
 /* GIVEN three trapezoidal fins canted 2 deg THEN the roll forcing of eq. 3.66, N (y_MAC + r) CNa1 delta / d
@@ -403,7 +402,7 @@ static void test_elliptical_fins(void **state)
  * equilibrium roll of eq. 3.73 (with the arm y_MAC + r of eq. 3.66 it is derived from). */
 static void test_roll(void **state)
 {
-    double cr = 0.05, ct = 0.03, s = 0.04, xt = 0.02, R = 0.0125, aref = PI * R * R, d = 2 * R, N = 3;
+    double cr = 0.05, ct = 0.03, s = 0.04, xt = 0.02, R = 0.0125, aref = OG_PI * R * R, d = 2 * R, N = 3;
     double area = (cr + ct) / 2 * s, gc = atan((xt + ct / 2 - cr / 2) / s), delta = 2.0 * DEG, w = 10.0;
     double ymac = s / 3.0 * (cr + 2 * ct) / (cr + ct);
     double s2 = (cr + ct) / 2 * R * R * s + (cr + 2 * ct) / 3 * R * s * s + (cr + 3 * ct) / 12 * s * s * s; /* 3.70 */
@@ -423,9 +422,9 @@ static void test_roll(void **state)
         c.roll_rate = (og_real)w;
         eval(&c);
         assert_near(bd.at[fins].cl_forcing, N * (ymac + R) * cna1 * delta / d, TOL, 0);
-        assert_near(bd.at[fins].cl_damping, N * 2 * PI / beta * w / (aref * d * v) * s2, TOL, 0);
+        assert_near(bd.at[fins].cl_damping, N * 2 * OG_PI / beta * w / (aref * d * v) * s2, TOL, 0);
         /* eq. 3.73 with the arm y_MAC + r: A_ref beta v (y_MAC + r) CNa1 delta / (4 pi^2 sum) */
-        fexp = aref * beta * v * (ymac + R) * cna1 * delta / (4 * PI * PI * s2);
+        fexp = aref * beta * v * (ymac + R) * cna1 * delta / (4 * OG_PI * OG_PI * s2);
         assert_int_equal(og_aero_equilibrium_roll(&am, &c, &freq), OG_OK);
         assert_near(freq, fexp, 1e-6, 0);
     }
@@ -456,7 +455,7 @@ static void test_roll(void **state)
  * planform area over twice the length; subtracted from Cm and Cyaw. */
 static void test_pitch_damping(void **state)
 {
-    double cr = 0.05, ct = 0.03, s = 0.04, xt = 0.02, R = 0.0125, aref = PI * R * R, d = 2 * R;
+    double cr = 0.05, ct = 0.03, s = 0.04, xt = 0.02, R = 0.0125, aref = OG_PI * R * R, d = 2 * R;
     double area = (cr + ct) / 2 * s, cg = 0.25, L = 0.4, v = 0.1 * 340.0;
     double rav = (R * 0.1 + 2 * R * 0.3) / (2 * L);
     double mac = 2.0 / 3.0 * (cr * cr + cr * ct + ct * ct) / (cr + ct), le = xt / 3.0 * (cr + 2 * ct) / (cr + ct);
@@ -523,8 +522,8 @@ static void test_freeform_equals_trapezoid(void **state)
  * at the quarter chord (the documented approximation of aero.c), and the warning says so. */
 static void test_tube_fins(void **state)
 {
-    double R = 0.0125, c0 = 0.08, ro = 0.0125, ri = ro - 0.0003, rm = (ro + ri) / 2, aref = PI * R * R;
-    double ar = 2 * rm / c0, arp = 2 * ar / PI, cna = 2 * PI * PI * rm * c0 * arp / (1 + arp) / aref;
+    double R = 0.0125, c0 = 0.08, ro = 0.0125, ri = ro - 0.0003, rm = (ro + ri) / 2, aref = OG_PI * R * R;
+    double ar = 2 * rm / c0, arp = 2 * ar / OG_PI, cna = 2 * OG_PI * OG_PI * rm * c0 * arp / (1 + arp) / aref;
     og_component c;
     og_aero_conditions cc = cond(0.3, 0);
     uint16_t tf;
@@ -580,8 +579,8 @@ static void test_skin_friction(void **state)
  * 2 pi R l_t, with Cf turbulent at R 1e6 and roughness-limited at R 1e8, both at Mach 0.3. */
 static void test_friction_drag(void **state)
 {
-    double R = 0.0125, L = 0.1, lt = 0.3, aref = PI * R * R, m = 0.3;
-    double wet = PI * R * sqrt(R * R + L * L) + 2 * PI * R * lt, corr = 1 + 1 / (2.0 * 16.0);
+    double R = 0.0125, L = 0.1, lt = 0.3, aref = OG_PI * R * R, m = 0.3;
+    double wet = OG_PI * R * sqrt(R * R + L * L) + 2 * OG_PI * R * lt, corr = 1 + 1 / (2.0 * 16.0);
     double cf6 = 1.0 / pow(1.5 * log(1e6) - 5.6, 2) * (1 - 0.1 * m * m);
     double cf8 = 0.032 * pow(2e-6 / 0.4, 0.2) * (1 - 0.1 * m * m);
     og_aero_conditions c = cond(m, 0);
@@ -621,7 +620,7 @@ static void test_stagnation_and_base(void **state)
         og_aero_conditions c = cond(ms[i], 0);
         og_aero_forces f = eval(&c);
         assert_near(f.cd_base, base[i], TOL, 0);
-        c.thrust_area = (og_real)(PI * rm * rm);
+        c.thrust_area = (og_real)(OG_PI * rm * rm);
         f = eval(&c);
         assert_near(f.cd_base, base[i] * (R * R - rm * rm) / (R * R), TOL, 0);
         c.thrust_area = (og_real)1.0; /* a motor larger than the base leaves no base drag */
@@ -687,7 +686,7 @@ static void test_nose_pressure_drag(void **state)
  * above Mach 1 the warning of 3.4.3. */
 static void test_shoulder(void **state)
 {
-    double R1 = 0.0125, R2 = 0.02, l = 0.03, aref = PI * R2 * R2, se = 1.0 / sqrt(1 + 4 * 4.0);
+    double R1 = 0.0125, R2 = 0.02, l = 0.03, aref = OG_PI * R2 * R2, se = 1.0 / sqrt(1 + 4 * 4.0);
     og_component c;
     og_aero_conditions cc = cond(2.0, 0);
     og_aero_forces f;
@@ -707,7 +706,7 @@ static void test_shoulder(void **state)
     add(stage_ix, &c);
     compile();
     f = eval(&cc);
-    assert_near(bd.at[sh].cd_pressure, (2.1 * se * se + 0.5 * se / sqrt(3.0)) * PI * (R2 * R2 - R1 * R1) / aref, TOL, 0);
+    assert_near(bd.at[sh].cd_pressure, (2.1 * se * se + 0.5 * se / sqrt(3.0)) * OG_PI * (R2 * R2 - R1 * R1) / aref, TOL, 0);
     assert_true(f.warnings & OG_AERO_WARN_TRANSITION_SPEED);
     cc = cond(0.5, 0);
     f = eval(&cc);
@@ -720,7 +719,7 @@ static void test_shoulder(void **state)
  * trailing edge's base drag, half of it, none; friction on both sides with (1 + 2t/c) (3.85). */
 static void test_fin_pressure_drag(void **state)
 {
-    double cr = 0.05, s = 0.03, xt = 0.025, t = 0.003, R = 0.0125, aref = PI * R * R, m = 0.5;
+    double cr = 0.05, s = 0.03, xt = 0.025, t = 0.003, R = 0.0125, aref = OG_PI * R * R, m = 0.5;
     double front = 3 * t * s / aref, cl2 = pow(cos(atan(xt / s)), 2);
     double stag = 0.85 * (1 + m * m / 4 + pow(m, 4) / 40), base = 0.12 + 0.13 * m * m;
     double round = pow(1 - m * m, -0.417) - 1;
@@ -756,13 +755,13 @@ static void test_fin_pressure_drag(void **state)
  * pi r_ext^2 - pi r_int^2 max(1 - l/d, 0); the button as a lug of its frontal area, l = d. */
 static void test_parasitic(void **state)
 {
-    double R = 0.0125, aref = PI * R * R, m = 0.3, stag = 0.85 * (1 + m * m / 4 + pow(m, 4) / 40);
+    double R = 0.0125, aref = OG_PI * R * R, m = 0.3, stag = 0.85 * (1 + m * m / 4 + pow(m, 4) / 40);
     double re = 0.0035, ri = 0.0025, lens[2] = { 0.035, 0.0035 };
     int i;
     (void)state;
     for (i = 0; i < 2; i++) {
         double ld = lens[i] / (2 * re), mul = 1.3 - 0.3 * ld > 1 ? 1.3 - 0.3 * ld : 1;
-        double area = PI * re * re - PI * ri * ri * (1 - ld > 0 ? 1 - ld : 0);
+        double area = OG_PI * re * re - OG_PI * ri * ri * (1 - ld > 0 ? 1 - ld : 0);
         og_component c;
         og_aero_conditions cc = cond(m, 0);
         uint16_t lug;
@@ -985,7 +984,7 @@ static void test_transonic_continuity(void **state)
             double stag_share;
             s.reynolds = (og_real)5e6;
             st = eval(&s);
-            stag_share = ((double)st.cd_parasitic + 0.85 * 1.275 * 4 * 0.003 * 0.05 / (PI * 0.02 * 0.02) *
+            stag_share = ((double)st.cd_parasitic + 0.85 * 1.275 * 4 * 0.003 * 0.05 / (OG_PI * 0.02 * 0.02) *
                                                         pow(cos(atan(0.04 / 0.05)), 2)) / (double)st.cd;
             cd_bound = bound + stag_share * (1.281 - 1.275) / 1.275 * 1.01;
         }
@@ -1094,7 +1093,7 @@ static void test_reference(void **state)
     add(stage_ix, &c);
     compile();
     assert_near(am.stack.reference_length, 0.04, TOL, 0);
-    assert_near(am.stack.reference_area, PI * 0.02 * 0.02, TOL, 0);
+    assert_near(am.stack.reference_area, OG_PI * 0.02 * 0.02, TOL, 0);
     rk.reference_type = OG_REFERENCE_NOSECONE;
     compile();
     assert_near(am.stack.reference_length, 0.025, TOL, 0);
@@ -1116,7 +1115,7 @@ static void test_stages(void **state)
     og_aero_forces fs, ft, fb;
     og_error err;
     uint16_t s2, bt2;
-    double aref = PI * 0.0125 * 0.0125;
+    double aref = OG_PI * 0.0125 * 0.0125;
     (void)state;
     build_body(OG_SHAPE_OGIVE, 1, 0.1, 0.0125, 0.3, OG_FINISH_NORMAL);
     add_trapezoid(3, 0.05, 0.03, 0.03, 0.02, 0.002, OG_SECTION_ROUNDED);
@@ -1144,7 +1143,7 @@ static void test_stages(void **state)
     assert_true(ft.cp > fs.cp);
     assert_near(fs.cd_base, ft.cd_base, TOL, 0);
     /* the booster's flat front: stagnation pressure on the full section, B.2 at M 0.3 */
-    assert_true((double)fb.cd_pressure >= 0.85 * (1 + 0.09 / 4 + 0.0081 / 40) * PI * 0.0125 * 0.0125 / aref - 1e-9);
+    assert_true((double)fb.cd_pressure >= 0.85 * (1 + 0.09 / 4 + 0.0081 / 40) * OG_PI * 0.0125 * 0.0125 / aref - 1e-9);
     assert_true(fb.cp > 0.4);
 }
 

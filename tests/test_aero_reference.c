@@ -65,7 +65,7 @@ static void note(worst *w, double value, int sim, double time, double mach, doub
 static void print_worst(const char *what, const worst *w)
 {
     print_message("    %-9s %7.2f %%  (simulation %d, t %.3f s, Mach %.3f, alpha %.1f deg)\n", what, 100.0 * w->value,
-                  w->sim + 1, w->time, w->mach, w->aoa * 180.0 / 3.14159265358979323846);
+                  w->sim + 1, w->time, w->mach, w->aoa * 180.0 / OG_PI);
 }
 
 typedef struct columns {

@@ -5,8 +5,6 @@
 #include "ogive/atmosphere.h"
 #include "ogive/wind.h"
 
-#define PI 3.14159265358979323846
-
 /* GIVEN the ISA THEN the layer bases carry Table 4.1's temperatures and pressures (22632 Pa at 11 km,
  * 5474.9 Pa at 20 km, 868.02 Pa at 32 km), and sea level has the standard density 1.2250 kg/m^3,
  * speed of sound 340.29 m/s and viscosity 1.7894e-5 Pa s (standard ISA tables) */
@@ -64,8 +62,8 @@ static void test_gravity(void **state)
 {
     (void)state;
     assert_near(og_gravity(0, 0), 9.7803253359, OG_TOL(1e-9), 0);
-    assert_near(og_gravity((og_real)(PI / 2), 0), 9.8321849378, OG_TOL(1e-8), 0);
-    assert_near(og_gravity((og_real)(PI / 4), 1000), og_gravity((og_real)(PI / 4), 0) * pow(6371008.8 / 6372008.8, 2), OG_TOL(1e-9), 0);
+    assert_near(og_gravity((og_real)(OG_PI / 2), 0), 9.8321849378, OG_TOL(1e-8), 0);
+    assert_near(og_gravity((og_real)(OG_PI / 4), 1000), og_gravity((og_real)(OG_PI / 4), 0) * pow(6371008.8 / 6372008.8, 2), OG_TOL(1e-9), 0);
 }
 
 /* GIVEN 2 m/s wind from the east (90 deg) with 10 % turbulence WHEN sampled for 20000 s THEN the mean
@@ -81,7 +79,7 @@ static void test_wind_statistics(void **state)
     og_launch_defaults(&l);
     l.wind_speed = 2;
     l.wind_turbulence = (og_real)0.1;
-    l.wind_direction = (og_real)(PI / 2);
+    l.wind_direction = (og_real)(OG_PI / 2);
     og_wind_init(&w, &l, 42);
     og_wind_init(&w2, &l, 42);
     og_wind_init(&w3, &l, 43);
@@ -123,11 +121,11 @@ static void test_multilevel(void **state)
     l.wind_levels[0].direction = 0;
     l.wind_levels[1].altitude = 1000;
     l.wind_levels[1].speed = 6;
-    l.wind_levels[1].direction = (og_real)(PI / 2);
+    l.wind_levels[1].direction = (og_real)(OG_PI / 2);
     og_wind_init(&w, &l, 1);
     og_wind_at(&w, 1, 500, &e, &n);
-    assert_near(e, -4 * sin(PI / 4), OG_TOL(1e-6), 1e-9);
-    assert_near(n, -4 * cos(PI / 4), OG_TOL(1e-6), 1e-9);
+    assert_near(e, -4 * sin(OG_PI / 4), OG_TOL(1e-6), 1e-9);
+    assert_near(n, -4 * cos(OG_PI / 4), OG_TOL(1e-6), 1e-9);
     og_wind_at(&w, 2, 5000, &e, &n);
     assert_near(e, -6, OG_TOL(1e-6), 0);
 }
@@ -139,7 +137,7 @@ static void test_multilevel(void **state)
  * below the value's precision. */
 static void test_multilevel_huge_direction(void **state)
 {
-    static const double huge[] = { 1e30, -1e30, OG_REAL_IS_FLOAT ? 3e38 : 1e300, 4.0 * PI + 0.5 };
+    static const double huge[] = { 1e30, -1e30, OG_REAL_IS_FLOAT ? 3e38 : 1e300, 4.0 * OG_PI + 0.5 };
     og_launch l;
     og_wind w;
     og_real e, n;

@@ -5,8 +5,6 @@
 #include "og_test.h"
 #include "ogive/geometry.h"
 
-#define PI 3.14159265358979323846
-
 #if OG_REAL_IS_FLOAT
 #define TIGHT 2e-5 /* single precision: results are rounded to float */
 #else
@@ -35,13 +33,13 @@ static void test_cone(void **state)
     double R = 0.02, L = 0.1;
     og_profile p = prof(OG_SHAPE_CONICAL, 0, 0, L, 0, R);
     og_body_props b = solid(&p);
-    double V = PI * R * R * L / 3.0;
+    double V = OG_PI * R * R * L / 3.0;
     (void)state;
     assert_near(og_profile_radius(&p, (og_real)0.03), R * 0.3, TIGHT, 0);
     assert_near(og_profile_slope(&p, (og_real)0.05), R / L, TIGHT, 0);
     assert_near(b.volume, V, TIGHT, 0);
     assert_near(b.volume_cg, 0.75 * L, TIGHT, 0);
-    assert_near(b.wetted_area, PI * R * sqrt(R * R + L * L), TIGHT, 0);
+    assert_near(b.wetted_area, OG_PI * R * sqrt(R * R + L * L), TIGHT, 0);
     assert_near(b.planform_area, R * L, TIGHT, 0);
     assert_near(b.planform_cx, 2.0 * L / 3.0, TIGHT, 0);
     assert_near(b.inertia_rot, 0.3 * V * R * R, TIGHT, 0);
@@ -56,7 +54,7 @@ static void test_tangent_ogive(void **state)
 {
     double R = 0.0125, L = 0.1;
     double rho = (R * R + L * L) / (2 * R), a = rho - R;
-    double V = PI * ((rho * rho + a * a) * L - L * L * L / 3 -
+    double V = OG_PI * ((rho * rho + a * a) * L - L * L * L / 3 -
                      2 * a * (0.5 * L * sqrt(rho * rho - L * L) + 0.5 * rho * rho * asin(L / rho)));
     og_profile p = prof(OG_SHAPE_OGIVE, 1, 0, L, 0, R);
     og_body_props b = solid(&p);
@@ -98,25 +96,25 @@ static void test_nose_volumes(void **state)
     og_body_props b;
     (void)state;
     p = prof(OG_SHAPE_ELLIPSOID, 0, 0, L, 0, R);
-    assert_near(solid(&p).volume, 2.0 / 3.0 * PI * R * R * L, TIGHT, 0);
+    assert_near(solid(&p).volume, 2.0 / 3.0 * OG_PI * R * R * L, TIGHT, 0);
     p = prof(OG_SHAPE_ELLIPSOID, 0, 0, R, 0, R);
     b = solid(&p);
-    assert_near(b.volume, 2.0 / 3.0 * PI * R * R * R, TIGHT, 0);
-    assert_near(b.wetted_area, 2.0 * PI * R * R, OG_REAL_IS_FLOAT ? 1e-5 : 1e-7, 0);
+    assert_near(b.volume, 2.0 / 3.0 * OG_PI * R * R * R, TIGHT, 0);
+    assert_near(b.wetted_area, 2.0 * OG_PI * R * R, OG_REAL_IS_FLOAT ? 1e-5 : 1e-7, 0);
     assert_near(b.volume_cg, R - 3.0 / 8.0 * R, TIGHT, 0); /* hemisphere centroid 3R/8 from the base */
     p = prof(OG_SHAPE_POWER, 0.5, 0, L, 0, R);
-    assert_near(solid(&p).volume, PI * R * R * L / 2, TIGHT, 0);
+    assert_near(solid(&p).volume, OG_PI * R * R * L / 2, TIGHT, 0);
     p = prof(OG_SHAPE_PARABOLIC, 1.0, 0, L, 0, R);
-    assert_near(solid(&p).volume, 8.0 / 15.0 * PI * R * R * L, TIGHT, 0);
+    assert_near(solid(&p).volume, 8.0 / 15.0 * OG_PI * R * R * L, TIGHT, 0);
     assert_near(og_profile_slope(&p, (og_real)L), 0, 0, 1e-9);
     p = prof(OG_SHAPE_PARABOLIC, 0.5, 0, L, 0, R);
     /* r = R u (2 - u/2)/(1.5): V = pi R^2 L int u^2 (2 - u/2)^2 / 2.25 du = pi R^2 L (4/3 - 1/2 + 1/20)/2.25 */
-    assert_near(solid(&p).volume, PI * R * R * L * (4.0 / 3.0 - 0.5 + 0.05) / 2.25, TIGHT, 0);
+    assert_near(solid(&p).volume, OG_PI * R * R * L * (4.0 / 3.0 - 0.5 + 0.05) / 2.25, TIGHT, 0);
     p = prof(OG_SHAPE_HAACK, 0, 0, L, 0, R);
-    assert_near(solid(&p).volume, PI * R * R * L / 2, TIGHT, 0);
+    assert_near(solid(&p).volume, OG_PI * R * R * L / 2, TIGHT, 0);
     assert_near(og_profile_radius(&p, (og_real)L), R, TIGHT, 0);
     p = prof(OG_SHAPE_HAACK, 1.0 / 3.0, 0, L, 0, R);
-    assert_near(solid(&p).volume, PI * R * R * L / 2 * (1 + 1.0 / 8.0), TIGHT, 0);
+    assert_near(solid(&p).volume, OG_PI * R * R * L / 2 * (1 + 1.0 / 8.0), TIGHT, 0);
 }
 
 /* GIVEN a power 1/2 nose WHEN its wetted area is integrated THEN it matches brute-force slicing of
@@ -129,7 +127,7 @@ static void test_wetted_area_slicing(void **state)
     (void)state;
     for (i = 1; i <= n; i++) {
         double x = L * (double)i / n, r = R * sqrt(x / L), dx = L / n;
-        sum += PI * (r + prev) * sqrt(dx * dx + (r - prev) * (r - prev));
+        sum += OG_PI * (r + prev) * sqrt(dx * dx + (r - prev) * (r - prev));
         prev = r;
     }
     assert_near(solid(&p).wetted_area, sum, OG_REAL_IS_FLOAT ? 1e-5 : 1e-6, 0);
@@ -140,7 +138,7 @@ static void test_wetted_area_slicing(void **state)
 static void test_transitions(void **state)
 {
     double r1 = 0.0125, r2 = 0.02, L = 0.05;
-    double frustum = PI * L * (r1 * r1 + r1 * r2 + r2 * r2) / 3.0;
+    double frustum = OG_PI * L * (r1 * r1 + r1 * r2 + r2 * r2) / 3.0;
     og_profile p;
     (void)state;
     p = prof(OG_SHAPE_CONICAL, 0, 1, L, r1, r2);
@@ -151,7 +149,7 @@ static void test_transitions(void **state)
     assert_near(og_profile_slope(&p, (og_real)0.01), -(r2 - r1) / L, TIGHT, 0);
     {
         double u0 = 1.0 - sqrt(1.0 - (r1 / r2) * (r1 / r2)), Ln = L / (1.0 - u0);
-        double v = PI * r2 * r2 * Ln * ((1 - u0) - pow(1 - u0, 3) / 3.0);
+        double v = OG_PI * r2 * r2 * Ln * ((1 - u0) - pow(1 - u0, 3) / 3.0);
         p = prof(OG_SHAPE_ELLIPSOID, 0, 1, L, r1, r2);
         assert_near(og_profile_radius(&p, 0), r1, TIGHT, 0);
         assert_near(og_profile_radius(&p, (og_real)L), r2, TIGHT, 0);
@@ -159,7 +157,7 @@ static void test_transitions(void **state)
     }
     {
         double d = r2 - r1;
-        double v = PI * L * (r1 * r1 + 2 * r1 * d * PI / 4 + d * d * 2.0 / 3.0);
+        double v = OG_PI * L * (r1 * r1 + 2 * r1 * d * OG_PI / 4 + d * d * 2.0 / 3.0);
         p = prof(OG_SHAPE_ELLIPSOID, 0, 0, L, r1, r2);
         assert_near(solid(&p).volume, v, TIGHT, 0);
     }
@@ -179,14 +177,14 @@ static void test_shells(void **state)
     (void)state;
     p = prof(OG_SHAPE_CONICAL, 0, 0, L, R, R);
     og_profile_integrate(&p, (og_real)t, 0, &b);
-    assert_near(b.volume, PI * (R * R - (R - t) * (R - t)) * L, TIGHT, 0);
-    assert_near(b.inertia_rot, 0.5 * PI * (pow(R, 4) - pow(R - t, 4)) * L, TIGHT, 0);
+    assert_near(b.volume, OG_PI * (R * R - (R - t) * (R - t)) * L, TIGHT, 0);
+    assert_near(b.inertia_rot, 0.5 * OG_PI * (pow(R, 4) - pow(R - t, 4)) * L, TIGHT, 0);
     p = prof(OG_SHAPE_CONICAL, 0, 0, L, 0, R);
     og_profile_integrate(&p, (og_real)t, 0, &b);
     {
         double x0 = t * sqrt(1 + (R / L) * (R / L)) * L / R;
-        double inner = PI * (R / L) * (R / L) * pow(L - x0, 3) / 3.0;
-        assert_near(b.volume, PI * R * R * L / 3.0 - inner, OG_REAL_IS_FLOAT ? 1e-5 : 1e-7, 0);
+        double inner = OG_PI * (R / L) * (R / L) * pow(L - x0, 3) / 3.0;
+        assert_near(b.volume, OG_PI * R * R * L / 3.0 - inner, OG_REAL_IS_FLOAT ? 1e-5 : 1e-7, 0);
     }
 }
 
@@ -350,7 +348,7 @@ static void test_elliptical(void **state)
         yc += y * c * dy;
         xc += 0.5 * (cr - c) * c * dy;
     }
-    assert_near(g.area, PI * cr * s / 4, TIGHT, 0);
+    assert_near(g.area, OG_PI * cr * s / 4, TIGHT, 0);
     assert_near(g.mac_length, c2 / a, 1e-6, 0);
     assert_near(g.mac_span, yc / a, 1e-6, 0);
     assert_near(g.mac_le, xc / a, 1e-6, 0);

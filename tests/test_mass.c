@@ -6,8 +6,6 @@
 #include "og_test.h"
 #include "ogive/mass.h"
 
-#define PI 3.14159265358979323846
-
 #if OG_REAL_IS_FLOAT
 /* single precision throughout: a nose cone's inertia about its CG is its moment about the tip less
  * m cg^2, a 16-fold cancellation of sums that each carry a few float roundings (6e-8) */
@@ -133,12 +131,12 @@ static void build(void)
 
     /* by hand */
     {
-        double R = 0.02, L = 0.12, m = 1000 * PI * R * R * L / 3;
+        double R = 0.02, L = 0.12, m = 1000 * OG_PI * R * R * L / 3;
         part p = { m, 0.75 * L, m * (3 * R * R / 20 + 3 * L * L / 80), 0.3 * m * R * R };
         hand[NOSE] = p;
     }
     {
-        double R = 0.02, r = 0.019, L = 0.4, m = 700 * PI * (R * R - r * r) * L;
+        double R = 0.02, r = 0.019, L = 0.4, m = 700 * OG_PI * (R * R - r * r) * L;
         part p = { m, 0.12 + 0.2, m * (3 * (R * R + r * r) + L * L) / 12, 0.5 * m * (R * R + r * r) };
         hand[TUBE] = p;
     }
@@ -167,7 +165,7 @@ static void build(void)
         hand[FINS] = p;
     }
     {
-        double R = 0.019, r = 0.01, L = 0.005, m = 800 * PI * (R * R - r * r) * L;
+        double R = 0.019, r = 0.01, L = 0.005, m = 800 * OG_PI * (R * R - r * r) * L;
         part p = { m, 0.12 + 0.1 + L / 2, m * (3 * (R * R + r * r) + L * L) / 12, 0.5 * m * (R * R + r * r) };
         hand[RING] = p;
     }
@@ -177,7 +175,7 @@ static void build(void)
         hand[PAYLOAD] = p;
     }
     {
-        double m = 0.05 * PI * 0.2 * 0.2 + 8 * 0.4 * 0.002, R = 0.01, L = 0.05;
+        double m = 0.05 * OG_PI * 0.2 * 0.2 + 8 * 0.4 * 0.002, R = 0.01, L = 0.05;
         part p = { m, 0.12 + 0.2 + L / 2, m * (3 * R * R + L * L) / 12, 0.5 * m * R * R };
         hand[CHUTE] = p;
     }
@@ -361,7 +359,7 @@ static void test_cluster(void **state)
     c.axial_method = OG_AXIAL_BOTTOM;
     it = add(idx[TUBE], &c);
     compute();
-    m = 700 * PI * (R * R - r * r) * L;
+    m = 700 * OG_PI * (R * R - r * r) * L;
     d = 2 * R / sqrt(3.0);
     assert_near(table.own[it].mass, 3 * m, REL, 0);
     assert_near(table.own[it].cg, 0.52 - L / 2, REL, 0);
@@ -390,7 +388,7 @@ static void test_positions(void **state)
     assert_near(layout.at[lug].x, 0.3, REL, 0);
     {
         /* lug mass: a tube of R 0.0035, wall 0.001 on the body surface: roll inertia includes m d^2 */
-        double R = 0.0035, r = 0.0025, L = 0.04, m = 680 * PI * (R * R - r * r) * L, d = 0.02 + R;
+        double R = 0.0035, r = 0.0025, L = 0.04, m = 680 * OG_PI * (R * R - r * r) * L, d = 0.02 + R;
         assert_near(table.own[lug].mass, m, REL, 0);
         assert_near(table.own[lug].inertia_rot, 0.5 * m * (R * R + r * r) + m * d * d, REL, 0);
     }

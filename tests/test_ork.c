@@ -10,9 +10,6 @@
 #include <libxml/parser.h>
 #include <zlib.h>
 #include "og_test.h"
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
 #include "ogive/ogive.h"
 #include "ogive/io.h"
 #include "ogive/ork.h"
@@ -143,8 +140,8 @@ static void test_read_values(void **state)
     assert_near(r->components[k].material.density, 1000, OG_REAL_EPS, 0);
     k = og_rocket_find(r, "Fins");
     assert_int_equal(r->components[k].u.fins.count, 4);
-    assert_near(r->components[k].u.fins.rotation, 45.0 * M_PI / 180, 1e-6, 0);
-    assert_near(r->components[k].u.fins.cant, 1.5 * M_PI / 180, 1e-6, 0);
+    assert_near(r->components[k].u.fins.rotation, 45.0 * OG_PI / 180, 1e-6, 0);
+    assert_near(r->components[k].u.fins.cant, 1.5 * OG_PI / 180, 1e-6, 0);
     assert_int_equal(r->components[k].u.fins.cross_section, OG_SECTION_AIRFOIL);
     assert_int_equal(r->components[k].axial_method, OG_AXIAL_BOTTOM);
     assert_near(r->components[k].u.fins.tip_chord, 0.03, OG_REAL_EPS, 0);
@@ -160,9 +157,9 @@ static void test_read_values(void **state)
     assert_string_equal(s->name, "Sim A");
     assert_int_equal(s->config, 0);
     assert_near(s->launch.rod_length, 1.5, OG_REAL_EPS, 0);
-    assert_near(s->launch.rod_angle, 5.0 * M_PI / 180, 1e-6, 0);
+    assert_near(s->launch.rod_angle, 5.0 * OG_PI / 180, 1e-6, 0);
     assert_near(s->launch.wind_direction, 1.0, OG_REAL_EPS, 0); /* radians in the file */
-    assert_near(s->launch.latitude, 45.0 * M_PI / 180, 1e-6, 0);
+    assert_near(s->launch.latitude, 45.0 * OG_PI / 180, 1e-6, 0);
     assert_false(s->launch.isa);
     assert_near(s->launch.base_temperature, 300, OG_REAL_EPS, 0);
     assert_near(s->launch.time_step, 0.02, OG_REAL_EPS, 0);
@@ -341,7 +338,7 @@ static void test_simulation_edits(void **state)
     s->launch.wind_speed = (og_real)6;
     s->launch.isa = 1;
     og_launch_defaults(&l);
-    l.rod_angle = (og_real)(10.0 * M_PI / 180);
+    l.rod_angle = (og_real)(10.0 * OG_PI / 180);
     l.time_step = (og_real)0.01;
     assert_int_equal(og_ork_sim_add(o, "Added here", 0, &l, &index, &err), OG_OK);
     assert_int_equal(index, 1);
@@ -355,12 +352,12 @@ static void test_simulation_edits(void **state)
     assert_near(s->launch.rod_length, 2.5, OG_REAL_EPS, 0);
     assert_near(s->launch.wind_speed, 6, OG_REAL_EPS, 0);
     assert_true(s->launch.isa);
-    assert_near(s->launch.rod_angle, 5.0 * M_PI / 180, 1e-6, 0); /* unchanged */
+    assert_near(s->launch.rod_angle, 5.0 * OG_PI / 180, 1e-6, 0); /* unchanged */
     assert_string_equal(s->status, "outdated");
     s = og_ork_sim_get(o2, 1);
     assert_string_equal(s->name, "Added here");
     assert_int_equal(s->config, 0);
-    assert_near(s->launch.rod_angle, 10.0 * M_PI / 180, 1e-6, 0);
+    assert_near(s->launch.rod_angle, 10.0 * OG_PI / 180, 1e-6, 0);
     assert_near(s->launch.time_step, 0.01, OG_REAL_EPS, 0);
     assert_string_equal(s->status, "outdated");
     assert_int_equal(og_ork_sim_add(o2, "bad", 7, &l, NULL, &err), OG_ERR_RANGE);

@@ -237,7 +237,7 @@ static void test_terminal_velocity(void **state)
     assert_int_equal(og_sim_init(&sim, &model, &launch, &cfg, &err), OG_OK);
     assert_int_equal(og_sim_run(&sim), OG_OK);
     m = (double)model.stage_mass[0].mass + 0.024 - 0.012;
-    vt = sqrt(2 * m * 9.7803253359 / (1.2250 * 0.8 * M_PI * 0.15 * 0.15));
+    vt = sqrt(2 * m * 9.7803253359 / (1.2250 * 0.8 * OG_PI * 0.15 * 0.15));
     print_message("landing %.4f m/s, terminal %.4f m/s; apogee %.1f m at %.2f s\n",
                   (double)sim.summary.ground_hit_velocity, vt, (double)sim.summary.apogee,
                   (double)sim.summary.apogee_time);
@@ -436,7 +436,7 @@ static void test_unstable_conditions(void **state)
         memset(&cfg, 0, sizeof cfg);
         og_launch_defaults(&launch);
         if (k == 0) {
-            launch.rod_angle = (og_real)(20 * M_PI / 180);
+            launch.rod_angle = (og_real)(20 * OG_PI / 180);
             launch.wind_speed = 12;
             launch.wind_turbulence = (og_real)0.4;
         } else if (k == 1) {

@@ -58,7 +58,7 @@ static void test_conversions(void **state)
     assert_near(og_unit_to_si(&imperial, OG_U_TEMPERATURE, 212), 373.15, 1e-12, 1e-9);
     assert_near(og_unit_from_si(&imperial, OG_U_TEMPERATURE, 288.15), 59, 1e-12, 1e-9);
     assert_near(og_unit_from_si(&imperial, OG_U_BIGMASS, 0.45359237), 1, 1e-12, 0);
-    assert_near(og_unit_from_si(&si, OG_U_ANGLE, M_PI), 180, 1e-12, 0);
+    assert_near(og_unit_from_si(&si, OG_U_ANGLE, OG_PI), 180, 1e-12, 0);
     assert_int_equal(og_unit_parse(&si, OG_U_ANGLE, "1 rad", &v, msg, sizeof msg), 0);
     assert_near(v, 1, 1e-12, 0);
     assert_int_equal(og_unit_parse(&si, OG_U_PERCENT, "10", &v, msg, sizeof msg), 0);

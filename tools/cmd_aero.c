@@ -8,7 +8,7 @@
 #include "ogive/ogive.h"
 #include "ogive/ork.h"
 
-#define DEG (3.14159265358979323846 / 180.0)
+#define DEG (OG_PI / 180.0)
 #define USAGE                                                                                                 \
     "usage: ogive aero FILE.ork|--example [--mach M] [--aoa DEG] [--altitude M] [--cg M]\n"                   \
     "                  [--sweep mach FROM:TO:STEP] [--json]\n"

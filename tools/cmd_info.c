@@ -8,7 +8,7 @@
 #include "ogive/ork.h"
 #include "ogive/flight.h"
 
-#define DEG (3.14159265358979323846 / 180.0)
+#define DEG (OG_PI / 180.0)
 
 static og_layout layout;
 static og_mass_table table;

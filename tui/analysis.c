@@ -7,7 +7,7 @@
 #include <string.h>
 #include "draw.h"
 
-#define DEG (3.14159265358979323846 / 180.0)
+#define DEG (OG_PI / 180.0)
 
 typedef struct work {
     og_model model;

@@ -7,8 +7,6 @@
 #include "fields.h"
 #include "ogive/launch.h"
 
-#define PI 3.14159265358979323846
-
 #define COFF(m) offsetof(og_component, m)
 #define CSZ(m) sizeof(((og_component *)0)->m)
 
@@ -418,15 +416,15 @@ static const og_field_preset rod_presets[] = { { 0.9144, "3 ft rod" }, { 1.0, "1
 static const og_tui_field launch_fields[] = {
     { "Launch rod length", OG_FK_REAL, OG_U_DISTANCE, LOFF(rod_length), LOFF(rod_length), LSZ(rod_length), 1.0, 0,
       100, NULL, NULL, 0, rod_presets, (int)(sizeof rod_presets / sizeof rod_presets[0]) },
-    LREAL("Rod angle from vertical", OG_U_ANGLE, rod_angle, 0, PI / 2),
-    LREAL("Rod direction", OG_U_ANGLE, rod_direction, -2 * PI, 2 * PI),
+    LREAL("Rod angle from vertical", OG_U_ANGLE, rod_angle, 0, OG_PI / 2),
+    LREAL("Rod direction", OG_U_ANGLE, rod_direction, -2 * OG_PI, 2 * OG_PI),
     LBOOL("Rod into the wind", into_wind),
     LREAL("Wind speed", OG_U_WIND, wind_speed, 0, 100),
-    LREAL("Wind from", OG_U_ANGLE, wind_direction, -2 * PI, 2 * PI),
+    LREAL("Wind from", OG_U_ANGLE, wind_direction, -2 * OG_PI, 2 * OG_PI),
     LREAL("Wind turbulence", OG_U_PERCENT, wind_turbulence, 0, 1),
     LREAL("Site altitude", OG_U_DISTANCE, altitude, -500, 10000),
-    LREAL("Latitude", OG_U_ANGLE, latitude, -PI / 2, PI / 2),
-    LREAL("Longitude", OG_U_ANGLE, longitude, -PI, PI),
+    LREAL("Latitude", OG_U_ANGLE, latitude, -OG_PI / 2, OG_PI / 2),
+    LREAL("Longitude", OG_U_ANGLE, longitude, -OG_PI, OG_PI),
     LBOOL("Standard atmosphere", isa),
     LREAL("Temperature at the site", OG_U_TEMPERATURE, base_temperature, 150, 350),
     LREAL("Pressure at the site", OG_U_PRESSURE, base_pressure, 10000, 120000),

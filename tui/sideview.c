@@ -7,8 +7,6 @@
 #include <string.h>
 #include "draw.h"
 
-#define PI 3.14159265358979323846
-
 typedef struct view {
     og_canvas *c;
     double scale;   /* dots per metre */
@@ -46,7 +44,7 @@ static int fin_outline(const og_rocket *r, uint16_t k, double *xs, double *ys, i
         return 4;
     case OG_KIND_ELLIPTICAL_FINS:
         for (i = 0; i < max && i <= 24; i++) {
-            double phi = PI * i / 24.0;
+            double phi = OG_PI * i / 24.0;
             xs[i] = 0.5 * (double)f->root_chord * (1.0 - cos(phi));
             ys[i] = (double)f->height * sin(phi);
             n++;
@@ -145,7 +143,7 @@ static void draw_fins(view *v, const og_rocket *r, const og_layout *l, uint16_t 
     double xs[32], ys[32];
     int n = fin_outline(r, k, xs, ys, 32), count = c->u.fins.count, i, j;
     for (i = 0; i < count; i++) {
-        double a = (double)c->u.fins.rotation + 2.0 * PI * i / count, cs = cos(a);
+        double a = (double)c->u.fins.rotation + 2.0 * OG_PI * i / count, cs = cos(a);
         if (fabs(cs) < 0.02)
             continue; /* edge on */
         for (j = 0; j + 1 < n; j++)
@@ -162,7 +160,7 @@ static void draw_external(view *v, const og_rocket *r, const og_layout *l, uint1
     switch (c->kind) {
     case OG_KIND_TUBE_FINS:
         for (i = 0; i < c->u.tube_fins.count; i++) {
-            double a = (double)c->u.tube_fins.rotation + 2.0 * PI * i / c->u.tube_fins.count;
+            double a = (double)c->u.tube_fins.rotation + 2.0 * OG_PI * i / c->u.tube_fins.count;
             double centre = ((double)p->body_radius + (double)p->outer_radius) * cos(a);
             rect(v, (double)p->x, centre - (double)p->outer_radius, centre + (double)p->outer_radius, (double)p->length,
                  role, 0);

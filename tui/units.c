@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
+#include "ogive/types.h"
 #include "units.h"
 
 /* One unit a quantity can be written in: SI value = shown * factor + offset. */
@@ -50,10 +51,10 @@ static const quantity quantities[OG_U_COUNT] = {
                     { { "g/m", "g/m", 1e-3, 0 }, { "oz/ft", "oz/ft", OZ / FT, 0 }, { "kg/m", "kg/m", 1, 0 },
                       { NULL, NULL, 0, 0 } } },
     [OG_U_ANGLE] = { "an angle", 0, 0,
-                     { { "°", "deg", 3.14159265358979323846 / 180.0, 0 }, { "rad", "rad", 1, 0 },
+                     { { "°", "deg", OG_PI / 180.0, 0 }, { "rad", "rad", 1, 0 },
                        { NULL, NULL, 0, 0 } } },
     [OG_U_RATE] = { "an angular rate", 0, 0,
-                    { { "°/s", "deg/s", 3.14159265358979323846 / 180.0, 0 }, { "rad/s", "rad/s", 1, 0 },
+                    { { "°/s", "deg/s", OG_PI / 180.0, 0 }, { "rad/s", "rad/s", 1, 0 },
                       { NULL, NULL, 0, 0 } } },
     [OG_U_TIME] = { "a time", 0, 0,
                     { { "s", "s", 1, 0 }, { "ms", "ms", 1e-3, 0 }, { "min", "min", 60, 0 }, { NULL, NULL, 0, 0 } } },

@@ -8,6 +8,9 @@
 extern "C" {
 #endif
 
+/* pi, the one definition every layer uses (C99's <math.h> has no M_PI) */
+#define OG_PI 3.14159265358979323846
+
 #if defined(OG_BUILDING_LIBRARY) && defined(__GNUC__)
 #define OG_EXPORT __attribute__((visibility("default")))
 #else

@@ -52,14 +52,14 @@ og_real og_aero_skin_friction(og_real reynolds, og_real mach, og_real roughness,
  * u = (90 deg - alpha) / 73 deg: value 1.3 and slope 0 at 17 deg, value, slope and curvature 0 at 90. */
 static inline og_real axial_factor(og_real alpha)
 {
-    const og_real a17 = RC(17.0 * AERO_PI / 180.0), half = RC(0.5 * AERO_PI);
+    const og_real a17 = RC(17.0 * OG_PI / 180.0), half = RC(0.5 * OG_PI);
     og_real a = alpha, sign = 1, v;
     if (a < 0)
         a = 0;
-    if (a > RC(AERO_PI))
-        a = RC(AERO_PI);
+    if (a > RC(OG_PI))
+        a = RC(OG_PI);
     if (a > half) {
-        a = RC(AERO_PI) - a;
+        a = RC(OG_PI) - a;
         sign = -1;
     }
     if (a < a17) {
@@ -107,7 +107,7 @@ static inline void shared_init(shared *s, og_real mach, og_real aoa, int rolling
     const og_real stall = RC(AERO_STALL);
     s->mach = M;
     s->aoa = aoa;
-    s->alpha_fin = aoa < RC(AERO_PI) - aoa ? aoa : RC(AERO_PI) - aoa;
+    s->alpha_fin = aoa < RC(OG_PI) - aoa ? aoa : RC(OG_PI) - aoa;
     if (s->alpha_fin > stall)
         s->alpha_fin = stall;
     s->alpha_cn = aoa < stall ? aoa : stall;
@@ -118,11 +118,11 @@ static inline void shared_init(shared *s, og_real mach, og_real aoa, int rolling
     s->cp_rb = 0;
     if (M <= RC(AERO_CNA_SUBSONIC)) {
         s->regime = 0;
-        s->cna0 = rolling ? RC(2.0 * AERO_PI) / og_sqrt(s->beta2) : 0; /* only the roll damping needs it */
+        s->cna0 = rolling ? RC(2.0 * OG_PI) / og_sqrt(s->beta2) : 0; /* only the roll damping needs it */
     } else if (M < RC(AERO_CNA_SUPERSONIC)) {
         s->regime = 1;
         s->tr = M - RC(AERO_CNA_SUBSONIC);
-        s->cna0 = RC(2.0 * AERO_PI / 0.43588989435406736); /* at M 0.9 */
+        s->cna0 = RC(2.0 * OG_PI / 0.43588989435406736); /* at M 0.9 */
     } else {
         og_num k1, k2, k3;
         aero_busemann((og_num)M, &k1, &k2, &k3);
@@ -236,8 +236,8 @@ typedef struct part_out {
 static inline void percall_init(percall *q, const og_aero_stack *m, const og_aero_conditions *c)
 {
     og_real M = c->mach > 0 ? c->mach : 0, a = c->aoa > 0 ? c->aoa : 0, v = og_fabs(c->velocity), m2, sa, re, comp;
-    if (a > RC(AERO_PI))
-        a = RC(AERO_PI);
+    if (a > RC(OG_PI))
+        a = RC(OG_PI);
     q->mach = M;
     q->aoa = a;
     q->vr = v > 1 ? v : 1;
@@ -253,7 +253,7 @@ static inline void percall_init(percall *q, const og_aero_stack *m, const og_aer
     /* near zero airspeed at large angles the body lift fades as (M/0.05)^2: OpenRocket 1.0's remedy for
      * the rocket swinging about at apogee */
     q->lift_k = sa * q->sinc;
-    if (M < RC(0.05) && a > RC(0.25 * AERO_PI))
+    if (M < RC(0.05) && a > RC(0.25 * OG_PI))
         q->lift_k *= (M / RC(0.05)) * (M / RC(0.05));
     q->gi = aero_grid_index(M, &q->t);
     m2 = M * M;
@@ -501,7 +501,7 @@ static inline void forces_put(const og_aero_stack *m, const og_aero_conditions *
     f->cl_damping = sum->cld;
     f->cl = sum->clf - sum->cld;
     f->reynolds = q->re;
-    if (q->aoa > RC(17.5 * AERO_PI / 180.0))
+    if (q->aoa > RC(17.5 * OG_PI / 180.0))
         warn |= OG_AERO_WARN_LARGE_AOA;
     if (q->mach > RC(1.1))
         warn |= OG_AERO_WARN_SUPERSONIC_BODY;
@@ -650,8 +650,8 @@ og_status og_aero_equilibrium_roll_stack(const og_aero_stack *m, const og_aero_p
     if (!frequency)
         return OG_ERR_INVALID;
     *frequency = 0;
-    if (a > RC(AERO_PI))
-        a = RC(AERO_PI);
+    if (a > RC(OG_PI))
+        a = RC(OG_PI);
     if (!(v > 0))
         return OG_ERR_RANGE;
     shared_init(&s, M, a, 1);
@@ -695,6 +695,6 @@ og_status og_aero_equilibrium_roll_stack(const og_aero_stack *m, const og_aero_p
             break;
     }
 #undef DAMPING
-    *frequency = (og_real)(0.5 * (lo + hi) * (og_num)v / (2.0 * AERO_PI));
+    *frequency = (og_real)(0.5 * (lo + hi) * (og_num)v / (2.0 * OG_PI));
     return OG_OK;
 }

@@ -9,10 +9,9 @@
 #include <string.h>
 #include "ogive/aero.h"
 
-#define AERO_PI 3.14159265358979323846
 #define AERO_GAMMA 1.4           /* specific heat ratio of air */
 #define AERO_BODY_LIFT_K 1.1     /* eq. 3.26 */
-#define AERO_STALL (20.0 * AERO_PI / 180.0) /* fin stall angle (section 3.3: fins stall near 20 deg) */
+#define AERO_STALL (20.0 * OG_PI / 180.0) /* fin stall angle (section 3.3: fins stall near 20 deg) */
 #define AERO_CNA_SUBSONIC 0.9    /* fin CNa: eq. 3.40 up to here ... */
 #define AERO_CNA_SUPERSONIC 1.5  /* ... eqs. 3.41-3.49 from here, a quartic in between */
 

@@ -9,7 +9,7 @@
 #define STEP_EPS 1e-6   /* m: radii closer than this join smoothly */
 #define GAP_EPS 1e-4    /* m: an axial gap between body components larger than this is a discontinuity */
 #define SHORT_LEN 1e-3  /* m: a transition shorter than this is a step (base or stagnation drag) */
-#define KINK (30.0 * AERO_PI / 180.0) /* joint angle beyond which the body is "not smooth" */
+#define KINK (30.0 * OG_PI / 180.0) /* joint angle beyond which the body is "not smooth" */
 
 /* ==== warnings ====================================================================================== */
 
@@ -143,7 +143,7 @@ static og_status body_geometry(const og_rocket *r, const og_layout *lay, body_in
     const og_component *c = &r->components[b->index];
     const og_placement *pl = &lay->at[b->index];
     og_num L = (og_num)pl->length, r0 = (og_num)pl->fore_radius, r1 = (og_num)pl->aft_radius;
-    og_num a1 = AERO_PI * r1 * r1;
+    og_num a1 = OG_PI * r1 * r1;
     og_profile prof;
 
     b->x = (og_num)pl->x;
@@ -173,7 +173,7 @@ static og_status body_geometry(const og_rocket *r, const og_layout *lay, body_in
         sh->vol = a1 * L;
         sh->plan_area = 2.0 * r1 * L;
         sh->plan_cx = 0.5 * L;
-        sh->wet_area = 2.0 * AERO_PI * r1 * L;
+        sh->wet_area = 2.0 * OG_PI * r1 * L;
     }
     return OG_OK;
 }
@@ -194,8 +194,8 @@ static og_status add_body(og_aero_parts *P, const og_rocket *r, const og_layout 
     L = b->len;
     r0 = b->r0;
     r1 = b->r1;
-    a0 = AERO_PI * r0 * r0;
-    a1 = AERO_PI * r1 * r1;
+    a0 = OG_PI * r0 * r0;
+    a1 = OG_PI * r1 * r1;
     p->finish = (uint8_t)c->finish;
     *wet = sh.wet_area;
 
@@ -311,7 +311,7 @@ static og_status add_fins(og_aero_parts *P, const og_rocket *r, const og_layout 
      * transonic quartic */
     cosg = og_cos((og_num)g.midchord_sweep);
     q2 = (s * s / (A * cosg)) * (s * s / (A * cosg));
-    sub_k = 2.0 * AERO_PI * s * s / aref;
+    sub_k = 2.0 * OG_PI * s * s / aref;
     gsub = og_sqrt(1.0 + (1.0 - AERO_CNA_SUBSONIC * AERO_CNA_SUBSONIC) * q2);
     p->sub_k = (og_real)sub_k;
     p->sub_q2 = (og_real)q2;
@@ -400,8 +400,8 @@ static og_status add_tube_fins(og_aero_parts *P, const og_rocket *r, const og_la
     if (!(len > 0.0) || !(ro > 0.0))
         return OG_OK;
     ar = 2.0 * rm / len;
-    arp = 2.0 * ar / AERO_PI;
-    cna = 2.0 * AERO_PI * AERO_PI * rm * len * arp / (1.0 + arp) / aref;
+    arp = 2.0 * ar / OG_PI;
+    cna = 2.0 * OG_PI * OG_PI * rm * len * arp / (1.0 + arp) / aref;
     p->fin_area = (og_real)cna; /* CNa of one tube */
     cp_polynomial(p, ar);
     p->mac_x = pl->x;
@@ -415,20 +415,20 @@ static og_status add_tube_fins(og_aero_parts *P, const og_rocket *r, const og_la
     /* the tube, the body and the two tangent lines between them enclose the interstice */
     dd = og_sqrt((rb + ro) * (rb + ro) - ro * ro);
     th1 = og_acos(ro / (ro + rb));
-    th2 = 0.5 * AERO_PI - th1;
+    th2 = 0.5 * OG_PI - th1;
     inter = dd * ro - ro * ro * th1 - rb * rb * th2;
     if (inter < 0.0)
         inter = 0.0;
-    outer = len * 2.0 * (AERO_PI - th1) * ro;
+    outer = len * 2.0 * (OG_PI - th1) * ro;
     masked = len * 2.0 * th2 * rb;
     p->friction_area = (og_real)(N * (outer - masked) / aref);
     if (ri > 0.0) {
-        p->bore_area = (og_real)(N * AERO_PI * ri * ri / aref);
+        p->bore_area = (og_real)(N * OG_PI * ri * ri / aref);
         p->bore_ld = (og_real)(len / (2.0 * ri));
         p->bore_log_re = (og_real)og_log(2.0 * ri / lref);
         p->bore_rough = (og_real)((og_num)og_finish_roughness(c->finish) / (3.7 * 2.0 * ri));
     }
-    annulus = AERO_PI * (ro * ro - ri * ri);
+    annulus = OG_PI * (ro * ro - ri * ri);
     p->stag_area = (og_real)(N * (0.7 * annulus + inter) / aref);
     p->base_area = p->stag_area;
     return OG_OK;
@@ -441,7 +441,7 @@ static og_num lug_drag_area(og_num r_ext, og_num r_int, og_num len)
 {
     og_num ld = r_ext > 0.0 ? len / (2.0 * r_ext) : 0.0;
     og_num mul = 1.3 - 0.3 * ld;
-    og_num area = AERO_PI * r_ext * r_ext - AERO_PI * r_int * r_int * (1.0 - ld > 0.0 ? 1.0 - ld : 0.0);
+    og_num area = OG_PI * r_ext * r_ext - OG_PI * r_int * r_int * (1.0 - ld > 0.0 ? 1.0 - ld : 0.0);
     return (mul > 1.0 ? mul : 1.0) * area;
 }
 
@@ -615,7 +615,7 @@ static og_status stack_bodies(const og_rocket *r, const og_layout *lay, int firs
     g->x1 = x1;
     g->rmax = rmax;
     g->dref = dref;
-    g->aref = 0.25 * AERO_PI * dref * dref;
+    g->aref = 0.25 * OG_PI * dref * dref;
     return OG_OK;
 }
 
@@ -679,12 +679,12 @@ static og_status compile_parts(og_aero_parts *P, const og_rocket *r, const og_la
         if (i > 0 && b->x > prev_end + GAP_EPS && prev_r > STEP_EPS)
             p->warnings |= OG_AERO_WARN_DISCONTINUITY;
         if (b->r0 > prev_r + STEP_EPS) { /* forward-facing step: stagnation pressure on the annulus */
-            p->stag_area = (og_real)((og_num)p->stag_area + AERO_PI * (b->r0 * b->r0 - prev_r * prev_r) / aref);
+            p->stag_area = (og_real)((og_num)p->stag_area + OG_PI * (b->r0 * b->r0 - prev_r * prev_r) / aref);
             if (i > 0)
                 p->warnings |= OG_AERO_WARN_DISCONTINUITY;
         } else if (b->r0 < prev_r - STEP_EPS) { /* aft-facing step: base drag (3.4.5) */
             og_aero_body *pp = &P->bodies[i - 1];
-            pp->step_area = (og_real)(AERO_PI * (prev_r * prev_r - b->r0 * b->r0) / aref);
+            pp->step_area = (og_real)(OG_PI * (prev_r * prev_r - b->r0 * b->r0) / aref);
             p->warnings |= OG_AERO_WARN_DISCONTINUITY;
         }
         if (i > 0 && og_fabs(og_atan(b->slope0) - og_atan(prev_slope)) > KINK)
@@ -811,7 +811,7 @@ static og_status compile_stack(og_aero_stack *S, const og_aero_parts *P, const o
         stag += (og_num)p->stag_area * sa;
         base += (og_num)p->base_area * sa;
         if (i == nb - 1)
-            aft += (og_num)p->base_drag_area * sa + AERO_PI * prev_r * prev_r / aref;
+            aft += (og_num)p->base_drag_area * sa + OG_PI * prev_r * prev_r / aref;
         else
             based += ((og_num)p->base_drag_area + (og_num)p->step_area) * sa;
         if (p->table >= 0) {
@@ -820,7 +820,7 @@ static og_status compile_stack(og_aero_stack *S, const og_aero_parts *P, const o
                                    (og_num)t->parameter, t->fineness, t->sin_phi);
         }
     }
-    S->aft_area = (og_real)(AERO_PI * prev_r * prev_r / aref);
+    S->aft_area = (og_real)(OG_PI * prev_r * prev_r / aref);
     S->base_radius = (og_real)prev_r;
     S->body_radius = (og_real)(plan_total / (2.0 * (x1 - x0)));
 

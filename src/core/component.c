@@ -6,8 +6,6 @@
 #include "ogive/geometry.h"
 #include "pool-priv.h"
 
-#define PI 3.14159265358979323846
-
 /* ==== names, finishes, clusters ==================================================================== */
 
 static const char *const kind_names[OG_KIND_COUNT] = {
@@ -72,14 +70,14 @@ og_status og_cluster_position(og_cluster cluster, int i, og_real *y, og_real *z)
         break;
     case OG_CLUSTER_7_RING:
         if (i > 0) {
-            og_num a = 2.0 * PI * (og_num)(i - 1) / 6.0;
+            og_num a = 2.0 * OG_PI * (og_num)(i - 1) / 6.0;
             py = og_cos(a);
             pz = og_sin(a);
         }
         break;
     default: {
-        og_num r = 0.5 / og_sin(PI / (og_num)n);
-        og_num a = 2.0 * PI * (og_num)i / (og_num)n;
+        og_num r = 0.5 / og_sin(OG_PI / (og_num)n);
+        og_num a = 2.0 * OG_PI * (og_num)i / (og_num)n;
         py = r * og_cos(a);
         pz = r * og_sin(a);
         break;
@@ -938,7 +936,7 @@ og_status og_component_validate(const og_rocket *design, const og_component *c, 
         const og_fins *f = &c->u.fins;
         CHECK(f->count >= 1 && f->count <= 8, "fincount", "must be 1 to 8", f->count);
         CHECK(finite_nonneg(f->thickness), "thickness", "must be 0 or more", f->thickness);
-        CHECK(isfinite(f->cant) && og_fabs(f->cant) <= PI / 12.0 + 1e-9, "cant", "must be within +-15 deg (rad)",
+        CHECK(isfinite(f->cant) && og_fabs(f->cant) <= OG_PI / 12.0 + 1e-9, "cant", "must be within +-15 deg (rad)",
               f->cant);
         CHECK(isfinite(f->rotation), "rotation", "must be finite", f->rotation);
         CHECK(finite_nonneg(f->fillet_radius), "filletradius", "must be 0 or more", f->fillet_radius);

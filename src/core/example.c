@@ -84,7 +84,7 @@ og_status og_example_simple(og_rocket *r)
     c.u.launch_lug.outer_radius = (og_real)0.0035;
     c.u.launch_lug.length = (og_real)0.035;
     c.u.launch_lug.thickness = (og_real)0.001;
-    c.u.launch_lug.angle = (og_real)(19.0 * 3.14159265358979323846 / 180.0);
+    c.u.launch_lug.angle = (og_real)(19.0 * OG_PI / 180.0);
     if ((st = add(r, tube, &c, NULL, NULL)) != OG_OK)
         return st;
 

@@ -5,7 +5,6 @@
 #include <string.h>
 #include "ogive/geometry.h"
 
-#define PI 3.14159265358979323846
 #define SLOPE_MAX 1e6 /* what an infinite slope comes back as */
 
 /* ==== normalised nose shapes ========================================================================
@@ -28,7 +27,7 @@ static og_num shape_f(og_shape shape, og_num k, og_num u)
     case OG_SHAPE_HAACK: { /* eqs. A.9, A.10 */
         og_num th = og_acos(1.0 - 2.0 * u);
         og_num g = th - 0.5 * og_sin(2.0 * th) + k * og_pow(og_sin(th), 3.0);
-        return og_sqrt(g > 0.0 ? g / PI : 0.0);
+        return og_sqrt(g > 0.0 ? g / OG_PI : 0.0);
     }
     case OG_SHAPE_CONICAL:
     case OG_SHAPE_OGIVE:
@@ -58,7 +57,7 @@ static og_num shape_df(og_shape shape, og_num k, og_num u)
         og_num g = th - 0.5 * og_sin(2.0 * th) + k * og_pow(og_sin(th), 3.0);
         /* dg/du = 2 og_sin(th) (2 + 3 k og_cos(th)) */
         og_num dg = 2.0 * og_sin(th) * (2.0 + 3.0 * k * og_cos(th));
-        return g > 0.0 ? dg / (2.0 * og_sqrt(PI * g)) : SLOPE_MAX;
+        return g > 0.0 ? dg / (2.0 * og_sqrt(OG_PI * g)) : SLOPE_MAX;
     }
     case OG_SHAPE_CONICAL:
     case OG_SHAPE_OGIVE:
@@ -222,24 +221,24 @@ void og_profile_integrate(const og_profile *p, og_real thickness, int filled, og
                 ri = 0.0;
             r2 = r * r;
             ri2 = ri * ri;
-            dv = PI * (r2 - ri2) * dxi * w;
+            dv = OG_PI * (r2 - ri2) * dxi * w;
             vol += dv;
             vol_x += dv * x;
-            irot += 0.5 * PI * (r2 * r2 - ri2 * ri2) * dxi * w;
-            ilong += (0.25 * PI * (r2 * r2 - ri2 * ri2) + PI * (r2 - ri2) * x * x) * dxi * w;
+            irot += 0.5 * OG_PI * (r2 * r2 - ri2 * ri2) * dxi * w;
+            ilong += (0.25 * OG_PI * (r2 * r2 - ri2 * ri2) + OG_PI * (r2 - ri2) * x * x) * dxi * w;
             /* ds along the surface: og_sqrt(dxi^2 + dr^2) = dxi og_sqrt(1 + slope^2) */
-            wet += 2.0 * PI * r * og_sqrt(1.0 + sl * sl) * dxi * w;
+            wet += 2.0 * OG_PI * r * og_sqrt(1.0 + sl * sl) * dxi * w;
             plan += 2.0 * r * dxi * w;
             plan_x += 2.0 * r * x * dxi * w;
-            full += PI * r2 * dxi * w;
-            full_x += PI * r2 * x * dxi * w;
+            full += OG_PI * r2 * dxi * w;
+            full_x += OG_PI * r2 * x * dxi * w;
         }
     }
     if (p->shape == OG_SHAPE_POWER && p->k == 0) {
         /* the blunt cylinder's flat face */
         og_num small = (og_num)(p->reversed ? p->aft_radius : p->fore_radius);
         og_num big = (og_num)(p->reversed ? p->fore_radius : p->aft_radius);
-        wet += PI * (big * big - small * small);
+        wet += OG_PI * (big * big - small * small);
     }
     out->volume = (og_real)vol;
     out->volume_cg = (og_real)(vol > 0.0 ? vol_x / vol : 0.5 * L);
@@ -393,14 +392,14 @@ og_status og_fin_geometry_compute(og_kind kind, const og_fins *f, const og_fin_p
     memset(g, 0, sizeof *g);
     if (kind == OG_KIND_ELLIPTICAL_FINS) {
         og_num cr = (og_num)f->root_chord, s = (og_num)f->height;
-        og_num a = PI * cr * s / 4.0;
+        og_num a = OG_PI * cr * s / 4.0;
         if (!(cr > 0.0) || !(s > 0.0))
             return OG_ERR_RANGE;
         g->area = g->jagged_area = (og_real)a;
         g->span = (og_real)s;
         g->root_chord = g->length = (og_real)cr;
-        g->mac_length = (og_real)(8.0 * cr / (3.0 * PI));             /* (1/A) int c^2 = (2/3) cr^2 s / A */
-        g->mac_span = (og_real)(4.0 * s / (3.0 * PI));                /* (1/A) int y c = cr s^2 / 3A */
+        g->mac_length = (og_real)(8.0 * cr / (3.0 * OG_PI));             /* (1/A) int c^2 = (2/3) cr^2 s / A */
+        g->mac_span = (og_real)(4.0 * s / (3.0 * OG_PI));                /* (1/A) int y c = cr s^2 / 3A */
         g->mac_le = (og_real)(0.5 * cr - 0.5 * (og_num)g->mac_length); /* x_LE = (cr - c)/2 */
         g->midchord_sweep = 0;
         {
@@ -414,15 +413,15 @@ og_status og_fin_geometry_compute(og_kind kind, const og_fins *f, const og_fin_p
                 F = og_atan(og_sqrt(1.0 - k * k) / k) / og_sqrt(1.0 - k * k);
             else
                 F = og_atanh(og_sqrt(k * k - 1.0) / k) / og_sqrt(k * k - 1.0);
-            g->le_sweep = (og_real)(0.5 * PI - F);
+            g->le_sweep = (og_real)(0.5 * OG_PI - F);
         }
         g->cx = (og_real)(0.5 * cr);
-        g->cy = (og_real)(4.0 * s / (3.0 * PI));
+        g->cy = (og_real)(4.0 * s / (3.0 * OG_PI));
         /* int x^2 dA = (cr/2)^2 A + (1/12) int c^3 dy, int c^3 dy = cr^3 s 3 pi / 16 */
-        g->ixx = (og_real)(0.25 * cr * cr * a + cr * cr * cr * s * 3.0 * PI / 16.0 / 12.0);
-        g->iyy = (og_real)(cr * s * s * s * PI / 16.0); /* int y^2 cr og_sqrt(1 - y^2/s^2) dy */
+        g->ixx = (og_real)(0.25 * cr * cr * a + cr * cr * cr * s * 3.0 * OG_PI / 16.0 / 12.0);
+        g->iyy = (og_real)(cr * s * s * s * OG_PI / 16.0); /* int y^2 cr og_sqrt(1 - y^2/s^2) dy */
         g->iy3 = (og_real)(cr * s * s * s * s * 2.0 / 15.0);
-        g->iy4 = (og_real)(cr * s * s * s * s * s * PI / 32.0);
+        g->iy4 = (og_real)(cr * s * s * s * s * s * OG_PI / 32.0);
         g->aspect_ratio = (og_real)(2.0 * s * s / a);
         return OG_OK;
     }
@@ -748,7 +747,7 @@ og_status og_layout_compute(const og_rocket *rocket, og_layout *layout, og_error
             if (c->u.tube_fins.radius_auto) {
                 /* neighbours touch: (R + r) og_sin(pi/N) = r */
                 if (c->u.tube_fins.count > 2) {
-                    og_num sn = og_sin(PI / (og_num)c->u.tube_fins.count);
+                    og_num sn = og_sin(OG_PI / (og_num)c->u.tube_fins.count);
                     pl->outer_radius = (og_real)((og_num)rb * sn / (1.0 - sn));
                 } else {
                     pl->outer_radius = rb;

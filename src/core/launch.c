@@ -4,7 +4,7 @@
 #include <string.h>
 #include "ogive/launch.h"
 
-#define DEG (3.14159265358979323846 / 180.0)
+#define DEG (OG_PI / 180.0)
 
 void og_launch_defaults(og_launch *l)
 {

@@ -4,8 +4,6 @@
 #include <string.h>
 #include "ogive/mass.h"
 
-#define PI 3.14159265358979323846
-
 /* ==== accumulating parts ============================================================================
  * Parts are summed in og_num as mass, first moment and second moments about the nose tip; the
  * transverse second moment j is the integral of (x^2 + rho^2 / 2) dm, rho the distance from the axis,
@@ -41,7 +39,7 @@ static og_mass_props finish(const acc *a)
 /* Cylindrical shell (solid with inner = 0) of given radii and length, fore end at x, axis d off. */
 static void add_tube(acc *a, og_num density, og_num outer, og_num inner, og_num length, og_num x, og_num d)
 {
-    og_num m = density * PI * (outer * outer - inner * inner) * length;
+    og_num m = density * OG_PI * (outer * outer - inner * inner) * length;
     og_num rr = outer * outer + inner * inner;
     if (m <= 0.0)
         return;
@@ -241,9 +239,9 @@ static og_mass_props component_props(const og_rocket *r, const og_layout *lay, u
         if (f->fillet_radius > 0) {
             /* two fillets along each root, cross-section r^2 (1 - pi/4) each */
             og_num fr = (og_num)f->fillet_radius, cr = (og_num)g.root_chord;
-            og_num m = (og_num)f->fillet_density * 2.0 * fr * fr * (1.0 - PI / 4.0) * cr * nf;
+            og_num m = (og_num)f->fillet_density * 2.0 * fr * fr * (1.0 - OG_PI / 4.0) * cr * nf;
             if (unit > 0.0)
-                m = unit * 2.0 * fr * fr * (1.0 - PI / 4.0) * cr * nf;
+                m = unit * 2.0 * fr * fr * (1.0 - OG_PI / 4.0) * cr * nf;
             add_part(&a, m, x + 0.5 * cr, m * cr * cr / 12.0, 0.0, rb);
         }
         break;
@@ -273,7 +271,7 @@ static og_mass_props component_props(const og_rocket *r, const og_layout *lay, u
         og_num rb = (og_num)pl->body_radius;
         for (i = 0; i < b->instances; i++) {
             og_num xc = x + (og_num)i * (og_num)b->separation + ro;
-            og_num mb = rho * PI * ro * ro * hb, mn = rho * PI * rn * rn * hn, mf = rho * PI * ro * ro * hf;
+            og_num mb = rho * OG_PI * ro * ro * hb, mn = rho * OG_PI * rn * rn * hn, mf = rho * OG_PI * ro * ro * hf;
             add_part(&a, mb, xc, mb * (ro * ro / 4.0 + hb * hb / 12.0), mb * ro * ro / 4.0, rb + 0.5 * hb);
             add_part(&a, mn, xc, mn * (rn * rn / 4.0 + hn * hn / 12.0), mn * rn * rn / 4.0, rb + hb + 0.5 * hn);
             add_part(&a, mf, xc, mf * (ro * ro / 4.0 + hf * hf / 12.0), mf * ro * ro / 4.0,
@@ -302,7 +300,7 @@ static og_mass_props component_props(const og_rocket *r, const og_layout *lay, u
     case OG_KIND_PARACHUTE: {
         const og_parachute *p = &c->u.parachute;
         og_num d = (og_num)p->diameter, h = (og_num)p->spill_hole_diameter;
-        og_num m = rho * PI * 0.25 * (d * d - h * h);
+        og_num m = rho * OG_PI * 0.25 * (d * d - h * h);
         m += (unit > 0.0 ? unit : (og_num)p->line_material.density) * (og_num)p->line_count *
              (og_num)p->line_length;
         add_packed(&a, m, &p->packed, x, dist, n);

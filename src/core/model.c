@@ -5,8 +5,6 @@
 #include <string.h>
 #include "ogive/sim.h"
 
-#define PI 3.14159265358979323846
-
 /* The index of a component's stage among the stages from the top, -1 if none. */
 static int stage_index(const og_model *m, uint16_t k)
 {
@@ -175,7 +173,7 @@ og_status og_model_compile(og_model *m, const og_rocket *rocket, int config, con
                 /* the lowest stage at launch; upper stages at the ejection charge of the stage below */
                 mo->ignition = mo->stage == m->stage_count - 1 ? OG_EVENT_LAUNCH : OG_EVENT_EJECTION;
             mo->ejection_delay = sl->delay;
-            mo->nozzle_area = (og_real)((og_num)mo->copies * PI * 0.25 * (og_num)motor->diameter * (og_num)motor->diameter);
+            mo->nozzle_area = (og_real)((og_num)mo->copies * OG_PI * 0.25 * (og_num)motor->diameter * (og_num)motor->diameter);
             if (m->motor_count >= OG_MAX_MOUNTS)
                 break;
         }
@@ -197,7 +195,7 @@ og_status og_model_compile(og_model *m, const og_rocket *rocket, int config, con
         if (c->kind == OG_KIND_PARACHUTE) {
             og_num d = (og_num)c->u.parachute.diameter, h = (og_num)c->u.parachute.spill_hole_diameter;
             og_num cd = c->u.parachute.cd_auto ? 0.8 : (og_num)c->u.parachute.cd;
-            rv->drag_area = (og_real)(cd * PI * 0.25 * (d * d - h * h));
+            rv->drag_area = (og_real)(cd * OG_PI * 0.25 * (d * d - h * h));
             rv->deploy = c->u.parachute.deploy;
         } else {
             rv->drag_area = (og_real)streamer_drag_area(c);
@@ -205,7 +203,7 @@ og_status og_model_compile(og_model *m, const og_rocket *rocket, int config, con
         }
         if (c->override.cd_enabled && c->kind == OG_KIND_PARACHUTE) {
             og_num d = (og_num)c->u.parachute.diameter;
-            rv->drag_area = (og_real)((og_num)c->override.cd * PI * 0.25 * d * d);
+            rv->drag_area = (og_real)((og_num)c->override.cd * OG_PI * 0.25 * d * d);
         }
         ev = config_event(rocket, config, k);
         if (ev) {

@@ -5,8 +5,7 @@
 #include <string.h>
 #include "ogive/sim.h"
 
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
+#define DEG (OG_PI / 180.0)
 
 /* ==== small vector algebra (og_num inside) ========================================================== */
 
@@ -240,7 +239,7 @@ static og_num atan2_upper(og_num y, og_num x)
     og_num ax = og_fabs(x), t, t2, p, r, scale = 1.0;
     int swap = y > ax, i;
     if (!(y > 0.0))
-        return x < 0.0 ? 3.14159265358979323846 : 0.0;
+        return x < 0.0 ? OG_PI : 0.0;
     t = swap ? ax / y : y / ax;
     while (t > 0.2) {
         t = t / (1.0 + og_sqrt(1.0 + t * t));
@@ -252,8 +251,8 @@ static og_num atan2_upper(og_num y, og_num x)
         p = c[i] + t2 * p;
     r = scale * (t + t * t2 * p);
     if (swap)
-        r = 1.57079632679489661923 - r;
-    return x < 0.0 ? 3.14159265358979323846 - r : r;
+        r = (OG_PI / 2.0) - r;
+    return x < 0.0 ? OG_PI - r : r;
 }
 
 /* limits: also the step limits of choose_step (pitch_omega2, roll_lambda, pitch_lambda), which it reads
@@ -1090,7 +1089,7 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
     }
     /* a rocket flying backwards under thrust, off the rod: say so once (the flight goes on) */
     if (!s->unstable && s->branch[0].active && s->branch[0].six_dof && !s->branch[0].on_rod &&
-        s->data.thrust > 0 && s->data.aoa > (og_real)(PI / 2)) {
+        s->data.thrust > 0 && s->data.aoa > (og_real)(OG_PI / 2)) {
         s->unstable = 1;
         raise(s, OG_SIM_UNSTABLE, 0, -1, out, max, &n);
     }

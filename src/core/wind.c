@@ -3,8 +3,6 @@
 #include <math.h>
 #include "ogive/wind.h"
 
-#define PI 3.14159265358979323846
-
 /* ==== random numbers ================================================================================ */
 
 static uint32_t rotl(uint32_t x, int k)
@@ -133,11 +131,11 @@ void og_wind_profile(const og_launch *l, og_real altitude, og_real *speed, og_re
         {
             /* direction along the shorter way round; fmod, not a loop of 2 pi steps, which would never
              * end for a direction so large that subtracting 2 pi leaves it as it was */
-            og_num d = og_fmod((og_num)b->direction - (og_num)a->direction, 2 * PI);
-            if (d > PI)
-                d -= 2 * PI;
-            else if (d < -PI)
-                d += 2 * PI;
+            og_num d = og_fmod((og_num)b->direction - (og_num)a->direction, 2 * OG_PI);
+            if (d > OG_PI)
+                d -= 2 * OG_PI;
+            else if (d < -OG_PI)
+                d += 2 * OG_PI;
             *direction = (og_real)((og_num)a->direction + f * d);
         }
         *std_dev = (og_real)((og_num)a->standard_deviation +

@@ -14,7 +14,7 @@
 #include "ogive/io.h"
 #include "ork-priv.h"
 
-#define DEG (3.14159265358979323846 / 180.0)
+#define DEG (OG_PI / 180.0)
 
 /* ==== warnings and errors =========================================================================== */
 
