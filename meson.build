@@ -33,6 +33,21 @@ if get_option('real') == 'double' or core_warnings.length() == 0
     '-Wstrict-prototypes', '-Wno-sign-conversion'])
 endif
 
+# Reproducible builds (tools/check-reproducible.sh): no path of the source or the build tree reaches an
+# object file, neither through __FILE__ (assert messages) nor through the debug information, so two
+# builds of the same sources in different directories install the same bytes. The build tree is named
+# "." and the source tree "ogive"; the build tree's map comes last because it may lie inside the source
+# tree and GCC and clang use the last map that matches.
+# Meson names the sources relative to the build directory ("../src/core/sim.c" from a build directory
+# inside the checkout), so that relative path is mapped too.
+source_from_build = run_command(import('python').find_installation(), '-c',
+  'import os, sys; print(os.path.relpath(sys.argv[1], sys.argv[2]))',
+  meson.project_source_root(), meson.project_build_root(), check: true).stdout().strip()
+add_project_arguments(cc.get_supported_arguments([
+  '-ffile-prefix-map=' + source_from_build + '=ogive',
+  '-ffile-prefix-map=' + meson.project_source_root() + '=ogive',
+  '-ffile-prefix-map=' + meson.project_build_root() + '=.']), language: 'c')
+
 inc = include_directories('include')
 libm = cc.find_library('m', required: false)
 
@@ -46,17 +61,18 @@ if not is_cross
   install_subdir('motors', install_dir: get_option('datadir') / 'ogive')
   # the design ogive-tui opens when it is given none (the README's quick start)
   install_data('designs/simple.ork', install_dir: get_option('datadir') / 'ogive' / 'designs')
+  install_data('LICENSE', install_dir: get_option('datadir') / 'doc' / 'ogive')
 endif
 
-# Where the shipped motors/ and designs/ are (installed under <datadir>/ogive), and the source tree's
-# copies that the programs read when they run from this build directory: tools/datadir.c, shared by
-# tools/ and tui/.
+# Where the shipped motors/ and designs/ are: tools/datadir.c, shared by tools/ and tui/ (lookup order in
+# tools/datadir.h). Only the install location is compiled in. A program run from this build directory
+# finds the source tree's copies through the file ogive-datadir that tools/ and tui/ write beside it
+# (never installed), `meson devenv` and `meson test` through OGIVE_DATADIR.
 datadir_src = files('tools/datadir.c')
-datadir_args = [
-  '-DOG_DATA_DIR="' + (get_option('prefix') / get_option('datadir') / 'ogive') + '"',
-  '-DOG_SOURCE_ROOT="' + meson.project_source_root() + '"',
-  '-DOG_BUILD_ROOT="' + meson.project_build_root() + '"',
-]
+datadir_args = ['-DOG_DATA_DIR="' + (get_option('prefix') / get_option('datadir') / 'ogive') + '"']
+datadir_uninstalled = configuration_data({'OG_SOURCE_ROOT': meson.project_source_root()})
+devenv = environment({'OGIVE_DATADIR': meson.project_source_root()})
+meson.add_devenv(devenv)
 
 tools_enabled = false
 if not is_cross and get_option('tools').allowed()

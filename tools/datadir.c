@@ -1,10 +1,19 @@
-/* The shipped data directories (see datadir.h). OG_DATA_DIR, OG_SOURCE_ROOT and OG_BUILD_ROOT come from
- * Meson (the root meson.build's datadir_args). */
+/* The shipped data directories (see datadir.h for the lookup order). OG_DATA_DIR, the install prefix's
+ * <datadir>/ogive, comes from Meson (the root meson.build's datadir_args); no path of the source or the
+ * build tree is compiled in, so an installed program holds none and two builds give the same bytes. */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
 #include "datadir.h"
+
+/* the file beside a program in a build directory that names the source tree's data (see datadir.h) */
+#define UNINSTALLED_FILE "ogive-datadir"
+
+#ifndef OG_DATA_DIR
+#define OG_DATA_DIR "/usr/local/share/ogive"
+#endif
 
 static int is_directory(const char *path)
 {
@@ -18,29 +27,46 @@ static int found(const char *base, const char *what, char *buf, size_t size)
     return n > 0 && (size_t)n < size && is_directory(buf);
 }
 
+/* Reads the directory named by the first line of UNINSTALLED_FILE beside the running program into dir
+ * (size bytes). Returns 1, or 0 when there is no such file (an installed program) or it cannot be read. */
+static int uninstalled_dir(char *dir, size_t size)
+{
+    char exe[4096], *slash;
+    FILE *f;
+    size_t len;
+    ssize_t n = readlink("/proc/self/exe", exe, sizeof exe);
+    if (n <= 0 || (size_t)n >= sizeof exe - sizeof UNINSTALLED_FILE)
+        return 0;
+    exe[n] = '\0';
+    slash = strrchr(exe, '/');
+    if (!slash)
+        return 0;
+    memcpy(slash + 1, UNINSTALLED_FILE, sizeof UNINSTALLED_FILE);
+    f = fopen(exe, "r");
+    if (!f)
+        return 0;
+    if (!fgets(dir, (int)size, f)) {
+        fclose(f);
+        return 0;
+    }
+    fclose(f);
+    len = strcspn(dir, "\r\n");
+    dir[len] = '\0';
+    return len > 0;
+}
+
 int og_shipped_dir(const char *what, char *buf, size_t size)
 {
-#if defined(OG_BUILD_ROOT) && defined(OG_SOURCE_ROOT)
-    {
-        char exe[4096];
-        ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
-        size_t root = strlen(OG_BUILD_ROOT);
-        if (n > 0) {
-            exe[n] = '\0';
-            if (strncmp(exe, OG_BUILD_ROOT, root) == 0 && exe[root] == '/' && found(OG_SOURCE_ROOT, what, buf, size))
-                return 1;
-        }
-    }
-#endif
-#ifdef OG_DATA_DIR
-    if (found(OG_DATA_DIR, what, buf, size))
-        return 1;
-#endif
-#ifdef OG_SOURCE_ROOT
-    if (found(OG_SOURCE_ROOT, what, buf, size))
-        return 1;
-#endif
-    if (size)
+    char dir[4096];
+    const char *env = getenv("OGIVE_DATADIR");
+    int ok;
+    if (env && env[0])
+        ok = found(env, what, buf, size);
+    else if (uninstalled_dir(dir, sizeof dir))
+        ok = found(dir, what, buf, size);
+    else
+        ok = found(OG_DATA_DIR, what, buf, size);
+    if (!ok && size)
         buf[0] = '\0';
-    return 0;
+    return ok;
 }

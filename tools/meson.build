@@ -8,6 +8,11 @@ ogive_cli_sources = files(
   'common.c',
   'cmd_aero.c',
 ) + datadir_src
+# ogive-datadir: the source tree, for the programs run from this build directory (tools/datadir.h);
+# not installed.
+configure_file(output: 'ogive-datadir', configuration: datadir_uninstalled,
+  input: meson.project_source_root() / 'tools' / 'ogive-datadir.in')
+
 if io_enabled
   ogive_cli = executable('ogive', ogive_cli_sources,
     dependencies: [ogive_dep],
@@ -18,6 +23,14 @@ endif
 if io_enabled
   test('ogive-info', ogive_cli, args: ['info', '--example'], suite: 'tools')
   test('ogive-motors', ogive_cli, args: ['motors', '--json'], suite: 'tools')
+  # the shipped motors as tools/datadir.h finds them: beside the program in the build tree, through
+  # OGIVE_DATADIR (which, set, is the only place looked at)
+  datadir_env = {'HOME': '/nonexistent', 'XDG_DATA_HOME': '', 'XDG_CACHE_HOME': '', 'OGIVE_MOTORS': ''}
+  test('ogive-datadir-build-tree', ogive_cli, args: ['motor', 'C6'], env: datadir_env, suite: 'tools')
+  test('ogive-datadir-env', ogive_cli, args: ['motor', 'C6'], suite: 'tools',
+       env: datadir_env + {'OGIVE_DATADIR': meson.project_source_root()})
+  test('ogive-datadir-env-missing', ogive_cli, args: ['motor', 'C6'], suite: 'tools', should_fail: true,
+       env: datadir_env + {'OGIVE_DATADIR': meson.current_build_dir() / 'no-such-dir'})
   test('ogive-motor', ogive_cli, args: ['motor', meson.project_source_root() / 'motors' / 'Estes_C6.eng'],
        suite: 'tools')
   mini = meson.project_source_root() / 'tests' / 'data' / 'mini.ork'

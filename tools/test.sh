@@ -2,7 +2,8 @@
 # The whole test suite: install what is missing, then build and test three ways (default, real=float,
 # AddressSanitizer + UndefinedBehaviorSanitizer under clang), run the libFuzzer targets for a bounded
 # time (a clang -Dfuzz=enabled build, `meson test --suite fuzz`: about two minutes), and cross-build
-# the core for a Cortex-M4F checking that it links no heap or stdio symbol. Build directories:
+# the core for a Cortex-M4F checking that it links no heap or stdio symbol, and build twice to check
+# that the installed bytes do not depend on where the build ran. Build directories:
 # build-test-*. OG_FUZZ_SECONDS=N runs each fuzz target N seconds instead.
 set -eu
 cd "$(dirname "$0")/.."
@@ -98,6 +99,14 @@ else
     status=1
 fi
 rm -f "$fcobj"
+
+echo "== reproducible build (tools/check-reproducible.sh)"
+if tools/check-reproducible.sh; then
+    passed=$((passed + 1))
+else
+    failed=$((failed + 1))
+    status=1
+fi
 
 echo "== bare-metal Cortex-M4F image (tools/mcu)"
 if tools/build-mcu.sh build-test-mcu; then

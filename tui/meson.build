@@ -30,6 +30,9 @@ if io_enabled and ncursesw.found() and threads.found()
     'files.c',
     'help.c',
   ) + datadir_src
+  # ogive-datadir: the source tree, for ogive-tui run from this build directory (tools/datadir.h)
+  configure_file(output: 'ogive-datadir', configuration: datadir_uninstalled,
+    input: meson.project_source_root() / 'tools' / 'ogive-datadir.in')
   ogive_tui = executable('ogive-tui', tui_sources,
     dependencies: [ogive_dep, ncursesw, threads, libm],
     c_args: ['-D_POSIX_C_SOURCE=200809L'] + datadir_args,
