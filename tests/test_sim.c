@@ -121,21 +121,34 @@ static void test_vacuum_rocket_equation(void **state)
     }
 }
 
-/* GIVEN the same flight at fixed steps of 0.1, 0.05 and 0.025 s THEN the altitude's change between
- * successive halvings falls about 16-fold (fourth order): the ratio lies in 12..20 */
-static void test_rk4_convergence(void **state)
+/* GIVEN the same flight at fixed steps of 2, 1 and 0.5 s (1, 2 and 4 steps to burnout), and in the
+ * double build also of 0.4, 0.2 and 0.1 s THEN the altitude's change between successive halvings falls
+ * about 16-fold (fourth order): the ratio lies in 12..20 (third order gives 8, fifth 32). The coarse
+ * steps are for the float build: there the altitude (11.5 m) rounds to 1e-6 m, which swamps the fine
+ * steps' changes (3e-6 and 2e-7 m) but moves the coarse ones' ratio (changes 1.9e-3 and 1.2e-4 m) by
+ * less than 0.1 (observed: 15.97 float, 15.72 double). */
+static double rk4_ratio(double dt)
 {
     double h1, h2, h3, v;
+    vacuum_at_burnout(dt, &h1, &v);
+    vacuum_at_burnout(dt / 2, &h2, &v);
+    vacuum_at_burnout(dt / 4, &h3, &v);
+    print_message("RK4 at %g, %g, %g s: differences %.3g, %.3g m, ratio %.2f\n", dt, dt / 2, dt / 4, fabs(h1 - h2),
+                  fabs(h2 - h3), fabs(h1 - h2) / fabs(h2 - h3));
+    return fabs(h1 - h2) / fabs(h2 - h3);
+}
+
+static void test_rk4_convergence(void **state)
+{
     double ratio;
     (void)state;
     make_motor(1.0, 2.0, 0.01, 0.02);
     compile(-1);
-    vacuum_at_burnout(0.4, &h1, &v);
-    vacuum_at_burnout(0.2, &h2, &v);
-    vacuum_at_burnout(0.1, &h3, &v);
-    ratio = fabs(h1 - h2) / fabs(h2 - h3);
-    print_message("RK4 differences %.3g, %.3g: ratio %.2f\n", fabs(h1 - h2), fabs(h2 - h3), ratio);
+    ratio = rk4_ratio(2.0);
+    assert_true(ratio > 12.0);
+    assert_true(ratio < 20.0);
     if (!OG_REAL_IS_FLOAT) {
+        ratio = rk4_ratio(0.4);
         assert_true(ratio > 12.0);
         assert_true(ratio < 20.0);
     }
