@@ -22,6 +22,9 @@ static og_sim sim;
 static og_flight_data samples[MAX_SAMPLES];
 static double golden_t[MAX_SAMPLES], golden_h[MAX_SAMPLES];
 static int golden_n;
+/* set when OGIVE_REGENERATE_GOLDEN rewrote the trace: the run compared nothing, so it reports a skip
+ * (exit status 77, which meson shows as SKIP), never a pass */
+static int regenerated;
 
 /* The golden altitude at time t, linearly between its samples. */
 static double golden_altitude(double t)
@@ -98,7 +101,10 @@ static void test_golden_trace(void **state)
     assert_true(t.count > 100);
     if (getenv("OGIVE_REGENERATE_GOLDEN")) {
         write_golden(&t);
-        return;
+        regenerated = 1;
+        print_message("regenerated %s: nothing was compared; review the change, commit it and run the test again "
+                      "without OGIVE_REGENERATE_GOLDEN\n", GOLDEN);
+        skip();
     }
     f = fopen(GOLDEN, "r");
     if (!f)
@@ -147,5 +153,6 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_golden_trace),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    int failed = cmocka_run_group_tests(tests, NULL, NULL);
+    return failed ? failed : regenerated ? 77 : 0;
 }

@@ -20,7 +20,8 @@ static og_sim sim;
 #define APOGEES OG_SOURCE_DIR "/tests/golden/reference-apogees.csv"
 #define SEEDS 8        /* flights per reference simulation, seeds 1..SEEDS */
 #define SD_WIDTH 2.0   /* tolerance widening for the turbulence of OpenRocket's single flight, in SD */
-static FILE *apogee_out;
+static FILE *apogee_out;  /* set when OGIVE_REGENERATE_GOLDEN rewrites APOGEES: the run then reports a
+                            * skip (exit status 77), never a pass */
 static struct {
     char key[96];
     double apogee;
@@ -220,7 +221,7 @@ static void test_reference_flights(void **state)
     og_motordb_free(db2010);
     og_motordb_free(db2015);
     if (apogee_out)
-        fclose(apogee_out);
+        fclose(apogee_out); /* the pointer stays set: main reports the skip */
     if (OG_REAL_IS_FLOAT)
         print_message("float build: worst apogee difference from the double build %.3f %%\n", 100 * worst_float);
     print_message("%d flights, %d held to the tolerances, %d outside them\n", flown, held, failures);
@@ -233,5 +234,11 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_reference_flights),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    int failed = cmocka_run_group_tests(tests, NULL, NULL);
+    if (!failed && apogee_out) {
+        fprintf(stderr, "regenerated %s: review the change, commit it and run the test again without "
+                        "OGIVE_REGENERATE_GOLDEN\n", APOGEES);
+        return 77;
+    }
+    return failed;
 }
