@@ -8,15 +8,22 @@
 #include "ogive/aero.h"
 #include "ogive/ork.h"
 
-/* Tolerances of issue 5: v1-* (OpenRocket 0.9.7, the documented methods) CP within 2 % of the rocket
- * length, CD within 5 %, friction, pressure and base parts within 10 %; or24-* (OpenRocket 24.12,
- * later methods) CP within 3 % and CD within 10 %. */
+/* Tolerances, per design, in percent: the CP's distance from OpenRocket's in percent of the rocket's
+ * length, the CD and its friction, pressure and base parts relative to OpenRocket's. Each is the worst
+ * this test prints (the same in the double and the float build to 0.01 %) plus a margin: 0.1 % of
+ * the length for the CP, 0.5 % for the CD and the parts, room for another compiler's or libm's
+ * rounding and no more, so that the CP moved by 1.5 % (about 1 % of the length) or the drag by 1 %
+ * fails. v1-* (OpenRocket 0.9.7, the documented methods) hold the parts too; or24-* (OpenRocket 24.12,
+ * later methods, whose pressure part differs by up to 133 % where it is small) only CP and CD: their
+ * parts are printed (part < 0). */
 typedef struct tolerance {
-    double cp, cd, part;   /* part < 0: the parts are reported, not checked */
+    double cp, cd, friction, pressure, base; /* percent; friction < 0: the parts are not checked */
 } tolerance;
 
-static const tolerance V1 = { 0.02, 0.05, 0.10 };
-static const tolerance OR24 = { 0.03, 0.10, -1.0 };
+#define OBSERVED_CP(x) ((x) + 0.1)
+#define OBSERVED(x) ((x) + 0.5)
+#define V1(cp, cd, fr, pr, ba) { OBSERVED_CP(cp), OBSERVED(cd), OBSERVED(fr), OBSERVED(pr), OBSERVED(ba) }
+#define OR24(cp, cd) { OBSERVED_CP(cp), OBSERVED(cd), -1, -1, -1 }
 
 /* Where OpenRocket departs from the documented method and ogive follows the document, the difference
  * is printed but checked only below `mach`. Each one is traced to its cause in the comment. */
@@ -193,35 +200,42 @@ static void check_design(const char *file, tolerance tol, exemption ex)
         print_worst(ex.what == Q_CD ? "CD there" : "pr. there", &wex);
     }
     assert_true(points > 0);
-    assert_true(wcp.value <= tol.cp);
-    assert_true(wcd.value <= tol.cd);
-    if (tol.part >= 0) {
-        assert_true(wfr.value <= tol.part);
-        assert_true(wpr.value <= tol.part);
-        assert_true(wba.value <= tol.part);
+    if (100 * wcp.value > tol.cp)
+        fail_msg("%s: CP %.2f %% of the length from OpenRocket's, tolerance %.2f %%", file, 100 * wcp.value, tol.cp);
+    if (100 * wcd.value > tol.cd)
+        fail_msg("%s: CD %.2f %% from OpenRocket's, tolerance %.2f %%", file, 100 * wcd.value, tol.cd);
+    if (tol.friction >= 0) {
+        if (100 * wfr.value > tol.friction)
+            fail_msg("%s: friction CD %.2f %% off, tolerance %.2f %%", file, 100 * wfr.value, tol.friction);
+        if (100 * wpr.value > tol.pressure)
+            fail_msg("%s: pressure CD %.2f %% off, tolerance %.2f %%", file, 100 * wpr.value, tol.pressure);
+        if (100 * wba.value > tol.base)
+            fail_msg("%s: base CD %.2f %% off, tolerance %.2f %%", file, 100 * wba.value, tol.base);
     }
 }
 
-#define DESIGN(fn, file, tol, ex)                                                                             \
+#define DESIGN(fn, file, ex, ...)                                                                             \
     static void fn(void **state)                                                                              \
     {                                                                                                         \
+        static const tolerance tol = __VA_ARGS__;                                                             \
         (void)state;                                                                                          \
         check_design(file, tol, ex);                                                                          \
     }
 
-DESIGN(test_v1_simple, "v1-simple-model-rocket.ork", V1, NONE)
-DESIGN(test_v1_clustered, "v1-clustered-rocket-design.ork", V1, NONE)
-DESIGN(test_v1_roll, "v1-roll-stabilized-rocket.ork", V1, ELLIPSOID_V1)
-DESIGN(test_v1_three_stage, "v1-three-stage-rocket.ork", V1, NONE)
-DESIGN(test_or24_simple, "or24-simple-model-rocket.ork", OR24, NONE)
-DESIGN(test_or24_printable, "or24-3d-printable-nose-cone-and-fins.ork", OR24, NONE)
-DESIGN(test_or24_airstart, "or24-airstart-timing.ork", OR24, NONE)
-DESIGN(test_or24_chute, "or24-chute-release.ork", OR24, NONE)
-DESIGN(test_or24_clustered, "or24-clustered-motors.ork", OR24, NONE)
-DESIGN(test_or24_payload, "or24-deployable-payload.ork", OR24, NONE)
-DESIGN(test_or24_dual, "or24-dual-parachute-deployment.ork", OR24, TANGENT_OGIVE_OR24)
-DESIGN(test_or24_tube_fin, "or24-tube-fin-rocket.ork", OR24, NONE)
-DESIGN(test_or24_two_stage, "or24-two-stage-high-power-rocket.ork", OR24, NONE)
+/* the observed worst: CP, CD, and for v1 friction, pressure, base (percent) */
+DESIGN(test_v1_simple, "v1-simple-model-rocket.ork", NONE, V1(0.04, 0.52, 1.30, 0.42, 0.00))
+DESIGN(test_v1_clustered, "v1-clustered-rocket-design.ork", NONE, V1(0.01, 1.81, 0.25, 5.00, 0.00))
+DESIGN(test_v1_roll, "v1-roll-stabilized-rocket.ork", ELLIPSOID_V1, V1(0.04, 3.60, 0.31, 0.79, 0.00))
+DESIGN(test_v1_three_stage, "v1-three-stage-rocket.ork", NONE, V1(0.08, 1.75, 1.30, 3.05, 0.00))
+DESIGN(test_or24_simple, "or24-simple-model-rocket.ork", NONE, OR24(0.14, 6.22))
+DESIGN(test_or24_printable, "or24-3d-printable-nose-cone-and-fins.ork", NONE, OR24(0.17, 3.57))
+DESIGN(test_or24_airstart, "or24-airstart-timing.ork", NONE, OR24(0.12, 0.89))
+DESIGN(test_or24_chute, "or24-chute-release.ork", NONE, OR24(0.07, 7.95))
+DESIGN(test_or24_clustered, "or24-clustered-motors.ork", NONE, OR24(0.22, 5.22))
+DESIGN(test_or24_payload, "or24-deployable-payload.ork", NONE, OR24(0.27, 5.06))
+DESIGN(test_or24_dual, "or24-dual-parachute-deployment.ork", TANGENT_OGIVE_OR24, OR24(0.14, 8.80))
+DESIGN(test_or24_tube_fin, "or24-tube-fin-rocket.ork", NONE, OR24(0.33, 0.55))
+DESIGN(test_or24_two_stage, "or24-two-stage-high-power-rocket.ork", NONE, OR24(0.05, 4.17))
 
 int main(void)
 {

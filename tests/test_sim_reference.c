@@ -1,8 +1,10 @@
 /* Every simulation of every reference design flown with its own conditions and motors, against
  * OpenRocket's stored results: v1 (the methods of the technical documentation, thrustcurve-2010
- * motors) within 2 % of apogee and maximum velocity, 3 % of time to apogee, 8 % of flight time and
- * ground-hit velocity; or24 (later methods, thrustcurve-2015 motors standing in) within 5 % of apogee
- * and maximum velocity. What cannot be compared is listed with the reason, never dropped silently. */
+ * motors) in apogee, maximum velocity, time to apogee, flight time and ground-hit velocity; or24
+ * (later methods, thrustcurve-2015 motors standing in) in apogee, maximum velocity, time to apogee and
+ * ground-hit speed, each within its tolerance in TOL_V1 and TOL_OR24 (observed worst plus a stated
+ * margin). What cannot be compared is listed with the reason, never dropped silently. It prints the
+ * README's accuracy table (the lines "README: ", which tools/readme-figures.sh collects). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -69,6 +71,28 @@ static const char *designs[] = {
     "v1-three-stage-rocket.ork",
 };
 
+/* The figures compared, in the order of the table, and their tolerances (fractions) per set, beyond
+ * the turbulence widening. Each is the worst difference observed over the held flights, in the double
+ * and the float build (printed at the end as "worst beyond the widening"), rounded up to 0.01 %, plus
+ * a margin of 0.25 % (0.5 % for the flight time and the ground-hit velocity, which the descent under
+ * a parachute and the wind's turbulence move more): enough for the float build, a compiler's or a
+ * libm's rounding (the float build's figures differ from the double build's by less than 0.05 %
+ * beyond the widening), small enough that a 1 % error in any of them fails. */
+enum { F_APOGEE, F_VMAX, F_TAPOGEE, F_TFLIGHT, F_VHIT, FIGURES };
+static const char *const figure_names[FIGURES] = { "apogee", "max velocity", "time to apogee", "flight time",
+                                                   "ground-hit velocity" };
+/* observed (double / float build):         1.83/1.83 0.85/0.83 0.60/0.60 0.78/0.78 6.29/6.29 % */
+static const double TOL_V1[FIGURES] = { 0.0209, 0.0111, 0.0086, 0.0129, 0.0680 };
+/* observed:                                  3.40/3.40 1.24/1.24 2.01/2.01 2.95/2.96 1.71/1.71 % */
+static const double TOL_OR24[FIGURES] = { 0.0366, 0.0150, 0.0227, 0.0347, 0.0222 };
+
+/* what each set's flights showed */
+typedef struct set_worst {
+    double excess[FIGURES]; /* the worst |difference| beyond the widening */
+    double worst[FIGURES];  /* the difference of largest magnitude (signed), for the table */
+    int designs, designs_held;
+} set_worst;
+
 /* Flights that are flown and printed but not held to the tolerance, each with its reason. */
 static const struct {
     const char *design;
@@ -81,6 +105,25 @@ static const struct {
     { "or24-dual-parachute-deployment.ork", 3,
       "J570W to Mach 1.14: ogive's transonic drag leaves the apogee 6 % low (issue 5, aerodynamics)" },
 };
+
+/* Designs whose descent (flight time, ground-hit velocity) is printed but not held, with the reason. */
+static const struct {
+    const char *design;
+    const char *reason;
+} excused_descent[] = {
+    { "or24-deployable-payload.ork",
+      "ogive's descent is 18-24 % longer and lands 15-20 % slower than OpenRocket 24's in all five flights "
+      "(the payload's deployment; not yet explained)" },
+};
+
+static const char *descent_excuse(const char *design)
+{
+    size_t i;
+    for (i = 0; i < sizeof excused_descent / sizeof excused_descent[0]; i++)
+        if (!strcmp(excused_descent[i].design, design))
+            return excused_descent[i].reason;
+    return NULL;
+}
 
 static const char *excuse(const char *design, int sim_number)
 {
@@ -104,6 +147,7 @@ static void test_reference_flights(void **state)
     size_t d;
     int flown = 0, held = 0, failures = 0;
     double worst_float = 0;
+    set_worst sets[2]; /* 0: v1, 1: or24 */
     og_motordb *db2010, *db2015;
     og_error err;
     char dir[512];
@@ -129,19 +173,22 @@ static void test_reference_flights(void **state)
         fprintf(apogee_out, "# the double build's apogee (m) of every reference flight, for the float build's check\n");
     }
     load_apogees();
+    memset(sets, 0, sizeof sets);
     for (d = 0; d < sizeof designs / sizeof designs[0]; d++) {
         char path[512];
         og_ork *o;
-        int v1 = !strncmp(designs[d], "v1", 2), i;
+        int v1 = !strncmp(designs[d], "v1", 2), i, held_here = 0;
+        set_worst *sw = &sets[v1 ? 0 : 1];
+        const double *tol = v1 ? TOL_V1 : TOL_OR24;
         snprintf(path, sizeof path, "%s/reference/designs/%s", shared, designs[d]);
         assert_int_equal(og_ork_load(path, &o, &err), OG_OK);
         for (i = 0; i < og_ork_sim_count(o); i++) {
             const og_ork_sim *s = og_ork_sim_get(o, i);
             const og_motor *motors[OG_MAX_MOUNTS];
             og_sim_config cfg;
-            const char *why = excuse(designs[d], i + 1);
-            double a, v, ta, tf, vh, mean_f[5], widen[5], apogee1 = 0;
-            int ok;
+            const char *why = excuse(designs[d], i + 1), *why_descent = descent_excuse(designs[d]);
+            double dif[FIGURES], mean_f[FIGURES], widen[FIGURES], apogee1 = 0;
+            int ok = 1, j;
             if (og_motordb_resolve(v1 ? db2010 : db2015, og_ork_rocket(o), s->config, motors, NULL, 0, &err) != OG_OK) {
                 print_message("%-40s %-3d skipped: %s\n", designs[d], i + 1, err.message);
                 continue;
@@ -152,10 +199,10 @@ static void test_reference_flights(void **state)
              * one flight from the mean is as large for OpenRocket's as for ogive's: it widens each
              * tolerance by twice ogive's standard deviation of that figure, SD_WIDTH) */
             {
-                double sum[5] = { 0 }, sq[5] = { 0 };
-                int k, j;
+                double sum[FIGURES] = { 0 }, sq[FIGURES] = { 0 };
+                int k;
                 for (k = 0; k < SEEDS; k++) {
-                    double f[5];
+                    double f[FIGURES];
                     memset(&cfg, 0, sizeof cfg);
                     cfg.seed = (uint32_t)(k + 1);
                     assert_int_equal(og_sim_init(&sim, &model, &s->launch, &cfg, &err), OG_OK);
@@ -167,32 +214,47 @@ static void test_reference_flights(void **state)
                     f[1] = (double)sim.summary.max_velocity;
                     f[2] = (double)sim.summary.apogee_time;
                     f[3] = (double)sim.summary.flight_time;
-                    f[4] = (double)sim.summary.ground_hit_velocity;
-                    for (j = 0; j < 5; j++) {
+                    /* OpenRocket 24 stores the speed over the ground at impact (its total velocity
+                     * at the last point: 4.398 m/s = |(-3.949, lateral 1.937)| for
+                     * or24-deployable-payload's first flight), 0.9.7 a speed through the air */
+                    f[4] = v1 ? (double)sim.summary.ground_hit_velocity : (double)sim.summary.ground_hit_speed;
+                    for (j = 0; j < FIGURES; j++) {
                         sum[j] += f[j];
                         sq[j] += f[j] * f[j];
                     }
                 }
-                for (j = 0; j < 5; j++) {
+                for (j = 0; j < FIGURES; j++) {
                     double mean = sum[j] / SEEDS, var = sq[j] / SEEDS - mean * mean;
                     mean_f[j] = mean;
                     widen[j] = mean != 0 ? SD_WIDTH * sqrt(var > 0 ? var : 0) / fabs(mean) : 0;
                 }
             }
             flown++;
-            a = diff(mean_f[0], (double)s->stored.max_altitude);
-            v = diff(mean_f[1], (double)s->stored.max_velocity);
-            ta = diff(mean_f[2], (double)s->stored.time_to_apogee);
-            tf = diff(mean_f[3], (double)s->stored.flight_time);
-            vh = diff(mean_f[4], (double)s->stored.ground_hit_velocity);
-            if (v1)
-                ok = fabs(a) <= 0.02 + widen[0] && fabs(v) <= 0.02 + widen[1] && fabs(ta) <= 0.03 + widen[2] &&
-                     fabs(tf) <= 0.08 + widen[3] && fabs(vh) <= 0.08 + widen[4];
-            else
-                ok = fabs(a) <= 0.05 + widen[0] && fabs(v) <= 0.05 + widen[1];
+            dif[F_APOGEE] = diff(mean_f[0], (double)s->stored.max_altitude);
+            dif[F_VMAX] = diff(mean_f[1], (double)s->stored.max_velocity);
+            dif[F_TAPOGEE] = diff(mean_f[2], (double)s->stored.time_to_apogee);
+            dif[F_TFLIGHT] = diff(mean_f[3], (double)s->stored.flight_time);
+            dif[F_VHIT] = diff(mean_f[4], (double)s->stored.ground_hit_velocity);
+            for (j = 0; j < FIGURES; j++) {
+                if (tol[j] < 0 || (why_descent && (j == F_TFLIGHT || j == F_VHIT)))
+                    continue;
+                if (fabs(dif[j]) > tol[j] + widen[j])
+                    ok = 0;
+                if (!why) {
+                    if (fabs(dif[j]) - widen[j] > sw->excess[j])
+                        sw->excess[j] = fabs(dif[j]) - widen[j];
+                    if (fabs(dif[j]) > fabs(sw->worst[j]))
+                        sw->worst[j] = dif[j];
+                }
+            }
             print_message("%-40s %-3d %9.2f %9.2f %+6.2f%% %+6.2f%% %+6.2f%% %+6.2f%% %+6.2f%% %5.2f%%%s%s\n", designs[d],
-                          i + 1, mean_f[0], (double)s->stored.max_altitude, 100 * a, 100 * v, 100 * ta, 100 * tf, 100 * vh,
-                          100 * widen[0], why ? "  not held: " : (ok ? "" : "  FAILS"), why ? why : "");
+                          i + 1, mean_f[0], (double)s->stored.max_altitude, 100 * dif[0], 100 * dif[1], 100 * dif[2],
+                          100 * dif[3], 100 * dif[4], 100 * widen[0], why ? "  not held: " : (ok ? "" : "  FAILS"),
+                          why ? why : "");
+            if (why_descent && !why && i == 0)
+                print_message("%-40s     descent not held: %s\n", designs[d], why_descent);
+            if (!why)
+                held_here = 1;
             if (!why) {
                 held++;
                 if (!ok)
@@ -217,6 +279,8 @@ static void test_reference_flights(void **state)
             }
         }
         og_ork_free(o);
+        sw->designs++;
+        sw->designs_held += held_here;
     }
     og_motordb_free(db2010);
     og_motordb_free(db2015);
@@ -225,6 +289,30 @@ static void test_reference_flights(void **state)
     if (OG_REAL_IS_FLOAT)
         print_message("float build: worst apogee difference from the double build %.3f %%\n", 100 * worst_float);
     print_message("%d flights, %d held to the tolerances, %d outside them\n", flown, held, failures);
+    {
+        static const char *const set_names[2] = { "v1 (0.9.7, thrustcurve-2010 motors)",
+                                                  "or24 (24.12, thrustcurve-2015 motors)" };
+        int k, j;
+        for (k = 0; k < 2; k++) {
+            const double *tol = k ? TOL_OR24 : TOL_V1;
+            for (j = 0; j < FIGURES; j++)
+                print_message("%s %-19s worst beyond the widening %5.2f %%, tolerance %s%.2f %%\n", k ? "or24" : "v1  ",
+                              figure_names[j], 100 * sets[k].excess[j], tol[j] < 0 ? "none, " : "",
+                              tol[j] < 0 ? 0.0 : 100 * tol[j]);
+        }
+        /* the README's table (tools/readme-figures.sh): the worst difference of each held figure */
+        for (k = 0; k < 2; k++) {
+            const double *tol = k ? TOL_OR24 : TOL_V1;
+            print_message("README: | %s | %d of %d |", set_names[k], sets[k].designs_held, sets[k].designs);
+            for (j = 0; j < FIGURES; j++) {
+                if (tol[j] < 0)
+                    print_message(" |");
+                else
+                    print_message(" %+.2f %% |", 100 * sets[k].worst[j]);
+            }
+            print_message("\n");
+        }
+    }
     assert_int_equal(failures, 0);
     assert_true(held >= 40);
 }

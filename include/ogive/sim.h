@@ -121,7 +121,9 @@ typedef struct og_sim_summary {
     og_real max_mach;
     og_real rod_velocity;        /* m/s at rod clearance */
     og_real deployment_velocity; /* m/s at the first deployment */
-    og_real ground_hit_velocity; /* m/s */
+    og_real ground_hit_velocity; /* m/s through the air at impact (the v1 reference files are held to it) */
+    og_real ground_hit_speed;    /* m/s relative to the ground at impact, the drift with the wind included
+                                  * (OpenRocket 24's ground-hit velocity, its total velocity there) */
     og_real flight_time;         /* s to ground hit (or the end) */
     og_real landing_east;        /* m */
     og_real landing_north;       /* m */

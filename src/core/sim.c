@@ -1010,11 +1010,13 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
             b->active = 0;
             store_state(b, &s1);
             if (bi == 0) {
-                /* the speed through the air at impact, as OpenRocket reports it (under a parachute,
-                 * drifting with the wind, that is the descent rate) */
+                /* the speed through the air at impact, as OpenRocket 0.9.7 reports it (under a
+                 * parachute, drifting with the wind, that is the descent rate), and over the ground, as
+                 * OpenRocket 24 does */
                 og_real we = 0, wn = 0;
                 og_wind_at(&s->wind, (og_real)th, 0, &we, &wn);
                 s->summary.ground_hit_velocity = (og_real)vlen(vsub(vh, v3((og_num)we, (og_num)wn, 0)));
+                s->summary.ground_hit_speed = (og_real)vlen(vh);
                 s->summary.flight_time = (og_real)th;
                 s->summary.landing_east = (og_real)s1.p.x;
                 s->summary.landing_north = (og_real)s1.p.y;
