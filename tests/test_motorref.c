@@ -122,9 +122,13 @@ static int text_attribute(const char *text, const char *name, double *value)
     return 0;
 }
 
+/* Total impulse against the file's Itot: the worst observed is 0.129 % (double and float builds), plus
+ * a margin of 0.12 % for another compiler's rounding of the trapezoid sum; a 0.3 % error fails. */
+#define IMPULSE_TOL 0.0025
+
 /* GIVEN every .rse of thrustcurve-2015 (one engine each) WHEN our figures are compared with the file's
- * Itot and burn-time attributes THEN total impulse agrees to 1 %, and burn time (ours: the time of the
- * last point) to 1 % or to the 0.005 s of burn-time's two printed decimals */
+ * Itot and burn-time attributes THEN total impulse agrees to IMPULSE_TOL, and burn time (ours: the time
+ * of the last point) to 1 % or to the 0.005 s of burn-time's two printed decimals */
 static void test_rse_figures(void **state)
 {
     size_t i, files = 0, impulse_1pct = 0, burn_1pct = 0;
@@ -156,12 +160,12 @@ static void test_rse_figures(void **state)
             worst_burn = db / burn;
             worst_burn_file = strrchr(source, '/') + 1;
         }
-        if (di > 0.01)
+        if (di > IMPULSE_TOL)
             fail_msg("%s: total impulse %g N s, Itot %g", source, (double)og_motor_total_impulse(m), itot);
         if (db > 0.01 * burn && db > 0.005 + 1e-6)
             fail_msg("%s: burn time %g s, burn-time %g", source, (double)og_motor_burn_time(m), burn);
     }
-    print_message("%zu .rse files: impulse within 1 %% in %zu (worst %.3f %%), burn time within 1 %% in %zu "
+    print_message("%zu .rse files: impulse within 1 %% in %zu (worst %.3f %%, tolerance 0.25 %%), burn time within 1 %% in %zu "
                   "(worst %.2f %%, %s, within burn-time's rounding)\n",
                   files, impulse_1pct, 100 * worst_impulse, burn_1pct, 100 * worst_burn, worst_burn_file);
     assert_true(files > 700);
