@@ -55,6 +55,9 @@ foreach t : test_table
     c_args: ['-D_POSIX_C_SOURCE=200809L',
              '-DOG_SHARED_DIR="' + meson.project_source_root() / '..' / 'shared' + '"',
              '-DOG_SOURCE_DIR="' + meson.project_source_root() + '"'])
+  if t[0] == 'sim-reference'
+    sim_reference_exe = exe
+  endif
   if t[2] == 'io+reference'
     test(t[0], exe, suite: 'io', timeout: 120)
     test(t[0] + '-reference', exe, args: ['reference'], suite: 'reference', timeout: 300)
@@ -62,6 +65,14 @@ foreach t : test_table
     test(t[0], exe, suite: t[2], timeout: 120)
   endif
 endforeach
+
+# The README's accuracy table is what the reference flights print (tools/readme-figures.sh), in the
+# double build whose figures it gives.
+if io_enabled and get_option('real') == 'double'
+  test('readme-figures', find_program(meson.project_source_root() / 'tools' / 'readme-figures.sh'),
+    args: ['--check', meson.project_source_root() / 'README.md', sim_reference_exe],
+    suite: 'reference', timeout: 300)
+endif
 
 # Every public header alone, as C99 -pedantic -Werror and as C++.
 cxx_found = add_languages('cpp', required: false, native: false)
