@@ -7,7 +7,6 @@
 #include "pool-priv.h"
 #include "schema-priv.h"
 
-#define PI 3.14159265358979323846
 
 /* ==== names, finishes, clusters ==================================================================== */
 
@@ -73,14 +72,14 @@ og_status og_cluster_position(og_cluster cluster, int i, og_real *y, og_real *z)
         break;
     case OG_CLUSTER_7_RING:
         if (i > 0) {
-            og_num a = 2.0 * PI * (og_num)(i - 1) / 6.0;
+            og_num a = 2.0 * OG_PI * (og_num)(i - 1) / 6.0;
             py = og_cos(a);
             pz = og_sin(a);
         }
         break;
     default: {
-        og_num r = 0.5 / og_sin(PI / (og_num)n);
-        og_num a = 2.0 * PI * (og_num)i / (og_num)n;
+        og_num r = 0.5 / og_sin(OG_PI / (og_num)n);
+        og_num a = 2.0 * OG_PI * (og_num)i / (og_num)n;
         py = r * og_cos(a);
         pz = r * og_sin(a);
         break;

@@ -8,7 +8,6 @@
 #include "schema-def.h"
 #include "schema-priv.h"
 
-#define PI 3.14159265358979323846
 
 /* ==== ranges and choices ============================================================================ */
 
@@ -17,7 +16,7 @@ static const og_range_def ranges[OG_RANGE_COUNT] = {
     { (og_real)-INFINITY, (og_real)INFINITY, 0, "must be finite" },
     { 0, (og_real)INFINITY, 0, "must be 0 or more" },
     { 0, (og_real)INFINITY, 1, "must be positive" },
-    { (og_real)(-PI / 12.0 - 1e-9), (og_real)(PI / 12.0 + 1e-9), 0, "must be within +-15 deg (rad)" },
+    { (og_real)(-OG_PI / 12.0 - 1e-9), (og_real)(OG_PI / 12.0 + 1e-9), 0, "must be within +-15 deg (rad)" },
     { 1, 8, 0, "must be 1 to 8" },
     { 1, 32, 0, "must be 1 to 32" },
     { 1, 64, 0, "must be 1 to 64" },

@@ -6,8 +6,7 @@
 #include "ogive/sim.h"
 #include "atmosphere-priv.h"
 
-#define PI 3.14159265358979323846
-#define DEG (PI / 180.0)
+#define DEG (OG_PI / 180.0)
 
 /* ==== small vector algebra (og_num inside) ========================================================== */
 
@@ -1032,11 +1031,13 @@ static void ground_hit(og_sim *s, int bi, og_num t, og_num dt, const state *s0, 
     b->active = 0;
     store_state(b, s1);
     if (bi == 0) {
-        /* the speed through the air at impact, as OpenRocket reports it (under a parachute, drifting
-         * with the wind, that is the descent rate) */
+        /* the speed through the air at impact, as OpenRocket 0.9.7 reports it (under a parachute,
+         * drifting with the wind, that is the descent rate), and over the ground, as OpenRocket 24
+         * does */
         og_real we = 0, wn = 0;
         og_wind_at(&s->internal.wind, (og_real)th, 0, &we, &wn);
         s->summary.ground_hit_velocity = (og_real)vlen(vsub(vh, v3(we, wn, 0)));
+        s->summary.ground_hit_speed = (og_real)vlen(vh);
         s->summary.flight_time = (og_real)th;
         s->summary.landing_east = (og_real)s1->p.x;
         s->summary.landing_north = (og_real)s1->p.y;
@@ -1195,7 +1196,7 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
         return OG_ERR_STATE;
     /* a rocket flying backwards under thrust, off the rod: say so once (the flight goes on) */
     if (!s->internal.unstable && s->branch[0].active && s->branch[0].six_dof && !s->branch[0].on_rod &&
-        s->data.thrust > 0 && s->data.aoa > (og_real)(PI / 2)) {
+        s->data.thrust > 0 && s->data.aoa > (og_real)(OG_PI / 2)) {
         s->internal.unstable = 1;
         raise(s, OG_SIM_UNSTABLE, 0, -1, out, max, &n);
     }
