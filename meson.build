@@ -42,7 +42,7 @@ subdir('src/core')
 io_enabled = false
 if not is_cross
   subdir('src/io')
-  # motors/ (built by tools/make-motors.py) goes to <datadir>/ogive/motors
+  # motors/ (thrustcurve.ogm, written by tools/make-motordb.c) goes to <datadir>/ogive/motors
   install_subdir('motors', install_dir: get_option('datadir') / 'ogive')
   # the design ogive-tui opens when it is given none (the README's quick start)
   install_data('designs/simple.ork', install_dir: get_option('datadir') / 'ogive' / 'designs')

@@ -18,7 +18,7 @@ endif
 if io_enabled
   test('ogive-info', ogive_cli, args: ['info', '--example'], suite: 'tools')
   test('ogive-motors', ogive_cli, args: ['motors', '--json'], suite: 'tools')
-  test('ogive-motor', ogive_cli, args: ['motor', meson.project_source_root() / 'motors' / 'Estes_C6.eng'],
+  test('ogive-motor', ogive_cli, args: ['motor', meson.project_source_root() / 'tests' / 'data' / 'approx-Estes_C6.eng'],
        suite: 'tools')
   mini = meson.project_source_root() / 'tests' / 'data' / 'mini.ork'
   test('ogive-info-ork', ogive_cli, args: ['info', mini, '--json'], suite: 'tools')
@@ -32,6 +32,15 @@ if io_enabled
        suite: 'tools')
   test('ogive-aero-bad-option', ogive_cli, args: ['aero', '--example', '--mach', 'fast'], suite: 'tools',
        should_fail: true)
+endif
+
+# The shipped motor database, motors/thrustcurve.ogm, is written by ogive-make-motordb (not installed;
+# docs/motors.md says how to regenerate it).
+if io_enabled
+  ogive_make_motordb = executable('ogive-make-motordb', files('make-motordb.c'),
+    dependencies: [ogive_dep, zlib],
+    c_args: ['-D_POSIX_C_SOURCE=200809L'],
+    install: false)
 endif
 
 # Load time of designs and motor directories: ogive-bench-load PATH... (not a test; tools/bench.sh runs

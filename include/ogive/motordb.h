@@ -1,5 +1,11 @@
-/* ogive host layer: the motor database. Every motor of every .eng and .rse file in a list of
- * directories, looked up by manufacturer and designation or by digest. Not part of the core.
+/* ogive host layer: the motor database. Every motor of every .eng and .rse file and of every motor
+ * database file (.ogm) in a list of directories, looked up by digest, or by manufacturer and designation.
+ * Not part of the core.
+ *
+ * ogive ships one .ogm: motors/thrustcurve.ogm, every measured curve of thrustcurve.org's files in
+ * ../shared/reference/motors (made by tools/make-motordb.c; docs/motors.md gives its format). A database's
+ * motors are read by name and digest when it is added and parsed on first use (og_motordb_get), so
+ * adding it costs well under a millisecond.
  *
  * The usual directories, in load order (og_motordb_add_defaults):
  *   1. the motors installed with ogive (<datadir>/ogive/motors; the source tree's motors/ when the
@@ -32,7 +38,16 @@ OG_EXPORT void og_motordb_free(og_motordb *db);
  * of errors); its motors are not added. */
 OG_EXPORT OG_CHECK_RESULT og_status og_motordb_add_file(og_motordb *db, const char *path, og_error *err);
 
-/* Adds every *.eng and *.rse file (any letter case) of a directory. Fails only when the directory
+/* The database format this ogive reads (the "# format:" line of an .ogm file). */
+#define OG_MOTORDB_FORMAT 1
+
+/* Adds a motor database (.ogm): its header, checksum and every record's names, digest and figures are
+ * checked now (OG_ERR_PARSE with the line; OG_ERR_UNSUPPORTED for another format), the curves on first
+ * use. Within the database, a name lookup prefers the record of the highest rank (the curve that was
+ * loaded last when the database was made); every motor added after the database wins over it. */
+OG_EXPORT OG_CHECK_RESULT og_status og_motordb_add_database(og_motordb *db, const char *path, og_error *err);
+
+/* Adds every *.eng, *.rse and *.ogm file (any letter case) of a directory. Fails only when the directory
  * cannot be read (OG_ERR_NOT_FOUND, OG_ERR_IO) or memory runs out; bad files are counted in the
  * errors. *files (if not NULL) gets the number of motor files read. */
 OG_EXPORT OG_CHECK_RESULT og_status og_motordb_add_dir(og_motordb *db, const char *dir, int *files,
@@ -49,22 +64,47 @@ OG_EXPORT const char *og_motordb_dir(const og_motordb *db, size_t index);
 
 OG_EXPORT size_t og_motordb_count(const og_motordb *db);
 OG_EXPORT size_t og_motordb_file_count(const og_motordb *db);
-/* Motor index (0 .. count-1), in load order; NULL past the end. */
+/* Motor index (0 .. count-1), in load order; NULL past the end (or for a database record that does not
+ * make a motor, which the database's checksum rules out but for a bug: its error is kept). A database
+ * record is parsed on its first get; gets may come from several threads at once. */
 OG_EXPORT const og_motor *og_motordb_get(const og_motordb *db, size_t index);
-/* The file motor index came from. */
+/* The file motor index came from (for a database's motors, the .ogm). */
 OG_EXPORT const char *og_motordb_source(const og_motordb *db, size_t index);
+/* Where the motor's curve came from: for a database's motors the file it was made from
+ * ("thrustcurve-2015/AeroTech_H669N.rse"), else og_motordb_source. */
+OG_EXPORT const char *og_motordb_origin(const og_motordb *db, size_t index);
+/* The manufacturer of motor index as its file writes it (NULL past the end), without parsing its curve;
+ * designation, digest and diameter (m) too, where not NULL. */
+OG_EXPORT const char *og_motordb_name(const og_motordb *db, size_t index, const char **designation,
+                                      const char **digest, og_real *diameter);
 
 /* Files that did not load, and why (where = the file, line, message). */
 OG_EXPORT size_t og_motordb_error_count(const og_motordb *db);
 OG_EXPORT const og_error *og_motordb_error(const og_motordb *db, size_t index);
 
-/* Does the motor match this manufacturer and designation? The manufacturer is compared through
- * og_motor_manufacturer ("Estes" = "ES", "AeroTech" = "AT" = "Aerotech") and may be NULL or "" for any;
- * the designation ignores letter case and a delay suffix ("C6-5" matches C6). */
-OG_EXPORT int og_motordb_matches(const og_motor *motor, const char *manufacturer, const char *designation);
+/* How a motor's names fit the ones asked for, best first. */
+typedef enum og_motordb_match {
+    OG_MOTORDB_MATCH_NONE = 0,
+    OG_MOTORDB_MATCH_NAME = 1, /* the designation, ignoring letter case and a delay: "C6-5" is C6 */
+    OG_MOTORDB_MATCH_KEY = 2,  /* the same designation once the total impulse before the class, the delay
+                                * ("-17A", "-M") and punctuation are dropped: "1635K445-17A" is K445,
+                                * "H128W-M" is H128W */
+    OG_MOTORDB_MATCH_CORE = 3  /* the same class letter and average thrust: "M6000" is M6000ST, "K445" is
+                                * 1635K445; only for one manufacturer */
+} og_motordb_match;
 
-/* The index of the preferred motor (the last loaded) matching manufacturer and designation, or
- * (size_t)-1. */
+/* Does the motor match this manufacturer and designation, and how? The manufacturer is compared through
+ * og_motor_manufacturer ("Estes" = "ES", "AeroTech" = "AT" = "Aerotech", "Cesaroni Technology" = "CTI",
+ * "Loki Research" = "Loki") and may be NULL or "" for any; a NULL or "" designation matches any. */
+OG_EXPORT og_motordb_match og_motordb_matches(const og_motor *motor, const char *manufacturer,
+                                              const char *designation);
+
+/* The index of the best motor matching manufacturer and designation (the best og_motordb_match, then
+ * the preferred: the last loaded), or OG_MOTORDB_NONE; *how (if not NULL) says how it matched. */
+OG_EXPORT size_t og_motordb_lookup(const og_motordb *db, const char *manufacturer, const char *designation,
+                                   og_motordb_match *how);
+
+/* og_motordb_lookup without the how. */
 OG_EXPORT size_t og_motordb_find(const og_motordb *db, const char *manufacturer, const char *designation);
 
 /* The index of the motor with this digest (32 hex digits, any case), or (size_t)-1. Several files can
@@ -72,6 +112,23 @@ OG_EXPORT size_t og_motordb_find(const og_motordb *db, const char *manufacturer,
 OG_EXPORT size_t og_motordb_find_digest(const og_motordb *db, const char *digest);
 
 #define OG_MOTORDB_NONE ((size_t)-1)
+
+/* The motors nearest to one the database lacks: of the class letter its designation gives ("H" of
+ * H669N) and, when diameter (m) is > 0, of a diameter from 3 mm under it to 0.5 mm over it (the inner
+ * diameter of a mount takes its motor), ranked by how far their average thrust is from the designation's
+ * number (|ln(ratio)|; another manufacturer counts 0.1 more), one per name. Fills out with up to max
+ * indices, best first; returns how many. 0 when the designation gives no class. */
+OG_EXPORT size_t og_motordb_nearest(const og_motordb *db, const char *manufacturer, const char *designation,
+                                    og_real diameter, size_t *out, size_t max);
+
+/* What og_motordb_resolve does with a motor it does not find. */
+typedef enum og_motordb_fallback {
+    OG_MOTORDB_FALLBACK_NONE = 0, /* OG_ERR_NOT_FOUND, naming the nearest motors (the default) */
+    OG_MOTORDB_FALLBACK_NEAREST   /* flies the first of og_motordb_nearest, saying so in the note */
+} og_motordb_fallback;
+
+OG_EXPORT void og_motordb_set_fallback(og_motordb *db, og_motordb_fallback fallback);
+OG_EXPORT og_motordb_fallback og_motordb_get_fallback(const og_motordb *db);
 
 /* ---- reading only the files a design needs ---- */
 

@@ -5,6 +5,46 @@
 #include <string.h>
 #include "ogive/flight.h"
 #include "ogive/io.h"
+#include "ogive/motorfile.h"
+
+/* The inner diameter (m) of a motor mount, or 0 when it is not known (an automatic radius). */
+static og_real mount_diameter(const og_rocket *r, uint16_t mount)
+{
+    const og_component *c = og_rocket_cget(r, mount);
+    og_real d = 0;
+    if (!c)
+        return 0;
+    if (c->kind == OG_KIND_INNER_TUBE)
+        d = 2 * (c->u.ring.outer_radius - c->u.ring.thickness);
+    else if (c->kind == OG_KIND_BODY_TUBE)
+        d = 2 * (c->u.body_tube.outer_radius - c->u.body_tube.thickness);
+    return d > 0 ? d : 0;
+}
+
+static size_t append(char *note, size_t size, size_t used, const char *fmt, const char *a, const char *b,
+                     const char *c, const char *d)
+{
+    int n;
+    if (!note || used >= size)
+        return used;
+    n = snprintf(note + used, size - used, fmt, a, b, c, d);
+    return n < 0 ? used : used + (size_t)n;
+}
+
+/* "AeroTech H550ST, AeroTech H669N" into buf: the nearest motors' names. */
+static void nearest_names(const og_motordb *db, const size_t *near, size_t n, char *buf, size_t size)
+{
+    size_t i, used = 0;
+    buf[0] = '\0';
+    for (i = 0; i < n && used < size; i++) {
+        const char *designation, *maker = og_motordb_name(db, near[i], &designation, NULL, NULL);
+        int k = snprintf(buf + used, size - used, "%s%s %s", i ? ", " : "", og_motor_manufacturer(maker, NULL),
+                         designation);
+        if (k < 0)
+            break;
+        used += (size_t)k;
+    }
+}
 
 og_status og_motordb_resolve(const og_motordb *db, const og_rocket *r, int config, const og_motor *motors[OG_MAX_MOUNTS],
                              char *note, size_t note_size, og_error *err)
@@ -22,21 +62,63 @@ og_status og_motordb_resolve(const og_motordb *db, const og_rocket *r, int confi
         const og_motor_slot *s = &r->configs[config].slots[i];
         const char *maker = og_rocket_text(r, s->manufacturer), *designation = og_rocket_text(r, s->designation);
         const char *digest = og_rocket_text(r, s->digest);
-        size_t k = (size_t)-1;
+        size_t k = OG_MOTORDB_NONE;
+        og_motordb_match how = OG_MOTORDB_MATCH_NONE;
         if (s->mount == OG_NONE)
             continue;
         if (digest[0])
             k = og_motordb_find_digest(db, digest);
-        if (k == (size_t)-1) {
-            k = og_motordb_find(db, maker, designation);
-            if (k != (size_t)-1 && note && used < note_size)
-                used += (size_t)snprintf(note + used, note_size - used, "%s%s %s matched by name%s", used ? "; " : "",
-                                         maker, designation, digest[0] ? " (its digest is not in the database)" : "");
+        if (k == OG_MOTORDB_NONE) {
+            k = og_motordb_lookup(db, maker, designation, &how);
+            if (k != OG_MOTORDB_NONE) {
+                const char *found;
+                og_motordb_name(db, k, &found, NULL, NULL);
+                used = append(note, note_size, used, "%s%s %s matched by name%s", used ? "; " : "", maker,
+                              designation, "");
+                if (how != OG_MOTORDB_MATCH_NAME)
+                    used = append(note, note_size, used, " as %s%s%s%s", found,
+                                  how == OG_MOTORDB_MATCH_KEY ? " (the same designation without impulse, delay "
+                                                                "or punctuation)"
+                                                              : " (the same class and average thrust)",
+                                  "", "");
+                if (digest[0])
+                    used = append(note, note_size, used, "%s%s%s%s", " (its digest is not in the database)", "", "",
+                                  "");
+            }
         }
-        if (k == (size_t)-1)
-            return og_error_printf(err, OG_ERR_NOT_FOUND, "motor %s %s%s%s is not in the motor database", maker,
-                                   designation, digest[0] ? ", digest " : "", digest);
+        if (k == OG_MOTORDB_NONE) {
+            size_t near[5], n;
+            og_real dia = mount_diameter(r, s->mount);
+            char names[200], where[48];
+            n = og_motordb_nearest(db, maker, designation, dia, near, og_motordb_get_fallback(db) ? 1 : 5);
+            if (dia > 0)
+                snprintf(where, sizeof where, ", %.0f mm mount", 1000.0 * (double)dia);
+            else
+                where[0] = '\0';
+            if (n && og_motordb_get_fallback(db) == OG_MOTORDB_FALLBACK_NEAREST) {
+                const char *found, *found_maker = og_motordb_name(db, near[0], &found, NULL, NULL);
+                k = near[0];
+                used = append(note, note_size, used, "%s%s %s is not in the motor database: ", used ? "; " : "",
+                              maker, designation, "");
+                used = append(note, note_size, used, "flown with the nearest, %s %s (%s%s)",
+                              og_motor_manufacturer(found_maker, NULL), found,
+                              og_motor_class_for_impulse(og_motor_total_impulse(og_motordb_get(db, k))), where);
+            } else {
+                nearest_names(db, near, n, names, sizeof names);
+                return og_error_printf(err, OG_ERR_NOT_FOUND,
+                                       "motor %s %s%s%s is not in the motor database; %s%s%s%s. Get its curve "
+                                       "from thrustcurve.org (RASP .eng or RockSim .rse) and add it with 'ogive "
+                                       "motors add FILE' (into ~/.local/share/ogive/motors), or fly the nearest "
+                                       "(--motor-fallback nearest)",
+                                       maker, designation, digest[0] ? ", digest " : "", digest,
+                                       n ? "nearest of its class" : "it has no motor of the same class", where,
+                                       n ? ": " : " and diameter", n ? names : "");
+            }
+        }
         motors[i] = og_motordb_get(db, k);
+        if (!motors[i])
+            return og_error_printf(err, OG_ERR_NOT_FOUND, "motor %s %s: its record in the database does not load",
+                                   maker, designation);
     }
     return OG_OK;
 }

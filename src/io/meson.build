@@ -19,7 +19,10 @@ if libxml2.found() and zlib.found() and minizip.found()
     'rse.c',
     'motordb.c',
   )
-  io_deps = [libxml2, zlib, minizip]
+  # threads: the motor database parses a shipped motor on its first use, under a mutex, so that the
+  # TUI's worker threads may ask for motors at once.
+  threads = dependency('threads')
+  io_deps = [libxml2, zlib, minizip, threads]
 
   libogive = library('ogive', io_sources,
     include_directories: [inc, include_directories('.')],

@@ -1,20 +1,39 @@
-/* The motor database: motors of the files of a list of directories, in one growable array. */
+/* The motor database: the motors of motor files and of motor databases (the .ogm files that ogive
+ * ships, tools/make-motordb.c), in one growable array of entries. A file's motors are parsed when it
+ * is added; a database's are kept as their text lines and parsed the first time they are asked for
+ * (og_motordb_get), so that loading the 1300 shipped motors costs only reading their names. */
 #ifndef _XOPEN_SOURCE
 #define _XOPEN_SOURCE 700 /* realpath (X/Open, with POSIX 2008) */
 #endif
 #include <dirent.h>
 #include <errno.h>
+#include <locale.h>
+#include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <zlib.h>
 #include "ogive/io.h"
 #include "ogive/motordb.h"
 #include "motorfile-priv.h"
 
+/* What a lookup needs of a motor without parsing its curve. */
 typedef struct entry {
-    og_motor motor;
-    size_t source; /* index in sources */
+    og_motor *motor;        /* NULL until parsed (database entries) */
+    const char *record;     /* database entries: the line (in db->texts), else NULL */
+    size_t record_len;
+    int record_line;        /* its line in the database file */
+    size_t source;          /* index in sources */
+    long long order;        /* name lookups prefer the highest: load order, or a database's rank */
+    char digest[OG_MOTOR_DIGEST_SIZE];
+    char manufacturer[OG_MAX_NAME];
+    char designation[OG_MAX_NAME];
+    double diameter;        /* m */
+    double impulse;         /* N s */
+    double burn_time;       /* s */
+    char origin[64];        /* database entries: the file the curve was made from */
 } entry;
 
 struct og_motordb {
@@ -26,6 +45,11 @@ struct og_motordb {
     size_t error_count, error_capacity;
     char **dirs;
     size_t dir_count, dir_capacity;
+    char **texts; /* database files, kept whole: their entries point into them */
+    size_t text_count, text_capacity;
+    long long next_order;
+    og_motordb_fallback fallback;
+    pthread_mutex_t lock; /* og_motordb_get parses database entries on first use */
     /* og_motordb_set_wanted: the wants, and the index of what each file holds */
     struct want *wants;
     size_t want_count;
@@ -83,7 +107,19 @@ static char *copy_string(const char *s)
 
 og_motordb *og_motordb_new(void)
 {
-    return calloc(1, sizeof(og_motordb));
+    og_motordb *db = calloc(1, sizeof(og_motordb));
+    if (db && pthread_mutex_init(&db->lock, NULL) != 0) {
+        free(db);
+        return NULL;
+    }
+    return db;
+}
+
+/* Forgets the entries from `from` on. */
+static void drop_entries(og_motordb *db, size_t from)
+{
+    while (db->count > from)
+        free(db->entries[--db->count].motor);
 }
 
 void og_motordb_free(og_motordb *db)
@@ -91,20 +127,25 @@ void og_motordb_free(og_motordb *db)
     size_t i;
     if (!db)
         return;
+    drop_entries(db, 0);
     for (i = 0; i < db->source_count; i++)
         free(db->sources[i]);
     for (i = 0; i < db->dir_count; i++)
         free(db->dirs[i]);
     for (i = 0; i < db->file_count; i++)
         free(db->files[i].path);
+    for (i = 0; i < db->text_count; i++)
+        free(db->texts[i]);
     free(db->sources);
     free(db->dirs);
+    free(db->texts);
     free(db->entries);
     free(db->errors);
     free(db->wants);
     free(db->index_path);
     free(db->files);
     free(db->motors);
+    pthread_mutex_destroy(&db->lock);
     free(db);
 }
 
@@ -116,16 +157,44 @@ static og_status keep_error(og_motordb *db, const og_error *e)
     return OG_OK;
 }
 
+static entry *new_entry(og_motordb *db)
+{
+    entry *e;
+    if (!grow((void **)&db->entries, &db->capacity, db->count, sizeof *db->entries))
+        return NULL;
+    e = &db->entries[db->count++];
+    memset(e, 0, sizeof *e);
+    e->source = db->source_count - 1;
+    return e;
+}
+
 static og_status add_to_db(void *user, const og_motor *motor, int line, og_error *err)
 {
     og_motordb *db = user;
+    entry *e;
     (void)line;
-    if (!grow((void **)&db->entries, &db->capacity, db->count, sizeof *db->entries))
+    if (!(e = new_entry(db)) || !(e->motor = malloc(sizeof *e->motor))) {
+        if (e)
+            db->count--;
         return og_error_set(err, OG_ERR_NOMEM, "out of memory");
-    db->entries[db->count].motor = *motor;
-    db->entries[db->count].source = db->source_count - 1;
-    db->count++;
+    }
+    *e->motor = *motor;
+    e->order = db->next_order++;
+    og_copy_str(e->digest, sizeof e->digest, motor->digest);
+    og_copy_str(e->manufacturer, sizeof e->manufacturer, motor->manufacturer);
+    og_copy_str(e->designation, sizeof e->designation, motor->designation);
+    e->diameter = (double)motor->diameter;
+    e->impulse = (double)og_motor_total_impulse(motor);
+    e->burn_time = (double)og_motor_burn_time(motor);
     return OG_OK;
+}
+
+static og_status add_database_text(og_motordb *db, char *text, size_t size, const char *path, og_error *err);
+
+static int has_extension(const char *name, const char *ext)
+{
+    size_t n = strlen(name);
+    return n > 4 && name[n - 4] == '.' && og_io_word_is(name + n - 3, 3, ext);
 }
 
 og_status og_motordb_add_file(og_motordb *db, const char *path, og_error *err)
@@ -142,9 +211,17 @@ og_status og_motordb_add_file(og_motordb *db, const char *path, og_error *err)
         !(source = copy_string(path)))
         return og_error_set(err, OG_ERR_NOMEM, "out of memory");
     db->sources[db->source_count++] = source;
-    st = og_motor_parse_file(path, add_to_db, db, err);
+    if (has_extension(path, "ogm")) {
+        char *data = NULL;
+        size_t size = 0;
+        st = og_file_read(path, (size_t)256 << 20, &data, &size, err);
+        if (st == OG_OK)
+            st = add_database_text(db, data, size, path, err); /* takes data */
+    } else {
+        st = og_motor_parse_file(path, add_to_db, db, err);
+    }
     if (st != OG_OK) {
-        db->count = before; /* a bad file adds nothing */
+        drop_entries(db, before); /* a bad file adds nothing */
         free(db->sources[--db->source_count]);
         if (st == OG_ERR_NOMEM || keep_error(db, err) != OG_OK)
             return og_error_set(err, OG_ERR_NOMEM, "out of memory");
@@ -152,21 +229,327 @@ og_status og_motordb_add_file(og_motordb *db, const char *path, og_error *err)
     return st;
 }
 
+/* ------------------------------------------------------------------------------------------------ */
+/* motor databases (.ogm)                                                                           */
+/* ------------------------------------------------------------------------------------------------ */
+
+/* The fields of a record line, in order (docs/motors.md, "The database format"). */
+enum {
+    F_DIGEST, F_RANK, F_MANUFACTURER, F_DESIGNATION, F_TYPE, F_DIAMETER, F_LENGTH, F_DELAYS, F_PROPELLANT,
+    F_TOTAL, F_IMPULSE, F_BURN, F_TIMES, F_THRUSTS, F_MASSES, F_CGS, F_ORIGIN, F_COUNT
+};
+
+typedef struct span {
+    const char *s;
+    size_t len;
+} span;
+
+static og_status db_fail(og_error *err, const char *path, int line, const char *what)
+{
+    og_error_set(err, OG_ERR_PARSE, "%s", what);
+    return og_io_locate(err, OG_ERR_PARSE, path, line);
+}
+
+/* Splits a line at tabs into exactly F_COUNT fields; 0 if it has another number of them. */
+static int split_tabs(const char *s, size_t len, span *f)
+{
+    const char *end = s + len;
+    int n = 0;
+    for (;;) {
+        const char *tab = memchr(s, '\t', (size_t)(end - s));
+        const char *stop = tab ? tab : end;
+        if (n == F_COUNT)
+            return 0;
+        f[n].s = s;
+        f[n].len = (size_t)(stop - s);
+        n++;
+        if (!tab)
+            break;
+        s = tab + 1;
+    }
+    return n == F_COUNT;
+}
+
+/* The C locale, for strtod. */
+static locale_t c_locale;
+static pthread_once_t c_locale_once = PTHREAD_ONCE_INIT;
+
+static void make_c_locale(void)
+{
+    c_locale = newlocale(LC_ALL_MASK, "C", (locale_t)0);
+}
+
+/* Reads a number exactly as strtod does in the C locale. og_io_number is exact (one correctly rounded
+ * operation) for up to 15 significant digits, which is most figures; the generator writes up to 17
+ * where a double needs them (410.816 g / 1000 is 0.41081599999999996 kg), and those take strtod. */
+static int db_number(const char *s, size_t len, double *out)
+{
+    size_t i, digits = 0;
+    char text[40], *end;
+    locale_t old;
+    for (i = 0; i < len && s[i] != 'e' && s[i] != 'E'; i++)
+        digits += s[i] >= '0' && s[i] <= '9';
+    if (digits <= 15)
+        return og_io_number(s, len, out);
+    pthread_once(&c_locale_once, make_c_locale);
+    if (!og_io_number(s, len, out) || len >= sizeof text || c_locale == (locale_t)0)
+        return 0; /* not a number at all, or no way to read it exactly */
+    memcpy(text, s, len);
+    text[len] = '\0';
+    old = uselocale(c_locale);
+    *out = strtod(text, &end);
+    uselocale(old);
+    return end == text + len;
+}
+
+static int span_number(span f, double *out)
+{
+    return db_number(f.s, f.len, out) && isfinite(*out);
+}
+
+static int span_copy(span f, char *out, size_t size)
+{
+    if (f.len == 0 || f.len >= size)
+        return 0;
+    memcpy(out, f.s, f.len);
+    out[f.len] = '\0';
+    return 1;
+}
+
+static int is_hex_digest(span f)
+{
+    size_t i;
+    if (f.len != OG_MOTOR_DIGEST_SIZE - 1)
+        return 0;
+    for (i = 0; i < f.len; i++)
+        if (!((f.s[i] >= '0' && f.s[i] <= '9') || (f.s[i] >= 'a' && f.s[i] <= 'f')))
+            return 0;
+    return 1;
+}
+
+/* Reads the header lines ("# key: value") and checks the format and the checksum of what follows. */
+static og_status read_db_header(const char *text, size_t size, const char *path, size_t *body, int *body_line,
+                                unsigned long *count, og_error *err)
+{
+    size_t at = 0;
+    int line = 0, format = 0, have_sum = 0;
+    unsigned long sum = 0;
+    char value[64];
+    *count = 0;
+    while (at < size && text[at] == '#') {
+        const char *eol = memchr(text + at, '\n', size - at);
+        size_t len = eol ? (size_t)(eol - (text + at)) : size - at;
+        const char *colon = memchr(text + at, ':', len);
+        line++;
+        if (colon) {
+            size_t klen = (size_t)(colon - (text + at)), vlen = len - klen - 1;
+            const char *v = colon + 1;
+            while (vlen && *v == ' ') {
+                v++;
+                vlen--;
+            }
+            if (vlen >= sizeof value)
+                vlen = sizeof value - 1;
+            memcpy(value, v, vlen);
+            value[vlen] = '\0';
+            if (og_io_word_is(text + at, klen, "# format"))
+                format = atoi(value);
+            else if (og_io_word_is(text + at, klen, "# motors"))
+                *count = strtoul(value, NULL, 10);
+            else if (og_io_word_is(text + at, klen, "# checksum")) {
+                sum = strtoul(value, NULL, 16);
+                have_sum = 1;
+            }
+        }
+        at += len + (eol ? 1 : 0);
+    }
+    if (line == 0 || !strstr(text, "ogive motor database"))
+        return db_fail(err, path, 1, "not an ogive motor database (no '# ogive motor database' header)");
+    if (format != OG_MOTORDB_FORMAT) {
+        og_error_set(err, OG_ERR_UNSUPPORTED, "motor database format %d, this ogive reads format %d", format,
+                     OG_MOTORDB_FORMAT);
+        return og_io_locate(err, OG_ERR_UNSUPPORTED, path, 0);
+    }
+    if (!have_sum)
+        return db_fail(err, path, line, "the header has no '# checksum:' line");
+    if (adler32(adler32(0L, Z_NULL, 0), (const Bytef *)text + at, (uInt)(size - at)) != sum)
+        return db_fail(err, path, 0, "the checksum does not match: the file is damaged or was edited (regenerate it "
+                                     "with tools/make-motordb)");
+    *body = at;
+    *body_line = line + 1;
+    return OG_OK;
+}
+
+/* Takes text (freed here on failure, kept by db on success). */
+static og_status add_database_text(og_motordb *db, char *text, size_t size, const char *path, og_error *err)
+{
+    size_t at = 0, before = db->count;
+    int line = 0;
+    unsigned long count;
+    long long max_rank = 0;
+    og_status st;
+    if (!grow((void **)&db->texts, &db->text_capacity, db->text_count, sizeof *db->texts)) {
+        free(text);
+        return og_error_set(err, OG_ERR_NOMEM, "out of memory");
+    }
+    if ((st = read_db_header(text, size, path, &at, &line, &count, err)) != OG_OK) {
+        free(text);
+        return st;
+    }
+    for (; at < size; line++) {
+        const char *s = text + at, *eol = memchr(s, '\n', size - at);
+        size_t len = eol ? (size_t)(eol - s) : size - at;
+        span f[F_COUNT];
+        double rank;
+        entry *e;
+        at += len + (eol ? 1 : 0);
+        if (len == 0)
+            continue;
+        if (!split_tabs(s, len, f)) {
+            st = db_fail(err, path, line, "a record needs 17 fields separated by tabs");
+            break;
+        }
+        if (!(e = new_entry(db))) {
+            st = og_error_set(err, OG_ERR_NOMEM, "out of memory");
+            break;
+        }
+        e->record = s;
+        e->record_len = len;
+        e->record_line = line;
+        if (!is_hex_digest(f[F_DIGEST]) || !span_copy(f[F_DIGEST], e->digest, sizeof e->digest) ||
+            !span_number(f[F_RANK], &rank) || rank < 0 || rank > 1e12 ||
+            !span_copy(f[F_MANUFACTURER], e->manufacturer, sizeof e->manufacturer) ||
+            !span_copy(f[F_DESIGNATION], e->designation, sizeof e->designation) ||
+            !span_number(f[F_DIAMETER], &e->diameter) || !span_number(f[F_IMPULSE], &e->impulse) ||
+            !span_number(f[F_BURN], &e->burn_time) || e->diameter < 0 || e->impulse < 0 || e->burn_time < 0 ||
+            !span_copy(f[F_ORIGIN], e->origin, sizeof e->origin)) {
+            st = db_fail(err, path, line, "a malformed record (digest, rank, names, diameter, impulse, burn time or "
+                                          "origin)");
+            break;
+        }
+        e->order = db->next_order + (long long)rank;
+        if ((long long)rank > max_rank)
+            max_rank = (long long)rank;
+    }
+    if (st == OG_OK && db->count - before != count) {
+        char what[96];
+        snprintf(what, sizeof what, "the header says %lu motors, the file holds %lu", count,
+                 (unsigned long)(db->count - before));
+        st = db_fail(err, path, 0, what);
+    }
+    if (st != OG_OK) {
+        drop_entries(db, before);
+        free(text);
+        return st;
+    }
+    db->texts[db->text_count++] = text;
+    db->next_order += max_rank + 1;
+    return OG_OK;
+}
+
+/* Reads a space-separated list of numbers into values (count of them expected). */
+static int read_list(span f, og_real *values, int count)
+{
+    const char *p = f.s, *end = f.s + f.len;
+    int n = 0;
+    while (p < end) {
+        const char *start = p;
+        double v;
+        while (p < end && *p != ' ')
+            p++;
+        if (n >= count || !db_number(start, (size_t)(p - start), &v) || !isfinite(v))
+            return 0;
+        values[n++] = (og_real)v;
+        if (p < end)
+            p++;
+    }
+    return n == count;
+}
+
+static int count_items(span f)
+{
+    size_t i;
+    int n = f.len ? 1 : 0;
+    for (i = 0; i < f.len; i++)
+        n += f.s[i] == ' ';
+    return n;
+}
+
+/* Builds the motor of a database record. */
+static og_status parse_record(const entry *e, og_motor *m, og_error *err)
+{
+    span f[F_COUNT];
+    double v[4];
+    int points, i;
+    og_status st;
+    og_motor_init(m);
+    if (!split_tabs(e->record, e->record_len, f))
+        return og_error_set(err, OG_ERR_PARSE, "a record needs 17 fields");
+    if ((st = og_motor_set_names(m, e->manufacturer, e->designation, err)) != OG_OK)
+        return st;
+    m->type = og_io_word_is(f[F_TYPE].s, f[F_TYPE].len, "single-use") ? OG_MOTOR_TYPE_SINGLE_USE
+              : og_io_word_is(f[F_TYPE].s, f[F_TYPE].len, "reload") ? OG_MOTOR_TYPE_RELOAD
+              : og_io_word_is(f[F_TYPE].s, f[F_TYPE].len, "hybrid") ? OG_MOTOR_TYPE_HYBRID
+                                                                     : OG_MOTOR_TYPE_UNKNOWN;
+    if (!span_number(f[F_DIAMETER], &v[0]) || !span_number(f[F_LENGTH], &v[1]) ||
+        !span_number(f[F_PROPELLANT], &v[2]) || !span_number(f[F_TOTAL], &v[3]))
+        return og_error_set(err, OG_ERR_PARSE, "a size or mass is not a number");
+    m->diameter = (og_real)v[0];
+    m->length = (og_real)v[1];
+    if ((st = og_motor_set_masses(m, (og_real)v[2], (og_real)v[3], err)) != OG_OK)
+        return st;
+    if (!(f[F_DELAYS].len == 1 && f[F_DELAYS].s[0] == '-') &&
+        (st = og_io_delays(m, f[F_DELAYS].s, f[F_DELAYS].len, err)) != OG_OK)
+        return st;
+    points = count_items(f[F_TIMES]);
+    if (points < 2 || points > OG_MAX_CURVE_POINTS || count_items(f[F_THRUSTS]) != points)
+        return og_error_set(err, OG_ERR_PARSE, "%d times for %d thrusts (2 to OG_MAX_CURVE_POINTS = %d)", points,
+                            count_items(f[F_THRUSTS]), OG_MAX_CURVE_POINTS);
+    {
+        og_real t[OG_MAX_CURVE_POINTS], thrust[OG_MAX_CURVE_POINTS];
+        if (!read_list(f[F_TIMES], t, points) || !read_list(f[F_THRUSTS], thrust, points))
+            return og_error_set(err, OG_ERR_PARSE, "a time or thrust is not a number");
+        for (i = 0; i < points; i++)
+            if ((st = og_motor_add_point(m, t[i], thrust[i], err)) != OG_OK)
+                return st;
+    }
+    if (!(f[F_MASSES].len == 1 && f[F_MASSES].s[0] == '-')) {
+        if (!read_list(f[F_MASSES], m->mass, points))
+            return og_error_set(err, OG_ERR_PARSE, "the mass curve needs one number per point");
+        m->has_mass_curve = 1;
+    }
+    if (!(f[F_CGS].len == 1 && f[F_CGS].s[0] == '-')) {
+        if (!read_list(f[F_CGS], m->cg, points))
+            return og_error_set(err, OG_ERR_PARSE, "the CG curve needs one number per point");
+        m->has_cg_curve = 1;
+    }
+    if ((st = og_motor_finish(m, err)) != OG_OK)
+        return st;
+    og_copy_str(m->digest, sizeof m->digest, e->digest); /* OpenRocket's, from the file, in every build */
+    return OG_OK;
+}
+
+og_status og_motordb_add_database(og_motordb *db, const char *path, og_error *err)
+{
+    return og_motordb_add_file(db, path, err);
+}
+
+/* ------------------------------------------------------------------------------------------------ */
+/* directories                                                                                      */
+/* ------------------------------------------------------------------------------------------------ */
+
 static og_status add_wanted_file(og_motordb *db, const char *path, const char *key);
 static void write_index(og_motordb *db, const char *dir);
 
 static int has_motor_extension(const char *name)
 {
-    size_t n = strlen(name);
-    return n > 4 && name[n - 4] == '.' &&
-           (og_io_word_is(name + n - 3, 3, "eng") || og_io_word_is(name + n - 3, 3, "rse"));
+    return has_extension(name, "eng") || has_extension(name, "rse") || has_extension(name, "ogm");
 }
 
 static int compare_names(const void *a, const void *b)
 {
     return strcmp(*(char *const *)a, *(char *const *)b);
 }
-
 og_status og_motordb_add_dir(og_motordb *db, const char *dir, int *files, og_error *err)
 {
     og_error local;
@@ -232,7 +615,8 @@ og_status og_motordb_add_dir(og_motordb *db, const char *dir, int *files, og_err
             key[rlen] = '/';
             memcpy(key + rlen + 1, names[i], nlen + 1);
         }
-        if ((key ? add_wanted_file(db, path, key) : og_motordb_add_file(db, path, &file_err)) == OG_ERR_NOMEM)
+        if ((key && !has_extension(names[i], "ogm") ? add_wanted_file(db, path, key)
+                                                     : og_motordb_add_file(db, path, &file_err)) == OG_ERR_NOMEM)
             st = og_error_set(err, OG_ERR_NOMEM, "out of memory");
         else if (files)
             (*files)++;
@@ -328,7 +712,51 @@ size_t og_motordb_file_count(const og_motordb *db)
 
 const og_motor *og_motordb_get(const og_motordb *db, size_t index)
 {
-    return index < db->count ? &db->entries[index].motor : NULL;
+    og_motordb *mdb = (og_motordb *)db; /* the parse on first use changes no answer */
+    entry *e;
+    og_motor *m;
+    if (index >= db->count)
+        return NULL;
+    e = &mdb->entries[index];
+    pthread_mutex_lock(&mdb->lock);
+    if (!e->motor && e->record && (m = malloc(sizeof *m)) != NULL) {
+        og_error err;
+        if (parse_record(e, m, &err) == OG_OK) {
+            e->motor = m;
+        } else {
+            /* a record the header's checksum vouched for, yet not a motor: a bug of the generator */
+            og_io_locate(&err, err.status, db->sources[e->source], e->record_line);
+            free(m);
+            e->record = NULL;
+            (void)keep_error(mdb, &err);
+        }
+    }
+    m = e->motor;
+    pthread_mutex_unlock(&mdb->lock);
+    return m;
+}
+
+const char *og_motordb_origin(const og_motordb *db, size_t index)
+{
+    if (index >= db->count)
+        return NULL;
+    return db->entries[index].origin[0] ? db->entries[index].origin : db->sources[db->entries[index].source];
+}
+
+const char *og_motordb_name(const og_motordb *db, size_t index, const char **designation, const char **digest,
+                            og_real *diameter)
+{
+    const entry *e;
+    if (index >= db->count)
+        return NULL;
+    e = &db->entries[index];
+    if (designation)
+        *designation = e->designation;
+    if (digest)
+        *digest = e->digest;
+    if (diameter)
+        *diameter = (og_real)e->diameter;
+    return e->manufacturer;
 }
 
 const char *og_motordb_source(const og_motordb *db, size_t index)
@@ -346,16 +774,33 @@ const og_error *og_motordb_error(const og_motordb *db, size_t index)
     return index < db->error_count ? &db->errors[index] : NULL;
 }
 
-/* ---- lookups ---- */
+/* ------------------------------------------------------------------------------------------------ */
+/* lookups                                                                                          */
+/* ------------------------------------------------------------------------------------------------ */
+
+static int is_alnum(char c)
+{
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
+}
+
+static int is_digit(char c)
+{
+    return c >= '0' && c <= '9';
+}
+
+static char upper(char c)
+{
+    return c >= 'a' && c <= 'z' ? (char)(c - 'a' + 'A') : c;
+}
 
 /* Compares two names by their letters and digits only, ignoring case: "Cesaroni_Technology_Inc." is
  * "Cesaroni Technology Inc". */
 static int same_letters(const char *a, const char *b)
 {
     for (;;) {
-        while (*a && !((*a >= 'a' && *a <= 'z') || (*a >= 'A' && *a <= 'Z') || (*a >= '0' && *a <= '9')))
+        while (*a && !is_alnum(*a))
             a++;
-        while (*b && !((*b >= 'a' && *b <= 'z') || (*b >= 'A' && *b <= 'Z') || (*b >= '0' && *b <= '9')))
+        while (*b && !is_alnum(*b))
             b++;
         if (!*a || !*b)
             return !*a && !*b;
@@ -366,46 +811,222 @@ static int same_letters(const char *a, const char *b)
     }
 }
 
-/* og_motordb_matches on the motor's names */
-static int names_match(const char *motor_manufacturer, const char *motor_designation, const char *manufacturer,
-                       const char *designation)
+static int same_manufacturer(const char *wanted, const char *motor)
 {
-    char wanted[OG_MAX_NAME];
-    if (designation && *designation) { /* the designation first: it tells most motors apart, and fast */
-        og_copy_str(wanted, sizeof wanted, designation);
-        if (!og_io_word_is(motor_designation, strlen(motor_designation), wanted)) {
-            og_io_strip_delay(wanted);
-            if (!og_io_word_is(motor_designation, strlen(motor_designation), wanted))
-                return 0;
-        }
-    }
-    return !manufacturer || !*manufacturer ||
-           same_letters(og_motor_manufacturer(manufacturer, NULL), og_motor_manufacturer(motor_manufacturer, NULL));
+    return !wanted || !*wanted ||
+           same_letters(og_motor_manufacturer(wanted, NULL), og_motor_manufacturer(motor, NULL));
 }
 
-int og_motordb_matches(const og_motor *motor, const char *manufacturer, const char *designation)
+/* The start of a designation's class letter and average thrust ("K445" in "1635K445-17A", "L540" in
+ * "2800CC172L-L540"): the first letter A to Z that no letter precedes and a digit follows, whose digits
+ * end the word or come before a letter or '-'. *len gets the letter and the digits. NULL if none. */
+static const char *designation_core(const char *d, size_t *len)
 {
-    return names_match(motor->manufacturer, motor->designation, manufacturer, designation);
+    const char *p;
+    for (p = d; *p; p++) {
+        char c = upper(*p);
+        const char *q;
+        if (c < 'A' || c > 'Z' || (p > d && ((p[-1] | 0x20) >= 'a' && (p[-1] | 0x20) <= 'z')) || !is_digit(p[1]))
+            continue;
+        for (q = p + 1; is_digit(*q); q++)
+            ;
+        if (*q == '.' && is_digit(q[1])) /* "A0.5"? not a designation form: go on */
+            continue;
+        *len = (size_t)(q - p);
+        return p;
+    }
+    return NULL;
+}
+
+/* The designation as a key that spellings of one motor share: without the total impulse before the
+ * class ("1635K445-17A" -> "K445-17A"), without the delay after the last '-' (digits with an optional
+ * letter, "P", or AeroTech's "S", "M", "L"), then letters and digits only, upper case: "K445",
+ * "H128W" for "H128W-M", "J760WT" for "1266-J760-WT-19A". */
+static void designation_key(const char *d, char *key, size_t size)
+{
+    size_t core_len, n = 0;
+    const char *core = designation_core(d, &core_len), *end = d + strlen(d), *dash;
+    if (core)
+        d = core;
+    dash = strrchr(d, '-');
+    if (dash && dash > d) {
+        const char *p = dash + 1;
+        size_t k = strlen(p);
+        int delay = k == 1 && strchr("PpSsMmLl", p[0]);
+        if (!delay && k) {
+            size_t digits = 0;
+            while (is_digit(p[digits]))
+                digits++;
+            delay = digits > 0 && (digits == k || (digits + 1 == k && ((p[digits] | 0x20) >= 'a' &&
+                                                                       (p[digits] | 0x20) <= 'z')));
+        }
+        if (delay)
+            end = dash;
+    }
+    for (; d < end && n + 1 < size; d++)
+        if (is_alnum(*d))
+            key[n++] = upper(*d);
+    key[n] = '\0';
+}
+
+/* How well the motor's names fit the wanted ones: OG_MOTORDB_MATCH_NAME (the designation itself, with
+ * or without its delay), _KEY (the same designation key), _CORE (the same class letter and average
+ * thrust), or 0. The manufacturer must match (through its aliases) in every case. */
+static og_motordb_match match_names(const char *motor_manufacturer, const char *motor_designation,
+                                    const char *manufacturer, const char *designation)
+{
+    char wanted[OG_MAX_NAME], a[OG_MAX_NAME], b[OG_MAX_NAME];
+    size_t mlen = strlen(motor_designation), la, lb;
+    const char *ca, *cb;
+    og_motordb_match how = OG_MOTORDB_MATCH_NAME;
+    if (designation && *designation) { /* the designation first: it tells most motors apart, and fast */
+        og_copy_str(wanted, sizeof wanted, designation);
+        if (!og_io_word_is(motor_designation, mlen, wanted)) {
+            og_io_strip_delay(wanted);
+            if (!og_io_word_is(motor_designation, mlen, wanted)) {
+                designation_key(designation, a, sizeof a);
+                designation_key(motor_designation, b, sizeof b);
+                if (a[0] && !strcmp(a, b)) {
+                    how = OG_MOTORDB_MATCH_KEY;
+                } else {
+                    size_t i;
+                    ca = designation_core(designation, &la);
+                    cb = designation_core(motor_designation, &lb);
+                    if (!ca || !cb || la != lb)
+                        return OG_MOTORDB_MATCH_NONE;
+                    for (i = 0; i < la; i++)
+                        if (upper(ca[i]) != upper(cb[i]))
+                            return OG_MOTORDB_MATCH_NONE;
+                    how = OG_MOTORDB_MATCH_CORE;
+                }
+            }
+        }
+    }
+    return same_manufacturer(manufacturer, motor_manufacturer) ? how : OG_MOTORDB_MATCH_NONE;
+}
+
+og_motordb_match og_motordb_matches(const og_motor *motor, const char *manufacturer, const char *designation)
+{
+    return match_names(motor->manufacturer, motor->designation, manufacturer, designation);
+}
+
+size_t og_motordb_lookup(const og_motordb *db, const char *manufacturer, const char *designation,
+                         og_motordb_match *how)
+{
+    size_t i, best = OG_MOTORDB_NONE;
+    og_motordb_match best_how = OG_MOTORDB_MATCH_NONE;
+    for (i = 0; i < db->count; i++) {
+        const entry *e = &db->entries[i];
+        og_motordb_match m = match_names(e->manufacturer, e->designation, manufacturer, designation);
+        if (m && (!best_how || m < best_how || (m == best_how && e->order > db->entries[best].order))) {
+            best = i;
+            best_how = m;
+        }
+    }
+    if (how)
+        *how = best_how;
+    return best;
 }
 
 size_t og_motordb_find(const og_motordb *db, const char *manufacturer, const char *designation)
 {
-    size_t i = db->count;
-    while (i-- > 0)
-        if (og_motordb_matches(&db->entries[i].motor, manufacturer, designation))
-            return i;
-    return OG_MOTORDB_NONE;
+    return og_motordb_lookup(db, manufacturer, designation, NULL);
 }
 
 size_t og_motordb_find_digest(const og_motordb *db, const char *digest)
 {
-    size_t i = db->count;
+    size_t i, best = OG_MOTORDB_NONE;
     if (!digest || strlen(digest) != OG_MOTOR_DIGEST_SIZE - 1)
         return OG_MOTORDB_NONE;
-    while (i-- > 0)
-        if (og_io_word_is(db->entries[i].motor.digest, OG_MOTOR_DIGEST_SIZE - 1, digest))
-            return i;
-    return OG_MOTORDB_NONE;
+    for (i = 0; i < db->count; i++)
+        if ((db->entries[i].digest[0] | 0x20) == (digest[0] | 0x20) &&
+            og_io_word_is(db->entries[i].digest, OG_MOTOR_DIGEST_SIZE - 1, digest) &&
+            (best == OG_MOTORDB_NONE || db->entries[i].order > db->entries[best].order))
+            best = i;
+    return best;
+}
+
+/* The class letter (A..Z, or 'a' for the fractional classes 1/2A, 1/4A...) a designation gives, or 0. */
+static char designation_class(const char *d, double *average_thrust)
+{
+    size_t len;
+    const char *core = designation_core(d, &len);
+    if (!core)
+        return 0;
+    if (average_thrust)
+        *average_thrust = atof(core + 1);
+    if (upper(core[0]) == 'A' && core > d + 1 && core[-2] == '/')
+        return 'a';
+    return upper(core[0]);
+}
+
+static char entry_class(const entry *e, double *average_thrust)
+{
+    char c = designation_class(e->designation, NULL);
+    const char *cls = og_motor_class_for_impulse((og_real)e->impulse);
+    if (average_thrust)
+        *average_thrust = e->burn_time > 0 ? e->impulse / e->burn_time : 0;
+    if (!c) /* a designation of another form: the class of its impulse */
+        c = cls[0] == '1' ? 'a' : cls[0];
+    return c;
+}
+
+size_t og_motordb_nearest(const og_motordb *db, const char *manufacturer, const char *designation, og_real diameter,
+                          size_t *out, size_t max)
+{
+    double want_thrust = 0, *score;
+    char cls = designation ? designation_class(designation, &want_thrust) : 0;
+    size_t i, n = 0, k;
+    if (!cls || !max || !(score = malloc(max * sizeof *score)))
+        return 0;
+    for (i = 0; i < db->count; i++) {
+        const entry *e = &db->entries[i];
+        double thrust, s;
+        int dup = 0;
+        if (entry_class(e, &thrust) != cls)
+            continue;
+        /* the mount's inner diameter takes motors up to 3 mm narrower (a 38 mm motor in a 38.4 mm tube) */
+        if (diameter > 0 && (e->diameter > (double)diameter + 0.0005 || e->diameter < (double)diameter - 0.003))
+            continue;
+        s = want_thrust > 0 && thrust > 0 ? fabs(log(thrust / want_thrust)) : 1.0;
+        if (!same_manufacturer(manufacturer, e->manufacturer))
+            s += 0.1; /* another maker's motor only when clearly closer */
+        for (k = 0; k < n && !dup; k++) { /* one entry a name: the preferred of its curves */
+            const entry *o = &db->entries[out[k]];
+            if (same_letters(o->designation, e->designation) && same_manufacturer(o->manufacturer, e->manufacturer)) {
+                dup = 1;
+                if (e->order > o->order) {
+                    out[k] = i;
+                    score[k] = s;
+                }
+            }
+        }
+        if (dup)
+            continue;
+        for (k = n; k > 0 && score[k - 1] > s; k--) /* insertion into the sorted list */
+            if (k < max) {
+                out[k] = out[k - 1];
+                score[k] = score[k - 1];
+            }
+        if (k < max) {
+            out[k] = i;
+            score[k] = s;
+            if (n < max)
+                n++;
+        }
+    }
+    free(score);
+    return n;
+}
+
+void og_motordb_set_fallback(og_motordb *db, og_motordb_fallback fallback)
+{
+    db->fallback = fallback;
+}
+
+og_motordb_fallback og_motordb_get_fallback(const og_motordb *db)
+{
+    return db->fallback;
 }
 
 /* ---- reading only the files wanted ---- */
@@ -571,7 +1192,7 @@ static int wanted(const og_motordb *db, const char *digest, const char *manufact
         const want *w = &db->wants[i];
         if (strlen(w->digest) == OG_MOTOR_DIGEST_SIZE - 1 && og_io_word_is(digest, strlen(digest), w->digest))
             return 1;
-        if (names_match(manufacturer, designation, w->manufacturer, w->designation))
+        if (match_names(manufacturer, designation, w->manufacturer, w->designation))
             return 1;
     }
     return 0;
@@ -620,7 +1241,7 @@ static og_status add_wanted_file(og_motordb *db, const char *path, const char *k
     f->dropped = 0;
     db->index_dirty = 1;
     for (i = before; i < db->count; i++) {
-        const og_motor *m = &db->entries[i].motor;
+        const og_motor *m = db->entries[i].motor;
         if (!plain(m->manufacturer) || !plain(m->designation)) {
             f->dropped = 1; /* not indexed: parsed every time */
             keep = 1;
@@ -632,7 +1253,7 @@ static og_status add_wanted_file(og_motordb *db, const char *path, const char *k
         keep |= wanted(db, m->digest, m->manufacturer, m->designation);
     }
     if (r == OG_OK && !keep) {
-        db->count = before; /* not wanted: as if never added */
+        drop_entries(db, before); /* not wanted: as if never added */
         free(db->sources[--db->source_count]);
     }
     return OG_OK;
