@@ -1,6 +1,7 @@
 /* Motor files and the motor database: the bad-file table (one case per malformed input, each with
  * its message and line), good .eng and .rse files, robustness against truncated and corrupted
  * input, manufacturer aliases, the database's directories and lookups, and the shipped motors/. */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -711,43 +712,231 @@ static void test_database_wanted(void **state)
     remove_tree(tmp_root);
 }
 
-/* GIVEN the motors/ shipped with ogive WHEN loaded THEN at least the 13 of the issue, none failing, each
- * of the class its designation says, each labelled an approximation */
-static void test_shipped_motors(void **state)
+/* The "# motors:" figure of a database's header, read here independently of the loader. */
+static long header_count(const char *path)
+{
+    FILE *f = fopen(path, "r");
+    char line[512];
+    long n = -1;
+    assert_non_null(f);
+    while (fgets(line, sizeof line, f) && line[0] == '#')
+        if (!strncmp(line, "# motors: ", 10))
+            n = atol(line + 10);
+    fclose(f);
+    return n;
+}
+
+#define SHIPPED OG_SOURCE_DIR "/motors/thrustcurve.ogm"
+
+/* GIVEN the motors/ shipped with ogive WHEN loaded THEN one database file and nothing else, as many motors
+ * as its header says (more than 1200), every record a finished motor whose digest, computed again from
+ * its figures, is the one stored; the motors of the issue are there, by the names real files use */
+static void test_shipped_database(void **state)
 {
     static const char *const wanted[][2] = {
-        {"Estes", "A8"},      {"Estes", "B4"},      {"Estes", "B6"},     {"Estes", "C6"},     {"Estes", "C11"},
-        {"Estes", "D12"},     {"Estes", "E12"},     {"AeroTech", "F50T"}, {"AeroTech", "G40W"}, {"AeroTech", "G80T"},
-        {"AeroTech", "H128W"}, {"AeroTech", "I211W"}, {"AeroTech", "J350W"},
+        {"Estes", "A8-3"},         {"Estes", "B4"},          {"Estes", "C6-5"},     {"Estes", "D12"},
+        {"Estes", "E12"},          {"AeroTech", "F50T"},     {"AeroTech", "G40W"},  {"AeroTech", "G80T"},
+        {"AeroTech", "H128W"},     {"AT", "H128W-M"},        {"Aerotech", "H669N"}, {"AeroTech", "I211W"},
+        {"AeroTech", "J350W"},     {"Cesaroni Technology", "1635K445-17A"},        {"CTI", "K445"},
+        {"Cesaroni", "K445"},      {"Loki Research", "H90-LR"},                    {"Loki", "H90LR"},
     };
     og_motordb *db = og_motordb_new();
     og_error err;
-    size_t i;
-    int files = 0, hybrids = 0;
+    size_t i, count;
+    int files = 0;
     (void)state;
     assert_int_equal(og_motordb_add_dir(db, OG_SOURCE_DIR "/motors", &files, &err), OG_OK);
+    assert_int_equal(files, 1);
     assert_int_equal(og_motordb_error_count(db), 0);
-    assert_true(og_motordb_count(db) >= 13);
+    count = og_motordb_count(db);
+    assert_int_equal((long)count, header_count(SHIPPED));
+    assert_true(count > 1200);
     for (i = 0; i < sizeof wanted / sizeof wanted[0]; i++)
         if (og_motordb_find(db, wanted[i][0], wanted[i][1]) == OG_MOTORDB_NONE)
             fail_msg("motors/ has no %s %s", wanted[i][0], wanted[i][1]);
-    for (i = 0; i < og_motordb_count(db); i++) {
+    /* the spellings of one motor find the same one */
+    assert_int_equal(og_motordb_find(db, "AT", "H128W"), og_motordb_find(db, "AeroTech", "H128W-M"));
+    assert_int_equal(og_motordb_find(db, "Cesaroni Technology", "1635K445-17A"), og_motordb_find(db, "CTI", "K445"));
+    assert_string_equal(og_motordb_get(db, og_motordb_find(db, "CTI", "1635K445-17A"))->designation, "K445");
+    assert_int_equal(og_motordb_find(db, "Estes", "K445"), OG_MOTORDB_NONE);
+    for (i = 0; i < count; i++) {
         const og_motor *m = og_motordb_get(db, i);
-        char letter[2] = {m->designation[0], '\0'};
-        FILE *f;
-        char head[4096];
-        size_t n;
-        assert_string_equal(og_motor_class(m), letter);
-        hybrids += m->type == OG_MOTOR_TYPE_HYBRID;
-        f = fopen(og_motordb_source(db, i), "r");
-        assert_non_null(f);
-        n = fread(head, 1, sizeof head - 1, f);
-        head[n] = '\0';
-        fclose(f);
-        assert_non_null(strstr(head, "approximation"));
-        assert_non_null(strstr(head, "not a measured curve"));
+        char digest[OG_MOTOR_DIGEST_SIZE];
+        if (!m)
+            fail_msg("record %lu does not load: %s", (unsigned long)i,
+                     og_motordb_error_count(db) ? og_motordb_error(db, 0)->message : "");
+        assert_true(m->finished);
+        assert_true(m->point_count >= 2);
+        if (!OG_REAL_IS_FLOAT) {
+            og_motor_digest(m, digest);
+            if (strcmp(digest, m->digest))
+                fail_msg("%s %s: digest %s, stored %s", m->manufacturer, m->designation, digest, m->digest);
+        }
+        assert_non_null(strstr(og_motordb_origin(db, i), "thrustcurve-20"));
     }
-    assert_true(hybrids >= 1);
+    og_motordb_free(db);
+}
+
+/* Adler-32 (RFC 1950), written here as the test's own oracle for the database's checksum. */
+static unsigned long adler(const char *s, size_t n)
+{
+    unsigned long a = 1, b = 0;
+    size_t i;
+    for (i = 0; i < n; i++) {
+        a = (a + (unsigned char)s[i]) % 65521;
+        b = (b + a) % 65521;
+    }
+    return (b << 16) | a;
+}
+
+static void write_db(const char *path, const char *format, const char *count, const char *body, int bad_sum)
+{
+    char text[4096];
+    snprintf(text, sizeof text, "# ogive motor database\n# format: %s\n# motors: %s\n# checksum: %08lx\n%s", format,
+             count, adler(body, strlen(body)) ^ (unsigned long)bad_sum, body);
+    write_file(path, text);
+}
+
+#define REC_C6 "0123456789abcdef0123456789abcdef\t3\tEstes\tC6\tsingle-use\t0.018\t0.07\t3,5,P\t0.0125\t0.0245\t" \
+               "8.19\t1.8\t0 0.1 0.2 1 1.8\t0 5 14 4.5 0\t-\t-\tmine/C6.eng\n"
+#define REC_A8 "fedcba9876543210fedcba9876543210\t1\tES\tA8\tsingle-use\t0.018\t0.07\t3\t0.003\t0.016\t" \
+               "2.5\t0.7\t0 0.1 0.7\t0 10 0\t0.003 0.002 0\t0.035 0.035 0.036\tmine/A8.rse\n"
+
+/* GIVEN small databases written here WHEN loaded THEN a good one gives its motors (figures, delays, a
+ * mass and CG curve, the stored digest); a damaged byte, another format, a wrong count and a record
+ * short of a field are each refused with what and where */
+static void test_database_format(void **state)
+{
+    char path[160];
+    og_motordb *db;
+    og_error err;
+    const og_motor *m;
+    (void)state;
+    snprintf(tmp_root, sizeof tmp_root, "/tmp/ogive-test-ogm-%ld", (long)getpid());
+    remove_tree(tmp_root);
+    make_dir(tmp_root);
+    snprintf(path, sizeof path, "%s/t.ogm", tmp_root);
+
+    write_db(path, "1", "2", REC_C6 REC_A8, 0);
+    db = og_motordb_new();
+    assert_int_equal(og_motordb_add_database(db, path, &err), OG_OK);
+    assert_int_equal(og_motordb_count(db), 2);
+    m = og_motordb_get(db, og_motordb_find(db, "Estes", "C6-5"));
+    assert_non_null(m);
+    assert_string_equal(m->digest, "0123456789abcdef0123456789abcdef");
+    assert_int_equal(m->point_count, 5);
+    assert_int_equal(m->delay_count, 3);
+    assert_true(m->delays[2] == OG_MOTOR_PLUGGED);
+    assert_near(og_motor_total_impulse(m), 0.5 * 0.1 * 5 + 0.5 * 0.1 * 19 + 0.5 * 0.8 * 18.5 + 0.5 * 0.8 * 4.5,
+                1e-6, 0);
+    assert_string_equal(og_motordb_origin(db, og_motordb_find(db, "Estes", "C6")), "mine/C6.eng");
+    m = og_motordb_get(db, og_motordb_find_digest(db, "FEDCBA9876543210FEDCBA9876543210"));
+    assert_non_null(m);
+    assert_true(m->has_mass_curve && m->has_cg_curve);
+    assert_near(og_motor_propellant_mass(m, 0.1f), 0.002, 1e-6, 0);
+    og_motordb_free(db);
+
+    /* one byte changed */
+    write_db(path, "1", "2", REC_C6 REC_A8, 1);
+    db = og_motordb_new();
+    assert_int_equal(og_motordb_add_database(db, path, &err), OG_ERR_PARSE);
+    assert_non_null(strstr(err.message, "checksum"));
+    assert_non_null(strstr(err.where, "t.ogm"));
+    assert_int_equal(og_motordb_count(db), 0);
+    assert_int_equal(og_motordb_error_count(db), 1);
+    og_motordb_free(db);
+    /* another format */
+    write_db(path, "9", "2", REC_C6 REC_A8, 0);
+    db = og_motordb_new();
+    assert_int_equal(og_motordb_add_database(db, path, &err), OG_ERR_UNSUPPORTED);
+    assert_non_null(strstr(err.message, "format 9"));
+    og_motordb_free(db);
+    /* a count that is not the file's */
+    write_db(path, "1", "3", REC_C6 REC_A8, 0);
+    db = og_motordb_new();
+    assert_int_equal(og_motordb_add_database(db, path, &err), OG_ERR_PARSE);
+    assert_non_null(strstr(err.message, "3 motors"));
+    og_motordb_free(db);
+    /* the second record (line 6) without its origin */
+    write_db(path, "1", "2", REC_C6 "fedcba9876543210fedcba9876543210\t1\tES\tA8\tsingle-use\t0.018\t0.07\t3\t0.003\t"
+                             "0.016\t2.5\t0.7\t0 0.1 0.7\t0 10 0\t-\t-\n", 0);
+    db = og_motordb_new();
+    assert_int_equal(og_motordb_add_database(db, path, &err), OG_ERR_PARSE);
+    assert_int_equal(err.line, 6);
+    assert_non_null(strstr(err.message, "line 6: a record needs 17 fields"));
+    og_motordb_free(db);
+    remove_tree(tmp_root);
+}
+
+/* GIVEN motors under other spellings WHEN looked up THEN each is found, and how: by name (the delay
+ * dropped), by key (impulse prefix and delay dropped) or by class and thrust (a propellant suffix), the
+ * manufacturer always through its aliases; the best kind of match wins over a later motor */
+static void test_lookup_spellings(void **state)
+{
+    char dir[120], path[200];
+    og_motordb *db;
+    og_motordb_match how;
+    size_t i;
+    (void)state;
+    snprintf(tmp_root, sizeof tmp_root, "/tmp/ogive-test-spell-%ld", (long)getpid());
+    remove_tree(tmp_root);
+    make_dir(tmp_root);
+    snprintf(dir, sizeof dir, "%s/m", tmp_root);
+    make_dir(dir);
+    snprintf(path, sizeof path, "%s/a.eng", dir);
+    write_file(path, "M6000ST 98 1000 P 5 10 AT\n0.1 6000\n1 0\n"
+                     "K445 54 400 17 0.8 1.6 CTI\n0.1 500\n3 0\n"
+                     "H128W 29 194 6-10-14 0.09 0.2 AT\n0.1 150\n1.2 0\n"
+                     "H128T 29 194 6 0.09 0.2 AT\n0.1 150\n1.2 0\n");
+    db = wanted_db(dir, NULL, 0, NULL, NULL);
+    assert_int_equal(og_motordb_count(db), 4);
+    i = og_motordb_lookup(db, "Cesaroni Technology", "1635K445-17A", &how);
+    assert_int_equal(i, 1);
+    assert_int_equal(how, OG_MOTORDB_MATCH_KEY);
+    assert_int_equal(og_motordb_lookup(db, "AeroTech", "M6000", &how), 0);
+    assert_int_equal(how, OG_MOTORDB_MATCH_CORE);
+    assert_int_equal(og_motordb_lookup(db, "Aerotech", "M6000ST-P", &how), 0);
+    assert_int_equal(how, OG_MOTORDB_MATCH_NAME);
+    /* H128W-M: the key H128W, not the later H128T of the same class and thrust */
+    assert_int_equal(og_motordb_lookup(db, "AT", "H128W-M", &how), 2);
+    assert_int_equal(how, OG_MOTORDB_MATCH_KEY);
+    assert_int_equal(og_motordb_lookup(db, "Estes", "M6000ST", &how), OG_MOTORDB_NONE);
+    assert_int_equal(how, OG_MOTORDB_MATCH_NONE);
+    assert_int_equal(og_motordb_lookup(db, "AeroTech", "M6001", &how), OG_MOTORDB_NONE);
+    og_motordb_free(db);
+    remove_tree(tmp_root);
+}
+
+/* GIVEN the shipped database WHEN the nearest to an H669N in a 38.4 mm mount are asked for THEN the H669N
+ * itself first (its thrust is the designation's), all of class H and 35.4 to 38.9 mm, one per name, their
+ * thrust ratios growing; a designation with no class gives none */
+static void test_nearest(void **state)
+{
+    og_motordb *db = og_motordb_new();
+    og_error err;
+    size_t near[8], n, k;
+    double last = 0;
+    (void)state;
+    assert_int_equal(og_motordb_add_database(db, SHIPPED, &err), OG_OK);
+    n = og_motordb_nearest(db, "AeroTech", "H669N", (og_real)0.0384, near, 8);
+    assert_int_equal(n, 8);
+    assert_string_equal(og_motordb_get(db, near[0])->designation, "H669N");
+    for (k = 0; k < n; k++) {
+        const og_motor *m = og_motordb_get(db, near[k]);
+        double ratio = fabs(log((double)og_motor_average_thrust(m) / 669.0));
+        size_t j;
+        assert_string_equal(og_motor_class(m), "H");
+        assert_true(m->diameter > 0.0354 && m->diameter < 0.0389);
+        for (j = 0; j < k; j++)
+            assert_true(strcmp(og_motordb_get(db, near[j])->designation, m->designation) != 0 ||
+                        og_motor_manufacturer(og_motordb_get(db, near[j])->manufacturer, NULL) !=
+                            og_motor_manufacturer(m->manufacturer, NULL));
+        if (!strcmp(og_motor_manufacturer(m->manufacturer, NULL), "AeroTech")) {
+            assert_true(ratio >= last - 1e-9);
+            last = ratio;
+        }
+    }
+    assert_int_equal(og_motordb_nearest(db, "AeroTech", "Mariachi", 0, near, 8), 0);
     og_motordb_free(db);
 }
 
@@ -765,7 +954,10 @@ int main(void)
         cmocka_unit_test(test_manufacturers),
         cmocka_unit_test(test_database_dirs),
         cmocka_unit_test(test_database_wanted),
-        cmocka_unit_test(test_shipped_motors),
+        cmocka_unit_test(test_shipped_database),
+        cmocka_unit_test(test_database_format),
+        cmocka_unit_test(test_lookup_spellings),
+        cmocka_unit_test(test_nearest),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

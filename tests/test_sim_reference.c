@@ -7,6 +7,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include "og_test.h"
 #include "ogive/flight.h"
 #include "ogive/ogive.h"
@@ -95,34 +97,70 @@ static double diff(double mine, double theirs)
     return (mine - theirs) / theirs;
 }
 
-/* GIVEN each reference simulation WHEN flown THEN within the tolerances above; the table of every
- * flight is printed */
-static void test_reference_flights(void **state)
+/* The designs of the reference folder that the table above does not hold to a tolerance: the fresh
+ * machine's test only checks that every one of their simulations finds its motors. */
+static const char *motor_only_designs[] = {
+    "or24-parallel-booster-staging.ork", "or24-pods--powered-with-recovery-deployment.ork",
+    "or24-simulation-extensions.ork",
+};
+
+/* Copies a file (a design, to fly it from outside the tree). */
+static void copy_file(const char *from, const char *to)
+{
+    FILE *in = fopen(from, "rb"), *out = fopen(to, "wb");
+    char buf[65536];
+    size_t n;
+    assert_non_null(in);
+    assert_non_null(out);
+    while ((n = fread(buf, 1, sizeof buf, in)) > 0)
+        assert_int_equal(fwrite(buf, 1, n, out), n);
+    fclose(in);
+    assert_int_equal(fclose(out), 0);
+}
+
+/* Flies every reference simulation; fresh: with the motor database a fresh machine has (the shipped
+ * motors/ only: OGIVE_MOTORS unset, HOME an empty directory) and the designs copied out of the tree,
+ * else with the thrustcurve set of the design's era from ../shared. */
+static void fly_reference(int fresh)
 {
     const char *shared = og_test_shared_dir();
     size_t d;
-    int flown = 0, held = 0, failures = 0;
+    int flown = 0, held = 0, failures = 0, missing = 0;
     double worst_float = 0;
     og_motordb *db2010, *db2015;
     og_error err;
-    char dir[512];
+    char dir[512], tmp[128] = "";
     int files;
-    (void)state;
     if (!shared) {
         print_message("skipped: ../shared/reference is absent\n");
         skip();
     }
-    db2010 = og_motordb_new();
-    db2015 = og_motordb_new();
-    snprintf(dir, sizeof dir, "%s/reference/motors/thrustcurve-2010", shared);
-    assert_int_equal(og_motordb_add_dir(db2010, dir, &files, &err), OG_OK);
-    snprintf(dir, sizeof dir, "%s/reference/motors/thrustcurve-2015", shared);
-    assert_int_equal(og_motordb_add_dir(db2015, dir, &files, &err), OG_OK);
+    if (fresh) {
+        char home[160];
+        snprintf(tmp, sizeof tmp, "/tmp/ogive-fresh-%ld", (long)getpid());
+        snprintf(home, sizeof home, "%s/home", tmp);
+        assert_int_equal(mkdir(tmp, 0700), 0);
+        assert_int_equal(mkdir(home, 0700), 0);
+        setenv("HOME", home, 1);
+        unsetenv("OGIVE_MOTORS");
+        db2010 = og_motordb_new();
+        assert_int_equal(og_motordb_add_defaults(db2010, OG_SOURCE_DIR "/motors", &err), OG_OK);
+        assert_int_equal(og_motordb_error_count(db2010), 0);
+        assert_int_equal(og_motordb_file_count(db2010), 1); /* thrustcurve.ogm, nothing else */
+        db2015 = db2010;
+    } else {
+        db2010 = og_motordb_new();
+        db2015 = og_motordb_new();
+        snprintf(dir, sizeof dir, "%s/reference/motors/thrustcurve-2010", shared);
+        assert_int_equal(og_motordb_add_dir(db2010, dir, &files, &err), OG_OK);
+        snprintf(dir, sizeof dir, "%s/reference/motors/thrustcurve-2015", shared);
+        assert_int_equal(og_motordb_add_dir(db2015, dir, &files, &err), OG_OK);
+    }
     print_message("mean of %d flights (seeds 1..%d) against OpenRocket's one; +-: the apogee tolerance's widening "
                   "for turbulence (%g standard deviations)\n", SEEDS, SEEDS, SD_WIDTH);
     print_message("%-40s %-3s %9s %9s %7s %7s %7s %7s %7s %6s\n", "design", "sim", "apogee", "OR", "apo%", "vmax%",
                   "tapo%", "tflt%", "vhit%", "+-");
-    if (getenv("OGIVE_REGENERATE_GOLDEN") && !OG_REAL_IS_FLOAT) {
+    if (getenv("OGIVE_REGENERATE_GOLDEN") && !OG_REAL_IS_FLOAT && !fresh) {
         apogee_out = fopen(APOGEES, "w");
         assert_non_null(apogee_out);
         fprintf(apogee_out, "# the double build's apogee (m) of every reference flight, for the float build's check\n");
@@ -133,6 +171,12 @@ static void test_reference_flights(void **state)
         og_ork *o;
         int v1 = !strncmp(designs[d], "v1", 2), i;
         snprintf(path, sizeof path, "%s/reference/designs/%s", shared, designs[d]);
+        if (fresh) {
+            char copy[512];
+            snprintf(copy, sizeof copy, "%s/%s", tmp, designs[d]);
+            copy_file(path, copy);
+            snprintf(path, sizeof path, "%s", copy);
+        }
         assert_int_equal(og_ork_load(path, &o, &err), OG_OK);
         for (i = 0; i < og_ork_sim_count(o); i++) {
             const og_ork_sim *s = og_ork_sim_get(o, i);
@@ -143,6 +187,7 @@ static void test_reference_flights(void **state)
             int ok;
             if (og_motordb_resolve(v1 ? db2010 : db2015, og_ork_rocket(o), s->config, motors, NULL, 0, &err) != OG_OK) {
                 print_message("%-40s %-3d skipped: %s\n", designs[d], i + 1, err.message);
+                missing++;
                 continue;
             }
             if (og_model_compile(&model, og_ork_rocket(o), s->config, motors, &err) != OG_OK)
@@ -204,7 +249,7 @@ static void test_reference_flights(void **state)
                 if (apogee_out)
                     fprintf(apogee_out, "%s,%.6f\n", key, apogee1);
                 g = golden_apogee(key);
-                if (OG_REAL_IS_FLOAT) {
+                if (OG_REAL_IS_FLOAT && !fresh) {
                     if (fabs(apogee1 - g) / g > worst_float)
                         worst_float = fabs(apogee1 - g) / g;
                     if (isnan(g))
@@ -217,8 +262,40 @@ static void test_reference_flights(void **state)
         }
         og_ork_free(o);
     }
+    if (fresh) { /* the designs the table does not hold: their motors at least */
+        for (d = 0; d < sizeof motor_only_designs / sizeof motor_only_designs[0]; d++) {
+            char path[512], copy[512];
+            og_ork *o;
+            int i;
+            snprintf(path, sizeof path, "%s/reference/designs/%s", shared, motor_only_designs[d]);
+            snprintf(copy, sizeof copy, "%s/%s", tmp, motor_only_designs[d]);
+            copy_file(path, copy);
+            assert_int_equal(og_ork_load(copy, &o, &err), OG_OK);
+            for (i = 0; i < og_ork_sim_count(o); i++) {
+                const og_motor *motors[OG_MAX_MOUNTS];
+                if (og_motordb_resolve(db2010, og_ork_rocket(o), og_ork_sim_get(o, i)->config, motors, NULL, 0,
+                                       &err) != OG_OK) {
+                    print_message("%-40s %-3d no motor: %s\n", motor_only_designs[d], i + 1, err.message);
+                    missing++;
+                }
+            }
+            og_ork_free(o);
+            remove(copy);
+        }
+        for (d = 0; d < sizeof designs / sizeof designs[0]; d++) {
+            char copy[512];
+            snprintf(copy, sizeof copy, "%s/%s", tmp, designs[d]);
+            remove(copy);
+        }
+        snprintf(dir, sizeof dir, "%s/home", tmp);
+        rmdir(dir);
+        rmdir(tmp);
+        print_message("fresh machine: every motor from %s/motors alone\n", OG_SOURCE_DIR);
+        assert_int_equal(missing, 0);
+    }
     og_motordb_free(db2010);
-    og_motordb_free(db2015);
+    if (db2015 != db2010)
+        og_motordb_free(db2015);
     if (apogee_out)
         fclose(apogee_out);
     if (OG_REAL_IS_FLOAT)
@@ -228,10 +305,28 @@ static void test_reference_flights(void **state)
     assert_true(held >= 40);
 }
 
+/* GIVEN each reference simulation WHEN flown with the thrustcurve set of its era THEN within the
+ * tolerances above; the table of every flight is printed */
+static void test_reference_flights(void **state)
+{
+    (void)state;
+    fly_reference(0);
+}
+
+/* GIVEN a fresh machine (no OGIVE_MOTORS, an empty home, the designs copied out of the tree) WHEN every
+ * simulation of every reference design is flown with the shipped motor database alone THEN every one
+ * finds its motors, and those of the table are within its tolerances */
+static void test_fresh_machine(void **state)
+{
+    (void)state;
+    fly_reference(1);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_reference_flights),
+        cmocka_unit_test(test_fresh_machine),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
