@@ -49,8 +49,11 @@ static void json_figures(const figures *f)
 static int usage(FILE *out)
 {
     fprintf(out, "usage: ogive sim FILE.ork [--sim N | --all] [--csv OUT.csv] [--seed S] [--json] [--motors DIR]...\n"
+                 "                [--motor-fallback none|nearest]\n"
                  "  flies the file's simulations (all by default; N counts from 1) with their conditions and\n"
-                 "  prints ogive's summary beside OpenRocket's stored one, with the difference in percent\n");
+                 "  prints ogive's summary beside OpenRocket's stored one, with the difference in percent;\n"
+                 "  --motor-fallback nearest flies a motor the database lacks with the nearest of its class and\n"
+                 "  diameter, and says so in the result (default none: the simulation is skipped)\n");
     return out == stdout ? 0 : 2;
 }
 
@@ -63,6 +66,7 @@ int og_cmd_sim(int argc, char **argv)
     og_ork *ork;
     og_error err;
     og_motordb *db;
+    og_motordb_fallback fallback = OG_MOTORDB_FALLBACK_NONE;
 
     for (i = 0; i < argc; i++) {
         if (!strcmp(argv[i], "--json"))
@@ -77,7 +81,15 @@ int og_cmd_sim(int argc, char **argv)
             seed = atol(argv[++i]);
         else if (!strcmp(argv[i], "--motors") && i + 1 < argc && ndirs < 16)
             dirs[ndirs++] = argv[++i];
-        else if (!strcmp(argv[i], "--help"))
+        else if (!strcmp(argv[i], "--motor-fallback") && i + 1 < argc) {
+            i++;
+            if (!strcmp(argv[i], "nearest"))
+                fallback = OG_MOTORDB_FALLBACK_NEAREST;
+            else if (strcmp(argv[i], "none")) {
+                fprintf(stderr, "ogive sim: --motor-fallback takes none or nearest, not '%s'\n", argv[i]);
+                return usage(stderr);
+            }
+        } else if (!strcmp(argv[i], "--help"))
             return usage(stdout);
         else if (argv[i][0] == '-') {
             fprintf(stderr, "ogive sim: unknown option '%s'\n", argv[i]);
@@ -96,6 +108,7 @@ int og_cmd_sim(int argc, char **argv)
         og_ork_free(ork);
         return 1;
     }
+    og_motordb_set_fallback(db, fallback);
     if (only >= og_ork_sim_count(ork)) {
         fprintf(stderr, "ogive sim: %s has %d simulations\n", file, og_ork_sim_count(ork));
         og_ork_free(ork);

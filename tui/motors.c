@@ -311,7 +311,8 @@ static int assign(og_tui *t)
         return OG_TUI_REDRAW;
     memcpy(e, r, sizeof *e);
     if (og_rocket_set_motor(e, t->config, mount, &slot) != OG_OK ||
-        og_rocket_set_motor_names(e, t->config, mount, m->manufacturer, m->designation, m->digest, NULL) != OG_OK) {
+        og_rocket_set_motor_names(e, t->config, mount, og_motor_manufacturer(m->manufacturer, NULL), m->designation,
+                                  m->digest, NULL) != OG_OK) {
         og_tui_message(t, 1, "cannot put the motor in %s", og_rocket_text(r, r->components[mount].name));
         free(e);
         return OG_TUI_REDRAW;

@@ -81,6 +81,7 @@ void og_tui_sim_run(og_tui *t, int index)
     og_rocket *r = og_doc_rocket(t);
     const og_motor *motors[OG_MAX_MOUNTS];
     og_error err;
+    char note[512] = "";
     if (index < 0 || index >= t->sim_count || !t->runner)
         return;
     s = &t->sims[index];
@@ -95,11 +96,13 @@ void og_tui_sim_run(og_tui *t, int index)
         og_tui_message(t, 1, "%s: %s", s->name, s->error);
         return;
     }
-    if (og_motordb_resolve(t->db, r, s->config, motors, NULL, 0, &err) != OG_OK) {
+    if (og_motordb_resolve(t->db, r, s->config, motors, note, sizeof note, &err) != OG_OK) {
         snprintf(s->error, sizeof s->error, "%s", err.message);
         og_tui_message(t, 1, "%s: %s", s->name, s->error);
         return;
     }
+    if (og_motordb_get_fallback(t->db) == OG_MOTORDB_FALLBACK_NEAREST && strstr(note, "flown with the nearest"))
+        og_tui_message(t, 0, "%s: %.300s", s->name, note); /* a stand-in motor: say so */
     if (og_runner_submit(t->runner, index, t->doc.generation, r, s->config, motors, &s->launch) != 0) {
         og_tui_message(t, 1, "out of memory");
         return;

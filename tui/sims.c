@@ -256,6 +256,16 @@ static int enter(og_tui *t)
     return t->simsv.focus == 0 ? plot(t) : edit_condition(t);
 }
 
+/* A motor the database lacks: skip the simulation (the default) or fly the nearest of its class. */
+static int toggle_fallback(og_tui *t)
+{
+    int nearest = og_motordb_get_fallback(t->db) != OG_MOTORDB_FALLBACK_NEAREST;
+    og_motordb_set_fallback(t->db, nearest ? OG_MOTORDB_FALLBACK_NEAREST : OG_MOTORDB_FALLBACK_NONE);
+    og_tui_message(t, 0, nearest ? "a missing motor now flies as the nearest of its class and diameter (f: skip it)"
+                                 : "a missing motor now skips its simulation (f: fly the nearest)");
+    return OG_TUI_REDRAW;
+}
+
 const og_tui_key sims_keys[] = {
     { '\t', "Tab", "switch between the list and the launch conditions", switch_pane },
     { OG_KFN(KEY_UP), "Up", "previous simulation or condition", up },
@@ -270,6 +280,7 @@ const og_tui_key sims_keys[] = {
     { 'n', "n", "new simulation of the current configuration", new_sim },
     { 'c', "c", "motor configuration of the simulation", choose_config },
     { 'x', "x", "delete the simulation (those made here)", delete_sim },
+    { 'f', "f", "missing motor: skip the simulation or fly the nearest of its class", toggle_fallback },
     { 0, NULL, NULL, NULL },
 };
 

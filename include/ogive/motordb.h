@@ -116,7 +116,8 @@ OG_EXPORT size_t og_motordb_find_digest(const og_motordb *db, const char *digest
 /* The motors nearest to one the database lacks: of the class letter its designation gives ("H" of
  * H669N) and, when diameter (m) is > 0, of a diameter from 3 mm under it to 0.5 mm over it (the inner
  * diameter of a mount takes its motor), ranked by how far their average thrust is from the designation's
- * number (|ln(ratio)|; another manufacturer counts 0.1 more), one per name. Fills out with up to max
+ * number (|ln(ratio)|; another manufacturer counts 0.1 more), one per name; if no motor of the class has
+ * that diameter, the narrower ones of the class (they fit with an adapter). Fills out with up to max
  * indices, best first; returns how many. 0 when the designation gives no class. */
 OG_EXPORT size_t og_motordb_nearest(const og_motordb *db, const char *manufacturer, const char *designation,
                                     og_real diameter, size_t *out, size_t max);

@@ -87,12 +87,12 @@ og_status og_motordb_resolve(const og_motordb *db, const og_rocket *r, int confi
             }
         }
         if (k == OG_MOTORDB_NONE) {
-            size_t near[5], n;
+            size_t near[3], n;
             og_real dia = mount_diameter(r, s->mount);
             char names[200], where[48];
-            n = og_motordb_nearest(db, maker, designation, dia, near, og_motordb_get_fallback(db) ? 1 : 5);
+            n = og_motordb_nearest(db, maker, designation, dia, near, og_motordb_get_fallback(db) ? 1 : 3);
             if (dia > 0)
-                snprintf(where, sizeof where, ", %.0f mm mount", 1000.0 * (double)dia);
+                snprintf(where, sizeof where, " (%.1f mm mount)", 1000.0 * (double)dia);
             else
                 where[0] = '\0';
             if (n && og_motordb_get_fallback(db) == OG_MOTORDB_FALLBACK_NEAREST) {
@@ -100,19 +100,23 @@ og_status og_motordb_resolve(const og_motordb *db, const og_rocket *r, int confi
                 k = near[0];
                 used = append(note, note_size, used, "%s%s %s is not in the motor database: ", used ? "; " : "",
                               maker, designation, "");
-                used = append(note, note_size, used, "flown with the nearest, %s %s (%s%s)",
-                              og_motor_manufacturer(found_maker, NULL), found,
-                              og_motor_class_for_impulse(og_motor_total_impulse(og_motordb_get(db, k))), where);
+                {
+                    const og_motor *m = og_motordb_get(db, k);
+                    char figures[64];
+                    snprintf(figures, sizeof figures, "class %s, %.0f mm", m ? og_motor_class(m) : "?",
+                             m ? 1000.0 * (double)m->diameter : 0.0);
+                    used = append(note, note_size, used, "flown with the nearest, %s %s (%s)%s",
+                                  og_motor_manufacturer(found_maker, NULL), found, figures, "");
+                }
             } else {
                 nearest_names(db, near, n, names, sizeof names);
                 return og_error_printf(err, OG_ERR_NOT_FOUND,
-                                       "motor %s %s%s%s is not in the motor database; %s%s%s%s. Get its curve "
-                                       "from thrustcurve.org (RASP .eng or RockSim .rse) and add it with 'ogive "
-                                       "motors add FILE' (into ~/.local/share/ogive/motors), or fly the nearest "
-                                       "(--motor-fallback nearest)",
+                                       "motor %s %s%s%s is not in the motor database; %s%s%s%s. Get its curve from "
+                                       "thrustcurve.org into ~/.local/share/ogive/motors (ogive motors add FILE), or "
+                                       "--motor-fallback nearest",
                                        maker, designation, digest[0] ? ", digest " : "", digest,
-                                       n ? "nearest of its class" : "it has no motor of the same class", where,
-                                       n ? ": " : " and diameter", n ? names : "");
+                                       n ? "nearest of its class" : "no motor of its class", where,
+                                       n ? ": " : "", n ? names : "");
             }
         }
         motors[i] = og_motordb_get(db, k);

@@ -971,8 +971,18 @@ static char entry_class(const entry *e, double *average_thrust)
     return c;
 }
 
+static size_t nearest(const og_motordb *db, const char *manufacturer, const char *designation, og_real diameter,
+                      int any_smaller, size_t *out, size_t max);
+
 size_t og_motordb_nearest(const og_motordb *db, const char *manufacturer, const char *designation, og_real diameter,
                           size_t *out, size_t max)
+{
+    size_t n = nearest(db, manufacturer, designation, diameter, 0, out, max);
+    return n || !(diameter > 0) ? n : nearest(db, manufacturer, designation, diameter, 1, out, max);
+}
+
+static size_t nearest(const og_motordb *db, const char *manufacturer, const char *designation, og_real diameter,
+                      int any_smaller, size_t *out, size_t max)
 {
     double want_thrust = 0, *score;
     char cls = designation ? designation_class(designation, &want_thrust) : 0;
@@ -986,7 +996,8 @@ size_t og_motordb_nearest(const og_motordb *db, const char *manufacturer, const 
         if (entry_class(e, &thrust) != cls)
             continue;
         /* the mount's inner diameter takes motors up to 3 mm narrower (a 38 mm motor in a 38.4 mm tube) */
-        if (diameter > 0 && (e->diameter > (double)diameter + 0.0005 || e->diameter < (double)diameter - 0.003))
+        if (diameter > 0 && (e->diameter > (double)diameter + 0.0005 ||
+                             (!any_smaller && e->diameter < (double)diameter - 0.003)))
             continue;
         s = want_thrust > 0 && thrust > 0 ? fabs(log(thrust / want_thrust)) : 1.0;
         if (!same_manufacturer(manufacturer, e->manufacturer))
