@@ -45,6 +45,22 @@ if io_enabled
     link_args: ['-Wl,--wrap=write', '-Wl,--wrap=fsync', '-Wl,--wrap=rename'])
   test('save', save_exe, suite: 'io', timeout: 120)
 endif
+# A motor compiled in as firmware gets it: `ogive motor --c` prints the shipped database's Estes C6 as an
+# og_motor initializer (with an empty HOME, so that no user's motor can stand in), included by the test.
+if io_enabled
+  motor_c6_h = custom_target('motor_c6.h',
+    output: 'motor_c6.h',
+    command: ['env', '-u', 'OGIVE_MOTORS', 'HOME=' + meson.current_build_dir() / 'no-home', ogive_cli, 'motor',
+              '--c', 'c8743ef3fa99e14a89885cbe0ead47b2'],
+    capture: true)
+  test('motor-c', executable('test_motor_c', files('test_motor_c.c', 'og_test.c'), motor_c6_h,
+    dependencies: [ogive_dep, cmocka],
+    include_directories: include_directories('.'),
+    c_args: ['-D_POSIX_C_SOURCE=200809L', '-DOG_SOURCE_DIR="' + meson.project_source_root() + '"',
+             '-DOG_SHARED_DIR="' + meson.project_source_root() / '..' / 'shared' + '"']),
+    suite: 'io')
+endif
+
 foreach t : test_table
   if t[3] and not io_enabled
     continue

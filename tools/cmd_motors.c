@@ -6,13 +6,15 @@
 #include <string.h>
 #include <strings.h>
 #include <sys/stat.h>
+#include <dirent.h>
+#include <errno.h>
 #include <unistd.h>
+#include <minizip/unzip.h>
 #include "commands.h"
 #include "ogive/io.h"
 #include "ogive/motordb.h"
 #include "ogive/motorfile.h"
 
-/* ---- where the shipped motors are ---- */
 
 /* ---- output helpers ---- */
 
@@ -83,6 +85,257 @@ static const char *base_name(const char *path)
     return slash ? slash + 1 : path ? path : "";
 }
 
+/* ---- ogive motors add ---- */
+
+typedef struct add_state {
+    const char *dir;   /* ~/.local/share/ogive/motors */
+    int added, failed; /* files */
+} add_state;
+
+typedef struct collected_motors {
+    const char *where;
+    int count;
+} collected_motors;
+
+static og_status print_added(void *user, const og_motor *m, int line, og_error *err)
+{
+    collected_motors *c = user;
+    (void)line;
+    (void)err;
+    printf("  %-20s %-14s class %-4s %5.1f mm  %8.2f N s  %s  (%s)\n", og_motor_manufacturer(m->manufacturer, NULL),
+           m->designation, og_motor_class(m), 1000.0 * (double)m->diameter, (double)og_motor_total_impulse(m),
+           m->digest, c->where);
+    c->count++;
+    return OG_OK;
+}
+
+/* Does path hold exactly these bytes? */
+static int same_content(const char *path, const char *data, size_t size)
+{
+    char *old = NULL;
+    size_t n = 0;
+    og_error err;
+    int same;
+    if (og_file_read(path, (size_t)16 << 20, &old, &n, &err) != OG_OK)
+        return 0;
+    same = n == size && memcmp(old, data, size) == 0;
+    free(old);
+    return same;
+}
+
+/* Validates one motor file's bytes (name: where they came from, for messages) and copies them into the
+ * user's directory under their base name; a different file of that name already there is kept and the
+ * new one gets "-2", "-3" ... before its extension. */
+static void add_bytes(add_state *st, const char *name, const char *data, size_t size)
+{
+    const char *base = name, *p, *dot;
+    char target[4096], stem[1024];
+    collected_motors c;
+    og_error err;
+    int k;
+    for (p = name; *p; p++) /* "dir/x.eng", "a.zip:curves/x.eng": x.eng */
+        if (*p == '/' || *p == ':')
+            base = p + 1;
+    c.where = NULL;
+    c.count = 0;
+    /* first the check, quietly: a bad file adds nothing */
+    if (og_motor_parse(data, size, name, NULL, NULL, &err) != OG_OK) {
+        fprintf(stderr, "ogive motors add: %s: %s\n", err.where[0] ? err.where : name, err.message);
+        st->failed++;
+        return;
+    }
+    dot = strrchr(base, '.');
+    snprintf(stem, sizeof stem, "%.*s", dot ? (int)(dot - base) : (int)strlen(base), base);
+    for (k = 1; k < 1000; k++) {
+        struct stat sb;
+        if (k == 1)
+            snprintf(target, sizeof target, "%s/%s", st->dir, base);
+        else
+            snprintf(target, sizeof target, "%s/%s-%d%s", st->dir, stem, k, dot ? dot : "");
+        if (stat(target, &sb) != 0)
+            break;
+        if (same_content(target, data, size)) {
+            printf("%s: already in %s\n", name, target);
+            return;
+        }
+    }
+    if (og_file_write_atomic(target, data, size, &err) != OG_OK) {
+        fprintf(stderr, "ogive motors add: %s\n", err.message);
+        st->failed++;
+        return;
+    }
+    printf("%s: added as %s\n", name, target);
+    c.where = base;
+    {
+        og_status again = og_motor_parse(data, size, name, print_added, &c, &err); /* parsed once already */
+        (void)again;
+    }
+    st->added++;
+}
+
+static int is_motor_name(const char *name)
+{
+    size_t n = strlen(name);
+    return n > 4 && name[n - 4] == '.' && (!strcasecmp(name + n - 3, "eng") || !strcasecmp(name + n - 3, "rse"));
+}
+
+static void add_path(add_state *st, const char *path, int from_dir);
+
+static int compare_strings(const void *a, const void *b)
+{
+    return strcmp(*(char *const *)a, *(char *const *)b);
+}
+
+static void add_dir(add_state *st, const char *path)
+{
+    DIR *d = opendir(path);
+    struct dirent *de;
+    char **names = NULL;
+    size_t n = 0, cap = 0, i;
+    if (!d) {
+        fprintf(stderr, "ogive motors add: %s: %s\n", path, strerror(errno));
+        st->failed++;
+        return;
+    }
+    while ((de = readdir(d)) != NULL) {
+        size_t len = strlen(path) + strlen(de->d_name) + 2;
+        char *full;
+        if (de->d_name[0] == '.')
+            continue;
+        if (n == cap) {
+            char **bigger = realloc(names, (cap = cap ? cap * 2 : 64) * sizeof *names);
+            if (!bigger)
+                break;
+            names = bigger;
+        }
+        if (!(full = malloc(len)))
+            break;
+        snprintf(full, len, "%s/%s", path, de->d_name);
+        names[n++] = full;
+    }
+    closedir(d);
+    if (n)
+        qsort(names, n, sizeof *names, compare_strings);
+    for (i = 0; i < n; i++) {
+        add_path(st, names[i], 1);
+        free(names[i]);
+    }
+    free(names);
+}
+
+/* Every .eng and .rse of a ZIP archive (thrustcurve.org's downloads of several motors). */
+static void add_zip(add_state *st, const char *path)
+{
+    unzFile z = unzOpen64(path);
+    int r, found = 0;
+    if (!z) {
+        fprintf(stderr, "ogive motors add: %s: not a ZIP archive that can be read\n", path);
+        st->failed++;
+        return;
+    }
+    for (r = unzGoToFirstFile(z); r == UNZ_OK; r = unzGoToNextFile(z)) {
+        unz_file_info64 info;
+        char name[1024], where[2048], *data;
+        size_t got = 0;
+        if (unzGetCurrentFileInfo64(z, &info, name, sizeof name, NULL, 0, NULL, 0) != UNZ_OK)
+            break;
+        if (!is_motor_name(name))
+            continue;
+        found++;
+        snprintf(where, sizeof where, "%s:%s", path, name);
+        if (info.uncompressed_size > ((uint64_t)16 << 20) || unzOpenCurrentFile(z) != UNZ_OK ||
+            !(data = malloc((size_t)info.uncompressed_size + 1))) {
+            fprintf(stderr, "ogive motors add: %s: cannot be read (over 16 MiB, or damaged)\n", where);
+            st->failed++;
+            continue;
+        }
+        while (got < (size_t)info.uncompressed_size) {
+            int k = unzReadCurrentFile(z, data + got, (unsigned)((size_t)info.uncompressed_size - got));
+            if (k <= 0)
+                break;
+            got += (size_t)k;
+        }
+        if (unzCloseCurrentFile(z) != UNZ_OK || got != (size_t)info.uncompressed_size) {
+            fprintf(stderr, "ogive motors add: %s: damaged in the archive\n", where);
+            st->failed++;
+        } else {
+            add_bytes(st, where, data, got);
+        }
+        free(data);
+    }
+    unzClose(z);
+    if (!found) {
+        fprintf(stderr, "ogive motors add: %s: no .eng or .rse file in the archive\n", path);
+        st->failed++;
+    }
+}
+
+static void add_path(add_state *st, const char *path, int from_dir)
+{
+    struct stat sb;
+    char *data = NULL;
+    size_t size = 0;
+    og_error err;
+    if (stat(path, &sb) != 0) {
+        fprintf(stderr, "ogive motors add: %s: %s\n", path, strerror(errno));
+        st->failed++;
+        return;
+    }
+    if (S_ISDIR(sb.st_mode)) {
+        if (!from_dir)
+            add_dir(st, path);
+        return;
+    }
+    if (og_file_read(path, (size_t)64 << 20, &data, &size, &err) != OG_OK) {
+        fprintf(stderr, "ogive motors add: %s\n", err.message);
+        st->failed++;
+        return;
+    }
+    if (size >= 4 && !memcmp(data, "PK\003\004", 4))
+        add_zip(st, path);
+    else if (!from_dir || is_motor_name(path))
+        add_bytes(st, path, data, size);
+    free(data);
+}
+
+static int motors_add(int argc, char **argv)
+{
+    const char *home = getenv("HOME");
+    char dir[4096];
+    add_state st;
+    int i;
+    if (argc < 1 || !strcmp(argv[0], "--help") || !strcmp(argv[0], "-h")) {
+        FILE *out = argc < 1 ? stderr : stdout;
+        fprintf(out, "usage: ogive motors add FILE|DIR|ZIP...\n"
+                     "Checks each .eng / .rse motor file (a directory's, a ZIP's as thrustcurve.org hands them out)\n"
+                     "and copies the good ones into ~/.local/share/ogive/motors, where ogive finds them.\n");
+        return argc < 1 ? 2 : 0;
+    }
+    if (!home || !*home) {
+        fprintf(stderr, "ogive motors add: HOME is not set: no ~/.local/share/ogive/motors to add to\n");
+        return 1;
+    }
+    snprintf(dir, sizeof dir, "%s/.local", home);
+    (void)mkdir(dir, 0777);
+    snprintf(dir, sizeof dir, "%s/.local/share", home);
+    (void)mkdir(dir, 0777);
+    snprintf(dir, sizeof dir, "%s/.local/share/ogive", home);
+    (void)mkdir(dir, 0777);
+    snprintf(dir, sizeof dir, "%s/.local/share/ogive/motors", home);
+    if (mkdir(dir, 0777) != 0 && errno != EEXIST) {
+        fprintf(stderr, "ogive motors add: cannot make %s: %s\n", dir, strerror(errno));
+        return 1;
+    }
+    st.dir = dir;
+    st.added = st.failed = 0;
+    for (i = 0; i < argc; i++)
+        add_path(&st, argv[i], 0);
+    printf("%d file%s added to %s%s", st.added, st.added == 1 ? "" : "s", dir, st.failed ? "" : "\n");
+    if (st.failed)
+        printf("; %d not (above)\n", st.failed);
+    return st.failed ? 1 : 0;
+}
+
 /* ---- ogive motors ---- */
 
 static const og_motordb *sort_db;
@@ -106,8 +359,9 @@ static int compare_motors(const void *a, const void *b)
 static int motors_usage(FILE *out)
 {
     fprintf(out, "usage: ogive motors [--class C] [--manufacturer M] [--diameter MM] [--json]\n"
+                 "       ogive motors add FILE|DIR|ZIP...\n"
                  "Lists the motor database: the motors installed with ogive, the directories of OGIVE_MOTORS\n"
-                 "(colon-separated) and ~/.local/share/ogive/motors.\n");
+                 "(colon-separated) and ~/.local/share/ogive/motors; add copies motor files into the last.\n");
     return out == stderr ? 2 : 0;
 }
 
@@ -119,6 +373,8 @@ int og_cmd_motors(int argc, char **argv)
     og_motordb *db;
     size_t *order, n, k;
 
+    if (argc >= 1 && !strcmp(argv[0], "add"))
+        return motors_add(argc - 1, argv + 1);
     for (i = 0; i < argc; i++) {
         if (!strcmp(argv[i], "--json"))
             json = 1;
@@ -167,13 +423,13 @@ int og_cmd_motors(int argc, char **argv)
         if (json) {
             if (shown)
                 printf(",\n");
-            print_json_motor(m, og_motordb_source(db, order[k]), 0);
+            print_json_motor(m, og_motordb_origin(db, order[k]), 0);
         } else {
             printf("%-20s %-12s %-5s %6.1f %6.1f %9.2f %8.2f %8.2f %7.2f  %-12s %s\n",
                    og_motor_manufacturer(m->manufacturer, NULL), m->designation, og_motor_class(m),
                    1000.0 * (double)m->diameter, 1000.0 * (double)m->length, (double)og_motor_total_impulse(m),
                    (double)og_motor_average_thrust(m), (double)og_motor_peak_thrust(m), (double)og_motor_burn_time(m),
-                   delay_text(m, delays, sizeof delays), base_name(og_motordb_source(db, order[k])));
+                   delay_text(m, delays, sizeof delays), base_name(og_motordb_origin(db, order[k])));
         }
         shown++;
     }
@@ -256,9 +512,10 @@ static void print_text_motor(const og_motor *m, const char *source)
 
 static int motor_usage(FILE *out)
 {
-    fprintf(out, "usage: ogive motor [--json] FILE | [MANUFACTURER] DESIGNATION | DIGEST\n"
+    fprintf(out, "usage: ogive motor [--json | --c] FILE | [MANUFACTURER] DESIGNATION | DIGEST\n"
                  "Prints a motor's figures and its thrust curve: every motor of an .eng or .rse file, or the\n"
-                 "database's motors of that name (the preferred first), e.g. ogive motor Estes C6-5.\n");
+                 "database's motors of that name (the preferred first), e.g. ogive motor Estes C6-5.\n"
+                 "--c prints the first as a C initializer of og_motor, for firmware (docs/microcontroller.md).\n");
     return out == stderr ? 2 : 0;
 }
 
@@ -267,9 +524,116 @@ static int is_digest(const char *s)
     return strlen(s) == OG_MOTOR_DIGEST_SIZE - 1 && strspn(s, "0123456789abcdefABCDEF") == OG_MOTOR_DIGEST_SIZE - 1;
 }
 
+/* A double as the shortest decimal that reads back to it (so the initializer is the motor, bit for bit). */
+static void print_real(double v)
+{
+    char text[40];
+    int p;
+    for (p = 1; p <= 17; p++) {
+        snprintf(text, sizeof text, "%.*g", p, v);
+        if (strtod(text, NULL) == v)
+            break;
+    }
+    if (!strpbrk(text, ".en")) /* "3" -> "3.0": a floating constant */
+        strcat(text, ".0");
+    printf("%s", text);
+}
+
+static void print_c_array(const char *field, const og_real *v, int n)
+{
+    int i;
+    printf("    .%s = {", field);
+    for (i = 0; i < n; i++) {
+        printf("%s", i ? (i % 8 ? ", " : ",\n        ") : "");
+        print_real((double)v[i]);
+    }
+    printf("},\n");
+}
+
+static void print_c_string(const char *s)
+{
+    putchar('"');
+    for (; *s; s++) {
+        unsigned char c = (unsigned char)*s;
+        if (c == '"' || c == '\\')
+            printf("\\%c", c);
+        else if (c < 0x20 || c >= 0x7f)
+            printf("\\%03o", c);
+        else
+            putchar(c);
+    }
+    putchar('"');
+}
+
+/* The motor as a C99 initializer of og_motor (ogive/motor.h), finished: a firmware build compiles it in
+ * and flies it with no file and no parser. Designated initializers, so the field order does not matter. */
+static void print_c_motor(const og_motor *m, const char *source)
+{
+    static const char *const types[] = {"OG_MOTOR_TYPE_UNKNOWN", "OG_MOTOR_TYPE_SINGLE_USE", "OG_MOTOR_TYPE_RELOAD",
+                                        "OG_MOTOR_TYPE_HYBRID"};
+    char name[2 * OG_MAX_NAME + 16];
+    size_t n = 0, i;
+    const char *maker = og_motor_manufacturer(m->manufacturer, NULL);
+    int k;
+    n = (size_t)snprintf(name, sizeof name, "og_motor_");
+    for (i = 0; maker[i] && n + 2 < sizeof name; i++)
+        if ((maker[i] | 0x20) >= 'a' && (maker[i] | 0x20) <= 'z')
+            name[n++] = (char)(maker[i] | 0x20);
+    name[n++] = '_';
+    for (i = 0; m->designation[i] && n + 1 < sizeof name; i++) {
+        char c = m->designation[i];
+        name[n++] = ((c | 0x20) >= 'a' && (c | 0x20) <= 'z') ? (char)(c | 0x20) : (c >= '0' && c <= '9') ? c : '_';
+    }
+    name[n] = '\0';
+    printf("/* %s %s, class %s, %.2f N s: made by `ogive motor --c` from %s.\n"
+           " * A finished og_motor (ogive/motor.h): pass its address to og_model_compile. Needs OG_MAX_CURVE_POINTS\n"
+           " * >= %d and OG_MAX_MOTOR_DELAYS >= %d, and the og_real of the build that printed it (%s) for the same\n"
+           " * figures bit for bit. */\n",
+           maker, m->designation, og_motor_class(m), (double)og_motor_total_impulse(m), source ? source : "?",
+           m->point_count, m->delay_count > 0 ? m->delay_count : 1, OG_REAL_IS_FLOAT ? "float" : "double");
+    printf("#if OG_MAX_CURVE_POINTS < %d || OG_MAX_MOTOR_DELAYS < %d\n#error \"%s needs OG_MAX_CURVE_POINTS >= %d "
+           "and OG_MAX_MOTOR_DELAYS >= %d\"\n#endif\n",
+           m->point_count, m->delay_count, name, m->point_count, m->delay_count);
+    printf("static const og_motor %s = {\n    .manufacturer = ", name);
+    print_c_string(m->manufacturer);
+    printf(",\n    .designation = ");
+    print_c_string(m->designation);
+    printf(",\n    .type = %s,\n    .diameter = ", types[m->type >= 0 && m->type <= 3 ? m->type : 0]);
+    print_real((double)m->diameter);
+    printf(",\n    .length = ");
+    print_real((double)m->length);
+    printf(",\n    .delays = {");
+    for (k = 0; k < m->delay_count; k++) {
+        printf("%s", k ? ", " : "");
+        if (m->delays[k] == OG_MOTOR_PLUGGED)
+            printf("OG_MOTOR_PLUGGED");
+        else
+            print_real((double)m->delays[k]);
+    }
+    printf("},\n    .delay_count = %d,\n    .propellant_mass = ", m->delay_count);
+    print_real((double)m->propellant_mass);
+    printf(",\n    .total_mass = ");
+    print_real((double)m->total_mass);
+    printf(",\n    .point_count = %d,\n", m->point_count);
+    print_c_array("time", m->time, m->point_count);
+    print_c_array("thrust", m->thrust, m->point_count);
+    print_c_array("mass", m->mass, m->point_count);
+    if (m->has_cg_curve)
+        print_c_array("cg", m->cg, m->point_count);
+    printf("    .has_mass_curve = %d,\n    .has_cg_curve = %d,\n    .total_impulse = ", m->has_mass_curve,
+           m->has_cg_curve);
+    print_real((double)m->total_impulse);
+    printf(",\n    .peak_thrust = ");
+    print_real((double)m->peak_thrust);
+    printf(",\n    .digest = \"%s\",\n    .finished = 1,\n};\n", m->digest);
+}
+
 static void show(const og_motor *m, const char *source, int json, int *shown)
 {
-    if (json) {
+    if (json == 2) {
+        if (!*shown)
+            print_c_motor(m, source); /* the preferred motor only */
+    } else if (json) {
         printf("%s", *shown ? ",\n" : "");
         print_json_motor(m, source, 1);
     } else {
@@ -288,6 +652,8 @@ int og_cmd_motor(int argc, char **argv)
     for (i = 0; i < argc; i++) {
         if (!strcmp(argv[i], "--json"))
             json = 1;
+        else if (!strcmp(argv[i], "--c"))
+            json = 2;
         else if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h"))
             return motor_usage(stdout);
         else if (argv[i][0] == '-' && argv[i][1] == '-')
@@ -299,7 +665,7 @@ int og_cmd_motor(int argc, char **argv)
     }
     if (nargs == 0)
         return motor_usage(stderr);
-    if (json)
+    if (json == 1)
         printf("{\"motors\": [\n");
 
     if (nargs == 1 && stat(args[0], &st) == 0 && S_ISREG(st.st_mode)) {
@@ -336,12 +702,12 @@ int og_cmd_motor(int argc, char **argv)
         if (nargs == 1 && is_digest(args[0])) {
             k = og_motordb_find_digest(db, args[0]);
             if (k != OG_MOTORDB_NONE)
-                show(og_motordb_get(db, k), og_motordb_source(db, k), json, &shown);
+                show(og_motordb_get(db, k), og_motordb_origin(db, k), json, &shown);
         } else {
             /* the preferred (last loaded) first, then the others */
             for (k = og_motordb_count(db); k-- > 0;)
                 if (og_motordb_matches(og_motordb_get(db, k), maker, designation))
-                    show(og_motordb_get(db, k), og_motordb_source(db, k), json, &shown);
+                    show(og_motordb_get(db, k), og_motordb_origin(db, k), json, &shown);
         }
         if (!shown) {
             fprintf(stderr, "ogive: no motor %s%s%s in the database (ogive motors lists them)\n", maker,
@@ -350,7 +716,7 @@ int og_cmd_motor(int argc, char **argv)
         }
         og_motordb_free(db);
     }
-    if (json)
+    if (json == 1)
         printf("\n]}\n");
     return status;
 }

@@ -10,7 +10,7 @@ ogive_cli_sources = files(
 ) + datadir_src
 if io_enabled
   ogive_cli = executable('ogive', ogive_cli_sources,
-    dependencies: [ogive_dep],
+    dependencies: [ogive_dep, minizip],
     c_args: ['-D_POSIX_C_SOURCE=200809L'] + datadir_args,
     install: true)
 endif
@@ -20,6 +20,15 @@ if io_enabled
   test('ogive-motors', ogive_cli, args: ['motors', '--json'], suite: 'tools')
   test('ogive-motor', ogive_cli, args: ['motor', meson.project_source_root() / 'tests' / 'data' / 'approx-Estes_C6.eng'],
        suite: 'tools')
+  # motors add: a good file goes into HOME's ~/.local/share/ogive/motors, a bad one is refused (exit 1)
+  add_home = meson.current_build_dir() / 'motors-add-home'
+  test('ogive-motors-add', ogive_cli,
+       args: ['motors', 'add', meson.project_source_root() / 'tests' / 'data' / 'approx-Estes_C6.eng'],
+       env: ['HOME=' + add_home], suite: 'tools')
+  test('ogive-motors-add-bad', ogive_cli,
+       args: ['motors', 'add', meson.project_source_root() / 'tests' / 'data' / 'mini.ork'],
+       env: ['HOME=' + add_home], suite: 'tools', should_fail: true)
+  test('ogive-motor-c', ogive_cli, args: ['motor', '--c', 'Estes', 'C6'], suite: 'tools')
   mini = meson.project_source_root() / 'tests' / 'data' / 'mini.ork'
   test('ogive-info-ork', ogive_cli, args: ['info', mini, '--json'], suite: 'tools')
   test('ogive-sim', ogive_cli, args: ['sim', mini, '--json'], suite: 'tools')
