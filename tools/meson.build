@@ -21,7 +21,7 @@ if io_enabled
   test('ogive-motor', ogive_cli, args: ['motor', meson.project_source_root() / 'tests' / 'data' / 'approx-Estes_C6.eng'],
        suite: 'tools')
   # motors add: a good file goes into HOME's ~/.local/share/ogive/motors, a bad one is refused (exit 1)
-  add_home = meson.current_build_dir() / 'motors-add-home'
+  add_home = meson.current_build_dir()
   test('ogive-motors-add', ogive_cli,
        args: ['motors', 'add', meson.project_source_root() / 'tests' / 'data' / 'approx-Estes_C6.eng'],
        env: ['HOME=' + add_home], suite: 'tools')
