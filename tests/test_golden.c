@@ -45,7 +45,7 @@ static void fly(og_trace *trace)
     og_launch launch;
     og_sim_config cfg;
     const og_motor *list[1];
-    if (og_motor_read_file(OG_SOURCE_DIR "/tests/data/approx-Estes_C6.eng", &motors, &count, &err) != OG_OK)
+    if (og_motorfile_read(OG_SOURCE_DIR "/tests/data/approx-Estes_C6.eng", &motors, &count, &err) != OG_OK)
         fail_msg("%s", err.message);
     assert_int_equal(og_example_simple(&rocket), OG_OK);
     assert_int_equal(og_rocket_add_config(&rocket, "c6-5", &config, NULL), OG_OK);

@@ -321,82 +321,6 @@ static void test_huge_figures(void **state)
     assert_string_equal(buf, "C6-9999999");
 }
 
-/* GIVEN the test vectors of RFC 1321 appendix A.5 WHEN hashed THEN the RFC's sums */
-static void test_md5_rfc1321(void **state)
-{
-    static const char *const vectors[][2] = {
-        {"", "d41d8cd98f00b204e9800998ecf8427e"},
-        {"a", "0cc175b9c0f1b6a831c399e269772661"},
-        {"abc", "900150983cd24fb0d6963f7d28e17f72"},
-        {"message digest", "f96b697d7cb7938d525a2f31aaf161d0"},
-        {"abcdefghijklmnopqrstuvwxyz", "c3fcd3d76192e4007dfb496cca67e13b"},
-        {"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789", "d174ab98d277d9f5a5611c2c9f419d9f"},
-        {"12345678901234567890123456789012345678901234567890123456789012345678901234567890",
-         "57edf4a22be3c955ac49da2e2107b67a"},
-    };
-    char hex[OG_MOTOR_DIGEST_SIZE];
-    size_t i;
-    (void)state;
-    for (i = 0; i < sizeof vectors / sizeof vectors[0]; i++) {
-        og_motor_md5_hex(vectors[i][0], strlen(vectors[i][0]), hex);
-        assert_string_equal(hex, vectors[i][1]);
-    }
-    /* the same sum fed in pieces of every size */
-    {
-        const char *text = vectors[6][0];
-        size_t len = strlen(text), piece;
-        for (piece = 1; piece <= len; piece++) {
-            og_motor_md5 ctx;
-            unsigned char sum[16];
-            size_t at;
-            og_motor_md5_init(&ctx);
-            for (at = 0; at < len; at += piece)
-                og_motor_md5_update(&ctx, text + at, len - at < piece ? len - at : piece);
-            og_motor_md5_final(&ctx, sum);
-            og_motor_md5_to_hex(sum, hex);
-            assert_string_equal(hex, vectors[6][1]);
-        }
-    }
-}
-
-/* GIVEN a RASP-like motor (no (0, 0), 24.5 g with 12.5 g propellant) WHEN finished THEN its digest
- * is the one computed independently (Python struct + hashlib) from the figures file's recipe:
- * records 0, 1, 5 over the curve with (0, 0) inserted */
-static void test_digest(void **state)
-{
-    static const double points[] = {0.1, 5.0, 0.2, 14.0, 1.0, 4.5, 1.8, 0.0};
-    char hex[OG_MOTOR_DIGEST_SIZE];
-    og_error err;
-    (void)state;
-    build(points, 4, 0.0125, 0.0245, 0.018, 0.07);
-    assert_string_equal(motor.digest, ""); /* finishing leaves it to og_motor_digest */
-    og_motor_digest(&motor, hex);
-    assert_string_equal(hex, "ce028e8fcc5f1e4fba26eb326b3ea5ee");
-
-    /* with mass and CG curves: records 0, 2, 4, 5 */
-    og_motor_init(&motor);
-    assert_int_equal(og_motor_set_masses(&motor, 0.0125f, 0.0245f, &err), OG_OK);
-    motor.length = 0.07f;
-    {
-        static const double pts[] = {0, 0, 0.1, 5.0, 0.2, 14.0, 1.0, 4.5, 1.8, 0.0};
-        static const double mass[] = {0.0125, 0.012, 0.01, 0.004, 0.0};
-        static const double cg[] = {0.035, 0.035, 0.036, 0.04, 0.045};
-        int i;
-        for (i = 0; i < 5; i++) {
-            assert_int_equal(og_motor_add_point(&motor, (og_real)pts[2 * i], (og_real)pts[2 * i + 1], &err), OG_OK);
-            motor.mass[i] = (og_real)mass[i];
-            motor.cg[i] = (og_real)cg[i];
-        }
-    }
-    motor.has_mass_curve = 1;
-    motor.has_cg_curve = 1;
-    assert_int_equal(og_motor_finish(&motor, &err), OG_OK);
-    og_motor_digest(&motor, hex);
-    assert_string_equal(hex, "932974367083ba63216179beb4808fb5");
-    /* the given mass curve is kept, and read between points in proportion to impulse */
-    assert_near(og_motor_propellant_mass(&motor, 1.0f), 0.004, REL, 0);
-}
-
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -412,8 +336,6 @@ int main(void)
         cmocka_unit_test(test_too_many_points),
         cmocka_unit_test(test_point_rules),
         cmocka_unit_test(test_huge_figures),
-        cmocka_unit_test(test_md5_rfc1321),
-        cmocka_unit_test(test_digest),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

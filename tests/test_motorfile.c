@@ -43,7 +43,7 @@ static og_status parse_copy(const char *text, size_t size, const char *name, og_
     if (size)
         memcpy(copy, text, size);
     got.count = 0;
-    st = og_motor_parse(copy, size, name, collect, &got, err);
+    st = og_motorfile_parse(copy, size, name, collect, &got, err);
     free(copy);
     return st;
 }
@@ -345,7 +345,7 @@ static void test_rse_two_engines(void **state)
     assert_near(s.mass, 1.6, 1e-6, 0); /* casing 1.6 kg + the curve's 0 kg */
 }
 
-/* GIVEN the first bytes WHEN parsed with og_motor_parse THEN XML goes to the .rse reader */
+/* GIVEN the first bytes WHEN parsed with og_motorfile_parse THEN XML goes to the .rse reader */
 static void test_detect_format(void **state)
 {
     static const char rse[] = "\xEF\xBB\xBF\n  <engine-database><engine-list><engine mfg=\"E\" code=\"A8\" dia=\"18\" "
@@ -450,14 +450,14 @@ static void test_manufacturers(void **state)
     size_t i;
     (void)state;
     for (i = 0; i < sizeof cases / sizeof cases[0]; i++)
-        assert_string_equal(og_motor_manufacturer(cases[i][0], NULL), cases[i][1]);
-    og_motor_manufacturer("es", &type);
+        assert_string_equal(og_motorfile_manufacturer(cases[i][0], NULL), cases[i][1]);
+    og_motorfile_manufacturer("es", &type);
     assert_int_equal(type, OG_MOTOR_TYPE_SINGLE_USE);
-    og_motor_manufacturer("Hypertek", &type);
+    og_motorfile_manufacturer("Hypertek", &type);
     assert_int_equal(type, OG_MOTOR_TYPE_HYBRID);
-    og_motor_manufacturer("AT", &type);
+    og_motorfile_manufacturer("AT", &type);
     assert_int_equal(type, OG_MOTOR_TYPE_UNKNOWN);
-    assert_string_equal(og_motor_type_name(OG_MOTOR_TYPE_RELOAD), "reload");
+    assert_string_equal(og_motorfile_type_name(OG_MOTOR_TYPE_RELOAD), "reload");
 }
 
 /* motor files of the directory tests: an Estes C6-5 and A8-3 (.eng), a C6 (.rse), and an .eng whose
@@ -768,7 +768,7 @@ static void test_shipped_database(void **state)
         assert_true(m->finished);
         assert_true(m->point_count >= 2);
         if (!OG_REAL_IS_FLOAT) {
-            og_motor_digest(m, digest);
+            og_motorfile_digest(m, digest);
             if (strcmp(digest, m->digest))
                 fail_msg("%s %s: digest %s, stored %s", m->manufacturer, m->designation, digest, m->digest);
         }
@@ -929,15 +929,70 @@ static void test_nearest(void **state)
         assert_true(m->diameter > 0.0354 && m->diameter < 0.0389);
         for (j = 0; j < k; j++)
             assert_true(strcmp(og_motordb_get(db, near[j])->designation, m->designation) != 0 ||
-                        og_motor_manufacturer(og_motordb_get(db, near[j])->manufacturer, NULL) !=
-                            og_motor_manufacturer(m->manufacturer, NULL));
-        if (!strcmp(og_motor_manufacturer(m->manufacturer, NULL), "AeroTech")) {
+                        og_motorfile_manufacturer(og_motordb_get(db, near[j])->manufacturer, NULL) !=
+                            og_motorfile_manufacturer(m->manufacturer, NULL));
+        if (!strcmp(og_motorfile_manufacturer(m->manufacturer, NULL), "AeroTech")) {
             assert_true(ratio >= last - 1e-9);
             last = ratio;
         }
     }
     assert_int_equal(og_motordb_nearest(db, "AeroTech", "Mariachi", 0, near, 8), 0);
     og_motordb_free(db);
+}
+
+/* Builds a motor from (time, thrust) pairs; masses in kg, sizes in m. */
+static void build_motor(og_motor *m, const double *points, int count, double propellant, double total,
+                        double diameter, double length)
+{
+    og_error err;
+    int i;
+    og_motor_init(m);
+    assert_int_equal(og_motor_set_names(m, "Estes", "C6", &err), OG_OK);
+    assert_int_equal(og_motor_set_masses(m, (og_real)propellant, (og_real)total, &err), OG_OK);
+    m->diameter = (og_real)diameter;
+    m->length = (og_real)length;
+    for (i = 0; i < count; i++)
+        assert_int_equal(og_motor_add_point(m, (og_real)points[2 * i], (og_real)points[2 * i + 1], &err), OG_OK);
+    assert_int_equal(og_motor_finish(m, &err), OG_OK);
+}
+
+/* GIVEN a RASP-like motor (no (0, 0), 24.5 g with 12.5 g propellant) WHEN finished THEN its digest
+ * is the one computed independently (Python struct + hashlib) from the figures file's recipe:
+ * records 0, 1, 5 over the curve with (0, 0) inserted */
+static void test_digest(void **state)
+{
+    static const double points[] = {0.1, 5.0, 0.2, 14.0, 1.0, 4.5, 1.8, 0.0};
+    char hex[OG_MOTOR_DIGEST_SIZE];
+    og_error err;
+    og_motor motor;
+    (void)state;
+    build_motor(&motor, points, 4, 0.0125, 0.0245, 0.018, 0.07);
+    assert_string_equal(motor.digest, ""); /* finishing leaves it to og_motorfile_digest */
+    og_motorfile_digest(&motor, hex);
+    assert_string_equal(hex, "ce028e8fcc5f1e4fba26eb326b3ea5ee");
+
+    /* with mass and CG curves: records 0, 2, 4, 5 */
+    og_motor_init(&motor);
+    assert_int_equal(og_motor_set_masses(&motor, 0.0125f, 0.0245f, &err), OG_OK);
+    motor.length = 0.07f;
+    {
+        static const double pts[] = {0, 0, 0.1, 5.0, 0.2, 14.0, 1.0, 4.5, 1.8, 0.0};
+        static const double mass[] = {0.0125, 0.012, 0.01, 0.004, 0.0};
+        static const double cg[] = {0.035, 0.035, 0.036, 0.04, 0.045};
+        int i;
+        for (i = 0; i < 5; i++) {
+            assert_int_equal(og_motor_add_point(&motor, (og_real)pts[2 * i], (og_real)pts[2 * i + 1], &err), OG_OK);
+            motor.mass[i] = (og_real)mass[i];
+            motor.cg[i] = (og_real)cg[i];
+        }
+    }
+    motor.has_mass_curve = 1;
+    motor.has_cg_curve = 1;
+    assert_int_equal(og_motor_finish(&motor, &err), OG_OK);
+    og_motorfile_digest(&motor, hex);
+    assert_string_equal(hex, "932974367083ba63216179beb4808fb5");
+    /* the given mass curve is kept, and read between points in proportion to impulse */
+    assert_near(og_motor_propellant_mass(&motor, 1.0f), 0.004, 1e-5, 0);
 }
 
 int main(void)
@@ -958,6 +1013,7 @@ int main(void)
         cmocka_unit_test(test_database_format),
         cmocka_unit_test(test_lookup_spellings),
         cmocka_unit_test(test_nearest),
+        cmocka_unit_test(test_digest),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -98,7 +98,7 @@ static void test_design_digests(void **state)
             fail_msg("%s %s: digest %s not in thrustcurve-2015", design_motors[i][0], design_motors[i][1],
                      design_motors[i][2]);
         m = og_motordb_get(db_2015, k);
-        assert_string_equal(og_motor_manufacturer(m->manufacturer, NULL), design_motors[i][0]);
+        assert_string_equal(og_motorfile_manufacturer(m->manufacturer, NULL), design_motors[i][0]);
         assert_string_equal(og_motor_class(m), letter);
         print_message("%-8s %-6s %s  %s %s (%s)\n", design_motors[i][0], design_motors[i][1], design_motors[i][2],
                       m->manufacturer, m->designation, strrchr(og_motordb_source(db_2015, k), '/') + 1);

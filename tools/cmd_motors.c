@@ -49,7 +49,7 @@ static void print_json_motor(const og_motor *m, const char *source, int with_cur
     char name[OG_MAX_NAME + 8];
     int i, first = 1;
     printf("    {\"manufacturer\": ");
-    og_tool_json_str(og_motor_manufacturer(m->manufacturer, NULL));
+    og_tool_json_str(og_motorfile_manufacturer(m->manufacturer, NULL));
     printf(", \"manufacturer_in_file\": ");
     og_tool_json_str(m->manufacturer);
     printf(", \"designation\": ");
@@ -59,7 +59,7 @@ static void print_json_motor(const og_motor *m, const char *source, int with_cur
     printf(", \"type\": \"%s\", \"class\": \"%s\", \"diameter_m\": %.6g, \"length_m\": %.6g, "
            "\"total_impulse_ns\": %.6g, \"average_thrust_n\": %.6g, \"peak_thrust_n\": %.6g, \"burn_time_s\": %.6g, "
            "\"propellant_mass_kg\": %.6g, \"total_mass_kg\": %.6g, \"delays_s\": [",
-           og_motor_type_name(m->type), og_motor_class(m), (double)m->diameter, (double)m->length,
+           og_motorfile_type_name(m->type), og_motor_class(m), (double)m->diameter, (double)m->length,
            (double)og_motor_total_impulse(m), (double)og_motor_average_thrust(m), (double)og_motor_peak_thrust(m),
            (double)og_motor_burn_time(m), (double)m->propellant_mass, (double)m->total_mass);
     for (i = 0; i < m->delay_count; i++)
@@ -102,7 +102,7 @@ static og_status print_added(void *user, const og_motor *m, int line, og_error *
     collected_motors *c = user;
     (void)line;
     (void)err;
-    printf("  %-20s %-14s class %-4s %5.1f mm  %8.2f N s  %s  (%s)\n", og_motor_manufacturer(m->manufacturer, NULL),
+    printf("  %-20s %-14s class %-4s %5.1f mm  %8.2f N s  %s  (%s)\n", og_motorfile_manufacturer(m->manufacturer, NULL),
            m->designation, og_motor_class(m), 1000.0 * (double)m->diameter, (double)og_motor_total_impulse(m),
            m->digest, c->where);
     c->count++;
@@ -139,7 +139,7 @@ static void add_bytes(add_state *st, const char *name, const char *data, size_t 
     c.where = NULL;
     c.count = 0;
     /* first the check, quietly: a bad file adds nothing */
-    if (og_motor_parse(data, size, name, NULL, NULL, &err) != OG_OK) {
+    if (og_motorfile_parse(data, size, name, NULL, NULL, &err) != OG_OK) {
         fprintf(stderr, "ogive motors add: %s: %s\n", err.where[0] ? err.where : name, err.message);
         st->failed++;
         return;
@@ -167,7 +167,7 @@ static void add_bytes(add_state *st, const char *name, const char *data, size_t 
     printf("%s: added as %s\n", name, target);
     c.where = base;
     {
-        og_status again = og_motor_parse(data, size, name, print_added, &c, &err); /* parsed once already */
+        og_status again = og_motorfile_parse(data, size, name, print_added, &c, &err); /* parsed once already */
         (void)again;
     }
     st->added++;
@@ -345,7 +345,7 @@ static int compare_motors(const void *a, const void *b)
 {
     const og_motor *x = og_motordb_get(sort_db, *(const size_t *)a);
     const og_motor *y = og_motordb_get(sort_db, *(const size_t *)b);
-    int c = strcmp(og_motor_manufacturer(x->manufacturer, NULL), og_motor_manufacturer(y->manufacturer, NULL));
+    int c = strcmp(og_motorfile_manufacturer(x->manufacturer, NULL), og_motorfile_manufacturer(y->manufacturer, NULL));
     if (c)
         return c;
     if (x->total_impulse != y->total_impulse)
@@ -426,7 +426,7 @@ int og_cmd_motors(int argc, char **argv)
             print_json_motor(m, og_motordb_origin(db, order[k]), 0);
         } else {
             printf("%-20s %-12s %-5s %6.1f %6.1f %9.2f %8.2f %8.2f %7.2f  %-12s %s\n",
-                   og_motor_manufacturer(m->manufacturer, NULL), m->designation, og_motor_class(m),
+                   og_motorfile_manufacturer(m->manufacturer, NULL), m->designation, og_motor_class(m),
                    1000.0 * (double)m->diameter, 1000.0 * (double)m->length, (double)og_motor_total_impulse(m),
                    (double)og_motor_average_thrust(m), (double)og_motor_peak_thrust(m), (double)og_motor_burn_time(m),
                    delay_text(m, delays, sizeof delays), base_name(og_motordb_origin(db, order[k])));
@@ -491,9 +491,9 @@ static void plot(const og_motor *m)
 static void print_text_motor(const og_motor *m, const char *source)
 {
     char name[OG_MAX_NAME + 8], delays[96];
-    printf("%s %s (%s, class %s, %s)\n", og_motor_manufacturer(m->manufacturer, NULL), m->designation,
+    printf("%s %s (%s, class %s, %s)\n", og_motorfile_manufacturer(m->manufacturer, NULL), m->designation,
            og_motor_common_name(m, OG_MOTOR_NO_DELAY, name, sizeof name), og_motor_class(m),
-           og_motor_type_name(m->type));
+           og_motorfile_type_name(m->type));
     printf("  diameter         %8.1f mm\n", 1000.0 * (double)m->diameter);
     printf("  length           %8.1f mm\n", 1000.0 * (double)m->length);
     printf("  total impulse    %8.2f N s\n", (double)og_motor_total_impulse(m));
@@ -573,7 +573,7 @@ static void print_c_motor(const og_motor *m, const char *source)
                                         "OG_MOTOR_TYPE_HYBRID"};
     char name[2 * OG_MAX_NAME + 16];
     size_t n = 0, i;
-    const char *maker = og_motor_manufacturer(m->manufacturer, NULL);
+    const char *maker = og_motorfile_manufacturer(m->manufacturer, NULL);
     int k;
     n = (size_t)snprintf(name, sizeof name, "og_motor_");
     for (i = 0; maker[i] && n + 2 < sizeof name; i++)
@@ -672,7 +672,7 @@ int og_cmd_motor(int argc, char **argv)
         og_motor *motors = NULL;
         size_t count = 0, k;
         og_error err;
-        if (og_motor_read_file(args[0], &motors, &count, &err) != OG_OK) {
+        if (og_motorfile_read(args[0], &motors, &count, &err) != OG_OK) {
             fprintf(stderr, "ogive: %s: %s\n", err.where[0] ? err.where : args[0], err.message);
             status = 1;
         }

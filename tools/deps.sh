@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages ogive needs to build, test and cross-build, if any is missing.
 # Uses sudo when not run as root.
 set -eu
-pkgs="meson ninja-build pkg-config gcc g++ libc6-dev libxml2-dev zlib1g-dev libminizip-dev libncurses-dev
+pkgs="meson ninja-build pkg-config gcc g++ libc6-dev libxml2-dev zlib1g-dev libminizip-dev libmd-dev libncurses-dev
       libcmocka-dev clang libclang-rt-14-dev gcc-arm-none-eabi libnewlib-arm-none-eabi binutils-arm-none-eabi
       valgrind python3 tmux"
 missing=""

@@ -40,7 +40,7 @@ static void make_key(const og_motor *m, char *key, size_t size)
         designation[n] = (char)(m->designation[n] >= 'a' && m->designation[n] <= 'z' ? m->designation[n] - 32
                                                                                      : m->designation[n]);
     designation[n] = '\0';
-    snprintf(key, size, "%s\t%s\t%s", m->digest, og_motor_manufacturer(m->manufacturer, NULL), designation);
+    snprintf(key, size, "%s\t%s\t%s", m->digest, og_motorfile_manufacturer(m->manufacturer, NULL), designation);
 }
 
 static int compare_records(const void *a, const void *b)
@@ -146,7 +146,7 @@ static void put_record(char **buf, size_t *len, size_t *cap, const record *r)
     put_text(buf, len, cap, "\t");
     put_text(buf, len, cap, m->designation);
     put_text(buf, len, cap, "\t");
-    put_text(buf, len, cap, og_motor_type_name(r->type));
+    put_text(buf, len, cap, og_motorfile_type_name(r->type));
     put_text(buf, len, cap, "\t");
     put_number(buf, len, cap, (double)m->diameter);
     put_text(buf, len, cap, "\t");

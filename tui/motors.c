@@ -71,7 +71,7 @@ static int matches(og_tui *t, const og_motor *m)
     og_motors_state *s = &t->motors;
     if (s->class_filter >= 0 && strcmp(og_motor_class(m), classes[s->class_filter]))
         return 0;
-    if (s->maker_filter >= 0 && strcmp(og_motor_manufacturer(m->manufacturer, NULL), s->makers[s->maker_filter]))
+    if (s->maker_filter >= 0 && strcmp(og_motorfile_manufacturer(m->manufacturer, NULL), s->makers[s->maker_filter]))
         return 0;
     if (s->fit_filter && !fits((double)m->diameter, mount_diameter(t, current_mount(t))))
         return 0;
@@ -79,7 +79,7 @@ static int matches(og_tui *t, const og_motor *m)
         char both[OG_MAX_NAME * 2 + 2];
         size_t n = strlen(s->search), i;
         int found = 0;
-        snprintf(both, sizeof both, "%s %s", og_motor_manufacturer(m->manufacturer, NULL), m->designation);
+        snprintf(both, sizeof both, "%s %s", og_motorfile_manufacturer(m->manufacturer, NULL), m->designation);
         for (i = 0; both[i] && !found; i++)
             found = !strncasecmp(both + i, s->search, n);
         if (!found)
@@ -100,7 +100,7 @@ static int by_impulse(const void *a, const void *b)
     int c;
     if (x->impulse != y->impulse)
         return x->impulse < y->impulse ? -1 : 1;
-    c = strcmp(og_motor_manufacturer(x->motor->manufacturer, NULL), og_motor_manufacturer(y->motor->manufacturer, NULL));
+    c = strcmp(og_motorfile_manufacturer(x->motor->manufacturer, NULL), og_motorfile_manufacturer(y->motor->manufacturer, NULL));
     if (c)
         return c;
     c = strcmp(x->motor->designation, y->motor->designation);
@@ -160,7 +160,7 @@ static void collect_makers(og_tui *t)
     int k;
     s->maker_count = 0;
     for (i = 0; i < n; i++) {
-        const char *name = og_motor_manufacturer(og_motordb_get(t->db, i)->manufacturer, NULL);
+        const char *name = og_motorfile_manufacturer(og_motordb_get(t->db, i)->manufacturer, NULL);
         for (k = 0; k < s->maker_count; k++)
             if (!strcmp(s->makers[k], name))
                 break;
@@ -311,7 +311,7 @@ static int assign(og_tui *t)
         return OG_TUI_REDRAW;
     memcpy(e, r, sizeof *e);
     if (og_rocket_set_motor(e, t->config, mount, &slot) != OG_OK ||
-        og_rocket_set_motor_names(e, t->config, mount, og_motor_manufacturer(m->manufacturer, NULL), m->designation,
+        og_rocket_set_motor_names(e, t->config, mount, og_motorfile_manufacturer(m->manufacturer, NULL), m->designation,
                                   m->digest, NULL) != OG_OK) {
         og_tui_message(t, 1, "cannot put the motor in %s", og_rocket_text(r, r->components[mount].name));
         free(e);
@@ -324,7 +324,7 @@ static int assign(og_tui *t)
     og_doc_end_edit(t);
     free(e);
     rebuild(t);
-    og_tui_message(t, 0, "%s %s in %s (configuration %d)", og_motor_manufacturer(m->manufacturer, NULL), name,
+    og_tui_message(t, 0, "%s %s in %s (configuration %d)", og_motorfile_manufacturer(m->manufacturer, NULL), name,
                    og_rocket_text(r, r->components[mount].name), t->config + 1);
     return OG_TUI_REDRAW;
 }
@@ -605,9 +605,9 @@ static void draw_details(og_tui *t, og_area a)
         used += (size_t)snprintf(delays + used, sizeof delays - used, "%s%s", i ? "-" : "", d);
     }
     snprintf(d, sizeof d, "%.1f", og_unit_from_si(&t->units, OG_U_LENGTH, (double)m->diameter));
-    og_putf(t, a.top, a.left, a.cols, R_HEADER, 1, " %s %s (%s), %s x %s, %s", og_motor_manufacturer(m->manufacturer, NULL),
+    og_putf(t, a.top, a.left, a.cols, R_HEADER, 1, " %s %s (%s), %s x %s, %s", og_motorfile_manufacturer(m->manufacturer, NULL),
             m->designation, og_motor_class(m), d, og_unit_format_fixed(&t->units, OG_U_LENGTH, (double)m->length, 1, l, sizeof l),
-            og_motor_type_name(m->type));
+            og_motorfile_type_name(m->type));
     og_putf(t, a.top + 1, a.left, a.cols, R_NORMAL, 1, " %s  avg %s  peak %s  burn %.2f s",
             og_unit_format_fixed(&t->units, OG_U_IMPULSE, (double)og_motor_total_impulse(m), 2, i1, sizeof i1),
             og_unit_format_fixed(&t->units, OG_U_FORCE, (double)og_motor_average_thrust(m), 2, f1, sizeof f1),
@@ -655,7 +655,7 @@ void motors_draw(og_tui *t, og_area a)
         og_motor_slot *sl = slot_of(r, t->config, m[i]);
         char motor[80];
         if (sl && sl->designation != OG_TEXT_EMPTY) {
-            const char *maker = og_motor_manufacturer(og_rocket_text(r, sl->manufacturer), NULL);
+            const char *maker = og_motorfile_manufacturer(og_rocket_text(r, sl->manufacturer), NULL);
             if (sl->delay < 0)
                 snprintf(motor, sizeof motor, "%s %s-P", maker, og_rocket_text(r, sl->designation));
             else
@@ -702,7 +702,7 @@ void motors_draw(og_tui *t, og_area a)
         snprintf(l, sizeof l, "%.1f", og_unit_from_si(&t->units, OG_U_LENGTH, (double)mo->length));
         snprintf(imp, sizeof imp, "%.3g", og_unit_from_si(&t->units, OG_U_IMPULSE, (double)og_motor_total_impulse(mo)));
         snprintf(buf, sizeof buf, "%s%-8.8s %-7.7s %4s %5s %5s %6s %5.2f", (int)k == s->motor_row ? ">" : " ",
-                 og_motor_manufacturer(mo->manufacturer, NULL), mo->designation, og_motor_class(mo), d, l, imp,
+                 og_motorfile_manufacturer(mo->manufacturer, NULL), mo->designation, og_motor_class(mo), d, l, imp,
                  (double)og_motor_burn_time(mo));
         og_put(t, y + i, right.left, right.cols,
                (int)k == s->motor_row ? (s->focus == 2 ? R_SELECT : R_SELECT_DIM) : R_NORMAL, 1, buf);

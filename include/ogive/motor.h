@@ -11,7 +11,7 @@
  *     og_motor_set_masses(&m, 0.0125, 0.0245, &err);
  *     og_motor_add_point(&m, 0.2, 14.0, &err);  ...        the curve, times never decreasing
  *     og_motor_finish(&m, &err);                           clean-up, derived figures
- *     og_motor_digest(&m, m.digest);                       to match .ork files (the host's parsers do)
+ *     m.digest: the host's parsers fill it (og_motorfile_digest, ogive/motorfile.h), to match .ork files
  *
  * After og_motor_finish the query functions below may be called; they never fail and keep no state,
  * so one motor may be read by several simulations at once.
@@ -76,7 +76,7 @@ typedef struct og_motor {
     /* internal: filled by og_motor_finish */
     og_real total_impulse;                /* N s */
     og_real peak_thrust;                  /* N */
-    char digest[OG_MOTOR_DIGEST_SIZE];    /* "" until og_motor_digest fills it (the parsers do) */
+    char digest[OG_MOTOR_DIGEST_SIZE];    /* "" until the host fills it (og_motorfile_digest; the parsers do) */
     int finished;                         /* 1 after a successful og_motor_finish */
 } og_motor;
 
@@ -109,7 +109,7 @@ OG_EXPORT OG_CHECK_RESULT og_status og_motor_add_point(og_motor *m, og_real time
  * (figures-beyond-the-text.md, "the motor digest"): if the first time is not 0 a (0, 0) point is
  * inserted; if the first two times are both 0 the first is dropped; a point equal in time and thrust
  * to the next is dropped. Then the propellant mass curve is filled (unless given), and total impulse,
- * peak thrust are computed (not the digest: see og_motor_digest). Needs at least two points after the clean-up
+ * peak thrust are computed (not the digest: see og_motorfile_digest). Needs at least two points after the clean-up
  * (OG_ERR_INVALID), a non-negative diameter and length, and valid masses (OG_ERR_RANGE); the inserted
  * point may need one more than OG_MAX_CURVE_POINTS (OG_ERR_FULL). A curve whose total impulse, or whose
  * mass, CG or inertia at one of its points, is not finite (sizes or thrusts near the top of og_real's
@@ -159,37 +159,6 @@ typedef struct og_motor_state {
 
 /* Fills *state for time t with one search of the curve. */
 OG_EXPORT void og_motor_state_at(const og_motor *m, og_real t, og_motor_state *state);
-
-/* ---- the motor digest ---- */
-
-/* Computes the digest of figures-beyond-the-text.md ("which motor a .ork means") from the motor's
- * cleaned-up curve and masses: the lowercase hex MD5 of the records time points (type 0, ms), specific
- * masses (type 1, 0.1 g; when there is no mass curve) or the mass curve (type 2), the CG curve
- * (type 4, mm; when given) and thrust (type 5, mN), for a finished motor. The motor-file parsers store
- * it in m->digest; og_motor_finish leaves m->digest empty, because the digest is computed in double
- * (as OpenRocket's), which a float build on a Cortex-M4F would emulate in software (about 10 KB of
- * flash that a flight computer never needs). out gets OG_MOTOR_DIGEST_SIZE bytes. With og_real = float each value is first taken
- * back to the shortest decimal that gives the same float (the file's figure, for figures of up to
- * 7 significant digits), so digests agree with OpenRocket's double-precision ones; a figure with more
- * digits that ends on a rounding half could still differ. */
-OG_EXPORT void og_motor_digest(const og_motor *m, char out[OG_MOTOR_DIGEST_SIZE]);
-
-/* MD5 (RFC 1321), written for the digest and usable on its own. */
-typedef struct og_motor_md5 {
-    uint32_t state[4];
-    uint32_t count_low;   /* bytes hashed, low 32 bits */
-    uint32_t count_high;  /* bytes hashed, high 32 bits */
-    unsigned char block[64];
-} og_motor_md5;
-
-OG_EXPORT void og_motor_md5_init(og_motor_md5 *ctx);
-OG_EXPORT void og_motor_md5_update(og_motor_md5 *ctx, const void *data, size_t size);
-/* Finishes the hash: 16 bytes into out. The context must be initialised again before reuse. */
-OG_EXPORT void og_motor_md5_final(og_motor_md5 *ctx, unsigned char out[16]);
-/* Writes a 16-byte sum as 32 lowercase hex digits and a NUL. */
-OG_EXPORT void og_motor_md5_to_hex(const unsigned char sum[16], char out[OG_MOTOR_DIGEST_SIZE]);
-/* The MD5 of size bytes as 32 lowercase hex digits and a NUL. */
-OG_EXPORT void og_motor_md5_hex(const void *data, size_t size, char out[OG_MOTOR_DIGEST_SIZE]);
 
 #ifdef __cplusplus
 }

@@ -94,7 +94,7 @@ typedef enum og_motordb_match {
 } og_motordb_match;
 
 /* Does the motor match this manufacturer and designation, and how? The manufacturer is compared through
- * og_motor_manufacturer ("Estes" = "ES", "AeroTech" = "AT" = "Aerotech", "Cesaroni Technology" = "CTI",
+ * og_motorfile_manufacturer ("Estes" = "ES", "AeroTech" = "AT" = "Aerotech", "Cesaroni Technology" = "CTI",
  * "Loki Research" = "Loki") and may be NULL or "" for any; a NULL or "" designation matches any. */
 OG_EXPORT og_motordb_match og_motordb_matches(const og_motor *motor, const char *manufacturer,
                                               const char *designation);

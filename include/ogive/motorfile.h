@@ -34,28 +34,28 @@ extern "C" {
 /* Called once per motor read, with the line of its header (.eng) or <engine> element (.rse).
  * Return OG_OK to go on; any other status stops the parse and is returned (err is left as the
  * callback filled it). The motor is only valid during the call. */
-typedef og_status (*og_motor_sink)(void *user, const og_motor *motor, int line, og_error *err);
+typedef og_status (*og_motorfile_sink)(void *user, const og_motor *motor, int line, og_error *err);
 
 /* Parses RASP text: size bytes at text (no NUL needed). name is the file name for messages
  * (may be NULL). Returns OG_OK when the whole text was read and held at least one motor. */
 OG_EXPORT OG_CHECK_RESULT og_status og_eng_parse(const char *text, size_t size, const char *name,
-                                                 og_motor_sink sink, void *user, og_error *err);
+                                                 og_motorfile_sink sink, void *user, og_error *err);
 
 /* Parses RockSim XML, as og_eng_parse. */
 OG_EXPORT OG_CHECK_RESULT og_status og_rse_parse(const char *text, size_t size, const char *name,
-                                                 og_motor_sink sink, void *user, og_error *err);
+                                                 og_motorfile_sink sink, void *user, og_error *err);
 
 /* Parses either: XML (the first non-blank byte is '<') as .rse, anything else as .eng. */
-OG_EXPORT OG_CHECK_RESULT og_status og_motor_parse(const char *text, size_t size, const char *name,
-                                                   og_motor_sink sink, void *user, og_error *err);
+OG_EXPORT OG_CHECK_RESULT og_status og_motorfile_parse(const char *text, size_t size, const char *name,
+                                                   og_motorfile_sink sink, void *user, og_error *err);
 
-/* Reads the file at path (at most 16 MiB) and parses it with og_motor_parse. */
-OG_EXPORT OG_CHECK_RESULT og_status og_motor_parse_file(const char *path, og_motor_sink sink, void *user,
+/* Reads the file at path (at most 16 MiB) and parses it with og_motorfile_parse. */
+OG_EXPORT OG_CHECK_RESULT og_status og_motorfile_parse_file(const char *path, og_motorfile_sink sink, void *user,
                                                         og_error *err);
 
 /* Reads every motor of the file at path into a new array (*motors, *count; free() it). On failure
  * *motors is NULL, *count 0. */
-OG_EXPORT OG_CHECK_RESULT og_status og_motor_read_file(const char *path, og_motor **motors, size_t *count,
+OG_EXPORT OG_CHECK_RESULT og_status og_motorfile_read(const char *path, og_motor **motors, size_t *count,
                                                        og_error *err);
 
 /* The manufacturer's usual name for the names files use: "ES", "E" and "Estes" give "Estes"; "AT",
@@ -63,10 +63,21 @@ OG_EXPORT OG_CHECK_RESULT og_status og_motor_read_file(const char *path, og_moto
  * ignored. A name not in the table is returned as given. Never NULL. If type is not NULL it gets the
  * manufacturer's motor type when the maker makes only one kind (Estes single-use, Hypertek hybrid),
  * else OG_MOTOR_TYPE_UNKNOWN. */
-OG_EXPORT const char *og_motor_manufacturer(const char *name, og_motor_type *type);
+OG_EXPORT const char *og_motorfile_manufacturer(const char *name, og_motor_type *type);
+
+/* The digest of figures-beyond-the-text.md ("which motor a .ork means") from the motor's cleaned-up
+ * curve and masses: the lowercase hex MD5 (libmd) of the records time points (type 0, ms), specific
+ * masses (type 1, 0.1 g; when there is no mass curve) or the mass curve (type 2), the CG curve (type 4,
+ * mm; when given) and thrust (type 5, mN), for a finished motor, exactly as OpenRocket computes it. The
+ * parsers store it in m->digest (og_motor_finish leaves it empty: the core does not hash; firmware gets
+ * its motors, digest included, from `ogive motor --c`). out gets OG_MOTOR_DIGEST_SIZE bytes. With og_real
+ * = float each value is first taken back to the shortest decimal that gives the same float (the file's
+ * figure, for figures of up to 7 significant digits), so digests agree with OpenRocket's double-precision
+ * ones; a figure with more digits that ends on a rounding half could still differ. */
+OG_EXPORT void og_motorfile_digest(const og_motor *m, char out[OG_MOTOR_DIGEST_SIZE]);
 
 /* "single-use", "reload", "hybrid" or "unknown". */
-OG_EXPORT const char *og_motor_type_name(og_motor_type type);
+OG_EXPORT const char *og_motorfile_type_name(og_motor_type type);
 
 #ifdef __cplusplus
 }

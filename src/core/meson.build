@@ -15,7 +15,6 @@ core_sources = files(
   'model.c',
   'sim.c',
   'motor.c',
-  'md5.c',
 )
 
 libogive_core = static_library('ogive-core', core_sources,

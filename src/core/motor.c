@@ -1,5 +1,6 @@
-/* Motors: building and checking a thrust curve, its figures, the motor's state at a time, and the
- * digest that names a curve in .ork files. No heap, no stdio: the motor lives where the caller puts it. */
+/* Motors: building and checking a thrust curve, its figures and the motor's state at a time. No heap, no
+ * stdio: the motor lives where the caller puts it. (The digest that names a curve in .ork files is the
+ * host's: src/io/digest.c.) */
 #include "num-priv.h"
 #include <math.h>
 #include <string.h>
@@ -225,7 +226,7 @@ og_status og_motor_finish(og_motor *m, og_error *err)
     }
     m->total_impulse = impulse;
     m->peak_thrust = peak;
-    m->digest[0] = '\0'; /* og_motor_digest, on demand */
+    m->digest[0] = '\0'; /* og_motorfile_digest, on demand */
     m->finished = 1;
     return OG_OK;
 }
@@ -441,101 +442,4 @@ void og_motor_state_at(const og_motor *m, og_real t, og_motor_state *state)
     /* a solid cylinder of the whole mass: casing and propellant both spread over it */
     state->inertia_axial = state->mass * radius * radius / 2;
     state->inertia_transverse = state->mass * (3 * radius * radius + m->length * m->length) / 12;
-}
-
-/* ------------------------------------------------------------------------------------------------ */
-/* the digest                                                                                       */
-/* ------------------------------------------------------------------------------------------------ */
-
-enum {
-    DIGEST_TIME = 0,          /* ms */
-    DIGEST_MASS_SPECIFIC = 1, /* 0.1 g */
-    DIGEST_MASS_CURVE = 2,    /* 0.1 g */
-    DIGEST_CG_CURVE = 4,      /* mm */
-    DIGEST_THRUST = 5         /* mN */
-};
-
-static void md5_int32(og_motor_md5 *ctx, int32_t v)
-{
-    uint32_t u = (uint32_t)v;
-    unsigned char b[4];
-    b[0] = (unsigned char)(u >> 24); /* big-endian */
-    b[1] = (unsigned char)(u >> 16);
-    b[2] = (unsigned char)(u >> 8);
-    b[3] = (unsigned char)u;
-    og_motor_md5_update(ctx, b, 4);
-}
-
-/* round((v + sign(v) 1e-11) * multiplier + sign(v) 1e-11), half up, as an int32. The digest is
- * OpenRocket's, computed in double in every build; OG_D keeps its constants double where the float
- * build compiles with -fsingle-precision-constant. */
-static int32_t digest_scale(double v, double multiplier)
-{
-    double sign = v > 0 ? 1.0 : v < 0 ? -1.0 : 0.0;
-    double x = floor((v + sign * OG_D(1e-11)) * multiplier + sign * OG_D(1e-11) + OG_D(0.5));
-    if (x > OG_D(2147483647.0))
-        return INT32_MAX;
-    if (x < -OG_D(2147483648.0))
-        return INT32_MIN;
-    return (int32_t)x;
-}
-
-/* The value as the file wrote it. In double, the value itself (OpenRocket parses into doubles too). In
- * float, the shortest decimal that rounds to the same float: the file's own figure for any value of up
- * to 7 significant digits, so that a mass such as OG_D(0.01635) kg (OG_D(163.5) in OG_D(0.1) g, a half to round up)
- * digests as in OpenRocket and not from 0.0163499996. */
-static double as_written(og_real v)
-{
-#if OG_REAL_IS_FLOAT
-    double d = (double)v, a = fabs(d);
-    int digits, exponent;
-    if (!(a > OG_D(1e-30)) || a > OG_D(1e30))
-        return d;
-    exponent = (int)floor(log10(a));
-    for (digits = 1; digits <= 9; digits++) {
-        double scale = pow(10.0, (double)(digits - 1 - exponent));
-        double r = floor(a * scale + OG_D(0.5)) / scale;
-        if ((og_real)r == (og_real)a)
-            return d < 0 ? -r : r;
-    }
-    return d;
-#else
-    return (double)v;
-#endif
-}
-
-static void digest_record(og_motor_md5 *ctx, int32_t type, const og_real *values, int count, double multiplier)
-{
-    int i;
-    md5_int32(ctx, type);
-    md5_int32(ctx, (int32_t)count);
-    for (i = 0; i < count; i++)
-        md5_int32(ctx, digest_scale(as_written(values[i]), multiplier));
-}
-
-void og_motor_digest(const og_motor *m, char out[OG_MOTOR_DIGEST_SIZE])
-{
-    og_motor_md5 ctx;
-    unsigned char sum[16];
-    double masses[2];
-    int i;
-
-    og_motor_md5_init(&ctx);
-    digest_record(&ctx, DIGEST_TIME, m->time, m->point_count, 1000.0);
-    if (m->has_mass_curve) {
-        digest_record(&ctx, DIGEST_MASS_CURVE, m->mass, m->point_count, 10000.0);
-    } else {
-        /* total and total - propellant, the difference taken in double as OpenRocket does */
-        masses[0] = as_written(m->total_mass);
-        masses[1] = masses[0] - as_written(m->propellant_mass);
-        md5_int32(&ctx, DIGEST_MASS_SPECIFIC);
-        md5_int32(&ctx, 2);
-        for (i = 0; i < 2; i++)
-            md5_int32(&ctx, digest_scale(masses[i], 10000.0));
-    }
-    if (m->has_cg_curve)
-        digest_record(&ctx, DIGEST_CG_CURVE, m->cg, m->point_count, 1000.0);
-    digest_record(&ctx, DIGEST_THRUST, m->thrust, m->point_count, 1000.0);
-    og_motor_md5_final(&ctx, sum);
-    og_motor_md5_to_hex(sum, out);
 }

@@ -13,7 +13,7 @@ typedef struct field {
 
 typedef struct eng_parser {
     const char *name;
-    og_motor_sink sink;
+    og_motorfile_sink sink;
     void *user;
     og_error *err;
     og_motor motor;         /* the motor being read */
@@ -97,7 +97,7 @@ static og_status end_motor(eng_parser *ps)
     }
     if (og_motor_finish(m, ps->err) != OG_OK)
         return fail(ps, ps->header_line);
-    og_motor_digest(m, m->digest);
+    og_motorfile_digest(m, m->digest);
     st = ps->sink ? ps->sink(ps->user, m, ps->header_line, ps->err) : OG_OK;
     if (st != OG_OK)
         return st;
@@ -148,7 +148,7 @@ static og_status read_header(eng_parser *ps, int line, const field *f, int n)
         return fail(ps, line);
     m->diameter = (og_real)(diameter_mm / 1000.0);
     m->length = (og_real)(length_mm / 1000.0);
-    og_motor_manufacturer(manufacturer, &maker_type);
+    og_motorfile_manufacturer(manufacturer, &maker_type);
     m->type = ps->next_type != OG_MOTOR_TYPE_UNKNOWN ? ps->next_type : maker_type;
     ps->next_type = OG_MOTOR_TYPE_UNKNOWN;
     ps->in_motor = 1;
@@ -180,7 +180,7 @@ static og_status read_point(eng_parser *ps, int line, const field *f, int n)
     return OG_OK;
 }
 
-og_status og_eng_parse(const char *text, size_t size, const char *name, og_motor_sink sink, void *user,
+og_status og_eng_parse(const char *text, size_t size, const char *name, og_motorfile_sink sink, void *user,
                        og_error *err)
 {
     eng_parser ps;

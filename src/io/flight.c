@@ -38,7 +38,7 @@ static void nearest_names(const og_motordb *db, const size_t *near, size_t n, ch
     buf[0] = '\0';
     for (i = 0; i < n && used < size; i++) {
         const char *designation, *maker = og_motordb_name(db, near[i], &designation, NULL, NULL);
-        int k = snprintf(buf + used, size - used, "%s%s %s", i ? ", " : "", og_motor_manufacturer(maker, NULL),
+        int k = snprintf(buf + used, size - used, "%s%s %s", i ? ", " : "", og_motorfile_manufacturer(maker, NULL),
                          designation);
         if (k < 0)
             break;
@@ -106,7 +106,7 @@ og_status og_motordb_resolve(const og_motordb *db, const og_rocket *r, int confi
                     snprintf(figures, sizeof figures, "class %s, %.0f mm", m ? og_motor_class(m) : "?",
                              m ? 1000.0 * (double)m->diameter : 0.0);
                     used = append(note, note_size, used, "flown with the nearest, %s %s (%s)%s",
-                                  og_motor_manufacturer(found_maker, NULL), found, figures, "");
+                                  og_motorfile_manufacturer(found_maker, NULL), found, figures, "");
                 }
             } else {
                 nearest_names(db, near, n, names, sizeof names);

@@ -18,11 +18,16 @@ if libxml2.found() and zlib.found() and minizip.found()
     'eng.c',
     'rse.c',
     'motordb.c',
+    'digest.c',
   )
   # threads: the motor database parses a shipped motor on its first use, under a mutex, so that the
   # TUI's worker threads may ask for motors at once.
   threads = dependency('threads')
-  io_deps = [libxml2, zlib, minizip, threads]
+  # libmd (Debian's libmd-dev): the MD5 of the motor digest. It is host-only work (matching .ork files
+  # to motor files), so it sits here on a maintained library rather than in the core, which firmware
+  # builds: firmware gets its motors with their digests from `ogive motor --c`.
+  libmd = dependency('libmd')
+  io_deps = [libxml2, zlib, minizip, threads, libmd]
 
   libogive = library('ogive', io_sources,
     include_directories: [inc, include_directories('.')],

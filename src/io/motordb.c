@@ -218,7 +218,7 @@ og_status og_motordb_add_file(og_motordb *db, const char *path, og_error *err)
         if (st == OG_OK)
             st = add_database_text(db, data, size, path, err); /* takes data */
     } else {
-        st = og_motor_parse_file(path, add_to_db, db, err);
+        st = og_motorfile_parse_file(path, add_to_db, db, err);
     }
     if (st != OG_OK) {
         drop_entries(db, before); /* a bad file adds nothing */
@@ -814,7 +814,7 @@ static int same_letters(const char *a, const char *b)
 static int same_manufacturer(const char *wanted, const char *motor)
 {
     return !wanted || !*wanted ||
-           same_letters(og_motor_manufacturer(wanted, NULL), og_motor_manufacturer(motor, NULL));
+           same_letters(og_motorfile_manufacturer(wanted, NULL), og_motorfile_manufacturer(motor, NULL));
 }
 
 /* The start of a designation's class letter and average thrust ("K445" in "1635K445-17A", "L540" in

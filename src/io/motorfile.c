@@ -233,7 +233,7 @@ static int alias_match(const char *aliases, const char *key)
     return 0;
 }
 
-const char *og_motor_manufacturer(const char *name, og_motor_type *type)
+const char *og_motorfile_manufacturer(const char *name, og_motor_type *type)
 {
     char key[OG_MAX_NAME];
     size_t n = 0, i;
@@ -256,7 +256,7 @@ const char *og_motor_manufacturer(const char *name, og_motor_type *type)
     return name;
 }
 
-const char *og_motor_type_name(og_motor_type type)
+const char *og_motorfile_type_name(og_motor_type type)
 {
     switch (type) {
     case OG_MOTOR_TYPE_SINGLE_USE: return "single-use";
@@ -269,7 +269,7 @@ const char *og_motor_type_name(og_motor_type type)
 
 /* ---- either format, and files ---- */
 
-og_status og_motor_parse(const char *text, size_t size, const char *name, og_motor_sink sink, void *user,
+og_status og_motorfile_parse(const char *text, size_t size, const char *name, og_motorfile_sink sink, void *user,
                          og_error *err)
 {
     size_t i = 0;
@@ -284,14 +284,14 @@ og_status og_motor_parse(const char *text, size_t size, const char *name, og_mot
     return og_eng_parse(text, size, name, sink, user, err);
 }
 
-og_status og_motor_parse_file(const char *path, og_motor_sink sink, void *user, og_error *err)
+og_status og_motorfile_parse_file(const char *path, og_motorfile_sink sink, void *user, og_error *err)
 {
     char *data = NULL;
     size_t size = 0;
     og_status st = og_file_read(path, (size_t)16 << 20, &data, &size, err);
     if (st != OG_OK)
         return st;
-    st = og_motor_parse(data, size, path, sink, user, err);
+    st = og_motorfile_parse(data, size, path, sink, user, err);
     free(data);
     return st;
 }
@@ -318,10 +318,10 @@ static og_status append_motor(void *user, const og_motor *motor, int line, og_er
     return OG_OK;
 }
 
-og_status og_motor_read_file(const char *path, og_motor **motors, size_t *count, og_error *err)
+og_status og_motorfile_read(const char *path, og_motor **motors, size_t *count, og_error *err)
 {
     motor_array a = {NULL, 0, 0};
-    og_status st = og_motor_parse_file(path, append_motor, &a, err);
+    og_status st = og_motorfile_parse_file(path, append_motor, &a, err);
     if (st != OG_OK) {
         free(a.motors);
         a.motors = NULL;

@@ -11,7 +11,7 @@
 
 typedef struct rse_parser {
     const char *name;
-    og_motor_sink sink;
+    og_motorfile_sink sink;
     void *user;
     og_error *err;
     og_motor motor;
@@ -178,7 +178,7 @@ static og_status read_engine(rse_parser *ps, const xmlNode *engine)
             while (n && m->manufacturer[n - 1] == ' ')
                 m->manufacturer[--n] = '\0';
         }
-        og_motor_manufacturer(m->manufacturer, &maker_type);
+        og_motorfile_manufacturer(m->manufacturer, &maker_type);
     }
     xmlFree(mfg);
     xmlFree(code);
@@ -240,7 +240,7 @@ static og_status read_engine(rse_parser *ps, const xmlNode *engine)
     }
     if (og_motor_finish(m, ps->err) != OG_OK)
         return fail(ps, line);
-    og_motor_digest(m, m->digest);
+    og_motorfile_digest(m, m->digest);
     if (ps->sink && (st = ps->sink(ps->user, m, line, ps->err)) != OG_OK)
         return st;
     ps->motors++;
@@ -263,7 +263,7 @@ static int find_dtd(const char *text, size_t size)
     return 0;
 }
 
-og_status og_rse_parse(const char *text, size_t size, const char *name, og_motor_sink sink, void *user,
+og_status og_rse_parse(const char *text, size_t size, const char *name, og_motorfile_sink sink, void *user,
                        og_error *err)
 {
     rse_parser ps;

@@ -59,7 +59,7 @@ void og_fuzz_motorfile(const uint8_t *data, size_t size)
 {
     og_error err;
     const char *text = (const char *)data;
-    check(og_motor_parse(text, size, "fuzz", check_motor, NULL, &err), &err);
+    check(og_motorfile_parse(text, size, "fuzz", check_motor, NULL, &err), &err);
     check(og_eng_parse(text, size, "fuzz.eng", check_motor, NULL, &err), &err);
     check(og_rse_parse(text, size, "fuzz.rse", check_motor, NULL, &err), &err);
 }
