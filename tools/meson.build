@@ -50,6 +50,16 @@ if io_enabled
     dependencies: [ogive_dep, zlib],
     c_args: ['-D_POSIX_C_SOURCE=200809L'],
     install: false)
+  # the committed database is what the tool makes of the reference sets (when ../shared is there)
+  motor_sets = meson.project_source_root() / '..' / 'shared' / 'reference' / 'motors'
+  if import('fs').is_dir(motor_sets)
+    regenerated = meson.current_build_dir() / 'thrustcurve-regenerated.ogm'
+    test('make-motordb-reproduces', find_program('sh'),
+      args: ['-c', '"$1" --date 2026-12-16 -o "$2" "$3/thrustcurve-2010" "$3/thrustcurve-2015" && cmp "$2" "$4"',
+             'sh', ogive_make_motordb, regenerated, motor_sets,
+             meson.project_source_root() / 'motors' / 'thrustcurve.ogm'],
+      suite: 'reference')
+  endif
 endif
 
 # Load time of designs and motor directories: ogive-bench-load PATH... (not a test; tools/bench.sh runs
