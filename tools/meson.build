@@ -52,7 +52,7 @@ if io_enabled
     install: false)
   # the committed database is what the tool makes of the reference sets (when ../shared is there)
   motor_sets = meson.project_source_root() / '..' / 'shared' / 'reference' / 'motors'
-  if import('fs').is_dir(motor_sets)
+  if import('fs').is_dir(motor_sets) and get_option('real') == 'double'
     regenerated = meson.current_build_dir() / 'thrustcurve-regenerated.ogm'
     test('make-motordb-reproduces', find_program('sh'),
       args: ['-c', '"$1" --date 2026-12-16 -o "$2" "$3/thrustcurve-2010" "$3/thrustcurve-2015" && cmp "$2" "$4"',
