@@ -940,6 +940,51 @@ static void test_nearest(void **state)
     og_motordb_free(db);
 }
 
+/* GIVEN a shipped database with an Estes C6 and A8, and a user's directory (loaded after it) with a C6
+ * of the shipped C6's very curve and an A8 of another curve WHEN looked up THEN by the shipped C6's digest
+ * the user's C6 (its digest matches), by name the user's motors, and by the shipped A8's digest the
+ * shipped A8 (the user's has another digest) */
+static void test_user_wins(void **state)
+{
+    char dir[120], path[200], body[1024];
+    og_motordb *db;
+    og_error err;
+    size_t c6_user, a8_user, n;
+    char c6_digest[OG_MOTOR_DIGEST_SIZE];
+    (void)state;
+    snprintf(tmp_root, sizeof tmp_root, "/tmp/ogive-test-user-%ld", (long)getpid());
+    remove_tree(tmp_root);
+    make_dir(tmp_root);
+    snprintf(dir, sizeof dir, "%s/user", tmp_root);
+    make_dir(dir);
+    snprintf(path, sizeof path, "%s/C6.eng", dir);
+    write_file(path, "C6-5 18 70 3-5-P 0.0125 0.0245 ES\n0.1 5\n0.2 14\n1 4.5\n1.8 0\n");
+    snprintf(path, sizeof path, "%s/A8.eng", dir);
+    write_file(path, "A8-3 18 70 3 0.003 0.016 Estes\n0.1 9\n0.7 0\n");
+    /* the user's C6 digest, for the shipped record of the same curve */
+    db = wanted_db(dir, NULL, 0, NULL, NULL);
+    snprintf(c6_digest, sizeof c6_digest, "%s", og_motordb_get(db, og_motordb_find(db, "Estes", "C6"))->digest);
+    og_motordb_free(db);
+    n = (size_t)snprintf(body, sizeof body, "%s", REC_C6);
+    memcpy(body, c6_digest, OG_MOTOR_DIGEST_SIZE - 1);
+    snprintf(body + n, sizeof body - n, "%s", REC_A8);
+    snprintf(path, sizeof path, "%s/shipped.ogm", tmp_root);
+    write_db(path, "1", "2", body, 0);
+
+    db = og_motordb_new();
+    assert_int_equal(og_motordb_add_database(db, path, &err), OG_OK);
+    assert_int_equal(og_motordb_add_dir(db, dir, NULL, &err), OG_OK);
+    assert_int_equal(og_motordb_count(db), 4);
+    c6_user = og_motordb_find(db, "Estes", "C6-5");
+    a8_user = og_motordb_find(db, "ES", "A8");
+    assert_true(c6_user >= 2 && a8_user >= 2); /* the user's, after the database's two */
+    assert_int_equal(og_motordb_find_digest(db, c6_digest), c6_user);
+    assert_int_equal(og_motordb_find_digest(db, "fedcba9876543210fedcba9876543210"), 1); /* the shipped A8 */
+    assert_string_equal(og_motordb_source(db, og_motordb_find_digest(db, "fedcba9876543210fedcba9876543210")), path);
+    og_motordb_free(db);
+    remove_tree(tmp_root);
+}
+
 /* Builds a motor from (time, thrust) pairs; masses in kg, sizes in m. */
 static void build_motor(og_motor *m, const double *points, int count, double propellant, double total,
                         double diameter, double length)
@@ -1014,6 +1059,7 @@ int main(void)
         cmocka_unit_test(test_lookup_spellings),
         cmocka_unit_test(test_nearest),
         cmocka_unit_test(test_digest),
+        cmocka_unit_test(test_user_wins),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
