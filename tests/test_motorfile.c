@@ -887,9 +887,17 @@ static void test_lookup_spellings(void **state)
     write_file(path, "M6000ST 98 1000 P 5 10 AT\n0.1 6000\n1 0\n"
                      "K445 54 400 17 0.8 1.6 CTI\n0.1 500\n3 0\n"
                      "H128W 29 194 6-10-14 0.09 0.2 AT\n0.1 150\n1.2 0\n"
-                     "H128T 29 194 6 0.09 0.2 AT\n0.1 150\n1.2 0\n");
+                     "H128T 29 194 6 0.09 0.2 AT\n0.1 150\n1.2 0\n"
+                     "1/2A3 13 45 2-4 0.002 0.006 Estes\n0.1 3\n0.4 0\n"
+                     "A3 18 70 4 0.002 0.006 Estes\n0.1 3\n0.8 0\n");
     db = wanted_db(dir, NULL, 0, NULL, NULL);
-    assert_int_equal(og_motordb_count(db), 4);
+    assert_int_equal(og_motordb_count(db), 6);
+    /* a fractional class is its own: 1/2A3-2T is the 1/2A3, A3-4T the A3 */
+    assert_int_equal(og_motordb_lookup(db, "Estes", "1/2A3-2T", &how), 4);
+    assert_int_equal(how, OG_MOTORDB_MATCH_KEY);
+    assert_int_equal(og_motordb_lookup(db, "Estes", "A3-4T", &how), 5);
+    assert_int_equal(og_motordb_lookup(db, "Estes", "1/2A3", &how), 4);
+    assert_int_equal(how, OG_MOTORDB_MATCH_NAME);
     i = og_motordb_lookup(db, "Cesaroni Technology", "1635K445-17A", &how);
     assert_int_equal(i, 1);
     assert_int_equal(how, OG_MOTORDB_MATCH_KEY);

@@ -818,8 +818,9 @@ static int same_manufacturer(const char *wanted, const char *motor)
 }
 
 /* The start of a designation's class letter and average thrust ("K445" in "1635K445-17A", "L540" in
- * "2800CC172L-L540"): the first letter A to Z that no letter precedes and a digit follows, whose digits
- * end the word or come before a letter or '-'. *len gets the letter and the digits. NULL if none. */
+ * "2800CC172L-L540", "1/2A3" in "1/2A3-2T"): the first letter A to Z that no letter precedes and a digit
+ * follows, with a fraction before it ("1/2", "1/4") if there is one. *len gets it all up to the last
+ * digit. NULL if none. */
 static const char *designation_core(const char *d, size_t *len)
 {
     const char *p;
@@ -832,6 +833,8 @@ static const char *designation_core(const char *d, size_t *len)
             ;
         if (*q == '.' && is_digit(q[1])) /* "A0.5"? not a designation form: go on */
             continue;
+        if (p >= d + 3 && p[-2] == '/' && is_digit(p[-1]) && is_digit(p[-3]))
+            p -= 3; /* the fractional classes: "1/2A3" is of class 1/2A, not A */
         *len = (size_t)(q - p);
         return p;
     }
@@ -954,8 +957,8 @@ static char designation_class(const char *d, double *average_thrust)
     if (!core)
         return 0;
     if (average_thrust)
-        *average_thrust = atof(core + 1);
-    if (upper(core[0]) == 'A' && core > d + 1 && core[-2] == '/')
+        *average_thrust = atof(core[1] == '/' ? core + 4 : core + 1);
+    if (core[1] == '/') /* 1/2A, 1/4A ... */
         return 'a';
     return upper(core[0]);
 }
