@@ -1,6 +1,7 @@
 /* Motor files and the motor database: the bad-file table (one case per malformed input, each with
  * its message and line), good .eng and .rse files, robustness against truncated and corrupted
  * input, manufacturer aliases, the database's directories and lookups, and the shipped motors/. */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -42,7 +43,7 @@ static og_status parse_copy(const char *text, size_t size, const char *name, og_
     if (size)
         memcpy(copy, text, size);
     got.count = 0;
-    st = og_motor_parse(copy, size, name, collect, &got, err);
+    st = og_motorfile_parse(copy, size, name, collect, &got, err);
     free(copy);
     return st;
 }
@@ -344,7 +345,7 @@ static void test_rse_two_engines(void **state)
     assert_near(s.mass, 1.6, 1e-6, 0); /* casing 1.6 kg + the curve's 0 kg */
 }
 
-/* GIVEN the first bytes WHEN parsed with og_motor_parse THEN XML goes to the .rse reader */
+/* GIVEN the first bytes WHEN parsed with og_motorfile_parse THEN XML goes to the .rse reader */
 static void test_detect_format(void **state)
 {
     static const char rse[] = "\xEF\xBB\xBF\n  <engine-database><engine-list><engine mfg=\"E\" code=\"A8\" dia=\"18\" "
@@ -449,14 +450,14 @@ static void test_manufacturers(void **state)
     size_t i;
     (void)state;
     for (i = 0; i < sizeof cases / sizeof cases[0]; i++)
-        assert_string_equal(og_motor_manufacturer(cases[i][0], NULL), cases[i][1]);
-    og_motor_manufacturer("es", &type);
+        assert_string_equal(og_motorfile_manufacturer(cases[i][0], NULL), cases[i][1]);
+    og_motorfile_manufacturer("es", &type);
     assert_int_equal(type, OG_MOTOR_TYPE_SINGLE_USE);
-    og_motor_manufacturer("Hypertek", &type);
+    og_motorfile_manufacturer("Hypertek", &type);
     assert_int_equal(type, OG_MOTOR_TYPE_HYBRID);
-    og_motor_manufacturer("AT", &type);
+    og_motorfile_manufacturer("AT", &type);
     assert_int_equal(type, OG_MOTOR_TYPE_UNKNOWN);
-    assert_string_equal(og_motor_type_str(OG_MOTOR_TYPE_RELOAD), "reload");
+    assert_string_equal(og_motorfile_type_str(OG_MOTOR_TYPE_RELOAD), "reload");
 }
 
 /* motor files of the directory tests: an Estes C6-5 and A8-3 (.eng), a C6 (.rse), and an .eng whose
@@ -711,44 +712,340 @@ static void test_database_wanted(void **state)
     remove_tree(tmp_root);
 }
 
-/* GIVEN the motors/ shipped with ogive WHEN loaded THEN at least the 13 of the issue, none failing, each
- * of the class its designation says, each labelled an approximation */
-static void test_shipped_motors(void **state)
+/* The "# motors:" figure of a database's header, read here independently of the loader. */
+static long header_count(const char *path)
+{
+    FILE *f = fopen(path, "r");
+    char line[512];
+    long n = -1;
+    assert_non_null(f);
+    while (fgets(line, sizeof line, f) && line[0] == '#')
+        if (!strncmp(line, "# motors: ", 10))
+            n = atol(line + 10);
+    fclose(f);
+    return n;
+}
+
+#define SHIPPED OG_SOURCE_DIR "/motors/thrustcurve.ogm"
+
+/* GIVEN the motors/ shipped with ogive WHEN loaded THEN one database file and nothing else, as many motors
+ * as its header says (more than 1200), every record a finished motor whose digest, computed again from
+ * its figures, is the one stored; the motors of the issue are there, by the names real files use */
+static void test_shipped_database(void **state)
 {
     static const char *const wanted[][2] = {
-        {"Estes", "A8"},      {"Estes", "B4"},      {"Estes", "B6"},     {"Estes", "C6"},     {"Estes", "C11"},
-        {"Estes", "D12"},     {"Estes", "E12"},     {"AeroTech", "F50T"}, {"AeroTech", "G40W"}, {"AeroTech", "G80T"},
-        {"AeroTech", "H128W"}, {"AeroTech", "I211W"}, {"AeroTech", "J350W"},
+        {"Estes", "A8-3"},         {"Estes", "B4"},          {"Estes", "C6-5"},     {"Estes", "D12"},
+        {"Estes", "E12"},          {"AeroTech", "F50T"},     {"AeroTech", "G40W"},  {"AeroTech", "G80T"},
+        {"AeroTech", "H128W"},     {"AT", "H128W-M"},        {"Aerotech", "H669N"}, {"AeroTech", "I211W"},
+        {"AeroTech", "J350W"},     {"Cesaroni Technology", "1635K445-17A"},        {"CTI", "K445"},
+        {"Cesaroni", "K445"},      {"Loki Research", "H90-LR"},                    {"Loki", "H90LR"},
     };
     og_motordb *db = og_motordb_new();
     og_error err;
-    size_t i;
-    int files = 0, hybrids = 0;
+    size_t i, count;
+    int files = 0;
     (void)state;
     assert_int_equal(og_motordb_add_dir(db, OG_SOURCE_DIR "/motors", &files, &err), OG_OK);
+    assert_int_equal(files, 1);
     assert_int_equal(og_motordb_error_count(db), 0);
-    assert_true(og_motordb_count(db) >= 13);
+    count = og_motordb_count(db);
+    assert_int_equal((long)count, header_count(SHIPPED));
+    assert_true(count > 1200);
     for (i = 0; i < sizeof wanted / sizeof wanted[0]; i++)
         if (og_motordb_find(db, wanted[i][0], wanted[i][1]) == OG_MOTORDB_NONE)
             fail_msg("motors/ has no %s %s", wanted[i][0], wanted[i][1]);
-    for (i = 0; i < og_motordb_count(db); i++) {
+    /* the spellings of one motor find the same one */
+    assert_int_equal(og_motordb_find(db, "AT", "H128W"), og_motordb_find(db, "AeroTech", "H128W-M"));
+    assert_int_equal(og_motordb_find(db, "Cesaroni Technology", "1635K445-17A"), og_motordb_find(db, "CTI", "K445"));
+    assert_string_equal(og_motordb_get(db, og_motordb_find(db, "CTI", "1635K445-17A"))->designation, "K445");
+    assert_int_equal(og_motordb_find(db, "Estes", "K445"), OG_MOTORDB_NONE);
+    for (i = 0; i < count; i++) {
         const og_motor *m = og_motordb_get(db, i);
-        char letter[2] = {m->designation[0], '\0'};
-        FILE *f;
-        char head[4096];
-        size_t n;
-        assert_string_equal(og_motor_class(m), letter);
-        hybrids += m->type == OG_MOTOR_TYPE_HYBRID;
-        f = fopen(og_motordb_source(db, i), "r");
-        assert_non_null(f);
-        n = fread(head, 1, sizeof head - 1, f);
-        head[n] = '\0';
-        fclose(f);
-        assert_non_null(strstr(head, "approximation"));
-        assert_non_null(strstr(head, "not a measured curve"));
+        char digest[OG_MOTOR_DIGEST_SIZE];
+        if (!m)
+            fail_msg("record %lu does not load: %s", (unsigned long)i,
+                     og_motordb_error_count(db) ? og_motordb_error(db, 0)->message : "");
+        assert_true(m->finished);
+        assert_true(m->point_count >= 2);
+        if (!OG_REAL_IS_FLOAT) {
+            og_motorfile_digest(m, digest);
+            if (strcmp(digest, m->digest))
+                fail_msg("%s %s: digest %s, stored %s", m->manufacturer, m->designation, digest, m->digest);
+        }
+        assert_non_null(strstr(og_motordb_origin(db, i), "thrustcurve-20"));
     }
-    assert_true(hybrids >= 1);
     og_motordb_free(db);
+}
+
+/* Adler-32 (RFC 1950), written here as the test's own oracle for the database's checksum. */
+static unsigned long adler(const char *s, size_t n)
+{
+    unsigned long a = 1, b = 0;
+    size_t i;
+    for (i = 0; i < n; i++) {
+        a = (a + (unsigned char)s[i]) % 65521;
+        b = (b + a) % 65521;
+    }
+    return (b << 16) | a;
+}
+
+static void write_db(const char *path, const char *format, const char *count, const char *body, int bad_sum)
+{
+    char text[4096];
+    snprintf(text, sizeof text, "# ogive motor database\n# format: %s\n# motors: %s\n# checksum: %08lx\n%s", format,
+             count, adler(body, strlen(body)) ^ (unsigned long)bad_sum, body);
+    write_file(path, text);
+}
+
+#define REC_C6 "0123456789abcdef0123456789abcdef\t3\tEstes\tC6\tsingle-use\t0.018\t0.07\t3,5,P\t0.0125\t0.0245\t" \
+               "8.19\t1.8\t0 0.1 0.2 1 1.8\t0 5 14 4.5 0\t-\t-\tmine/C6.eng\n"
+#define REC_A8 "fedcba9876543210fedcba9876543210\t1\tES\tA8\tsingle-use\t0.018\t0.07\t3\t0.003\t0.016\t" \
+               "2.5\t0.7\t0 0.1 0.7\t0 10 0\t0.003 0.002 0\t0.035 0.035 0.036\tmine/A8.rse\n"
+
+/* GIVEN small databases written here WHEN loaded THEN a good one gives its motors (figures, delays, a
+ * mass and CG curve, the stored digest); a damaged byte, another format, a wrong count and a record
+ * short of a field are each refused with what and where */
+static void test_database_format(void **state)
+{
+    char path[160];
+    og_motordb *db;
+    og_error err;
+    const og_motor *m;
+    (void)state;
+    snprintf(tmp_root, sizeof tmp_root, "/tmp/ogive-test-ogm-%ld", (long)getpid());
+    remove_tree(tmp_root);
+    make_dir(tmp_root);
+    snprintf(path, sizeof path, "%s/t.ogm", tmp_root);
+
+    write_db(path, "1", "2", REC_C6 REC_A8, 0);
+    db = og_motordb_new();
+    assert_int_equal(og_motordb_add_database(db, path, &err), OG_OK);
+    assert_int_equal(og_motordb_count(db), 2);
+    m = og_motordb_get(db, og_motordb_find(db, "Estes", "C6-5"));
+    assert_non_null(m);
+    assert_string_equal(m->digest, "0123456789abcdef0123456789abcdef");
+    assert_int_equal(m->point_count, 5);
+    assert_int_equal(m->delay_count, 3);
+    assert_true(m->delays[2] == OG_MOTOR_PLUGGED);
+    assert_near(og_motor_total_impulse(m), 0.5 * 0.1 * 5 + 0.5 * 0.1 * 19 + 0.5 * 0.8 * 18.5 + 0.5 * 0.8 * 4.5,
+                1e-6, 0);
+    assert_string_equal(og_motordb_origin(db, og_motordb_find(db, "Estes", "C6")), "mine/C6.eng");
+    m = og_motordb_get(db, og_motordb_find_digest(db, "FEDCBA9876543210FEDCBA9876543210"));
+    assert_non_null(m);
+    assert_true(m->has_mass_curve && m->has_cg_curve);
+    assert_near(og_motor_propellant_mass(m, 0.1f), 0.002, 1e-6, 0);
+    og_motordb_free(db);
+
+    /* one byte changed */
+    write_db(path, "1", "2", REC_C6 REC_A8, 1);
+    db = og_motordb_new();
+    assert_int_equal(og_motordb_add_database(db, path, &err), OG_ERR_PARSE);
+    assert_non_null(strstr(err.message, "checksum"));
+    assert_non_null(strstr(err.where, "t.ogm"));
+    assert_int_equal(og_motordb_count(db), 0);
+    assert_int_equal(og_motordb_error_count(db), 1);
+    og_motordb_free(db);
+    /* another format */
+    write_db(path, "9", "2", REC_C6 REC_A8, 0);
+    db = og_motordb_new();
+    assert_int_equal(og_motordb_add_database(db, path, &err), OG_ERR_UNSUPPORTED);
+    assert_non_null(strstr(err.message, "format 9"));
+    og_motordb_free(db);
+    /* a count that is not the file's */
+    write_db(path, "1", "3", REC_C6 REC_A8, 0);
+    db = og_motordb_new();
+    assert_int_equal(og_motordb_add_database(db, path, &err), OG_ERR_PARSE);
+    assert_non_null(strstr(err.message, "3 motors"));
+    og_motordb_free(db);
+    /* the second record (line 6) without its origin */
+    write_db(path, "1", "2", REC_C6 "fedcba9876543210fedcba9876543210\t1\tES\tA8\tsingle-use\t0.018\t0.07\t3\t0.003\t"
+                             "0.016\t2.5\t0.7\t0 0.1 0.7\t0 10 0\t-\t-\n", 0);
+    db = og_motordb_new();
+    assert_int_equal(og_motordb_add_database(db, path, &err), OG_ERR_PARSE);
+    assert_int_equal(err.line, 6);
+    assert_non_null(strstr(err.message, "line 6: a record needs 17 fields"));
+    og_motordb_free(db);
+    remove_tree(tmp_root);
+}
+
+/* GIVEN motors under other spellings WHEN looked up THEN each is found, and how: by name (the delay
+ * dropped), by key (impulse prefix and delay dropped) or by class and thrust (a propellant suffix), the
+ * manufacturer always through its aliases; the best kind of match wins over a later motor */
+static void test_lookup_spellings(void **state)
+{
+    char dir[120], path[200];
+    og_motordb *db;
+    og_motordb_match how;
+    size_t i;
+    (void)state;
+    snprintf(tmp_root, sizeof tmp_root, "/tmp/ogive-test-spell-%ld", (long)getpid());
+    remove_tree(tmp_root);
+    make_dir(tmp_root);
+    snprintf(dir, sizeof dir, "%s/m", tmp_root);
+    make_dir(dir);
+    snprintf(path, sizeof path, "%s/a.eng", dir);
+    write_file(path, "M6000ST 98 1000 P 5 10 AT\n0.1 6000\n1 0\n"
+                     "K445 54 400 17 0.8 1.6 CTI\n0.1 500\n3 0\n"
+                     "H128W 29 194 6-10-14 0.09 0.2 AT\n0.1 150\n1.2 0\n"
+                     "H128T 29 194 6 0.09 0.2 AT\n0.1 150\n1.2 0\n"
+                     "1/2A3 13 45 2-4 0.002 0.006 Estes\n0.1 3\n0.4 0\n"
+                     "A3 18 70 4 0.002 0.006 Estes\n0.1 3\n0.8 0\n");
+    db = wanted_db(dir, NULL, 0, NULL, NULL);
+    assert_int_equal(og_motordb_count(db), 6);
+    /* a fractional class is its own: 1/2A3-2T is the 1/2A3, A3-4T the A3 */
+    assert_int_equal(og_motordb_lookup(db, "Estes", "1/2A3-2T", &how), 4);
+    assert_int_equal(how, OG_MOTORDB_MATCH_KEY);
+    assert_int_equal(og_motordb_lookup(db, "Estes", "A3-4T", &how), 5);
+    assert_int_equal(og_motordb_lookup(db, "Estes", "1/2A3", &how), 4);
+    assert_int_equal(how, OG_MOTORDB_MATCH_NAME);
+    i = og_motordb_lookup(db, "Cesaroni Technology", "1635K445-17A", &how);
+    assert_int_equal(i, 1);
+    assert_int_equal(how, OG_MOTORDB_MATCH_KEY);
+    assert_int_equal(og_motordb_lookup(db, "AeroTech", "M6000", &how), 0);
+    assert_int_equal(how, OG_MOTORDB_MATCH_CORE);
+    assert_int_equal(og_motordb_lookup(db, "Aerotech", "M6000ST-P", &how), 0);
+    assert_int_equal(how, OG_MOTORDB_MATCH_NAME);
+    /* H128W-M: the key H128W, not the later H128T of the same class and thrust */
+    assert_int_equal(og_motordb_lookup(db, "AT", "H128W-M", &how), 2);
+    assert_int_equal(how, OG_MOTORDB_MATCH_KEY);
+    assert_int_equal(og_motordb_lookup(db, "Estes", "M6000ST", &how), OG_MOTORDB_NONE);
+    assert_int_equal(how, OG_MOTORDB_MATCH_NONE);
+    assert_int_equal(og_motordb_lookup(db, "AeroTech", "M6001", &how), OG_MOTORDB_NONE);
+    og_motordb_free(db);
+    remove_tree(tmp_root);
+}
+
+/* GIVEN the shipped database WHEN the nearest to an H669N in a 38.4 mm mount are asked for THEN the H669N
+ * itself first (its thrust is the designation's), all of class H and 35.4 to 38.9 mm, one per name, their
+ * thrust ratios growing; a designation with no class gives none */
+static void test_nearest(void **state)
+{
+    og_motordb *db = og_motordb_new();
+    og_error err;
+    size_t near[8], n, k;
+    double last = 0;
+    (void)state;
+    assert_int_equal(og_motordb_add_database(db, SHIPPED, &err), OG_OK);
+    n = og_motordb_nearest(db, "AeroTech", "H669N", (og_real)0.0384, near, 8);
+    assert_int_equal(n, 8);
+    assert_string_equal(og_motordb_get(db, near[0])->designation, "H669N");
+    for (k = 0; k < n; k++) {
+        const og_motor *m = og_motordb_get(db, near[k]);
+        double ratio = fabs(log((double)og_motor_average_thrust(m) / 669.0));
+        size_t j;
+        assert_string_equal(og_motor_class(m), "H");
+        assert_true(m->diameter > 0.0354 && m->diameter < 0.0389);
+        for (j = 0; j < k; j++)
+            assert_true(strcmp(og_motordb_get(db, near[j])->designation, m->designation) != 0 ||
+                        og_motorfile_manufacturer(og_motordb_get(db, near[j])->manufacturer, NULL) !=
+                            og_motorfile_manufacturer(m->manufacturer, NULL));
+        if (!strcmp(og_motorfile_manufacturer(m->manufacturer, NULL), "AeroTech")) {
+            assert_true(ratio >= last - 1e-9);
+            last = ratio;
+        }
+    }
+    assert_int_equal(og_motordb_nearest(db, "AeroTech", "Mariachi", 0, near, 8), 0);
+    og_motordb_free(db);
+}
+
+/* GIVEN a shipped database with an Estes C6 and A8, and a user's directory (loaded after it) with a C6
+ * of the shipped C6's very curve and an A8 of another curve WHEN looked up THEN by the shipped C6's digest
+ * the user's C6 (its digest matches), by name the user's motors, and by the shipped A8's digest the
+ * shipped A8 (the user's has another digest) */
+static void test_user_wins(void **state)
+{
+    char dir[120], path[200], body[1024];
+    og_motordb *db;
+    og_error err;
+    size_t c6_user, a8_user, n;
+    char c6_digest[OG_MOTOR_DIGEST_SIZE];
+    (void)state;
+    snprintf(tmp_root, sizeof tmp_root, "/tmp/ogive-test-user-%ld", (long)getpid());
+    remove_tree(tmp_root);
+    make_dir(tmp_root);
+    snprintf(dir, sizeof dir, "%s/user", tmp_root);
+    make_dir(dir);
+    snprintf(path, sizeof path, "%s/C6.eng", dir);
+    write_file(path, "C6-5 18 70 3-5-P 0.0125 0.0245 ES\n0.1 5\n0.2 14\n1 4.5\n1.8 0\n");
+    snprintf(path, sizeof path, "%s/A8.eng", dir);
+    write_file(path, "A8-3 18 70 3 0.003 0.016 Estes\n0.1 9\n0.7 0\n");
+    /* the user's C6 digest, for the shipped record of the same curve */
+    db = wanted_db(dir, NULL, 0, NULL, NULL);
+    snprintf(c6_digest, sizeof c6_digest, "%s", og_motordb_get(db, og_motordb_find(db, "Estes", "C6"))->digest);
+    og_motordb_free(db);
+    n = (size_t)snprintf(body, sizeof body, "%s", REC_C6);
+    memcpy(body, c6_digest, OG_MOTOR_DIGEST_SIZE - 1);
+    snprintf(body + n, sizeof body - n, "%s", REC_A8);
+    snprintf(path, sizeof path, "%s/shipped.ogm", tmp_root);
+    write_db(path, "1", "2", body, 0);
+
+    db = og_motordb_new();
+    assert_int_equal(og_motordb_add_database(db, path, &err), OG_OK);
+    assert_int_equal(og_motordb_add_dir(db, dir, NULL, &err), OG_OK);
+    assert_int_equal(og_motordb_count(db), 4);
+    c6_user = og_motordb_find(db, "Estes", "C6-5");
+    a8_user = og_motordb_find(db, "ES", "A8");
+    assert_true(c6_user >= 2 && a8_user >= 2); /* the user's, after the database's two */
+    assert_int_equal(og_motordb_find_digest(db, c6_digest), c6_user);
+    assert_int_equal(og_motordb_find_digest(db, "fedcba9876543210fedcba9876543210"), 1); /* the shipped A8 */
+    assert_string_equal(og_motordb_source(db, og_motordb_find_digest(db, "fedcba9876543210fedcba9876543210")), path);
+    og_motordb_free(db);
+    remove_tree(tmp_root);
+}
+
+/* Builds a motor from (time, thrust) pairs; masses in kg, sizes in m. */
+static void build_motor(og_motor *m, const double *points, int count, double propellant, double total,
+                        double diameter, double length)
+{
+    og_error err;
+    int i;
+    og_motor_init(m);
+    assert_int_equal(og_motor_set_names(m, "Estes", "C6", &err), OG_OK);
+    assert_int_equal(og_motor_set_masses(m, (og_real)propellant, (og_real)total, &err), OG_OK);
+    m->diameter = (og_real)diameter;
+    m->length = (og_real)length;
+    for (i = 0; i < count; i++)
+        assert_int_equal(og_motor_add_point(m, (og_real)points[2 * i], (og_real)points[2 * i + 1], &err), OG_OK);
+    assert_int_equal(og_motor_finish(m, &err), OG_OK);
+}
+
+/* GIVEN a RASP-like motor (no (0, 0), 24.5 g with 12.5 g propellant) WHEN finished THEN its digest
+ * is the one computed independently (Python struct + hashlib) from the figures file's recipe:
+ * records 0, 1, 5 over the curve with (0, 0) inserted */
+static void test_digest(void **state)
+{
+    static const double points[] = {0.1, 5.0, 0.2, 14.0, 1.0, 4.5, 1.8, 0.0};
+    char hex[OG_MOTOR_DIGEST_SIZE];
+    og_error err;
+    og_motor motor;
+    (void)state;
+    build_motor(&motor, points, 4, 0.0125, 0.0245, 0.018, 0.07);
+    assert_string_equal(motor.digest, ""); /* finishing leaves it to og_motorfile_digest */
+    og_motorfile_digest(&motor, hex);
+    assert_string_equal(hex, "ce028e8fcc5f1e4fba26eb326b3ea5ee");
+
+    /* with mass and CG curves: records 0, 2, 4, 5 */
+    og_motor_init(&motor);
+    assert_int_equal(og_motor_set_masses(&motor, 0.0125f, 0.0245f, &err), OG_OK);
+    motor.length = 0.07f;
+    {
+        static const double pts[] = {0, 0, 0.1, 5.0, 0.2, 14.0, 1.0, 4.5, 1.8, 0.0};
+        static const double mass[] = {0.0125, 0.012, 0.01, 0.004, 0.0};
+        static const double cg[] = {0.035, 0.035, 0.036, 0.04, 0.045};
+        int i;
+        for (i = 0; i < 5; i++) {
+            assert_int_equal(og_motor_add_point(&motor, (og_real)pts[2 * i], (og_real)pts[2 * i + 1], &err), OG_OK);
+            motor.mass[i] = (og_real)mass[i];
+            motor.cg[i] = (og_real)cg[i];
+        }
+    }
+    motor.has_mass_curve = 1;
+    motor.has_cg_curve = 1;
+    assert_int_equal(og_motor_finish(&motor, &err), OG_OK);
+    og_motorfile_digest(&motor, hex);
+    assert_string_equal(hex, "932974367083ba63216179beb4808fb5");
+    /* the given mass curve is kept, and read between points in proportion to impulse */
+    assert_near(og_motor_propellant_mass(&motor, 1.0f), 0.004, 1e-5, 0);
 }
 
 int main(void)
@@ -765,7 +1062,12 @@ int main(void)
         cmocka_unit_test(test_manufacturers),
         cmocka_unit_test(test_database_dirs),
         cmocka_unit_test(test_database_wanted),
-        cmocka_unit_test(test_shipped_motors),
+        cmocka_unit_test(test_shipped_database),
+        cmocka_unit_test(test_database_format),
+        cmocka_unit_test(test_lookup_spellings),
+        cmocka_unit_test(test_nearest),
+        cmocka_unit_test(test_digest),
+        cmocka_unit_test(test_user_wins),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

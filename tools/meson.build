@@ -15,7 +15,7 @@ configure_file(output: 'ogive-datadir', configuration: datadir_uninstalled,
 
 if io_enabled
   ogive_cli = executable('ogive', ogive_cli_sources,
-    dependencies: [ogive_dep],
+    dependencies: [ogive_dep, minizip],
     c_args: ['-D_POSIX_C_SOURCE=200809L'] + datadir_args,
     install: true)
 endif
@@ -31,8 +31,17 @@ if io_enabled
        env: datadir_env + {'OGIVE_DATADIR': meson.project_source_root()})
   test('ogive-datadir-env-missing', ogive_cli, args: ['motor', 'C6'], suite: 'tools', should_fail: true,
        env: datadir_env + {'OGIVE_DATADIR': meson.current_build_dir() / 'no-such-dir'})
-  test('ogive-motor', ogive_cli, args: ['motor', meson.project_source_root() / 'motors' / 'Estes_C6.eng'],
+  test('ogive-motor', ogive_cli, args: ['motor', meson.project_source_root() / 'tests' / 'data' / 'approx-Estes_C6.eng'],
        suite: 'tools')
+  # motors add: a good file goes into HOME's ~/.local/share/ogive/motors, a bad one is refused (exit 1)
+  add_home = meson.current_build_dir()
+  test('ogive-motors-add', ogive_cli,
+       args: ['motors', 'add', meson.project_source_root() / 'tests' / 'data' / 'approx-Estes_C6.eng'],
+       env: ['HOME=' + add_home], suite: 'tools')
+  test('ogive-motors-add-bad', ogive_cli,
+       args: ['motors', 'add', meson.project_source_root() / 'tests' / 'data' / 'mini.ork'],
+       env: ['HOME=' + add_home], suite: 'tools', should_fail: true)
+  test('ogive-motor-c', ogive_cli, args: ['motor', '--c', 'Estes', 'C6'], suite: 'tools')
   mini = meson.project_source_root() / 'tests' / 'data' / 'mini.ork'
   test('ogive-info-ork', ogive_cli, args: ['info', mini, '--json'], suite: 'tools')
   test('ogive-sim', ogive_cli, args: ['sim', mini, '--json'], suite: 'tools')
@@ -45,6 +54,25 @@ if io_enabled
        suite: 'tools')
   test('ogive-aero-bad-option', ogive_cli, args: ['aero', '--example', '--mach', 'fast'], suite: 'tools',
        should_fail: true)
+endif
+
+# The shipped motor database, motors/thrustcurve.ogm, is written by ogive-make-motordb (not installed;
+# docs/motors.md says how to regenerate it).
+if io_enabled
+  ogive_make_motordb = executable('ogive-make-motordb', files('make-motordb.c'),
+    dependencies: [ogive_dep, zlib],
+    c_args: ['-D_POSIX_C_SOURCE=200809L'],
+    install: false)
+  # the committed database is what the tool makes of the reference sets (when ../shared is there)
+  motor_sets = meson.project_source_root() / '..' / 'shared' / 'reference' / 'motors'
+  if import('fs').is_dir(motor_sets) and get_option('real') == 'double'
+    regenerated = meson.current_build_dir() / 'thrustcurve-regenerated.ogm'
+    test('make-motordb-reproduces', find_program('sh'),
+      args: ['-c', '"$1" --date 2026-12-16 -o "$2" "$3/thrustcurve-2010" "$3/thrustcurve-2015" && cmp "$2" "$4"',
+             'sh', ogive_make_motordb, regenerated, motor_sets,
+             meson.project_source_root() / 'motors' / 'thrustcurve.ogm'],
+      suite: 'reference')
+  endif
 endif
 
 # Load time of designs and motor directories: ogive-bench-load PATH... (not a test; tools/bench.sh runs

@@ -18,7 +18,6 @@ core_sources = files(
   'model.c',
   'sim.c',
   'motor.c',
-  'md5.c',
 )
 
 libogive_core = static_library('ogive-core', core_sources,
