@@ -48,7 +48,7 @@ for real in $reals; do
                 "$flights" "$ir" "$(echo "$ir $steps" | awk '{ if ($2 > 0) print $1 / $2; else print 0 }')"
             # per simulation (a skipped one has no flight, hence no dump)
             k=1
-            echo "$out" | grep -o '"name": "[^"]*", "flights": [0-9]*, "flights_per_second": [0-9.]*, "us_per_flight": [0-9.]*, "steps_per_flight": [0-9.]*' |
+            echo "$out" | grep -o '"name": "[^"]*", "flights": [0-9]*, "flights_per_second": [0-9.]*, "time_per_flight_us": [0-9.]*, "steps_per_flight": [0-9.]*' |
                 sed 's/"name": "\([^"]*\)".*"steps_per_flight": \([0-9.]*\)/\2 \1/' | while read -r st name; do
                 k=$((k + 1))
                 if [ -f "$tmp/cg.$k" ]; then d="$tmp/cg.$k"; else d="$tmp/cg"; fi

@@ -2,11 +2,14 @@
  * for repeatable figures run it under `valgrind --tool=callgrind --toggle-collect=og_sim_run`
  * (tools/bench.sh --callgrind does). --sim K flies only the file's K-th simulation (from 1). */
 #include <math.h>
+#include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include "args.h"
 #include "commands.h"
+#include "json.h"
 #include "ogive/flight.h"
 #include "ogive/ogive.h"
 #include "ogive/ork.h"
@@ -25,45 +28,75 @@ static double now(void)
 
 int og_cmd_bench(int argc, char **argv)
 {
+    static const struct option longopts[] = {
+        { "json", no_argument, NULL, 'j' },       { "sim", required_argument, NULL, 'k' },
+        { "seconds", required_argument, NULL, 's' }, { "motors", required_argument, NULL, 'm' },
+        { "help", no_argument, NULL, 'h' },       { NULL, 0, NULL, 0 },
+    };
     const char *file = NULL;
-    char *dirs[16];
-    int ndirs = 0, json = 0, flights = 0, only = 0, i, first = 1;
+    char **dirs = calloc((size_t)argc + 1, sizeof *dirs), **rest;
+    int ndirs = 0, json = 0, i, first = 1, c, nrest;
+    long flights = 0, only = 0;
     double seconds = 0.5;
     og_ork *ork;
     og_error err;
     og_motordb *db;
-    for (i = 0; i < argc; i++) {
-        if (!strcmp(argv[i], "--json"))
+    og_json j;
+    if (!dirs)
+        return 1;
+    og_args_begin("bench", argc, argv);
+    while ((c = og_args_next("n:", longopts)) != -1) {
+        const char *v = og_args_value();
+        if (c == 'j')
             json = 1;
-        else if (!strcmp(argv[i], "-n") && i + 1 < argc)
-            flights = atoi(argv[++i]);
-        else if (!strcmp(argv[i], "--sim") && i + 1 < argc)
-            only = atoi(argv[++i]);
-        else if (!strcmp(argv[i], "--seconds") && i + 1 < argc)
-            seconds = atof(argv[++i]);
-        else if (!strcmp(argv[i], "--motors") && i + 1 < argc && ndirs < 16)
-            dirs[ndirs++] = argv[++i];
-        else if (argv[i][0] == '-') {
-            fputs(USAGE, stderr);
-            return 2;
+        else if (c == 'n') {
+            if (!og_args_long("-n", v, 1, 100000000, &flights))
+                goto usage;
+        } else if (c == 'k') {
+            if (!og_args_long("--sim", v, 1, INT_MAX, &only))
+                goto usage;
+        } else if (c == 's') {
+            if (!og_args_real("--seconds", v, 0.001, 3600, &seconds))
+                goto usage;
+        } else if (c == 'm')
+            dirs[ndirs++] = (char *)v;
+        else if (c == 'h') {
+            fputs(USAGE, stdout);
+            free(dirs);
+            return 0;
         } else
-            file = argv[i];
+            goto usage;
     }
-    if (!file) {
-        fputs(USAGE, stderr);
-        return 2;
+    rest = og_args_rest(&nrest);
+    if (nrest != 1) {
+        if (nrest > 1)
+            og_args_error("one design at a time ('%s' and '%s')", rest[0], rest[1]);
+        goto usage;
     }
+    file = rest[0];
     if (og_ork_load_summary(file, &ork, &err) != OG_OK) {
         fprintf(stderr, "ogive bench: %s\n", err.message);
         return 1;
     }
+    if (only > og_ork_sim_count(ork)) {
+        og_args_error("--sim %ld: %s has %d simulation%s", only, file, og_ork_sim_count(ork),
+                      og_ork_sim_count(ork) == 1 ? "" : "s");
+        og_ork_free(ork);
+        free(dirs);
+        return OG_USAGE;
+    }
     if (!(db = og_tool_motordb_for(dirs, ndirs, og_ork_rocket(ork)))) {
         og_ork_free(ork);
+        free(dirs);
         return 1;
     }
-    if (json)
-        printf("{\"file\": \"%s\", \"real\": \"%s\", \"simulations\": [", file, OG_REAL_IS_FLOAT ? "float" : "double");
-    else
+    if (json) {
+        og_json_start(&j, stdout);
+        og_json_object(&j, NULL);
+        og_json_string(&j, "file", file);
+        og_json_string(&j, "real", OG_REAL_IS_FLOAT ? "float" : "double");
+        og_json_array(&j, "simulations");
+    } else
         printf("%s (%s)\n  %-32s %8s %10s %12s %10s %10s\n", file, OG_REAL_IS_FLOAT ? "float" : "double",
                "simulation", "flights", "flights/s", "us/flight", "steps", "ns/step");
     for (i = 0; i < og_ork_sim_count(ork); i++) {
@@ -93,20 +126,32 @@ int og_cmd_bench(int argc, char **argv)
             continue;
         t1 = now();
         if (json) {
-            printf("%s{\"name\": ", first ? "" : ", ");
-            og_tool_json_str(s->name);
-            printf(", \"flights\": %d, \"flights_per_second\": %.1f, \"us_per_flight\": %.3f, \"steps_per_flight\": %.1f, "
-                   "\"ns_per_step\": %.1f}",
-                   n, n / (t1 - t0), 1e6 * (t1 - t0) / n, (double)steps / n, 1e9 * (t1 - t0) / (double)steps);
+            og_json_object(&j, NULL);
+            og_json_string(&j, "name", s->name);
+            og_json_int(&j, "flights", n);
+            og_json_number_fmt(&j, "flights_per_second", "%.1f", n / (t1 - t0));
+            og_json_number_fmt(&j, "time_per_flight_us", "%.3f", 1e6 * (t1 - t0) / n);
+            og_json_number_fmt(&j, "steps_per_flight", "%.1f", (double)steps / n);
+            og_json_number_fmt(&j, "time_per_step_ns", "%.1f", 1e9 * (t1 - t0) / (double)steps);
+            og_json_end(&j);
         } else {
             printf("  %-32.32s %8d %10.0f %12.1f %10.1f %10.1f\n", s->name, n, n / (t1 - t0), 1e6 * (t1 - t0) / n,
                    (double)steps / n, 1e9 * (t1 - t0) / (double)steps);
         }
         first = 0;
     }
-    if (json)
-        printf("]}\n");
+    (void)first;
+    if (json) {
+        og_json_end(&j);
+        og_json_end(&j);
+        og_json_finish(&j);
+    }
     og_ork_free(ork);
     og_motordb_free(db);
+    free(dirs);
     return 0;
+usage:
+    free(dirs);
+    fputs(USAGE, stderr);
+    return OG_USAGE;
 }

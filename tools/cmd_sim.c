@@ -1,10 +1,13 @@
 /* ogive sim: fly a .ork file's simulations with their own conditions and set the results beside
  * OpenRocket's stored ones. */
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "args.h"
 #include "commands.h"
+#include "json.h"
 #include "ogive/flight.h"
 #include "ogive/ogive.h"
 #include "ogive/ork.h"
@@ -30,20 +33,15 @@ static void figures_array(const figures *f, double out[7])
     out[6] = f->rod_velocity;
 }
 
-static void json_figures(const figures *f)
+static void json_figures(og_json *j, const char *key, const figures *f)
 {
     double v[7];
     int i;
     figures_array(f, v);
-    printf("{");
-    for (i = 0; i < 7; i++) {
-        printf("%s\"%s\": ", i ? ", " : "", keys[i]);
-        if (isfinite(v[i]))
-            printf("%.6g", v[i]);
-        else
-            printf("null");
-    }
-    printf("}");
+    og_json_object(j, key);
+    for (i = 0; i < 7; i++)
+        og_json_number(j, keys[i], v[i]);
+    og_json_end(j);
 }
 
 static int usage(FILE *out)
@@ -59,66 +57,95 @@ static int usage(FILE *out)
 
 int og_cmd_sim(int argc, char **argv)
 {
+    static const struct option longopts[] = {
+        { "json", no_argument, NULL, 'j' },          { "all", no_argument, NULL, 'a' },
+        { "sim", required_argument, NULL, 'k' },     { "csv", required_argument, NULL, 'c' },
+        { "seed", required_argument, NULL, 's' },    { "motors", required_argument, NULL, 'm' },
+        { "motor-fallback", required_argument, NULL, 'f' }, { "help", no_argument, NULL, 'h' },
+        { NULL, 0, NULL, 0 },
+    };
     const char *file = NULL, *csv = NULL;
-    char *dirs[16];
-    int ndirs = 0, only = -1, json = 0, i, failed = 0, first = 1;
-    long seed = 0;
+    char **dirs = calloc((size_t)argc + 1, sizeof *dirs), **rest;
+    int ndirs = 0, only = -1, json = 0, i, failed = 0, c, nrest, csv_failed = 0;
+    unsigned long seed = 1;
+    long pick, seed_arg;
     og_ork *ork;
     og_error err;
     og_motordb *db;
     og_motordb_fallback fallback = OG_MOTORDB_FALLBACK_NONE;
+    og_json j;
 
-    for (i = 0; i < argc; i++) {
-        if (!strcmp(argv[i], "--json"))
-            json = 1;
-        else if (!strcmp(argv[i], "--all"))
-            only = -1;
-        else if (!strcmp(argv[i], "--sim") && i + 1 < argc)
-            only = atoi(argv[++i]) - 1;
-        else if (!strcmp(argv[i], "--csv") && i + 1 < argc)
-            csv = argv[++i];
-        else if (!strcmp(argv[i], "--seed") && i + 1 < argc)
-            seed = atol(argv[++i]);
-        else if (!strcmp(argv[i], "--motors") && i + 1 < argc && ndirs < 16)
-            dirs[ndirs++] = argv[++i];
-        else if (!strcmp(argv[i], "--motor-fallback") && i + 1 < argc) {
-            i++;
-            if (!strcmp(argv[i], "nearest"))
-                fallback = OG_MOTORDB_FALLBACK_NEAREST;
-            else if (strcmp(argv[i], "none")) {
-                fprintf(stderr, "ogive sim: --motor-fallback takes none or nearest, not '%s'\n", argv[i]);
-                return usage(stderr);
+    if (!dirs)
+        return 1;
+    og_args_begin("sim", argc, argv);
+    while ((c = og_args_next("", longopts)) != -1) {
+        const char *v = og_args_value();
+        switch (c) {
+        case 'j': json = 1; break;
+        case 'a': only = -1; break;
+        case 'k':
+            if (!og_args_long("--sim", v, 1, INT_MAX, &pick))
+                goto usage;
+            only = (int)pick - 1;
+            break;
+        case 'c':
+            if (!*v) {
+                og_args_error("--csv needs a file name");
+                goto usage;
             }
-        } else if (!strcmp(argv[i], "--help"))
+            csv = v;
+            break;
+        case 's':
+            if (!og_args_long("--seed", v, 1, 4294967295L, &seed_arg))
+                goto usage;
+            seed = (unsigned long)seed_arg;
+            break;
+        case 'm': dirs[ndirs++] = (char *)v; break;
+        case 'f':
+            if (!strcmp(v, "nearest"))
+                fallback = OG_MOTORDB_FALLBACK_NEAREST;
+            else if (strcmp(v, "none")) {
+                og_args_error("--motor-fallback takes none or nearest, not '%s'", v);
+                goto usage;
+            }
+            break;
+        case 'h':
+            free(dirs);
             return usage(stdout);
-        else if (argv[i][0] == '-') {
-            fprintf(stderr, "ogive sim: unknown option '%s'\n", argv[i]);
-            return usage(stderr);
-        } else
-            file = argv[i];
+        default:
+            goto usage;
+        }
     }
-    if (!file)
-        return usage(stderr);
+    rest = og_args_rest(&nrest);
+    if (nrest != 1) {
+        if (nrest > 1)
+            og_args_error("one design at a time ('%s' and '%s')", rest[0], rest[1]);
+        goto usage;
+    }
+    file = rest[0];
     if (og_ork_load_summary(file, &ork, &err) != OG_OK) {
         fprintf(stderr, "ogive sim: %s\n", err.message);
         return 1;
     }
+    if (only >= og_ork_sim_count(ork)) {
+        og_args_error("--sim %d: %s has %d simulation%s", only + 1, file, og_ork_sim_count(ork),
+                      og_ork_sim_count(ork) == 1 ? "" : "s");
+        og_ork_free(ork);
+        free(dirs);
+        return OG_USAGE;
+    }
     db = og_tool_motordb_for(dirs, ndirs, og_ork_rocket(ork));
     if (!db) {
         og_ork_free(ork);
+        free(dirs);
         return 1;
     }
     og_motordb_set_fallback(db, fallback);
-    if (only >= og_ork_sim_count(ork)) {
-        fprintf(stderr, "ogive sim: %s has %d simulations\n", file, og_ork_sim_count(ork));
-        og_ork_free(ork);
-        og_motordb_free(db);
-        return 2;
-    }
     if (json) {
-        printf("{\"file\": ");
-        og_tool_json_str(file);
-        printf(", \"simulations\": [");
+        og_json_start(&j, stdout);
+        og_json_object(&j, NULL);
+        og_json_string(&j, "file", file);
+        og_json_array(&j, "simulations");
     } else {
         printf("%s\n", file);
         printf("  %-30s %-9s %12s %12s %8s\n", "simulation", "", "ogive", "OpenRocket", "diff");
@@ -147,7 +174,7 @@ int og_cmd_sim(int argc, char **argv)
             snprintf(reason, sizeof reason, "%s", err.message);
         } else {
             memset(&cfg, 0, sizeof cfg);
-            cfg.seed = (uint32_t)(seed ? seed : 1);
+            cfg.seed = (uint32_t)seed;
             if (csv) {
                 cfg.listener.user = &rec;
                 cfg.listener.step = og_recorder_step;
@@ -172,8 +199,11 @@ int og_cmd_sim(int argc, char **argv)
                         snprintf(path, sizeof path, "%.*s-%d%s", stem, csv, i + 1, dot ? dot : "");
                     } else
                         snprintf(path, sizeof path, "%s", csv);
-                    if (og_recorder_write_csv(&rec, path, &err) != OG_OK)
+                    if (og_recorder_write_csv(&rec, path, &err) != OG_OK) {
+                        /* the flight is flown, but what was asked for is not written: a failure */
                         fprintf(stderr, "ogive sim: %s\n", err.message);
+                        csv_failed = 1;
+                    }
                 }
             }
         }
@@ -181,33 +211,30 @@ int og_cmd_sim(int argc, char **argv)
         if (strcmp(status, "ok"))
             failed |= !strcmp(status, "failed");
         if (json) {
-            printf("%s{\"name\": ", first ? "" : ", ");
-            og_tool_json_str(s->name);
-            printf(", \"status\": \"%s\"", status);
-            if (reason[0]) {
-                printf(", \"reason\": ");
-                og_tool_json_str(reason);
-            }
-            if (note[0]) {
-                printf(", \"note\": ");
-                og_tool_json_str(note);
-            }
+            og_json_object(&j, NULL);
+            og_json_string(&j, "name", s->name);
+            og_json_int(&j, "simulation", i + 1);
+            og_json_string(&j, "status", status);
+            if (reason[0])
+                og_json_string(&j, "reason", reason);
+            if (note[0])
+                og_json_string(&j, "note", note);
             if (!strcmp(status, "ok")) {
-                printf(", \"ogive\": ");
-                json_figures(&mine);
-                printf(", \"steps\": %d", sim.summary.steps);
+                json_figures(&j, "ogive", &mine);
+                og_json_int(&j, "steps", sim.summary.steps);
             }
-            if (s->has_stored) {
-                printf(", \"openrocket\": ");
-                json_figures(&theirs);
-            }
-            printf(", \"events\": [");
+            if (s->has_stored)
+                json_figures(&j, "openrocket", &theirs);
+            og_json_array(&j, "events");
             for (k = 0; !strcmp(status, "ok") && k < sim.summary.event_count; k++) {
-                printf("%s{\"type\": \"%s\", \"time_s\": %.6g, \"branch\": %d}", k ? ", " : "",
-                       og_sim_event_str(sim.summary.events[k].type), (double)sim.summary.events[k].time,
-                       sim.summary.events[k].branch);
+                og_json_object(&j, NULL);
+                og_json_string(&j, "type", og_sim_event_str(sim.summary.events[k].type));
+                og_json_number(&j, "time_s", (double)sim.summary.events[k].time);
+                og_json_int(&j, "branch", sim.summary.events[k].branch);
+                og_json_end(&j);
             }
-            printf("]}");
+            og_json_end(&j);
+            og_json_end(&j);
         } else {
             static const char *const labels[7] = { "apogee m", "v max m/s", "a max m/s2", "t apogee s", "flight s",
                                                    "landing m/s", "rod m/s" };
@@ -219,8 +246,11 @@ int og_cmd_sim(int argc, char **argv)
                 figures_array(&mine, a);
                 figures_array(&theirs, b);
                 for (k = 0; k < 7; k++) {
-                    printf("    %-30s %12.3f", labels[k], a[k]);
-                    if (s->has_stored && isfinite(b[k]) && b[k] != 0)
+                    if (isfinite(a[k]))
+                        printf("    %-30s %12.3f", labels[k], a[k]);
+                    else
+                        printf("    %-30s %12s", labels[k], "-");
+                    if (s->has_stored && isfinite(a[k]) && isfinite(b[k]) && b[k] != 0)
                         printf(" %12.3f %+7.2f%%\n", b[k], 100.0 * (a[k] - b[k]) / b[k]);
                     else
                         printf(" %12s\n", "-");
@@ -229,11 +259,17 @@ int og_cmd_sim(int argc, char **argv)
                     printf("    note: %s\n", note);
             }
         }
-        first = 0;
     }
-    if (json)
-        printf("]}\n");
+    if (json) {
+        og_json_end(&j);
+        og_json_end(&j);
+        og_json_finish(&j);
+    }
     og_ork_free(ork);
     og_motordb_free(db);
-    return failed ? 1 : 0;
+    free(dirs);
+    return failed || csv_failed ? 1 : 0;
+usage:
+    free(dirs);
+    return usage(stderr);
 }

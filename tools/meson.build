@@ -6,6 +6,8 @@ ogive_cli_sources = files(
   'cmd_sim.c',
   'cmd_bench.c',
   'common.c',
+  'args.c',
+  'json.c',
   'cmd_aero.c',
 ) + datadir_src
 # ogive-datadir: the source tree, for the programs run from this build directory (tools/datadir.h);

@@ -1,0 +1,134 @@
+/* The command line's argument reading (args.h). */
+#include <ctype.h>
+#include <errno.h>
+#include <float.h>
+#include <limits.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "args.h"
+
+static const char *cmd = "ogive";
+static int arg_count;
+static char **arg_vector; /* argv[-1] .. argv[argc - 1]: getopt's view, with the name first */
+
+void og_args_begin(const char *command, int argc, char **argv)
+{
+    cmd = command;
+    arg_count = argc + 1;
+    arg_vector = argv - 1;
+    optind = 0; /* GNU getopt: a fresh start (state of an earlier command's parse dropped) */
+    opterr = 0;
+}
+
+const char *og_args_command(void)
+{
+    return cmd;
+}
+
+int og_args_next(const char *shortopts, const struct option *longopts)
+{
+    char opts[128];
+    int c;
+    /* ':' first: a missing value is told from an unknown option */
+    snprintf(opts, sizeof opts, ":%s", shortopts);
+    c = getopt_long(arg_count, arg_vector, opts, longopts, NULL);
+    if (c == '?') {
+        if (optopt)
+            fprintf(stderr, "ogive %s: unknown option '-%c'\n", cmd, optopt);
+        else
+            fprintf(stderr, "ogive %s: unknown option '%s'\n", cmd, arg_vector[optind - 1]);
+        return '?';
+    }
+    if (c == ':') {
+        fprintf(stderr, "ogive %s: option '%s' needs a value\n", cmd, arg_vector[optind - 1]);
+        return '?';
+    }
+    return c;
+}
+
+const char *og_args_value(void)
+{
+    return optarg;
+}
+
+char **og_args_rest(int *count)
+{
+    *count = arg_count - optind;
+    return arg_vector + optind;
+}
+
+int og_args_error(const char *fmt, ...)
+{
+    va_list ap;
+    fprintf(stderr, "ogive %s: ", cmd);
+    va_start(ap, fmt);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    fputc('\n', stderr);
+    return OG_USAGE;
+}
+
+/* The text of a number as strtol and strtod would read it, refused when it has anything they skip
+ * or leave: leading blanks, trailing characters, an empty string. */
+static int plain(const char *text)
+{
+    return text && *text && !isspace((unsigned char)text[0]);
+}
+
+int og_args_long(const char *option, const char *text, long min, long max, long *out)
+{
+    char *end;
+    long v;
+    if (plain(text)) {
+        errno = 0;
+        v = strtol(text, &end, 10);
+        if (!*end && errno == 0 && v >= min && v <= max) {
+            *out = v;
+            return 1;
+        }
+    }
+    og_args_error("%s '%s' is not a whole number from %ld to %ld", option, text ? text : "", min, max);
+    return 0;
+}
+
+int og_args_u32(const char *option, const char *text, unsigned long *out)
+{
+    char *end;
+    unsigned long long v;
+    if (plain(text) && text[0] != '-') {
+        errno = 0;
+        v = strtoull(text, &end, 10);
+        if (!*end && errno == 0 && v <= 4294967295ull) {
+            *out = (unsigned long)v;
+            return 1;
+        }
+    }
+    og_args_error("%s '%s' is not a whole number from 0 to 4294967295", option, text ? text : "");
+    return 0;
+}
+
+int og_args_real(const char *option, const char *text, double min, double max, double *out)
+{
+    char *end;
+    double v;
+    const char *p;
+    if (plain(text)) {
+        /* decimal or exponent form only: strtod would also take "nan", "inf" and hexadecimal */
+        for (p = text; *p; p++)
+            if (!isdigit((unsigned char)*p) && !strchr("+-.eE", *p))
+                break;
+        if (!*p) {
+            errno = 0;
+            v = strtod(text, &end);
+            if (!*end && errno == 0 && isfinite(v) && v >= min && v <= max) {
+                *out = v;
+                return 1;
+            }
+        }
+    }
+    og_args_error("%s '%s' is not a number from %g to %g", option, text ? text : "", min, max);
+    return 0;
+}
