@@ -56,7 +56,7 @@ for real in float double; do
         elf=$out/ogive-mcu-$real-$cfg.elf
         obj=$out/obj-$real-$cfg
         rm -rf "$obj" && mkdir -p "$obj"
-        for f in src/core/*.c tools/mcu/main.c; do
+        for f in src/core/*.c tools/mcu/main.c tools/mcu/flight.c tools/mcu/board.c; do
             # shellcheck disable=SC2046
             ( cd "$obj" && arm-none-eabi-gcc $cflags $(real_flags $real) $(config_flags $cfg) -fstack-usage \
                 -c "$root/$f" -o "$(basename "$f" .c).o" ) || status=1
@@ -77,7 +77,7 @@ text = text[text.index("Linker script and memory map"):]
 parts = {}
 for m in re.finditer(r"^ \.(?:text|rodata)\S*\s+0x[0-9a-f]+\s+0x([0-9a-f]+)\s+(\S+)$", text, re.M):
     f = m.group(2)
-    key = ("program" if f.endswith("/main.o") else "core" if "/obj-" in f else
+    key = ("program" if f.endswith(("/main.o", "/flight.o", "/board.o")) else "core" if "/obj-" in f else
            "libm" if "libm" in f else "libc" if "libc" in f else "libgcc" if "libgcc" in f else "other")
     parts[key] = parts.get(key, 0) + int(m.group(1), 16)
 print(" ".join("%s=%d" % kv for kv in sorted(parts.items())))

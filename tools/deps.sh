@@ -4,7 +4,7 @@
 set -eu
 pkgs="meson ninja-build pkg-config gcc g++ libc6-dev libxml2-dev zlib1g-dev libminizip-dev libncurses-dev
       libcmocka-dev clang libclang-rt-14-dev gcc-arm-none-eabi libnewlib-arm-none-eabi binutils-arm-none-eabi
-      valgrind python3 tmux"
+      valgrind python3 tmux qemu-system-arm socat"
 missing=""
 for p in $pkgs; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

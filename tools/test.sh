@@ -107,6 +107,14 @@ else
     status=1
 fi
 
+echo "== the tools/mcu images on an emulated Cortex-M4F (QEMU netduinoplus2), against the host"
+if tools/run-mcu.py build-test-mcu; then
+    passed=$((passed + 1))
+else
+    rc=$?
+    if [ $rc -eq 77 ]; then skipped=$((skipped + 1)); else failed=$((failed + 1)); status=1; fi
+fi
+
 echo
 echo "ogive: $passed passed, $failed failed, $skipped skipped"
 [ $failed -eq 0 ] || status=1

@@ -1,69 +1,35 @@
 /* A bare-metal test image: the core on a Cortex-M4F with no OS. It builds the bundled design, gives
- * it a motor written in C, compiles the model and flies it; the apogee lands in a global that a
- * debugger (or a test harness) reads. No heap, no stdio: the link map is checked for both. */
+ * it a motor written in C, compiles the model and flies it (tools/mcu/flight.c, which tools/mcu/host.c
+ * also builds for the host). The result goes out as one line on the board's UART (USART2):
+ *   ogive-mcu status=0 apogee=0x43abe7ae (343.81 m) steps=N compile_cycles=C flight_cycles=F
+ * then "ogive-mcu end"; the apogee and status also stay in globals for a debugger. No heap, no
+ * stdio: the link map is checked for both. */
 #include <stdint.h>
-#include <string.h>
-#include "ogive/ogive.h"
+#include "board.h"
+#include "flight.h"
 
-static og_rocket rocket;
-static og_model model;
-static og_sim sim;
-static og_motor motor;
-volatile float og_mcu_apogee;       /* m, read by the harness */
+volatile float og_mcu_apogee;       /* m, read by a debugger */
 volatile int og_mcu_status = 1;     /* 0 when the flight finished */
-
-int main(void);
-void reset_handler(void);
-extern uint32_t _data_load, _data_start, _data_end, _bss_start, _bss_end, _stack_top;
-
-__attribute__((section(".isr_vector"), used)) static const void *const vectors[2] = { &_stack_top, (const void *)reset_handler };
-
-void reset_handler(void)
-{
-    uint32_t *src = &_data_load, *dst = &_data_start;
-    while (dst < &_data_end)
-        *dst++ = *src++;
-    for (dst = &_bss_start; dst < &_bss_end;)
-        *dst++ = 0;
-    /* the FPU: CP10 and CP11 full access */
-    *(volatile uint32_t *)0xE000ED88u |= 0xFu << 20;
-    (void)main();
-    for (;;)
-        ;
-}
 
 int main(void)
 {
-    og_error err;
-    og_motor_slot slot;
-    og_launch launch;
-    const og_motor *motors[1] = { &motor };
-    int config;
-    static const float curve[][2] = { { 0.0f, 0.0f }, { 0.2f, 14.0f }, { 0.4f, 5.0f }, { 1.8f, 4.0f }, { 1.9f, 0.0f } };
-    unsigned i;
+    static char line[160];
+    uint64_t t0, t1, t2;
+    int status;
 
-    og_motor_init(&motor);
-    if (og_motor_set_names(&motor, "Estes", "C6", &err) || og_motor_set_masses(&motor, 0.0125f, 0.024f, &err))
-        return 1;
-    motor.diameter = (og_real)0.018;
-    motor.length = (og_real)0.07;
-    for (i = 0; i < sizeof curve / sizeof curve[0]; i++)
-        if (og_motor_add_point(&motor, (og_real)curve[i][0], (og_real)curve[i][1], &err))
-            return 1;
-    if (og_motor_finish(&motor, &err) || og_example_simple(&rocket) ||
-        og_rocket_add_config(&rocket, "c6-5", &config, &err))
-        return 1;
-    memset(&slot, 0, sizeof slot);
-    slot.delay = 5;
-    slot.ignition_event = OG_EVENT_AUTOMATIC;
-    if (og_rocket_set_motor(&rocket, config, og_rocket_find(&rocket, "Motor mount"), &slot) ||
-        og_rocket_set_motor_names(&rocket, config, og_rocket_find(&rocket, "Motor mount"), "Estes", "C6", NULL, &err) ||
-        og_model_compile(&model, &rocket, config, motors, &err))
-        return 1;
-    og_launch_defaults(&launch);
-    if (og_sim_init(&sim, &model, &launch, NULL, &err) || og_sim_run(&sim))
-        return 1;
-    og_mcu_apogee = (float)sim.summary.apogee;
-    og_mcu_status = 0;
-    return 0;
+    board_init();
+    t0 = board_cycles();
+    status = og_mcu_prepare();
+    t1 = board_cycles();
+    if (status == 0)
+        status = og_mcu_fly();
+    t2 = board_cycles();
+    og_mcu_apogee = (float)og_mcu_sim()->summary.apogee;
+    og_mcu_status = status;
+    og_mcu_format(line, sizeof line, status);
+    og_mcu_append(line, sizeof line, "compile_cycles", (unsigned long long)(t1 - t0));
+    og_mcu_append(line, sizeof line, "flight_cycles", (unsigned long long)(t2 - t1));
+    board_puts(line);
+    board_puts("\r\nogive-mcu end\r\n");
+    return status;
 }

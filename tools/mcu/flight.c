@@ -1,0 +1,121 @@
+/* The test program's flight: see flight.h. No heap, no stdio. */
+#include <stdint.h>
+#include <string.h>
+#include "flight.h"
+
+static og_rocket rocket;
+static og_model model;
+static og_sim sim;
+static og_motor motor;
+
+int og_mcu_prepare(void)
+{
+    og_error err;
+    og_motor_slot slot;
+    static og_launch launch; /* the sim points at it: it outlives this call */
+    const og_motor *motors[1] = { &motor };
+    int config;
+    static const float curve[][2] = { { 0.0f, 0.0f }, { 0.2f, 14.0f }, { 0.4f, 5.0f }, { 1.8f, 4.0f }, { 1.9f, 0.0f } };
+    unsigned i;
+
+    og_motor_init(&motor);
+    if (og_motor_set_names(&motor, "Estes", "C6", &err) || og_motor_set_masses(&motor, 0.0125f, 0.024f, &err))
+        return 1;
+    motor.diameter = (og_real)0.018;
+    motor.length = (og_real)0.07;
+    for (i = 0; i < sizeof curve / sizeof curve[0]; i++)
+        if (og_motor_add_point(&motor, (og_real)curve[i][0], (og_real)curve[i][1], &err))
+            return 1;
+    if (og_motor_finish(&motor, &err))
+        return 1;
+    if (og_example_simple(&rocket) || og_rocket_add_config(&rocket, "c6-5", &config, &err))
+        return 2;
+    memset(&slot, 0, sizeof slot);
+    slot.delay = 5;
+    slot.ignition_event = OG_EVENT_AUTOMATIC;
+    if (og_rocket_set_motor(&rocket, config, og_rocket_find(&rocket, "Motor mount"), &slot) ||
+        og_rocket_set_motor_names(&rocket, config, og_rocket_find(&rocket, "Motor mount"), "Estes", "C6", NULL, &err))
+        return 2;
+    if (og_model_compile(&model, &rocket, config, motors, &err))
+        return 3;
+    og_launch_defaults(&launch);
+    if (og_sim_init(&sim, &model, &launch, NULL, &err))
+        return 4;
+    return 0;
+}
+
+int og_mcu_fly(void)
+{
+    return og_sim_run(&sim) == OG_OK ? 0 : 5;
+}
+
+const og_sim *og_mcu_sim(void)
+{
+    return &sim;
+}
+
+/* ==== the result line =============================================================================== */
+
+static unsigned put(char *out, unsigned size, unsigned n, const char *s)
+{
+    while (*s && n + 1 < size)
+        out[n++] = *s++;
+    out[n] = '\0';
+    return n;
+}
+
+static unsigned put_dec(char *out, unsigned size, unsigned n, unsigned long long v)
+{
+    char digits[24];
+    int k = 0;
+    do {
+        digits[k++] = (char)('0' + (int)(v % 10u));
+        v /= 10u;
+    } while (v);
+    while (k > 0 && n + 1 < size)
+        out[n++] = digits[--k];
+    out[n] = '\0';
+    return n;
+}
+
+unsigned og_mcu_append(char *out, unsigned size, const char *name, unsigned long long value)
+{
+    unsigned n = (unsigned)strlen(out);
+    n = put(out, size, n, " ");
+    n = put(out, size, n, name);
+    n = put(out, size, n, "=");
+    return put_dec(out, size, n, value);
+}
+
+unsigned og_mcu_format(char *out, unsigned size, int status)
+{
+    unsigned char bytes[sizeof(og_real)];
+    og_real apogee = sim.summary.apogee;
+    long long centi;
+    unsigned n = 0;
+    int k;
+
+    out[0] = '\0';
+    n = put(out, size, n, "ogive-mcu status=");
+    n = put_dec(out, size, n, (unsigned long long)(status < 0 ? -status : status));
+    n = put(out, size, n, " apogee=0x");
+    memcpy(bytes, &apogee, sizeof bytes);
+    for (k = (int)sizeof bytes - 1; k >= 0; k--) { /* little-endian on both: most significant first */
+        char hex[3];
+        hex[0] = "0123456789abcdef"[bytes[k] >> 4];
+        hex[1] = "0123456789abcdef"[bytes[k] & 15];
+        hex[2] = '\0';
+        n = put(out, size, n, hex);
+    }
+    n = put(out, size, n, " (");
+    centi = (long long)(apogee * (og_real)100 + (og_real)0.5);
+    if (centi < 0)
+        centi = 0;
+    n = put_dec(out, size, n, (unsigned long long)(centi / 100));
+    n = put(out, size, n, ".");
+    if (centi % 100 < 10)
+        n = put(out, size, n, "0");
+    n = put_dec(out, size, n, (unsigned long long)(centi % 100));
+    n = put(out, size, n, " m)");
+    return og_mcu_append(out, size, "steps", (unsigned long long)sim.summary.steps);
+}
