@@ -63,6 +63,15 @@ foreach t : test_table
   endif
 endforeach
 
+# The listener API for controllers (one test flies two flights of one model on two threads).
+listener_exe = executable('test_listener', files('test_listener.c', 'og_test.c'),
+  dependencies: [ogive_core_dep, cmocka, dependency('threads')],
+  include_directories: include_directories('.'),
+  c_args: ['-D_POSIX_C_SOURCE=200809L',
+            '-DOG_SHARED_DIR="' + meson.project_source_root() / '..' / 'shared' + '"',
+            '-DOG_SOURCE_DIR="' + meson.project_source_root() + '"'])
+test('listener', listener_exe, suite: 'core', timeout: 120)
+
 # Every public header alone, as C99 -pedantic -Werror and as C++.
 cxx_found = add_languages('cpp', required: false, native: false)
 header_args = [meson.project_source_root() / 'include', cc.get_id() == 'clang' ? 'clang' : 'gcc']

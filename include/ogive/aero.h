@@ -110,7 +110,7 @@ typedef struct og_aero_fin {
     uint8_t count;          /* fins (tubes) in the set, 1..32 */
     uint8_t cd_overridden;
     og_real rotation;       /* rad, first fin about the body axis */
-    og_real cant;           /* rad (og_sim_set_cant changes it) */
+    og_real cant;           /* rad, as designed (a flight sets its own: og_sim_set_cant) */
     og_real fin_area;       /* A_fin / A_ref, one fin (real area); tube fins: CNa of one tube */
     og_real sub_k;          /* 2 pi s^2 / A_ref (eq. 3.40 numerator) */
     og_real sub_q2;         /* (s^2 / (A_fin cos Gamma_c))^2 (eq. 3.40) */
@@ -246,6 +246,8 @@ typedef struct og_aero_conditions {
     og_real cg;                  /* m from the nose tip: the pivot of the pitch and yaw damping */
     og_real thrust_area;         /* m^2, nozzle area of the motors thrusting at the base (eq. 3.94);
                                     0 when coasting */
+    const og_real *fin_cant;     /* rad, the cant of each of the parts' fins (indexed like
+                                    og_aero_parts.fins), for a flight that sets its own; NULL: theirs */
 } og_aero_conditions;
 
 /* Zeroes *c and sets Mach, velocity (mach * speed_of_sound) and kinematic viscosity. */

@@ -248,6 +248,9 @@ typedef struct og_sim {
     og_real inertia_time;
     og_real inertia_cache[7];
     og_real k1_cache[12];
+    /* ---- what the actions set: the flight's own, never the shared model's ---- */
+    og_real fin_cant[OG_MAX_AERO_FINS]; /* rad, the cant of each of model->aero_parts.fins in this
+                                           flight (og_sim_init copies the model's; og_sim_set_cant) */
 } og_sim;
 
 /* Readies a flight of `model` under `launch`; cfg may be NULL for defaults. */
@@ -263,16 +266,28 @@ OG_EXPORT int og_sim_step(og_sim *sim, og_sim_event *events, int max);
 /* Flies to the end (ground hit of the main branch and every separated stage, max time or a stop). */
 OG_EXPORT OG_CHECK_RESULT og_status og_sim_run(og_sim *sim);
 
-/* Actions for listeners and flight computers. */
+/* Actions for listeners and flight computers. Each acts on this flight only (the model stays as it
+ * is, so flights sharing a model on several threads stay independent) and takes effect from the next
+ * step; each drops the derivative the next step would otherwise reuse from the last record, which a
+ * listener that only reads leaves in place.
+ *
+ * og_sim_deploy: deploys model->recovery[recovery_index] now (OG_SIM_DEPLOYMENT is raised before it
+ *   returns). OG_ERR_RANGE for no such device, OG_ERR_STATE when deployed already or its stage has
+ *   stopped flying.
+ * og_sim_ignite: lights model->motors[motor_index] now (OG_SIM_IGNITION). OG_ERR_RANGE, or
+ *   OG_ERR_STATE when lit already.
+ * og_sim_stop: ends the flight after the present step (the listener's step callback returning
+ *   non-zero does the same). */
 OG_EXPORT OG_CHECK_RESULT og_status og_sim_deploy(og_sim *sim, int recovery_index);
 OG_EXPORT OG_CHECK_RESULT og_status og_sim_ignite(og_sim *sim, int motor_index);
 OG_EXPORT void og_sim_stop(og_sim *sim);
-/* Changes the cant of fin set `component` in the model's aerodynamic parts, which every stack of
- * stages shares (so the model is written). */
-OG_EXPORT OG_CHECK_RESULT og_status og_sim_set_cant(og_model *model, uint16_t component, og_real cant);
+/* Sets the cant (rad, within +-15 degrees) of fin set `component` for this flight: sim->fin_cant of
+ * every fin part of that component. OG_ERR_RANGE for a cant out of range, OG_ERR_NOT_FOUND when the
+ * model has no fin set of that component. */
+OG_EXPORT OG_CHECK_RESULT og_status og_sim_set_cant(og_sim *sim, uint16_t component, og_real cant);
 
 /* Recomputes sim->data (and what the sensors read) for the present state; og_sim_init and every
- * step do it already, call it after changing the state by hand. */
+ * step do it already, call it after changing the state by hand (it drops the cached derivative too). */
 OG_EXPORT void og_sim_refresh(og_sim *sim);
 
 /* The sensors at the end of the last step, with the configured noise. */

@@ -200,9 +200,9 @@ static inline og_real fin_roll_damping(const og_aero_fin *p, const shared *s, og
 }
 
 /* eq. 3.66, faded out over 10 degrees past the stall as OpenRocket 1.0 does */
-static inline og_real fin_roll_forcing(const og_aero_fin *p, const shared *s, og_real cna1)
+static inline og_real fin_roll_forcing(const og_aero_fin *p, const shared *s, og_real cna1, og_real cant)
 {
-    og_real f = p->roll_arm * cna1 * p->cant;
+    og_real f = p->roll_arm * cna1 * cant;
     const og_real stall = RC(AERO_STALL);
     if (s->aoa > stall) {
         og_real k = 1 - (s->aoa - stall) / (RC(0.5) * stall);
@@ -225,6 +225,7 @@ typedef struct percall {
     og_real theta, cg, d;
     og_real t;              /* fraction across Mach-grid interval gi */
     int gi;
+    const og_real *fin_cant; /* the conditions' (NULL: the parts' own) */
 } percall;
 
 /* One part's share of every output. */
@@ -241,6 +242,7 @@ static inline void percall_init(percall *q, const og_aero_stack *m, const og_aer
     q->mach = M;
     q->aoa = a;
     q->vr = v > 1 ? v : 1;
+    q->fin_cant = c->fin_cant;
     if (a < RC(0.5)) {
         /* the usual case in flight: og_sin(a)/a by its series (relative error below a^10/11! = 2.5e-11) */
         og_real a2 = a * a;
@@ -313,7 +315,7 @@ static void body_normal(const og_aero_stack *m, const og_aero_body *p, const per
 }
 
 /* Fins (eqs. 3.40-3.56, 3.66-3.72) and tube fins (the ring wing of add_tube_fins in aero.c). */
-static inline void fin_normal(const og_aero_fin *p, const shared *s, const percall *q, part_out *o)
+static inline void fin_normal(const og_aero_fin *p, int index, const shared *s, const percall *q, part_out *o)
 {
     og_real x, w = q->wroll, tipw, arm;
     if (p->type == OG_AERO_PART_FINS) {
@@ -327,7 +329,7 @@ static inline void fin_normal(const og_aero_fin *p, const shared *s, const perca
         }
         o->cna = cna1 * geo * k;
         o->side = cna1 * side * k * s->alpha_cn;
-        o->clf = fin_roll_forcing(p, s, cna1);
+        o->clf = fin_roll_forcing(p, s, cna1, q->fin_cant ? q->fin_cant[index] : p->cant);
     } else {
         o->cna = p->fin_area * (og_real)p->count;
         o->side = 0;
@@ -538,7 +540,7 @@ static void compute_breakdown(const og_aero_stack *m, const og_aero_parts *P, co
         const og_aero_fin *p = &P->fins[i];
         part_out o;
         memset(&o, 0, sizeof o);
-        fin_normal(p, &s, &q, &o);
+        fin_normal(p, i, &s, &q, &o);
         if (m->scaled)
             fin_scale(m, &o);
         fin_drag(m, p, &q, &o);
@@ -580,7 +582,7 @@ void og_aero_compute_stack(const og_aero_stack *m, const og_aero_parts *P, const
     sum.side = sum.clf = sum.cld = sum.damp = 0;
     for (i = 0; i < m->fin_count; i++) {
         part_out o;
-        fin_normal(&P->fins[i], &s, &q, &o);
+        fin_normal(&P->fins[i], i, &s, &q, &o);
         fcna += o.cna;
         fcnax += o.cnax;
         sum.clf += o.clf;
@@ -657,7 +659,8 @@ og_status og_aero_equilibrium_roll_stack(const og_aero_stack *m, const og_aero_p
     shared_init(&s, M, a, 1);
     for (i = 0; i < m->fin_count; i++)
         if (P->fins[i].type == OG_AERO_PART_FINS)
-            forcing += (og_num)(fin_roll_forcing(&P->fins[i], &s, fin_cna1(&P->fins[i], &s)) * m->scale_moment);
+            forcing += (og_num)(fin_roll_forcing(&P->fins[i], &s, fin_cna1(&P->fins[i], &s),
+                                                 c->fin_cant ? c->fin_cant[i] : P->fins[i].cant) * m->scale_moment);
     if (forcing == 0.0)
         return OG_ERR_RANGE;
 

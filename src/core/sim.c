@@ -345,6 +345,7 @@ static void evaluate(og_sim *s, int bi, og_num t, const state *st, deriv *d, og_
              * must match, never does (its stored data show the full 0.12 + 0.13 M^2 under thrust, in
              * 0.9.7 and 24.12 alike), so that is the default and the spec's reduction is an option */
             c.thrust_area = s->config.base_drag_exhaust ? (og_real)in.nozzle : 0;
+            c.fin_cant = s->fin_cant;
             og_aero_compute_stack(am, &m->aero_parts, &c, &af, NULL);
             aero_done = 1;
             if (limits) {
@@ -669,6 +670,11 @@ og_status og_sim_init(og_sim *s, const og_model *model, const og_launch *launch,
     memset(s, 0, sizeof *s);
     s->model = model;
     s->launch = launch;
+    {
+        int p;
+        for (p = 0; p < model->aero_parts.fin_count && p < OG_MAX_AERO_FINS; p++)
+            s->fin_cant[p] = model->aero_parts.fins[p].cant;
+    }
     if (cfg)
         s->config = *cfg;
     if (!s->config.seed)
@@ -1095,7 +1101,8 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
         raise(s, OG_SIM_UNSTABLE, 0, -1, out, max, &n);
     }
     if (s->config.listener.step) {
-        s->k1_valid = 0; /* the listener may change the state */
+        /* k1 stays valid: a listener changes the state only through the actions (or by hand followed
+         * by og_sim_refresh), and each of them drops it */
         if (s->config.listener.step(s->config.listener.user, s))
             s->done = 1;
     }
@@ -1171,17 +1178,21 @@ void og_sim_stop(og_sim *s)
         s->done = 1;
 }
 
-og_status og_sim_set_cant(og_model *m, uint16_t component, og_real cant)
+og_status og_sim_set_cant(og_sim *s, uint16_t component, og_real cant)
 {
+    const og_model *m;
     int p, found = 0;
-    if (!m || !(og_fabs((og_num)cant) <= 15.0 * DEG + 1e-9))
+    if (!s || !(og_fabs((og_num)cant) <= 15.0 * DEG + 1e-9))
         return OG_ERR_RANGE;
-    /* the parts are kept once, for every stack of stages */
+    m = s->model;
+    /* the parts are kept once, for every stack of stages: so is the flight's cant of each */
     for (p = 0; p < m->aero_parts.fin_count; p++)
         if (m->aero_parts.fins[p].component == component && m->aero_parts.fins[p].type == OG_AERO_PART_FINS) {
-            m->aero_parts.fins[p].cant = cant;
+            s->fin_cant[p] = cant;
             found = 1;
         }
+    if (found)
+        s->k1_valid = 0;
     return found ? OG_OK : OG_ERR_NOT_FOUND;
 }
 
