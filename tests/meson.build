@@ -7,6 +7,7 @@ test_table = [
   ['mass', files('test_mass.c'), 'core', false],
   ['atmosphere', files('test_atmosphere.c'), 'core', false],
   ['sim', files('test_sim.c'), 'core', false],
+  ['sensors', files('test_sensors.c'), 'core', false],
   ['sim-reference', files('test_sim_reference.c'), 'reference', true],
   ['golden', files('test_golden.c'), 'io', true],
   ['ork', files('test_ork.c'), 'io+reference', true],

@@ -14,5 +14,6 @@
 #include "ogive/wind.h"
 #include "ogive/motor.h"
 #include "ogive/sim.h"
+#include "ogive/sensors.h"
 
 #endif

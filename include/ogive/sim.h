@@ -281,6 +281,12 @@ OG_EXPORT OG_CHECK_RESULT og_status og_sim_run(og_sim *sim);
 OG_EXPORT OG_CHECK_RESULT og_status og_sim_deploy(og_sim *sim, int recovery_index);
 OG_EXPORT OG_CHECK_RESULT og_status og_sim_ignite(og_sim *sim, int motor_index);
 OG_EXPORT void og_sim_stop(og_sim *sim);
+/* The same as og_sim_deploy and og_sim_ignite at a later time (s): the flight's step ends there, so
+ * the action takes effect at that very time (a command that a flight computer sent after a sample,
+ * acting at the sample's time plus the board's latency). A time not after sim->time acts now.
+ * OG_ERR_FULL when OG_MAX_PENDING actions are waiting already. */
+OG_EXPORT OG_CHECK_RESULT og_status og_sim_deploy_at(og_sim *sim, int recovery_index, og_real time);
+OG_EXPORT OG_CHECK_RESULT og_status og_sim_ignite_at(og_sim *sim, int motor_index, og_real time);
 /* Sets the cant (rad, within +-15 degrees) of fin set `component` for this flight: sim->fin_cant of
  * every fin part of that component. OG_ERR_RANGE for a cant out of range, OG_ERR_NOT_FOUND when the
  * model has no fin set of that component. */

@@ -14,6 +14,7 @@ core_sources = files(
   'wind.c',
   'model.c',
   'sim.c',
+  'sensors.c',
   'motor.c',
   'md5.c',
 )

@@ -1172,6 +1172,37 @@ og_status og_sim_ignite(og_sim *s, int i)
     return OG_OK;
 }
 
+static og_status act_at(og_sim *s, int action, int index, og_real time)
+{
+    if (s->pending_count >= OG_MAX_PENDING)
+        return OG_ERR_FULL;
+    s->k1_valid = 0;
+    schedule(s, (og_num)time, action, index);
+    return OG_OK;
+}
+
+og_status og_sim_deploy_at(og_sim *s, int r, og_real time)
+{
+    if (!s || r < 0 || r >= s->model->recovery_count)
+        return OG_ERR_RANGE;
+    if ((og_num)time <= (og_num)s->time + 1e-9)
+        return og_sim_deploy(s, r);
+    if (s->deployed[r] || branch_of_stage(s, s->model->recovery[r].stage) < 0)
+        return OG_ERR_STATE;
+    return act_at(s, ACT_DEPLOY, r, time);
+}
+
+og_status og_sim_ignite_at(og_sim *s, int i, og_real time)
+{
+    if (!s || i < 0 || i >= s->model->motor_count)
+        return OG_ERR_RANGE;
+    if ((og_num)time <= (og_num)s->time + 1e-9)
+        return og_sim_ignite(s, i);
+    if (s->motor_ignited[i])
+        return OG_ERR_STATE;
+    return act_at(s, ACT_IGNITE, i, time);
+}
+
 void og_sim_stop(og_sim *s)
 {
     if (s)
