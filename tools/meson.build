@@ -7,6 +7,13 @@ ogive_cli_sources = files(
   'cmd_bench.c',
   'common.c',
   'cmd_aero.c',
+  'cmd_hil.c',
+  'fc-loop.c',
+  'flight-computer/fc.c',
+  'flight-computer/fc-link.c',
+  'hil/hil-proto.c',
+  'hil/hil-run.c',
+  'hil/hil-serial.c',
 ) + datadir_src
 if io_enabled
   ogive_cli = executable('ogive', ogive_cli_sources,
@@ -33,6 +40,12 @@ if io_enabled
   test('ogive-aero-bad-option', ogive_cli, args: ['aero', '--example', '--mach', 'fast'], suite: 'tools',
        should_fail: true)
 endif
+
+# The reference flight computer as a program on a serial link (hardware in the loop, docs/hil-protocol.md)
+ogive_fc_hil = executable('ogive-fc-hil',
+  files('fc-hil.c', 'flight-computer/fc.c', 'flight-computer/fc-link.c', 'hil/hil-proto.c', 'hil/hil-serial.c'),
+  dependencies: [libm],
+  install: false)
 
 # Load time of designs and motor directories: ogive-bench-load PATH... (not a test; tools/bench.sh runs
 # it on the reference set, docs/motors.md gives figures).

@@ -251,6 +251,9 @@ typedef struct og_sim {
     /* ---- what the actions set: the flight's own, never the shared model's ---- */
     og_real fin_cant[OG_MAX_AERO_FINS]; /* rad, the cant of each of model->aero_parts.fins in this
                                            flight (og_sim_init copies the model's; og_sim_set_cant) */
+    og_real step_until;          /* s: when later than sim->time, the next step ends there at the
+                                    latest (a caller that must see the flight at given times, such
+                                    as a lock-step link's frames); 0: no such bound */
 } og_sim;
 
 /* Readies a flight of `model` under `launch`; cfg may be NULL for defaults. */

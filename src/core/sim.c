@@ -928,6 +928,8 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
     tnext = next_scheduled(s);
     if (tnext > t + 1e-9 && tnext < t + dt)
         dt = tnext - t;
+    if ((og_num)s->step_until > t + 1e-9 && (og_num)s->step_until < t + dt)
+        dt = (og_num)s->step_until - t;
     if (t + dt > (og_num)s->config.max_time)
         dt = (og_num)s->config.max_time - t;
     if (dt < 1e-6)
