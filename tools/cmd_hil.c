@@ -33,7 +33,7 @@ static int usage(FILE *out)
     fprintf(out,
             "usage: ogive hil FILE.ork [--sim N] (--device PATH [--baud B] | --pty [--exec CMD] | --in-process)\n"
             "                 [--realtime] [--frame-rate HZ] [--latency S] [--timeout S] [--sensors FILE]\n"
-            "                 [--seed S] [--pad-time S] [--board-deploys] [--add-drogue D] [--main-altitude M]\n"
+            "                 [--seed S] [--pad-time S] [--max-time S] [--board-deploys] [--add-drogue D] [--main-altitude M]\n"
             "                 [--csv OUT.csv] [--record PREFIX] [--motors DIR]...\n"
             "                 [--check-drogue T] [--check-main ALT:H] [--check-no-fire-under-thrust]\n"
             "                 [--check-min-altitude A]\n"
@@ -47,6 +47,7 @@ static int usage(FILE *out)
             "  --timeout S       lock-step: the longest wait for an ACK (default 5)\n"
             "  --sensors FILE    sensor parameters (docs/hil-protocol.md); default: common parts\n"
             "  --pad-time S      on the pad before ignition (default 2); --seed S: noise seed\n"
+            "  --max-time S      ends the flight at S s at the latest\n"
             "  --board-deploys   no recovery device deploys by itself: the board deploys them\n"
             "  --add-drogue D    adds a drogue of D m (implies --board-deploys), as ogive-fc-demo does\n"
             "  --main-altitude M the in-process flight computer's main altitude (default 150)\n"
@@ -300,7 +301,7 @@ enum {
     OPT_SIM = 256, OPT_DEVICE, OPT_BAUD, OPT_PTY, OPT_EXEC, OPT_IN_PROCESS, OPT_REALTIME, OPT_FRAME_RATE,
     OPT_LATENCY, OPT_TIMEOUT, OPT_SENSORS, OPT_SEED, OPT_PAD_TIME, OPT_BOARD_DEPLOYS, OPT_ADD_DROGUE,
     OPT_MAIN_ALTITUDE, OPT_CSV, OPT_RECORD, OPT_MOTORS, OPT_CHECK_DROGUE, OPT_CHECK_MAIN, OPT_CHECK_THRUST,
-    OPT_CHECK_MIN_ALT, OPT_HELP
+    OPT_CHECK_MIN_ALT, OPT_MAX_TIME, OPT_HELP
 };
 
 int og_cmd_hil(int argc, char **argv)
@@ -329,6 +330,7 @@ int og_cmd_hil(int argc, char **argv)
         { "check-main", required_argument, NULL, OPT_CHECK_MAIN },
         { "check-no-fire-under-thrust", no_argument, NULL, OPT_CHECK_THRUST },
         { "check-min-altitude", required_argument, NULL, OPT_CHECK_MIN_ALT },
+        { "max-time", required_argument, NULL, OPT_MAX_TIME },
         { "help", no_argument, NULL, OPT_HELP },
         { NULL, 0, NULL, 0 },
     };
@@ -336,7 +338,7 @@ int og_cmd_hil(int argc, char **argv)
     char *dirs[16];
     int ndirs = 0, pty = 0, in_process = 0, realtime = 0, board = 0, check_thrust = 0, c, r, failed = 0, links = 0;
     long sim_number = 1, baud = 115200, seed = 0;
-    double frame_rate = 100, latency = 0, timeout = 5, pad_time = 2, drogue = 0, main_altitude = 150;
+    double max_time = 0, frame_rate = 100, latency = 0, timeout = 5, pad_time = 2, drogue = 0, main_altitude = 150;
     double check_drogue = NAN, check_main_alt = NAN, check_main_h = NAN, check_min_alt = NAN;
     og_ork *ork;
     og_ork_sim *s;
@@ -416,6 +418,7 @@ int og_cmd_hil(int argc, char **argv)
             if (real_arg("--check-min-altitude", optarg, -1000, 100000, "within -1000 and 100000 m", &check_min_alt))
                 return 2;
             break;
+        case OPT_MAX_TIME: if (real_arg("--max-time", optarg, 0.01, 100000, "within 0.01 and 100000 s", &max_time)) return 2; break;
         case OPT_HELP: return usage(stdout);
         case ':':
             fprintf(stderr, "ogive hil: %s needs a value\n", av[optind - 1]);
@@ -494,6 +497,7 @@ int og_cmd_hil(int argc, char **argv)
     o.latency = latency;
     o.timeout = timeout;
     o.pad_time = pad_time;
+    o.max_time = max_time;
     o.seed = (uint32_t)seed;
     o.recorder = csv ? &rec : NULL;
     o.log = stdout;

@@ -47,6 +47,26 @@ ogive_fc_hil = executable('ogive-fc-hil',
   dependencies: [libm],
   install: false)
 
+if io_enabled
+  # hardware in the loop on the bundled mini design (tests/data/mini.ork, an Estes C6-5)
+  hil_checks = ['--add-drogue', '0.15', '--check-drogue', '0.5', '--check-main', '150:5',
+                '--check-no-fire-under-thrust', '--check-min-altitude', '50']
+  test('hil-in-process', ogive_cli, args: ['hil', mini, '--in-process'] + hil_checks, suite: 'tools')
+  test('hil-pty', find_program('hil-test.sh'), args: [meson.project_build_root(), mini],
+       depends: [ogive_cli, ogive_fc_hil], suite: 'tools', timeout: 120)
+  # real time: the flight computer on the pty, paced by the wall clock to just past apogee (12 s)
+  test('hil-realtime', ogive_cli,
+       args: ['hil', mini, '--pty', '--exec', ogive_fc_hil.full_path() + ' {} --drogue-device 1 --main-device 0',
+              '--realtime', '--max-time', '12', '--add-drogue', '0.15', '--check-drogue', '0.5'],
+       depends: [ogive_fc_hil], suite: 'tools', timeout: 60)
+  # a check that fails fails the run (the main is at 150 m, not 100 +- 1)
+  test('hil-check-fails', ogive_cli, args: ['hil', mini, '--in-process', '--add-drogue', '0.15',
+       '--check-main', '100:1'], suite: 'tools', should_fail: true)
+  test('hil-bad-rate', ogive_cli, args: ['hil', mini, '--in-process', '--frame-rate', '0'], suite: 'tools',
+       should_fail: true)
+  test('hil-no-link', ogive_cli, args: ['hil', mini], suite: 'tools', should_fail: true)
+endif
+
 # Load time of designs and motor directories: ogive-bench-load PATH... (not a test; tools/bench.sh runs
 # it on the reference set, docs/motors.md gives figures).
 if io_enabled

@@ -285,6 +285,7 @@ og_status hil_fly(og_sim *s, const og_model *model, const og_launch *launch, con
     memset(&cfg, 0, sizeof cfg);
     cfg.seed = o->seed;
     cfg.pad_time = (og_real)o->pad_time;
+    cfg.max_time = (og_real)o->max_time;
     if ((st = og_sim_init(s, model, launch, &cfg, err)) != OG_OK)
         return st;
     u.fin_count = hil_fin_sets(model, u.fins, MAX_FIN_SETS);
@@ -338,16 +339,16 @@ og_status hil_fly(og_sim *s, const og_model *model, const og_launch *launch, con
             r->samples++;
         }
         u.pending_count = 0;
-        u.seq = (uint32_t)(k + 1);
-        hil_put_u32(p, u.seq);
-        hil_put_u32(p + 4, (uint32_t)(tf * 1e6 + 0.5));
         if (o->realtime) { /* frame k goes out at its time on the wall clock */
             double due = u.wall0 + tf, now;
             while ((now = wall()) < due && !u.gone)
                 pump(&u, (int)((due - now) * 1000) + 1, tf);
-            if (u.seq > 1 && u.acked != u.seq - 1)
+            if (u.seq > 0 && u.acked != u.seq) /* the last frame's ACK has not come */
                 r->missed++;
         }
+        u.seq = (uint32_t)(k + 1);
+        hil_put_u32(p, u.seq);
+        hil_put_u32(p + 4, (uint32_t)(tf * 1e6 + 0.5));
         if (u.gone || send(&u, HIL_MSG_FRAME, p, 8) != 0) {
             og_error_set(err, OG_ERR_IO, "the link to the board failed at %.3f s", tf);
             st = OG_ERR_IO;
@@ -372,8 +373,13 @@ og_status hil_fly(og_sim *s, const og_model *model, const og_launch *launch, con
             }
         }
     }
-    if (o->realtime && u.acked != u.seq && u.seq > 0)
-        r->missed++;
+    if (o->realtime && u.seq > 0) { /* the last frame's ACK: half a second for it */
+        double give_up = wall() + 0.5;
+        while (u.acked != u.seq && !u.gone && wall() < give_up)
+            pump(&u, 10, (double)s->time);
+        if (u.acked != u.seq)
+            r->missed++;
+    }
     p[0] = (uint8_t)(st != OG_OK ? 2 : r->stopped_by_board ? 1 : 0);
     (void)send(&u, HIL_MSG_END, p, 1);
     if (st == OG_OK && s->status != OG_OK)

@@ -28,6 +28,7 @@ typedef struct hil_options {
     double latency;             /* s, lock-step: a command acts this long after its frame's time */
     double timeout;             /* s, lock-step: the longest wait for an ACK */
     double pad_time;            /* s on the pad before ignition (og_sim_config.pad_time) */
+    double max_time;            /* s, the flight ends there at the latest (0: the launch conditions') */
     uint32_t seed;              /* the flight's and the sensors' noise (0: the launch conditions') */
     FILE *record_tx, *record_rx; /* may be NULL: every byte sent to and received from the board */
     og_recorder *recorder;      /* may be NULL: the flight data after every step */
