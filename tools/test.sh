@@ -115,6 +115,14 @@ else
     if [ $rc -eq 77 ]; then skipped=$((skipped + 1)); else failed=$((failed + 1)); status=1; fi
 fi
 
+echo "== the flight computer as a Cortex-M4F image on QEMU, flown by ogive hil over its UART"
+if tools/hil-qemu.sh build-test-default tests/data/mini.ork; then
+    passed=$((passed + 1))
+else
+    rc=$?
+    if [ $rc -eq 77 ]; then skipped=$((skipped + 1)); else failed=$((failed + 1)); status=1; fi
+fi
+
 echo
 echo "ogive: $passed passed, $failed failed, $skipped skipped"
 [ $failed -eq 0 ] || status=1

@@ -1,0 +1,78 @@
+#!/bin/sh
+# Hardware in the loop with no hardware: the reference flight computer built as a Cortex-M4F image
+# (tools/mcu/fc-main.c: fc.c and its serial front end on USART2), run on QEMU's netduinoplus2 (an
+# STM32F405) with that UART on a pseudo-terminal, and flown by `ogive hil --device` that pty in lock-
+# step. Its deployments must be those of the same flight computer in process (`--in-process`), line
+# for line. The sensors are the barometer and the low-g accelerometer at 100 Hz (what the computer
+# reads; the emulated UART then carries 0.3 MB instead of 2.4 MB).
+#   usage: tools/hil-qemu.sh BUILD_DIR DESIGN.ork
+# Exit 77 (skipped) without qemu-system-arm or arm-none-eabi-gcc.
+set -eu
+build=$1
+design=$2
+root=$(cd "$(dirname "$0")/.." && pwd)
+command -v qemu-system-arm >/dev/null || { echo "SKIP: no qemu-system-arm"; exit 77; }
+command -v arm-none-eabi-gcc >/dev/null || { echo "SKIP: no arm-none-eabi-gcc"; exit 77; }
+tmp=$(mktemp -d)
+qemu_pid=
+cleanup() { [ -n "$qemu_pid" ] && kill "$qemu_pid" 2>/dev/null; wait 2>/dev/null; rm -rf "$tmp"; }
+trap cleanup EXIT
+
+# the image: the flight computer as written for a small MCU (float only, the same flags as tools/test.sh's check)
+cflags="-mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -Os -std=c99 -ffunction-sections -fdata-sections
+        -Wall -Wextra -Werror -Wdouble-promotion"
+for f in tools/flight-computer/fc.c tools/flight-computer/fc-link.c tools/hil/hil-proto.c tools/mcu/board.c \
+         tools/mcu/fc-main.c; do
+    # shellcheck disable=SC2086
+    arm-none-eabi-gcc $cflags -c "$root/$f" -o "$tmp/$(basename "$f" .c).o"
+done
+# shellcheck disable=SC2086
+arm-none-eabi-gcc $cflags "$tmp"/*.o -o "$tmp/fc.elf" -T "$root/tools/mcu/cortex-m4f.ld" -nostartfiles \
+    -Wl,--gc-sections --specs=nano.specs -lm
+arm-none-eabi-size "$tmp/fc.elf" | tail -1 | awk '{printf "flight computer image: .text %d, .data %d, .bss %d bytes\n", $1, $2, $3}'
+bad=$(arm-none-eabi-nm "$tmp/fc.elf" | awk '{print $NF}' |
+      grep -xE 'malloc|_malloc_r|free|_free_r|printf|_printf_r|puts|_sbrk|_write|_read' || true)
+[ -z "$bad" ] || { echo "FAIL: the flight computer image links heap or stdio symbols: $bad"; exit 1; }
+
+cat >"$tmp/sensors.cfg" <<'CFG'
+# only what the reference flight computer reads
+baro.temperature.rate_hz = 0
+accel.low.rate_hz = 100
+accel.high.rate_hz = 0
+gyro.rate_hz = 0
+mag.rate_hz = 0
+gps.rate_hz = 0
+CFG
+# to 36 s: past the main (33.4 s on the mini design); QEMU's emulated USART takes one byte per main-loop turn
+# (about 4 KB/s here), so the whole 75 s descent would take 80 s
+args="--add-drogue 0.15 --sensors $tmp/sensors.cfg --max-time 36 --check-drogue 0.5 --check-main 150:5
+      --check-no-fire-under-thrust"
+
+# QEMU, its second serial port (USART2) on a pty; it names the pty on its standard output
+qemu-system-arm -M netduinoplus2 -kernel "$tmp/fc.elf" -display none -monitor none -serial null -serial pty \
+    >"$tmp/qemu.err" 2>&1 &
+qemu_pid=$!
+pty=
+i=0
+while [ $i -lt 100 ] && [ -z "$pty" ]; do
+    pty=$(sed -n 's/.*char device redirected to \(\/dev\/[^ ]*\) (label serial1).*/\1/p' "$tmp/qemu.err")
+    [ -n "$pty" ] || sleep 0.1
+    i=$((i + 1))
+done
+[ -n "$pty" ] || { echo "FAIL: QEMU named no pty"; cat "$tmp/qemu.err"; exit 1; }
+echo "QEMU's USART2 is on $pty"
+
+start=$(date +%s)
+# shellcheck disable=SC2086
+"$build/tools/ogive" hil "$design" --device "$pty" --timeout 20 $args >"$tmp/qemu.txt" ||
+    { cat "$tmp/qemu.txt"; echo "FAIL: the flight with the emulated board failed"; exit 1; }
+end=$(date +%s)
+# shellcheck disable=SC2086
+"$build/tools/ogive" hil "$design" --in-process $args >"$tmp/local.txt"
+cat "$tmp/qemu.txt"
+echo "(the emulated flight took $((end - start)) s)"
+grep -E '^ +[0-9.]+ s  (deploy|ignite|cant|stop)' "$tmp/local.txt" >"$tmp/local.cmd"
+grep -E '^ +[0-9.]+ s  (deploy|ignite|cant|stop)' "$tmp/qemu.txt" >"$tmp/qemu.cmd"
+[ "$(wc -l <"$tmp/qemu.cmd")" -eq 2 ] || { echo "FAIL: the emulated board did not deploy two devices"; exit 1; }
+diff "$tmp/local.cmd" "$tmp/qemu.cmd" || { echo "FAIL: the emulated board's commands differ from the in-process run's"; exit 1; }
+echo "the emulated Cortex-M4F's deployments are the in-process flight computer's"
