@@ -73,6 +73,15 @@ listener_exe = executable('test_listener', files('test_listener.c', 'og_test.c')
             '-DOG_SOURCE_DIR="' + meson.project_source_root() + '"'])
 test('listener', listener_exe, suite: 'core', timeout: 120)
 
+# The hardware-in-the-loop protocol's framing (tools/hil).
+hil_exe = executable('test_hil', files('test_hil.c', 'og_test.c', '../tools/hil/hil-proto.c'),
+  dependencies: [cmocka],
+  include_directories: include_directories('.', '../tools/hil', '../include'),
+  c_args: ['-D_POSIX_C_SOURCE=200809L',
+            '-DOG_SHARED_DIR="' + meson.project_source_root() / '..' / 'shared' + '"',
+            '-DOG_SOURCE_DIR="' + meson.project_source_root() + '"'])
+test('hil-protocol', hil_exe, suite: 'tools', timeout: 30)
+
 # Every public header alone, as C99 -pedantic -Werror and as C++.
 cxx_found = add_languages('cpp', required: false, native: false)
 header_args = [meson.project_source_root() / 'include', cc.get_id() == 'clang' ? 'clang' : 'gcc']

@@ -89,6 +89,11 @@ int hil_parser_feed(hil_parser *p, uint8_t byte, hil_msg *out)
         p->state = byte == HIL_SYNC2 ? WAIT_TYPE : byte == HIL_SYNC1 ? WAIT_SYNC2 : WAIT_SYNC1;
         return 0;
     case WAIT_TYPE:
+        /* a type of no message is no frame: the sync was a payload's bytes, look again */
+        if (!((byte >= HIL_MSG_HELLO && byte <= HIL_MSG_END) || (byte >= HIL_MSG_ACK && byte <= HIL_MSG_STOP))) {
+            p->state = byte == HIL_SYNC1 ? WAIT_SYNC2 : WAIT_SYNC1;
+            return 0;
+        }
         p->type = byte;
         p->state = WAIT_LENGTH;
         return 0;
