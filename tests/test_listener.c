@@ -437,6 +437,66 @@ static void test_action_drops_cache(void **state)
     assert_int_equal(before, 4); /* k2, k3, k4 and the record */
 }
 
+/* ---- actions at a later time ---- */
+
+typedef struct later {
+    int asked;
+    double deploy_event, ignite_event, ask_time;
+    og_status deploy_status, ignite_status, past_status;
+} later;
+
+static int later_step(void *user, og_sim *s)
+{
+    later *l = user;
+    if (!l->asked && (double)s->time >= 0.5) {
+        l->asked = 1;
+        l->ask_time = (double)s->time;
+        l->ignite_status = og_sim_ignite_at(s, 0, (og_real)1.2345);
+        l->deploy_status = og_sim_deploy_at(s, 0, (og_real)4.321);
+    }
+    return 0;
+}
+
+static int later_event(void *user, og_sim *s, const og_sim_event *e)
+{
+    later *l = user;
+    (void)s;
+    if (e->type == OG_SIM_IGNITION)
+        l->ignite_event = (double)e->time;
+    if (e->type == OG_SIM_DEPLOYMENT && !(l->deploy_event > 0))
+        l->deploy_event = (double)e->time;
+    return 0;
+}
+
+/* GIVEN the motor held 5 s on the pad and the parachute on a plugged motor (it never deploys by
+ * itself) WHEN a listener asks at 0.5 s for the ignition at 1.2345 s and the deployment at 4.321 s
+ * (og_sim_ignite_at, og_sim_deploy_at) THEN the events come at those very times (a step ends there),
+ * not at a step end near them; a deployment asked for the past acts at once */
+static void test_actions_at(void **state)
+{
+    static og_sim sim;
+    og_sim_config cfg;
+    og_error err;
+    later l;
+    (void)state;
+    compile(0, 1);
+    memset(&l, 0, sizeof l);
+    memset(&cfg, 0, sizeof cfg);
+    cfg.pad_time = 5;
+    cfg.listener.user = &l;
+    cfg.listener.step = later_step;
+    cfg.listener.event = later_event;
+    assert_int_equal(og_sim_init(&sim, &model, &launch, &cfg, &err), OG_OK);
+    assert_int_equal(og_sim_run(&sim), OG_OK);
+    assert_int_equal(l.ignite_status, OG_OK);
+    assert_int_equal(l.deploy_status, OG_OK);
+    assert_near(l.ignite_event, 1.2345, 0, OG_TOL(1e-9) * 10);
+    assert_near(l.deploy_event, 4.321, 0, OG_TOL(1e-9) * 10);
+    assert_int_equal(og_sim_deploy_at(&sim, 0, 0), OG_ERR_STATE); /* deployed already */
+    assert_int_equal(og_sim_deploy_at(&sim, 5, 10), OG_ERR_RANGE);
+    assert_int_equal(og_sim_ignite_at(&sim, 0, 100), OG_ERR_STATE);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -448,6 +508,7 @@ int main(void)
         cmocka_unit_test(test_refresh),
         cmocka_unit_test(test_reading_listener_keeps_cache),
         cmocka_unit_test(test_action_drops_cache),
+        cmocka_unit_test(test_actions_at),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
