@@ -211,9 +211,9 @@ static void test_resolution_and_range(void **state)
             assert_near(k, floor(k + 0.5), 0, sizeof(og_real) == 4 ? 0.02 : 1e-6);
         } else if (s->sensor == OG_SENSOR_ACCEL_LOW) {
             assert_true((double)s->value[0] <= 2 * 9.80665 + 1e-4);
-            saturated += (double)s->time > 0.2 && (double)s->time < 1.4 && s->value[0] == c.sensor[OG_SENSOR_ACCEL_LOW].range_max;
+            saturated += (double)s->time > 0.205 && (double)s->time < 1.395 && s->value[0] == c.sensor[OG_SENSOR_ACCEL_LOW].range_max;
         } else if (s->sensor == OG_SENSOR_ACCEL_HIGH) {
-            high_over += (double)s->time > 0.2 && (double)s->time < 1.4 && (double)s->value[0] > 40;
+            high_over += (double)s->time > 0.205 && (double)s->time < 1.395 && (double)s->value[0] > 40;
         }
     }
     assert_int_equal(saturated, 119); /* 0.21 to 1.39 s */

@@ -52,13 +52,13 @@ const char *og_sensor_name(og_sensor_id id)
 {
     static const char *const names[OG_SENSOR_COUNT] = { "baro.pressure", "baro.temperature", "accel.low",
                                                         "accel.high", "gyro", "mag", "gps" };
-    return (int)id >= 0 && id < OG_SENSOR_COUNT ? names[id] : NULL;
+    return (unsigned)id < OG_SENSOR_COUNT ? names[id] : NULL;
 }
 
 int og_sensor_values(og_sensor_id id)
 {
     static const int n[OG_SENSOR_COUNT] = { 1, 1, 3, 3, 3, 3, 7 };
-    return (int)id >= 0 && id < OG_SENSOR_COUNT ? n[id] : 0;
+    return (unsigned)id < OG_SENSOR_COUNT ? n[id] : 0;
 }
 
 /* ==== vectors and quaternions ======================================================================= */
@@ -136,7 +136,7 @@ void og_sensors_track(og_sensor_set *set, const og_sim *sim)
         acc[0] = acc[1] = acc[2] = 0;
     }
     set->hanging_b = hanging;
-    if (hanging && !set->hang_start)
+    if (hanging && !(set->hang_start > 0))
         set->hang_start = sim->time;
     set->gravity = g;
     if (set->ends == 0) { /* the first: both ends the same */
@@ -155,7 +155,7 @@ static void hang(const og_sensor_set *set, og_real t, const og_real acc[3], og_s
 {
     const og_sensor_config *c = &set->config;
     og_num L = c->swing_length > 0 ? c->swing_length : 1, g = set->gravity, w = og_sqrt(g / L);
-    og_num tau = c->swing_decay > 0 ? c->swing_decay : 1e9, u = (og_num)t - (og_num)set->hang_start;
+    og_num tau = c->swing_decay > 0 ? (og_num)c->swing_decay : (og_num)1e9, u = (og_num)t - (og_num)set->hang_start;
     og_num A = c->swing_amplitude, e = og_exp(-u / tau), sn = og_sin(w * u), cs = og_cos(w * u);
     og_num th = A * e * sn;
     og_num thd = A * e * (w * cs - sn / tau);
@@ -262,7 +262,7 @@ static og_real shape(const og_sensor_model *m, og_real v)
     if (v > m->range_max)
         v = m->range_max;
     if (m->lsb > 0)
-        v = (og_real)(og_floor((og_num)v / m->lsb + 0.5) * m->lsb);
+        v = (og_real)(og_floor((og_num)v / (og_num)m->lsb + (og_num)0.5) * m->lsb);
     return v;
 }
 
@@ -289,7 +289,7 @@ int og_sensors_next(og_sensor_set *set, const og_sim *sim, og_real until, og_sen
             continue;
         due = (og_num)set->next[k] / (og_num)c->sensor[k].rate_hz;
         /* a microsecond's tolerance: a step ending on a sample's due time takes it */
-        if (due > (og_num)until + 1e-6)
+        if (due > (og_num)until + (og_num)1e-6)
             continue;
         if (best < 0 || due < best_t) {
             best = k;
