@@ -102,7 +102,7 @@ typedef struct og_sensor_set {
     int hanging_a, hanging_b;   /* the main branch flew 3 DOF there */
     og_real hang_start;         /* s, when the hanging began */
     og_real gravity;            /* m/s^2 */
-    long long next[OG_SENSOR_COUNT]; /* the index of each sensor's next sample (due at n / rate) */
+    long next[OG_SENSOR_COUNT];  /* the index of each sensor's next sample (due at n / rate) */
 } og_sensor_set;
 
 /* Readies a set; cfg NULL: the defaults. The noise generator is seeded by `seed`. */
