@@ -83,11 +83,17 @@ done
 
 echo "== cortex-m4f build of the flight computer example (tools/flight-computer)"
 # Firmware as written for a small MCU: single-precision float only (-Wdouble-promotion), and it may
-# call nothing but powf and memset.
+# call nothing but powf and memset: the computer (fc.c), its serial front end (fc-link.c) and the
+# hardware-in-the-loop protocol (tools/hil/hil-proto.c), linked together
 fcobj=build-test-arm-fc.o
-if arm-none-eabi-gcc -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -std=c99 -Os -pedantic -Werror \
-    -Wall -Wextra -Wconversion -Wdouble-promotion -Wshadow -Wcast-qual -Wundef -Wmissing-prototypes \
-    -Wstrict-prototypes -c tools/flight-computer/fc.c -o "$fcobj" &&
+fcflags="-mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -std=c99 -Os -pedantic -Werror
+    -Wall -Wextra -Wconversion -Wdouble-promotion -Wshadow -Wcast-qual -Wundef -Wmissing-prototypes
+    -Wstrict-prototypes"
+# shellcheck disable=SC2086
+if arm-none-eabi-gcc $fcflags -c tools/flight-computer/fc.c -o "$fcobj.1" &&
+    arm-none-eabi-gcc $fcflags -c tools/flight-computer/fc-link.c -o "$fcobj.2" &&
+    arm-none-eabi-gcc $fcflags -c tools/hil/hil-proto.c -o "$fcobj.3" &&
+    arm-none-eabi-ld -r "$fcobj.1" "$fcobj.2" "$fcobj.3" -o "$fcobj" &&
     fcbad=$(arm-none-eabi-nm -u "$fcobj" | awk '{print $NF}' | grep -vxE 'powf|memset' || true) &&
     [ -z "$fcbad" ]; then
     arm-none-eabi-size "$fcobj" | tail -1 | awk '{printf "flight computer: .text %d bytes, .data %d, .bss %d\n", $1, $2, $3}'
@@ -97,7 +103,7 @@ else
     failed=$((failed + 1))
     status=1
 fi
-rm -f "$fcobj"
+rm -f "$fcobj" "$fcobj.1" "$fcobj.2" "$fcobj.3"
 
 echo "== bare-metal Cortex-M4F image (tools/mcu)"
 if tools/build-mcu.sh build-test-mcu; then
