@@ -28,6 +28,7 @@ typedef struct run {
     double frame_time;          /* s, of the last frame sent */
     uint32_t seq, acked;
     double wall0, sent_wall;
+    double sent_at[1024];       /* wall time each of the last 1024 frames went out, by sequence */
     double *latencies;
     long latency_cap;
     queued queue[MAX_QUEUED];
@@ -95,10 +96,12 @@ static void command(run *u, const hil_msg *m, double at)
     hil_command *c;
     og_sim *s = u->sim;
     if (m->type == HIL_MSG_ACK) {
-        if (m->length >= 4 && hil_get_u32(m->payload) == u->seq) {
-            u->acked = u->seq;
+        uint32_t seq = m->length >= 4 ? hil_get_u32(m->payload) : 0;
+        /* an ACK of one of the last 1024 frames sent, late ones too (they count missed, and in the latency) */
+        if (seq >= 1 && seq <= u->seq && u->seq - seq < 1024 && seq > u->acked) {
+            u->acked = seq;
             if (u->o->realtime) {
-                double lat = wall() - u->sent_wall;
+                double lat = wall() - u->sent_at[seq % 1024];
                 if (u->r->latency_count >= u->latency_cap) {
                     long cap = u->latency_cap ? 2 * u->latency_cap : 4096;
                     double *p = realloc(u->latencies, (size_t)cap * sizeof *p);
@@ -355,6 +358,7 @@ og_status hil_fly(og_sim *s, const og_model *model, const og_launch *launch, con
             break;
         }
         u.sent_wall = wall();
+        u.sent_at[u.seq % 1024] = u.sent_wall;
         r->frames++;
         if (!o->realtime) {
             double give_up = u.sent_wall + o->timeout;
