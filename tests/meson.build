@@ -8,6 +8,7 @@ test_table = [
   ['mass', files('test_mass.c'), 'core', false],
   ['atmosphere', files('test_atmosphere.c'), 'core', false],
   ['sim', files('test_sim.c'), 'core', false],
+  ['sensors', files('test_sensors.c'), 'core', false],
   ['sim-reference', files('test_sim_reference.c'), 'reference', true],
   ['golden', files('test_golden.c'), 'io', true],
   ['ork', files('test_ork.c'), 'io+reference', true],
@@ -92,6 +93,24 @@ if io_enabled and get_option('real') == 'double'
     args: ['--check', meson.project_source_root() / 'README.md', sim_reference_exe],
     suite: 'reference', timeout: 300)
 endif
+
+# The listener API for controllers (one test flies two flights of one model on two threads).
+listener_exe = executable('test_listener', files('test_listener.c', 'og_test.c'),
+  dependencies: [ogive_core_dep, cmocka, dependency('threads')],
+  include_directories: include_directories('.'),
+  c_args: ['-D_POSIX_C_SOURCE=200809L',
+            '-DOG_SHARED_DIR="' + meson.project_source_root() / '..' / 'shared' + '"',
+            '-DOG_SOURCE_DIR="' + meson.project_source_root() + '"'])
+test('listener', listener_exe, suite: 'core', timeout: 120)
+
+# The hardware-in-the-loop protocol's framing (tools/hil).
+hil_exe = executable('test_hil', files('test_hil.c', 'og_test.c', '../tools/hil/hil-proto.c'),
+  dependencies: [cmocka],
+  include_directories: include_directories('.', '../tools/hil', '../include'),
+  c_args: ['-D_POSIX_C_SOURCE=200809L',
+            '-DOG_SHARED_DIR="' + meson.project_source_root() / '..' / 'shared' + '"',
+            '-DOG_SOURCE_DIR="' + meson.project_source_root() + '"'])
+test('hil-protocol', hil_exe, suite: 'tools', timeout: 30)
 
 # Every public header alone, as C99 -pedantic -Werror and as C++.
 cxx_found = add_languages('cpp', required: false, native: false)

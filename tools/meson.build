@@ -9,6 +9,13 @@ ogive_cli_sources = files(
   'args.c',
   'json.c',
   'cmd_aero.c',
+  'cmd_hil.c',
+  'fc-loop.c',
+  'flight-computer/fc.c',
+  'flight-computer/fc-link.c',
+  'hil/hil-proto.c',
+  'hil/hil-run.c',
+  'hil/hil-serial.c',
 ) + datadir_src
 # ogive-datadir: the source tree, for the programs run from this build directory (tools/datadir.h);
 # not installed.
@@ -75,6 +82,32 @@ if io_enabled
              meson.project_source_root() / 'motors' / 'thrustcurve.ogm'],
       suite: 'reference')
   endif
+endif
+
+# The reference flight computer as a program on a serial link (hardware in the loop, docs/hil-protocol.md)
+ogive_fc_hil = executable('ogive-fc-hil',
+  files('fc-hil.c', 'flight-computer/fc.c', 'flight-computer/fc-link.c', 'hil/hil-proto.c', 'hil/hil-serial.c'),
+  dependencies: [libm],
+  install: false)
+
+if io_enabled
+  # hardware in the loop on the bundled mini design (tests/data/mini.ork, an Estes C6-5)
+  hil_checks = ['--add-drogue', '0.15', '--check-drogue', '0.5', '--check-main', '150:5',
+                '--check-no-fire-under-thrust', '--check-min-altitude', '50']
+  test('hil-in-process', ogive_cli, args: ['hil', mini, '--in-process'] + hil_checks, suite: 'tools')
+  test('hil-pty', find_program('hil-test.sh'), args: [meson.project_build_root(), mini],
+       depends: [ogive_cli, ogive_fc_hil], suite: 'tools', timeout: 120)
+  # real time: the flight computer on the pty, paced by the wall clock to just past apogee (12 s)
+  test('hil-realtime', ogive_cli,
+       args: ['hil', mini, '--pty', '--exec', ogive_fc_hil.full_path() + ' {} --drogue-device 1 --main-device 0',
+              '--realtime', '--max-time', '12', '--add-drogue', '0.15', '--check-drogue', '0.5'],
+       depends: [ogive_fc_hil], suite: 'tools', timeout: 60)
+  # a check that fails fails the run (the main is at 150 m, not 100 +- 1)
+  test('hil-check-fails', ogive_cli, args: ['hil', mini, '--in-process', '--add-drogue', '0.15',
+       '--check-main', '100:1'], suite: 'tools', should_fail: true)
+  test('hil-bad-rate', ogive_cli, args: ['hil', mini, '--in-process', '--frame-rate', '0'], suite: 'tools',
+       should_fail: true)
+  test('hil-no-link', ogive_cli, args: ['hil', mini], suite: 'tools', should_fail: true)
 endif
 
 # Load time of designs and motor directories: ogive-bench-load PATH... (not a test; tools/bench.sh runs

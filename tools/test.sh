@@ -84,11 +84,17 @@ done
 
 echo "== cortex-m4f build of the flight computer example (tools/flight-computer)"
 # Firmware as written for a small MCU: single-precision float only (-Wdouble-promotion), and it may
-# call nothing but powf and memset.
+# call nothing but powf and memset: the computer (fc.c), its serial front end (fc-link.c) and the
+# hardware-in-the-loop protocol (tools/hil/hil-proto.c), linked together
 fcobj=build-test-arm-fc.o
-if arm-none-eabi-gcc -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -std=c99 -Os -pedantic -Werror \
-    -Wall -Wextra -Wconversion -Wdouble-promotion -Wshadow -Wcast-qual -Wundef -Wmissing-prototypes \
-    -Wstrict-prototypes -c tools/flight-computer/fc.c -o "$fcobj" &&
+fcflags="-mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -std=c99 -Os -pedantic -Werror
+    -Wall -Wextra -Wconversion -Wdouble-promotion -Wshadow -Wcast-qual -Wundef -Wmissing-prototypes
+    -Wstrict-prototypes"
+# shellcheck disable=SC2086
+if arm-none-eabi-gcc $fcflags -c tools/flight-computer/fc.c -o "$fcobj.1" &&
+    arm-none-eabi-gcc $fcflags -c tools/flight-computer/fc-link.c -o "$fcobj.2" &&
+    arm-none-eabi-gcc $fcflags -c tools/hil/hil-proto.c -o "$fcobj.3" &&
+    arm-none-eabi-ld -r "$fcobj.1" "$fcobj.2" "$fcobj.3" -o "$fcobj" &&
     fcbad=$(arm-none-eabi-nm -u "$fcobj" | awk '{print $NF}' | grep -vxE 'powf|memset' || true) &&
     [ -z "$fcbad" ]; then
     arm-none-eabi-size "$fcobj" | tail -1 | awk '{printf "flight computer: .text %d bytes, .data %d, .bss %d\n", $1, $2, $3}'
@@ -98,7 +104,7 @@ else
     failed=$((failed + 1))
     status=1
 fi
-rm -f "$fcobj"
+rm -f "$fcobj" "$fcobj.1" "$fcobj.2" "$fcobj.3"
 
 echo "== reproducible build (tools/check-reproducible.sh)"
 if tools/check-reproducible.sh; then
@@ -114,6 +120,22 @@ if tools/build-mcu.sh build-test-mcu; then
 else
     failed=$((failed + 1))
     status=1
+fi
+
+echo "== the tools/mcu images on an emulated Cortex-M4F (QEMU netduinoplus2), against the host"
+if tools/run-mcu.py build-test-mcu; then
+    passed=$((passed + 1))
+else
+    rc=$?
+    if [ $rc -eq 77 ]; then skipped=$((skipped + 1)); else failed=$((failed + 1)); status=1; fi
+fi
+
+echo "== the flight computer as a Cortex-M4F image on QEMU, flown by ogive hil over its UART"
+if tools/hil-qemu.sh build-test-default tests/data/mini.ork; then
+    passed=$((passed + 1))
+else
+    rc=$?
+    if [ $rc -eq 77 ]; then skipped=$((skipped + 1)); else failed=$((failed + 1)); status=1; fi
 fi
 
 echo

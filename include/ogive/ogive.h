@@ -15,5 +15,6 @@
 #include "ogive/wind.h"
 #include "ogive/motor.h"
 #include "ogive/sim.h"
+#include "ogive/sensors.h"
 
 #endif

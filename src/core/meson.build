@@ -17,6 +17,7 @@ core_sources = files(
   'wind.c',
   'model.c',
   'sim.c',
+  'sensors.c',
   'motor.c',
 )
 

@@ -334,6 +334,7 @@ static void eval_aero(og_sim *s, const og_branch *b, const state *st, flow *f, i
      * match, never does (its stored data show the full 0.12 + 0.13 M^2 under thrust, in 0.9.7 and
      * 24.12 alike), so that is the default and the spec's reduction is an option */
     c.thrust_area = s->config.base_drag_exhaust ? (og_real)in->nozzle : 0;
+    c.fin_cant = s->fin_cant;
     og_aero_compute_stack(am, &m->aero_parts, &c, af, NULL);
     f->aero_done = 1;
     if (limits) {
@@ -690,6 +691,11 @@ og_status og_sim_init(og_sim *s, const og_model *model, const og_launch *launch,
     memset(s, 0, sizeof *s);
     s->model = model;
     s->launch = launch;
+    {
+        int p;
+        for (p = 0; p < model->aero_parts.fin_count && p < OG_MAX_AERO_FINS; p++)
+            s->fin_cant[p] = model->aero_parts.fins[p].cant;
+    }
     if (cfg)
         s->config = *cfg;
     if (!s->config.seed)
@@ -941,6 +947,8 @@ static og_num begin_step(og_sim *s, deriv *k1)
     tnext = next_scheduled(s);
     if (tnext > t + 1e-9 && tnext < t + dt)
         dt = tnext - t;
+    if (s->step_until > t + 1e-9 && s->step_until < t + dt)
+        dt = s->step_until - t;
     if (t + dt > s->config.max_time)
         dt = s->config.max_time - t;
     if (dt < 1e-6)
@@ -1201,7 +1209,8 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
         raise(s, OG_SIM_UNSTABLE, 0, -1, out, max, &n);
     }
     if (s->config.listener.step) {
-        s->internal.k1_valid = 0; /* the listener may change the state */
+        /* k1 stays valid: a listener changes the state only through the actions (or by hand followed
+         * by og_sim_refresh), and each of them drops it */
         if (s->config.listener.step(s->config.listener.user, s))
             s->done = 1;
     }
@@ -1247,23 +1256,58 @@ og_status og_sim_ignite(og_sim *s, int i)
     return OG_OK;
 }
 
+static og_status act_at(og_sim *s, int action, int index, og_real time)
+{
+    if (s->internal.pending_count >= OG_MAX_PENDING)
+        return OG_ERR_FULL;
+    s->internal.k1_valid = 0;
+    schedule(s, time, action, index);
+    return OG_OK;
+}
+
+og_status og_sim_deploy_at(og_sim *s, int r, og_real time)
+{
+    if (!s || r < 0 || r >= s->model->recovery_count)
+        return OG_ERR_RANGE;
+    if (time <= s->time + 1e-9)
+        return og_sim_deploy(s, r);
+    if (s->deployed[r] || branch_of_stage(s, s->model->recovery[r].stage) < 0)
+        return OG_ERR_STATE;
+    return act_at(s, ACT_DEPLOY, r, time);
+}
+
+og_status og_sim_ignite_at(og_sim *s, int i, og_real time)
+{
+    if (!s || i < 0 || i >= s->model->motor_count)
+        return OG_ERR_RANGE;
+    if (time <= s->time + 1e-9)
+        return og_sim_ignite(s, i);
+    if (s->motor_ignited[i])
+        return OG_ERR_STATE;
+    return act_at(s, ACT_IGNITE, i, time);
+}
+
 void og_sim_stop(og_sim *s)
 {
     if (s)
         s->done = 1;
 }
 
-og_status og_sim_set_cant(og_model *m, uint16_t component, og_real cant)
+og_status og_sim_set_cant(og_sim *s, uint16_t component, og_real cant)
 {
+    const og_model *m;
     int p, found = 0;
-    if (!m || !(og_fabs(cant) <= 15.0 * DEG + 1e-9))
+    if (!s || !(og_fabs(cant) <= 15.0 * DEG + 1e-9))
         return OG_ERR_RANGE;
-    /* the parts are kept once, for every stack of stages */
+    m = s->model;
+    /* the parts are kept once, for every stack of stages: so is the flight's cant of each */
     for (p = 0; p < m->aero_parts.fin_count; p++)
         if (m->aero_parts.fins[p].component == component && m->aero_parts.fins[p].type == OG_AERO_PART_FINS) {
-            m->aero_parts.fins[p].cant = cant;
+            s->fin_cant[p] = cant;
             found = 1;
         }
+    if (found)
+        s->internal.k1_valid = 0;
     return found ? OG_OK : OG_ERR_NOT_FOUND;
 }
 
