@@ -178,3 +178,16 @@ if tui_enabled
       c_args: ['-D_POSIX_C_SOURCE=200809L', '-DOG_SHARED_DIR="' + meson.project_source_root() / '..' / 'shared' + '"']),
     suite: 'tui')
 endif
+
+# The command line: bad arguments are usage errors (exit 2) naming the option and its range, failed
+# writes exit 1, and every command's JSON uses only the keys docs/cli.md documents.
+if io_enabled and tools_enabled
+  python3_cli = find_program('python3', required: false)
+  if python3_cli.found()
+    test('cli', python3_cli,
+      args: [files('cli_test.py'), ogive_cli, meson.project_source_root() / 'designs' / 'simple.ork',
+             meson.project_source_root() / 'docs' / 'cli.md',
+             meson.project_source_root() / '..' / 'shared' / 'reference' / 'designs' / 'or24-simple-model-rocket.ork'],
+      suite: 'tools', timeout: 300)
+  endif
+endif

@@ -293,6 +293,42 @@ def flow(exe, design, tmp, reference):
         sess.kill()
 
 
+def delete_and_save(exe, design, tmp):
+    """Issue 13's crash: a component with children (the first body tube that holds something) is
+    deleted with d and the design saved with Ctrl-S; the program must not crash, the file must hold
+    the edit, and opening it again shows the tree without that component."""
+    copy = os.path.join(tmp, "delete-me.ork")
+    shutil.copyfile(design, copy)
+    sess = Session(tmp, command(exe, [copy], tmp, "delete"))
+    try:
+        sess.wait(r"stability \d+\.\d+ cal", "the status line")
+        sess.keys("/")
+        sess.wait(r"Find component", "the find prompt")
+        sess.text("tube")
+        sess.keys("Enter")
+        m = sess.wait(r"^>\s+([^│]*?[Tt]ube[^│]*?)\s*│", "a tube selected in the tree")
+        name = m.group(1).strip()
+        before = sess.screen().count(name)
+        sess.keys("d")
+        sess.until(lambda s: s.count(name) < before, "the tube gone from the tree")
+        sess.keys("C-s")
+        sess.wait(r"saved ", "the saved message")
+        sess.keys("q")
+        finish(sess, tmp, "delete")
+    finally:
+        sess.kill()
+    sess = Session(tmp, command(exe, [copy], tmp, "reopen"))
+    try:
+        s = sess.wait(r"stability -?\d+\.\d+ cal", "the status line of the saved design").string
+        if s.count(name) >= before:
+            raise Failure("the deleted '%s' is back after the save:\n%s" % (name, s))
+        sess.keys("q")
+        finish(sess, tmp, "reopen")
+        print("deleted '%s' (it held components), saved with Ctrl-S, opened again without it" % name)
+    finally:
+        sess.kill()
+
+
 def small_terminal(exe, design, tmp):
     """80x24, ASCII and no colours; then the terminal grows."""
     sess = Session(tmp, command(exe, ["--ascii", "--mono", design], tmp, "small"), width=80, height=24)
@@ -342,11 +378,12 @@ def main():
     tmp = tempfile.mkdtemp(prefix="ogive-tui-test-")
     try:
         flow(exe, design, tmp, reference)
+        delete_and_save(exe, design, tmp)
         if not reference:
             small_terminal(exe, design, tmp)
     except Failure as e:
         print("FAILED: %s" % e)
-        for tag in ("main", "small"):
+        for tag in ("main", "small", "delete", "reopen"):
             p = os.path.join(tmp, tag + ".stderr")
             if os.path.exists(p) and os.path.getsize(p):
                 print("%s stderr:\n%s" % (tag, open(p, errors="replace").read()))

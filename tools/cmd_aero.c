@@ -4,7 +4,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "args.h"
 #include "commands.h"
+#include "json.h"
 #include "ogive/ogive.h"
 #include "ogive/ork.h"
 
@@ -24,29 +26,6 @@ typedef struct options {
     double from, to, step;
 } options;
 
-static void json_str(const char *s)
-{
-    putchar('"');
-    for (; *s; s++) {
-        unsigned char c = (unsigned char)*s;
-        if (c == '"' || c == '\\')
-            printf("\\%c", c);
-        else if (c < 0x20)
-            printf("\\u%04x", c);
-        else
-            putchar(c);
-    }
-    putchar('"');
-}
-
-static void json_real(double v)
-{
-    if (isfinite(v))
-        printf("%.9g", v);
-    else
-        printf("null");
-}
-
 static og_aero_forces evaluate(double mach, const options *o, const og_air *air, double cg)
 {
     og_aero_conditions c;
@@ -63,83 +42,57 @@ static double stability(const og_aero_forces *f, double cg)
     return ((double)f->cp - cg) / (double)model.stack.reference_length;
 }
 
-static void json_warnings(uint32_t w)
+static void json_warnings(og_json *j, uint32_t w)
 {
     uint32_t bit;
-    int first = 1;
-    printf("[");
+    og_json_array(j, "warnings");
     for (bit = 1; bit < (1u << OG_AERO_WARN_COUNT); bit <<= 1)
-        if (w & bit) {
-            printf("%s", first ? "" : ", ");
-            json_str(og_aero_warning_str(bit));
-            first = 0;
-        }
-    printf("]");
+        if (w & bit)
+            og_json_string(j, NULL, og_aero_warning_str(bit));
+    og_json_end(j);
 }
 
-/* The members (no braces) of one condition's result: whole rocket, then "components". */
-static void json_point(const og_rocket *r, double mach, double aoa_deg, const og_aero_forces *f, double cg)
+/* The members of one condition's result: whole rocket, then "components". */
+static void json_point(og_json *j, const og_rocket *r, double mach, double aoa_deg, const og_aero_forces *f, double cg)
 {
     uint16_t k;
-    int depth = 0, first = 1;
-    printf("\"mach\": ");
-    json_real(mach);
-    printf(", \"aoa_deg\": ");
-    json_real(aoa_deg);
-    printf(", \"reynolds\": ");
-    json_real((double)f->reynolds);
-    printf(", \"cp_m\": ");
-    json_real((double)f->cp);
-    printf(", \"cg_m\": ");
-    json_real(cg);
-    printf(", \"stability_cal\": ");
-    json_real(stability(f, cg));
-    printf(", \"cn_alpha\": ");
-    json_real((double)f->cn_alpha);
-    printf(", \"cd\": ");
-    json_real((double)f->cd);
-    printf(", \"cd_friction\": ");
-    json_real((double)f->cd_friction);
-    printf(", \"cd_pressure\": ");
-    json_real((double)f->cd_pressure);
-    printf(", \"cd_base\": ");
-    json_real((double)f->cd_base);
-    printf(", \"cd_parasitic\": ");
-    json_real((double)f->cd_parasitic);
-    printf(", \"ca\": ");
-    json_real((double)f->ca);
-    printf(", \"warnings\": ");
-    json_warnings(f->warnings);
-    printf(", \"components\": [");
+    int depth = 0;
+    og_json_number_fmt(j, "mach", "%.9g", mach);
+    og_json_number_fmt(j, "aoa_deg", "%.9g", aoa_deg);
+    og_json_number_fmt(j, "reynolds", "%.9g", (double)f->reynolds);
+    og_json_number_fmt(j, "cp_m", "%.9g", (double)f->cp);
+    og_json_number_fmt(j, "cg_m", "%.9g", cg);
+    og_json_number_fmt(j, "stability_cal", "%.9g", stability(f, cg));
+    og_json_number_fmt(j, "cn_alpha", "%.9g", (double)f->cn_alpha);
+    og_json_number_fmt(j, "cd", "%.9g", (double)f->cd);
+    og_json_number_fmt(j, "cd_friction", "%.9g", (double)f->cd_friction);
+    og_json_number_fmt(j, "cd_pressure", "%.9g", (double)f->cd_pressure);
+    og_json_number_fmt(j, "cd_base", "%.9g", (double)f->cd_base);
+    og_json_number_fmt(j, "cd_parasitic", "%.9g", (double)f->cd_parasitic);
+    og_json_number_fmt(j, "ca", "%.9g", (double)f->ca);
+    json_warnings(j, f->warnings);
+    og_json_array(j, "components");
     for (k = og_rocket_next(r, OG_ROOT, &depth); k != OG_NONE; k = og_rocket_next(r, k, &depth)) {
         const og_aero_component *e = &breakdown.at[k];
         if (!e->used)
             continue;
-        printf("%s{\"name\": ", first ? "" : ", ");
-        json_str(og_rocket_text(r, r->components[k].name));
-        printf(", \"kind\": ");
-        json_str(og_kind_str((og_kind)r->components[k].kind));
-        printf(", \"cn_alpha\": ");
-        json_real((double)e->cn_alpha);
-        printf(", \"cp_m\": ");
+        og_json_object(j, NULL);
+        og_json_string(j, "name", og_rocket_text(r, r->components[k].name));
+        og_json_string(j, "kind", og_kind_str((og_kind)r->components[k].kind));
+        og_json_number_fmt(j, "cn_alpha", "%.9g", (double)e->cn_alpha);
         if (e->cn_alpha != 0)
-            json_real((double)e->cp);
+            og_json_number_fmt(j, "cp_m", "%.9g", (double)e->cp);
         else
-            printf("null");
-        printf(", \"cd\": ");
-        json_real((double)e->cd_friction + (double)e->cd_pressure + (double)e->cd_base + (double)e->cd_parasitic);
-        printf(", \"cd_friction\": ");
-        json_real((double)e->cd_friction);
-        printf(", \"cd_pressure\": ");
-        json_real((double)e->cd_pressure);
-        printf(", \"cd_base\": ");
-        json_real((double)e->cd_base);
-        printf(", \"cd_parasitic\": ");
-        json_real((double)e->cd_parasitic);
-        printf("}");
-        first = 0;
+            og_json_null(j, "cp_m");
+        og_json_number_fmt(j, "cd", "%.9g",
+                           (double)e->cd_friction + (double)e->cd_pressure + (double)e->cd_base + (double)e->cd_parasitic);
+        og_json_number_fmt(j, "cd_friction", "%.9g", (double)e->cd_friction);
+        og_json_number_fmt(j, "cd_pressure", "%.9g", (double)e->cd_pressure);
+        og_json_number_fmt(j, "cd_base", "%.9g", (double)e->cd_base);
+        og_json_number_fmt(j, "cd_parasitic", "%.9g", (double)e->cd_parasitic);
+        og_json_end(j);
     }
-    printf("]");
+    og_json_end(j);
 }
 
 static void print_text(const og_rocket *r, const options *o, const og_air *air, const og_aero_forces *f, double cg)
@@ -180,36 +133,53 @@ static void print_text(const og_rocket *r, const options *o, const og_air *air, 
     }
 }
 
-static int parse_number(const char *s, double *v)
-{
-    char *end;
-    *v = strtod(s, &end);
-    return end != s && *end == '\0' && isfinite(*v);
-}
+/* Physical bounds of the conditions (docs/cli.md): beyond them the drag model means nothing and the
+ * figures would overflow. */
+#define MACH_MAX 10.0      /* the drag model's tables end well before; no model rocket flies faster */
+#define ALTITUDE_MIN -500.0 /* m: below the Dead Sea's shore */
+#define ALTITUDE_MAX 80000.0 /* m: ISA is defined to 86 km */
+#define CG_MAX 100.0        /* m from the nose tip, either way: no real rocket is longer */
 
+/* "FROM:TO:STEP" of a Mach sweep, each part a strict number, at most 100,000 points. */
 static int parse_range(const char *s, options *o)
 {
     char buf[128], *a, *b;
-    if (strlen(s) >= sizeof buf)
+    if (strlen(s) >= sizeof buf) {
+        og_args_error("--sweep mach '%s' is not FROM:TO:STEP", s);
         return 0;
+    }
     strcpy(buf, s);
     a = strchr(buf, ':');
-    if (!a)
+    b = a ? strchr(a + 1, ':') : NULL;
+    if (!a || !b) {
+        og_args_error("--sweep mach '%s' is not FROM:TO:STEP", s);
         return 0;
+    }
     *a++ = '\0';
-    b = strchr(a, ':');
-    if (!b)
-        return 0;
     *b++ = '\0';
-    return parse_number(buf, &o->from) && parse_number(a, &o->to) && parse_number(b, &o->step) && o->step > 0 &&
-           o->to >= o->from && o->from >= 0 && (o->to - o->from) / o->step <= 100000.0;
+    if (!og_args_real("--sweep mach FROM", buf, 0, MACH_MAX, &o->from) ||
+        !og_args_real("--sweep mach TO", a, o->from, MACH_MAX, &o->to) ||
+        !og_args_real("--sweep mach STEP", b, 1e-6, MACH_MAX, &o->step))
+        return 0;
+    if ((o->to - o->from) / o->step > 100000.0) {
+        og_args_error("--sweep mach '%s' has more than 100000 points", s);
+        return 0;
+    }
+    return 1;
 }
 
 int og_cmd_aero(int argc, char **argv)
 {
     options o;
     const char *file = NULL;
-    int i, example = 0, status = 0;
+    static const struct option longopts[] = {
+        { "json", no_argument, NULL, 'j' },           { "example", no_argument, NULL, 'e' },
+        { "mach", required_argument, NULL, 'M' },     { "aoa", required_argument, NULL, 'a' },
+        { "altitude", required_argument, NULL, 'A' }, { "cg", required_argument, NULL, 'c' },
+        { "sweep", required_argument, NULL, 's' },    { "help", no_argument, NULL, 'h' },
+        { NULL, 0, NULL, 0 },
+    };
+    int c, example = 0, status = 0;
     og_error err;
     og_ork *ork = NULL;
     static og_rocket builtin;
@@ -217,40 +187,65 @@ int og_cmd_aero(int argc, char **argv)
     og_atmosphere atm;
     og_air air;
     double cg;
+    og_json j;
 
     memset(&o, 0, sizeof o);
     o.mach = 0.3;
-    for (i = 0; i < argc; i++) {
-        const char *a = argv[i];
-        if (!strcmp(a, "--json"))
-            o.json = 1;
-        else if (!strcmp(a, "--example"))
-            example = 1;
-        else if (!strcmp(a, "--mach") && i + 1 < argc && parse_number(argv[i + 1], &o.mach) && o.mach >= 0)
-            i++;
-        else if (!strcmp(a, "--aoa") && i + 1 < argc && parse_number(argv[i + 1], &o.aoa) && o.aoa >= 0 && o.aoa <= 180)
-            i++;
-        else if (!strcmp(a, "--altitude") && i + 1 < argc && parse_number(argv[i + 1], &o.altitude))
-            i++;
-        else if (!strcmp(a, "--cg") && i + 1 < argc && parse_number(argv[i + 1], &o.cg)) {
+    og_args_begin("aero", argc, argv);
+    while ((c = og_args_next("", longopts)) != -1) {
+        const char *v = og_args_value();
+        int ok = 1;
+        switch (c) {
+        case 'j': o.json = 1; break;
+        case 'e': example = 1; break;
+        case 'M': ok = og_args_real("--mach", v, 0, MACH_MAX, &o.mach); break;
+        case 'a': ok = og_args_real("--aoa", v, 0, 180, &o.aoa); break;
+        case 'A': ok = og_args_real("--altitude", v, ALTITUDE_MIN, ALTITUDE_MAX, &o.altitude); break;
+        case 'c':
+            ok = og_args_real("--cg", v, -CG_MAX, CG_MAX, &o.cg);
             o.have_cg = 1;
-            i++;
-        } else if (!strcmp(a, "--sweep") && i + 2 < argc && !strcmp(argv[i + 1], "mach") && parse_range(argv[i + 2], &o)) {
+            break;
+        case 's': {
+            /* --sweep mach FROM:TO:STEP: the quantity, then the range as the next argument */
+            int nrest;
+            char **rest;
+            if (strcmp(v, "mach")) {
+                og_args_error("--sweep takes mach, not '%s'", v);
+                ok = 0;
+                break;
+            }
+            rest = og_args_rest(&nrest);
+            if (nrest < 1 || rest[0][0] == '-') {
+                og_args_error("--sweep mach needs FROM:TO:STEP");
+                ok = 0;
+                break;
+            }
+            ok = parse_range(rest[0], &o);
+            optind++;
             o.sweep = 1;
-            i += 2;
-        } else if (a[0] == '-') {
-            fprintf(stderr, "ogive aero: bad option or value '%s'\n" USAGE, a);
-            return 2;
-        } else if (!file)
-            file = a;
-        else {
-            fprintf(stderr, "ogive aero: one design at a time ('%s')\n" USAGE, a);
-            return 2;
+            break;
+        }
+        case 'h': fputs(USAGE, stdout); return 0;
+        default: ok = 0; break;
+        }
+        if (!ok) {
+            fputs(USAGE, stderr);
+            return OG_USAGE;
         }
     }
-    if (!file && !example) {
-        fprintf(stderr, USAGE);
-        return 2;
+    {
+        int nrest;
+        char **rest = og_args_rest(&nrest);
+        if (nrest > 1 || (nrest == 1) == example) {
+            if (nrest > 1)
+                og_args_error("one design at a time ('%s' and '%s')", rest[0], rest[1]);
+            else if (example)
+                og_args_error("--example or a file, not both");
+            fputs(USAGE, stderr);
+            return OG_USAGE;
+        }
+        if (nrest == 1)
+            file = rest[0];
     }
     if (file) {
         if (og_ork_load_summary(file, &ork, &err) != OG_OK) {
@@ -278,27 +273,34 @@ int og_cmd_aero(int argc, char **argv)
     if (!o.sweep) {
         og_aero_forces f = evaluate(o.mach, &o, &air, cg);
         if (o.json) {
-            printf("{\"name\": ");
-            json_str(og_rocket_text(r, r->name));
-            printf(", \"reference_length_m\": ");
-            json_real((double)model.stack.reference_length);
-            printf(", \"reference_area_m2\": ");
-            json_real((double)model.stack.reference_area);
-            printf(", \"cg_includes_motors\": %s, ", o.have_cg ? "null" : "false");
-            json_point(r, o.mach, o.aoa, &f, cg);
-            printf("}\n");
+            og_json_start(&j, stdout);
+            og_json_object(&j, NULL);
+            og_json_string(&j, "name", og_rocket_text(r, r->name));
+            og_json_number_fmt(&j, "reference_length_m", "%.9g", (double)model.stack.reference_length);
+            og_json_number_fmt(&j, "reference_area_m2", "%.9g", (double)model.stack.reference_area);
+            if (o.have_cg)
+                og_json_null(&j, "cg_includes_motors");
+            else
+                og_json_bool(&j, "cg_includes_motors", 0);
+            json_point(&j, r, o.mach, o.aoa, &f, cg);
+            og_json_end(&j);
+            og_json_finish(&j);
         } else
             print_text(r, &o, &air, &f, cg);
     } else {
-        long n = (long)floor((o.to - o.from) / o.step + 1e-9), j;
+        long n = (long)floor((o.to - o.from) / o.step + 1e-9), p;
         if (o.json) {
-            printf("{\"name\": ");
-            json_str(og_rocket_text(r, r->name));
-            printf(", \"sweep\": \"mach\", \"aoa_deg\": ");
-            json_real(o.aoa);
-            printf(", \"cg_m\": ");
-            json_real(cg);
-            printf(", \"cg_includes_motors\": %s, \"points\": [", o.have_cg ? "null" : "false");
+            og_json_start(&j, stdout);
+            og_json_object(&j, NULL);
+            og_json_string(&j, "name", og_rocket_text(r, r->name));
+            og_json_string(&j, "sweep", "mach");
+            og_json_number_fmt(&j, "aoa_deg", "%.9g", o.aoa);
+            og_json_number_fmt(&j, "cg_m", "%.9g", cg);
+            if (o.have_cg)
+                og_json_null(&j, "cg_includes_motors");
+            else
+                og_json_bool(&j, "cg_includes_motors", 0);
+            og_json_array(&j, "points");
         } else {
             printf("%s: CD and CP against Mach, angle of attack %.2f deg, ISA at %.0f m, CG %.1f mm %s\n",
                    og_rocket_text(r, r->name), o.aoa,
@@ -306,20 +308,23 @@ int og_cmd_aero(int argc, char **argv)
             printf("%7s %8s %8s %8s %8s %8s %8s %9s %8s %7s\n", "Mach", "CD", "friction", "pressure", "base",
                    "parasit.", "CNa", "CP mm", "stab cal", "warn");
         }
-        for (j = 0; j <= n; j++) {
-            double m = o.from + (double)j * o.step;
+        for (p = 0; p <= n; p++) {
+            double m = o.from + (double)p * o.step;
             og_aero_forces f = evaluate(m, &o, &air, cg);
             if (o.json) {
-                printf("%s{", j ? ", " : "");
-                json_point(r, m, o.aoa, &f, cg);
-                printf("}");
+                og_json_object(&j, NULL);
+                json_point(&j, r, m, o.aoa, &f, cg);
+                og_json_end(&j);
             } else
                 printf("%7.3f %8.4f %8.4f %8.4f %8.4f %8.4f %8.3f %9.1f %8.2f %7x\n", m, (double)f.cd,
                        (double)f.cd_friction, (double)f.cd_pressure, (double)f.cd_base, (double)f.cd_parasitic,
                        (double)f.cn_alpha, 1000.0 * (double)f.cp, stability(&f, cg), (unsigned)f.warnings);
         }
-        if (o.json)
-            printf("]}\n");
+        if (o.json) {
+            og_json_end(&j);
+            og_json_end(&j);
+            og_json_finish(&j);
+        }
     }
     og_ork_free(ork);
     return status;

@@ -3,7 +3,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "args.h"
 #include "commands.h"
+#include "json.h"
 #include "ogive/ogive.h"
 #include "ogive/ork.h"
 #include "ogive/flight.h"
@@ -49,14 +51,6 @@ static int with_motors(og_rocket *r, char **dirs, int ndirs, double *mass, doubl
 
 static double motor_mass = NAN, motor_cg = NAN;
 static char motor_why[400];
-
-static void json_real(double v)
-{
-    if (isfinite(v))
-        printf("%.9g", v);
-    else
-        printf("null");
-}
 
 /* Key figures of a component, for the tree. */
 static void describe(const og_rocket *r, uint16_t k, char *buf, size_t size)
@@ -196,125 +190,128 @@ static void print_json(og_rocket *r, og_ork *ork)
 {
     const og_mass_props *t = &table.subtree[OG_ROOT];
     uint16_t k;
-    int depth = 0, i, first = 1;
+    int depth = 0, i;
     char buf[160];
-    printf("{\"name\": ");
-    og_tool_json_str(og_rocket_text(r, r->name));
-    if (ork) {
-        printf(", \"format\": ");
-        og_tool_json_str(og_ork_version(ork));
-    }
-    printf(", \"length_m\": ");
-    json_real((double)layout.length);
-    printf(", \"diameter_m\": ");
-    json_real(2.0 * (double)layout.max_radius);
-    printf(", \"mass_kg\": ");
-    json_real((double)t->mass);
-    printf(", \"cg_m\": ");
-    json_real((double)t->cg);
-    printf(", \"inertia_long_kgm2\": ");
-    json_real((double)t->inertia_long);
-    printf(", \"inertia_rot_kgm2\": ");
-    json_real((double)t->inertia_rot);
-    printf(", \"mass_with_motors_kg\": ");
-    json_real(motor_mass);
-    printf(", \"cg_with_motors_m\": ");
-    json_real(motor_cg);
-    printf(", \"components\": [");
+    og_json j;
+    og_json_start(&j, stdout);
+    og_json_object(&j, NULL);
+    og_json_string(&j, "name", og_rocket_text(r, r->name));
+    if (ork)
+        og_json_string(&j, "format", og_ork_version(ork));
+    og_json_number_fmt(&j, "length_m", "%.9g", (double)layout.length);
+    og_json_number_fmt(&j, "diameter_m", "%.9g", 2.0 * (double)layout.max_radius);
+    og_json_number_fmt(&j, "mass_kg", "%.9g", (double)t->mass);
+    og_json_number_fmt(&j, "cg_m", "%.9g", (double)t->cg);
+    og_json_number_fmt(&j, "inertia_long_kgm2", "%.9g", (double)t->inertia_long);
+    og_json_number_fmt(&j, "inertia_rot_kgm2", "%.9g", (double)t->inertia_rot);
+    og_json_number_fmt(&j, "mass_with_motors_kg", "%.9g", motor_mass);
+    og_json_number_fmt(&j, "cg_with_motors_m", "%.9g", motor_cg);
+    og_json_array(&j, "components");
     for (k = og_rocket_next(r, OG_ROOT, &depth); k != OG_NONE; k = og_rocket_next(r, k, &depth)) {
         const og_mass_props *m = r->components[k].kind == OG_KIND_STAGE ? &table.subtree[k] : &table.own[k];
-        printf("%s{\"name\": ", first ? "" : ", ");
-        first = 0;
-        og_tool_json_str(og_rocket_text(r, r->components[k].name));
-        printf(", \"kind\": \"%s\", \"depth\": %d, \"x_m\": ", og_kind_str((og_kind)r->components[k].kind), depth);
-        json_real((double)layout.at[k].x);
-        printf(", \"length_m\": ");
-        json_real((double)layout.at[k].length);
-        printf(", \"mass_kg\": ");
-        json_real((double)m->mass);
-        printf(", \"cg_m\": ");
-        json_real((double)m->cg);
-        printf("}");
+        og_json_object(&j, NULL);
+        og_json_string(&j, "name", og_rocket_text(r, r->components[k].name));
+        og_json_string(&j, "kind", og_kind_str((og_kind)r->components[k].kind));
+        og_json_int(&j, "depth", depth);
+        og_json_number_fmt(&j, "x_m", "%.9g", (double)layout.at[k].x);
+        og_json_number_fmt(&j, "length_m", "%.9g", (double)layout.at[k].length);
+        og_json_number_fmt(&j, "mass_kg", "%.9g", (double)m->mass);
+        og_json_number_fmt(&j, "cg_m", "%.9g", (double)m->cg);
+        og_json_end(&j);
     }
-    printf("], \"configurations\": [");
+    og_json_end(&j);
+    og_json_array(&j, "configurations");
     for (i = 0; i < r->config_count; i++) {
-        printf("%s{\"id\": ", i ? ", " : "");
-        og_tool_json_str(og_rocket_text(r, r->configs[i].id));
-        printf(", \"motors\": ");
-        og_tool_json_str(config_label(r, i, buf, sizeof buf));
-        printf(", \"default\": %s}", i == r->default_config ? "true" : "false");
+        og_json_object(&j, NULL);
+        og_json_string(&j, "id", og_rocket_text(r, r->configs[i].id));
+        og_json_string(&j, "motors", config_label(r, i, buf, sizeof buf));
+        og_json_bool(&j, "default", i == r->default_config);
+        og_json_end(&j);
     }
-    printf("], \"simulations\": [");
+    og_json_end(&j);
+    og_json_array(&j, "simulations");
     for (i = 0; ork && i < og_ork_sim_count(ork); i++) {
         const og_ork_sim *s = og_ork_sim_get(ork, i);
         const og_launch *l = &s->launch;
-        printf("%s{\"name\": ", i ? ", " : "");
-        og_tool_json_str(s->name);
-        printf(", \"configuration\": %d, \"rod_length_m\": ", s->config);
-        json_real((double)l->rod_length);
-        printf(", \"rod_angle_deg\": ");
-        json_real((double)l->rod_angle / DEG);
-        printf(", \"wind_speed_ms\": ");
-        json_real((double)l->wind_speed);
-        printf(", \"wind_turbulence\": ");
-        json_real((double)l->wind_turbulence);
-        printf(", \"launch_altitude_m\": ");
-        json_real((double)l->altitude);
-        printf(", \"time_step_s\": ");
-        json_real((double)l->time_step);
+        og_json_object(&j, NULL);
+        og_json_string(&j, "name", s->name);
+        og_json_int(&j, "simulation", i + 1);
+        og_json_int(&j, "configuration", s->config);
+        og_json_number_fmt(&j, "rod_length_m", "%.9g", (double)l->rod_length);
+        og_json_number_fmt(&j, "rod_angle_deg", "%.9g", (double)l->rod_angle / DEG);
+        og_json_number_fmt(&j, "wind_speed_mps", "%.9g", (double)l->wind_speed);
+        og_json_number_fmt(&j, "wind_turbulence", "%.9g", (double)l->wind_turbulence);
+        og_json_number_fmt(&j, "launch_altitude_m", "%.9g", (double)l->altitude);
+        og_json_number_fmt(&j, "time_step_s", "%.9g", (double)l->time_step);
         if (s->has_stored) {
-            printf(", \"stored\": {\"apogee_m\": ");
-            json_real((double)s->stored.max_altitude);
-            printf(", \"max_velocity_ms\": ");
-            json_real((double)s->stored.max_velocity);
-            printf(", \"max_acceleration_ms2\": ");
-            json_real((double)s->stored.max_acceleration);
-            printf(", \"time_to_apogee_s\": ");
-            json_real((double)s->stored.time_to_apogee);
-            printf(", \"flight_time_s\": ");
-            json_real((double)s->stored.flight_time);
-            printf(", \"ground_hit_velocity_ms\": ");
-            json_real((double)s->stored.ground_hit_velocity);
-            printf(", \"rod_exit_velocity_ms\": ");
-            json_real((double)s->stored.launch_rod_velocity);
-            printf("}");
+            og_json_object(&j, "stored");
+            og_json_number_fmt(&j, "apogee_m", "%.9g", (double)s->stored.max_altitude);
+            og_json_number_fmt(&j, "max_velocity_mps", "%.9g", (double)s->stored.max_velocity);
+            og_json_number_fmt(&j, "max_acceleration_mps2", "%.9g", (double)s->stored.max_acceleration);
+            og_json_number_fmt(&j, "time_to_apogee_s", "%.9g", (double)s->stored.time_to_apogee);
+            og_json_number_fmt(&j, "flight_time_s", "%.9g", (double)s->stored.flight_time);
+            og_json_number_fmt(&j, "ground_hit_velocity_mps", "%.9g", (double)s->stored.ground_hit_velocity);
+            og_json_number_fmt(&j, "rod_exit_velocity_mps", "%.9g", (double)s->stored.launch_rod_velocity);
+            og_json_end(&j);
         }
-        printf("}");
+        og_json_end(&j);
     }
-    printf("], \"warnings\": [");
-    for (i = 0; ork && i < og_ork_warning_count(ork); i++) {
-        printf("%s", i ? ", " : "");
-        og_tool_json_str(og_ork_warning(ork, i));
-    }
-    printf("]}\n");
+    og_json_end(&j);
+    og_json_array(&j, "warnings");
+    for (i = 0; ork && i < og_ork_warning_count(ork); i++)
+        og_json_string(&j, NULL, og_ork_warning(ork, i));
+    og_json_end(&j);
+    og_json_end(&j);
+    og_json_finish(&j);
 }
 
 int og_cmd_info(int argc, char **argv)
 {
-    int json = 0, i, example = 0, ndirs = 0;
-    char *dirs[16];
+    static const struct option longopts[] = {
+        { "json", no_argument, NULL, 'j' },       { "example", no_argument, NULL, 'e' },
+        { "motors", required_argument, NULL, 'm' }, { "help", no_argument, NULL, 'h' },
+        { NULL, 0, NULL, 0 },
+    };
+    static const char usage[] = "usage: ogive info FILE.ork|--example [--json] [--motors DIR]...\n";
+    int json = 0, example = 0, ndirs = 0, c, nrest;
+    char **dirs = calloc((size_t)argc + 1, sizeof *dirs), **rest;
     const char *file = NULL;
     og_error err;
     og_ork *ork = NULL;
     static og_rocket builtin;
     og_rocket *r;
-    for (i = 0; i < argc; i++) {
-        if (!strcmp(argv[i], "--json"))
+    if (!dirs)
+        return 1;
+    og_args_begin("info", argc, argv);
+    while ((c = og_args_next("", longopts)) != -1) {
+        if (c == 'j')
             json = 1;
-        else if (!strcmp(argv[i], "--example"))
+        else if (c == 'e')
             example = 1;
-        else if (!strcmp(argv[i], "--motors") && i + 1 < argc && ndirs < 16)
-            dirs[ndirs++] = argv[++i];
-        else if (argv[i][0] == '-') {
-            fprintf(stderr, "ogive info: unknown option '%s'\nusage: ogive info FILE.ork|--example [--json] [--motors DIR]\n", argv[i]);
-            return 2;
-        } else
-            file = argv[i];
+        else if (c == 'm')
+            dirs[ndirs++] = (char *)og_args_value();
+        else if (c == 'h') {
+            fputs(usage, stdout);
+            free(dirs);
+            return 0;
+        } else {
+            fputs(usage, stderr);
+            free(dirs);
+            return OG_USAGE;
+        }
     }
-    if (!file && !example) {
-        fprintf(stderr, "usage: ogive info FILE.ork|--example [--json]\n");
-        return 2;
+    rest = og_args_rest(&nrest);
+    if (nrest > 1 || (nrest == 1) == example) {
+        if (nrest > 1)
+            og_args_error("one design at a time ('%s' and '%s')", rest[0], rest[1]);
+        else if (example)
+            og_args_error("--example or a file, not both");
+        fputs(usage, stderr);
+        free(dirs);
+        return OG_USAGE;
     }
+    if (nrest == 1)
+        file = rest[0];
     if (file) {
         if (og_ork_load_summary(file, &ork, &err) != OG_OK) {
             fprintf(stderr, "ogive info: %s\n", err.message);
@@ -331,6 +328,7 @@ int og_cmd_info(int argc, char **argv)
     if (og_layout_compute(r, &layout, &err) != OG_OK || og_mass_compute(r, &layout, &table, &err) != OG_OK) {
         fprintf(stderr, "ogive info: %s\n", err.message);
         og_ork_free(ork);
+        free(dirs);
         return 1;
     }
     if (!with_motors(r, dirs, ndirs, &motor_mass, &motor_cg, motor_why, sizeof motor_why)) {
@@ -342,6 +340,7 @@ int og_cmd_info(int argc, char **argv)
     else
         print_text(r, ork);
     og_ork_free(ork);
+    free(dirs);
     return 0;
 }
 
@@ -355,54 +354,72 @@ static int ends_with(const char *s, const char *tail)
 
 int og_cmd_convert(int argc, char **argv)
 {
+    static const struct option longopts[] = {
+        { "container", required_argument, NULL, 'c' }, { "force", no_argument, NULL, 'f' },
+        { "drop-decals", no_argument, NULL, 'd' },     { "help", no_argument, NULL, 'h' },
+        { NULL, 0, NULL, 0 },
+    };
+    static const char usage[] =
+        "usage: ogive convert IN.ork OUT.ork [--container plain|gzip|zip] [--force] [--drop-decals]\n"
+        "  --force        write over a write-protected OUT\n"
+        "  --drop-decals  save as plain XML or gzip although IN's ZIP holds decal images (left out)\n";
     const char *in = NULL, *out = NULL, *container = NULL;
-    int i;
+    unsigned flags = 0;
+    int c, nrest;
+    char **rest;
     og_ork *ork;
     og_error err;
-    og_container c;
-    for (i = 0; i < argc; i++) {
-        if (!strcmp(argv[i], "--container") && i + 1 < argc)
-            container = argv[++i];
-        else if (argv[i][0] == '-') {
-            fprintf(stderr, "ogive convert: unknown option '%s'\n", argv[i]);
-            return 2;
-        } else if (!in)
-            in = argv[i];
-        else if (!out)
-            out = argv[i];
-        else {
-            fprintf(stderr, "ogive convert: too many arguments\n");
-            return 2;
+    og_container kind;
+    og_args_begin("convert", argc, argv);
+    while ((c = og_args_next("", longopts)) != -1) {
+        if (c == 'c')
+            container = og_args_value();
+        else if (c == 'f')
+            flags |= OG_SAVE_FORCE;
+        else if (c == 'd')
+            flags |= OG_SAVE_DROP_ENTRIES;
+        else if (c == 'h') {
+            fputs(usage, stdout);
+            return 0;
+        } else {
+            fputs(usage, stderr);
+            return OG_USAGE;
         }
     }
-    if (!in || !out) {
-        fprintf(stderr, "usage: ogive convert IN.ork OUT.ork [--container plain|gzip|zip]\n");
-        return 2;
+    rest = og_args_rest(&nrest);
+    if (nrest != 2) {
+        if (nrest > 2)
+            og_args_error("too many arguments ('%s')", rest[2]);
+        else
+            og_args_error("needs IN.ork and OUT.ork");
+        fputs(usage, stderr);
+        return OG_USAGE;
+    }
+    in = rest[0];
+    out = rest[1];
+    if (container && strcmp(container, "plain") && strcmp(container, "gzip") && strcmp(container, "zip")) {
+        og_args_error("--container must be plain, gzip or zip, not '%s'", container);
+        return OG_USAGE;
     }
     if (og_ork_load(in, &ork, &err) != OG_OK) {
         fprintf(stderr, "ogive convert: %s\n", err.message);
         return 1;
     }
-    c = og_ork_container(ork);
-    if (container) {
-        if (!strcmp(container, "plain"))
-            c = OG_CONTAINER_PLAIN;
-        else if (!strcmp(container, "gzip"))
-            c = OG_CONTAINER_GZIP;
-        else if (!strcmp(container, "zip"))
-            c = OG_CONTAINER_ZIP;
-        else {
-            fprintf(stderr, "ogive convert: --container must be plain, gzip or zip\n");
-            og_ork_free(ork);
-            return 2;
-        }
-    } else if (ends_with(out, ".xml"))
-        c = OG_CONTAINER_PLAIN;
+    kind = og_ork_container(ork);
+    if (container)
+        kind = !strcmp(container, "plain") ? OG_CONTAINER_PLAIN
+               : !strcmp(container, "gzip") ? OG_CONTAINER_GZIP : OG_CONTAINER_ZIP;
+    else if (ends_with(out, ".xml"))
+        kind = OG_CONTAINER_PLAIN;
     else if (ends_with(out, ".gz"))
-        c = OG_CONTAINER_GZIP;
+        kind = OG_CONTAINER_GZIP;
     else if (ends_with(out, ".zip"))
-        c = OG_CONTAINER_ZIP;
-    if (og_ork_save_as(ork, out, c, &err) != OG_OK) {
+        kind = OG_CONTAINER_ZIP;
+    if ((flags & OG_SAVE_DROP_ENTRIES) && kind != OG_CONTAINER_ZIP && og_ork_entry_count(ork) > 0)
+        fprintf(stderr, "ogive convert: warning: %d decal image%s left out (%s%s)\n", og_ork_entry_count(ork),
+                og_ork_entry_count(ork) == 1 ? "" : "s", og_ork_entry_name(ork, 0),
+                og_ork_entry_count(ork) > 1 ? " ..." : "");
+    if (og_ork_save_with(ork, out, kind, flags, &err) != OG_OK) {
         fprintf(stderr, "ogive convert: %s\n", err.message);
         og_ork_free(ork);
         return 1;

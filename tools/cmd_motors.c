@@ -1,5 +1,6 @@
 /* ogive motors: list the motor database; ogive motor: one motor's figures and thrust curve.
  * Both take --json (the keys are documented in docs/motors.md). */
+#include <ctype.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -10,7 +11,9 @@
 #include <errno.h>
 #include <unistd.h>
 #include <minizip/unzip.h>
+#include "args.h"
 #include "commands.h"
+#include "json.h"
 #include "ogive/io.h"
 #include "ogive/motordb.h"
 #include "ogive/motorfile.h"
@@ -44,39 +47,47 @@ static const char *delay_text(const og_motor *m, char *buf, size_t size)
     return buf;
 }
 
+static og_json jw; /* the --json document of ogive motors and ogive motor */
+
 static void print_json_motor(const og_motor *m, const char *source, int with_curve)
 {
     char name[OG_MAX_NAME + 8];
-    int i, first = 1;
-    printf("    {\"manufacturer\": ");
-    og_tool_json_str(og_motorfile_manufacturer(m->manufacturer, NULL));
-    printf(", \"manufacturer_in_file\": ");
-    og_tool_json_str(m->manufacturer);
-    printf(", \"designation\": ");
-    og_tool_json_str(m->designation);
-    printf(", \"common_name\": ");
-    og_tool_json_str(og_motor_common_name(m, OG_MOTOR_NO_DELAY, name, sizeof name));
-    printf(", \"type\": \"%s\", \"class\": \"%s\", \"diameter_m\": %.6g, \"length_m\": %.6g, "
-           "\"total_impulse_ns\": %.6g, \"average_thrust_n\": %.6g, \"peak_thrust_n\": %.6g, \"burn_time_s\": %.6g, "
-           "\"propellant_mass_kg\": %.6g, \"total_mass_kg\": %.6g, \"delays_s\": [",
-           og_motorfile_type_str(m->type), og_motor_class(m), (double)m->diameter, (double)m->length,
-           (double)og_motor_total_impulse(m), (double)og_motor_average_thrust(m), (double)og_motor_peak_thrust(m),
-           (double)og_motor_burn_time(m), (double)m->propellant_mass, (double)m->total_mass);
+    int i;
+    og_json_object(&jw, NULL);
+    og_json_string(&jw, "manufacturer", og_motorfile_manufacturer(m->manufacturer, NULL));
+    og_json_string(&jw, "manufacturer_in_file", m->manufacturer);
+    og_json_string(&jw, "designation", m->designation);
+    og_json_string(&jw, "common_name", og_motor_common_name(m, OG_MOTOR_NO_DELAY, name, sizeof name));
+    og_json_string(&jw, "type", og_motorfile_type_str(m->type));
+    og_json_string(&jw, "class", og_motor_class(m));
+    og_json_number(&jw, "diameter_m", (double)m->diameter);
+    og_json_number(&jw, "length_m", (double)m->length);
+    og_json_number(&jw, "total_impulse_n_s", (double)og_motor_total_impulse(m));
+    og_json_number(&jw, "average_thrust_n", (double)og_motor_average_thrust(m));
+    og_json_number(&jw, "peak_thrust_n", (double)og_motor_peak_thrust(m));
+    og_json_number(&jw, "burn_time_s", (double)og_motor_burn_time(m));
+    og_json_number(&jw, "propellant_mass_kg", (double)m->propellant_mass);
+    og_json_number(&jw, "total_mass_kg", (double)m->total_mass);
+    og_json_array(&jw, "delays_s");
     for (i = 0; i < m->delay_count; i++)
-        if (m->delays[i] != OG_MOTOR_PLUGGED) {
-            printf("%s%.6g", first ? "" : ", ", (double)m->delays[i]);
-            first = 0;
-        }
-    printf("], \"plugged\": %s, \"points\": %d, \"digest\": \"%s\", \"source\": ", has_plugged(m) ? "true" : "false",
-           m->point_count, m->digest);
-    og_tool_json_str(source ? source : "");
+        if (m->delays[i] != OG_MOTOR_PLUGGED)
+            og_json_number(&jw, NULL, (double)m->delays[i]);
+    og_json_end(&jw);
+    og_json_bool(&jw, "plugged", has_plugged(m));
+    og_json_int(&jw, "points", m->point_count);
+    og_json_string(&jw, "digest", m->digest);
+    og_json_string(&jw, "source", source ? source : "");
     if (with_curve) {
-        printf(", \"thrust_curve\": [");
-        for (i = 0; i < m->point_count; i++)
-            printf("%s[%.6g, %.6g]", i ? ", " : "", (double)m->time[i], (double)m->thrust[i]);
-        printf("]");
+        og_json_array(&jw, "thrust_curve");
+        for (i = 0; i < m->point_count; i++) {
+            og_json_array(&jw, NULL);
+            og_json_number(&jw, NULL, (double)m->time[i]);
+            og_json_number(&jw, NULL, (double)m->thrust[i]);
+            og_json_end(&jw);
+        }
+        og_json_end(&jw);
     }
-    printf("}");
+    og_json_end(&jw);
 }
 
 static const char *base_name(const char *path)
@@ -365,8 +376,22 @@ static int motors_usage(FILE *out)
     return out == stderr ? 2 : 0;
 }
 
+/* Whether s is a motor class letter as ogive motors lists them: A to O, or 1/2A, 1/4A, 1/8A. */
+static int valid_class(const char *s)
+{
+    if (!strcasecmp(s, "1/2A") || !strcasecmp(s, "1/4A") || !strcasecmp(s, "1/8A"))
+        return 1;
+    return s[0] && !s[1] && toupper((unsigned char)s[0]) >= 'A' && toupper((unsigned char)s[0]) <= 'O';
+}
+
 int og_cmd_motors(int argc, char **argv)
 {
+    static const struct option longopts[] = {
+        { "json", no_argument, NULL, 'j' },          { "class", required_argument, NULL, 'c' },
+        { "manufacturer", required_argument, NULL, 'm' }, { "diameter", required_argument, NULL, 'd' },
+        { "help", no_argument, NULL, 'h' },          { NULL, 0, NULL, 0 },
+    };
+    int c;
     const char *want_class = NULL, *want_maker = NULL;
     double want_diameter = -1;
     int json = 0, i, shown = 0;
@@ -375,19 +400,35 @@ int og_cmd_motors(int argc, char **argv)
 
     if (argc >= 1 && !strcmp(argv[0], "add"))
         return motors_add(argc - 1, argv + 1);
-    for (i = 0; i < argc; i++) {
-        if (!strcmp(argv[i], "--json"))
+    og_args_begin("motors", argc, argv);
+    while ((c = og_args_next("h", longopts)) != -1) {
+        const char *v = og_args_value();
+        if (c == 'j')
             json = 1;
-        else if (!strcmp(argv[i], "--class") && i + 1 < argc)
-            want_class = argv[++i];
-        else if (!strcmp(argv[i], "--manufacturer") && i + 1 < argc)
-            want_maker = argv[++i];
-        else if (!strcmp(argv[i], "--diameter") && i + 1 < argc)
-            want_diameter = atof(argv[++i]);
-        else if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h"))
+        else if (c == 'c') {
+            if (!valid_class(v)) {
+                og_args_error("--class '%s' is not a motor class (1/8A, 1/4A, 1/2A, A to O)", v);
+                return motors_usage(stderr);
+            }
+            want_class = v;
+        } else if (c == 'm') {
+            if (!*v) {
+                og_args_error("--manufacturer needs a name");
+                return motors_usage(stderr);
+            }
+            want_maker = v;
+        } else if (c == 'd') {
+            if (!og_args_real("--diameter", v, 1, 1000, &want_diameter))
+                return motors_usage(stderr);
+        } else if (c == 'h')
             return motors_usage(stdout);
         else
             return motors_usage(stderr);
+    }
+    og_args_rest(&i);
+    if (i > 0) {
+        og_args_error("unexpected argument '%s'", og_args_rest(&i)[0]);
+        return motors_usage(stderr);
     }
     db = og_tool_motordb(NULL, 0);
     if (!db)
@@ -404,9 +445,11 @@ int og_cmd_motors(int argc, char **argv)
     sort_db = db;
     qsort(order, n, sizeof *order, compare_motors);
 
-    if (json)
-        printf("{\"motors\": [\n");
-    else
+    if (json) {
+        og_json_start(&jw, stdout);
+        og_json_object(&jw, NULL);
+        og_json_array(&jw, "motors");
+    } else
         printf("%-20s %-12s %-5s %6s %6s %9s %8s %8s %7s  %-12s %s\n", "manufacturer", "designation", "class", "dia",
                "length", "impulse", "average", "peak", "burn", "delays", "file");
     if (!json)
@@ -421,8 +464,6 @@ int og_cmd_motors(int argc, char **argv)
         if (want_diameter >= 0 && fabs((double)m->diameter * 1000.0 - want_diameter) > 0.5)
             continue;
         if (json) {
-            if (shown)
-                printf(",\n");
             print_json_motor(m, og_motordb_origin(db, order[k]), 0);
         } else {
             printf("%-20s %-12s %-5s %6.1f %6.1f %9.2f %8.2f %8.2f %7.2f  %-12s %s\n",
@@ -434,7 +475,9 @@ int og_cmd_motors(int argc, char **argv)
         shown++;
     }
     if (json) {
-        printf("\n]}\n");
+        og_json_end(&jw);
+        og_json_end(&jw);
+        og_json_finish(&jw);
     } else {
         size_t d;
         printf("%d of %zu motors, from", shown, n);
@@ -634,7 +677,6 @@ static void show(const og_motor *m, const char *source, int json, int *shown)
         if (!*shown)
             print_c_motor(m, source); /* the preferred motor only */
     } else if (json) {
-        printf("%s", *shown ? ",\n" : "");
         print_json_motor(m, source, 1);
     } else {
         printf("%s", *shown ? "\n" : "");
@@ -645,28 +687,47 @@ static void show(const og_motor *m, const char *source, int json, int *shown)
 
 int og_cmd_motor(int argc, char **argv)
 {
+    static const struct option longopts[] = {
+        { "json", no_argument, NULL, 'j' }, { "c", no_argument, NULL, 'C' },
+        { "help", no_argument, NULL, 'h' }, { NULL, 0, NULL, 0 },
+    };
+    int c;
     const char *args[2] = {NULL, NULL};
     int nargs = 0, json = 0, shown = 0, i, status = 0;
     struct stat st;
 
-    for (i = 0; i < argc; i++) {
-        if (!strcmp(argv[i], "--json"))
+    og_args_begin("motor", argc, argv);
+    while ((c = og_args_next("h", longopts)) != -1) {
+        if (c == 'j')
             json = 1;
-        else if (!strcmp(argv[i], "--c"))
+        else if (c == 'C')
             json = 2;
-        else if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h"))
+        else if (c == 'h')
             return motor_usage(stdout);
-        else if (argv[i][0] == '-' && argv[i][1] == '-')
-            return motor_usage(stderr);
-        else if (nargs < 2)
-            args[nargs++] = argv[i];
         else
             return motor_usage(stderr);
     }
+    {
+        char **rest = og_args_rest(&nargs);
+        if (nargs > 2) {
+            og_args_error("too many arguments ('%s')", rest[2]);
+            return motor_usage(stderr);
+        }
+        for (i = 0; i < nargs; i++) {
+            if (!rest[i][0]) {
+                og_args_error("an empty motor name");
+                return motor_usage(stderr);
+            }
+            args[i] = rest[i];
+        }
+    }
     if (nargs == 0)
         return motor_usage(stderr);
-    if (json == 1)
-        printf("{\"motors\": [\n");
+    if (json == 1) {
+        og_json_start(&jw, stdout);
+        og_json_object(&jw, NULL);
+        og_json_array(&jw, "motors");
+    }
 
     if (nargs == 1 && stat(args[0], &st) == 0 && S_ISREG(st.st_mode)) {
         og_motor *motors = NULL;
@@ -722,7 +783,10 @@ int og_cmd_motor(int argc, char **argv)
         }
         og_motordb_free(db);
     }
-    if (json == 1)
-        printf("\n]}\n");
+    if (json == 1) {
+        og_json_end(&jw);
+        og_json_end(&jw);
+        og_json_finish(&jw);
+    }
     return status;
 }

@@ -1,4 +1,5 @@
 /* ogive: the command line. One table of subcommands; each lives in its own file. */
+#include <errno.h>
 #include <stdio.h>
 #include <string.h>
 #include "commands.h"
@@ -11,7 +12,7 @@ typedef struct command {
 
 static const command commands[] = {
     { "info", og_cmd_info, "info FILE.ork|--example [--json]   the design tree, length, diameter, mass, CG, simulations" },
-    { "convert", og_cmd_convert, "convert IN.ork OUT.ork [--container plain|gzip|zip]   load and save (round trip)" },
+    { "convert", og_cmd_convert, "convert IN.ork OUT.ork [--container plain|gzip|zip] [--force] [--drop-decals]   load and save (round trip)" },
     { "motors", og_cmd_motors, "motors [--class C] [--manufacturer M] [--diameter MM] [--json]   the motor database" },
     { "motor", og_cmd_motor, "motor [--json] FILE|NAME   a motor's figures and thrust curve" },
     { "bench", og_cmd_bench, "bench FILE.ork [-n N | --seconds S] [--sim K] [--json] [--motors DIR]   flights per second" },
@@ -38,8 +39,15 @@ int main(int argc, char **argv)
     if (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h") || !strcmp(argv[1], "help"))
         return usage(stdout);
     for (i = 0; i < sizeof commands / sizeof commands[0]; i++)
-        if (!strcmp(argv[1], commands[i].name))
-            return commands[i].run(argc - 2, argv + 2);
+        if (!strcmp(argv[1], commands[i].name)) {
+            int status = commands[i].run(argc - 2, argv + 2);
+            /* what was printed must have reached its file: a full disk or a closed pipe is a failure */
+            if (fflush(stdout) != 0 || ferror(stdout)) {
+                fprintf(stderr, "ogive %s: writing the output failed: %s\n", argv[1], strerror(errno));
+                return status ? status : 1;
+            }
+            return status;
+        }
     fprintf(stderr, "ogive: unknown command '%s'\n", argv[1]);
     return usage(stderr);
 }
