@@ -66,6 +66,9 @@ def bad_arguments(design):
         (["info", d, "--bogus"], "--bogus"),
         (["info", d, d], "one design at a time"),
         (["convert", d], "needs IN.ork and OUT.ork"),
+        (["hil", d, "--in-process", "--frame-rate", "nan"], "--frame-rate 'nan'"),
+        (["hil", d, "--in-process", "--sim", "1x"], "--sim '1x'"),
+        (["hil", d, "--in-process", "--seed", "4294967296"], "--seed '4294967296'"),
         (["convert", d, "/tmp/x.ork", "--container", "tar"], "--container"),
     ]
 

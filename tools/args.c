@@ -28,6 +28,11 @@ const char *og_args_command(void)
     return cmd;
 }
 
+void og_args_name(const char *command)
+{
+    cmd = command;
+}
+
 int og_args_next(const char *shortopts, const struct option *longopts)
 {
     char opts[128];
@@ -91,22 +96,6 @@ int og_args_long(const char *option, const char *text, long min, long max, long 
         }
     }
     og_args_error("%s '%s' is not a whole number from %ld to %ld", option, text ? text : "", min, max);
-    return 0;
-}
-
-int og_args_u32(const char *option, const char *text, unsigned long *out)
-{
-    char *end;
-    unsigned long long v;
-    if (plain(text) && text[0] != '-') {
-        errno = 0;
-        v = strtoull(text, &end, 10);
-        if (!*end && errno == 0 && v <= 4294967295ull) {
-            *out = (unsigned long)v;
-            return 1;
-        }
-    }
-    og_args_error("%s '%s' is not a whole number from 0 to 4294967295", option, text ? text : "");
     return 0;
 }
 

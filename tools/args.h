@@ -23,8 +23,6 @@ const char *og_args_value(void);
  * in [min, max]. On failure prints "ogive CMD: OPTION 'TEXT' is not a whole number from MIN to MAX"
  * and returns 0. */
 int og_args_long(const char *option, const char *text, long min, long max, long *out);
-/* The same for an unsigned 32-bit value (seeds: 0 to 4294967295). */
-int og_args_u32(const char *option, const char *text, unsigned long *out);
 /* A finite real number in [min, max] (decimal or exponent form; no nan, inf or hex). */
 int og_args_real(const char *option, const char *text, double min, double max, double *out);
 /* A usage error about an option's value: prints "ogive CMD: MESSAGE" and returns OG_USAGE. */
@@ -33,7 +31,8 @@ int og_args_error(const char *fmt, ...)
     __attribute__((format(printf, 1, 2)))
 #endif
     ;
-/* The subcommand's name, for messages. */
+/* The subcommand's name, for messages; og_args_name sets it for a command that runs getopt itself. */
 const char *og_args_command(void);
+void og_args_name(const char *command);
 
 #endif

@@ -14,6 +14,7 @@
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
+#include "args.h"
 #include "commands.h"
 #include "fc-loop.h"
 #include "flight-computer/fc-link.h"
@@ -57,36 +58,27 @@ static int usage(FILE *out)
     return out == stdout ? 0 : 2;
 }
 
-/* ---- strict numbers ---- */
+/* ---- strict numbers: the command line's one reader (args.c) ---- */
 
+/* A value that is a number but not an allowed one (a baud rate that is no standard rate). */
 static int bad_value(const char *option, const char *text, const char *range)
 {
-    fprintf(stderr, "ogive hil: %s '%s': must be %s\n", option, text, range);
-    return 2;
+    og_args_name("hil");
+    return og_args_error("%s '%s': must be %s", option, text, range);
 }
 
 static int real_arg(const char *option, const char *text, double lo, double hi, const char *range, double *out)
 {
-    char *end;
-    double v;
-    errno = 0;
-    v = strtod(text, &end);
-    if (end == text || *end || errno == ERANGE || !(v >= lo && v <= hi))
-        return bad_value(option, text, range);
-    *out = v;
-    return 0;
+    (void)range; /* og_args_real names the range itself */
+    og_args_name("hil");
+    return og_args_real(option, text, lo, hi, out) ? 0 : 2;
 }
 
 static int long_arg(const char *option, const char *text, long lo, long hi, const char *range, long *out)
 {
-    char *end;
-    long v;
-    errno = 0;
-    v = strtol(text, &end, 10);
-    if (end == text || *end || errno == ERANGE || v < lo || v > hi)
-        return bad_value(option, text, range);
-    *out = v;
-    return 0;
+    (void)range;
+    og_args_name("hil");
+    return og_args_long(option, text, lo, hi, out) ? 0 : 2;
 }
 
 /* ---- the sensor file ---- */
