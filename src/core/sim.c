@@ -323,7 +323,11 @@ static void eval_aero(og_sim *s, const og_branch *b, const state *st, flow *f, i
     vec alat = lat > 1e-12 ? v3(0, a_body.y / lat, a_body.z / lat) : v3(0, 1, 0);
     vec ep = v3(0, -alat.z, alat.y), ey = v3(0, -alat.y, -alat.z); /* x_b x alat and -alat, written out */
     og_aero_conditions_init(&c, (og_real)f->mach, f->air.speed_of_sound, f->air.kinematic_viscosity);
-    c.aoa = (og_real)og_atan2(lat, a_body.x);
+    /* atan2(lat, x) for lat >= 0, through one atan (libm's atan2 costs a fifth more, and the angle of
+     * attack is taken in every evaluation) */
+    c.aoa = (og_real)(a_body.x > lat ? og_atan(lat / a_body.x)
+                      : -a_body.x > lat ? OG_PI - og_atan(lat / -a_body.x)
+                      : lat > 0 ? 0.5 * OG_PI - og_atan(a_body.x / lat) : 0);
     f->aoa = c.aoa;
     c.theta = m->needs_theta[b->last_stage] ? (og_real)og_atan2(-alat.z, -alat.y) : 0;
     c.roll_rate = (og_real)st->w.x;
