@@ -14,6 +14,15 @@ void og_assert_near(double actual, double expected, double rel_tol, double abs_t
     }
 }
 
+const char *const og_test_designs[] = {
+    "or24-3d-printable-nose-cone-and-fins.ork", "or24-airstart-timing.ork", "or24-chute-release.ork",
+    "or24-clustered-motors.ork", "or24-deployable-payload.ork", "or24-dual-parachute-deployment.ork",
+    "or24-simple-model-rocket.ork", "or24-tube-fin-rocket.ork", "or24-two-stage-high-power-rocket.ork",
+    "v1-clustered-rocket-design.ork", "v1-roll-stabilized-rocket.ork", "v1-simple-model-rocket.ork",
+    "v1-three-stage-rocket.ork",
+};
+const size_t og_test_design_count = sizeof og_test_designs / sizeof og_test_designs[0];
+
 const char *og_test_shared_dir(void)
 {
     struct stat st;

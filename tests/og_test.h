@@ -30,6 +30,11 @@
 void og_assert_near(double actual, double expected, double rel_tol, double abs_tol, const char *what,
                     const char *file, int line);
 
+/* The reference designs that load, save and fly (../shared/reference/designs; the pods, booster and
+ * extensions designs are left out until ogive models what they hold). */
+extern const char *const og_test_designs[];
+extern const size_t og_test_design_count;
+
 /* The shared reference folder (../shared beside the checkout), or NULL when it is absent. */
 const char *og_test_shared_dir(void);
 

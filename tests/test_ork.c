@@ -673,14 +673,6 @@ static void test_many_long_names(void **state)
 
 /* ---- reference designs ---- */
 
-static const char *designs[] = {
-    "or24-3d-printable-nose-cone-and-fins.ork", "or24-airstart-timing.ork", "or24-chute-release.ork",
-    "or24-clustered-motors.ork", "or24-deployable-payload.ork", "or24-dual-parachute-deployment.ork",
-    "or24-simple-model-rocket.ork", "or24-tube-fin-rocket.ork", "or24-two-stage-high-power-rocket.ork",
-    "v1-clustered-rocket-design.ork", "v1-roll-stabilized-rocket.ork", "v1-simple-model-rocket.ork",
-    "v1-three-stage-rocket.ork",
-};
-#define NDESIGNS (sizeof designs / sizeof designs[0])
 
 static int design_path(char *buf, size_t size, const char *name)
 {
@@ -764,13 +756,13 @@ static void test_reference_round_trip(void **state)
     size_t i;
     (void)state;
     SKIP_WITHOUT_REFERENCE();
-    for (i = 0; i < NDESIGNS; i++) {
+    for (i = 0; i < og_test_design_count; i++) {
         char path[512], out[300];
         og_ork *a, *b;
         og_error err;
         int s;
         char *ca, *cb;
-        design_path(path, sizeof path, designs[i]);
+        design_path(path, sizeof path, og_test_designs[i]);
         if (og_ork_load(path, &a, &err) != OG_OK)
             fail_msg("%s", err.message);
         snprintf(out, sizeof out, "%s/rt-%d.ork", tmpdir, (int)i);
@@ -788,7 +780,7 @@ static void test_reference_round_trip(void **state)
         ca = canonical_file(path);
         cb = canonical_file(out);
         if (strcmp(ca, cb))
-            fail_msg("%s: canonical XML differs after a round trip", designs[i]);
+            fail_msg("%s: canonical XML differs after a round trip", og_test_designs[i]);
         free(ca);
         free(cb);
     }
@@ -832,27 +824,27 @@ static void test_reference_mass(void **state)
     static og_sim sim;
     (void)state;
     SKIP_WITHOUT_REFERENCE();
-    for (i = 0; i < NDESIGNS; i++) {
+    for (i = 0; i < og_test_design_count; i++) {
         char path[512], motors_dir[512];
         og_ork *o;
         og_error err;
         og_ork_series *s;
         og_motordb *db = og_motordb_new();
         const og_motor *motors[OG_MAX_MOUNTS];
-        int cm, cg, files, row, v1 = !strncmp(designs[i], "v1", 2);
+        int cm, cg, files, row, v1 = !strncmp(og_test_designs[i], "v1", 2);
         double m0, t_cg, cg_or, mass0 = 0, cg_us = 0, tol = v1 ? 0.01 : 0.03, abs_tol = v1 ? 0 : 0.0005;
         og_sim_config cfg;
         const og_ork_sim *os;
-        design_path(path, sizeof path, designs[i]);
+        design_path(path, sizeof path, og_test_designs[i]);
         snprintf(motors_dir, sizeof motors_dir, "%s/reference/motors/thrustcurve-%s", og_test_shared_dir(),
                  v1 ? "2010" : "2015");
         assert_int_equal(og_motordb_add_dir(db, motors_dir, &files, &err), OG_OK);
         assert_int_equal(og_ork_load(path, &o, &err), OG_OK);
         os = og_ork_sim_get(o, 0);
         if (og_motordb_resolve(db, og_ork_rocket(o), os->config, motors, NULL, 0, &err) != OG_OK)
-            fail_msg("%s: %s", designs[i], err.message);
+            fail_msg("%s: %s", og_test_designs[i], err.message);
         if (og_model_compile(&model, og_ork_rocket(o), os->config, motors, &err) != OG_OK)
-            fail_msg("%s: %s", designs[i], err.message);
+            fail_msg("%s: %s", og_test_designs[i], err.message);
         assert_int_equal(og_ork_series_load(o, 0, 0, &s, &err), OG_OK);
         cm = og_ork_series_column(s, "Mass");
         cg = og_ork_series_column(s, "CG location");
@@ -878,8 +870,8 @@ static void test_reference_mass(void **state)
         }
         cg_us = (double)sim.data.cg;
         print_message("%-40s mass %.5f kg (OpenRocket %.5f, %+.2f %%), CG at %.2f s %.4f m (%.4f, %+.2f %%)\n",
-                      designs[i], mass0, m0, 100 * (mass0 - m0) / m0, t_cg, cg_us, cg_or, 100 * (cg_us - cg_or) / cg_or);
-        if (!strcmp(designs[i], "v1-clustered-rocket-design.ork")) {
+                      og_test_designs[i], mass0, m0, 100 * (mass0 - m0) / m0, t_cg, cg_us, cg_or, 100 * (cg_us - cg_or) / cg_or);
+        if (!strcmp(og_test_designs[i], "v1-clustered-rocket-design.ork")) {
             print_message("  (v1-clustered not asserted: OpenRocket 0.9.7's stored mass disagrees with 24.12's)\n");
         } else {
             assert_near(mass0, m0, tol, abs_tol);
@@ -925,13 +917,13 @@ static void test_reference_summary_load(void **state)
     size_t d;
     (void)state;
     SKIP_WITHOUT_REFERENCE();
-    for (d = 0; d < NDESIGNS; d++) {
+    for (d = 0; d < og_test_design_count; d++) {
         char path[512], out[600];
         og_ork *full, *sum;
         og_ork_series *series;
         og_error err;
         int i;
-        design_path(path, sizeof path, designs[d]);
+        design_path(path, sizeof path, og_test_designs[d]);
         assert_int_equal(og_ork_load(path, &full, &err), OG_OK);
         assert_int_equal(og_ork_load_summary(path, &sum, &err), OG_OK);
         assert_true(og_rocket_equal(og_ork_rocket(full), og_ork_rocket(sum)));

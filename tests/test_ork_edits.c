@@ -33,14 +33,6 @@ static int teardown(void **state)
     return 0;
 }
 
-static const char *designs[] = {
-    "or24-3d-printable-nose-cone-and-fins.ork", "or24-airstart-timing.ork", "or24-chute-release.ork",
-    "or24-clustered-motors.ork", "or24-deployable-payload.ork", "or24-dual-parachute-deployment.ork",
-    "or24-simple-model-rocket.ork", "or24-tube-fin-rocket.ork", "or24-two-stage-high-power-rocket.ork",
-    "v1-clustered-rocket-design.ork", "v1-roll-stabilized-rocket.ork", "v1-simple-model-rocket.ork",
-    "v1-three-stage-rocket.ork",
-};
-#define NDESIGNS (sizeof designs / sizeof designs[0])
 
 /* ---- comparing two designs whose slots may differ ---- */
 
@@ -350,18 +342,18 @@ static void test_structural_edits_saved(void **state)
         print_message("skipped: ../shared/reference is absent\n");
         skip();
     }
-    for (i = 0; i < NDESIGNS; i++) {
+    for (i = 0; i < og_test_design_count; i++) {
         counts d = { 0, 0 };
-        edits_delete(designs[i], &d);
-        edits_move(designs[i], &d);
-        edits_paste(designs[i], &d);
-        print_message("%-42s %4d edits saved and compared, %3d refused as invalid designs\n", designs[i], d.saved,
+        edits_delete(og_test_designs[i], &d);
+        edits_move(og_test_designs[i], &d);
+        edits_paste(og_test_designs[i], &d);
+        print_message("%-42s %4d edits saved and compared, %3d refused as invalid designs\n", og_test_designs[i], d.saved,
                       d.refused);
         n.saved += d.saved;
         n.refused += d.refused;
     }
     print_message("all designs: %d edits saved and compared, %d refused\n", n.saved, n.refused);
-    assert_true(n.saved > 100 * (int)NDESIGNS / 4);
+    assert_true(n.saved > 100 * (int)og_test_design_count / 4);
 }
 
 int main(void)

@@ -65,6 +65,25 @@ char **og_args_rest(int *count)
     return arg_vector + optind;
 }
 
+int og_args_design(int example, const char **file)
+{
+    int n;
+    char **rest = og_args_rest(&n);
+    *file = NULL;
+    if (n > 1) {
+        og_args_error("one design at a time ('%s' and '%s')", rest[0], rest[1]);
+        return 0;
+    }
+    if (n == 1 && example > 0) {
+        og_args_error("--example or a file, not both");
+        return 0;
+    }
+    if (n == 0)
+        return example > 0;
+    *file = rest[0];
+    return 1;
+}
+
 int og_args_error(const char *fmt, ...)
 {
     va_list ap;

@@ -16,6 +16,11 @@ void og_args_begin(const char *command, int argc, char **argv);
 int og_args_next(const char *shortopts, const struct option *longopts);
 /* The operands left (options may come before or after them), and how many. */
 char **og_args_rest(int *count);
+/* The one design a command takes after its options: sets *file to the operand and returns 1. With
+ * `example` >= 0 the command also takes --example (example 1: it was given, *file is NULL). Prints
+ * the usage error and returns 0 for two designs, for --example beside a file, and (without a message
+ * of its own) for none. */
+int og_args_design(int example, const char **file);
 /* The value of the option just returned. */
 const char *og_args_value(void);
 

@@ -233,19 +233,9 @@ int og_cmd_aero(int argc, char **argv)
             return OG_USAGE;
         }
     }
-    {
-        int nrest;
-        char **rest = og_args_rest(&nrest);
-        if (nrest > 1 || (nrest == 1) == example) {
-            if (nrest > 1)
-                og_args_error("one design at a time ('%s' and '%s')", rest[0], rest[1]);
-            else if (example)
-                og_args_error("--example or a file, not both");
-            fputs(USAGE, stderr);
-            return OG_USAGE;
-        }
-        if (nrest == 1)
-            file = rest[0];
+    if (!og_args_design(example, &file)) {
+        fputs(USAGE, stderr);
+        return OG_USAGE;
     }
     if (file) {
         if (og_ork_load_summary(file, &ork, &err) != OG_OK) {

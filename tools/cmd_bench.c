@@ -34,8 +34,8 @@ int og_cmd_bench(int argc, char **argv)
         { "help", no_argument, NULL, 'h' },       { NULL, 0, NULL, 0 },
     };
     const char *file = NULL;
-    char **dirs = calloc((size_t)argc + 1, sizeof *dirs), **rest;
-    int ndirs = 0, json = 0, i, first = 1, c, nrest;
+    char **dirs = calloc((size_t)argc + 1, sizeof *dirs);
+    int ndirs = 0, json = 0, i, c;
     long flights = 0, only = 0;
     double seconds = 0.5;
     og_ork *ork;
@@ -67,13 +67,8 @@ int og_cmd_bench(int argc, char **argv)
         } else
             goto usage;
     }
-    rest = og_args_rest(&nrest);
-    if (nrest != 1) {
-        if (nrest > 1)
-            og_args_error("one design at a time ('%s' and '%s')", rest[0], rest[1]);
+    if (!og_args_design(-1, &file))
         goto usage;
-    }
-    file = rest[0];
     if (og_ork_load_summary(file, &ork, &err) != OG_OK) {
         fprintf(stderr, "ogive bench: %s\n", err.message);
         return 1;
@@ -138,9 +133,7 @@ int og_cmd_bench(int argc, char **argv)
             printf("  %-32.32s %8d %10.0f %12.1f %10.1f %10.1f\n", s->name, n, n / (t1 - t0), 1e6 * (t1 - t0) / n,
                    (double)steps / n, 1e9 * (t1 - t0) / (double)steps);
         }
-        first = 0;
     }
-    (void)first;
     if (json) {
         og_json_end(&j);
         og_json_end(&j);

@@ -257,26 +257,6 @@ static pid_t spawn(const char *cmd, const char *pty)
 
 /* ---- the design ---- */
 
-static void board_deploys(og_rocket *rocket)
-{
-    uint16_t k;
-    int c, e;
-    for (k = og_rocket_next(rocket, OG_ROOT, NULL); k != OG_NONE; k = og_rocket_next(rocket, k, NULL)) {
-        og_component *comp = og_rocket_get(rocket, k);
-        if (comp->kind == OG_KIND_PARACHUTE)
-            comp->u.parachute.deploy.event = OG_EVENT_NEVER;
-        else if (comp->kind == OG_KIND_STREAMER)
-            comp->u.streamer.deploy.event = OG_EVENT_NEVER;
-    }
-    for (c = 0; c < rocket->config_count; c++)
-        for (e = 0; e < rocket->configs[c].event_count; e++) {
-            og_config_event *ev = &rocket->configs[c].events[e];
-            const og_component *comp = og_rocket_get_const(rocket, ev->component);
-            if (comp && (comp->kind == OG_KIND_PARACHUTE || comp->kind == OG_KIND_STREAMER))
-                ev->event = OG_EVENT_NEVER;
-        }
-}
-
 static const char *command_name(uint8_t type)
 {
     switch (type) {
@@ -457,7 +437,7 @@ int og_cmd_hil(int argc, char **argv)
         return 1;
     }
     if (board)
-        board_deploys(rocket);
+        fc_loop_board_deploys(rocket);
     db = og_tool_motordb_for(dirs, ndirs, rocket);
     if (!db) {
         og_ork_free(ork);

@@ -37,7 +37,7 @@ static int with_motors(og_rocket *r, char **dirs, int ndirs, double *mass, doubl
     og_launch_defaults(&launch);
     if (og_motordb_resolve(db, r, r->default_config, motors, NULL, 0, &err) != OG_OK)
         snprintf(why, size, "%s", err.message);
-    else if (og_model_compile(&model, r, r->default_config, motors, &err) != OG_OK ||
+    else if (og_model_compile_with_layout(&model, r, &layout, r->default_config, motors, &err) != OG_OK ||
              og_sim_init(&sim, &model, &launch, NULL, &err) != OG_OK)
         snprintf(why, size, "%s", err.message);
     else {
@@ -273,8 +273,8 @@ int og_cmd_info(int argc, char **argv)
         { NULL, 0, NULL, 0 },
     };
     static const char usage[] = "usage: ogive info FILE.ork|--example [--json] [--motors DIR]...\n";
-    int json = 0, example = 0, ndirs = 0, c, nrest;
-    char **dirs = calloc((size_t)argc + 1, sizeof *dirs), **rest;
+    int json = 0, example = 0, ndirs = 0, c;
+    char **dirs = calloc((size_t)argc + 1, sizeof *dirs);
     const char *file = NULL;
     og_error err;
     og_ork *ork = NULL;
@@ -300,18 +300,11 @@ int og_cmd_info(int argc, char **argv)
             return OG_USAGE;
         }
     }
-    rest = og_args_rest(&nrest);
-    if (nrest > 1 || (nrest == 1) == example) {
-        if (nrest > 1)
-            og_args_error("one design at a time ('%s' and '%s')", rest[0], rest[1]);
-        else if (example)
-            og_args_error("--example or a file, not both");
+    if (!og_args_design(example, &file)) {
         fputs(usage, stderr);
         free(dirs);
         return OG_USAGE;
     }
-    if (nrest == 1)
-        file = rest[0];
     if (file) {
         if (og_ork_load_summary(file, &ork, &err) != OG_OK) {
             fprintf(stderr, "ogive info: %s\n", err.message);

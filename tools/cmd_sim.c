@@ -65,8 +65,8 @@ int og_cmd_sim(int argc, char **argv)
         { NULL, 0, NULL, 0 },
     };
     const char *file = NULL, *csv = NULL;
-    char **dirs = calloc((size_t)argc + 1, sizeof *dirs), **rest;
-    int ndirs = 0, only = -1, json = 0, i, failed = 0, c, nrest, csv_failed = 0;
+    char **dirs = calloc((size_t)argc + 1, sizeof *dirs);
+    int ndirs = 0, only = -1, json = 0, i, failed = 0, c, csv_failed = 0;
     unsigned long seed = 1;
     long pick, seed_arg;
     og_ork *ork;
@@ -116,13 +116,8 @@ int og_cmd_sim(int argc, char **argv)
             goto usage;
         }
     }
-    rest = og_args_rest(&nrest);
-    if (nrest != 1) {
-        if (nrest > 1)
-            og_args_error("one design at a time ('%s' and '%s')", rest[0], rest[1]);
+    if (!og_args_design(-1, &file))
         goto usage;
-    }
-    file = rest[0];
     if (og_ork_load_summary(file, &ork, &err) != OG_OK) {
         fprintf(stderr, "ogive sim: %s\n", err.message);
         return 1;

@@ -26,7 +26,4 @@ og_motordb *og_tool_motordb(char **extra_dirs, int extra_count);
  * lookups for those configurations find what og_tool_motordb's would. rocket NULL: og_tool_motordb. */
 og_motordb *og_tool_motordb_for(char **extra_dirs, int extra_count, const og_rocket *rocket);
 
-/* A JSON string literal on stdout. */
-void og_tool_json_str(const char *s);
-
 #endif

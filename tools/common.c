@@ -1,4 +1,4 @@
-/* Helpers shared by the subcommands: the motor database, JSON strings. */
+/* Helpers shared by the subcommands: the motor database. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -93,19 +93,3 @@ og_motordb *og_tool_motordb(char **extra_dirs, int extra_count)
 {
     return og_tool_motordb_for(extra_dirs, extra_count, NULL);
 }
-
-void og_tool_json_str(const char *s)
-{
-    putchar('"');
-    for (; *s; s++) {
-        unsigned char c = (unsigned char)*s;
-        if (c == '"' || c == '\\')
-            printf("\\%c", c);
-        else if (c < 0x20 || c >= 0x7f)
-            printf("\\u%04x", c);
-        else
-            putchar(c);
-    }
-    putchar('"');
-}
-

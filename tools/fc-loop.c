@@ -9,12 +9,32 @@ static int is_recovery(og_kind kind)
     return kind == OG_KIND_PARACHUTE || kind == OG_KIND_STREAMER;
 }
 
+void fc_loop_board_deploys(og_rocket *rocket)
+{
+    uint16_t k;
+    int c, e;
+    /* nothing deploys by itself: not at the ejection charge, not at apogee, not at an altitude */
+    for (k = og_rocket_next(rocket, OG_ROOT, NULL); k != OG_NONE; k = og_rocket_next(rocket, k, NULL)) {
+        og_component *comp = og_rocket_get(rocket, k);
+        if (comp->kind == OG_KIND_PARACHUTE)
+            comp->u.parachute.deploy.event = OG_EVENT_NEVER;
+        else if (comp->kind == OG_KIND_STREAMER)
+            comp->u.streamer.deploy.event = OG_EVENT_NEVER;
+    }
+    for (c = 0; c < rocket->config_count; c++)
+        for (e = 0; e < rocket->configs[c].event_count; e++) {
+            og_config_event *ev = &rocket->configs[c].events[e];
+            const og_component *comp = og_rocket_get_const(rocket, ev->component);
+            if (comp && is_recovery(comp->kind))
+                ev->event = OG_EVENT_NEVER;
+        }
+}
+
 og_status fc_loop_prepare(og_rocket *rocket, double drogue_diameter, uint16_t *drogue, og_error *err)
 {
     uint16_t k, tube = OG_NONE, first_tube = OG_NONE;
     og_component chute;
     og_status st;
-    int c, e;
 
     /* where the design keeps its parachute is where the drogue goes too */
     for (k = og_rocket_next(rocket, OG_ROOT, NULL); k != OG_NONE; k = og_rocket_next(rocket, k, NULL)) {
@@ -36,21 +56,7 @@ og_status fc_loop_prepare(og_rocket *rocket, double drogue_diameter, uint16_t *d
         (st = og_rocket_set_name(rocket, *drogue, "Drogue (flight computer)", err)) != OG_OK)
         return st;
 
-    /* nothing deploys by itself: not at the ejection charge, not at apogee, not at an altitude */
-    for (k = og_rocket_next(rocket, OG_ROOT, NULL); k != OG_NONE; k = og_rocket_next(rocket, k, NULL)) {
-        og_component *comp = og_rocket_get(rocket, k);
-        if (comp->kind == OG_KIND_PARACHUTE)
-            comp->u.parachute.deploy.event = OG_EVENT_NEVER;
-        else if (comp->kind == OG_KIND_STREAMER)
-            comp->u.streamer.deploy.event = OG_EVENT_NEVER;
-    }
-    for (c = 0; c < rocket->config_count; c++)
-        for (e = 0; e < rocket->configs[c].event_count; e++) {
-            og_config_event *ev = &rocket->configs[c].events[e];
-            const og_component *comp = og_rocket_get_const(rocket, ev->component);
-            if (comp && is_recovery(comp->kind))
-                ev->event = OG_EVENT_NEVER;
-        }
+    fc_loop_board_deploys(rocket);
     return OG_OK;
 }
 

@@ -15,6 +15,10 @@
  * that only the flight computer deploys anything. Writes the drogue's component index. */
 og_status fc_loop_prepare(og_rocket *rocket, double drogue_diameter, uint16_t *drogue, og_error *err);
 
+/* Sets every recovery device's deployment (the components' and every configuration's override) to
+ * OG_EVENT_NEVER: a flight computer deploys them (fc_loop_prepare does it after adding the drogue). */
+void fc_loop_board_deploys(og_rocket *rocket);
+
 typedef struct fc_loop_options {
     double rate_hz;              /* the flight computer's sample rate */
     double main_altitude;        /* m above the pad */

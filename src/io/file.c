@@ -322,7 +322,6 @@ og_status og_file_write(const char *path, const void *data, size_t size, unsigne
     char *tmp = NULL, *dest = NULL;
     struct stat old;
     int fd, have_old, in_place, wr;
-    const char *why = "the old file is untouched";
 
     og_error_clear(err);
     if (!path || !*path || (!data && size))
@@ -395,15 +394,14 @@ og_status og_file_write(const char *path, const void *data, size_t size, unsigne
     fd = -1;
     if (in_place) {
         int out = open(dest, O_WRONLY | O_CLOEXEC);
-        why = "the new content is kept beside it";
         if (out < 0) {
             og_error_set(err, OG_ERR_IO, "%s: cannot open for writing: %s (the old file is untouched)", path,
                          strerror(errno));
             goto fail;
         }
         if ((wr = write_all(out, data, size)) != 0 || ftruncate(out, (off_t)size) != 0 || fsync(out) != 0) {
-            og_error_printf(err, OG_ERR_IO, "%s: writing in place failed: %s (%s in %s)", path,
-                            wr == -2 ? "nothing written" : strerror(errno), why, tmp);
+            og_error_printf(err, OG_ERR_IO, "%s: writing in place failed: %s (the new content is kept beside it in %s)",
+                            path, wr == -2 ? "nothing written" : strerror(errno), tmp);
             close(out);
             set_where(err, path);
             free(tmp);
