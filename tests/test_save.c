@@ -552,22 +552,30 @@ static void test_stale_temporaries_removed(void **state)
     unlink(path);
 }
 
+/* Saves the built-in example design to path in the container given. */
+static void save_example(const char *path, og_container container)
+{
+    static og_rocket r;
+    og_ork *o;
+    og_error err;
+    assert_int_equal(og_example_simple(&r), OG_OK);
+    assert_int_equal(og_ork_create(&r, &o, &err), OG_OK);
+    assert_int_equal(og_ork_save_as(o, path, container, &err), OG_OK);
+    og_ork_free(o);
+}
+
 /* GIVEN a design read from a ZIP that also holds a decal image WHEN saved as plain XML or gzip THEN
  * the save is refused, naming the image and --drop-decals, and nothing is written; saved as ZIP the
  * image is kept; WITH OG_SAVE_DROP_ENTRIES the plain save goes through without it */
 static void test_decals_not_dropped(void **state)
 {
-    static og_rocket r;
     og_ork *o, *back;
     og_error err;
     char zip[300], plain[300];
     (void)state;
-    assert_int_equal(og_example_simple(&r), OG_OK);
-    assert_int_equal(og_ork_create(&r, &o, &err), OG_OK);
     path_in(zip, sizeof zip, "decal.ork");
     path_in(plain, sizeof plain, "decal-plain.ork");
-    assert_int_equal(og_ork_save_as(o, zip, OG_CONTAINER_ZIP, &err), OG_OK);
-    og_ork_free(o);
+    save_example(zip, OG_CONTAINER_ZIP);
     {
         /* a second entry, as OpenRocket writes decals: decals/<name>.png beside rocket.ork */
         char cmd[800];
@@ -604,7 +612,6 @@ static void test_decals_not_dropped(void **state)
  * og_ork_load: the summary load reads a file again whole only when it left the series out of the parse */
 static void test_summary_load_decompresses_once(void **state)
 {
-    static og_rocket r;
     og_ork *o;
     og_error ea, eb;
     char path[300], cut[300];
@@ -612,12 +619,9 @@ static void test_summary_load_decompresses_once(void **state)
     size_t size;
     FILE *f;
     (void)state;
-    assert_int_equal(og_example_simple(&r), OG_OK);
-    assert_int_equal(og_ork_create(&r, &o, &ea), OG_OK);
     path_in(path, sizeof path, "whole.ork.gz");
     path_in(cut, sizeof cut, "cut.ork.gz");
-    assert_int_equal(og_ork_save_as(o, path, OG_CONTAINER_GZIP, &ea), OG_OK);
-    og_ork_free(o);
+    save_example(path, OG_CONTAINER_GZIP);
     assert_int_equal(og_file_read(path, 0, &data, &size, &ea), OG_OK);
     f = fopen(cut, "wb");
     assert_non_null(f);

@@ -1452,6 +1452,13 @@ static og_status read_simulations(reader *r, xmlNodePtr root)
 
 /* ==== loading ======================================================================================= */
 
+/* Whether c may stand in a plain series: printable ASCII or white space, neither a reference ('&')
+ * nor the markup character given. */
+static int plain_char(unsigned char c, char markup)
+{
+    return c < 0x20 ? (c == '\t' || c == '\n' || c == '\r') : (c < 0x7f && c != '&' && c != (unsigned char)markup);
+}
+
 /* Whether the text between a <databranch> start tag and its end tag is what OpenRocket writes there
  * and nothing else: white space, <datapoint>numbers</datapoint> and <event .../> elements, in
  * printable ASCII with no entity or character reference. The series is then well-formed XML whatever
@@ -1467,8 +1474,7 @@ static int plain_series(const char *p, const char *end)
             p++;
         } else if ((size_t)(end - p) >= sizeof dp_open - 1 && !memcmp(p, dp_open, sizeof dp_open - 1)) {
             for (p += sizeof dp_open - 1; p < end && *p != '<'; p++)
-                if ((unsigned char)*p < 0x20 ? (*p != '\t' && *p != '\n' && *p != '\r')
-                                             : ((unsigned char)*p >= 0x7f || *p == '&' || *p == '>'))
+                if (!plain_char((unsigned char)*p, '>'))
                     return 0;
             if ((size_t)(end - p) < sizeof dp_close - 1 || memcmp(p, dp_close, sizeof dp_close - 1))
                 return 0;
@@ -1478,7 +1484,7 @@ static int plain_series(const char *p, const char *end)
             char quote = 0;
             for (p += sizeof ev - 1; p < end; p++) {
                 unsigned char e = (unsigned char)*p;
-                if (e < 0x20 ? (e != '\t' && e != '\n' && e != '\r') : (e >= 0x7f || e == '&' || e == '<'))
+                if (!plain_char(e, '<'))
                     return 0;
                 if (quote) {
                     if (e == (unsigned char)quote)
