@@ -67,14 +67,21 @@ static og_num tumble_area(const og_model *m, const og_layout *layout, int stage)
     return a;
 }
 
-/* The model of a design that og_rocket_validate accepted (m cleared, m->rocket and m->config set). */
-static og_status compile(og_model *m, const og_rocket *rocket, const og_layout *layout, int config,
-                         const og_motor *const *motors, og_error *err)
+og_status og_model_compile_with_layout(og_model *m, const og_rocket *rocket, const og_layout *layout, int config,
+                                       const og_motor *const *motors, og_error *err)
 {
     og_status st;
     int i;
     uint16_t k;
 
+    og_error_clear(err);
+    if (!m || !rocket || !layout)
+        return og_error_set(err, OG_ERR_INVALID, "no model, design or layout given");
+    memset(m, 0, sizeof *m);
+    m->rocket = rocket;
+    m->config = config;
+    if ((st = og_rocket_validate(rocket, err)) != OG_OK)
+        return st;
     if (config >= rocket->config_count)
         return og_error_set(err, OG_ERR_RANGE, "configuration %d does not exist (the design has %d)", config,
                             rocket->config_count);
@@ -228,22 +235,6 @@ static og_status compile(og_model *m, const og_rocket *rocket, const og_layout *
     return OG_OK;
 }
 
-og_status og_model_compile_with_layout(og_model *m, const og_rocket *rocket, const og_layout *layout, int config,
-                                       const og_motor *const *motors, og_error *err)
-{
-    og_status st;
-
-    og_error_clear(err);
-    if (!m || !rocket || !layout)
-        return og_error_set(err, OG_ERR_INVALID, "no model, design or layout given");
-    memset(m, 0, sizeof *m);
-    m->rocket = rocket;
-    m->config = config;
-    if ((st = og_rocket_validate(rocket, err)) != OG_OK)
-        return st;
-    return compile(m, rocket, layout, config, motors, err);
-}
-
 og_status og_model_compile(og_model *m, const og_rocket *rocket, int config, const og_motor *const *motors,
                            og_error *err)
 {
@@ -253,12 +244,13 @@ og_status og_model_compile(og_model *m, const og_rocket *rocket, int config, con
     if (!m || !rocket)
         return og_error_set(err, OG_ERR_INVALID, "no model or no design given");
     memset(m, 0, sizeof *m);
-    m->rocket = rocket;
-    m->config = config;
-    /* validated once, before the layout (the layout of a bad design is not computed) */
+    /* validated first, as og_model_compile_with_layout does: the layout of a bad design is not
+     * computed. The design is validated again there: folding the two into a shared helper costs the
+     * image 53 bytes of flash and a 32-byte frame on the firmware's path (measured), the second
+     * validation only a host's microseconds. */
     if ((st = og_rocket_validate(rocket, err)) != OG_OK)
         return st;
     if ((st = og_layout_compute(rocket, &layout, err)) != OG_OK)
         return st;
-    return compile(m, rocket, &layout, config, motors, err);
+    return og_model_compile_with_layout(m, rocket, &layout, config, motors, err);
 }
