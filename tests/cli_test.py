@@ -125,6 +125,32 @@ def main():
             failures.append("info > /dev/full: exit %d, stderr %r" % (r.returncode, r.stderr[:200]))
     print("failed writes exit 1")
 
+    # 4. flights that never leave the pad are not "ok" (issue 14): no motor in the mount, and a
+    # mount's mass override of 50 kg that the C6 (about 14 N peak) cannot lift; no nan anywhere
+    with open(design, encoding="utf-8") as f:
+        mini = f.read()
+    nomotor = re.sub(r"<motor configid=.*?</motor>", "", mini, flags=re.S)
+    heavy = mini.replace("<name>Motor mount</name>", "<name>Motor mount</name><overridemass>50.0</overridemass>"
+                         "<overridesubcomponentsmass>false</overridesubcomponentsmass>", 1)
+    for label, text, want in (("no motor", nomotor, "no_motor"), ("50 kg", heavy, "no_liftoff")):
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "pad.ork")
+            with open(path, "w", encoding="utf-8") as f:
+                f.write(text)
+            rc, out, err = run(exe, ["sim", path, "--json"])
+            try:
+                sims = json.loads(out)["simulations"]
+            except (ValueError, KeyError) as e:
+                failures.append("%s: sim --json: %s %r %r" % (label, e, out[:200], err[:200]))
+                continue
+            bad = [x for x in sims if x["status"] != want or "never left the pad" not in x.get("reason", "")]
+            if rc != 0 or not sims or bad:
+                failures.append("%s: want status %s with a reason, got exit %d: %r" % (label, want, rc, bad[:1]))
+            rc, out, err = run(exe, ["sim", path])
+            if rc != 0 or (want + ": never left the pad") not in out or re.search(r"nan|inf", out, re.I):
+                failures.append("%s: text output: exit %d %r" % (label, rc, out[:400]))
+    print("flights that never leave the pad say so")
+
     documented = documented_keys(docs)
     used = set()
     designs = [design] + ([reference] if reference else [])

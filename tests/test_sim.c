@@ -338,6 +338,12 @@ static void test_event_order(void **state)
     assert_int_equal(j, (int)(sizeof want / sizeof want[0]));
     assert_near(burnout, 1.5, 1e-6, 0);
     assert_near(ejection, 4.5, 1e-6, 0);
+    assert_int_equal(sim.summary.outcome, OG_FLIGHT_FLEW);
+    /* the same flight cut short by its time limit, before apogee, has not landed */
+    cfg.max_time = 2;
+    assert_int_equal(og_sim_init(&sim, &model, &launch, &cfg, &err), OG_OK);
+    assert_int_equal(og_sim_run(&sim), OG_OK);
+    assert_int_equal(sim.summary.outcome, OG_FLIGHT_NOT_LANDED);
 }
 
 /* GIVEN the example rocket without its fins (CP ahead of the CG: unstable) THEN the flight ends with
@@ -395,6 +401,12 @@ static void test_no_ignition(void **state)
     assert_int_equal(og_sim_run(&sim), OG_OK);
     assert_true(sim.summary.steps < 5);
     assert_near(sim.summary.apogee, 0, 0, 0);
+    assert_int_equal(sim.summary.outcome, OG_FLIGHT_NO_MOTOR);
+    /* and a model with no motor at all */
+    model.motor_count = 0;
+    assert_int_equal(og_sim_init(&sim, &model, &launch, &cfg, &err), OG_OK);
+    assert_int_equal(og_sim_run(&sim), OG_OK);
+    assert_int_equal(sim.summary.outcome, OG_FLIGHT_NO_MOTOR);
 }
 
 /* ---- robustness: hostile designs and conditions end with a clear status, bounded, no NaN ---- */
@@ -502,6 +514,7 @@ static void test_motor_too_weak(void **state)
     assert_true(has_event(OG_SIM_BURNOUT));
     assert_near(sim.summary.apogee, 0, 0, 1e-9);
     assert_true(isnan((double)sim.summary.rod_velocity));
+    assert_int_equal(sim.summary.outcome, OG_FLIGHT_NO_LIFTOFF);
 }
 
 /* GIVEN a motor just strong enough to lift the example off (0.8 N against about 0.64 N of weight) for
@@ -525,6 +538,7 @@ static void test_motor_falls_back_on_rod(void **state)
     assert_false(has_event(OG_SIM_ROD_CLEARED));
     assert_true(has_event(OG_SIM_GROUND_HIT));
     assert_true(sim.summary.apogee > 0 && sim.summary.apogee < 2);
+    assert_int_equal(sim.summary.outcome, OG_FLIGHT_ROD_NOT_CLEARED);
 }
 
 /* Every component of the design massless (densities 0, the wadding's mass 0) */

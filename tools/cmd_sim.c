@@ -150,6 +150,7 @@ int og_cmd_sim(int argc, char **argv)
         og_status mst;
         char note[512] = "", reason[512] = "";
         const char *status = "ok";
+        int ran = 0, has_figures = 0; /* flown to its end; its figures are a flight's (it left the pad) */
         figures mine, theirs;
         og_recorder rec = { NULL, 0, 0, 0 };
         og_sim_config cfg;
@@ -178,6 +179,15 @@ int og_cmd_sim(int argc, char **argv)
                 status = "failed";
                 snprintf(reason, sizeof reason, "%s", err.message[0] ? err.message : "the flight failed to simulate");
             } else {
+                int flown = sim.summary.outcome == OG_FLIGHT_FLEW;
+                ran = 1;
+                if (!flown) {
+                    /* a flight that never left the pad, or did not come down, is not "ok" */
+                    status = og_flight_outcome_str(sim.summary.outcome);
+                    og_flight_outcome_explain(&sim, reason, sizeof reason);
+                }
+                has_figures = flown || sim.summary.outcome == OG_FLIGHT_ROD_NOT_CLEARED ||
+                              sim.summary.outcome == OG_FLIGHT_NOT_LANDED;
                 mine.apogee = (double)sim.summary.apogee;
                 mine.max_velocity = (double)sim.summary.max_velocity;
                 mine.max_acceleration = (double)sim.summary.max_acceleration;
@@ -214,14 +224,14 @@ int og_cmd_sim(int argc, char **argv)
                 og_json_string(&j, "reason", reason);
             if (note[0])
                 og_json_string(&j, "note", note);
-            if (!strcmp(status, "ok")) {
+            if (has_figures) {
                 json_figures(&j, "ogive", &mine);
                 og_json_int(&j, "steps", sim.summary.steps);
             }
             if (s->has_stored)
                 json_figures(&j, "openrocket", &theirs);
             og_json_array(&j, "events");
-            for (k = 0; !strcmp(status, "ok") && k < sim.summary.event_count; k++) {
+            for (k = 0; ran && k < sim.summary.event_count; k++) {
                 og_json_object(&j, NULL);
                 og_json_string(&j, "type", og_sim_event_str(sim.summary.events[k].type));
                 og_json_number(&j, "time_s", (double)sim.summary.events[k].time);
@@ -235,9 +245,9 @@ int og_cmd_sim(int argc, char **argv)
                                                    "landing m/s", "rod m/s" };
             double a[7], b[7];
             printf("  %s\n", s->name);
-            if (strcmp(status, "ok")) {
+            if (strcmp(status, "ok"))
                 printf("    %s: %s\n", status, reason);
-            } else {
+            if (has_figures) {
                 figures_array(&mine, a);
                 figures_array(&theirs, b);
                 for (k = 0; k < 7; k++) {

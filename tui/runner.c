@@ -100,6 +100,9 @@ static void fly(worker *w, job *j)
             if (res->status != OG_OK)
                 strcpy(res->message, "the flight failed to simulate");
             res->summary = w->sim->summary;
+            res->outcome[0] = 0;
+            if (res->status == OG_OK && res->summary.outcome != OG_FLIGHT_FLEW)
+                og_flight_outcome_explain(w->sim, res->outcome, sizeof res->outcome);
         } else
             memcpy(res->message, err.message, sizeof res->message);
     } else

@@ -15,6 +15,7 @@ typedef struct og_runner_result {
     og_status status;
     char message[OG_MAX_MESSAGE];
     og_sim_summary summary;
+    char outcome[200];         /* why the flight did not fly (og_flight_outcome_explain), "" when it flew */
     og_recorder rec;           /* owned by the receiver now (og_recorder_free) */
 } og_runner_result;
 

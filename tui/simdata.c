@@ -140,6 +140,9 @@ void og_tui_sims_collect(og_tui *t)
         if (res.status == OG_OK) {
             s->have_result = 1;
             s->summary = res.summary;
+            memcpy(s->outcome, res.outcome, sizeof s->outcome);
+            if (s->outcome[0])
+                og_tui_message(t, 1, "%s: %s", s->name, s->outcome);
             s->run_generation = res.generation;
             s->state = res.generation == t->doc.generation ? OG_TUI_SIM_UPTODATE : OG_TUI_SIM_OUTDATED;
             s->error[0] = 0;

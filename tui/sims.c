@@ -16,6 +16,19 @@ static og_tui_sim *selected(og_tui *t)
     return &t->sims[t->simsv.row];
 }
 
+/* The status column's word for a flight that did not fly (at most 10 characters). */
+static const char *outcome_label(og_flight_outcome o)
+{
+    switch (o) {
+    case OG_FLIGHT_NO_MOTOR: return "no motor";
+    case OG_FLIGHT_NO_LIFTOFF: return "no liftoff";
+    case OG_FLIGHT_ROD_NOT_CLEARED: return "on the rod";
+    case OG_FLIGHT_NOT_LANDED: return "not landed";
+    case OG_FLIGHT_FAILED: return "failed";
+    default: return "flew";
+    }
+}
+
 static og_role state_role(og_tui_sim_state s)
 {
     switch (s) {
@@ -337,6 +350,8 @@ void sims_draw(og_tui *t, og_area a)
                 vmax = (double)s->summary.max_velocity;
                 tapo = (double)s->summary.apogee_time;
                 flight = (double)s->summary.flight_time;
+                if (s->summary.outcome == OG_FLIGHT_NO_MOTOR || s->summary.outcome == OG_FLIGHT_NO_LIFTOFF)
+                    apogee = vmax = tapo = flight = NAN; /* never left the pad: no flight's figures */
             } else if (s->has_stored) {
                 apogee = (double)s->stored.max_altitude;
                 vmax = (double)s->stored.max_velocity;
@@ -353,6 +368,8 @@ void sims_draw(og_tui *t, og_area a)
                     snprintf(status, sizeof status, "run %.1f s", s->progress);
             } else if (s->error[0])
                 snprintf(status, sizeof status, "failed");
+            else if (s->have_result && s->outcome[0])
+                snprintf(status, sizeof status, "%s", outcome_label(s->summary.outcome));
             else
                 snprintf(status, sizeof status, "%s", og_tui_sim_state_str(s->state));
             og_put(t, y + i, a.left, a.cols, role, 1, "");
@@ -380,6 +397,8 @@ void sims_draw(og_tui *t, og_area a)
         char head[200];
         if (sel->error[0])
             snprintf(head, sizeof head, " %.60s: %.120s", sel->name, sel->error);
+        else if (sel->have_result && sel->outcome[0])
+            snprintf(head, sizeof head, " %.60s: %.130s", sel->name, sel->outcome);
         else if (sel->has_stored && sel->have_result)
             snprintf(head, sizeof head, " %s: OpenRocket stored apogee %.1f m, v max %.1f m/s; ogive %.1f m, %.1f m/s",
                      sel->name, (double)sel->stored.max_altitude, (double)sel->stored.max_velocity,
@@ -388,7 +407,8 @@ void sims_draw(og_tui *t, og_area a)
             snprintf(head, sizeof head, " %s: figures above are OpenRocket's stored results (r runs ogive)", sel->name);
         else
             snprintf(head, sizeof head, " %s", sel->name);
-        og_put(t, y++, a.left, a.cols, sel->error[0] ? R_WARN : R_DIM, 1, head);
+        og_put(t, y++, a.left, a.cols, sel->error[0] || (sel->have_result && sel->outcome[0]) ? R_WARN : R_DIM, 1,
+               head);
         og_put(t, y++, a.left, a.cols, t->simsv.focus == 1 ? R_TAB_ACTIVE : R_HEADER, 1,
                " Launch conditions (saved with the design)");
         if (rows > half)

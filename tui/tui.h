@@ -182,6 +182,7 @@ typedef struct og_tui_sim {
     og_status result_status;
     char error[OG_MAX_MESSAGE + 64];
     og_sim_summary summary;
+    char outcome[200];        /* why ogive's flight did not fly, "" when it flew (og_flight_outcome_explain) */
     og_recorder rec;          /* every step of ogive's flight */
     og_ork_series *series;    /* OpenRocket's stored series, loaded on first use; NULL if none */
     int series_tried;

@@ -27,6 +27,15 @@ OG_EXPORT OG_CHECK_RESULT og_status og_motordb_resolve(const og_motordb *db, con
 OG_EXPORT OG_CHECK_RESULT og_status og_ork_sim_model(og_ork *ork, int sim, const og_motordb *db, og_model *model,
                                                      char *note, size_t note_size, og_error *err);
 
+/* The outcome's key ("flew", "no_motor", "no_liftoff", "rod_not_cleared", "not_landed", "failed",
+ * "underway"), as the command line's JSON writes it. */
+OG_EXPORT const char *og_flight_outcome_str(og_flight_outcome outcome);
+
+/* Why a flight that ended other than OG_FLIGHT_FLEW did, in a sentence with its figures (the motors'
+ * peak thrust against the weight, the guide's length, the time limit ...), written to buf; returns
+ * buf. For OG_FLIGHT_FLEW it writes "flew". */
+OG_EXPORT char *og_flight_outcome_explain(const og_sim *sim, char *buf, size_t size);
+
 /* A growable record of every step of a flight. */
 typedef struct og_recorder {
     og_flight_data *rows;

@@ -121,7 +121,22 @@ typedef struct og_sim_event {
 
 /* ==== results ======================================================================================= */
 
+/* How a flight ended (og_sim_summary.outcome). Only OG_FLIGHT_FLEW is a flight whose figures are a
+ * flight's; the others say why not (og_flight_outcome_str and og_flight_outcome_explain, in the host
+ * layer's ogive/flight.h, put it in words). */
+typedef enum og_flight_outcome {
+    OG_FLIGHT_UNDERWAY = 0,      /* not ended yet */
+    OG_FLIGHT_FLEW,              /* cleared the launch guide and the main branch landed */
+    OG_FLIGHT_NO_MOTOR,          /* no motor ever ignited (none in the configuration, or none at launch) */
+    OG_FLIGHT_NO_LIFTOFF,        /* motors burnt, but the thrust never exceeded the weight */
+    OG_FLIGHT_ROD_NOT_CLEARED,   /* lifted off but never left the launch guide */
+    OG_FLIGHT_NOT_LANDED,        /* left the guide, but the time or step limit (or a stop) came first */
+    OG_FLIGHT_FAILED,            /* the state stopped being finite (og_sim.status OG_ERR_STATE) */
+    OG_FLIGHT_OUTCOME_COUNT
+} og_flight_outcome;
+
 typedef struct og_sim_summary {
+    og_flight_outcome outcome;   /* set with OG_SIM_END */
     og_real apogee;              /* m above the launch site */
     og_real apogee_time;         /* s */
     og_real max_velocity;        /* m/s */

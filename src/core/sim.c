@@ -513,9 +513,25 @@ static void load_deriv(const og_sim *s, deriv *d)
 
 /* ==== events ======================================================================================== */
 
+/* How the flight ended, when it has (OG_SIM_END). */
+static og_flight_outcome outcome_of(const og_sim *s)
+{
+    const og_branch *b = &s->branch[0];
+    int i, lit = 0;
+    if (s->status != OG_OK)
+        return OG_FLIGHT_FAILED;
+    if (b->lifted)
+        return b->on_rod ? OG_FLIGHT_ROD_NOT_CLEARED : b->active ? OG_FLIGHT_NOT_LANDED : OG_FLIGHT_FLEW;
+    for (i = 0; i < s->model->motor_count; i++)
+        lit |= s->motor_ignited[i];
+    return lit ? OG_FLIGHT_NO_LIFTOFF : OG_FLIGHT_NO_MOTOR;
+}
+
 static void raise(og_sim *s, og_sim_event_type type, int branch, int index, og_sim_event *out, int max, int *n)
 {
     og_sim_event e;
+    if (type == OG_SIM_END)
+        s->summary.outcome = outcome_of(s);
     s->internal.inertia_valid = 0; /* an event may change what burns or what is attached */
     memset(&e, 0, sizeof e);
     e.type = type;

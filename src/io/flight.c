@@ -6,6 +6,7 @@
 #include "ogive/flight.h"
 #include "ogive/io.h"
 #include "ogive/motorfile.h"
+#include "ogive/atmosphere.h"
 
 /* The inner diameter (m) of a motor mount, or 0 when it is not known (an automatic radius). */
 static og_real mount_diameter(const og_rocket *r, uint16_t mount)
@@ -244,4 +245,64 @@ og_status og_recorder_write_csv(const og_recorder *rec, const char *path, og_err
     st = og_file_write_atomic(path, buf, len, err);
     free(buf);
     return st;
+}
+
+/* ==== how a flight ended ============================================================================ */
+
+const char *og_flight_outcome_str(og_flight_outcome outcome)
+{
+    static const char *const n[OG_FLIGHT_OUTCOME_COUNT] = {
+        "underway", "flew", "no_motor", "no_liftoff", "rod_not_cleared", "not_landed", "failed",
+    };
+    return (unsigned)outcome < OG_FLIGHT_OUTCOME_COUNT ? n[outcome] : "unknown";
+}
+
+char *og_flight_outcome_explain(const og_sim *sim, char *buf, size_t size)
+{
+    const og_model *m = sim->model;
+    if (!size)
+        return buf;
+    switch (sim->summary.outcome) {
+    case OG_FLIGHT_FLEW: snprintf(buf, size, "flew"); break;
+    case OG_FLIGHT_UNDERWAY: snprintf(buf, size, "the flight has not ended"); break;
+    case OG_FLIGHT_NO_MOTOR:
+        if (m->motor_count == 0)
+            snprintf(buf, size, "never left the pad: the configuration has no motor");
+        else
+            snprintf(buf, size, "never left the pad: no motor ignited (each waits for an event that never came)");
+        break;
+    case OG_FLIGHT_NO_LIFTOFF: {
+        /* the launch mass: every stage without motors, and every motor at ignition */
+        double mass = (double)m->stack[0][m->stage_count - 1].mass, thrust = 0;
+        int i;
+        for (i = 0; i < m->motor_count; i++) {
+            mass += (double)m->motors[i].motor->total_mass * m->motors[i].copies;
+            if (sim->motor_ignited[i])
+                thrust += (double)og_motor_peak_thrust(m->motors[i].motor) * m->motors[i].copies;
+        }
+        snprintf(buf, size,
+                 "never left the pad: the thrust never exceeded the weight (peak thrust of the motors lit "
+                 "%.4g N, weight at launch %.4g N)",
+                 thrust, mass * (double)og_gravity(sim->launch->latitude, 0));
+        break;
+    }
+    case OG_FLIGHT_ROD_NOT_CLEARED:
+        snprintf(buf, size, "lifted off but never cleared the %.3g m launch guide", (double)sim->launch->rod_length);
+        break;
+    case OG_FLIGHT_NOT_LANDED:
+        if (sim->time >= sim->config.max_time - (og_real)1e-6)
+            snprintf(buf, size, "still flying at the time limit, %.1f s", (double)sim->config.max_time);
+        else if (sim->summary.steps >= sim->config.max_steps)
+            snprintf(buf, size, "still flying at the step limit, %d steps (%.1f s)", sim->config.max_steps,
+                     (double)sim->time);
+        else
+            snprintf(buf, size, "still flying when the flight was stopped at %.2f s", (double)sim->time);
+        break;
+    case OG_FLIGHT_FAILED:
+        snprintf(buf, size, "the flight's state stopped being finite at %.3f s (a degenerate design)",
+                 (double)sim->time);
+        break;
+    default: snprintf(buf, size, "unknown outcome %d", (int)sim->summary.outcome); break;
+    }
+    return buf;
 }
