@@ -935,6 +935,7 @@ static void test_reference_summary_load(void **state)
             assert_int_equal(a->config, b->config);
             assert_int_equal(a->has_stored, b->has_stored);
             assert_int_equal(a->branch_count, b->branch_count);
+            assert_int_equal(a->stored_exception, b->stored_exception);
             assert_memory_equal(&a->launch, &b->launch, sizeof a->launch);
             assert_memory_equal(&a->stored, &b->stored, sizeof a->stored);
         }
@@ -1015,6 +1016,39 @@ static void test_summary_load_odd_shapes(void **state)
     }
 }
 
+/* GIVEN stored flights whose branches hold events (an `exception` among them in the second branch, or
+ * not at all) WHEN loaded whole and without series THEN stored_exception says which, alike */
+static void test_stored_exception(void **state)
+{
+    static const struct {
+        const char *doc;
+        int exception;
+    } docs[] = {
+        { SERIES_DOC("<event time=\"0\" type=\"launch\"/><datapoint>0</datapoint>"
+                     "<event time=\"0.1\" type=\"simulationend\"/>"), 0 },
+        { SERIES_DOC("<datapoint>0</datapoint></databranch><databranch name=\"c\" types=\"Time\">"
+                     "<datapoint>1</datapoint><event time=\"1\" type=\"exception\" message=\"a > b\"/>"
+                     "<datapoint>2</datapoint>"), 1 },
+        { SERIES_DOC("<datapoint>0</datapoint><event time='1' type='exception'/>"), 1 },
+        { SERIES_DOC("<datapoint>0</datapoint><event time=\"1\" type=\"exceptional\"/>"), 0 },
+    };
+    size_t i;
+    (void)state;
+    for (i = 0; i < sizeof docs / sizeof docs[0]; i++) {
+        og_ork *a, *b;
+        og_error err;
+        const char *d = docs[i].doc;
+        assert_int_equal(og_ork_load_memory(d, strlen(d), "ev.ork", &a, &err), OG_OK);
+        assert_int_equal(og_ork_load_summary_memory(d, strlen(d), "ev.ork", &b, &err), OG_OK);
+        assert_int_equal(og_ork_sim_get(a, 0)->stored_exception, docs[i].exception);
+        assert_int_equal(og_ork_sim_get(b, 0)->stored_exception, docs[i].exception);
+        assert_int_equal(og_ork_sim_get(a, 0)->branch_count, i == 1 ? 2 : 1);
+        assert_int_equal(og_ork_sim_get(b, 0)->branch_count, i == 1 ? 2 : 1);
+        og_ork_free(a);
+        og_ork_free(b);
+    }
+}
+
 int main(int argc, char **argv)
 {
     const struct CMUnitTest io_tests[] = {
@@ -1030,6 +1064,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_no_external_entities),
         cmocka_unit_test(test_too_many_components),
         cmocka_unit_test(test_many_long_names),
+        cmocka_unit_test(test_stored_exception),
     };
     const struct CMUnitTest reference_tests[] = {
         cmocka_unit_test(test_reference_spot_checks),

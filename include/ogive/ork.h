@@ -41,6 +41,8 @@ typedef struct og_ork_sim {
     int has_stored;             /* a <flightdata> element was present */
     og_flight_summary stored;
     int branch_count;           /* <databranch> elements (one per stage flown) */
+    int stored_exception;       /* a stored branch holds an <event type="exception">: OpenRocket's flight
+                                 * ended in an error, its figures are no oracle */
 } og_ork_sim;
 
 /* A stored time series: `rows` datapoints of `columns` quantities, row-major. */

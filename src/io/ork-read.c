@@ -1442,9 +1442,15 @@ static og_status read_simulations(reader *r, xmlNodePtr root)
             s->stored.launch_rod_velocity = attr_real(fd, "launchrodvelocity");
             s->stored.deployment_velocity = attr_real(fd, "deploymentvelocity");
             s->stored.optimum_delay = attr_real(fd, "optimumdelay");
-            for (b = fd->children; b; b = b->next)
-                if (is_el(b, "databranch"))
-                    s->branch_count++;
+            for (b = fd->children; b; b = b->next) {
+                xmlNodePtr ev;
+                if (!is_el(b, "databranch"))
+                    continue;
+                s->branch_count++;
+                for (ev = b->children; ev; ev = ev->next)
+                    if (is_el(ev, "event") && attr(ev, "type", buf, sizeof buf) && !strcmp(buf, "exception"))
+                        s->stored_exception = 1;
+            }
         }
     }
     return OG_OK;
@@ -1505,8 +1511,38 @@ static int plain_series(const char *p, const char *end)
     return 1;
 }
 
-/* The XML with every <databranch> emptied (its start tag kept, self-closed): the stored series are
- * nearly all of a design's XML (98 % of or24-simple-model-rocket's 1 MB) and most callers need only
+/* Appends the <event .../> elements of a plain series (plain_series) to out at *o. */
+static void copy_events(const char *p, const char *end, unsigned char *out, size_t *o)
+{
+    static const char ev[] = "<event";
+    while (p < end && (p = memchr(p, '<', (size_t)(end - p))) != NULL) {
+        const char *e = p + 1;
+        char quote = 0;
+        if ((size_t)(end - p) <= sizeof ev - 1 || memcmp(p, ev, sizeof ev - 1) ||
+            (p[sizeof ev - 1] != ' ' && p[sizeof ev - 1] != '/')) {
+            p++;
+            continue;
+        }
+        for (; e < end; e++) { /* the '>' outside quoted values: plain_series checked it is there */
+            if (quote) {
+                if (*e == quote)
+                    quote = 0;
+            } else if (*e == '"' || *e == '\'') {
+                quote = *e;
+            } else if (*e == '>') {
+                break;
+            }
+        }
+        if (e >= end)
+            return;
+        memcpy(out + *o, p, (size_t)(e + 1 - p));
+        *o += (size_t)(e + 1 - p);
+        p = e + 1;
+    }
+}
+
+/* The XML with every <databranch> emptied of its datapoints (its tags and its events kept, for
+ * og_ork_sim.stored_exception): the stored series are nearly all of a design's XML (98 % of or24-simple-model-rocket's 1 MB) and most callers need only
  * the design and the summaries. Returns a new buffer and its length, or NULL when the text is not the
  * plain shape this expects (a '<databranch' whose start or end tag is not found, one inside a
  * comment or CDATA section before it, or a series that is not plain_series): the caller then parses
@@ -1570,10 +1606,11 @@ static unsigned char *strip_series(const unsigned char *xml, size_t n, size_t *o
         }
         if (c + sizeof close_tag - 1 > end || !plain_series(q + 1, c))
             goto whole;
-        memcpy(out + o, p, (size_t)(q - p));
-        o += (size_t)(q - p);
-        memcpy(out + o, "/>", 2);
-        o += 2;
+        memcpy(out + o, p, (size_t)(q + 1 - p));
+        o += (size_t)(q + 1 - p);
+        copy_events(q + 1, c, out, &o);
+        memcpy(out + o, close_tag, sizeof close_tag - 1);
+        o += sizeof close_tag - 1;
         p = c + sizeof close_tag - 1;
     }
     out[o] = 0;
