@@ -10,6 +10,8 @@ test_table = [
   ['sim', files('test_sim.c'), 'core', false],
   ['sensors', files('test_sensors.c'), 'core', false],
   ['sim-reference', files('test_sim_reference.c'), 'reference', true],
+  # every simulation of every real design of ../shared/reference/wild against its stored apogee
+  ['sim-wild', files('test_sim_wild.c'), 'reference', true],
   ['golden', files('test_golden.c'), 'io', true],
   ['ork', files('test_ork.c'), 'io+reference', true],
   ['ork-hostile', files('test_ork_hostile.c', '../src/io/ork-fields.c'), 'io', true],

@@ -287,6 +287,31 @@ static void test_repeatable(void **state)
     assert_true(fabs((double)a.landing_east) > 1.0); /* the wind carried it */
 }
 
+/* GIVEN a design saved with a 1e-5 s time step (jrauser's Hypernova_2.ork has one) WHEN flown THEN it
+ * is flown with 1 ms steps, as OpenRocket does (its MIN_TIME_STEP): the very flight of a 1 ms time step,
+ * to apogee and the ground, where 1e-5 s steps used up the 200,000-step limit 1.1 s after launch */
+static void test_tiny_time_step(void **state)
+{
+    og_sim_config cfg;
+    og_error err;
+    static og_sim_summary a;
+    (void)state;
+    make_motor(6.0, 1.5, 0.012, 0.024);
+    compile(3.0);
+    memset(&cfg, 0, sizeof cfg);
+    og_launch_defaults(&launch);
+    launch.time_step = (og_real)0.001;
+    assert_int_equal(og_sim_init(&sim, &model, &launch, &cfg, &err), OG_OK);
+    assert_int_equal(og_sim_run(&sim), OG_OK);
+    a = sim.summary;
+    assert_true(a.apogee > 10);
+    assert_true(a.steps < 200000);
+    launch.time_step = (og_real)1e-5;
+    assert_int_equal(og_sim_init(&sim, &model, &launch, &cfg, &err), OG_OK);
+    assert_int_equal(og_sim_run(&sim), OG_OK);
+    assert_memory_equal(&a, &sim.summary, sizeof a);
+}
+
 /* GIVEN the example design WHEN it compiles from the caller's layout (og_model_compile_with_layout)
  * THEN the model is byte for byte the one og_model_compile makes with its own; no layout is refused */
 static void test_compile_with_layout(void **state)
@@ -823,6 +848,7 @@ int main(void)
         cmocka_unit_test(test_tumbling),
         cmocka_unit_test(test_terminal_velocity),
         cmocka_unit_test(test_repeatable),
+        cmocka_unit_test(test_tiny_time_step),
         cmocka_unit_test(test_compile_with_layout),
         cmocka_unit_test(test_event_order),
         cmocka_unit_test(test_unstable),
