@@ -677,14 +677,6 @@ static void separate(og_sim *s, int stage, og_sim_event *out, int max, int *n)
     }
 }
 
-/* The user's time step, at least MIN_USER_STEP: OpenRocket flies a shorter one at 1 ms (its
- * MIN_TIME_STEP), and a design saved with 1e-5 s would otherwise spend the step limit (200,000) in its
- * first second. */
-#define MIN_USER_STEP 0.001
-static og_num user_step(const og_launch *l)
-{
-    return l->time_step > MIN_USER_STEP ? (og_num)l->time_step : MIN_USER_STEP;
-}
 
 /* ==== init ========================================================================================== */
 
@@ -754,7 +746,7 @@ og_status og_sim_init(og_sim *s, const og_model *model, const og_launch *launch,
         b->quat[2] = (og_real)q.y;
         b->quat[3] = (og_real)q.z;
     }
-    s->dt = (og_real)user_step(launch);
+    s->dt = launch->time_step;
     s->internal.gravity_surface = og_gravity(launch->latitude, 0);
     air_prepare(s, launch->altitude);
     og_sim_refresh(s);
@@ -795,10 +787,15 @@ static og_num next_scheduled(const og_sim *s)
     return t;
 }
 
+/* The user's time step, at least MIN_USER_STEP: OpenRocket flies a shorter one at 1 ms (its
+ * MIN_TIME_STEP), and a design saved with 1e-5 s would otherwise spend the step limit (200,000) in its
+ * first second. */
+#define MIN_USER_STEP 0.001
+
 /* The step of figures-beyond-the-text.md, section 4.2.4. */
 static og_num choose_step(og_sim *s, const state *st, const deriv *d)
 {
-    og_num user = user_step(s->launch), dt = user;
+    og_num user = s->launch->time_step > MIN_USER_STEP ? (og_num)s->launch->time_step : MIN_USER_STEP, dt = user;
     const og_branch *b = &s->branch[0];
     if (s->config.fixed_step)
         return user;
