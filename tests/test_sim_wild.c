@@ -11,7 +11,9 @@
  *   removed.
  * A file that does not load yet is printed "not loaded" with the reason and is not a failure of this
  * test (its acceptance is the loader's work, issue 14 items 1-3): once it loads, its flights are held
- * like every other. One flight per simulation (seed 1, like `ogive sim`): OpenRocket's is one too. */
+ * like every other. Each simulation is flown SEEDS times (seeds 1..SEEDS) and their mean apogee compared
+ * with OpenRocket's one flight; the spread of the seeds (max - min over the mean) is printed beside it
+ * (in strong turbulent wind it reaches 7 %). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -28,6 +30,7 @@ static og_sim sim;
 #define WITHIN_5 0.05
 #define WITHIN_10 0.10
 #define SHARE_5 0.90 /* the share of the oracle flights within 5 % */
+#define SEEDS 5      /* flights per simulation (seeds 1..SEEDS), their mean apogee compared */
 
 /* Oracle flights (or flights OpenRocket stored) that are printed but not held, each with its cause
  * traced. sim counts from 1. */
@@ -41,10 +44,14 @@ static const struct {
       "tangent ogive's wave drag (eq. B.4 with B.8), which OpenRocket makes nearly zero (issue 14 item 6); max "
       "velocity -3.4 %, apogee -12 %" },
     { "RocketPy-Team__RocketSerializer__examples__Team06__rocket.ork", 2,
-      "an OpenRocket 15.03 file without a wind direction, its 30 deg rod leaning to 133 deg: ogive takes the wind "
-      "from 90 deg (which reproduces the stored lateral track of CR-2_4G's 'Worst Case', 15.03 too, rod to 90 deg), "
-      "but this flight's stored track is reproduced within 1 % (and its apogee to +0.13 %) only with the wind from "
-      "270 deg: 15.03's wind direction for a rod not leaning to 90 deg is not yet known" },
+      "OpenRocket 15.03 wrote no wind direction into the file (its flight took the user's setting), and this "
+      "flight's 30 deg rod leans to 133 deg, so the direction matters: ogive takes the wind from 90 deg (as "
+      "OpenRocket's default; it reproduces the stored track of CR-2_4G's 'Worst Case', 15.03 too), while this "
+      "stored track is reproduced within 1 % (and the apogee to +0.13 %) with the wind from 270 deg" },
+    /* not loaded yet (a rail button's negative instance separation): when it is */
+    { "Advanced-Propulsion-Association__Rocket-Hazard-Zone-Analysis__test-cases__Juno18.ork", 1,
+      "its AeroTech M2500T's digest is not in the database and the curve found by name has 9,573 N s, where the "
+      "thrust OpenRocket stored integrates to 9,058 N s (+5.7 %): apogee +7.4 %" },
 };
 
 static const char *excuse(const char *file, int sim_number)
@@ -134,8 +141,8 @@ static void test_wild_flights(void **state)
 
     print_message("status: OpenRocket's stored status (uptodate, outdated, ...), '+exc' when its flight ended by an "
                   "exception; oracle: uptodate, not ended so, with a stored apogee\n");
-    print_message("  %-3s %-28s %-16s %10s %10s %8s  %s\n", "sim", "name", "status", "apogee m", "OR m", "diff",
-                  "");
+    print_message("  %-3s %-28s %-16s %10s %10s %8s %6s\n", "sim", "name", "status", "apogee m", "OR m", "diff",
+                  "seeds");
     for (d = 0; d < n; d++) {
         char path[600];
         og_ork *o;
@@ -151,7 +158,7 @@ static void test_wild_flights(void **state)
         for (i = 0; i < og_ork_sim_count(o); i++) {
             const og_ork_sim *s = og_ork_sim_get(o, i);
             char status[32], note[512] = "", what[512] = "";
-            double stored = (double)s->stored.max_altitude, mine = NAN, dif = NAN;
+            double stored = (double)s->stored.max_altitude, mine = NAN, dif = NAN, spread = 0;
             int is_oracle = !strcmp(s->status, "uptodate") && !s->stored_exception && s->has_stored &&
                             isfinite(stored) && stored > 0;
             const char *why = excuse(names[d], i + 1), *verdict = "";
@@ -167,13 +174,22 @@ static void test_wild_flights(void **state)
                 no_motor++;
                 continue;
             }
-            if (st == OG_OK) {
+            if (st == OG_OK) { /* the mean apogee of SEEDS flights, and their spread */
                 og_sim_config cfg;
-                memset(&cfg, 0, sizeof cfg);
-                cfg.seed = 1;
-                st = og_sim_init(&sim, &model, &s->launch, &cfg, &err);
-                if (st == OG_OK)
-                    st = og_sim_run(&sim);
+                int k;
+                double sum = 0, lo = INFINITY, hi = -INFINITY;
+                for (k = 0; k < SEEDS && st == OG_OK; k++) {
+                    memset(&cfg, 0, sizeof cfg);
+                    cfg.seed = (uint32_t)(k + 1);
+                    st = og_sim_init(&sim, &model, &s->launch, &cfg, &err);
+                    if (st == OG_OK)
+                        st = og_sim_run(&sim);
+                    sum += (double)sim.summary.apogee;
+                    lo = fmin(lo, (double)sim.summary.apogee);
+                    hi = fmax(hi, (double)sim.summary.apogee);
+                }
+                mine = sum / SEEDS;
+                spread = mine > 0 ? (hi - lo) / mine : 0;
             }
             if (st != OG_OK) {
                 print_message("  %-3d %-28.28s %-16s %10s %10.3f %8s  NOT FLOWN: %s\n", i + 1, s->name, status, "-",
@@ -182,7 +198,6 @@ static void test_wild_flights(void **state)
                 failures++;
                 continue;
             }
-            mine = (double)sim.summary.apogee;
             flown++;
             if (isfinite(stored) && stored > 0)
                 dif = (mine - stored) / stored;
@@ -214,8 +229,9 @@ static void test_wild_flights(void **state)
                     snprintf(d_text, sizeof d_text, "%+7.2f%%", 100 * dif);
                 if (isfinite(stored) && stored > 0)
                     snprintf(s_text, sizeof s_text, "%10.3f", stored);
-                print_message("  %-3d %-28.28s %-16s %10.3f %10s %8s  %s%s%s\n", i + 1, s->name, status, mine,
-                              s_text, d_text, is_oracle ? "" : "(no oracle) ", verdict, why ? why : "");
+                print_message("  %-3d %-28.28s %-16s %10.3f %10s %8s %5.1f%%  %s%s%s\n", i + 1, s->name, status,
+                              mine, s_text, d_text, 100 * spread, is_oracle ? "" : "(no oracle) ", verdict,
+                              why ? why : "");
             }
         }
         og_ork_free(o);
