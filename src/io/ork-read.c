@@ -1470,8 +1470,8 @@ static int plain_char(unsigned char c, char markup)
  * printable ASCII with no entity or character reference. The series is then well-formed XML whatever
  * it holds, and leaving it out of the parse cannot hide an error that the whole parse would report;
  * anything else sends the file to the whole parse, so that every command refuses a malformed series
- * with the same message. */
-static int plain_series(const char *p, const char *end)
+ * with the same message. Its events are appended to out at *o as they are met (for stored_exception). */
+static int plain_series(const char *p, const char *end, unsigned char *out, size_t *o)
 {
     static const char dp_open[] = "<datapoint>", dp_close[] = "</datapoint>", ev[] = "<event";
     while (p < end) {
@@ -1487,6 +1487,7 @@ static int plain_series(const char *p, const char *end)
             p += sizeof dp_close - 1;
         } else if ((size_t)(end - p) > sizeof ev - 1 && !memcmp(p, ev, sizeof ev - 1) &&
                    (p[sizeof ev - 1] == ' ' || p[sizeof ev - 1] == '/')) {
+            const char *start = p;
             char quote = 0;
             for (p += sizeof ev - 1; p < end; p++) {
                 unsigned char e = (unsigned char)*p;
@@ -1504,41 +1505,13 @@ static int plain_series(const char *p, const char *end)
             if (p >= end || p[-1] != '/') /* only the self-closed form */
                 return 0;
             p++;
+            memcpy(out + *o, start, (size_t)(p - start)); /* the event kept */
+            *o += (size_t)(p - start);
         } else {
             return 0;
         }
     }
     return 1;
-}
-
-/* Appends the <event .../> elements of a plain series (plain_series) to out at *o. */
-static void copy_events(const char *p, const char *end, unsigned char *out, size_t *o)
-{
-    static const char ev[] = "<event";
-    while (p < end && (p = memchr(p, '<', (size_t)(end - p))) != NULL) {
-        const char *e = p + 1;
-        char quote = 0;
-        if ((size_t)(end - p) <= sizeof ev - 1 || memcmp(p, ev, sizeof ev - 1) ||
-            (p[sizeof ev - 1] != ' ' && p[sizeof ev - 1] != '/')) {
-            p++;
-            continue;
-        }
-        for (; e < end; e++) { /* the '>' outside quoted values: plain_series checked it is there */
-            if (quote) {
-                if (*e == quote)
-                    quote = 0;
-            } else if (*e == '"' || *e == '\'') {
-                quote = *e;
-            } else if (*e == '>') {
-                break;
-            }
-        }
-        if (e >= end)
-            return;
-        memcpy(out + *o, p, (size_t)(e + 1 - p));
-        *o += (size_t)(e + 1 - p);
-        p = e + 1;
-    }
 }
 
 /* The XML with every <databranch> emptied of its datapoints (its tags and its events kept, for
@@ -1604,11 +1577,12 @@ static unsigned char *strip_series(const unsigned char *xml, size_t n, size_t *o
             if (c + sizeof close_tag - 1 <= end && !memcmp(c, close_tag, sizeof close_tag - 1))
                 break;
         }
-        if (c + sizeof close_tag - 1 > end || !plain_series(q + 1, c))
+        if (c + sizeof close_tag - 1 > end)
             goto whole;
         memcpy(out + o, p, (size_t)(q + 1 - p));
         o += (size_t)(q + 1 - p);
-        copy_events(q + 1, c, out, &o);
+        if (!plain_series(q + 1, c, out, &o)) /* its events copied */
+            goto whole;
         memcpy(out + o, close_tag, sizeof close_tag - 1);
         o += sizeof close_tag - 1;
         p = c + sizeof close_tag - 1;
