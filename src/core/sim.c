@@ -693,6 +693,7 @@ static void separate(og_sim *s, int stage, og_sim_event *out, int max, int *n)
     }
 }
 
+
 /* ==== init ========================================================================================== */
 
 og_status og_sim_init(og_sim *s, const og_model *model, const og_launch *launch, const og_sim_config *cfg,
@@ -802,10 +803,15 @@ static og_num next_scheduled(const og_sim *s)
     return t;
 }
 
+/* The user's time step, at least MIN_USER_STEP: OpenRocket flies a shorter one at 1 ms (its
+ * MIN_TIME_STEP), and a design saved with 1e-5 s would otherwise spend the step limit (200,000) in its
+ * first second. */
+#define MIN_USER_STEP 0.001
+
 /* The step of figures-beyond-the-text.md, section 4.2.4. */
 static og_num choose_step(og_sim *s, const state *st, const deriv *d)
 {
-    og_num user = s->launch->time_step, dt = user;
+    og_num user = s->launch->time_step > MIN_USER_STEP ? (og_num)s->launch->time_step : MIN_USER_STEP, dt = user;
     const og_branch *b = &s->branch[0];
     if (s->config.fixed_step)
         return user;
