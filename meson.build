@@ -8,7 +8,28 @@ cc = meson.get_compiler('c')
 is_cross = meson.is_cross_build()
 
 real_args = get_option('real') == 'float' ? ['-DOG_REAL_FLOAT'] : []
-add_project_arguments(real_args, language: 'c')
+
+# The compile-time limits (include/ogive/config.h): -Dconfig=board.h names a header of one's own, which
+# config.h includes first (OG_CONFIG), so that a microcontroller build chooses its limits
+# (tools/mcu/board_config.h, tools/mcu/small_config.h). Everything built here and everything that uses
+# the ogive-core or ogive dependency gets the same -DOG_CONFIG; an installed library installs the
+# header as ogive/config-board.h and its pkg-config file names it. A program compiled with other
+# limits is refused at run time (OG_ABI_STAMP in ogive/sim.h).
+fs = import('fs')
+config_header = get_option('config')
+config_args = []
+if config_header != ''
+  if not fs.is_absolute(config_header)
+    config_header = meson.project_source_root() / config_header
+  endif
+  if not fs.is_file(config_header)
+    error('-Dconfig=' + get_option('config') + ': no such header')
+  endif
+  config_args = ['-DOG_CONFIG=' + config_header]
+endif
+# what a user of the library compiles with: the real type and the limits
+ogive_args = real_args + config_args
+add_project_arguments(ogive_args, language: 'c')
 
 # The core gets stricter warnings than the rest (as nanopb does).
 core_warnings = cc.get_supported_arguments([
@@ -104,6 +125,7 @@ endif
 
 summary({
   'real': get_option('real'),
+  'limits (-Dconfig)': config_header == '' ? 'host defaults (include/ogive/config.h)' : config_header,
   'cross build': is_cross,
   'io (libogive)': io_enabled,
   'tools': tools_enabled,

@@ -1,9 +1,11 @@
 #!/bin/sh
 # The core on a Cortex-M4F (arm-none-eabi-gcc -mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard -Os),
-# and the footprint targets, enforced:
-#   - the float core (every object of src/core, default limits) under 64 KiB of .text;
+# and the footprint targets, enforced. The board's limits are its own, not the host's defaults of
+# include/ogive/config.h: tools/mcu/board_config.h ("board", 96 components, 8 configurations) and
+# tools/mcu/small_config.h ("small", 24 components, 32 curve points), each passed as -DOG_CONFIG:
+#   - the float core (the image's objects of src/core, board limits) under 64 KiB of flash;
 #   - sizeof(og_rocket) + sizeof(og_model) + sizeof(og_sim) of the float build under 32 KiB with the
-#     default limits and under 8 KiB with tools/mcu/small_config.h (24 components, 32 curve points);
+#     board limits and under 8 KiB with the small ones;
 #   - a bare-metal image (tools/mcu: 256 KB flash, 64 KB RAM, newlib's libm, no OS) that builds the
 #     bundled design and flies it, linking no heap or stdio symbol, with a worst stack depth over its
 #     whole call graph (tools/stack-depth.py) under 4 KiB in the float build.
@@ -21,21 +23,22 @@ fail() { echo "FAIL: $*"; status=1; }
 real_flags() { # float|double
     if [ "$1" = float ]; then echo "-DOG_REAL_FLOAT -fsingle-precision-constant -Wdouble-promotion"; fi
 }
-config_flags() { # small|default
-    if [ "$1" = small ]; then echo "-DOG_CONFIG=$root/tools/mcu/small_config.h"; fi
+config_flags() { # small|board: the limits, from the board's own header
+    echo "-DOG_CONFIG=$root/tools/mcu/${1}_config.h"
 }
 
 for real in float double; do
-    # the core's flash: every object, default limits
+    # the core's flash: every object, board limits
     rm -rf "$out/core-$real" && mkdir -p "$out/core-$real"
     for f in src/core/*.c; do
         # shellcheck disable=SC2046
-        arm-none-eabi-gcc $cflags $(real_flags $real) -c "$f" -o "$out/core-$real/$(basename "$f" .c).o" || status=1
+        arm-none-eabi-gcc $cflags $(real_flags $real) $(config_flags board) -c "$f" \
+            -o "$out/core-$real/$(basename "$f" .c).o" || status=1
     done
     text=$(arm-none-eabi-size -t "$out"/core-$real/*.o | tail -1 | awk '{print $1}')
-    echo "core ($real, -Os, every object of the library, default limits): .text $text bytes"
+    echo "core ($real, -Os, every object of the library, board limits): .text $text bytes"
 
-    for cfg in default small; do
+    for cfg in board small; do
         # sizeof as the target lays the structs out
         # shellcheck disable=SC2046
         arm-none-eabi-gcc $cflags $(real_flags $real) $(config_flags $cfg) -fno-common -c tools/mcu/sizes.c \
@@ -52,7 +55,7 @@ for real in float double; do
         fi
 
         # the bare-metal image (a double build whose state would not leave 4 KB of the 64 KB RAM for the stack is left out)
-        [ $real = double ] && [ $cfg = default ] && [ $total -gt 56000 ] && continue
+        [ $real = double ] && [ $cfg = board ] && [ $total -gt 56000 ] && continue
         elf=$out/ogive-mcu-$real-$cfg.elf
         obj=$out/obj-$real-$cfg
         rm -rf "$obj" && mkdir -p "$obj"

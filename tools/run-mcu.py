@@ -3,7 +3,8 @@
 
     tools/run-mcu.py OUTDIR [--update]
 
-For each image OUTDIR/ogive-mcu-REAL-LIMITS.elf (REAL float|double, LIMITS default|small):
+For each image OUTDIR/ogive-mcu-REAL-LIMITS.elf (REAL float|double, LIMITS board|small: the limits of
+tools/mcu/board_config.h or tools/mcu/small_config.h, not the host's defaults):
   1. runs it on QEMU's netduinoplus2 machine (an STM32F405, Cortex-M4F) with -icount shift=0, reading
      its result line from USART2 (-serial null -serial stdio: the second serial port is USART2), no
      debugger; QEMU is stopped once the image prints "ogive-mcu end" (the image then idles);
@@ -13,7 +14,7 @@ For each image OUTDIR/ogive-mcu-REAL-LIMITS.elf (REAL float|double, LIMITS defau
   3. requires status 0 in both and the apogees within 0.1 %: the builds differ by their libm (newlib's
      functions are fdlibm's, glibc's are others; the core calls atan, atan2, log, sin, cos, sqrt ...),
      in the last bit of a call, which the adaptive step turns into a step more or less; and, for the
-     float image of default limits built again with tools/mcu/same-libm.h on both sides (every float
+     float image of board limits built again with tools/mcu/same-libm.h on both sides (every float
      function through its double one, rounded once), the apogee equal to the last bit, which shows
      that the libm is the whole difference;
   4. converts the image's SysTick counts to instructions (-icount shift=0: 1 ns of virtual time per
@@ -81,11 +82,12 @@ def core_sources():
 
 
 def same_libm_image(tmp):
-    """The float image (default limits) with same-libm.h: the core's float libm calls through double."""
+    """The float image (board limits) with same-libm.h: the core's float libm calls through double."""
     mcu = os.path.join(ROOT, "tools", "mcu")
     elf = os.path.join(tmp, "ogive-mcu-float-same-libm.elf")
     flags = ("-mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -Os -std=c99 -ffunction-sections "
-             "-fdata-sections -DOG_REAL_FLOAT -fsingle-precision-constant").split() + ["-I" + os.path.join(ROOT, "include")]
+             "-fdata-sections -DOG_REAL_FLOAT -fsingle-precision-constant").split() + ["-I" + os.path.join(ROOT, "include"),
+                                                                                  config_flag("board")]
     objs = []
     for i, src in enumerate(core_sources() + [os.path.join(mcu, f) for f in ("main.c", "flight.c", "board.c")]):
         obj = os.path.join(tmp, "same-%d.o" % i)
@@ -99,14 +101,18 @@ def same_libm_image(tmp):
     return elf
 
 
+def config_flag(limits):
+    """The -DOG_CONFIG of the limits `board` or `small` (tools/build-mcu.sh's)."""
+    return "-DOG_CONFIG=" + os.path.join(ROOT, "tools", "mcu", "%s_config.h" % limits)
+
+
 def host_build(real, limits, tmp, same_libm=False):
     exe = os.path.join(tmp, "host-%s-%s%s" % (real, limits, "-same-libm" if same_libm else ""))
     cc = os.environ.get("CC", "cc")
     flags = ["-std=c99", "-O2", "-I" + os.path.join(ROOT, "include")]
     if real == "float":
         flags += ["-DOG_REAL_FLOAT", "-fsingle-precision-constant"]
-    if limits == "small":
-        flags += ["-DOG_CONFIG=" + os.path.join(ROOT, "tools", "mcu", "small_config.h")]
+    flags.append(config_flag(limits))
     srcs = core_sources() + [os.path.join(ROOT, "tools", "mcu", f) for f in ("flight.c", "host.c")]
     if same_libm:
         objs = []
@@ -154,7 +160,7 @@ def main():
     status = 0
     with tempfile.TemporaryDirectory() as tmp:
         for real in ("float", "double"):
-            for limits in ("default", "small"):
+            for limits in ("board", "small"):
                 name = "%s-%s" % (real, limits)
                 elf = os.path.join(outdir, "ogive-mcu-%s.elf" % name)
                 if not os.path.exists(elf):
@@ -217,9 +223,9 @@ def main():
         # the float image and the host differ by their libm (newlib's fdlibm float functions against
         # glibc's): with both taking the same double functions rounded to float, they agree to the bit
         target, _ = run_qemu(same_libm_image(tmp))
-        host = subprocess.run([host_build("float", "default", tmp, True)], capture_output=True, text=True).stdout.strip()
+        host = subprocess.run([host_build("float", "board", tmp, True)], capture_output=True, text=True).stdout.strip()
         mt, mh = LINE.match(target or ""), LINE.match(host)
-        print("float-default with the same libm on both (tools/mcu/same-libm.h):")
+        print("float-board with the same libm on both (tools/mcu/same-libm.h):")
         print("  image: %s" % target)
         print("  host:  %s" % host)
         if not mt or not mh or mt.group(1) != "0" or mt.group(2) != mh.group(2) or mt.group(4) != mh.group(4):

@@ -55,10 +55,11 @@ CC=clang run_build sanitize -Db_sanitize=address,undefined -Db_lundef=false
 TEST_ARGS="--suite fuzz" CC=clang run_build fuzz -Dfuzz=enabled
 grep -h "executions in" build-test-fuzz/meson-logs/testlog.txt 2>/dev/null | sort -u || true
 
-echo "== cortex-m4f cross build of the core"
+echo "== cortex-m4f cross build of the core (the board's limits, tools/mcu/board_config.h)"
 dir=build-test-arm
 if [ ! -f "$dir/build.ninja" ]; then
     meson setup "$dir" --cross-file tools/cross/arm-none-eabi-cortex-m4f.txt -Dwerror=true \
+        -Dconfig=tools/mcu/board_config.h \
         -Dio=disabled -Dtui=disabled -Dtests=disabled -Dtools=disabled >"$dir.setup.log" 2>&1 ||
         { cat "$dir.setup.log"; status=1; }
 fi
@@ -72,7 +73,7 @@ fi
 for real in float; do
     d=$dir-$real
     [ -f "$d/build.ninja" ] || meson setup "$d" --cross-file tools/cross/arm-none-eabi-cortex-m4f.txt -Dwerror=true \
-        -Dreal=$real -Dio=disabled -Dtui=disabled -Dtests=disabled -Dtools=disabled >"$d.setup.log" 2>&1 || true
+        -Dreal=$real -Dconfig=tools/mcu/board_config.h -Dio=disabled -Dtui=disabled -Dtests=disabled -Dtools=disabled >"$d.setup.log" 2>&1 || true
     if ninja -C "$d" >"$d.build.log" 2>&1 && tools/check-core-symbols.sh "$d/src/core/libogive-core.a"; then
         passed=$((passed + 1))
     else

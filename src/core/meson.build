@@ -31,6 +31,6 @@ libogive_core = static_library('ogive-core', core_sources,
 ogive_core_dep = declare_dependency(
   link_with: libogive_core,
   include_directories: inc,
-  compile_args: real_args,
+  compile_args: ogive_args,
   dependencies: libm)
 meson.override_dependency('ogive-core', ogive_core_dep)

@@ -41,7 +41,7 @@ if libxml2.found() and zlib.found() and minizip.found()
   ogive_dep = declare_dependency(
     link_with: libogive,
     include_directories: inc,
-    compile_args: real_args,
+    compile_args: ogive_args,
     dependencies: [libm])
   meson.override_dependency('ogive', ogive_dep)
 
@@ -50,6 +50,6 @@ if libxml2.found() and zlib.found() and minizip.found()
     name: 'ogive',
     filebase: 'ogive',
     description: 'model-rocket design and flight simulation',
-    extra_cflags: real_args,
+    extra_cflags: real_args + pkg_config_args,
     libraries_private: ['-lm'])
 endif

@@ -1,0 +1,27 @@
+/* The limits of the Cortex-M4F image (tools/build-mcu.sh, tools/run-mcu.py): the library's defaults
+ * before they were sized for the host (issue 14). With them and OG_REAL_FLOAT, the design, the
+ * compiled model and the flight state take under 32 KiB together, leaving a 64 KB part room for its
+ * stack and its own work. Every limit is set here, so that raising a host default changes nothing
+ * on the board. Pass it as -DOG_CONFIG=tools/mcu/board_config.h, or Meson's
+ * -Dconfig=tools/mcu/board_config.h. Costs: see include/ogive/config.h. */
+#define OG_MAX_COMPONENTS 96
+#define OG_MAX_FIN_POINTS 24
+#define OG_MAX_FIN_POINTS_TOTAL 96
+/* og_example_simple takes about 70 bytes; OpenRocket's example designs 150 to 900 */
+#define OG_MAX_TEXT 2400
+#define OG_MAX_STAGES 4
+#define OG_MAX_NAME 48
+#define OG_MAX_CONFIGS 8
+#define OG_MAX_MOUNTS 8
+#define OG_MAX_CURVE_POINTS 128
+#define OG_MAX_WIND_LEVELS 16
+#define OG_MAX_CONFIG_EVENTS 8
+#define OG_MAX_MOTOR_DELAYS 16
+#define OG_MAX_RECOVERY 8
+#define OG_MAX_SIM_EVENTS 48
+#define OG_MAX_PENDING 32
+#define OG_MAX_MESSAGE 320
+#define OG_MAX_AERO_BODIES 16
+#define OG_MAX_AERO_FINS 8
+#define OG_MAX_AERO_PROTRUSIONS 8
+#define OG_MAX_AERO_TABLES 8
