@@ -627,14 +627,16 @@ static char *big_design(size_t len, int n_long, size_t long_len)
     return text;
 }
 
-/* GIVEN a design of OG_MAX_COMPONENTS (96) components, each with a name of its own, five of them 60
+/* GIVEN a design of OG_MAX_COMPONENTS components, each with a name of its own, five of them 60
  * characters long (past the 47 bytes a name had before the text pool) and the others 20 THEN it loads
  * within the default limits, every name whole, and saves and loads again the same. WHEN the names
- * are 40 characters each (96 x 41 bytes, more than OG_MAX_TEXT) THEN OG_ERR_FULL naming OG_MAX_TEXT and
- * the element that did not fit */
+ * are long enough that they do not all fit (40 characters with 96 components and 2400 bytes of text,
+ * 83 with the host's 272 and 22528) THEN OG_ERR_FULL naming OG_MAX_TEXT and the element that did not
+ * fit */
 static void test_many_long_names(void **state)
 {
     char *text = big_design(20, 5, 60), name[256], path[300];
+    size_t long_len;
     og_ork *o, *again;
     og_error err;
     og_rocket *r;
@@ -661,8 +663,13 @@ static void test_many_long_names(void **state)
     og_ork_free(again);
     og_ork_free(o);
 
-    assert_true(OG_MAX_COMPONENTS * 41 > OG_MAX_TEXT);
-    text = big_design(40, 0, 40);
+    /* names of 40 characters, or longer when the limits leave each component more room (the host's
+     * 22528 bytes for 272 components: 83 each), so that OG_MAX_COMPONENTS of them do not fit */
+    long_len = (size_t)(OG_MAX_TEXT / OG_MAX_COMPONENTS) + 1;
+    if (long_len < 40)
+        long_len = 40;
+    assert_true(OG_MAX_COMPONENTS * (long_len + 1) > OG_MAX_TEXT && long_len < sizeof name);
+    text = big_design(long_len, 0, long_len);
     assert_int_equal(og_ork_load_memory(text, strlen(text), "names.ork", &o, &err), OG_ERR_FULL);
     print_message("%s\n", err.message);
     assert_non_null(strstr(err.message, "OG_MAX_TEXT"));

@@ -1,8 +1,18 @@
 /* ogive: every compile-time limit and the real type, in one place.
  *
  * Override any limit by defining it before this header is read, or by naming a header of your own
- * with -DOG_CONFIG=board_config.h (it is included first). Each limit says what it bounds and what
- * it costs, so that a firmware build can size its RAM.
+ * with -DOG_CONFIG=board_config.h (it is included first; Meson: -Dconfig=path/to/board_config.h).
+ * Each limit says what it bounds and what it costs, so that a firmware build can size its RAM.
+ *
+ * The defaults here are the host's: each is four times what the largest of the real designs needs
+ * (the 16 reference designs and the 42 wild ones of ../shared/reference, measured by
+ * tools/corpus-limits.py), rounded up; the comment names that design and its figure. A
+ * microcontroller takes its own: tools/mcu/board_config.h is the Cortex-M4F image's (the limits
+ * these defaults were before), tools/mcu/small_config.h a flight computer's.
+ *
+ * Everything compiled against a library must see the limits it was built with: og_model_compile,
+ * og_model_compile_with_layout and og_sim_init refuse a caller built with others (OG_ERR_ABI, see
+ * OG_ABI_STAMP in ogive/sim.h).
  */
 #ifndef OGIVE_CONFIG_H
 #define OGIVE_CONFIG_H
@@ -25,89 +35,105 @@ typedef double og_real;
 
 /* Components in one design, the rocket root and its stages included. Each costs
  * sizeof(og_component) bytes in og_rocket: 100 with float, 184 with double (names and fin outlines
- * are not in it: see OG_MAX_TEXT and OG_MAX_FIN_POINTS_TOTAL), and 7 * sizeof(og_real) in og_model
- * (its layout). */
+ * are not in it: see OG_MAX_TEXT and OG_MAX_FIN_POINTS_TOTAL), and 7 * sizeof(og_real) in og_layout.
+ * Corpus: 67 (76_ORK_PR2.ork of Rocket-Hazard-Zone-Analysis, its two pods counted; 66 without pods),
+ * times 4 is 268, rounded up to 272. */
 #ifndef OG_MAX_COMPONENTS
-#define OG_MAX_COMPONENTS 96
+#define OG_MAX_COMPONENTS 272
 #endif
 
 /* Points of one free-form fin outline. Costs only stack: 3 * sizeof(double) each while the planform
- * is computed (the points themselves are in the pool of OG_MAX_FIN_POINTS_TOTAL). */
+ * is computed (the points themselves are in the pool of OG_MAX_FIN_POINTS_TOTAL). Corpus: 5
+ * (jrauser/rockets killshot.ork); four times that would be below the 24 of before, which designs
+ * kept back from the corpus exceed (issue 14), and an outline traced from a drawing has hundreds:
+ * 256. */
 #ifndef OG_MAX_FIN_POINTS
-#define OG_MAX_FIN_POINTS 24
+#define OG_MAX_FIN_POINTS 256
 #endif
 
 /* Points of all the free-form fin outlines of one design together (og_rocket.fin_points). Each costs
  * 2 * sizeof(og_real) bytes in og_rocket. At least OG_MAX_FIN_POINTS, so that one fin set can always
- * have the longest outline. */
+ * have the longest outline. Corpus: 9 (or24-pods--powered-with-recovery-deployment.ork, pods
+ * counted); four fin sets of the longest outline: 1024. */
 #ifndef OG_MAX_FIN_POINTS_TOTAL
-#define OG_MAX_FIN_POINTS_TOTAL 96
+#define OG_MAX_FIN_POINTS_TOTAL 1024
 #endif
 
 /* Bytes of all the text of one design together (og_rocket.text): the names of the components, of
  * their materials and of the design, the configurations' ids (a UUID takes 37 bytes) and names, the
  * motors' manufacturers, designations and digests (33 bytes). Each string is stored once, with its
  * NUL; the library's built-in names ("Body tube", "Cardboard", "Estes" ...) take none. Costs its
- * value in og_rocket. OpenRocket's example designs use 400 to 1000 bytes; the default leaves 96
- * components an average of 24 bytes each. At most 32767 (og_text_ref). With the defaults and float,
- * og_rocket is 14936 bytes: 96 components of 100, 8 configurations of 268, 96 fin points of 8, this. */
+ * value in og_rocket. OpenRocket's example designs use 150 to 900 bytes. At most 32767
+ * (og_text_ref). Corpus: 5431 (11iu/tarc new_nobrake.ork: 69 configurations, each an id and a
+ * name; pods counted), times 4 is 21724, rounded up to 22 KiB. */
 #ifndef OG_MAX_TEXT
-#define OG_MAX_TEXT 2400
+#define OG_MAX_TEXT 22528
 #endif
 
 /* Stages of one rocket (boosters and sustainer). Each costs an og_aero_stack in og_model (476 bytes
- * in the float build, see OG_MAX_AERO_TABLES) and its masses. */
+ * in the float build, see OG_MAX_AERO_TABLES), its masses, and a row and a column of
+ * og_model.stack (4 * sizeof(og_real) each entry). Corpus: 3 (v1-three-stage-rocket.ork; no design
+ * has a booster set beside them), times 4. */
 #ifndef OG_MAX_STAGES
-#define OG_MAX_STAGES 4
+#define OG_MAX_STAGES 12
 #endif
 
 /* Bytes of a motor's manufacturer or designation in og_motor, the terminating NUL included (names in a
  * design are bounded by OG_MAX_TEXT only), and the size of a few message buffers (og_error.where is
- * twice this). */
+ * twice this). The reference motors need 25 ("Cesaroni Technology Inc."); kept at 48 for og_error's
+ * paths. At most 4096. */
 #ifndef OG_MAX_NAME
 #define OG_MAX_NAME 48
 #endif
 
 /* Motor configurations of one design (OpenRocket's "flight configurations"). Each costs
- * sizeof(og_config) bytes in og_rocket: 12 + 20 per mount slot + 12 per event with float (268 with
- * the default limits), 464 with double. */
+ * sizeof(og_config) bytes in og_rocket: 12 + 20 per mount slot + 12 per event with float, 16 + 32
+ * per slot + 24 per event with double (1008 bytes with the default limits: the configurations are
+ * three quarters of og_rocket). Corpus: 69 (11iu/tarc new_nobrake.ork; Juno18.ork of
+ * Rocket-Hazard-Zone-Analysis has 15, RocketSerializer's Team08 13), times 4 is 276, rounded up to
+ * 280. */
 #ifndef OG_MAX_CONFIGS
-#define OG_MAX_CONFIGS 8
+#define OG_MAX_CONFIGS 280
 #endif
 
 /* Motor mounts of one design that can hold a motor (body tubes and inner tubes marked as mounts). Each
- * costs a motor slot (20 bytes with float, 32 with double) in every configuration. */
+ * costs a motor slot (20 bytes with float, 32 with double) in every configuration. Corpus: 4
+ * (or24-pods--powered-with-recovery-deployment.ork, the pods' mounts counted), times 4. */
 #ifndef OG_MAX_MOUNTS
-#define OG_MAX_MOUNTS 8
+#define OG_MAX_MOUNTS 16
 #endif
 
-/* Points of one motor thrust curve; enough for every curve thrustcurve.org distributes that the
- * reference set holds. Each costs 4 * sizeof(og_real) in og_motor. */
+/* Points of one motor thrust curve, the (0, 0) point og_motor_finish puts before a curve that does
+ * not start at 0 s counted. Each costs 4 * sizeof(og_real) in og_motor. Corpus: 82
+ * (thrustcurve-2015/Cesaroni_J425.eng of the reference motors), times 4. */
 #ifndef OG_MAX_CURVE_POINTS
-#define OG_MAX_CURVE_POINTS 128
+#define OG_MAX_CURVE_POINTS 328
 #endif
 
-/* Altitude levels of a multi-level wind profile. Each costs 4 * sizeof(og_real) in og_launch. */
+/* Altitude levels of a multi-level wind profile. Each costs 4 * sizeof(og_real) in og_launch.
+ * Corpus: 1 (OpenRocket writes one level for an average wind); kept at the 16 of before. */
 #ifndef OG_MAX_WIND_LEVELS
 #define OG_MAX_WIND_LEVELS 16
 #endif
 
 /* Per-configuration recovery deployment and stage separation settings of one motor configuration
  * (OpenRocket's deploymentconfiguration / separationconfiguration). Each costs 12 bytes with float,
- * 24 with double, in every configuration. */
+ * 24 with double, in every configuration. Corpus: 5 (Team600_ORK_PR2.ork of
+ * Rocket-Hazard-Zone-Analysis), times 4. */
 #ifndef OG_MAX_CONFIG_EVENTS
-#define OG_MAX_CONFIG_EVENTS 8
+#define OG_MAX_CONFIG_EVENTS 20
 #endif
 
 /* Standard ejection delays listed for one motor ("5-7-9-11-14" is five). Each costs sizeof(og_real)
- * in og_motor. The longest lists in thrustcurve.org's files have 11. */
+ * in og_motor. The longest lists of the reference motors have 11 (Cesaroni_I120.rse). */
 #ifndef OG_MAX_MOTOR_DELAYS
 #define OG_MAX_MOTOR_DELAYS 16
 #endif
 
-/* Recovery devices (parachutes, streamers) of one design. Each costs about 40 bytes in og_model. */
+/* Recovery devices (parachutes, streamers) of one design. Each costs about 40 bytes in og_model.
+ * Corpus: 4 (Team600_ORK_PR2.ork of Rocket-Hazard-Zone-Analysis), times 4. */
 #ifndef OG_MAX_RECOVERY
-#define OG_MAX_RECOVERY 8
+#define OG_MAX_RECOVERY 16
 #endif
 
 /* Events kept in a flight's summary (the flight goes on past it; later events are not kept). */
@@ -120,36 +146,41 @@ typedef double og_real;
 #define OG_MAX_PENDING 32
 #endif
 
-/* Bytes of a message in og_error, the terminating NUL included. */
+/* Bytes of a message in og_error, the terminating NUL included. At most 65535. */
 #ifndef OG_MAX_MESSAGE
 #define OG_MAX_MESSAGE 320
 #endif
 
 /* Parts of a compiled aerodynamic model, by kind (og_aero_parts: held once in og_model for all its
- * stacks of stages, and in every og_aero_model). The limits count the whole design's components.
+ * stacks of stages, and in every og_aero_model). The limits count the whole design's components
+ * (the corpus figures count the pods' too).
  * Body components (nose cones, transitions, body tubes): 11 * sizeof(og_real) + 8 bytes each (52 in
- * the float build, 96 in the double). */
+ * the float build, 96 in the double). Corpus: 12 (Team21_OpenRocketProject_V2.1.ork of
+ * RocketSerializer), times 4. */
 #ifndef OG_MAX_AERO_BODIES
-#define OG_MAX_AERO_BODIES 16
+#define OG_MAX_AERO_BODIES 48
 #endif
 
-/* Fin sets and tube-fin sets: 31 * sizeof(og_real) + 8 bytes each (132 float, 256 double). */
+/* Fin sets and tube-fin sets: 31 * sizeof(og_real) + 8 bytes each (132 float, 256 double). Corpus:
+ * 11 (or24-pods--powered-with-recovery-deployment.ork), times 4 is 44, rounded up to 48. */
 #ifndef OG_MAX_AERO_FINS
-#define OG_MAX_AERO_FINS 8
+#define OG_MAX_AERO_FINS 48
 #endif
 
-/* Launch lugs and rail buttons: 2 * sizeof(og_real) + 4 bytes each (12 float, 24 double). */
+/* Launch lugs and rail buttons: 2 * sizeof(og_real) + 4 bytes each (12 float, 24 double). Corpus: 4
+ * (37_ORK_PR2.ork of Rocket-Hazard-Zone-Analysis), times 4. */
 #ifndef OG_MAX_AERO_PROTRUSIONS
-#define OG_MAX_AERO_PROTRUSIONS 8
+#define OG_MAX_AERO_PROTRUSIONS 16
 #endif
 
 /* Nose cones and shoulders (transitions that widen aftwards): the parameters of their pressure-drag
  * curves, 24 bytes each (32 double). Their drag is tabulated on the Mach grid once per stack of
  * stages, summed, whatever this limit: a stack (og_aero_stack, one per stage in og_model, one in
  * og_aero_model) costs 113 * sizeof(og_real) + 24 bytes (476 float, 928 double), of which the table
- * is 81 reals. */
+ * is 81 reals. Corpus: 4 nose cones and transitions (or24-pods--powered-with-recovery-deployment.ork;
+ * only a transition that widens aftwards takes a table, so fewer), times 4. */
 #ifndef OG_MAX_AERO_TABLES
-#define OG_MAX_AERO_TABLES 8
+#define OG_MAX_AERO_TABLES 16
 #endif
 
 #ifdef OG_MAX_AERO_PARTS
@@ -172,8 +203,8 @@ typedef double og_real;
 #if OG_MAX_STAGES < 1
 #error "OG_MAX_STAGES must be at least 1"
 #endif
-#if OG_MAX_NAME < 8
-#error "OG_MAX_NAME must be at least 8 bytes"
+#if OG_MAX_NAME < 8 || OG_MAX_NAME > 4096
+#error "OG_MAX_NAME must be 8..4096 bytes"
 #endif
 #if OG_MAX_CONFIGS < 1 || OG_MAX_MOUNTS < 1
 #error "OG_MAX_CONFIGS and OG_MAX_MOUNTS must be at least 1"
@@ -193,8 +224,8 @@ typedef double og_real;
 #if OG_MAX_AERO_TABLES < 1 || OG_MAX_AERO_TABLES > 127
 #error "OG_MAX_AERO_TABLES must be 1..127: every nose cone needs a table"
 #endif
-#if OG_MAX_MESSAGE < 32
-#error "OG_MAX_MESSAGE must be at least 32 bytes"
+#if OG_MAX_MESSAGE < 32 || OG_MAX_MESSAGE > 65535
+#error "OG_MAX_MESSAGE must be 32..65535 bytes"
 #endif
 
 #endif
