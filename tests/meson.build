@@ -103,6 +103,24 @@ listener_exe = executable('test_listener', files('test_listener.c', 'og_test.c')
             '-DOG_SOURCE_DIR="' + meson.project_source_root() + '"'])
 test('listener', listener_exe, suite: 'core', timeout: 120)
 
+# The ABI stamp (ogive/abi.h): callers compiled with other limits than the library (tests/abi_caller.c,
+# built three times: 50 components, a smaller og_error, the other real type), each a library of its
+# own since its flags are its own, refused by og_model_compile and og_sim_init.
+abi_callers = []
+foreach variant : ['1', '2', '3']
+  abi_callers += static_library('abi_caller_' + variant, files('abi_caller.c'),
+    dependencies: [ogive_core_dep],
+    c_args: ['-DOG_ABI_VARIANT=' + variant])
+endforeach
+abi_exe = executable('test_abi', files('test_abi.c', 'og_test.c'),
+  link_with: abi_callers,
+  dependencies: [ogive_core_dep, cmocka],
+  include_directories: include_directories('.'),
+  c_args: ['-D_POSIX_C_SOURCE=200809L',
+            '-DOG_SHARED_DIR="' + meson.project_source_root() / '..' / 'shared' + '"',
+            '-DOG_SOURCE_DIR="' + meson.project_source_root() + '"'])
+test('abi', abi_exe, suite: 'core', timeout: 30)
+
 # The hardware-in-the-loop protocol's framing (tools/hil).
 hil_exe = executable('test_hil', files('test_hil.c', 'og_test.c', '../tools/hil/hil-proto.c'),
   dependencies: [cmocka],

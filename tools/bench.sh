@@ -39,7 +39,7 @@ for real in $reals; do
         if [ $callgrind -eq 1 ]; then
             # one profile dump per simulation: dump k+1 (taken as flight k+1 starts) holds flight k
             tmp=$(mktemp -d)
-            out=$(valgrind --tool=callgrind --toggle-collect=og_sim_run --dump-before=og_sim_init \
+            out=$(valgrind --tool=callgrind --toggle-collect=og_sim_run --dump-before=og_sim_init_stamped \
                   --callgrind-out-file="$tmp/cg" "$dir/tools/ogive" bench "$f" --motors "$m" -n 1 --json 2>&1)
             ir=$(echo "$out" | sed -n 's/.*Collected : *\([0-9]*\).*/\1/p; s/.*refs: *\([0-9,]*\).*/\1/p' | tr -d , | tail -1)
             steps=$(echo "$out" | grep -o '"steps_per_flight": [0-9.]*' | awk '{s += $2} END {print s}')

@@ -1,5 +1,6 @@
 public_headers = files(
   'config.h',
+  'abi.h',
   'types.h',
   'component.h',
   'schema.h',

@@ -3,6 +3,7 @@
 #define OGIVE_OGIVE_H
 
 #include "ogive/config.h"
+#include "ogive/abi.h"
 #include "ogive/types.h"
 #include "ogive/component.h"
 #include "ogive/schema.h"

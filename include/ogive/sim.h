@@ -13,6 +13,7 @@
 #define OGIVE_SIM_H
 
 #include <stdint.h>
+#include "ogive/abi.h"
 #include "ogive/aero.h"
 #include "ogive/atmosphere.h"
 #include "ogive/launch.h"
@@ -79,16 +80,19 @@ typedef struct og_model {
  * default limits) and not kept; neither is the component mass table (og_layout_compute, then
  * og_mass_compute, give both to a caller that wants them).
  * A design og_rocket_validate refuses is refused with its error; so is a stage with no mass once its
- * motors burn out (OG_ERR_RANGE, err.component the stage). */
-OG_EXPORT OG_CHECK_RESULT og_status og_model_compile(og_model *model, const og_rocket *rocket, int config,
-                                                     const og_motor *const *motors, og_error *err);
+ * motors burn out (OG_ERR_RANGE, err.component the stage). A caller compiled with other limits than
+ * the library is refused before anything is touched (OG_ERR_ABI, naming both stamps: ogive/abi.h).
+ * An inline wrapper of og_model_compile_stamped, which it gives the caller's OG_ABI_STAMP. */
+static inline OG_CHECK_RESULT og_status og_model_compile(og_model *model, const og_rocket *rocket, int config,
+                                                         const og_motor *const *motors, og_error *err);
 
 /* The same from the caller's `layout` (og_layout_compute on the same design), for a caller that has
  * one already or keeps its stack small (a flight computer: the layout's memory is free again once
- * this returns). */
-OG_EXPORT OG_CHECK_RESULT og_status og_model_compile_with_layout(og_model *model, const og_rocket *rocket,
-                                                                 const og_layout *layout, int config,
-                                                                 const og_motor *const *motors, og_error *err);
+ * this returns). An inline wrapper of og_model_compile_with_layout_stamped. */
+static inline OG_CHECK_RESULT og_status og_model_compile_with_layout(og_model *model, const og_rocket *rocket,
+                                                                     const og_layout *layout, int config,
+                                                                     const og_motor *const *motors,
+                                                                     og_error *err);
 
 /* ==== events ======================================================================================== */
 
@@ -278,9 +282,41 @@ typedef struct og_sim {
     } internal;
 } og_sim;
 
-/* Readies a flight of `model` under `launch`; cfg may be NULL for defaults. */
-OG_EXPORT OG_CHECK_RESULT og_status og_sim_init(og_sim *sim, const og_model *model, const og_launch *launch,
-                                                const og_sim_config *cfg, og_error *err);
+/* Readies a flight of `model` under `launch`; cfg may be NULL for defaults. A caller compiled with
+ * other limits than the library is refused (OG_ERR_ABI: ogive/abi.h). An inline wrapper of
+ * og_sim_init_stamped, which it gives the caller's OG_ABI_STAMP. */
+static inline OG_CHECK_RESULT og_status og_sim_init(og_sim *sim, const og_model *model, const og_launch *launch,
+                                                    const og_sim_config *cfg, og_error *err);
+
+/* ---- what the inline wrappers call: `stamp` is the caller's OG_ABI_STAMP (ogive/abi.h) ---- */
+OG_EXPORT OG_CHECK_RESULT og_status og_model_compile_stamped(og_model *model, const og_rocket *rocket, int config,
+                                                             const og_motor *const *motors, og_error *err,
+                                                             uint64_t stamp);
+OG_EXPORT OG_CHECK_RESULT og_status og_model_compile_with_layout_stamped(og_model *model, const og_rocket *rocket,
+                                                                         const og_layout *layout, int config,
+                                                                         const og_motor *const *motors,
+                                                                         og_error *err, uint64_t stamp);
+OG_EXPORT OG_CHECK_RESULT og_status og_sim_init_stamped(og_sim *sim, const og_model *model, const og_launch *launch,
+                                                        const og_sim_config *cfg, og_error *err, uint64_t stamp);
+
+static inline og_status og_model_compile(og_model *model, const og_rocket *rocket, int config,
+                                         const og_motor *const *motors, og_error *err)
+{
+    return og_model_compile_stamped(model, rocket, config, motors, err, OG_ABI_STAMP);
+}
+
+static inline og_status og_model_compile_with_layout(og_model *model, const og_rocket *rocket,
+                                                     const og_layout *layout, int config,
+                                                     const og_motor *const *motors, og_error *err)
+{
+    return og_model_compile_with_layout_stamped(model, rocket, layout, config, motors, err, OG_ABI_STAMP);
+}
+
+static inline og_status og_sim_init(og_sim *sim, const og_model *model, const og_launch *launch,
+                                    const og_sim_config *cfg, og_error *err)
+{
+    return og_sim_init_stamped(sim, model, launch, cfg, err, OG_ABI_STAMP);
+}
 
 /* Advances one step. Returns the number of events the step raised (written to events, up to max,
  * may be NULL), or a negative og_status when the flight failed; 0 also when the flight is over

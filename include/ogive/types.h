@@ -37,7 +37,9 @@ typedef enum og_status {
     OG_ERR_IO = -6,        /* reading or writing failed (host layer) */
     OG_ERR_NOMEM = -7,     /* the host layer could not allocate */
     OG_ERR_UNSUPPORTED = -8, /* valid input that ogive does not handle */
-    OG_ERR_STATE = -9      /* the call does not fit the object's state */
+    OG_ERR_STATE = -9,     /* the call does not fit the object's state */
+    OG_ERR_ABI = -10       /* the caller was compiled with other limits or real type than the library
+                              (ogive/abi.h): rebuild it with the library's OG_CONFIG and -Dreal */
 } og_status;
 
 /* A short English name of a status ("invalid argument"), never NULL. */

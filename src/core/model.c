@@ -4,6 +4,7 @@
 #include <math.h>
 #include <string.h>
 #include "ogive/sim.h"
+#include "abi-priv.h"
 
 
 /* The index of a component's stage among the stages from the top, -1 if none. */
@@ -67,14 +68,16 @@ static og_num tumble_area(const og_model *m, const og_layout *layout, int stage)
     return a;
 }
 
-og_status og_model_compile_with_layout(og_model *m, const og_rocket *rocket, const og_layout *layout, int config,
-                                       const og_motor *const *motors, og_error *err)
+og_status og_model_compile_with_layout_stamped(og_model *m, const og_rocket *rocket, const og_layout *layout,
+                                               int config, const og_motor *const *motors, og_error *err,
+                                               uint64_t stamp)
 {
     og_status st;
     int i;
     uint16_t k;
 
-    og_error_clear(err);
+    if ((st = og_abi_check(err, stamp)) != OG_OK)
+        return st; /* first: a caller built otherwise has structs of other sizes (err emptied if not) */
     if (!m || !rocket || !layout)
         return og_error_set(err, OG_ERR_INVALID, "no model, design or layout given");
     memset(m, 0, sizeof *m);
@@ -235,12 +238,13 @@ og_status og_model_compile_with_layout(og_model *m, const og_rocket *rocket, con
     return OG_OK;
 }
 
-og_status og_model_compile(og_model *m, const og_rocket *rocket, int config, const og_motor *const *motors,
-                           og_error *err)
+og_status og_model_compile_stamped(og_model *m, const og_rocket *rocket, int config, const og_motor *const *motors,
+                                   og_error *err, uint64_t stamp)
 {
     og_layout layout;
     og_status st;
-    og_error_clear(err);
+    if ((st = og_abi_check(err, stamp)) != OG_OK)
+        return st; /* first: a caller built otherwise has structs of other sizes (err emptied if not) */
     if (!m || !rocket)
         return og_error_set(err, OG_ERR_INVALID, "no model or no design given");
     memset(m, 0, sizeof *m);
@@ -252,5 +256,5 @@ og_status og_model_compile(og_model *m, const og_rocket *rocket, int config, con
         return st;
     if ((st = og_layout_compute(rocket, &layout, err)) != OG_OK)
         return st;
-    return og_model_compile_with_layout(m, rocket, &layout, config, motors, err);
+    return og_model_compile_with_layout_stamped(m, rocket, &layout, config, motors, err, stamp);
 }

@@ -4,6 +4,7 @@
 #include <math.h>
 #include <string.h>
 #include "ogive/sim.h"
+#include "abi-priv.h"
 #include "atmosphere-priv.h"
 
 #define DEG (OG_PI / 180.0)
@@ -679,13 +680,14 @@ static void separate(og_sim *s, int stage, og_sim_event *out, int max, int *n)
 
 /* ==== init ========================================================================================== */
 
-og_status og_sim_init(og_sim *s, const og_model *model, const og_launch *launch, const og_sim_config *cfg,
-                      og_error *err)
+og_status og_sim_init_stamped(og_sim *s, const og_model *model, const og_launch *launch, const og_sim_config *cfg,
+                              og_error *err, uint64_t stamp)
 {
     og_branch *b;
     og_num dir, ang;
     og_status st;
-    og_error_clear(err);
+    if ((st = og_abi_check(err, stamp)) != OG_OK)
+        return st; /* first: a caller built otherwise has structs of other sizes (err emptied if not) */
     if (!s || !model || !launch)
         return og_error_set(err, OG_ERR_INVALID, "no sim, model or launch conditions given");
     if ((st = og_launch_validate(launch, err)) != OG_OK)

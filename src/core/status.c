@@ -3,7 +3,9 @@
 #include <stdarg.h>
 #include <float.h>
 #include <math.h>
+#include <stddef.h>
 #include "ogive/types.h"
+#include "abi-priv.h"
 #include "num-priv.h"
 #include "text-priv.h"
 
@@ -20,6 +22,7 @@ const char *og_status_str(og_status status)
     case OG_ERR_NOMEM: return "out of memory";
     case OG_ERR_UNSUPPORTED: return "unsupported";
     case OG_ERR_STATE: return "wrong state";
+    case OG_ERR_ABI: return "built with other limits";
     }
     return "unknown status";
 }
@@ -197,4 +200,46 @@ og_status og_error_set(og_error *err, og_status status, const char *fmt, ...)
     va_end(ap);
     s.buf[s.len] = '\0';
     return status;
+}
+
+/* ---- the ABI stamp (abi-priv.h) ---- */
+
+og_status og_abi_check(og_error *err, uint64_t stamp)
+{
+    /* the stamps as 32-bit words (the core's hex digits are 32-bit work on a Cortex-M) */
+    const uint32_t word[4] = { (uint32_t)(stamp >> 32), (uint32_t)stamp, (uint32_t)(OG_ABI_STAMP >> 32),
+                               (uint32_t)OG_ABI_STAMP };
+    size_t name = (size_t)(word[1] >> 16), size = (size_t)(word[1] & 0xffffu);
+    sink s;
+    int i, shift;
+    if (stamp == OG_ABI_STAMP) {
+        og_error_clear(err);
+        return OG_OK;
+    }
+    if (!err)
+        return OG_ERR_ABI;
+    /* The caller's og_error: the four ints as here, then where[2 * its OG_MAX_NAME], then
+     * message[its OG_MAX_MESSAGE]. For a stamp below config.h's bounds, which no og_error has, only
+     * the ints are written. */
+    err->status = OG_ERR_ABI;
+    err->line = 0;
+    err->column = 0;
+    err->component = -1;
+    if (name < 8 || size < 32)
+        return OG_ERR_ABI;
+    s.buf = (char *)err + offsetof(og_error, where);
+    s.buf[0] = '\0';
+    s.buf += 2 * name;
+    s.size = size;
+    s.len = 0;
+    for (i = 0; i < 4; i++) {
+        if (!(i & 1))
+            put_str(&s, i ? " is not the library's 0x" : "ABI stamp 0x");
+        for (shift = 28; shift >= 0; shift -= 4) {
+            unsigned d = (unsigned)(word[i] >> shift & 15u);
+            og_text_char(&s, (char)(d < 10 ? '0' + d : 'a' - 10 + d));
+        }
+    }
+    s.buf[s.len] = '\0';
+    return OG_ERR_ABI;
 }

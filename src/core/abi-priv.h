@@ -1,0 +1,12 @@
+/* ogive core, private: the check of a caller's ABI stamp (ogive/abi.h). */
+#ifndef OGIVE_ABI_PRIV_H
+#define OGIVE_ABI_PRIV_H
+
+#include "ogive/sim.h"
+
+/* OG_OK, err emptied (og_error_clear), when `stamp` is the library's OG_ABI_STAMP. Otherwise
+ * OG_ERR_ABI, written into the caller's err in the caller's layout (its OG_MAX_NAME and
+ * OG_MAX_MESSAGE are in the stamp): call it first, before anything touches the caller's structs. */
+og_status og_abi_check(og_error *err, uint64_t stamp);
+
+#endif
