@@ -121,6 +121,15 @@ abi_exe = executable('test_abi', files('test_abi.c', 'og_test.c'),
             '-DOG_SOURCE_DIR="' + meson.project_source_root() + '"'])
 test('abi', abi_exe, suite: 'core', timeout: 30)
 
+# The host's limits hold the real designs of ../shared/reference four times over (tools/corpus-limits.py,
+# which skips without ../shared); a build with limits of its own (-Dconfig) is not held to it.
+if config_header == ''
+  test('corpus-limits', import('python').find_installation(),
+    args: [meson.project_source_root() / 'tools' / 'corpus-limits.py', '--check',
+           executable('print-limits', files('print-limits.c'), include_directories: inc)],
+    suite: 'reference', timeout: 60)
+endif
+
 # The hardware-in-the-loop protocol's framing (tools/hil).
 hil_exe = executable('test_hil', files('test_hil.c', 'og_test.c', '../tools/hil/hil-proto.c'),
   dependencies: [cmocka],

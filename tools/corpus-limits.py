@@ -3,6 +3,10 @@
 
     tools/corpus-limits.py [--table] [DIR_OR_FILE ...]
     tools/corpus-limits.py --text FILE.ork      the strings the design's text pool holds, one a line
+    tools/corpus-limits.py --check PRINT_LIMITS [DIR_OR_FILE ...]
+        fails (exit 1) unless the limits a build has (PRINT_LIMITS, tests/print-limits.c, prints them)
+        are at least four times the corpus maxima; OG_MAX_NAME and OG_MAX_MOTOR_DELAYS, which bound
+        what motor files hold rather than designs, at least the maxima
 
 With no argument it reads ../shared/reference/designs, ../shared/reference/wild (every .ork: plain XML,
 gzip, or a ZIP holding rocket.ork) and the motor files of ../shared/reference/motors/* (.eng, .rse).
@@ -36,6 +40,7 @@ import gzip
 import io
 import os
 import re
+import subprocess
 import sys
 import xml.etree.ElementTree as ET
 import zipfile
@@ -256,16 +261,48 @@ def files(paths):
             yield p
 
 
+# limits held to the corpus maxima only, not four times them
+AT_LEAST_MAX = {"OG_MAX_NAME", "OG_MAX_MOTOR_DELAYS"}
+
+
+def check(exe, best):
+    have = {}
+    for line in subprocess.run([exe], check=True, capture_output=True, text=True).stdout.splitlines():
+        name, value = line.split()
+        have[name] = int(value)
+    bad = 0
+    for k in sorted(best):
+        if not k.startswith("OG_"):
+            continue
+        v, f = best[k]
+        need = v if k in AT_LEAST_MAX else 4 * v
+        ok = have.get(k, -1) >= need
+        print("%-4s %-26s %6d, needs %6d (%s %d in %s)" % ("ok" if ok else "FAIL", k, have.get(k, -1), need,
+                                                          "the maximum" if k in AT_LEAST_MAX else "4 x",
+                                                          v, f))
+        bad += not ok
+    return 1 if bad else 0
+
+
 def main():
-    args = [a for a in sys.argv[1:] if not a.startswith("--")]
-    table = "--table" in sys.argv[1:]
+    argv = sys.argv[1:]
+    exe = None
+    if "--check" in argv:
+        i = argv.index("--check")
+        if i + 1 >= len(argv):
+            print("usage: tools/corpus-limits.py --check PRINT_LIMITS [DIR_OR_FILE ...]", file=sys.stderr)
+            return 2
+        exe = argv[i + 1]
+        del argv[i:i + 2]
+    args = [a for a in argv if not a.startswith("--")]
+    table = "--table" in argv
     if not args:
         if not os.path.isdir(SHARED):
             print("skipped: %s is absent (give the designs and motor folders as arguments)" % SHARED)
             return 77
         args = [os.path.join(SHARED, "designs"), os.path.join(SHARED, "wild"), os.path.join(SHARED, "motors")]
     builtin = builtin_strings()
-    if "--text" in sys.argv[1:]:
+    if "--text" in argv:
         for path in args:
             for b in measure_design(path, builtin)["strings"]:
                 print(b.decode("utf-8"))
@@ -291,6 +328,8 @@ def main():
             if k not in best or v > best[k][0]:
                 best[k] = (v, os.path.basename(path))
     print("%d designs, %d motor files" % (designs, motors))
+    if exe:
+        return check(exe, best)
     if table:
         print("| limit | corpus maximum | file |")
         print("|---|---|---|")
