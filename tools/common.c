@@ -38,9 +38,15 @@ og_motordb *og_tool_motordb_for(char **extra_dirs, int extra_count, const og_roc
     char shipped[4096], index[4096];
     int have_shipped = og_shipped_dir("motors", shipped, sizeof shipped);
     if (db && rocket && index_path(index, sizeof index)) {
-        og_motordb_want wants[OG_MAX_CONFIGS * OG_MAX_MOUNTS];
+        /* heap: 108 KB with the host's limits (280 configurations of 16 mounts) */
+        og_motordb_want *wants = malloc((size_t)OG_MAX_CONFIGS * OG_MAX_MOUNTS * sizeof *wants);
         size_t n = 0;
         int c, k;
+        if (!wants) {
+            fprintf(stderr, "ogive: out of memory\n");
+            og_motordb_free(db);
+            return NULL;
+        }
         for (c = 0; c < rocket->config_count && c < OG_MAX_CONFIGS; c++)
             for (k = 0; k < rocket->configs[c].slot_count && k < OG_MAX_MOUNTS; k++) {
                 const og_motor_slot *sl = &rocket->configs[c].slots[k];
@@ -59,9 +65,11 @@ og_motordb *og_tool_motordb_for(char **extra_dirs, int extra_count, const og_roc
         }
         if (og_motordb_set_wanted(db, wants, n, index, &err) != OG_OK) {
             fprintf(stderr, "ogive: %s\n", err.message);
+            free(wants);
             og_motordb_free(db);
             return NULL;
         }
+        free(wants);
     }
     if (!db || og_motordb_add_defaults(db, have_shipped ? shipped : NULL, &err) != OG_OK) {
         fprintf(stderr, "ogive: %s\n", db ? err.message : "out of memory");

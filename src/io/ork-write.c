@@ -905,7 +905,7 @@ og_status og_ork_save_with(og_ork *ork, const char *path, og_container container
     unsigned char *data;
     size_t size;
     og_status st;
-    og_rocket before;
+    og_rocket *before; /* heap: 371 KB with the host's limits, too much for a thread's stack */
     og_error_clear(err);
     if (!ork || !path)
         return og_error_set(err, OG_ERR_INVALID, "no document or no file name");
@@ -928,18 +928,24 @@ og_status og_ork_save_with(og_ork *ork, const char *path, og_container container
             return verr.status;
         }
     }
-    before = ork->loaded;
+    if (!(before = malloc(sizeof *before)))
+        return og_error_set(err, OG_ERR_NOMEM, "%s: not saved: out of memory", path);
+    *before = ork->loaded;
     {
         void *loc = og_ork_c_locale_begin();
         st = og_ork_update_tree(ork, err);
         og_ork_c_locale_end(loc);
     }
-    if (st != OG_OK)
-        return st;
-    if ((st = og_ork_serialise(ork, container, &data, &size, err)) != OG_OK) {
-        ork->loaded = before;
+    if (st != OG_OK) {
+        free(before);
         return st;
     }
+    if ((st = og_ork_serialise(ork, container, &data, &size, err)) != OG_OK) {
+        ork->loaded = *before;
+        free(before);
+        return st;
+    }
+    free(before);
     st = og_file_write(path, data, size, (flags & OG_SAVE_FORCE) ? OG_WRITE_FORCE : 0u, err);
     free(data);
     if (st == OG_OK)
