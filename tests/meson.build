@@ -84,7 +84,9 @@ foreach t : test_table
     test(t[0], exe, suite: 'io', timeout: 120)
     test(t[0] + '-reference', exe, args: ['reference'], suite: 'reference', timeout: 300)
   else
-    test(t[0], exe, suite: t[2], timeout: 120)
+    # the reference suite's tests fly or edit every real design: 300 s leaves a loaded 2-core
+    # machine's sanitizer build room (ork-edits: 50 s of CPU there)
+    test(t[0], exe, suite: t[2], timeout: t[2] == 'reference' ? 300 : 120)
   endif
 endforeach
 
