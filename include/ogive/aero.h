@@ -35,6 +35,21 @@ extern "C" {
 #define OG_AERO_MACH_POINTS 81
 #define OG_AERO_MACH_MAX 5.0 /* above it the tables hold their last value and a warning is raised */
 
+/* ---- the drag model ---- */
+
+/* Which methods the evaluation follows (og_aero_conditions.drag_model, og_sim_config.drag_model).
+ * OG_DRAG_OPENROCKET reproduces OpenRocket 24's code where it departs from the technical
+ * documentation: a nose cone's or shoulder's pressure drag from its joint angle taken at 99 % of its
+ * length (none at all for a tangent ogive, in place of B.5's cone of equal length and diameter) with
+ * OpenRocket's interpolated curves, the body's friction corrected by 1 + 1/(2 L/r) (eq. 3.85 has
+ * L/d), launch lugs as open tubes (the Darcy-Weisbach drop through the bore and 0.7 of the wall's
+ * stagnation and base drag) and rail buttons as cylinders in the boundary layer. Without
+ * OG_WITH_OPENROCKET_DRAG (config.h) the library has only OG_DRAG_SPEC and takes any other value as it. */
+typedef enum og_drag_model {
+    OG_DRAG_SPEC = 0,       /* the technical documentation's methods (the default) */
+    OG_DRAG_OPENROCKET = 1  /* OpenRocket 24's code where it does otherwise */
+} og_drag_model;
+
 /* ---- warnings (section 5.1.4) ---- */
 
 /* One bit each; og_aero_warning_str gives the text. Geometry warnings are found by og_aero_compile
@@ -140,8 +155,16 @@ typedef struct og_aero_fin {
 typedef struct og_aero_protrusion {
     uint16_t component;
     uint8_t cd_overridden;
+    uint8_t button;         /* a rail button (OG_DRAG_OPENROCKET's cylinder), else a launch lug (a tube) */
+    uint8_t count;          /* instances */
     og_real parasitic_area; /* x stagnation CD */
     og_real cd_override;
+    /* OG_DRAG_OPENROCKET only. Lug: the walls' N annulus / A_ref; button: N frontal area / A_ref */
+    og_real or_area;
+    /* lug: the bores' N pi r_i^2 / A_ref, length / bore diameter, ln(bore diameter / rocket length),
+     * R_s / (3.7 D), as og_aero_fin's bore_*; button: first instance's x from the nose tip (m), the
+     * instances' separation (m), the height (m), unused */
+    og_real or_p[4];
 } og_aero_protrusion;
 
 /* Internal: what a nose cone's or shoulder's pressure-drag curve is computed from (og_aero_body.table).
@@ -151,6 +174,8 @@ typedef struct og_aero_table {
     og_real fineness;       /* length / (2 |r_aft - r_fore|) */
     og_real sin_phi;        /* joint angle at the aft end */
     og_real parameter;      /* the shape parameter */
+    og_real or_sin_phi;     /* OG_DRAG_OPENROCKET's joint angle: the chord from 99 % of the length to
+                               the aft end (0 for a tangent ogive) */
     uint8_t shape;          /* og_shape */
 } og_aero_table;
 
@@ -198,6 +223,8 @@ typedef struct og_aero_stack {
     og_real sum_stag, sum_round, sum_base, sum_base_drag, sum_parasitic, sum_override;
     og_real aft_base;                         /* base-drag area of the aft end (thrust comes off it) */
     og_real aft_area;                         /* pi r^2 / A_ref of the aft end (the breakdown's share) */
+    og_real or_body_friction;                 /* OG_DRAG_OPENROCKET: its body-friction correction over
+                                                 eq. 3.85's, (1 + r / 2 (L + 0.1 mm)) / (1 + r / L) */
     og_real drag_table[OG_AERO_MACH_POINTS];  /* sum of table_area x pressure CD of the nose cones and
                                                  shoulders, per Mach */
 } og_aero_stack;
@@ -248,6 +275,7 @@ typedef struct og_aero_conditions {
                                     0 when coasting */
     const og_real *fin_cant;     /* rad, the cant of each of the parts' fins (indexed like
                                     og_aero_parts.fins), for a flight that sets its own; NULL: theirs */
+    int drag_model;              /* og_drag_model; 0: OG_DRAG_SPEC */
 } og_aero_conditions;
 
 /* Zeroes *c and sets Mach, velocity (mach * speed_of_sound) and kinematic viscosity. */

@@ -138,7 +138,7 @@ typedef double og_real;
 #define OG_MAX_AERO_FINS 8
 #endif
 
-/* Launch lugs and rail buttons: 2 * sizeof(og_real) + 4 bytes each (12 float, 24 double). */
+/* Launch lugs and rail buttons: 7 * sizeof(og_real) + 6 bytes each (36 float, 64 double). */
 #ifndef OG_MAX_AERO_PROTRUSIONS
 #define OG_MAX_AERO_PROTRUSIONS 8
 #endif
@@ -150,6 +150,14 @@ typedef double og_real;
  * is 81 reals. */
 #ifndef OG_MAX_AERO_TABLES
 #define OG_MAX_AERO_TABLES 8
+#endif
+
+/* OG_DRAG_OPENROCKET (aero.h, og_sim_config.drag_model): OpenRocket's own drag choices, evaluated
+ * part by part at each call. 1 (the default) builds them in; 0 leaves them out of a board's flash
+ * (about 2.5 KB of Cortex-M4 code) and OG_DRAG_OPENROCKET then evaluates as OG_DRAG_SPEC. The model's
+ * layout does not change. */
+#ifndef OG_WITH_OPENROCKET_DRAG
+#define OG_WITH_OPENROCKET_DRAG 1
 #endif
 
 #ifdef OG_MAX_AERO_PARTS

@@ -282,3 +282,229 @@ void og_aero_nose_table_add(og_real *table, og_num weight, og_shape shape, og_nu
     for (i = 0; i < OG_AERO_MACH_POINTS; i++)
         table[i] = (og_real)(table[i] + weight * (og_real)model_eval(&n, aero_grid_mach(i)));
 }
+
+#if OG_WITH_OPENROCKET_DRAG
+/* ==== OG_DRAG_OPENROCKET: OpenRocket 24's nose-cone curves ============================================
+ *
+ * What OpenRocket's code does where it departs from B.5 (written from a reading of its method, in
+ * this library's terms):
+ *  - the cone and ogive curves take the joint angle at the aft end, measured by the chord over the
+ *    last 1 % of the length (0 for a tangent ogive, which so has no pressure drag at any Mach), as the
+ *    cone's half angle in B.4-B.6, where B.5 takes the cone of equal length and diameter;
+ *  - every curve is a table of points joined by straight lines and held flat beyond its ends: the
+ *    cone's every 0.02 from Mach 1 to 3.98, the measured curves at their own points (two blended at
+ *    the union of their points), the blunt body's every 0.05 from 0 to 2.95; B.9 carries the blend to
+ *    the nose's fineness at those points, with that piecewise-linear blunt curve;
+ *  - the neighbour of the power and parabolic series at their conical end is the cone of the nose's
+ *    own fineness (B.5's is the fineness-3 cone);
+ *  - below the first point eq. 3.87 is fitted to the value there and to the slope over the next
+ *    0.01 Mach and sampled every 0.05 Mach, but only when the first value is at least 0.001 above
+ *    the Mach-0 value plus 0.01 and that slope is above 0.01: otherwise the curve stays at its
+ *    first value down to Mach 0. */
+
+typedef enum or_kind { OR_NONE = 0, OR_DATA, OR_BLUNT, OR_CONE } or_kind;
+
+typedef struct or_source {
+    or_kind kind;
+    const curve *data;
+    og_num sin_eps, mul; /* OR_CONE */
+} or_source;
+
+/* the regular grids: blunt 0, 0.05 .. 2.95; cone 1, 1.02 .. 3.98 */
+static og_num or_grid_x0(const or_source *s) { return s->kind == OR_CONE ? 1.0 : 0.0; }
+static og_num or_grid_h(const or_source *s) { return s->kind == OR_CONE ? 0.02 : 0.05; }
+static int or_grid_n(const or_source *s) { return s->kind == OR_CONE ? 150 : 60; }
+
+static og_num or_node(const or_source *s, int i)
+{
+    return s->kind == OR_DATA ? s->data->mach[i] : or_grid_x0(s) + or_grid_h(s) * (og_num)i;
+}
+
+static int or_count(const or_source *s)
+{
+    return s->kind == OR_DATA ? s->data->n : or_grid_n(s);
+}
+
+/* the value at node i */
+static og_num or_node_value(const or_source *s, int i)
+{
+    og_num x = or_node(s, i), e = s->sin_eps;
+    if (s->kind == OR_DATA)
+        return s->data->cd[i];
+    if (s->kind == OR_BLUNT)
+        return aero_stagnation_cd(x);
+    if (i > 15) /* from Mach 1.32 */
+        return s->mul * (2.1 * e * e + 0.5 * e / og_sqrt(x * x - 1.0));
+    {
+        /* Mach 1 to 1.3: the cubic through B.6 and B.5 at 1 and B.4 (to four places) at 1.3 */
+        og_num v0 = e, d0 = 4.0 / (AERO_GAMMA + 1.0) * (1.0 - 0.5 * e);
+        og_num v1 = 2.1 * e * e + 0.6019 * e, d1 = -1.1341 * e, h = 0.3, t = (x - 1.0) / h;
+        og_num t2 = t * t, t3 = t2 * t;
+        return s->mul * ((2.0 * t3 - 3.0 * t2 + 1.0) * v0 + (t3 - 2.0 * t2 + t) * h * d0 +
+                         (-2.0 * t3 + 3.0 * t2) * v1 + (t3 - t2) * h * d1);
+    }
+}
+
+/* The index of the last node at or below x (-1 if none). */
+static int or_below(const or_source *s, og_num x)
+{
+    int n = or_count(s), i;
+    if (s->kind != OR_DATA) {
+        og_num u = (x - or_grid_x0(s)) / or_grid_h(s) + 1e-9;
+        if (u < 0.0)
+            return -1;
+        i = (int)u;
+        return i < n - 1 ? i : n - 1;
+    }
+    for (i = n - 1; i >= 0; i--)
+        if (s->data->mach[i] <= x)
+            return i;
+    return -1;
+}
+
+/* One source's piecewise-linear value at x, flat beyond its ends. */
+static og_num or_value(const or_source *s, og_num x)
+{
+    int n = or_count(s), i = or_below(s, x);
+    og_num x0, x1;
+    if (i < 0)
+        return or_node_value(s, 0);
+    if (i >= n - 1)
+        return or_node_value(s, n - 1);
+    x0 = or_node(s, i);
+    x1 = or_node(s, i + 1);
+    if (x <= x0)
+        return or_node_value(s, i);
+    return or_node_value(s, i) + (or_node_value(s, i + 1) - or_node_value(s, i)) * (x - x0) / (x1 - x0);
+}
+
+typedef struct or_nose {
+    or_source s1, s2;  /* s2.kind OR_NONE: s1 alone */
+    og_num p, log4;    /* blend weight of s2; B.9's exponent */
+    int direct;        /* cone and ogive: s1 is the curve itself */
+} or_nose;
+
+static const or_source OR_BLUNT_SRC = { OR_BLUNT, NULL, 0.0, 1.0 };
+
+/* the curve's value at one of its points x (B.9 applied there) */
+static og_num or_point(const or_nose *n, og_num x)
+{
+    og_num mix, stag;
+    if (n->direct)
+        return or_value(&n->s1, x);
+    mix = n->s2.kind == OR_NONE ? or_value(&n->s1, x)
+                                : n->p * or_value(&n->s2, x) + (1.0 - n->p) * or_value(&n->s1, x);
+    stag = or_value(&OR_BLUNT_SRC, x);
+    return mix > 0.0 ? stag * og_pow(mix / stag, n->log4) : 0.0;
+}
+
+/* The curve above its first point: linear between the union of the sources' points. */
+static og_num or_curve(const or_nose *n, og_num x)
+{
+    const or_source *src[2] = { &n->s1, &n->s2 };
+    og_num lo = -1e30, hi = 1e30, first = 1e30, last = -1e30, vlo, vhi;
+    int j;
+    for (j = 0; j < (n->s2.kind == OR_NONE || n->direct ? 1 : 2); j++) {
+        const or_source *s = src[j];
+        int c = or_count(s), i = or_below(s, x);
+        og_num f = or_node(s, 0), l = or_node(s, c - 1);
+        first = f < first ? f : first;
+        last = l > last ? l : last;
+        if (i >= 0 && or_node(s, i) > lo)
+            lo = or_node(s, i);
+        if (i + 1 < c && or_node(s, i + 1) < hi)
+            hi = or_node(s, i + 1);
+        if (i >= 0 && or_node(s, i) == x)
+            hi = x;
+    }
+    if (x <= first)
+        return or_point(n, first);
+    if (x >= last)
+        return or_point(n, last);
+    vlo = or_point(n, lo);
+    if (hi <= lo)
+        return vlo;
+    vhi = or_point(n, hi);
+    return vlo + (vhi - vlo) * (x - lo) / (hi - lo);
+}
+
+static og_num or_first(const or_nose *n)
+{
+    og_num a = or_node(&n->s1, 0), b;
+    if (n->direct || n->s2.kind == OR_NONE)
+        return a;
+    b = or_node(&n->s2, 0);
+    return a < b ? a : b;
+}
+
+og_num og_aero_or_nose_cd(const og_aero_table *t, og_num m)
+{
+    og_num k = t->parameter, f = t->fineness, s = t->or_sin_phi, cone_eps = 1.0 / og_sqrt(1.0 + 4.0 * f * f);
+    og_num first, v0, cd0, d, a, b, xl, xh;
+    or_source cone = { OR_CONE, NULL, cone_eps, 1.0 };
+    or_nose n;
+    memset(&n, 0, sizeof n);
+    n.log4 = og_log(f + 1.0) / og_log(4.0);
+#define OR_DATA_SRC(dst, c) ((dst).kind = OR_DATA, (dst).data = &(c))
+    switch ((og_shape)t->shape) {
+    case OG_SHAPE_CONICAL:
+    case OG_SHAPE_OGIVE:
+        n.direct = 1;
+        n.s1.kind = OR_CONE;
+        n.s1.sin_eps = s;
+        k = t->shape == OG_SHAPE_CONICAL ? 0.0 : k;
+        n.s1.mul = 0.72 * (k - 0.5) * (k - 0.5) + 0.82; /* eq. B.8 */
+        break;
+    case OG_SHAPE_ELLIPSOID: OR_DATA_SRC(n.s1, ellipsoid); break;
+    case OG_SHAPE_POWER:
+        if (k <= 0.25) {
+            n.s1 = OR_BLUNT_SRC;
+            OR_DATA_SRC(n.s2, power14), n.p = k * 4.0;
+        } else if (k <= 0.5) {
+            OR_DATA_SRC(n.s1, power14), OR_DATA_SRC(n.s2, power12), n.p = (k - 0.25) * 4.0;
+        } else if (k <= 0.75) {
+            OR_DATA_SRC(n.s1, power12), OR_DATA_SRC(n.s2, power34), n.p = (k - 0.5) * 4.0;
+        } else {
+            OR_DATA_SRC(n.s1, power34), n.s2 = cone, n.p = (k - 0.75) * 4.0;
+        }
+        break;
+    case OG_SHAPE_PARABOLIC:
+        if (k <= 0.5) {
+            n.s1 = cone, OR_DATA_SRC(n.s2, para12), n.p = k * 2.0;
+        } else if (k <= 0.75) {
+            OR_DATA_SRC(n.s1, para12), OR_DATA_SRC(n.s2, para34), n.p = (k - 0.5) * 4.0;
+        } else {
+            OR_DATA_SRC(n.s1, para34), OR_DATA_SRC(n.s2, para1), n.p = (k - 0.75) * 4.0;
+        }
+        break;
+    case OG_SHAPE_HAACK:
+    case OG_SHAPE_COUNT:
+        OR_DATA_SRC(n.s1, haack0), OR_DATA_SRC(n.s2, haack13), n.p = k * 3.0;
+        break;
+    }
+#undef OR_DATA_SRC
+    first = or_first(&n);
+    if (m >= first)
+        return or_curve(&n, m);
+    /* below the first point: eq. 3.87 sampled every 0.05 Mach, when it fits */
+    v0 = or_curve(&n, first);
+    cd0 = 0.8 * s * s;
+    if (v0 < 0.001)
+        return v0;
+    d = (or_curve(&n, first + 0.01) - v0) / 0.01;
+    if (cd0 >= v0 - 0.01 || d <= 0.01)
+        return v0;
+    b = first * d / (v0 - cd0);
+    a = (v0 - cd0) / og_pow(first, b);
+    xl = 0.05 * og_floor(m / 0.05 + 1e-9);
+    xh = xl + 0.05;
+    if (xh > first - 1e-9) {
+        og_num vl = a * og_pow(xl, b) + cd0;
+        return vl + (v0 - vl) * (m - xl) / (first - xl);
+    }
+    {
+        og_num vl = a * og_pow(xl, b) + cd0, vh = a * og_pow(xh, b) + cd0;
+        return vl + (vh - vl) * (m - xl) / 0.05;
+    }
+}
+#endif

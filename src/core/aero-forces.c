@@ -365,20 +365,59 @@ static void fin_scale(const og_aero_stack *m, part_out *o)
  * the bore's Reynolds number (see add_tube_fins in aero.c). */
 /* shift: the stack's bore_log_shift (ln of the parts' length over the stack's, 0 for the stack the
  * parts were compiled for). */
-static inline og_real bore_drag(const og_aero_fin *p, const percall *q, og_real shift)
+static inline og_real bore_cd(og_real area, og_real ld, og_real log_re, og_real rough, const percall *q,
+                              og_real shift)
 {
     og_real re_d, lg;
-    if (!(p->bore_area > 0) || !(q->lnre > 0))
+    if (!(area > 0) || !(q->lnre > 0))
         return 0;
-    re_d = og_exp(RC(0.9) * (q->lnre + p->bore_log_re + shift)); /* Re_D^0.9 */
-    lg = og_log(p->bore_rough + RC(5.74) / re_d) * RC(0.43429448190325176);
-    return RC(0.25) / (lg * lg) * p->bore_ld * p->bore_area;
+    re_d = og_exp(RC(0.9) * (q->lnre + log_re + shift)); /* Re_D^0.9 */
+    lg = og_log(rough + RC(5.74) / re_d) * RC(0.43429448190325176);
+    return RC(0.25) / (lg * lg) * ld * area;
 }
+
+static inline og_real bore_drag(const og_aero_fin *p, const percall *q, og_real shift)
+{
+    return bore_cd(p->bore_area, p->bore_ld, p->bore_log_re, p->bore_rough, q, shift);
+}
+
+#if OG_WITH_OPENROCKET_DRAG
+/* OG_DRAG_OPENROCKET's launch lug (an open tube: the bore's pressure drop as a tube fin's, 0.7 of the
+ * stagnation and base drag on the walls' annulus) and rail button (Gowen and Perkins' cylinder drag
+ * at the mean Mach number across the button, the boundary layer 0.37 x / Re_x^0.2 thick at each
+ * instance growing linearly to the free stream, counted on the free stream's dynamic pressure), on
+ * the parts' reference area. */
+static og_real or_protrusion(const og_aero_stack *m, const og_aero_protrusion *p, const percall *q)
+{
+    static const og_real mach_pts[12] = { 0, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 1.0, 1.6, 2.0, 2.8, 100 };
+    static const og_real cd_pts[12] = { 1.2, 1.22, 1.25, 1.3, 1.4, 1.5, 1.6, 2.1, 1.5, 1.45, 1.33, 1.33 };
+    og_real M = q->mach, h = p->or_p[2], mul = 0;
+    int i, j;
+    if (!p->button)
+        return bore_cd(p->or_p[0], p->or_p[1], p->or_p[2], p->or_p[3], q, m->bore_log_shift) +
+               RC(0.7) * (q->stag + q->base) * p->or_area;
+    if (!(M > RC(1e-8)) || !(h > 0))
+        return RC(8.786395e-4) * q->stag * p->or_area; /* OpenRocket's value at a standstill */
+    for (i = 0; i < p->count; i++) {
+        og_real x = p->or_p[0] + (og_real)i * p->or_p[1], rex = q->re * x / m->length, del = 0, me, cd;
+        if (x > 0 && rex > 0)
+            del = RC(0.37) * x / og_pow(rex, RC(0.2));
+        me = h > del ? (h - RC(0.5) * del) * M / h : RC(0.5) * h / del * M;
+        for (j = 1; j < 11 && me > mach_pts[j]; j++)
+            ;
+        cd = cd_pts[j - 1] + (cd_pts[j] - cd_pts[j - 1]) * (me - mach_pts[j - 1]) / (mach_pts[j] - mach_pts[j - 1]);
+        if (me > mach_pts[11])
+            cd = cd_pts[11];
+        mul += cd * (me / M) * (me / M);
+    }
+    return mul / (og_real)(p->count > 0 ? p->count : 1) * q->stag * p->or_area;
+}
+#endif
 
 /* Zero-angle drag of one part on the stack's reference area (eqs. 3.75, 3.85-3.97): a body (`aft`: the
  * stack's last, whose base is the rocket's), a fin set. */
 static void body_drag(const og_aero_stack *m, const og_aero_parts *P, const og_aero_body *p, const percall *q,
-                      og_real thrust, int aft, part_out *o)
+                      og_real thrust, int aft, int drag_model, part_out *o)
 {
     og_real ab;
     if (p->cd_overridden) {
@@ -387,6 +426,15 @@ static void body_drag(const og_aero_stack *m, const og_aero_parts *P, const og_a
     }
     o->fr = p->friction_area * finish_cf(m, q, p->finish < OG_FINISH_COUNT ? p->finish : 0) * m->scale_friction;
     o->pr = (p->stag_area * q->stag + p->base_area * q->base) * m->scale_area;
+#if OG_WITH_OPENROCKET_DRAG
+    if (drag_model == OG_DRAG_OPENROCKET) {
+        o->fr *= m->or_body_friction;
+        if (p->table >= 0)
+            o->pr += p->table_area * (og_real)og_aero_or_nose_cd(&P->tables[p->table], q->mach) * m->scale_area;
+    } else
+#else
+    (void)drag_model;
+#endif
     if (p->table >= 0) {
         /* the nose cone's or shoulder's own curve at the grid points around M, the values the stack's
          * summed table was made of */
@@ -438,7 +486,7 @@ static void add_out(part_out *sum, const part_out *o)
 static void put_row(og_aero_breakdown *bd, uint16_t component, const part_out *o, og_real d)
 {
     og_aero_component *e;
-    if (component >= OG_MAX_COMPONENTS)
+    if (!bd || component >= OG_MAX_COMPONENTS)
         return;
     e = &bd->at[component];
     e->used = 1;
@@ -512,7 +560,8 @@ static inline void forces_put(const og_aero_stack *m, const og_aero_conditions *
     f->warnings = warn;
 }
 
-/* Every part on its own, for the component-analysis view. */
+/* Every part on its own, for the component-analysis view (bd) and for OG_DRAG_OPENROCKET (bd may be
+ * NULL). */
 static void compute_breakdown(const og_aero_stack *m, const og_aero_parts *P, const og_aero_conditions *c,
                               og_aero_forces *f, og_aero_breakdown *bd)
 {
@@ -526,13 +575,14 @@ static void compute_breakdown(const og_aero_stack *m, const og_aero_parts *P, co
     percall_init(&q, m, c);
     shared_init(&s, q.mach, q.aoa, c->roll_rate != 0);
     memset(&sum, 0, sizeof sum);
-    memset(bd, 0, sizeof *bd);
+    if (bd)
+        memset(bd, 0, sizeof *bd);
     for (i = 0; i < m->body_count; i++) {
         const og_aero_body *p = &P->bodies[i];
         part_out o;
         memset(&o, 0, sizeof o);
         body_normal(m, p, &q, &o);
-        body_drag(m, P, p, &q, thrust, i == m->body_count - 1, &o);
+        body_drag(m, P, p, &q, thrust, i == m->body_count - 1, c->drag_model, &o);
         add_out(&sum, &o);
         put_row(bd, p->component, &o, d);
     }
@@ -555,6 +605,10 @@ static void compute_breakdown(const og_aero_stack *m, const og_aero_parts *P, co
         memset(&o, 0, sizeof o);
         if (p->cd_overridden)
             o.pr = p->cd_override;
+#if OG_WITH_OPENROCKET_DRAG
+        else if (c->drag_model == OG_DRAG_OPENROCKET)
+            o.pa = or_protrusion(m, p, &q) * m->scale_area;
+#endif
         else
             o.pa = p->parasitic_area * q.stag * m->scale_area;
         add_out(&sum, &o);
@@ -572,7 +626,7 @@ void og_aero_compute_stack(const og_aero_stack *m, const og_aero_parts *P, const
     og_real d = m->reference_length, ab, cyaw = 0, fcna = 0, fcnax = 0;
     int i;
 
-    if (bd) {
+    if (bd || c->drag_model) { /* OG_DRAG_OPENROCKET: part by part, OpenRocket's choices in each */
         compute_breakdown(m, P, c, f, bd);
         return;
     }

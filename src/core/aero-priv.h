@@ -122,4 +122,10 @@ void og_aero_nose_table_add(og_real *table, og_num weight, og_shape shape, og_nu
 /* aero-drag.c: the same at one Mach number, without the table. */
 og_num og_aero_nose_cd(og_shape shape, og_num k, og_num fineness, og_num sin_phi, og_num m);
 
+#if OG_WITH_OPENROCKET_DRAG
+/* aero-drag.c: OG_DRAG_OPENROCKET's pressure drag coefficient (frontal area) of a nose cone or
+ * shoulder at Mach m. */
+og_num og_aero_or_nose_cd(const og_aero_table *t, og_num m);
+#endif
+
 #endif

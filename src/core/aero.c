@@ -135,6 +135,7 @@ typedef struct body_info {
  * whether it has a profile (nose cone, transition of some length). Fills b's position and slopes. */
 typedef struct body_shape {
     og_num vol, plan_area, plan_cx, wet_area;
+    og_num r99;                /* radius at 99 % of the length (OG_DRAG_OPENROCKET's joint angle) */
     int profiled;
 } body_shape;
 
@@ -169,6 +170,7 @@ static og_status body_geometry(const og_rocket *r, const og_layout *lay, body_in
         sh->wet_area = bp.wetted_area;
         b->slope0 = og_profile_slope(&prof, 0);
         b->slope1 = og_profile_slope(&prof, pl->length);
+        sh->r99 = og_profile_radius(&prof, (og_real)(0.99 * L));
     } else {
         sh->vol = a1 * L;
         sh->plan_area = 2.0 * r1 * L;
@@ -227,6 +229,9 @@ static og_status add_body(og_aero_parts *P, const og_rocket *r, const og_layout 
         t->sin_phi = (og_real)sin_phi;
         t->parameter = c->u.transition.shape_parameter;
         t->shape = (uint8_t)c->u.transition.shape;
+        /* OpenRocket's joint angle: the chord over the last 1 % of the length, none for a tangent ogive */
+        if (t->shape != OG_SHAPE_OGIVE || t->parameter != 1)
+            t->or_sin_phi = (og_real)((r1 - sh.r99) / og_sqrt((r1 - sh.r99) * (r1 - sh.r99) + 1e-4 * L * L));
         p->table = (int8_t)P->table_count++;
         p->table_area = (og_real)((a1 - a0) / aref);
         p->shape = c->kind == OG_KIND_TRANSITION ? 1 : 0;
@@ -445,11 +450,12 @@ static og_num lug_drag_area(og_num r_ext, og_num r_int, og_num len)
     return (mul > 1.0 ? mul : 1.0) * area;
 }
 
-static og_status add_protrusion(og_aero_parts *P, const og_rocket *r, uint16_t k, og_num aref, og_error *err)
+static og_status add_protrusion(og_aero_parts *P, const og_rocket *r, const og_layout *lay, uint16_t k, og_num aref,
+                                og_num lref, og_error *err)
 {
     const og_component *c = &r->components[k];
     og_aero_protrusion *p;
-    og_num a;
+    og_num a, n;
     if (P->protrusion_count >= OG_MAX_AERO_PROTRUSIONS)
         return full(err, "launch lugs and rail buttons", "OG_MAX_AERO_PROTRUSIONS", OG_MAX_AERO_PROTRUSIONS, k);
     p = &P->protrusions[P->protrusion_count++];
@@ -458,8 +464,18 @@ static og_status add_protrusion(og_aero_parts *P, const og_rocket *r, uint16_t k
     if (c->kind == OG_KIND_LAUNCH_LUG) {
         const og_launch_lug *l = &c->u.launch_lug;
         og_num ri = l->outer_radius - l->thickness;
-        a = lug_drag_area(l->outer_radius, ri > 0.0 ? ri : 0.0, l->length) *
-            (og_num)(l->instances > 0 ? l->instances : 1);
+        n = (og_num)(l->instances > 0 ? l->instances : 1);
+        a = lug_drag_area(l->outer_radius, ri > 0.0 ? ri : 0.0, l->length) * n;
+        /* OG_DRAG_OPENROCKET: an open tube, its bore like a tube fin's (add_tube_fins) */
+        p->count = (uint8_t)(n < 255 ? n : 255);
+        if (ri > 0.0) {
+            p->or_p[0] = (og_real)(n * OG_PI * ri * ri / aref);
+            p->or_p[1] = (og_real)(l->length / (2.0 * ri));
+            p->or_p[2] = (og_real)og_log(2.0 * ri / lref);
+            p->or_p[3] = (og_real)(og_finish_roughness(c->finish) / (3.7 * 2.0 * ri));
+        } else
+            ri = 0.0;
+        p->or_area = (og_real)(n * OG_PI * (l->outer_radius * l->outer_radius - ri * ri) / aref);
     } else {
         /* a rail button as a lug of its frontal area and a length equal to its diameter (3.4.6):
          * base and flange at the outer diameter, the neck between them at the inner one */
@@ -467,7 +483,15 @@ static og_status add_protrusion(og_aero_parts *P, const og_rocket *r, uint16_t k
         og_num neck = b->height - b->base_height - b->flange_height;
         og_num front = b->outer_diameter * (b->base_height + b->flange_height) +
                        b->inner_diameter * (neck > 0.0 ? neck : 0.0);
-        a = front * (og_num)(b->instances > 0 ? b->instances : 1); /* l/d = 1: multiplier 1, no bore */
+        n = (og_num)(b->instances > 0 ? b->instances : 1);
+        a = front * n; /* l/d = 1: multiplier 1, no bore */
+        /* OG_DRAG_OPENROCKET: the same frontal area, a cylinder's drag in the boundary layer at each */
+        p->button = 1;
+        p->count = (uint8_t)(n < 255 ? n : 255);
+        p->or_area = (og_real)(a / aref);
+        p->or_p[0] = lay->at[k].x;
+        p->or_p[1] = b->separation;
+        p->or_p[2] = b->height;
     }
     p->parasitic_area = (og_real)(a / aref);
     return OG_OK;
@@ -715,7 +739,7 @@ static og_status compile_parts(og_aero_parts *P, const og_rocket *r, const og_la
         else if (c->kind == OG_KIND_TUBE_FINS)
             st = add_tube_fins(P, r, lay, k, aref, dref, g.x1 - g.x0, err);
         else if (c->kind == OG_KIND_LAUNCH_LUG || c->kind == OG_KIND_RAIL_BUTTON)
-            st = add_protrusion(P, r, k, aref, err);
+            st = add_protrusion(P, r, lay, k, aref, g.x1 - g.x0, err);
         else
             st = OG_OK;
         if (st != OG_OK)
@@ -780,6 +804,7 @@ static og_status compile_stack(og_aero_stack *S, const og_aero_parts *P, const o
     corr = 1.0 + 1.0 / (2.0 * ((x1 - x0) / (2.0 * g.rmax))); /* eq. 3.85, as compile_parts has it */
     S->scale_friction = (og_real)(sa * (og_real)corr / P->body_correction);
     sf = S->scale_friction;
+    S->or_body_friction = (og_real)((1.0 + g.rmax / (2.0 * (x1 - x0 + 1e-4))) / corr);
     S->bore_log_shift = (og_real)og_log(P->length / S->length);
     S->scaled = S->scale_area != 1 || S->scale_moment != 1;
 
