@@ -145,6 +145,9 @@ typedef struct og_aero_fin {
     og_real round_area;     /* x rounded leading-edge CD (3.89) */
     og_real base_area;      /* x base CD counted as pressure drag: trailing edges */
     og_real cd_override;
+    og_real or_lead;        /* OG_DRAG_OPENROCKET: its leading-edge factor over stag_area's and
+                               round_area's: the mean over 47 spanwise strips of the edge's cosine,
+                               squared, over the cosine of the mean angle squared (1 for straight edges) */
     og_real bore_area;      /* tube fins: N pi r_i^2 / A_ref, the bores' pressure drop (Darcy) */
     og_real bore_ld;        /* tube fins: length / bore diameter */
     og_real bore_log_re;    /* tube fins: ln(D / L): the bore's Reynolds number from the rocket's */

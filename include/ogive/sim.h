@@ -201,6 +201,9 @@ typedef struct og_sim_config {
     int vacuum;                  /* no aerodynamic forces at all (analytic tests) */
     int base_drag_exhaust;       /* take the thrusting motors' area off the base drag (eq. 3.94);
                                     off by default, as in OpenRocket */
+    int drag_model;              /* og_drag_model (aero.h): 0, OG_DRAG_SPEC, the technical documentation's
+                                    methods; OG_DRAG_OPENROCKET, OpenRocket 24's code where it does
+                                    otherwise (slower: the aerodynamics part by part) */
     og_real pad_time;            /* s the rocket sits on the pad before the launch ignitions (a flight
                                     computer calibrating); events keep their times from t = 0 */
     og_real max_step;            /* s, an upper bound on every step (0: none beyond the usual ones) */

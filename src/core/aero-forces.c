@@ -455,14 +455,21 @@ static void body_drag(const og_aero_stack *m, const og_aero_parts *P, const og_a
     o->ba = ab * q->base;
 }
 
-static void fin_drag(const og_aero_stack *m, const og_aero_fin *p, const percall *q, part_out *o)
+static void fin_drag(const og_aero_stack *m, const og_aero_fin *p, const percall *q, int drag_model, part_out *o)
 {
+    og_real lead = 1;
     if (p->cd_overridden) {
         o->pr = p->cd_override;
         return;
     }
+#if OG_WITH_OPENROCKET_DRAG
+    if (drag_model == OG_DRAG_OPENROCKET)
+        lead = p->or_lead;
+#else
+    (void)drag_model;
+#endif
     o->fr = p->friction_area * finish_cf(m, q, p->finish < OG_FINISH_COUNT ? p->finish : 0) * m->scale_area;
-    o->pr = (p->stag_area * q->stag + p->round_area * q->round_le + p->base_area * q->base +
+    o->pr = ((p->stag_area * q->stag + p->round_area * q->round_le) * lead + p->base_area * q->base +
              bore_drag(p, q, m->bore_log_shift)) * m->scale_area;
 }
 
@@ -593,7 +600,7 @@ static void compute_breakdown(const og_aero_stack *m, const og_aero_parts *P, co
         fin_normal(p, i, &s, &q, &o);
         if (m->scaled)
             fin_scale(m, &o);
-        fin_drag(m, p, &q, &o);
+        fin_drag(m, p, &q, c->drag_model, &o);
         add_out(&sum, &o);
         put_row(bd, p->component, &o, d);
         if (o.side != 0) /* side force only from 1- and 2-fin sets, at their CP */

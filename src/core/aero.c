@@ -81,6 +81,7 @@ static og_aero_fin *new_fin(og_aero_parts *P, og_aero_part_type type, uint16_t c
     memset(p, 0, sizeof *p);
     p->type = (uint8_t)type;
     p->component = component;
+    p->or_lead = 1;
     return p;
 }
 
@@ -358,6 +359,20 @@ static og_status add_fins(og_aero_parts *P, const og_rocket *r, const og_layout 
     p->friction_area = (og_real)((1.0 + 2.0 * t / g.mac_length) * 2.0 * N * A / aref);
     front = N * t * s / aref;
     cosl2 = og_cos(g.le_sweep) * og_cos(g.le_sweep);
+    if (c->kind == OG_KIND_ELLIPTICAL_FINS && cosl2 > 0.0) {
+        /* OpenRocket averages the cosine of the edge strip by strip (48 stations), where its slope
+         * runs to infinity at the tip; x_LE = c_r/2 (1 - sqrt(1 - y^2/s^2)) */
+        og_num sum = 0.0, prev = 0.0, dy = s / 47.0, cr = f->root_chord;
+        int j;
+        for (j = 1; j < 48; j++) {
+            og_num y = s * (og_num)j / 47.0, u = 1.0 - (y / s) * (y / s);
+            og_num x = 0.5 * cr * (1.0 - og_sqrt(u > 0.0 ? u : 0.0));
+            sum += dy / og_sqrt((x - prev) * (x - prev) + dy * dy);
+            prev = x;
+        }
+        sum /= 47.0;
+        p->or_lead = (og_real)(sum * sum / cosl2);
+    }
     if (f->cross_section == OG_SECTION_SQUARE) {
         p->stag_area = (og_real)(front * cosl2);
         p->base_area = (og_real)front;

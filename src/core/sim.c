@@ -339,6 +339,7 @@ static void eval_aero(og_sim *s, const og_branch *b, const state *st, flow *f, i
      * 24.12 alike), so that is the default and the spec's reduction is an option */
     c.thrust_area = s->config.base_drag_exhaust ? (og_real)in->nozzle : 0;
     c.fin_cant = s->fin_cant;
+    c.drag_model = s->config.drag_model;
     og_aero_compute_stack(am, &m->aero_parts, &c, af, NULL);
     f->aero_done = 1;
     if (limits) {
@@ -692,6 +693,9 @@ og_status og_sim_init(og_sim *s, const og_model *model, const og_launch *launch,
         return st;
     if (model->stage_count < 1)
         return og_error_set(err, OG_ERR_INVALID, "the model has no stage");
+    if (cfg && (cfg->drag_model < OG_DRAG_SPEC || cfg->drag_model > OG_DRAG_OPENROCKET))
+        return og_error_set(err, OG_ERR_RANGE, "og_sim_config.drag_model %d is not a drag model (0 spec, 1 OpenRocket)",
+                            cfg->drag_model);
     memset(s, 0, sizeof *s);
     s->model = model;
     s->launch = launch;

@@ -1,0 +1,257 @@
+/* OG_DRAG_OPENROCKET against OpenRocket's own flights: every simulation that OpenRocket 22 or later
+ * stored as up to date, in the or24 reference designs (../shared/reference/designs/or24-*.ork) and in
+ * the wild files whose creator is OpenRocket 22 or later (../shared/reference/wild/MANIFEST.tsv),
+ * flown with both drag models (the mean of SEEDS seeds each). The table gives the stored apogee and
+ * the difference of each setting; with OG_DRAG_OPENROCKET every one must be within TOL_APOGEE, or be
+ * a traced exception named in `excused` (and printed with its reason). OpenRocket's own code re-flies
+ * the or24 designs within 0.5 % of their stored apogee over five seeds: the tolerance is that spread
+ * doubled. A file that does not load (the loader's rules are another issue's) or whose motors are not
+ * in ../shared/reference/motors is listed as skipped, with the reason. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "og_test.h"
+#include "ogive/flight.h"
+#include "ogive/ogive.h"
+#include "ogive/ork.h"
+
+#define SEEDS 5
+#define TOL_APOGEE 0.01 /* OpenRocket's own re-flights: 0.5 %; doubled for the turbulence of its one flight */
+
+static og_model model;
+static og_sim sim;
+
+/* Flights outside the tolerance whose cause is traced, and not to drag. */
+static const struct {
+    const char *file; /* a unique part of the file name */
+    int sim;          /* 1-based; 0: all */
+    const char *reason;
+} excused[] = {
+    { "or24-clustered-motors.ork", 1,
+      "its mass at ignition is 233.1 g where OpenRocket stored 235 g (0.8 % less, ogive's mass model); the A8-3 "
+      "flight is the lightest and most sensitive to it; its drag coefficient matches OpenRocket's within 0.11 % "
+      "(test aero-reference)" },
+};
+
+static const char *excuse(const char *file, int sim_1based)
+{
+    size_t i;
+    for (i = 0; i < sizeof excused / sizeof excused[0]; i++)
+        if (strstr(file, excused[i].file) && (excused[i].sim == 0 || excused[i].sim == sim_1based))
+            return excused[i].reason;
+    return NULL;
+}
+
+typedef struct tally {
+    int files, skipped_files, flown, held, excused, missing, outside;
+    double worst_spec, worst_or; /* signed, of largest magnitude, over the held flights */
+} tally;
+
+/* Mean apogee of SEEDS flights of the compiled model under `launch` with drag model `drag`. */
+static double fly(const og_launch *launch, int drag, int *ok)
+{
+    double sum = 0;
+    int k;
+    og_error err;
+    for (k = 0; k < SEEDS; k++) {
+        og_sim_config cfg;
+        memset(&cfg, 0, sizeof cfg);
+        cfg.seed = (uint32_t)(k + 1);
+        cfg.drag_model = drag;
+        if (og_sim_init(&sim, &model, launch, &cfg, &err) != OG_OK || og_sim_run(&sim) != OG_OK) {
+            *ok = 0;
+            return NAN;
+        }
+        sum += (double)sim.summary.apogee;
+    }
+    return sum / SEEDS;
+}
+
+static void fly_file(const char *path, const char *label, const char *not_flown, og_motordb *db, tally *t)
+{
+    og_ork *o = NULL;
+    og_error err;
+    int i;
+    t->files++;
+    if (not_flown) {
+        print_message("%-58s     skipped: %s\n", label, not_flown);
+        t->skipped_files++;
+        return;
+    }
+    if (og_ork_load_summary(path, &o, &err) != OG_OK) {
+        print_message("%-58s     skipped: does not load today (%s)\n", label, err.message);
+        t->skipped_files++;
+        return;
+    }
+    for (i = 0; i < og_ork_sim_count(o); i++) {
+        const og_ork_sim *s = og_ork_sim_get(o, i);
+        const og_motor *motors[OG_MAX_MOUNTS];
+        double stored = (double)s->stored.max_altitude, spec, orm, ds, dor;
+        const char *why;
+        int ok = 1;
+        if (strcmp(s->status, "uptodate") || !s->has_stored || !(stored > 0))
+            continue; /* only what OpenRocket stored as the result of this very design */
+        if (og_motordb_resolve(db, og_ork_rocket(o), s->config, motors, NULL, 0, &err) != OG_OK) {
+            print_message("%-58s %-3d skipped: %s\n", label, i + 1, err.message);
+            t->missing++;
+            continue;
+        }
+        if (og_model_compile(&model, og_ork_rocket(o), s->config, motors, &err) != OG_OK) {
+            print_message("%-58s %-3d skipped: %s\n", label, i + 1, err.message);
+            t->missing++;
+            continue;
+        }
+        spec = fly(&s->launch, OG_DRAG_SPEC, &ok);
+        orm = fly(&s->launch, OG_DRAG_OPENROCKET, &ok);
+        if (!ok)
+            fail_msg("%s sim %d: the flight failed to simulate", label, i + 1);
+        ds = spec / stored - 1;
+        dor = orm / stored - 1;
+        why = excuse(label, i + 1);
+        t->flown++;
+        if (why)
+            t->excused++;
+        else {
+            t->held++;
+            if (fabs(dor) > TOL_APOGEE)
+                t->outside++;
+            if (fabs(ds) > fabs(t->worst_spec))
+                t->worst_spec = ds;
+            if (fabs(dor) > fabs(t->worst_or))
+                t->worst_or = dor;
+        }
+        print_message("%-58s %-3d %9.2f %9.2f %+7.2f%% %9.2f %+7.2f%%%s%s\n", label, i + 1, stored, spec, 100 * ds,
+                      orm, 100 * dor, why ? "  not held: " : fabs(dor) > TOL_APOGEE ? "  FAILS" : "",
+                      why ? why : "");
+    }
+    og_ork_free(o);
+}
+
+/* OpenRocket 22 or later, from the manifest's creator column ("OpenRocket 23.09", "OpenRocket 22.02.beta.05") */
+static int creator_or22(const char *creator)
+{
+    int major;
+    if (sscanf(creator, "OpenRocket %d", &major) != 1)
+        return 0;
+    return major >= 22;
+}
+
+/* column `name` of a tab-separated header line, -1 if absent */
+static int tsv_column(char *header, const char *name)
+{
+    char *save = NULL, *tok;
+    int i = 0;
+    for (tok = strtok_r(header, "\t\n", &save); tok; tok = strtok_r(NULL, "\t\n", &save), i++)
+        if (!strcmp(tok, name))
+            return i;
+    return -1;
+}
+
+static const char *tsv_field(char *line, int col, char *out, size_t size)
+{
+    int i = 0;
+    char *p = line, *e;
+    while (i < col && p) {
+        p = strchr(p, '\t');
+        if (p)
+            p++;
+        i++;
+    }
+    if (!p)
+        return NULL;
+    e = p + strcspn(p, "\t\n");
+    snprintf(out, size, "%.*s", (int)(e - p), p);
+    return out;
+}
+
+static void test_both_settings(void **state)
+{
+    static const char *const or24[] = {
+        "or24-3d-printable-nose-cone-and-fins.ork", "or24-airstart-timing.ork", "or24-chute-release.ork",
+        "or24-clustered-motors.ork", "or24-deployable-payload.ork", "or24-dual-parachute-deployment.ork",
+        "or24-simple-model-rocket.ork", "or24-tube-fin-rocket.ork", "or24-two-stage-high-power-rocket.ork",
+        "or24-parallel-booster-staging.ork", "or24-pods--powered-with-recovery-deployment.ork",
+        "or24-simulation-extensions.ork",
+    };
+    const char *shared = og_test_shared_dir();
+    og_motordb *db;
+    og_error err;
+    char path[1024], line[8192], header[8192];
+    int files;
+    size_t d;
+    tally t;
+    FILE *manifest;
+    (void)state;
+    if (!shared) {
+        print_message("skipped: ../shared/reference is absent\n");
+        skip();
+    }
+    memset(&t, 0, sizeof t);
+    db = og_motordb_new();
+    assert_non_null(db);
+    snprintf(path, sizeof path, "%s/reference/motors/thrustcurve-2015", shared);
+    assert_int_equal(og_motordb_add_dir(db, path, &files, &err), OG_OK);
+    snprintf(path, sizeof path, "%s/reference/motors/thrustcurve-2010", shared);
+    assert_int_equal(og_motordb_add_dir(db, path, &files, &err), OG_OK);
+
+    print_message("apogee (m): OpenRocket's stored; ogive's mean of %d seeds with --drag spec and --drag openrocket; "
+                  "held: openrocket within %.1f %%\n", SEEDS, 100 * TOL_APOGEE);
+    print_message("%-58s %-3s %9s %9s %8s %9s %8s\n", "design", "sim", "OR", "spec", "spec%", "openrkt", "openrkt%");
+    for (d = 0; d < sizeof or24 / sizeof or24[0]; d++) {
+        const char *nf = NULL;
+        snprintf(path, sizeof path, "%s/reference/designs/%s", shared, or24[d]);
+        if (strstr(or24[d], "parallel-booster") || strstr(or24[d], "pods"))
+            nf = "pods and boosters are not simulated until a later issue";
+        else if (strstr(or24[d], "simulation-extensions"))
+            nf = "its simulations need OpenRocket's simulation extensions, which ogive does not run";
+        fly_file(path, or24[d], nf, db, &t);
+    }
+
+    snprintf(path, sizeof path, "%s/reference/wild/MANIFEST.tsv", shared);
+    manifest = fopen(path, "r");
+    if (!manifest)
+        print_message("wild files: %s is absent, none flown\n", path);
+    else {
+        int c_file, c_creator, c_boosters, c_pods;
+        if (!fgets(header, sizeof header, manifest))
+            fail_msg("%s is empty", path);
+        memcpy(line, header, sizeof line);
+        c_file = tsv_column(line, "file");
+        memcpy(line, header, sizeof line);
+        c_creator = tsv_column(line, "creator");
+        memcpy(line, header, sizeof line);
+        c_boosters = tsv_column(line, "boosters");
+        memcpy(line, header, sizeof line);
+        c_pods = tsv_column(line, "pods");
+        assert_true(c_file >= 0 && c_creator >= 0 && c_boosters >= 0 && c_pods >= 0);
+        while (fgets(line, sizeof line, manifest)) {
+            char file[512], creator[64], boosters[16], pods[16], wpath[1100];
+            if (!tsv_field(line, c_file, file, sizeof file) || !tsv_field(line, c_creator, creator, sizeof creator) ||
+                !tsv_field(line, c_boosters, boosters, sizeof boosters) || !tsv_field(line, c_pods, pods, sizeof pods))
+                continue;
+            if (!creator_or22(creator))
+                continue;
+            snprintf(wpath, sizeof wpath, "%s/reference/wild/%s", shared, file);
+            fly_file(wpath, file, atoi(boosters) > 0 || atoi(pods) > 0
+                                      ? "pods and boosters are not simulated until a later issue" : NULL, db, &t);
+        }
+        fclose(manifest);
+    }
+    og_motordb_free(db);
+    print_message("%d files, %d skipped; %d flights, %d held, %d excused, %d outside %.1f %%, %d without their motors\n",
+                  t.files, t.skipped_files, t.flown, t.held, t.excused, t.outside, 100 * TOL_APOGEE, t.missing);
+    print_message("worst held apogee: spec %+.2f %%, openrocket %+.2f %%\n", 100 * t.worst_spec, 100 * t.worst_or);
+    assert_true(t.flown > 0);
+    if (t.outside)
+        fail_msg("%d flights with --drag openrocket are outside %.1f %% of OpenRocket's apogee", t.outside,
+                 100 * TOL_APOGEE);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_both_settings),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
