@@ -15,15 +15,19 @@
  * rounding and no more, so that the CP moved by 1.5 % (about 1 % of the length) or the drag by 1 %
  * fails. v1-* (OpenRocket 0.9.7, the documented methods) hold the parts too; or24-* (OpenRocket 24.12,
  * later methods, whose pressure part differs by up to 133 % where it is small) only CP and CD: their
- * parts are printed (part < 0). */
+ * parts are printed (part < 0). With OG_DRAG_OPENROCKET the or24 CD is held to the same margin over its own
+ * observed worst (0.09 % to 1.02 %), so that a 1 % error in any of OpenRocket's choices that ogive
+ * reproduces fails. */
 typedef struct tolerance {
     double cp, cd, friction, pressure, base; /* percent; friction < 0: the parts are not checked */
+    double cd_openrocket; /* percent, the CD with OG_DRAG_OPENROCKET at every point; < 0: not checked */
 } tolerance;
 
 #define OBSERVED_CP(x) ((x) + 0.1)
 #define OBSERVED(x) ((x) + 0.5)
-#define V1(cp, cd, fr, pr, ba) { OBSERVED_CP(cp), OBSERVED(cd), OBSERVED(fr), OBSERVED(pr), OBSERVED(ba) }
-#define OR24(cp, cd) { OBSERVED_CP(cp), OBSERVED(cd), -1, -1, -1 }
+#define V1(cp, cd, fr, pr, ba) { OBSERVED_CP(cp), OBSERVED(cd), OBSERVED(fr), OBSERVED(pr), OBSERVED(ba), -1 }
+/* or24: also the CD with OG_DRAG_OPENROCKET (OpenRocket 24's own choices), at every point, every Mach */
+#define OR24(cp, cd, cd_or) { OBSERVED_CP(cp), OBSERVED(cd), -1, -1, -1, OBSERVED(cd_or) }
 
 /* Where OpenRocket departs from the documented method and ogive follows the document, the difference
  * is printed but checked only below `mach`. Each one is traced to its cause in the comment. */
@@ -113,7 +117,7 @@ static void check_design(const char *file, tolerance tol, exemption ex)
     og_rocket *rocket;
     uint16_t stages[OG_MAX_STAGES];
     int nstages, sim, i, points = 0;
-    worst wcp = { 0 }, wcd = { 0 }, wfr = { 0 }, wpr = { 0 }, wba = { 0 }, wex = { 0 };
+    worst wcp = { 0 }, wcd = { 0 }, wfr = { 0 }, wpr = { 0 }, wba = { 0 }, wex = { 0 }, wor = { 0 };
     double refdiff = 0;
 
     if (!shared) {
@@ -167,6 +171,15 @@ static void check_design(const char *file, tolerance tol, exemption ex)
             /* OpenRocket does not take the thrusting motors' area off the base (its base drag is the
              * same burning and coasting), so neither does this comparison */
             c.thrust_area = 0;
+            if (tol.cd_openrocket >= 0) {
+                /* the same point with OpenRocket's own choices: its CD, and its pressure part (launch
+                 * guides included) and friction part to print */
+                og_aero_forces fo;
+                c.drag_model = OG_DRAG_OPENROCKET;
+                og_aero_compute(m, &c, &fo, NULL);
+                c.drag_model = OG_DRAG_SPEC;
+                note(&wor, rel((double)fo.cd, v[col.cd]), sim, v[col.time], v[col.mach], v[col.aoa]);
+            }
             og_aero_compute(m, &c, &f, NULL);
             len = (double)m->stack.length;
             note(&wcp, fabs((double)f.cp - v[col.cp]) / len, sim, v[col.time], v[col.mach], v[col.aoa]);
@@ -194,6 +207,8 @@ static void check_design(const char *file, tolerance tol, exemption ex)
     print_worst("friction", &wfr);
     print_worst("pressure", &wpr);
     print_worst("base", &wba);
+    if (tol.cd_openrocket >= 0)
+        print_worst("CD openrk", &wor);
     if (ex.what != Q_NONE) {
         print_message("    above Mach %.2f the %s is not checked: %s\n", ex.mach,
                       ex.what == Q_CD ? "CD" : "pressure part", ex.why);
@@ -204,6 +219,9 @@ static void check_design(const char *file, tolerance tol, exemption ex)
         fail_msg("%s: CP %.2f %% of the length from OpenRocket's, tolerance %.2f %%", file, 100 * wcp.value, tol.cp);
     if (100 * wcd.value > tol.cd)
         fail_msg("%s: CD %.2f %% from OpenRocket's, tolerance %.2f %%", file, 100 * wcd.value, tol.cd);
+    if (tol.cd_openrocket >= 0 && 100 * wor.value > tol.cd_openrocket)
+        fail_msg("%s: CD with OG_DRAG_OPENROCKET %.2f %% from OpenRocket's, tolerance %.2f %%", file, 100 * wor.value,
+                 tol.cd_openrocket);
     if (tol.friction >= 0) {
         if (100 * wfr.value > tol.friction)
             fail_msg("%s: friction CD %.2f %% off, tolerance %.2f %%", file, 100 * wfr.value, tol.friction);
@@ -222,20 +240,21 @@ static void check_design(const char *file, tolerance tol, exemption ex)
         check_design(file, tol, ex);                                                                          \
     }
 
-/* the observed worst: CP, CD, and for v1 friction, pressure, base (percent) */
+/* the observed worst: CP, CD, and for v1 friction, pressure, base, for or24 the CD with OG_DRAG_OPENROCKET
+ * (percent; it is held at every Mach, the transonic points of the tangent ogive included) */
 DESIGN(test_v1_simple, "v1-simple-model-rocket.ork", NONE, V1(0.04, 0.52, 1.30, 0.42, 0.00))
 DESIGN(test_v1_clustered, "v1-clustered-rocket-design.ork", NONE, V1(0.01, 1.81, 0.25, 5.00, 0.00))
 DESIGN(test_v1_roll, "v1-roll-stabilized-rocket.ork", ELLIPSOID_V1, V1(0.04, 3.60, 0.31, 0.79, 0.00))
 DESIGN(test_v1_three_stage, "v1-three-stage-rocket.ork", NONE, V1(0.08, 1.75, 1.30, 3.05, 0.00))
-DESIGN(test_or24_simple, "or24-simple-model-rocket.ork", NONE, OR24(0.14, 6.22))
-DESIGN(test_or24_printable, "or24-3d-printable-nose-cone-and-fins.ork", NONE, OR24(0.17, 3.57))
-DESIGN(test_or24_airstart, "or24-airstart-timing.ork", NONE, OR24(0.12, 0.89))
-DESIGN(test_or24_chute, "or24-chute-release.ork", NONE, OR24(0.07, 7.95))
-DESIGN(test_or24_clustered, "or24-clustered-motors.ork", NONE, OR24(0.22, 5.22))
-DESIGN(test_or24_payload, "or24-deployable-payload.ork", NONE, OR24(0.27, 5.06))
-DESIGN(test_or24_dual, "or24-dual-parachute-deployment.ork", TANGENT_OGIVE_OR24, OR24(0.14, 8.80))
-DESIGN(test_or24_tube_fin, "or24-tube-fin-rocket.ork", NONE, OR24(0.33, 0.55))
-DESIGN(test_or24_two_stage, "or24-two-stage-high-power-rocket.ork", NONE, OR24(0.05, 4.17))
+DESIGN(test_or24_simple, "or24-simple-model-rocket.ork", NONE, OR24(0.14, 6.22, 0.78))
+DESIGN(test_or24_printable, "or24-3d-printable-nose-cone-and-fins.ork", NONE, OR24(0.17, 3.57, 1.02))
+DESIGN(test_or24_airstart, "or24-airstart-timing.ork", NONE, OR24(0.12, 0.89, 0.65))
+DESIGN(test_or24_chute, "or24-chute-release.ork", NONE, OR24(0.07, 7.95, 0.82))
+DESIGN(test_or24_clustered, "or24-clustered-motors.ork", NONE, OR24(0.22, 5.22, 0.11))
+DESIGN(test_or24_payload, "or24-deployable-payload.ork", NONE, OR24(0.27, 5.06, 0.52))
+DESIGN(test_or24_dual, "or24-dual-parachute-deployment.ork", TANGENT_OGIVE_OR24, OR24(0.14, 8.80, 0.19))
+DESIGN(test_or24_tube_fin, "or24-tube-fin-rocket.ork", NONE, OR24(0.33, 0.55, 0.09))
+DESIGN(test_or24_two_stage, "or24-two-stage-high-power-rocket.ork", NONE, OR24(0.05, 4.17, 0.35))
 
 int main(void)
 {
