@@ -40,6 +40,9 @@ def bad_arguments(design):
         (["sim", d, "--seed", " 5"], "--seed ' 5'"),
         (["sim", d, "--csv"], "--csv"),
         (["sim", d, "--motor-fallback", "closest"], "--motor-fallback"),
+        (["sim", d, "--drag", "openrocket24"], "--drag takes spec or openrocket"),
+        (["aero", d, "--drag", ""], "--drag takes spec or openrocket"),
+        (["bench", d, "--drag", "OpenRocket"], "--drag takes spec or openrocket"),
         (["sim", d, "--bogus"], "--bogus"),
         (["sim", d, d], "one design at a time"),
         (["bench", d, "-n", "99999999999"], "-n '99999999999'"),
@@ -132,7 +135,9 @@ def main():
                 ["motor", "NoSuchMaker", "X99", "--json"]]
     for d in designs:
         commands += [["info", d, "--json"], ["sim", d, "--json"], ["aero", d, "--json"],
-                     ["aero", d, "--sweep", "mach", "0:1.5:0.5", "--json"], ["bench", d, "-n", "1", "--json"]]
+                     ["aero", d, "--sweep", "mach", "0:1.5:0.5", "--json"], ["bench", d, "-n", "1", "--json"],
+                     ["sim", d, "--drag", "openrocket", "--json"], ["aero", d, "--drag", "openrocket", "--json"],
+                     ["bench", d, "-n", "1", "--drag", "openrocket", "--json"]]
     for args in commands:
         rc, out, err = run(exe, args)
         if not out.strip() and rc != 0:

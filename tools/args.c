@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "args.h"
+#include "ogive/aero.h"
 
 static const char *cmd = "ogive";
 static int arg_count;
@@ -139,4 +140,22 @@ int og_args_real(const char *option, const char *text, double min, double max, d
     }
     og_args_error("%s '%s' is not a number from %g to %g", option, text ? text : "", min, max);
     return 0;
+}
+
+int og_args_drag(const char *text, int *out)
+{
+    if (!strcmp(text, "spec"))
+        *out = OG_DRAG_SPEC;
+    else if (!strcmp(text, "openrocket"))
+        *out = OG_DRAG_OPENROCKET;
+    else {
+        og_args_error("--drag takes spec or openrocket, not '%s'", text);
+        return 0;
+    }
+    return 1;
+}
+
+const char *og_args_drag_name(int drag_model)
+{
+    return drag_model == OG_DRAG_OPENROCKET ? "openrocket" : "spec";
 }

@@ -30,6 +30,11 @@ const char *og_args_value(void);
 int og_args_long(const char *option, const char *text, long min, long max, long *out);
 /* A finite real number in [min, max] (decimal or exponent form; no nan, inf or hex). */
 int og_args_real(const char *option, const char *text, double min, double max, double *out);
+/* --drag spec|openrocket: sets *out to OG_DRAG_SPEC or OG_DRAG_OPENROCKET (ogive/aero.h); prints
+ * "ogive CMD: --drag takes spec or openrocket, not 'TEXT'" and returns 0 for anything else. */
+int og_args_drag(const char *text, int *out);
+/* The name of a drag model, as --drag takes it ("spec", "openrocket"). */
+const char *og_args_drag_name(int drag_model);
 /* A usage error about an option's value: prints "ogive CMD: MESSAGE" and returns OG_USAGE. */
 int og_args_error(const char *fmt, ...)
 #if defined(__GNUC__)

@@ -13,7 +13,7 @@
 #define DEG (OG_PI / 180.0)
 #define USAGE                                                                                                 \
     "usage: ogive aero FILE.ork|--example [--mach M] [--aoa DEG] [--altitude M] [--cg M]\n"                   \
-    "                  [--sweep mach FROM:TO:STEP] [--json]\n"
+    "                  [--sweep mach FROM:TO:STEP] [--drag spec|openrocket] [--json]\n"
 
 static og_layout layout;
 static og_mass_table table;
@@ -22,7 +22,7 @@ static og_aero_breakdown breakdown;
 
 typedef struct options {
     double mach, aoa, altitude, cg;
-    int have_cg, json, sweep;
+    int have_cg, json, sweep, drag;
     double from, to, step;
 } options;
 
@@ -33,6 +33,7 @@ static og_aero_forces evaluate(double mach, const options *o, const og_air *air,
     og_aero_conditions_init(&c, (og_real)mach, air->speed_of_sound, air->kinematic_viscosity);
     c.aoa = (og_real)(o->aoa * DEG);
     c.cg = (og_real)cg;
+    c.drag_model = o->drag;
     og_aero_compute(&model, &c, &f, &breakdown);
     return f;
 }
@@ -112,6 +113,9 @@ static void print_text(const og_rocket *r, const options *o, const og_air *air, 
     printf("  CD            %8.4f   friction %.4f, pressure %.4f, base %.4f, parasitic %.4f; axial %.4f\n",
            (double)f->cd, (double)f->cd_friction, (double)f->cd_pressure, (double)f->cd_base, (double)f->cd_parasitic,
            (double)f->ca);
+    printf("  drag model    %s\n", o->drag == OG_DRAG_OPENROCKET
+                                      ? "openrocket (OpenRocket's own choices where its code departs from the spec)"
+                                      : "spec (the technical documentation's methods; --drag openrocket for OpenRocket's)");
     for (bit = 1; bit < (1u << OG_AERO_WARN_COUNT); bit <<= 1)
         if (f->warnings & bit)
             printf("  warning: %s\n", og_aero_warning_str(bit));
@@ -177,7 +181,7 @@ int og_cmd_aero(int argc, char **argv)
         { "mach", required_argument, NULL, 'M' },     { "aoa", required_argument, NULL, 'a' },
         { "altitude", required_argument, NULL, 'A' }, { "cg", required_argument, NULL, 'c' },
         { "sweep", required_argument, NULL, 's' },    { "help", no_argument, NULL, 'h' },
-        { NULL, 0, NULL, 0 },
+        { "drag", required_argument, NULL, 'd' },     { NULL, 0, NULL, 0 },
     };
     int c, example = 0, status = 0;
     og_error err;
@@ -198,6 +202,7 @@ int og_cmd_aero(int argc, char **argv)
         switch (c) {
         case 'j': o.json = 1; break;
         case 'e': example = 1; break;
+        case 'd': ok = og_args_drag(v, &o.drag); break;
         case 'M': ok = og_args_real("--mach", v, 0, MACH_MAX, &o.mach); break;
         case 'a': ok = og_args_real("--aoa", v, 0, 180, &o.aoa); break;
         case 'A': ok = og_args_real("--altitude", v, ALTITUDE_MIN, ALTITUDE_MAX, &o.altitude); break;
@@ -266,6 +271,7 @@ int og_cmd_aero(int argc, char **argv)
             og_json_start(&j, stdout);
             og_json_object(&j, NULL);
             og_json_string(&j, "name", og_rocket_text(r, r->name));
+            og_json_string(&j, "drag_model", og_args_drag_name(o.drag));
             og_json_number_fmt(&j, "reference_length_m", "%.9g", (double)model.stack.reference_length);
             og_json_number_fmt(&j, "reference_area_m2", "%.9g", (double)model.stack.reference_area);
             if (o.have_cg)
@@ -283,6 +289,7 @@ int og_cmd_aero(int argc, char **argv)
             og_json_start(&j, stdout);
             og_json_object(&j, NULL);
             og_json_string(&j, "name", og_rocket_text(r, r->name));
+            og_json_string(&j, "drag_model", og_args_drag_name(o.drag));
             og_json_string(&j, "sweep", "mach");
             og_json_number_fmt(&j, "aoa_deg", "%.9g", o.aoa);
             og_json_number_fmt(&j, "cg_m", "%.9g", cg);
@@ -292,9 +299,9 @@ int og_cmd_aero(int argc, char **argv)
                 og_json_bool(&j, "cg_includes_motors", 0);
             og_json_array(&j, "points");
         } else {
-            printf("%s: CD and CP against Mach, angle of attack %.2f deg, ISA at %.0f m, CG %.1f mm %s\n",
+            printf("%s: CD and CP against Mach, angle of attack %.2f deg, ISA at %.0f m, CG %.1f mm %s, --drag %s\n",
                    og_rocket_text(r, r->name), o.aoa,
-                   o.altitude, 1000.0 * cg, o.have_cg ? "(given)" : "(without motors)");
+                   o.altitude, 1000.0 * cg, o.have_cg ? "(given)" : "(without motors)", og_args_drag_name(o.drag));
             printf("%7s %8s %8s %8s %8s %8s %8s %9s %8s %7s\n", "Mach", "CD", "friction", "pressure", "base",
                    "parasit.", "CNa", "CP mm", "stab cal", "warn");
         }

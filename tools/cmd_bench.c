@@ -14,7 +14,9 @@
 #include "ogive/ogive.h"
 #include "ogive/ork.h"
 
-#define USAGE "usage: ogive bench FILE.ork [-n FLIGHTS | --seconds S] [--sim K] [--json] [--motors DIR]...\n"
+#define USAGE                                                                                                 \
+    "usage: ogive bench FILE.ork [-n FLIGHTS | --seconds S] [--sim K] [--drag spec|openrocket] [--json]\n"      \
+    "                  [--motors DIR]...\n"
 
 static og_model model;
 static og_sim sim;
@@ -31,11 +33,12 @@ int og_cmd_bench(int argc, char **argv)
     static const struct option longopts[] = {
         { "json", no_argument, NULL, 'j' },       { "sim", required_argument, NULL, 'k' },
         { "seconds", required_argument, NULL, 's' }, { "motors", required_argument, NULL, 'm' },
-        { "help", no_argument, NULL, 'h' },       { NULL, 0, NULL, 0 },
+        { "help", no_argument, NULL, 'h' },       { "drag", required_argument, NULL, 'd' },
+        { NULL, 0, NULL, 0 },
     };
     const char *file = NULL;
     char **dirs = calloc((size_t)argc + 1, sizeof *dirs);
-    int ndirs = 0, json = 0, i, c;
+    int ndirs = 0, json = 0, i, c, drag = OG_DRAG_SPEC;
     long flights = 0, only = 0;
     double seconds = 0.5;
     og_ork *ork;
@@ -57,6 +60,9 @@ int og_cmd_bench(int argc, char **argv)
                 goto usage;
         } else if (c == 's') {
             if (!og_args_real("--seconds", v, 0.001, 3600, &seconds))
+                goto usage;
+        } else if (c == 'd') {
+            if (!og_args_drag(v, &drag))
                 goto usage;
         } else if (c == 'm')
             dirs[ndirs++] = (char *)v;
@@ -90,10 +96,11 @@ int og_cmd_bench(int argc, char **argv)
         og_json_object(&j, NULL);
         og_json_string(&j, "file", file);
         og_json_string(&j, "real", OG_REAL_IS_FLOAT ? "float" : "double");
+        og_json_string(&j, "drag_model", og_args_drag_name(drag));
         og_json_array(&j, "simulations");
     } else
-        printf("%s (%s)\n  %-32s %8s %10s %12s %10s %10s\n", file, OG_REAL_IS_FLOAT ? "float" : "double",
-               "simulation", "flights", "flights/s", "us/flight", "steps", "ns/step");
+        printf("%s (%s, --drag %s)\n  %-32s %8s %10s %12s %10s %10s\n", file, OG_REAL_IS_FLOAT ? "float" : "double",
+               og_args_drag_name(drag), "simulation", "flights", "flights/s", "us/flight", "steps", "ns/step");
     for (i = 0; i < og_ork_sim_count(ork); i++) {
         const og_ork_sim *s = og_ork_sim_get(ork, i);
         og_sim_config cfg;
@@ -109,6 +116,7 @@ int og_cmd_bench(int argc, char **argv)
         }
         memset(&cfg, 0, sizeof cfg);
         cfg.seed = 1;
+        cfg.drag_model = drag;
         t0 = now();
         do {
             if (og_sim_init(&sim, &model, &s->launch, &cfg, &err) != OG_OK || og_sim_run(&sim) != OG_OK)

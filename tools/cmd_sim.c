@@ -47,11 +47,13 @@ static void json_figures(og_json *j, const char *key, const figures *f)
 static int usage(FILE *out)
 {
     fprintf(out, "usage: ogive sim FILE.ork [--sim N | --all] [--csv OUT.csv] [--seed S] [--json] [--motors DIR]...\n"
-                 "                [--motor-fallback none|nearest]\n"
+                 "                [--motor-fallback none|nearest] [--drag spec|openrocket]\n"
                  "  flies the file's simulations (all by default; N counts from 1) with their conditions and\n"
                  "  prints ogive's summary beside OpenRocket's stored one, with the difference in percent;\n"
                  "  --motor-fallback nearest flies a motor the database lacks with the nearest of its class and\n"
-                 "  diameter, and says so in the result (default none: the simulation is skipped)\n");
+                 "  diameter, and says so in the result (default none: the simulation is skipped);\n"
+                 "  --drag openrocket flies OpenRocket's own drag choices where its code departs from the\n"
+                 "  technical documentation (default spec)\n");
     return out == stdout ? 0 : 2;
 }
 
@@ -62,11 +64,11 @@ int og_cmd_sim(int argc, char **argv)
         { "sim", required_argument, NULL, 'k' },     { "csv", required_argument, NULL, 'c' },
         { "seed", required_argument, NULL, 's' },    { "motors", required_argument, NULL, 'm' },
         { "motor-fallback", required_argument, NULL, 'f' }, { "help", no_argument, NULL, 'h' },
-        { NULL, 0, NULL, 0 },
+        { "drag", required_argument, NULL, 'd' },    { NULL, 0, NULL, 0 },
     };
     const char *file = NULL, *csv = NULL;
     char **dirs = calloc((size_t)argc + 1, sizeof *dirs);
-    int ndirs = 0, only = -1, json = 0, i, failed = 0, c, csv_failed = 0;
+    int ndirs = 0, only = -1, json = 0, i, failed = 0, c, csv_failed = 0, drag = OG_DRAG_SPEC;
     unsigned long seed = 1;
     long pick, seed_arg;
     og_ork *ork;
@@ -101,6 +103,10 @@ int og_cmd_sim(int argc, char **argv)
             seed = (unsigned long)seed_arg;
             break;
         case 'm': dirs[ndirs++] = (char *)v; break;
+        case 'd':
+            if (!og_args_drag(v, &drag))
+                goto usage;
+            break;
         case 'f':
             if (!strcmp(v, "nearest"))
                 fallback = OG_MOTORDB_FALLBACK_NEAREST;
@@ -140,9 +146,13 @@ int og_cmd_sim(int argc, char **argv)
         og_json_start(&j, stdout);
         og_json_object(&j, NULL);
         og_json_string(&j, "file", file);
+        og_json_string(&j, "drag_model", og_args_drag_name(drag));
         og_json_array(&j, "simulations");
     } else {
-        printf("%s\n", file);
+        if (drag != OG_DRAG_SPEC)
+            printf("%s (--drag %s)\n", file, og_args_drag_name(drag));
+        else
+            printf("%s\n", file);
         printf("  %-30s %-9s %12s %12s %8s\n", "simulation", "", "ogive", "OpenRocket", "diff");
     }
     for (i = 0; i < og_ork_sim_count(ork); i++) {
@@ -170,6 +180,7 @@ int og_cmd_sim(int argc, char **argv)
         } else {
             memset(&cfg, 0, sizeof cfg);
             cfg.seed = (uint32_t)seed;
+            cfg.drag_model = drag;
             if (csv) {
                 cfg.listener.user = &rec;
                 cfg.listener.step = og_recorder_step;
