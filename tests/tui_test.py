@@ -253,6 +253,21 @@ def flow(exe, design, tmp, reference):
             sess.wait(r"\| OpenRocket \d+\.\d+ m", "the cursor reading OpenRocket's altitude")
             print("reference: Simulation 4 plotted with OpenRocket's stored flight overlaid")
 
+            # ---- the drag model: o flies OpenRocket's own choices, shown in the status line
+            sess.keys("3")
+            m = sess.wait(r"^ \S>Simulation 4 .*up to date\s+(\d+\.\d+)", "Simulation 4 with the spec's drag")
+            spec_apogee = float(m.group(1))
+            sess.keys("o")
+            sess.wait(r"stability .*drag openrocket", "the drag model in the status line")
+            sess.wait(r"^ \S>Simulation 4 .*outdated", "Simulation 4 outdated by the drag model")
+            sess.keys("r")
+            m = sess.wait(r"^ \S>Simulation 4 .*up to date\s+(\d+\.\d+)", "Simulation 4 with OpenRocket's drag")
+            if float(m.group(1)) == spec_apogee:
+                raise Failure("--drag openrocket flew Simulation 4 to the same %.1f m as the spec" % spec_apogee)
+            print("drag model: Simulation 4 %.1f m (spec), %s m (openrocket)" % (spec_apogee, m.group(1)))
+            sess.keys("o")
+            sess.wait_not(r"drag openrocket", "the drag model back to spec")
+
         # ---- unsaved changes: asked, cancelled
         sess.keys("q")
         sess.wait(r"Unsaved changes in", "the unsaved-changes question")

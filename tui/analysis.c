@@ -101,6 +101,16 @@ static int down(og_tui *t)
     return OG_TUI_REDRAW;
 }
 
+static int toggle_drag(og_tui *t)
+{
+    t->drag_model = t->drag_model == OG_DRAG_OPENROCKET ? OG_DRAG_SPEC : OG_DRAG_OPENROCKET;
+    og_tui_start_quick(t); /* the Quick line flies with it too */
+    og_tui_message(t, 0, t->drag_model == OG_DRAG_OPENROCKET
+                             ? "drag: OpenRocket's own choices where its code departs from the documentation (o: spec)"
+                             : "drag: the technical documentation's methods (o: OpenRocket's own choices)");
+    return OG_TUI_REDRAW;
+}
+
 const og_tui_key analysis_keys[] = {
     { 'm', "m", "Mach number", set_mach },
     { '+', "+", "Mach + 0.1", mach_up },
@@ -112,6 +122,7 @@ const og_tui_key analysis_keys[] = {
     { 'k', "k", NULL, up },
     { OG_KFN(KEY_DOWN), "Down", "scroll down", down },
     { 'j', "j", NULL, down },
+    { 'o', "o", "drag model: the documentation's (spec) or OpenRocket's own choices (openrocket)", toggle_drag },
     { 0, NULL, NULL, NULL },
 };
 
@@ -157,11 +168,13 @@ void analysis_draw(og_tui *t, og_area a)
     og_aero_conditions_init(&c, (og_real)t->analysis.mach, air.speed_of_sound, air.kinematic_viscosity);
     c.aoa = (og_real)t->analysis.aoa;
     c.cg = (og_real)t->fig.cg;
+    c.drag_model = t->drag_model;
     og_aero_compute_stack(am, &w->model.aero_parts, &c, &w->forces, &w->breakdown);
 
-    snprintf(buf, sizeof buf, " Mach %.2f, angle of attack %.1f deg, ISA sea level (Re %.3g); reference %s", t->analysis.mach,
-             t->analysis.aoa / DEG, (double)w->forces.reynolds,
-             og_unit_format(&t->units, OG_U_LENGTH, (double)am->reference_length, 1, a1, sizeof a1));
+    snprintf(buf, sizeof buf, " Mach %.2f, angle of attack %.1f deg, ISA sea level (Re %.3g); reference %s; drag %s (o)",
+             t->analysis.mach, t->analysis.aoa / DEG, (double)w->forces.reynolds,
+             og_unit_format(&t->units, OG_U_LENGTH, (double)am->reference_length, 1, a1, sizeof a1),
+             t->drag_model == OG_DRAG_OPENROCKET ? "openrocket" : "spec");
     og_put(t, a.top, a.left, a.cols, R_HEADER, 1, buf);
     snprintf(buf, sizeof buf, " %-18s %7s %9s %7s %7s %7s %7s %7s", "Component", "CNa", "CP", "Cd fric", "Cd pres",
              "Cd base", "Cd para", "Cd");

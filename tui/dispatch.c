@@ -299,6 +299,8 @@ static void draw_figures(og_tui *t, int y)
                      f->stability);
     else
         x += og_put(t, y, x, t->cols - x, R_ERROR, 0, "stability -");
+    if (t->drag_model == OG_DRAG_OPENROCKET) /* the flights and the analysis fly OpenRocket's drag (o) */
+        x += og_put(t, y, x, t->cols - x, R_STATUS, 0, "  drag openrocket");
     if (f->warnings) {
         uint32_t bit;
         int n = 0;

@@ -539,6 +539,6 @@ void og_tui_start_quick(og_tui *t)
         snprintf(t->quick_text, sizeof t->quick_text, "no flight: configuration %s has no motor (Motors screen)", label);
         return;
     }
-    (void)og_quick_submit(t->quick, r, t->config, t->fig.motors, og_tui_quick_launch(t, NULL));
+    (void)og_quick_submit(t->quick, r, t->config, t->fig.motors, og_tui_quick_launch(t, NULL), t->drag_model);
     t->quick_running = 1;
 }

@@ -22,6 +22,7 @@ struct og_quick {
     int job_config;
     const og_motor *job_motors[OG_MAX_MOUNTS];
     og_launch job_launch;
+    int job_drag, drag;         /* og_drag_model: queued, flying */
     /* what the worker flies (its own copies, only the worker touches them) */
     og_rocket *rocket;
     og_model *model;
@@ -76,6 +77,7 @@ static void *worker(void *arg)
         config = q->job_config;
         memcpy(q->motors, q->job_motors, sizeof q->motors);
         q->launch = q->job_launch;
+        q->drag = q->job_drag;
         q->flying = q->next_job;
         q->pending = 0;
         pthread_mutex_unlock(&q->lock);
@@ -85,8 +87,12 @@ static void *worker(void *arg)
         r.job = q->flying;
         r.apogee = r.apogee_time = r.max_velocity = r.max_mach = r.optimum_delay = NAN;
         r.status = og_model_compile(q->model, q->rocket, config, q->motors, &err);
-        if (r.status == OG_OK)
-            r.status = og_sim_init(q->sim, q->model, &q->launch, NULL, &err);
+        if (r.status == OG_OK) {
+            og_sim_config cfg;
+            memset(&cfg, 0, sizeof cfg);
+            cfg.drag_model = q->drag;
+            r.status = og_sim_init(q->sim, q->model, &q->launch, &cfg, &err);
+        }
         if (r.status != OG_OK)
             memcpy(r.message, err.message, sizeof r.message);
         else {
@@ -197,7 +203,7 @@ void og_quick_free(og_quick *q)
 }
 
 unsigned og_quick_submit(og_quick *q, const og_rocket *rocket, int config, const og_motor *const *motors,
-                         const og_launch *launch)
+                         const og_launch *launch, int drag_model)
 {
     unsigned id;
     pthread_mutex_lock(&q->lock);
@@ -205,6 +211,7 @@ unsigned og_quick_submit(og_quick *q, const og_rocket *rocket, int config, const
     q->job_config = config;
     memcpy(q->job_motors, motors, sizeof q->job_motors);
     q->job_launch = *launch;
+    q->job_drag = drag_model;
     id = ++q->next_job;
     if (id == 0)
         id = ++q->next_job;

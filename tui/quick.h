@@ -25,10 +25,10 @@ og_quick *og_quick_new(int wake_fd);
 void og_quick_free(og_quick *q);
 
 /* Queues a flight of `rocket` (copied) in `config` with motors[i] for the configuration's slot i (the
- * motors must stay valid until the next submit or the free) under *launch (copied). Cancels a flight
- * in progress. Returns the job's id. */
+ * motors must stay valid until the next submit or the free) under *launch (copied), with drag model
+ * `drag_model` (og_sim_config.drag_model). Cancels a flight in progress. Returns the job's id. */
 unsigned og_quick_submit(og_quick *q, const og_rocket *rocket, int config, const og_motor *const *motors,
-                         const og_launch *launch);
+                         const og_launch *launch, int drag_model);
 /* Cancels whatever is queued or flying (e.g. when the design no longer compiles). */
 void og_quick_cancel(og_quick *q);
 /* Takes the latest result if there is one not yet taken: 1, else 0. */

@@ -90,6 +90,7 @@ static void fly(worker *w, job *j)
     if (res->status == OG_OK) {
         memset(&cfg, 0, sizeof cfg);
         cfg.seed = 1;
+        cfg.drag_model = res->drag_model;
         cfg.listener.user = w;
         cfg.listener.step = on_step;
         w->steps = 0;
@@ -228,7 +229,7 @@ static void cancel_locked(og_runner *r, int id)
 }
 
 int og_runner_submit(og_runner *r, int id, unsigned generation, const og_rocket *rocket, int config,
-                     const og_motor *const *motors, const og_launch *launch)
+                     const og_motor *const *motors, const og_launch *launch, int drag_model)
 {
     job *j = calloc(1, sizeof *j);
     if (!j)
@@ -246,6 +247,7 @@ int og_runner_submit(og_runner *r, int id, unsigned generation, const og_rocket 
     j->launch = *launch;
     j->result.id = id;
     j->result.generation = generation;
+    j->result.drag_model = drag_model;
     pthread_mutex_lock(&r->lock);
     cancel_locked(r, id);
     j->next = r->jobs;

@@ -14,6 +14,7 @@ typedef struct og_runner_result {
     unsigned generation;       /* as submitted */
     og_status status;
     char message[OG_MAX_MESSAGE];
+    int drag_model;            /* as submitted */
     og_sim_summary summary;
     og_recorder rec;           /* owned by the receiver now (og_recorder_free) */
 } og_runner_result;
@@ -23,11 +24,11 @@ og_runner *og_runner_new(int threads, int wake_fd);
 /* Cancels everything, joins the workers, frees what is left. */
 void og_runner_free(og_runner *r);
 
-/* Queues a flight. The design and launch are copied; the motors must stay valid until the flight is
- * collected. A flight queued or running with the same id is cancelled first. Returns 0, -1 out of
- * memory. */
+/* Queues a flight with drag model `drag_model` (og_sim_config.drag_model). The design and launch are
+ * copied; the motors must stay valid until the flight is collected. A flight queued or running with
+ * the same id is cancelled first. Returns 0, -1 out of memory. */
 int og_runner_submit(og_runner *r, int id, unsigned generation, const og_rocket *rocket, int config,
-                     const og_motor *const *motors, const og_launch *launch);
+                     const og_motor *const *motors, const og_launch *launch, int drag_model);
 /* Cancels the flight of id (or all with id -1); cancelled flights report nothing. */
 void og_runner_cancel(og_runner *r, int id);
 /* 1 while the flight of id is queued or running; *time gets the flight time reached so far (s). */

@@ -103,7 +103,7 @@ void og_tui_sim_run(og_tui *t, int index)
     }
     if (og_motordb_get_fallback(t->db) == OG_MOTORDB_FALLBACK_NEAREST && strstr(note, "flown with the nearest"))
         og_tui_message(t, 0, "%s: %.300s", s->name, note); /* a stand-in motor: say so */
-    if (og_runner_submit(t->runner, index, t->doc.generation, r, s->config, motors, &s->launch) != 0) {
+    if (og_runner_submit(t->runner, index, t->doc.generation, r, s->config, motors, &s->launch, t->drag_model) != 0) {
         og_tui_message(t, 1, "out of memory");
         return;
     }
@@ -141,7 +141,9 @@ void og_tui_sims_collect(og_tui *t)
             s->have_result = 1;
             s->summary = res.summary;
             s->run_generation = res.generation;
-            s->state = res.generation == t->doc.generation ? OG_TUI_SIM_UPTODATE : OG_TUI_SIM_OUTDATED;
+            s->run_drag = res.drag_model;
+            s->state = res.generation == t->doc.generation && res.drag_model == t->drag_model ? OG_TUI_SIM_UPTODATE
+                                                                                             : OG_TUI_SIM_OUTDATED;
             s->error[0] = 0;
             if (t->plot.sim == res.id)
                 t->plot.cursor = 0;

@@ -266,6 +266,21 @@ static int toggle_fallback(og_tui *t)
     return OG_TUI_REDRAW;
 }
 
+/* The drag model of the flights and the analysis: results flown with the other become outdated. */
+static int toggle_drag(og_tui *t)
+{
+    int i;
+    t->drag_model = t->drag_model == OG_DRAG_OPENROCKET ? OG_DRAG_SPEC : OG_DRAG_OPENROCKET;
+    og_tui_start_quick(t); /* the Quick line flies with it too */
+    for (i = 0; i < t->sim_count; i++)
+        if (t->sims[i].have_result && t->sims[i].run_drag != t->drag_model && t->sims[i].state == OG_TUI_SIM_UPTODATE)
+            t->sims[i].state = OG_TUI_SIM_OUTDATED;
+    og_tui_message(t, 0, t->drag_model == OG_DRAG_OPENROCKET
+                             ? "drag: OpenRocket's own choices where its code departs from the documentation (o: spec)"
+                             : "drag: the technical documentation's methods (o: OpenRocket's own choices)");
+    return OG_TUI_REDRAW;
+}
+
 const og_tui_key sims_keys[] = {
     { '\t', "Tab", "switch between the list and the launch conditions", switch_pane },
     { OG_KFN(KEY_UP), "Up", "previous simulation or condition", up },
@@ -281,6 +296,7 @@ const og_tui_key sims_keys[] = {
     { 'c', "c", "motor configuration of the simulation", choose_config },
     { 'x', "x", "delete the simulation (those made here)", delete_sim },
     { 'f', "f", "missing motor: skip the simulation or fly the nearest of its class", toggle_fallback },
+    { 'o', "o", "drag model: the documentation's (spec) or OpenRocket's own choices (openrocket)", toggle_drag },
     { 0, NULL, NULL, NULL },
 };
 

@@ -176,6 +176,7 @@ typedef struct og_tui_sim {
     og_flight_summary stored; /* OpenRocket's stored figures (file simulations) */
     og_tui_sim_state state;
     unsigned run_generation;  /* doc generation when the results were made */
+    int run_drag;             /* og_drag_model the results were flown with */
     int running;
     double progress;          /* s of flight simulated so far */
     int have_result;
@@ -304,6 +305,8 @@ typedef struct og_help_state {
 
 typedef struct og_tui {
     og_screen_id screen;
+    int drag_model;           /* og_drag_model of the flights and the analysis (o on the Simulations and
+                                 Analysis screens); OG_DRAG_SPEC at start */
     int rows, cols;           /* terminal size */
     int utf8;                 /* the terminal takes UTF-8 (braille, box drawing); else ASCII */
     int colour;               /* colours in use */
