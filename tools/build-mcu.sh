@@ -1,7 +1,8 @@
 #!/bin/sh
 # The core on a Cortex-M4F (arm-none-eabi-gcc -mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard -Os),
 # and the footprint targets, enforced:
-#   - the float core (every object of src/core, default limits) under 64 KiB of .text;
+#   - the float core (every object of src/core, default limits) under 64 KiB of the image's flash,
+#     built as the board builds it (board_flags: without OG_WITH_OPENROCKET_DRAG);
 #   - sizeof(og_rocket) + sizeof(og_model) + sizeof(og_sim) of the float build under 32 KiB with the
 #     default limits and under 8 KiB with tools/mcu/small_config.h (24 components, 32 curve points);
 #   - a bare-metal image (tools/mcu: 256 KB flash, 64 KB RAM, newlib's libm, no OS) that builds the
@@ -21,6 +22,9 @@ fail() { echo "FAIL: $*"; status=1; }
 real_flags() { # float|double
     if [ "$1" = float ]; then echo "-DOG_REAL_FLOAT -fsingle-precision-constant -Wdouble-promotion"; fi
 }
+# The board leaves OpenRocket's own drag choices (OG_DRAG_OPENROCKET, config.h OG_WITH_OPENROCKET_DRAG)
+# out of its flash: a flight computer flies the specification's drag; the host library has both.
+board_flags="-DOG_WITH_OPENROCKET_DRAG=0"
 config_flags() { # small|default
     if [ "$1" = small ]; then echo "-DOG_CONFIG=$root/tools/mcu/small_config.h"; fi
 }
@@ -33,7 +37,7 @@ for real in float double; do
         arm-none-eabi-gcc $cflags $(real_flags $real) -c "$f" -o "$out/core-$real/$(basename "$f" .c).o" || status=1
     done
     text=$(arm-none-eabi-size -t "$out"/core-$real/*.o | tail -1 | awk '{print $1}')
-    echo "core ($real, -Os, every object of the library, default limits): .text $text bytes"
+    echo "core ($real, -Os, every object of the library, default limits, OG_WITH_OPENROCKET_DRAG on as on the host): .text $text bytes"
 
     for cfg in default small; do
         # sizeof as the target lays the structs out
@@ -58,7 +62,7 @@ for real in float double; do
         rm -rf "$obj" && mkdir -p "$obj"
         for f in src/core/*.c tools/mcu/main.c tools/mcu/flight.c tools/mcu/board.c; do
             # shellcheck disable=SC2046
-            ( cd "$obj" && arm-none-eabi-gcc $cflags $(real_flags $real) $(config_flags $cfg) -fstack-usage \
+            ( cd "$obj" && arm-none-eabi-gcc $cflags $(real_flags $real) $(config_flags $cfg) $board_flags -fstack-usage \
                 -c "$root/$f" -o "$(basename "$f" .c).o" ) || status=1
         done
         # shellcheck disable=SC2046

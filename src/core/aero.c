@@ -171,7 +171,9 @@ static og_status body_geometry(const og_rocket *r, const og_layout *lay, body_in
         sh->wet_area = bp.wetted_area;
         b->slope0 = og_profile_slope(&prof, 0);
         b->slope1 = og_profile_slope(&prof, pl->length);
+#if OG_WITH_OPENROCKET_DRAG
         sh->r99 = og_profile_radius(&prof, (og_real)(0.99 * L));
+#endif
     } else {
         sh->vol = a1 * L;
         sh->plan_area = 2.0 * r1 * L;
@@ -230,9 +232,11 @@ static og_status add_body(og_aero_parts *P, const og_rocket *r, const og_layout 
         t->sin_phi = (og_real)sin_phi;
         t->parameter = c->u.transition.shape_parameter;
         t->shape = (uint8_t)c->u.transition.shape;
+#if OG_WITH_OPENROCKET_DRAG
         /* OpenRocket's joint angle: the chord over the last 1 % of the length, none for a tangent ogive */
         if (t->shape != OG_SHAPE_OGIVE || t->parameter != 1)
             t->or_sin_phi = (og_real)((r1 - sh.r99) / og_sqrt((r1 - sh.r99) * (r1 - sh.r99) + 1e-4 * L * L));
+#endif
         p->table = (int8_t)P->table_count++;
         p->table_area = (og_real)((a1 - a0) / aref);
         p->shape = c->kind == OG_KIND_TRANSITION ? 1 : 0;
@@ -359,6 +363,7 @@ static og_status add_fins(og_aero_parts *P, const og_rocket *r, const og_layout 
     p->friction_area = (og_real)((1.0 + 2.0 * t / g.mac_length) * 2.0 * N * A / aref);
     front = N * t * s / aref;
     cosl2 = og_cos(g.le_sweep) * og_cos(g.le_sweep);
+#if OG_WITH_OPENROCKET_DRAG
     if (c->kind == OG_KIND_ELLIPTICAL_FINS && cosl2 > 0.0) {
         /* OpenRocket averages the cosine of the edge strip by strip (48 stations), where its slope
          * runs to infinity at the tip; x_LE = c_r/2 (1 - sqrt(1 - y^2/s^2)) */
@@ -373,6 +378,7 @@ static og_status add_fins(og_aero_parts *P, const og_rocket *r, const og_layout 
         sum /= 47.0;
         p->or_lead = (og_real)(sum * sum / cosl2);
     }
+#endif
     if (f->cross_section == OG_SECTION_SQUARE) {
         p->stag_area = (og_real)(front * cosl2);
         p->base_area = (og_real)front;
@@ -481,6 +487,7 @@ static og_status add_protrusion(og_aero_parts *P, const og_rocket *r, const og_l
         og_num ri = l->outer_radius - l->thickness;
         n = (og_num)(l->instances > 0 ? l->instances : 1);
         a = lug_drag_area(l->outer_radius, ri > 0.0 ? ri : 0.0, l->length) * n;
+#if OG_WITH_OPENROCKET_DRAG
         /* OG_DRAG_OPENROCKET: an open tube, its bore like a tube fin's (add_tube_fins) */
         p->count = (uint8_t)(n < 255 ? n : 255);
         if (ri > 0.0) {
@@ -491,6 +498,9 @@ static og_status add_protrusion(og_aero_parts *P, const og_rocket *r, const og_l
         } else
             ri = 0.0;
         p->or_area = (og_real)(n * OG_PI * (l->outer_radius * l->outer_radius - ri * ri) / aref);
+#else
+        (void)lref;
+#endif
     } else {
         /* a rail button as a lug of its frontal area and a length equal to its diameter (3.4.6):
          * base and flange at the outer diameter, the neck between them at the inner one */
@@ -500,6 +510,7 @@ static og_status add_protrusion(og_aero_parts *P, const og_rocket *r, const og_l
                        b->inner_diameter * (neck > 0.0 ? neck : 0.0);
         n = (og_num)(b->instances > 0 ? b->instances : 1);
         a = front * n; /* l/d = 1: multiplier 1, no bore */
+#if OG_WITH_OPENROCKET_DRAG
         /* OG_DRAG_OPENROCKET: the same frontal area, a cylinder's drag in the boundary layer at each */
         p->button = 1;
         p->count = (uint8_t)(n < 255 ? n : 255);
@@ -507,6 +518,9 @@ static og_status add_protrusion(og_aero_parts *P, const og_rocket *r, const og_l
         p->or_p[0] = lay->at[k].x;
         p->or_p[1] = b->separation;
         p->or_p[2] = b->height;
+#else
+        (void)lay;
+#endif
     }
     p->parasitic_area = (og_real)(a / aref);
     return OG_OK;
@@ -819,7 +833,9 @@ static og_status compile_stack(og_aero_stack *S, const og_aero_parts *P, const o
     corr = 1.0 + 1.0 / (2.0 * ((x1 - x0) / (2.0 * g.rmax))); /* eq. 3.85, as compile_parts has it */
     S->scale_friction = (og_real)(sa * (og_real)corr / P->body_correction);
     sf = S->scale_friction;
+#if OG_WITH_OPENROCKET_DRAG
     S->or_body_friction = (og_real)((1.0 + g.rmax / (2.0 * (x1 - x0 + 1e-4))) / corr);
+#endif
     S->bore_log_shift = (og_real)og_log(P->length / S->length);
     S->scaled = S->scale_area != 1 || S->scale_moment != 1;
 
