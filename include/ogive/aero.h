@@ -325,7 +325,9 @@ typedef struct og_aero_breakdown {
 
 /* Evaluates the model at *c and fills *f; with `breakdown` not NULL also each component's share
  * (slower: the whole array is cleared, and the nose cones' and shoulders' pressure drag is computed
- * from their drag models rather than read from the summed table). Mach below 0 counts as 0, alpha is clamped to 0..pi, and
+ * from their drag models rather than read from the summed table). With c->drag_model OG_DRAG_OPENROCKET the
+ * parts are evaluated one by one with OpenRocket's choices (og_drag_model), also without a breakdown: slower,
+ * the normal force, CP and moments the same. Mach below 0 counts as 0, alpha is clamped to 0..pi, and
  * velocities below 1 m/s count as 1 m/s in the rate terms. Allocates nothing. */
 OG_EXPORT void og_aero_compute(const og_aero_model *model, const og_aero_conditions *c, og_aero_forces *f,
                                og_aero_breakdown *breakdown);
