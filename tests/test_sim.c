@@ -287,6 +287,42 @@ static void test_repeatable(void **state)
     assert_true(fabs((double)a.landing_east) > 1.0); /* the wind carried it */
 }
 
+/* GIVEN the test rocket WHEN og_sim_config.drag_model is not a drag model THEN og_sim_init refuses it
+ * naming the field; WHEN it is OG_DRAG_OPENROCKET THEN the rocket flies, higher than with the spec's
+ * drag (OpenRocket's choices give less drag: its body-friction correction alone is 1 + r/2L where
+ * eq. 3.85 has 1 + d/2L) */
+static void test_drag_model(void **state)
+{
+    og_sim_config cfg;
+    og_error err;
+    double spec;
+    static const int bad[] = { -1, 2, 1000 };
+    size_t i;
+    (void)state;
+    make_motor(6.0, 1.5, 0.012, 0.024);
+    compile(3.0);
+    og_launch_defaults(&launch);
+    memset(&cfg, 0, sizeof cfg);
+    for (i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        cfg.drag_model = bad[i];
+        assert_int_equal(og_sim_init(&sim, &model, &launch, &cfg, &err), OG_ERR_RANGE);
+        assert_non_null(strstr(err.message, "drag_model"));
+    }
+    cfg.drag_model = OG_DRAG_SPEC;
+    assert_int_equal(og_sim_init(&sim, &model, &launch, &cfg, &err), OG_OK);
+    assert_int_equal(og_sim_run(&sim), OG_OK);
+    spec = (double)sim.summary.apogee;
+    cfg.drag_model = OG_DRAG_OPENROCKET;
+    assert_int_equal(og_sim_init(&sim, &model, &launch, &cfg, &err), OG_OK);
+    assert_int_equal(og_sim_run(&sim), OG_OK);
+    print_message("apogee %.3f m with the spec's drag, %.3f m with OpenRocket's\n", spec, (double)sim.summary.apogee);
+#if OG_WITH_OPENROCKET_DRAG
+    assert_true((double)sim.summary.apogee > spec);
+#else
+    assert_true((double)sim.summary.apogee == spec);
+#endif
+}
+
 /* GIVEN the example design WHEN it compiles from the caller's layout (og_model_compile_with_layout)
  * THEN the model is byte for byte the one og_model_compile makes with its own; no layout is refused */
 static void test_compile_with_layout(void **state)
@@ -823,6 +859,7 @@ int main(void)
         cmocka_unit_test(test_tumbling),
         cmocka_unit_test(test_terminal_velocity),
         cmocka_unit_test(test_repeatable),
+        cmocka_unit_test(test_drag_model),
         cmocka_unit_test(test_compile_with_layout),
         cmocka_unit_test(test_event_order),
         cmocka_unit_test(test_unstable),
