@@ -276,9 +276,10 @@ typedef struct og_aero_conditions {
     og_real cg;                  /* m from the nose tip: the pivot of the pitch and yaw damping */
     og_real thrust_area;         /* m^2, nozzle area of the motors thrusting at the base (eq. 3.94);
                                     0 when coasting */
+    int drag_model;              /* og_drag_model; 0: OG_DRAG_SPEC (before fin_cant: in the float build it
+                                    takes the padding there, and the struct keeps its size) */
     const og_real *fin_cant;     /* rad, the cant of each of the parts' fins (indexed like
                                     og_aero_parts.fins), for a flight that sets its own; NULL: theirs */
-    int drag_model;              /* og_drag_model; 0: OG_DRAG_SPEC */
 } og_aero_conditions;
 
 /* Zeroes *c and sets Mach, velocity (mach * speed_of_sound) and kinematic viscosity. */
