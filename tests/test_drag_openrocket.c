@@ -80,7 +80,7 @@ static void fly_file(const char *path, const char *label, const char *not_flown,
 {
     og_ork *o = NULL;
     og_error err;
-    int i;
+    int i, listed = 0;
     t->files++;
     if (not_flown) {
         print_message("%-58s     skipped: %s\n", label, not_flown);
@@ -100,6 +100,7 @@ static void fly_file(const char *path, const char *label, const char *not_flown,
         int ok = 1;
         if (strcmp(s->status, "uptodate") || !s->has_stored || !(stored > 0))
             continue; /* only what OpenRocket stored as the result of this very design */
+        listed++;
         if (og_motordb_resolve(db, og_ork_rocket(o), s->config, motors, NULL, 0, &err) != OG_OK) {
             print_message("%-58s %-3d skipped: %s\n", label, i + 1, err.message);
             t->missing++;
@@ -133,6 +134,8 @@ static void fly_file(const char *path, const char *label, const char *not_flown,
                       orm, 100 * dor, why ? "  not held: " : fabs(dor) > TOL_APOGEE ? "  FAILS" : "",
                       why ? why : "");
     }
+    if (!listed)
+        print_message("%-58s     none flown: no simulation stored as up to date with an apogee\n", label);
     og_ork_free(o);
 }
 
