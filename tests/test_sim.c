@@ -323,6 +323,31 @@ static void test_drag_model(void **state)
 #endif
 }
 
+/* GIVEN a design saved with a 1e-5 s time step (jrauser's Hypernova_2.ork has one) WHEN flown THEN it
+ * is flown with 1 ms steps, as OpenRocket does (its MIN_TIME_STEP): the very flight of a 1 ms time step,
+ * to apogee and the ground, where 1e-5 s steps used up the 200,000-step limit 1.1 s after launch */
+static void test_tiny_time_step(void **state)
+{
+    og_sim_config cfg;
+    og_error err;
+    static og_sim_summary a;
+    (void)state;
+    make_motor(6.0, 1.5, 0.012, 0.024);
+    compile(3.0);
+    memset(&cfg, 0, sizeof cfg);
+    og_launch_defaults(&launch);
+    launch.time_step = (og_real)0.001;
+    assert_int_equal(og_sim_init(&sim, &model, &launch, &cfg, &err), OG_OK);
+    assert_int_equal(og_sim_run(&sim), OG_OK);
+    a = sim.summary;
+    assert_true(a.apogee > 10);
+    assert_true(a.steps < 200000);
+    launch.time_step = (og_real)1e-5;
+    assert_int_equal(og_sim_init(&sim, &model, &launch, &cfg, &err), OG_OK);
+    assert_int_equal(og_sim_run(&sim), OG_OK);
+    assert_memory_equal(&a, &sim.summary, sizeof a);
+}
+
 /* GIVEN the example design WHEN it compiles from the caller's layout (og_model_compile_with_layout)
  * THEN the model is byte for byte the one og_model_compile makes with its own; no layout is refused */
 static void test_compile_with_layout(void **state)
@@ -374,6 +399,12 @@ static void test_event_order(void **state)
     assert_int_equal(j, (int)(sizeof want / sizeof want[0]));
     assert_near(burnout, 1.5, 1e-6, 0);
     assert_near(ejection, 4.5, 1e-6, 0);
+    assert_int_equal(sim.summary.outcome, OG_FLIGHT_FLEW);
+    /* the same flight cut short by its time limit, before apogee, has not landed */
+    cfg.max_time = 2;
+    assert_int_equal(og_sim_init(&sim, &model, &launch, &cfg, &err), OG_OK);
+    assert_int_equal(og_sim_run(&sim), OG_OK);
+    assert_int_equal(sim.summary.outcome, OG_FLIGHT_NOT_LANDED);
 }
 
 /* GIVEN the example rocket without its fins (CP ahead of the CG: unstable) THEN the flight ends with
@@ -431,6 +462,12 @@ static void test_no_ignition(void **state)
     assert_int_equal(og_sim_run(&sim), OG_OK);
     assert_true(sim.summary.steps < 5);
     assert_near(sim.summary.apogee, 0, 0, 0);
+    assert_int_equal(sim.summary.outcome, OG_FLIGHT_NO_MOTOR);
+    /* and a model with no motor at all */
+    model.motor_count = 0;
+    assert_int_equal(og_sim_init(&sim, &model, &launch, &cfg, &err), OG_OK);
+    assert_int_equal(og_sim_run(&sim), OG_OK);
+    assert_int_equal(sim.summary.outcome, OG_FLIGHT_NO_MOTOR);
 }
 
 /* ---- robustness: hostile designs and conditions end with a clear status, bounded, no NaN ---- */
@@ -538,6 +575,7 @@ static void test_motor_too_weak(void **state)
     assert_true(has_event(OG_SIM_BURNOUT));
     assert_near(sim.summary.apogee, 0, 0, 1e-9);
     assert_true(isnan((double)sim.summary.rod_velocity));
+    assert_int_equal(sim.summary.outcome, OG_FLIGHT_NO_LIFTOFF);
 }
 
 /* GIVEN a motor just strong enough to lift the example off (0.8 N against about 0.64 N of weight) for
@@ -561,6 +599,7 @@ static void test_motor_falls_back_on_rod(void **state)
     assert_false(has_event(OG_SIM_ROD_CLEARED));
     assert_true(has_event(OG_SIM_GROUND_HIT));
     assert_true(sim.summary.apogee > 0 && sim.summary.apogee < 2);
+    assert_int_equal(sim.summary.outcome, OG_FLIGHT_ROD_NOT_CLEARED);
 }
 
 /* Every component of the design massless (densities 0, the wadding's mass 0) */
@@ -860,6 +899,7 @@ int main(void)
         cmocka_unit_test(test_terminal_velocity),
         cmocka_unit_test(test_repeatable),
         cmocka_unit_test(test_drag_model),
+        cmocka_unit_test(test_tiny_time_step),
         cmocka_unit_test(test_compile_with_layout),
         cmocka_unit_test(test_event_order),
         cmocka_unit_test(test_unstable),

@@ -16,6 +16,7 @@ typedef struct og_runner_result {
     char message[OG_MAX_MESSAGE];
     int drag_model;            /* as submitted */
     og_sim_summary summary;
+    char outcome[200];         /* why the flight did not fly (og_flight_outcome_explain), "" when it flew */
     og_recorder rec;           /* owned by the receiver now (og_recorder_free) */
 } og_runner_result;
 

@@ -140,6 +140,9 @@ void og_tui_sims_collect(og_tui *t)
         if (res.status == OG_OK) {
             s->have_result = 1;
             s->summary = res.summary;
+            memcpy(s->outcome, res.outcome, sizeof s->outcome);
+            if (s->outcome[0])
+                og_tui_message(t, 1, "%s: %s", s->name, s->outcome);
             s->run_generation = res.generation;
             s->run_drag = res.drag_model;
             s->state = res.generation == t->doc.generation && res.drag_model == t->drag_model ? OG_TUI_SIM_UPTODATE

@@ -514,9 +514,25 @@ static void load_deriv(const og_sim *s, deriv *d)
 
 /* ==== events ======================================================================================== */
 
+/* How the flight ended, when it has (OG_SIM_END). */
+static og_flight_outcome outcome_of(const og_sim *s)
+{
+    const og_branch *b = &s->branch[0];
+    int i, lit = 0;
+    if (s->status != OG_OK)
+        return OG_FLIGHT_FAILED;
+    if (b->lifted)
+        return b->on_rod ? OG_FLIGHT_ROD_NOT_CLEARED : b->active ? OG_FLIGHT_NOT_LANDED : OG_FLIGHT_FLEW;
+    for (i = 0; i < s->model->motor_count; i++)
+        lit |= s->motor_ignited[i];
+    return lit ? OG_FLIGHT_NO_LIFTOFF : OG_FLIGHT_NO_MOTOR;
+}
+
 static void raise(og_sim *s, og_sim_event_type type, int branch, int index, og_sim_event *out, int max, int *n)
 {
     og_sim_event e;
+    if (type == OG_SIM_END)
+        s->summary.outcome = outcome_of(s);
     s->internal.inertia_valid = 0; /* an event may change what burns or what is attached */
     memset(&e, 0, sizeof e);
     e.type = type;
@@ -678,6 +694,7 @@ static void separate(og_sim *s, int stage, og_sim_event *out, int max, int *n)
     }
 }
 
+
 /* ==== init ========================================================================================== */
 
 og_status og_sim_init(og_sim *s, const og_model *model, const og_launch *launch, const og_sim_config *cfg,
@@ -790,10 +807,15 @@ static og_num next_scheduled(const og_sim *s)
     return t;
 }
 
+/* The user's time step, at least MIN_USER_STEP: OpenRocket flies a shorter one at 1 ms (its
+ * MIN_TIME_STEP), and a design saved with 1e-5 s would otherwise spend the step limit (200,000) in its
+ * first second. */
+#define MIN_USER_STEP 0.001
+
 /* The step of figures-beyond-the-text.md, section 4.2.4. */
 static og_num choose_step(og_sim *s, const state *st, const deriv *d)
 {
-    og_num user = s->launch->time_step, dt = user;
+    og_num user = s->launch->time_step > MIN_USER_STEP ? (og_num)s->launch->time_step : MIN_USER_STEP, dt = user;
     const og_branch *b = &s->branch[0];
     if (s->config.fixed_step)
         return user;

@@ -1442,9 +1442,15 @@ static og_status read_simulations(reader *r, xmlNodePtr root)
             s->stored.launch_rod_velocity = attr_real(fd, "launchrodvelocity");
             s->stored.deployment_velocity = attr_real(fd, "deploymentvelocity");
             s->stored.optimum_delay = attr_real(fd, "optimumdelay");
-            for (b = fd->children; b; b = b->next)
-                if (is_el(b, "databranch"))
-                    s->branch_count++;
+            for (b = fd->children; b; b = b->next) {
+                xmlNodePtr ev;
+                if (!is_el(b, "databranch"))
+                    continue;
+                s->branch_count++;
+                for (ev = b->children; ev; ev = ev->next)
+                    if (is_el(ev, "event") && attr(ev, "type", buf, sizeof buf) && !strcmp(buf, "exception"))
+                        s->stored_exception = 1;
+            }
         }
     }
     return OG_OK;
@@ -1464,8 +1470,8 @@ static int plain_char(unsigned char c, char markup)
  * printable ASCII with no entity or character reference. The series is then well-formed XML whatever
  * it holds, and leaving it out of the parse cannot hide an error that the whole parse would report;
  * anything else sends the file to the whole parse, so that every command refuses a malformed series
- * with the same message. */
-static int plain_series(const char *p, const char *end)
+ * with the same message. Its events are appended to out at *o as they are met (for stored_exception). */
+static int plain_series(const char *p, const char *end, unsigned char *out, size_t *o)
 {
     static const char dp_open[] = "<datapoint>", dp_close[] = "</datapoint>", ev[] = "<event";
     while (p < end) {
@@ -1481,6 +1487,7 @@ static int plain_series(const char *p, const char *end)
             p += sizeof dp_close - 1;
         } else if ((size_t)(end - p) > sizeof ev - 1 && !memcmp(p, ev, sizeof ev - 1) &&
                    (p[sizeof ev - 1] == ' ' || p[sizeof ev - 1] == '/')) {
+            const char *start = p;
             char quote = 0;
             for (p += sizeof ev - 1; p < end; p++) {
                 unsigned char e = (unsigned char)*p;
@@ -1498,6 +1505,8 @@ static int plain_series(const char *p, const char *end)
             if (p >= end || p[-1] != '/') /* only the self-closed form */
                 return 0;
             p++;
+            memcpy(out + *o, start, (size_t)(p - start)); /* the event kept */
+            *o += (size_t)(p - start);
         } else {
             return 0;
         }
@@ -1505,8 +1514,8 @@ static int plain_series(const char *p, const char *end)
     return 1;
 }
 
-/* The XML with every <databranch> emptied (its start tag kept, self-closed): the stored series are
- * nearly all of a design's XML (98 % of or24-simple-model-rocket's 1 MB) and most callers need only
+/* The XML with every <databranch> emptied of its datapoints (its tags and its events kept, for
+ * og_ork_sim.stored_exception): the stored series are nearly all of a design's XML (98 % of or24-simple-model-rocket's 1 MB) and most callers need only
  * the design and the summaries. Returns a new buffer and its length, or NULL when the text is not the
  * plain shape this expects (a '<databranch' whose start or end tag is not found, one inside a
  * comment or CDATA section before it, or a series that is not plain_series): the caller then parses
@@ -1568,12 +1577,14 @@ static unsigned char *strip_series(const unsigned char *xml, size_t n, size_t *o
             if (c + sizeof close_tag - 1 <= end && !memcmp(c, close_tag, sizeof close_tag - 1))
                 break;
         }
-        if (c + sizeof close_tag - 1 > end || !plain_series(q + 1, c))
+        if (c + sizeof close_tag - 1 > end)
             goto whole;
-        memcpy(out + o, p, (size_t)(q - p));
-        o += (size_t)(q - p);
-        memcpy(out + o, "/>", 2);
-        o += 2;
+        memcpy(out + o, p, (size_t)(q + 1 - p));
+        o += (size_t)(q + 1 - p);
+        if (!plain_series(q + 1, c, out, &o)) /* its events copied */
+            goto whole;
+        memcpy(out + o, close_tag, sizeof close_tag - 1);
+        o += sizeof close_tag - 1;
         p = c + sizeof close_tag - 1;
     }
     out[o] = 0;
