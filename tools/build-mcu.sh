@@ -3,7 +3,8 @@
 # and the footprint targets, enforced. The board's limits are its own, not the host's defaults of
 # include/ogive/config.h: tools/mcu/board_config.h ("board", 96 components, 8 configurations) and
 # tools/mcu/small_config.h ("small", 24 components, 32 curve points), each passed as -DOG_CONFIG:
-#   - the float core (the image's objects of src/core, board limits) under 64 KiB of flash;
+#   - the float core (the image's objects of src/core, board limits) under 64 KiB of flash (the board
+#     configs also leave OpenRocket's own drag choices out: OG_WITH_OPENROCKET_DRAG 0);
 #   - sizeof(og_rocket) + sizeof(og_model) + sizeof(og_sim) of the float build under 32 KiB with the
 #     board limits and under 8 KiB with the small ones;
 #   - a bare-metal image (tools/mcu: 256 KB flash, 64 KB RAM, newlib's libm, no OS) that builds the

@@ -35,6 +35,21 @@ extern "C" {
 #define OG_AERO_MACH_POINTS 81
 #define OG_AERO_MACH_MAX 5.0 /* above it the tables hold their last value and a warning is raised */
 
+/* ---- the drag model ---- */
+
+/* Which methods the evaluation follows (og_aero_conditions.drag_model, og_sim_config.drag_model).
+ * OG_DRAG_OPENROCKET reproduces OpenRocket 24's code where it departs from the technical
+ * documentation: a nose cone's or shoulder's pressure drag from its joint angle taken at 99 % of its
+ * length (none at all for a tangent ogive, in place of B.5's cone of equal length and diameter) with
+ * OpenRocket's interpolated curves, the body's friction corrected by 1 + 1/(2 L/r) (eq. 3.85 has
+ * L/d), launch lugs as open tubes (the Darcy-Weisbach drop through the bore and 0.7 of the wall's
+ * stagnation and base drag) and rail buttons as cylinders in the boundary layer. Without
+ * OG_WITH_OPENROCKET_DRAG (config.h) the library has only OG_DRAG_SPEC and takes any other value as it. */
+typedef enum og_drag_model {
+    OG_DRAG_SPEC = 0,       /* the technical documentation's methods (the default) */
+    OG_DRAG_OPENROCKET = 1  /* OpenRocket 24's code where it does otherwise */
+} og_drag_model;
+
 /* ---- warnings (section 5.1.4) ---- */
 
 /* One bit each; og_aero_warning_str gives the text. Geometry warnings are found by og_aero_compile
@@ -130,6 +145,9 @@ typedef struct og_aero_fin {
     og_real round_area;     /* x rounded leading-edge CD (3.89) */
     og_real base_area;      /* x base CD counted as pressure drag: trailing edges */
     og_real cd_override;
+    og_real or_lead;        /* OG_DRAG_OPENROCKET: its leading-edge factor over stag_area's and
+                               round_area's: the mean over 47 spanwise strips of the edge's cosine,
+                               squared, over the cosine of the mean angle squared (1 for straight edges) */
     og_real bore_area;      /* tube fins: N pi r_i^2 / A_ref, the bores' pressure drop (Darcy) */
     og_real bore_ld;        /* tube fins: length / bore diameter */
     og_real bore_log_re;    /* tube fins: ln(D / L): the bore's Reynolds number from the rocket's */
@@ -140,8 +158,16 @@ typedef struct og_aero_fin {
 typedef struct og_aero_protrusion {
     uint16_t component;
     uint8_t cd_overridden;
+    uint8_t button;         /* a rail button (OG_DRAG_OPENROCKET's cylinder), else a launch lug (a tube) */
+    uint8_t count;          /* instances */
     og_real parasitic_area; /* x stagnation CD */
     og_real cd_override;
+    /* OG_DRAG_OPENROCKET only. Lug: the walls' N annulus / A_ref; button: N frontal area / A_ref */
+    og_real or_area;
+    /* lug: the bores' N pi r_i^2 / A_ref, length / bore diameter, ln(bore diameter / rocket length),
+     * R_s / (3.7 D), as og_aero_fin's bore_*; button: first instance's x from the nose tip (m), the
+     * instances' separation (m), the height (m), unused */
+    og_real or_p[4];
 } og_aero_protrusion;
 
 /* Internal: what a nose cone's or shoulder's pressure-drag curve is computed from (og_aero_body.table).
@@ -151,6 +177,8 @@ typedef struct og_aero_table {
     og_real fineness;       /* length / (2 |r_aft - r_fore|) */
     og_real sin_phi;        /* joint angle at the aft end */
     og_real parameter;      /* the shape parameter */
+    og_real or_sin_phi;     /* OG_DRAG_OPENROCKET's joint angle: the chord from 99 % of the length to
+                               the aft end (0 for a tangent ogive) */
     uint8_t shape;          /* og_shape */
 } og_aero_table;
 
@@ -198,6 +226,8 @@ typedef struct og_aero_stack {
     og_real sum_stag, sum_round, sum_base, sum_base_drag, sum_parasitic, sum_override;
     og_real aft_base;                         /* base-drag area of the aft end (thrust comes off it) */
     og_real aft_area;                         /* pi r^2 / A_ref of the aft end (the breakdown's share) */
+    og_real or_body_friction;                 /* OG_DRAG_OPENROCKET: its body-friction correction over
+                                                 eq. 3.85's, (1 + r / 2 (L + 0.1 mm)) / (1 + r / L) */
     og_real drag_table[OG_AERO_MACH_POINTS];  /* sum of table_area x pressure CD of the nose cones and
                                                  shoulders, per Mach */
 } og_aero_stack;
@@ -246,6 +276,8 @@ typedef struct og_aero_conditions {
     og_real cg;                  /* m from the nose tip: the pivot of the pitch and yaw damping */
     og_real thrust_area;         /* m^2, nozzle area of the motors thrusting at the base (eq. 3.94);
                                     0 when coasting */
+    int drag_model;              /* og_drag_model; 0: OG_DRAG_SPEC (before fin_cant: in the float build it
+                                    takes the padding there, and the struct keeps its size) */
     const og_real *fin_cant;     /* rad, the cant of each of the parts' fins (indexed like
                                     og_aero_parts.fins), for a flight that sets its own; NULL: theirs */
 } og_aero_conditions;
@@ -294,7 +326,9 @@ typedef struct og_aero_breakdown {
 
 /* Evaluates the model at *c and fills *f; with `breakdown` not NULL also each component's share
  * (slower: the whole array is cleared, and the nose cones' and shoulders' pressure drag is computed
- * from their drag models rather than read from the summed table). Mach below 0 counts as 0, alpha is clamped to 0..pi, and
+ * from their drag models rather than read from the summed table). With c->drag_model OG_DRAG_OPENROCKET the
+ * parts are evaluated one by one with OpenRocket's choices (og_drag_model), also without a breakdown: slower,
+ * the normal force, CP and moments the same. Mach below 0 counts as 0, alpha is clamped to 0..pi, and
  * velocities below 1 m/s count as 1 m/s in the rate terms. Allocates nothing. */
 OG_EXPORT void og_aero_compute(const og_aero_model *model, const og_aero_conditions *c, og_aero_forces *f,
                                og_aero_breakdown *breakdown);

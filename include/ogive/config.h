@@ -167,7 +167,7 @@ typedef double og_real;
 #define OG_MAX_AERO_FINS 48
 #endif
 
-/* Launch lugs and rail buttons: 2 * sizeof(og_real) + 4 bytes each (12 float, 24 double). Corpus: 4
+/* Launch lugs and rail buttons: 7 * sizeof(og_real) + 6 bytes each (36 float, 64 double). Corpus: 4
  * (37_ORK_PR2.ork of Rocket-Hazard-Zone-Analysis), times 4. */
 #ifndef OG_MAX_AERO_PROTRUSIONS
 #define OG_MAX_AERO_PROTRUSIONS 16
@@ -181,6 +181,14 @@ typedef double og_real;
  * only a transition that widens aftwards takes a table, so fewer), times 4. */
 #ifndef OG_MAX_AERO_TABLES
 #define OG_MAX_AERO_TABLES 16
+#endif
+
+/* OG_DRAG_OPENROCKET (aero.h, og_sim_config.drag_model): OpenRocket's own drag choices, evaluated
+ * part by part at each call. 1 (the default) builds them in; 0 leaves them out of a board's flash
+ * (about 2.5 KB of Cortex-M4 code) and OG_DRAG_OPENROCKET then evaluates as OG_DRAG_SPEC. The model's
+ * layout does not change. */
+#ifndef OG_WITH_OPENROCKET_DRAG
+#define OG_WITH_OPENROCKET_DRAG 1
 #endif
 
 #ifdef OG_MAX_AERO_PARTS

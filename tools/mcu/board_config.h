@@ -25,3 +25,6 @@
 #define OG_MAX_AERO_FINS 8
 #define OG_MAX_AERO_PROTRUSIONS 8
 #define OG_MAX_AERO_TABLES 8
+/* a flight computer flies the specification's drag: OpenRocket's own choices (OG_DRAG_OPENROCKET,
+ * about 3 KB of Cortex-M4 code) are left out of its flash */
+#define OG_WITH_OPENROCKET_DRAG 0

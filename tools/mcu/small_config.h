@@ -23,3 +23,6 @@
 #define OG_MAX_AERO_PROTRUSIONS 3
 #define OG_MAX_AERO_TABLES 3
 #define OG_MAX_MESSAGE 96
+/* a flight computer flies the specification's drag: OpenRocket's own choices (OG_DRAG_OPENROCKET,
+ * about 3 KB of Cortex-M4 code) are left out of its flash */
+#define OG_WITH_OPENROCKET_DRAG 0
