@@ -140,7 +140,6 @@ typedef enum og_flight_outcome {
 } og_flight_outcome;
 
 typedef struct og_sim_summary {
-    og_flight_outcome outcome;   /* set with OG_SIM_END */
     og_real apogee;              /* m above the launch site */
     og_real apogee_time;         /* s */
     og_real max_velocity;        /* m/s */
@@ -156,6 +155,7 @@ typedef struct og_sim_summary {
     og_real landing_north;       /* m */
     og_real optimum_delay;       /* s from the last burnout of the top stage to apogee */
     int steps;
+    og_flight_outcome outcome;   /* set with OG_SIM_END */
     int event_count;
     og_sim_event events[OG_MAX_SIM_EVENTS]; /* the first OG_MAX_SIM_EVENTS events */
 } og_sim_summary;

@@ -515,25 +515,19 @@ static void load_deriv(const og_sim *s, deriv *d)
 
 /* ==== events ======================================================================================== */
 
-/* How the flight ended, when it has (OG_SIM_END). */
+/* How the flight ended, when it has (OG_SIM_END), but for a failure (OG_FLIGHT_FAILED, set where it
+ * happens). */
 static og_flight_outcome outcome_of(const og_sim *s)
 {
     const og_branch *b = &s->branch[0];
-    int i, lit = 0;
-    if (s->status != OG_OK)
-        return OG_FLIGHT_FAILED;
     if (b->lifted)
         return b->on_rod ? OG_FLIGHT_ROD_NOT_CLEARED : b->active ? OG_FLIGHT_NOT_LANDED : OG_FLIGHT_FLEW;
-    for (i = 0; i < s->model->motor_count; i++)
-        lit |= s->motor_ignited[i];
-    return lit ? OG_FLIGHT_NO_LIFTOFF : OG_FLIGHT_NO_MOTOR;
+    return memchr(s->motor_ignited, 1, (size_t)s->model->motor_count) ? OG_FLIGHT_NO_LIFTOFF : OG_FLIGHT_NO_MOTOR;
 }
 
 static void raise(og_sim *s, og_sim_event_type type, int branch, int index, og_sim_event *out, int max, int *n)
 {
     og_sim_event e;
-    if (type == OG_SIM_END)
-        s->summary.outcome = outcome_of(s);
     s->internal.inertia_valid = 0; /* an event may change what burns or what is attached */
     memset(&e, 0, sizeof e);
     e.type = type;
@@ -1103,6 +1097,7 @@ static og_status fly_branch(og_sim *s, int bi, og_num t, og_num dt, const deriv 
     if (!finite_state(&s1)) {
         s->status = OG_ERR_STATE;
         s->done = 1;
+        s->summary.outcome = OG_FLIGHT_FAILED;
         raise(s, OG_SIM_END, bi, -1, out, max, n);
         return OG_ERR_STATE;
     }
@@ -1170,6 +1165,7 @@ static og_status record_step(og_sim *s, og_num dt, og_sim_event *out, int max, i
     if (!finite_data(&s->data)) {
         s->status = OG_ERR_STATE;
         s->done = 1;
+        s->summary.outcome = OG_FLIGHT_FAILED;
         raise(s, OG_SIM_END, 0, -1, out, max, n);
         return OG_ERR_STATE;
     }
@@ -1208,6 +1204,7 @@ static void end_check(og_sim *s, og_sim_event *out, int max, int *n)
         if (s->branch[0].active && !s->done && s->summary.flight_time == 0)
             s->summary.flight_time = s->time;
         s->done = 1;
+        s->summary.outcome = outcome_of(s);
         raise(s, OG_SIM_END, 0, -1, out, max, n);
     }
 }
