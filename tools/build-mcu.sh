@@ -21,6 +21,10 @@ status=0
 cflags="-mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -Os -std=c99 -ffunction-sections -fdata-sections
         -Wall -Wextra -Werror -I$root/include"
 fail() { echo "FAIL: $*"; status=1; }
+# the figures, one "name value" a line, for tools/mcu-figures.py (the README's and the docs' figures)
+figures=$out/figures.txt
+: >"$figures"
+fig() { echo "$1 $2" >>"$figures"; }
 real_flags() { # float|double
     if [ "$1" = float ]; then echo "-DOG_REAL_FLOAT -fsingle-precision-constant -Wdouble-promotion"; fi
 }
@@ -38,6 +42,7 @@ for real in float double; do
     done
     text=$(arm-none-eabi-size -t "$out"/core-$real/*.o | tail -1 | awk '{print $1}')
     echo "core ($real, -Os, every object of the library, board limits): .text $text bytes"
+    fig "objects_$real" "$text"
 
     for cfg in board small; do
         # sizeof as the target lays the structs out
@@ -47,6 +52,8 @@ for real in float double; do
         sz() { printf '%d' "0x$(arm-none-eabi-nm -S "$out/sizes-$real-$cfg.o" | awk -v n="og_sizeof_$1" '$4 == n {print $2}')"; }
         r=$(sz rocket); m=$(sz model); s=$(sz sim)
         total=$((r + m + s))
+        fig "rocket_${real}_$cfg" "$r"; fig "model_${real}_$cfg" "$m"; fig "sim_${real}_$cfg" "$s"
+        fig "ram_${real}_$cfg" "$total"
         echo "sizeof ($real, $cfg limits): og_rocket $r + og_model $m + og_sim $s = $total bytes" \
              "(og_motor $(sz motor), og_launch $(sz launch))"
         if [ $real = float ]; then
@@ -89,6 +96,7 @@ PY
 )
         echo "  flash by origin: $share bytes"
         core=$(echo "$share" | tr ' ' '\n' | sed -n 's/^core=//p')
+        for kv in $share; do fig "flash_${kv%%=*}_${real}_$cfg" "${kv#*=}"; done
         [ $real = double ] || [ "${core:-0}" -le 65536 ] ||
             fail "the float core takes ${core:-?} bytes of the image's flash, more than 64 KiB"
         # Two recursions, bounded here: the nose-drag models recurse once by construction (the
@@ -103,6 +111,7 @@ PY
         fi
         echo "$depth" | sed 's/^/  /'
         bytes=$(echo "$depth" | sed -n 's/^worst stack depth from [a-z_]*: \([0-9]*\) bytes.*/\1/p')
+        fig "stack_${real}_$cfg" "$bytes"
         [ $real = double ] || [ "$bytes" -lt 4096 ] || fail "the $real image ($cfg limits) needs $bytes bytes of stack"
     done
 done

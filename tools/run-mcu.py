@@ -27,6 +27,7 @@ Exit status 0 when every check holds."""
 import os
 import re
 import shutil
+import struct
 import subprocess
 import sys
 import tempfile
@@ -139,6 +140,11 @@ def callgrind(exe, tmp):
     return None
 
 
+def apogee_bits(hexdigits):
+    """The apogee from its bits as the result line prints them (8 hex digits: float, 16: double)."""
+    return struct.unpack(">f" if len(hexdigits) == 8 else ">d", bytes.fromhex(hexdigits))[0]
+
+
 def main():
     args = [a for a in sys.argv[1:] if not a.startswith("--")]
     update = "--update" in sys.argv[1:]
@@ -157,6 +163,7 @@ def main():
                     name, value = line.split()[:2]
                     baseline[name] = int(value)
     measured = {}
+    figures = {}
     status = 0
     with tempfile.TemporaryDirectory() as tmp:
         for real in ("float", "double"):
@@ -202,6 +209,10 @@ def main():
                 compile_insns = int(mt.group(5)) * 1000 // 168
                 flight_insns = int(mt.group(6)) * 1000 // 168
                 measured[name] = flight_insns
+                key = name.replace("-", "_")
+                figures["qemu_steps_" + key] = steps
+                figures["qemu_flight_" + key] = flight_insns
+                figures["qemu_apogee_mm_" + key] = round(abs(apogee_bits(mt.group(2)) - apogee_bits(mh.group(2))) * 1000)
                 cg = callgrind(exe, tmp)
                 print("  target: model compile %d instructions; flight %d instructions, %d per RK4 step, "
                       "%.2f ms at 168 MHz (one instruction a cycle)"
@@ -234,6 +245,17 @@ def main():
             status = 1
         else:
             print("  apogee equal to the last bit: the float builds' difference above is the libm's")
+    if figures:
+        # beside build-mcu.sh's, for tools/mcu-figures.py
+        path = os.path.join(outdir, "figures.txt")
+        kept = []
+        if os.path.exists(path):
+            with open(path) as f:
+                kept = [l for l in f if not l.startswith("qemu_")]
+        with open(path, "w") as f:
+            f.writelines(kept)
+            for k, v in figures.items():
+                f.write("%s %d\n" % (k, v))
     if update and measured:
         with open(BASELINE, "w") as f:
             f.write("# The flight's instructions (og_sim_run) of each tools/mcu image under QEMU (-icount shift=0),\n"

@@ -131,6 +131,14 @@ else
     if [ $rc -eq 77 ]; then skipped=$((skipped + 1)); else failed=$((failed + 1)); status=1; fi
 fi
 
+echo "== the README's and docs/microcontroller.md's microcontroller figures are those measured (tools/mcu-figures.py)"
+if python3 tools/mcu-figures.py build-test-mcu --check README.md docs/microcontroller.md; then
+    passed=$((passed + 1))
+else
+    rc=$?
+    if [ $rc -eq 77 ]; then skipped=$((skipped + 1)); else failed=$((failed + 1)); status=1; fi
+fi
+
 echo "== the flight computer as a Cortex-M4F image on QEMU, flown by ogive hil over its UART"
 if tools/hil-qemu.sh build-test-default tests/data/mini.ork; then
     passed=$((passed + 1))

@@ -520,9 +520,13 @@ static void load_deriv(const og_sim *s, deriv *d)
 static og_flight_outcome outcome_of(const og_sim *s)
 {
     const og_branch *b = &s->branch[0];
+    int i;
     if (b->lifted)
         return b->on_rod ? OG_FLIGHT_ROD_NOT_CLEARED : b->active ? OG_FLIGHT_NOT_LANDED : OG_FLIGHT_FLEW;
-    return memchr(s->motor_ignited, 1, (size_t)s->model->motor_count) ? OG_FLIGHT_NO_LIFTOFF : OG_FLIGHT_NO_MOTOR;
+    for (i = 0; i < s->model->motor_count; i++)
+        if (s->motor_ignited[i])
+            return OG_FLIGHT_NO_LIFTOFF;
+    return OG_FLIGHT_NO_MOTOR;
 }
 
 static void raise(og_sim *s, og_sim_event_type type, int branch, int index, og_sim_event *out, int max, int *n)
