@@ -243,8 +243,9 @@ static const rule_case rules[] = {
     { OG_KIND_TUBE_FINS, U(u.tube_fins.count), 'i', 33, 32, "fincount" },
     { OG_KIND_TUBE_FINS, U(u.tube_fins.outer_radius), 'r', 0, 0.01, "radius" },
     { OG_KIND_LAUNCH_LUG, U(u.launch_lug.instances), 'i', 65, 64, "instancecount" },
-    { OG_KIND_LAUNCH_LUG, U(u.launch_lug.separation), 'r', -1e-6, 0, "instanceseparation" },
-    { OG_KIND_RAIL_BUTTON, U(u.rail_button.separation), 'r', -1e-6, 0.1, "instanceseparation" },
+    /* negative: the instances run forward of the first, as OpenRocket places them */
+    { OG_KIND_LAUNCH_LUG, U(u.launch_lug.separation), 'r', NAN, -0.1, "instanceseparation" },
+    { OG_KIND_RAIL_BUTTON, U(u.rail_button.separation), 'r', INFINITY, -0.889, "instanceseparation" },
     { OG_KIND_RAIL_BUTTON, U(u.rail_button.screw_height), 'r', -1e-6, 0, "screwheight" },
     { OG_KIND_RAIL_BUTTON, U(u.rail_button.instances), 'i', 0, 2, "instancecount" },
     { OG_KIND_INNER_TUBE, U(u.ring.length), 'r', 0, 1e-6, "length" },
@@ -331,7 +332,8 @@ static void test_flagged_rows(void **state)
 }
 
 /* GIVEN sizes that must lie within others (walls, shoulders, holes) WHEN past them THEN refused naming
- * the size, except where the rule does not hold: a solid tube, a shoulder of no length */
+ * the size, except where the rule does not hold: a solid tube; a shoulder may be thicker than its
+ * radius (it is solid) */
 static void test_within(void **state)
 {
     og_component c;
@@ -342,10 +344,13 @@ static void test_within(void **state)
     c.u.transition.aft_shoulder.thickness = (og_real)0.011;
     assert_int_equal(og_component_validate(NULL, &c, &err), OG_OK); /* no length: no shoulder */
     c.u.transition.aft_shoulder.length = (og_real)0.02;
+    /* thicker than its radius: a solid shoulder, as OpenRocket takes it (its inner radius max(r - t, 0)) */
+    assert_int_equal(og_component_validate(NULL, &c, &err), OG_OK);
+    c.u.transition.aft_shoulder.thickness = (og_real)-1e-6;
     assert_int_equal(og_component_validate(NULL, &c, &err), OG_ERR_RANGE);
     assert_string_equal(err.where, "aftshoulderthickness");
     c.u.transition.aft_shoulder.thickness = (og_real)0.01;
-    assert_int_equal(og_component_validate(NULL, &c, &err), OG_OK); /* the edge */
+    assert_int_equal(og_component_validate(NULL, &c, &err), OG_OK);
     c.u.transition.aft_shoulder.radius = (og_real)-0.01;
     assert_int_equal(og_component_validate(NULL, &c, &err), OG_ERR_RANGE);
     assert_string_equal(err.where, "aftshoulderradius");

@@ -124,7 +124,7 @@
     OG_B("filled", "Filled (solid)", u.transition.filled, 0, 0),                                       \
     OG_R("aftshoulderradius", "Shoulder diameter", LENGTH, u.transition.aft_shoulder.radius, NONE, S_DIAM, 0), \
     OG_R("aftshoulderlength", "Shoulder length", LENGTH, u.transition.aft_shoulder.length, NONNEG, 0, 0), \
-    OG_R("aftshoulderthickness", "Shoulder thickness", LENGTH, u.transition.aft_shoulder.thickness, NONE, 0, 0), \
+    OG_R("aftshoulderthickness", "Shoulder thickness", LENGTH, u.transition.aft_shoulder.thickness, NONNEG, 0, 0), \
     OG_B("aftshouldercapped", "Shoulder capped", u.transition.aft_shoulder_capped, 0, 0),              \
     OG_B("isflipped", "Flipped (tail cone)", u.transition.flipped, 0, 0),                              \
     OG_R("foreshoulderlength", "Fore shoulder length", LENGTH, u.transition.fore_shoulder.length, NONNEG, \
@@ -145,13 +145,13 @@
          S_DIAM, 0),                                                                                    \
     OG_R("foreshoulderlength", "Fore shoulder length", LENGTH, u.transition.fore_shoulder.length, NONNEG, 0, 0), \
     OG_R("foreshoulderthickness", "Fore shoulder thickness", LENGTH, u.transition.fore_shoulder.thickness, \
-         NONE, S_NO_EDIT, 0),                                                                           \
+         NONNEG, S_NO_EDIT, 0),                                                                           \
     OG_B("foreshouldercapped", "Fore shoulder capped", u.transition.fore_shoulder_capped, S_NO_EDIT, 0), \
     OG_R("aftshoulderradius", "Aft shoulder diameter", LENGTH, u.transition.aft_shoulder.radius, NONE, \
          S_DIAM, 0),                                                                                    \
     OG_R("aftshoulderlength", "Aft shoulder length", LENGTH, u.transition.aft_shoulder.length, NONNEG, 0, 0), \
     OG_R("aftshoulderthickness", "Aft shoulder thickness", LENGTH, u.transition.aft_shoulder.thickness, \
-         NONE, S_NO_EDIT, 0),                                                                           \
+         NONNEG, S_NO_EDIT, 0),                                                                           \
     OG_B("aftshouldercapped", "Aft shoulder capped", u.transition.aft_shoulder_capped, S_NO_EDIT, 0)
 
 #define OG_ROWS_BODY_TUBE                                                                               \
@@ -199,7 +199,7 @@
     OG_R("thickness", "Wall thickness", LENGTH, u.launch_lug.thickness, NONE, 0, 0.001),               \
     OG_R("length", "Length", LENGTH, u.launch_lug.length, POSITIVE, 0, 0.035),                         \
     OG_I("instancecount", "Instances", u.launch_lug.instances, 1_64, 0, 1),                            \
-    OG_R("instanceseparation", "Instance separation", LENGTH, u.launch_lug.separation, NONNEG, 0, 0),  \
+    OG_R("instanceseparation", "Instance separation", LENGTH, u.launch_lug.separation, FINITE, 0, 0),  \
     OG_R("radialdirection", "Angle about the body", ANGLE, u.launch_lug.angle, NONE, 0, 0)
 
 #define OG_ROWS_RAIL_BUTTON                                                                             \
@@ -210,7 +210,7 @@
     OG_R("flangeheight", "Flange height", LENGTH, u.rail_button.flange_height, NONE, 0, 0.002),        \
     OG_R("screwheight", "Screw height", LENGTH, u.rail_button.screw_height, NONNEG, 0, 0),             \
     OG_I("instancecount", "Instances", u.rail_button.instances, 1_64, 0, 1),                           \
-    OG_R("instanceseparation", "Instance separation", LENGTH, u.rail_button.separation, NONNEG, 0, 0), \
+    OG_R("instanceseparation", "Instance separation", LENGTH, u.rail_button.separation, FINITE, 0, 0), \
     OG_R("angleoffset", "Angle about the body", ANGLE, u.rail_button.angle, NONE, 0, 0)
 
 #define OG_ROWS_INNER_TUBE                                                                              \

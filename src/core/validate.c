@@ -80,39 +80,29 @@ static og_status check_freeform(const og_rocket *design, const og_component *c, 
 /* ==== sizes within sizes ============================================================================ */
 
 /* A size that must lie between 0 and another size of the same component: a wall within its radius,
- * a hole within its canopy. Not when the flag at `unless` is set (a solid part has no wall), and only
- * when the length at `when` is positive (a shoulder of no length is none). Relaxing one (OpenRocket
- * takes a shoulder thicker than its radius) is taking its line out. */
+ * a hole within its canopy. Not when the flag at `unless` is set (a solid part has no wall). Relaxing
+ * one is taking its line out: a shoulder thicker than its radius is solid, as OpenRocket takes it
+ * (mass.c), so the shoulders have no line here. */
 typedef struct within_rule {
     const char *element;     /* the value's .ork element */
     const char *what;
     uint8_t kind;            /* og_kind */
     uint8_t value, limit;    /* offsets of og_real members in og_component */
     uint8_t unless;          /* offset of a uint8_t flag that lifts the rule, or NONE */
-    uint8_t when;            /* offset of an og_real length the rule needs positive, or NONE */
 } within_rule;
 
 #define AT(m) ((uint8_t)offsetof(og_component, m))
-#define NONE 0 /* no flag, no length (offset 0 is og_component.kind) */
+#define NONE 0 /* no flag (offset 0 is og_component.kind) */
 #define WALL "must be between 0 and the radius"
-#define SHOULDER_WALL "must be between 0 and the shoulder radius"
-#define SHOULDERS(kind)                                                                                  \
-    { "foreshoulderthickness", SHOULDER_WALL, kind, AT(u.transition.fore_shoulder.thickness),           \
-      AT(u.transition.fore_shoulder.radius), NONE, AT(u.transition.fore_shoulder.length) },             \
-    { "aftshoulderthickness", SHOULDER_WALL, kind, AT(u.transition.aft_shoulder.thickness),             \
-      AT(u.transition.aft_shoulder.radius), NONE, AT(u.transition.aft_shoulder.length) }
-
 static const within_rule within_rules[] = {
-    SHOULDERS(OG_KIND_NOSE_CONE),
-    SHOULDERS(OG_KIND_TRANSITION),
     { "thickness", WALL, OG_KIND_BODY_TUBE, AT(u.body_tube.thickness), AT(u.body_tube.outer_radius),
-      AT(u.body_tube.filled), NONE },
-    { "thickness", WALL, OG_KIND_TUBE_FINS, AT(u.tube_fins.thickness), AT(u.tube_fins.outer_radius), NONE, NONE },
-    { "thickness", WALL, OG_KIND_LAUNCH_LUG, AT(u.launch_lug.thickness), AT(u.launch_lug.outer_radius), NONE, NONE },
+      AT(u.body_tube.filled) },
+    { "thickness", WALL, OG_KIND_TUBE_FINS, AT(u.tube_fins.thickness), AT(u.tube_fins.outer_radius), NONE },
+    { "thickness", WALL, OG_KIND_LAUNCH_LUG, AT(u.launch_lug.thickness), AT(u.launch_lug.outer_radius), NONE },
     { "innerdiameter", "must be between 0 and the outer diameter", OG_KIND_RAIL_BUTTON,
-      AT(u.rail_button.inner_diameter), AT(u.rail_button.outer_diameter), NONE, NONE },
+      AT(u.rail_button.inner_diameter), AT(u.rail_button.outer_diameter), NONE },
     { "spillholediameter", "must be between 0 and the canopy diameter", OG_KIND_PARACHUTE,
-      AT(u.parachute.spill_hole_diameter), AT(u.parachute.diameter), NONE, NONE },
+      AT(u.parachute.spill_hole_diameter), AT(u.parachute.diameter), NONE },
 };
 
 static og_real real_at(const og_component *c, uint8_t offset)
@@ -128,8 +118,7 @@ static og_status check_within(const og_rocket *design, const og_component *c, og
     for (i = 0; i < sizeof within_rules / sizeof within_rules[0]; i++) {
         const within_rule *w = &within_rules[i];
         og_real v;
-        if (w->kind != c->kind || (w->unless != NONE && ((const unsigned char *)c)[w->unless]) ||
-            (w->when != NONE && !(real_at(c, w->when) > 0)))
+        if (w->kind != c->kind || (w->unless != NONE && ((const unsigned char *)c)[w->unless]))
             continue;
         v = real_at(c, w->value);
         CHECK(finite_nonneg(v) && v <= real_at(c, w->limit), w->element, w->what, v);

@@ -647,10 +647,14 @@ static og_status read_field(reader *r, xmlNodePtr n, og_component *c, const og_f
     /* OpenRocket 1.10 writes some sizes it works out itself as "auto VALUE" (packed radii): the value */
     if (OG_FIELD_TYPE(f) == OG_FIELD_REAL && !strncmp(buf, "auto ", 5))
         memmove(buf, buf + 5, strlen(buf + 5) + 1);
-    /* a nose cone or transition of thickness "filled" is solid */
+    /* a nose cone, transition or body tube of thickness "filled" is solid: OpenRocket writes a solid
+     * SymmetricComponent so (the thickness element holds the word instead of a number) */
     if (OG_FIELD_TYPE(f) == OG_FIELD_REAL && !strcmp(buf, "filled") && !strcmp(f->element, "thickness") &&
-        (c->kind == OG_KIND_NOSE_CONE || c->kind == OG_KIND_TRANSITION)) {
-        c->u.transition.filled = 1;
+        (c->kind == OG_KIND_NOSE_CONE || c->kind == OG_KIND_TRANSITION || c->kind == OG_KIND_BODY_TUBE)) {
+        if (c->kind == OG_KIND_BODY_TUBE)
+            c->u.body_tube.filled = 1;
+        else
+            c->u.transition.filled = 1;
         r->path[old] = 0;
         return OG_OK;
     }
@@ -1072,6 +1076,120 @@ static og_status read_fields(reader *r, xmlNodePtr n, og_component *c, read_extr
     return OG_OK;
 }
 
+/* ==== what OpenRocket accepts ====================================================================== */
+
+/* Values OpenRocket takes that ogive's rules alone would refuse: each is taken the way OpenRocket takes
+ * it, and a warning names the component (its element path and name), the field and what was done. The
+ * design as loaded (og_ork.loaded) holds the values taken, so that saving writes a field only when the
+ * caller changed it: the file keeps the value as the person wrote it. */
+static void warn_field(reader *r, const og_component *c, const read_extra *x, const char *field, const char *fmt, ...)
+{
+    char what[300];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(what, sizeof what, fmt, ap);
+    va_end(ap);
+    og_ork_warn(r->ork, "%s: %s '%s' %s: %s", r->path, og_kind_str((og_kind)c->kind),
+                x->texts[0] ? x->texts[0] : og_kind_str((og_kind)c->kind), field, what);
+}
+
+/* A free-form outline as OpenRocket makes it (FreeformFinSet): its first point moved to (0,0) with
+ * the others, coordinates over 2.5 m cut to 2.5 m, the last point on the parent's surface and no point
+ * inside it. ogive's fins stand on a straight root on y = 0: on a body tube that is the surface, and
+ * a point below it is raised onto it; on a nose cone or transition OpenRocket's root follows the
+ * parent's slope and ends where the file's last point is, so the outline is sheared (y - x y_last /
+ * x_last) to put that root on y = 0: each point keeps its height above the root chord, and the area
+ * and so the mass are kept. */
+static void accept_finpoints(reader *r, const og_component *c, read_extra *x, og_kind parent)
+{
+    og_fin_point *p = x->points;
+    int n = x->n_points, i, raised = 0, cut = 0;
+    double x0, y0, xl, yl;
+    if (n < 3)
+        return;
+    x0 = p[0].x;
+    y0 = p[0].y;
+    if (x0 != 0 || y0 != 0) {
+        for (i = 0; i < n; i++) {
+            p[i].x = (og_real)(p[i].x - x0);
+            p[i].y = (og_real)(p[i].y - y0);
+        }
+        warn_field(r, c, x, "finpoints", "the first point (%.4g, %.4g) mm is not at the root's leading edge: the "
+                   "outline moved by (%.4g, %.4g) mm to start at (0, 0), as OpenRocket does", 1000 * x0, 1000 * y0,
+                   -1000 * x0, -1000 * y0);
+    }
+    for (i = 1; i < n; i++) {
+        if (p[i].x > (og_real)2.5) {
+            p[i].x = (og_real)2.5;
+            cut++;
+        }
+        if (p[i].y > (og_real)2.5) {
+            p[i].y = (og_real)2.5;
+            cut++;
+        }
+    }
+    if (cut)
+        warn_field(r, c, x, "finpoints", "%d coordinate%s over 2.5 m cut to 2.5 m, as OpenRocket does", cut,
+                   cut == 1 ? "" : "s");
+    xl = p[n - 1].x;
+    yl = p[n - 1].y;
+    if (yl != 0 && xl > 0 && (parent == OG_KIND_NOSE_CONE || parent == OG_KIND_TRANSITION)) {
+        for (i = 1; i < n; i++)
+            p[i].y = (og_real)(p[i].y - yl * p[i].x / xl);
+        p[n - 1].y = 0;
+        warn_field(r, c, x, "finpoints", "the last point is %.4g mm %s the root line (OpenRocket runs the root "
+                   "along the %s's surface): the outline is sheared onto ogive's straight root, each point "
+                   "keeping its height above the root chord, the area kept", 1000 * fabs(yl),
+                   yl < 0 ? "below" : "above", og_kind_str(parent));
+    } else if (yl != 0) {
+        p[n - 1].y = 0;
+        warn_field(r, c, x, "finpoints", "the last point is %.4g mm off the root line: put on it (y = 0), as "
+                   "OpenRocket puts it on the body's surface", 1000 * yl);
+    }
+    for (i = 1; i < n - 1; i++)
+        if (p[i].y < 0) {
+            p[i].y = 0;
+            raised++;
+        }
+    if (raised)
+        warn_field(r, c, x, "finpoints", "%d point%s below the root line raised onto it, as OpenRocket raises "
+                   "points inside the body to its surface", raised, raised == 1 ? "" : "s");
+}
+
+static void accept_as_openrocket(reader *r, og_component *c, read_extra *x, og_kind parent)
+{
+    switch (c->kind) {
+    case OG_KIND_NOSE_CONE:
+    case OG_KIND_TRANSITION: {
+        const og_shoulder *sh[2];
+        static const char *const names[2] = { "foreshoulderthickness", "aftshoulderthickness" };
+        int i;
+        sh[0] = &c->u.transition.fore_shoulder;
+        sh[1] = &c->u.transition.aft_shoulder;
+        for (i = c->kind == OG_KIND_NOSE_CONE ? 1 : 0; i < 2; i++)
+            if (sh[i]->length > 0 && sh[i]->thickness > sh[i]->radius && sh[i]->radius >= 0)
+                warn_field(r, c, x, names[i], "%.4g mm is more than the shoulder's radius (%.4g mm): the shoulder "
+                           "is taken as solid, as OpenRocket takes it", 1000 * (double)sh[i]->thickness,
+                           1000 * (double)sh[i]->radius);
+        break;
+    }
+    case OG_KIND_RAIL_BUTTON:
+    case OG_KIND_LAUNCH_LUG: {
+        og_real sep = c->kind == OG_KIND_RAIL_BUTTON ? c->u.rail_button.separation : c->u.launch_lug.separation;
+        int count = c->kind == OG_KIND_RAIL_BUTTON ? c->u.rail_button.instances : c->u.launch_lug.instances;
+        if (sep < 0 && count > 1)
+            warn_field(r, c, x, "instanceseparation", "%.4g mm is negative: the instances run forward of the "
+                       "first, as in OpenRocket", 1000 * (double)sep);
+        break;
+    }
+    case OG_KIND_FREEFORM_FINS:
+        accept_finpoints(r, c, x, parent);
+        break;
+    default:
+        break;
+    }
+}
+
 /* Fails naming child element `field` of n (its path and line) with the reason given. */
 static og_status fail_at(reader *r, og_status st, xmlNodePtr n, const char *field, const char *why)
 {
@@ -1165,8 +1283,10 @@ static og_status read_component(reader *r, xmlNodePtr n, og_kind kind, uint16_t 
     memset(&x, 0, sizeof x);
     x.n_points = -1;
     st = read_fields(r, n, &c, &x);
-    if (st == OG_OK)
+    if (st == OG_OK) {
+        accept_as_openrocket(r, &c, &x, (og_kind)r->ork->rocket.components[parent].kind);
         st = add_component(r, n, &c, parent, &x, &index);
+    }
     free(x.texts[0]);
     free(x.texts[1]);
     free(x.texts[2]);

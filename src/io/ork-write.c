@@ -281,13 +281,28 @@ static int outline_differs(const og_rocket *ra, const og_rocket *rb, uint16_t k)
     return na != nb || (na > 0 && memcmp(a, b, (size_t)na * sizeof *a) != 0);
 }
 
+/* Whether element is the thickness or the "filled" flag of a nose cone, transition or body tube, and
+ * the flag into *filled. */
+static int solid_field(const og_component *c, const char *element, int *filled)
+{
+    if (strcmp(element, "thickness") && strcmp(element, "filled"))
+        return 0;
+    if (c->kind == OG_KIND_BODY_TUBE)
+        *filled = c->u.body_tube.filled;
+    else if (c->kind == OG_KIND_NOSE_CONE || c->kind == OG_KIND_TRANSITION)
+        *filled = c->u.transition.filled;
+    else
+        return 0;
+    return 1;
+}
+
 /* Writes the fields of component k that differ from old (a component of the design as loaded, lk:
  * all of them when old is NULL). */
 static void write_component(xmlNodePtr n, const og_rocket *rk, uint16_t k, const og_rocket *lk,
                             const og_component *old, int new_style)
 {
     const og_component *c = &rk->components[k];
-    int i;
+    int i, filled = 0;
     if (!old || strcmp(og_rocket_text(lk, old->name), og_rocket_text(rk, c->name)))
         set_element(n, "name", og_rocket_text(rk, c->name));
     if (c->kind != OG_KIND_ROCKET && c->kind != OG_KIND_STAGE &&
@@ -325,6 +340,21 @@ static void write_component(xmlNodePtr n, const og_rocket *rk, uint16_t k, const
         char buf[64];
         if ((f->info & OG_FIELD_NO_ORK) || (old && !field_differs(f, c, old)))
             continue;
+        if (solid_field(c, f->element, &filled)) {
+            /* OpenRocket has no <filled>: a solid part's thickness holds the word "filled" */
+            if (f->element[0] == 't' && filled)
+                continue;
+            if (f->element[0] == 'f') {
+                remove_elements(n, "filled");
+                if (filled)
+                    set_element(n, "thickness", "filled");
+                else if (old) {
+                    format_field(og_schema_find((og_kind)c->kind, "thickness"), c, buf, sizeof buf);
+                    set_element(n, "thickness", buf);
+                }
+                continue;
+            }
+        }
         if (OG_FIELD_TYPE(f) == OG_FIELD_OPT && !((const unsigned char *)c)[f->aux]) {
             remove_elements(n, f->element);
             continue;
