@@ -220,7 +220,8 @@ typedef struct rule_case {
 #define U(m) offsetof(og_component, m)
 static const rule_case rules[] = {
     { OG_KIND_STAGE, U(u.stage.separation_delay), 'r', -1e-3, 0, "separationdelay" },
-    { OG_KIND_NOSE_CONE, U(u.transition.length), 'r', 0, 1e-6, "length" },
+    /* a part of no length is one OpenRocket takes (BodyTube, Transition: max(length, 0)) */
+    { OG_KIND_NOSE_CONE, U(u.transition.length), 'r', -1e-6, 0, "length" },
     { OG_KIND_NOSE_CONE, U(u.transition.aft_radius), 'r', -1e-6, 0.003, "aftradius" },
     { OG_KIND_NOSE_CONE, U(u.transition.fore_radius), 'r', -1e-6, 0, "foreradius" },
     { OG_KIND_NOSE_CONE, U(u.transition.shape), 'b', OG_SHAPE_COUNT, OG_SHAPE_PARABOLIC, "shape" },
@@ -228,7 +229,7 @@ static const rule_case rules[] = {
     { OG_KIND_TRANSITION, U(u.transition.fore_shoulder.length), 'r', NAN, 0.01, "foreshoulderlength" },
     { OG_KIND_TRANSITION, U(u.transition.length), 'r', INFINITY, 1, "length" },
     { OG_KIND_BODY_TUBE, U(u.body_tube.outer_radius), 'r', 0, 0.02, "radius" },
-    { OG_KIND_BODY_TUBE, U(u.body_tube.length), 'r', 0, 1e-6, "length" },
+    { OG_KIND_BODY_TUBE, U(u.body_tube.length), 'r', -1e-6, 0, "length" },
     { OG_KIND_TRAPEZOID_FINS, U(u.fins.count), 'b', 9, 8, "fincount" },
     { OG_KIND_TRAPEZOID_FINS, U(u.fins.count), 'b', 0, 1, "fincount" },
     { OG_KIND_TRAPEZOID_FINS, U(u.fins.cant), 'r', 0.2619, 0.2617, "cant" },     /* 15 deg = 0.26180 rad */
@@ -248,7 +249,7 @@ static const rule_case rules[] = {
     { OG_KIND_RAIL_BUTTON, U(u.rail_button.separation), 'r', INFINITY, -0.889, "instanceseparation" },
     { OG_KIND_RAIL_BUTTON, U(u.rail_button.screw_height), 'r', -1e-6, 0, "screwheight" },
     { OG_KIND_RAIL_BUTTON, U(u.rail_button.instances), 'i', 0, 2, "instancecount" },
-    { OG_KIND_INNER_TUBE, U(u.ring.length), 'r', 0, 1e-6, "length" },
+    { OG_KIND_INNER_TUBE, U(u.ring.length), 'r', -1e-6, 0, "length" },
     { OG_KIND_INNER_TUBE, U(u.ring.cluster), 'b', OG_CLUSTER_COUNT, OG_CLUSTER_9_SQUARE, "clusterconfiguration" },
     { OG_KIND_INNER_TUBE, U(u.ring.cluster_scale), 'r', 0, 0.5, "clusterscale" },
     { OG_KIND_INNER_TUBE, U(u.ring.mount.ignition_delay), 'r', -1e-3, 0, "ignitiondelay" },

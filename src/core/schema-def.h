@@ -116,7 +116,7 @@
     OG_E("shape", "Shape", SHAPE, u.transition.shape, CHOICE, 0, OG_SHAPE_OGIVE),                      \
     OG_R("shapeparameter", "Shape parameter", NONE, u.transition.shape_parameter, NONE, 0, 1.0),       \
     OG_B("shapeclipped", "Clipped", u.transition.clipped, S_NO_EDIT, 1),                               \
-    OG_R("length", "Length", LENGTH, u.transition.length, POSITIVE, 0, 0.1),                           \
+    OG_R("length", "Length", LENGTH, u.transition.length, NONNEG, 0, 0.1),                           \
     OG_R("foreradius", "Fore diameter", LENGTH, u.transition.fore_radius, NONNEG, S_HIDDEN | S_DIAM, 0), \
     OG_A("aftradius", "Base diameter", LENGTH, u.transition.aft_radius, u.transition.aft_radius_auto,  \
          NONNEG, S_DIAM | S_AUTO, 0.0125),                                                              \
@@ -134,7 +134,7 @@
     OG_E("shape", "Shape", SHAPE, u.transition.shape, CHOICE, 0, OG_SHAPE_CONICAL),                    \
     OG_R("shapeparameter", "Shape parameter", NONE, u.transition.shape_parameter, NONE, 0, 0),         \
     OG_B("shapeclipped", "Clipped", u.transition.clipped, 0, 1),                                       \
-    OG_R("length", "Length", LENGTH, u.transition.length, POSITIVE, 0, 0.05),                          \
+    OG_R("length", "Length", LENGTH, u.transition.length, NONNEG, 0, 0.05),                          \
     OG_A("foreradius", "Fore diameter", LENGTH, u.transition.fore_radius, u.transition.fore_radius_auto, \
          NONNEG, S_DIAM | S_AUTO, 0.0125),                                                              \
     OG_A("aftradius", "Aft diameter", LENGTH, u.transition.aft_radius, u.transition.aft_radius_auto,   \
@@ -155,7 +155,7 @@
     OG_B("aftshouldercapped", "Aft shoulder capped", u.transition.aft_shoulder_capped, S_NO_EDIT, 0)
 
 #define OG_ROWS_BODY_TUBE                                                                               \
-    OG_R("length", "Length", LENGTH, u.body_tube.length, POSITIVE, 0, 0.3),                            \
+    OG_R("length", "Length", LENGTH, u.body_tube.length, NONNEG, 0, 0.3),                            \
     OG_A("radius", "Outer diameter", LENGTH, u.body_tube.outer_radius, u.body_tube.radius_auto, POSITIVE, \
          S_DIAM | S_AUTO, 0.0125),                                                                      \
     OG_R("thickness", "Wall thickness", LENGTH, u.body_tube.thickness, NONE, 0, 0.001),                \
@@ -188,7 +188,7 @@
 #define OG_ROWS_TUBE_FINS                                                                               \
     OG_I("fincount", "Number of tubes", u.tube_fins.count, 1_32, 0, 6),                                \
     OG_I("instancecount", "Number of tubes", u.tube_fins.count, NONE, S_ALIAS, 6),                     \
-    OG_R("length", "Length", LENGTH, u.tube_fins.length, POSITIVE, 0, 0.08),                           \
+    OG_R("length", "Length", LENGTH, u.tube_fins.length, NONNEG, 0, 0.08),                           \
     OG_A("radius", "Outer diameter", LENGTH, u.tube_fins.outer_radius, u.tube_fins.radius_auto, POSITIVE, \
          S_DIAM | S_AUTO, 0.0125),                                                                      \
     OG_R("thickness", "Wall thickness", LENGTH, u.tube_fins.thickness, NONE, 0, 0.0003),               \
@@ -197,7 +197,7 @@
 #define OG_ROWS_LAUNCH_LUG                                                                              \
     OG_R("radius", "Outer diameter", LENGTH, u.launch_lug.outer_radius, POSITIVE, S_DIAM, 0.0035),     \
     OG_R("thickness", "Wall thickness", LENGTH, u.launch_lug.thickness, NONE, 0, 0.001),               \
-    OG_R("length", "Length", LENGTH, u.launch_lug.length, POSITIVE, 0, 0.035),                         \
+    OG_R("length", "Length", LENGTH, u.launch_lug.length, NONNEG, 0, 0.035),                         \
     OG_I("instancecount", "Instances", u.launch_lug.instances, 1_64, 0, 1),                            \
     OG_R("instanceseparation", "Instance separation", LENGTH, u.launch_lug.separation, FINITE, 0, 0),  \
     OG_R("radialdirection", "Angle about the body", ANGLE, u.launch_lug.angle, NONE, 0, 0)
@@ -214,7 +214,7 @@
     OG_R("angleoffset", "Angle about the body", ANGLE, u.rail_button.angle, NONE, 0, 0)
 
 #define OG_ROWS_INNER_TUBE                                                                              \
-    OG_R("length", "Length", LENGTH, u.ring.length, POSITIVE, 0, 0.07),                                \
+    OG_R("length", "Length", LENGTH, u.ring.length, NONNEG, 0, 0.07),                                \
     OG_R("outerradius", "Outer diameter", LENGTH, u.ring.outer_radius, NONNEG, S_DIAM, 0.0095),        \
     OG_R("thickness", "Wall thickness", LENGTH, u.ring.thickness, NONE, 0, 0.0005),                    \
     OG_ROWS_MOUNT(ring, NONNEG, FINITE, 0),                                                            \

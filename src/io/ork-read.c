@@ -1158,6 +1158,14 @@ static void accept_finpoints(reader *r, const og_component *c, read_extra *x, og
 
 static void accept_as_openrocket(reader *r, og_component *c, read_extra *x, og_kind parent)
 {
+    const og_field *len = og_schema_find((og_kind)c->kind, "length");
+    /* OpenRocket keeps a part's length at 0 or more (max(length, 0)); a part of no length is one */
+    if (len && OG_FIELD_TYPE(len) == OG_FIELD_REAL && og_field_real(len, c) < 0) {
+        og_real zero = 0;
+        warn_field(r, c, x, "length", "%.4g mm is negative: taken as 0, as OpenRocket takes it",
+                   1000 * (double)og_field_real(len, c));
+        memcpy((unsigned char *)c + len->offset, &zero, sizeof zero);
+    }
     switch (c->kind) {
     case OG_KIND_NOSE_CONE:
     case OG_KIND_TRANSITION: {
