@@ -243,6 +243,8 @@ int og_cmd_aero(int argc, char **argv)
             return 1;
         }
         r = og_ork_rocket(ork);
+        if (!o.json)
+            og_tool_load_warnings(ork);
     } else {
         if (og_example_simple(&builtin) != OG_OK) {
             fprintf(stderr, "ogive aero: the example design failed to build\n");
@@ -268,6 +270,7 @@ int og_cmd_aero(int argc, char **argv)
             og_json_string(&j, "name", og_rocket_text(r, r->name));
             og_json_number_fmt(&j, "reference_length_m", "%.9g", (double)model.stack.reference_length);
             og_json_number_fmt(&j, "reference_area_m2", "%.9g", (double)model.stack.reference_area);
+            og_tool_json_load_warnings(&j, "load_warnings", ork);
             if (o.have_cg)
                 og_json_null(&j, "cg_includes_motors");
             else
@@ -284,6 +287,7 @@ int og_cmd_aero(int argc, char **argv)
             og_json_object(&j, NULL);
             og_json_string(&j, "name", og_rocket_text(r, r->name));
             og_json_string(&j, "sweep", "mach");
+            og_tool_json_load_warnings(&j, "load_warnings", ork);
             og_json_number_fmt(&j, "aoa_deg", "%.9g", o.aoa);
             og_json_number_fmt(&j, "cg_m", "%.9g", cg);
             if (o.have_cg)

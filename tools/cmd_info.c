@@ -398,6 +398,8 @@ int og_cmd_convert(int argc, char **argv)
         fprintf(stderr, "ogive convert: %s\n", err.message);
         return 1;
     }
+    /* what was taken as OpenRocket takes it is saved as the file had it (og_ork_save) */
+    og_tool_load_warnings(ork);
     kind = og_ork_container(ork);
     if (container)
         kind = !strcmp(container, "plain") ? OG_CONTAINER_PLAIN

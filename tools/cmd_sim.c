@@ -140,8 +140,10 @@ int og_cmd_sim(int argc, char **argv)
         og_json_start(&j, stdout);
         og_json_object(&j, NULL);
         og_json_string(&j, "file", file);
+        og_tool_json_load_warnings(&j, "load_warnings", ork);
         og_json_array(&j, "simulations");
     } else {
+        og_tool_load_warnings(ork);
         printf("%s\n", file);
         printf("  %-30s %-9s %12s %12s %8s\n", "simulation", "", "ogive", "OpenRocket", "diff");
     }

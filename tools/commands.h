@@ -5,6 +5,8 @@
 
 #include "ogive/motordb.h"
 #include "ogive/component.h"
+#include "ogive/ork.h"
+#include "json.h"
 
 int og_cmd_info(int argc, char **argv);
 int og_cmd_convert(int argc, char **argv);
@@ -25,5 +27,10 @@ og_motordb *og_tool_motordb(char **extra_dirs, int extra_count);
  * $XDG_CACHE_HOME/ogive/motor-index-REAL, or ~/.cache/ogive/...; "": no index, every file read). Its
  * lookups for those configurations find what og_tool_motordb's would. rocket NULL: og_tool_motordb. */
 og_motordb *og_tool_motordb_for(char **extra_dirs, int extra_count, const og_rocket *rocket);
+
+/* The warnings met reading a design (og_ork_warning): each on stderr as "ogive CMD: warning: ...", or
+ * into a JSON array under key. */
+void og_tool_load_warnings(const og_ork *ork);
+void og_tool_json_load_warnings(og_json *j, const char *key, const og_ork *ork);
 
 #endif

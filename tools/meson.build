@@ -6,6 +6,7 @@ ogive_cli_sources = files(
   'cmd_sim.c',
   'cmd_bench.c',
   'common.c',
+  'warnings.c',
   'args.c',
   'json.c',
   'cmd_aero.c',

@@ -186,9 +186,16 @@ og_status og_doc_open(og_tui *t, const char *path, og_error *err)
 {
     og_ork *ork;
     og_status st = og_ork_load(path, &ork, err);
+    int n;
     if (st != OG_OK)
         return st;
     adopt(t, ork, path);
+    if ((n = og_ork_warning_count(ork)) > 0) {
+        char text[sizeof t->doc.note];
+        snprintf(text, sizeof text, "%d warning%s reading the file (6: Files lists them): %s", n, n == 1 ? "" : "s",
+                 og_ork_warning(ork, 0));
+        note(t, text);
+    }
     return OG_OK;
 }
 

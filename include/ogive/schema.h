@@ -49,6 +49,11 @@ typedef enum og_dimension {
     OG_DIM_DENSITY     /* kg/m^3, kg/m^2 or kg/m as the material's type says */
 } og_dimension;
 
+/* The physical bound of a dimension: the largest magnitude a value of it has in any real rocket (1e3 m
+ * for a length, 1e7 kg for a mass: docs/bounds.md has the table). og_component_validate refuses a real
+ * row beyond its dimension's bound, whatever its range. */
+OG_EXPORT og_real og_dimension_bound(og_dimension dimension);
+
 /* The enumerations a field of type OG_FIELD_ENUM takes its values from. */
 typedef enum og_choices {
     OG_CHOICES_NONE = 0,

@@ -24,6 +24,19 @@ static const og_range_def ranges[OG_RANGE_COUNT] = {
     { 0, 0, 0, "is unknown" }, /* max: og_choices_count - 1 */
 };
 
+/* What no real rocket has, a dimension at a time (docs/bounds.md): the largest magnitude of a value.
+ * Lengths 1 km (the tallest rocket flown, 121 m), distances 1000 km (altitudes), angles ten turns, masses
+ * 10,000 t (the heaviest rocket flown, 5,000 t), times a day and more (100,000 s), densities 100 t/m^3
+ * (osmium: 22.6), numbers without unit 10,000 (drag coefficients, scales). A value beyond its bound
+ * would overflow the physics into inf (a float build holds 3.4e38, and areas and inertias are powers
+ * of lengths). */
+static const og_real bounds[OG_DIM_DENSITY + 1] = { 1e4f, 1e3f, 1e6f, (og_real)(20.0 * OG_PI), 1e7f, 1e5f, 1e5f };
+
+og_real og_dimension_bound(og_dimension dimension)
+{
+    return bounds[(unsigned)dimension <= OG_DIM_DENSITY ? dimension : 0];
+}
+
 const og_range_def *og_range_get(og_range range)
 {
     if (range == OG_RANGE_NONE || (unsigned)range >= (unsigned)OG_RANGE_COUNT)
@@ -237,8 +250,6 @@ int og_field_flag(const og_field *f, const og_component *c)
 int og_field_in_range(const og_field *f, const og_component *c)
 {
     const og_range_def *r = og_range_get(OG_FIELD_RANGE(f));
-    if (!r)
-        return 1;
     switch (OG_FIELD_TYPE(f)) {
     case OG_FIELD_CD:
     case OG_FIELD_OPT:
@@ -249,16 +260,19 @@ int og_field_in_range(const og_field *f, const og_component *c)
     case OG_FIELD_AUTO:
     case OG_FIELD_MATERIAL: {
         og_real v = og_field_real(f, c);
-        return isfinite(v) && (r->min_open ? v > r->min : v >= r->min) && v <= r->max;
+        /* the physical bound holds for every real row, one of no range too (NaN is the range's to refuse) */
+        if (og_fabs(v) > og_dimension_bound(OG_FIELD_DIMENSION(f)))
+            return 0;
+        return !r || (isfinite(v) && (r->min_open ? v > r->min : v >= r->min) && v <= r->max);
     }
     case OG_FIELD_INT:
     case OG_FIELD_U8:
     case OG_FIELD_BOOL: {
         long v = og_field_int(f, c);
-        return (og_num)v >= r->min && (og_num)v <= r->max;
+        return !r || ((og_num)v >= r->min && (og_num)v <= r->max);
     }
     case OG_FIELD_ENUM:
-        return og_field_int(f, c) < (long)og_choices_count(OG_FIELD_CHOICES(f));
+        return !r || og_field_int(f, c) < (long)og_choices_count(OG_FIELD_CHOICES(f));
     case OG_FIELD_TEXT:
         break;
     }

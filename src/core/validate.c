@@ -51,7 +51,9 @@ static og_status check_freeform(const og_rocket *design, const og_component *c, 
 
     CHECK(n >= 3 && n <= OG_MAX_FIN_POINTS, "finpoints", "must have 3 to OG_MAX_FIN_POINTS points", n);
     for (i = 0; i < n; i++) {
-        CHECK(isfinite(pt[i].x) && isfinite(pt[i].y), "finpoints", "must be finite", i);
+        CHECK(og_fabs(pt[i].x) <= og_dimension_bound(OG_DIM_LENGTH) &&
+                  og_fabs(pt[i].y) <= og_dimension_bound(OG_DIM_LENGTH),
+              "finpoints", "must be finite and within 1 km (point index)", i);
         CHECK(pt[i].y >= 0, "finpoints", "must not go below the root (point index)", i);
     }
     CHECK(pt[0].x == 0 && pt[0].y == 0, "finpoints", "must start at (0,0); first x", pt[0].x);
@@ -214,6 +216,8 @@ static og_status out_of_range(const og_rocket *design, const og_component *c, co
                        OG_FIELD_TYPE(f) == OG_FIELD_ENUM
                    ? (og_num)og_field_int(f, c)
                    : og_field_real(f, c);
+    if (og_fabs(v) > og_dimension_bound(OG_FIELD_DIMENSION(f)))
+        return bad(err, OG_ERR_RANGE, design, c, f->element, "is beyond any real rocket's (docs/bounds.md)", v);
     return bad(err, OG_ERR_RANGE, design, c, f->element, r ? r->what : "is out of range", v);
 }
 
