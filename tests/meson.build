@@ -13,6 +13,8 @@ test_table = [
   ['golden', files('test_golden.c'), 'io', true],
   ['ork', files('test_ork.c'), 'io+reference', true],
   ['ork-hostile', files('test_ork_hostile.c', '../src/io/ork-fields.c'), 'io', true],
+  # every design of ../shared/reference/designs and wild loads and saves back; values OpenRocket takes
+  ['accept', files('test_accept.c'), 'reference', true],
   # structural edits (delete, move, paste) of every reference design saved and read back
   ['ork-edits', files('test_ork_edits.c'), 'reference', true],
   ['motor', files('test_motor.c'), 'core', false],

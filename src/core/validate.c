@@ -53,7 +53,7 @@ static og_status check_freeform(const og_rocket *design, const og_component *c, 
     for (i = 0; i < n; i++) {
         CHECK(og_fabs(pt[i].x) <= og_dimension_bound(OG_DIM_LENGTH) &&
                   og_fabs(pt[i].y) <= og_dimension_bound(OG_DIM_LENGTH),
-              "finpoints", "must be finite and within 1 km (point index)", i);
+              "finpoints", "must be within 1 km", i);
         CHECK(pt[i].y >= 0, "finpoints", "must not go below the root (point index)", i);
     }
     CHECK(pt[0].x == 0 && pt[0].y == 0, "finpoints", "must start at (0,0); first x", pt[0].x);
@@ -217,7 +217,7 @@ static og_status out_of_range(const og_rocket *design, const og_component *c, co
                    ? (og_num)og_field_int(f, c)
                    : og_field_real(f, c);
     if (og_fabs(v) > og_dimension_bound(OG_FIELD_DIMENSION(f)))
-        return bad(err, OG_ERR_RANGE, design, c, f->element, "is beyond any real rocket's (docs/bounds.md)", v);
+        return bad(err, OG_ERR_RANGE, design, c, f->element, "is beyond any rocket's", v);
     return bad(err, OG_ERR_RANGE, design, c, f->element, r ? r->what : "is out of range", v);
 }
 
