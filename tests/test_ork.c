@@ -417,6 +417,135 @@ static void test_malformed(void **state)
     }
 }
 
+/* The first warning of o holding text, or NULL. */
+static const char *warning_with(const og_ork *o, const char *text)
+{
+    int i;
+    for (i = 0; i < og_ork_warning_count(o); i++)
+        if (strstr(og_ork_warning(o, i), text))
+            return og_ork_warning(o, i);
+    return NULL;
+}
+
+/* GIVEN a body tube of no length, and one of a negative length THEN both load, as in OpenRocket
+ * (max(length, 0)): the first with no warning, the second taken as 0 with a warning naming it; the
+ * saved file keeps the -0.3 the person wrote */
+static void test_zero_length(void **state)
+{
+    og_error err;
+    og_ork *o;
+    og_rocket *r;
+    uint16_t k;
+    char *text = replace(minimal, "<length>0.3</length>", "<length>0.0</length>"), path[300], *saved;
+    size_t n;
+    (void)state;
+    o = load_text(text, &err);
+    free(text);
+    if (!o)
+        fail_msg("%s", err.message);
+    r = og_ork_rocket(o);
+    k = og_rocket_find(r, "Tube");
+    assert_true(r->components[k].u.body_tube.length == 0);
+    assert_int_equal(og_ork_warning_count(o), 0);
+    og_ork_free(o);
+    text = replace(minimal, "<length>0.3</length>", "<length>-0.3</length>");
+    o = load_text(text, &err);
+    free(text);
+    if (!o)
+        fail_msg("%s", err.message);
+    r = og_ork_rocket(o);
+    k = og_rocket_find(r, "Tube");
+    assert_true(r->components[k].u.body_tube.length == 0);
+    assert_non_null(warning_with(o, "rocket[1]/stage[1]/bodytube[1]: bodytube 'Tube' length: -300 mm is negative: "
+                                    "taken as 0"));
+    snprintf(path, sizeof path, "%s/negative.ork", tmpdir);
+    assert_int_equal(og_ork_save_with(o, path, OG_CONTAINER_PLAIN, 0, &err), OG_OK);
+    og_ork_free(o);
+    assert_int_equal(og_file_read(path, 0, &saved, &n, &err), OG_OK);
+    assert_non_null(strstr(saved, "<length>-0.3</length>"));
+    free(saved);
+}
+
+/* GIVEN sizes no real rocket has (docs/bounds.md) THEN refused naming the element's path; one just
+ * under its bound loads */
+static void test_physical_bounds(void **state)
+{
+    static const struct { const char *from, *to, *where; } cases[] = {
+        { "<length>0.1</length>", "<length>1e300</length>", "nosecone/length: nosecone 'Nose': length is beyond" },
+        { "<length>0.1</length>", "<length>1000.5</length>", "nosecone/length" },
+        { "<tipchord>0.03</tipchord>", "<tipchord>-1e30</tipchord>", "trapezoidfinset/tipchord: trapezoidfinset 'Fins': tipchord is beyond" },
+        { "<radius>0.02</radius>", "<radius>2e3</radius>", "bodytube/radius" },
+        { "density=\"700.0\"", "density=\"1e6\"", "bodytube/material" },
+        { "<cant>1.5</cant>", "<cant>1e9</cant>", "trapezoidfinset/cant" },
+        { "<rotation>45.0</rotation>", "<rotation>1e6</rotation>", "trapezoidfinset/rotation" },
+        { "<sweeplength>0.04</sweeplength>", "<sweeplength>-5e3</sweeplength>", "trapezoidfinset/sweeplength" },
+        { "<ignitiondelay>0.0</ignitiondelay>", "<ignitiondelay>1e7</ignitiondelay>", "innertube/ignitiondelay" },
+        { "<overhang>0.003</overhang>", "<overhang>1e300</overhang>", "innertube/overhang" },
+    };
+    size_t i;
+    og_error err;
+    og_ork *o;
+    char *text;
+    (void)state;
+    for (i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        text = replace(minimal, cases[i].from, cases[i].to);
+        o = load_text(text, &err);
+        free(text);
+        if (o)
+            fail_msg("%s: loaded", cases[i].to);
+        assert_int_equal(err.status, OG_ERR_RANGE);
+        if (!strstr(err.message, cases[i].where))
+            fail_msg("%s: message '%s' lacks '%s'", cases[i].to, err.message, cases[i].where);
+    }
+    text = replace(minimal, "<length>0.3</length>", "<length>999</length>");
+    o = load_text(text, &err);
+    free(text);
+    if (!o)
+        fail_msg("999 m: %s", err.message);
+    og_ork_free(o);
+    assert_true(og_dimension_bound(OG_DIM_LENGTH) == 1000);
+    assert_true(og_dimension_bound(OG_DIM_MASS) == 1e7f);
+}
+
+/* GIVEN free-form fins on a body tube whose outline OpenRocket would normalise (FreeformFinSet): the
+ * first point off (0,0), a point 3 m out, a point below the root, the last point 1 mm above the root
+ * THEN each is done as OpenRocket does it, with a warning: moved by -(0.01, 0.002) to start at (0,0),
+ * the 3 m cut to 2.5 m, the point below raised to y = 0, the last point put on y = 0 */
+static void test_freeform_normalised(void **state)
+{
+    static const char *fins =
+        "<freeformfinset><name>Odd</name><fincount>3</fincount><thickness>0.003</thickness>"
+        "<finpoints><point x=\"0.01\" y=\"0.002\"/><point x=\"0.03\" y=\"3.0\"/><point x=\"0.05\" y=\"0.04\"/>"
+        "<point x=\"0.06\" y=\"-0.001\"/><point x=\"0.08\" y=\"0.003\"/></finpoints></freeformfinset>\n"
+        "              <innertube>";
+    static const double want[5][2] = { { 0, 0 }, { 0.02, 2.5 }, { 0.04, 0.038 }, { 0.05, 0 }, { 0.07, 0 } };
+    og_error err;
+    og_ork *o;
+    og_rocket *r;
+    uint16_t k;
+    int n, i;
+    const og_fin_point *p;
+    char *text = replace(minimal, "<innertube>", fins);
+    (void)state;
+    o = load_text(text, &err);
+    free(text);
+    if (!o)
+        fail_msg("%s", err.message);
+    r = og_ork_rocket(o);
+    k = og_rocket_find(r, "Odd");
+    p = og_rocket_fin_points(r, k, &n);
+    assert_int_equal(n, 5);
+    for (i = 0; i < 5; i++) {
+        assert_near(p[i].x, want[i][0], OG_TOL(1e-12), 1e-15);
+        assert_near(p[i].y, want[i][1], OG_TOL(1e-12), 1e-15);
+    }
+    assert_non_null(warning_with(o, "freeformfinset 'Odd' finpoints: the first point (10, 2) mm"));
+    assert_non_null(warning_with(o, "1 coordinate over 2.5 m cut to 2.5 m"));
+    assert_non_null(warning_with(o, "the last point is 1 mm off the root line"));
+    assert_non_null(warning_with(o, "1 point below the root line raised onto it"));
+    og_ork_free(o);
+}
+
 /* GIVEN an unknown component and a pod set THEN the file loads, both are named in warnings, and a
  * save keeps them */
 static void test_unknown_component(void **state)
@@ -1024,6 +1153,9 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_new_design),
         cmocka_unit_test(test_simulation_edits),
         cmocka_unit_test(test_malformed),
+        cmocka_unit_test(test_zero_length),
+        cmocka_unit_test(test_physical_bounds),
+        cmocka_unit_test(test_freeform_normalised),
         cmocka_unit_test(test_unknown_component),
         cmocka_unit_test(test_containers_hostile),
         cmocka_unit_test(test_zip_bad_later_entry),
