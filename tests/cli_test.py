@@ -9,6 +9,11 @@ usage: cli_test.py OGIVE DESIGN.ork DOCS_CLI.md [REFERENCE_DESIGN.ork]
    to /dev/full.
 3. Every --json document of every command parses, has no nan or inf, and uses only the keys that
    docs/cli.md's "JSON keys" table lists (with a reference design, the keys of stored results too).
+4. Hostile numbers (issue 14): designs written from DESIGN.ork with a length of 1e300, nan, inf, a
+   mass override of 1e308 ... are refused by every command that reads a design with exit 1 and a
+   message naming the element's path; sizes just inside the physical bounds (docs/bounds.md) load, and
+   no command's output (text or JSON) holds inf or nan, except where a message quotes the number
+   given.
 Exit 0 passed, 1 failed.
 """
 import json
@@ -51,6 +56,20 @@ def bad_arguments(design):
         (["bench", d, "--seconds", "inf"], "--seconds 'inf'"),
         (["bench", d, "--sim", "99"], "--sim 99"),
         (["aero", d, "--mach", "1e100"], "--mach '1e100'"),
+        (["aero", d, "--mach", "nan"], "--mach 'nan'"),
+        (["aero", d, "--mach", "inf"], "--mach 'inf'"),
+        (["aero", d, "--aoa", "nan"], "--aoa 'nan'"),
+        (["aero", d, "--aoa", "-inf"], "--aoa '-inf'"),
+        (["aero", d, "--altitude", "nan"], "--altitude 'nan'"),
+        (["aero", d, "--cg", "-1e308"], "--cg '-1e308'"),
+        (["aero", d, "--cg", "nan"], "--cg 'nan'"),
+        (["aero", d, "--cg", "inf"], "--cg 'inf'"),
+        (["aero", d, "--sweep", "mach", "0:nan:0.1"], "--sweep mach"),
+        (["aero", d, "--sweep", "mach", "0:1e300:1e-6"], "--sweep mach"),
+        (["motors", "--diameter", "inf"], "--diameter 'inf'"),
+        (["motors", "--diameter", "nan"], "--diameter 'nan'"),
+        (["motors", "--diameter", "1e300"], "--diameter '1e300'"),
+        (["bench", d, "--seconds", "1e300"], "--seconds '1e300'"),
         (["aero", d, "--mach", "0x10"], "--mach '0x10'"),
         (["aero", d, "--aoa", "181"], "--aoa '181'"),
         (["aero", d, "--cg", "1e308"], "--cg '1e308'"),
@@ -92,6 +111,83 @@ def collect(o, acc):
     elif isinstance(o, list):
         for v in o:
             collect(v, acc)
+
+
+NONFINITE = re.compile(r"(?<![a-z])[-+]?(inf|infinity|nan)(?![a-z])", re.I)
+
+
+def unquoted(text):
+    """The text without what a message quotes ('...'): the number the person gave may be 'inf'."""
+    return re.sub(r"'[^']*'", "''", text)
+
+
+def with_value(text, element, value, nth=1):
+    """The design's text with the nth <element> holding value."""
+    pat = re.compile(r"(<%s(?: [^>]*)?>)([^<]*)(</%s>)" % (element, element))
+    found = list(pat.finditer(text))
+    if len(found) < nth:
+        return None
+    m = found[nth - 1]
+    return text[:m.start(2)] + value + text[m.end(2):]
+
+
+def hostile_designs(exe, design, tmp):
+    failures = []
+    text = open(design, encoding="utf-8").read()
+    refused = [  # (element, nth, value, the path the message must name)
+        ("length", 1, "1e300", "/length"), ("length", 1, "nan", "/length"), ("length", 1, "inf", "/length"),
+        ("length", 1, "-inf", "/length"), ("length", 2, "1e308", "/length"), ("length", 1, "1e30", "/length"),
+        ("thickness", 1, "1e300", "/thickness"), ("radius", 1, "NaN", "/radius"),
+        ("radius", 1, "-1e300", "/radius"),
+    ]
+    # launch conditions beyond their bounds: the design loads, each flight of them fails naming the element
+    conditions = [("launchrodlength", 1, "1e300"), ("windaverage", 1, "1e300"), ("windturbulence", 1, "1e30")]
+    inside = [  # within the physical bounds: these load, and every figure printed is finite
+        ("length", 1, "999"), ("length", 2, "999"), ("thickness", 1, "0"), ("radius", 1, "999"),
+    ]
+    commands = lambda f: [["info", f], ["info", f, "--json"], ["aero", f], ["aero", f, "--json"],
+                          ["aero", f, "--sweep", "mach", "0:3:0.5"], ["sim", f], ["sim", f, "--json"],
+                          ["bench", f, "-n", "1"], ["convert", f, os.path.join(tmp, "hostile-out.ork")]]
+    n_refused = n_inside = 0
+    for element, nth, value, where in refused:
+        t = with_value(text, element, value, nth)
+        if t is None:
+            failures.append("hostile: %s has no %d-th <%s>" % (design, nth, element))
+            continue
+        f = os.path.join(tmp, "hostile.ork")
+        open(f, "w", encoding="utf-8").write(t)
+        for args in commands(f):
+            rc, out, err = run(exe, args)
+            if rc != 1 or where not in err or NONFINITE.search(out) or NONFINITE.search(unquoted(err)):
+                failures.append("hostile <%s>%s: %s: exit %d, stdout %r, stderr %r (wanted exit 1 naming %r)" %
+                                (element, value, " ".join(args[:1] + args[2:]), rc, out[:120], err[:300], where))
+            n_refused += 1
+    for element, nth, value in conditions:
+        t = with_value(text, element, value, nth)
+        f = os.path.join(tmp, "conditions.ork")
+        open(f, "w", encoding="utf-8").write(t)
+        for args in commands(f):
+            rc, out, err = run(exe, args)
+            flies = args[0] in ("sim", "bench")
+            if (flies and (rc != 1 or element not in out + err)) or (not flies and rc != 0) or \
+                    NONFINITE.search(out) or NONFINITE.search(unquoted(err)):
+                failures.append("conditions <%s>%s: %s: exit %d, stdout %r, stderr %r" %
+                                (element, value, " ".join(args[:1] + args[2:]), rc, out[:200], err[:200]))
+            n_refused += 1
+    for element, nth, value in inside:
+        t = with_value(text, element, value, nth)
+        f = os.path.join(tmp, "inside.ork")
+        open(f, "w", encoding="utf-8").write(t)
+        for args in commands(f):
+            rc, out, err = run(exe, args)
+            if rc not in (0, 1) or NONFINITE.search(out) or NONFINITE.search(unquoted(err)):
+                bad = [l for l in (out + err).splitlines() if NONFINITE.search(unquoted(l))][:3]
+                failures.append("inside <%s>%s: %s: exit %d, lines %r" % (element, value, " ".join(args[:1] + args[2:]),
+                                                                           rc, bad))
+            n_inside += 1
+    print("%d runs of hostile designs refused naming the element, %d runs of sizes inside the bounds "
+          "print no inf or nan" % (n_refused, n_inside))
+    return failures
 
 
 def main():
@@ -148,6 +244,8 @@ def main():
             failures.append("%s: key %r is not in %s's JSON keys table" % (" ".join(args), k, docs))
         used |= keys
     print("%d commands' JSON parsed; %d keys used, all documented" % (len(commands), len(used)))
+
+    failures += hostile_designs(exe, design, tmp)
     if failures:
         for f in failures:
             print("FAILED: " + f)

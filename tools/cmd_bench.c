@@ -35,7 +35,7 @@ int og_cmd_bench(int argc, char **argv)
     };
     const char *file = NULL;
     char **dirs = calloc((size_t)argc + 1, sizeof *dirs);
-    int ndirs = 0, json = 0, i, c;
+    int ndirs = 0, json = 0, i, c, failed = 0;
     long flights = 0, only = 0;
     double seconds = 0.5;
     og_ork *ork;
@@ -117,8 +117,19 @@ int og_cmd_bench(int argc, char **argv)
             n++;
             t1 = now();
         } while (flights > 0 ? n < flights : t1 - t0 < seconds);
-        if (!n)
+        if (!n) {
+            /* a flight that cannot start (launch conditions out of their bounds) fails, as in ogive sim */
+            if (json) {
+                og_json_object(&j, NULL);
+                og_json_string(&j, "name", s->name);
+                og_json_string(&j, "status", "failed");
+                og_json_string(&j, "reason", err.message);
+                og_json_end(&j);
+            } else
+                printf("  %-32.32s failed: %s\n", s->name, err.message);
+            failed = 1;
             continue;
+        }
         t1 = now();
         if (json) {
             og_json_object(&j, NULL);
@@ -142,7 +153,7 @@ int og_cmd_bench(int argc, char **argv)
     og_ork_free(ork);
     og_motordb_free(db);
     free(dirs);
-    return 0;
+    return failed;
 usage:
     free(dirs);
     fputs(USAGE, stderr);

@@ -38,22 +38,25 @@ static og_status bad(og_error *err, const char *field, const char *what, og_num 
     return OG_ERR_RANGE;
 }
 
+#define WIND_BOUND 300 /* m/s: twice the strongest gust measured */
+
 og_status og_launch_validate(const og_launch *l, og_error *err)
 {
     int i;
     og_error_clear(err);
     if (!l)
         return og_error_set(err, OG_ERR_INVALID, "no launch conditions given");
-    if (!(l->rod_length >= 0) || !isfinite(l->rod_length))
-        return bad(err, "launchrodlength", "must be 0 m or more", l->rod_length);
+    /* the physical bounds (docs/bounds.md): what no launch site has */
+    if (!(l->rod_length >= 0 && l->rod_length <= 1000))
+        return bad(err, "launchrodlength", "must be 0 to 1000 m", l->rod_length);
     if (!(l->rod_angle >= 0) || !(l->rod_angle <= (og_real)(90.0 * DEG)))
         return bad(err, "launchrodangle", "must be 0 to 90 deg (rad)", l->rod_angle);
     if (!isfinite(l->rod_direction))
         return bad(err, "launchroddirection", "must be finite", l->rod_direction);
-    if (!(l->wind_speed >= 0) || !isfinite(l->wind_speed))
-        return bad(err, "windaverage", "must be 0 m/s or more", l->wind_speed);
-    if (!(l->wind_turbulence >= 0) || !isfinite(l->wind_turbulence))
-        return bad(err, "windturbulence", "must be 0 or more", l->wind_turbulence);
+    if (!(l->wind_speed >= 0 && l->wind_speed <= WIND_BOUND))
+        return bad(err, "windaverage", "must be 0 to 300 m/s", l->wind_speed);
+    if (!(l->wind_turbulence >= 0 && l->wind_turbulence <= 10))
+        return bad(err, "windturbulence", "must be 0 to 10", l->wind_turbulence);
     if (!isfinite(l->wind_direction))
         return bad(err, "winddirection", "must be finite", l->wind_direction);
     if (l->wind_level_count < 0 || l->wind_level_count > OG_MAX_WIND_LEVELS)
@@ -62,7 +65,8 @@ og_status og_launch_validate(const og_launch *l, og_error *err)
         const og_wind_level *w = &l->wind_levels[i];
         if (!isfinite(w->altitude) || (i > 0 && !(w->altitude > l->wind_levels[i - 1].altitude)))
             return bad(err, "windlevel", "altitudes must increase (level index)", (og_num)i);
-        if (!(w->speed >= 0) || !isfinite(w->speed) || !(w->standard_deviation >= 0) || !isfinite(w->direction))
+        if (!(w->speed >= 0 && w->speed <= WIND_BOUND) || !(w->standard_deviation >= 0 && w->standard_deviation <= WIND_BOUND) ||
+            !isfinite(w->direction))
             return bad(err, "windlevel", "speed and deviation must be 0 or more (level index)", (og_num)i);
     }
     if (l->wind_model == OG_WIND_MULTILEVEL && l->wind_level_count < 1)
@@ -74,10 +78,10 @@ og_status og_launch_validate(const og_launch *l, og_error *err)
     if (!(og_fabs(l->longitude) <= 180.0 * DEG + 1e-9))
         return bad(err, "launchlongitude", "must be -180 to 180 deg (rad)", l->longitude);
     if (!l->isa) {
-        if (!(l->base_temperature > 0) || !isfinite(l->base_temperature))
-            return bad(err, "basetemperature", "must be above 0 K", l->base_temperature);
-        if (!(l->base_pressure > 0) || !isfinite(l->base_pressure))
-            return bad(err, "basepressure", "must be above 0 Pa", l->base_pressure);
+        if (!(l->base_temperature > 0 && l->base_temperature <= 1000))
+            return bad(err, "basetemperature", "must be 0 to 1000 K", l->base_temperature);
+        if (!(l->base_pressure > 0 && l->base_pressure <= 1e7f))
+            return bad(err, "basepressure", "must be 0 to 1e7 Pa", l->base_pressure);
     }
     if (!(l->time_step > 0) || !isfinite(l->time_step) || l->time_step > 10)
         return bad(err, "timestep", "must be above 0 and at most 10 s", l->time_step);
