@@ -481,6 +481,13 @@ static void test_physical_bounds(void **state)
         { "<sweeplength>0.04</sweeplength>", "<sweeplength>-5e3</sweeplength>", "trapezoidfinset/sweeplength" },
         { "<ignitiondelay>0.0</ignitiondelay>", "<ignitiondelay>1e7</ignitiondelay>", "innertube/ignitiondelay" },
         { "<overhang>0.003</overhang>", "<overhang>1e300</overhang>", "innertube/overhang" },
+        /* the rocket's own */
+        { "<motorconfiguration configid=\"c1\" default=\"true\"/>",
+          "<motorconfiguration configid=\"c1\" default=\"true\"/><overridemass>1e300</overridemass>",
+          "/openrocket/rocket/overridemass: rocket 'Mini': overridemass is beyond" },
+        { "<motorconfiguration configid=\"c1\" default=\"true\"/>",
+          "<motorconfiguration configid=\"c1\" default=\"true\"/><customreference>-2e3</customreference>",
+          "rocket[1]/customreference: customreference -2000 m is beyond" },
     };
     size_t i;
     og_error err;

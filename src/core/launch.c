@@ -38,7 +38,7 @@ static og_status bad(og_error *err, const char *field, const char *what, og_num 
     return OG_ERR_RANGE;
 }
 
-#define WIND_BOUND 300 /* m/s: twice the strongest gust measured */
+#define WIND_BOUND 1000 /* m/s: nine times the strongest gust measured (113 m/s) */
 
 og_status og_launch_validate(const og_launch *l, og_error *err)
 {
@@ -54,7 +54,7 @@ og_status og_launch_validate(const og_launch *l, og_error *err)
     if (!isfinite(l->rod_direction))
         return bad(err, "launchroddirection", "must be finite", l->rod_direction);
     if (!(l->wind_speed >= 0 && l->wind_speed <= WIND_BOUND))
-        return bad(err, "windaverage", "must be 0 to 300 m/s", l->wind_speed);
+        return bad(err, "windaverage", "must be 0 to 1000 m/s", l->wind_speed);
     if (!(l->wind_turbulence >= 0 && l->wind_turbulence <= 10))
         return bad(err, "windturbulence", "must be 0 to 10", l->wind_turbulence);
     if (!isfinite(l->wind_direction))

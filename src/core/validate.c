@@ -274,12 +274,13 @@ og_status og_rocket_validate(const og_rocket *rocket, og_error *err)
                     err->component = k;
                 return OG_ERR_INVALID;
             }
-            st = og_component_validate(rocket, c, err);
-            if (st) {
-                if (err)
-                    err->component = k;
-                return st;
-            }
+        }
+        /* the rocket too: its mass and CG overrides have their bounds */
+        st = og_component_validate(rocket, c, err);
+        if (st) {
+            if (err)
+                err->component = k;
+            return st;
         }
     }
     if (visited != rocket->count)

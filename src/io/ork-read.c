@@ -1406,8 +1406,15 @@ static og_status read_rocket(reader *r, xmlNodePtr rocket)
                                                                     : OG_REFERENCE_MAXIMUM);
         } else if (is_el(e, "customreference")) {
             double v;
-            if (parse_real(text(e, buf, sizeof buf), &v) && v == v)
+            if (parse_real(text(e, buf, sizeof buf), &v) && v == v) {
+                if (fabs(v) > (double)og_dimension_bound(OG_DIM_LENGTH)) {
+                    size_t at = push_field(r, "customreference");
+                    st = fail(r, OG_ERR_RANGE, e, "customreference %g m is beyond any rocket's (docs/bounds.md)", v);
+                    r->path[at] = 0;
+                    return st;
+                }
                 rk->custom_reference_length = (og_real)v;
+            }
         } else if (is_el(e, "overridemass") || is_el(e, "overridecg")) {
             og_component *root = &rk->components[OG_ROOT];
             double v;
