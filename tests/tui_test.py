@@ -7,7 +7,9 @@ Opens the design, finds the fin set and makes its fins taller (the stability fig
 makes a new motor configuration with an Estes B6 from the motor database, adds a simulation of it,
 runs it and opens its plot (with OpenRocket's stored flight overlaid for a reference design), asks to
 quit with unsaved changes and cancels, saves to a new file in a temporary directory, opens that file
-and checks the fin height, the stability and the configuration survived, then quits. The captured
+and checks the fin height, the stability and the configuration survived, then quits. A design with
+a value taken as OpenRocket takes it (a launch lug's negative instance separation) opens with the
+warning on the status line. The captured
 screens are checked at every step; waits poll capture-pane until the text shows (with a timeout), so
 a slow machine or a sanitizer build only makes it slower. Exit 0 passed, 1 failed, 77 skipped (meson's
 code): a reference design that is absent (../shared/reference beside the checkout) is skipped.
@@ -360,6 +362,29 @@ def small_terminal(exe, design, tmp):
         sess.kill()
 
 
+def warning_on_open(exe, design, tmp):
+    """A design whose launch lug has two instances 50 mm apart, forward: it opens, and the status line
+    says there is a warning and begins it."""
+    text = open(design, encoding="utf-8").read()
+    if "<name>Launch lug</name>" not in text:
+        print("no launch lug in %s: the warning on opening is not checked" % design)
+        return
+    text = text.replace("<name>Launch lug</name>", "<name>Launch lug</name><instancecount>2</instancecount>"
+                        "<instanceseparation>-0.05</instanceseparation>", 1)
+    path = os.path.join(tmp, "warned.ork")
+    open(path, "w", encoding="utf-8").write(text)
+    sess = Session(tmp, command(exe, [path], tmp, "warned"))
+    try:
+        sess.wait(r"1 warning reading the file \(6: Files lists them\): rocket\[1\]", "the warning on the status line")
+        sess.keys("6")
+        sess.wait(r"Warnings met reading the file: 1\n.*launchlug 'Launch lug' instanceseparation: -50 mm is", "the warning on the Files screen")
+        sess.keys("q")
+        finish(sess, tmp, "warned")
+        print("a design with a warning: on the status line when opened, listed on the Files screen")
+    finally:
+        sess.kill()
+
+
 def main():
     if len(sys.argv) < 3:
         print(__doc__)
@@ -380,10 +405,11 @@ def main():
         flow(exe, design, tmp, reference)
         delete_and_save(exe, design, tmp)
         if not reference:
+            warning_on_open(exe, design, tmp)
             small_terminal(exe, design, tmp)
     except Failure as e:
         print("FAILED: %s" % e)
-        for tag in ("main", "small", "delete", "reopen"):
+        for tag in ("main", "small", "delete", "reopen", "warned"):
             p = os.path.join(tmp, tag + ".stderr")
             if os.path.exists(p) and os.path.getsize(p):
                 print("%s stderr:\n%s" % (tag, open(p, errors="replace").read()))
