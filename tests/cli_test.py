@@ -141,7 +141,8 @@ def hostile_designs(exe, design, tmp):
         ("radius", 1, "-1e300", "/radius"),
     ]
     # launch conditions beyond their bounds: the design loads, each flight of them fails naming the element
-    conditions = [("launchrodlength", 1, "1e300"), ("windaverage", 1, "1e300"), ("windturbulence", 1, "1e30")]
+    # (1e30: a float build holds it; 1e300 it cannot, and a condition it cannot read keeps its default)
+    conditions = [("launchrodlength", 1, "1e30"), ("windaverage", 1, "1e30"), ("windturbulence", 1, "1e30")]
     inside = [  # within the physical bounds: these load, and every figure printed is finite
         ("length", 1, "999"), ("length", 2, "999"), ("thickness", 1, "0"), ("radius", 1, "999"),
     ]

@@ -334,7 +334,13 @@ static void test_thick_shoulder(void **state)
     rs = 0.038;
     ls = 0.07619999999999999;
     expect = rho * OG_PI * (rs - 0.037) * (rs - 0.037) * ls;
-    assert_near(as_read - thinner, expect, OG_TOL(1e-6), 1e-9);
+    /* a difference of two masses: in float, (38 - 37) mm carries 38 mm's rounding (2e-9 m, 5e-6 of the
+     * core's area) and each mass a sum of float terms: 1e-3 there (seen 3e-4), 1e-6 in double */
+#ifdef OG_REAL_FLOAT
+    assert_near(as_read - thinner, expect, 1e-3, 1e-9);
+#else
+    assert_near(as_read - thinner, expect, 1e-6, 1e-12);
+#endif
     og_ork_free(o);
 }
 

@@ -259,6 +259,44 @@ static void test_edit_round_trip(void **state)
     free(expected);
 }
 
+/* GIVEN the small design (a solid nose: <thickness>filled</thickness>) WHEN the nose is made hollow and
+ * the tube solid THEN the saved file says so as OpenRocket writes it: the nose's thickness a number,
+ * the tube's the word "filled", and no <filled> element (OpenRocket has none) */
+static void test_solid_written_as_openrocket(void **state)
+{
+    og_error err;
+    og_ork *o = load_text(minimal, &err), *o2;
+    og_rocket *r;
+    char path[300], *saved, *want;
+    size_t n;
+    uint16_t nose, tube;
+    (void)state;
+    assert_non_null(o);
+    r = og_ork_rocket(o);
+    nose = og_rocket_find(r, "Nose");
+    tube = og_rocket_find(r, "Tube");
+    assert_true(r->components[nose].u.transition.filled);
+    r->components[nose].u.transition.filled = 0;
+    r->components[nose].u.transition.thickness = (og_real)0.00390625; /* 2^-8: the same in float */
+    r->components[tube].u.body_tube.filled = 1;
+    snprintf(path, sizeof path, "%s/solid.ork", tmpdir);
+    assert_int_equal(og_ork_save_with(o, path, OG_CONTAINER_PLAIN, 0, &err), OG_OK);
+    og_ork_free(o);
+    assert_int_equal(og_file_read(path, 0, &saved, &n, &err), OG_OK);
+    assert_null(strstr(saved, "<filled>"));
+    want = strstr(saved, "<name>Nose</name>");
+    assert_non_null(want);
+    assert_non_null(strstr(want, "<thickness>0.00390625</thickness>"));
+    assert_true(strstr(want, "<thickness>0.00390625</thickness>") < strstr(want, "<name>Tube</name>"));
+    assert_non_null(strstr(strstr(want, "<name>Tube</name>"), "<thickness>filled</thickness>"));
+    free(saved);
+    assert_int_equal(og_ork_load(path, &o2, &err), OG_OK);
+    r = og_ork_rocket(o2);
+    assert_false(r->components[og_rocket_find(r, "Nose")].u.transition.filled);
+    assert_true(r->components[og_rocket_find(r, "Tube")].u.body_tube.filled);
+    og_ork_free(o2);
+}
+
 /* GIVEN the small design WHEN a parachute is added, the fins removed and a motor changed THEN the saved
  * file reads back with those changes and nothing else */
 static void test_structural_edits(void **state)
@@ -471,7 +509,7 @@ static void test_zero_length(void **state)
 static void test_physical_bounds(void **state)
 {
     static const struct { const char *from, *to, *where; } cases[] = {
-        { "<length>0.1</length>", "<length>1e300</length>", "nosecone/length: nosecone 'Nose': length is beyond" },
+        { "<length>0.1</length>", "<length>1e30</length>", "nosecone/length: nosecone 'Nose': length is beyond" },
         { "<length>0.1</length>", "<length>1000.5</length>", "nosecone/length" },
         { "<tipchord>0.03</tipchord>", "<tipchord>-1e30</tipchord>", "trapezoidfinset/tipchord: trapezoidfinset 'Fins': tipchord is beyond" },
         { "<radius>0.02</radius>", "<radius>2e3</radius>", "bodytube/radius" },
@@ -480,7 +518,7 @@ static void test_physical_bounds(void **state)
         { "<rotation>45.0</rotation>", "<rotation>1e6</rotation>", "trapezoidfinset/rotation" },
         { "<sweeplength>0.04</sweeplength>", "<sweeplength>-5e3</sweeplength>", "trapezoidfinset/sweeplength" },
         { "<ignitiondelay>0.0</ignitiondelay>", "<ignitiondelay>1e7</ignitiondelay>", "innertube/ignitiondelay" },
-        { "<overhang>0.003</overhang>", "<overhang>1e300</overhang>", "innertube/overhang" },
+        { "<overhang>0.003</overhang>", "<overhang>1e30</overhang>", "innertube/overhang" },
         /* the rocket's own */
         { "<motorconfiguration configid=\"c1\" default=\"true\"/>",
           "<motorconfiguration configid=\"c1\" default=\"true\"/><overridemass>1e300</overridemass>",
@@ -504,6 +542,13 @@ static void test_physical_bounds(void **state)
         if (!strstr(err.message, cases[i].where))
             fail_msg("%s: message '%s' lacks '%s'", cases[i].to, err.message, cases[i].where);
     }
+    /* 1e300: beyond the bound in double, beyond what a float build holds (refused as it is read) */
+    text = replace(minimal, "<length>0.1</length>", "<length>1e300</length>");
+    o = load_text(text, &err);
+    free(text);
+    assert_null(o);
+    assert_int_equal(err.status, OG_REAL_IS_FLOAT ? OG_ERR_PARSE : OG_ERR_RANGE);
+    assert_non_null(strstr(err.message, "nosecone/length"));
     text = replace(minimal, "<length>0.3</length>", "<length>999</length>");
     o = load_text(text, &err);
     free(text);
@@ -1156,6 +1201,7 @@ int main(int argc, char **argv)
     const struct CMUnitTest io_tests[] = {
         cmocka_unit_test(test_read_values),
         cmocka_unit_test(test_edit_round_trip),
+        cmocka_unit_test(test_solid_written_as_openrocket),
         cmocka_unit_test(test_structural_edits),
         cmocka_unit_test(test_new_design),
         cmocka_unit_test(test_simulation_edits),

@@ -1498,7 +1498,18 @@ static void read_conditions(reader *r, xmlNodePtr cond, og_ork_sim *s)
                     l->wind_levels[l->wind_level_count++] = lv;
                 }
             }
-        } else if (parse_real(buf, &v) && v == v) {
+        } else if (!(parse_real(buf, &v) && v == v)) {
+            static const char *const numbers[] = { "launchrodlength", "launchrodangle", "launchroddirection",
+                                                   "windaverage", "windturbulence", "winddirection",
+                                                   "launchaltitude", "launchlatitude", "launchlongitude",
+                                                   "timestep", "maxtime" };
+            size_t q;
+            /* OpenRocket's reader skips a number it cannot read, and so does ogive's: it says so */
+            for (q = 0; q < sizeof numbers / sizeof numbers[0]; q++)
+                if (!strcmp(nm, numbers[q]))
+                    og_ork_warn(r->ork, "simulation '%s': %s '%s' is not a number%s: the default kept", s->name, nm,
+                                buf, too_large_for_real(buf) ? " this build holds" : "");
+        } else {
             if (!strcmp(nm, "launchrodlength")) l->rod_length = (og_real)v;
             else if (!strcmp(nm, "launchrodangle")) l->rod_angle = (og_real)(v * DEG);
             else if (!strcmp(nm, "launchroddirection")) l->rod_direction = (og_real)(v * DEG);
