@@ -521,7 +521,7 @@ static void test_physical_bounds(void **state)
         { "<overhang>0.003</overhang>", "<overhang>1e30</overhang>", "innertube/overhang" },
         /* the rocket's own */
         { "<motorconfiguration configid=\"c1\" default=\"true\"/>",
-          "<motorconfiguration configid=\"c1\" default=\"true\"/><overridemass>1e300</overridemass>",
+          "<motorconfiguration configid=\"c1\" default=\"true\"/><overridemass>1e30</overridemass>",
           "/openrocket/rocket/overridemass: rocket 'Mini': overridemass is beyond" },
         { "<motorconfiguration configid=\"c1\" default=\"true\"/>",
           "<motorconfiguration configid=\"c1\" default=\"true\"/><customreference>-2e3</customreference>",
@@ -548,7 +548,7 @@ static void test_physical_bounds(void **state)
     free(text);
     assert_null(o);
     assert_int_equal(err.status, OG_REAL_IS_FLOAT ? OG_ERR_PARSE : OG_ERR_RANGE);
-    assert_non_null(strstr(err.message, "nosecone/length"));
+    assert_non_null(strstr(err.message, OG_REAL_IS_FLOAT ? "nosecone[1]/length" : "nosecone/length"));
     text = replace(minimal, "<length>0.3</length>", "<length>999</length>");
     o = load_text(text, &err);
     free(text);
