@@ -188,6 +188,21 @@ def hostile_designs(exe, design, tmp):
             n_inside += 1
     print("%d runs of hostile designs refused naming the element, %d runs of sizes inside the bounds "
           "print no inf or nan" % (n_refused, n_inside))
+
+    # a motor file of 1e300 N: skipped with a message naming the file, never listed with its figures
+    mdir = os.path.join(tmp, "hostile-motors")
+    os.makedirs(mdir, exist_ok=True)
+    with open(os.path.join(mdir, "huge.eng"), "w") as f:
+        f.write("H999 29 124 5 0.1 0.2 Hostile\n0.1 1e300\n0.5 1e300\n1.0 0\n")
+    env = dict(os.environ, OGIVE_MOTORS=mdir, HOME=tmp)
+    for args in (["motors", "--manufacturer", "Hostile"], ["motors", "--manufacturer", "Hostile", "--json"],
+                 ["motor", "Hostile", "H999"], ["motor", "Hostile", "H999", "--json"]):
+        r = subprocess.run([exe] + args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env, timeout=120)
+        out, err = r.stdout.decode(errors="replace"), r.stderr.decode(errors="replace")
+        if "huge.eng" not in err or "beyond any motor's" not in err or "H999" in out or NONFINITE.search(out):
+            failures.append("hostile motor: %s: exit %d, stdout %r, stderr %r" % (" ".join(args), r.returncode,
+                                                                                    out[:200], err[:300]))
+    print("a motor file of 1e300 N skipped with a message, never listed")
     return failures
 
 

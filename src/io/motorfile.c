@@ -269,10 +269,38 @@ const char *og_motorfile_type_str(og_motor_type type)
 
 /* ---- either format, and files ---- */
 
+/* What no motor has (docs/bounds.md): the largest flown, the SLS's five-segment booster, gives 16 MN for
+ * 126 s, 2e9 N s; a motor file past these bounds is refused before any of its figures is printed. */
+typedef struct bounded_sink {
+    og_motorfile_sink sink;
+    void *user;
+    const char *name;
+} bounded_sink;
+
+static og_status within_bounds(void *user, const og_motor *m, int line, og_error *err)
+{
+    const bounded_sink *b = (const bounded_sink *)user;
+    double burn = m->point_count > 0 ? (double)m->time[m->point_count - 1] : 0;
+    if (!(m->peak_thrust <= 1e8) || !(m->total_impulse <= 1e10) || !(burn <= 1e4) || !(m->total_mass <= 1e7) ||
+        !(m->diameter <= 1e3) || !(m->length <= 1e3)) {
+        og_error_set(err, OG_ERR_RANGE, "%s %s is beyond any motor's (peak thrust %g N, impulse %g N s, burn %g s, "
+                     "%g kg, %g by %g m; docs/bounds.md)", m->manufacturer, m->designation, (double)m->peak_thrust,
+                     (double)m->total_impulse, burn, (double)m->total_mass, (double)m->diameter, (double)m->length);
+        return og_io_locate(err, OG_ERR_RANGE, b->name, line);
+    }
+    return b->sink(b->user, m, line, err);
+}
+
 og_status og_motorfile_parse(const char *text, size_t size, const char *name, og_motorfile_sink sink, void *user,
                          og_error *err)
 {
     size_t i = 0;
+    bounded_sink b;
+    b.sink = sink;
+    b.user = user;
+    b.name = name;
+    sink = within_bounds;
+    user = &b;
     /* a UTF-8 byte order mark, then blanks */
     if (size >= 3 && (unsigned char)text[0] == 0xEF && (unsigned char)text[1] == 0xBB &&
         (unsigned char)text[2] == 0xBF)
