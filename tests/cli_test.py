@@ -199,7 +199,8 @@ def hostile_designs(exe, design, tmp):
                  ["motor", "Hostile", "H999"], ["motor", "Hostile", "H999", "--json"]):
         r = subprocess.run([exe] + args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env, timeout=120)
         out, err = r.stdout.decode(errors="replace"), r.stderr.decode(errors="replace")
-        if "huge.eng" not in err or "beyond any motor's" not in err or "H999" in out or NONFINITE.search(out):
+        if "huge.eng" not in err or "beyond any motor's" not in err or "H999" in out or NONFINITE.search(out) or \
+                NONFINITE.search(unquoted(err)):
             failures.append("hostile motor: %s: exit %d, stdout %r, stderr %r" % (" ".join(args), r.returncode,
                                                                                     out[:200], err[:300]))
     print("a motor file of 1e300 N skipped with a message, never listed")

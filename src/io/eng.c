@@ -59,7 +59,10 @@ static og_status fail(eng_parser *ps, int line)
 static og_status fail_parse(eng_parser *ps, int line, const char *what, const field *f)
 {
     char quoted[40];
-    og_error_set(ps->err, OG_ERR_PARSE, "%s '%s' is not a number", what, og_io_quote(f->s, f->len, quoted, sizeof quoted));
+    double v;
+    og_error_set(ps->err, OG_ERR_PARSE, og_io_number_beyond(f->s, f->len, &v) ? "%s '%s' is beyond any motor's (1e12)"
+                                                                                 : "%s '%s' is not a number",
+                 what, og_io_quote(f->s, f->len, quoted, sizeof quoted));
     return fail(ps, line);
 }
 

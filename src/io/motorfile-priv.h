@@ -6,8 +6,12 @@
 #include "ogive/motorfile.h"
 
 /* Parses the whole of [s, s + len) as a decimal number ("12", "-0.5", ".25", "1.5E-3"), independent
- * of the C locale. Returns 1 and sets *out, or 0 if the text is anything else (also "nan", "inf"). */
+ * of the C locale. Returns 1 and sets *out, or 0 if the text is anything else (also "nan", "inf") or
+ * its magnitude is above 1e12, which no number of a motor file reaches. */
 int og_io_number(const char *s, size_t len, double *out);
+/* The same without the bound; and whether the text is a number above the bound (for the message). */
+int og_io_number_any(const char *s, size_t len, double *out);
+int og_io_number_beyond(const char *s, size_t len, double *out);
 
 /* Adds the delays of a delay list ("3-5-7", "4,7,10", "P", "plugged", "None", "0") to m: pieces split
  * at '-' and ','; 90 s and more mean plugged; words other than P / plugged are ignored. */

@@ -9,7 +9,19 @@
 
 /* ---- numbers ---- */
 
+int og_io_number_beyond(const char *s, size_t len, double *out)
+{
+    return !og_io_number(s, len, out) && og_io_number_any(s, len, out);
+}
+
 int og_io_number(const char *s, size_t len, double *out)
+{
+    /* no number of a motor file reaches 1e12 (a thrust in N, a size in mm, a mass in g: docs/bounds.md);
+     * beyond it the figures would overflow a float build into inf */
+    return og_io_number_any(s, len, out) && fabs(*out) <= 1e12;
+}
+
+int og_io_number_any(const char *s, size_t len, double *out)
 {
     static const double exact[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
                                    1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
@@ -288,7 +300,7 @@ static og_status within_bounds(void *user, const og_motor *m, int line, og_error
                      (double)m->total_impulse, burn, (double)m->total_mass, (double)m->diameter, (double)m->length);
         return og_io_locate(err, OG_ERR_RANGE, b->name, line);
     }
-    return b->sink(b->user, m, line, err);
+    return b->sink ? b->sink(b->user, m, line, err) : OG_OK; /* no sink: the text is only checked */
 }
 
 og_status og_motorfile_parse(const char *text, size_t size, const char *name, og_motorfile_sink sink, void *user,

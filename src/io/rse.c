@@ -72,8 +72,11 @@ static og_status required_number(rse_parser *ps, const xmlNode *node, const char
     } else {
         char *s = attribute(node, name);
         char quoted[40];
-        og_error_set(ps->err, OG_ERR_PARSE, "<%s> %s '%s' is not a number", (const char *)node->name, name,
-                     og_io_quote(s ? s : "", s ? strlen(s) : 0, quoted, sizeof quoted));
+        double v;
+        og_error_set(ps->err, OG_ERR_PARSE,
+                     s && og_io_number_beyond(s, strlen(s), &v) ? "<%s> %s '%s' is beyond any motor's (1e12)"
+                                                                  : "<%s> %s '%s' is not a number",
+                     (const char *)node->name, name, og_io_quote(s ? s : "", s ? strlen(s) : 0, quoted, sizeof quoted));
         xmlFree(s);
     }
     return fail(ps, element_line(node));
