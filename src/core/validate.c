@@ -51,9 +51,7 @@ static og_status check_freeform(const og_rocket *design, const og_component *c, 
 
     CHECK(n >= 3 && n <= OG_MAX_FIN_POINTS, "finpoints", "must have 3 to OG_MAX_FIN_POINTS points", n);
     for (i = 0; i < n; i++) {
-        CHECK(og_fabs(pt[i].x) <= og_dimension_bound(OG_DIM_LENGTH) &&
-                  og_fabs(pt[i].y) <= og_dimension_bound(OG_DIM_LENGTH),
-              "finpoints", "must be within 1 km", i);
+        CHECK(og_fabs(pt[i].x) <= 1000 && og_fabs(pt[i].y) <= 1000, "finpoints", "must be within 1 km", i);
         CHECK(pt[i].y >= 0, "finpoints", "must not go below the root (point index)", i);
     }
     CHECK(pt[0].x == 0 && pt[0].y == 0, "finpoints", "must start at (0,0); first x", pt[0].x);
