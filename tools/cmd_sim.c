@@ -147,8 +147,10 @@ int og_cmd_sim(int argc, char **argv)
         og_json_object(&j, NULL);
         og_json_string(&j, "file", file);
         og_json_string(&j, "drag_model", og_args_drag_name(drag));
+        og_tool_json_load_warnings(&j, "load_warnings", ork);
         og_json_array(&j, "simulations");
     } else {
+        og_tool_load_warnings(ork);
         if (drag != OG_DRAG_SPEC)
             printf("%s (--drag %s)\n", file, og_args_drag_name(drag));
         else

@@ -51,7 +51,7 @@ static og_status check_freeform(const og_rocket *design, const og_component *c, 
 
     CHECK(n >= 3 && n <= OG_MAX_FIN_POINTS, "finpoints", "must have 3 to OG_MAX_FIN_POINTS points", n);
     for (i = 0; i < n; i++) {
-        CHECK(isfinite(pt[i].x) && isfinite(pt[i].y), "finpoints", "must be finite", i);
+        CHECK(og_fabs(pt[i].x) <= 1000 && og_fabs(pt[i].y) <= 1000, "finpoints", "must be within 1 km", i);
         CHECK(pt[i].y >= 0, "finpoints", "must not go below the root (point index)", i);
     }
     CHECK(pt[0].x == 0 && pt[0].y == 0, "finpoints", "must start at (0,0); first x", pt[0].x);
@@ -80,39 +80,29 @@ static og_status check_freeform(const og_rocket *design, const og_component *c, 
 /* ==== sizes within sizes ============================================================================ */
 
 /* A size that must lie between 0 and another size of the same component: a wall within its radius,
- * a hole within its canopy. Not when the flag at `unless` is set (a solid part has no wall), and only
- * when the length at `when` is positive (a shoulder of no length is none). Relaxing one (OpenRocket
- * takes a shoulder thicker than its radius) is taking its line out. */
+ * a hole within its canopy. Not when the flag at `unless` is set (a solid part has no wall). Relaxing
+ * one is taking its line out: a shoulder thicker than its radius is solid, as OpenRocket takes it
+ * (mass.c), so the shoulders have no line here. */
 typedef struct within_rule {
     const char *element;     /* the value's .ork element */
     const char *what;
     uint8_t kind;            /* og_kind */
     uint8_t value, limit;    /* offsets of og_real members in og_component */
     uint8_t unless;          /* offset of a uint8_t flag that lifts the rule, or NONE */
-    uint8_t when;            /* offset of an og_real length the rule needs positive, or NONE */
 } within_rule;
 
 #define AT(m) ((uint8_t)offsetof(og_component, m))
-#define NONE 0 /* no flag, no length (offset 0 is og_component.kind) */
+#define NONE 0 /* no flag (offset 0 is og_component.kind) */
 #define WALL "must be between 0 and the radius"
-#define SHOULDER_WALL "must be between 0 and the shoulder radius"
-#define SHOULDERS(kind)                                                                                  \
-    { "foreshoulderthickness", SHOULDER_WALL, kind, AT(u.transition.fore_shoulder.thickness),           \
-      AT(u.transition.fore_shoulder.radius), NONE, AT(u.transition.fore_shoulder.length) },             \
-    { "aftshoulderthickness", SHOULDER_WALL, kind, AT(u.transition.aft_shoulder.thickness),             \
-      AT(u.transition.aft_shoulder.radius), NONE, AT(u.transition.aft_shoulder.length) }
-
 static const within_rule within_rules[] = {
-    SHOULDERS(OG_KIND_NOSE_CONE),
-    SHOULDERS(OG_KIND_TRANSITION),
     { "thickness", WALL, OG_KIND_BODY_TUBE, AT(u.body_tube.thickness), AT(u.body_tube.outer_radius),
-      AT(u.body_tube.filled), NONE },
-    { "thickness", WALL, OG_KIND_TUBE_FINS, AT(u.tube_fins.thickness), AT(u.tube_fins.outer_radius), NONE, NONE },
-    { "thickness", WALL, OG_KIND_LAUNCH_LUG, AT(u.launch_lug.thickness), AT(u.launch_lug.outer_radius), NONE, NONE },
+      AT(u.body_tube.filled) },
+    { "thickness", WALL, OG_KIND_TUBE_FINS, AT(u.tube_fins.thickness), AT(u.tube_fins.outer_radius), NONE },
+    { "thickness", WALL, OG_KIND_LAUNCH_LUG, AT(u.launch_lug.thickness), AT(u.launch_lug.outer_radius), NONE },
     { "innerdiameter", "must be between 0 and the outer diameter", OG_KIND_RAIL_BUTTON,
-      AT(u.rail_button.inner_diameter), AT(u.rail_button.outer_diameter), NONE, NONE },
+      AT(u.rail_button.inner_diameter), AT(u.rail_button.outer_diameter), NONE },
     { "spillholediameter", "must be between 0 and the canopy diameter", OG_KIND_PARACHUTE,
-      AT(u.parachute.spill_hole_diameter), AT(u.parachute.diameter), NONE, NONE },
+      AT(u.parachute.spill_hole_diameter), AT(u.parachute.diameter), NONE },
 };
 
 static og_real real_at(const og_component *c, uint8_t offset)
@@ -128,8 +118,7 @@ static og_status check_within(const og_rocket *design, const og_component *c, og
     for (i = 0; i < sizeof within_rules / sizeof within_rules[0]; i++) {
         const within_rule *w = &within_rules[i];
         og_real v;
-        if (w->kind != c->kind || (w->unless != NONE && ((const unsigned char *)c)[w->unless]) ||
-            (w->when != NONE && !(real_at(c, w->when) > 0)))
+        if (w->kind != c->kind || (w->unless != NONE && ((const unsigned char *)c)[w->unless]))
             continue;
         v = real_at(c, w->value);
         CHECK(finite_nonneg(v) && v <= real_at(c, w->limit), w->element, w->what, v);
@@ -225,6 +214,8 @@ static og_status out_of_range(const og_rocket *design, const og_component *c, co
                        OG_FIELD_TYPE(f) == OG_FIELD_ENUM
                    ? (og_num)og_field_int(f, c)
                    : og_field_real(f, c);
+    if (og_fabs(v) > og_dimension_bound(OG_FIELD_DIMENSION(f)))
+        return bad(err, OG_ERR_RANGE, design, c, f->element, "is beyond any rocket's", v);
     return bad(err, OG_ERR_RANGE, design, c, f->element, r ? r->what : "is out of range", v);
 }
 
@@ -281,12 +272,13 @@ og_status og_rocket_validate(const og_rocket *rocket, og_error *err)
                     err->component = k;
                 return OG_ERR_INVALID;
             }
-            st = og_component_validate(rocket, c, err);
-            if (st) {
-                if (err)
-                    err->component = k;
-                return st;
-            }
+        }
+        /* the rocket too: its mass and CG overrides have their bounds */
+        st = og_component_validate(rocket, c, err);
+        if (st) {
+            if (err)
+                err->component = k;
+            return st;
         }
     }
     if (visited != rocket->count)
