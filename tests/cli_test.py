@@ -249,8 +249,8 @@ def main():
     heavy = mini.replace("<name>Motor mount</name>", "<name>Motor mount</name><overridemass>50.0</overridemass>"
                          "<overridesubcomponentsmass>false</overridesubcomponentsmass>", 1)
     for label, text, want in (("no motor", nomotor, "no_motor"), ("50 kg", heavy, "no_liftoff")):
-        with tempfile.TemporaryDirectory() as tmp:
-            path = os.path.join(tmp, "pad.ork")
+        with tempfile.TemporaryDirectory() as padtmp:
+            path = os.path.join(padtmp, "pad.ork")
             with open(path, "w", encoding="utf-8") as f:
                 f.write(text)
             rc, out, err = run(exe, ["sim", path, "--json"])

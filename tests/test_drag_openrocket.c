@@ -32,14 +32,12 @@ static const struct {
       "its mass at ignition is 233.1 g where OpenRocket stored 235 g (0.8 % less, ogive's mass model); the A8-3 "
       "flight is the lightest and most sensitive to it; its drag coefficient matches OpenRocket's within 0.11 % "
       "(test aero-reference)" },
-    { "37_ORK_PR2.ork", 0,
-      "its aft airframe's finish is OpenRocket 23.09's 'finishpolished' (0.5 um), which ogive's loader takes as "
-      "regular paint (60 um, with a warning): its friction drag is 8-10 % above OpenRocket's stored one, pressure "
-      "and base drag within 0.3 % (the loader's finishes, not drag)" },
-    { "PSAS_LV3.1_Sim_two_ERS_s.ork", 0,
-      "its nose cone's finish is OpenRocket 23.09's 'roughunfinished' (250 um), which ogive's loader takes as "
-      "regular paint (60 um, with a warning): its friction drag is 6 % below OpenRocket's stored one all flight, "
-      "pressure and base drag within 0.3 % (the loader's finishes, not drag)" },
+    { "Juno18.ork", 1,
+      "its AeroTech M2500T's digest is not in the motor database; the curve found by name has 9,573 N s where the "
+      "thrust OpenRocket stored integrates to 9,058 N s (5.7 % more; the motor, not drag; test sim-wild)" },
+    { "Goldfish_W2026_Openrocket.ork", 2,
+      "its 'HARSH' conditions, a 15 m/s wind with turbulence 0.15: five seeds of ogive's wind spread its apogee "
+      "over 7 % (OpenRocket stored one flight of its own turbulence; the wind, not drag)" },
 };
 
 static const char *excuse(const char *file, int sim_1based)

@@ -270,7 +270,7 @@ static const rule_case rules[] = {
     { OG_KIND_STREAMER, U(u.streamer.strip_width), 'r', -1e-6, 0, "stripwidth" },
     { OG_KIND_STREAMER, U(axial_offset), 'r', INFINITY, -3, "axialoffset" },
     { OG_KIND_STREAMER, U(axial_method), 'b', OG_AXIAL_ABSOLUTE + 1, OG_AXIAL_ABSOLUTE, "axialoffset" },
-    { OG_KIND_BODY_TUBE, U(finish), 'b', OG_FINISH_COUNT, OG_FINISH_POLISHED, "finish" },
+    { OG_KIND_BODY_TUBE, U(finish), 'b', OG_FINISH_COUNT, OG_FINISH_MIRROR, "finish" },
     { OG_KIND_BODY_TUBE, U(material.density), 'r', -1e-9, 0, "material" },
 };
 

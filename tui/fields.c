@@ -17,10 +17,12 @@ static const int shape_values[] = { OG_SHAPE_CONICAL, OG_SHAPE_OGIVE, OG_SHAPE_E
                                     OG_SHAPE_PARABOLIC, OG_SHAPE_HAACK };
 static const char *const section_names[] = { "square", "rounded", "airfoil" };
 static const int section_values[] = { OG_SECTION_SQUARE, OG_SECTION_ROUNDED, OG_SECTION_AIRFOIL };
-static const char *const finish_names[] = { "regular paint (60 um)", "rough (500 um)", "unfinished (150 um)",
-                                            "smooth paint (20 um)", "polished (2 um)" };
-static const int finish_values[] = { OG_FINISH_NORMAL, OG_FINISH_ROUGH, OG_FINISH_UNFINISHED, OG_FINISH_SMOOTH,
-                                     OG_FINISH_POLISHED };
+static const char *const finish_names[] = { "regular paint (60 um)", "rough (500 um)", "rough unfinished (250 um)",
+                                            "unfinished (150 um)", "smooth paint (20 um)", "optimum paint (5 um)",
+                                            "sheet metal (2 um)", "polished (0.5 um)", "mirror (0 um)" };
+static const int finish_values[] = { OG_FINISH_NORMAL, OG_FINISH_ROUGH, OG_FINISH_ROUGH_UNFINISHED,
+                                     OG_FINISH_UNFINISHED, OG_FINISH_SMOOTH, OG_FINISH_OPTIMUM, OG_FINISH_POLISHED,
+                                     OG_FINISH_FINISH_POLISHED, OG_FINISH_MIRROR };
 static const char *const axial_names[] = { "top of the parent", "middle of the parent", "bottom of the parent",
                                            "from the nose tip", "after the previous" };
 static const int axial_values[] = { OG_AXIAL_TOP, OG_AXIAL_MIDDLE, OG_AXIAL_BOTTOM, OG_AXIAL_ABSOLUTE,

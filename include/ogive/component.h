@@ -90,7 +90,12 @@ typedef enum og_finish {
     OG_FINISH_ROUGH,       /* 500 um */
     OG_FINISH_UNFINISHED,  /* 150 um */
     OG_FINISH_SMOOTH,      /* 20 um */
-    OG_FINISH_POLISHED,    /* 2 um */
+    OG_FINISH_POLISHED,    /* 2 um (OpenRocket 23.09 calls it aircraft sheet metal) */
+    /* the finishes OpenRocket 23.09 added (its ExternalComponent.Finish) */
+    OG_FINISH_ROUGH_UNFINISHED, /* 250 um, "roughunfinished" */
+    OG_FINISH_OPTIMUM,     /* optimum paint, 5 um */
+    OG_FINISH_FINISH_POLISHED, /* polished, 0.5 um, "finishpolished" */
+    OG_FINISH_MIRROR,      /* 0 */
     OG_FINISH_COUNT
 } og_finish;
 

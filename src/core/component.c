@@ -25,16 +25,9 @@ const char *og_kind_str(og_kind kind)
 
 og_real og_finish_roughness(og_finish finish)
 {
-    switch (finish) {
-    case OG_FINISH_ROUGH: return (og_real)500e-6;
-    case OG_FINISH_UNFINISHED: return (og_real)150e-6;
-    case OG_FINISH_SMOOTH: return (og_real)20e-6;
-    case OG_FINISH_POLISHED: return (og_real)2e-6;
-    case OG_FINISH_NORMAL:
-    case OG_FINISH_COUNT:
-        break;
-    }
-    return (og_real)60e-6;
+    /* m, in og_finish's order; anything else is regular paint */
+    static const og_real height[OG_FINISH_COUNT] = { 60e-6, 500e-6, 150e-6, 20e-6, 2e-6, 250e-6, 5e-6, 0.5e-6, 0 };
+    return height[(unsigned)finish < OG_FINISH_COUNT ? finish : 0];
 }
 
 int og_cluster_count(og_cluster cluster)

@@ -76,7 +76,8 @@ const char *og_ork_cluster_name(og_cluster c)
 
 const char *og_ork_finish_name(og_finish f)
 {
-    static const char *const n[] = { "normal", "rough", "unfinished", "smooth", "polished" };
+    static const char *const n[] = { "normal",          "rough",   "unfinished",     "smooth", "polished",
+                                     "roughunfinished", "optimum", "finishpolished", "mirror" };
     return (unsigned)f < OG_FINISH_COUNT ? n[f] : "normal";
 }
 

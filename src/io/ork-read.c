@@ -582,7 +582,8 @@ static int parse_choice(reader *r, og_choices choices, const char *buf, int *v, 
                                             "5-ring", "6-row", "6-ring", "7-ring", "8-ring", "9-square" };
     static const char *const masstypes[] = { "masscomponent", "altimeter", "flightcomputer", "deploymentcharge",
                                              "tracker", "payload", "recoveryhardware", "battery" };
-    static const char *const finishes[] = { "normal", "rough", "unfinished", "smooth", "polished" };
+    static const char *const finishes[] = { "normal",         "rough",   "unfinished",     "smooth", "polished",
+                                            "roughunfinished", "optimum", "finishpolished", "mirror" };
     int k = -1;
     og_event_kind e;
     switch (choices) {
@@ -617,7 +618,7 @@ static int parse_choice(reader *r, og_choices choices, const char *buf, int *v, 
             k = OG_MASS_GENERIC;
         break;
     case OG_CHOICES_FINISH:
-        k = parse_enum(buf, finishes, 5);
+        k = parse_enum(buf, finishes, OG_FINISH_COUNT);
         if (k < 0) {
             og_ork_warn(r->ork, "%s: unknown finish '%s', taken as regular paint", r->path, buf);
             k = OG_FINISH_NORMAL;
