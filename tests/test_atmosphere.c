@@ -1,5 +1,6 @@
 /* Atmosphere (Table 4.1), gravity and wind (section 4.1.2). */
 #include <math.h>
+#include <stddef.h>
 #include <string.h>
 #include "og_test.h"
 #include "ogive/atmosphere.h"
@@ -214,6 +215,55 @@ static void test_multilevel_huge_direction(void **state)
     assert_near(atan2(-(double)e, -(double)n), 0.25, OG_TOL(1e-9), 1e-9);
 }
 
+/* GIVEN the default launch conditions with one field set just inside and just outside its bound
+ * (docs/bounds.md) THEN the first is accepted and the second refused, OG_ERR_RANGE, naming the field
+ * (the base temperature and pressure only when the user gives them: isa off) */
+static void test_launch_bounds(void **state)
+{
+    static const struct {
+        size_t offset;
+        double in, out;
+        int isa;
+        const char *field;
+    } c[] = {
+#define F(m) offsetof(og_launch, m)
+        { F(rod_length), 1000, 1001, 1, "launchrodlength" },     { F(rod_length), 0, -1e-3, 1, "launchrodlength" },
+        { F(rod_angle), 1.5707, 1.5709, 1, "launchrodangle" },   { F(rod_direction), -7, NAN, 1, "launchroddirection" },
+        { F(wind_speed), 1000, 1001, 1, "windaverage" },          { F(wind_turbulence), 10, 10.01, 1, "windturbulence" },
+        { F(wind_direction), 1e20, INFINITY, 1, "winddirection" }, { F(altitude), -500, -501, 1, "launchaltitude" },
+        { F(altitude), 80000, 80001, 1, "launchaltitude" },       { F(latitude), -1.5707, -1.5709, 1, "launchlatitude" },
+        { F(longitude), 3.1415, 3.1417, 1, "launchlongitude" },   { F(base_temperature), 1000, 0, 0, "basetemperature" },
+        { F(base_pressure), 1e7, 1.01e7, 0, "basepressure" },     { F(time_step), 10, 0, 1, "timestep" },
+        { F(time_step), 1e-3, 10.01, 1, "timestep" },             { F(max_angle_step), 1e-3, 0, 1, "maxanglestep" },
+        { F(max_time), 0, -1, 1, "maxtime" },                     { F(max_time), 1e6, NAN, 1, "maxtime" },
+#undef F
+    };
+    size_t i;
+    (void)state;
+    for (i = 0; i < sizeof c / sizeof c[0]; i++) {
+        og_launch l;
+        og_error err;
+        og_real v;
+        og_launch_defaults(&l);
+        l.isa = (uint8_t)c[i].isa;
+        v = (og_real)c[i].in;
+        memcpy((char *)&l + c[i].offset, &v, sizeof v);
+        if (og_launch_validate(&l, &err) != OG_OK)
+            fail_msg("%s %g refused: %s", c[i].field, c[i].in, err.message);
+        v = (og_real)c[i].out;
+        memcpy((char *)&l + c[i].offset, &v, sizeof v);
+        assert_int_equal(og_launch_validate(&l, &err), OG_ERR_RANGE);
+        assert_string_equal(err.where, c[i].field);
+    }
+    /* with the standard atmosphere the user's base temperature is not used, and not checked */
+    {
+        og_launch l;
+        og_launch_defaults(&l);
+        l.base_temperature = -5;
+        assert_int_equal(og_launch_validate(&l, NULL), OG_OK);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -224,6 +274,7 @@ int main(void)
         cmocka_unit_test(test_wind_statistics),
         cmocka_unit_test(test_multilevel),
         cmocka_unit_test(test_multilevel_huge_direction),
+        cmocka_unit_test(test_launch_bounds),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1,6 +1,7 @@
 /* Launch conditions: defaults and range checks. */
 #include "num-priv.h"
 #include <math.h>
+#include <stddef.h>
 #include <string.h>
 #include "ogive/launch.h"
 
@@ -39,26 +40,52 @@ static og_status bad(og_error *err, const char *field, const char *what, og_num 
 }
 
 #define WIND_BOUND 1000 /* m/s: nine times the strongest gust measured (113 m/s) */
+#define FINITE 1e30      /* what "must be finite" holds a real to: a float build's og_real holds it */
+
+/* The real conditions' ranges, checked in this order: lo <= value <= hi (lo < value where `above`),
+ * the physical bounds of docs/bounds.md; `isa_off`: only with the user's base temperature and
+ * pressure (isa 0). */
+static const struct bound {
+    uint16_t offset;
+    uint8_t above, isa_off;
+    og_real lo, hi;
+    const char *field, *what;
+} bounds[] = {
+#define B(m, above, isa, lo, hi, field, what) \
+    { (uint16_t)offsetof(og_launch, m), above, isa, (og_real)(lo), (og_real)(hi), field, what }
+    B(rod_length, 0, 0, 0, 1000, "launchrodlength", "must be 0 to 1000 m"),
+    B(rod_angle, 0, 0, 0, 90.0 * DEG, "launchrodangle", "must be 0 to 90 deg (rad)"),
+    B(rod_direction, 0, 0, -FINITE, FINITE, "launchroddirection", "must be finite"),
+    B(wind_speed, 0, 0, 0, WIND_BOUND, "windaverage", "must be 0 to 1000 m/s"),
+    B(wind_turbulence, 0, 0, 0, 10, "windturbulence", "must be 0 to 10"),
+    B(wind_direction, 0, 0, -FINITE, FINITE, "winddirection", "must be finite"),
+    B(altitude, 0, 0, -500, 80000, "launchaltitude", "must be -500 to 80000 m"),
+    B(latitude, 0, 0, -90.0 * DEG - 1e-9, 90.0 * DEG + 1e-9, "launchlatitude", "must be -90 to 90 deg (rad)"),
+    B(longitude, 0, 0, -180.0 * DEG - 1e-9, 180.0 * DEG + 1e-9, "launchlongitude", "must be -180 to 180 deg (rad)"),
+    B(base_temperature, 1, 1, 0, 1000, "basetemperature", "must be 0 to 1000 K"),
+    B(base_pressure, 1, 1, 0, 1e7, "basepressure", "must be 0 to 1e7 Pa"),
+    B(time_step, 1, 0, 0, 10, "timestep", "must be above 0 and at most 10 s"),
+    B(max_angle_step, 1, 0, 0, FINITE, "maxanglestep", "must be above 0"),
+    B(max_time, 0, 0, 0, FINITE, "maxtime", "must be 0 s or more"),
+#undef B
+};
 
 og_status og_launch_validate(const og_launch *l, og_error *err)
 {
+    size_t k;
     int i;
     og_error_clear(err);
     if (!l)
         return og_error_set(err, OG_ERR_INVALID, "no launch conditions given");
-    /* the physical bounds (docs/bounds.md): what no launch site has */
-    if (!(l->rod_length >= 0 && l->rod_length <= 1000))
-        return bad(err, "launchrodlength", "must be 0 to 1000 m", l->rod_length);
-    if (!(l->rod_angle >= 0) || !(l->rod_angle <= (og_real)(90.0 * DEG)))
-        return bad(err, "launchrodangle", "must be 0 to 90 deg (rad)", l->rod_angle);
-    if (!isfinite(l->rod_direction))
-        return bad(err, "launchroddirection", "must be finite", l->rod_direction);
-    if (!(l->wind_speed >= 0 && l->wind_speed <= WIND_BOUND))
-        return bad(err, "windaverage", "must be 0 to 1000 m/s", l->wind_speed);
-    if (!(l->wind_turbulence >= 0 && l->wind_turbulence <= 10))
-        return bad(err, "windturbulence", "must be 0 to 10", l->wind_turbulence);
-    if (!isfinite(l->wind_direction))
-        return bad(err, "winddirection", "must be finite", l->wind_direction);
+    for (k = 0; k < sizeof bounds / sizeof bounds[0]; k++) {
+        const struct bound *b = &bounds[k];
+        og_real v;
+        memcpy(&v, (const char *)l + b->offset, sizeof v);
+        if (b->isa_off && l->isa)
+            continue;
+        if (!((b->above ? v > b->lo : v >= b->lo) && v <= b->hi))
+            return bad(err, b->field, b->what, v);
+    }
     if (l->wind_level_count < 0 || l->wind_level_count > OG_MAX_WIND_LEVELS)
         return bad(err, "windlevel", "count must be 0 to OG_MAX_WIND_LEVELS", (og_num)l->wind_level_count);
     for (i = 0; i < l->wind_level_count; i++) {
@@ -71,23 +98,5 @@ og_status og_launch_validate(const og_launch *l, og_error *err)
     }
     if (l->wind_model == OG_WIND_MULTILEVEL && l->wind_level_count < 1)
         return bad(err, "windlevel", "a multi-level wind needs at least one level; count", 0.0);
-    if (!isfinite(l->altitude) || l->altitude < -500 || l->altitude > 80000)
-        return bad(err, "launchaltitude", "must be -500 to 80000 m", l->altitude);
-    if (!(og_fabs(l->latitude) <= 90.0 * DEG + 1e-9))
-        return bad(err, "launchlatitude", "must be -90 to 90 deg (rad)", l->latitude);
-    if (!(og_fabs(l->longitude) <= 180.0 * DEG + 1e-9))
-        return bad(err, "launchlongitude", "must be -180 to 180 deg (rad)", l->longitude);
-    if (!l->isa) {
-        if (!(l->base_temperature > 0 && l->base_temperature <= 1000))
-            return bad(err, "basetemperature", "must be 0 to 1000 K", l->base_temperature);
-        if (!(l->base_pressure > 0 && l->base_pressure <= 1e7f))
-            return bad(err, "basepressure", "must be 0 to 1e7 Pa", l->base_pressure);
-    }
-    if (!(l->time_step > 0) || !isfinite(l->time_step) || l->time_step > 10)
-        return bad(err, "timestep", "must be above 0 and at most 10 s", l->time_step);
-    if (!(l->max_angle_step > 0) || !isfinite(l->max_angle_step))
-        return bad(err, "maxanglestep", "must be above 0", l->max_angle_step);
-    if (!(l->max_time >= 0) || !isfinite(l->max_time))
-        return bad(err, "maxtime", "must be 0 s or more", l->max_time);
     return OG_OK;
 }
