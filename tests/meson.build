@@ -83,6 +83,10 @@ foreach t : test_table
              '-DOG_SOURCE_DIR="' + meson.project_source_root() + '"'])
   if t[0] == 'sim-reference'
     sim_reference_exe = exe
+  elif t[0] == 'sim-wild'
+    sim_wild_exe = exe
+  elif t[0] == 'drag-openrocket'
+    drag_openrocket_exe = exe
   endif
   if t[2] == 'io+reference'
     test(t[0], exe, suite: 'io', timeout: 120)
@@ -100,6 +104,14 @@ if io_enabled and get_option('real') == 'double'
   test('readme-figures', find_program(meson.project_source_root() / 'tools' / 'readme-figures.sh'),
     args: ['--check', meson.project_source_root() / 'README.md', sim_reference_exe],
     suite: 'reference', timeout: 300)
+  # and its other figure blocks: the wild corpus (sim-wild) and both drag models (drag-openrocket)
+  python3_blocks = find_program('python3', required: false)
+  if python3_blocks.found()
+    test('readme-blocks', python3_blocks,
+      args: [meson.project_source_root() / 'tools' / 'readme-blocks.py', meson.project_source_root() / 'README.md',
+             sim_wild_exe, drag_openrocket_exe],
+      suite: 'reference', timeout: 300)
+  endif
 endif
 
 # The listener API for controllers (one test flies two flights of one model on two threads).

@@ -137,6 +137,14 @@ static void fly_file(const char *path, const char *label, const char *not_flown,
     og_ork_free(o);
 }
 
+/* A row of the README's table of both drag models (tools/readme-figures.sh --block drag). */
+static void readme_row(const char *group, const tally *t)
+{
+    print_message("README[drag]: | %s | %d, %d, %d | %+.2f %% | %+.2f %% (%d excused, each named in "
+                  "the test) |\n", group, t->files - t->skipped_files, t->flown, t->held, 100 * t->worst_spec,
+                  100 * t->worst_or, t->excused);
+}
+
 /* OpenRocket 22 or later, from the manifest's creator column ("OpenRocket 23.09", "OpenRocket 22.02.beta.05") */
 static int creator_or22(const char *creator)
 {
@@ -189,14 +197,15 @@ static void test_both_settings(void **state)
     char path[1024], line[8192], header[8192];
     int files;
     size_t d;
-    tally t;
+    tally t, tr, tw; /* all; the or24 reference designs; the wild files */
     FILE *manifest;
     (void)state;
     if (!shared) {
         print_message("skipped: ../shared/reference is absent\n");
         skip();
     }
-    memset(&t, 0, sizeof t);
+    memset(&tr, 0, sizeof tr);
+    memset(&tw, 0, sizeof tw);
     db = og_motordb_new();
     assert_non_null(db);
     snprintf(path, sizeof path, "%s/reference/motors/thrustcurve-2015", shared);
@@ -214,7 +223,7 @@ static void test_both_settings(void **state)
             nf = "pods and boosters are not simulated until a later issue";
         else if (strstr(or24[d], "simulation-extensions"))
             nf = "its simulations need OpenRocket's simulation extensions, which ogive does not run";
-        fly_file(path, or24[d], nf, db, &t);
+        fly_file(path, or24[d], nf, db, &tr);
     }
 
     snprintf(path, sizeof path, "%s/reference/wild/MANIFEST.tsv", shared);
@@ -243,11 +252,27 @@ static void test_both_settings(void **state)
                 continue;
             snprintf(wpath, sizeof wpath, "%s/reference/wild/%s", shared, file);
             fly_file(wpath, file, atoi(boosters) > 0 || atoi(pods) > 0
-                                      ? "pods and boosters are not simulated until a later issue" : NULL, db, &t);
+                                      ? "pods and boosters are not simulated until a later issue" : NULL, db, &tw);
         }
         fclose(manifest);
     }
     og_motordb_free(db);
+    t = tr;
+    t.files += tw.files;
+    t.skipped_files += tw.skipped_files;
+    t.flown += tw.flown;
+    t.held += tw.held;
+    t.excused += tw.excused;
+    t.missing += tw.missing;
+    t.outside += tw.outside;
+    if (fabs(tw.worst_spec) > fabs(t.worst_spec))
+        t.worst_spec = tw.worst_spec;
+    if (fabs(tw.worst_or) > fabs(t.worst_or))
+        t.worst_or = tw.worst_or;
+    print_message("README[drag]: | | files read, flights, held | worst held apogee, `--drag spec` | worst held apogee, "
+                  "`--drag openrocket` |\nREADME[drag]: |---|---|---|---|\n");
+    readme_row("or24 reference designs", &tr);
+    readme_row("wild files of OpenRocket 22 to 24", &tw);
     print_message("%d files, %d skipped; %d flights, %d held, %d excused, %d outside %.1f %%, %d without their motors\n",
                   t.files, t.skipped_files, t.flown, t.held, t.excused, t.outside, 100 * TOL_APOGEE, t.missing);
     print_message("worst held apogee: spec %+.2f %%, openrocket %+.2f %%\n", 100 * t.worst_spec, 100 * t.worst_or);

@@ -242,6 +242,13 @@ static void test_wild_flights(void **state)
     print_message("oracle flights (uptodate, not ended by an exception): %d, %d flown: %d within 5 %%, %d within "
                   "10 %%; held (not excused): %d, %d within 5 %% (%.1f %%; at least %.0f %% required, all within 10 %%)\n",
                   oracle, oracle_flown, in5, in10, held, held5, held ? 100.0 * held5 / held : 0.0, 100 * SHARE_5);
+    /* the README's sentence (tools/readme-figures.sh --block wild) */
+    print_message("README[wild]: %d files, %d of them load; %d simulations: %d flown, %d with a motor the database\n"
+                  "README[wild]: lacks. Of the %d flights OpenRocket stored up to date and did not end with an\n"
+                  "README[wild]: `exception` event, %d have their motors: %d are within 5 %% of the stored apogee and\n"
+                  "README[wild]: %d within 10 %%. Held to it, the %d not excused: %d within 5 %% (%.1f %%), all within 10 %%.\n",
+                  n, files_loaded, sims, flown, no_motor, oracle, oracle_flown, in5, in10, held, held5,
+                  held ? 100.0 * held5 / held : 0.0);
     for (d = 0; d < n; d++)
         free(names[d]);
     og_motordb_free(db);
