@@ -1,5 +1,6 @@
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <sys/stat.h>
 #include "og_test.h"
 
@@ -29,4 +30,17 @@ const char *og_test_shared_dir(void)
     if (stat(OG_SHARED_DIR "/reference", &st) == 0 && S_ISDIR(st.st_mode))
         return OG_SHARED_DIR;
     return NULL;
+}
+
+int og_test_tmpdir(char *dir, size_t size, const char *name)
+{
+    snprintf(dir, size, "/tmp/ogive-test-%s-XXXXXX", name);
+    return mkdtemp(dir) ? 0 : -1;
+}
+
+int og_test_tmpdir_remove(const char *dir)
+{
+    char cmd[300];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+    return system(cmd) == 0 ? 0 : -1;
 }

@@ -38,4 +38,9 @@ extern const size_t og_test_design_count;
 /* The shared reference folder (../shared beside the checkout), or NULL when it is absent. */
 const char *og_test_shared_dir(void);
 
+/* A new empty directory /tmp/ogive-test-NAME-XXXXXX into dir (of size bytes); 0, or -1. */
+int og_test_tmpdir(char *dir, size_t size, const char *name);
+/* Removes it with all it holds; 0, or -1. */
+int og_test_tmpdir_remove(const char *dir);
+
 #endif

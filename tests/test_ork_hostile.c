@@ -34,16 +34,13 @@ static char tmpdir[256];
 static int setup(void **state)
 {
     (void)state;
-    snprintf(tmpdir, sizeof tmpdir, "/tmp/ogive-test-hostile-XXXXXX");
-    return mkdtemp(tmpdir) ? 0 : -1;
+    return og_test_tmpdir(tmpdir, sizeof tmpdir, "hostile");
 }
 
 static int teardown(void **state)
 {
-    char cmd[300];
     (void)state;
-    snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
-    return system(cmd) == 0 ? 0 : -1;
+    return og_test_tmpdir_remove(tmpdir);
 }
 
 /* ---- helpers ---- */

@@ -116,17 +116,14 @@ static char tmpdir[256];
 static int setup(void **state)
 {
     (void)state;
-    snprintf(tmpdir, sizeof tmpdir, "/tmp/ogive-test-save-XXXXXX");
     no_faults();
-    return mkdtemp(tmpdir) ? 0 : -1;
+    return og_test_tmpdir(tmpdir, sizeof tmpdir, "save");
 }
 
 static int teardown(void **state)
 {
-    char cmd[300];
     (void)state;
-    snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
-    return system(cmd) == 0 ? 0 : -1;
+    return og_test_tmpdir_remove(tmpdir);
 }
 
 static void path_in(char *buf, size_t size, const char *name)
