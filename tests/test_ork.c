@@ -501,6 +501,42 @@ static void test_zero_length(void **state)
     free(saved);
 }
 
+/* GIVEN a body tube's wall of 30 mm on a 20 mm radius THEN it loads as OpenRocket takes it, solid (its
+ * inner radius max(r - t, 0) is 0: mass rho pi r^2 L = 700 pi 0.02^2 0.3 kg), with a warning naming
+ * the tube and the field, and a save writes the wall as the file had it */
+static void test_thick_wall(void **state)
+{
+    og_error err;
+    og_ork *o;
+    og_rocket *r;
+    uint16_t k;
+    char *text = replace(minimal, "<thickness>0.001</thickness>\n            <radius>0.02</radius>",
+                         "<thickness>0.03</thickness>\n            <radius>0.02</radius>"),
+         path[300], *saved;
+    size_t n;
+    static og_layout lay;
+    static og_mass_table m;
+    (void)state;
+    o = load_text(text, &err);
+    free(text);
+    if (!o)
+        fail_msg("%s", err.message);
+    r = og_ork_rocket(o);
+    k = og_rocket_find(r, "Tube");
+    assert_true(r->components[k].u.body_tube.filled);
+    assert_non_null(warning_with(o, "bodytube 'Tube' thickness: 30 mm is more than the radius (20 mm): the tube is "
+                                    "taken as solid"));
+    assert_int_equal(og_layout_compute(r, &lay, &err), OG_OK);
+    assert_int_equal(og_mass_compute(r, &lay, &m, &err), OG_OK);
+    assert_near(m.own[k].mass, 700 * OG_PI * 0.02 * 0.02 * 0.3, OG_TOL(1e-9), 0);
+    snprintf(path, sizeof path, "%s/thick.ork", tmpdir);
+    assert_int_equal(og_ork_save_with(o, path, OG_CONTAINER_PLAIN, 0, &err), OG_OK);
+    og_ork_free(o);
+    assert_int_equal(og_file_read(path, 0, &saved, &n, &err), OG_OK);
+    assert_non_null(strstr(saved, "<thickness>0.03</thickness>"));
+    free(saved);
+}
+
 /* GIVEN sizes no real rocket has (docs/bounds.md) THEN refused naming the element's path; one just
  * under its bound loads */
 static void test_physical_bounds(void **state)
@@ -1245,6 +1281,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_simulation_edits),
         cmocka_unit_test(test_malformed),
         cmocka_unit_test(test_zero_length),
+        cmocka_unit_test(test_thick_wall),
         cmocka_unit_test(test_physical_bounds),
         cmocka_unit_test(test_freeform_normalised),
         cmocka_unit_test(test_unknown_component),

@@ -1157,6 +1157,16 @@ static void accept_finpoints(reader *r, const og_component *c, read_extra *x, og
                    "points inside the body to its surface", raised, raised == 1 ? "" : "s");
 }
 
+/* A tube's wall thicker than its radius: OpenRocket's inner radius is max(r - t, 0), no bore. */
+static void accept_wall(reader *r, const og_component *c, const read_extra *x, og_real *thickness, og_real radius)
+{
+    if (*thickness > radius && radius >= 0) {
+        warn_field(r, c, x, "thickness", "%.4g mm is more than the radius (%.4g mm): taken as the radius (no bore), "
+                   "as OpenRocket takes it", 1000 * (double)*thickness, 1000 * (double)radius);
+        *thickness = radius;
+    }
+}
+
 static void accept_as_openrocket(reader *r, og_component *c, read_extra *x, og_kind parent)
 {
     const og_field *len = og_schema_find((og_kind)c->kind, "length");
@@ -1189,10 +1199,26 @@ static void accept_as_openrocket(reader *r, og_component *c, read_extra *x, og_k
         if (sep < 0 && count > 1)
             warn_field(r, c, x, "instanceseparation", "%.4g mm is negative: the instances run forward of the "
                        "first, as in OpenRocket", 1000 * (double)sep);
+        if (c->kind == OG_KIND_LAUNCH_LUG)
+            accept_wall(r, c, x, &c->u.launch_lug.thickness, c->u.launch_lug.outer_radius);
         break;
     }
     case OG_KIND_FREEFORM_FINS:
         accept_finpoints(r, c, x, parent);
+        break;
+    case OG_KIND_BODY_TUBE:
+        /* OpenRocket's inner radius is max(r - t, 0): a wall thicker than the radius is a solid tube */
+        if (!c->u.body_tube.filled && !c->u.body_tube.radius_auto &&
+            c->u.body_tube.thickness > c->u.body_tube.outer_radius && c->u.body_tube.outer_radius >= 0) {
+            warn_field(r, c, x, "thickness", "%.4g mm is more than the radius (%.4g mm): the tube is taken as solid, "
+                       "as OpenRocket takes it", 1000 * (double)c->u.body_tube.thickness,
+                       1000 * (double)c->u.body_tube.outer_radius);
+            c->u.body_tube.filled = 1;
+        }
+        break;
+    case OG_KIND_TUBE_FINS:
+        if (!c->u.tube_fins.radius_auto)
+            accept_wall(r, c, x, &c->u.tube_fins.thickness, c->u.tube_fins.outer_radius);
         break;
     default:
         break;
