@@ -256,10 +256,50 @@ static void test_wild_flights(void **state)
     assert_true(held5 >= SHARE_5 * held);
 }
 
+/* GIVEN 11iu's TARC rocket, whose booster separates at ejection under the chute it deployed then, and
+ * whose payload stage opens its own at that separation THEN the payload descends under its chute
+ * alone: its flight time and ground-hit speed within 5 % of OpenRocket's stored ones (51.16 s,
+ * 6.94 m/s; seen -1.5 % and -3.6 %). When the booster's chute stayed with the payload, the descent
+ * took 22 % longer and landed 26 % slower. (The stored flight is not marked up to date, but its
+ * apogee is within 1.2 %: the same design.) */
+static void test_chute_leaves_with_its_stage(void **state)
+{
+    const char *shared = og_test_shared_dir();
+    og_motordb *db;
+    og_ork *o;
+    og_error err;
+    char path[1024], note[512];
+    const og_ork_sim *s;
+    (void)state;
+    if (!shared) {
+        print_message("skipped: ../shared/reference is absent\n");
+        skip();
+    }
+    snprintf(path, sizeof path, "%s/reference/wild/11iu__tarc__new_nobrake.ork", shared);
+    if (og_ork_load_summary(path, &o, &err) != OG_OK)
+        fail_msg("%s", err.message);
+    db = og_motordb_new();
+    assert_non_null(db);
+    assert_int_equal(og_motordb_add_database(db, OG_SOURCE_DIR "/motors/thrustcurve.ogm", &err), OG_OK);
+    if (og_ork_sim_model(o, 0, db, &model, note, sizeof note, &err) != OG_OK)
+        fail_msg("%s", err.message);
+    s = og_ork_sim_get(o, 0);
+    assert_int_equal(og_sim_init(&sim, &model, &s->launch, NULL, &err), OG_OK);
+    assert_int_equal(og_sim_run(&sim), OG_OK);
+    print_message("flight %.2f s (OpenRocket %.2f s), ground hit %.2f m/s (%.2f m/s)\n", (double)sim.summary.flight_time,
+                  (double)s->stored.flight_time, (double)sim.summary.ground_hit_velocity,
+                  (double)s->stored.ground_hit_velocity);
+    assert_near(sim.summary.flight_time, s->stored.flight_time, 0.05, 0);
+    assert_near(sim.summary.ground_hit_velocity, s->stored.ground_hit_velocity, 0.05, 0);
+    og_motordb_free(db);
+    og_ork_free(o);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_wild_flights),
+        cmocka_unit_test(test_chute_leaves_with_its_stage),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -250,17 +250,13 @@ og_status og_rocket_add(og_rocket *rocket, uint16_t parent, uint16_t before, con
     if (!og_kind_allowed((og_kind)p->kind, (og_kind)component->kind))
         return og_error_set(err, OG_ERR_INVALID, "a %s cannot be placed in a %s",
                             og_kind_str((og_kind)component->kind), og_kind_str((og_kind)p->kind));
-    if (!og_pool_component_texts_valid(rocket, component))
-        return og_error_set(err, OG_ERR_INVALID,
-                            "the %s refers to text that is not this design's (copy it with og_rocket_add_from)",
-                            og_kind_str((og_kind)component->kind));
-    if (component->kind == OG_KIND_FREEFORM_FINS) {
+    if (component->kind == OG_KIND_FREEFORM_FINS)
         outline = og_pool_outline(rocket, &component->u.fins);
-        if (!outline)
-            return og_error_set(err, OG_ERR_INVALID,
-                                "the free-form fin set's outline is not this design's (copy it with "
-                                "og_rocket_add_from)");
-    }
+    if (!og_pool_component_texts_valid(rocket, component) || (component->kind == OG_KIND_FREEFORM_FINS && !outline))
+        return og_error_set(err, OG_ERR_INVALID,
+                            "the %s's %s is not this design's (copy it with og_rocket_add_from)",
+                            og_kind_str((og_kind)component->kind), outline || component->kind != OG_KIND_FREEFORM_FINS
+                            ? "text" : "outline");
     for (slot = 1; slot < OG_MAX_COMPONENTS; slot++)
         if (rocket->components[slot].kind == OG_KIND_NONE)
             break;

@@ -673,9 +673,16 @@ static void separate(og_sim *s, int stage, og_sim_event *out, int max, int *n)
     nb->first_stage = stage;
     nb->last_stage = main->last_stage;
     nb->six_dof = 0;
-    nb->tumbling = 1;
     nb->drag_area = 0;
-    {
+    /* the recovery devices deployed on the stages that leave go with them: the stack hangs under
+     * them, and only without one does it tumble */
+    for (r = 0; r < s->model->recovery_count; r++)
+        if (s->deployed[r] && s->model->recovery[r].stage >= stage) {
+            nb->drag_area = (og_real)(nb->drag_area + s->model->recovery[r].drag_area);
+            main->drag_area = (og_real)(main->drag_area - s->model->recovery[r].drag_area);
+        }
+    nb->tumbling = !(nb->drag_area > 0);
+    if (nb->tumbling) {
         int k;
         for (k = nb->first_stage; k <= nb->last_stage; k++)
             nb->drag_area = (og_real)(nb->drag_area + s->model->tumble_drag_area[k]);
@@ -711,7 +718,7 @@ og_status og_sim_init_stamped(og_sim *s, const og_model *model, const og_launch 
     if (model->stage_count < 1)
         return og_error_set(err, OG_ERR_INVALID, "the model has no stage");
     if (cfg && (cfg->drag_model < OG_DRAG_SPEC || cfg->drag_model > OG_DRAG_OPENROCKET))
-        return og_error_set(err, OG_ERR_RANGE, "og_sim_config.drag_model %d is not a drag model (0 spec, 1 OpenRocket)",
+        return og_error_set(err, OG_ERR_RANGE, "og_sim_config.drag_model %d is not 0 (spec) or 1 (OpenRocket)",
                             cfg->drag_model);
     memset(s, 0, sizeof *s);
     s->model = model;
