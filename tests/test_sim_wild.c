@@ -291,6 +291,22 @@ static void test_chute_leaves_with_its_stage(void **state)
                   (double)s->stored.ground_hit_velocity);
     assert_near(sim.summary.flight_time, s->stored.flight_time, 0.05, 0);
     assert_near(sim.summary.ground_hit_velocity, s->stored.ground_hit_velocity, 0.05, 0);
+    /* and with the payload's own chute never opening, the payload, left without a device when the
+     * booster takes its chute away, tumbles: it lands well below the free fall's sqrt(2 g h) from its
+     * apogee (falling with no drag at all it would land at about that) */
+    {
+        int r;
+        double h = (double)sim.summary.apogee, v_free;
+        for (r = 0; r < model.recovery_count; r++)
+            if (model.recovery[r].stage == 0)
+                model.recovery[r].deploy.event = OG_EVENT_NEVER;
+        assert_int_equal(og_sim_init(&sim, &model, &s->launch, NULL, &err), OG_OK);
+        assert_int_equal(og_sim_run(&sim), OG_OK);
+        v_free = sqrt(2 * 9.81 * h);
+        print_message("payload without its chute: ground hit %.1f m/s, free fall from %.0f m %.1f m/s\n",
+                      (double)sim.summary.ground_hit_velocity, h, v_free);
+        assert_true(sim.summary.ground_hit_velocity < 0.8 * v_free);
+    }
     og_motordb_free(db);
     og_ork_free(o);
 }

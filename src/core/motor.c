@@ -171,8 +171,7 @@ og_status og_motor_finish(og_motor *m, og_error *err)
     if (m->time[0] != 0) {
         if (m->point_count >= OG_MAX_CURVE_POINTS)
             return og_error_set(err, OG_ERR_FULL,
-                                "with the (0, 0) point added the curve has %d points, more than "
-                                "OG_MAX_CURVE_POINTS (%d)",
+                                "the curve with its (0, 0) point has %d points, more than OG_MAX_CURVE_POINTS (%d)",
                                 m->point_count + 1, OG_MAX_CURVE_POINTS);
         insert_zero_point(m);
     }

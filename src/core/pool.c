@@ -497,8 +497,7 @@ og_status og_pool_append_points(og_rocket *r, const og_fin_point *points, int co
 {
     if (count < 0 || (size_t)r->fin_point_count + (size_t)count > OG_MAX_FIN_POINTS_TOTAL)
         return og_error_set(err, OG_ERR_FULL,
-                            "the design's free-form fins have %d points and %d more do not fit: raise "
-                            "OG_MAX_FIN_POINTS_TOTAL (%d)",
+                            "free-form fins: %d points and %d more do not fit: raise OG_MAX_FIN_POINTS_TOTAL (%d)",
                             (int)r->fin_point_count, count, (int)OG_MAX_FIN_POINTS_TOTAL);
     if (count)
         memmove(r->fin_points + r->fin_point_count, points, (size_t)count * sizeof *points);
@@ -555,8 +554,7 @@ og_status og_rocket_set_fin_points(og_rocket *rocket, uint16_t index, const og_f
     if ((size_t)rocket->fin_point_count - (f->point_first == OG_FIN_POINTS_DEFAULT ? 0u : f->point_count) +
             (size_t)count > OG_MAX_FIN_POINTS_TOTAL)
         return og_error_set(err, OG_ERR_FULL,
-                            "the design's free-form fins have %d points and %d more do not fit: raise "
-                            "OG_MAX_FIN_POINTS_TOTAL (%d)",
+                            "free-form fins: %d points and %d more do not fit: raise OG_MAX_FIN_POINTS_TOTAL (%d)",
                             (int)rocket->fin_point_count, count, (int)OG_MAX_FIN_POINTS_TOTAL);
     if (count && (uintptr_t)points >= (uintptr_t)rocket->fin_points &&
         (uintptr_t)points < (uintptr_t)(rocket->fin_points + OG_MAX_FIN_POINTS_TOTAL)) {

@@ -663,6 +663,18 @@ static void eject(og_sim *s, int i, og_sim_event *out, int max, int *n)
     separate_on(s, OG_EVENT_EJECTION, mo->stage, out, max, n);
 }
 
+/* A stack in 3-DOF tumbles, with its own stages' tumbling drag, unless it hangs under a recovery
+ * device (a drag area left and not tumbling already). */
+static void tumble_unless_hanging(og_sim *s, og_branch *b)
+{
+    int k;
+    if (b->drag_area > 0 && !b->tumbling)
+        return;
+    b->tumbling = 1;
+    for (k = b->first_stage, b->drag_area = 0; k <= b->last_stage; k++)
+        b->drag_area = (og_real)(b->drag_area + s->model->tumble_drag_area[k]);
+}
+
 static void separate(og_sim *s, int stage, og_sim_event *out, int max, int *n)
 {
     og_branch *main = &s->branch[0], *nb = &s->branch[stage];
@@ -681,13 +693,10 @@ static void separate(og_sim *s, int stage, og_sim_event *out, int max, int *n)
             nb->drag_area = (og_real)(nb->drag_area + s->model->recovery[r].drag_area);
             main->drag_area = (og_real)(main->drag_area - s->model->recovery[r].drag_area);
         }
-    nb->tumbling = !(nb->drag_area > 0);
-    if (nb->tumbling) {
-        int k;
-        for (k = nb->first_stage; k <= nb->last_stage; k++)
-            nb->drag_area = (og_real)(nb->drag_area + s->model->tumble_drag_area[k]);
-    }
     main->last_stage = stage - 1;
+    tumble_unless_hanging(s, nb);
+    if (!main->six_dof)
+        tumble_unless_hanging(s, main); /* tumbling, or its devices all left with the stage */
     s->attached_lowest = stage - 1;
     raise(s, OG_SIM_SEPARATION, 0, stage, out, max, n);
     raise(s, OG_SIM_TUMBLE, stage, stage, out, max, n);
