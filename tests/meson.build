@@ -98,18 +98,15 @@ foreach t : test_table
   endif
 endforeach
 
-# The README's accuracy table is what the reference flights print (tools/readme-figures.sh), in the
-# double build whose figures it gives.
+# The README's figure blocks are what the tests of this build print (tools/readme-blocks.py): the
+# reference flights' accuracy table, the wild corpus (sim-wild) and both drag models
+# (drag-openrocket), in the double build whose figures they give.
 if io_enabled and get_option('real') == 'double'
-  test('readme-figures', find_program(meson.project_source_root() / 'tools' / 'readme-figures.sh'),
-    args: ['--check', meson.project_source_root() / 'README.md', sim_reference_exe],
-    suite: 'reference', timeout: 300)
-  # and its other figure blocks: the wild corpus (sim-wild) and both drag models (drag-openrocket)
   python3_blocks = find_program('python3', required: false)
   if python3_blocks.found()
     test('readme-blocks', python3_blocks,
       args: [meson.project_source_root() / 'tools' / 'readme-blocks.py', meson.project_source_root() / 'README.md',
-             sim_wild_exe, drag_openrocket_exe],
+             sim_reference_exe, sim_wild_exe, drag_openrocket_exe],
       suite: 'reference', timeout: 300)
   endif
 endif

@@ -137,7 +137,7 @@ static void fly_file(const char *path, const char *label, const char *not_flown,
     og_ork_free(o);
 }
 
-/* A row of the README's table of both drag models (tools/readme-figures.sh --block drag). */
+/* A row of the README's table of both drag models (the block drag of tools/readme-blocks.py). */
 static void readme_row(const char *group, const tally *t)
 {
     print_message("README[drag]: | %s | %d, %d, %d | %+.2f %% | %+.2f %% (%d excused, each named in "

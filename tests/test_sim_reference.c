@@ -4,7 +4,7 @@
  * (later methods, thrustcurve-2015 motors standing in) in apogee, maximum velocity, time to apogee and
  * ground-hit speed, each within its tolerance in TOL_V1 and TOL_OR24 (observed worst plus a stated
  * margin). What cannot be compared is listed with the reason, never dropped silently. It prints the
- * README's accuracy table (the lines "README: ", which tools/readme-figures.sh collects). */
+ * README's accuracy table (the lines "README[accuracy]: ", which tools/readme-blocks.py checks). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -377,12 +377,16 @@ static void fly_reference(int fresh)
                               figure_names[j], 100 * sets[k].excess[j], tol[j] < 0 ? "none, " : "",
                               tol[j] < 0 ? 0.0 : 100 * tol[j]);
         }
-        /* the README's table (tools/readme-figures.sh): the worst difference of each held figure, from
+        /* the README's table (the block accuracy of tools/readme-blocks.py): the worst difference of each
+         * held figure, from
          * the reference motor sets (the fresh machine's shipped database flies the same flights, but
          * one of them finds another curve of the same motor) */
+        if (!fresh)
+            print_message("README[accuracy]: | | designs | worst apogee | worst max velocity | worst time to apogee | "
+                          "worst flight time | worst ground-hit velocity |\nREADME[accuracy]: |---|---|---|---|---|---|---|\n");
         for (k = 0; k < 2 && !fresh; k++) {
             const double *tol = k ? TOL_OR24 : TOL_V1;
-            print_message("README: | %s | %d of %d |", set_names[k], sets[k].designs_held, sets[k].designs);
+            print_message("README[accuracy]: | %s | %d of %d |", set_names[k], sets[k].designs_held, sets[k].designs);
             for (j = 0; j < FIGURES; j++) {
                 if (tol[j] < 0)
                     print_message(" |");

@@ -242,7 +242,7 @@ static void test_wild_flights(void **state)
     print_message("oracle flights (uptodate, not ended by an exception): %d, %d flown: %d within 5 %%, %d within "
                   "10 %%; held (not excused): %d, %d within 5 %% (%.1f %%; at least %.0f %% required, all within 10 %%)\n",
                   oracle, oracle_flown, in5, in10, held, held5, held ? 100.0 * held5 / held : 0.0, 100 * SHARE_5);
-    /* the README's sentence (tools/readme-figures.sh --block wild) */
+    /* the README's sentence (the block wild of tools/readme-blocks.py) */
     print_message("README[wild]: %d files, %d of them load; %d simulations: %d flown, %d with a motor the database\n"
                   "README[wild]: lacks. Of the %d flights OpenRocket stored up to date and did not end with an\n"
                   "README[wild]: `exception` event, %d have their motors: %d are within 5 %% of the stored apogee and\n"

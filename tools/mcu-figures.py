@@ -1,18 +1,13 @@
 #!/usr/bin/env python3
-"""The microcontroller figures of README.md and docs/microcontroller.md, printed from what
-tools/build-mcu.sh and tools/run-mcu.py measured (OUTDIR/figures.txt), so that the documents carry
-the figures of the commit they sit in.
+"""The microcontroller figures of README.md and docs/microcontroller.md (the blocks mcu and
+mcu_table), printed as tools/readme-blocks.py reads them ("README[NAME]: text" lines) from what
+tools/build-mcu.sh and tools/run-mcu.py measured (OUTDIR/figures.txt).
 
-usage: tools/mcu-figures.py OUTDIR                      print both blocks
-       tools/mcu-figures.py OUTDIR --check FILE...      exit 1 when a file's block differs
-       tools/mcu-figures.py OUTDIR --write FILE...      rewrite the blocks in place
-
-A block sits between the lines "<!-- mcu-figures:NAME -->" and "<!-- /mcu-figures -->"; NAME is
-"readme" (the paragraph of README.md) or "table" (docs/microcontroller.md). Exit 77 (skipped) when
-OUTDIR has no figures of QEMU's run (run-mcu.py skipped: no qemu-system-arm).
+usage: tools/mcu-figures.py OUTDIR > LINES.txt
+       tools/readme-blocks.py [--write] README.md docs/microcontroller.md LINES.txt
+Exit 77 (skipped) when OUTDIR has no figures of QEMU's run (run-mcu.py skipped: no qemu-system-arm).
 """
 import os
-import re
 import sys
 
 FLASH = 65536  # the float core's target, bytes
@@ -70,14 +65,11 @@ def blocks(f):
             n(f["qemu_steps_%s_board" % real]), n(f["qemu_flight_%s_board" % real]),
             n(f["qemu_flight_%s_board" % real] // max(f["qemu_steps_%s_board" % real], 1)))),
     ]
-    return {"readme": readme, "table": "\n".join(rows)}
-
-
-BLOCK = re.compile(r"(<!-- mcu-figures:(\w+) -->\n)(.*?)(<!-- /mcu-figures -->)", re.S)
+    return {"mcu": readme, "mcu_table": "\n".join(rows)}
 
 
 def main(argv):
-    if len(argv) < 2:
+    if len(argv) != 2:
         print(__doc__.strip(), file=sys.stderr)
         return 2
     path = os.path.join(argv[1], "figures.txt")
@@ -88,42 +80,17 @@ def main(argv):
                 k, v = line.split()
                 figures[k] = int(v)
     if "qemu_flight_float_board" not in figures:
-        print("mcu-figures: skipped, %s has no figures of QEMU's run" % path)
+        print("skipped: %s has no figures of QEMU's run" % path)
         return 77
     try:
         made = blocks(figures)
     except KeyError as e:
         print("mcu-figures: %s lacks the figure %s" % (path, e), file=sys.stderr)
         return 1
-    mode = argv[2] if len(argv) > 2 else None
-    if mode is None:
-        for name, text in made.items():
-            print("<!-- mcu-figures:%s -->\n%s\n<!-- /mcu-figures -->" % (name, text))
-        return 0
-    status = 0
-    for doc in argv[3:]:
-        with open(doc, encoding="utf-8") as fh:
-            text = fh.read()
-        found = BLOCK.findall(text)
-        if not found:
-            print("mcu-figures: %s has no mcu-figures block" % doc)
-            status = 1
-            continue
-        new = BLOCK.sub(lambda m: m.group(1) + made[m.group(2)] + "\n" + m.group(4), text)
-        if new == text:
-            print("mcu-figures: %s holds this commit's figures" % doc)
-        elif mode == "--write":
-            with open(doc, "w", encoding="utf-8") as fh:
-                fh.write(new)
-            print("mcu-figures: %s rewritten" % doc)
-        else:
-            print("mcu-figures: the figures in %s are not those measured; run tools/mcu-figures.py %s --write %s"
-                  % (doc, argv[1], doc))
-            for m in BLOCK.finditer(text):
-                if m.group(3).rstrip("\n") != made[m.group(2)]:
-                    print("  it has:\n" + m.group(3) + "  measured:\n" + made[m.group(2)])
-            status = 1
-    return status
+    for name, text in made.items():
+        for line in text.split("\n"):
+            print("README[%s]: %s" % (name, line))
+    return 0
 
 
 if __name__ == "__main__":

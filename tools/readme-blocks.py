@@ -1,12 +1,15 @@
 #!/usr/bin/env python3
-"""The README's figure blocks printed by the tests of the same build, so that its figures are the
-commit's: a test prints lines "README[NAME]: text", and the README holds them between
-"<!-- figures:NAME -->" and "<!-- /figures -->".
+"""The documents' figure blocks, printed by the tests and measuring scripts of the same commit, so
+that the README and the docs carry the figures of the commit they sit in. A source prints lines
+"README[NAME]: text"; a document holds them between "<!-- figures:NAME -->" and "<!-- /figures -->".
 
-usage: tools/readme-blocks.py README.md TEST_EXE...            exit 1 when a block differs
-       tools/readme-blocks.py --write README.md TEST_EXE...    rewrite the blocks
-Exit 77 (skipped) when a test skips because ../shared/reference is absent.
+usage: tools/readme-blocks.py [--write] DOC.md... SOURCE...
+  SOURCE: a test executable (run, its output read) or a text file of such lines (tools/mcu-figures.py's)
+Each block a source prints is checked in every document that holds it (exit 1 when one differs, or
+when no document holds it); blocks no source printed are left to the other checks. --write rewrites
+them instead. Exit 77 (skipped) when a test skips because ../shared/reference is absent.
 """
+import os
 import re
 import subprocess
 import sys
@@ -14,50 +17,66 @@ import sys
 BLOCK = re.compile(r"(<!-- figures:(\w+) -->\n)(.*?)(<!-- /figures -->)", re.S)
 
 
-def main(argv):
-    write = len(argv) > 1 and argv[1] == "--write"
-    args = argv[2:] if write else argv[1:]
-    if len(args) < 2:
-        print(__doc__.strip(), file=sys.stderr)
-        return 2
-    readme, exes = args[0], args[1:]
-    made = {}
-    for exe in exes:
-        r = subprocess.run([exe], capture_output=True, text=True)
+def lines_of(source):
+    """The source's output; None when it skipped."""
+    if os.access(source, os.X_OK) and not source.endswith((".txt", ".md")):
+        r = subprocess.run([source], capture_output=True, text=True)
         out = r.stdout + r.stderr
         if r.returncode != 0:
             print(out[-3000:])
-            print("readme-blocks: %s failed" % exe, file=sys.stderr)
-            return 1
-        lines = re.findall(r"^README\[(\w+)\]: (.*)$", out, re.M)
-        if not lines and re.search(r"^skipped:", out, re.M):
-            print("readme-blocks: skipped, %s found no reference data" % exe)
-            return 77
-        for name, text in lines:
-            made.setdefault(name, []).append(text)
-    with open(readme, encoding="utf-8") as f:
-        text = f.read()
-    names = {m.group(2) for m in BLOCK.finditer(text)}
-    status = 0
-    for name in sorted(names - set(made)):
-        print("readme-blocks: no test printed the block %s of %s" % (name, readme))
-        status = 1
-    new = BLOCK.sub(lambda m: m.group(1) + "\n".join(made.get(m.group(2), [m.group(3).rstrip("\n")])) + "\n"
-                    + m.group(4), text)
-    if new != text:
-        if write:
-            with open(readme, "w", encoding="utf-8") as f:
-                f.write(new)
-            print("readme-blocks: %s rewritten" % readme)
-        else:
-            for m in BLOCK.finditer(text):
-                want = "\n".join(made.get(m.group(2), []))
-                if m.group(3).rstrip("\n") != want:
-                    print("readme-blocks: the block %s of %s is not what the tests print; it should be:\n%s"
-                          % (m.group(2), readme, want))
-            status = 1
+            raise SystemExit("readme-blocks: %s failed" % source)
     else:
-        print("readme-blocks: %s holds the blocks %s as the tests print them" % (readme, ", ".join(sorted(names))))
+        with open(source, encoding="utf-8") as f:
+            out = f.read()
+    found = re.findall(r"^README\[(\w+)\]: ?(.*)$", out, re.M)
+    if not found and re.search(r"^skipped:", out, re.M):
+        return None
+    return found
+
+
+def main(argv):
+    write = len(argv) > 1 and argv[1] == "--write"
+    args = argv[2:] if write else argv[1:]
+    docs = [a for a in args if a.endswith(".md")]
+    sources = [a for a in args if not a.endswith(".md")]
+    if not docs or not sources:
+        print(__doc__.strip(), file=sys.stderr)
+        return 2
+    made = {}
+    for source in sources:
+        found = lines_of(source)
+        if found is None:
+            print("readme-blocks: skipped, %s found no reference data" % source)
+            return 77
+        for name, text in found:
+            made.setdefault(name, []).append(text)
+    status = 0
+    held = set()
+    for doc in docs:
+        with open(doc, encoding="utf-8") as f:
+            text = f.read()
+        for m in BLOCK.finditer(text):
+            name = m.group(2)
+            if name not in made:
+                continue
+            held.add(name)
+            want = "\n".join(made[name])
+            if m.group(3).rstrip("\n") != want and not write:
+                print("readme-blocks: the block %s of %s is not what was measured; it should be:\n%s\n(it has:)\n%s"
+                      % (name, doc, want, m.group(3)))
+                status = 1
+        if write:
+            new = BLOCK.sub(lambda m: m.group(1) + "\n".join(made.get(m.group(2), [m.group(3).rstrip("\n")])) + "\n"
+                            + m.group(4), text)
+            if new != text:
+                with open(doc, "w", encoding="utf-8") as f:
+                    f.write(new)
+                print("readme-blocks: %s rewritten" % doc)
+    for name in sorted(set(made) - held):
+        print("readme-blocks: no document holds the block %s" % name)
+        status = 1
+    if status == 0 and not write:
+        print("readme-blocks: %s hold the blocks %s as measured" % (", ".join(docs), ", ".join(sorted(held))))
     return status
 
 

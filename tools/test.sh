@@ -131,8 +131,9 @@ else
     if [ $rc -eq 77 ]; then skipped=$((skipped + 1)); else failed=$((failed + 1)); status=1; fi
 fi
 
-echo "== the README's and docs/microcontroller.md's microcontroller figures are those measured (tools/mcu-figures.py)"
-if python3 tools/mcu-figures.py build-test-mcu --check README.md docs/microcontroller.md; then
+echo "== the README's and docs/microcontroller.md's microcontroller figures are those measured (tools/mcu-figures.py, tools/readme-blocks.py)"
+if python3 tools/mcu-figures.py build-test-mcu >build-test-mcu/readme-lines.txt &&
+   python3 tools/readme-blocks.py README.md docs/microcontroller.md build-test-mcu/readme-lines.txt; then
     passed=$((passed + 1))
 else
     rc=$?
