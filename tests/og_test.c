@@ -1,6 +1,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <sys/stat.h>
 #include "og_test.h"
 
@@ -43,4 +44,13 @@ int og_test_tmpdir_remove(const char *dir)
     char cmd[300];
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
     return system(cmd) == 0 ? 0 : -1;
+}
+
+const char *og_test_excused(const og_test_excuse *table, size_t count, const char *file, int sim)
+{
+    size_t i;
+    for (i = 0; i < count; i++)
+        if (strstr(file, table[i].file) && (table[i].sim == 0 || table[i].sim == sim))
+            return table[i].reason;
+    return NULL;
 }

@@ -38,6 +38,17 @@ extern const size_t og_test_design_count;
 /* The shared reference folder (../shared beside the checkout), or NULL when it is absent. */
 const char *og_test_shared_dir(void);
 
+/* A flight printed but not held to a tolerance, with its traced cause: `file` a unique part of the
+ * design's file name, `sim` counting from 1 (0: every simulation of the file). */
+typedef struct og_test_excuse {
+    const char *file;
+    int sim;
+    const char *reason;
+} og_test_excuse;
+
+/* The reason of the entry of table[0..count) that excuses simulation `sim` of `file`, or NULL. */
+const char *og_test_excused(const og_test_excuse *table, size_t count, const char *file, int sim);
+
 /* A new empty directory /tmp/ogive-test-NAME-XXXXXX into dir (of size bytes); 0, or -1. */
 int og_test_tmpdir(char *dir, size_t size, const char *name);
 /* Removes it with all it holds; 0, or -1. */

@@ -23,11 +23,7 @@ static og_model model;
 static og_sim sim;
 
 /* Flights outside the tolerance whose cause is traced, and not to drag. */
-static const struct {
-    const char *file; /* a unique part of the file name */
-    int sim;          /* 1-based; 0: all */
-    const char *reason;
-} excused[] = {
+static const og_test_excuse excused[] = {
     { "or24-clustered-motors.ork", 1,
       "its mass at ignition is 233.1 g where OpenRocket stored 235 g (0.8 % less, ogive's mass model); the A8-3 "
       "flight is the lightest and most sensitive to it; its drag coefficient matches OpenRocket's within 0.11 % "
@@ -42,11 +38,7 @@ static const struct {
 
 static const char *excuse(const char *file, int sim_1based)
 {
-    size_t i;
-    for (i = 0; i < sizeof excused / sizeof excused[0]; i++)
-        if (strstr(file, excused[i].file) && (excused[i].sim == 0 || excused[i].sim == sim_1based))
-            return excused[i].reason;
-    return NULL;
+    return og_test_excused(excused, sizeof excused / sizeof excused[0], file, sim_1based);
 }
 
 typedef struct tally {

@@ -34,11 +34,7 @@ static og_sim sim;
 
 /* Oracle flights (or flights OpenRocket stored) that are printed but not held, each with its cause
  * traced. sim counts from 1. */
-static const struct {
-    const char *file;
-    int sim;
-    const char *reason;
-} excused[] = {
+static const og_test_excuse excused[] = {
     { "Case-Rocket-Team__OpenRocket-2324__rocket.ork", 1,
       "Mach 2.03: ogive's pressure drag above Mach 1.2 is 0.18 against a total of 0.36-0.50, a sixth of it the "
       "tangent ogive's wave drag (eq. B.4 with B.8), which OpenRocket makes nearly zero (issue 14 item 6); max "
@@ -48,7 +44,6 @@ static const struct {
       "flight's 30 deg rod leans to 133 deg, so the direction matters: ogive takes the wind from 90 deg (as "
       "OpenRocket's default; it reproduces the stored track of CR-2_4G's 'Worst Case', 15.03 too), while this "
       "stored track is reproduced within 1 % (and the apogee to +0.13 %) with the wind from 270 deg" },
-    /* not loaded yet (a rail button's negative instance separation): when it is */
     { "Advanced-Propulsion-Association__Rocket-Hazard-Zone-Analysis__test-cases__Juno18.ork", 1,
       "its AeroTech M2500T's digest is not in the database and the curve found by name has 9,573 N s, where the "
       "thrust OpenRocket stored integrates to 9,058 N s (+5.7 %): apogee +7.4 %" },
@@ -56,11 +51,7 @@ static const struct {
 
 static const char *excuse(const char *file, int sim_number)
 {
-    size_t i;
-    for (i = 0; i < sizeof excused / sizeof excused[0]; i++)
-        if (excused[i].file && !strcmp(excused[i].file, file) && excused[i].sim == sim_number)
-            return excused[i].reason;
-    return NULL;
+    return og_test_excused(excused, sizeof excused / sizeof excused[0], file, sim_number);
 }
 
 static int by_name(const void *a, const void *b)
