@@ -28,6 +28,10 @@ test_table = [
   ['drag-openrocket', files('test_drag_openrocket.c'), 'reference', true],
   # the flight computer example of tools/ in the loop (docs/firmware-in-the-loop.md)
   ['fc', files('test_fc.c', '../tools/flight-computer/fc.c', '../tools/fc-loop.c'), 'reference', true],
+  # OpenRocket's simulation extensions: parsing, editing, the built-in controllers (openrocket-extensions.md)
+  ['ext', files('test_ext.c'), 'io', true],
+  # or24-simulation-extensions.ork flown with its air start and roll control against the stored series
+  ['ext-reference', files('test_ext_reference.c'), 'reference', true],
 ]
 
 # Replays every input the fuzz targets found that failed (tests/regress/<target>/) through the targets'

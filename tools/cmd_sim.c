@@ -8,6 +8,7 @@
 #include "args.h"
 #include "commands.h"
 #include "json.h"
+#include "ogive/ext.h"
 #include "ogive/flight.h"
 #include "ogive/ogive.h"
 #include "ogive/ork.h"
@@ -47,13 +48,15 @@ static void json_figures(og_json *j, const char *key, const figures *f)
 static int usage(FILE *out)
 {
     fprintf(out, "usage: ogive sim FILE.ork [--sim N | --all] [--csv OUT.csv] [--seed S] [--json] [--motors DIR]...\n"
-                 "                [--motor-fallback none|nearest] [--drag spec|openrocket]\n"
+                 "                [--motor-fallback none|nearest] [--drag spec|openrocket] [--no-extensions]\n"
                  "  flies the file's simulations (all by default; N counts from 1) with their conditions and\n"
                  "  prints ogive's summary beside OpenRocket's stored one, with the difference in percent;\n"
                  "  --motor-fallback nearest flies a motor the database lacks with the nearest of its class and\n"
                  "  diameter, and says so in the result (default none: the simulation is skipped);\n"
                  "  --drag openrocket flies OpenRocket's own drag choices where its code departs from the\n"
-                 "  technical documentation (default spec)\n");
+                 "  technical documentation (default spec);\n"
+                 "  each simulation flies with its OpenRocket extensions (air start, roll control, stop ...),\n"
+                 "  which are listed with what became of them; --no-extensions flies without any\n");
     return out == stdout ? 0 : 2;
 }
 
@@ -64,11 +67,12 @@ int og_cmd_sim(int argc, char **argv)
         { "sim", required_argument, NULL, 'k' },     { "csv", required_argument, NULL, 'c' },
         { "seed", required_argument, NULL, 's' },    { "motors", required_argument, NULL, 'm' },
         { "motor-fallback", required_argument, NULL, 'f' }, { "help", no_argument, NULL, 'h' },
-        { "drag", required_argument, NULL, 'd' },    { NULL, 0, NULL, 0 },
+        { "drag", required_argument, NULL, 'd' },    { "no-extensions", no_argument, NULL, 'x' },
+        { NULL, 0, NULL, 0 },
     };
     const char *file = NULL, *csv = NULL;
     char **dirs = calloc((size_t)argc + 1, sizeof *dirs);
-    int ndirs = 0, only = -1, json = 0, i, failed = 0, c, csv_failed = 0, drag = OG_DRAG_SPEC;
+    int ndirs = 0, only = -1, json = 0, i, failed = 0, c, csv_failed = 0, drag = OG_DRAG_SPEC, no_ext = 0;
     unsigned long seed = 1;
     long pick, seed_arg;
     og_ork *ork;
@@ -84,6 +88,7 @@ int og_cmd_sim(int argc, char **argv)
         const char *v = og_args_value();
         switch (c) {
         case 'j': json = 1; break;
+        case 'x': no_ext = 1; break;
         case 'a': only = -1; break;
         case 'k':
             if (!og_args_long("--sim", v, 1, INT_MAX, &pick))
@@ -166,7 +171,8 @@ int og_cmd_sim(int argc, char **argv)
         figures mine, theirs;
         og_recorder rec = { NULL, 0, 0, 0 };
         og_sim_config cfg;
-        int k;
+        og_ext_flight *xf = NULL;
+        int k, want_csv = 0;
         if (only >= 0 && i != only)
             continue;
         memset(&mine, 0, sizeof mine);
@@ -180,15 +186,24 @@ int og_cmd_sim(int argc, char **argv)
         if ((mst = og_ork_sim_model(ork, i, db, &model, note, sizeof note, &err)) != OG_OK) {
             status = mst == OG_ERR_NOT_FOUND ? "skipped" : "failed";
             snprintf(reason, sizeof reason, "%s", err.message);
+        } else if (og_ext_flight_new(ork, i, &model, no_ext ? OG_EXT_NONE : 0, &xf, &err) != OG_OK) {
+            /* as OpenRocket, whose simulation fails when an extension cannot start */
+            status = "failed";
+            snprintf(reason, sizeof reason, "%s", err.message);
         } else {
+            og_listener inner;
             memset(&cfg, 0, sizeof cfg);
+            memset(&inner, 0, sizeof inner);
             cfg.seed = (uint32_t)seed;
             cfg.drag_model = drag;
-            if (csv) {
-                cfg.listener.user = &rec;
-                cfg.listener.step = og_recorder_step;
+            want_csv = csv || og_ext_flight_wants_csv(xf);
+            if (want_csv) {
+                inner.user = &rec;
+                inner.step = og_recorder_step;
             }
-            if (og_sim_init(&sim, &model, &s->launch, &cfg, &err) != OG_OK || og_sim_run(&sim) != OG_OK) {
+            cfg.listener = og_ext_flight_listener(xf, inner);
+            if (og_sim_init(&sim, &model, &s->launch, &cfg, &err) != OG_OK ||
+                og_ext_flight_start(xf, &sim, &err) != OG_OK || og_sim_run(&sim) != OG_OK) {
                 status = "failed";
                 snprintf(reason, sizeof reason, "%s", err.message[0] ? err.message : "the flight failed to simulate");
             } else {
@@ -208,16 +223,32 @@ int og_cmd_sim(int argc, char **argv)
                 mine.flight_time = (double)sim.summary.flight_time;
                 mine.ground_hit_velocity = (double)sim.summary.ground_hit_velocity;
                 mine.rod_velocity = (double)sim.summary.rod_velocity;
-                if (csv) {
+                if (flown && og_ext_flight_differs(xf)) {
+                    status = "differs";
+                    snprintf(reason, sizeof reason,
+                             "an extension OpenRocket would run was not run: the result will differ from OpenRocket's");
+                }
+                if (want_csv) {
                     char path[1024];
                     int many = og_ork_sim_count(ork) > 1 && only < 0;
-                    if (many) {
+                    if (!csv) {
+                        /* CSVSave: simulation-NNN.csv in the working directory, the first free NNN, as
+                         * OpenRocket's */
+                        int nnn;
+                        FILE *probe;
+                        for (nnn = 1; nnn < 1000; nnn++) {
+                            snprintf(path, sizeof path, "simulation-%03d.csv", nnn);
+                            if (!(probe = fopen(path, "r")))
+                                break;
+                            fclose(probe);
+                        }
+                    } else if (many) {
                         const char *dot = strrchr(csv, '.');
                         int stem = dot ? (int)(dot - csv) : (int)strlen(csv);
                         snprintf(path, sizeof path, "%.*s-%d%s", stem, csv, i + 1, dot ? dot : "");
                     } else
                         snprintf(path, sizeof path, "%s", csv);
-                    if (og_recorder_write_csv(&rec, path, &err) != OG_OK) {
+                    if (og_ext_flight_write_csv(xf, &rec, path, &err) != OG_OK) {
                         /* the flight is flown, but what was asked for is not written: a failure */
                         fprintf(stderr, "ogive sim: %s\n", err.message);
                         csv_failed = 1;
@@ -237,6 +268,17 @@ int og_cmd_sim(int argc, char **argv)
                 og_json_string(&j, "reason", reason);
             if (note[0])
                 og_json_string(&j, "note", note);
+            og_json_array(&j, "extensions");
+            for (k = 0; k < og_ext_flight_report_count(xf); k++) {
+                const og_ext_report *r = og_ext_flight_report(xf, k);
+                og_json_object(&j, NULL);
+                og_json_string(&j, "kind", og_ext_kind_str(r->kind));
+                og_json_string(&j, "id", r->id);
+                og_json_string(&j, "outcome", og_ext_outcome_str(r->outcome));
+                og_json_string(&j, "text", r->text);
+                og_json_end(&j);
+            }
+            og_json_end(&j);
             if (has_figures) {
                 json_figures(&j, "ogive", &mine);
                 og_json_int(&j, "steps", sim.summary.steps);
@@ -260,6 +302,10 @@ int og_cmd_sim(int argc, char **argv)
             printf("  %s\n", s->name);
             if (strcmp(status, "ok"))
                 printf("    %s: %s\n", status, reason);
+            for (k = 0; k < og_ext_flight_report_count(xf); k++) {
+                const og_ext_report *r = og_ext_flight_report(xf, k);
+                printf("    extension %s: %s\n", og_ext_outcome_str(r->outcome), r->text);
+            }
             if (has_figures) {
                 figures_array(&mine, a);
                 figures_array(&theirs, b);
@@ -277,6 +323,7 @@ int og_cmd_sim(int argc, char **argv)
                     printf("    note: %s\n", note);
             }
         }
+        og_ext_flight_free(xf);
     }
     if (json) {
         og_json_end(&j);

@@ -51,6 +51,11 @@ OG_EXPORT void og_recorder_free(og_recorder *rec);
 /* Writes the rows as CSV with a header of quantity names and units (OpenRocket's names where they
  * exist: "Time (s)", "Altitude (m)", ...), atomically. */
 OG_EXPORT OG_CHECK_RESULT og_status og_recorder_write_csv(const og_recorder *rec, const char *path, og_error *err);
+/* The same with `extra` columns appended: column j called names[j], its value in row i
+ * values[i * stride + j] (rows of them; blank past that or where not finite). */
+OG_EXPORT OG_CHECK_RESULT og_status og_recorder_write_csv_columns(const og_recorder *rec, const char *path, int extra,
+                                                                  const char *const *names, const double *values,
+                                                                  size_t stride, size_t rows, og_error *err);
 
 #ifdef __cplusplus
 }

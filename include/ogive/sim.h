@@ -269,6 +269,9 @@ typedef struct og_sim {
     og_real step_until;          /* s: when later than sim->time, the next step ends there at the
                                     latest (a caller that must see the flight at given times, such
                                     as a lock-step link's frames); 0: no such bound */
+    og_real guide_start;         /* m: the launch guide's start, as a distance along the guide's direction
+                                    from the launch point (og_sim_init: 0): the rocket leaves the guide
+                                    a rod length beyond it (an air start moves it with the rocket) */
 
     /* internal: the simulator's own state and caches; no caller reads or writes them */
     struct og_sim_internal {

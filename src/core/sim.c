@@ -1012,7 +1012,7 @@ static void guide_events(og_sim *s, int bi, const state *s1, og_sim_event *out, 
             b->lifted = 1;
             raise(s, OG_SIM_LIFTOFF, bi, -1, out, max, n);
         }
-        if (vdot(s1->p, rod) >= s->launch->rod_length) {
+        if (vdot(s1->p, rod) - s->guide_start >= s->launch->rod_length) {
             b->on_rod = 0;
             s->summary.rod_velocity = (og_real)vlen(s1->v);
             raise(s, OG_SIM_ROD_CLEARED, bi, -1, out, max, n);

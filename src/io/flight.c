@@ -221,13 +221,22 @@ static const struct column {
 
 og_status og_recorder_write_csv(const og_recorder *rec, const char *path, og_error *err)
 {
-    size_t ncol = sizeof columns / sizeof columns[0], i, j, cap = 4096 + rec->count * ncol * 16, len = 0;
+    return og_recorder_write_csv_columns(rec, path, 0, NULL, NULL, 0, 0, err);
+}
+
+og_status og_recorder_write_csv_columns(const og_recorder *rec, const char *path, int extra, const char *const *names,
+                                        const double *values, size_t stride, size_t rows, og_error *err)
+{
+    size_t ncol = sizeof columns / sizeof columns[0], i, j, cap = 4096 + rec->count * (ncol + (size_t)extra) * 16,
+           len = 0;
     char *buf = malloc(cap);
     og_status st;
     if (!buf)
         return og_error_printf(err, OG_ERR_NOMEM, "%s: out of memory", path);
     for (j = 0; j < ncol; j++)
         len += (size_t)snprintf(buf + len, cap - len, "%s%s", j ? "," : "", columns[j].name);
+    for (j = 0; j < (size_t)extra; j++)
+        len += (size_t)snprintf(buf + len, cap - len, ",%s", names[j]);
     len += (size_t)snprintf(buf + len, cap - len, "\n");
     for (i = 0; i < rec->count; i++) {
         for (j = 0; j < ncol; j++) {
@@ -239,6 +248,13 @@ og_status og_recorder_write_csv(const og_recorder *rec, const char *path, og_err
                 len += (size_t)snprintf(buf + len, cap - len, "%s%.6g", j ? "," : "", (double)v * columns[j].scale);
             else
                 len += (size_t)snprintf(buf + len, cap - len, "%s", j ? "," : "");
+        }
+        for (j = 0; j < (size_t)extra && len + 32 <= cap; j++) {
+            double v = i < rows ? values[i * stride + j] : NAN;
+            if (isfinite(v))
+                len += (size_t)snprintf(buf + len, cap - len, ",%.6g", v);
+            else
+                len += (size_t)snprintf(buf + len, cap - len, ",");
         }
         len += (size_t)snprintf(buf + len, cap - len, "\n");
     }

@@ -19,6 +19,9 @@ if libxml2.found() and zlib.found() and minizip.found()
     'rse.c',
     'motordb.c',
     'digest.c',
+    'ork-ext.c',
+    'ext-flight.c',
+    '../ext/control.c',
   )
   # threads: the motor database parses a shipped motor on its first use, under a mutex, so that the
   # TUI's worker threads may ask for motors at once.

@@ -44,6 +44,7 @@ struct og_ork {
     char **warnings;
     int without_series;           /* loaded by og_ork_load_summary: no stored series, and never saved */
     int stripped;                 /* the series were cut out of the text before the parse (strip_series) */
+    struct og_ork_ext_store *ext; /* the simulations' extensions, read on demand (ork-ext.c) */
 };
 
 /* ---- fields: the schema's rows (ogive/schema.h) say which elements a component kind has ---- */

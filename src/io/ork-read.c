@@ -13,6 +13,7 @@
 #include <minizip/unzip.h>
 #include "ogive/io.h"
 #include "ork-priv.h"
+#include "ork-ext-priv.h"
 
 #define DEG (OG_PI / 180.0)
 
@@ -2062,6 +2063,7 @@ void og_ork_free(og_ork *ork)
     free(ork->sims);
     free(ork->loaded_sims);
     free(ork->sim_nodes);
+    og_ork_ext_free(ork);
     free(ork);
 }
 

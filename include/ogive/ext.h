@@ -1,0 +1,210 @@
+/* ogive host layer: OpenRocket's simulation extensions (and the 12.x simulation listeners) of a .ork
+ * simulation, read, edited and written back; and the built-in equivalents that fly them, each a
+ * controller written on the public listener API of ogive/sim.h only (og_listener, og_sim_set_cant,
+ * og_sim_stop, a branch's state set by hand then og_sim_refresh), as a flight computer's code would be.
+ * docs/roll-control.md walks through the roll controller as the example of writing one. */
+#ifndef OGIVE_EXT_H
+#define OGIVE_EXT_H
+
+#include <stddef.h>
+#include "ogive/flight.h"
+#include "ogive/ork.h"
+#include "ogive/sim.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ==== the built-in controllers, usable on any flight ================================================= */
+
+/* Air start: at the start, the rocket at `altitude` m above the launch site (x, y = 0) moving at
+ * `velocity` m/s along its launch orientation (the guide's direction), the launch guide starting
+ * there. OpenRocket's AirStart extension (defaults 100 m, 50 m/s from 23.09; 0, 0 in 15.03-22.02) and
+ * its 12.x AirStart listener (+1000 m to the launch position's height, no velocity: add). */
+typedef struct og_air_start {
+    og_real altitude;      /* m above the launch site */
+    og_real velocity;      /* m/s along the launch guide */
+    int add;               /* 1: altitude is added to the launch position's (the 12.x listener) */
+} og_air_start;
+
+/* Applies the air start to a flight readied by og_sim_init (before its first step): position,
+ * velocity, sim->guide_start, then og_sim_refresh. OG_ERR_STATE once the flight has stepped. */
+OG_EXPORT OG_CHECK_RESULT og_status og_air_start_apply(const og_air_start *air, og_sim *sim);
+
+/* Roll control: a PI controller on the roll rate turning one fin set, as OpenRocket's RollControl
+ * extension (24.x; rate limit, then clamp) or its 12.x RollControlListener (clamp, then rate limit). */
+typedef struct og_roll_control_config {
+    uint16_t fin_component;  /* the fin set turned (og_sim_set_cant) */
+    og_real start_time;      /* s: acts at every step end at or after it */
+    og_real set_point;       /* rad/s, the roll rate wanted */
+    og_real fin_rate;        /* rad/s, the fastest the fins turn */
+    og_real max_fin_angle;   /* rad, the cant limit (the fins themselves stop at 15 degrees) */
+    og_real kp;              /* rad per rad/s */
+    og_real ki;              /* rad per rad */
+    int clamp_first;         /* 1: clamp the command, then rate-limit (12.x); 0: rate-limit, then clamp */
+} og_roll_control_config;
+
+/* Fills cfg with OpenRocket's defaults (start 0.5 s, set point 0, 10 deg/s, 15 deg, KP 0.007, KI 0.2). */
+OG_EXPORT void og_roll_control_defaults(og_roll_control_config *cfg);
+
+typedef struct og_roll_control {
+    og_roll_control_config cfg;
+    og_sim *sim;             /* the flight it turns the fins of (set before og_sim_run) */
+    og_real prev_time;       /* s, the last step end seen */
+    og_real integral;        /* rad s/s: the integral of the error */
+    og_real fin_position;    /* rad, the cant commanded (0 before the start: OpenRocket starts from 0) */
+    int acting;              /* the controller has acted at least once */
+    og_status status;        /* OG_OK, or what og_sim_set_cant said */
+} og_roll_control;
+
+/* Readies a controller for `sim` (its listener's user is the og_roll_control). */
+OG_EXPORT void og_roll_control_init(og_roll_control *rc, const og_roll_control_config *cfg, og_sim *sim);
+/* The controller's step: an og_listener step callback (user: the og_roll_control). Reads the roll rate
+ * at the step's end, as a rate gyro would, and sets the fins' cant for the next step. Returns 0. */
+OG_EXPORT int og_roll_control_step(void *user, const og_sim *sim);
+
+/* Stop: ends the flight at the first step end at or after stop_time s, or after stop_step steps
+ * (OpenRocket's StopSimulation: 10 s and 5000 steps by default). */
+typedef struct og_stop_at {
+    og_sim *sim;
+    og_real stop_time;     /* s */
+    long stop_step;        /* steps */
+    long steps;            /* counted so far */
+} og_stop_at;
+OG_EXPORT int og_stop_at_step(void *user, const og_sim *sim);
+
+/* ==== the extensions of a .ork simulation ============================================================ */
+
+typedef enum og_ext_kind {
+    OG_EXT_UNKNOWN = 0,      /* an extension id ogive does not know */
+    OG_EXT_AIR_START,        /* AirStart extension */
+    OG_EXT_AIR_START_12,     /* the 12.x AirStart listener */
+    OG_EXT_ROLL_CONTROL,     /* RollControl extension */
+    OG_EXT_ROLL_CONTROL_12,  /* the 12.x RollControlListener */
+    OG_EXT_STOP,             /* StopSimulation extension */
+    OG_EXT_STOP_12,          /* the 12.x StopSimulationListener (OpenRocket cannot create it from a file) */
+    OG_EXT_DAMPING,          /* DampingMoment (extension or listener): an output column */
+    OG_EXT_CSV,              /* CSVSave (extension or listener): a CSV export */
+    OG_EXT_PRINT,            /* PrintSimulation (extension or listener): prints; accepted, noted */
+    OG_EXT_SCRIPT,           /* ScriptingExtension */
+    OG_EXT_JAVA,             /* a Java listener class ogive has no equivalent of */
+    OG_EXT_KIND_COUNT
+} og_ext_kind;
+
+/* A short name for the kind ("air start", "roll control (12.x listener)", ...). */
+OG_EXPORT const char *og_ext_kind_str(og_ext_kind kind);
+
+/* The type of an entry as the file writes it. */
+typedef enum og_ext_type {
+    OG_EXT_BOOLEAN = 0,
+    OG_EXT_STRING,
+    OG_EXT_NUMBER,
+    OG_EXT_LIST,             /* nested entries, kept as written (no shipped extension uses one) */
+    OG_EXT_OTHER             /* a type OpenRocket does not read: kept, never used */
+} og_ext_type;
+
+typedef struct og_ext_entry {
+    const char *key;
+    og_ext_type type;
+    const char *text;        /* the value as written ("0.007", "true", "CONTROL") */
+} og_ext_entry;
+
+/* One extension (or <listener>) of a simulation, in file order. Read-only: change it with the calls
+ * below, which a save writes back. */
+typedef struct og_ext {
+    const char *id;          /* the extensionid, or the listener's class for a <listener> or JavaCode */
+    og_ext_kind kind;
+    int listener;            /* stored as a 12.x <listener> element */
+    int enabled;             /* ogive flies it; switched off in ogive (saved as ogive:enabled="false" on
+                                the element, which OpenRocket ignores); a script: its `enabled` entry */
+    int entry_count;
+    const og_ext_entry *entries;
+} og_ext;
+
+/* How many extensions simulation `sim` has, and extension i of it (NULL when out of range). */
+OG_EXPORT int og_ork_ext_count(og_ork *ork, int sim);
+OG_EXPORT const og_ext *og_ork_ext_get(og_ork *ork, int sim, int index);
+
+/* The keys an extension kind reads, with their types, defaults and units, for an editor:
+ * og_ext_key_count(kind) of them; key i in *key (NULL past the end). */
+typedef struct og_ext_key {
+    const char *key;
+    og_ext_type type;
+    const char *fallback;    /* the default, as text ("0.5") */
+    const char *unit;        /* "s", "rad/s", "rad", "" */
+    int integer;             /* a number read as an integer (truncated toward zero) */
+} og_ext_key;
+OG_EXPORT int og_ext_key_count(og_ext_kind kind, const char *id);
+OG_EXPORT const og_ext_key *og_ext_key_at(og_ext_kind kind, const char *id, int index);
+
+/* Sets entry `key` of extension `index` of simulation `sim` to `text` with `type` (added when it is
+ * not there; NULL text removes it, so that the default applies). A number must read as a finite
+ * number, a boolean as true or false (OG_ERR_INVALID, err says which). */
+OG_EXPORT OG_CHECK_RESULT og_status og_ork_ext_set(og_ork *ork, int sim, int index, const char *key, og_ext_type type,
+                                                   const char *text, og_error *err);
+/* Switches an extension on or off (saved with the file). */
+OG_EXPORT OG_CHECK_RESULT og_status og_ork_ext_enable(og_ork *ork, int sim, int index, int enabled, og_error *err);
+
+/* ==== flying a simulation with its extensions ======================================================= */
+
+/* What became of one extension in a flight. */
+typedef enum og_ext_outcome {
+    OG_EXT_RAN = 0,          /* flown with its built-in equivalent */
+    OG_EXT_OUTPUT,           /* no effect on the flight: its output made (a column, a CSV) */
+    OG_EXT_NOTED,            /* no effect on the flight, nothing made (PrintSimulation) */
+    OG_EXT_IGNORED,          /* kept in the file, not run, as OpenRocket does too (a disabled script) */
+    OG_EXT_OFF,              /* switched off in ogive, or all off (--no-extensions) */
+    OG_EXT_NOT_RUN           /* OpenRocket would run it, ogive cannot: the result differs from OpenRocket's */
+} og_ext_outcome;
+
+OG_EXPORT const char *og_ext_outcome_str(og_ext_outcome outcome); /* "ran", "output", ... "not_run" */
+
+typedef struct og_ext_report {
+    og_ext_kind kind;
+    const char *id;
+    og_ext_outcome outcome;
+    char text[256];          /* what ran with which keys, or why not */
+} og_ext_report;
+
+typedef struct og_ext_flight og_ext_flight;
+
+#define OG_EXT_NONE 1u       /* og_ext_flight_new: fly without any extension (every one reported off) */
+
+/* Builds the controllers for simulation `sim` of `ork`, on `model` (og_ork_sim_model), in file order.
+ * A controller that cannot be built as OpenRocket would fail its simulation (a roll control whose fin
+ * set is not in the design) gives OG_ERR_NOT_FOUND with err naming it. */
+OG_EXPORT OG_CHECK_RESULT og_status og_ext_flight_new(og_ork *ork, int sim, const og_model *model, unsigned flags,
+                                                      og_ext_flight **out, og_error *err);
+OG_EXPORT void og_ext_flight_free(og_ext_flight *x);
+
+/* The listener to give og_sim_init: the controllers in file order, then `inner` (the caller's own,
+ * e.g. og_recorder_step; may be all NULL). */
+OG_EXPORT og_listener og_ext_flight_listener(og_ext_flight *x, og_listener inner);
+/* After og_sim_init with that listener, before og_sim_run: the start of the flight (the air start). */
+OG_EXPORT OG_CHECK_RESULT og_status og_ext_flight_start(og_ext_flight *x, og_sim *sim, og_error *err);
+
+/* The reports, one per extension in file order. */
+OG_EXPORT int og_ext_flight_report_count(const og_ext_flight *x);
+OG_EXPORT const og_ext_report *og_ext_flight_report(const og_ext_flight *x, int index);
+/* 1 when an extension OpenRocket would run was not run (a script enabled, a Java class): the result
+ * will differ from OpenRocket's. */
+OG_EXPORT int og_ext_flight_differs(const og_ext_flight *x);
+/* 1 when a CSVSave extension asks for the series as CSV. */
+OG_EXPORT int og_ext_flight_wants_csv(const og_ext_flight *x);
+
+/* The extra columns the controllers recorded, one value per step callback (NaN where nothing was
+ * recorded, as OpenRocket's): "Control fin cant (rad)", "Damping moment coefficient". */
+OG_EXPORT int og_ext_flight_column_count(const og_ext_flight *x);
+OG_EXPORT const char *og_ext_flight_column_name(const og_ext_flight *x, int column);
+OG_EXPORT size_t og_ext_flight_row_count(const og_ext_flight *x);
+OG_EXPORT double og_ext_flight_value(const og_ext_flight *x, int column, size_t row);
+
+/* og_recorder_write_csv with the extra columns appended (their rows matched to the recorder's). */
+OG_EXPORT OG_CHECK_RESULT og_status og_ext_flight_write_csv(const og_ext_flight *x, const og_recorder *rec,
+                                                            const char *path, og_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,2 @@
+#include "og_test.h"
+int main(void) { return 0; }
