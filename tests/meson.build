@@ -30,8 +30,6 @@ test_table = [
   ['fc', files('test_fc.c', '../tools/flight-computer/fc.c', '../tools/fc-loop.c'), 'reference', true],
   # OpenRocket's simulation extensions: parsing, editing, the built-in controllers (openrocket-extensions.md)
   ['ext', files('test_ext.c'), 'io', true],
-  # or24-simulation-extensions.ork flown with its air start and roll control against the stored series
-  ['ext-reference', files('test_ext_reference.c'), 'reference', true],
 ]
 
 # Replays every input the fuzz targets found that failed (tests/regress/<target>/) through the targets'
@@ -111,6 +109,24 @@ if io_enabled and get_option('real') == 'double'
     test('readme-blocks', python3_blocks,
       args: [meson.project_source_root() / 'tools' / 'readme-blocks.py', meson.project_source_root() / 'README.md',
              sim_reference_exe, sim_wild_exe, drag_openrocket_exe],
+      suite: 'reference', timeout: 300)
+  endif
+endif
+
+# or24-simulation-extensions.ork flown with its air start and roll control against the stored series,
+# and the figures docs/roll-control.md gives of it (the double build's).
+if io_enabled
+  ext_reference_exe = executable('test_ext-reference', files('test_ext_reference.c', 'og_test.c'),
+    dependencies: [ogive_dep, cmocka, io_deps],
+    include_directories: include_directories('.', '../src/io'),
+    c_args: ['-D_POSIX_C_SOURCE=200809L',
+             '-DOG_SHARED_DIR="' + meson.project_source_root() / '..' / 'shared' + '"',
+             '-DOG_SOURCE_DIR="' + meson.project_source_root() + '"'])
+  test('ext-reference', ext_reference_exe, suite: 'reference', timeout: 300)
+  if get_option('real') == 'double' and find_program('python3', required: false).found()
+    test('ext-figures', find_program('python3'),
+      args: [meson.project_source_root() / 'tools' / 'readme-blocks.py',
+             meson.project_source_root() / 'docs' / 'roll-control.md', ext_reference_exe],
       suite: 'reference', timeout: 300)
   endif
 endif

@@ -134,6 +134,9 @@ static void test_extensions_design(void **state)
     assert_int_equal(og_ork_sim_count(o), 3);
     print_message("%-26s %9s %9s %7s %8s %8s %7s | %8s %8s %6s | %8s %4s\n", "simulation", "apogee", "OR", "apo%",
                   "vmax", "OR", "vmax%", "roll", "OR roll", "ratio", "cant RMS", "pts");
+    print_message("README[extensions]: | simulation | apogee, m | OpenRocket | | max velocity, m/s | OpenRocket | | "
+                  "largest roll rate after 0.5 s, rad/s | OpenRocket | control fin cant, RMS from OpenRocket's, rad |\n");
+    print_message("README[extensions]: |---|---|---|---|---|---|---|---|---|---|\n");
     for (i = 0; i < og_ork_sim_count(o); i++) {
         const og_ork_sim *s = og_ork_sim_get(o, i);
         flown f;
@@ -146,10 +149,14 @@ static void test_extensions_design(void **state)
                       f.apogee, (double)s->stored.max_altitude, 100 * da, f.vmax, (double)s->stored.max_velocity,
                       100 * dv, f.roll_max, f.stored_roll_max, f.roll_max / f.stored_roll_max, f.cant_rms,
                       f.cant_points);
-        print_message("README[extensions]: | %s | %.1f | %.1f | %+.2f %% | %.1f | %.1f | %+.2f %% | %.3f | %.3f | %s |\n",
-                      s->name, f.apogee, (double)s->stored.max_altitude, 100 * da, f.vmax,
-                      (double)s->stored.max_velocity, 100 * dv, f.roll_max, f.stored_roll_max,
-                      roll ? "" : "-");
+        {
+            char rms[32] = "-";
+            if (roll)
+                snprintf(rms, sizeof rms, "%.4f", f.cant_rms);
+            print_message("README[extensions]: | %s | %.1f | %.1f | %+.2f %% | %.1f | %.1f | %+.2f %% | %.3f | %.3f | %s |\n",
+                          s->name, f.apogee, (double)s->stored.max_altitude, 100 * da, f.vmax,
+                          (double)s->stored.max_velocity, 100 * dv, f.roll_max, f.stored_roll_max, rms);
+        }
         if (fabs(da) > TOL_FIGURE || fabs(dv) > TOL_FIGURE)
             failures++, print_message("  FAILS: apogee or max velocity beyond 5 %%\n");
         if (roll) {

@@ -121,9 +121,23 @@ typedef struct og_ext {
     const og_ext_entry *entries;
 } og_ext;
 
-/* How many extensions simulation `sim` has, and extension i of it (NULL when out of range). */
+/* How many extensions simulation `sim` has, and extension i of it (NULL when out of range). The
+ * pointer stays valid until that simulation's extensions are edited (og_ork_ext_set, _enable). */
 OG_EXPORT int og_ork_ext_count(og_ork *ork, int sim);
 OG_EXPORT const og_ext *og_ork_ext_get(og_ork *ork, int sim, int index);
+
+/* The getters of OpenRocket's extension configuration (openrocket-extensions.md 1.1): a number key
+ * reads any number entry (og_ext_number: 1 and *v, or 0 when missing or of another type); an integer
+ * key truncates toward zero; a string key reads only a string entry, a boolean key only a boolean one;
+ * an entry of another type counts as missing (the fallback is returned). */
+OG_EXPORT int og_ext_number(const og_ext *ext, const char *key, double *value);
+OG_EXPORT double og_ext_real(const og_ext *ext, const char *key, double fallback);
+OG_EXPORT long og_ext_integer(const og_ext *ext, const char *key, long fallback);
+OG_EXPORT const char *og_ext_string(const og_ext *ext, const char *key, const char *fallback);
+OG_EXPORT int og_ext_boolean(const og_ext *ext, const char *key, int fallback);
+/* 1 for the 15.03-22.02 air start id (...extension.impl.AirStart, defaults 0 m and 0 m/s), which
+ * OpenRocket 24 no longer finds (it drops the extension). */
+OG_EXPORT int og_ext_id_is_old_air_start(const char *id);
 
 /* The keys an extension kind reads, with their types, defaults and units, for an editor:
  * og_ext_key_count(kind) of them; key i in *key (NULL past the end). */

@@ -32,18 +32,4 @@ typedef struct og_ork_ext_store {
 /* Frees what the document's extensions hold (og_ork_free calls it). */
 void og_ork_ext_free(og_ork *ork);
 
-/* The getters of OpenRocket's extension configuration (openrocket-extensions.md 1.1): a number key
- * reads any number entry (og_ext_number: 1 and *v, or 0 when missing or of another type); an integer
- * key truncates toward zero; a string key reads only a string entry, a boolean key only a boolean one;
- * an entry of another type counts as missing (the fallback). */
-int og_ext_number(const og_ext *x, const char *key, double *v);
-double og_ext_real(const og_ext *x, const char *key, double fallback);
-long og_ext_integer(const og_ext *x, const char *key, long fallback);
-const char *og_ext_string(const og_ext *x, const char *key, const char *fallback);
-int og_ext_boolean(const og_ext *x, const char *key, int fallback);
-
-/* 1 for the 15.03-22.02 air start id (...extension.impl.AirStart, defaults 0 and 0), which OpenRocket
- * 24 no longer finds. */
-int og_ext_id_is_old_air_start(const char *id);
-
 #endif
