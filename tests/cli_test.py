@@ -14,6 +14,9 @@ usage: cli_test.py OGIVE DESIGN.ork DOCS_CLI.md [REFERENCE_DESIGN.ork]
    message naming the element's path; sizes just inside the physical bounds (docs/bounds.md) load, and
    no command's output (text or JSON) holds inf or nan, except where a message quotes the number
    given.
+5. Extensions: ogive sim lists what became of each simulation's extensions (text and JSON), a stop
+   ends the flight, --no-extensions flies without it, an enabled script makes the status "differs",
+   and a CSVSave writes simulation-001.csv, then simulation-002.csv, with the control fin cant column.
 Exit 0 passed, 1 failed.
 """
 import json
@@ -210,6 +213,71 @@ def hostile_designs(exe, design, tmp):
     return failures
 
 
+def with_extensions(design_text, ext, sim=1):
+    """design_text with `ext` after the sim-th simulation's </conditions>."""
+    parts = design_text.split("</conditions>")
+    return "</conditions>".join(parts[:sim]) + "</conditions>" + ext + "</conditions>".join(parts[sim:])
+
+
+def extensions(exe, mini):
+    """5. ogive sim says which extensions ran, in text and JSON; --no-extensions flies without them; an
+    enabled script makes the status "differs"; CSVSave writes simulation-NNN.csv, the first free NNN."""
+    failures = []
+    stop = ('<extension extensionid="info.openrocket.core.simulation.extension.example.StopSimulation">'
+            '<entry key="stopTime" type="number">2</entry></extension>')
+    script = ('<extension extensionid="info.openrocket.core.simulation.extension.impl.ScriptingExtension">'
+              '<entry key="script" type="string">function postStep(s) {}</entry>'
+              '<entry key="enabled" type="boolean">true</entry></extension>')
+    roll = ('<extension extensionid="info.openrocket.core.simulation.extension.example.RollControl">'
+            '<entry key="controlFinName" type="string">Fins</entry></extension>'
+            '<extension extensionid="info.openrocket.core.simulation.extension.example.CSVSave"></extension>')
+    with tempfile.TemporaryDirectory() as d:
+        path = os.path.join(d, "ext.ork")
+        with open(path, "w", encoding="utf-8") as f:
+            f.write(with_extensions(with_extensions(mini, stop, 1), script, 2))
+        rc, out, err = run(exe, ["sim", path, "--json", "--sim", "1"])
+        sim = json.loads(out)["simulations"][0]
+        exts = sim.get("extensions", [])
+        if rc != 0 or sim["status"] != "not_landed" or [e["outcome"] for e in exts] != ["ran"] or \
+                exts[0]["kind"] != "stop simulation" or \
+                not 2 <= [e["time_s"] for e in sim["events"] if e["type"] == "end"][0] < 2.1:
+            failures.append("stop simulation: exit %d %r" % (rc, sim))
+        rc, out, err = run(exe, ["sim", path, "--json", "--sim", "1", "--no-extensions"])
+        sim = json.loads(out)["simulations"][0]
+        if rc != 0 or sim["status"] != "ok" or [e["outcome"] for e in sim["extensions"]] != ["off"] or \
+                sim["ogive"]["flight_time_s"] < 10:
+            failures.append("--no-extensions: exit %d %r" % (rc, sim))
+        rc, out, err = run(exe, ["sim", path, "--json", "--sim", "2"])
+        sim = json.loads(out)["simulations"][0]
+        if rc != 0 or sim["status"] != "differs" or "differ from OpenRocket" not in sim.get("reason", "") or \
+                [e["outcome"] for e in sim["extensions"]] != ["not_run"]:
+            failures.append("enabled script: exit %d %r" % (rc, sim))
+        rc, out, err = run(exe, ["sim", path])
+        if rc != 0 or "extension ran: stop simulation: at 2 s" not in out or \
+                "extension not_run: scripting extension (JavaScript) not supported" not in out or \
+                "differs: an extension OpenRocket would run was not run" not in out:
+            failures.append("text output: exit %d %r" % (rc, out[:1500]))
+        with open(path, "w", encoding="utf-8") as f:
+            f.write(with_extensions(mini, roll, 1))
+        for n in (1, 2):
+            rc, out, err = subprocess.run([os.path.abspath(exe), "sim", path, "--sim", "1"], cwd=d,
+                                          capture_output=True).returncode, \
+                None, None
+            csv = os.path.join(d, "simulation-%03d.csv" % n)
+            if rc != 0 or not os.path.exists(csv):
+                failures.append("CSVSave: run %d: exit %d, no %s" % (n, rc, csv))
+                continue
+            with open(csv, encoding="utf-8") as f:
+                head = f.readline().rstrip("\n").split(",")
+                rows = [r.split(",") for r in f.read().splitlines()]
+            col = head.index("Control fin cant (rad)") if "Control fin cant (rad)" in head else -1
+            # the fins are turned from 0.5 s on: blank before, a number after
+            if col < 0 or rows[0][col] != "" or not rows[-1][col]:
+                failures.append("CSVSave: %s: columns %r" % (csv, head[-3:]))
+    print("ogive sim lists each simulation's extensions; --no-extensions, differs, CSVSave checked")
+    return failures
+
+
 def main():
     if len(sys.argv) < 4:
         print(__doc__)
@@ -266,6 +334,8 @@ def main():
             if rc != 0 or (want + ": never left the pad") not in out or re.search(r"nan|inf", out, re.I):
                 failures.append("%s: text output: exit %d %r" % (label, rc, out[:400]))
     print("flights that never leave the pad say so")
+
+    failures += extensions(exe, mini)
 
     documented = documented_keys(docs)
     used = set()
