@@ -186,7 +186,7 @@ static void test_reports(void **state)
     int i;
     (void)state;
     assert_int_equal(og_ork_sim_model(o, 0, db, &model, NULL, 0, &err), OG_OK);
-    if (og_ext_flight_new(o, 0, &model, 0, &xf, &err) != OG_OK)
+    if (og_ext_flight_new(o, 0, 0, &xf, &err) != OG_OK)
         fail_msg("%s", err.message);
     assert_int_equal(og_ext_flight_report_count(xf), (int)(sizeof want / sizeof want[0]));
     for (i = 0; i < og_ext_flight_report_count(xf); i++) {
@@ -200,7 +200,7 @@ static void test_reports(void **state)
     assert_non_null(strstr(og_ext_flight_report(xf, 4)->text, "com.example.MyListener"));
     assert_int_equal(og_ext_flight_column_count(xf), 3); /* two fin cants, the damping moment */
     og_ext_flight_free(xf);
-    assert_int_equal(og_ext_flight_new(o, 0, &model, OG_EXT_NONE, &xf, &err), OG_OK);
+    assert_int_equal(og_ext_flight_new(o, 0, OG_EXT_NONE, &xf, &err), OG_OK);
     for (i = 0; i < og_ext_flight_report_count(xf); i++)
         assert_int_equal(og_ext_flight_report(xf, i)->outcome, OG_EXT_OFF);
     assert_false(og_ext_flight_differs(xf));
@@ -209,19 +209,28 @@ static void test_reports(void **state)
     og_ork_free(o);
 }
 
-/* GIVEN a roll control naming a fin set the design lacks WHEN it is made ready THEN it fails as
- * OpenRocket's simulation does, naming the fin set */
+/* GIVEN a roll control naming a fin set the design lacks WHEN its flight starts THEN it fails as
+ * OpenRocket's simulation does, naming the fin set, and its report says it was not run */
 static void test_fin_not_found(void **state)
 {
     og_ork *o = load_with("<extension extensionid=\"info.openrocket.core.simulation.extension.example.RollControl\">"
                           "<entry key=\"controlFinName\" type=\"string\">CONTROL</entry></extension>");
     og_motordb *db = motors();
     og_ext_flight *xf;
+    og_sim_config cfg;
+    og_listener none;
     og_error err;
     (void)state;
     assert_int_equal(og_ork_sim_model(o, 0, db, &model, NULL, 0, &err), OG_OK);
-    assert_int_equal(og_ext_flight_new(o, 0, &model, 0, &xf, &err), OG_ERR_NOT_FOUND);
+    assert_int_equal(og_ext_flight_new(o, 0, 0, &xf, &err), OG_OK);
+    memset(&cfg, 0, sizeof cfg);
+    memset(&none, 0, sizeof none);
+    cfg.listener = og_ext_flight_listener(xf, none);
+    assert_int_equal(og_sim_init(&sim, &model, &og_ork_sim_get(o, 0)->launch, &cfg, &err), OG_OK);
+    assert_int_equal(og_ext_flight_start(xf, &sim, &err), OG_ERR_NOT_FOUND);
     assert_non_null(strstr(err.message, "'CONTROL' was not found"));
+    assert_int_equal(og_ext_flight_report(xf, 0)->outcome, OG_EXT_NOT_RUN);
+    og_ext_flight_free(xf);
     og_motordb_free(db);
     og_ork_free(o);
 }
@@ -418,7 +427,7 @@ static void test_stop(void **state)
         og_listener none;
         og_error err;
         assert_int_equal(og_ork_sim_model(o, 0, db, &model, NULL, 0, &err), OG_OK);
-        assert_int_equal(og_ext_flight_new(o, 0, &model, 0, &xf, &err), OG_OK);
+        assert_int_equal(og_ext_flight_new(o, 0, 0, &xf, &err), OG_OK);
         memset(&cfg, 0, sizeof cfg);
         memset(&none, 0, sizeof none);
         cfg.listener = og_ext_flight_listener(xf, none);
@@ -460,7 +469,7 @@ static void test_no_effect(void **state)
         memset(&cfg, 0, sizeof cfg);
         assert_int_equal(og_sim_init(&plain, &model, &og_ork_sim_get(o, 0)->launch, &cfg, &err), OG_OK);
         assert_int_equal(og_sim_run(&plain), OG_OK);
-        assert_int_equal(og_ext_flight_new(o, 0, &model, 0, &xf, &err), OG_OK);
+        assert_int_equal(og_ext_flight_new(o, 0, 0, &xf, &err), OG_OK);
         memset(&none, 0, sizeof none);
         cfg.listener = og_ext_flight_listener(xf, none);
         assert_int_equal(og_sim_init(&sim, &model, &og_ork_sim_get(o, 0)->launch, &cfg, &err), OG_OK);

@@ -54,7 +54,7 @@ static void fly(og_ork *o, og_motordb *db, int i, unsigned flags, flown *out)
     size_t n;
     memset(out, 0, sizeof *out);
     assert_int_equal(og_ork_sim_model(o, i, db, &model, note, sizeof note, &err), OG_OK);
-    if (og_ext_flight_new(o, i, &model, flags, &xf, &err) != OG_OK)
+    if (og_ext_flight_new(o, i, flags, &xf, &err) != OG_OK)
         fail_msg("%s", err.message);
     memset(&cfg, 0, sizeof cfg);
     memset(&inner, 0, sizeof inner);

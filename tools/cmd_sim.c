@@ -186,7 +186,7 @@ int og_cmd_sim(int argc, char **argv)
         if ((mst = og_ork_sim_model(ork, i, db, &model, note, sizeof note, &err)) != OG_OK) {
             status = mst == OG_ERR_NOT_FOUND ? "skipped" : "failed";
             snprintf(reason, sizeof reason, "%s", err.message);
-        } else if (og_ext_flight_new(ork, i, &model, no_ext ? OG_EXT_NONE : 0, &xf, &err) != OG_OK) {
+        } else if (og_ext_flight_new(ork, i, no_ext ? OG_EXT_NONE : 0, &xf, &err) != OG_OK) {
             /* as OpenRocket, whose simulation fails when an extension cannot start */
             status = "failed";
             snprintf(reason, sizeof reason, "%s", err.message);

@@ -175,7 +175,7 @@ OG_EXPORT const char *og_ext_outcome_str(og_ext_outcome outcome); /* "ran", "out
 
 typedef struct og_ext_report {
     og_ext_kind kind;
-    const char *id;
+    char id[160];            /* the extension's id or listener class (cut at 159 bytes) */
     og_ext_outcome outcome;
     char text[256];          /* what ran with which keys, or why not */
 } og_ext_report;
@@ -184,17 +184,19 @@ typedef struct og_ext_flight og_ext_flight;
 
 #define OG_EXT_NONE 1u       /* og_ext_flight_new: fly without any extension (every one reported off) */
 
-/* Builds the controllers for simulation `sim` of `ork`, on `model` (og_ork_sim_model), in file order.
- * A controller that cannot be built as OpenRocket would fail its simulation (a roll control whose fin
- * set is not in the design) gives OG_ERR_NOT_FOUND with err naming it. */
-OG_EXPORT OG_CHECK_RESULT og_status og_ext_flight_new(og_ork *ork, int sim, const og_model *model, unsigned flags,
-                                                      og_ext_flight **out, og_error *err);
+/* Builds the controllers for simulation `sim` of `ork` in file order, from what the file holds now (the
+ * flight keeps its own copy: it may fly on another thread while the document is edited). */
+OG_EXPORT OG_CHECK_RESULT og_status og_ext_flight_new(og_ork *ork, int sim, unsigned flags, og_ext_flight **out,
+                                                      og_error *err);
 OG_EXPORT void og_ext_flight_free(og_ext_flight *x);
 
 /* The listener to give og_sim_init: the controllers in file order, then `inner` (the caller's own,
  * e.g. og_recorder_step; may be all NULL). */
 OG_EXPORT og_listener og_ext_flight_listener(og_ext_flight *x, og_listener inner);
-/* After og_sim_init with that listener, before og_sim_run: the start of the flight (the air start). */
+/* After og_sim_init with that listener, before og_sim_run: the start of the flight, as OpenRocket's
+ * startSimulation: each roll control finds its fin set in sim->model (the first of that name, breadth
+ * first), the air start moves the rocket. A fin set that is not there fails the flight as it fails
+ * OpenRocket's simulation: OG_ERR_NOT_FOUND, err naming it (and its report not_run). */
 OG_EXPORT OG_CHECK_RESULT og_status og_ext_flight_start(og_ext_flight *x, og_sim *sim, og_error *err);
 
 /* The reports, one per extension in file order. */

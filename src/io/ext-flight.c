@@ -17,13 +17,14 @@ typedef enum ctl_kind { CTL_ROLL, CTL_STOP, CTL_DAMPING } ctl_kind;
 
 typedef struct controller {
     ctl_kind kind;
+    char fin_name[OG_MAX_NAME * 2]; /* CTL_ROLL: the fin set, found in the model at the start */
+    int report;              /* its report */
     og_roll_control roll;
     og_stop_at stop;
     int column;              /* its column, -1 for none */
 } controller;
 
 struct og_ext_flight {
-    const og_model *model;
     og_sim *sim;
     int report_count;
     og_ext_report *reports;
@@ -86,7 +87,7 @@ static og_ext_report *report(og_ext_flight *x, const og_ext *e, og_ext_outcome o
     og_ext_report *r = &x->reports[x->report_count++];
     va_list ap;
     r->kind = e->kind;
-    r->id = e->id;
+    og_copy_str(r->id, sizeof r->id, e->id);
     r->outcome = outcome;
     va_start(ap, fmt);
     vsnprintf(r->text, sizeof r->text, fmt, ap);
@@ -113,7 +114,7 @@ static controller *add_controller(og_ext_flight *x, ctl_kind kind)
     return c;
 }
 
-static og_status build_roll(og_ext_flight *x, const og_ext *e, og_error *err)
+static void build_roll(og_ext_flight *x, const og_ext *e)
 {
     og_roll_control_config cfg;
     const char *name;
@@ -130,23 +131,20 @@ static og_status build_roll(og_ext_flight *x, const og_ext *e, og_error *err)
         cfg.ki = (og_real)og_ext_real(e, "KI", 0.2);
     }
     cfg.clamp_first = old;
-    cfg.fin_component = find_fins(x->model, name);
-    if (cfg.fin_component == OG_NONE)
-        return og_error_printf(err, OG_ERR_NOT_FOUND, "%s: a fin set with name '%s' was not found", og_ext_kind_str(e->kind),
-                               name);
     c = add_controller(x, CTL_ROLL);
+    og_copy_str(c->fin_name, sizeof c->fin_name, name);
     og_roll_control_init(&c->roll, &cfg, NULL);
     c->column = add_column(x, "Control fin cant (rad)");
+    c->report = x->report_count;
     report(x, e, OG_EXT_RAN,
            "%s: fin set '%s' from %g s, set point %g rad/s, KP %g, KI %g, at most %g deg/s and %g deg (%s)%s",
            og_ext_kind_str(e->kind), name, (double)cfg.start_time, (double)cfg.set_point, (double)cfg.kp,
            (double)cfg.ki, (double)cfg.fin_rate / DEG, (double)cfg.max_fin_angle / DEG,
            old ? "clamp, then rate limit" : "rate limit, then clamp",
            old ? "; OpenRocket 23.09 and later cannot run this listener, the file's results are 12.x's" : "");
-    return OG_OK;
 }
 
-static void build_one(og_ext_flight *x, const og_ext *e, og_status *st, og_error *err)
+static void build_one(og_ext_flight *x, const og_ext *e)
 {
     switch (e->kind) {
     case OG_EXT_AIR_START:
@@ -171,8 +169,7 @@ static void build_one(og_ext_flight *x, const og_ext *e, og_status *st, og_error
     }
     case OG_EXT_ROLL_CONTROL:
     case OG_EXT_ROLL_CONTROL_12:
-        if (*st == OG_OK && (*st = build_roll(x, e, err)) != OG_OK)
-            report(x, e, OG_EXT_NOT_RUN, "%s", err ? err->message : "its fin set was not found");
+        build_roll(x, e);
         break;
     case OG_EXT_STOP: {
         controller *c = add_controller(x, CTL_STOP);
@@ -227,16 +224,14 @@ static void build_one(og_ext_flight *x, const og_ext *e, og_status *st, og_error
     }
 }
 
-og_status og_ext_flight_new(og_ork *ork, int sim, const og_model *model, unsigned flags, og_ext_flight **out,
-                            og_error *err)
+og_status og_ext_flight_new(og_ork *ork, int sim, unsigned flags, og_ext_flight **out, og_error *err)
 {
     og_ext_flight *x;
     int n, i;
-    og_status st = OG_OK;
     if (!out)
         return og_error_printf(err, OG_ERR_INVALID, "no og_ext_flight pointer");
     *out = NULL;
-    if (!ork || !model || sim < 0 || sim >= og_ork_sim_count(ork))
+    if (!ork || sim < 0 || sim >= og_ork_sim_count(ork))
         return og_error_printf(err, OG_ERR_RANGE, "no simulation %d", sim + 1);
     n = og_ork_ext_count(ork, sim);
     x = calloc(1, sizeof *x);
@@ -245,7 +240,6 @@ og_status og_ext_flight_new(og_ork *ork, int sim, const og_model *model, unsigne
         og_ext_flight_free(x);
         return og_error_printf(err, OG_ERR_NOMEM, "out of memory");
     }
-    x->model = model;
     for (i = 0; i < n; i++) {
         const og_ext *e = og_ork_ext_get(ork, sim, i);
         if (!e)
@@ -255,11 +249,7 @@ og_status og_ext_flight_new(og_ork *ork, int sim, const og_model *model, unsigne
                    flags & OG_EXT_NONE ? " (--no-extensions)" : "");
             continue;
         }
-        build_one(x, e, &st, err);
-    }
-    if (st != OG_OK) {
-        og_ext_flight_free(x);
-        return st;
+        build_one(x, e);
     }
     *out = x;
     return OG_OK;
@@ -412,8 +402,21 @@ og_status og_ext_flight_start(og_ext_flight *x, og_sim *sim, og_error *err)
         return og_error_printf(err, OG_ERR_INVALID, "no extension flight or sim");
     x->sim = sim;
     for (i = 0; i < x->controller_count; i++) {
-        x->controllers[i].roll.sim = sim;
-        x->controllers[i].stop.sim = sim;
+        controller *c = &x->controllers[i];
+        c->roll.sim = sim;
+        c->stop.sim = sim;
+        if (c->kind == CTL_ROLL) {
+            /* OpenRocket's startSimulation finds the fin set, and fails the simulation without it */
+            c->roll.cfg.fin_component = find_fins(sim->model, c->fin_name);
+            if (c->roll.cfg.fin_component == OG_NONE) {
+                og_ext_report *r = &x->reports[c->report];
+                r->outcome = OG_EXT_NOT_RUN;
+                snprintf(r->text, sizeof r->text, "%s: a fin set with name '%s' was not found", og_ext_kind_str(r->kind),
+                         c->fin_name);
+                x->differs = 1;
+                return og_error_printf(err, OG_ERR_NOT_FOUND, "%s", r->text);
+            }
+        }
     }
     og_atmosphere_init(&x->atmosphere, sim->launch);
     for (i = 0; i < x->air_count; i++)
