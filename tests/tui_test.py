@@ -346,6 +346,68 @@ def delete_and_save(exe, design, tmp):
         sess.kill()
 
 
+def extensions_screen(exe, design, tmp):
+    """The Simulations screen lists a simulation's OpenRocket extensions (an air start and a roll
+    control put into the design's first simulation), flies them (the air start's apogee is above the
+    ground launch's), switches the air start off with Space (the apogee falls), edits the roll
+    control's KP through Enter, a menu of its keys and a prompt, and saves both into the file."""
+    with open(design, encoding="utf-8") as f:
+        text = f.read()
+    ext = ('<extension extensionid="info.openrocket.core.simulation.extension.example.AirStart">'
+           '<entry key="launchAltitude" type="number">300.0</entry></extension>'
+           '<extension extensionid="info.openrocket.core.simulation.extension.example.RollControl">'
+           '<entry key="controlFinName" type="string">Fins</entry></extension>')
+    at = text.index("</conditions>") + len("</conditions>")
+    path = os.path.join(tmp, "extensions.ork")
+    with open(path, "w", encoding="utf-8") as f:
+        f.write(text[:at] + ext + text[at:])
+    sess = Session(tmp, command(exe, [path], tmp, "ext"))
+    try:
+        sess.wait(r"stability \d+\.\d+ cal", "the status line")
+        sess.keys("3")
+        sess.wait(r"Simulation\s+Motors\s+Status", "the Simulations screen")
+        sess.wait(r"\[on \] air start launchAltitude=300\.0", "the air start listed")
+        sess.wait(r"\[on \] roll control controlFinName=Fins", "the roll control listed")
+        sess.keys("r")
+        m = sess.wait(r"^ \S>.*up to date\s+(\d+\.\d+)", "the flight with its air start")
+        high = float(m.group(1))
+        sess.keys("Tab")
+        sess.keys("Tab")
+        sess.wait(r"^>\[on \] air start", "the air start selected")
+        sess.keys("Space")
+        sess.wait(r"^>\[off\] air start", "the air start switched off")
+        sess.keys("r")
+        m = sess.wait(r"^ \S>.*up to date\s+(\d+\.\d+)", "the flight without its air start")
+        low = float(m.group(1))
+        if not high > low + 250:
+            raise Failure("apogee %.1f m with the air start from 300 m, %.1f m without" % (high, low))
+        sess.keys("Down")
+        sess.wait(r"^>\[on \] roll control", "the roll control selected")
+        sess.keys("Enter")
+        sess.wait(r"Key of the extension to edit", "the menu of its keys")
+        sess.wait(r"KP = 0\.007 rad/\(rad/s\) \(default\)", "KP at its default in the menu")
+        for _ in range(5):
+            sess.keys("Down")
+        sess.keys("Enter")
+        sess.wait(r"KP \[rad/\(rad/s\)\] \(empty: the default, 0\.007\)", "the KP prompt")
+        sess.keys("C-u")
+        sess.text("0.01")
+        sess.keys("Enter")
+        sess.wait(r"roll control controlFinName=Fins KP=0\.01", "the KP set")
+        sess.keys("C-s")
+        sess.wait(r"saved ", "the saved message")
+        sess.keys("q")
+        finish(sess, tmp, "ext")
+    finally:
+        sess.kill()
+    with open(path, encoding="utf-8") as f:
+        saved = f.read()
+    if 'ogive-enabled="false"' not in saved or '<entry key="KP" type="number">0.01</entry>' not in saved:
+        raise Failure("the switch and the key are not in the saved file")
+    print("extensions: listed, flown (apogee %.1f m with the air start, %.1f m without), switched off, "
+          "KP edited, saved" % (high, low))
+
+
 def small_terminal(exe, design, tmp):
     """80x24, ASCII and no colours; then the terminal grows."""
     sess = Session(tmp, command(exe, ["--ascii", "--mono", design], tmp, "small"), width=80, height=24)
@@ -420,11 +482,12 @@ def main():
         flow(exe, design, tmp, reference)
         delete_and_save(exe, design, tmp)
         if not reference:
+            extensions_screen(exe, design, tmp)
             warning_on_open(exe, design, tmp)
             small_terminal(exe, design, tmp)
     except Failure as e:
         print("FAILED: %s" % e)
-        for tag in ("main", "small", "delete", "reopen", "warned"):
+        for tag in ("main", "small", "delete", "reopen", "warned", "ext"):
             p = os.path.join(tmp, tag + ".stderr")
             if os.path.exists(p) and os.path.getsize(p):
                 print("%s stderr:\n%s" % (tag, open(p, errors="replace").read()))

@@ -6,6 +6,7 @@
 #include <string.h>
 #include <unistd.h>
 #include "runner.h"
+#include "ogive/ext.h"
 
 #define MAX_THREADS 8
 
@@ -22,6 +23,7 @@ typedef struct job {
     int config;
     const og_motor *motors[OG_MAX_MOUNTS];
     og_launch launch;
+    og_ext_flight *ext;  /* the simulation's extensions (owned), NULL for none */
     og_runner_result result;
 } job;
 
@@ -60,6 +62,7 @@ static void job_free(job *j)
     if (!j)
         return;
     og_recorder_free(&j->result.rec);
+    og_ext_flight_free(j->ext);
     free(j->rocket);
     free(j);
 }
@@ -93,8 +96,12 @@ static void fly(worker *w, job *j)
         cfg.drag_model = res->drag_model;
         cfg.listener.user = w;
         cfg.listener.step = on_step;
+        if (j->ext)
+            cfg.listener = og_ext_flight_listener(j->ext, cfg.listener);
         w->steps = 0;
         res->status = og_sim_init(w->sim, w->model, &j->launch, &cfg, &err);
+        if (res->status == OG_OK && j->ext)
+            res->status = og_ext_flight_start(j->ext, w->sim, &err);
         if (res->status == OG_OK) {
             og_recorder_step(&res->rec, w->sim); /* the state at launch */
             res->status = og_sim_run(w->sim);
@@ -234,14 +241,25 @@ static void cancel_locked(og_runner *r, int id)
 int og_runner_submit(og_runner *r, int id, unsigned generation, const og_rocket *rocket, int config,
                      const og_motor *const *motors, const og_launch *launch, int drag_model)
 {
+    return og_runner_submit_ext(r, id, generation, rocket, config, motors, launch, drag_model, NULL);
+}
+
+int og_runner_submit_ext(og_runner *r, int id, unsigned generation, const og_rocket *rocket, int config,
+                         const og_motor *const *motors, const og_launch *launch, int drag_model,
+                         struct og_ext_flight *ext)
+{
     job *j = calloc(1, sizeof *j);
-    if (!j)
+    if (!j) {
+        og_ext_flight_free(ext);
         return -1;
+    }
     j->rocket = malloc(sizeof *j->rocket);
     if (!j->rocket) {
+        og_ext_flight_free(ext);
         free(j);
         return -1;
     }
+    j->ext = ext;
     memcpy(j->rocket, rocket, sizeof *rocket);
     j->id = id;
     j->generation = generation;

@@ -30,6 +30,12 @@ void og_runner_free(og_runner *r);
  * the same id is cancelled first. Returns 0, -1 out of memory. */
 int og_runner_submit(og_runner *r, int id, unsigned generation, const og_rocket *rocket, int config,
                      const og_motor *const *motors, const og_launch *launch, int drag_model);
+/* The same with the simulation's extensions (og_ext_flight_new), which the flight takes over (freed
+ * with it, also when this fails). */
+struct og_ext_flight;
+int og_runner_submit_ext(og_runner *r, int id, unsigned generation, const og_rocket *rocket, int config,
+                         const og_motor *const *motors, const og_launch *launch, int drag_model,
+                         struct og_ext_flight *ext);
 /* Cancels the flight of id (or all with id -1); cancelled flights report nothing. */
 void og_runner_cancel(og_runner *r, int id);
 /* 1 while the flight of id is queued or running; *time gets the flight time reached so far (s). */

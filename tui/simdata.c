@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "runner.h"
+#include "ogive/ext.h"
 #include "tui.h"
 
 const char *og_tui_sim_state_str(og_tui_sim_state s)
@@ -103,9 +104,19 @@ void og_tui_sim_run(og_tui *t, int index)
     }
     if (og_motordb_get_fallback(t->db) == OG_MOTORDB_FALLBACK_NEAREST && strstr(note, "flown with the nearest"))
         og_tui_message(t, 0, "%s: %.300s", s->name, note); /* a stand-in motor: say so */
-    if (og_runner_submit(t->runner, index, t->doc.generation, r, s->config, motors, &s->launch, t->drag_model) != 0) {
-        og_tui_message(t, 1, "out of memory");
-        return;
+    {
+        /* the file's simulations fly with their extensions (as copied now: the flight is on its own) */
+        og_ext_flight *xf = NULL;
+        if (s->file_index >= 0 && t->doc.ork && og_ext_flight_new(t->doc.ork, s->file_index, 0, &xf, &err) != OG_OK) {
+            snprintf(s->error, sizeof s->error, "%s", err.message);
+            og_tui_message(t, 1, "%s: %s", s->name, s->error);
+            return;
+        }
+        if (og_runner_submit_ext(t->runner, index, t->doc.generation, r, s->config, motors, &s->launch, t->drag_model,
+                                 xf) != 0) {
+            og_tui_message(t, 1, "out of memory");
+            return;
+        }
     }
     s->running = 1;
     s->progress = 0;

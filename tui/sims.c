@@ -8,6 +8,7 @@
 #include "draw.h"
 #include "fields.h"
 #include "runner.h"
+#include "ogive/ext.h"
 
 static og_tui_sim *selected(og_tui *t)
 {
@@ -233,16 +234,144 @@ static int edit_condition(og_tui *t)
     return OG_TUI_REDRAW;
 }
 
+/* ---- extensions (OpenRocket's, stored with the file's simulations) ---- */
+
+/* How many extensions the selected simulation has (0 for one made here). */
+static int ext_count(og_tui *t)
+{
+    og_tui_sim *s = selected(t);
+    return s && s->file_index >= 0 && t->doc.ork ? og_ork_ext_count(t->doc.ork, s->file_index) : 0;
+}
+
+static void ext_edited(og_tui *t, og_tui_sim *s)
+{
+    t->doc.sims_dirty = 1;
+    if (s->have_result || s->has_stored)
+        s->state = OG_TUI_SIM_OUTDATED;
+}
+
+static int toggle_ext(og_tui *t)
+{
+    og_tui_sim *s = selected(t);
+    const og_ext *e;
+    og_error err;
+    if (t->simsv.focus != 2 || !s || !ext_count(t)) {
+        og_tui_message(t, 1, "Tab to the simulation's extensions first");
+        return OG_TUI_REDRAW;
+    }
+    e = og_ork_ext_get(t->doc.ork, s->file_index, t->simsv.ext_row);
+    if (!e)
+        return OG_TUI_REDRAW;
+    if (og_ork_ext_enable(t->doc.ork, s->file_index, t->simsv.ext_row, !e->enabled, &err) != OG_OK) {
+        og_tui_message(t, 1, "%s", err.message);
+        return OG_TUI_REDRAW;
+    }
+    ext_edited(t, s);
+    e = og_ork_ext_get(t->doc.ork, s->file_index, t->simsv.ext_row);
+    og_tui_message(t, 0, "%s %s (saved with the design; r flies it)", og_ext_kind_str(e->kind),
+                   e->enabled ? "on" : "off");
+    return OG_TUI_REDRAW;
+}
+
+static int accept_ext_value(og_tui *t, const char *text)
+{
+    og_tui_sim *s = selected(t);
+    const og_ext *e;
+    const og_ext_key *k;
+    og_error err;
+    if (!s || !(e = og_ork_ext_get(t->doc.ork, s->file_index, t->simsv.ext_row)) ||
+        !(k = og_ext_key_at(e->kind, e->id, t->simsv.ext_key)))
+        return 0;
+    if (!strcmp(text, t->prompt.initial))
+        return 0;
+    /* an empty value removes the entry: the extension's default applies */
+    if (og_ork_ext_set(t->doc.ork, s->file_index, t->simsv.ext_row, k->key, k->type, text[0] ? text : NULL, &err) !=
+        OG_OK) {
+        og_prompt_error(t, "%s", err.message);
+        return 1;
+    }
+    ext_edited(t, s);
+    return 0;
+}
+
+/* the value an extension has for key k, as text: its entry's, or the default */
+static const char *ext_value(const og_ext *e, const og_ext_key *k, int *is_default)
+{
+    int i;
+    for (i = 0; i < e->entry_count; i++)
+        if (!strcmp(e->entries[i].key, k->key) && e->entries[i].type == k->type) {
+            *is_default = 0;
+            return e->entries[i].text;
+        }
+    *is_default = 1;
+    return k->fallback;
+}
+
+static void on_ext_key(og_tui *t, int index)
+{
+    og_tui_sim *s = selected(t);
+    const og_ext *e;
+    const og_ext_key *k;
+    char label[160];
+    int dflt;
+    if (!s || !(e = og_ork_ext_get(t->doc.ork, s->file_index, t->simsv.ext_row)))
+        return;
+    t->simsv.ext_key = t->menu.values[index];
+    if (!(k = og_ext_key_at(e->kind, e->id, t->simsv.ext_key)))
+        return;
+    snprintf(label, sizeof label, "%s%s%s%s (empty: the default, %s)", k->key, k->unit[0] ? " [" : "", k->unit,
+             k->unit[0] ? "]" : "", k->fallback[0] ? k->fallback : "none");
+    og_prompt_open(t, label, ext_value(e, k, &dflt), accept_ext_value);
+    if (k->type == OG_EXT_BOOLEAN) {
+        og_prompt_add_preset(t, "true", NULL);
+        og_prompt_add_preset(t, "false", NULL);
+    }
+}
+
+static int edit_ext(og_tui *t)
+{
+    og_tui_sim *s = selected(t);
+    const og_ext *e;
+    int i, n;
+    if (!s || !ext_count(t) || !(e = og_ork_ext_get(t->doc.ork, s->file_index, t->simsv.ext_row)))
+        return OG_TUI_REDRAW;
+    n = e->listener ? 0 : og_ext_key_count(e->kind, e->id);
+    if (!n) {
+        og_tui_message(t, 1, "%s has no keys to edit%s", og_ext_kind_str(e->kind),
+                       e->listener ? " (a 12.x listener's constants are fixed)" : "");
+        return OG_TUI_REDRAW;
+    }
+    og_menu_open(t, "Key of the extension to edit", on_ext_key);
+    for (i = 0; i < n; i++) {
+        const og_ext_key *k = og_ext_key_at(e->kind, e->id, i);
+        char item[96];
+        int dflt;
+        const char *v = ext_value(e, k, &dflt);
+        snprintf(item, sizeof item, "%.24s = %.40s%s%s%s", k->key, v, k->unit[0] ? " " : "", k->unit,
+                 dflt ? " (default)" : "");
+        og_menu_add(t, item, 0, i);
+    }
+    return OG_TUI_REDRAW;
+}
+
 /* ---- moving around ---- */
 
 static int move_row(og_tui *t, int d)
 {
-    if (t->simsv.focus == 0) {
+    if (t->simsv.focus == 2) {
+        int n = ext_count(t);
+        t->simsv.ext_row += d;
+        if (t->simsv.ext_row >= n)
+            t->simsv.ext_row = n - 1;
+        if (t->simsv.ext_row < 0)
+            t->simsv.ext_row = 0;
+    } else if (t->simsv.focus == 0) {
         t->simsv.row += d;
         if (t->simsv.row >= t->sim_count)
             t->simsv.row = t->sim_count - 1;
         if (t->simsv.row < 0)
             t->simsv.row = 0;
+        t->simsv.ext_row = 0;
     } else {
         int n;
         og_tui_launch_fields(&n);
@@ -260,13 +389,16 @@ static int down(og_tui *t) { return move_row(t, 1); }
 
 static int switch_pane(og_tui *t)
 {
-    t->simsv.focus = !t->simsv.focus;
+    /* list, conditions, then the extensions when the simulation has any */
+    t->simsv.focus = t->simsv.focus == 0 ? 1 : t->simsv.focus == 1 && ext_count(t) ? 2 : 0;
+    if (t->simsv.ext_row >= ext_count(t))
+        t->simsv.ext_row = 0;
     return OG_TUI_REDRAW;
 }
 
 static int enter(og_tui *t)
 {
-    return t->simsv.focus == 0 ? plot(t) : edit_condition(t);
+    return t->simsv.focus == 0 ? plot(t) : t->simsv.focus == 1 ? edit_condition(t) : edit_ext(t);
 }
 
 /* A motor the database lacks: skip the simulation (the default) or fly the nearest of its class. */
@@ -295,12 +427,12 @@ static int toggle_drag(og_tui *t)
 }
 
 const og_tui_key sims_keys[] = {
-    { '\t', "Tab", "switch between the list and the launch conditions", switch_pane },
+    { '\t', "Tab", "switch between the list, the launch conditions and the extensions", switch_pane },
     { OG_KFN(KEY_UP), "Up", "previous simulation or condition", up },
     { 'k', "k", NULL, up },
     { OG_KFN(KEY_DOWN), "Down", "next simulation or condition", down },
     { 'j', "j", NULL, down },
-    { '\r', "Enter", "list: plot the flight; conditions: edit the value", enter },
+    { '\r', "Enter", "list: plot the flight; conditions: edit the value; extensions: edit a key", enter },
     { OG_KFN(KEY_ENTER), "Enter", NULL, enter },
     { 'r', "r", "run the selected simulation", run_one },
     { 'R', "R", "run all simulations (on several threads)", run_all },
@@ -310,6 +442,7 @@ const og_tui_key sims_keys[] = {
     { 'x', "x", "delete the simulation (those made here)", delete_sim },
     { 'f', "f", "missing motor: skip the simulation or fly the nearest of its class", toggle_fallback },
     { 'o', "o", "drag model: the documentation's (spec) or OpenRocket's own choices (openrocket)", toggle_drag },
+    { ' ', "Space", "extensions: switch the selected one on or off (saved with the design)", toggle_ext },
     { 0, NULL, NULL, NULL },
 };
 
@@ -331,7 +464,7 @@ int sims_key(og_tui *t, int key)
 void sims_draw(og_tui *t, og_area a)
 {
     og_rocket *r = og_doc_rocket(t);
-    int list_rows = a.rows / 2 - 1, i, y = a.top, n;
+    int exts = ext_count(t), list_rows = a.rows / 2 - 1 - (exts ? exts + 1 : 0), i, y = a.top, n;
     const og_tui_field *f = og_tui_launch_fields(&n);
     og_tui_sim *sel = selected(t);
     char buf[300], u1[24], u2[24], u3[24], u4[24];
@@ -438,6 +571,30 @@ void sims_draw(og_tui *t, og_area a)
             og_field_format(&t->units, &f[i], NULL, &sel->launch, NAN, value, sizeof value);
             snprintf(line, sizeof line, "%s%-24.24s %s", i == t->simsv.field ? ">" : " ", f[i].label, value);
             og_put(t, y + row, x, w - 1, role, 1, line);
+        }
+        /* the simulation's extensions, in file order, with their keys as set */
+        if (exts) {
+            int ye = y + (rows > 0 ? rows : 0), k;
+            if (ye < a.top + a.rows)
+                og_put(t, ye++, a.left, a.cols, t->simsv.focus == 2 ? R_TAB_ACTIVE : R_HEADER, 1,
+                       " Extensions (saved with the design): Space on/off, Enter edits a key");
+            for (k = 0; k < exts && ye < a.top + a.rows; k++, ye++) {
+                const og_ext *e = og_ork_ext_get(t->doc.ork, sel->file_index, k);
+                char line[400];
+                size_t len;
+                int j;
+                og_role role = k == t->simsv.ext_row ? (t->simsv.focus == 2 ? R_SELECT : R_SELECT_DIM)
+                                                     : e->enabled ? R_NORMAL : R_DIM;
+                len = (size_t)snprintf(line, sizeof line, "%s[%s] %s", k == t->simsv.ext_row ? ">" : " ",
+                                       e->enabled ? "on " : "off", og_ext_kind_str(e->kind));
+                if (e->kind == OG_EXT_JAVA || e->kind == OG_EXT_UNKNOWN)
+                    len += (size_t)snprintf(line + len, sizeof line - len, " %s", e->id);
+                for (j = 0; j < e->entry_count && len < sizeof line - 1; j++)
+                    if (strcmp(e->entries[j].key, "script"))
+                        len += (size_t)snprintf(line + len, sizeof line - len, " %s=%s", e->entries[j].key,
+                                                e->entries[j].text);
+                og_put(t, ye, a.left, a.cols, role, 1, line);
+            }
         }
     }
 }

@@ -275,8 +275,10 @@ typedef struct og_motors_state {
 
 typedef struct og_sims_state {
     int row, top;
-    int focus;                /* 0 list, 1 conditions */
+    int focus;                /* 0 list, 1 conditions, 2 the simulation's extensions */
     int field;
+    int ext_row;              /* the extension selected (focus 2) */
+    int ext_key;              /* the key of it being edited (og_ext_key_at) */
 } og_sims_state;
 
 typedef struct og_plot_state {
