@@ -214,7 +214,7 @@ static void test_both_settings(void **state)
         if (strstr(or24[d], "parallel-booster") || strstr(or24[d], "pods"))
             nf = "pods and boosters are not simulated until a later issue";
         else if (strstr(or24[d], "simulation-extensions"))
-            nf = "its simulations need OpenRocket's simulation extensions, which ogive does not run";
+            nf = "its simulations fly with their extensions, held in test_ext_reference (this table flies none)";
         fly_file(path, or24[d], nf, db, &tr);
     }
 
