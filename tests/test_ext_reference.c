@@ -181,10 +181,103 @@ static void test_extensions_design(void **state)
     assert_int_equal(failures, 0);
 }
 
+/* The wild design whose "Worst Case" simulation carries a DampingMoment listener (through JavaCode)
+ * and OpenRocket 15.03's stored "Damping moment coefficient" column. */
+#define WILD "spaceconcordia__rocketry-performance__models__OpenRocket__CR-2_4G.ork"
+#define WILD_SIM 2
+/* Relative RMS difference of the column from 0.5 s to 16 s (the boost and the coast, before the speed
+ * falls towards apogee, where the column is a difference of small numbers): observed 2.3 % (most of it
+ * where the burn's mass flow changes, the two flights' steps falling at other times); held to 4 %. The
+ * 24.x formula instead of the listener's (about the CG, not the components' positions) and the jet
+ * damping's sign flipped both fail. */
+#define TOL_DAMPING 0.04
+
+/* GIVEN the wild design's simulation with a DampingMoment listener WHEN it is flown with it THEN its
+ * column agrees with the one OpenRocket 15.03 stored, point by point over 0.5-16 s, within TOL_DAMPING
+ * (RMS of the relative difference), and the flight is the same as without it */
+static void test_damping_moment(void **state)
+{
+    const char *shared = og_test_shared_dir();
+    char path[512];
+    og_ork *o;
+    og_motordb *db;
+    og_error err;
+    og_ext_flight *xf;
+    og_recorder rec = { NULL, 0, 0, 0 };
+    og_sim_config cfg;
+    og_listener inner;
+    og_ork_series *ser;
+    int files, k, col = -1, t_col, d_col, points = 0;
+    double sq = 0, apogee;
+    size_t at = 0;
+    (void)state;
+    if (!shared) {
+        print_message("skipped: ../shared/reference is absent\n");
+        skip();
+    }
+    snprintf(path, sizeof path, "%s/reference/wild/%s", shared, WILD);
+    assert_int_equal(og_ork_load(path, &o, &err), OG_OK);
+    db = og_motordb_new();
+    snprintf(path, sizeof path, "%s/reference/motors/thrustcurve-2015", shared);
+    assert_int_equal(og_motordb_add_dir(db, path, &files, &err), OG_OK);
+    assert_int_equal(og_ork_sim_model(o, WILD_SIM, db, &model, NULL, 0, &err), OG_OK);
+    assert_int_equal(og_ext_flight_new(o, WILD_SIM, 0, &xf, &err), OG_OK);
+    assert_int_equal(og_ext_flight_report(xf, 0)->outcome, OG_EXT_OUTPUT);
+    memset(&cfg, 0, sizeof cfg);
+    memset(&inner, 0, sizeof inner);
+    cfg.seed = 1;
+    inner.user = &rec;
+    inner.step = og_recorder_step;
+    cfg.listener = og_ext_flight_listener(xf, inner);
+    assert_int_equal(og_sim_init(&sim, &model, &og_ork_sim_get(o, WILD_SIM)->launch, &cfg, &err), OG_OK);
+    assert_int_equal(og_ext_flight_start(xf, &sim, &err), OG_OK);
+    assert_int_equal(og_sim_run(&sim), OG_OK);
+    apogee = (double)sim.summary.apogee;
+    for (k = 0; k < og_ext_flight_column_count(xf); k++)
+        if (!strcmp(og_ext_flight_column_name(xf, k), "Damping moment coefficient"))
+            col = k;
+    assert_true(col >= 0);
+    assert_int_equal(og_ork_series_load(o, WILD_SIM, 0, &ser, &err), OG_OK);
+    t_col = og_ork_series_column(ser, "Time");
+    d_col = og_ork_series_column(ser, "Damping moment coefficient");
+    assert_true(t_col >= 0 && d_col >= 0);
+    for (k = 0; k < ser->rows; k++) {
+        double t = stored_at(ser, k, t_col), want = stored_at(ser, k, d_col), mine;
+        if (t < 0.5 || t > 16 || !isfinite(want))
+            continue;
+        /* ogive's value at t: linear between its step ends around it */
+        while (at + 2 < rec.count && (double)rec.rows[at + 1].time <= t)
+            at++;
+        {
+            double t0 = (double)rec.rows[at].time, t1 = (double)rec.rows[at + 1].time;
+            double v0 = og_ext_flight_value(xf, col, at), v1 = og_ext_flight_value(xf, col, at + 1);
+            mine = v0 + (v1 - v0) * (t - t0) / (t1 - t0);
+        }
+        sq += (mine / want - 1) * (mine / want - 1);
+        points++;
+    }
+    og_ork_series_free(ser);
+    og_recorder_free(&rec);
+    og_ext_flight_free(xf);
+    print_message("damping moment of %s, %s: RMS %.2f %% from OpenRocket 15.03's over %d points (0.5-16 s)\n", WILD,
+                  og_ork_sim_get(o, WILD_SIM)->name, 100 * sqrt(sq / points), points);
+    assert_true(points > 100);
+    assert_true(sqrt(sq / points) <= TOL_DAMPING);
+    /* output only: the same flight without it */
+    memset(&cfg, 0, sizeof cfg);
+    cfg.seed = 1;
+    assert_int_equal(og_sim_init(&sim, &model, &og_ork_sim_get(o, WILD_SIM)->launch, &cfg, &err), OG_OK);
+    assert_int_equal(og_sim_run(&sim), OG_OK);
+    assert_true((double)sim.summary.apogee == apogee);
+    og_motordb_free(db);
+    og_ork_free(o);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_extensions_design),
+        cmocka_unit_test(test_damping_moment),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

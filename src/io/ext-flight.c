@@ -18,6 +18,7 @@ typedef enum ctl_kind { CTL_ROLL, CTL_STOP, CTL_DAMPING } ctl_kind;
 typedef struct controller {
     ctl_kind kind;
     char fin_name[OG_MAX_NAME * 2]; /* CTL_ROLL: the fin set, found in the model at the start */
+    int listener_form;       /* CTL_DAMPING: the listener class's formula (openrocket-extensions.md 4.3) */
     int report;              /* its report */
     og_roll_control roll;
     og_stop_at stop;
@@ -156,11 +157,15 @@ static void build_one(og_ext_flight *x, const og_ext *e)
             /* the Java system property openrocket.airstart.altitude, absent: 1000 m */
             a->altitude = (og_real)1000.0;
             a->add = 1;
-            report(x, e, OG_EXT_RAN, "air start (12.x listener): 1000 m added to the launch height, no velocity");
+            report(x, e, OG_EXT_RAN, "air start (12.x listener): 1000 m added to the launch height, no velocity "
+                                     "(OpenRocket warns \"Listeners modified the flight simulation\")");
         } else {
             a->altitude = (og_real)og_ext_real(e, "launchAltitude", old_id ? 0.0 : 100.0);
             a->velocity = (og_real)og_ext_real(e, "launchVelocity", old_id ? 0.0 : 50.0);
-            report(x, e, OG_EXT_RAN, "air start: from %g m at %g m/s along the launch guide%s", (double)a->altitude,
+            report(x, e, OG_EXT_RAN,
+                   "air start: from %g m at %g m/s along the launch guide (OpenRocket warns \"Listeners modified the "
+                   "flight simulation\")%s",
+                   (double)a->altitude,
                    (double)a->velocity,
                    old_id ? " (the 15.03-22.02 id, which OpenRocket 24 no longer finds and drops: flown as the "
                             "file's results were made)" : "");
@@ -175,7 +180,8 @@ static void build_one(og_ext_flight *x, const og_ext *e)
         controller *c = add_controller(x, CTL_STOP);
         c->stop.stop_time = (og_real)og_ext_integer(e, "stopTime", 10);
         c->stop.stop_step = og_ext_integer(e, "stopStep", 5000);
-        report(x, e, OG_EXT_RAN, "stop simulation: at %g s or after %ld steps", (double)c->stop.stop_time,
+        report(x, e, OG_EXT_RAN, "stop simulation: at %g s or after %ld steps (the whole flight ends there)",
+               (double)c->stop.stop_time,
                c->stop.stop_step);
         break;
     }
@@ -185,9 +191,12 @@ static void build_one(og_ext_flight *x, const og_ext *e)
         break;
     case OG_EXT_DAMPING: {
         controller *c = add_controller(x, CTL_DAMPING);
+        /* the listener class (12.x to 22.x, a <listener> or JavaCode) sums about the components' own
+         * positions; the 24.x extension about the CG */
+        c->listener_form = e->listener || og_ext_string(e, "className", NULL) != NULL;
         c->column = add_column(x, "Damping moment coefficient");
-        report(x, e, OG_EXT_OUTPUT, "damping moment: the column \"Damping moment coefficient\" (no effect on the "
-                                    "flight)");
+        report(x, e, OG_EXT_OUTPUT, "damping moment%s: the column \"Damping moment coefficient\" (no effect on the "
+                                    "flight)", c->listener_form ? " (the listener's formula)" : "");
         break;
     }
     case OG_EXT_CSV:
@@ -267,9 +276,13 @@ void og_ext_flight_free(og_ext_flight *x)
 
 /* ==== flying ======================================================================================== */
 
-/* Cdm = aero + propulsive (openrocket-extensions.md 3.4), at the step's end: the aerodynamic parts'
- * CNa (|CP| - x_cg)^2 summed, times 1/2 rho v A_ref, and the mass flow times the nozzle's arm squared. */
-static double damping_moment(og_ext_flight *x, const og_sim *s)
+/* Cdm = aero + propulsive at the step's end, as OpenRocket's DampingMoment computes it (openrocket-
+ * extensions.md 3.4 and 4.3), signs and all: propulsive = (the motors' mass change over the last step
+ * / its length, negative while they burn) * (x_nozzle - x_cg)^2, aero = 1/2 rho v A_ref times the sum
+ * over the aerodynamic parts of CNa (|CP| - x_cg)^2 (24.x extension) or CNa (position - |CP|)^2 with
+ * the component's own axial offset (the listener class), x_nozzle the aftmost motor position plus its
+ * launch CG (24.x) or its length (listener). */
+static double damping_moment(og_ext_flight *x, const og_sim *s, int listener_form)
 {
     const og_model *m = s->model;
     const og_branch *b = &s->branch[0];
@@ -295,23 +308,27 @@ static double damping_moment(og_ext_flight *x, const og_sim *s)
     og_aero_compute_stack(&m->aero[b->last_stage], &m->aero_parts, &c, &f, bd);
     for (k = 0; k < OG_MAX_COMPONENTS; k++)
         if (bd->at[k].used && bd->at[k].cn_alpha != 0) {
-            double arm = fabs((double)bd->at[k].cp) - x_cg;
+            double cp = fabs((double)bd->at[k].cp);
+            double arm = listener_form ? (double)og_rocket_get_const(m->rocket, (uint16_t)k)->axial_offset - cp : cp - x_cg;
             sum += (double)bd->at[k].cn_alpha * arm * arm;
         }
     free(bd);
     aero = 0.5 * (double)d->air_density * v * (double)m->aero[b->last_stage].reference_area * sum;
     if (x->have_prev && (double)s->time > x->prev_time) {
-        /* the mass flow over the last step, and the nozzle furthest aft (motor position + its CG at
-         * launch, as OpenRocket 24 takes it) */
-        double mdot = (x->prev_motor_mass - (double)d->motor_mass) / ((double)s->time - x->prev_time), xn = 0;
+        double mdot = ((double)d->motor_mass - x->prev_motor_mass) / ((double)s->time - x->prev_time), xn = 0;
         for (k = 0; k < m->motor_count; k++) {
-            og_motor_state ms;
-            og_motor_state_at(m->motors[k].motor, 0, &ms);
-            if ((double)m->motors[k].x + (double)ms.cg > xn)
-                xn = (double)m->motors[k].x + (double)ms.cg;
+            double at;
+            if (listener_form)
+                at = (double)m->motors[k].x + (double)m->motors[k].motor->length;
+            else {
+                og_motor_state ms;
+                og_motor_state_at(m->motors[k].motor, -1, &ms); /* unlit: the launch CG */
+                at = (double)m->motors[k].x + (double)ms.cg;
+            }
+            if (at > xn)
+                xn = at;
         }
-        if (mdot > 0)
-            prop = mdot * (xn - x_cg) * (xn - x_cg);
+        prop = mdot * (xn - x_cg) * (xn - x_cg);
     }
     return aero + prop;
 }
@@ -342,7 +359,7 @@ static void record_row(og_ext_flight *x, const og_sim *s)
         if (c->kind == CTL_ROLL && c->roll.acting)
             row[c->column] = (double)c->roll.fin_position;
         else if (c->kind == CTL_DAMPING)
-            row[c->column] = damping_moment(x, s);
+            row[c->column] = damping_moment(x, s, c->listener_form);
     }
     x->prev_motor_mass = (double)s->data.motor_mass;
     x->prev_time = (double)s->time;
