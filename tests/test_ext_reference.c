@@ -188,8 +188,9 @@ static void test_extensions_design(void **state)
 /* Relative RMS difference of the column from 0.5 s to 16 s (the boost and the coast, before the speed
  * falls towards apogee, where the column is a difference of small numbers): observed 2.3 % (most of it
  * where the burn's mass flow changes, the two flights' steps falling at other times); held to 4 %. The
- * 24.x formula instead of the listener's (about the CG, not the components' positions) and the jet
- * damping's sign flipped both fail. */
+ * 24.x formula instead of the listener's (about the CG, not the components' positions) is 77 % off and
+ * fails. The jet damping is a small part of this design's column: with its sign flipped the RMS is
+ * 2.5 %, so this holds the aerodynamic part only. */
 #define TOL_DAMPING 0.04
 
 /* GIVEN the wild design's simulation with a DampingMoment listener WHEN it is flown with it THEN its
