@@ -389,7 +389,7 @@ static void test_air_start_vacuum(void **state)
     assert_int_equal(og_sim_init(&sim, &unlit, &launch, &cfg, &err), OG_OK);
     assert_int_equal(og_air_start_apply(&air, &sim), OG_OK);
     assert_near(sim.data.altitude, 100, 0, 1e-9);
-    assert_near(sim.data.vertical_velocity, 50, 0, 1e-6);
+    assert_near(sim.data.vertical_velocity, 50, 1e-6, 0); /* the float build: the axis from a float quaternion */
     while (!sim.done) {
         n = og_sim_step(&sim, ev, 16);
         assert_true(n >= 0);
