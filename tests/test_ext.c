@@ -66,7 +66,8 @@ static og_ork *load_with_fins(const char *ext, int control)
     og_error err;
     if (control) {
         replace(&xml, "<name>Fins</name>", "<name>CONTROL</name>");
-        replace(&xml, ">Fins</entry>", ">CONTROL</entry>");
+        if (strstr(xml, ">Fins</entry>"))
+            replace(&xml, ">Fins</entry>", ">CONTROL</entry>");
         size = strlen(xml);
     }
     if (og_ork_load_memory(xml, size, "mini.ork", &o, &err) != OG_OK)
@@ -406,6 +407,53 @@ static void test_air_start_vacuum(void **state)
     og_ork_free(o);
 }
 
+/* GIVEN the mini design (its fin set called CONTROL) with the 12.x listeners AirStart and
+ * RollControlListener WHEN it flies THEN it starts 1000 m up with no velocity and rides the whole 1 m
+ * rod from there: it leaves it at the ground flight's rod velocity (within 1 %: the air 1000 m up is
+ * 10 % thinner, but at 18 m/s drag is a small part of the force) and 1001 m up; and its apogee is
+ * 1000 m plus at least the ground flight's (thinner air); the fins turn from 0.5 s on */
+static void test_listeners_12(void **state)
+{
+    og_ork *o = load_with_fins("<listener>net.sf.openrocket.simulation.listeners.example.RollControlListener</listener>"
+                               "<listener>net.sf.openrocket.simulation.listeners.example.AirStart</listener>", 1);
+    og_motordb *db = motors();
+    og_ext_flight *xf;
+    og_sim_config cfg;
+    og_listener none;
+    og_error err;
+    size_t r;
+    int k, turned = 0;
+    double rod_alt = 0;
+    (void)state;
+    assert_int_equal(og_ork_sim_model(o, 0, db, &model, NULL, 0, &err), OG_OK);
+    memset(&cfg, 0, sizeof cfg);
+    assert_int_equal(og_sim_init(&plain, &model, &og_ork_sim_get(o, 0)->launch, &cfg, &err), OG_OK);
+    assert_int_equal(og_sim_run(&plain), OG_OK);
+    assert_int_equal(og_ext_flight_new(o, 0, 0, &xf, &err), OG_OK);
+    memset(&none, 0, sizeof none);
+    cfg.listener = og_ext_flight_listener(xf, none);
+    assert_int_equal(og_sim_init(&sim, &model, &og_ork_sim_get(o, 0)->launch, &cfg, &err), OG_OK);
+    assert_int_equal(og_ext_flight_start(xf, &sim, &err), OG_OK);
+    assert_near(sim.data.altitude, 1000, 0, 1e-9);
+    assert_near(sim.data.total_velocity, 0, 0, 1e-9);
+    assert_int_equal(og_sim_run(&sim), OG_OK);
+    for (k = 0; k < sim.summary.event_count; k++)
+        if (sim.summary.events[k].type == OG_SIM_ROD_CLEARED)
+            rod_alt = (double)sim.summary.events[k].altitude;
+    print_message("12.x air start: rod cleared at %.3f m, %.3f m/s (ground %.3f m/s); apogee %.1f m (ground %.1f m)\n",
+                  rod_alt, (double)sim.summary.rod_velocity, (double)plain.summary.rod_velocity,
+                  (double)sim.summary.apogee, (double)plain.summary.apogee);
+    assert_near(sim.summary.rod_velocity, plain.summary.rod_velocity, 0.01, 0);
+    assert_true(rod_alt > 1000.5 && rod_alt < 1001.2); /* the event has the step start's altitude */
+    assert_true((double)sim.summary.apogee > 1000 + (double)plain.summary.apogee);
+    for (r = 0; r < og_ext_flight_row_count(xf); r++)
+        turned += isfinite(og_ext_flight_value(xf, 0, r));
+    assert_true(turned > 100);
+    og_ext_flight_free(xf);
+    og_motordb_free(db);
+    og_ork_free(o);
+}
+
 /* GIVEN a StopSimulation with stopTime 2.9 (read as 2 s) WHEN the mini design flies with it THEN the
  * flight ends at the first step end at or after 2 s, climbing (not landed); with stopStep 40 after
  * 40 steps */
@@ -503,6 +551,7 @@ int main(void)
         cmocka_unit_test(test_fin_not_found),   cmocka_unit_test(test_round_trip_and_edit),
         cmocka_unit_test(test_roll_control_by_hand), cmocka_unit_test(test_air_start_vacuum),
         cmocka_unit_test(test_stop),            cmocka_unit_test(test_no_effect),
+        cmocka_unit_test(test_listeners_12),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
