@@ -305,9 +305,33 @@ def zipped(data, extra=True):
     return buf.getvalue()
 
 
+# The small design with one of each kind of OpenRocket's simulation extensions and 12.x listeners
+# (openrocket-extensions.md), entries of every type, a list among them.
+EXTENSIONS = SMALL.replace("<maxanglestep>3.0</maxanglestep></conditions>", """<maxanglestep>3.0</maxanglestep></conditions>
+      <extension extensionid="info.openrocket.core.simulation.extension.example.RollControl">
+        <entry key="controlFinName" type="string">Fins</entry><entry key="KP" type="number">0.01</entry>
+        <entry key="startTime" type="string">soon</entry>
+      </extension>
+      <extension extensionid="net.sf.openrocket.simulation.extension.impl.AirStart">
+        <entry key="launchAltitude" type="number">150</entry></extension>
+      <extension extensionid="info.openrocket.core.simulation.extension.example.StopSimulation">
+        <entry key="stopTime" type="number">12.7</entry><entry key="stopStep" type="number">1e12</entry></extension>
+      <extension extensionid="net.sf.openrocket.simulation.extension.impl.JavaCode">
+        <entry key="className" type="string">net.sf.openrocket.simulation.listeners.example.DampingMoment</entry>
+      </extension>
+      <extension extensionid="info.openrocket.core.simulation.extension.impl.ScriptingExtension">
+        <entry key="enabled" type="boolean">true</entry><entry key="script" type="string">function postStep(s) {}</entry>
+        <entry key="l" type="list"><entry type="number">1</entry><entry type="string">a</entry></entry>
+      </extension>
+      <extension extensionid="org.example.Unknown"><entry key="x" type="weird">1</entry></extension>
+      <listener>net.sf.openrocket.simulation.listeners.example.RollControlListener</listener>
+      <listener>net.sf.openrocket.simulation.listeners.example.AirStart</listener>""")
+
+
 def ork_seeds():
     out = {}
-    for name, text in (("small", SMALL), ("all-kinds", ALL_KINDS), ("v1", V1), ("hostile", HOSTILE)):
+    for name, text in (("small", SMALL), ("all-kinds", ALL_KINDS), ("v1", V1), ("hostile", HOSTILE),
+                       ("extensions", EXTENSIONS)):
         data = text.encode("utf-8")
         out[name + ".ork"] = data
         out[name + ".gz.ork"] = gz(data)

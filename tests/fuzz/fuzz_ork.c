@@ -14,6 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <libxml/parser.h>
+#include "ogive/ext.h"
 #include "ogive/io.h"
 #include "ogive/ork.h"
 #include "ork-priv.h"
@@ -92,6 +93,30 @@ void og_fuzz_ork(const uint8_t *data, size_t size)
     for (i = 0; i < og_ork_warning_count(ork); i++)
         if (!og_ork_warning(ork, i))
             oracle("a missing warning text", NULL);
+    /* each simulation's extensions: read with their entries, and made ready to fly (one report each) */
+    for (i = 0; i < og_ork_sim_count(ork); i++) {
+        og_ext_flight *xf = NULL;
+        int k, n = og_ork_ext_count(ork, i);
+        for (k = 0; k < n; k++) {
+            const og_ext *e = og_ork_ext_get(ork, i, k);
+            int j;
+            double v;
+            if (!e || !e->id || (unsigned)e->kind >= OG_EXT_KIND_COUNT)
+                oracle("an extension without an id or a kind", NULL);
+            else
+                for (j = 0; j < e->entry_count; j++) {
+                    if (!e->entries[j].key || !e->entries[j].text)
+                        oracle("an extension entry without a key or a text", NULL);
+                    else
+                        (void)og_ext_number(e, e->entries[j].key, &v);
+                }
+        }
+        st = og_ext_flight_new(ork, i, 0, &xf, &err);
+        check_error(st, &err);
+        if (st == OG_OK && og_ext_flight_report_count(xf) != n)
+            oracle("an extension without its report", NULL);
+        og_ext_flight_free(xf);
+    }
 
     /* written back as og_ork_save does, without the file */
     {
@@ -115,6 +140,9 @@ void og_fuzz_ork(const uint8_t *data, size_t size)
         oracle("the design changed in a round trip", NULL);
     if (memcmp(og_ork_rocket(again), og_ork_rocket(ork), sizeof(og_rocket)) != 0)
         oracle("the design's pools are laid out differently after a round trip", NULL);
+    for (i = 0; i < og_ork_sim_count(ork) && i < og_ork_sim_count(again); i++)
+        if (og_ork_ext_count(again, i) != og_ork_ext_count(ork, i))
+            oracle("a simulation's extensions changed in a round trip", NULL);
     og_ork_free(again);
     free(out);
     og_ork_free(ork);
