@@ -1,0 +1,35 @@
+/* Internals of the extensions of a .ork simulation (ork-ext.c), shared with the flight runner
+ * (ext-flight.c). */
+#ifndef OGIVE_ORK_EXT_PRIV_H
+#define OGIVE_ORK_EXT_PRIV_H
+
+#include <libxml/tree.h>
+#include "ogive/ext.h"
+
+/* The attribute ogive writes on an extension switched off in ogive (OpenRocket reads no such
+ * attribute and ignores it). */
+#define OG_EXT_OFF_ATTR "ogive-enabled"
+
+typedef struct og_ork_ext_item {
+    og_ext ext;              /* what the API hands out */
+    char *id;
+    og_ext_entry *entries;
+    char **keys, **texts;
+    xmlNodePtr node;         /* the <extension> or <listener> element */
+} og_ork_ext_item;
+
+typedef struct og_ork_ext_sim {
+    int loaded;
+    int count;
+    og_ork_ext_item *items;
+} og_ork_ext_sim;
+
+typedef struct og_ork_ext_store {
+    int sim_count;
+    og_ork_ext_sim *sims;
+} og_ork_ext_store;
+
+/* Frees what the document's extensions hold (og_ork_free calls it). */
+void og_ork_ext_free(og_ork *ork);
+
+#endif
