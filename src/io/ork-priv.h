@@ -44,6 +44,7 @@ struct og_ork {
     char **warnings;
     int without_series;           /* loaded by og_ork_load_summary: no stored series, and never saved */
     int stripped;                 /* the series were cut out of the text before the parse (strip_series) */
+    int from_rocksim;             /* read from a RockSim .rkt design (rkt-read.c): a new .ork document */
 };
 
 /* ---- fields: the schema's rows (ogive/schema.h) say which elements a component kind has ---- */

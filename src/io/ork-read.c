@@ -13,6 +13,7 @@
 #include <minizip/unzip.h>
 #include "ogive/io.h"
 #include "ork-priv.h"
+#include "rkt-priv.h"
 
 #define DEG (OG_PI / 180.0)
 
@@ -1838,6 +1839,8 @@ static og_status load(og_ork *ork, const unsigned char *data, size_t size, const
     if (own)
         free(xml);
     root = xmlDocGetRootElement(ork->doc);
+    if (og_rkt_is_document(root))
+        return og_rkt_read(ork, file, err); /* a RockSim design, known by its root element */
     if (!root || !is_el(root, "openrocket"))
         return og_error_set(err, OG_ERR_PARSE, "%s: not an OpenRocket file (the root element is <%s>)", file,
                             root ? (const char *)root->name : "none");
