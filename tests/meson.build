@@ -24,6 +24,8 @@ test_table = [
   ['motorref', files('test_motorref.c'), 'reference', true],
   ['aero', files('test_aero.c'), 'core', false],
   ['aero-reference', files('test_aero_reference.c'), 'reference', true],
+  # RockSim .rkt designs against OpenRocket's import of them (../shared/reference/rocksim)
+  ['rocksim', files('test_rocksim.c'), 'reference', true],
   # OG_DRAG_OPENROCKET against OpenRocket 22+'s own flights, both drag models in one table
   ['drag-openrocket', files('test_drag_openrocket.c'), 'reference', true],
   # the flight computer example of tools/ in the loop (docs/firmware-in-the-loop.md)

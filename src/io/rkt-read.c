@@ -101,7 +101,8 @@ static size_t push_path(rk *r, xmlNodePtr n)
 /* ==== text and numbers ============================================================================== */
 
 /* The element's own text (its text and CDATA nodes, never an entity's expansion: see ork-read.c),
- * trimmed, in a new string; NULL when out of memory. */
+ * trimmed, in a new string; NULL when out of memory. Names are trimmed too, as the .ork reader trims
+ * them, so that a design converted to an .ork reads back the same ("Sleeve " is "Sleeve"). */
 static char *text_dup(xmlNodePtr e)
 {
     size_t n = 0, k;
@@ -555,12 +556,15 @@ static og_status read_transition(rk *r, xmlNodePtr n, uint16_t owner, og_kind ki
     }
     if (solid) {
         t->filled = 1;
-        t->fore_shoulder.thickness = t->fore_shoulder.radius;
+        if (kind == OG_KIND_TRANSITION)
+            t->fore_shoulder.thickness = t->fore_shoulder.radius;
         t->aft_shoulder.thickness = t->aft_shoulder.radius;
     } else {
         t->filled = 0;
         if (have_wall)
-            t->thickness = t->fore_shoulder.thickness = t->aft_shoulder.thickness = (og_real)wall;
+            t->thickness = t->aft_shoulder.thickness = (og_real)wall;
+        if (have_wall && kind == OG_KIND_TRANSITION)
+            t->fore_shoulder.thickness = (og_real)wall;
     }
     set_material(&c, &p, OG_MATERIAL_BULK);
     st = OG_OK;
@@ -639,6 +643,8 @@ static og_status read_tube(rk *r, xmlNodePtr n, uint16_t owner, int external, in
             other_field(r, e, kind_title(kind));
         }
     }
+    if (!mount->is_mount)
+        mount->overhang = 0; /* a tube that holds no motor has no overhang (an .ork keeps none) */
     if (external) {
         c.u.body_tube.outer_radius = (og_real)outer;
         c.u.body_tube.thickness = (og_real)thick;
@@ -1028,10 +1034,15 @@ static og_status read_fins(rk *r, xmlNodePtr n, uint16_t owner)
         c.u.fins.count = (uint8_t)(count < 1 ? 1 : count > 8 ? 8 : count);
     }
     c.u.fins.cross_section = (uint8_t)section;
-    c.u.fins.root_chord = (og_real)root;
-    c.u.fins.tip_chord = (og_real)tip;
-    c.u.fins.height = (og_real)span;
-    c.u.fins.sweep_length = (og_real)sweep;
+    /* only the shape fields the kind has (an .ork keeps no others) */
+    if (kind != OG_KIND_FREEFORM_FINS) {
+        c.u.fins.root_chord = (og_real)root;
+        c.u.fins.height = (og_real)span;
+    }
+    if (kind == OG_KIND_TRAPEZOID_FINS) {
+        c.u.fins.tip_chord = (og_real)tip;
+        c.u.fins.sweep_length = (og_real)sweep;
+    }
     c.u.fins.thickness = (og_real)thick;
     c.u.fins.cant = 0;
     c.u.fins.rotation = (og_real)p.radial_angle;
