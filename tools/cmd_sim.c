@@ -9,6 +9,8 @@
 #include "commands.h"
 #include "json.h"
 #include "ogive/flight.h"
+#include "ogive/io.h"
+#include "ogive/motorfile.h"
 #include "ogive/ogive.h"
 #include "ogive/ork.h"
 
@@ -46,15 +48,120 @@ static void json_figures(og_json *j, const char *key, const figures *f)
 
 static int usage(FILE *out)
 {
-    fprintf(out, "usage: ogive sim FILE.ork [--sim N | --all] [--csv OUT.csv] [--seed S] [--json] [--motors DIR]...\n"
-                 "                [--motor-fallback none|nearest] [--drag spec|openrocket]\n"
+    fprintf(out, "usage: ogive sim FILE.ork|FILE.rkt [--sim N | --all | --motor NAME] [--csv OUT.csv] [--seed S]\n"
+                 "                [--json] [--motors DIR]... [--motor-fallback none|nearest] [--drag spec|openrocket]\n"
                  "  flies the file's simulations (all by default; N counts from 1) with their conditions and\n"
                  "  prints ogive's summary beside OpenRocket's stored one, with the difference in percent;\n"
                  "  --motor-fallback nearest flies a motor the database lacks with the nearest of its class and\n"
                  "  diameter, and says so in the result (default none: the simulation is skipped);\n"
                  "  --drag openrocket flies OpenRocket's own drag choices where its code departs from the\n"
-                 "  technical documentation (default spec)\n");
+                 "  technical documentation (default spec);\n"
+                 "  --motor NAME (Estes_C6-5) flies that motor in every motor mount of the design under the\n"
+                 "  default launch conditions instead of the file's simulations (a RockSim design has none)\n");
     return out == stdout ? 0 : 2;
+}
+
+/* --motor NAME: a configuration with that motor in every motor mount of the design, and a simulation
+ * of it under the default launch conditions, for a design that brings none (a RockSim .rkt) or to fly
+ * another motor. NAME is "Estes_C6-5", "Estes C6-5", "Estes/C6-5" or a designation alone; a delay
+ * suffix ("-5", "-P" for plugged) sets the ejection delay, else the motor's first listed delay is
+ * taken once the database is read (fill_motor_delay). Returns the simulation's index, or -1 after
+ * printing why. */
+static int add_motor_sim(og_ork *ork, const char *name, char *maker, size_t maker_size, char *designation,
+                         size_t designation_size, double *delay)
+{
+    og_rocket *r = og_ork_rocket(ork);
+    const char *sep = strpbrk(name, " /:_"), *dash;
+    og_launch launch;
+    og_error err;
+    int config, index, mounts = 0;
+    uint16_t k;
+    char id[64], simname[160];
+
+    if (sep) {
+        size_t n = (size_t)(sep - name);
+        og_copy_str(maker, n + 1 < maker_size ? n + 1 : maker_size, name);
+        og_copy_str(designation, designation_size, sep + 1);
+    } else {
+        maker[0] = 0;
+        og_copy_str(designation, designation_size, name);
+    }
+    *delay = NAN;
+    dash = strrchr(designation, '-');
+    if (dash && (dash[1] == 'P' || dash[1] == 'p') && !dash[2])
+        *delay = (double)OG_MOTOR_PLUGGED;
+    else if (dash && dash[1] >= '0' && dash[1] <= '9') {
+        char *end;
+        double d = strtod(dash + 1, &end);
+        if (!*end)
+            *delay = d;
+    }
+    snprintf(id, sizeof id, "ogive-motor-%s", name);
+    if (og_rocket_add_config(r, id, &config, &err) != OG_OK) {
+        fprintf(stderr, "ogive sim: --motor %s: %s\n", name, err.message);
+        return -1;
+    }
+    if (og_rocket_set_config_name(r, config, name, &err) != OG_OK) {
+        fprintf(stderr, "ogive sim: --motor %s: %s\n", name, err.message);
+        return -1;
+    }
+    for (k = og_rocket_next(r, OG_ROOT, NULL); k != OG_NONE; k = og_rocket_next(r, k, NULL)) {
+        const og_component *c = og_rocket_get_const(r, k);
+        og_motor_slot slot;
+        int is_mount = (c->kind == OG_KIND_BODY_TUBE && c->u.body_tube.mount.is_mount) ||
+                       (c->kind == OG_KIND_INNER_TUBE && c->u.ring.mount.is_mount);
+        if (!is_mount)
+            continue;
+        memset(&slot, 0, sizeof slot);
+        slot.mount = k;
+        slot.ignition_event = OG_EVENT_AUTOMATIC;
+        slot.delay = (og_real)(isnan(*delay) ? 0 : *delay);
+        if (og_rocket_set_motor(r, config, k, &slot) != OG_OK ||
+            og_rocket_set_motor_names(r, config, k, maker, designation, "", &err) != OG_OK) {
+            fprintf(stderr, "ogive sim: --motor %s: cannot put it in '%s'\n", name, og_rocket_text(r, c->name));
+            return -1;
+        }
+        mounts++;
+    }
+    if (!mounts) {
+        fprintf(stderr, "ogive sim: --motor %s: the design has no motor mount (make a body tube or inner tube one)\n",
+                name);
+        return -1;
+    }
+    og_launch_defaults(&launch);
+    snprintf(simname, sizeof simname, "%s in %d mount%s", name, mounts, mounts == 1 ? "" : "s");
+    if (og_ork_sim_add(ork, simname, config, &launch, &index, &err) != OG_OK) {
+        fprintf(stderr, "ogive sim: --motor %s: %s\n", name, err.message);
+        return -1;
+    }
+    return index;
+}
+
+/* The ejection delay of --motor's slots when its name gives none: the motor's first listed delay. */
+static int fill_motor_delay(og_ork *ork, int sim, const og_motordb *db, const char *maker, const char *designation,
+                            double delay)
+{
+    og_rocket *r = og_ork_rocket(ork);
+    const og_ork_sim *s = og_ork_sim_get(ork, sim);
+    size_t k = og_motordb_find(db, maker, designation);
+    const og_motor *m = k == OG_MOTORDB_NONE ? NULL : og_motordb_get(db, k);
+    int i;
+    if (!m) {
+        size_t near[3], n = og_motordb_nearest(db, maker, designation, 0, near, 3), j;
+        fprintf(stderr, "ogive sim: --motor: no motor %s%s%s in the database (ogive motors lists them)", maker,
+                maker[0] ? " " : "", designation);
+        for (j = 0; j < n; j++) {
+            const char *d, *mk = og_motordb_name(db, near[j], &d, NULL, NULL);
+            fprintf(stderr, "%s%s %s", j ? ", " : "; nearest of its class: ", og_motorfile_manufacturer(mk, NULL), d);
+        }
+        fprintf(stderr, "\n");
+        return -1;
+    }
+    if (!isnan(delay) || !s || s->config < 0)
+        return 0;
+    for (i = 0; i < r->configs[s->config].slot_count; i++)
+        r->configs[s->config].slots[i].delay = m->delay_count > 0 ? m->delays[0] : OG_MOTOR_PLUGGED;
+    return 0;
 }
 
 int og_cmd_sim(int argc, char **argv)
@@ -64,9 +171,12 @@ int og_cmd_sim(int argc, char **argv)
         { "sim", required_argument, NULL, 'k' },     { "csv", required_argument, NULL, 'c' },
         { "seed", required_argument, NULL, 's' },    { "motors", required_argument, NULL, 'm' },
         { "motor-fallback", required_argument, NULL, 'f' }, { "help", no_argument, NULL, 'h' },
-        { "drag", required_argument, NULL, 'd' },    { NULL, 0, NULL, 0 },
+        { "drag", required_argument, NULL, 'd' },    { "motor", required_argument, NULL, 'M' },
+        { NULL, 0, NULL, 0 },
     };
-    const char *file = NULL, *csv = NULL;
+    const char *file = NULL, *csv = NULL, *motor = NULL;
+    char motor_maker[OG_MAX_NAME * 2] = "", motor_designation[OG_MAX_NAME * 2] = "";
+    double motor_delay = NAN;
     char **dirs = calloc((size_t)argc + 1, sizeof *dirs);
     int ndirs = 0, only = -1, json = 0, i, failed = 0, c, csv_failed = 0, drag = OG_DRAG_SPEC;
     unsigned long seed = 1;
@@ -103,6 +213,13 @@ int og_cmd_sim(int argc, char **argv)
             seed = (unsigned long)seed_arg;
             break;
         case 'm': dirs[ndirs++] = (char *)v; break;
+        case 'M':
+            if (!*v) {
+                og_args_error("--motor needs a motor's name (Estes_C6-5)");
+                goto usage;
+            }
+            motor = v;
+            break;
         case 'd':
             if (!og_args_drag(v, &drag))
                 goto usage;
@@ -128,6 +245,20 @@ int og_cmd_sim(int argc, char **argv)
         fprintf(stderr, "ogive sim: %s\n", err.message);
         return 1;
     }
+    if (motor) {
+        if (only >= 0) {
+            og_args_error("--motor flies a simulation of its own: no --sim with it");
+            og_ork_free(ork);
+            free(dirs);
+            return OG_USAGE;
+        }
+        if ((only = add_motor_sim(ork, motor, motor_maker, sizeof motor_maker, motor_designation,
+                                  sizeof motor_designation, &motor_delay)) < 0) {
+            og_ork_free(ork);
+            free(dirs);
+            return 1;
+        }
+    }
     if (only >= og_ork_sim_count(ork)) {
         og_args_error("--sim %d: %s has %d simulation%s", only + 1, file, og_ork_sim_count(ork),
                       og_ork_sim_count(ork) == 1 ? "" : "s");
@@ -142,6 +273,12 @@ int og_cmd_sim(int argc, char **argv)
         return 1;
     }
     og_motordb_set_fallback(db, fallback);
+    if (motor && fill_motor_delay(ork, only, db, motor_maker, motor_designation, motor_delay) != 0) {
+        og_ork_free(ork);
+        og_motordb_free(db);
+        free(dirs);
+        return 1;
+    }
     if (json) {
         og_json_start(&j, stdout);
         og_json_object(&j, NULL);
