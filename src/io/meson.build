@@ -13,6 +13,7 @@ if libxml2.found() and zlib.found() and minizip.found()
     'ork-fields.c',
     'ork-read.c',
     'ork-write.c',
+    'ork-order.c',
     'rkt-read.c',
     'flight.c',
     'motorfile.c',

@@ -44,6 +44,7 @@ struct og_ork {
     char **warnings;
     int without_series;           /* loaded by og_ork_load_summary: no stored series, and never saved */
     int stripped;                 /* the series were cut out of the text before the parse (strip_series) */
+    uint8_t fresh[OG_MAX_COMPONENTS]; /* the writer's: components whose element it made this save */
     int from_rocksim;             /* read from a RockSim .rkt design (rkt-read.c): a new .ork document */
 };
 
@@ -92,6 +93,11 @@ void og_ork_warn(og_ork *ork, const char *fmt, ...);
 
 /* Serialises the document in its container into a new buffer (free with free()). */
 og_status og_ork_serialise(og_ork *ork, og_container container, unsigned char **data, size_t *size, og_error *err);
+
+/* The element n of component c, made by the writer from nothing: its children put in OpenRocket 24's
+ * order, without the elements OpenRocket does not write for c's kind where the reader's default is
+ * c's value (ork-order.c). */
+void og_ork_order_fresh(xmlNodePtr n, const og_component *c);
 
 /* Writes the design back into the XML tree (only what differs from `loaded`). */
 og_status og_ork_update_tree(og_ork *ork, og_error *err);

@@ -685,6 +685,7 @@ og_status og_ork_update_tree(og_ork *ork, og_error *err)
                     xmlUnsetProp(ork->config_nodes[i], (const xmlChar *)"default");
             }
     /* components in tree order: new ones made, moved ones relinked, changed fields written */
+    memset(ork->fresh, 0, sizeof ork->fresh);
     for (k = og_rocket_next(rk, OG_ROOT, NULL); k != OG_NONE; k = og_rocket_next(rk, k, NULL)) {
         const og_component *c = &rk->components[k];
         xmlNodePtr n = ork->nodes[k], subs = subcomponents_of(ork, c->parent);
@@ -715,7 +716,12 @@ og_status og_ork_update_tree(og_ork *ork, og_error *err)
         write_component(n, rk, k, &ork->loaded, fresh ? NULL : &ork->loaded.components[k], new_style);
         if (c->kind == OG_KIND_BODY_TUBE || c->kind == OG_KIND_INNER_TUBE)
             write_motors(ork, k, n, fresh);
+        ork->fresh[k] = (uint8_t)fresh;
     }
+    /* what was made from nothing, in OpenRocket 24's order */
+    for (k = og_rocket_next(rk, OG_ROOT, NULL); k != OG_NONE; k = og_rocket_next(rk, k, NULL))
+        if (ork->fresh[k])
+            og_ork_order_fresh(ork->nodes[k], &rk->components[k]);
     /* sibling order as in the tree */
     for (k = OG_ROOT; k != OG_NONE; k = og_rocket_next(rk, k, NULL)) {
         uint16_t q, prev = OG_NONE;
