@@ -26,6 +26,8 @@ test_table = [
   ['aero-reference', files('test_aero_reference.c'), 'reference', true],
   # RockSim .rkt designs against OpenRocket's import of them (../shared/reference/rocksim)
   ['rocksim', files('test_rocksim.c'), 'reference', true],
+  # the RockSim reader element by element, and hostile .rkt files
+  ['rkt', files('test_rkt.c'), 'io', true],
   # OG_DRAG_OPENROCKET against OpenRocket 22+'s own flights, both drag models in one table
   ['drag-openrocket', files('test_drag_openrocket.c'), 'reference', true],
   # the flight computer example of tools/ in the loop (docs/firmware-in-the-loop.md)

@@ -150,7 +150,9 @@ static int parse_real(const char *s, double *v)
     if (*p == '+' || *p == '-')
         p++;
     if (!((*p >= '0' && *p <= '9') || (*p == '.' && p[1] >= '0' && p[1] <= '9')))
-        return 0; /* no "nan", "inf", hex or empty text */
+        return 0; /* no "nan", "inf" or empty text */
+    if (strspn(p, "0123456789.eE+-") != strlen(p))
+        return 0; /* no hexadecimal ("0x10"), as Java's parser takes none */
     d = strtod(s, &end);
     if (*end || !isfinite(d))
         return 0;
@@ -377,7 +379,7 @@ static void apply_position(og_component *c, const part *p)
     case 2:
         /* RockSim counts positive toward the nose from the aft end, OpenRocket aftwards */
         c->axial_method = OG_AXIAL_BOTTOM;
-        c->axial_offset = (og_real)-p->xb;
+        c->axial_offset = p->xb != 0 ? (og_real)-p->xb : 0;
         break;
     default:
         c->axial_method = OG_AXIAL_TOP;
@@ -1547,6 +1549,41 @@ int og_rkt_is_document(xmlNodePtr root)
     return root && is_el(root, "RockSimDocument");
 }
 
+/* The RockSim element a field of the design came from, for the validator's messages; NULL if none. */
+static const char *rocksim_element(og_kind kind, const char *field)
+{
+    static const struct {
+        const char *field, *element;
+    } map[] = {
+        { "length", "Len" }, { "radius", "OD" }, { "outerradius", "OD" }, { "innerradius", "ID" },
+        { "overridemass", "KnownMass" }, { "overridecg", "KnownCG" }, { "material", "Density" },
+        { "axialoffset", "Xb" }, { "foreradius", "FrontDia" }, { "fincount", "FinCount" },
+        { "rootchord", "RootChord" }, { "tipchord", "TipChord" }, { "height", "SemiSpan" },
+        { "sweeplength", "SweepDistance" }, { "finpoints", "PointList" }, { "tabheight", "TabDepth" },
+        { "tablength", "TabLength" }, { "tabposition", "TabOffset" }, { "diameter", "Dia" },
+        { "linelength", "ShroudLineLen" }, { "linecount", "ShroudLineCount" }, { "linematerial", "ShroudLineMassPerMM" },
+        { "cd", "DragCoefficient" }, { "striplength", "Len" }, { "stripwidth", "Width" }, { "mass", "KnownMass" },
+        { "cordlength", "Len" }, { "radialposition", "RadialLoc" }, { "radialdirection", "RadialAngle" },
+        { "overhang", "EngineOverhang" }, { "shapeparameter", "ShapeParameter" },
+    };
+    size_t i;
+    if (!strcmp(field, "aftradius"))
+        return kind == OG_KIND_NOSE_CONE ? "BaseDia" : "RearDia";
+    if (!strcmp(field, "thickness"))
+        return kind == OG_KIND_NOSE_CONE || kind == OG_KIND_TRANSITION ? "WallThickness"
+               : kind == OG_KIND_TRAPEZOID_FINS || kind == OG_KIND_ELLIPTICAL_FINS || kind == OG_KIND_FREEFORM_FINS
+                   ? "Thickness"
+                   : "ID";
+    if (!strncmp(field, "aftshoulder", 11))
+        return kind == OG_KIND_NOSE_CONE ? "ShoulderOD" : "RearShoulderDia";
+    if (!strncmp(field, "foreshoulder", 12))
+        return "FrontShoulderDia";
+    for (i = 0; i < sizeof map / sizeof map[0]; i++)
+        if (!strcmp(map[i].field, field))
+            return map[i].element;
+    return NULL;
+}
+
 static og_status read_document(rk *r, xmlNodePtr root)
 {
     xmlNodePtr info, design;
@@ -1575,6 +1612,11 @@ static og_status read_document(rk *r, xmlNodePtr root)
     if (og_rocket_validate(r->rocket, &verr) != OG_OK) {
         int k = verr.component;
         const char *p = k >= 0 && k < OG_MAX_COMPONENTS && r->paths[k] ? r->paths[k] : "";
+        const char *el = k >= 0 && k < OG_MAX_COMPONENTS
+                             ? rocksim_element((og_kind)r->rocket->components[k].kind, verr.where)
+                             : NULL;
+        if (el)
+            og_copy_str(verr.where, sizeof verr.where, el); /* the file's element, not ogive's field */
         if (r->err) {
             og_error_printf(r->err, verr.status, "%s: %s%s%s: %s", r->file, p, p[0] ? "/" : "", verr.where,
                             verr.message);
