@@ -39,7 +39,7 @@ test_table = [
 # because the targets use internals (the .ork field table, the serialiser) that libogive hides.
 if io_enabled
   regress_exe = executable('test_regress',
-    files('test_regress.c', 'fuzz/fuzz_ork.c', 'fuzz/fuzz_motorfile.c', 'fuzz/fuzz_design.c',
+    files('test_regress.c', 'fuzz/fuzz_ork.c', 'fuzz/fuzz_motorfile.c', 'fuzz/fuzz_design.c', 'fuzz/fuzz_rkt.c',
           'fuzz/fuzz-common.c') + io_sources,
     include_directories: [inc, include_directories('.', '../src/io')],
     link_with: libogive_core,
@@ -188,6 +188,7 @@ if get_option('fuzz').enabled() and io_enabled
   # [name, source, seconds in `meson test`]: the .ork and design targets do the most per input
   fuzz_table = [
     ['ork', files('fuzz/fuzz_ork.c'), 60],
+    ['rkt', files('fuzz/fuzz_rkt.c'), 60],
     ['design', files('fuzz/fuzz_design.c'), 60],
     ['motorfile', files('fuzz/fuzz_motorfile.c'), 30],
   ]

@@ -1,5 +1,6 @@
 /* Every input a fuzz target found that failed, replayed through the target's own body (tests/fuzz/):
- * tests/regress/ork/ through the .ork reader and writer, tests/regress/motorfile/ through the motor
+ * tests/regress/ork/ through the .ork reader and writer, tests/regress/rkt/ through the RockSim reader
+ * and the convert round trip, tests/regress/motorfile/ through the motor
  * file parsers, tests/regress/design/ through the design program (a file named strict-* with the
  * strict check too). The target's checks become cmocka failures; a crash is one of course, and the
  * sanitizer build and the valgrind setup see leaks and bad reads. The files are kept as libFuzzer
@@ -58,6 +59,12 @@ static void ork(const char *name, const uint8_t *data, size_t size)
     og_fuzz_ork(data, size);
 }
 
+static void rkt(const char *name, const uint8_t *data, size_t size)
+{
+    (void)name;
+    og_fuzz_rkt(data, size);
+}
+
 static void motorfile(const char *name, const uint8_t *data, size_t size)
 {
     (void)name;
@@ -75,6 +82,14 @@ static void test_regress_ork(void **state)
 {
     (void)state;
     assert_true(replay_dir("ork", ork) > 0);
+}
+
+/* GIVEN each input the RockSim target found THEN it loads or is refused with a message, and what loads
+ * converts to an .ork that reads back the same */
+static void test_regress_rkt(void **state)
+{
+    (void)state;
+    (void)replay_dir("rkt", rkt);
 }
 
 /* GIVEN each input the motor file target found THEN every motor read is sane, every refusal explained */
@@ -96,6 +111,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_regress_ork),
+        cmocka_unit_test(test_regress_rkt),
         cmocka_unit_test(test_regress_motorfile),
         cmocka_unit_test(test_regress_design),
     };

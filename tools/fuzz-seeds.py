@@ -3,11 +3,12 @@
 
     tools/fuzz-seeds.py TARGET OUT_DIR [SHARED_DIR]
 
-TARGET is ork or motorfile (the design target's inputs are programs, not files: it has none). The
+TARGET is ork, rkt or motorfile (the design target's inputs are programs, not files: it has none). The
 reference files are never copied into the source tree and nothing here is committed. The .ork seeds
 are the reference designs cut down to what the reader reads (the stored time series and the decal
 images dropped, one simulation kept per design, so each seed is a few KiB and libFuzzer's mutations
-stay fast), each written in the three containers. The motor seeds are a spread of small .eng and .rse
+stay fast), each written in the three containers. The RockSim seeds are the .rkt files of
+reference/rocksim without RockSim's own computed tables and simulation results. The motor seeds are a spread of small .eng and .rse
 files. Prints how many seeds it wrote; writes nothing and says so when the reference folder is absent.
 """
 import gzip
@@ -71,6 +72,23 @@ def ork(shared, out):
     return n
 
 
+def rkt(shared, out):
+    d = os.path.join(shared, "reference", "rocksim")
+    n = 0
+    for name in sorted(os.listdir(d)):
+        if not name.endswith(".rkt"):
+            continue
+        with open(os.path.join(d, name), "rb") as f:
+            xml = f.read()
+        # RockSim's results and curves are not read: cut, so that mutations reach the design
+        xml = re.sub(rb"<SimulationResultsList>.*?</SimulationResultsList>", b"", xml, flags=re.S)
+        xml = re.sub(rb"<(Cd|Cb|CNa|CP)(3|32|321)>.*?</\1\2>", b"", xml, flags=re.S)
+        with open(os.path.join(out, name), "wb") as f:
+            f.write(xml)
+        n += 1
+    return n
+
+
 def motorfile(shared, out, every=25, max_bytes=12000):
     n = 0
     for sub in ("thrustcurve-2010", "thrustcurve-2015"):
@@ -98,6 +116,8 @@ def main():
     os.makedirs(out, exist_ok=True)
     if target == "ork":
         n = ork(shared, out)
+    elif target == "rkt":
+        n = rkt(shared, out)
     elif target == "motorfile":
         n = motorfile(shared, out)
     else:

@@ -37,6 +37,8 @@ void og_fuzz_finding(const char *fmt, ...);
 
 /* Any bytes as a .ork file's content (tests/fuzz/fuzz_ork.c). */
 void og_fuzz_ork(const uint8_t *data, size_t size);
+/* Any bytes as a RockSim .rkt design, read, checked and converted to an .ork (tests/fuzz/fuzz_rkt.c). */
+void og_fuzz_rkt(const uint8_t *data, size_t size);
 /* Any bytes as a motor file (.eng, .rse) (tests/fuzz/fuzz_motorfile.c). */
 void og_fuzz_motorfile(const uint8_t *data, size_t size);
 /* Bytes as a program that builds a design through the API, then validates, compiles and flies it
