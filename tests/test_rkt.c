@@ -681,6 +681,27 @@ static void test_convert_round_trip(void **state)
     assert_true(og_rocket_equal(og_ork_rocket(back), og_ork_rocket(o)));
     og_ork_free(back);
     og_ork_free(o);
+    {
+        /* never written over the .rkt it came from (the TUI's save, convert X.rkt X.rkt) */
+        char src[400], *data = NULL;
+        size_t size;
+        FILE *f;
+        snprintf(src, sizeof src, "%s/design.rkt", dir);
+        f = fopen(src, "wb");
+        assert_non_null(f);
+        fputs(xml, f);
+        fclose(f);
+        assert_int_equal(og_ork_load(src, &o, &err), OG_OK);
+        assert_int_equal(og_ork_save(o, src, &err), OG_ERR_STATE);
+        print_message("over its .rkt: %s\n", err.message);
+        assert_non_null(strstr(err.message, "RockSim"));
+        assert_int_equal(og_file_read(src, 0, &data, &size, &err), OG_OK);
+        assert_int_equal(size, strlen(xml));
+        assert_memory_equal(data, xml, size);
+        free(data);
+        assert_int_equal(og_ork_save(o, path, &err), OG_OK); /* elsewhere it saves */
+        og_ork_free(o);
+    }
     og_test_tmpdir_remove(dir);
     free(xml);
     free(body);

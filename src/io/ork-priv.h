@@ -46,6 +46,8 @@ struct og_ork {
     int stripped;                 /* the series were cut out of the text before the parse (strip_series) */
     uint8_t fresh[OG_MAX_COMPONENTS]; /* the writer's: components whose element it made this save */
     int from_rocksim;             /* read from a RockSim .rkt design (rkt-read.c): a new .ork document */
+    int source_known;             /* from_rocksim: the .rkt file's identity, never written over (it holds */
+    unsigned long long source_dev, source_ino; /* RockSim's simulations and more than the .ork will) */
 };
 
 /* ---- fields: the schema's rows (ogive/schema.h) say which elements a component kind has ---- */

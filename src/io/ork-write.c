@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <libxml/tree.h>
 #include <zlib.h>
 #include <minizip/zip.h>
@@ -948,6 +949,14 @@ og_status og_ork_save_with(og_ork *ork, const char *path, og_container container
     if (ork->without_series) /* it would write the file back without OpenRocket's stored data */
         return og_error_set(err, OG_ERR_STATE, "%s: not saved: the design was loaded without its stored series "
                             "(og_ork_load_summary); load it with og_ork_load to save it", path);
+    if (ork->from_rocksim && ork->source_known) {
+        /* an .ork written over the RockSim file it came from would lose what only RockSim reads */
+        struct stat sb;
+        if (stat(path, &sb) == 0 && (unsigned long long)sb.st_dev == ork->source_dev &&
+            (unsigned long long)sb.st_ino == ork->source_ino)
+            return og_error_set(err, OG_ERR_STATE, "%s: not saved: it is the RockSim design this one was read "
+                                "from, and an .ork would replace it; save it under a name of its own (X.ork)", path);
+    }
     if (container != OG_CONTAINER_ZIP && ork->entry_count > 0 && !(flags & OG_SAVE_DROP_ENTRIES))
         return og_error_set(err, OG_ERR_STATE,
                             "%s: not saved: the design's ZIP holds %d other file%s (%s%s) that a %s file cannot "

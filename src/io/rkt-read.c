@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <libxml/parser.h>
 #include "ogive/io.h"
 #include "ogive/geometry.h"
@@ -1672,5 +1673,15 @@ og_status og_rkt_read(og_ork *ork, const char *file, og_error *err)
     (void)og_rocket_init(&ork->loaded, "");
     ork->loaded.count = 0;
     ork->from_rocksim = 1;
+    ork->without_series = ork->stripped = 0; /* a RockSim design has no stored series to lose */
+    {
+        /* the file it came from, so that a save never replaces it with an .ork (og_ork_save_with) */
+        struct stat sb;
+        if (stat(file, &sb) == 0 && S_ISREG(sb.st_mode)) {
+            ork->source_known = 1;
+            ork->source_dev = (unsigned long long)sb.st_dev;
+            ork->source_ino = (unsigned long long)sb.st_ino;
+        }
+    }
     return OG_OK;
 }
