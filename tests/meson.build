@@ -238,5 +238,11 @@ if io_enabled and tools_enabled
              meson.project_source_root() / 'docs' / 'cli.md',
              meson.project_source_root() / '..' / 'shared' / 'reference' / 'designs' / 'or24-simple-model-rocket.ork'],
       suite: 'tools', timeout: 300)
+    # RockSim designs read, converted to .ork (OpenRocket 24's elements and order) and flown with a motor
+    # named on the command line
+    test('rocksim-cli', python3_cli,
+      args: [files('rocksim_cli_test.py'), ogive_cli, meson.project_source_root(),
+             meson.project_source_root() / '..' / 'shared'],
+      suite: 'reference', timeout: 300)
   endif
 endif
