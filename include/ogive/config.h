@@ -191,6 +191,15 @@ typedef double og_real;
 #define OG_WITH_OPENROCKET_DRAG 1
 #endif
 
+/* Whether the schema's rows carry their .ork element names (og_field.element, og_schema_find). 1 (the
+ * default) for every host build: the .ork reader and writer, the TUI's editor and the tests need them.
+ * 0 leaves the names and one pointer a row out of a board's flash (about 1.8 KB of Cortex-M4 code and
+ * tables with the board's limits): validation's errors then name the component and what is wrong
+ * but not the field (og_error.where is ""), and og_schema_find finds nothing. */
+#ifndef OG_WITH_FIELD_NAMES
+#define OG_WITH_FIELD_NAMES 1
+#endif
+
 #ifdef OG_MAX_AERO_PARTS
 #error "OG_MAX_AERO_PARTS is gone: set OG_MAX_AERO_BODIES, OG_MAX_AERO_FINS and OG_MAX_AERO_PROTRUSIONS"
 #endif

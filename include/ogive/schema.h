@@ -109,7 +109,10 @@ OG_EXPORT const og_range_def *og_range_get(og_range range);
  * macros below. */
 typedef struct og_field {
     og_real def;           /* the kind's default (enums, booleans, counts: the value) */
-    const char *element;   /* the .ork element, and the name validation's errors give (og_error.where) */
+#if OG_WITH_FIELD_NAMES
+    const char *element;   /* the .ork element, and the name validation's errors give (og_error.where);
+                              absent in a build without field names: read it with OG_FIELD_ELEMENT */
+#endif
     uint8_t offset;        /* of the value in og_component (which is under 256 bytes: schema.c checks) */
     uint8_t aux;           /* AUTO, CD and OPT: offset of the uint8_t flag in og_component; ENUM: the
                               og_choices; else the offset again */
@@ -117,6 +120,11 @@ typedef struct og_field {
     uint8_t info;          /* og_dimension in the low 3 bits, OG_FIELD_* flags above */
 } og_field;
 
+#if OG_WITH_FIELD_NAMES
+#define OG_FIELD_ELEMENT(f) ((f)->element)
+#else
+#define OG_FIELD_ELEMENT(f) ((void)(f), "")
+#endif
 #define OG_FIELD_TYPE(f) ((og_field_type)((f)->kind & 0x0Fu))
 #define OG_FIELD_RANGE(f) ((og_range)((f)->kind >> 4))
 #define OG_FIELD_DIMENSION(f) ((og_dimension)((f)->info & 0x07u))
@@ -126,7 +134,7 @@ typedef struct og_field {
  * component has) and row i of them (NULL outside 0..count-1). */
 OG_EXPORT int og_schema_count(og_kind kind);
 OG_EXPORT const og_field *og_schema_field(og_kind kind, int i);
-/* The first row of a kind for an element, or NULL. */
+/* The first row of a kind for an element, or NULL (always NULL in a build without field names). */
 OG_EXPORT const og_field *og_schema_find(og_kind kind, const char *element);
 /* Whether the editor shows row i of a kind. */
 OG_EXPORT int og_schema_editable(og_kind kind, int i);

@@ -58,8 +58,14 @@ int og_choices_count(og_choices choices)
 /* ==== the tables ===================================================================================== */
 
 #define OFF(m) ((uint8_t)offsetof(og_component, m))
+#if OG_WITH_FIELD_NAMES
+#define ELEMENT(el) el,
+#else
+#define ELEMENT(el)
+#endif
 #define ROW(el, type, q, m, aux, range, flags, def)                                                      \
-    { (og_real)(def), el, OFF(m), aux, (uint8_t)((type) | OG_RANGE_##range << 4), (uint8_t)(OG_DIM_##q | (flags)) }
+    { (og_real)(def), ELEMENT(el) OFF(m), aux, (uint8_t)((type) | OG_RANGE_##range << 4),                \
+      (uint8_t)(OG_DIM_##q | (flags)) }
 #define OG_R(el, label, q, m, range, flags, def) ROW(el, OG_FIELD_REAL, q, m, OFF(m), range, flags, def)
 #define OG_A(el, label, q, m, flag, range, flags, def) ROW(el, OG_FIELD_AUTO, q, m, OFF(flag), range, flags, def)
 #define OG_CD(el, label, m, flag, range, flags, def) ROW(el, OG_FIELD_CD, NONE, m, OFF(flag), range, flags, def)
@@ -197,12 +203,17 @@ const og_field *og_schema_field(og_kind kind, int i)
 
 const og_field *og_schema_find(og_kind kind, const char *element)
 {
+#if OG_WITH_FIELD_NAMES
     int i, n = og_schema_count(kind);
     for (i = 0; i < n; i++) {
         const og_field *f = og_schema_field(kind, i);
         if (!strcmp(f->element, element))
             return f;
     }
+#else
+    (void)kind;
+    (void)element;
+#endif
     return NULL;
 }
 

@@ -215,8 +215,8 @@ static og_status out_of_range(const og_rocket *design, const og_component *c, co
                    ? (og_num)og_field_int(f, c)
                    : og_field_real(f, c);
     if (og_fabs(v) > og_dimension_bound(OG_FIELD_DIMENSION(f)))
-        return bad(err, OG_ERR_RANGE, design, c, f->element, "is beyond any rocket's", v);
-    return bad(err, OG_ERR_RANGE, design, c, f->element, r ? r->what : "is out of range", v);
+        return bad(err, OG_ERR_RANGE, design, c, OG_FIELD_ELEMENT(f), "is beyond any rocket's", v);
+    return bad(err, OG_ERR_RANGE, design, c, OG_FIELD_ELEMENT(f), r ? r->what : "is out of range", v);
 }
 
 og_status og_component_validate(const og_rocket *design, const og_component *c, og_error *err)

@@ -7,6 +7,10 @@
 #include "ogive/ork.h"
 #include "ogive/schema.h"
 
+#if !OG_WITH_FIELD_NAMES
+#error "the io layer reads and writes the .ork by the schema's element names: build it with OG_WITH_FIELD_NAMES 1"
+#endif
+
 /* Largest uncompressed .ork (XML or one ZIP entry) accepted: a ZIP or gzip bomb stops here. */
 #define OG_ORK_MAX_BYTES ((size_t)256 << 20)
 /* Widest stored time series accepted (OpenRocket stores 58 quantities). */

@@ -26,3 +26,5 @@
 /* a flight computer flies the specification's drag: OpenRocket's own choices (OG_DRAG_OPENROCKET,
  * about 3 KB of Cortex-M4 code) are left out of its flash */
 #define OG_WITH_OPENROCKET_DRAG 0
+/* no .ork and no editor on the board: the schema's rows without their element names */
+#define OG_WITH_FIELD_NAMES 0
