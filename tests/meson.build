@@ -14,6 +14,8 @@ test_table = [
   ['sim-wild', files('test_sim_wild.c'), 'reference', true],
   ['golden', files('test_golden.c'), 'io', true],
   ['ork', files('test_ork.c'), 'io+reference', true],
+  # pod sets and parallel stages: rules, placement, mass, the .ork (issue 19)
+  ['pods', files('test_pods.c'), 'io+reference', true],
   ['ork-hostile', files('test_ork_hostile.c', '../src/io/ork-fields.c'), 'io', true],
   # every design of ../shared/reference/designs and wild loads and saves back; values OpenRocket takes
   ['accept', files('test_accept.c'), 'reference', true],

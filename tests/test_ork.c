@@ -631,11 +631,14 @@ static void test_freeform_normalised(void **state)
     og_ork_free(o);
 }
 
-/* GIVEN an unknown component and a pod set THEN the file loads, both are named in warnings, and a
- * save keeps them */
+/* GIVEN an unknown component and a pod set THEN the file loads, the unknown one named in a warning,
+ * the pod set a component of the design (with the defaults of the .ork: 2 instances, BOTTOM 0,
+ * SURFACE for a radius without a method), and a save keeps both */
 static void test_unknown_component(void **state)
 {
-    char *text = replace(minimal, "<trapezoidfinset>", "<podset><name>Pod</name></podset><gizmo/><trapezoidfinset>");
+    char *text = replace(minimal, "<trapezoidfinset>",
+                         "<podset><name>Pod</name><radiusoffset>0.5</radiusoffset></podset><gizmo/><trapezoidfinset>");
+    const og_component *pod;
     og_ork *o;
     og_error err;
     char path[300], *data;
@@ -643,14 +646,20 @@ static void test_unknown_component(void **state)
     (void)state;
     assert_int_equal(og_ork_load_memory(text, strlen(text), "unk.ork", &o, &err), OG_OK);
     free(text);
-    assert_int_equal(og_ork_warning_count(o), 2);
-    assert_non_null(strstr(og_ork_warning(o, 0), "podset is kept in the file but not simulated"));
-    assert_non_null(strstr(og_ork_warning(o, 1), "unknown component <gizmo>"));
+    assert_int_equal(og_ork_warning_count(o), 1);
+    assert_non_null(strstr(og_ork_warning(o, 0), "unknown component <gizmo>"));
+    pod = og_rocket_get_const(og_ork_rocket(o), og_rocket_find(og_ork_rocket(o), "Pod"));
+    assert_non_null(pod);
+    assert_int_equal(pod->kind, OG_KIND_POD_SET);
+    assert_int_equal(pod->u.pods.count, 2);
+    assert_int_equal(pod->axial_method, OG_AXIAL_BOTTOM);
+    assert_int_equal(pod->u.pods.radius_method, OG_RADIUS_SURFACE);
+    assert_true(pod->u.pods.radius_offset == 0);
     snprintf(path, sizeof path, "%s/unk.ork", tmpdir);
     assert_int_equal(og_ork_save(o, path, &err), OG_OK);
     og_ork_free(o);
     assert_int_equal(og_file_read(path, 0, &data, &size, &err), OG_OK);
-    assert_non_null(strstr(data, "<podset><name>Pod</name></podset><gizmo/>"));
+    assert_non_null(strstr(data, "<podset><name>Pod</name><radiusoffset>0.5</radiusoffset></podset><gizmo/>"));
     free(data);
 }
 

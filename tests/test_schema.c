@@ -164,6 +164,15 @@ static void reference_defaults(og_component *c, og_kind kind, const char **mater
         c->u.streamer.deploy.event = OG_EVENT_EJECTION;
         c->u.streamer.deploy.altitude = (og_real)200.0;
         break;
+    case OG_KIND_PARALLEL_STAGE: /* pods-and-boosters.md section 2: separation at the ejection charge */
+        c->u.pods.stage.separation_event = OG_EVENT_EJECTION;
+        c->u.pods.separation_altitude = (og_real)200.0;
+        /* fall through */
+    case OG_KIND_POD_SET: /* section 1: 2 instances, BOTTOM 0, RELATIVE 0, angle 0 */
+        c->axial_method = OG_AXIAL_BOTTOM;
+        c->u.pods.count = 2;
+        c->u.pods.radius_method = OG_RADIUS_RELATIVE;
+        break;
     default:
         break;
     }
@@ -177,7 +186,7 @@ static void test_defaults(void **state)
         "", "Rocket", "Stage", "Nose cone", "Transition", "Body tube", "Trapezoidal fin set",
         "Elliptical fin set", "Freeform fin set", "Tube fin set", "Launch lug", "Rail button", "Inner tube",
         "Tube coupler", "Centering ring", "Bulkhead", "Engine block", "Mass component", "Shock cord",
-        "Parachute", "Streamer",
+        "Parachute", "Streamer", "Pod set", "Parallel stage",
     };
     int k;
     (void)state;

@@ -109,6 +109,8 @@ static choice_words words_of(og_choices choices)
     case OG_CHOICES_SEPARATION: WORDS(separation_names, separation_values); break;
     case OG_CHOICES_IGNITION: WORDS(ignition_names, ignition_values); break;
     case OG_CHOICES_DEPLOY: WORDS(deploy_names, deploy_values); break;
+    case OG_CHOICES_RADIUS: /* pods: the editor's words are for the editor helper to give */
+    case OG_CHOICES_ANGLE:
     case OG_CHOICES_NONE:
     case OG_CHOICES_COUNT: break;
     }

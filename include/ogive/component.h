@@ -57,6 +57,8 @@ typedef enum og_kind {
     OG_KIND_SHOCK_CORD,
     OG_KIND_PARACHUTE,
     OG_KIND_STREAMER,
+    OG_KIND_POD_SET,        /* pods: copies of body components beside a body tube (no stage of their own) */
+    OG_KIND_PARALLEL_STAGE, /* boosters: a stage of copies beside a body tube, separating on its own */
     OG_KIND_COUNT
 } og_kind;
 
@@ -355,6 +357,44 @@ typedef struct og_stage {
     og_real separation_delay;         /* s */
 } og_stage;
 
+/* How the radial distance of a pod set's or parallel stage's instances from the parent tube's axis
+ * follows from radius_offset o (OpenRocket's RadiusMethod; R_p the parent tube's outer radius, R_b the
+ * largest outer radius of the set's own body components): */
+typedef enum og_radius_method {
+    OG_RADIUS_RELATIVE = 0,  /* o + R_p + R_b: o is the gap between the tubes (the default) */
+    OG_RADIUS_FREE,          /* o: the distance itself */
+    OG_RADIUS_SURFACE,       /* R_p + R_b, touching ("automatic"); o is kept at 0 */
+    OG_RADIUS_COAXIAL,       /* 0, on the parent's axis; o is kept at 0 */
+    OG_RADIUS_COUNT
+} og_radius_method;
+
+/* OpenRocket's AngleMethod of an assembly: kept for the file, not used to place the instances
+ * (OpenRocket does not consult it: the angles are about the parent's axis whatever it says). */
+typedef enum og_angle_method {
+    OG_ANGLE_RELATIVE = 0,
+    OG_ANGLE_FIXED,
+    OG_ANGLE_MIRROR_XY,
+    OG_ANGLE_COUNT
+} og_angle_method;
+
+/* Pod sets and parallel stages (OpenRocket's PodSet and ParallelStage): `count` copies of the body
+ * components under it (nose cones, body tubes, transitions, and all they hold), instance i at the
+ * angle angle_offset + i 2 pi / count about the parent tube's axis, at the radial distance that
+ * radius_method gives. The set's fore end is placed along the parent tube by axial_method (TOP, MIDDLE,
+ * BOTTOM or ABSOLUTE, never AFTER) and axial_offset; its length is that of its body components chained
+ * one after the other. A parallel stage is also a stage: it separates by `stage` (and, per
+ * configuration, by an og_config_event), and its components are its own stage's. */
+typedef struct og_pods {
+    og_stage stage;               /* parallel stages: separation event (default EJECTION) and delay; at the
+                                     place of og_component.u.stage, which reads it for both kinds */
+    og_real separation_altitude;  /* m, parallel stages: OpenRocket 24.12's altitude of separation */
+    og_real radius_offset;        /* m, as radius_method says */
+    og_real angle_offset;         /* rad, of instance 0, about the parent's axis from +y towards +z */
+    int count;                    /* instances, 1..64 */
+    uint8_t radius_method;        /* og_radius_method */
+    uint8_t angle_method;         /* og_angle_method (kept, not used) */
+} og_pods;
+
 /* One node of the tree. */
 typedef struct og_component {
     uint8_t kind;                    /* og_kind */
@@ -381,6 +421,7 @@ typedef struct og_component {
         og_shock_cord shock_cord;
         og_parachute parachute;
         og_streamer streamer;
+        og_pods pods;               /* pod sets and parallel stages */
     } u;
 } og_component;
 
@@ -451,6 +492,11 @@ OG_EXPORT og_status og_rocket_init(og_rocket *rocket, const char *name);
  * component needs no design until it is added to one. */
 OG_EXPORT og_status og_component_defaults(og_component *component, og_kind kind);
 
+/* Whether a kind is a stage (OG_KIND_STAGE or OG_KIND_PARALLEL_STAGE), and whether it is an assembly
+ * with instances (pod set or parallel stage). */
+#define OG_KIND_IS_STAGE(k) ((k) == OG_KIND_STAGE || (k) == OG_KIND_PARALLEL_STAGE)
+#define OG_KIND_IS_PODS(k) ((k) == OG_KIND_POD_SET || (k) == OG_KIND_PARALLEL_STAGE)
+
 /* Whether a component of kind `child` may sit under one of kind `parent`. */
 OG_EXPORT int og_kind_allowed(og_kind parent, og_kind child);
 
@@ -495,9 +541,13 @@ OG_EXPORT uint16_t og_rocket_find(const og_rocket *rocket, const char *name);
  * *depth (may be NULL) is kept up to date: 0 for the root. */
 OG_EXPORT uint16_t og_rocket_next(const og_rocket *rocket, uint16_t index, int *depth);
 
-/* The stage a component belongs to (its ancestor of kind stage), OG_NONE for the root. */
+/* The stage a component belongs to (its nearest ancestor, or itself, of kind stage or parallel stage),
+ * OG_NONE for the root. */
 OG_EXPORT uint16_t og_rocket_stage_of(const og_rocket *rocket, uint16_t index);
-/* Stages from the top (0, the sustainer) down; writes up to max indices, returns how many there are. */
+/* Stages numbered as OpenRocket numbers them: every stage and parallel stage in depth-first order
+ * (0, the sustainer; a booster set on the sustainer's tube 1; the next axial stage 2 ...). Without
+ * parallel stages these are the rocket's stages from the top down. Writes up to max indices, returns
+ * how many there are. */
 OG_EXPORT int og_rocket_stages(const og_rocket *rocket, uint16_t *stages, int max);
 
 /* Checks every parameter of every component: ranges (no negative length, thickness within the

@@ -116,6 +116,24 @@ OG_EXPORT OG_CHECK_RESULT og_status og_layout_compute(const og_rocket *rocket, o
 OG_EXPORT OG_CHECK_RESULT og_status og_layout_profile(const og_rocket *rocket, const og_layout *layout,
                                                       uint16_t index, og_profile *p);
 
+/* One copy of a component made by the pod sets and parallel stages above it (or by itself, for one of
+ * them): where its axis is and how it is turned, in the rocket's frame (pods-and-boosters.md 3.3). */
+typedef struct og_instance {
+    og_real y, z;           /* m, the copy's axis from the rocket's axis */
+    og_real angle;          /* rad, the copy's rotation about the rocket's x axis (+y towards +z) */
+} og_instance;
+
+/* How many copies of component `index` the design holds: the product of the instance counts of the
+ * pod sets and parallel stages above it and of itself (1 for a component under none). */
+OG_EXPORT int og_layout_instance_count(const og_rocket *rocket, uint16_t index);
+
+/* Copy i (0 .. og_layout_instance_count - 1) of component `index`: the outermost set's instance
+ * varies slowest. In a pod set's or parallel stage's og_placement, outer_radius is the largest outer
+ * radius of its own body components and body_radius the radial distance of its instances from the
+ * parent tube's axis. Returns OG_ERR_RANGE for i out of range. */
+OG_EXPORT og_status og_layout_instance(const og_rocket *rocket, const og_layout *layout, uint16_t index, int i,
+                                       og_instance *out);
+
 /* Outer radius of the rocket's body at x (m from the nose tip), 0 outside the body. */
 OG_EXPORT og_real og_layout_body_radius(const og_rocket *rocket, const og_layout *layout, og_real x);
 

@@ -66,6 +66,8 @@ typedef enum og_choices {
     OG_CHOICES_SEPARATION,   /* og_event_kind, those a stage separates at */
     OG_CHOICES_IGNITION,     /* og_event_kind, those a motor ignites at */
     OG_CHOICES_DEPLOY,       /* og_event_kind, those a recovery device deploys at */
+    OG_CHOICES_RADIUS,       /* og_radius_method */
+    OG_CHOICES_ANGLE,        /* og_angle_method */
     OG_CHOICES_COUNT
 } og_choices;
 

@@ -14,6 +14,7 @@ static const char *const kind_names[OG_KIND_COUNT] = {
     "", "rocket", "stage", "nosecone", "transition", "bodytube", "trapezoidfinset", "ellipticalfinset",
     "freeformfinset", "tubefinset", "launchlug", "railbutton", "innertube", "tubecoupler",
     "centeringring", "bulkhead", "engineblock", "masscomponent", "shockcord", "parachute", "streamer",
+    "podset", "parallelstage",
 };
 
 const char *og_kind_str(og_kind kind)
@@ -139,10 +140,13 @@ int og_kind_allowed(og_kind parent, og_kind child)
     case OG_KIND_ROCKET:
         return child == OG_KIND_STAGE;
     case OG_KIND_STAGE:
+    case OG_KIND_POD_SET:
+    case OG_KIND_PARALLEL_STAGE:
         return is_body(child);
     case OG_KIND_BODY_TUBE:
-        return is_fin(child) || is_internal(child) || child == OG_KIND_LAUNCH_LUG ||
-               child == OG_KIND_RAIL_BUTTON;
+        if (OG_KIND_IS_PODS(child))
+            return 1;
+        /* fall through */
     case OG_KIND_NOSE_CONE:
     case OG_KIND_TRANSITION:
         return is_fin(child) || is_internal(child) || child == OG_KIND_LAUNCH_LUG ||
@@ -436,7 +440,7 @@ uint16_t og_rocket_find(const og_rocket *rocket, const char *name)
 uint16_t og_rocket_stage_of(const og_rocket *rocket, uint16_t index)
 {
     while (og_rocket_get_const(rocket, index)) {
-        if (rocket->components[index].kind == OG_KIND_STAGE)
+        if (OG_KIND_IS_STAGE(rocket->components[index].kind))
             return index;
         index = rocket->components[index].parent;
     }
@@ -449,8 +453,8 @@ int og_rocket_stages(const og_rocket *rocket, uint16_t *stages, int max)
     uint16_t k;
     if (!rocket)
         return 0;
-    for (k = rocket->components[OG_ROOT].first_child; k != OG_NONE; k = rocket->components[k].next_sibling) {
-        if (rocket->components[k].kind != OG_KIND_STAGE)
+    for (k = og_rocket_next(rocket, OG_ROOT, NULL); k != OG_NONE; k = og_rocket_next(rocket, k, NULL)) {
+        if (!OG_KIND_IS_STAGE(rocket->components[k].kind))
             continue;
         if (stages && n < max)
             stages[n] = k;

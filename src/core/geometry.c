@@ -673,6 +673,87 @@ static og_real parent_inner_radius(const og_rocket *r, const og_layout *lay, uin
     return lay->at[parent].inner_radius;
 }
 
+/* ==== pod sets and parallel stages =================================================================== */
+
+/* The length of an assembly: its body components chained one after the other (those placed AFTER). */
+static og_real pods_length(const og_rocket *r, const og_component *c)
+{
+    og_real len = 0;
+    uint16_t q;
+    for (q = c->first_child; q != OG_NONE; q = r->components[q].next_sibling)
+        if (is_body_kind(r->components[q].kind) && r->components[q].axial_method == OG_AXIAL_AFTER)
+            len += own_length(r, &r->components[q]);
+    return len;
+}
+
+/* The radii of an assembly's body components (their auto ends resolved along their own chain), the
+ * largest of them (outer_radius) and the radial distance of its instances (body_radius). */
+static void place_pods(const og_rocket *r, og_layout *lay, uint16_t k)
+{
+    const og_component *c = &r->components[k];
+    og_placement *pl = &lay->at[k];
+    uint16_t order[OG_MAX_COMPONENTS], q;
+    int n = 0, i;
+    og_real rb = 0, rp = lay->at[c->parent].outer_radius;
+    for (q = c->first_child; q != OG_NONE; q = r->components[q].next_sibling)
+        if (is_body_kind(r->components[q].kind))
+            order[n++] = q;
+    resolve_body_radii(r, lay, order, n);
+    for (i = 0; i < n; i++)
+        if (lay->at[order[i]].outer_radius > rb)
+            rb = lay->at[order[i]].outer_radius;
+    pl->outer_radius = rb;
+    switch (c->u.pods.radius_method) {
+    case OG_RADIUS_FREE: pl->body_radius = c->u.pods.radius_offset; break;
+    case OG_RADIUS_SURFACE: pl->body_radius = rp + rb; break;
+    case OG_RADIUS_COAXIAL: pl->body_radius = 0; break;
+    default: pl->body_radius = c->u.pods.radius_offset + rp + rb; break;
+    }
+}
+
+int og_layout_instance_count(const og_rocket *rocket, uint16_t index)
+{
+    int n = 1;
+    while (og_rocket_get_const(rocket, index)) {
+        const og_component *c = &rocket->components[index];
+        if (OG_KIND_IS_PODS(c->kind) && c->u.pods.count > 1)
+            n *= c->u.pods.count;
+        index = c->parent;
+    }
+    return n;
+}
+
+og_status og_layout_instance(const og_rocket *rocket, const og_layout *layout, uint16_t index, int i,
+                             og_instance *out)
+{
+    /* From the innermost set out, in complex numbers: a set's instance at angle th and distance r puts
+     * what is inside it, q, at e^(i th) (r + q) in the frame of the set's own parent (its instance
+     * rotation turns its children); instance i is read in mixed radix, the innermost count fastest. */
+    og_num qy = 0, qz = 0, a = 0;
+    if (i < 0 || i >= og_layout_instance_count(rocket, index))
+        return OG_ERR_RANGE;
+    for (; og_rocket_get_const(rocket, index); index = rocket->components[index].parent) {
+        const og_component *c = &rocket->components[index];
+        int cnt;
+        og_num th, cs, sn, ry;
+        if (!OG_KIND_IS_PODS(c->kind))
+            continue;
+        cnt = c->u.pods.count > 1 ? c->u.pods.count : 1;
+        th = (og_num)c->u.pods.angle_offset + 2.0 * OG_PI * (og_num)(i % cnt) / (og_num)cnt;
+        i /= cnt;
+        cs = og_cos(th);
+        sn = og_sin(th);
+        ry = layout->at[index].body_radius + qy;
+        qy = cs * ry - sn * qz;
+        qz = sn * ry + cs * qz;
+        a += th;
+    }
+    out->y = (og_real)qy;
+    out->z = (og_real)qz;
+    out->angle = (og_real)a;
+    return OG_OK;
+}
+
 og_status og_layout_compute(const og_rocket *rocket, og_layout *layout, og_error *err)
 {
     uint16_t order[OG_MAX_COMPONENTS];
@@ -724,16 +805,20 @@ og_status og_layout_compute(const og_rocket *rocket, og_layout *layout, og_error
         const og_placement *pp;
         uint16_t prev = OG_NONE, q;
         og_real after;
-        if (c->kind == OG_KIND_STAGE || is_body_kind(c->kind))
+        if (c->kind == OG_KIND_STAGE || (is_body_kind(c->kind) && rocket->components[c->parent].kind == OG_KIND_STAGE))
             continue;
         pp = &layout->at[c->parent];
         for (q = rocket->components[c->parent].first_child; q != k && q != OG_NONE; q = rocket->components[q].next_sibling)
             prev = q;
         after = prev != OG_NONE ? layout->at[prev].x + layout->at[prev].length : pp->x;
-        pl->length = own_length(rocket, c);
+        pl->length = OG_KIND_IS_PODS(c->kind) ? pods_length(rocket, c) : own_length(rocket, c);
         pl->x = place(c->axial_method, c->axial_offset, pp->x, pp->length, pl->length, after);
 
         switch (c->kind) {
+        case OG_KIND_POD_SET:
+        case OG_KIND_PARALLEL_STAGE:
+            place_pods(rocket, layout, k);
+            break;
         case OG_KIND_TRAPEZOID_FINS:
         case OG_KIND_ELLIPTICAL_FINS:
         case OG_KIND_FREEFORM_FINS:

@@ -7,7 +7,10 @@
 
 /* The built-in strings of og_component_defaults (the first entries of pool.c's table: the kinds'
  * names from OG_KIND_ROCKET on, then these materials). */
-#define OG_BUILTIN_KIND(kind) ((og_text_ref)(OG_TEXT_BUILTIN | (og_text_ref)((kind) - OG_KIND_ROCKET)))
+/* the kinds up to the streamer are the table's first entries, the pod set and parallel stage its 74th and 75th */
+#define OG_BUILTIN_KIND(kind)                                                                              \
+    ((og_text_ref)(OG_TEXT_BUILTIN | (og_text_ref)((kind) >= OG_KIND_POD_SET ? (kind) - OG_KIND_POD_SET + 73   \
+                                                                             : (kind) - OG_KIND_ROCKET)))
 #define OG_BUILTIN_CARDBOARD ((og_text_ref)(OG_TEXT_BUILTIN | 20))
 #define OG_BUILTIN_POLYSTYRENE ((og_text_ref)(OG_TEXT_BUILTIN | 21))
 #define OG_BUILTIN_DELRIN ((og_text_ref)(OG_TEXT_BUILTIN | 22))

@@ -31,6 +31,8 @@ static const char *const builtin[] = {
     "Tubular nylon (11 mm, 7/16 in)", "Polyethylene (heavy)", "Nylon", "Custom", "Fillet",
     /* motor manufacturers */
     "Estes", "AeroTech", "Aerotech", "Apogee", "Quest", "Cesaroni Technology Inc.", "Klima",
+    /* og_component_defaults: the kinds added later (OG_BUILTIN_KIND) */
+    "Pod set", "Parallel stage",
 };
 
 #define BUILTIN_COUNT ((int)(sizeof builtin / sizeof builtin[0]))

@@ -50,6 +50,8 @@
 #define OG_TAIL_MASS 0x040u
 #define OG_TAIL_CG 0x100u
 #define OG_TAIL_COMMON 0x3E0u /* material, mass and CG overrides with their "includes children" */
+#define OG_TAIL_CD 0x018u     /* the CD override with its "includes children" */
+#define OG_TAIL_MATERIAL 0x020u
 
 /* ==== shared groups ================================================================================ */
 
@@ -288,6 +290,24 @@
     OG_ROWS_DEPLOY(streamer),                                                                           \
     OG_ROWS_PACKED(streamer, 0.025, 0.0125, S_NO_EDIT)
 
+/* Pod sets and parallel stages (og_pods): the instances and where they sit. The radius and the angle
+ * are each one .ork element with a method attribute (read and written by code). */
+#define OG_ROWS_PODS                                                                                    \
+    OG_I("instancecount", "Instances", u.pods.count, 1_64, 0, 2),                                      \
+    OG_E("radiusoffset", "Radius relative to", RADIUS, u.pods.radius_method, CHOICE, S_NO_ORK, OG_RADIUS_RELATIVE), \
+    OG_R("radiusoffset", "Radius offset", LENGTH, u.pods.radius_offset, FINITE, S_NO_ORK, 0),          \
+    OG_R("angleoffset", "Angle offset", ANGLE, u.pods.angle_offset, FINITE, S_NO_ORK, 0),              \
+    OG_E("angleoffset", "Angle method", ANGLE, u.pods.angle_method, CHOICE, S_HIDDEN, OG_ANGLE_RELATIVE)
+
+#define OG_ROWS_POD_SET OG_ROWS_PODS
+
+#define OG_ROWS_PARALLEL_STAGE                                                                          \
+    OG_ROWS_PODS,                                                                                       \
+    OG_E("separationevent", "Separates at", SEPARATION, u.pods.stage.separation_event, NONE, 0,        \
+         OG_EVENT_EJECTION),                                                                            \
+    OG_R("separationaltitude", "Separation altitude", DISTANCE, u.pods.separation_altitude, FINITE, 0, 200.0), \
+    OG_R("separationdelay", "Separation delay", TIME, u.pods.stage.separation_delay, NONNEG, 0, 0)
+
 /* Every kind with rows, in og_kind order from OG_KIND_STAGE: K(kind, the shared table after its own
  * rows: FIN_SET, RING_HIDDEN or NONE). */
 #define OG_SCHEMA_KINDS(K)                                                                              \
@@ -295,7 +315,8 @@
     K(TRAPEZOID_FINS, FIN_SET) K(ELLIPTICAL_FINS, FIN_SET) K(FREEFORM_FINS, FIN_SET)                    \
     K(TUBE_FINS, NONE) K(LAUNCH_LUG, NONE) K(RAIL_BUTTON, NONE) K(INNER_TUBE, NONE)                     \
     K(TUBE_COUPLER, RING_HIDDEN) K(CENTERING_RING, RING_HIDDEN) K(BULKHEAD, RING_HIDDEN)                \
-    K(ENGINE_BLOCK, RING_HIDDEN) K(MASS, NONE) K(SHOCK_CORD, NONE) K(PARACHUTE, NONE) K(STREAMER, NONE)
+    K(ENGINE_BLOCK, RING_HIDDEN) K(MASS, NONE) K(SHOCK_CORD, NONE) K(PARACHUTE, NONE) K(STREAMER, NONE)    \
+    K(POD_SET, NONE) K(PARALLEL_STAGE, NONE)
 
 /* The shared tables. */
 #define OG_SCHEMA_SHARED(S) S(FIN_SET) S(RING_HIDDEN)

@@ -49,6 +49,7 @@ int og_choices_count(og_choices choices)
     static const uint8_t counts[OG_CHOICES_COUNT] = {
         0, OG_SHAPE_COUNT, 3, OG_CLUSTER_COUNT, OG_FINISH_COUNT, OG_MASS_BATTERY + 1, OG_AXIAL_ABSOLUTE + 1,
         OG_EVENT_LOWER_SEPARATION + 1, OG_EVENT_LOWER_SEPARATION + 1, OG_EVENT_LOWER_SEPARATION + 1,
+        OG_RADIUS_COUNT, OG_ANGLE_COUNT,
     };
     if ((unsigned)choices >= (unsigned)OG_CHOICES_COUNT)
         return 0;
@@ -136,6 +137,7 @@ typedef struct kind_schema {
 #define BODY (OG_TAIL_DRAG | OG_TAIL_COMMON)
 #define OUTSIDE (OG_TAIL_POSITION | OG_TAIL_DRAG | OG_TAIL_COMMON)
 #define INSIDE (OG_TAIL_POSITION | OG_TAIL_COMMON)
+#define ASSEMBLY (OG_TAIL_POSITION | OG_TAIL_CD | (OG_TAIL_COMMON & ~OG_TAIL_MATERIAL)) /* no finish, no material */
 
 static const kind_schema kinds[OG_KIND_COUNT] = {
     { NULL, 0, NONE, 0, CARDBOARD, 0 },            /* none */
@@ -159,6 +161,8 @@ static const kind_schema kinds[OG_KIND_COUNT] = {
     KIND(SHOCK_CORD, NONE, TOP, INSIDE, ELASTIC),
     KIND(PARACHUTE, NONE, TOP, INSIDE, RIPSTOP),
     KIND(STREAMER, NONE, TOP, INSIDE, POLYETHYLENE),
+    KIND(POD_SET, NONE, BOTTOM, ASSEMBLY, CARDBOARD),
+    KIND(PARALLEL_STAGE, NONE, BOTTOM, ASSEMBLY, CARDBOARD),
 };
 
 static const kind_schema *kind_of(og_kind kind)

@@ -198,6 +198,11 @@ static og_status check_rules(const og_rocket *design, const og_component *c, og_
             CHECK(finite_nonneg(r->inner_radius), "innerradius", "must be 0 or more", r->inner_radius);
         break;
     }
+    case OG_KIND_POD_SET:
+    case OG_KIND_PARALLEL_STAGE:
+        CHECK(c->axial_method != OG_AXIAL_AFTER, "axialoffset", "of an assembly must not be 'after' (method)",
+              c->axial_method);
+        break;
     default:
         break;
     }

@@ -100,10 +100,25 @@ const char *og_ork_choice_name(og_choices choices, int v)
     case OG_CHOICES_SEPARATION:
     case OG_CHOICES_IGNITION:
     case OG_CHOICES_DEPLOY: return og_ork_event_name((og_event_kind)v);
+    case OG_CHOICES_RADIUS: return og_ork_radius_name((og_radius_method)v);
+    case OG_CHOICES_ANGLE: return og_ork_angle_name((og_angle_method)v);
     case OG_CHOICES_NONE:
     case OG_CHOICES_COUNT: break;
     }
     return "";
+}
+
+/* A pod set's or parallel stage's radius and angle methods as OpenRocket 24.12 writes them. */
+const char *og_ork_radius_name(og_radius_method m)
+{
+    static const char *const n[] = { "relative", "free", "surface", "coaxial" };
+    return (unsigned)m < OG_RADIUS_COUNT ? n[m] : "relative";
+}
+
+const char *og_ork_angle_name(og_angle_method m)
+{
+    static const char *const n[] = { "relative", "fixed", "mirror_xy" };
+    return (unsigned)m < OG_ANGLE_COUNT ? n[m] : "relative";
 }
 
 const char *og_ork_axial_name(og_axial_method m)

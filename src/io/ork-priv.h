@@ -66,6 +66,8 @@ const char *og_ork_cluster_name(og_cluster c);
 const char *og_ork_finish_name(og_finish f);
 const char *og_ork_masstype_name(og_mass_type t);
 const char *og_ork_axial_name(og_axial_method m);
+const char *og_ork_radius_name(og_radius_method m);
+const char *og_ork_angle_name(og_angle_method m);
 
 /* Text for the XML tree: `in` itself when it is UTF-8 made of characters XML allows, else a copy in
  * buf (size bytes) with each offending byte replaced by U+FFFD. A name set through the API in another

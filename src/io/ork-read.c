@@ -624,6 +624,8 @@ static int parse_choice(reader *r, og_choices choices, const char *buf, int *v, 
             k = OG_FINISH_NORMAL;
         }
         break;
+    case OG_CHOICES_RADIUS: /* read with their values (read_pods_place) */
+    case OG_CHOICES_ANGLE:
     case OG_CHOICES_AXIAL:
     case OG_CHOICES_NONE:
     case OG_CHOICES_COUNT:
@@ -962,6 +964,13 @@ static og_status read_config_event(reader *r, xmlNodePtr n, uint16_t index, int 
         return OG_OK;
     memset(&ev, 0, sizeof ev);
     ev.component = index;
+    if (rk->components[index].kind == OG_KIND_PARALLEL_STAGE) {
+        /* what the block does not say is the stage's default separation (OpenRocket copies it) */
+        const og_pods *pd = &rk->components[index].u.pods;
+        ev.event = pd->stage.separation_event;
+        ev.altitude = pd->separation_altitude;
+        ev.delay = pd->stage.separation_delay;
+    }
     for (f = n->children; f; f = f->next) {
         if (is_el(f, separation ? "separationevent" : "deployevent")) {
             if (!parse_event_u8(text(f, buf, sizeof buf), &ev.event))
@@ -988,7 +997,43 @@ static og_kind kind_of(const char *name)
     for (k = OG_KIND_STAGE; k < OG_KIND_COUNT; k++)
         if (!strcmp(name, og_kind_str((og_kind)k)))
             return (og_kind)k;
+    if (!strcmp(name, "boosterset")) /* OpenRocket's early name of the parallel stage, still read by it */
+        return OG_KIND_PARALLEL_STAGE;
     return OG_KIND_NONE;
+}
+
+/* <radiusoffset method="..."> and <angleoffset method="..."> of a pod set or parallel stage, as
+ * OpenRocket reads them (pods-and-boosters.md section 2): the method first (a radius without one is
+ * SURFACE), then the value, which SURFACE and COAXIAL keep at 0; angles in degrees, a parallel stage's
+ * reduced to [-pi, pi]. */
+static og_status read_pods_place(reader *r, xmlNodePtr e, og_component *c)
+{
+    static const char *const radius[] = { "relative", "free", "surface", "coaxial" };
+    static const char *const angle[] = { "relative", "fixed", "mirrorxy" };
+    int radial = is_el(e, "radiusoffset"), k = -1;
+    char buf[64], a[32];
+    double v;
+    const char *m = attr(e, "method", a, sizeof a);
+    size_t old = push_field(r, (const char *)e->name);
+    og_status st = OG_OK;
+    if (!parse_real(text(e, buf, sizeof buf), &v) || v != v)
+        st = fail(r, OG_ERR_PARSE, e, "'%s' is not a number", buf);
+    else if (m && (k = parse_enum(m, radial ? radius : angle, radial ? 4 : 3)) < 0 &&
+             !(!radial && !strcmp(m, "mirror_xy")))
+        st = fail(r, OG_ERR_PARSE, e, "unknown method '%s'", m);
+    if (st == OG_OK && radial) {
+        c->u.pods.radius_method = (uint8_t)(m ? k : OG_RADIUS_SURFACE);
+        c->u.pods.radius_offset = (og_real)(k == OG_RADIUS_RELATIVE || k == OG_RADIUS_FREE ? v : 0.0);
+    } else if (st == OG_OK) {
+        /* OpenRocket writes mirror_xy but matches only mirrorxy: either is MIRROR_XY here (not used) */
+        c->u.pods.angle_method = (uint8_t)(k >= 0 ? k : m ? OG_ANGLE_MIRROR_XY : OG_ANGLE_RELATIVE);
+        v *= DEG;
+        if (c->kind == OG_KIND_PARALLEL_STAGE)
+            v -= 2.0 * OG_PI * floor(v / (2.0 * OG_PI) + 0.5);
+        c->u.pods.angle_offset = (og_real)v;
+    }
+    r->path[old] = 0;
+    return st;
 }
 
 /* What a component's text and outline are, as read (the design holds them once the component is in). */
@@ -1053,6 +1098,11 @@ static og_status read_fields(reader *r, xmlNodePtr n, og_component *c, read_extr
             double v;
             if (parse_real(text(e, buf, sizeof buf), &v) && v == v)
                 c->u.fins.tab_position = (og_real)v;
+            continue;
+        }
+        if (OG_KIND_IS_PODS(kind) && (is_el(e, "radiusoffset") || is_el(e, "angleoffset"))) {
+            if ((st = read_pods_place(r, e, c)) != OG_OK)
+                return st;
             continue;
         }
         if (is_el(e, "overridesubcomponents")) {
@@ -1220,6 +1270,21 @@ static void accept_as_openrocket(reader *r, og_component *c, read_extra *x, og_k
         if (!c->u.tube_fins.radius_auto)
             accept_wall(r, c, x, &c->u.tube_fins.thickness, c->u.tube_fins.outer_radius);
         break;
+    case OG_KIND_POD_SET:
+    case OG_KIND_PARALLEL_STAGE:
+        /* an assembly is never AFTER its sibling: OpenRocket takes TOP */
+        if (c->axial_method == OG_AXIAL_AFTER) {
+            warn_field(r, c, x, "axialoffset", "'after' is not a place for a %s: taken as 'top', as OpenRocket "
+                       "takes it", og_kind_str((og_kind)c->kind));
+            c->axial_method = OG_AXIAL_TOP;
+        }
+        /* OpenRocket ignores an instance count under 1 (the default 2 stays) */
+        if (c->u.pods.count < 1) {
+            warn_field(r, c, x, "instancecount", "%d is under 1: ignored (2 instances), as OpenRocket ignores it",
+                       c->u.pods.count);
+            c->u.pods.count = 2;
+        }
+        break;
     default:
         break;
     }
@@ -1293,7 +1358,7 @@ static og_status read_component(reader *r, xmlNodePtr n, og_kind kind, uint16_t 
     c.axial_method = (uint8_t)(kind == OG_KIND_STAGE || kind == OG_KIND_NOSE_CONE || kind == OG_KIND_TRANSITION ||
                                        kind == OG_KIND_BODY_TUBE
                                    ? OG_AXIAL_AFTER
-                                   : OG_AXIAL_TOP);
+                                   : OG_KIND_IS_PODS(kind) ? OG_AXIAL_BOTTOM : OG_AXIAL_TOP);
     c.axial_offset = 0;
     if (kind == OG_KIND_NOSE_CONE || kind == OG_KIND_TRANSITION) {
         c.u.transition.fore_radius_auto = 0;
@@ -1358,12 +1423,8 @@ static og_status read_children(reader *r, xmlNodePtr subs, uint16_t parent, int 
         old = push_path(r, e);
         kind = kind_of((const char *)e->name);
         if (kind == OG_KIND_NONE) {
-            const char *nm = (const char *)e->name;
-            if (!strcmp(nm, "podset") || !strcmp(nm, "parallelstage") || !strcmp(nm, "boosterset"))
-                og_ork_warn(r->ork, "%s: %s is kept in the file but not simulated yet (ignored with its contents)",
-                            r->path, nm);
-            else
-                og_ork_warn(r->ork, "%s: unknown component <%s> kept in the file but ignored", r->path, nm);
+            og_ork_warn(r->ork, "%s: unknown component <%s> kept in the file but ignored", r->path,
+                        (const char *)e->name);
             r->path[old] = 0;
             continue;
         }

@@ -283,6 +283,29 @@ static int outline_differs(const og_rocket *ra, const og_rocket *rb, uint16_t k)
 
 /* Whether element is the thickness or the "filled" flag of a nose cone, transition or body tube, and
  * the flag into *filled. */
+/* A pod set's or parallel stage's <radiusoffset method> and <angleoffset method> (degrees), where they
+ * differ from old (all when old is NULL). */
+static void write_pods_place(xmlNodePtr n, const og_component *c, const og_component *old)
+{
+    const og_pods *p = &c->u.pods, *o = old ? &old->u.pods : NULL;
+    char buf[40];
+    xmlNodePtr e;
+    if (!o || o->radius_method != p->radius_method || o->radius_offset != p->radius_offset) {
+        og_ork_format_real(buf, sizeof buf, (double)p->radius_offset);
+        set_element(n, "radiusoffset", buf);
+        if ((e = child(n, "radiusoffset")) != NULL)
+            xmlSetProp(e, (const xmlChar *)"method",
+                       (const xmlChar *)og_ork_radius_name((og_radius_method)p->radius_method));
+    }
+    if (!o || o->angle_method != p->angle_method || o->angle_offset != p->angle_offset) {
+        og_ork_format_real(buf, sizeof buf, (double)p->angle_offset * (180.0 / OG_PI));
+        set_element(n, "angleoffset", buf);
+        if ((e = child(n, "angleoffset")) != NULL)
+            xmlSetProp(e, (const xmlChar *)"method",
+                       (const xmlChar *)og_ork_angle_name((og_angle_method)p->angle_method));
+    }
+}
+
 static int solid_field(const og_component *c, const char *element, int *filled)
 {
     if (strcmp(element, "thickness") && strcmp(element, "filled"))
@@ -308,7 +331,9 @@ static void write_component(xmlNodePtr n, const og_rocket *rk, uint16_t k, const
     if (c->kind != OG_KIND_ROCKET && c->kind != OG_KIND_STAGE &&
         (!old || old->axial_method != c->axial_method || old->axial_offset != c->axial_offset))
         write_position(n, c, new_style);
-    if (c->kind != OG_KIND_ROCKET && c->kind != OG_KIND_STAGE &&
+    if (OG_KIND_IS_PODS(c->kind))
+        write_pods_place(n, c, old);
+    if (c->kind != OG_KIND_ROCKET && !OG_KIND_IS_STAGE(c->kind) && !OG_KIND_IS_PODS(c->kind) &&
         (!old || material_differs(lk, &old->material, rk, &c->material)))
         write_material(n, "material", &c->material, og_rocket_text(rk, c->material.name));
     if (c->kind == OG_KIND_PARACHUTE &&
@@ -340,6 +365,8 @@ static void write_component(xmlNodePtr n, const og_rocket *rk, uint16_t k, const
         char buf[64];
         if ((f->info & OG_FIELD_NO_ORK) || (old && !field_differs(f, c, old)))
             continue;
+        if (OG_KIND_IS_PODS(c->kind) && !strcmp(f->element, "finish"))
+            continue; /* an assembly has no surface of its own (OpenRocket writes none) */
         if (solid_field(c, f->element, &filled)) {
             /* OpenRocket has no <filled>: a solid part's thickness holds the word "filled" */
             if (f->element[0] == 't' && filled)
@@ -378,6 +405,57 @@ static int slot_differs(const og_rocket *ra, const og_motor_slot *a, const og_ro
            strcmp(og_rocket_text(ra, a->manufacturer), og_rocket_text(rb, b->manufacturer)) != 0 ||
            strcmp(og_rocket_text(ra, a->designation), og_rocket_text(rb, b->designation)) != 0 ||
            strcmp(og_rocket_text(ra, a->digest), og_rocket_text(rb, b->digest)) != 0;
+}
+
+static const og_config_event *event_of(const og_config *cf, uint16_t k)
+{
+    int i;
+    for (i = 0; i < cf->event_count; i++)
+        if (cf->events[i].component == k)
+            return &cf->events[i];
+    return NULL;
+}
+
+/* A stage's, parallel stage's or recovery device's settings per configuration
+ * (<separationconfiguration configid> or <deploymentconfiguration configid>), each written where it
+ * differs from the loaded design's (every one in a fresh element). */
+static void write_config_events(og_ork *ork, uint16_t k, xmlNodePtr n, int fresh)
+{
+    const og_rocket *rk = &ork->rocket;
+    int sep = OG_KIND_IS_STAGE(rk->components[k].kind), ci;
+    const char *block = sep ? "separationconfiguration" : "deploymentconfiguration";
+    for (ci = 0; ci < rk->config_count; ci++) {
+        const og_config_event *ev = event_of(&rk->configs[ci], k), *old = NULL;
+        const char *id = og_rocket_text(rk, rk->configs[ci].id);
+        xmlNodePtr e;
+        char buf[40], a[128];
+        if (!ev)
+            continue;
+        if (!fresh && ci < ork->loaded.config_count && ork->loaded.components[k].kind == rk->components[k].kind)
+            old = event_of(&ork->loaded.configs[ci], k);
+        if (old && !memcmp(old, ev, sizeof *ev))
+            continue;
+        for (e = n->children; e; e = e->next)
+            if (is_el(e, block) && xmlGetProp(e, (const xmlChar *)"configid")) {
+                xmlChar *v = xmlGetProp(e, (const xmlChar *)"configid");
+                int same = !strcmp((const char *)v, id);
+                xmlFree(v);
+                if (same)
+                    break;
+            }
+        if (!e) {
+            e = add_element(n, block, NULL);
+            set_text_attr(e, "configid", id);
+        }
+        snprintf(a, sizeof a, "%s", sep ? "separationevent" : "deployevent");
+        set_element(e, a, og_ork_event_name((og_event_kind)ev->event));
+        og_ork_format_real(buf, sizeof buf, (double)ev->altitude);
+        snprintf(a, sizeof a, "%s", sep ? "separationaltitude" : "deployaltitude");
+        set_element(e, a, buf);
+        og_ork_format_real(buf, sizeof buf, (double)ev->delay);
+        snprintf(a, sizeof a, "%s", sep ? "separationdelay" : "deploydelay");
+        set_element(e, a, buf);
+    }
 }
 
 /* The motor mount of component k and its motors in every configuration, into element n; `fresh`:
@@ -715,6 +793,8 @@ og_status og_ork_update_tree(og_ork *ork, og_error *err)
         write_component(n, rk, k, &ork->loaded, fresh ? NULL : &ork->loaded.components[k], new_style);
         if (c->kind == OG_KIND_BODY_TUBE || c->kind == OG_KIND_INNER_TUBE)
             write_motors(ork, k, n, fresh);
+        if (OG_KIND_IS_STAGE(c->kind) || c->kind == OG_KIND_PARACHUTE || c->kind == OG_KIND_STREAMER)
+            write_config_events(ork, k, n, fresh);
     }
     /* sibling order as in the tree */
     for (k = OG_ROOT; k != OG_NONE; k = og_rocket_next(rk, k, NULL)) {
