@@ -7,6 +7,10 @@
 #include "ogive/ork.h"
 #include "ogive/schema.h"
 
+#if !OG_WITH_FIELD_NAMES
+#error "the io layer reads and writes the .ork by the schema's element names: build it with OG_WITH_FIELD_NAMES 1"
+#endif
+
 /* Largest uncompressed .ork (XML or one ZIP entry) accepted: a ZIP or gzip bomb stops here. */
 #define OG_ORK_MAX_BYTES ((size_t)256 << 20)
 /* Widest stored time series accepted (OpenRocket stores 58 quantities). */
@@ -66,6 +70,8 @@ const char *og_ork_cluster_name(og_cluster c);
 const char *og_ork_finish_name(og_finish f);
 const char *og_ork_masstype_name(og_mass_type t);
 const char *og_ork_axial_name(og_axial_method m);
+const char *og_ork_radius_name(og_radius_method m);
+const char *og_ork_angle_name(og_angle_method m);
 
 /* Text for the XML tree: `in` itself when it is UTF-8 made of characters XML allows, else a copy in
  * buf (size bytes) with each offending byte replaced by U+FFFD. A name set through the API in another
