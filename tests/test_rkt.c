@@ -471,6 +471,72 @@ static void test_stages(void **state)
     free(xml);
 }
 
+/* 4.11: external pods: a pod set of one instance at a free radius, or a parallel stage when detachable;
+ * a nested pod's angle less its parent pod's; refused by a nose cone; a malformed Detachable stops */
+static void test_pods(void **state)
+{
+    char *xml = rkt(NULL, "<Name>Pods</Name><Stage3Parts>"
+                          "<NoseCone><Name>N</Name><Len>100</Len><BaseDia>40</BaseDia><AttachedParts>"
+                          " <ExternalPod><Name>OnNose</Name><Detachable>1</Detachable></ExternalPod></AttachedParts>"
+                          "</NoseCone>"
+                          "<BodyTube><Name>B</Name><OD>40</OD><ID>38</ID><Len>300</Len><AttachedParts>"
+                          " <ExternalPod><Name>Fixed</Name><Xb>50</Xb><RadialLoc>30</RadialLoc>"
+                          "  <RadialAngle>0.4</RadialAngle><Detachable>0</Detachable><AttachedParts>"
+                          "  <NoseCone><Name>PN</Name><Len>50</Len><BaseDia>10</BaseDia></NoseCone>"
+                          "  <BodyTube><Name>PB</Name><OD>10</OD><ID>9</ID><Len>100</Len><AttachedParts>"
+                          "   <FinSet><Name>PF</Name><ShapeCode>0</ShapeCode><RadialAngle>0.4</RadialAngle>"
+                          "    <RootChord>20</RootChord><SemiSpan>10</SemiSpan></FinSet>"
+                          "   <ExternalPod><Name>Nested</Name><Detachable>1</Detachable><RadialLoc>20</RadialLoc>"
+                          "    <RadialAngle>1.0</RadialAngle><Xb>10</Xb><LocationMode>2</LocationMode>"
+                          "    <AttachedParts><BodyTube><Name>NB</Name><OD>8</OD><Len>40</Len></BodyTube>"
+                          "    </AttachedParts></ExternalPod>"
+                          "  </AttachedParts></BodyTube>"
+                          "  <FinSet><Name>InPod</Name><ShapeCode>0</ShapeCode></FinSet>"
+                          " </AttachedParts></ExternalPod>"
+                          "</AttachedParts></BodyTube></Stage3Parts>");
+    og_ork *o;
+    og_error err;
+    const og_component *c;
+    (void)state;
+    if (load(xml, &o, &err) != OG_OK)
+        fail_msg("%s", err.message);
+    print_warnings(o);
+    assert_int_equal(og_rocket_find(og_ork_rocket(o), "OnNose"), OG_NONE);
+    assert_true(warned(o, "NoseCone/AttachedParts/ExternalPod", "can not be attached to Nose cone"));
+    c = get(o, "Fixed");
+    assert_int_equal(c->kind, OG_KIND_POD_SET);
+    assert_int_equal(c->parent, find(o, "B"));
+    assert_int_equal(c->u.pods.count, 1);
+    assert_int_equal(c->u.pods.radius_method, OG_RADIUS_FREE);
+    near(c->u.pods.radius_offset, 0.03);
+    near(c->u.pods.angle_offset, 0.4);
+    assert_int_equal(c->axial_method, OG_AXIAL_TOP);
+    near(c->axial_offset, 0.05);
+    assert_int_equal(get(o, "PN")->parent, find(o, "Fixed"));
+    assert_int_equal(get(o, "PN")->axial_method, OG_AXIAL_AFTER);
+    assert_int_equal(get(o, "PB")->kind, OG_KIND_BODY_TUBE); /* in a pod: an external tube, chained */
+    near(get(o, "PF")->u.fins.rotation, 0.0);                /* 0.4 about the body, 0 about the pod */
+    c = get(o, "Nested");
+    assert_int_equal(c->kind, OG_KIND_PARALLEL_STAGE);
+    near(c->u.pods.angle_offset, 0.6);
+    assert_int_equal(c->axial_method, OG_AXIAL_BOTTOM);
+    near(c->axial_offset, -0.01);
+    assert_int_equal(get(o, "NB")->parent, find(o, "Nested"));
+    assert_int_equal(og_rocket_find(og_ork_rocket(o), "InPod"), OG_NONE);
+    assert_true(warned(o, "ExternalPod/AttachedParts/FinSet", "can not be attached to Pod set"));
+    assert_int_equal(og_rocket_stages(og_ork_rocket(o), NULL, 0), 2); /* the booster is a stage */
+    og_ork_free(o);
+    free(xml);
+
+    xml = rkt(NULL, "<Stage3Parts><BodyTube><Name>B</Name><OD>40</OD><Len>300</Len><AttachedParts>"
+                    "<ExternalPod><Name>P</Name><Detachable>yes</Detachable></ExternalPod></AttachedParts>"
+                    "</BodyTube></Stage3Parts>");
+    assert_int_equal(load(xml, &o, &err), OG_ERR_PARSE);
+    print_message("malformed Detachable: %s\n", err.message);
+    assert_non_null(strstr(err.message, "ExternalPod/Detachable"));
+    free(xml);
+}
+
 /* ---- hostile files ---- */
 
 static int loader_calls;
@@ -712,6 +778,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_parts),
         cmocka_unit_test(test_stages),
+        cmocka_unit_test(test_pods),
         cmocka_unit_test(test_hostile),
         cmocka_unit_test(test_convert_round_trip),
     };

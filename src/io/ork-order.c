@@ -76,9 +76,18 @@ static const char *const order_tubefins[] = { HEAD, "instancecount", "fincount",
                                               "rotation", COMMON_POSITION, COMMON_OVERRIDES, "finish", "material",
                                               "radius", "length", "thickness", NULL };
 
+static const char *const order_podset[] = { HEAD, "instancecount", "radiusoffset", "angleoffset", COMMON_POSITION,
+                                            COMMON_OVERRIDES, NULL };
+static const char *const order_parallelstage[] = { HEAD, "instancecount", "radiusoffset", "angleoffset",
+                                                   COMMON_POSITION, COMMON_OVERRIDES, "separationevent",
+                                                   "separationaltitude", "separationdelay",
+                                                   "separationconfiguration", NULL };
+
 static const char *const *order_of(og_kind kind)
 {
     switch (kind) {
+    case OG_KIND_POD_SET: return order_podset;
+    case OG_KIND_PARALLEL_STAGE: return order_parallelstage;
     case OG_KIND_STAGE: return order_stage;
     case OG_KIND_NOSE_CONE: return order_nosecone;
     case OG_KIND_TRANSITION: return order_transition;

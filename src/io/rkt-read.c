@@ -418,6 +418,8 @@ static const char *kind_title(og_kind k)
     case OG_KIND_PARACHUTE: return "Parachute";
     case OG_KIND_STREAMER: return "Streamer";
     case OG_KIND_STAGE: return "Stage";
+    case OG_KIND_POD_SET: return "Pod set";
+    case OG_KIND_PARALLEL_STAGE: return "Parallel stage";
     default: return og_kind_str(k);
     }
 }
@@ -444,7 +446,7 @@ static og_status add(rk *r, xmlNodePtr n, uint16_t owner, og_component *c, const
         return fail(r, st, n, "%s", aerr.message);
     if (p && p->name && og_rocket_set_name(r->rocket, *index, p->name, &aerr) != OG_OK)
         return fail(r, aerr.status, n, "Name: %s", aerr.message);
-    if (p && c->kind != OG_KIND_MASS && og_rocket_set_material_name(r->rocket, *index, p->material ? p->material : "",
+    if (p && c->kind != OG_KIND_MASS && !OG_KIND_IS_PODS(c->kind) && og_rocket_set_material_name(r->rocket, *index, p->material ? p->material : "",
                                                                     &aerr) != OG_OK)
         return fail(r, aerr.status, n, "Material: %s", aerr.message);
     free(r->paths[*index]);
@@ -456,6 +458,7 @@ static og_status add(rk *r, xmlNodePtr n, uint16_t owner, og_component *c, const
 /* ==== parts ========================================================================================= */
 
 static og_status read_parts(rk *r, xmlNodePtr list, uint16_t owner, int external, int depth);
+static void skipped_part(rk *r, xmlNodePtr n, const char *why);
 
 /* The children of a part: its <AttachedParts>. */
 static og_status read_attached(rk *r, xmlNodePtr n, uint16_t index, int depth)
@@ -1359,6 +1362,123 @@ static og_status read_mass(rk *r, xmlNodePtr n, uint16_t owner)
     return st;
 }
 
+/* RockSim stores the angles of a pod's parts about the body's axis; OpenRocket's are about the pod's:
+ * the pod's angle comes off every angle-placed part under it (fin sets, lugs, rail buttons, nested
+ * pods), not descending into nested pods, which did the same for theirs (section 4.11). */
+static void pod_angles(og_rocket *rk, uint16_t parent, double angle)
+{
+    uint16_t q;
+    for (q = rk->components[parent].first_child; q != OG_NONE; q = rk->components[q].next_sibling) {
+        og_component *c = &rk->components[q];
+        switch (c->kind) {
+        case OG_KIND_TRAPEZOID_FINS:
+        case OG_KIND_ELLIPTICAL_FINS:
+        case OG_KIND_FREEFORM_FINS:
+            c->u.fins.rotation = (og_real)((double)c->u.fins.rotation - angle);
+            break;
+        case OG_KIND_LAUNCH_LUG:
+            c->u.launch_lug.angle = (og_real)((double)c->u.launch_lug.angle - angle);
+            break;
+        case OG_KIND_RAIL_BUTTON:
+            c->u.rail_button.angle = (og_real)((double)c->u.rail_button.angle - angle);
+            break;
+        case OG_KIND_POD_SET:
+        case OG_KIND_PARALLEL_STAGE:
+            c->u.pods.angle_offset = (og_real)((double)c->u.pods.angle_offset - angle);
+            continue; /* its own parts are its business */
+        default:
+            break;
+        }
+        pod_angles(rk, q, angle);
+    }
+}
+
+/* An integer that must parse (OpenRocket's Detachable and Removed, read without the number guard: a
+ * malformed one ends its import). */
+static og_status strict_int(rk *r, xmlNodePtr e, long *v)
+{
+    char buf[64];
+    size_t old;
+    og_status st;
+    if (parse_int(text(e, buf, sizeof buf), v))
+        return OG_OK;
+    old = push_path(r, e);
+    st = fail(r, OG_ERR_PARSE, e, "'%s' is not an integer (OpenRocket's import stops here too)", buf);
+    r->path[old] = 0;
+    return st;
+}
+
+/* 4.11: an external pod, as a pod set of one instance at a free radius, or a parallel stage (a
+ * booster) when it is detachable or removed. */
+static og_status read_pod(rk *r, xmlNodePtr n, uint16_t owner, int depth)
+{
+    og_component c;
+    part p;
+    xmlNodePtr e;
+    long detachable = 0, removed = 0;
+    og_kind kind;
+    uint16_t index;
+    og_status st = OG_OK;
+
+    /* what it becomes is known at its end in OpenRocket; its parts need it at once here */
+    for (e = n->children; e; e = e->next) {
+        if (name_is(e, "Detachable") && (st = strict_int(r, e, &detachable)) != OG_OK)
+            return st;
+        if (name_is(e, "Removed") && (st = strict_int(r, e, &removed)) != OG_OK)
+            return st;
+    }
+    kind = detachable == 1 || removed == 1 ? OG_KIND_PARALLEL_STAGE : OG_KIND_POD_SET;
+    if (!og_kind_allowed((og_kind)r->rocket->components[owner].kind, kind)) {
+        char why[160];
+        snprintf(why, sizeof why, "Pod set and Parallel stage can not be attached to %s, ignoring component "
+                 "(and its parts)", kind_title((og_kind)r->rocket->components[owner].kind));
+        skipped_part(r, n, why);
+        return OG_OK;
+    }
+    part_init(&p);
+    (void)og_component_defaults(&c, kind);
+    for (e = n->children; e; e = e->next) {
+        const char *f = (const char *)e->name;
+        if (e->type != XML_ELEMENT_NODE || common_field(r, &p, e, &c, 0))
+            continue;
+        if (strcmp(f, "Detachable") && strcmp(f, "Removed") && strcmp(f, "AttachedParts") && strcmp(f, "BodyTube") &&
+            strcmp(f, "NoseCone") && strcmp(f, "Transition"))
+            other_field(r, e, "External pod");
+    }
+    c.u.pods.count = 1;
+    c.u.pods.radius_method = OG_RADIUS_FREE;
+    c.u.pods.radius_offset = (og_real)p.radial_loc;
+    c.u.pods.angle_offset = (og_real)p.radial_angle;
+    apply_position(&c, &p);
+    free(p.material); /* an assembly has no material */
+    p.material = NULL;
+    if (removed == 1)
+        warn(r, "Removed = 1: OpenRocket leaves this booster out of its default configuration; ogive has no "
+                "inactive stages and flies it");
+    if ((st = add(r, n, owner, &c, &p, &index)) == OG_OK) {
+        /* its body parts, chained in it: directly inside, or in its AttachedParts */
+        for (e = n->children; e && st == OG_OK; e = e->next) {
+            size_t old;
+            if (name_is(e, "AttachedParts")) {
+                old = push_path(r, e);
+                st = read_parts(r, e, index, 1, depth + 1);
+                r->path[old] = 0;
+            } else if (name_is(e, "BodyTube") || name_is(e, "NoseCone") || name_is(e, "Transition")) {
+                old = push_path(r, e);
+                st = name_is(e, "BodyTube") ? read_tube(r, e, index, 1, depth + 1)
+                                            : read_transition(r, e, index, name_is(e, "NoseCone") ? OG_KIND_NOSE_CONE
+                                                                                                 : OG_KIND_TRANSITION,
+                                                              depth + 1);
+                r->path[old] = 0;
+            }
+        }
+        if (st == OG_OK)
+            pod_angles(r->rocket, index, p.radial_angle);
+    }
+    part_free(&p);
+    return st;
+}
+
 /* The names of a part's own <Name>, for messages. */
 static void skipped_part(rk *r, xmlNodePtr n, const char *why)
 {
@@ -1421,8 +1541,7 @@ static og_status read_parts(rk *r, xmlNodePtr list, uint16_t owner, int external
         else if (!strcmp(f, "MassObject"))
             st = read_mass(r, e, owner);
         else if (!strcmp(f, "ExternalPod"))
-            skipped_part(r, e, "external pods are not modelled by ogive yet: the pod and its parts are not "
-                               "imported");
+            st = read_pod(r, e, owner, depth);
         else if (!strcmp(f, "RingTail"))
             skipped_part(r, e, "ring tails are not supported (as in OpenRocket): ignored");
         else
