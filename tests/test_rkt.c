@@ -773,6 +773,46 @@ static void test_convert_round_trip(void **state)
     free(body);
 }
 
+/* GIVEN angles in radians that do not survive radians -> degrees -> radians as they are (0.785399 was
+ * found by fuzz-rkt: tests/regress/rkt/) on every angle-placed part THEN the design converted to an .ork
+ * (degrees) reads back the very same */
+static void test_angles_round_trip(void **state)
+{
+    static const double angles[] = { 0.785399, 0.903382, 1.22, -0.18963, 1.5708, 0.0830777, -1.58371, 3.14159 };
+    char dir[256], path[400];
+    size_t i;
+    (void)state;
+    assert_int_equal(og_test_tmpdir(dir, sizeof dir, "rkt-angles"), 0);
+    snprintf(path, sizeof path, "%s/a.ork", dir);
+    for (i = 0; i < sizeof angles / sizeof angles[0]; i++) {
+        char design[2048], *xml;
+        og_ork *o, *back;
+        og_error err;
+        double a = angles[i];
+        snprintf(design, sizeof design,
+                 "<Stage3Parts><BodyTube><Name>B</Name><OD>40</OD><ID>38</ID><Len>300</Len><AttachedParts>"
+                 "<FinSet><ShapeCode>0</ShapeCode><RootChord>50</RootChord><SemiSpan>30</SemiSpan>"
+                 "<RadialAngle>%.9g</RadialAngle></FinSet>"
+                 "<LaunchLug><OD>5</OD><ID>4</ID><Len>30</Len><RadialAngle>%.9g</RadialAngle></LaunchLug>"
+                 "<TubeFinSet><OD>10</OD><ID>9</ID><Len>30</Len><RadialAngle>%.9g</RadialAngle></TubeFinSet>"
+                 "<BodyTube><OD>10</OD><ID>9</ID><Len>30</Len><RadialAngle>%.9g</RadialAngle></BodyTube>"
+                 "<ExternalPod><RadialLoc>30</RadialLoc><RadialAngle>%.9g</RadialAngle><Detachable>1</Detachable>"
+                 "<AttachedParts><BodyTube><OD>10</OD><Len>30</Len></BodyTube></AttachedParts></ExternalPod>"
+                 "</AttachedParts></BodyTube></Stage3Parts>", a, a, a, a, a);
+        xml = rkt(NULL, design);
+        if (load(xml, &o, &err) != OG_OK)
+            fail_msg("%s", err.message);
+        assert_int_equal(og_ork_save(o, path, &err), OG_OK);
+        assert_int_equal(og_ork_load(path, &back, &err), OG_OK);
+        if (!og_rocket_equal(og_ork_rocket(back), og_ork_rocket(o)))
+            fail_msg("angle %.9g rad: the design changed in the round trip", a);
+        og_ork_free(back);
+        og_ork_free(o);
+        free(xml);
+    }
+    og_test_tmpdir_remove(dir);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -781,6 +821,7 @@ int main(void)
         cmocka_unit_test(test_pods),
         cmocka_unit_test(test_hostile),
         cmocka_unit_test(test_convert_round_trip),
+        cmocka_unit_test(test_angles_round_trip),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -13,6 +13,7 @@
 #include <libxml/parser.h>
 #include "ogive/io.h"
 #include "ogive/geometry.h"
+#include "ogive/schema.h"
 #include "rkt-priv.h"
 
 #define is_el og_ork_is_el
@@ -1598,6 +1599,46 @@ static og_status resolve_tabs(rk *r)
     return OG_OK;
 }
 
+/* An angle as an .ork holds it: RockSim gives radians, an .ork degrees, and radians -> degrees ->
+ * radians is not always the same double; the value the .ork will read back is taken now, so that the
+ * design written as an .ork (ogive convert) reads back the same. `multiply` is how the writer turns
+ * it into degrees (schema fields divide by pi/180, a pod's angle multiplies by 180/pi). */
+static og_real as_ork_angle(og_real v, int multiply)
+{
+    int i;
+    /* a few turns reach the value that reads back as itself (one, nearly always) */
+    for (i = 0; i < 8; i++) {
+        char buf[64];
+        double d = multiply ? (double)v * (180.0 / OG_PI) : (double)v / (OG_PI / 180.0);
+        og_real w;
+        og_ork_format_real(buf, sizeof buf, d);
+        w = (og_real)(strtod(buf, NULL) * (OG_PI / 180.0));
+        if (w == v)
+            break;
+        v = w;
+    }
+    return v;
+}
+
+static void snap_angles(og_rocket *rk)
+{
+    uint16_t k;
+    for (k = og_rocket_next(rk, OG_ROOT, NULL); k != OG_NONE; k = og_rocket_next(rk, k, NULL)) {
+        og_component *c = &rk->components[k];
+        int i;
+        for (i = 0; i < og_schema_count((og_kind)c->kind); i++) {
+            const og_field *f = og_schema_field((og_kind)c->kind, i);
+            og_real v;
+            if (OG_FIELD_TYPE(f) != OG_FIELD_REAL || OG_FIELD_DIMENSION(f) != OG_DIM_ANGLE || (f->info & OG_FIELD_NO_ORK))
+                continue;
+            v = as_ork_angle(og_field_real(f, c), 0);
+            memcpy((unsigned char *)c + f->offset, &v, sizeof v);
+        }
+        if (OG_KIND_IS_PODS(c->kind))
+            c->u.pods.angle_offset = as_ork_angle(c->u.pods.angle_offset, 1);
+    }
+}
+
 /* The RocketDesign element: the name, the stages and their overrides (4.13). */
 static og_status read_design(rk *r, xmlNodePtr design)
 {
@@ -1729,6 +1770,7 @@ static og_status read_document(rk *r, xmlNodePtr root)
                                              "the design has no stage");
     if ((st = resolve_tabs(r)) != OG_OK)
         return st;
+    snap_angles(r->rocket);
     if (og_rocket_validate(r->rocket, &verr) != OG_OK) {
         int k = verr.component;
         const char *p = k >= 0 && k < OG_MAX_COMPONENTS && r->paths[k] ? r->paths[k] : "";
