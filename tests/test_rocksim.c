@@ -390,8 +390,6 @@ static void check_file(const char *file)
                   1000 * jnum(aero, "cp_x_m"), 100 * dcp);
     print_message("    CNa  %8.3f    (OpenRocket %8.3f, %+6.2f %%)\n", f.cna, jnum(aero, "cna"), 100 * dcna);
     print_message("    CD   %8.4f    (OpenRocket %8.4f, %+6.2f %%)\n", f.cd, jnum(aero, "cd"), 100 * dcd);
-    print_message("    README[rocksim] %s | %.1f | %.1f | %.1f | %.3f | %.3f\n", file, 1000 * f.mass, 1000 * f.cg,
-                  1000 * f.cp, f.cna, f.cd);
     if ((why = excuse(file, CHECK_TREE)) != NULL)
         print_message("    tree excused: %s\n", why);
     else
