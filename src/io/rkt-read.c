@@ -748,6 +748,8 @@ static og_status read_ring(rk *r, xmlNodePtr n, uint16_t owner)
             c.u.ring.thickness = (og_real)(t < 0 ? 0 : t);
         }
     }
+    if (!p.name && kind != OG_KIND_CENTERING_RING)
+        p.name = strdup("Centering ring"); /* OpenRocket's conversion copies the centering ring's name */
     if (usage == 3) {
         warn(r, "a RockSim sleeve (UsageCode 3) is imported as a centering ring, as OpenRocket has no sleeve");
     }
@@ -1200,10 +1202,6 @@ static og_status read_recovery(rk *r, xmlNodePtr n, uint16_t owner, og_kind kind
 
     part_init(&p);
     (void)og_component_defaults(&c, kind);
-    if (kind == OG_KIND_PARACHUTE)
-        c.u.parachute.cd_auto = 0;
-    else
-        c.u.streamer.cd_auto = 0;
     for (e = n->children; e; e = e->next) {
         const char *f = (const char *)e->name;
         if (e->type != XML_ELEMENT_NODE || common_field(r, &p, e, &c, 0))
@@ -1215,11 +1213,15 @@ static og_status read_recovery(rk *r, xmlNodePtr n, uint16_t owner, og_kind kind
             if (num(r, e, &v))
                 calc_mass = v > 0 ? v / 1000 : 0;
         } else if (!strcmp(f, "DragCoefficient")) {
+            /* setting the CD turns OpenRocket's automatic CD off: RockSim's stands */
             if (num(r, e, &v)) {
-                if (kind == OG_KIND_PARACHUTE)
+                if (kind == OG_KIND_PARACHUTE) {
                     c.u.parachute.cd = (og_real)(v > 0 ? v : 0);
-                else
+                    c.u.parachute.cd_auto = 0;
+                } else {
                     c.u.streamer.cd = (og_real)(v > 0 ? v : 0);
+                    c.u.streamer.cd_auto = 0;
+                }
             }
         } else if (kind == OG_KIND_PARACHUTE && !strcmp(f, "Dia")) {
             if (num(r, e, &v))
@@ -1337,6 +1339,8 @@ static og_status read_mass(rk *r, xmlNodePtr n, uint16_t owner)
                : OG_KIND_MASS;
     if (kind == OG_KIND_SHOCK_CORD) {
         og_override ov = c.override;
+        if (!p.name)
+            p.name = strdup(og_rocket_text(NULL, c.name)); /* the mass object's name is copied */
         double ri = inner_radius_of(o);
         (void)og_component_defaults(&c, OG_KIND_SHOCK_CORD);
         c.override = ov;
