@@ -1749,32 +1749,10 @@ static const char *rocksim_element(og_kind kind, const char *field)
     return NULL;
 }
 
-static og_status read_document(rk *r, xmlNodePtr root)
+/* The validator's verdict, its error naming the part's element path and the RockSim element. */
+static og_status validate_named(rk *r)
 {
-    xmlNodePtr info, design;
-    og_status st;
     og_error verr;
-    snprintf(r->path, sizeof r->path, "RockSimDocument");
-    info = og_ork_child(root, "DesignInformation");
-    design = info ? og_ork_child(info, "RocketDesign") : NULL;
-    if (!design)
-        return fail(r, OG_ERR_PARSE, root, "no <DesignInformation><RocketDesign>: not a RockSim design");
-    {
-        size_t o1 = strlen(r->path);
-        push_path(r, info);
-        push_path(r, design);
-        st = read_design(r, design);
-        r->path[o1] = 0;
-    }
-    if (st != OG_OK)
-        return st;
-    r->path[0] = 0;
-    if (og_rocket_stages(r->rocket, NULL, 0) == 0)
-        return fail(r, OG_ERR_PARSE, design, "RockSimDocument/DesignInformation/RocketDesign: no <Stage3Parts>: "
-                                             "the design has no stage");
-    if ((st = resolve_tabs(r)) != OG_OK)
-        return st;
-    snap_angles(r->rocket);
     if (og_rocket_validate(r->rocket, &verr) != OG_OK) {
         int k = verr.component;
         const char *p = k >= 0 && k < OG_MAX_COMPONENTS && r->paths[k] ? r->paths[k] : "";
@@ -1797,6 +1775,35 @@ static og_status read_document(rk *r, xmlNodePtr root)
         return verr.status;
     }
     return OG_OK;
+}
+
+static og_status read_document(rk *r, xmlNodePtr root)
+{
+    xmlNodePtr info, design;
+    og_status st;
+    snprintf(r->path, sizeof r->path, "RockSimDocument");
+    info = og_ork_child(root, "DesignInformation");
+    design = info ? og_ork_child(info, "RocketDesign") : NULL;
+    if (!design)
+        return fail(r, OG_ERR_PARSE, root, "no <DesignInformation><RocketDesign>: not a RockSim design");
+    {
+        size_t o1 = strlen(r->path);
+        push_path(r, info);
+        push_path(r, design);
+        st = read_design(r, design);
+        r->path[o1] = 0;
+    }
+    if (st != OG_OK)
+        return st;
+    r->path[0] = 0;
+    if (og_rocket_stages(r->rocket, NULL, 0) == 0)
+        return fail(r, OG_ERR_PARSE, design, "RockSimDocument/DesignInformation/RocketDesign: no <Stage3Parts>: "
+                                             "the design has no stage");
+    /* checked before the layout places the tabs (it wants a valid design), and after */
+    if ((st = validate_named(r)) != OG_OK || (st = resolve_tabs(r)) != OG_OK)
+        return st;
+    snap_angles(r->rocket);
+    return validate_named(r);
 }
 
 og_status og_rkt_read(og_ork *ork, const char *file, og_error *err)
