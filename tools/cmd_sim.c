@@ -243,6 +243,7 @@ int og_cmd_sim(int argc, char **argv)
         goto usage;
     if (og_ork_load_summary(file, &ork, &err) != OG_OK) {
         fprintf(stderr, "ogive sim: %s\n", err.message);
+        free(dirs);
         return 1;
     }
     if (motor) {
