@@ -14,6 +14,8 @@ test_table = [
   ['sim-wild', files('test_sim_wild.c'), 'reference', true],
   ['golden', files('test_golden.c'), 'io', true],
   ['ork', files('test_ork.c'), 'io+reference', true],
+  # pod sets and parallel stages: rules, placement, mass, the .ork (issue 19)
+  ['pods', files('test_pods.c'), 'io+reference', true],
   ['ork-hostile', files('test_ork_hostile.c', '../src/io/ork-fields.c'), 'io', true],
   # every design of ../shared/reference/designs and wild loads and saves back; values OpenRocket takes
   ['accept', files('test_accept.c'), 'reference', true],
@@ -24,6 +26,10 @@ test_table = [
   ['motorref', files('test_motorref.c'), 'reference', true],
   ['aero', files('test_aero.c'), 'core', false],
   ['aero-reference', files('test_aero_reference.c'), 'reference', true],
+  # RockSim .rkt designs against OpenRocket's import of them (../shared/reference/rocksim)
+  ['rocksim', files('test_rocksim.c'), 'reference', true],
+  # the RockSim reader element by element, and hostile .rkt files
+  ['rkt', files('test_rkt.c'), 'io', true],
   # OG_DRAG_OPENROCKET against OpenRocket 22+'s own flights, both drag models in one table
   ['drag-openrocket', files('test_drag_openrocket.c'), 'reference', true],
   # the flight computer example of tools/ in the loop (docs/firmware-in-the-loop.md)
@@ -37,7 +43,7 @@ test_table = [
 # because the targets use internals (the .ork field table, the serialiser) that libogive hides.
 if io_enabled
   regress_exe = executable('test_regress',
-    files('test_regress.c', 'fuzz/fuzz_ork.c', 'fuzz/fuzz_motorfile.c', 'fuzz/fuzz_design.c',
+    files('test_regress.c', 'fuzz/fuzz_ork.c', 'fuzz/fuzz_motorfile.c', 'fuzz/fuzz_design.c', 'fuzz/fuzz_rkt.c',
           'fuzz/fuzz-common.c') + io_sources,
     include_directories: [inc, include_directories('.', '../src/io')],
     link_with: libogive_core,
@@ -204,6 +210,7 @@ if get_option('fuzz').enabled() and io_enabled
   # [name, source, seconds in `meson test`]: the .ork and design targets do the most per input
   fuzz_table = [
     ['ork', files('fuzz/fuzz_ork.c'), 60],
+    ['rkt', files('fuzz/fuzz_rkt.c'), 60],
     ['design', files('fuzz/fuzz_design.c'), 60],
     ['motorfile', files('fuzz/fuzz_motorfile.c'), 30],
   ]
@@ -253,5 +260,11 @@ if io_enabled and tools_enabled
              meson.project_source_root() / 'docs' / 'cli.md',
              meson.project_source_root() / '..' / 'shared' / 'reference' / 'designs' / 'or24-simple-model-rocket.ork'],
       suite: 'tools', timeout: 300)
+    # RockSim designs read, converted to .ork (OpenRocket 24's elements and order) and flown with a motor
+    # named on the command line
+    test('rocksim-cli', python3_cli,
+      args: [files('rocksim_cli_test.py'), ogive_cli, meson.project_source_root(),
+             meson.project_source_root() / '..' / 'shared'],
+      suite: 'reference', timeout: 300)
   endif
 endif

@@ -7,6 +7,10 @@
 #include "ogive/ork.h"
 #include "ogive/schema.h"
 
+#if !OG_WITH_FIELD_NAMES
+#error "the io layer reads and writes the .ork by the schema's element names: build it with OG_WITH_FIELD_NAMES 1"
+#endif
+
 /* Largest uncompressed .ork (XML or one ZIP entry) accepted: a ZIP or gzip bomb stops here. */
 #define OG_ORK_MAX_BYTES ((size_t)256 << 20)
 /* Widest stored time series accepted (OpenRocket stores 58 quantities). */
@@ -45,6 +49,10 @@ struct og_ork {
     int without_series;           /* loaded by og_ork_load_summary: no stored series, and never saved */
     int stripped;                 /* the series were cut out of the text before the parse (strip_series) */
     struct og_ork_ext_store *ext; /* the simulations' extensions, read on demand (ork-ext.c) */
+    uint8_t fresh[OG_MAX_COMPONENTS]; /* the writer's: components whose element it made this save */
+    int from_rocksim;             /* read from a RockSim .rkt design (rkt-read.c): a new .ork document */
+    int source_known;             /* from_rocksim: the .rkt file's identity, never written over (it holds */
+    unsigned long long source_dev, source_ino; /* RockSim's simulations and more than the .ork will) */
 };
 
 /* ---- fields: the schema's rows (ogive/schema.h) say which elements a component kind has ---- */
@@ -63,6 +71,8 @@ const char *og_ork_cluster_name(og_cluster c);
 const char *og_ork_finish_name(og_finish f);
 const char *og_ork_masstype_name(og_mass_type t);
 const char *og_ork_axial_name(og_axial_method m);
+const char *og_ork_radius_name(og_radius_method m);
+const char *og_ork_angle_name(og_angle_method m);
 
 /* Text for the XML tree: `in` itself when it is UTF-8 made of characters XML allows, else a copy in
  * buf (size bytes) with each offending byte replaced by U+FFFD. A name set through the API in another
@@ -92,6 +102,11 @@ void og_ork_warn(og_ork *ork, const char *fmt, ...);
 
 /* Serialises the document in its container into a new buffer (free with free()). */
 og_status og_ork_serialise(og_ork *ork, og_container container, unsigned char **data, size_t *size, og_error *err);
+
+/* The element n of component c, made by the writer from nothing: its children put in OpenRocket 24's
+ * order, without the elements OpenRocket does not write for c's kind where the reader's default is
+ * c's value (ork-order.c). */
+void og_ork_order_fresh(xmlNodePtr n, const og_component *c);
 
 /* Writes the design back into the XML tree (only what differs from `loaded`). */
 og_status og_ork_update_tree(og_ork *ork, og_error *err);
