@@ -21,13 +21,15 @@
 typedef struct tolerance {
     double cp, cd, friction, pressure, base; /* percent; friction < 0: the parts are not checked */
     double cd_openrocket; /* percent, the CD with OG_DRAG_OPENROCKET at every point; < 0: not checked */
+    int until_separation; /* compared only until the first separation (issue 19's designs: what their
+                             pods and boosters change is the flight before the boosters leave) */
 } tolerance;
 
 #define OBSERVED_CP(x) ((x) + 0.1)
 #define OBSERVED(x) ((x) + 0.5)
-#define V1(cp, cd, fr, pr, ba) { OBSERVED_CP(cp), OBSERVED(cd), OBSERVED(fr), OBSERVED(pr), OBSERVED(ba), -1 }
+#define V1(cp, cd, fr, pr, ba) { OBSERVED_CP(cp), OBSERVED(cd), OBSERVED(fr), OBSERVED(pr), OBSERVED(ba), -1, 0 }
 /* or24: also the CD with OG_DRAG_OPENROCKET (OpenRocket 24's own choices), at every point, every Mach */
-#define OR24(cp, cd, cd_or) { OBSERVED_CP(cp), OBSERVED(cd), -1, -1, -1, OBSERVED(cd_or) }
+#define OR24(cp, cd, cd_or) { OBSERVED_CP(cp), OBSERVED(cd), -1, -1, -1, OBSERVED(cd_or), 0 }
 
 /* Where OpenRocket departs from the documented method and ogive follows the document, the difference
  * is printed but checked only below `mach`. Each one is traced to its cause in the comment. */
@@ -159,6 +161,8 @@ static void check_design(const char *file, tolerance tol, exemption ex)
              * mass (more than 3 % in one step; burning propellant takes far less) */
             if (!isnan(prev_mass) && prev_mass - v[col.mass] > 0.03 * prev_mass && separated < nstages - 1)
                 separated++;
+            if (separated && tol.until_separation)
+                break;
             prev_mass = v[col.mass];
             if (isnan(v[col.cp]) || isnan(v[col.cd]) || isnan(v[col.mach]) || isnan(v[col.aoa]))
                 continue;
@@ -255,6 +259,10 @@ DESIGN(test_or24_payload, "or24-deployable-payload.ork", NONE, OR24(0.27, 5.06, 
 DESIGN(test_or24_dual, "or24-dual-parachute-deployment.ork", TANGENT_OGIVE_OR24, OR24(0.14, 8.80, 0.19))
 DESIGN(test_or24_tube_fin, "or24-tube-fin-rocket.ork", NONE, OR24(0.33, 0.55, 0.09))
 DESIGN(test_or24_two_stage, "or24-two-stage-high-power-rocket.ork", NONE, OR24(0.05, 4.17, 0.35))
+/* pods and boosters (issue 19): each booster and pod an instance of its set (pods-and-boosters.md 5) */
+#define PODS(cp, cd, cd_or) { OBSERVED_CP(cp), OBSERVED(cd), -1, -1, -1, OBSERVED(cd_or), 1 }
+DESIGN(test_or24_boosters, "or24-parallel-booster-staging.ork", NONE, PODS(0.21, 3.56, 0.09))
+DESIGN(test_or24_pods, "or24-pods--powered-with-recovery-deployment.ork", NONE, PODS(0.17, 2.32, 0.14))
 
 int main(void)
 {
@@ -265,7 +273,8 @@ int main(void)
         cmocka_unit_test(test_or24_airstart),  cmocka_unit_test(test_or24_chute),
         cmocka_unit_test(test_or24_clustered), cmocka_unit_test(test_or24_payload),
         cmocka_unit_test(test_or24_dual),      cmocka_unit_test(test_or24_tube_fin),
-        cmocka_unit_test(test_or24_two_stage),
+        cmocka_unit_test(test_or24_two_stage), cmocka_unit_test(test_or24_boosters),
+        cmocka_unit_test(test_or24_pods),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -31,6 +31,10 @@ static const og_test_excuse excused[] = {
     { "Juno18.ork", 1,
       "its AeroTech M2500T's digest is not in the motor database; the curve found by name has 9,573 N s where the "
       "thrust OpenRocket stored integrates to 9,058 N s (5.7 % more; the motor, not drag; test sim-wild)" },
+    { "or24-pods--powered-with-recovery-deployment.ork", 4,
+      "its two Estes A10: the reference motors' only A10 file holds the A10T curve (peak 12.6 N), where the thrust "
+      "OpenRocket stored for B6-4 + 2 A10 peaks at 31.0 N against ogive's 36.3 N (v max +9 %; the motor, not drag; "
+      "test pods)" },
     { "Goldfish_W2026_Openrocket.ork", 2,
       "its 'HARSH' conditions, a 15 m/s wind with turbulence 0.15: five seeds of ogive's wind spread its apogee "
       "over 7 % (OpenRocket stored one flight of its own turbulence; the wind, not drag)" },
@@ -211,9 +215,7 @@ static void test_both_settings(void **state)
     for (d = 0; d < sizeof or24 / sizeof or24[0]; d++) {
         const char *nf = NULL;
         snprintf(path, sizeof path, "%s/reference/designs/%s", shared, or24[d]);
-        if (strstr(or24[d], "parallel-booster") || strstr(or24[d], "pods"))
-            nf = "pods and boosters are not simulated until a later issue";
-        else if (strstr(or24[d], "simulation-extensions"))
+        if (strstr(or24[d], "simulation-extensions"))
             nf = "its simulations need OpenRocket's simulation extensions, which ogive does not run";
         fly_file(path, or24[d], nf, db, &tr);
     }
@@ -243,8 +245,9 @@ static void test_both_settings(void **state)
             if (!creator_or22(creator))
                 continue;
             snprintf(wpath, sizeof wpath, "%s/reference/wild/%s", shared, file);
-            fly_file(wpath, file, atoi(boosters) > 0 || atoi(pods) > 0
-                                      ? "pods and boosters are not simulated until a later issue" : NULL, db, &tw);
+            (void)boosters;
+            (void)pods;
+            fly_file(wpath, file, NULL, db, &tw);
         }
         fclose(manifest);
     }

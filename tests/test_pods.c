@@ -9,6 +9,8 @@
 #include "ogive/ogive.h"
 #include "ogive/io.h"
 #include "ogive/ork.h"
+#include "ogive/motordb.h"
+#include "ogive/flight.h"
 
 #if OG_REAL_IS_FLOAT
 #define TIGHT 2e-6
@@ -257,6 +259,117 @@ static void test_nested(void **state)
         }
 }
 
+
+/* ==== mass ============================================================================================ */
+
+/* GIVEN three pods at 0, 120, 240 deg, SURFACE on a 20 mm core tube, each a body tube of radius 10 mm,
+ * wall 1 mm, length 0.2 m, density 1000 kg/m^3 (the set fore end at x0) WHEN their mass is computed
+ * THEN (spec 4) one tube is m = rho pi (R^2 - r^2) L, on its own axis I_rot = m (R^2 + r^2) / 2 and
+ * I_long = m (3 (R^2 + r^2) + L^2) / 12; the set is 3 m at x0 + L/2, its roll inertia
+ * 3 (I_rot + m d^2) with d = 30 mm, its pitch inertia 3 I_long + m sum(z_i^2) = 3 I_long + 1.5 m d^2
+ * (OpenRocket's Iyy: sin^2 0 + sin^2 120 + sin^2 240 = 1.5). A mass override of 0.1 kg for the set
+ * with "subcomponents" makes the set 0.1 kg at the same CG, its inertia kept; without, 3 m + 0.1 kg.
+ * The deliberate error (the instance count left out of the mass) fails the first assertion. */
+static void test_mass(void **state)
+{
+    uint16_t tube, pod_tube, set, nose;
+    og_mass_table *t = malloc(sizeof *t);
+    og_error err;
+    double R = 0.01, r = 0.009, L = 0.2, rho = 1000, m, irot, ilong, x0, d = 0.03;
+    (void)state;
+    assert_non_null(t);
+    core(&tube);
+    set = pods(tube, OG_KIND_POD_SET, 3, OG_RADIUS_SURFACE, 0, 0, OG_AXIAL_TOP, 0.1, R, &pod_tube);
+    /* the pod's cone weighs nothing here: only the tube counts */
+    nose = rk.components[set].first_child;
+    rk.components[nose].material.density = 0;
+    rk.components[pod_tube].material.density = (og_real)rho;
+    rk.components[pod_tube].u.body_tube.thickness = (og_real)(R - r);
+    layout();
+    assert_int_equal(og_mass_compute(&rk, &lay, t, &err), OG_OK);
+    m = rho * OG_PI * (R * R - r * r) * L;
+    irot = 0.5 * m * (R * R + r * r);
+    ilong = m * (3 * (R * R + r * r) + L * L) / 12;
+    x0 = (double)lay.at[set].x;
+    assert_near(x0, 0.1 + 0.1, TIGHT, 0); /* TOP 0.1 on the tube at 0.1 m */
+    assert_near(t->subtree[set].mass, 3 * m, TIGHT, 0);
+    assert_near(t->subtree[set].cg, x0 + 0.05 + L / 2, TIGHT, 0);
+    assert_near(t->subtree[set].inertia_rot, 3 * (irot + m * d * d), OG_TOL(1e-9), 0);
+    assert_near(t->subtree[set].inertia_long, 3 * ilong + 1.5 * m * d * d, OG_TOL(1e-9), 0);
+    /* the whole rocket has them once */
+    assert_near(t->subtree[OG_ROOT].mass, t->subtree[rk.components[tube].parent].mass, TIGHT, 0);
+    /* overrides stand for the whole set */
+    rk.components[set].override.mass_enabled = 1;
+    rk.components[set].override.mass = (og_real)0.1;
+    rk.components[set].override.mass_subcomponents = 1;
+    assert_int_equal(og_mass_compute(&rk, &lay, t, &err), OG_OK);
+    assert_near(t->subtree[set].mass, 0.1, TIGHT, 0);
+    assert_near(t->subtree[set].cg, x0 + 0.05 + L / 2, TIGHT, 0);
+    assert_near(t->subtree[set].inertia_long, 3 * ilong + 1.5 * m * d * d, OG_TOL(1e-9), 0);
+    rk.components[set].override.mass_subcomponents = 0;
+    assert_int_equal(og_mass_compute(&rk, &lay, t, &err), OG_OK);
+    assert_near(t->subtree[set].mass, 3 * m + 0.1, TIGHT, 0);
+    free(t);
+}
+
+/* GIVEN a booster set of 2 on the core WHEN compiled THEN the core stage's mass leaves the boosters out
+ * (they are a stage of their own), the two stages add up to the whole rocket, and a motor in a booster
+ * counts twice (2 copies, their axes d apart from the rocket's: sum d^2 = 2 d^2) */
+static void test_booster_stage_mass(void **state)
+{
+    uint16_t tube, boost_tube, boost, mount;
+    og_component c;
+    og_mass_table *t = malloc(sizeof *t);
+    static og_model model;
+    static og_motor motor;
+    const og_motor *motors[1];
+    og_error err;
+    double d;
+    int cfg;
+    (void)state;
+    assert_non_null(t);
+    core(&tube);
+    boost = pods(tube, OG_KIND_PARALLEL_STAGE, 2, OG_RADIUS_SURFACE, 0, 0, OG_AXIAL_BOTTOM, 0, 0.01, &boost_tube);
+    assert_int_equal(og_component_defaults(&c, OG_KIND_INNER_TUBE), OG_OK);
+    c.u.ring.mount.is_mount = 1;
+    c.u.ring.outer_radius = (og_real)0.009;
+    mount = add(boost_tube, OG_KIND_INNER_TUBE, &c);
+    layout();
+    assert_int_equal(og_mass_compute(&rk, &lay, t, &err), OG_OK);
+    assert_int_equal(og_rocket_add_config(&rk, "c", &cfg, &err), OG_OK);
+    {
+        og_motor_slot sl;
+        memset(&sl, 0, sizeof sl);
+        sl.mount = mount;
+        sl.ignition_event = OG_EVENT_AUTOMATIC;
+        assert_int_equal(og_rocket_set_motor(&rk, cfg, mount, &sl), OG_OK);
+    }
+    og_motor_init(&motor);
+    assert_int_equal(og_motor_set_names(&motor, "Test", "T10", &err), OG_OK);
+    motor.diameter = (og_real)0.018;
+    motor.length = (og_real)0.07;
+    assert_int_equal(og_motor_set_masses(&motor, (og_real)0.01, (og_real)0.02, &err), OG_OK);
+    assert_int_equal(og_motor_add_point(&motor, (og_real)0.5, 10, &err), OG_OK);
+    assert_int_equal(og_motor_add_point(&motor, 1, 0, &err), OG_OK);
+    if (og_motor_finish(&motor, &err) != OG_OK)
+        fail_msg("%s", err.message);
+    motors[0] = &motor;
+    if (og_model_compile(&model, &rk, cfg, motors, &err) != OG_OK)
+        fail_msg("%s", err.message);
+    assert_int_equal(model.stage_count, 2);
+    assert_near(model.stage_mass[1].mass, t->subtree[boost].mass, TIGHT, 0);
+    assert_near(model.stage_mass[0].mass + model.stage_mass[1].mass, t->subtree[OG_ROOT].mass, TIGHT, 1e-12);
+    assert_near(model.stage_mass[0].mass * model.stage_mass[0].cg + model.stage_mass[1].mass * model.stage_mass[1].cg,
+                t->subtree[OG_ROOT].mass * t->subtree[OG_ROOT].cg, OG_TOL(1e-9), 1e-12);
+    assert_int_equal(model.motor_count, 1);
+    assert_int_equal(model.motors[0].copies, 2);
+    assert_int_equal(model.motors[0].stage, 1);
+    assert_int_equal(model.motors[0].ignition, OG_EVENT_LAUNCH); /* a parallel stage lights at launch */
+    d = 0.02 + 0.01;
+    assert_near(model.motors[0].radial2, 2 * d * d, OG_TOL(1e-9), 0);
+    free(t);
+}
+
 /* ==== the .ork ======================================================================================= */
 
 /* GIVEN a parallel stage as OpenRocket writes one (its separation per configuration, a radius and an
@@ -404,6 +517,141 @@ static void test_reference_designs(void **state)
     }
 }
 
+
+/* ==== the two designs flown ========================================================================== */
+
+#define SEEDS 8 /* flights per simulation, seeds 1..SEEDS, as the reference suite flies */
+static og_model fmodel;
+static og_sim fsim;
+
+/* Flights not held to the 5 %, each with its cause traced. */
+static const og_test_excuse pods_excused[] = {
+    { "or24-pods--powered-with-recovery-deployment.ork", 4,
+      "max velocity only: the reference motor set's only Estes A10 (Estes_A10.eng/.rse) is the A10T curve "
+      "(peak 12.6 N); OpenRocket flew its A10 of digest 04f131c5..., whose stored thrust for B6-4 + 2 A10 "
+      "peaks at 31.0 N where ogive's peaks at 36.3 N: v max +8.8 %, a max +18 %, the apogee within 3 %" },
+};
+
+/* GIVEN the two designs and the reference motors (thrustcurve-2015) WHEN each simulation flies, SEEDS
+ * seeds, spec drag and OpenRocket's own (OG_DRAG_OPENROCKET) THEN the mean apogee and maximum velocity
+ * are within 5 % of OpenRocket's stored ones (issue 19), a booster set that separates lands as a branch
+ * of its own, and the booster staging design's booster branch lands within 10 % of OpenRocket's 33.967 s
+ * (observed +3.9 % and +4.3 %; spec 6.4); the mass at launch and the CG at the first stored point are
+ * within 3 % of OpenRocket's (stored to three decimals: 0.0005 added), as the reference suite holds
+ * every design */
+static void test_reference_flights(void **state)
+{
+    static const char *const names[] = { "or24-parallel-booster-staging.ork",
+                                         "or24-pods--powered-with-recovery-deployment.ork" };
+    char dir[512];
+    og_motordb *db;
+    og_error err;
+    int files;
+    size_t d;
+    (void)state;
+    if (!og_test_shared_dir()) {
+        print_message("skipped: ../shared/reference is absent\n");
+        skip();
+    }
+    db = og_motordb_new();
+    snprintf(dir, sizeof dir, "%s/reference/motors/thrustcurve-2015", og_test_shared_dir());
+    assert_int_equal(og_motordb_add_dir(db, dir, &files, &err), OG_OK);
+    print_message("%-46s %-3s %-4s %9s %9s %7s %7s %s\n", "design", "sim", "drag", "apogee", "OR", "apo%", "vmax%",
+                  "booster branch lands");
+    for (d = 0; d < 2; d++) {
+        char path[512];
+        og_ork *o;
+        int i;
+        snprintf(path, sizeof path, "%s/reference/designs/%s", og_test_shared_dir(), names[d]);
+        assert_int_equal(og_ork_load(path, &o, &err), OG_OK);
+        for (i = 0; i < og_ork_sim_count(o); i++) {
+            const og_ork_sim *os = og_ork_sim_get(o, i);
+            const og_motor *motors[OG_MAX_MOUNTS];
+            const char *why = og_test_excused(pods_excused, sizeof pods_excused / sizeof pods_excused[0], names[d], i + 1);
+            int drag;
+            if (og_motordb_resolve(db, og_ork_rocket(o), os->config, motors, NULL, 0, &err) != OG_OK)
+                fail_msg("%s sim %d: %s", names[d], i + 1, err.message);
+            if (og_model_compile(&fmodel, og_ork_rocket(o), os->config, motors, &err) != OG_OK)
+                fail_msg("%s sim %d: %s", names[d], i + 1, err.message);
+            if (i == 0) {
+                /* the mass at launch (dry stages and the motors at ignition) and the CG at the first stored
+                 * point, against the stored series */
+                og_ork_series *se;
+                int cm, cg, row, k;
+                double m0 = 0, or_m0, or_cg, t_cg;
+                og_sim_config cfg;
+                assert_int_equal(og_ork_series_load(o, 0, 0, &se, &err), OG_OK);
+                cm = og_ork_series_column(se, "Mass");
+                cg = og_ork_series_column(se, "CG location");
+                assert_true(cm >= 0 && cg >= 0 && se->rows > 0);
+                or_m0 = se->values[cm];
+                for (row = 0; row < se->rows && isnan(se->values[(size_t)row * (size_t)se->columns + (size_t)cg]); row++)
+                    ;
+                assert_true(row < se->rows);
+                t_cg = se->values[(size_t)row * (size_t)se->columns];
+                or_cg = se->values[(size_t)row * (size_t)se->columns + (size_t)cg];
+                for (k = 0; k < fmodel.stage_count; k++)
+                    m0 += (double)fmodel.stage_mass[k].mass;
+                for (k = 0; k < fmodel.motor_count; k++)
+                    m0 += (double)fmodel.motors[k].motor->total_mass * fmodel.motors[k].copies;
+                memset(&cfg, 0, sizeof cfg);
+                assert_int_equal(og_sim_init(&fsim, &fmodel, &os->launch, &cfg, &err), OG_OK);
+                while (!fsim.done && (double)fsim.time < t_cg - 1e-9)
+                    assert_true(og_sim_step(&fsim, NULL, 0) >= 0);
+                print_message("%-46s mass %.4f kg (OpenRocket %.4f, %+.2f %%), CG at %.2f s %.4f m (%.4f, %+.2f %%)\n",
+                              names[d], m0, or_m0, 100 * (m0 - or_m0) / or_m0, t_cg, (double)fsim.data.cg, or_cg,
+                              100 * ((double)fsim.data.cg - or_cg) / or_cg);
+                assert_near(m0, or_m0, 0.03, 0.0005);
+                assert_near(fsim.data.cg, or_cg, 0.03, 0.0005);
+                og_ork_series_free(se);
+            }
+            for (drag = OG_DRAG_SPEC; drag <= OG_DRAG_OPENROCKET; drag++) {
+                double apo = 0, vmax = 0, land = 0;
+                int k, landed = 0;
+                for (k = 0; k < SEEDS; k++) {
+                    og_sim_config cfg;
+                    int e;
+                    memset(&cfg, 0, sizeof cfg);
+                    cfg.seed = (uint32_t)(k + 1);
+                    cfg.drag_model = drag;
+                    assert_int_equal(og_sim_init(&fsim, &fmodel, &os->launch, &cfg, &err), OG_OK);
+                    if (og_sim_run(&fsim) != OG_OK)
+                        fail_msg("%s sim %d: the flight failed", names[d], i + 1);
+                    apo += (double)fsim.summary.apogee / SEEDS;
+                    vmax += (double)fsim.summary.max_velocity / SEEDS;
+                    for (e = 0; e < fsim.summary.event_count; e++)
+                        if (fsim.summary.events[e].type == OG_SIM_GROUND_HIT && fsim.summary.events[e].branch > 0 &&
+                            og_rocket_get_const(og_ork_rocket(o), fmodel.stages[fsim.summary.events[e].branch])->kind ==
+                                OG_KIND_PARALLEL_STAGE) {
+                            land += (double)fsim.summary.events[e].time;
+                            landed++;
+                        }
+                }
+                print_message("%-46s %-3d %-4s %9.2f %9.2f %+6.2f%% %+6.2f%% ", names[d], i + 1,
+                              drag ? "or" : "spec", apo, (double)os->stored.max_altitude,
+                              100 * (apo - os->stored.max_altitude) / os->stored.max_altitude,
+                              100 * (vmax - os->stored.max_velocity) / os->stored.max_velocity);
+                if (landed)
+                    print_message("%.3f s\n", land / landed);
+                else
+                    print_message("-\n");
+                assert_near(apo, os->stored.max_altitude, 0.05, 0);
+                if (why)
+                    print_message("    max velocity not held: %s\n", why);
+                else
+                    assert_near(vmax, os->stored.max_velocity, 0.05, 0);
+                if (d == 0 && i == 0) {
+                    /* the booster set separates at its motors' ejection charge and lands on its own */
+                    assert_int_equal(landed, SEEDS);
+                    assert_near(land / landed, 33.967, 0.10, 0);
+                }
+            }
+        }
+        og_ork_free(o);
+    }
+    og_motordb_free(db);
+}
+
 int main(int argc, char **argv)
 {
     const struct CMUnitTest tests[] = {
@@ -412,9 +660,12 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_placement),
         cmocka_unit_test(test_nested),
         cmocka_unit_test(test_read_write),
+        cmocka_unit_test(test_mass),
+        cmocka_unit_test(test_booster_stage_mass),
     };
     const struct CMUnitTest reference_tests[] = {
         cmocka_unit_test(test_reference_designs),
+        cmocka_unit_test(test_reference_flights),
     };
     if (argc > 1 && !strcmp(argv[1], "reference"))
         return cmocka_run_group_tests(reference_tests, setup, teardown);

@@ -80,6 +80,7 @@ static void json_point(og_json *j, const og_rocket *r, double mach, double aoa_d
         og_json_object(j, NULL);
         og_json_string(j, "name", og_rocket_text(r, r->components[k].name));
         og_json_string(j, "kind", og_kind_str((og_kind)r->components[k].kind));
+        og_json_int(j, "instances", og_layout_instance_count(r, k)); /* copies on pods and boosters, all summed */
         og_json_number_fmt(j, "cn_alpha", "%.9g", (double)e->cn_alpha);
         if (e->cn_alpha != 0)
             og_json_number_fmt(j, "cp_m", "%.9g", (double)e->cp);
@@ -124,10 +125,22 @@ static void print_text(const og_rocket *r, const options *o, const og_air *air, 
     for (k = og_rocket_next(r, OG_ROOT, &depth); k != OG_NONE; k = og_rocket_next(r, k, &depth)) {
         const og_aero_component *e = &breakdown.at[k];
         char label[80], cp[16];
+        int copies = og_layout_instance_count(r, k);
+        if (OG_KIND_IS_PODS(r->components[k].kind)) {
+            /* a pod set or booster set: its instances, whose rows below hold all of them */
+            printf("  %*s%s: %d instances, %s\n", 2 * (depth - 2 > 0 ? depth - 2 : 0), "",
+                   og_rocket_text(r, r->components[k].name), r->components[k].u.pods.count,
+                   r->components[k].kind == OG_KIND_POD_SET ? "pod set" : "parallel stage");
+            continue;
+        }
         if (!e->used)
             continue;
-        snprintf(label, sizeof label, "%*s%s", 2 * (depth - 2 > 0 ? depth - 2 : 0), "",
-                 og_rocket_text(r, r->components[k].name));
+        if (copies > 1)
+            snprintf(label, sizeof label, "%*s%s x%d", 2 * (depth - 2 > 0 ? depth - 2 : 0), "",
+                     og_rocket_text(r, r->components[k].name), copies);
+        else
+            snprintf(label, sizeof label, "%*s%s", 2 * (depth - 2 > 0 ? depth - 2 : 0), "",
+                     og_rocket_text(r, r->components[k].name));
         if (e->cn_alpha != 0)
             snprintf(cp, sizeof cp, "%9.1f", 1000.0 * (double)e->cp);
         else

@@ -249,6 +249,9 @@ int og_cmd_sim(int argc, char **argv)
                 og_json_string(&j, "type", og_sim_event_str(sim.summary.events[k].type));
                 og_json_number(&j, "time_s", (double)sim.summary.events[k].time);
                 og_json_int(&j, "branch", sim.summary.events[k].branch);
+                if (sim.summary.events[k].branch > 0 && sim.summary.events[k].branch < model.stage_count)
+                    og_json_string(&j, "branch_stage",
+                                   og_rocket_text(model.rocket, model.rocket->components[model.stages[sim.summary.events[k].branch]].name));
                 og_json_end(&j);
             }
             og_json_end(&j);
@@ -275,6 +278,14 @@ int og_cmd_sim(int argc, char **argv)
                 }
                 if (note[0])
                     printf("    note: %s\n", note);
+                /* the stages that flew on on their own (a booster set: pods-and-boosters.md 6.4) */
+                for (k = 0; ran && k < sim.summary.event_count; k++)
+                    if (sim.summary.events[k].type == OG_SIM_GROUND_HIT && sim.summary.events[k].branch > 0 &&
+                        sim.summary.events[k].branch < model.stage_count)
+                        printf("    branch '%s' (stage %d) lands at %.3f s\n",
+                               og_rocket_text(model.rocket,
+                                              model.rocket->components[model.stages[sim.summary.events[k].branch]].name),
+                               sim.summary.events[k].branch + 1, (double)sim.summary.events[k].time);
             }
         }
     }

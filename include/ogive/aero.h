@@ -206,6 +206,8 @@ typedef struct og_aero_stack {
     og_real base_radius;      /* m, radius of the aft end */
     uint32_t warnings;        /* geometry warnings (og_aero_warning bits) */
     uint16_t body_count, fin_count, protrusion_count, table_count;
+    uint16_t pod_first, pod_count; /* the body components of its pod sets and parallel stages: pod_count
+                                      of og_aero_parts.bodies from pod_first (after every chain body) */
     /* internal */
     uint8_t finish_count;
     uint8_t finishes[OG_FINISH_COUNT];        /* the finishes with friction area */

@@ -593,6 +593,15 @@ static void compute_breakdown(const og_aero_stack *m, const og_aero_parts *P, co
         add_out(&sum, &o);
         put_row(bd, p->component, &o, d);
     }
+    for (i = m->pod_first; i < m->pod_first + m->pod_count; i++) { /* pods and boosters: all copies */
+        const og_aero_body *p = &P->bodies[i];
+        part_out o;
+        memset(&o, 0, sizeof o);
+        body_normal(m, p, &q, &o);
+        body_drag(m, P, p, &q, thrust, 0, c->drag_model, &o);
+        add_out(&sum, &o);
+        put_row(bd, p->component, &o, d);
+    }
     for (i = 0; i < m->fin_count; i++) {
         const og_aero_fin *p = &P->fins[i];
         part_out o;

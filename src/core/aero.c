@@ -294,7 +294,7 @@ static og_status add_fins(og_aero_parts *P, const og_rocket *r, const og_layout 
     og_aero_fin *p;
     og_real interference, body_factor;
     og_num s, A, rt, N, cosg, q2, sub_k, gsub, t, front, cosl2, M0, M1, M2, M3, M4, S2, S3, S4;
-    int ntot;
+    int ntot, inst;
     og_status st = og_fin_geometry_compute((og_kind)c->kind, f, og_rocket_fin_points(r, k, NULL), &g);
 
     if (st != OG_OK) {
@@ -309,11 +309,19 @@ static og_status add_fins(og_aero_parts *P, const og_rocket *r, const og_layout 
     s = g.span;
     A = g.area;
     rt = pl->body_radius;
-    N = (og_num)f->count;
+    /* on pods and boosters every fin of every copy counts (spec 5.1): the set's fins times the copies,
+     * the first copy's turn added to its rotation; roll about the pod's own axis (rt its tube's) */
+    inst = og_layout_instance_count(r, k);
+    N = (og_num)f->count * (og_num)inst;
     t = f->thickness;
     p->finish = (uint8_t)c->finish;
-    p->count = (uint8_t)f->count;
+    p->count = (uint8_t)(N < 255 ? N : 255);
     p->rotation = f->rotation;
+    if (inst > 1 || OG_KIND_IS_PODS(r->components[r->components[c->parent].parent].kind)) {
+        og_instance in;
+        if (og_layout_instance(r, lay, k, 0, &in) == OG_OK)
+            p->rotation = (og_real)(p->rotation + in.angle);
+    }
     p->cant = f->cant;
     p->fin_area = (og_real)(A / aref);
 
@@ -355,8 +363,9 @@ static og_status add_fins(og_aero_parts *P, const og_rocket *r, const og_layout 
     p->roll_s4 = (og_real)(N * S4 / (aref * dref));
     p->tip_radius = (og_real)(rt + s);
 
-    /* eq. 3.60: pitch damping, effective fin count at most 4 */
-    p->damp = (og_real)(0.6 * (N < 4.0 ? N : 4.0) * A / (aref * dref));
+    /* eq. 3.60: pitch damping, effective fin count at most 4 (a set on pods counted once, as
+     * OpenRocket counts it) */
+    p->damp = (og_real)(0.6 * (f->count < 4 ? (og_num)f->count : 4.0) * A / (aref * dref));
 
     /* drag: friction on both sides with the thickness correction (3.85); leading edge (3.89-3.91)
      * and trailing edge (3.92) on the frontal area N t s (3.93) */
@@ -413,14 +422,15 @@ static og_status add_tube_fins(og_aero_parts *P, const og_rocket *r, const og_la
     const og_component *c = &r->components[k];
     const og_placement *pl = &lay->at[k];
     og_aero_fin *p = new_fin(P, OG_AERO_PART_TUBE_FINS, k, err);
-    og_num N = (og_num)c->u.tube_fins.count, len = pl->length, ro = pl->outer_radius;
+    og_num N = (og_num)c->u.tube_fins.count * (og_num)og_layout_instance_count(r, k), len = pl->length,
+           ro = pl->outer_radius;
     og_num ri = pl->inner_radius, rb = pl->body_radius, rm = 0.5 * (ro + ri);
     og_num ar, arp, cna, th1, th2, dd, inter, outer, masked, annulus, arm;
 
     if (!p)
         return OG_ERR_FULL;
     p->finish = (uint8_t)c->finish;
-    p->count = (uint8_t)c->u.tube_fins.count;
+    p->count = (uint8_t)(N < 255 ? N : 255);
     p->rotation = c->u.tube_fins.rotation;
     p->warnings |= OG_AERO_WARN_TUBE_FINS;
     if (!(len > 0.0) || !(ro > 0.0))
@@ -485,7 +495,7 @@ static og_status add_protrusion(og_aero_parts *P, const og_rocket *r, const og_l
     if (c->kind == OG_KIND_LAUNCH_LUG) {
         const og_launch_lug *l = &c->u.launch_lug;
         og_num ri = l->outer_radius - l->thickness;
-        n = (og_num)(l->instances > 0 ? l->instances : 1);
+        n = (og_num)(l->instances > 0 ? l->instances : 1) * (og_num)og_layout_instance_count(r, k);
         a = lug_drag_area(l->outer_radius, ri > 0.0 ? ri : 0.0, l->length) * n;
 #if OG_WITH_OPENROCKET_DRAG
         /* OG_DRAG_OPENROCKET: an open tube, its bore like a tube fin's (add_tube_fins) */
@@ -508,7 +518,7 @@ static og_status add_protrusion(og_aero_parts *P, const og_rocket *r, const og_l
         og_num neck = b->height - b->base_height - b->flange_height;
         og_num front = b->outer_diameter * (b->base_height + b->flange_height) +
                        b->inner_diameter * (neck > 0.0 ? neck : 0.0);
-        n = (og_num)(b->instances > 0 ? b->instances : 1);
+        n = (og_num)(b->instances > 0 ? b->instances : 1) * (og_num)og_layout_instance_count(r, k);
         a = front * n; /* l/d = 1: multiplier 1, no bore */
 #if OG_WITH_OPENROCKET_DRAG
         /* OG_DRAG_OPENROCKET: the same frontal area, a cylinder's drag in the boundary layer at each */
@@ -622,7 +632,8 @@ static og_status stack_bodies(const og_rocket *r, const og_layout *lay, int firs
     if (first < 0 || last >= nstages || first > last)
         return og_error_set(err, OG_ERR_RANGE, "stages %d..%d do not exist (the design has %d)", first, last, nstages);
     for (i = first; i <= last; i++)
-        for (k = r->components[stages[i]].first_child; k != OG_NONE; k = r->components[k].next_sibling)
+        for (k = r->components[stages[i]].kind == OG_KIND_STAGE ? r->components[stages[i]].first_child : OG_NONE;
+             k != OG_NONE; k = r->components[k].next_sibling) /* a parallel stage's are pods (add_pod_bodies) */
             if (is_body(r->components[k].kind) && nb < OG_MAX_COMPONENTS) {
                 const og_placement *pl = &lay->at[k];
                 og_num e = pl->x + pl->length;
@@ -682,6 +693,61 @@ static int stage_in(const og_rocket *r, uint16_t k, int first, int last)
     return 0;
 }
 
+/* ==== pod sets and parallel stages =================================================================== */
+
+/* The body components of the pod sets and parallel stages of stages first..last, after the chain's,
+ * stage by stage (pods-and-boosters.md 5.1, 5.2): each a copy per instance, its normal force, lift,
+ * friction and pressure drag times the instances; its own set's chain gives the steps between them,
+ * and an off-axis set has nothing before or after it: stagnation on the first one's open front, base
+ * drag on the last one's whole aft end. */
+static og_status add_pod_bodies(og_aero_parts *P, const og_rocket *r, const og_layout *lay, int first, int last,
+                                og_num aref, og_num corr, og_error *err)
+{
+    uint16_t stages[OG_MAX_STAGES], k;
+    int s, n = og_rocket_stages(r, stages, OG_MAX_STAGES);
+    for (s = first; s <= last && s < n; s++)
+        for (k = og_rocket_next(r, OG_ROOT, NULL); k != OG_NONE; k = og_rocket_next(r, k, NULL)) {
+            const og_component *c = &r->components[k];
+            uint16_t q, prev = OG_NONE;
+            body_info b;
+            og_aero_body *p;
+            og_num wet, m, pr;
+            og_status st;
+            int j, last_one = 1;
+            if (!is_body(c->kind) || !OG_KIND_IS_PODS(r->components[c->parent].kind) ||
+                og_rocket_stage_of(r, k) != stages[s])
+                continue;
+            for (q = r->components[c->parent].first_child; q != k; q = r->components[q].next_sibling)
+                if (is_body(r->components[q].kind))
+                    prev = q;
+            for (q = c->next_sibling; q != OG_NONE; q = r->components[q].next_sibling)
+                if (is_body(r->components[q].kind))
+                    last_one = 0;
+            b.index = k;
+            if ((st = add_body(P, r, lay, &b, aref, &wet, err)) != OG_OK)
+                return st;
+            p = &P->bodies[P->body_count - 1];
+            m = (og_num)og_layout_instance_count(r, k);
+            pr = prev != OG_NONE ? lay->at[prev].aft_radius : 0;
+            if (b.r0 > pr + STEP_EPS)
+                p->stag_area = (og_real)(p->stag_area + OG_PI * (b.r0 * b.r0 - pr * pr) / aref);
+            else if (b.r0 < pr - STEP_EPS)
+                for (j = 0; j < P->body_count - 1; j++)
+                    if (P->bodies[j].component == prev)
+                        P->bodies[j].step_area = (og_real)(m * OG_PI * (pr * pr - b.r0 * b.r0) / aref);
+            if (last_one)
+                p->base_drag_area = (og_real)(p->base_drag_area + OG_PI * b.r1 * b.r1 / aref);
+            p->cna0 = (og_real)(p->cna0 * m);
+            p->lift = (og_real)(p->lift * m);
+            p->friction_area = (og_real)(corr * wet / aref * m);
+            p->table_area = (og_real)(p->table_area * m);
+            p->stag_area = (og_real)(p->stag_area * m);
+            p->base_area = (og_real)(p->base_area * m);
+            p->base_drag_area = (og_real)(p->base_drag_area * m);
+        }
+    return OG_OK;
+}
+
 /* ==== the parts ===================================================================================== */
 
 /* Every part of the stages first..last, their values ratios to these stages' reference. */
@@ -693,7 +759,7 @@ static og_status compile_parts(og_aero_parts *P, const og_rocket *r, const og_la
     stack_geometry g;
     og_num dref, aref, fb, corr, prev_r, prev_end, prev_slope;
     uint16_t k;
-    int nb, i, depth = 0;
+    int nb, i, s, depth = 0;
     og_status st;
 
     memset(P, 0, sizeof *P);
@@ -754,14 +820,19 @@ static og_status compile_parts(og_aero_parts *P, const og_rocket *r, const og_la
     for (i = 0; i < nb; i++)
         P->bodies[i].friction_area = (og_real)(corr * wet[i] / aref);
 
-    /* fins and protrusions on the included body components */
+    if ((st = add_pod_bodies(P, r, lay, first, last, aref, corr, err)) != OG_OK)
+        return st;
+
+    /* fins and protrusions on the included body components, stage by stage (a booster set's come after
+     * those of the stage it sits on, which precede it depth-first: a stack takes the first ones) */
+    for (s = first; s <= last; s++)
     for (k = og_rocket_next(r, OG_ROOT, &depth); k != OG_NONE; k = og_rocket_next(r, k, &depth)) {
         const og_component *c = &r->components[k];
         if (is_body(c->kind) || c->kind == OG_KIND_STAGE || c->kind == OG_KIND_ROCKET)
             continue;
         if (!is_body(r->components[c->parent].kind))
             continue;
-        if (!stage_in(r, k, first, last))
+        if (!stage_in(r, k, s, s))
             continue;
         if (is_planar_fins(c->kind))
             st = add_fins(P, r, lay, k, aref, dref, err);
@@ -874,6 +945,34 @@ static og_status compile_stack(og_aero_stack *S, const og_aero_parts *P, const o
             const og_aero_table *t = &P->tables[p->table];
             og_aero_nose_table_add(S->drag_table, p->table_area * sa, (og_shape)t->shape,
                                    t->parameter, t->fineness, t->sin_phi);
+        }
+    }
+    /* the bodies of its pod sets and parallel stages, after the chain's in the parts */
+    for (i = nb; i < P->body_count && !OG_KIND_IS_PODS(r->components[r->components[P->bodies[i].component].parent].kind); i++)
+        ;
+    S->pod_first = (uint16_t)i;
+    for (; i < P->body_count && stage_in(r, P->bodies[i].component, first, last); i++) {
+        const og_aero_body *p = &P->bodies[i];
+        S->pod_count++;
+        warn |= p->warnings;
+        cna0 += p->cna0 * sa;
+        cna0x += p->cna0 * sa * p->cp0;
+        lift += p->lift * sa;
+        liftx += p->lift * sa * p->lift_x;
+        if (p->table >= 0)
+            S->table_count++;
+        if (p->cd_overridden) {
+            ovr += p->cd_override;
+            continue;
+        }
+        fr[p->finish < OG_FINISH_COUNT ? p->finish : 0] += p->friction_area * sf;
+        stag += p->stag_area * sa;
+        base += p->base_area * sa;
+        based += (p->base_drag_area + p->step_area) * sa;
+        if (p->table >= 0) {
+            const og_aero_table *t = &P->tables[p->table];
+            og_aero_nose_table_add(S->drag_table, p->table_area * sa, (og_shape)t->shape, t->parameter, t->fineness,
+                                   t->sin_phi);
         }
     }
     S->aft_area = (og_real)(OG_PI * prev_r * prev_r / aref);

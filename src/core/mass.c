@@ -349,6 +349,44 @@ static og_mass_props apply_override(const og_rocket *r, const og_layout *lay, ui
     return p;
 }
 
+/* ==== pod sets and parallel stages =================================================================== */
+
+/* The instances of a pod set or parallel stage from the properties of one (its children combined, on
+ * its own axis), as OpenRocket sums them (pods-and-boosters.md section 4): each instance a full copy at
+ * its radial offset (y, z) = r (cos, sin) of its angle, the roll inertia gaining m (y^2 + z^2) and the
+ * pitch/yaw inertia m z^2 (OpenRocket's Iyy: the y offset adds nothing). The set's overrides stand for
+ * all its instances: a mass override sits at their CG, added to them or (subcomponents) instead of
+ * them, their inertia kept; a CG override puts that mass (or, subcomponents, everything) at the set's
+ * fore end plus the override. */
+static og_mass_props pods_props(const og_rocket *r, const og_layout *lay, uint16_t k, og_mass_props one)
+{
+    const og_component *c = &r->components[k];
+    const og_override *o = &c->override;
+    int n = c->u.pods.count > 1 ? c->u.pods.count : 1, i;
+    og_num rr = lay->at[k].body_radius, z2 = 0, m = one.mass;
+    og_mass_props p = one, point;
+    for (i = 0; i < n; i++) {
+        og_num z = rr * og_sin((og_num)c->u.pods.angle_offset + 2.0 * OG_PI * (og_num)i / (og_num)n);
+        z2 += z * z;
+    }
+    p.mass = (og_real)(n * m);
+    p.inertia_long = (og_real)(n * one.inertia_long + m * z2);
+    p.inertia_rot = (og_real)(n * (one.inertia_rot + m * rr * rr));
+    point.mass = o->mass_enabled ? o->mass : 0;
+    point.cg = o->cg_enabled ? lay->at[k].x + o->cg : p.cg;
+    point.inertia_long = point.inertia_rot = 0;
+    if (o->cg_enabled && o->cg_subcomponents)
+        p.cg = point.cg;
+    if (o->mass_enabled && o->mass_subcomponents) {
+        /* the children's mass replaced, their inertia kept */
+        p.mass = point.mass;
+        p.cg = point.cg;
+    } else if (o->mass_enabled) {
+        p = og_mass_combine(p, point);
+    }
+    return p;
+}
+
 /* ==== the whole design ============================================================================== */
 
 /* The subtree walk of og_mass_compute and og_mass_subtrees: each component's own properties (its own
@@ -375,9 +413,12 @@ static og_mass_props subtree_walk_props(const og_rocket *r, const og_layout *lay
                                         int depth, uint16_t *bad)
 {
     const og_component *c = &r->components[k];
-    og_mass_props p = apply_override(r, lay, k, component_props(r, lay, k, 0.0), 1);
+    int pods = OG_KIND_IS_PODS(c->kind);
+    og_mass_props p = component_props(r, lay, k, 0.0);
     uint16_t q, b;
     int i;
+    if (!pods)
+        p = apply_override(r, lay, k, p, 1);
     *bad = OG_NONE;
     if (w->table)
         w->table->own[k] = p;
@@ -390,7 +431,7 @@ static og_mass_props subtree_walk_props(const og_rocket *r, const og_layout *lay
         if (*bad == OG_NONE)
             *bad = b;
     }
-    p = apply_override(r, lay, k, p, 0);
+    p = pods ? pods_props(r, lay, k, p) : apply_override(r, lay, k, p, 0);
     if (!props_finite(&p))
         *bad = k;
     if (w->table)

@@ -16,6 +16,7 @@ core_sources = files(
   'atmosphere.c',
   'wind.c',
   'model.c',
+  'pods.c',
   'sim.c',
   'sensors.c',
   'motor.c',

@@ -5,6 +5,7 @@
 #include <string.h>
 #include "ogive/sim.h"
 #include "abi-priv.h"
+#include "pods-priv.h"
 
 
 /* The index of a component's stage among the stages from the top, -1 if none. */
@@ -57,12 +58,12 @@ static og_num tumble_area(const og_model *m, const og_layout *layout, int stage)
             continue;
         if (c->kind == OG_KIND_BODY_TUBE || c->kind == OG_KIND_NOSE_CONE || c->kind == OG_KIND_TRANSITION) {
             const og_placement *p = &layout->at[k];
-            a += 1.1 * (p->fore_radius + p->aft_radius) * p->length;
+            a += 1.1 * (p->fore_radius + p->aft_radius) * p->length * (og_num)og_layout_instance_count(r, k);
         } else if (c->kind == OG_KIND_TRAPEZOID_FINS || c->kind == OG_KIND_ELLIPTICAL_FINS ||
                    c->kind == OG_KIND_FREEFORM_FINS) {
             og_fin_geometry g;
             if (og_fin_geometry_compute((og_kind)c->kind, &c->u.fins, og_rocket_fin_points(r, k, NULL), &g) == OG_OK)
-                a += 0.5 * 1.28 * g.area * (og_num)c->u.fins.count;
+                a += 0.5 * 1.28 * g.area * (og_num)c->u.fins.count * (og_num)og_layout_instance_count(r, k);
         }
     }
     return a;
@@ -91,6 +92,7 @@ og_status og_model_compile_with_layout_stamped(og_model *m, const og_rocket *roc
     m->stage_count = og_rocket_stages(rocket, m->stages, OG_MAX_STAGES);
     if ((st = og_mass_subtrees(rocket, layout, m->stages, m->stage_count, m->stage_mass, err)) != OG_OK)
         return st;
+    og_pods_stage_masses(rocket, m->stages, m->stage_count, m->stage_mass);
     if ((st = og_aero_compile_stacks(m->aero, &m->aero_parts, rocket, layout, err)) != OG_OK)
         return st;
     for (i = 0; i < m->stage_count; i++) {
@@ -165,6 +167,13 @@ og_status og_model_compile_with_layout_stamped(og_model *m, const og_rocket *roc
                     pz = pitch * z;
                     r2 += py * py + pz * pz;
                 }
+                /* pods and boosters: every copy of the mount (the cluster's own offsets about each) */
+                {
+                    og_num spread2;
+                    int ni = og_pods_mount_copies(rocket, layout, sl->mount, &spread2);
+                    r2 = (og_num)ni * r2 + (og_num)mo->copies * spread2;
+                    mo->copies *= ni;
+                }
                 mo->radial2 = (og_real)r2;
             }
             mo->ignition = sl->ignition_event != OG_EVENT_AUTOMATIC ? sl->ignition_event : mm->ignition_event;
@@ -173,7 +182,8 @@ og_status og_model_compile_with_layout_stamped(og_model *m, const og_rocket *roc
                                                                                                   : mm->ignition_delay;
             if (mo->ignition == OG_EVENT_AUTOMATIC)
                 /* the lowest stage at launch; upper stages at the ejection charge of the stage below */
-                mo->ignition = mo->stage == m->stage_count - 1 ? OG_EVENT_LAUNCH : OG_EVENT_EJECTION;
+                mo->ignition = og_pods_launch_stage(rocket, m->stages, m->stage_count, mo->stage) ? OG_EVENT_LAUNCH
+                                                                                                  : OG_EVENT_EJECTION;
             mo->ejection_delay = sl->delay;
             mo->nozzle_area = (og_real)((og_num)mo->copies * OG_PI * 0.25 * motor->diameter * motor->diameter);
             if (m->motor_count >= OG_MAX_MOUNTS)
@@ -207,6 +217,8 @@ og_status og_model_compile_with_layout_stamped(og_model *m, const og_rocket *roc
             og_num d = c->u.parachute.diameter;
             rv->drag_area = (og_real)(c->override.cd * OG_PI * 0.25 * d * d);
         }
+        /* one per copy on pods and boosters */
+        rv->drag_area = (og_real)(rv->drag_area * (og_num)og_layout_instance_count(rocket, k));
         ev = config_event(rocket, config, k);
         if (ev) {
             rv->deploy.event = ev->event;

@@ -330,7 +330,7 @@ static void eval_aero(og_sim *s, const og_branch *b, const state *st, flow *f, i
                       : -a_body.x > lat ? OG_PI - og_atan(lat / -a_body.x)
                       : lat > 0 ? 0.5 * OG_PI - og_atan(a_body.x / lat) : 0);
     f->aoa = c.aoa;
-    c.theta = m->needs_theta[b->last_stage] ? (og_real)og_atan2(-alat.z, -alat.y) : 0;
+    c.theta = m->needs_theta[b->last_stage] ? (og_real)og_atan2(-alat.y, alat.z) : 0;
     c.roll_rate = (og_real)st->w.x;
     c.pitch_rate = (og_real)vdot(st->w, ep);
     c.yaw_rate = (og_real)vdot(st->w, ey);
@@ -358,11 +358,14 @@ static void eval_aero(og_sim *s, const og_branch *b, const state *st, flow *f, i
         s->internal.pitch_lambda = wl > 1e-6 ? (og_real)(2.0 * q * aref * dref * damp / (wl * in->il)) : 0;
     }
     /* eq. 3.1-3.3: forces and moments about the CG (written out: x_b = (1, 0, 0), alat = (0, y, z),
-     * ep = x_b x alat = (0, -z, y), ey = -alat) */
+     * ep = x_b x alat = (0, -z, y), ey = -alat). The side force and yaw moment of 1- and 2-fin sets
+     * (af->cside, af->cyaw) are not flown: OpenRocket, whose flights ogive matches, has none
+     * (pods-and-boosters.md 5.1), and with them a design of uneven fin sets (the powered-pods example's
+     * strakes) yaws off in a flight OpenRocket flies straight */
     {
-        og_num fa = -q * aref * af->ca, fn = -q * aref * af->cn, fs = -q * aref * af->cside;
+        og_num fa = -q * aref * af->ca, fn = -q * aref * af->cn, fs = 0;
         og_num tp = q * aref * dref * (af->cm - af->cn * in->cg / dref);
-        og_num ty = q * aref * dref * (af->cyaw - af->cside * in->cg / dref);
+        og_num ty = 0;
         *force = v3(fa, alat.y * fn + ep.y * fs, alat.z * fn + ep.z * fs);
         *torque = v3(q * aref * dref * af->cl, ep.y * tp + ey.y * ty, ep.z * tp + ey.z * ty);
     }
