@@ -39,6 +39,14 @@ static og_status bad(og_error *err, const char *field, const char *what, og_num 
     return OG_ERR_RANGE;
 }
 
+/* A build without field names (OG_WITH_FIELD_NAMES 0, a board's) leaves the words of the errors
+ * out: they name the value only. */
+#if OG_WITH_FIELD_NAMES
+#define WORDS(s) s
+#else
+#define WORDS(s) ""
+#endif
+
 #define WIND_BOUND 1000 /* m/s: nine times the strongest gust measured (113 m/s) */
 #define FINITE 1e30      /* what "must be finite" holds a real to: a float build's og_real holds it */
 
@@ -52,7 +60,7 @@ static const struct bound {
     const char *field, *what;
 } bounds[] = {
 #define B(m, above, isa, lo, hi, field, what) \
-    { (uint16_t)offsetof(og_launch, m), above, isa, (og_real)(lo), (og_real)(hi), field, what }
+    { (uint16_t)offsetof(og_launch, m), above, isa, (og_real)(lo), (og_real)(hi), WORDS(field), WORDS(what) }
     B(rod_length, 0, 0, 0, 1000, "launchrodlength", "must be 0 to 1000 m"),
     B(rod_angle, 0, 0, 0, 90.0 * DEG, "launchrodangle", "must be 0 to 90 deg (rad)"),
     B(rod_direction, 0, 0, -FINITE, FINITE, "launchroddirection", "must be finite"),
@@ -87,16 +95,18 @@ og_status og_launch_validate(const og_launch *l, og_error *err)
             return bad(err, b->field, b->what, v);
     }
     if (l->wind_level_count < 0 || l->wind_level_count > OG_MAX_WIND_LEVELS)
-        return bad(err, "windlevel", "count must be 0 to OG_MAX_WIND_LEVELS", (og_num)l->wind_level_count);
+        return bad(err, WORDS("windlevel"), WORDS("count must be 0 to OG_MAX_WIND_LEVELS"),
+                   (og_num)l->wind_level_count);
     for (i = 0; i < l->wind_level_count; i++) {
         const og_wind_level *w = &l->wind_levels[i];
         if (!isfinite(w->altitude) || (i > 0 && !(w->altitude > l->wind_levels[i - 1].altitude)))
-            return bad(err, "windlevel", "altitudes must increase (level index)", (og_num)i);
+            return bad(err, WORDS("windlevel"), WORDS("altitudes must increase (level index)"), (og_num)i);
         if (!(w->speed >= 0 && w->speed <= WIND_BOUND) || !(w->standard_deviation >= 0 && w->standard_deviation <= WIND_BOUND) ||
             !isfinite(w->direction))
-            return bad(err, "windlevel", "speed and deviation must be 0 or more (level index)", (og_num)i);
+            return bad(err, WORDS("windlevel"), WORDS("speed and deviation must be 0 or more (level index)"),
+                       (og_num)i);
     }
     if (l->wind_model == OG_WIND_MULTILEVEL && l->wind_level_count < 1)
-        return bad(err, "windlevel", "a multi-level wind needs at least one level; count", 0.0);
+        return bad(err, WORDS("windlevel"), WORDS("a multi-level wind needs at least one level; count"), 0.0);
     return OG_OK;
 }

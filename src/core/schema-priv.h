@@ -5,6 +5,14 @@
 
 #include "ogive/schema.h"
 
+/* Words of validation's messages (a rule, a range): "" in a build without field names, whose errors
+ * then name the component and the value only (OG_WITH_FIELD_NAMES, ogive/config.h). */
+#if OG_WITH_FIELD_NAMES
+#define OG_SCHEMA_WORDS(s) s
+#else
+#define OG_SCHEMA_WORDS(s) ""
+#endif
+
 /* Fills *c (zeroed by the caller, kind set) with the defaults of its kind: every row's default, the
  * kind's position method and material. */
 void og_schema_defaults(og_component *c, og_kind kind);

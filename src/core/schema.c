@@ -12,16 +12,17 @@
 /* ==== ranges and choices ============================================================================ */
 
 static const og_range_def ranges[OG_RANGE_COUNT] = {
-    { 0, 0, 0, "" },
-    { (og_real)-INFINITY, (og_real)INFINITY, 0, "must be finite" },
-    { 0, (og_real)INFINITY, 0, "must be 0 or more" },
-    { 0, (og_real)INFINITY, 1, "must be positive" },
-    { (og_real)(-OG_PI / 12.0 - 1e-9), (og_real)(OG_PI / 12.0 + 1e-9), 0, "must be within +-15 deg (rad)" },
-    { 1, 8, 0, "must be 1 to 8" },
-    { 1, 32, 0, "must be 1 to 32" },
-    { 1, 64, 0, "must be 1 to 64" },
-    { 0, 64, 0, "must be 0 to 64" },
-    { 0, 0, 0, "is unknown" }, /* max: og_choices_count - 1 */
+    { 0, 0, 0, OG_SCHEMA_WORDS("") },
+    { (og_real)-INFINITY, (og_real)INFINITY, 0, OG_SCHEMA_WORDS("must be finite") },
+    { 0, (og_real)INFINITY, 0, OG_SCHEMA_WORDS("must be 0 or more") },
+    { 0, (og_real)INFINITY, 1, OG_SCHEMA_WORDS("must be positive") },
+    { (og_real)(-OG_PI / 12.0 - 1e-9), (og_real)(OG_PI / 12.0 + 1e-9), 0,
+      OG_SCHEMA_WORDS("must be within +-15 deg (rad)") },
+    { 1, 8, 0, OG_SCHEMA_WORDS("must be 1 to 8") },
+    { 1, 32, 0, OG_SCHEMA_WORDS("must be 1 to 32") },
+    { 1, 64, 0, OG_SCHEMA_WORDS("must be 1 to 64") },
+    { 0, 64, 0, OG_SCHEMA_WORDS("must be 0 to 64") },
+    { 0, 0, 0, OG_SCHEMA_WORDS("is unknown") }, /* max: og_choices_count - 1 */
 };
 
 /* What no real rocket has, a dimension at a time (docs/bounds.md): the largest magnitude of a value.

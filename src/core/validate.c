@@ -29,10 +29,14 @@ static og_status bad(og_error *err, og_status status, const og_rocket *design, c
     return status;
 }
 
+/* A build without field names (OG_WITH_FIELD_NAMES 0: a board, which reads no .ork and shows no
+ * editor) leaves out the rules' words too: its errors name the component and the value. */
+#define WORDS(s) OG_SCHEMA_WORDS(s)
+
 #define CHECK(cond, field, what, value)                                                        \
     do {                                                                                       \
         if (!(cond))                                                                           \
-            return bad(err, OG_ERR_RANGE, design, c, field, what, (og_num)(value));            \
+            return bad(err, OG_ERR_RANGE, design, c, WORDS(field), WORDS(what), (og_num)(value)); \
     } while (0)
 
 static int finite_nonneg(og_real v)
@@ -93,15 +97,15 @@ typedef struct within_rule {
 
 #define AT(m) ((uint8_t)offsetof(og_component, m))
 #define NONE 0 /* no flag (offset 0 is og_component.kind) */
-#define WALL "must be between 0 and the radius"
+#define WALL WORDS("must be between 0 and the radius")
 static const within_rule within_rules[] = {
-    { "thickness", WALL, OG_KIND_BODY_TUBE, AT(u.body_tube.thickness), AT(u.body_tube.outer_radius),
+    { WORDS("thickness"), WALL, OG_KIND_BODY_TUBE, AT(u.body_tube.thickness), AT(u.body_tube.outer_radius),
       AT(u.body_tube.filled) },
-    { "thickness", WALL, OG_KIND_TUBE_FINS, AT(u.tube_fins.thickness), AT(u.tube_fins.outer_radius), NONE },
-    { "thickness", WALL, OG_KIND_LAUNCH_LUG, AT(u.launch_lug.thickness), AT(u.launch_lug.outer_radius), NONE },
-    { "innerdiameter", "must be between 0 and the outer diameter", OG_KIND_RAIL_BUTTON,
+    { WORDS("thickness"), WALL, OG_KIND_TUBE_FINS, AT(u.tube_fins.thickness), AT(u.tube_fins.outer_radius), NONE },
+    { WORDS("thickness"), WALL, OG_KIND_LAUNCH_LUG, AT(u.launch_lug.thickness), AT(u.launch_lug.outer_radius), NONE },
+    { WORDS("innerdiameter"), WORDS("must be between 0 and the outer diameter"), OG_KIND_RAIL_BUTTON,
       AT(u.rail_button.inner_diameter), AT(u.rail_button.outer_diameter), NONE },
-    { "spillholediameter", "must be between 0 and the canopy diameter", OG_KIND_PARACHUTE,
+    { WORDS("spillholediameter"), WORDS("must be between 0 and the canopy diameter"), OG_KIND_PARACHUTE,
       AT(u.parachute.spill_hole_diameter), AT(u.parachute.diameter), NONE },
 };
 
@@ -163,7 +167,8 @@ static og_status check_rules(const og_rocket *design, const og_component *c, og_
         og_fin_geometry g;
         const og_fin_point *pt = og_pool_outline(design, f);
         if (!pt)
-            return bad(err, OG_ERR_INVALID, design, c, "finpoints", "refer to points not in the design; points",
+            return bad(err, OG_ERR_INVALID, design, c, WORDS("finpoints"),
+                       WORDS("refer to points not in the design; points"),
                        f->point_count);
         if ((st = check_freeform(design, c, pt, err)) != OG_OK)
             return st;
@@ -220,8 +225,8 @@ static og_status out_of_range(const og_rocket *design, const og_component *c, co
                    ? (og_num)og_field_int(f, c)
                    : og_field_real(f, c);
     if (og_fabs(v) > og_dimension_bound(OG_FIELD_DIMENSION(f)))
-        return bad(err, OG_ERR_RANGE, design, c, OG_FIELD_ELEMENT(f), "is beyond any rocket's", v);
-    return bad(err, OG_ERR_RANGE, design, c, OG_FIELD_ELEMENT(f), r ? r->what : "is out of range", v);
+        return bad(err, OG_ERR_RANGE, design, c, OG_FIELD_ELEMENT(f), WORDS("is beyond any rocket's"), v);
+    return bad(err, OG_ERR_RANGE, design, c, OG_FIELD_ELEMENT(f), r ? r->what : WORDS("is out of range"), v);
 }
 
 og_status og_component_validate(const og_rocket *design, const og_component *c, og_error *err)
