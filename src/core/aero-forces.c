@@ -584,21 +584,12 @@ static void compute_breakdown(const og_aero_stack *m, const og_aero_parts *P, co
     memset(&sum, 0, sizeof sum);
     if (bd)
         memset(bd, 0, sizeof *bd);
-    for (i = 0; i < m->body_count; i++) {
-        const og_aero_body *p = &P->bodies[i];
+    for (i = 0; i < m->body_count + m->pod_count; i++) { /* the chain, then the pods' and boosters' bodies */
+        const og_aero_body *p = &P->bodies[i < m->body_count ? i : m->pod_first + i - m->body_count];
         part_out o;
         memset(&o, 0, sizeof o);
         body_normal(m, p, &q, &o);
         body_drag(m, P, p, &q, thrust, i == m->body_count - 1, c->drag_model, &o);
-        add_out(&sum, &o);
-        put_row(bd, p->component, &o, d);
-    }
-    for (i = m->pod_first; i < m->pod_first + m->pod_count; i++) { /* pods and boosters: all copies */
-        const og_aero_body *p = &P->bodies[i];
-        part_out o;
-        memset(&o, 0, sizeof o);
-        body_normal(m, p, &q, &o);
-        body_drag(m, P, p, &q, thrust, 0, c->drag_model, &o);
         add_out(&sum, &o);
         put_row(bd, p->component, &o, d);
     }

@@ -862,7 +862,7 @@ static og_status compile_stack(og_aero_stack *S, const og_aero_parts *P, const o
     og_num cna0 = 0, cna0x = 0, lift = 0, liftx = 0, fr[OG_FINISH_COUNT] = { 0 };
     og_num stag = 0, round = 0, base = 0, based = 0, par = 0, ovr = 0, aft = 0, prev_r;
     uint32_t warn = 0;
-    int nb, i;
+    int nb, i, n;
     og_status st;
 
     memset(S, 0, sizeof *S);
@@ -910,15 +910,26 @@ static og_status compile_stack(og_aero_stack *S, const og_aero_parts *P, const o
     S->bore_log_shift = (og_real)og_log(P->length / S->length);
     S->scaled = S->scale_area != 1 || S->scale_moment != 1;
 
-    /* the bodies: normal force, drag, the summed pressure-drag table, the aft end */
+    /* the bodies: normal force, drag, the summed pressure-drag table, the aft end; then those of its pod
+     * sets and parallel stages, after the chain's in the parts (n counts both) */
+    for (i = nb; i < P->body_count; i++)
+        if (OG_KIND_IS_PODS(r->components[r->components[P->bodies[i].component].parent].kind))
+            break;
+    S->pod_first = (uint16_t)i;
+    while (i + S->pod_count < P->body_count && stage_in(r, P->bodies[i + S->pod_count].component, first, last))
+        S->pod_count++;
     prev_r = 0.0;
-    for (i = 0; i < nb; i++) {
-        const og_aero_body *p = &P->bodies[i];
-        body_shape sh;
-        if ((st = body_geometry(r, lay, &bodies[i], &sh, err)) != OG_OK)
-            return st;
-        plan_total += sh.plan_area;
-        prev_r = bodies[i].r1;
+    for (n = 0; n < nb + S->pod_count; n++) {
+        const og_aero_body *p;
+        i = n < nb ? n : S->pod_first + n - nb;
+        p = &P->bodies[i];
+        if (n < nb) {
+            body_shape sh;
+            if ((st = body_geometry(r, lay, &bodies[i], &sh, err)) != OG_OK)
+                return st;
+            plan_total += sh.plan_area;
+            prev_r = bodies[i].r1;
+        }
         warn |= p->warnings;
         cna0 += p->cna0 * sa;
         cna0x += p->cna0 * sa * p->cp0;
@@ -937,7 +948,7 @@ static og_status compile_stack(og_aero_stack *S, const og_aero_parts *P, const o
         fr[p->finish < OG_FINISH_COUNT ? p->finish : 0] += p->friction_area * sf;
         stag += p->stag_area * sa;
         base += p->base_area * sa;
-        if (i == nb - 1)
+        if (n == nb - 1)
             aft += p->base_drag_area * sa + OG_PI * prev_r * prev_r / aref;
         else
             based += (p->base_drag_area + p->step_area) * sa;
@@ -945,34 +956,6 @@ static og_status compile_stack(og_aero_stack *S, const og_aero_parts *P, const o
             const og_aero_table *t = &P->tables[p->table];
             og_aero_nose_table_add(S->drag_table, p->table_area * sa, (og_shape)t->shape,
                                    t->parameter, t->fineness, t->sin_phi);
-        }
-    }
-    /* the bodies of its pod sets and parallel stages, after the chain's in the parts */
-    for (i = nb; i < P->body_count && !OG_KIND_IS_PODS(r->components[r->components[P->bodies[i].component].parent].kind); i++)
-        ;
-    S->pod_first = (uint16_t)i;
-    for (; i < P->body_count && stage_in(r, P->bodies[i].component, first, last); i++) {
-        const og_aero_body *p = &P->bodies[i];
-        S->pod_count++;
-        warn |= p->warnings;
-        cna0 += p->cna0 * sa;
-        cna0x += p->cna0 * sa * p->cp0;
-        lift += p->lift * sa;
-        liftx += p->lift * sa * p->lift_x;
-        if (p->table >= 0)
-            S->table_count++;
-        if (p->cd_overridden) {
-            ovr += p->cd_override;
-            continue;
-        }
-        fr[p->finish < OG_FINISH_COUNT ? p->finish : 0] += p->friction_area * sf;
-        stag += p->stag_area * sa;
-        base += p->base_area * sa;
-        based += (p->base_drag_area + p->step_area) * sa;
-        if (p->table >= 0) {
-            const og_aero_table *t = &P->tables[p->table];
-            og_aero_nose_table_add(S->drag_table, p->table_area * sa, (og_shape)t->shape, t->parameter, t->fineness,
-                                   t->sin_phi);
         }
     }
     S->aft_area = (og_real)(OG_PI * prev_r * prev_r / aref);

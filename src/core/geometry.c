@@ -805,8 +805,9 @@ og_status og_layout_compute(const og_rocket *rocket, og_layout *layout, og_error
         const og_placement *pp;
         uint16_t prev = OG_NONE, q;
         og_real after;
-        if (c->kind == OG_KIND_STAGE || (is_body_kind(c->kind) && rocket->components[c->parent].kind == OG_KIND_STAGE))
-            continue;
+        if (c->kind == OG_KIND_STAGE ||
+            (is_body_kind(c->kind) && rocket->components[c->parent].kind == OG_KIND_STAGE))
+            continue; /* placed above; a pod set's body components are placed here, after their set */
         pp = &layout->at[c->parent];
         for (q = rocket->components[c->parent].first_child; q != k && q != OG_NONE; q = rocket->components[q].next_sibling)
             prev = q;

@@ -16,17 +16,15 @@ void og_pods_stage_masses(const og_rocket *rocket, const uint16_t *stages, int n
         outer = og_rocket_stage_of(rocket, c->parent);
         for (i = 0; i < n; i++)
             if (stages[i] == outer) {
-                /* the sums are linear in mass, first and second moments: take the booster's out */
-                og_mass_props *a = &mass[i];
-                const og_mass_props *b = &whole[j];
-                og_num m = (og_num)a->mass - b->mass, mx = (og_num)a->mass * a->cg - (og_num)b->mass * b->cg;
-                og_num jj = (og_num)a->inertia_long + (og_num)a->mass * a->cg * a->cg -
-                            ((og_num)b->inertia_long + (og_num)b->mass * b->cg * b->cg);
-                og_num cg = m > 0 ? mx / m : a->cg, il = jj - m * cg * cg, rot = (og_num)a->inertia_rot - b->inertia_rot;
-                a->mass = (og_real)(m > 0 ? m : 0);
-                a->cg = (og_real)cg;
-                a->inertia_long = (og_real)(il > 0 ? il : 0);
-                a->inertia_rot = (og_real)(rot > 0 ? rot : 0);
+                /* the sums are linear in the masses and moments: the booster's taken out as a negative
+                 * mass (og_mass_combine adds moments about the nose tip) */
+                og_mass_props b = whole[j];
+                b.mass = -b.mass;
+                b.inertia_long = -b.inertia_long;
+                b.inertia_rot = -b.inertia_rot;
+                mass[i] = og_mass_combine(mass[i], b);
+                if (mass[i].inertia_rot < 0)
+                    mass[i].inertia_rot = 0;
             }
     }
 }
