@@ -16,15 +16,16 @@ path is given.
 
 What is counted, as src/io/ork-read.c and src/core/pool.c store a design:
   - OG_MAX_COMPONENTS: the rocket, its stages and every component element under them, the pods
-    (<podset>) and boosters (<parallelstage>, <boosterset>) and their contents included (they are not
-    simulated yet, but the limits are sized for them); "loaded today" leaves them out;
+    (<podset>) and boosters (<parallelstage>, <boosterset>) and their contents included; "without
+    pods and boosters" leaves them out;
   - OG_MAX_FIN_POINTS: the <point>s of one <freeformfinset>; OG_MAX_FIN_POINTS_TOTAL: those of all of
     them in the design;
   - OG_MAX_TEXT: og_rocket.text as the loader fills it: the NUL at offset 0, then each distinct
     non-empty string once with its NUL, those in pool.c's built-in table taking nothing: the design's
     name, the components' names and material names (a parachute's line material too), each motor
     configuration's id and name, each configured motor's manufacturer, designation and digest;
-  - OG_MAX_STAGES: the <stage>s (serial stages); the boosters are counted beside them;
+  - OG_MAX_STAGES: the <stage>s (serial stages) and the boosters: ogive numbers a parallel stage as
+    a stage (og_rocket_stages); the serial stages alone are printed beside them;
   - OG_MAX_CONFIGS: <motorconfiguration>s with a configid; OG_MAX_MOUNTS: components with a
     <motormount>; OG_MAX_RECOVERY: parachutes and streamers;
   - OG_MAX_AERO_BODIES: nose cones, transitions and body tubes; OG_MAX_AERO_FINS: fin and tube-fin
@@ -180,12 +181,12 @@ def measure_design(path, builtin):
                 if w.get("model") == "multilevel":
                     wind = max(wind, len(w.findall("windlevel")))
     need["OG_MAX_COMPONENTS"] = counts["all"]
-    need["components loaded today (no pods, boosters)"] = counts["today"]
+    need["components without pods and boosters"] = counts["today"]
     need["OG_MAX_FIN_POINTS"] = fin_max
     need["OG_MAX_FIN_POINTS_TOTAL"] = counts["fin_total"]
     need["OG_MAX_TEXT"] = 1 + sum(len(s) + 1 for s in strings)
-    need["OG_MAX_STAGES"] = counts["stages"]
-    need["stages and boosters"] = counts["stages"] + counts["boosters"]
+    need["OG_MAX_STAGES"] = counts["stages"] + counts["boosters"]
+    need["serial stages"] = counts["stages"]
     need["OG_MAX_CONFIGS"] = len(configs)
     need["OG_MAX_MOUNTS"] = counts["mounts"]
     need["OG_MAX_RECOVERY"] = counts["recovery"]

@@ -72,8 +72,8 @@ typedef double og_real;
 
 /* Stages of one rocket (boosters and sustainer). Each costs an og_aero_stack in og_model (476 bytes
  * in the float build, see OG_MAX_AERO_TABLES), its masses, and a row and a column of
- * og_model.stack (4 * sizeof(og_real) each entry). Corpus: 3 (v1-three-stage-rocket.ork; no design
- * has a booster set beside them), times 4. */
+ * og_model.stack (4 * sizeof(og_real) each entry). A parallel stage (booster set) counts as a stage.
+ * Corpus: 3 (v1-three-stage-rocket.ork; the booster staging example has 1 + 1), times 4. */
 #ifndef OG_MAX_STAGES
 #define OG_MAX_STAGES 12
 #endif

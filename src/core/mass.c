@@ -369,9 +369,9 @@ static og_mass_props pods_props(const og_rocket *r, const og_layout *lay, uint16
         og_num z = rr * og_sin((og_num)c->u.pods.angle_offset + 2.0 * OG_PI * (og_num)i / (og_num)n);
         z2 += z * z;
     }
-    p.mass = (og_real)(n * m);
-    p.inertia_long = (og_real)(n * one.inertia_long + m * z2);
-    p.inertia_rot = (og_real)(n * (one.inertia_rot + m * rr * rr));
+    p.mass = (og_real)((og_num)n * m);
+    p.inertia_long = (og_real)((og_num)n * one.inertia_long + m * z2);
+    p.inertia_rot = (og_real)((og_num)n * (one.inertia_rot + m * rr * rr));
     point.mass = o->mass_enabled ? o->mass : 0;
     point.cg = o->cg_enabled ? lay->at[k].x + o->cg : p.cg;
     point.inertia_long = point.inertia_rot = 0;
