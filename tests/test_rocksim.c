@@ -231,14 +231,6 @@ static og_kind kind_of(const char *type)
 enum { CHECK_TREE = 1, CHECK_FIGURES = 2, CHECK_CP_CNA = 3, CHECK_CD = 4 };
 
 static const og_test_excuse excused[] = {
-    /* The pods model (issue 19 item 1, merged from the `pods` branch) holds RockSim's pods as OpenRocket
-     * imports them, and their masses and places match OpenRocket's; the aerodynamics of pods (issue 19,
-     * the `pods` work still to come) are not in the core yet: a pod's body tube is chained into the main
-     * body's profile, so its steps make base and pressure drag the main body does not have. */
-    { "rocksim-PodTest.rkt", CHECK_CD, "pods' drag is not in the aerodynamics yet (issue 19): the pods' tubes "
-                                       "are taken into the main body's profile" },
-    { "rocksim-rocksimTestRocket3.rkt", CHECK_CD, "pods' drag is not in the aerodynamics yet (issue 19): the "
-                                                  "pod's tube is taken into the main body's profile" },
     /* TubeFins1's tube fins are solid rods (ID 0). ogive's ring wing (add_tube_fins in src/core/aero.c)
      * takes the tube's mean radius, OpenRocket's its inner radius, which gives rods no normal force at
      * all and puts the CP 834 mm ahead of the nose; the core's tube-fin model is not this issue's to

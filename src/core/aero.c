@@ -614,6 +614,8 @@ static void apply_overrides(og_aero_parts *P, const og_rocket *r)
 
 /* The body components of the stages first..last nose to tail (the first OG_MAX_AERO_BODIES of them in
  * `bodies`, all of them counted in *count), the body's extent and the reference length. */
+static int stage_in(const og_rocket *r, uint16_t k, int first, int last);
+
 typedef struct stack_geometry {
     int count;                 /* body components, also those beyond OG_MAX_AERO_BODIES */
     og_num x0, x1, rmax, dref, aref;
@@ -653,6 +655,15 @@ static og_status stack_bodies(const og_rocket *r, const og_layout *lay, int firs
             }
     if (nb == 0)
         return og_error_set(err, OG_ERR_RANGE, "the design has no body component");
+    /* the pods' and boosters' bodies count too, by their own radius (pods-and-boosters.md 5.3) */
+    for (k = og_rocket_next(r, OG_ROOT, NULL); k != OG_NONE; k = og_rocket_next(r, k, NULL))
+        if (is_body(r->components[k].kind) && stage_in(r, k, first, last)) {
+            const og_placement *pl = &lay->at[k];
+            if (pl->fore_radius > rmax)
+                rmax = pl->fore_radius;
+            if (pl->aft_radius > rmax)
+                rmax = pl->aft_radius;
+        }
 
     /* reference length (og_rocket.reference_type) */
     dref = 2.0 * rmax;
