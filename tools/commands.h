@@ -17,6 +17,7 @@ int og_cmd_motor(int argc, char **argv);
 int og_cmd_sim(int argc, char **argv);
 int og_cmd_bench(int argc, char **argv);
 int og_cmd_hil(int argc, char **argv);
+int og_cmd_dispersion(int argc, char **argv);
 
 /* The motor database: the shipped motors, OGIVE_MOTORS, ~/.local/share/ogive/motors, then extra_dirs.
  * Prints files that did not load to stderr. NULL (after printing why) when it cannot be built. */

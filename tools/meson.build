@@ -11,6 +11,7 @@ ogive_cli_sources = files(
   'json.c',
   'cmd_aero.c',
   'cmd_hil.c',
+  'cmd_dispersion.c',
   'fc-loop.c',
   'flight-computer/fc.c',
   'flight-computer/fc-link.c',

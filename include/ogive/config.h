@@ -191,6 +191,13 @@ typedef double og_real;
 #define OG_WITH_OPENROCKET_DRAG 1
 #endif
 
+/* The dispersion module (dispersion.h: per-sample perturbation and run statistics). 1 (the default)
+ * builds it into the core; 0 leaves it out (the board configurations: a flight computer flies one
+ * flight, and the module would cost its flash about 3 KB). */
+#ifndef OG_WITH_DISPERSION
+#define OG_WITH_DISPERSION 1
+#endif
+
 #ifdef OG_MAX_AERO_PARTS
 #error "OG_MAX_AERO_PARTS is gone: set OG_MAX_AERO_BODIES, OG_MAX_AERO_FINS and OG_MAX_AERO_PROTRUSIONS"
 #endif

@@ -19,6 +19,8 @@ public_headers = files(
   'motorfile.h',
   'motordb.h',
   'flight.h',
+  'dispersion.h',
+  'disprun.h',
 )
 install_headers(public_headers, subdir: 'ogive')
 # the limits chosen with -Dconfig, installed beside config.h; the pkg-config file passes them

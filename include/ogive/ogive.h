@@ -17,5 +17,6 @@
 #include "ogive/motor.h"
 #include "ogive/sim.h"
 #include "ogive/sensors.h"
+#include "ogive/dispersion.h"
 
 #endif

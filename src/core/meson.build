@@ -19,6 +19,7 @@ core_sources = files(
   'sim.c',
   'sensors.c',
   'motor.c',
+  'dispersion.c',
 )
 
 libogive_core = static_library('ogive-core', core_sources,

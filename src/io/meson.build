@@ -19,6 +19,7 @@ if libxml2.found() and zlib.found() and minizip.found()
     'rse.c',
     'motordb.c',
     'digest.c',
+    'disprun.c',
   )
   # threads: the motor database parses a shipped motor on its first use, under a mutex, so that the
   # TUI's worker threads may ask for motors at once.

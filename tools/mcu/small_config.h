@@ -26,3 +26,5 @@
 /* a flight computer flies the specification's drag: OpenRocket's own choices (OG_DRAG_OPENROCKET,
  * about 3 KB of Cortex-M4 code) are left out of its flash */
 #define OG_WITH_OPENROCKET_DRAG 0
+/* nor the dispersion module (Monte Carlo runs are the host's) */
+#define OG_WITH_DISPERSION 0
