@@ -27,6 +27,9 @@ test_table = [
   # OG_DRAG_OPENROCKET against OpenRocket 22+'s own flights, both drag models in one table
   ['drag-openrocket', files('test_drag_openrocket.c'), 'reference', true],
   # the flight computer example of tools/ in the loop (docs/firmware-in-the-loop.md)
+  # dispersion: all perturbations off is the nominal flight, the wind-direction circle, the ellipses'
+  # fractions, 1 and 4 threads alike, the dispersion file, the KML (issue 16)
+  ['dispersion', files('test_dispersion.c'), 'io', true],
   ['fc', files('test_fc.c', '../tools/flight-computer/fc.c', '../tools/fc-loop.c'), 'reference', true],
 ]
 
