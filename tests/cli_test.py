@@ -92,6 +92,19 @@ def bad_arguments(design):
         (["hil", d, "--in-process", "--sim", "1x"], "--sim '1x'"),
         (["hil", d, "--in-process", "--seed", "4294967296"], "--seed '4294967296'"),
         (["convert", d, "/tmp/x.ork", "--container", "tar"], "--container"),
+        (["dispersion", d, "-n", "0"], "-n '0'"),
+        (["dispersion", d, "-n", "abc"], "-n 'abc'"),
+        (["dispersion", d, "--threads", "0"], "--threads '0'"),
+        (["dispersion", d, "--seed", "-3"], "--seed '-3'"),
+        (["dispersion", d, "--sim", "99"], "--sim 99"),
+        (["dispersion", d, "--vary", "rod_angel=2"], "--vary 'rod_angel=2'"),
+        (["dispersion", d, "--vary", "mass=uniform -1"], "--vary 'mass=uniform -1'"),
+        (["dispersion", d, "--vary", "wind_speed.0=1"], "wind_speed.K"),
+        (["dispersion", d, "--site", "91,0"], "--site '91,0'"),
+        (["dispersion", d, "--max-distance", "nan"], "--max-distance 'nan'"),
+        (["dispersion", d, "--kml"], "--kml"),
+        (["dispersion", d, "--file", "x", "--no-file"], "--file or --no-file"),
+        (["dispersion", d, d], "one design at a time"),
     ]
 
 
@@ -276,7 +289,9 @@ def main():
         commands += [["info", d, "--json"], ["sim", d, "--json"], ["aero", d, "--json"],
                      ["aero", d, "--sweep", "mach", "0:1.5:0.5", "--json"], ["bench", d, "-n", "1", "--json"],
                      ["sim", d, "--drag", "openrocket", "--json"], ["aero", d, "--drag", "openrocket", "--json"],
-                     ["bench", d, "-n", "1", "--drag", "openrocket", "--json"]]
+                     ["bench", d, "-n", "1", "--drag", "openrocket", "--json"],
+                     ["dispersion", d, "-n", "20", "--json", "--min-rod-speed", "10", "--max-deploy-speed", "10",
+                      "--max-distance", "100"]]
     for args in commands:
         rc, out, err = run(exe, args)
         if not out.strip() and rc != 0:
