@@ -4,6 +4,13 @@
 # Wall-clock figures (flights per second, us per flight, ns per step) are noisy on shared machines;
 # --callgrind prints instructions per flight and per step instead (valgrind, repeatable), for each
 # file and each of its simulations. NAME... limits the run to the designs whose names contain one.
+#   tools/bench.sh --dispersion [--rocketpy PYTHON]
+# Dispersion (issue 16): 10,000 flights of or24-simple-model-rocket's C6-5 simulation (its 4th)
+# through `ogive dispersion` on 1 and 2 threads against 10,000 single `ogive bench` flights (the
+# target: under 2 s, and within 1.25x of the single flights' time divided by the threads), the same
+# in callgrind instructions (repeatable, where wall-clock on a shared machine is not), and with
+# --rocketpy PYTHON (a python with rocketpy installed) RocketPy's Monte Carlo per flight, scaled to
+# the same 10,000 flights (tools/bench-rocketpy.py).
 set -eu
 cd "$(dirname "$0")/.."
 shared=../shared/reference
@@ -12,19 +19,65 @@ if [ ! -d "$shared/designs" ]; then
     exit 0
 fi
 callgrind=0
+dispersion=0
+rocketpy=""
 json=""
 reals="double float"
 names=""
 while [ $# -gt 0 ]; do
     case $1 in
         --callgrind) callgrind=1 ;;
+        --dispersion) dispersion=1 ;;
+        --rocketpy) [ $# -gt 1 ] || { echo "bench: --rocketpy needs a python" >&2; exit 2; }; rocketpy=$2; shift ;;
         --json) json=--json ;;
         --real) [ $# -gt 1 ] || { echo "bench: --real needs double or float" >&2; exit 2; }; reals=$2; shift ;;
-        -*) echo "usage: tools/bench.sh [--callgrind] [--json] [--real double|float] [NAME...]" >&2; exit 2 ;;
+        -*) echo "usage: tools/bench.sh [--callgrind] [--json] [--real double|float] [NAME...] | --dispersion [--rocketpy PYTHON]" >&2; exit 2 ;;
         *) names="$names $1" ;;
     esac
     shift
 done
+if [ $dispersion -eq 1 ]; then
+    dir=build-bench-double
+    [ -f "$dir/build.ninja" ] || meson setup "$dir" -Dreal=double -Dbuildtype=release -Dtests=disabled >/dev/null
+    ninja -C "$dir" tools/ogive >/dev/null
+    f=$shared/designs/or24-simple-model-rocket.ork
+    m=$shared/motors/thrustcurve-2015
+    o=$dir/tools/ogive
+    n=10000
+    num() { sed -n "s/.*\"$1\": \([0-9.e+-]*\).*/\1/p" | head -1; }
+    echo "dispersion: $n flights of $(basename "$f") simulation 4 (Estes C6-5), $(date -u '+%Y-%m-%d %H:%M UTC'), $(nproc) processors"
+    single=$("$o" bench "$f" --sim 4 -n $n --motors "$m" --json | num time_per_flight_us)
+    one=$("$o" dispersion "$f" --sim 4 -n $n --threads 1 --motors "$m" --no-file --json | num seconds)
+    two=$("$o" dispersion "$f" --sim 4 -n $n --threads 2 --motors "$m" --no-file --json | num seconds)
+    off=$("$o" dispersion "$f" --sim 4 -n $n --threads 1 --motors "$m" --no-file --vary all=off --json | num seconds)
+    awk -v s="$single" -v a="$one" -v b="$two" -v z="$off" -v n=$n 'BEGIN {
+        t = s * n / 1e6
+        printf "  ogive bench, %d single flights:     %7.3f s (%.1f us a flight)\n", n, t, s
+        printf "  dispersion, 1 thread, nothing varied: %6.3f s, %6.0f flights/s, %.3f x the single flights\n", z, n / z, z / t
+        printf "  dispersion, 1 thread:                %7.3f s, %6.0f flights/s, %.3f x the single flights\n", a, n / a, a / t
+        printf "  dispersion, 2 threads:               %7.3f s, %6.0f flights/s, %.3f x the single flights / 2 (target 1.25), %s 2 s\n", b, n / b, b / (t / 2), b < 2 ? "under" : "NOT under"
+        printf "  scaling 1 -> 2 threads: %.2fx\n", a / b
+    }'
+    if command -v valgrind >/dev/null; then
+        k=200
+        ir() { valgrind --tool=callgrind --callgrind-out-file=/dev/null "$@" 2>&1 >/dev/null | sed -n 's/.*Collected : *\([0-9]*\).*/\1/p' | tail -1; }
+        b0=$(ir --toggle-collect=og_sim_run --toggle-collect=og_sim_init_stamped "$o" bench "$f" --sim 4 -n $k --motors "$m")
+        d0=$(ir --toggle-collect=og_disp_run_all "$o" dispersion "$f" --sim 4 -n $k --threads 1 --motors "$m" --no-file --vary all=off)
+        d1=$(ir --toggle-collect=og_disp_run_all "$o" dispersion "$f" --sim 4 -n $k --threads 1 --motors "$m" --no-file)
+        awk -v b="$b0" -v z="$d0" -v d="$d1" -v k=$k 'BEGIN {
+            printf "  callgrind, %d flights: bench %.0f instructions a flight; dispersion %.0f with nothing varied (%.4f x), %.0f with the defaults (%.4f x)\n", k, b / k, z / k, z / b, d / k, d / b
+        }'
+    fi
+    if [ -n "$rocketpy" ]; then
+        out=$("$rocketpy" tools/bench-rocketpy.py "$m/Estes_C6.eng" 20 "$o" 2>/dev/null)
+        echo "$out" | grep '^rocketpy:' | sed 's/^/  /'
+        rp=$(echo "$out" | sed -n 's/^ROCKETPY_SECONDS_PER_FLIGHT //p')
+        awk -v r="$rp" -v b="$two" -v n=$n 'BEGIN {
+            printf "  RocketPy Monte Carlo: %.4f s a flight, %d flights would take %.0f s: %.0fx ogive dispersion on 2 threads (RocketPy flew 20 and is scaled)\n", r, n, r * n, r * n / b
+        }'
+    fi
+    exit 0
+fi
 for real in $reals; do
     dir=build-bench-$real
     [ -f "$dir/build.ninja" ] || meson setup "$dir" -Dreal=$real -Dbuildtype=release -Dtests=disabled >/dev/null

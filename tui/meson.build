@@ -29,6 +29,7 @@ if io_enabled and ncursesw.found() and threads.found()
     'analysis.c',
     'files.c',
     'help.c',
+    'dispersion.c',
   ) + datadir_src
   # ogive-datadir: the source tree, for ogive-tui run from this build directory (tools/datadir.h)
   configure_file(output: 'ogive-datadir', configuration: datadir_uninstalled,
@@ -51,6 +52,11 @@ if io_enabled and ncursesw.found() and threads.found()
       args: [tui_test, ogive_tui.full_path(),
              meson.project_source_root() / '..' / 'shared' / 'reference' / 'designs' / 'or24-simple-model-rocket.ork',
              '--reference'],
+      depends: ogive_tui, suite: 'tui', timeout: 300)
+    # the Dispersion screen (issue 16): a run with its progress, stopped; a run's ellipses and histogram
+    test('tui-dispersion', python3,
+      args: [meson.project_source_root() / 'tests' / 'tui_dispersion_test.py', ogive_tui.full_path(),
+             meson.project_source_root() / 'designs' / 'simple.ork'],
       depends: ogive_tui, suite: 'tui', timeout: 300)
   endif
 endif

@@ -55,6 +55,7 @@ typedef enum og_screen_id {
     OG_SCREEN_PLOT,
     OG_SCREEN_ANALYSIS,
     OG_SCREEN_FILES,
+    OG_SCREEN_DISPERSION,
     OG_SCREEN_HELP,
     OG_SCREEN_COUNT
 } og_screen_id;
@@ -105,6 +106,13 @@ void help_init(struct og_tui *t);
 void help_draw(struct og_tui *t, og_area a);
 int help_key(struct og_tui *t, int key);
 extern const og_tui_key help_keys[];
+void dispersion_init(struct og_tui *t);
+void dispersion_draw(struct og_tui *t, og_area a);
+int dispersion_key(struct og_tui *t, int key);
+extern const og_tui_key dispersion_keys[];
+/* dispersion.c: a run is going (the loop ticks for its progress); frees the screen's state */
+int og_tui_disp_running(struct og_tui *t);
+void og_tui_disp_free(struct og_tui *t);
 extern const og_tui_key global_keys[];
 /* The keys of the prompt and of menus, for the help screen (the widgets read keys themselves). */
 extern const og_tui_key prompt_keys[];
@@ -353,6 +361,7 @@ typedef struct og_tui {
     og_analysis_state analysis;
     og_files_state files;
     og_help_state help;
+    struct og_disp_view *dispv; /* the Dispersion screen's (dispersion.c; heap, made on first use) */
 } og_tui;
 
 /* ==== functions shared by the screens ================================================================ */
