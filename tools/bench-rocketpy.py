@@ -79,10 +79,10 @@ def main():
     s_motor = StochasticSolidMotor(solid_motor=motor, total_impulse=(motor.total_impulse, 0.03 * motor.total_impulse))
     s_rocket = StochasticRocket(rocket=rocket, mass=(0.0482, 0.001), power_off_drag_factor=(1, 0.05),
                                 power_on_drag_factor=(1, 0.05))
-    s_rocket.add_motor(s_motor, position=0.4)
+    s_rocket.add_motor(s_motor, position=(0.4, 0))  # a bare number would be a standard deviation
     # the stochastic rocket flies only the surfaces added to it
-    s_rocket.add_nose(StochasticNoseCone(nosecone=nose), position=0)
-    s_rocket.add_trapezoidal_fins(StochasticTrapezoidalFins(trapezoidal_fins=fins), position=0.3492)
+    s_rocket.add_nose(StochasticNoseCone(nosecone=nose), position=(0, 0))
+    s_rocket.add_trapezoidal_fins(StochasticTrapezoidalFins(trapezoidal_fins=fins), position=(0.3492, 0))
     s_rocket.add_parachute(StochasticParachute(parachute=chute, cd_s=(chute.cd_s, 0.05 * chute.cd_s)))
     s_flight = StochasticFlight(flight=flight, inclination=(90, 1), heading=(0, 10))
     with tempfile.TemporaryDirectory() as tmp:
