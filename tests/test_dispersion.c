@@ -333,6 +333,69 @@ static void test_motor_perturbation(void **state)
     assert_ptr_equal(model.motors[0].motor, &motors[0]);
 }
 
+/* GIVEN one input at a time WHEN a sample is made THEN that input, and only it, moves by the draw of
+ * its stream (og_disp_normal of seed, index, input * 64 + sub-index), as docs/dispersion.md says:
+ * level 2 of a multi-level wind on its own, the rod through vertical leaning the other way, the
+ * stage's mass (and the stack's sums), the drag sums, the parachute's drag area, the ejection delay */
+static void test_inputs_applied(void **state)
+{
+    static og_disp_sample sample;
+    og_disp_config cfg;
+    og_error err;
+    og_launch ml = launch;
+    double d;
+    (void)state;
+    ml.wind_model = OG_WIND_MULTILEVEL;
+    ml.wind_level_count = 2;
+    ml.wind_levels[0] = (og_wind_level){ 0, 2, (og_real)(90 * DEG), (og_real)0.2 };
+    ml.wind_levels[1] = (og_wind_level){ 100, 4, (og_real)(120 * DEG), (og_real)0.4 };
+    memset(&cfg, 0, sizeof cfg);
+    cfg.level_given[1] = 1;
+    cfg.level_speed[1] = (og_disp_param){ OG_DISP_NORMAL, (og_real)1.5 };
+    assert_int_equal(og_disp_sample_make(&sample, &model, &ml, 1, &cfg, 9, 4, &err), OG_OK);
+    d = 1.5 * (double)og_disp_normal(9, 4, OG_DISP_WIND_SPEED * 64 + 1);
+    assert_true(sample.launch.wind_levels[0].speed == ml.wind_levels[0].speed);
+    assert_near(sample.launch.wind_levels[1].speed, fmax(0, 4 + d), OG_TOL(1e-12), 0);
+    assert_true(sample.launch.wind_levels[1].direction == ml.wind_levels[1].direction);
+
+    memset(&cfg, 0, sizeof cfg);
+    cfg.input[OG_DISP_ROD_ANGLE] = (og_disp_param){ OG_DISP_UNIFORM, (og_real)(5 * DEG) };
+    {
+        uint32_t i;
+        int flipped = 0;
+        for (i = 0; i < 20; i++) {
+            og_launch l = launch;
+            l.rod_direction = 0;
+            assert_int_equal(og_disp_sample_make(&sample, &model, &l, 1, &cfg, 9, i, &err), OG_OK);
+            d = 5 * DEG * (2 * (double)og_disp_uniform(9, i, OG_DISP_ROD_ANGLE * 64) - 1);
+            assert_near(sample.launch.rod_angle, fabs(d), OG_TOL(1e-12), 1e-15);
+            assert_near(sample.launch.rod_direction, d < 0 ? M_PI_ : 0, OG_TOL(1e-12), 1e-15);
+            flipped += d < 0;
+        }
+        assert_true(flipped > 0 && flipped < 20);
+    }
+
+    memset(&cfg, 0, sizeof cfg);
+    cfg.input[OG_DISP_MASS] = (og_disp_param){ OG_DISP_NORMAL, (og_real)0.1 };
+    cfg.input[OG_DISP_CD] = (og_disp_param){ OG_DISP_NORMAL, (og_real)0.1 };
+    cfg.input[OG_DISP_CHUTE_CD] = (og_disp_param){ OG_DISP_NORMAL, (og_real)0.1 };
+    cfg.input[OG_DISP_EJECTION_DELAY] = (og_disp_param){ OG_DISP_NORMAL, (og_real)0.5 };
+    assert_int_equal(og_disp_sample_make(&sample, &model, &launch, 1, &cfg, 9, 4, &err), OG_OK);
+    d = 1 + 0.1 * (double)og_disp_normal(9, 4, OG_DISP_MASS * 64);
+    assert_near(sample.model.stage_mass[0].mass, d * (double)model.stage_mass[0].mass, OG_TOL(1e-12), 0);
+    assert_near(sample.model.stack[0][0].mass, d * (double)model.stack[0][0].mass, OG_TOL(1e-12), 0);
+    assert_near(sample.model.stack[0][0].moment, d * (double)model.stack[0][0].moment, OG_TOL(1e-12), 0);
+    assert_true(sample.model.stage_mass[0].cg == model.stage_mass[0].cg);
+    d = 1 + 0.1 * (double)og_disp_normal(9, 4, OG_DISP_CD * 64);
+    assert_near(sample.model.aero[0].sum_stag, d * (double)model.aero[0].sum_stag, OG_TOL(1e-12), 0);
+    assert_near(sample.model.aero[0].drag_table[3], d * (double)model.aero[0].drag_table[3], OG_TOL(1e-12), 0);
+    d = 1 + 0.1 * (double)og_disp_normal(9, 4, OG_DISP_CHUTE_CD * 64);
+    assert_near(sample.model.recovery[0].drag_area, d * (double)model.recovery[0].drag_area, OG_TOL(1e-12), 0);
+    d = 0.5 * (double)og_disp_normal(9, 4, OG_DISP_EJECTION_DELAY * 64);
+    assert_near(sample.model.motors[0].ejection_delay, fmax(0, 5 + d), OG_TOL(1e-12), 0);
+    assert_true(sample.launch.wind_speed == launch.wind_speed && sample.model.motors[0].motor == &motors[0]);
+}
+
 /* GIVEN a dispersion file with a bad line THEN the error names the file and the line; a good one
  * sets its inputs in their file units (degrees, percent, mm) */
 static void test_file(void **state)
@@ -481,7 +544,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_all_off_is_nominal), cmocka_unit_test(test_direction_circle),
         cmocka_unit_test(test_threads_same),       cmocka_unit_test(test_ellipse_fractions),
-        cmocka_unit_test(test_statistics),         cmocka_unit_test(test_motor_perturbation),
+        cmocka_unit_test(test_statistics),         cmocka_unit_test(test_motor_perturbation), cmocka_unit_test(test_inputs_applied),
         cmocka_unit_test(test_file),               cmocka_unit_test(test_kml),
     };
     return cmocka_run_group_tests(tests, setup, teardown);

@@ -236,6 +236,8 @@ og_status og_disp_config_set(og_disp_config *cfg, const char *setting, double si
         *site_given = 1;
         return OG_OK;
     }
+    if (!strcmp(name, "site"))
+        return og_error_printf(err, OG_ERR_PARSE, "site: give it with --site LAT,LON[,ALT] or in the dispersion file");
     dot = strchr(name, '.');
     if (dot) {
         double k;
