@@ -52,7 +52,7 @@ def flow(exe, design, tmp):
         sess.text("300")
         sess.keys("Enter")
         sess.keys("r")
-        m = sess.wait(r"([0-9]+) of 300 flew in [0-9.]+ s; apogee ([0-9.]+) m", "the run's figures")
+        m = sess.wait(r"([0-9]+) of 300 flew \(seed 1\) in [0-9.]+ s; apogee ([0-9.]+) m", "the run's figures")
         if int(m.group(1)) != 300:
             raise Failure("only %s of 300 flew:\n%s" % (m.group(1), sess.screen()))
         mean = float(m.group(2))
@@ -74,8 +74,7 @@ def flow(exe, design, tmp):
         sess.keys("S")
         sess.wait(r"seed 2", "the next seed")
         sess.keys("r")
-        m2 = sess.wait(r"300 of 300 flew in [0-9.]+ s; apogee ([0-9.]+) m", "the second run", timeout=60)
-        sess.wait(r"seed 2", "still seed 2")
+        m2 = sess.wait(r"300 of 300 flew \(seed 2\) in [0-9.]+ s; apogee ([0-9.]+) m", "the second run", timeout=60)
         if float(m2.group(1)) == mean:
             raise Failure("another seed gave the same mean apogee %g" % mean)
         sess.keys("q")

@@ -32,13 +32,14 @@ typedef struct og_disp_view {
     og_disp_config cfg;
     og_disp_result *results;
     long count;
-    uint32_t seed;
+    uint32_t seed;            /* the run's (the screen's next run may have another) */
     int threads, drag, wake_fd;
     struct timespec start;
     double seconds;
     /* the screen's */
     int sim;              /* the simulation flown, index into t->sims */
     long flights;         /* the next run's */
+    uint32_t next_seed;   /* the next run's */
     int have;             /* sum and results hold a finished run */
     unsigned generation;  /* of the design flown */
     char sim_name[OG_MAX_NAME * 2];
@@ -54,7 +55,7 @@ static og_disp_view *view(og_tui *t)
             return NULL;
         pthread_mutex_init(&v->lock, NULL);
         v->flights = 1000;
-        v->seed = 1;
+        v->next_seed = 1;
         t->dispv = v;
     }
     return t->dispv;
@@ -245,6 +246,7 @@ static int start(og_tui *t)
     cpus = sysconf(_SC_NPROCESSORS_ONLN);
     v->threads = cpus > 0 ? (int)cpus : 1;
     v->count = v->flights;
+    v->seed = v->next_seed;
     v->done = 0;
     v->finished = 0;
     v->cancel = 0;
@@ -314,7 +316,7 @@ static int next_seed(og_tui *t)
 {
     og_disp_view *v = view(t);
     if (v && !v->thread_live)
-        v->seed++;
+        v->next_seed++;
     return OG_TUI_REDRAW;
 }
 
@@ -475,7 +477,7 @@ void dispersion_draw(og_tui *t, og_area a)
     collect(t, v);
     k = chosen_sim(t, v);
     og_putf(t, y++, a.left, a.cols, R_HEADER, 1, " Dispersion of %s: %ld flights, seed %u%s",
-            k >= 0 ? t->sims[k].name : "(no simulation)", v->flights, (unsigned)v->seed,
+            k >= 0 ? t->sims[k].name : "(no simulation)", v->flights, (unsigned)v->next_seed,
             v->have && v->generation != t->doc.generation ? "   (outdated: the design changed since)" : "");
     if (v->thread_live) {
         long done;
@@ -503,8 +505,8 @@ void dispersion_draw(og_tui *t, og_area a)
     {
         const og_disp_summary *S = &v->sum;
         og_putf(t, y++, a.left, a.cols, R_NORMAL, 1,
-                " %ld of %ld flew in %.2f s; apogee %s +- %s, landing %s (95 %%: %s); %s", S->flew, S->flights,
-                v->seconds, og_unit_format_fixed(&t->units, OG_U_DISTANCE, S->q[OG_DISP_Q_APOGEE].mean, 1, a1, sizeof a1),
+                " %ld of %ld flew (seed %u) in %.2f s; apogee %s +- %s, landing %s (95 %%: %s); %s", S->flew,
+                S->flights, (unsigned)v->seed, v->seconds, og_unit_format_fixed(&t->units, OG_U_DISTANCE, S->q[OG_DISP_Q_APOGEE].mean, 1, a1, sizeof a1),
                 og_unit_format_fixed(&t->units, OG_U_DISTANCE, S->q[OG_DISP_Q_APOGEE].sigma, 1, a2, sizeof a2),
                 og_unit_format_fixed(&t->units, OG_U_DISTANCE, S->q[OG_DISP_Q_LANDING_DISTANCE].mean, 0, a3, sizeof a3),
                 og_unit_format_fixed(&t->units, OG_U_DISTANCE, S->q[OG_DISP_Q_LANDING_DISTANCE].percentile[3], 0, a4,
