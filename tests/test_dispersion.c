@@ -96,7 +96,7 @@ static int same_result(const og_disp_result *a, const og_disp_result *b)
            a->max_mach == b->max_mach && a->rod_velocity == b->rod_velocity &&
            a->deployment_velocity == b->deployment_velocity && a->descent_speed == b->descent_speed &&
            a->landing_east == b->landing_east && a->landing_north == b->landing_north &&
-           a->landing_distance == b->landing_distance && a->flight_time == b->flight_time && a->outcome == b->outcome;
+           a->landing_distance == b->landing_distance && a->flight_time == b->flight_time && a->steps == b->steps && a->outcome == b->outcome;
 }
 
 /* GIVEN every perturbation off (a zeroed configuration, and the defaults after "all = off") WHEN 64

@@ -74,15 +74,16 @@ static int write_csv(const char *path, const og_disp_result *r, long n, const do
         return og_error_printf(err, OG_ERR_NOMEM, "%s: out of memory", path);
     fputs("sample,outcome,apogee_m,time_to_apogee_s,max_velocity_mps,max_mach,rod_velocity_mps,"
           "deployment_velocity_mps,descent_speed_mps,flight_time_s,landing_east_m,landing_north_m,"
-          "landing_distance_m,landing_latitude_deg,landing_longitude_deg\n", f);
+          "landing_distance_m,landing_latitude_deg,landing_longitude_deg,steps\n", f);
     for (i = 0; i < n; i++) {
         double lat, lon;
         og_disp_latlon(site[0], site[1], (double)r[i].landing_east, (double)r[i].landing_north, &lat, &lon);
-        fprintf(f, "%ld,%s,%.4f,%.4f,%.4f,%.5f,%.4f,%.4f,%.4f,%.4f,%.3f,%.3f,%.3f,%.8f,%.8f\n", i,
+        fprintf(f, "%ld,%s,%.4f,%.4f,%.4f,%.5f,%.4f,%.4f,%.4f,%.4f,%.3f,%.3f,%.3f,%.8f,%.8f,%d\n", i,
                 og_flight_outcome_str((og_flight_outcome)r[i].outcome), (double)r[i].apogee, (double)r[i].apogee_time,
                 (double)r[i].max_velocity, (double)r[i].max_mach, (double)r[i].rod_velocity,
                 (double)r[i].deployment_velocity, (double)r[i].descent_speed, (double)r[i].flight_time,
-                (double)r[i].landing_east, (double)r[i].landing_north, (double)r[i].landing_distance, lat, lon);
+                (double)r[i].landing_east, (double)r[i].landing_north, (double)r[i].landing_distance, lat, lon,
+                r[i].steps);
     }
     if (fclose(f) != 0 || !buf) {
         free(buf);

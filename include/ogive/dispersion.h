@@ -119,6 +119,7 @@ typedef struct og_disp_result {
     og_real landing_north;        /* m */
     og_real landing_distance;     /* m from the site */
     og_real flight_time;          /* s */
+    int steps;                    /* the flight's steps */
     int outcome;                  /* og_flight_outcome */
 } og_disp_result;
 

@@ -337,6 +337,7 @@ void og_disp_result_of(const og_disp_sample *sample, const og_sim *sim, og_disp_
     out->landing_north = (og_real)n;
     out->landing_distance = (og_real)og_sqrt(e * e + n * n);
     out->flight_time = s->flight_time;
+    out->steps = s->steps;
     out->outcome = (int)s->outcome;
 }
 
