@@ -164,7 +164,8 @@ def hostile_designs(exe, design, tmp):
     ]
     commands = lambda f: [["info", f], ["info", f, "--json"], ["aero", f], ["aero", f, "--json"],
                           ["aero", f, "--sweep", "mach", "0:3:0.5"], ["sim", f], ["sim", f, "--json"],
-                          ["bench", f, "-n", "1"], ["convert", f, os.path.join(tmp, "hostile-out.ork")]]
+                          ["bench", f, "-n", "1"], ["convert", f, os.path.join(tmp, "hostile-out.ork")],
+                          ["dispersion", f, "-n", "8"], ["dispersion", f, "-n", "8", "--json"]]
     n_refused = n_inside = 0
     for element, nth, value, where in refused:
         t = with_value(text, element, value, nth)
@@ -185,7 +186,7 @@ def hostile_designs(exe, design, tmp):
         open(f, "w", encoding="utf-8").write(t)
         for args in commands(f):
             rc, out, err = run(exe, args)
-            flies = args[0] in ("sim", "bench")
+            flies = args[0] in ("sim", "bench", "dispersion")
             if (flies and (rc != 1 or element not in out + err)) or (not flies and rc != 0) or \
                     NONFINITE.search(out) or NONFINITE.search(unquoted(err)):
                 failures.append("conditions <%s>%s: %s: exit %d, stdout %r, stderr %r" %
@@ -278,6 +279,11 @@ def main():
             rc, out, err = run(exe, ["sim", path])
             if rc != 0 or (want + ": never left the pad") not in out or re.search(r"nan|inf", out, re.I):
                 failures.append("%s: text output: exit %d %r" % (label, rc, out[:400]))
+            # a dispersion of it: the nominal flight's reason, no statistics of flights that never flew
+            rc, out, err = run(exe, ["dispersion", path, "-n", "8"])
+            if rc != 0 or ("nominal: %s: never left the pad" % want) not in out or "no statistics" not in out or \
+                    re.search(r"nan|inf", out, re.I):
+                failures.append("%s: dispersion: exit %d %r %r" % (label, rc, out[:400], err[:200]))
     print("flights that never leave the pad say so")
 
     documented = documented_keys(docs)

@@ -135,6 +135,7 @@ int og_cmd_dispersion(int argc, char **argv)
     og_recorder rec = { NULL, 0, 0, 0 };
     og_sim_config simcfg;
     og_json j;
+    char nominal_reason[512] = "";
 
     if (!dirs || !vary) {
         free(dirs);
@@ -290,6 +291,8 @@ int og_cmd_dispersion(int argc, char **argv)
                     s->name, err.message[0] ? err.message : "it did not simulate");
             goto fail;
         }
+        if (nominal.summary.outcome != OG_FLIGHT_FLEW)
+            og_flight_outcome_explain(&nominal, nominal_reason, sizeof nominal_reason);
     }
     if (threads == 0) {
         long cpus = sysconf(_SC_NPROCESSORS_ONLN);
@@ -355,12 +358,15 @@ int og_cmd_dispersion(int argc, char **argv)
         og_json_bool(&j, "turbulence_seed", cfg.vary_turbulence);
         og_json_end(&j);
         og_json_object(&j, "nominal");
+        og_json_string(&j, "outcome", og_flight_outcome_str(nominal.summary.outcome));
+        if (nominal_reason[0])
+            og_json_string(&j, "reason", nominal_reason);
         og_json_number(&j, "apogee_m", (double)nominal.summary.apogee);
         og_json_number(&j, "landing_east_m", (double)nominal.summary.landing_east);
         og_json_number(&j, "landing_north_m", (double)nominal.summary.landing_north);
         og_json_end(&j);
-        og_json_object(&j, "statistics");
-        for (q = 0; q < OG_DISP_Q_COUNT; q++) {
+        og_json_object(&j, "statistics"); /* empty when no flight flew */
+        for (q = 0; sum.flew > 0 && q < OG_DISP_Q_COUNT; q++) {
             og_json_object(&j, og_disp_quantity_key((og_disp_quantity)q));
             og_json_number(&j, "mean", sum.q[q].mean);
             og_json_number(&j, "sigma", sum.q[q].sigma);
@@ -375,7 +381,7 @@ int og_cmd_dispersion(int argc, char **argv)
         }
         og_json_end(&j);
         og_json_array(&j, "ellipses");
-        for (k = 0; k < 3; k++) {
+        for (k = 0; sum.flew > 0 && k < 3; k++) {
             const og_disp_ellipse *e = &sum.ellipse[k];
             og_disp_latlon(site[0], site[1], (double)e->center_east, (double)e->center_north, &lat, &lon);
             og_json_object(&j, NULL);
@@ -421,8 +427,15 @@ int og_cmd_dispersion(int argc, char **argv)
         printf("  %ld flights (seed %ld, %ld thread%s, %.3f s, %.0f flights/s), %ld flew; inputs: %s%s\n", flights, seed,
                threads, threads == 1 ? "" : "s", t1 - t0, (double)flights / (t1 - t0), sum.flew,
                file_used ? file_used : "the defaults", nvary ? " and --vary" : "");
-        printf("  nominal: apogee %.2f m, landing %.1f m east %.1f m north\n", (double)nominal.summary.apogee,
-               (double)nominal.summary.landing_east, (double)nominal.summary.landing_north);
+        if (nominal_reason[0])
+            printf("  nominal: %s: %s\n", og_flight_outcome_str(nominal.summary.outcome), nominal_reason);
+        else
+            printf("  nominal: apogee %.2f m, landing %.1f m east %.1f m north\n", (double)nominal.summary.apogee,
+                   (double)nominal.summary.landing_east, (double)nominal.summary.landing_north);
+        if (sum.flew == 0) {
+            printf("\n  no flight flew to a landing: no statistics\n\n");
+            goto text_checks;
+        }
         printf("\n  %-20s %10s %10s %10s %10s %10s %10s %10s\n", "", "mean", "sigma", "1%", "5%", "50%", "95%", "99%");
         for (q = 0; q < OG_DISP_Q_COUNT; q++) {
             const char *fmt = q == OG_DISP_Q_MAX_MACH ? " %10.4f" : " %10.2f";
@@ -443,6 +456,7 @@ int og_cmd_dispersion(int argc, char **argv)
                    (double)sum.ellipse[k].bearing / DEG, 100.0 * sum.inside[k]);
         if (min_rod > 0 || max_deploy > 0 || max_dist > 0 || sum.not_flown > 0)
             printf("\n");
+    text_checks:
         if (min_rod > 0)
             printf("  rod exit speed below %g m/s: %.2f %% of the flights\n", min_rod, 100.0 * sum.rod_fail);
         if (max_deploy > 0)

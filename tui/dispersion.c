@@ -502,6 +502,11 @@ void dispersion_draw(og_tui *t, og_area a)
         og_put(t, y + 3, a.left, a.cols, R_NORMAL, 1, " n sets the number of flights, s the simulation, S the seed.");
         return;
     }
+    if (v->sum.flew == 0) {
+        og_putf(t, y + 1, a.left, a.cols, R_WARN, 1, " none of the %ld flights flew to a landing (the Simulations "
+                "screen's run of %s says why)", v->sum.flights, v->sim_name);
+        return;
+    }
     {
         const og_disp_summary *S = &v->sum;
         og_putf(t, y++, a.left, a.cols, R_NORMAL, 1,
