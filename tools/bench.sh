@@ -58,6 +58,17 @@ if [ $dispersion -eq 1 ]; then
         printf "  dispersion, 2 threads:               %7.3f s, %6.0f flights/s, %.3f x the single flights / 2 (target 1.25), %s 2 s\n", b, n / b, b / (t / 2), b < 2 ? "under" : "NOT under"
         printf "  scaling 1 -> 2 threads: %.2fx\n", a / b
     }'
+    # CPU time (user + system), which the other processes of a shared machine disturb far less than
+    # the wall clock: the 2-thread figure on an idle machine is about the 1-thread CPU time / 2
+    if [ -x /usr/bin/time ]; then
+        cpu() { /usr/bin/time -f '%U %S' "$@" 2>&1 >/dev/null | tail -1 | awk '{print $1 + $2}'; }
+        cb=$(cpu "$o" bench "$f" --sim 4 -n $n --motors "$m")
+        c1=$(cpu "$o" dispersion "$f" --sim 4 -n $n --threads 1 --motors "$m" --no-file)
+        c2=$(cpu "$o" dispersion "$f" --sim 4 -n $n --threads 2 --motors "$m" --no-file)
+        awk -v b="$cb" -v a="$c1" -v c="$c2" -v n=$n 'BEGIN {
+            printf "  CPU time: bench %.2f s, dispersion 1 thread %.2f s (%.3f x), 2 threads %.2f s in all (%.3f x); an idle 2-core machine: about %.2f s\n", b, a, a / b, c, c / b, c / 2
+        }'
+    fi
     if command -v valgrind >/dev/null; then
         k=200
         ir() { valgrind --tool=callgrind --callgrind-out-file=/dev/null "$@" 2>&1 >/dev/null | sed -n 's/.*Collected : *\([0-9]*\).*/\1/p' | tail -1; }
