@@ -193,7 +193,7 @@ typedef double og_real;
 
 /* The dispersion module (dispersion.h: per-sample perturbation and run statistics). 1 (the default)
  * builds it into the core; 0 leaves it out (the board configurations: a flight computer flies one
- * flight, and the module would cost its flash about 3 KB). */
+ * flight, and the module would cost its flash 4.3 KB: 4262 B of Cortex-M4F code, float build). */
 #ifndef OG_WITH_DISPERSION
 #define OG_WITH_DISPERSION 1
 #endif
