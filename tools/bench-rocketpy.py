@@ -87,13 +87,16 @@ def main():
     s_flight = StochasticFlight(flight=flight, inclination=(90, 1), heading=(0, 10))
     with tempfile.TemporaryDirectory() as tmp:
         mc = MonteCarlo(filename=os.path.join(tmp, "mc"), environment=s_env, rocket=s_rocket, flight=s_flight)
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         mc.simulate(number_of_simulations=flights, append=False)
-        t1 = time.perf_counter()
+        t1, c1 = time.perf_counter(), time.process_time()
     per = (t1 - t0) / flights
     print("rocketpy: %d flights in %.2f s, %.4f s per flight, apogee of the nominal flight %.1f m" %
           (flights, t1 - t0, per, flight.apogee - env.elevation))
+    print("rocketpy: its CPU time %.4f s per flight (a shared machine's wall clock is not the program's)" %
+          ((c1 - c0) / flights))
     print("ROCKETPY_SECONDS_PER_FLIGHT %.6f" % per)
+    print("ROCKETPY_CPU_SECONDS_PER_FLIGHT %.6f" % ((c1 - c0) / flights))
     print("ROCKETPY_SECONDS_PER_SINGLE_FLIGHT %.6f" % single)
     return 0
 

@@ -83,6 +83,10 @@ if [ $dispersion -eq 1 ]; then
         out=$("$rocketpy" tools/bench-rocketpy.py "$m/Estes_C6.eng" 20 "$o" 2>/dev/null)
         echo "$out" | grep '^rocketpy:' | sed 's/^/  /'
         rp=$(echo "$out" | sed -n 's/^ROCKETPY_SECONDS_PER_FLIGHT //p')
+        rc=$(echo "$out" | sed -n 's/^ROCKETPY_CPU_SECONDS_PER_FLIGHT //p')
+        [ -n "${c2:-}" ] && awk -v r="$rc" -v c="$c2" -v n=$n 'BEGIN {
+            printf "  RocketPy Monte Carlo CPU time: %.4f s a flight, %.0f s for %d flights: %.0fx ogive dispersion'"'"'s CPU time\n", r, r * n, n, r * n / c
+        }'
         awk -v r="$rp" -v b="$two" -v n=$n 'BEGIN {
             printf "  RocketPy Monte Carlo: %.4f s a flight, %d flights would take %.0f s: %.0fx ogive dispersion on 2 threads (RocketPy flew 20 and is scaled)\n", r, n, r * n, r * n / b
         }'
