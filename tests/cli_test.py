@@ -95,6 +95,19 @@ def bad_arguments(design):
         (["hil", d, "--in-process", "--sim", "1x"], "--sim '1x'"),
         (["hil", d, "--in-process", "--seed", "4294967296"], "--seed '4294967296'"),
         (["convert", d, "/tmp/x.ork", "--container", "tar"], "--container"),
+        (["dispersion", d, "-n", "0"], "-n '0'"),
+        (["dispersion", d, "-n", "abc"], "-n 'abc'"),
+        (["dispersion", d, "--threads", "0"], "--threads '0'"),
+        (["dispersion", d, "--seed", "-3"], "--seed '-3'"),
+        (["dispersion", d, "--sim", "99"], "--sim 99"),
+        (["dispersion", d, "--vary", "rod_angel=2"], "--vary 'rod_angel=2'"),
+        (["dispersion", d, "--vary", "mass=uniform -1"], "--vary 'mass=uniform -1'"),
+        (["dispersion", d, "--vary", "wind_speed.0=1"], "wind_speed.K"),
+        (["dispersion", d, "--site", "91,0"], "--site '91,0'"),
+        (["dispersion", d, "--max-distance", "nan"], "--max-distance 'nan'"),
+        (["dispersion", d, "--kml"], "--kml"),
+        (["dispersion", d, "--file", "x", "--no-file"], "--file or --no-file"),
+        (["dispersion", d, d], "one design at a time"),
     ]
 
 
@@ -154,7 +167,8 @@ def hostile_designs(exe, design, tmp):
     ]
     commands = lambda f: [["info", f], ["info", f, "--json"], ["aero", f], ["aero", f, "--json"],
                           ["aero", f, "--sweep", "mach", "0:3:0.5"], ["sim", f], ["sim", f, "--json"],
-                          ["bench", f, "-n", "1"], ["convert", f, os.path.join(tmp, "hostile-out.ork")]]
+                          ["bench", f, "-n", "1"], ["convert", f, os.path.join(tmp, "hostile-out.ork")],
+                          ["dispersion", f, "-n", "8"], ["dispersion", f, "-n", "8", "--json"]]
     n_refused = n_inside = 0
     for element, nth, value, where in refused:
         t = with_value(text, element, value, nth)
@@ -175,7 +189,7 @@ def hostile_designs(exe, design, tmp):
         open(f, "w", encoding="utf-8").write(t)
         for args in commands(f):
             rc, out, err = run(exe, args)
-            flies = args[0] in ("sim", "bench")
+            flies = args[0] in ("sim", "bench", "dispersion")
             if (flies and (rc != 1 or element not in out + err)) or (not flies and rc != 0) or \
                     NONFINITE.search(out) or NONFINITE.search(unquoted(err)):
                 failures.append("conditions <%s>%s: %s: exit %d, stdout %r, stderr %r" %
@@ -333,6 +347,11 @@ def main():
             rc, out, err = run(exe, ["sim", path])
             if rc != 0 or (want + ": never left the pad") not in out or re.search(r"nan|inf", out, re.I):
                 failures.append("%s: text output: exit %d %r" % (label, rc, out[:400]))
+            # a dispersion of it: the nominal flight's reason, no statistics of flights that never flew
+            rc, out, err = run(exe, ["dispersion", path, "-n", "8"])
+            if rc != 0 or ("nominal: %s: never left the pad" % want) not in out or "no statistics" not in out or \
+                    re.search(r"nan|inf", out, re.I):
+                failures.append("%s: dispersion: exit %d %r %r" % (label, rc, out[:400], err[:200]))
     print("flights that never leave the pad say so")
 
     failures += extensions(exe, mini)
@@ -346,7 +365,9 @@ def main():
         commands += [["info", d, "--json"], ["sim", d, "--json"], ["aero", d, "--json"],
                      ["aero", d, "--sweep", "mach", "0:1.5:0.5", "--json"], ["bench", d, "-n", "1", "--json"],
                      ["sim", d, "--drag", "openrocket", "--json"], ["aero", d, "--drag", "openrocket", "--json"],
-                     ["bench", d, "-n", "1", "--drag", "openrocket", "--json"]]
+                     ["bench", d, "-n", "1", "--drag", "openrocket", "--json"],
+                     ["dispersion", d, "-n", "20", "--json", "--min-rod-speed", "10", "--max-deploy-speed", "10",
+                      "--max-distance", "100"]]
     for args in commands:
         rc, out, err = run(exe, args)
         if not out.strip() and rc != 0:

@@ -200,6 +200,13 @@ typedef double og_real;
 #define OG_WITH_FIELD_NAMES 1
 #endif
 
+/* The dispersion module (dispersion.h: per-sample perturbation and run statistics). 1 (the default)
+ * builds it into the core; 0 leaves it out (the board configurations: a flight computer flies one
+ * flight, and the module would cost its flash 4.3 KB: 4262 B of Cortex-M4F code, float build). */
+#ifndef OG_WITH_DISPERSION
+#define OG_WITH_DISPERSION 1
+#endif
+
 #ifdef OG_MAX_AERO_PARTS
 #error "OG_MAX_AERO_PARTS is gone: set OG_MAX_AERO_BODIES, OG_MAX_AERO_FINS and OG_MAX_AERO_PROTRUSIONS"
 #endif

@@ -20,6 +20,8 @@ public_headers = files(
   'motordb.h',
   'flight.h',
   'ext.h',
+  'dispersion.h',
+  'disprun.h',
 )
 install_headers(public_headers, subdir: 'ogive')
 # the limits chosen with -Dconfig, installed beside config.h; the pkg-config file passes them

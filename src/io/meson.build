@@ -24,6 +24,7 @@ if libxml2.found() and zlib.found() and minizip.found()
     'ork-ext.c',
     'ext-flight.c',
     '../ext/control.c',
+    'disprun.c',
   )
   # threads: the motor database parses a shipped motor on its first use, under a mutex, so that the
   # TUI's worker threads may ask for motors at once.

@@ -28,3 +28,5 @@
 #define OG_WITH_OPENROCKET_DRAG 0
 /* no .ork and no editor on the board: the schema's rows without their element names */
 #define OG_WITH_FIELD_NAMES 0
+/* nor the dispersion module (Monte Carlo runs are the host's) */
+#define OG_WITH_DISPERSION 0
