@@ -19,6 +19,8 @@ test_table = [
   ['accept', files('test_accept.c'), 'reference', true],
   # structural edits (delete, move, paste) of every reference design saved and read back
   ['ork-edits', files('test_ork_edits.c'), 'reference', true],
+  # motor configurations deleted, renamed and added, saved by their ids (the TUI's Motors screen)
+  ['ork-configs', files('test_ork_configs.c'), 'io', true],
   ['motor', files('test_motor.c'), 'core', false],
   ['motorfile', files('test_motorfile.c'), 'io', true],
   ['motorref', files('test_motorref.c'), 'reference', true],

@@ -622,6 +622,113 @@ static void bury(xmlNodePtr *graveyard, int dead)
     free(graveyard);
 }
 
+/* ==== motor configurations ========================================================================= */
+
+/* The configuration of the loaded design that configuration i of the design is (the same id; one
+ * without an id, at the same place with none either), -1 for a new one. `taken` marks those matched. */
+static int loaded_config(const og_ork *ork, int i, const unsigned char *taken)
+{
+    const og_rocket *rk = &ork->rocket, *old = &ork->loaded;
+    const char *id = og_rocket_text(rk, rk->configs[i].id);
+    int j;
+    if (!id[0])
+        return i < old->config_count && !taken[i] && !og_rocket_text(old, old->configs[i].id)[0] ? i : -1;
+    for (j = 0; j < old->config_count; j++)
+        if (!taken[j] && !strcmp(id, og_rocket_text(old, old->configs[j].id)))
+            return j;
+    return -1;
+}
+
+/* Unlinks and frees every element under n whose configid attribute is id (the settings of a deleted
+ * configuration: its motors, ignition, deployment and separation settings). */
+static void remove_config_refs(xmlNodePtr n, const char *id)
+{
+    xmlNodePtr c, next;
+    for (c = n->children; c; c = next) {
+        xmlChar *v;
+        next = c->next;
+        if (c->type != XML_ELEMENT_NODE)
+            continue;
+        v = xmlGetProp(c, (const xmlChar *)"configid");
+        if (v && !strcmp((const char *)v, id)) {
+            if (c->prev && c->prev->type == XML_TEXT_NODE) {
+                xmlNodePtr ws = c->prev;
+                xmlUnlinkNode(ws);
+                xmlFreeNode(ws);
+            }
+            xmlUnlinkNode(c);
+            xmlFreeNode(c);
+        } else
+            remove_config_refs(c, id);
+        xmlFree(v);
+    }
+}
+
+/* The configurations, matched with the loaded ones by id, not by place: a deleted one's element goes
+ * with everything that names it, a renamed one's <name> changes, a new one gets an element, and the
+ * others keep theirs as they were (their <stage> lists and whatever else they hold). */
+static void write_configs(og_ork *ork)
+{
+    og_rocket *rk = &ork->rocket;
+    const og_rocket *old = &ork->loaded;
+    xmlNodePtr nodes[OG_MAX_CONFIGS];
+    unsigned char taken[OG_MAX_CONFIGS];
+    int i, j, moved = rk->config_count != old->config_count;
+    memset(taken, 0, sizeof taken);
+    for (i = 0; i < rk->config_count; i++) {
+        const char *name = og_rocket_text(rk, rk->configs[i].name);
+        j = loaded_config(ork, i, taken);
+        nodes[i] = j >= 0 ? ork->config_nodes[j] : NULL;
+        if (j >= 0)
+            taken[j] = 1;
+        if (j != i)
+            moved = 1;
+        if (!nodes[i]) {
+            nodes[i] = add_element(ork->rocket_node, "motorconfiguration", NULL);
+            set_text_attr(nodes[i], "configid", og_rocket_text(rk, rk->configs[i].id));
+            if (name[0])
+                add_element(nodes[i], "name", name);
+        } else if (j >= 0 && strcmp(name, og_rocket_text(old, old->configs[j].name))) {
+            if (name[0])
+                set_element(nodes[i], "name", name);
+            else
+                remove_elements(nodes[i], "name");
+        }
+    }
+    /* the configurations that are gone, and what names them */
+    for (j = 0; j < old->config_count; j++) {
+        const char *id = og_rocket_text(old, old->configs[j].id);
+        if (taken[j])
+            continue;
+        moved = 1;
+        if (ork->config_nodes[j]) {
+            xmlNodePtr n = ork->config_nodes[j];
+            if (n->prev && n->prev->type == XML_TEXT_NODE) {
+                xmlNodePtr ws = n->prev;
+                xmlUnlinkNode(ws);
+                xmlFreeNode(ws);
+            }
+            xmlUnlinkNode(n);
+            xmlFreeNode(n);
+        }
+        for (i = 0; i < rk->config_count && strcmp(id, og_rocket_text(rk, rk->configs[i].id)); i++)
+            ;
+        if (id[0] && i == rk->config_count)
+            remove_config_refs(ork->rocket_node, id);
+    }
+    for (i = 0; i < OG_MAX_CONFIGS; i++)
+        ork->config_nodes[i] = i < rk->config_count ? nodes[i] : NULL;
+    /* the default configuration */
+    if (moved || rk->default_config != old->default_config)
+        for (i = 0; i < rk->config_count; i++)
+            if (ork->config_nodes[i]) {
+                if (i == rk->default_config)
+                    xmlSetProp(ork->config_nodes[i], (const xmlChar *)"default", (const xmlChar *)"true");
+                else
+                    xmlUnsetProp(ork->config_nodes[i], (const xmlChar *)"default");
+            }
+}
+
 og_status og_ork_update_tree(og_ork *ork, og_error *err)
 {
     int design_changed = !og_rocket_equal(&ork->rocket, &ork->loaded);
@@ -667,23 +774,7 @@ og_status og_ork_update_tree(og_ork *ork, og_error *err)
         og_ork_format_real(buf, sizeof buf, (double)rk->custom_reference_length);
         set_element(ork->rocket_node, "customreference", buf);
     }
-    /* new configurations */
-    for (i = ork->loaded.config_count; i < rk->config_count; i++) {
-        xmlNodePtr e = add_element(ork->rocket_node, "motorconfiguration", NULL);
-        set_text_attr(e, "configid", og_rocket_text(rk, rk->configs[i].id));
-        if (rk->configs[i].name != OG_TEXT_EMPTY)
-            add_element(e, "name", og_rocket_text(rk, rk->configs[i].name));
-        ork->config_nodes[i] = e;
-    }
-    /* the default configuration */
-    if (rk->default_config != ork->loaded.default_config || rk->config_count != ork->loaded.config_count)
-        for (i = 0; i < rk->config_count; i++)
-            if (ork->config_nodes[i]) {
-                if (i == rk->default_config)
-                    xmlSetProp(ork->config_nodes[i], (const xmlChar *)"default", (const xmlChar *)"true");
-                else
-                    xmlUnsetProp(ork->config_nodes[i], (const xmlChar *)"default");
-            }
+    write_configs(ork);
     /* components in tree order: new ones made, moved ones relinked, changed fields written */
     for (k = og_rocket_next(rk, OG_ROOT, NULL); k != OG_NONE; k = og_rocket_next(rk, k, NULL)) {
         const og_component *c = &rk->components[k];
