@@ -112,6 +112,7 @@ static void refresh(og_tui *t)
 static void changed(og_tui *t)
 {
     t->doc.generation++;
+    og_tui_sims_follow_configs(t);
     og_tui_sims_outdate(t);
     refresh(t);
 }
@@ -129,6 +130,12 @@ static int restore(og_tui *t, og_snapshot *from, int *from_count, og_snapshot *t
     if (*from_count == 0)
         return 0;
     s = from[*from_count - 1];
+    /* the configuration shown stays the one shown, wherever the undone edit leaves it */
+    {
+        og_rocket *r = og_doc_rocket(t);
+        snprintf(t->doc.config_id, sizeof t->doc.config_id, "%s",
+                 t->config >= 0 && t->config < r->config_count ? og_rocket_text(r, r->configs[t->config].id) : "");
+    }
     if (stack_push(t, to, to_count, s.label) != 0)
         return 0;
     (*from_count)--;
@@ -136,6 +143,11 @@ static int restore(og_tui *t, og_snapshot *from, int *from_count, og_snapshot *t
     t->design.selected = s.selected;
     t->doc.state = s.state;
     snapshot_free(&s);
+    {
+        int c = og_tui_config_find(og_doc_rocket(t), t->doc.config_id);
+        if (c >= 0)
+            t->config = c;
+    }
     changed(t);
     return 1;
 }
@@ -350,7 +362,7 @@ void og_tui_config_label_short(const og_rocket *r, int config, char *buf, size_t
 static void label(const og_rocket *r, int config, int with_maker, char *buf, size_t size)
 {
     const og_config *c;
-    size_t used = 0;
+    size_t used = 0, start;
     int s;
     buf[0] = 0;
     if (config < 0 || config >= r->config_count) {
@@ -358,6 +370,14 @@ static void label(const og_rocket *r, int config, int with_maker, char *buf, siz
         return;
     }
     c = &r->configs[config];
+    if (c->name != OG_TEXT_EMPTY && og_rocket_text(r, c->name)[0]) {
+        /* a name the person gave: it first, then (the long label) the motors in brackets */
+        used = (size_t)snprintf(buf, size, "%s", og_rocket_text(r, c->name));
+        if (!with_maker || used + 4 >= size)
+            return;
+        used += (size_t)snprintf(buf + used, size - used, " [");
+    }
+    start = used;
     for (s = 0; s < c->slot_count && used < size; s++) {
         const og_motor_slot *m = &c->slots[s];
         char delay[16];
@@ -369,12 +389,17 @@ static void label(const og_rocket *r, int config, int with_maker, char *buf, siz
             snprintf(delay, sizeof delay, "-%d", (int)m->delay);
         else
             snprintf(delay, sizeof delay, "-%.1f", (double)m->delay);
-        used += (size_t)snprintf(buf + used, size - used, "%s%s%s%s%s", used ? " + " : "",
+        used += (size_t)snprintf(buf + used, size - used, "%s%s%s%s%s", used > start ? " + " : "",
                                  with_maker ? og_rocket_text(r, m->manufacturer) : "", with_maker ? " " : "",
                                  og_rocket_text(r, m->designation), delay);
     }
-    if (!used)
-        snprintf(buf, size, "%s", c->name != OG_TEXT_EMPTY ? og_rocket_text(r, c->name) : "(no motors)");
+    if (start > 0) {
+        if (used == start && used < size)
+            used += (size_t)snprintf(buf + used, size - used, "no motors");
+        if (used < size)
+            snprintf(buf + used, size - used, "]");
+    } else if (!used)
+        snprintf(buf, size, "(no motors)");
 }
 
 void og_tui_new_id(char *buf, size_t size)

@@ -237,30 +237,102 @@ static int make_default(og_tui *t)
     return OG_TUI_REDRAW;
 }
 
+/* Deletes the configuration shown, a new one or one the file holds: the simulations follow their
+ * configurations by id (og_tui_sims_follow_configs), so those of the others keep flying theirs, and a
+ * configuration that a simulation flies is not deleted (the person is told which and how to free it). */
 static int delete_config(og_tui *t)
 {
-    og_rocket *r = og_doc_rocket(t);
-    int c = t->config, i;
-    if (c < 0)
-        return OG_TUI_REDRAW;
-    if (c < t->doc.saved_configs) {
-        og_tui_message(t, 1, "configurations stored in the file cannot be deleted here (only new ones)");
+    og_rocket *r = og_doc_rocket(t), *e;
+    int c = t->config, i, users = 0, first = -1;
+    char label[160], what[200];
+    if (c < 0 || c >= r->config_count) {
+        og_tui_message(t, 1, "no configuration to delete");
         return OG_TUI_REDRAW;
     }
+    og_tui_config_label(r, c, label, sizeof label);
     for (i = 0; i < t->sim_count; i++)
         if (t->sims[i].config == c) {
-            og_tui_message(t, 1, "simulation '%s' uses this configuration", t->sims[i].name);
-            return OG_TUI_REDRAW;
+            if (first < 0)
+                first = i;
+            users++;
         }
-    og_doc_begin_edit(t, "delete motor configuration");
-    if (og_rocket_remove_config(r, c) != OG_OK)
+    if (users) {
+        if (users == 1)
+            og_tui_message(t, 1, "configuration %d (%s) is not deleted: simulation '%s' flies it (Simulations: c gives it "
+                           "another)", c + 1, label, t->sims[first].name);
+        else
+            og_tui_message(t, 1, "configuration %d (%s) is not deleted: %d simulations fly it, '%s' first (Simulations: "
+                           "c gives them another)", c + 1, label, users, t->sims[first].name);
+        return OG_TUI_REDRAW;
+    }
+    e = malloc(sizeof *e);
+    if (!e) {
+        og_tui_message(t, 1, "out of memory");
+        return OG_TUI_REDRAW;
+    }
+    memcpy(e, r, sizeof *e);
+    if (og_rocket_remove_config(e, c) != OG_OK) {
         og_tui_message(t, 1, "configuration %d cannot be removed", c + 1);
-    for (i = 0; i < t->sim_count; i++)
-        if (t->sims[i].config > c)
-            t->sims[i].config--;
+        free(e);
+        return OG_TUI_REDRAW;
+    }
+    snprintf(what, sizeof what, "delete configuration %d (%.100s)", c + 1, label);
+    og_doc_begin_edit(t, what);
+    memcpy(r, e, sizeof *e);
+    free(e);
     t->config = c < r->config_count ? c : r->config_count - 1;
+    og_doc_end_edit(t); /* the simulations' indexes follow their ids here */
+    rebuild(t);
+    og_tui_message(t, 0, "deleted configuration %d (%s) (u undoes)", c + 1, label);
+    return OG_TUI_REDRAW;
+}
+
+static int accept_config_name(og_tui *t, const char *text)
+{
+    og_rocket *r = og_doc_rocket(t), *e;
+    int c = t->config;
+    og_error err;
+    char what[200];
+    if (c < 0 || c >= r->config_count)
+        return 0;
+    if (!strcmp(text, og_rocket_text(r, r->configs[c].name))) {
+        og_tui_message(t, 0, "name unchanged");
+        return 0;
+    }
+    e = malloc(sizeof *e);
+    if (!e) {
+        og_tui_message(t, 1, "out of memory");
+        return 0;
+    }
+    memcpy(e, r, sizeof *e);
+    if (og_rocket_set_config_name(e, c, text, &err) != OG_OK) {
+        og_prompt_error(t, "%s", err.message);
+        free(e);
+        return 1;
+    }
+    snprintf(what, sizeof what, "rename configuration %d", c + 1);
+    og_doc_begin_edit(t, what);
+    memcpy(r, e, sizeof *e);
+    free(e);
     og_doc_end_edit(t);
-    og_tui_message(t, 0, "configuration deleted");
+    rebuild(t);
+    if (text[0])
+        og_tui_message(t, 0, "configuration %d is now named '%s' (u undoes)", c + 1, text);
+    else
+        og_tui_message(t, 0, "configuration %d has no name now: its motors name it", c + 1);
+    return 0;
+}
+
+static int rename_config(og_tui *t)
+{
+    og_rocket *r = og_doc_rocket(t);
+    char lbl[80];
+    if (t->config < 0 || t->config >= r->config_count) {
+        og_tui_message(t, 1, "no configuration: n makes one");
+        return OG_TUI_REDRAW;
+    }
+    snprintf(lbl, sizeof lbl, "Name of configuration %d (empty: named by its motors)", t->config + 1);
+    og_prompt_open(t, lbl, og_rocket_text(r, r->configs[t->config].name), accept_config_name);
     return OG_TUI_REDRAW;
 }
 
@@ -528,7 +600,8 @@ const og_tui_key motors_keys[] = {
     { OG_KFN(KEY_ENTER), "Enter", NULL, enter },
     { 'n', "n", "new motor configuration", new_config },
     { '*', "*", "make the configuration the default", make_default },
-    { 'X', "X", "delete the configuration (new ones only)", delete_config },
+    { 'X', "X", "delete the configuration (not one a simulation flies; u undoes)", delete_config },
+    { 'r', "r", "rename the configuration", rename_config },
     { 'x', "x", "take the motor out of the selected mount", remove_motor },
     { 'd', "d", "ejection delay of the mount's motor", set_delay },
     { 'c', "c", "filter: next impulse class", cycle_class },

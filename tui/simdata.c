@@ -45,6 +45,9 @@ void og_tui_sims_reload(og_tui *t)
         memset(s, 0, sizeof *s);
         snprintf(s->name, sizeof s->name, "%s", o->name[0] ? o->name : "Simulation");
         s->config = o->config;
+        snprintf(s->config_id, sizeof s->config_id, "%s",
+                 o->config >= 0 ? og_rocket_text(og_doc_rocket(t), og_doc_rocket(t)->configs[o->config].id)
+                                : o->config_id);
         s->launch = o->launch;
         s->file_index = i;
         s->has_stored = o->has_stored;
@@ -57,6 +60,40 @@ void og_tui_sims_reload(og_tui *t)
             s->state = OG_TUI_SIM_NOT_RUN;
     }
     t->simsv.row = t->simsv.top = 0;
+}
+
+/* ==== which configuration each simulation flies: by id ====================================================== */
+
+int og_tui_config_find(const og_rocket *r, const char *id)
+{
+    int i;
+    if (!id || !id[0])
+        return -1;
+    for (i = 0; i < r->config_count; i++)
+        if (!strcmp(og_rocket_text(r, r->configs[i].id), id))
+            return i;
+    return -1;
+}
+
+void og_tui_sim_set_config(og_tui *t, og_tui_sim *s, int config)
+{
+    og_rocket *r = og_doc_rocket(t);
+    s->config = config >= 0 && config < r->config_count ? config : -1;
+    snprintf(s->config_id, sizeof s->config_id, "%s", s->config >= 0 ? og_rocket_text(r, r->configs[config].id) : "");
+}
+
+void og_tui_sims_follow_configs(og_tui *t)
+{
+    og_rocket *r = og_doc_rocket(t);
+    int i;
+    for (i = 0; i < t->sim_count; i++) {
+        og_tui_sim *s = &t->sims[i];
+        /* a configuration without an id (made through the API) is known by its place only */
+        if (s->config_id[0])
+            s->config = og_tui_config_find(r, s->config_id);
+        else if (s->config >= r->config_count)
+            s->config = -1;
+    }
 }
 
 void og_tui_sims_outdate(og_tui *t)

@@ -80,7 +80,7 @@ static int new_sim(og_tui *t)
     }
     s = &t->sims[t->sim_count];
     memset(s, 0, sizeof *s);
-    s->config = t->config;
+    og_tui_sim_set_config(t, s, t->config);
     s->launch = from ? from->launch : t->default_launch;
     s->file_index = -1;
     t->doc.sims_dirty = 1;
@@ -124,7 +124,7 @@ static void on_config_choice(og_tui *t, int index)
     og_tui_sim *s = selected(t);
     if (!s)
         return;
-    s->config = t->menu.values[index];
+    og_tui_sim_set_config(t, s, t->menu.values[index]);
     t->doc.sims_dirty = 1;
     if (s->have_result || s->has_stored)
         s->state = OG_TUI_SIM_OUTDATED;

@@ -129,8 +129,9 @@ typedef struct og_doc {
     int sims_dirty;         /* simulations added or their conditions edited since the last save */
     unsigned next_state;
     unsigned generation;    /* counts every change of the design (results older than it are outdated) */
-    int saved_configs;      /* configurations the file holds (those may not be deleted: the .ork writer
-                               keeps their elements by position) */
+    int saved_configs;      /* configurations the file held when last loaded or saved */
+    char config_id[64];     /* id of the configuration shown when an undo or redo began (t->config
+                               follows it) */
     int undo_count, redo_count;
     char note[128];         /* a warning for the person from the last operation, "" if none: the
                                dispatcher posts it (og_doc_take_note), the document posts nothing */
@@ -169,7 +170,9 @@ typedef enum og_tui_sim_state {
 
 typedef struct og_tui_sim {
     char name[OG_MAX_NAME * 2];
-    int config;               /* index into the design's configurations, -1 unknown */
+    int config;               /* index into the design's configurations, -1 unknown; follows config_id */
+    char config_id[64];       /* the id of the configuration flown: what the simulation names, kept
+                                 across deletions and undo of other configurations ("" none) */
     og_launch launch;
     int file_index;           /* index of the simulation in the .ork, -1 if made here */
     int has_stored;
@@ -406,6 +409,12 @@ void og_sideview_draw(og_tui *t, og_area a);
 void og_tui_sims_reload(og_tui *t);
 void og_tui_sims_clear(og_tui *t);
 void og_tui_sims_outdate(og_tui *t);
+/* Points simulation s at configuration `config` of the design (its index and its id). */
+void og_tui_sim_set_config(og_tui *t, og_tui_sim *s, int config);
+/* After configurations were deleted, added or restored: each simulation's index follows its id. */
+void og_tui_sims_follow_configs(og_tui *t);
+/* The index of the configuration with this id in the design, -1 if none. */
+int og_tui_config_find(const og_rocket *r, const char *id);
 void og_tui_sims_collect(og_tui *t);
 void og_tui_sim_run(og_tui *t, int index);
 int og_tui_sims_running(const og_tui *t);
