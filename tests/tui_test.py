@@ -400,6 +400,227 @@ def warning_on_open(exe, design, tmp):
         sess.kill()
 
 
+def ork_xml(path):
+    """The XML root of a .ork file, whichever container it is in (plain, gzip or ZIP)."""
+    import gzip
+    import xml.etree.ElementTree as ET
+    import zipfile
+    data = open(path, "rb").read()
+    if data[:2] == b"PK":
+        with zipfile.ZipFile(path) as z:
+            name = [n for n in z.namelist() if n.endswith(".ork")][0]
+            data = z.read(name)
+    elif data[:2] == b"\x1f\x8b":
+        data = gzip.decompress(data)
+    return ET.fromstring(data)
+
+
+def side_view(s):
+    """The side view's rows of a Design screen capture (above the Components heading)."""
+    lines = s.split("\n")
+    end = next((i for i, l in enumerate(lines) if l.startswith(" Components")), len(lines))
+    return "\n".join(lines[2:end])
+
+
+def fin_point_table(exe, design, tmp):
+    """Issue 19 item 5: a free-form fin set's outline edited in its table. A free-form fin set is added
+    to the body tube; below its parameters the table lists the default outline's 4 points; a point is
+    added after point 3 (midway to point 4), then typed with units of both systems (3.5 in, 40 mm);
+    the row, the side view and the stability change at once; a point below the root line is refused
+    with the library's reason and the outline is left as it was; undo and redo step over the edit;
+    Ctrl-S writes the 5 points into the file (which keeps every component and simulation it had) and
+    the file opened again shows them."""
+    path = os.path.join(tmp, "fins.ork")
+    shutil.copyfile(design, path)
+    before_xml = ork_xml(path)
+    sess = Session(tmp, command(exe, [path], tmp, "fins"), width=110, height=40)
+    try:
+        sess.wait(r"stability \d+\.\d+ cal", "the status line")
+        sess.keys("/")
+        sess.wait(r"Find component", "the find prompt")
+        sess.text("body tube")
+        sess.keys("Enter")
+        sess.wait(r"^>\s+Body tube\s", "the body tube selected")
+        sess.keys("a")
+        sess.wait(r"Add a component", "the add menu")
+        until_row(sess, r"│>\s*Freeform fin set in Body tube", "j", "the free-form fin set in the menu")
+        sess.keys("Enter")
+        sess.wait(r"^>\s+Freeform fin set\s", "the new free-form fin set selected")
+        sess.keys("Tab", "G")
+        sess.wait(r"Outline: 4 points", "the outline's table")
+        s = sess.wait(r"│> point   4   x\s+50\.00 mm   y\s+0\.0 mm", "the last point selected").string
+        if "◆" not in s:
+            raise Failure("the selected point is not marked in the side view:\n" + s)
+        view0, stab0 = side_view(s), stability(s)
+
+        # ---- a point added after point 3, then typed with units
+        sess.keys("k")
+        sess.wait(r"│> point   3   x\s+75\.00 mm   y\s+50\.00 mm", "point 3 selected")
+        sess.keys("a")
+        sess.wait(r"Outline: 5 points", "five points")
+        sess.wait(r"│> point   4   x\s+62\.50 mm   y\s+25\.00 mm", "the new point midway between 3 and 5")
+        sess.keys("Enter")
+        sess.wait(r"Point 4: x, y \[mm\]: ", "the point prompt")
+        sess.keys("C-u")
+        sess.text("3.5 in, 40 mm")
+        sess.keys("Enter")
+        # 3.5 in = 88.90 mm
+        s = sess.until(lambda s: re.search(r"│> point   4   x\s+88\.90 mm   y\s+40\.00 mm", s)
+                       and stability(s) is not None and abs(stability(s) - stab0) > 0.005,
+                       "point 4 at (88.90 mm, 40.00 mm) and the stability changed")
+        view1, stab1 = side_view(s), stability(s)
+        if view1 == view0:
+            raise Failure("the side view did not change with the outline:\n" + s)
+        print("free-form outline: point 4 added and typed as '3.5 in, 40 mm' -> (88.90 mm, 40.00 mm); "
+              "stability %.2f -> %.2f cal, the side view redrawn" % (stab0, stab1))
+
+        # ---- a point below the root line: refused, the outline as it was
+        sess.keys("Enter")
+        sess.wait(r"Point 4: x, y \[mm\]: ", "the point prompt")
+        sess.keys("C-u")
+        sess.text("60 mm, -5 mm")
+        sess.keys("Enter")
+        sess.wait(r"refused: point 4 at \(60\.00 mm, -5\.000 mm\): the outline must not go below the root",
+                  "the refusal of a point below the root")
+        sess.keys("Escape")
+        s = sess.wait(r"│> point   4   x\s+88\.90 mm   y\s+40\.00 mm", "point 4 unchanged").string
+        if side_view(s) != view1:
+            raise Failure("the side view changed although the point was refused:\n" + s)
+        # a point with a unit of something else
+        sess.keys("Enter")
+        sess.keys("C-u")
+        sess.text("60 mm, 3 kg")
+        sess.keys("Enter")
+        sess.wait(r"'kg' is not a unit of a length", "the message about a wrong unit")
+        sess.keys("Escape")
+        print("a point below the root line refused: 'the outline must not go below the root'")
+
+        # ---- undo and redo step over the edit of the point
+        sess.keys("u")
+        sess.wait(r"│> point   4   x\s+62\.50 mm   y\s+25\.00 mm", "the point back midway after undo")
+        sess.keys("C-r")
+        sess.wait(r"│> point   4   x\s+88\.90 mm   y\s+40\.00 mm", "the point again after redo")
+
+        # ---- saved: the points in the file, nothing else lost
+        sess.keys("C-s")
+        sess.wait(r"saved ", "the saved message")
+        sess.keys("q")
+        finish(sess, tmp, "fins")
+    finally:
+        sess.kill()
+    after_xml = ork_xml(path)
+    sets = after_xml.findall(".//freeformfinset")
+    if len(sets) != 1:
+        raise Failure("the saved file has %d free-form fin sets, 1 wanted" % len(sets))
+    pts = [(float(p.get("x")), float(p.get("y"))) for p in sets[0].find("finpoints").findall("point")]
+    want = [(0, 0), (0.025, 0.05), (0.075, 0.05), (0.0889, 0.04), (0.05, 0)]
+    if len(pts) != len(want) or any(abs(a - c) > 1e-9 or abs(b - d) > 1e-9 for (a, b), (c, d) in zip(pts, want)):
+        raise Failure("the saved outline is %s, %s wanted" % (pts, want))
+    for tag in ("simulation", "motorconfiguration", "bodytube", "nosecone", "trapezoidfinset", "parachute"):
+        if len(after_xml.findall(".//" + tag)) != len(before_xml.findall(".//" + tag)):
+            raise Failure("the saved file has %d <%s>, it had %d" % (len(after_xml.findall(".//" + tag)), tag,
+                                                                    len(before_xml.findall(".//" + tag))))
+    sess = Session(tmp, command(exe, [path], tmp, "fins2"), width=110, height=40)
+    try:
+        sess.wait(r"stability \d+\.\d+ cal", "the status line of the saved design")
+        sess.keys("/")
+        sess.wait(r"Find component", "the find prompt")
+        sess.text("freeform")
+        sess.keys("Enter")
+        sess.wait(r"^>\s+Freeform fin set\s", "the free-form fin set of the saved design")
+        sess.keys("Tab", "G")
+        sess.wait(r"Outline: 5 points", "the saved outline's table")
+        sess.wait(r"│  point   4   x\s+88\.90 mm   y\s+40\.00 mm", "the saved point 4")
+        sess.keys("q")
+        finish(sess, tmp, "fins2")
+    finally:
+        sess.kill()
+    print("saved: the file holds the 5 points (point 4 at 0.0889, 0.04 m) and every component and simulation "
+          "it had; opened again, the table shows them")
+
+
+def configurations(exe, design, tmp):
+    """Issue 19 item 5: configurations the file holds renamed and deleted by identity. The design's
+    first simulation is made to fly the second configuration, so that the first flies nothing. On the
+    Motors screen, deleting the third (which a simulation flies) is refused naming the simulation;
+    the first is deleted and the (now second) C6-5 renamed 'Big C'; the Simulations screen shows each
+    simulation still on its own configuration; undo brings the deleted one back at its place and the
+    simulations stay where they were; redo deletes it again; Ctrl-S writes a file without the first
+    configuration's element or any element naming its id, with the new name, and with the simulations
+    naming the configurations they named."""
+    text = open(design, encoding="utf-8").read()
+    ids = re.findall(r'<motorconfiguration configid="([^"]+)"', text)
+    sims = re.findall(r"<configid>([^<]+)</configid>", text)
+    if len(ids) < 3 or sims[:3] != ids[:3]:
+        print("%s does not have three configurations each flown by a simulation: not checked" % design)
+        return
+    text = text.replace("<configid>%s</configid>" % ids[0], "<configid>%s</configid>" % ids[1], 1)
+    path = os.path.join(tmp, "configs.ork")
+    open(path, "w", encoding="utf-8").write(text)
+    sess = Session(tmp, command(exe, [path], tmp, "configs"), width=110, height=34)
+    try:
+        sess.wait(r"stability \d+\.\d+ cal", "the status line")
+        sess.keys("2")
+        sess.wait(r"^>\* 3 Estes C6-5", "the Motors screen, the default configuration selected")
+        sess.keys("X")
+        sess.wait(r"configuration 3 \(Estes C6-5\) is not deleted: simulation 'C6-5 on a 1 m rod, 4 m/s wind' "
+                  r"flies it", "the refusal to delete a configuration a simulation flies")
+        sess.wait(r"^  \s?3 Estes C6-5|^>\* 3 Estes C6-5", "the configuration kept")
+        sess.keys("k", "k")
+        sess.wait(r"^>  1 Estes A8-3", "the first configuration selected")
+        sess.keys("X")
+        sess.wait(r"deleted configuration 1 \(Estes A8-3\)", "the message of the deletion")
+        s = sess.wait(r"^>  1 Estes B6-4\s", "the B6-4 first now").string
+        if "A8-3" in s.split(" Motor mounts")[0]:
+            raise Failure("the A8-3 configuration is still listed:\n" + s)
+        sess.keys("j")
+        sess.wait(r"^>\* 2 Estes C6-5", "the C6-5 selected")
+        sess.keys("r")
+        sess.wait(r"Name of configuration 2", "the rename prompt")
+        sess.keys("C-u")
+        sess.text("Big C")
+        sess.keys("Enter")
+        sess.wait(r"^>\* 2 Big C \[Estes C6-5\]", "the new name")
+        sess.keys("3")
+        sess.until(lambda s: re.search(r"A8-3 on a 1 m rod\s+Estes B6-4\s", s) and
+                   re.search(r"B6-4 on a 1 m rod\s+Estes B6-4\s", s) and
+                   re.search(r"C6-5 on a 1 m rod, 4 m/s wind\s+Big C \[Estes", s),
+                   "each simulation on its own configuration")
+        # undo the rename and the deletion: the A8-3 back first, the simulations where they were
+        sess.keys("u", "u")
+        sess.keys("2")
+        sess.wait(r"^   1 Estes A8-3", "the A8-3 back first after undo")
+        sess.wait(r"^ \* 3 Estes C6-5|^>\* 3 Estes C6-5", "the C6-5 third again, its name undone")
+        sess.keys("3")
+        sess.until(lambda s: re.search(r"A8-3 on a 1 m rod\s+Estes B6-4\s", s) and
+                   re.search(r"C6-5 on a 1 m rod, 4 m/s wind\s+Estes C6-5\s", s),
+                   "the simulations on their configurations after undo")
+        sess.keys("C-r", "C-r")
+        sess.keys("2")
+        sess.wait(r"^>?\*? ?\s?2 Big C \[Estes C6-5\]", "the rename and the deletion redone")
+        sess.keys("C-s")
+        sess.wait(r"saved ", "the saved message")
+        sess.keys("q")
+        finish(sess, tmp, "configs")
+    finally:
+        sess.kill()
+    saved = open(path, encoding="utf-8").read()
+    root = ork_xml(path)
+    confs = root.find("rocket").findall("motorconfiguration")
+    got = [(c.get("configid"), (c.findtext("name") or ""), c.get("default")) for c in confs]
+    want = [(ids[1], "", None), (ids[2], "Big C", "true")]
+    if got != want:
+        raise Failure("the saved configurations are %s, %s wanted" % (got, want))
+    if 'configid="%s"' % ids[0] in saved:
+        raise Failure("the deleted configuration's id is still named in the saved file")
+    got_sims = [c.text for c in root.iter("configid")]
+    if got_sims != [ids[1], ids[1], ids[2]]:
+        raise Failure("the saved simulations name %s, %s wanted" % (got_sims, [ids[1], ids[1], ids[2]]))
+    print("configurations: deleting one a simulation flies refused; the first deleted, the C6-5 renamed "
+          "'Big C'; undo and redo; the saved file has 2 configurations, the new name, and its simulations "
+          "on theirs")
+
+
 def main():
     if len(sys.argv) < 3:
         print(__doc__)
@@ -420,11 +641,13 @@ def main():
         flow(exe, design, tmp, reference)
         delete_and_save(exe, design, tmp)
         if not reference:
+            fin_point_table(exe, design, tmp)
+            configurations(exe, design, tmp)
             warning_on_open(exe, design, tmp)
             small_terminal(exe, design, tmp)
     except Failure as e:
         print("FAILED: %s" % e)
-        for tag in ("main", "small", "delete", "reopen", "warned"):
+        for tag in ("main", "small", "delete", "reopen", "warned", "fins", "fins2", "configs"):
             p = os.path.join(tmp, tag + ".stderr")
             if os.path.exists(p) and os.path.getsize(p):
                 print("%s stderr:\n%s" % (tag, open(p, errors="replace").read()))

@@ -9,6 +9,7 @@
 #include <strings.h>
 #include "draw.h"
 #include "fields.h"
+#include "finpoints.h"
 
 /* ==== helpers ============================================================================================= */
 
@@ -629,6 +630,7 @@ static int move_sel(og_tui *t, int delta)
     } else {
         int n;
         fields_of(t, t->design.selected, &n);
+        n += og_finpoints_count(t, t->design.selected); /* a free-form outline's points follow */
         t->design.field += delta;
         if (t->design.field < 0)
             t->design.field = 0;
@@ -754,7 +756,8 @@ void design_init(og_tui *t)
 
 int design_key(og_tui *t, int key)
 {
-    return og_tui_keytable_run(t, design_keys, key);
+    int r = og_finpoints_key(t, key); /* on a point row of a free-form outline, the table's keys */
+    return r ? r : og_tui_keytable_run(t, design_keys, key);
 }
 
 /* ==== drawing ================================================================================================ */
@@ -799,34 +802,46 @@ static void draw_params(og_tui *t, og_area a)
     snprintf(head, sizeof head, " %s (%s)", og_rocket_text(r, k == OG_ROOT ? r->name : c->name),
              k == OG_ROOT ? "rocket" : og_kind_str(c->kind));
     og_put(t, a.top, a.left, a.cols, t->design.focus == 1 ? R_TAB_ACTIVE : R_HEADER, 1, head);
-    if (t->design.field >= n)
-        t->design.field = n ? n - 1 : 0;
-    if (t->design.field < t->design.field_top)
-        t->design.field_top = t->design.field;
-    if (t->design.field >= t->design.field_top + list)
-        t->design.field_top = t->design.field - list + 1;
-    for (i = 0; i < list && t->design.field_top + i < n; i++) {
-        int row = t->design.field_top + i;
-        const og_tui_field *fi = &f[row];
-        char value[160], line[256];
-        og_role role = row == t->design.field ? (t->design.focus == 1 ? R_SELECT : R_SELECT_DIM) : R_NORMAL;
-        og_field_format(&t->units, fi, r, field_base(r, k), resolved(t, k, fi), value, sizeof value);
-        snprintf(line, sizeof line, "%s%-*.*s %s", row == t->design.field ? ">" : " ", label_w - 1, label_w - 1,
-                 fi->label, value);
-        og_put(t, a.top + 1 + i, a.left, a.cols, role, 1, line);
-    }
-    if (c->kind == OG_KIND_FREEFORM_FINS && i < list) {
-        /* the outline, from the design's pool of points */
-        int count, p;
-        const og_fin_point *pts = og_rocket_fin_points(r, k, &count);
-        og_putf(t, a.top + 1 + i++, a.left, a.cols, R_DIM, 1, "  outline: %d points (kept as read; not editable here)",
-                count);
-        for (p = 0; p < count && i < list; p++, i++) {
-            char x[32], y[32];
-            og_putf(t, a.top + 1 + i, a.left, a.cols, R_DIM, 1, "   %2d  x %s  y %s", p + 1,
-                    og_unit_format(&t->units, OG_U_LENGTH, (double)pts[p].x, 1, x, sizeof x),
-                    og_unit_format(&t->units, OG_U_LENGTH, (double)pts[p].y, 1, y, sizeof y));
+    {
+        /* the rows: the parameters, then for a free-form fin set a heading and its outline's points
+         * (selectable after the parameters: field n + i is point i) */
+        int count = 0, lines, sel_line;
+        const og_fin_point *pts = c->kind == OG_KIND_FREEFORM_FINS ? og_rocket_fin_points(r, k, &count) : NULL;
+        int rows = n + count;
+        if (t->design.field >= rows)
+            t->design.field = rows ? rows - 1 : 0;
+        lines = n + (pts ? 1 + count : 0);
+        sel_line = t->design.field < n ? t->design.field : t->design.field + 1;
+        if (sel_line < t->design.field_top)
+            t->design.field_top = sel_line;
+        if (sel_line >= t->design.field_top + list)
+            t->design.field_top = sel_line - list + 1;
+        if (pts && t->design.field >= n && sel_line == n + 1 && t->design.field_top == n + 1)
+            t->design.field_top = n; /* the heading with the first point */
+        for (i = 0; i < list && t->design.field_top + i < lines; i++) {
+            int line_no = t->design.field_top + i;
+            char value[160], line[256];
+            if (line_no < n) {
+                const og_tui_field *fi = &f[line_no];
+                og_role role = line_no == t->design.field ? (t->design.focus == 1 ? R_SELECT : R_SELECT_DIM) : R_NORMAL;
+                og_field_format(&t->units, fi, r, field_base(r, k), resolved(t, k, fi), value, sizeof value);
+                snprintf(line, sizeof line, "%s%-*.*s %s", line_no == t->design.field ? ">" : " ", label_w - 1,
+                         label_w - 1, fi->label, value);
+                og_put(t, a.top + 1 + i, a.left, a.cols, role, 1, line);
+            } else if (line_no == n) {
+                og_putf(t, a.top + 1 + i, a.left, a.cols, R_HEADER, 1,
+                        " Outline: %d points (Enter edits x, y; a adds, d deletes, K/J move)", count);
+            } else {
+                int p = line_no - n - 1;
+                char x[32], y[32];
+                og_role role = n + p == t->design.field ? (t->design.focus == 1 ? R_SELECT : R_SELECT_DIM) : R_NORMAL;
+                og_putf(t, a.top + 1 + i, a.left, a.cols, role, 1, "%s point %3d   x %12s   y %12s",
+                        n + p == t->design.field ? ">" : " ", p + 1,
+                        og_unit_format(&t->units, OG_U_LENGTH, (double)pts[p].x, 1, x, sizeof x),
+                        og_unit_format(&t->units, OG_U_LENGTH, (double)pts[p].y, 1, y, sizeof y));
+            }
         }
+        n = lines; /* for the "more below" mark */
     }
     if (t->design.field_top > 0)
         og_put(t, a.top + 1, a.left + a.cols - 1, 1, R_DIM, 0, "^");

@@ -2,6 +2,7 @@
 #include <stdio.h>
 #include <string.h>
 #include "draw.h"
+#include "finpoints.h"
 
 typedef struct line {
     const char *section;
@@ -25,7 +26,7 @@ static int lines(line *out, int max)
 {
     int n = 0, s;
     const og_tui_key *k;
-    struct { const char *title; const og_tui_key *keys; } sections[OG_SCREEN_COUNT + 3];
+    struct { const char *title; const og_tui_key *keys; } sections[OG_SCREEN_COUNT + 4];
     int count = 0;
     sections[count].title = "Everywhere";
     sections[count++].keys = global_keys;
@@ -34,6 +35,8 @@ static int lines(line *out, int max)
         sections[count].title = sc->name;
         sections[count++].keys = sc->keys;
     }
+    sections[count].title = "Design: a free-form fin set's outline (its point rows)";
+    sections[count++].keys = finpoints_keys;
     sections[count].title = "Typing a value";
     sections[count++].keys = prompt_keys;
     sections[count].title = "Menus";

@@ -23,6 +23,7 @@ if io_enabled and ncursesw.found() and threads.found()
     'runner.c',
     'sideview.c',
     'design.c',
+    'finpoints.c',
     'motors.c',
     'sims.c',
     'plot.c',

@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <string.h>
 #include "draw.h"
+#include "finpoints.h"
 
 typedef struct view {
     og_canvas *c;
@@ -79,8 +80,8 @@ static double reach(const og_rocket *r, const og_layout *l, uint16_t k)
     case OG_KIND_TRAPEZOID_FINS:
     case OG_KIND_ELLIPTICAL_FINS:
     case OG_KIND_FREEFORM_FINS: {
-        double xs[32], ys[32], m = 0;
-        int n = fin_outline(r, k, xs, ys, 32), i;
+        double xs[OG_MAX_FIN_POINTS + 32], ys[OG_MAX_FIN_POINTS + 32], m = 0;
+        int n = fin_outline(r, k, xs, ys, OG_MAX_FIN_POINTS + 32), i;
         for (i = 0; i < n; i++)
             if (ys[i] > m)
                 m = ys[i];
@@ -140,8 +141,8 @@ static void draw_fins(view *v, const og_rocket *r, const og_layout *l, uint16_t 
 {
     const og_component *c = &r->components[k];
     const og_placement *p = &l->at[k];
-    double xs[32], ys[32];
-    int n = fin_outline(r, k, xs, ys, 32), count = c->u.fins.count, i, j;
+    double xs[OG_MAX_FIN_POINTS + 32], ys[OG_MAX_FIN_POINTS + 32];
+    int n = fin_outline(r, k, xs, ys, OG_MAX_FIN_POINTS + 32), count = c->u.fins.count, i, j;
     for (i = 0; i < count; i++) {
         double a = (double)c->u.fins.rotation + 2.0 * OG_PI * i / count, cs = cos(a);
         if (fabs(cs) < 0.02)
@@ -310,6 +311,31 @@ void og_sideview_draw(og_tui *t, og_area a)
             rect(&v, t->fig.motor_x[i], -rr, rr, t->fig.motor_length[i], R_MOTOR, 1);
     }
     og_canvas_render(t, v.c, a.top + 1, a.left);
+    /* the point selected in a free-form outline's table, on the fin drawn most upright */
+    {
+        int p = og_finpoints_selected(t);
+        uint16_t sel = t->design.selected;
+        if (p >= 0 && t->design.focus == 1 && l) {
+            const og_component *c = &r->components[sel];
+            const og_fin_point *pts = og_rocket_fin_points(r, sel, NULL);
+            double best = 0, cs_best = 0;
+            int f;
+            for (f = 0; f < c->u.fins.count; f++) {
+                double cs = cos((double)c->u.fins.rotation + 2.0 * OG_PI * f / c->u.fins.count);
+                if (fabs(cs) > best) {
+                    best = fabs(cs);
+                    cs_best = cs;
+                }
+            }
+            if (pts && best > 0.02) {
+                double dx = px(&v, (double)l->at[sel].x + (double)pts[p].x);
+                double dy = py(&v, ((double)l->at[sel].body_radius + (double)pts[p].y) * cs_best);
+                int col = (int)(dx / 2.0), row = (int)(dy / 4.0);
+                if (col >= 0 && col < a.cols && row >= 0 && row < a.rows - 1)
+                    og_symbol(t, a.top + 1 + row, a.left + col, R_CURSOR, "◆", "*");
+            }
+        }
+    }
     /* CG and CP on the axis */
     if (isfinite(t->fig.cg)) {
         int col = (int)(px(&v, t->fig.cg) / 2.0);
