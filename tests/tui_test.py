@@ -422,6 +422,40 @@ def side_view(s):
     return "\n".join(lines[2:end])
 
 
+def highlighted(sess):
+    """The cells of the side view drawn in the selected component's colour (bold yellow), as a set of
+    (row, column, character): capture-pane -e keeps the colours."""
+    raw = sess.tmux("capture-pane", "-e", "-p", "-t", sess.name, check=False)
+    cells = set()
+    lines = raw.split("\n")
+    for row, line in enumerate(lines):
+        if re.sub(r"\x1b\[[0-9;]*m", "", line).startswith(" Components"):
+            break
+        if row < 2:
+            continue
+        fg, col = None, 0
+        for m in re.finditer(r"\x1b\[([0-9;]*)m|(.)", line):
+            if m.group(2) is None:
+                codes = m.group(1).split(";")
+                i = 0
+                while i < len(codes):
+                    c = codes[i]
+                    if c in ("", "0", "39"):
+                        fg = None
+                    elif c in ("38", "48"):
+                        if c == "38":
+                            fg = "x" + (codes[i + 2] if i + 2 < len(codes) else "")
+                        i += 2
+                    elif len(c) == 2 and c[0] == "3":
+                        fg = c
+                    i += 1
+                continue
+            if fg == "33" and m.group(2) != " ":
+                cells.add((row, col, m.group(2)))
+            col += 1
+    return cells
+
+
 def fin_point_table(exe, design, tmp):
     """Issue 19 item 5: a free-form fin set's outline edited in its table. A free-form fin set is added
     to the body tube; below its parameters the table lists the default outline's 4 points; a point is
@@ -452,6 +486,8 @@ def fin_point_table(exe, design, tmp):
         if "◆" not in s:
             raise Failure("the selected point is not marked in the side view:\n" + s)
         view0, stab0 = side_view(s), stability(s)
+        lit0 = sess.until(lambda s: highlighted(sess), "the fin set drawn highlighted in the side view") and \
+            highlighted(sess)
 
         # ---- a point added after point 3, then typed with units
         sess.keys("k")
@@ -469,10 +505,14 @@ def fin_point_table(exe, design, tmp):
                        and stability(s) is not None and abs(stability(s) - stab0) > 0.005,
                        "point 4 at (88.90 mm, 40.00 mm) and the stability changed")
         view1, stab1 = side_view(s), stability(s)
+        # the fin set's own cells (drawn in the selected component's colour) moved with the point
+        lit1 = sess.until(lambda s: highlighted(sess) and highlighted(sess) != lit0,
+                          "the highlighted fin outline redrawn") and highlighted(sess)
         if view1 == view0:
             raise Failure("the side view did not change with the outline:\n" + s)
         print("free-form outline: point 4 added and typed as '3.5 in, 40 mm' -> (88.90 mm, 40.00 mm); "
-              "stability %.2f -> %.2f cal, the side view redrawn" % (stab0, stab1))
+              "stability %.2f -> %.2f cal, the fin's %d highlighted cells of the side view redrawn (%d differ)" %
+              (stab0, stab1, len(lit1), len(lit0 ^ lit1)))
 
         # ---- a point below the root line: refused, the outline as it was
         sess.keys("Enter")
@@ -512,6 +552,8 @@ def fin_point_table(exe, design, tmp):
     sets = after_xml.findall(".//freeformfinset")
     if len(sets) != 1:
         raise Failure("the saved file has %d free-form fin sets, 1 wanted" % len(sets))
+    if sets[0].find("finpoints") is None:
+        raise Failure("the saved free-form fin set has no <finpoints>")
     pts = [(float(p.get("x")), float(p.get("y"))) for p in sets[0].find("finpoints").findall("point")]
     want = [(0, 0), (0.025, 0.05), (0.075, 0.05), (0.0889, 0.04), (0.05, 0)]
     if len(pts) != len(want) or any(abs(a - c) > 1e-9 or abs(b - d) > 1e-9 for (a, b), (c, d) in zip(pts, want)):
