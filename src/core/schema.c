@@ -49,6 +49,7 @@ int og_choices_count(og_choices choices)
     static const uint8_t counts[OG_CHOICES_COUNT] = {
         0, OG_SHAPE_COUNT, 3, OG_CLUSTER_COUNT, OG_FINISH_COUNT, OG_MASS_BATTERY + 1, OG_AXIAL_ABSOLUTE + 1,
         OG_EVENT_LOWER_SEPARATION + 1, OG_EVENT_LOWER_SEPARATION + 1, OG_EVENT_LOWER_SEPARATION + 1,
+        OG_RADIUS_COUNT, OG_ANGLE_COUNT,
     };
     if ((unsigned)choices >= (unsigned)OG_CHOICES_COUNT)
         return 0;
@@ -58,8 +59,14 @@ int og_choices_count(og_choices choices)
 /* ==== the tables ===================================================================================== */
 
 #define OFF(m) ((uint8_t)offsetof(og_component, m))
+#if OG_WITH_FIELD_NAMES
+#define ELEMENT(el) el,
+#else
+#define ELEMENT(el)
+#endif
 #define ROW(el, type, q, m, aux, range, flags, def)                                                      \
-    { (og_real)(def), el, OFF(m), aux, (uint8_t)((type) | OG_RANGE_##range << 4), (uint8_t)(OG_DIM_##q | (flags)) }
+    { (og_real)(def), ELEMENT(el) OFF(m), aux, (uint8_t)((type) | OG_RANGE_##range << 4),                \
+      (uint8_t)(OG_DIM_##q | (flags)) }
 #define OG_R(el, label, q, m, range, flags, def) ROW(el, OG_FIELD_REAL, q, m, OFF(m), range, flags, def)
 #define OG_A(el, label, q, m, flag, range, flags, def) ROW(el, OG_FIELD_AUTO, q, m, OFF(flag), range, flags, def)
 #define OG_CD(el, label, m, flag, range, flags, def) ROW(el, OG_FIELD_CD, NONE, m, OFF(flag), range, flags, def)
@@ -130,6 +137,7 @@ typedef struct kind_schema {
 #define BODY (OG_TAIL_DRAG | OG_TAIL_COMMON)
 #define OUTSIDE (OG_TAIL_POSITION | OG_TAIL_DRAG | OG_TAIL_COMMON)
 #define INSIDE (OG_TAIL_POSITION | OG_TAIL_COMMON)
+#define ASSEMBLY (OG_TAIL_POSITION | OG_TAIL_CD | (OG_TAIL_COMMON & ~OG_TAIL_MATERIAL)) /* no finish, no material */
 
 static const kind_schema kinds[OG_KIND_COUNT] = {
     { NULL, 0, NONE, 0, CARDBOARD, 0 },            /* none */
@@ -153,6 +161,8 @@ static const kind_schema kinds[OG_KIND_COUNT] = {
     KIND(SHOCK_CORD, NONE, TOP, INSIDE, ELASTIC),
     KIND(PARACHUTE, NONE, TOP, INSIDE, RIPSTOP),
     KIND(STREAMER, NONE, TOP, INSIDE, POLYETHYLENE),
+    KIND(POD_SET, NONE, BOTTOM, ASSEMBLY, CARDBOARD),
+    KIND(PARALLEL_STAGE, NONE, BOTTOM, ASSEMBLY, CARDBOARD),
 };
 
 static const kind_schema *kind_of(og_kind kind)
@@ -197,12 +207,17 @@ const og_field *og_schema_field(og_kind kind, int i)
 
 const og_field *og_schema_find(og_kind kind, const char *element)
 {
+#if OG_WITH_FIELD_NAMES
     int i, n = og_schema_count(kind);
     for (i = 0; i < n; i++) {
         const og_field *f = og_schema_field(kind, i);
         if (!strcmp(f->element, element))
             return f;
     }
+#else
+    (void)kind;
+    (void)element;
+#endif
     return NULL;
 }
 

@@ -198,6 +198,11 @@ static og_status check_rules(const og_rocket *design, const og_component *c, og_
             CHECK(finite_nonneg(r->inner_radius), "innerradius", "must be 0 or more", r->inner_radius);
         break;
     }
+    case OG_KIND_POD_SET:
+    case OG_KIND_PARALLEL_STAGE:
+        CHECK(c->axial_method != OG_AXIAL_AFTER, "axialoffset", "of an assembly must not be 'after' (method)",
+              c->axial_method);
+        break;
     default:
         break;
     }
@@ -215,8 +220,8 @@ static og_status out_of_range(const og_rocket *design, const og_component *c, co
                    ? (og_num)og_field_int(f, c)
                    : og_field_real(f, c);
     if (og_fabs(v) > og_dimension_bound(OG_FIELD_DIMENSION(f)))
-        return bad(err, OG_ERR_RANGE, design, c, f->element, "is beyond any rocket's", v);
-    return bad(err, OG_ERR_RANGE, design, c, f->element, r ? r->what : "is out of range", v);
+        return bad(err, OG_ERR_RANGE, design, c, OG_FIELD_ELEMENT(f), "is beyond any rocket's", v);
+    return bad(err, OG_ERR_RANGE, design, c, OG_FIELD_ELEMENT(f), r ? r->what : "is out of range", v);
 }
 
 og_status og_component_validate(const og_rocket *design, const og_component *c, og_error *err)
