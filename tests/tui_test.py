@@ -663,6 +663,171 @@ def configurations(exe, design, tmp):
           "on theirs")
 
 
+def axis_row(sess):
+    """The side view's axis: the row of the CG mark."""
+    for row, line in enumerate(sess.screen().split("\n")):
+        if "⊕" in line and " CG " not in line:
+            return row
+    raise Failure("no CG mark on the side view's axis:\n" + sess.screen())
+
+
+def lit_side(sess, axis, what):
+    """Polls until the highlighted cells of the side view lie, on average, a row or more above the axis
+    (returns 'above') or below it ('below'), and returns which with the cells."""
+    end = time.time() + TIMEOUT
+    while True:
+        cells = highlighted(sess)
+        rows = [r for r, _, _ in cells]
+        mean = sum(rows) / len(rows) if rows else axis
+        if rows and mean < axis - 1:
+            return "above", cells
+        if rows and mean > axis + 1:
+            return "below", cells
+        if time.time() > end:
+            raise Failure("%s: the highlighted cells are on rows %s, the axis on %d:\n%s" %
+                          (what, sorted(rows), axis, sess.screen()))
+        time.sleep(0.05)
+
+
+def pods_added(exe, design, tmp):
+    """Issue 19 item 5: a pod set made in the TUI. A pod set is added to the body tube, a body tube put
+    in it, its instances set to 3: the tree says [x3], the side view draws the pod tube in each instance
+    and highlights the selected one (instance 1 at 0 deg above the axis; ] moves to instance 2 at
+    120 deg, below it, at the parent's radius plus the pod tube's from the axis); the set is copied,
+    pasted and the copy deleted, moved up among its siblings; the quick flight flies; Ctrl-S writes a
+    <podset> of 3 instances holding the tube, where it was moved, and the file opened again shows it."""
+    path = os.path.join(tmp, "pods.ork")
+    shutil.copyfile(design, path)
+    sess = Session(tmp, command(exe, [path], tmp, "pods"), width=110, height=40)
+    try:
+        sess.wait(r"stability \d+\.\d+ cal", "the status line")
+        sess.keys("/")
+        sess.wait(r"Find component", "the find prompt")
+        sess.text("body tube")
+        sess.keys("Enter")
+        sess.wait(r"^>\s+Body tube\s", "the body tube selected")
+        sess.keys("a")
+        sess.wait(r"Add a component", "the add menu")
+        until_row(sess, r"│>\s*Pod set in Body tube", "j", "the pod set in the menu")
+        sess.keys("Enter")
+        sess.wait(r"^>\s+Pod set \[x2\]", "the new pod set with its 2 instances")
+        sess.keys("a")
+        sess.wait(r"Add a component", "the add menu of the pod set")
+        until_row(sess, r"│>\s*Body tube in Pod set", "j", "a body tube in the pod set")
+        sess.keys("Enter")
+        sess.wait(r"^>\s+Body tube\s", "the pod's tube selected")
+        s = sess.wait(r"│ Body tube \(bodytube\) instance 1/2 at", "the pod's tube, instance 1 of 2").string
+        m = re.search(r"│ Outer diameter\s+auto \((\d+\.\d+) mm\)", s) or re.search(r"│ Outer diameter\s+(\d+\.\d+) mm", s)
+        pod_radius = float(m.group(1)) / 2
+        sess.keys("h")
+        sess.wait(r"^>\s+Pod set \[x2\]", "the pod set selected again")
+        sess.keys("Tab")
+        until_row(sess, r"│>Instances\s", "j", "the Instances row")
+        sess.keys("Enter")
+        sess.wait(r"Instances: ", "the instances prompt")
+        sess.keys("C-u")
+        sess.text("3")
+        sess.keys("Enter")
+        sess.wait(r"^>\s+Pod set \[x3\]", "three instances")
+        axis = axis_row(sess)
+        side1, lit1 = lit_side(sess, axis, "instance 1")
+        sess.keys("]")
+        m = sess.wait(r"Pod set: instance 2 of 3, (\d+\.\d+) mm from the axis at 120\.0 °", "instance 2 of 3")
+        side2, lit2 = lit_side(sess, axis, "instance 2")
+        if (side1, side2) != ("above", "below"):
+            raise Failure("instance 1 (0 deg) is drawn %s the axis and instance 2 (120 deg) %s" % (side1, side2))
+        parent = ork_xml(path).find(".//bodytube")
+        want = 1000 * float(parent.findtext("radius").split()[-1]) + pod_radius
+        if abs(float(m.group(1)) - want) > 0.006:
+            raise Failure("instance 2 is %s mm from the axis, the parent's radius plus the pod's is %.3f mm" %
+                          (m.group(1), want))
+        print("pod set of 3: instance 1 highlighted above the axis (%d cells), instance 2 below (%d cells), "
+              "%s mm from the axis (%.2f + %.2f mm)" % (len(lit1), len(lit2), m.group(1), want - pod_radius,
+                                                       pod_radius))
+        # ---- copied, pasted, the copy deleted; moved up
+        sess.keys("Tab")
+        sess.keys("y")
+        sess.wait(r"copied Pod set", "the pod set copied")
+        sess.keys("p")
+        sess.until(lambda s: len(re.findall(r"Pod set \[x3\]", s)) == 2, "two pod sets after the paste")
+        sess.keys("d")
+        sess.until(lambda s: len(re.findall(r"Pod set \[x3\]", s)) == 1, "one pod set after deleting the copy")
+        sess.keys("/")
+        sess.wait(r"Find component", "the find prompt")
+        sess.text("pod set")
+        sess.keys("Enter")
+        sess.wait(r"^>\s+Pod set \[x3\]", "the pod set selected")
+        sess.keys("K")
+        s = sess.until(lambda s: re.search(r"^>\s+Pod set \[x3\][^\n]*\n\s+Body tube[^\n]*\n\s+Aft centering ring", s, re.M),
+                       "the pod set moved up before the aft centering ring")
+        sess.wait(r"Quick C6-5: apogee \d+\.\d+ m", "the quick flight of the design with pods")
+        sess.keys("C-s")
+        sess.wait(r"saved ", "the saved message")
+        sess.keys("q")
+        finish(sess, tmp, "pods")
+    finally:
+        sess.kill()
+    root = ork_xml(path)
+    pods = root.findall(".//podset")
+    if len(pods) != 1 or pods[0].findtext("instancecount") != "3":
+        raise Failure("the saved file has %d <podset> (instance counts %s), one of 3 wanted" %
+                      (len(pods), [p.findtext("instancecount") for p in pods]))
+    if pods[0].find("subcomponents/bodytube") is None:
+        raise Failure("the saved pod set holds no body tube")
+    names = [c.tag for c in root.find(".//bodytube/subcomponents")]
+    if names.index("podset") > names.index("centeringring") + 1 or names[-1] == "podset":
+        raise Failure("the pod set is not where it was moved: %s" % names)
+    sess = Session(tmp, command(exe, [path], tmp, "pods2"), width=110, height=40)
+    try:
+        sess.wait(r"^\s+Pod set \[x3\]", "the pod set in the saved design")
+        sess.keys("q")
+        finish(sess, tmp, "pods2")
+    finally:
+        sess.kill()
+    print("pod set copied, pasted, the copy deleted, moved up; saved as a <podset> of 3 holding its tube, and "
+          "opened again")
+
+
+def boosters_shown(exe, tmp):
+    """OpenRocket's parallel booster example: its booster set is in the tree with its 2 instances; the
+    side view highlights instance 1 above the axis and, after ], instance 2 below it at the core's
+    radius plus the booster's from the axis (read from the file); the quick flight flies the design."""
+    design = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "shared", "reference", "designs",
+                          "or24-parallel-booster-staging.ork")
+    if not os.path.exists(design):
+        print("skipped the booster design: %s is absent" % design)
+        return
+    root = ork_xml(design)
+    stage = root.find(".//parallelstage")
+    core = next(b for b in root.iter("bodytube") if b.find("subcomponents/parallelstage") is not None)
+    want = 1000 * (float(core.findtext("radius").split()[-1]) +
+                   float(stage.find("subcomponents/bodytube").findtext("radius").split()[-1]) +
+                   float(stage.findtext("radiusoffset")))
+    sess = Session(tmp, command(exe, [design], tmp, "boosters"), width=110, height=40)
+    try:
+        sess.wait(r"Quick .*: apogee \d+\.\d+ m", "the quick flight of the booster design")
+        sess.keys("/")
+        sess.wait(r"Find component", "the find prompt")
+        sess.text("booster set")
+        sess.keys("Enter")
+        sess.wait(r"^>\s+Booster Set \[x2\]", "the booster set with its 2 instances")
+        axis = axis_row(sess)
+        side1, _ = lit_side(sess, axis, "booster 1")
+        sess.keys("]")
+        m = sess.wait(r"Booster Set: instance 2 of 2, (\d+\.\d+) mm from the axis at 180\.0 °", "booster 2")
+        side2, _ = lit_side(sess, axis, "booster 2")
+        if (side1, side2) != ("above", "below"):
+            raise Failure("booster 1 (0 deg) is drawn %s the axis and booster 2 (180 deg) %s" % (side1, side2))
+        if abs(float(m.group(1)) - want) > 0.006:
+            raise Failure("booster 2 is %s mm from the axis, the file says %.3f mm" % (m.group(1), want))
+        sess.keys("q")
+        finish(sess, tmp, "boosters")
+        print("booster example: booster 1 above the axis, booster 2 below at %s mm (file: %.3f mm); quick "
+              "flight flown" % (m.group(1), want))
+    finally:
+        sess.kill()
+
+
 def main():
     if len(sys.argv) < 3:
         print(__doc__)
@@ -685,11 +850,13 @@ def main():
         if not reference:
             fin_point_table(exe, design, tmp)
             configurations(exe, design, tmp)
+            pods_added(exe, design, tmp)
+            boosters_shown(exe, tmp)
             warning_on_open(exe, design, tmp)
             small_terminal(exe, design, tmp)
     except Failure as e:
         print("FAILED: %s" % e)
-        for tag in ("main", "small", "delete", "reopen", "warned", "fins", "fins2", "configs"):
+        for tag in ("main", "small", "delete", "reopen", "warned", "fins", "fins2", "configs", "pods", "pods2", "boosters"):
             p = os.path.join(tmp, tag + ".stderr")
             if os.path.exists(p) and os.path.getsize(p):
                 print("%s stderr:\n%s" % (tag, open(p, errors="replace").read()))

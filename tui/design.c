@@ -307,6 +307,7 @@ static int edit_field(og_tui *t)
 static void select_component(og_tui *t, uint16_t k)
 {
     t->design.selected = k;
+    t->design.instance = 0;
     t->design.field = 0;
     t->design.field_top = 0;
 }
@@ -343,8 +344,13 @@ static void on_add_choice(og_tui *t, int index)
     select_component(t, added);
     og_doc_end_edit(t);
     free(e);
-    og_tui_message(t, 0, "added %s under %s", og_rocket_text(rocket(t), rocket(t)->components[added].name),
-                   og_rocket_text(rocket(t), rocket(t)->components[parent].name));
+    if (OG_KIND_IS_PODS(kind))
+        og_tui_message(t, 0, "added %s under %s: a puts a nose cone, body tube or transition in it",
+                       og_rocket_text(rocket(t), rocket(t)->components[added].name),
+                       og_rocket_text(rocket(t), rocket(t)->components[parent].name));
+    else
+        og_tui_message(t, 0, "added %s under %s", og_rocket_text(rocket(t), rocket(t)->components[added].name),
+                       og_rocket_text(rocket(t), rocket(t)->components[parent].name));
 }
 
 static int add_component(og_tui *t)
@@ -612,6 +618,53 @@ static int find_component(og_tui *t)
     return OG_TUI_REDRAW;
 }
 
+/* ==== the copies pod sets and parallel stages make ============================================================= */
+
+int og_tui_design_instance(og_tui *t)
+{
+    int n = og_layout_instance_count(rocket(t), t->design.selected);
+    if (t->design.instance >= n)
+        t->design.instance = n - 1;
+    if (t->design.instance < 0)
+        t->design.instance = 0;
+    return t->design.instance;
+}
+
+/* Where copy i of component k is, for a message: "instance 2 of 3, 45.0 mm from the axis at 120°"
+ * (short: "instance 2/3 at 45.0 mm, 120°"). */
+static void instance_text(og_tui *t, uint16_t k, int i, int short_form, char *buf, size_t size)
+{
+    og_instance in;
+    int n = og_layout_instance_count(rocket(t), k);
+    char d[32], a[32];
+    if (t->fig.ok && t->fig.layout && og_layout_instance(rocket(t), t->fig.layout, k, i, &in) == OG_OK) {
+        double deg = atan2((double)in.z, (double)in.y) * 180.0 / OG_PI;
+        snprintf(buf, size, short_form ? "instance %d/%d at %s, %s" : "instance %d of %d, %s from the axis at %s", i + 1, n,
+                 og_unit_format(&t->units, OG_U_LENGTH, hypot((double)in.y, (double)in.z), 1, d, sizeof d),
+                 og_unit_format(&t->units, OG_U_ANGLE, (deg < 0 ? deg + 360.0 : deg) * OG_PI / 180.0, 1, a, sizeof a));
+    } else
+        snprintf(buf, size, "instance %d of %d", i + 1, n);
+}
+
+static int step_instance(og_tui *t, int dir)
+{
+    uint16_t k = t->design.selected;
+    int n = og_layout_instance_count(rocket(t), k);
+    char where[160];
+    if (n <= 1) {
+        og_tui_message(t, 1, "%s has one instance (pod sets and parallel stages make several)",
+                       og_rocket_text(rocket(t), k == OG_ROOT ? rocket(t)->name : rocket(t)->components[k].name));
+        return OG_TUI_REDRAW;
+    }
+    t->design.instance = (og_tui_design_instance(t) + dir + n) % n;
+    instance_text(t, k, t->design.instance, 0, where, sizeof where);
+    og_tui_message(t, 0, "%s: %s", og_rocket_text(rocket(t), rocket(t)->components[k].name), where);
+    return OG_TUI_REDRAW;
+}
+
+static int next_instance(og_tui *t) { return step_instance(t, 1); }
+static int prev_instance(og_tui *t) { return step_instance(t, -1); }
+
 /* ==== moving around ======================================================================================== */
 
 static int move_sel(og_tui *t, int delta)
@@ -745,6 +798,8 @@ const og_tui_key design_keys[] = {
     { 'r', "r", "rename the component", rename_component },
     { '/', "/", "find a component by name or kind", find_component },
     { 'w', "w", "list the design's warnings", warnings },
+    { ']', "]", "next instance of a pod set or parallel stage (and of what it holds): highlighted", next_instance },
+    { '[', "[", "previous instance", prev_instance },
     { 0, NULL, NULL, NULL },
 };
 
@@ -781,8 +836,11 @@ static void draw_tree(og_tui *t, og_area a)
         int is_mount = (c->kind == OG_KIND_BODY_TUBE && c->u.body_tube.mount.is_mount) ||
                        (c->kind == OG_KIND_INNER_TUBE && c->u.ring.mount.is_mount);
         og_role role = k == t->design.selected ? (t->design.focus == 0 ? R_SELECT : R_SELECT_DIM) : R_NORMAL;
-        snprintf(line, sizeof line, "%s%*s%s%s", k == t->design.selected ? ">" : " ", depths[row] * 2, "",
-                 og_rocket_text(r, k == OG_ROOT ? r->name : c->name), is_mount ? " [M]" : "");
+        char copies[24] = "";
+        if (OG_KIND_IS_PODS(c->kind))
+            snprintf(copies, sizeof copies, " [x%d]", c->u.pods.count);
+        snprintf(line, sizeof line, "%s%*s%s%s%s", k == t->design.selected ? ">" : " ", depths[row] * 2, "",
+                 og_rocket_text(r, k == OG_ROOT ? r->name : c->name), copies, is_mount ? " [M]" : "");
         og_put(t, a.top + 1 + i, a.left, a.cols, role, 1, line);
     }
     if (t->design.tree_top > 0)
@@ -798,9 +856,16 @@ static void draw_params(og_tui *t, og_area a)
     const og_component *c = &r->components[k];
     int n, i, list = a.rows - 1, label_w = a.cols > 60 ? 28 : 24;
     const og_tui_field *f = fields_of(t, k, &n);
-    char head[160];
+    char head[320];
     snprintf(head, sizeof head, " %s (%s)", og_rocket_text(r, k == OG_ROOT ? r->name : c->name),
              k == OG_ROOT ? "rocket" : og_kind_str(c->kind));
+    if (og_layout_instance_count(r, k) > 1) {
+        /* pod sets and parallel stages: which copy the side view highlights */
+        char where[160];
+        size_t used = strlen(head);
+        instance_text(t, k, og_tui_design_instance(t), 1, where, sizeof where);
+        snprintf(head + used, sizeof head - used, " %s ([ ])", where);
+    }
     og_put(t, a.top, a.left, a.cols, t->design.focus == 1 ? R_TAB_ACTIVE : R_HEADER, 1, head);
     {
         /* the rows: the parameters, then for a free-form fin set a heading and its outline's points

@@ -45,6 +45,11 @@ static const char *const cluster_names[] = { "single", "double", "3 in a row", "
 static const int cluster_values[] = { OG_CLUSTER_SINGLE, OG_CLUSTER_DOUBLE, OG_CLUSTER_3_ROW, OG_CLUSTER_3_RING,
                                       OG_CLUSTER_4_ROW, OG_CLUSTER_4_RING, OG_CLUSTER_5_RING, OG_CLUSTER_6_ROW,
                                       OG_CLUSTER_6_RING, OG_CLUSTER_7_RING, OG_CLUSTER_8_RING, OG_CLUSTER_9_SQUARE };
+static const char *const radius_names[] = { "the parent's surface, plus the offset", "the parent's axis, at the offset",
+                                           "touching the parent (offset 0)", "on the parent's axis (coaxial)" };
+static const int radius_values[] = { OG_RADIUS_RELATIVE, OG_RADIUS_FREE, OG_RADIUS_SURFACE, OG_RADIUS_COAXIAL };
+static const char *const angle_names[] = { "relative", "fixed", "mirrored (x-y)" };
+static const int angle_values[] = { OG_ANGLE_RELATIVE, OG_ANGLE_FIXED, OG_ANGLE_MIRROR_XY };
 static const char *const masstype_names[] = { "generic", "altimeter", "flight computer", "deployment charge",
                                               "tracker", "payload", "recovery hardware", "battery" };
 static const int masstype_values[] = { OG_MASS_GENERIC, OG_MASS_ALTIMETER, OG_MASS_FLIGHT_COMPUTER,
@@ -109,8 +114,8 @@ static choice_words words_of(og_choices choices)
     case OG_CHOICES_SEPARATION: WORDS(separation_names, separation_values); break;
     case OG_CHOICES_IGNITION: WORDS(ignition_names, ignition_values); break;
     case OG_CHOICES_DEPLOY: WORDS(deploy_names, deploy_values); break;
-    case OG_CHOICES_RADIUS: /* pods: the editor's words are for the editor helper to give */
-    case OG_CHOICES_ANGLE:
+    case OG_CHOICES_RADIUS: WORDS(radius_names, radius_values); break;
+    case OG_CHOICES_ANGLE: WORDS(angle_names, angle_values); break;
     case OG_CHOICES_NONE:
     case OG_CHOICES_COUNT: break;
     }

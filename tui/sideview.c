@@ -1,7 +1,9 @@
 /* The side view of the Design screen: the rocket drawn to scale across the terminal's width in braille
  * dots (ASCII on an ASCII terminal), as OpenRocket's schematic shows it: the body profile, the fins
  * projected on the plane of the drawing, lugs and buttons, the inner components and the motors dashed,
- * the selected component highlighted, CG and CP marked on the axis. */
+ * the selected component highlighted, CG and CP marked on the axis. Pod sets and parallel stages draw
+ * what they hold once per instance, at the instance's distance from the axis and turned by its angle
+ * (og_layout_instance), projected on the plane of the drawing; the selected instance is highlighted. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -12,14 +14,17 @@ typedef struct view {
     og_canvas *c;
     double scale;   /* dots per metre */
     double x0, y0;  /* dot of the nose tip on the axis */
+    double off;     /* m, the instance drawn: its axis above the rocket's in the plane of the drawing */
+    double turn;    /* rad, its rotation about the rocket's axis (added to the angles of what it holds) */
 } view;
 
 static double px(const view *v, double x) { return v->x0 + x * v->scale; }
 static double py(const view *v, double y) { return v->y0 - y * v->scale; }
 
+/* A line in the frame of the instance drawn (y from its axis). */
 static void line(view *v, double xa, double ya, double xb, double yb, og_role role, int dash)
 {
-    og_canvas_line(v->c, px(v, xa), py(v, ya), px(v, xb), py(v, yb), role, dash);
+    og_canvas_line(v->c, px(v, xa), py(v, ya + v->off), px(v, xb), py(v, yb + v->off), role, dash);
 }
 
 static void rect(view *v, double x, double y_lo, double y_hi, double length, og_role role, int dash)
@@ -144,7 +149,7 @@ static void draw_fins(view *v, const og_rocket *r, const og_layout *l, uint16_t 
     double xs[OG_MAX_FIN_POINTS + 32], ys[OG_MAX_FIN_POINTS + 32];
     int n = fin_outline(r, k, xs, ys, OG_MAX_FIN_POINTS + 32), count = c->u.fins.count, i, j;
     for (i = 0; i < count; i++) {
-        double a = (double)c->u.fins.rotation + 2.0 * OG_PI * i / count, cs = cos(a);
+        double a = (double)c->u.fins.rotation + 2.0 * OG_PI * i / count + v->turn, cs = cos(a);
         if (fabs(cs) < 0.02)
             continue; /* edge on */
         for (j = 0; j + 1 < n; j++)
@@ -161,14 +166,14 @@ static void draw_external(view *v, const og_rocket *r, const og_layout *l, uint1
     switch (c->kind) {
     case OG_KIND_TUBE_FINS:
         for (i = 0; i < c->u.tube_fins.count; i++) {
-            double a = (double)c->u.tube_fins.rotation + 2.0 * OG_PI * i / c->u.tube_fins.count;
+            double a = (double)c->u.tube_fins.rotation + 2.0 * OG_PI * i / c->u.tube_fins.count + v->turn;
             double centre = ((double)p->body_radius + (double)p->outer_radius) * cos(a);
             rect(v, (double)p->x, centre - (double)p->outer_radius, centre + (double)p->outer_radius, (double)p->length,
                  role, 0);
         }
         break;
     case OG_KIND_LAUNCH_LUG: {
-        double cs = cos((double)c->u.launch_lug.angle), rr = (double)c->u.launch_lug.outer_radius;
+        double cs = cos((double)c->u.launch_lug.angle + v->turn), rr = (double)c->u.launch_lug.outer_radius;
         double centre = ((double)p->body_radius + rr) * cs;
         int inst;
         for (inst = 0; inst < c->u.launch_lug.instances; inst++)
@@ -177,7 +182,7 @@ static void draw_external(view *v, const og_rocket *r, const og_layout *l, uint1
         break;
     }
     case OG_KIND_RAIL_BUTTON: {
-        double cs = cos((double)c->u.rail_button.angle), d = (double)c->u.rail_button.outer_diameter;
+        double cs = cos((double)c->u.rail_button.angle + v->turn), d = (double)c->u.rail_button.outer_diameter;
         double base = (double)p->body_radius * cs, top = ((double)p->body_radius + (double)c->u.rail_button.height) * cs;
         int inst;
         for (inst = 0; inst < c->u.rail_button.instances; inst++)
@@ -199,7 +204,7 @@ static void draw_internal(view *v, const og_rocket *r, const og_layout *l, uint1
     case OG_KIND_INNER_TUBE: {
         int n = og_cluster_count(c->u.ring.cluster), i;
         double d = 2.0 * (double)p->outer_radius * (double)c->u.ring.cluster_scale;
-        double rot = (double)c->u.ring.cluster_rotation;
+        double rot = (double)c->u.ring.cluster_rotation + v->turn;
         for (i = 0; i < n; i++) {
             og_real cy = 0, cz = 0;
             double centre;
@@ -242,6 +247,63 @@ static void draw_internal(view *v, const og_rocket *r, const og_layout *l, uint1
     }
 }
 
+/* One copy of component k, in the frame the view is set to. */
+static void draw_component(view *v, const og_rocket *r, const og_layout *l, uint16_t k, int selected)
+{
+    const og_component *c = &r->components[k];
+    switch (c->kind) {
+    case OG_KIND_NOSE_CONE:
+    case OG_KIND_TRANSITION:
+    case OG_KIND_BODY_TUBE:
+        draw_body(v, r, l, k, selected ? R_HILITE : R_NORMAL);
+        break;
+    case OG_KIND_TRAPEZOID_FINS:
+    case OG_KIND_ELLIPTICAL_FINS:
+    case OG_KIND_FREEFORM_FINS:
+        draw_fins(v, r, l, k, selected ? R_HILITE : R_NORMAL);
+        break;
+    case OG_KIND_TUBE_FINS:
+    case OG_KIND_LAUNCH_LUG:
+    case OG_KIND_RAIL_BUTTON:
+        draw_external(v, r, l, k, selected ? R_HILITE : R_NORMAL);
+        break;
+    case OG_KIND_STAGE:
+    case OG_KIND_ROCKET:
+    case OG_KIND_POD_SET:
+    case OG_KIND_PARALLEL_STAGE:
+        break; /* assemblies: what they hold is drawn */
+    default:
+        draw_internal(v, r, l, k, selected ? R_HILITE : R_INTERNAL);
+        break;
+    }
+}
+
+/* Puts the view in the frame of copy i of component k. */
+static void set_instance(view *v, const og_rocket *r, const og_layout *l, uint16_t k, int i)
+{
+    og_instance in;
+    v->off = v->turn = 0;
+    if (og_layout_instance(r, l, k, i, &in) == OG_OK) {
+        v->off = (double)in.y;
+        v->turn = (double)in.angle;
+    }
+}
+
+/* Whether copy i of component k is drawn highlighted: the selected copy of the selected component,
+ * and, when that is a pod set or a parallel stage, what its selected copy holds. */
+static int lit(og_tui *t, const og_rocket *r, uint16_t k, int i)
+{
+    uint16_t sel = t->design.selected, q = k;
+    int ns, nk;
+    while (q != OG_NONE && q != sel)
+        q = q == OG_ROOT ? OG_NONE : r->components[q].parent;
+    if (q != sel || (k != sel && !OG_KIND_IS_PODS(r->components[sel].kind)))
+        return 0;
+    ns = og_layout_instance_count(r, sel);
+    nk = og_layout_instance_count(r, k);
+    return ns > 0 && nk >= ns && i / (nk / ns) == og_tui_design_instance(t);
+}
+
 void og_sideview_draw(og_tui *t, og_area a)
 {
     const og_rocket *r = og_doc_rocket(t);
@@ -262,10 +324,17 @@ void og_sideview_draw(og_tui *t, og_area a)
     v.c = og_canvas_new(a.cols, a.rows - 1);
     if (!v.c)
         return;
+    v.off = v.turn = 0;
     for (k = og_rocket_next(r, OG_ROOT, NULL); k != OG_NONE; k = og_rocket_next(r, k, NULL)) {
-        double e = reach(r, l, k);
-        if (e > ymax)
-            ymax = e;
+        int n = og_layout_instance_count(r, k), i;
+        for (i = 0; i < n; i++) {
+            og_instance in;
+            double e = reach(r, l, k);
+            if (og_layout_instance(r, l, k, i, &in) == OG_OK)
+                e += fabs((double)in.y);
+            if (e > ymax)
+                ymax = e;
+        }
     }
     if (!(ymax > 0))
         ymax = t->fig.diameter / 2;
@@ -278,38 +347,22 @@ void og_sideview_draw(og_tui *t, og_area a)
     v.y0 = mid_row * 4 + 1.5;
 
     for (k = og_rocket_next(r, OG_ROOT, NULL); k != OG_NONE; k = og_rocket_next(r, k, NULL)) {
-        const og_component *c = &r->components[k];
-        int selected = k == t->design.selected;
-        switch (c->kind) {
-        case OG_KIND_NOSE_CONE:
-        case OG_KIND_TRANSITION:
-        case OG_KIND_BODY_TUBE:
-            draw_body(&v, r, l, k, selected ? R_HILITE : R_NORMAL);
-            break;
-        case OG_KIND_TRAPEZOID_FINS:
-        case OG_KIND_ELLIPTICAL_FINS:
-        case OG_KIND_FREEFORM_FINS:
-            draw_fins(&v, r, l, k, selected ? R_HILITE : R_NORMAL);
-            break;
-        case OG_KIND_TUBE_FINS:
-        case OG_KIND_LAUNCH_LUG:
-        case OG_KIND_RAIL_BUTTON:
-            draw_external(&v, r, l, k, selected ? R_HILITE : R_NORMAL);
-            break;
-        case OG_KIND_STAGE:
-        case OG_KIND_ROCKET:
-            break;
-        default:
-            draw_internal(&v, r, l, k, selected ? R_HILITE : R_INTERNAL);
-            break;
+        int copies = og_layout_instance_count(r, k), copy;
+        for (copy = 0; copy < copies; copy++) {
+            set_instance(&v, r, l, k, copy);
+            draw_component(&v, r, l, k, lit(t, r, k, copy));
         }
     }
-    /* the configuration's motors, dashed */
+    /* the configuration's motors, dashed, in every copy of their mount */
     for (i = 0; i < t->fig.motor_count; i++) {
         double rr = t->fig.motor_radius[i];
-        if (t->fig.motor_length[i] > 0)
+        int copies = og_layout_instance_count(r, t->fig.motor_mount[i]), copy;
+        for (copy = 0; copy < copies && t->fig.motor_length[i] > 0; copy++) {
+            set_instance(&v, r, l, t->fig.motor_mount[i], copy);
             rect(&v, t->fig.motor_x[i], -rr, rr, t->fig.motor_length[i], R_MOTOR, 1);
+        }
     }
+    v.off = v.turn = 0;
     og_canvas_render(t, v.c, a.top + 1, a.left);
     /* the point selected in a free-form outline's table, on the fin drawn most upright */
     {
@@ -320,8 +373,9 @@ void og_sideview_draw(og_tui *t, og_area a)
             const og_fin_point *pts = og_rocket_fin_points(r, sel, NULL);
             double best = 0, cs_best = 0;
             int f;
+            set_instance(&v, r, l, sel, og_tui_design_instance(t));
             for (f = 0; f < c->u.fins.count; f++) {
-                double cs = cos((double)c->u.fins.rotation + 2.0 * OG_PI * f / c->u.fins.count);
+                double cs = cos((double)c->u.fins.rotation + 2.0 * OG_PI * f / c->u.fins.count + v.turn);
                 if (fabs(cs) > best) {
                     best = fabs(cs);
                     cs_best = cs;
@@ -329,7 +383,7 @@ void og_sideview_draw(og_tui *t, og_area a)
             }
             if (pts && best > 0.02) {
                 double dx = px(&v, (double)l->at[sel].x + (double)pts[p].x);
-                double dy = py(&v, ((double)l->at[sel].body_radius + (double)pts[p].y) * cs_best);
+                double dy = py(&v, v.off + ((double)l->at[sel].body_radius + (double)pts[p].y) * cs_best);
                 int col = (int)(dx / 2.0), row = (int)(dy / 4.0);
                 if (col >= 0 && col < a.cols && row >= 0 && row < a.rows - 1)
                     og_symbol(t, a.top + 1 + row, a.left + col, R_CURSOR, "◆", "*");

@@ -250,6 +250,8 @@ void og_menu_draw(struct og_tui *t);
 
 typedef struct og_design_state {
     uint16_t selected;        /* component index */
+    int instance;             /* the copy of it selected ([ and ]) when pod sets or parallel stages make
+                                 several (og_layout_instance_count); 0 for one */
     int focus;                /* 0 tree, 1 parameters */
     int field;                /* selected parameter row */
     int tree_top, field_top;  /* first rows shown */
@@ -400,6 +402,9 @@ void og_tui_new_id(char *buf, size_t size);
 /* files.c: Ctrl-S and Ctrl-O from any screen */
 int og_tui_files_save(og_tui *t);
 int og_tui_files_open(og_tui *t);
+
+/* design.c: the copy of the selected component selected, 0 .. og_layout_instance_count - 1. */
+int og_tui_design_instance(og_tui *t);
 
 /* sideview.c: the rocket drawn to scale in the area, the selected component highlighted, CG and CP
  * marked. */
