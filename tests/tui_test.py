@@ -684,8 +684,8 @@ def lit_side(sess, axis, what):
         if rows and mean > axis + 1:
             return "below", cells
         if time.time() > end:
-            raise Failure("%s: the highlighted cells are on rows %s, the axis on %d:\n%s" %
-                          (what, sorted(rows), axis, sess.screen()))
+            raise Failure("%s: the highlighted cells are on rows %s (mean %.1f), the axis on %d:\n%s" %
+                          (what, sorted(set(rows)), mean, axis, sess.screen()))
         time.sleep(0.05)
 
 
