@@ -556,7 +556,9 @@ def fin_point_table(exe, design, tmp):
         raise Failure("the saved free-form fin set has no <finpoints>")
     pts = [(float(p.get("x")), float(p.get("y"))) for p in sets[0].find("finpoints").findall("point")]
     want = [(0, 0), (0.025, 0.05), (0.075, 0.05), (0.0889, 0.04), (0.05, 0)]
-    if len(pts) != len(want) or any(abs(a - c) > 1e-9 or abs(b - d) > 1e-9 for (a, b), (c, d) in zip(pts, want)):
+    # 0.1 um: a float build (-Dreal=float) keeps a coordinate to 24 bits, 4.5e-9 m at 75 mm (observed
+    # 3.0e-9 m); an edit off by the display's last digit (10 um) is 100 times more
+    if len(pts) != len(want) or any(abs(a - c) > 1e-7 or abs(b - d) > 1e-7 for (a, b), (c, d) in zip(pts, want)):
         raise Failure("the saved outline is %s, %s wanted" % (pts, want))
     for tag in ("simulation", "motorconfiguration", "bodytube", "nosecone", "trapezoidfinset", "parachute"):
         if len(after_xml.findall(".//" + tag)) != len(before_xml.findall(".//" + tag)):
