@@ -436,9 +436,9 @@ static void write_config_events(og_ork *ork, uint16_t k, xmlNodePtr n, int fresh
         if (old && !memcmp(old, ev, sizeof *ev))
             continue;
         for (e = n->children; e; e = e->next)
-            if (is_el(e, block) && xmlGetProp(e, (const xmlChar *)"configid")) {
+            if (is_el(e, block)) {
                 xmlChar *v = xmlGetProp(e, (const xmlChar *)"configid");
-                int same = !strcmp((const char *)v, id);
+                int same = v && !strcmp((const char *)v, id);
                 xmlFree(v);
                 if (same)
                     break;
