@@ -822,10 +822,26 @@ def boosters_shown(exe, tmp):
             raise Failure("booster 1 (0 deg) is drawn %s the axis and booster 2 (180 deg) %s" % (side1, side2))
         if abs(float(m.group(1)) - want) > 0.006:
             raise Failure("booster 2 is %s mm from the axis, the file says %.3f mm" % (m.group(1), want))
+        # ---- the quick flight of the boosted configuration: the core's motor and a motor per booster,
+        # flown under its simulation's conditions, near OpenRocket's stored apogee of that simulation
+        # (5 %, issue 19's bound; without the boosters it flies the unboosted 848 m, -24 %)
+        boosted = next(c for c in root.find("rocket").findall("motorconfiguration")
+                       if sum(1 for mo in root.iter("motor") if mo.get("configid") == c.get("configid")) > 1)
+        sim = next(x for x in root.iter("simulation") if x.findtext("conditions/configid") == boosted.get("configid"))
+        stored = float(sim.find("flightdata").get("maxaltitude"))
+        sess.keys("2")
+        sess.wait(r"Configurations \(\* default\)", "the Motors screen")
+        until_row(sess, r"^>.*\+ 2 x Estes E12-0", "k", "the boosted configuration")
+        q = sess.wait(r"Quick \S+ \+ 2 x E12-0: apogee (\d+\.\d+) m", "the quick flight with the boosters")
+        apogee = float(q.group(1))
+        if abs(apogee - stored) > 0.05 * stored:
+            raise Failure("the boosted quick flight reaches %.1f m, OpenRocket's stored %s %.1f m" %
+                          (apogee, sim.findtext("name"), stored))
         sess.keys("q")
         finish(sess, tmp, "boosters")
         print("booster example: booster 1 above the axis, booster 2 below at %s mm (file: %.3f mm); quick "
-              "flight flown" % (m.group(1), want))
+              "flight with the 2 boosters %.1f m, OpenRocket's %s %.1f m (%+.1f %%)" %
+              (m.group(1), want, apogee, sim.findtext("name"), stored, 100 * (apogee / stored - 1)))
     finally:
         sess.kill()
 

@@ -389,9 +389,16 @@ static void label(const og_rocket *r, int config, int with_maker, char *buf, siz
             snprintf(delay, sizeof delay, "-%d", (int)m->delay);
         else
             snprintf(delay, sizeof delay, "-%.1f", (double)m->delay);
-        used += (size_t)snprintf(buf + used, size - used, "%s%s%s%s%s", used > start ? " + " : "",
-                                 with_maker ? og_rocket_text(r, m->manufacturer) : "", with_maker ? " " : "",
-                                 og_rocket_text(r, m->designation), delay);
+        {
+            /* a mount in pods or boosters holds a motor in each instance: "2 x C6-5" */
+            int copies = og_layout_instance_count(r, m->mount);
+            char times[16] = "";
+            if (copies > 1)
+                snprintf(times, sizeof times, "%d x ", copies);
+            used += (size_t)snprintf(buf + used, size - used, "%s%s%s%s%s%s", used > start ? " + " : "", times,
+                                     with_maker ? og_rocket_text(r, m->manufacturer) : "", with_maker ? " " : "",
+                                     og_rocket_text(r, m->designation), delay);
+        }
     }
     if (start > 0) {
         if (used == start && used < size)
