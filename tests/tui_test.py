@@ -462,6 +462,452 @@ def warning_on_open(exe, design, tmp):
         sess.kill()
 
 
+def ork_xml(path):
+    """The XML root of a .ork file, whichever container it is in (plain, gzip or ZIP)."""
+    import gzip
+    import xml.etree.ElementTree as ET
+    import zipfile
+    data = open(path, "rb").read()
+    if data[:2] == b"PK":
+        with zipfile.ZipFile(path) as z:
+            name = [n for n in z.namelist() if n.endswith(".ork")][0]
+            data = z.read(name)
+    elif data[:2] == b"\x1f\x8b":
+        data = gzip.decompress(data)
+    return ET.fromstring(data)
+
+
+def side_view(s):
+    """The side view's rows of a Design screen capture (above the Components heading)."""
+    lines = s.split("\n")
+    end = next((i for i, l in enumerate(lines) if l.startswith(" Components")), len(lines))
+    return "\n".join(lines[2:end])
+
+
+def highlighted(sess):
+    """The cells of the side view drawn in the selected component's colour (bold yellow), as a set of
+    (row, column, character): capture-pane -e keeps the colours."""
+    raw = sess.tmux("capture-pane", "-e", "-p", "-t", sess.name, check=False)
+    cells = set()
+    lines = raw.split("\n")
+    for row, line in enumerate(lines):
+        if re.sub(r"\x1b\[[0-9;]*m", "", line).startswith(" Components"):
+            break
+        if row < 2:
+            continue
+        fg, col = None, 0
+        for m in re.finditer(r"\x1b\[([0-9;]*)m|(.)", line):
+            if m.group(2) is None:
+                codes = m.group(1).split(";")
+                i = 0
+                while i < len(codes):
+                    c = codes[i]
+                    if c in ("", "0", "39"):
+                        fg = None
+                    elif c in ("38", "48"):
+                        if c == "38":
+                            fg = "x" + (codes[i + 2] if i + 2 < len(codes) else "")
+                        i += 2
+                    elif len(c) == 2 and c[0] == "3":
+                        fg = c
+                    i += 1
+                continue
+            if fg == "33" and m.group(2) != " ":
+                cells.add((row, col, m.group(2)))
+            col += 1
+    return cells
+
+
+def fin_point_table(exe, design, tmp):
+    """Issue 19 item 5: a free-form fin set's outline edited in its table. A free-form fin set is added
+    to the body tube; below its parameters the table lists the default outline's 4 points; a point is
+    added after point 3 (midway to point 4), then typed with units of both systems (3.5 in, 40 mm);
+    the row, the side view and the stability change at once; a point below the root line is refused
+    with the library's reason and the outline is left as it was; undo and redo step over the edit;
+    Ctrl-S writes the 5 points into the file (which keeps every component and simulation it had) and
+    the file opened again shows them."""
+    path = os.path.join(tmp, "fins.ork")
+    shutil.copyfile(design, path)
+    before_xml = ork_xml(path)
+    sess = Session(tmp, command(exe, [path], tmp, "fins"), width=110, height=40)
+    try:
+        sess.wait(r"stability \d+\.\d+ cal", "the status line")
+        sess.keys("/")
+        sess.wait(r"Find component", "the find prompt")
+        sess.text("body tube")
+        sess.keys("Enter")
+        sess.wait(r"^>\s+Body tube\s", "the body tube selected")
+        sess.keys("a")
+        sess.wait(r"Add a component", "the add menu")
+        until_row(sess, r"│>\s*Freeform fin set in Body tube", "j", "the free-form fin set in the menu")
+        sess.keys("Enter")
+        sess.wait(r"^>\s+Freeform fin set\s", "the new free-form fin set selected")
+        sess.keys("Tab", "G")
+        sess.wait(r"Outline: 4 points", "the outline's table")
+        s = sess.wait(r"│> point   4   x\s+50\.00 mm   y\s+0\.0 mm", "the last point selected").string
+        if "◆" not in s:
+            raise Failure("the selected point is not marked in the side view:\n" + s)
+        view0, stab0 = side_view(s), stability(s)
+        lit0 = sess.until(lambda s: highlighted(sess), "the fin set drawn highlighted in the side view") and \
+            highlighted(sess)
+
+        # ---- a point added after point 3, then typed with units
+        sess.keys("k")
+        sess.wait(r"│> point   3   x\s+75\.00 mm   y\s+50\.00 mm", "point 3 selected")
+        sess.keys("a")
+        sess.wait(r"Outline: 5 points", "five points")
+        sess.wait(r"│> point   4   x\s+62\.50 mm   y\s+25\.00 mm", "the new point midway between 3 and 5")
+        sess.keys("Enter")
+        sess.wait(r"Point 4: x, y \[mm\]: ", "the point prompt")
+        sess.keys("C-u")
+        sess.text("3.5 in, 40 mm")
+        sess.keys("Enter")
+        # 3.5 in = 88.90 mm
+        s = sess.until(lambda s: re.search(r"│> point   4   x\s+88\.90 mm   y\s+40\.00 mm", s)
+                       and stability(s) is not None and abs(stability(s) - stab0) > 0.005,
+                       "point 4 at (88.90 mm, 40.00 mm) and the stability changed")
+        view1, stab1 = side_view(s), stability(s)
+        # the fin set's own cells (drawn in the selected component's colour) moved with the point
+        lit1 = sess.until(lambda s: highlighted(sess) and highlighted(sess) != lit0,
+                          "the highlighted fin outline redrawn") and highlighted(sess)
+        if view1 == view0:
+            raise Failure("the side view did not change with the outline:\n" + s)
+        print("free-form outline: point 4 added and typed as '3.5 in, 40 mm' -> (88.90 mm, 40.00 mm); "
+              "stability %.2f -> %.2f cal, the fin's %d highlighted cells of the side view redrawn (%d differ)" %
+              (stab0, stab1, len(lit1), len(lit0 ^ lit1)))
+
+        # ---- a point below the root line: refused, the outline as it was
+        sess.keys("Enter")
+        sess.wait(r"Point 4: x, y \[mm\]: ", "the point prompt")
+        sess.keys("C-u")
+        sess.text("60 mm, -5 mm")
+        sess.keys("Enter")
+        sess.wait(r"refused: point 4 at \(60\.00 mm, -5\.000 mm\): the outline must not go below the root",
+                  "the refusal of a point below the root")
+        sess.keys("Escape")
+        s = sess.wait(r"│> point   4   x\s+88\.90 mm   y\s+40\.00 mm", "point 4 unchanged").string
+        if side_view(s) != view1:
+            raise Failure("the side view changed although the point was refused:\n" + s)
+        # a point with a unit of something else
+        sess.keys("Enter")
+        sess.keys("C-u")
+        sess.text("60 mm, 3 kg")
+        sess.keys("Enter")
+        sess.wait(r"'kg' is not a unit of a length", "the message about a wrong unit")
+        sess.keys("Escape")
+        print("a point below the root line refused: 'the outline must not go below the root'")
+
+        # ---- undo and redo step over the edit of the point
+        sess.keys("u")
+        sess.wait(r"│> point   4   x\s+62\.50 mm   y\s+25\.00 mm", "the point back midway after undo")
+        sess.keys("C-r")
+        sess.wait(r"│> point   4   x\s+88\.90 mm   y\s+40\.00 mm", "the point again after redo")
+
+        # ---- saved: the points in the file, nothing else lost
+        sess.keys("C-s")
+        sess.wait(r"saved ", "the saved message")
+        sess.keys("q")
+        finish(sess, tmp, "fins")
+    finally:
+        sess.kill()
+    after_xml = ork_xml(path)
+    sets = after_xml.findall(".//freeformfinset")
+    if len(sets) != 1:
+        raise Failure("the saved file has %d free-form fin sets, 1 wanted" % len(sets))
+    if sets[0].find("finpoints") is None:
+        raise Failure("the saved free-form fin set has no <finpoints>")
+    pts = [(float(p.get("x")), float(p.get("y"))) for p in sets[0].find("finpoints").findall("point")]
+    want = [(0, 0), (0.025, 0.05), (0.075, 0.05), (0.0889, 0.04), (0.05, 0)]
+    # 0.1 um: a float build (-Dreal=float) keeps a coordinate to 24 bits, 4.5e-9 m at 75 mm (observed
+    # 3.0e-9 m); an edit off by the display's last digit (10 um) is 100 times more
+    if len(pts) != len(want) or any(abs(a - c) > 1e-7 or abs(b - d) > 1e-7 for (a, b), (c, d) in zip(pts, want)):
+        raise Failure("the saved outline is %s, %s wanted" % (pts, want))
+    for tag in ("simulation", "motorconfiguration", "bodytube", "nosecone", "trapezoidfinset", "parachute"):
+        if len(after_xml.findall(".//" + tag)) != len(before_xml.findall(".//" + tag)):
+            raise Failure("the saved file has %d <%s>, it had %d" % (len(after_xml.findall(".//" + tag)), tag,
+                                                                    len(before_xml.findall(".//" + tag))))
+    sess = Session(tmp, command(exe, [path], tmp, "fins2"), width=110, height=40)
+    try:
+        sess.wait(r"stability \d+\.\d+ cal", "the status line of the saved design")
+        sess.keys("/")
+        sess.wait(r"Find component", "the find prompt")
+        sess.text("freeform")
+        sess.keys("Enter")
+        sess.wait(r"^>\s+Freeform fin set\s", "the free-form fin set of the saved design")
+        sess.keys("Tab", "G")
+        sess.wait(r"Outline: 5 points", "the saved outline's table")
+        sess.wait(r"│  point   4   x\s+88\.90 mm   y\s+40\.00 mm", "the saved point 4")
+        sess.keys("q")
+        finish(sess, tmp, "fins2")
+    finally:
+        sess.kill()
+    print("saved: the file holds the 5 points (point 4 at 0.0889, 0.04 m) and every component and simulation "
+          "it had; opened again, the table shows them")
+
+
+def configurations(exe, design, tmp):
+    """Issue 19 item 5: configurations the file holds renamed and deleted by identity. The design's
+    first simulation is made to fly the second configuration, so that the first flies nothing. On the
+    Motors screen, deleting the third (which a simulation flies) is refused naming the simulation;
+    the first is deleted and the (now second) C6-5 renamed 'Big C'; the Simulations screen shows each
+    simulation still on its own configuration; undo brings the deleted one back at its place and the
+    simulations stay where they were; redo deletes it again; Ctrl-S writes a file without the first
+    configuration's element or any element naming its id, with the new name, and with the simulations
+    naming the configurations they named."""
+    text = open(design, encoding="utf-8").read()
+    ids = re.findall(r'<motorconfiguration configid="([^"]+)"', text)
+    sims = re.findall(r"<configid>([^<]+)</configid>", text)
+    if len(ids) < 3 or sims[:3] != ids[:3]:
+        print("%s does not have three configurations each flown by a simulation: not checked" % design)
+        return
+    text = text.replace("<configid>%s</configid>" % ids[0], "<configid>%s</configid>" % ids[1], 1)
+    path = os.path.join(tmp, "configs.ork")
+    open(path, "w", encoding="utf-8").write(text)
+    sess = Session(tmp, command(exe, [path], tmp, "configs"), width=110, height=34)
+    try:
+        sess.wait(r"stability \d+\.\d+ cal", "the status line")
+        sess.keys("2")
+        sess.wait(r"^>\* 3 Estes C6-5", "the Motors screen, the default configuration selected")
+        sess.keys("X")
+        sess.wait(r"configuration 3 \(Estes C6-5\) is not deleted: simulation 'C6-5 on a 1 m rod, 4 m/s wind' "
+                  r"flies it", "the refusal to delete a configuration a simulation flies")
+        sess.wait(r"^  \s?3 Estes C6-5|^>\* 3 Estes C6-5", "the configuration kept")
+        sess.keys("k", "k")
+        sess.wait(r"^>  1 Estes A8-3", "the first configuration selected")
+        sess.keys("X")
+        sess.wait(r"deleted configuration 1 \(Estes A8-3\)", "the message of the deletion")
+        s = sess.wait(r"^>  1 Estes B6-4\s", "the B6-4 first now").string
+        if "A8-3" in s.split(" Motor mounts")[0]:
+            raise Failure("the A8-3 configuration is still listed:\n" + s)
+        sess.keys("j")
+        sess.wait(r"^>\* 2 Estes C6-5", "the C6-5 selected")
+        sess.keys("r")
+        sess.wait(r"Name of configuration 2", "the rename prompt")
+        sess.keys("C-u")
+        sess.text("Big C")
+        sess.keys("Enter")
+        sess.wait(r"^>\* 2 Big C \[Estes C6-5\]", "the new name")
+        sess.keys("3")
+        sess.until(lambda s: re.search(r"A8-3 on a 1 m rod\s+Estes B6-4\s", s) and
+                   re.search(r"B6-4 on a 1 m rod\s+Estes B6-4\s", s) and
+                   re.search(r"C6-5 on a 1 m rod, 4 m/s wind\s+Big C \[Estes", s),
+                   "each simulation on its own configuration")
+        # undo the rename and the deletion: the A8-3 back first, the simulations where they were
+        sess.keys("u", "u")
+        sess.keys("2")
+        sess.wait(r"^   1 Estes A8-3", "the A8-3 back first after undo")
+        sess.wait(r"^ \* 3 Estes C6-5|^>\* 3 Estes C6-5", "the C6-5 third again, its name undone")
+        sess.keys("3")
+        sess.until(lambda s: re.search(r"A8-3 on a 1 m rod\s+Estes B6-4\s", s) and
+                   re.search(r"C6-5 on a 1 m rod, 4 m/s wind\s+Estes C6-5\s", s),
+                   "the simulations on their configurations after undo")
+        sess.keys("C-r", "C-r")
+        sess.keys("2")
+        sess.wait(r"^>?\*? ?\s?2 Big C \[Estes C6-5\]", "the rename and the deletion redone")
+        sess.keys("C-s")
+        sess.wait(r"saved ", "the saved message")
+        sess.keys("q")
+        finish(sess, tmp, "configs")
+    finally:
+        sess.kill()
+    saved = open(path, encoding="utf-8").read()
+    root = ork_xml(path)
+    confs = root.find("rocket").findall("motorconfiguration")
+    got = [(c.get("configid"), (c.findtext("name") or ""), c.get("default")) for c in confs]
+    want = [(ids[1], "", None), (ids[2], "Big C", "true")]
+    if got != want:
+        raise Failure("the saved configurations are %s, %s wanted" % (got, want))
+    if 'configid="%s"' % ids[0] in saved:
+        raise Failure("the deleted configuration's id is still named in the saved file")
+    got_sims = [c.text for c in root.iter("configid")]
+    if got_sims != [ids[1], ids[1], ids[2]]:
+        raise Failure("the saved simulations name %s, %s wanted" % (got_sims, [ids[1], ids[1], ids[2]]))
+    print("configurations: deleting one a simulation flies refused; the first deleted, the C6-5 renamed "
+          "'Big C'; undo and redo; the saved file has 2 configurations, the new name, and its simulations "
+          "on theirs")
+
+
+def axis_row(sess):
+    """The side view's axis: the row of the CG mark."""
+    for row, line in enumerate(sess.screen().split("\n")):
+        if "⊕" in line and " CG " not in line:
+            return row
+    raise Failure("no CG mark on the side view's axis:\n" + sess.screen())
+
+
+def lit_side(sess, axis, what):
+    """Polls until the highlighted cells of the side view lie, on average, a row or more above the axis
+    (returns 'above') or below it ('below'), and returns which with the cells."""
+    end = time.time() + TIMEOUT
+    while True:
+        cells = highlighted(sess)
+        rows = [r for r, _, _ in cells]
+        mean = sum(rows) / len(rows) if rows else axis
+        if rows and mean < axis - 1:
+            return "above", cells
+        if rows and mean > axis + 1:
+            return "below", cells
+        if time.time() > end:
+            raise Failure("%s: the highlighted cells are on rows %s (mean %.1f), the axis on %d:\n%s" %
+                          (what, sorted(set(rows)), mean, axis, sess.screen()))
+        time.sleep(0.05)
+
+
+def pods_added(exe, design, tmp):
+    """Issue 19 item 5: a pod set made in the TUI. A pod set is added to the body tube, a body tube put
+    in it, its instances set to 3: the tree says [x3], the side view draws the pod tube in each instance
+    and highlights the selected one (instance 1 at 0 deg above the axis; ] moves to instance 2 at
+    120 deg, below it, at the parent's radius plus the pod tube's from the axis); the set is copied,
+    pasted and the copy deleted, moved up among its siblings; the quick flight flies; Ctrl-S writes a
+    <podset> of 3 instances holding the tube, where it was moved, and the file opened again shows it."""
+    path = os.path.join(tmp, "pods.ork")
+    shutil.copyfile(design, path)
+    sess = Session(tmp, command(exe, [path], tmp, "pods"), width=110, height=40)
+    try:
+        sess.wait(r"stability \d+\.\d+ cal", "the status line")
+        sess.keys("/")
+        sess.wait(r"Find component", "the find prompt")
+        sess.text("body tube")
+        sess.keys("Enter")
+        sess.wait(r"^>\s+Body tube\s", "the body tube selected")
+        sess.keys("a")
+        sess.wait(r"Add a component", "the add menu")
+        until_row(sess, r"│>\s*Pod set in Body tube", "j", "the pod set in the menu")
+        sess.keys("Enter")
+        sess.wait(r"^>\s+Pod set \[x2\]", "the new pod set with its 2 instances")
+        sess.keys("a")
+        sess.wait(r"Add a component", "the add menu of the pod set")
+        until_row(sess, r"│>\s*Body tube in Pod set", "j", "a body tube in the pod set")
+        sess.keys("Enter")
+        sess.wait(r"^>\s+Body tube\s", "the pod's tube selected")
+        s = sess.wait(r"│ Body tube \(bodytube\) instance 1/2 at", "the pod's tube, instance 1 of 2").string
+        m = re.search(r"│ Outer diameter\s+auto \((\d+\.\d+) mm\)", s) or re.search(r"│ Outer diameter\s+(\d+\.\d+) mm", s)
+        pod_radius = float(m.group(1)) / 2
+        sess.keys("h")
+        sess.wait(r"^>\s+Pod set \[x2\]", "the pod set selected again")
+        sess.keys("Tab")
+        until_row(sess, r"│>Instances\s", "j", "the Instances row")
+        sess.keys("Enter")
+        sess.wait(r"Instances: ", "the instances prompt")
+        sess.keys("C-u")
+        sess.text("3")
+        sess.keys("Enter")
+        sess.wait(r"^>\s+Pod set \[x3\]", "three instances")
+        axis = axis_row(sess)
+        side1, lit1 = lit_side(sess, axis, "instance 1")
+        sess.keys("]")
+        m = sess.wait(r"Pod set: instance 2 of 3, (\d+\.\d+) mm from the axis at 120\.0 °", "instance 2 of 3")
+        side2, lit2 = lit_side(sess, axis, "instance 2")
+        if (side1, side2) != ("above", "below"):
+            raise Failure("instance 1 (0 deg) is drawn %s the axis and instance 2 (120 deg) %s" % (side1, side2))
+        parent = ork_xml(path).find(".//bodytube")
+        want = 1000 * float(parent.findtext("radius").split()[-1]) + pod_radius
+        if abs(float(m.group(1)) - want) > 0.006:
+            raise Failure("instance 2 is %s mm from the axis, the parent's radius plus the pod's is %.3f mm" %
+                          (m.group(1), want))
+        print("pod set of 3: instance 1 highlighted above the axis (%d cells), instance 2 below (%d cells), "
+              "%s mm from the axis (%.2f + %.2f mm)" % (len(lit1), len(lit2), m.group(1), want - pod_radius,
+                                                       pod_radius))
+        # ---- copied, pasted, the copy deleted; moved up
+        sess.keys("Tab")
+        sess.keys("y")
+        sess.wait(r"copied Pod set", "the pod set copied")
+        sess.keys("p")
+        sess.until(lambda s: len(re.findall(r"Pod set \[x3\]", s)) == 2, "two pod sets after the paste")
+        sess.keys("d")
+        sess.until(lambda s: len(re.findall(r"Pod set \[x3\]", s)) == 1, "one pod set after deleting the copy")
+        sess.keys("/")
+        sess.wait(r"Find component", "the find prompt")
+        sess.text("pod set")
+        sess.keys("Enter")
+        sess.wait(r"^>\s+Pod set \[x3\]", "the pod set selected")
+        sess.keys("K")
+        s = sess.until(lambda s: re.search(r"^>\s+Pod set \[x3\][^\n]*\n\s+Body tube[^\n]*\n\s+Aft centering ring", s, re.M),
+                       "the pod set moved up before the aft centering ring")
+        sess.wait(r"Quick C6-5: apogee \d+\.\d+ m", "the quick flight of the design with pods")
+        sess.keys("C-s")
+        sess.wait(r"saved ", "the saved message")
+        sess.keys("q")
+        finish(sess, tmp, "pods")
+    finally:
+        sess.kill()
+    root = ork_xml(path)
+    pods = root.findall(".//podset")
+    if len(pods) != 1 or pods[0].findtext("instancecount") != "3":
+        raise Failure("the saved file has %d <podset> (instance counts %s), one of 3 wanted" %
+                      (len(pods), [p.findtext("instancecount") for p in pods]))
+    if pods[0].find("subcomponents/bodytube") is None:
+        raise Failure("the saved pod set holds no body tube")
+    names = [c.tag for c in root.find(".//bodytube/subcomponents")]
+    if names.index("podset") > names.index("centeringring") + 1 or names[-1] == "podset":
+        raise Failure("the pod set is not where it was moved: %s" % names)
+    sess = Session(tmp, command(exe, [path], tmp, "pods2"), width=110, height=40)
+    try:
+        sess.wait(r"^\s+Pod set \[x3\]", "the pod set in the saved design")
+        sess.keys("q")
+        finish(sess, tmp, "pods2")
+    finally:
+        sess.kill()
+    print("pod set copied, pasted, the copy deleted, moved up; saved as a <podset> of 3 holding its tube, and "
+          "opened again")
+
+
+def boosters_shown(exe, tmp):
+    """OpenRocket's parallel booster example: its booster set is in the tree with its 2 instances; the
+    side view highlights instance 1 above the axis and, after ], instance 2 below it at the core's
+    radius plus the booster's from the axis (read from the file); the quick flight flies the design."""
+    design = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "shared", "reference", "designs",
+                          "or24-parallel-booster-staging.ork")
+    if not os.path.exists(design):
+        print("skipped the booster design: %s is absent" % design)
+        return
+    root = ork_xml(design)
+    stage = root.find(".//parallelstage")
+    core = next(b for b in root.iter("bodytube") if b.find("subcomponents/parallelstage") is not None)
+    want = 1000 * (float(core.findtext("radius").split()[-1]) +
+                   float(stage.find("subcomponents/bodytube").findtext("radius").split()[-1]) +
+                   float(stage.findtext("radiusoffset")))
+    sess = Session(tmp, command(exe, [design], tmp, "boosters"), width=110, height=40)
+    try:
+        sess.wait(r"Quick .*: apogee \d+\.\d+ m", "the quick flight of the booster design")
+        sess.keys("/")
+        sess.wait(r"Find component", "the find prompt")
+        sess.text("booster set")
+        sess.keys("Enter")
+        sess.wait(r"^>\s+Booster Set \[x2\]", "the booster set with its 2 instances")
+        axis = axis_row(sess)
+        side1, _ = lit_side(sess, axis, "booster 1")
+        sess.keys("]")
+        m = sess.wait(r"Booster Set: instance 2 of 2, (\d+\.\d+) mm from the axis at 180\.0 °", "booster 2")
+        side2, _ = lit_side(sess, axis, "booster 2")
+        if (side1, side2) != ("above", "below"):
+            raise Failure("booster 1 (0 deg) is drawn %s the axis and booster 2 (180 deg) %s" % (side1, side2))
+        if abs(float(m.group(1)) - want) > 0.006:
+            raise Failure("booster 2 is %s mm from the axis, the file says %.3f mm" % (m.group(1), want))
+        # ---- the quick flight of the boosted configuration: the core's motor and a motor per booster,
+        # flown under its simulation's conditions, near OpenRocket's stored apogee of that simulation
+        # (5 %, issue 19's bound; without the boosters it flies the unboosted 848 m, -24 %)
+        boosted = next(c for c in root.find("rocket").findall("motorconfiguration")
+                       if sum(1 for mo in root.iter("motor") if mo.get("configid") == c.get("configid")) > 1)
+        sim = next(x for x in root.iter("simulation") if x.findtext("conditions/configid") == boosted.get("configid"))
+        stored = float(sim.find("flightdata").get("maxaltitude"))
+        sess.keys("2")
+        sess.wait(r"Configurations \(\* default\)", "the Motors screen")
+        until_row(sess, r"^>.*\+ 2 x Estes E12-0", "k", "the boosted configuration")
+        q = sess.wait(r"Quick \S+ \+ 2 x E12-0: apogee (\d+\.\d+) m", "the quick flight with the boosters")
+        apogee = float(q.group(1))
+        if abs(apogee - stored) > 0.05 * stored:
+            raise Failure("the boosted quick flight reaches %.1f m, OpenRocket's stored %s %.1f m" %
+                          (apogee, sim.findtext("name"), stored))
+        sess.keys("q")
+        finish(sess, tmp, "boosters")
+        print("booster example: booster 1 above the axis, booster 2 below at %s mm (file: %.3f mm); quick "
+              "flight with the 2 boosters %.1f m, OpenRocket's %s %.1f m (%+.1f %%)" %
+              (m.group(1), want, apogee, sim.findtext("name"), stored, 100 * (apogee / stored - 1)))
+    finally:
+        sess.kill()
+
+
 def main():
     if len(sys.argv) < 3:
         print(__doc__)
@@ -483,11 +929,15 @@ def main():
         delete_and_save(exe, design, tmp)
         if not reference:
             extensions_screen(exe, design, tmp)
+            fin_point_table(exe, design, tmp)
+            configurations(exe, design, tmp)
+            pods_added(exe, design, tmp)
+            boosters_shown(exe, tmp)
             warning_on_open(exe, design, tmp)
             small_terminal(exe, design, tmp)
     except Failure as e:
         print("FAILED: %s" % e)
-        for tag in ("main", "small", "delete", "reopen", "warned", "ext"):
+        for tag in ("main", "small", "delete", "reopen", "warned", "ext", "fins", "fins2", "configs", "pods", "pods2", "boosters"):
             p = os.path.join(tmp, tag + ".stderr")
             if os.path.exists(p) and os.path.getsize(p):
                 print("%s stderr:\n%s" % (tag, open(p, errors="replace").read()))

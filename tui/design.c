@@ -9,6 +9,7 @@
 #include <strings.h>
 #include "draw.h"
 #include "fields.h"
+#include "finpoints.h"
 
 /* ==== helpers ============================================================================================= */
 
@@ -306,6 +307,7 @@ static int edit_field(og_tui *t)
 static void select_component(og_tui *t, uint16_t k)
 {
     t->design.selected = k;
+    t->design.instance = 0;
     t->design.field = 0;
     t->design.field_top = 0;
 }
@@ -342,8 +344,13 @@ static void on_add_choice(og_tui *t, int index)
     select_component(t, added);
     og_doc_end_edit(t);
     free(e);
-    og_tui_message(t, 0, "added %s under %s", og_rocket_text(rocket(t), rocket(t)->components[added].name),
-                   og_rocket_text(rocket(t), rocket(t)->components[parent].name));
+    if (OG_KIND_IS_PODS(kind))
+        og_tui_message(t, 0, "added %s under %s: a puts a nose cone, body tube or transition in it",
+                       og_rocket_text(rocket(t), rocket(t)->components[added].name),
+                       og_rocket_text(rocket(t), rocket(t)->components[parent].name));
+    else
+        og_tui_message(t, 0, "added %s under %s", og_rocket_text(rocket(t), rocket(t)->components[added].name),
+                       og_rocket_text(rocket(t), rocket(t)->components[parent].name));
 }
 
 static int add_component(og_tui *t)
@@ -611,6 +618,53 @@ static int find_component(og_tui *t)
     return OG_TUI_REDRAW;
 }
 
+/* ==== the copies pod sets and parallel stages make ============================================================= */
+
+int og_tui_design_instance(og_tui *t)
+{
+    int n = og_layout_instance_count(rocket(t), t->design.selected);
+    if (t->design.instance >= n)
+        t->design.instance = n - 1;
+    if (t->design.instance < 0)
+        t->design.instance = 0;
+    return t->design.instance;
+}
+
+/* Where copy i of component k is, for a message: "instance 2 of 3, 45.0 mm from the axis at 120°"
+ * (short: "instance 2/3 at 45.0 mm, 120°"). */
+static void instance_text(og_tui *t, uint16_t k, int i, int short_form, char *buf, size_t size)
+{
+    og_instance in;
+    int n = og_layout_instance_count(rocket(t), k);
+    char d[32], a[32];
+    if (t->fig.ok && t->fig.layout && og_layout_instance(rocket(t), t->fig.layout, k, i, &in) == OG_OK) {
+        double deg = atan2((double)in.z, (double)in.y) * 180.0 / OG_PI;
+        snprintf(buf, size, short_form ? "instance %d/%d at %s, %s" : "instance %d of %d, %s from the axis at %s", i + 1, n,
+                 og_unit_format(&t->units, OG_U_LENGTH, hypot((double)in.y, (double)in.z), 1, d, sizeof d),
+                 og_unit_format(&t->units, OG_U_ANGLE, (deg < 0 ? deg + 360.0 : deg) * OG_PI / 180.0, 1, a, sizeof a));
+    } else
+        snprintf(buf, size, "instance %d of %d", i + 1, n);
+}
+
+static int step_instance(og_tui *t, int dir)
+{
+    uint16_t k = t->design.selected;
+    int n = og_layout_instance_count(rocket(t), k);
+    char where[160];
+    if (n <= 1) {
+        og_tui_message(t, 1, "%s has one instance (pod sets and parallel stages make several)",
+                       og_rocket_text(rocket(t), k == OG_ROOT ? rocket(t)->name : rocket(t)->components[k].name));
+        return OG_TUI_REDRAW;
+    }
+    t->design.instance = (og_tui_design_instance(t) + dir + n) % n;
+    instance_text(t, k, t->design.instance, 0, where, sizeof where);
+    og_tui_message(t, 0, "%s: %s", og_rocket_text(rocket(t), rocket(t)->components[k].name), where);
+    return OG_TUI_REDRAW;
+}
+
+static int next_instance(og_tui *t) { return step_instance(t, 1); }
+static int prev_instance(og_tui *t) { return step_instance(t, -1); }
+
 /* ==== moving around ======================================================================================== */
 
 static int move_sel(og_tui *t, int delta)
@@ -629,6 +683,7 @@ static int move_sel(og_tui *t, int delta)
     } else {
         int n;
         fields_of(t, t->design.selected, &n);
+        n += og_finpoints_count(t, t->design.selected); /* a free-form outline's points follow */
         t->design.field += delta;
         if (t->design.field < 0)
             t->design.field = 0;
@@ -743,6 +798,8 @@ const og_tui_key design_keys[] = {
     { 'r', "r", "rename the component", rename_component },
     { '/', "/", "find a component by name or kind", find_component },
     { 'w', "w", "list the design's warnings", warnings },
+    { ']', "]", "next instance of a pod set or parallel stage (and of what it holds): highlighted", next_instance },
+    { '[', "[", "previous instance", prev_instance },
     { 0, NULL, NULL, NULL },
 };
 
@@ -754,7 +811,8 @@ void design_init(og_tui *t)
 
 int design_key(og_tui *t, int key)
 {
-    return og_tui_keytable_run(t, design_keys, key);
+    int r = og_finpoints_key(t, key); /* on a point row of a free-form outline, the table's keys */
+    return r ? r : og_tui_keytable_run(t, design_keys, key);
 }
 
 /* ==== drawing ================================================================================================ */
@@ -778,8 +836,11 @@ static void draw_tree(og_tui *t, og_area a)
         int is_mount = (c->kind == OG_KIND_BODY_TUBE && c->u.body_tube.mount.is_mount) ||
                        (c->kind == OG_KIND_INNER_TUBE && c->u.ring.mount.is_mount);
         og_role role = k == t->design.selected ? (t->design.focus == 0 ? R_SELECT : R_SELECT_DIM) : R_NORMAL;
-        snprintf(line, sizeof line, "%s%*s%s%s", k == t->design.selected ? ">" : " ", depths[row] * 2, "",
-                 og_rocket_text(r, k == OG_ROOT ? r->name : c->name), is_mount ? " [M]" : "");
+        char copies[24] = "";
+        if (OG_KIND_IS_PODS(c->kind))
+            snprintf(copies, sizeof copies, " [x%d]", c->u.pods.count);
+        snprintf(line, sizeof line, "%s%*s%s%s%s", k == t->design.selected ? ">" : " ", depths[row] * 2, "",
+                 og_rocket_text(r, k == OG_ROOT ? r->name : c->name), copies, is_mount ? " [M]" : "");
         og_put(t, a.top + 1 + i, a.left, a.cols, role, 1, line);
     }
     if (t->design.tree_top > 0)
@@ -795,38 +856,57 @@ static void draw_params(og_tui *t, og_area a)
     const og_component *c = &r->components[k];
     int n, i, list = a.rows - 1, label_w = a.cols > 60 ? 28 : 24;
     const og_tui_field *f = fields_of(t, k, &n);
-    char head[160];
+    char head[320];
     snprintf(head, sizeof head, " %s (%s)", og_rocket_text(r, k == OG_ROOT ? r->name : c->name),
              k == OG_ROOT ? "rocket" : og_kind_str(c->kind));
-    og_put(t, a.top, a.left, a.cols, t->design.focus == 1 ? R_TAB_ACTIVE : R_HEADER, 1, head);
-    if (t->design.field >= n)
-        t->design.field = n ? n - 1 : 0;
-    if (t->design.field < t->design.field_top)
-        t->design.field_top = t->design.field;
-    if (t->design.field >= t->design.field_top + list)
-        t->design.field_top = t->design.field - list + 1;
-    for (i = 0; i < list && t->design.field_top + i < n; i++) {
-        int row = t->design.field_top + i;
-        const og_tui_field *fi = &f[row];
-        char value[160], line[256];
-        og_role role = row == t->design.field ? (t->design.focus == 1 ? R_SELECT : R_SELECT_DIM) : R_NORMAL;
-        og_field_format(&t->units, fi, r, field_base(r, k), resolved(t, k, fi), value, sizeof value);
-        snprintf(line, sizeof line, "%s%-*.*s %s", row == t->design.field ? ">" : " ", label_w - 1, label_w - 1,
-                 fi->label, value);
-        og_put(t, a.top + 1 + i, a.left, a.cols, role, 1, line);
+    if (og_layout_instance_count(r, k) > 1) {
+        /* pod sets and parallel stages: which copy the side view highlights */
+        char where[160];
+        size_t used = strlen(head);
+        instance_text(t, k, og_tui_design_instance(t), 1, where, sizeof where);
+        snprintf(head + used, sizeof head - used, " %s ([ ])", where);
     }
-    if (c->kind == OG_KIND_FREEFORM_FINS && i < list) {
-        /* the outline, from the design's pool of points */
-        int count, p;
-        const og_fin_point *pts = og_rocket_fin_points(r, k, &count);
-        og_putf(t, a.top + 1 + i++, a.left, a.cols, R_DIM, 1, "  outline: %d points (kept as read; not editable here)",
-                count);
-        for (p = 0; p < count && i < list; p++, i++) {
-            char x[32], y[32];
-            og_putf(t, a.top + 1 + i, a.left, a.cols, R_DIM, 1, "   %2d  x %s  y %s", p + 1,
-                    og_unit_format(&t->units, OG_U_LENGTH, (double)pts[p].x, 1, x, sizeof x),
-                    og_unit_format(&t->units, OG_U_LENGTH, (double)pts[p].y, 1, y, sizeof y));
+    og_put(t, a.top, a.left, a.cols, t->design.focus == 1 ? R_TAB_ACTIVE : R_HEADER, 1, head);
+    {
+        /* the rows: the parameters, then for a free-form fin set a heading and its outline's points
+         * (selectable after the parameters: field n + i is point i) */
+        int count = 0, lines, sel_line;
+        const og_fin_point *pts = c->kind == OG_KIND_FREEFORM_FINS ? og_rocket_fin_points(r, k, &count) : NULL;
+        int rows = n + count;
+        if (t->design.field >= rows)
+            t->design.field = rows ? rows - 1 : 0;
+        lines = n + (pts ? 1 + count : 0);
+        sel_line = t->design.field < n ? t->design.field : t->design.field + 1;
+        if (sel_line < t->design.field_top)
+            t->design.field_top = sel_line;
+        if (sel_line >= t->design.field_top + list)
+            t->design.field_top = sel_line - list + 1;
+        if (pts && t->design.field >= n && sel_line == n + 1 && t->design.field_top == n + 1)
+            t->design.field_top = n; /* the heading with the first point */
+        for (i = 0; i < list && t->design.field_top + i < lines; i++) {
+            int line_no = t->design.field_top + i;
+            char value[160], line[256];
+            if (line_no < n) {
+                const og_tui_field *fi = &f[line_no];
+                og_role role = line_no == t->design.field ? (t->design.focus == 1 ? R_SELECT : R_SELECT_DIM) : R_NORMAL;
+                og_field_format(&t->units, fi, r, field_base(r, k), resolved(t, k, fi), value, sizeof value);
+                snprintf(line, sizeof line, "%s%-*.*s %s", line_no == t->design.field ? ">" : " ", label_w - 1,
+                         label_w - 1, fi->label, value);
+                og_put(t, a.top + 1 + i, a.left, a.cols, role, 1, line);
+            } else if (line_no == n) {
+                og_putf(t, a.top + 1 + i, a.left, a.cols, R_HEADER, 1,
+                        " Outline: %d points (Enter edits x, y; a adds, d deletes, K/J move)", count);
+            } else {
+                int p = line_no - n - 1;
+                char x[32], y[32];
+                og_role role = n + p == t->design.field ? (t->design.focus == 1 ? R_SELECT : R_SELECT_DIM) : R_NORMAL;
+                og_putf(t, a.top + 1 + i, a.left, a.cols, role, 1, "%s point %3d   x %12s   y %12s",
+                        n + p == t->design.field ? ">" : " ", p + 1,
+                        og_unit_format(&t->units, OG_U_LENGTH, (double)pts[p].x, 1, x, sizeof x),
+                        og_unit_format(&t->units, OG_U_LENGTH, (double)pts[p].y, 1, y, sizeof y));
+            }
         }
+        n = lines; /* for the "more below" mark */
     }
     if (t->design.field_top > 0)
         og_put(t, a.top + 1, a.left + a.cols - 1, 1, R_DIM, 0, "^");

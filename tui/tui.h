@@ -137,8 +137,9 @@ typedef struct og_doc {
     int sims_dirty;         /* simulations added or their conditions edited since the last save */
     unsigned next_state;
     unsigned generation;    /* counts every change of the design (results older than it are outdated) */
-    int saved_configs;      /* configurations the file holds (those may not be deleted: the .ork writer
-                               keeps their elements by position) */
+    int saved_configs;      /* configurations the file held when last loaded or saved */
+    char config_id[64];     /* id of the configuration shown when an undo or redo began (t->config
+                               follows it) */
     int undo_count, redo_count;
     char note[128];         /* a warning for the person from the last operation, "" if none: the
                                dispatcher posts it (og_doc_take_note), the document posts nothing */
@@ -177,7 +178,9 @@ typedef enum og_tui_sim_state {
 
 typedef struct og_tui_sim {
     char name[OG_MAX_NAME * 2];
-    int config;               /* index into the design's configurations, -1 unknown */
+    int config;               /* index into the design's configurations, -1 unknown; follows config_id */
+    char config_id[64];       /* the id of the configuration flown: what the simulation names, kept
+                                 across deletions and undo of other configurations ("" none) */
     og_launch launch;
     int file_index;           /* index of the simulation in the .ork, -1 if made here */
     int has_stored;
@@ -255,6 +258,8 @@ void og_menu_draw(struct og_tui *t);
 
 typedef struct og_design_state {
     uint16_t selected;        /* component index */
+    int instance;             /* the copy of it selected ([ and ]) when pod sets or parallel stages make
+                                 several (og_layout_instance_count); 0 for one */
     int focus;                /* 0 tree, 1 parameters */
     int field;                /* selected parameter row */
     int tree_top, field_top;  /* first rows shown */
@@ -409,6 +414,9 @@ void og_tui_new_id(char *buf, size_t size);
 int og_tui_files_save(og_tui *t);
 int og_tui_files_open(og_tui *t);
 
+/* design.c: the copy of the selected component selected, 0 .. og_layout_instance_count - 1. */
+int og_tui_design_instance(og_tui *t);
+
 /* sideview.c: the rocket drawn to scale in the area, the selected component highlighted, CG and CP
  * marked. */
 void og_sideview_draw(og_tui *t, og_area a);
@@ -417,6 +425,12 @@ void og_sideview_draw(og_tui *t, og_area a);
 void og_tui_sims_reload(og_tui *t);
 void og_tui_sims_clear(og_tui *t);
 void og_tui_sims_outdate(og_tui *t);
+/* Points simulation s at configuration `config` of the design (its index and its id). */
+void og_tui_sim_set_config(og_tui *t, og_tui_sim *s, int config);
+/* After configurations were deleted, added or restored: each simulation's index follows its id. */
+void og_tui_sims_follow_configs(og_tui *t);
+/* The index of the configuration with this id in the design, -1 if none. */
+int og_tui_config_find(const og_rocket *r, const char *id);
 void og_tui_sims_collect(og_tui *t);
 void og_tui_sim_run(og_tui *t, int index);
 int og_tui_sims_running(const og_tui *t);
