@@ -12,6 +12,8 @@ test_table = [
   ['sim-reference', files('test_sim_reference.c'), 'reference', true],
   # every simulation of every real design of ../shared/reference/wild against its stored apogee
   ['sim-wild', files('test_sim_wild.c'), 'reference', true],
+  # every figure of every reference and wild flight within 0.1 % of 3197c39's (issue 16 item 8)
+  ['sim-figures', files('test_sim_figures.c'), 'reference', true],
   ['golden', files('test_golden.c'), 'io', true],
   ['ork', files('test_ork.c'), 'io+reference', true],
   ['ork-hostile', files('test_ork_hostile.c', '../src/io/ork-fields.c'), 'io', true],
