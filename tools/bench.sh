@@ -1,9 +1,12 @@
 #!/bin/sh
 # Benchmarks: every reference design's simulations, in the double and the float build.
-#   tools/bench.sh [--callgrind] [--json] [--real double|float] [NAME...]
+#   tools/bench.sh [--callgrind | --phases] [--json] [--real double|float] [NAME...]
 # Wall-clock figures (flights per second, us per flight, ns per step) are noisy on shared machines;
 # --callgrind prints instructions per flight and per step instead (valgrind, repeatable), for each
-# file and each of its simulations. NAME... limits the run to the designs whose names contain one.
+# file and each of its simulations. --phases prints, per flight phase (thrust, coast, descent, with
+# separated branches), the steps and instructions of each simulation and its speed against OpenRocket
+# (tools/bench-phases.py says how that is measured or estimated). NAME... limits the run to the designs
+# whose names contain one.
 set -eu
 cd "$(dirname "$0")/.."
 shared=../shared/reference
@@ -12,19 +15,28 @@ if [ ! -d "$shared/designs" ]; then
     exit 0
 fi
 callgrind=0
+phases=0
 json=""
 reals="double float"
 names=""
 while [ $# -gt 0 ]; do
     case $1 in
         --callgrind) callgrind=1 ;;
+        --phases) phases=1 ;;
         --json) json=--json ;;
         --real) [ $# -gt 1 ] || { echo "bench: --real needs double or float" >&2; exit 2; }; reals=$2; shift ;;
-        -*) echo "usage: tools/bench.sh [--callgrind] [--json] [--real double|float] [NAME...]" >&2; exit 2 ;;
+        -*) echo "usage: tools/bench.sh [--callgrind | --phases] [--json] [--real double|float] [NAME...]" >&2; exit 2 ;;
         *) names="$names $1" ;;
     esac
     shift
 done
+if [ $phases -eq 1 ]; then
+    dir=build-bench-double
+    [ -f "$dir/build.ninja" ] || meson setup "$dir" -Dreal=double -Dbuildtype=release -Dtests=disabled >/dev/null
+    ninja -C "$dir" tools/ogive-bench-phases >/dev/null
+    # shellcheck disable=SC2086
+    exec python3 tools/bench-phases.py "$dir" $names
+fi
 for real in $reals; do
     dir=build-bench-$real
     [ -f "$dir/build.ninja" ] || meson setup "$dir" -Dreal=$real -Dbuildtype=release -Dtests=disabled >/dev/null

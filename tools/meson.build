@@ -118,6 +118,10 @@ if io_enabled
     dependencies: [ogive_dep],
     c_args: ['-D_POSIX_C_SOURCE=200809L'],
     install: false)
+  # the steps of each flight phase, and under callgrind their instructions (tools/bench.sh --phases)
+  executable('ogive-bench-phases', files('bench-phases.c'),
+    dependencies: [ogive_dep],
+    install: false)
 endif
 
 # Firmware in the loop (docs/firmware-in-the-loop.md): the flight computer of flight-computer/ (plain
