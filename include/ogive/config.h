@@ -191,6 +191,14 @@ typedef double og_real;
 #define OG_WITH_OPENROCKET_DRAG 1
 #endif
 
+/* The step's fast paths (issue 16 item 8), which change no result, bit for bit, and cost flash: the
+ * 3-DOF RK4 step without the rates' and orientation's arithmetic when nothing turns, and the step's
+ * loops over the branches bounded by the model's stages instead of OG_MAX_STAGES. 1 (the default)
+ * builds them in (about 800 bytes of Cortex-M4 code); 0 leaves them out of a board's flash. */
+#ifndef OG_WITH_FAST_STEPS
+#define OG_WITH_FAST_STEPS 1
+#endif
+
 #ifdef OG_MAX_AERO_PARTS
 #error "OG_MAX_AERO_PARTS is gone: set OG_MAX_AERO_BODIES, OG_MAX_AERO_FINS and OG_MAX_AERO_PROTRUSIONS"
 #endif

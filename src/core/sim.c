@@ -828,6 +828,14 @@ static og_num next_scheduled(const og_sim *s)
  * first second. */
 #define MIN_USER_STEP 0.001
 
+/* How many of the branches a step looks at: a separated stack flies as the branch of its lowest stage
+ * (separate), so every active branch is below the model's stage count. */
+#if OG_WITH_FAST_STEPS
+#define STEP_BRANCHES(s) ((s)->model->stage_count)
+#else
+#define STEP_BRANCHES(s) OG_MAX_STAGES
+#endif
+
 /* The step of figures-beyond-the-text.md, section 4.2.4. */
 static og_num choose_step(og_sim *s, const state *st, const deriv *d)
 {
@@ -855,7 +863,7 @@ static og_num choose_step(og_sim *s, const state *st, const deriv *d)
         dt = 5.0 * user;
     {
         int k;
-        for (k = 0; k < OG_MAX_STAGES; k++) {
+        for (k = 0; k < STEP_BRANCHES(s); k++) {
             const og_branch *bk = &s->branch[k];
             if (bk->active && !bk->six_dof && bk->stiffness > 0 && 1.0 / bk->stiffness < dt)
                 dt = 1.0 / bk->stiffness;
@@ -902,6 +910,26 @@ static state rk4(og_sim *s, int bi, og_num t, const state *s0, const deriv *k1, 
 {
     deriv k2, k3, k4;
     state y, out;
+#if OG_WITH_FAST_STEPS
+    if (!s->branch[bi].six_dof && s0->w.x == 0 && s0->w.y == 0 && s0->w.z == 0) {
+        /* 3 DOF, not turning: the rates and the orientation stay as they are (advance's and the
+         * weighted sum's arithmetic on them adds zeros), only the position and velocity move */
+        y = *s0;
+        y.p = vadd(s0->p, vmul(k1->v, dt / 2));
+        y.v = vadd(s0->v, vmul(k1->a, dt / 2));
+        evaluate(s, bi, t + dt / 2, &y, &k2, NULL, 0);
+        y.p = vadd(s0->p, vmul(k2.v, dt / 2));
+        y.v = vadd(s0->v, vmul(k2.a, dt / 2));
+        evaluate(s, bi, t + dt / 2, &y, &k3, NULL, 0);
+        y.p = vadd(s0->p, vmul(k3.v, dt));
+        y.v = vadd(s0->v, vmul(k3.a, dt));
+        evaluate(s, bi, t + dt, &y, &k4, NULL, 0);
+        out = *s0;
+        out.p = vadd(s0->p, vmul(vadd(vadd(k1->v, vmul(vadd(k2.v, k3.v), 2.0)), k4.v), dt / 6));
+        out.v = vadd(s0->v, vmul(vadd(vadd(k1->a, vmul(vadd(k2.a, k3.a), 2.0)), k4.a), dt / 6));
+        return out;
+    }
+#endif
     y = advance(s0, k1, dt / 2);
     evaluate(s, bi, t + dt / 2, &y, &k2, NULL, 0);
     y = advance(s0, &k2, dt / 2);
@@ -1217,7 +1245,7 @@ static void end_check(og_sim *s, og_sim_event *out, int max, int *n)
         if (!burning)
             s->done = 1;
     }
-    for (bi = 0; bi < OG_MAX_STAGES; bi++)
+    for (bi = 0; bi < STEP_BRANCHES(s); bi++)
         any |= s->branch[bi].active;
     if (!any || s->time >= s->config.max_time - 1e-9 || s->summary.steps >= s->config.max_steps ||
         s->done) {
@@ -1242,7 +1270,7 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
         launch_events(s, out, max, &n);
     dt = begin_step(s, &k1);
     /* every active branch over the same step */
-    for (bi = 0; bi < OG_MAX_STAGES; bi++)
+    for (bi = 0; bi < STEP_BRANCHES(s); bi++)
         if (s->branch[bi].active && fly_branch(s, bi, t, dt, bi == 0 ? &k1 : NULL, out, max, &n) != OG_OK)
             return OG_ERR_STATE;
     s->time = (og_real)(t + dt);

@@ -28,3 +28,5 @@
 /* a flight computer flies the specification's drag: OpenRocket's own choices (OG_DRAG_OPENROCKET,
  * about 3 KB of Cortex-M4 code) are left out of its flash */
 #define OG_WITH_OPENROCKET_DRAG 0
+/* nor the step's fast paths (the same flights, about 800 bytes more) */
+#define OG_WITH_FAST_STEPS 0
