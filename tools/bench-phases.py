@@ -16,8 +16,8 @@ flights (BASE below, from tools/bench.sh --callgrind at 3197c39) that puts OpenR
 datapoints it stored in the .ork, all branches) it is 1.63 to 3.45 million per OpenRocket step. For
 the measured flights the speed is ratio x BASE / instructions now. For every other flight it is an
 ESTIMATE: OpenRocket's steps for that flight times the LOWEST per-step cost of the seven (1.63 M,
-or24-simple-model-rocket's A8-3: the estimate assumes OpenRocket as fast as it ever was), over the
-flight's instructions now. "x OR" >= 1000 is the issue's target. The v1 files (OpenRocket 0.9.7) stored
+or24-simple-model-rocket's A8-3: the estimate assumes OpenRocket as fast as it ever was; the median,
+3.06 M, is printed beside it), over the flight's instructions now. "x OR" >= 1000 is the issue's target. The v1 files (OpenRocket 0.9.7) stored
 a thinned series (46 rows for a 15 s flight), not every step: no estimate for them.
 """
 import os
@@ -88,12 +88,17 @@ def main():
     designs = sorted(f for f in os.listdir(os.path.join(SHARED, 'designs')) if f.endswith('.ork'))
     if names:
         designs = [d for d in designs if any(n in d for n in names)]
-    per_step_or = min(b * r / or_steps(os.path.join(SHARED, 'designs', f))[k - 1]
-                      for (f, k), (b, r) in MEASURED.items()
-                      if os.path.exists(os.path.join(SHARED, 'designs', f)))
+    costs = sorted(b * r / or_steps(os.path.join(SHARED, 'designs', f))[k - 1]
+                   for (f, k), (b, r) in MEASURED.items()
+                   if os.path.exists(os.path.join(SHARED, 'designs', f)))
+    if not costs:
+        print('bench-phases: the measured designs are absent')
+        return 1
+    per_step_or, per_step_median = costs[0], costs[len(costs) // 2]
     print('per phase: steps, simulated s, instructions, per step; x OR: speed against OpenRocket '
           '(measured: the issue\'s ratio scaled by 3197c39\'s instructions over now; est: OpenRocket\'s '
-          'stored steps x %.2f M instructions per step, over now)' % (per_step_or / 1e6))
+          'stored steps x %.2f M instructions per step (the fastest of the seven measured; in brackets '
+          'x %.2f M, their median), over now)' % (per_step_or / 1e6, per_step_median / 1e6))
     worst = None
     for f in designs:
         path = os.path.join(SHARED, 'designs', f)
@@ -129,7 +134,8 @@ def main():
             elif ors and f.startswith('v1-'):
                 speed, how = 0, "no estimate: OpenRocket 0.9.7 stored a thinned series, not its steps"
             elif ors:
-                speed, how = ors * per_step_or / total if total else 0, 'est'
+                speed = ors * per_step_or / total if total else 0
+                how = 'est; %.0f at the median' % (ors * per_step_median / total if total else 0)
             else:
                 speed, how = 0, 'no OR data'
             print('  sim %d %-34.34s %5d steps %9d instructions %5.0f per step  OR %4d steps  x OR %5.0f (%s)'
