@@ -21,9 +21,15 @@ core_sources = files(
   'motor.c',
 )
 
+# The core goes whole into the shared library (src/io), built position-independent: without
+# -fno-semantic-interposition every call between its exported functions (sim.c to og_wind_at, the
+# wind's og_rng_gaussian to og_rng_next) goes through the PLT and none is inlined, as if another
+# library could replace them. No firmware build is position-independent, so its code does not change.
+core_pic_args = meson.get_compiler('c').get_supported_arguments(['-fno-semantic-interposition'])
+
 libogive_core = static_library('ogive-core', core_sources,
   include_directories: inc,
-  c_args: core_warnings + core_float_args + ['-DOG_BUILDING_LIBRARY'],
+  c_args: core_warnings + core_float_args + core_pic_args + ['-DOG_BUILDING_LIBRARY'],
   dependencies: libm,
   gnu_symbol_visibility: 'hidden',
   install: not is_cross)
