@@ -288,7 +288,24 @@ static void eval_air(og_sim *s, og_num t, const state *st, flow *f)
     f->g = og_gravity_reduce(s->internal.gravity_surface, (og_real)h);
     f->gvec = v3(0, 0, -f->g);
     f->we = f->wn = 0;
+#if OG_WITH_FAST_STEPS
+    {
+        /* og_wind_at's own answer to the same call again (k3 at k2's time, the record at k4's: half
+         * the evaluations), without the call */
+        const og_wind *w = &s->internal.wind;
+        const og_launch *l = w->launch;
+        if (l && w->last_valid && (og_real)t == w->last_time &&
+            (!(l->wind_model == OG_WIND_MULTILEVEL && l->wind_level_count > 0) ||
+             (og_real)(alt > 0 ? alt : 0) == w->last_altitude)) {
+            f->we = w->last_east;
+            f->wn = w->last_north;
+        } else {
+            og_wind_at(&s->internal.wind, (og_real)t, (og_real)(alt > 0 ? alt : 0), &f->we, &f->wn);
+        }
+    }
+#else
     og_wind_at(&s->internal.wind, (og_real)t, (og_real)(alt > 0 ? alt : 0), &f->we, &f->wn);
+#endif
     f->vair = vsub(st->v, v3(f->we, f->wn, 0));
     f->speed = vlen(f->vair);
     f->mach = f->speed / f->air.speed_of_sound;
