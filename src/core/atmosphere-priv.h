@@ -15,4 +15,7 @@ void og_atmosphere_local_at(const og_atmosphere *atm, const og_air_local *local,
 /* Gravity, m/s^2, at `altitude` m above sea level from its value there: surface (R / (R + altitude))^2. */
 og_real og_gravity_reduce(og_real surface, og_real altitude);
 
+/* R of og_gravity_reduce, m (WGS84's mean), for a caller that writes it out in its inner loop */
+#define OG_EARTH_RADIUS 6371008.8
+
 #endif

@@ -8,7 +8,7 @@
 #define R_GAS 8.31447       /* J/(mol K) */
 #define GAMMA 1.4
 #define SUTHERLAND_S 110.4  /* K */
-#define EARTH_RADIUS 6371008.8 /* m, WGS84's mean */
+#define EARTH_RADIUS OG_EARTH_RADIUS /* m, WGS84's mean */
 
 /* Table 4.1: base altitude m, base temperature C, lapse rate C/km */
 static const og_num isa[OG_ATMOSPHERE_LAYERS][3] = {

@@ -285,7 +285,16 @@ static void eval_air(og_sim *s, og_num t, const state *st, flow *f)
 {
     og_num alt = st->p.z, h = alt + s->launch->altitude;
     og_atmosphere_local_at(&s->internal.atmosphere, &s->internal.air, (og_real)h, &f->air);
+#if OG_WITH_FAST_STEPS
+    {
+        /* og_gravity_reduce written out (four times a step) */
+        og_real hr = (og_real)h;
+        og_num rq = OG_EARTH_RADIUS / (OG_EARTH_RADIUS + hr);
+        f->g = (og_real)(s->internal.gravity_surface * rq * rq);
+    }
+#else
     f->g = og_gravity_reduce(s->internal.gravity_surface, (og_real)h);
+#endif
     f->gvec = v3(0, 0, -f->g);
     f->we = f->wn = 0;
 #if OG_WITH_FAST_STEPS
