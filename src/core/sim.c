@@ -281,10 +281,35 @@ static inertia eval_inertia(og_sim *s, int bi, og_num t)
 }
 
 /* Phase 2, the surroundings: air, gravity and wind at the state, the flow they make. */
-static void eval_air(og_sim *s, og_num t, const state *st, flow *f)
+static void eval_air(og_sim *s, og_num t, const state *st, flow *f, int record)
 {
     og_num alt = st->p.z, h = alt + s->launch->altitude;
+#if OG_WITH_FAST_STEPS
+    {
+        /* og_atmosphere_local_at written out, with only what the evaluation reads: the density, the
+         * speed of sound and the kinematic viscosity, and for the record the temperature and pressure
+         * too (the dynamic viscosity is left unset: nothing reads it) */
+        const og_air_local *l = &s->internal.air;
+        og_num ha = (og_real)h, dh = ha - l->altitude;
+        if (ha >= l->lo && ha <= l->hi) {
+            og_num half = 0.5 * dh;
+#define TERM(q) (og_real)((og_num)l->at.q + dh * ((og_num)l->slope.q + half * (og_num)l->curvature.q))
+            f->air.density = TERM(density);
+            f->air.speed_of_sound = TERM(speed_of_sound);
+            f->air.kinematic_viscosity = TERM(kinematic_viscosity);
+            if (record) {
+                f->air.temperature = (og_real)(l->at.temperature + dh * l->slope.temperature);
+                f->air.pressure = TERM(pressure);
+            }
+#undef TERM
+        } else {
+            og_atmosphere_local_at(&s->internal.atmosphere, l, (og_real)h, &f->air);
+        }
+    }
+#else
+    (void)record;
     og_atmosphere_local_at(&s->internal.atmosphere, &s->internal.air, (og_real)h, &f->air);
+#endif
 #if OG_WITH_FAST_STEPS
     {
         /* og_gravity_reduce written out (four times a step) */
@@ -492,7 +517,7 @@ static void evaluate(og_sim *s, int bi, og_num t, const state *st, deriv *d, og_
     og_branch *b = &s->branch[bi];
     flow f;
     f.in = eval_inertia(s, bi, t);
-    eval_air(s, t, st, &f);
+    eval_air(s, t, st, &f, data != NULL);
     d->v = st->v;
     d->w = st->w;
     d->dw = v3(0, 0, 0);
