@@ -281,7 +281,11 @@ static inertia eval_inertia(og_sim *s, int bi, og_num t)
 }
 
 /* Phase 2, the surroundings: air, gravity and wind at the state, the flow they make. */
+#if OG_WITH_FAST_STEPS
 static void eval_air(og_sim *s, og_num t, const state *st, flow *f, int record)
+#else
+static void eval_air(og_sim *s, og_num t, const state *st, flow *f)
+#endif
 {
     og_num alt = st->p.z, h = alt + s->launch->altitude;
 #if OG_WITH_FAST_STEPS
@@ -307,7 +311,6 @@ static void eval_air(og_sim *s, og_num t, const state *st, flow *f, int record)
         }
     }
 #else
-    (void)record;
     og_atmosphere_local_at(&s->internal.atmosphere, &s->internal.air, (og_real)h, &f->air);
 #endif
 #if OG_WITH_FAST_STEPS
@@ -517,7 +520,11 @@ static void evaluate(og_sim *s, int bi, og_num t, const state *st, deriv *d, og_
     og_branch *b = &s->branch[bi];
     flow f;
     f.in = eval_inertia(s, bi, t);
+#if OG_WITH_FAST_STEPS
     eval_air(s, t, st, &f, data != NULL);
+#else
+    eval_air(s, t, st, &f);
+#endif
     d->v = st->v;
     d->w = st->w;
     d->dw = v3(0, 0, 0);
