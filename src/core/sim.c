@@ -281,14 +281,68 @@ static inertia eval_inertia(og_sim *s, int bi, og_num t)
 }
 
 /* Phase 2, the surroundings: air, gravity and wind at the state, the flow they make. */
+#if OG_WITH_FAST_STEPS
+static void eval_air(og_sim *s, og_num t, const state *st, flow *f, int record)
+#else
 static void eval_air(og_sim *s, og_num t, const state *st, flow *f)
+#endif
 {
     og_num alt = st->p.z, h = alt + s->launch->altitude;
+#if OG_WITH_FAST_STEPS
+    {
+        /* og_atmosphere_local_at written out, with only what the evaluation reads: the density, the
+         * speed of sound and the kinematic viscosity, and for the record the temperature and pressure
+         * too (the dynamic viscosity is left unset: nothing reads it) */
+        const og_air_local *l = &s->internal.air;
+        og_num ha = (og_real)h, dh = ha - l->altitude;
+        if (ha >= l->lo && ha <= l->hi) {
+            og_num half = 0.5 * dh;
+#define TERM(q) (og_real)((og_num)l->at.q + dh * ((og_num)l->slope.q + half * (og_num)l->curvature.q))
+            f->air.density = TERM(density);
+            f->air.speed_of_sound = TERM(speed_of_sound);
+            f->air.kinematic_viscosity = TERM(kinematic_viscosity);
+            if (record) {
+                f->air.temperature = (og_real)(l->at.temperature + dh * l->slope.temperature);
+                f->air.pressure = TERM(pressure);
+            }
+#undef TERM
+        } else {
+            og_atmosphere_local_at(&s->internal.atmosphere, l, (og_real)h, &f->air);
+        }
+    }
+#else
     og_atmosphere_local_at(&s->internal.atmosphere, &s->internal.air, (og_real)h, &f->air);
+#endif
+#if OG_WITH_FAST_STEPS
+    {
+        /* og_gravity_reduce written out (four times a step) */
+        og_real hr = (og_real)h;
+        og_num rq = OG_EARTH_RADIUS / (OG_EARTH_RADIUS + hr);
+        f->g = (og_real)(s->internal.gravity_surface * rq * rq);
+    }
+#else
     f->g = og_gravity_reduce(s->internal.gravity_surface, (og_real)h);
+#endif
     f->gvec = v3(0, 0, -f->g);
     f->we = f->wn = 0;
+#if OG_WITH_FAST_STEPS
+    {
+        /* og_wind_at's own answer to the same call again (k3 at k2's time, the record at k4's: half
+         * the evaluations), without the call */
+        const og_wind *w = &s->internal.wind;
+        const og_launch *l = w->launch;
+        if (l && w->last_valid && (og_real)t == w->last_time &&
+            (!(l->wind_model == OG_WIND_MULTILEVEL && l->wind_level_count > 0) ||
+             (og_real)(alt > 0 ? alt : 0) == w->last_altitude)) {
+            f->we = w->last_east;
+            f->wn = w->last_north;
+        } else {
+            og_wind_at(&s->internal.wind, (og_real)t, (og_real)(alt > 0 ? alt : 0), &f->we, &f->wn);
+        }
+    }
+#else
     og_wind_at(&s->internal.wind, (og_real)t, (og_real)(alt > 0 ? alt : 0), &f->we, &f->wn);
+#endif
     f->vair = vsub(st->v, v3(f->we, f->wn, 0));
     f->speed = vlen(f->vair);
     f->mach = f->speed / f->air.speed_of_sound;
@@ -469,7 +523,11 @@ static void evaluate(og_sim *s, int bi, og_num t, const state *st, deriv *d, og_
     og_branch *b = &s->branch[bi];
     flow f;
     f.in = eval_inertia(s, bi, t);
+#if OG_WITH_FAST_STEPS
+    eval_air(s, t, st, &f, data != NULL);
+#else
     eval_air(s, t, st, &f);
+#endif
     d->v = st->v;
     d->w = st->w;
     d->dw = v3(0, 0, 0);
@@ -831,6 +889,14 @@ static og_num next_scheduled(const og_sim *s)
  * first second. */
 #define MIN_USER_STEP 0.001
 
+/* How many of the branches a step looks at: a separated stack flies as the branch of its lowest stage
+ * (separate), so every active branch is below the model's stage count. */
+#if OG_WITH_FAST_STEPS
+#define STEP_BRANCHES(s) ((s)->model->stage_count)
+#else
+#define STEP_BRANCHES(s) OG_MAX_STAGES
+#endif
+
 /* The step of figures-beyond-the-text.md, section 4.2.4. */
 static og_num choose_step(og_sim *s, const state *st, const deriv *d)
 {
@@ -858,7 +924,7 @@ static og_num choose_step(og_sim *s, const state *st, const deriv *d)
         dt = 5.0 * user;
     {
         int k;
-        for (k = 0; k < OG_MAX_STAGES; k++) {
+        for (k = 0; k < STEP_BRANCHES(s); k++) {
             const og_branch *bk = &s->branch[k];
             if (bk->active && !bk->six_dof && bk->stiffness > 0 && 1.0 / bk->stiffness < dt)
                 dt = 1.0 / bk->stiffness;
@@ -905,6 +971,26 @@ static state rk4(og_sim *s, int bi, og_num t, const state *s0, const deriv *k1, 
 {
     deriv k2, k3, k4;
     state y, out;
+#if OG_WITH_FAST_STEPS
+    if (!s->branch[bi].six_dof && s0->w.x == 0 && s0->w.y == 0 && s0->w.z == 0) {
+        /* 3 DOF, not turning: the rates and the orientation stay as they are (advance's and the
+         * weighted sum's arithmetic on them adds zeros), only the position and velocity move */
+        y = *s0;
+        y.p = vadd(s0->p, vmul(k1->v, dt / 2));
+        y.v = vadd(s0->v, vmul(k1->a, dt / 2));
+        evaluate(s, bi, t + dt / 2, &y, &k2, NULL, 0);
+        y.p = vadd(s0->p, vmul(k2.v, dt / 2));
+        y.v = vadd(s0->v, vmul(k2.a, dt / 2));
+        evaluate(s, bi, t + dt / 2, &y, &k3, NULL, 0);
+        y.p = vadd(s0->p, vmul(k3.v, dt));
+        y.v = vadd(s0->v, vmul(k3.a, dt));
+        evaluate(s, bi, t + dt, &y, &k4, NULL, 0);
+        out = *s0;
+        out.p = vadd(s0->p, vmul(vadd(vadd(k1->v, vmul(vadd(k2.v, k3.v), 2.0)), k4.v), dt / 6));
+        out.v = vadd(s0->v, vmul(vadd(vadd(k1->a, vmul(vadd(k2.a, k3.a), 2.0)), k4.a), dt / 6));
+        return out;
+    }
+#endif
     y = advance(s0, k1, dt / 2);
     evaluate(s, bi, t + dt / 2, &y, &k2, NULL, 0);
     y = advance(s0, &k2, dt / 2);
@@ -1220,7 +1306,7 @@ static void end_check(og_sim *s, og_sim_event *out, int max, int *n)
         if (!burning)
             s->done = 1;
     }
-    for (bi = 0; bi < OG_MAX_STAGES; bi++)
+    for (bi = 0; bi < STEP_BRANCHES(s); bi++)
         any |= s->branch[bi].active;
     if (!any || s->time >= s->config.max_time - 1e-9 || s->summary.steps >= s->config.max_steps ||
         s->done) {
@@ -1245,7 +1331,7 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
         launch_events(s, out, max, &n);
     dt = begin_step(s, &k1);
     /* every active branch over the same step */
-    for (bi = 0; bi < OG_MAX_STAGES; bi++)
+    for (bi = 0; bi < STEP_BRANCHES(s); bi++)
         if (s->branch[bi].active && fly_branch(s, bi, t, dt, bi == 0 ? &k1 : NULL, out, max, &n) != OG_OK)
             return OG_ERR_STATE;
     s->time = (og_real)(t + dt);

@@ -32,3 +32,5 @@
 #define OG_WITH_FIELD_NAMES 0
 /* nor the dispersion module (Monte Carlo runs are the host's) */
 #define OG_WITH_DISPERSION 0
+/* nor the step's fast paths (the same flights, about 800 bytes more) */
+#define OG_WITH_FAST_STEPS 0
