@@ -209,6 +209,29 @@ static int inum(rk *r, xmlNodePtr e, long *v)
     return 0;
 }
 
+/* A tube's OD or ID (mm, diameters) into its outer radius and wall (m), by OpenRocket's setters: a new
+ * outer radius keeps the wall (within it), an inner radius sets the wall. 1 if f was either. */
+static int tube_diameter(rk *r, xmlNodePtr e, const char *f, double *outer, double *thick)
+{
+    double v;
+    if (!strcmp(f, "OD")) {
+        if (num(r, e, &v)) {
+            *outer = v > 0 ? v / 2000 : 0;
+            if (*thick > *outer)
+                *thick = *outer;
+        }
+        return 1;
+    }
+    if (!strcmp(f, "ID")) {
+        if (num(r, e, &v)) {
+            *thick = *outer - (v > 0 ? v / 2000 : 0);
+            *thick = *thick < 0 ? 0 : *thick > *outer ? *outer : *thick;
+        }
+        return 1;
+    }
+    return 0;
+}
+
 /* The switches RockSim writes as 1 or 0: only the text "1" is true (section 5.3). */
 static int flag(xmlNodePtr e)
 {
@@ -616,21 +639,9 @@ static og_status read_tube(rk *r, xmlNodePtr n, uint16_t owner, int external, in
     part_init(&p);
     for (e = n->children; e; e = e->next) {
         const char *f = (const char *)e->name;
-        if (e->type != XML_ELEMENT_NODE || common_field(r, &p, e, &c, 0))
+        if (e->type != XML_ELEMENT_NODE || common_field(r, &p, e, &c, 0) || tube_diameter(r, e, f, &outer, &thick))
             continue;
-        if (!strcmp(f, "OD")) {
-            /* OpenRocket's setters: a new outer radius keeps the wall (within it), an inner radius sets it */
-            if (num(r, e, &v)) {
-                outer = v > 0 ? v / 2000 : 0;
-                if (thick > outer)
-                    thick = outer;
-            }
-        } else if (!strcmp(f, "ID")) {
-            if (num(r, e, &v)) {
-                thick = outer - (v > 0 ? v / 2000 : 0);
-                thick = thick < 0 ? 0 : thick > outer ? outer : thick;
-            }
-        } else if (!strcmp(f, "Len")) {
+        if (!strcmp(f, "Len")) {
             if (num(r, e, &v)) {
                 if (external)
                     c.u.body_tube.length = (og_real)(v > 0 ? v / 1000 : 0);
@@ -779,20 +790,9 @@ static og_status read_lug(rk *r, xmlNodePtr n, uint16_t owner)
     thick = l->thickness;
     for (e = n->children; e; e = e->next) {
         const char *f = (const char *)e->name;
-        if (e->type != XML_ELEMENT_NODE || common_field(r, &p, e, &c, 0))
+        if (e->type != XML_ELEMENT_NODE || common_field(r, &p, e, &c, 0) || tube_diameter(r, e, f, &outer, &thick))
             continue;
-        if (!strcmp(f, "OD")) {
-            if (num(r, e, &v)) {
-                outer = v > 0 ? v / 2000 : 0;
-                if (thick > outer)
-                    thick = outer;
-            }
-        } else if (!strcmp(f, "ID")) {
-            if (num(r, e, &v)) {
-                thick = outer - (v > 0 ? v / 2000 : 0);
-                thick = thick < 0 ? 0 : thick > outer ? outer : thick;
-            }
-        } else if (!strcmp(f, "Len")) {
+        if (!strcmp(f, "Len")) {
             if (num(r, e, &v))
                 l->length = (og_real)(v > 0 ? v / 1000 : 0);
         } else if (!strcmp(f, "FinishCode")) {
@@ -1109,20 +1109,9 @@ static og_status read_tube_fins(rk *r, xmlNodePtr n, uint16_t owner)
     thick = t->thickness;
     for (e = n->children; e; e = e->next) {
         const char *f = (const char *)e->name;
-        if (e->type != XML_ELEMENT_NODE || common_field(r, &p, e, &c, 0))
+        if (e->type != XML_ELEMENT_NODE || common_field(r, &p, e, &c, 0) || tube_diameter(r, e, f, &outer, &thick))
             continue;
-        if (!strcmp(f, "OD")) {
-            if (num(r, e, &v)) {
-                outer = v > 0 ? v / 2000 : 0;
-                if (thick > outer)
-                    thick = outer;
-            }
-        } else if (!strcmp(f, "ID")) {
-            if (num(r, e, &v)) {
-                thick = outer - (v > 0 ? v / 2000 : 0);
-                thick = thick < 0 ? 0 : thick > outer ? outer : thick;
-            }
-        } else if (!strcmp(f, "Len")) {
+        if (!strcmp(f, "Len")) {
             if (num(r, e, &v))
                 t->length = (og_real)(v > 0 ? v / 1000 : 0);
         } else if (!strcmp(f, "TubeCount")) {
