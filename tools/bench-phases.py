@@ -2,7 +2,10 @@
 """Per flight phase: steps, simulated seconds and instructions (callgrind) of every simulation of the
 reference designs, and each flight's speed against OpenRocket (issue 16 item 8).
 
-    tools/bench-phases.py BUILD_DIR [NAME...]      (tools/bench.sh --phases runs it)
+    tools/bench-phases.py [--readme] BUILD_DIR [NAME...]      (tools/bench.sh --phases runs it)
+
+--readme also prints the measured flights' table as README[perf] lines, for tools/readme-blocks.py
+(the README's performance table is this output, not typed).
 
 BUILD_DIR holds tools/ogive-bench-phases (a release build). Each design is flown under
 valgrind --tool=callgrind, one dump per flight; the inclusive cost of phase_thrust, phase_coast, ...
@@ -83,7 +86,14 @@ def main():
     if len(sys.argv) < 2:
         print('usage: tools/bench-phases.py BUILD_DIR [NAME...]', file=sys.stderr)
         return 2
-    build, names = sys.argv[1], sys.argv[2:]
+    args = sys.argv[1:]
+    readme = '--readme' in args
+    args = [a for a in args if a != '--readme']
+    if not args:
+        print('usage: tools/bench-phases.py [--readme] BUILD_DIR [NAME...]', file=sys.stderr)
+        return 2
+    build, names = args[0], args[1:]
+    rows = []
     exe = os.path.join(build, 'tools', 'ogive-bench-phases')
     designs = sorted(f for f in os.listdir(os.path.join(SHARED, 'designs')) if f.endswith('.ork'))
     if names:
@@ -146,10 +156,19 @@ def main():
                     c = fl['cost'].get(p, 0)
                     print('      %-17s %5d steps %8.3f s %9d instructions %5.0f per step'
                           % (p.replace('_', '+'), n, secs, c, c / n))
+            if how == 'measured':
+                rows.append((f, k, fl['name'], fl['steps'], total, speed))
             if speed and (worst is None or speed < worst[0]):
                 worst = (speed, f, k, how)
     if worst:
         print('slowest against OpenRocket: %s sim %d, %.0f x (%s)' % (worst[1], worst[2], worst[0], worst[3]))
+    if readme and rows:
+        print('README[perf]: | flight (double build, callgrind) | steps | instructions per flight | per step '
+              '| against OpenRocket (the target: 1000x) |')
+        print('README[perf]: |---|---|---|---|---|')
+        for f, k, name, steps, total, speed in rows:
+            print(f'README[perf]: | {f[:-4]}, simulation {k} ({name}) | {steps} | {total:,} | '
+                  f'{round(total / steps):,} | {speed:.0f}x |')
     return 0
 
 

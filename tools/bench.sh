@@ -103,7 +103,7 @@ if [ $phases -eq 1 ]; then
     [ -f "$dir/build.ninja" ] || meson setup "$dir" -Dreal=double -Dbuildtype=release -Dtests=disabled >/dev/null
     ninja -C "$dir" tools/ogive-bench-phases >/dev/null
     # shellcheck disable=SC2086
-    exec python3 tools/bench-phases.py "$dir" $names
+    exec python3 tools/bench-phases.py --readme "$dir" $names
 fi
 for real in $reals; do
     dir=build-bench-$real
