@@ -136,7 +136,9 @@ static void print_text(og_rocket *r, og_ork *ork)
     int depth = 0, i;
     char buf[160];
     printf("%s\n", og_rocket_text(r, r->name));
-    if (ork)
+    if (ork && og_ork_from_rocksim(ork))
+        printf("  file format RockSim document, read as OpenRocket imports it (saved, a 1.10 ZIP .ork)\n");
+    else if (ork)
         printf("  file format %s, %s\n", og_ork_version(ork),
                og_ork_container(ork) == OG_CONTAINER_ZIP ? "ZIP" : og_ork_container(ork) == OG_CONTAINER_GZIP ? "gzip" : "plain XML");
     printf("  length      %8.1f mm\n", 1000.0 * (double)layout.length);

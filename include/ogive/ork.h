@@ -92,6 +92,8 @@ OG_EXPORT og_rocket *og_ork_rocket(og_ork *ork);
 
 OG_EXPORT const char *og_ork_version(const og_ork *ork);   /* "1.10" */
 OG_EXPORT og_container og_ork_container(const og_ork *ork);
+/* 1 when the design was read from a RockSim .rkt document (a save makes a new 1.10 ZIP .ork of it) */
+OG_EXPORT int og_ork_from_rocksim(const og_ork *ork);
 
 OG_EXPORT int og_ork_sim_count(const og_ork *ork);
 OG_EXPORT og_ork_sim *og_ork_sim_get(og_ork *ork, int index);

@@ -2134,6 +2134,7 @@ void og_ork_free(og_ork *ork)
 og_rocket *og_ork_rocket(og_ork *ork) { return ork ? &ork->rocket : NULL; }
 const char *og_ork_version(const og_ork *ork) { return ork ? ork->version : ""; }
 og_container og_ork_container(const og_ork *ork) { return ork ? ork->container : OG_CONTAINER_PLAIN; }
+int og_ork_from_rocksim(const og_ork *ork) { return ork ? ork->from_rocksim : 0; }
 int og_ork_sim_count(const og_ork *ork) { return ork ? ork->sim_count : 0; }
 og_ork_sim *og_ork_sim_get(og_ork *ork, int i) { return ork && i >= 0 && i < ork->sim_count ? &ork->sims[i] : NULL; }
 int og_ork_warning_count(const og_ork *ork) { return ork ? ork->warning_count : 0; }
