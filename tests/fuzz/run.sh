@@ -26,9 +26,10 @@ dict=$src/fuzz/dict/$name.dict
 [ -f "$dict" ] && set -- -dict="$dict" "$@"
 rc=0
 start=$(date +%s)
-# -timeout: one input taking this long is a hang; -rss_limit_mb: the .ork reader may hold a 256 MiB
+# -timeout: one input taking this long is a hang; -error_exitcode=1: a finding fails the test (libFuzzer's own
+# default, 77, is what meson takes for a skip); -rss_limit_mb: the .ork reader may hold a 256 MiB
 # decompressed design at once, under ASan
-"$exe" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=4096 -print_final_stats=1 \
+"$exe" -max_total_time="$seconds" -timeout=30 -error_exitcode=1 -rss_limit_mb=4096 -print_final_stats=1 \
     -artifact_prefix="$artifacts/$name-" "$@" >"$log" 2>&1 || rc=$?
 elapsed=$(($(date +%s) - start))
 runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
