@@ -596,6 +596,12 @@ static og_status read_transition(rk *r, xmlNodePtr n, uint16_t owner, og_kind ki
         if (have_wall && kind == OG_KIND_TRANSITION)
             t->fore_shoulder.thickness = (og_real)wall;
     }
+    /* a wall thicker than a shoulder's radius makes that shoulder solid; written as its radius, so that
+     * the .ork made of it reads back the same without the .ork reader's thick-shoulder warning */
+    if (t->fore_shoulder.thickness > t->fore_shoulder.radius)
+        t->fore_shoulder.thickness = t->fore_shoulder.radius;
+    if (t->aft_shoulder.thickness > t->aft_shoulder.radius)
+        t->aft_shoulder.thickness = t->aft_shoulder.radius;
     set_material(&c, &p, OG_MATERIAL_BULK);
     st = OG_OK;
     if (compatible(r, owner, kind)) {
