@@ -893,8 +893,8 @@ static int parse_points(rk *r, xmlNodePtr e, og_fin_point *pts, int max)
     return n;
 }
 
-/* The outline on ogive's root line: from (0,0) (the points moved there, as OpenRocket moves them), the
- * last point on the root (y = 0) and none below it. */
+/* The outline on ogive's root line: from (0,0) (the points moved there, as OpenRocket moves them), no
+ * coordinate over 2.5 m, the last point on the root (y = 0) and none below it. */
 static void fix_points(rk *r, og_fin_point *pts, int n)
 {
     int i, moved = 0;
@@ -911,6 +911,20 @@ static void fix_points(rk *r, og_fin_point *pts, int n)
         warn(r, "the fin outline does not start at (0,0): moved by (%g, %g) mm, as OpenRocket moves it",
              -1000 * (double)x0, -1000 * (double)y0);
     }
+    for (i = 1; i < n; i++) { /* FreeformFinSet's limit, as the .ork reader applies it */
+        if (pts[i].x > (og_real)2.5) {
+            pts[i].x = (og_real)2.5;
+            moved++;
+        }
+        if (pts[i].y > (og_real)2.5) {
+            pts[i].y = (og_real)2.5;
+            moved++;
+        }
+    }
+    if (moved)
+        warn(r, "%d fin point coordinate%s over 2.5 m cut to 2.5 m, as OpenRocket cuts them", moved,
+             moved == 1 ? "" : "s");
+    moved = 0;
     if (n > 1 && pts[n - 1].y != 0) {
         warn(r, "the fin outline's last point is %g mm off the root: put on it, as OpenRocket puts it on the body",
              1000 * (double)pts[n - 1].y);
