@@ -116,9 +116,12 @@ def main():
         orst = or_steps(path)
         with tempfile.TemporaryDirectory() as tmp:
             cg = os.path.join(tmp, 'cg')
+            # LD_BIND_NOW: the symbols bound as the program loads, not at their first call in the first
+            # flight, whose cost depends on the directories' names (a clone elsewhere counted 43 more)
             r = subprocess.run(['valgrind', '--tool=callgrind', "--toggle-collect=phase_*",
                                 '--dump-before=flight_begin', '--callgrind-out-file=' + cg, exe, path,
-                                '--motors', motors], capture_output=True, text=True)
+                                '--motors', motors], capture_output=True, text=True,
+                               env=dict(os.environ, LD_BIND_NOW='1'))
             # the tool's lines: "sim K NAME: N steps" then "  phase P S steps T s"
             flights, cur = [], None
             for line in r.stdout.splitlines():
