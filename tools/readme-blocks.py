@@ -3,11 +3,14 @@
 that the README and the docs carry the figures of the commit they sit in. A source prints lines
 "README[NAME]: text"; a document holds them between "<!-- figures:NAME -->" and "<!-- /figures -->".
 
-usage: tools/readme-blocks.py [--write] DOC.md... SOURCE...
+usage: tools/readme-blocks.py [--write] [--within FRACTION] DOC.md... SOURCE...
   SOURCE: a test executable (run, its output read) or a text file of such lines (tools/mcu-figures.py's)
 Each block a source prints is checked in every document that holds it (exit 1 when one differs, or
 when no document holds it); blocks no source printed are left to the other checks. --write rewrites
-them instead. Exit 77 (skipped) when a test skips because ../shared/reference is absent.
+them instead. --within F lets each number of a block differ from the measured one by the fraction F
+(the rest of the text must be the same): for host instruction counts, which a machine's libm (its
+CPU's variants of log, exp ...) moves a little. Exit 77 (skipped) when a test skips because
+../shared/reference is absent.
 """
 import os
 import re
@@ -15,6 +18,22 @@ import subprocess
 import sys
 
 BLOCK = re.compile(r"(<!-- figures:(\w+) -->\n)(.*?)(<!-- /figures -->)", re.S)
+NUMBER = re.compile(r"[0-9][0-9,]*(?:\.[0-9]+)?")
+
+
+def same(have, want, within):
+    """The block's text against the measured one: equal, or each number within the fraction."""
+    if have == want:
+        return True
+    if not within:
+        return False
+    if NUMBER.sub("#", have) != NUMBER.sub("#", want):
+        return False
+    for a, b in zip(NUMBER.findall(have), NUMBER.findall(want)):
+        x, y = float(a.replace(",", "")), float(b.replace(",", ""))
+        if abs(x - y) > within * max(abs(x), abs(y)):
+            return False
+    return True
 
 
 def lines_of(source):
@@ -35,8 +54,14 @@ def lines_of(source):
 
 
 def main(argv):
-    write = len(argv) > 1 and argv[1] == "--write"
-    args = argv[2:] if write else argv[1:]
+    args = argv[1:]
+    write = bool(args) and args[0] == "--write"
+    if write:
+        args = args[1:]
+    within = 0.0
+    if len(args) > 1 and args[0] == "--within":
+        within = float(args[1])
+        args = args[2:]
     docs = [a for a in args if a.endswith(".md")]
     sources = [a for a in args if not a.endswith(".md")]
     if not docs or not sources:
@@ -61,7 +86,7 @@ def main(argv):
                 continue
             held.add(name)
             want = "\n".join(made[name])
-            if m.group(3).rstrip("\n") != want and not write:
+            if not same(m.group(3).rstrip("\n"), want, within) and not write:
                 print("readme-blocks: the block %s of %s is not what was measured; it should be:\n%s\n(it has:)\n%s"
                       % (name, doc, want, m.group(3)))
                 status = 1

@@ -140,13 +140,13 @@ else
     if [ $rc -eq 77 ]; then skipped=$((skipped + 1)); else failed=$((failed + 1)); status=1; fi
 fi
 
-echo "== the README's performance table is what tools/bench.sh --phases measures (callgrind; tools/readme-blocks.py)"
+echo "== the README's performance table is what tools/bench.sh --phases measures, within 3 % (callgrind; tools/readme-blocks.py)"
 if [ ! -d ../shared/reference/designs ] || ! command -v valgrind >/dev/null; then
     echo "skipped: the reference designs or valgrind are absent"
     skipped=$((skipped + 1))
 elif tools/bench.sh --phases or24-simple-model-rocket or24-two-stage-high-power-rocket >build-test-default/phases.txt &&
      grep '^README\[perf\]' build-test-default/phases.txt >build-test-default/perf-lines.txt &&
-     python3 tools/readme-blocks.py README.md build-test-default/perf-lines.txt; then
+     python3 tools/readme-blocks.py --within 0.03 README.md build-test-default/perf-lines.txt; then
     passed=$((passed + 1))
 else
     failed=$((failed + 1))
