@@ -771,14 +771,7 @@ int og_cmd_motor(int argc, char **argv)
                     show(og_motordb_get(db, k), og_motordb_origin(db, k), json, &shown);
         }
         if (!shown) {
-            size_t near[5], n = og_motordb_nearest(db, maker, designation, 0, near, 5), j;
-            fprintf(stderr, "ogive: no motor %s%s%s in the database (ogive motors lists them)", maker,
-                    maker[0] ? " " : "", designation);
-            for (j = 0; j < n; j++) {
-                const char *d, *mk = og_motordb_name(db, near[j], &d, NULL, NULL);
-                fprintf(stderr, "%s%s %s", j ? ", " : "; nearest of its class: ", og_motorfile_manufacturer(mk, NULL), d);
-            }
-            fprintf(stderr, "\n");
+            og_tool_no_motor("ogive", db, maker, designation, 5);
             status = 1;
         }
         og_motordb_free(db);

@@ -151,14 +151,7 @@ static int fill_motor_delay(og_ork *ork, int sim, const og_motordb *db, const ch
     const og_motor *m = k == OG_MOTORDB_NONE ? NULL : og_motordb_get(db, k);
     int i;
     if (!m) {
-        size_t near[3], n = og_motordb_nearest(db, maker, designation, 0, near, 3), j;
-        fprintf(stderr, "ogive sim: --motor: no motor %s%s%s in the database (ogive motors lists them)", maker,
-                maker[0] ? " " : "", designation);
-        for (j = 0; j < n; j++) {
-            const char *d, *mk = og_motordb_name(db, near[j], &d, NULL, NULL);
-            fprintf(stderr, "%s%s %s", j ? ", " : "; nearest of its class: ", og_motorfile_manufacturer(mk, NULL), d);
-        }
-        fprintf(stderr, "\n");
+        og_tool_no_motor("ogive sim: --motor", db, maker, designation, 3);
         return -1;
     }
     if (!isnan(delay) || !s || s->config < 0)

@@ -29,6 +29,11 @@ og_motordb *og_tool_motordb(char **extra_dirs, int extra_count);
  * lookups for those configurations find what og_tool_motordb's would. rocket NULL: og_tool_motordb. */
 og_motordb *og_tool_motordb_for(char **extra_dirs, int extra_count, const og_rocket *rocket);
 
+/* A motor the database lacks, on stderr: "WHO: no motor MAKER DESIGNATION in the database (ogive motors
+ * lists them)", with up to `nearest` motors of its class ("; nearest of its class: ..."). */
+void og_tool_no_motor(const char *who, const og_motordb *db, const char *maker, const char *designation,
+                      size_t nearest);
+
 /* The warnings met reading a design (og_ork_warning): each on stderr as "ogive CMD: warning: ...", or
  * into a JSON array under key. */
 void og_tool_load_warnings(const og_ork *ork);

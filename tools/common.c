@@ -4,6 +4,7 @@
 #include <string.h>
 #include <sys/stat.h>
 #include "commands.h"
+#include "ogive/motorfile.h"
 #include "datadir.h"
 
 /* The index of og_motordb_set_wanted: OGIVE_MOTOR_INDEX, else $XDG_CACHE_HOME/ogive or ~/.cache/ogive
@@ -100,4 +101,20 @@ og_motordb *og_tool_motordb_for(char **extra_dirs, int extra_count, const og_roc
 og_motordb *og_tool_motordb(char **extra_dirs, int extra_count)
 {
     return og_tool_motordb_for(extra_dirs, extra_count, NULL);
+}
+
+void og_tool_no_motor(const char *who, const og_motordb *db, const char *maker, const char *designation,
+                      size_t nearest)
+{
+    size_t near[8], n, j;
+    if (nearest > sizeof near / sizeof near[0])
+        nearest = sizeof near / sizeof near[0];
+    n = og_motordb_nearest(db, maker, designation, 0, near, nearest);
+    fprintf(stderr, "%s: no motor %s%s%s in the database (ogive motors lists them)", who, maker, maker[0] ? " " : "",
+            designation);
+    for (j = 0; j < n; j++) {
+        const char *d, *mk = og_motordb_name(db, near[j], &d, NULL, NULL);
+        fprintf(stderr, "%s%s %s", j ? ", " : "; nearest of its class: ", og_motorfile_manufacturer(mk, NULL), d);
+    }
+    fprintf(stderr, "\n");
 }

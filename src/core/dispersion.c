@@ -1,6 +1,7 @@
 /* Dispersion: per-sample perturbation of a compiled model and its launch conditions, and the
  * statistics of a run (ogive/dispersion.h). Built only with OG_WITH_DISPERSION: the board
  * configurations leave it out of their flash. */
+#include "model-priv.h"
 #include "num-priv.h"
 #include <string.h>
 #include "ogive/dispersion.h"
@@ -120,28 +121,6 @@ static og_status check_param(const og_disp_param *p, const char *name, int level
 
 /* ==== a sample ====================================================================================== */
 
-/* The stacks' summed mass properties again from the stages' (as og_model_compile sums them). */
-static void restack(og_model *m)
-{
-    int i, last, q;
-    for (i = 0; i < m->stage_count; i++)
-        for (last = i; last < m->stage_count; last++) {
-            og_num mm = 0, mx = 0, j = 0, rot = 0;
-            for (q = i; q <= last; q++) {
-                const og_mass_props *p = &m->stage_mass[q];
-                og_num pm = p->mass, pc = p->cg;
-                mm += pm;
-                mx += pm * pc;
-                j += p->inertia_long + pm * pc * pc;
-                rot += p->inertia_rot;
-            }
-            m->stack[i][last].mass = (og_real)mm;
-            m->stack[i][last].moment = (og_real)mx;
-            m->stack[i][last].j = (og_real)j;
-            m->stack[i][last].rot = (og_real)rot;
-        }
-}
-
 /* The zero-lift drag of every stack times k: the sums og_aero_compute_stack adds (friction, pressure,
  * base, parasitic, nose and shoulder tables). */
 static void scale_drag(og_model *m, og_real k)
@@ -252,7 +231,7 @@ static void perturb_model(og_disp_sample *S, const og_disp_config *cfg, uint32_t
             if (on(&in[OG_DISP_CG]))
                 p->cg += draw(&in[OG_DISP_CG], seed, index, SLOT(OG_DISP_CG, i));
         }
-        restack(m);
+        og_model_sum_stacks(m);
     }
     if (on(&in[OG_DISP_CD]))
         scale_drag(m, at_least(RC(1.0) + draw(&in[OG_DISP_CD], seed, index, SLOT(OG_DISP_CD, 0)), 0));

@@ -5,6 +5,7 @@
 #include <string.h>
 #include "ogive/sim.h"
 #include "abi-priv.h"
+#include "model-priv.h"
 #include "pods-priv.h"
 
 
@@ -109,25 +110,7 @@ og_status og_model_compile_with_layout_stamped(og_model *m, const og_rocket *roc
                 m->needs_theta[i] = 1;
     }
 
-    /* every range of stages that can fly together, without motors (the simulator adds the motors) */
-    for (i = 0; i < m->stage_count; i++) {
-        int last, q;
-        for (last = i; last < m->stage_count; last++) {
-            og_num mm = 0, mx = 0, j = 0, rot = 0;
-            for (q = i; q <= last; q++) {
-                const og_mass_props *p = &m->stage_mass[q];
-                og_num pm = p->mass, pc = p->cg;
-                mm += pm;
-                mx += pm * pc;
-                j += p->inertia_long + pm * pc * pc;
-                rot += p->inertia_rot;
-            }
-            m->stack[i][last].mass = (og_real)mm;
-            m->stack[i][last].moment = (og_real)mx;
-            m->stack[i][last].j = (og_real)j;
-            m->stack[i][last].rot = (og_real)rot;
-        }
-    }
+    og_model_sum_stacks(m);
 
     /* motors of the configuration */
     if (config >= 0) {

@@ -100,6 +100,13 @@ xmlNodePtr og_ork_child(xmlNodePtr n, const char *name);
 /* Adds a warning to the document (copied). */
 void og_ork_warn(og_ork *ork, const char *fmt, ...);
 
+/* A free-form outline as OpenRocket's FreeformFinSet takes it, what the .ork and RockSim readers share
+ * (each warns in its own words): og_ork_points_cut cuts coordinates over 2.5 m of points 1..n-1 to
+ * 2.5 m, og_ork_points_raise raises the inner points 1..n-2 below the root (y < 0) onto it; each
+ * returns how many it changed. */
+int og_ork_points_cut(og_fin_point *p, int n);
+int og_ork_points_raise(og_fin_point *p, int n);
+
 /* Serialises the document in its container into a new buffer (free with free()). */
 og_status og_ork_serialise(og_ork *ork, og_container container, unsigned char **data, size_t *size, og_error *err);
 

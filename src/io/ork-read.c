@@ -1146,6 +1146,33 @@ static void warn_field(reader *r, const og_component *c, const read_extra *x, co
                 x->texts[0] ? x->texts[0] : og_kind_str((og_kind)c->kind), field, what);
 }
 
+int og_ork_points_cut(og_fin_point *p, int n)
+{
+    int i, cut = 0;
+    for (i = 1; i < n; i++) {
+        if (p[i].x > (og_real)2.5) {
+            p[i].x = (og_real)2.5;
+            cut++;
+        }
+        if (p[i].y > (og_real)2.5) {
+            p[i].y = (og_real)2.5;
+            cut++;
+        }
+    }
+    return cut;
+}
+
+int og_ork_points_raise(og_fin_point *p, int n)
+{
+    int i, raised = 0;
+    for (i = 1; i < n - 1; i++)
+        if (p[i].y < 0) {
+            p[i].y = 0;
+            raised++;
+        }
+    return raised;
+}
+
 /* A free-form outline as OpenRocket makes it (FreeformFinSet): its first point moved to (0,0) with
  * the others, coordinates over 2.5 m cut to 2.5 m, the last point on the parent's surface and no point
  * inside it. ogive's fins stand on a straight root on y = 0: on a body tube that is the surface, and
@@ -1171,16 +1198,7 @@ static void accept_finpoints(reader *r, const og_component *c, read_extra *x, og
                    "outline moved by (%.4g, %.4g) mm to start at (0, 0), as OpenRocket does", 1000 * x0, 1000 * y0,
                    -1000 * x0, -1000 * y0);
     }
-    for (i = 1; i < n; i++) {
-        if (p[i].x > (og_real)2.5) {
-            p[i].x = (og_real)2.5;
-            cut++;
-        }
-        if (p[i].y > (og_real)2.5) {
-            p[i].y = (og_real)2.5;
-            cut++;
-        }
-    }
+    cut = og_ork_points_cut(p, n);
     if (cut)
         warn_field(r, c, x, "finpoints", "%d coordinate%s over 2.5 m cut to 2.5 m, as OpenRocket does", cut,
                    cut == 1 ? "" : "s");
@@ -1199,11 +1217,7 @@ static void accept_finpoints(reader *r, const og_component *c, read_extra *x, og
         warn_field(r, c, x, "finpoints", "the last point is %.4g mm off the root line: put on it (y = 0), as "
                    "OpenRocket puts it on the body's surface", 1000 * yl);
     }
-    for (i = 1; i < n - 1; i++)
-        if (p[i].y < 0) {
-            p[i].y = 0;
-            raised++;
-        }
+    raised = og_ork_points_raise(p, n);
     if (raised)
         warn_field(r, c, x, "finpoints", "%d point%s below the root line raised onto it, as OpenRocket raises "
                    "points inside the body to its surface", raised, raised == 1 ? "" : "s");

@@ -911,31 +911,15 @@ static void fix_points(rk *r, og_fin_point *pts, int n)
         warn(r, "the fin outline does not start at (0,0): moved by (%g, %g) mm, as OpenRocket moves it",
              -1000 * (double)x0, -1000 * (double)y0);
     }
-    for (i = 1; i < n; i++) { /* FreeformFinSet's limit, as the .ork reader applies it */
-        if (pts[i].x > (og_real)2.5) {
-            pts[i].x = (og_real)2.5;
-            moved++;
-        }
-        if (pts[i].y > (og_real)2.5) {
-            pts[i].y = (og_real)2.5;
-            moved++;
-        }
-    }
-    if (moved)
+    if ((moved = og_ork_points_cut(pts, n)) != 0)
         warn(r, "%d fin point coordinate%s over 2.5 m cut to 2.5 m, as OpenRocket cuts them", moved,
              moved == 1 ? "" : "s");
-    moved = 0;
     if (n > 1 && pts[n - 1].y != 0) {
         warn(r, "the fin outline's last point is %g mm off the root: put on it, as OpenRocket puts it on the body",
              1000 * (double)pts[n - 1].y);
         pts[n - 1].y = 0;
     }
-    for (i = 1; i < n - 1; i++)
-        if (pts[i].y < 0) {
-            pts[i].y = 0;
-            moved++;
-        }
-    if (moved)
+    if ((moved = og_ork_points_raise(pts, n)) != 0)
         warn(r, "%d fin point%s below the root raised onto it, as OpenRocket raises them to the body", moved,
              moved == 1 ? "" : "s");
 }
