@@ -10,13 +10,11 @@
 #include "json.h"
 #include "ogive/ext.h"
 #include "ogive/flight.h"
+#include "ogive/fly.h"
 #include "ogive/io.h"
 #include "ogive/motorfile.h"
 #include "ogive/ogive.h"
 #include "ogive/ork.h"
-
-static og_model model;
-static og_sim sim;
 
 typedef struct figures {
     double apogee, max_velocity, max_acceleration, time_to_apogee, flight_time, ground_hit_velocity, rod_velocity;
@@ -161,6 +159,37 @@ static int fill_motor_delay(og_ork *ork, int sim, const og_motordb *db, const ch
     return 0;
 }
 
+/* The flight's series as CSV: to --csv's file (FILE-N.csv for each of several simulations), or where
+ * a CSVSave extension puts it, simulation-NNN.csv in the working directory, the first free NNN, as
+ * OpenRocket's. Returns 1 when it could not be written (the flight is flown, but what was asked for is
+ * not written: a failure). */
+static int write_csv(og_ork *ork, const char *csv, int only, int i, const og_fly_result *fr)
+{
+    char path[1024];
+    og_error err;
+    int many = og_ork_sim_count(ork) > 1 && only < 0;
+    if (!csv) {
+        int nnn;
+        FILE *probe;
+        for (nnn = 1; nnn < 1000; nnn++) {
+            snprintf(path, sizeof path, "simulation-%03d.csv", nnn);
+            if (!(probe = fopen(path, "r")))
+                break;
+            fclose(probe);
+        }
+    } else if (many) {
+        const char *dot = strrchr(csv, '.');
+        int stem = dot ? (int)(dot - csv) : (int)strlen(csv);
+        snprintf(path, sizeof path, "%.*s-%d%s", stem, csv, i + 1, dot ? dot : "");
+    } else
+        snprintf(path, sizeof path, "%s", csv);
+    if (og_ext_flight_write_csv(fr->ext, &fr->record, path, &err) != OG_OK) {
+        fprintf(stderr, "ogive sim: %s\n", err.message);
+        return 1;
+    }
+    return 0;
+}
+
 int og_cmd_sim(int argc, char **argv)
 {
     static const struct option longopts[] = {
@@ -296,15 +325,16 @@ int og_cmd_sim(int argc, char **argv)
     }
     for (i = 0; i < og_ork_sim_count(ork); i++) {
         const og_ork_sim *s = og_ork_sim_get(ork, i);
-        og_status mst;
-        char note[512] = "", reason[512] = "";
         const char *status = "ok";
+        char note[512] = "", reason[512] = "";
         int ran = 0, has_figures = 0; /* flown to its end; its figures are a flight's (it left the pad) */
         figures mine, theirs;
-        og_recorder rec = { NULL, 0, 0, 0 };
-        og_sim_config cfg;
-        og_ext_flight *xf = NULL;
-        int k, want_csv = 0;
+        og_fly_options fo;
+        og_fly_result fr;
+        const og_sim_summary *sum = &fr.summary;
+        const og_ext_flight *xf;
+        const og_model *model;
+        int k;
         if (only >= 0 && i != only)
             continue;
         memset(&mine, 0, sizeof mine);
@@ -315,80 +345,43 @@ int og_cmd_sim(int argc, char **argv)
         theirs.flight_time = (double)s->stored.flight_time;
         theirs.ground_hit_velocity = (double)s->stored.ground_hit_velocity;
         theirs.rod_velocity = (double)s->stored.launch_rod_velocity;
-        if ((mst = og_ork_sim_model(ork, i, db, &model, note, sizeof note, &err)) != OG_OK) {
-            status = mst == OG_ERR_NOT_FOUND ? "skipped" : "failed";
-            snprintf(reason, sizeof reason, "%s", err.message);
-        } else if (og_ext_flight_new(ork, i, no_ext ? OG_EXT_NONE : 0, &xf, &err) != OG_OK) {
-            /* as OpenRocket, whose simulation fails when an extension cannot start */
-            status = "failed";
-            snprintf(reason, sizeof reason, "%s", err.message);
+        memset(&fo, 0, sizeof fo);
+        fo.seed = (uint32_t)seed;
+        fo.drag_model = drag;
+        fo.no_extensions = no_ext;
+        fo.record = csv != NULL; /* or a CSVSave extension asks for it */
+        if (og_ork_fly(ork, i, db, &fo, &fr, &err) != OG_OK) {
+            /* a flight that cannot start fails, as OpenRocket's simulation fails when an extension cannot
+             * start; one whose motor or configuration is missing is skipped */
+            status = fr.skipped ? "skipped" : "failed";
+            snprintf(reason, sizeof reason, "%s", err.message[0] ? err.message : "the flight failed to simulate");
         } else {
-            og_listener inner;
-            memset(&cfg, 0, sizeof cfg);
-            memset(&inner, 0, sizeof inner);
-            cfg.seed = (uint32_t)seed;
-            cfg.drag_model = drag;
-            want_csv = csv || og_ext_flight_wants_csv(xf);
-            if (want_csv) {
-                inner.user = &rec;
-                inner.step = og_recorder_step;
+            int flown = sum->outcome == OG_FLIGHT_FLEW;
+            ran = 1;
+            if (!flown) {
+                /* a flight that never left the pad, or did not come down, is not "ok" */
+                status = og_flight_outcome_str(sum->outcome);
+                snprintf(reason, sizeof reason, "%s", fr.explanation);
             }
-            cfg.listener = og_ext_flight_listener(xf, inner);
-            if (og_sim_init(&sim, &model, &s->launch, &cfg, &err) != OG_OK ||
-                og_ext_flight_start(xf, &sim, &err) != OG_OK || og_sim_run(&sim) != OG_OK) {
-                status = "failed";
-                snprintf(reason, sizeof reason, "%s", err.message[0] ? err.message : "the flight failed to simulate");
-            } else {
-                int flown = sim.summary.outcome == OG_FLIGHT_FLEW;
-                ran = 1;
-                if (!flown) {
-                    /* a flight that never left the pad, or did not come down, is not "ok" */
-                    status = og_flight_outcome_str(sim.summary.outcome);
-                    og_flight_outcome_explain(&sim, reason, sizeof reason);
-                }
-                has_figures = flown || sim.summary.outcome == OG_FLIGHT_ROD_NOT_CLEARED ||
-                              sim.summary.outcome == OG_FLIGHT_NOT_LANDED;
-                mine.apogee = (double)sim.summary.apogee;
-                mine.max_velocity = (double)sim.summary.max_velocity;
-                mine.max_acceleration = (double)sim.summary.max_acceleration;
-                mine.time_to_apogee = (double)sim.summary.apogee_time;
-                mine.flight_time = (double)sim.summary.flight_time;
-                mine.ground_hit_velocity = (double)sim.summary.ground_hit_velocity;
-                mine.rod_velocity = (double)sim.summary.rod_velocity;
-                if (flown && og_ext_flight_differs(xf)) {
-                    status = "differs";
-                    snprintf(reason, sizeof reason,
-                             "an extension OpenRocket would run was not run: the result will differ from OpenRocket's");
-                }
-                if (want_csv) {
-                    char path[1024];
-                    int many = og_ork_sim_count(ork) > 1 && only < 0;
-                    if (!csv) {
-                        /* CSVSave: simulation-NNN.csv in the working directory, the first free NNN, as
-                         * OpenRocket's */
-                        int nnn;
-                        FILE *probe;
-                        for (nnn = 1; nnn < 1000; nnn++) {
-                            snprintf(path, sizeof path, "simulation-%03d.csv", nnn);
-                            if (!(probe = fopen(path, "r")))
-                                break;
-                            fclose(probe);
-                        }
-                    } else if (many) {
-                        const char *dot = strrchr(csv, '.');
-                        int stem = dot ? (int)(dot - csv) : (int)strlen(csv);
-                        snprintf(path, sizeof path, "%.*s-%d%s", stem, csv, i + 1, dot ? dot : "");
-                    } else
-                        snprintf(path, sizeof path, "%s", csv);
-                    if (og_ext_flight_write_csv(xf, &rec, path, &err) != OG_OK) {
-                        /* the flight is flown, but what was asked for is not written: a failure */
-                        fprintf(stderr, "ogive sim: %s\n", err.message);
-                        csv_failed = 1;
-                    }
-                }
+            has_figures = flown || sum->outcome == OG_FLIGHT_ROD_NOT_CLEARED || sum->outcome == OG_FLIGHT_NOT_LANDED;
+            mine.apogee = (double)sum->apogee;
+            mine.max_velocity = (double)sum->max_velocity;
+            mine.max_acceleration = (double)sum->max_acceleration;
+            mine.time_to_apogee = (double)sum->apogee_time;
+            mine.flight_time = (double)sum->flight_time;
+            mine.ground_hit_velocity = (double)sum->ground_hit_velocity;
+            mine.rod_velocity = (double)sum->rod_velocity;
+            if (fr.differs) {
+                status = "differs";
+                snprintf(reason, sizeof reason,
+                         "an extension OpenRocket would run was not run: the result will differ from OpenRocket's");
             }
+            if (csv || og_ext_flight_wants_csv(fr.ext))
+                csv_failed |= write_csv(ork, csv, only, i, &fr);
         }
-        og_recorder_free(&rec);
+        snprintf(note, sizeof note, "%s", fr.warnings);
+        xf = fr.ext;
+        model = fr.model;
         if (strcmp(status, "ok"))
             failed |= !strcmp(status, "failed");
         if (json) {
@@ -413,19 +406,19 @@ int og_cmd_sim(int argc, char **argv)
             og_json_end(&j);
             if (has_figures) {
                 json_figures(&j, "ogive", &mine);
-                og_json_int(&j, "steps", sim.summary.steps);
+                og_json_int(&j, "steps", sum->steps);
             }
             if (s->has_stored)
                 json_figures(&j, "openrocket", &theirs);
             og_json_array(&j, "events");
-            for (k = 0; ran && k < sim.summary.event_count; k++) {
+            for (k = 0; ran && k < sum->event_count; k++) {
                 og_json_object(&j, NULL);
-                og_json_string(&j, "type", og_sim_event_str(sim.summary.events[k].type));
-                og_json_number(&j, "time_s", (double)sim.summary.events[k].time);
-                og_json_int(&j, "branch", sim.summary.events[k].branch);
-                if (sim.summary.events[k].branch > 0 && sim.summary.events[k].branch < model.stage_count)
+                og_json_string(&j, "type", og_sim_event_str(sum->events[k].type));
+                og_json_number(&j, "time_s", (double)sum->events[k].time);
+                og_json_int(&j, "branch", sum->events[k].branch);
+                if (sum->events[k].branch > 0 && sum->events[k].branch < model->stage_count)
                     og_json_string(&j, "branch_stage",
-                                   og_rocket_text(model.rocket, model.rocket->components[model.stages[sim.summary.events[k].branch]].name));
+                                   og_rocket_text(model->rocket, model->rocket->components[model->stages[sum->events[k].branch]].name));
                 og_json_end(&j);
             }
             og_json_end(&j);
@@ -457,16 +450,16 @@ int og_cmd_sim(int argc, char **argv)
                 if (note[0])
                     printf("    note: %s\n", note);
                 /* the stages that flew on on their own (a booster set: pods-and-boosters.md 6.4) */
-                for (k = 0; ran && k < sim.summary.event_count; k++)
-                    if (sim.summary.events[k].type == OG_SIM_GROUND_HIT && sim.summary.events[k].branch > 0 &&
-                        sim.summary.events[k].branch < model.stage_count)
+                for (k = 0; ran && k < sum->event_count; k++)
+                    if (sum->events[k].type == OG_SIM_GROUND_HIT && sum->events[k].branch > 0 &&
+                        sum->events[k].branch < model->stage_count)
                         printf("    branch '%s' (stage %d) lands at %.3f s\n",
-                               og_rocket_text(model.rocket,
-                                              model.rocket->components[model.stages[sim.summary.events[k].branch]].name),
-                               sim.summary.events[k].branch + 1, (double)sim.summary.events[k].time);
+                               og_rocket_text(model->rocket,
+                                              model->rocket->components[model->stages[sum->events[k].branch]].name),
+                               sum->events[k].branch + 1, (double)sum->events[k].time);
             }
         }
-        og_ext_flight_free(xf);
+        og_fly_result_free(&fr);
     }
     if (json) {
         og_json_end(&j);

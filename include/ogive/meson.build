@@ -20,6 +20,7 @@ public_headers = files(
   'motordb.h',
   'flight.h',
   'ext.h',
+  'fly.h',
   'dispersion.h',
   'disprun.h',
 )

@@ -366,6 +366,26 @@ static void record_row(og_ext_flight *x, const og_sim *s)
     x->have_prev = 1;
 }
 
+void og_ext_flight_blank_row(og_ext_flight *x)
+{
+    int i;
+    if (!x || x->failed || !x->column_count)
+        return;
+    if (x->rows == x->row_capacity) {
+        size_t cap = x->row_capacity ? 2 * x->row_capacity : 1024;
+        double *nv = realloc(x->values, cap * MAX_COLUMNS * sizeof *nv);
+        if (!nv) {
+            x->failed = 1;
+            return;
+        }
+        x->values = nv;
+        x->row_capacity = cap;
+    }
+    for (i = 0; i < MAX_COLUMNS; i++)
+        x->values[x->rows * MAX_COLUMNS + (size_t)i] = NAN;
+    x->rows++;
+}
+
 static int chain_step(void *user, const og_sim *s)
 {
     og_ext_flight *x = user;
@@ -418,10 +438,16 @@ og_status og_ext_flight_start(og_ext_flight *x, og_sim *sim, og_error *err)
     if (!x || !sim)
         return og_error_printf(err, OG_ERR_INVALID, "no extension flight or sim");
     x->sim = sim;
+    /* a flight flown again starts from nothing, as the first did */
+    x->rows = 0;
+    x->failed = 0;
+    x->have_prev = 0;
     for (i = 0; i < x->controller_count; i++) {
         controller *c = &x->controllers[i];
-        c->roll.sim = sim;
+        og_roll_control_config cfg = c->roll.cfg;
+        og_roll_control_init(&c->roll, &cfg, sim);
         c->stop.sim = sim;
+        c->stop.steps = 0;
         if (c->kind == CTL_ROLL) {
             /* OpenRocket's startSimulation finds the fin set, and fails the simulation without it */
             c->roll.cfg.fin_component = find_fins(sim->model, c->fin_name);

@@ -23,6 +23,7 @@ if libxml2.found() and zlib.found() and minizip.found()
     'digest.c',
     'ork-ext.c',
     'ext-flight.c',
+    'fly.c',
     '../ext/control.c',
     'disprun.c',
   )

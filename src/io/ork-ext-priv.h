@@ -29,6 +29,10 @@ typedef struct og_ork_ext_store {
     og_ork_ext_sim *sims;
 } og_ork_ext_store;
 
+/* Appends a row of NaN to a flight's extra columns: the state at launch, recorded before the first
+ * step (og_fly_start), which no controller has seen. */
+void og_ext_flight_blank_row(og_ext_flight *x);
+
 /* Frees what the document's extensions hold (og_ork_free calls it). */
 void og_ork_ext_free(og_ork *ork);
 
