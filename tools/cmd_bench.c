@@ -11,6 +11,7 @@
 #include "commands.h"
 #include "json.h"
 #include "ogive/flight.h"
+#include "ogive/fly.h"
 #include "ogive/ogive.h"
 #include "ogive/ork.h"
 
@@ -18,8 +19,6 @@
     "usage: ogive bench FILE.ork [-n FLIGHTS | --seconds S] [--sim K] [--drag spec|openrocket] [--json]\n"      \
     "                  [--motors DIR]...\n"
 
-static og_model model;
-static og_sim sim;
 
 static double now(void)
 {
@@ -103,28 +102,34 @@ int og_cmd_bench(int argc, char **argv)
                og_args_drag_name(drag), "simulation", "flights", "flights/s", "us/flight", "steps", "ns/step");
     for (i = 0; i < og_ork_sim_count(ork); i++) {
         const og_ork_sim *s = og_ork_sim_get(ork, i);
-        og_sim_config cfg;
+        og_fly_options fo;
+        og_fly *f = NULL;
+        og_fly_result fr;
         double t0, t1;
         long steps = 0;
         int n = 0;
         if (only > 0 && i + 1 != only)
             continue;
-        if (og_ork_sim_model(ork, i, db, &model, NULL, 0, &err) != OG_OK) {
+        memset(&fo, 0, sizeof fo);
+        fo.seed = 1;
+        fo.drag_model = drag;
+        if (og_ork_fly_new(ork, i, db, &fo, &f, &err) != OG_OK || og_fly_compile(f, &err) != OG_OK) {
             if (!json)
                 printf("  %-32.32s skipped: %s\n", s->name, err.message);
+            og_fly_free(f);
             continue;
         }
-        memset(&cfg, 0, sizeof cfg);
-        cfg.seed = 1;
-        cfg.drag_model = drag;
         t0 = now();
         do {
-            if (og_sim_init(&sim, &model, &s->launch, &cfg, &err) != OG_OK || og_sim_run(&sim) != OG_OK)
+            if (og_fly_run(f, &fr, &err) != OG_OK)
                 break;
-            steps += sim.summary.steps;
+            steps += fr.summary.steps;
+            og_fly_result_free(&fr);
             n++;
             t1 = now();
         } while (flights > 0 ? n < flights : t1 - t0 < seconds);
+        og_fly_result_free(&fr);
+        og_fly_free(f);
         if (!n) {
             /* a flight that cannot start (launch conditions out of their bounds) fails, as in ogive sim */
             if (json) {

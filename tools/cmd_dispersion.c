@@ -14,14 +14,13 @@
 #include "json.h"
 #include "ogive/disprun.h"
 #include "ogive/flight.h"
+#include "ogive/fly.h"
 #include "ogive/io.h"
 #include "ogive/ogive.h"
 #include "ogive/ork.h"
 
 #define DEG (3.14159265358979323846 / 180.0)
 
-static og_model model;
-static og_sim nominal;
 
 static const char *const labels[OG_DISP_Q_COUNT] = { "apogee m", "max velocity m/s", "max Mach", "time to apogee s",
                                                      "landing distance m", "descent speed m/s" };
@@ -133,6 +132,9 @@ int og_cmd_dispersion(int argc, char **argv)
     og_disp_result *results = NULL;
     og_disp_summary sum;
     og_recorder rec = { NULL, 0, 0, 0 };
+    og_fly_options fo;
+    og_fly *fly = NULL;
+    og_fly_result nominal;
     og_sim_config simcfg;
     og_json j;
     char nominal_reason[512] = "";
@@ -142,6 +144,7 @@ int og_cmd_dispersion(int argc, char **argv)
         free(vary);
         return 1;
     }
+    memset(&nominal, 0, sizeof nominal);
     og_disp_defaults(&cfg);
     og_args_begin("dispersion", argc, argv);
     while ((c = og_args_next("n:", longopts)) != -1) {
@@ -270,10 +273,6 @@ int og_cmd_dispersion(int argc, char **argv)
     }
     if (!(db = og_tool_motordb_for(dirs, ndirs, og_ork_rocket(ork))))
         goto fail;
-    if (og_ork_sim_model(ork, (int)sim_pick - 1, db, &model, NULL, 0, &err) != OG_OK) {
-        fprintf(stderr, "ogive dispersion: simulation %ld '%s': %s\n", sim_pick, s->name, err.message);
-        goto fail;
-    }
     /* the site's latitude and altitude are the flights' too */
     s->launch.latitude = (og_real)(site[0] * DEG);
     s->launch.longitude = (og_real)(site[1] * DEG);
@@ -282,18 +281,21 @@ int og_cmd_dispersion(int argc, char **argv)
     memset(&simcfg, 0, sizeof simcfg);
     simcfg.seed = 1; /* ogive sim's default: the nominal flight is ogive sim's */
     simcfg.drag_model = drag;
-    {
-        og_sim_config ncfg = simcfg;
-        ncfg.listener.user = &rec;
-        ncfg.listener.step = og_recorder_step;
-        if (og_sim_init(&nominal, &model, &s->launch, &ncfg, &err) != OG_OK || og_sim_run(&nominal) != OG_OK) {
-            fprintf(stderr, "ogive dispersion: simulation %ld '%s': the nominal flight failed: %s\n", sim_pick,
-                    s->name, err.message[0] ? err.message : "it did not simulate");
-            goto fail;
-        }
-        if (nominal.summary.outcome != OG_FLIGHT_FLEW)
-            og_flight_outcome_explain(&nominal, nominal_reason, sizeof nominal_reason);
+    memset(&fo, 0, sizeof fo);
+    fo.seed = simcfg.seed;
+    fo.drag_model = drag;
+    fo.listener.user = &rec;
+    fo.listener.step = og_recorder_step; /* the nominal track of the map, from the first step */
+    if (og_ork_fly_new(ork, (int)sim_pick - 1, db, &fo, &fly, &err) != OG_OK || og_fly_compile(fly, &err) != OG_OK) {
+        fprintf(stderr, "ogive dispersion: simulation %ld '%s': %s\n", sim_pick, s->name, err.message);
+        goto fail;
     }
+    if (og_fly_run(fly, &nominal, &err) != OG_OK) {
+        fprintf(stderr, "ogive dispersion: simulation %ld '%s': the nominal flight failed: %s\n", sim_pick, s->name,
+                err.message[0] ? err.message : "it did not simulate");
+        goto fail;
+    }
+    snprintf(nominal_reason, sizeof nominal_reason, "%s", nominal.explanation);
     if (threads == 0) {
         long cpus = sysconf(_SC_NPROCESSORS_ONLN);
         threads = cpus > 0 ? cpus : 1;
@@ -304,7 +306,7 @@ int og_cmd_dispersion(int argc, char **argv)
         goto fail;
     }
     memset(&run, 0, sizeof run);
-    run.nominal = &model;
+    run.nominal = og_fly_model(fly);
     run.launch = &s->launch;
     run.sim = simcfg;
     run.disp = &cfg;
@@ -471,6 +473,8 @@ fail:
     status = 1;
 done:
     og_recorder_free(&rec);
+    og_fly_result_free(&nominal);
+    og_fly_free(fly);
     free(results);
     if (db)
         og_motordb_free(db);

@@ -22,10 +22,10 @@
 #include "hil/hil-run.h"
 #include "hil/hil-serial.h"
 #include "ogive/flight.h"
+#include "ogive/fly.h"
+#include "ogive/io.h"
 #include "ogive/ork.h"
 
-static og_model model;
-static og_sim sim;
 static hil_result result;
 static og_sensor_config sensors;
 
@@ -317,6 +317,10 @@ int og_cmd_hil(int argc, char **argv)
     og_error err;
     og_motordb *db;
     og_rocket *rocket;
+    og_fly_options fo;
+    og_fly *fly = NULL;
+    const og_model *model;
+    og_sim *sim;
     hil_options o;
     hil_transport link;
     fd_link fdl;
@@ -443,25 +447,33 @@ int og_cmd_hil(int argc, char **argv)
         og_ork_free(ork);
         return 1;
     }
-    if ((st = og_ork_sim_model(ork, (int)sim_number - 1, db, &model, note, sizeof note, &err)) != OG_OK) {
+    memset(&fo, 0, sizeof fo);
+    fo.seed = (uint32_t)seed;
+    fo.pad_time = (og_real)pad_time;
+    fo.max_time = (og_real)max_time;
+    if ((st = og_ork_fly_new(ork, (int)sim_number - 1, db, &fo, &fly, &err)) != OG_OK ||
+        (st = og_fly_compile(fly, &err)) != OG_OK) {
+        og_fly_free(fly);
         fprintf(stderr, "ogive hil: %s\n", err.message);
         og_ork_free(ork);
         og_motordb_free(db);
         return 1;
     }
+    model = og_fly_model(fly);
+    og_copy_str(note, sizeof note, og_fly_warnings(fly));
     printf("%s\n  %s\n", file, s->name);
-    for (k = 0; k < model.recovery_count; k++) {
-        const og_component *comp = og_rocket_get_const(rocket, model.recovery[k].component);
+    for (k = 0; k < model->recovery_count; k++) {
+        const og_component *comp = og_rocket_get_const(rocket, model->recovery[k].component);
         const char *name = comp ? og_rocket_text(rocket, comp->name) : NULL;
         printf("    recovery device %d: %s%s\n", k, name && name[0] ? name : "(unnamed)",
-               model.recovery[k].deploy.event == OG_EVENT_NEVER ? " (the board deploys it)" : "");
-        if (model.recovery[k].component == drogue_component)
+               model->recovery[k].deploy.event == OG_EVENT_NEVER ? " (the board deploys it)" : "");
+        if (model->recovery[k].component == drogue_component)
             drogue_index = k;
         else if (main_index < 0)
             main_index = k;
     }
-    for (k = 0; k < model.motor_count; k++)
-        printf("    motor %d: %s %s\n", k, model.motors[k].motor->manufacturer, model.motors[k].motor->designation);
+    for (k = 0; k < model->motor_count; k++)
+        printf("    motor %d: %s %s\n", k, model->motors[k].motor->manufacturer, model->motors[k].motor->designation);
 
     memset(&o, 0, sizeof o);
     o.realtime = realtime;
@@ -525,7 +537,8 @@ int og_cmd_hil(int argc, char **argv)
     printf("    pacing: %s, %g frames a second\n", realtime ? "real time" : "lock-step", frame_rate);
     fflush(stdout);
 
-    st = hil_fly(&sim, &model, &s->launch, &sensors, &o, &link, &result, &err);
+    st = hil_fly(fly, &sensors, &o, &link, &result, &err);
+    sim = og_fly_sim(fly);
     if (st != OG_OK) {
         fprintf(stderr, "ogive hil: %s\n", err.message);
         failed = 1;
@@ -536,13 +549,13 @@ int og_cmd_hil(int argc, char **argv)
         static const char *const labels[7] = { "apogee m", "v max m/s", "a max m/s2", "t apogee s", "flight s",
                                                "landing m/s", "rod m/s" };
         double v[7];
-        v[0] = (double)sim.summary.apogee;
-        v[1] = (double)sim.summary.max_velocity;
-        v[2] = (double)sim.summary.max_acceleration;
-        v[3] = (double)sim.summary.apogee_time;
-        v[4] = (double)sim.summary.flight_time;
-        v[5] = (double)sim.summary.ground_hit_velocity;
-        v[6] = (double)sim.summary.rod_velocity;
+        v[0] = (double)sim->summary.apogee;
+        v[1] = (double)sim->summary.max_velocity;
+        v[2] = (double)sim->summary.max_acceleration;
+        v[3] = (double)sim->summary.apogee_time;
+        v[4] = (double)sim->summary.flight_time;
+        v[5] = (double)sim->summary.ground_hit_velocity;
+        v[6] = (double)sim->summary.rod_velocity;
         for (k = 0; k < 7; k++)
             printf("    %-30s %12.3f\n", labels[k], v[k]);
         if (note[0])
@@ -602,9 +615,9 @@ int og_cmd_hil(int argc, char **argv)
                 printf("  FAIL: drogue: the board deployed nothing\n");
                 failed = 1;
             } else {
-                double dt = dep[0]->time - (double)sim.summary.apogee_time;
+                double dt = dep[0]->time - (double)sim->summary.apogee_time;
                 printf("  %s: drogue at %.3f s, %+.3f s from apogee (%.3f s), allowed %g s\n",
-                       fabs(dt) <= check_drogue ? "ok" : "FAIL", dep[0]->time, dt, (double)sim.summary.apogee_time,
+                       fabs(dt) <= check_drogue ? "ok" : "FAIL", dep[0]->time, dt, (double)sim->summary.apogee_time,
                        check_drogue);
                 failed |= !(fabs(dt) <= check_drogue);
             }
@@ -652,6 +665,7 @@ done:
     if (o.record_rx)
         fclose(o.record_rx);
     og_recorder_free(&rec);
+    og_fly_free(fly);
     og_ork_free(ork);
     og_motordb_free(db);
     r = failed ? 1 : 0;

@@ -578,6 +578,18 @@ void og_tui_start_quick(og_tui *t)
         snprintf(t->quick_text, sizeof t->quick_text, "no flight: configuration %s has no motor (Motors screen)", label);
         return;
     }
-    (void)og_quick_submit(t->quick, r, t->config, t->fig.motors, og_tui_quick_launch(t, NULL), t->drag_model);
+    {
+        /* the extensions of the simulation whose launch conditions it flies under, as its run flies them */
+        og_ext_flight *xf = NULL;
+        og_error err;
+        int i;
+        for (i = 0; i < t->sim_count; i++)
+            if (t->sims[i].config == t->config)
+                break;
+        if (i < t->sim_count && t->sims[i].file_index >= 0 && t->doc.ork &&
+            og_ext_flight_new(t->doc.ork, t->sims[i].file_index, 0, &xf, &err) != OG_OK)
+            xf = NULL;
+        (void)og_quick_submit(t->quick, r, t->config, t->fig.motors, og_tui_quick_launch(t, NULL), t->drag_model, xf);
+    }
     t->quick_running = 1;
 }

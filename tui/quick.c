@@ -8,6 +8,7 @@
 #include <time.h>
 #include <unistd.h>
 #include "quick.h"
+#include "ogive/fly.h"
 
 struct og_quick {
     pthread_t thread;
@@ -23,6 +24,7 @@ struct og_quick {
     const og_motor *job_motors[OG_MAX_MOUNTS];
     og_launch job_launch;
     int job_drag, drag;         /* og_drag_model: queued, flying */
+    og_ext_flight *job_ext, *ext; /* the extensions: queued, flying (owned; NULL for none) */
     /* what the worker flies (its own copies, only the worker touches them) */
     og_rocket *rocket;
     og_model *model;
@@ -60,6 +62,7 @@ static void *worker(void *arg)
         int config;
         og_error err;
         og_sim_event events[16];
+        og_fly *f = NULL;
         double t0;
         pthread_mutex_lock(&q->lock);
         while (!q->stop && !q->pending)
@@ -78,6 +81,8 @@ static void *worker(void *arg)
         memcpy(q->motors, q->job_motors, sizeof q->motors);
         q->launch = q->job_launch;
         q->drag = q->job_drag;
+        q->ext = q->job_ext;
+        q->job_ext = NULL;
         q->flying = q->next_job;
         q->pending = 0;
         pthread_mutex_unlock(&q->lock);
@@ -86,19 +91,22 @@ static void *worker(void *arg)
         memset(&r, 0, sizeof r);
         r.job = q->flying;
         r.apogee = r.apogee_time = r.max_velocity = r.max_mach = r.optimum_delay = NAN;
-        r.status = og_model_compile(q->model, q->rocket, config, q->motors, &err);
-        if (r.status == OG_OK) {
-            og_sim_config cfg;
-            memset(&cfg, 0, sizeof cfg);
-            cfg.drag_model = q->drag;
-            r.status = og_sim_init(q->sim, q->model, &q->launch, &cfg, &err);
+        {
+            og_fly_options fo;
+            memset(&fo, 0, sizeof fo);
+            fo.drag_model = q->drag;
+            r.status = og_fly_new(q->rocket, config, q->motors, &q->launch, q->ext, &fo, &f, &err);
+            q->ext = NULL; /* the flight has it */
+            if (r.status == OG_OK)
+                r.status = og_fly_start(f, &err);
         }
         if (r.status != OG_OK)
             memcpy(r.message, err.message, sizeof r.message);
         else {
+            og_sim *sim = og_fly_sim(f);
             int stopped = 0;
-            while (!q->sim->done) {
-                int n = og_sim_step(q->sim, events, 16), i;
+            while (!sim->done) {
+                int n = og_sim_step(sim, events, 16), i;
                 if (n < 0) {
                     r.status = (og_status)n;
                     strcpy(r.message, "the flight failed to simulate");
@@ -115,17 +123,19 @@ static void *worker(void *arg)
                 }
             }
             if (stopped) {
+                og_fly_free(f);
                 pthread_mutex_lock(&q->lock);
                 q->flying = 0;
                 pthread_mutex_unlock(&q->lock);
                 continue;
             }
-            r.apogee = (double)q->sim->summary.apogee;
-            r.apogee_time = (double)q->sim->summary.apogee_time;
-            r.max_velocity = (double)q->sim->summary.max_velocity;
-            r.max_mach = (double)q->sim->summary.max_mach;
-            r.optimum_delay = (double)q->sim->summary.optimum_delay;
+            r.apogee = (double)sim->summary.apogee;
+            r.apogee_time = (double)sim->summary.apogee_time;
+            r.max_velocity = (double)sim->summary.max_velocity;
+            r.max_mach = (double)sim->summary.max_mach;
+            r.optimum_delay = (double)sim->summary.optimum_delay;
         }
+        og_fly_free(f);
         r.compute_ms = now_ms() - t0;
         pthread_mutex_lock(&q->lock);
         if (q->next_job == r.job) {
@@ -193,6 +203,7 @@ void og_quick_free(og_quick *q)
     pthread_cond_signal(&q->cond);
     pthread_mutex_unlock(&q->lock);
     pthread_join(q->thread, NULL);
+    og_ext_flight_free(q->job_ext);
     pthread_mutex_destroy(&q->lock);
     pthread_cond_destroy(&q->cond);
     free(q->job_rocket);
@@ -203,10 +214,12 @@ void og_quick_free(og_quick *q)
 }
 
 unsigned og_quick_submit(og_quick *q, const og_rocket *rocket, int config, const og_motor *const *motors,
-                         const og_launch *launch, int drag_model)
+                         const og_launch *launch, int drag_model, og_ext_flight *ext)
 {
     unsigned id;
     pthread_mutex_lock(&q->lock);
+    og_ext_flight_free(q->job_ext);
+    q->job_ext = ext;
     memcpy(q->job_rocket, rocket, sizeof *rocket);
     q->job_config = config;
     memcpy(q->job_motors, motors, sizeof q->job_motors);
@@ -226,6 +239,8 @@ void og_quick_cancel(og_quick *q)
 {
     pthread_mutex_lock(&q->lock);
     q->pending = 0;
+    og_ext_flight_free(q->job_ext);
+    q->job_ext = NULL;
     if (++q->next_job == 0)
         ++q->next_job;
     q->result_new = 0;

@@ -1,5 +1,6 @@
 /* The simulation runner's thread pool (see runner.h). */
 #include <errno.h>
+#include <stdio.h>
 #include <pthread.h>
 #include <signal.h>
 #include <stdlib.h>
@@ -7,6 +8,7 @@
 #include <unistd.h>
 #include "runner.h"
 #include "ogive/ext.h"
+#include "ogive/fly.h"
 
 #define MAX_THREADS 8
 
@@ -67,12 +69,11 @@ static void job_free(job *j)
     free(j);
 }
 
-/* Every step: record it, note the progress, stop when cancelled. */
+/* Every step (after the flight's record of it): note the progress, stop when cancelled. */
 static int on_step(void *user, const og_sim *sim)
 {
     worker *w = user;
     job *j = w->job;
-    og_recorder_step(&j->result.rec, sim);
     if (++w->steps % 16 == 0) {
         int stop;
         pthread_mutex_lock(&w->runner->lock);
@@ -87,34 +88,35 @@ static int on_step(void *user, const og_sim *sim)
 static void fly(worker *w, job *j)
 {
     og_error err;
-    og_sim_config cfg;
+    og_fly_result fr;
     og_runner_result *res = &j->result;
-    res->status = og_model_compile(w->model, j->rocket, j->config, j->motors, &err);
-    if (res->status == OG_OK) {
-        memset(&cfg, 0, sizeof cfg);
-        cfg.seed = 1;
-        cfg.drag_model = res->drag_model;
-        cfg.listener.user = w;
-        cfg.listener.step = on_step;
-        if (j->ext)
-            cfg.listener = og_ext_flight_listener(j->ext, cfg.listener);
-        w->steps = 0;
-        res->status = og_sim_init(w->sim, w->model, &j->launch, &cfg, &err);
-        if (res->status == OG_OK && j->ext)
-            res->status = og_ext_flight_start(j->ext, w->sim, &err);
-        if (res->status == OG_OK) {
-            og_recorder_step(&res->rec, w->sim); /* the state at launch */
-            res->status = og_sim_run(w->sim);
-            if (res->status != OG_OK)
-                strcpy(res->message, "the flight failed to simulate");
-            res->summary = w->sim->summary;
-            res->outcome[0] = 0;
-            if (res->status == OG_OK && res->summary.outcome != OG_FLIGHT_FLEW)
-                og_flight_outcome_explain(w->sim, res->outcome, sizeof res->outcome);
-        } else
-            memcpy(res->message, err.message, sizeof res->message);
-    } else
+    og_fly_options fo;
+    og_fly *f = NULL;
+    memset(&fo, 0, sizeof fo);
+    fo.seed = 1;
+    fo.drag_model = res->drag_model;
+    fo.record = 1;
+    fo.listener.user = w;
+    fo.listener.step = on_step;
+    w->steps = 0;
+    res->status = og_fly_new(j->rocket, j->config, j->motors, &j->launch, j->ext, &fo, &f, &err);
+    j->ext = NULL; /* the flight has it */
+    if (res->status != OG_OK) {
         memcpy(res->message, err.message, sizeof res->message);
+        return;
+    }
+    res->status = og_fly_run(f, &fr, &err);
+    res->rec = fr.record; /* handed over */
+    memset(&fr.record, 0, sizeof fr.record);
+    if (res->status == OG_OK) {
+        res->summary = fr.summary;
+        snprintf(res->outcome, sizeof res->outcome, "%.199s", fr.explanation);
+    } else if (err.message[0])
+        memcpy(res->message, err.message, sizeof res->message);
+    else
+        strcpy(res->message, "the flight failed to simulate");
+    og_fly_result_free(&fr);
+    og_fly_free(f);
     if (res->status == OG_OK && res->rec.failed) {
         res->status = OG_ERR_NOMEM;
         strcpy(res->message, "out of memory recording the flight");

@@ -81,6 +81,8 @@ OG_EXPORT OG_CHECK_RESULT og_status og_fly_start(og_fly *f, og_error *err);
 /* The flight being flown (to step with og_sim_step after og_fly_start), and its model. */
 OG_EXPORT og_sim *og_fly_sim(og_fly *f);
 OG_EXPORT const og_model *og_fly_model(const og_fly *f);
+/* How the motors were found (by name, a stand-in ...), "" when as the file stores them. */
+OG_EXPORT const char *og_fly_warnings(const og_fly *f);
 /* Fills `result` with what came of the flight so far (`status`: how the stepping ended); the result
  * borrows the flight's record, extensions, model and sim (result->fly stays NULL: the caller owns f). */
 OG_EXPORT void og_fly_finish(og_fly *f, og_status status, og_fly_result *result);

@@ -163,6 +163,7 @@ og_status og_fly_start(og_fly *f, og_error *err)
 
 og_sim *og_fly_sim(og_fly *f) { return f ? &f->sim : NULL; }
 const og_model *og_fly_model(const og_fly *f) { return f && f->compiled ? &f->model : NULL; }
+const char *og_fly_warnings(const og_fly *f) { return f ? f->warnings : ""; }
 
 void og_fly_finish(og_fly *f, og_status status, og_fly_result *res)
 {
@@ -193,9 +194,8 @@ og_status og_fly_run(og_fly *f, og_fly_result *res, og_error *err)
         res->ext = NULL; /* no model, no flight: the extensions were not flown (nor reported) */
         return st;
     }
-    st = og_fly_start(f, err);
-    if (st == OG_OK && (st = og_sim_run(&f->sim)) != OG_OK && err && !err->message[0])
-        og_error_printf(err, st, "the flight failed to simulate");
+    if ((st = og_fly_start(f, err)) == OG_OK)
+        st = og_sim_run(&f->sim); /* err stays empty: each front end says it in its own words */
     og_fly_finish(f, st, res);
     return st;
 }

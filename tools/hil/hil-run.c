@@ -264,11 +264,12 @@ static og_status advance(run *u, double t)
     return OG_OK;
 }
 
-og_status hil_fly(og_sim *s, const og_model *model, const og_launch *launch, const og_sensor_config *sensors,
-                  const hil_options *o, const hil_transport *link, hil_result *r, og_error *err)
+og_status hil_fly(og_fly *f, const og_sensor_config *sensors, const hil_options *o, const hil_transport *link,
+                  hil_result *r, og_error *err)
 {
     static og_sensor_set set; /* large: not on the stack */
-    og_sim_config cfg;
+    og_sim *s = og_fly_sim(f);
+    const og_model *model;
     og_status st;
     run u;
     uint8_t p[HIL_MAX_PAYLOAD];
@@ -285,12 +286,9 @@ og_status hil_fly(og_sim *s, const og_model *model, const og_launch *launch, con
     hil_parser_init(&u.parser);
     if (!(o->frame_rate > 0) || o->frame_rate > 10000)
         return og_error_set(err, OG_ERR_RANGE, "the frame rate must be within 0 and 10000 Hz");
-    memset(&cfg, 0, sizeof cfg);
-    cfg.seed = o->seed;
-    cfg.pad_time = (og_real)o->pad_time;
-    cfg.max_time = (og_real)o->max_time;
-    if ((st = og_sim_init(s, model, launch, &cfg, err)) != OG_OK)
+    if ((st = og_fly_start(f, err)) != OG_OK)
         return st;
+    model = og_fly_model(f);
     u.fin_count = hil_fin_sets(model, u.fins, MAX_FIN_SETS);
     og_sensors_init(&set, sensors, s->config.seed * 2654435761u + 1u);
     og_sensors_track(&set, s);

@@ -13,6 +13,7 @@
 #include <stdio.h>
 #include "ogive/ogive.h"
 #include "ogive/flight.h"
+#include "ogive/fly.h"
 
 /* Moves bytes to and from the board. read: waits up to timeout_ms (-1 for ever, 0 not at all) and
  * returns the bytes read, 0 on a timeout, -1 when the link is gone. write: 0, or -1. */
@@ -63,10 +64,11 @@ typedef struct hil_result {
 /* The model's fin sets, in the order the protocol numbers them; returns their count. */
 int hil_fin_sets(const og_model *model, uint16_t *components, int max);
 
-/* Flies `model` under `launch` with the sensors of `sensors` and the board behind `link`. The sim
- * (big: the caller's) holds the flight afterwards. Returns OG_OK, or an error in err (the board did
- * not answer in time, the link went away, the flight failed). */
-og_status hil_fly(og_sim *sim, const og_model *model, const og_launch *launch, const og_sensor_config *sensors,
-                  const hil_options *options, const hil_transport *link, hil_result *result, og_error *err);
+/* Flies `flight` (made with og_ork_fly_new: its seed, pad time and time limit are its options', its
+ * extensions fly with it) with the sensors of `sensors` and the board behind `link`. og_fly_sim(flight)
+ * holds the flight afterwards. Returns OG_OK, or an error in err (the board did not answer in time, the
+ * link went away, the flight failed). */
+og_status hil_fly(og_fly *flight, const og_sensor_config *sensors, const hil_options *options,
+                  const hil_transport *link, hil_result *result, og_error *err);
 
 #endif
