@@ -126,6 +126,19 @@ if io_enabled and get_option('real') == 'double'
   endif
 endif
 
+# One way to fly a design (ogive/fly.h): every reference design's first flying simulation flown every
+# way a front end flies it (og_ork_fly, stepped by hand, flown again, from copies, the TUI's runner and
+# quick flight) gives the same figures and record bit for bit.
+if io_enabled
+  test('fly', executable('test_fly', files('test_fly.c', 'og_test.c', '../tui/runner.c', '../tui/quick.c'),
+    dependencies: [ogive_dep, cmocka, io_deps],
+    include_directories: include_directories('.', '../tui'),
+    c_args: ['-D_POSIX_C_SOURCE=200809L',
+             '-DOG_SHARED_DIR="' + meson.project_source_root() / '..' / 'shared' + '"',
+             '-DOG_SOURCE_DIR="' + meson.project_source_root() + '"']),
+    suite: 'reference', timeout: 300)
+endif
+
 # or24-simulation-extensions.ork flown with its air start and roll control against the stored series,
 # and the figures docs/roll-control.md gives of it (the double build's).
 if io_enabled
