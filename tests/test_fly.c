@@ -69,7 +69,8 @@ static void runner_wait(og_runner *r, int fd, og_runner_result *res)
     }
 }
 
-static void fly_design(const char *path)
+/* Simulation `want` of the design at `path` (-1: its first that flies). */
+static void fly_design(const char *path, int want)
 {
     og_ork *o;
     og_error err;
@@ -85,13 +86,15 @@ static void fly_design(const char *path)
     memset(&fo, 0, sizeof fo);
     fo.seed = 1;
     fo.record = 1;
-    /* the first simulation that flies */
-    for (n = og_ork_sim_count(o); i < n; i++) {
+    /* the first simulation that flies, or the one asked for */
+    for (n = og_ork_sim_count(o), i = want < 0 ? 0 : want; i < n; i++) {
         if (og_ork_fly(o, i, db, &fo, &ref, &err) == OG_OK)
             break;
         og_fly_result_free(&ref);
+        if (want >= 0)
+            i = n - 1;
     }
-    if (i == n) {
+    if (i >= n) {
         print_message("  %s: no simulation flies here (not held)\n", path);
         og_ork_free(o);
         return;
@@ -197,13 +200,15 @@ static void test_one_way(void **state)
     assert_int_equal(og_motordb_add_database(db, OG_SOURCE_DIR "/motors/thrustcurve.ogm", &err), OG_OK);
     for (k = 0; k < og_test_design_count; k++) {
         snprintf(dir, sizeof dir, "%s/reference/designs/%s", shared, og_test_designs[k]);
-        fly_design(dir);
+        fly_design(dir, -1);
     }
+    /* each of its simulations: none, roll control, roll control and air start */
     snprintf(dir, sizeof dir, "%s/reference/designs/or24-simulation-extensions.ork", shared);
-    fly_design(dir);
+    for (count = 0; count < 3; count++)
+        fly_design(dir, count);
     og_motordb_free(db);
     print_message("%d designs flown every way, bit for bit\n", flown);
-    assert_true(flown >= 10);
+    assert_true(flown >= 12);
 }
 
 int main(void)
