@@ -28,6 +28,9 @@ const size_t og_test_design_count = sizeof og_test_designs / sizeof og_test_desi
 const char *og_test_shared_dir(void)
 {
     struct stat st;
+    const char *none = getenv("OGIVE_TEST_NO_REFERENCE");
+    if (none && *none && strcmp(none, "0"))
+        return NULL;
     if (stat(OG_SHARED_DIR "/reference", &st) == 0 && S_ISDIR(st.st_mode))
         return OG_SHARED_DIR;
     return NULL;
@@ -53,4 +56,11 @@ const char *og_test_excused(const og_test_excuse *table, size_t count, const cha
         if (strstr(file, table[i].file) && (table[i].sim == 0 || table[i].sim == sim))
             return table[i].reason;
     return NULL;
+}
+
+int og_test_skip_reference(const char *test)
+{
+    fprintf(stderr, "%s: ../shared/reference is absent (or OGIVE_TEST_NO_REFERENCE is set): every case skipped\n",
+            test);
+    return 77;
 }

@@ -35,8 +35,12 @@ void og_assert_near(double actual, double expected, double rel_tol, double abs_t
 extern const char *const og_test_designs[];
 extern const size_t og_test_design_count;
 
-/* The shared reference folder (../shared beside the checkout), or NULL when it is absent. */
+/* The shared reference folder (../shared beside the checkout), or NULL when it is absent or the
+ * environment sets OGIVE_TEST_NO_REFERENCE (to anything but 0: to check that the tests skip). */
 const char *og_test_shared_dir(void);
+/* What a test executable that needs the reference data returns from main when it is absent: says so
+ * and returns 77, which meson counts skipped (not passed). */
+int og_test_skip_reference(const char *test);
 
 /* A flight printed but not held to a tolerance, with its traced cause: `file` a unique part of the
  * design's file name, `sim` counting from 1 (0: every simulation of the file). */

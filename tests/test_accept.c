@@ -418,6 +418,7 @@ static void test_filled_body_tube(void **state)
 
 int main(void)
 {
+    int failed;
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_every_design_loads_and_saves),
         cmocka_unit_test(test_negative_separation),
@@ -426,5 +427,7 @@ int main(void)
         cmocka_unit_test(test_filled_body_tube),
     };
     xmlInitParser();
-    return cmocka_run_group_tests(tests, setup, teardown);
+    /* the cases that need no reference data run; with it absent the whole reports skipped */
+    failed = cmocka_run_group_tests(tests, setup, teardown);
+    return failed || og_test_shared_dir() ? failed : og_test_skip_reference("test_accept");
 }

@@ -266,6 +266,7 @@ DESIGN(test_or24_pods, "or24-pods--powered-with-recovery-deployment.ork", NONE, 
 
 int main(void)
 {
+    int failed;
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_v1_simple),      cmocka_unit_test(test_v1_clustered),
         cmocka_unit_test(test_v1_roll),        cmocka_unit_test(test_v1_three_stage),
@@ -276,5 +277,7 @@ int main(void)
         cmocka_unit_test(test_or24_two_stage), cmocka_unit_test(test_or24_boosters),
         cmocka_unit_test(test_or24_pods),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    /* the cases that need no reference data run; with it absent the whole reports skipped */
+    failed = cmocka_run_group_tests(tests, NULL, NULL);
+    return failed || og_test_shared_dir() ? failed : og_test_skip_reference("test_aero_reference");
 }

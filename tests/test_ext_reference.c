@@ -276,9 +276,12 @@ static void test_damping_moment(void **state)
 
 int main(void)
 {
+    int failed;
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_extensions_design),
         cmocka_unit_test(test_damping_moment),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    /* the cases that need no reference data run; with it absent the whole reports skipped */
+    failed = cmocka_run_group_tests(tests, NULL, NULL);
+    return failed || og_test_shared_dir() ? failed : og_test_skip_reference("test_ext_reference");
 }

@@ -279,6 +279,7 @@ static void test_fc_alone(void **state)
 
 int main(void)
 {
+    int failed;
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_fc_alone),
         cmocka_unit_test(test_fc_without_noise),
@@ -286,5 +287,7 @@ int main(void)
         cmocka_unit_test(test_fc_with_noise_fine_steps),
         cmocka_unit_test(test_check_rejects_bad_flights),
     };
-    return cmocka_run_group_tests(tests, setup, teardown);
+    /* the cases that need no reference data run; with it absent the whole reports skipped */
+    failed = cmocka_run_group_tests(tests, setup, teardown);
+    return failed || og_test_shared_dir() ? failed : og_test_skip_reference("test_fc");
 }

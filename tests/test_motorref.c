@@ -217,11 +217,14 @@ static void test_class_letters(void **state)
 
 int main(void)
 {
+    int failed;
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_every_file_parses),
         cmocka_unit_test(test_design_digests),
         cmocka_unit_test(test_rse_figures),
         cmocka_unit_test(test_class_letters),
     };
-    return cmocka_run_group_tests(tests, setup, teardown);
+    /* the cases that need no reference data run; with it absent the whole reports skipped */
+    failed = cmocka_run_group_tests(tests, setup, teardown);
+    return failed || og_test_shared_dir() ? failed : og_test_skip_reference("test_motorref");
 }

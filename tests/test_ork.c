@@ -1312,7 +1312,10 @@ int main(int argc, char **argv)
     };
     xmlInitParser();
     /* "reference" runs the tests that read ../shared/reference, anything else the others */
-    if (argc > 1 && !strcmp(argv[1], "reference"))
-        return cmocka_run_group_tests(reference_tests, setup, teardown);
+    if (argc > 1 && !strcmp(argv[1], "reference")) {
+        int failed = cmocka_run_group_tests(reference_tests, setup, teardown);
+        /* with ../shared/reference absent every case skipped: say so, not passed */
+        return failed || og_test_shared_dir() ? failed : og_test_skip_reference("test_ork reference");
+    }
     return cmocka_run_group_tests(io_tests, setup, teardown);
 }

@@ -358,8 +358,11 @@ static void test_structural_edits_saved(void **state)
 
 int main(void)
 {
+    int failed;
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_structural_edits_saved),
     };
-    return cmocka_run_group_tests(tests, setup, teardown);
+    /* the cases that need no reference data run; with it absent the whole reports skipped */
+    failed = cmocka_run_group_tests(tests, setup, teardown);
+    return failed || og_test_shared_dir() ? failed : og_test_skip_reference("test_ork_edits");
 }

@@ -667,7 +667,10 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_reference_designs),
         cmocka_unit_test(test_reference_flights),
     };
-    if (argc > 1 && !strcmp(argv[1], "reference"))
-        return cmocka_run_group_tests(reference_tests, setup, teardown);
+    if (argc > 1 && !strcmp(argv[1], "reference")) {
+        int failed = cmocka_run_group_tests(reference_tests, setup, teardown);
+        /* with ../shared/reference absent every case skipped: say so, not passed */
+        return failed || og_test_shared_dir() ? failed : og_test_skip_reference("test_pods reference");
+    }
     return cmocka_run_group_tests(tests, setup, teardown);
 }

@@ -466,6 +466,7 @@ static void test_rocket3(void **state)
 
 int main(void)
 {
+    int failed;
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_body_tube_children),
         cmocka_unit_test(test_pod_test),
@@ -473,5 +474,7 @@ int main(void)
         cmocka_unit_test(test_rocket1),
         cmocka_unit_test(test_rocket3),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    /* the cases that need no reference data run; with it absent the whole reports skipped */
+    failed = cmocka_run_group_tests(tests, NULL, NULL);
+    return failed || og_test_shared_dir() ? failed : og_test_skip_reference("test_rocksim");
 }

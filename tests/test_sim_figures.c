@@ -273,8 +273,11 @@ static void test_figures_held(void **state)
 
 int main(void)
 {
+    int failed;
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_figures_held),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    /* the cases that need no reference data run; with it absent the whole reports skipped */
+    failed = cmocka_run_group_tests(tests, NULL, NULL);
+    return failed || og_test_shared_dir() ? failed : og_test_skip_reference("test_sim_figures");
 }

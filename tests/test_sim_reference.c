@@ -424,6 +424,8 @@ int main(void)
         cmocka_unit_test(test_fresh_machine),
     };
     int failed = cmocka_run_group_tests(tests, NULL, NULL);
+    if (!failed && !og_test_shared_dir()) /* every case skipped: say so, not passed */
+        return og_test_skip_reference("test_sim_reference");
     if (!failed && apogee_out) {
         fprintf(stderr, "regenerated %s: review the change, commit it and run the test again without "
                         "OGIVE_REGENERATE_GOLDEN\n", APOGEES);

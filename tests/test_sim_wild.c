@@ -304,9 +304,12 @@ static void test_chute_leaves_with_its_stage(void **state)
 
 int main(void)
 {
+    int failed;
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_wild_flights),
         cmocka_unit_test(test_chute_leaves_with_its_stage),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    /* the cases that need no reference data run; with it absent the whole reports skipped */
+    failed = cmocka_run_group_tests(tests, NULL, NULL);
+    return failed || og_test_shared_dir() ? failed : og_test_skip_reference("test_sim_wild");
 }
