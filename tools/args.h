@@ -5,8 +5,59 @@
 #define OGIVE_TOOLS_ARGS_H
 
 #include <getopt.h>
+#include <stdio.h>
 
 #define OG_USAGE 2 /* the exit status of a usage error */
+
+/* ==== a command: its option table, read by the parser and by the help ==========================
+ *
+ * Each command describes itself once, in an og_command in its own cmd_*.c: its name, its operands,
+ * a line for `ogive --help`, a paragraph for `ogive CMD --help`, and a table of og_option rows. The
+ * parser (og_args_start, og_args_option) builds getopt_long's tables from that table, and both help
+ * texts are printed from it, so that what is parsed and what the help says cannot drift apart;
+ * tests/cli_options_test.py also holds docs/cli.md's section of each command to the table.
+ *
+ * To add an option to a command, add one row to its table, e.g.
+ *     { "units", 0, "SYSTEM", "metric (the default) or imperial", OPT_UNITS },
+ * handle OPT_UNITS in the command's option function (the switch on what og_args_option returns), and
+ * name `--units` in the command's section of docs/cli.md. A row with a short form (`-n`) has the letter
+ * as its key; other keys are anything else that is not '?', ':' or -1 (an enum from 256 up, or a
+ * letter no row uses as its short form). --help (-h) is every command's own: og_args_option returns
+ * OG_ARGS_HELP for it, and the command answers with og_args_help(cmd, stdout).
+ *
+ * To add a command: an og_command (with its table and run function) in its cmd_*.c, declared in
+ * commands.h, listed in tools/ogive.c's table; its section in docs/cli.md is headed "## ogive NAME". */
+typedef struct og_option {
+    const char *name;      /* the long form, without its dashes ("seed"); NULL ends the table */
+    char letter;           /* the short form ('n' for -n), or 0 */
+    const char *value;     /* the value's placeholder in the help ("S", "OUT.csv"); NULL: a flag */
+    const char *help;      /* what it does, in words (the help fills them into its lines) */
+    int key;               /* what og_args_option returns for it */
+} og_option;
+
+typedef struct og_command {
+    const char *name;        /* "sim" */
+    const char *operands;    /* "FILE.ork|FILE.rkt" (what follows the name in the usage line) */
+    const char *summary;     /* one line for `ogive --help` */
+    const char *description; /* what `ogive CMD --help` says before the options, in words */
+    const og_option *options;
+    int (*run)(int argc, char **argv);
+} og_command;
+
+#define OG_ARGS_HELP (-2)   /* og_args_option: --help or -h was given */
+
+/* Starts parsing the options of `command` (argv: what follows its name, as og_args_begin). */
+void og_args_start(const og_command *command, int argc, char **argv);
+/* The next option's key (its value in og_args_value()), OG_ARGS_HELP, '?' after printing what is
+ * wrong (an unknown option, a missing value), or -1 when the options are done. */
+int og_args_option(void);
+/* The option just returned, as the user would write it ("--seed", "-n"): for messages. */
+const char *og_args_option_name(void);
+/* `ogive CMD --help`: the usage line, the description, then each option with its help. Returns the
+ * exit status of a help asked for (0, out stdout) or of a usage error (2, out stderr). */
+int og_args_help(const og_command *command, FILE *out);
+/* `ogive --help`: each command's name, operands and summary. The same exit statuses. */
+int og_args_help_all(const og_command *const *commands, int count, FILE *out);
 
 /* Starts option parsing of a subcommand: argv holds what follows the command name (argv[-1] is the
  * name, as main passed it). Then og_args_next until it returns -1; the operands are then

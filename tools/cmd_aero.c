@@ -11,9 +11,6 @@
 #include "ogive/ork.h"
 
 #define DEG (OG_PI / 180.0)
-#define USAGE                                                                                                 \
-    "usage: ogive aero FILE.ork|--example [--mach M] [--aoa DEG] [--altitude M] [--cg M]\n"                   \
-    "                  [--sweep mach FROM:TO:STEP] [--drag spec|openrocket] [--json]\n"
 
 static og_layout layout;
 static og_mass_table table;
@@ -185,161 +182,196 @@ static int parse_range(const char *s, options *o)
     return 1;
 }
 
-int og_cmd_aero(int argc, char **argv)
-{
-    options o;
-    const char *file = NULL;
-    static const struct option longopts[] = {
-        { "json", no_argument, NULL, 'j' },           { "example", no_argument, NULL, 'e' },
-        { "mach", required_argument, NULL, 'M' },     { "aoa", required_argument, NULL, 'a' },
-        { "altitude", required_argument, NULL, 'A' }, { "cg", required_argument, NULL, 'c' },
-        { "sweep", required_argument, NULL, 's' },    { "help", no_argument, NULL, 'h' },
-        { "drag", required_argument, NULL, 'd' },     { NULL, 0, NULL, 0 },
-    };
-    int c, example = 0, status = 0;
-    og_error err;
-    og_ork *ork = NULL;
-    static og_rocket builtin;
-    og_rocket *r;
-    og_atmosphere atm;
-    og_air air;
-    double cg;
-    og_json j;
+static const og_option aero_options[] = {
+    { "mach", 0, "M", "the Mach number (0 to 10; default 0.3)", 'M' },
+    { "aoa", 0, "DEG", "the angle of attack (0 to 180 degrees; default 0)", 'a' },
+    { "altitude", 0, "M", "the altitude of the ISA air (-500 to 80000 m; default 0)", 'A' },
+    { "cg", 0, "M", "the CG, m from the nose tip (default: the design's, without motors)", 'c' },
+    { "sweep", 0, "mach FROM:TO:STEP", "a table of CD and CP against Mach instead (at most 100000 points)", 's' },
+    { "drag", 0, "spec|openrocket", "the drag model (default spec)", 'd' },
+    { "example", 0, NULL, "the built-in example design instead of a file", 'e' },
+    { "json", 0, NULL, "print JSON (docs/cli.md) instead of text", 'j' },
+    { NULL, 0, NULL, NULL, 0 },
+};
 
-    memset(&o, 0, sizeof o);
-    o.mach = 0.3;
-    og_args_begin("aero", argc, argv);
-    while ((c = og_args_next("", longopts)) != -1) {
+const og_command og_command_aero = {
+    "aero", "FILE.ork|--example", "CP, CG, stability, CNa and drag parts of the rocket and each component",
+    "prints the rocket's and each component's CP, CNa and drag (friction, pressure, base, parasitic) "
+    "at one flight condition, with the CG and the stability margin, or a sweep of Mach numbers",
+    aero_options, og_cmd_aero,
+};
+
+/* --sweep mach FROM:TO:STEP: the quantity, then the range as the next argument. 1, or 0 after saying
+ * what is wrong. */
+static int parse_sweep(const char *v, options *o)
+{
+    int nrest, ok;
+    char **rest;
+    if (strcmp(v, "mach")) {
+        og_args_error("--sweep takes mach, not '%s'", v);
+        return 0;
+    }
+    rest = og_args_rest(&nrest);
+    if (nrest < 1 || rest[0][0] == '-') {
+        og_args_error("--sweep mach needs FROM:TO:STEP");
+        return 0;
+    }
+    ok = parse_range(rest[0], o);
+    optind++;
+    o->sweep = 1;
+    return ok;
+}
+
+/* Reads the command line into o: -1 to go on, else the exit status. */
+static int parse(options *o, int *example, const char **file, int argc, char **argv)
+{
+    int c;
+    og_args_start(&og_command_aero, argc, argv);
+    while ((c = og_args_option()) != -1) {
         const char *v = og_args_value();
         int ok = 1;
         switch (c) {
-        case 'j': o.json = 1; break;
-        case 'e': example = 1; break;
-        case 'd': ok = og_args_drag(v, &o.drag); break;
-        case 'M': ok = og_args_real("--mach", v, 0, MACH_MAX, &o.mach); break;
-        case 'a': ok = og_args_real("--aoa", v, 0, 180, &o.aoa); break;
-        case 'A': ok = og_args_real("--altitude", v, ALTITUDE_MIN, ALTITUDE_MAX, &o.altitude); break;
+        case 'j': o->json = 1; break;
+        case 'e': *example = 1; break;
+        case 'd': ok = og_args_drag(v, &o->drag); break;
+        case 'M': ok = og_args_real("--mach", v, 0, MACH_MAX, &o->mach); break;
+        case 'a': ok = og_args_real("--aoa", v, 0, 180, &o->aoa); break;
+        case 'A': ok = og_args_real("--altitude", v, ALTITUDE_MIN, ALTITUDE_MAX, &o->altitude); break;
         case 'c':
-            ok = og_args_real("--cg", v, -CG_MAX, CG_MAX, &o.cg);
-            o.have_cg = 1;
+            ok = og_args_real("--cg", v, -CG_MAX, CG_MAX, &o->cg);
+            o->have_cg = 1;
             break;
-        case 's': {
-            /* --sweep mach FROM:TO:STEP: the quantity, then the range as the next argument */
-            int nrest;
-            char **rest;
-            if (strcmp(v, "mach")) {
-                og_args_error("--sweep takes mach, not '%s'", v);
-                ok = 0;
-                break;
-            }
-            rest = og_args_rest(&nrest);
-            if (nrest < 1 || rest[0][0] == '-') {
-                og_args_error("--sweep mach needs FROM:TO:STEP");
-                ok = 0;
-                break;
-            }
-            ok = parse_range(rest[0], &o);
-            optind++;
-            o.sweep = 1;
-            break;
-        }
-        case 'h': fputs(USAGE, stdout); return 0;
+        case 's': ok = parse_sweep(v, o); break;
+        case OG_ARGS_HELP: return og_args_help(&og_command_aero, stdout);
         default: ok = 0; break;
         }
-        if (!ok) {
-            fputs(USAGE, stderr);
-            return OG_USAGE;
-        }
+        if (!ok)
+            return og_args_help(&og_command_aero, stderr);
     }
-    if (!og_args_design(example, &file)) {
-        fputs(USAGE, stderr);
-        return OG_USAGE;
-    }
+    if (!og_args_design(*example, file))
+        return og_args_help(&og_command_aero, stderr);
+    return -1;
+}
+
+/* The design (a file or the example) read and compiled: -1 to go on, else the exit status. */
+static int load(const char *file, const options *o, og_ork **ork, og_rocket **r)
+{
+    static og_rocket builtin;
+    og_error err;
+    *ork = NULL;
     if (file) {
-        if (og_ork_load_summary(file, &ork, &err) != OG_OK) {
+        if (og_ork_load_summary(file, ork, &err) != OG_OK) {
             fprintf(stderr, "ogive aero: %s\n", err.message);
             return 1;
         }
-        r = og_ork_rocket(ork);
-        if (!o.json)
-            og_tool_load_warnings(ork);
+        *r = og_ork_rocket(*ork);
+        if (!o->json)
+            og_tool_load_warnings(*ork);
     } else {
         if (og_example_simple(&builtin) != OG_OK) {
             fprintf(stderr, "ogive aero: the example design failed to build\n");
             return 1;
         }
-        r = &builtin;
+        *r = &builtin;
     }
-    if (og_layout_compute(r, &layout, &err) != OG_OK || og_mass_compute(r, &layout, &table, &err) != OG_OK ||
-        og_aero_compile(&model, r, &layout, &err) != OG_OK) {
+    if (og_layout_compute(*r, &layout, &err) != OG_OK || og_mass_compute(*r, &layout, &table, &err) != OG_OK ||
+        og_aero_compile(&model, *r, &layout, &err) != OG_OK) {
         fprintf(stderr, "ogive aero: %s\n", err.message);
-        og_ork_free(ork);
+        og_ork_free(*ork);
         return 1;
     }
+    return -1;
+}
+
+/* The members every JSON document starts with. */
+static void json_head(og_json *j, const og_rocket *r, const og_ork *ork, const options *o)
+{
+    og_json_start(j, stdout);
+    og_json_object(j, NULL);
+    og_json_string(j, "name", og_rocket_text(r, r->name));
+    og_json_string(j, "drag_model", og_args_drag_name(o->drag));
+    if (!o->sweep) {
+        og_json_number_fmt(j, "reference_length_m", "%.9g", (double)model.stack.reference_length);
+        og_json_number_fmt(j, "reference_area_m2", "%.9g", (double)model.stack.reference_area);
+        og_tool_json_load_warnings(j, "load_warnings", ork);
+    } else {
+        og_json_string(j, "sweep", "mach");
+        og_tool_json_load_warnings(j, "load_warnings", ork);
+        og_json_number_fmt(j, "aoa_deg", "%.9g", o->aoa);
+        og_json_number_fmt(j, "cg_m", "%.9g", o->have_cg ? o->cg : (double)table.subtree[OG_ROOT].cg);
+    }
+    if (o->have_cg)
+        og_json_null(j, "cg_includes_motors");
+    else
+        og_json_bool(j, "cg_includes_motors", 0);
+}
+
+static void print_sweep_text(const og_rocket *r, const options *o, const og_air *air, double cg)
+{
+    long n = (long)floor((o->to - o->from) / o->step + 1e-9), p;
+    printf("%s: CD and CP against Mach, angle of attack %.2f deg, ISA at %.0f m, CG %.1f mm %s, --drag %s\n",
+           og_rocket_text(r, r->name), o->aoa, o->altitude, 1000.0 * cg, o->have_cg ? "(given)" : "(without motors)",
+           og_args_drag_name(o->drag));
+    printf("%7s %8s %8s %8s %8s %8s %8s %9s %8s %7s\n", "Mach", "CD", "friction", "pressure", "base", "parasit.",
+           "CNa", "CP mm", "stab cal", "warn");
+    for (p = 0; p <= n; p++) {
+        double m = o->from + (double)p * o->step;
+        og_aero_forces f = evaluate(m, o, air, cg);
+        printf("%7.3f %8.4f %8.4f %8.4f %8.4f %8.4f %8.3f %9.1f %8.2f %7x\n", m, (double)f.cd, (double)f.cd_friction,
+               (double)f.cd_pressure, (double)f.cd_base, (double)f.cd_parasitic, (double)f.cn_alpha,
+               1000.0 * (double)f.cp, stability(&f, cg), (unsigned)f.warnings);
+    }
+}
+
+static void print_sweep_json(const og_rocket *r, const og_ork *ork, const options *o, const og_air *air, double cg)
+{
+    long n = (long)floor((o->to - o->from) / o->step + 1e-9), p;
+    og_json j;
+    json_head(&j, r, ork, o);
+    og_json_array(&j, "points");
+    for (p = 0; p <= n; p++) {
+        double m = o->from + (double)p * o->step;
+        og_aero_forces f = evaluate(m, o, air, cg);
+        og_json_object(&j, NULL);
+        json_point(&j, r, m, o->aoa, &f, cg);
+        og_json_end(&j);
+    }
+    og_json_end(&j);
+    og_json_end(&j);
+    og_json_finish(&j);
+}
+
+int og_cmd_aero(int argc, char **argv)
+{
+    options o;
+    const char *file = NULL;
+    int example = 0, status;
+    og_ork *ork = NULL;
+    og_rocket *r;
+    og_atmosphere atm;
+    og_air air;
+    double cg;
+    og_json j;
+    memset(&o, 0, sizeof o);
+    o.mach = 0.3;
+    if ((status = parse(&o, &example, &file, argc, argv)) >= 0 || (status = load(file, &o, &ork, &r)) >= 0)
+        return status;
     og_atmosphere_init(&atm, NULL);
     og_atmosphere_at(&atm, (og_real)o.altitude, &air);
     cg = o.have_cg ? o.cg : (double)table.subtree[OG_ROOT].cg;
-
     if (!o.sweep) {
         og_aero_forces f = evaluate(o.mach, &o, &air, cg);
         if (o.json) {
-            og_json_start(&j, stdout);
-            og_json_object(&j, NULL);
-            og_json_string(&j, "name", og_rocket_text(r, r->name));
-            og_json_string(&j, "drag_model", og_args_drag_name(o.drag));
-            og_json_number_fmt(&j, "reference_length_m", "%.9g", (double)model.stack.reference_length);
-            og_json_number_fmt(&j, "reference_area_m2", "%.9g", (double)model.stack.reference_area);
-            og_tool_json_load_warnings(&j, "load_warnings", ork);
-            if (o.have_cg)
-                og_json_null(&j, "cg_includes_motors");
-            else
-                og_json_bool(&j, "cg_includes_motors", 0);
+            json_head(&j, r, ork, &o);
             json_point(&j, r, o.mach, o.aoa, &f, cg);
             og_json_end(&j);
             og_json_finish(&j);
         } else
             print_text(r, &o, &air, &f, cg);
-    } else {
-        long n = (long)floor((o.to - o.from) / o.step + 1e-9), p;
-        if (o.json) {
-            og_json_start(&j, stdout);
-            og_json_object(&j, NULL);
-            og_json_string(&j, "name", og_rocket_text(r, r->name));
-            og_json_string(&j, "drag_model", og_args_drag_name(o.drag));
-            og_json_string(&j, "sweep", "mach");
-            og_tool_json_load_warnings(&j, "load_warnings", ork);
-            og_json_number_fmt(&j, "aoa_deg", "%.9g", o.aoa);
-            og_json_number_fmt(&j, "cg_m", "%.9g", cg);
-            if (o.have_cg)
-                og_json_null(&j, "cg_includes_motors");
-            else
-                og_json_bool(&j, "cg_includes_motors", 0);
-            og_json_array(&j, "points");
-        } else {
-            printf("%s: CD and CP against Mach, angle of attack %.2f deg, ISA at %.0f m, CG %.1f mm %s, --drag %s\n",
-                   og_rocket_text(r, r->name), o.aoa,
-                   o.altitude, 1000.0 * cg, o.have_cg ? "(given)" : "(without motors)", og_args_drag_name(o.drag));
-            printf("%7s %8s %8s %8s %8s %8s %8s %9s %8s %7s\n", "Mach", "CD", "friction", "pressure", "base",
-                   "parasit.", "CNa", "CP mm", "stab cal", "warn");
-        }
-        for (p = 0; p <= n; p++) {
-            double m = o.from + (double)p * o.step;
-            og_aero_forces f = evaluate(m, &o, &air, cg);
-            if (o.json) {
-                og_json_object(&j, NULL);
-                json_point(&j, r, m, o.aoa, &f, cg);
-                og_json_end(&j);
-            } else
-                printf("%7.3f %8.4f %8.4f %8.4f %8.4f %8.4f %8.3f %9.1f %8.2f %7x\n", m, (double)f.cd,
-                       (double)f.cd_friction, (double)f.cd_pressure, (double)f.cd_base, (double)f.cd_parasitic,
-                       (double)f.cn_alpha, 1000.0 * (double)f.cp, stability(&f, cg), (unsigned)f.warnings);
-        }
-        if (o.json) {
-            og_json_end(&j);
-            og_json_end(&j);
-            og_json_finish(&j);
-        }
-    }
+    } else if (o.json)
+        print_sweep_json(r, ork, &o, &air, cg);
+    else
+        print_sweep_text(r, &o, &air, cg);
     og_ork_free(ork);
-    return status;
+    return 0;
 }

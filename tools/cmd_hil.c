@@ -29,35 +29,6 @@
 static hil_result result;
 static og_sensor_config sensors;
 
-static int usage(FILE *out)
-{
-    fprintf(out,
-            "usage: ogive hil FILE.ork [--sim N] (--device PATH [--baud B] | --pty [--exec CMD] | --in-process)\n"
-            "                 [--realtime] [--frame-rate HZ] [--latency S] [--timeout S] [--sensors FILE]\n"
-            "                 [--seed S] [--pad-time S] [--max-time S] [--board-deploys] [--add-drogue D] [--main-altitude M]\n"
-            "                 [--csv OUT.csv] [--record PREFIX] [--motors DIR]...\n"
-            "                 [--check-drogue T] [--check-main ALT:H] [--check-no-fire-under-thrust]\n"
-            "                 [--check-min-altitude A]\n"
-            "  flies simulation N (from 1; default 1) with its sensors streamed to a board (docs/hil-protocol.md)\n"
-            "  --device PATH     a serial device (default 115200 baud)\n"
-            "  --pty             a new pseudo-terminal (its path is printed); --exec CMD runs CMD on it, {} in CMD\n"
-            "                    replaced by the path (else appended)\n"
-            "  --in-process      the reference flight computer (tools/flight-computer) through the same bytes\n"
-            "  --realtime        paced by the wall clock (default: lock-step, waiting for each frame's ACK)\n"
-            "  --frame-rate HZ   frames a second (default 100); --latency S: lock-step command delay (default 0)\n"
-            "  --timeout S       lock-step: the longest wait for an ACK (default 5)\n"
-            "  --sensors FILE    sensor parameters (docs/hil-protocol.md); default: common parts\n"
-            "  --pad-time S      on the pad before ignition (default 2); --seed S: noise seed\n"
-            "  --max-time S      ends the flight at S s at the latest\n"
-            "  --board-deploys   no recovery device deploys by itself: the board deploys them\n"
-            "  --add-drogue D    adds a drogue of D m (implies --board-deploys), as ogive-fc-demo does\n"
-            "  --main-altitude M the in-process flight computer's main altitude (default 150)\n"
-            "  --record PREFIX   PREFIX.tx (bytes to the board) and PREFIX.rx (bytes from it)\n"
-            "  checks (exit status 1 when one fails): the first deployment within T s of apogee; the second at\n"
-            "  ALT m +- H; no deployment while a motor thrusts; no deployment below A m\n");
-    return out == stdout ? 0 : 2;
-}
-
 /* ---- strict numbers: the command line's one reader (args.c) ---- */
 
 /* A value that is a number but not an allowed one (a baud rate that is no standard rate). */
@@ -269,305 +240,327 @@ static const char *command_name(uint8_t type)
     return "?";
 }
 
+/* ==== options ======================================================================================== */
+
 enum {
     OPT_SIM = 256, OPT_DEVICE, OPT_BAUD, OPT_PTY, OPT_EXEC, OPT_IN_PROCESS, OPT_REALTIME, OPT_FRAME_RATE,
     OPT_LATENCY, OPT_TIMEOUT, OPT_SENSORS, OPT_SEED, OPT_PAD_TIME, OPT_BOARD_DEPLOYS, OPT_ADD_DROGUE,
     OPT_MAIN_ALTITUDE, OPT_CSV, OPT_RECORD, OPT_MOTORS, OPT_CHECK_DROGUE, OPT_CHECK_MAIN, OPT_CHECK_THRUST,
-    OPT_CHECK_MIN_ALT, OPT_MAX_TIME, OPT_HELP
+    OPT_CHECK_MIN_ALT, OPT_MAX_TIME
 };
 
-int og_cmd_hil(int argc, char **argv)
-{
-    static const struct option opts[] = {
-        { "sim", required_argument, NULL, OPT_SIM },
-        { "device", required_argument, NULL, OPT_DEVICE },
-        { "baud", required_argument, NULL, OPT_BAUD },
-        { "pty", no_argument, NULL, OPT_PTY },
-        { "exec", required_argument, NULL, OPT_EXEC },
-        { "in-process", no_argument, NULL, OPT_IN_PROCESS },
-        { "realtime", no_argument, NULL, OPT_REALTIME },
-        { "frame-rate", required_argument, NULL, OPT_FRAME_RATE },
-        { "latency", required_argument, NULL, OPT_LATENCY },
-        { "timeout", required_argument, NULL, OPT_TIMEOUT },
-        { "sensors", required_argument, NULL, OPT_SENSORS },
-        { "seed", required_argument, NULL, OPT_SEED },
-        { "pad-time", required_argument, NULL, OPT_PAD_TIME },
-        { "board-deploys", no_argument, NULL, OPT_BOARD_DEPLOYS },
-        { "add-drogue", required_argument, NULL, OPT_ADD_DROGUE },
-        { "main-altitude", required_argument, NULL, OPT_MAIN_ALTITUDE },
-        { "csv", required_argument, NULL, OPT_CSV },
-        { "record", required_argument, NULL, OPT_RECORD },
-        { "motors", required_argument, NULL, OPT_MOTORS },
-        { "check-drogue", required_argument, NULL, OPT_CHECK_DROGUE },
-        { "check-main", required_argument, NULL, OPT_CHECK_MAIN },
-        { "check-no-fire-under-thrust", no_argument, NULL, OPT_CHECK_THRUST },
-        { "check-min-altitude", required_argument, NULL, OPT_CHECK_MIN_ALT },
-        { "max-time", required_argument, NULL, OPT_MAX_TIME },
-        { "help", no_argument, NULL, OPT_HELP },
-        { NULL, 0, NULL, 0 },
-    };
-    const char *file = NULL, *device = NULL, *exec_cmd = NULL, *sensors_file = NULL, *csv = NULL, *record = NULL;
+static const og_option options[] = {
+    { "sim", 0, "N", "fly simulation N (from 1; default 1)", OPT_SIM },
+    { "device", 0, "PATH", "the board on a serial device", OPT_DEVICE },
+    { "baud", 0, "B", "the serial device's rate (a standard one; default 115200)", OPT_BAUD },
+    { "pty", 0, NULL, "the board on a new pseudo-terminal (its path is printed)", OPT_PTY },
+    { "exec", 0, "CMD", "with --pty: runs CMD on it, {} in CMD replaced by its path (else appended)", OPT_EXEC },
+    { "in-process", 0, NULL, "the reference flight computer (tools/flight-computer) through the same bytes",
+      OPT_IN_PROCESS },
+    { "realtime", 0, NULL, "paced by the wall clock (default: lock-step, waiting for each frame's ACK)",
+      OPT_REALTIME },
+    { "frame-rate", 0, "HZ", "frames a second (0.1 to 10000; default 100)", OPT_FRAME_RATE },
+    { "latency", 0, "S", "lock-step: a command acts this long after its frame (0 to 1 s; default 0)", OPT_LATENCY },
+    { "timeout", 0, "S", "lock-step: the longest wait for an ACK (0.01 to 3600 s; default 5)", OPT_TIMEOUT },
+    { "sensors", 0, "FILE", "sensor parameters (docs/hil-protocol.md); default: common parts", OPT_SENSORS },
+    { "seed", 0, "S", "the noise seed (0 to 4294967295; default 0, the launch conditions')", OPT_SEED },
+    { "pad-time", 0, "S", "on the pad before ignition (0 to 600 s; default 2)", OPT_PAD_TIME },
+    { "max-time", 0, "S", "ends the flight at S s at the latest (0.01 to 100000)", OPT_MAX_TIME },
+    { "board-deploys", 0, NULL, "no recovery device deploys by itself: the board deploys them", OPT_BOARD_DEPLOYS },
+    { "add-drogue", 0, "D", "adds a drogue of D m (implies --board-deploys), as ogive-fc-demo does",
+      OPT_ADD_DROGUE },
+    { "main-altitude", 0, "M", "the in-process flight computer's main altitude (default 150 m)",
+      OPT_MAIN_ALTITUDE },
+    { "csv", 0, "OUT.csv", "write the flight's time series", OPT_CSV },
+    { "record", 0, "PREFIX", "write PREFIX.tx (the bytes to the board) and PREFIX.rx (from it)", OPT_RECORD },
+    { "motors", 0, "DIR", "add a directory of motor files to the database (at most 16)", OPT_MOTORS },
+    { "check-drogue", 0, "T", "check: the first deployment within T s of apogee", OPT_CHECK_DROGUE },
+    { "check-main", 0, "ALT:H", "check: the second deployment at ALT m +- H", OPT_CHECK_MAIN },
+    { "check-no-fire-under-thrust", 0, NULL, "check: no deployment while a motor thrusts", OPT_CHECK_THRUST },
+    { "check-min-altitude", 0, "A", "check: no deployment below A m", OPT_CHECK_MIN_ALT },
+    { NULL, 0, NULL, NULL, 0 },
+};
+
+const og_command og_command_hil = {
+    "hil", "FILE.ork (--device PATH | --pty [--exec CMD] | --in-process)", "hardware in the loop",
+    "flies a simulation with its sensors streamed to a board (docs/hil-protocol.md) and acts on what "
+    "it answers; the checks make the exit status 1 when one fails",
+    options, og_cmd_hil,
+};
+
+/* What the command line asks. */
+typedef struct hil_args {
+    const char *file, *device, *exec_cmd, *sensors_file, *csv, *record;
     char *dirs[16];
-    int ndirs = 0, pty = 0, in_process = 0, realtime = 0, board = 0, check_thrust = 0, c, r, failed = 0, links = 0;
-    long sim_number = 1, baud = 115200, seed = 0;
-    double max_time = 0, frame_rate = 100, latency = 0, timeout = 5, pad_time = 2, drogue = 0, main_altitude = 150;
-    double check_drogue = NAN, check_main_alt = NAN, check_main_h = NAN, check_min_alt = NAN;
+    int ndirs, pty, in_process, realtime, board, check_thrust;
+    long sim_number, baud, seed;
+    double max_time, frame_rate, latency, timeout, pad_time, drogue, main_altitude;
+    double check_drogue, check_main_alt, check_main_h, check_min_alt;
+} hil_args;
+
+/* --check-main ALT:H: 0, or 2 after saying what is wrong. */
+static int check_main_arg(hil_args *a, const char *v)
+{
+    char *colon = strchr(v, ':'), alt[64];
+    if (!colon || (size_t)(colon - v) >= sizeof alt)
+        return bad_value("--check-main", v, "ALT:H, an altitude and a tolerance in m");
+    memcpy(alt, v, (size_t)(colon - v));
+    alt[colon - v] = '\0';
+    if (real_arg("--check-main", alt, 0, 100000, "ALT:H with ALT within 0 and 100000 m", &a->check_main_alt) ||
+        real_arg("--check-main", colon + 1, 0, 100000, "ALT:H with H within 0 and 100000 m", &a->check_main_h))
+        return 2;
+    return 0;
+}
+
+/* One option's value into a: 0, or 2 after saying what is wrong. */
+static int take_option(hil_args *a, int c, const char *v)
+{
+    switch (c) {
+    case OPT_SIM: return long_arg("--sim", v, 1, 1000, "a simulation number from 1", &a->sim_number);
+    case OPT_DEVICE: a->device = v; return 0;
+    case OPT_BAUD:
+        if (long_arg("--baud", v, 1, 4000000, "a standard rate (9600 ... 4000000)", &a->baud) || !hil_baud_ok(a->baud))
+            return bad_value("--baud", v, "a standard rate: 9600, 19200, 38400, 57600, 115200, 230400, "
+                                          "460800, 500000, 921600, 1000000, 2000000, 3000000 or 4000000");
+        return 0;
+    case OPT_PTY: a->pty = 1; return 0;
+    case OPT_EXEC: a->exec_cmd = v; return 0;
+    case OPT_IN_PROCESS: a->in_process = 1; return 0;
+    case OPT_REALTIME: a->realtime = 1; return 0;
+    case OPT_FRAME_RATE: return real_arg("--frame-rate", v, 0.1, 10000, "a rate within 0.1 and 10000 Hz", &a->frame_rate);
+    case OPT_LATENCY: return real_arg("--latency", v, 0, 1, "within 0 and 1 s", &a->latency);
+    case OPT_TIMEOUT: return real_arg("--timeout", v, 0.01, 3600, "within 0.01 and 3600 s", &a->timeout);
+    case OPT_SENSORS: a->sensors_file = v; return 0;
+    case OPT_SEED: return long_arg("--seed", v, 0, 4294967295L, "an integer within 0 and 4294967295", &a->seed);
+    case OPT_PAD_TIME: return real_arg("--pad-time", v, 0, 600, "within 0 and 600 s", &a->pad_time);
+    case OPT_BOARD_DEPLOYS: a->board = 1; return 0;
+    case OPT_ADD_DROGUE:
+        a->board = 1;
+        return real_arg("--add-drogue", v, 0.01, 10, "a diameter within 0.01 and 10 m", &a->drogue);
+    case OPT_MAIN_ALTITUDE: return real_arg("--main-altitude", v, 1, 100000, "within 1 and 100000 m", &a->main_altitude);
+    case OPT_CSV: a->csv = v; return 0;
+    case OPT_RECORD: a->record = v; return 0;
+    case OPT_MOTORS:
+        if (a->ndirs >= 16) {
+            fprintf(stderr, "ogive hil: --motors: at most 16 directories\n");
+            return 2;
+        }
+        a->dirs[a->ndirs++] = (char *)v;
+        return 0;
+    case OPT_CHECK_DROGUE: return real_arg("--check-drogue", v, 0, 1000, "a time within 0 and 1000 s", &a->check_drogue);
+    case OPT_CHECK_MAIN: return check_main_arg(a, v);
+    case OPT_CHECK_THRUST: a->check_thrust = 1; return 0;
+    case OPT_CHECK_MIN_ALT:
+        return real_arg("--check-min-altitude", v, -1000, 100000, "within -1000 and 100000 m", &a->check_min_alt);
+    case OPT_MAX_TIME: return real_arg("--max-time", v, 0.01, 100000, "within 0.01 and 100000 s", &a->max_time);
+    default: return og_args_help(&og_command_hil, stderr);
+    }
+}
+
+/* Reads the command line into a (and the sensor file): -1 to go on, else the exit status. */
+static int parse(hil_args *a, int argc, char **argv)
+{
+    int c, st;
+    og_args_start(&og_command_hil, argc, argv);
+    while ((c = og_args_option()) != -1) {
+        if (c == OG_ARGS_HELP)
+            return og_args_help(&og_command_hil, stdout);
+        if ((st = take_option(a, c, og_args_value())) != 0)
+            return st;
+    }
+    if (!og_args_design(-1, &a->file))
+        return og_args_help(&og_command_hil, stderr);
+    if ((a->device != NULL) + a->pty + a->in_process != 1) {
+        fprintf(stderr, "ogive hil: give one of --device, --pty and --in-process\n");
+        return og_args_help(&og_command_hil, stderr);
+    }
+    if (a->exec_cmd && !a->pty) {
+        fprintf(stderr, "ogive hil: --exec needs --pty\n");
+        return 2;
+    }
+    if (a->sensors_file && read_sensors(a->sensors_file, &sensors) != 0)
+        return 2;
+    return -1;
+}
+
+/* ==== run ============================================================================================ */
+
+/* What the run holds. */
+typedef struct hil_job {
     og_ork *ork;
     og_ork_sim *s;
-    og_error err;
     og_motordb *db;
-    og_rocket *rocket;
-    og_fly_options fo;
-    og_fly *fly = NULL;
+    og_fly *fly;
     const og_model *model;
     og_sim *sim;
     hil_options o;
     hil_transport link;
     fd_link fdl;
-    int fd = -1, slave = -1;
-    pid_t child = -1;
-    char pty_path[256], note[512] = "", msg[256];
-    og_recorder rec = { NULL, 0, 0, 0 };
-    og_status st = OG_OK;
+    int fd, slave;
+    pid_t child;
+    og_recorder rec;
+    int drogue_index, main_index;
+} hil_job;
+
+/* The design, the board's part in it, the motors, the flight made: -1 to go on, else the exit status. */
+static int prepare(const hil_args *a, hil_job *h)
+{
+    og_fly_options fo;
+    og_error err;
+    og_rocket *rocket;
     uint16_t drogue_component = OG_NONE;
-    int drogue_index = -1, main_index = -1, k;
-
-    char **av = argv - 1; /* getopt wants a program name first: the command's */
-    int ac = argc + 1;
-    og_sensor_config_defaults(&sensors);
-    optind = 1;
-    opterr = 0;
-    while ((c = getopt_long(ac, av, "-:", opts, NULL)) != -1) {
-        switch (c) {
-        case OPT_SIM: if (long_arg("--sim", optarg, 1, 1000, "a simulation number from 1", &sim_number)) return 2; break;
-        case OPT_DEVICE: device = optarg; break;
-        case OPT_BAUD:
-            if (long_arg("--baud", optarg, 1, 4000000, "a standard rate (9600 ... 4000000)", &baud) || !hil_baud_ok(baud))
-                return bad_value("--baud", optarg, "a standard rate: 9600, 19200, 38400, 57600, 115200, 230400, "
-                                                   "460800, 500000, 921600, 1000000, 2000000, 3000000 or 4000000");
-            break;
-        case OPT_PTY: pty = 1; break;
-        case OPT_EXEC: exec_cmd = optarg; break;
-        case OPT_IN_PROCESS: in_process = 1; break;
-        case OPT_REALTIME: realtime = 1; break;
-        case OPT_FRAME_RATE:
-            if (real_arg("--frame-rate", optarg, 0.1, 10000, "a rate within 0.1 and 10000 Hz", &frame_rate)) return 2;
-            break;
-        case OPT_LATENCY: if (real_arg("--latency", optarg, 0, 1, "within 0 and 1 s", &latency)) return 2; break;
-        case OPT_TIMEOUT: if (real_arg("--timeout", optarg, 0.01, 3600, "within 0.01 and 3600 s", &timeout)) return 2; break;
-        case OPT_SENSORS: sensors_file = optarg; break;
-        case OPT_SEED: if (long_arg("--seed", optarg, 0, 4294967295L, "an integer within 0 and 4294967295", &seed)) return 2; break;
-        case OPT_PAD_TIME: if (real_arg("--pad-time", optarg, 0, 600, "within 0 and 600 s", &pad_time)) return 2; break;
-        case OPT_BOARD_DEPLOYS: board = 1; break;
-        case OPT_ADD_DROGUE:
-            if (real_arg("--add-drogue", optarg, 0.01, 10, "a diameter within 0.01 and 10 m", &drogue)) return 2;
-            board = 1;
-            break;
-        case OPT_MAIN_ALTITUDE:
-            if (real_arg("--main-altitude", optarg, 1, 100000, "within 1 and 100000 m", &main_altitude)) return 2;
-            break;
-        case OPT_CSV: csv = optarg; break;
-        case OPT_RECORD: record = optarg; break;
-        case OPT_MOTORS:
-            if (ndirs >= 16) {
-                fprintf(stderr, "ogive hil: --motors: at most 16 directories\n");
-                return 2;
-            }
-            dirs[ndirs++] = optarg;
-            break;
-        case OPT_CHECK_DROGUE:
-            if (real_arg("--check-drogue", optarg, 0, 1000, "a time within 0 and 1000 s", &check_drogue)) return 2;
-            break;
-        case OPT_CHECK_MAIN: {
-            char *colon = strchr(optarg, ':'), a[64];
-            if (!colon || (size_t)(colon - optarg) >= sizeof a)
-                return bad_value("--check-main", optarg, "ALT:H, an altitude and a tolerance in m");
-            memcpy(a, optarg, (size_t)(colon - optarg));
-            a[colon - optarg] = '\0';
-            if (real_arg("--check-main", a, 0, 100000, "ALT:H with ALT within 0 and 100000 m", &check_main_alt) ||
-                real_arg("--check-main", colon + 1, 0, 100000, "ALT:H with H within 0 and 100000 m", &check_main_h))
-                return 2;
-            break;
-        }
-        case OPT_CHECK_THRUST: check_thrust = 1; break;
-        case OPT_CHECK_MIN_ALT:
-            if (real_arg("--check-min-altitude", optarg, -1000, 100000, "within -1000 and 100000 m", &check_min_alt))
-                return 2;
-            break;
-        case OPT_MAX_TIME: if (real_arg("--max-time", optarg, 0.01, 100000, "within 0.01 and 100000 s", &max_time)) return 2; break;
-        case OPT_HELP: return usage(stdout);
-        case ':':
-            fprintf(stderr, "ogive hil: %s needs a value\n", av[optind - 1]);
-            return usage(stderr);
-        case 1:
-            if (file) {
-                fprintf(stderr, "ogive hil: one design at a time ('%s' and '%s')\n", file, optarg);
-                return usage(stderr);
-            }
-            file = optarg;
-            break;
-        default:
-            fprintf(stderr, "ogive hil: unknown option '%s'\n", av[optind - 1]);
-            return usage(stderr);
-        }
-    }
-    links = (device != NULL) + pty + in_process;
-    if (!file || links != 1) {
-        if (file)
-            fprintf(stderr, "ogive hil: give one of --device, --pty and --in-process\n");
-        return usage(stderr);
-    }
-    if (exec_cmd && !pty) {
-        fprintf(stderr, "ogive hil: --exec needs --pty\n");
-        return 2;
-    }
-    if (sensors_file && read_sensors(sensors_file, &sensors) != 0)
-        return 2;
-
-    if (og_ork_load_summary(file, &ork, &err) != OG_OK) {
+    int k;
+    if (og_ork_load_summary(a->file, &h->ork, &err) != OG_OK) {
         fprintf(stderr, "ogive hil: %s\n", err.message);
         return 1;
     }
-    if (sim_number > og_ork_sim_count(ork)) {
-        fprintf(stderr, "ogive hil: --sim %ld: %s has %d simulations\n", sim_number, file, og_ork_sim_count(ork));
-        og_ork_free(ork);
+    if (a->sim_number > og_ork_sim_count(h->ork)) {
+        fprintf(stderr, "ogive hil: --sim %ld: %s has %d simulations\n", a->sim_number, a->file,
+                og_ork_sim_count(h->ork));
         return 2;
     }
-    s = og_ork_sim_get(ork, (int)sim_number - 1);
-    rocket = og_ork_rocket(ork);
-    if (drogue > 0 && fc_loop_prepare(rocket, drogue, &drogue_component, &err) != OG_OK) {
+    h->s = og_ork_sim_get(h->ork, (int)a->sim_number - 1);
+    rocket = og_ork_rocket(h->ork);
+    if (a->drogue > 0 && fc_loop_prepare(rocket, a->drogue, &drogue_component, &err) != OG_OK) {
         fprintf(stderr, "ogive hil: %s\n", err.message);
-        og_ork_free(ork);
         return 1;
     }
-    if (board)
+    if (a->board)
         fc_loop_board_deploys(rocket);
-    db = og_tool_motordb_for(dirs, ndirs, rocket);
-    if (!db) {
-        og_ork_free(ork);
+    if (!(h->db = og_tool_motordb_for((char **)a->dirs, a->ndirs, rocket)))
         return 1;
-    }
     memset(&fo, 0, sizeof fo);
-    fo.seed = (uint32_t)seed;
-    fo.pad_time = (og_real)pad_time;
-    fo.max_time = (og_real)max_time;
-    if ((st = og_ork_fly_new(ork, (int)sim_number - 1, db, &fo, &fly, &err)) != OG_OK ||
-        (st = og_fly_compile(fly, &err)) != OG_OK) {
-        og_fly_free(fly);
+    fo.seed = (uint32_t)a->seed;
+    fo.pad_time = (og_real)a->pad_time;
+    fo.max_time = (og_real)a->max_time;
+    if (og_ork_fly_new(h->ork, (int)a->sim_number - 1, h->db, &fo, &h->fly, &err) != OG_OK ||
+        og_fly_compile(h->fly, &err) != OG_OK) {
         fprintf(stderr, "ogive hil: %s\n", err.message);
-        og_ork_free(ork);
-        og_motordb_free(db);
         return 1;
     }
-    model = og_fly_model(fly);
-    og_copy_str(note, sizeof note, og_fly_warnings(fly));
-    printf("%s\n  %s\n", file, s->name);
-    for (k = 0; k < model->recovery_count; k++) {
-        const og_component *comp = og_rocket_get_const(rocket, model->recovery[k].component);
+    h->model = og_fly_model(h->fly);
+    printf("%s\n  %s\n", a->file, h->s->name);
+    for (k = 0; k < h->model->recovery_count; k++) {
+        const og_component *comp = og_rocket_get_const(rocket, h->model->recovery[k].component);
         const char *name = comp ? og_rocket_text(rocket, comp->name) : NULL;
         printf("    recovery device %d: %s%s\n", k, name && name[0] ? name : "(unnamed)",
-               model->recovery[k].deploy.event == OG_EVENT_NEVER ? " (the board deploys it)" : "");
-        if (model->recovery[k].component == drogue_component)
-            drogue_index = k;
-        else if (main_index < 0)
-            main_index = k;
+               h->model->recovery[k].deploy.event == OG_EVENT_NEVER ? " (the board deploys it)" : "");
+        if (h->model->recovery[k].component == drogue_component)
+            h->drogue_index = k;
+        else if (h->main_index < 0)
+            h->main_index = k;
     }
-    for (k = 0; k < model->motor_count; k++)
-        printf("    motor %d: %s %s\n", k, model->motors[k].motor->manufacturer, model->motors[k].motor->designation);
+    for (k = 0; k < h->model->motor_count; k++)
+        printf("    motor %d: %s %s\n", k, h->model->motors[k].motor->manufacturer,
+               h->model->motors[k].motor->designation);
+    return -1;
+}
 
-    memset(&o, 0, sizeof o);
-    o.realtime = realtime;
-    o.frame_rate = frame_rate;
-    o.latency = latency;
-    o.timeout = timeout;
-    o.pad_time = pad_time;
-    o.max_time = max_time;
-    o.seed = (uint32_t)seed;
-    o.recorder = csv ? &rec : NULL;
-    o.log = stdout;
-    if (record) {
+/* The pacing and the records: 1, or 0 after saying why. */
+static int set_options(const hil_args *a, hil_job *h)
+{
+    memset(&h->o, 0, sizeof h->o);
+    h->o.realtime = a->realtime;
+    h->o.frame_rate = a->frame_rate;
+    h->o.latency = a->latency;
+    h->o.timeout = a->timeout;
+    h->o.pad_time = a->pad_time;
+    h->o.max_time = a->max_time;
+    h->o.seed = (uint32_t)a->seed;
+    h->o.recorder = a->csv ? &h->rec : NULL;
+    h->o.log = stdout;
+    if (a->record) {
         char path[1024];
-        snprintf(path, sizeof path, "%s.tx", record);
-        o.record_tx = fopen(path, "wb");
-        snprintf(path, sizeof path, "%s.rx", record);
-        o.record_rx = fopen(path, "wb");
-        if (!o.record_tx || !o.record_rx) {
-            fprintf(stderr, "ogive hil: --record %s: %s\n", record, strerror(errno));
-            failed = 1;
-            goto done;
+        snprintf(path, sizeof path, "%s.tx", a->record);
+        h->o.record_tx = fopen(path, "wb");
+        snprintf(path, sizeof path, "%s.rx", a->record);
+        h->o.record_rx = fopen(path, "wb");
+        if (!h->o.record_tx || !h->o.record_rx) {
+            fprintf(stderr, "ogive hil: --record %s: %s\n", a->record, strerror(errno));
+            return 0;
         }
     }
-    if (in_process) {
+    return 1;
+}
+
+/* The link to the board: in process, a pseudo-terminal (and its program) or a serial device. 1, or 0
+ * after saying why. */
+static int open_link(const hil_args *a, hil_job *h)
+{
+    char pty_path[256], msg[256] = "";
+    if (a->in_process) {
         fc_link_config fcc;
         memset(&fcc, 0, sizeof fcc);
-        fcc.main_altitude_m = (float)main_altitude;
-        fcc.drogue_device = (uint8_t)(drogue_index >= 0 ? drogue_index : 0);
-        fcc.main_device = (uint8_t)(main_index >= 0 ? main_index : 0);
-        if (pad_time > 0 && pad_time < 2)
-            fcc.calibration_time_s = (float)(pad_time / 2);
+        fcc.main_altitude_m = (float)a->main_altitude;
+        fcc.drogue_device = (uint8_t)(h->drogue_index >= 0 ? h->drogue_index : 0);
+        fcc.main_device = (uint8_t)(h->main_index >= 0 ? h->main_index : 0);
+        if (a->pad_time > 0 && a->pad_time < 2)
+            fcc.calibration_time_s = (float)(a->pad_time / 2);
         fc_link_init(&local.fc, &fcc, local_reply, &local);
         local.have = local.taken = 0;
-        link.user = &local;
-        link.write = local_write;
-        link.read = local_read;
+        h->link.user = &local;
+        h->link.write = local_write;
+        h->link.read = local_read;
         printf("    board: the reference flight computer, in process (drogue device %d, main device %d)\n",
                fcc.drogue_device, fcc.main_device);
-    } else {
-        if (pty) {
-            fd = hil_pty_open(pty_path, sizeof pty_path, &slave, msg, sizeof msg);
-            if (fd >= 0) {
-                printf("    pty: %s\n", pty_path);
-                fflush(stdout);
-                if (exec_cmd && (child = spawn(exec_cmd, pty_path)) < 0)
-                    snprintf(msg, sizeof msg, "cannot run '%s': %s", exec_cmd, strerror(errno));
-            }
-        } else {
-            fd = hil_serial_open(device, baud, msg, sizeof msg);
+        return 1;
+    }
+    if (a->pty) {
+        h->fd = hil_pty_open(pty_path, sizeof pty_path, &h->slave, msg, sizeof msg);
+        if (h->fd >= 0) {
+            printf("    pty: %s\n", pty_path);
+            fflush(stdout);
+            if (a->exec_cmd && (h->child = spawn(a->exec_cmd, pty_path)) < 0)
+                snprintf(msg, sizeof msg, "cannot run '%s': %s", a->exec_cmd, strerror(errno));
         }
-        if (fd < 0 || (exec_cmd && child < 0)) {
-            fprintf(stderr, "ogive hil: %s\n", msg);
-            failed = 1;
-            goto done;
-        }
-        fdl.fd = fd;
-        link.user = &fdl;
-        link.write = fd_write;
-        link.read = fd_read;
+    } else
+        h->fd = hil_serial_open(a->device, a->baud, msg, sizeof msg);
+    if (h->fd < 0 || (a->exec_cmd && h->child < 0)) {
+        fprintf(stderr, "ogive hil: %s\n", msg);
+        return 0;
     }
-    printf("    pacing: %s, %g frames a second\n", realtime ? "real time" : "lock-step", frame_rate);
-    fflush(stdout);
+    h->fdl.fd = h->fd;
+    h->link.user = &h->fdl;
+    h->link.write = fd_write;
+    h->link.read = fd_read;
+    return 1;
+}
 
-    st = hil_fly(fly, &sensors, &o, &link, &result, &err);
-    sim = og_fly_sim(fly);
-    if (st != OG_OK) {
-        fprintf(stderr, "ogive hil: %s\n", err.message);
-        failed = 1;
-    }
+/* ==== print =========================================================================================== */
 
-    /* the summary, as ogive sim prints it */
-    {
-        static const char *const labels[7] = { "apogee m", "v max m/s", "a max m/s2", "t apogee s", "flight s",
-                                               "landing m/s", "rod m/s" };
-        double v[7];
-        v[0] = (double)sim->summary.apogee;
-        v[1] = (double)sim->summary.max_velocity;
-        v[2] = (double)sim->summary.max_acceleration;
-        v[3] = (double)sim->summary.apogee_time;
-        v[4] = (double)sim->summary.flight_time;
-        v[5] = (double)sim->summary.ground_hit_velocity;
-        v[6] = (double)sim->summary.rod_velocity;
-        for (k = 0; k < 7; k++)
-            printf("    %-30s %12.3f\n", labels[k], v[k]);
-        if (note[0])
-            printf("    note: %s\n", note);
-    }
+/* The summary, as ogive sim prints it, and the link's figures. */
+static void print_flight(const hil_args *a, const hil_job *h)
+{
+    static const char *const labels[7] = { "apogee m", "v max m/s", "a max m/s2", "t apogee s", "flight s",
+                                           "landing m/s", "rod m/s" };
+    const og_sim_summary *sum = &h->sim->summary;
+    const char *note = og_fly_warnings(h->fly);
+    double v[7];
+    int k;
+    v[0] = (double)sum->apogee;
+    v[1] = (double)sum->max_velocity;
+    v[2] = (double)sum->max_acceleration;
+    v[3] = (double)sum->apogee_time;
+    v[4] = (double)sum->flight_time;
+    v[5] = (double)sum->ground_hit_velocity;
+    v[6] = (double)sum->rod_velocity;
+    for (k = 0; k < 7; k++)
+        printf("    %-30s %12.3f\n", labels[k], v[k]);
+    if (note[0])
+        printf("    note: %s\n", note);
     printf("  link: %ld frames, %ld samples, %d commands, %lu bad CRCs", result.frames, result.samples,
            result.command_count, result.crc_errors);
-    if (realtime)
+    if (a->realtime)
         printf(", %ld frames missed; reply latency min %.3f ms, median %.3f ms, 99th percentile %.3f ms (%ld replies)",
                result.missed, 1e3 * result.latency_min, 1e3 * result.latency_median, 1e3 * result.latency_p99,
                result.latency_count);
-    printf("\n  commands:\n");
+    printf("\n");
+}
+
+static void print_commands(void)
+{
+    int k;
+    printf("  commands:\n");
     for (k = 0; k < result.command_count; k++) {
         const hil_command *cm = &result.commands[k];
         if (cm->type == HIL_MSG_LOG)
@@ -584,90 +577,147 @@ int og_cmd_hil(int argc, char **argv)
             printf("  refused: %s", og_status_str(cm->status));
         printf("\n");
     }
+}
 
-    /* the checks */
-    {
-        const hil_command *dep[2] = { NULL, NULL };
-        int nd = 0, checks = 0;
-        for (k = 0; k < result.command_count; k++) {
-            const hil_command *cm = &result.commands[k];
-            if (cm->type != HIL_MSG_DEPLOY || cm->status != OG_OK)
-                continue;
-            if (nd < 2)
-                dep[nd] = cm;
-            nd++;
-            if (check_thrust && cm->thrust > 0) {
-                printf("  FAIL: deployment of device %d at %.3f s under %.1f N of thrust\n", cm->index, cm->time,
-                       cm->thrust);
-                failed = 1;
-            }
-            if (!isnan(check_min_alt) && cm->altitude < check_min_alt) {
-                printf("  FAIL: deployment of device %d at %.3f s at %.2f m, below %.2f m\n", cm->index, cm->time,
-                       cm->altitude, check_min_alt);
-                failed = 1;
-            }
+/* The drogue and main checks on the first two deployments: 1 when one fails. */
+static int check_deployments(const hil_args *a, const hil_job *h, const hil_command *const dep[2], int nd)
+{
+    double apogee = (double)h->sim->summary.apogee_time;
+    int failed = 0;
+    if (!isnan(a->check_drogue)) {
+        if (!dep[0]) {
+            printf("  FAIL: drogue: the board deployed nothing\n");
+            failed = 1;
+        } else {
+            double dt = dep[0]->time - apogee;
+            printf("  %s: drogue at %.3f s, %+.3f s from apogee (%.3f s), allowed %g s\n",
+                   fabs(dt) <= a->check_drogue ? "ok" : "FAIL", dep[0]->time, dt, apogee, a->check_drogue);
+            failed |= !(fabs(dt) <= a->check_drogue);
         }
-        if (check_thrust || !isnan(check_min_alt))
-            checks++;
-        if (!isnan(check_drogue)) {
-            checks++;
-            if (!dep[0]) {
-                printf("  FAIL: drogue: the board deployed nothing\n");
-                failed = 1;
-            } else {
-                double dt = dep[0]->time - (double)sim->summary.apogee_time;
-                printf("  %s: drogue at %.3f s, %+.3f s from apogee (%.3f s), allowed %g s\n",
-                       fabs(dt) <= check_drogue ? "ok" : "FAIL", dep[0]->time, dt, (double)sim->summary.apogee_time,
-                       check_drogue);
-                failed |= !(fabs(dt) <= check_drogue);
-            }
-        }
-        if (!isnan(check_main_alt)) {
-            checks++;
-            if (!dep[1]) {
-                printf("  FAIL: main: the board deployed %d device(s), not two\n", nd);
-                failed = 1;
-            } else {
-                double dh = dep[1]->altitude - check_main_alt;
-                printf("  %s: main at %.3f s, %.2f m, %+.2f m from %.2f m, allowed %g m\n",
-                       fabs(dh) <= check_main_h ? "ok" : "FAIL", dep[1]->time, dep[1]->altitude, dh, check_main_alt,
-                       check_main_h);
-                failed |= !(fabs(dh) <= check_main_h);
-            }
-        }
-        if (checks)
-            printf("  checks: %s\n", failed ? "FAILED" : "all hold");
     }
-    if (csv && st == OG_OK && og_recorder_write_csv(&rec, csv, &err) != OG_OK) {
-        fprintf(stderr, "ogive hil: %s\n", err.message);
-        failed = 1;
+    if (!isnan(a->check_main_alt)) {
+        if (!dep[1]) {
+            printf("  FAIL: main: the board deployed %d device(s), not two\n", nd);
+            failed = 1;
+        } else {
+            double dh = dep[1]->altitude - a->check_main_alt;
+            printf("  %s: main at %.3f s, %.2f m, %+.2f m from %.2f m, allowed %g m\n",
+                   fabs(dh) <= a->check_main_h ? "ok" : "FAIL", dep[1]->time, dep[1]->altitude, dh, a->check_main_alt,
+                   a->check_main_h);
+            failed |= !(fabs(dh) <= a->check_main_h);
+        }
     }
+    return failed;
+}
 
-done:
-    if (child > 0) {
+/* The checks asked for: 1 when one fails (each printed). `failed`: what failed before them. */
+static int print_checks(const hil_args *a, const hil_job *h, int failed)
+{
+    const hil_command *dep[2] = { NULL, NULL };
+    int nd = 0, k, checks = 0;
+    for (k = 0; k < result.command_count; k++) {
+        const hil_command *cm = &result.commands[k];
+        if (cm->type != HIL_MSG_DEPLOY || cm->status != OG_OK)
+            continue;
+        if (nd < 2)
+            dep[nd] = cm;
+        nd++;
+        if (a->check_thrust && cm->thrust > 0) {
+            printf("  FAIL: deployment of device %d at %.3f s under %.1f N of thrust\n", cm->index, cm->time,
+                   cm->thrust);
+            failed = 1;
+        }
+        if (!isnan(a->check_min_alt) && cm->altitude < a->check_min_alt) {
+            printf("  FAIL: deployment of device %d at %.3f s at %.2f m, below %.2f m\n", cm->index, cm->time,
+                   cm->altitude, a->check_min_alt);
+            failed = 1;
+        }
+    }
+    checks = (a->check_thrust || !isnan(a->check_min_alt)) + !isnan(a->check_drogue) + !isnan(a->check_main_alt);
+    failed |= check_deployments(a, h, dep, nd);
+    if (checks)
+        printf("  checks: %s\n", failed ? "FAILED" : "all hold");
+    return failed;
+}
+
+/* ==== the command ===================================================================================== */
+
+static void job_free(hil_job *h)
+{
+    if (h->child > 0) {
         int status, waited = 0;
-        while (waitpid(child, &status, WNOHANG) == 0 && waited < 40) {
+        while (waitpid(h->child, &status, WNOHANG) == 0 && waited < 40) {
             struct timespec ts = { 0, 50000000L };
             nanosleep(&ts, NULL);
             waited++;
         }
         if (waited >= 40) {
-            kill(child, SIGTERM);
-            waitpid(child, &status, 0);
+            kill(h->child, SIGTERM);
+            waitpid(h->child, &status, 0);
         }
     }
-    if (fd >= 0)
-        close(fd);
-    if (slave >= 0)
-        close(slave);
-    if (o.record_tx)
-        fclose(o.record_tx);
-    if (o.record_rx)
-        fclose(o.record_rx);
-    og_recorder_free(&rec);
-    og_fly_free(fly);
-    og_ork_free(ork);
-    og_motordb_free(db);
-    r = failed ? 1 : 0;
-    return r;
+    if (h->fd >= 0)
+        close(h->fd);
+    if (h->slave >= 0)
+        close(h->slave);
+    if (h->o.record_tx)
+        fclose(h->o.record_tx);
+    if (h->o.record_rx)
+        fclose(h->o.record_rx);
+    og_recorder_free(&h->rec);
+    og_fly_free(h->fly);
+    if (h->ork)
+        og_ork_free(h->ork);
+    if (h->db)
+        og_motordb_free(h->db);
+}
+
+/* Flies it with the board and prints what came of it: the exit status. */
+static int fly(const hil_args *a, hil_job *h)
+{
+    og_error err;
+    og_status st;
+    int failed = 0;
+    printf("    pacing: %s, %g frames a second\n", a->realtime ? "real time" : "lock-step", a->frame_rate);
+    fflush(stdout);
+    st = hil_fly(h->fly, &sensors, &h->o, &h->link, &result, &err);
+    h->sim = og_fly_sim(h->fly);
+    if (st != OG_OK) {
+        fprintf(stderr, "ogive hil: %s\n", err.message);
+        failed = 1;
+    }
+    print_flight(a, h);
+    print_commands();
+    failed = print_checks(a, h, failed);
+    if (a->csv && st == OG_OK && og_recorder_write_csv(&h->rec, a->csv, &err) != OG_OK) {
+        fprintf(stderr, "ogive hil: %s\n", err.message);
+        failed = 1;
+    }
+    return failed;
+}
+
+int og_cmd_hil(int argc, char **argv)
+{
+    static hil_args a;
+    static hil_job h;
+    int status;
+    memset(&a, 0, sizeof a);
+    a.sim_number = 1;
+    a.baud = 115200;
+    a.frame_rate = 100;
+    a.timeout = 5;
+    a.pad_time = 2;
+    a.main_altitude = 150;
+    a.check_drogue = a.check_main_alt = a.check_main_h = a.check_min_alt = NAN;
+    memset(&h, 0, sizeof h);
+    h.fd = h.slave = -1;
+    h.child = -1;
+    h.drogue_index = h.main_index = -1;
+    og_sensor_config_defaults(&sensors);
+    if ((status = parse(&a, argc, argv)) >= 0)
+        return status;
+    if ((status = prepare(&a, &h)) < 0)
+        status = set_options(&a, &h) && open_link(&a, &h) ? fly(&a, &h) : 1;
+    job_free(&h);
+    return status;
 }

@@ -267,14 +267,22 @@ static void print_json(og_rocket *r, og_ork *ork)
     og_json_finish(&j);
 }
 
+static const og_option info_options[] = {
+    { "example", 0, NULL, "the built-in example design instead of a file", 'e' },
+    { "json", 0, NULL, "print JSON (docs/cli.md) instead of text", 'j' },
+    { "motors", 0, "DIR", "add a directory of motor files to the database (may be repeated)", 'm' },
+    { NULL, 0, NULL, NULL, 0 },
+};
+
+const og_command og_command_info = {
+    "info", "FILE.ork|--example", "the design tree, length, diameter, mass, CG, simulations",
+    "prints the design's tree with each component's position, mass and CG, the rocket's length, "
+    "diameter, mass and CG (with its default configuration's motors), and its simulations",
+    info_options, og_cmd_info,
+};
+
 int og_cmd_info(int argc, char **argv)
 {
-    static const struct option longopts[] = {
-        { "json", no_argument, NULL, 'j' },       { "example", no_argument, NULL, 'e' },
-        { "motors", required_argument, NULL, 'm' }, { "help", no_argument, NULL, 'h' },
-        { NULL, 0, NULL, 0 },
-    };
-    static const char usage[] = "usage: ogive info FILE.ork|--example [--json] [--motors DIR]...\n";
     int json = 0, example = 0, ndirs = 0, c;
     char **dirs = calloc((size_t)argc + 1, sizeof *dirs);
     const char *file = NULL;
@@ -284,28 +292,22 @@ int og_cmd_info(int argc, char **argv)
     og_rocket *r;
     if (!dirs)
         return 1;
-    og_args_begin("info", argc, argv);
-    while ((c = og_args_next("", longopts)) != -1) {
+    og_args_start(&og_command_info, argc, argv);
+    while ((c = og_args_option()) != -1) {
         if (c == 'j')
             json = 1;
         else if (c == 'e')
             example = 1;
         else if (c == 'm')
             dirs[ndirs++] = (char *)og_args_value();
-        else if (c == 'h') {
-            fputs(usage, stdout);
+        else {
             free(dirs);
-            return 0;
-        } else {
-            fputs(usage, stderr);
-            free(dirs);
-            return OG_USAGE;
+            return og_args_help(&og_command_info, c == OG_ARGS_HELP ? stdout : stderr);
         }
     }
     if (!og_args_design(example, &file)) {
-        fputs(usage, stderr);
         free(dirs);
-        return OG_USAGE;
+        return og_args_help(&og_command_info, stderr);
     }
     if (file) {
         if (og_ork_load_summary(file, &ork, &err) != OG_OK) {
@@ -347,17 +349,22 @@ static int ends_with(const char *s, const char *tail)
     return a >= b && !strcmp(s + a - b, tail);
 }
 
+static const og_option convert_options[] = {
+    { "container", 0, "plain|gzip|zip", "the container OUT is written in (default: IN's, or what OUT's name ends "
+                                         "in: .xml plain, .gz gzip, .zip ZIP)", 'c' },
+    { "force", 0, NULL, "write over a write-protected OUT", 'f' },
+    { "drop-decals", 0, NULL, "save as plain XML or gzip although IN's ZIP holds decal images (left out)", 'd' },
+    { NULL, 0, NULL, NULL, 0 },
+};
+
+const og_command og_command_convert = {
+    "convert", "IN.ork OUT.ork", "load and save (round trip)",
+    "reads IN and saves it as OUT, as the terminal UI saves a design (docs/cli.md, Saving)",
+    convert_options, og_cmd_convert,
+};
+
 int og_cmd_convert(int argc, char **argv)
 {
-    static const struct option longopts[] = {
-        { "container", required_argument, NULL, 'c' }, { "force", no_argument, NULL, 'f' },
-        { "drop-decals", no_argument, NULL, 'd' },     { "help", no_argument, NULL, 'h' },
-        { NULL, 0, NULL, 0 },
-    };
-    static const char usage[] =
-        "usage: ogive convert IN.ork OUT.ork [--container plain|gzip|zip] [--force] [--drop-decals]\n"
-        "  --force        write over a write-protected OUT\n"
-        "  --drop-decals  save as plain XML or gzip although IN's ZIP holds decal images (left out)\n";
     const char *in = NULL, *out = NULL, *container = NULL;
     unsigned flags = 0;
     int c, nrest;
@@ -365,21 +372,16 @@ int og_cmd_convert(int argc, char **argv)
     og_ork *ork;
     og_error err;
     og_container kind;
-    og_args_begin("convert", argc, argv);
-    while ((c = og_args_next("", longopts)) != -1) {
+    og_args_start(&og_command_convert, argc, argv);
+    while ((c = og_args_option()) != -1) {
         if (c == 'c')
             container = og_args_value();
         else if (c == 'f')
             flags |= OG_SAVE_FORCE;
         else if (c == 'd')
             flags |= OG_SAVE_DROP_ENTRIES;
-        else if (c == 'h') {
-            fputs(usage, stdout);
-            return 0;
-        } else {
-            fputs(usage, stderr);
-            return OG_USAGE;
-        }
+        else
+            return og_args_help(&og_command_convert, c == OG_ARGS_HELP ? stdout : stderr);
     }
     rest = og_args_rest(&nrest);
     if (nrest != 2) {
@@ -387,8 +389,7 @@ int og_cmd_convert(int argc, char **argv)
             og_args_error("too many arguments ('%s')", rest[2]);
         else
             og_args_error("needs IN.ork and OUT.ork");
-        fputs(usage, stderr);
-        return OG_USAGE;
+        return og_args_help(&og_command_convert, stderr);
     }
     in = rest[0];
     out = rest[1];

@@ -309,19 +309,27 @@ static void add_path(add_state *st, const char *path, int from_dir)
     free(data);
 }
 
-static int motors_add(int argc, char **argv)
+static const og_option no_options[] = { { NULL, 0, NULL, NULL, 0 } };
+
+const og_command og_command_motors_add = {
+    "motors add", "FILE|DIR|ZIP...", "check motor files and add them to ~/.local/share/ogive/motors",
+    "checks each .eng / .rse motor file (a directory's, a ZIP's as thrustcurve.org hands them out) "
+    "and copies the good ones into ~/.local/share/ogive/motors, where ogive finds them",
+    no_options, og_cmd_motors_add,
+};
+
+int og_cmd_motors_add(int argc, char **argv)
 {
     const char *home = getenv("HOME");
     char dir[4096];
     add_state st;
-    int i;
-    if (argc < 1 || !strcmp(argv[0], "--help") || !strcmp(argv[0], "-h")) {
-        FILE *out = argc < 1 ? stderr : stdout;
-        fprintf(out, "usage: ogive motors add FILE|DIR|ZIP...\n"
-                     "Checks each .eng / .rse motor file (a directory's, a ZIP's as thrustcurve.org hands them out)\n"
-                     "and copies the good ones into ~/.local/share/ogive/motors, where ogive finds them.\n");
-        return argc < 1 ? 2 : 0;
-    }
+    int i, c;
+    og_args_start(&og_command_motors_add, argc, argv);
+    if ((c = og_args_option()) != -1)
+        return og_args_help(&og_command_motors_add, c == OG_ARGS_HELP ? stdout : stderr);
+    argv = og_args_rest(&argc);
+    if (argc < 1)
+        return og_args_help(&og_command_motors_add, stderr);
     if (!home || !*home) {
         fprintf(stderr, "ogive motors add: HOME is not set: no ~/.local/share/ogive/motors to add to\n");
         return 1;
@@ -367,15 +375,6 @@ static int compare_motors(const void *a, const void *b)
     return *(const size_t *)a < *(const size_t *)b ? -1 : 1;
 }
 
-static int motors_usage(FILE *out)
-{
-    fprintf(out, "usage: ogive motors [--class C] [--manufacturer M] [--diameter MM] [--json]\n"
-                 "       ogive motors add FILE|DIR|ZIP...\n"
-                 "Lists the motor database: the motors installed with ogive, the directories of OGIVE_MOTORS\n"
-                 "(colon-separated) and ~/.local/share/ogive/motors; add copies motor files into the last.\n");
-    return out == stderr ? 2 : 0;
-}
-
 /* Whether s is a motor class letter as ogive motors lists them: A to O, or 1/2A, 1/4A, 1/8A. */
 static int valid_class(const char *s)
 {
@@ -384,58 +383,113 @@ static int valid_class(const char *s)
     return s[0] && !s[1] && toupper((unsigned char)s[0]) >= 'A' && toupper((unsigned char)s[0]) <= 'O';
 }
 
-int og_cmd_motors(int argc, char **argv)
-{
-    static const struct option longopts[] = {
-        { "json", no_argument, NULL, 'j' },          { "class", required_argument, NULL, 'c' },
-        { "manufacturer", required_argument, NULL, 'm' }, { "diameter", required_argument, NULL, 'd' },
-        { "help", no_argument, NULL, 'h' },          { NULL, 0, NULL, 0 },
-    };
-    int c;
-    const char *want_class = NULL, *want_maker = NULL;
-    double want_diameter = -1;
-    int json = 0, i, shown = 0;
-    og_motordb *db;
-    size_t *order, n, k;
+static const og_option motors_options[] = {
+    { "class", 0, "C", "only motors of class C (1/8A, 1/4A, 1/2A, A to O)", 'c' },
+    { "manufacturer", 0, "M", "only motors of manufacturer M (its name or abbreviation)", 'm' },
+    { "diameter", 0, "MM", "only motors of that diameter (1 to 1000 mm, to 0.5 mm)", 'd' },
+    { "json", 0, NULL, "print JSON (docs/cli.md) instead of text", 'j' },
+    { NULL, 0, NULL, NULL, 0 },
+};
 
-    if (argc >= 1 && !strcmp(argv[0], "add"))
-        return motors_add(argc - 1, argv + 1);
-    og_args_begin("motors", argc, argv);
-    while ((c = og_args_next("h", longopts)) != -1) {
+const og_command og_command_motors = {
+    "motors", "", "the motor database (ogive motors add FILE... adds to it)",
+    "lists the motor database: the motors installed with ogive, the directories of OGIVE_MOTORS "
+    "(colon-separated) and ~/.local/share/ogive/motors; `ogive motors add` copies motor files into the last",
+    motors_options, og_cmd_motors,
+};
+
+typedef struct motors_opts {
+    const char *want_class, *want_maker;
+    double want_diameter;
+    int json;
+} motors_opts;
+
+/* Reads the command line into o: -1 to go on, else the exit status. */
+static int motors_parse(motors_opts *o, int argc, char **argv)
+{
+    int c, n;
+    og_args_start(&og_command_motors, argc, argv);
+    while ((c = og_args_option()) != -1) {
         const char *v = og_args_value();
         if (c == 'j')
-            json = 1;
+            o->json = 1;
         else if (c == 'c') {
             if (!valid_class(v)) {
                 og_args_error("--class '%s' is not a motor class (1/8A, 1/4A, 1/2A, A to O)", v);
-                return motors_usage(stderr);
+                return og_args_help(&og_command_motors, stderr);
             }
-            want_class = v;
+            o->want_class = v;
         } else if (c == 'm') {
             if (!*v) {
                 og_args_error("--manufacturer needs a name");
-                return motors_usage(stderr);
+                return og_args_help(&og_command_motors, stderr);
             }
-            want_maker = v;
+            o->want_maker = v;
         } else if (c == 'd') {
-            if (!og_args_real("--diameter", v, 1, 1000, &want_diameter))
-                return motors_usage(stderr);
-        } else if (c == 'h')
-            return motors_usage(stdout);
-        else
-            return motors_usage(stderr);
+            if (!og_args_real("--diameter", v, 1, 1000, &o->want_diameter))
+                return og_args_help(&og_command_motors, stderr);
+        } else
+            return og_args_help(&og_command_motors, c == OG_ARGS_HELP ? stdout : stderr);
     }
-    og_args_rest(&i);
-    if (i > 0) {
-        og_args_error("unexpected argument '%s'", og_args_rest(&i)[0]);
-        return motors_usage(stderr);
+    og_args_rest(&n);
+    if (n > 0) {
+        og_args_error("unexpected argument '%s'", og_args_rest(&n)[0]);
+        return og_args_help(&og_command_motors, stderr);
     }
-    db = og_tool_motordb(NULL, 0);
-    if (!db)
+    return -1;
+}
+
+static int motors_wanted(const motors_opts *o, const og_motor *m)
+{
+    if (o->want_class && strcasecmp(og_motor_class(m), o->want_class) != 0) /* "c" is C, "1/2a" is 1/2A */
+        return 0;
+    if (o->want_maker && !og_motordb_matches(m, o->want_maker, NULL))
+        return 0;
+    return !(o->want_diameter >= 0 && fabs((double)m->diameter * 1000.0 - o->want_diameter) > 0.5);
+}
+
+static void motors_text_head(void)
+{
+    printf("%-20s %-12s %-5s %6s %6s %9s %8s %8s %7s  %-12s %s\n", "manufacturer", "designation", "class", "dia",
+           "length", "impulse", "average", "peak", "burn", "delays", "file");
+    printf("%-20s %-12s %-5s %6s %6s %9s %8s %8s %7s\n", "", "", "", "mm", "mm", "N s", "N", "N", "s");
+}
+
+static void motors_text_row(const og_motor *m, const char *origin)
+{
+    char delays[96];
+    printf("%-20s %-12s %-5s %6.1f %6.1f %9.2f %8.2f %8.2f %7.2f  %-12s %s\n",
+           og_motorfile_manufacturer(m->manufacturer, NULL), m->designation, og_motor_class(m),
+           1000.0 * (double)m->diameter, 1000.0 * (double)m->length, (double)og_motor_total_impulse(m),
+           (double)og_motor_average_thrust(m), (double)og_motor_peak_thrust(m), (double)og_motor_burn_time(m),
+           delay_text(m, delays, sizeof delays), base_name(origin));
+}
+
+static void motors_text_tail(const og_motordb *db, int shown, size_t n)
+{
+    size_t d;
+    printf("%d of %zu motors, from", shown, n);
+    for (d = 0; og_motordb_dir(db, d); d++)
+        printf("%s %s", d ? "," : "", og_motordb_dir(db, d));
+    printf("%s\n", d ? "" : " no directory (none found)");
+}
+
+int og_cmd_motors(int argc, char **argv)
+{
+    motors_opts o;
+    int shown = 0, status;
+    og_motordb *db;
+    size_t *order, n, k;
+    if (argc >= 1 && !strcmp(argv[0], "add"))
+        return og_cmd_motors_add(argc - 1, argv + 1);
+    memset(&o, 0, sizeof o);
+    o.want_diameter = -1;
+    if ((status = motors_parse(&o, argc, argv)) >= 0)
+        return status;
+    if (!(db = og_tool_motordb(NULL, 0)))
         return 1;
     n = og_motordb_count(db);
-    order = malloc((n ? n : 1) * sizeof *order);
-    if (!order) {
+    if (!(order = malloc((n ? n : 1) * sizeof *order))) {
         og_motordb_free(db);
         fprintf(stderr, "ogive: out of memory\n");
         return 1;
@@ -444,47 +498,28 @@ int og_cmd_motors(int argc, char **argv)
         order[k] = k;
     sort_db = db;
     qsort(order, n, sizeof *order, compare_motors);
-
-    if (json) {
+    if (o.json) {
         og_json_start(&jw, stdout);
         og_json_object(&jw, NULL);
         og_json_array(&jw, "motors");
     } else
-        printf("%-20s %-12s %-5s %6s %6s %9s %8s %8s %7s  %-12s %s\n", "manufacturer", "designation", "class", "dia",
-               "length", "impulse", "average", "peak", "burn", "delays", "file");
-    if (!json)
-        printf("%-20s %-12s %-5s %6s %6s %9s %8s %8s %7s\n", "", "", "", "mm", "mm", "N s", "N", "N", "s");
+        motors_text_head();
     for (k = 0; k < n; k++) {
         const og_motor *m = og_motordb_get(db, order[k]);
-        char delays[96];
-        if (want_class && strcasecmp(og_motor_class(m), want_class) != 0) /* "c" is C, "1/2a" is 1/2A */
+        if (!motors_wanted(&o, m))
             continue;
-        if (want_maker && !og_motordb_matches(m, want_maker, NULL))
-            continue;
-        if (want_diameter >= 0 && fabs((double)m->diameter * 1000.0 - want_diameter) > 0.5)
-            continue;
-        if (json) {
+        if (o.json)
             print_json_motor(m, og_motordb_origin(db, order[k]), 0);
-        } else {
-            printf("%-20s %-12s %-5s %6.1f %6.1f %9.2f %8.2f %8.2f %7.2f  %-12s %s\n",
-                   og_motorfile_manufacturer(m->manufacturer, NULL), m->designation, og_motor_class(m),
-                   1000.0 * (double)m->diameter, 1000.0 * (double)m->length, (double)og_motor_total_impulse(m),
-                   (double)og_motor_average_thrust(m), (double)og_motor_peak_thrust(m), (double)og_motor_burn_time(m),
-                   delay_text(m, delays, sizeof delays), base_name(og_motordb_origin(db, order[k])));
-        }
+        else
+            motors_text_row(m, og_motordb_origin(db, order[k]));
         shown++;
     }
-    if (json) {
+    if (o.json) {
         og_json_end(&jw);
         og_json_end(&jw);
         og_json_finish(&jw);
-    } else {
-        size_t d;
-        printf("%d of %zu motors, from", shown, n);
-        for (d = 0; og_motordb_dir(db, d); d++)
-            printf("%s %s", d ? "," : "", og_motordb_dir(db, d));
-        printf("%s\n", d ? "" : " no directory (none found)");
-    }
+    } else
+        motors_text_tail(db, shown, n);
     free(order);
     og_motordb_free(db);
     return 0;
@@ -551,15 +586,6 @@ static void print_text_motor(const og_motor *m, const char *source)
     printf("  digest           %s\n", m->digest);
     printf("  file             %s\n", source ? source : "");
     plot(m);
-}
-
-static int motor_usage(FILE *out)
-{
-    fprintf(out, "usage: ogive motor [--json | --c] FILE | [MANUFACTURER] DESIGNATION | DIGEST\n"
-                 "Prints a motor's figures and its thrust curve: every motor of an .eng or .rse file, or the\n"
-                 "database's motors of that name (the preferred first), e.g. ogive motor Estes C6-5.\n"
-                 "--c prints the first as a C initializer of og_motor, for firmware (docs/microcontroller.md).\n");
-    return out == stderr ? 2 : 0;
 }
 
 static int is_digest(const char *s)
@@ -685,97 +711,124 @@ static void show(const og_motor *m, const char *source, int json, int *shown)
     (*shown)++;
 }
 
+static const og_option motor_options[] = {
+    { "json", 0, NULL, "print JSON (docs/cli.md) instead of text", 'j' },
+    { "c", 0, NULL, "print the first motor as a C initializer of og_motor, for firmware "
+                    "(docs/microcontroller.md)", 'C' },
+    { NULL, 0, NULL, NULL, 0 },
+};
+
+const og_command og_command_motor = {
+    "motor", "FILE | [MANUFACTURER] DESIGNATION | DIGEST", "a motor's figures and thrust curve",
+    "prints a motor's figures and its thrust curve: every motor of an .eng or .rse file, or the "
+    "database's motors of that name (the preferred first), e.g. ogive motor Estes C6-5",
+    motor_options, og_cmd_motor,
+};
+
+/* Reads the command line: the one or two names in args, the output in *json (1 JSON, 2 C). -1 to go
+ * on, else the exit status. */
+static int motor_parse(int argc, char **argv, const char *args[2], int *nargs, int *json)
+{
+    int c, i;
+    char **rest;
+    og_args_start(&og_command_motor, argc, argv);
+    while ((c = og_args_option()) != -1) {
+        if (c == 'j')
+            *json = 1;
+        else if (c == 'C')
+            *json = 2;
+        else
+            return og_args_help(&og_command_motor, c == OG_ARGS_HELP ? stdout : stderr);
+    }
+    rest = og_args_rest(nargs);
+    if (*nargs > 2) {
+        og_args_error("too many arguments ('%s')", rest[2]);
+        return og_args_help(&og_command_motor, stderr);
+    }
+    for (i = 0; i < *nargs; i++) {
+        if (!rest[i][0]) {
+            og_args_error("an empty motor name");
+            return og_args_help(&og_command_motor, stderr);
+        }
+        args[i] = rest[i];
+    }
+    return *nargs == 0 ? og_args_help(&og_command_motor, stderr) : -1;
+}
+
+/* Every motor of a motor file: 0, or 1 when it does not read. */
+static int motor_from_file(const char *path, int json, int *shown)
+{
+    og_motor *motors = NULL;
+    size_t count = 0, k;
+    og_error err;
+    int status = 0;
+    if (og_motorfile_read(path, &motors, &count, &err) != OG_OK) {
+        fprintf(stderr, "ogive: %s: %s\n", err.where[0] ? err.where : path, err.message);
+        status = 1;
+    }
+    for (k = 0; k < count; k++)
+        show(&motors[k], path, json, shown);
+    free(motors);
+    return status;
+}
+
+/* The database's motors of that name, or of that digest: 0, 1 when there is none, -1 when there is no
+ * database. */
+static int motor_from_db(const char *const args[2], int nargs, int json, int *shown)
+{
+    og_motordb *db = og_tool_motordb(NULL, 0);
+    char maker[OG_MAX_NAME * 2] = "", designation[OG_MAX_NAME * 2] = "";
+    size_t k;
+    int status = 0;
+    if (!db)
+        return -1;
+    if (nargs == 2) {
+        og_copy_str(maker, sizeof maker, args[0]);
+        og_copy_str(designation, sizeof designation, args[1]);
+    } else {
+        /* "Estes C6-5" or "Estes/C6" in one argument, or a designation alone */
+        const char *sep = strpbrk(args[0], " /:");
+        if (sep && !is_digest(args[0])) {
+            size_t n = (size_t)(sep - args[0]);
+            og_copy_str(maker, n + 1 < sizeof maker ? n + 1 : sizeof maker, args[0]);
+            og_copy_str(designation, sizeof designation, sep + 1);
+        } else
+            og_copy_str(designation, sizeof designation, args[0]);
+    }
+    if (nargs == 1 && is_digest(args[0])) {
+        k = og_motordb_find_digest(db, args[0]);
+        if (k != OG_MOTORDB_NONE)
+            show(og_motordb_get(db, k), og_motordb_origin(db, k), json, shown);
+    } else {
+        /* the preferred (last loaded) first, then the others */
+        for (k = og_motordb_count(db); k-- > 0;)
+            if (og_motordb_matches(og_motordb_get(db, k), maker, designation))
+                show(og_motordb_get(db, k), og_motordb_origin(db, k), json, shown);
+    }
+    if (!*shown) {
+        og_tool_no_motor("ogive", db, maker, designation, 5);
+        status = 1;
+    }
+    og_motordb_free(db);
+    return status;
+}
+
 int og_cmd_motor(int argc, char **argv)
 {
-    static const struct option longopts[] = {
-        { "json", no_argument, NULL, 'j' }, { "c", no_argument, NULL, 'C' },
-        { "help", no_argument, NULL, 'h' }, { NULL, 0, NULL, 0 },
-    };
-    int c;
-    const char *args[2] = {NULL, NULL};
-    int nargs = 0, json = 0, shown = 0, i, status = 0;
+    const char *args[2] = { NULL, NULL };
+    int nargs = 0, json = 0, shown = 0, status;
     struct stat st;
-
-    og_args_begin("motor", argc, argv);
-    while ((c = og_args_next("h", longopts)) != -1) {
-        if (c == 'j')
-            json = 1;
-        else if (c == 'C')
-            json = 2;
-        else if (c == 'h')
-            return motor_usage(stdout);
-        else
-            return motor_usage(stderr);
-    }
-    {
-        char **rest = og_args_rest(&nargs);
-        if (nargs > 2) {
-            og_args_error("too many arguments ('%s')", rest[2]);
-            return motor_usage(stderr);
-        }
-        for (i = 0; i < nargs; i++) {
-            if (!rest[i][0]) {
-                og_args_error("an empty motor name");
-                return motor_usage(stderr);
-            }
-            args[i] = rest[i];
-        }
-    }
-    if (nargs == 0)
-        return motor_usage(stderr);
+    if ((status = motor_parse(argc, argv, args, &nargs, &json)) >= 0)
+        return status;
     if (json == 1) {
         og_json_start(&jw, stdout);
         og_json_object(&jw, NULL);
         og_json_array(&jw, "motors");
     }
-
-    if (nargs == 1 && stat(args[0], &st) == 0 && S_ISREG(st.st_mode)) {
-        og_motor *motors = NULL;
-        size_t count = 0, k;
-        og_error err;
-        if (og_motorfile_read(args[0], &motors, &count, &err) != OG_OK) {
-            fprintf(stderr, "ogive: %s: %s\n", err.where[0] ? err.where : args[0], err.message);
-            status = 1;
-        }
-        for (k = 0; k < count; k++)
-            show(&motors[k], args[0], json, &shown);
-        free(motors);
-    } else {
-        og_motordb *db = og_tool_motordb(NULL, 0);
-        char maker[OG_MAX_NAME * 2] = "", designation[OG_MAX_NAME * 2] = "";
-        size_t k;
-        if (!db)
-            return 1;
-        if (nargs == 2) {
-            og_copy_str(maker, sizeof maker, args[0]);
-            og_copy_str(designation, sizeof designation, args[1]);
-        } else {
-            /* "Estes C6-5" or "Estes/C6" in one argument, or a designation alone */
-            const char *sep = strpbrk(args[0], " /:");
-            if (sep && !is_digest(args[0])) {
-                size_t n = (size_t)(sep - args[0]);
-                og_copy_str(maker, n + 1 < sizeof maker ? n + 1 : sizeof maker, args[0]);
-                og_copy_str(designation, sizeof designation, sep + 1);
-            } else {
-                og_copy_str(designation, sizeof designation, args[0]);
-            }
-        }
-        if (nargs == 1 && is_digest(args[0])) {
-            k = og_motordb_find_digest(db, args[0]);
-            if (k != OG_MOTORDB_NONE)
-                show(og_motordb_get(db, k), og_motordb_origin(db, k), json, &shown);
-        } else {
-            /* the preferred (last loaded) first, then the others */
-            for (k = og_motordb_count(db); k-- > 0;)
-                if (og_motordb_matches(og_motordb_get(db, k), maker, designation))
-                    show(og_motordb_get(db, k), og_motordb_origin(db, k), json, &shown);
-        }
-        if (!shown) {
-            og_tool_no_motor("ogive", db, maker, designation, 5);
-            status = 1;
-        }
-        og_motordb_free(db);
-    }
+    if (nargs == 1 && stat(args[0], &st) == 0 && S_ISREG(st.st_mode))
+        status = motor_from_file(args[0], json, &shown);
+    else if ((status = motor_from_db(args, nargs, json, &shown)) < 0)
+        return 1; /* no database (og_tool_motordb said why) */
     if (json == 1) {
         og_json_end(&jw);
         og_json_end(&jw);

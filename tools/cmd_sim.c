@@ -45,24 +45,6 @@ static void json_figures(og_json *j, const char *key, const figures *f)
     og_json_end(j);
 }
 
-static int usage(FILE *out)
-{
-    fprintf(out, "usage: ogive sim FILE.ork|FILE.rkt [--sim N | --all | --motor NAME] [--csv OUT.csv] [--seed S]\n"
-                 "                [--json] [--motors DIR]... [--motor-fallback none|nearest] [--drag spec|openrocket]\n"
-                 "                [--no-extensions]\n"
-                 "  flies the file's simulations (all by default; N counts from 1) with their conditions and\n"
-                 "  prints ogive's summary beside OpenRocket's stored one, with the difference in percent;\n"
-                 "  --motor-fallback nearest flies a motor the database lacks with the nearest of its class and\n"
-                 "  diameter, and says so in the result (default none: the simulation is skipped);\n"
-                 "  --drag openrocket flies OpenRocket's own drag choices where its code departs from the\n"
-                 "  technical documentation (default spec);\n"
-                 "  each simulation flies with its OpenRocket extensions (air start, roll control, stop ...),\n"
-                 "  which are listed with what became of them; --no-extensions flies without any;\n"
-                 "  --motor NAME (Estes_C6-5) flies that motor in every motor mount of the design under the\n"
-                 "  default launch conditions instead of the file's simulations (a RockSim design has none)\n");
-    return out == stdout ? 0 : 2;
-}
-
 /* --motor NAME: a configuration with that motor in every motor mount of the design, and a simulation
  * of it under the default launch conditions, for a design that brings none (a RockSim .rkt) or to fly
  * another motor. NAME is "Estes_C6-5", "Estes C6-5", "Estes/C6-5" or a designation alone; a delay
@@ -190,287 +172,377 @@ static int write_csv(og_ork *ork, const char *csv, int only, int i, const og_fly
     return 0;
 }
 
-int og_cmd_sim(int argc, char **argv)
-{
-    static const struct option longopts[] = {
-        { "json", no_argument, NULL, 'j' },          { "all", no_argument, NULL, 'a' },
-        { "sim", required_argument, NULL, 'k' },     { "csv", required_argument, NULL, 'c' },
-        { "seed", required_argument, NULL, 's' },    { "motors", required_argument, NULL, 'm' },
-        { "motor-fallback", required_argument, NULL, 'f' }, { "help", no_argument, NULL, 'h' },
-        { "drag", required_argument, NULL, 'd' },    { "no-extensions", no_argument, NULL, 'x' },
-        { "motor", required_argument, NULL, 'M' },
-        { NULL, 0, NULL, 0 },
-    };
-    const char *file = NULL, *csv = NULL, *motor = NULL;
-    char motor_maker[OG_MAX_NAME * 2] = "", motor_designation[OG_MAX_NAME * 2] = "";
-    double motor_delay = NAN;
-    char **dirs = calloc((size_t)argc + 1, sizeof *dirs);
-    int ndirs = 0, only = -1, json = 0, i, failed = 0, c, csv_failed = 0, drag = OG_DRAG_SPEC, no_ext = 0;
-    unsigned long seed = 1;
-    long pick, seed_arg;
-    og_ork *ork;
-    og_error err;
-    og_motordb *db;
-    og_motordb_fallback fallback = OG_MOTORDB_FALLBACK_NONE;
-    og_json j;
+/* ==== options ======================================================================================== */
 
-    if (!dirs)
-        return 1;
-    og_args_begin("sim", argc, argv);
-    while ((c = og_args_next("", longopts)) != -1) {
+enum {
+    OPT_JSON = 256, OPT_ALL, OPT_SIM, OPT_CSV, OPT_SEED, OPT_MOTORS, OPT_MOTOR_FALLBACK, OPT_DRAG, OPT_NO_EXTENSIONS,
+    OPT_MOTOR
+};
+
+static const og_option options[] = {
+    { "sim", 0, "N", "fly simulation N only (counting from 1)", OPT_SIM },
+    { "all", 0, NULL, "fly every simulation (the default)", OPT_ALL },
+    { "motor", 0, "NAME", "fly motor NAME (Estes_C6-5) in every motor mount of the design under the default "
+                          "launch conditions instead of the file's simulations (a RockSim design has none)", OPT_MOTOR },
+    { "csv", 0, "OUT.csv", "write each flight's time series (OUT-N.csv for each of several), the state at "
+                           "launch first", OPT_CSV },
+    { "seed", 0, "S", "seed the wind turbulence (1 to 4294967295; default 1)", OPT_SEED },
+    { "json", 0, NULL, "print JSON (docs/cli.md) instead of text", OPT_JSON },
+    { "motors", 0, "DIR", "add a directory of motor files to the database (may be repeated)", OPT_MOTORS },
+    { "motor-fallback", 0, "none|nearest", "nearest: fly a motor the database lacks with the nearest of its class "
+                                            "and diameter, and say so (default none: the simulation is skipped)",
+      OPT_MOTOR_FALLBACK },
+    { "drag", 0, "spec|openrocket", "openrocket: fly OpenRocket's own drag choices where its code departs from "
+                                     "the technical documentation (default spec)", OPT_DRAG },
+    { "no-extensions", 0, NULL, "fly without the simulations' OpenRocket extensions (air start, roll "
+                                "control, stop ...), which otherwise fly and are listed", OPT_NO_EXTENSIONS },
+    { NULL, 0, NULL, NULL, 0 },
+};
+
+const og_command og_command_sim = {
+    "sim", "FILE.ork|FILE.rkt", "fly the file's simulations, beside OpenRocket's stored results",
+    "flies the file's simulations (all by default) with their conditions and their extensions, and "
+    "prints ogive's summary beside OpenRocket's stored one, with the difference in percent",
+    options, og_cmd_sim,
+};
+
+typedef struct sim_opts {
+    const char *file, *csv, *motor;
+    char **dirs;
+    int ndirs, only, json, drag, no_ext;
+    unsigned long seed;
+    og_motordb_fallback fallback;
+} sim_opts;
+
+/* Reads the command line into o: -1 to go on, else the exit status (help, a usage error). */
+static int parse(sim_opts *o, int argc, char **argv)
+{
+    int c;
+    long pick, seed_arg;
+    og_args_start(&og_command_sim, argc, argv);
+    while ((c = og_args_option()) != -1) {
         const char *v = og_args_value();
         switch (c) {
-        case 'j': json = 1; break;
-        case 'x': no_ext = 1; break;
-        case 'a': only = -1; break;
-        case 'k':
+        case OPT_JSON: o->json = 1; break;
+        case OPT_NO_EXTENSIONS: o->no_ext = 1; break;
+        case OPT_ALL: o->only = -1; break;
+        case OPT_SIM:
             if (!og_args_long("--sim", v, 1, INT_MAX, &pick))
-                goto usage;
-            only = (int)pick - 1;
+                return og_args_help(&og_command_sim, stderr);
+            o->only = (int)pick - 1;
             break;
-        case 'c':
+        case OPT_CSV:
             if (!*v) {
                 og_args_error("--csv needs a file name");
-                goto usage;
+                return og_args_help(&og_command_sim, stderr);
             }
-            csv = v;
+            o->csv = v;
             break;
-        case 's':
+        case OPT_SEED:
             if (!og_args_long("--seed", v, 1, 4294967295L, &seed_arg))
-                goto usage;
-            seed = (unsigned long)seed_arg;
+                return og_args_help(&og_command_sim, stderr);
+            o->seed = (unsigned long)seed_arg;
             break;
-        case 'm': dirs[ndirs++] = (char *)v; break;
-        case 'M':
+        case OPT_MOTORS: o->dirs[o->ndirs++] = (char *)v; break;
+        case OPT_MOTOR:
             if (!*v) {
                 og_args_error("--motor needs a motor's name (Estes_C6-5)");
-                goto usage;
+                return og_args_help(&og_command_sim, stderr);
             }
-            motor = v;
+            o->motor = v;
             break;
-        case 'd':
-            if (!og_args_drag(v, &drag))
-                goto usage;
+        case OPT_DRAG:
+            if (!og_args_drag(v, &o->drag))
+                return og_args_help(&og_command_sim, stderr);
             break;
-        case 'f':
+        case OPT_MOTOR_FALLBACK:
             if (!strcmp(v, "nearest"))
-                fallback = OG_MOTORDB_FALLBACK_NEAREST;
+                o->fallback = OG_MOTORDB_FALLBACK_NEAREST;
             else if (strcmp(v, "none")) {
                 og_args_error("--motor-fallback takes none or nearest, not '%s'", v);
-                goto usage;
+                return og_args_help(&og_command_sim, stderr);
             }
             break;
-        case 'h':
-            free(dirs);
-            return usage(stdout);
-        default:
-            goto usage;
+        case OG_ARGS_HELP: return og_args_help(&og_command_sim, stdout);
+        default: return og_args_help(&og_command_sim, stderr);
         }
     }
-    if (!og_args_design(-1, &file))
-        goto usage;
-    if (og_ork_load_summary(file, &ork, &err) != OG_OK) {
+    if (!og_args_design(-1, &o->file))
+        return og_args_help(&og_command_sim, stderr);
+    return -1;
+}
+
+/* ==== run ============================================================================================ */
+
+/* The design read, --motor's simulation added, the database built: -1 to go on, else the exit status
+ * (*ork and *db freed). */
+static int prepare(sim_opts *o, og_ork **ork, og_motordb **db)
+{
+    char maker[OG_MAX_NAME * 2] = "", designation[OG_MAX_NAME * 2] = "";
+    double delay = NAN;
+    og_error err;
+    *db = NULL;
+    if (og_ork_load_summary(o->file, ork, &err) != OG_OK) {
         fprintf(stderr, "ogive sim: %s\n", err.message);
-        free(dirs);
         return 1;
     }
-    if (motor) {
-        if (only >= 0) {
+    if (o->motor) {
+        if (o->only >= 0) {
             og_args_error("--motor flies a simulation of its own: no --sim with it");
-            og_ork_free(ork);
-            free(dirs);
+            og_ork_free(*ork);
             return OG_USAGE;
         }
-        if ((only = add_motor_sim(ork, motor, motor_maker, sizeof motor_maker, motor_designation,
-                                  sizeof motor_designation, &motor_delay)) < 0) {
-            og_ork_free(ork);
-            free(dirs);
+        if ((o->only = add_motor_sim(*ork, o->motor, maker, sizeof maker, designation, sizeof designation, &delay)) < 0) {
+            og_ork_free(*ork);
             return 1;
         }
     }
-    if (only >= og_ork_sim_count(ork)) {
-        og_args_error("--sim %d: %s has %d simulation%s", only + 1, file, og_ork_sim_count(ork),
-                      og_ork_sim_count(ork) == 1 ? "" : "s");
-        og_ork_free(ork);
-        free(dirs);
+    if (o->only >= og_ork_sim_count(*ork)) {
+        og_args_error("--sim %d: %s has %d simulation%s", o->only + 1, o->file, og_ork_sim_count(*ork),
+                      og_ork_sim_count(*ork) == 1 ? "" : "s");
+        og_ork_free(*ork);
         return OG_USAGE;
     }
-    db = og_tool_motordb_for(dirs, ndirs, og_ork_rocket(ork));
-    if (!db) {
-        og_ork_free(ork);
-        free(dirs);
+    if (!(*db = og_tool_motordb_for(o->dirs, o->ndirs, og_ork_rocket(*ork)))) {
+        og_ork_free(*ork);
         return 1;
     }
-    og_motordb_set_fallback(db, fallback);
-    if (motor && fill_motor_delay(ork, only, db, motor_maker, motor_designation, motor_delay) != 0) {
-        og_ork_free(ork);
-        og_motordb_free(db);
-        free(dirs);
+    og_motordb_set_fallback(*db, o->fallback);
+    if (o->motor && fill_motor_delay(*ork, o->only, *db, maker, designation, delay) != 0) {
+        og_ork_free(*ork);
+        og_motordb_free(*db);
         return 1;
     }
-    if (json) {
-        og_json_start(&j, stdout);
-        og_json_object(&j, NULL);
-        og_json_string(&j, "file", file);
-        og_json_string(&j, "drag_model", og_args_drag_name(drag));
-        og_tool_json_load_warnings(&j, "load_warnings", ork);
-        og_json_array(&j, "simulations");
+    return -1;
+}
+
+/* One simulation flown, and what is printed of it. */
+typedef struct sim_row {
+    const og_ork_sim *s;
+    int index;
+    const char *status;
+    char reason[512], note[512];
+    int ran, has_figures;    /* flown to its end; its figures are a flight's (it left the pad) */
+    figures mine, theirs;
+    og_fly_result fr;
+    int csv_failed;
+} sim_row;
+
+static void fly_one(const sim_opts *o, og_ork *ork, const og_motordb *db, int i, sim_row *row)
+{
+    const og_ork_sim *s = og_ork_sim_get(ork, i);
+    const og_sim_summary *sum = &row->fr.summary;
+    og_fly_options fo;
+    og_error err;
+    memset(row, 0, sizeof *row);
+    row->s = s;
+    row->index = i;
+    row->status = "ok";
+    row->theirs.apogee = (double)s->stored.max_altitude;
+    row->theirs.max_velocity = (double)s->stored.max_velocity;
+    row->theirs.max_acceleration = (double)s->stored.max_acceleration;
+    row->theirs.time_to_apogee = (double)s->stored.time_to_apogee;
+    row->theirs.flight_time = (double)s->stored.flight_time;
+    row->theirs.ground_hit_velocity = (double)s->stored.ground_hit_velocity;
+    row->theirs.rod_velocity = (double)s->stored.launch_rod_velocity;
+    memset(&fo, 0, sizeof fo);
+    fo.seed = (uint32_t)o->seed;
+    fo.drag_model = o->drag;
+    fo.no_extensions = o->no_ext;
+    fo.record = o->csv != NULL; /* or a CSVSave extension asks for it */
+    if (og_ork_fly(ork, i, db, &fo, &row->fr, &err) != OG_OK) {
+        /* a flight that cannot start fails, as OpenRocket's simulation fails when an extension cannot
+         * start; one whose motor or configuration is missing is skipped */
+        row->status = row->fr.skipped ? "skipped" : "failed";
+        snprintf(row->reason, sizeof row->reason, "%s", err.message[0] ? err.message : "the flight failed to simulate");
     } else {
-        og_tool_load_warnings(ork);
-        if (drag != OG_DRAG_SPEC)
-            printf("%s (--drag %s)\n", file, og_args_drag_name(drag));
+        int flown = sum->outcome == OG_FLIGHT_FLEW;
+        row->ran = 1;
+        if (!flown) {
+            /* a flight that never left the pad, or did not come down, is not "ok" */
+            row->status = og_flight_outcome_str(sum->outcome);
+            snprintf(row->reason, sizeof row->reason, "%s", row->fr.explanation);
+        }
+        row->has_figures = flown || sum->outcome == OG_FLIGHT_ROD_NOT_CLEARED || sum->outcome == OG_FLIGHT_NOT_LANDED;
+        row->mine.apogee = (double)sum->apogee;
+        row->mine.max_velocity = (double)sum->max_velocity;
+        row->mine.max_acceleration = (double)sum->max_acceleration;
+        row->mine.time_to_apogee = (double)sum->apogee_time;
+        row->mine.flight_time = (double)sum->flight_time;
+        row->mine.ground_hit_velocity = (double)sum->ground_hit_velocity;
+        row->mine.rod_velocity = (double)sum->rod_velocity;
+        if (row->fr.differs) {
+            row->status = "differs";
+            snprintf(row->reason, sizeof row->reason,
+                     "an extension OpenRocket would run was not run: the result will differ from OpenRocket's");
+        }
+        if (o->csv || og_ext_flight_wants_csv(row->fr.ext))
+            row->csv_failed = write_csv(ork, o->csv, o->only, i, &row->fr);
+    }
+    snprintf(row->note, sizeof row->note, "%s", row->fr.warnings);
+}
+
+/* ==== print: text ===================================================================================== */
+
+static void text_head(const sim_opts *o, const og_ork *ork)
+{
+    og_tool_load_warnings(ork);
+    if (o->drag != OG_DRAG_SPEC)
+        printf("%s (--drag %s)\n", o->file, og_args_drag_name(o->drag));
+    else
+        printf("%s\n", o->file);
+    printf("  %-30s %-9s %12s %12s %8s\n", "simulation", "", "ogive", "OpenRocket", "diff");
+}
+
+/* The stage that branch `branch` of an event flew, by name. */
+static const char *branch_name(const og_model *m, int branch)
+{
+    return og_rocket_text(m->rocket, m->rocket->components[m->stages[branch]].name);
+}
+
+static void text_row(const sim_row *row)
+{
+    static const char *const labels[7] = { "apogee m", "v max m/s", "a max m/s2", "t apogee s", "flight s",
+                                           "landing m/s", "rod m/s" };
+    const og_sim_summary *sum = &row->fr.summary;
+    const og_model *model = row->fr.model;
+    double a[7], b[7];
+    int k;
+    printf("  %s\n", row->s->name);
+    if (strcmp(row->status, "ok"))
+        printf("    %s: %s\n", row->status, row->reason);
+    for (k = 0; k < og_ext_flight_report_count(row->fr.ext); k++) {
+        const og_ext_report *r = og_ext_flight_report(row->fr.ext, k);
+        printf("    extension %s: %s\n", og_ext_outcome_str(r->outcome), r->text);
+    }
+    if (!row->has_figures)
+        return;
+    figures_array(&row->mine, a);
+    figures_array(&row->theirs, b);
+    for (k = 0; k < 7; k++) {
+        if (isfinite(a[k]))
+            printf("    %-30s %12.3f", labels[k], a[k]);
         else
-            printf("%s\n", file);
-        printf("  %-30s %-9s %12s %12s %8s\n", "simulation", "", "ogive", "OpenRocket", "diff");
+            printf("    %-30s %12s", labels[k], "-");
+        if (row->s->has_stored && isfinite(a[k]) && isfinite(b[k]) && b[k] != 0)
+            printf(" %12.3f %+7.2f%%\n", b[k], 100.0 * (a[k] - b[k]) / b[k]);
+        else
+            printf(" %12s\n", "-");
     }
+    if (row->note[0])
+        printf("    note: %s\n", row->note);
+    /* the stages that flew on on their own (a booster set: pods-and-boosters.md 6.4) */
+    for (k = 0; row->ran && k < sum->event_count; k++)
+        if (sum->events[k].type == OG_SIM_GROUND_HIT && sum->events[k].branch > 0 &&
+            sum->events[k].branch < model->stage_count)
+            printf("    branch '%s' (stage %d) lands at %.3f s\n", branch_name(model, sum->events[k].branch),
+                   sum->events[k].branch + 1, (double)sum->events[k].time);
+}
+
+/* ==== print: JSON ===================================================================================== */
+
+static void json_head(og_json *j, const sim_opts *o, const og_ork *ork)
+{
+    og_json_start(j, stdout);
+    og_json_object(j, NULL);
+    og_json_string(j, "file", o->file);
+    og_json_string(j, "drag_model", og_args_drag_name(o->drag));
+    og_tool_json_load_warnings(j, "load_warnings", ork);
+    og_json_array(j, "simulations");
+}
+
+static void json_row(og_json *j, const sim_row *row)
+{
+    const og_sim_summary *sum = &row->fr.summary;
+    const og_model *model = row->fr.model;
+    int k;
+    og_json_object(j, NULL);
+    og_json_string(j, "name", row->s->name);
+    og_json_int(j, "simulation", row->index + 1);
+    og_json_string(j, "status", row->status);
+    if (row->reason[0])
+        og_json_string(j, "reason", row->reason);
+    if (row->note[0])
+        og_json_string(j, "note", row->note);
+    og_json_array(j, "extensions");
+    for (k = 0; k < og_ext_flight_report_count(row->fr.ext); k++) {
+        const og_ext_report *r = og_ext_flight_report(row->fr.ext, k);
+        og_json_object(j, NULL);
+        og_json_string(j, "kind", og_ext_kind_str(r->kind));
+        og_json_string(j, "id", r->id);
+        og_json_string(j, "outcome", og_ext_outcome_str(r->outcome));
+        og_json_string(j, "text", r->text);
+        og_json_end(j);
+    }
+    og_json_end(j);
+    if (row->has_figures) {
+        json_figures(j, "ogive", &row->mine);
+        og_json_int(j, "steps", sum->steps);
+    }
+    if (row->s->has_stored)
+        json_figures(j, "openrocket", &row->theirs);
+    og_json_array(j, "events");
+    for (k = 0; row->ran && k < sum->event_count; k++) {
+        og_json_object(j, NULL);
+        og_json_string(j, "type", og_sim_event_str(sum->events[k].type));
+        og_json_number(j, "time_s", (double)sum->events[k].time);
+        og_json_int(j, "branch", sum->events[k].branch);
+        if (sum->events[k].branch > 0 && sum->events[k].branch < model->stage_count)
+            og_json_string(j, "branch_stage", branch_name(model, sum->events[k].branch));
+        og_json_end(j);
+    }
+    og_json_end(j);
+    og_json_end(j);
+}
+
+static void json_tail(og_json *j)
+{
+    og_json_end(j);
+    og_json_end(j);
+    og_json_finish(j);
+}
+
+/* ==== the command ===================================================================================== */
+
+int og_cmd_sim(int argc, char **argv)
+{
+    static sim_row row; /* large: not on the stack */
+    sim_opts o;
+    og_ork *ork;
+    og_motordb *db;
+    og_json j;
+    int i, status, failed = 0, csv_failed = 0;
+    memset(&o, 0, sizeof o);
+    o.only = -1;
+    o.seed = 1;
+    o.drag = OG_DRAG_SPEC;
+    o.fallback = OG_MOTORDB_FALLBACK_NONE;
+    if (!(o.dirs = calloc((size_t)argc + 1, sizeof *o.dirs)))
+        return 1;
+    if ((status = parse(&o, argc, argv)) >= 0 || (status = prepare(&o, &ork, &db)) >= 0) {
+        free(o.dirs);
+        return status;
+    }
+    if (o.json)
+        json_head(&j, &o, ork);
+    else
+        text_head(&o, ork);
     for (i = 0; i < og_ork_sim_count(ork); i++) {
-        const og_ork_sim *s = og_ork_sim_get(ork, i);
-        const char *status = "ok";
-        char note[512] = "", reason[512] = "";
-        int ran = 0, has_figures = 0; /* flown to its end; its figures are a flight's (it left the pad) */
-        figures mine, theirs;
-        og_fly_options fo;
-        og_fly_result fr;
-        const og_sim_summary *sum = &fr.summary;
-        const og_ext_flight *xf;
-        const og_model *model;
-        int k;
-        if (only >= 0 && i != only)
+        if (o.only >= 0 && i != o.only)
             continue;
-        memset(&mine, 0, sizeof mine);
-        theirs.apogee = (double)s->stored.max_altitude;
-        theirs.max_velocity = (double)s->stored.max_velocity;
-        theirs.max_acceleration = (double)s->stored.max_acceleration;
-        theirs.time_to_apogee = (double)s->stored.time_to_apogee;
-        theirs.flight_time = (double)s->stored.flight_time;
-        theirs.ground_hit_velocity = (double)s->stored.ground_hit_velocity;
-        theirs.rod_velocity = (double)s->stored.launch_rod_velocity;
-        memset(&fo, 0, sizeof fo);
-        fo.seed = (uint32_t)seed;
-        fo.drag_model = drag;
-        fo.no_extensions = no_ext;
-        fo.record = csv != NULL; /* or a CSVSave extension asks for it */
-        if (og_ork_fly(ork, i, db, &fo, &fr, &err) != OG_OK) {
-            /* a flight that cannot start fails, as OpenRocket's simulation fails when an extension cannot
-             * start; one whose motor or configuration is missing is skipped */
-            status = fr.skipped ? "skipped" : "failed";
-            snprintf(reason, sizeof reason, "%s", err.message[0] ? err.message : "the flight failed to simulate");
-        } else {
-            int flown = sum->outcome == OG_FLIGHT_FLEW;
-            ran = 1;
-            if (!flown) {
-                /* a flight that never left the pad, or did not come down, is not "ok" */
-                status = og_flight_outcome_str(sum->outcome);
-                snprintf(reason, sizeof reason, "%s", fr.explanation);
-            }
-            has_figures = flown || sum->outcome == OG_FLIGHT_ROD_NOT_CLEARED || sum->outcome == OG_FLIGHT_NOT_LANDED;
-            mine.apogee = (double)sum->apogee;
-            mine.max_velocity = (double)sum->max_velocity;
-            mine.max_acceleration = (double)sum->max_acceleration;
-            mine.time_to_apogee = (double)sum->apogee_time;
-            mine.flight_time = (double)sum->flight_time;
-            mine.ground_hit_velocity = (double)sum->ground_hit_velocity;
-            mine.rod_velocity = (double)sum->rod_velocity;
-            if (fr.differs) {
-                status = "differs";
-                snprintf(reason, sizeof reason,
-                         "an extension OpenRocket would run was not run: the result will differ from OpenRocket's");
-            }
-            if (csv || og_ext_flight_wants_csv(fr.ext))
-                csv_failed |= write_csv(ork, csv, only, i, &fr);
-        }
-        snprintf(note, sizeof note, "%s", fr.warnings);
-        xf = fr.ext;
-        model = fr.model;
-        if (strcmp(status, "ok"))
-            failed |= !strcmp(status, "failed");
-        if (json) {
-            og_json_object(&j, NULL);
-            og_json_string(&j, "name", s->name);
-            og_json_int(&j, "simulation", i + 1);
-            og_json_string(&j, "status", status);
-            if (reason[0])
-                og_json_string(&j, "reason", reason);
-            if (note[0])
-                og_json_string(&j, "note", note);
-            og_json_array(&j, "extensions");
-            for (k = 0; k < og_ext_flight_report_count(xf); k++) {
-                const og_ext_report *r = og_ext_flight_report(xf, k);
-                og_json_object(&j, NULL);
-                og_json_string(&j, "kind", og_ext_kind_str(r->kind));
-                og_json_string(&j, "id", r->id);
-                og_json_string(&j, "outcome", og_ext_outcome_str(r->outcome));
-                og_json_string(&j, "text", r->text);
-                og_json_end(&j);
-            }
-            og_json_end(&j);
-            if (has_figures) {
-                json_figures(&j, "ogive", &mine);
-                og_json_int(&j, "steps", sum->steps);
-            }
-            if (s->has_stored)
-                json_figures(&j, "openrocket", &theirs);
-            og_json_array(&j, "events");
-            for (k = 0; ran && k < sum->event_count; k++) {
-                og_json_object(&j, NULL);
-                og_json_string(&j, "type", og_sim_event_str(sum->events[k].type));
-                og_json_number(&j, "time_s", (double)sum->events[k].time);
-                og_json_int(&j, "branch", sum->events[k].branch);
-                if (sum->events[k].branch > 0 && sum->events[k].branch < model->stage_count)
-                    og_json_string(&j, "branch_stage",
-                                   og_rocket_text(model->rocket, model->rocket->components[model->stages[sum->events[k].branch]].name));
-                og_json_end(&j);
-            }
-            og_json_end(&j);
-            og_json_end(&j);
-        } else {
-            static const char *const labels[7] = { "apogee m", "v max m/s", "a max m/s2", "t apogee s", "flight s",
-                                                   "landing m/s", "rod m/s" };
-            double a[7], b[7];
-            printf("  %s\n", s->name);
-            if (strcmp(status, "ok"))
-                printf("    %s: %s\n", status, reason);
-            for (k = 0; k < og_ext_flight_report_count(xf); k++) {
-                const og_ext_report *r = og_ext_flight_report(xf, k);
-                printf("    extension %s: %s\n", og_ext_outcome_str(r->outcome), r->text);
-            }
-            if (has_figures) {
-                figures_array(&mine, a);
-                figures_array(&theirs, b);
-                for (k = 0; k < 7; k++) {
-                    if (isfinite(a[k]))
-                        printf("    %-30s %12.3f", labels[k], a[k]);
-                    else
-                        printf("    %-30s %12s", labels[k], "-");
-                    if (s->has_stored && isfinite(a[k]) && isfinite(b[k]) && b[k] != 0)
-                        printf(" %12.3f %+7.2f%%\n", b[k], 100.0 * (a[k] - b[k]) / b[k]);
-                    else
-                        printf(" %12s\n", "-");
-                }
-                if (note[0])
-                    printf("    note: %s\n", note);
-                /* the stages that flew on on their own (a booster set: pods-and-boosters.md 6.4) */
-                for (k = 0; ran && k < sum->event_count; k++)
-                    if (sum->events[k].type == OG_SIM_GROUND_HIT && sum->events[k].branch > 0 &&
-                        sum->events[k].branch < model->stage_count)
-                        printf("    branch '%s' (stage %d) lands at %.3f s\n",
-                               og_rocket_text(model->rocket,
-                                              model->rocket->components[model->stages[sum->events[k].branch]].name),
-                               sum->events[k].branch + 1, (double)sum->events[k].time);
-            }
-        }
-        og_fly_result_free(&fr);
+        fly_one(&o, ork, db, i, &row);
+        failed |= !strcmp(row.status, "failed");
+        csv_failed |= row.csv_failed;
+        if (o.json)
+            json_row(&j, &row);
+        else
+            text_row(&row);
+        og_fly_result_free(&row.fr);
     }
-    if (json) {
-        og_json_end(&j);
-        og_json_end(&j);
-        og_json_finish(&j);
-    }
+    if (o.json)
+        json_tail(&j);
     og_ork_free(ork);
     og_motordb_free(db);
-    free(dirs);
+    free(o.dirs);
     return failed || csv_failed ? 1 : 0;
-usage:
-    free(dirs);
-    return usage(stderr);
 }

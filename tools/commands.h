@@ -6,6 +6,7 @@
 #include "ogive/motordb.h"
 #include "ogive/component.h"
 #include "ogive/ork.h"
+#include "args.h"
 #include "json.h"
 
 int og_cmd_info(int argc, char **argv);
@@ -13,11 +14,15 @@ int og_cmd_convert(int argc, char **argv);
 int og_cmd_aero(int argc, char **argv);
 int og_cmd_motors(int argc, char **argv);
 int og_cmd_motor(int argc, char **argv);
+int og_cmd_motors_add(int argc, char **argv);
 
 int og_cmd_sim(int argc, char **argv);
 int og_cmd_bench(int argc, char **argv);
 int og_cmd_hil(int argc, char **argv);
 int og_cmd_dispersion(int argc, char **argv);
+/* Each command's description and option table (args.h), which tools/ogive.c lists. */
+extern const og_command og_command_info, og_command_convert, og_command_aero, og_command_motors, og_command_motors_add, og_command_motor,
+    og_command_sim, og_command_bench, og_command_hil, og_command_dispersion;
 
 /* The motor database: the shipped motors, OGIVE_MOTORS, ~/.local/share/ogive/motors, then extra_dirs.
  * Prints files that did not load to stderr. NULL (after printing why) when it cannot be built. */

@@ -4,45 +4,25 @@
 #include <string.h>
 #include "commands.h"
 
-typedef struct command {
-    const char *name;
-    int (*run)(int argc, char **argv);
-    const char *help;
-} command;
-
-static const command commands[] = {
-    { "info", og_cmd_info, "info FILE.ork|--example [--json]   the design tree, length, diameter, mass, CG, simulations" },
-    { "convert", og_cmd_convert, "convert IN.ork OUT.ork [--container plain|gzip|zip] [--force] [--drop-decals]   load and save (round trip)" },
-    { "motors", og_cmd_motors, "motors [--class C] [--manufacturer M] [--diameter MM] [--json]   the motor database" },
-    { "motor", og_cmd_motor, "motor [--json] FILE|NAME   a motor's figures and thrust curve" },
-    { "bench", og_cmd_bench, "bench FILE.ork [-n N | --seconds S] [--sim K] [--json] [--motors DIR]   flights per second" },
-    { "sim", og_cmd_sim, "sim FILE.ork [--sim N|--all] [--csv OUT] [--seed S] [--json] [--motors DIR]   fly it" },
-    { "dispersion", og_cmd_dispersion, "dispersion FILE.ork [--sim N] [-n 1000] [--seed S] [--threads T] [--json] [--csv OUT] [--kml OUT]\n"
-                                       "      Monte Carlo: the spread of apogee, speeds and landing, ellipses, failed checks" },
-    { "hil", og_cmd_hil, "hil FILE.ork (--device PATH | --pty [--exec CMD] | --in-process) [--realtime] ...   hardware in the loop" },
-    { "aero", og_cmd_aero, "aero FILE.ork|--example [--mach M] [--aoa DEG] [--cg M] [--sweep mach A:B:STEP] [--json]\n"
-                           "      CP, CG, stability, CNa and drag parts of the rocket and each component" },
+/* The commands, in the order `ogive --help` lists them. Each describes itself and its options
+ * (args.h); to add one, add its og_command here. ("motors add" is listed for its help; `ogive motors`
+ * hands it on.) */
+static const og_command *const commands[] = {
+    &og_command_info, &og_command_convert, &og_command_motors, &og_command_motors_add, &og_command_motor,
+    &og_command_bench, &og_command_sim, &og_command_dispersion, &og_command_hil, &og_command_aero,
 };
-
-static int usage(FILE *out)
-{
-    size_t i;
-    fprintf(out, "usage: ogive COMMAND [ARGS]\n\ncommands:\n");
-    for (i = 0; i < sizeof commands / sizeof commands[0]; i++)
-        fprintf(out, "  %s\n", commands[i].help);
-    return out == stderr ? 2 : 0;
-}
+#define COMMAND_COUNT ((int)(sizeof commands / sizeof commands[0]))
 
 int main(int argc, char **argv)
 {
-    size_t i;
+    int i;
     if (argc < 2)
-        return usage(stderr);
+        return og_args_help_all(commands, COMMAND_COUNT, stderr);
     if (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h") || !strcmp(argv[1], "help"))
-        return usage(stdout);
-    for (i = 0; i < sizeof commands / sizeof commands[0]; i++)
-        if (!strcmp(argv[1], commands[i].name)) {
-            int status = commands[i].run(argc - 2, argv + 2);
+        return og_args_help_all(commands, COMMAND_COUNT, stdout);
+    for (i = 0; i < COMMAND_COUNT; i++)
+        if (!strcmp(argv[1], commands[i]->name)) {
+            int status = commands[i]->run(argc - 2, argv + 2);
             /* what was printed must have reached its file: a full disk or a closed pipe is a failure */
             if (fflush(stdout) != 0 || ferror(stdout)) {
                 fprintf(stderr, "ogive %s: writing the output failed: %s\n", argv[1], strerror(errno));
@@ -51,5 +31,5 @@ int main(int argc, char **argv)
             return status;
         }
     fprintf(stderr, "ogive: unknown command '%s'\n", argv[1]);
-    return usage(stderr);
+    return og_args_help_all(commands, COMMAND_COUNT, stderr);
 }
