@@ -280,6 +280,12 @@ if io_enabled and tools_enabled
              meson.project_source_root() / 'docs' / 'cli.md',
              meson.project_source_root() / '..' / 'shared' / 'reference' / 'designs' / 'or24-simple-model-rocket.ork'],
       suite: 'tools', timeout: 300)
+    # every option of every command: the parser takes what the help (printed from the command's option
+    # table, tools/args.h) lists, and docs/cli.md's section of the command names each of them
+    test('cli-options', python3_cli,
+      args: [files('cli_options_test.py'), ogive_cli, meson.project_source_root() / 'docs' / 'cli.md',
+             meson.project_source_root() / 'tools'],
+      suite: 'tools', timeout: 120)
     # RockSim designs read, converted to .ork (OpenRocket 24's elements and order) and flown with a motor
     # named on the command line
     test('rocksim-cli', python3_cli,
