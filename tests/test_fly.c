@@ -5,7 +5,9 @@
  *   - the same flight flown twice (ogive bench flies one flight again and again);
  *   - og_fly_new from a copy of the rocket with motors found by og_motordb_resolve and extensions of
  *     og_ext_flight_new (the terminal UI's simulations);
- *   - the terminal UI's own runner thread (tui/runner.c) and quick flight (tui/quick.c, to apogee).
+ *   - the terminal UI's own runner thread (tui/runner.c) and quick flight (tui/quick.c, to apogee);
+ *   - a dispersion run with every perturbation off on two threads (ogive dispersion, the TUI's), each
+ *     flight with its own copy of the extensions.
  * Each is set against og_ork_fly's flight: the summaries' figures and events exactly equal, the records
  * equal byte for byte, the record starting at t = 0. */
 #include <math.h>
@@ -15,6 +17,7 @@
 #include <string.h>
 #include <unistd.h>
 #include "og_test.h"
+#include "ogive/disprun.h"
 #include "ogive/fly.h"
 #include "ogive/io.h"
 #include "quick.h"
@@ -179,6 +182,36 @@ static void fly_design(const char *path, int want)
     }
     close(pipefd[0]);
     close(pipefd[1]);
+    {
+        og_disp_config dc;
+        og_disp_run run;
+        og_disp_result dr[4];
+        og_ext_flight *xs[2];
+        int k;
+        og_disp_defaults(&dc);
+        assert_int_equal(og_disp_config_set(&dc, "all = off", NULL, NULL, &err), OG_OK);
+        assert_int_equal(og_ext_flight_new(o, i, 0, &xs[0], &err), OG_OK);
+        assert_int_equal(og_ext_flight_new(o, i, 0, &xs[1], &err), OG_OK);
+        memset(&run, 0, sizeof run);
+        run.nominal = ref.model;
+        run.launch = &s->launch;
+        run.sim.seed = 1;
+        run.disp = &dc;
+        run.seed = 1;
+        run.count = 4;
+        run.threads = 2;
+        run.results = dr;
+        run.ext = xs;
+        assert_int_equal(og_disp_run_all(&run, &err), OG_OK);
+        for (k = 0; k < 4; k++)
+            if (dr[k].apogee != ref.summary.apogee || dr[k].flight_time != ref.summary.flight_time) {
+                print_error("%s: dispersion flight %d: apogee %.17g m, og_ork_fly's %.17g m\n", path, k,
+                            (double)dr[k].apogee, (double)ref.summary.apogee);
+                fail();
+            }
+        og_ext_flight_free(xs[0]);
+        og_ext_flight_free(xs[1]);
+    }
     og_fly_result_free(&ref);
     og_ork_free(o);
 }

@@ -13,6 +13,7 @@
 #include "commands.h"
 #include "json.h"
 #include "ogive/disprun.h"
+#include "ogive/ext.h"
 #include "ogive/flight.h"
 #include "ogive/fly.h"
 #include "ogive/io.h"
@@ -141,6 +142,8 @@ typedef struct disp_job {
     og_recorder rec;           /* the nominal flight's track */
     og_fly *fly;
     og_fly_result nominal;
+    og_ext_flight **ext;       /* the simulation's extensions, one flight of them for each thread */
+    long ext_count;
 } disp_job;
 
 /* One option's value into d: 1, or 0 after saying what is wrong. */
@@ -300,6 +303,17 @@ static int fly_all(disp_job *d)
         fprintf(stderr, "ogive dispersion: out of memory for %ld results\n", d->flights);
         return 0;
     }
+    if (og_ork_ext_count(d->ork, (int)d->sim_pick - 1) > 0) { /* they fly in every flight, as in the nominal */
+        if (!(d->ext = calloc((size_t)d->threads, sizeof *d->ext))) {
+            fprintf(stderr, "ogive dispersion: out of memory\n");
+            return 0;
+        }
+        for (d->ext_count = 0; d->ext_count < d->threads; d->ext_count++)
+            if (og_ext_flight_new(d->ork, (int)d->sim_pick - 1, 0, &d->ext[d->ext_count], &err) != OG_OK) {
+                fprintf(stderr, "ogive dispersion: %s\n", err.message);
+                return 0;
+            }
+    }
     memset(&run, 0, sizeof run);
     run.nominal = og_fly_model(d->fly);
     run.launch = &d->s->launch;
@@ -310,6 +324,7 @@ static int fly_all(disp_job *d)
     run.count = d->flights;
     run.threads = (int)d->threads;
     run.results = d->results;
+    run.ext = d->ext;
     if (isatty(STDERR_FILENO))
         run.progress = progress;
     t0 = now();
@@ -516,6 +531,10 @@ static void print_text(const disp_job *d)
 
 static void job_free(disp_job *d)
 {
+    long k;
+    for (k = 0; k < d->ext_count; k++)
+        og_ext_flight_free(d->ext[k]);
+    free(d->ext);
     og_recorder_free(&d->rec);
     og_fly_result_free(&d->nominal);
     og_fly_free(d->fly);

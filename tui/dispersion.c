@@ -12,6 +12,7 @@
 #include <unistd.h>
 #include "draw.h"
 #include "ogive/disprun.h"
+#include "ogive/ext.h"
 
 #define DEG (OG_PI / 180.0)
 
@@ -31,6 +32,8 @@ typedef struct og_disp_view {
     og_launch launch;
     og_disp_config cfg;
     og_disp_result *results;
+    og_ext_flight **ext;      /* the simulation's extensions, one flight of them a thread (NULL: none) */
+    int ext_count;
     long count;
     uint32_t seed;            /* the run's (the screen's next run may have another) */
     int threads, drag, wake_fd;
@@ -70,6 +73,37 @@ static void progress(void *user, long done, long count)
     pthread_mutex_unlock(&v->lock);
 }
 
+static void free_ext(og_disp_view *v)
+{
+    int k;
+    for (k = 0; k < v->ext_count; k++)
+        og_ext_flight_free(v->ext[k]);
+    free(v->ext);
+    v->ext = NULL;
+    v->ext_count = 0;
+}
+
+/* The file's simulation flies with its extensions in every flight, as its run on the Simulations
+ * screen does: one flight of them for each thread. 1, or 0 (said on the message line). */
+static int make_ext(og_tui *t, og_disp_view *v, const og_tui_sim *s)
+{
+    og_error err;
+    free_ext(v);
+    if (s->file_index < 0 || !t->doc.ork || og_ork_ext_count(t->doc.ork, s->file_index) <= 0)
+        return 1;
+    if (!(v->ext = calloc((size_t)v->threads, sizeof *v->ext))) {
+        og_tui_message(t, 1, "out of memory");
+        return 0;
+    }
+    for (; v->ext_count < v->threads; v->ext_count++)
+        if (og_ext_flight_new(t->doc.ork, s->file_index, 0, &v->ext[v->ext_count], &err) != OG_OK) {
+            og_tui_message(t, 1, "dispersion: %s", err.message);
+            free_ext(v);
+            return 0;
+        }
+    return 1;
+}
+
 static void *run_thread(void *arg)
 {
     og_disp_view *v = arg;
@@ -88,6 +122,7 @@ static void *run_thread(void *arg)
     r.count = v->count;
     r.threads = v->threads;
     r.results = v->results;
+    r.ext = v->ext;
     r.progress = progress;
     r.user = v;
     r.cancel = &v->cancel;
@@ -120,6 +155,7 @@ static void collect(og_tui *t, og_disp_view *v)
     v->thread_live = 0;
     free(v->rocket);
     v->rocket = NULL;
+    free_ext(v);
     if (v->status != OG_OK) {
         og_tui_message(t, v->status != OG_ERR_STATE, "%s", v->err.message);
         v->have = 0;
@@ -155,6 +191,7 @@ void og_tui_disp_free(og_tui *t)
     }
     free(v->rocket);
     free(v->results);
+    free_ext(v);
     pthread_mutex_destroy(&v->lock);
     free(v);
     t->dispv = NULL;
@@ -245,6 +282,8 @@ static int start(og_tui *t)
     }
     cpus = sysconf(_SC_NPROCESSORS_ONLN);
     v->threads = cpus > 0 ? (int)cpus : 1;
+    if (!make_ext(t, v, s))
+        return OG_TUI_REDRAW;
     v->count = v->flights;
     v->seed = v->next_seed;
     v->done = 0;

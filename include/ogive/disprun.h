@@ -26,6 +26,9 @@ typedef struct og_disp_run {
     void (*progress)(void *user, long done, long count);
     void *user;
     volatile int *cancel;         /* non-zero stops the run early (OG_ERR_STATE); may be NULL */
+    /* NULL, or `threads` extension flights of the simulation (og_ext_flight_new, ogive/ext.h), one for each
+     * thread: every flight flies with the simulation's extensions, as its nominal flight (og_ork_fly) does */
+    struct og_ext_flight *const *ext;
 } og_disp_run;
 
 /* Flies every sample; the results are the same whatever the thread count. A flight that cannot start

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "ogive/disprun.h"
+#include "ogive/ext.h"
 #include "ogive/io.h"
 
 #define DEG (3.14159265358979323846 / 180.0)
@@ -17,6 +18,7 @@ typedef struct shared_run {
     const og_disp_run *run;
     pthread_mutex_t lock;
     long next, done;
+    int workers;                  /* started so far: each takes the next extension flight */
     og_status status;
     og_error err;
 } shared_run;
@@ -29,7 +31,12 @@ static void *worker(void *arg)
     const og_disp_run *R = S->run;
     og_disp_sample *sample = malloc(sizeof *sample);
     og_sim *sim = malloc(sizeof *sim);
+    og_ext_flight *ext;
     long first = 0, last = 0, i;
+    pthread_mutex_lock(&S->lock);
+    ext = R->ext ? R->ext[S->workers] : NULL;
+    S->workers++;
+    pthread_mutex_unlock(&S->lock);
     if (!sample || !sim) {
         pthread_mutex_lock(&S->lock);
         if (S->status == OG_OK)
@@ -70,7 +77,9 @@ static void *worker(void *arg)
                 break;
             }
             cfg.seed = sample->seed;
-            if (og_sim_init(sim, &sample->model, &sample->launch, &cfg, &err) != OG_OK) {
+            cfg.listener = og_ext_flight_listener(ext, cfg.listener);
+            if (og_sim_init(sim, &sample->model, &sample->launch, &cfg, &err) != OG_OK ||
+                (ext && og_ext_flight_start(ext, sim, &err) != OG_OK)) {
                 memset(out, 0, sizeof *out);
                 out->outcome = OG_FLIGHT_FAILED;
                 continue;
