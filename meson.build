@@ -74,6 +74,7 @@ libm = cc.find_library('m', required: false)
 
 subdir('include/ogive')
 subdir('src/core')
+subdir('src/ext')
 
 io_enabled = false
 if not is_cross

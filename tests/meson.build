@@ -53,7 +53,7 @@ if io_enabled
     files('test_regress.c', 'fuzz/fuzz_ork.c', 'fuzz/fuzz_motorfile.c', 'fuzz/fuzz_design.c', 'fuzz/fuzz_rkt.c',
           'fuzz/fuzz-common.c') + io_sources,
     include_directories: [inc, include_directories('.', '../src/io')],
-    link_with: libogive_core,
+    link_with: [libogive_ext, libogive_core],
     dependencies: [cmocka, libm] + io_deps,
     c_args: ['-DOG_FUZZ_NO_MAIN', '-D_POSIX_C_SOURCE=200809L',
              '-DOG_SOURCE_DIR="' + meson.project_source_root() + '"'])
@@ -63,7 +63,7 @@ if io_enabled
   # wrapped (-Wl,--wrap) so that the test can make them fail (tests run as root: chmod stops nothing).
   save_exe = executable('test_save', files('test_save.c', 'og_test.c') + io_sources,
     include_directories: [inc, include_directories('.', '../src/io')],
-    link_with: libogive_core,
+    link_with: [libogive_ext, libogive_core],
     dependencies: [cmocka, libm] + io_deps,
     c_args: ['-D_POSIX_C_SOURCE=200809L',
              '-DOG_SHARED_DIR="' + meson.project_source_root() / '..' / 'shared' + '"'],
@@ -222,7 +222,7 @@ if get_option('fuzz').enabled() and io_enabled
     error('-Dfuzz=enabled needs clang (CC=clang)')
   endif
   fuzz_sanitize = ['-fsanitize=address,undefined', '-fno-sanitize-recover=undefined']
-  libogive_fuzz = static_library('ogive-fuzz', core_sources + io_sources,
+  libogive_fuzz = static_library('ogive-fuzz', core_sources + ext_sources + io_sources,
     include_directories: [inc, include_directories('../src/io')],
     c_args: fuzz_sanitize + ['-fsanitize=fuzzer-no-link', '-DOG_BUILDING_LIBRARY', '-D_POSIX_C_SOURCE=200809L'],
     dependencies: io_deps + [libm])

@@ -10,6 +10,8 @@
 #   - a bare-metal image (tools/mcu: 256 KB flash, 64 KB RAM, newlib's libm, no OS) that builds the
 #     bundled design and flies it, linking no heap or stdio symbol, with a worst stack depth over its
 #     whole call graph (tools/stack-depth.py) under 4 KiB in the float build.
+# The built-in controllers (src/ext) are built beside the core and their flash printed (ext_objects_*),
+# with a check that they call nothing but the core and libm.
 # The double build's figures are printed beside them, not held to the targets.
 #   usage: tools/build-mcu.sh OUTDIR
 set -eu
@@ -43,6 +45,20 @@ for real in float double; do
     text=$(arm-none-eabi-size -t "$out"/core-$real/*.o | tail -1 | awk '{print $1}')
     echo "core ($real, -Os, every object of the library, board limits): .text $text bytes"
     fig "objects_$real" "$text"
+    # the built-in controllers (src/ext: air start, roll control, stop), a library of their own on the
+    # core's public API: their flash on top of the core's, and nothing they call but the core and libm
+    rm -rf "$out/ext-$real" && mkdir -p "$out/ext-$real"
+    for f in src/ext/*.c; do
+        # shellcheck disable=SC2046
+        arm-none-eabi-gcc $cflags $(real_flags $real) $(config_flags board) -c "$f" \
+            -o "$out/ext-$real/$(basename "$f" .c).o" || status=1
+    done
+    text=$(arm-none-eabi-size -t "$out"/ext-$real/*.o | tail -1 | awk '{print $1}')
+    echo "controllers ($real, -Os, src/ext, board limits): .text $text bytes"
+    fig "ext_objects_$real" "$text"
+    extbad=$(arm-none-eabi-nm -u "$out"/ext-$real/*.o | awk 'NF {print $NF}' | grep -v ':$' | grep -v '^og_' |
+             grep -vxE '(sqrt|fabs|sin|cos|atan2|fmin|fmax|floor|ceil|exp|log|pow)f?|mem(set|cpy|move)|__aeabi_.*' || true)
+    [ -z "$extbad" ] || fail "the controllers ($real) call what is neither the core nor libm: $extbad"
 
     for cfg in board small; do
         # sizeof as the target lays the structs out

@@ -63,7 +63,9 @@ if [ ! -f "$dir/build.ninja" ]; then
         -Dio=disabled -Dtui=disabled -Dtests=disabled -Dtools=disabled >"$dir.setup.log" 2>&1 ||
         { cat "$dir.setup.log"; status=1; }
 fi
-if ninja -C "$dir" >"$dir.build.log" 2>&1 && tools/check-core-symbols.sh "$dir/src/core/libogive-core.a"; then
+# the controllers (src/ext) too: a library of their own on the core's public API, no host layer
+if ninja -C "$dir" >"$dir.build.log" 2>&1 && tools/check-core-symbols.sh "$dir/src/core/libogive-core.a" &&
+    tools/check-core-symbols.sh "$dir/src/ext/libogive-ext.a"; then
     passed=$((passed + 1))
 else
     cat "$dir.build.log" | tail -30
@@ -74,7 +76,8 @@ for real in float; do
     d=$dir-$real
     [ -f "$d/build.ninja" ] || meson setup "$d" --cross-file tools/cross/arm-none-eabi-cortex-m4f.txt -Dwerror=true \
         -Dreal=$real -Dconfig=tools/mcu/board_config.h -Dio=disabled -Dtui=disabled -Dtests=disabled -Dtools=disabled >"$d.setup.log" 2>&1 || true
-    if ninja -C "$d" >"$d.build.log" 2>&1 && tools/check-core-symbols.sh "$d/src/core/libogive-core.a"; then
+    if ninja -C "$d" >"$d.build.log" 2>&1 && tools/check-core-symbols.sh "$d/src/core/libogive-core.a" &&
+        tools/check-core-symbols.sh "$d/src/ext/libogive-ext.a"; then
         passed=$((passed + 1))
     else
         tail -30 "$d.build.log"

@@ -19,6 +19,7 @@ public_headers = files(
   'motorfile.h',
   'motordb.h',
   'flight.h',
+  'control.h',
   'ext.h',
   'fly.h',
   'dispersion.h',

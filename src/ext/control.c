@@ -5,7 +5,7 @@
  * controller is the worked example of docs/roll-control.md. */
 #include <math.h>
 #include <string.h>
-#include "ogive/ext.h"
+#include "ogive/control.h"
 
 #define DEG (OG_PI / 180.0)
 

@@ -24,7 +24,6 @@ if libxml2.found() and zlib.found() and minizip.found()
     'ork-ext.c',
     'ext-flight.c',
     'fly.c',
-    '../ext/control.c',
     'disprun.c',
   )
   # threads: the motor database parses a shipped motor on its first use, under a mutex, so that the
@@ -39,7 +38,7 @@ if libxml2.found() and zlib.found() and minizip.found()
   libogive = library('ogive', io_sources,
     include_directories: [inc, include_directories('.')],
     c_args: ['-DOG_BUILDING_LIBRARY', '-D_POSIX_C_SOURCE=200809L'],
-    link_whole: libogive_core,
+    link_whole: [libogive_core, libogive_ext],
     dependencies: io_deps + [libm],
     gnu_symbol_visibility: 'hidden',
     version: meson.project_version(),
