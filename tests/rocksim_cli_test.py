@@ -3,7 +3,7 @@
 
 usage: rocksim_cli_test.py OGIVE SOURCE_ROOT SHARED_DIR
 
-For each .rkt of SHARED_DIR/reference/rocksim and the project's own fuzz seed (fuzz/corpus/rkt/seed.rkt):
+For each .rkt of SHARED_DIR/reference/rocksim and the project's own fuzz seed (tests/fuzz/corpus/rkt/seed.rkt):
 1. `ogive info` and `ogive aero` read it (exit 0, JSON that parses), its warnings reported;
 2. `ogive convert X.rkt Y.ork` writes a ZIP holding rocket.ork of format 1.10 whose every component
    element has the element names OpenRocket 24 writes and in its order (as in the reference designs
@@ -98,7 +98,7 @@ def main():
     for p in sorted(glob.glob(os.path.join(shared, "reference", "designs", "or24-*.ork"))):
         for k, v in sequences(ork_root(p)).items():
             ref.setdefault(k, []).extend(v)
-    files = sorted(glob.glob(os.path.join(rocksim, "*.rkt"))) + [os.path.join(src, "fuzz", "corpus", "rkt",
+    files = sorted(glob.glob(os.path.join(rocksim, "*.rkt"))) + [os.path.join(src, "tests", "fuzz", "corpus", "rkt",
                                                                               "seed.rkt")]
     failures = []
     tmp = tempfile.mkdtemp(prefix="ogive-rocksim-")

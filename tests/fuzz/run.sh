@@ -2,9 +2,9 @@
 # Runs one libFuzzer target for a bounded time, as `meson test --suite fuzz` does:
 #     run.sh EXE NAME SECONDS SOURCE_ROOT BUILD_DIR
 # Corpora: BUILD_DIR/fuzz-corpus/NAME (first, so that what the run finds is kept there and never in the
-# source tree), the committed seeds SOURCE_ROOT/fuzz/corpus/NAME, and the seeds tools/fuzz-seeds.py
+# source tree), the committed seeds SOURCE_ROOT/tests/fuzz/corpus/NAME, and the seeds tools/fuzz-seeds.py
 # builds from ../shared/reference into BUILD_DIR/fuzz-seeds/NAME. A crash's input goes to
-# BUILD_DIR/fuzz-artifacts/. SOURCE_ROOT/fuzz/dict/NAME.dict, if there is one, is libFuzzer's
+# BUILD_DIR/fuzz-artifacts/. SOURCE_ROOT/tests/fuzz/dict/NAME.dict, if there is one, is libFuzzer's
 # dictionary. OG_FUZZ_SECONDS overrides SECONDS. Prints the executions and the corpus.
 set -eu
 exe=$1
@@ -20,9 +20,9 @@ mkdir -p "$work" "$artifacts"
 if [ ! -d "$seeds" ] && command -v python3 >/dev/null 2>&1; then
     python3 "$src/tools/fuzz-seeds.py" "$name" "$seeds" "$src/../shared" || true
 fi
-set -- "$work" "$src/fuzz/corpus/$name"
+set -- "$work" "$src/tests/fuzz/corpus/$name"
 [ -d "$seeds" ] && set -- "$@" "$seeds"
-dict=$src/fuzz/dict/$name.dict
+dict=$src/tests/fuzz/dict/$name.dict
 [ -f "$dict" ] && set -- -dict="$dict" "$@"
 rc=0
 start=$(date +%s)

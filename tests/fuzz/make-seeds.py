@@ -1,12 +1,12 @@
 #!/usr/bin/env python3
-"""Writes the committed seed corpora of the fuzz targets into fuzz/corpus/<target>/.
+"""Writes the committed seed corpora of the fuzz targets into tests/fuzz/corpus/<target>/.
 
 Every seed is written here, by the project, from the texts below (nothing is copied from
 ../shared/reference; tools/fuzz-seeds.py builds extra seeds from there at run time, into the build
 directory). The output is deterministic (gzip without a time stamp, ZIP entries with a fixed date), so
 running this again changes nothing unless the texts change.
 
-    python3 fuzz/make-seeds.py          # from the source root
+    python3 tests/fuzz/make-seeds.py          # from the source root
 """
 import gzip
 import io
