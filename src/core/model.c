@@ -70,32 +70,12 @@ static og_num tumble_area(const og_model *m, const og_layout *layout, int stage)
     return a;
 }
 
-og_status og_model_compile_with_layout_stamped(og_model *m, const og_rocket *rocket, const og_layout *layout,
-                                               int config, const og_motor *const *motors, og_error *err,
-                                               uint64_t stamp)
-{
-    og_status st;
-    int i;
-    uint16_t k;
+/* ==== og_model_compile: its steps ================================================================= */
 
-    if ((st = og_abi_check(err, stamp)) != OG_OK)
-        return st; /* first: a caller built otherwise has structs of other sizes (err emptied if not) */
-    if (!m || !rocket || !layout)
-        return og_error_set(err, OG_ERR_INVALID, "no model, design or layout given");
-    memset(m, 0, sizeof *m);
-    m->rocket = rocket;
-    m->config = config;
-    if ((st = og_rocket_validate(rocket, err)) != OG_OK)
-        return st;
-    if (config >= rocket->config_count)
-        return og_error_set(err, OG_ERR_RANGE, "configuration %d does not exist (the design has %d)", config,
-                            rocket->config_count);
-    m->stage_count = og_rocket_stages(rocket, m->stages, OG_MAX_STAGES);
-    if ((st = og_mass_subtrees(rocket, layout, m->stages, m->stage_count, m->stage_mass, err)) != OG_OK)
-        return st;
-    og_pods_stage_masses(rocket, m->stages, m->stage_count, m->stage_mass);
-    if ((st = og_aero_compile_stacks(m->aero, &m->aero_parts, rocket, layout, err)) != OG_OK)
-        return st;
+/* The stages: where each is, how it separates, its tumbling drag, whether its fins need the roll angle. */
+static void compile_stages(og_model *m, const og_rocket *rocket, const og_layout *layout, int config)
+{
+    int i;
     for (i = 0; i < m->stage_count; i++) {
         const og_component *s = &rocket->components[m->stages[i]];
         const og_config_event *ev = config_event(rocket, config, m->stages[i]);
@@ -109,72 +89,89 @@ og_status og_model_compile_with_layout_stamped(og_model *m, const og_rocket *roc
             if (m->aero_parts.fins[q].count <= 2)
                 m->needs_theta[i] = 1;
     }
+}
 
-    og_model_sum_stacks(m);
-
-    /* motors of the configuration */
-    if (config >= 0) {
-        const og_config *cf = &rocket->configs[config];
-        for (i = 0; i < cf->slot_count; i++) {
-            const og_motor_slot *sl = &cf->slots[i];
-            const og_component *mount = og_rocket_get_const(rocket, sl->mount);
-            const og_motor_mount *mm;
-            og_model_motor *mo;
-            const og_motor *motor = motors ? motors[i] : NULL;
-            if (!mount || !motor)
-                continue;
-            if (!motor->finished)
-                return og_error_set(err, OG_ERR_INVALID, "the motor for '%s' is not finished (og_motor_finish)",
-                                    og_rocket_text(rocket, mount->name));
-            mm = mount->kind == OG_KIND_BODY_TUBE ? &mount->u.body_tube.mount : &mount->u.ring.mount;
-            mo = &m->motors[m->motor_count++];
-            mo->motor = motor;
-            mo->mount = sl->mount;
-            mo->stage = stage_index(m, sl->mount);
-            mo->copies = mount->kind == OG_KIND_INNER_TUBE ? og_cluster_count(mount->u.ring.cluster) : 1;
-            if (mo->copies < 1)
-                mo->copies = 1;
-            /* the motor's aft end is the mount's aft end plus the overhang */
-            mo->x = layout->at[sl->mount].x + layout->at[sl->mount].length + mm->overhang - motor->length;
-            {
-                og_num r2 = 0.0, pitch = 0.0;
-                int c;
-                if (mount->kind == OG_KIND_INNER_TUBE)
-                    pitch = 2.0 * layout->at[sl->mount].outer_radius * mount->u.ring.cluster_scale;
-                for (c = 0; c < mo->copies; c++) {
-                    og_real y = 0, z = 0;
-                    og_num py, pz;
-                    if (mount->kind == OG_KIND_INNER_TUBE)
-                        (void)og_cluster_position(mount->u.ring.cluster, c, &y, &z);
-                    py = pitch * y + (mount->kind == OG_KIND_INNER_TUBE ? mount->u.ring.radial_position : 0.0);
-                    pz = pitch * z;
-                    r2 += py * py + pz * pz;
-                }
-                /* pods and boosters: every copy of the mount (the cluster's own offsets about each) */
-                {
-                    og_num spread2;
-                    int ni = og_pods_mount_copies(rocket, layout, sl->mount, &spread2);
-                    r2 = (og_num)ni * r2 + (og_num)mo->copies * spread2;
-                    mo->copies *= ni;
-                }
-                mo->radial2 = (og_real)r2;
-            }
-            mo->ignition = sl->ignition_event != OG_EVENT_AUTOMATIC ? sl->ignition_event : mm->ignition_event;
-            /* a configuration's own delay counts even with the automatic event (an air start) */
-            mo->ignition_delay = sl->ignition_event != OG_EVENT_AUTOMATIC || sl->ignition_delay > 0 ? sl->ignition_delay
-                                                                                                  : mm->ignition_delay;
-            if (mo->ignition == OG_EVENT_AUTOMATIC)
-                /* the lowest stage at launch; upper stages at the ejection charge of the stage below */
-                mo->ignition = og_pods_launch_stage(rocket, m->stages, m->stage_count, mo->stage) ? OG_EVENT_LAUNCH
-                                                                                                  : OG_EVENT_EJECTION;
-            mo->ejection_delay = sl->delay;
-            mo->nozzle_area = (og_real)((og_num)mo->copies * OG_PI * 0.25 * motor->diameter * motor->diameter);
-            if (m->motor_count >= OG_MAX_MOUNTS)
-                break;
-        }
+/* The sum of the squared distances of a mount's motors from the axis: the cluster's copies about each
+ * copy of the mount on pods and boosters. Multiplies mo->copies by the mount's copies. */
+static og_num motor_radial2(const og_rocket *rocket, const og_layout *layout, const og_component *mount,
+                            uint16_t at, og_model_motor *mo)
+{
+    og_num r2 = 0.0, pitch = 0.0, spread2;
+    int c, ni;
+    if (mount->kind == OG_KIND_INNER_TUBE)
+        pitch = 2.0 * layout->at[at].outer_radius * mount->u.ring.cluster_scale;
+    for (c = 0; c < mo->copies; c++) {
+        og_real y = 0, z = 0;
+        og_num py, pz;
+        if (mount->kind == OG_KIND_INNER_TUBE)
+            (void)og_cluster_position(mount->u.ring.cluster, c, &y, &z);
+        py = pitch * y + (mount->kind == OG_KIND_INNER_TUBE ? mount->u.ring.radial_position : 0.0);
+        pz = pitch * z;
+        r2 += py * py + pz * pz;
     }
+    /* pods and boosters: every copy of the mount (the cluster's own offsets about each) */
+    ni = og_pods_mount_copies(rocket, layout, at, &spread2);
+    r2 = (og_num)ni * r2 + (og_num)mo->copies * spread2;
+    mo->copies *= ni;
+    return r2;
+}
 
-    /* recovery devices */
+/* One motor of the configuration in its mount: where it sits, how many, when it ignites. */
+static void place_motor(og_model *m, const og_rocket *rocket, const og_layout *layout, const og_motor_slot *sl,
+                        const og_component *mount, const og_motor *motor)
+{
+    const og_motor_mount *mm = mount->kind == OG_KIND_BODY_TUBE ? &mount->u.body_tube.mount : &mount->u.ring.mount;
+    og_model_motor *mo = &m->motors[m->motor_count++];
+    mo->motor = motor;
+    mo->mount = sl->mount;
+    mo->stage = stage_index(m, sl->mount);
+    mo->copies = mount->kind == OG_KIND_INNER_TUBE ? og_cluster_count(mount->u.ring.cluster) : 1;
+    if (mo->copies < 1)
+        mo->copies = 1;
+    /* the motor's aft end is the mount's aft end plus the overhang */
+    mo->x = layout->at[sl->mount].x + layout->at[sl->mount].length + mm->overhang - motor->length;
+    mo->radial2 = (og_real)motor_radial2(rocket, layout, mount, sl->mount, mo);
+    mo->ignition = sl->ignition_event != OG_EVENT_AUTOMATIC ? sl->ignition_event : mm->ignition_event;
+    /* a configuration's own delay counts even with the automatic event (an air start) */
+    mo->ignition_delay = sl->ignition_event != OG_EVENT_AUTOMATIC || sl->ignition_delay > 0 ? sl->ignition_delay
+                                                                                          : mm->ignition_delay;
+    if (mo->ignition == OG_EVENT_AUTOMATIC)
+        /* the lowest stage at launch; upper stages at the ejection charge of the stage below */
+        mo->ignition = og_pods_launch_stage(rocket, m->stages, m->stage_count, mo->stage) ? OG_EVENT_LAUNCH
+                                                                                          : OG_EVENT_EJECTION;
+    mo->ejection_delay = sl->delay;
+    mo->nozzle_area = (og_real)((og_num)mo->copies * OG_PI * 0.25 * motor->diameter * motor->diameter);
+}
+
+/* The motors of the configuration (motors[i] for its slot i; a slot without one is left out). */
+static og_status compile_motors(og_model *m, const og_rocket *rocket, const og_layout *layout, int config,
+                                const og_motor *const *motors, og_error *err)
+{
+    const og_config *cf;
+    int i;
+    if (config < 0)
+        return OG_OK;
+    cf = &rocket->configs[config];
+    for (i = 0; i < cf->slot_count; i++) {
+        const og_motor_slot *sl = &cf->slots[i];
+        const og_component *mount = og_rocket_get_const(rocket, sl->mount);
+        const og_motor *motor = motors ? motors[i] : NULL;
+        if (!mount || !motor)
+            continue;
+        if (!motor->finished)
+            return og_error_set(err, OG_ERR_INVALID, "the motor for '%s' is not finished (og_motor_finish)",
+                                og_rocket_text(rocket, mount->name));
+        place_motor(m, rocket, layout, sl, mount, motor);
+        if (m->motor_count >= OG_MAX_MOUNTS)
+            break;
+    }
+    return OG_OK;
+}
+
+/* The recovery devices: their drag areas (one per copy on pods and boosters) and deployments. */
+static og_status compile_recovery(og_model *m, const og_rocket *rocket, int config, og_error *err)
+{
+    uint16_t k;
     for (k = og_rocket_next(rocket, OG_ROOT, NULL); k != OG_NONE; k = og_rocket_next(rocket, k, NULL)) {
         const og_component *c = &rocket->components[k];
         og_model_recovery *rv;
@@ -209,13 +206,17 @@ og_status og_model_compile_with_layout_stamped(og_model *m, const og_rocket *roc
             rv->deploy.delay = ev->delay;
         }
     }
+    return OG_OK;
+}
 
-    /* every stage must weigh something at its lightest, its motors burnt out: a stage with no mass
-     * (every material of density 0, no mass component, a mass override of 0 ...) would be accelerated
-     * infinitely by the first force on it, alone after separation or with the others */
+/* Every stage must weigh something at its lightest, its motors burnt out: a stage with no mass (every
+ * material of density 0, no mass component, a mass override of 0 ...) would be accelerated infinitely
+ * by the first force on it, alone after separation or with the others. */
+static og_status check_stage_masses(const og_model *m, const og_rocket *rocket, og_error *err)
+{
+    int i, j;
     for (i = 0; i < m->stage_count; i++) {
         og_num mass = m->stage_mass[i].mass;
-        int j;
         for (j = 0; j < m->motor_count; j++)
             if (m->motors[j].stage == i)
                 mass += (og_num)m->motors[j].copies *
@@ -231,6 +232,40 @@ og_status og_model_compile_with_layout_stamped(og_model *m, const og_rocket *roc
         }
     }
     return OG_OK;
+}
+
+/* The model, step by step: the design checked, the stages and their masses, the aerodynamic parts,
+ * the motors, the recovery devices, then the stages' masses checked. */
+og_status og_model_compile_with_layout_stamped(og_model *m, const og_rocket *rocket, const og_layout *layout,
+                                               int config, const og_motor *const *motors, og_error *err,
+                                               uint64_t stamp)
+{
+    og_status st;
+
+    if ((st = og_abi_check(err, stamp)) != OG_OK)
+        return st; /* first: a caller built otherwise has structs of other sizes (err emptied if not) */
+    if (!m || !rocket || !layout)
+        return og_error_set(err, OG_ERR_INVALID, "no model, design or layout given");
+    memset(m, 0, sizeof *m);
+    m->rocket = rocket;
+    m->config = config;
+    if ((st = og_rocket_validate(rocket, err)) != OG_OK)
+        return st;
+    if (config >= rocket->config_count)
+        return og_error_set(err, OG_ERR_RANGE, "configuration %d does not exist (the design has %d)", config,
+                            rocket->config_count);
+    m->stage_count = og_rocket_stages(rocket, m->stages, OG_MAX_STAGES);
+    if ((st = og_mass_subtrees(rocket, layout, m->stages, m->stage_count, m->stage_mass, err)) != OG_OK)
+        return st;
+    og_pods_stage_masses(rocket, m->stages, m->stage_count, m->stage_mass);
+    if ((st = og_aero_compile_stacks(m->aero, &m->aero_parts, rocket, layout, err)) != OG_OK)
+        return st;
+    compile_stages(m, rocket, layout, config);
+    og_model_sum_stacks(m);
+    if ((st = compile_motors(m, rocket, layout, config, motors, err)) != OG_OK ||
+        (st = compile_recovery(m, rocket, config, err)) != OG_OK)
+        return st;
+    return check_stage_masses(m, rocket, err);
 }
 
 og_status og_model_compile_stamped(og_model *m, const og_rocket *rocket, int config, const og_motor *const *motors,
