@@ -327,11 +327,25 @@ EXTENSIONS = SMALL.replace("<maxanglestep>3.0</maxanglestep></conditions>", """<
       <listener>net.sf.openrocket.simulation.listeners.example.RollControlListener</listener>
       <listener>net.sf.openrocket.simulation.listeners.example.AirStart</listener>""")
 
+# The extensions design with internal entities referenced from inside its extensions, in an entry's
+# text, a key, an extension id and a listener's class name: the reader must leave them unexpanded
+# (a hundred bytes may stand for megabytes; src/io/ork-read.c), in the extensions as everywhere else.
+# Expanded, they would make the extensions' text three times the file's size, which fuzz-ork reports.
+EXT_ENTITIES = EXTENSIONS.replace("<?xml version='1.0' encoding='utf-8'?>\n", (
+    "<?xml version='1.0' encoding='utf-8'?>\n<!DOCTYPE openrocket [\n"
+    '  <!ENTITY x "' + "x" * 2000 + '">\n'
+    '  <!ENTITY id "info.openrocket.core.simulation.extension.example.StopSimulation">\n]>\n')).replace(
+    '<entry key="startTime" type="string">soon</entry>',
+    '<entry key="startTime&x;" type="string">' + "&x;" * 8 + "soon" + "&x;" * 8 + "</entry>").replace(
+    '<extension extensionid="org.example.Unknown">', '<extension extensionid="&id;">').replace(
+    "<listener>net.sf.openrocket.simulation.listeners.example.AirStart</listener>",
+    "<listener>&x;net.sf.openrocket.simulation.listeners.example.AirStart&x;</listener>")
+
 
 def ork_seeds():
     out = {}
     for name, text in (("small", SMALL), ("all-kinds", ALL_KINDS), ("v1", V1), ("hostile", HOSTILE),
-                       ("extensions", EXTENSIONS)):
+                       ("extensions", EXTENSIONS), ("extension-entities", EXT_ENTITIES)):
         data = text.encode("utf-8")
         out[name + ".ork"] = data
         out[name + ".gz.ork"] = gz(data)

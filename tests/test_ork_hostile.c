@@ -26,6 +26,7 @@
 #include "og_test.h"
 #include "ogive/ogive.h"
 #include "ogive/io.h"
+#include "ogive/ext.h"
 #include "ogive/ork.h"
 #include "ork-priv.h"
 
@@ -344,6 +345,74 @@ static void test_entity_expansion(void **state)
                       max_rss_kib() - rss0);
         assert_true(max_rss_kib() - rss0 < 100 * 1024);
         assert_true(now() - t0 < 20.0); /* under valgrind too; a second or less otherwise */
+        free(d.s);
+    }
+    free(big);
+}
+
+/* GIVEN one 100 KB entity referenced 3000 times (a 300 MB expansion in a 124 KB file) inside a
+ * simulation's extension: in an entry's text, in an entry's key, in an extension id and in a 12.x
+ * listener's class name THEN the design loads with each reference unexpanded (empty strings, the
+ * rest of the text kept), within seconds and without growing the process by 100 MB, as the design
+ * itself is read (test_entity_expansion). Before, ork-ext.c read the extensions with
+ * xmlNodeGetContent and xmlGetProp: 1.9 s and 600 MB for the text, 28 s for the attribute. */
+static void test_extension_entity_expansion(void **state)
+{
+    char *big;
+    int i, k;
+    (void)state;
+    big = malloc(100001);
+    memset(big, 'x', 100000);
+    big[100000] = 0;
+    for (k = 0; k < 4; k++) {
+        double t0 = now();
+        long rss0 = max_rss_kib();
+        text d = { NULL, 0, 0 };
+        og_ork *o;
+        og_error err;
+        const og_ext *e;
+        put(&d, "<?xml version='1.0'?>\n<!DOCTYPE openrocket [<!ENTITY big \"%s\">]>\n<openrocket version=\"1.10\">"
+                "<rocket><name>R</name><subcomponents><stage><name>S</name><subcomponents><nosecone>"
+                "<length>0.1</length><aftradius>0.01</aftradius></nosecone></subcomponents></stage></subcomponents>"
+                "</rocket><simulations><simulation status=\"uptodate\"><name>Sim</name><conditions/>", big);
+        if (k == 3) {
+            put(&d, "<listener>net.sf.openrocket.simulation.listeners.example.AirStart");
+            for (i = 0; i < 3000; i++)
+                put(&d, "&big;");
+            put(&d, "</listener>");
+        } else {
+            put(&d, "<extension extensionid=\"info.openrocket.core.simulation.extension.example.StopSimulation");
+            for (i = 0; k == 2 && i < 3000; i++)
+                put(&d, "&big;");
+            put(&d, "\"><entry key=\"stopTime");
+            for (i = 0; k == 1 && i < 3000; i++)
+                put(&d, "&big;");
+            put(&d, "\" type=\"number\">2.5");
+            for (i = 0; k == 0 && i < 3000; i++)
+                put(&d, "&big;");
+            put(&d, "</entry></extension>");
+        }
+        put(&d, "</simulation></simulations></openrocket>\n");
+        if (og_ork_load_memory(d.s, d.n, "extension-entities.ork", &o, &err) != OG_OK)
+            fail_msg("%s", err.message);
+        assert_int_equal(og_ork_ext_count(o, 0), 1);
+        e = og_ork_ext_get(o, 0, 0);
+        assert_non_null(e);
+        if (k == 3) {
+            assert_string_equal(e->id, "net.sf.openrocket.simulation.listeners.example.AirStart");
+            assert_int_equal(e->kind, OG_EXT_AIR_START_12);
+        } else {
+            assert_string_equal(e->id, "info.openrocket.core.simulation.extension.example.StopSimulation");
+            assert_int_equal(e->kind, OG_EXT_STOP);
+            assert_int_equal(e->entry_count, 1);
+            assert_string_equal(e->entries[0].key, "stopTime");
+            assert_string_equal(e->entries[0].text, "2.5");
+        }
+        og_ork_free(o);
+        print_message("extension entities %d (%zu bytes): %.2f s, %ld KiB more at the peak\n", k, d.n, now() - t0,
+                      max_rss_kib() - rss0);
+        assert_true(max_rss_kib() - rss0 < 100 * 1024);
+        assert_true(now() - t0 < 20.0); /* under valgrind too; well under a second otherwise */
         free(d.s);
     }
     free(big);
@@ -899,6 +968,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_external_entities_not_fetched),
         cmocka_unit_test(test_entity_expansion),
+        cmocka_unit_test(test_extension_entity_expansion),
         cmocka_unit_test(test_series_bombs),
         cmocka_unit_test(test_zip_entry_lies),
         cmocka_unit_test(test_deep_nesting),

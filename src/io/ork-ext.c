@@ -186,12 +186,15 @@ static const char *type_name(og_ext_type t)
     return t <= OG_EXT_LIST ? n[t] : "string";
 }
 
-static char *dup_xml(xmlChar *s)
+/* Text read from the tree (og_ork_text_dup, og_ork_attr_dup: never an entity's expansion) as the design
+ * keeps it; s is freed. NULL when out of memory. */
+static char *dup_xml(char *s)
 {
-    char *r = s ? og_ork_clean_text((const char *)s) : og_ork_clean_text("");
-    xmlFree(s);
+    char *r = s ? og_ork_clean_text(s) : og_ork_clean_text("");
+    free(s);
     return r;
 }
+
 
 static void free_sim(og_ork_ext_sim *es)
 {
@@ -247,13 +250,12 @@ static int read_sim(xmlNodePtr sim, og_ork_ext_sim *es)
         og_ork_ext_item *it;
         xmlNodePtr c;
         int m = 0;
-        xmlChar *on;
         if (!is_el(e, "extension") && !is_el(e, "listener"))
             continue;
         it = &es->items[es->count++];
         it->node = e;
         it->ext.listener = is_el(e, "listener");
-        it->id = dup_xml(it->ext.listener ? xmlNodeGetContent(e) : xmlGetProp(e, (const xmlChar *)"extensionid"));
+        it->id = dup_xml(it->ext.listener ? og_ork_text_dup(e) : og_ork_attr_dup(e, "extensionid"));
         if (!it->id)
             return -1;
         if (it->ext.listener) {
@@ -279,15 +281,15 @@ static int read_sim(xmlNodePtr sim, og_ork_ext_sim *es)
         }
         for (c = e->children; c; c = c->next) {
             og_ext_entry *en;
-            xmlChar *t;
+            char *t;
             if (!is_el(c, "entry"))
                 continue;
             en = &it->entries[it->ext.entry_count];
-            it->keys[it->ext.entry_count] = dup_xml(xmlGetProp(c, (const xmlChar *)"key"));
-            t = xmlGetProp(c, (const xmlChar *)"type");
-            en->type = type_of((const char *)t);
-            xmlFree(t);
-            it->texts[it->ext.entry_count] = dup_xml(en->type == OG_EXT_LIST ? NULL : xmlNodeGetContent(c));
+            it->keys[it->ext.entry_count] = dup_xml(og_ork_attr_dup(c, "key"));
+            t = og_ork_attr_dup(c, "type");
+            en->type = type_of(t);
+            free(t);
+            it->texts[it->ext.entry_count] = dup_xml(en->type == OG_EXT_LIST ? NULL : og_ork_text_dup(c));
             if (!it->keys[it->ext.entry_count] || !it->texts[it->ext.entry_count])
                 return -1;
             en->key = it->keys[it->ext.entry_count];
@@ -304,9 +306,7 @@ static int read_sim(xmlNodePtr sim, og_ork_ext_sim *es)
                 it->ext.kind = cls[0] ? class_kind(cls) : OG_EXT_JAVA;
             }
         }
-        on = xmlGetProp(e, (const xmlChar *)OG_EXT_OFF_ATTR);
-        it->ext.enabled = !(on && !strcmp((const char *)on, "false"));
-        xmlFree(on);
+        it->ext.enabled = !og_ork_attr_is(e, OG_EXT_OFF_ATTR, "false");
         if (it->ext.kind == OG_EXT_SCRIPT)
             it->ext.enabled = og_ext_boolean(&it->ext, "enabled", 0);
     }
@@ -417,10 +417,8 @@ int og_ext_boolean(const og_ext *x, const char *key, int fallback)
 static void mark_outdated(og_ork *ork, int sim)
 {
     xmlNodePtr n = ork->sim_nodes[sim];
-    xmlChar *st = n ? xmlGetProp(n, (const xmlChar *)"status") : NULL;
-    if (st && !strcmp((const char *)st, "uptodate"))
+    if (n && og_ork_attr_is(n, "status", "uptodate"))
         xmlSetProp(n, (const xmlChar *)"status", (const xmlChar *)"outdated");
-    xmlFree(st);
     og_copy_str(ork->sims[sim].status, sizeof ork->sims[sim].status, "outdated");
 }
 
@@ -470,13 +468,8 @@ og_status og_ork_ext_set(og_ork *ork, int sim, int index, const char *key, og_ex
     if (type > OG_EXT_STRING && type != OG_EXT_NUMBER)
         return og_error_printf(err, OG_ERR_INVALID, "%s: only boolean, string and number entries can be set", key);
     for (c = it->node->children; c && !found; c = c->next) {
-        xmlChar *k;
-        if (!is_el(c, "entry"))
-            continue;
-        k = xmlGetProp(c, (const xmlChar *)"key");
-        if (k && !strcmp((const char *)k, key))
+        if (is_el(c, "entry") && og_ork_attr_is(c, "key", key))
             found = c;
-        xmlFree(k);
     }
     if (found && !text) {
         /* removed with the indentation before it */

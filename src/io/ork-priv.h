@@ -93,6 +93,16 @@ char *og_ork_clean_text(const char *src);
 void *og_ork_c_locale_begin(void);
 void og_ork_c_locale_end(void *previous);
 
+/* An element's own text (its text and CDATA children, untrimmed) and an attribute's value, each in a
+ * new string (free it), read as the .ork reader reads them: a reference to an entity the document
+ * declares is left out, never expanded (ork-read.c says why). og_ork_text_dup returns NULL when out
+ * of memory, og_ork_attr_dup also when the attribute is absent. Use these, never xmlNodeGetContent
+ * or xmlGetProp, on a tree read from a file. */
+char *og_ork_text_dup(xmlNodePtr n);
+char *og_ork_attr_dup(xmlNodePtr n, const char *name);
+/* Whether n has the attribute `name` and its value (read so) is `value`. */
+int og_ork_attr_is(xmlNodePtr n, const char *name, const char *value);
+
 /* Whether n is an element called name; the first child element of n called name (or NULL). */
 int og_ork_is_el(xmlNodePtr n, const char *name);
 xmlNodePtr og_ork_child(xmlNodePtr n, const char *name);

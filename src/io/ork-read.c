@@ -473,6 +473,24 @@ static char *attr_dup(xmlNodePtr n, const char *name)
     return a ? own_text_dup(a->children) : NULL;
 }
 
+char *og_ork_text_dup(xmlNodePtr n)
+{
+    return own_text_dup(n ? n->children : NULL);
+}
+
+char *og_ork_attr_dup(xmlNodePtr n, const char *name)
+{
+    return attr_dup(n, name);
+}
+
+int og_ork_attr_is(xmlNodePtr n, const char *name, const char *value)
+{
+    char *v = attr_dup(n, name);
+    int r = v && !strcmp(v, value);
+    free(v);
+    return r;
+}
+
 /* The largest magnitude an og_real holds: a float build cannot keep 1e300 (it would become inf). */
 #define REAL_LIMIT (OG_REAL_IS_FLOAT ? (double)FLT_MAX : DBL_MAX)
 

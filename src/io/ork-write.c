@@ -438,10 +438,7 @@ static void write_config_events(og_ork *ork, uint16_t k, xmlNodePtr n, int fresh
             continue;
         for (e = n->children; e; e = e->next)
             if (is_el(e, block)) {
-                xmlChar *v = xmlGetProp(e, (const xmlChar *)"configid");
-                int same = v && !strcmp((const char *)v, id);
-                xmlFree(v);
-                if (same)
+                if (og_ork_attr_is(e, "configid", id))
                     break;
             }
         if (!e) {
@@ -584,10 +581,7 @@ static void write_conditions(xmlNodePtr cond, const og_ork_sim *s, const og_ork_
         xmlNodePtr w, c;
         int i;
         for (w = cond->children; w; w = w->next) {
-            xmlChar *m = is_el(w, "wind") ? xmlGetProp(w, (const xmlChar *)"model") : NULL;
-            int multi = m && !strcmp((const char *)m, "multilevel");
-            xmlFree(m);
-            if (multi)
+            if (is_el(w, "wind") && og_ork_attr_is(w, "model", "multilevel"))
                 break;
         }
         if (!w && l->wind_level_count > 0) {
@@ -675,10 +669,8 @@ static void write_simulations(og_ork *ork, int design_changed)
         }
         /* stored results of a changed design or changed conditions are out of date */
         if (design_changed || !strcmp(s->status, "outdated")) {
-            xmlChar *st = xmlGetProp(n, (const xmlChar *)"status");
-            if (st && !strcmp((const char *)st, "uptodate"))
+            if (og_ork_attr_is(n, "status", "uptodate"))
                 xmlSetProp(n, (const xmlChar *)"status", (const xmlChar *)"outdated");
-            xmlFree(st);
             if (design_changed)
                 og_copy_str(s->status, sizeof s->status, "outdated");
         }
@@ -724,12 +716,10 @@ static void remove_config_refs(xmlNodePtr n, const char *id)
 {
     xmlNodePtr c, next;
     for (c = n->children; c; c = next) {
-        xmlChar *v;
         next = c->next;
         if (c->type != XML_ELEMENT_NODE)
             continue;
-        v = xmlGetProp(c, (const xmlChar *)"configid");
-        if (v && !strcmp((const char *)v, id)) {
+        if (og_ork_attr_is(c, "configid", id)) {
             if (c->prev && c->prev->type == XML_TEXT_NODE) {
                 xmlNodePtr ws = c->prev;
                 xmlUnlinkNode(ws);
@@ -739,7 +729,6 @@ static void remove_config_refs(xmlNodePtr n, const char *id)
             xmlFreeNode(c);
         } else
             remove_config_refs(c, id);
-        xmlFree(v);
     }
 }
 

@@ -97,20 +97,31 @@ void og_fuzz_ork(const uint8_t *data, size_t size)
     for (i = 0; i < og_ork_sim_count(ork); i++) {
         og_ext_flight *xf = NULL;
         int k, n = og_ork_ext_count(ork, i);
+        size_t text_n = 0;
         for (k = 0; k < n; k++) {
             const og_ext *e = og_ork_ext_get(ork, i, k);
             int j;
             double v;
             if (!e || !e->id || (unsigned)e->kind >= OG_EXT_KIND_COUNT)
                 oracle("an extension without an id or a kind", NULL);
-            else
+            else {
+                text_n += strlen(e->id);
                 for (j = 0; j < e->entry_count; j++) {
                     if (!e->entries[j].key || !e->entries[j].text)
                         oracle("an extension entry without a key or a text", NULL);
-                    else
+                    else {
+                        text_n += strlen(e->entries[j].key) + strlen(e->entries[j].text);
                         (void)og_ext_number(e, e->entries[j].key, &v);
+                    }
                 }
+            }
         }
+        /* The reader's text is the file's own text: a plain XML file (neither gzip nor ZIP) cannot give
+         * more than 3 bytes of it per byte read (UTF-16 or Latin-1 becoming UTF-8). More means an entity
+         * was expanded, a few bytes standing for megabytes (src/io/ork-read.c). */
+        if (size >= 2 && !(data[0] == 0x1f && data[1] == 0x8b) && !(data[0] == 'P' && data[1] == 'K') &&
+            text_n > 3 * size + 16)
+            oracle("an extension's text longer than the file: an entity expanded", NULL);
         st = og_ext_flight_new(ork, i, 0, &xf, &err);
         check_error(st, &err);
         if (st == OG_OK && og_ext_flight_report_count(xf) != n)
