@@ -424,6 +424,19 @@ def motor_seeds():
     }
 
 
+# Motor database records (tests/fuzz/fuzz_motordb.c writes the header): the motor of ENG as
+# tools/make-motordb.c lays a record out (docs/motors.md, "The database format"), and a plugged reload
+# with mass and CG curves.
+OGM = ("0123456789abcdef0123456789abcdef\t1\tFuzz\tF1\tsingle-use\t0.018\t0.07\t3-5-7\t0.0125\t0.0245\t"
+       "10.045\t1.6\t0 0.1 0.2 0.5 1.5 1.6\t0 12 14.5 5 4.9 0\t-\t-\tfuzz.eng\n"
+       "fedcba9876543210fedcba9876543210\t2\tFuzzWorks\tG2R\treload\t0.029\t0.124\tP\t0.06\t0.15\t"
+       "60\t2\t0 1 2\t0 60 0\t0.06 0.03 0\t0.062 0.07 0.08\tfuzz.rse\n")
+
+
+def motordb_seeds():
+    return {"two.ogm-body": OGM.encode(), "one.ogm-body": OGM.split("\n")[0].encode() + b"\n"}
+
+
 # ---- RockSim .rkt (tests/fuzz/fuzz_rkt.c) ------------------------------------------------------------------
 
 # A RockSim design written for the corpus: one of every part the reader maps, with the fields and codes
@@ -556,6 +569,7 @@ def write(target, files):
 def main():
     write("ork", ork_seeds())
     write("motorfile", motor_seeds())
+    write("motordb", motordb_seeds())
     write("design", design_seeds())
     write("rkt", rkt_seeds())
 

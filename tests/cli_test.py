@@ -224,6 +224,48 @@ def hostile_designs(exe, design, tmp):
             failures.append("hostile motor: %s: exit %d, stdout %r, stderr %r" % (" ".join(args), r.returncode,
                                                                                     out[:200], err[:300]))
     print("a motor file of 1e300 N skipped with a message, never listed")
+    failures += hostile_database(exe, design, tmp)
+    return failures
+
+
+def hostile_database(exe, design, tmp):
+    """The shipped database with one record's length_m made nan and the checksum made right again: the
+    file is refused naming its line and the field, no command crashes (a record that loaded but made
+    no motor was dereferenced: SIGSEGV in motors, motor, motors --class, motor DIGEST --json)."""
+    import zlib
+    failures = []
+    shipped = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(design))), "motors", "thrustcurve.ogm")
+    if not os.path.exists(shipped):
+        return ["hostile database: %s is absent" % shipped]
+    lines = open(shipped, encoding="utf-8").read().split("\n")
+    head = [l for l in lines if l.startswith("#")]
+    body = lines[len(head):]
+    at = next(i for i, l in enumerate(body) if l.split("\t")[3:4] == ["K500SK"])
+    fields = body[at].split("\t")
+    fields[6] = "nan"
+    digest = fields[0]
+    body[at] = "\t".join(fields)
+    text = "\n".join(body)
+    head = ["# checksum: %08x" % zlib.adler32(text.encode()) if h.startswith("# checksum") else h for h in head]
+    ddir = os.path.join(tmp, "hostile-db")
+    os.makedirs(ddir, exist_ok=True)
+    with open(os.path.join(ddir, "crafted.ogm"), "w", encoding="utf-8") as f:
+        f.write("\n".join(head) + "\n" + text)
+    where = "crafted.ogm: line %d: length_m 'nan'" % (len(head) + at + 1)
+    env = dict(os.environ, OGIVE_MOTORS=ddir, HOME=tmp)
+    for args in (["motors"], ["motors", "--class", "K"], ["motor", "K500SK"], ["motor", digest, "--json"],
+                 ["motors", "--json"]):
+        r = subprocess.run([exe] + args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env, timeout=120)
+        err = r.stderr.decode(errors="replace")
+        if r.returncode not in (0, 1) or where not in err:
+            failures.append("hostile database: %s: exit %d, stderr %r (wanted 0 or 1 and %r)" %
+                            (" ".join(args), r.returncode, err[:300], where))
+        if "--json" in args:
+            try:
+                json.loads(r.stdout.decode("utf-8"))
+            except ValueError as e:
+                failures.append("hostile database: %s: not JSON (%s)" % (" ".join(args), e))
+    print("a crafted motor database (right checksum, a nan length) refused naming its line, nothing crashes")
     return failures
 
 

@@ -51,6 +51,7 @@ test_table = [
 if io_enabled
   regress_exe = executable('test_regress',
     files('test_regress.c', 'fuzz/fuzz_ork.c', 'fuzz/fuzz_motorfile.c', 'fuzz/fuzz_design.c', 'fuzz/fuzz_rkt.c',
+          'fuzz/fuzz_motordb.c',
           'fuzz/fuzz-common.c') + io_sources,
     include_directories: [inc, include_directories('.', '../src/io')],
     link_with: libogive_core,
@@ -220,6 +221,7 @@ if get_option('fuzz').enabled() and io_enabled
     ['rkt', files('fuzz/fuzz_rkt.c'), 60],
     ['design', files('fuzz/fuzz_design.c'), 60],
     ['motorfile', files('fuzz/fuzz_motorfile.c'), 30],
+    ['motordb', files('fuzz/fuzz_motordb.c'), 30],
   ]
   foreach f : fuzz_table
     exe = executable('fuzz-' + f[0], f[1] + files('fuzz/fuzz-common.c'),

@@ -98,6 +98,16 @@ static const bad_case bad_files[] = {
      "line 4: the last point must have zero thrust (burnout), not 3 N"},
     {"data before any header", "; points first\n0.1 5\n0.2 0\n", OG_ERR_PARSE, 2,
      "line 2: a data point before any motor header"},
+    /* degenerate motors (docs/bounds.md): no thrust, a burn of nothing, points closer than a microsecond,
+     * a delay past any number of a motor file */
+    {"an all-zero thrust curve", ENG_HEAD "0.1 0\n0.5 0\n1.0 0\n", OG_ERR_PARSE, 2,
+     "line 2: Estes C6 gives no thrust to speak of (peak 0 N, impulse 0 N s over 1 s; docs/bounds.md)"},
+    {"times near 1e-300 s", ENG_HEAD "1e-300 5\n2e-300 0\n", OG_ERR_PARSE, 2,
+     "line 2: Estes C6 gives no thrust to speak of*"},
+    {"points 0.1 us apart", ENG_HEAD "0.1 5\n0.1000001 6\n0.5 0\n", OG_ERR_PARSE, 2,
+     "line 2: Estes C6: points 1*"},
+    {"an overflowing delay", "C6-5 18 70 3-1e400 0.0125 0.0245 Estes\n0.1 5\n0.2 0\n", OG_ERR_PARSE, 1,
+     "line 1: delay '1e400' s: a number beyond 1e12 (docs/bounds.md)"},
     {"a header without points", ENG_HEAD "D12-5 24 70 5 0.021 0.042 Estes\n0.1 5\n0.2 0\n", OG_ERR_PARSE, 2,
      "line 2: motor C6 has no data points"},
     {"an error in the second motor", ENG_HEAD "0.1 5\n0.2 0\nD12-5 24 70 5 0.021 0.042 Estes\n0.1 5\n0.05 0\n",
@@ -865,6 +875,34 @@ static void test_database_format(void **state)
     assert_int_equal(err.line, 6);
     assert_non_null(strstr(err.message, "line 6: a record needs 17 fields"));
     og_motordb_free(db);
+    /* GIVEN records that pass the checksum but are no motor (a length of nan: before, the database
+     * loaded and og_motordb_get gave NULL, which ogive motors dereferenced; an all-zero thrust curve)
+     * THEN the database is refused naming its line, as a motor file would be */
+    {
+        static const struct {
+            const char *record, *message;
+        } bad[] = {
+            {"fedcba9876543210fedcba9876543210\t1\tES\tA8\tsingle-use\t0.018\tnan\t3\t0.003\t0.016\t2.5\t0.7\t"
+             "0 0.1 0.7\t0 10 0\t-\t-\tmine/A8.eng\n", "line 6: length_m 'nan' is not a number"},
+            {"fedcba9876543210fedcba9876543210\t1\tES\tA8\tsingle-use\t0.018\t0.07\t3\t0.003\t0.016\t2.5\t0.7\t"
+             "0 0.1 0.7\t0 0 0\t-\t-\tmine/A8.eng\n", "line 6: ES A8 gives no thrust to speak of"},
+            {"fedcba9876543210fedcba9876543210\t1\tES\tA8\tsingle-use\t0.018\t0.07\t3\t0.003\t0.016\t2.5\t0.7\t"
+             "0 0.1 0.7\t0 -10 0\t-\t-\tmine/A8.eng\n", "line 6: negative thrust"},
+        };
+        size_t i;
+        for (i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+            char text[1024];
+            snprintf(text, sizeof text, "%s%s", REC_C6, bad[i].record);
+            write_db(path, "1", "2", text, 0);
+            db = og_motordb_new();
+            if (og_motordb_add_database(db, path, &err) == OG_OK || err.line != 6 ||
+                !strstr(err.message, bad[i].message) || !strstr(err.where, "t.ogm"))
+                fail_msg("record %zu: status %d, line %d, '%s' in '%s' (wanted line 6, '%s')", i, (int)err.status,
+                         err.line, err.message, err.where, bad[i].message);
+            assert_int_equal(og_motordb_count(db), 0);
+            og_motordb_free(db);
+        }
+    }
     remove_tree(tmp_root);
 }
 

@@ -1,7 +1,7 @@
 /* Every input a fuzz target found that failed, replayed through the target's own body (tests/fuzz/):
  * tests/regress/ork/ through the .ork reader and writer, tests/regress/rkt/ through the RockSim reader
  * and the convert round trip, tests/regress/motorfile/ through the motor
- * file parsers, tests/regress/design/ through the design program (a file named strict-* with the
+ * file parsers, tests/regress/motordb/ through the motor database, tests/regress/design/ through the design program (a file named strict-* with the
  * strict check too). The target's checks become cmocka failures; a crash is one of course, and the
  * sanitizer build and the valgrind setup see leaks and bad reads. The files are kept as libFuzzer
  * wrote them, renamed after what they found. */
@@ -71,6 +71,12 @@ static void motorfile(const char *name, const uint8_t *data, size_t size)
     og_fuzz_motorfile(data, size);
 }
 
+static void motordb(const char *name, const uint8_t *data, size_t size)
+{
+    (void)name;
+    og_fuzz_motordb(data, size);
+}
+
 static void design(const char *name, const uint8_t *data, size_t size)
 {
     og_fuzz_design(data, size, !strncmp(name, "strict-", 7));
@@ -99,6 +105,14 @@ static void test_regress_motorfile(void **state)
     (void)replay_dir("motorfile", motorfile);
 }
 
+/* GIVEN each motor database the database target found THEN it is refused with a message naming the
+ * file, or every record is a motor that the lookups take */
+static void test_regress_motordb(void **state)
+{
+    (void)state;
+    assert_true(replay_dir("motordb", motordb) > 0);
+}
+
 /* GIVEN each design program the design target found THEN validation refuses it with a message, or it
  * compiles and flies a bounded number of steps with no NaN in the summary */
 static void test_regress_design(void **state)
@@ -113,6 +127,7 @@ int main(void)
         cmocka_unit_test(test_regress_ork),
         cmocka_unit_test(test_regress_rkt),
         cmocka_unit_test(test_regress_motorfile),
+        cmocka_unit_test(test_regress_motordb),
         cmocka_unit_test(test_regress_design),
     };
     xmlInitParser();

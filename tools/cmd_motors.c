@@ -396,7 +396,7 @@ int og_cmd_motors(int argc, char **argv)
     double want_diameter = -1;
     int json = 0, i, shown = 0;
     og_motordb *db;
-    size_t *order, n, k;
+    size_t *order, n, k, kept;
 
     if (argc >= 1 && !strcmp(argv[0], "add"))
         return motors_add(argc - 1, argv + 1);
@@ -440,8 +440,11 @@ int og_cmd_motors(int argc, char **argv)
         fprintf(stderr, "ogive: out of memory\n");
         return 1;
     }
-    for (k = 0; k < n; k++)
-        order[k] = k;
+    /* a record that makes no motor (out of memory) is left out, never dereferenced */
+    for (k = 0, kept = 0; k < n; k++)
+        if (og_motordb_get(db, k))
+            order[kept++] = k;
+    n = kept;
     sort_db = db;
     qsort(order, n, sizeof *order, compare_motors);
 
@@ -762,7 +765,7 @@ int og_cmd_motor(int argc, char **argv)
         }
         if (nargs == 1 && is_digest(args[0])) {
             k = og_motordb_find_digest(db, args[0]);
-            if (k != OG_MOTORDB_NONE)
+            if (k != OG_MOTORDB_NONE && og_motordb_get(db, k))
                 show(og_motordb_get(db, k), og_motordb_origin(db, k), json, &shown);
         } else {
             /* the preferred (last loaded) first, then the others */

@@ -3,13 +3,14 @@
 
     tools/fuzz-seeds.py TARGET OUT_DIR [SHARED_DIR]
 
-TARGET is ork, rkt or motorfile (the design target's inputs are programs, not files: it has none). The
+TARGET is ork, rkt, motorfile or motordb (the design target's inputs are programs, not files: it has none). The
 reference files are never copied into the source tree and nothing here is committed. The .ork seeds
 are the reference designs cut down to what the reader reads (the stored time series and the decal
 images dropped, one simulation kept per design, so each seed is a few KiB and libFuzzer's mutations
 stay fast), each written in the three containers. The RockSim seeds are the .rkt files of
 reference/rocksim without RockSim's own computed tables and simulation results. The motor seeds are a spread of small .eng and .rse
-files. Prints how many seeds it wrote; writes nothing and says so when the reference folder is absent.
+files. The motordb seeds (from the project's own motors/thrustcurve.ogm, not the reference) are groups
+of its records. Prints how many seeds it wrote; writes nothing and says so when the reference folder is absent.
 """
 import gzip
 import io
@@ -104,12 +105,32 @@ def motorfile(shared, out, every=25, max_bytes=12000):
     return n
 
 
+def motordb(root, out, every=40, group=3):
+    """Groups of records of the shipped database (the project's own motors/thrustcurve.ogm), as
+    tests/fuzz/fuzz_motordb.c takes them: records only, the target writes the header."""
+    path = os.path.join(root, "motors", "thrustcurve.ogm")
+    if not os.path.exists(path):
+        return 0
+    records = [l for l in open(path, encoding="utf-8").read().split("\n") if l and not l.startswith("#")]
+    n = 0
+    for i in range(0, len(records), every):
+        with open(os.path.join(out, "shipped-%04d" % i), "w", encoding="utf-8") as f:
+            f.write("\n".join(records[i:i + group]) + "\n")
+        n += 1
+    return n
+
+
 def main():
     if len(sys.argv) < 3:
         sys.exit(__doc__)
     target, out = sys.argv[1], sys.argv[2]
     shared = sys.argv[3] if len(sys.argv) > 3 else os.path.join(os.path.dirname(os.path.abspath(__file__)),
                                                                "..", "..", "shared")
+    if target == "motordb":
+        os.makedirs(out, exist_ok=True)
+        root = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
+        print("fuzz-seeds: %d motordb seeds from motors/thrustcurve.ogm in %s" % (motordb(root, out), out))
+        return
     if not os.path.isdir(os.path.join(shared, "reference")):
         print("fuzz-seeds: %s/reference is absent: no extra seeds" % shared)
         return

@@ -111,7 +111,7 @@ static int by_impulse(const void *a, const void *b)
 static void sort_catalog(og_tui *t)
 {
     og_motors_state *s = &t->motors;
-    size_t n = og_motordb_count(t->db), i;
+    size_t n = og_motordb_count(t->db), i, k;
     ranked *r = malloc((n ? n : 1) * sizeof *r);
     free(s->order);
     s->order = malloc((n ? n : 1) * sizeof *s->order);
@@ -122,11 +122,14 @@ static void sort_catalog(og_tui *t)
         s->order = NULL;
         return;
     }
-    for (i = 0; i < n; i++) {
-        r[i].motor = og_motordb_get(t->db, i);
-        r[i].impulse = (double)og_motor_total_impulse(r[i].motor);
-        r[i].index = i;
+    for (i = 0, k = 0; i < n; i++) {
+        /* a record that makes no motor (out of memory) is left out of the list, never dereferenced */
+        if (!(r[k].motor = og_motordb_get(t->db, i)))
+            continue;
+        r[k].impulse = (double)og_motor_total_impulse(r[k].motor);
+        r[k++].index = i;
     }
+    n = k;
     qsort(r, n, sizeof *r, by_impulse);
     for (i = 0; i < n; i++)
         s->order[i] = r[i].index;
@@ -160,7 +163,10 @@ static void collect_makers(og_tui *t)
     int k;
     s->maker_count = 0;
     for (i = 0; i < n; i++) {
-        const char *name = og_motorfile_manufacturer(og_motordb_get(t->db, i)->manufacturer, NULL);
+        const og_motor *m = og_motordb_get(t->db, i);
+        const char *name = m ? og_motorfile_manufacturer(m->manufacturer, NULL) : NULL;
+        if (!name)
+            continue;
         for (k = 0; k < s->maker_count; k++)
             if (!strcmp(s->makers[k], name))
                 break;

@@ -128,7 +128,7 @@ OG_EXPORT og_real og_motor_peak_thrust(const og_motor *m);    /* N */
  * belonging to the lower class. Beyond O the doubling goes on with "P" ... "Z". Never NULL. */
 OG_EXPORT const char *og_motor_class_for_impulse(og_real total_impulse);
 
-/* The impulse class of the motor (of its total impulse). */
+/* The impulse class of the motor (of its total impulse); "" for no motor (NULL). */
 OG_EXPORT const char *og_motor_class(const og_motor *m);
 
 /* The common name, as OpenRocket shows it: the designation reduced to its class letter and average

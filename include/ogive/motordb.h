@@ -4,8 +4,8 @@
  *
  * ogive ships one .ogm: motors/thrustcurve.ogm, every measured curve of thrustcurve.org's files in
  * ../shared/reference/motors (made by tools/make-motordb.c; docs/motors.md gives its format). A database's
- * motors are read by name and digest when it is added and parsed on first use (og_motordb_get), so
- * adding it costs well under a millisecond.
+ * records are each checked as a motor file's motors are when it is added (a bad record refuses the
+ * file, naming its line) and kept as text, made into motors on first use (og_motordb_get).
  *
  * The usual directories, in load order (og_motordb_add_defaults):
  *   1. the motors installed with ogive (<datadir>/ogive/motors; the source tree's motors/ when the
@@ -64,8 +64,7 @@ OG_EXPORT const char *og_motordb_dir(const og_motordb *db, size_t index);
 
 OG_EXPORT size_t og_motordb_count(const og_motordb *db);
 OG_EXPORT size_t og_motordb_file_count(const og_motordb *db);
-/* Motor index (0 .. count-1), in load order; NULL past the end (or for a database record that does not
- * make a motor, which the database's checksum rules out but for a bug: its error is kept). A database
+/* Motor index (0 .. count-1), in load order; NULL past the end (or out of memory: callers check). A database
  * record is parsed on its first get; gets may come from several threads at once. */
 OG_EXPORT const og_motor *og_motordb_get(const og_motordb *db, size_t index);
 /* The file motor index came from (for a database's motors, the .ogm). */

@@ -273,6 +273,8 @@ const char *og_motor_class_for_impulse(og_real total_impulse)
 
 const char *og_motor_class(const og_motor *m)
 {
+    if (!m)
+        return "";
     return og_motor_class_for_impulse(m->total_impulse);
 }
 

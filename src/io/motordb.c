@@ -190,6 +190,17 @@ static og_status add_to_db(void *user, const og_motor *motor, int line, og_error
 }
 
 static og_status add_database_text(og_motordb *db, char *text, size_t size, const char *path, og_error *err);
+static og_status parse_record(const entry *e, og_motor *m, og_error *err);
+
+/* Builds the motor of a database record and checks it as a motor file's motor is checked; a failure is
+ * located at the record's line. */
+static og_status record_motor(const entry *e, const char *path, og_motor *m, og_error *err)
+{
+    og_status st = parse_record(e, m, err);
+    if (st != OG_OK)
+        return og_io_locate(err, st, path, e->record_line);
+    return og_io_motor_check(m, path, e->record_line, err);
+}
 
 static int has_extension(const char *name, const char *ext)
 {
@@ -388,11 +399,14 @@ static og_status add_database_text(og_motordb *db, char *text, size_t size, cons
     unsigned long count;
     long long max_rank = 0;
     og_status st;
-    if (!grow((void **)&db->texts, &db->text_capacity, db->text_count, sizeof *db->texts)) {
+    og_motor *scratch = malloc(sizeof *scratch);
+    if (!scratch || !grow((void **)&db->texts, &db->text_capacity, db->text_count, sizeof *db->texts)) {
+        free(scratch);
         free(text);
         return og_error_set(err, OG_ERR_NOMEM, "out of memory");
     }
     if ((st = read_db_header(text, size, path, &at, &line, &count, err)) != OG_OK) {
+        free(scratch);
         free(text);
         return st;
     }
@@ -427,6 +441,10 @@ static og_status add_database_text(og_motordb *db, char *text, size_t size, cons
                                           "origin)");
             break;
         }
+        /* a database is input like a motor file: each record must be a motor, its checksum notwithstanding
+         * (a record read only when asked for would fail where nobody can say which file is wrong) */
+        if ((st = record_motor(e, path, scratch, err)) != OG_OK)
+            break;
         e->order = db->next_order + (long long)rank;
         if ((long long)rank > max_rank)
             max_rank = (long long)rank;
@@ -437,6 +455,7 @@ static og_status add_database_text(og_motordb *db, char *text, size_t size, cons
                  (unsigned long)(db->count - before));
         st = db_fail(err, path, 0, what);
     }
+    free(scratch);
     if (st != OG_OK) {
         drop_entries(db, before);
         free(text);
@@ -491,9 +510,16 @@ static og_status parse_record(const entry *e, og_motor *m, og_error *err)
               : og_io_word_is(f[F_TYPE].s, f[F_TYPE].len, "reload") ? OG_MOTOR_TYPE_RELOAD
               : og_io_word_is(f[F_TYPE].s, f[F_TYPE].len, "hybrid") ? OG_MOTOR_TYPE_HYBRID
                                                                      : OG_MOTOR_TYPE_UNKNOWN;
-    if (!span_number(f[F_DIAMETER], &v[0]) || !span_number(f[F_LENGTH], &v[1]) ||
-        !span_number(f[F_PROPELLANT], &v[2]) || !span_number(f[F_TOTAL], &v[3]))
-        return og_error_set(err, OG_ERR_PARSE, "a size or mass is not a number");
+    {
+        static const int fields[4] = { F_DIAMETER, F_LENGTH, F_PROPELLANT, F_TOTAL };
+        static const char *const names[4] = { "diameter_m", "length_m", "propellant_kg", "total_kg" };
+        for (i = 0; i < 4; i++)
+            if (!span_number(f[fields[i]], &v[i]) || !isfinite(v[i])) {
+                char q[40];
+                return og_error_set(err, OG_ERR_PARSE, "%s '%s' is not a number", names[i],
+                                    og_io_quote(f[fields[i]].s, f[fields[i]].len, q, sizeof q));
+            }
+    }
     m->diameter = (og_real)v[0];
     m->length = (og_real)v[1];
     if ((st = og_motor_set_masses(m, (og_real)v[2], (og_real)v[3], err)) != OG_OK)
@@ -721,11 +747,10 @@ const og_motor *og_motordb_get(const og_motordb *db, size_t index)
     pthread_mutex_lock(&mdb->lock);
     if (!e->motor && e->record && (m = malloc(sizeof *m)) != NULL) {
         og_error err;
-        if (parse_record(e, m, &err) == OG_OK) {
+        if (record_motor(e, db->sources[e->source], m, &err) == OG_OK) {
             e->motor = m;
         } else {
-            /* a record the header's checksum vouched for, yet not a motor: a bug of the generator */
-            og_io_locate(&err, err.status, db->sources[e->source], e->record_line);
+            /* checked when the database was added: only a bug can bring this */
             free(m);
             e->record = NULL;
             (void)keep_error(mdb, &err);
@@ -910,6 +935,8 @@ static og_motordb_match match_names(const char *motor_manufacturer, const char *
 
 og_motordb_match og_motordb_matches(const og_motor *motor, const char *manufacturer, const char *designation)
 {
+    if (!motor)
+        return OG_MOTORDB_MATCH_NONE;
     return match_names(motor->manufacturer, motor->designation, manufacturer, designation);
 }
 

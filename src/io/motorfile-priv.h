@@ -13,8 +13,16 @@ int og_io_number(const char *s, size_t len, double *out);
 int og_io_number_any(const char *s, size_t len, double *out);
 int og_io_number_beyond(const char *s, size_t len, double *out);
 
+/* What no motor has (docs/bounds.md): past the largest flown (a peak thrust above 100 MN, ...) or below
+ * the smallest (no thrust, under 1 mN s or 1 ms, points under a microsecond apart; a size or mass of
+ * 0 is unknown, and accepted as OpenRocket does).
+ * OG_OK, or OG_ERR_RANGE with a message naming the motor, located at name and line. Every motor of a
+ * motor file and every record of a motor database is checked so. */
+og_status og_io_motor_check(const og_motor *m, const char *name, int line, og_error *err);
+
 /* Adds the delays of a delay list ("3-5-7", "4,7,10", "P", "plugged", "None", "0") to m: pieces split
- * at '-' and ','; 90 s and more mean plugged; words other than P / plugged are ignored. */
+ * at '-' and ','; 90 s and more mean plugged; words other than P / plugged are ignored; a number
+ * beyond 1e12 is refused (OG_ERR_RANGE). */
 og_status og_io_delays(og_motor *m, const char *s, size_t len, og_error *err);
 
 /* Removes a delay suffix from a designation in place, as OpenRocket does: "C6-5" -> "C6",

@@ -156,7 +156,11 @@ og_status og_io_delays(og_motor *m, const char *s, size_t len, og_error *err)
             delay = OG_MOTOR_PLUGGED;
         else if (og_io_number(piece, n, &v) && v >= 0)
             delay = v >= 90 ? OG_MOTOR_PLUGGED : (og_real)v;
-        else
+        else if (og_io_number_beyond(piece, n, &v)) {
+            char q[40];
+            return og_error_set(err, OG_ERR_RANGE, "delay '%s' s: a number beyond 1e12 (docs/bounds.md)",
+                                og_io_quote(piece, n, q, sizeof q));
+        } else
             continue; /* "NE" and other words: not a delay */
         if (delay == OG_MOTOR_PLUGGED) {
             if (plugged)
@@ -289,17 +293,42 @@ typedef struct bounded_sink {
     const char *name;
 } bounded_sink;
 
-static og_status within_bounds(void *user, const og_motor *m, int line, og_error *err)
+og_status og_io_motor_check(const og_motor *m, const char *name, int line, og_error *err)
 {
-    const bounded_sink *b = (const bounded_sink *)user;
     double burn = m->point_count > 0 ? (double)m->time[m->point_count - 1] : 0;
+    int i;
     if (!(m->peak_thrust <= 1e8) || !(m->total_impulse <= 1e10) || !(burn <= 1e4) || !(m->total_mass <= 1e7) ||
         !(m->diameter <= 1e3) || !(m->length <= 1e3)) {
         og_error_set(err, OG_ERR_RANGE, "%s %s is beyond any motor's (peak thrust %g N, impulse %g N s, burn %g s, "
                      "%g kg, %g by %g m; docs/bounds.md)", m->manufacturer, m->designation, (double)m->peak_thrust,
                      (double)m->total_impulse, burn, (double)m->total_mass, (double)m->diameter, (double)m->length);
-        return og_io_locate(err, OG_ERR_RANGE, b->name, line);
+        return og_io_locate(err, OG_ERR_RANGE, name, line);
     }
+    /* and below any motor's: a motor gives thrust and burns for a while (the smallest made, Quest's
+     * 1/8A, give 0.15 N s over 0.8 s). A diameter, length or mass of 0 is a file that does not know them
+     * (thrustcurve.org's files of those Quest motors): OpenRocket takes them so, and ogive too. */
+    if (!(m->peak_thrust > 0) || !(m->total_impulse >= 1e-3) || !(burn >= 1e-3)) {
+        og_error_set(err, OG_ERR_RANGE, "%s %s gives no thrust to speak of (peak %g N, impulse %g N s over %g s; "
+                     "docs/bounds.md)", m->manufacturer, m->designation, (double)m->peak_thrust,
+                     (double)m->total_impulse, burn);
+        return og_io_locate(err, OG_ERR_RANGE, name, line);
+    }
+    for (i = 1; i < m->point_count; i++)
+        if (m->time[i] > m->time[i - 1] && !(m->time[i] - m->time[i - 1] >= 1e-6)) {
+            og_error_set(err, OG_ERR_RANGE, "%s %s: points %g s apart (at %g s); no curve is measured finer than "
+                         "a microsecond (docs/bounds.md)", m->manufacturer, m->designation,
+                         (double)(m->time[i] - m->time[i - 1]), (double)m->time[i]);
+            return og_io_locate(err, OG_ERR_RANGE, name, line);
+        }
+    return OG_OK;
+}
+
+static og_status within_bounds(void *user, const og_motor *m, int line, og_error *err)
+{
+    const bounded_sink *b = (const bounded_sink *)user;
+    og_status st = og_io_motor_check(m, b->name, line, err);
+    if (st != OG_OK)
+        return st;
     return b->sink ? b->sink(b->user, m, line, err) : OG_OK; /* no sink: the text is only checked */
 }
 

@@ -41,6 +41,9 @@ void og_fuzz_ork(const uint8_t *data, size_t size);
 void og_fuzz_rkt(const uint8_t *data, size_t size);
 /* Any bytes as a motor file (.eng, .rse) (tests/fuzz/fuzz_motorfile.c). */
 void og_fuzz_motorfile(const uint8_t *data, size_t size);
+/* Any bytes as the records of a motor database (.ogm), given a header that fits them
+ * (tests/fuzz/fuzz_motordb.c). */
+void og_fuzz_motordb(const uint8_t *data, size_t size);
 /* Bytes as a program that builds a design through the API, then validates, compiles and flies it
  * (tests/fuzz/fuzz_design.c). strict: a valid design whose flight goes non-finite is a finding too. */
 void og_fuzz_design(const uint8_t *data, size_t size, int strict);
