@@ -225,6 +225,52 @@ def hostile_designs(exe, design, tmp):
                                                                                     out[:200], err[:300]))
     print("a motor file of 1e300 N skipped with a message, never listed")
     failures += hostile_database(exe, design, tmp)
+    failures += hostile_names(exe, design, tmp)
+    return failures
+
+
+def strict_json(raw):
+    """The document of raw bytes, which must be UTF-8 (strictly) and JSON without nan or inf."""
+    return json.loads(raw.decode("utf-8"), parse_constant=lambda c: (_ for _ in ()).throw(ValueError(c)))
+
+
+def hostile_names(exe, design, tmp):
+    """Every JSON output of every command parses as UTF-8 JSON when a file name, a design's names or a
+    motor file's fields hold bytes that are not UTF-8, quotes, backslashes or control characters (before,
+    the bytes of the name went out as they were: ogive sim $'name-\\xff\\xfe.ork' --json was not UTF-8)."""
+    failures = []
+    d = os.path.join(tmp, "names")
+    os.makedirs(d, exist_ok=True)
+    text = open(design, "rb").read()
+    bad = os.path.join(d.encode(), b"name-\xff\xfe \"q\" \\ \x1b[31m\xc3(.ork")
+    with open(bad, "wb") as f:
+        f.write(text)
+    motor = os.path.join(d.encode(), b"latin1-\xe9.eng")
+    with open(motor, "wb") as f:
+        f.write(b"; Fus\xe9e\nH99\xff 29 124 5 0.1 0.2 Fus\xe9e\"\\\n0.1 100\n0.5 100\n1.0 0\n")
+    mdir = os.path.join(tmp, "names-motors")
+    os.makedirs(mdir, exist_ok=True)
+    with open(os.path.join(mdir.encode(), b"latin1-\xe9.eng"), "wb") as f:
+        f.write(open(motor, "rb").read())
+    env = dict(os.environ, OGIVE_MOTORS=mdir, HOME=tmp)
+    commands = [["info", bad, "--json"], ["sim", bad, "--json"], ["aero", bad, "--json"],
+                ["aero", bad, "--sweep", "mach", "0:1:0.5", "--json"], ["bench", bad, "-n", "1", "--json"],
+                ["dispersion", bad, "-n", "8", "--json", "--no-file"], ["motor", motor, "--json"],
+                ["motors", "--json"], ["motors", "--manufacturer", b"Fus\xe9e\"\\", "--json"],
+                ["info", bad + b".missing", "--json"], ["sim", motor, "--json"]]
+    for args in commands:
+        r = subprocess.run([exe] + args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env, timeout=120)
+        label = " ".join(a if isinstance(a, str) else os.path.basename(a).decode(errors="replace") for a in args)
+        if r.returncode not in (0, 1) or (not r.stdout.strip() and r.returncode == 0):
+            failures.append("hostile names: %s: exit %d, stderr %r" % (label, r.returncode, r.stderr[:200]))
+            continue
+        if not r.stdout.strip():
+            continue  # refused with a message and no document
+        try:
+            strict_json(r.stdout)
+        except ValueError as e:
+            failures.append("hostile names: %s: not UTF-8 JSON (%s): %r" % (label, e, r.stdout[:200]))
+    print("%d commands' JSON parsed as UTF-8 with hostile file, design and motor names" % len(commands))
     return failures
 
 
@@ -411,11 +457,12 @@ def main():
                      ["dispersion", d, "-n", "20", "--json", "--min-rod-speed", "10", "--max-deploy-speed", "10",
                       "--max-distance", "100"]]
     for args in commands:
-        rc, out, err = run(exe, args)
+        r = subprocess.run([exe] + args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=120)
+        rc, out = r.returncode, r.stdout.decode(errors="replace")
         if not out.strip() and rc != 0:
             continue  # a motor that is not there prints its message, no document
         try:
-            doc = json.loads(out, parse_constant=lambda c: (_ for _ in ()).throw(ValueError(c)))
+            doc = strict_json(r.stdout)
         except ValueError as e:
             failures.append("%s: not JSON (%s): %r" % (" ".join(args), e, out[:200]))
             continue

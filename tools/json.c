@@ -15,11 +15,49 @@ int og_json_finish(og_json *j)
     return fflush(j->out) == 0 && !ferror(j->out) ? 0 : -1;
 }
 
+/* The length of the well-formed UTF-8 character at s (RFC 3629: no overlong form, no surrogate, nothing
+ * past U+10FFFF), or 0 when the byte at s starts none. */
+static int utf8_length(const unsigned char *s)
+{
+    int n, i;
+    unsigned long cp;
+    if (s[0] < 0x80)
+        return 1;
+    if (s[0] >= 0xc2 && s[0] <= 0xdf)
+        n = 2, cp = s[0] & 0x1fu;
+    else if (s[0] >= 0xe0 && s[0] <= 0xef)
+        n = 3, cp = s[0] & 0x0fu;
+    else if (s[0] >= 0xf0 && s[0] <= 0xf4)
+        n = 4, cp = s[0] & 0x07u;
+    else
+        return 0;
+    for (i = 1; i < n; i++) {
+        if ((s[i] & 0xc0) != 0x80) /* also the NUL at the end */
+            return 0;
+        cp = cp << 6 | (s[i] & 0x3fu);
+    }
+    if ((n == 3 && cp < 0x800) || (n == 4 && (cp < 0x10000 || cp > 0x10ffff)) || (cp >= 0xd800 && cp <= 0xdfff))
+        return 0;
+    return n;
+}
+
+/* A JSON string: valid UTF-8 whatever the bytes (a file name, or a motor file's field, may be Latin-1 or
+ * anything): each byte that starts no well-formed character becomes U+FFFD, so that the document parses. */
 static void put_string(FILE *out, const char *s)
 {
     fputc('"', out);
     for (; *s; s++) {
         unsigned char c = (unsigned char)*s;
+        int n = utf8_length((const unsigned char *)s);
+        if (n == 0) {
+            fputs("\\ufffd", out);
+            continue;
+        }
+        if (n > 1) {
+            fwrite(s, 1, (size_t)n, out);
+            s += n - 1;
+            continue;
+        }
         if (c == '"' || c == '\\')
             fprintf(out, "\\%c", c);
         else if (c == '\n')
@@ -29,7 +67,7 @@ static void put_string(FILE *out, const char *s)
         else if (c < 0x20 || c == 0x7f)
             fprintf(out, "\\u%04x", c);
         else
-            fputc(c, out); /* UTF-8 passes through (the io layer stores valid UTF-8 only) */
+            fputc(c, out);
     }
     fputc('"', out);
 }
