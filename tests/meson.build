@@ -70,6 +70,8 @@ if io_enabled
              '-DOG_SHARED_DIR="' + meson.project_source_root() / '..' / 'shared' + '"'],
     link_args: ['-Wl,--wrap=write', '-Wl,--wrap=fsync', '-Wl,--wrap=rename', '-Wl,--wrap=inflateInit2_'])
   test('save', save_exe, suite: 'io', timeout: 120)
+  # a save over a hard-linked file on a real full disk (a 1 MiB tmpfs; skipped where it cannot mount)
+  test('save-full-disk', save_exe, args: ['full-disk'], suite: 'io', timeout: 60)
 endif
 # A motor compiled in as firmware gets it: `ogive motor --c` prints the shipped database's Estes C6 as an
 # og_motor initializer (with an empty HOME, so that no user's motor can stand in), included by the test.

@@ -15,6 +15,7 @@
 #include <unistd.h>
 #include <sys/stat.h>
 #include <sys/types.h>
+#include <sys/statvfs.h>
 #include <sys/sysmacros.h>
 #include <sys/wait.h>
 #include "og_test.h"
@@ -549,6 +550,25 @@ static void test_stale_temporaries_removed(void **state)
     unlink(path);
 }
 
+/* GIVEN a file name of 300 bytes (a file system takes 255) WHEN saved THEN the save fails saying the
+ * name cannot be made (the message, cut at its size, quotes the long path), and the look for stale temporaries beside it reads no entry's name past its end
+ * (before, UBSan: index 300 out of bounds for char[256] in remove_stale_temporaries) */
+static void test_name_too_long(void **state)
+{
+    char name[301], path[700];
+    og_error err;
+    (void)state;
+    memset(name, 'x', 300);
+    name[300] = 0;
+    path_in(path, sizeof path, "design.ork");
+    write_file(path, old_text);
+    path_in(path, sizeof path, name);
+    assert_int_equal(og_file_write_atomic(path, "new\n", 4, &err), OG_ERR_IO);
+    assert_int_equal(temporaries(), 0);
+    path_in(path, sizeof path, "design.ork");
+    unlink(path);
+}
+
 /* Saves the built-in example design to path in the container given. */
 static void save_example(const char *path, og_container container)
 {
@@ -677,7 +697,106 @@ static void test_ork_save_fails_then_succeeds(void **state)
     unlink(path);
 }
 
-int main(void)
+/* ---- a full disk, for real (`test_save full-disk`, a test of its own) ---- */
+
+/* Whether the file holds exactly size bytes of c. */
+static int holds(const char *path, char c, size_t size)
+{
+    char *data = NULL;
+    size_t n = 0, i;
+    og_error err;
+    int ok;
+    if (og_file_read(path, 0, &data, &n, &err) != OG_OK)
+        return 0;
+    ok = n == size;
+    for (i = 0; ok && i < n; i++)
+        ok = data[i] == c;
+    free(data);
+    return ok;
+}
+
+/* GIVEN a 1 MiB file system (a tmpfs: mounting needs root, else the test is skipped, 77) holding a
+ * 200 KiB file under two hard links, filled so that a 400 KiB temporary still fits but the file cannot
+ * then grow to 400 KiB in place WHEN it is saved with 400 KiB THEN the save fails saying there is no
+ * room, and both names still hold the whole old content. Before, the in-place write overwrote the
+ * file up to where the disk ran out: a truncated file under both names (a ZIP that info rejects). */
+static int full_disk(void)
+{
+    char mnt[300], a[400], b[400], fill[400], cmd[600];
+    const size_t old_n = 200 * 1024, new_n = 400 * 1024;
+    char *old_data = malloc(old_n), *new_data = malloc(new_n), *filler;
+    struct statvfs vfs;
+    unsigned long long avail;
+    og_error err;
+    og_status st;
+    int ok = 1, fd;
+    if (og_test_tmpdir(tmpdir, sizeof tmpdir, "save-full") != 0 || !old_data || !new_data)
+        return 1;
+    path_in(mnt, sizeof mnt, "tmpfs");
+    if (mkdir(mnt, 0700) != 0)
+        return 1;
+    snprintf(cmd, sizeof cmd, "mount -t tmpfs -o size=1m ogive-test '%s' 2>/dev/null", mnt);
+    if (system(cmd) != 0) {
+        printf("skipped: cannot mount a 1 MiB tmpfs (needs root)\n");
+        rmdir(mnt);
+        og_test_tmpdir_remove(tmpdir);
+        free(old_data);
+        free(new_data);
+        return 77;
+    }
+    memset(old_data, 'o', old_n);
+    memset(new_data, 'n', new_n);
+    snprintf(a, sizeof a, "%s/one.ork", mnt);
+    snprintf(b, sizeof b, "%s/two.ork", mnt);
+    snprintf(fill, sizeof fill, "%s/filler", mnt);
+    if (og_file_write_atomic(a, old_data, old_n, &err) != OG_OK || link(a, b) != 0 || statvfs(mnt, &vfs) != 0) {
+        printf("FAILED: setting up: %s\n", err.message);
+        ok = 0;
+        goto out;
+    }
+    /* leave room for the temporary and a quarter of the growth */
+    avail = (unsigned long long)vfs.f_bavail * vfs.f_frsize;
+    if (avail > new_n + (new_n - old_n) / 4) {
+        size_t fill_n = (size_t)(avail - new_n - (new_n - old_n) / 4);
+        filler = calloc(1, fill_n);
+        fd = open(fill, O_WRONLY | O_CREAT, 0600);
+        if (!filler || fd < 0 || write(fd, filler, fill_n) != (ssize_t)fill_n) {
+            printf("FAILED: filling the disk\n");
+            ok = 0;
+        }
+        if (fd >= 0)
+            close(fd);
+        free(filler);
+    }
+    st = og_file_write_atomic(a, new_data, new_n, &err);
+    printf("save over the hard-linked file on a full disk: status %d: %s\n", (int)st, err.message);
+    if (st == OG_OK || !strstr(err.message, "no room")) {
+        printf("FAILED: wanted a failure saying there is no room\n");
+        ok = 0;
+    }
+    if (!holds(a, 'o', old_n) || !holds(b, 'o', old_n)) {
+        printf("FAILED: the old file is damaged under its names\n");
+        ok = 0;
+    }
+    /* with the room made again, the save goes through under both names */
+    unlink(fill);
+    if (og_file_write_atomic(a, new_data, new_n, &err) != OG_OK || !holds(b, 'n', new_n)) {
+        printf("FAILED: the save with room: %s\n", err.message);
+        ok = 0;
+    }
+out:
+    snprintf(cmd, sizeof cmd, "umount '%s'", mnt);
+    if (system(cmd) != 0)
+        ok = 0;
+    rmdir(mnt);
+    og_test_tmpdir_remove(tmpdir);
+    free(old_data);
+    free(new_data);
+    printf("%s\n", ok ? "passed" : "failed");
+    return ok ? 0 : 1;
+}
+
+int main(int argc, char **argv)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_atomic_replace),
@@ -688,6 +807,7 @@ int main(void)
         cmocka_unit_test(test_write_protected_file),
         cmocka_unit_test(test_hard_links_kept),
         cmocka_unit_test(test_stale_temporaries_removed),
+        cmocka_unit_test(test_name_too_long),
         cmocka_unit_test(test_decals_not_dropped),
         cmocka_unit_test(test_summary_load_decompresses_once),
         cmocka_unit_test(test_injected_failures),
@@ -695,5 +815,7 @@ int main(void)
         cmocka_unit_test(test_impossible_paths),
         cmocka_unit_test(test_ork_save_fails_then_succeeds),
     };
+    if (argc > 1 && !strcmp(argv[1], "full-disk"))
+        return full_disk();
     return cmocka_run_group_tests(tests, setup, teardown);
 }

@@ -196,12 +196,15 @@ static void remove_stale_temporaries(const char *dest)
         return;
     }
     while ((e = readdir(d)) != NULL) {
-        const char *tail = e->d_name + blen;
+        const char *tail;
         char *end;
         long pid;
         size_t n = strlen(e->d_name);
-        if (n <= blen + strlen(TMP_TAG) + 4 || strncmp(e->d_name, base, blen) ||
-            strncmp(tail, TMP_TAG, strlen(TMP_TAG)) || strcmp(e->d_name + n - 4, ".tmp"))
+        /* the length first: a name longer than any entry's (over 255 bytes) is no index into d_name */
+        if (n <= blen + strlen(TMP_TAG) + 4 || strncmp(e->d_name, base, blen))
+            continue;
+        tail = e->d_name + blen;
+        if (strncmp(tail, TMP_TAG, strlen(TMP_TAG)) || strcmp(e->d_name + n - 4, ".tmp"))
             continue;
         pid = strtol(tail + strlen(TMP_TAG), &end, 10);
         if (pid <= 0 || *end != '-' || pid == (long)getpid())
@@ -397,6 +400,16 @@ og_status og_file_write(const char *path, const void *data, size_t size, unsigne
         if (out < 0) {
             og_error_set(err, OG_ERR_IO, "%s: cannot open for writing: %s (the old file is untouched)", path,
                          strerror(errno));
+            goto fail;
+        }
+        /* The room first: a file that grows on a full disk would be overwritten up to where the disk
+         * ran out, a truncated file under every name. posix_fallocate gives the blocks or fails with
+         * the old content whole (where the file system cannot reserve, the C library writes each new
+         * block, which fails as early). */
+        if (size > (size_t)old.st_size && (wr = posix_fallocate(out, 0, (off_t)size)) != 0) {
+            og_error_set(err, OG_ERR_IO, "%s: no room to write it in place: %s (the old file is untouched)", path,
+                         strerror(wr));
+            close(out);
             goto fail;
         }
         if ((wr = write_all(out, data, size)) != 0 || ftruncate(out, (off_t)size) != 0 || fsync(out) != 0) {
