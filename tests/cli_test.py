@@ -226,6 +226,7 @@ def hostile_designs(exe, design, tmp):
     print("a motor file of 1e300 N skipped with a message, never listed")
     failures += hostile_database(exe, design, tmp)
     failures += hostile_names(exe, design, tmp)
+    failures += motors_add(exe, tmp)
     return failures
 
 
@@ -271,6 +272,53 @@ def hostile_names(exe, design, tmp):
         except ValueError as e:
             failures.append("hostile names: %s: not UTF-8 JSON (%s): %r" % (label, e, r.stdout[:200]))
     print("%d commands' JSON parsed as UTF-8 with hostile file, design and motor names" % len(commands))
+    return failures
+
+
+def motors_add(exe, tmp):
+    """ogive motors add reads regular files only (a FIFO named x.eng in a directory hung it for ever),
+    adds no dot-file (dir/.eng, ..eng, .bashrc.eng were reported added and never listed) and no name with
+    a control character (a newline or an escape sequence was created and echoed raw): each is refused
+    with a message, which shows the name's control characters escaped."""
+    failures = []
+    home = os.path.join(tmp, "add-home")
+    src = os.path.join(tmp, "add-src")
+    os.makedirs(src, exist_ok=True)
+    os.makedirs(home, exist_ok=True)
+    motor = b"H99 29 124 5 0.1 0.2 Added\n0.1 100\n0.5 100\n1.0 0\n"
+    names = [b"good.eng", b".eng", b"..eng", b".bashrc.eng", b"new\nline.eng", b"esc\x1b[31m.eng", b"bell\x07.eng"]
+    for n in names:
+        with open(os.path.join(src.encode(), n), "wb") as f:
+            f.write(motor)
+    os.mkfifo(os.path.join(src, "fifo.eng"))
+    env = dict(os.environ, HOME=home)
+    dest = os.path.join(home, ".local", "share", "ogive", "motors")
+    try:
+        r = subprocess.run([exe, "motors", "add", src], stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env,
+                           timeout=30)
+    except subprocess.TimeoutExpired:
+        return ["motors add: hung on a directory holding a FIFO named fifo.eng"]
+    out = r.stdout + r.stderr
+    if b"fifo.eng: not a regular file" not in r.stderr:
+        failures.append("motors add DIR: the FIFO is not refused with a message: %r" % r.stderr[:300])
+    args = [os.path.join(src.encode(), n) for n in names[1:]] + [os.path.join(src.encode(), b"fifo.eng")]
+    try:
+        r2 = subprocess.run([exe, "motors", "add"] + args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env,
+                            timeout=30)
+    except subprocess.TimeoutExpired:
+        return failures + ["motors add FIFO: hung"]
+    out += r2.stdout + r2.stderr
+    added = sorted(os.listdir(dest.encode())) if os.path.isdir(dest) else []
+    if added != [b"good.eng"]:
+        failures.append("motors add: the user's directory holds %r, wanted only good.eng" % added)
+    if r2.returncode != 1 or r2.stderr.count(b"not added") != len(names) - 1:
+        failures.append("motors add: exit %d, %d refusals for %d bad names: %r" %
+                        (r2.returncode, r2.stderr.count(b"not added"), len(names) - 1, r2.stderr[:600]))
+    if b"\x1b" in out or b"\x07" in out or b"new\nline" in out:
+        failures.append("motors add: a control character of a name went to the terminal: %r" % out[:600])
+    if b"new\\x0aline.eng" not in r2.stderr:
+        failures.append("motors add: the newline of a name is not shown escaped: %r" % r2.stderr[:600])
+    print("motors add: a FIFO, dot-files and names with control characters refused with a message")
     return failures
 
 

@@ -108,16 +108,49 @@ typedef struct collected_motors {
     int count;
 } collected_motors;
 
+/* A name as a message shows it: a control character (a newline, an escape sequence's ESC) as \xNN, so
+ * that no name can write on the terminal. Returns buf. */
+static const char *shown(const char *s, char *buf, size_t size)
+{
+    size_t n = 0;
+    for (; *s && n + 5 < size; s++) {
+        unsigned char c = (unsigned char)*s;
+        if (c < 0x20 || c == 0x7f)
+            n += (size_t)snprintf(buf + n, size - n, "\\x%02x", c);
+        else
+            buf[n++] = (char)c;
+    }
+    buf[n] = '\0';
+    return buf;
+}
+
 static og_status print_added(void *user, const og_motor *m, int line, og_error *err)
 {
     collected_motors *c = user;
     (void)line;
     (void)err;
-    printf("  %-20s %-14s class %-4s %5.1f mm  %8.2f N s  %s  (%s)\n", og_motorfile_manufacturer(m->manufacturer, NULL),
-           m->designation, og_motor_class(m), 1000.0 * (double)m->diameter, (double)og_motor_total_impulse(m),
-           m->digest, c->where);
+    char maker[OG_MAX_NAME * 4], designation[OG_MAX_NAME * 4];
+    printf("  %-20s %-14s class %-4s %5.1f mm  %8.2f N s  %s  (%s)\n",
+           shown(og_motorfile_manufacturer(m->manufacturer, NULL), maker, sizeof maker),
+           shown(m->designation, designation, sizeof designation), og_motor_class(m), 1000.0 * (double)m->diameter,
+           (double)og_motor_total_impulse(m), m->digest, c->where);
     c->count++;
     return OG_OK;
+}
+
+/* Why a motor file's base name cannot be the name of its copy, or NULL: a hidden name (the motor list
+ * reads no dot-file) or one with control characters. */
+static const char *bad_name(const char *base)
+{
+    const char *p;
+    if (base[0] == '.')
+        return "its name starts with '.', a hidden file that the motor list would never read: rename it";
+    for (p = base; *p; p++)
+        if ((unsigned char)*p < 0x20 || *p == 0x7f)
+            return "its name holds a control character (a newline, an escape ...): rename it";
+    if (strlen(base) > 200)
+        return "its name is over 200 bytes: rename it";
+    return NULL;
 }
 
 /* Does path hold exactly these bytes? */
@@ -139,8 +172,8 @@ static int same_content(const char *path, const char *data, size_t size)
  * new one gets "-2", "-3" ... before its extension. */
 static void add_bytes(add_state *st, const char *name, const char *data, size_t size)
 {
-    const char *base = name, *p, *dot;
-    char target[4096], stem[1024];
+    const char *base = name, *p, *dot, *why;
+    char target[4096], stem[1024], show[1024], show_target[4200];
     collected_motors c;
     og_error err;
     int k;
@@ -149,9 +182,16 @@ static void add_bytes(add_state *st, const char *name, const char *data, size_t 
             base = p + 1;
     c.where = NULL;
     c.count = 0;
+    shown(name, show, sizeof show);
+    if ((why = bad_name(base)) != NULL) {
+        fprintf(stderr, "ogive motors add: %s: not added: %s\n", show, why);
+        st->failed++;
+        return;
+    }
     /* first the check, quietly: a bad file adds nothing */
     if (og_motorfile_parse(data, size, name, NULL, NULL, &err) != OG_OK) {
-        fprintf(stderr, "ogive motors add: %s: %s\n", err.where[0] ? err.where : name, err.message);
+        char message[sizeof err.message];
+        fprintf(stderr, "ogive motors add: %s: %s\n", show, shown(err.message, message, sizeof message));
         st->failed++;
         return;
     }
@@ -166,16 +206,16 @@ static void add_bytes(add_state *st, const char *name, const char *data, size_t 
         if (stat(target, &sb) != 0)
             break;
         if (same_content(target, data, size)) {
-            printf("%s: already in %s\n", name, target);
+            printf("%s: already in %s\n", show, shown(target, show_target, sizeof show_target));
             return;
         }
     }
     if (og_file_write_atomic(target, data, size, &err) != OG_OK) {
-        fprintf(stderr, "ogive motors add: %s\n", err.message);
+        fprintf(stderr, "ogive motors add: %s\n", shown(err.message, show, sizeof show));
         st->failed++;
         return;
     }
-    printf("%s: added as %s\n", name, target);
+    printf("%s: added as %s\n", show, shown(target, show_target, sizeof show_target));
     c.where = base;
     {
         og_status again = og_motorfile_parse(data, size, name, print_added, &c, &err); /* parsed once already */
@@ -204,7 +244,8 @@ static void add_dir(add_state *st, const char *path)
     char **names = NULL;
     size_t n = 0, cap = 0, i;
     if (!d) {
-        fprintf(stderr, "ogive motors add: %s: %s\n", path, strerror(errno));
+        char show[1024];
+        fprintf(stderr, "ogive motors add: %s: %s\n", shown(path, show, sizeof show), strerror(errno));
         st->failed++;
         return;
     }
@@ -237,10 +278,11 @@ static void add_dir(add_state *st, const char *path)
 /* Every .eng and .rse of a ZIP archive (thrustcurve.org's downloads of several motors). */
 static void add_zip(add_state *st, const char *path)
 {
+    char show[4096];
     unzFile z = unzOpen64(path);
     int r, found = 0;
     if (!z) {
-        fprintf(stderr, "ogive motors add: %s: not a ZIP archive that can be read\n", path);
+        fprintf(stderr, "ogive motors add: %s: not a ZIP archive that can be read\n", shown(path, show, sizeof show));
         st->failed++;
         return;
     }
@@ -256,7 +298,7 @@ static void add_zip(add_state *st, const char *path)
         snprintf(where, sizeof where, "%s:%s", path, name);
         if (info.uncompressed_size > ((uint64_t)16 << 20) || unzOpenCurrentFile(z) != UNZ_OK ||
             !(data = malloc((size_t)info.uncompressed_size + 1))) {
-            fprintf(stderr, "ogive motors add: %s: cannot be read (over 16 MiB, or damaged)\n", where);
+            fprintf(stderr, "ogive motors add: %s: cannot be read (over 16 MiB, or damaged)\n", shown(where, show, sizeof show));
             st->failed++;
             continue;
         }
@@ -267,7 +309,7 @@ static void add_zip(add_state *st, const char *path)
             got += (size_t)k;
         }
         if (unzCloseCurrentFile(z) != UNZ_OK || got != (size_t)info.uncompressed_size) {
-            fprintf(stderr, "ogive motors add: %s: damaged in the archive\n", where);
+            fprintf(stderr, "ogive motors add: %s: damaged in the archive\n", shown(where, show, sizeof show));
             st->failed++;
         } else {
             add_bytes(st, where, data, got);
@@ -276,19 +318,20 @@ static void add_zip(add_state *st, const char *path)
     }
     unzClose(z);
     if (!found) {
-        fprintf(stderr, "ogive motors add: %s: no .eng or .rse file in the archive\n", path);
+        fprintf(stderr, "ogive motors add: %s: no .eng or .rse file in the archive\n", shown(path, show, sizeof show));
         st->failed++;
     }
 }
 
 static void add_path(add_state *st, const char *path, int from_dir)
 {
+    char show[1024];
     struct stat sb;
     char *data = NULL;
     size_t size = 0;
     og_error err;
     if (stat(path, &sb) != 0) {
-        fprintf(stderr, "ogive motors add: %s: %s\n", path, strerror(errno));
+        fprintf(stderr, "ogive motors add: %s: %s\n", shown(path, show, sizeof show), strerror(errno));
         st->failed++;
         return;
     }
@@ -297,8 +340,17 @@ static void add_path(add_state *st, const char *path, int from_dir)
             add_dir(st, path);
         return;
     }
+    if (!S_ISREG(sb.st_mode)) {
+        /* a FIFO would block the read for ever, a device read without end: only files are read */
+        if (from_dir && !is_motor_name(path))
+            return;
+        fprintf(stderr, "ogive motors add: %s: not a regular file (a FIFO, a device or a socket): not read\n",
+                shown(path, show, sizeof show));
+        st->failed++;
+        return;
+    }
     if (og_file_read(path, (size_t)64 << 20, &data, &size, &err) != OG_OK) {
-        fprintf(stderr, "ogive motors add: %s\n", err.message);
+        fprintf(stderr, "ogive motors add: %s\n", shown(err.message, show, sizeof show));
         st->failed++;
         return;
     }
