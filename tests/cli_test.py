@@ -61,6 +61,8 @@ def bad_arguments(design):
         (["bench", d, "--seconds", "nan"], "--seconds 'nan'"),
         (["bench", d, "--seconds", "inf"], "--seconds 'inf'"),
         (["bench", d, "--sim", "99"], "--sim 99"),
+        (["bench", d, "-n", "100000000", "--seconds", "0.001"], "-n and --seconds"),
+        (["bench", d, "--seconds", "1", "-n", "5"], "-n and --seconds"),
         (["aero", d, "--mach", "1e100"], "--mach '1e100'"),
         (["aero", d, "--mach", "nan"], "--mach 'nan'"),
         (["aero", d, "--mach", "inf"], "--mach 'inf'"),

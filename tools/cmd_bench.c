@@ -40,6 +40,7 @@ int og_cmd_bench(int argc, char **argv)
     int ndirs = 0, json = 0, i, c, failed = 0, drag = OG_DRAG_SPEC;
     long flights = 0, only = 0;
     double seconds = 0.5;
+    int seconds_given = 0;
     og_ork *ork;
     og_error err;
     og_motordb *db;
@@ -60,6 +61,7 @@ int og_cmd_bench(int argc, char **argv)
         } else if (c == 's') {
             if (!og_args_real("--seconds", v, 0.001, 3600, &seconds))
                 goto usage;
+            seconds_given = 1;
         } else if (c == 'd') {
             if (!og_args_drag(v, &drag))
                 goto usage;
@@ -71,6 +73,11 @@ int og_cmd_bench(int argc, char **argv)
             return 0;
         } else
             goto usage;
+    }
+    if (flights && seconds_given) { /* a count and a time limit: one would silently lose */
+        og_args_error("-n and --seconds: give one or the other (-n %ld flights, or as many as fit in --seconds)",
+                      flights);
+        goto usage;
     }
     if (!og_args_design(-1, &file))
         goto usage;
