@@ -23,6 +23,7 @@
 #include <libxml/parser.h>
 #include <libxml/parserInternals.h>
 #include <zlib.h>
+#include <unzip.h>
 #include "og_test.h"
 #include "ogive/ogive.h"
 #include "ogive/io.h"
@@ -520,6 +521,43 @@ static void test_zip_entry_lies(void **state)
     free(zip);
 }
 
+/* GIVEN a ZIP .ork holding two entries named rocket.ork (two designs; tests/regress/ork) THEN the first is
+ * read, as OpenRocket reads it (GeneralRocketLoader takes the ZIP stream's first entry), with a warning
+ * naming the entry, and a save writes rocket.ork once, that design. Before, the second was kept as an
+ * attachment and written back: two rocket.ork in the saved archive. */
+static void test_zip_duplicate_entry(void **state)
+{
+    og_ork *o, *back;
+    og_error err;
+    char out[400];
+    int i, warned = 0, designs = 0, r;
+    unzFile z;
+    (void)state;
+    if (og_ork_load(OG_SOURCE_DIR "/tests/regress/ork/zip-two-rocket-ork-entries.ork", &o, &err) != OG_OK)
+        fail_msg("%s", err.message);
+    assert_string_equal(og_rocket_text(og_ork_rocket(o), og_ork_rocket(o)->name), "Seed"); /* the first */
+    for (i = 0; i < og_ork_warning_count(o); i++)
+        warned += strstr(og_ork_warning(o, i), "ZIP entry 'rocket.ork' appears more than once") != NULL;
+    assert_int_equal(warned, 1);
+    assert_int_equal(og_ork_entry_count(o), 0);
+    snprintf(out, sizeof out, "%s/two.ork", tmpdir);
+    assert_int_equal(og_ork_save_as(o, out, OG_CONTAINER_ZIP, &err), OG_OK);
+    og_ork_free(o);
+    z = unzOpen64(out);
+    assert_non_null(z);
+    for (r = unzGoToFirstFile(z); r == UNZ_OK; r = unzGoToNextFile(z)) {
+        char name[256];
+        assert_int_equal(unzGetCurrentFileInfo64(z, NULL, name, sizeof name, NULL, 0, NULL, 0), UNZ_OK);
+        designs += !strcmp(name, "rocket.ork");
+    }
+    unzClose(z);
+    assert_int_equal(designs, 1);
+    assert_int_equal(og_ork_load(out, &back, &err), OG_OK);
+    assert_string_equal(og_rocket_text(og_ork_rocket(back), og_ork_rocket(back)->name), "Seed");
+    og_ork_free(back);
+    unlink(out);
+}
+
 /* ---- nesting and size ---- */
 
 /* GIVEN inner tubes nested in one another 40 deep (the kinds allow it), and 100,000 nested unknown
@@ -969,6 +1007,7 @@ int main(void)
         cmocka_unit_test(test_external_entities_not_fetched),
         cmocka_unit_test(test_entity_expansion),
         cmocka_unit_test(test_extension_entity_expansion),
+        cmocka_unit_test(test_zip_duplicate_entry),
         cmocka_unit_test(test_series_bombs),
         cmocka_unit_test(test_zip_entry_lies),
         cmocka_unit_test(test_deep_nesting),

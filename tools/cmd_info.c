@@ -310,12 +310,14 @@ int og_cmd_info(int argc, char **argv)
     if (file) {
         if (og_ork_load_summary(file, &ork, &err) != OG_OK) {
             fprintf(stderr, "ogive info: %s\n", err.message);
+            free(dirs);
             return 1;
         }
         r = og_ork_rocket(ork);
     } else {
         if (og_example_simple(&builtin) != OG_OK) {
             fprintf(stderr, "ogive info: the example design failed to build\n");
+            free(dirs);
             return 1;
         }
         r = &builtin;

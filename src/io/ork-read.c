@@ -304,7 +304,16 @@ static og_status unzip_entries(og_ork *ork, const unsigned char *in, size_t n, u
         {
             size_t len = strlen(name);
             int is_design = !*xml && (!strcmp(name, "rocket.ork") || (len > 4 && !strcmp(name + len - 4, ".ork")));
-            if (is_design) {
+            int k, twice = *xml && ork->design_entry && !strcmp(name, ork->design_entry);
+            for (k = 0; k < ork->entry_count && !twice; k++)
+                twice = !strcmp(name, ork->entries[k].name);
+            if (twice) {
+                /* OpenRocket reads the first entry (a ZIP stream) and writes each name once: so does
+                 * ogive, the later entry of the same name left out of the design and of every save */
+                og_ork_warn(ork, "ZIP entry '%s' appears more than once: the first is read (as OpenRocket "
+                            "reads it) and the others left out, also when saved", name);
+                free(data);
+            } else if (is_design) {
                 *xml = data;
                 *xml_n = got;
                 ork->design_entry = strdup(name);
