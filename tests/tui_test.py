@@ -727,6 +727,46 @@ def configurations(exe, design, tmp):
           "on theirs")
 
 
+def outdated_by_config(exe, design, tmp):
+    """A motor changed in one configuration outdates the simulations that fly it, and no other (before,
+    every simulation became outdated). All of the design's simulations are run; the first
+    configuration's motor is replaced on the Motors screen; its simulation is outdated, the others
+    stay up to date."""
+    path = os.path.join(tmp, "outdate.ork")
+    shutil.copy(design, path)
+    sess = Session(tmp, command(exe, [path], tmp, "outdate"), width=110, height=34)
+    try:
+        sess.wait(r"stability \d+\.\d+ cal", "the status line")
+        sess.keys("3")
+        sess.wait(r"Simulation\s+Motors\s+Status", "the Simulations screen")
+        sess.keys("R")
+        s = sess.until(lambda s: len(re.findall(r"Estes \S+\s+up to date", s)) == 3 and "flying" not in s,
+                       "the three simulations up to date")
+        sess.keys("2")
+        sess.wait(r"Configurations", "the Motors screen")
+        until_row(sess, r"^>\*?\s+1 Estes A8-3", "k", "the first configuration")
+        sess.keys("Tab", "Tab")
+        sess.keys("/")
+        sess.wait(r"Search motors", "the motor search prompt")
+        sess.text("A6Q")
+        sess.keys("Enter")
+        sess.wait(r"│>Quest\s+A6Q\s", "the Quest A6Q in the list")
+        sess.keys("Enter")
+        sess.wait(r"^>[^│]*: Quest A6Q", "the A6Q in the mount")
+        sess.keys("3")
+        s = sess.until(lambda s: re.search(r"A8-3 on a 1 m rod\s+Quest A6Q\S*\s+outdated", s) and
+                       re.search(r"B6-4 on a 1 m rod\s+Estes B6-4\s+up to date", s) and
+                       re.search(r"C6-5 on a 1 m rod, 4 m/s wind\s+Estes C6-5\s+up to date", s),
+                       "only the first configuration's simulation outdated")
+        sess.keys("q")
+        sess.wait(r"Unsaved changes", "the question about unsaved changes")
+        sess.keys("d")
+        finish(sess, tmp, "outdate")
+    finally:
+        sess.kill()
+    print("a motor changed in configuration 1: its simulation outdated, the other two up to date")
+
+
 def axis_row(sess):
     """The side view's axis: the row of the CG mark."""
     for row, line in enumerate(sess.screen().split("\n")):
@@ -931,6 +971,7 @@ def main():
             extensions_screen(exe, design, tmp)
             fin_point_table(exe, design, tmp)
             configurations(exe, design, tmp)
+            outdated_by_config(exe, design, tmp)
             pods_added(exe, design, tmp)
             boosters_shown(exe, tmp)
             warning_on_open(exe, design, tmp)

@@ -108,19 +108,31 @@ static void refresh(og_tui *t)
     t->redraw = 1;
 }
 
-/* The design changed (an edit, undo or redo): figures, quick flight, simulations. */
-static void changed(og_tui *t)
+/* The design changed (an edit, undo or redo): figures, quick flight, simulations (those that fly
+ * configuration `config` only, or all for -1). */
+static void changed_config(og_tui *t, int config)
 {
     t->doc.generation++;
     og_tui_sims_follow_configs(t);
-    og_tui_sims_outdate(t);
+    og_tui_sims_outdate_config(t, config);
     refresh(t);
+}
+
+static void changed(og_tui *t)
+{
+    changed_config(t, -1);
 }
 
 void og_doc_end_edit(og_tui *t)
 {
     t->doc.state = ++t->doc.next_state;
     changed(t);
+}
+
+void og_doc_end_edit_config(og_tui *t, int config)
+{
+    t->doc.state = ++t->doc.next_state;
+    changed_config(t, config);
 }
 
 /* Moves the present design onto `to` and the top of `from` into the design. */

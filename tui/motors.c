@@ -399,7 +399,7 @@ static int assign(og_tui *t)
     snprintf(label, sizeof label, "motor %s in %s", name, og_rocket_text(r, r->components[mount].name));
     og_doc_begin_edit(t, label);
     memcpy(r, e, sizeof *e);
-    og_doc_end_edit(t);
+    og_doc_end_edit_config(t, t->config); /* only the simulations of this configuration are outdated */
     free(e);
     rebuild(t);
     og_tui_message(t, 0, "%s %s in %s (configuration %d)", og_motorfile_manufacturer(m->manufacturer, NULL), name,
@@ -418,7 +418,7 @@ static int remove_motor(og_tui *t)
     og_doc_begin_edit(t, "remove motor");
     sl->mount = OG_NONE;
     sl->manufacturer = sl->designation = sl->digest = OG_TEXT_EMPTY;
-    og_doc_end_edit(t);
+    og_doc_end_edit_config(t, t->config);
     rebuild(t);
     return OG_TUI_REDRAW;
 }
@@ -445,7 +445,7 @@ static int accept_delay(og_tui *t, const char *text)
     og_doc_begin_edit(t, "ejection delay");
     sl = slot_of(og_doc_rocket(t), t->config, current_mount(t));
     sl->delay = (og_real)d;
-    og_doc_end_edit(t);
+    og_doc_end_edit_config(t, t->config);
     og_tui_message(t, 0, d < 0 ? "plugged: no ejection charge" : "delay %.1f s", d);
     return 0;
 }

@@ -99,10 +99,22 @@ void og_tui_sims_follow_configs(og_tui *t)
 
 void og_tui_sims_outdate(og_tui *t)
 {
-    int i;
-    for (i = 0; i < t->sim_count; i++)
-        if (t->sims[i].state == OG_TUI_SIM_UPTODATE || t->sims[i].state == OG_TUI_SIM_LOADED)
-            t->sims[i].state = OG_TUI_SIM_OUTDATED;
+    og_tui_sims_outdate_config(t, -1);
+}
+
+void og_tui_sims_outdate_config(og_tui *t, int config)
+{
+    int i, fallback = og_doc_rocket(t)->default_config;
+    for (i = 0; i < t->sim_count; i++) {
+        og_tui_sim *s = &t->sims[i];
+        /* a simulation of no configuration flies the default one */
+        if (config >= 0 && (s->config >= 0 ? s->config : fallback) != config)
+            continue;
+        if (s->state == OG_TUI_SIM_UPTODATE || s->state == OG_TUI_SIM_LOADED)
+            s->state = OG_TUI_SIM_OUTDATED;
+        else if (s->running) /* its result, when it comes, is of the design before: outdated */
+            s->outdated_run = 1;
+    }
 }
 
 int og_tui_sims_running(const og_tui *t)
@@ -156,6 +168,7 @@ void og_tui_sim_run(og_tui *t, int index)
         }
     }
     s->running = 1;
+    s->outdated_run = 0;
     s->progress = 0;
 }
 
@@ -193,8 +206,8 @@ void og_tui_sims_collect(og_tui *t)
                 og_tui_message(t, 1, "%s: %s", s->name, s->outcome);
             s->run_generation = res.generation;
             s->run_drag = res.drag_model;
-            s->state = res.generation == t->doc.generation && res.drag_model == t->drag_model ? OG_TUI_SIM_UPTODATE
-                                                                                             : OG_TUI_SIM_OUTDATED;
+            s->state = !s->outdated_run && res.drag_model == t->drag_model ? OG_TUI_SIM_UPTODATE
+                                                                          : OG_TUI_SIM_OUTDATED;
             s->error[0] = 0;
             if (t->plot.sim == res.id)
                 t->plot.cursor = 0;

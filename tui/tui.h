@@ -189,6 +189,7 @@ typedef struct og_tui_sim {
     unsigned run_generation;  /* doc generation when the results were made */
     int run_drag;             /* og_drag_model the results were flown with */
     int running;
+    int outdated_run;         /* the design this run flies changed while it ran: its result is outdated */
     double progress;          /* s of flight simulated so far */
     int have_result;
     og_status result_status;
@@ -388,6 +389,9 @@ const char *og_doc_take_note(og_tui *t, char *buf, size_t size);
 /* Call after the change: counts it, recomputes the figures, restarts the quick flight and marks
  * simulations outdated. */
 void og_doc_end_edit(og_tui *t);
+/* The same for an edit of configuration `config` alone (its motors, their delays): only the simulations
+ * that fly it become outdated. */
+void og_doc_end_edit_config(og_tui *t, int config);
 /* Drops the last snapshot when an edit did not happen after all. */
 void og_doc_cancel_edit(og_tui *t);
 int og_doc_undo(og_tui *t);
@@ -425,6 +429,9 @@ void og_sideview_draw(og_tui *t, og_area a);
 void og_tui_sims_reload(og_tui *t);
 void og_tui_sims_clear(og_tui *t);
 void og_tui_sims_outdate(og_tui *t);
+/* Marks outdated the simulations that fly configuration `config` (a simulation of none: the default
+ * one), all for -1; a running one's result will be. */
+void og_tui_sims_outdate_config(og_tui *t, int config);
 /* Points simulation s at configuration `config` of the design (its index and its id). */
 void og_tui_sim_set_config(og_tui *t, og_tui_sim *s, int config);
 /* After configurations were deleted, added or restored: each simulation's index follows its id. */
