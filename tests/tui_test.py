@@ -767,6 +767,88 @@ def outdated_by_config(exe, design, tmp):
     print("a motor changed in configuration 1: its simulation outdated, the other two up to date")
 
 
+def bundled_is_new(exe, design, tmp):
+    """Started without a file, ogive-tui opens the bundled designs/simple.ork as a new, unnamed design:
+    Ctrl-S asks for a name and saves there, and the project's own copy is left as it was (before, it
+    was opened in place and Ctrl-S wrote over it)."""
+    bundled = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "designs", "simple.ork")
+    before = open(bundled, "rb").read()
+    out = os.path.join(tmp, "from-bundled.ork")
+    sess = Session(tmp, command(exe, [], tmp, "bundled"))
+    try:
+        sess.wait(r"stability \d+\.\d+ cal", "the status line")
+        sess.wait(r"\(new design\)", "the bundled design shown as a new design")
+        sess.keys("2")
+        sess.wait(r"Configurations", "the Motors screen")
+        sess.keys("n")
+        sess.wait(r"^>  \d+ \(no motors\)", "a new configuration: an edit")
+        sess.keys("C-s")
+        sess.wait(r"Save as", "the Save as prompt")
+        sess.keys("C-u")
+        sess.text(out)
+        sess.keys("Enter")
+        sess.wait(r"saved ", "the saved message")
+        sess.keys("q")
+        finish(sess, tmp, "bundled")
+    finally:
+        sess.kill()
+    if open(bundled, "rb").read() != before:
+        raise Failure("the bundled %s was written" % bundled)
+    if len(ork_xml(out).find("rocket").findall("motorconfiguration")) != 4:
+        raise Failure("%s does not hold the edit (four configurations)" % out)
+    print("the bundled design opened as a new design; Ctrl-S asked for a name; designs/simple.ork untouched")
+
+
+def changed_on_disk(exe, design, tmp):
+    """Ctrl-S on a file another program wrote since it was opened asks first (before, the save wrote over
+    the other program's changes): Cancel leaves the other program's file; Reload reads it (the edit
+    here gone); after another edit and another outside write, Overwrite saves the design here."""
+    path = os.path.join(tmp, "disk.ork")
+    shutil.copy(design, path)
+    sess = Session(tmp, command(exe, [path], tmp, "disk"), width=110, height=34)
+
+    def outside_write(tag):
+        time.sleep(0.02)  # a time stamp of its own even on a coarse clock
+        with open(path, "a", encoding="utf-8") as f:
+            f.write("<!-- written by another program: %s -->\n" % tag)
+
+    try:
+        sess.wait(r"stability \d+\.\d+ cal", "the status line")
+        sess.keys("2")
+        sess.wait(r"Configurations", "the Motors screen")
+        sess.keys("n")
+        sess.wait(r"^>  4 \(no motors\)", "a new configuration: an edit")
+        outside_write("first")
+        sess.keys("C-s")
+        sess.wait(r"changed on disk since it was opened", "the question about the file changed on disk")
+        sess.keys("c")
+        sess.wait(r"not saved", "the save cancelled")
+        if "first" not in open(path, encoding="utf-8").read():
+            raise Failure("the other program's change is gone after Cancel")
+        sess.keys("C-s")
+        sess.wait(r"changed on disk since it was opened", "the question again")
+        sess.keys("r")
+        sess.wait(r"reloaded ", "the file reloaded")
+        s = sess.wait(r"Configurations", "the Motors screen after the reload").string
+        if re.search(r"^.\s+4 \(no motors\)", s, re.M) or "disk.ork*" in s:
+            raise Failure("the edit is still there after the reload:\n" + s)
+        sess.keys("n")
+        sess.wait(r"^>  4 \(no motors\)", "the edit made again")
+        outside_write("second")
+        sess.keys("C-s")
+        sess.wait(r"changed on disk since it was opened", "the question after the second outside write")
+        sess.keys("o")
+        sess.wait(r"saved .*over the other program", "the file overwritten")
+        sess.keys("q")
+        finish(sess, tmp, "disk")
+    finally:
+        sess.kill()
+    text = open(path, encoding="utf-8").read()
+    if len(ork_xml(path).find("rocket").findall("motorconfiguration")) != 4:
+        raise Failure("the overwritten file does not hold the edit")
+    print("a file changed on disk: Ctrl-S asked; cancel kept it, reload read it, overwrite saved the edit")
+
+
 def axis_row(sess):
     """The side view's axis: the row of the CG mark."""
     for row, line in enumerate(sess.screen().split("\n")):
@@ -972,13 +1054,16 @@ def main():
             fin_point_table(exe, design, tmp)
             configurations(exe, design, tmp)
             outdated_by_config(exe, design, tmp)
+            bundled_is_new(exe, design, tmp)
+            changed_on_disk(exe, design, tmp)
             pods_added(exe, design, tmp)
             boosters_shown(exe, tmp)
             warning_on_open(exe, design, tmp)
             small_terminal(exe, design, tmp)
     except Failure as e:
         print("FAILED: %s" % e)
-        for tag in ("main", "small", "delete", "reopen", "warned", "ext", "fins", "fins2", "configs", "pods", "pods2", "boosters"):
+        for tag in ("main", "small", "delete", "reopen", "warned", "ext", "fins", "fins2", "configs", "pods", "pods2", "boosters",
+                    "outdate", "bundled", "disk"):
             p = os.path.join(tmp, tag + ".stderr")
             if os.path.exists(p) and os.path.getsize(p):
                 print("%s stderr:\n%s" % (tag, open(p, errors="replace").read()))

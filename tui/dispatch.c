@@ -131,6 +131,13 @@ static void on_discard_choice(og_tui *t, int index)
             t->prompt.complete_paths = 1;
             return;
         }
+        if (og_doc_changed_on_disk(t)) {
+            /* another program wrote the file since: Ctrl-S asks what to do with that */
+            og_tui_message(t, 1, "%s changed on disk since it was opened: not saved (Ctrl-S asks what to do)",
+                           t->doc.path);
+            cancel_pending(t);
+            return;
+        }
         if (og_doc_save(t, t->doc.path, &err) != OG_OK) {
             og_tui_message(t, 1, "%s", err.message);
             cancel_pending(t);

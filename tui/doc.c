@@ -1,6 +1,7 @@
 /* The document: the design and its file, undo and redo, the figures of the status line and the quick
  * flight that follows every edit. No curses here. */
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -186,12 +187,37 @@ const char *og_doc_redo_label(const og_tui *t)
 
 /* ==== files ============================================================================================= */
 
+/* Notes the file as it is on disk now. */
+static void remember_disk(og_tui *t)
+{
+    struct stat sb;
+    t->doc.disk_known = t->doc.path[0] && stat(t->doc.path, &sb) == 0;
+    if (!t->doc.disk_known)
+        return;
+    t->doc.disk_dev = (unsigned long long)sb.st_dev;
+    t->doc.disk_ino = (unsigned long long)sb.st_ino;
+    t->doc.disk_size = (long long)sb.st_size;
+    t->doc.disk_sec = (long long)sb.st_mtim.tv_sec;
+    t->doc.disk_nsec = (long)sb.st_mtim.tv_nsec;
+}
+
+int og_doc_changed_on_disk(og_tui *t)
+{
+    struct stat sb;
+    if (!t->doc.path[0] || !t->doc.disk_known || stat(t->doc.path, &sb) != 0)
+        return 0;
+    return (unsigned long long)sb.st_dev != t->doc.disk_dev || (unsigned long long)sb.st_ino != t->doc.disk_ino ||
+           (long long)sb.st_size != t->doc.disk_size || (long long)sb.st_mtim.tv_sec != t->doc.disk_sec ||
+           (long)sb.st_mtim.tv_nsec != t->doc.disk_nsec;
+}
+
 static void adopt(og_tui *t, og_ork *ork, const char *path)
 {
     og_rocket *r;
     og_doc_close(t);
     t->doc.ork = ork;
     snprintf(t->doc.path, sizeof t->doc.path, "%s", path ? path : "");
+    remember_disk(t);
     t->doc.state = t->doc.saved_state = ++t->doc.next_state;
     t->doc.sims_dirty = 0;
     r = og_doc_rocket(t);
@@ -232,6 +258,7 @@ void og_doc_close(og_tui *t)
     og_ork_free(t->doc.ork);
     t->doc.ork = NULL;
     t->doc.path[0] = 0;
+    t->doc.disk_known = 0;
 }
 
 og_status og_doc_save(og_tui *t, const char *path, og_error *err)
@@ -263,6 +290,7 @@ og_status og_doc_save(og_tui *t, const char *path, og_error *err)
         return st;
     if (path != t->doc.path)
         snprintf(t->doc.path, sizeof t->doc.path, "%s", path);
+    remember_disk(t);
     t->doc.saved_state = t->doc.state;
     t->doc.sims_dirty = 0;
     t->doc.saved_configs = og_doc_rocket(t)->config_count;

@@ -27,11 +27,56 @@ static int save_as(og_tui *t)
     return OG_TUI_REDRAW;
 }
 
+static void on_changed_choice(og_tui *t, int index)
+{
+    og_error err;
+    char path[sizeof t->doc.path];
+    switch (t->menu.values[index]) {
+    case 'o':
+        if (og_doc_save(t, t->doc.path, &err) != OG_OK)
+            og_tui_message(t, 1, "%s", err.message);
+        else
+            og_tui_message(t, 0, "saved %s (over the other program's changes)", t->doc.path);
+        break;
+    case 's':
+        save_as(t);
+        break;
+    case 'r':
+        snprintf(path, sizeof path, "%s", t->doc.path);
+        if (og_doc_open(t, path, &err) != OG_OK)
+            og_tui_message(t, 1, "%s", err.message);
+        else
+            og_tui_message(t, 0, "reloaded %s as it is on disk (the edits made here are gone)", path);
+        break;
+    default:
+        og_tui_message(t, 0, "not saved");
+        break;
+    }
+}
+
+/* The file changed on disk since it was opened or saved here (another program wrote it): asks before
+ * the save would overwrite that. Returns 1 when it asked. */
+static int ask_changed_on_disk(og_tui *t)
+{
+    char title[200];
+    if (!og_doc_changed_on_disk(t))
+        return 0;
+    snprintf(title, sizeof title, "%.120s changed on disk since it was opened", t->doc.path);
+    og_menu_open(t, title, on_changed_choice);
+    og_menu_add(t, "Overwrite it with the design here", 'o', 'o');
+    og_menu_add(t, "Save elsewhere (Save as)", 's', 's');
+    og_menu_add(t, "Reload it from disk (the edits here are lost)", 'r', 'r');
+    og_menu_add(t, "Cancel", 'c', 'c');
+    return 1;
+}
+
 int og_tui_files_save(og_tui *t)
 {
     og_error err;
     if (!t->doc.path[0])
         return save_as(t);
+    if (ask_changed_on_disk(t))
+        return OG_TUI_REDRAW;
     if (og_doc_save(t, t->doc.path, &err) != OG_OK)
         og_tui_message(t, 1, "%s", err.message);
     else

@@ -1,5 +1,5 @@
 /* ogive-tui [FILE.ork] [--motors DIR]... [--ascii] [--mono]: the terminal UI. With no file it opens the
- * design bundled with ogive (designs/simple.ork). */
+ * design bundled with ogive (designs/simple.ork) as a new, unnamed design. */
 #include <fcntl.h>
 #include <langinfo.h>
 #include <locale.h>
@@ -147,6 +147,12 @@ int main(int argc, char **argv)
             free_all(t);
             return 1;
         }
+        if (file == bundled) {
+            /* the project's own copy is a template here: a new, unnamed document (Ctrl-S asks for a
+             * name), never saved over in place */
+            t->doc.path[0] = 0;
+            t->doc.disk_known = 0;
+        }
     } else if (og_doc_new(t, 0, &err) != OG_OK) {
         fprintf(stderr, "ogive-tui: %s\n", err.message);
         free_all(t);
@@ -161,6 +167,9 @@ int main(int argc, char **argv)
         og_tui_message(t, 1, "motors: %s", note);
     else if (!file)
         og_tui_message(t, 0, "no bundled design found: a new design from the template");
+    else if (file == bundled)
+        og_tui_message(t, 0, "a new design from the bundled simple.ork (Ctrl-S asks for a name); %zu motors in the "
+                       "database; F1 or ? lists the keys", og_motordb_count(t->db));
     else
         og_tui_message(t, 0, "%s: %zu motors in the database; F1 or ? lists the keys", file, og_motordb_count(t->db));
     og_tui_show(t, OG_SCREEN_DESIGN);

@@ -138,6 +138,10 @@ typedef struct og_doc {
     unsigned next_state;
     unsigned generation;    /* counts every change of the design (results older than it are outdated) */
     int saved_configs;      /* configurations the file held when last loaded or saved */
+    int disk_known;         /* the file as it was on disk when last loaded or saved: */
+    unsigned long long disk_dev, disk_ino; /* another program's save since shows in these */
+    long long disk_size, disk_sec;
+    long disk_nsec;
     char config_id[64];     /* id of the configuration shown when an undo or redo began (t->config
                                follows it) */
     int undo_count, redo_count;
@@ -379,6 +383,9 @@ og_status og_doc_open(og_tui *t, const char *path, og_error *err);
 og_status og_doc_new(og_tui *t, int template_index, og_error *err);
 og_status og_doc_save(og_tui *t, const char *path, og_error *err);
 void og_doc_close(og_tui *t);
+/* Whether the document's file changed on disk since it was loaded or saved here (another program wrote
+ * it: a save would overwrite that). 0 for a new design, or a file that is gone. */
+int og_doc_changed_on_disk(og_tui *t);
 int og_doc_dirty(const og_tui *t);
 og_rocket *og_doc_rocket(og_tui *t);
 /* Call before changing the design: keeps a snapshot for undo. */
