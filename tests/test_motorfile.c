@@ -102,8 +102,10 @@ static const bad_case bad_files[] = {
      * a delay past any number of a motor file */
     {"an all-zero thrust curve", ENG_HEAD "0.1 0\n0.5 0\n1.0 0\n", OG_ERR_PARSE, 2,
      "line 2: Estes C6 gives no thrust to speak of (peak 0 N, impulse 0 N s over 1 s; docs/bounds.md)"},
-    {"times near 1e-300 s", ENG_HEAD "1e-300 5\n2e-300 0\n", OG_ERR_PARSE, 2,
+    {"times near 1e-30 s", ENG_HEAD "1e-30 5\n2e-30 0\n", OG_ERR_PARSE, 2,
      "line 2: Estes C6 gives no thrust to speak of*"},
+    /* a float build reads 1e-300 as 0 (one point left); a double build as above */
+    {"times near 1e-300 s", ENG_HEAD "1e-300 5\n2e-300 0\n", OG_ERR_PARSE, 2, "line 2: *"},
     {"points 0.1 us apart", ENG_HEAD "0.1 5\n0.1000001 6\n0.5 0\n", OG_ERR_PARSE, 2,
      "line 2: Estes C6: points 1*"},
     {"an overflowing delay", "C6-5 18 70 3-1e400 0.0125 0.0245 Estes\n0.1 5\n0.2 0\n", OG_ERR_PARSE, 1,
