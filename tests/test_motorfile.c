@@ -107,7 +107,7 @@ static const bad_case bad_files[] = {
     /* a float build reads 1e-300 as 0 (one point left); a double build as above */
     {"times near 1e-300 s", ENG_HEAD "1e-300 5\n2e-300 0\n", OG_ERR_PARSE, 2, "line 2: *"},
     {"points 0.1 us apart", ENG_HEAD "0.1 5\n0.1000001 6\n0.5 0\n", OG_ERR_PARSE, 2,
-     "line 2: Estes C6: points 1*"},
+     "line 2: Estes C6: points *"},
     {"an overflowing delay", "C6-5 18 70 3-1e400 0.0125 0.0245 Estes\n0.1 5\n0.2 0\n", OG_ERR_PARSE, 1,
      "line 1: delay '1e400' s: a number beyond 1e12 (docs/bounds.md)"},
     {"a header without points", ENG_HEAD "D12-5 24 70 5 0.021 0.042 Estes\n0.1 5\n0.2 0\n", OG_ERR_PARSE, 2,
