@@ -61,6 +61,8 @@ def bad_arguments(design):
         (["bench", d, "--seconds", "nan"], "--seconds 'nan'"),
         (["bench", d, "--seconds", "inf"], "--seconds 'inf'"),
         (["bench", d, "--sim", "99"], "--sim 99"),
+        (["bench", d, "-n", "100000000", "--seconds", "0.001"], "-n and --seconds"),
+        (["bench", d, "--seconds", "1", "-n", "5"], "-n and --seconds"),
         (["aero", d, "--mach", "1e100"], "--mach '1e100'"),
         (["aero", d, "--mach", "nan"], "--mach 'nan'"),
         (["aero", d, "--mach", "inf"], "--mach 'inf'"),
@@ -224,6 +226,142 @@ def hostile_designs(exe, design, tmp):
             failures.append("hostile motor: %s: exit %d, stdout %r, stderr %r" % (" ".join(args), r.returncode,
                                                                                     out[:200], err[:300]))
     print("a motor file of 1e300 N skipped with a message, never listed")
+    failures += hostile_database(exe, design, tmp)
+    failures += hostile_names(exe, design, tmp)
+    failures += motors_add(exe, tmp)
+    return failures
+
+
+def strict_json(raw):
+    """The document of raw bytes, which must be UTF-8 (strictly) and JSON without nan or inf."""
+    return json.loads(raw.decode("utf-8"), parse_constant=lambda c: (_ for _ in ()).throw(ValueError(c)))
+
+
+def hostile_names(exe, design, tmp):
+    """Every JSON output of every command parses as UTF-8 JSON when a file name, a design's names or a
+    motor file's fields hold bytes that are not UTF-8, quotes, backslashes or control characters (before,
+    the bytes of the name went out as they were: ogive sim $'name-\\xff\\xfe.ork' --json was not UTF-8)."""
+    failures = []
+    d = os.path.join(tmp, "names")
+    os.makedirs(d, exist_ok=True)
+    text = open(design, "rb").read()
+    bad = os.path.join(d.encode(), b"name-\xff\xfe \"q\" \\ \x1b[31m\xc3(.ork")
+    with open(bad, "wb") as f:
+        f.write(text)
+    motor = os.path.join(d.encode(), b"latin1-\xe9.eng")
+    with open(motor, "wb") as f:
+        f.write(b"; Fus\xe9e\nH99\xff 29 124 5 0.1 0.2 Fus\xe9e\"\\\n0.1 100\n0.5 100\n1.0 0\n")
+    mdir = os.path.join(tmp, "names-motors")
+    os.makedirs(mdir, exist_ok=True)
+    with open(os.path.join(mdir.encode(), b"latin1-\xe9.eng"), "wb") as f:
+        f.write(open(motor, "rb").read())
+    env = dict(os.environ, OGIVE_MOTORS=mdir, HOME=tmp)
+    commands = [["info", bad, "--json"], ["sim", bad, "--json"], ["aero", bad, "--json"],
+                ["aero", bad, "--sweep", "mach", "0:1:0.5", "--json"], ["bench", bad, "-n", "1", "--json"],
+                ["dispersion", bad, "-n", "8", "--json", "--no-file"], ["motor", motor, "--json"],
+                ["motors", "--json"], ["motors", "--manufacturer", b"Fus\xe9e\"\\", "--json"],
+                ["info", bad + b".missing", "--json"], ["sim", motor, "--json"]]
+    for args in commands:
+        r = subprocess.run([exe] + args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env, timeout=120)
+        label = " ".join(a if isinstance(a, str) else os.path.basename(a).decode(errors="replace") for a in args)
+        if r.returncode not in (0, 1) or (not r.stdout.strip() and r.returncode == 0):
+            failures.append("hostile names: %s: exit %d, stderr %r" % (label, r.returncode, r.stderr[:200]))
+            continue
+        if not r.stdout.strip():
+            continue  # refused with a message and no document
+        try:
+            strict_json(r.stdout)
+        except ValueError as e:
+            failures.append("hostile names: %s: not UTF-8 JSON (%s): %r" % (label, e, r.stdout[:200]))
+    print("%d commands' JSON parsed as UTF-8 with hostile file, design and motor names" % len(commands))
+    return failures
+
+
+def motors_add(exe, tmp):
+    """ogive motors add reads regular files only (a FIFO named x.eng in a directory hung it for ever),
+    adds no dot-file (dir/.eng, ..eng, .bashrc.eng were reported added and never listed) and no name with
+    a control character (a newline or an escape sequence was created and echoed raw): each is refused
+    with a message, which shows the name's control characters escaped."""
+    failures = []
+    home = os.path.join(tmp, "add-home")
+    src = os.path.join(tmp, "add-src")
+    os.makedirs(src, exist_ok=True)
+    os.makedirs(home, exist_ok=True)
+    motor = b"H99 29 124 5 0.1 0.2 Added\n0.1 100\n0.5 100\n1.0 0\n"
+    names = [b"good.eng", b".eng", b"..eng", b".bashrc.eng", b"new\nline.eng", b"esc\x1b[31m.eng", b"bell\x07.eng"]
+    for n in names:
+        with open(os.path.join(src.encode(), n), "wb") as f:
+            f.write(motor)
+    os.mkfifo(os.path.join(src, "fifo.eng"))
+    env = dict(os.environ, HOME=home)
+    dest = os.path.join(home, ".local", "share", "ogive", "motors")
+    try:
+        r = subprocess.run([exe, "motors", "add", src], stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env,
+                           timeout=30)
+    except subprocess.TimeoutExpired:
+        return ["motors add: hung on a directory holding a FIFO named fifo.eng"]
+    out = r.stdout + r.stderr
+    if b"fifo.eng: not a regular file" not in r.stderr:
+        failures.append("motors add DIR: the FIFO is not refused with a message: %r" % r.stderr[:300])
+    args = [os.path.join(src.encode(), n) for n in names[1:]] + [os.path.join(src.encode(), b"fifo.eng")]
+    try:
+        r2 = subprocess.run([exe, "motors", "add"] + args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env,
+                            timeout=30)
+    except subprocess.TimeoutExpired:
+        return failures + ["motors add FIFO: hung"]
+    out += r2.stdout + r2.stderr
+    added = sorted(os.listdir(dest.encode())) if os.path.isdir(dest) else []
+    if added != [b"good.eng"]:
+        failures.append("motors add: the user's directory holds %r, wanted only good.eng" % added)
+    if r2.returncode != 1 or r2.stderr.count(b"not added") != len(names) - 1:
+        failures.append("motors add: exit %d, %d refusals for %d bad names: %r" %
+                        (r2.returncode, r2.stderr.count(b"not added"), len(names) - 1, r2.stderr[:600]))
+    if b"\x1b" in out or b"\x07" in out or b"new\nline" in out:
+        failures.append("motors add: a control character of a name went to the terminal: %r" % out[:600])
+    if b"new\\x0aline.eng" not in r2.stderr:
+        failures.append("motors add: the newline of a name is not shown escaped: %r" % r2.stderr[:600])
+    print("motors add: a FIFO, dot-files and names with control characters refused with a message")
+    return failures
+
+
+def hostile_database(exe, design, tmp):
+    """The shipped database with one record's length_m made nan and the checksum made right again: the
+    file is refused naming its line and the field, no command crashes (a record that loaded but made
+    no motor was dereferenced: SIGSEGV in motors, motor, motors --class, motor DIGEST --json)."""
+    import zlib
+    failures = []
+    shipped = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(design))), "motors", "thrustcurve.ogm")
+    if not os.path.exists(shipped):
+        return ["hostile database: %s is absent" % shipped]
+    lines = open(shipped, encoding="utf-8").read().split("\n")
+    head = [l for l in lines if l.startswith("#")]
+    body = lines[len(head):]
+    at = next(i for i, l in enumerate(body) if l.split("\t")[3:4] == ["K500SK"])
+    fields = body[at].split("\t")
+    fields[6] = "nan"
+    digest = fields[0]
+    body[at] = "\t".join(fields)
+    text = "\n".join(body)
+    head = ["# checksum: %08x" % zlib.adler32(text.encode()) if h.startswith("# checksum") else h for h in head]
+    ddir = os.path.join(tmp, "hostile-db")
+    os.makedirs(ddir, exist_ok=True)
+    with open(os.path.join(ddir, "crafted.ogm"), "w", encoding="utf-8") as f:
+        f.write("\n".join(head) + "\n" + text)
+    where = "crafted.ogm: line %d: length_m 'nan'" % (len(head) + at + 1)
+    env = dict(os.environ, OGIVE_MOTORS=ddir, HOME=tmp)
+    for args in (["motors"], ["motors", "--class", "K"], ["motor", "K500SK"], ["motor", digest, "--json"],
+                 ["motors", "--json"]):
+        r = subprocess.run([exe] + args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env, timeout=120)
+        err = r.stderr.decode(errors="replace")
+        if r.returncode not in (0, 1) or where not in err:
+            failures.append("hostile database: %s: exit %d, stderr %r (wanted 0 or 1 and %r)" %
+                            (" ".join(args), r.returncode, err[:300], where))
+        if "--json" in args:
+            try:
+                json.loads(r.stdout.decode("utf-8"))
+            except ValueError as e:
+                failures.append("hostile database: %s: not JSON (%s)" % (" ".join(args), e))
+    print("a crafted motor database (right checksum, a nan length) refused naming its line, nothing crashes")
     return failures
 
 
@@ -369,11 +507,12 @@ def main():
                      ["dispersion", d, "-n", "20", "--json", "--min-rod-speed", "10", "--max-deploy-speed", "10",
                       "--max-distance", "100"]]
     for args in commands:
-        rc, out, err = run(exe, args)
+        r = subprocess.run([exe] + args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=120)
+        rc, out = r.returncode, r.stdout.decode(errors="replace")
         if not out.strip() and rc != 0:
             continue  # a motor that is not there prints its message, no document
         try:
-            doc = json.loads(out, parse_constant=lambda c: (_ for _ in ()).throw(ValueError(c)))
+            doc = strict_json(r.stdout)
         except ValueError as e:
             failures.append("%s: not JSON (%s): %r" % (" ".join(args), e, out[:200]))
             continue

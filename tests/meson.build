@@ -51,6 +51,7 @@ test_table = [
 if io_enabled
   regress_exe = executable('test_regress',
     files('test_regress.c', 'fuzz/fuzz_ork.c', 'fuzz/fuzz_motorfile.c', 'fuzz/fuzz_design.c', 'fuzz/fuzz_rkt.c',
+          'fuzz/fuzz_motordb.c',
           'fuzz/fuzz-common.c') + io_sources,
     include_directories: [inc, include_directories('.', '../src/io')],
     link_with: [libogive_ext, libogive_core],
@@ -69,6 +70,8 @@ if io_enabled
              '-DOG_SHARED_DIR="' + meson.project_source_root() / '..' / 'shared' + '"'],
     link_args: ['-Wl,--wrap=write', '-Wl,--wrap=fsync', '-Wl,--wrap=rename', '-Wl,--wrap=inflateInit2_'])
   test('save', save_exe, suite: 'io', timeout: 120)
+  # a save over a hard-linked file on a real full disk (a 1 MiB tmpfs; skipped where it cannot mount)
+  test('save-full-disk', save_exe, args: ['full-disk'], suite: 'io', timeout: 60)
 endif
 # A motor compiled in as firmware gets it: `ogive motor --c` prints the shipped database's Estes C6 as an
 # og_motor initializer (with an empty HOME, so that no user's motor can stand in), included by the test.
@@ -233,6 +236,7 @@ if get_option('fuzz').enabled() and io_enabled
     ['rkt', files('fuzz/fuzz_rkt.c'), 60],
     ['design', files('fuzz/fuzz_design.c'), 60],
     ['motorfile', files('fuzz/fuzz_motorfile.c'), 30],
+    ['motordb', files('fuzz/fuzz_motordb.c'), 30],
   ]
   foreach f : fuzz_table
     exe = executable('fuzz-' + f[0], f[1] + files('fuzz/fuzz-common.c'),

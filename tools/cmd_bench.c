@@ -63,7 +63,7 @@ static double now(void)
 /* Reads the command line into o: -1 to go on, else the exit status. */
 static int parse(bench_opts *o, int argc, char **argv)
 {
-    int c;
+    int c, seconds_given = 0;
     og_args_start(&og_command_bench, argc, argv);
     while ((c = og_args_option()) != -1) {
         const char *v = og_args_value();
@@ -78,6 +78,7 @@ static int parse(bench_opts *o, int argc, char **argv)
         } else if (c == OPT_SECONDS) {
             if (!og_args_real("--seconds", v, 0.001, 3600, &o->seconds))
                 return og_args_help(&og_command_bench, stderr);
+            seconds_given = 1;
         } else if (c == OPT_DRAG) {
             if (!og_args_drag(v, &o->drag))
                 return og_args_help(&og_command_bench, stderr);
@@ -87,6 +88,11 @@ static int parse(bench_opts *o, int argc, char **argv)
             return og_args_help(&og_command_bench, stdout);
         else
             return og_args_help(&og_command_bench, stderr);
+    }
+    if (o->flights && seconds_given) { /* a count and a time limit: one would silently lose */
+        og_args_error("-n and --seconds: give one or the other (-n %ld flights, or as many as fit in --seconds)",
+                      o->flights);
+        return og_args_help(&og_command_bench, stderr);
     }
     if (!og_args_design(-1, &o->file))
         return og_args_help(&og_command_bench, stderr);

@@ -111,7 +111,7 @@ static int by_impulse(const void *a, const void *b)
 static void sort_catalog(og_tui *t)
 {
     og_motors_state *s = &t->motors;
-    size_t n = og_motordb_count(t->db), i;
+    size_t n = og_motordb_count(t->db), i, k;
     ranked *r = malloc((n ? n : 1) * sizeof *r);
     free(s->order);
     s->order = malloc((n ? n : 1) * sizeof *s->order);
@@ -122,11 +122,14 @@ static void sort_catalog(og_tui *t)
         s->order = NULL;
         return;
     }
-    for (i = 0; i < n; i++) {
-        r[i].motor = og_motordb_get(t->db, i);
-        r[i].impulse = (double)og_motor_total_impulse(r[i].motor);
-        r[i].index = i;
+    for (i = 0, k = 0; i < n; i++) {
+        /* a record that makes no motor (out of memory) is left out of the list, never dereferenced */
+        if (!(r[k].motor = og_motordb_get(t->db, i)))
+            continue;
+        r[k].impulse = (double)og_motor_total_impulse(r[k].motor);
+        r[k++].index = i;
     }
+    n = k;
     qsort(r, n, sizeof *r, by_impulse);
     for (i = 0; i < n; i++)
         s->order[i] = r[i].index;
@@ -160,7 +163,10 @@ static void collect_makers(og_tui *t)
     int k;
     s->maker_count = 0;
     for (i = 0; i < n; i++) {
-        const char *name = og_motorfile_manufacturer(og_motordb_get(t->db, i)->manufacturer, NULL);
+        const og_motor *m = og_motordb_get(t->db, i);
+        const char *name = m ? og_motorfile_manufacturer(m->manufacturer, NULL) : NULL;
+        if (!name)
+            continue;
         for (k = 0; k < s->maker_count; k++)
             if (!strcmp(s->makers[k], name))
                 break;
@@ -393,7 +399,7 @@ static int assign(og_tui *t)
     snprintf(label, sizeof label, "motor %s in %s", name, og_rocket_text(r, r->components[mount].name));
     og_doc_begin_edit(t, label);
     memcpy(r, e, sizeof *e);
-    og_doc_end_edit(t);
+    og_doc_end_edit_config(t, t->config); /* only the simulations of this configuration are outdated */
     free(e);
     rebuild(t);
     og_tui_message(t, 0, "%s %s in %s (configuration %d)", og_motorfile_manufacturer(m->manufacturer, NULL), name,
@@ -412,7 +418,7 @@ static int remove_motor(og_tui *t)
     og_doc_begin_edit(t, "remove motor");
     sl->mount = OG_NONE;
     sl->manufacturer = sl->designation = sl->digest = OG_TEXT_EMPTY;
-    og_doc_end_edit(t);
+    og_doc_end_edit_config(t, t->config);
     rebuild(t);
     return OG_TUI_REDRAW;
 }
@@ -439,7 +445,7 @@ static int accept_delay(og_tui *t, const char *text)
     og_doc_begin_edit(t, "ejection delay");
     sl = slot_of(og_doc_rocket(t), t->config, current_mount(t));
     sl->delay = (og_real)d;
-    og_doc_end_edit(t);
+    og_doc_end_edit_config(t, t->config);
     og_tui_message(t, 0, d < 0 ? "plugged: no ejection charge" : "delay %.1f s", d);
     return 0;
 }
