@@ -18,6 +18,10 @@ int og_cmd_sim(int argc, char **argv);
 int og_cmd_bench(int argc, char **argv);
 int og_cmd_hil(int argc, char **argv);
 int og_cmd_dispersion(int argc, char **argv);
+/* the pictures (cmd_draw.c): ogive draw, ogive template, ogive plot */
+int og_cmd_draw(int argc, char **argv);
+int og_cmd_template(int argc, char **argv);
+int og_cmd_plot(int argc, char **argv);
 
 /* The motor database: the shipped motors, OGIVE_MOTORS, ~/.local/share/ogive/motors, then extra_dirs.
  * Prints files that did not load to stderr. NULL (after printing why) when it cannot be built. */

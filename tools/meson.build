@@ -12,6 +12,7 @@ ogive_cli_sources = files(
   'cmd_aero.c',
   'cmd_hil.c',
   'cmd_dispersion.c',
+  'cmd_draw.c',
   'fc-loop.c',
   'flight-computer/fc.c',
   'flight-computer/fc-link.c',

@@ -22,6 +22,9 @@ static const command commands[] = {
     { "hil", og_cmd_hil, "hil FILE.ork (--device PATH | --pty [--exec CMD] | --in-process) [--realtime] ...   hardware in the loop" },
     { "aero", og_cmd_aero, "aero FILE.ork|--example [--mach M] [--aoa DEG] [--cg M] [--sweep mach A:B:STEP] [--json]\n"
                            "      CP, CG, stability, CNa and drag parts of the rocket and each component" },
+    { "draw", og_cmd_draw, "draw FILE.ork [--config N] [--out rocket.svg] [--back]   the rocket to scale as SVG, CG, CP, dimensions" },
+    { "template", og_cmd_template, "template FILE.ork [--out fins.svg] [--paper a4|letter]   fins, rings, marking guides at 1:1 (SVG)" },
+    { "plot", og_cmd_plot, "plot FILE.ork --sim N [--y Q,Q] [--y2 Q] [--x Q] [--out flight.svg]   a flight's series as SVG" },
 };
 
 static int usage(FILE *out)

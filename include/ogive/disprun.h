@@ -102,6 +102,15 @@ OG_EXPORT OG_CHECK_RESULT og_status og_disp_write_kml(const char *path, const ch
                                                       const og_disp_summary *summary, const og_recorder *trajectory,
                                                       og_error *err);
 
+/* Writes the same map as an SVG 1.1 picture (atomically; docs/pictures.md): the landing points (a
+ * flight that did not fly to a landing is not drawn), the 1/2/3-sigma ellipses with the fraction of the
+ * landings inside each, the site, the nominal flight's ground track (trajectory may be NULL), a scale
+ * bar and a north arrow, on a sheet whose width and height are in mm. */
+OG_EXPORT OG_CHECK_RESULT og_status og_disp_write_svg(const char *path, const char *name, const double site[3],
+                                                      const og_disp_result *results, long n,
+                                                      const og_disp_summary *summary, const og_recorder *trajectory,
+                                                      og_error *err);
+
 #ifdef __cplusplus
 }
 #endif

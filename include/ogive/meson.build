@@ -22,6 +22,7 @@ public_headers = files(
   'ext.h',
   'dispersion.h',
   'disprun.h',
+  'picture.h',
 )
 install_headers(public_headers, subdir: 'ogive')
 # the limits chosen with -Dconfig, installed beside config.h; the pkg-config file passes them

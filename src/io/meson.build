@@ -25,6 +25,11 @@ if libxml2.found() and zlib.found() and minizip.found()
     'ext-flight.c',
     '../ext/control.c',
     'disprun.c',
+    'svg.c',
+    'picture-rocket.c',
+    'picture-template.c',
+    'picture-plot.c',
+    'disp-svg.c',
   )
   # threads: the motor database parses a shipped motor on its first use, under a mutex, so that the
   # TUI's worker threads may ask for motors at once.

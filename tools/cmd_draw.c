@@ -1,0 +1,654 @@
+/* ogive draw, ogive template, ogive plot: the pictures of a design as SVG files (docs/pictures.md).
+ * Each command reads its options into a struct, runs (loads, compiles or flies, writes the picture
+ * through the library's writers in ogive/picture.h) into a result, and prints the result. */
+#include <limits.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "args.h"
+#include "commands.h"
+#include "ogive/ext.h"
+#include "ogive/flight.h"
+#include "ogive/ogive.h"
+#include "ogive/ork.h"
+#include "ogive/picture.h"
+
+static og_model model;
+static og_layout layout;
+static og_sim sim;
+
+/* ==== ogive draw ===================================================================================== */
+
+typedef struct draw_opts {
+    const char *file, *out;
+    long config;             /* from 1; 0: the design's default (else the first) */
+    int back;
+    char **dirs;
+    int ndirs;
+} draw_opts;
+
+typedef struct draw_result {
+    char out[4096];
+    char config[256];
+    char note[512];          /* a warning: the configuration's motors are not drawn, and why */
+    og_picture_rocket pic;
+} draw_result;
+
+static int draw_usage(FILE *out)
+{
+    fprintf(out, "usage: ogive draw FILE.ork [--config N] [--out rocket.svg] [--back] [--motors DIR]...\n"
+                 "  draws the rocket to scale as SVG: every component, pods and boosters at their instances,\n"
+                 "  the configuration's motors in their mounts, CG and CP with the stability margin,\n"
+                 "  dimensions and a title block (--back: the rear view); N counts from 1 (default: the\n"
+                 "  design's default configuration); the file is written atomically (default rocket.svg,\n"
+                 "  rocket-back.svg with --back)\n");
+    return out == stdout ? 0 : OG_USAGE;
+}
+
+/* The design of a file and its configuration's model (motors from the database when it has them: else
+ * none, said in note). *ork must be freed by the caller. Returns 0 after printing why. */
+static int load_model(const char *cmd, const char *file, long config, char **dirs, int ndirs, og_ork **ork,
+                      og_motordb **db, int *config_used, char *note, size_t note_size)
+{
+    og_error err;
+    og_rocket *r;
+    const og_motor *motors[OG_MAX_MOUNTS];
+    int cfg;
+    memset(motors, 0, sizeof motors);
+    note[0] = 0;
+    if (og_ork_load_summary(file, ork, &err) != OG_OK) {
+        fprintf(stderr, "ogive %s: %s\n", cmd, err.message);
+        return 0;
+    }
+    og_tool_load_warnings(*ork);
+    r = og_ork_rocket(*ork);
+    if (config > r->config_count) {
+        og_args_error("--config %ld: %s has %d configuration%s", config, file, r->config_count,
+                      r->config_count == 1 ? "" : "s");
+        return -1;
+    }
+    cfg = config > 0 ? (int)config - 1 : r->default_config >= 0 ? r->default_config : r->config_count > 0 ? 0 : -1;
+    if (og_rocket_validate(r, &err) != OG_OK || og_layout_compute(r, &layout, &err) != OG_OK) {
+        fprintf(stderr, "ogive %s: %s: %s\n", cmd, file, err.message);
+        return 0;
+    }
+    if (cfg >= 0) {
+        if (!(*db = og_tool_motordb_for(dirs, ndirs, r)))
+            return 0;
+        if (og_motordb_resolve(*db, r, cfg, motors, NULL, 0, &err) != OG_OK) {
+            snprintf(note, note_size, "the motors are not drawn: %.480s", err.message);
+            memset(motors, 0, sizeof motors);
+        }
+    }
+    if (og_model_compile_with_layout(&model, r, &layout, cfg, motors, &err) != OG_OK) {
+        fprintf(stderr, "ogive %s: %s: %s\n", cmd, file, err.message);
+        return 0;
+    }
+    *config_used = cfg;
+    return 1;
+}
+
+static int draw_run(const draw_opts *o, draw_result *res)
+{
+    og_ork *ork = NULL;
+    og_motordb *db = NULL;
+    og_error err;
+    int cfg = -1, ok, status = 1;
+    og_rocket *r;
+    memset(res, 0, sizeof *res);
+    snprintf(res->out, sizeof res->out, "%s", o->out ? o->out : o->back ? "rocket-back.svg" : "rocket.svg");
+    ok = load_model("draw", o->file, o->config, o->dirs, o->ndirs, &ork, &db, &cfg, res->note, sizeof res->note);
+    if (ok <= 0) {
+        status = ok < 0 ? OG_USAGE : 1;
+        goto done;
+    }
+    r = og_ork_rocket(ork);
+    if (cfg >= 0) {
+        const char *name = og_rocket_text(r, r->configs[cfg].name);
+        if (name[0])
+            snprintf(res->config, sizeof res->config, "%d, %s", cfg + 1, name);
+        else
+            snprintf(res->config, sizeof res->config, "%d", cfg + 1);
+    }
+    res->pic.rocket = r;
+    res->pic.layout = &layout;
+    res->pic.model = &model;
+    res->pic.config_name = res->config;
+    if (og_picture_rocket_figures(&res->pic, &err) != OG_OK ||
+        og_picture_write_rocket(res->out, &res->pic, o->back ? OG_PICTURE_BACK : OG_PICTURE_SIDE, &err) != OG_OK) {
+        fprintf(stderr, "ogive draw: %s\n", err.message);
+        goto done;
+    }
+    status = 0;
+done:
+    if (db)
+        og_motordb_free(db);
+    if (ork)
+        og_ork_free(ork);
+    return status;
+}
+
+static void draw_print(const draw_opts *o, const draw_result *res)
+{
+    if (res->note[0])
+        fprintf(stderr, "ogive draw: warning: %s\n", res->note);
+    printf("wrote %s (%s view of %s%s%s): length %.1f mm, CG %.1f mm, CP %.1f mm, stability %.2f cal\n", res->out,
+           o->back ? "rear" : "side", o->file, res->config[0] ? ", configuration " : "", res->config,
+           res->pic.length * 1000.0, res->pic.cg * 1000.0, res->pic.cp * 1000.0, res->pic.stability);
+}
+
+int og_cmd_draw(int argc, char **argv)
+{
+    static const struct option longopts[] = {
+        { "config", required_argument, NULL, 'c' }, { "out", required_argument, NULL, 'o' },
+        { "back", no_argument, NULL, 'b' },         { "motors", required_argument, NULL, 'm' },
+        { "help", no_argument, NULL, 'h' },         { NULL, 0, NULL, 0 },
+    };
+    draw_opts o;
+    draw_result *res;
+    int c, status;
+    memset(&o, 0, sizeof o);
+    o.dirs = calloc((size_t)argc + 1, sizeof *o.dirs);
+    if (!o.dirs)
+        return 1;
+    og_args_begin("draw", argc, argv);
+    while ((c = og_args_next("", longopts)) != -1) {
+        const char *v = og_args_value();
+        switch (c) {
+        case 'c':
+            if (!og_args_long("--config", v, 1, OG_MAX_CONFIGS, &o.config))
+                goto usage;
+            break;
+        case 'o':
+            if (!*v) {
+                og_args_error("--out needs a file name");
+                goto usage;
+            }
+            o.out = v;
+            break;
+        case 'b': o.back = 1; break;
+        case 'm': o.dirs[o.ndirs++] = (char *)v; break;
+        case 'h': free(o.dirs); return draw_usage(stdout);
+        default: goto usage;
+        }
+    }
+    if (!og_args_design(-1, &o.file))
+        goto usage;
+    res = malloc(sizeof *res);
+    if (!res) {
+        free(o.dirs);
+        return 1;
+    }
+    status = draw_run(&o, res);
+    if (status == 0)
+        draw_print(&o, res);
+    free(res);
+    free(o.dirs);
+    return status;
+usage:
+    free(o.dirs);
+    return draw_usage(stderr);
+}
+
+/* ==== ogive template ================================================================================= */
+
+typedef struct template_opts {
+    const char *file, *out;
+    og_paper paper;
+} template_opts;
+
+typedef struct template_result {
+    int pages;
+    char note[512];
+} template_result;
+
+static int template_usage(FILE *out)
+{
+    fprintf(out, "usage: ogive template FILE.ork [--out fins.svg] [--paper a4|letter]\n"
+                 "  writes the parts to cut at 1:1 as SVG pages of the paper's size (default A4): each fin\n"
+                 "  set's outline with its tab, centering rings and bulkheads with their diameters, a\n"
+                 "  fin-marking guide for each body tube with fins, lugs or rail buttons, and a ruler in mm\n"
+                 "  and in inches to check the printer's scale (print at 100 %%, actual size); page 1 goes\n"
+                 "  to OUT (default fins.svg), page K to OUT's name with -K before the extension\n");
+    return out == stdout ? 0 : OG_USAGE;
+}
+
+static int template_run(const template_opts *o, template_result *res)
+{
+    og_ork *ork = NULL;
+    og_error err;
+    og_rocket *r;
+    int status = 1;
+    memset(res, 0, sizeof *res);
+    if (og_ork_load_summary(o->file, &ork, &err) != OG_OK) {
+        fprintf(stderr, "ogive template: %s\n", err.message);
+        return 1;
+    }
+    og_tool_load_warnings(ork);
+    r = og_ork_rocket(ork);
+    if (og_rocket_validate(r, &err) != OG_OK || og_layout_compute(r, &layout, &err) != OG_OK ||
+        og_picture_write_templates(o->out, r, &layout, o->paper, &res->pages, res->note, sizeof res->note, &err) !=
+            OG_OK)
+        fprintf(stderr, "ogive template: %s\n", err.message);
+    else
+        status = 0;
+    og_ork_free(ork);
+    return status;
+}
+
+static void template_print(const template_opts *o, const template_result *res)
+{
+    int p;
+    const char *name;
+    og_paper_size(o->paper, NULL, NULL, &name);
+    if (res->note[0])
+        fprintf(stderr, "ogive template: warning: %s\n", res->note);
+    printf("wrote %d %s page%s of templates of %s at 1:1 (print at 100 %%):\n", res->pages, name,
+           res->pages == 1 ? "" : "s", o->file);
+    for (p = 1; p <= res->pages; p++) {
+        char path[4200];
+        og_picture_page_path(o->out, p, path, sizeof path);
+        printf("  %s\n", path);
+    }
+}
+
+int og_cmd_template(int argc, char **argv)
+{
+    static const struct option longopts[] = {
+        { "out", required_argument, NULL, 'o' }, { "paper", required_argument, NULL, 'p' },
+        { "help", no_argument, NULL, 'h' },      { NULL, 0, NULL, 0 },
+    };
+    template_opts o;
+    template_result res;
+    int c, status;
+    memset(&o, 0, sizeof o);
+    o.out = "fins.svg";
+    og_args_begin("template", argc, argv);
+    while ((c = og_args_next("", longopts)) != -1) {
+        const char *v = og_args_value();
+        switch (c) {
+        case 'o':
+            if (!*v) {
+                og_args_error("--out needs a file name");
+                return template_usage(stderr);
+            }
+            o.out = v;
+            break;
+        case 'p':
+            if (!strcmp(v, "a4") || !strcmp(v, "A4"))
+                o.paper = OG_PAPER_A4;
+            else if (!strcmp(v, "letter") || !strcmp(v, "Letter"))
+                o.paper = OG_PAPER_LETTER;
+            else {
+                og_args_error("--paper takes a4 or letter, not '%s'", v);
+                return template_usage(stderr);
+            }
+            break;
+        case 'h': return template_usage(stdout);
+        default: return template_usage(stderr);
+        }
+    }
+    if (!og_args_design(-1, &o.file))
+        return template_usage(stderr);
+    status = template_run(&o, &res);
+    if (status == 0)
+        template_print(&o, &res);
+    return status;
+}
+
+/* ==== ogive plot ===================================================================================== */
+
+#define PLOT_MAX_Y 6
+
+typedef struct plot_opts {
+    const char *file, *out;
+    long sim;                          /* from 1 */
+    const og_plot_quantity *x;
+    const og_plot_quantity *y[PLOT_MAX_Y], *y2[PLOT_MAX_Y];
+    int ny, ny2;
+    int no_stored, no_ext;
+    char **dirs;
+    int ndirs;
+} plot_opts;
+
+typedef struct plot_result {
+    char name[256];
+    int lines, stored_lines, events;
+    char stored_note[300];             /* why OpenRocket's series is not overlaid, "" when it is */
+    double apogee, flight_time;
+} plot_result;
+
+static int plot_usage(FILE *out)
+{
+    int i;
+    fprintf(out, "usage: ogive plot FILE.ork --sim N [--y Q[,Q...]] [--y2 Q[,Q...]] [--x Q] [--out flight.svg]\n"
+                 "                 [--no-stored] [--no-extensions] [--motors DIR]...\n"
+                 "  flies simulation N (from 1) with its conditions and plots its series against time (or\n"
+                 "  against --x) as SVG, the events marked, OpenRocket's stored series of the same quantities\n"
+                 "  overlaid dashed when the file has them (--no-stored: not); defaults --y altitude,velocity\n"
+                 "  --y2 acceleration, --out flight.svg; units SI; quantities:\n   ");
+    for (i = 0; i < og_plot_quantity_count(); i++)
+        fprintf(out, " %s", og_plot_quantity_get(i)->key);
+    fprintf(out, "\n");
+    return out == stdout ? 0 : OG_USAGE;
+}
+
+/* "altitude,velocity" into quantities; 0 after printing what is wrong. */
+static int parse_quantities(const char *option, const char *text, const og_plot_quantity **out, int *n)
+{
+    char buf[512], *save = NULL, *tok;
+    snprintf(buf, sizeof buf, "%s", text);
+    *n = 0;
+    for (tok = strtok_r(buf, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
+        const og_plot_quantity *q = og_plot_quantity_find(tok);
+        if (!q) {
+            og_args_error("%s: no quantity '%s' (ogive plot --help lists them)", option, tok);
+            return 0;
+        }
+        if (*n >= PLOT_MAX_Y) {
+            og_args_error("%s: at most %d quantities", option, PLOT_MAX_Y);
+            return 0;
+        }
+        out[(*n)++] = q;
+    }
+    if (*n == 0 && *text) {
+        og_args_error("%s: no quantity given", option);
+        return 0;
+    }
+    return 1;
+}
+
+static double field(const og_flight_data *d, const og_plot_quantity *q)
+{
+    og_real v;
+    memcpy(&v, (const char *)d + q->offset, sizeof v);
+    return (double)v;
+}
+
+/* The value of quantity q at time t in the record (linear between steps). */
+static double at_time(const og_recorder *rec, const og_plot_quantity *q, double t)
+{
+    size_t lo = 0, hi;
+    if (rec->count == 0)
+        return NAN;
+    hi = rec->count - 1;
+    if (t <= (double)rec->rows[0].time)
+        return field(&rec->rows[0], q);
+    if (t >= (double)rec->rows[hi].time)
+        return field(&rec->rows[hi], q);
+    while (hi - lo > 1) {
+        size_t mid = (lo + hi) / 2;
+        if ((double)rec->rows[mid].time <= t)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    {
+        double t0 = (double)rec->rows[lo].time, t1 = (double)rec->rows[hi].time, f = t1 > t0 ? (t - t0) / (t1 - t0) : 0;
+        return field(&rec->rows[lo], q) + f * (field(&rec->rows[hi], q) - field(&rec->rows[lo], q));
+    }
+}
+
+static void axis_label(char *buf, size_t size, const og_plot_quantity *const *qs, int n)
+{
+    size_t used = 0;
+    int i;
+    buf[0] = 0;
+    for (i = 0; i < n && used < size; i++)
+        used += (size_t)snprintf(buf + used, size - used, "%s%s%s%s%s", i ? ", " : "", qs[i]->label,
+                                 qs[i]->unit[0] ? " (" : "", qs[i]->unit, qs[i]->unit[0] ? ")" : "");
+}
+
+static int plot_run(const plot_opts *o, plot_result *res)
+{
+    og_ork *ork = NULL;
+    og_motordb *db = NULL;
+    og_ork_series *stored = NULL;
+    og_ext_flight *xf = NULL;
+    og_recorder rec = { NULL, 0, 0, 0 };
+    og_error err;
+    og_ork_sim *s;
+    og_sim_config cfg;
+    og_listener inner;
+    og_plot plot;
+    og_plot_line lines[4 * PLOT_MAX_Y];
+    og_plot_event events[OG_MAX_SIM_EVENTS];
+    char ylabel[512], y2label[512], xlabel[128], title[400], subtitle[400], event_names[OG_MAX_SIM_EVENTS][40];
+    char line_names[4 * PLOT_MAX_Y][160];
+    double *xs = NULL, *ys = NULL, *sx = NULL;
+    int status = 1, i, n = 0, ne = 0, tcol = -1;
+    memset(res, 0, sizeof *res);
+    if (og_ork_load(o->file, &ork, &err) != OG_OK) {
+        fprintf(stderr, "ogive plot: %s\n", err.message);
+        return 1;
+    }
+    og_tool_load_warnings(ork);
+    if (o->sim > og_ork_sim_count(ork)) {
+        og_args_error("--sim %ld: %s has %d simulation%s", o->sim, o->file, og_ork_sim_count(ork),
+                      og_ork_sim_count(ork) == 1 ? "" : "s");
+        og_ork_free(ork);
+        return OG_USAGE;
+    }
+    s = og_ork_sim_get(ork, (int)o->sim - 1);
+    snprintf(res->name, sizeof res->name, "%s", s->name);
+    if (!(db = og_tool_motordb_for(o->dirs, o->ndirs, og_ork_rocket(ork))))
+        goto done;
+    if (og_ork_sim_model(ork, (int)o->sim - 1, db, &model, NULL, 0, &err) != OG_OK ||
+        og_ext_flight_new(ork, (int)o->sim - 1, o->no_ext ? OG_EXT_NONE : 0, &xf, &err) != OG_OK) {
+        fprintf(stderr, "ogive plot: simulation %ld '%s': %s\n", o->sim, s->name, err.message);
+        goto done;
+    }
+    memset(&cfg, 0, sizeof cfg);
+    memset(&inner, 0, sizeof inner);
+    cfg.seed = 1; /* ogive sim's default: the flight plotted is the one ogive sim prints */
+    inner.user = &rec;
+    inner.step = og_recorder_step;
+    cfg.listener = og_ext_flight_listener(xf, inner);
+    if (og_sim_init(&sim, &model, &s->launch, &cfg, &err) != OG_OK || og_ext_flight_start(xf, &sim, &err) != OG_OK ||
+        og_sim_run(&sim) != OG_OK || rec.failed) {
+        fprintf(stderr, "ogive plot: simulation %ld '%s': %s\n", o->sim, s->name,
+                rec.failed ? "out of memory recording the flight" : err.message[0] ? err.message : "the flight failed");
+        goto done;
+    }
+    res->apogee = (double)sim.summary.apogee;
+    res->flight_time = (double)sim.summary.flight_time;
+    if (!o->no_stored) {
+        og_status st = og_ork_series_load(ork, (int)o->sim - 1, 0, &stored, &err);
+        if (st == OG_ERR_NOT_FOUND)
+            snprintf(res->stored_note, sizeof res->stored_note, "the file stores no series for this simulation");
+        else if (st != OG_OK)
+            snprintf(res->stored_note, sizeof res->stored_note, "%.290s", err.message);
+        else if ((tcol = og_ork_series_column(stored, o->x->openrocket ? o->x->openrocket : "")) < 0)
+            snprintf(res->stored_note, sizeof res->stored_note, "the stored series has no column '%s'",
+                     o->x->openrocket ? o->x->openrocket : o->x->key);
+    } else
+        snprintf(res->stored_note, sizeof res->stored_note, "--no-stored");
+    /* ogive's lines, then OpenRocket's */
+    xs = malloc((rec.count ? rec.count : 1) * sizeof *xs);
+    ys = malloc((rec.count ? rec.count : 1) * (size_t)(o->ny + o->ny2) * sizeof *ys);
+    if (!xs || !ys)
+        goto nomem;
+    for (i = 0; i < (int)rec.count; i++)
+        xs[i] = field(&rec.rows[i], o->x);
+    for (i = 0; i < o->ny + o->ny2; i++) {
+        const og_plot_quantity *q = i < o->ny ? o->y[i] : o->y2[i - o->ny];
+        size_t j;
+        for (j = 0; j < rec.count; j++)
+            ys[(size_t)i * rec.count + j] = field(&rec.rows[j], q);
+        snprintf(line_names[n], sizeof line_names[n], "%s (ogive)", q->label);
+        memset(&lines[n], 0, sizeof lines[n]);
+        lines[n].label = line_names[n];
+        lines[n].x = xs;
+        lines[n].y = ys + (size_t)i * rec.count;
+        lines[n].count = rec.count;
+        lines[n].right_axis = i >= o->ny;
+        lines[n].colour = i;
+        n++;
+    }
+    res->lines = n;
+    if (stored && tcol >= 0) {
+        sx = malloc((size_t)(stored->rows > 0 ? stored->rows : 1) * sizeof *sx);
+        if (!sx)
+            goto nomem;
+        for (i = 0; i < stored->rows; i++)
+            sx[i] = stored->values[(size_t)i * (size_t)stored->columns + (size_t)tcol];
+        for (i = 0; i < o->ny + o->ny2; i++) {
+            const og_plot_quantity *q = i < o->ny ? o->y[i] : o->y2[i - o->ny];
+            int col = q->openrocket ? og_ork_series_column(stored, q->openrocket) : -1;
+            if (col < 0)
+                continue;
+            snprintf(line_names[n], sizeof line_names[n], "%s (OpenRocket, stored)", q->label);
+            memset(&lines[n], 0, sizeof lines[n]);
+            lines[n].label = line_names[n];
+            lines[n].x = sx;
+            lines[n].y = stored->values + col;
+            lines[n].y_stride = (size_t)stored->columns;
+            lines[n].count = (size_t)stored->rows;
+            lines[n].right_axis = i >= o->ny;
+            lines[n].dashed = 1;
+            lines[n].colour = i;
+            n++;
+            res->stored_lines++;
+        }
+    }
+    /* the main flight's events, where the x quantity was at their times */
+    for (i = 0; i < sim.summary.event_count && ne < OG_MAX_SIM_EVENTS; i++) {
+        const og_sim_event *e = &sim.summary.events[i];
+        if (e->branch != 0 || e->type == OG_SIM_LAUNCH || e->type == OG_SIM_END)
+            continue;
+        snprintf(event_names[ne], sizeof event_names[ne], "%s %.2f s", og_sim_event_str(e->type), (double)e->time);
+        events[ne].label = event_names[ne];
+        events[ne].x = at_time(&rec, o->x, (double)e->time);
+        ne++;
+    }
+    res->events = ne;
+    axis_label(ylabel, sizeof ylabel, o->y, o->ny);
+    axis_label(y2label, sizeof y2label, o->y2, o->ny2);
+    axis_label(xlabel, sizeof xlabel, &o->x, 1);
+    snprintf(title, sizeof title, "%s: %s", og_rocket_text(og_ork_rocket(ork), og_ork_rocket(ork)->name), s->name);
+    snprintf(subtitle, sizeof subtitle, "ogive: apogee %.1f m at %.2f s, flight %.1f s; solid: ogive, dashed: OpenRocket's stored series%s",
+             res->apogee, (double)sim.summary.apogee_time, res->flight_time, res->stored_lines ? "" : " (none)");
+    memset(&plot, 0, sizeof plot);
+    plot.title = title;
+    plot.subtitle = subtitle;
+    plot.x_label = xlabel;
+    plot.y_label = ylabel;
+    plot.y2_label = o->ny2 ? y2label : NULL;
+    plot.lines = lines;
+    plot.line_count = n;
+    plot.events = events;
+    plot.event_count = ne;
+    if (og_picture_write_plot(o->out, &plot, &err) != OG_OK) {
+        fprintf(stderr, "ogive plot: %s\n", err.message);
+        goto done;
+    }
+    status = 0;
+    goto done;
+nomem:
+    fprintf(stderr, "ogive plot: out of memory\n");
+done:
+    free(xs);
+    free(ys);
+    free(sx);
+    og_recorder_free(&rec);
+    og_ork_series_free(stored);
+    og_ext_flight_free(xf);
+    if (db)
+        og_motordb_free(db);
+    og_ork_free(ork);
+    return status;
+}
+
+static void plot_print(const plot_opts *o, const plot_result *res)
+{
+    printf("wrote %s: simulation %ld '%s', %d line%s of ogive's flight, %d of OpenRocket's stored series%s%s%s, "
+           "%d events\n",
+           o->out, o->sim, res->name, res->lines, res->lines == 1 ? "" : "s", res->stored_lines,
+           res->stored_note[0] ? " (" : "", res->stored_note, res->stored_note[0] ? ")" : "", res->events);
+}
+
+int og_cmd_plot(int argc, char **argv)
+{
+    static const struct option longopts[] = {
+        { "sim", required_argument, NULL, 'k' },  { "y", required_argument, NULL, 'y' },
+        { "y2", required_argument, NULL, 'Y' },   { "x", required_argument, NULL, 'x' },
+        { "out", required_argument, NULL, 'o' },  { "no-stored", no_argument, NULL, 'S' },
+        { "no-extensions", no_argument, NULL, 'E' }, { "motors", required_argument, NULL, 'm' },
+        { "help", no_argument, NULL, 'h' },       { NULL, 0, NULL, 0 },
+    };
+    plot_opts o;
+    plot_result res;
+    int c, status, have_y = 0, have_y2 = 0;
+    memset(&o, 0, sizeof o);
+    o.out = "flight.svg";
+    o.x = og_plot_quantity_find("time");
+    o.dirs = calloc((size_t)argc + 1, sizeof *o.dirs);
+    if (!o.dirs)
+        return 1;
+    og_args_begin("plot", argc, argv);
+    while ((c = og_args_next("", longopts)) != -1) {
+        const char *v = og_args_value();
+        switch (c) {
+        case 'k':
+            if (!og_args_long("--sim", v, 1, INT_MAX, &o.sim))
+                goto usage;
+            break;
+        case 'y':
+            if (!parse_quantities("--y", v, o.y, &o.ny))
+                goto usage;
+            have_y = 1;
+            break;
+        case 'Y':
+            if (!parse_quantities("--y2", v, o.y2, &o.ny2))
+                goto usage;
+            have_y2 = 1;
+            break;
+        case 'x':
+            if (!(o.x = og_plot_quantity_find(v))) {
+                og_args_error("--x: no quantity '%s' (ogive plot --help lists them)", v);
+                goto usage;
+            }
+            break;
+        case 'o':
+            if (!*v) {
+                og_args_error("--out needs a file name");
+                goto usage;
+            }
+            o.out = v;
+            break;
+        case 'S': o.no_stored = 1; break;
+        case 'E': o.no_ext = 1; break;
+        case 'm': o.dirs[o.ndirs++] = (char *)v; break;
+        case 'h': free(o.dirs); return plot_usage(stdout);
+        default: goto usage;
+        }
+    }
+    if (!og_args_design(-1, &o.file))
+        goto usage;
+    if (o.sim == 0) {
+        og_args_error("--sim N is needed: the simulation to fly and plot");
+        goto usage;
+    }
+    if (!have_y) {
+        o.y[0] = og_plot_quantity_find("altitude");
+        o.y[1] = og_plot_quantity_find("velocity");
+        o.ny = 2;
+        if (!have_y2) {
+            o.y2[0] = og_plot_quantity_find("acceleration");
+            o.ny2 = 1;
+        }
+    }
+    if (o.ny == 0) {
+        og_args_error("--y: no quantity given");
+        goto usage;
+    }
+    status = plot_run(&o, &res);
+    if (status == 0)
+        plot_print(&o, &res);
+    free(o.dirs);
+    return status;
+usage:
+    free(o.dirs);
+    return plot_usage(stderr);
+}
