@@ -30,13 +30,14 @@ static int usage(FILE *out)
 {
     fprintf(out,
             "usage: ogive dispersion FILE.ork [--sim N] [-n FLIGHTS] [--seed S] [--threads T] [--json] [--csv OUT]\n"
-            "                       [--kml OUT] [--vary NAME=VALUE]... [--file PATH | --no-file] [--site LAT,LON[,ALT]]\n"
+            "                       [--kml OUT] [--svg OUT] [--vary NAME=VALUE]... [--file PATH | --no-file] [--site LAT,LON[,ALT]]\n"
             "                       [--min-rod-speed MPS] [--max-deploy-speed MPS] [--max-distance M]\n"
             "                       [--drag spec|openrocket] [--motors DIR]...\n"
             "  flies simulation N (default 1) FLIGHTS times (default 1000) with its inputs perturbed: the\n"
             "  defaults of docs/dispersion.md, then FILE.ork.dispersion (or --file), then each --vary\n"
             "  (VALUE: off, SIZE, normal SIZE, uniform HALF-WIDTH; --vary all=off perturbs nothing);\n"
-            "  prints mean, sigma and percentiles, the landing ellipses and the fraction failing each check\n");
+            "  prints mean, sigma and percentiles, the landing ellipses and the fraction failing each check;\n"
+            "  --kml writes the landing map for a globe, --svg the same map as a picture (docs/pictures.md)\n");
     return out == stdout ? 0 : 2;
 }
 
@@ -109,6 +110,7 @@ int og_cmd_dispersion(int argc, char **argv)
     static const struct option longopts[] = {
         { "json", no_argument, NULL, 'j' },           { "sim", required_argument, NULL, 'k' },
         { "csv", required_argument, NULL, 'c' },      { "kml", required_argument, NULL, 'K' },
+        { "svg", required_argument, NULL, 'G' },
         { "seed", required_argument, NULL, 's' },     { "threads", required_argument, NULL, 't' },
         { "vary", required_argument, NULL, 'v' },     { "file", required_argument, NULL, 'f' },
         { "no-file", no_argument, NULL, 'F' },        { "site", required_argument, NULL, 'S' },
@@ -117,7 +119,7 @@ int og_cmd_dispersion(int argc, char **argv)
         { "drag", required_argument, NULL, 'd' },     { "help", no_argument, NULL, 'h' },
         { NULL, 0, NULL, 0 },
     };
-    const char *file = NULL, *csv = NULL, *kml = NULL, *disp_file = NULL;
+    const char *file = NULL, *csv = NULL, *kml = NULL, *svg = NULL, *disp_file = NULL;
     char **dirs = calloc((size_t)argc + 1, sizeof *dirs), **vary = calloc((size_t)argc + 1, sizeof *vary);
     char *site_arg = NULL, default_file[4096];
     int ndirs = 0, nvary = 0, json = 0, c, no_file = 0, drag = OG_DRAG_SPEC, status = 0, site_given = 0, k, q;
@@ -166,14 +168,17 @@ int og_cmd_dispersion(int argc, char **argv)
             break;
         case 'c':
         case 'K':
+        case 'G':
             if (!*v) {
-                og_args_error("%s needs a file name", c == 'c' ? "--csv" : "--kml");
+                og_args_error("%s needs a file name", c == 'c' ? "--csv" : c == 'K' ? "--kml" : "--svg");
                 goto usage;
             }
             if (c == 'c')
                 csv = v;
-            else
+            else if (c == 'K')
                 kml = v;
+            else
+                svg = v;
             break;
         case 'v': vary[nvary++] = (char *)v; break;
         case 'f': disp_file = v; break;
@@ -329,6 +334,10 @@ int og_cmd_dispersion(int argc, char **argv)
         status = 1;
     }
     if (kml && og_disp_write_kml(kml, s->name, site, results, flights, &sum, &rec, &err) != OG_OK) {
+        fprintf(stderr, "ogive dispersion: %s\n", err.message);
+        status = 1;
+    }
+    if (svg && og_disp_write_svg(svg, s->name, site, results, flights, &sum, &rec, &err) != OG_OK) {
         fprintf(stderr, "ogive dispersion: %s\n", err.message);
         status = 1;
     }

@@ -17,7 +17,7 @@ static const command commands[] = {
     { "motor", og_cmd_motor, "motor [--json] FILE|NAME   a motor's figures and thrust curve" },
     { "bench", og_cmd_bench, "bench FILE.ork [-n N | --seconds S] [--sim K] [--json] [--motors DIR]   flights per second" },
     { "sim", og_cmd_sim, "sim FILE.ork [--sim N|--all] [--csv OUT] [--seed S] [--json] [--motors DIR]   fly it" },
-    { "dispersion", og_cmd_dispersion, "dispersion FILE.ork [--sim N] [-n 1000] [--seed S] [--threads T] [--json] [--csv OUT] [--kml OUT]\n"
+    { "dispersion", og_cmd_dispersion, "dispersion FILE.ork [--sim N] [-n 1000] [--seed S] [--threads T] [--json] [--csv OUT] [--kml OUT] [--svg OUT]\n"
                                        "      Monte Carlo: the spread of apogee, speeds and landing, ellipses, failed checks" },
     { "hil", og_cmd_hil, "hil FILE.ork (--device PATH | --pty [--exec CMD] | --in-process) [--realtime] ...   hardware in the loop" },
     { "aero", og_cmd_aero, "aero FILE.ork|--example [--mach M] [--aoa DEG] [--cg M] [--sweep mach A:B:STEP] [--json]\n"

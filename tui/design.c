@@ -798,6 +798,8 @@ const og_tui_key design_keys[] = {
     { 'r', "r", "rename the component", rename_component },
     { '/', "/", "find a component by name or kind", find_component },
     { 'w', "w", "list the design's warnings", warnings },
+    { 'P', "P", "pictures: side and rear views, templates at 1:1 (SVG files beside the design)",
+      og_tui_write_design_pictures },
     { ']', "]", "next instance of a pod set or parallel stage (and of what it holds): highlighted", next_instance },
     { '[', "[", "previous instance", prev_instance },
     { 0, NULL, NULL, NULL },

@@ -320,6 +320,37 @@ static int next_seed(og_tui *t)
     return OG_TUI_REDRAW;
 }
 
+/* The map shown, as an SVG picture beside the design (og_disp_write_svg, as ogive dispersion --svg). */
+static int write_map(og_tui *t)
+{
+    og_disp_view *v = t->dispv;
+    double site[3];
+    char path[4200], suffix[48];
+    og_error err;
+    int busy;
+    if (!v) {
+        og_tui_message(t, 1, "run the dispersion first (r): the map is of its landings");
+        return OG_TUI_REDRAW;
+    }
+    pthread_mutex_lock(&v->lock);
+    busy = v->thread_live && !v->finished;
+    pthread_mutex_unlock(&v->lock);
+    if (busy || !v->have) {
+        og_tui_message(t, 1, busy ? "the run is not finished" : "run the dispersion first (r): the map is of its landings");
+        return OG_TUI_REDRAW;
+    }
+    site[0] = (double)v->launch.latitude / DEG;
+    site[1] = (double)v->launch.longitude / DEG;
+    site[2] = (double)v->launch.altitude;
+    snprintf(suffix, sizeof suffix, "-dispersion-sim%d.svg", v->sim + 1);
+    og_tui_picture_path(t, suffix, path, sizeof path);
+    if (og_disp_write_svg(path, v->sim_name, site, v->results, v->count, &v->sum, NULL, &err) != OG_OK)
+        og_tui_message(t, 1, "%s", err.message);
+    else
+        og_tui_message(t, 0, "wrote %s", path);
+    return OG_TUI_REDRAW;
+}
+
 const og_tui_key dispersion_keys[] = {
     { 'r', "r", "run the dispersion (Monte Carlo) of the simulation", start },
     { '\n', "Enter", NULL, start },
@@ -327,6 +358,7 @@ const og_tui_key dispersion_keys[] = {
     { 'n', "n", "number of flights", set_flights },
     { 's', "s", "next simulation", next_sim },
     { 'S', "S", "next seed", next_seed },
+    { 'P', "P", "the landing map as a picture (an SVG file beside the design)", write_map },
     { 0, NULL, NULL, NULL },
 };
 

@@ -31,6 +31,7 @@ if io_enabled and ncursesw.found() and threads.found()
     'files.c',
     'help.c',
     'dispersion.c',
+    'pictures.c',
   ) + datadir_src
   # ogive-datadir: the source tree, for ogive-tui run from this build directory (tools/datadir.h)
   configure_file(output: 'ogive-datadir', configuration: datadir_uninstalled,

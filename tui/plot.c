@@ -290,6 +290,7 @@ const og_tui_key plot_keys[] = {
     { 'Y', "Y", "quantity on the right axis (or none)", choose_y2 },
     { 'o', "o", "OpenRocket's stored flight overlaid on / off", toggle_overlay },
     { 'e', "e", "export ogive's flight to CSV", export_csv },
+    { 'P', "P", "the plot as a picture (an SVG file beside the design)", og_tui_write_plot_picture },
     { '[', "[", "previous simulation with a flight", prev_sim },
     { ']', "]", "next simulation with a flight", next_sim },
     { 0, NULL, NULL, NULL },

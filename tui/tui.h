@@ -435,6 +435,16 @@ void og_tui_sims_collect(og_tui *t);
 void og_tui_sim_run(og_tui *t, int index);
 int og_tui_sims_running(const og_tui *t);
 og_ork_series *og_tui_sim_series(og_tui *t, int index);
+
+/* ==== pictures (pictures.c) ======================================================================== */
+
+/* The design's file name without its extension, then suffix ("-rocket.svg"): beside the design
+ * ("design.ork" in the working directory for a design never saved). */
+void og_tui_picture_path(const og_tui *t, const char *suffix, char *buf, size_t size);
+/* The Design screen's pictures: side view, rear view and templates at 1:1 (A4); says where. */
+int og_tui_write_design_pictures(og_tui *t);
+/* The Plot screen's plot as it shows it; says where. */
+int og_tui_write_plot_picture(og_tui *t);
 const char *og_tui_sim_state_str(og_tui_sim_state s);
 /* The flight time a run is expected to reach (the last run's, else OpenRocket's stored one), NaN. */
 double og_tui_sim_expected_time(const og_tui_sim *s);
