@@ -8,15 +8,14 @@
 #include <string.h>
 #include "args.h"
 #include "commands.h"
-#include "ogive/ext.h"
 #include "ogive/flight.h"
+#include "ogive/fly.h"
 #include "ogive/ogive.h"
 #include "ogive/ork.h"
 #include "ogive/picture.h"
 
 static og_model model;
 static og_layout layout;
-static og_sim sim;
 
 /* ==== ogive draw ===================================================================================== */
 
@@ -405,12 +404,12 @@ static int plot_run(const plot_opts *o, plot_result *res)
     og_ork *ork = NULL;
     og_motordb *db = NULL;
     og_ork_series *stored = NULL;
-    og_ext_flight *xf = NULL;
-    og_recorder rec = { NULL, 0, 0, 0 };
+    og_fly_options fo;
+    og_fly_result fr;
+    const og_recorder *rec = NULL;
+    const og_sim_summary *summary = NULL;
     og_error err;
     og_ork_sim *s;
-    og_sim_config cfg;
-    og_listener inner;
     og_plot plot;
     og_plot_line lines[4 * PLOT_MAX_Y];
     og_plot_event events[OG_MAX_SIM_EVENTS];
@@ -419,6 +418,7 @@ static int plot_run(const plot_opts *o, plot_result *res)
     double *xs = NULL, *ys = NULL, *sx = NULL;
     int status = 1, i, n = 0, ne = 0, tcol = -1;
     memset(res, 0, sizeof *res);
+    memset(&fr, 0, sizeof fr);
     if (og_ork_load(o->file, &ork, &err) != OG_OK) {
         fprintf(stderr, "ogive plot: %s\n", err.message);
         return 1;
@@ -434,25 +434,21 @@ static int plot_run(const plot_opts *o, plot_result *res)
     snprintf(res->name, sizeof res->name, "%s", s->name);
     if (!(db = og_tool_motordb_for(o->dirs, o->ndirs, og_ork_rocket(ork))))
         goto done;
-    if (og_ork_sim_model(ork, (int)o->sim - 1, db, &model, NULL, 0, &err) != OG_OK ||
-        og_ext_flight_new(ork, (int)o->sim - 1, o->no_ext ? OG_EXT_NONE : 0, &xf, &err) != OG_OK) {
-        fprintf(stderr, "ogive plot: simulation %ld '%s': %s\n", o->sim, s->name, err.message);
-        goto done;
-    }
-    memset(&cfg, 0, sizeof cfg);
-    memset(&inner, 0, sizeof inner);
-    cfg.seed = 1; /* ogive sim's default: the flight plotted is the one ogive sim prints */
-    inner.user = &rec;
-    inner.step = og_recorder_step;
-    cfg.listener = og_ext_flight_listener(xf, inner);
-    if (og_sim_init(&sim, &model, &s->launch, &cfg, &err) != OG_OK || og_ext_flight_start(xf, &sim, &err) != OG_OK ||
-        og_sim_run(&sim) != OG_OK || rec.failed) {
+    memset(&fo, 0, sizeof fo);
+    fo.seed = 1; /* ogive sim's default: the flight plotted is the one ogive sim prints */
+    fo.record = 1;
+    fo.no_extensions = o->no_ext;
+    if (og_ork_fly(ork, (int)o->sim - 1, db, &fo, &fr, &err) != OG_OK || fr.record.failed) {
         fprintf(stderr, "ogive plot: simulation %ld '%s': %s\n", o->sim, s->name,
-                rec.failed ? "out of memory recording the flight" : err.message[0] ? err.message : "the flight failed");
+                fr.record.failed ? "out of memory recording the flight" : err.message[0] ? err.message : "the flight failed");
         goto done;
     }
-    res->apogee = (double)sim.summary.apogee;
-    res->flight_time = (double)sim.summary.flight_time;
+    if (fr.warnings[0])
+        fprintf(stderr, "ogive plot: note: %s\n", fr.warnings);
+    rec = &fr.record;
+    summary = &fr.summary;
+    res->apogee = (double)summary->apogee;
+    res->flight_time = (double)summary->flight_time;
     if (!o->no_stored) {
         og_status st = og_ork_series_load(ork, (int)o->sim - 1, 0, &stored, &err);
         if (st == OG_ERR_NOT_FOUND)
@@ -465,23 +461,23 @@ static int plot_run(const plot_opts *o, plot_result *res)
     } else
         snprintf(res->stored_note, sizeof res->stored_note, "--no-stored");
     /* ogive's lines, then OpenRocket's */
-    xs = malloc((rec.count ? rec.count : 1) * sizeof *xs);
-    ys = malloc((rec.count ? rec.count : 1) * (size_t)(o->ny + o->ny2) * sizeof *ys);
+    xs = malloc((rec->count ? rec->count : 1) * sizeof *xs);
+    ys = malloc((rec->count ? rec->count : 1) * (size_t)(o->ny + o->ny2) * sizeof *ys);
     if (!xs || !ys)
         goto nomem;
-    for (i = 0; i < (int)rec.count; i++)
-        xs[i] = field(&rec.rows[i], o->x);
+    for (i = 0; i < (int)rec->count; i++)
+        xs[i] = field(&rec->rows[i], o->x);
     for (i = 0; i < o->ny + o->ny2; i++) {
         const og_plot_quantity *q = i < o->ny ? o->y[i] : o->y2[i - o->ny];
         size_t j;
-        for (j = 0; j < rec.count; j++)
-            ys[(size_t)i * rec.count + j] = field(&rec.rows[j], q);
+        for (j = 0; j < rec->count; j++)
+            ys[(size_t)i * rec->count + j] = field(&rec->rows[j], q);
         snprintf(line_names[n], sizeof line_names[n], "%s (ogive)", q->label);
         memset(&lines[n], 0, sizeof lines[n]);
         lines[n].label = line_names[n];
         lines[n].x = xs;
-        lines[n].y = ys + (size_t)i * rec.count;
-        lines[n].count = rec.count;
+        lines[n].y = ys + (size_t)i * rec->count;
+        lines[n].count = rec->count;
         lines[n].right_axis = i >= o->ny;
         lines[n].colour = i;
         n++;
@@ -513,13 +509,13 @@ static int plot_run(const plot_opts *o, plot_result *res)
         }
     }
     /* the main flight's events, where the x quantity was at their times */
-    for (i = 0; i < sim.summary.event_count && ne < OG_MAX_SIM_EVENTS; i++) {
-        const og_sim_event *e = &sim.summary.events[i];
+    for (i = 0; i < summary->event_count && ne < OG_MAX_SIM_EVENTS; i++) {
+        const og_sim_event *e = &summary->events[i];
         if (e->branch != 0 || e->type == OG_SIM_LAUNCH || e->type == OG_SIM_END)
             continue;
         snprintf(event_names[ne], sizeof event_names[ne], "%s %.2f s", og_sim_event_str(e->type), (double)e->time);
         events[ne].label = event_names[ne];
-        events[ne].x = at_time(&rec, o->x, (double)e->time);
+        events[ne].x = at_time(rec, o->x, (double)e->time);
         ne++;
     }
     res->events = ne;
@@ -528,7 +524,7 @@ static int plot_run(const plot_opts *o, plot_result *res)
     axis_label(xlabel, sizeof xlabel, &o->x, 1);
     snprintf(title, sizeof title, "%s: %s", og_rocket_text(og_ork_rocket(ork), og_ork_rocket(ork)->name), s->name);
     snprintf(subtitle, sizeof subtitle, "ogive: apogee %.1f m at %.2f s, flight %.1f s; solid: ogive, dashed: OpenRocket's stored series%s",
-             res->apogee, (double)sim.summary.apogee_time, res->flight_time, res->stored_lines ? "" : " (none)");
+             res->apogee, (double)summary->apogee_time, res->flight_time, res->stored_lines ? "" : " (none)");
     memset(&plot, 0, sizeof plot);
     plot.title = title;
     plot.subtitle = subtitle;
@@ -551,9 +547,8 @@ done:
     free(xs);
     free(ys);
     free(sx);
-    og_recorder_free(&rec);
+    og_fly_result_free(&fr);
     og_ork_series_free(stored);
-    og_ext_flight_free(xf);
     if (db)
         og_motordb_free(db);
     og_ork_free(ork);

@@ -18,7 +18,7 @@
 #define RULERS 24.0      /* mm at the foot of the page: the two rulers */
 #define GAP 6.0          /* mm between parts */
 #define LABEL 8.0        /* mm above a part: its label */
-#define GUIDE_HEIGHT 22.0
+#define GUIDE_HEIGHT 24.0
 
 void og_paper_size(og_paper paper, double *width_mm, double *height_mm, const char **name)
 {
@@ -56,6 +56,7 @@ typedef struct part {
     part_kind kind;
     uint16_t component;
     int segment, segments;     /* guides: this piece of the strip, of how many */
+    int extra;                 /* rings: copies of other components of the same name and size */
     double w, h;               /* mm, with the label */
     int page;                  /* from 0 */
     double x, y;               /* mm, top left on its page */
@@ -163,7 +164,7 @@ static void draw_ring(og_svg *s, const og_rocket *r, const og_layout *l, const p
     const char *name = og_rocket_text(r, c->name);
     snprintf(id, sizeof id, "ring-%u", (unsigned)p->component);
     og_svg_group(s, "part", id);
-    og_svg_text(s, p->x, p->y + 3.2, 3.0, "start", 0, "", "%s: cut %d", name, copies_of(r, p->component));
+    og_svg_text(s, p->x, p->y + 3.2, 3.0, "start", 0, "", "%s: cut %d", name, copies_of(r, p->component) + p->extra);
     if (holes > 1)
         og_svg_text(s, p->x, p->y + 6.6, 2.4, "start", 0, "", "OD %.1f mm, %d holes of %.1f mm", 2 * R, holes,
                     2000.0 * hr[0]);
@@ -216,12 +217,12 @@ static void draw_guide(og_svg *s, const og_rocket *r, const og_layout *l, const 
                     p->segment + 1, p->segments);
     else
         og_svg_text(s, p->x, p->y + 3.2, 3.0, "start", 0, "", "%s: marking guide", name);
-    og_svg_text(s, p->x, p->y + 6.6, 2.4, "start", 0, "", "wrap round the tube (OD %.1f mm): the ends meet, %.1f mm",
+    og_svg_text(s, p->x, p->y + 6.6, 2.4, "start", 0, "",
+                "wrap round the tube (OD %.1f mm, %.1f mm round): the ends meet; solid: fins, dashed: lugs, buttons",
                 2000.0 * (double)l->at[p->component].outer_radius, C);
     og_svg_rect(s, p->x, p->y + LABEL, u1 - u0, GUIDE_HEIGHT, "cut guide", name);
     for (k = c->first_child; k != OG_NONE; k = r->components[k].next_sibling) {
         const og_component *f = &r->components[k];
-        const char *fname = og_rocket_text(r, f->name);
         char label[80];
         int i;
         switch (f->kind) {
@@ -229,22 +230,22 @@ static void draw_guide(og_svg *s, const og_rocket *r, const og_layout *l, const 
         case OG_KIND_ELLIPTICAL_FINS:
         case OG_KIND_FREEFORM_FINS:
             for (i = 0; i < f->u.fins.count; i++) {
-                snprintf(label, sizeof label, "%.40s %d", fname, i + 1);
+                snprintf(label, sizeof label, "fin %d", i + 1);
                 guide_mark(s, p, C, u0, u1, (double)f->u.fins.rotation + 2.0 * PI * i / f->u.fins.count, "mark", label);
             }
             break;
         case OG_KIND_TUBE_FINS:
             for (i = 0; i < f->u.tube_fins.count; i++) {
-                snprintf(label, sizeof label, "%.40s %d", fname, i + 1);
+                snprintf(label, sizeof label, "tube %d", i + 1);
                 guide_mark(s, p, C, u0, u1, (double)f->u.tube_fins.rotation + 2.0 * PI * i / f->u.tube_fins.count,
                            "mark", label);
             }
             break;
         case OG_KIND_LAUNCH_LUG:
-            guide_mark(s, p, C, u0, u1, (double)f->u.launch_lug.angle, "mark2", fname);
+            guide_mark(s, p, C, u0, u1, (double)f->u.launch_lug.angle, "mark2", "lug");
             break;
         case OG_KIND_RAIL_BUTTON:
-            guide_mark(s, p, C, u0, u1, (double)f->u.rail_button.angle, "mark2", fname);
+            guide_mark(s, p, C, u0, u1, (double)f->u.rail_button.angle, "mark2", "button");
             break;
         default:
             break;
@@ -312,7 +313,24 @@ og_status og_picture_write_templates(const char *path, const og_rocket *r, const
             p->h = LABEL + maxy - miny;
             count++;
         } else if ((c->kind == OG_KIND_CENTERING_RING || c->kind == OG_KIND_BULKHEAD) && l->at[k].outer_radius > 0) {
-            double d = 2000.0 * (double)l->at[k].outer_radius;
+            double d = 2000.0 * (double)l->at[k].outer_radius, hy[16], hz[16], hr[16];
+            int j, same = -1;
+            /* rings of the same name, kind and size (no cluster holes) are one template, cut so many times */
+            for (j = 0; j < count && ring_holes(r, l, k, hy, hz, hr, 16) == 0; j++) {
+                const part *q = &parts[j];
+                if (q->kind == PART_RING && r->components[q->component].kind == c->kind &&
+                    !strcmp(og_rocket_text(r, r->components[q->component].name), og_rocket_text(r, c->name)) &&
+                    l->at[q->component].outer_radius == l->at[k].outer_radius &&
+                    (c->kind == OG_KIND_BULKHEAD || l->at[q->component].inner_radius == l->at[k].inner_radius) &&
+                    ring_holes(r, l, q->component, hy, hz, hr, 16) == 0) {
+                    same = j;
+                    break;
+                }
+            }
+            if (same >= 0) {
+                parts[same].extra += copies_of(r, k);
+                continue;
+            }
             p->kind = PART_RING;
             p->w = d > 55 ? d : 55;
             p->h = LABEL + d;
