@@ -207,6 +207,7 @@ static void draw_guide(og_svg *s, const og_rocket *r, const og_layout *l, const 
     double C = circumference_mm(l, p->component), u0 = p->segment * piece, u1 = u0 + piece;
     uint16_t k;
     char id[40];
+    int sets = 0;
     const char *name = og_rocket_text(r, c->name);
     if (u1 > C)
         u1 = C;
@@ -218,7 +219,7 @@ static void draw_guide(og_svg *s, const og_rocket *r, const og_layout *l, const 
     else
         og_svg_text(s, p->x, p->y + 3.2, 3.0, "start", 0, "", "%s: marking guide", name);
     og_svg_text(s, p->x, p->y + 6.6, 2.4, "start", 0, "",
-                "wrap round the tube (OD %.1f mm, %.1f mm round): the ends meet; solid: fins, dashed: lugs, buttons",
+                "wrap round the tube (OD %.1f mm, %.1f mm round): the ends meet",
                 2000.0 * (double)l->at[p->component].outer_radius, C);
     og_svg_rect(s, p->x, p->y + LABEL, u1 - u0, GUIDE_HEIGHT, "cut guide", name);
     for (k = c->first_child; k != OG_NONE; k = r->components[k].next_sibling) {
@@ -229,10 +230,15 @@ static void draw_guide(og_svg *s, const og_rocket *r, const og_layout *l, const 
         case OG_KIND_TRAPEZOID_FINS:
         case OG_KIND_ELLIPTICAL_FINS:
         case OG_KIND_FREEFORM_FINS:
+            /* each fin set a letter (A, B ...), named under the strip */
+            if (sets < 26)
+                og_svg_text(s, p->x, p->y + LABEL + GUIDE_HEIGHT + 3.2 * (sets + 1), 2.2, "start", 0, "",
+                            "%c: %.60s", 'A' + sets, og_rocket_text(r, f->name));
             for (i = 0; i < f->u.fins.count; i++) {
-                snprintf(label, sizeof label, "fin %d", i + 1);
+                snprintf(label, sizeof label, "%c%d", sets < 26 ? 'A' + sets : '?', i + 1);
                 guide_mark(s, p, C, u0, u1, (double)f->u.fins.rotation + 2.0 * PI * i / f->u.fins.count, "mark", label);
             }
+            sets++;
             break;
         case OG_KIND_TUBE_FINS:
             for (i = 0; i < f->u.tube_fins.count; i++) {
@@ -251,6 +257,8 @@ static void draw_guide(og_svg *s, const og_rocket *r, const og_layout *l, const 
             break;
         }
     }
+    og_svg_text(s, p->x, p->y + LABEL + GUIDE_HEIGHT + 3.2 * (sets + 1), 2.2, "start", 0, "",
+                "solid: fins, dashed: lugs and rail buttons");
     og_svg_group_end(s);
 }
 
@@ -340,7 +348,7 @@ og_status og_picture_write_templates(const char *path, const og_rocket *r, const
     for (k = og_rocket_next(r, OG_ROOT, NULL); k != OG_NONE; k = og_rocket_next(r, k, NULL)) {
         const og_component *c = &r->components[k];
         uint16_t q;
-        int marks = 0, seg, segs;
+        int marks = 0, seg, segs, sets = 0;
         double C;
         if (c->kind != OG_KIND_BODY_TUBE || !(l->at[k].outer_radius > 0))
             continue;
@@ -348,6 +356,7 @@ og_status og_picture_write_templates(const char *path, const og_rocket *r, const
             og_kind kk = (og_kind)r->components[q].kind;
             marks += kk == OG_KIND_TRAPEZOID_FINS || kk == OG_KIND_ELLIPTICAL_FINS || kk == OG_KIND_FREEFORM_FINS ||
                      kk == OG_KIND_TUBE_FINS || kk == OG_KIND_LAUNCH_LUG || kk == OG_KIND_RAIL_BUTTON;
+            sets += kk == OG_KIND_TRAPEZOID_FINS || kk == OG_KIND_ELLIPTICAL_FINS || kk == OG_KIND_FREEFORM_FINS;
         }
         if (!marks)
             continue;
@@ -363,7 +372,7 @@ og_status og_picture_write_templates(const char *path, const og_rocket *r, const
             p->w = seg + 1 < segs ? piece : C - seg * piece;
             if (p->w < 80)
                 p->w = 80 < piece ? 80 : piece; /* the label's room; the strip is drawn its own length */
-            p->h = LABEL + GUIDE_HEIGHT;
+            p->h = LABEL + GUIDE_HEIGHT + 3.2 * ((sets < 26 ? sets : 26) + 1) + 1.0;
         }
     }
     if (count == 0) {
