@@ -7,7 +7,7 @@ Opens the design, shows the Dispersion screen (7), starts a run of 20000 flights
 progress bar shows and that x stops it; sets 300 flights (n), runs them (r) and checks the figures:
 every flight flew, the 1/2/3-sigma lines with their fractions, a ground grid with labels, and an
 apogee histogram whose bars' counts add up to the flights that flew and whose bin centres rise;
-then S (next seed) and r again give another apogee mean; quits and checks the exit status and
+then S (next seed) and r again give another apogee mean; P writes the map as SVG with every landing; quits and checks the exit status and
 stderr (AddressSanitizer). Exit 0 passed, 1 failed, 77 skipped (no tmux).
 """
 import os
@@ -31,6 +31,10 @@ def histogram(screen):
 
 
 def flow(exe, design, tmp):
+    # a copy: P writes the map beside the design
+    copy = os.path.join(tmp, "disp.ork")
+    shutil.copy(design, copy)
+    design = copy
     sess = Session(tmp, command(exe, [design], tmp, "disp"), width=110, height=40)
     try:
         sess.wait(r"Design", "the program started")
@@ -77,6 +81,14 @@ def flow(exe, design, tmp):
         m2 = sess.wait(r"300 of 300 flew \(seed 2\) in [0-9.]+ s; apogee ([0-9.]+) m", "the second run", timeout=60)
         if float(m2.group(1)) == mean:
             raise Failure("another seed gave the same mean apogee %g" % mean)
+        # P: the map as an SVG picture beside the design, every landing in it
+        sess.keys("P")
+        sess.wait(r"wrote \S*disp-dispersion-sim1\.svg", "the map written")
+        import xml.etree.ElementTree as ET
+        root = ET.parse(os.path.join(tmp, "disp-dispersion-sim1.svg")).getroot()
+        g = [e for e in root.iter() if e.get("id") == "landings"]
+        if not g or len(list(g[0].iter("{http://www.w3.org/2000/svg}circle"))) != 300:
+            raise Failure("the map does not hold the 300 landings")
         sess.keys("q")
         finish(sess, tmp, "disp")
     finally:

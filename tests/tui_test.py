@@ -462,6 +462,39 @@ def warning_on_open(exe, design, tmp):
         sess.kill()
 
 
+def pictures_keys(exe, design, tmp):
+    """P on the Design screen writes the side view, the rear view and the templates beside the design and
+    says where; P on the Plot screen writes the plot shown. Each file parses as SVG in mm."""
+    import xml.etree.ElementTree as ET
+    path = os.path.join(tmp, "pics.ork")
+    shutil.copy(design, path)
+    sess = Session(tmp, command(exe, [path], tmp, "pics"), width=200)
+    try:
+        sess.wait(r"Quick .*apogee \d+\.\d+ m", "the quick flight")
+        sess.keys("P")
+        sess.wait(r"wrote \S*pics-rocket\.svg, \S*pics-rocket-back\.svg and \S*pics-fins\.svg", "the pictures written")
+        sess.keys("3")
+        sess.wait(r"Simulation\s+Motors\s+Status", "the Simulations screen")
+        sess.keys("r")
+        sess.wait(r"up to date\s+\d+\.\d+", "the simulation's result")
+        sess.keys("Enter")
+        sess.wait(r"vs Time \(s\)", "the plot")
+        sess.keys("P")
+        sess.wait(r"wrote \S*pics-sim\d+\.svg", "the plot written")
+        for name in ("pics-rocket.svg", "pics-rocket-back.svg", "pics-fins.svg"):
+            root = ET.parse(os.path.join(tmp, name)).getroot()
+            if not root.get("width", "").endswith("mm"):
+                raise Failure("%s is not sized in mm" % name)
+        plots = [f for f in os.listdir(tmp) if re.fullmatch(r"pics-sim\d+\.svg", f)]
+        if len(plots) != 1 or not list(ET.parse(os.path.join(tmp, plots[0])).getroot().iter("{http://www.w3.org/2000/svg}polyline")):
+            raise Failure("the plot picture has no line: %s" % plots)
+        sess.keys("q")
+        finish(sess, tmp, "pics")
+        print("P: the side view, rear view, templates and plot written beside the design")
+    finally:
+        sess.kill()
+
+
 def ork_xml(path):
     """The XML root of a .ork file, whichever container it is in (plain, gzip or ZIP)."""
     import gzip
@@ -935,9 +968,10 @@ def main():
             boosters_shown(exe, tmp)
             warning_on_open(exe, design, tmp)
             small_terminal(exe, design, tmp)
+            pictures_keys(exe, design, tmp)
     except Failure as e:
         print("FAILED: %s" % e)
-        for tag in ("main", "small", "delete", "reopen", "warned", "ext", "fins", "fins2", "configs", "pods", "pods2", "boosters"):
+        for tag in ("main", "small", "delete", "reopen", "warned", "ext", "fins", "fins2", "configs", "pods", "pods2", "boosters", "pics"):
             p = os.path.join(tmp, tag + ".stderr")
             if os.path.exists(p) and os.path.getsize(p):
                 print("%s stderr:\n%s" % (tag, open(p, errors="replace").read()))
