@@ -3,6 +3,7 @@
  * margin, dimensions and a title block; and the rear view. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include "ogive/aero.h"
 #include "ogive/atmosphere.h"
@@ -129,7 +130,8 @@ og_status og_picture_rocket_figures(og_picture_rocket *p, og_error *err)
     og_air air;
     og_aero_conditions c;
     og_aero_forces forces;
-    static og_sim sim; /* large; the pictures are written from one thread at a time */
+    og_sim *sim;
+    og_status st;
     if (!p->rocket || !p->layout || !m || m->stage_count < 1)
         return og_error_printf(err, OG_ERR_INVALID, "the picture needs the design, its layout and its model");
     aero = &m->aero[m->stage_count - 1];
@@ -137,10 +139,15 @@ og_status og_picture_rocket_figures(og_picture_rocket *p, og_error *err)
     p->diameter = 2.0 * (double)p->layout->max_radius;
     p->reference_length = (double)aero->reference_length;
     og_launch_defaults(&launch);
-    if (og_sim_init(&sim, m, &launch, NULL, err) != OG_OK)
-        return err ? err->status : OG_ERR_INVALID;
-    p->mass = (double)sim.data.mass;
-    p->cg = (double)sim.data.cg;
+    if (!(sim = malloc(sizeof *sim))) /* large: on the heap */
+        return og_error_printf(err, OG_ERR_NOMEM, "out of memory");
+    if ((st = og_sim_init(sim, m, &launch, NULL, err)) == OG_OK) {
+        p->mass = (double)sim->data.mass;
+        p->cg = (double)sim->data.cg;
+    }
+    free(sim);
+    if (st != OG_OK)
+        return st;
     og_atmosphere_init(&atm, NULL);
     og_atmosphere_at(&atm, 0, &air);
     og_aero_conditions_init(&c, (og_real)0.3, air.speed_of_sound, air.kinematic_viscosity);
@@ -204,10 +211,8 @@ static void side_fins(pen *p, const og_rocket *r, const og_layout *l, uint16_t k
     int n = og_picture_fin_outline(r, k, 0, xs, ys, OG_PICTURE_FIN_POINTS), i, j;
     for (i = 0; i < c->u.fins.count; i++) {
         double a = (double)c->u.fins.rotation + 2.0 * PI * i / c->u.fins.count + p->turn, cs = cos(a);
-        if (fabs(cs) < 0.02) {
-            /* edge on: the fin's thickness along its root, across the body */
-            continue;
-        }
+        if (fabs(cs) < 0.02)
+            continue; /* edge on: in front of the body or behind it */
         for (j = 0; j < n; j++) {
             px[j] = PX(p, (double)pl->x + xs[j]);
             py[j] = PY(p, ((double)pl->body_radius + ys[j]) * cs);
