@@ -292,6 +292,12 @@ if io_enabled and tools_enabled
          args: picture_args + [meson.current_build_dir() / 'pictures-browser', '--browser'], suite: 'tools',
          timeout: 300)
     endif
+    # every option of every command: the parser takes what the help (printed from the command's option
+    # table, tools/args.h) lists, and docs/cli.md's section of the command names each of them
+    test('cli-options', python3_cli,
+      args: [files('cli_options_test.py'), ogive_cli, meson.project_source_root() / 'docs' / 'cli.md',
+             meson.project_source_root() / 'tools'],
+      suite: 'tools', timeout: 120)
     # RockSim designs read, converted to .ork (OpenRocket 24's elements and order) and flown with a motor
     # named on the command line
     test('rocksim-cli', python3_cli,

@@ -1,5 +1,5 @@
 /* ogive draw, ogive template, ogive plot: the pictures of a design as SVG files (docs/pictures.md).
- * Each command reads its options into a struct, runs (loads, compiles or flies, writes the picture
+ * Each command reads its options (its og_option table, args.h) into a struct, runs (loads, compiles or flies, writes the picture
  * through the library's writers in ogive/picture.h) into a result, and prints the result. */
 #include <limits.h>
 #include <math.h>
@@ -34,16 +34,24 @@ typedef struct draw_result {
     og_picture_rocket pic;
 } draw_result;
 
-static int draw_usage(FILE *out)
-{
-    fprintf(out, "usage: ogive draw FILE.ork [--config N] [--out rocket.svg] [--back] [--motors DIR]...\n"
-                 "  draws the rocket to scale as SVG: every component, pods and boosters at their instances,\n"
-                 "  the configuration's motors in their mounts, CG and CP with the stability margin,\n"
-                 "  dimensions and a title block (--back: the rear view); N counts from 1 (default: the\n"
-                 "  design's default configuration); the file is written atomically (default rocket.svg,\n"
-                 "  rocket-back.svg with --back)\n");
-    return out == stdout ? 0 : OG_USAGE;
-}
+enum { OPT_CONFIG = 256, OPT_OUT, OPT_BACK, OPT_MOTORS, OPT_PAPER, OPT_SIM, OPT_Y, OPT_Y2, OPT_X, OPT_NO_STORED,
+       OPT_NO_EXT };
+
+static const og_option draw_options[] = {
+    { "config", 0, "N", "draw motor configuration N (counting from 1; default: the design's default)", OPT_CONFIG },
+    { "out", 0, "rocket.svg", "the file to write (default rocket.svg, rocket-back.svg with --back)", OPT_OUT },
+    { "back", 0, NULL, "the rear view: fins, lugs, rail buttons, pods, motors", OPT_BACK },
+    { "motors", 0, "DIR", "add a directory of motor files to the database (may be repeated)", OPT_MOTORS },
+    { NULL, 0, NULL, NULL, 0 },
+};
+
+const og_command og_command_draw = {
+    "draw", "FILE.ork", "the rocket to scale as SVG: CG, CP, stability margin, dimensions",
+    "draws the rocket to scale as SVG (docs/pictures.md): every component, pods and boosters at their "
+    "instances, the configuration's motors in their mounts, CG and CP with the stability margin, "
+    "dimensions and a title block; the file is written atomically",
+    draw_options, og_cmd_draw,
+};
 
 /* The design of a file and its configuration's model (motors from the database when it has them: else
  * none, said in note). *ork must be freed by the caller. Returns 0 after printing why. */
@@ -139,11 +147,6 @@ static void draw_print(const draw_opts *o, const draw_result *res)
 
 int og_cmd_draw(int argc, char **argv)
 {
-    static const struct option longopts[] = {
-        { "config", required_argument, NULL, 'c' }, { "out", required_argument, NULL, 'o' },
-        { "back", no_argument, NULL, 'b' },         { "motors", required_argument, NULL, 'm' },
-        { "help", no_argument, NULL, 'h' },         { NULL, 0, NULL, 0 },
-    };
     draw_opts o;
     draw_result *res;
     int c, status;
@@ -151,26 +154,27 @@ int og_cmd_draw(int argc, char **argv)
     o.dirs = calloc((size_t)argc + 1, sizeof *o.dirs);
     if (!o.dirs)
         return 1;
-    og_args_begin("draw", argc, argv);
-    while ((c = og_args_next("", longopts)) != -1) {
+    og_args_start(&og_command_draw, argc, argv);
+    while ((c = og_args_option()) != -1) {
         const char *v = og_args_value();
-        switch (c) {
-        case 'c':
+        if (c == OPT_CONFIG) {
             if (!og_args_long("--config", v, 1, OG_MAX_CONFIGS, &o.config))
                 goto usage;
-            break;
-        case 'o':
+        } else if (c == OPT_OUT) {
             if (!*v) {
                 og_args_error("--out needs a file name");
                 goto usage;
             }
             o.out = v;
-            break;
-        case 'b': o.back = 1; break;
-        case 'm': o.dirs[o.ndirs++] = (char *)v; break;
-        case 'h': free(o.dirs); return draw_usage(stdout);
-        default: goto usage;
-        }
+        } else if (c == OPT_BACK)
+            o.back = 1;
+        else if (c == OPT_MOTORS)
+            o.dirs[o.ndirs++] = (char *)v;
+        else if (c == OG_ARGS_HELP) {
+            free(o.dirs);
+            return og_args_help(&og_command_draw, stdout);
+        } else
+            goto usage;
     }
     if (!og_args_design(-1, &o.file))
         goto usage;
@@ -187,7 +191,7 @@ int og_cmd_draw(int argc, char **argv)
     return status;
 usage:
     free(o.dirs);
-    return draw_usage(stderr);
+    return og_args_help(&og_command_draw, stderr);
 }
 
 /* ==== ogive template ================================================================================= */
@@ -202,16 +206,21 @@ typedef struct template_result {
     char note[512];
 } template_result;
 
-static int template_usage(FILE *out)
-{
-    fprintf(out, "usage: ogive template FILE.ork [--out fins.svg] [--paper a4|letter]\n"
-                 "  writes the parts to cut at 1:1 as SVG pages of the paper's size (default A4): each fin\n"
-                 "  set's outline with its tab, centering rings and bulkheads with their diameters, a\n"
-                 "  fin-marking guide for each body tube with fins, lugs or rail buttons, and a ruler in mm\n"
-                 "  and in inches to check the printer's scale (print at 100 %%, actual size); page 1 goes\n"
-                 "  to OUT (default fins.svg), page K to OUT's name with -K before the extension\n");
-    return out == stdout ? 0 : OG_USAGE;
-}
+static const og_option template_options[] = {
+    { "out", 0, "fins.svg", "page 1 goes there (default fins.svg), page K to its name with -K before the extension",
+      OPT_OUT },
+    { "paper", 0, "a4|letter", "the paper's size (default a4)", OPT_PAPER },
+    { NULL, 0, NULL, NULL, 0 },
+};
+
+const og_command og_command_template = {
+    "template", "FILE.ork", "fins, rings and marking guides at 1:1 to print (SVG pages)",
+    "writes the parts to cut at 1:1 as SVG pages of the paper's size (docs/pictures.md): each fin set's "
+    "outline with its tab, centering rings and bulkheads with their diameters, a fin-marking guide for "
+    "each body tube with fins, lugs or rail buttons, and a ruler in mm and in inches to check the "
+    "printer's scale (print at 100 %, actual size)",
+    template_options, og_cmd_template,
+};
 
 static int template_run(const template_opts *o, template_result *res)
 {
@@ -254,42 +263,36 @@ static void template_print(const template_opts *o, const template_result *res)
 
 int og_cmd_template(int argc, char **argv)
 {
-    static const struct option longopts[] = {
-        { "out", required_argument, NULL, 'o' }, { "paper", required_argument, NULL, 'p' },
-        { "help", no_argument, NULL, 'h' },      { NULL, 0, NULL, 0 },
-    };
     template_opts o;
     template_result res;
     int c, status;
     memset(&o, 0, sizeof o);
     o.out = "fins.svg";
-    og_args_begin("template", argc, argv);
-    while ((c = og_args_next("", longopts)) != -1) {
+    og_args_start(&og_command_template, argc, argv);
+    while ((c = og_args_option()) != -1) {
         const char *v = og_args_value();
-        switch (c) {
-        case 'o':
+        if (c == OPT_OUT) {
             if (!*v) {
                 og_args_error("--out needs a file name");
-                return template_usage(stderr);
+                return og_args_help(&og_command_template, stderr);
             }
             o.out = v;
-            break;
-        case 'p':
+        } else if (c == OPT_PAPER) {
             if (!strcmp(v, "a4") || !strcmp(v, "A4"))
                 o.paper = OG_PAPER_A4;
             else if (!strcmp(v, "letter") || !strcmp(v, "Letter"))
                 o.paper = OG_PAPER_LETTER;
             else {
                 og_args_error("--paper takes a4 or letter, not '%s'", v);
-                return template_usage(stderr);
+                return og_args_help(&og_command_template, stderr);
             }
-            break;
-        case 'h': return template_usage(stdout);
-        default: return template_usage(stderr);
-        }
+        } else if (c == OG_ARGS_HELP)
+            return og_args_help(&og_command_template, stdout);
+        else
+            return og_args_help(&og_command_template, stderr);
     }
     if (!og_args_design(-1, &o.file))
-        return template_usage(stderr);
+        return og_args_help(&og_command_template, stderr);
     status = template_run(&o, &res);
     if (status == 0)
         template_print(&o, &res);
@@ -318,20 +321,29 @@ typedef struct plot_result {
     double apogee, flight_time;
 } plot_result;
 
-static int plot_usage(FILE *out)
-{
-    int i;
-    fprintf(out, "usage: ogive plot FILE.ork --sim N [--y Q[,Q...]] [--y2 Q[,Q...]] [--x Q] [--out flight.svg]\n"
-                 "                 [--no-stored] [--no-extensions] [--motors DIR]...\n"
-                 "  flies simulation N (from 1) with its conditions and plots its series against time (or\n"
-                 "  against --x) as SVG, the events marked, OpenRocket's stored series of the same quantities\n"
-                 "  overlaid dashed when the file has them (--no-stored: not); defaults --y altitude,velocity\n"
-                 "  --y2 acceleration, --out flight.svg; units SI; quantities:\n   ");
-    for (i = 0; i < og_plot_quantity_count(); i++)
-        fprintf(out, " %s", og_plot_quantity_get(i)->key);
-    fprintf(out, "\n");
-    return out == stdout ? 0 : OG_USAGE;
-}
+static const og_option plot_options[] = {
+    { "sim", 0, "N", "fly and plot simulation N (counting from 1; needed)", OPT_SIM },
+    { "y", 0, "Q[,Q...]", "the quantities on the left axis (default altitude,velocity; then --y2 defaults to "
+                          "acceleration)", OPT_Y },
+    { "y2", 0, "Q[,Q...]", "the quantities on the right axis", OPT_Y2 },
+    { "x", 0, "Q", "the quantity on the horizontal axis (default time)", OPT_X },
+    { "out", 0, "flight.svg", "the file to write (default flight.svg)", OPT_OUT },
+    { "no-stored", 0, NULL, "leave OpenRocket's stored series out", OPT_NO_STORED },
+    { "no-extensions", 0, NULL, "fly without the file's extensions", OPT_NO_EXT },
+    { "motors", 0, "DIR", "add a directory of motor files to the database (may be repeated)", OPT_MOTORS },
+    { NULL, 0, NULL, NULL, 0 },
+};
+
+const og_command og_command_plot = {
+    "plot", "FILE.ork", "a flight's series against time or each other as SVG, events marked",
+    "flies simulation N as ogive sim does and plots its series against time (or against --x) as SVG "
+    "(docs/pictures.md), the events marked, OpenRocket's stored series of the same quantities overlaid "
+    "dashed when the file has them; units SI; the quantities: time, altitude, vertical_velocity, "
+    "velocity, vertical_acceleration, acceleration, east, north, lateral_distance, aoa, roll_rate, "
+    "pitch_rate, yaw_rate, mass, motor_mass, cg, cp, stability, thrust, drag, cd, mach, reynolds, "
+    "air_density, air_pressure, air_temperature, wind_speed, time_step",
+    plot_options, og_cmd_plot,
+};
 
 /* "altitude,velocity" into quantities; 0 after printing what is wrong. */
 static int parse_quantities(const char *option, const char *text, const og_plot_quantity **out, int *n)
@@ -565,13 +577,6 @@ static void plot_print(const plot_opts *o, const plot_result *res)
 
 int og_cmd_plot(int argc, char **argv)
 {
-    static const struct option longopts[] = {
-        { "sim", required_argument, NULL, 'k' },  { "y", required_argument, NULL, 'y' },
-        { "y2", required_argument, NULL, 'Y' },   { "x", required_argument, NULL, 'x' },
-        { "out", required_argument, NULL, 'o' },  { "no-stored", no_argument, NULL, 'S' },
-        { "no-extensions", no_argument, NULL, 'E' }, { "motors", required_argument, NULL, 'm' },
-        { "help", no_argument, NULL, 'h' },       { NULL, 0, NULL, 0 },
-    };
     plot_opts o;
     plot_result res;
     int c, status, have_y = 0, have_y2 = 0;
@@ -581,43 +586,42 @@ int og_cmd_plot(int argc, char **argv)
     o.dirs = calloc((size_t)argc + 1, sizeof *o.dirs);
     if (!o.dirs)
         return 1;
-    og_args_begin("plot", argc, argv);
-    while ((c = og_args_next("", longopts)) != -1) {
+    og_args_start(&og_command_plot, argc, argv);
+    while ((c = og_args_option()) != -1) {
         const char *v = og_args_value();
-        switch (c) {
-        case 'k':
+        if (c == OPT_SIM) {
             if (!og_args_long("--sim", v, 1, INT_MAX, &o.sim))
                 goto usage;
-            break;
-        case 'y':
+        } else if (c == OPT_Y) {
             if (!parse_quantities("--y", v, o.y, &o.ny))
                 goto usage;
             have_y = 1;
-            break;
-        case 'Y':
+        } else if (c == OPT_Y2) {
             if (!parse_quantities("--y2", v, o.y2, &o.ny2))
                 goto usage;
             have_y2 = 1;
-            break;
-        case 'x':
+        } else if (c == OPT_X) {
             if (!(o.x = og_plot_quantity_find(v))) {
                 og_args_error("--x: no quantity '%s' (ogive plot --help lists them)", v);
                 goto usage;
             }
-            break;
-        case 'o':
+        } else if (c == OPT_OUT) {
             if (!*v) {
                 og_args_error("--out needs a file name");
                 goto usage;
             }
             o.out = v;
-            break;
-        case 'S': o.no_stored = 1; break;
-        case 'E': o.no_ext = 1; break;
-        case 'm': o.dirs[o.ndirs++] = (char *)v; break;
-        case 'h': free(o.dirs); return plot_usage(stdout);
-        default: goto usage;
-        }
+        } else if (c == OPT_NO_STORED)
+            o.no_stored = 1;
+        else if (c == OPT_NO_EXT)
+            o.no_ext = 1;
+        else if (c == OPT_MOTORS)
+            o.dirs[o.ndirs++] = (char *)v;
+        else if (c == OG_ARGS_HELP) {
+            free(o.dirs);
+            return og_args_help(&og_command_plot, stdout);
+        } else
+            goto usage;
     }
     if (!og_args_design(-1, &o.file))
         goto usage;
@@ -645,5 +649,5 @@ int og_cmd_plot(int argc, char **argv)
     return status;
 usage:
     free(o.dirs);
-    return plot_usage(stderr);
+    return og_args_help(&og_command_plot, stderr);
 }
