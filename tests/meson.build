@@ -281,17 +281,14 @@ if io_enabled and tools_enabled
              meson.project_source_root() / '..' / 'shared' / 'reference' / 'designs' / 'or24-simple-model-rocket.ork'],
       suite: 'tools', timeout: 300)
     # The pictures (docs/pictures.md): every SVG parses with its elements, the templates measure what
-    # the designs' XML says; then each opened in headless Chromium (skipped, saying why, without it)
-    picture_args = [files('picture_test.py'), ogive_cli, meson.project_source_root() / 'designs' / 'simple.ork',
-                    meson.project_source_root() / '..' / 'shared' / 'reference' / 'designs']
-    test('pictures', python3_cli, args: picture_args + [meson.current_build_dir() / 'pictures'], suite: 'tools',
-         timeout: 120)
-    # the browser once, in the default build (the float and sanitizer builds draw the same pictures)
-    if get_option('real') == 'double' and get_option('b_sanitize') == 'none'
-    test('pictures-browser', python3_cli,
-         args: picture_args + [meson.current_build_dir() / 'pictures-browser', '--browser'], suite: 'tools',
-         timeout: 300)
-    endif
+    # the designs' XML says; in the default build each is also opened in headless Chromium (skipped,
+    # saying why, without it); the float and sanitizer builds draw the same pictures without the browser
+    picture_browser = get_option('real') == 'double' and get_option('b_sanitize') == 'none'
+    test('pictures', python3_cli,
+         args: [files('picture_test.py'), ogive_cli, meson.project_source_root() / 'designs' / 'simple.ork',
+                meson.project_source_root() / '..' / 'shared' / 'reference' / 'designs',
+                meson.current_build_dir() / 'pictures'] + (picture_browser ? ['--browser'] : []),
+         suite: 'tools', timeout: 300)
     # every option of every command: the parser takes what the help (printed from the command's option
     # table, tools/args.h) lists, and docs/cli.md's section of the command names each of them
     test('cli-options', python3_cli,

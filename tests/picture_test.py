@@ -6,7 +6,9 @@ not ogive's reading of it) within 0.01 mm; with --browser, each picture is opene
 Chromium and its screenshot must not be blank.
 
 usage: picture_test.py OGIVE BUNDLED.ork REFERENCE_DIR OUT_DIR [--browser]
-Exit 77 (skipped) with the reason when the reference designs or (with --browser) chromium are absent.
+Exit 77 (skipped, saying why) with --browser when chromium is absent, once the checks of structure
+have passed (their failure is exit 1 all the same); without the reference designs only the bundled
+design is drawn and measured.
 """
 import math
 import os
@@ -343,9 +345,6 @@ def main():
     ogive, bundled, refdir, out = args[:4]
     os.makedirs(out, exist_ok=True)
     chromium = shutil.which("chromium") or shutil.which("chromium-browser")
-    if browser and not chromium:
-        print("skipped: chromium is not installed (tools/deps.sh installs Debian's chromium package)")
-        return 77
     designs = [("bundled", bundled, True)]
     # every picture of three designs (pods, a cluster and elliptical fins, free-form fins); the
     # templates of two more whose fins have tabs (a high-power rocket's guides split over pieces)
@@ -395,7 +394,7 @@ def main():
           (len(pictures), measured))
     if measured == 0:
         fail("no template outline was measured")
-    if browser:
+    if browser and chromium:
         screenshots(chromium, pictures, out)
     # bad input: a usage error is exit 2, a design with nothing to cut is a failure naming it
     for bad in (["draw"], ["template", bundled, "--paper", "a3"], ["plot", bundled], ["plot", bundled, "--sim", "1", "--y", "nope"],
@@ -403,7 +402,14 @@ def main():
         p = subprocess.run([ogive] + bad, capture_output=True, text=True)
         if p.returncode != 2:
             fail("ogive %s: exit %d, not 2 (usage)" % (" ".join(bad), p.returncode))
-    return 1 if failures else 0
+    if failures:
+        return 1
+    if browser and not chromium:
+        # the structure was checked and holds; the browser's part could not be done
+        print("skipped: chromium is not installed (tools/deps.sh installs Debian's chromium package): "
+              "the pictures parse and measure right, but were not opened in a browser")
+        return 77
+    return 0
 
 
 if __name__ == "__main__":
