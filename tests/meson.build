@@ -282,12 +282,12 @@ if io_enabled and tools_enabled
       suite: 'tools', timeout: 300)
     # The pictures (docs/pictures.md): every SVG parses with its elements, the templates measure what
     # the designs' XML says; in the default build each is also opened in headless Chromium (skipped,
-    # saying why, without it); the float and sanitizer builds draw the same pictures without the browser
+    # saying why, without it); the float and sanitizer builds draw the bundled design's and one reference design's, without it
     picture_browser = get_option('real') == 'double' and get_option('b_sanitize') == 'none'
     test('pictures', python3_cli,
          args: [files('picture_test.py'), ogive_cli, meson.project_source_root() / 'designs' / 'simple.ork',
                 meson.project_source_root() / '..' / 'shared' / 'reference' / 'designs',
-                meson.current_build_dir() / 'pictures'] + (picture_browser ? ['--browser'] : []),
+                meson.current_build_dir() / 'pictures'] + (picture_browser ? ['--browser'] : ['--quick']),
          suite: 'tools', timeout: 300)
     # every option of every command: the parser takes what the help (printed from the command's option
     # table, tools/args.h) lists, and docs/cli.md's section of the command names each of them

@@ -5,7 +5,8 @@ same numbers; the templates' outlines measure what the design says (the .ork's o
 not ogive's reading of it) within 0.01 mm; with --browser, each picture is opened in headless
 Chromium and its screenshot must not be blank.
 
-usage: picture_test.py OGIVE BUNDLED.ork REFERENCE_DIR OUT_DIR [--browser]
+usage: picture_test.py OGIVE BUNDLED.ork REFERENCE_DIR OUT_DIR [--browser] [--quick]
+(--quick: the bundled design and one reference design only, for the builds that repeat the test)
 Exit 77 (skipped, saying why) with --browser when chromium is absent, once the checks of structure
 have passed (their failure is exit 1 all the same); without the reference designs only the bundled
 design is drawn and measured.
@@ -342,6 +343,7 @@ def screenshots(chromium, svgs, out):
 def main():
     args = [a for a in sys.argv[1:] if not a.startswith("--")]
     browser = "--browser" in sys.argv
+    quick = "--quick" in sys.argv
     ogive, bundled, refdir, out = args[:4]
     os.makedirs(out, exist_ok=True)
     chromium = shutil.which("chromium") or shutil.which("chromium-browser")
@@ -352,7 +354,7 @@ def main():
                        ("v1-three-stage-rocket", True), ("or24-dual-parachute-deployment", False),
                        ("or24-two-stage-high-power-rocket", False)):
         p = os.path.join(refdir, name + ".ork")
-        if os.path.exists(p):
+        if os.path.exists(p) and (not quick or name.startswith("or24-pods")):
             designs.append((name, p, full))
     if len(designs) == 1:
         print("note: %s is absent: only the bundled design is drawn and measured" % refdir)
