@@ -368,6 +368,11 @@ def main():
                      ["bench", d, "-n", "1", "--drag", "openrocket", "--json"],
                      ["dispersion", d, "-n", "20", "--json", "--min-rod-speed", "10", "--max-deploy-speed", "10",
                       "--max-distance", "100"]]
+        # the pictures' commands print what they wrote (the files into a directory of their own)
+        pics = tempfile.mkdtemp(prefix="ogive-cli-pictures-")
+        commands += [["draw", d, "--json", "--out", os.path.join(pics, "rocket.svg")],
+                     ["template", d, "--json", "--out", os.path.join(pics, "fins.svg")],
+                     ["plot", d, "--sim", "1", "--json", "--out", os.path.join(pics, "flight.svg")]]
     for args in commands:
         rc, out, err = run(exe, args)
         if not out.strip() and rc != 0:

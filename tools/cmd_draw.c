@@ -8,6 +8,7 @@
 #include <string.h>
 #include "args.h"
 #include "commands.h"
+#include "json.h"
 #include "ogive/flight.h"
 #include "ogive/fly.h"
 #include "ogive/ogive.h"
@@ -22,7 +23,7 @@ static og_layout layout;
 typedef struct draw_opts {
     const char *file, *out;
     long config;             /* from 1; 0: the design's default (else the first) */
-    int back;
+    int back, json;
     char **dirs;
     int ndirs;
 } draw_opts;
@@ -35,12 +36,13 @@ typedef struct draw_result {
 } draw_result;
 
 enum { OPT_CONFIG = 256, OPT_OUT, OPT_BACK, OPT_MOTORS, OPT_PAPER, OPT_SIM, OPT_Y, OPT_Y2, OPT_X, OPT_NO_STORED,
-       OPT_NO_EXT };
+       OPT_NO_EXT, OPT_JSON };
 
 static const og_option draw_options[] = {
     { "config", 0, "N", "draw motor configuration N (counting from 1; default: the design's default)", OPT_CONFIG },
     { "out", 0, "rocket.svg", "the file to write (default rocket.svg, rocket-back.svg with --back)", OPT_OUT },
     { "back", 0, NULL, "the rear view: fins, lugs, rail buttons, pods, motors", OPT_BACK },
+    { "json", 0, NULL, "print what was written as JSON (docs/cli.md) instead of text", OPT_JSON },
     { "motors", 0, "DIR", "add a directory of motor files to the database (may be repeated)", OPT_MOTORS },
     { NULL, 0, NULL, NULL, 0 },
 };
@@ -136,6 +138,27 @@ done:
     return status;
 }
 
+static void draw_print_json(const draw_opts *o, const draw_result *res)
+{
+    og_json j;
+    og_json_start(&j, stdout);
+    og_json_object(&j, NULL);
+    og_json_string(&j, "file", o->file);
+    og_json_string(&j, "view", o->back ? "back" : "side");
+    og_json_array(&j, "pictures");
+    og_json_string(&j, NULL, res->out);
+    og_json_end(&j);
+    og_json_number(&j, "length_m", res->pic.length);
+    og_json_number(&j, "diameter_m", res->pic.diameter);
+    og_json_number(&j, "mass_kg", res->pic.mass);
+    og_json_number(&j, "cg_m", res->pic.cg);
+    og_json_number(&j, "cp_m", res->pic.cp);
+    og_json_number(&j, "stability_cal", res->pic.stability);
+    og_json_string(&j, "note", res->note[0] ? res->note : NULL);
+    og_json_end(&j);
+    og_json_finish(&j);
+}
+
 static void draw_print(const draw_opts *o, const draw_result *res)
 {
     if (res->note[0])
@@ -168,6 +191,8 @@ int og_cmd_draw(int argc, char **argv)
             o.out = v;
         } else if (c == OPT_BACK)
             o.back = 1;
+        else if (c == OPT_JSON)
+            o.json = 1;
         else if (c == OPT_MOTORS)
             o.dirs[o.ndirs++] = (char *)v;
         else if (c == OG_ARGS_HELP) {
@@ -184,7 +209,9 @@ int og_cmd_draw(int argc, char **argv)
         return 1;
     }
     status = draw_run(&o, res);
-    if (status == 0)
+    if (status == 0 && o.json)
+        draw_print_json(&o, res);
+    else if (status == 0)
         draw_print(&o, res);
     free(res);
     free(o.dirs);
@@ -199,6 +226,7 @@ usage:
 typedef struct template_opts {
     const char *file, *out;
     og_paper paper;
+    int json;
 } template_opts;
 
 typedef struct template_result {
@@ -210,6 +238,7 @@ static const og_option template_options[] = {
     { "out", 0, "fins.svg", "page 1 goes there (default fins.svg), page K to its name with -K before the extension",
       OPT_OUT },
     { "paper", 0, "a4|letter", "the paper's size (default a4)", OPT_PAPER },
+    { "json", 0, NULL, "print what was written as JSON (docs/cli.md) instead of text", OPT_JSON },
     { NULL, 0, NULL, NULL, 0 },
 };
 
@@ -243,6 +272,28 @@ static int template_run(const template_opts *o, template_result *res)
         status = 0;
     og_ork_free(ork);
     return status;
+}
+
+static void template_print_json(const template_opts *o, const template_result *res)
+{
+    og_json j;
+    const char *name;
+    int p;
+    og_paper_size(o->paper, NULL, NULL, &name);
+    og_json_start(&j, stdout);
+    og_json_object(&j, NULL);
+    og_json_string(&j, "file", o->file);
+    og_json_string(&j, "paper", name);
+    og_json_array(&j, "pictures");
+    for (p = 1; p <= res->pages; p++) {
+        char path[4200];
+        og_picture_page_path(o->out, p, path, sizeof path);
+        og_json_string(&j, NULL, path);
+    }
+    og_json_end(&j);
+    og_json_string(&j, "note", res->note[0] ? res->note : NULL);
+    og_json_end(&j);
+    og_json_finish(&j);
 }
 
 static void template_print(const template_opts *o, const template_result *res)
@@ -286,7 +337,9 @@ int og_cmd_template(int argc, char **argv)
                 og_args_error("--paper takes a4 or letter, not '%s'", v);
                 return og_args_help(&og_command_template, stderr);
             }
-        } else if (c == OG_ARGS_HELP)
+        } else if (c == OPT_JSON)
+            o.json = 1;
+        else if (c == OG_ARGS_HELP)
             return og_args_help(&og_command_template, stdout);
         else
             return og_args_help(&og_command_template, stderr);
@@ -294,7 +347,9 @@ int og_cmd_template(int argc, char **argv)
     if (!og_args_design(-1, &o.file))
         return og_args_help(&og_command_template, stderr);
     status = template_run(&o, &res);
-    if (status == 0)
+    if (status == 0 && o.json)
+        template_print_json(&o, &res);
+    else if (status == 0)
         template_print(&o, &res);
     return status;
 }
@@ -309,7 +364,7 @@ typedef struct plot_opts {
     const og_plot_quantity *x;
     const og_plot_quantity *y[PLOT_MAX_Y], *y2[PLOT_MAX_Y];
     int ny, ny2;
-    int no_stored, no_ext;
+    int no_stored, no_ext, json;
     char **dirs;
     int ndirs;
 } plot_opts;
@@ -330,6 +385,7 @@ static const og_option plot_options[] = {
     { "out", 0, "flight.svg", "the file to write (default flight.svg)", OPT_OUT },
     { "no-stored", 0, NULL, "leave OpenRocket's stored series out", OPT_NO_STORED },
     { "no-extensions", 0, NULL, "fly without the file's extensions", OPT_NO_EXT },
+    { "json", 0, NULL, "print what was written as JSON (docs/cli.md) instead of text", OPT_JSON },
     { "motors", 0, "DIR", "add a directory of motor files to the database (may be repeated)", OPT_MOTORS },
     { NULL, 0, NULL, NULL, 0 },
 };
@@ -567,6 +623,25 @@ done:
     return status;
 }
 
+static void plot_print_json(const plot_opts *o, const plot_result *res)
+{
+    og_json j;
+    og_json_start(&j, stdout);
+    og_json_object(&j, NULL);
+    og_json_string(&j, "file", o->file);
+    og_json_int(&j, "simulation", o->sim);
+    og_json_string(&j, "name", res->name);
+    og_json_array(&j, "pictures");
+    og_json_string(&j, NULL, o->out);
+    og_json_end(&j);
+    og_json_number(&j, "apogee_m", res->apogee);
+    og_json_number(&j, "flight_time_s", res->flight_time);
+    og_json_bool(&j, "stored_series", res->stored_lines > 0);
+    og_json_string(&j, "note", res->stored_note[0] ? res->stored_note : NULL);
+    og_json_end(&j);
+    og_json_finish(&j);
+}
+
 static void plot_print(const plot_opts *o, const plot_result *res)
 {
     printf("wrote %s: simulation %ld '%s', %d line%s of ogive's flight, %d of OpenRocket's stored series%s%s%s, "
@@ -615,6 +690,8 @@ int og_cmd_plot(int argc, char **argv)
             o.no_stored = 1;
         else if (c == OPT_NO_EXT)
             o.no_ext = 1;
+        else if (c == OPT_JSON)
+            o.json = 1;
         else if (c == OPT_MOTORS)
             o.dirs[o.ndirs++] = (char *)v;
         else if (c == OG_ARGS_HELP) {
@@ -643,7 +720,9 @@ int og_cmd_plot(int argc, char **argv)
         goto usage;
     }
     status = plot_run(&o, &res);
-    if (status == 0)
+    if (status == 0 && o.json)
+        plot_print_json(&o, &res);
+    else if (status == 0)
         plot_print(&o, &res);
     free(o.dirs);
     return status;
