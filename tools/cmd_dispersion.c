@@ -93,7 +93,7 @@ static void json_param(og_json *j, int input, const og_disp_param *p)
 /* ==== options ======================================================================================== */
 
 enum {
-    OPT_JSON = 256, OPT_SIM, OPT_CSV, OPT_KML, OPT_SEED, OPT_THREADS, OPT_VARY, OPT_FILE, OPT_NO_FILE, OPT_SITE,
+    OPT_JSON = 256, OPT_SIM, OPT_CSV, OPT_KML, OPT_SVG, OPT_SEED, OPT_THREADS, OPT_VARY, OPT_FILE, OPT_NO_FILE, OPT_SITE,
     OPT_MIN_ROD, OPT_MAX_DEPLOY, OPT_MAX_DISTANCE, OPT_MOTORS, OPT_DRAG
 };
 
@@ -112,6 +112,7 @@ static const og_option options[] = {
     { "max-distance", 0, "M", "check: the fraction of flights landing farther from the site", OPT_MAX_DISTANCE },
     { "csv", 0, "OUT", "write one row per flight", OPT_CSV },
     { "kml", 0, "OUT", "write the map (the site, the landings, the ellipses, the nominal track)", OPT_KML },
+    { "svg", 0, "OUT", "write the same map as an SVG picture (docs/pictures.md)", OPT_SVG },
     { "json", 0, NULL, "print JSON (docs/cli.md) instead of text", OPT_JSON },
     { "drag", 0, "spec|openrocket", "the drag model flown (default spec)", OPT_DRAG },
     { "motors", 0, "DIR", "add a directory of motor files to the database (may be repeated)", OPT_MOTORS },
@@ -128,7 +129,7 @@ const og_command og_command_dispersion = {
 
 /* What the command line asks, and what the run made of it. */
 typedef struct disp_job {
-    const char *file, *csv, *kml, *disp_file, *file_used;
+    const char *file, *csv, *kml, *svg, *disp_file, *file_used;
     char **dirs, **vary, *site_arg, default_file[4096];
     int ndirs, nvary, json, no_file, drag, site_given;
     long sim_pick, flights, threads, seed;
@@ -157,11 +158,12 @@ static int take_option(disp_job *d, int c, const char *v)
     case OPT_THREADS: return og_args_long("--threads", v, 1, 256, &d->threads);
     case OPT_CSV:
     case OPT_KML:
+    case OPT_SVG:
         if (!*v) {
-            og_args_error("%s needs a file name", c == OPT_CSV ? "--csv" : "--kml");
+            og_args_error("%s needs a file name", c == OPT_CSV ? "--csv" : c == OPT_KML ? "--kml" : "--svg");
             return 0;
         }
-        *(c == OPT_CSV ? &d->csv : &d->kml) = v;
+        *(c == OPT_CSV ? &d->csv : c == OPT_KML ? &d->kml : &d->svg) = v;
         return 1;
     case OPT_VARY: d->vary[d->nvary++] = (char *)v; return 1;
     case OPT_FILE: d->disp_file = v; return 1;
@@ -350,6 +352,10 @@ static int write_files(disp_job *d)
         status = 1;
     }
     if (d->kml && og_disp_write_kml(d->kml, d->s->name, d->site, d->results, d->flights, &d->sum, &d->rec, &err) != OG_OK) {
+        fprintf(stderr, "ogive dispersion: %s\n", err.message);
+        status = 1;
+    }
+    if (d->svg && og_disp_write_svg(d->svg, d->s->name, d->site, d->results, d->flights, &d->sum, &d->rec, &err) != OG_OK) {
         fprintf(stderr, "ogive dispersion: %s\n", err.message);
         status = 1;
     }
