@@ -9,17 +9,24 @@
 #include "ogive/ogive.h"
 #include "abi-test.h"
 
-/* The message the library must write, formatted here by printf from the two stamps. */
-static void expected_message(char *buf, size_t size, uint64_t caller)
+/* The message the library must write to caller variant v (tests/abi_caller.c: what it changed),
+ * formatted here by printf from this file's limits, which are the library's. */
+static void expected_message(char *buf, size_t size, int v)
 {
-    snprintf(buf, size, "ABI stamp 0x%016" PRIx64 " is not the library's 0x%016" PRIx64, caller,
-             (uint64_t)OG_ABI_STAMP);
+    if (v == 1)
+        snprintf(buf, size, "compiled unlike the library: OG_MAX_COMPONENTS 50 (library: %d)", OG_MAX_COMPONENTS);
+    else if (v == 2)
+        snprintf(buf, size, "compiled unlike the library: OG_MAX_NAME 16 (library: %d), OG_MAX_MESSAGE 96 "
+                 "(library: %d)", OG_MAX_NAME, OG_MAX_MESSAGE);
+    else
+        snprintf(buf, size, "compiled unlike the library: og_real %s (library: %s)",
+                 OG_REAL_IS_FLOAT ? "double" : "float", OG_REAL_IS_FLOAT ? "float" : "double");
 }
 
 /* GIVEN a caller built with OG_MAX_COMPONENTS 50, one with a smaller og_error (OG_MAX_NAME 16,
  * OG_MAX_MESSAGE 96: its message 64 bytes nearer), one with the other real type THEN each call is
- * refused with OG_ERR_ABI, the caller's og_error holds the message naming its stamp and the
- * library's (where "", component -1), nothing after its og_error and nothing of its model and
+ * refused with OG_ERR_ABI, the caller's og_error holds the message naming what differs, both values
+ * of each (where "", component -1), nothing after its og_error and nothing of its model and
  * flight state is written */
 static void test_other_limits_refused(void **state)
 {
@@ -42,12 +49,32 @@ static void test_other_limits_refused(void **state)
         assert_int_equal(seen.component, -1);
         assert_string_equal(seen.where, "");
         assert_true(seen.message_terminated);
-        expected_message(want, sizeof want, seen.stamp);
+        expected_message(want, sizeof want, v + 1);
         assert_string_equal(seen.message, want);
         assert_true(seen.guard_intact);
         assert_true(seen.untouched);
     }
     assert_string_equal(og_status_str(OG_ERR_ABI), "built with other limits");
+}
+
+/* GIVEN a caller whose figures (real type, limits) are the library's but whose stamp is not (its
+ * structs were laid out by other headers) THEN the refusal names both stamps */
+static void test_other_structs_named_by_stamp(void **state)
+{
+    static og_rocket rocket;
+    static og_model model;
+    static const uint32_t values[] = OG_ABI_VALUES;
+    const og_abi *mine = og_abi_caller_();
+    og_abi other = *mine;
+    og_error err;
+    char want[200];
+    (void)state;
+    other.value = values;
+    other.stamp = (uint64_t)OG_ABI_STAMP ^ ((uint64_t)1 << 40);
+    snprintf(want, sizeof want, "compiled unlike the library: its structs differ (other ogive headers): ABI stamp "
+             "0x%016" PRIx64 " is not the library's 0x%016" PRIx64, other.stamp, (uint64_t)OG_ABI_STAMP);
+    assert_int_equal(og_model_compile_stamped(&model, &rocket, -1, NULL, &err, &other), OG_ERR_ABI);
+    assert_string_equal(err.message, want);
 }
 
 /* GIVEN this file's limits, the library's THEN its stamp carries OG_MAX_NAME and OG_MAX_MESSAGE in
@@ -79,6 +106,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_other_limits_refused),
+        cmocka_unit_test(test_other_structs_named_by_stamp),
         cmocka_unit_test(test_own_limits_accepted),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

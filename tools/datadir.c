@@ -1,19 +1,16 @@
-/* The shipped data directories (see datadir.h for the lookup order). OG_DATA_DIR, the install prefix's
- * <datadir>/ogive, comes from Meson (the root meson.build's datadir_args); no path of the source or the
- * build tree is compiled in, so an installed program holds none and two builds give the same bytes. */
+/* The shipped data directories (see datadir.h for the lookup order). The install location is the
+ * library's (og_data_dir, ogive/io.h); no path of the source or the build tree is compiled in, so an
+ * installed program holds none and two builds give the same bytes. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include "ogive/io.h"
 #include "datadir.h"
 
 /* the file beside a program in a build directory that names the source tree's data (see datadir.h) */
 #define UNINSTALLED_FILE "ogive-datadir"
-
-#ifndef OG_DATA_DIR
-#define OG_DATA_DIR "/usr/local/share/ogive"
-#endif
 
 static int is_directory(const char *path)
 {
@@ -60,12 +57,10 @@ int og_shipped_dir(const char *what, char *buf, size_t size)
     char dir[4096];
     const char *env = getenv("OGIVE_DATADIR");
     int ok;
-    if (env && env[0])
-        ok = found(env, what, buf, size);
-    else if (uninstalled_dir(dir, sizeof dir))
+    if (!(env && env[0]) && uninstalled_dir(dir, sizeof dir))
         ok = found(dir, what, buf, size);
     else
-        ok = found(OG_DATA_DIR, what, buf, size);
+        ok = found(og_data_dir(), what, buf, size); /* OGIVE_DATADIR, else the library's install location */
     if (!ok && size)
         buf[0] = '\0';
     return ok;

@@ -8,7 +8,8 @@
  * the limits, the real type and the sizes of the structs og_model_compile, og_model_compile_with_layout
  * and og_sim_init take. Those three are inline wrappers (ogive/sim.h) that pass the caller's stamp to
  * the library (og_model_compile_stamped ...), which compares it with its own before it touches any
- * struct and refuses a caller built otherwise: OG_ERR_ABI, with a message naming both stamps. A
+ * struct and refuses a caller built otherwise: OG_ERR_ABI, with a message naming what differs (the
+ * real type, each limit with both values; both stamps when only the structs differ). A
  * program built with the library's own headers and options (the same OG_CONFIG or Meson -Dconfig,
  * the same -Dreal) always agrees.
  *
@@ -58,6 +59,26 @@
 #define OG_ABI_H28_ OG_ABI_MIX_(OG_ABI_H27_, sizeof(og_launch))
 #define OG_ABI_H29_ OG_ABI_MIX_(OG_ABI_H28_, sizeof(og_sim_config))
 #define OG_ABI_H30_ OG_ABI_MIX_(OG_ABI_H29_, sizeof(og_sim))
+
+/* What the stamp is made of, for the message of a refusal: the real type, then each limit by name.
+ * og_abi_caller_ (ogive/sim.h) passes them with the stamp, so that the library says which of them
+ * differ ("og_real float (library: double)", "OG_MAX_COMPONENTS 50 (library: 272)"); the
+ * names travel with the caller's figures, so the core's flash holds only its own values. */
+#define OG_ABI_LIMITS_(X) X(COMPONENTS) X(FIN_POINTS) X(FIN_POINTS_TOTAL) X(TEXT) X(STAGES) X(NAME) \
+    X(CONFIGS) X(MOUNTS) X(CURVE_POINTS) X(WIND_LEVELS) X(CONFIG_EVENTS) X(MOTOR_DELAYS) X(RECOVERY) \
+    X(SIM_EVENTS) X(PENDING) X(MESSAGE) X(AERO_BODIES) X(AERO_FINS) X(AERO_PROTRUSIONS) X(AERO_TABLES)
+#define OG_ABI_VALUE_(n) (uint32_t)(OG_MAX_##n),
+#define OG_ABI_NAME_(n) #n,
+/* the figures' values: OG_REAL_IS_FLOAT, then each limit of OG_ABI_LIMITS_ */
+#define OG_ABI_VALUES { (uint32_t)OG_REAL_IS_FLOAT, OG_ABI_LIMITS_(OG_ABI_VALUE_) }
+
+/* A caller's stamp and figures, as the inline wrappers of ogive/sim.h hand them to the library. */
+typedef struct og_abi {
+    uint64_t stamp;            /* OG_ABI_STAMP */
+    uint32_t limits;           /* the names in limit_name; value has one more (the real type first) */
+    const char *const *limit_name; /* "COMPONENTS" for OG_MAX_COMPONENTS ... */
+    const uint32_t *value;     /* OG_ABI_VALUES */
+} og_abi;
 
 /* The stamp of this translation unit (uint64_t). Expand it where og_rocket, og_layout, og_motor,
  * og_model, og_launch and og_sim are complete (after ogive/sim.h). */

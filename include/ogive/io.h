@@ -46,6 +46,12 @@ __attribute__((format(printf, 3, 4)))
 #endif
 OG_EXPORT og_status og_error_printf(og_error *err, og_status status, const char *fmt, ...);
 
+/* The directory of the data installed with ogive (motors/, designs/): $OGIVE_DATADIR when it is set
+ * and not empty, else the library's install location, <prefix>/<datadir>/ogive (the pkgdatadir
+ * variable of ogive.pc). og_motordb_add_defaults reads its motors/ when given no directory. The
+ * directory may not exist (a library run from its build tree, or installed without its data). */
+OG_EXPORT const char *og_data_dir(void);
+
 /* Copies a string into a fixed field, always NUL-terminated, truncating. */
 OG_EXPORT void og_copy_str(char *dst, size_t dst_size, const char *src);
 

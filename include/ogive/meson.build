@@ -1,4 +1,6 @@
-public_headers = files(
+# The public headers. The core's (everything ogive.h includes) install with libogive-core and
+# ogive-core.pc, in every build (a cross build for a board too); the host layer's with libogive.
+core_headers = files(
   'config.h',
   'abi.h',
   'types.h',
@@ -11,19 +13,23 @@ public_headers = files(
   'launch.h',
   'atmosphere.h',
   'wind.h',
+  'motor.h',
   'sim.h',
+  'sensors.h',
+  'dispersion.h',
   'ogive.h',
+)
+host_headers = files(
   'io.h',
   'ork.h',
-  'motor.h',
   'motorfile.h',
   'motordb.h',
   'flight.h',
   'ext.h',
-  'dispersion.h',
   'disprun.h',
 )
-install_headers(public_headers, subdir: 'ogive')
+public_headers = core_headers + host_headers
+install_headers(core_headers, subdir: 'ogive')
 # the limits chosen with -Dconfig, installed beside config.h; the pkg-config file passes them
 # (-DOG_CONFIG=${includedir}/ogive/config-board.h) to whatever compiles against the library
 pkg_config_args = []

@@ -8,8 +8,9 @@
  * adding it costs well under a millisecond.
  *
  * The usual directories, in load order (og_motordb_add_defaults):
- *   1. the motors installed with ogive (<datadir>/ogive/motors; the source tree's motors/ when the
- *      program runs from its build directory),
+ *   1. the motors installed with ogive: og_data_dir()/motors (ogive/io.h: $OGIVE_DATADIR/motors, else
+ *      <prefix>/<datadir>/ogive/motors), or the directory the caller names (the command line names
+ *      the source tree's motors/ when it runs from its build directory),
  *   2. each directory of the environment variable OGIVE_MOTORS (colon-separated),
  *   3. ~/.local/share/ogive/motors, where users drop the measured curves of thrustcurve.org.
  * A name lookup prefers the motor loaded last, so a user's curve wins over a shipped one of the same
@@ -53,7 +54,8 @@ OG_EXPORT OG_CHECK_RESULT og_status og_motordb_add_database(og_motordb *db, cons
 OG_EXPORT OG_CHECK_RESULT og_status og_motordb_add_dir(og_motordb *db, const char *dir, int *files,
                                                        og_error *err);
 
-/* Adds the usual directories (above). installed_dir is the first, or NULL; a missing installed or
+/* Adds the usual directories (above). installed_dir is the first; NULL means og_data_dir()/motors, the
+ * motors installed with the library (a program installed with it needs nothing else); a missing installed or
  * user directory is skipped; a directory named in OGIVE_MOTORS that cannot be read is kept as an error.
  * Fails only when memory runs out. */
 OG_EXPORT OG_CHECK_RESULT og_status og_motordb_add_defaults(og_motordb *db, const char *installed_dir,

@@ -309,34 +309,43 @@ typedef struct og_sim {
 static inline OG_CHECK_RESULT og_status og_sim_init(og_sim *sim, const og_model *model, const og_launch *launch,
                                                     const og_sim_config *cfg, og_error *err);
 
-/* ---- what the inline wrappers call: `stamp` is the caller's OG_ABI_STAMP (ogive/abi.h) ---- */
+/* ---- what the inline wrappers call: `abi` is the caller's stamp and figures (ogive/abi.h) ---- */
 OG_EXPORT OG_CHECK_RESULT og_status og_model_compile_stamped(og_model *model, const og_rocket *rocket, int config,
                                                              const og_motor *const *motors, og_error *err,
-                                                             uint64_t stamp);
+                                                             const og_abi *abi);
 OG_EXPORT OG_CHECK_RESULT og_status og_model_compile_with_layout_stamped(og_model *model, const og_rocket *rocket,
                                                                          const og_layout *layout, int config,
                                                                          const og_motor *const *motors,
-                                                                         og_error *err, uint64_t stamp);
+                                                                         og_error *err, const og_abi *abi);
 OG_EXPORT OG_CHECK_RESULT og_status og_sim_init_stamped(og_sim *sim, const og_model *model, const og_launch *launch,
-                                                        const og_sim_config *cfg, og_error *err, uint64_t stamp);
+                                                        const og_sim_config *cfg, og_error *err, const og_abi *abi);
+
+/* This translation unit's stamp and figures (one copy per unit that calls the wrappers). */
+static inline const og_abi *og_abi_caller_(void)
+{
+    static const char *const names[] = { OG_ABI_LIMITS_(OG_ABI_NAME_) };
+    static const uint32_t values[] = OG_ABI_VALUES;
+    static const og_abi abi = { OG_ABI_STAMP, (uint32_t)(sizeof names / sizeof names[0]), names, values };
+    return &abi;
+}
 
 static inline og_status og_model_compile(og_model *model, const og_rocket *rocket, int config,
                                          const og_motor *const *motors, og_error *err)
 {
-    return og_model_compile_stamped(model, rocket, config, motors, err, OG_ABI_STAMP);
+    return og_model_compile_stamped(model, rocket, config, motors, err, og_abi_caller_());
 }
 
 static inline og_status og_model_compile_with_layout(og_model *model, const og_rocket *rocket,
                                                      const og_layout *layout, int config,
                                                      const og_motor *const *motors, og_error *err)
 {
-    return og_model_compile_with_layout_stamped(model, rocket, layout, config, motors, err, OG_ABI_STAMP);
+    return og_model_compile_with_layout_stamped(model, rocket, layout, config, motors, err, og_abi_caller_());
 }
 
 static inline og_status og_sim_init(og_sim *sim, const og_model *model, const og_launch *launch,
                                     const og_sim_config *cfg, og_error *err)
 {
-    return og_sim_init_stamped(sim, model, launch, cfg, err, OG_ABI_STAMP);
+    return og_sim_init_stamped(sim, model, launch, cfg, err, og_abi_caller_());
 }
 
 /* Advances one step. Returns the number of events the step raised (written to events, up to max,

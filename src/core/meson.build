@@ -34,7 +34,7 @@ libogive_core = static_library('ogive-core', core_sources,
   c_args: core_warnings + core_float_args + core_pic_args + ['-DOG_BUILDING_LIBRARY'],
   dependencies: libm,
   gnu_symbol_visibility: 'hidden',
-  install: not is_cross)
+  install: true)
 
 ogive_core_dep = declare_dependency(
   link_with: libogive_core,
@@ -42,3 +42,14 @@ ogive_core_dep = declare_dependency(
   compile_args: ogive_args,
   dependencies: libm)
 meson.override_dependency('ogive-core', ogive_core_dep)
+
+# ogive-core.pc: the core alone, for firmware and its host-side tests: C99 and <math.h>, no heap, no
+# libxml2. Installed in every build, a cross build for a board included.
+pkg = import('pkgconfig')
+pkg.generate(
+  name: 'ogive-core',
+  filebase: 'ogive-core',
+  description: 'model-rocket flight simulation core: no heap, no stdio, no OS',
+  libraries: [libogive_core, '-lm'],
+  extra_cflags: real_args + pkg_config_args,
+  variables: ['real=' + get_option('real')])

@@ -72,13 +72,13 @@ static og_num tumble_area(const og_model *m, const og_layout *layout, int stage)
 
 og_status og_model_compile_with_layout_stamped(og_model *m, const og_rocket *rocket, const og_layout *layout,
                                                int config, const og_motor *const *motors, og_error *err,
-                                               uint64_t stamp)
+                                               const og_abi *abi)
 {
     og_status st;
     int i;
     uint16_t k;
 
-    if ((st = og_abi_check(err, stamp)) != OG_OK)
+    if ((st = og_abi_check(err, abi)) != OG_OK)
         return st; /* first: a caller built otherwise has structs of other sizes (err emptied if not) */
     if (!m || !rocket || !layout)
         return og_error_set(err, OG_ERR_INVALID, "no model, design or layout given");
@@ -234,11 +234,11 @@ og_status og_model_compile_with_layout_stamped(og_model *m, const og_rocket *roc
 }
 
 og_status og_model_compile_stamped(og_model *m, const og_rocket *rocket, int config, const og_motor *const *motors,
-                                   og_error *err, uint64_t stamp)
+                                   og_error *err, const og_abi *abi)
 {
     og_layout layout;
     og_status st;
-    if ((st = og_abi_check(err, stamp)) != OG_OK)
+    if ((st = og_abi_check(err, abi)) != OG_OK)
         return st; /* first: a caller built otherwise has structs of other sizes (err emptied if not) */
     if (!m || !rocket)
         return og_error_set(err, OG_ERR_INVALID, "no model or no design given");
@@ -251,5 +251,5 @@ og_status og_model_compile_stamped(og_model *m, const og_rocket *rocket, int con
         return st;
     if ((st = og_layout_compute(rocket, &layout, err)) != OG_OK)
         return st;
-    return og_model_compile_with_layout_stamped(m, rocket, &layout, config, motors, err, stamp);
+    return og_model_compile_with_layout_stamped(m, rocket, &layout, config, motors, err, abi);
 }

@@ -774,12 +774,12 @@ static void separate(og_sim *s, int stage, og_sim_event *out, int max, int *n)
 /* ==== init ========================================================================================== */
 
 og_status og_sim_init_stamped(og_sim *s, const og_model *model, const og_launch *launch, const og_sim_config *cfg,
-                              og_error *err, uint64_t stamp)
+                              og_error *err, const og_abi *abi)
 {
     og_branch *b;
     og_num dir, ang;
     og_status st;
-    if ((st = og_abi_check(err, stamp)) != OG_OK)
+    if ((st = og_abi_check(err, abi)) != OG_OK)
         return st; /* first: a caller built otherwise has structs of other sizes (err emptied if not) */
     if (!s || !model || !launch)
         return og_error_set(err, OG_ERR_INVALID, "no sim, model or launch conditions given");

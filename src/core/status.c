@@ -204,14 +204,27 @@ og_status og_error_set(og_error *err, og_status status, const char *fmt, ...)
 
 /* ---- the ABI stamp (abi-priv.h) ---- */
 
-og_status og_abi_check(og_error *err, uint64_t stamp)
+/* Appends the stamp's hex digits, as two 32-bit words (64-bit work is a library call on a Cortex-M). */
+static void put_stamp(sink *s, uint64_t stamp)
 {
-    /* the stamps as 32-bit words (the core's hex digits are 32-bit work on a Cortex-M) */
-    const uint32_t word[4] = { (uint32_t)(stamp >> 32), (uint32_t)stamp, (uint32_t)(OG_ABI_STAMP >> 32),
-                               (uint32_t)OG_ABI_STAMP };
-    size_t name = (size_t)(word[1] >> 16), size = (size_t)(word[1] & 0xffffu);
-    sink s;
     int i, shift;
+    for (i = 0; i < 2; i++) {
+        uint32_t word = (uint32_t)(i ? stamp : stamp >> 32);
+        for (shift = 28; shift >= 0; shift -= 4) {
+            unsigned d = (unsigned)(word >> shift & 15u);
+            og_text_char(s, (char)(d < 10 ? '0' + d : 'a' - 10 + d));
+        }
+    }
+}
+
+og_status og_abi_check(og_error *err, const og_abi *abi)
+{
+    static const uint32_t own[] = OG_ABI_VALUES;
+    uint64_t stamp = abi ? abi->stamp : 0;
+    size_t name = (size_t)((uint32_t)stamp >> 16), size = (size_t)(stamp & 0xffffu);
+    sink s;
+    uint32_t i;
+    int differ = 0;
     if (stamp == OG_ABI_STAMP) {
         og_error_clear(err);
         return OG_OK;
@@ -232,13 +245,30 @@ og_status og_abi_check(og_error *err, uint64_t stamp)
     s.buf += 2 * name;
     s.size = size;
     s.len = 0;
-    for (i = 0; i < 4; i++) {
-        if (!(i & 1))
-            put_str(&s, i ? " is not the library's 0x" : "ABI stamp 0x");
-        for (shift = 28; shift >= 0; shift -= 4) {
-            unsigned d = (unsigned)(word[i] >> shift & 15u);
-            og_text_char(&s, (char)(d < 10 ? '0' + d : 'a' - 10 + d));
+    put_str(&s, "compiled unlike the library: ");
+    /* what differs, when the caller's headers list the same figures (the same ogive) */
+    if (abi->limits + 1u == sizeof own / sizeof own[0]) {
+        if (abi->value[0] != own[0]) {
+            put_str(&s, abi->value[0] ? "og_real float (library: double)" : "og_real double (library: float)");
+            differ = 1;
         }
+        for (i = 1; i <= abi->limits; i++)
+            if (abi->value[i] != own[i]) {
+                put_str(&s, differ++ ? ", OG_MAX_" : "OG_MAX_");
+                put_str(&s, abi->limit_name[i - 1]);
+                og_text_char(&s, ' ');
+                og_text_uint(&s, abi->value[i]);
+                put_str(&s, " (library: ");
+                og_text_uint(&s, own[i]);
+                og_text_char(&s, ')');
+            }
+    }
+    if (!differ) {
+        /* the same figures, other structs: other headers than the library's */
+        put_str(&s, "its structs differ (other ogive headers): ABI stamp 0x");
+        put_stamp(&s, stamp);
+        put_str(&s, " is not the library's 0x");
+        put_stamp(&s, OG_ABI_STAMP);
     }
     s.buf[s.len] = '\0';
     return OG_ERR_ABI;

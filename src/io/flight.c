@@ -113,8 +113,8 @@ og_status og_motordb_resolve(const og_motordb *db, const og_rocket *r, int confi
                 nearest_names(db, near, n, names, sizeof names);
                 return og_error_printf(err, OG_ERR_NOT_FOUND,
                                        "motor %s %s%s%s is not in the motor database; %s%s%s%s. Get its curve from "
-                                       "thrustcurve.org into ~/.local/share/ogive/motors (ogive motors add FILE), or "
-                                       "--motor-fallback nearest",
+                                       "thrustcurve.org into ~/.local/share/ogive/motors or a directory of "
+                                       "OGIVE_MOTORS, or fly the nearest of its class instead",
                                        maker, designation, digest[0] ? ", digest " : "", digest,
                                        n ? "nearest of its class" : "no motor of its class", where,
                                        n ? ": " : "", n ? names : "");

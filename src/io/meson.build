@@ -25,6 +25,7 @@ if libxml2.found() and zlib.found() and minizip.found()
     'ext-flight.c',
     '../ext/control.c',
     'disprun.c',
+    'datadir.c',
   )
   # threads: the motor database parses a shipped motor on its first use, under a mutex, so that the
   # TUI's worker threads may ask for motors at once.
@@ -37,7 +38,8 @@ if libxml2.found() and zlib.found() and minizip.found()
 
   libogive = library('ogive', io_sources,
     include_directories: [inc, include_directories('.')],
-    c_args: ['-DOG_BUILDING_LIBRARY', '-D_POSIX_C_SOURCE=200809L'],
+    c_args: ['-DOG_BUILDING_LIBRARY', '-D_POSIX_C_SOURCE=200809L',
+             '-DOG_DATA_DIR="' + (get_option('prefix') / get_option('datadir') / 'ogive') + '"'],
     link_whole: libogive_core,
     dependencies: io_deps + [libm],
     gnu_symbol_visibility: 'hidden',
@@ -51,11 +53,14 @@ if libxml2.found() and zlib.found() and minizip.found()
     dependencies: [libm])
   meson.override_dependency('ogive', ogive_dep)
 
-  pkg = import('pkgconfig')
+  install_headers(host_headers, subdir: 'ogive')
+  # ogive.pc: the host library. pkgdatadir is where the library finds the installed motors/ and
+  # designs/ (og_datadir, ogive/io.h); OGIVE_DATADIR overrides it at run time.
   pkg.generate(libogive,
     name: 'ogive',
     filebase: 'ogive',
     description: 'model-rocket design and flight simulation',
     extra_cflags: real_args + pkg_config_args,
-    libraries_private: ['-lm'])
+    libraries_private: ['-lm'],
+    variables: ['pkgdatadir=${prefix}/' + get_option('datadir') / 'ogive', 'real=' + get_option('real')])
 endif

@@ -647,8 +647,22 @@ og_status og_motordb_add_defaults(og_motordb *db, const char *installed_dir, og_
     if (!err)
         err = &local;
     og_error_clear(err);
-    if (installed_dir && is_directory(installed_dir) &&
-        (st = og_motordb_add_dir(db, installed_dir, NULL, err)) == OG_ERR_NOMEM)
+    if (!installed_dir) {
+        /* the installed motors (og_data_dir: OGIVE_DATADIR, else the install location) */
+        const char *data = og_data_dir();
+        static const char tail[] = "/motors";
+        size_t n = strlen(data);
+        char *dir = malloc(n + sizeof tail);
+        if (!dir)
+            return og_error_set(err, OG_ERR_NOMEM, "out of memory");
+        memcpy(dir, data, n);
+        memcpy(dir + n, tail, sizeof tail);
+        st = is_directory(dir) ? og_motordb_add_dir(db, dir, NULL, err) : OG_OK;
+        free(dir);
+        if (st == OG_ERR_NOMEM)
+            return st;
+    } else if (is_directory(installed_dir) &&
+               (st = og_motordb_add_dir(db, installed_dir, NULL, err)) == OG_ERR_NOMEM)
         return st;
 
     env = getenv("OGIVE_MOTORS");
