@@ -49,6 +49,15 @@ run_build() { # name, meson options...; TEST_ARGS: more `meson test` arguments
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 export ASAN_OPTIONS=detect_leaks=1
 run_build default
+echo "== the installed tree: headers, pkg-config, a C99 and a C++ program on each library, examples (tools/check-install.sh)"
+if tools/check-install.sh build-test-default >build-test-default.install.log 2>&1; then
+    grep -E '^(-- |ok |skipped)' build-test-default.install.log | tail -3
+    passed=$((passed + 1))
+else
+    cat build-test-default.install.log
+    failed=$((failed + 1))
+    status=1
+fi
 run_build float -Dreal=float
 CC=clang run_build sanitize -Db_sanitize=address,undefined -Db_lundef=false
 # the fuzz targets (their regression inputs are replayed in every build above, by test_regress)

@@ -9,7 +9,7 @@
  * and og_sim_init take. Those three are inline wrappers (ogive/sim.h) that pass the caller's stamp to
  * the library (og_model_compile_stamped ...), which compares it with its own before it touches any
  * struct and refuses a caller built otherwise: OG_ERR_ABI, with a message naming what differs (the
- * real type, each limit with both values; both stamps when only the structs differ). A
+ * real type, each limit with both values; that the structs do when nothing else does). A
  * program built with the library's own headers and options (the same OG_CONFIG or Meson -Dconfig,
  * the same -Dreal) always agrees.
  *

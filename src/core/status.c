@@ -204,17 +204,9 @@ og_status og_error_set(og_error *err, og_status status, const char *fmt, ...)
 
 /* ---- the ABI stamp (abi-priv.h) ---- */
 
-/* Appends the stamp's hex digits, as two 32-bit words (64-bit work is a library call on a Cortex-M). */
-static void put_stamp(sink *s, uint64_t stamp)
+static void put_real_type(sink *s, uint32_t is_float)
 {
-    int i, shift;
-    for (i = 0; i < 2; i++) {
-        uint32_t word = (uint32_t)(i ? stamp : stamp >> 32);
-        for (shift = 28; shift >= 0; shift -= 4) {
-            unsigned d = (unsigned)(word >> shift & 15u);
-            og_text_char(s, (char)(d < 10 ? '0' + d : 'a' - 10 + d));
-        }
-    }
+    put_str(s, is_float ? "float" : "double");
 }
 
 og_status og_abi_check(og_error *err, const og_abi *abi)
@@ -246,30 +238,30 @@ og_status og_abi_check(og_error *err, const og_abi *abi)
     s.size = size;
     s.len = 0;
     put_str(&s, "compiled unlike the library: ");
-    /* what differs, when the caller's headers list the same figures (the same ogive) */
-    if (abi->limits + 1u == sizeof own / sizeof own[0]) {
-        if (abi->value[0] != own[0]) {
-            put_str(&s, abi->value[0] ? "og_real float (library: double)" : "og_real double (library: float)");
-            differ = 1;
-        }
-        for (i = 1; i <= abi->limits; i++)
-            if (abi->value[i] != own[i]) {
-                put_str(&s, differ++ ? ", OG_MAX_" : "OG_MAX_");
+    /* what differs, when the caller's headers list the same figures (the same ogive): the real type
+     * first, then the limits */
+    for (i = 0; abi->limits + 1u == sizeof own / sizeof own[0] && i <= abi->limits; i++)
+        if (abi->value[i] != own[i]) {
+            if (differ++)
+                put_str(&s, ", ");
+            if (i == 0) {
+                put_str(&s, "og_real ");
+                put_real_type(&s, abi->value[0]);
+            } else {
+                put_str(&s, "OG_MAX_");
                 put_str(&s, abi->limit_name[i - 1]);
                 og_text_char(&s, ' ');
                 og_text_uint(&s, abi->value[i]);
-                put_str(&s, " (library: ");
-                og_text_uint(&s, own[i]);
-                og_text_char(&s, ')');
             }
-    }
-    if (!differ) {
-        /* the same figures, other structs: other headers than the library's */
-        put_str(&s, "its structs differ (other ogive headers): ABI stamp 0x");
-        put_stamp(&s, stamp);
-        put_str(&s, " is not the library's 0x");
-        put_stamp(&s, OG_ABI_STAMP);
-    }
+            put_str(&s, " (library: ");
+            if (i == 0)
+                put_real_type(&s, own[0]);
+            else
+                og_text_uint(&s, own[i]);
+            og_text_char(&s, ')');
+        }
+    if (!differ)
+        put_str(&s, "its structs differ (other ogive headers)");
     s.buf[s.len] = '\0';
     return OG_ERR_ABI;
 }
