@@ -1,10 +1,20 @@
 #!/bin/sh
-# Installs the Debian 12 packages ogive needs to build, test and cross-build, if any is missing.
-# Uses sudo when not run as root.
+# Installs the Debian 12 packages ogive needs, if any is missing. Uses sudo when not run as root.
+#   tools/deps.sh build   what building and running ogive needs (the quick start): the compiler, Meson,
+#                         the host library's libraries and ncurses for the TUI
+#   tools/deps.sh         (or `all`) that and what the test suite needs (tools/test.sh): cmocka, clang
+#                         and its sanitizer runtime, valgrind, the Cortex-M4F cross compiler and newlib,
+#                         QEMU, socat, tmux, a C++ compiler and make for the installed-tree checks
 set -eu
-pkgs="meson ninja-build pkg-config gcc g++ libc6-dev libxml2-dev zlib1g-dev libminizip-dev libmd-dev libncurses-dev
-      libcmocka-dev clang libclang-rt-14-dev gcc-arm-none-eabi libnewlib-arm-none-eabi binutils-arm-none-eabi
-      valgrind python3 tmux qemu-system-arm socat"
+build="meson ninja-build pkg-config gcc libc6-dev libxml2-dev zlib1g-dev libminizip-dev libmd-dev libncurses-dev
+       python3"
+test="g++ make libcmocka-dev clang libclang-rt-14-dev gcc-arm-none-eabi libnewlib-arm-none-eabi binutils-arm-none-eabi
+      valgrind tmux qemu-system-arm socat"
+case ${1:-all} in
+    build) pkgs=$build ;;
+    all|test) pkgs="$build $test" ;;
+    *) echo "usage: tools/deps.sh [build|all]" >&2; exit 2 ;;
+esac
 missing=""
 for p in $pkgs; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
