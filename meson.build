@@ -75,9 +75,28 @@ libm = cc.find_library('m', required: false)
 subdir('include/ogive')
 subdir('src/core')
 
-io_enabled = false
+# A bare-metal target (a cross file's system 'none': the Cortex-M4F) builds the core alone. Any other
+# target, a cross build for an ARM Linux board too (tools/cross/), builds whatever is asked for and its
+# dependencies allow: a cross build finds the board's libraries through the cross file's
+# pkg_config_libdir (Debian's multiarch -dev packages).
+has_os = host_machine.system() != 'none'
+foreach feature : ['io', 'tools', 'tui']
+  if not has_os and get_option(feature).enabled()
+    error('-D' + feature + '=enabled: a bare-metal target (' + host_machine.cpu() + ', system none) builds the core alone')
+  endif
+endforeach
+# what to install for a missing dependency, in the messages (a cross build: the board's architecture)
+deb_arch = {'aarch64': ':arm64', 'arm': ':armhf', 'x86_64': '', 'x86': ':i386'}.get(host_machine.cpu_family(), '')
 if not is_cross
+  deb_arch = ''
+endif
+why_not = {}
+
+io_enabled = false
+if has_os
   subdir('src/io')
+endif
+if io_enabled
   # motors/ (thrustcurve.ogm, written by tools/make-motordb.c) goes to <datadir>/ogive/motors
   install_subdir('motors', install_dir: get_option('datadir') / 'ogive')
   # the design ogive-tui opens when it is given none (the README's quick start)
@@ -96,20 +115,26 @@ devenv = environment({'OGIVE_DATADIR': meson.project_source_root()})
 meson.add_devenv(devenv)
 
 tools_enabled = false
-if not is_cross and get_option('tools').allowed()
+if get_option('tools').enabled() and not io_enabled
+  error('-Dtools=enabled needs the host layer (io): ' + why_not.get('io', 'disabled (-Dio)'))
+endif
+if has_os and get_option('tools').allowed()
   subdir('tools')
-  tools_enabled = true
+  tools_enabled = io_enabled # the ogive command line (the rest of tools/ is benchmarks and helpers)
 endif
 
 # tui/ (ogive-tui, issue 8): the terminal UI, when the tui feature allows it and ncursesw is found.
 tui_enabled = false
-if not is_cross and get_option('tui').allowed()
+if has_os and get_option('tui').allowed()
   subdir('tui')
 endif
 
 tests_enabled = false
-if not is_cross
+if has_os
   cmocka = dependency('cmocka', required: get_option('tests'))
+  if not cmocka.found()
+    why_not += {'tests': 'cmocka not found (libcmocka-dev' + deb_arch + ')'}
+  endif
   if cmocka.found()
     subdir('tests')
     tests_enabled = true
@@ -123,12 +148,18 @@ if valgrind.found()
     timeout_multiplier: 20)
 endif
 
+if not io_enabled and not why_not.has_key('io')
+  why_not += {'io': has_os ? 'disabled (-Dio)' : 'a bare-metal target builds the core alone'}
+endif
+if not tools_enabled and not why_not.has_key('tools')
+  why_not += {'tools': io_enabled ? 'disabled (-Dtools)' : 'needs the host layer (io)'}
+endif
 summary({
   'real': get_option('real'),
   'limits (-Dconfig)': config_header == '' ? 'host defaults (include/ogive/config.h)' : config_header,
   'cross build': is_cross,
-  'io (libogive)': io_enabled,
-  'tools': tools_enabled,
-  'tui': tui_enabled,
-  'tests': tests_enabled,
+  'io (libogive)': io_enabled ? true : 'no: ' + why_not.get('io', '?'),
+  'tools': tools_enabled ? true : 'no: ' + why_not.get('tools', '?'),
+  'tui': tui_enabled ? true : 'no: ' + why_not.get('tui', 'disabled (-Dtui), or no host layer'),
+  'tests': tests_enabled ? true : 'no: ' + why_not.get('tests', 'disabled (-Dtests), or no host layer'),
 }, section: 'ogive')

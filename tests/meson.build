@@ -75,8 +75,9 @@ endif
 if io_enabled
   motor_c6_h = custom_target('motor_c6.h',
     output: 'motor_c6.h',
-    command: ['env', '-u', 'OGIVE_MOTORS', 'HOME=' + meson.current_build_dir() / 'no-home', ogive_cli, 'motor',
-              '--c', 'c8743ef3fa99e14a89885cbe0ead47b2'],
+    command: [ogive_cli, 'motor', '--c', 'c8743ef3fa99e14a89885cbe0ead47b2'],
+    # the program first, so that a cross build runs it through the cross file's exe_wrapper (qemu)
+    env: {'HOME': meson.current_build_dir() / 'no-home', 'OGIVE_MOTORS': ''},
     capture: true)
   test('motor-c', executable('test_motor_c', files('test_motor_c.c', 'og_test.c'), motor_c6_h,
     dependencies: [ogive_dep, cmocka],

@@ -1,9 +1,18 @@
 # ogive-tui (issue 8): the terminal UI. Needs the host layer (libogive), ncursesw (wide characters:
 # braille and box drawing) and threads (the quick flight and the simulations run on worker threads).
-ncursesw = dependency('ncursesw', required: get_option('tui'))
+ncursesw = dependency('ncursesw', required: false)
 threads = dependency('threads', required: get_option('tui'))
 if get_option('tui').enabled() and not io_enabled
-  error('-Dtui=enabled needs the host layer (-Dio): ogive-tui reads .ork and motor files')
+  error('-Dtui=enabled needs the host layer (-Dio): ogive-tui reads .ork and motor files; ' +
+        why_not.get('io', ''))
+endif
+if not ncursesw.found()
+  why_not += {'tui': 'ncursesw not found (libncurses-dev' + deb_arch + ')'}
+  if get_option('tui').enabled()
+    error('-Dtui=enabled: ogive-tui needs ncursesw (libncurses-dev' + deb_arch + ')')
+  endif
+elif not io_enabled
+  why_not += {'tui': 'needs the host layer (io)'}
 endif
 
 if io_enabled and ncursesw.found() and threads.found()

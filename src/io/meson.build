@@ -1,12 +1,35 @@
 # The host layer: files, parsers, the motor database. Needs libxml2 and zlib (and minizip for .ork
 # ZIP containers, from a later issue).
-libxml2 = dependency('libxml-2.0', required: get_option('io'))
-zlib = dependency('zlib', required: get_option('io'))
 # minizip (Debian's libminizip-dev) reads and writes the ZIP container of .ork 22.02 and later: a
-# well-kept ZIP implementation on top of zlib, rather than one of our own.
-minizip = dependency('minizip', required: get_option('io'))
+# well-kept ZIP implementation on top of zlib, rather than one of our own. Each is looked up without
+# failing, so that a missing one is named with the Debian package to install (with a cross build's
+# architecture: libxml2-dev:arm64) whether -Dio=enabled stops the build or auto leaves the layer out.
+libxml2 = dependency('libxml-2.0', required: false)
+# libmd (Debian's libmd-dev): the MD5 of the motor digest (below)
+libmd = dependency('libmd', required: false)
+zlib = dependency('zlib', required: false)
+minizip = dependency('minizip', required: false)
+io_missing = []
+if get_option('io').allowed()
+  foreach d : [[libxml2, 'libxml-2.0', 'libxml2-dev'], [zlib, 'zlib', 'zlib1g-dev'],
+               [minizip, 'minizip', 'libminizip-dev'], [libmd, 'libmd', 'libmd-dev']]
+    if not d[0].found()
+      io_missing += [d[1] + ' (' + d[2] + deb_arch + ')']
+    endif
+  endforeach
+  if io_missing.length() > 0
+    why_not += {'io': 'not found: ' + ', '.join(io_missing)}
+    if get_option('io').enabled()
+      error('-Dio=enabled: the host layer needs ' + ', '.join(io_missing) + (is_cross ? ' for the ' +
+            host_machine.cpu_family() + ' target (the cross file looks in ' +
+            ', '.join(meson.get_external_property('pkg_config_libdir', ['its pkg_config_libdir'])) + ')' : ''))
+    endif
+  endif
+else
+  io_missing = ['disabled']
+endif
 
-if libxml2.found() and zlib.found() and minizip.found()
+if io_missing.length() == 0
   io_enabled = true
   io_sources = files(
     'file.c',
@@ -33,7 +56,6 @@ if libxml2.found() and zlib.found() and minizip.found()
   # libmd (Debian's libmd-dev): the MD5 of the motor digest. It is host-only work (matching .ork files
   # to motor files), so it sits here on a maintained library rather than in the core, which firmware
   # builds: firmware gets its motors with their digests from `ogive motor --c`.
-  libmd = dependency('libmd')
   io_deps = [libxml2, zlib, minizip, threads, libmd]
 
   libogive = library('ogive', io_sources,
