@@ -129,6 +129,9 @@ if has_os and get_option('tui').allowed()
   subdir('tui')
 endif
 
+# docs/: the documents, the examples and the man pages, installed
+subdir('docs')
+
 tests_enabled = false
 if has_os
   cmocka = dependency('cmocka', required: get_option('tests'))
@@ -162,4 +165,5 @@ summary({
   'tools': tools_enabled ? true : 'no: ' + why_not.get('tools', '?'),
   'tui': tui_enabled ? true : 'no: ' + why_not.get('tui', 'disabled (-Dtui), or no host layer'),
   'tests': tests_enabled ? true : 'no: ' + why_not.get('tests', 'disabled (-Dtests), or no host layer'),
+  'man pages': man_made ? true : 'no: ' + why_not.get('man', 'no command line'),
 }, section: 'ogive')

@@ -87,5 +87,24 @@ sed -n '/README\[begin\]/,/README\[end\]/p' examples/first-flight.c | sed '1d;$d
     { echo '```c'; cat; echo '```'; } | sed 's/^/README[library]: /' >"$work/readme-lines.txt"
 python3 tools/readme-blocks.py README.md "$work/readme-lines.txt" || fail "the README's snippet is not examples/first-flight.c"
 
+step "the documents, the examples and a man page for every command are installed"
+docdir=$stage$prefix/share/doc/ogive
+for f in docs/*.md README.md examples/*; do
+    [ -f "$docdir/${f#docs/}" ] || [ -f "$docdir/$f" ] || fail "$f is not installed under share/doc/ogive"
+done
+man1=$stage$prefix/share/man/man1
+ogive=$stage$prefix/bin/ogive
+if [ -x "$ogive" ]; then
+    for c in $(LD_LIBRARY_PATH=$stage$libdir "$ogive" --help | sed -n 's/^  \([a-z][a-z-]*\).*/\1/p'); do
+        [ -f "$man1/ogive-$c.1" ] || fail "no man page for ogive $c"
+    done
+    for m in "$man1"/ogive*.1; do
+        w=$(LC_ALL=C groff -man -ww -z "$m" 2>&1 || true)
+        [ -z "$w" ] || fail "$m: $w"
+    done
+    [ -f "$man1/ogive-tui.1" ] || fail "no man page for ogive-tui"
+    echo "man pages: $(ls "$man1" | tr '\n' ' ')"
+fi
+
 step "done"
 exit $status

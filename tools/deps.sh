@@ -11,7 +11,7 @@ set -eu
 build="meson ninja-build pkg-config gcc libc6-dev libxml2-dev zlib1g-dev libminizip-dev libmd-dev libncurses-dev
        python3"
 test="g++ make libcmocka-dev clang libclang-rt-14-dev gcc-arm-none-eabi libnewlib-arm-none-eabi binutils-arm-none-eabi
-      valgrind tmux qemu-system-arm socat file
+      valgrind tmux qemu-system-arm socat file groff-base
       gcc-aarch64-linux-gnu g++-aarch64-linux-gnu qemu-user libc6-dev:arm64 libxml2-dev:arm64 zlib1g-dev:arm64
       libminizip-dev:arm64 libmd-dev:arm64 libncurses-dev:arm64 libcmocka-dev:arm64"
 case ${1:-all} in
