@@ -26,6 +26,7 @@ host_headers = files(
   'motordb.h',
   'flight.h',
   'ext.h',
+  'fly.h',
   'disprun.h',
 )
 public_headers = core_headers + host_headers

@@ -46,6 +46,7 @@ if io_missing.length() == 0
     'digest.c',
     'ork-ext.c',
     'ext-flight.c',
+    'fly.c',
     '../ext/control.c',
     'disprun.c',
     'datadir.c',
