@@ -1,5 +1,6 @@
 /* A host program on libogive (ogive.pc): loads an OpenRocket design, finds its simulation's motors in
- * the installed motor database, flies that simulation and prints each event as a listener sees it.
+ * the installed motor database, flies that simulation with og_ork_fly (ogive/fly.h: the one call every
+ * front end flies with) and prints each event as a listener sees it.
  *
  *   cc -std=c99 host-fly.c $(pkg-config --cflags --libs ogive) -o host-fly
  *   ./host-fly [DESIGN.ork [SIMULATION]]
@@ -11,11 +12,8 @@
 #include <stdlib.h>
 #include <string.h>
 #include <ogive/ogive.h>
-#include <ogive/flight.h>
+#include <ogive/fly.h>
 #include <ogive/io.h>
-
-static og_model model;
-static og_sim sim;
 
 /* The listener's event callback: one line per event. */
 static int on_event(void *user, const og_sim *s, const og_sim_event *ev)
@@ -29,13 +27,14 @@ static int on_event(void *user, const og_sim *s, const og_sim_event *ev)
 
 int main(int argc, char **argv)
 {
-    char installed[4096], note[256];
+    char installed[4096];
     const char *path = argc > 1 ? argv[1] : installed;
     int number = argc > 2 ? atoi(argv[2]) : 1;
     og_ork *ork = NULL;
     og_motordb *db = NULL;
     og_ork_sim *s;
-    og_sim_config cfg;
+    og_fly_options options;
+    og_fly_result result;
     og_error err;
     int status = 1;
 
@@ -46,37 +45,40 @@ int main(int argc, char **argv)
     }
     if (number < 1 || number > og_ork_sim_count(ork)) {
         fprintf(stderr, "host-fly: %s has %d simulations, not %d\n", path, og_ork_sim_count(ork), number);
-        goto out;
+        og_ork_free(ork);
+        return 1;
     }
     db = og_motordb_new();
     if (!db || og_motordb_add_defaults(db, NULL, &err) != OG_OK) {
         fprintf(stderr, "host-fly: %s\n", db ? err.message : "out of memory");
-        goto out;
+        og_motordb_free(db);
+        og_ork_free(ork);
+        return 1;
     }
     printf("data %s\n", og_data_dir());
-    printf("motors %zu\n", og_motordb_count(db));
+    printf("motors %lu\n", (unsigned long)og_motordb_count(db));
     s = og_ork_sim_get(ork, number - 1);
     printf("simulation %s\n", s->name);
-    note[0] = '\0';
-    if (og_ork_sim_model(ork, number - 1, db, &model, note, sizeof note, &err) != OG_OK) {
+
+    /* one call flies it: the motors found, the launch conditions and extensions of the file, and our
+     * listener after them */
+    memset(&options, 0, sizeof options);
+    options.listener.event = on_event;
+    if (og_ork_fly(ork, number - 1, db, &options, &result, &err) != OG_OK) {
         fprintf(stderr, "host-fly: %s\n", err.message);
-        goto out;
+    } else {
+        if (result.warnings[0])
+            printf("note %s\n", result.warnings);
+        if (result.explanation[0])
+            printf("outcome %s\n", result.explanation);
+        printf("apogee %.2f m at %.3f s\n", (double)result.summary.apogee, (double)result.summary.apogee_time);
+        printf("max_velocity %.2f m/s\n", (double)result.summary.max_velocity);
+        printf("ground_hit_velocity %.2f m/s\n", (double)result.summary.ground_hit_velocity);
+        if (s->has_stored && !s->stored_exception)
+            printf("openrocket_apogee %.2f m\n", (double)s->stored.max_altitude);
+        status = 0;
     }
-    if (note[0])
-        printf("note %s\n", note);
-    memset(&cfg, 0, sizeof cfg);
-    cfg.listener.event = on_event;
-    if (og_sim_init(&sim, &model, &s->launch, &cfg, &err) != OG_OK || og_sim_run(&sim) != OG_OK) {
-        fprintf(stderr, "host-fly: the flight failed: %s\n", err.message);
-        goto out;
-    }
-    printf("apogee %.2f m at %.3f s\n", (double)sim.summary.apogee, (double)sim.summary.apogee_time);
-    printf("max_velocity %.2f m/s\n", (double)sim.summary.max_velocity);
-    printf("ground_hit_velocity %.2f m/s\n", (double)sim.summary.ground_hit_velocity);
-    if (s->has_stored && !s->stored_exception)
-        printf("openrocket_apogee %.2f m\n", (double)s->stored.max_altitude);
-    status = 0;
-out:
+    og_fly_result_free(&result);
     og_motordb_free(db);
     og_ork_free(ork);
     return status;
