@@ -7,7 +7,7 @@ install_data(files('acceptance.md', 'bounds.md', 'cli.md', 'dispersion.md', 'fir
              files('../README.md'),
              install_dir: doc_dir)
 install_data(files('../examples/Makefile', '../examples/estes-c6.h', '../examples/first-flight.c',
-                   '../examples/firmware.c', '../examples/controller.c', '../examples/host-fly.c'),
+                   '../examples/firmware.c', '../examples/controller.c', '../examples/host-fly.c', '../examples/hil-board.c'),
              install_dir: doc_dir / 'examples')
 
 man_made = false

@@ -6,6 +6,7 @@ usage: tools/check-examples.py BINDIR DATADIR [REFERENCE_DIR]
   BINDIR: where first-flight, firmware, controller and host-fly were built
   DATADIR: the installed <datadir>/ogive (motors/, designs/), given to host-fly as OGIVE_DATADIR
   REFERENCE_DIR: ../shared/reference, when present: host-fly is also held to OpenRocket's stored apogee
+OGIVE_PROGRAM (environment): the installed `ogive`, which flies hil-board in the loop
 """
 import os
 import re
@@ -97,6 +98,19 @@ def main(argv):
               "%s m, OpenRocket %s m" % (m and m.group(1), o and o.group(1)))
     else:
         print("skipped host-fly against OpenRocket: no ../shared/reference")
+
+    # hil-board: flown by `ogive hil` on a pty in lock-step, the installed design's B6-4 with the board
+    # deploying alone; ogive's own checks are the verdict: the deployment within 1 s of the true
+    # apogee (as for firmware above) and not under thrust
+    ogive = os.environ.get("OGIVE_PROGRAM", "")
+    if ogive:
+        out = run([ogive, "hil", os.path.join(datadir, "designs", "simple.ork"), "--sim", "2", "--board-deploys",
+                   "--pty", "--exec", os.path.join(bindir, "hil-board") + " {}", "--check-drogue", "1",
+                   "--check-no-fire-under-thrust"], env)
+        check("hil-board deploys at apogee", "checks: all hold" in out and re.search(r"^ +[0-9.]+ s +deploy 0 ", out, re.M),
+              "; ".join(l.strip() for l in out.split("\n") if "board " in l or "ok:" in l or "FAIL" in l))
+    else:
+        print("skipped hil-board: no OGIVE_PROGRAM")
 
     if failures:
         print("check-examples: %d failed" % len(failures))

@@ -80,7 +80,8 @@ echo "og_data_dir: $want (OGIVE_DATADIR overrides it)"
 step "the examples (examples/Makefile), run and checked"
 make -s -C "$work" -f "$root/examples/Makefile" CC="${CC:-cc}" LDFLAGS="$host_rpath" >"$work/make.log" 2>&1 ||
     { cat "$work/make.log"; fail "the examples do not build"; }
-python3 tools/check-examples.py "$work" "$datadir" ../shared/reference || fail "an example did not do what it should"
+OGIVE_PROGRAM=$stage$prefix/bin/ogive LD_LIBRARY_PATH=$stage$libdir \
+    python3 tools/check-examples.py "$work" "$datadir" ../shared/reference || fail "an example did not do what it should"
 
 step "the README's library snippet is examples/first-flight.c"
 sed -n '/README\[begin\]/,/README\[end\]/p' examples/first-flight.c | sed '1d;$d' |

@@ -27,7 +27,7 @@ step "the install holds the board's libraries and programs"
 rm -rf "$dir/stage"
 meson install -C "$dir" --destdir stage --quiet >"$dir.install.log" 2>&1 || { cat "$dir.install.log"; exit 1; }
 for f in libogive-core.a pkgconfig/ogive-core.pc pkgconfig/ogive.pc libogive.so ogive ogive-tui; do
-    found=$(find "$dir/stage" -name "$(basename "$f")" | head -1)
+    found=$(find "$dir/stage" -name "$(basename "$f")" \( -type f -o -type l \) | head -1)
     if [ -z "$found" ]; then
         echo "FAIL: the cross build installs no $f"
         status=1
