@@ -11,10 +11,25 @@ install_data(files('../examples/Makefile', '../examples/estes-c6.h', '../example
              install_dir: doc_dir / 'examples')
 
 man_made = false
-if tools_enabled and (not is_cross or meson.has_exe_wrapper())
-  # a cross build runs the programs through the cross file's exe_wrapper, which it repeats as the
-  # property exe_wrapper_for_scripts (Meson gives a script no other way to it)
-  man_wrapper = is_cross ? ['--'] + meson.get_external_property('exe_wrapper_for_scripts', []) : []
+# A cross build runs the programs through an emulator: the cross file's exe_wrapper, repeated as the
+# property exe_wrapper_for_scripts (Meson hands a script no other way to it), else qemu-user found by
+# the target's name with the cross compiler's sysroot (/usr/<triplet>, Debian's cross layout), as a
+# Debian cross build (dpkg-buildpackage -a arm64, whose generated cross file has no wrapper) has it.
+man_wrapper = []
+if tools_enabled and is_cross
+  man_wrapper = meson.get_external_property('exe_wrapper_for_scripts', [])
+  if man_wrapper.length() == 0
+    qemu_names = {'aarch64': 'qemu-aarch64', 'arm': 'qemu-arm', 'x86': 'qemu-i386', 'riscv64': 'qemu-riscv64',
+                  'ppc64': 'qemu-ppc64le', 's390x': 'qemu-s390x'}
+    qemu = find_program(qemu_names.get(host_machine.cpu_family(), 'qemu-' + host_machine.cpu_family()),
+                        required: false)
+    triplet = fs.name(cc.cmd_array()[0]).split('-gcc')[0]
+    if qemu.found() and fs.is_dir('/usr' / triplet)
+      man_wrapper = [qemu.full_path(), '-L', '/usr' / triplet]
+    endif
+  endif
+endif
+if tools_enabled and (not is_cross or man_wrapper.length() > 0)
   man_args = [meson.current_build_dir() / 'man', meson.project_version(), ogive_cli]
   man_deps = [ogive_cli]
   if tui_enabled
@@ -24,7 +39,7 @@ if tools_enabled and (not is_cross or meson.has_exe_wrapper())
   custom_target('man-pages',
     output: 'man-pages.stamp',
     command: [import('python').find_installation(), meson.project_source_root() / 'tools' / 'make-man.py',
-              '--stamp', '@OUTPUT@'] + man_args + man_wrapper,
+              '--stamp', '@OUTPUT@'] + man_args + (is_cross ? ['--'] + man_wrapper : []),
     depends: man_deps,
     build_by_default: true)
   meson.add_install_script('sh', '-c',
@@ -32,5 +47,5 @@ if tools_enabled and (not is_cross or meson.has_exe_wrapper())
     'sh', get_option('mandir') / 'man1', meson.current_build_dir() / 'man')
   man_made = true
 elif tools_enabled
-  why_not += {'man': 'a cross build whose cross file has no exe_wrapper'}
+  why_not += {'man': 'a cross build with no emulator for its programs (exe_wrapper, or qemu-user)'}
 endif
