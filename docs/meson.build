@@ -3,7 +3,7 @@
 # made at build time from the programs' --help by tools/make-man.py and installed in <mandir>/man1.
 doc_dir = get_option('datadir') / 'doc' / 'ogive'
 install_data(files('acceptance.md', 'bounds.md', 'cli.md', 'dispersion.md', 'firmware-in-the-loop.md',
-                   'hil-protocol.md', 'microcontroller.md', 'motors.md', 'roll-control.md') +
+                   'hil-protocol.md', 'install.md', 'microcontroller.md', 'motors.md', 'roll-control.md') +
              files('../README.md'),
              install_dir: doc_dir)
 install_data(files('../examples/Makefile', '../examples/estes-c6.h', '../examples/first-flight.c',
