@@ -4,7 +4,9 @@
 # built for the board, its install is checked to hold libogive-core.a, ogive-core.pc, libogive, ogive
 # and ogive-tui for aarch64, and the core's and the command line's tests run under qemu-user (the
 # cross file's exe_wrapper). Left out under qemu: the tests that start a program of the build from a
-# native script (cli, hil-pty, hil-realtime: they would need binfmt_misc). Not part of tools/test.sh
+# native script (cli, hil-pty, hil-realtime: they would need binfmt_misc), and listener, whose
+# test_threads_share_model blocks for good under qemu-aarch64 7.2 (two threads flying at once; no CPU
+# used: a hang of the emulator's threads, not a slow test; it passes natively in 1.5 s). Not part of tools/test.sh
 # (it takes about 5 minutes on 2 cores: see docs/cross.md); run by CI as its own step.
 #   usage: tools/test-cross.sh [BUILD_DIR]   (default build-test-aarch64)
 set -eu
@@ -42,7 +44,7 @@ tools/check-core-symbols.sh "$(find "$dir/stage" -name libogive-core.a | head -1
 
 step "the core's and the command line's tests under qemu-aarch64"
 tests=$(meson test -C "$dir" --list 2>/dev/null | awk -F' / ' '$1 ~ /:(core|tools)$/ {print $2}' |
-        grep -vxE 'cli|hil-pty|hil-realtime' | tr '\n' ' ')
+        grep -vxE 'cli|hil-pty|hil-realtime|listener' | tr '\n' ' ')
 # shellcheck disable=SC2086
 if meson test -C "$dir" --no-rebuild --num-processes 2 --timeout-multiplier 4 --print-errorlogs $tests \
         >"$dir.test.log" 2>&1; then
