@@ -1,6 +1,7 @@
 # docs/ installs under <datadir>/doc/ogive, with the README; the examples with their Makefile under
-# <datadir>/doc/ogive/examples. The man pages (ogive.1, ogive-CMD.1 for every command, ogive-tui.1) are
-# made at build time from the programs' --help by tools/make-man.py and installed in <mandir>/man1.
+# <datadir>/doc/ogive/examples. The man pages are made at build time by tools/make-man.py (ogive.1 and
+# ogive-CMD.1 for every command by `ogive --man` from the commands' option tables, the tables --help
+# prints; ogive-tui.1 from its --help) and installed in <mandir>/man1.
 doc_dir = get_option('datadir') / 'doc' / 'ogive'
 install_data(files('acceptance.md', 'bounds.md', 'cli.md', 'dispersion.md', 'firmware-in-the-loop.md',
                    'hil-protocol.md', 'install.md', 'microcontroller.md', 'motors.md', 'roll-control.md') +
@@ -41,6 +42,7 @@ if tools_enabled and (not is_cross or man_wrapper.length() > 0)
     command: [import('python').find_installation(), meson.project_source_root() / 'tools' / 'make-man.py',
               '--stamp', '@OUTPUT@'] + man_args + (is_cross ? ['--'] + man_wrapper : []),
     depends: man_deps,
+    depend_files: files('../tools/make-man.py'),
     build_by_default: true)
   meson.add_install_script('sh', '-c',
     'mkdir -p "$MESON_INSTALL_DESTDIR_PREFIX/$1" && cp "$2"/*.1 "$MESON_INSTALL_DESTDIR_PREFIX/$1/"',

@@ -1,9 +1,8 @@
 #!/usr/bin/env python3
-"""The man pages of the command line and the TUI, made at build time from the programs' own --help
-(the text the options parser prints), so that a page says what the program does:
-  ogive.1          the commands, one line each (from `ogive --help`), and each command's page named
-  ogive-CMD.1      one per command: `ogive CMD --help` as it prints it
-  ogive-tui.1      `ogive-tui --help`
+"""The man pages of the command line and the TUI, made at build time:
+  ogive.1, ogive-CMD.1   written by `ogive --man OUTDIR` from the commands' option tables (tools/args.h,
+                         tools/man.c): the same tables the parser reads and --help prints
+  ogive-tui.1            from `ogive-tui --help` (the TUI has no option table)
 
 usage: tools/make-man.py [--stamp FILE] OUTDIR VERSION OGIVE [OGIVE_TUI] [-- WRAPPER...]
   WRAPPER: what runs the programs (a cross build's qemu-user), if anything
@@ -11,7 +10,6 @@ Writes OUTDIR/*.1 and the list of the pages written to FILE (default OUTDIR/stam
 """
 import datetime
 import os
-import re
 import subprocess
 import sys
 
@@ -64,42 +62,18 @@ def main(argv):
     epoch = int(os.environ.get("SOURCE_DATE_EPOCH", "0") or 0)
     date = datetime.datetime.utcfromtimestamp(epoch).strftime("%Y-%m-%d") if epoch else "2026-12-23"
     os.makedirs(outdir, exist_ok=True)
-    written = []
+    for old in os.listdir(outdir):  # a page of a command that is gone must not stay
+        if old.endswith(".1"):
+            os.remove(os.path.join(outdir, old))
 
-    top = run(wrapper, [ogive, "--help"]).rstrip("\n").split("\n")
-    commands = []  # (name, summary)
-    for line in top:
-        m = re.match(r"^  ([a-z][a-z-]*)\b(.*)$", line)
-        if m:
-            rest = m.group(2)
-            summary = rest.split("   ")[-1].strip() if "   " in rest else ""
-            commands.append([m.group(1), summary])
-        elif commands and line.startswith("      ") and not commands[-1][1]:
-            commands[-1][1] = line.strip()
-    if not commands:
-        raise SystemExit("make-man: `ogive --help` lists no command")
-
-    see = ", ".join("\\fBogive\\-%s\\fR(1)" % c for c, _ in commands) + ", \\fBogive\\-tui\\fR(1)"
-    cmd_lines = []
-    for c, s in commands:
-        cmd_lines += [".TP", "\\fB%s\\fR" % c, esc(s) or "see \\fBogive\\-%s\\fR(1)" % c]
     env_lines = [".TP", "\\fBOGIVE_DATADIR\\fR",
                  "the directory of the shipped motors/ and designs/ in place of the installed one",
                  ".TP", "\\fBOGIVE_MOTORS\\fR", "more motor directories, colon-separated",
                  ".TP", "\\fB~/.local/share/ogive/motors\\fR", "the user's motor files (\\fBogive motors add\\fR)"]
-    pages = {"ogive.1": page("ogive", "ogive manual", "model-rocket design and flight simulation",
-                             [("SYNOPSIS", ["\\fBogive\\fR \\fICOMMAND\\fR [\\fIARGS\\fR]"], False),
-                              ("DESCRIPTION", ["The command line of ogive. Each command has its own page; "
-                                               "\\fBogive \\fICOMMAND\\fB \\-\\-help\\fR prints the same text."], False),
-                              ("COMMANDS", cmd_lines, False),
-                              ("OUTPUT OF --help", top, True),
-                              ("ENVIRONMENT", env_lines, False),
-                              ("SEE ALSO", [see], False)], date, version)}
-    for c, s in commands:
-        text = run(wrapper, [ogive, c, "--help"]).rstrip("\n").split("\n")
-        pages["ogive-%s.1" % c] = page("ogive-%s" % c, "ogive manual", s or "the ogive %s command" % c,
-                                       [("SYNOPSIS AND OPTIONS", text, True), ("ENVIRONMENT", env_lines, False),
-                                        ("SEE ALSO", ["\\fBogive\\fR(1)"], False)], date, version)
+    r = subprocess.run(wrapper + [ogive, "--man", outdir], capture_output=True, text=True, timeout=60)
+    if r.returncode != 0:
+        raise SystemExit("make-man: ogive --man failed: %s" % (r.stdout + r.stderr))
+    pages = {}
     if tui:
         text = run(wrapper, [tui, "--help"]).rstrip("\n").split("\n")
         pages["ogive-tui.1"] = page("ogive-tui", "ogive manual", "the terminal UI of ogive",
@@ -108,7 +82,7 @@ def main(argv):
     for name, text in sorted(pages.items()):
         with open(os.path.join(outdir, name), "w", encoding="utf-8") as f:
             f.write(text)
-        written.append(name)
+    written = sorted(n for n in os.listdir(outdir) if n.endswith(".1"))
     with open(stamp or os.path.join(outdir, "stamp"), "w", encoding="utf-8") as f:
         f.write("\n".join(written) + "\n")
     return 0

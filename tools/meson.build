@@ -12,6 +12,7 @@ ogive_cli_sources = files(
   'cmd_aero.c',
   'cmd_hil.c',
   'cmd_dispersion.c',
+  'man.c',
   'fc-loop.c',
   'flight-computer/fc.c',
   'flight-computer/fc-link.c',
@@ -27,7 +28,7 @@ configure_file(output: 'ogive-datadir', configuration: datadir_uninstalled,
 if io_enabled
   ogive_cli = executable('ogive', ogive_cli_sources,
     dependencies: [ogive_dep, minizip],
-    c_args: ['-D_POSIX_C_SOURCE=200809L'] + datadir_args,
+    c_args: ['-D_POSIX_C_SOURCE=200809L', '-DOG_VERSION="' + meson.project_version() + '"'] + datadir_args,
     install: true)
 endif
 

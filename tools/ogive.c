@@ -3,6 +3,7 @@
 #include <stdio.h>
 #include <string.h>
 #include "commands.h"
+#include "man.h"
 
 /* The commands, in the order `ogive --help` lists them. Each describes itself and its options
  * (args.h); to add one, add its og_command here. ("motors add" is listed for its help; `ogive motors`
@@ -20,6 +21,9 @@ int main(int argc, char **argv)
         return og_args_help_all(commands, COMMAND_COUNT, stderr);
     if (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h") || !strcmp(argv[1], "help"))
         return og_args_help_all(commands, COMMAND_COUNT, stdout);
+    if (!strcmp(argv[1], "--man")) /* the man pages, from the same tables (man.h) */
+        return argc == 3 ? og_man_write(commands, COMMAND_COUNT, argv[2])
+                         : (fprintf(stderr, "usage: ogive --man DIR\n"), OG_USAGE);
     for (i = 0; i < COMMAND_COUNT; i++)
         if (!strcmp(argv[1], commands[i]->name)) {
             int status = commands[i]->run(argc - 2, argv + 2);
