@@ -96,7 +96,9 @@ done
 man1=$stage$prefix/share/man/man1
 ogive=$stage$prefix/bin/ogive
 if [ -x "$ogive" ]; then
-    for c in $(LD_LIBRARY_PATH=$stage$libdir "$ogive" --help | sed -n 's/^  \([a-z][a-z-]*\).*/\1/p'); do
+    # every command `ogive --help` lists ("motors add" too: ogive-motors-add.1)
+    for c in $(LD_LIBRARY_PATH=$stage$libdir "$ogive" --help |
+               sed -n 's/^  \([a-z][a-z-]*\( [a-z][a-z-]*\)\{0,1\}\) .*/\1/p' | tr ' ' '-'); do
         [ -f "$man1/ogive-$c.1" ] || fail "no man page for ogive $c"
     done
     for m in "$man1"/ogive*.1; do
