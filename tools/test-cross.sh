@@ -7,7 +7,7 @@
 # native script (cli, hil-pty, hil-realtime: they would need binfmt_misc), and listener, whose
 # test_threads_share_model blocks for good under qemu-aarch64 7.2 (two threads flying at once; no CPU
 # used: a hang of the emulator's threads, not a slow test; it passes natively in 1.5 s). Not part of tools/test.sh
-# (it takes about 5 minutes on 2 cores: see docs/cross.md); run by CI as its own step.
+# (several minutes on 2 cores: docs/install.md); a job of its own.
 #   usage: tools/test-cross.sh [BUILD_DIR]   (default build-test-aarch64)
 set -eu
 cd "$(dirname "$0")/.."
