@@ -191,6 +191,14 @@ typedef double og_real;
 #define OG_WITH_OPENROCKET_DRAG 1
 #endif
 
+/* Whether a caller refused for other limits (OG_ERR_ABI, ogive/abi.h) is told which: 1 (the default)
+ * names the real type and each limit that differs, with both values; 0 says only that they differ,
+ * which saves a board's flash the library's own figures and the loop (about 300 B of Cortex-M4
+ * code). The callers' layout does not change. */
+#ifndef OG_WITH_ABI_DETAIL
+#define OG_WITH_ABI_DETAIL 1
+#endif
+
 /* Whether the schema's rows carry their .ork element names (og_field.element, og_schema_find). 1 (the
  * default) for every host build: the .ork reader and writer, the TUI's editor and the tests need them.
  * 0 leaves the names and one pointer a row out of a board's flash (about 1.8 KB of Cortex-M4 code and

@@ -323,9 +323,13 @@ OG_EXPORT OG_CHECK_RESULT og_status og_sim_init_stamped(og_sim *sim, const og_mo
 /* This translation unit's stamp and figures (one copy per unit that calls the wrappers). */
 static inline const og_abi *og_abi_caller_(void)
 {
+#if OG_WITH_ABI_DETAIL
     static const char *const names[] = { OG_ABI_LIMITS_(OG_ABI_NAME_) };
     static const uint32_t values[] = OG_ABI_VALUES;
     static const og_abi abi = { OG_ABI_STAMP, (uint32_t)(sizeof names / sizeof names[0]), names, values };
+#else
+    static const og_abi abi = { OG_ABI_STAMP, 0, 0, 0 }; /* a board's library names no figure */
+#endif
     return &abi;
 }
 

@@ -204,19 +204,23 @@ og_status og_error_set(og_error *err, og_status status, const char *fmt, ...)
 
 /* ---- the ABI stamp (abi-priv.h) ---- */
 
+#if OG_WITH_ABI_DETAIL
 static void put_real_type(sink *s, uint32_t is_float)
 {
     put_str(s, is_float ? "float" : "double");
 }
+#endif
 
 og_status og_abi_check(og_error *err, const og_abi *abi)
 {
+#if OG_WITH_ABI_DETAIL
     static const uint32_t own[] = OG_ABI_VALUES;
+    uint32_t i;
+    int differ = 0;
+#endif
     uint64_t stamp = abi ? abi->stamp : 0;
     size_t name = (size_t)((uint32_t)stamp >> 16), size = (size_t)(stamp & 0xffffu);
     sink s;
-    uint32_t i;
-    int differ = 0;
     if (stamp == OG_ABI_STAMP) {
         og_error_clear(err);
         return OG_OK;
@@ -238,6 +242,7 @@ og_status og_abi_check(og_error *err, const og_abi *abi)
     s.size = size;
     s.len = 0;
     put_str(&s, "compiled unlike the library: ");
+#if OG_WITH_ABI_DETAIL
     /* what differs, when the caller's headers list the same figures (the same ogive): the real type
      * first, then the limits */
     for (i = 0; abi->limits + 1u == sizeof own / sizeof own[0] && i <= abi->limits; i++)
@@ -262,6 +267,9 @@ og_status og_abi_check(og_error *err, const og_abi *abi)
         }
     if (!differ)
         put_str(&s, "its structs differ (other ogive headers)");
+#else
+    put_str(&s, "other limits, real type or headers");
+#endif
     s.buf[s.len] = '\0';
     return OG_ERR_ABI;
 }

@@ -34,3 +34,5 @@
 #define OG_WITH_DISPERSION 0
 /* nor the step's fast paths (the same flights, about 800 bytes more) */
 #define OG_WITH_FAST_STEPS 0
+/* the ABI refusal says the limits differ, not which (ogive/config.h) */
+#define OG_WITH_ABI_DETAIL 0
