@@ -74,6 +74,7 @@ libm = cc.find_library('m', required: false)
 
 subdir('include/ogive')
 subdir('src/core')
+subdir('src/ext')
 
 # A bare-metal target (a cross file's system 'none': the Cortex-M4F) builds the core alone. Any other
 # target, a cross build for an ARM Linux board too (tools/cross/), builds whatever is asked for and its

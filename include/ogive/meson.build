@@ -1,5 +1,5 @@
-# The public headers. The core's (everything ogive.h includes) install with libogive-core and
-# ogive-core.pc, in every build (a cross build for a board too); the host layer's with libogive.
+# The public headers. The core's (everything ogive.h includes) and the controllers' (control.h) install
+# with libogive-core and libogive-ext, in every build (a cross build for a board too); the host layer's with libogive.
 core_headers = files(
   'config.h',
   'abi.h',
@@ -18,6 +18,7 @@ core_headers = files(
   'sensors.h',
   'dispersion.h',
   'ogive.h',
+  'control.h', # the controllers' library (src/ext, ogive-ext.pc), on sim.h alone
 )
 host_headers = files(
   'io.h',

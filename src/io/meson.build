@@ -47,7 +47,6 @@ if io_missing.length() == 0
     'ork-ext.c',
     'ext-flight.c',
     'fly.c',
-    '../ext/control.c',
     'disprun.c',
     'datadir.c',
   )
@@ -63,7 +62,7 @@ if io_missing.length() == 0
     include_directories: [inc, include_directories('.')],
     c_args: ['-DOG_BUILDING_LIBRARY', '-D_POSIX_C_SOURCE=200809L',
              '-DOG_DATA_DIR="' + (get_option('prefix') / get_option('datadir') / 'ogive') + '"'],
-    link_whole: libogive_core,
+    link_whole: [libogive_core, libogive_ext],
     dependencies: io_deps + [libm],
     gnu_symbol_visibility: 'hidden',
     version: meson.project_version(),
