@@ -9,7 +9,7 @@ libogive_ext = static_library('ogive-ext', ext_sources,
   c_args: core_warnings + core_float_args + core_pic_args + ['-DOG_BUILDING_LIBRARY'],
   dependencies: libm,
   gnu_symbol_visibility: 'hidden',
-  install: not is_cross)
+  install: true)
 
 ogive_ext_dep = declare_dependency(
   link_with: [libogive_ext, libogive_core],
@@ -17,3 +17,12 @@ ogive_ext_dep = declare_dependency(
   compile_args: ogive_args,
   dependencies: libm)
 meson.override_dependency('ogive-ext', ogive_ext_dep)
+
+# ogive-ext.pc: the controllers for firmware, on the core (ogive-core.pc); installed in every build
+pkg.generate(
+  name: 'ogive-ext',
+  filebase: 'ogive-ext',
+  description: 'the built-in flight controllers of ogive (air start, roll control, stop), on the core alone',
+  libraries: [libogive_ext],
+  requires: ['ogive-core'],
+  extra_cflags: real_args + pkg_config_args)
