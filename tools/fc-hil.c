@@ -3,7 +3,7 @@
  * fc-link.c, as it would on a board. Or, with --replay, fed a recorded stream (`ogive hil --record`)
  * without the simulator, writing its answers to a file.
  *
- *   ogive-fc-hil DEVICE [--baud B] [--main-altitude M] [--drogue-device N] [--main-device N]
+ *   ogive-fc-hil DEVICE [--baud B] [--main-altitude M] [--drogue-device N] [--main-device N] [--fake-board B]
  *   ogive-fc-hil --replay PREFIX.tx --out FILE [same options]
  *
  * Exit status: 0 when the simulator's END came (or the replay ran to its end), 1 on a link error,
@@ -15,10 +15,11 @@
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
-#include "flight-computer/fc-link.h"
+#include <time.h>
+#include "flight-computer/fc-fake.h"
 #include "hil/hil-serial.h"
 
-static fc_link link_state;
+static fc_fake link_state; /* the reference computer, or made hostile (--fake-board) */
 static int out_fd = -1;
 static FILE *out_file;
 static int write_failed;
@@ -36,7 +37,9 @@ static void on_write(void *user, const uint8_t *bytes, size_t n)
 static int usage(FILE *out)
 {
     fprintf(out, "usage: ogive-fc-hil DEVICE [--baud B] [--main-altitude M] [--drogue-device N] [--main-device N]\n"
-                 "       ogive-fc-hil --replay PREFIX.tx --out FILE [...]\n");
+                 "       ogive-fc-hil --replay PREFIX.tx --out FILE [...]\n"
+                 "  the channels go to the devices the simulator names by role unless mapped; the main altitude\n"
+                 "  is the simulator's unless given; --fake-board B makes the computer hostile (tools/flight-computer/fc-fake.h)\n");
     return out == stdout ? 0 : 2;
 }
 
@@ -58,17 +61,18 @@ int main(int argc, char **argv)
         { "baud", required_argument, NULL, 'b' },       { "main-altitude", required_argument, NULL, 'm' },
         { "drogue-device", required_argument, NULL, 'd' }, { "main-device", required_argument, NULL, 'n' },
         { "replay", required_argument, NULL, 'r' },     { "out", required_argument, NULL, 'o' },
-        { "help", no_argument, NULL, 'h' },             { NULL, 0, NULL, 0 },
+        { "fake-board", required_argument, NULL, 'f' }, { "help", no_argument, NULL, 'h' },
+        { NULL, 0, NULL, 0 },
     };
     fc_link_config cfg;
     const char *device = NULL, *replay = NULL, *out = NULL;
     double v, baud = 115200;
     uint8_t buf[4096];
-    int c;
+    int c, fake = FC_FAKE_NONE;
     memset(&cfg, 0, sizeof cfg);
-    cfg.main_altitude_m = 150;
-    cfg.drogue_device = 0;
-    cfg.main_device = 1;
+    cfg.main_altitude_m = 0; /* the simulator's */
+    cfg.drogue_device = FC_LINK_BY_ROLE;
+    cfg.main_device = FC_LINK_BY_ROLE;
     opterr = 0;
     while ((c = getopt_long(argc, argv, "-:", opts, NULL)) != -1) {
         switch (c) {
@@ -77,8 +81,14 @@ int main(int argc, char **argv)
                 return usage(stderr);
             break;
         case 'm': if (number("--main-altitude", optarg, 1, 100000, &v)) return 2; cfg.main_altitude_m = (float)v; break;
-        case 'd': if (number("--drogue-device", optarg, 0, 255, &v)) return 2; cfg.drogue_device = (uint8_t)v; break;
-        case 'n': if (number("--main-device", optarg, 0, 255, &v)) return 2; cfg.main_device = (uint8_t)v; break;
+        case 'd': if (number("--drogue-device", optarg, 0, 254, &v)) return 2; cfg.drogue_device = (uint8_t)v; break;
+        case 'n': if (number("--main-device", optarg, 0, 254, &v)) return 2; cfg.main_device = (uint8_t)v; break;
+        case 'f':
+            if ((fake = fc_fake_kind(optarg)) < 0) {
+                fprintf(stderr, "ogive-fc-hil: --fake-board '%s': no such board (tools/flight-computer/fc-fake.c)\n", optarg);
+                return 2;
+            }
+            break;
         case 'r': replay = optarg; break;
         case 'o': out = optarg; break;
         case 'h': return usage(stdout);
@@ -94,7 +104,7 @@ int main(int argc, char **argv)
     }
     if (!!device == !!replay || (replay && !out))
         return usage(stderr);
-    fc_link_init(&link_state, &cfg, on_write, NULL);
+    fc_fake_init(&link_state, fake, &cfg, on_write, NULL);
     if (replay) {
         FILE *in = fopen(replay, "rb");
         size_t n;
@@ -108,12 +118,12 @@ int main(int argc, char **argv)
             return 1;
         }
         while ((n = fread(buf, 1, sizeof buf, in)) > 0)
-            fc_link_feed(&link_state, buf, n);
+            fc_fake_feed(&link_state, buf, n);
         fclose(in);
         if (fclose(out_file) != 0)
             write_failed = 1;
-        printf("ogive-fc-hil: replayed %lu frames, %lu barometer samples; %s\n", link_state.frames,
-               link_state.samples, link_state.ended ? "the stream ended" : "no END in the stream");
+        printf("ogive-fc-hil: replayed %lu frames, %lu barometer samples; %s\n", link_state.link.frames,
+               link_state.link.samples, link_state.link.ended ? "the stream ended" : "no END in the stream");
         return write_failed ? 1 : 0;
     } else {
         char err[256];
@@ -122,8 +132,25 @@ int main(int argc, char **argv)
             fprintf(stderr, "ogive-fc-hil: %s\n", err);
             return 1;
         }
-        while (!link_state.ended && !write_failed) {
-            long n = hil_read(out_fd, buf, sizeof buf, 10000);
+        while (!link_state.link.ended && !write_failed) {
+            long n;
+            if (link_state.gone) { /* a board that goes away */
+                close(out_fd);
+                return 0;
+            }
+            if (!link_state.reading) { /* a board that stops reading, until it is stopped */
+                struct timespec ts = { 0, 10000000L };
+                nanosleep(&ts, NULL);
+                continue;
+            }
+            if (link_state.flooding) { /* a board that floods, until it is stopped */
+                uint8_t frame[HIL_MAX_FRAME];
+                size_t len = fc_fake_flood_frame(frame);
+                if (hil_write_all(out_fd, frame, len) != 0)
+                    break;
+                continue;
+            }
+            n = hil_read(out_fd, buf, sizeof buf, 10000);
             if (n < 0) {
                 fprintf(stderr, "ogive-fc-hil: %s: the link closed\n", device);
                 close(out_fd);
@@ -134,7 +161,7 @@ int main(int argc, char **argv)
                 close(out_fd);
                 return 1;
             }
-            fc_link_feed(&link_state, buf, (size_t)n);
+            fc_fake_feed(&link_state, buf, (size_t)n);
         }
         close(out_fd);
         return write_failed ? 1 : 0;

@@ -21,7 +21,7 @@ trap cleanup EXIT
 # the image: the flight computer as written for a small MCU (float only, the same flags as tools/test.sh's check)
 cflags="-mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -Os -std=c99 -ffunction-sections -fdata-sections
         -Wall -Wextra -Werror -Wdouble-promotion"
-for f in tools/flight-computer/fc.c tools/flight-computer/fc-link.c tools/hil/hil-proto.c tools/mcu/board.c \
+for f in tools/flight-computer/fc.c tools/flight-computer/fc-link.c tools/hil/hil-proto.c tools/mcu/board.c tools/flight-computer/fc-fake.c \
          tools/mcu/fc-main.c; do
     # shellcheck disable=SC2086
     arm-none-eabi-gcc $cflags -c "$root/$f" -o "$tmp/$(basename "$f" .c).o"

@@ -18,7 +18,7 @@ checks="--add-drogue 0.15 --check-drogue 0.5 --check-main 150:5 --check-no-fire-
 # shellcheck disable=SC2086
 "$build/tools/ogive" hil "$design" --in-process $checks >"$tmp/local.txt"
 # shellcheck disable=SC2086
-"$build/tools/ogive" hil "$design" --pty --exec "$build/tools/ogive-fc-hil {} --drogue-device 1 --main-device 0" \
+"$build/tools/ogive" hil "$design" --pty --exec "$build/tools/ogive-fc-hil {}" \
     --record "$tmp/run" $checks >"$tmp/pty.txt"
 grep -E '^ +[0-9.]+ s  (deploy|ignite|cant|stop)' "$tmp/local.txt" >"$tmp/local.cmd"
 grep -E '^ +[0-9.]+ s  (deploy|ignite|cant|stop)' "$tmp/pty.txt" >"$tmp/pty.cmd"
@@ -26,6 +26,6 @@ cat "$tmp/pty.txt"
 [ "$(wc -l <"$tmp/pty.cmd")" -eq 2 ] || { echo "FAIL: the board on the pty did not deploy two devices"; exit 1; }
 diff "$tmp/local.cmd" "$tmp/pty.cmd" || { echo "FAIL: the pty run's commands differ from the in-process run's"; exit 1; }
 echo "the pty run's commands are the in-process run's"
-"$build/tools/ogive-fc-hil" --replay "$tmp/run.tx" --out "$tmp/replay.rx" --drogue-device 1 --main-device 0
+"$build/tools/ogive-fc-hil" --replay "$tmp/run.tx" --out "$tmp/replay.rx"
 cmp "$tmp/run.rx" "$tmp/replay.rx" || { echo "FAIL: the replay's answers differ from the recorded ones"; exit 1; }
 echo "the replay answers byte for byte as the board did ($(wc -c <"$tmp/run.rx") bytes)"

@@ -14,6 +14,7 @@ ogive_cli_sources = files(
   'cmd_dispersion.c',
   'fc-loop.c',
   'flight-computer/fc.c',
+  'flight-computer/fc-fake.c',
   'flight-computer/fc-link.c',
   'hil/hil-proto.c',
   'hil/hil-run.c',
@@ -88,7 +89,7 @@ endif
 
 # The reference flight computer as a program on a serial link (hardware in the loop, docs/hil-protocol.md)
 ogive_fc_hil = executable('ogive-fc-hil',
-  files('fc-hil.c', 'flight-computer/fc.c', 'flight-computer/fc-link.c', 'hil/hil-proto.c', 'hil/hil-serial.c'),
+  files('fc-hil.c', 'flight-computer/fc.c', 'flight-computer/fc-fake.c', 'flight-computer/fc-link.c', 'hil/hil-proto.c', 'hil/hil-serial.c'),
   dependencies: [libm],
   install: false)
 
@@ -101,7 +102,7 @@ if io_enabled
        depends: [ogive_cli, ogive_fc_hil], suite: 'tools', timeout: 120)
   # real time: the flight computer on the pty, paced by the wall clock to just past apogee (12 s)
   test('hil-realtime', ogive_cli,
-       args: ['hil', mini, '--pty', '--exec', ogive_fc_hil.full_path() + ' {} --drogue-device 1 --main-device 0',
+       args: ['hil', mini, '--pty', '--exec', ogive_fc_hil.full_path() + ' {}',
               '--realtime', '--max-time', '12', '--add-drogue', '0.15', '--check-drogue', '0.5'],
        depends: [ogive_fc_hil], suite: 'tools', timeout: 60)
   # a check that fails fails the run (the main is at 150 m, not 100 +- 1)

@@ -44,8 +44,19 @@ static void on_hello(fc_link *l, const hil_msg *m)
         p[i] = 0;
     c.sample_rate_hz = baro_rate;
     c.main_altitude_m = l->config.main_altitude_m;
+    if (!(c.main_altitude_m > 0.0f)) /* the design's, as the simulator says it */
+        c.main_altitude_m = m->length >= HIL_HELLO_LENGTH ? hil_get_f32(m->payload + HIL_HELLO_ROLES + 2) : 0.0f;
+    if (!(c.main_altitude_m > 0.0f))
+        c.main_altitude_m = 150.0f;
     c.calibration_time_s = l->config.calibration_time_s;
     l->ready = fc_init(&l->fc, &c) == 0;
+    /* the channels: as configured, else the devices the simulator names for the roles */
+    l->drogue = l->config.drogue_device;
+    l->main = l->config.main_device;
+    if (l->drogue == FC_LINK_BY_ROLE)
+        l->drogue = m->length >= HIL_HELLO_ROLES + 2 ? m->payload[HIL_HELLO_ROLES] : HIL_NO_DEVICE;
+    if (l->main == FC_LINK_BY_ROLE)
+        l->main = m->length >= HIL_HELLO_ROLES + 2 ? m->payload[HIL_HELLO_ROLES + 1] : HIL_NO_DEVICE;
     log_line(l, l->ready ? "fc: ready" : "fc: the barometer is off or the main altitude is not positive");
 }
 
@@ -64,14 +75,16 @@ static void on_sample(fc_link *l, const hil_msg *m)
     fire = fc_update(&l->fc, hil_get_f32(m->payload + 5), l->accel_axial);
     l->samples++;
     if (fire & FC_FIRE_DROGUE) {
-        dev = l->config.drogue_device;
-        send(l, HIL_MSG_DEPLOY, &dev, 1);
-        log_line(l, "fc: apogee, drogue");
+        dev = l->drogue;
+        if (dev != HIL_NO_DEVICE)
+            send(l, HIL_MSG_DEPLOY, &dev, 1);
+        log_line(l, dev != HIL_NO_DEVICE ? "fc: apogee, drogue" : "fc: apogee, but no drogue device");
     }
     if (fire & FC_FIRE_MAIN) {
-        dev = l->config.main_device;
-        send(l, HIL_MSG_DEPLOY, &dev, 1);
-        log_line(l, "fc: main altitude, main");
+        dev = l->main;
+        if (dev != HIL_NO_DEVICE)
+            send(l, HIL_MSG_DEPLOY, &dev, 1);
+        log_line(l, dev != HIL_NO_DEVICE ? "fc: main altitude, main" : "fc: main altitude, but no main device");
     }
 }
 
@@ -79,19 +92,20 @@ void fc_link_feed(fc_link *l, const uint8_t *bytes, size_t n)
 {
     size_t i;
     for (i = 0; i < n; i++) {
-        if (!hil_parser_feed(&l->parser, bytes[i], &l->msg))
-            continue;
-        switch (l->msg.type) {
-        case HIL_MSG_HELLO: on_hello(l, &l->msg); break;
-        case HIL_MSG_SAMPLE: on_sample(l, &l->msg); break;
-        case HIL_MSG_FRAME:
-            if (l->msg.length >= 4) {
-                l->frames++;
-                send(l, HIL_MSG_ACK, l->msg.payload, 4); /* the sequence, as received */
+        int got = hil_parser_feed(&l->parser, bytes[i], &l->msg);
+        for (; got; got = hil_parser_next(&l->parser, &l->msg)) {
+            switch (l->msg.type) {
+            case HIL_MSG_HELLO: on_hello(l, &l->msg); break;
+            case HIL_MSG_SAMPLE: on_sample(l, &l->msg); break;
+            case HIL_MSG_FRAME:
+                if (l->msg.length >= 4) {
+                    l->frames++;
+                    send(l, HIL_MSG_ACK, l->msg.payload, 4); /* the sequence, as received */
+                }
+                break;
+            case HIL_MSG_END: l->ended = 1; break;
+            default: break;
             }
-            break;
-        case HIL_MSG_END: l->ended = 1; break;
-        default: break;
         }
     }
 }

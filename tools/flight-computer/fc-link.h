@@ -16,11 +16,14 @@
 #include "../hil/hil-proto.h"
 
 typedef struct fc_link_config {
-    float main_altitude_m;      /* m above the pad (fc_config.main_altitude_m) */
-    uint8_t drogue_device;      /* the DEPLOY device of the drogue channel */
+    float main_altitude_m;      /* m above the pad (fc_config.main_altitude_m); 0: HELLO's, else 150 */
+    uint8_t drogue_device;      /* the DEPLOY device of the drogue channel; FC_LINK_BY_ROLE: HELLO's */
     uint8_t main_device;        /* and of the main */
     float calibration_time_s;   /* fc_config's (0: its default) */
 } fc_link_config;
+
+/* A channel mapped by role: to the device the simulator's HELLO names for it (docs/hil-protocol.md) */
+#define FC_LINK_BY_ROLE 0xFFu
 
 /* Writes n bytes to the simulator (the link's only output). */
 typedef void (*fc_link_write)(void *user, const uint8_t *bytes, size_t n);
@@ -34,6 +37,7 @@ typedef struct fc_link {
     hil_msg msg;
     int ready;                  /* HELLO seen and fc_init accepted the barometer's rate */
     int ended;                  /* END seen */
+    uint8_t drogue, main;       /* the devices the channels fire (HIL_NO_DEVICE: none), from HELLO on */
     float accel_axial;          /* m/s^2, the latest low-g accelerometer x reading */
     unsigned long samples;      /* barometer samples fed to fc_update */
     unsigned long frames;       /* FRAMEs answered */

@@ -70,63 +70,92 @@ size_t hil_encode(uint8_t *out, uint8_t type, const uint8_t *payload, size_t len
     return length + 6;
 }
 
+int hil_known_type(uint8_t t)
+{
+    return (t >= HIL_MSG_HELLO && t <= HIL_MSG_END) || (t >= HIL_MSG_ACK && t <= HIL_MSG_STOP);
+}
+
 void hil_parser_init(hil_parser *p)
 {
-    p->state = WAIT_SYNC1;
-    p->type = p->length = 0;
-    p->have = 0;
-    p->crc_errors = p->frames = 0;
+    p->n = 0;
+    p->crc_errors = p->false_starts = p->frames = 0;
+}
+
+static void drop(hil_parser *p, unsigned k)
+{
+    unsigned i;
+    for (i = k; i < p->n; i++)
+        p->win[i - k] = p->win[i];
+    p->n -= k;
+}
+
+/* A complete frame at win[at] of `len` bytes, with a good CRC? */
+static int good_at(const hil_parser *p, unsigned at, unsigned len)
+{
+    uint16_t crc = hil_crc16(0xFFFFu, p->win + at + 2, len - 4);
+    return crc == hil_get_u16(p->win + at + len - 2);
+}
+
+static void take(hil_parser *p, unsigned at, hil_msg *out)
+{
+    unsigned i, length = p->win[at + 3];
+    out->type = p->win[at + 2];
+    out->length = (uint8_t)length;
+    for (i = 0; i < length; i++)
+        out->payload[i] = p->win[at + 4 + i];
+    p->frames++;
+    drop(p, at + 6 + length);
+}
+
+/* The window starts at a plausible frame (A5 5A, a known type, a length in range) or is empty; a
+ * complete one is checked. Returns 1 with a message. */
+static int settle(hil_parser *p, hil_msg *out)
+{
+    for (;;) {
+        unsigned len;
+        if (p->n >= 1 && p->win[0] != HIL_SYNC1) { drop(p, 1); continue; }
+        if (p->n >= 2 && p->win[1] != HIL_SYNC2) { drop(p, 1); continue; }
+        if (p->n >= 3 && !hil_known_type(p->win[2])) { drop(p, 1); continue; }
+        if (p->n >= 4 && p->win[3] > HIL_MAX_PAYLOAD) { drop(p, 1); continue; }
+        if (p->n < 4)
+            return 0;
+        len = 6u + p->win[3];
+        if (p->n < len)
+            return 0;
+        if (good_at(p, 0, len)) {
+            take(p, 0, out);
+            return 1;
+        }
+        p->crc_errors++;
+        drop(p, 1); /* hunt again from the byte after this A5 */
+    }
+}
+
+int hil_parser_next(hil_parser *p, hil_msg *out)
+{
+    return settle(p, out);
 }
 
 int hil_parser_feed(hil_parser *p, uint8_t byte, hil_msg *out)
 {
-    switch (p->state) {
-    case WAIT_SYNC1:
-        if (byte == HIL_SYNC1)
-            p->state = WAIT_SYNC2;
-        return 0;
-    case WAIT_SYNC2:
-        p->state = byte == HIL_SYNC2 ? WAIT_TYPE : byte == HIL_SYNC1 ? WAIT_SYNC2 : WAIT_SYNC1;
-        return 0;
-    case WAIT_TYPE:
-        /* a type of no message is no frame: the sync was a payload's bytes, look again */
-        if (!((byte >= HIL_MSG_HELLO && byte <= HIL_MSG_END) || (byte >= HIL_MSG_ACK && byte <= HIL_MSG_STOP))) {
-            p->state = byte == HIL_SYNC1 ? WAIT_SYNC2 : WAIT_SYNC1;
-            return 0;
+    unsigned j;
+    p->win[p->n++] = byte; /* room: settle leaves no window of a whole frame */
+    if (p->n > 4 && p->n < 6u + p->win[3]) {
+        /* inside a frame (its header checked): one that starts within it and ends here, with a good
+         * CRC, is taken, and the enclosing start was noise */
+        for (j = 1; j + 6 <= p->n; j++) {
+            unsigned len;
+            if (p->win[j] != HIL_SYNC1 || p->win[j + 1] != HIL_SYNC2 || !hil_known_type(p->win[j + 2]) ||
+                p->win[j + 3] > HIL_MAX_PAYLOAD)
+                continue;
+            len = 6u + p->win[j + 3];
+            if (j + len == p->n && good_at(p, j, len)) {
+                p->false_starts++;
+                take(p, j, out);
+                return 1;
+            }
         }
-        p->type = byte;
-        p->state = WAIT_LENGTH;
         return 0;
-    case WAIT_LENGTH:
-        if (byte > HIL_MAX_PAYLOAD) { /* not a frame: look for the next sync */
-            p->state = WAIT_SYNC1;
-            return 0;
-        }
-        p->length = byte;
-        p->have = 0;
-        p->state = IN_PAYLOAD;
-        return 0;
-    default: {
-        uint8_t head[2];
-        uint16_t crc;
-        unsigned i;
-        p->buf[p->have++] = byte;
-        if (p->have < (unsigned)p->length + 2u)
-            return 0;
-        p->state = WAIT_SYNC1;
-        head[0] = p->type;
-        head[1] = p->length;
-        crc = hil_crc16(hil_crc16(0xFFFFu, head, 2), p->buf, p->length);
-        if (crc != hil_get_u16(p->buf + p->length)) {
-            p->crc_errors++;
-            return 0;
-        }
-        out->type = p->type;
-        out->length = p->length;
-        for (i = 0; i < p->length; i++)
-            out->payload[i] = p->buf[i];
-        p->frames++;
-        return 1;
     }
-    }
+    return settle(p, out);
 }

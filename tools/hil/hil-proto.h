@@ -20,7 +20,12 @@
 /* simulator to board */
 #define HIL_MSG_HELLO 0x01u  /* u16 version, u8 pacing (0 lock-step, 1 real time), u8 recovery devices,
                                 u8 motors, u8 fin sets, u32 frame period (us), 7 x f32 sensor rates (Hz,
-                                in the order of og_sensor_id; 0: off) */
+                                in the order of og_sensor_id; 0: off), then u8 the drogue's device, u8
+                                the main's (HIL_NO_DEVICE: none), by the design's roles, and f32 the
+                                main's altitude (m above the pad) */
+#define HIL_HELLO_ROLES 38   /* offset of the roles in HELLO (a shorter HELLO names none) */
+#define HIL_HELLO_LENGTH 44
+#define HIL_NO_DEVICE 0xFFu
 #define HIL_MSG_SAMPLE 0x02u /* u8 sensor (og_sensor_id), u32 due time (us of flight time), n x f32 values
                                 (SI units: Pa, K, m/s^2, rad/s, T; GPS: fix, east, north, up m, and their
                                 velocities m/s) */
@@ -41,20 +46,32 @@ typedef struct hil_msg {
     uint8_t payload[HIL_MAX_PAYLOAD];
 } hil_msg;
 
-/* A byte-by-byte receiver: feed it the stream, take a message whenever hil_parser_feed returns 1. */
+/* A byte-by-byte receiver: feed it the stream; whenever hil_parser_feed returns 1, take the message,
+ * then call hil_parser_next until it returns 0 (one byte can complete more than one frame).
+ *
+ * It keeps the bytes of the frame it is in (from its A5 5A) and hunts within them as well: a frame
+ * that starts inside them and ends with the byte just fed, with a good CRC, is taken, and the
+ * enclosing start is counted a false start (noise that looked like A5 5A, a type and a length would
+ * otherwise swallow the frames after it). A frame whose CRC is wrong is dropped and counted, and the
+ * hunt starts again from the byte after its A5. */
 typedef struct hil_parser {
-    int state;
-    uint8_t type, length;
-    unsigned have;
-    uint8_t buf[HIL_MAX_PAYLOAD + 2];
+    uint8_t win[HIL_MAX_FRAME + 1]; /* the bytes from the candidate frame's A5 on */
+    unsigned n;                /* of them */
     unsigned long crc_errors;  /* frames whose CRC was wrong (dropped) */
+    unsigned long false_starts; /* starts of frame abandoned for a good frame within them */
     unsigned long frames;      /* good ones */
 } hil_parser;
 
 void hil_parser_init(hil_parser *p);
 
-/* One byte. Returns 1 with *out filled when it completes a frame with a good CRC, else 0. */
+/* One byte. Returns 1 with *out filled when a frame with a good CRC is complete, else 0. */
 int hil_parser_feed(hil_parser *p, uint8_t byte, hil_msg *out);
+
+/* After a 1 from hil_parser_feed: the next frame already complete in the bytes held, if any (1). */
+int hil_parser_next(hil_parser *p, hil_msg *out);
+
+/* Whether a type byte is one of the protocol's messages. */
+int hil_known_type(uint8_t type);
 
 /* CRC-16/CCITT-FALSE of n bytes, continuing from crc (start with 0xFFFF). */
 uint16_t hil_crc16(uint16_t crc, const uint8_t *data, size_t n);

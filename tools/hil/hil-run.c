@@ -1,6 +1,8 @@
 /* Hardware in the loop: see hil-run.h. */
 #define _POSIX_C_SOURCE 200809L
+#include <errno.h>
 #include <math.h>
+#include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -36,7 +38,10 @@ typedef struct run {
     og_sensor_set *sensors;
     og_sensor_sample *pending;  /* the samples due since the last frame */
     long pending_count, pending_cap;
-    int gone;                   /* the link failed */
+    int failed;                 /* the run failed (err holds why) */
+    int record_failed;
+    long since_frame;           /* bytes received since the last frame went out */
+    double acked_wall;          /* wall time of the last ACK (or of the start) */
 } run;
 
 static double wall(void)
@@ -62,19 +67,64 @@ int hil_fin_sets(const og_model *m, uint16_t *out, int max)
     return n;
 }
 
+/* The run fails: the first reason is kept, and every loop ends. The message is formatted here
+ * (printf's formats, checked by the compiler) and handed to og_error_set whole, as its one %s. */
+#if defined(__GNUC__)
+static void fail(run *u, og_status st, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+#endif
+static void fail(run *u, og_status st, const char *fmt, ...)
+{
+    char text[OG_MAX_MESSAGE];
+    va_list ap;
+    if (u->failed)
+        return;
+    u->failed = 1;
+    u->r->link_failed = 1;
+    va_start(ap, fmt);
+    vsnprintf(text, sizeof text, fmt, ap);
+    va_end(ap);
+    og_error_set(u->err, st, "%s", text);
+}
+
+static void record(run *u, FILE *f, const uint8_t *bytes, size_t n, const char *which)
+{
+    if (f && !u->record_failed && n > 0 && fwrite(bytes, 1, n, f) != n) {
+        u->record_failed = 1;
+        fail(u, OG_ERR_IO, "--record: writing the %s failed (%s)", which, strerror(errno));
+    }
+}
+
+static int pump(run *u, int timeout_ms, double lockstep_at);
+
+/* Sends one message: the whole frame within the timeout, reading what the board sends meanwhile. */
 static int send(run *u, uint8_t type, const uint8_t *payload, size_t n)
 {
     uint8_t frame[HIL_MAX_FRAME];
-    size_t len = hil_encode(frame, type, payload, n);
-    if (!len)
+    size_t len = hil_encode(frame, type, payload, n), done = 0;
+    double give_up;
+    if (!len || u->failed)
         return -1;
-    if (u->o->record_tx)
-        fwrite(frame, 1, len, u->o->record_tx);
-    if (u->link->write(u->link->user, frame, len) != 0) {
-        u->gone = 1;
-        return -1;
+    give_up = wall() + u->o->timeout;
+    while (done < len) {
+        long w = u->link->write(u->link->user, frame + done, len - done, 10);
+        if (w < 0) {
+            fail(u, OG_ERR_IO, "the link to the board closed while sending (%s)",
+                 u->link->gone ? u->link->gone(u->link->user) : "write failed");
+            return -1;
+        }
+        done += (size_t)w;
+        if (done < len) {
+            if (pump(u, 0, (double)u->sim->time + u->o->latency) < 0)
+                return -1;
+            if (wall() > give_up) {
+                fail(u, OG_ERR_IO, "the board stopped reading: a message to it waited %g s (--timeout) at %.3f s",
+                     u->o->timeout, (double)u->sim->time);
+                return -1;
+            }
+        }
     }
-    return 0;
+    record(u, u->o->record_tx, frame, len, "bytes sent");
+    return u->failed ? -1 : 0;
 }
 
 /* A cant or a stop waits in the run's queue: the flight stops at its time to take it. */
@@ -89,7 +139,21 @@ static void enqueue(run *u, hil_command *c, int index)
     u->queued_count++;
 }
 
-/* A command from the board, acting at flight time `at` (not before the present). */
+static void on_log(run *u, const hil_msg *m, double at)
+{
+    long cap = u->o->log_lines > 0 ? u->o->log_lines : 1000;
+    u->r->logs++;
+    if (!u->o->log)
+        return;
+    if (u->r->logs <= cap) {
+        fprintf(u->o->log, "  [board %9.3f s] ", at);
+        hil_escape(u->o->log, m->payload, m->length);
+        fputc('\n', u->o->log);
+    } else if (u->r->logs == cap + 1)
+        fprintf(u->o->log, "  [the board's further LOG lines are counted, not shown]\n");
+}
+
+/* A message from the board, acting at flight time `at` (not before the present). */
 static void command(run *u, const hil_msg *m, double at)
 {
     hil_result *r = u->r;
@@ -100,8 +164,9 @@ static void command(run *u, const hil_msg *m, double at)
         /* an ACK of one of the last 1024 frames sent, late ones too (they count missed, and in the latency) */
         if (seq >= 1 && seq <= u->seq && u->seq - seq < 1024 && seq > u->acked) {
             u->acked = seq;
+            u->acked_wall = wall();
             if (u->o->realtime) {
-                double lat = wall() - u->sent_at[seq % 1024];
+                double lat = u->acked_wall - u->sent_at[seq % 1024];
                 if (u->r->latency_count >= u->latency_cap) {
                     long cap = u->latency_cap ? 2 * u->latency_cap : 4096;
                     double *p = realloc(u->latencies, (size_t)cap * sizeof *p);
@@ -115,10 +180,14 @@ static void command(run *u, const hil_msg *m, double at)
         }
         return;
     }
+    if (m->type == HIL_MSG_LOG) {
+        on_log(u, m, at < (double)s->time ? (double)s->time : at);
+        return;
+    }
     if (m->type < HIL_MSG_DEPLOY || m->type > HIL_MSG_STOP)
         return;
     if (r->command_count >= HIL_MAX_COMMANDS) {
-        r->commands_dropped++;
+        fail(u, OG_ERR_FULL, "the board sent more than %d commands (LOG lines aside) by %.3f s", HIL_MAX_COMMANDS, at);
         return;
     }
     c = &r->commands[r->command_count++];
@@ -127,7 +196,9 @@ static void command(run *u, const hil_msg *m, double at)
     c->index = -1;
     c->frame_time = u->frame_time;
     c->time = at < (double)s->time ? (double)s->time : at;
+    c->open_time = NAN;
     c->altitude = NAN;
+    c->speed = NAN;
     c->thrust = NAN;
     c->status = OG_OK;
     switch (m->type) {
@@ -140,6 +211,13 @@ static void command(run *u, const hil_msg *m, double at)
         c->index = m->payload[0];
         c->status = m->type == HIL_MSG_DEPLOY ? og_sim_deploy_at(s, c->index, (og_real)c->time)
                                               : og_sim_ignite_at(s, c->index, (og_real)c->time);
+        if (c->status == OG_OK && !(c->time > (double)s->time + 1e-9)) { /* it acted now */
+            if (m->type == HIL_MSG_DEPLOY)
+                c->open_time = (double)s->time;
+            c->altitude = (double)s->data.altitude;
+            c->speed = (double)s->data.total_velocity;
+            c->thrust = (double)s->data.thrust;
+        }
         break;
     case HIL_MSG_CANT:
         if (m->length < 5) {
@@ -156,14 +234,6 @@ static void command(run *u, const hil_msg *m, double at)
     case HIL_MSG_STOP:
         enqueue(u, c, r->command_count - 1);
         break;
-    case HIL_MSG_LOG: {
-        size_t n = m->length < sizeof c->text - 1 ? m->length : sizeof c->text - 1;
-        memcpy(c->text, m->payload, n);
-        c->text[n] = '\0';
-        if (u->o->log)
-            fprintf(u->o->log, "  board %9.3f s: %.*s\n", c->time, (int)m->length, (const char *)m->payload);
-        break;
-    }
     default: break;
     }
 }
@@ -182,6 +252,8 @@ static void apply_queue(run *u)
             c->status = og_sim_set_cant(u->sim, u->fins[c->index], (og_real)c->value);
         else {
             og_sim_stop(u->sim);
+            if (!u->r->stopped_by_board)
+                u->r->stop_time = (double)u->sim->time;
             u->r->stopped_by_board = 1;
         }
         u->queue[i] = u->queue[--u->queued_count];
@@ -198,21 +270,31 @@ static double next_queued(const run *u)
     return t;
 }
 
-/* Reads and acts on what has arrived, waiting up to timeout_ms. Returns -1 when the link is gone. */
+/* Reads and acts on what has arrived, waiting up to timeout_ms. Returns -1 when the run failed. */
 static int pump(run *u, int timeout_ms, double lockstep_at)
 {
     uint8_t buf[512];
-    long n = u->link->read(u->link->user, buf, sizeof buf, timeout_ms), i;
+    long n, i;
+    if (u->failed)
+        return -1;
+    n = u->link->read(u->link->user, buf, sizeof buf, timeout_ms);
     if (n < 0) {
-        u->gone = 1;
+        fail(u, OG_ERR_IO, "the link to the board closed (%s)", u->link->gone ? u->link->gone(u->link->user) : "read failed");
         return -1;
     }
-    if (n > 0 && u->o->record_rx)
-        fwrite(buf, 1, (size_t)n, u->o->record_rx);
-    for (i = 0; i < n; i++)
-        if (hil_parser_feed(&u->parser, buf[i], &u->msg))
+    record(u, u->o->record_rx, buf, (size_t)n, "bytes received");
+    u->since_frame += n;
+    if (u->since_frame > HIL_FLOOD_BYTES) {
+        fail(u, OG_ERR_IO, "the board floods the link: over %d bytes in answer to the frame of %.3f s", HIL_FLOOD_BYTES,
+             u->frame_time);
+        return -1;
+    }
+    for (i = 0; i < n && !u->failed; i++) {
+        int got = hil_parser_feed(&u->parser, buf[i], &u->msg);
+        for (; got && !u->failed; got = hil_parser_next(&u->parser, &u->msg))
             command(u, &u->msg, u->o->realtime ? wall() - u->wall0 : lockstep_at);
-    return 0;
+    }
+    return u->failed ? -1 : 0;
 }
 
 static int cmp_double(const void *a, const void *b)
@@ -227,13 +309,31 @@ static og_status advance(run *u, double t)
     og_sim *s = u->sim;
     while (!s->done && (double)s->time < t - 1e-9) {
         double until = next_queued(u);
-        int k;
+        og_sim_event ev[16];
+        int k, n;
         if (!(until > (double)s->time + 1e-9) || until > t)
             until = t;
         s->step_until = (og_real)until;
-        k = og_sim_step(s, NULL, 0);
-        if (k < 0)
-            return (og_status)k;
+        n = og_sim_step(s, ev, 16);
+        if (n < 0)
+            return (og_status)n;
+        for (k = 0; k < n && k < 16; k++) {
+            if (ev[k].type == OG_SIM_LIFTOFF && isnan(u->r->liftoff_time))
+                u->r->liftoff_time = (double)ev[k].time;
+            if (ev[k].type == OG_SIM_ROD_CLEARED && isnan(u->r->rod_time))
+                u->r->rod_time = (double)ev[k].time;
+            if (ev[k].type == OG_SIM_DEPLOYMENT) {
+                int c;
+                for (c = 0; c < u->r->command_count; c++) {
+                    hil_command *cm = &u->r->commands[c];
+                    if (cm->type == HIL_MSG_DEPLOY && cm->index == ev[k].index && cm->status == OG_OK &&
+                        isnan(cm->open_time)) {
+                        cm->open_time = (double)ev[k].time;
+                        break;
+                    }
+                }
+            }
+        }
         if (u->o->recorder)
             og_recorder_step(u->o->recorder, s);
         /* the sensors see every step end, and take the samples due within the step */
@@ -255,13 +355,28 @@ static og_status advance(run *u, double t)
         apply_queue(u);
         for (k = 0; k < u->r->command_count; k++) {
             hil_command *c = &u->r->commands[k];
-            if (isnan(c->altitude) && c->type != HIL_MSG_LOG && (double)s->time >= c->time - 1e-9) {
+            if (isnan(c->altitude) && (double)s->time >= c->time - 1e-9) {
                 c->altitude = (double)s->data.altitude;
+                c->speed = (double)s->data.total_velocity;
                 c->thrust = (double)s->data.thrust;
             }
         }
     }
     return OG_OK;
+}
+
+void hil_escape(FILE *out, const uint8_t *text, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; i++) {
+        uint8_t c = text[i];
+        if (c == '\\')
+            fputs("\\\\", out);
+        else if (c >= 0x20 && c < 0x7f)
+            fputc(c, out);
+        else
+            fprintf(out, "\\x%02X", (unsigned)c);
+    }
 }
 
 og_status hil_fly(og_sim *s, const og_model *model, const og_launch *launch, const og_sensor_config *sensors,
@@ -301,6 +416,8 @@ og_status hil_fly(og_sim *s, const og_model *model, const og_launch *launch, con
     if (o->recorder)
         og_recorder_step(o->recorder, s);
 
+    r->stop_time = r->liftoff_time = r->rod_time = NAN;
+
     /* HELLO */
     hil_put_u16(p, HIL_PROTOCOL_VERSION);
     p[2] = (uint8_t)(o->realtime ? 1 : 0);
@@ -310,15 +427,17 @@ og_status hil_fly(og_sim *s, const og_model *model, const og_launch *launch, con
     hil_put_u32(p + 6, (uint32_t)(1e6 / o->frame_rate + 0.5));
     for (i = 0; i < OG_SENSOR_COUNT; i++)
         hil_put_f32(p + 10 + 4 * i, (float)set.config.sensor[i].rate_hz);
-    if (send(&u, HIL_MSG_HELLO, p, 10 + 4 * OG_SENSOR_COUNT) != 0)
-        return og_error_set(err, OG_ERR_IO, "the link to the board failed at the start");
-    u.wall0 = wall();
+    p[HIL_HELLO_ROLES] = o->drogue;
+    p[HIL_HELLO_ROLES + 1] = o->main;
+    hil_put_f32(p + HIL_HELLO_ROLES + 2, (float)o->main_altitude);
+    u.wall0 = u.acked_wall = wall();
+    (void)send(&u, HIL_MSG_HELLO, p, HIL_HELLO_LENGTH);
 
-    for (k = 0;; k++) {
+    for (k = 0; !u.failed; k++) {
         double tf = (double)k / o->frame_rate;
         long j;
         if ((st = advance(&u, tf)) != OG_OK) {
-            og_error_set(err, st, "the flight failed to simulate at %.3f s (%s)", (double)s->time, og_status_str(st));
+            og_error_set(err, st, "the flight failed to simulate at %g s (%s)", (double)s->time, og_status_str(st));
             break;
         }
         if (s->done)
@@ -330,65 +449,75 @@ og_status hil_fly(og_sim *s, const og_model *model, const og_launch *launch, con
             while (u.pending_count < u.pending_cap && og_sensors_next(&set, s, 0, &smp))
                 u.pending[u.pending_count++] = smp;
         }
-        for (j = 0; j < u.pending_count; j++) {
+        for (j = 0; j < u.pending_count && !u.failed; j++) {
             const og_sensor_sample *smp = &u.pending[j];
             uint32_t us = (uint32_t)((double)smp->time * 1e6 + 0.5);
             p[0] = (uint8_t)smp->sensor;
             hil_put_u32(p + 1, us);
             for (i = 0; i < smp->count; i++)
                 hil_put_f32(p + 5 + 4 * i, (float)smp->value[i]);
-            if (send(&u, HIL_MSG_SAMPLE, p, (size_t)(5 + 4 * smp->count)) != 0)
-                break;
-            r->samples++;
+            if (send(&u, HIL_MSG_SAMPLE, p, (size_t)(5 + 4 * smp->count)) == 0)
+                r->samples++;
         }
         u.pending_count = 0;
         if (o->realtime) { /* frame k goes out at its time on the wall clock */
             double due = u.wall0 + tf, now;
-            while ((now = wall()) < due && !u.gone)
+            while ((now = wall()) < due && !u.failed)
                 pump(&u, (int)((due - now) * 1000) + 1, tf);
-            if (u.seq > 0 && u.acked != u.seq) /* the last frame's ACK has not come */
+            if (u.seq > 0 && u.acked != u.seq) { /* the last frame's ACK has not come */
                 r->missed++;
+                if (wall() - u.acked_wall > o->timeout)
+                    fail(&u, OG_ERR_IO, "the board has not answered for %g s (--timeout): no ACK since frame %lu, "
+                         "%lu frames ago", o->timeout, (unsigned long)u.acked, (unsigned long)(u.seq - u.acked));
+            }
         }
+        if (u.failed)
+            break;
         u.seq = (uint32_t)(k + 1);
         hil_put_u32(p, u.seq);
         hil_put_u32(p + 4, (uint32_t)(tf * 1e6 + 0.5));
-        if (u.gone || send(&u, HIL_MSG_FRAME, p, 8) != 0) {
-            og_error_set(err, OG_ERR_IO, "the link to the board failed at %.3f s", tf);
-            st = OG_ERR_IO;
+        u.since_frame = 0;
+        if (send(&u, HIL_MSG_FRAME, p, 8) != 0)
             break;
-        }
         u.sent_wall = wall();
         u.sent_at[u.seq % 1024] = u.sent_wall;
         r->frames++;
         if (!o->realtime) {
             double give_up = u.sent_wall + o->timeout;
-            while (u.acked != u.seq && !u.gone) {
+            while (u.acked != u.seq && !u.failed) {
                 double left = give_up - wall();
                 if (left <= 0)
                     break;
                 pump(&u, (int)(left * 1000) + 1, tf + o->latency);
             }
-            if (u.acked != u.seq) {
-                og_error_set(err, OG_ERR_IO, u.gone ? "the link to the board closed at frame %lu (%.3f s)"
-                                                    : "the board did not answer frame %lu (%.3f s) within %g s",
-                             (unsigned long)u.seq, tf, o->timeout);
-                st = OG_ERR_IO;
-                break;
-            }
+            if (u.acked != u.seq)
+                fail(&u, OG_ERR_IO, "the board did not answer frame %lu (%.3f s) within %g s (--timeout)",
+                     (unsigned long)u.seq, tf, o->timeout);
         }
     }
-    if (o->realtime && u.seq > 0) { /* the last frame's ACK: half a second for it */
+    if (o->realtime && u.seq > 0 && !u.failed) { /* the last frame's ACK: half a second for it */
         double give_up = wall() + 0.5;
-        while (u.acked != u.seq && !u.gone && wall() < give_up)
+        while (u.acked != u.seq && !u.failed && wall() < give_up)
             pump(&u, 10, (double)s->time);
         if (u.acked != u.seq)
             r->missed++;
     }
+    if (u.failed)
+        st = err->status != OG_OK ? err->status : OG_ERR_IO;
     p[0] = (uint8_t)(st != OG_OK ? 2 : r->stopped_by_board ? 1 : 0);
-    (void)send(&u, HIL_MSG_END, p, 1);
+    if (!u.failed)
+        (void)send(&u, HIL_MSG_END, p, 1);
+    else { /* tell the board, but the run has failed already: a short try */
+        uint8_t frame[HIL_MAX_FRAME];
+        size_t len = hil_encode(frame, HIL_MSG_END, p, 1);
+        (void)link->write(link->user, frame, len, 100);
+    }
     if (st == OG_OK && s->status != OG_OK)
         st = og_error_set(err, s->status, "the flight failed (%s)", og_status_str(s->status));
+    if (st != OG_OK && !u.failed && st != s->status)
+        r->link_failed = 1;
     r->crc_errors = u.parser.crc_errors;
+    r->false_starts = u.parser.false_starts;
     if (r->latency_count > 0) {
         qsort(u.latencies, (size_t)r->latency_count, sizeof *u.latencies, cmp_double);
         r->latency_min = u.latencies[0];

@@ -14,58 +14,77 @@
 #include "ogive/ogive.h"
 #include "ogive/flight.h"
 
-/* Moves bytes to and from the board. read: waits up to timeout_ms (-1 for ever, 0 not at all) and
- * returns the bytes read, 0 on a timeout, -1 when the link is gone. write: 0, or -1. */
+/* Moves bytes to and from the board. Every call has a deadline:
+ *   write: sends what it can of n bytes within timeout_ms; returns the bytes sent (0 when the board
+ *     took none in that time), or -1 when the link is gone;
+ *   read: waits up to timeout_ms (0: not at all) and returns the bytes read, 0 on a timeout, -1 when
+ *     the link is gone.
+ * gone (may be NULL): a sentence for why the link is gone, after a -1. */
 typedef struct hil_transport {
     void *user;
-    int (*write)(void *user, const uint8_t *bytes, size_t n);
+    long (*write)(void *user, const uint8_t *bytes, size_t n, int timeout_ms);
     long (*read)(void *user, uint8_t *buf, size_t size, int timeout_ms);
+    const char *(*gone)(void *user);
 } hil_transport;
 
 typedef struct hil_options {
     int realtime;               /* 0: lock-step */
     double frame_rate;          /* Hz, frames a second */
     double latency;             /* s, lock-step: a command acts this long after its frame's time */
-    double timeout;             /* s, lock-step: the longest wait for an ACK */
+    double timeout;             /* s: the longest wait for an ACK, for a write to go out, or (real time)
+                                   for the board to answer at all */
     double pad_time;            /* s on the pad before ignition (og_sim_config.pad_time) */
     double max_time;            /* s, the flight ends there at the latest (0: the launch conditions') */
     uint32_t seed;              /* the flight's and the sensors' noise (0: the launch conditions') */
+    uint8_t drogue, main;       /* the devices HELLO names for the roles (HIL_NO_DEVICE: none) */
+    double main_altitude;       /* m, the main's, HELLO's too */
     FILE *record_tx, *record_rx; /* may be NULL: every byte sent to and received from the board */
     og_recorder *recorder;      /* may be NULL: the flight data after every step */
-    FILE *log;                  /* may be NULL: the board's LOG lines as they come */
+    FILE *log;                  /* may be NULL: the board's LOG lines as they come, escaped */
+    long log_lines;             /* the most LOG lines printed (the rest are counted); 0: 1000 */
 } hil_options;
 
-#define HIL_MAX_COMMANDS 256
+#define HIL_MAX_COMMANDS 256     /* commands (not LOG lines) a run holds: more fails the run */
+#define HIL_FLOOD_BYTES 65536    /* bytes from the board in answer to one frame: more fails the run */
 
 typedef struct hil_command {
-    uint8_t type;               /* HIL_MSG_DEPLOY, _IGNITE, _CANT, _LOG, _STOP */
+    uint8_t type;               /* HIL_MSG_DEPLOY, _IGNITE, _CANT, _STOP */
     int index;                  /* device, motor or fin set */
     double value;               /* rad for a cant */
-    double frame_time;          /* s, the time of the last frame sent before it */
+    double frame_time;          /* s, the time of the last frame sent before it: when the board sent it */
     double time;                /* s, the flight time it acts at */
-    double altitude;            /* m, of the rocket then (filled after the flight) */
+    double open_time;           /* s, a deployment: when the simulator deployed the device (NAN: never) */
+    double altitude;            /* m, of the rocket when it acted (filled during the flight) */
+    double speed;               /* m/s, total, then */
     double thrust;              /* N, then */
     og_status status;           /* of the action */
-    char text[80];              /* a LOG line (cut) */
 } hil_command;
 
 typedef struct hil_result {
     long frames, samples, missed;
     hil_command commands[HIL_MAX_COMMANDS];
     int command_count;
-    long commands_dropped;      /* beyond HIL_MAX_COMMANDS */
+    long logs;                  /* LOG lines the board sent */
     double latency_min, latency_median, latency_p99; /* s, real time only */
     long latency_count;
-    unsigned long crc_errors;
+    unsigned long crc_errors, false_starts;
     int stopped_by_board;
+    double stop_time;           /* s, when the board's STOP acted (NAN: none) */
+    double liftoff_time, rod_time; /* s, the flight's liftoff and launch-guide clearance (NAN: none) */
+    int link_failed;            /* the run ended on a link error (err says which): no verdict holds */
 } hil_result;
 
 /* The model's fin sets, in the order the protocol numbers them; returns their count. */
 int hil_fin_sets(const og_model *model, uint16_t *components, int max);
 
+/* Writes a board's text to out, printable ASCII as it is, '\\' doubled and every other byte as \xNN,
+ * so that the board cannot write a line break, an escape sequence or a look-alike of ogive's lines. */
+void hil_escape(FILE *out, const uint8_t *text, size_t n);
+
 /* Flies `model` under `launch` with the sensors of `sensors` and the board behind `link`. The sim
  * (big: the caller's) holds the flight afterwards. Returns OG_OK, or an error in err (the board did
- * not answer in time, the link went away, the flight failed). */
+ * not answer or read in time, flooded the link, sent more commands than a run holds, the link went
+ * away, the recording could not be written, the flight failed). */
 og_status hil_fly(og_sim *sim, const og_model *model, const og_launch *launch, const og_sensor_config *sensors,
                   const hil_options *options, const hil_transport *link, hil_result *result, og_error *err);
 

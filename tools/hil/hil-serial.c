@@ -107,6 +107,28 @@ int hil_write_all(int fd, const uint8_t *bytes, size_t n)
     return 0;
 }
 
+long hil_write_some(int fd, const uint8_t *bytes, size_t n, int timeout_ms)
+{
+    struct pollfd p;
+    ssize_t w;
+    int k;
+    p.fd = fd;
+    p.events = POLLOUT;
+    do
+        k = poll(&p, 1, timeout_ms);
+    while (k < 0 && errno == EINTR);
+    if (k < 0)
+        return -1;
+    if (k == 0)
+        return 0;
+    if (p.revents & (POLLERR | POLLNVAL))
+        return -1;
+    w = write(fd, bytes, n);
+    if (w < 0)
+        return errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR ? 0 : -1;
+    return (long)w;
+}
+
 long hil_read(int fd, uint8_t *buf, size_t size, int timeout_ms)
 {
     struct pollfd p;

@@ -21,6 +21,10 @@ int hil_baud_ok(long baud);
 /* Writes all n bytes (retrying on EINTR and EAGAIN). 0, or -1 on an error. */
 int hil_write_all(int fd, const uint8_t *bytes, size_t n);
 
+/* Writes what the descriptor takes of n bytes within timeout_ms. Returns the bytes written (0 when it
+ * took none in that time), or -1 on an error. */
+long hil_write_some(int fd, const uint8_t *bytes, size_t n, int timeout_ms);
+
 /* Reads what has arrived, waiting up to timeout_ms (0: not at all, -1: for ever). Returns the bytes
  * read, 0 on a timeout, -1 on an error or the end of the stream. */
 long hil_read(int fd, uint8_t *buf, size_t size, int timeout_ms);
