@@ -270,10 +270,11 @@ static long local_read(void *user, uint8_t *buf, size_t size, int timeout_ms)
     size_t n;
     if (l->fc.gone)
         return -1;
-    if (l->fc.flooding && l->have - l->taken < size) {
-        uint8_t frame[HIL_MAX_FRAME];
-        size_t len = fc_fake_flood_frame(frame);
-        local_reply(l, frame, len);
+    if (l->fc.flooding) { /* a flooding board: its flood comes before anything else it has to say */
+        size_t k = 0;
+        while (k + HIL_MAX_FRAME <= size)
+            k += fc_fake_flood_frame(buf + k);
+        return (long)k;
     }
     n = l->have - l->taken;
     if (n == 0 && timeout_ms > 0) { /* nothing will come: wait as a link would (the deadline counts) */
@@ -306,6 +307,7 @@ static pid_t spawn(const char *cmd, const char *pty)
         snprintf(line, sizeof line, "%s %s", cmd, pty);
     pid = fork();
     if (pid == 0) {
+        setpgid(0, 0); /* its own group: the program and its shell are ended together */
         execl("/bin/sh", "sh", "-c", line, (char *)NULL);
         _exit(127);
     }
@@ -932,6 +934,10 @@ int og_cmd_hil(int argc, char **argv)
     }
 
 done:
+    if (fd >= 0) { /* a board still writing or waiting sees its link go */
+        close(fd);
+        fd = -1;
+    }
     if (child > 0 && fdl.child > 0) {
         int status, waited = 0;
         while (waitpid(child, &status, WNOHANG) == 0 && waited < 20) {
@@ -940,12 +946,11 @@ done:
             waited++;
         }
         if (waited >= 20) {
-            kill(child, SIGTERM);
+            kill(-child, SIGTERM);
             waitpid(child, &status, 0);
         }
-    }
-    if (fd >= 0)
-        close(fd);
+    } else if (child > 0)
+        kill(-child, SIGTERM); /* the shell has gone: what it ran may not have */
     if (slave >= 0)
         close(slave);
     if (o.record_tx)

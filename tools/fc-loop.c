@@ -158,7 +158,7 @@ og_status fc_loop_fly(fc_loop_flight *f, const og_rocket *rocket, uint16_t drogu
                                 "recovery device %d still deploys by itself: prepare the design first", r);
     }
     if (f->drogue_index < 0)
-        return og_error_set(err, OG_ERR_NOT_FOUND, "the drogue (component %u) is not in the compiled model",
+        return og_error_set(err, OG_ERR_NOT_FOUND, "the drogue (component %d) is not in the compiled model",
                             (unsigned)drogue);
     memset(&fcc, 0, sizeof fcc);
     fcc.sample_rate_hz = (float)options->rate_hz;

@@ -105,6 +105,11 @@ if io_enabled
        args: ['hil', mini, '--pty', '--exec', ogive_fc_hil.full_path() + ' {}',
               '--realtime', '--max-time', '12', '--add-drogue', '0.15', '--check-drogue', '0.5'],
        depends: [ogive_fc_hil], suite: 'tools', timeout: 60)
+  # hostile boards (tools/flight-computer/fc-fake.h): each fails with its reason, in process and on a pty
+  foreach m : ['in-process', 'pty']
+    test('hil-hostile-' + m, find_program('hil-hostile.sh'), args: [m, meson.project_build_root(), mini],
+         depends: [ogive_cli, ogive_fc_hil], suite: 'tools', timeout: 120)
+  endforeach
   # a check that fails fails the run (the main is at 150 m, not 100 +- 1)
   test('hil-check-fails', ogive_cli, args: ['hil', mini, '--in-process', '--add-drogue', '0.15',
        '--check-main', '100:1'], suite: 'tools', should_fail: true)
