@@ -23,10 +23,12 @@
 #include "hil/hil-run.h"
 #include "hil/hil-serial.h"
 #include "ogive/flight.h"
+#include "ogive/fly.h"
+#include "ogive/io.h"
 #include "ogive/ork.h"
 
-static og_model model;
-static og_sim sim;
+static const og_model *model;
+static og_sim *sim;
 static hil_result result;
 static og_sensor_config sensors;
 
@@ -624,7 +626,7 @@ static int verdict(const hil_cli *o, const hil_roles *roles, const hil_result *r
     int k, failed = 0, checks = 0, dev_checks = !isnan(o->check_drogue) || !isnan(o->check_main_alt);
     int commanded[OG_MAX_RECOVERY] = { 0 };
     const hil_command *first[OG_MAX_RECOVERY] = { NULL };
-    double apogee_time = (double)sim.summary.apogee_time;
+    double apogee_time = (double)sim->summary.apogee_time;
     printf("  deployments (device, role: commanded, opened, altitude, speed):\n");
     for (k = 0; k < res->command_count; k++) {
         const hil_command *cm = &res->commands[k];
@@ -751,6 +753,8 @@ int og_cmd_hil(int argc, char **argv)
     og_status st = OG_OK;
     uint16_t drogue_component = OG_NONE;
     static og_model design;
+    og_fly_options fo;
+    og_fly *fly = NULL, *first_fly = NULL;
 
     og_sensor_config_defaults(&sensors);
     if ((r = parse_options(argc, argv, &cli)) != 0)
@@ -773,24 +777,37 @@ int og_cmd_hil(int argc, char **argv)
         return 1;
     }
     /* the design as it deploys its devices (their roles), then as flown */
-    if ((st = og_ork_sim_model(ork, (int)cli.sim_number - 1, db, &design, note, sizeof note, &err)) != OG_OK ||
+    memset(&fo, 0, sizeof fo);
+    fo.seed = (uint32_t)cli.seed;
+    fo.pad_time = (og_real)cli.pad_time;
+    fo.max_time = (og_real)cli.max_time;
+    if ((st = og_ork_fly_new(ork, (int)cli.sim_number - 1, db, &fo, &first_fly, &err)) != OG_OK ||
+        (st = og_fly_compile(first_fly, &err)) != OG_OK ||
+        (memcpy(&design, og_fly_model(first_fly), sizeof design), 0) ||
         (cli.drogue > 0 && (st = fc_loop_prepare(rocket, cli.drogue, &drogue_component, &err)) != OG_OK) ||
-        (note[0] = '\0', cli.board && (fc_loop_board_deploys(rocket), 0)) ||
-        (st = og_ork_sim_model(ork, (int)cli.sim_number - 1, db, &model, note, sizeof note, &err)) != OG_OK) {
+        (cli.board && (fc_loop_board_deploys(rocket), 0)) ||
+        (st = og_ork_fly_new(ork, (int)cli.sim_number - 1, db, &fo, &fly, &err)) != OG_OK ||
+        (st = og_fly_compile(fly, &err)) != OG_OK) {
         fprintf(stderr, "ogive hil: %s\n", err.message);
+        og_fly_free(first_fly);
+        og_fly_free(fly);
         og_ork_free(ork);
         og_motordb_free(db);
         return 1;
     }
-    if ((r = find_roles(&cli, &design, &model, drogue_component, rocket, &roles)) != 0) {
+    og_fly_free(first_fly);
+    model = og_fly_model(fly);
+    og_copy_str(note, sizeof note, og_fly_warnings(fly));
+    if ((r = find_roles(&cli, &design, model, drogue_component, rocket, &roles)) != 0) {
+        og_fly_free(fly);
         og_ork_free(ork);
         og_motordb_free(db);
         return r;
     }
     printf("%s\n  %s\n", cli.file, s->name);
-    for (k = 0; k < model.recovery_count; k++) {
+    for (k = 0; k < model->recovery_count; k++) {
         printf("    recovery device %d: %s, %s: ", k, roles.name[k], role_name(&roles, k));
-        if (model.recovery[k].component == drogue_component)
+        if (model->recovery[k].component == drogue_component)
             printf("added by --add-drogue");
         else if (roles.event[k] == OG_EVENT_ALTITUDE)
             printf("the design deploys it at %.1f m", roles.altitude[k]);
@@ -798,19 +815,16 @@ int og_cmd_hil(int argc, char **argv)
             printf("the design deploys it at %s", event_name(roles.event[k]));
         if ((k == roles.drogue && roles.drogue_explicit) || (k == roles.main && roles.main_explicit))
             printf(", mapped by --%s-device", k == roles.drogue ? "drogue" : "main");
-        printf("%s\n", model.recovery[k].deploy.event == OG_EVENT_NEVER ? "; the board deploys it" : "");
+        printf("%s\n", model->recovery[k].deploy.event == OG_EVENT_NEVER ? "; the board deploys it" : "");
     }
-    for (k = 0; k < model.motor_count; k++)
-        printf("    motor %d: %s %s\n", k, model.motors[k].motor->manufacturer, model.motors[k].motor->designation);
+    for (k = 0; k < model->motor_count; k++)
+        printf("    motor %d: %s %s\n", k, model->motors[k].motor->manufacturer, model->motors[k].motor->designation);
 
     memset(&o, 0, sizeof o);
     o.realtime = cli.realtime;
     o.frame_rate = cli.frame_rate;
     o.latency = cli.latency;
     o.timeout = cli.timeout;
-    o.pad_time = cli.pad_time;
-    o.max_time = cli.max_time;
-    o.seed = (uint32_t)cli.seed;
     o.drogue = roles.drogue >= 0 ? (uint8_t)roles.drogue : HIL_NO_DEVICE;
     o.main = roles.main >= 0 ? (uint8_t)roles.main : HIL_NO_DEVICE;
     /* the main's altitude: --main-altitude, else the design's for its main, else 150 m */
@@ -880,7 +894,8 @@ int og_cmd_hil(int argc, char **argv)
            cli.timeout);
     fflush(stdout);
 
-    st = hil_fly(&sim, &model, &s->launch, &sensors, &o, &link, &result, &err);
+    st = hil_fly(fly, &sensors, &o, &link, &result, &err);
+    sim = og_fly_sim(fly);
     if (st != OG_OK)
         fprintf(stderr, "ogive hil: %s\n", err.message);
     if (o.record_tx && (fclose(o.record_tx) != 0) && st == OG_OK)
@@ -894,13 +909,13 @@ int og_cmd_hil(int argc, char **argv)
         static const char *const labels[7] = { "apogee m", "v max m/s", "a max m/s2", "t apogee s", "flight s",
                                                "landing m/s", "rod m/s" };
         double v[7];
-        v[0] = (double)sim.summary.apogee;
-        v[1] = (double)sim.summary.max_velocity;
-        v[2] = (double)sim.summary.max_acceleration;
-        v[3] = (double)sim.summary.apogee_time;
-        v[4] = (double)sim.summary.flight_time;
-        v[5] = (double)sim.summary.ground_hit_velocity;
-        v[6] = (double)sim.summary.rod_velocity;
+        v[0] = (double)sim->summary.apogee;
+        v[1] = (double)sim->summary.max_velocity;
+        v[2] = (double)sim->summary.max_acceleration;
+        v[3] = (double)sim->summary.apogee_time;
+        v[4] = (double)sim->summary.flight_time;
+        v[5] = (double)sim->summary.ground_hit_velocity;
+        v[6] = (double)sim->summary.rod_velocity;
         for (k = 0; k < 7; k++)
             printf("    %-30s %12.3f\n", labels[k], v[k]);
         if (note[0])
@@ -958,6 +973,7 @@ done:
     if (o.record_rx)
         fclose(o.record_rx);
     og_recorder_free(&rec);
+    og_fly_free(fly);
     og_ork_free(ork);
     og_motordb_free(db);
     return failed ? 1 : 0;

@@ -13,6 +13,7 @@
 #include <stdio.h>
 #include "ogive/ogive.h"
 #include "ogive/flight.h"
+#include "ogive/fly.h"
 
 /* Moves bytes to and from the board. Every call has a deadline:
  *   write: sends what it can of n bytes within timeout_ms; returns the bytes sent (0 when the board
@@ -33,9 +34,6 @@ typedef struct hil_options {
     double latency;             /* s, lock-step: a command acts this long after its frame's time */
     double timeout;             /* s: the longest wait for an ACK, for a write to go out, or (real time)
                                    for the board to answer at all */
-    double pad_time;            /* s on the pad before ignition (og_sim_config.pad_time) */
-    double max_time;            /* s, the flight ends there at the latest (0: the launch conditions') */
-    uint32_t seed;              /* the flight's and the sensors' noise (0: the launch conditions') */
     uint8_t drogue, main;       /* the devices HELLO names for the roles (HIL_NO_DEVICE: none) */
     double main_altitude;       /* m, the main's, HELLO's too */
     FILE *record_tx, *record_rx; /* may be NULL: every byte sent to and received from the board */
@@ -81,11 +79,12 @@ int hil_fin_sets(const og_model *model, uint16_t *components, int max);
  * so that the board cannot write a line break, an escape sequence or a look-alike of ogive's lines. */
 void hil_escape(FILE *out, const uint8_t *text, size_t n);
 
-/* Flies `model` under `launch` with the sensors of `sensors` and the board behind `link`. The sim
- * (big: the caller's) holds the flight afterwards. Returns OG_OK, or an error in err (the board did
- * not answer or read in time, flooded the link, sent more commands than a run holds, the link went
- * away, the recording could not be written, the flight failed). */
-og_status hil_fly(og_sim *sim, const og_model *model, const og_launch *launch, const og_sensor_config *sensors,
-                  const hil_options *options, const hil_transport *link, hil_result *result, og_error *err);
+/* Flies `flight` (made with og_ork_fly_new: its seed, pad time and time limit are its options', its
+ * extensions fly with it) with the sensors of `sensors` and the board behind `link`. og_fly_sim(flight)
+ * holds the flight afterwards. Returns OG_OK, or an error in err (the board did not answer or read in
+ * time, flooded the link, sent more commands than a run holds, the link went away, the recording
+ * could not be written, the flight failed). */
+og_status hil_fly(og_fly *flight, const og_sensor_config *sensors, const hil_options *options,
+                  const hil_transport *link, hil_result *result, og_error *err);
 
 #endif
