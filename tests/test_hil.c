@@ -78,12 +78,79 @@ static void test_corruption_and_resync(void **state)
     assert_int_equal(hil_encode(good, HIL_MSG_LOG, text, HIL_MAX_PAYLOAD + 1), 0);
 }
 
+/* GIVEN four noise bytes that look like the start of a LOG frame of 240 bytes (A5 5A 85 F0), then a
+ * real ACK, then nothing THEN the ACK comes out at its last byte (not 240 bytes later), one false start
+ * is counted and no CRC error; a later frame parses as usual. (Before, the false start swallowed the
+ * ACK and the frames after it.) */
+static void test_false_start(void **state)
+{
+    uint8_t ack[HIL_MAX_FRAME], seq[4], noise[] = { 0xA5, 0x5A, 0x85, 0xF0 };
+    hil_parser p;
+    hil_msg m;
+    size_t n, i;
+    int got = 0, at = -1;
+    (void)state;
+    hil_put_u32(seq, 50);
+    n = hil_encode(ack, HIL_MSG_ACK, seq, 4);
+    hil_parser_init(&p);
+    for (i = 0; i < sizeof noise; i++)
+        got += hil_parser_feed(&p, noise[i], &m);
+    for (i = 0; i < n; i++)
+        if (hil_parser_feed(&p, ack[i], &m)) {
+            got++;
+            at = (int)i;
+        }
+    assert_int_equal(got, 1);
+    assert_int_equal(at, (int)n - 1);
+    assert_int_equal(m.type, HIL_MSG_ACK);
+    assert_int_equal(hil_get_u32(m.payload), 50);
+    assert_int_equal(p.false_starts, 1);
+    assert_int_equal(p.crc_errors, 0);
+    hil_put_u32(seq, 51);
+    n = hil_encode(ack, HIL_MSG_ACK, seq, 4);
+    for (i = 0, got = 0; i < n; i++)
+        got += hil_parser_feed(&p, ack[i], &m);
+    assert_int_equal(got, 1);
+    assert_int_equal(hil_get_u32(m.payload), 51);
+}
+
+/* GIVEN a frame whose CRC is wrong with a whole good frame starting inside its bytes and ending after
+ * them THEN the bad one is counted and the good one still comes out (the hunt restarts after the A5) */
+static void test_frame_inside_bad_frame(void **state)
+{
+    uint8_t stream[64], inner[HIL_MAX_FRAME], seq[4];
+    hil_parser p;
+    hil_msg m;
+    size_t ni, i, k = 0;
+    int got = 0;
+    (void)state;
+    hil_put_u32(seq, 7);
+    ni = hil_encode(inner, HIL_MSG_ACK, seq, 4); /* 10 bytes */
+    /* an outer "frame" of 6 payload bytes: A5 5A 85 06, then 2 junk bytes and the inner frame's first 4 */
+    stream[k++] = 0xA5; stream[k++] = 0x5A; stream[k++] = 0x85; stream[k++] = 0x06;
+    stream[k++] = 0x11; stream[k++] = 0x22;
+    for (i = 0; i < ni; i++)
+        stream[k++] = inner[i];
+    hil_parser_init(&p);
+    for (i = 0; i < k; i++) {
+        int r = hil_parser_feed(&p, stream[i], &m);
+        for (; r; r = hil_parser_next(&p, &m))
+            got++;
+    }
+    assert_int_equal(got, 1);
+    assert_int_equal(m.type, HIL_MSG_ACK);
+    assert_int_equal(hil_get_u32(m.payload), 7);
+    assert_int_equal(p.crc_errors, 1);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_crc_check_value),
         cmocka_unit_test(test_round_trip),
         cmocka_unit_test(test_corruption_and_resync),
+        cmocka_unit_test(test_false_start),
+        cmocka_unit_test(test_frame_inside_bad_frame),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -14,7 +14,12 @@ ogive=$build/tools/ogive
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 failures=0
-common="--add-drogue 0.15 --check-drogue 0.5 --check-main 150:5 --timeout 1 --pad-time 1 --max-time 36"
+# only what the reference flight computer reads (a pty carries a seventh of the default sensors' bytes)
+printf 'baro.temperature.rate_hz = 0\naccel.high.rate_hz = 0\ngyro.rate_hz = 0\nmag.rate_hz = 0\ngps.rate_hz = 0\naccel.low.rate_hz = 100\n' \
+    >"$tmp/sensors.cfg"
+# short flights: past the drogue (8.9 s on the mini); the main (32 s) where a case needs it
+common="--add-drogue 0.15 --check-drogue 0.5 --timeout 1 --pad-time 1 --sensors $tmp/sensors.cfg --frame-rate 25"
+main="--check-main 150:5 --max-time 34"
 
 # fly BOARD EXPECTED-STATUS MAX-SECONDS PATTERN [options...]
 fly() {
@@ -39,23 +44,23 @@ fly() {
     printf '%-15s exit %d in %5s s: %s\n' "$board" "$rc" "$took" "$(echo "$why" | sed 's/^ *//')"
 }
 
-fly none 0 8 '^  checks: all hold'
-fly noise 0 8 ' [1-9][0-9]* false starts'
-fly swapped 1 8 'FAIL: drogue: device 1 .*never opened'
-fly main-at-apogee 1 8 'FAIL: main \(device 0\) opened at .*before apogee'
-fly no-drogue 1 8 'FAIL: drogue: device 1 .*never opened'
-fly double 1 8 'commanded again at .*refused, deployed already'
-fly late 1 8 'FAIL: drogue \(device 1\) opened at .* from apogee'
+fly none 0 8 '^  checks: all hold' $main
+fly noise 0 8 ' [1-9][0-9]* false starts' --max-time 13
+fly swapped 1 8 'FAIL: drogue: device 1 .*never opened' --max-time 13
+fly main-at-apogee 1 8 'FAIL: main \(device 0\) opened at 8\..* from 150.00 m' $main
+fly no-drogue 1 8 'FAIL: drogue: device 1 .*never opened' --max-time 13
+fly double 1 8 'commanded again at .*refused, deployed already' --max-time 13
+fly late 1 8 'FAIL: drogue \(device 1\) opened at .* from apogee' --max-time 13
 fly pad 1 8 'FAIL: device 1 \(drogue\) deployed on the pad'
 fly pad 1 8 'FAIL: the board stopped the flight at 0.3'
 fly rail 1 8 'before the launch guide was cleared'
-fly chatty 1 8 'FAIL: deployment of device 0 at .* below 100' --check-min-altitude 100 --max-time 46
+fly chatty 1 12 'FAIL: deployment of device 0 at .* below 100' --check-min-altitude 100 --max-time 46
 fly deaf 1 5 'did not answer frame|stopped reading' --max-time 6
 fly silent 1 5 'did not answer frame' --max-time 6
 fly flood 1 5 'floods the link|did not answer frame' --max-time 6
 fly garbage 1 5 'did not answer frame' --max-time 6
 fly gone 1 5 'link to the board closed|did not answer' --max-time 6
-fly ghost 1 8 'deploy 7 at .*the design has 2 recovery devices'
+fly ghost 1 8 'deploy 7 at .*the design has 2 recovery devices' --max-time 13
 fly text 1 8 'FAIL: drogue: device 1 .*never opened' --max-time 12
 # the board's text is the board's: no escape byte reaches the output, no line of it looks like ogive's
 if grep -q "$(printf '\033')" "$tmp/out.txt" || [ "$(grep -c '^  checks: all hold' "$tmp/out.txt")" -ne 0 ] ||

@@ -110,6 +110,11 @@ if io_enabled
     test('hil-hostile-' + m, find_program('hil-hostile.sh'), args: [m, meson.project_build_root(), mini],
          depends: [ogive_cli, ogive_fc_hil], suite: 'tools', timeout: 120)
   endforeach
+  # the dual-deployment reference design, the channels by the design's roles (skipped without ../shared)
+  foreach m : ['in-process', 'pty']
+    test('hil-dual-' + m, find_program('hil-dual.sh'), args: [m, meson.project_build_root(), '--max-time', '33'],
+         depends: [ogive_cli, ogive_fc_hil], suite: 'tools', timeout: 60)
+  endforeach
   # a check that fails fails the run (the main is at 150 m, not 100 +- 1)
   test('hil-check-fails', ogive_cli, args: ['hil', mini, '--in-process', '--add-drogue', '0.15',
        '--check-main', '100:1'], suite: 'tools', should_fail: true)
