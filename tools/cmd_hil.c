@@ -35,9 +35,10 @@ static og_sensor_config sensors;
 static int usage(FILE *out)
 {
     fprintf(out,
-            "usage: ogive hil FILE.ork [--sim N] (--device PATH [--baud B] | --pty [--exec CMD] | --in-process)\n"
+            "usage: ogive hil FILE.ork [--sim N] (--device PATH [--baud B] | --pty [--exec CMD] | --in-process [--fake-board B])\n"
             "                 [--realtime] [--frame-rate HZ] [--latency S] [--timeout S] [--sensors FILE]\n"
             "                 [--seed S] [--pad-time S] [--max-time S] [--board-deploys] [--add-drogue D] [--main-altitude M]\n"
+            "                 [--drogue-device N] [--main-device N] [--allow-device N]...\n"
             "                 [--csv OUT.csv] [--record PREFIX] [--motors DIR]...\n"
             "                 [--check-drogue T] [--check-main ALT:H] [--check-no-fire-under-thrust]\n"
             "                 [--check-min-altitude A]\n"
@@ -45,19 +46,24 @@ static int usage(FILE *out)
             "  --device PATH     a serial device (default 115200 baud)\n"
             "  --pty             a new pseudo-terminal (its path is printed); --exec CMD runs CMD on it, {} in CMD\n"
             "                    replaced by the path (else appended)\n"
-            "  --in-process      the reference flight computer (tools/flight-computer) through the same bytes\n"
+            "  --in-process      the reference flight computer (tools/flight-computer) through the same bytes;\n"
+            "                    --fake-board B makes it hostile (swapped, late, silent, flood ...: fc-fake.h)\n"
             "  --realtime        paced by the wall clock (default: lock-step, waiting for each frame's ACK)\n"
             "  --frame-rate HZ   frames a second (default 100); --latency S: lock-step command delay (default 0)\n"
-            "  --timeout S       lock-step: the longest wait for an ACK (default 5)\n"
+            "  --timeout S       the longest wait for an ACK, for a write, or (real time) for any answer (default 5)\n"
             "  --sensors FILE    sensor parameters (docs/hil-protocol.md); default: common parts\n"
             "  --pad-time S      on the pad before ignition (default 2); --seed S: noise seed\n"
             "  --max-time S      ends the flight at S s at the latest\n"
             "  --board-deploys   no recovery device deploys by itself: the board deploys them\n"
             "  --add-drogue D    adds a drogue of D m (implies --board-deploys), as ogive-fc-demo does\n"
-            "  --main-altitude M the in-process flight computer's main altitude (default 150)\n"
+            "  roles: a device the design deploys at apogee is the drogue, at an altitude the main; the board\n"
+            "  is told them (HELLO); --drogue-device N, --main-device N map them by hand\n"
+            "  --main-altitude M the main's altitude told to the board (default: the design's main's, else 150)\n"
             "  --record PREFIX   PREFIX.tx (bytes to the board) and PREFIX.rx (bytes from it)\n"
-            "  checks (exit status 1 when one fails): the first deployment within T s of apogee; the second at\n"
-            "  ALT m +- H; no deployment while a motor thrusts; no deployment below A m\n");
+            "  checks (exit status 1 when one fails): the drogue's device opened within T s of apogee; the\n"
+            "  main's at ALT m +- H; no deployment under thrust; none below A m. Refused commands, deployments\n"
+            "  before liftoff or rail clearance, link errors fail the run; with a deployment check, so do a\n"
+            "  device no check expects (--allow-device N) and a flight the board stopped\n");
     return out == stdout ? 0 : 2;
 }
 
