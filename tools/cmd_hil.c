@@ -213,7 +213,9 @@ static long fd_write(void *user, const uint8_t *bytes, size_t n, int timeout_ms)
 static long fd_read(void *user, uint8_t *buf, size_t size, int timeout_ms)
 {
     fd_link *l = user;
-    long n = hil_read(l->fd, buf, size, timeout_ms);
+    long n;
+    errno = 0;
+    n = hil_read(l->fd, buf, size, timeout_ms);
     if (n < 0)
         snprintf(l->why, sizeof l->why, "reading: %s", errno ? strerror(errno) : "end of the stream");
     if (n == 0 && l->child > 0) { /* a program under test that has gone is a link that has gone */

@@ -78,8 +78,7 @@ else
     # the HIL error messages use only og_error_set's formats (%s, %d, %g, %%): printf's others would
     # print as text or read the wrong argument (the rest go through hil-run.c's fail, printf-checked)
     root=$(cd "$(dirname "$0")/.." && pwd)
-    bad=$(cd "$root" && grep -n 'og_error_set(' tools/hil/*.c tools/cmd_hil.c tools/fc-loop.c tools/fc-hil.c |
-          grep -E '%[^sdg%]' || true)
+    bad=$(cd "$root" && python3 tools/check-error-formats.py tools/hil/*.c tools/cmd_hil.c tools/fc-loop.c tools/fc-hil.c || true)
     if [ -n "$bad" ]; then
         echo "FAIL: og_error_set formats it does not support:"; echo "$bad"; failures=$((failures + 1))
     else
