@@ -551,7 +551,10 @@ static int find_roles(const hil_cli *o, const og_model *design, const og_model *
                       const og_rocket *rocket, hil_roles *r)
 {
     int k, j, drogues = 0, mains = 0, others = 0, other = -1;
-    int need_drogue = o->board || !isnan(o->check_drogue), need_main = o->board || !isnan(o->check_main_alt);
+    /* the board deploys: it needs both roles, unless the user maps some by hand (a single-deploy board) */
+    int by_hand = o->drogue_device >= 0 || o->main_device >= 0;
+    int need_drogue = (o->board && !by_hand) || !isnan(o->check_drogue);
+    int need_main = (o->board && !by_hand) || !isnan(o->check_main_alt);
     memset(r, 0, sizeof *r);
     r->count = flown->recovery_count;
     for (k = 0; k < flown->recovery_count; k++) {
@@ -632,7 +635,6 @@ static const char *role_name(const hil_roles *r, int k)
 static int verdict(const hil_cli *o, const hil_roles *roles, const hil_result *res, og_status st, const og_error *err)
 {
     int k, failed = 0, checks = 0, dev_checks = !isnan(o->check_drogue) || !isnan(o->check_main_alt);
-    int commanded[OG_MAX_RECOVERY] = { 0 };
     const hil_command *first[OG_MAX_RECOVERY] = { NULL };
     double apogee_time = (double)sim->summary.apogee_time;
     printf("  deployments (device, role: commanded, opened, altitude, speed):\n");
@@ -640,7 +642,6 @@ static int verdict(const hil_cli *o, const hil_roles *roles, const hil_result *r
         const hil_command *cm = &res->commands[k];
         if (cm->type != HIL_MSG_DEPLOY || cm->index < 0 || cm->index >= roles->count)
             continue;
-        commanded[cm->index]++;
         if (cm->status == OG_OK && !first[cm->index])
             first[cm->index] = cm;
     }

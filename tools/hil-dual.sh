@@ -43,3 +43,11 @@ m=$(sed -n 's/^  ok: main (device 0) opened at \([0-9.]*\) s, \([0-9.]*\) m, \([
 [ -n "$d" ] && [ -n "$m" ] || { echo "FAIL: no drogue or main figures"; exit 1; }
 set -- $d $m
 echo "figures ($mode): drogue (device 1) opened at $1 s, $2 s from the apogee at $3 s; main (device 0) at $4 s, $5 m, $6 m from 152.4 m"
+if [ "$mode" = in-process ]; then
+    # a drogue added to a design that has one is two devices at apogee: a usage error naming them all
+    rc=0; "$build/tools/ogive" hil "$design" --in-process --add-drogue 0.1 >"$tmp/amb.txt" 2>&1 || rc=$?
+    [ $rc -eq 2 ] && grep -q 'more than one device deploys at apogee' "$tmp/amb.txt" &&
+        [ "$(grep -c '^  recovery device [0-2]: ' "$tmp/amb.txt")" -eq 3 ] ||
+        { cat "$tmp/amb.txt"; echo "FAIL: two apogee devices were not a usage error naming them (exit $rc)"; exit 1; }
+    echo "two apogee devices (--add-drogue on this design): exit 2, the three devices named"
+fi
