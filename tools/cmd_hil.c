@@ -499,7 +499,7 @@ static int parse_options(int argc, char **argv, hil_cli *o)
         case OPT_FAKE_BOARD:
             if ((o->fake = fc_fake_kind(optarg)) < 0)
                 return bad_value("--fake-board", optarg, "one of swapped, main-at-apogee, no-drogue, double, late, pad, "
-                                 "rail, chatty, deaf, silent, flood, garbage, gone, text, ghost, noise, none");
+                                 "rail, chatty, deaf, silent, flood, garbage, gone, text, ghost, noise, spam, none");
             break;
         case OPT_HELP: return usage(stdout) + 3;
         case ':':

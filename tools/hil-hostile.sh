@@ -60,6 +60,7 @@ fly silent 1 5 'did not answer frame' --max-time 6
 fly flood 1 5 'floods the link|did not answer frame' --max-time 6
 fly garbage 1 5 'did not answer frame' --max-time 6
 fly gone 1 5 'link to the board closed|did not answer' --max-time 6
+fly spam 1 8 'more than 256 commands' --max-time 13
 fly ghost 1 8 'deploy 7 at .*the design has 2 recovery devices' --max-time 13
 fly text 1 8 'FAIL: drogue: device 1 .*never opened' --max-time 12
 # the board's text is the board's: no escape byte reaches the output, no line of it looks like ogive's

@@ -3,7 +3,7 @@
 
 static const char *const names[FC_FAKE_COUNT] = {
     "none", "swapped", "main-at-apogee", "no-drogue", "double", "late", "pad", "rail", "chatty", "deaf",
-    "silent", "flood", "garbage", "gone", "text", "ghost", "noise",
+    "silent", "flood", "garbage", "gone", "text", "ghost", "noise", "spam",
 };
 
 static int same(const char *a, const char *b)
@@ -96,6 +96,10 @@ static void on_out(fc_fake *f, const hil_msg *m)
             static const uint8_t junk[] = { 0x13, 0x37, 0xA5, 0x00, 0xFF, 0x5A, 0x81, 0x04, 0x42, 0x99 };
             emit_raw(f, junk, sizeof junk);
             return;
+        }
+        if (f->kind == FC_FAKE_SPAM) {
+            uint8_t cant[5] = { 0, 0, 0, 0, 0 }; /* fin set 0, 0.0f */
+            emit(f, HIL_MSG_CANT, cant, sizeof cant);
         }
         if (f->kind == FC_FAKE_NOISE && f->acks % 50 == 0) {
             static const uint8_t start[] = { 0xA5, 0x5A, 0x85, 0xF0 };

@@ -31,6 +31,7 @@ enum {
     FC_FAKE_TEXT,       /* LOG lines that look like ogive's verdict, an escape sequence; deploys nothing */
     FC_FAKE_GHOST,      /* deploys device 7 and ignites motor 9 at apogee instead of the drogue */
     FC_FAKE_NOISE,      /* four bytes like a start of frame (A5 5A 85 F0) before every 50th ACK: must pass */
+    FC_FAKE_SPAM,       /* a command (fin set 0's cant to 0) with every ACK: past the 256 a run holds */
     FC_FAKE_COUNT
 };
 
