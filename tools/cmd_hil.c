@@ -1,6 +1,7 @@
 /* ogive hil: hardware in the loop. Flies a .ork file's simulation with the rocket's sensors streamed
  * to a board over a serial link (docs/hil-protocol.md), acts on the board's commands, prints the
- * summary, the commands and the checks given, and exits 0 only when every check holds. */
+ * summary, the commands, each device's deployment and the checks given, and exits 0 only when every
+ * check holds and the link held. The recovery devices' roles (drogue, main) come from the design. */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
 #include <getopt.h>
@@ -27,45 +28,8 @@
 #include "ogive/io.h"
 #include "ogive/ork.h"
 
-static const og_model *model;
-static og_sim *sim;
 static hil_result result;
 static og_sensor_config sensors;
-
-static int usage(FILE *out)
-{
-    fprintf(out,
-            "usage: ogive hil FILE.ork [--sim N] (--device PATH [--baud B] | --pty [--exec CMD] | --in-process [--fake-board B])\n"
-            "                 [--realtime] [--frame-rate HZ] [--latency S] [--timeout S] [--sensors FILE]\n"
-            "                 [--seed S] [--pad-time S] [--max-time S] [--board-deploys] [--add-drogue D] [--main-altitude M]\n"
-            "                 [--drogue-device N] [--main-device N] [--allow-device N]...\n"
-            "                 [--csv OUT.csv] [--record PREFIX] [--motors DIR]...\n"
-            "                 [--check-drogue T] [--check-main ALT:H] [--check-no-fire-under-thrust]\n"
-            "                 [--check-min-altitude A]\n"
-            "  flies simulation N (from 1; default 1) with its sensors streamed to a board (docs/hil-protocol.md)\n"
-            "  --device PATH     a serial device (default 115200 baud)\n"
-            "  --pty             a new pseudo-terminal (its path is printed); --exec CMD runs CMD on it, {} in CMD\n"
-            "                    replaced by the path (else appended)\n"
-            "  --in-process      the reference flight computer (tools/flight-computer) through the same bytes;\n"
-            "                    --fake-board B makes it hostile (swapped, late, silent, flood ...: fc-fake.h)\n"
-            "  --realtime        paced by the wall clock (default: lock-step, waiting for each frame's ACK)\n"
-            "  --frame-rate HZ   frames a second (default 100); --latency S: lock-step command delay (default 0)\n"
-            "  --timeout S       the longest wait for an ACK, for a write, or (real time) for any answer (default 5)\n"
-            "  --sensors FILE    sensor parameters (docs/hil-protocol.md); default: common parts\n"
-            "  --pad-time S      on the pad before ignition (default 2); --seed S: noise seed\n"
-            "  --max-time S      ends the flight at S s at the latest\n"
-            "  --board-deploys   no recovery device deploys by itself: the board deploys them\n"
-            "  --add-drogue D    adds a drogue of D m (implies --board-deploys), as ogive-fc-demo does\n"
-            "  roles: a device the design deploys at apogee is the drogue, at an altitude the main; the board\n"
-            "  is told them (HELLO); --drogue-device N, --main-device N map them by hand\n"
-            "  --main-altitude M the main's altitude told to the board (default: the design's main's, else 150)\n"
-            "  --record PREFIX   PREFIX.tx (bytes to the board) and PREFIX.rx (bytes from it)\n"
-            "  checks (exit status 1 when one fails): the drogue's device opened within T s of apogee; the\n"
-            "  main's at ALT m +- H; no deployment under thrust; none below A m. Refused commands, deployments\n"
-            "  before liftoff or rail clearance, link errors fail the run; with a deployment check, so do a\n"
-            "  device no check expects (--allow-device N) and a flight the board stopped\n");
-    return out == stdout ? 0 : 2;
-}
 
 /* ---- strict numbers: the command line's one reader (args.c) ---- */
 
@@ -356,24 +320,183 @@ static const char *event_name(int event)
     return "another event";
 }
 
-/* ---- the options (one table of them), the run, the printout ---- */
+/* ==== options ======================================================================================== */
 
 enum {
     OPT_SIM = 256, OPT_DEVICE, OPT_BAUD, OPT_PTY, OPT_EXEC, OPT_IN_PROCESS, OPT_REALTIME, OPT_FRAME_RATE,
     OPT_LATENCY, OPT_TIMEOUT, OPT_SENSORS, OPT_SEED, OPT_PAD_TIME, OPT_BOARD_DEPLOYS, OPT_ADD_DROGUE,
     OPT_MAIN_ALTITUDE, OPT_CSV, OPT_RECORD, OPT_MOTORS, OPT_CHECK_DROGUE, OPT_CHECK_MAIN, OPT_CHECK_THRUST,
-    OPT_CHECK_MIN_ALT, OPT_MAX_TIME, OPT_DROGUE_DEVICE, OPT_MAIN_DEVICE, OPT_ALLOW_DEVICE, OPT_FAKE_BOARD, OPT_HELP
+    OPT_CHECK_MIN_ALT, OPT_MAX_TIME, OPT_DROGUE_DEVICE, OPT_MAIN_DEVICE, OPT_ALLOW_DEVICE, OPT_FAKE_BOARD
 };
 
-typedef struct hil_cli {
+static const og_option options[] = {
+    { "sim", 0, "N", "fly simulation N (from 1; default 1)", OPT_SIM },
+    { "device", 0, "PATH", "the board on a serial device", OPT_DEVICE },
+    { "baud", 0, "B", "the serial device's rate (a standard one; default 115200)", OPT_BAUD },
+    { "pty", 0, NULL, "the board on a new pseudo-terminal (its path is printed)", OPT_PTY },
+    { "exec", 0, "CMD", "with --pty: runs CMD on it, {} in CMD replaced by its path (else appended)", OPT_EXEC },
+    { "in-process", 0, NULL, "the reference flight computer (tools/flight-computer) through the same bytes",
+      OPT_IN_PROCESS },
+    { "fake-board", 0, "B", "with --in-process: that computer made hostile (swapped, main-at-apogee, no-drogue, "
+      "double, late, pad, rail, chatty, deaf, silent, flood, garbage, gone, text, ghost, noise, spam: "
+      "tools/flight-computer/fc-fake.h)", OPT_FAKE_BOARD },
+    { "realtime", 0, NULL, "paced by the wall clock (default: lock-step, waiting for each frame's ACK)",
+      OPT_REALTIME },
+    { "frame-rate", 0, "HZ", "frames a second (0.1 to 10000; default 100)", OPT_FRAME_RATE },
+    { "latency", 0, "S", "lock-step: a command acts this long after its frame (0 to 1 s; default 0)", OPT_LATENCY },
+    { "timeout", 0, "S", "the longest wait for an ACK, for a write to go out, or (real time) for any answer "
+      "(0.01 to 3600 s; default 5)", OPT_TIMEOUT },
+    { "sensors", 0, "FILE", "sensor parameters (docs/hil-protocol.md); default: common parts", OPT_SENSORS },
+    { "seed", 0, "S", "the noise seed (0 to 4294967295; default 0, the launch conditions')", OPT_SEED },
+    { "pad-time", 0, "S", "on the pad before ignition (0 to 600 s; default 2)", OPT_PAD_TIME },
+    { "max-time", 0, "S", "ends the flight at S s at the latest (0.01 to 100000)", OPT_MAX_TIME },
+    { "board-deploys", 0, NULL, "no recovery device deploys by itself: the board deploys them", OPT_BOARD_DEPLOYS },
+    { "add-drogue", 0, "D", "adds a drogue of D m (implies --board-deploys), as ogive-fc-demo does",
+      OPT_ADD_DROGUE },
+    { "main-altitude", 0, "M", "the main's altitude told to the board (1 to 100000 m; default: the design's main's, "
+      "else 150)", OPT_MAIN_ALTITUDE },
+    { "drogue-device", 0, "N", "the drogue is recovery device N (default: the one the design deploys at apogee)",
+      OPT_DROGUE_DEVICE },
+    { "main-device", 0, "N", "the main is recovery device N (default: the one the design deploys at an altitude)",
+      OPT_MAIN_DEVICE },
+    { "allow-device", 0, "N", "with a deployment check: device N may open too (repeatable)", OPT_ALLOW_DEVICE },
+    { "csv", 0, "OUT.csv", "write the flight's time series", OPT_CSV },
+    { "record", 0, "PREFIX", "write PREFIX.tx (the bytes to the board) and PREFIX.rx (from it)", OPT_RECORD },
+    { "motors", 0, "DIR", "add a directory of motor files to the database (at most 16)", OPT_MOTORS },
+    { "check-drogue", 0, "T", "check: the drogue's device opened within T s of apogee", OPT_CHECK_DROGUE },
+    { "check-main", 0, "ALT:H", "check: the main's device opened after apogee at ALT m +- H", OPT_CHECK_MAIN },
+    { "check-no-fire-under-thrust", 0, NULL, "check: no deployment while a motor thrusts", OPT_CHECK_THRUST },
+    { "check-min-altitude", 0, "A", "check: no deployment below A m", OPT_CHECK_MIN_ALT },
+    { NULL, 0, NULL, NULL, 0 },
+};
+
+const og_command og_command_hil = {
+    "hil", "FILE.ork (--device PATH | --pty [--exec CMD] | --in-process)", "hardware in the loop",
+    "flies a simulation with its sensors streamed to a board (docs/hil-protocol.md) and acts on what "
+    "it answers. The recovery devices' roles come from the design (apogee: the drogue, an altitude: the "
+    "main) and are told to the board. Exit status 1 when a check fails, the link fails, the board's "
+    "command is refused, or it deploys before liftoff or rail clearance; with a deployment check, also "
+    "when a device opens that no check expects or the board stops the flight",
+    options, og_cmd_hil,
+};
+
+/* What the command line asks. */
+typedef struct hil_args {
     const char *file, *device, *exec_cmd, *sensors_file, *csv, *record;
     char *dirs[16];
     int ndirs, pty, in_process, realtime, board, check_thrust, fake, main_altitude_set;
     long sim_number, baud, seed, drogue_device, main_device; /* -1: by role */
+    int allowed[OG_MAX_RECOVERY];
     double max_time, frame_rate, latency, timeout, pad_time, drogue, main_altitude;
     double check_drogue, check_main_alt, check_main_h, check_min_alt;
-    int allowed[OG_MAX_RECOVERY + 1];
-} hil_cli;
+} hil_args;
+
+/* --check-main ALT:H: 0, or 2 after saying what is wrong. */
+static int check_main_arg(hil_args *a, const char *v)
+{
+    char *colon = strchr(v, ':'), alt[64];
+    if (!colon || (size_t)(colon - v) >= sizeof alt)
+        return bad_value("--check-main", v, "ALT:H, an altitude and a tolerance in m");
+    memcpy(alt, v, (size_t)(colon - v));
+    alt[colon - v] = '\0';
+    if (real_arg("--check-main", alt, 0, 100000, "ALT:H with ALT within 0 and 100000 m", &a->check_main_alt) ||
+        real_arg("--check-main", colon + 1, 0, 100000, "ALT:H with H within 0 and 100000 m", &a->check_main_h))
+        return 2;
+    return 0;
+}
+
+/* One option's value into a: 0, or 2 after saying what is wrong. */
+static int take_option(hil_args *a, int c, const char *v)
+{
+    switch (c) {
+    case OPT_SIM: return long_arg("--sim", v, 1, 1000, "a simulation number from 1", &a->sim_number);
+    case OPT_DEVICE: a->device = v; return 0;
+    case OPT_BAUD:
+        if (long_arg("--baud", v, 1, 4000000, "a standard rate (9600 ... 4000000)", &a->baud) || !hil_baud_ok(a->baud))
+            return bad_value("--baud", v, "a standard rate: 9600, 19200, 38400, 57600, 115200, 230400, "
+                                          "460800, 500000, 921600, 1000000, 2000000, 3000000 or 4000000");
+        return 0;
+    case OPT_PTY: a->pty = 1; return 0;
+    case OPT_EXEC: a->exec_cmd = v; return 0;
+    case OPT_IN_PROCESS: a->in_process = 1; return 0;
+    case OPT_REALTIME: a->realtime = 1; return 0;
+    case OPT_FRAME_RATE: return real_arg("--frame-rate", v, 0.1, 10000, "a rate within 0.1 and 10000 Hz", &a->frame_rate);
+    case OPT_LATENCY: return real_arg("--latency", v, 0, 1, "within 0 and 1 s", &a->latency);
+    case OPT_TIMEOUT: return real_arg("--timeout", v, 0.01, 3600, "within 0.01 and 3600 s", &a->timeout);
+    case OPT_SENSORS: a->sensors_file = v; return 0;
+    case OPT_SEED: return long_arg("--seed", v, 0, 4294967295L, "an integer within 0 and 4294967295", &a->seed);
+    case OPT_PAD_TIME: return real_arg("--pad-time", v, 0, 600, "within 0 and 600 s", &a->pad_time);
+    case OPT_BOARD_DEPLOYS: a->board = 1; return 0;
+    case OPT_ADD_DROGUE:
+        a->board = 1;
+        return real_arg("--add-drogue", v, 0.01, 10, "a diameter within 0.01 and 10 m", &a->drogue);
+    case OPT_MAIN_ALTITUDE:
+        a->main_altitude_set = 1;
+        return real_arg("--main-altitude", v, 1, 100000, "within 1 and 100000 m", &a->main_altitude);
+    case OPT_DROGUE_DEVICE: return long_arg("--drogue-device", v, 0, OG_MAX_RECOVERY - 1, "", &a->drogue_device);
+    case OPT_MAIN_DEVICE: return long_arg("--main-device", v, 0, OG_MAX_RECOVERY - 1, "", &a->main_device);
+    case OPT_ALLOW_DEVICE: {
+        long n;
+        if (long_arg("--allow-device", v, 0, OG_MAX_RECOVERY - 1, "", &n))
+            return 2;
+        a->allowed[n] = 1;
+        return 0;
+    }
+    case OPT_FAKE_BOARD:
+        if ((a->fake = fc_fake_kind(v)) < 0)
+            return bad_value("--fake-board", v, "one of swapped, main-at-apogee, no-drogue, double, late, pad, rail, "
+                             "chatty, deaf, silent, flood, garbage, gone, text, ghost, noise, spam, none");
+        return 0;
+    case OPT_CSV: a->csv = v; return 0;
+    case OPT_RECORD: a->record = v; return 0;
+    case OPT_MOTORS:
+        if (a->ndirs >= 16) {
+            fprintf(stderr, "ogive hil: --motors: at most 16 directories\n");
+            return 2;
+        }
+        a->dirs[a->ndirs++] = (char *)v;
+        return 0;
+    case OPT_CHECK_DROGUE: return real_arg("--check-drogue", v, 0, 1000, "a time within 0 and 1000 s", &a->check_drogue);
+    case OPT_CHECK_MAIN: return check_main_arg(a, v);
+    case OPT_CHECK_THRUST: a->check_thrust = 1; return 0;
+    case OPT_CHECK_MIN_ALT:
+        return real_arg("--check-min-altitude", v, -1000, 100000, "within -1000 and 100000 m", &a->check_min_alt);
+    case OPT_MAX_TIME: return real_arg("--max-time", v, 0.01, 100000, "within 0.01 and 100000 s", &a->max_time);
+    default: return og_args_help(&og_command_hil, stderr);
+    }
+}
+
+/* Reads the command line into a (and the sensor file): -1 to go on, else the exit status. */
+static int parse(hil_args *a, int argc, char **argv)
+{
+    int c, st;
+    og_args_start(&og_command_hil, argc, argv);
+    while ((c = og_args_option()) != -1) {
+        if (c == OG_ARGS_HELP)
+            return og_args_help(&og_command_hil, stdout);
+        if ((st = take_option(a, c, og_args_value())) != 0)
+            return st;
+    }
+    if (!og_args_design(-1, &a->file))
+        return og_args_help(&og_command_hil, stderr);
+    if ((a->device != NULL) + a->pty + a->in_process != 1) {
+        fprintf(stderr, "ogive hil: give one of --device, --pty and --in-process\n");
+        return og_args_help(&og_command_hil, stderr);
+    }
+    if (a->exec_cmd && !a->pty) {
+        fprintf(stderr, "ogive hil: --exec needs --pty\n");
+        return 2;
+    }
+    if (a->fake && !a->in_process) {
+        fprintf(stderr, "ogive hil: --fake-board needs --in-process (ogive-fc-hil --fake-board is the same board on a link)\n");
+        return 2;
+    }
+    if (a->sensors_file && read_sensors(a->sensors_file, &sensors) != 0)
+        return 2;
+    return -1;
+}
+
+/* ==== run ============================================================================================ */
 
 /* The device roles: how the design deploys each one. */
 enum { ROLE_OTHER, ROLE_DROGUE, ROLE_MAIN };
@@ -387,154 +510,24 @@ typedef struct hil_roles {
     int drogue_explicit, main_explicit;
 } hil_roles;
 
-/* Returns 0, or 2 after a usage message. */
-static int parse_options(int argc, char **argv, hil_cli *o)
-{
-    static const struct option opts[] = {
-        { "sim", required_argument, NULL, OPT_SIM },
-        { "device", required_argument, NULL, OPT_DEVICE },
-        { "baud", required_argument, NULL, OPT_BAUD },
-        { "pty", no_argument, NULL, OPT_PTY },
-        { "exec", required_argument, NULL, OPT_EXEC },
-        { "in-process", no_argument, NULL, OPT_IN_PROCESS },
-        { "realtime", no_argument, NULL, OPT_REALTIME },
-        { "frame-rate", required_argument, NULL, OPT_FRAME_RATE },
-        { "latency", required_argument, NULL, OPT_LATENCY },
-        { "timeout", required_argument, NULL, OPT_TIMEOUT },
-        { "sensors", required_argument, NULL, OPT_SENSORS },
-        { "seed", required_argument, NULL, OPT_SEED },
-        { "pad-time", required_argument, NULL, OPT_PAD_TIME },
-        { "board-deploys", no_argument, NULL, OPT_BOARD_DEPLOYS },
-        { "add-drogue", required_argument, NULL, OPT_ADD_DROGUE },
-        { "main-altitude", required_argument, NULL, OPT_MAIN_ALTITUDE },
-        { "csv", required_argument, NULL, OPT_CSV },
-        { "record", required_argument, NULL, OPT_RECORD },
-        { "motors", required_argument, NULL, OPT_MOTORS },
-        { "check-drogue", required_argument, NULL, OPT_CHECK_DROGUE },
-        { "check-main", required_argument, NULL, OPT_CHECK_MAIN },
-        { "check-no-fire-under-thrust", no_argument, NULL, OPT_CHECK_THRUST },
-        { "check-min-altitude", required_argument, NULL, OPT_CHECK_MIN_ALT },
-        { "max-time", required_argument, NULL, OPT_MAX_TIME },
-        { "drogue-device", required_argument, NULL, OPT_DROGUE_DEVICE },
-        { "main-device", required_argument, NULL, OPT_MAIN_DEVICE },
-        { "allow-device", required_argument, NULL, OPT_ALLOW_DEVICE },
-        { "fake-board", required_argument, NULL, OPT_FAKE_BOARD },
-        { "help", no_argument, NULL, OPT_HELP },
-        { NULL, 0, NULL, 0 },
-    };
-    char **av = argv - 1; /* getopt wants a program name first: the command's */
-    int ac = argc + 1, c, links;
-    long v;
-    memset(o, 0, sizeof *o);
-    o->sim_number = 1;
-    o->baud = 115200;
-    o->drogue_device = o->main_device = -1;
-    o->frame_rate = 100;
-    o->timeout = 5;
-    o->pad_time = 2;
-    o->main_altitude = 150;
-    o->check_drogue = o->check_main_alt = o->check_main_h = o->check_min_alt = NAN;
-    optind = 1;
-    opterr = 0;
-    while ((c = getopt_long(ac, av, "-:", opts, NULL)) != -1) {
-        switch (c) {
-        case OPT_SIM: if (long_arg("--sim", optarg, 1, 1000, "", &o->sim_number)) return 2; break;
-        case OPT_DEVICE: o->device = optarg; break;
-        case OPT_BAUD:
-            if (long_arg("--baud", optarg, 1, 4000000, "", &o->baud) || !hil_baud_ok(o->baud))
-                return bad_value("--baud", optarg, "a standard rate: 9600, 19200, 38400, 57600, 115200, 230400, "
-                                                   "460800, 500000, 921600, 1000000, 2000000, 3000000 or 4000000");
-            break;
-        case OPT_PTY: o->pty = 1; break;
-        case OPT_EXEC: o->exec_cmd = optarg; break;
-        case OPT_IN_PROCESS: o->in_process = 1; break;
-        case OPT_REALTIME: o->realtime = 1; break;
-        case OPT_FRAME_RATE: if (real_arg("--frame-rate", optarg, 0.1, 10000, "", &o->frame_rate)) return 2; break;
-        case OPT_LATENCY: if (real_arg("--latency", optarg, 0, 1, "", &o->latency)) return 2; break;
-        case OPT_TIMEOUT: if (real_arg("--timeout", optarg, 0.01, 3600, "", &o->timeout)) return 2; break;
-        case OPT_SENSORS: o->sensors_file = optarg; break;
-        case OPT_SEED: if (long_arg("--seed", optarg, 0, 4294967295L, "", &o->seed)) return 2; break;
-        case OPT_PAD_TIME: if (real_arg("--pad-time", optarg, 0, 600, "", &o->pad_time)) return 2; break;
-        case OPT_BOARD_DEPLOYS: o->board = 1; break;
-        case OPT_ADD_DROGUE:
-            if (real_arg("--add-drogue", optarg, 0.01, 10, "", &o->drogue)) return 2;
-            o->board = 1;
-            break;
-        case OPT_MAIN_ALTITUDE:
-            if (real_arg("--main-altitude", optarg, 1, 100000, "", &o->main_altitude)) return 2;
-            o->main_altitude_set = 1;
-            break;
-        case OPT_CSV: o->csv = optarg; break;
-        case OPT_RECORD: o->record = optarg; break;
-        case OPT_MOTORS:
-            if (o->ndirs >= 16) {
-                fprintf(stderr, "ogive hil: --motors: at most 16 directories\n");
-                return 2;
-            }
-            o->dirs[o->ndirs++] = optarg;
-            break;
-        case OPT_CHECK_DROGUE: if (real_arg("--check-drogue", optarg, 0, 1000, "", &o->check_drogue)) return 2; break;
-        case OPT_CHECK_MAIN: {
-            char *colon = strchr(optarg, ':'), a[64];
-            if (!colon || (size_t)(colon - optarg) >= sizeof a)
-                return bad_value("--check-main", optarg, "ALT:H, an altitude and a tolerance in m");
-            memcpy(a, optarg, (size_t)(colon - optarg));
-            a[colon - optarg] = '\0';
-            if (real_arg("--check-main", a, 0, 100000, "", &o->check_main_alt) ||
-                real_arg("--check-main", colon + 1, 0, 100000, "", &o->check_main_h))
-                return 2;
-            break;
-        }
-        case OPT_CHECK_THRUST: o->check_thrust = 1; break;
-        case OPT_CHECK_MIN_ALT:
-            if (real_arg("--check-min-altitude", optarg, -1000, 100000, "", &o->check_min_alt)) return 2;
-            break;
-        case OPT_MAX_TIME: if (real_arg("--max-time", optarg, 0.01, 100000, "", &o->max_time)) return 2; break;
-        case OPT_DROGUE_DEVICE: if (long_arg("--drogue-device", optarg, 0, OG_MAX_RECOVERY - 1, "", &o->drogue_device)) return 2; break;
-        case OPT_MAIN_DEVICE: if (long_arg("--main-device", optarg, 0, OG_MAX_RECOVERY - 1, "", &o->main_device)) return 2; break;
-        case OPT_ALLOW_DEVICE:
-            if (long_arg("--allow-device", optarg, 0, OG_MAX_RECOVERY - 1, "", &v)) return 2;
-            o->allowed[v] = 1;
-            break;
-        case OPT_FAKE_BOARD:
-            if ((o->fake = fc_fake_kind(optarg)) < 0)
-                return bad_value("--fake-board", optarg, "one of swapped, main-at-apogee, no-drogue, double, late, pad, "
-                                 "rail, chatty, deaf, silent, flood, garbage, gone, text, ghost, noise, spam, none");
-            break;
-        case OPT_HELP: return usage(stdout) + 3;
-        case ':':
-            fprintf(stderr, "ogive hil: %s needs a value\n", av[optind - 1]);
-            return usage(stderr);
-        case 1:
-            if (o->file) {
-                fprintf(stderr, "ogive hil: one design at a time ('%s' and '%s')\n", o->file, optarg);
-                return usage(stderr);
-            }
-            o->file = optarg;
-            break;
-        default:
-            fprintf(stderr, "ogive hil: unknown option '%s'\n", av[optind - 1]);
-            return usage(stderr);
-        }
-    }
-    links = (o->device != NULL) + o->pty + o->in_process;
-    if (!o->file || links != 1) {
-        if (o->file)
-            fprintf(stderr, "ogive hil: give one of --device, --pty and --in-process\n");
-        return usage(stderr);
-    }
-    if (o->exec_cmd && !o->pty) {
-        fprintf(stderr, "ogive hil: --exec needs --pty\n");
-        return 2;
-    }
-    if (o->fake && !o->in_process) {
-        fprintf(stderr, "ogive hil: --fake-board needs --in-process (ogive-fc-hil --fake-board is the same board on a link)\n");
-        return 2;
-    }
-    if (o->sensors_file && read_sensors(o->sensors_file, &sensors) != 0)
-        return 2;
-    return 0;
-}
+
+/* What the run holds. */
+typedef struct hil_job {
+    og_ork *ork;
+    og_ork_sim *s;
+    og_motordb *db;
+    og_fly *fly;
+    const og_model *model;
+    og_sim *sim;
+    hil_options o;
+    hil_transport link;
+    fd_link fdl;
+    int fd, slave;
+    pid_t child;
+    og_recorder rec;
+    hil_roles roles;
+    uint16_t drogue_component;      /* the device --add-drogue added (OG_NONE: none) */
+} hil_job;
 
 static void copy_name(char *out, size_t size, const og_rocket *rocket, uint16_t component)
 {
@@ -547,7 +540,7 @@ static void copy_name(char *out, size_t size, const og_rocket *rocket, uint16_t 
  * added drogue is the drogue; with --add-drogue a design with no main has its one other device as the
  * main. Then the mapping: the explicit devices, else the one device of each role. Returns 0, or 2
  * after a usage message naming the devices. */
-static int find_roles(const hil_cli *o, const og_model *design, const og_model *flown, uint16_t added,
+static int find_roles(const hil_args *o, const og_model *design, const og_model *flown, uint16_t added,
                       const og_rocket *rocket, hil_roles *r)
 {
     int k, j, drogues = 0, mains = 0, others = 0, other = -1;
@@ -631,12 +624,210 @@ static const char *role_name(const hil_roles *r, int k)
     return "no role";
 }
 
+/* The design, the board's part in it, the roles, the motors, the flight made: -1 to go on, else the
+ * exit status. The design is compiled twice: as it deploys its devices (their roles), then as flown. */
+static int prepare(const hil_args *a, hil_job *h)
+{
+    static og_model design;
+    og_fly_options fo;
+    og_fly *first = NULL;
+    og_error err;
+    og_rocket *rocket;
+    int k, st;
+    if (og_ork_load_summary(a->file, &h->ork, &err) != OG_OK) {
+        fprintf(stderr, "ogive hil: %s\n", err.message);
+        return 1;
+    }
+    if (a->sim_number > og_ork_sim_count(h->ork)) {
+        fprintf(stderr, "ogive hil: --sim %ld: %s has %d simulations\n", a->sim_number, a->file,
+                og_ork_sim_count(h->ork));
+        return 2;
+    }
+    h->s = og_ork_sim_get(h->ork, (int)a->sim_number - 1);
+    rocket = og_ork_rocket(h->ork);
+    if (!(h->db = og_tool_motordb_for((char **)a->dirs, a->ndirs, rocket)))
+        return 1;
+    memset(&fo, 0, sizeof fo);
+    fo.seed = (uint32_t)a->seed;
+    fo.pad_time = (og_real)a->pad_time;
+    fo.max_time = (og_real)a->max_time;
+    if (og_ork_fly_new(h->ork, (int)a->sim_number - 1, h->db, &fo, &first, &err) != OG_OK ||
+        og_fly_compile(first, &err) != OG_OK) {
+        og_fly_free(first);
+        fprintf(stderr, "ogive hil: %s\n", err.message);
+        return 1;
+    }
+    memcpy(&design, og_fly_model(first), sizeof design);
+    og_fly_free(first);
+    if (a->drogue > 0 && fc_loop_prepare(rocket, a->drogue, &h->drogue_component, &err) != OG_OK) {
+        fprintf(stderr, "ogive hil: %s\n", err.message);
+        return 1;
+    }
+    if (a->board)
+        fc_loop_board_deploys(rocket);
+    if (og_ork_fly_new(h->ork, (int)a->sim_number - 1, h->db, &fo, &h->fly, &err) != OG_OK ||
+        og_fly_compile(h->fly, &err) != OG_OK) {
+        fprintf(stderr, "ogive hil: %s\n", err.message);
+        return 1;
+    }
+    h->model = og_fly_model(h->fly);
+    if ((st = find_roles(a, &design, h->model, h->drogue_component, rocket, &h->roles)) != 0)
+        return st;
+    printf("%s\n  %s\n", a->file, h->s->name);
+    for (k = 0; k < h->model->recovery_count; k++) {
+        const hil_roles *r = &h->roles;
+        printf("    recovery device %d: %s, %s: ", k, r->name[k], role_name(r, k));
+        if (h->model->recovery[k].component == h->drogue_component)
+            printf("added by --add-drogue");
+        else if (r->event[k] == OG_EVENT_ALTITUDE)
+            printf("the design deploys it at %.1f m", r->altitude[k]);
+        else
+            printf("the design deploys it at %s", event_name(r->event[k]));
+        if ((k == r->drogue && r->drogue_explicit) || (k == r->main && r->main_explicit))
+            printf(", mapped by --%s-device", k == r->drogue ? "drogue" : "main");
+        printf("%s\n", h->model->recovery[k].deploy.event == OG_EVENT_NEVER ? "; the board deploys it" : "");
+    }
+    for (k = 0; k < h->model->motor_count; k++)
+        printf("    motor %d: %s %s\n", k, h->model->motors[k].motor->manufacturer,
+               h->model->motors[k].motor->designation);
+    return -1;
+}
+
+/* The pacing and the records: 1, or 0 after saying why. */
+static int set_options(const hil_args *a, hil_job *h)
+{
+    memset(&h->o, 0, sizeof h->o);
+    h->o.realtime = a->realtime;
+    h->o.frame_rate = a->frame_rate;
+    h->o.latency = a->latency;
+    h->o.timeout = a->timeout;
+    h->o.drogue = h->roles.drogue >= 0 ? (uint8_t)h->roles.drogue : HIL_NO_DEVICE;
+    h->o.main = h->roles.main >= 0 ? (uint8_t)h->roles.main : HIL_NO_DEVICE;
+    /* the main's altitude: --main-altitude, else the design's for its main, else 150 m */
+    h->o.main_altitude = a->main_altitude;
+    if (!a->main_altitude_set && h->roles.main >= 0 && h->roles.event[h->roles.main] == OG_EVENT_ALTITUDE &&
+        h->roles.altitude[h->roles.main] > 0)
+        h->o.main_altitude = h->roles.altitude[h->roles.main];
+    h->o.recorder = a->csv ? &h->rec : NULL;
+    h->o.log = stdout;
+    if (a->record) {
+        char path[1024];
+        snprintf(path, sizeof path, "%s.tx", a->record);
+        h->o.record_tx = fopen(path, "wb");
+        snprintf(path, sizeof path, "%s.rx", a->record);
+        h->o.record_rx = fopen(path, "wb");
+        if (!h->o.record_tx || !h->o.record_rx) {
+            fprintf(stderr, "ogive hil: --record %s: %s\n", a->record, strerror(errno));
+            return 0;
+        }
+    }
+    return 1;
+}
+
+/* The link to the board: in process, a pseudo-terminal (and its program) or a serial device. 1, or 0
+ * after saying why. */
+static int open_link(const hil_args *a, hil_job *h)
+{
+    char pty_path[256], msg[256] = "";
+    if (a->in_process) {
+        fc_link_config fcc;
+        memset(&fcc, 0, sizeof fcc);
+        fcc.main_altitude_m = 0; /* HELLO's, as every board */
+        fcc.drogue_device = FC_LINK_BY_ROLE;
+        fcc.main_device = FC_LINK_BY_ROLE;
+        if (a->pad_time > 0 && a->pad_time < 2)
+            fcc.calibration_time_s = (float)(a->pad_time / 2);
+        fc_fake_init(&local.fc, a->fake, &fcc, local_reply, &local);
+        local.have = local.taken = 0;
+        h->link.user = &local;
+        h->link.write = local_write;
+        h->link.read = local_read;
+        h->link.gone = local_gone;
+        printf("    board: the reference flight computer, in process%s%s\n", a->fake ? ", made hostile: " : "",
+               a->fake ? fc_fake_name(a->fake) : "");
+        return 1;
+    }
+    if (a->pty) {
+        h->fd = hil_pty_open(pty_path, sizeof pty_path, &h->slave, msg, sizeof msg);
+        if (h->fd >= 0) {
+            printf("    pty: %s\n", pty_path);
+            fflush(stdout);
+            if (a->exec_cmd && (h->child = spawn(a->exec_cmd, pty_path)) < 0)
+                snprintf(msg, sizeof msg, "cannot run '%s': %s", a->exec_cmd, strerror(errno));
+        }
+    } else
+        h->fd = hil_serial_open(a->device, a->baud, msg, sizeof msg);
+    if (h->fd < 0 || (a->exec_cmd && h->child < 0)) {
+        fprintf(stderr, "ogive hil: %s\n", msg);
+        return 0;
+    }
+    h->fdl.fd = h->fd;
+    h->fdl.child = h->child;
+    h->link.user = &h->fdl;
+    h->link.write = fd_write;
+    h->link.read = fd_read;
+    h->link.gone = fd_gone;
+    return 1;
+}
+
+/* ==== print =========================================================================================== */
+
+/* The summary, as ogive sim prints it, and the link's figures. */
+static void print_flight(const hil_args *a, const hil_job *h)
+{
+    static const char *const labels[7] = { "apogee m", "v max m/s", "a max m/s2", "t apogee s", "flight s",
+                                           "landing m/s", "rod m/s" };
+    const og_sim_summary *sum = &h->sim->summary;
+    const char *note = og_fly_warnings(h->fly);
+    double v[7];
+    int k;
+    v[0] = (double)sum->apogee;
+    v[1] = (double)sum->max_velocity;
+    v[2] = (double)sum->max_acceleration;
+    v[3] = (double)sum->apogee_time;
+    v[4] = (double)sum->flight_time;
+    v[5] = (double)sum->ground_hit_velocity;
+    v[6] = (double)sum->rod_velocity;
+    for (k = 0; k < 7; k++)
+        printf("    %-30s %12.3f\n", labels[k], v[k]);
+    if (note[0])
+        printf("    note: %s\n", note);
+    printf("  link: %ld frames, %ld samples, %d commands, %ld LOG lines, %lu bad CRCs, %lu false starts",
+           result.frames, result.samples, result.command_count, result.logs, result.crc_errors, result.false_starts);
+    if (a->realtime)
+        printf(", %ld frames missed; reply latency min %.3f ms, median %.3f ms, 99th percentile %.3f ms (%ld replies)",
+               result.missed, 1e3 * result.latency_min, 1e3 * result.latency_median, 1e3 * result.latency_p99,
+               result.latency_count);
+    printf("\n");
+}
+
+static void print_commands(void)
+{
+    int k;
+    printf("  commands:\n");
+    for (k = 0; k < result.command_count; k++) {
+        const hil_command *cm = &result.commands[k];
+        printf("    %9.3f s  %-6s", cm->time, command_name(cm->type));
+        if (cm->index >= 0)
+            printf(" %d", cm->index);
+        if (cm->type == HIL_MSG_CANT)
+            printf(" %.4f rad", cm->value);
+        printf("  (frame %.3f s)", cm->frame_time);
+        if (isfinite(cm->altitude))
+            printf("  %.2f m", cm->altitude);
+        if (cm->status != OG_OK)
+            printf("  refused: %s", og_status_str(cm->status));
+        printf("\n");
+    }
+}
+
 /* The verdict: per device, then the checks. Returns 1 when any fails. */
-static int verdict(const hil_cli *o, const hil_roles *roles, const hil_result *res, og_status st, const og_error *err)
+static int verdict(const hil_args *o, const hil_job *h, const hil_result *res, og_status st, const og_error *err)
 {
     int k, failed = 0, checks = 0, dev_checks = !isnan(o->check_drogue) || !isnan(o->check_main_alt);
     const hil_command *first[OG_MAX_RECOVERY] = { NULL };
-    double apogee_time = (double)sim->summary.apogee_time;
+    const hil_roles *roles = &h->roles;
+    double apogee_time = (double)h->sim->summary.apogee_time;
     printf("  deployments (device, role: commanded, opened, altitude, speed):\n");
     for (k = 0; k < res->command_count; k++) {
         const hil_command *cm = &res->commands[k];
@@ -743,247 +934,96 @@ static int verdict(const hil_cli *o, const hil_roles *roles, const hil_result *r
     return failed;
 }
 
-int og_cmd_hil(int argc, char **argv)
+/* ==== the command ===================================================================================== */
+
+static void job_free(hil_job *h)
 {
-    hil_cli cli;
-    hil_roles roles;
-    og_ork *ork;
-    og_ork_sim *s;
-    og_error err;
-    og_motordb *db;
-    og_rocket *rocket;
-    hil_options o;
-    hil_transport link;
-    fd_link fdl;
-    int fd = -1, slave = -1, failed = 0, k, r;
-    pid_t child = -1;
-    char pty_path[256], note[512] = "", msg[256];
-    og_recorder rec = { NULL, 0, 0, 0 };
-    og_status st = OG_OK;
-    uint16_t drogue_component = OG_NONE;
-    static og_model design;
-    og_fly_options fo;
-    og_fly *fly = NULL, *first_fly = NULL;
-
-    og_sensor_config_defaults(&sensors);
-    if ((r = parse_options(argc, argv, &cli)) != 0)
-        return r == 3 ? 0 : r;
-
-    if (og_ork_load_summary(cli.file, &ork, &err) != OG_OK) {
-        fprintf(stderr, "ogive hil: %s\n", err.message);
-        return 1;
+    if (h->fd >= 0) { /* a board still writing or waiting sees its link go */
+        close(h->fd);
+        h->fd = -1;
     }
-    if (cli.sim_number > og_ork_sim_count(ork)) {
-        fprintf(stderr, "ogive hil: --sim %ld: %s has %d simulations\n", cli.sim_number, cli.file, og_ork_sim_count(ork));
-        og_ork_free(ork);
-        return 2;
-    }
-    s = og_ork_sim_get(ork, (int)cli.sim_number - 1);
-    rocket = og_ork_rocket(ork);
-    db = og_tool_motordb_for(cli.dirs, cli.ndirs, rocket);
-    if (!db) {
-        og_ork_free(ork);
-        return 1;
-    }
-    /* the design as it deploys its devices (their roles), then as flown */
-    memset(&fo, 0, sizeof fo);
-    fo.seed = (uint32_t)cli.seed;
-    fo.pad_time = (og_real)cli.pad_time;
-    fo.max_time = (og_real)cli.max_time;
-    if ((st = og_ork_fly_new(ork, (int)cli.sim_number - 1, db, &fo, &first_fly, &err)) != OG_OK ||
-        (st = og_fly_compile(first_fly, &err)) != OG_OK ||
-        (memcpy(&design, og_fly_model(first_fly), sizeof design), 0) ||
-        (cli.drogue > 0 && (st = fc_loop_prepare(rocket, cli.drogue, &drogue_component, &err)) != OG_OK) ||
-        (cli.board && (fc_loop_board_deploys(rocket), 0)) ||
-        (st = og_ork_fly_new(ork, (int)cli.sim_number - 1, db, &fo, &fly, &err)) != OG_OK ||
-        (st = og_fly_compile(fly, &err)) != OG_OK) {
-        fprintf(stderr, "ogive hil: %s\n", err.message);
-        og_fly_free(first_fly);
-        og_fly_free(fly);
-        og_ork_free(ork);
-        og_motordb_free(db);
-        return 1;
-    }
-    og_fly_free(first_fly);
-    model = og_fly_model(fly);
-    og_copy_str(note, sizeof note, og_fly_warnings(fly));
-    if ((r = find_roles(&cli, &design, model, drogue_component, rocket, &roles)) != 0) {
-        og_fly_free(fly);
-        og_ork_free(ork);
-        og_motordb_free(db);
-        return r;
-    }
-    printf("%s\n  %s\n", cli.file, s->name);
-    for (k = 0; k < model->recovery_count; k++) {
-        printf("    recovery device %d: %s, %s: ", k, roles.name[k], role_name(&roles, k));
-        if (model->recovery[k].component == drogue_component)
-            printf("added by --add-drogue");
-        else if (roles.event[k] == OG_EVENT_ALTITUDE)
-            printf("the design deploys it at %.1f m", roles.altitude[k]);
-        else
-            printf("the design deploys it at %s", event_name(roles.event[k]));
-        if ((k == roles.drogue && roles.drogue_explicit) || (k == roles.main && roles.main_explicit))
-            printf(", mapped by --%s-device", k == roles.drogue ? "drogue" : "main");
-        printf("%s\n", model->recovery[k].deploy.event == OG_EVENT_NEVER ? "; the board deploys it" : "");
-    }
-    for (k = 0; k < model->motor_count; k++)
-        printf("    motor %d: %s %s\n", k, model->motors[k].motor->manufacturer, model->motors[k].motor->designation);
-
-    memset(&o, 0, sizeof o);
-    o.realtime = cli.realtime;
-    o.frame_rate = cli.frame_rate;
-    o.latency = cli.latency;
-    o.timeout = cli.timeout;
-    o.drogue = roles.drogue >= 0 ? (uint8_t)roles.drogue : HIL_NO_DEVICE;
-    o.main = roles.main >= 0 ? (uint8_t)roles.main : HIL_NO_DEVICE;
-    /* the main's altitude: --main-altitude, else the design's for its main, else 150 m */
-    o.main_altitude = cli.main_altitude;
-    if (!cli.main_altitude_set && roles.main >= 0 && roles.event[roles.main] == OG_EVENT_ALTITUDE &&
-        roles.altitude[roles.main] > 0)
-        o.main_altitude = roles.altitude[roles.main];
-    o.recorder = cli.csv ? &rec : NULL;
-    o.log = stdout;
-    if (cli.record) {
-        char path[1024];
-        snprintf(path, sizeof path, "%s.tx", cli.record);
-        o.record_tx = fopen(path, "wb");
-        snprintf(path, sizeof path, "%s.rx", cli.record);
-        o.record_rx = fopen(path, "wb");
-        if (!o.record_tx || !o.record_rx) {
-            fprintf(stderr, "ogive hil: --record %s: %s\n", cli.record, strerror(errno));
-            failed = 1;
-            goto done;
-        }
-    }
-    memset(&fdl, 0, sizeof fdl);
-    fdl.child = -1;
-    if (cli.in_process) {
-        fc_link_config fcc;
-        memset(&fcc, 0, sizeof fcc);
-        fcc.main_altitude_m = 0; /* HELLO's */
-        fcc.drogue_device = FC_LINK_BY_ROLE; /* the devices HELLO names */
-        fcc.main_device = FC_LINK_BY_ROLE;
-        if (cli.pad_time > 0 && cli.pad_time < 2)
-            fcc.calibration_time_s = (float)(cli.pad_time / 2);
-        fc_fake_init(&local.fc, cli.fake, &fcc, local_reply, &local);
-        local.have = local.taken = 0;
-        link.user = &local;
-        link.write = local_write;
-        link.read = local_read;
-        link.gone = local_gone;
-        printf("    board: the reference flight computer, in process%s%s\n", cli.fake ? ", made hostile: " : "",
-               cli.fake ? fc_fake_name(cli.fake) : "");
-    } else {
-        if (cli.pty) {
-            fd = hil_pty_open(pty_path, sizeof pty_path, &slave, msg, sizeof msg);
-            if (fd >= 0) {
-                printf("    pty: %s\n", pty_path);
-                fflush(stdout);
-                if (cli.exec_cmd && (child = spawn(cli.exec_cmd, pty_path)) < 0)
-                    snprintf(msg, sizeof msg, "cannot run '%s': %s", cli.exec_cmd, strerror(errno));
-            }
-        } else {
-            fd = hil_serial_open(cli.device, cli.baud, msg, sizeof msg);
-        }
-        if (fd < 0 || (cli.exec_cmd && child < 0)) {
-            fprintf(stderr, "ogive hil: %s\n", msg);
-            failed = 1;
-            goto done;
-        }
-        fdl.fd = fd;
-        fdl.child = child;
-        link.user = &fdl;
-        link.write = fd_write;
-        link.read = fd_read;
-        link.gone = fd_gone;
-    }
-    printf("    roles sent to the board: drogue device %d, main device %d (-1: none), main altitude %.1f m\n",
-           roles.drogue, roles.main, o.main_altitude);
-    printf("    pacing: %s, %g frames a second, timeout %g s\n", cli.realtime ? "real time" : "lock-step", cli.frame_rate,
-           cli.timeout);
-    fflush(stdout);
-
-    st = hil_fly(fly, &sensors, &o, &link, &result, &err);
-    sim = og_fly_sim(fly);
-    if (st != OG_OK)
-        fprintf(stderr, "ogive hil: %s\n", err.message);
-    if (o.record_tx && (fclose(o.record_tx) != 0) && st == OG_OK)
-        st = og_error_set(&err, OG_ERR_IO, "--record: writing the bytes sent failed (%s)", strerror(errno));
-    if (o.record_rx && (fclose(o.record_rx) != 0) && st == OG_OK)
-        st = og_error_set(&err, OG_ERR_IO, "--record: writing the bytes received failed (%s)", strerror(errno));
-    o.record_tx = o.record_rx = NULL;
-
-    /* the summary, as ogive sim prints it */
-    {
-        static const char *const labels[7] = { "apogee m", "v max m/s", "a max m/s2", "t apogee s", "flight s",
-                                               "landing m/s", "rod m/s" };
-        double v[7];
-        v[0] = (double)sim->summary.apogee;
-        v[1] = (double)sim->summary.max_velocity;
-        v[2] = (double)sim->summary.max_acceleration;
-        v[3] = (double)sim->summary.apogee_time;
-        v[4] = (double)sim->summary.flight_time;
-        v[5] = (double)sim->summary.ground_hit_velocity;
-        v[6] = (double)sim->summary.rod_velocity;
-        for (k = 0; k < 7; k++)
-            printf("    %-30s %12.3f\n", labels[k], v[k]);
-        if (note[0])
-            printf("    note: %s\n", note);
-    }
-    printf("  link: %ld frames, %ld samples, %d commands, %ld LOG lines, %lu bad CRCs, %lu false starts", result.frames,
-           result.samples, result.command_count, result.logs, result.crc_errors, result.false_starts);
-    if (cli.realtime)
-        printf(", %ld frames missed; reply latency min %.3f ms, median %.3f ms, 99th percentile %.3f ms (%ld replies)",
-               result.missed, 1e3 * result.latency_min, 1e3 * result.latency_median, 1e3 * result.latency_p99,
-               result.latency_count);
-    printf("\n  commands:\n");
-    for (k = 0; k < result.command_count; k++) {
-        const hil_command *cm = &result.commands[k];
-        printf("    %9.3f s  %-6s", cm->time, command_name(cm->type));
-        if (cm->index >= 0)
-            printf(" %d", cm->index);
-        if (cm->type == HIL_MSG_CANT)
-            printf(" %.4f rad", cm->value);
-        printf("  (frame %.3f s)", cm->frame_time);
-        if (isfinite(cm->altitude))
-            printf("  %.2f m", cm->altitude);
-        if (cm->status != OG_OK)
-            printf("  refused: %s", og_status_str(cm->status));
-        printf("\n");
-    }
-    failed |= verdict(&cli, &roles, &result, st, &err);
-    if (cli.csv && st == OG_OK && og_recorder_write_csv(&rec, cli.csv, &err) != OG_OK) {
-        fprintf(stderr, "ogive hil: %s\n", err.message);
-        failed = 1;
-    }
-
-done:
-    if (fd >= 0) { /* a board still writing or waiting sees its link go */
-        close(fd);
-        fd = -1;
-    }
-    if (child > 0 && fdl.child > 0) {
+    if (h->child > 0 && h->fdl.child > 0) {
         int status, waited = 0;
-        while (waitpid(child, &status, WNOHANG) == 0 && waited < 20) {
+        while (waitpid(h->child, &status, WNOHANG) == 0 && waited < 20) {
             struct timespec ts = { 0, 50000000L };
             nanosleep(&ts, NULL);
             waited++;
         }
         if (waited >= 20) {
-            kill(-child, SIGTERM);
-            waitpid(child, &status, 0);
+            kill(-h->child, SIGTERM); /* its group: the shell and what it runs */
+            waitpid(h->child, &status, 0);
         }
-    } else if (child > 0)
-        kill(-child, SIGTERM); /* the shell has gone: what it ran may not have */
-    if (slave >= 0)
-        close(slave);
-    if (o.record_tx)
-        fclose(o.record_tx);
-    if (o.record_rx)
-        fclose(o.record_rx);
-    og_recorder_free(&rec);
-    og_fly_free(fly);
-    og_ork_free(ork);
-    og_motordb_free(db);
-    return failed ? 1 : 0;
+    } else if (h->child > 0)
+        kill(-h->child, SIGTERM); /* the shell has gone: what it ran may not have */
+    if (h->slave >= 0)
+        close(h->slave);
+    if (h->o.record_tx)
+        fclose(h->o.record_tx);
+    if (h->o.record_rx)
+        fclose(h->o.record_rx);
+    og_recorder_free(&h->rec);
+    og_fly_free(h->fly);
+    if (h->ork)
+        og_ork_free(h->ork);
+    if (h->db)
+        og_motordb_free(h->db);
+}
+
+/* Flies it with the board and prints what came of it: the exit status. */
+static int fly(const hil_args *a, hil_job *h)
+{
+    og_error err;
+    og_status st;
+    int failed = 0;
+    printf("    roles sent to the board: drogue device %d, main device %d (-1: none), main altitude %.1f m\n",
+           h->roles.drogue, h->roles.main, h->o.main_altitude);
+    printf("    pacing: %s, %g frames a second, timeout %g s\n", a->realtime ? "real time" : "lock-step", a->frame_rate,
+           a->timeout);
+    fflush(stdout);
+    st = hil_fly(h->fly, &sensors, &h->o, &h->link, &result, &err);
+    h->sim = og_fly_sim(h->fly);
+    if (st != OG_OK)
+        fprintf(stderr, "ogive hil: %s\n", err.message);
+    /* the recording: a write that failed (a full disk) fails the run */
+    if (h->o.record_tx && fclose(h->o.record_tx) != 0 && st == OG_OK)
+        st = og_error_set(&err, OG_ERR_IO, "--record: writing the bytes sent failed (%s)", strerror(errno));
+    if (h->o.record_rx && fclose(h->o.record_rx) != 0 && st == OG_OK)
+        st = og_error_set(&err, OG_ERR_IO, "--record: writing the bytes received failed (%s)", strerror(errno));
+    h->o.record_tx = h->o.record_rx = NULL;
+    print_flight(a, h);
+    print_commands();
+    failed = verdict(a, h, &result, st, &err);
+    if (a->csv && st == OG_OK && og_recorder_write_csv(&h->rec, a->csv, &err) != OG_OK) {
+        fprintf(stderr, "ogive hil: %s\n", err.message);
+        failed = 1;
+    }
+    return failed;
+}
+
+int og_cmd_hil(int argc, char **argv)
+{
+    static hil_args a;
+    static hil_job h;
+    int status;
+    memset(&a, 0, sizeof a);
+    a.sim_number = 1;
+    a.baud = 115200;
+    a.frame_rate = 100;
+    a.timeout = 5;
+    a.pad_time = 2;
+    a.main_altitude = 150;
+    a.check_drogue = a.check_main_alt = a.check_main_h = a.check_min_alt = NAN;
+    memset(&h, 0, sizeof h);
+    h.fd = h.slave = -1;
+    h.child = -1;
+    h.fdl.child = -1;
+    h.drogue_component = OG_NONE;
+    a.drogue_device = a.main_device = -1;
+    og_sensor_config_defaults(&sensors);
+    if ((status = parse(&a, argc, argv)) >= 0)
+        return status;
+    if ((status = prepare(&a, &h)) < 0)
+        status = set_options(&a, &h) && open_link(&a, &h) ? fly(&a, &h) : 1;
+    job_free(&h);
+    return status;
 }
