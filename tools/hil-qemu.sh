@@ -6,7 +6,7 @@
 # for line. The sensors are the barometer and the low-g accelerometer at 100 Hz (what the computer
 # reads; the emulated UART then carries 0.3 MB instead of 2.4 MB). Then, on the same board:
 #   - the dual-deployment reference design (tools/hil-dual.sh; skipped without ../shared/reference),
-#     at 20 Hz (sensors and frames) to past its main, the channels by the design's roles;
+#     at 10 Hz (sensors and frames) to past its main, the channels by the design's roles;
 #   - two hostile images (-DFC_FAKE, tools/flight-computer/fc-fake.h): swapped channels and a board that
 #     stops answering, each failing with its reason within the timeout.
 #   usage: tools/hil-qemu.sh BUILD_DIR DESIGN.ork
@@ -93,10 +93,10 @@ grep -E '^ +[0-9.]+ s  (deploy|ignite|cant|stop)' "$tmp/qemu.txt" >"$tmp/qemu.cm
 diff "$tmp/local.cmd" "$tmp/qemu.cmd" || { echo "FAIL: the emulated board's commands differ from the in-process run's"; exit 1; }
 echo "the emulated Cortex-M4F's deployments are the in-process flight computer's"
 
-# the low rates of the flights below: a fifth of the bytes
-printf 'baro.temperature.rate_hz = 0\naccel.high.rate_hz = 0\ngyro.rate_hz = 0\nmag.rate_hz = 0\ngps.rate_hz = 0\naccel.low.rate_hz = 20\nbaro.pressure.rate_hz = 20\n' \
+# the low rates of the flights below: a tenth of the bytes
+printf 'baro.temperature.rate_hz = 0\naccel.high.rate_hz = 0\ngyro.rate_hz = 0\nmag.rate_hz = 0\ngps.rate_hz = 0\naccel.low.rate_hz = 10\nbaro.pressure.rate_hz = 10\n' \
     >"$tmp/slow.cfg"
-slow="--sensors $tmp/slow.cfg --frame-rate 20"
+slow="--sensors $tmp/slow.cfg --frame-rate 10"
 start=$(date +%s)
 rc=0
 # shellcheck disable=SC2086
