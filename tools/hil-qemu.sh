@@ -43,17 +43,18 @@ image() {
 # boot ELF: QEMU, its second serial port (USART2) on a pty, whose path goes to $pty
 boot() {
     [ -n "$qemu_pid" ] && { kill "$qemu_pid" 2>/dev/null; wait "$qemu_pid" 2>/dev/null || true; }
+    log=$tmp/qemu-$(basename "$1" .elf).err
     qemu-system-arm -M netduinoplus2 -kernel "$1" -display none -monitor none -serial null -serial pty \
-        >"$tmp/qemu.err" 2>&1 &
+        >"$log" 2>&1 &
     qemu_pid=$!
     pty=
     i=0
-    while [ $i -lt 100 ] && [ -z "$pty" ]; do
-        pty=$(sed -n 's/.*char device redirected to \(\/dev\/[^ ]*\) (label serial1).*/\1/p' "$tmp/qemu.err")
-        [ -n "$pty" ] || sleep 0.1
+    while [ $i -lt 100 ] && { [ -z "$pty" ] || [ ! -e "$pty" ]; }; do
+        pty=$(sed -n 's/.*char device redirected to \(\/dev\/[^ ]*\) (label serial1).*/\1/p' "$log")
+        { [ -n "$pty" ] && [ -e "$pty" ]; } || sleep 0.1
         i=$((i + 1))
     done
-    [ -n "$pty" ] || { echo "FAIL: QEMU named no pty"; cat "$tmp/qemu.err"; exit 1; }
+    [ -n "$pty" ] && [ -e "$pty" ] || { echo "FAIL: QEMU named no pty"; cat "$log"; exit 1; }
     echo "QEMU's USART2 is on $pty"
 }
 
