@@ -462,6 +462,39 @@ def warning_on_open(exe, design, tmp):
         sess.kill()
 
 
+def pictures_keys(exe, design, tmp):
+    """P on the Design screen writes the side view, the rear view and the templates beside the design and
+    says where; P on the Plot screen writes the plot shown. Each file parses as SVG in mm."""
+    import xml.etree.ElementTree as ET
+    path = os.path.join(tmp, "pics.ork")
+    shutil.copy(design, path)
+    sess = Session(tmp, command(exe, [path], tmp, "pics"), width=200)
+    try:
+        sess.wait(r"Quick .*apogee \d+\.\d+ m", "the quick flight")
+        sess.keys("P")
+        sess.wait(r"wrote \S*pics-rocket\.svg, \S*pics-rocket-back\.svg and \S*pics-fins\.svg", "the pictures written")
+        sess.keys("3")
+        sess.wait(r"Simulation\s+Motors\s+Status", "the Simulations screen")
+        sess.keys("r")
+        sess.wait(r"up to date\s+\d+\.\d+", "the simulation's result")
+        sess.keys("Enter")
+        sess.wait(r"vs Time \(s\)", "the plot")
+        sess.keys("P")
+        sess.wait(r"wrote \S*pics-sim\d+\.svg", "the plot written")
+        for name in ("pics-rocket.svg", "pics-rocket-back.svg", "pics-fins.svg"):
+            root = ET.parse(os.path.join(tmp, name)).getroot()
+            if not root.get("width", "").endswith("mm"):
+                raise Failure("%s is not sized in mm" % name)
+        plots = [f for f in os.listdir(tmp) if re.fullmatch(r"pics-sim\d+\.svg", f)]
+        if len(plots) != 1 or not list(ET.parse(os.path.join(tmp, plots[0])).getroot().iter("{http://www.w3.org/2000/svg}polyline")):
+            raise Failure("the plot picture has no line: %s" % plots)
+        sess.keys("q")
+        finish(sess, tmp, "pics")
+        print("P: the side view, rear view, templates and plot written beside the design")
+    finally:
+        sess.kill()
+
+
 def ork_xml(path):
     """The XML root of a .ork file, whichever container it is in (plain, gzip or ZIP)."""
     import gzip
@@ -727,6 +760,128 @@ def configurations(exe, design, tmp):
           "on theirs")
 
 
+def outdated_by_config(exe, design, tmp):
+    """A motor changed in one configuration outdates the simulations that fly it, and no other (before,
+    every simulation became outdated). All of the design's simulations are run; the first
+    configuration's motor is replaced on the Motors screen; its simulation is outdated, the others
+    stay up to date."""
+    path = os.path.join(tmp, "outdate.ork")
+    shutil.copy(design, path)
+    sess = Session(tmp, command(exe, [path], tmp, "outdate"), width=110, height=34)
+    try:
+        sess.wait(r"stability \d+\.\d+ cal", "the status line")
+        sess.keys("3")
+        sess.wait(r"Simulation\s+Motors\s+Status", "the Simulations screen")
+        sess.keys("R")
+        s = sess.until(lambda s: len(re.findall(r"Estes \S+\s+up to date", s)) == 3 and "flying" not in s,
+                       "the three simulations up to date")
+        sess.keys("2")
+        sess.wait(r"Configurations", "the Motors screen")
+        until_row(sess, r"^>\*?\s+1 Estes A8-3", "k", "the first configuration")
+        sess.keys("Tab", "Tab")
+        sess.keys("/")
+        sess.wait(r"Search motors", "the motor search prompt")
+        sess.text("A6Q")
+        sess.keys("Enter")
+        sess.wait(r"│>Quest\s+A6Q\s", "the Quest A6Q in the list")
+        sess.keys("Enter")
+        sess.wait(r"^>[^│]*: Quest A6Q", "the A6Q in the mount")
+        sess.keys("3")
+        s = sess.until(lambda s: re.search(r"A8-3 on a 1 m rod\s+Quest A6Q\S*\s+outdated", s) and
+                       re.search(r"B6-4 on a 1 m rod\s+Estes B6-4\s+up to date", s) and
+                       re.search(r"C6-5 on a 1 m rod, 4 m/s wind\s+Estes C6-5\s+up to date", s),
+                       "only the first configuration's simulation outdated")
+        sess.keys("q")
+        sess.wait(r"Unsaved changes", "the question about unsaved changes")
+        sess.keys("d")
+        finish(sess, tmp, "outdate")
+    finally:
+        sess.kill()
+    print("a motor changed in configuration 1: its simulation outdated, the other two up to date")
+
+
+def bundled_is_new(exe, design, tmp):
+    """Started without a file, ogive-tui opens the bundled designs/simple.ork as a new, unnamed design:
+    Ctrl-S asks for a name and saves there, and the project's own copy is left as it was (before, it
+    was opened in place and Ctrl-S wrote over it)."""
+    bundled = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "designs", "simple.ork")
+    before = open(bundled, "rb").read()
+    out = os.path.join(tmp, "from-bundled.ork")
+    sess = Session(tmp, command(exe, [], tmp, "bundled"))
+    try:
+        sess.wait(r"stability \d+\.\d+ cal", "the status line")
+        sess.wait(r"\(new design\)", "the bundled design shown as a new design")
+        sess.keys("2")
+        sess.wait(r"Configurations", "the Motors screen")
+        sess.keys("n")
+        sess.wait(r"^>  \d+ \(no motors\)", "a new configuration: an edit")
+        sess.keys("C-s")
+        sess.wait(r"Save as", "the Save as prompt")
+        sess.keys("C-u")
+        sess.text(out)
+        sess.keys("Enter")
+        sess.wait(r"saved ", "the saved message")
+        sess.keys("q")
+        finish(sess, tmp, "bundled")
+    finally:
+        sess.kill()
+    if open(bundled, "rb").read() != before:
+        raise Failure("the bundled %s was written" % bundled)
+    if len(ork_xml(out).find("rocket").findall("motorconfiguration")) != 4:
+        raise Failure("%s does not hold the edit (four configurations)" % out)
+    print("the bundled design opened as a new design; Ctrl-S asked for a name; designs/simple.ork untouched")
+
+
+def changed_on_disk(exe, design, tmp):
+    """Ctrl-S on a file another program wrote since it was opened asks first (before, the save wrote over
+    the other program's changes): Cancel leaves the other program's file; Reload reads it (the edit
+    here gone); after another edit and another outside write, Overwrite saves the design here."""
+    path = os.path.join(tmp, "disk.ork")
+    shutil.copy(design, path)
+    sess = Session(tmp, command(exe, [path], tmp, "disk"), width=110, height=34)
+
+    def outside_write(tag):
+        time.sleep(0.02)  # a time stamp of its own even on a coarse clock
+        with open(path, "a", encoding="utf-8") as f:
+            f.write("<!-- written by another program: %s -->\n" % tag)
+
+    try:
+        sess.wait(r"stability \d+\.\d+ cal", "the status line")
+        sess.keys("2")
+        sess.wait(r"Configurations", "the Motors screen")
+        sess.keys("n")
+        sess.wait(r"^>  4 \(no motors\)", "a new configuration: an edit")
+        outside_write("first")
+        sess.keys("C-s")
+        sess.wait(r"changed on disk since it was opened", "the question about the file changed on disk")
+        sess.keys("c")
+        sess.wait(r"not saved", "the save cancelled")
+        if "first" not in open(path, encoding="utf-8").read():
+            raise Failure("the other program's change is gone after Cancel")
+        sess.keys("C-s")
+        sess.wait(r"changed on disk since it was opened", "the question again")
+        sess.keys("r")
+        sess.wait(r"reloaded ", "the file reloaded")
+        s = sess.wait(r"Configurations", "the Motors screen after the reload").string
+        if re.search(r"^.\s+4 \(no motors\)", s, re.M) or "disk.ork*" in s:
+            raise Failure("the edit is still there after the reload:\n" + s)
+        sess.keys("n")
+        sess.wait(r"^>  4 \(no motors\)", "the edit made again")
+        outside_write("second")
+        sess.keys("C-s")
+        sess.wait(r"changed on disk since it was opened", "the question after the second outside write")
+        sess.keys("o")
+        sess.wait(r"saved .*over the other program", "the file overwritten")
+        sess.keys("q")
+        finish(sess, tmp, "disk")
+    finally:
+        sess.kill()
+    text = open(path, encoding="utf-8").read()
+    if len(ork_xml(path).find("rocket").findall("motorconfiguration")) != 4:
+        raise Failure("the overwritten file does not hold the edit")
+    print("a file changed on disk: Ctrl-S asked; cancel kept it, reload read it, overwrite saved the edit")
+
+
 def axis_row(sess):
     """The side view's axis: the row of the CG mark."""
     for row, line in enumerate(sess.screen().split("\n")):
@@ -931,13 +1086,18 @@ def main():
             extensions_screen(exe, design, tmp)
             fin_point_table(exe, design, tmp)
             configurations(exe, design, tmp)
+            outdated_by_config(exe, design, tmp)
+            bundled_is_new(exe, design, tmp)
+            changed_on_disk(exe, design, tmp)
             pods_added(exe, design, tmp)
             boosters_shown(exe, tmp)
             warning_on_open(exe, design, tmp)
             small_terminal(exe, design, tmp)
+            pictures_keys(exe, design, tmp)
     except Failure as e:
         print("FAILED: %s" % e)
-        for tag in ("main", "small", "delete", "reopen", "warned", "ext", "fins", "fins2", "configs", "pods", "pods2", "boosters"):
+        for tag in ("main", "small", "delete", "reopen", "warned", "ext", "fins", "fins2", "configs", "pods", "pods2", "boosters",
+                    "outdate", "bundled", "disk", "pics"):
             p = os.path.join(tmp, tag + ".stderr")
             if os.path.exists(p) and os.path.getsize(p):
                 print("%s stderr:\n%s" % (tag, open(p, errors="replace").read()))

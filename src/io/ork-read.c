@@ -304,7 +304,16 @@ static og_status unzip_entries(og_ork *ork, const unsigned char *in, size_t n, u
         {
             size_t len = strlen(name);
             int is_design = !*xml && (!strcmp(name, "rocket.ork") || (len > 4 && !strcmp(name + len - 4, ".ork")));
-            if (is_design) {
+            int k, twice = *xml && ork->design_entry && !strcmp(name, ork->design_entry);
+            for (k = 0; k < ork->entry_count && !twice; k++)
+                twice = !strcmp(name, ork->entries[k].name);
+            if (twice) {
+                /* OpenRocket reads the first entry (a ZIP stream) and writes each name once: so does
+                 * ogive, the later entry of the same name left out of the design and of every save */
+                og_ork_warn(ork, "ZIP entry '%s' appears more than once: the first is read (as OpenRocket "
+                            "reads it) and the others left out, also when saved", name);
+                free(data);
+            } else if (is_design) {
                 *xml = data;
                 *xml_n = got;
                 ork->design_entry = strdup(name);
@@ -471,6 +480,24 @@ static char *attr_dup(xmlNodePtr n, const char *name)
 {
     xmlAttrPtr a = find_attr(n, name);
     return a ? own_text_dup(a->children) : NULL;
+}
+
+char *og_ork_text_dup(xmlNodePtr n)
+{
+    return own_text_dup(n ? n->children : NULL);
+}
+
+char *og_ork_attr_dup(xmlNodePtr n, const char *name)
+{
+    return attr_dup(n, name);
+}
+
+int og_ork_attr_is(xmlNodePtr n, const char *name, const char *value)
+{
+    char *v = attr_dup(n, name);
+    int r = v && !strcmp(v, value);
+    free(v);
+    return r;
 }
 
 /* The largest magnitude an og_real holds: a float build cannot keep 1e300 (it would become inf). */

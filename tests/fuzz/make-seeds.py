@@ -327,11 +327,25 @@ EXTENSIONS = SMALL.replace("<maxanglestep>3.0</maxanglestep></conditions>", """<
       <listener>net.sf.openrocket.simulation.listeners.example.RollControlListener</listener>
       <listener>net.sf.openrocket.simulation.listeners.example.AirStart</listener>""")
 
+# The extensions design with internal entities referenced from inside its extensions, in an entry's
+# text, a key, an extension id and a listener's class name: the reader must leave them unexpanded
+# (a hundred bytes may stand for megabytes; src/io/ork-read.c), in the extensions as everywhere else.
+# Expanded, they would make the extensions' text three times the file's size, which fuzz-ork reports.
+EXT_ENTITIES = EXTENSIONS.replace("<?xml version='1.0' encoding='utf-8'?>\n", (
+    "<?xml version='1.0' encoding='utf-8'?>\n<!DOCTYPE openrocket [\n"
+    '  <!ENTITY x "' + "x" * 2000 + '">\n'
+    '  <!ENTITY id "info.openrocket.core.simulation.extension.example.StopSimulation">\n]>\n')).replace(
+    '<entry key="startTime" type="string">soon</entry>',
+    '<entry key="startTime&x;" type="string">' + "&x;" * 8 + "soon" + "&x;" * 8 + "</entry>").replace(
+    '<extension extensionid="org.example.Unknown">', '<extension extensionid="&id;">').replace(
+    "<listener>net.sf.openrocket.simulation.listeners.example.AirStart</listener>",
+    "<listener>&x;net.sf.openrocket.simulation.listeners.example.AirStart&x;</listener>")
+
 
 def ork_seeds():
     out = {}
     for name, text in (("small", SMALL), ("all-kinds", ALL_KINDS), ("v1", V1), ("hostile", HOSTILE),
-                       ("extensions", EXTENSIONS)):
+                       ("extensions", EXTENSIONS), ("extension-entities", EXT_ENTITIES)):
         data = text.encode("utf-8")
         out[name + ".ork"] = data
         out[name + ".gz.ork"] = gz(data)
@@ -408,6 +422,19 @@ def motor_seeds():
         "small.rse": RSE.encode(),
         "dtd.rse": RSE_DTD.encode(),
     }
+
+
+# Motor database records (tests/fuzz/fuzz_motordb.c writes the header): the motor of ENG as
+# tools/make-motordb.c lays a record out (docs/motors.md, "The database format"), and a plugged reload
+# with mass and CG curves.
+OGM = ("0123456789abcdef0123456789abcdef\t1\tFuzz\tF1\tsingle-use\t0.018\t0.07\t3-5-7\t0.0125\t0.0245\t"
+       "10.045\t1.6\t0 0.1 0.2 0.5 1.5 1.6\t0 12 14.5 5 4.9 0\t-\t-\tfuzz.eng\n"
+       "fedcba9876543210fedcba9876543210\t2\tFuzzWorks\tG2R\treload\t0.029\t0.124\tP\t0.06\t0.15\t"
+       "60\t2\t0 1 2\t0 60 0\t0.06 0.03 0\t0.062 0.07 0.08\tfuzz.rse\n")
+
+
+def motordb_seeds():
+    return {"two.ogm-body": OGM.encode(), "one.ogm-body": OGM.split("\n")[0].encode() + b"\n"}
 
 
 # ---- RockSim .rkt (tests/fuzz/fuzz_rkt.c) ------------------------------------------------------------------
@@ -542,6 +569,7 @@ def write(target, files):
 def main():
     write("ork", ork_seeds())
     write("motorfile", motor_seeds())
+    write("motordb", motordb_seeds())
     write("design", design_seeds())
     write("rkt", rkt_seeds())
 
