@@ -16,6 +16,7 @@ ogive_cli_sources = files(
   'man.c',
   'fc-loop.c',
   'flight-computer/fc.c',
+  'flight-computer/fc-fake.c',
   'flight-computer/fc-link.c',
   'hil/hil-proto.c',
   'hil/hil-run.c',
@@ -90,7 +91,7 @@ endif
 
 # The reference flight computer as a program on a serial link (hardware in the loop, docs/hil-protocol.md)
 ogive_fc_hil = executable('ogive-fc-hil',
-  files('fc-hil.c', 'flight-computer/fc.c', 'flight-computer/fc-link.c', 'hil/hil-proto.c', 'hil/hil-serial.c'),
+  files('fc-hil.c', 'flight-computer/fc.c', 'flight-computer/fc-fake.c', 'flight-computer/fc-link.c', 'hil/hil-proto.c', 'hil/hil-serial.c'),
   dependencies: [libm],
   install: false)
 
@@ -103,9 +104,19 @@ if io_enabled
        depends: [ogive_cli, ogive_fc_hil], suite: 'tools', timeout: 120)
   # real time: the flight computer on the pty, paced by the wall clock to just past apogee (12 s)
   test('hil-realtime', ogive_cli,
-       args: ['hil', mini, '--pty', '--exec', ogive_fc_hil.full_path() + ' {} --drogue-device 1 --main-device 0',
+       args: ['hil', mini, '--pty', '--exec', ogive_fc_hil.full_path() + ' {}',
               '--realtime', '--max-time', '12', '--add-drogue', '0.15', '--check-drogue', '0.5'],
        depends: [ogive_fc_hil], suite: 'tools', timeout: 60)
+  # hostile boards (tools/flight-computer/fc-fake.h): each fails with its reason, in process and on a pty
+  foreach m : ['in-process', 'pty']
+    test('hil-hostile-' + m, find_program('hil-hostile.sh'), args: [m, meson.project_build_root(), mini],
+         depends: [ogive_cli, ogive_fc_hil], suite: 'tools', timeout: 120)
+  endforeach
+  # the dual-deployment reference design, the channels by the design's roles (skipped without ../shared)
+  foreach m : ['in-process', 'pty']
+    test('hil-dual-' + m, find_program('hil-dual.sh'), args: [m, meson.project_build_root(), '--max-time', '33'],
+         depends: [ogive_cli, ogive_fc_hil], suite: 'tools', timeout: 60)
+  endforeach
   # a check that fails fails the run (the main is at 150 m, not 100 +- 1)
   test('hil-check-fails', ogive_cli, args: ['hil', mini, '--in-process', '--add-drogue', '0.15',
        '--check-main', '100:1'], suite: 'tools', should_fail: true)
