@@ -155,6 +155,19 @@ int og_args_drag(const char *text, int *out)
     return 1;
 }
 
+int og_args_integrator(const char *text, const og_integrator **out)
+{
+    if (!strcmp(text, "rk4"))
+        *out = NULL;
+    else if (!strcmp(text, "adaptive"))
+        *out = &og_integrator_adaptive;
+    else {
+        og_args_error("--integrator takes adaptive or rk4, not '%s'", text);
+        return 0;
+    }
+    return 1;
+}
+
 const char *og_args_drag_name(int drag_model)
 {
     return drag_model == OG_DRAG_OPENROCKET ? "openrocket" : "spec";

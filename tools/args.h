@@ -5,6 +5,7 @@
 #define OGIVE_TOOLS_ARGS_H
 
 #include <getopt.h>
+#include "ogive/sim.h"
 
 #define OG_USAGE 2 /* the exit status of a usage error */
 
@@ -35,6 +36,9 @@ int og_args_real(const char *option, const char *text, double min, double max, d
 int og_args_drag(const char *text, int *out);
 /* The name of a drag model, as --drag takes it ("spec", "openrocket"). */
 const char *og_args_drag_name(int drag_model);
+/* --integrator adaptive|rk4 (docs/integrator.md): *out NULL for rk4; 0 (and the message) when
+ * neither */
+int og_args_integrator(const char *text, const og_integrator **out);
 /* A usage error about an option's value: prints "ogive CMD: MESSAGE" and returns OG_USAGE. */
 int og_args_error(const char *fmt, ...)
 #if defined(__GNUC__)

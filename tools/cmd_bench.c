@@ -16,7 +16,7 @@
 
 #define USAGE                                                                                                 \
     "usage: ogive bench FILE.ork [-n FLIGHTS | --seconds S] [--sim K] [--drag spec|openrocket] [--json]\n"      \
-    "                  [--motors DIR]...\n"
+    "                  [--integrator adaptive|rk4] [--motors DIR]...\n"
 
 static og_model model;
 static og_sim sim;
@@ -34,12 +34,14 @@ int og_cmd_bench(int argc, char **argv)
         { "json", no_argument, NULL, 'j' },       { "sim", required_argument, NULL, 'k' },
         { "seconds", required_argument, NULL, 's' }, { "motors", required_argument, NULL, 'm' },
         { "help", no_argument, NULL, 'h' },       { "drag", required_argument, NULL, 'd' },
+        { "integrator", required_argument, NULL, 'I' },
         { NULL, 0, NULL, 0 },
     };
     const char *file = NULL;
     char **dirs = calloc((size_t)argc + 1, sizeof *dirs);
     int ndirs = 0, json = 0, i, c, failed = 0, drag = OG_DRAG_SPEC;
     long flights = 0, only = 0;
+    const og_integrator *integrator = NULL;
     double seconds = 0.5;
     og_ork *ork;
     og_error err;
@@ -63,6 +65,9 @@ int og_cmd_bench(int argc, char **argv)
                 goto usage;
         } else if (c == 'd') {
             if (!og_args_drag(v, &drag))
+                goto usage;
+        } else if (c == 'I') {
+            if (!og_args_integrator(v, &integrator))
                 goto usage;
         } else if (c == 'm')
             dirs[ndirs++] = (char *)v;
@@ -97,15 +102,16 @@ int og_cmd_bench(int argc, char **argv)
         og_json_string(&j, "file", file);
         og_json_string(&j, "real", OG_REAL_IS_FLOAT ? "float" : "double");
         og_json_string(&j, "drag_model", og_args_drag_name(drag));
+        og_json_string(&j, "integrator", og_integrator_name(integrator));
         og_json_array(&j, "simulations");
     } else
-        printf("%s (%s, --drag %s)\n  %-32s %8s %10s %12s %10s %10s\n", file, OG_REAL_IS_FLOAT ? "float" : "double",
-               og_args_drag_name(drag), "simulation", "flights", "flights/s", "us/flight", "steps", "ns/step");
+        printf("%s (%s, --drag %s%s%s)\n  %-32s %8s %10s %12s %10s %10s\n", file, OG_REAL_IS_FLOAT ? "float" : "double",
+               og_args_drag_name(drag), integrator ? ", --integrator " : "", integrator ? og_integrator_name(integrator) : "", "simulation", "flights", "flights/s", "us/flight", "steps", "ns/step");
     for (i = 0; i < og_ork_sim_count(ork); i++) {
         const og_ork_sim *s = og_ork_sim_get(ork, i);
         og_sim_config cfg;
         double t0, t1;
-        long steps = 0;
+        long steps = 0, evaluations = 0;
         int n = 0;
         if (only > 0 && i + 1 != only)
             continue;
@@ -117,11 +123,13 @@ int og_cmd_bench(int argc, char **argv)
         memset(&cfg, 0, sizeof cfg);
         cfg.seed = 1;
         cfg.drag_model = drag;
+        cfg.integrator = integrator;
         t0 = now();
         do {
             if (og_sim_init(&sim, &model, &s->launch, &cfg, &err) != OG_OK || og_sim_run(&sim) != OG_OK)
                 break;
             steps += sim.summary.steps;
+            evaluations += sim.summary.evaluations;
             n++;
             t1 = now();
         } while (flights > 0 ? n < flights : t1 - t0 < seconds);
@@ -147,6 +155,7 @@ int og_cmd_bench(int argc, char **argv)
             og_json_number_fmt(&j, "time_per_flight_us", "%.3f", 1e6 * (t1 - t0) / n);
             og_json_number_fmt(&j, "steps_per_flight", "%.1f", (double)steps / n);
             og_json_number_fmt(&j, "time_per_step_ns", "%.1f", 1e9 * (t1 - t0) / (double)steps);
+            og_json_number_fmt(&j, "evaluations_per_flight", "%.1f", (double)evaluations / n);
             og_json_end(&j);
         } else {
             printf("  %-32.32s %8d %10.0f %12.1f %10.1f %10.1f\n", s->name, n, n / (t1 - t0), 1e6 * (t1 - t0) / n,

@@ -32,7 +32,7 @@ static int usage(FILE *out)
             "usage: ogive dispersion FILE.ork [--sim N] [-n FLIGHTS] [--seed S] [--threads T] [--json] [--csv OUT]\n"
             "                       [--kml OUT] [--vary NAME=VALUE]... [--file PATH | --no-file] [--site LAT,LON[,ALT]]\n"
             "                       [--min-rod-speed MPS] [--max-deploy-speed MPS] [--max-distance M]\n"
-            "                       [--drag spec|openrocket] [--motors DIR]...\n"
+            "                       [--drag spec|openrocket] [--integrator adaptive|rk4] [--motors DIR]...\n"
             "  flies simulation N (default 1) FLIGHTS times (default 1000) with its inputs perturbed: the\n"
             "  defaults of docs/dispersion.md, then FILE.ork.dispersion (or --file), then each --vary\n"
             "  (VALUE: off, SIZE, normal SIZE, uniform HALF-WIDTH; --vary all=off perturbs nothing);\n"
@@ -114,7 +114,7 @@ int og_cmd_dispersion(int argc, char **argv)
         { "no-file", no_argument, NULL, 'F' },        { "site", required_argument, NULL, 'S' },
         { "min-rod-speed", required_argument, NULL, 'r' }, { "max-deploy-speed", required_argument, NULL, 'D' },
         { "max-distance", required_argument, NULL, 'R' }, { "motors", required_argument, NULL, 'm' },
-        { "drag", required_argument, NULL, 'd' },     { "help", no_argument, NULL, 'h' },
+        { "drag", required_argument, NULL, 'd' },     { "integrator", required_argument, NULL, 'I' },     { "help", no_argument, NULL, 'h' },
         { NULL, 0, NULL, 0 },
     };
     const char *file = NULL, *csv = NULL, *kml = NULL, *disp_file = NULL;
@@ -122,6 +122,7 @@ int og_cmd_dispersion(int argc, char **argv)
     char *site_arg = NULL, default_file[4096];
     int ndirs = 0, nvary = 0, json = 0, c, no_file = 0, drag = OG_DRAG_SPEC, status = 0, site_given = 0, k, q;
     long sim_pick = 1, flights = 1000, threads = 0, seed = 1, i;
+    const og_integrator *integrator = NULL;
     double min_rod = 0, max_deploy = 0, max_dist = 0, site[3], t0, t1;
     const char *file_used = NULL;
     og_ork *ork = NULL;
@@ -194,6 +195,10 @@ int og_cmd_dispersion(int argc, char **argv)
         case 'm': dirs[ndirs++] = (char *)v; break;
         case 'd':
             if (!og_args_drag(v, &drag))
+                goto usage;
+            break;
+        case 'I':
+            if (!og_args_integrator(v, &integrator))
                 goto usage;
             break;
         case 'h':
@@ -282,6 +287,7 @@ int og_cmd_dispersion(int argc, char **argv)
     memset(&simcfg, 0, sizeof simcfg);
     simcfg.seed = 1; /* ogive sim's default: the nominal flight is ogive sim's */
     simcfg.drag_model = drag;
+    simcfg.integrator = integrator;
     {
         og_sim_config ncfg = simcfg;
         ncfg.listener.user = &rec;

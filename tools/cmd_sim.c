@@ -51,13 +51,15 @@ static int usage(FILE *out)
 {
     fprintf(out, "usage: ogive sim FILE.ork|FILE.rkt [--sim N | --all | --motor NAME] [--csv OUT.csv] [--seed S]\n"
                  "                [--json] [--motors DIR]... [--motor-fallback none|nearest] [--drag spec|openrocket]\n"
-                 "                [--no-extensions]\n"
+                 "                [--no-extensions] [--integrator adaptive|rk4]\n"
                  "  flies the file's simulations (all by default; N counts from 1) with their conditions and\n"
                  "  prints ogive's summary beside OpenRocket's stored one, with the difference in percent;\n"
                  "  --motor-fallback nearest flies a motor the database lacks with the nearest of its class and\n"
                  "  diameter, and says so in the result (default none: the simulation is skipped);\n"
                  "  --drag openrocket flies OpenRocket's own drag choices where its code departs from the\n"
                  "  technical documentation (default spec);\n"
+                 "  --integrator adaptive flies the error-controlled Bogacki-Shampine pair (docs/integrator.md)\n"
+                 "  in place of RK4 with OpenRocket's step rules (default rk4);\n"
                  "  each simulation flies with its OpenRocket extensions (air start, roll control, stop ...),\n"
                  "  which are listed with what became of them; --no-extensions flies without any;\n"
                  "  --motor NAME (Estes_C6-5) flies that motor in every motor mount of the design under the\n"
@@ -169,7 +171,7 @@ int og_cmd_sim(int argc, char **argv)
         { "seed", required_argument, NULL, 's' },    { "motors", required_argument, NULL, 'm' },
         { "motor-fallback", required_argument, NULL, 'f' }, { "help", no_argument, NULL, 'h' },
         { "drag", required_argument, NULL, 'd' },    { "no-extensions", no_argument, NULL, 'x' },
-        { "motor", required_argument, NULL, 'M' },
+        { "motor", required_argument, NULL, 'M' },   { "integrator", required_argument, NULL, 'I' },
         { NULL, 0, NULL, 0 },
     };
     const char *file = NULL, *csv = NULL, *motor = NULL;
@@ -178,6 +180,7 @@ int og_cmd_sim(int argc, char **argv)
     char **dirs = calloc((size_t)argc + 1, sizeof *dirs);
     int ndirs = 0, only = -1, json = 0, i, failed = 0, c, csv_failed = 0, drag = OG_DRAG_SPEC, no_ext = 0;
     unsigned long seed = 1;
+    const og_integrator *integrator = NULL;
     long pick, seed_arg;
     og_ork *ork;
     og_error err;
@@ -221,6 +224,10 @@ int og_cmd_sim(int argc, char **argv)
             break;
         case 'd':
             if (!og_args_drag(v, &drag))
+                goto usage;
+            break;
+        case 'I':
+            if (!og_args_integrator(v, &integrator))
                 goto usage;
             break;
         case 'f':
@@ -284,12 +291,15 @@ int og_cmd_sim(int argc, char **argv)
         og_json_object(&j, NULL);
         og_json_string(&j, "file", file);
         og_json_string(&j, "drag_model", og_args_drag_name(drag));
+        og_json_string(&j, "integrator", og_integrator_name(integrator));
         og_tool_json_load_warnings(&j, "load_warnings", ork);
         og_json_array(&j, "simulations");
     } else {
         og_tool_load_warnings(ork);
-        if (drag != OG_DRAG_SPEC)
-            printf("%s (--drag %s)\n", file, og_args_drag_name(drag));
+        if (drag != OG_DRAG_SPEC || integrator)
+            printf("%s (%s%s%s%s%s)\n", file, drag != OG_DRAG_SPEC ? "--drag " : "",
+                   drag != OG_DRAG_SPEC ? og_args_drag_name(drag) : "", drag != OG_DRAG_SPEC && integrator ? ", " : "",
+                   integrator ? "--integrator " : "", integrator ? og_integrator_name(integrator) : "");
         else
             printf("%s\n", file);
         printf("  %-30s %-9s %12s %12s %8s\n", "simulation", "", "ogive", "OpenRocket", "diff");
@@ -328,6 +338,7 @@ int og_cmd_sim(int argc, char **argv)
             memset(&inner, 0, sizeof inner);
             cfg.seed = (uint32_t)seed;
             cfg.drag_model = drag;
+            cfg.integrator = integrator;
             want_csv = csv || og_ext_flight_wants_csv(xf);
             if (want_csv) {
                 inner.user = &rec;

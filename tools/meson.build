@@ -123,6 +123,10 @@ if io_enabled
   executable('ogive-bench-phases', files('bench-phases.c'),
     dependencies: [ogive_dep],
     install: false)
+  # the integrators against the converged flight (docs/integrator.md; not a test: minutes)
+  executable('ogive-integrator-check', files('integrator-check.c'),
+    dependencies: [ogive_dep],
+    install: false)
 endif
 
 # Firmware in the loop (docs/firmware-in-the-loop.md): the flight computer of flight-computer/ (plain

@@ -155,6 +155,8 @@ typedef struct og_sim_summary {
     og_real landing_north;       /* m */
     og_real optimum_delay;       /* s from the last burnout of the top stage to apogee */
     int steps;
+    int evaluations;             /* of the derivatives (the aerodynamics' and the masses' calls), every
+                                    branch's: what a flight costs, whatever the integrator */
     og_flight_outcome outcome;   /* set with OG_SIM_END */
     int event_count;
     og_sim_event events[OG_MAX_SIM_EVENTS]; /* the first OG_MAX_SIM_EVENTS events */
@@ -208,6 +210,22 @@ typedef struct og_listener {
     void (*forces)(void *user, const struct og_sim *sim, const og_aero_forces *forces);
 } og_listener;
 
+/* The integrator of a flight (og_sim_config.integrator). NULL is the default: RK4 with OpenRocket's
+ * step rules (figures-beyond-the-text.md 4.2.4), whose flights compare step for step with
+ * OpenRocket's. The others are error-controlled embedded Runge-Kutta pairs with dense output
+ * (docs/integrator.md): the step follows og_sim_config.tolerance; events (liftoff, rod clearance,
+ * apogee, altitude deployments, ground hit) end a step where the dense output crosses them; breaks in
+ * the thrust curves, burnouts and timed actions end a step too; the maximum velocity (and the Mach
+ * number and acceleration there) is found on the dense output, and a trace's samples are taken at
+ * their own times from it. A program that never names one does not link it (its own object). */
+typedef struct og_integrator og_integrator;
+/* Bogacki-Shampine 3(2): the one to choose (docs/integrator.md says why, on measured cost). */
+OG_EXPORT extern const og_integrator og_integrator_adaptive;
+/* Dormand-Prince 5(4), measured beside it. */
+OG_EXPORT extern const og_integrator og_integrator_dp54;
+/* "rk4" for NULL, else the integrator's name ("adaptive", "dp54"). */
+OG_EXPORT const char *og_integrator_name(const og_integrator *integrator);
+
 typedef struct og_sim_config {
     uint32_t seed;               /* wind turbulence and sensor noise; 0: the launch conditions' seed */
     og_real max_time;            /* s; 0: the launch conditions' max_time, else 1200 s */
@@ -229,6 +247,9 @@ typedef struct og_sim_config {
     uint32_t noise_seed;         /* sensor noise; 0: derived from seed */
     og_trace *trace;             /* may be NULL */
     og_listener listener;
+    const og_integrator *integrator; /* NULL: RK4 with OpenRocket's step rules (see og_integrator) */
+    og_real tolerance;           /* the error-controlled integrators' relative tolerance per step; 0: 1e-3
+                                    (docs/integrator.md) */
 } og_sim_config;
 
 typedef struct og_branch {
@@ -300,6 +321,10 @@ typedef struct og_sim {
         og_real inertia_time;        /* s */
         og_real inertia_cache[7];    /* mass, cg, inertias, thrust, nozzle area, motor mass (sim.c) */
         og_real k1_cache[12];        /* velocity, acceleration, rate, angular acceleration */
+        /* the error-controlled integrators' (sim-adaptive.c) */
+        og_real h_next;              /* s, the step the error control proposes next; 0: none yet */
+        int fsal;                    /* data and k1_cache hold the step end's record already */
+        og_real ends[OG_MAX_STAGES][13]; /* each branch's state at the step's end: pos, vel, omega, quat */
     } internal;
 } og_sim;
 

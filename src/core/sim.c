@@ -6,14 +6,11 @@
 #include "ogive/sim.h"
 #include "abi-priv.h"
 #include "atmosphere-priv.h"
+#include "sim-priv.h"
 
 #define DEG (OG_PI / 180.0)
 
 /* ==== small vector algebra (og_num inside) ========================================================== */
-
-typedef struct vec {
-    og_num x, y, z;
-} vec;
 
 static vec v3(og_num x, og_num y, og_num z)
 {
@@ -29,10 +26,6 @@ static vec vmul(vec a, og_num k) { return v3(a.x * k, a.y * k, a.z * k); }
 static og_num vdot(vec a, vec b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 static vec vcross(vec a, vec b) { return v3(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x); }
 static og_num vlen(vec a) { return og_sqrt(vdot(a, a)); }
-
-typedef struct quat {
-    og_num w, x, y, z;
-} quat;
 
 static quat qmul(quat a, quat b)
 {
@@ -110,15 +103,6 @@ static vec qinv_apply(quat q, vec v)
 }
 
 /* ==== state ========================================================================================= */
-
-typedef struct state {
-    vec p, v, w; /* position, velocity (world), angular velocity (body) */
-    quat q;
-} state;
-
-typedef struct deriv {
-    vec v, a, w, dw;
-} deriv;
 
 static state load_state(const og_branch *b)
 {
@@ -522,6 +506,7 @@ static void evaluate(og_sim *s, int bi, og_num t, const state *st, deriv *d, og_
 {
     og_branch *b = &s->branch[bi];
     flow f;
+    s->summary.evaluations++;
     f.in = eval_inertia(s, bi, t);
 #if OG_WITH_FAST_STEPS
     eval_air(s, t, st, &f, data != NULL);
@@ -594,6 +579,7 @@ static void raise(og_sim *s, og_sim_event_type type, int branch, int index, og_s
 {
     og_sim_event e;
     s->internal.inertia_valid = 0; /* an event may change what burns or what is attached */
+    s->internal.fsal = 0;          /* nor is the step end's record what it was */
     memset(&e, 0, sizeof e);
     e.type = type;
     e.time = s->time;
@@ -790,6 +776,8 @@ og_status og_sim_init_stamped(og_sim *s, const og_model *model, const og_launch 
     if (cfg && (cfg->drag_model < OG_DRAG_SPEC || cfg->drag_model > OG_DRAG_OPENROCKET))
         return og_error_set(err, OG_ERR_RANGE, "og_sim_config.drag_model %d is not 0 (spec) or 1 (OpenRocket)",
                             cfg->drag_model);
+    if (cfg && !(cfg->tolerance >= 0 && cfg->tolerance < 1))
+        return og_error_set(err, OG_ERR_RANGE, "og_sim_config.tolerance %g is not in [0, 1)", (double)cfg->tolerance);
     memset(s, 0, sizeof *s);
     s->model = model;
     s->launch = launch;
@@ -806,6 +794,8 @@ og_status og_sim_init_stamped(og_sim *s, const og_model *model, const og_launch 
         s->config.max_time = launch->max_time > 0 ? launch->max_time : (og_real)1200.0;
     if (s->config.max_steps <= 0)
         s->config.max_steps = 200000;
+    if (!(s->config.tolerance > 0))
+        s->config.tolerance = (og_real)1e-3;
     if (s->config.trace) {
         s->config.trace->count = 0;
         s->config.trace->next = 0;
@@ -1078,7 +1068,8 @@ static og_num begin_step(og_sim *s, deriv *k1)
     else
         evaluate(s, 0, t, &st0, k1, NULL, 1);
     s->internal.k1_valid = 0;
-    dt = choose_step(s, &st0, k1);
+    /* another integrator chooses its own step within the bounds below (og_sim_step) */
+    dt = s->config.integrator ? OG_NUM_HUGE : choose_step(s, &st0, k1);
     tnext = next_scheduled(s);
     if (tnext > t + 1e-9 && tnext < t + dt)
         dt = tnext - t;
@@ -1122,6 +1113,11 @@ static void apogee_event(og_sim *s, og_num t, og_num dt, const state *s0, state 
     og_num t_ap = t + f * dt;
     /* with the velocity linear over the step, the height gained to the crossing is v0 f dt / 2 */
     og_num z_ap = s0->p.z + 0.5 * s0->v.z * f * dt;
+    if (s->config.integrator) {
+        /* the step ends at the crossing, found on the dense output */
+        t_ap = t + dt;
+        z_ap = s1->p.z;
+    }
     if (z_ap < s1->p.z)
         z_ap = s1->p.z;
     b->descending = 1;
@@ -1198,11 +1194,23 @@ static og_status fly_branch(og_sim *s, int bi, og_num t, og_num dt, const deriv 
     og_branch *b = &s->branch[bi];
     state s0 = load_state(b), s1;
     deriv kb;
-    if (k1)
-        kb = *k1;
-    else
-        evaluate(s, bi, t, &s0, &kb, NULL, 0);
-    s1 = rk4(s, bi, t, &s0, &kb, dt);
+    if (s->config.integrator) {
+        /* flown already, by the integrator's advance (og_sim_step) */
+        const og_real *e = s->internal.ends[bi];
+        s1.p = v3(e[0], e[1], e[2]);
+        s1.v = v3(e[3], e[4], e[5]);
+        s1.w = v3(e[6], e[7], e[8]);
+        s1.q.w = e[9];
+        s1.q.x = e[10];
+        s1.q.y = e[11];
+        s1.q.z = e[12];
+    } else {
+        if (k1)
+            kb = *k1;
+        else
+            evaluate(s, bi, t, &s0, &kb, NULL, 0);
+        s1 = rk4(s, bi, t, &s0, &kb, dt);
+    }
     if (!finite_state(&s1)) {
         s->status = OG_ERR_STATE;
         s->done = 1;
@@ -1268,7 +1276,13 @@ static og_status record_step(og_sim *s, og_num dt, og_sim_event *out, int max, i
 {
     state sn = load_state(&s->branch[0]);
     deriv kn;
-    evaluate(s, 0, s->time, &sn, &kn, &s->data, 1);
+    if (s->internal.fsal) {
+        /* the integrator's last stage was this very state, its record taken then (sim-adaptive.c) */
+        load_deriv(s, &kn);
+        s->internal.fsal = 0;
+    } else {
+        evaluate(s, 0, s->time, &sn, &kn, &s->data, 1);
+    }
     s->data.time = s->time;
     s->data.time_step = (og_real)dt;
     if (!finite_data(&s->data)) {
@@ -1330,6 +1344,12 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
     if (s->summary.steps == 0)
         launch_events(s, out, max, &n);
     dt = begin_step(s, &k1);
+    if (s->config.integrator) {
+        /* an error-controlled integrator: every branch's end state, over a step it may shorten; the
+         * events of fly_branch are then at the step's end (sim-adaptive.c) */
+        dt = s->config.integrator->advance(s, &k1, t, dt);
+        s->time = (og_real)(t + dt);
+    }
     /* every active branch over the same step */
     for (bi = 0; bi < STEP_BRANCHES(s); bi++)
         if (s->branch[bi].active && fly_branch(s, bi, t, dt, bi == 0 ? &k1 : NULL, out, max, &n) != OG_OK)
@@ -1463,4 +1483,21 @@ void og_sim_sensors(og_sim *s, og_sensors *o)
     o->gyro[0] = (og_real)(b->omega[0] + s->config.gyro_noise * og_rng_gaussian(&s->internal.noise));
     o->gyro[1] = (og_real)(b->omega[1] + s->config.gyro_noise * og_rng_gaussian(&s->internal.noise));
     o->gyro[2] = (og_real)(b->omega[2] + s->config.gyro_noise * og_rng_gaussian(&s->internal.noise));
+}
+
+/* ==== what the error-controlled integrators borrow (sim-priv.h) ===================================== */
+
+void og_sim_priv_evaluate(og_sim *s, int bi, og_num t, const state *st, deriv *d, og_flight_data *data)
+{
+    evaluate(s, bi, t, st, d, data, 0);
+}
+
+state og_sim_priv_advance(const state *s0, const deriv *k, og_num h)
+{
+    return advance(s0, k, h);
+}
+
+state og_sim_priv_load(const og_branch *b)
+{
+    return load_state(b);
 }

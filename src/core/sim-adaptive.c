@@ -1,0 +1,509 @@
+/* The error-controlled integrators (docs/integrator.md): embedded explicit Runge-Kutta pairs with
+ * dense output, Dormand-Prince 5(4) and Bogacki-Shampine 3(2), flying every branch of a flight over
+ * one step whose length the error estimate chooses. sim.c's og_sim_step calls advance in place of its
+ * RK4 step and then handles the step's events as it always does: advance makes the step end where
+ * the dense output crosses an event (liftoff, rod clearance, apogee, an altitude deployment, the
+ * ground), so that those events are at the step's end. Its own object: a program that never names
+ * og_integrator_adaptive or og_integrator_dp54 does not link it. */
+#include "num-priv.h"
+#include <math.h>
+#include <string.h>
+#include "ogive/sim.h"
+#include "sim-priv.h"
+
+#define MAX_STAGES 7
+#define DENSE_TERMS 4
+/* The rates' and the orientation's tolerance against the position's and the velocity's: the pitch and
+ * yaw oscillation of a stable rocket is fast and small, and followed 30 times more loosely it moves
+ * no figure of the flight by more than the tolerance does (docs/integrator.md), in 10 % fewer steps */
+#define RW 30
+#define VW 10
+
+
+
+typedef struct tableau {
+    int stages;                        /* the last one at (t + h, y_new): first same as last */
+    int order;                         /* of the lower member: the error estimate's */
+    og_num c[MAX_STAGES];
+    og_num a[MAX_STAGES][MAX_STAGES];  /* a[i][j], j < i; the last row is the weights b */
+    og_num e[MAX_STAGES];              /* b - b*, the error estimate's weights */
+    int dense_terms;
+    og_num p[MAX_STAGES][DENSE_TERMS]; /* y(t + th h) = y0 + h sum_i k_i sum_m p[i][m] th^(m+1) */
+} tableau;
+
+/* Dormand and Prince (1980), with Shampine's (1986) continuous extension of 4th order. */
+static const tableau DP54 = {
+    7, 4,
+    { 0, 1.0 / 5, 3.0 / 10, 4.0 / 5, 8.0 / 9, 1, 1 },
+    {
+        { 0 },
+        { 1.0 / 5 },
+        { 3.0 / 40, 9.0 / 40 },
+        { 44.0 / 45, -56.0 / 15, 32.0 / 9 },
+        { 19372.0 / 6561, -25360.0 / 2187, 64448.0 / 6561, -212.0 / 729 },
+        { 9017.0 / 3168, -355.0 / 33, 46732.0 / 5247, 49.0 / 176, -5103.0 / 18656 },
+        { 35.0 / 384, 0, 500.0 / 1113, 125.0 / 192, -2187.0 / 6784, 11.0 / 84 },
+    },
+    { 71.0 / 57600, 0, -71.0 / 16695, 71.0 / 1920, -17253.0 / 339200, 22.0 / 525, -1.0 / 40 },
+    4,
+    {
+        { 1, -8048581381.0 / 2820520608, 8663915743.0 / 2820520608, -12715105075.0 / 11282082432 },
+        { 0, 0, 0, 0 },
+        { 0, 131558114200.0 / 32700410799, -68118460800.0 / 10900136933, 87487479700.0 / 32700410799 },
+        { 0, -1754552775.0 / 470086768, 14199869525.0 / 1410260304, -10690763975.0 / 1880347072 },
+        { 0, 127303824393.0 / 49829197408, -318862633887.0 / 49829197408, 701980252875.0 / 199316789632 },
+        { 0, -282668133.0 / 205662961, 2019193451.0 / 616988883, -1453857185.0 / 822651844 },
+        { 0, 40617522.0 / 29380423, -110615467.0 / 29380423, 69997945.0 / 29380423 },
+    },
+};
+
+/* Bogacki and Shampine (1989), with the cubic Hermite interpolant as its dense output. */
+static const tableau BS32 = {
+    4, 2,
+    { 0, 1.0 / 2, 3.0 / 4, 1 },
+    {
+        { 0 },
+        { 1.0 / 2 },
+        { 0, 3.0 / 4 },
+        { 2.0 / 9, 1.0 / 3, 4.0 / 9 },
+    },
+    { -5.0 / 72, 1.0 / 12, 1.0 / 9, -1.0 / 8 },
+    3,
+    {
+        { 1, -4.0 / 3, 5.0 / 9 },
+        { 0, 1, -2.0 / 3 },
+        { 0, 4.0 / 3, -8.0 / 9 },
+        { 0, -1, 1 },
+    },
+};
+
+/* ---- derivatives and states as sums ---- */
+
+static vec vlin(vec acc, vec x, og_num k)
+{
+    acc.x += k * x.x;
+    acc.y += k * x.y;
+    acc.z += k * x.z;
+    return acc;
+}
+
+/* sum_j w[j] k[j] over n derivatives */
+static deriv combine(const deriv *k, const og_num *w, int n)
+{
+    deriv r;
+    int j;
+    memset(&r, 0, sizeof r);
+    for (j = 0; j < n; j++) {
+        if (w[j] == 0)
+            continue;
+        r.v = vlin(r.v, k[j].v, w[j]);
+        r.a = vlin(r.a, k[j].a, w[j]);
+        r.w = vlin(r.w, k[j].w, w[j]);
+        r.dw = vlin(r.dw, k[j].dw, w[j]);
+    }
+    return r;
+}
+
+/* the dense output's weights at th in [0, 1] (without the factor h) */
+static void dense_weights(const tableau *tb, og_num th, og_num *w)
+{
+    int i, m;
+    for (i = 0; i < tb->stages; i++) {
+        og_num acc = 0, pw = th;
+        for (m = 0; m < tb->dense_terms; m++, pw *= th)
+            acc += tb->p[i][m] * pw;
+        w[i] = acc;
+    }
+}
+
+/* position and velocity only, at th (what the events and the maximum velocity look at), with the
+ * very arithmetic of dense_state, so that an event found here is where the step's end state has it */
+static void dense_pv(const tableau *tb, const state *y0, const deriv *k, og_num h, og_num th, vec *p, vec *v)
+{
+    og_num w[MAX_STAGES];
+    vec dv = { 0, 0, 0 }, da = { 0, 0, 0 };
+    int i;
+    dense_weights(tb, th, w);
+    for (i = 0; i < tb->stages; i++) {
+        if (w[i] == 0)
+            continue;
+        dv = vlin(dv, k[i].v, w[i]);
+        da = vlin(da, k[i].a, w[i]);
+    }
+    p->x = y0->p.x + dv.x * h;
+    p->y = y0->p.y + dv.y * h;
+    p->z = y0->p.z + dv.z * h;
+    v->x = y0->v.x + da.x * h;
+    v->y = y0->v.y + da.y * h;
+    v->z = y0->v.z + da.z * h;
+}
+
+static state dense_state(const tableau *tb, const state *y0, const deriv *k, og_num h, og_num th)
+{
+    og_num w[MAX_STAGES];
+    deriv d;
+    dense_weights(tb, th, w);
+    d = combine(k, w, tb->stages);
+    return og_sim_priv_advance(y0, &d, h);
+}
+
+static og_num vdot(vec a, vec b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+
+/* the error of one component, scaled: |e| / (atol + rtol max(|y0|, |y1|)) */
+static og_num scaled(og_num e, og_num y0, og_num y1, og_num atol, og_num rtol)
+{
+    og_num m = og_fabs(y0) > og_fabs(y1) ? og_fabs(y0) : og_fabs(y1);
+    return og_fabs(e) / (atol + rtol * m);
+}
+
+static og_num vscaled(vec e, vec y0, vec y1, og_num atol, og_num rtol)
+{
+    og_num a = scaled(e.x, y0.x, y1.x, atol, rtol), b = scaled(e.y, y0.y, y1.y, atol, rtol),
+           c = scaled(e.z, y0.z, y1.z, atol, rtol);
+    og_num m = a > b ? a : b;
+    return m > c ? m : c;
+}
+
+/* The error of a step: the largest component's, each against the tolerance relative to its size and
+ * an absolute floor of the tolerance times 1 m and 1 m/s, the rates' and the orientation's (that of
+ * its rotation vector) against RW times the tolerance, relative and in rad/s and rad. */
+static og_num step_error(const tableau *tb, const deriv *k, const state *y0, const state *y1, og_num h, og_num tol,
+                         int six_dof)
+{
+    deriv e = combine(k, tb->e, tb->stages);
+    vec zero = { 0, 0, 0 };
+    og_num r = vscaled(e.v, y0->p, y1->p, tol / h, tol / h), x;
+    og_num vw = !six_dof && y0->v.z < 0 ? VW : 1;
+    if ((x = vscaled(e.a, y0->v, y1->v, vw * tol / h, vw * tol / h)) > r)
+        r = x;
+    if ((x = vscaled(e.dw, y0->w, y1->w, RW * tol / h, RW * tol / h)) > r)
+        r = x;
+    if ((x = vscaled(e.w, zero, zero, RW * tol / h, 0)) > r)
+        r = x;
+    return r;
+}
+
+/* ---- events on the dense output ---- */
+
+/* The first th in (0, 1] where one of the branch's events (sim.c's fly_branch conditions) becomes
+ * true, found by bisection to 1e-9 of the step; 1 when none. */
+enum { EV_NONE, EV_ROD, EV_APOGEE, EV_ALTITUDE, EV_GROUND };
+
+static int event_true(const og_sim *s, int ev, og_num alt, vec p, vec v)
+{
+    vec rod;
+    rod.x = s->internal.rod_dir[0];
+    rod.y = s->internal.rod_dir[1];
+    rod.z = s->internal.rod_dir[2];
+    switch (ev) {
+    case EV_ROD: return vdot(p, rod) - s->guide_start >= s->launch->rod_length;
+    case EV_APOGEE: return v.z <= 0.0;
+    case EV_ALTITUDE: return p.z <= alt;
+    case EV_GROUND: return p.z <= 0.0 && v.z < 0.0;
+    default: return 0;
+    }
+}
+
+static og_num locate(const og_sim *s, int ev, og_num alt, const tableau *tb, const state *y0, const deriv *k,
+                     og_num h, og_num th_max)
+{
+    og_num lo = 0, hi = th_max;
+    vec p, v;
+    int i;
+    dense_pv(tb, y0, k, h, th_max, &p, &v);
+    if (!event_true(s, ev, alt, p, v))
+        return th_max;
+    for (i = 0; i < 60 && (hi - lo) * h > 1e-9; i++) {
+        og_num mid = 0.5 * (lo + hi);
+        dense_pv(tb, y0, k, h, mid, &p, &v);
+        if (event_true(s, ev, alt, p, v))
+            hi = mid;
+        else
+            lo = mid;
+    }
+    return hi;
+}
+
+/* The earliest event of branch bi over the step, as a fraction of it (th_max when none). */
+static og_num first_event(const og_sim *s, int bi, const tableau *tb, const state *y0, const deriv *k, og_num h,
+                          og_num th_max)
+{
+    const og_branch *b = &s->branch[bi];
+    const og_model *m = s->model;
+    og_num th = th_max;
+    int r;
+    /* liftoff stays at a step's end, as sim.c finds it: the rocket held on the pad (its acceleration
+     * cut to zero until the thrust exceeds the weight) bends the dense output, which then shows a
+     * liftoff that the flight does not have */
+    if (b->on_rod)
+        th = locate(s, EV_ROD, 0, tb, y0, k, h, th);
+    if (bi == 0 && b->lifted && !b->descending && y0->v.z > 0.0)
+        th = locate(s, EV_APOGEE, 0, tb, y0, k, h, th);
+    if (b->descending || bi > 0) {
+        for (r = 0; r < m->recovery_count; r++) {
+            const og_model_recovery *rv = &m->recovery[r];
+            if (s->deployed[r] || rv->deploy.event != OG_EVENT_ALTITUDE || rv->stage < b->first_stage ||
+                rv->stage > b->last_stage || !(y0->p.z > rv->deploy.altitude))
+                continue;
+            th = locate(s, EV_ALTITUDE, rv->deploy.altitude, tb, y0, k, h, th);
+        }
+    }
+    if (b->lifted && y0->p.z > 0.0)
+        th = locate(s, EV_GROUND, 0, tb, y0, k, h, th);
+    return th;
+}
+
+/* ---- breaks: the next point of a burning motor's thrust curve ---- */
+
+static og_num next_break(const og_sim *s, og_num t)
+{
+    const og_model *m = s->model;
+    og_num next = OG_NUM_HUGE;
+    int i, j;
+    for (i = 0; i < m->motor_count; i++) {
+        const og_motor *mo = m->motors[i].motor;
+        if (!s->motor_ignited[i] || s->motor_burnt[i])
+            continue;
+        for (j = 0; j < mo->point_count; j++) {
+            og_num tb = s->motor_ignition_time[i] + mo->time[j];
+            if (tb > t + 1e-9) {
+                if (tb < next)
+                    next = tb;
+                break;
+            }
+        }
+    }
+    return next;
+}
+
+/* ---- the step ---- */
+
+static void store_end(og_sim *s, int bi, const state *y)
+{
+    og_real *e = s->internal.ends[bi];
+    e[0] = (og_real)y->p.x;
+    e[1] = (og_real)y->p.y;
+    e[2] = (og_real)y->p.z;
+    e[3] = (og_real)y->v.x;
+    e[4] = (og_real)y->v.y;
+    e[5] = (og_real)y->v.z;
+    e[6] = (og_real)y->w.x;
+    e[7] = (og_real)y->w.y;
+    e[8] = (og_real)y->w.z;
+    e[9] = (og_real)y->q.w;
+    e[10] = (og_real)y->q.x;
+    e[11] = (og_real)y->q.y;
+    e[12] = (og_real)y->q.z;
+}
+
+/* A record of the main branch at (t, y), taken out of the step's order: the wind's samples go back to
+ * the step's start first (og_wind_at never goes back in time by itself), and what the record leaves
+ * for the sensors is put back. */
+static void record_at(og_sim *s, const og_wind *w0, og_num t, const state *y, og_flight_data *data)
+{
+    og_real sf[3];
+    deriv d;
+    memcpy(sf, s->internal.specific_force, sizeof sf);
+    s->internal.wind = *w0;
+    og_sim_priv_evaluate(s, 0, t, y, &d, data);
+    data->time = (og_real)t;
+    memcpy(s->internal.specific_force, sf, sizeof sf);
+}
+
+static og_num advance(og_sim *s, const tableau *tb, const deriv *k1, og_num t, og_num dt_max)
+{
+    struct og_sim_internal *c = &s->internal;
+    const og_wind w0 = c->wind;
+    og_num tol = s->config.tolerance, h, hmax = dt_max, err, grow, th_end = 1, brk;
+    const int nb = s->model->stage_count < OG_MAX_STAGES ? s->model->stage_count : OG_MAX_STAGES;
+    const og_num expo = (og_num)-1.0 / (og_num)(tb->order + 1);
+    deriv k[OG_MAX_STAGES][MAX_STAGES];
+    state y0[OG_MAX_STAGES], y1[OG_MAX_STAGES];
+    int bi, i, j, first = 1, clipped = 0, rejected = 0;
+
+    if (s->config.max_step > 0 && hmax > s->config.max_step)
+        hmax = s->config.max_step;
+    brk = next_break(s, t);
+    if (brk - t < hmax && brk - t > 1e-6)
+        hmax = brk - t;
+    h = c->h_next > 0 ? c->h_next : (og_num)1e-3;
+    if (h > hmax) {
+        h = hmax;
+        clipped = 1;
+    }
+    for (;;) {
+        err = 0;
+        for (bi = 0; bi < nb; bi++) {
+            if (!s->branch[bi].active)
+                continue;
+            c->wind = w0; /* every branch, every try, sees the wind from the step's start */
+            if (first) {
+                y0[bi] = og_sim_priv_load(&s->branch[bi]);
+                if (bi == 0)
+                    k[0][0] = *k1;
+                else
+                    og_sim_priv_evaluate(s, bi, t, &y0[bi], &k[bi][0], NULL);
+            }
+            for (i = 1; i < tb->stages; i++) {
+                og_num w[MAX_STAGES];
+                deriv d;
+                state y;
+                for (j = 0; j < i; j++)
+                    w[j] = tb->a[i][j];
+                d = combine(k[bi], w, i);
+                y = og_sim_priv_advance(&y0[bi], &d, h);
+                if (i == tb->stages - 1)
+                    y1[bi] = y;
+                /* the last stage of the main branch is its record at the step's end */
+                og_sim_priv_evaluate(s, bi, t + tb->c[i] * h, &y, &k[bi][i],
+                                     bi == 0 && i == tb->stages - 1 ? &s->data : NULL);
+            }
+            {
+                og_num e = step_error(tb, k[bi], &y0[bi], &y1[bi], h, tol, s->branch[bi].six_dof);
+                if (!(e <= err))
+                    err = e; /* a NaN stays: the step is then taken as it is, and sim.c fails it */
+            }
+        }
+        first = 0;
+        if (err <= 1 || h <= 1e-6 || err != err)
+            break;
+        rejected = 1;
+        {
+            og_num f = 0.9 * og_pow(err, expo);
+            h *= f < 0.2 ? 0.2 : f;
+            if (h < 1e-6)
+                h = 1e-6;
+        }
+    }
+    grow = err > 0 ? 0.9 * og_pow(err, expo) : 5;
+    if (grow > 5)
+        grow = 5;
+    if (grow < 0.2)
+        grow = 0.2;
+    /* a step cut short by a bound keeps the longer proposal it had */
+    if (!clipped || rejected || h * grow > c->h_next)
+        c->h_next = (og_real)(h * grow);
+
+    /* the events: the step ends at the first */
+    for (bi = 0; bi < nb; bi++)
+        if (s->branch[bi].active)
+            th_end = first_event(s, bi, tb, &y0[bi], k[bi], h, th_end);
+    for (bi = 0; bi < nb; bi++) {
+        if (!s->branch[bi].active)
+            continue;
+        if (th_end < 1)
+            y1[bi] = dense_state(tb, &y0[bi], k[bi], h, th_end);
+        store_end(s, bi, &y1[bi]);
+    }
+
+    /* the main branch's maximum velocity within the step, on the dense output: the Mach number and
+     * the acceleration taken with it */
+    if (s->branch[0].active && s->branch[0].lifted) {
+        enum { N = 8 };
+        og_num best = -1, v2[N + 1];
+        int bth = 0;
+        vec p, v;
+        for (i = 0; i <= N; i++) {
+            dense_pv(tb, &y0[0], k[0], h, th_end * i / N, &p, &v);
+            v2[i] = vdot(v, v);
+            if (v2[i] > best) {
+                best = v2[i];
+                bth = i;
+            }
+        }
+        if (bth > 0 && bth < N && best > (og_num)s->summary.max_velocity * s->summary.max_velocity) {
+            /* golden section on the samples either side */
+            og_num a = th_end * (bth - 1) / N, b = th_end * (bth + 1) / N, g = 0.6180339887498949;
+            og_num x1 = b - g * (b - a), x2 = a + g * (b - a), f1, f2;
+            og_flight_data data;
+            dense_pv(tb, &y0[0], k[0], h, x1, &p, &v);
+            f1 = vdot(v, v);
+            dense_pv(tb, &y0[0], k[0], h, x2, &p, &v);
+            f2 = vdot(v, v);
+            for (i = 0; i < 40 && (b - a) * h > 1e-7; i++) {
+                if (f1 > f2) {
+                    b = x2;
+                    x2 = x1;
+                    f2 = f1;
+                    x1 = b - g * (b - a);
+                    dense_pv(tb, &y0[0], k[0], h, x1, &p, &v);
+                    f1 = vdot(v, v);
+                } else {
+                    a = x1;
+                    x1 = x2;
+                    f1 = f2;
+                    x2 = a + g * (b - a);
+                    dense_pv(tb, &y0[0], k[0], h, x2, &p, &v);
+                    f2 = vdot(v, v);
+                }
+            }
+            {
+                og_num tm = 0.5 * (a + b);
+                state ym = dense_state(tb, &y0[0], k[0], h, tm);
+                og_flight_data keep = s->data;
+                record_at(s, &w0, t + tm * h, &ym, &data);
+                s->data = keep;
+                if (data.total_velocity > s->summary.max_velocity)
+                    s->summary.max_velocity = data.total_velocity;
+                if (data.mach > s->summary.max_mach)
+                    s->summary.max_mach = data.mach;
+                if (data.total_acceleration > s->summary.max_acceleration && s->branch[0].six_dof)
+                    s->summary.max_acceleration = data.total_acceleration;
+            }
+        }
+    }
+
+    /* a trace's samples inside the step, at their own times (the one at the step's end is sim.c's) */
+    if (s->config.trace && s->config.trace->interval > 0 && s->branch[0].active) {
+        og_trace *tr = s->config.trace;
+        og_flight_data keep = s->data;
+        while (tr->samples && tr->count < tr->capacity && tr->next < t + th_end * h - 1e-9) {
+            og_num tn = tr->next > t ? tr->next : t;
+            state ys = dense_state(tb, &y0[0], k[0], h, (tn - t) / h);
+            record_at(s, &w0, tn, &ys, &tr->samples[tr->count]);
+            tr->samples[tr->count].time_step = (og_real)(th_end * h);
+            tr->count++;
+            tr->next = (og_real)(tr->next + tr->interval);
+        }
+        s->data = keep;
+    }
+
+    c->wind = w0; /* the record at the step's end (sim.c) takes the wind from here on */
+    if (th_end < 1) {
+        c->fsal = 0;
+    } else {
+        /* the last stage was the main branch's record at its end state: its derivative is the next
+         * step's first */
+        const deriv *kl = &k[0][tb->stages - 1];
+        const vec *v[4];
+        v[0] = &kl->v;
+        v[1] = &kl->a;
+        v[2] = &kl->w;
+        v[3] = &kl->dw;
+        for (i = 0; i < 4; i++) {
+            c->k1_cache[3 * i] = (og_real)v[i]->x;
+            c->k1_cache[3 * i + 1] = (og_real)v[i]->y;
+            c->k1_cache[3 * i + 2] = (og_real)v[i]->z;
+        }
+        c->fsal = s->branch[0].active;
+    }
+    return th_end * h;
+}
+
+static og_num advance_dp54(og_sim *s, const deriv *k1, og_num t, og_num dt_max)
+{
+    return advance(s, &DP54, k1, t, dt_max);
+}
+
+static og_num advance_bs32(og_sim *s, const deriv *k1, og_num t, og_num dt_max)
+{
+    return advance(s, &BS32, k1, t, dt_max);
+}
+
+const og_integrator og_integrator_adaptive = { "adaptive", advance_bs32 };
+const og_integrator og_integrator_dp54 = { "dp54", advance_dp54 };
+
+const char *og_integrator_name(const og_integrator *integrator)
+{
+    return integrator ? integrator->name : "rk4";
+}
