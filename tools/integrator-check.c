@@ -158,7 +158,7 @@ int main(int argc, char **argv)
         }
     }
     if (markdown) {
-        printf("| design, simulation | turb. | converged apogee, max v | RK4 evals | RK4 worst error (figure) "
+        printf("| design, simulation | turb. | converged apogee, max v, drift | RK4 evals | RK4 worst error (figure) "
                "| RK4 landing | %s evals | %s worst error (figure) | %s landing | evals ratio |\n",
                og_integrator_name(integ), og_integrator_name(integ), og_integrator_name(integ));
         printf("|---|---|---|---|---|---|---|---|---|---|\n");
@@ -233,11 +233,13 @@ int main(int argc, char **argv)
                         if (ea[f] > ea[wa])
                             wa = f;
                     }
-                    printf("| %s %d | %s | %.3f m, %.3f m/s | %ld | %.4f %% (%s) | %.3f %% | %ld | %.4f %% (%s) "
-                           "| %.3f %% | %.2f |\n",
-                           base, k + 1, turb ? "on" : "off", conv.f[F_APOGEE], conv.f[F_MAX_V], def.evaluations,
-                           100 * ed[wd], fig_name[wd], 100 * ed[F_EAST], ad.evaluations, 100 * ea[wa],
-                           fig_name[wa], 100 * ea[F_EAST], (double)def.evaluations / (double)ad.evaluations);
+                    double drift = hypot(conv.f[F_EAST], conv.f[F_NORTH]);
+                    printf("| %s %d | %s | %.2f m, %.2f m/s, %.1f m | %ld | %.4f %% (%s) | %.3f %% (%.2f m) | %ld | %.4f %% (%s) "
+                           "| %.3f %% (%.2f m) | %.2f |\n",
+                           base, k + 1, turb ? "on" : "off", conv.f[F_APOGEE], conv.f[F_MAX_V], drift, def.evaluations,
+                           100 * ed[wd], fig_name[wd], 100 * ed[F_EAST], ed[F_EAST] * drift, ad.evaluations,
+                           100 * ea[wa], fig_name[wa], 100 * ea[F_EAST], ea[F_EAST] * drift,
+                           (double)def.evaluations / (double)ad.evaluations);
                 } else {
                     printf("%s sim %d turbulence %s\n  converged:", base, k + 1, turb ? "on" : "off");
                     for (f = 0; f < F_COUNT; f++)

@@ -323,6 +323,7 @@ typedef struct og_sim {
         og_real k1_cache[12];        /* velocity, acceleration, rate, angular acceleration */
         /* the error-controlled integrators' (sim-adaptive.c) */
         og_real h_next;              /* s, the step the error control proposes next; 0: none yet */
+        og_real err_prev;            /* the last accepted step's scaled error; 0: none yet */
         int fsal;                    /* data and k1_cache hold the step end's record already */
         og_real ends[OG_MAX_STAGES][13]; /* each branch's state at the step's end: pos, vel, omega, quat */
     } internal;

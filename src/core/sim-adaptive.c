@@ -204,12 +204,16 @@ static int event_true(const og_sim *s, int ev, og_num alt, vec p, vec v)
     }
 }
 
-static og_num locate(const og_sim *s, int ev, og_num alt, const tableau *tb, const state *y0, const deriv *k,
-                     og_num h, og_num th_max)
+static og_num locate(const og_sim *s, int ev, og_num alt, const tableau *tb, const state *y0, const state *y1,
+                     const deriv *k, og_num h, og_num th_max)
 {
     og_num lo = 0, hi = th_max;
     vec p, v;
     int i;
+    /* an event is looked for where the step's end has it (a crossing and back within one step is not
+     * seen, as sim.c's RK4 does not see it either) */
+    if (!event_true(s, ev, alt, y1->p, y1->v))
+        return th_max;
     dense_pv(tb, y0, k, h, th_max, &p, &v);
     if (!event_true(s, ev, alt, p, v))
         return th_max;
@@ -225,8 +229,8 @@ static og_num locate(const og_sim *s, int ev, og_num alt, const tableau *tb, con
 }
 
 /* The earliest event of branch bi over the step, as a fraction of it (th_max when none). */
-static og_num first_event(const og_sim *s, int bi, const tableau *tb, const state *y0, const deriv *k, og_num h,
-                          og_num th_max)
+static og_num first_event(const og_sim *s, int bi, const tableau *tb, const state *y0, const state *y1,
+                          const deriv *k, og_num h, og_num th_max)
 {
     const og_branch *b = &s->branch[bi];
     const og_model *m = s->model;
@@ -236,20 +240,20 @@ static og_num first_event(const og_sim *s, int bi, const tableau *tb, const stat
      * cut to zero until the thrust exceeds the weight) bends the dense output, which then shows a
      * liftoff that the flight does not have */
     if (b->on_rod)
-        th = locate(s, EV_ROD, 0, tb, y0, k, h, th);
+        th = locate(s, EV_ROD, 0, tb, y0, y1, k, h, th);
     if (bi == 0 && b->lifted && !b->descending && y0->v.z > 0.0)
-        th = locate(s, EV_APOGEE, 0, tb, y0, k, h, th);
+        th = locate(s, EV_APOGEE, 0, tb, y0, y1, k, h, th);
     if (b->descending || bi > 0) {
         for (r = 0; r < m->recovery_count; r++) {
             const og_model_recovery *rv = &m->recovery[r];
             if (s->deployed[r] || rv->deploy.event != OG_EVENT_ALTITUDE || rv->stage < b->first_stage ||
                 rv->stage > b->last_stage || !(y0->p.z > rv->deploy.altitude))
                 continue;
-            th = locate(s, EV_ALTITUDE, rv->deploy.altitude, tb, y0, k, h, th);
+            th = locate(s, EV_ALTITUDE, rv->deploy.altitude, tb, y0, y1, k, h, th);
         }
     }
     if (b->lifted && y0->p.z > 0.0)
-        th = locate(s, EV_GROUND, 0, tb, y0, k, h, th);
+        th = locate(s, EV_GROUND, 0, tb, y0, y1, k, h, th);
     return th;
 }
 
@@ -375,7 +379,14 @@ static og_num advance(og_sim *s, const tableau *tb, const deriv *k1, og_num t, o
                 h = 1e-6;
         }
     }
-    grow = err > 0 ? 0.9 * og_pow(err, expo) : 5;
+    /* a PI controller on the accepted steps (Gustafsson's: the last accepted error's share damps the
+     * step's swing where stability, not accuracy, bounds it, as under a parachute) */
+    {
+        og_num e = err > 1e-10 ? err : (og_num)1e-10, ep = c->err_prev > 1e-10 ? c->err_prev : (og_num)1e-10;
+        grow = rejected || !(c->err_prev > 0) ? 0.9 * og_pow(e, expo)
+                                                : 0.9 * og_pow(e, (og_num)0.7 * expo) * og_pow(ep, (og_num)-0.4 * expo);
+        c->err_prev = (og_real)e;
+    }
     if (grow > 5)
         grow = 5;
     if (grow < 0.2)
@@ -387,7 +398,7 @@ static og_num advance(og_sim *s, const tableau *tb, const deriv *k1, og_num t, o
     /* the events: the step ends at the first */
     for (bi = 0; bi < nb; bi++)
         if (s->branch[bi].active)
-            th_end = first_event(s, bi, tb, &y0[bi], k[bi], h, th_end);
+            th_end = first_event(s, bi, tb, &y0[bi], &y1[bi], k[bi], h, th_end);
     for (bi = 0; bi < nb; bi++) {
         if (!s->branch[bi].active)
             continue;
@@ -398,7 +409,10 @@ static og_num advance(og_sim *s, const tableau *tb, const deriv *k1, og_num t, o
 
     /* the main branch's maximum velocity within the step, on the dense output: the Mach number and
      * the acceleration taken with it */
-    if (s->branch[0].active && s->branch[0].lifted) {
+    if (s->branch[0].active && s->branch[0].lifted && vdot(y0[0].v, k[0][0].a) > 0 &&
+        vdot(y1[0].v, k[0][tb->stages - 1].a) < 0) {
+        /* the speed rises at the step's start and falls at its end (the last stage's derivative is
+         * the end state's, or the event's state's near enough to say so) */
         enum { N = 8 };
         og_num best = -1, v2[N + 1];
         int bth = 0;
@@ -468,7 +482,13 @@ static og_num advance(og_sim *s, const tableau *tb, const deriv *k1, og_num t, o
         s->data = keep;
     }
 
-    c->wind = w0; /* the record at the step's end (sim.c) takes the wind from here on */
+    {
+        /* the wind's samples from the step's start to its end, no further (the evaluations past an
+         * event's end went beyond it): what comes next starts there */
+        og_real we, wn;
+        c->wind = w0;
+        og_wind_at(&c->wind, (og_real)(t + th_end * h), c->ends[0][2] > 0 ? c->ends[0][2] : 0, &we, &wn);
+    }
     if (th_end < 1) {
         c->fsal = 0;
     } else {

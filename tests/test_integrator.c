@@ -1,0 +1,242 @@
+/* The error-controlled integrators (docs/integrator.md). Without the reference data: the rocket
+ * equation in vacuum (the apogee found on the dense output, a trace's samples at their own times on
+ * the analytic coast), the tolerance's range. With ../shared/reference: four reference flights
+ * against their converged figures as ogive-integrator-check printed them (RK4 refined to 0.5 ms steps
+ * and extrapolated), the adaptive integrator within 0.1 % of each (the landing point within 0.5 % of
+ * the drift), on at most two thirds of the default's evaluations. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include "og_test.h"
+#include "ogive/flight.h"
+#include "ogive/motordb.h"
+#include "ogive/ogive.h"
+#include "ogive/ork.h"
+
+static og_rocket rocket;
+static og_model model;
+static og_sim sim;
+static og_motor motor;
+static og_launch launch;
+
+/* the example rocket on a motor of 1 N for 2 s, 0.01 kg of propellant of its 0.02 kg, plugged */
+static void compile_vacuum_rocket(void)
+{
+    og_error err;
+    const og_motor *motors[1] = { &motor };
+    og_motor_slot slot;
+    int config;
+    og_motor_init(&motor);
+    assert_int_equal(og_motor_set_names(&motor, "Test", "K1", &err), OG_OK);
+    motor.diameter = (og_real)0.018;
+    motor.length = (og_real)0.07;
+    assert_int_equal(og_motor_set_masses(&motor, (og_real)0.01, (og_real)0.02, &err), OG_OK);
+    assert_int_equal(og_motor_add_point(&motor, 0, (og_real)1.0, &err), OG_OK);
+    assert_int_equal(og_motor_add_point(&motor, (og_real)2.0, (og_real)1.0, &err), OG_OK);
+    assert_int_equal(og_motor_finish(&motor, &err), OG_OK);
+    assert_int_equal(og_example_simple(&rocket), OG_OK);
+    assert_int_equal(og_rocket_add_config(&rocket, "test", &config, NULL), OG_OK);
+    memset(&slot, 0, sizeof slot);
+    slot.delay = (og_real)-1;
+    slot.ignition_event = OG_EVENT_AUTOMATIC;
+    assert_int_equal(og_rocket_set_motor(&rocket, config, og_rocket_find(&rocket, "Motor mount"), &slot), OG_OK);
+    assert_int_equal(og_rocket_set_motor_names(&rocket, config, og_rocket_find(&rocket, "Motor mount"), "Test", "K1",
+                                               NULL, NULL), OG_OK);
+    assert_int_equal(og_model_compile(&model, &rocket, config, motors, &err), OG_OK);
+    og_launch_defaults(&launch);
+    launch.wind_speed = 0;
+    launch.wind_turbulence = 0;
+    launch.rod_length = 0;
+    launch.latitude = 0;
+}
+
+/* GIVEN the rocket in vacuum, by each integrator THEN at burnout v = (F/k) ln(m0/m1) - g T and
+ * h = (F/k)[T ln m0 - (m0 ln m0 - m0 - m1 ln m1 + m1)/k] - g T^2/2 (k = mp/T), the apogee h + v^2/2g
+ * at T + v/g (g at the equator; it changes by 3e-6 over the climb): found on the dense output to 2e-5
+ * (float: 1e-4); the trace's samples every 0.25 s at their times, the coast's on h + v (t - T) -
+ * g (t - T)^2 / 2 to 1e-5 m + 2e-5 (float 1e-4); fewer evaluations than RK4 takes */
+static void test_vacuum_apogee(void **state)
+{
+    const og_integrator *integ[2] = { &og_integrator_adaptive, &og_integrator_dp54 };
+    double F = 1.0, T = 2.0, mp = 0.01, g = 9.7803253359, m0, m1, k, vb, hb;
+    og_flight_data samples[256];
+    int i, j, rk4_evals;
+    (void)state;
+    compile_vacuum_rocket();
+    m0 = (double)model.stage_mass[0].mass + 0.02;
+    k = mp / T;
+    m1 = m0 - mp;
+    vb = F / k * log(m0 / m1) - g * T;
+    hb = F / k * (T * log(m0) - (m0 * log(m0) - m0 - m1 * log(m1) + m1) / k) - g * T * T / 2;
+    {
+        og_sim_config cfg;
+        og_error err;
+        memset(&cfg, 0, sizeof cfg);
+        cfg.vacuum = 1;
+        assert_int_equal(og_sim_init(&sim, &model, &launch, &cfg, &err), OG_OK);
+        assert_int_equal(og_sim_run(&sim), OG_OK);
+        rk4_evals = sim.summary.evaluations;
+    }
+    for (i = 0; i < 2; i++) {
+        og_sim_config cfg;
+        og_trace trace;
+        og_error err;
+        memset(&cfg, 0, sizeof cfg);
+        memset(&trace, 0, sizeof trace);
+        trace.samples = samples;
+        trace.capacity = 256;
+        trace.interval = (og_real)0.25;
+        cfg.vacuum = 1;
+        cfg.integrator = integ[i];
+        cfg.trace = &trace;
+        assert_int_equal(og_sim_init(&sim, &model, &launch, &cfg, &err), OG_OK);
+        assert_int_equal(og_sim_run(&sim), OG_OK);
+        print_message("%s: apogee %.6f m at %.6f s (analytic %.6f at %.6f), %d evaluations (RK4 %d), %d samples\n",
+                      og_integrator_name(integ[i]), (double)sim.summary.apogee, (double)sim.summary.apogee_time,
+                      hb + vb * vb / (2 * g), T + vb / g, sim.summary.evaluations, rk4_evals, trace.count);
+        assert_near(sim.summary.apogee, hb + vb * vb / (2 * g), OG_TOL(2e-5), OG_TOL(1e-4));
+        assert_near(sim.summary.apogee_time, T + vb / g, OG_TOL(2e-5), OG_TOL(1e-4));
+        assert_true(sim.summary.evaluations < rk4_evals);
+        assert_true(trace.count > 20);
+        for (j = 0; j < trace.count; j++) {
+            double t = (double)samples[j].time, h;
+            assert_near(t, 0.25 * j, 1e-6, 0);
+            if (t <= T + 1e-9 || t >= T + 2 * vb / g)
+                continue; /* the coast's samples, above the pad */
+            h = hb + vb * (t - T) - g * (t - T) * (t - T) / 2;
+            assert_near(samples[j].altitude, h, 1e-5 + OG_TOL(2e-5) * h, 1e-5 + 1e-4 * h);
+        }
+    }
+}
+
+/* GIVEN a tolerance out of [0, 1) THEN og_sim_init refuses it, naming the field */
+static void test_tolerance_range(void **state)
+{
+    og_sim_config cfg;
+    og_error err;
+    (void)state;
+    compile_vacuum_rocket();
+    memset(&cfg, 0, sizeof cfg);
+    cfg.integrator = &og_integrator_adaptive;
+    cfg.tolerance = (og_real)-1e-3;
+    assert_int_equal(og_sim_init(&sim, &model, &launch, &cfg, &err), OG_ERR_RANGE);
+    assert_non_null(strstr(err.message, "tolerance"));
+    cfg.tolerance = (og_real)NAN;
+    assert_int_equal(og_sim_init(&sim, &model, &launch, &cfg, &err), OG_ERR_RANGE);
+    cfg.tolerance = 0;
+    assert_int_equal(og_sim_init(&sim, &model, &launch, &cfg, &err), OG_OK);
+    assert_near(sim.config.tolerance, 1e-3, 1e-9, 1e-9);
+    assert_string_equal(og_integrator_name(NULL), "rk4");
+    assert_string_equal(og_integrator_name(&og_integrator_adaptive), "adaptive");
+}
+
+/* ---- against the converged flights ---- */
+
+typedef struct converged {
+    const char *design;
+    int sim;          /* from 1 */
+    int turbulence;   /* 0: the file's launch conditions without turbulence; 1: as the file has them */
+    double apogee, t_apogee, max_v, max_a, t_deploy, t_flight, east, north;
+} converged;
+
+/* ogive-integrator-check's "converged:" lines (docs/integrator.md) */
+static const converged flights[] = {
+    { "or24-simple-model-rocket.ork", 4, 0, 308.826, 7.28589, 94.2694, 191.106, 6.86, 81.6531, -117.421, 0 },
+    { "or24-simple-model-rocket.ork", 4, 1, 308.913, 7.2871, 94.2726, 191.127, 6.86, 81.6909, -118.675, 0 },
+    { "or24-dual-parachute-deployment.ork", 1, 0, 578.786, 10.1645, 135.286, 721.904, 10.165, 65.5704, -101.959, 0 },
+    { "v1-three-stage-rocket.ork", 1, 0, 211.413, 5.95838, 71.5119, 127.996, 5.45, 56.8157, -50.3771, 0 },
+};
+
+/* relative error, against the 6 significant figures the check printed (5e-6 relative at worst) */
+static double rel(double x, double ref) { return fabs(x - ref) / fabs(ref); }
+
+static void fly(og_ork *ork, const og_motordb *db, const converged *c, const og_integrator *integ, og_sim_summary *out)
+{
+    og_launch l = og_ork_sim_get(ork, c->sim - 1)->launch;
+    og_sim_config cfg;
+    og_error err;
+    assert_int_equal(og_ork_sim_model(ork, c->sim - 1, db, &model, NULL, 0, &err), OG_OK);
+    if (!c->turbulence)
+        l.wind_turbulence = 0;
+    memset(&cfg, 0, sizeof cfg);
+    cfg.seed = 1;
+    cfg.integrator = integ;
+    assert_int_equal(og_sim_init(&sim, &model, &l, &cfg, &err), OG_OK);
+    assert_int_equal(og_sim_run(&sim), OG_OK);
+    assert_int_equal(sim.summary.outcome, OG_FLIGHT_FLEW);
+    *out = sim.summary;
+}
+
+/* GIVEN each flight of `flights` WHEN flown by the adaptive integrator (default tolerance) THEN its
+ * apogee, time to apogee, maximum velocity and acceleration, first deployment and flight time are
+ * within 0.1 % of the converged figures (observed at most 0.02 %), its landing point within 0.5 % of
+ * the drift (observed at most 0.2 %), and it took at most two thirds of RK4's evaluations (observed
+ * 1.56x to 2.76x fewer) */
+static void test_converged(void **state)
+{
+    const char *shared = og_test_shared_dir();
+    char path[512];
+    og_motordb *db;
+    og_error err;
+    int count;
+    size_t i;
+    (void)state;
+#ifdef OG_REAL_FLOAT
+    print_message("skipped: the converged figures are the double build's\n");
+    skip();
+#endif
+    if (!shared) {
+        print_message("skipped: ../shared/reference is absent\n");
+        skip();
+    }
+    db = og_motordb_new();
+    assert_non_null(db);
+    snprintf(path, sizeof path, "%s/reference/motors/thrustcurve-2015", shared);
+    assert_int_equal(og_motordb_add_dir(db, path, &count, &err), OG_OK);
+    for (i = 0; i < sizeof flights / sizeof flights[0]; i++) {
+        const converged *c = &flights[i];
+        og_ork *ork;
+        og_sim_summary def, ad;
+        double deploy = NAN, worst = 0, e[6], land, drift;
+        int k;
+        snprintf(path, sizeof path, "%s/reference/designs/%s", shared, c->design);
+        assert_int_equal(og_ork_load_summary(path, &ork, &err), OG_OK);
+        fly(ork, db, c, NULL, &def);
+        fly(ork, db, c, &og_integrator_adaptive, &ad);
+        og_ork_free(ork);
+        for (k = 0; k < ad.event_count; k++)
+            if (ad.events[k].type == OG_SIM_DEPLOYMENT && ad.events[k].branch == 0) {
+                deploy = ad.events[k].time;
+                break;
+            }
+        e[0] = rel(ad.apogee, c->apogee);
+        e[1] = rel(ad.apogee_time, c->t_apogee);
+        e[2] = rel(ad.max_velocity, c->max_v);
+        e[3] = rel(ad.max_acceleration, c->max_a);
+        e[4] = rel(deploy, c->t_deploy);
+        e[5] = rel(ad.flight_time, c->t_flight);
+        for (k = 0; k < 6; k++)
+            if (e[k] > worst)
+                worst = e[k];
+        drift = hypot(c->east, c->north);
+        land = hypot(ad.landing_east - c->east, ad.landing_north - c->north) / drift;
+        print_message("%s %d turbulence %s: worst error %.4f %%, landing %.3f %% of the drift, %d evaluations "
+                      "(RK4 %d, %.2fx)\n",
+                      c->design, c->sim, c->turbulence ? "on" : "off", 100 * worst, 100 * land, ad.evaluations,
+                      def.evaluations, (double)def.evaluations / ad.evaluations);
+        assert_true(worst <= 1e-3);
+        assert_true(land <= 5e-3);
+        assert_true(3 * ad.evaluations <= 2 * def.evaluations);
+    }
+    og_motordb_free(db);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_vacuum_apogee),
+        cmocka_unit_test(test_tolerance_range),
+        cmocka_unit_test(test_converged),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
