@@ -4,11 +4,14 @@
 # include/ogive/config.h: tools/mcu/board_config.h ("board", 96 components, 8 configurations) and
 # tools/mcu/small_config.h ("small", 24 components, 32 curve points), each passed as -DOG_CONFIG:
 #   - the float core (the image's objects of src/core, board limits) under 64 KiB of flash (the board
-#     configs also leave OpenRocket's own drag choices out: OG_WITH_OPENROCKET_DRAG 0);
+#     configs also leave OpenRocket's own drag choices out: OG_WITH_OPENROCKET_DRAG 0); the adaptive
+#     integrator's object (sim-adaptive.o, linked only by a firmware that names og_integrator_adaptive)
+#     is counted apart, as "integrator";
 #   - sizeof(og_rocket) + sizeof(og_model) + sizeof(og_sim) of the float build under 32 KiB with the
 #     board limits and under 8 KiB with the small ones;
 #   - a bare-metal image (tools/mcu: 256 KB flash, 64 KB RAM, newlib's libm, no OS) that builds the
-#     bundled design and flies it, linking no heap or stdio symbol, with a worst stack depth over its
+#     bundled design and flies it, then predicts its apogee from a state after the burnout with the
+#     adaptive integrator, linking no heap or stdio symbol, with a worst stack depth over its
 #     whole call graph (tools/stack-depth.py) under 4 KiB in the float build.
 # The double build's figures are printed beside them, not held to the targets.
 #   usage: tools/build-mcu.sh OUTDIR
@@ -88,7 +91,8 @@ text = text[text.index("Linker script and memory map"):]
 parts = {}
 for m in re.finditer(r"^ \.(?:text|rodata)\S*\s+0x[0-9a-f]+\s+0x([0-9a-f]+)\s+(\S+)$", text, re.M):
     f = m.group(2)
-    key = ("program" if f.endswith(("/main.o", "/flight.o", "/board.o")) else "core" if "/obj-" in f else
+    key = ("program" if f.endswith(("/main.o", "/flight.o", "/board.o")) else
+           "integrator" if f.endswith("/sim-adaptive.o") else "core" if "/obj-" in f else
            "libm" if "libm" in f else "libc" if "libc" in f else "libgcc" if "libgcc" in f else "other")
     parts[key] = parts.get(key, 0) + int(m.group(1), 16)
 print(" ".join("%s=%d" % kv for kv in sorted(parts.items())))

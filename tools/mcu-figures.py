@@ -64,6 +64,13 @@ def blocks(f):
         % tuple(x for real in ("float", "double") for x in (
             n(f["qemu_steps_%s_board" % real]), n(f["qemu_flight_%s_board" % real]),
             n(f["qemu_flight_%s_board" % real] // max(f["qemu_steps_%s_board" % real], 1)))),
+        "| the adaptive integrator's own flash (docs/integrator.md), linked only when named | %s B | %s B |"
+        % (n(f["flash_integrator_float_board"]), n(f["flash_integrator_double_board"])),
+        "| QEMU: the apogee predicted from 2.5 s by it, steps, instructions, at 168 MHz | %s, %s, %.2f ms "
+        "| %s, %s, %.2f ms |"
+        % tuple(x for real in ("float", "double") for x in (
+            n(f["qemu_predict_steps_%s_board" % real]), n(f["qemu_predict_%s_board" % real]),
+            1e3 * f["qemu_predict_%s_board" % real] / 168e6)),
     ]
     return {"mcu": readme, "mcu_table": "\n".join(rows)}
 

@@ -39,6 +39,8 @@ QEMU_HZ = 168_000_000
 TOLERANCE = 0.10
 LINE = re.compile(r"ogive-mcu status=(\d+) apogee=0x([0-9a-f]+) \(([0-9.]+) m\) steps=(\d+)"
                   r"(?: compile_cycles=(\d+) flight_cycles=(\d+))?")
+# the apogee predicted from the flight's state after the burnout by the adaptive integrator
+PREDICT = re.compile(r"predicted_mm=(\d+) predict_steps=(\d+)(?: predict_cycles=(\d+))?")
 
 
 def run_qemu(elf, timeout=300):
@@ -213,6 +215,22 @@ def main():
                 figures["qemu_steps_" + key] = steps
                 figures["qemu_flight_" + key] = flight_insns
                 figures["qemu_apogee_mm_" + key] = round(abs(apogee_bits(mt.group(2)) - apogee_bits(mh.group(2))) * 1000)
+                pt, ph = PREDICT.search(target), PREDICT.search(host)
+                if not pt or not ph or not pt.group(3):
+                    print("FAIL: %s: no predicted apogee on the target or the host" % name)
+                    status = 1
+                else:
+                    tp, hp = int(pt.group(1)), int(ph.group(1))
+                    predict_insns = int(pt.group(3)) * 1000 // 168
+                    print("  predicted apogee (adaptive, from 2.5 s): %.3f m on the target in %s steps, %.3f m on the "
+                          "host in %s: %d instructions, %.2f ms at 168 MHz"
+                          % (tp / 1e3, pt.group(2), hp / 1e3, ph.group(2), predict_insns, 1e3 * predict_insns / QEMU_HZ))
+                    if abs(tp - hp) > 1e-3 * hp:
+                        print("FAIL: %s: the predicted apogees differ by more than 0.1 %%" % name)
+                        status = 1
+                    figures["qemu_predict_" + key] = predict_insns
+                    figures["qemu_predict_steps_" + key] = int(pt.group(2))
+                    figures["qemu_predict_mm_" + key] = tp
                 cg = callgrind(exe, tmp)
                 print("  target: model compile %d instructions; flight %d instructions, %d per RK4 step, "
                       "%.2f ms at 168 MHz (one instruction a cycle)"

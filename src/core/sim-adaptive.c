@@ -323,7 +323,7 @@ static og_num advance(og_sim *s, const tableau *tb, const deriv *k1, og_num t, o
     const og_num expo = (og_num)-1.0 / (og_num)(tb->order + 1);
     deriv k[OG_MAX_STAGES][MAX_STAGES];
     state y0[OG_MAX_STAGES], y1[OG_MAX_STAGES];
-    int bi, i, j, first = 1, clipped = 0, rejected = 0;
+    int bi, i, j, first = 1, clipped = 0, rejected = 0, rewound = 0;
 
     if (s->config.max_step > 0 && hmax > s->config.max_step)
         hmax = s->config.max_step;
@@ -340,7 +340,9 @@ static og_num advance(og_sim *s, const tableau *tb, const deriv *k1, og_num t, o
         for (bi = 0; bi < nb; bi++) {
             if (!s->branch[bi].active)
                 continue;
-            c->wind = w0; /* every branch, every try, sees the wind from the step's start */
+            /* every branch, every try, sees the wind from the step's start (the first sees it as it is) */
+            if (!first || bi > 0)
+                c->wind = w0;
             if (first) {
                 y0[bi] = og_sim_priv_load(&s->branch[bi]);
                 if (bi == 0)
@@ -456,6 +458,7 @@ static og_num advance(og_sim *s, const tableau *tb, const deriv *k1, og_num t, o
                 state ym = dense_state(tb, &y0[0], k[0], h, tm);
                 og_flight_data keep = s->data;
                 record_at(s, &w0, t + tm * h, &ym, &data);
+                rewound = 1;
                 s->data = keep;
                 if (data.total_velocity > s->summary.max_velocity)
                     s->summary.max_velocity = data.total_velocity;
@@ -475,6 +478,7 @@ static og_num advance(og_sim *s, const tableau *tb, const deriv *k1, og_num t, o
             og_num tn = tr->next > t ? tr->next : t;
             state ys = dense_state(tb, &y0[0], k[0], h, (tn - t) / h);
             record_at(s, &w0, tn, &ys, &tr->samples[tr->count]);
+            rewound = 1;
             tr->samples[tr->count].time_step = (og_real)(th_end * h);
             tr->count++;
             tr->next = (og_real)(tr->next + tr->interval);
@@ -482,9 +486,10 @@ static og_num advance(og_sim *s, const tableau *tb, const deriv *k1, og_num t, o
         s->data = keep;
     }
 
-    {
+    if (th_end < 1 || rewound) {
         /* the wind's samples from the step's start to its end, no further (the evaluations past an
-         * event's end went beyond it): what comes next starts there */
+         * event's end went beyond it, a record inside the step took them back): what comes next
+         * starts there */
         og_real we, wn;
         c->wind = w0;
         og_wind_at(&c->wind, (og_real)(t + th_end * h), c->ends[0][2] > 0 ? c->ends[0][2] : 0, &we, &wn);
@@ -510,6 +515,37 @@ static og_num advance(og_sim *s, const tableau *tb, const deriv *k1, og_num t, o
     return th_end * h;
 }
 
+static og_status init(og_sim *s, og_error *err)
+{
+    if (!(s->config.tolerance >= 0 && s->config.tolerance < 1)) {
+        return og_error_set(err, OG_ERR_RANGE, "og_sim_config.tolerance %g is not in [0, 1)",
+                            (double)s->config.tolerance);
+    }
+    if (!(s->config.tolerance > 0))
+        s->config.tolerance = (og_real)1e-3;
+    return OG_OK;
+}
+
+static state end_state(const og_sim *s, int bi)
+{
+    const og_real *e = s->internal.ends[bi];
+    state y;
+    y.p.x = e[0];
+    y.p.y = e[1];
+    y.p.z = e[2];
+    y.v.x = e[3];
+    y.v.y = e[4];
+    y.v.z = e[5];
+    y.w.x = e[6];
+    y.w.y = e[7];
+    y.w.z = e[8];
+    y.q.w = e[9];
+    y.q.x = e[10];
+    y.q.y = e[11];
+    y.q.z = e[12];
+    return y;
+}
+
 static og_num advance_dp54(og_sim *s, const deriv *k1, og_num t, og_num dt_max)
 {
     return advance(s, &DP54, k1, t, dt_max);
@@ -520,8 +556,8 @@ static og_num advance_bs32(og_sim *s, const deriv *k1, og_num t, og_num dt_max)
     return advance(s, &BS32, k1, t, dt_max);
 }
 
-const og_integrator og_integrator_adaptive = { "adaptive", advance_bs32 };
-const og_integrator og_integrator_dp54 = { "dp54", advance_dp54 };
+const og_integrator og_integrator_adaptive = { "adaptive", init, advance_bs32, end_state };
+const og_integrator og_integrator_dp54 = { "dp54", init, advance_dp54, end_state };
 
 const char *og_integrator_name(const og_integrator *integrator)
 {

@@ -28,7 +28,11 @@ typedef struct deriv {
  * state in sim->internal.ends; k1 is the main branch's derivative at t. */
 struct og_integrator {
     const char *name;
+    /* og_sim_init's check of the configuration's tolerance, and its default */
+    og_status (*init)(og_sim *sim, og_error *err);
     og_num (*advance)(og_sim *sim, const deriv *k1, og_num t, og_num dt_max);
+    /* branch bi's state at the step's end, as advance left it */
+    state (*end)(const og_sim *sim, int bi);
 };
 
 /* sim.c's derivatives of branch bi at (t, st) (with the record into *data when not NULL), and its

@@ -776,8 +776,6 @@ og_status og_sim_init_stamped(og_sim *s, const og_model *model, const og_launch 
     if (cfg && (cfg->drag_model < OG_DRAG_SPEC || cfg->drag_model > OG_DRAG_OPENROCKET))
         return og_error_set(err, OG_ERR_RANGE, "og_sim_config.drag_model %d is not 0 (spec) or 1 (OpenRocket)",
                             cfg->drag_model);
-    if (cfg && !(cfg->tolerance >= 0 && cfg->tolerance < 1))
-        return og_error_set(err, OG_ERR_RANGE, "og_sim_config.tolerance %g is not in [0, 1)", (double)cfg->tolerance);
     memset(s, 0, sizeof *s);
     s->model = model;
     s->launch = launch;
@@ -794,8 +792,8 @@ og_status og_sim_init_stamped(og_sim *s, const og_model *model, const og_launch 
         s->config.max_time = launch->max_time > 0 ? launch->max_time : (og_real)1200.0;
     if (s->config.max_steps <= 0)
         s->config.max_steps = 200000;
-    if (!(s->config.tolerance > 0))
-        s->config.tolerance = (og_real)1e-3;
+    if (s->config.integrator && (st = s->config.integrator->init(s, err)) != OG_OK)
+        return st;
     if (s->config.trace) {
         s->config.trace->count = 0;
         s->config.trace->next = 0;
@@ -1195,15 +1193,7 @@ static og_status fly_branch(og_sim *s, int bi, og_num t, og_num dt, const deriv 
     state s0 = load_state(b), s1;
     deriv kb;
     if (s->config.integrator) {
-        /* flown already, by the integrator's advance (og_sim_step) */
-        const og_real *e = s->internal.ends[bi];
-        s1.p = v3(e[0], e[1], e[2]);
-        s1.v = v3(e[3], e[4], e[5]);
-        s1.w = v3(e[6], e[7], e[8]);
-        s1.q.w = e[9];
-        s1.q.x = e[10];
-        s1.q.y = e[11];
-        s1.q.z = e[12];
+        s1 = s->config.integrator->end(s, bi); /* flown already, by its advance (og_sim_step) */
     } else {
         if (k1)
             kb = *k1;

@@ -50,14 +50,67 @@ int og_mcu_prepare(void)
     return 0;
 }
 
+/* the main flight's state at MID_TIME, coasting after the burnout (1.9 s), for og_mcu_predict */
+#define MID_TIME 2.5f
+static og_branch mid;
+static og_real mid_time;
+
 int og_mcu_fly(void)
 {
-    return og_sim_run(&work.sim) == OG_OK ? 0 : 5;
+    og_sim *s = &work.sim;
+    /* og_sim_run's loop, the state kept on the way */
+    while (!s->done) {
+        if (og_sim_step(s, NULL, 0) < 0)
+            return 5;
+        if (!(mid_time > 0) && s->time >= (og_real)MID_TIME) {
+            mid = s->branch[0];
+            mid_time = s->time;
+        }
+    }
+    return s->status == OG_OK ? 0 : 5;
 }
 
 const og_sim *og_mcu_sim(void)
 {
     return &work.sim;
+}
+
+/* ==== the apogee predicted in flight ================================================================ */
+
+static og_sim predict;
+
+static int stop_at_apogee(void *user, const og_sim *s, const og_sim_event *e)
+{
+    (void)user;
+    (void)s;
+    return e->type == OG_SIM_APOGEE;
+}
+
+int og_mcu_predict(void)
+{
+    og_sim_config cfg;
+    og_error err;
+    if (!(mid_time > 0))
+        return 6;
+    memset(&cfg, 0, sizeof cfg);
+    cfg.integrator = &og_integrator_adaptive;
+    cfg.listener.event = stop_at_apogee;
+    if (og_sim_init(&predict, &model, work.sim.launch, &cfg, &err))
+        return 6;
+    /* what a flight computer knows after the burnout: the time, altitude, velocity, attitude and rates,
+     * and that the motor has burnt out (nothing else is to come before the apogee) */
+    predict.time = mid_time;
+    predict.branch[0] = mid;
+    predict.motor_ignited[0] = 1;
+    predict.motor_ignition_time[0] = 0;
+    predict.motor_burnt[0] = 1;
+    og_sim_refresh(&predict);
+    return og_sim_run(&predict) == OG_OK ? 0 : 7;
+}
+
+const og_sim *og_mcu_prediction(void)
+{
+    return &predict;
 }
 
 /* ==== the result line =============================================================================== */

@@ -16,6 +16,13 @@ int og_mcu_fly(void);
 /* The flight (valid after og_mcu_fly). */
 const og_sim *og_mcu_sim(void);
 
+/* What an airbrake controller needs: from the flight's state at 2.5 s (after the burnout: time,
+ * altitude, velocity, attitude, rates), the apogee predicted by the adaptive integrator
+ * (og_integrator_adaptive, docs/integrator.md), flying on to the apogee alone. Returns 0, or 6 (no
+ * state, or og_sim_init failed) or 7 (og_sim_run failed). Valid after og_mcu_fly. */
+int og_mcu_predict(void);
+const og_sim *og_mcu_prediction(void);
+
 /* Formats the result line both builds print: "ogive-mcu status=S apogee=0xBITS (M.MM m) steps=N"
  * (BITS: the og_real's bytes as one hexadecimal integer, so that two builds compare to the last bit).
  * No stdio: the line is built by hand. Returns the length written (at most size - 1, NUL-terminated). */
