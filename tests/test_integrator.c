@@ -238,5 +238,7 @@ int main(void)
         cmocka_unit_test(test_tolerance_range),
         cmocka_unit_test(test_converged),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    int failed = cmocka_run_group_tests(tests, NULL, NULL);
+    /* the cases that need no reference data run; with it absent the whole reports skipped */
+    return failed || og_test_shared_dir() ? failed : og_test_skip_reference("test_integrator");
 }
