@@ -35,7 +35,9 @@ static int usage(FILE *out)
             "  flies simulation N (default 1) FLIGHTS times (default 1000) with its inputs perturbed: the\n"
             "  defaults of docs/dispersion.md, then FILE.ork.dispersion (or --file), then each --vary\n"
             "  (VALUE: off, SIZE, normal SIZE, uniform HALF-WIDTH; --vary all=off perturbs nothing);\n"
-            "  prints mean, sigma and percentiles, the landing ellipses and the fraction failing each check\n");
+            "  prints mean, sigma and percentiles, the landing ellipses and the fraction failing each check;\n"
+            "  --integrator rk4 flies each flight by RK4 with OpenRocket's step rules in place of the adaptive\n"
+            "  integrator (the default here: docs/integrator.md)\n");
     return out == stdout ? 0 : 2;
 }
 
@@ -121,7 +123,7 @@ int og_cmd_dispersion(int argc, char **argv)
     char *site_arg = NULL, default_file[4096];
     int ndirs = 0, nvary = 0, json = 0, c, no_file = 0, drag = OG_DRAG_SPEC, status = 0, site_given = 0, k, q;
     long sim_pick = 1, flights = 1000, threads = 0, seed = 1, i;
-    const og_integrator *integrator = NULL;
+    const og_integrator *integrator = &og_integrator_adaptive; /* docs/integrator.md: statistics as RK4's */
     double min_rod = 0, max_deploy = 0, max_dist = 0, site[3], t0, t1;
     const char *file_used = NULL;
     og_ork *ork = NULL;

@@ -13,9 +13,33 @@ static union {
 } work;
 static og_motor motor;
 
+/* the main flight's state at MID_TIME, coasting after the burnout (1.9 s), for og_mcu_predict: kept by
+ * the flight's listener, which only reads */
+#define MID_TIME 2.5f
+static og_branch mid;
+static og_real mid_time;
+
+static int keep_mid(void *user, const og_sim *s)
+{
+    (void)user;
+    if (!(mid_time > 0) && s->time >= (og_real)MID_TIME) {
+        mid = s->branch[0];
+        mid_time = s->time;
+    }
+    return 0;
+}
+
+static int stop_at_apogee(void *user, const og_sim *s, const og_sim_event *e)
+{
+    (void)user;
+    (void)s;
+    return e->type == OG_SIM_APOGEE;
+}
+
 int og_mcu_prepare(void)
 {
     og_error err;
+    og_sim_config cfg;
     og_motor_slot slot;
     static og_launch launch; /* the sim points at it: it outlives this call */
     const og_motor *motors[1] = { &motor };
@@ -45,29 +69,16 @@ int og_mcu_prepare(void)
         og_model_compile_with_layout(&model, &rocket, &work.layout, config, motors, &err))
         return 3;
     og_launch_defaults(&launch);
-    if (og_sim_init(&work.sim, &model, &launch, NULL, &err))
+    memset(&cfg, 0, sizeof cfg);
+    cfg.listener.step = keep_mid;
+    if (og_sim_init(&work.sim, &model, &launch, &cfg, &err))
         return 4;
     return 0;
 }
 
-/* the main flight's state at MID_TIME, coasting after the burnout (1.9 s), for og_mcu_predict */
-#define MID_TIME 2.5f
-static og_branch mid;
-static og_real mid_time;
-
 int og_mcu_fly(void)
 {
-    og_sim *s = &work.sim;
-    /* og_sim_run's loop, the state kept on the way */
-    while (!s->done) {
-        if (og_sim_step(s, NULL, 0) < 0)
-            return 5;
-        if (!(mid_time > 0) && s->time >= (og_real)MID_TIME) {
-            mid = s->branch[0];
-            mid_time = s->time;
-        }
-    }
-    return s->status == OG_OK ? 0 : 5;
+    return og_sim_run(&work.sim) == OG_OK ? 0 : 5;
 }
 
 const og_sim *og_mcu_sim(void)
@@ -78,13 +89,6 @@ const og_sim *og_mcu_sim(void)
 /* ==== the apogee predicted in flight ================================================================ */
 
 static og_sim predict;
-
-static int stop_at_apogee(void *user, const og_sim *s, const og_sim_event *e)
-{
-    (void)user;
-    (void)s;
-    return e->type == OG_SIM_APOGEE;
-}
 
 int og_mcu_predict(void)
 {
@@ -105,7 +109,10 @@ int og_mcu_predict(void)
     predict.motor_ignition_time[0] = 0;
     predict.motor_burnt[0] = 1;
     og_sim_refresh(&predict);
-    return og_sim_run(&predict) == OG_OK ? 0 : 7;
+    while (!predict.done) /* og_sim_run's loop: callgrind's count of og_sim_run stays the flight's */
+        if (og_sim_step(&predict, NULL, 0) < 0)
+            return 7;
+    return 0;
 }
 
 const og_sim *og_mcu_prediction(void)
