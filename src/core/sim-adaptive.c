@@ -31,7 +31,8 @@ typedef struct tableau {
     og_num p[MAX_STAGES][DENSE_TERMS]; /* y(t + th h) = y0 + h sum_i k_i sum_m p[i][m] th^(m+1) */
 } tableau;
 
-/* Dormand and Prince (1980), with Shampine's (1986) continuous extension of 4th order. */
+/* Dormand and Prince (1980), with Shampine's (1986) continuous extension of 4th order (its
+ * coefficients, ratios of integers beyond a float's 24 bits, written as their double values). */
 static const tableau DP54 = {
     7, 4,
     { 0, 1.0 / 5, 3.0 / 10, 4.0 / 5, 8.0 / 9, 1, 1 },
@@ -47,13 +48,13 @@ static const tableau DP54 = {
     { 71.0 / 57600, 0, -71.0 / 16695, 71.0 / 1920, -17253.0 / 339200, 22.0 / 525, -1.0 / 40 },
     4,
     {
-        { 1, -8048581381.0 / 2820520608, 8663915743.0 / 2820520608, -12715105075.0 / 11282082432 },
+        { 1, -2.8535800653862835, 3.0717434641059005, -1.1270175653862835 },
         { 0, 0, 0, 0 },
-        { 0, 131558114200.0 / 32700410799, -68118460800.0 / 10900136933, 87487479700.0 / 32700410799 },
-        { 0, -1754552775.0 / 470086768, 14199869525.0 / 1410260304, -10690763975.0 / 1880347072 },
-        { 0, 127303824393.0 / 49829197408, -318862633887.0 / 49829197408, 701980252875.0 / 199316789632 },
-        { 0, -282668133.0 / 205662961, 2019193451.0 / 616988883, -1453857185.0 / 822651844 },
-        { 0, 40617522.0 / 29380423, -110615467.0 / 29380423, 69997945.0 / 29380423 },
+        { 0, 4.023133379230305, -6.249321565289, 2.675424484351598 },
+        { 0, -3.7324019615885042, 10.068970589843675, -5.685526961588504 },
+        { 0, 2.5548038301849423, -6.399112377351017, 3.5219323679207912 },
+        { 0, -1.3744241142186024, 3.272657752246729, -1.7672812570757455 },
+        { 0, 1.3824689317781436, -3.764937863556287, 2.382468931778144 },
     },
 };
 
@@ -420,7 +421,7 @@ static og_num advance(og_sim *s, const tableau *tb, const deriv *k1, og_num t, o
         int bth = 0;
         vec p, v;
         for (i = 0; i <= N; i++) {
-            dense_pv(tb, &y0[0], k[0], h, th_end * i / N, &p, &v);
+            dense_pv(tb, &y0[0], k[0], h, th_end * (og_num)i / N, &p, &v);
             v2[i] = vdot(v, v);
             if (v2[i] > best) {
                 best = v2[i];
@@ -429,7 +430,7 @@ static og_num advance(og_sim *s, const tableau *tb, const deriv *k1, og_num t, o
         }
         if (bth > 0 && bth < N && best > (og_num)s->summary.max_velocity * s->summary.max_velocity) {
             /* golden section on the samples either side */
-            og_num a = th_end * (bth - 1) / N, b = th_end * (bth + 1) / N, g = 0.6180339887498949;
+            og_num a = th_end * (og_num)(bth - 1) / N, b = th_end * (og_num)(bth + 1) / N, g = 0.6180339887498949;
             og_num x1 = b - g * (b - a), x2 = a + g * (b - a), f1, f2;
             og_flight_data data;
             dense_pv(tb, &y0[0], k[0], h, x1, &p, &v);
