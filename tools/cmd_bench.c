@@ -15,13 +15,14 @@
 #include "ogive/ogive.h"
 #include "ogive/ork.h"
 
-enum { OPT_JSON = 256, OPT_SIM, OPT_SECONDS, OPT_MOTORS, OPT_DRAG };
+enum { OPT_JSON = 256, OPT_SIM, OPT_SECONDS, OPT_MOTORS, OPT_DRAG, OPT_INTEGRATOR };
 
 static const og_option options[] = {
     { "flights", 'n', "FLIGHTS", "fly each simulation FLIGHTS times (1 to 100000000)", 'n' },
     { "seconds", 0, "S", "fly each simulation for S seconds (0.001 to 3600; default 0.5)", OPT_SECONDS },
     { "sim", 0, "K", "time simulation K only (counting from 1)", OPT_SIM },
     { "drag", 0, "spec|openrocket", "the drag model flown (default spec)", OPT_DRAG },
+    { "integrator", 0, "adaptive|rk4", "the integrator flown (default rk4; docs/integrator.md)", OPT_INTEGRATOR },
     { "json", 0, NULL, "print JSON (docs/cli.md) instead of text", OPT_JSON },
     { "motors", 0, "DIR", "add a directory of motor files to the database (may be repeated)", OPT_MOTORS },
     { NULL, 0, NULL, NULL, 0 },
@@ -39,6 +40,7 @@ typedef struct bench_opts {
     const char *file;
     char **dirs;
     int ndirs, json, drag;
+    const og_integrator *integrator;
     long flights, only;
     double seconds;
 } bench_opts;
@@ -48,7 +50,7 @@ typedef struct bench_row {
     const char *name;
     int n;             /* flights flown; 0: it failed (reason in err) */
     int skipped;
-    long steps;
+    long steps, evaluations;
     double seconds;
     og_error err;
 } bench_row;
@@ -82,6 +84,9 @@ static int parse(bench_opts *o, int argc, char **argv)
         } else if (c == OPT_DRAG) {
             if (!og_args_drag(v, &o->drag))
                 return og_args_help(&og_command_bench, stderr);
+        } else if (c == OPT_INTEGRATOR) {
+            if (!og_args_integrator(v, &o->integrator))
+                return og_args_help(&og_command_bench, stderr);
         } else if (c == OPT_MOTORS)
             o->dirs[o->ndirs++] = (char *)v;
         else if (c == OG_ARGS_HELP)
@@ -111,6 +116,7 @@ static void time_one(const bench_opts *o, og_ork *ork, const og_motordb *db, int
     memset(&fo, 0, sizeof fo);
     fo.seed = 1;
     fo.drag_model = o->drag;
+    fo.integrator = o->integrator;
     if (og_ork_fly_new(ork, i, db, &fo, &f, &row->err) != OG_OK || og_fly_compile(f, &row->err) != OG_OK) {
         row->skipped = 1;
         og_fly_free(f);
@@ -121,6 +127,7 @@ static void time_one(const bench_opts *o, og_ork *ork, const og_motordb *db, int
         if (og_fly_run(f, &fr, &row->err) != OG_OK)
             break;
         row->steps += fr.summary.steps;
+        row->evaluations += fr.summary.evaluations;
         og_fly_result_free(&fr);
         row->n++;
         t1 = now();
@@ -158,6 +165,7 @@ static void json_row(og_json *j, const bench_row *row)
         og_json_number_fmt(j, "time_per_flight_us", "%.3f", 1e6 * t / row->n);
         og_json_number_fmt(j, "steps_per_flight", "%.1f", (double)row->steps / row->n);
         og_json_number_fmt(j, "time_per_step_ns", "%.1f", 1e9 * t / (double)row->steps);
+        og_json_number_fmt(j, "evaluations_per_flight", "%.1f", (double)row->evaluations / row->n);
     }
     og_json_end(j);
 }
@@ -170,10 +178,12 @@ static void head(const bench_opts *o, og_json *j)
         og_json_string(j, "file", o->file);
         og_json_string(j, "real", OG_REAL_IS_FLOAT ? "float" : "double");
         og_json_string(j, "drag_model", og_args_drag_name(o->drag));
+        og_json_string(j, "integrator", og_integrator_name(o->integrator));
         og_json_array(j, "simulations");
     } else
-        printf("%s (%s, --drag %s)\n  %-32s %8s %10s %12s %10s %10s\n", o->file, OG_REAL_IS_FLOAT ? "float" : "double",
-               og_args_drag_name(o->drag), "simulation", "flights", "flights/s", "us/flight", "steps", "ns/step");
+        printf("%s (%s, --drag %s%s%s)\n  %-32s %8s %10s %12s %10s %10s\n", o->file,
+               OG_REAL_IS_FLOAT ? "float" : "double", og_args_drag_name(o->drag), o->integrator ? ", --integrator " : "",
+               o->integrator ? og_integrator_name(o->integrator) : "", "simulation", "flights", "flights/s", "us/flight", "steps", "ns/step");
 }
 
 int og_cmd_bench(int argc, char **argv)

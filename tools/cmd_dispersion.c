@@ -94,7 +94,7 @@ static void json_param(og_json *j, int input, const og_disp_param *p)
 
 enum {
     OPT_JSON = 256, OPT_SIM, OPT_CSV, OPT_KML, OPT_SVG, OPT_SEED, OPT_THREADS, OPT_VARY, OPT_FILE, OPT_NO_FILE, OPT_SITE,
-    OPT_MIN_ROD, OPT_MAX_DEPLOY, OPT_MAX_DISTANCE, OPT_MOTORS, OPT_DRAG
+    OPT_MIN_ROD, OPT_MAX_DEPLOY, OPT_MAX_DISTANCE, OPT_MOTORS, OPT_DRAG, OPT_INTEGRATOR
 };
 
 static const og_option options[] = {
@@ -115,6 +115,8 @@ static const og_option options[] = {
     { "svg", 0, "OUT", "write the same map as an SVG picture (docs/pictures.md)", OPT_SVG },
     { "json", 0, NULL, "print JSON (docs/cli.md) instead of text", OPT_JSON },
     { "drag", 0, "spec|openrocket", "the drag model flown (default spec)", OPT_DRAG },
+    { "integrator", 0, "adaptive|rk4", "the integrator flown (default adaptive: statistics as RK4's at less "
+                                        "cost, docs/integrator.md)", OPT_INTEGRATOR },
     { "motors", 0, "DIR", "add a directory of motor files to the database (may be repeated)", OPT_MOTORS },
     { NULL, 0, NULL, NULL, 0 },
 };
@@ -132,6 +134,7 @@ typedef struct disp_job {
     const char *file, *csv, *kml, *svg, *disp_file, *file_used;
     char **dirs, **vary, *site_arg, default_file[4096];
     int ndirs, nvary, json, no_file, drag, site_given;
+    const og_integrator *integrator;
     long sim_pick, flights, threads, seed;
     double min_rod, max_deploy, max_dist, site[3], seconds;
     og_ork *ork;
@@ -174,6 +177,7 @@ static int take_option(disp_job *d, int c, const char *v)
     case OPT_MAX_DISTANCE: return og_args_real("--max-distance", v, 0, 1e8, &d->max_dist);
     case OPT_MOTORS: d->dirs[d->ndirs++] = (char *)v; return 1;
     case OPT_DRAG: return og_args_drag(v, &d->drag);
+    case OPT_INTEGRATOR: return og_args_integrator(v, &d->integrator);
     default: return 0;
     }
 }
@@ -276,6 +280,7 @@ static int fly_nominal(disp_job *d)
     memset(&fo, 0, sizeof fo);
     fo.seed = 1;
     fo.drag_model = d->drag;
+    fo.integrator = d->integrator;
     fo.listener.user = &d->rec;
     fo.listener.step = og_recorder_step; /* the nominal track of the map, from the first step */
     if (og_ork_fly_new(d->ork, (int)d->sim_pick - 1, d->db, &fo, &d->fly, &err) != OG_OK ||
@@ -321,6 +326,7 @@ static int fly_all(disp_job *d)
     run.launch = &d->s->launch;
     run.sim.seed = 1; /* ogive sim's default: the nominal flight is ogive sim's */
     run.sim.drag_model = d->drag;
+    run.sim.integrator = d->integrator;
     run.disp = &d->cfg;
     run.seed = (uint32_t)d->seed;
     run.count = d->flights;
@@ -559,6 +565,7 @@ int og_cmd_dispersion(int argc, char **argv)
     int status;
     memset(&d, 0, sizeof d);
     d.drag = OG_DRAG_SPEC;
+    d.integrator = &og_integrator_adaptive; /* docs/integrator.md */
     d.sim_pick = 1;
     d.flights = 1000;
     d.seed = 1;

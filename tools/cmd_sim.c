@@ -176,7 +176,7 @@ static int write_csv(og_ork *ork, const char *csv, int only, int i, const og_fly
 
 enum {
     OPT_JSON = 256, OPT_ALL, OPT_SIM, OPT_CSV, OPT_SEED, OPT_MOTORS, OPT_MOTOR_FALLBACK, OPT_DRAG, OPT_NO_EXTENSIONS,
-    OPT_MOTOR
+    OPT_MOTOR, OPT_INTEGRATOR
 };
 
 static const og_option options[] = {
@@ -196,6 +196,8 @@ static const og_option options[] = {
                                      "the technical documentation (default spec)", OPT_DRAG },
     { "no-extensions", 0, NULL, "fly without the simulations' OpenRocket extensions (air start, roll "
                                 "control, stop ...), which otherwise fly and are listed", OPT_NO_EXTENSIONS },
+    { "integrator", 0, "adaptive|rk4", "adaptive: fly the error-controlled Bogacki-Shampine pair (docs/integrator.md) "
+                                        "in place of RK4 with OpenRocket's step rules (default rk4)", OPT_INTEGRATOR },
     { NULL, 0, NULL, NULL, 0 },
 };
 
@@ -210,6 +212,7 @@ typedef struct sim_opts {
     const char *file, *csv, *motor;
     char **dirs;
     int ndirs, only, json, drag, no_ext;
+    const og_integrator *integrator;
     unsigned long seed;
     og_motordb_fallback fallback;
 } sim_opts;
@@ -253,6 +256,10 @@ static int parse(sim_opts *o, int argc, char **argv)
             break;
         case OPT_DRAG:
             if (!og_args_drag(v, &o->drag))
+                return og_args_help(&og_command_sim, stderr);
+            break;
+        case OPT_INTEGRATOR:
+            if (!og_args_integrator(v, &o->integrator))
                 return og_args_help(&og_command_sim, stderr);
             break;
         case OPT_MOTOR_FALLBACK:
@@ -348,6 +355,7 @@ static void fly_one(const sim_opts *o, og_ork *ork, const og_motordb *db, int i,
     memset(&fo, 0, sizeof fo);
     fo.seed = (uint32_t)o->seed;
     fo.drag_model = o->drag;
+    fo.integrator = o->integrator;
     fo.no_extensions = o->no_ext;
     fo.record = o->csv != NULL; /* or a CSVSave extension asks for it */
     if (og_ork_fly(ork, i, db, &fo, &row->fr, &err) != OG_OK) {
@@ -387,8 +395,10 @@ static void fly_one(const sim_opts *o, og_ork *ork, const og_motordb *db, int i,
 static void text_head(const sim_opts *o, const og_ork *ork)
 {
     og_tool_load_warnings(ork);
-    if (o->drag != OG_DRAG_SPEC)
-        printf("%s (--drag %s)\n", o->file, og_args_drag_name(o->drag));
+    if (o->drag != OG_DRAG_SPEC || o->integrator)
+        printf("%s (%s%s%s%s%s)\n", o->file, o->drag != OG_DRAG_SPEC ? "--drag " : "",
+               o->drag != OG_DRAG_SPEC ? og_args_drag_name(o->drag) : "", o->drag != OG_DRAG_SPEC && o->integrator ? ", " : "",
+               o->integrator ? "--integrator " : "", o->integrator ? og_integrator_name(o->integrator) : "");
     else
         printf("%s\n", o->file);
     printf("  %-30s %-9s %12s %12s %8s\n", "simulation", "", "ogive", "OpenRocket", "diff");
@@ -447,6 +457,7 @@ static void json_head(og_json *j, const sim_opts *o, const og_ork *ork)
     og_json_object(j, NULL);
     og_json_string(j, "file", o->file);
     og_json_string(j, "drag_model", og_args_drag_name(o->drag));
+    og_json_string(j, "integrator", og_integrator_name(o->integrator));
     og_tool_json_load_warnings(j, "load_warnings", ork);
     og_json_array(j, "simulations");
 }

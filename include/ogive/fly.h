@@ -39,6 +39,8 @@ typedef struct og_fly_options {
     const og_motor *motors[OG_MAX_MOUNTS]; /* motors[i] for slot i of the simulation's configuration */
     og_real pad_time;          /* og_sim_config.pad_time: s on the pad before the ignitions */
     og_real max_time;          /* og_sim_config.max_time: 0, the launch conditions' */
+    const og_integrator *integrator; /* og_sim_config.integrator: NULL, RK4 (docs/integrator.md) */
+    og_real tolerance;         /* og_sim_config.tolerance: 0, the integrator's default */
 } og_fly_options;
 
 typedef struct og_fly og_fly;

@@ -140,6 +140,8 @@ og_status og_fly_start(og_fly *f, og_error *err)
     cfg.drag_model = f->options.drag_model;
     cfg.pad_time = f->options.pad_time;
     cfg.max_time = f->options.max_time;
+    cfg.integrator = f->options.integrator;
+    cfg.tolerance = f->options.tolerance;
     inner = f->options.listener;
     f->recording = f->options.record || og_ext_flight_wants_csv(f->ext);
     if (f->recording) {
