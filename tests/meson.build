@@ -14,6 +14,9 @@ test_table = [
   ['sim-wild', files('test_sim_wild.c'), 'reference', true],
   # every figure of every reference and wild flight within 0.1 % of 3197c39's (issue 16 item 8)
   ['sim-figures', files('test_sim_figures.c'), 'reference', true],
+  # the figures a flyer acts on (deployment velocity, optimum delay, max Mach, stability at the guide)
+  # against OpenRocket's stored ones (docs/warnings.md)
+  ['flight-figures', files('test_flight_figures.c'), 'reference', true],
   ['golden', files('test_golden.c'), 'io', true],
   ['ork', files('test_ork.c'), 'io+reference', true],
   # pod sets and parallel stages: rules, placement, mass, the .ork (issue 19)

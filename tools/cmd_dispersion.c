@@ -406,6 +406,17 @@ int og_cmd_dispersion(int argc, char **argv)
             og_json_number(&j, "distance_beyond_fraction", sum.distance_fail);
         og_json_number(&j, "not_flown_fraction", sum.not_flown);
         og_json_end(&j);
+        /* the fraction of all flights raising each warning (docs/warnings.md), those raised at all */
+        og_json_array(&j, "warnings");
+        for (k = 0; k < OG_WARN_KIND_COUNT; k++)
+            if (sum.warning_fraction[k] > 0) {
+                og_json_object(&j, NULL);
+                og_json_string(&j, "kind", og_warning_str((og_warning_kind)k));
+                og_json_string(&j, "text", og_warning_text((og_warning_kind)k));
+                og_json_number(&j, "fraction", sum.warning_fraction[k]);
+                og_json_end(&j);
+            }
+        og_json_end(&j);
         og_json_array(&j, "landings");
         for (i = 0; i < flights; i++) {
             og_disp_latlon(site[0], site[1], (double)results[i].landing_east, (double)results[i].landing_north, &lat,
@@ -465,6 +476,12 @@ int og_cmd_dispersion(int argc, char **argv)
             printf("  landing beyond %g m: %.2f %% of the flights\n", max_dist, 100.0 * sum.distance_fail);
         if (sum.not_flown > 0)
             printf("  did not fly to a landing: %.2f %% of the flights\n", 100.0 * sum.not_flown);
+        for (k = 0, q = 0; k < OG_WARN_KIND_COUNT; k++)
+            if (sum.warning_fraction[k] > 0) {
+                if (!q++)
+                    printf("\n  warnings (docs/warnings.md), the fraction of the flights raising each:\n");
+                printf("  %6.2f %%  %s\n", 100.0 * sum.warning_fraction[k], og_warning_text((og_warning_kind)k));
+            }
     }
     goto done;
 fail:

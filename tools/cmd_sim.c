@@ -305,6 +305,8 @@ int og_cmd_sim(int argc, char **argv)
         og_sim_config cfg;
         og_ext_flight *xf = NULL;
         int k, want_csv = 0;
+        /* a stored result the file marks outdated is another design's (or motor's): not compared */
+        int outdated = !strcmp(s->status, "outdated");
         if (only >= 0 && i != only)
             continue;
         memset(&mine, 0, sizeof mine);
@@ -415,7 +417,11 @@ int og_cmd_sim(int argc, char **argv)
                 json_figures(&j, "ogive", &mine);
                 og_json_int(&j, "steps", sim.summary.steps);
             }
-            if (s->has_stored)
+            if (ran)
+                og_tool_json_figures(&j, &sim);
+            if (s->has_stored && outdated)
+                og_json_string(&j, "openrocket_status", "outdated: not compared");
+            else if (s->has_stored)
                 json_figures(&j, "openrocket", &theirs);
             og_json_array(&j, "events");
             for (k = 0; ran && k < sim.summary.event_count; k++) {
@@ -449,13 +455,16 @@ int og_cmd_sim(int argc, char **argv)
                         printf("    %-30s %12.3f", labels[k], a[k]);
                     else
                         printf("    %-30s %12s", labels[k], "-");
-                    if (s->has_stored && isfinite(a[k]) && isfinite(b[k]) && b[k] != 0)
+                    if (s->has_stored && !outdated && isfinite(a[k]) && isfinite(b[k]) && b[k] != 0)
                         printf(" %12.3f %+7.2f%%\n", b[k], 100.0 * (a[k] - b[k]) / b[k]);
                     else
                         printf(" %12s\n", "-");
                 }
+                if (s->has_stored && outdated)
+                    printf("    OpenRocket's stored result is marked outdated (the design changed since): not compared\n");
                 if (note[0])
                     printf("    note: %s\n", note);
+                og_tool_print_figures(&sim);
                 /* the stages that flew on on their own (a booster set: pods-and-boosters.md 6.4) */
                 for (k = 0; ran && k < sim.summary.event_count; k++)
                     if (sim.summary.events[k].type == OG_SIM_GROUND_HIT && sim.summary.events[k].branch > 0 &&

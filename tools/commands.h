@@ -39,4 +39,12 @@ void og_tool_no_motor(const char *who, const og_motordb *db, const char *maker, 
 void og_tool_load_warnings(const og_ork *ork);
 void og_tool_json_load_warnings(og_json *j, const char *key, const og_ork *ork);
 
+/* The figures a flyer acts on and the flight's warnings (tools/figures.c, docs/warnings.md): as text
+ * lines under a simulation's table, and as JSON members of its object; og_tool_json_warnings writes a
+ * list of warnings (a flight's or a design's) under key. */
+#include "ogive/sim.h"
+void og_tool_print_figures(const og_sim *sim);
+void og_tool_json_figures(og_json *j, const og_sim *sim);
+void og_tool_json_warnings(og_json *j, const char *key, const og_warning *w, int count, const og_rocket *rocket);
+
 #endif

@@ -7,6 +7,7 @@ ogive_cli_sources = files(
   'cmd_bench.c',
   'common.c',
   'warnings.c',
+  'figures.c',
   'args.c',
   'json.c',
   'cmd_aero.c',

@@ -113,7 +113,9 @@ typedef struct og_disp_result {
     og_real max_velocity;         /* m/s */
     og_real max_mach;
     og_real rod_velocity;         /* m/s */
-    og_real deployment_velocity;  /* m/s at the first deployment; 0: none */
+    og_real deployment_velocity;  /* m/s at the main branch's last deployment (OpenRocket's); NaN: none */
+    og_real max_deployment_speed; /* m/s, the fastest of every device's deployment (any branch); 0: none */
+    uint32_t warnings;            /* bit k: the flight raised og_warning_kind k */
     og_real descent_speed;        /* m/s through the air at ground hit */
     og_real landing_east;         /* m from the site (the pad's offset included) */
     og_real landing_north;        /* m */

@@ -76,13 +76,14 @@ typedef struct og_disp_summary {
     double inside[3];             /* the fraction of the landing points inside each */
     /* checks (a limit of 0 is not checked): the fraction of all flights failing */
     double rod_fail, deploy_fail, distance_fail, not_flown;
+    double warning_fraction[OG_WARN_KIND_COUNT]; /* of all flights, those raising each og_warning_kind */
 } og_disp_summary;
 
 /* The percentiles' p values: 1, 5, 50, 95, 99. */
 OG_EXPORT extern const double og_disp_percentile_p[OG_DISP_PERCENTILES];
 
 /* Summarises results[0..n): min_rod_speed (m/s: a rod exit below fails), max_deploy_speed (m/s: a
- * first deployment above fails), max_distance (m: a landing beyond fails); 0 skips a check; a flight
+ * deployment of any device above fails), max_distance (m: a landing beyond fails); 0 skips a check; a flight
  * that did not fly counts as failing every check given. OG_ERR_NOMEM. */
 OG_EXPORT OG_CHECK_RESULT og_status og_disp_summarise(const og_disp_result *results, long n, double min_rod_speed,
                                                       double max_deploy_speed, double max_distance,

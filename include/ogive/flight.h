@@ -36,6 +36,11 @@ OG_EXPORT const char *og_flight_outcome_str(og_flight_outcome outcome);
  * buf. For OG_FLIGHT_FLEW it writes "flew". */
 OG_EXPORT char *og_flight_outcome_explain(const og_sim *sim, char *buf, size_t size);
 
+/* A warning in words, with its figure, its limit and the component's name ("recovery device deployed
+ * at high speed: 'Main' at 24.3 m/s (limit 20 m/s)"), written to buf; returns buf. `rocket` names the
+ * component (may be NULL). docs/warnings.md defines each. */
+OG_EXPORT char *og_warning_describe(const og_warning *w, const og_rocket *rocket, char *buf, size_t size);
+
 /* A growable record of every step of a flight. */
 typedef struct og_recorder {
     og_flight_data *rows;

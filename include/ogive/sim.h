@@ -25,6 +25,65 @@
 extern "C" {
 #endif
 
+/* ==== warnings ====================================================================================== */
+
+/* What a flight or a design is warned of (docs/warnings.md says where each is raised and why). The
+ * first group are OpenRocket's own flight warnings and the causes for which it stops a simulation
+ * (ogive flies on and says so); the second the rules flyers check before a launch; the third
+ * OpenRocket's design warnings, raised when the model is compiled (og_model.warnings). */
+typedef enum og_warning_kind {
+    OG_WARN_NO_RECOVERY = 0,      /* no recovery device in the configuration */
+    OG_WARN_DEPLOY_HIGH_SPEED,    /* a device opened faster than og_warning_limits.deploy_speed (value m/s) */
+    OG_WARN_DEPLOY_UNDER_THRUST,  /* a device opened while a motor of its stages burned (OpenRocket aborts) */
+    OG_WARN_DEPLOY_ON_GUIDE,      /* a device opened before the launch guide was cleared */
+    OG_WARN_LARGE_AOA,            /* angle of attack over 17.5 degrees, stable (value rad) */
+    OG_WARN_TUMBLE_UNDER_THRUST,  /* over 17.5 degrees, unstable, under thrust (OpenRocket aborts) */
+    OG_WARN_SUPERSONIC,           /* over Mach 1.1 (value: the Mach number) */
+    OG_WARN_EARLY_SEPARATION,     /* a stage separated before the launch guide was cleared */
+    OG_WARN_SEPARATION_ORDER,     /* a stage asked to separate with another still attached below it */
+    OG_WARN_EVENT_AFTER_LANDING,  /* an ejection, deployment, ignition or separation due after the landing */
+    OG_WARN_NO_LIFTOFF,           /* a motor burnt out before the rocket left the pad (OpenRocket aborts) */
+    OG_WARN_RAIL_EXIT_SPEED,      /* left the guide slower than og_warning_limits.rail_speed (value m/s) */
+    OG_WARN_THRUST_WEIGHT,        /* thrust-to-weight on the guide below og_warning_limits.thrust_weight */
+    OG_WARN_LOW_STABILITY,        /* stability margin below og_warning_limits.stability in the powered
+                                     ascent (value: its minimum, calibers; time: where) */
+    OG_WARN_DELAY,                /* ejection delay more than og_warning_limits.delay from the optimum
+                                     (value: configured - optimum, s) */
+    OG_WARN_FLUTTER,              /* faster than a fin set's flutter boundary (value: the least safety factor) */
+    OG_WARN_DIAMETER_DISCONTINUITY, /* design: the airframe's diameter jumps between two components */
+    OG_WARN_OPEN_AIRFRAME_FORWARD,  /* design: the airframe's first component is open in front */
+    OG_WARN_AIRFRAME_GAP,           /* design: a gap along the airframe */
+    OG_WARN_AIRFRAME_OVERLAP,       /* design: two airframe components overlap */
+    OG_WARN_THICK_FIN,              /* design: fins thicker than their span or root chord */
+    OG_WARN_ZERO_AREA_FIN,          /* design: a fin set of no area */
+    OG_WARN_PARALLEL_FINS,          /* design: more than 8 fins on one body tube */
+    OG_WARN_ZERO_VOLUME_BODY,       /* design: a body component of zero length or diameter */
+    OG_WARN_KIND_COUNT
+} og_warning_kind;
+
+/* One warning: what, on which component (index into the design, -1: the rocket), when (s; NaN for a
+ * design warning), its figure and the limit it broke (NaN where the kind has none). */
+typedef struct og_warning {
+    og_warning_kind kind;
+    int component;
+    og_real time;
+    og_real value;
+    og_real limit;
+} og_warning;
+
+/* The flyers' limits (og_sim_config.warn); a zero field takes its default. */
+typedef struct og_warning_limits {
+    og_real deploy_speed;        /* m/s [20: OpenRocket's test] */
+    og_real rail_speed;          /* m/s [15] */
+    og_real thrust_weight;       /* [5] */
+    og_real stability;           /* calibers [1] */
+    og_real delay;               /* s [2] */
+} og_warning_limits;
+
+/* The kind's key ("deploy_high_speed", ...), as the command line's JSON writes it, and a sentence. */
+OG_EXPORT const char *og_warning_str(og_warning_kind kind);
+OG_EXPORT const char *og_warning_text(og_warning_kind kind);
+
 /* ==== the compiled model ============================================================================ */
 
 typedef struct og_model_motor {
@@ -71,6 +130,8 @@ typedef struct og_model {
     og_model_motor motors[OG_MAX_MOUNTS];
     int recovery_count;
     og_model_recovery recovery[OG_MAX_RECOVERY];
+    int warning_count;         /* the design's warnings (og_warning, time NaN), each kind once a component */
+    og_warning warnings[OG_MAX_DESIGN_WARNINGS];
 } og_model;
 
 /* Compiles `rocket` with configuration `config` (-1: none). motors[i] is the motor for
@@ -125,6 +186,15 @@ typedef struct og_sim_event {
 
 /* ==== results ======================================================================================= */
 
+/* A recovery device's deployment in a flight. */
+typedef struct og_sim_deployment {
+    int recovery;                /* index into og_model.recovery */
+    int branch;                  /* the branch it opened on (0: the main flight) */
+    og_real time;                /* s */
+    og_real altitude;            /* m above the launch site */
+    og_real speed;               /* m/s, the branch's total velocity (over the ground) then */
+} og_sim_deployment;
+
 /* How a flight ended (og_sim_summary.outcome). Only OG_FLIGHT_FLEW is a flight whose figures are a
  * flight's; the others say why not (og_flight_outcome_str and og_flight_outcome_explain, in the host
  * layer's ogive/flight.h, put it in words). */
@@ -146,7 +216,8 @@ typedef struct og_sim_summary {
     og_real max_acceleration;    /* m/s^2 */
     og_real max_mach;
     og_real rod_velocity;        /* m/s at rod clearance */
-    og_real deployment_velocity; /* m/s at the first deployment */
+    og_real deployment_velocity; /* m/s at the main branch's last deployment, as OpenRocket defines it
+                                  * (the main parachute's, not the drogue's); NaN: none */
     og_real ground_hit_velocity; /* m/s through the air at impact (the v1 reference files are held to it) */
     og_real ground_hit_speed;    /* m/s relative to the ground at impact, the drift with the wind included
                                   * (OpenRocket 24's ground-hit velocity, its total velocity there) */
@@ -154,6 +225,15 @@ typedef struct og_sim_summary {
     og_real landing_east;        /* m */
     og_real landing_north;       /* m */
     og_real optimum_delay;       /* s from the last burnout of the top stage to apogee */
+    og_real ejection_delay;      /* s, the configured delay of that motor (negative: plugged; NaN: none) */
+    og_real rod_stability;       /* calibers at the guide's clearance; NaN: undefined or not cleared */
+    og_real min_stability;       /* calibers, the least in the powered ascent after the guide; NaN: none */
+    og_real min_stability_time;  /* s */
+    og_real thrust_weight;       /* mean thrust over weight from ignition to the guide's clearance; NaN */
+    int deployment_count;
+    og_sim_deployment deployments[OG_MAX_RECOVERY]; /* in the order they opened */
+    int warning_count;           /* each kind once per component, the first time it is raised */
+    og_warning warnings[OG_MAX_FLIGHT_WARNINGS];
     int steps;
     og_flight_outcome outcome;   /* set with OG_SIM_END */
     int event_count;
@@ -227,6 +307,7 @@ typedef struct og_sim_config {
                                     computer calibrating); events keep their times from t = 0 */
     og_real max_step;            /* s, an upper bound on every step (0: none beyond the usual ones) */
     uint32_t noise_seed;         /* sensor noise; 0: derived from seed */
+    og_warning_limits warn;      /* the flyers' limits of the flight's warnings; zeros: the defaults */
     og_trace *trace;             /* may be NULL */
     og_listener listener;
 } og_sim_config;
@@ -300,6 +381,11 @@ typedef struct og_sim {
         og_real inertia_time;        /* s */
         og_real inertia_cache[7];    /* mass, cg, inertias, thrust, nozzle area, motor mass (sim.c) */
         og_real k1_cache[12];        /* velocity, acceleration, rate, angular acceleration */
+        og_real guide_impulse;       /* N s of thrust, and N s of weight, from ignition to the guide's */
+        og_real guide_weight;        /* clearance (summary.thrust_weight) */
+        int rod_record;              /* the guide was cleared in this step: its record gives the figures */
+        og_real warn_from;           /* s: the angle-of-attack warning's start, 0.25 s past the guide */
+        og_real max_vz;              /* m/s, the main branch's highest vertical velocity yet */
     } internal;
 } og_sim;
 

@@ -311,6 +311,16 @@ void og_disp_result_of(const og_disp_sample *sample, const og_sim *sim, og_disp_
     out->max_mach = s->max_mach;
     out->rod_velocity = s->rod_velocity;
     out->deployment_velocity = s->deployment_velocity;
+    out->max_deployment_speed = 0;
+    out->warnings = 0;
+    {
+        int k;
+        for (k = 0; k < s->deployment_count; k++)
+            if (s->deployments[k].speed > out->max_deployment_speed)
+                out->max_deployment_speed = s->deployments[k].speed;
+        for (k = 0; k < s->warning_count; k++)
+            out->warnings |= 1u << (unsigned)s->warnings[k].kind;
+    }
     out->descent_speed = s->ground_hit_velocity;
     out->landing_east = (og_real)e;
     out->landing_north = (og_real)n;

@@ -18,6 +18,7 @@ core_sources = files(
   'model.c',
   'pods.c',
   'sim.c',
+  'warnings.c',
   'sensors.c',
   'motor.c',
   'dispersion.c',

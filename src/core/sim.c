@@ -6,6 +6,7 @@
 #include "ogive/sim.h"
 #include "abi-priv.h"
 #include "atmosphere-priv.h"
+#include "watch-priv.h"
 
 #define DEG (OG_PI / 180.0)
 
@@ -602,6 +603,7 @@ static void raise(og_sim *s, og_sim_event_type type, int branch, int index, og_s
     e.altitude = s->branch[branch].pos[2];
     if (s->summary.event_count < OG_MAX_SIM_EVENTS)
         s->summary.events[s->summary.event_count++] = e;
+    og_watch_event(s, &e);
     if (out && *n < max)
         out[*n] = e;
     (*n)++;
@@ -627,10 +629,6 @@ static void deploy(og_sim *s, int r, og_sim_event *out, int max, int *n)
         return;
     b = &s->branch[bi];
     s->deployed[r] = 1;
-    if (bi == 0 && s->summary.deployment_velocity != s->summary.deployment_velocity)
-        s->summary.deployment_velocity = (og_real)og_sqrt(b->vel[0] * b->vel[0] +
-                                                       b->vel[1] * b->vel[1] +
-                                                       b->vel[2] * b->vel[2]);
     if (b->tumbling) {
         b->tumbling = 0;
         b->drag_area = 0;
@@ -692,8 +690,10 @@ static void separate_on(og_sim *s, og_event_kind event, int stage, og_sim_event 
     const og_model *m = s->model;
     if (stage < 1 || stage >= m->stage_count || m->separation_event[stage] != event)
         return;
-    if (stage != s->attached_lowest)
+    if (stage != s->attached_lowest) {
+        og_watch_separation_order(s, stage);
         return;
+    }
     if (m->separation_delay[stage] > 0)
         schedule(s, s->time + m->separation_delay[stage], ACT_SEPARATE, stage);
     else
@@ -818,6 +818,7 @@ og_status og_sim_init_stamped(og_sim *s, const og_model *model, const og_launch 
     s->summary.rod_velocity = (og_real)NAN;
     s->attached_lowest = model->stage_count - 1;
     s->internal.last_burnout = (og_real)-1;
+    og_watch_init(s);
 
     /* the launch rod: leaning rod_angle from vertical towards rod_direction (clockwise from north), or
      * into the wind, that is towards where it comes from */
@@ -1129,10 +1130,13 @@ static void apogee_event(og_sim *s, og_num t, og_num dt, const state *s0, state 
                                                                                 : s->internal.max_altitude_seen);
     s->summary.apogee_time = (og_real)t_ap;
     store_state(b, s1);
-    s->time = (og_real)(t + dt);
-    raise(s, OG_SIM_APOGEE, 0, -1, out, max, n);
     if (s->internal.last_burnout >= 0)
         s->summary.optimum_delay = (og_real)(t_ap - s->internal.last_burnout);
+    /* the event at the apogee's own time (the summary's time to apogee); what it deploys at the
+     * step's end, whose state the branch holds */
+    s->time = (og_real)t_ap;
+    raise(s, OG_SIM_APOGEE, 0, -1, out, max, n);
+    s->time = (og_real)(t + dt);
     deploy_on(s, OG_EVENT_APOGEE, -1, out, max, n);
     *s1 = load_state(b);
 }
@@ -1281,6 +1285,7 @@ static og_status record_step(og_sim *s, og_num dt, og_sim_event *out, int max, i
     /* nothing changes the state before the next step starts (but a listener might): its k1 */
     store_deriv(s, &kn);
     s->internal.k1_valid = 1;
+    og_watch_step(s, dt);
     if (s->data.total_velocity > s->summary.max_velocity)
         s->summary.max_velocity = s->data.total_velocity;
     /* OpenRocket's maximum is that of the free flight: the opening shock of a deployment is not in it */

@@ -365,10 +365,14 @@ og_status og_disp_summarise(const og_disp_result *results, long n, double min_ro
         }
         if (min_rod_speed > 0 && (!flew || r->rod_velocity < min_rod_speed))
             rod++;
-        if (max_deploy_speed > 0 && (!flew || r->deployment_velocity > max_deploy_speed))
+        /* every device: a main opening too fast fails as a drogue does */
+        if (max_deploy_speed > 0 && (!flew || r->max_deployment_speed > max_deploy_speed))
             dep++;
         if (max_distance > 0 && (!flew || r->landing_distance > max_distance))
             dist++;
+        for (k = 0; k < OG_WARN_KIND_COUNT; k++)
+            if (r->warnings & (1u << (unsigned)k))
+                out->warning_fraction[k] += 1;
     }
     out->flew = m;
     for (q = 0; q < OG_DISP_Q_COUNT; q++) {
@@ -398,6 +402,8 @@ og_status og_disp_summarise(const og_disp_result *results, long n, double min_ro
     for (k = 0; k < 3; k++)
         out->inside[k] = m ? (double)in[k] / (double)m : 0;
     out->rod_fail = n ? (double)rod / (double)n : 0;
+    for (k = 0; k < OG_WARN_KIND_COUNT; k++)
+        out->warning_fraction[k] = n ? out->warning_fraction[k] / (double)n : 0;
     out->deploy_fail = n ? (double)dep / (double)n : 0;
     out->distance_fail = n ? (double)dist / (double)n : 0;
     out->not_flown = n ? (double)(n - m) / (double)n : 0;

@@ -273,6 +273,42 @@ const char *og_flight_outcome_str(og_flight_outcome outcome)
     return (unsigned)outcome < OG_FLIGHT_OUTCOME_COUNT ? n[outcome] : "unknown";
 }
 
+char *og_warning_describe(const og_warning *w, const og_rocket *rocket, char *buf, size_t size)
+{
+    char who[OG_MAX_NAME * 2 + 8] = "";
+    const double v = (double)w->value, lim = (double)w->limit;
+    size_t n;
+    if (!size)
+        return buf;
+    if (rocket && w->component >= 0 && w->component < rocket->count)
+        snprintf(who, sizeof who, " '%s'", og_rocket_text(rocket, rocket->components[w->component].name));
+    n = (size_t)snprintf(buf, size, "%s%s", og_warning_text(w->kind), who[0] ? ":" : "");
+    if (n < size && who[0])
+        n += (size_t)snprintf(buf + n, size - n, "%s", who);
+    if (n >= size)
+        return buf;
+    switch (w->kind) {
+    case OG_WARN_DEPLOY_HIGH_SPEED:
+    case OG_WARN_RAIL_EXIT_SPEED:
+        snprintf(buf + n, size - n, " at %.1f m/s (limit %g m/s)", v, lim);
+        break;
+    case OG_WARN_LARGE_AOA:
+    case OG_WARN_TUMBLE_UNDER_THRUST:
+        snprintf(buf + n, size - n, ", %.1f deg (stall %.1f deg)", v * 180 / OG_PI, lim * 180 / OG_PI);
+        break;
+    case OG_WARN_SUPERSONIC: snprintf(buf + n, size - n, ", Mach %.2f", v); break;
+    case OG_WARN_THRUST_WEIGHT: snprintf(buf + n, size - n, ", %.1f:1 (at least %g:1)", v, lim); break;
+    case OG_WARN_LOW_STABILITY: snprintf(buf + n, size - n, ", %.2f cal (at least %g)", v, lim); break;
+    case OG_WARN_DELAY:
+        snprintf(buf + n, size - n, ", %.1f s %s the optimum (more than %g s)", fabs(v), v < 0 ? "before" : "after",
+                 lim);
+        break;
+    case OG_WARN_FLUTTER: snprintf(buf + n, size - n, ", safety factor %.2f", v); break;
+    default: break;
+    }
+    return buf;
+}
+
 char *og_flight_outcome_explain(const og_sim *sim, char *buf, size_t size)
 {
     const og_model *m = sim->model;

@@ -1,0 +1,20 @@
+/* ogive core, private: the flight's figures beyond the maxima and its warnings, kept by watching
+ * the step's events and records (warnings.c; docs/warnings.md defines each). sim.c calls these at
+ * four places: og_sim_init, every raised event, every completed record, and a separation refused
+ * because a stage below is still attached. */
+#ifndef OGIVE_WATCH_PRIV_H
+#define OGIVE_WATCH_PRIV_H
+
+#include "num-priv.h"
+#include "ogive/sim.h"
+
+/* the summary's watched figures NaN (none yet), the limits' zeros their defaults */
+void og_watch_init(og_sim *s);
+/* an event just raised (sim->time is the event's) */
+void og_watch_event(og_sim *s, const og_sim_event *e);
+/* the main branch's record of a completed step of length dt (sim->data) */
+void og_watch_step(og_sim *s, og_num dt);
+/* stage `stage` was to separate while the stage below it is still attached */
+void og_watch_separation_order(og_sim *s, int stage);
+
+#endif
