@@ -12,8 +12,9 @@
 
 #define DEG (OG_PI / 180.0)
 #define USAGE                                                                                                 \
-    "usage: ogive aero FILE.ork|--example [--mach M] [--aoa DEG] [--altitude M] [--cg M]\n"                   \
-    "                  [--sweep mach FROM:TO:STEP] [--drag spec|openrocket] [--json]\n"
+    "usage: ogive aero FILE.ork|--example [--mach M] [--aoa DEG] [--altitude M] [--cg M | --no-motors]\n"     \
+    "                  [--sweep mach FROM:TO:STEP] [--drag spec|openrocket] [--json]\n"                          \
+    "  the CG is the selected configuration's at ignition (its motors in); --no-motors: the empty rocket's\n"
 
 static og_layout layout;
 static og_mass_table table;
@@ -23,6 +24,9 @@ static og_aero_breakdown breakdown;
 typedef struct options {
     double mach, aoa, altitude, cg;
     int have_cg, json, sweep, drag;
+    int no_motors;     /* --no-motors: the empty rocket's CG */
+    int with_motors;   /* the CG is the selected configuration's at ignition */
+    char cg_why[400];  /* why it is not, when it is not */
     double from, to, step;
 } options;
 
@@ -108,7 +112,10 @@ static void print_text(const og_rocket *r, const options *o, const og_air *air, 
     printf("  reference     %.1f mm diameter, %.3g m^2\n", 1000.0 * (double)model.stack.reference_length,
            (double)model.stack.reference_area);
     printf("  CP            %8.1f mm from the nose tip\n", 1000.0 * (double)f->cp);
-    printf("  CG            %8.1f mm %s\n", 1000.0 * cg, o->have_cg ? "(given)" : "(without motors; --cg to give one)");
+    printf("  CG            %8.1f mm %s\n", 1000.0 * cg,
+           o->have_cg       ? "(given)"
+           : o->with_motors ? "(with the selected configuration's motors, at ignition; --no-motors for the empty rocket)"
+                            : "(without motors; --cg to give one)");
     printf("  stability     %8.2f cal\n", stability(f, cg));
     printf("  CNa           %8.3f /rad\n", (double)f->cn_alpha);
     printf("  CD            %8.4f   friction %.4f, pressure %.4f, base %.4f, parasitic %.4f; axial %.4f\n",
@@ -194,7 +201,8 @@ int og_cmd_aero(int argc, char **argv)
         { "mach", required_argument, NULL, 'M' },     { "aoa", required_argument, NULL, 'a' },
         { "altitude", required_argument, NULL, 'A' }, { "cg", required_argument, NULL, 'c' },
         { "sweep", required_argument, NULL, 's' },    { "help", no_argument, NULL, 'h' },
-        { "drag", required_argument, NULL, 'd' },     { NULL, 0, NULL, 0 },
+        { "drag", required_argument, NULL, 'd' },     { "no-motors", no_argument, NULL, 'N' },
+        { NULL, 0, NULL, 0 },
     };
     int c, example = 0, status = 0;
     og_error err;
@@ -215,6 +223,7 @@ int og_cmd_aero(int argc, char **argv)
         switch (c) {
         case 'j': o.json = 1; break;
         case 'e': example = 1; break;
+        case 'N': o.no_motors = 1; break;
         case 'd': ok = og_args_drag(v, &o.drag); break;
         case 'M': ok = og_args_real("--mach", v, 0, MACH_MAX, &o.mach); break;
         case 'a': ok = og_args_real("--aoa", v, 0, 180, &o.aoa); break;
@@ -279,6 +288,15 @@ int og_cmd_aero(int argc, char **argv)
     og_atmosphere_init(&atm, NULL);
     og_atmosphere_at(&atm, (og_real)o.altitude, &air);
     cg = o.have_cg ? o.cg : (double)table.subtree[OG_ROOT].cg;
+    if (!o.have_cg && !o.no_motors) {
+        /* the margin a flyer flies: the selected configuration's CG at ignition */
+        double mass, mcg;
+        if (og_tool_with_motors(r, NULL, 0, &mass, &mcg, o.cg_why, sizeof o.cg_why)) {
+            cg = mcg;
+            o.with_motors = 1;
+        } else if (!o.json)
+            fprintf(stderr, "ogive aero: the CG without motors: %s\n", o.cg_why);
+    }
 
     if (!o.sweep) {
         og_aero_forces f = evaluate(o.mach, &o, &air, cg);
@@ -293,7 +311,7 @@ int og_cmd_aero(int argc, char **argv)
             if (o.have_cg)
                 og_json_null(&j, "cg_includes_motors");
             else
-                og_json_bool(&j, "cg_includes_motors", 0);
+                og_json_bool(&j, "cg_includes_motors", o.with_motors);
             json_point(&j, r, o.mach, o.aoa, &f, cg);
             og_json_end(&j);
             og_json_finish(&j);
@@ -313,12 +331,13 @@ int og_cmd_aero(int argc, char **argv)
             if (o.have_cg)
                 og_json_null(&j, "cg_includes_motors");
             else
-                og_json_bool(&j, "cg_includes_motors", 0);
+                og_json_bool(&j, "cg_includes_motors", o.with_motors);
             og_json_array(&j, "points");
         } else {
             printf("%s: CD and CP against Mach, angle of attack %.2f deg, ISA at %.0f m, CG %.1f mm %s, --drag %s\n",
                    og_rocket_text(r, r->name), o.aoa,
-                   o.altitude, 1000.0 * cg, o.have_cg ? "(given)" : "(without motors)", og_args_drag_name(o.drag));
+                   o.altitude, 1000.0 * cg, o.have_cg ? "(given)" : o.with_motors ? "(with motors, at ignition)" : "(without motors)",
+                   og_args_drag_name(o.drag));
             printf("%7s %8s %8s %8s %8s %8s %8s %9s %8s %7s\n", "Mach", "CD", "friction", "pressure", "base",
                    "parasit.", "CNa", "CP mm", "stab cal", "warn");
         }

@@ -14,40 +14,6 @@
 
 static og_layout layout;
 static og_mass_table table;
-static og_model model;
-static og_sim sim;
-
-/* Mass and CG at ignition with the default configuration's motors: 0 when there are none or a motor
- * is not in the database (*why says which). */
-static int with_motors(og_rocket *r, char **dirs, int ndirs, double *mass, double *cg, char *why, size_t size)
-{
-    og_motordb *db;
-    const og_motor *motors[OG_MAX_MOUNTS];
-    og_error err;
-    og_launch launch;
-    int ok = 0;
-    why[0] = 0;
-    if (r->default_config < 0 || r->configs[r->default_config].slot_count == 0) {
-        snprintf(why, size, "no motor configuration");
-        return 0;
-    }
-    db = og_tool_motordb_for(dirs, ndirs, r);
-    if (!db)
-        return 0;
-    og_launch_defaults(&launch);
-    if (og_motordb_resolve(db, r, r->default_config, motors, NULL, 0, &err) != OG_OK)
-        snprintf(why, size, "%s", err.message);
-    else if (og_model_compile_with_layout(&model, r, &layout, r->default_config, motors, &err) != OG_OK ||
-             og_sim_init(&sim, &model, &launch, NULL, &err) != OG_OK)
-        snprintf(why, size, "%s", err.message);
-    else {
-        *mass = (double)sim.data.mass;
-        *cg = (double)sim.data.cg;
-        ok = 1;
-    }
-    og_motordb_free(db);
-    return ok;
-}
 
 static double motor_mass = NAN, motor_cg = NAN;
 static char motor_why[400];
@@ -178,8 +144,9 @@ static void print_text(og_rocket *r, og_ork *ork)
             printf("  %-30.30s %-24.24s %6.2f %5.1f", s->name, motors, (double)s->launch.rod_length,
                    (double)s->launch.wind_speed);
             if (s->has_stored)
-                printf(" %9.1f %8.1f %8.2f %9.1f\n", (double)s->stored.max_altitude, (double)s->stored.max_velocity,
-                       (double)s->stored.time_to_apogee, (double)s->stored.flight_time);
+                printf(" %9.1f %8.1f %8.2f %9.1f%s\n", (double)s->stored.max_altitude, (double)s->stored.max_velocity,
+                       (double)s->stored.time_to_apogee, (double)s->stored.flight_time,
+                       !strcmp(s->status, "outdated") ? "  (outdated: the design changed since)" : "");
             else
                 printf("  (not run)\n");
         }
@@ -255,6 +222,8 @@ static void print_json(og_rocket *r, og_ork *ork)
             og_json_number_fmt(&j, "ground_hit_velocity_mps", "%.9g", (double)s->stored.ground_hit_velocity);
             og_json_number_fmt(&j, "rod_exit_velocity_mps", "%.9g", (double)s->stored.launch_rod_velocity);
             og_json_end(&j);
+            /* OpenRocket's own mark: "outdated" when the design changed after the flight */
+            og_json_string(&j, "stored_status", s->status);
         }
         og_json_end(&j);
     }
@@ -326,7 +295,7 @@ int og_cmd_info(int argc, char **argv)
         free(dirs);
         return 1;
     }
-    if (!with_motors(r, dirs, ndirs, &motor_mass, &motor_cg, motor_why, sizeof motor_why)) {
+    if (!og_tool_with_motors(r, dirs, ndirs, &motor_mass, &motor_cg, motor_why, sizeof motor_why)) {
         motor_mass = NAN;
         motor_cg = NAN;
     }

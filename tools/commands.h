@@ -45,6 +45,9 @@ void og_tool_json_load_warnings(og_json *j, const char *key, const og_ork *ork);
 #include "ogive/sim.h"
 void og_tool_print_figures(const og_sim *sim);
 void og_tool_json_figures(og_json *j, const og_sim *sim);
+/* Mass and CG at ignition with the selected (default) configuration's motors: 0 when there are none or
+ * a motor is not in the database (*why says which). */
+int og_tool_with_motors(og_rocket *r, char **dirs, int ndirs, double *mass, double *cg, char *why, size_t size);
 void og_tool_json_warnings(og_json *j, const char *key, const og_warning *w, int count, const og_rocket *rocket);
 
 #endif

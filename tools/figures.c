@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include "commands.h"
 #include "ogive/flight.h"
+#include "ogive/ogive.h"
 
 static const char *device_name(const og_sim *sim, int recovery)
 {
@@ -104,4 +105,38 @@ void og_tool_json_figures(og_json *j, const og_sim *sim)
     }
     og_json_end(j);
     og_tool_json_warnings(j, "warnings", s->warnings, s->warning_count, sim->model->rocket);
+}
+
+int og_tool_with_motors(og_rocket *r, char **dirs, int ndirs, double *mass, double *cg, char *why, size_t size)
+{
+    static og_model model;
+    static og_sim sim;
+    og_motordb *db;
+    const og_motor *motors[OG_MAX_MOUNTS];
+    og_error err;
+    og_launch launch;
+    int ok = 0;
+    why[0] = 0;
+    if (r->default_config < 0 || r->configs[r->default_config].slot_count == 0) {
+        snprintf(why, size, "no motor configuration");
+        return 0;
+    }
+    db = og_tool_motordb_for(dirs, ndirs, r);
+    if (!db) {
+        snprintf(why, size, "no motor database");
+        return 0;
+    }
+    og_launch_defaults(&launch);
+    if (og_motordb_resolve(db, r, r->default_config, motors, NULL, 0, &err) != OG_OK)
+        snprintf(why, size, "%s", err.message);
+    else if (og_model_compile(&model, r, r->default_config, motors, &err) != OG_OK ||
+             og_sim_init(&sim, &model, &launch, NULL, &err) != OG_OK)
+        snprintf(why, size, "%s", err.message);
+    else {
+        *mass = (double)sim.data.mass;
+        *cg = (double)sim.data.cg;
+        ok = 1;
+    }
+    og_motordb_free(db);
+    return ok;
 }

@@ -141,14 +141,11 @@ typedef double og_real;
 #define OG_MAX_SIM_EVENTS 48
 #endif
 
-/* Warnings kept in a flight's summary (og_sim_summary.warnings: each kind once per component) and in
- * a compiled model (og_model.warnings, the design's). Each costs 4 * sizeof(og_real) + 8 bytes (24
- * float, 40 double). A warning past the limit is not kept (the flight and the model do not fail). */
+/* Warnings kept in a flight's summary (og_sim_summary.warnings: each kind once per component). Each
+ * costs 3 * sizeof(og_real) + 8 bytes (20 float, 32 double). A warning past the limit is not kept
+ * (the flight does not fail). */
 #ifndef OG_MAX_FLIGHT_WARNINGS
 #define OG_MAX_FLIGHT_WARNINGS 24
-#endif
-#ifndef OG_MAX_DESIGN_WARNINGS
-#define OG_MAX_DESIGN_WARNINGS 16
 #endif
 
 /* Scheduled actions (delayed ignitions, ejections, separations, deployments) at one time. */
@@ -225,8 +222,9 @@ typedef double og_real;
 #define OG_WITH_FAST_STEPS 1
 #endif
 
-/* The flights' and the designs' warnings (og_sim_summary.warnings, og_model.warnings: sim.h): 1 (the
- * default) computes them; 0 leaves them out of a board's flash (the lists stay, empty). */
+/* The flights' warnings (og_sim_summary.warnings: sim.h) and the stability and thrust-to-weight
+ * figures: 1 (the default) computes them; 0 leaves them out of a board's flash (the list stays empty,
+ * the figures NaN). */
 #ifndef OG_WITH_WARNINGS
 #define OG_WITH_WARNINGS 1
 #endif

@@ -27,10 +27,9 @@ extern "C" {
 
 /* ==== warnings ====================================================================================== */
 
-/* What a flight or a design is warned of (docs/warnings.md says where each is raised and why). The
- * first group are OpenRocket's own flight warnings and the causes for which it stops a simulation
- * (ogive flies on and says so); the second the rules flyers check before a launch; the third
- * OpenRocket's design warnings, raised when the model is compiled (og_model.warnings). */
+/* What a flight is warned of (docs/warnings.md says where each is raised and why). The first group
+ * are OpenRocket's own flight warnings and the causes for which it stops a simulation (ogive flies on
+ * and says so); the second the rules flyers check before a launch. */
 typedef enum og_warning_kind {
     OG_WARN_NO_RECOVERY = 0,      /* no recovery device in the configuration */
     OG_WARN_DEPLOY_HIGH_SPEED,    /* a device opened faster than og_warning_limits.deploy_speed (value m/s) */
@@ -49,20 +48,11 @@ typedef enum og_warning_kind {
                                      ascent (value: its minimum, calibers; time: where) */
     OG_WARN_DELAY,                /* ejection delay more than og_warning_limits.delay from the optimum
                                      (value: configured - optimum, s) */
-    OG_WARN_FLUTTER,              /* faster than a fin set's flutter boundary (value: the least safety factor) */
-    OG_WARN_DIAMETER_DISCONTINUITY, /* design: the airframe's diameter jumps between two components */
-    OG_WARN_OPEN_AIRFRAME_FORWARD,  /* design: the airframe's first component is open in front */
-    OG_WARN_AIRFRAME_GAP,           /* design: a gap along the airframe */
-    OG_WARN_AIRFRAME_OVERLAP,       /* design: two airframe components overlap */
-    OG_WARN_THICK_FIN,              /* design: fins thicker than their span or root chord */
-    OG_WARN_ZERO_AREA_FIN,          /* design: a fin set of no area */
-    OG_WARN_PARALLEL_FINS,          /* design: more than 8 fins on one body tube */
-    OG_WARN_ZERO_VOLUME_BODY,       /* design: a body component of zero length or diameter */
     OG_WARN_KIND_COUNT
 } og_warning_kind;
 
-/* One warning: what, on which component (index into the design, -1: the rocket), when (s; NaN for a
- * design warning), its figure and the limit it broke (NaN where the kind has none). */
+/* One warning: what, on which component (index into the design, -1: the rocket), when (s), its figure
+ * and the limit it broke (NaN where the kind has none). */
 typedef struct og_warning {
     og_warning_kind kind;
     int component;
@@ -130,8 +120,6 @@ typedef struct og_model {
     og_model_motor motors[OG_MAX_MOUNTS];
     int recovery_count;
     og_model_recovery recovery[OG_MAX_RECOVERY];
-    int warning_count;         /* the design's warnings (og_warning, time NaN), each kind once a component */
-    og_warning warnings[OG_MAX_DESIGN_WARNINGS];
 } og_model;
 
 /* Compiles `rocket` with configuration `config` (-1: none). motors[i] is the motor for

@@ -34,15 +34,6 @@ static const struct {
     { "thrust_weight", "thrust-to-weight too low on the launch guide" },
     { "low_stability", "stability margin low in the powered ascent" },
     { "delay", "ejection delay far from the optimum" },
-    { "flutter", "faster than the fins' flutter boundary" },
-    { "diameter_discontinuity", "discontinuity in the airframe's diameter" },
-    { "open_airframe_forward", "airframe open at the front" },
-    { "airframe_gap", "gap in the airframe" },
-    { "airframe_overlap", "airframe components overlap" },
-    { "thick_fin", "fins thicker than their span or chord" },
-    { "zero_area_fin", "fins of zero area" },
-    { "parallel_fins", "too many parallel fins" },
-    { "zero_volume_body", "body component of zero volume" },
 };
 
 const char *og_warning_str(og_warning_kind kind)

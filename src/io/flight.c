@@ -303,7 +303,6 @@ char *og_warning_describe(const og_warning *w, const og_rocket *rocket, char *bu
         snprintf(buf + n, size - n, ", %.1f s %s the optimum (more than %g s)", fabs(v), v < 0 ? "before" : "after",
                  lim);
         break;
-    case OG_WARN_FLUTTER: snprintf(buf + n, size - n, ", safety factor %.2f", v); break;
     default: break;
     }
     return buf;
