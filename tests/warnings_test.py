@@ -5,31 +5,55 @@ high-speed deployment and supersonic flight, where OpenRocket raises them (docs/
 kind must be raised by ogive on a flight where OpenRocket stored it, and not where OpenRocket did not,
 but for the flights listed in EXCUSED with the reason. Also: `ogive aero`'s CG against OpenRocket's at ignition (check_aero_cg). Skips (77) without the reference data.
 usage: warnings_test.py OGIVE SOURCE_DIR"""
-import json, os, re, subprocess, sys, zipfile
+import gzip, json, os, re, subprocess, sys, zipfile
 
 OR_KIND = {"HighSpeedDeployment": "deploy_high_speed",
-           "Body calculations may not be entirely accurate at supersonic speeds.": "supersonic"}
+           "Body calculations may not be entirely accurate at supersonic speeds.": "supersonic",
+           "Open forward airframe (diameter &gt; 0)": "open_airframe_forward",
+           "Discontinuity in rocket body diameter": "diameter_discontinuity",
+           "Gap in rocket airframe": "airframe_gap",
+           "Overlap in airframe components": "airframe_overlap",
+           "Thick fins may not simulate accurately": "thick_fin",
+           "Jagged-edged fin predictions may be inaccurate": "jagged_fin",
+           "Zero-volume bodies may not simulate accurately": "zero_volume_body"}
 # LargeAOA: OpenRocket stores it as its own type (none of the reference flights has it)
 OR_KIND["LargeAOA"] = "large_aoa"
-CHECKED = set(OR_KIND.values())
+CHECKED = set(OR_KIND.values()) | {"event_after_landing"}
 # (design, simulation number, kind): the reason ogive's flight and OpenRocket's differ there
-EXCUSED = {}
+EXCUSED = {
+    ("or24-two-stage-high-power-rocket.ork", 1, "open_airframe_forward"):
+        "OpenRocket warns of the booster's open front while the separated booster flies stably in 6 DOF; "
+        "ogive's separated stages tumble in 3 DOF from the separation",
+    ("or24-two-stage-high-power-rocket.ork", 2, "open_airframe_forward"):
+        "the same booster",
+}
+
+
+def read_xml(path):
+    data = open(path, "rb").read()
+    if data[:2] == b"PK":
+        with zipfile.ZipFile(path) as z:
+            data = z.read(next(n for n in z.namelist() if n.endswith(".ork")))
+    elif data[:2] == b"\x1f\x8b":
+        data = gzip.decompress(data)
+    return data.decode("utf-8", "replace")
 
 
 def stored_warnings(path):
-    """[(status, set of kinds)] per simulation, in order"""
-    with zipfile.ZipFile(path) as z:
-        xml = z.read(next(n for n in z.namelist() if n.endswith(".ork"))).decode("utf-8", "replace")
+    """[(status, set of kinds, stored results)] per simulation, in order"""
+    xml = read_xml(path)
     out = []
     for sim in re.findall(r"<simulation status=\"(\w+)\">(.*?)</simulation>", xml, re.S):
         kinds = set()
         for typ, body in re.findall(r"<warning type=\"(\w+)\">(.*?)</warning>", sim[1], re.S):
+            m = re.search(r"<description>(.*?)</description>", body, re.S)
+            d = m.group(1).strip() if m else ""
             if typ in OR_KIND:
                 kinds.add(OR_KIND[typ])
-            else:
-                m = re.search(r"<description>(.*?)</description>", body, re.S)
-                if m and m.group(1).strip() in OR_KIND:
-                    kinds.add(OR_KIND[m.group(1).strip()])
+            elif d in OR_KIND:
+                kinds.add(OR_KIND[d])
+            elif d.startswith("Flight Event occurred after landing"):
+                kinds.add("event_after_landing")
         out.append((sim[0], kinds, "<flightdata" in sim[1]))
     return out
 
@@ -41,8 +65,7 @@ def aero_cg(ogive, path, extra):
 
 def stored_cg_at_ignition(path):
     """OpenRocket's CG location at t = 0 of the first up-to-date simulation of the default configuration"""
-    with zipfile.ZipFile(path) as z:
-        xml = z.read(next(n for n in z.namelist() if n.endswith(".ork"))).decode("utf-8", "replace")
+    xml = read_xml(path)
     m = re.search(r'<motorconfiguration configid="([^"]+)" default="true"', xml)
     if not m:
         return None
@@ -89,22 +112,40 @@ def main():
         print("skipped: ../shared/reference/designs is absent")
         return 77
     bad = compared = 0
-    for name in sorted(os.listdir(ref)):
-        if not name.startswith("or24-"):
+    wild = os.path.join(ref, "..", "wild")
+    paths = [os.path.join(ref, n) for n in sorted(os.listdir(ref)) if n.startswith("or24-")]
+    if os.path.isdir(wild):
+        paths += [os.path.join(wild, n) for n in sorted(os.listdir(wild)) if n.endswith(".ork")]
+    for path in paths:
+        name = os.path.basename(path)
+        # OpenRocket 24 stores each flight's warnings as elements of their kinds; 23.09 stored them
+        # for some flights and not others (a 34 m/s deployment without its warning), older versions
+        # otherwise: only OpenRocket 24's flights are compared
+        m = re.search(r'<openrocket [^>]*creator="OpenRocket (\d+)\.', read_xml(path))
+        if not m or int(m.group(1)) < 24:
             continue
-        stored = stored_warnings(os.path.join(ref, name))
-        res = subprocess.run([ogive, "sim", os.path.join(ref, name), "--json"], capture_output=True, text=True)
-        sims = json.loads(res.stdout)["simulations"]
+        stored = stored_warnings(path)
+        res = subprocess.run([ogive, "sim", path, "--json"], capture_output=True, text=True)
+        try:
+            sims = json.loads(res.stdout)["simulations"]
+        except (ValueError, KeyError):
+            print("%s: ogive sim wrote no JSON (exit %d)" % (name, res.returncode))
+            bad += 1
+            continue
         for i, s in enumerate(sims):
+            if i >= len(stored):
+                break
             status, theirs, has = stored[i]
-            if status != "uptodate" or not has or "warnings" not in s:
+            # only OpenRocket 23 and later store their warnings: a flight with none stored at all
+            # might be from an older version
+            if status != "uptodate" or not has or "warnings" not in s or s.get("status") != "ok":
                 continue
-            mine = {w["kind"] for w in s["warnings"]} & CHECKED
+            mine = {w["kind"] for w in s["warnings"] + s.get("design_warnings", [])} & CHECKED
             compared += 1
             for kind in CHECKED:
                 if (kind in mine) != (kind in theirs):
                     why = EXCUSED.get((name, i + 1, kind))
-                    print("%-45s sim %d %-18s ogive %-3s OpenRocket %-3s %s" % (
+                    print("%-45.45s sim %d %-22s ogive %-3s OpenRocket %-3s %s" % (
                         name, i + 1, kind, "yes" if kind in mine else "no", "yes" if kind in theirs else "no",
                         "excused: " + why if why else "DIFFERS"))
                     bad += not why

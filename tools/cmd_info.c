@@ -15,6 +15,9 @@
 static og_layout layout;
 static og_mass_table table;
 
+/* the design's warnings (docs/warnings.md), from its compiled model; design_ok 0 when it does not compile */
+static og_model design;
+static int design_ok;
 static double motor_mass = NAN, motor_cg = NAN;
 static char motor_why[400];
 
@@ -153,6 +156,10 @@ static void print_text(og_rocket *r, og_ork *ork)
     }
     for (i = 0; ork && i < og_ork_warning_count(ork); i++)
         printf("  warning: %s\n", og_ork_warning(ork, i));
+    for (i = 0; design_ok && i < design.warning_count; i++) {
+        char text[256];
+        printf("  design warning: %s\n", og_warning_describe(&design.warnings[i], r, text, sizeof text));
+    }
 }
 
 static void print_json(og_rocket *r, og_ork *ork)
@@ -232,6 +239,7 @@ static void print_json(og_rocket *r, og_ork *ork)
     for (i = 0; ork && i < og_ork_warning_count(ork); i++)
         og_json_string(&j, NULL, og_ork_warning(ork, i));
     og_json_end(&j);
+    og_tool_json_warnings(&j, "design_warnings", design.warnings, design_ok ? design.warning_count : 0, r);
     og_json_end(&j);
     og_json_finish(&j);
 }
@@ -298,6 +306,10 @@ int og_cmd_info(int argc, char **argv)
     if (!og_tool_with_motors(r, dirs, ndirs, &motor_mass, &motor_cg, motor_why, sizeof motor_why)) {
         motor_mass = NAN;
         motor_cg = NAN;
+    }
+    {
+        og_error derr;
+        design_ok = og_model_compile(&design, r, -1, NULL, &derr) == OG_OK;
     }
     if (json)
         print_json(r, ork);

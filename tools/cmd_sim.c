@@ -410,8 +410,10 @@ int og_cmd_sim(int argc, char **argv)
                 json_figures(&j, "ogive", &mine);
                 og_json_int(&j, "steps", sum->steps);
             }
-            if (ran)
+            if (ran) {
                 og_tool_json_figures(&j, fr.sim);
+                og_tool_json_warnings(&j, "design_warnings", model->warnings, model->warning_count, model->rocket);
+            }
             if (s->has_stored && outdated)
                 og_json_string(&j, "openrocket_status", "outdated: not compared");
             else if (s->has_stored)
@@ -458,6 +460,11 @@ int og_cmd_sim(int argc, char **argv)
                 if (note[0])
                     printf("    note: %s\n", note);
                 og_tool_print_figures(fr.sim);
+                for (k = 0; k < model->warning_count; k++) {
+                    char text[256];
+                    printf("    DESIGN WARNING: %s\n", og_warning_describe(&model->warnings[k], model->rocket, text,
+                                                                         sizeof text));
+                }
                 /* the stages that flew on on their own (a booster set: pods-and-boosters.md 6.4) */
                 for (k = 0; ran && k < sum->event_count; k++)
                     if (sum->events[k].type == OG_SIM_GROUND_HIT && sum->events[k].branch > 0 &&

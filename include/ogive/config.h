@@ -147,6 +147,10 @@ typedef double og_real;
 #ifndef OG_MAX_FLIGHT_WARNINGS
 #define OG_MAX_FLIGHT_WARNINGS 24
 #endif
+/* The design's warnings kept in a compiled model (og_model.warnings), as above. */
+#ifndef OG_MAX_DESIGN_WARNINGS
+#define OG_MAX_DESIGN_WARNINGS 16
+#endif
 
 /* Scheduled actions (delayed ignitions, ejections, separations, deployments) at one time. */
 #ifndef OG_MAX_PENDING
@@ -222,9 +226,9 @@ typedef double og_real;
 #define OG_WITH_FAST_STEPS 1
 #endif
 
-/* The flights' warnings (og_sim_summary.warnings: sim.h) and the stability and thrust-to-weight
- * figures: 1 (the default) computes them; 0 leaves them out of a board's flash (the list stays empty,
- * the figures NaN). */
+/* The flights' and the designs' warnings (og_sim_summary.warnings, og_model.warnings: sim.h) and the
+ * stability and thrust-to-weight figures: 1 (the default) computes them; 0 leaves them out of a
+ * board's flash (the lists stay empty, the figures NaN). */
 #ifndef OG_WITH_WARNINGS
 #define OG_WITH_WARNINGS 1
 #endif

@@ -27,9 +27,10 @@ extern "C" {
 
 /* ==== warnings ====================================================================================== */
 
-/* What a flight is warned of (docs/warnings.md says where each is raised and why). The first group
- * are OpenRocket's own flight warnings and the causes for which it stops a simulation (ogive flies on
- * and says so); the second the rules flyers check before a launch. */
+/* What a flight or a design is warned of (docs/warnings.md says where each is raised and why). The
+ * first group are OpenRocket's own flight warnings and the causes for which it stops a simulation
+ * (ogive flies on and says so); the second the rules flyers check before a launch; the third
+ * OpenRocket's design warnings, raised when the model is compiled (og_model.warnings). */
 typedef enum og_warning_kind {
     OG_WARN_NO_RECOVERY = 0,      /* no recovery device in the configuration */
     OG_WARN_DEPLOY_HIGH_SPEED,    /* a device opened faster than og_warning_limits.deploy_speed (value m/s) */
@@ -48,11 +49,24 @@ typedef enum og_warning_kind {
                                      ascent (value: its minimum, calibers; time: where) */
     OG_WARN_DELAY,                /* ejection delay more than og_warning_limits.delay from the optimum
                                      (value: configured - optimum, s) */
+    /* the design's (og_model.warnings, raised by og_model_compile; time NaN) */
+    OG_WARN_DIAMETER_DISCONTINUITY, /* the airframe's diameter changes between two body components */
+    OG_WARN_OPEN_AIRFRAME_FORWARD,  /* the first body component is open in front */
+    OG_WARN_AIRFRAME_GAP,           /* a gap between two body components */
+    OG_WARN_AIRFRAME_OVERLAP,       /* two body components overlap */
+    OG_WARN_ZERO_VOLUME_BODY,       /* a body component of zero length, or of zero radius at both ends */
+    OG_WARN_THICK_FIN,              /* fins thicker than half the body's radius */
+    OG_WARN_JAGGED_FIN,             /* a free-form fin's edge rises again after falling */
+    OG_WARN_ZERO_AREA_FIN,          /* fins of no area */
+    OG_WARN_PARALLEL_FINS,          /* more than 8 fins side by side on one body */
+    OG_WARN_TUBE_ISOLATED,          /* a tube-fin set of one tube */
+    OG_WARN_TUBE_SEPARATION,        /* tube fins that do not touch */
+    OG_WARN_TUBE_OVERLAP,           /* tube fins that overlap */
     OG_WARN_KIND_COUNT
 } og_warning_kind;
 
-/* One warning: what, on which component (index into the design, -1: the rocket), when (s), its figure
- * and the limit it broke (NaN where the kind has none). */
+/* One warning: what, on which component (index into the design, -1: the rocket), when (s; NaN for a
+ * design warning), its figure and the limit it broke (NaN where the kind has none). */
 typedef struct og_warning {
     og_warning_kind kind;
     int component;
@@ -120,6 +134,8 @@ typedef struct og_model {
     og_model_motor motors[OG_MAX_MOUNTS];
     int recovery_count;
     og_model_recovery recovery[OG_MAX_RECOVERY];
+    int warning_count;         /* the design's warnings (time NaN), each kind once a component */
+    og_warning warnings[OG_MAX_DESIGN_WARNINGS];
 } og_model;
 
 /* Compiles `rocket` with configuration `config` (-1: none). motors[i] is the motor for

@@ -6,6 +6,7 @@
 #include "ogive/sim.h"
 #include "abi-priv.h"
 #include "model-priv.h"
+#include "watch-priv.h"
 #include "pods-priv.h"
 
 
@@ -111,6 +112,7 @@ og_status og_model_compile_with_layout_stamped(og_model *m, const og_rocket *roc
     }
 
     og_model_sum_stacks(m);
+    og_design_warnings(m, layout);
 
     /* motors of the configuration */
     if (config >= 0) {

@@ -34,6 +34,18 @@ static const struct {
     { "thrust_weight", "thrust-to-weight too low on the launch guide" },
     { "low_stability", "stability margin low in the powered ascent" },
     { "delay", "ejection delay far from the optimum" },
+    { "diameter_discontinuity", "discontinuity in the airframe's diameter" },
+    { "open_airframe_forward", "airframe open at the front" },
+    { "airframe_gap", "gap in the airframe" },
+    { "airframe_overlap", "airframe components overlap" },
+    { "zero_volume_body", "body component of zero volume" },
+    { "thick_fin", "thick fins may not simulate accurately" },
+    { "jagged_fin", "jagged-edged fin: predictions may be inaccurate" },
+    { "zero_area_fin", "fins of zero area do not affect the aerodynamics" },
+    { "parallel_fins", "too many parallel fins" },
+    { "tube_isolated", "isolated tube fin may not simulate accurately" },
+    { "tube_separation", "space between tube fins may not simulate accurately" },
+    { "tube_overlap", "overlapping tube fins may not simulate accurately" },
 };
 
 const char *og_warning_str(og_warning_kind kind)
@@ -278,5 +290,132 @@ void og_watch_separation_order(og_sim *s, int stage)
 #else
     (void)s;
     (void)stage;
+#endif
+}
+
+/* ==== the design's warnings ========================================================================= */
+
+#if OG_WITH_WARNINGS
+static void design_warn(og_model *m, og_warning_kind kind, int component)
+{
+    int i;
+    for (i = 0; i < m->warning_count; i++)
+        if (m->warnings[i].kind == kind && m->warnings[i].component == component)
+            return;
+    if (m->warning_count >= OG_MAX_DESIGN_WARNINGS)
+        return;
+    m->warnings[i].kind = kind;
+    m->warnings[i].component = component;
+    m->warnings[i].time = m->warnings[i].value = m->warnings[i].limit = (og_real)NAN;
+    m->warning_count++;
+}
+
+/* A length (m) as OpenRocket shows it in its default unit, cm: three significant figures below 100 cm,
+ * whole centimetres above. OpenRocket calls two diameters or positions different when they show
+ * differently. */
+static og_num shown(og_num si)
+{
+    og_num v = si * 100, a = og_fabs(v), mul = 1;
+    if (a >= 100)
+        return og_round(v);
+    if (a <= 0.0005)
+        return 0;
+    while (a < 100 && mul < 1000) {
+        mul *= 10;
+        a *= 10;
+    }
+    return (v < 0 ? -og_round(a) : og_round(a)) / mul;
+}
+
+static int is_body(og_kind k)
+{
+    return k == OG_KIND_NOSE_CONE || k == OG_KIND_TRANSITION || k == OG_KIND_BODY_TUBE;
+}
+
+/* the wall's thickness at the fore end: 0 for a solid body */
+static og_num wall(const og_component *c)
+{
+    if (c->kind == OG_KIND_BODY_TUBE)
+        return c->u.body_tube.filled ? OG_NUM_HUGE : c->u.body_tube.thickness;
+    return c->u.transition.filled ? OG_NUM_HUGE : c->u.transition.thickness;
+}
+#endif
+
+void og_design_warnings(og_model *m, const og_layout *lay)
+{
+#if OG_WITH_WARNINGS
+    const og_rocket *r = m->rocket;
+    int i, have_prev = 0, q;
+    og_num prev_aft_r = 0, prev_aft_x = 0;
+    m->warning_count = 0;
+    /* the airframe: every stage's body components in order, as OpenRocket's geometry check walks them
+     * (the pod sets' and parallel stages' own chains are not checked here) */
+    for (i = 0; i < m->stage_count; i++) {
+        uint16_t k;
+        if (r->components[m->stages[i]].kind != OG_KIND_STAGE)
+            continue; /* a parallel stage's bodies are beside the airframe */
+        for (k = r->components[m->stages[i]].first_child; k != OG_NONE; k = r->components[k].next_sibling) {
+            const og_component *c = &r->components[k];
+            const og_placement *p = &lay->at[k];
+            if (!is_body((og_kind)c->kind))
+                continue;
+            if (!have_prev) {
+                if (p->fore_radius - wall(c) > 1e-10)
+                    design_warn(m, OG_WARN_OPEN_AIRFRAME_FORWARD, k);
+            } else {
+                if (shown(2 * p->fore_radius) != shown(2 * prev_aft_r))
+                    design_warn(m, OG_WARN_DIAMETER_DISCONTINUITY, k);
+                if (p->length < 1e-10 || (p->fore_radius < 1e-10 && p->aft_radius < 1e-10))
+                    design_warn(m, OG_WARN_ZERO_VOLUME_BODY, k);
+                if (shown(p->x) != shown(prev_aft_x))
+                    design_warn(m, p->x > prev_aft_x ? OG_WARN_AIRFRAME_GAP : OG_WARN_AIRFRAME_OVERLAP, k);
+            }
+            have_prev = 1;
+            prev_aft_r = p->aft_radius;
+            prev_aft_x = p->x + p->length;
+        }
+    }
+    /* the fins, from what the aerodynamic model made of them */
+    for (q = 0; q < m->aero_parts.fin_count; q++) {
+        const og_aero_fin *f = &m->aero_parts.fins[q];
+        const og_component *c = &r->components[f->component];
+        const og_placement *p = &lay->at[f->component];
+        if (f->type == OG_AERO_PART_TUBE_FINS) {
+            og_num sn = og_sin(OG_PI / (og_num)c->u.tube_fins.count), sep;
+            if (c->u.tube_fins.count == 1) {
+                design_warn(m, OG_WARN_TUBE_ISOLATED, f->component);
+                continue;
+            }
+            /* twice the radius at which the tubes would touch, less their own */
+            sep = sn >= 1 ? OG_NUM_HUGE : 2 * (p->body_radius * sn / (1 - sn) - p->outer_radius);
+            if (sep > 1e-10)
+                design_warn(m, OG_WARN_TUBE_SEPARATION, f->component);
+            else if (sep < -1e-10)
+                design_warn(m, OG_WARN_TUBE_OVERLAP, f->component);
+            continue;
+        }
+        if (f->fin_area * m->aero_parts.reference_area < 1e-10)
+            design_warn(m, OG_WARN_ZERO_AREA_FIN, f->component);
+        if (f->warnings & OG_AERO_WARN_MANY_FINS)
+            design_warn(m, OG_WARN_PARALLEL_FINS, f->component);
+        if (p->body_radius > 0 && c->u.fins.thickness > p->body_radius / 2)
+            design_warn(m, OG_WARN_THICK_FIN, f->component);
+        if (c->kind == OG_KIND_FREEFORM_FINS) {
+            /* OpenRocket's test: the outline rises by more than 1 mm after it has fallen by more */
+            int n, j, down = 0;
+            const og_fin_point *pt = og_rocket_fin_points(r, f->component, &n);
+            for (j = 1; pt && j < n; j++) {
+                if (pt[j].y > pt[j - 1].y + 0.001 && down) {
+                    design_warn(m, OG_WARN_JAGGED_FIN, f->component);
+                    break;
+                }
+                if (pt[j].y < pt[j - 1].y - 0.001)
+                    down = 1;
+            }
+        }
+    }
+#else
+    m->warning_count = 0;
+    (void)lay;
 #endif
 }

@@ -17,4 +17,7 @@ void og_watch_step(og_sim *s, og_num dt);
 /* stage `stage` was to separate while the stage below it is still attached */
 void og_watch_separation_order(og_sim *s, int stage);
 
+/* the design's warnings into m->warnings, once its aerodynamic parts are compiled (og_model_compile) */
+void og_design_warnings(og_model *m, const og_layout *lay);
+
 #endif
