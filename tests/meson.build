@@ -8,6 +8,8 @@ test_table = [
   ['mass', files('test_mass.c'), 'core', false],
   ['atmosphere', files('test_atmosphere.c'), 'core', false],
   ['sim', files('test_sim.c'), 'core', false],
+  # each warning on a design that raises it and one that does not (docs/warnings.md)
+  ['warnings-core', files('test_warnings.c'), 'core', false],
   ['sensors', files('test_sensors.c'), 'core', false],
   ['sim-reference', files('test_sim_reference.c'), 'reference', true],
   # every simulation of every real design of ../shared/reference/wild against its stored apogee

@@ -29,8 +29,8 @@ static const char *designs[] = {
 
 /* Tolerances: the worst observed (double build, the table the test prints) plus a margin.
  *   deployment velocity, where OpenRocket's is 12 m/s or more: observed 5.5 %, held to 7 %;
- *   optimum delay, where no device opened before the apogee: observed 4.0 % (the Mach 1.14 flight,
- *     whose transonic drag test_sim_reference excuses; the others 2.7 %), held to 5 %;
+ *   optimum delay: observed 4.0 % (the Mach 1.14 flight, whose transonic drag test_sim_reference
+ *     excuses; the others 2.7 %), held to 5 %;
  *   max Mach: observed 2.6 % (the same flight; the others 1.6 %), held to 3.5 %;
  *   stability at the guide's clearance: observed 0.18 cal (ogive's is 0.02 to 0.18 cal higher: the
  *     first point off the guide is a few ms later in OpenRocket, its margin rising fast there), held
@@ -120,13 +120,14 @@ static void test_figures_against_openrocket(void **state)
                 }
                 og_ork_series_free(ser);
             }
-            /* a device open before the apogee: OpenRocket's optimum delay is then that of a coast flight
-             * without it, which ogive does not fly */
+            /* a device open before the apogee: the optimum delay is then that of a coast flight without
+             * it, as OpenRocket's (the apogee of the flight with it open gave delays 35 % short) */
             early = sim.summary.deployment_count > 0 && sim.summary.deployments[0].time < sim.summary.apogee_time;
+            (void)early;
             /* the deployment velocity is held where it is a speed a flyer acts on (DEPLOY_HELD and more:
              * below, it is the slow drift of a descent, whose differences test_sim_reference shows) */
             held_dep = isfinite(dep) && (double)s->stored.deployment_velocity >= DEPLOY_HELD;
-            held_delay = isfinite(ddel) && !early;
+            held_delay = isfinite(ddel);
             print_message("%-40s %3d %8.3f %8.3f %+6.2f%%%s %+6.2f%%%s %+6.2f%% %6.3f %6.3f\n", designs[d], i + 1,
                           (double)sim.summary.deployment_velocity, (double)s->stored.deployment_velocity, 100 * dep,
                           held_dep ? " " : "*", 100 * ddel, held_delay ? " " : "*", 100 * dmach,

@@ -390,6 +390,7 @@ typedef struct og_sim {
         int rod_record;              /* the guide was cleared in this step: its record gives the figures */
         og_real warn_from;           /* s: the angle-of-attack warning's start, 0.25 s past the guide */
         og_real max_vz;              /* m/s, the main branch's highest vertical velocity yet */
+        int coasting;                /* a copy flown to find the apogee without its recovery devices */
     } internal;
 } og_sim;
 

@@ -627,6 +627,7 @@ static void deploy(og_sim *s, int r, og_sim_event *out, int max, int *n)
     og_branch *b;
     if (s->deployed[r] || bi < 0)
         return;
+    og_watch_deploying(s, r, bi);
     b = &s->branch[bi];
     s->deployed[r] = 1;
     if (b->tumbling) {
@@ -1130,7 +1131,8 @@ static void apogee_event(og_sim *s, og_num t, og_num dt, const state *s0, state 
                                                                                 : s->internal.max_altitude_seen);
     s->summary.apogee_time = (og_real)t_ap;
     store_state(b, s1);
-    if (s->internal.last_burnout >= 0)
+    /* unless a device opened before the apogee, whose coast flight gave it (og_watch_deploying) */
+    if (s->internal.last_burnout >= 0 && s->summary.optimum_delay != s->summary.optimum_delay)
         s->summary.optimum_delay = (og_real)(t_ap - s->internal.last_burnout);
     /* the event at the apogee's own time (the summary's time to apogee); what it deploys at the
      * step's end, whose state the branch holds */
