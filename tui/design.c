@@ -754,10 +754,20 @@ static int next_choice(og_tui *t)
 static int warnings(og_tui *t)
 {
     uint32_t bit;
+    int i;
+    char text[256];
     og_menu_open(t, "Warnings about the design", NULL);
     for (bit = 1; bit < (1u << OG_AERO_WARN_COUNT); bit <<= 1)
         if (t->fig.warnings & bit)
             og_menu_add(t, og_aero_warning_str(bit), 0, 0);
+    for (i = 0; i < t->fig.design_warning_count; i++)
+        og_menu_add(t, og_warning_describe(&t->fig.design_warnings[i], og_doc_rocket(t), text, sizeof text), 0, 0);
+    for (i = 0; i < t->quick_warning_count; i++) {
+        char line[300];
+        og_warning_describe(&t->quick_warnings[i], og_doc_rocket(t), text, sizeof text);
+        snprintf(line, sizeof line, "flight, %.2f s: %s", (double)t->quick_warnings[i].time, text);
+        og_menu_add(t, line, 0, 0);
+    }
     if (!t->fig.ok)
         og_menu_add(t, t->fig.error, 0, 0);
     if (t->fig.motor_note[0])

@@ -304,16 +304,22 @@ static void draw_figures(og_tui *t, int y)
         x += og_put(t, y, x, t->cols - x, R_ERROR, 0, "stability -");
     if (t->drag_model == OG_DRAG_OPENROCKET) /* the flights and the analysis fly OpenRocket's drag (o) */
         x += og_put(t, y, x, t->cols - x, R_STATUS, 0, "  drag openrocket");
-    if (f->warnings) {
+    if (f->warnings || f->design_warning_count || t->quick_warning_count) {
+        /* the design's warnings and the quick flight's (w lists them all) */
         uint32_t bit;
         int n = 0;
-        const char *first = "";
+        char first[256] = "";
+        if (f->design_warning_count)
+            og_warning_describe(&f->design_warnings[0], og_doc_rocket(t), first, sizeof first);
+        else if (t->quick_warning_count)
+            og_warning_describe(&t->quick_warnings[0], og_doc_rocket(t), first, sizeof first);
         for (bit = 1; bit < (1u << OG_AERO_WARN_COUNT); bit <<= 1)
             if (f->warnings & bit) {
-                if (!n)
-                    first = og_aero_warning_str(bit);
+                if (!n && !first[0])
+                    snprintf(first, sizeof first, "%s", og_aero_warning_str(bit));
                 n++;
             }
+        n += f->design_warning_count + t->quick_warning_count;
         og_putf(t, y, x, t->cols - x, R_WARN, 0, "  %s %d: %s", t->utf8 ? "⚠" : "!", n, first);
     }
 }
@@ -389,6 +395,8 @@ static void collect_quick(og_tui *t)
     t->quick_running = 0;
     t->quick_have = 1;
     t->quick_status = r.status;
+    t->quick_warning_count = r.status == OG_OK ? r.warning_count : 0;
+    memcpy(t->quick_warnings, r.warnings, sizeof t->quick_warnings);
     t->quick_latency_ms = og_tui_ms_since(&t->edit_time);
     (void)og_tui_quick_launch(t, &from);
     if (r.status != OG_OK) {

@@ -527,6 +527,8 @@ void og_tui_refresh_figures(og_tui *t)
     f->cn_alpha = (double)forces.cn_alpha;
     f->stability = forces.cn_alpha > 0 ? (f->cp - f->cg) / f->reference_length : NAN;
     f->warnings = forces.warnings;
+    f->design_warning_count = w->model.warning_count;
+    memcpy(f->design_warnings, w->model.warnings, sizeof f->design_warnings);
     f->ok = 1;
     if (config < 0)
         memset(f->motors, 0, sizeof f->motors);

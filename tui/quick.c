@@ -134,6 +134,8 @@ static void *worker(void *arg)
             r.max_velocity = (double)sim->summary.max_velocity;
             r.max_mach = (double)sim->summary.max_mach;
             r.optimum_delay = (double)sim->summary.optimum_delay;
+            r.warning_count = sim->summary.warning_count;
+            memcpy(r.warnings, sim->summary.warnings, sizeof r.warnings);
         }
         og_fly_free(f);
         r.compute_ms = now_ms() - t0;

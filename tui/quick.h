@@ -16,6 +16,8 @@ typedef struct og_quick_result {
     char message[OG_MAX_MESSAGE];
     double apogee, apogee_time, max_velocity, max_mach, optimum_delay;
     int reached_apogee;           /* 0: the flight ended (or failed) before apogee */
+    int warning_count;            /* the flight's warnings to apogee (docs/warnings.md) */
+    og_warning warnings[OG_MAX_FLIGHT_WARNINGS];
     double compute_ms;            /* time spent flying */
 } og_quick_result;
 

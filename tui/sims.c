@@ -543,7 +543,7 @@ void sims_draw(og_tui *t, og_area a)
     y = a.top + 1 + list_rows;
     if (sel) {
         int rows = a.rows - (y - a.top) - 2, half = (n + 1) / 2, w = a.cols / 2;
-        char head[200];
+        char head[420];
         if (sel->error[0])
             snprintf(head, sizeof head, " %.60s: %.120s", sel->name, sel->error);
         else if (sel->have_result && sel->outcome[0])
@@ -556,8 +556,17 @@ void sims_draw(og_tui *t, og_area a)
             snprintf(head, sizeof head, " %s: figures above are OpenRocket's stored results (r runs ogive)", sel->name);
         else
             snprintf(head, sizeof head, " %s", sel->name);
-        og_put(t, y++, a.left, a.cols, sel->error[0] || (sel->have_result && sel->outcome[0]) ? R_WARN : R_DIM, 1,
-               head);
+        if (sel->have_result && !sel->error[0] && sel->summary.warning_count > 0) {
+            /* the flight's warnings, as OpenRocket's simulation dialog lists them (docs/warnings.md) */
+            char w1[200];
+            size_t len = strlen(head);
+            og_warning_describe(&sel->summary.warnings[0], og_doc_rocket(t), w1, sizeof w1);
+            snprintf(head + len, sizeof head - len, "  %s %d warning%s: %s", t->utf8 ? "⚠" : "!",
+                     sel->summary.warning_count, sel->summary.warning_count == 1 ? "" : "s", w1);
+        }
+        og_put(t, y++, a.left, a.cols,
+               sel->error[0] || (sel->have_result && (sel->outcome[0] || sel->summary.warning_count)) ? R_WARN : R_DIM,
+               1, head);
         og_put(t, y++, a.left, a.cols, t->simsv.focus == 1 ? R_TAB_ACTIVE : R_HEADER, 1,
                " Launch conditions (saved with the design)");
         if (rows > half)

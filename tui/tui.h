@@ -160,6 +160,8 @@ typedef struct og_figures {
     double stability;       /* calibers */
     double reference_length;
     uint32_t warnings;      /* og_aero_warning bits */
+    int design_warning_count; /* the design's warnings (og_model.warnings: docs/warnings.md) */
+    og_warning design_warnings[OG_MAX_DESIGN_WARNINGS];
     const og_motor *motors[OG_MAX_MOUNTS]; /* resolved motors of the configuration shown */
     og_layout *layout;      /* where everything is (heap, kept across refreshes) */
     int motor_count;        /* the configuration's motors as the model placed them */
@@ -339,6 +341,8 @@ typedef struct og_tui {
     int quick_running;
     og_status quick_status;
     char quick_text[256];
+    int quick_warning_count;  /* the last quick flight's warnings (to its apogee) */
+    og_warning quick_warnings[OG_MAX_FLIGHT_WARNINGS];
     double quick_latency_ms;  /* from the edit to the result on screen */
     struct timespec edit_time;
     /* simulations */
