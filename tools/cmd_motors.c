@@ -49,6 +49,23 @@ static const char *delay_text(const og_motor *m, char *buf, size_t size)
 
 static og_json jw; /* the --json document of ogive motors and ogive motor */
 
+/* The class a flyer picks by: the designation's (certification levels go by it), its measured
+ * impulse class beside it where they differ ("H (G)"); the measured one alone when the designation
+ * names none (docs/motors.md). */
+static const char *flyer_class(const og_motor *m)
+{
+    return og_motor_designation_class(m) ? og_motor_designation_class(m) : og_motor_class(m);
+}
+
+static const char *class_text(const og_motor *m, char *buf, size_t size)
+{
+    if (strcmp(flyer_class(m), og_motor_class(m)))
+        snprintf(buf, size, "%s (%s)", flyer_class(m), og_motor_class(m));
+    else
+        snprintf(buf, size, "%s", og_motor_class(m));
+    return buf;
+}
+
 static void print_json_motor(const og_motor *m, const char *source, int with_curve)
 {
     char name[OG_MAX_NAME + 8];
@@ -59,7 +76,8 @@ static void print_json_motor(const og_motor *m, const char *source, int with_cur
     og_json_string(&jw, "designation", m->designation);
     og_json_string(&jw, "common_name", og_motor_common_name(m, OG_MOTOR_NO_DELAY, name, sizeof name));
     og_json_string(&jw, "type", og_motorfile_type_str(m->type));
-    og_json_string(&jw, "class", og_motor_class(m));
+    og_json_string(&jw, "class", flyer_class(m));
+    og_json_string(&jw, "impulse_class", og_motor_class(m));
     og_json_number(&jw, "diameter_m", (double)m->diameter);
     og_json_number(&jw, "length_m", (double)m->length);
     og_json_number(&jw, "total_impulse_n_s", (double)og_motor_total_impulse(m));
@@ -111,10 +129,11 @@ typedef struct collected_motors {
 static og_status print_added(void *user, const og_motor *m, int line, og_error *err)
 {
     collected_motors *c = user;
+    char cls[32];
     (void)line;
     (void)err;
     printf("  %-20s %-14s class %-4s %5.1f mm  %8.2f N s  %s  (%s)\n", og_motorfile_manufacturer(m->manufacturer, NULL),
-           m->designation, og_motor_class(m), 1000.0 * (double)m->diameter, (double)og_motor_total_impulse(m),
+           m->designation, class_text(m, cls, sizeof cls), 1000.0 * (double)m->diameter, (double)og_motor_total_impulse(m),
            m->digest, c->where);
     c->count++;
     return OG_OK;
@@ -450,14 +469,15 @@ int og_cmd_motors(int argc, char **argv)
         og_json_object(&jw, NULL);
         og_json_array(&jw, "motors");
     } else
-        printf("%-20s %-12s %-5s %6s %6s %9s %8s %8s %7s  %-12s %s\n", "manufacturer", "designation", "class", "dia",
+        printf("%-20s %-12s %-9s %6s %6s %9s %8s %8s %7s  %-12s %s\n", "manufacturer", "designation", "class", "dia",
                "length", "impulse", "average", "peak", "burn", "delays", "file");
     if (!json)
-        printf("%-20s %-12s %-5s %6s %6s %9s %8s %8s %7s\n", "", "", "", "mm", "mm", "N s", "N", "N", "s");
+        printf("%-20s %-12s %-9s %6s %6s %9s %8s %8s %7s\n", "", "", "", "mm", "mm", "N s", "N", "N", "s");
     for (k = 0; k < n; k++) {
         const og_motor *m = og_motordb_get(db, order[k]);
-        char delays[96];
-        if (want_class && strcasecmp(og_motor_class(m), want_class) != 0) /* "c" is C, "1/2a" is 1/2A */
+        char delays[96], cls[32];
+        /* by the designation's class, as a flyer picks ("c" is C, "1/2a" is 1/2A) */
+        if (want_class && strcasecmp(flyer_class(m), want_class) != 0)
             continue;
         if (want_maker && !og_motordb_matches(m, want_maker, NULL))
             continue;
@@ -466,8 +486,8 @@ int og_cmd_motors(int argc, char **argv)
         if (json) {
             print_json_motor(m, og_motordb_origin(db, order[k]), 0);
         } else {
-            printf("%-20s %-12s %-5s %6.1f %6.1f %9.2f %8.2f %8.2f %7.2f  %-12s %s\n",
-                   og_motorfile_manufacturer(m->manufacturer, NULL), m->designation, og_motor_class(m),
+            printf("%-20s %-12s %-9s %6.1f %6.1f %9.2f %8.2f %8.2f %7.2f  %-12s %s\n",
+                   og_motorfile_manufacturer(m->manufacturer, NULL), m->designation, class_text(m, cls, sizeof cls),
                    1000.0 * (double)m->diameter, 1000.0 * (double)m->length, (double)og_motor_total_impulse(m),
                    (double)og_motor_average_thrust(m), (double)og_motor_peak_thrust(m), (double)og_motor_burn_time(m),
                    delay_text(m, delays, sizeof delays), base_name(og_motordb_origin(db, order[k])));
@@ -533,9 +553,9 @@ static void plot(const og_motor *m)
 
 static void print_text_motor(const og_motor *m, const char *source)
 {
-    char name[OG_MAX_NAME + 8], delays[96];
+    char name[OG_MAX_NAME + 8], delays[96], cls[32];
     printf("%s %s (%s, class %s, %s)\n", og_motorfile_manufacturer(m->manufacturer, NULL), m->designation,
-           og_motor_common_name(m, OG_MOTOR_NO_DELAY, name, sizeof name), og_motor_class(m),
+           og_motor_common_name(m, OG_MOTOR_NO_DELAY, name, sizeof name), class_text(m, cls, sizeof cls),
            og_motorfile_type_str(m->type));
     printf("  diameter         %8.1f mm\n", 1000.0 * (double)m->diameter);
     printf("  length           %8.1f mm\n", 1000.0 * (double)m->length);
@@ -750,8 +770,9 @@ int og_cmd_motor(int argc, char **argv)
             og_copy_str(maker, sizeof maker, args[0]);
             og_copy_str(designation, sizeof designation, args[1]);
         } else {
-            /* "Estes C6-5" or "Estes/C6" in one argument, or a designation alone */
-            const char *sep = strpbrk(args[0], " /:");
+            /* "Estes C6-5", "Estes/C6" or "Estes_C6-5" (as sim --motor takes it) in one argument, or a
+             * designation alone */
+            const char *sep = strpbrk(args[0], " /:_");
             if (sep && !is_digest(args[0])) {
                 size_t n = (size_t)(sep - args[0]);
                 og_copy_str(maker, n + 1 < sizeof maker ? n + 1 : sizeof maker, args[0]);

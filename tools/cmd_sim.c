@@ -288,6 +288,14 @@ int og_cmd_sim(int argc, char **argv)
             return 1;
         }
     }
+    if (!motor && og_ork_sim_count(ork) == 0) {
+        /* nothing to fly: say how to fly it (a RockSim design brings no simulation) */
+        og_args_error("%s has no simulations%s: fly it with a motor, --motor NAME (ogive motors lists them; "
+                      "Estes_C6-5)", file, og_ork_from_rocksim(ork) ? " (a RockSim design brings none)" : "");
+        og_ork_free(ork);
+        free(dirs);
+        return OG_USAGE;
+    }
     if (only >= og_ork_sim_count(ork)) {
         og_args_error("--sim %d: %s has %d simulation%s", only + 1, file, og_ork_sim_count(ork),
                       og_ork_sim_count(ork) == 1 ? "" : "s");

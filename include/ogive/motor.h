@@ -131,6 +131,12 @@ OG_EXPORT const char *og_motor_class_for_impulse(og_real total_impulse);
 /* The impulse class of the motor (of its total impulse). */
 OG_EXPORT const char *og_motor_class(const og_motor *m);
 
+/* The class its designation names, as a flyer reads it ("H128W" -> "H", "1/2A6" -> "1/2A", "24G40"
+ * -> "G"): the letter before the average thrust, after any leading digits, spaces and dashes (the
+ * common name's rule). NULL when the designation names none. A maker may certify a motor into a class
+ * its measured impulse (og_motor_class) falls just outside of. */
+OG_EXPORT const char *og_motor_designation_class(const og_motor *m);
+
 /* The common name, as OpenRocket shows it: the designation reduced to its class letter and average
  * thrust ("H128W" -> "H128"; designations of another form are kept, spaces removed), then "-" and the
  * delay: "C6-5", "C6-P" for OG_MOTOR_PLUGGED, "D12-2.5" for a fractional delay (one decimal);

@@ -276,6 +276,27 @@ const char *og_motor_class(const og_motor *m)
     return og_motor_class_for_impulse(m->total_impulse);
 }
 
+const char *og_motor_designation_class(const og_motor *m)
+{
+    static const char *const letters[] = {"A", "B", "C", "D", "E", "F", "G", "H", "I", "J", "K", "L", "M",
+                                          "N", "O", "P", "Q", "R", "S", "T", "U", "V", "W", "X", "Y", "Z"};
+    static const char *const fractions[] = {"1/8A", "1/4A", "1/2A"};
+    const char *d = m->designation;
+    int k;
+    for (k = 0; k < 3; k++)
+        if (d[0] == '1' && d[1] == '/' && d[2] == fractions[k][2] && (d[3] == 'A' || d[3] == 'a'))
+            return fractions[k];
+    while (*d >= '0' && *d <= '9')
+        d++;
+    while (*d == ' ' || *d == '-')
+        d++;
+    if (d[0] >= 'a' && d[0] <= 'z' && d[1] >= '0' && d[1] <= '9')
+        return letters[d[0] - 'a'];
+    if (d[0] >= 'A' && d[0] <= 'Z' && d[1] >= '0' && d[1] <= '9')
+        return letters[d[0] - 'A'];
+    return NULL;
+}
+
 /* ---- the common name ---- */
 
 static int is_digit(char c)

@@ -47,6 +47,42 @@ static void nearest_names(const og_motordb *db, const size_t *near, size_t n, ch
     }
 }
 
+/* The motors other than `chosen` that match maker and designation as well as it does, named into
+ * buf ("; 9 others match: Cesaroni G80 (Cesaroni_G80.rse), ..."), from their names alone (no curve
+ * is parsed). */
+static void other_matches(const og_motordb *db, size_t chosen, const char *maker, const char *designation,
+                          og_motordb_match how, char *buf, size_t size)
+{
+    og_motor *probe = malloc(sizeof *probe);
+    size_t k, n = og_motordb_count(db), others = 0, used = 0;
+    char list[400] = "";
+    buf[0] = '\0';
+    if (!probe)
+        return;
+    for (k = 0; k < n; k++) {
+        const char *d, *m;
+        og_error err;
+        if (k == chosen || !(m = og_motordb_name(db, k, &d, NULL, NULL)))
+            continue;
+        og_motor_init(probe);
+        if (og_motor_set_names(probe, m, d, &err) != OG_OK)
+            continue;
+        if (og_motordb_matches(probe, maker, designation) != how)
+            continue;
+        if (others++ < 5 && used < sizeof list) {
+            const char *src = og_motordb_origin(db, k), *slash = src ? strrchr(src, '/') : NULL;
+            int w = snprintf(list + used, sizeof list - used, "%s%s %s (%s)", used ? ", " : "",
+                             og_motorfile_manufacturer(m, NULL), d, slash ? slash + 1 : src ? src : "?");
+            if (w > 0)
+                used += (size_t)w;
+        }
+    }
+    free(probe);
+    if (others)
+        snprintf(buf, size, "; %lu other%s match%s: %s%s", (unsigned long)others, others == 1 ? "" : "s",
+                 others == 1 ? "es" : "", list, others > 5 ? ", ..." : "");
+}
+
 og_status og_motordb_resolve(const og_motordb *db, const og_rocket *r, int config, const og_motor *motors[OG_MAX_MOUNTS],
                              char *note, size_t note_size, og_error *err)
 {
@@ -72,8 +108,13 @@ og_status og_motordb_resolve(const og_motordb *db, const og_rocket *r, int confi
         if (k == OG_MOTORDB_NONE) {
             k = og_motordb_lookup(db, maker, designation, &how);
             if (k != OG_MOTORDB_NONE) {
-                const char *found;
-                og_motordb_name(db, k, &found, NULL, NULL);
+                const char *found, *found_maker = og_motordb_name(db, k, &found, NULL, NULL);
+                const char *src = og_motordb_origin(db, k), *slash = src ? strrchr(src, '/') : NULL;
+                char flew[300], others[600];
+                /* which motor flew, from which file, and which others would have matched as well */
+                snprintf(flew, sizeof flew, ": flew %s %s (%s)", og_motorfile_manufacturer(found_maker, NULL), found,
+                         slash ? slash + 1 : src ? src : "?");
+                other_matches(db, k, maker, designation, how, others, sizeof others);
                 used = append(note, note_size, used, "%s%s %s matched by name%s", used ? "; " : "", maker,
                               designation, "");
                 if (how != OG_MOTORDB_MATCH_NAME)
@@ -85,6 +126,7 @@ og_status og_motordb_resolve(const og_motordb *db, const og_rocket *r, int confi
                 if (digest[0])
                     used = append(note, note_size, used, "%s%s%s%s", " (its digest is not in the database)", "", "",
                                   "");
+                used = append(note, note_size, used, "%s%s%s%s", flew, others, "", "");
             }
         }
         if (k == OG_MOTORDB_NONE) {
