@@ -291,5 +291,14 @@ if io_enabled and tools_enabled
       args: [files('rocksim_cli_test.py'), ogive_cli, meson.project_source_root(),
              meson.project_source_root() / '..' / 'shared'],
       suite: 'reference', timeout: 300)
+    # the flight and design warnings against those OpenRocket 24 stored with its flights, and aero's CG
+    # at ignition against OpenRocket's (docs/warnings.md)
+    test('warnings', python3_cli,
+      args: [files('warnings_test.py'), ogive_cli, meson.project_source_root()],
+      suite: 'reference', timeout: 300)
+    # motors' classes and names, designs without simulations, outdated stored results (docs/motors.md)
+    test('flyer-cli', python3_cli,
+      args: [files('flyer_cli_test.py'), ogive_cli, meson.project_source_root() / '..' / 'shared'],
+      suite: 'reference', timeout: 300)
   endif
 endif
