@@ -620,6 +620,30 @@ static int branch_of_stage(const og_sim *s, int stage)
     return -1;
 }
 
+#if OG_WITH_WARNINGS
+/* A device opening on the main branch on its way up: the optimum delay is that of the flight without
+ * it, as OpenRocket finds it (docs/warnings.md), by flying a copy on which no device opens to its
+ * apogee. Host builds only (OG_WITH_WARNINGS): the copy is an og_sim on the stack. */
+static void coast_optimum(og_sim *s)
+{
+    og_sim coast;
+    int k;
+    if (s->branch[0].descending || s->internal.coasting || !s->branch[0].lifted)
+        return;
+    coast = *s;
+    coast.internal.coasting = 1;
+    coast.config.trace = NULL;
+    memset(&coast.config.listener, 0, sizeof coast.config.listener);
+    for (k = 0; k < s->model->recovery_count; k++)
+        coast.deployed[k] = 1;
+    while (!coast.done && !coast.branch[0].descending && coast.branch[0].active)
+        if (og_sim_step(&coast, NULL, 0) < 0)
+            return;
+    if (coast.branch[0].descending && coast.internal.last_burnout >= 0)
+        s->summary.optimum_delay = (og_real)(coast.summary.apogee_time - coast.internal.last_burnout);
+}
+#endif
+
 static void deploy(og_sim *s, int r, og_sim_event *out, int max, int *n)
 {
     const og_model_recovery *rv = &s->model->recovery[r];
@@ -627,7 +651,10 @@ static void deploy(og_sim *s, int r, og_sim_event *out, int max, int *n)
     og_branch *b;
     if (s->deployed[r] || bi < 0)
         return;
-    og_watch_deploying(s, r, bi);
+#if OG_WITH_WARNINGS
+    if (bi == 0)
+        coast_optimum(s);
+#endif
     b = &s->branch[bi];
     s->deployed[r] = 1;
     if (b->tumbling) {

@@ -124,34 +124,6 @@ void og_watch_init(og_sim *s)
 #endif
 }
 
-void og_watch_deploying(og_sim *s, int r, int bi)
-{
-#if OG_WITH_WARNINGS
-    /* a device opening on the way up: the optimum delay is that of the flight without it, as
-     * OpenRocket finds it, by a coast flight of a copy on which no device opens, to its apogee */
-    og_sim coast;
-    int k;
-    (void)r;
-    if (bi != 0 || s->branch[0].descending || s->internal.coasting || !s->branch[0].lifted)
-        return;
-    coast = *s;
-    coast.internal.coasting = 1;
-    coast.config.trace = NULL;
-    memset(&coast.config.listener, 0, sizeof coast.config.listener);
-    for (k = 0; k < s->model->recovery_count; k++)
-        coast.deployed[k] = 1;
-    while (!coast.done && !coast.branch[0].descending && coast.branch[0].active)
-        if (og_sim_step(&coast, NULL, 0) < 0)
-            return;
-    if (coast.branch[0].descending && coast.internal.last_burnout >= 0)
-        s->summary.optimum_delay = (og_real)(coast.summary.apogee_time - coast.internal.last_burnout);
-#else
-    (void)s;
-    (void)r;
-    (void)bi;
-#endif
-}
-
 void og_watch_event(og_sim *s, const og_sim_event *e)
 {
     og_sim_summary *sm = &s->summary;

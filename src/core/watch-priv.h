@@ -10,8 +10,6 @@
 
 /* the summary's watched figures NaN (none yet), the limits' zeros their defaults */
 void og_watch_init(og_sim *s);
-/* recovery device r of branch bi is about to open (nothing of it changed yet) */
-void og_watch_deploying(og_sim *s, int r, int bi);
 /* an event just raised (sim->time is the event's) */
 void og_watch_event(og_sim *s, const og_sim_event *e);
 /* the main branch's record of a completed step of length dt (sim->data) */
