@@ -345,7 +345,7 @@ static int assign(og_tui *t)
     uint16_t mount = current_mount(t);
     const og_motor *m;
     og_motor_slot slot, *old;
-    char name[64], label[96];
+    char name[64], label[96], changed[96];
     int i;
     if (s->motor_row < 0 || (size_t)s->motor_row >= s->list_count)
         return OG_TUI_REDRAW;
@@ -360,7 +360,7 @@ static int assign(og_tui *t)
     m = og_motordb_get(t->db, s->list[s->motor_row]);
     memset(&slot, 0, sizeof slot);
     slot.ignition_event = OG_EVENT_AUTOMATIC;
-    /* keep the delay when the motor offers it, else its first (non-plugged) delay */
+    /* a first motor: the middle one of its positive delays; a change keeps the configuration's (below) */
     old = slot_of(r, t->config, mount);
     {
         /* the middle one of the motor's positive delays (a C6 offers 0-3-5-7: 5) */
@@ -371,12 +371,31 @@ static int assign(og_tui *t)
                 positive[np++] = m->delays[i];
         slot.delay = np ? positive[np / 2] : m->delay_count ? m->delays[0] : OG_MOTOR_PLUGGED;
     }
+    changed[0] = 0;
     if (old) {
-        for (i = 0; i < m->delay_count; i++)
-            if (m->delays[i] == old->delay)
-                slot.delay = old->delay;
         slot.ignition_event = old->ignition_event;
         slot.ignition_delay = old->ignition_delay;
+    }
+    if (old && og_rocket_text(r, old->designation)[0]) {
+        /* the configuration's delay survives the change: plugged stays plugged, an offered delay stays,
+         * else the nearest offered one is taken and said (docs/motors.md) */
+        int offered = old->delay < 0, best = -1;
+        for (i = 0; i < m->delay_count && !offered; i++)
+            offered = m->delays[i] == old->delay;
+        if (offered)
+            slot.delay = old->delay;
+        else {
+            for (i = 0; i < m->delay_count; i++)
+                if (m->delays[i] >= 0 &&
+                    (best < 0 || fabs((double)(m->delays[i] - old->delay)) < fabs((double)(m->delays[best] - old->delay))))
+                    best = i;
+            slot.delay = best >= 0 ? m->delays[best] : OG_MOTOR_PLUGGED;
+            if (best >= 0)
+                snprintf(changed, sizeof changed, "; its delays lack %g s: the nearest, %g s", (double)old->delay,
+                         (double)slot.delay);
+            else
+                snprintf(changed, sizeof changed, "; it offers no delay: plugged (was %g s)", (double)old->delay);
+        }
     }
     e = malloc(sizeof *e);
     if (!e)
@@ -396,8 +415,8 @@ static int assign(og_tui *t)
     og_doc_end_edit(t);
     free(e);
     rebuild(t);
-    og_tui_message(t, 0, "%s %s in %s (configuration %d)", og_motorfile_manufacturer(m->manufacturer, NULL), name,
-                   og_rocket_text(r, r->components[mount].name), t->config + 1);
+    og_tui_message(t, changed[0] != 0, "%s %s in %s (configuration %d)%s", og_motorfile_manufacturer(m->manufacturer, NULL),
+                   name, og_rocket_text(r, r->components[mount].name), t->config + 1, changed);
     return OG_TUI_REDRAW;
 }
 
