@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
-"""The flight warnings of `ogive sim --json` against those OpenRocket stored with each simulation of
-the reference designs (../shared/reference/designs: <warning> elements of its <flightdata>), by kind:
-high-speed deployment and supersonic flight, where OpenRocket raises them (docs/warnings.md). Each
-kind must be raised by ogive on a flight where OpenRocket stored it, and not where OpenRocket did not,
-but for the flights listed in EXCUSED with the reason. Also: `ogive aero`'s CG against OpenRocket's at ignition (check_aero_cg). Skips (77) without the reference data.
+"""The flight and design warnings of `ogive sim --json` against those OpenRocket 24 stored with its
+simulations (<warning> elements of its <flightdata>) in the reference designs and the wild corpus's
+OpenRocket 24 files, by kind (OR_KIND: high-speed deployment, supersonic, large angle of attack, event
+after landing, open airframe, discontinuity, gap, overlap, thick, jagged, zero-volume): each kind must
+be raised by ogive on a flight where OpenRocket stored it, and not where OpenRocket did not, but for
+the flights in EXCUSED with the reason (docs/warnings.md). Also: `ogive aero`'s CG against
+OpenRocket's at ignition (check_aero_cg). Skips (77) without the reference data.
 usage: warnings_test.py OGIVE SOURCE_DIR"""
 import gzip, json, os, re, subprocess, sys, zipfile
 
