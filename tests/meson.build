@@ -56,6 +56,7 @@ test_table = [
 if io_enabled
   regress_exe = executable('test_regress',
     files('test_regress.c', 'fuzz/fuzz_ork.c', 'fuzz/fuzz_motorfile.c', 'fuzz/fuzz_design.c', 'fuzz/fuzz_rkt.c',
+          'fuzz/fuzz_motordb.c',
           'fuzz/fuzz-common.c') + io_sources,
     include_directories: [inc, include_directories('.', '../src/io')],
     link_with: [libogive_ext, libogive_core],
@@ -74,6 +75,8 @@ if io_enabled
              '-DOG_SHARED_DIR="' + meson.project_source_root() / '..' / 'shared' + '"'],
     link_args: ['-Wl,--wrap=write', '-Wl,--wrap=fsync', '-Wl,--wrap=rename', '-Wl,--wrap=inflateInit2_'])
   test('save', save_exe, suite: 'io', timeout: 120)
+  # a save over a hard-linked file on a real full disk (a 1 MiB tmpfs; skipped where it cannot mount)
+  test('save-full-disk', save_exe, args: ['full-disk'], suite: 'io', timeout: 60)
 endif
 # A motor compiled in as firmware gets it: `ogive motor --c` prints the shipped database's Estes C6 as an
 # og_motor initializer (with an empty HOME, so that no user's motor can stand in), included by the test.
@@ -238,6 +241,7 @@ if get_option('fuzz').enabled() and io_enabled
     ['rkt', files('fuzz/fuzz_rkt.c'), 60],
     ['design', files('fuzz/fuzz_design.c'), 60],
     ['motorfile', files('fuzz/fuzz_motorfile.c'), 30],
+    ['motordb', files('fuzz/fuzz_motordb.c'), 30],
   ]
   foreach f : fuzz_table
     exe = executable('fuzz-' + f[0], f[1] + files('fuzz/fuzz-common.c'),
@@ -285,6 +289,15 @@ if io_enabled and tools_enabled
              meson.project_source_root() / 'docs' / 'cli.md',
              meson.project_source_root() / '..' / 'shared' / 'reference' / 'designs' / 'or24-simple-model-rocket.ork'],
       suite: 'tools', timeout: 300)
+    # The pictures (docs/pictures.md): every SVG parses with its elements, the templates measure what
+    # the designs' XML says; in the default build each is also opened in headless Chromium (skipped,
+    # saying why, without it); the float and sanitizer builds draw the bundled design's and one reference design's, without it
+    picture_browser = get_option('real') == 'double' and get_option('b_sanitize') == 'none'
+    test('pictures', python3_cli,
+         args: [files('picture_test.py'), ogive_cli, meson.project_source_root() / 'designs' / 'simple.ork',
+                meson.project_source_root() / '..' / 'shared' / 'reference' / 'designs',
+                meson.current_build_dir() / 'pictures'] + (picture_browser ? ['--browser'] : ['--quick']),
+         suite: 'tools', timeout: 300)
     # every option of every command: the parser takes what the help (printed from the command's option
     # table, tools/args.h) lists, and docs/cli.md's section of the command names each of them
     test('cli-options', python3_cli,

@@ -138,6 +138,10 @@ typedef struct og_doc {
     unsigned next_state;
     unsigned generation;    /* counts every change of the design (results older than it are outdated) */
     int saved_configs;      /* configurations the file held when last loaded or saved */
+    int disk_known;         /* the file as it was on disk when last loaded or saved: */
+    unsigned long long disk_dev, disk_ino; /* another program's save since shows in these */
+    long long disk_size, disk_sec;
+    long disk_nsec;
     char config_id[64];     /* id of the configuration shown when an undo or redo began (t->config
                                follows it) */
     int undo_count, redo_count;
@@ -191,6 +195,7 @@ typedef struct og_tui_sim {
     unsigned run_generation;  /* doc generation when the results were made */
     int run_drag;             /* og_drag_model the results were flown with */
     int running;
+    int outdated_run;         /* the design this run flies changed while it ran: its result is outdated */
     double progress;          /* s of flight simulated so far */
     int have_result;
     og_status result_status;
@@ -382,6 +387,9 @@ og_status og_doc_open(og_tui *t, const char *path, og_error *err);
 og_status og_doc_new(og_tui *t, int template_index, og_error *err);
 og_status og_doc_save(og_tui *t, const char *path, og_error *err);
 void og_doc_close(og_tui *t);
+/* Whether the document's file changed on disk since it was loaded or saved here (another program wrote
+ * it: a save would overwrite that). 0 for a new design, or a file that is gone. */
+int og_doc_changed_on_disk(og_tui *t);
 int og_doc_dirty(const og_tui *t);
 og_rocket *og_doc_rocket(og_tui *t);
 /* Call before changing the design: keeps a snapshot for undo. */
@@ -392,6 +400,9 @@ const char *og_doc_take_note(og_tui *t, char *buf, size_t size);
 /* Call after the change: counts it, recomputes the figures, restarts the quick flight and marks
  * simulations outdated. */
 void og_doc_end_edit(og_tui *t);
+/* The same for an edit of configuration `config` alone (its motors, their delays): only the simulations
+ * that fly it become outdated. */
+void og_doc_end_edit_config(og_tui *t, int config);
 /* Drops the last snapshot when an edit did not happen after all. */
 void og_doc_cancel_edit(og_tui *t);
 int og_doc_undo(og_tui *t);
@@ -429,6 +440,9 @@ void og_sideview_draw(og_tui *t, og_area a);
 void og_tui_sims_reload(og_tui *t);
 void og_tui_sims_clear(og_tui *t);
 void og_tui_sims_outdate(og_tui *t);
+/* Marks outdated the simulations that fly configuration `config` (a simulation of none: the default
+ * one), all for -1; a running one's result will be. */
+void og_tui_sims_outdate_config(og_tui *t, int config);
 /* Points simulation s at configuration `config` of the design (its index and its id). */
 void og_tui_sim_set_config(og_tui *t, og_tui_sim *s, int config);
 /* After configurations were deleted, added or restored: each simulation's index follows its id. */
@@ -439,6 +453,16 @@ void og_tui_sims_collect(og_tui *t);
 void og_tui_sim_run(og_tui *t, int index);
 int og_tui_sims_running(const og_tui *t);
 og_ork_series *og_tui_sim_series(og_tui *t, int index);
+
+/* ==== pictures (pictures.c) ======================================================================== */
+
+/* The design's file name without its extension, then suffix ("-rocket.svg"): beside the design
+ * ("design.ork" in the working directory for a design never saved). */
+void og_tui_picture_path(const og_tui *t, const char *suffix, char *buf, size_t size);
+/* The Design screen's pictures: side view, rear view and templates at 1:1 (A4); says where. */
+int og_tui_write_design_pictures(og_tui *t);
+/* The Plot screen's plot as it shows it; says where. */
+int og_tui_write_plot_picture(og_tui *t);
 const char *og_tui_sim_state_str(og_tui_sim_state s);
 /* The flight time a run is expected to reach (the last run's, else OpenRocket's stored one), NaN. */
 double og_tui_sim_expected_time(const og_tui_sim *s);
