@@ -204,14 +204,23 @@ og_status og_error_set(og_error *err, og_status status, const char *fmt, ...)
 
 /* ---- the ABI stamp (abi-priv.h) ---- */
 
-og_status og_abi_check(og_error *err, uint64_t stamp)
+#if OG_WITH_ABI_DETAIL
+static void put_real_type(sink *s, uint32_t is_float)
 {
-    /* the stamps as 32-bit words (the core's hex digits are 32-bit work on a Cortex-M) */
-    const uint32_t word[4] = { (uint32_t)(stamp >> 32), (uint32_t)stamp, (uint32_t)(OG_ABI_STAMP >> 32),
-                               (uint32_t)OG_ABI_STAMP };
-    size_t name = (size_t)(word[1] >> 16), size = (size_t)(word[1] & 0xffffu);
+    put_str(s, is_float ? "float" : "double");
+}
+#endif
+
+og_status og_abi_check(og_error *err, const og_abi *abi)
+{
+#if OG_WITH_ABI_DETAIL
+    static const uint32_t own[] = OG_ABI_VALUES;
+    uint32_t i;
+    int differ = 0;
+#endif
+    uint64_t stamp = abi ? abi->stamp : 0;
+    size_t name = (size_t)((uint32_t)stamp >> 16), size = (size_t)(stamp & 0xffffu);
     sink s;
-    int i, shift;
     if (stamp == OG_ABI_STAMP) {
         og_error_clear(err);
         return OG_OK;
@@ -232,14 +241,35 @@ og_status og_abi_check(og_error *err, uint64_t stamp)
     s.buf += 2 * name;
     s.size = size;
     s.len = 0;
-    for (i = 0; i < 4; i++) {
-        if (!(i & 1))
-            put_str(&s, i ? " is not the library's 0x" : "ABI stamp 0x");
-        for (shift = 28; shift >= 0; shift -= 4) {
-            unsigned d = (unsigned)(word[i] >> shift & 15u);
-            og_text_char(&s, (char)(d < 10 ? '0' + d : 'a' - 10 + d));
+    put_str(&s, "compiled unlike the library: ");
+#if OG_WITH_ABI_DETAIL
+    /* what differs, when the caller's headers list the same figures (the same ogive): the real type
+     * first, then the limits */
+    for (i = 0; abi->limits + 1u == sizeof own / sizeof own[0] && i <= abi->limits; i++)
+        if (abi->value[i] != own[i]) {
+            if (differ++)
+                put_str(&s, ", ");
+            if (i == 0) {
+                put_str(&s, "og_real ");
+                put_real_type(&s, abi->value[0]);
+            } else {
+                put_str(&s, "OG_MAX_");
+                put_str(&s, abi->limit_name[i - 1]);
+                og_text_char(&s, ' ');
+                og_text_uint(&s, abi->value[i]);
+            }
+            put_str(&s, " (library: ");
+            if (i == 0)
+                put_real_type(&s, own[0]);
+            else
+                og_text_uint(&s, own[i]);
+            og_text_char(&s, ')');
         }
-    }
+    if (!differ)
+        put_str(&s, "its structs differ (other ogive headers)");
+#else
+    put_str(&s, "other limits, real type or headers");
+#endif
     s.buf[s.len] = '\0';
     return OG_ERR_ABI;
 }

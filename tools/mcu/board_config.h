@@ -38,3 +38,5 @@
 #define OG_WITH_WARNINGS 0
 #define OG_MAX_FLIGHT_WARNINGS 1
 #define OG_MAX_DESIGN_WARNINGS 1
+/* the ABI refusal says the limits differ, not which (ogive/config.h) */
+#define OG_WITH_ABI_DETAIL 0
