@@ -8,6 +8,8 @@ test_table = [
   ['mass', files('test_mass.c'), 'core', false],
   ['atmosphere', files('test_atmosphere.c'), 'core', false],
   ['sim', files('test_sim.c'), 'core', false],
+  # each warning on a design that raises it and one that does not (docs/warnings.md)
+  ['warnings-core', files('test_warnings.c'), 'core', false],
   ['sensors', files('test_sensors.c'), 'core', false],
   ['sim-reference', files('test_sim_reference.c'), 'reference', true],
   # every simulation of every real design of ../shared/reference/wild against its stored apogee
@@ -16,6 +18,9 @@ test_table = [
   ['sim-figures', files('test_sim_figures.c'), 'reference', true],
   # the error-controlled integrators: analytic in vacuum, and against converged reference flights
   ['integrator', files('test_integrator.c'), 'reference', true],
+  # the figures a flyer acts on (deployment velocity, optimum delay, max Mach, stability at the guide)
+  # against OpenRocket's stored ones (docs/warnings.md)
+  ['flight-figures', files('test_flight_figures.c'), 'reference', true],
   ['golden', files('test_golden.c'), 'io', true],
   ['ork', files('test_ork.c'), 'io+reference', true],
   # pod sets and parallel stages: rules, placement, mass, the .ork (issue 19)
@@ -307,6 +312,15 @@ if io_enabled and tools_enabled
     test('rocksim-cli', python3_cli,
       args: [files('rocksim_cli_test.py'), ogive_cli, meson.project_source_root(),
              meson.project_source_root() / '..' / 'shared'],
+      suite: 'reference', timeout: 300)
+    # the flight and design warnings against those OpenRocket 24 stored with its flights, and aero's CG
+    # at ignition against OpenRocket's (docs/warnings.md)
+    test('warnings', python3_cli,
+      args: [files('warnings_test.py'), ogive_cli, meson.project_source_root()],
+      suite: 'reference', timeout: 300)
+    # motors' classes and names, designs without simulations, outdated stored results (docs/motors.md)
+    test('flyer-cli', python3_cli,
+      args: [files('flyer_cli_test.py'), ogive_cli, meson.project_source_root() / '..' / 'shared'],
       suite: 'reference', timeout: 300)
   endif
 endif

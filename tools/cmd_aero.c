@@ -20,6 +20,9 @@ static og_aero_breakdown breakdown;
 typedef struct options {
     double mach, aoa, altitude, cg;
     int have_cg, json, sweep, drag;
+    int no_motors;     /* --no-motors: the empty rocket's CG */
+    int with_motors;   /* the CG is the selected configuration's at ignition */
+    char cg_why[400];  /* why it is not, when it is not */
     double from, to, step;
 } options;
 
@@ -105,7 +108,10 @@ static void print_text(const og_rocket *r, const options *o, const og_air *air, 
     printf("  reference     %.1f mm diameter, %.3g m^2\n", 1000.0 * (double)model.stack.reference_length,
            (double)model.stack.reference_area);
     printf("  CP            %8.1f mm from the nose tip\n", 1000.0 * (double)f->cp);
-    printf("  CG            %8.1f mm %s\n", 1000.0 * cg, o->have_cg ? "(given)" : "(without motors; --cg to give one)");
+    printf("  CG            %8.1f mm %s\n", 1000.0 * cg,
+           o->have_cg       ? "(given)"
+           : o->with_motors ? "(with the selected configuration's motors, at ignition; --no-motors for the empty rocket)"
+                            : "(without motors; --cg to give one)");
     printf("  stability     %8.2f cal\n", stability(f, cg));
     printf("  CNa           %8.3f /rad\n", (double)f->cn_alpha);
     printf("  CD            %8.4f   friction %.4f, pressure %.4f, base %.4f, parasitic %.4f; axial %.4f\n",
@@ -186,7 +192,9 @@ static const og_option aero_options[] = {
     { "mach", 0, "M", "the Mach number (0 to 10; default 0.3)", 'M' },
     { "aoa", 0, "DEG", "the angle of attack (0 to 180 degrees; default 0)", 'a' },
     { "altitude", 0, "M", "the altitude of the ISA air (-500 to 80000 m; default 0)", 'A' },
-    { "cg", 0, "M", "the CG, m from the nose tip (default: the design's, without motors)", 'c' },
+    { "cg", 0, "M", "the CG, m from the nose tip (default: the selected configuration's at ignition, its motors in)",
+      'c' },
+    { "no-motors", 0, NULL, "the CG of the empty rocket, without motors", 'N' },
     { "sweep", 0, "mach FROM:TO:STEP", "a table of CD and CP against Mach instead (at most 100000 points)", 's' },
     { "drag", 0, "spec|openrocket", "the drag model (default spec)", 'd' },
     { "example", 0, NULL, "the built-in example design instead of a file", 'e' },
@@ -233,6 +241,7 @@ static int parse(options *o, int *example, const char **file, int argc, char **a
         switch (c) {
         case 'j': o->json = 1; break;
         case 'e': *example = 1; break;
+        case 'N': o->no_motors = 1; break;
         case 'd': ok = og_args_drag(v, &o->drag); break;
         case 'M': ok = og_args_real("--mach", v, 0, MACH_MAX, &o->mach); break;
         case 'a': ok = og_args_real("--aoa", v, 0, 180, &o->aoa); break;
@@ -284,7 +293,7 @@ static int load(const char *file, const options *o, og_ork **ork, og_rocket **r)
 }
 
 /* The members every JSON document starts with. */
-static void json_head(og_json *j, const og_rocket *r, const og_ork *ork, const options *o)
+static void json_head(og_json *j, const og_rocket *r, const og_ork *ork, const options *o, double cg)
 {
     og_json_start(j, stdout);
     og_json_object(j, NULL);
@@ -298,19 +307,19 @@ static void json_head(og_json *j, const og_rocket *r, const og_ork *ork, const o
         og_json_string(j, "sweep", "mach");
         og_tool_json_load_warnings(j, "load_warnings", ork);
         og_json_number_fmt(j, "aoa_deg", "%.9g", o->aoa);
-        og_json_number_fmt(j, "cg_m", "%.9g", o->have_cg ? o->cg : (double)table.subtree[OG_ROOT].cg);
+        og_json_number_fmt(j, "cg_m", "%.9g", cg);
     }
     if (o->have_cg)
         og_json_null(j, "cg_includes_motors");
     else
-        og_json_bool(j, "cg_includes_motors", 0);
+        og_json_bool(j, "cg_includes_motors", o->with_motors);
 }
 
 static void print_sweep_text(const og_rocket *r, const options *o, const og_air *air, double cg)
 {
     long n = (long)floor((o->to - o->from) / o->step + 1e-9), p;
     printf("%s: CD and CP against Mach, angle of attack %.2f deg, ISA at %.0f m, CG %.1f mm %s, --drag %s\n",
-           og_rocket_text(r, r->name), o->aoa, o->altitude, 1000.0 * cg, o->have_cg ? "(given)" : "(without motors)",
+           og_rocket_text(r, r->name), o->aoa, o->altitude, 1000.0 * cg, o->have_cg ? "(given)" : o->with_motors ? "(with motors, at ignition)" : "(without motors)",
            og_args_drag_name(o->drag));
     printf("%7s %8s %8s %8s %8s %8s %8s %9s %8s %7s\n", "Mach", "CD", "friction", "pressure", "base", "parasit.",
            "CNa", "CP mm", "stab cal", "warn");
@@ -327,7 +336,7 @@ static void print_sweep_json(const og_rocket *r, const og_ork *ork, const option
 {
     long n = (long)floor((o->to - o->from) / o->step + 1e-9), p;
     og_json j;
-    json_head(&j, r, ork, o);
+    json_head(&j, r, ork, o, cg);
     og_json_array(&j, "points");
     for (p = 0; p <= n; p++) {
         double m = o->from + (double)p * o->step;
@@ -359,10 +368,19 @@ int og_cmd_aero(int argc, char **argv)
     og_atmosphere_init(&atm, NULL);
     og_atmosphere_at(&atm, (og_real)o.altitude, &air);
     cg = o.have_cg ? o.cg : (double)table.subtree[OG_ROOT].cg;
+    if (!o.have_cg && !o.no_motors) {
+        /* the margin a flyer flies: the selected configuration's CG at ignition */
+        double mass, mcg;
+        if (og_tool_with_motors(r, NULL, 0, &mass, &mcg, o.cg_why, sizeof o.cg_why)) {
+            cg = mcg;
+            o.with_motors = 1;
+        } else if (!o.json)
+            fprintf(stderr, "ogive aero: the CG without motors: %s\n", o.cg_why);
+    }
     if (!o.sweep) {
         og_aero_forces f = evaluate(o.mach, &o, &air, cg);
         if (o.json) {
-            json_head(&j, r, ork, &o);
+            json_head(&j, r, ork, &o, cg);
             json_point(&j, r, o.mach, o.aoa, &f, cg);
             og_json_end(&j);
             og_json_finish(&j);

@@ -457,6 +457,17 @@ static void json_checks_landings(og_json *j, const disp_job *d)
         og_json_number(j, "distance_beyond_fraction", d->sum.distance_fail);
     og_json_number(j, "not_flown_fraction", d->sum.not_flown);
     og_json_end(j);
+    /* the fraction of all flights raising each warning (docs/warnings.md), those raised at all */
+    og_json_array(j, "warnings");
+    for (i = 0; i < OG_WARN_KIND_COUNT; i++)
+        if (d->sum.warning_fraction[i] > 0) {
+            og_json_object(j, NULL);
+            og_json_string(j, "kind", og_warning_str((og_warning_kind)i));
+            og_json_string(j, "text", og_warning_text((og_warning_kind)i));
+            og_json_number(j, "fraction", d->sum.warning_fraction[i]);
+            og_json_end(j);
+        }
+    og_json_end(j);
     og_json_array(j, "landings");
     for (i = 0; i < d->flights; i++) {
         og_disp_latlon(d->site[0], d->site[1], (double)r[i].landing_east, (double)r[i].landing_north, &lat, &lon);
@@ -537,6 +548,15 @@ static void print_text(const disp_job *d)
         printf("  landing beyond %g m: %.2f %% of the flights\n", d->max_dist, 100.0 * sum->distance_fail);
     if (sum->not_flown > 0)
         printf("  did not fly to a landing: %.2f %% of the flights\n", 100.0 * sum->not_flown);
+    {
+        int k, shown = 0;
+        for (k = 0; k < OG_WARN_KIND_COUNT; k++)
+            if (sum->warning_fraction[k] > 0) {
+                if (!shown++)
+                    printf("\n  warnings (docs/warnings.md), the fraction of the flights raising each:\n");
+                printf("  %6.2f %%  %s\n", 100.0 * sum->warning_fraction[k], og_warning_text((og_warning_kind)k));
+            }
+    }
 }
 
 /* ==== the command ===================================================================================== */

@@ -49,6 +49,23 @@ static const char *delay_text(const og_motor *m, char *buf, size_t size)
 
 static og_json jw; /* the --json document of ogive motors and ogive motor */
 
+/* The class a flyer picks by: the designation's (certification levels go by it), its measured
+ * impulse class beside it where they differ ("H (G)"); the measured one alone when the designation
+ * names none (docs/motors.md). */
+static const char *flyer_class(const og_motor *m)
+{
+    return og_motor_designation_class(m) ? og_motor_designation_class(m) : og_motor_class(m);
+}
+
+static const char *class_text(const og_motor *m, char *buf, size_t size)
+{
+    if (strcmp(flyer_class(m), og_motor_class(m)))
+        snprintf(buf, size, "%s (%s)", flyer_class(m), og_motor_class(m));
+    else
+        snprintf(buf, size, "%s", og_motor_class(m));
+    return buf;
+}
+
 static void print_json_motor(const og_motor *m, const char *source, int with_curve)
 {
     char name[OG_MAX_NAME + 8];
@@ -59,7 +76,8 @@ static void print_json_motor(const og_motor *m, const char *source, int with_cur
     og_json_string(&jw, "designation", m->designation);
     og_json_string(&jw, "common_name", og_motor_common_name(m, OG_MOTOR_NO_DELAY, name, sizeof name));
     og_json_string(&jw, "type", og_motorfile_type_str(m->type));
-    og_json_string(&jw, "class", og_motor_class(m));
+    og_json_string(&jw, "class", flyer_class(m));
+    og_json_string(&jw, "impulse_class", og_motor_class(m));
     og_json_number(&jw, "diameter_m", (double)m->diameter);
     og_json_number(&jw, "length_m", (double)m->length);
     og_json_number(&jw, "total_impulse_n_s", (double)og_motor_total_impulse(m));
@@ -127,13 +145,13 @@ static const char *shown(const char *s, char *buf, size_t size)
 static og_status print_added(void *user, const og_motor *m, int line, og_error *err)
 {
     collected_motors *c = user;
+    char cls[32], maker[OG_MAX_NAME * 4], designation[OG_MAX_NAME * 4];
     (void)line;
     (void)err;
-    char maker[OG_MAX_NAME * 4], designation[OG_MAX_NAME * 4];
     printf("  %-20s %-14s class %-4s %5.1f mm  %8.2f N s  %s  (%s)\n",
            shown(og_motorfile_manufacturer(m->manufacturer, NULL), maker, sizeof maker),
-           shown(m->designation, designation, sizeof designation), og_motor_class(m), 1000.0 * (double)m->diameter,
-           (double)og_motor_total_impulse(m), m->digest, c->where);
+           shown(m->designation, designation, sizeof designation), class_text(m, cls, sizeof cls),
+           1000.0 * (double)m->diameter, (double)og_motor_total_impulse(m), m->digest, c->where);
     c->count++;
     return OG_OK;
 }
@@ -436,7 +454,7 @@ static int valid_class(const char *s)
 }
 
 static const og_option motors_options[] = {
-    { "class", 0, "C", "only motors of class C (1/8A, 1/4A, 1/2A, A to O)", 'c' },
+    { "class", 0, "C", "only motors of class C (1/8A, 1/4A, 1/2A, A to O), as their designation names it", 'c' },
     { "manufacturer", 0, "M", "only motors of manufacturer M (its name or abbreviation)", 'm' },
     { "diameter", 0, "MM", "only motors of that diameter (1 to 1000 mm, to 0.5 mm)", 'd' },
     { "json", 0, NULL, "print JSON (docs/cli.md) instead of text", 'j' },
@@ -493,7 +511,8 @@ static int motors_parse(motors_opts *o, int argc, char **argv)
 
 static int motors_wanted(const motors_opts *o, const og_motor *m)
 {
-    if (o->want_class && strcasecmp(og_motor_class(m), o->want_class) != 0) /* "c" is C, "1/2a" is 1/2A */
+    /* by the designation's class, as a flyer picks ("c" is C, "1/2a" is 1/2A) */
+    if (o->want_class && strcasecmp(flyer_class(m), o->want_class) != 0)
         return 0;
     if (o->want_maker && !og_motordb_matches(m, o->want_maker, NULL))
         return 0;
@@ -502,16 +521,16 @@ static int motors_wanted(const motors_opts *o, const og_motor *m)
 
 static void motors_text_head(void)
 {
-    printf("%-20s %-12s %-5s %6s %6s %9s %8s %8s %7s  %-12s %s\n", "manufacturer", "designation", "class", "dia",
+    printf("%-20s %-12s %-9s %6s %6s %9s %8s %8s %7s  %-12s %s\n", "manufacturer", "designation", "class", "dia",
            "length", "impulse", "average", "peak", "burn", "delays", "file");
-    printf("%-20s %-12s %-5s %6s %6s %9s %8s %8s %7s\n", "", "", "", "mm", "mm", "N s", "N", "N", "s");
+    printf("%-20s %-12s %-9s %6s %6s %9s %8s %8s %7s\n", "", "", "", "mm", "mm", "N s", "N", "N", "s");
 }
 
 static void motors_text_row(const og_motor *m, const char *origin)
 {
-    char delays[96];
-    printf("%-20s %-12s %-5s %6.1f %6.1f %9.2f %8.2f %8.2f %7.2f  %-12s %s\n",
-           og_motorfile_manufacturer(m->manufacturer, NULL), m->designation, og_motor_class(m),
+    char delays[96], cls[32];
+    printf("%-20s %-12s %-9s %6.1f %6.1f %9.2f %8.2f %8.2f %7.2f  %-12s %s\n",
+           og_motorfile_manufacturer(m->manufacturer, NULL), m->designation, class_text(m, cls, sizeof cls),
            1000.0 * (double)m->diameter, 1000.0 * (double)m->length, (double)og_motor_total_impulse(m),
            (double)og_motor_average_thrust(m), (double)og_motor_peak_thrust(m), (double)og_motor_burn_time(m),
            delay_text(m, delays, sizeof delays), base_name(origin));
@@ -623,9 +642,9 @@ static void plot(const og_motor *m)
 
 static void print_text_motor(const og_motor *m, const char *source)
 {
-    char name[OG_MAX_NAME + 8], delays[96];
+    char name[OG_MAX_NAME + 8], delays[96], cls[32];
     printf("%s %s (%s, class %s, %s)\n", og_motorfile_manufacturer(m->manufacturer, NULL), m->designation,
-           og_motor_common_name(m, OG_MOTOR_NO_DELAY, name, sizeof name), og_motor_class(m),
+           og_motor_common_name(m, OG_MOTOR_NO_DELAY, name, sizeof name), class_text(m, cls, sizeof cls),
            og_motorfile_type_str(m->type));
     printf("  diameter         %8.1f mm\n", 1000.0 * (double)m->diameter);
     printf("  length           %8.1f mm\n", 1000.0 * (double)m->length);
@@ -841,8 +860,9 @@ static int motor_from_db(const char *const args[2], int nargs, int json, int *sh
         og_copy_str(maker, sizeof maker, args[0]);
         og_copy_str(designation, sizeof designation, args[1]);
     } else {
-        /* "Estes C6-5" or "Estes/C6" in one argument, or a designation alone */
-        const char *sep = strpbrk(args[0], " /:");
+        /* "Estes C6-5", "Estes/C6" or "Estes_C6-5" (as sim --motor takes it) in one argument, or a
+         * designation alone */
+        const char *sep = strpbrk(args[0], " /:_");
         if (sep && !is_digest(args[0])) {
             size_t n = (size_t)(sep - args[0]);
             og_copy_str(maker, n + 1 < sizeof maker ? n + 1 : sizeof maker, args[0]);

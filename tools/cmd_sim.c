@@ -304,6 +304,13 @@ static int prepare(sim_opts *o, og_ork **ork, og_motordb **db)
             return 1;
         }
     }
+    if (!o->motor && og_ork_sim_count(*ork) == 0) {
+        /* nothing to fly: say how to fly it (a RockSim design brings no simulation) */
+        og_args_error("%s has no simulations%s: fly it with a motor, --motor NAME (ogive motors lists them; "
+                      "Estes_C6-5)", o->file, og_ork_from_rocksim(*ork) ? " (a RockSim design brings none)" : "");
+        og_ork_free(*ork);
+        return OG_USAGE;
+    }
     if (o->only >= og_ork_sim_count(*ork)) {
         og_args_error("--sim %d: %s has %d simulation%s", o->only + 1, o->file, og_ork_sim_count(*ork),
                       og_ork_sim_count(*ork) == 1 ? "" : "s");
@@ -330,6 +337,7 @@ typedef struct sim_row {
     const char *status;
     char reason[512], note[512];
     int ran, has_figures;    /* flown to its end; its figures are a flight's (it left the pad) */
+    int outdated;            /* the file marks the stored result outdated: another design's, not compared */
     figures mine, theirs;
     og_fly_result fr;
     int csv_failed;
@@ -345,6 +353,7 @@ static void fly_one(const sim_opts *o, og_ork *ork, const og_motordb *db, int i,
     row->s = s;
     row->index = i;
     row->status = "ok";
+    row->outdated = !strcmp(s->status, "outdated");
     row->theirs.apogee = (double)s->stored.max_altitude;
     row->theirs.max_velocity = (double)s->stored.max_velocity;
     row->theirs.max_acceleration = (double)s->stored.max_acceleration;
@@ -434,13 +443,22 @@ static void text_row(const sim_row *row)
             printf("    %-30s %12.3f", labels[k], a[k]);
         else
             printf("    %-30s %12s", labels[k], "-");
-        if (row->s->has_stored && isfinite(a[k]) && isfinite(b[k]) && b[k] != 0)
+        if (row->s->has_stored && !row->outdated && isfinite(a[k]) && isfinite(b[k]) && b[k] != 0)
             printf(" %12.3f %+7.2f%%\n", b[k], 100.0 * (a[k] - b[k]) / b[k]);
         else
             printf(" %12s\n", "-");
     }
+    if (row->s->has_stored && row->outdated)
+        printf("    OpenRocket's stored result is marked outdated (the design changed since): not compared\n");
     if (row->note[0])
         printf("    note: %s\n", row->note);
+    if (row->ran) {
+        og_tool_print_figures(row->fr.sim);
+        for (k = 0; k < model->warning_count; k++) {
+            char text[256];
+            printf("    DESIGN WARNING: %s\n", og_warning_describe(&model->warnings[k], model->rocket, text, sizeof text));
+        }
+    }
     /* the stages that flew on on their own (a booster set: pods-and-boosters.md 6.4) */
     for (k = 0; row->ran && k < sum->event_count; k++)
         if (sum->events[k].type == OG_SIM_GROUND_HIT && sum->events[k].branch > 0 &&
@@ -490,7 +508,13 @@ static void json_row(og_json *j, const sim_row *row)
         json_figures(j, "ogive", &row->mine);
         og_json_int(j, "steps", sum->steps);
     }
-    if (row->s->has_stored)
+    if (row->ran) {
+        og_tool_json_figures(j, row->fr.sim);
+        og_tool_json_warnings(j, "design_warnings", model->warnings, model->warning_count, model->rocket);
+    }
+    if (row->s->has_stored && row->outdated)
+        og_json_string(j, "openrocket_status", "outdated: not compared");
+    else if (row->s->has_stored)
         json_figures(j, "openrocket", &row->theirs);
     og_json_array(j, "events");
     for (k = 0; row->ran && k < sum->event_count; k++) {

@@ -19,6 +19,7 @@ core_sources = files(
   'pods.c',
   'sim.c',
   'sim-adaptive.c',
+  'warnings.c',
   'sensors.c',
   'motor.c',
   'dispersion.c',

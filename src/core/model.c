@@ -6,6 +6,7 @@
 #include "ogive/sim.h"
 #include "abi-priv.h"
 #include "model-priv.h"
+#include "watch-priv.h"
 #include "pods-priv.h"
 
 
@@ -262,6 +263,7 @@ og_status og_model_compile_with_layout_stamped(og_model *m, const og_rocket *roc
         return st;
     compile_stages(m, rocket, layout, config);
     og_model_sum_stacks(m);
+    og_design_warnings(m, layout);
     if ((st = compile_motors(m, rocket, layout, config, motors, err)) != OG_OK ||
         (st = compile_recovery(m, rocket, config, err)) != OG_OK)
         return st;

@@ -7,6 +7,7 @@
 #include "abi-priv.h"
 #include "atmosphere-priv.h"
 #include "sim-priv.h"
+#include "watch-priv.h"
 
 #define DEG (OG_PI / 180.0)
 
@@ -588,6 +589,7 @@ static void raise(og_sim *s, og_sim_event_type type, int branch, int index, og_s
     e.altitude = s->branch[branch].pos[2];
     if (s->summary.event_count < OG_MAX_SIM_EVENTS)
         s->summary.events[s->summary.event_count++] = e;
+    og_watch_event(s, &e);
     if (out && *n < max)
         out[*n] = e;
     (*n)++;
@@ -604,6 +606,30 @@ static int branch_of_stage(const og_sim *s, int stage)
     return -1;
 }
 
+#if OG_WITH_WARNINGS
+/* A device opening on the main branch on its way up: the optimum delay is that of the flight without
+ * it, as OpenRocket finds it (docs/warnings.md), by flying a copy on which no device opens to its
+ * apogee. Host builds only (OG_WITH_WARNINGS): the copy is an og_sim on the stack. */
+static void coast_optimum(og_sim *s)
+{
+    og_sim coast;
+    int k;
+    if (s->branch[0].descending || s->internal.coasting || !s->branch[0].lifted)
+        return;
+    coast = *s;
+    coast.internal.coasting = 1;
+    coast.config.trace = NULL;
+    memset(&coast.config.listener, 0, sizeof coast.config.listener);
+    for (k = 0; k < s->model->recovery_count; k++)
+        coast.deployed[k] = 1;
+    while (!coast.done && !coast.branch[0].descending && coast.branch[0].active)
+        if (og_sim_step(&coast, NULL, 0) < 0)
+            return;
+    if (coast.branch[0].descending && coast.internal.last_burnout >= 0)
+        s->summary.optimum_delay = (og_real)(coast.summary.apogee_time - coast.internal.last_burnout);
+}
+#endif
+
 static void deploy(og_sim *s, int r, og_sim_event *out, int max, int *n)
 {
     const og_model_recovery *rv = &s->model->recovery[r];
@@ -611,12 +637,12 @@ static void deploy(og_sim *s, int r, og_sim_event *out, int max, int *n)
     og_branch *b;
     if (s->deployed[r] || bi < 0)
         return;
+#if OG_WITH_WARNINGS
+    if (bi == 0)
+        coast_optimum(s);
+#endif
     b = &s->branch[bi];
     s->deployed[r] = 1;
-    if (bi == 0 && s->summary.deployment_velocity != s->summary.deployment_velocity)
-        s->summary.deployment_velocity = (og_real)og_sqrt(b->vel[0] * b->vel[0] +
-                                                       b->vel[1] * b->vel[1] +
-                                                       b->vel[2] * b->vel[2]);
     if (b->tumbling) {
         b->tumbling = 0;
         b->drag_area = 0;
@@ -678,8 +704,10 @@ static void separate_on(og_sim *s, og_event_kind event, int stage, og_sim_event 
     const og_model *m = s->model;
     if (stage < 1 || stage >= m->stage_count || m->separation_event[stage] != event)
         return;
-    if (stage != s->attached_lowest)
+    if (stage != s->attached_lowest) {
+        og_watch_separation_order(s, stage);
         return;
+    }
     if (m->separation_delay[stage] > 0)
         schedule(s, s->time + m->separation_delay[stage], ACT_SEPARATE, stage);
     else
@@ -806,6 +834,7 @@ og_status og_sim_init_stamped(og_sim *s, const og_model *model, const og_launch 
     s->summary.rod_velocity = (og_real)NAN;
     s->attached_lowest = model->stage_count - 1;
     s->internal.last_burnout = (og_real)-1;
+    og_watch_init(s);
 
     /* the launch rod: leaning rod_angle from vertical towards rod_direction (clockwise from north), or
      * into the wind, that is towards where it comes from */
@@ -1123,10 +1152,14 @@ static void apogee_event(og_sim *s, og_num t, og_num dt, const state *s0, state 
                                                                                 : s->internal.max_altitude_seen);
     s->summary.apogee_time = (og_real)t_ap;
     store_state(b, s1);
-    s->time = (og_real)(t + dt);
-    raise(s, OG_SIM_APOGEE, 0, -1, out, max, n);
-    if (s->internal.last_burnout >= 0)
+    /* unless a device opened before the apogee, whose coast flight gave it (og_watch_deploying) */
+    if (s->internal.last_burnout >= 0 && s->summary.optimum_delay != s->summary.optimum_delay)
         s->summary.optimum_delay = (og_real)(t_ap - s->internal.last_burnout);
+    /* the event at the apogee's own time (the summary's time to apogee); what it deploys at the
+     * step's end, whose state the branch holds */
+    s->time = (og_real)t_ap;
+    raise(s, OG_SIM_APOGEE, 0, -1, out, max, n);
+    s->time = (og_real)(t + dt);
     deploy_on(s, OG_EVENT_APOGEE, -1, out, max, n);
     *s1 = load_state(b);
 }
@@ -1285,6 +1318,7 @@ static og_status record_step(og_sim *s, og_num dt, og_sim_event *out, int max, i
     /* nothing changes the state before the next step starts (but a listener might): its k1 */
     store_deriv(s, &kn);
     s->internal.k1_valid = 1;
+    og_watch_step(s, dt);
     if (s->data.total_velocity > s->summary.max_velocity)
         s->summary.max_velocity = s->data.total_velocity;
     /* OpenRocket's maximum is that of the free flight: the opening shock of a deployment is not in it */
