@@ -739,6 +739,9 @@ static void test_shipped_database(void **state)
         {"AeroTech", "H128W"},     {"AT", "H128W-M"},        {"Aerotech", "H669N"}, {"AeroTech", "I211W"},
         {"AeroTech", "J350W"},     {"Cesaroni Technology", "1635K445-17A"},        {"CTI", "K445"},
         {"Cesaroni", "K445"},      {"Loki Research", "H90-LR"},                    {"Loki", "H90LR"},
+        /* sold since 2015: in OpenRocket's list of 2025 */
+        {"AeroTech", "O5500X-PS"}, {"AeroTech", "N4000W-PS"}, {"AeroTech", "J435WS"}, {"AeroTech", "H283ST"},
+        {"AeroTech", "F67C"},      {"AeroTech", "F51NT"},     {"Loki Research", "N5500LW"},
     };
     og_motordb *db = og_motordb_new();
     og_error err;
@@ -767,12 +770,17 @@ static void test_shipped_database(void **state)
                      og_motordb_error_count(db) ? og_motordb_error(db, 0)->message : "");
         assert_true(m->finished);
         assert_true(m->point_count >= 2);
-        if (!OG_REAL_IS_FLOAT) {
+        /* a file's curve: its digest computed again; OpenRocket's list: the digest OpenRocket stored, which
+         * the list's columns do not always determine (a RockSim file's mass curve is not in it) */
+        if (!OG_REAL_IS_FLOAT && strstr(og_motordb_origin(db, i), "thrustcurve-20")) {
             og_motorfile_digest(m, digest);
             if (strcmp(digest, m->digest))
                 fail_msg("%s %s: digest %s, stored %s", m->manufacturer, m->designation, digest, m->digest);
         }
-        assert_non_null(strstr(og_motordb_origin(db, i), "thrustcurve-20"));
+        if (!strstr(og_motordb_origin(db, i), "thrustcurve-20") &&
+            !strstr(og_motordb_origin(db, i), "openrocket-2025/thrustcurves.jsonl:"))
+            fail_msg("record %lu: origin %s", (unsigned long)i, og_motordb_origin(db, i));
+        assert_true(og_motordb_available(db, i) >= -1 && og_motordb_available(db, i) <= 1);
     }
     og_motordb_free(db);
 }
@@ -798,9 +806,9 @@ static void write_db(const char *path, const char *format, const char *count, co
 }
 
 #define REC_C6 "0123456789abcdef0123456789abcdef\t3\tEstes\tC6\tsingle-use\t0.018\t0.07\t3,5,P\t0.0125\t0.0245\t" \
-               "8.19\t1.8\t0 0.1 0.2 1 1.8\t0 5 14 4.5 0\t-\t-\tmine/C6.eng\n"
+               "8.19\t1.8\t0 0.1 0.2 1 1.8\t0 5 14 4.5 0\t-\t-\tmine/C6.eng\tyes\tC6-OR,XC6\n"
 #define REC_A8 "fedcba9876543210fedcba9876543210\t1\tES\tA8\tsingle-use\t0.018\t0.07\t3\t0.003\t0.016\t" \
-               "2.5\t0.7\t0 0.1 0.7\t0 10 0\t0.003 0.002 0\t0.035 0.035 0.036\tmine/A8.rse\n"
+               "2.5\t0.7\t0 0.1 0.7\t0 10 0\t0.003 0.002 0\t0.035 0.035 0.036\tmine/A8.rse\t-\t-\n"
 
 /* GIVEN small databases written here WHEN loaded THEN a good one gives its motors (figures, delays, a
  * mass and CG curve, the stored digest); a damaged byte, another format, a wrong count and a record
@@ -817,7 +825,7 @@ static void test_database_format(void **state)
     make_dir(tmp_root);
     snprintf(path, sizeof path, "%s/t.ogm", tmp_root);
 
-    write_db(path, "1", "2", REC_C6 REC_A8, 0);
+    write_db(path, "2", "2", REC_C6 REC_A8, 0);
     db = og_motordb_new();
     assert_int_equal(og_motordb_add_database(db, path, &err), OG_OK);
     assert_int_equal(og_motordb_count(db), 2);
@@ -830,6 +838,19 @@ static void test_database_format(void **state)
     assert_near(og_motor_total_impulse(m), 0.5 * 0.1 * 5 + 0.5 * 0.1 * 19 + 0.5 * 0.8 * 18.5 + 0.5 * 0.8 * 4.5,
                 1e-6, 0);
     assert_string_equal(og_motordb_origin(db, og_motordb_find(db, "Estes", "C6")), "mine/C6.eng");
+    /* OpenRocket's availability, and its other names: each finds the motor, by name */
+    assert_int_equal(og_motordb_available(db, og_motordb_find(db, "Estes", "C6")), 1);
+    assert_int_equal(og_motordb_available(db, og_motordb_find(db, "Estes", "A8")), -1);
+    assert_string_equal(og_motordb_aliases(db, og_motordb_find(db, "Estes", "C6")), "C6-OR,XC6");
+    assert_null(og_motordb_aliases(db, og_motordb_find(db, "Estes", "A8")));
+    {
+        og_motordb_match how;
+        assert_int_equal(og_motordb_lookup(db, "Estes", "XC6", &how), og_motordb_find(db, "Estes", "C6"));
+        assert_int_equal(how, OG_MOTORDB_MATCH_NAME);
+        assert_int_equal(og_motordb_lookup(db, "ES", "C6-OR", &how), og_motordb_find(db, "Estes", "C6"));
+        assert_int_equal(how, OG_MOTORDB_MATCH_NAME);
+        assert_int_equal(og_motordb_find(db, "Estes", "XC7"), OG_MOTORDB_NONE);
+    }
     m = og_motordb_get(db, og_motordb_find_digest(db, "FEDCBA9876543210FEDCBA9876543210"));
     assert_non_null(m);
     assert_true(m->has_mass_curve && m->has_cg_curve);
@@ -837,7 +858,7 @@ static void test_database_format(void **state)
     og_motordb_free(db);
 
     /* one byte changed */
-    write_db(path, "1", "2", REC_C6 REC_A8, 1);
+    write_db(path, "2", "2", REC_C6 REC_A8, 1);
     db = og_motordb_new();
     assert_int_equal(og_motordb_add_database(db, path, &err), OG_ERR_PARSE);
     assert_non_null(strstr(err.message, "checksum"));
@@ -852,18 +873,25 @@ static void test_database_format(void **state)
     assert_non_null(strstr(err.message, "format 9"));
     og_motordb_free(db);
     /* a count that is not the file's */
-    write_db(path, "1", "3", REC_C6 REC_A8, 0);
+    write_db(path, "2", "3", REC_C6 REC_A8, 0);
     db = og_motordb_new();
     assert_int_equal(og_motordb_add_database(db, path, &err), OG_ERR_PARSE);
     assert_non_null(strstr(err.message, "3 motors"));
     og_motordb_free(db);
     /* the second record (line 6) without its origin */
-    write_db(path, "1", "2", REC_C6 "fedcba9876543210fedcba9876543210\t1\tES\tA8\tsingle-use\t0.018\t0.07\t3\t0.003\t"
+    write_db(path, "2", "2", REC_C6 "fedcba9876543210fedcba9876543210\t1\tES\tA8\tsingle-use\t0.018\t0.07\t3\t0.003\t"
                              "0.016\t2.5\t0.7\t0 0.1 0.7\t0 10 0\t-\t-\n", 0);
     db = og_motordb_new();
     assert_int_equal(og_motordb_add_database(db, path, &err), OG_ERR_PARSE);
     assert_int_equal(err.line, 6);
-    assert_non_null(strstr(err.message, "line 6: a record needs 17 fields"));
+    assert_non_null(strstr(err.message, "line 6: a record needs 19 fields"));
+    og_motordb_free(db);
+    /* an availability that is not yes, no or - */
+    write_db(path, "2", "2", REC_C6 "fedcba9876543210fedcba9876543210\t1\tES\tA8\tsingle-use\t0.018\t0.07\t3\t0.003\t"
+                             "0.016\t2.5\t0.7\t0 0.1 0.7\t0 10 0\t-\t-\tmine/A8.rse\tmaybe\t-\n", 0);
+    db = og_motordb_new();
+    assert_int_equal(og_motordb_add_database(db, path, &err), OG_ERR_PARSE);
+    assert_non_null(strstr(err.message, "line 6: a malformed record (availability"));
     og_motordb_free(db);
     remove_tree(tmp_root);
 }
@@ -977,7 +1005,7 @@ static void test_user_wins(void **state)
     memcpy(body, c6_digest, OG_MOTOR_DIGEST_SIZE - 1);
     snprintf(body + n, sizeof body - n, "%s", REC_A8);
     snprintf(path, sizeof path, "%s/shipped.ogm", tmp_root);
-    write_db(path, "1", "2", body, 0);
+    write_db(path, "2", "2", body, 0);
 
     db = og_motordb_new();
     assert_int_equal(og_motordb_add_database(db, path, &err), OG_OK);

@@ -44,9 +44,6 @@ static const og_test_excuse excused[] = {
       "flight's 30 deg rod leans to 133 deg, so the direction matters: ogive takes the wind from 90 deg (as "
       "OpenRocket's default; it reproduces the stored track of CR-2_4G's 'Worst Case', 15.03 too), while this "
       "stored track is reproduced within 1 % (and the apogee to +0.13 %) with the wind from 270 deg" },
-    { "Advanced-Propulsion-Association__Rocket-Hazard-Zone-Analysis__test-cases__Juno18.ork", 1,
-      "its AeroTech M2500T's digest is not in the database and the curve found by name has 9,573 N s, where the "
-      "thrust OpenRocket stored integrates to 9,058 N s (+5.7 %): apogee +7.4 %" },
 };
 
 static const char *excuse(const char *file, int sim_number)

@@ -49,7 +49,16 @@ static const char *delay_text(const og_motor *m, char *buf, size_t size)
 
 static og_json jw; /* the --json document of ogive motors and ogive motor */
 
-static void print_json_motor(const og_motor *m, const char *source, int with_curve)
+/* A listing's availability, as OpenRocket's motor list says: "yes", "no" or "-" (not in it). */
+static const char *sold_text(const og_motordb *db, size_t index)
+{
+    int a = og_motordb_available(db, index);
+    return a > 0 ? "yes" : a == 0 ? "no" : "-";
+}
+
+/* db not NULL: the listing's keys "available" and "aliases" of motor index too. */
+static void print_json_motor(const og_motor *m, const char *source, int with_curve, const og_motordb *db,
+                             size_t index)
 {
     char name[OG_MAX_NAME + 8];
     int i;
@@ -77,6 +86,23 @@ static void print_json_motor(const og_motor *m, const char *source, int with_cur
     og_json_int(&jw, "points", m->point_count);
     og_json_string(&jw, "digest", m->digest);
     og_json_string(&jw, "source", source ? source : "");
+    if (db) {
+        const char *aliases = og_motordb_aliases(db, index), *p = aliases;
+        if (og_motordb_available(db, index) < 0)
+            og_json_null(&jw, "available");
+        else
+            og_json_bool(&jw, "available", og_motordb_available(db, index) > 0);
+        og_json_array(&jw, "aliases");
+        while (p && *p) {
+            const char *comma = strchr(p, ',');
+            char name[OG_MAX_NAME];
+            size_t len = comma ? (size_t)(comma - p) : strlen(p);
+            snprintf(name, sizeof name, "%.*s", (int)len, p);
+            og_json_string(&jw, NULL, name);
+            p += len + (comma ? 1 : 0);
+        }
+        og_json_end(&jw);
+    }
     if (with_curve) {
         og_json_array(&jw, "thrust_curve");
         for (i = 0; i < m->point_count; i++) {
@@ -450,8 +476,8 @@ int og_cmd_motors(int argc, char **argv)
         og_json_object(&jw, NULL);
         og_json_array(&jw, "motors");
     } else
-        printf("%-20s %-12s %-5s %6s %6s %9s %8s %8s %7s  %-12s %s\n", "manufacturer", "designation", "class", "dia",
-               "length", "impulse", "average", "peak", "burn", "delays", "file");
+        printf("%-20s %-12s %-5s %6s %6s %9s %8s %8s %7s  %-12s %-4s %s\n", "manufacturer", "designation", "class",
+               "dia", "length", "impulse", "average", "peak", "burn", "delays", "sold", "file");
     if (!json)
         printf("%-20s %-12s %-5s %6s %6s %9s %8s %8s %7s\n", "", "", "", "mm", "mm", "N s", "N", "N", "s");
     for (k = 0; k < n; k++) {
@@ -464,13 +490,14 @@ int og_cmd_motors(int argc, char **argv)
         if (want_diameter >= 0 && fabs((double)m->diameter * 1000.0 - want_diameter) > 0.5)
             continue;
         if (json) {
-            print_json_motor(m, og_motordb_origin(db, order[k]), 0);
+            print_json_motor(m, og_motordb_origin(db, order[k]), 0, db, order[k]);
         } else {
-            printf("%-20s %-12s %-5s %6.1f %6.1f %9.2f %8.2f %8.2f %7.2f  %-12s %s\n",
+            printf("%-20s %-12s %-5s %6.1f %6.1f %9.2f %8.2f %8.2f %7.2f  %-12s %-4s %s\n",
                    og_motorfile_manufacturer(m->manufacturer, NULL), m->designation, og_motor_class(m),
                    1000.0 * (double)m->diameter, 1000.0 * (double)m->length, (double)og_motor_total_impulse(m),
                    (double)og_motor_average_thrust(m), (double)og_motor_peak_thrust(m), (double)og_motor_burn_time(m),
-                   delay_text(m, delays, sizeof delays), base_name(og_motordb_origin(db, order[k])));
+                   delay_text(m, delays, sizeof delays), sold_text(db, order[k]),
+                   base_name(og_motordb_origin(db, order[k])));
         }
         shown++;
     }
@@ -677,7 +704,7 @@ static void show(const og_motor *m, const char *source, int json, int *shown)
         if (!*shown)
             print_c_motor(m, source); /* the preferred motor only */
     } else if (json) {
-        print_json_motor(m, source, 1);
+        print_json_motor(m, source, 1, NULL, 0);
     } else {
         printf("%s", *shown ? "\n" : "");
         print_text_motor(m, source);

@@ -1,11 +1,16 @@
 /* ogive-make-motordb: writes the motor database that ships with ogive (motors/thrustcurve.ogm) from
- * directories of .eng and .rse files, parsed by ogive's own parsers:
+ * directories of .eng and .rse files, parsed by ogive's own parsers, and from the motor list OpenRocket
+ * ships (a .jsonl file of one motor a line, as ../shared/oracle/openrocket/motors.sh dumps it):
  *
  *     build/tools/ogive-make-motordb -o motors/thrustcurve.ogm \
+ *         ../shared/reference/motors/openrocket-2025/thrustcurves.jsonl \
  *         ../shared/reference/motors/thrustcurve-2010 ../shared/reference/motors/thrustcurve-2015
  *
- * The directories are read in the order given, their files in name order, as a motor database reads
- * them. One record per distinct motor: the same curve (digest) under the same manufacturer (through
+ * The sources are read in the order given, a directory's files in name order, as a motor database reads
+ * them. A .jsonl line gives a motor's names, sizes, delays, availability and curve; its digest is the one
+ * OpenRocket stored (what .ork files name the motor by), its masses the first and last of its mass column
+ * (OpenRocket's mass at each point is the impulse-proportional burn that ogive computes), its CG curve
+ * only where the CG is not at half the length. One record per distinct motor: the same curve (digest) under the same manufacturer (through
  * its aliases) and designation is one record, however many files hold it; the same designation with
  * another curve is another record. Each record's rank is the load position of the last file that held
  * it, so that a name lookup in the database finds the motor that loading every file would find (the
@@ -23,13 +28,58 @@
 #include "ogive/motorfile.h"
 
 typedef struct record {
-    size_t index; /* in the full database: the last motor with this key */
+    const og_motor *motor; /* the last motor with this key */
     size_t rank;
     og_motor_type type;
+    int available;         /* OpenRocket's list: 1 still sold, 0 no longer; -1 not in it */
+    char aliases[4 * OG_MAX_NAME]; /* the other names OpenRocket lists it by, comma-separated */
+    char origin[64];
+    int from_list;         /* the motor is one of a .jsonl's (its delays may be merged) */
+    int dropped;           /* a list's motor that a file's motor of the same curve and maker took in */
     char key[3 * OG_MAX_NAME];
 } record;
 
-static const og_motordb *full;
+/* One motor of the sources, in load order. */
+typedef struct item {
+    const og_motor *motor;
+    char origin[64];
+    int available; /* -1: a file's motor */
+    char alias[OG_MAX_NAME]; /* a list's: the common name, where it is not the designation */
+} item;
+
+static int same_name(const char *a, const char *b)
+{
+    for (; *a && *b; a++, b++)
+        if ((*a >= 'a' && *a <= 'z' ? *a - 32 : *a) != (*b >= 'a' && *b <= 'z' ? *b - 32 : *b))
+            return 0;
+    return !*a && !*b;
+}
+
+/* Adds a name to a record's aliases unless the record has it already (or it does not fit). */
+static void add_alias(record *r, const char *name)
+{
+    const char *p = r->aliases;
+    size_t n = strlen(r->aliases), k = strlen(name);
+    if (!*name || strchr(name, ',') || strchr(name, '\t') || same_name(name, r->motor->designation))
+        return;
+    while (*p) {
+        const char *comma = strchr(p, ',');
+        size_t len = comma ? (size_t)(comma - p) : strlen(p);
+        char piece[OG_MAX_NAME];
+        if (len < sizeof piece) {
+            memcpy(piece, p, len);
+            piece[len] = '\0';
+            if (same_name(piece, name))
+                return;
+        }
+        p += len + (comma ? 1 : 0);
+    }
+    if (k >= OG_MAX_NAME || n + k + 2 > sizeof r->aliases)
+        return;
+    if (n)
+        r->aliases[n++] = ',';
+    memcpy(r->aliases + n, name, k + 1);
+}
 
 /* digest, then the canonical manufacturer, then the designation in upper case */
 static void make_key(const og_motor *m, char *key, size_t size)
@@ -133,10 +183,293 @@ static const char *origin_of(const char *path)
     return path;
 }
 
+/* ---- OpenRocket's motor list (.jsonl) ---- */
+
+/* A line of the list: one flat JSON object whose values are strings, numbers, booleans or arrays of
+ * numbers and strings. The reader takes just that, and says where a line is not. */
+typedef struct jvalue {
+    const char *key, *start; /* the key (in the line, unescaped in place) and the value's text */
+    size_t key_len, len;
+} jvalue;
+
+static const char *skip_space(const char *p)
+{
+    while (*p == ' ' || *p == '\t' || *p == '\r' || *p == '\n')
+        p++;
+    return p;
+}
+
+/* The end of the JSON string that starts at p (at its opening quote), or NULL. */
+static const char *string_end(const char *p)
+{
+    for (p++; *p && *p != '"'; p++)
+        if (*p == '\\' && !*++p)
+            return NULL;
+    return *p == '"' ? p + 1 : NULL;
+}
+
+/* The end of the value that starts at p (a string, a number or word, or an array of those), or NULL. */
+static const char *value_end(const char *p)
+{
+    if (*p == '"')
+        return string_end(p);
+    if (*p == '[') {
+        p = skip_space(p + 1);
+        if (*p == ']')
+            return p + 1;
+        for (;;) {
+            if (*p == '[' || !(p = value_end(p)))
+                return NULL;
+            p = skip_space(p);
+            if (*p == ']')
+                return p + 1;
+            if (*p != ',')
+                return NULL;
+            p = skip_space(p + 1);
+        }
+    }
+    while (*p && *p != ',' && *p != '}' && *p != ']' && *p != ' ')
+        p++;
+    return p;
+}
+
+/* Splits a line into its key-value pairs; the count, or -1 if it is not such an object. */
+static int split_object(const char *line, jvalue *v, int max)
+{
+    const char *p = skip_space(line), *end;
+    int n = 0;
+    if (*p++ != '{')
+        return -1;
+    p = skip_space(p);
+    if (*p == '}')
+        return 0;
+    for (;;) {
+        if (*p != '"' || !(end = string_end(p)) || n == max)
+            return -1;
+        v[n].key = p + 1;
+        v[n].key_len = (size_t)(end - p - 2);
+        p = skip_space(end);
+        if (*p++ != ':')
+            return -1;
+        p = skip_space(p);
+        if (!(end = value_end(p)) || end == p)
+            return -1;
+        v[n].start = p;
+        v[n].len = (size_t)(end - p);
+        n++;
+        p = skip_space(end);
+        if (*p == '}')
+            return n;
+        if (*p++ != ',')
+            return -1;
+        p = skip_space(p);
+    }
+}
+
+static const jvalue *field(const jvalue *v, int n, const char *key)
+{
+    int i;
+    for (i = 0; i < n; i++)
+        if (v[i].key_len == strlen(key) && !memcmp(v[i].key, key, v[i].key_len))
+            return &v[i];
+    return NULL;
+}
+
+/* A string value, its escapes read (a \u escape of a control character or beyond ASCII, which no name
+ * here has, makes a '?'); 0 if it is not a string or does not fit. */
+static int jstring(const jvalue *v, char *out, size_t size)
+{
+    const char *p, *end;
+    size_t n = 0;
+    if (!v || v->start[0] != '"')
+        return 0;
+    end = v->start + v->len - 1;
+    for (p = v->start + 1; p < end; p++) {
+        char c = *p;
+        if (c == '\\') {
+            c = *++p;
+            if (c == 'u') {
+                unsigned long code = strtoul((char[5]){p[1], p[2], p[3], p[4], 0}, NULL, 16);
+                c = code >= 32 && code < 127 ? (char)code : '?';
+                p += 4;
+            } else if (c == 'n' || c == 't' || c == 'r' || c == 'b' || c == 'f')
+                c = ' ';
+        }
+        if (n + 1 >= size)
+            return 0;
+        out[n++] = c;
+    }
+    out[n] = '\0';
+    return 1;
+}
+
+static int jnumber(const jvalue *v, double *out)
+{
+    char text[64], *end;
+    if (!v || v->len == 0 || v->len >= sizeof text)
+        return 0;
+    memcpy(text, v->start, v->len);
+    text[v->len] = '\0';
+    *out = strtod(text, &end);
+    return *end == '\0' && isfinite(*out);
+}
+
+/* An array of numbers (a string item, as "P" in the delays, gives NAN); its length, or -1. */
+static int jarray(const jvalue *v, double *out, int max)
+{
+    const char *p, *end;
+    int n = 0;
+    if (!v || v->start[0] != '[')
+        return -1;
+    end = v->start + v->len - 1;
+    p = skip_space(v->start + 1);
+    while (p < end) {
+        const char *stop = value_end(p);
+        jvalue item;
+        if (!stop || n == max)
+            return -1;
+        item.start = p;
+        item.len = (size_t)(stop - p);
+        if (*p == '"')
+            out[n] = NAN;
+        else if (!jnumber(&item, &out[n]))
+            return -1;
+        n++;
+        p = skip_space(stop);
+        if (*p == ',')
+            p = skip_space(p + 1);
+    }
+    return n;
+}
+
+/* Builds the motor of one line of OpenRocket's list. */
+static int list_motor(const char *line, og_motor *m, int *available, char *alias, og_error *err)
+{
+    jvalue v[40];
+    int n = split_object(line, v, 40), points, i, delays;
+    char manufacturer[OG_MAX_NAME], designation[OG_MAX_NAME], common[OG_MAX_NAME], type[16], digest[64];
+    static double t[OG_MAX_CURVE_POINTS + 1], f[OG_MAX_CURVE_POINTS + 1], mass[OG_MAX_CURVE_POINTS + 1],
+        cg[OG_MAX_CURVE_POINTS + 1];
+    double d[OG_MAX_MOTOR_DELAYS + 8], diameter, length;
+    const jvalue *av;
+    og_motor_init(m);
+    if (n < 0)
+        return og_error_set(err, OG_ERR_PARSE, "not a JSON object of strings, numbers and arrays") != OG_OK;
+    if (!jstring(field(v, n, "digest"), digest, sizeof digest) || strlen(digest) != OG_MOTOR_DIGEST_SIZE - 1 ||
+        !jstring(field(v, n, "manufacturer"), manufacturer, sizeof manufacturer) ||
+        !jstring(field(v, n, "designation"), designation, sizeof designation) ||
+        !jstring(field(v, n, "common_name"), common, sizeof common) ||
+        !jstring(field(v, n, "type"), type, sizeof type) || !jnumber(field(v, n, "diameter_m"), &diameter) ||
+        !jnumber(field(v, n, "length_m"), &length) || !(av = field(v, n, "available")))
+        return og_error_set(err, OG_ERR_PARSE, "a digest, name, type, size or availability is missing") != OG_OK;
+    points = jarray(field(v, n, "time_s"), t, OG_MAX_CURVE_POINTS + 1);
+    if (points < 2 || points > OG_MAX_CURVE_POINTS || jarray(field(v, n, "thrust_n"), f, points + 1) != points ||
+        jarray(field(v, n, "mass_kg"), mass, points + 1) != points ||
+        jarray(field(v, n, "cg_m"), cg, points + 1) != points)
+        return og_error_set(err, OG_ERR_PARSE, "the curve's columns are not of one length (2 to %d points)",
+                            OG_MAX_CURVE_POINTS) != OG_OK;
+    delays = jarray(field(v, n, "delays"), d, OG_MAX_MOTOR_DELAYS + 8);
+    if (delays < 0)
+        return og_error_set(err, OG_ERR_PARSE, "the delays are not a list") != OG_OK;
+    *available = av->len == 4 && !memcmp(av->start, "true", 4);
+    alias[0] = '\0';
+    if (common[0] && !same_name(designation, common))
+        og_copy_str(alias, OG_MAX_NAME, common);
+    if (og_motor_set_names(m, manufacturer, designation, err) != OG_OK)
+        return 1;
+    m->type = !strcmp(type, "SINGLE") ? OG_MOTOR_TYPE_SINGLE_USE
+              : !strcmp(type, "RELOAD") ? OG_MOTOR_TYPE_RELOAD
+              : !strcmp(type, "HYBRID") ? OG_MOTOR_TYPE_HYBRID
+                                        : OG_MOTOR_TYPE_UNKNOWN;
+    m->diameter = (og_real)diameter;
+    m->length = (og_real)length;
+    for (i = 0; i < delays; i++) {
+        og_real delay = isnan(d[i]) ? OG_MOTOR_PLUGGED : (og_real)d[i];
+        int k, seen = 0;
+        for (k = 0; k < m->delay_count; k++)
+            seen |= m->delays[k] == delay;
+        if (!seen && og_motor_add_delay(m, delay, err) != OG_OK)
+            return 1;
+    }
+    if (og_motor_set_masses(m, (og_real)(mass[0] - mass[points - 1]), (og_real)mass[0], err) != OG_OK)
+        return 1;
+    for (i = 0; i < points; i++) {
+        if (og_motor_add_point(m, (og_real)t[i], (og_real)f[i], err) != OG_OK)
+            return 1;
+        m->cg[i] = (og_real)cg[i];
+        if (fabs(cg[i] - length / 2) > 1e-12)
+            m->has_cg_curve = 1;
+    }
+    if (og_motor_finish(m, err) != OG_OK)
+        return 1;
+    if (m->point_count != points)
+        return og_error_set(err, OG_ERR_PARSE, "the curve needs a clean-up (%d points of %d kept)", m->point_count,
+                            points) != OG_OK;
+    og_copy_str(m->digest, sizeof m->digest, digest);
+    return 0;
+}
+
+/* Reads OpenRocket's list into items; the number of lines, or -1 (with the reason printed). */
+static long add_list(const char *path, item **items, size_t *count, size_t *capacity, long *computed_same)
+{
+    FILE *in = fopen(path, "r");
+    static char line[1 << 16];
+    long n = 0;
+    if (!in) {
+        fprintf(stderr, "ogive-make-motordb: %s: cannot read it\n", path);
+        return -1;
+    }
+    while (fgets(line, sizeof line, in)) {
+        og_motor *m;
+        og_error err;
+        item *it;
+        char digest[OG_MOTOR_DIGEST_SIZE];
+        n++;
+        if (!strchr(line, '\n') && !feof(in)) {
+            fprintf(stderr, "ogive-make-motordb: %s:%ld: a line over %lu bytes\n", path, n, (unsigned long)sizeof line);
+            fclose(in);
+            return -1;
+        }
+        if (*count == *capacity) {
+            *capacity = *capacity * 2 + 1024;
+            if (!(*items = realloc(*items, *capacity * sizeof **items))) {
+                fprintf(stderr, "ogive-make-motordb: out of memory\n");
+                exit(1);
+            }
+        }
+        it = &(*items)[*count];
+        if (!(m = malloc(sizeof *m))) {
+            fprintf(stderr, "ogive-make-motordb: out of memory\n");
+            exit(1);
+        }
+        og_error_clear(&err);
+        if (list_motor(line, m, &it->available, it->alias, &err)) {
+            fprintf(stderr, "ogive-make-motordb: %s:%ld: %s\n", path, n, err.message);
+            free(m);
+            fclose(in);
+            return -1;
+        }
+        /* the digest ogive computes from the figures agrees with OpenRocket's where the list holds all
+         * that went into it (counted for the summary) */
+        og_motorfile_digest(m, digest);
+        *computed_same += !strcmp(digest, m->digest);
+        it->motor = m;
+        snprintf(it->origin, sizeof it->origin, "%s:%ld", origin_of(path), n);
+        (*count)++;
+    }
+    fclose(in);
+    return n;
+}
+
+static int is_list(const char *path)
+{
+    size_t n = strlen(path);
+    return n > 6 && !strcmp(path + n - 6, ".jsonl");
+}
+
 static void put_record(char **buf, size_t *len, size_t *cap, const record *r)
 {
-    const og_motor *m = og_motordb_get(full, r->index);
-    char origin[64];
+    const og_motor *m = r->motor;
     int i, lead = m->point_count >= 2 && m->time[0] == 0 && m->time[1] == 0;
     put_text(buf, len, cap, m->digest);
     put_text(buf, len, cap, "\t");
@@ -185,8 +518,11 @@ static void put_record(char **buf, size_t *len, size_t *cap, const record *r)
     else
         put_text(buf, len, cap, "-");
     put_text(buf, len, cap, "\t");
-    snprintf(origin, sizeof origin, "%s", origin_of(og_motordb_source(full, r->index)));
-    put_text(buf, len, cap, origin);
+    put_text(buf, len, cap, r->origin);
+    put_text(buf, len, cap, "\t");
+    put_text(buf, len, cap, r->available < 0 ? "-" : r->available ? "yes" : "no");
+    put_text(buf, len, cap, "\t");
+    put_text(buf, len, cap, r->aliases[0] ? r->aliases : "-");
     put_text(buf, len, cap, "\n");
 }
 
@@ -213,20 +549,34 @@ static int same_motor(const og_motor *a, const og_motor *b)
 
 static int usage(void)
 {
-    fprintf(stderr, "usage: ogive-make-motordb [--date YYYY-MM-DD] -o OUT.ogm DIR...\n"
-                    "Writes the motor database of every .eng and .rse file of the directories (docs/motors.md).\n");
+    fprintf(stderr, "usage: ogive-make-motordb [--date YYYY-MM-DD] -o OUT.ogm SOURCE...\n"
+                    "Writes the motor database of every .eng and .rse file of the directories and every motor of\n"
+                    "the .jsonl lists (OpenRocket's, as motors.sh dumps it) given (docs/motors.md).\n");
     return 2;
+}
+
+static void grow_items(item **items, size_t count, size_t *capacity)
+{
+    if (count < *capacity)
+        return;
+    *capacity = *capacity * 2 + 1024;
+    if (!(*items = realloc(*items, *capacity * sizeof **items))) {
+        fprintf(stderr, "ogive-make-motordb: out of memory\n");
+        exit(1);
+    }
 }
 
 int main(int argc, char **argv)
 {
     const char *out = NULL, *date = NULL;
     const char *dirs[16];
-    int files[16], ndirs = 0, i, bad = 0;
+    long files[16], computed_same = 0;
+    int ndirs = 0, i, bad = 0;
     og_motordb *db;
     og_error err;
     record *recs;
-    size_t n, k, count = 0, len = 0, cap = 0, body, hlen = 0, hcap = 0;
+    item *items = NULL;
+    size_t n, k, count = 0, len = 0, cap = 0, hlen = 0, hcap = 0, item_count = 0, item_cap = 0, listed = 0;
     char *buf = NULL, *head = NULL, line[1024], today[16];
 
     if (OG_REAL_IS_FLOAT) {
@@ -251,41 +601,63 @@ int main(int argc, char **argv)
         date = today;
     }
 
+    /* every motor of the sources, in load order */
     db = og_motordb_new();
     if (!db)
         return 1;
     for (i = 0; i < ndirs; i++) {
-        size_t before = og_motordb_file_count(db);
-        if (og_motordb_add_dir(db, dirs[i], &files[i], &err) != OG_OK) {
-            fprintf(stderr, "ogive-make-motordb: %s\n", err.message);
-            return 1;
+        size_t before = og_motordb_count(db);
+        if (is_list(dirs[i])) {
+            size_t first = item_count;
+            files[i] = add_list(dirs[i], &items, &item_count, &item_cap, &computed_same);
+            if (files[i] < 0)
+                return 1;
+            listed += item_count - first;
+            continue;
         }
-        (void)before;
+        {
+            int nfiles = 0;
+            if (og_motordb_add_dir(db, dirs[i], &nfiles, &err) != OG_OK) {
+                fprintf(stderr, "ogive-make-motordb: %s\n", err.message);
+                return 1;
+            }
+            files[i] = nfiles;
+        }
+        for (k = before; k < og_motordb_count(db); k++) {
+            grow_items(&items, item_count, &item_cap);
+            items[item_count].motor = og_motordb_get(db, k);
+            snprintf(items[item_count].origin, sizeof items[item_count].origin, "%s",
+                     origin_of(og_motordb_source(db, k)));
+            items[item_count].available = -1;
+            items[item_count].alias[0] = '\0';
+            item_count++;
+        }
     }
     for (k = 0; k < og_motordb_error_count(db); k++) {
         const og_error *e = og_motordb_error(db, k);
         fprintf(stderr, "ogive-make-motordb: left out %s: %s\n", e->where, e->message);
         bad++;
     }
-    full = db;
-    n = og_motordb_count(db);
+    n = item_count;
     recs = calloc(n ? n : 1, sizeof *recs);
     if (!recs)
         return 1;
-    /* one record per key, the last motor with it (and a type, if any of them knows it) */
+    /* one record per key, the last motor with it (and a type, if any of them knows it); a list's motors
+     * of one key give one motor with all their delays; a list's availability and common name stay with
+     * the key whatever motor comes later */
     for (k = 0; k < n; k++) {
-        const og_motor *m = og_motordb_get(db, k);
+        const item *it = &items[k];
+        const og_motor *m = it->motor;
         record key, *found;
-        if (!plain(m->manufacturer) || !plain(m->designation)) {
-            fprintf(stderr, "ogive-make-motordb: left out %s: a name with a tab or a line break\n",
-                    og_motordb_source(db, k));
+        if (!m || !plain(m->manufacturer) || !plain(m->designation)) {
+            fprintf(stderr, "ogive-make-motordb: left out %s: a name with a tab or a line break\n", it->origin);
             continue;
         }
         make_key(m, key.key, sizeof key.key);
         found = NULL;
         {
             size_t j;
-            for (j = 0; j < count && !found; j++) /* 2600 motors: a plain scan is quick enough */
+            for (j = 0; j < count && !found; j++) /* 4500 motors: a plain scan is quick enough */
                 if (!strcmp(recs[j].key, key.key))
                     found = &recs[j];
         }
@@ -293,12 +665,66 @@ int main(int argc, char **argv)
             found = &recs[count++];
             memcpy(found->key, key.key, sizeof key.key);
             found->type = OG_MOTOR_TYPE_UNKNOWN;
+            found->available = -1;
         }
-        found->index = k;
+        if (it->available >= 0 && found->from_list) { /* another line of the list: its delays join */
+            og_motor *merged = (og_motor *)found->motor;
+            int d, e;
+            for (d = 0; d < m->delay_count; d++) {
+                int seen = 0;
+                for (e = 0; e < merged->delay_count; e++)
+                    seen |= merged->delays[e] == m->delays[d];
+                if (!seen && merged->delay_count < OG_MAX_MOTOR_DELAYS)
+                    merged->delays[merged->delay_count++] = m->delays[d];
+            }
+        } else {
+            found->motor = m;
+            found->from_list = it->available >= 0;
+            memcpy(found->origin, it->origin, sizeof found->origin);
+        }
+        if (it->available >= 0) {
+            found->available = found->available == 1 || it->available;
+            add_alias(found, it->alias);
+        }
         found->rank = k;
         if (m->type != OG_MOTOR_TYPE_UNKNOWN)
             found->type = m->type;
     }
+    /* a list's curve that a file gives under another name (OpenRocket's "1635K445-17A" is the file's
+     * "K445") is that file's record, found by OpenRocket's names as aliases; its availability joins */
+    for (k = 0; k < count; k++) {
+        size_t j;
+        record *r = &recs[k];
+        if (!r->from_list)
+            continue;
+        for (j = 0; j < count; j++) {
+            record *o = &recs[j];
+            if (o->from_list || strcmp(o->motor->digest, r->motor->digest) ||
+                !same_name(og_motorfile_manufacturer(o->motor->manufacturer, NULL),
+                           og_motorfile_manufacturer(r->motor->manufacturer, NULL)))
+                continue;
+            add_alias(o, r->motor->designation);
+            if (r->aliases[0]) {
+                char copy[sizeof r->aliases], *piece = copy, *comma;
+                memcpy(copy, r->aliases, sizeof copy);
+                for (; piece; piece = comma ? comma + 1 : NULL) {
+                    if ((comma = strchr(piece, ',')) != NULL)
+                        *comma = '\0';
+                    add_alias(o, piece);
+                }
+            }
+            o->available = o->available == 1 || r->available;
+            r->dropped = 1;
+        }
+    }
+    {
+        size_t kept = 0;
+        for (k = 0; k < count; k++)
+            if (!recs[k].dropped)
+                recs[kept++] = recs[k];
+        count = kept;
+    }
+
     qsort(recs, count, sizeof *recs, compare_records);
     for (k = 0; k < count; k++)
         put_record(&buf, &len, &cap, &recs[k]);
@@ -309,7 +735,15 @@ int main(int argc, char **argv)
     put_text(&head, &hlen, &hcap, "# source: measured thrust curves of thrustcurve.org, as distributed in");
     for (i = 0; i < ndirs; i++) {
         const char *base = strrchr(dirs[i], '/');
-        snprintf(line, sizeof line, "%s %s (%d files)", i ? "," : "", base && base[1] ? base + 1 : dirs[i], files[i]);
+        if (is_list(dirs[i])) {
+            const char *b = base && base > dirs[i] ? base - 1 : NULL;
+            while (b && b > dirs[i] && b[-1] != '/')
+                b--;
+            snprintf(line, sizeof line, "%s %s (OpenRocket's list, %ld motors)", i ? "," : "", b ? b : dirs[i],
+                     files[i]);
+        } else
+            snprintf(line, sizeof line, "%s %s (%ld files)", i ? "," : "", base && base[1] ? base + 1 : dirs[i],
+                     files[i]);
         put_text(&head, &hlen, &hcap, line);
     }
     put_text(&head, &hlen, &hcap, "\n");
@@ -322,18 +756,16 @@ int main(int argc, char **argv)
     put_text(&head, &hlen, &hcap, line);
     put_text(&head, &hlen, &hcap,
              "# fields: digest rank manufacturer designation type diameter_m length_m delays_s propellant_kg "
-             "total_kg impulse_ns burn_time_s times_s thrusts_n masses_kg cgs_m origin\n");
+             "total_kg impulse_ns burn_time_s times_s thrusts_n masses_kg cgs_m origin available aliases\n");
     snprintf(line, sizeof line, "# checksum: %08lx\n", adler32(adler32(0L, Z_NULL, 0), (const Bytef *)buf, (uInt)len));
     put_text(&head, &hlen, &hcap, line);
-    body = hlen;
     put_text(&head, &hlen, &hcap, buf);
-    (void)body;
     if (og_file_write_atomic(out, head, hlen, &err) != OG_OK) {
         fprintf(stderr, "ogive-make-motordb: %s\n", err.message);
         return 1;
     }
 
-    /* read it back: every record must give the motor of its file, bit for bit */
+    /* read it back: every record must give the motor of its source, bit for bit, and its names */
     {
         og_motordb *back = og_motordb_new();
         size_t wrong = 0;
@@ -342,9 +774,11 @@ int main(int argc, char **argv)
             return 1;
         }
         for (k = 0; k < count; k++) {
-            const og_motor *m = og_motordb_get(back, k), *orig = og_motordb_get(db, recs[k].index);
-            if (!m || !same_motor(orig, m)) {
-                fprintf(stderr, "ogive-make-motordb: record %lu (%s %s) does not read back as its file's motor\n",
+            const og_motor *m = og_motordb_get(back, k), *orig = recs[k].motor;
+            const char *alias = og_motordb_aliases(back, k);
+            if (!m || !same_motor(orig, m) || og_motordb_available(back, k) != recs[k].available ||
+                strcmp(alias ? alias : "", recs[k].aliases)) {
+                fprintf(stderr, "ogive-make-motordb: record %lu (%s %s) does not read back as its source's motor\n",
                         (unsigned long)k, orig->manufacturer, orig->designation);
                 wrong++;
             }
@@ -353,11 +787,17 @@ int main(int argc, char **argv)
         if (wrong)
             return 1;
     }
-    printf("%s: %lu motors (of %lu in %lu files), %lu bytes\n", out, (unsigned long)count, (unsigned long)n,
-           (unsigned long)og_motordb_file_count(db), (unsigned long)hlen);
+    printf("%s: %lu motors (of %lu in %lu files and %lu list lines; %ld of the list's digests computed again), "
+           "%lu bytes\n",
+           out, (unsigned long)count, (unsigned long)n, (unsigned long)og_motordb_file_count(db),
+           (unsigned long)listed, computed_same, (unsigned long)hlen);
     free(recs);
     free(buf);
     free(head);
+    for (k = 0; k < item_count; k++)
+        if (items[k].available >= 0)
+            free((og_motor *)items[k].motor);
+    free(items);
     og_motordb_free(db);
     return 0;
 }

@@ -74,12 +74,16 @@ if io_enabled
     dependencies: [ogive_dep, zlib],
     c_args: ['-D_POSIX_C_SOURCE=200809L'],
     install: false)
-  # the committed database is what the tool makes of the reference sets (when ../shared is there)
+  # the committed database is what the tool makes of the reference sets, byte for byte (skipped, 77,
+  # when ../shared is not there)
   motor_sets = meson.project_source_root() / '..' / 'shared' / 'reference' / 'motors'
-  if import('fs').is_dir(motor_sets) and get_option('real') == 'double'
+  if get_option('real') == 'double'
     regenerated = meson.current_build_dir() / 'thrustcurve-regenerated.ogm'
     test('make-motordb-reproduces', find_program('sh'),
-      args: ['-c', '"$1" --date 2026-12-16 -o "$2" "$3/thrustcurve-2010" "$3/thrustcurve-2015" && cmp "$2" "$4"',
+      args: ['-c', 'for s in openrocket-2025/thrustcurves.jsonl thrustcurve-2010 thrustcurve-2015; do ' +
+             'test -e "$3/$s" || { echo "skipped: $3/$s is not there"; exit 77; }; done; ' +
+             '"$1" --date 2026-12-23 -o "$2" "$3/openrocket-2025/thrustcurves.jsonl" "$3/thrustcurve-2010" ' +
+             '"$3/thrustcurve-2015" && cmp "$2" "$4"',
              'sh', ogive_make_motordb, regenerated, motor_sets,
              meson.project_source_root() / 'motors' / 'thrustcurve.ogm'],
       suite: 'reference')

@@ -454,6 +454,8 @@ typedef struct og_config {
     og_motor_slot slots[OG_MAX_MOUNTS];
     int event_count;
     og_config_event events[OG_MAX_CONFIG_EVENTS];
+    uint32_t inactive_stages;        /* bit i: the i-th stage (og_rocket_stages' order, OpenRocket's stage
+                                      * number) is switched off in this configuration */
 } og_config;
 
 typedef enum og_reference_type {

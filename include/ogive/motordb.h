@@ -39,7 +39,7 @@ OG_EXPORT void og_motordb_free(og_motordb *db);
 OG_EXPORT OG_CHECK_RESULT og_status og_motordb_add_file(og_motordb *db, const char *path, og_error *err);
 
 /* The database format this ogive reads (the "# format:" line of an .ogm file). */
-#define OG_MOTORDB_FORMAT 1
+#define OG_MOTORDB_FORMAT 2
 
 /* Adds a motor database (.ogm): its header, checksum and every record's names, digest and figures are
  * checked now (OG_ERR_PARSE with the line; OG_ERR_UNSUPPORTED for another format), the curves on first
@@ -77,6 +77,13 @@ OG_EXPORT const char *og_motordb_origin(const og_motordb *db, size_t index);
  * designation, digest and diameter (m) too, where not NULL. */
 OG_EXPORT const char *og_motordb_name(const og_motordb *db, size_t index, const char **designation,
                                       const char **digest, og_real *diameter);
+
+/* Whether motor index is still sold, as the list OpenRocket ships says: 1 yes, 0 no longer, -1 not
+ * known (a motor file's, or a database record that is not in the list). */
+OG_EXPORT int og_motordb_available(const og_motordb *db, size_t index);
+/* The other names motor index is found by, comma-separated, or NULL: OpenRocket's designation and
+ * common name where they are not the record's designation ("1635K445-17A,K445" of a file's "K445"). */
+OG_EXPORT const char *og_motordb_aliases(const og_motordb *db, size_t index);
 
 /* Files that did not load, and why (where = the file, line, message). */
 OG_EXPORT size_t og_motordb_error_count(const og_motordb *db);

@@ -62,7 +62,7 @@ static const struct bound {
 #define B(m, above, isa, lo, hi, field, what) \
     { (uint16_t)offsetof(og_launch, m), above, isa, (og_real)(lo), (og_real)(hi), WORDS(field), WORDS(what) }
     B(rod_length, 0, 0, 0, 1000, "launchrodlength", "must be 0 to 1000 m"),
-    B(rod_angle, 0, 0, 0, 90.0 * DEG, "launchrodangle", "must be 0 to 90 deg (rad)"),
+    B(rod_angle, 0, 0, -90.0 * DEG, 90.0 * DEG, "launchrodangle", "must be -90 to 90 deg (rad)"),
     B(rod_direction, 0, 0, -FINITE, FINITE, "launchroddirection", "must be finite"),
     B(wind_speed, 0, 0, 0, WIND_BOUND, "windaverage", "must be 0 to 1000 m/s"),
     B(wind_turbulence, 0, 0, 0, 10, "windturbulence", "must be 0 to 10"),

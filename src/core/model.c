@@ -165,7 +165,9 @@ og_status og_model_compile_with_layout_stamped(og_model *m, const og_rocket *roc
                                                                                                   : mm->ignition_delay;
             if (mo->ignition == OG_EVENT_AUTOMATIC)
                 /* the lowest stage at launch; upper stages at the ejection charge of the stage below */
-                mo->ignition = og_pods_launch_stage(rocket, m->stages, m->stage_count, mo->stage) ? OG_EVENT_LAUNCH
+                mo->ignition = og_pods_launch_stage(rocket, m->stages, m->stage_count, mo->stage,
+                                                    config >= 0 ? rocket->configs[config].inactive_stages : 0)
+                                   ? OG_EVENT_LAUNCH
                                                                                                   : OG_EVENT_EJECTION;
             mo->ejection_delay = sl->delay;
             mo->nozzle_area = (og_real)((og_num)mo->copies * OG_PI * 0.25 * motor->diameter * motor->diameter);
@@ -210,16 +212,28 @@ og_status og_model_compile_with_layout_stamped(og_model *m, const og_rocket *roc
         }
     }
 
-    /* every stage must weigh something at its lightest, its motors burnt out: a stage with no mass
-     * (every material of density 0, no mass component, a mass override of 0 ...) would be accelerated
-     * infinitely by the first force on it, alone after separation or with the others */
+    /* the top stage, which flies to the end, must weigh something at its lightest, its motors burnt
+     * out: with no mass (every material of density 0, no mass component, a mass override of 0 ...) it
+     * would be accelerated infinitely by the first force on it. A lower stage of no mass flies while
+     * attached, and is not flown once it leaves (og_sim; OpenRocket ends such a branch at once) */
     for (i = 0; i < m->stage_count; i++) {
         og_num mass = m->stage_mass[i].mass;
-        int j;
+        int j, lit = 0;
         for (j = 0; j < m->motor_count; j++)
-            if (m->motors[j].stage == i)
+            if (m->motors[j].stage == i) {
+                lit++;
                 mass += (og_num)m->motors[j].copies *
                         (m->motors[j].motor->total_mass - m->motors[j].motor->propellant_mass);
+            }
+        if (config >= 0 && (rocket->configs[config].inactive_stages >> i & 1u)) {
+            /* switched off: OpenRocket flies the rest without it; ogive does so for a stage of nothing */
+            if (mass > 0 || lit || i == 0)
+                return og_error_set(err, OG_ERR_UNSUPPORTED, "stage '%s' is switched off but not empty",
+                                    og_rocket_text(rocket, rocket->components[m->stages[i]].name));
+            continue;
+        }
+        if (i > 0)
+            continue;
         if (!(mass > 0)) {
             og_error_set(err, OG_ERR_RANGE,
                          "stage '%s' has no mass once its motors burn out (%g kg): give its components a "

@@ -18,6 +18,6 @@ int og_pods_mount_copies(const og_rocket *rocket, const og_layout *layout, uint1
 
 /* Whether an AUTOMATIC motor of stage index `stage` (of `n`, stages[] as og_rocket_stages gives them)
  * lights at launch, as OpenRocket has it: every parallel stage, and the last axial stage. */
-int og_pods_launch_stage(const og_rocket *rocket, const uint16_t *stages, int n, int stage);
+int og_pods_launch_stage(const og_rocket *rocket, const uint16_t *stages, int n, int stage, uint32_t inactive);
 
 #endif

@@ -42,13 +42,13 @@ int og_pods_mount_copies(const og_rocket *rocket, const og_layout *layout, uint1
     return n;
 }
 
-int og_pods_launch_stage(const og_rocket *rocket, const uint16_t *stages, int n, int stage)
+int og_pods_launch_stage(const og_rocket *rocket, const uint16_t *stages, int n, int stage, uint32_t inactive)
 {
     int i, last_axial = -1;
     if (rocket->components[stages[stage]].kind == OG_KIND_PARALLEL_STAGE)
         return 1;
-    for (i = 0; i < n; i++)
-        if (rocket->components[stages[i]].kind == OG_KIND_STAGE)
+    for (i = 0; i < n; i++) /* the lowest stage switched on (OpenRocket's bottom core stage) */
+        if (rocket->components[stages[i]].kind == OG_KIND_STAGE && !(i < 32 && (inactive >> i & 1u)))
             last_axial = i;
     return stage == last_axial;
 }

@@ -755,6 +755,13 @@ static void separate(og_sim *s, int stage, og_sim_event *out, int max, int *n)
             main->drag_area = (og_real)(main->drag_area - s->model->recovery[r].drag_area);
         }
     main->last_stage = stage - 1;
+    {
+        /* a stack with no mass (a stage of massless parts whose motors have burnt out) is not flown:
+         * OpenRocket ends such a branch at once (docs/acceptance.md) */
+        int settled = 1;
+        if (!(branch_inertia(s, nb, s->time, &settled).m > 0))
+            nb->active = 0;
+    }
     tumble_unless_hanging(s, nb);
     if (!main->six_dof)
         tumble_unless_hanging(s, main); /* tumbling, or its devices all left with the stage */

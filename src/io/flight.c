@@ -143,7 +143,28 @@ og_status og_ork_sim_model(og_ork *ork, int sim, const og_motordb *db, og_model 
         return og_error_printf(err, OG_ERR_NOT_FOUND, "the simulation names no known motor configuration");
     if ((st = og_motordb_resolve(db, og_ork_rocket(ork), s->config, motors, note, note_size, err)) != OG_OK)
         return st == OG_ERR_INVALID ? st : OG_ERR_NOT_FOUND;
-    return og_model_compile(model, og_ork_rocket(ork), s->config, motors, err);
+    if ((st = og_model_compile(model, og_ork_rocket(ork), s->config, motors, err)) != OG_OK)
+        return st;
+    {
+        /* a lower stage of no mass once its motors burn out flies while attached, and not once it leaves
+         * (as OpenRocket takes it): say so */
+        size_t used = note ? strlen(note) : 0;
+        int i, j;
+        for (i = 1; i < model->stage_count; i++) {
+            double mass = (double)model->stage_mass[i].mass;
+            for (j = 0; j < model->motor_count; j++)
+                if (model->motors[j].stage == i)
+                    mass += (double)model->motors[j].copies *
+                            (double)(model->motors[j].motor->total_mass - model->motors[j].motor->propellant_mass);
+            if (!(mass > 0))
+                used = append(note, note_size, used, "%sstage '%s' has no mass once its motors burn out: it is not "
+                              "flown after it separates (as OpenRocket ends such a flight)%s%s",
+                              used ? "; " : "",
+                              og_rocket_text(og_ork_rocket(ork),
+                                             og_ork_rocket(ork)->components[model->stages[i]].name), "", "");
+        }
+    }
+    return OG_OK;
 }
 
 int og_recorder_step(void *user, const og_sim *sim)

@@ -34,6 +34,8 @@ typedef struct entry {
     double impulse;         /* N s */
     double burn_time;       /* s */
     char origin[64];        /* database entries: the file the curve was made from */
+    const char *aliases;    /* database entries: other names of the motor, comma-separated (in the record), or NULL */
+    signed char available;  /* database entries: 1 still sold, 0 no longer, -1 not known */
 } entry;
 
 struct og_motordb {
@@ -236,7 +238,7 @@ og_status og_motordb_add_file(og_motordb *db, const char *path, og_error *err)
 /* The fields of a record line, in order (docs/motors.md, "The database format"). */
 enum {
     F_DIGEST, F_RANK, F_MANUFACTURER, F_DESIGNATION, F_TYPE, F_DIAMETER, F_LENGTH, F_DELAYS, F_PROPELLANT,
-    F_TOTAL, F_IMPULSE, F_BURN, F_TIMES, F_THRUSTS, F_MASSES, F_CGS, F_ORIGIN, F_COUNT
+    F_TOTAL, F_IMPULSE, F_BURN, F_TIMES, F_THRUSTS, F_MASSES, F_CGS, F_ORIGIN, F_AVAILABLE, F_ALIASES, F_COUNT
 };
 
 typedef struct span {
@@ -406,7 +408,7 @@ static og_status add_database_text(og_motordb *db, char *text, size_t size, cons
         if (len == 0)
             continue;
         if (!split_tabs(s, len, f)) {
-            st = db_fail(err, path, line, "a record needs 17 fields separated by tabs");
+            st = db_fail(err, path, line, "a record needs 19 fields separated by tabs");
             break;
         }
         if (!(e = new_entry(db))) {
@@ -426,6 +428,26 @@ static og_status add_database_text(og_motordb *db, char *text, size_t size, cons
             st = db_fail(err, path, line, "a malformed record (digest, rank, names, diameter, impulse, burn time or "
                                           "origin)");
             break;
+        }
+        if (og_io_word_is(f[F_AVAILABLE].s, f[F_AVAILABLE].len, "yes"))
+            e->available = 1;
+        else if (og_io_word_is(f[F_AVAILABLE].s, f[F_AVAILABLE].len, "no"))
+            e->available = 0;
+        else if (f[F_AVAILABLE].len == 1 && f[F_AVAILABLE].s[0] == '-')
+            e->available = -1;
+        else {
+            st = db_fail(err, path, line, "a malformed record (availability: yes, no or -)");
+            break;
+        }
+        if (f[F_ALIASES].len == 0 || f[F_ALIASES].len >= 4 * OG_MAX_NAME) {
+            st = db_fail(err, path, line, "a malformed record (aliases: a name, or -)");
+            break;
+        }
+        if (!(f[F_ALIASES].len == 1 && f[F_ALIASES].s[0] == '-')) {
+            /* the last field: its line break (or the text's final '\0') ends it, in place */
+            char *aliases = text + (f[F_ALIASES].s - text);
+            aliases[f[F_ALIASES].len] = '\0';
+            e->aliases = aliases;
         }
         e->order = db->next_order + (long long)rank;
         if ((long long)rank > max_rank)
@@ -484,7 +506,7 @@ static og_status parse_record(const entry *e, og_motor *m, og_error *err)
     og_status st;
     og_motor_init(m);
     if (!split_tabs(e->record, e->record_len, f))
-        return og_error_set(err, OG_ERR_PARSE, "a record needs 17 fields");
+        return og_error_set(err, OG_ERR_PARSE, "a record needs 19 fields");
     if ((st = og_motor_set_names(m, e->manufacturer, e->designation, err)) != OG_OK)
         return st;
     m->type = og_io_word_is(f[F_TYPE].s, f[F_TYPE].len, "single-use") ? OG_MOTOR_TYPE_SINGLE_USE
@@ -759,6 +781,16 @@ const char *og_motordb_name(const og_motordb *db, size_t index, const char **des
     return e->manufacturer;
 }
 
+int og_motordb_available(const og_motordb *db, size_t index)
+{
+    return index < db->count && db->entries[index].record ? db->entries[index].available : -1;
+}
+
+const char *og_motordb_aliases(const og_motordb *db, size_t index)
+{
+    return index < db->count ? db->entries[index].aliases : NULL;
+}
+
 const char *og_motordb_source(const og_motordb *db, size_t index)
 {
     return index < db->count ? db->sources[db->entries[index].source] : NULL;
@@ -908,6 +940,28 @@ static og_motordb_match match_names(const char *motor_manufacturer, const char *
     return same_manufacturer(manufacturer, motor_manufacturer) ? how : OG_MOTORDB_MATCH_NONE;
 }
 
+/* The best of how and how each of the entry's aliases fits. */
+static og_motordb_match match_aliases(const entry *e, og_motordb_match how, const char *manufacturer,
+                                      const char *designation)
+{
+    const char *p = e->aliases;
+    while (*p && how != OG_MOTORDB_MATCH_NAME) {
+        const char *comma = strchr(p, ',');
+        size_t len = comma ? (size_t)(comma - p) : strlen(p);
+        char alias[OG_MAX_NAME];
+        if (len < sizeof alias) {
+            og_motordb_match a;
+            memcpy(alias, p, len);
+            alias[len] = '\0';
+            a = match_names(e->manufacturer, alias, manufacturer, designation);
+            if (a && (!how || a < how))
+                how = a;
+        }
+        p += len + (comma ? 1 : 0);
+    }
+    return how;
+}
+
 og_motordb_match og_motordb_matches(const og_motor *motor, const char *manufacturer, const char *designation)
 {
     return match_names(motor->manufacturer, motor->designation, manufacturer, designation);
@@ -921,6 +975,8 @@ size_t og_motordb_lookup(const og_motordb *db, const char *manufacturer, const c
     for (i = 0; i < db->count; i++) {
         const entry *e = &db->entries[i];
         og_motordb_match m = match_names(e->manufacturer, e->designation, manufacturer, designation);
+        if (e->aliases && m != OG_MOTORDB_MATCH_NAME) /* other names of it, as OpenRocket lists it */
+            m = match_aliases(e, m, manufacturer, designation);
         if (m && (!best_how || m < best_how || (m == best_how && e->order > db->entries[best].order))) {
             best = i;
             best_how = m;
@@ -1009,9 +1065,14 @@ static size_t nearest(const og_motordb *db, const char *manufacturer, const char
             const entry *o = &db->entries[out[k]];
             if (same_letters(o->designation, e->designation) && same_manufacturer(o->manufacturer, e->manufacturer)) {
                 dup = 1;
-                if (e->order > o->order) {
-                    out[k] = i;
-                    score[k] = s;
+                if (e->order > o->order) { /* this curve instead, at the place its own score gives */
+                    for (; k + 1 < n; k++) {
+                        out[k] = out[k + 1];
+                        score[k] = score[k + 1];
+                    }
+                    n--;
+                    dup = 0;
+                    break;
                 }
             }
         }

@@ -203,7 +203,7 @@ typedef struct maker {
 /* The names thrustcurve.org's files use (RASP headers are one word, so "AT", "CTI", "HT", ...),
  * compared with letter case and everything but letters and digits removed. */
 static const maker makers[] = {
-    {"Estes", OG_MOTOR_TYPE_SINGLE_USE, "estes|es|e|estesindustries"},
+    {"Estes", OG_MOTOR_TYPE_SINGLE_USE, "estes|es|e|estesindustries|estesindustriesinc"},
     {"AeroTech", OG_MOTOR_TYPE_UNKNOWN,
      "aerotech|at|aero|atrms|atrcs|rcsaerotech|aerotechrcs|rcs|aerotechrms"},
     {"Cesaroni", OG_MOTOR_TYPE_RELOAD, "cesaroni|cti|ces|cesaronitechnology|cesaronitechnologyinc|csr|pro38"},
@@ -222,10 +222,14 @@ static const maker makers[] = {
     {"Sky Ripper Systems", OG_MOTOR_TYPE_HYBRID, "skyrippersystems|srs|skyr|skyripper"},
     {"West Coast Hybrids", OG_MOTOR_TYPE_HYBRID, "westcoasthybrids|wch"},
     {"Rocketvision", OG_MOTOR_TYPE_UNKNOWN, "rocketvision|rv"},
-    {"Public Missiles", OG_MOTOR_TYPE_UNKNOWN, "publicmissiles|pml"},
+    {"Public Missiles", OG_MOTOR_TYPE_UNKNOWN, "publicmissiles|pml|publicmissilesltd"},
     {"Roadrunner Rocketry", OG_MOTOR_TYPE_UNKNOWN, "roadrunnerrocketry|roadrunner|rr"},
     {"Southern Cross Rocketry", OG_MOTOR_TYPE_UNKNOWN, "southerncrossrocketry|scr"},
     {"Klima", OG_MOTOR_TYPE_SINGLE_USE, "klima"},
+    /* the names OpenRocket's list gives (docs/motors.md), beside thrustcurve.org's short ones */
+    {"WECO Feuerwerk", OG_MOTOR_TYPE_SINGLE_USE, "wecofeuerwerk|weco|wecofeuerwerks|sf|sachsen|sachsenfeuerwerk"},
+    {"Alpha Hybrid Rocketry", OG_MOTOR_TYPE_HYBRID, "alphahybridrocketry|alphahybridrocketryllc|ahr|alphahybrids"},
+    {"LOC/Precision", OG_MOTOR_TYPE_UNKNOWN, "locprecision|loc"},
 };
 
 /* Is key (letters and digits, lowercase) one of the '|'-separated aliases? */

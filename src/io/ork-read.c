@@ -1493,6 +1493,17 @@ static og_status read_rocket(reader *r, xmlNodePtr rocket)
             if (st != OG_OK)
                 return fail(r, st, e, "%s", terr.message);
             r->ork->config_nodes[ci] = e;
+            {
+                /* <stage number="1" active="false"/>: a stage switched off in this configuration */
+                xmlNodePtr sn;
+                for (sn = e->children; sn; sn = sn->next) {
+                    char num[16], act[16];
+                    if (is_el(sn, "stage") && attr(sn, "number", num, sizeof num) &&
+                        attr(sn, "active", act, sizeof act) && !strcmp(act, "false") && atoi(num) >= 0 &&
+                        atoi(num) < 32)
+                        rk->configs[ci].inactive_stages |= (uint32_t)1 << atoi(num);
+                }
+            }
             if ((nm = child(e, "name")) != NULL) {
                 if ((st = read_text(r, nm, &name)) == OG_OK &&
                     og_rocket_set_config_name(rk, ci, name, &terr) != OG_OK)
@@ -1615,7 +1626,19 @@ static void read_conditions(reader *r, xmlNodePtr cond, og_ork_sim *s)
                                 buf, too_large_for_real(buf) ? " this build holds" : "");
         } else {
             if (!strcmp(nm, "launchrodlength")) l->rod_length = (og_real)v;
-            else if (!strcmp(nm, "launchrodangle")) l->rod_angle = (og_real)(v * DEG);
+            else if (!strcmp(nm, "launchrodangle")) {
+                /* OpenRocket clamps the angle to +-60 deg and flies a negative one leaning the other way
+                 * (docs/acceptance.md) */
+                if (fabs(v) > 60) {
+                    og_ork_warn(r->ork, "simulation '%s': launchrodangle %g deg is beyond 60 deg: taken as %g deg",
+                                s->name, v, v < 0 ? -60.0 : 60.0);
+                    v = v < 0 ? -60 : 60;
+                }
+                if (v < 0)
+                    og_ork_warn(r->ork, "simulation '%s': launchrodangle %g deg is negative: the rod leans %g deg "
+                                "away from its direction", s->name, v, -v);
+                l->rod_angle = (og_real)(v * DEG);
+            }
             else if (!strcmp(nm, "launchroddirection")) l->rod_direction = (og_real)(v * DEG);
             else if (!strcmp(nm, "windaverage")) l->wind_speed = (og_real)v;
             else if (!strcmp(nm, "windturbulence")) l->wind_turbulence = (og_real)v;
