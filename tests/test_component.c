@@ -126,7 +126,12 @@ typedef struct bad_case {
 static void neg_nose_length(og_component *c) { c->u.transition.length = -0.1; }
 static void thick_nose(og_component *c) { c->u.transition.thickness = 0.5; }
 static void haack_param(og_component *c) { c->u.transition.shape = OG_SHAPE_HAACK; c->u.transition.shape_parameter = 0.5; }
-static void tube_thickness(og_component *c) { c->u.body_tube.thickness = c->u.body_tube.outer_radius * 1.01; }
+/* (a wall against an automatic radius is the layout's to take: the radius given here) */
+static void tube_thickness(og_component *c)
+{
+    c->u.body_tube.radius_auto = 0;
+    c->u.body_tube.thickness = c->u.body_tube.outer_radius * 1.01;
+}
 static void tube_nan(og_component *c) { c->u.body_tube.length = (og_real)NAN; }
 static void fin_count0(og_component *c) { c->u.fins.count = 0; }
 static void fin_count9(og_component *c) { c->u.fins.count = 9; }

@@ -374,6 +374,10 @@ static void test_within(void **state)
 
     assert_int_equal(og_component_defaults(&c, OG_KIND_BODY_TUBE), OG_OK);
     c.u.body_tube.thickness = (og_real)0.0126;
+    /* against an automatic radius, known once laid out, the layout takes it: a bore of max(r - t, 0) */
+    c.u.body_tube.radius_auto = 1;
+    assert_int_equal(og_component_validate(NULL, &c, &err), OG_OK);
+    c.u.body_tube.radius_auto = 0;
     assert_int_equal(og_component_validate(NULL, &c, &err), OG_ERR_RANGE);
     assert_string_equal(err.where, "thickness");
     c.u.body_tube.filled = 1;

@@ -1223,6 +1223,27 @@ static void accept_finpoints(reader *r, const og_component *c, read_extra *x, og
                    "points inside the body to its surface", raised, raised == 1 ? "" : "s");
 }
 
+/* A body tube's wall at least as thick as its automatic radius, known once the design is laid out:
+ * the tube is solid (the layout's bore is max(r - t, 0), as OpenRocket's). */
+static void warn_thick_auto_walls(reader *r)
+{
+    og_layout *layout = malloc(sizeof *layout);
+    og_error lerr;
+    int i;
+    if (!layout)
+        return;
+    if (og_layout_compute(&r->ork->rocket, layout, &lerr) == OG_OK)
+        for (i = 0; i < r->ork->rocket.count; i++) {
+            const og_component *c = &r->ork->rocket.components[i];
+            if (c->kind == OG_KIND_BODY_TUBE && c->u.body_tube.radius_auto && !c->u.body_tube.filled &&
+                c->u.body_tube.thickness > layout->at[i].outer_radius)
+                og_ork_warn(r->ork, "bodytube '%s' thickness: %.4g mm is more than its automatic radius (%.4g mm): "
+                            "the tube is taken as solid, as OpenRocket takes it", og_rocket_text(&r->ork->rocket, c->name),
+                            1000 * (double)c->u.body_tube.thickness, 1000 * (double)layout->at[i].outer_radius);
+        }
+    free(layout);
+}
+
 /* A tube's wall thicker than its radius: OpenRocket's inner radius is max(r - t, 0), no bore. */
 static void accept_wall(reader *r, const og_component *c, const read_extra *x, og_real *thickness, og_real radius)
 {
@@ -1992,6 +2013,7 @@ static og_status load(og_ork *ork, const unsigned char *data, size_t size, const
             return verr.status;
         }
     }
+    warn_thick_auto_walls(&r);
     ork->loaded = ork->rocket;
     if (ork->sim_count) {
         ork->loaded_sims = malloc((size_t)ork->sim_count * sizeof *ork->loaded_sims);
