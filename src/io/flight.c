@@ -7,6 +7,7 @@
 #include "ogive/io.h"
 #include "ogive/motorfile.h"
 #include "ogive/atmosphere.h"
+#include "ork-ext-priv.h"
 
 /* The inner diameter (m) of a motor mount, or 0 when it is not known (an automatic radius). */
 static og_real mount_diameter(const og_rocket *r, uint16_t mount)
@@ -128,6 +129,26 @@ og_status og_motordb_resolve(const og_motordb *db, const og_rocket *r, int confi
     return OG_OK;
 }
 
+/* A lower stage of no mass once its motors burn out flies while attached, and not once it leaves (as
+ * OpenRocket takes it, docs/acceptance.md): says so at the end of note. */
+void og_io_note_massless_stages(const og_model *model, const og_rocket *rocket, char *note, size_t note_size)
+{
+    size_t used = note ? strlen(note) : 0;
+    int i, j;
+    for (i = 1; i < model->stage_count; i++) {
+        double mass = (double)model->stage_mass[i].mass;
+        for (j = 0; j < model->motor_count; j++)
+            if (model->motors[j].stage == i)
+                mass += (double)model->motors[j].copies *
+                        (double)(model->motors[j].motor->total_mass - model->motors[j].motor->propellant_mass);
+        if (!(mass > 0))
+            used = append(note, note_size, used, "%sstage '%s' has no mass once its motors burn out: it is not "
+                          "flown after it separates (as OpenRocket ends such a flight)%s%s",
+                          used ? "; " : "", og_rocket_text(rocket, rocket->components[model->stages[i]].name), "",
+                          "");
+    }
+}
+
 og_status og_ork_sim_model(og_ork *ork, int sim, const og_motordb *db, og_model *model, char *note, size_t note_size,
                            og_error *err)
 {
@@ -145,25 +166,7 @@ og_status og_ork_sim_model(og_ork *ork, int sim, const og_motordb *db, og_model 
         return st == OG_ERR_INVALID ? st : OG_ERR_NOT_FOUND;
     if ((st = og_model_compile(model, og_ork_rocket(ork), s->config, motors, err)) != OG_OK)
         return st;
-    {
-        /* a lower stage of no mass once its motors burn out flies while attached, and not once it leaves
-         * (as OpenRocket takes it): say so */
-        size_t used = note ? strlen(note) : 0;
-        int i, j;
-        for (i = 1; i < model->stage_count; i++) {
-            double mass = (double)model->stage_mass[i].mass;
-            for (j = 0; j < model->motor_count; j++)
-                if (model->motors[j].stage == i)
-                    mass += (double)model->motors[j].copies *
-                            (double)(model->motors[j].motor->total_mass - model->motors[j].motor->propellant_mass);
-            if (!(mass > 0))
-                used = append(note, note_size, used, "%sstage '%s' has no mass once its motors burn out: it is not "
-                              "flown after it separates (as OpenRocket ends such a flight)%s%s",
-                              used ? "; " : "",
-                              og_rocket_text(og_ork_rocket(ork),
-                                             og_ork_rocket(ork)->components[model->stages[i]].name), "", "");
-        }
-    }
+    og_io_note_massless_stages(model, og_ork_rocket(ork), note, note_size);
     return OG_OK;
 }
 

@@ -119,6 +119,7 @@ og_status og_fly_compile(og_fly *f, og_error *err)
         return OG_OK;
     if ((st = og_model_compile(&f->model, &f->rocket, f->config, f->motors, err)) != OG_OK)
         return st;
+    og_io_note_massless_stages(&f->model, &f->rocket, f->warnings, sizeof f->warnings);
     f->compiled = 1;
     return OG_OK;
 }

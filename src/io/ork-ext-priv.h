@@ -35,5 +35,7 @@ void og_ext_flight_blank_row(og_ext_flight *x);
 
 /* Frees what the document's extensions hold (og_ork_free calls it). */
 void og_ork_ext_free(og_ork *ork);
+/* Appends to note a sentence for each lower stage of no mass once its motors burn out (flight.c). */
+void og_io_note_massless_stages(const og_model *model, const og_rocket *rocket, char *note, size_t note_size);
 
 #endif
