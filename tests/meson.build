@@ -294,3 +294,17 @@ if io_enabled and tools_enabled
       suite: 'reference', timeout: 300)
   endif
 endif
+
+# OpenRocket as a differential oracle: mutants of tests/data/oracle/base-*.ork made again from
+# tests/data/oracle/mutants.jsonl, which holds OpenRocket's answers (tools/oracle-diff.py): ogive must
+# take each as OpenRocket does (no JVM here: the answers are committed figures).
+if io_enabled and tools_enabled and get_option('real') == 'double'
+  python3_oracle = find_program('python3', required: false)
+  if python3_oracle.found()
+    test('oracle-diff', python3_oracle,
+      args: [meson.project_source_root() / 'tools' / 'oracle-diff.py', 'check', ogive_cli,
+             meson.project_source_root() / 'tests' / 'data' / 'oracle'],
+      env: ['HOME=' + meson.current_build_dir() / 'no-home', 'OGIVE_MOTORS='],
+      suite: 'io', timeout: 300)
+  endif
+endif

@@ -47,8 +47,9 @@ int og_pods_launch_stage(const og_rocket *rocket, const uint16_t *stages, int n,
     int i, last_axial = -1;
     if (rocket->components[stages[stage]].kind == OG_KIND_PARALLEL_STAGE)
         return 1;
-    for (i = 0; i < n; i++) /* the lowest stage switched on (OpenRocket's bottom core stage) */
-        if (rocket->components[stages[i]].kind == OG_KIND_STAGE && !(i < 32 && (inactive >> i & 1u)))
+    for (i = 0; i < n; i++) /* the lowest stage switched on and not empty (OpenRocket's bottom core stage) */
+        if (rocket->components[stages[i]].kind == OG_KIND_STAGE && !(i < 32 && (inactive >> i & 1u)) &&
+            rocket->components[stages[i]].first_child != OG_NONE)
             last_axial = i;
     return stage == last_axial;
 }

@@ -126,10 +126,9 @@ static og_status check_within(const og_rocket *design, const og_component *c, og
             continue;
         /* a wall against an automatic radius, known once laid out: the layout's bore is max(r - t, 0), a
          * solid tube, as OpenRocket's */
-        if (i == 0 && c->u.body_tube.radius_auto)
-            continue;
         v = real_at(c, w->value);
-        CHECK(finite_nonneg(v) && v <= real_at(c, w->limit), w->element, w->what, v);
+        CHECK(finite_nonneg(v) && (v <= real_at(c, w->limit) || (i == 0 && c->u.body_tube.radius_auto)), w->element,
+              w->what, v);
     }
     return OG_OK;
 }

@@ -1291,8 +1291,38 @@ static void accept_as_openrocket(reader *r, og_component *c, read_extra *x, og_k
         break;
     }
     case OG_KIND_FREEFORM_FINS:
-        accept_finpoints(r, c, x, parent);
+    case OG_KIND_TRAPEZOID_FINS:
+    case OG_KIND_ELLIPTICAL_FINS:
+        if (c->kind == OG_KIND_FREEFORM_FINS)
+            accept_finpoints(r, c, x, parent);
+        /* OpenRocket's FinSet.setThickness is max(t, 0) */
+        if (c->u.fins.thickness < 0) {
+            warn_field(r, c, x, "thickness", "%.4g mm is negative: taken as 0, as OpenRocket takes it",
+                       1000 * (double)c->u.fins.thickness);
+            c->u.fins.thickness = 0;
+        }
         break;
+    case OG_KIND_INNER_TUBE:
+        /* OpenRocket's ThicknessRingComponent clamps the wall to 0 .. the outer radius */
+        if (c->u.ring.thickness < 0) {
+            warn_field(r, c, x, "thickness", "%.4g mm is negative: taken as 0, as OpenRocket takes it",
+                       1000 * (double)c->u.ring.thickness);
+            c->u.ring.thickness = 0;
+        }
+        if (!c->u.ring.outer_auto)
+            accept_wall(r, c, x, &c->u.ring.thickness, c->u.ring.outer_radius);
+        break;
+    case OG_KIND_PARACHUTE:
+    case OG_KIND_STREAMER: {
+        /* OpenRocket keeps a negative deployment delay and deploys at the event: a delay of 0 */
+        og_deployment *d = c->kind == OG_KIND_PARACHUTE ? &c->u.parachute.deploy : &c->u.streamer.deploy;
+        if (d->delay < 0) {
+            warn_field(r, c, x, "deploydelay", "%.4g s is negative: taken as 0 (the device deploys at its event), "
+                       "as OpenRocket takes it", (double)d->delay);
+            d->delay = 0;
+        }
+        break;
+    }
     case OG_KIND_BODY_TUBE:
         /* OpenRocket's inner radius is max(r - t, 0): a wall thicker than the radius is a solid tube */
         if (!c->u.body_tube.filled && !c->u.body_tube.radius_auto &&
@@ -1646,7 +1676,23 @@ static void read_conditions(reader *r, xmlNodePtr cond, og_ork_sim *s)
                     og_ork_warn(r->ork, "simulation '%s': %s '%s' is not a number%s: the default kept", s->name, nm,
                                 buf, too_large_for_real(buf) ? " this build holds" : "");
         } else {
-            if (!strcmp(nm, "launchrodlength")) l->rod_length = (og_real)v;
+            /* where OpenRocket's setters clamp or skip a value, as they do (docs/acceptance.md) */
+            if (!strcmp(nm, "launchrodlength")) {
+                if (v < 0)
+                    og_ork_warn(r->ork, "simulation '%s': launchrodlength %g m is negative: taken as 0", s->name, v);
+                l->rod_length = (og_real)(v < 0 ? 0 : v);
+            } else if (!strcmp(nm, "windaverage") && v < 0) {
+                og_ork_warn(r->ork, "simulation '%s': windaverage %g m/s is negative: taken as %g m/s from the "
+                            "opposite direction", s->name, v, -v);
+                l->wind_speed = (og_real)-v;
+                l->wind_direction = (og_real)(l->wind_direction + OG_PI);
+            } else if (!strcmp(nm, "windturbulence") && v < 0) {
+                og_ork_warn(r->ork, "simulation '%s': windturbulence %g is negative: taken as 0", s->name, v);
+                l->wind_turbulence = 0;
+            } else if (!strcmp(nm, "timestep") && !(v > 0)) {
+                og_ork_warn(r->ork, "simulation '%s': timestep %g s is not above 0: ignored, the default kept",
+                            s->name, v);
+            }
             else if (!strcmp(nm, "launchrodangle")) {
                 /* OpenRocket clamps the angle to +-60 deg and flies a negative one leaning the other way
                  * (docs/acceptance.md) */

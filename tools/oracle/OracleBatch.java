@@ -1,0 +1,136 @@
+// OracleBatch: asks OpenRocket's core (built by ../shared/oracle/openrocket/build.sh) about many .ork
+// files in one JVM, for tools/oracle-diff.py. For each file named on standard input (one path a line):
+// does it load, with which warnings; the document as OpenRocket saves it again (OUTDIR/NAME, so that
+// the caller can read the values OpenRocket normalised); and the first simulation flown with seed 1.
+// One JSON line a file on standard output. Written for ogive; it only calls OpenRocket's public API.
+//
+//   java -cp openrocket-core.jar:lib/*:. OracleBatch OUTDIR < list
+import com.google.inject.AbstractModule;
+import info.openrocket.core.database.ComponentPresetDao;
+import info.openrocket.core.database.ComponentPresetDatabase;
+import info.openrocket.core.document.OpenRocketDocument;
+import info.openrocket.core.document.Simulation;
+import info.openrocket.core.file.GeneralRocketLoader;
+import info.openrocket.core.file.GeneralRocketSaver;
+import info.openrocket.core.logging.Warning;
+import info.openrocket.core.simulation.FlightData;
+import info.openrocket.core.simulation.FlightEvent;
+import info.openrocket.core.simulation.FlightDataBranch;
+import info.openrocket.core.plugin.PluginModule;
+import info.openrocket.core.startup.OpenRocketCore;
+
+import java.io.BufferedReader;
+import java.io.File;
+import java.io.InputStreamReader;
+import java.util.Locale;
+
+public class OracleBatch {
+	private static String quote(String s) {
+		if (s == null)
+			return "null";
+		StringBuilder b = new StringBuilder("\"");
+		for (char c : s.toCharArray()) {
+			if (c == '"' || c == '\\')
+				b.append('\\').append(c);
+			else if (c < 32)
+				b.append(String.format("\\u%04x", (int) c));
+			else
+				b.append(c);
+		}
+		return b.append('"').toString();
+	}
+
+	private static String number(double v) {
+		return Double.isFinite(v) ? Double.toString(v) : "null";
+	}
+
+	public static void main(String[] args) throws Exception {
+		Locale.setDefault(Locale.US);
+		File outdir = new File(args[0]);
+		OpenRocketCore.initialize(new PluginModule(), new AbstractModule() {
+			@Override
+			protected void configure() {
+				bind(ComponentPresetDao.class).to(ComponentPresetDatabase.class);
+			}
+		});
+		BufferedReader in = new BufferedReader(new InputStreamReader(System.in, "UTF-8"));
+		String path;
+		while ((path = in.readLine()) != null) {
+			if (path.isEmpty())
+				continue;
+			File file = new File(path);
+			StringBuilder j = new StringBuilder("{\"file\": ").append(quote(file.getName()));
+			OpenRocketDocument doc;
+			GeneralRocketLoader loader = new GeneralRocketLoader(file);
+			try {
+				doc = loader.load();
+			} catch (Exception e) {
+				j.append(", \"loads\": false, \"error\": ").append(quote(e.getClass().getSimpleName() + ": " + e.getMessage())).append("}");
+				System.out.println(j);
+				continue;
+			}
+			j.append(", \"loads\": true, \"load_warnings\": [");
+			boolean first = true;
+			for (Warning w : loader.getWarnings()) {
+				j.append(first ? "" : ", ").append(quote(w.toString()));
+				first = false;
+			}
+			j.append("]");
+			try {
+				new GeneralRocketSaver().save(new File(outdir, file.getName()), doc);
+				j.append(", \"saved\": true");
+			} catch (Exception e) {
+				j.append(", \"saved\": false, \"save_error\": ").append(quote(e.getClass().getSimpleName() + ": " + e.getMessage()));
+			}
+			if (!doc.getSimulations().isEmpty()) {
+				Simulation sim = doc.getSimulations().get(0);
+				sim.getOptions().setRandomSeed(1);
+				// the apogee is what is compared: a flight that sits on the pad (a stage that leaves at
+				// launch) need not run to the design's maximum time
+				sim.getOptions().setMaxSimulationTime(Math.min(sim.getOptions().getMaxSimulationTime(), 300));
+				String error = null;
+				try {
+					sim.simulate();
+				} catch (Exception e) {
+					error = e.getClass().getSimpleName() + ": " + e.getMessage();
+				}
+				FlightData fd = sim.getSimulatedData();
+				j.append(", \"sim_error\": ").append(quote(error));
+				if (fd != null) {
+					j.append(", \"apogee_m\": ").append(number(fd.getMaxAltitude()));
+					j.append(", \"max_velocity_mps\": ").append(number(fd.getMaxVelocity()));
+					j.append(", \"time_to_apogee_s\": ").append(number(fd.getTimeToApogee()));
+					j.append(", \"flight_time_s\": ").append(number(fd.getFlightTime()));
+					j.append(", \"events\": [");
+					first = true;
+					if (fd.getBranchCount() > 0) {
+						for (FlightEvent e : fd.getBranch(0).getEvents()) {
+							j.append(first ? "" : ", ").append(quote(e.getType().name()));
+							first = false;
+						}
+					}
+					j.append("], \"branches\": ").append(fd.getBranchCount());
+					if (fd.getBranchCount() > 0) {
+						FlightDataBranch b = fd.getBranch(0);
+						java.util.List<Double> x = b.get(info.openrocket.core.simulation.FlightDataType.TYPE_POSITION_X);
+						java.util.List<Double> y = b.get(info.openrocket.core.simulation.FlightDataType.TYPE_POSITION_Y);
+						if (x != null && !x.isEmpty()) {
+							j.append(", \"landing_x_m\": ").append(number(x.get(x.size() - 1)));
+							j.append(", \"landing_y_m\": ").append(number(y.get(y.size() - 1)));
+						}
+					}
+				}
+				j.append(", \"sim_warnings\": [");
+				first = true;
+				if (fd != null)
+					for (Warning w : fd.getWarningSet()) {
+						j.append(first ? "" : ", ").append(quote(w.toString()));
+						first = false;
+					}
+				j.append("]");
+			}
+			System.out.println(j.append("}"));
+		}
+		System.exit(0);
+	}
+}
