@@ -1250,6 +1250,27 @@ static void accept_finpoints(reader *r, const og_component *c, read_extra *x, og
                    "points inside the body to its surface", raised, raised == 1 ? "" : "s");
 }
 
+/* A body tube's wall at least as thick as its automatic radius, known once the design is laid out:
+ * the tube is solid (the layout's bore is max(r - t, 0), as OpenRocket's). */
+static void warn_thick_auto_walls(reader *r)
+{
+    og_layout *layout = malloc(sizeof *layout);
+    og_error lerr;
+    int i;
+    if (!layout)
+        return;
+    if (og_layout_compute(&r->ork->rocket, layout, &lerr) == OG_OK)
+        for (i = 0; i < r->ork->rocket.count; i++) {
+            const og_component *c = &r->ork->rocket.components[i];
+            if (c->kind == OG_KIND_BODY_TUBE && c->u.body_tube.radius_auto && !c->u.body_tube.filled &&
+                c->u.body_tube.thickness > layout->at[i].outer_radius)
+                og_ork_warn(r->ork, "bodytube '%s' thickness: %.4g mm is more than its automatic radius (%.4g mm): "
+                            "the tube is taken as solid, as OpenRocket takes it", og_rocket_text(&r->ork->rocket, c->name),
+                            1000 * (double)c->u.body_tube.thickness, 1000 * (double)layout->at[i].outer_radius);
+        }
+    free(layout);
+}
+
 /* A tube's wall thicker than its radius: OpenRocket's inner radius is max(r - t, 0), no bore. */
 static void accept_wall(reader *r, const og_component *c, const read_extra *x, og_real *thickness, og_real radius)
 {
@@ -1297,8 +1318,38 @@ static void accept_as_openrocket(reader *r, og_component *c, read_extra *x, og_k
         break;
     }
     case OG_KIND_FREEFORM_FINS:
-        accept_finpoints(r, c, x, parent);
+    case OG_KIND_TRAPEZOID_FINS:
+    case OG_KIND_ELLIPTICAL_FINS:
+        if (c->kind == OG_KIND_FREEFORM_FINS)
+            accept_finpoints(r, c, x, parent);
+        /* OpenRocket's FinSet.setThickness is max(t, 0) */
+        if (c->u.fins.thickness < 0) {
+            warn_field(r, c, x, "thickness", "%.4g mm is negative: taken as 0, as OpenRocket takes it",
+                       1000 * (double)c->u.fins.thickness);
+            c->u.fins.thickness = 0;
+        }
         break;
+    case OG_KIND_INNER_TUBE:
+        /* OpenRocket's ThicknessRingComponent clamps the wall to 0 .. the outer radius */
+        if (c->u.ring.thickness < 0) {
+            warn_field(r, c, x, "thickness", "%.4g mm is negative: taken as 0, as OpenRocket takes it",
+                       1000 * (double)c->u.ring.thickness);
+            c->u.ring.thickness = 0;
+        }
+        if (!c->u.ring.outer_auto)
+            accept_wall(r, c, x, &c->u.ring.thickness, c->u.ring.outer_radius);
+        break;
+    case OG_KIND_PARACHUTE:
+    case OG_KIND_STREAMER: {
+        /* OpenRocket keeps a negative deployment delay and deploys at the event: a delay of 0 */
+        og_deployment *d = c->kind == OG_KIND_PARACHUTE ? &c->u.parachute.deploy : &c->u.streamer.deploy;
+        if (d->delay < 0) {
+            warn_field(r, c, x, "deploydelay", "%.4g s is negative: taken as 0 (the device deploys at its event), "
+                       "as OpenRocket takes it", (double)d->delay);
+            d->delay = 0;
+        }
+        break;
+    }
     case OG_KIND_BODY_TUBE:
         /* OpenRocket's inner radius is max(r - t, 0): a wall thicker than the radius is a solid tube */
         if (!c->u.body_tube.filled && !c->u.body_tube.radius_auto &&
@@ -1520,6 +1571,17 @@ static og_status read_rocket(reader *r, xmlNodePtr rocket)
             if (st != OG_OK)
                 return fail(r, st, e, "%s", terr.message);
             r->ork->config_nodes[ci] = e;
+            {
+                /* <stage number="1" active="false"/>: a stage switched off in this configuration */
+                xmlNodePtr sn;
+                for (sn = e->children; sn; sn = sn->next) {
+                    char num[16], act[16];
+                    if (is_el(sn, "stage") && attr(sn, "number", num, sizeof num) &&
+                        attr(sn, "active", act, sizeof act) && !strcmp(act, "false") && atoi(num) >= 0 &&
+                        atoi(num) < 32)
+                        rk->configs[ci].inactive_stages |= (uint32_t)1 << atoi(num);
+                }
+            }
             if ((nm = child(e, "name")) != NULL) {
                 if ((st = read_text(r, nm, &name)) == OG_OK &&
                     og_rocket_set_config_name(rk, ci, name, &terr) != OG_OK)
@@ -1641,8 +1703,36 @@ static void read_conditions(reader *r, xmlNodePtr cond, og_ork_sim *s)
                     og_ork_warn(r->ork, "simulation '%s': %s '%s' is not a number%s: the default kept", s->name, nm,
                                 buf, too_large_for_real(buf) ? " this build holds" : "");
         } else {
-            if (!strcmp(nm, "launchrodlength")) l->rod_length = (og_real)v;
-            else if (!strcmp(nm, "launchrodangle")) l->rod_angle = (og_real)(v * DEG);
+            /* where OpenRocket's setters clamp or skip a value, as they do (docs/acceptance.md) */
+            if (!strcmp(nm, "launchrodlength")) {
+                if (v < 0)
+                    og_ork_warn(r->ork, "simulation '%s': launchrodlength %g m is negative: taken as 0", s->name, v);
+                l->rod_length = (og_real)(v < 0 ? 0 : v);
+            } else if (!strcmp(nm, "windaverage") && v < 0) {
+                og_ork_warn(r->ork, "simulation '%s': windaverage %g m/s is negative: taken as %g m/s from the "
+                            "opposite direction", s->name, v, -v);
+                l->wind_speed = (og_real)-v;
+                l->wind_direction = (og_real)(l->wind_direction + OG_PI);
+            } else if (!strcmp(nm, "windturbulence") && v < 0) {
+                og_ork_warn(r->ork, "simulation '%s': windturbulence %g is negative: taken as 0", s->name, v);
+                l->wind_turbulence = 0;
+            } else if (!strcmp(nm, "timestep") && !(v > 0)) {
+                og_ork_warn(r->ork, "simulation '%s': timestep %g s is not above 0: ignored, the default kept",
+                            s->name, v);
+            }
+            else if (!strcmp(nm, "launchrodangle")) {
+                /* OpenRocket clamps the angle to +-60 deg and flies a negative one leaning the other way
+                 * (docs/acceptance.md) */
+                if (fabs(v) > 60) {
+                    og_ork_warn(r->ork, "simulation '%s': launchrodangle %g deg is beyond 60 deg: taken as %g deg",
+                                s->name, v, v < 0 ? -60.0 : 60.0);
+                    v = v < 0 ? -60 : 60;
+                }
+                if (v < 0)
+                    og_ork_warn(r->ork, "simulation '%s': launchrodangle %g deg is negative: the rod leans %g deg "
+                                "away from its direction", s->name, v, -v);
+                l->rod_angle = (og_real)(v * DEG);
+            }
             else if (!strcmp(nm, "launchroddirection")) l->rod_direction = (og_real)(v * DEG);
             else if (!strcmp(nm, "windaverage")) l->wind_speed = (og_real)v;
             else if (!strcmp(nm, "windturbulence")) l->wind_turbulence = (og_real)v;
@@ -1996,6 +2086,7 @@ static og_status load(og_ork *ork, const unsigned char *data, size_t size, const
             return verr.status;
         }
     }
+    warn_thick_auto_walls(&r);
     ork->loaded = ork->rocket;
     if (ork->sim_count) {
         ork->loaded_sims = malloc((size_t)ork->sim_count * sizeof *ork->loaded_sims);
