@@ -44,7 +44,7 @@ def main():
         check(r.returncode == 2 and "no simulations" in r.stderr and "--motor" in r.stderr,
               "a RockSim design without --motor: exit 2, saying how to fly it")
         r = run(ogive, "sim", rkt, "--motor", "G80")
-        check(re.search(r"matched by name: flew \S+ G80\S* \(", r.stdout) is not None and "other" in r.stdout,
+        check(re.search(r"matched by name: flew .+? G80\S* \(", r.stdout) is not None and "other" in r.stdout,
               "sim --motor G80 names the motor it flew and the others that match")
     # a stored result marked outdated: said, not compared
     src = os.path.join(ref, "designs", "or24-simple-model-rocket.ork")

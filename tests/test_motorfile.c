@@ -913,17 +913,17 @@ static void test_database_format(void **state)
             const char *record, *message;
         } bad[] = {
             {"fedcba9876543210fedcba9876543210\t1\tES\tA8\tsingle-use\t0.018\tnan\t3\t0.003\t0.016\t2.5\t0.7\t"
-             "0 0.1 0.7\t0 10 0\t-\t-\tmine/A8.eng\n", "line 6: length_m 'nan' is not a number"},
+             "0 0.1 0.7\t0 10 0\t-\t-\tmine/A8.eng\t-\t-\n", "line 6: length_m 'nan' is not a number"},
             {"fedcba9876543210fedcba9876543210\t1\tES\tA8\tsingle-use\t0.018\t0.07\t3\t0.003\t0.016\t2.5\t0.7\t"
-             "0 0.1 0.7\t0 0 0\t-\t-\tmine/A8.eng\n", "line 6: ES A8 gives no thrust to speak of"},
+             "0 0.1 0.7\t0 0 0\t-\t-\tmine/A8.eng\t-\t-\n", "line 6: ES A8 gives no thrust to speak of"},
             {"fedcba9876543210fedcba9876543210\t1\tES\tA8\tsingle-use\t0.018\t0.07\t3\t0.003\t0.016\t2.5\t0.7\t"
-             "0 0.1 0.7\t0 -10 0\t-\t-\tmine/A8.eng\n", "line 6: negative thrust"},
+             "0 0.1 0.7\t0 -10 0\t-\t-\tmine/A8.eng\t-\t-\n", "line 6: negative thrust"},
         };
         size_t i;
         for (i = 0; i < sizeof bad / sizeof bad[0]; i++) {
             char text[1024];
             snprintf(text, sizeof text, "%s%s", REC_C6, bad[i].record);
-            write_db(path, "1", "2", text, 0);
+            write_db(path, "2", "2", text, 0);
             db = og_motordb_new();
             if (og_motordb_add_database(db, path, &err) == OG_OK || err.line != 6 ||
                 !strstr(err.message, bad[i].message) || !strstr(err.where, "t.ogm"))

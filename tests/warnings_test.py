@@ -28,6 +28,10 @@ EXCUSED = {
         "ogive's separated stages tumble in 3 DOF from the separation",
     ("or24-two-stage-high-power-rocket.ork", 2, "open_airframe_forward"):
         "the same booster",
+    ("Advanced-Propulsion-Association__Rocket-Hazard-Zone-Analysis__test-cases__Team600_ORK_PR2.ork", 3,
+     "open_airframe_forward"):
+        "the same class: a separated booster ('Booster', stage 2), which flies since its motor is in "
+        "OpenRocket's 2025 list",
 }
 
 
