@@ -4,9 +4,11 @@
 # prints; ogive-tui.1 from its --help) and installed in <mandir>/man1.
 doc_dir = get_option('datadir') / 'doc' / 'ogive'
 install_data(files('acceptance.md', 'architecture.md', 'bounds.md', 'cli.md', 'dispersion.md', 'firmware-in-the-loop.md',
-                   'hil-protocol.md', 'install.md', 'microcontroller.md', 'motors.md', 'roll-control.md') +
+                   'hil-protocol.md', 'install.md', 'integrator.md', 'microcontroller.md', 'motors.md', 'pictures.md',
+                   'roll-control.md', 'warnings.md') +
              files('../README.md'),
              install_dir: doc_dir)
+install_subdir('pictures', install_dir: doc_dir)
 install_data(files('../examples/Makefile', '../examples/estes-c6.h', '../examples/first-flight.c',
                    '../examples/firmware.c', '../examples/controller.c', '../examples/host-fly.c', '../examples/hil-board.c'),
              install_dir: doc_dir / 'examples')

@@ -234,11 +234,19 @@ typedef double og_real;
 #define OG_WITH_FAST_STEPS 1
 #endif
 
-/* The flights' and the designs' warnings (og_sim_summary.warnings, og_model.warnings: sim.h) and the
- * stability and thrust-to-weight figures: 1 (the default) computes them; 0 leaves them out of a
- * board's flash (the lists stay empty, the figures NaN). */
+/* The flights' and the designs' warnings (og_sim_summary.warnings, og_model.warnings: sim.h), the
+ * deployments' list (og_sim_summary.deployments) and the stability and thrust-to-weight figures: 1 (the
+ * default) computes them; 0 leaves them out of a board's flash (the lists stay empty, the figures NaN;
+ * the deployment velocity and the ejection delay are kept). */
 #ifndef OG_WITH_WARNINGS
 #define OG_WITH_WARNINGS 1
+#endif
+
+/* How a message writes a number (og_error_set's %g): 1 (the default) with six significant digits, in
+ * exponent form outside 1e-4..1e6 (log10 and pow); 0 as a board's build does, in fixed point with three
+ * decimals (numbers beyond 2e9 as "big"), with neither libm call and about 300 bytes less flash. */
+#ifndef OG_WITH_NUMBER_TEXT
+#define OG_WITH_NUMBER_TEXT 1
 #endif
 
 #ifdef OG_MAX_AERO_PARTS

@@ -90,6 +90,37 @@ static void put_int(sink *s, long v)
 #define FMT_SPLIT (-290)
 #endif
 
+#if !OG_WITH_NUMBER_TEXT
+/* fixed point with three decimals (config.h's OG_WITH_NUMBER_TEXT 0): no libm */
+static void put_real(sink *s, double value)
+{
+    og_num v = (og_num)value;
+    unsigned long whole, frac;
+    if (value != value) {
+        put_str(s, "nan");
+        return;
+    }
+    if (v < 0.0) {
+        og_text_char(s, '-');
+        v = -v;
+    }
+    if (!(v < 2e9)) {
+        put_str(s, "big");
+        return;
+    }
+    whole = (unsigned long)v;
+    frac = (unsigned long)((v - (og_num)whole) * 1000.0 + 0.5);
+    if (frac >= 1000u) {
+        whole++;
+        frac -= 1000u;
+    }
+    og_text_uint(s, whole);
+    og_text_char(s, '.');
+    og_text_char(s, (char)('0' + (int)(frac / 100u)));
+    og_text_char(s, (char)('0' + (int)(frac / 10u % 10u)));
+    og_text_char(s, (char)('0' + (int)(frac % 10u)));
+}
+#else
 static void put_real(sink *s, double value)
 {
     int exponent = 0;
@@ -168,6 +199,7 @@ static void put_real(sink *s, double value)
         }
     }
 }
+#endif
 
 og_status og_error_set(og_error *err, og_status status, const char *fmt, ...)
 {

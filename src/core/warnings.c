@@ -126,6 +126,18 @@ void og_watch_init(og_sim *s)
 
 void og_watch_event(og_sim *s, const og_sim_event *e)
 {
+#if !OG_WITH_WARNINGS
+    /* a board's build: the figures a flight needs, OpenRocket's deployment velocity (the main
+     * branch's last deployment) and the ejection delay; the deployments' list and the warnings are
+     * the host's */
+    if (e->type == OG_SIM_DEPLOYMENT && e->branch == 0) {
+        const og_branch *b = &s->branch[0];
+        s->summary.deployment_velocity =
+            (og_real)og_sqrt(b->vel[0] * b->vel[0] + b->vel[1] * b->vel[1] + b->vel[2] * b->vel[2]);
+    } else if (e->type == OG_SIM_BURNOUT && e->index >= 0 && s->model->motors[e->index].stage == 0) {
+        s->summary.ejection_delay = s->model->motors[e->index].ejection_delay;
+    }
+#else
     og_sim_summary *sm = &s->summary;
     const og_model *m = s->model;
     const og_branch *b = &s->branch[e->branch];
@@ -216,8 +228,10 @@ void og_watch_event(og_sim *s, const og_sim_event *e)
 #endif
     default: break;
     }
+#endif
 }
 
+#if OG_WITH_WARNINGS
 void og_watch_step(og_sim *s, og_num dt)
 {
 #if OG_WITH_WARNINGS
@@ -281,7 +295,9 @@ void og_watch_step(og_sim *s, og_num dt)
     (void)dt;
 #endif
 }
+#endif
 
+#if OG_WITH_WARNINGS
 void og_watch_separation_order(og_sim *s, int stage)
 {
 #if OG_WITH_WARNINGS
@@ -292,6 +308,7 @@ void og_watch_separation_order(og_sim *s, int stage)
     (void)stage;
 #endif
 }
+#endif
 
 /* ==== the design's warnings ========================================================================= */
 
@@ -341,6 +358,7 @@ static og_num wall(const og_component *c)
 }
 #endif
 
+#if OG_WITH_WARNINGS
 void og_design_warnings(og_model *m, const og_layout *lay)
 {
 #if OG_WITH_WARNINGS
@@ -419,3 +437,4 @@ void og_design_warnings(og_model *m, const og_layout *lay)
     (void)lay;
 #endif
 }
+#endif

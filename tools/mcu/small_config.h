@@ -38,3 +38,4 @@
 #define OG_MAX_DESIGN_WARNINGS 1
 /* the ABI refusal says the limits differ, not which (ogive/config.h) */
 #define OG_WITH_ABI_DETAIL 0
+#define OG_WITH_NUMBER_TEXT 0 /* messages write numbers in fixed point: no log10 or pow */
