@@ -4,8 +4,8 @@
  * barometer sees it (three samples a metre under the highest). It logs what it decided.
  *
  *   cc -std=c99 hil-board.c -o hil-board
- *   ogive hil design.ork --board-deploys --pty --exec "./hil-board {}" --check-drogue 1
- *   ogive hil design.ork --board-deploys --device /dev/ttyUSB0     (the program on the board, there)
+ *   ogive hil design.ork --board-deploys --pty --exec "./hil-board {}" --drogue-device 0 --check-drogue 1
+ *   ogive hil design.ork --board-deploys --drogue-device 0 --device /dev/ttyUSB0   (the program on the board)
  *
  * usage: hil-board SERIAL_DEVICE [RECOVERY_DEVICE]   (the device index `ogive hil` lists; default 0) */
 #define _POSIX_C_SOURCE 200809L

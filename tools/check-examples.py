@@ -105,7 +105,7 @@ def main(argv):
     ogive = os.environ.get("OGIVE_PROGRAM", "")
     if ogive:
         out = run([ogive, "hil", os.path.join(datadir, "designs", "simple.ork"), "--sim", "2", "--board-deploys",
-                   "--pty", "--exec", os.path.join(bindir, "hil-board") + " {}", "--check-drogue", "1",
+                   "--pty", "--exec", os.path.join(bindir, "hil-board") + " {}", "--drogue-device", "0", "--check-drogue", "1",
                    "--check-no-fire-under-thrust"], env)
         check("hil-board deploys at apogee", "checks: all hold" in out and re.search(r"^ +[0-9.]+ s +deploy 0 ", out, re.M),
               "; ".join(l.strip() for l in out.split("\n") if "board " in l or "ok:" in l or "FAIL" in l))

@@ -573,13 +573,6 @@ static int find_roles(const hil_args *o, const og_model *design, const og_model 
         r->role[other] = ROLE_MAIN;
         mains = 1;
     }
-    if (r->count == 1 && drogues == 0 && mains == 0) {
-        /* a single-deploy design (one device, at the ejection charge or another event): its device is
-         * the one the board deploys at apogee, and there is no main to deploy */
-        r->role[0] = ROLE_DROGUE;
-        drogues = 1;
-        need_main = !isnan(o->check_main_alt);
-    }
     r->drogue = r->main = -1;
     for (k = 0; k < r->count; k++) {
         if (r->role[k] == ROLE_DROGUE && r->drogue < 0)
