@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <string.h>
 #include "draw.h"
+#include "ogive/picture.h"
 #include "finpoints.h"
 
 typedef struct view {
@@ -33,74 +34,6 @@ static void rect(view *v, double x, double y_lo, double y_hi, double length, og_
     line(v, x, y_hi, x + length, y_hi, role, dash);
     line(v, x, y_lo, x, y_hi, role, dash);
     line(v, x + length, y_lo, x + length, y_hi, role, dash);
-}
-
-/* The outline of one fin of a set, in fin coordinates (x aft of the root leading edge, y outward). */
-static int fin_outline(const og_rocket *r, uint16_t k, double *xs, double *ys, int max)
-{
-    const og_component *c = &r->components[k];
-    const og_fins *f = &c->u.fins;
-    int n = 0, i;
-    switch (c->kind) {
-    case OG_KIND_TRAPEZOID_FINS:
-        xs[0] = 0, ys[0] = 0;
-        xs[1] = (double)f->sweep_length, ys[1] = (double)f->height;
-        xs[2] = (double)f->sweep_length + (double)f->tip_chord, ys[2] = (double)f->height;
-        xs[3] = (double)f->root_chord, ys[3] = 0;
-        return 4;
-    case OG_KIND_ELLIPTICAL_FINS:
-        for (i = 0; i < max && i <= 24; i++) {
-            double phi = OG_PI * i / 24.0;
-            xs[i] = 0.5 * (double)f->root_chord * (1.0 - cos(phi));
-            ys[i] = (double)f->height * sin(phi);
-            n++;
-        }
-        return n;
-    case OG_KIND_FREEFORM_FINS: {
-        int count;
-        const og_fin_point *pts = og_rocket_fin_points(r, k, &count);
-        for (i = 0; i < count && i < max; i++) {
-            xs[i] = (double)pts[i].x;
-            ys[i] = (double)pts[i].y;
-            n++;
-        }
-        return n;
-    }
-    default:
-        return 0;
-    }
-}
-
-/* How far from the axis a component reaches (for the scale). */
-static double reach(const og_rocket *r, const og_layout *l, uint16_t k)
-{
-    const og_component *c = &r->components[k];
-    const og_placement *p = &l->at[k];
-    switch (c->kind) {
-    case OG_KIND_NOSE_CONE:
-    case OG_KIND_TRANSITION:
-        return (double)(p->fore_radius > p->aft_radius ? p->fore_radius : p->aft_radius);
-    case OG_KIND_BODY_TUBE:
-        return (double)p->outer_radius;
-    case OG_KIND_TRAPEZOID_FINS:
-    case OG_KIND_ELLIPTICAL_FINS:
-    case OG_KIND_FREEFORM_FINS: {
-        double xs[OG_MAX_FIN_POINTS + 32], ys[OG_MAX_FIN_POINTS + 32], m = 0;
-        int n = fin_outline(r, k, xs, ys, OG_MAX_FIN_POINTS + 32), i;
-        for (i = 0; i < n; i++)
-            if (ys[i] > m)
-                m = ys[i];
-        return (double)p->body_radius + m;
-    }
-    case OG_KIND_TUBE_FINS:
-        return (double)p->body_radius + 2.0 * (double)p->outer_radius;
-    case OG_KIND_LAUNCH_LUG:
-        return (double)p->body_radius + 2.0 * (double)c->u.launch_lug.outer_radius;
-    case OG_KIND_RAIL_BUTTON:
-        return (double)p->body_radius + (double)c->u.rail_button.height;
-    default:
-        return 0;
-    }
 }
 
 static void draw_body(view *v, const og_rocket *r, const og_layout *l, uint16_t k, og_role role)
@@ -147,7 +80,7 @@ static void draw_fins(view *v, const og_rocket *r, const og_layout *l, uint16_t 
     const og_component *c = &r->components[k];
     const og_placement *p = &l->at[k];
     double xs[OG_MAX_FIN_POINTS + 32], ys[OG_MAX_FIN_POINTS + 32];
-    int n = fin_outline(r, k, xs, ys, OG_MAX_FIN_POINTS + 32), count = c->u.fins.count, i, j;
+    int n = og_picture_fin_outline(r, k, 0, xs, ys, OG_MAX_FIN_POINTS + 32), count = c->u.fins.count, i, j;
     for (i = 0; i < count; i++) {
         double a = (double)c->u.fins.rotation + 2.0 * OG_PI * i / count + v->turn, cs = cos(a);
         if (fabs(cs) < 0.02)
@@ -329,7 +262,7 @@ void og_sideview_draw(og_tui *t, og_area a)
         int n = og_layout_instance_count(r, k), i;
         for (i = 0; i < n; i++) {
             og_instance in;
-            double e = reach(r, l, k);
+            double e = og_picture_reach(r, l, k);
             if (og_layout_instance(r, l, k, i, &in) == OG_OK)
                 e += fabs((double)in.y);
             if (e > ymax)

@@ -49,6 +49,15 @@ OG_EXPORT OG_CHECK_RESULT og_status og_picture_write_rocket(const char *path, co
 
 typedef enum og_paper { OG_PAPER_A4 = 0, OG_PAPER_LETTER } og_paper;
 
+/* Points of the outline of one fin of set k (trapezoidal, elliptical or free-form), in m: x aft of
+ * the root's leading edge, y outward from the root; from the leading edge's root round to the
+ * trailing edge's root. With with_tab, the tab (below the root, y < 0) is part of the outline.
+ * Returns the count (at most max), 0 for another kind. The side views of ogive draw and the TUI. */
+OG_EXPORT int og_picture_fin_outline(const og_rocket *r, uint16_t k, int with_tab, double *xs, double *ys, int max);
+/* How far from its own axis component k reaches, m (a body's radius; a fin's, lug's or rail button's
+ * outer edge from the axis); 0 for a component drawn inside the body. */
+OG_EXPORT double og_picture_reach(const og_rocket *r, const og_layout *l, uint16_t k);
+
 /* The paper's size in mm (portrait) and its name ("A4", "Letter"). */
 OG_EXPORT void og_paper_size(og_paper paper, double *width_mm, double *height_mm, const char **name);
 

@@ -3,12 +3,7 @@
 #define OGIVE_PICTURE_PRIV_H
 
 #include "ogive/component.h"
-
-/* Points of the outline of one fin of set k (trapezoidal, elliptical or free-form), in m: x aft of
- * the root's leading edge, y outward from the root; from the leading edge's root round to the
- * trailing edge's root. With with_tab, the tab (below the root, y < 0) is part of the outline.
- * Returns the count (at most max), 0 for another kind. */
-int og_picture_fin_outline(const og_rocket *r, uint16_t k, int with_tab, double *xs, double *ys, int max);
+#include "ogive/picture.h"
 
 /* The centres (m, y and z from the axis of the instance, turned by `turn` rad) of the tubes of inner
  * tube k's cluster (one, at its radial position, for a tube without a cluster); up to max. Any other

@@ -361,8 +361,7 @@ static void set_instance(pen *p, const og_rocket *r, const og_layout *l, uint16_
     }
 }
 
-/* How far from its own axis a component reaches, m. */
-static double reach(const og_rocket *r, const og_layout *l, uint16_t k)
+double og_picture_reach(const og_rocket *r, const og_layout *l, uint16_t k)
 {
     const og_component *c = &r->components[k];
     const og_placement *pl = &l->at[k];
@@ -401,7 +400,7 @@ static double extent(const og_rocket *r, const og_layout *l, int radial)
         int n = og_layout_instance_count(r, k), i;
         for (i = 0; i < n; i++) {
             og_instance in;
-            double v = reach(r, l, k);
+            double v = og_picture_reach(r, l, k);
             if (og_layout_instance(r, l, k, i, &in) == OG_OK)
                 v += radial ? sqrt((double)in.y * (double)in.y + (double)in.z * (double)in.z) : fabs((double)in.y);
             if (v > e)
@@ -702,13 +701,13 @@ static void back_component(back *b, const og_rocket *r, const og_layout *l, uint
     case OG_KIND_TRANSITION:
     case OG_KIND_BODY_TUBE:
         if (pass == 0)
-            og_svg_circle(b->s, BX(b, y0), BY(b, z0), reach(r, l, k) * b->scale, "body", title);
+            og_svg_circle(b->s, BX(b, y0), BY(b, z0), og_picture_reach(r, l, k) * b->scale, "body", title);
         break;
     case OG_KIND_TRAPEZOID_FINS:
     case OG_KIND_ELLIPTICAL_FINS:
     case OG_KIND_FREEFORM_FINS:
         if (pass == 1) {
-            double span = reach(r, l, k) - (double)pl->body_radius, t = (double)c->u.fins.thickness;
+            double span = og_picture_reach(r, l, k) - (double)pl->body_radius, t = (double)c->u.fins.thickness;
             for (i = 0; i < c->u.fins.count; i++)
                 radial(b, y0, z0, (double)c->u.fins.rotation + 2.0 * PI * i / c->u.fins.count + turn,
                        (double)pl->body_radius, (double)pl->body_radius + span, t > 0 ? t : 0.001, "fin", title);
