@@ -617,6 +617,71 @@ static void test_friction_drag(void **state)
     assert_near(f.reynolds, m * 340.0 * 0.4 / 1.5e-5, TOL, 0);
 }
 
+/* eqs. 3.78-3.81 by hand below Mach 0.9: the larger of the turbulent Cf at Reynolds number re and the
+ * roughness limit of height k on length len, both with 1 - 0.1 M^2 (eqs. 3.82, 3.84) */
+static double cf_by_hand(double re, double m, double k, double len)
+{
+    double turb = 1.0 / pow(1.5 * log(re) - 5.6, 2), rough = 0.032 * pow(k / len, 0.2);
+    return (turb > rough ? turb : rough) * (1 - 0.1 * m * m);
+}
+
+/* GIVEN the nose (L 0.1) and tube (0.3 m, R 12.5 mm) of test_friction_drag with three trapezoidal fins
+ * at its aft end whose tips reach 20 mm past it (root 50 mm from 0.35 m, sweep 40 mm, tip 30 mm: the
+ * tips' trailing edges at 0.42 m), every part of one finish, at Mach 0.3 (v 102 m/s, nu 1.5e-5 m^2/s,
+ * v L / nu computed) WHEN the drag is OpenRocket's THEN the friction's Reynolds number and roughness
+ * limit (eqs. 3.78-3.81) take the length of all the parts' bounds, 0.42 m (OpenRocket's
+ * getLengthAerodynamic), and the body's correction is its 1 + 1 / (2 fB), fB = (0.4 m + 0.1 mm) / R;
+ * under the specification both take the body's 0.4 m and fB = L / d, as before. The friction (eq. 3.85)
+ * is Cf times that correction times the body's wetted area, plus Cf times the fins' (1 + 2 t / c_MAC)
+ * 2 N A, over A_ref. Polished (2 um) the turbulent Cf rules, rough (500 um) the roughness limit. A
+ * Reynolds number given is the friction's. Tolerance: rounding (the same closed forms). */
+static void test_openrocket_friction_length(void **state)
+{
+    const double R = 0.0125, L = 0.1, lt = 0.3, cr = 0.05, ct = 0.03, s = 0.03, xt = 0.04, t = 0.002, m = 0.3;
+    const double v = m * 340.0, nu = 1.5e-5, lb = 0.4, lor = 0.35 + xt + ct;
+    const double aref = OG_PI * R * R, wet = OG_PI * R * sqrt(R * R + L * L) + 2 * OG_PI * R * lt;
+    const double mac = 2.0 / 3.0 * (cr + ct - cr * ct / (cr + ct)), fins = (1 + 2 * t / mac) * 2 * 3 * 0.5 * (cr + ct) * s;
+    const og_finish finish[2] = { OG_FINISH_POLISHED, OG_FINISH_ROUGH };
+    const double k[2] = { 2e-6, 500e-6 };
+    int i;
+    (void)state;
+    (void)nu;
+    assert_near(lor, 0.42, 1e-12, 0);
+    for (i = 0; i < 2; i++) {
+        og_aero_conditions c = cond(m, 0);
+        og_aero_forces f;
+        double cf;
+        uint16_t fx;
+        build_body(OG_SHAPE_CONICAL, 0, L, R, lt, finish[i]);
+        fx = add_trapezoid(3, cr, ct, s, xt, t, OG_SECTION_SQUARE);
+        og_rocket_get(&rk, fx)->finish = (uint8_t)finish[i];
+        compile();
+        assert_near(lay.at[fx].x, 0.35, TOL, 0);
+#if OG_WITH_OPENROCKET_DRAG
+        c.drag_model = OG_DRAG_OPENROCKET;
+        f = eval(&c);
+        cf = cf_by_hand(v * lor / nu, m, k[i], lor);
+        assert_near(f.reynolds, v * lor / nu, TOL, 0);
+        assert_near(f.cd_friction, cf * ((1 + R / (2 * (lb + 1e-4))) * wet + fins) / aref, 10 * TOL, 0);
+        /* the roughness limit rules the rough finish only */
+        assert_true((i == 1) == (0.032 * pow(k[i] / lor, 0.2) > 1.0 / pow(1.5 * log(v * lor / nu) - 5.6, 2)));
+        /* given, the Reynolds number is the friction's (OpenRocket's stored one is on its length) */
+        c.reynolds = (og_real)3e6;
+        f = eval(&c);
+        assert_near(f.reynolds, 3e6, TOL, 0);
+        assert_near(f.cd_friction, cf_by_hand(3e6, m, k[i], lor) * ((1 + R / (2 * (lb + 1e-4))) * wet + fins) / aref,
+                    10 * TOL, 0);
+        c.reynolds = 0;
+#endif
+        /* the specification's drag keeps the body's length */
+        c.drag_model = OG_DRAG_SPEC;
+        f = eval(&c);
+        cf = cf_by_hand(v * lb / nu, m, k[i], lb);
+        assert_near(f.reynolds, v * lb / nu, TOL, 0);
+        assert_near(f.cd_friction, cf * ((1 + 1 / (2.0 * lb / (2 * R))) * wet + fins) / aref, 10 * TOL, 0);
+    }
+}
+
 /* GIVEN Mach 0.5 and 2 THEN B.1-B.2: 0.85 (1 + M^2/4 + M^4/40) = 0.85 * 1.0640625 and
  * 0.85 (1.84 - 0.76/M^2 + 0.166/M^4 + 0.035/M^6) = 0.85 * 1.660921875; base drag (3.94)
  * 0.12 + 0.13 M^2 = 0.1525 and 0.25/M = 0.125; on a tube of 12.5 mm with an 18 mm motor thrusting the
@@ -1394,6 +1459,7 @@ int main(void)
         cmocka_unit_test(test_tube_fins),
         cmocka_unit_test(test_skin_friction),
         cmocka_unit_test(test_friction_drag),
+        cmocka_unit_test(test_openrocket_friction_length),
         cmocka_unit_test(test_stagnation_and_base),
         cmocka_unit_test(test_nose_pressure_drag),
         cmocka_unit_test(test_shoulder),

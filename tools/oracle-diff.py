@@ -544,18 +544,21 @@ def verdict(m, og):
 # Disagreements traced and left, each with its cause (docs/acceptance.md has the classes taken).
 BOUNDS = ("a size beyond any rocket's (docs/bounds.md): OpenRocket takes it, ogive refuses it as no real rocket "
           "has it")
-FAR = ("a part placed hundreds of metres off the rocket (a fin set 1 km behind its tube, a sweep of 250 m, a "
-       "motor mount 50 m behind): the flights differ by 1.8 to 55 %; not traced")
+FAR = ("the motor mount placed 50 m behind the rocket (its motor there): 55 % apart; not traced. (The fin sets "
+       "1 km behind their tube and the sweeps of 250 m agree since the friction's Reynolds length is OpenRocket's, "
+       "the length of all the aerodynamic parts' bounds)")
 NEG_WALL = ("a negative body tube wall: OpenRocket loads it and its flight fails (BugException: a negative "
             "inertia); refused, as no real rocket has one")
-WIND = ("a 6 m/s wind: the two-stage base 1.3 % low, the v1 three-stage design 7.1 % low (1.4 % of it the v1 "
-        "design's own, V1_LOW); the 8 m/s wind on the single-stage base is within 1 %. Traced so far (two-stage "
+WIND = ("a 6 m/s wind: the v1 three-stage design 6.9 % low (1.1 % of it the v1 design's own, V1_LOW); the 8 m/s "
+        "wind on the single-stage base and the 6 m/s on the two-stage base (0.9 % low, 1.3 % before the friction's "
+        "Reynolds length was OpenRocket's) are within 1 %. Traced so far (two-stage "
         "base, no turbulence): equal to OpenRocket's flight until the rod is cleared; after it the weathercocking "
         "swing overshoots more (6.2 deg against 5.3 deg at 0.6 s), the rocket turns further into the wind (13.7 "
         "against 12.7 m east at 2 s) and climbs slower; OpenRocket's tripled pitch damping (BarrowmanCalculator's "
         "mul *= 3) tried: +0.1 % only; not traced further")
-V1_LOW = ("the v1 three-stage design (format 1.0) flies 1.3 to 1.6 % low under --drag openrocket (214.6 m "
-          "against OpenRocket's 217.4 m with seed 1, 214.2 m against 217.2 m without turbulence), traced to its "
+V1_LOW = ("the v1 three-stage design (format 1.0) flies 1.1 to 1.4 % low under --drag openrocket (215.0 m "
+          "against OpenRocket's 217.4 m with seed 1; 214.6 m before the friction's Reynolds length was "
+          "OpenRocket's, which lengthens the upper stages' by their fins' overhang), traced to its "
           "motors: the file names them by designation alone (no digest), OpenRocket finds several curves of each "
           "of its A8, B6 and C6 and takes one 'arbitrarily' (its load warnings say so), and its choice is not "
           "ogive's: OpenRocket's rocket weighs 125 g at lift-off against ogive's 133 g, and its third motor "
@@ -567,24 +570,29 @@ V1_ROD = ("the v1 three-stage design on a leaning rod: -10 deg +1.0 %, 60 deg (f
           "not traced")
 V1_DELAYS = ("the v1 three-stage design's motor delays (0 or 100 s on the sustainer or the lower boosters) and its "
              "middle booster emptied: 5 to 12 % apart; not traced (beyond the v1 design's own offset, V1_LOW)")
+V1_EMPTY3 = ("the v1 three-stage design with its lowest booster emptied (its motor left): 1.06 % high (0.88 % before "
+             "the friction's Reynolds length was OpenRocket's). Its drag is not why: OpenRocket's CD of the two "
+             "upper stages at Mach 0.3 (its rkt.sh on the design without the lowest stage) is 1.2874 with friction "
+             "0.6596, ogive's 1.3023 with friction 0.6596 (the rest the free-form fins' pressure drag, 0.2358 "
+             "against 0.2197), so ogive flies higher on more drag: the v1 design's motors (V1_LOW)")
 HP60 = ("the two-stage high-power design on a 60 deg rod (75 clamped): 3.4 % low (2.0 % without wind). On the rod "
         "ogive's flight now equals OpenRocket's to 4 digits (it steps onto the thrust curve's points, a tenth of "
         "the rod a step, as OpenRocket does); the rest comes after the rod (the pitch's steps differ); not traced")
 KNOWN = {
-    "m0257": V1_LOW, "m0259": V1_LOW, "m0262": V1_LOW, "m0263": V1_LOW, "m0264": V1_LOW, "m0270": V1_LOW,
-    "m0272": V1_LOW, "m0273": V1_LOW, "m0280": V1_LOW, "m0284": V1_LOW, "m0286": V1_LOW, "m0288": V1_LOW,
+    "m0257": V1_LOW, "m0259": V1_LOW, "m0263": V1_LOW, "m0264": V1_LOW, "m0270": V1_LOW,
+    "m0272": V1_LOW, "m0273": V1_LOW, "m0280": V1_LOW, "m0284": V1_LOW, "m0286": V1_LOW,
     "m0277": V1_ROD, "m0279": V1_ROD,
     "m0261": V1_DELAYS, "m0269": V1_DELAYS, "m0276": V1_DELAYS, "m0285": V1_DELAYS,
     "m0248": HP60,
     "m0038": BOUNDS, "m0095": BOUNDS, "m0101": BOUNDS, "m0104": BOUNDS,
-    "m0010": FAR, "m0068": FAR, "m0062": FAR, "m0076": FAR, "m0164": FAR, "m0170": FAR,
+    "m0076": FAR, "m0287": V1_EMPTY3,
     "m0040": NEG_WALL, "m0145": NEG_WALL,
     "m0103": "a negative parachute line length: OpenRocket keeps it (a negative line mass, 361 m against 346 m); "
              "refused, as no real rocket has one",
     "m0206": "a negative ignition delay of the sustainer (-1 s): OpenRocket lights the motor at its event minus "
              "1 s, already past, so its thrust curve starts 1 s in (the boost lost) while its burnout is still a "
              "whole burn later (362.8 m against 536.6 m); refused, as no real rocket has one",
-    "m0221": WIND, "m0282": WIND,
+    "m0282": WIND,
 }
 
 

@@ -41,8 +41,8 @@ BASES = ["rocksim-BodyTubeChildrenTest.rkt", "rocksim-PodTest.rkt", "rocksim-Tub
 
 TOL = {"x": 1e-4, "mass": 0.01, "cg": 0.01, "cp": 0.01, "cna": 0.02, "cd": 0.05}
 
-HUGE = ("sizes no model rocket has (a kilometre of fin chord or sweep, kilometre diameters): the drag parts "
-        "leave the range of their fits differently (not traced further)")
+HUGE = ("sizes no model rocket has (kilometre diameters): the drag parts leave the range of their fits "
+        "differently (not traced further)")
 
 FLOAT_ONLY = "(-Dreal=float) "
 
@@ -61,21 +61,14 @@ KNOWN = [
     ("*.finset-SemiSpan-3.", "a negative span: as a negative root chord"),
     ("*.finset-Thickness-3.", "a negative fin thickness: OpenRocket's mass calculation throws (negative "
                               "inertia), ogive imports it with the thickness taken as 0"),
-    ("*.finset-RootChord1e6", HUGE),
-    ("*.finset-TipChord1e6", HUGE),
-    ("*.finset-SweepDistance1e6", HUGE),
-    ("*.transition-Len1e6", HUGE),
     ("*.transition-RearDia1e6", HUGE),
     ("*.nosecone-BaseDia1e6", HUGE),
     ("*.bodytube-OD1e6", HUGE),
-    ("*.tubefinset-Len1e4", "tube fins 10 m long: the bore's pressure drop at a Reynolds number far outside "
-                            "the friction factor's range"),
     ("*.nosecone-Len1e6", FLOAT_ONLY + "a nose cone a kilometre long: its volume and CP sums lose their "
                           "precision in float (the double build agrees)"),
-    ("*.xb1e5-*", "a part placed 100 m from its parent: OpenRocket takes the friction drag's Reynolds number on "
-                  "the length of all its aerodynamic parts' bounds (FlightConfiguration.getLengthAerodynamic: "
-                  "100 m with a fin set there), ogive on the body's; a mass object there puts the CG 1.9 % of the "
-                  "length apart (not traced further)"),
+    ("*.transition-Len1e6", FLOAT_ONLY + "a transition a kilometre long: as a nose cone a kilometre long"),
+    ("PodTest.xb1e5-2", "a mass object placed 100 m from its parent: the CG 1.9 % of the length apart (not "
+                        "traced further)"),
 ]
 
 BODY = ("NoseCone", "BodyTube", "Transition")

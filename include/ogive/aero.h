@@ -231,7 +231,12 @@ typedef struct og_aero_stack {
     og_real aft_base;                         /* base-drag area of the aft end (thrust comes off it) */
     og_real aft_area;                         /* pi r^2 / A_ref of the aft end (the breakdown's share) */
     og_real or_body_friction;                 /* OG_DRAG_OPENROCKET: its body-friction correction over
-                                                 eq. 3.85's, (1 + r / 2 (L + 0.1 mm)) / (1 + r / L) */
+                                                 eq. 3.85's, (1 + r / 2 (L + 0.1 mm)) / (1 + r / L), L
+                                                 over every body component (pods' and boosters') */
+    og_real or_re_scale;                      /* OG_DRAG_OPENROCKET: the length of all the aerodynamic
+                                                 parts' bounds (its friction's Reynolds length) over
+                                                 `length`, >= 1 (0 without OG_WITH_OPENROCKET_DRAG);
+                                                 its rough[] are these over or_re_scale^0.2 */
     og_real drag_table[OG_AERO_MACH_POINTS];  /* sum of table_area x pressure CD of the nose cones and
                                                  shoulders, per Mach */
 } og_aero_stack;
@@ -256,7 +261,10 @@ typedef struct og_aero_conditions {
     og_real mach;                /* free-stream Mach number */
     og_real velocity;            /* m/s, airspeed (Reynolds number, rate terms) */
     og_real kinematic_viscosity; /* m^2/s */
-    og_real reynolds;            /* 0: v L / nu from the above; else used as given (eq. 3.12) */
+    og_real reynolds;            /* 0: v L / nu from the above; else used as given (eq. 3.12). L the body's
+                                    length, under OG_DRAG_OPENROCKET all the aerodynamic parts' (as
+                                    OpenRocket's: fins past the aft end, pods and boosters, og_aero_stack's
+                                    or_re_scale) */
     og_real aoa;                 /* rad, angle of attack, 0..pi */
     og_real theta;               /* rad, lateral direction of the airflow (matters for 1- and 2-fin sets) */
     og_real roll_rate;           /* rad/s, positive in the sense of a positive Cl */
@@ -309,7 +317,7 @@ typedef struct og_aero_forces {
     og_real cl_damping;     /* eqs. 3.69, 3.72, with the sign of the roll rate */
     og_real pitch_damping;  /* eqs. 3.59-3.60, with the sign of the pitch rate (subtracted in cm) */
     og_real yaw_damping;    /* the same about the yaw axis (subtracted in cyaw) */
-    og_real reynolds;       /* the Reynolds number used */
+    og_real reynolds;       /* the Reynolds number used (the friction's, og_aero_conditions') */
     uint32_t warnings;      /* og_aero_warning bits: the model's and this condition's */
 } og_aero_forces;
 

@@ -221,6 +221,9 @@ typedef struct percall {
     og_real stag, base, round_le; /* eqs. B.2, 3.94, 3.89 */
     og_real cf_t, rcomp;    /* turbulent Cf with compressibility; roughness-limit correction */
     og_real re, lnre;       /* the rocket's Reynolds number and its logarithm (0 if below 1) */
+#if OG_WITH_OPENROCKET_DRAG
+    og_real rf;             /* the friction's: re, or on OG_DRAG_OPENROCKET's length (og_aero_forces') */
+#endif
     og_real wroll;          /* roll rate / airspeed */
     og_real theta, cg, d;
     og_real t;              /* fraction across Mach-grid interval gi */
@@ -236,7 +239,10 @@ typedef struct part_out {
 
 static inline void percall_init(percall *q, const og_aero_stack *m, const og_aero_conditions *c)
 {
-    og_real M = c->mach > 0 ? c->mach : 0, a = c->aoa > 0 ? c->aoa : 0, v = og_fabs(c->velocity), m2, sa, re, comp;
+    og_real M = c->mach > 0 ? c->mach : 0, a = c->aoa > 0 ? c->aoa : 0, v = og_fabs(c->velocity), m2, sa, re, comp, lnf;
+#if OG_WITH_OPENROCKET_DRAG
+    og_real rf;
+#endif
     if (a > RC(OG_PI))
         a = RC(OG_PI);
     q->mach = M;
@@ -281,12 +287,32 @@ static inline void percall_init(percall *q, const og_aero_stack *m, const og_aer
         }
     }
     re = c->reynolds > 0 ? c->reynolds : (c->kinematic_viscosity > 0 ? v * m->length / c->kinematic_viscosity : 0);
+#if OG_WITH_OPENROCKET_DRAG
+    rf = re;
+    if (c->drag_model == OG_DRAG_OPENROCKET && m->or_re_scale > 1) {
+        /* OpenRocket's friction takes the Reynolds number and the roughness limit on the length of all
+         * the aerodynamic parts' bounds (aero.c, or_bounds), a Reynolds number given is that one; the
+         * bores' and buttons' local ones stay v x / nu */
+        if (c->reynolds > 0)
+            re /= m->or_re_scale;
+        else
+            rf *= m->or_re_scale;
+        q->rcomp *= og_pow(m->or_re_scale, RC(-0.2)); /* eq. 3.80 on that length */
+    }
+    q->rf = rf;
+#endif
     q->re = re;
-    q->lnre = re > 1 ? og_log(re) : 0;
+    q->lnre = lnf = re > 1 ? og_log(re) : 0;
+#if OG_WITH_OPENROCKET_DRAG
+    if (rf != re) {
+        lnf = rf > 1 ? og_log(rf) : 0;
+        re = rf;
+    }
+#endif
     if (re < RC(1e4))
         q->cf_t = RC(1.48e-2); /* eq. 3.81 */
     else {
-        og_real k = RC(1.50) * q->lnre - RC(5.6);
+        og_real k = RC(1.50) * lnf - RC(5.6);
         q->cf_t = 1 / (k * k); /* eq. 3.78 */
     }
     q->cf_t *= comp;
@@ -557,7 +583,11 @@ static inline void forces_put(const og_aero_stack *m, const og_aero_conditions *
     f->cl_forcing = sum->clf;
     f->cl_damping = sum->cld;
     f->cl = sum->clf - sum->cld;
+#if OG_WITH_OPENROCKET_DRAG
+    f->reynolds = q->rf;
+#else
     f->reynolds = q->re;
+#endif
     if (q->aoa > RC(17.5 * OG_PI / 180.0))
         warn |= OG_AERO_WARN_LARGE_AOA;
     if (q->mach > RC(1.1))

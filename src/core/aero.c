@@ -697,6 +697,65 @@ static og_status stack_bodies(const og_rocket *r, const og_layout *lay, int firs
     return OG_OK;
 }
 
+#if OG_WITH_OPENROCKET_DRAG
+/* OG_DRAG_OPENROCKET: the fore and aft ends of every aerodynamic part of stages first..last, the pods'
+ * and boosters' too (OpenRocket's FlightConfiguration.getLengthAerodynamic, the length its friction's
+ * Reynolds number and roughness limit take), widening [*lo, *hi]; and of their body components alone
+ * (the fineness of its body-friction correction), widening [*blo, *bhi]. A body or tube fin spans its
+ * length; a fin set its outline from the root's fore end (a sweep forward of it or a tip aft of the
+ * root), moved aft by its cant (each fin turned about its root's mid-chord: c_r (1 - cos d) / 2); lugs
+ * and buttons all their instances. Mass objects and the other inner parts do not count. */
+static void or_bounds(const og_rocket *r, const og_layout *lay, int first, int last, og_num *lo, og_num *hi,
+                      og_num *blo, og_num *bhi)
+{
+    uint16_t k;
+    for (k = og_rocket_next(r, OG_ROOT, NULL); k != OG_NONE; k = og_rocket_next(r, k, NULL)) {
+        const og_component *c = &r->components[k];
+        const og_placement *pl = &lay->at[k];
+        og_num a = 0.0, b = pl->length;
+        if (!stage_in(r, k, first, last))
+            continue;
+        if (OG_KIND_IS_BODY(c->kind)) {
+            if (pl->x < *blo)
+                *blo = pl->x;
+            if (pl->x + b > *bhi)
+                *bhi = pl->x + b;
+        } else if (OG_KIND_IS_PLANAR_FINS(c->kind)) {
+            const og_fins *f = &c->u.fins;
+            og_num sh = 0.5 * b * (1.0 - og_cos(f->cant));
+            if (c->kind == OG_KIND_TRAPEZOID_FINS) {
+                if (f->sweep_length < a)
+                    a = f->sweep_length;
+                if (f->sweep_length + f->tip_chord > b)
+                    b = f->sweep_length + f->tip_chord;
+            } else if (c->kind == OG_KIND_FREEFORM_FINS) {
+                int n, i;
+                const og_fin_point *fp = og_rocket_fin_points(r, k, &n);
+                for (i = 0; i < n; i++) {
+                    if (fp[i].x < a)
+                        a = fp[i].x;
+                    if (fp[i].x > b)
+                        b = fp[i].x;
+                }
+            }
+            a += sh;
+            b += sh;
+        } else if (c->kind == OG_KIND_LAUNCH_LUG || c->kind == OG_KIND_RAIL_BUTTON) {
+            int n = c->kind == OG_KIND_LAUNCH_LUG ? c->u.launch_lug.instances : c->u.rail_button.instances;
+            og_num sep = c->kind == OG_KIND_LAUNCH_LUG ? c->u.launch_lug.separation : c->u.rail_button.separation;
+            if (n > 1)
+                b += (og_num)(n - 1) * sep;
+        } else if (c->kind != OG_KIND_TUBE_FINS) {
+            continue;
+        }
+        if (pl->x + a < *lo)
+            *lo = pl->x + a;
+        if (pl->x + b > *hi)
+            *hi = pl->x + b;
+    }
+}
+#endif
+
 static int stage_in(const og_rocket *r, uint16_t k, int first, int last)
 {
     uint16_t stages[OG_MAX_STAGES], s = og_rocket_stage_of(r, k);
@@ -919,7 +978,12 @@ static og_status compile_stack(og_aero_stack *S, const og_aero_parts *P, const o
     S->scale_friction = (og_real)(sa * (og_real)corr / P->body_correction);
     sf = S->scale_friction;
 #if OG_WITH_OPENROCKET_DRAG
-    S->or_body_friction = (og_real)((1.0 + g.rmax / (2.0 * (x1 - x0 + 1e-4))) / corr);
+    {
+        og_num lo = x0, hi = x1, blo = x0, bhi = x1;
+        or_bounds(r, lay, first, last, &lo, &hi, &blo, &bhi);
+        S->or_body_friction = (og_real)((1.0 + g.rmax / (2.0 * (bhi - blo + 1e-4))) / corr);
+        S->or_re_scale = (og_real)((hi - lo) / (x1 - x0));
+    }
 #endif
     S->bore_log_shift = (og_real)og_log(P->length / S->length);
     S->scaled = S->scale_area != 1 || S->scale_moment != 1;
