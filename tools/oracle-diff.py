@@ -424,7 +424,7 @@ def answer(a, m, sdir):
         r["saved_value"] = saved_value(os.path.join(sdir, m["id"] + ".ork"), m)
         flew = a.get("sim_error") is None and a.get("apogee_m") is not None and a.get("apogee_m") > 0
         r["flies"] = bool(flew)
-        for k in ("apogee_m", "flight_time_s", "sim_error", "events", "landing_x_m", "landing_y_m"):
+        for k in ("apogee_m", "flight_time_s", "sim_error", "events", "landing_x_m", "landing_y_m", "motors_copied"):
             if k in a:
                 r[k] = a[k]
     else:
@@ -548,33 +548,15 @@ FAR = ("a part placed hundreds of metres off the rocket (a fin set 1 km behind i
        "motor mount 50 m behind): the flights differ by 1.8 to 55 %; not traced")
 NEG_WALL = ("a negative body tube wall: OpenRocket loads it and its flight fails (BugException: a negative "
             "inertia); refused, as no real rocket has one")
-WIND = ("a 6 m/s wind: the two-stage base 1.3 % low, the v1 three-stage design 7.1 % low (1.4 % of it the v1 "
-        "design's own, V1_LOW); the 8 m/s wind on the single-stage base is within 1 %. Traced so far (two-stage "
-        "base, no turbulence): equal to OpenRocket's flight until the rod is cleared; after it the weathercocking "
-        "swing overshoots more (6.2 deg against 5.3 deg at 0.6 s), the rocket turns further into the wind (13.7 "
-        "against 12.7 m east at 2 s) and climbs slower; OpenRocket's tripled pitch damping (BarrowmanCalculator's "
-        "mul *= 3) tried: +0.1 % only; not traced further")
-V1_LOW = ("the v1 three-stage design (format 1.0) flies 1.3 to 1.6 % low under --drag openrocket (214.6 m "
-          "against OpenRocket's 217.4 m with seed 1, 214.2 m against 217.2 m without turbulence), traced to its "
-          "motors: the file names them by designation alone (no digest), OpenRocket finds several curves of each "
-          "of its A8, B6 and C6 and takes one 'arbitrarily' (its load warnings say so), and its choice is not "
-          "ogive's: OpenRocket's rocket weighs 125 g at lift-off against ogive's 133 g, and its third motor "
-          "burns out at 2.248 s against 2.45 s (the first two at 0.857 and 1.714 s against 0.86 and 1.72 s). Its "
-          "mutants that change nothing OpenRocket flies sit at that offset. (OracleBatch seeds the wind as "
-          "ORBench does now: the spread of 212.1 to 217.7 m once put down to the mounts' random ids was the "
-          "unseeded turbulence)")
-V1_ROD = ("the v1 three-stage design on a leaning rod: -10 deg +1.0 %, 60 deg (from 75) -28 % of a 10 m flight; "
-          "not traced")
-V1_DELAYS = ("the v1 three-stage design's motor delays (0 or 100 s on the sustainer or the lower boosters) and its "
-             "middle booster emptied: 5 to 12 % apart; not traced (beyond the v1 design's own offset, V1_LOW)")
+WIND = ("a 6 m/s wind: the two-stage base 1.3 % low, the v1 three-stage design 4.5 % low; the 8 m/s wind on the "
+        "single-stage base is within 1 %. Traced so far (two-stage base, no turbulence): equal to OpenRocket's flight "
+        "until the rod is cleared; after it the weathercocking swing overshoots more (6.2 deg against 5.3 deg at 0.6 "
+        "s), the rocket turns further into the wind (13.7 against 12.7 m east at 2 s) and climbs slower; "
+        "OpenRocket's tripled pitch damping (BarrowmanCalculator's mul *= 3) tried: +0.1 % only; not traced further")
 HP60 = ("the two-stage high-power design on a 60 deg rod (75 clamped): 3.4 % low (2.0 % without wind). On the rod "
         "ogive's flight now equals OpenRocket's to 4 digits (it steps onto the thrust curve's points, a tenth of "
         "the rod a step, as OpenRocket does); the rest comes after the rod (the pitch's steps differ); not traced")
 KNOWN = {
-    "m0257": V1_LOW, "m0259": V1_LOW, "m0262": V1_LOW, "m0263": V1_LOW, "m0264": V1_LOW, "m0270": V1_LOW,
-    "m0272": V1_LOW, "m0273": V1_LOW, "m0280": V1_LOW, "m0284": V1_LOW, "m0286": V1_LOW, "m0288": V1_LOW,
-    "m0277": V1_ROD, "m0279": V1_ROD,
-    "m0261": V1_DELAYS, "m0269": V1_DELAYS, "m0276": V1_DELAYS, "m0285": V1_DELAYS,
     "m0248": HP60,
     "m0038": BOUNDS, "m0095": BOUNDS, "m0101": BOUNDS, "m0104": BOUNDS,
     "m0010": FAR, "m0068": FAR, "m0062": FAR, "m0076": FAR, "m0164": FAR, "m0170": FAR,

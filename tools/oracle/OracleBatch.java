@@ -65,7 +65,7 @@ public class OracleBatch {
 	}
 
 	/** The stepper's seed and the wind models' as the options would have them made with this seed. */
-	private static void seed(SimulationOptions opts, int seed) throws ReflectiveOperationException {
+	static void seed(SimulationOptions opts, int seed) throws ReflectiveOperationException {
 		opts.setRandomSeed(seed);
 		windSeed(opts.getAverageWindModel(), seed ^ WIND_SEED_RANDOMIZATION);
 		MultiLevelPinkNoiseWindModel ml = opts.getMultiLevelWindModel();
@@ -76,6 +76,54 @@ public class OracleBatch {
 			for (MultiLevelPinkNoiseWindModel.LevelWindModel lvl : ml.getLevels())
 				windSeed((PinkNoiseWindModel) mf.get(lvl), (seed * 31 + ++i) ^ WIND_SEED_RANDOMIZATION);
 		}
+	}
+
+	/**
+	 * Gives each motor mount of the simulation's configuration its own copy of its motor where another
+	 * mount flies the same database motor, and returns how many were copied. OpenRocket's mass
+	 * calculation finds a mount's burn state by the motor object (MassCalculation.calculateMountData
+	 * takes the first active motor state whose motor is the same object), so two mounts of one database
+	 * motor that burn at different times (the two B6 boosters of the v1 three-stage design) both weigh
+	 * what the first state found in an unordered collection says: the propellant of both burns while the
+	 * lower one does, or of neither. Where the file gives its components ids, that collection's order
+	 * follows from them and ogive follows it under --drag openrocket (docs/acceptance.md); where it
+	 * gives none (format 1.0), OpenRocket makes random ones at each load, and one file flies 214.2 m or
+	 * 217.4 m from one load to the next. There, and only there, the batch gives each mount of the same
+	 * motor its own copy (the same curve, digest and masses), so each burns its own, as ogive weighs it.
+	 */
+	static int ownMotors(OpenRocketDocument doc, Simulation sim) throws Exception {
+		info.openrocket.core.rocketcomponent.FlightConfigurationId id = sim.getFlightConfigurationId();
+		java.util.IdentityHashMap<info.openrocket.core.motor.Motor, Boolean> seen = new java.util.IdentityHashMap<>();
+		int copied = 0;
+		for (info.openrocket.core.rocketcomponent.RocketComponent c : doc.getRocket()) {
+			if (!(c instanceof info.openrocket.core.rocketcomponent.MotorMount))
+				continue;
+			info.openrocket.core.rocketcomponent.MotorMount mount = (info.openrocket.core.rocketcomponent.MotorMount) c;
+			if (!mount.isMotorMount())
+				continue;
+			info.openrocket.core.motor.MotorConfiguration mc = mount.getMotorConfig(id);
+			info.openrocket.core.motor.Motor m = mc == null ? null : mc.getMotor();
+			if (m == null)
+				continue;
+			if (seen.put(m, Boolean.TRUE) != null) {
+				java.io.ByteArrayOutputStream bytes = new java.io.ByteArrayOutputStream();
+				try (java.io.ObjectOutputStream out = new java.io.ObjectOutputStream(bytes)) {
+					out.writeObject(m);
+				}
+				try (java.io.ObjectInputStream in = new java.io.ObjectInputStream(
+						new java.io.ByteArrayInputStream(bytes.toByteArray()))) {
+					mc.setMotor((info.openrocket.core.motor.Motor) in.readObject());
+				}
+				copied++;
+			}
+		}
+		return copied;
+	}
+
+	/** Does the file give its components ids (an <id> element)? Read as text: the mutants are plain XML. */
+	static boolean hasIds(File file) throws java.io.IOException {
+		byte[] bytes = java.nio.file.Files.readAllBytes(file.toPath());
+		return new String(bytes, java.nio.charset.StandardCharsets.ISO_8859_1).contains("<id>");
 	}
 
 	public static void main(String[] args) throws Exception {
@@ -119,6 +167,8 @@ public class OracleBatch {
 			if (!doc.getSimulations().isEmpty()) {
 				Simulation sim = doc.getSimulations().get(0);
 				seed(sim.getOptions(), 1);
+				if (!hasIds(file))
+					j.append(", \"motors_copied\": ").append(ownMotors(doc, sim));
 				// the apogee is what is compared: a flight that sits on the pad (a stage that leaves at
 				// launch) need not run to the design's maximum time
 				sim.getOptions().setMaxSimulationTime(Math.min(sim.getOptions().getMaxSimulationTime(), 300));
