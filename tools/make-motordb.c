@@ -12,9 +12,12 @@
  * (OpenRocket's mass at each point is the impulse-proportional burn that ogive computes), its CG curve
  * only where the CG is not at half the length. One record per distinct motor: the same curve (digest) under the same manufacturer (through
  * its aliases) and designation is one record, however many files hold it; the same designation with
- * another curve is another record. Each record's rank is the load position of the last file that held
- * it, so that a name lookup in the database finds the motor that loading every file would find (the
- * last loaded). Numbers are written as the shortest decimal that reads back to the same double, so a
+ * another curve is another record. A record's rank orders name lookups (the highest is found): a motor
+ * of OpenRocket's list ranks by its place in the order OpenRocket's database finds motors (its sets in
+ * the order of their first lines, each set by designation, then more curve points, then a longer
+ * description; place_orlines), the first highest, so that a design naming a motor without its digest
+ * flies the motor OpenRocket takes for it; every motor of the list outranks the files' motors it lacks,
+ * which rank by the load position of the last file that held them (the last loaded). Numbers are written as the shortest decimal that reads back to the same double, so a
  * motor read from the database is bit for bit the motor read from its file; the tool checks that by
  * reading its output back. The format is in docs/motors.md. Build with -Dreal=double (the default). */
 #include <math.h>
@@ -35,6 +38,7 @@ typedef struct record {
     char aliases[4 * OG_MAX_NAME]; /* the other names OpenRocket lists it by, comma-separated */
     char origin[64];
     int from_list;         /* the motor is one of a .jsonl's (its delays may be merged) */
+    long or_pos;           /* the first place of its curve and name in OpenRocket's order, or -1 */
     int dropped;           /* a list's motor that a file's motor of the same curve and maker took in */
     char key[3 * OG_MAX_NAME];
 } record;
@@ -45,7 +49,26 @@ typedef struct item {
     char origin[64];
     int available; /* -1: a file's motor */
     char alias[OG_MAX_NAME]; /* a list's: the common name, where it is not the designation */
+    long line;     /* a list's: its index in orlines, else -1 */
 } item;
+
+/* What OpenRocket's motor database makes of one line of its list: the figures by which it groups the
+ * lines into sets and orders each set, which decide the motor it finds for a name (its file loader takes
+ * the first match in that order when a design names a motor without its digest). */
+typedef struct orline {
+    char manufacturer[OG_MAX_NAME], designation[OG_MAX_NAME], common[OG_MAX_NAME];
+    char digest[OG_MOTOR_DIGEST_SIZE], caseinfo[OG_MAX_NAME];
+    int has_case;   /* the list gives a case (null: none) */
+    char type;      /* S, R, H or U (unknown) */
+    double diameter, length;
+    int samples;    /* the curve's points */
+    long text_len;  /* the description's length in UTF-16 units (Java's String.length) */
+    char *text;     /* the description with each run of white space one space, trimmed */
+    long pos;       /* its place in OpenRocket's order, or -1 (taken in by another line of its set) */
+} orline;
+
+static orline *orlines;
+static size_t orline_count, orline_cap;
 
 static int same_name(const char *a, const char *b)
 {
@@ -342,6 +365,194 @@ static int jarray(const jvalue *v, double *out, int max)
     return n;
 }
 
+/* A JSON string as OpenRocket's motor set compares descriptions: each run of white space one space,
+ * the ends trimmed (an escape other than of white space is kept as written, which compares alike);
+ * *units is its length in UTF-16 units, as Java counts it. NULL when out of memory or not a string. */
+static char *jtext(const jvalue *v, long *units)
+{
+    const char *p, *end;
+    char *out, *o;
+    int space = 0;
+    *units = 0;
+    if (!v || v->start[0] != '"' || !(out = malloc(v->len + 1)))
+        return NULL;
+    o = out;
+    end = v->start + v->len - 1;
+    for (p = v->start + 1; p < end; p++) {
+        unsigned char c = (unsigned char)*p;
+        const char *from = p;
+        int white = 0;
+        if (c == '\\') {
+            char e = *++p;
+            if (e == 'u' && p + 4 < end) {
+                unsigned long code = strtoul((char[5]){p[1], p[2], p[3], p[4], 0}, NULL, 16);
+                white = code == ' ' || (code >= 9 && code <= 13);
+                p += 4;
+            } else
+                white = e == 'n' || e == 't' || e == 'r' || e == 'f';
+            (*units)++;
+        } else {
+            white = c == ' ' || (c >= 9 && c <= 13);
+            if (c < 0x80 || (c >= 0xC0 && c < 0xF0))
+                (*units)++;
+            else if (c >= 0xF0)
+                *units += 2; /* outside the basic plane: a surrogate pair */
+        }
+        if (white) {
+            space = 1;
+            continue;
+        }
+        if (space && o > out)
+            *o++ = ' ';
+        space = 0;
+        memcpy(o, from, (size_t)(p - from + 1));
+        o += p - from + 1;
+    }
+    *o = '\0';
+    return out;
+}
+
+static int same_text(const char *a, const char *b)
+{
+    return !strcmp(a, b);
+}
+
+/* Keeps what OpenRocket's database takes from one line of the list; 0 when the line lacks it. */
+static int keep_orline(const char *line)
+{
+    jvalue v[40];
+    int n = split_object(line, v, 40);
+    char type[16];
+    double t[OG_MAX_CURVE_POINTS + 1];
+    const jvalue *c;
+    orline *o;
+    if (orline_count == orline_cap) {
+        orline_cap = orline_cap * 2 + 1024;
+        if (!(orlines = realloc(orlines, orline_cap * sizeof *orlines))) {
+            fprintf(stderr, "ogive-make-motordb: out of memory\n");
+            exit(1);
+        }
+    }
+    o = &orlines[orline_count];
+    memset(o, 0, sizeof *o);
+    c = field(v, n, "case");
+    if (n < 0 || !jstring(field(v, n, "manufacturer"), o->manufacturer, sizeof o->manufacturer) ||
+        !jstring(field(v, n, "designation"), o->designation, sizeof o->designation) ||
+        !jstring(field(v, n, "common_name"), o->common, sizeof o->common) ||
+        !jstring(field(v, n, "digest"), o->digest, sizeof o->digest) ||
+        !jstring(field(v, n, "type"), type, sizeof type) || !jnumber(field(v, n, "diameter_m"), &o->diameter) ||
+        !jnumber(field(v, n, "length_m"), &o->length) || !c ||
+        (o->samples = jarray(field(v, n, "time_s"), t, OG_MAX_CURVE_POINTS + 1)) < 0 ||
+        !(o->text = jtext(field(v, n, "description"), &o->text_len)))
+        return 0;
+    o->has_case = c->start[0] == '"';
+    if (o->has_case && !jstring(c, o->caseinfo, sizeof o->caseinfo))
+        return 0;
+    o->type = type[0] == 'S' || type[0] == 'R' || type[0] == 'H' ? type[0] : 'U';
+    o->pos = -1;
+    orline_count++;
+    return 1;
+}
+
+/* Java's MathUtil.equals as OpenRocket's motor sets compare sizes: within a relative 1e-8. */
+static int same_size(double a, double b)
+{
+    return fabs(b) < 0.5e-8 ? fabs(a) < 0.5e-8 : fabs(a - b) < 1e-8 * fabs(b);
+}
+
+/* Does the line belong to the set whose first line is f, of type *type (as OpenRocket's
+ * ThrustCurveMotorSet.matches decides)? */
+static int set_takes(const orline *f, char type, const orline *o)
+{
+    return !strcmp(f->manufacturer, o->manufacturer) && same_size(f->diameter, o->diameter) &&
+           same_size(f->length, o->length) && (type == 'U' || o->type == 'U' || type == o->type) &&
+           same_name(f->designation, o->designation) && same_name(f->common, o->common) &&
+           (!f->has_case || (o->has_case && same_name(f->caseinfo, o->caseinfo)));
+}
+
+/* A set's order: the designation (as Java compares strings), then more points, then a longer
+ * description; lines alike so keep their order. */
+static int set_before(const orline *a, const orline *b)
+{
+    int d = strcmp(a->designation, b->designation);
+    if (d)
+        return d < 0;
+    if (a->samples != b->samples)
+        return a->samples > b->samples;
+    return a->text_len > b->text_len;
+}
+
+/* Places every line of the list in the order OpenRocket's database finds them: its sets in the order
+ * their first lines come, each set's lines by set_before; a line of the same digest and designation
+ * as one of its set already there is taken in by it, unless both have descriptions and they differ
+ * (then both stay), and replaces it where that one has none. Returns the number placed. */
+static long place_orlines(void)
+{
+    typedef struct orset {
+        size_t *lines;
+        size_t count, cap;
+        char type;
+    } orset;
+    orset *sets = NULL;
+    size_t set_count = 0, set_cap = 0, i, k;
+    long pos = 0;
+    for (i = 0; i < orline_count; i++) {
+        orline *o = &orlines[i];
+        orset *set = NULL;
+        int dropped = 0;
+        for (k = set_count; k-- > 0 && !set;) /* from the last, as OpenRocket looks */
+            if (set_takes(&orlines[sets[k].lines[0]], sets[k].type, o))
+                set = &sets[k];
+        if (!set) {
+            if (set_count == set_cap) {
+                set_cap = set_cap * 2 + 256;
+                if (!(sets = realloc(sets, set_cap * sizeof *sets))) {
+                    fprintf(stderr, "ogive-make-motordb: out of memory\n");
+                    exit(1);
+                }
+            }
+            set = &sets[set_count++];
+            memset(set, 0, sizeof *set);
+            set->type = 'U';
+        }
+        if (set->type == 'U')
+            set->type = o->type;
+        for (k = 0; k < set->count && !dropped; k++) {
+            orline *old = &orlines[set->lines[k]];
+            if (strcmp(old->digest, o->digest) || strcmp(old->designation, o->designation))
+                continue;
+            if (!o->text[0] || same_text(o->text, old->text))
+                dropped = 1;
+            else if (!old->text[0]) {
+                set->lines[k] = i;
+                dropped = 1;
+            }
+        }
+        if (dropped)
+            continue;
+        if (set->count == set->cap) {
+            set->cap = set->cap * 2 + 4;
+            if (!(set->lines = realloc(set->lines, set->cap * sizeof *set->lines))) {
+                fprintf(stderr, "ogive-make-motordb: out of memory\n");
+                exit(1);
+            }
+        }
+        k = set->count++;
+        while (k > 0 && set_before(o, &orlines[set->lines[k - 1]])) { /* a stable insertion */
+            set->lines[k] = set->lines[k - 1];
+            k--;
+        }
+        set->lines[k] = i;
+    }
+    for (k = 0; k < set_count; k++) {
+        for (i = 0; i < sets[k].count; i++)
+            orlines[sets[k].lines[i]].pos = pos++;
+        free(sets[k].lines);
+    }
+    free(sets);
+    return pos;
+}
+
 /* Builds the motor of one line of OpenRocket's list. */
 static int list_motor(const char *line, og_motor *m, int *available, char *alias, og_error *err)
 {
@@ -453,6 +664,12 @@ static long add_list(const char *path, item **items, size_t *count, size_t *capa
          * that went into it (counted for the summary) */
         og_motorfile_digest(m, digest);
         *computed_same += !strcmp(digest, m->digest);
+        if (!keep_orline(line)) {
+            fprintf(stderr, "ogive-make-motordb: %s:%ld: no description or case to order it by\n", path, n);
+            fclose(in);
+            return -1;
+        }
+        it->line = (long)orline_count - 1;
         it->motor = m;
         snprintf(it->origin, sizeof it->origin, "%s:%ld", origin_of(path), n);
         (*count)++;
@@ -549,9 +766,11 @@ static int same_motor(const og_motor *a, const og_motor *b)
 
 static int usage(void)
 {
-    fprintf(stderr, "usage: ogive-make-motordb [--date YYYY-MM-DD] -o OUT.ogm SOURCE...\n"
+    fprintf(stderr, "usage: ogive-make-motordb [--date YYYY-MM-DD] [--openrocket-order OUT.tsv] -o OUT.ogm SOURCE...\n"
                     "Writes the motor database of every .eng and .rse file of the directories and every motor of\n"
-                    "the .jsonl lists (OpenRocket's, as motors.sh dumps it) given (docs/motors.md).\n");
+                    "the .jsonl lists (OpenRocket's, as motors.sh dumps it) given (docs/motors.md); with\n"
+                    "--openrocket-order, also the lists' motors in the order OpenRocket's database finds them\n"
+                    "(digest, manufacturer, designation; a line each).\n");
     return 2;
 }
 
@@ -568,7 +787,8 @@ static void grow_items(item **items, size_t count, size_t *capacity)
 
 int main(int argc, char **argv)
 {
-    const char *out = NULL, *date = NULL;
+    const char *out = NULL, *date = NULL, *order_out = NULL;
+    long placed;
     const char *dirs[16];
     long files[16], computed_same = 0;
     int ndirs = 0, i, bad = 0;
@@ -588,6 +808,8 @@ int main(int argc, char **argv)
             out = argv[++i];
         else if (!strcmp(argv[i], "--date") && i + 1 < argc)
             date = argv[++i];
+        else if (!strcmp(argv[i], "--openrocket-order") && i + 1 < argc)
+            order_out = argv[++i];
         else if (argv[i][0] == '-' || ndirs == 16)
             return usage();
         else
@@ -630,6 +852,7 @@ int main(int argc, char **argv)
                      origin_of(og_motordb_source(db, k)));
             items[item_count].available = -1;
             items[item_count].alias[0] = '\0';
+            items[item_count].line = -1;
             item_count++;
         }
     }
@@ -639,6 +862,7 @@ int main(int argc, char **argv)
         bad++;
     }
     n = item_count;
+    placed = place_orlines();
     recs = calloc(n ? n : 1, sizeof *recs);
     if (!recs)
         return 1;
@@ -666,7 +890,11 @@ int main(int argc, char **argv)
             memcpy(found->key, key.key, sizeof key.key);
             found->type = OG_MOTOR_TYPE_UNKNOWN;
             found->available = -1;
+            found->or_pos = -1;
         }
+        if (it->line >= 0 && orlines[it->line].pos >= 0 &&
+            (found->or_pos < 0 || orlines[it->line].pos < found->or_pos))
+            found->or_pos = orlines[it->line].pos;
         if (it->available >= 0 && found->from_list) { /* another line of the list: its delays join */
             og_motor *merged = (og_motor *)found->motor;
             int d, e;
@@ -714,6 +942,8 @@ int main(int argc, char **argv)
                 }
             }
             o->available = o->available == 1 || r->available;
+            if (r->or_pos >= 0 && (o->or_pos < 0 || r->or_pos < o->or_pos))
+                o->or_pos = r->or_pos;
             r->dropped = 1;
         }
     }
@@ -723,6 +953,33 @@ int main(int argc, char **argv)
             if (!recs[k].dropped)
                 recs[kept++] = recs[k];
         count = kept;
+    }
+
+    /* a name lookup prefers the highest rank: OpenRocket's first of a name (the motor its file loader
+     * takes for a design that names a motor without its digest) outranks its later ones, and every motor
+     * of its list outranks a file's that the list lacks, which keep their load positions */
+    for (k = 0; k < count; k++)
+        if (recs[k].or_pos >= 0)
+            recs[k].rank = n + (size_t)(placed - recs[k].or_pos);
+    if (order_out) {
+        FILE *f = fopen(order_out, "w");
+        if (!f) {
+            fprintf(stderr, "ogive-make-motordb: %s: cannot write it\n", order_out);
+            return 1;
+        }
+        {
+            long *at = malloc((size_t)(placed ? placed : 1) * sizeof *at);
+            if (!at)
+                return 1;
+            for (k = 0; k < orline_count; k++)
+                if (orlines[k].pos >= 0)
+                    at[orlines[k].pos] = (long)k;
+            for (k = 0; k < (size_t)placed; k++)
+                fprintf(f, "%s\t%s\t%s\n", orlines[at[k]].digest, orlines[at[k]].manufacturer,
+                        orlines[at[k]].designation);
+            free(at);
+        }
+        fclose(f);
     }
 
     qsort(recs, count, sizeof *recs, compare_records);

@@ -97,6 +97,15 @@ if io_enabled
              'sh', ogive_make_motordb, regenerated, motor_sets,
              meson.project_source_root() / 'motors' / 'thrustcurve.ogm'],
       suite: 'reference')
+    # the order in which the tool ranks OpenRocket's list (which decides the motor a design without
+    # digests flies) is the order OpenRocket's own database reports (tools/oracle/DbOrder.java)
+    test('make-motordb-openrocket-order', find_program('sh'),
+      args: ['-c', 'test -e "$3" || { echo "skipped: $3 is not there"; exit 77; }; ' +
+             '"$1" --date 2026-12-23 --openrocket-order "$2.order" -o "$2" "$3" && cmp "$2.order" "$4"',
+             'sh', ogive_make_motordb, meson.current_build_dir() / 'openrocket-order.ogm',
+             motor_sets / 'openrocket-2025' / 'thrustcurves.jsonl',
+             meson.project_source_root() / 'tests' / 'data' / 'motors' / 'openrocket-order.tsv'],
+      suite: 'reference')
   endif
 endif
 
