@@ -87,6 +87,9 @@ static const char *const figure_names[FIGURES] = { "apogee", "max velocity", "ti
 static const double TOL_V1[FIGURES] = { 0.0209, 0.0111, 0.0086, 0.0129, 0.0680 };
 /* observed:                                  3.40/3.40 1.24/1.24 2.01/2.01 2.95/2.96 1.71/1.71 % */
 static const double TOL_OR24[FIGURES] = { 0.0366, 0.0150, 0.0227, 0.0347, 0.0222 };
+/* the v1 designs on the fresh machine against today's OpenRocket (TODAY below), ogive's default drag;
+ * observed:                                  2.89      1.74      1.87      3.01      3.34 % */
+static const double TOL_TODAY[FIGURES] = { 0.0320, 0.0200, 0.0210, 0.0335, 0.0370 };
 
 /* what each set's flights showed */
 typedef struct set_worst {
@@ -147,6 +150,48 @@ static const char *motor_only_designs[] = {
     "or24-parallel-booster-staging.ork", "or24-pods--powered-with-recovery-deployment.ork",
     "or24-simulation-extensions.ork",
 };
+
+/* How today's OpenRocket flies the v1 designs (tools/oracle/ORFlights.java, seed 1): OpenRocket 0.9.7
+ * stored these files' figures with the motors of its day, and a design that names its motors without
+ * digests finds today, in OpenRocket and in the shipped database alike, the first curve of each name in
+ * OpenRocket's order (docs/motors.md), not always 0.9.7's (the simple model rocket's B4 is a 5.09 N s
+ * curve, 4.29 N s then). On the fresh machine the v1 designs are held to these (TOL_TODAY). */
+#define TODAY OG_SOURCE_DIR "/tests/data/oracle/openrocket-today.tsv"
+
+typedef struct today_flight {
+    char design[64];
+    int sim;
+    double f[FIGURES];
+} today_flight;
+
+static today_flight today[32];
+static int today_count;
+
+static void load_today(void)
+{
+    FILE *f = fopen(TODAY, "r");
+    char line[512];
+    today_count = 0;
+    assert_non_null(f);
+    while (fgets(line, sizeof line, f) && today_count < (int)(sizeof today / sizeof today[0])) {
+        today_flight *t = &today[today_count];
+        if (line[0] == '#')
+            continue;
+        if (sscanf(line, "%63[^\t]\t%d\t%lf\t%lf\t%lf\t%lf\t%lf", t->design, &t->sim, &t->f[0], &t->f[1], &t->f[2],
+                   &t->f[3], &t->f[4]) == 7)
+            today_count++;
+    }
+    fclose(f);
+}
+
+static const today_flight *today_of(const char *design, int sim)
+{
+    int i;
+    for (i = 0; i < today_count; i++)
+        if (!strcmp(today[i].design, design) && today[i].sim == sim)
+            return &today[i];
+    return NULL;
+}
 
 /* Copies a file (a design, to fly it from outside the tree). */
 static void copy_file(const char *from, const char *to)
@@ -211,13 +256,14 @@ static void fly_reference(int fresh)
         fprintf(apogee_out, "# the double build's apogee (m) of every reference flight, for the float build's check\n");
     }
     load_apogees();
+    load_today();
     memset(sets, 0, sizeof sets);
     for (d = 0; d < sizeof designs / sizeof designs[0]; d++) {
         char path[512];
         og_ork *o;
-        int v1 = !strncmp(designs[d], "v1", 2), i, held_here = 0;
+        int v1 = !strncmp(designs[d], "v1", 2), i, held_here = 0, now = fresh && v1; /* held to today's */
         set_worst *sw = &sets[v1 ? 0 : 1];
-        const double *tol = v1 ? TOL_V1 : TOL_OR24;
+        const double *tol = now ? TOL_TODAY : v1 ? TOL_V1 : TOL_OR24;
         snprintf(path, sizeof path, "%s/reference/designs/%s", shared, designs[d]);
         if (fresh) {
             char copy[512];
@@ -230,9 +276,17 @@ static void fly_reference(int fresh)
             const og_ork_sim *s = og_ork_sim_get(o, i);
             const og_motor *motors[OG_MAX_MOUNTS];
             og_sim_config cfg;
-            const char *why = excuse(designs[d], i + 1), *why_descent = descent_excuse(designs[d]);
-            double dif[FIGURES], mean_f[FIGURES], widen[FIGURES], apogee1 = 0;
+            const char *why = now ? NULL : excuse(designs[d], i + 1), *why_descent = descent_excuse(designs[d]);
+            const today_flight *tf = now ? today_of(designs[d], i + 1) : NULL;
+            double dif[FIGURES], mean_f[FIGURES], widen[FIGURES], apogee1 = 0, ref[FIGURES];
             int ok = 1, j;
+            if (now && !tf)
+                fail_msg("%s sim %d: not in %s", designs[d], i + 1, TODAY);
+            ref[F_APOGEE] = tf ? tf->f[0] : (double)s->stored.max_altitude;
+            ref[F_VMAX] = tf ? tf->f[1] : (double)s->stored.max_velocity;
+            ref[F_TAPOGEE] = tf ? tf->f[2] : (double)s->stored.time_to_apogee;
+            ref[F_TFLIGHT] = tf ? tf->f[3] : (double)s->stored.flight_time;
+            ref[F_VHIT] = tf ? tf->f[4] : (double)s->stored.ground_hit_velocity;
             if (og_motordb_resolve(v1 ? db2010 : db2015, og_ork_rocket(o), s->config, motors, NULL, 0, &err) != OG_OK) {
                 print_message("%-40s %-3d skipped: %s\n", designs[d], i + 1, err.message);
                 missing++;
@@ -262,7 +316,7 @@ static void fly_reference(int fresh)
                     /* OpenRocket 24 stores the speed over the ground at impact (its total velocity
                      * at the last point: 4.398 m/s = |(-3.949, lateral 1.937)| for
                      * or24-deployable-payload's first flight), 0.9.7 a speed through the air */
-                    f[4] = v1 ? (double)sim.summary.ground_hit_velocity : (double)sim.summary.ground_hit_speed;
+                    f[4] = v1 && !now ? (double)sim.summary.ground_hit_velocity : (double)sim.summary.ground_hit_speed;
                     for (j = 0; j < FIGURES; j++) {
                         sum[j] += f[j];
                         sq[j] += f[j] * f[j];
@@ -275,11 +329,8 @@ static void fly_reference(int fresh)
                 }
             }
             flown++;
-            dif[F_APOGEE] = diff(mean_f[0], (double)s->stored.max_altitude);
-            dif[F_VMAX] = diff(mean_f[1], (double)s->stored.max_velocity);
-            dif[F_TAPOGEE] = diff(mean_f[2], (double)s->stored.time_to_apogee);
-            dif[F_TFLIGHT] = diff(mean_f[3], (double)s->stored.flight_time);
-            dif[F_VHIT] = diff(mean_f[4], (double)s->stored.ground_hit_velocity);
+            for (j = 0; j < FIGURES; j++)
+                dif[j] = diff(mean_f[j], ref[j]);
             for (j = 0; j < FIGURES; j++) {
                 if (tol[j] < 0 || (why_descent && (j == F_TFLIGHT || j == F_VHIT)))
                     continue;
@@ -293,7 +344,7 @@ static void fly_reference(int fresh)
                 }
             }
             print_message("%-40s %-3d %9.2f %9.2f %+6.2f%% %+6.2f%% %+6.2f%% %+6.2f%% %+6.2f%% %5.2f%%%s%s\n", designs[d],
-                          i + 1, mean_f[0], (double)s->stored.max_altitude, 100 * dif[0], 100 * dif[1], 100 * dif[2],
+                          i + 1, mean_f[0], ref[F_APOGEE], 100 * dif[0], 100 * dif[1], 100 * dif[2],
                           100 * dif[3], 100 * dif[4], 100 * widen[0], why ? "  not held: " : (ok ? "" : "  FAILS"),
                           why ? why : "");
             if (why_descent && !why && i == 0)
@@ -371,7 +422,7 @@ static void fly_reference(int fresh)
                                                   "or24 (24.12, thrustcurve-2015 motors)" };
         int k, j;
         for (k = 0; k < 2; k++) {
-            const double *tol = k ? TOL_OR24 : TOL_V1;
+            const double *tol = k ? TOL_OR24 : fresh ? TOL_TODAY : TOL_V1;
             for (j = 0; j < FIGURES; j++)
                 print_message("%s %-19s worst beyond the widening %5.2f %%, tolerance %s%.2f %%\n", k ? "or24" : "v1  ",
                               figure_names[j], 100 * sets[k].excess[j], tol[j] < 0 ? "none, " : "",
