@@ -424,7 +424,7 @@ def answer(a, m, sdir):
         r["saved_value"] = saved_value(os.path.join(sdir, m["id"] + ".ork"), m)
         flew = a.get("sim_error") is None and a.get("apogee_m") is not None and a.get("apogee_m") > 0
         r["flies"] = bool(flew)
-        for k in ("apogee_m", "flight_time_s", "sim_error", "events", "landing_x_m", "landing_y_m"):
+        for k in ("apogee_m", "flight_time_s", "sim_error", "events", "landing_x_m", "landing_y_m", "motors_copied"):
             if k in a:
                 r[k] = a[k]
     else:
@@ -549,43 +549,19 @@ FAR = ("the motor mount placed 50 m behind the rocket (its motor there): 55 % ap
        "the length of all the aerodynamic parts' bounds)")
 NEG_WALL = ("a negative body tube wall: OpenRocket loads it and its flight fails (BugException: a negative "
             "inertia); refused, as no real rocket has one")
-WIND = ("a 6 m/s wind: the v1 three-stage design 6.9 % low (1.1 % of it the v1 design's own, V1_LOW); the 8 m/s "
-        "wind on the single-stage base and the 6 m/s on the two-stage base (0.9 % low, 1.3 % before the friction's "
-        "Reynolds length was OpenRocket's) are within 1 %. Traced so far (two-stage "
-        "base, no turbulence): equal to OpenRocket's flight until the rod is cleared; after it the weathercocking "
-        "swing overshoots more (6.2 deg against 5.3 deg at 0.6 s), the rocket turns further into the wind (13.7 "
-        "against 12.7 m east at 2 s) and climbs slower; OpenRocket's tripled pitch damping (BarrowmanCalculator's "
-        "mul *= 3) tried: +0.1 % only; not traced further")
-V1_LOW = ("the v1 three-stage design (format 1.0) flies 1.1 to 1.4 % low under --drag openrocket (215.0 m "
-          "against OpenRocket's 217.4 m with seed 1; 214.6 m before the friction's Reynolds length was "
-          "OpenRocket's, which lengthens the upper stages' by their fins' overhang), traced to its "
-          "motors: the file names them by designation alone (no digest), OpenRocket finds several curves of each "
-          "of its A8, B6 and C6 and takes one 'arbitrarily' (its load warnings say so), and its choice is not "
-          "ogive's: OpenRocket's rocket weighs 125 g at lift-off against ogive's 133 g, and its third motor "
-          "burns out at 2.248 s against 2.45 s (the first two at 0.857 and 1.714 s against 0.86 and 1.72 s). Its "
-          "mutants that change nothing OpenRocket flies sit at that offset. (OracleBatch seeds the wind as "
-          "ORBench does now: the spread of 212.1 to 217.7 m once put down to the mounts' random ids was the "
-          "unseeded turbulence)")
-V1_ROD = ("the v1 three-stage design on a leaning rod: -10 deg +1.0 %, 60 deg (from 75) -28 % of a 10 m flight; "
-          "not traced")
-V1_DELAYS = ("the v1 three-stage design's motor delays (0 or 100 s on the sustainer or the lower boosters) and its "
-             "middle booster emptied: 5 to 12 % apart; not traced (beyond the v1 design's own offset, V1_LOW)")
-V1_EMPTY3 = ("the v1 three-stage design with its lowest booster emptied (its motor left): 1.06 % high (0.88 % before "
-             "the friction's Reynolds length was OpenRocket's). Its drag is not why: OpenRocket's CD of the two "
-             "upper stages at Mach 0.3 (its rkt.sh on the design without the lowest stage) is 1.2874 with friction "
-             "0.6596, ogive's 1.3023 with friction 0.6596 (the rest the free-form fins' pressure drag, 0.2358 "
-             "against 0.2197), so ogive flies higher on more drag: the v1 design's motors (V1_LOW)")
+WIND = ("a 6 m/s wind: the v1 three-stage design 4.3 % low; the 8 m/s wind on the single-stage base and the 6 m/s "
+        "on the two-stage base (0.9 % low; 1.3 % before the friction's Reynolds length was OpenRocket's) are within "
+        "1 %. Traced so far (two-stage base, no turbulence): equal to OpenRocket's flight "
+        "until the rod is cleared; after it the weathercocking swing overshoots more (6.2 deg against 5.3 deg at 0.6 "
+        "s), the rocket turns further into the wind (13.7 against 12.7 m east at 2 s) and climbs slower; "
+        "OpenRocket's tripled pitch damping (BarrowmanCalculator's mul *= 3) tried: +0.1 % only; not traced further")
 HP60 = ("the two-stage high-power design on a 60 deg rod (75 clamped): 3.4 % low (2.0 % without wind). On the rod "
         "ogive's flight now equals OpenRocket's to 4 digits (it steps onto the thrust curve's points, a tenth of "
         "the rod a step, as OpenRocket does); the rest comes after the rod (the pitch's steps differ); not traced")
 KNOWN = {
-    "m0257": V1_LOW, "m0259": V1_LOW, "m0263": V1_LOW, "m0264": V1_LOW, "m0270": V1_LOW,
-    "m0272": V1_LOW, "m0273": V1_LOW, "m0280": V1_LOW, "m0284": V1_LOW, "m0286": V1_LOW,
-    "m0277": V1_ROD, "m0279": V1_ROD,
-    "m0261": V1_DELAYS, "m0269": V1_DELAYS, "m0276": V1_DELAYS, "m0285": V1_DELAYS,
     "m0248": HP60,
     "m0038": BOUNDS, "m0095": BOUNDS, "m0101": BOUNDS, "m0104": BOUNDS,
-    "m0076": FAR, "m0287": V1_EMPTY3,
+    "m0076": FAR,
     "m0040": NEG_WALL, "m0145": NEG_WALL,
     "m0103": "a negative parachute line length: OpenRocket keeps it (a negative line mass, 361 m against 346 m); "
              "refused, as no real rocket has one",
