@@ -114,7 +114,9 @@ OG_EXPORT og_motordb_match og_motordb_matches(const og_motor *motor, const char 
                                               const char *designation);
 
 /* The index of the best motor matching manufacturer and designation (the best og_motordb_match, then
- * the preferred: the last loaded), or OG_MOTORDB_NONE; *how (if not NULL) says how it matched. */
+ * the preferred: the last loaded, where a database's ranks order its own records, the first of
+ * OpenRocket's order highest: docs/motors.md), or OG_MOTORDB_NONE; *how (if not NULL) says how it
+ * matched. */
 OG_EXPORT size_t og_motordb_lookup(const og_motordb *db, const char *manufacturer, const char *designation,
                                    og_motordb_match *how);
 
