@@ -831,6 +831,48 @@ static void test_fin_pressure_drag(void **state)
     }
 }
 
+/* GIVEN three square-edged free-form fins (t 2 mm) on the 12.5 mm tube whose leading edge runs at 45 deg
+ * from the root to 20 mm up and then straight out to the tip at 47 mm (outline (0,0), (20,20), (20,47),
+ * (50,47), (60,0) mm), at Mach 0.3 WHEN the drag is OpenRocket's THEN its leading edge is the mean of
+ * the edge's cosine over the 47 strips between its 48 stations, 1 mm apart (FinSetCalc: 20 strips of
+ * 45 deg, 27 of 0 deg), squared: the stagnation drag (B.1-B.2) on the frontal area N t s (3.93) times
+ * ((20 / sqrt 2 + 27) / 47)^2, where the specification takes cos^2 of the mean angle, 45 deg 20 / 47
+ * (3.91); the base drag (3.94) on the same area in both. Tolerance: rounding. */
+static void test_openrocket_freeform_leading_edge(void **state)
+{
+    const double R = 0.0125, t = 0.002, sp = 0.047, m = 0.3, aref = OG_PI * R * R, front = 3 * t * sp / aref;
+    const double stag = 0.85 * (1 + m * m / 4 + pow(m, 4) / 40), base = 0.12 + 0.13 * m * m;
+    const double mean = (20 / sqrt(2.0) + 27) / 47, spec = pow(cos(OG_PI / 4 * 20 / 47), 2);
+    const double xy[5][2] = { { 0, 0 }, { 0.020, 0.020 }, { 0.020, sp }, { 0.050, sp }, { 0.060, 0 } };
+    og_fin_point p[5];
+    og_component fc;
+    og_aero_conditions c = cond(m, 0);
+    uint16_t fins;
+    int i;
+    (void)state;
+    build_body(OG_SHAPE_CONICAL, 0, 0.1, R, 0.3, OG_FINISH_NORMAL);
+    assert_int_equal(og_component_defaults(&fc, OG_KIND_FREEFORM_FINS), OG_OK);
+    fc.u.fins.count = 3;
+    fc.u.fins.thickness = (og_real)t;
+    fc.u.fins.cross_section = OG_SECTION_SQUARE;
+    for (i = 0; i < 5; i++) {
+        p[i].x = (og_real)xy[i][0];
+        p[i].y = (og_real)xy[i][1];
+    }
+    fins = add(tube_ix, &fc);
+    assert_int_equal(og_rocket_set_fin_points(&rk, fins, p, 5, NULL), OG_OK);
+    compile();
+    c.reynolds = (og_real)1e6;
+    eval(&c);
+    assert_near(bd.at[fins].cd_pressure, front * (stag * spec + base), 10 * TOL, 0);
+#if OG_WITH_OPENROCKET_DRAG
+    c.drag_model = OG_DRAG_OPENROCKET;
+    eval(&c);
+    assert_near(bd.at[fins].cd_pressure, front * (stag * mean * mean + base), 10 * TOL, 0);
+    assert_true(mean * mean < spec - 0.02); /* the two rules differ on this edge by more than the tolerance */
+#endif
+}
+
 /* GIVEN launch lugs (outer 3.5 mm, wall 1 mm) of length 35 mm (l/d = 5) and 3.5 mm (l/d = 0.5) and a
  * rail button THEN eqs. 3.95-3.96: max(1.3 - 0.3 l/d, 1) times the stagnation drag on
  * pi r_ext^2 - pi r_int^2 max(1 - l/d, 0); the button as a lug of its frontal area, l = d. */
@@ -1464,6 +1506,7 @@ int main(void)
         cmocka_unit_test(test_nose_pressure_drag),
         cmocka_unit_test(test_shoulder),
         cmocka_unit_test(test_fin_pressure_drag),
+        cmocka_unit_test(test_openrocket_freeform_leading_edge),
         cmocka_unit_test(test_parasitic),
         cmocka_unit_test(test_axial_drag),
         cmocka_unit_test(test_breakdown_sums),

@@ -549,7 +549,7 @@ FAR = ("the motor mount placed 50 m behind the rocket (its motor there): 55 % ap
        "the length of all the aerodynamic parts' bounds)")
 NEG_WALL = ("a negative body tube wall: OpenRocket loads it and its flight fails (BugException: a negative "
             "inertia); refused, as no real rocket has one")
-WIND = ("a 6 m/s wind: the v1 three-stage design 4.3 % low; the 8 m/s wind on the single-stage base and the 6 m/s "
+WIND = ("a 6 m/s wind: the v1 three-stage design 4.1 % low; the 8 m/s wind on the single-stage base and the 6 m/s "
         "on the two-stage base (0.9 % low; 1.3 % before the friction's Reynolds length was OpenRocket's) are within "
         "1 %. Traced so far (two-stage base, no turbulence): equal to OpenRocket's flight "
         "until the rod is cleared; after it the weathercocking swing overshoots more (6.2 deg against 5.3 deg at 0.6 "

@@ -376,6 +376,41 @@ static og_status add_fins(og_aero_parts *P, const og_rocket *r, const og_layout 
         }
         sum /= 47.0;
         p->or_lead = (og_real)(sum * sum / cosl2);
+    } else if (c->kind == OG_KIND_FREEFORM_FINS && cosl2 > 0.0) {
+        /* so for an outline: its fore-most crossing at each of the 48 stations (edges that rise less than
+         * 0.1 % skipped, as OpenRocket's equals does), the cosine averaged over the 47 strips */
+        int n, i, j;
+        const og_fin_point *fp = og_rocket_fin_points(r, k, &n);
+        og_num lead[48], sum = 0.0, dy = s / 47.0;
+        for (j = 0; j < 48; j++)
+            lead[j] = 1e30;
+        for (i = 1; i < n; i++) {
+            og_num x1 = fp[i - 1].x, y1 = fp[i - 1].y, x2 = fp[i].x, y2 = fp[i].y, ab = og_fabs(y2);
+            int j1 = (int)(y1 * 1.0001 / s * 47.0), j2 = (int)(y2 * 1.0001 / s * 47.0);
+            if (ab < 0.0005 ? og_fabs(y1) < 0.0005 : og_fabs(y1 - y2) < 0.001 * ab)
+                continue;
+            j1 = j1 < 0 ? 0 : (j1 > 47 ? 47 : j1);
+            j2 = j2 < 0 ? 0 : (j2 > 47 ? 47 : j2);
+            if (j1 > j2) {
+                j = j1;
+                j1 = j2;
+                j2 = j;
+            }
+            for (j = j1; j <= j2; j++) {
+                og_num y = (og_num)j * dy, x = (y - y2) / (y1 - y2) * x1 + (y1 - y) / (y1 - y2) * x2;
+                og_num lo = x1 < x2 ? x1 : x2, hi = x1 < x2 ? x2 : x1;
+                x = x < lo ? lo : (x > hi ? hi : x);
+                if (x < lead[j])
+                    lead[j] = x;
+            }
+        }
+        for (j = 0; j < 48; j++)
+            if (lead[j] > 1e29)
+                lead[j] = 0.0;
+        for (j = 1; j < 48; j++)
+            sum += dy / og_sqrt((lead[j] - lead[j - 1]) * (lead[j] - lead[j - 1]) + dy * dy);
+        sum /= 47.0;
+        p->or_lead = (og_real)(sum * sum / cosl2);
     }
 #endif
     if (f->cross_section == OG_SECTION_SQUARE) {
