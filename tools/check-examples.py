@@ -79,9 +79,13 @@ def main(argv):
     env = dict(os.environ, OGIVE_DATADIR=datadir, HOME="/nonexistent", OGIVE_MOTORS="")
     out = run([os.path.join(bindir, "host-fly")], env)
     events = re.findall(r"^event (\w+)", out, re.M)
-    order = ["launch", "liftoff", "burnout", "apogee", "recovery_deployment", "ground_hit"]
+    order = ["launch", "liftoff", "burnout", "apogee", "ground_hit"]
     seen = [e for e in events if e in order]
-    check("host-fly events", seen == order, " ".join(events))
+    # the parachute opens after the burnout and before the ground (its ejection delay may fire it a
+    # little before the apogee: the design's A8-3 does, 0.04 s before)
+    chute = [i for i, e in enumerate(events) if e == "recovery_deployment"]
+    check("host-fly events", seen == order and len(chute) == 1 and
+          events.index("burnout") < chute[0] < events.index("ground_hit"), " ".join(events))
     m = re.search(r"^motors (\d+)", out, re.M)
     check("host-fly finds the installed motors", bool(m) and int(m.group(1)) > 1000, m.group(0) if m else out[-300:])
     m = re.search(r"^apogee ([0-9.]+) m", out, re.M)
