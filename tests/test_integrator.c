@@ -143,7 +143,8 @@ typedef struct converged {
 } converged;
 
 /* ogive-integrator-check's "converged:" lines (docs/integrator.md); the evaluations' ratio observed
- * 3.84, 2.42, 4.75, 2.86 (each branch over steps of its own; 1.98 over one step for all) and 7.34
+ * 3.84, 2.42, 4.75, 4.15 (a spent stage's steps reaching past the sustainer's; 2.94 with each of its
+ * steps ending at the sustainer's step's end, 1.98 over one step for all) and 7.34
  * (docs/integrator.md's table), required with a margin of about a sixth; v1-roll-stabilized-rocket's
  * landing point (0.23 % of the drift) is that of a spinning rocket's rates held at the tolerance (2.1 %
  * held as loosely as a stable rocket's) */
@@ -151,7 +152,7 @@ static const converged flights[] = {
     { "or24-simple-model-rocket.ork", 4, 0, 308.826, 7.28589, 94.2694, 191.106, 6.86, 81.6531, -117.421, 0, 3.2 },
     { "or24-simple-model-rocket.ork", 4, 1, 308.913, 7.2871, 94.2726, 191.127, 6.86, 81.6909, -118.675, 0, 2.0 },
     { "or24-dual-parachute-deployment.ork", 1, 0, 578.786, 10.1645, 135.286, 721.904, 10.165, 65.5704, -101.959, 0, 4.0 },
-    { "v1-three-stage-rocket.ork", 1, 0, 211.413, 5.95838, 71.5119, 127.996, 5.45, 56.8157, -50.3771, 0, 2.4 },
+    { "v1-three-stage-rocket.ork", 1, 0, 211.413, 5.95838, 71.5119, 127.996, 5.45, 56.8157, -50.3771, 0, 3.5 },
     { "v1-roll-stabilized-rocket.ork", 1, 0, 287.668, 7.08709, 91.3012, 204.252, 6.65, 72.4134, -132.511, 0.337959, 6.1 },
 };
 

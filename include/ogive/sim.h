@@ -436,6 +436,16 @@ typedef struct og_sim {
         og_real warn_from;           /* s: the angle-of-attack warning's start, 0.25 s past the guide */
         og_real max_vz;              /* m/s, the main branch's highest vertical velocity yet */
         int coasting;                /* a copy flown to find the apogee without its recovery devices */
+        /* each branch but the lead's last step of its own (sim-adaptive.c), which may reach past the
+           lead's step end (the branch's state there is that step's dense output): its start and length
+           (0: none), the share of it reached (1, or its first event's place), its start state and its
+           first three stages (velocity, acceleration, rate, angular acceleration; its end derivative
+           is in k_ends). Last in the struct, so that sim.c's offsets stay as they were. */
+        og_real seg_t0[OG_MAX_STAGES];
+        og_real seg_h[OG_MAX_STAGES];
+        og_real seg_th[OG_MAX_STAGES];
+        og_real seg_y0[OG_MAX_STAGES][13];
+        og_real seg_k[OG_MAX_STAGES][3][12];
     } internal;
 } og_sim;
 

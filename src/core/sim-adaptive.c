@@ -292,14 +292,15 @@ static og_num first_event(const og_sim *s, int bi, const tableau *tb, const stat
 
 /* ---- breaks: the next point of a burning motor's thrust curve ---- */
 
-static og_num next_break(const og_sim *s, og_num t)
+/* of the motors of stages lo to hi */
+static og_num next_break(const og_sim *s, og_num t, int lo, int hi)
 {
     const og_model *m = s->model;
     og_num next = OG_NUM_HUGE;
     int i, j;
     for (i = 0; i < m->motor_count; i++) {
         const og_motor *mo = m->motors[i].motor;
-        if (!s->motor_ignited[i] || s->motor_burnt[i])
+        if (!s->motor_ignited[i] || s->motor_burnt[i] || m->motors[i].stage < lo || m->motors[i].stage > hi)
             continue;
         for (j = 0; j < mo->point_count; j++) {
             og_num tb = s->motor_ignition_time[i] + mo->time[j];
@@ -382,9 +383,9 @@ static deriv ros_try(og_sim *s, int bi, og_num t, og_num h, const state *y0, der
 
 /* ---- the step ---- */
 
-static void store_end(og_sim *s, int bi, const state *y)
+/* a state into 13 og_real (position, velocity, rate, orientation), and back */
+static void put_state(og_real *e, const state *y)
 {
-    og_real *e = s->internal.ends[bi];
     e[0] = (og_real)y->p.x;
     e[1] = (og_real)y->p.y;
     e[2] = (og_real)y->p.z;
@@ -398,6 +399,59 @@ static void store_end(og_sim *s, int bi, const state *y)
     e[10] = (og_real)y->q.x;
     e[11] = (og_real)y->q.y;
     e[12] = (og_real)y->q.z;
+}
+
+static state get_state(const og_real *e)
+{
+    state y;
+    y.p.x = e[0];
+    y.p.y = e[1];
+    y.p.z = e[2];
+    y.v.x = e[3];
+    y.v.y = e[4];
+    y.v.z = e[5];
+    y.w.x = e[6];
+    y.w.y = e[7];
+    y.w.z = e[8];
+    y.q.w = e[9];
+    y.q.x = e[10];
+    y.q.y = e[11];
+    y.q.z = e[12];
+    return y;
+}
+
+/* a derivative into 12 og_real (velocity, acceleration, rate, angular acceleration), and back */
+static void put_deriv(og_real *e, const deriv *d)
+{
+    const vec *v[4];
+    int i;
+    v[0] = &d->v;
+    v[1] = &d->a;
+    v[2] = &d->w;
+    v[3] = &d->dw;
+    for (i = 0; i < 4; i++) {
+        e[3 * i] = (og_real)v[i]->x;
+        e[3 * i + 1] = (og_real)v[i]->y;
+        e[3 * i + 2] = (og_real)v[i]->z;
+    }
+}
+
+static deriv get_deriv(const og_real *e)
+{
+    deriv d;
+    d.v.x = e[0];
+    d.v.y = e[1];
+    d.v.z = e[2];
+    d.a.x = e[3];
+    d.a.y = e[4];
+    d.a.z = e[5];
+    d.w.x = e[6];
+    d.w.y = e[7];
+    d.w.z = e[8];
+    d.dw.x = e[9];
+    d.dw.y = e[10];
+    d.dw.z = e[11];
+    return d;
 }
 
 /* A record of the main branch at (t, y), taken out of the step's order: the wind's samples go back to
@@ -499,34 +553,33 @@ static void branch_step(og_sim *s, int bi, const tableau *tb, int ros, og_num t,
     *hp = h;
 }
 
-/* The last step a branch other than the lead took within the lead's step: from (t0, y0) over h, its
- * stages in the caller's k, by tb. */
+/* The last step of a branch other than the lead: from (t0, y0) over h by tb, its stages in the caller's
+ * k; th the share of it the branch's flight has reached (1, or where its first event is: the branch
+ * flies no further before that event has been handled), reach that time. h 0: none (the branch goes on
+ * from its state at the lead's step start). */
 typedef struct sub_step {
     const tableau *tb;
-    og_num t0, h;
+    og_num t0, h, th, reach;
     state y0;
 } sub_step;
 
-/* A branch's derivative at its end state, kept for its next step's start: valid while the branch's
- * state and drag area are what they were and no event came between. */
-static void keep_end(og_sim *s, int bi, const deriv *d)
+/* the stage that is a step's end derivative (its last; the Rosenbrock pair's F(y1)) */
+static int end_stage(const tableau *tb)
 {
-    og_real *e = s->internal.k_ends[bi];
-    const vec *v[4];
-    int i;
-    v[0] = &d->v;
-    v[1] = &d->a;
-    v[2] = &d->w;
-    v[3] = &d->dw;
-    for (i = 0; i < 4; i++) {
-        e[3 * i] = (og_real)v[i]->x;
-        e[3 * i + 1] = (og_real)v[i]->y;
-        e[3 * i + 2] = (og_real)v[i]->z;
-    }
-    e[12] = s->branch[bi].drag_area;
+    return tb == &ROS2 ? 5 : tb->stages - 1;
 }
 
-static int cached_start(const og_sim *s, int bi, deriv *d)
+/* A branch's derivative at its last step's end, kept for its next step's start (with its drag area
+ * then): valid while the branch's state and drag area are what they were and no event came between. */
+static void keep_end(og_sim *s, int bi, const deriv *d)
+{
+    put_deriv(s->internal.k_ends[bi], d);
+    s->internal.k_ends[bi][12] = s->branch[bi].drag_area;
+}
+
+/* What was kept of branch bi at the last step's end holds still: no event since, its drag area as it
+ * was, the branch where that step left it (not moved since, by a listener or by hand). */
+static int kept_valid(const og_sim *s, int bi)
 {
     const og_real *e = s->internal.k_ends[bi], *end = s->internal.ends[bi];
     const og_branch *b = &s->branch[bi];
@@ -534,58 +587,156 @@ static int cached_start(const og_sim *s, int bi, deriv *d)
     if (!(e[12] >= 0) || e[12] != b->drag_area || s->summary.event_count != s->internal.k_ends_events ||
         s->summary.event_count >= OG_MAX_SIM_EVENTS)
         return 0;
-    /* the branch where the last step left it (not moved since, by a listener or by hand) */
     for (i = 0; i < 3; i++)
         if (b->pos[i] != end[i] || b->vel[i] != end[3 + i] || b->omega[i] != end[6 + i])
             return 0;
     for (i = 0; i < 4; i++)
         if (b->quat[i] != end[9 + i])
             return 0;
-    d->v.x = e[0];
-    d->v.y = e[1];
-    d->v.z = e[2];
-    d->a.x = e[3];
-    d->a.y = e[4];
-    d->a.z = e[5];
-    d->w.x = e[6];
-    d->w.y = e[7];
-    d->w.z = e[8];
-    d->dw.x = e[9];
-    d->dw.y = e[10];
-    d->dw.z = e[11];
     return 1;
 }
 
-/* Branch bi, not the one that chose the step, from t to te over steps of its own (its own pair, its
- * own step size and error control), each its first derivative the last one's last stage; the first
- * step proposed h0 when the branch has no proposal yet. It stops at its first event (on the dense
- * output of the step that has it) and returns that time, else te; its end state in *yend, its last
- * step in *last. */
+static int cached_start(const og_sim *s, int bi, deriv *d)
+{
+    if (!kept_valid(s, bi))
+        return 0;
+    *d = get_deriv(s->internal.k_ends[bi]);
+    return 1;
+}
+
+/* the end state of a branch's last step, by the very arithmetic of its step (branch_step, ros_try) */
+static state step_end(const sub_step *st, const deriv *k)
+{
+    const tableau *tb = st->tb;
+    og_num w[MAX_STAGES];
+    deriv d;
+    int j;
+    if (tb == &ROS2)
+        return og_sim_priv_advance(&st->y0, &k[1], st->h);
+    for (j = 0; j < tb->stages - 1; j++)
+        w[j] = tb->a[tb->stages - 1][j];
+    d = combine(k, w, tb->stages - 1);
+    return og_sim_priv_advance(&st->y0, &d, st->h);
+}
+
+/* a branch's state at time tt of its last step: at the time reached its end or its event's state,
+ * else the step's dense output */
+static state sub_state(const sub_step *st, const deriv *k, og_num tt)
+{
+    if (tt == st->reach)
+        return st->th < 1 ? dense_state(st->tb, &st->y0, k, st->h, st->th) : step_end(st, k);
+    return dense_state(st->tb, &st->y0, k, st->h, (tt - st->t0) / st->h);
+}
+
+/* A pair whose step (its start, its first three stages and its end derivative) is kept from one of the
+ * lead's steps to the next: Bogacki-Shampine's and the Rosenbrock pair's, not Dormand-Prince's. */
+#define KEPT_STAGES 3
+static int keeps(const tableau *tb)
+{
+    return tb->stages <= KEPT_STAGES + 1;
+}
+
+/* branch bi's last step, kept at the end of the lead's step, and taken up again at the next one's
+ * start (0: none, or no longer valid) */
+static void sub_save(og_sim *s, int bi, const sub_step *st, const deriv *k)
+{
+    struct og_sim_internal *c = &s->internal;
+    int i;
+    c->seg_t0[bi] = (og_real)st->t0;
+    c->seg_h[bi] = (og_real)st->h;
+    c->seg_th[bi] = (og_real)st->th;
+    put_state(c->seg_y0[bi], &st->y0);
+    for (i = 0; i < KEPT_STAGES; i++)
+        put_deriv(c->seg_k[bi][i], &k[i]);
+    keep_end(s, bi, &k[end_stage(st->tb)]);
+}
+
+static int sub_load(const og_sim *s, int bi, const tableau *tbx, og_num t, sub_step *st, deriv *k)
+{
+    const struct og_sim_internal *c = &s->internal;
+    int i;
+    if (!(c->seg_h[bi] > 0) || !(t >= c->seg_t0[bi]) || !kept_valid(s, bi))
+        return 0;
+    /* no event since: the branch flies the pair it flew */
+    st->tb = descends_3dof(s, bi) ? &ROS2 : tbx;
+    if (!keeps(st->tb))
+        return 0;
+    st->t0 = c->seg_t0[bi];
+    st->h = c->seg_h[bi];
+    st->th = c->seg_th[bi];
+    st->reach = st->t0 + st->th * st->h;
+    st->y0 = get_state(c->seg_y0[bi]);
+    for (i = 0; i < KEPT_STAGES; i++)
+        k[i] = get_deriv(c->seg_k[bi][i]);
+    k[end_stage(st->tb)] = get_deriv(c->k_ends[bi]);
+    return 1;
+}
+
+/* How far a branch other than the lead may fly ahead of the lead from t: to the next scheduled action
+ * or burnout (the events they start end every branch's step, and each branch flies on from its state
+ * there) and the next point of the thrust curve of its own motors. */
+static og_num ahead_bound(const og_sim *s, int bi, og_num t)
+{
+    const struct og_sim_internal *c = &s->internal;
+    const og_model *m = s->model;
+    og_num bound = next_break(s, t, s->branch[bi].first_stage, s->branch[bi].last_stage);
+    int i;
+    for (i = 0; i < c->pending_count; i++)
+        if (c->pending[i].time > t + 1e-9 && c->pending[i].time < bound)
+            bound = c->pending[i].time;
+    for (i = 0; i < m->motor_count; i++) {
+        const og_motor *mo = m->motors[i].motor;
+        og_num tb;
+        if (!s->motor_ignited[i] || s->motor_burnt[i])
+            continue;
+        tb = s->motor_ignition_time[i] + mo->time[mo->point_count - 1];
+        if (tb > t + 1e-9 && tb < bound)
+            bound = tb;
+    }
+    return bound;
+}
+
+/* Branch bi, not the lead, until its flight reaches te (the lead's step's end): on from its last step
+ * (*last, its stages in k) when it has one, else from its state at t (the lead's step's start); over
+ * steps of its own (its own pair, step size and error control), each starting from the last one's last
+ * stage. Its steps do not stop at te (its state there is then its last step's dense output), only at
+ * ahead_bound, and Dormand-Prince's (whose step is not kept) at te. The first step proposed h0 when the
+ * branch has no proposal yet. It stops at its first event (on the dense output of the step that has
+ * it). Returns the time reached (last->reach). */
 static og_num sub_fly(og_sim *s, int bi, const tableau *tbx, og_num t, og_num te, og_num h0, const og_wind *w0,
-                      deriv *k, state *yend, sub_step *last)
+                      deriv *k, sub_step *last)
 {
     struct og_sim_internal *c = &s->internal;
     const int ros = descends_3dof(s, bi);
     const tableau *tb = ros ? &ROS2 : tbx;
-    const int d0 = ros ? 3 : 0, dl = ros ? 5 : tb->stages - 1;
-    og_num tc = t;
-    state y = og_sim_priv_load(&s->branch[bi]), y1;
+    const int d0 = ros ? 3 : 0, dl = end_stage(tb), ahead = keeps(tb);
+    const og_num stop = ahead ? ahead_bound(s, bi, t) : te;
+    og_num tc;
+    state y, y1;
     og_wind ws = *w0;
-    c->wind = *w0;
-    if (!cached_start(s, bi, &k[d0]))
-        og_sim_priv_evaluate(s, bi, t, &y, &k[d0], NULL);
-    s->internal.k_ends[bi][12] = -1;
+    c->wind = *w0; /* its steps start at t or later: the wind at t goes on to them */
+    if (last->h > 0) {
+        y = step_end(last, k);
+        tc = last->reach;
+        k[d0] = k[end_stage(last->tb)];
+    } else {
+        y = og_sim_priv_load(&s->branch[bi]);
+        tc = t;
+        if (!cached_start(s, bi, &k[d0]))
+            og_sim_priv_evaluate(s, bi, t, &y, &k[d0], NULL);
+    }
+    c->k_ends[bi][12] = -1;
     for (;;) {
-        og_num h = c->h_next[bi] > 0 ? c->h_next[bi] : h0, rem = te - tc, th;
+        og_num h = c->h_next[bi] > 0 ? c->h_next[bi] : h0, rem = stop - tc, th;
         int end = 0, clipped = 0;
         /* with turbulence, no step of the Rosenbrock pair over more than ROS_TURB_STEP s (advance) */
         if (ros && s->launch->wind_turbulence > 0 && h > ROS_TURB_STEP) {
             h = ROS_TURB_STEP;
             clipped = 1;
         }
-        /* the last step to te, and no sliver of a step left before it: a proposal of more than half
-         * the way tries the whole (a rejected try costs less than the second step would) */
-        if (h >= rem * (1 - 1e-9) || h > 0.5 * rem) {
+        /* the last step to its stop, and no sliver of a step left before it: a proposal of more than
+         * half the way tries the whole (a rejected try costs less than the second step would) */
+        if ((!ahead || rem > 1e-6) && (h >= rem * (1 - 1e-9) || h > 0.5 * rem)) {
             clipped |= h > rem;
             h = rem;
             end = 1;
@@ -597,17 +748,14 @@ static og_num sub_fly(og_sim *s, int bi, const tableau *tbx, og_num t, og_num te
         last->tb = tb;
         last->t0 = tc;
         last->h = h;
+        last->th = th;
         last->y0 = y;
-        if (th < 1) {
-            *yend = dense_state(tb, &y, k, h, th);
-            return tc + th * h;
-        }
-        if (end) {
-            *yend = y1;
-            keep_end(s, bi, &k[dl]);
-            return te;
-        }
-        tc += h;
+        if (th < 1)
+            return last->reach = tc + th * h;
+        last->reach = end && !ahead ? te : tc + h;
+        if (last->reach >= te)
+            return last->reach;
+        tc = last->reach;
         y = y1;
         k[d0] = k[dl];
         ws = c->wind; /* at tc: the last stage was there */
@@ -626,8 +774,7 @@ static og_num advance(og_sim *s, const tableau *tb, const deriv *k1, og_num t, o
     state y0[OG_MAX_STAGES], y1[OG_MAX_STAGES];
     sub_step last[OG_MAX_STAGES];
     og_real h_keep[OG_MAX_STAGES], e_keep[OG_MAX_STAGES];
-    og_num reached[OG_MAX_STAGES];
-    int bi, i, lead = -1, clipped = 0, rewound = 0, ros, again;
+    int bi, i, lead = -1, clipped = 0, rewound = 0, ros, again, flown = 0;
     const deriv *kstart, *kend;
 
     for (bi = 0; bi < nb && lead < 0; bi++)
@@ -637,7 +784,7 @@ static og_num advance(og_sim *s, const tableau *tb, const deriv *k1, og_num t, o
         return dt_max;
     if (s->config.max_step > 0 && hmax > s->config.max_step)
         hmax = s->config.max_step;
-    brk = next_break(s, t);
+    brk = next_break(s, t, 0, OG_MAX_STAGES);
     if (brk - t < hmax && brk - t > 1e-6)
         hmax = brk - t;
     /* the lead (the main flight, or the first branch still flying once it has landed) chooses the step;
@@ -658,45 +805,58 @@ static og_num advance(og_sim *s, const tableau *tb, const deriv *k1, og_num t, o
         clipped = 1;
     }
     y0[lead] = og_sim_priv_load(&s->branch[lead]);
-    if (lead == 0)
+    if (lead == 0) {
         k[0][ros ? 3 : 0] = *k1;
-    else
-        og_sim_priv_evaluate(s, lead, t, &y0[lead], &k[lead][ros ? 3 : 0], NULL);
+    } else {
+        /* a lead other than the main flight starts from its last step's end derivative, as the others */
+        if (!cached_start(s, lead, &k[lead][ros ? 3 : 0]))
+            og_sim_priv_evaluate(s, lead, t, &y0[lead], &k[lead][ros ? 3 : 0], NULL);
+        c->k_ends[lead][12] = -1;
+        c->seg_h[lead] = 0;
+    }
     branch_step(s, lead, tb, ros, t, &h, clipped, &w0, &y0[lead], k[lead], &y1[lead]);
     th_end = first_event(s, lead, tb, &y0[lead], &y1[lead], k[lead], h, 1);
     t_end = t + th_end * h;
 
-    /* every other branch flies to the lead's step's end over steps of its own (a spent booster's
-     * tumble does not shorten the sustainer's step); the first event of any of them ends every
-     * branch's step there, and a branch that went past it is taken back: on its last step's dense
-     * output when that spans the new end, else flown again from the start, its error control as it
-     * was then */
+    /* every other branch flies on over steps of its own until it reaches the lead's step's end (a spent
+     * booster's tumble does not shorten the sustainer's step, nor does the sustainer's pitch
+     * oscillation the booster's), its last step reaching past that end as far as its own error
+     * control takes it (its state at the end then that step's dense output, and the step kept for the
+     * lead's next steps: no step of its own until the lead has passed it); the first event of any of
+     * them ends every branch's step there, and a branch whose last step began after it is flown again
+     * from the start, its error control as it was then */
     for (bi = 0; bi < nb; bi++) {
         h_keep[bi] = c->h_next[bi];
         e_keep[bi] = c->err_prev[bi];
-        reached[bi] = t;
+        last[bi].h = 0;
+        last[bi].reach = t;
+        if (bi > lead && s->branch[bi].active)
+            (void)sub_load(s, bi, tbx, t, &last[bi], k[bi]);
     }
     do {
         again = 0;
         for (bi = lead + 1; bi < nb; bi++) {
+            sub_step *st = &last[bi];
             og_num te;
-            if (!s->branch[bi].active || reached[bi] == t_end)
+            if (!s->branch[bi].active)
                 continue;
-            if (reached[bi] > t_end && t_end >= last[bi].t0) {
-                c->k_ends[bi][12] = -1;
-                y1[bi] = dense_state(last[bi].tb, &last[bi].y0, k[bi], last[bi].h, (t_end - last[bi].t0) / last[bi].h);
-                reached[bi] = t_end;
+            if (st->h > 0 && st->t0 > t_end) {
+                st->h = 0;
+                st->reach = t;
+                c->h_next[bi] = h_keep[bi];
+                c->err_prev[bi] = e_keep[bi];
+            }
+            if (st->h > 0 && st->reach >= t_end)
+                continue; /* its last step spans the end */
+            if (st->h > 0 && st->th < 1) {
+                t_end = st->reach; /* its event, found before, comes first */
+                again = 1;
                 continue;
             }
-            c->h_next[bi] = h_keep[bi];
-            c->err_prev[bi] = e_keep[bi];
-            if (reached[bi] != t)
-                c->k_ends[bi][12] = -1; /* flown already: what it kept is its end's, not its start's */
-            te = sub_fly(s, bi, tbx, t, t_end, h, &w0, k[bi], &y1[bi], &last[bi]);
-            reached[bi] = te;
+            te = sub_fly(s, bi, tbx, t, t_end, h, &w0, k[bi], st);
+            flown = 1;
             if (te < t_end) {
                 t_end = te;
-                reached[bi] = t_end;
                 again = 1;
             }
         }
@@ -705,11 +865,32 @@ static og_num advance(og_sim *s, const tableau *tb, const deriv *k1, og_num t, o
         th_end = (t_end - t) / h; /* a branch's event before the lead's end */
     if (th_end < 1)
         y1[lead] = dense_state(tb, &y0[lead], k[lead], h, th_end);
+    for (bi = lead + 1; bi < nb; bi++) {
+        const sub_step *st = &last[bi];
+        if (!s->branch[bi].active)
+            continue;
+        y1[bi] = sub_state(st, k[bi], t_end);
+        if (st->th < 1 && st->reach == t_end) {
+            /* its event, at the step's end (sim.c handles it): the branch flies on from there afresh */
+            c->seg_h[bi] = 0;
+            c->k_ends[bi][12] = -1;
+        } else if (keeps(st->tb)) {
+            sub_save(s, bi, st, k[bi]);
+        } else {
+            /* Dormand-Prince's: its end derivative kept when its step ended at the lead's end */
+            c->seg_h[bi] = 0;
+            if (st->reach == t_end)
+                keep_end(s, bi, &k[bi][end_stage(st->tb)]);
+            else
+                c->k_ends[bi][12] = -1;
+        }
+    }
+    if (lead > 0 && th_end == 1)
+        keep_end(s, lead, &k[lead][end_stage(tb)]);
     for (bi = 0; bi < nb; bi++)
         if (s->branch[bi].active)
-            store_end(s, bi, &y1[bi]);
+            put_state(c->ends[bi], &y1[bi]);
     c->k_ends_events = s->summary.event_count;
-
 
     /* the main branch's maximum velocity within the step, on the dense output: the Mach number and
      * the acceleration taken with it */
@@ -789,10 +970,10 @@ static og_num advance(og_sim *s, const tableau *tb, const deriv *k1, og_num t, o
         s->data = keep;
     }
 
-    if (th_end < 1 || rewound) {
+    if (th_end < 1 || rewound || flown) {
         /* the wind's samples from the step's start to its end, no further (the evaluations past an
-         * event's end went beyond it, a record inside the step took them back): what comes next
-         * starts there */
+         * event's end, or of a branch flying ahead, went beyond it, a record inside the step took them
+         * back): what comes next starts there */
         og_real we, wn;
         c->wind = w0;
         og_wind_at(&c->wind, (og_real)(t + th_end * h), c->ends[0][2] > 0 ? c->ends[0][2] : 0, &we, &wn);
@@ -834,22 +1015,7 @@ static og_status init(og_sim *s, og_error *err)
 
 static state end_state(const og_sim *s, int bi)
 {
-    const og_real *e = s->internal.ends[bi];
-    state y;
-    y.p.x = e[0];
-    y.p.y = e[1];
-    y.p.z = e[2];
-    y.v.x = e[3];
-    y.v.y = e[4];
-    y.v.z = e[5];
-    y.w.x = e[6];
-    y.w.y = e[7];
-    y.w.z = e[8];
-    y.q.w = e[9];
-    y.q.x = e[10];
-    y.q.y = e[11];
-    y.q.z = e[12];
-    return y;
+    return get_state(s->internal.ends[bi]);
 }
 
 static og_num advance_dp54(og_sim *s, const deriv *k1, og_num t, og_num dt_max)
