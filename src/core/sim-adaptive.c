@@ -762,6 +762,20 @@ static og_num sub_fly(og_sim *s, int bi, const tableau *tbx, og_num t, og_num te
     }
 }
 
+/* Whether the speed on a step's dense output may pass vmax: |v(th)| <= |v0| + h sum_i |w_i(th)| |k_i.a|,
+ * and sum_i |w_i(th)| is at most 1.07 (Bogacki-Shampine), 1.66 (Dormand-Prince), 1 (the Rosenbrock
+ * pair) on [0, 1]: a step whose bound is below vmax cannot hold a new maximum (under a parachute, with
+ * turbulence, the speed peaks within many steps, each searched for nothing before) */
+static int may_exceed(const tableau *tb, const state *y0, const deriv *k, og_num h, og_num vmax)
+{
+    og_num a2 = 0, x;
+    int i;
+    for (i = 0; i < tb->stages; i++)
+        if ((x = vdot(k[i].a, k[i].a)) > a2)
+            a2 = x;
+    return og_sqrt(vdot(y0->v, y0->v)) + 2 * h * og_sqrt(a2) > vmax;
+}
+
 static og_num advance(og_sim *s, const tableau *tb, const deriv *k1, og_num t, og_num dt_max)
 {
     struct og_sim_internal *c = &s->internal;
@@ -896,7 +910,8 @@ static og_num advance(og_sim *s, const tableau *tb, const deriv *k1, og_num t, o
      * the acceleration taken with it */
     kstart = &k[lead][ros ? 3 : 0];
     kend = &k[lead][ros ? 5 : tb->stages - 1];
-    if (s->branch[0].active && s->branch[0].lifted && vdot(y0[0].v, kstart->a) > 0 && vdot(y1[0].v, kend->a) < 0) {
+    if (s->branch[0].active && s->branch[0].lifted && vdot(y0[0].v, kstart->a) > 0 && vdot(y1[0].v, kend->a) < 0 &&
+        may_exceed(tb, &y0[0], k[0], h, s->summary.max_velocity)) {
         /* the speed rises at the step's start and falls at its end (the last stage's derivative is
          * the end state's, or the event's state's near enough to say so) */
         enum { N = 8 };
