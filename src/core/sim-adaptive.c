@@ -1,6 +1,7 @@
 /* The error-controlled integrators (docs/integrator.md): embedded explicit Runge-Kutta pairs with
- * dense output, Dormand-Prince 5(4) and Bogacki-Shampine 3(2), flying every branch of a flight over
- * one step whose length the error estimate chooses. sim.c's og_sim_step calls advance in place of its
+ * dense output, Dormand-Prince 5(4) and Bogacki-Shampine 3(2) (and a Rosenbrock pair for the 3-DOF
+ * descent), the lead branch over one step whose length its error estimate chooses, every other branch
+ * over steps of its own, its state at the lead's step end from its dense output. sim.c's og_sim_step calls advance in place of its
  * RK4 step and then handles the step's events as it always does: advance makes the step end where
  * the dense output crosses an event (liftoff, rod clearance, apogee, an altitude deployment, the
  * ground), so that those events are at the step's end. Its own object: a program that never names
@@ -1001,17 +1002,7 @@ static og_num advance(og_sim *s, const tableau *tb, const deriv *k1, og_num t, o
     } else {
         /* the last stage was the main branch's record at its end state: its derivative is the next
          * step's first */
-        const deriv *kl = kend;
-        const vec *v[4];
-        v[0] = &kl->v;
-        v[1] = &kl->a;
-        v[2] = &kl->w;
-        v[3] = &kl->dw;
-        for (i = 0; i < 4; i++) {
-            c->k1_cache[3 * i] = (og_real)v[i]->x;
-            c->k1_cache[3 * i + 1] = (og_real)v[i]->y;
-            c->k1_cache[3 * i + 2] = (og_real)v[i]->z;
-        }
+        put_deriv(c->k1_cache, kend);
         c->fsal = lead == 0;
     }
     return th_end * h;
