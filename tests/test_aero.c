@@ -494,6 +494,55 @@ static void test_pitch_damping(void **state)
     assert_near(f.cyaw, (double)f0.cyaw - (double)f.yaw_damping, TOL, 1e-15);
 }
 
+#if OG_WITH_OPENROCKET_DRAG
+/* GIVEN test_pitch_damping's rocket under OG_DRAG_OPENROCKET THEN OpenRocket 24's damping
+ * (BarrowmanCalculator.calculateDampingMoments): about its pitch centre, which its simulation never
+ * sets, so the nose tip whatever the CG: 3 (0.55 r_avg (0^4 + L^4)/(A_ref d) + 0.6 min(N,4) A_fin
+ * xi^3 / (A_ref d)) (omega/v)^2, xi from the nose tip to the MAC midchord; clamped to the moment about
+ * the nose tip before the damping (its sign the rate's), the yaw to the fins' yaw moment (none from
+ * 3 fins). */
+static void test_pitch_damping_openrocket(void **state)
+{
+    double cr = 0.05, ct = 0.03, s = 0.04, xt = 0.02, R = 0.0125, aref = OG_PI * R * R, d = 2 * R;
+    double area = (cr + ct) / 2 * s, L = 0.4, v = 0.1 * 340.0;
+    double rav = (R * 0.1 + 2 * R * 0.3) / (2 * L);
+    double mac = 2.0 / 3.0 * (cr * cr + cr * ct + ct * ct) / (cr + ct), le = xt / 3.0 * (cr + 2 * ct) / (cr + ct);
+    double xi = (0.4 - cr) + le + mac / 2;
+    double mul = 3 * (0.55 * rav * pow(L, 4) / (aref * d) + 0.6 * 3 * area * pow(xi, 3) / (aref * d));
+    og_aero_conditions c = cond(0.1, 1.0 * DEG);
+    og_aero_forces f0, f;
+    (void)state;
+    build_body(OG_SHAPE_CONICAL, 0, 0.1, R, 0.3, OG_FINISH_NORMAL);
+    add_trapezoid(3, cr, ct, s, xt, 0.003, OG_SECTION_SQUARE);
+    compile();
+    c.drag_model = OG_DRAG_OPENROCKET;
+    c.cg = (og_real)0.25;
+    f0 = eval(&c);
+    c.pitch_rate = 2.0;
+    c.yaw_rate = -1.0;
+    f = eval(&c);
+    /* below the clamp here: mul (2/v)^2 = 0.25 against a moment of about 2 */
+    assert_true(mul * pow(2.0 / v, 2) < 0.5 * (double)f0.cm);
+    assert_near(f.pitch_damping, mul * pow(2.0 / v, 2), 1e-6, 0);
+    assert_near(f.yaw_damping, 0, 1e-12, 0);
+    assert_near(f.cm, (double)f0.cm - (double)f.pitch_damping, TOL, 1e-15);
+    /* the CG does not move it */
+    c.cg = (og_real)0.30;
+    f = eval(&c);
+    assert_near(f.pitch_damping, mul * pow(2.0 / v, 2), 1e-6, 0);
+    /* at 0.1 deg and -8 rad/s, mul (8/v)^2 = 4 is beyond the moment: the moment, with the rate's sign */
+    c = cond(0.1, 0.1 * DEG);
+    c.drag_model = OG_DRAG_OPENROCKET;
+    c.cg = (og_real)0.25;
+    f0 = eval(&c);
+    c.pitch_rate = -8.0;
+    f = eval(&c);
+    assert_true(mul * pow(8.0 / v, 2) > 2 * (double)f0.cm && f0.cm > 0);
+    assert_near(f.pitch_damping, -(double)f0.cm, TOL, 1e-15);
+    assert_near(f.cm, 2 * (double)f0.cm, TOL, 1e-15);
+}
+#endif
+
 /* GIVEN the fin set of test_fins_barrowman given as a free-form outline THEN the same CNa, CP and drag. */
 static void test_freeform_equals_trapezoid(void **state)
 {
@@ -1497,6 +1546,9 @@ int main(void)
         cmocka_unit_test(test_elliptical_fins),
         cmocka_unit_test(test_roll),
         cmocka_unit_test(test_pitch_damping),
+#if OG_WITH_OPENROCKET_DRAG
+        cmocka_unit_test(test_pitch_damping_openrocket),
+#endif
         cmocka_unit_test(test_freeform_equals_trapezoid),
         cmocka_unit_test(test_tube_fins),
         cmocka_unit_test(test_skin_friction),

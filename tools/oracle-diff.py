@@ -549,17 +549,7 @@ FAR = ("the motor mount placed 50 m behind the rocket (its motor there): 55 % ap
        "the length of all the aerodynamic parts' bounds)")
 NEG_WALL = ("a negative body tube wall: OpenRocket loads it and its flight fails (BugException: a negative "
             "inertia); refused, as no real rocket has one")
-WIND = ("a 6 m/s wind: the v1 three-stage design 4.1 % low; the 8 m/s wind on the single-stage base and the 6 m/s "
-        "on the two-stage base (0.9 % low; 1.3 % before the friction's Reynolds length was OpenRocket's) are within "
-        "1 %. Traced so far (two-stage base, no turbulence): equal to OpenRocket's flight "
-        "until the rod is cleared; after it the weathercocking swing overshoots more (6.2 deg against 5.3 deg at 0.6 "
-        "s), the rocket turns further into the wind (13.7 against 12.7 m east at 2 s) and climbs slower; "
-        "OpenRocket's tripled pitch damping (BarrowmanCalculator's mul *= 3) tried: +0.1 % only; not traced further")
-HP60 = ("the two-stage high-power design on a 60 deg rod (75 clamped): 3.4 % low (2.0 % without wind). On the rod "
-        "ogive's flight now equals OpenRocket's to 4 digits (it steps onto the thrust curve's points, a tenth of "
-        "the rod a step, as OpenRocket does); the rest comes after the rod (the pitch's steps differ); not traced")
 KNOWN = {
-    "m0248": HP60,
     "m0038": BOUNDS, "m0095": BOUNDS, "m0101": BOUNDS, "m0104": BOUNDS,
     "m0076": FAR,
     "m0040": NEG_WALL, "m0145": NEG_WALL,
@@ -568,7 +558,6 @@ KNOWN = {
     "m0206": "a negative ignition delay of the sustainer (-1 s): OpenRocket lights the motor at its event minus "
              "1 s, already past, so its thrust curve starts 1 s in (the boost lost) while its burnout is still a "
              "whole burn later (362.8 m against 536.6 m); refused, as no real rocket has one",
-    "m0282": WIND,
 }
 
 

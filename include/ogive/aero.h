@@ -270,7 +270,8 @@ typedef struct og_aero_conditions {
     og_real roll_rate;           /* rad/s, positive in the sense of a positive Cl */
     og_real pitch_rate;          /* rad/s, positive in the sense of a positive Cm */
     og_real yaw_rate;            /* rad/s, positive in the sense of a positive Cyaw */
-    og_real cg;                  /* m from the nose tip: the pivot of the pitch and yaw damping */
+    og_real cg;                  /* m from the nose tip: the pivot of the pitch and yaw damping (not
+                                  * OG_DRAG_OPENROCKET's: the nose tip, docs/acceptance.md) */
     og_real thrust_area;         /* m^2, nozzle area of the motors thrusting at the base (eq. 3.94);
                                     0 when coasting */
     int drag_model;              /* og_drag_model; 0: OG_DRAG_SPEC (before fin_cant: in the float build it

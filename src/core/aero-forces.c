@@ -318,7 +318,13 @@ static inline void percall_init(percall *q, const og_aero_stack *m, const og_aer
     q->cf_t *= comp;
     q->wroll = c->roll_rate / q->vr;
     q->theta = c->theta;
+#if OG_WITH_OPENROCKET_DRAG
+    /* OpenRocket damps about its flight conditions' pitch centre, which its simulation never sets
+     * (FlightConditions' default, the origin): the nose tip, not the CG */
+    q->cg = c->drag_model ? 0 : c->cg;
+#else
     q->cg = c->cg;
+#endif
     q->d = m->reference_length;
 }
 
@@ -554,18 +560,39 @@ static inline void forces_put(const og_aero_stack *m, const og_aero_conditions *
     if (m->has_boattail && q->mach > RC(0.8))
         warn |= OG_AERO_WARN_TRANSITION_SPEED;
 
-    /* eqs. 3.59-3.60: pitch and yaw damping about the CG, the body split there into two parts */
+    /* eqs. 3.59-3.60: pitch and yaw damping about the CG (q->cg, the pivot), the body split there
+     * into two parts */
     {
-        og_real lf = c->cg - m->x0, la = m->x0 + m->length - c->cg, mul, r;
+        og_real x0 = m->x0, lf, la, mul, r;
+#if OG_WITH_OPENROCKET_DRAG
+        if (c->drag_model)
+            x0 = 0; /* OpenRocket: cgx^4 + (L - cgx)^4, whichever stages the body has */
+#endif
+        lf = q->cg - x0;
+        la = x0 + m->length - q->cg;
         lf = lf > 0 ? lf : 0;
         la = la > 0 ? la : 0;
         lf *= lf;
         la *= la;
         mul = RC(0.55) * m->body_radius * (lf * lf + la * la) / (m->reference_area * d) + sum->damp;
+#if OG_WITH_OPENROCKET_DRAG
+        if (c->drag_model)
+            mul *= 3; /* OpenRocket triples it ("more realistic apogee turn") */
+#endif
         r = c->pitch_rate / q->vr;
         f->pitch_damping = mul * r * og_fabs(r);
         r = c->yaw_rate / q->vr;
         f->yaw_damping = mul * r * og_fabs(r);
+#if OG_WITH_OPENROCKET_DRAG
+        if (c->drag_model) {
+            /* and clamps each to the moment about its origin before the damping (sum->cm, cyaw),
+             * the rate's sign (0 as +) put back on the smaller */
+            if (og_fabs(f->pitch_damping) > sum->cm)
+                f->pitch_damping = c->pitch_rate < 0 ? -sum->cm : sum->cm;
+            if (og_fabs(f->yaw_damping) > cyaw)
+                f->yaw_damping = c->yaw_rate < 0 ? -cyaw : cyaw;
+        }
+#endif
     }
 
     f->cn = sum->cn;
