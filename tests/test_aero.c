@@ -494,6 +494,44 @@ static void test_pitch_damping(void **state)
     assert_near(f.cyaw, (double)f0.cyaw - (double)f.yaw_damping, TOL, 1e-15);
 }
 
+#if OG_WITH_OPENROCKET_DRAG
+/* GIVEN the rocket of test_pitch_damping under OG_DRAG_OPENROCKET, CG at 0.25 m, at 1 deg THEN
+ * OpenRocket's damping: three times eqs. 3.59-3.60's magnitude, 3 mul (omega/v)^2, but never more than
+ * the pitch moment about the nose tip (Cm before the damping, CN x_cp / d), with the rate's sign;
+ * subtracted from Cm. At 2 rad/s the tripled damping is taken whole; at -40 rad/s it would exceed the
+ * moment and is the moment: Cm doubles. */
+static void test_openrocket_pitch_damping(void **state)
+{
+    double cr = 0.05, ct = 0.03, s = 0.04, xt = 0.02, R = 0.0125, aref = OG_PI * R * R, d = 2 * R;
+    double area = (cr + ct) / 2 * s, cg = 0.25, L = 0.4, v = 0.1 * 340.0;
+    double rav = (R * 0.1 + 2 * R * 0.3) / (2 * L);
+    double mac = 2.0 / 3.0 * (cr * cr + cr * ct + ct * ct) / (cr + ct), le = xt / 3.0 * (cr + 2 * ct) / (cr + ct);
+    double xi = (0.4 - cr) + le + mac / 2 - cg, rates[2] = { 2.0, -40.0 };
+    double mul = 0.55 * rav * (pow(cg, 4) + pow(L - cg, 4)) / (aref * d) + 0.6 * 3 * area * pow(xi, 3) / (aref * d);
+    int i;
+    (void)state;
+    build_body(OG_SHAPE_CONICAL, 0, 0.1, R, 0.3, OG_FINISH_NORMAL);
+    add_trapezoid(3, cr, ct, s, xt, 0.003, OG_SECTION_SQUARE);
+    compile();
+    for (i = 0; i < 2; i++) {
+        double q = rates[i], mag = 3 * mul * pow(q / v, 2), cm0;
+        og_aero_conditions c = cond(0.1, 1.0 * DEG);
+        og_aero_forces f0, f;
+        c.drag_model = OG_DRAG_OPENROCKET;
+        c.cg = (og_real)cg;
+        f0 = eval(&c);
+        cm0 = (double)f0.cm; /* no rate: the moment about the tip of the incidence alone */
+        assert_near(cm0, (double)f0.cn * (double)f0.cp / d, 10 * TOL, 0);
+        c.pitch_rate = (og_real)q;
+        f = eval(&c);
+        assert_true(i == 0 ? mag < cm0 : mag > cm0); /* each branch once */
+        mag = mag < cm0 ? mag : cm0;
+        assert_near(f.pitch_damping, q < 0 ? -mag : mag, 1e-6, 0);
+        assert_near(f.cm, cm0 - (q < 0 ? -mag : mag), 1e-6, 0);
+    }
+}
+#endif
+
 /* GIVEN the fin set of test_fins_barrowman given as a free-form outline THEN the same CNa, CP and drag. */
 static void test_freeform_equals_trapezoid(void **state)
 {
@@ -1497,6 +1535,9 @@ int main(void)
         cmocka_unit_test(test_elliptical_fins),
         cmocka_unit_test(test_roll),
         cmocka_unit_test(test_pitch_damping),
+#if OG_WITH_OPENROCKET_DRAG
+        cmocka_unit_test(test_openrocket_pitch_damping),
+#endif
         cmocka_unit_test(test_freeform_equals_trapezoid),
         cmocka_unit_test(test_tube_fins),
         cmocka_unit_test(test_skin_friction),

@@ -18,8 +18,8 @@ OpenRocket's answer for a mutant: does it load (and its load warnings), the muta
 OpenRocket saves the design again (what it normalised it to), and the first simulation flown with
 seed 1 (apogee, flight time, events, landing point). ogive is held to the same decision: a mutant
 OpenRocket loads, ogive loads; one it flies, ogive flies with the apogee within TOL_APOGEE under
---drag openrocket (the drag-openrocket test's tolerance); where OpenRocket saved another value than
-the mutant's, ogive warns. A disagreement that is traced and left is listed in KNOWN with its cause;
+--drag openrocket (the drag-openrocket test's tolerance) and its main flight turning to tumble where
+OpenRocket's does; where OpenRocket saved another value than the mutant's, ogive warns. A disagreement that is traced and left is listed in KNOWN with its cause;
 the check fails on any other, and on a KNOWN one that no longer disagrees (remove it then).
 Exit 77 when python3's modules or the data are missing.
 """
@@ -502,6 +502,8 @@ def ask_ogive(ogive, path):
     og = s.get("ogive") or {}
     r["apogee_m"] = og.get("apogee_m")
     r["flies"] = s.get("status") == "ok" and (og.get("apogee_m") or 0) > 0
+    # the main flight turning to tumble (a separated stage's tumbling is its own branch's)
+    r["tumbles"] = any(e.get("type") == "tumble" and e.get("branch") == 0 for e in s.get("events") or [])
     return r
 
 
@@ -528,6 +530,10 @@ def verdict(m, og):
         a, b = og["apogee_m"], orr["apogee_m"]
         if abs(a - b) > max(TOL_APOGEE * abs(b), FLOOR_M):
             return "apogee %.2f m, OpenRocket's %.2f m (%+.2f %%)" % (a, b, 100 * (a - b) / b)
+        if ("TUMBLE" in orr.get("events", [])) != og.get("tumbles", False):
+            return "OpenRocket's rocket %s, ogive's %s" % (
+                "tumbles" if "TUMBLE" in orr.get("events", []) else "does not tumble",
+                "does" if og.get("tumbles") else "does not")
     if not openrocket_flies(orr) and og["flies"] and (og["apogee_m"] or 0) > FLOOR_M:
         return "ogive flies it to %.2f m, OpenRocket does not (%s)" % (
             og["apogee_m"], orr.get("sim_error") or "its flight aborted at %.2f s" % orr.get("flight_time_s", 0))
@@ -544,9 +550,6 @@ def verdict(m, og):
 # Disagreements traced and left, each with its cause (docs/acceptance.md has the classes taken).
 BOUNDS = ("a size beyond any rocket's (docs/bounds.md): OpenRocket takes it, ogive refuses it as no real rocket "
           "has it")
-FAR = ("the motor mount placed 50 m behind the rocket (its motor there): 55 % apart; not traced. (The fin sets "
-       "1 km behind their tube and the sweeps of 250 m agree since the friction's Reynolds length is OpenRocket's, "
-       "the length of all the aerodynamic parts' bounds)")
 NEG_WALL = ("a negative body tube wall: OpenRocket loads it and its flight fails (BugException: a negative "
             "inertia); refused, as no real rocket has one")
 WIND = ("a 6 m/s wind: the v1 three-stage design 4.1 % low; the 8 m/s wind on the single-stage base and the 6 m/s "
@@ -558,10 +561,13 @@ WIND = ("a 6 m/s wind: the v1 three-stage design 4.1 % low; the 8 m/s wind on th
 HP60 = ("the two-stage high-power design on a 60 deg rod (75 clamped): 3.4 % low (2.0 % without wind). On the rod "
         "ogive's flight now equals OpenRocket's to 4 digits (it steps onto the thrust curve's points, a tenth of "
         "the rod a step, as OpenRocket does); the rest comes after the rod (the pitch's steps differ); not traced")
+AFTER_APOGEE = ("OpenRocket's rocket, with no recovery device, turns to tumble after the apogee (its incidence "
+                "past the fins' stall, 17.5 deg, with its CG behind its CP); ogive's swing there peaks at 20 deg "
+                "with its CP still 12 mm behind its CG (the unlit sustainer of the two-stage base), so it falls on "
+                "in 6 DOF; the apogees agree (-0.2 %); not traced further")
 KNOWN = {
     "m0248": HP60,
     "m0038": BOUNDS, "m0095": BOUNDS, "m0101": BOUNDS, "m0104": BOUNDS,
-    "m0076": FAR,
     "m0040": NEG_WALL, "m0145": NEG_WALL,
     "m0103": "a negative parachute line length: OpenRocket keeps it (a negative line mass, 361 m against 346 m); "
              "refused, as no real rocket has one",
@@ -569,6 +575,7 @@ KNOWN = {
              "1 s, already past, so its thrust curve starts 1 s in (the boost lost) while its burnout is still a "
              "whole burn later (362.8 m against 536.6 m); refused, as no real rocket has one",
     "m0282": WIND,
+    "m0198": AFTER_APOGEE, "m0204": AFTER_APOGEE,
 }
 
 

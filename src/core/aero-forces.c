@@ -566,6 +566,20 @@ static inline void forces_put(const og_aero_stack *m, const og_aero_conditions *
         f->pitch_damping = mul * r * og_fabs(r);
         r = c->yaw_rate / q->vr;
         f->yaw_damping = mul * r * og_fabs(r);
+#if OG_WITH_OPENROCKET_DRAG
+        /* OpenRocket triples the damping and holds it to the moment about the nose tip before it
+         * (min(3 mul (w/v)^2, Cm), the rate's sign, 0 counting as positive): near zero incidence, or
+         * for a CG far behind (its mul grows with the arm's fourth power), the moment bounds it
+         * (docs/acceptance.md) */
+        if (c->drag_model == OG_DRAG_OPENROCKET) {
+            og_real pm = RC(3.0) * mul * (c->pitch_rate / q->vr) * (c->pitch_rate / q->vr);
+            og_real ym = RC(3.0) * mul * (c->yaw_rate / q->vr) * (c->yaw_rate / q->vr);
+            pm = pm < sum->cm ? pm : sum->cm;
+            ym = ym < cyaw ? ym : cyaw;
+            f->pitch_damping = c->pitch_rate < 0 ? -pm : pm;
+            f->yaw_damping = c->yaw_rate < 0 ? -ym : ym;
+        }
+#endif
     }
 
     f->cn = sum->cn;

@@ -1585,9 +1585,15 @@ int og_sim_step(og_sim *s, og_sim_event *out, int max)
      * recovery device, turns past its fins' stall (17.5 deg) with its CG behind its CP while a motor
      * still pushes (docs/acceptance.md) */
     if (s->config.drag_model == OG_DRAG_OPENROCKET && s->branch[0].active && s->branch[0].six_dof &&
-        !s->branch[0].on_rod && s->data.thrust > (og_real)0.01 && s->data.aoa > (og_real)(17.5 * OG_PI / 180) &&
-        s->data.cg > s->data.cp)
-        s->done = 1;
+        !s->branch[0].on_rod && s->data.aoa > (og_real)(17.5 * OG_PI / 180) && s->data.cg > s->data.cp) {
+        if (s->data.thrust > (og_real)0.01)
+            s->done = 1;
+        else { /* with no motor pushing it tumbles on, in 3 DOF with its tumbling drag, as a spent stage */
+            s->branch[0].six_dof = 0;
+            tumble_unless_hanging(s, &s->branch[0]);
+            raise(s, OG_SIM_TUMBLE, 0, 0, out, max, &n);
+        }
+    }
 #endif
     if (s->config.listener.step) {
         /* k1 stays valid: a listener changes the state only through the actions (or by hand followed
