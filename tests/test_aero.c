@@ -501,7 +501,7 @@ static void test_pitch_damping(void **state)
  * xi^3 / (A_ref d)) (omega/v)^2, xi from the nose tip to the MAC midchord; clamped to the moment about
  * the nose tip before the damping (its sign the rate's), the yaw to the fins' yaw moment (none from
  * 3 fins). */
-static void test_pitch_damping_openrocket(void **state)
+static void test_openrocket_pitch_damping(void **state)
 {
     double cr = 0.05, ct = 0.03, s = 0.04, xt = 0.02, R = 0.0125, aref = OG_PI * R * R, d = 2 * R;
     double area = (cr + ct) / 2 * s, L = 0.4, v = 0.1 * 340.0;
@@ -518,6 +518,8 @@ static void test_pitch_damping_openrocket(void **state)
     c.drag_model = OG_DRAG_OPENROCKET;
     c.cg = (og_real)0.25;
     f0 = eval(&c);
+    /* no rate: the moment about the tip of the incidence alone, the clamp's bound */
+    assert_near(f0.cm, (double)f0.cn * (double)f0.cp / d, 10 * TOL, 0);
     c.pitch_rate = 2.0;
     c.yaw_rate = -1.0;
     f = eval(&c);
@@ -1547,7 +1549,7 @@ int main(void)
         cmocka_unit_test(test_roll),
         cmocka_unit_test(test_pitch_damping),
 #if OG_WITH_OPENROCKET_DRAG
-        cmocka_unit_test(test_pitch_damping_openrocket),
+        cmocka_unit_test(test_openrocket_pitch_damping),
 #endif
         cmocka_unit_test(test_freeform_equals_trapezoid),
         cmocka_unit_test(test_tube_fins),

@@ -575,22 +575,22 @@ static inline void forces_put(const og_aero_stack *m, const og_aero_conditions *
         lf *= lf;
         la *= la;
         mul = RC(0.55) * m->body_radius * (lf * lf + la * la) / (m->reference_area * d) + sum->damp;
-#if OG_WITH_OPENROCKET_DRAG
-        if (c->drag_model)
-            mul *= 3; /* OpenRocket triples it ("more realistic apogee turn") */
-#endif
         r = c->pitch_rate / q->vr;
         f->pitch_damping = mul * r * og_fabs(r);
         r = c->yaw_rate / q->vr;
         f->yaw_damping = mul * r * og_fabs(r);
 #if OG_WITH_OPENROCKET_DRAG
-        if (c->drag_model) {
-            /* and clamps each to the moment about its origin before the damping (sum->cm, cyaw),
-             * the rate's sign (0 as +) put back on the smaller */
-            if (og_fabs(f->pitch_damping) > sum->cm)
-                f->pitch_damping = c->pitch_rate < 0 ? -sum->cm : sum->cm;
-            if (og_fabs(f->yaw_damping) > cyaw)
-                f->yaw_damping = c->yaw_rate < 0 ? -cyaw : cyaw;
+        /* OpenRocket triples the damping and holds it to the moment about the nose tip before it
+         * (min(3 mul (w/v)^2, Cm), the rate's sign, 0 counting as positive): near zero incidence, or
+         * for a CG far behind (its mul grows with the arm's fourth power), the moment bounds it
+         * (docs/acceptance.md) */
+        if (c->drag_model == OG_DRAG_OPENROCKET) {
+            og_real pm = RC(3.0) * mul * (c->pitch_rate / q->vr) * (c->pitch_rate / q->vr);
+            og_real ym = RC(3.0) * mul * (c->yaw_rate / q->vr) * (c->yaw_rate / q->vr);
+            pm = pm < sum->cm ? pm : sum->cm;
+            ym = ym < cyaw ? ym : cyaw;
+            f->pitch_damping = c->pitch_rate < 0 ? -pm : pm;
+            f->yaw_damping = c->yaw_rate < 0 ? -ym : ym;
         }
 #endif
     }
