@@ -563,13 +563,7 @@ static inline void forces_put(const og_aero_stack *m, const og_aero_conditions *
     /* eqs. 3.59-3.60: pitch and yaw damping about the CG (q->cg, the pivot), the body split there
      * into two parts */
     {
-        og_real x0 = m->x0, lf, la, mul, r;
-#if OG_WITH_OPENROCKET_DRAG
-        if (c->drag_model)
-            x0 = 0; /* OpenRocket: cgx^4 + (L - cgx)^4, whichever stages the body has */
-#endif
-        lf = q->cg - x0;
-        la = x0 + m->length - q->cg;
+        og_real lf = q->cg - m->x0, la = m->x0 + m->length - q->cg, mul, r;
         lf = lf > 0 ? lf : 0;
         la = la > 0 ? la : 0;
         lf *= lf;
