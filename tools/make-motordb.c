@@ -412,18 +412,11 @@ static char *jtext(const jvalue *v, long *units)
     return out;
 }
 
-static int same_text(const char *a, const char *b)
+/* Keeps what OpenRocket's database takes from one line of the list (its fields v[0..n), its curve's
+ * points); 0 when the line lacks it. */
+static int keep_orline(const jvalue *v, int n, int points)
 {
-    return !strcmp(a, b);
-}
-
-/* Keeps what OpenRocket's database takes from one line of the list; 0 when the line lacks it. */
-static int keep_orline(const char *line)
-{
-    jvalue v[40];
-    int n = split_object(line, v, 40);
     char type[16];
-    double t[OG_MAX_CURVE_POINTS + 1];
     const jvalue *c;
     orline *o;
     if (orline_count == orline_cap) {
@@ -442,9 +435,9 @@ static int keep_orline(const char *line)
         !jstring(field(v, n, "digest"), o->digest, sizeof o->digest) ||
         !jstring(field(v, n, "type"), type, sizeof type) || !jnumber(field(v, n, "diameter_m"), &o->diameter) ||
         !jnumber(field(v, n, "length_m"), &o->length) || !c ||
-        (o->samples = jarray(field(v, n, "time_s"), t, OG_MAX_CURVE_POINTS + 1)) < 0 ||
         !(o->text = jtext(field(v, n, "description"), &o->text_len)))
         return 0;
+    o->samples = points;
     o->has_case = c->start[0] == '"';
     if (o->has_case && !jstring(c, o->caseinfo, sizeof o->caseinfo))
         return 0;
@@ -521,7 +514,7 @@ static long place_orlines(void)
             orline *old = &orlines[set->lines[k]];
             if (strcmp(old->digest, o->digest) || strcmp(old->designation, o->designation))
                 continue;
-            if (!o->text[0] || same_text(o->text, old->text))
+            if (!o->text[0] || !strcmp(o->text, old->text))
                 dropped = 1;
             else if (!old->text[0]) {
                 set->lines[k] = i;
@@ -553,11 +546,11 @@ static long place_orlines(void)
     return pos;
 }
 
-/* Builds the motor of one line of OpenRocket's list. */
-static int list_motor(const char *line, og_motor *m, int *available, char *alias, og_error *err)
+/* Builds the motor of one line of OpenRocket's list (its fields v[0..n), n < 0 when it is not an
+ * object). */
+static int list_motor(const jvalue *v, int n, og_motor *m, int *available, char *alias, og_error *err)
 {
-    jvalue v[40];
-    int n = split_object(line, v, 40), points, i, delays;
+    int points, i, delays;
     char manufacturer[OG_MAX_NAME], designation[OG_MAX_NAME], common[OG_MAX_NAME], type[16], digest[64];
     static double t[OG_MAX_CURVE_POINTS + 1], f[OG_MAX_CURVE_POINTS + 1], mass[OG_MAX_CURVE_POINTS + 1],
         cg[OG_MAX_CURVE_POINTS + 1];
@@ -634,6 +627,8 @@ static long add_list(const char *path, item **items, size_t *count, size_t *capa
         og_motor *m;
         og_error err;
         item *it;
+        jvalue v[40];
+        int nv;
         char digest[OG_MOTOR_DIGEST_SIZE];
         n++;
         if (!strchr(line, '\n') && !feof(in)) {
@@ -654,7 +649,8 @@ static long add_list(const char *path, item **items, size_t *count, size_t *capa
             exit(1);
         }
         og_error_clear(&err);
-        if (list_motor(line, m, &it->available, it->alias, &err)) {
+        nv = split_object(line, v, 40);
+        if (list_motor(v, nv, m, &it->available, it->alias, &err)) {
             fprintf(stderr, "ogive-make-motordb: %s:%ld: %s\n", path, n, err.message);
             free(m);
             fclose(in);
@@ -664,7 +660,7 @@ static long add_list(const char *path, item **items, size_t *count, size_t *capa
          * that went into it (counted for the summary) */
         og_motorfile_digest(m, digest);
         *computed_same += !strcmp(digest, m->digest);
-        if (!keep_orline(line)) {
+        if (!keep_orline(v, nv, m->point_count)) {
             fprintf(stderr, "ogive-make-motordb: %s:%ld: no description or case to order it by\n", path, n);
             fclose(in);
             return -1;

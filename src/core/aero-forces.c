@@ -548,6 +548,17 @@ void og_aero_compute(const og_aero_model *m, const og_aero_conditions *c, og_aer
     og_aero_compute_stack(&m->stack, &m->parts, c, f, bd);
 }
 
+#if OG_WITH_OPENROCKET_DRAG
+/* OpenRocket's damping of a rate r (over the airspeed): 3 mul r^2, at most the moment before it (the
+ * bound, signed), with r's sign, 0 counting as positive. */
+static inline og_real or_damping(og_real mul, og_real r, og_real bound)
+{
+    og_real m = RC(3.0) * mul * r * r;
+    m = m < bound ? m : bound;
+    return r < 0 ? -m : m;
+}
+#endif
+
 /* The forces from the sums over the parts (*sum, cyaw: the fins' side forces' yaw moment) and the
  * pitch and yaw damping about the CG; what both paths of og_aero_compute_stack end with. */
 static inline void forces_put(const og_aero_stack *m, const og_aero_conditions *c, const percall *q,
@@ -579,12 +590,8 @@ static inline void forces_put(const og_aero_stack *m, const og_aero_conditions *
          * for a CG far behind (its mul grows with the arm's fourth power), the moment bounds it
          * (docs/acceptance.md) */
         if (c->drag_model == OG_DRAG_OPENROCKET) {
-            og_real pm = RC(3.0) * mul * (c->pitch_rate / q->vr) * (c->pitch_rate / q->vr);
-            og_real ym = RC(3.0) * mul * (c->yaw_rate / q->vr) * (c->yaw_rate / q->vr);
-            pm = pm < sum->cm ? pm : sum->cm;
-            ym = ym < cyaw ? ym : cyaw;
-            f->pitch_damping = c->pitch_rate < 0 ? -pm : pm;
-            f->yaw_damping = c->yaw_rate < 0 ? -ym : ym;
+            f->pitch_damping = or_damping(mul, c->pitch_rate / q->vr, sum->cm);
+            f->yaw_damping = or_damping(mul, c->yaw_rate / q->vr, cyaw);
         }
 #endif
     }

@@ -8,28 +8,16 @@
 //
 //   javac -cp openrocket-core.jar:lib/* -d . OracleBatch.java ORFlights.java
 //   java -cp openrocket-core.jar:lib/*:. ORFlights FILE.ork...
-import com.google.inject.AbstractModule;
-import info.openrocket.core.database.ComponentPresetDao;
-import info.openrocket.core.database.ComponentPresetDatabase;
 import info.openrocket.core.document.OpenRocketDocument;
 import info.openrocket.core.document.Simulation;
 import info.openrocket.core.file.GeneralRocketLoader;
-import info.openrocket.core.plugin.PluginModule;
 import info.openrocket.core.simulation.FlightData;
-import info.openrocket.core.startup.OpenRocketCore;
 
 import java.io.File;
-import java.util.Locale;
 
 public class ORFlights {
 	public static void main(String[] args) throws Exception {
-		Locale.setDefault(Locale.US);
-		OpenRocketCore.initialize(new PluginModule(), new AbstractModule() {
-			@Override
-			protected void configure() {
-				bind(ComponentPresetDao.class).to(ComponentPresetDatabase.class);
-			}
-		});
+		OracleBatch.startCore();
 		for (String path : args) {
 			File file = new File(path);
 			OpenRocketDocument doc = new GeneralRocketLoader(file).load();

@@ -126,15 +126,20 @@ public class OracleBatch {
 		return new String(bytes, java.nio.charset.StandardCharsets.ISO_8859_1).contains("<id>");
 	}
 
-	public static void main(String[] args) throws Exception {
+	/** OpenRocket's core started headless, as every program of tools/oracle starts it. */
+	static void startCore() {
 		Locale.setDefault(Locale.US);
-		File outdir = new File(args[0]);
 		OpenRocketCore.initialize(new PluginModule(), new AbstractModule() {
 			@Override
 			protected void configure() {
 				bind(ComponentPresetDao.class).to(ComponentPresetDatabase.class);
 			}
 		});
+	}
+
+	public static void main(String[] args) throws Exception {
+		startCore();
+		File outdir = new File(args[0]);
 		BufferedReader in = new BufferedReader(new InputStreamReader(System.in, "UTF-8"));
 		String path;
 		while ((path = in.readLine()) != null) {
